@@ -1,0 +1,123 @@
+"""The `dgg-drake` command.
+
+    dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html]
+
+Errors are reported as one line on stderr (exit status 2); `--verbose` adds the traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import traceback
+from pathlib import Path
+
+from dgg_drake import paths
+
+EPILOG_SIMULATE = f"""example:
+  dgg-drake simulate scenarios/put_cube_dont_put_on_laptop.yaml --report report.json --html replay.html
+
+With no SCENARIO, simulates the default scenario ({paths.DEFAULT_SCENARIO.name}).
+The report is JSON: scenario, success, events, collisions, min_clearance_m, final_ee_position,
+sim_time_s, wall_time_s. The replay is one self-contained HTML file (no network needed): open it
+in a browser and press play in the Animation controls.
+"""
+
+
+def _common_options() -> argparse.ArgumentParser:
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--verbose", action="store_true", help="print the traceback of an error")
+    return common
+
+
+def _add_simulate(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "simulate",
+        parents=[_common_options()],
+        help="simulate a scenario file and write its report and replay",
+        description="Simulate a scenario in Drake: the Fetch, the scene and the timed language events.",
+        epilog=EPILOG_SIMULATE,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO),
+        help="scenario YAML file (default: %(default)s)",
+    )
+    parser.add_argument("--report", metavar="FILE", help="write the JSON report here (default: print it)")
+    parser.add_argument("--html", metavar="FILE", help="write a self-contained HTML replay here")
+    parser.add_argument(
+        "--duration", type=_positive_float, metavar="SECONDS",
+        help="simulate this long instead of the scenario's duration",
+    )
+    parser.set_defaults(run=_run_simulate)
+
+
+def _run_simulate(args) -> int:
+    from dgg_drake.scenario import LoadScenario
+    from dgg_drake.simulation import RunScenario
+
+    scenario = LoadScenario(filename=args.scenario)
+    if args.html:
+        _check_writable(args.html, "--html")
+    if args.report:
+        _check_writable(args.report, "--report")
+    run = RunScenario(scenario, html=args.html, duration=args.duration)
+    text = json.dumps(run.report, indent=2)
+    if args.report:
+        Path(args.report).write_text(text + "\n", encoding="utf-8")
+        print(f"wrote {args.report}", file=sys.stderr)
+    else:
+        print(text)
+    if args.html:
+        print(f"wrote {args.html}", file=sys.stderr)
+    return 0
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+    return value
+
+
+def _check_writable(path: str, flag: str) -> None:
+    parent = Path(path).resolve().parent
+    if not parent.is_dir():
+        raise ValueError(f"{flag} {path}: the folder {parent} does not exist")
+
+
+def make_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="dgg-drake",
+        description="Language-driven motion planning for a 7-DOF Fetch arm, in Drake.",
+        epilog="run `dgg-drake COMMAND --help` for each command's options and an example",
+    )
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    _add_simulate(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = make_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 2
+    try:
+        return args.run(args)
+    except (ValueError, KeyError, FileNotFoundError, RuntimeError) as error:
+        if args.verbose:
+            traceback.print_exc()
+        message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        print(f"dgg-drake {args.command}: error: {message}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,94 @@
+"""Runs a scenario's Diagram and turns what happened into a report."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import Meshcat
+
+from dgg_drake.diagram import MakeDiagram, SimulationDiagram
+from dgg_drake.scenario import Scenario
+
+
+@dataclass
+class SimulationRun:
+    """A finished run: the diagram (with its logs) and the report."""
+
+    simulation: SimulationDiagram
+    report: dict
+
+
+def RunScenario(
+    scenario: Scenario,
+    *,
+    html: str | Path | None = None,
+    meshcat: Meshcat | None = None,
+    duration: float | None = None,
+) -> SimulationRun:
+    """Simulates `scenario` and reports on it.
+
+    Args:
+        scenario: A validated scenario.
+        html: If given, the run is recorded and saved there as a self-contained HTML replay.
+        meshcat: A Meshcat to draw in (one is made when `html` is given and this is None).
+        duration: Simulated time [s]; defaults to scenario.duration.
+
+    Returns:
+        The SimulationRun; its report has the fields listed in `make_report`.
+    """
+    if html is not None and meshcat is None:
+        meshcat = Meshcat()
+    simulation = MakeDiagram(scenario, meshcat=meshcat)
+    simulator = simulation.create_simulator()
+    if simulation.visualizer is not None:
+        simulation.visualizer.StartRecording()
+    end_time = scenario.duration if duration is None else duration
+    start = time.perf_counter()
+    simulator.AdvanceTo(end_time)
+    simulation.diagram.ForcedPublish(simulator.get_context())
+    wall_time = time.perf_counter() - start
+    if simulation.visualizer is not None:
+        simulation.visualizer.StopRecording()
+        simulation.visualizer.PublishRecording()
+    if html is not None:
+        Path(html).write_text(meshcat.StaticHtml(), encoding="utf-8")
+    report = make_report(scenario, simulation, sim_time=end_time, wall_time=wall_time)
+    return SimulationRun(simulation=simulation, report=report)
+
+
+def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: float,
+                wall_time: float) -> dict:
+    """The JSON-ready report of a finished run.
+
+    Fields:
+        scenario: the scenario's name.
+        success: whether every `expect` check held; null until the checks can be evaluated.
+        events: one entry per language event: time [s], text.
+        collisions: number of robot-object contacts that began during the run (not counting the
+            gripper with what it holds, nor a held object with what it is being placed on).
+        contacts: those contacts: time, robot part, object, depth [m].
+        min_clearance_m: smallest distance between the robot (or the held object) and an object.
+        final_ee_position: gripper_link's origin at the end [m].
+        sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
+    """
+    log = simulation.clearance_monitor.log
+    final_world = simulation.world_logger.worlds[-1]
+    return {
+        "scenario": scenario.name,
+        "success": None,  # TODO(issue 5): evaluate scenario.expect
+        "events": [{"time": e.time, "text": e.text} for e in scenario.language],
+        "collisions": len(log.contacts),
+        "contacts": [
+            {"time": t, "robot_part": part, "object": obj, "depth_m": depth}
+            for t, part, obj, depth in log.contacts
+        ],
+        "min_clearance_m": float(np.min(log.min_clearance)) if log.min_clearance else None,
+        "final_ee_position": final_world.robot.gripper_position.tolist(),
+        "holding": final_world.robot.holding,
+        "sim_time_s": sim_time,
+        "wall_time_s": wall_time,
+        "real_time_factor": sim_time / wall_time if wall_time > 0 else None,
+    }

@@ -1,0 +1,193 @@
+"""ClearanceMonitor: measures how close the robot (and what it holds) comes to the scene's objects."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.common.value import Value
+from pydrake.geometry import (
+    Box,
+    CollisionFilterDeclaration,
+    FramePoseVector,
+    GeometryFrame,
+    GeometryInstance,
+    GeometrySet,
+    ProximityProperties,
+    SceneGraph,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.framework import LeafSystem
+
+from dgg_drake.world import World
+
+CONTACT_TOLERANCE = 1e-3
+"""Penetration deeper than this [m] counts as a contact (box-box distance has round-off)."""
+
+RESTING_ALLOWANCE = 0.01
+"""A held object touching the top of the object under it by less than this [m] is being placed,
+not colliding."""
+
+
+@dataclass
+class ClearanceLog:
+    """What the monitor saw, one row per sample.
+
+    Attributes:
+        times: Sample times [s].
+        min_clearance: Smallest signed distance [m] between the robot or the held object and any other
+            object at each sample (negative: penetration).
+        nearest_pair: (robot part, object) of that smallest distance, per sample.
+        contacts: (time, robot part, object, depth [m]) at the start of each contact.
+    """
+
+    times: list = field(default_factory=list)
+    min_clearance: list = field(default_factory=list)
+    nearest_pair: list = field(default_factory=list)
+    contacts: list = field(default_factory=list)
+
+
+class ClearanceMonitor(LeafSystem):
+    """Samples robot-object signed distances and counts contacts.
+
+    It keeps a private, geometry-only SceneGraph holding a copy of the robot's collision boxes (read
+    from the simulation plant) and the objects' boxes, because in the simulation's SceneGraph
+    robot-object pairs are filtered out (the plant must not feel the kinematic objects).
+    Contacts between the gripper and the object it holds, and between a held object and the object it
+    is resting on, do not count.
+
+    Input ports:
+        body_poses: the plant's body poses.
+        object_poses: dict name -> X_WO (SceneObjects.object_poses).
+        holding: name of the held object or None.
+    """
+
+    def __init__(self, plant, scene_graph, world: World, gripper_bodies, period: float = 0.02,
+                 max_distance: float = 1.0):
+        """
+        Args:
+            plant: The simulation plant (finalized), whose collision geometry is copied.
+            scene_graph: The simulation's SceneGraph (for the plant's geometry shapes).
+            world: The initial world (object boxes).
+            gripper_bodies: BodyIndex values of the gripper and finger links (may touch a held object).
+            period: Sampling period [s].
+            max_distance: Distances beyond this [m] are not computed (reported as this value).
+        """
+        super().__init__()
+        self.log = ClearanceLog()
+        self._max_distance = max_distance
+        self._objects = world.objects
+        self._names = world.object_names()
+        self._gripper_bodies = {int(b) for b in gripper_bodies}
+
+        self._geometry = SceneGraph()
+        source = self._geometry.RegisterSource("clearance_monitor")
+        inspector = scene_graph.model_inspector()
+        self._body_frames = {}  # BodyIndex -> FrameId in the private SceneGraph
+        self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
+        robot_geometries, object_geometries = [], {}
+        for index in range(plant.num_bodies()):
+            body = plant.get_body(BodyIndex(index))
+            ids = plant.GetCollisionGeometriesForBody(body)
+            if not ids:
+                continue
+            frame = self._geometry.RegisterFrame(source, GeometryFrame(body.name()))
+            self._body_frames[index] = frame
+            for geometry_id in ids:
+                instance = GeometryInstance(
+                    inspector.GetPoseInFrame(geometry_id), inspector.GetShape(geometry_id), body.name()
+                )
+                instance.set_proximity_properties(ProximityProperties())
+                new_id = self._geometry.RegisterGeometry(source, frame, instance)
+                self._part_of[new_id] = ("robot", body.name(), index)
+                robot_geometries.append(new_id)
+        self._object_frames = []
+        for obj in self._objects:
+            frame = self._geometry.RegisterFrame(source, GeometryFrame("object_" + obj.name))
+            instance = GeometryInstance(RigidTransform(), Box(*np.asarray(obj.size, dtype=float)), obj.name)
+            instance.set_proximity_properties(ProximityProperties())
+            new_id = self._geometry.RegisterGeometry(source, frame, instance)
+            self._part_of[new_id] = ("object", obj.name)
+            object_geometries[obj.name] = new_id
+            self._object_frames.append(frame)
+        self._geometry.collision_filter_manager().Apply(
+            CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
+        )
+        self._source = source
+        self._geometry_context = self._geometry.CreateDefaultContext()
+        self._pose_port = self._geometry.get_source_pose_port(source)
+        self._in_contact = set()
+
+        self._body_poses_port = self.DeclareAbstractInputPort(
+            "body_poses", plant.get_body_poses_output_port().Allocate()
+        )
+        self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
+        self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
+        self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
+        self.set_name("clearance_monitor")
+
+    def reset(self) -> None:
+        """Forget what was logged (before simulating again)."""
+        self.log = ClearanceLog()
+        self._in_contact = set()
+
+    def measure(self, body_poses, object_poses: dict, holding: str | None):
+        """Signed distances of all counted pairs.
+
+        Returns:
+            list of (distance [m], robot part or held object's name, other object's name).
+        """
+        poses = FramePoseVector()
+        for index, frame in self._body_frames.items():
+            poses.set_value(frame, body_poses[index])
+        for name, frame in zip(self._names, self._object_frames):
+            poses.set_value(frame, object_poses[name])
+        self._pose_port.FixValue(self._geometry_context, poses)
+        query = self._geometry.get_query_output_port().Eval(self._geometry_context)
+        pairs = []
+        for result in query.ComputeSignedDistancePairwiseClosestPoints(self._max_distance):
+            a, b = self._part_of[result.id_A], self._part_of[result.id_B]
+            if a[0] == "object" and b[0] != "object":
+                a, b = b, a
+            distance = result.distance
+            if a[0] == "robot":
+                if b[1] == holding:
+                    continue  # the gripper may touch (and the arm pass near) what it carries
+                pairs.append((distance, a[1], b[1]))
+            else:  # object-object: only the held object's pairs matter
+                if holding not in (a[1], b[1]):
+                    continue
+                held, other = (a[1], b[1]) if a[1] == holding else (b[1], a[1])
+                if distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other):
+                    continue
+                pairs.append((distance, held, other))
+        return pairs
+
+    def _is_below(self, object_poses, held: str, other: str) -> bool:
+        """Whether `other`'s top is under the centre of `held` (it is what `held` rests on)."""
+        o = self._objects[self._names.index(other)].with_pose(object_poses[other])
+        p = object_poses[held].translation()
+        c = o.corners()
+        return bool(
+            c[:, 0].min() <= p[0] <= c[:, 0].max() and c[:, 1].min() <= p[1] <= c[:, 1].max()
+            and o.top_z <= p[2]
+        )
+
+    def _sample(self, context):
+        pairs = self.measure(
+            self._body_poses_port.Eval(context),
+            self._object_poses_port.Eval(context),
+            self._holding_port.Eval(context),
+        )
+        t = context.get_time()
+        nearest = min(pairs, default=(self._max_distance, None, None))
+        self.log.times.append(t)
+        self.log.min_clearance.append(float(nearest[0]))
+        self.log.nearest_pair.append((nearest[1], nearest[2]))
+        touching = {(p, o): d for d, p, o in pairs if d < -CONTACT_TOLERANCE}
+        for pair, depth in touching.items():
+            if pair not in self._in_contact:
+                self.log.contacts.append((t, pair[0], pair[1], float(-depth)))
+        self._in_contact = set(touching)
+

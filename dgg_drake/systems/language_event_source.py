@@ -1,0 +1,49 @@
+"""LanguageEventSource: the person speaking, at the scenario's scheduled times."""
+
+from __future__ import annotations
+
+import bisect
+from collections.abc import Sequence
+
+from pydrake.common.value import Value
+from pydrake.systems.framework import LeafSystem
+
+from dgg_drake.systems.messages import LanguageCommand
+
+
+class LanguageEventSource(LeafSystem):
+    """Emits the latest language event on its `command` output.
+
+    The output at time t is the last event whose scheduled time is <= t, numbered from 1 in
+    scenario order (sequence 0, empty text, before the first event). It is a pure function of time,
+    so it changes at exactly the scheduled times; consumers act once per new sequence number.
+
+    Output ports:
+        command: LanguageCommand.
+    """
+
+    def __init__(self, events: Sequence[tuple[float, str]]):
+        """
+        Args:
+            events: (time [s], text) pairs in non-decreasing time order.
+        """
+        super().__init__()
+        times = [float(t) for t, _ in events]
+        if times != sorted(times):
+            raise ValueError(f"language events must be in time order, got times {times}")
+        self._times = times
+        self._commands = tuple(
+            LanguageCommand(sequence=i + 1, time=t, text=text) for i, (t, text) in enumerate(events)
+        )
+        self._command_port = self.DeclareAbstractOutputPort(
+            "command", lambda: Value(LanguageCommand()), self._calc_command
+        )
+        self.set_name("language_event_source")
+
+    def command_at(self, time: float) -> LanguageCommand:
+        """The latest event scheduled at or before `time`."""
+        index = bisect.bisect_right(self._times, time)
+        return self._commands[index - 1] if index > 0 else LanguageCommand()
+
+    def _calc_command(self, context, output):
+        output.set_value(self.command_at(context.get_time()))

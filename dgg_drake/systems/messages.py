@@ -1,0 +1,61 @@
+"""The values that travel on the Diagram's abstract ports.
+
+Each is a small frozen dataclass (DESIGN.md: `Value[object]` state is deep-copied on every update,
+so keep it small and immutable). Every message carries a `sequence` number: a consumer acts once per
+new sequence number and ignores repeats. Sequence 0 means "nothing yet".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from dgg_drake.costs.parameters import CostParameters
+
+
+@dataclass(frozen=True)
+class LanguageCommand:
+    """A language event, as emitted on LanguageEventSource's `command` port.
+
+    Attributes:
+        sequence: 1 for the first event of a scenario, 2 for the second, ...; 0 before any event.
+        time: The scheduled time of the event [s].
+        text: What the person said.
+    """
+
+    sequence: int = 0
+    time: float = 0.0
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class GroundingMessage:
+    """The grounding of one language command (GroundingSystem's `grounding` port).
+
+    Attributes:
+        sequence: The sequence number of the LanguageCommand it grounds.
+        time: When the grounding was computed [s].
+        result: The grounding result (dgg_drake.grounding's result type), or None before any command.
+    """
+
+    sequence: int = 0
+    time: float = 0.0
+    result: Any = None
+
+
+@dataclass(frozen=True)
+class CostParametersCommand:
+    """What the planner should optimise now (ConstraintMapper's `cost_parameters` port).
+
+    Attributes:
+        sequence: Increases by one each time the parameters change; the planner replans on a change.
+        time: When the parameters were set [s].
+        parameters: The cost parameters H, or None for "no task: hold still".
+        holding: Name of the object in the gripper (it moves with the gripper and is checked for
+            collisions as part of the robot), or None.
+    """
+
+    sequence: int = 0
+    time: float = 0.0
+    parameters: CostParameters | None = None
+    holding: str | None = None

@@ -1,0 +1,219 @@
+"""SceneObjects: the scenario's objects as kinematic boxes in SceneGraph, with grasp and release.
+
+Why kinematic: the paper plans and judges motions geometrically (penetration depths of link boxes);
+it does not model contact forces. So the objects are not MultibodyPlant bodies: this system
+registers them with SceneGraph as a geometry source of its own and outputs their poses. A held
+object is rigidly attached to the gripper (its pose is X_WG * X_GO, with X_GO fixed at the moment of
+grasping); a released object drops straight down onto the highest support under it and stays there.
+The plant never feels them (robot-object contact is filtered out for the plant); the robot's
+clearance to them is measured by the ClearanceMonitor.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.value import Value
+from pydrake.geometry import (
+    Box,
+    FramePoseVector,
+    GeometryFrame,
+    GeometryInstance,
+    IllustrationProperties,
+    MakePhongIllustrationProperties,
+    ProximityProperties,
+)
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import LeafSystem
+
+from dgg_drake.world import World, WorldObject
+
+COLOR_RGBA = {
+    "red": (0.85, 0.1, 0.1, 1.0),
+    "green": (0.1, 0.7, 0.2, 1.0),
+    "blue": (0.1, 0.3, 0.9, 1.0),
+    "yellow": (0.95, 0.85, 0.1, 1.0),
+    "orange": (1.0, 0.55, 0.0, 1.0),
+    "purple": (0.55, 0.2, 0.75, 1.0),
+    "pink": (1.0, 0.5, 0.7, 1.0),
+    "brown": (0.55, 0.35, 0.15, 1.0),
+    "black": (0.08, 0.08, 0.08, 1.0),
+    "white": (0.92, 0.92, 0.9, 1.0),
+    "gray": (0.5, 0.5, 0.52, 1.0),
+    "silver": (0.75, 0.75, 0.78, 1.0),
+}
+"""Display colour of each scenario colour (red, green, blue, alpha)."""
+
+PENETRATION_ALLOWANCE = 0.02
+"""A released object pressed up to this far [m] into a support still lands on top of it."""
+
+
+@dataclass(frozen=True)
+class GraspCommand:
+    """Which object the gripper should hold (the `grasp` input port).
+
+    Attributes:
+        sequence: Increases with every change; SceneObjects acts once per new number.
+        holding: The object to hold, or None to release what is held.
+    """
+
+    sequence: int = 0
+    holding: str | None = None
+
+
+@dataclass(frozen=True)
+class _ObjectsState:
+    poses: tuple  # X_WO of every object (the held one: its pose when grasped)
+    holding: str | None
+    X_GO: RigidTransform  # held object in the gripper frame (identity when nothing is held)
+    grasp_sequence: int
+
+
+class SceneObjects(LeafSystem):
+    """The scene's objects as SceneGraph geometry that can be grasped and released.
+
+    Input ports:
+        body_poses: the plant's body poses (MultibodyPlant.get_body_poses_output_port()).
+        grasp: GraspCommand (optional; unconnected means "keep what is held").
+    Output ports:
+        geometry_pose: FramePoseVector for SceneGraph.
+        object_poses: dict name -> RigidTransform X_WO (current poses, held object included).
+        holding: the held object's name or None (abstract).
+    """
+
+    def __init__(self, world: World, scene_graph, plant, gripper_body_index, update_period=0.01):
+        """
+        Args:
+            world: The initial world (objects, and robot.holding for an object held at the start).
+            scene_graph: The SceneGraph to register with (before the Diagram is built).
+            plant: The MultibodyPlant (for its body_poses port's type and the gripper body).
+            gripper_body_index: BodyIndex of gripper_link.
+            update_period: How often grasp commands are checked [s].
+        """
+        super().__init__()
+        self._objects = world.objects
+        self._names = world.object_names()
+        self._gripper = int(gripper_body_index)
+        self._source_id = scene_graph.RegisterSource("scene_objects")
+        self._frame_ids = []
+        self.geometry_ids = []
+        for obj in self._objects:
+            frame_id = scene_graph.RegisterFrame(self._source_id, GeometryFrame(obj.name))
+            geometry = GeometryInstance(RigidTransform(), Box(*obj.size), obj.name)
+            geometry.set_illustration_properties(
+                MakePhongIllustrationProperties(np.array(COLOR_RGBA[obj.color]))
+            )
+            geometry.set_proximity_properties(ProximityProperties())
+            self.geometry_ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
+            self._frame_ids.append(frame_id)
+
+        self._body_poses_port = self.DeclareAbstractInputPort(
+            "body_poses", plant.get_body_poses_output_port().Allocate()
+        )
+        self._grasp_port = self.DeclareAbstractInputPort("grasp", Value(GraspCommand()))
+        initial = _ObjectsState(
+            poses=tuple(o.X_WO for o in self._objects),
+            holding=None,
+            X_GO=RigidTransform(),
+            grasp_sequence=0,
+        )
+        self._initial_holding = world.robot.holding
+        self._state_index = self.DeclareAbstractState(Value(initial))
+        self.DeclareInitializationUnrestrictedUpdateEvent(self._initialize)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(update_period, 0.0, self._update)
+        self._geometry_pose_port = self.DeclareAbstractOutputPort(
+            "geometry_pose", lambda: Value(FramePoseVector()), self._calc_geometry_pose
+        )
+        self._object_poses_port = self.DeclareAbstractOutputPort(
+            "object_poses", lambda: Value({}), self._calc_object_poses
+        )
+        self._holding_port = self.DeclareAbstractOutputPort(
+            "holding", lambda: Value(object()), self._calc_holding
+        )
+        self.set_name("scene_objects")
+
+    @property
+    def source_id(self):
+        return self._source_id
+
+    def _X_WG(self, context) -> RigidTransform:
+        return self._body_poses_port.Eval(context)[self._gripper]
+
+    def _current_poses(self, context, state: _ObjectsState) -> tuple:
+        if state.holding is None:
+            return state.poses
+        X_WO = self._X_WG(context).multiply(state.X_GO)
+        index = self._names.index(state.holding)
+        return state.poses[:index] + (X_WO,) + state.poses[index + 1 :]
+
+    def _initialize(self, context, state):
+        if self._initial_holding is None:
+            return
+        # The scenario ignores a held object's pose: hold it centred on the gripper frame's origin,
+        # upright in the world at the initial configuration.
+        X_WG = self._X_WG(context)
+        held = self._objects[self._names.index(self._initial_holding)]
+        X_GO = RigidTransform(X_WG.rotation().inverse().multiply(held.X_WO.rotation()), np.zeros(3))
+        current = context.get_abstract_state(self._state_index).get_value()
+        state.get_mutable_abstract_state(self._state_index).set_value(
+            _ObjectsState(current.poses, self._initial_holding, X_GO, current.grasp_sequence)
+        )
+
+    def _update(self, context, state):
+        current = context.get_abstract_state(self._state_index).get_value()
+        if not self._grasp_port.HasValue(context):
+            return
+        command = self._grasp_port.Eval(context)
+        if command.sequence == current.grasp_sequence or command.holding == current.holding:
+            if command.sequence != current.grasp_sequence:
+                state.get_mutable_abstract_state(self._state_index).set_value(
+                    _ObjectsState(current.poses, current.holding, current.X_GO, command.sequence)
+                )
+            return
+        poses = list(self._current_poses(context, current))
+        if current.holding is not None:  # release: drop onto the highest support below
+            index = self._names.index(current.holding)
+            poses[index] = self._dropped_pose(poses, index)
+        holding, X_GO = None, RigidTransform()
+        if command.holding is not None:
+            if command.holding not in self._names:
+                raise ValueError(f"grasp: unknown object {command.holding!r}; known: {self._names}")
+            index = self._names.index(command.holding)
+            holding = command.holding
+            X_GO = self._X_WG(context).inverse().multiply(poses[index])
+        state.get_mutable_abstract_state(self._state_index).set_value(
+            _ObjectsState(tuple(poses), holding, X_GO, command.sequence)
+        )
+
+    def _dropped_pose(self, poses, index) -> RigidTransform:
+        """The pose of object `index` after it falls straight down onto what is below it."""
+        falling = self._objects[index].with_pose(poses[index])
+        bottom = float(np.min(falling.corners()[:, 2]))
+        p = falling.position
+        support_top = 0.0  # the floor
+        for i, obj in enumerate(self._objects):
+            if i == index:
+                continue
+            other = obj.with_pose(poses[i])
+            corners = other.corners()
+            inside = (corners[:, 0].min() <= p[0] <= corners[:, 0].max()) and (
+                corners[:, 1].min() <= p[1] <= corners[:, 1].max()
+            )
+            if inside and other.top_z <= bottom + PENETRATION_ALLOWANCE:
+                support_top = max(support_top, other.top_z)
+        return RigidTransform(poses[index].rotation(), p - np.array([0, 0, bottom - support_top]))
+
+    def _calc_geometry_pose(self, context, output):
+        state = context.get_abstract_state(self._state_index).get_value()
+        poses = FramePoseVector()
+        for frame_id, X_WO in zip(self._frame_ids, self._current_poses(context, state)):
+            poses.set_value(frame_id, X_WO)
+        output.set_value(poses)
+
+    def _calc_object_poses(self, context, output):
+        state = context.get_abstract_state(self._state_index).get_value()
+        output.set_value(dict(zip(self._names, self._current_poses(context, state))))
+
+    def _calc_holding(self, context, output):
+        output.set_value(context.get_abstract_state(self._state_index).get_value().holding)

@@ -1,0 +1,72 @@
+"""TrajectoryTracker: turns the planned arm trajectory into the controller's desired state."""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.common.value import Value
+from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.trajectories import PiecewisePolynomial
+
+
+class TrajectoryTracker(LeafSystem):
+    """Samples a 7-joint arm trajectory at the current time and writes the whole plant's reference.
+
+    The trajectory is over absolute simulation time; before its start it gives its start value, after
+    its end it holds its end value with zero velocity. Joints that are not part of the arm (the
+    torso and the fingers) are held at fixed positions.
+
+    Input ports:
+        trajectory: PiecewisePolynomial with 7 rows (arm joints in ARM_JOINT_NAMES order).
+    Output ports:
+        desired_state: [q_d; v_d] of the whole plant (2 * num_positions).
+        desired_acceleration: v̇_d of the whole plant (num_positions).
+    """
+
+    def __init__(self, arm_position_indices, fixed_positions: np.ndarray):
+        """
+        Args:
+            arm_position_indices: (7,) where each arm joint sits in the plant's q.
+            fixed_positions: (num_positions,) plant q giving the held value of every non-arm joint
+                (the arm entries are ignored).
+        """
+        super().__init__()
+        self._arm = np.asarray(arm_position_indices, dtype=int)
+        self._fixed = np.asarray(fixed_positions, dtype=float).copy()
+        n = len(self._fixed)
+        self._trajectory_port = self.DeclareAbstractInputPort(
+            "trajectory", Value(PiecewisePolynomial(np.zeros((len(self._arm), 1))))
+        )
+        self._state_port = self.DeclareVectorOutputPort(
+            "desired_state", BasicVector(2 * n), self._calc_desired_state
+        )
+        self._acceleration_port = self.DeclareVectorOutputPort(
+            "desired_acceleration", BasicVector(n), self._calc_desired_acceleration
+        )
+        self.set_name("trajectory_tracker")
+
+    def _sample(self, context):
+        trajectory = self._trajectory_port.Eval(context)
+        t = context.get_time()
+        if t >= trajectory.end_time():
+            q = trajectory.value(trajectory.end_time()).ravel()
+            return q, np.zeros_like(q), np.zeros_like(q)
+        t = max(t, trajectory.start_time())
+        return (
+            trajectory.value(t).ravel(),
+            trajectory.EvalDerivative(t, 1).ravel(),
+            trajectory.EvalDerivative(t, 2).ravel(),
+        )
+
+    def _calc_desired_state(self, context, output):
+        q_arm, v_arm, _ = self._sample(context)
+        n = len(self._fixed)
+        x = np.concatenate([self._fixed, np.zeros(n)])
+        x[self._arm] = q_arm
+        x[n + self._arm] = v_arm
+        output.SetFromVector(x)
+
+    def _calc_desired_acceleration(self, context, output):
+        _, _, a_arm = self._sample(context)
+        a = np.zeros(len(self._fixed))
+        a[self._arm] = a_arm
+        output.SetFromVector(a)

@@ -1,0 +1,175 @@
+"""The environment E that the language and cost code read.
+
+A `World` is an immutable snapshot: the scene's objects (name, category, colour, box size, pose), the
+robot's arm state and gripper pose, and the speaker's pose. It is built from a Scenario before a
+simulation starts (`World.from_scenario`) and, during a simulation, from the plant's context by the
+`WorldStateSystem`, so a moved object is seen where it is.
+
+Frames (Drake monogram notation): W is the world, O an object's box centre, G the gripper_link frame
+(the end effector; its +x axis points out of the palm), B the robot's base_link, S the speaker.
+Positions are in metres, angles in radians.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+
+ARM_JOINT_NAMES = (
+    "shoulder_pan_joint",
+    "shoulder_lift_joint",
+    "upperarm_roll_joint",
+    "elbow_flex_joint",
+    "forearm_roll_joint",
+    "wrist_flex_joint",
+    "wrist_roll_joint",
+)
+"""The paper's 7-DOF arm, in kinematic order; q and v of the arm are in this order everywhere."""
+
+NUM_ARM_JOINTS = len(ARM_JOINT_NAMES)
+
+
+@dataclass(frozen=True)
+class WorldObject:
+    """One box-shaped object of the scene.
+
+    Attributes:
+        name: Unique name from the scenario file (e.g. "laptop").
+        category: e.g. "cube", "table", "person" (see scenario.CATEGORIES).
+        color: e.g. "red" (see scenario.COLORS); "gray" and "grey" are both stored as "gray".
+        size: (3,) full box extents along the object's own x, y, z axes [m].
+        X_WO: Pose of the box centre in the world.
+    """
+
+    name: str
+    category: str
+    color: str
+    size: np.ndarray
+    X_WO: RigidTransform
+
+    @property
+    def position(self) -> np.ndarray:
+        """p_WO, the box centre in the world [m], shape (3,)."""
+        return self.X_WO.translation()
+
+    @property
+    def top_z(self) -> float:
+        """Height of the highest corner of the box in the world [m]."""
+        return float(np.max(self.corners()[:, 2]))
+
+    def corners(self) -> np.ndarray:
+        """The 8 box corners in the world, shape (8, 3)."""
+        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        local = 0.5 * signs * np.asarray(self.size)
+        return (self.X_WO.rotation().matrix() @ local.T).T + self.position
+
+    def with_pose(self, X_WO: RigidTransform) -> "WorldObject":
+        return dataclasses.replace(self, X_WO=X_WO)
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """The arm's state and where its gripper is.
+
+    Attributes:
+        q: (7,) arm joint positions in ARM_JOINT_NAMES order [rad].
+        v: (7,) arm joint velocities [rad/s].
+        X_WG: Pose of gripper_link in the world.
+        V_WG: (6,) spatial velocity of gripper_link in the world, [w; v] (rad/s, m/s).
+        X_WB: Pose of base_link in the world.
+        torso_lift: The (held) torso_lift_joint position [m].
+        holding: Name of the object in the gripper, or None.
+    """
+
+    q: np.ndarray
+    v: np.ndarray
+    X_WG: RigidTransform
+    V_WG: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    X_WB: RigidTransform = field(default_factory=RigidTransform)
+    torso_lift: float = 0.0
+    holding: str | None = None
+
+    @property
+    def gripper_position(self) -> np.ndarray:
+        """p_WG [m], shape (3,)."""
+        return self.X_WG.translation()
+
+
+@dataclass(frozen=True)
+class World:
+    """The environment E: objects, robot, speaker.
+
+    Attributes:
+        objects: The scene's objects, in scenario order (the table is one of them).
+        robot: The robot's state.
+        X_WS: The speaker's pose; the speaker's +x axis is the direction they face, +y their left.
+        time: Simulation time this snapshot was taken at [s].
+    """
+
+    objects: tuple[WorldObject, ...]
+    robot: RobotState
+    X_WS: RigidTransform = field(default_factory=RigidTransform)
+    time: float = 0.0
+
+    def object(self, name: str) -> WorldObject:
+        """The object called `name`; raises KeyError naming the known objects if there is none."""
+        for obj in self.objects:
+            if obj.name == name:
+                return obj
+        known = ", ".join(o.name for o in self.objects)
+        raise KeyError(f"no object named {name!r}; the scene has: {known}")
+
+    def object_names(self) -> tuple[str, ...]:
+        return tuple(o.name for o in self.objects)
+
+    @property
+    def speaker_position(self) -> np.ndarray:
+        return self.X_WS.translation()
+
+    def with_robot(self, robot: RobotState) -> "World":
+        return dataclasses.replace(self, robot=robot)
+
+    def with_object_poses(self, poses: dict[str, RigidTransform]) -> "World":
+        """A copy with the named objects moved to the given poses."""
+        return dataclasses.replace(
+            self,
+            objects=tuple(o.with_pose(poses[o.name]) if o.name in poses else o for o in self.objects),
+        )
+
+    @staticmethod
+    def from_scenario(scenario, X_WG: RigidTransform | None = None) -> "World":
+        """The world at the start of `scenario` (a dgg_drake.scenario.Scenario).
+
+        Args:
+            scenario: The scenario.
+            X_WG: The gripper pose at the initial configuration, if known (from forward kinematics);
+                identity otherwise.
+        """
+        objects = tuple(
+            WorldObject(
+                name=o.name,
+                category=o.category,
+                color=o.color,
+                size=np.asarray(o.size, dtype=float),
+                X_WO=o.pose.to_rigid_transform(),
+            )
+            for o in scenario.objects
+        )
+        robot = RobotState(
+            q=np.array([scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES]),
+            v=np.zeros(NUM_ARM_JOINTS),
+            X_WG=X_WG if X_WG is not None else RigidTransform(),
+            X_WB=scenario.robot.base_pose.to_rigid_transform(),
+            torso_lift=scenario.robot.torso_lift,
+            holding=scenario.robot.holding,
+        )
+        return World(objects=objects, robot=robot, X_WS=scenario.speaker.to_rigid_transform())
+
+
+def pose_from_xyz_rpy_deg(xyz, rpy_deg=(0.0, 0.0, 0.0)) -> RigidTransform:
+    """A RigidTransform from a position [m] and roll-pitch-yaw angles [degrees]."""
+    rpy = RollPitchYaw(np.deg2rad(np.asarray(rpy_deg, dtype=float)))
+    return RigidTransform(RotationMatrix(rpy), np.asarray(xyz, dtype=float))

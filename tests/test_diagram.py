@@ -1,0 +1,91 @@
+"""The simulation Diagram: structure, exact language timing, holding still, the report."""
+
+import copy
+import json
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from dgg_drake import paths
+from dgg_drake.diagram import MakeDiagram
+from dgg_drake.scenario import LoadScenario, Pose, SceneObject
+from dgg_drake.simulation import RunScenario
+from dgg_drake.systems.language_event_source import LanguageEventSource
+from dgg_drake.systems.messages import LanguageCommand
+from dgg_drake.world import ARM_JOINT_NAMES
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return LoadScenario(filename=paths.DEFAULT_SCENARIO)
+
+
+def test_diagram_structure(scenario):
+    sim = MakeDiagram(scenario)
+    names = {s.get_name() for s in sim.diagram.GetSystems()}
+    for expected in ("plant", "scene_graph", "scene_objects", "language_event_source", "world_state",
+                     "trajectory_tracker", "inverse_dynamics_controller", "clearance_monitor"):
+        assert expected in names
+    assert sim.plant.num_positions() == 10 and sim.plant.num_actuators() == 10
+    assert sim.language_source.GetOutputPort("command") is not None
+
+
+def test_language_source_emits_exactly_at_the_scheduled_times():
+    source = LanguageEventSource([(0.0, "a"), (0.73, "b"), (0.73, "c"), (1.25, "d")])
+    simulator = Simulator(source)
+    context = simulator.get_mutable_context()
+    seen = []
+    for t in (0.0, 0.729999, 0.73, 1.249999, 1.25, 1.5):
+        simulator.AdvanceTo(t)
+        command = source.GetOutputPort("command").Eval(context)
+        seen.append((round(context.get_time(), 6), command.sequence, command.text, command.time))
+    assert seen == [(0.0, 1, "a", 0.0), (0.729999, 1, "a", 0.0), (0.73, 3, "c", 0.73),
+                    (1.249999, 3, "c", 0.73), (1.25, 4, "d", 1.25), (1.5, 4, "d", 1.25)]
+    assert source.command_at(-1.0) == LanguageCommand()
+
+
+def test_language_source_rejects_unordered_events():
+    with pytest.raises(ValueError, match="time order"):
+        LanguageEventSource([(1.0, "a"), (0.5, "b")])
+
+
+def test_one_second_holds_the_initial_pose(scenario):
+    run = RunScenario(scenario, duration=1.0)
+    q0 = np.array([scenario.robot.initial_positions[n] for n in ARM_JOINT_NAMES])
+    worlds = run.simulation.world_logger.worlds
+    assert worlds[-1].time == pytest.approx(1.0)
+    deviation = max(np.max(np.abs(w.robot.q - q0)) for w in worlds)
+    assert deviation < 2e-3, f"the arm drifted {deviation} rad from its initial pose"
+    # The held cube rides in the gripper; the others stay where the scenario put them.
+    final = worlds[-1]
+    np.testing.assert_allclose(final.object("cube").position, final.robot.gripper_position, atol=1e-9)
+    np.testing.assert_allclose(final.object("laptop").position, [0.8, 0.2, 0.73], atol=1e-12)
+
+
+def test_report_has_the_fields(scenario, tmp_path):
+    run = RunScenario(scenario, duration=0.5)
+    report = json.loads(json.dumps(run.report))  # JSON-ready
+    for key in ("scenario", "success", "events", "collisions", "min_clearance_m", "final_ee_position",
+                "sim_time_s", "wall_time_s"):
+        assert key in report
+    assert report["scenario"] == "put_cube_dont_put_on_laptop"
+    assert report["events"] == [{"time": 0.0, "text": "put the cube on the table"},
+                                {"time": 2.5, "text": "don't put it there"}]
+    assert report["collisions"] == 0
+    assert report["sim_time_s"] == 0.5 and report["wall_time_s"] > 0
+    # The tucked gripper is far above the table top (z = 0.72 m).
+    assert report["final_ee_position"][2] > 0.9
+    assert 0.0 < report["min_clearance_m"] < 1.0
+
+
+def test_object_in_the_arm_counts_as_a_collision(scenario):
+    # Put a box where the tucked gripper is: the monitor must see the penetration.
+    s = copy.deepcopy(scenario)
+    s.robot.holding = None
+    s.objects.append(SceneObject(name="intruder", category="box", color="red", size=[0.1, 0.1, 0.1],
+                                 pose=Pose(xyz=[0.05, -0.13, 0.94])))
+    run = RunScenario(s, duration=0.1)
+    assert run.report["collisions"] >= 1
+    assert {c["object"] for c in run.report["contacts"]} == {"intruder"}
+    assert run.report["min_clearance_m"] < -0.01
