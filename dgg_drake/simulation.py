@@ -10,6 +10,8 @@ import numpy as np
 from pydrake.geometry import Meshcat
 
 from dgg_drake.diagram import MakeDiagram, SimulationDiagram
+from dgg_drake.metrics import evaluate_expectations
+from dgg_drake.replay import add_path_and_markers, write_replay_html
 from dgg_drake.scenario import Scenario
 
 
@@ -53,9 +55,11 @@ def RunScenario(
     if simulation.visualizer is not None:
         simulation.visualizer.StopRecording()
         simulation.visualizer.PublishRecording()
-    if html is not None:
-        Path(html).write_text(meshcat.StaticHtml(), encoding="utf-8")
     report = make_report(scenario, simulation, sim_time=end_time, wall_time=wall_time)
+    if html is not None:
+        ee_path = np.array([w.robot.gripper_position for w in simulation.world_logger.worlds])
+        add_path_and_markers(meshcat, ee_path)
+        write_replay_html(meshcat, html, scenario.name, report["events"])
     return SimulationRun(simulation=simulation, report=report)
 
 
@@ -65,7 +69,9 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
 
     Fields:
         scenario: the scenario's name.
-        success: whether every `expect` check held; null until the checks can be evaluated.
+        success: whether every `expect` check held; checks: each check's outcome and numbers.
+        duration_s: from the first command to the completion of the task (null if never complete);
+            smoothness: the smoothness cost per second of that duration (see dgg_drake.metrics).
         events: one entry per language event: time [s], text.
         collisions: number of robot-object contacts that began during the run (not counting the
             gripper with what it holds, nor a held object with what it is being placed on).
@@ -75,10 +81,15 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
     log = simulation.clearance_monitor.log
-    final_world = simulation.world_logger.worlds[-1]
+    worlds = simulation.world_logger.worlds
+    final_world = worlds[-1]
+    evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts))
     return {
         "scenario": scenario.name,
-        "success": None,  # TODO(issue 5): evaluate scenario.expect
+        "success": evaluation["success"],
+        "checks": evaluation["checks"],
+        "duration_s": evaluation["duration_s"],
+        "smoothness": evaluation["smoothness"],
         "events": [{"time": e.time, "text": e.text} for e in scenario.language],
         "collisions": len(log.contacts),
         "contacts": [

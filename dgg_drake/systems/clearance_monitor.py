@@ -40,12 +40,16 @@ class ClearanceLog:
             object at each sample (negative: penetration).
         nearest_pair: (robot part, object) of that smallest distance, per sample.
         contacts: (time, robot part, object, depth [m]) at the start of each contact.
+        end_effector_approach: object name -> the smallest distance [m] the end effector (gripper
+            and fingers) or the held object ever came to it (objects never within max_distance are
+            absent).
     """
 
     times: list = field(default_factory=list)
     min_clearance: list = field(default_factory=list)
     nearest_pair: list = field(default_factory=list)
     contacts: list = field(default_factory=list)
+    end_effector_approach: dict = field(default_factory=dict)
 
 
 class ClearanceMonitor(LeafSystem):
@@ -136,7 +140,8 @@ class ClearanceMonitor(LeafSystem):
         """Signed distances of all counted pairs.
 
         Returns:
-            list of (distance [m], robot part or held object's name, other object's name).
+            list of (distance [m], robot part or held object's name, other object's name, whether
+            the part is the end effector or the held object).
         """
         poses = FramePoseVector()
         for index, frame in self._body_frames.items():
@@ -154,14 +159,14 @@ class ClearanceMonitor(LeafSystem):
             if a[0] == "robot":
                 if b[1] == holding:
                     continue  # the gripper may touch (and the arm pass near) what it carries
-                pairs.append((distance, a[1], b[1]))
+                pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies))
             else:  # object-object: only the held object's pairs matter
                 if holding not in (a[1], b[1]):
                     continue
                 held, other = (a[1], b[1]) if a[1] == holding else (b[1], a[1])
                 if distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other):
                     continue
-                pairs.append((distance, held, other))
+                pairs.append((distance, held, other, True))
         return pairs
 
     def _is_below(self, object_poses, held: str, other: str) -> bool:
@@ -181,11 +186,15 @@ class ClearanceMonitor(LeafSystem):
             self._holding_port.Eval(context),
         )
         t = context.get_time()
-        nearest = min(pairs, default=(self._max_distance, None, None))
+        nearest = min(pairs, default=(self._max_distance, None, None, False))
         self.log.times.append(t)
         self.log.min_clearance.append(float(nearest[0]))
         self.log.nearest_pair.append((nearest[1], nearest[2]))
-        touching = {(p, o): d for d, p, o in pairs if d < -CONTACT_TOLERANCE}
+        approach = self.log.end_effector_approach
+        for distance, _, obj, is_end_effector in pairs:
+            if is_end_effector:
+                approach[obj] = min(approach.get(obj, np.inf), float(distance))
+        touching = {(p, o): d for d, p, o, _ in pairs if d < -CONTACT_TOLERANCE}
         for pair, depth in touching.items():
             if pair not in self._in_contact:
                 self.log.contacts.append((t, pair[0], pair[1], float(-depth)))

@@ -1,0 +1,138 @@
+"""Whether a run did what its scenario `expect`s, and the paper's metrics (Sec. V-C).
+
+The paper's metrics: success (every check holds), trajectory duration (from the first command to
+the completion of the task), and a smoothness cost divided by that duration. Our smoothness measure
+is the integral of the squared joint accelerations, sum_i int q_i''(t)^2 dt [rad^2/s^3], from the
+logged joint velocities; divided by the duration it is the mean squared joint acceleration
+[rad^2/s^4].
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dgg_drake.scenario import Scenario
+from dgg_drake.world import World, WorldObject
+
+REST_SPEED = 0.02
+"""The end effector is at rest below this speed [m/s] (used to find when a task is complete)."""
+
+SUPPORT_TOLERANCE = 0.015
+"""An object rests on a support when its bottom is within this of the support's top [m]."""
+
+
+def point_to_box_distance(p: np.ndarray, box: WorldObject) -> float:
+    """Distance [m] from a world point to a box (0 inside)."""
+    p_O = box.X_WO.inverse().multiply(np.asarray(p, dtype=float))
+    excess = np.maximum(np.abs(p_O) - 0.5 * np.asarray(box.size), 0.0)
+    return float(np.linalg.norm(excess))
+
+
+def rests_on(obj: WorldObject, support: WorldObject) -> bool:
+    """Whether `obj`'s centre is over `support`'s top face and its bottom lies on that face."""
+    corners = support.corners()
+    p = obj.position
+    inside = (corners[:, 0].min() <= p[0] <= corners[:, 0].max()) and (
+        corners[:, 1].min() <= p[1] <= corners[:, 1].max()
+    )
+    bottom = float(np.min(obj.corners()[:, 2]))
+    return bool(inside and abs(bottom - support.top_z) <= SUPPORT_TOLERANCE)
+
+
+def completion_time(worlds: list[World]) -> float | None:
+    """When the task was done: the earliest time after which what is held never changes again and
+    the end effector stays at rest; None if the run ends moving."""
+    final = worlds[-1]
+    done = None
+    for world in reversed(worlds):
+        speed = np.linalg.norm(world.robot.V_WG[3:])
+        if world.robot.holding != final.robot.holding or speed > REST_SPEED:
+            break
+        done = world.time
+    return done
+
+
+def smoothness_integral(worlds: list[World]) -> float:
+    """sum_i int q_i''(t)^2 dt over the run, by finite differences of the logged velocities."""
+    if len(worlds) < 2:
+        return 0.0
+    t = np.array([w.time for w in worlds])
+    v = np.array([w.robot.v for w in worlds])
+    a = np.diff(v, axis=0) / np.diff(t)[:, None]
+    return float(np.sum(a**2 * np.diff(t)[:, None]))
+
+
+def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dict,
+                          collisions: int) -> dict:
+    """Checks every `expect` entry of the scenario against a run.
+
+    Args:
+        scenario: The scenario that was run.
+        worlds: The World samples of the run, in time order.
+        approach: object name -> closest distance of the end effector or held object to it [m]
+            (ClearanceLog.end_effector_approach).
+        collisions: Number of robot-object contacts of the run.
+
+    Returns:
+        dict with `checks` (name -> {"ok": bool, ...details}), `success` (all ok), `completion_time_s`,
+        `duration_s` (first command to completion), `smoothness` (per second of duration).
+    """
+    e = scenario.expect
+    final = worlds[-1]
+    checks = {}
+    if e.pick is not None:
+        checks["pick"] = {"ok": final.robot.holding == e.pick.object, "holding": final.robot.holding}
+    if e.place is not None:
+        obj = final.object(e.place.object)
+        ok = final.robot.holding != e.place.object
+        detail = {"released": ok, "position": obj.position.tolist()}
+        if e.place.on is not None:
+            on = rests_on(obj, final.object(e.place.on))
+            detail["on"] = on
+            ok = ok and on
+        if e.place.near is not None:
+            distance = float(np.linalg.norm(obj.position[:2] - np.asarray(e.place.near)[:2]))
+            detail["horizontal_distance_m"] = distance
+            ok = ok and distance <= e.place.within_m
+        checks["place"] = {"ok": bool(ok), **detail}
+    if e.reach is not None:
+        closest = min(float(np.linalg.norm(w.robot.gripper_position - e.reach.point)) for w in worlds)
+        checks["reach"] = {"ok": closest <= e.reach.within_m, "closest_m": closest}
+    if e.avoid:
+        distances = {name: approach.get(name, np.inf) for name in e.avoid}
+        checks["avoid"] = {
+            "ok": all(d >= e.avoid_distance_m for d in distances.values()),
+            "closest_m": {name: (d if np.isfinite(d) else None) for name, d in distances.items()},
+        }
+    if e.upright is not None:
+        worst = 0.0
+        for w in worlds:
+            if w.robot.holding is None:
+                continue
+            z_axis = w.object(w.robot.holding).X_WO.rotation().matrix()[:, 2]
+            worst = max(worst, float(np.degrees(np.arccos(np.clip(abs(z_axis[2]), -1.0, 1.0)))))
+        checks["upright"] = {"ok": worst <= e.upright.tolerance_deg, "worst_tilt_deg": worst}
+    if e.speed_limit is not None:
+        s = e.speed_limit
+        worst = 0.0
+        for w in worlds:
+            if s.near is not None and point_to_box_distance(w.robot.gripper_position, w.object(s.near)) > s.within_m:
+                continue
+            worst = max(worst, float(np.linalg.norm(w.robot.V_WG[3:])))
+        checks["speed_limit"] = {"ok": worst <= s.max_mps, "max_speed_mps": worst}
+    if e.collision_free:
+        checks["collision_free"] = {"ok": collisions == 0, "collisions": collisions}
+    done = completion_time(worlds)
+    if e.complete_before_end:
+        checks["complete_before_end"] = {"ok": done is not None and done < worlds[-1].time, "completion_time_s": done}
+
+    first_command = scenario.language[0].time if scenario.language else 0.0
+    duration = None if done is None else max(done - first_command, 0.0)
+    smoothness = smoothness_integral(worlds)
+    return {
+        "checks": checks,
+        "success": all(c["ok"] for c in checks.values()),
+        "completion_time_s": done,
+        "duration_s": duration,
+        "smoothness": smoothness / duration if duration else None,
+    }

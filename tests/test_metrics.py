@@ -1,0 +1,89 @@
+"""The expect checks and the paper's metrics, on hand-made runs."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform
+
+from dgg_drake.metrics import evaluate_expectations, point_to_box_distance, rests_on
+from dgg_drake.scenario import LoadScenario
+from dgg_drake.world import World, WorldObject
+
+SCENARIO = """
+name: t
+duration: 3.0
+objects:
+  - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
+  - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
+  - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02], pose: {xyz: [0.8, 0.2, 0.73]}}
+language: [{time: 0.5, text: "put the cube on the table"}]
+expect:
+  place: {object: cube, on: table, near: [0.7, -0.1, 0.745], within_m: 0.05}
+  avoid: [laptop]
+  upright: {tolerance_deg: 10}
+  speed_limit: {max_mps: 0.3}
+"""
+
+
+def _run(speeds, holding, cube_positions):
+    """Worlds at 0.1 s steps with the gripper moving at the given speeds."""
+    scenario = LoadScenario(data=SCENARIO)
+    base = World.from_scenario(scenario)
+    worlds = []
+    for i, (speed, held, p) in enumerate(zip(speeds, holding, cube_positions)):
+        robot = dataclasses.replace(
+            base.robot, X_WG=RigidTransform(np.asarray(p) + [0, 0, 0.03]),
+            V_WG=np.array([0, 0, 0, speed, 0, 0]), v=np.full(7, speed), holding=held,
+        )
+        world = base.with_object_poses({"cube": RigidTransform(np.asarray(p))})
+        worlds.append(dataclasses.replace(world, robot=robot, time=0.1 * i))
+    return scenario, worlds
+
+
+def test_a_good_place_passes_every_check():
+    n = 30
+    path = np.linspace([0.3, -0.2, 0.9], [0.7, -0.1, 0.745], 20).tolist() + [[0.7, -0.1, 0.745]] * 10
+    speeds = [0.2] * 19 + [0.0] * 11
+    holding = ["cube"] * 20 + [None] * 10
+    scenario, worlds = _run(speeds, holding, path)
+    result = evaluate_expectations(scenario, worlds, {"laptop": 0.2}, collisions=0)
+    assert result["success"], result["checks"]
+    assert result["completion_time_s"] == pytest.approx(2.0)
+    assert result["duration_s"] == pytest.approx(1.5)  # from the first command at 0.5 s
+    assert result["smoothness"] > 0
+    assert len(worlds) == n
+
+
+def test_each_failure_is_reported():
+    path = [[0.7, -0.1, 0.9]] * 30  # released in the air, not on the table
+    speeds = [0.5] * 30  # too fast, and never at rest
+    scenario, worlds = _run(speeds, ["cube"] * 10 + [None] * 20, path)
+    result = evaluate_expectations(scenario, worlds, {"laptop": 0.01}, collisions=2)
+    checks = result["checks"]
+    assert not result["success"]
+    assert not checks["place"]["ok"] and checks["place"]["on"] is False
+    assert not checks["avoid"]["ok"] and checks["avoid"]["closest_m"]["laptop"] == 0.01
+    assert not checks["speed_limit"]["ok"] and checks["speed_limit"]["max_speed_mps"] == pytest.approx(0.5)
+    assert not checks["collision_free"]["ok"]
+    assert not checks["complete_before_end"]["ok"] and result["duration_s"] is None
+
+
+def test_tilted_held_object_fails_upright():
+    scenario, worlds = _run([0.0] * 5, ["cube"] * 5, [[0.7, -0.1, 0.9]] * 5)
+    tilted = RigidTransform(RigidTransform().rotation().MakeXRotation(np.radians(30)), [0.7, -0.1, 0.9])
+    worlds[2] = worlds[2].with_object_poses({"cube": tilted})
+    checks = evaluate_expectations(scenario, worlds, {}, collisions=0)["checks"]
+    assert checks["upright"]["worst_tilt_deg"] == pytest.approx(30.0)
+    assert not checks["upright"]["ok"]
+
+
+def test_geometry_helpers():
+    box = WorldObject("b", "box", "red", np.array([0.2, 0.2, 0.2]), RigidTransform([1.0, 0, 0]))
+    assert point_to_box_distance([1.0, 0, 0], box) == 0.0
+    assert point_to_box_distance([1.4, 0, 0], box) == pytest.approx(0.3)
+    assert point_to_box_distance([1.4, 0.4, 0], box) == pytest.approx(np.hypot(0.3, 0.3))
+    on_top = WorldObject("c", "cube", "red", np.array([0.05] * 3), RigidTransform([1.0, 0, 0.125]))
+    assert rests_on(on_top, box)
+    assert not rests_on(on_top.with_pose(RigidTransform([1.0, 0, 0.2])), box)
+    assert not rests_on(on_top.with_pose(RigidTransform([1.3, 0, 0.125])), box)
