@@ -1,0 +1,191 @@
+"""Dynamic Constraint Mapping: each kind of command changes the cost parameters as it should."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform
+
+from dgg_drake.mapping import (
+    REPULSION_KEEP_OUT,
+    AdvanceTask,
+    ApplyInstructions,
+    Instruction,
+    MappingError,
+    TaskState,
+    direction_vector,
+    grasp_position,
+)
+from dgg_drake.scenario import LoadScenario
+from dgg_drake.world import World
+
+SCENE = """
+name: mapping_test
+robot: {torso_lift: 0.2, holding: cube}
+speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
+objects:
+  - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
+  - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02], pose: {xyz: [0.8, 0.2, 0.73], rpy_deg: [0, 0, 15]}}
+  - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
+  - {name: red_1, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.2, 0.745]}}
+  - {name: red_2, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.75, 0.0, 0.745]}}
+"""
+
+
+def make_world(holding="cube", p_WG=(0.4, -0.1, 0.95), speed=0.0):
+    scenario = LoadScenario(data=SCENE)
+    world = World.from_scenario(scenario)
+    robot = dataclasses.replace(world.robot, holding=holding, X_WG=RigidTransform(np.array(p_WG)),
+                                V_WG=np.array([0, 0, 0, speed, 0, 0]))
+    world = world.with_robot(robot)
+    if holding is not None:  # the held object sits at the gripper
+        world = world.with_object_poses({holding: RigidTransform(np.array(p_WG))})
+    return world
+
+
+def arrive(state, world):
+    """The world with the gripper (and what it holds) at the current goal, at rest."""
+    goal = state.current.goal
+    robot = dataclasses.replace(world.robot, X_WG=RigidTransform(goal), V_WG=np.zeros(6))
+    moved = world.with_robot(robot)
+    if world.robot.holding is not None:
+        offset = world.object(world.robot.holding).position - world.robot.gripper_position
+        moved = moved.with_object_poses({world.robot.holding: RigidTransform(goal + offset)})
+    return moved
+
+
+def test_place_on_the_table_targets_a_free_spot_on_its_top():
+    world = make_world()
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    H = state.parameters
+    assert state.current.kind == "place" and state.current.support == "table"
+    spot = state.current.spot
+    assert spot[2] == pytest.approx(0.72 + 0.025 + 0.006)  # bottom just above the top face
+    # The held cube is centred on the gripper, so the gripper goes to the spot itself.
+    np.testing.assert_allclose(H.target_position, spot)
+    assert H.position_weight > 0 and H.collision_weight > 0 and H.upvector_weight > 0
+    np.testing.assert_allclose(H.target_upvector, [0, 0, 1])
+    # Free: clear of the laptop and the blocks standing on the table.
+    for name in ("laptop", "red_1", "red_2"):
+        obj = world.object(name)
+        assert np.linalg.norm((obj.position - spot)[:2]) > 0.06
+    assert state.sequence == 1
+
+
+def test_dont_put_it_there_repels_from_the_old_spot_and_moves_the_goal():
+    world = make_world()
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    old_spot = state.current.spot
+    state2 = ApplyInstructions(state, [Instruction("place", negated=True, relation="there")], world)
+    H = state2.parameters
+    assert H.repulsion_weight > 0
+    np.testing.assert_allclose(H.repulsion_sources, [old_spot])
+    assert np.linalg.norm((state2.current.spot - old_spot)[:2]) >= REPULSION_KEEP_OUT
+    assert state2.current.support == "table" and state2.sequence == state.sequence + 1
+
+
+def test_dont_put_it_on_the_laptop_keeps_away_from_the_laptop():
+    world = make_world()
+    state = ApplyInstructions(
+        TaskState.initial(world),
+        [Instruction("place", reference="table", relation="on"),
+         Instruction("place", negated=True, reference="laptop", relation="on")],
+        world,
+    )
+    H = state.parameters
+    laptop = world.object("laptop").position
+    assert any(np.allclose(s, laptop) for s in H.repulsion_sources)
+    assert "laptop" in state.keep_away
+    assert np.linalg.norm((state.current.spot - laptop)[:2]) > REPULSION_KEEP_OUT
+
+
+def test_pick_up_reaches_the_grasp_point_then_grasps():
+    world = make_world(holding=None)
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
+    goal = state.current.goal
+    np.testing.assert_allclose(goal, grasp_position(world.object("red_1")))
+    assert goal[2] > world.object("red_1").position[2]  # fingertips clear the table
+    assert AdvanceTask(state, world) is state  # not there yet
+    done = AdvanceTask(state, arrive(state, world))
+    assert done.holding == "red_1" and done.grasp_sequence == 1 and done.current is None
+    assert done.parameters is None and done.done == 1
+
+
+def test_dont_pick_up_that_one_switches_to_the_next_candidate():
+    world = make_world(holding=None)
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
+    state2 = ApplyInstructions(state, [Instruction("pick", negated=True, object="red_1")], world)
+    assert state2.current.object == "red_2" and "red_1" in state2.rejected
+    np.testing.assert_allclose(state2.parameters.target_position, grasp_position(world.object("red_2")))
+
+
+def test_move_the_can_on_the_table_picks_then_places():
+    world = make_world(holding=None)
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", object="red_1", reference="table", relation="on")], world)
+    assert state.current.kind == "pick" and [t.kind for t in state.queue] == ["place"]
+    grasped = AdvanceTask(state, arrive(state, world))
+    assert grasped.holding == "red_1" and grasped.current.kind == "place"
+    spot = grasped.current.spot
+    assert abs(spot[2] - (0.72 + 0.025 + 0.006)) < 1e-9
+    # The gripper holds red_1 above its centre: the goal is above the spot by that offset.
+    offset = grasp_position(world.object("red_1")) - world.object("red_1").position
+    np.testing.assert_allclose(grasped.current.goal, spot + offset, atol=1e-9)
+
+
+def test_stop_halts_near_where_it_is_and_a_move_resumes_the_task():
+    world = make_world(p_WG=(0.5, 0.0, 0.9), speed=0.1)
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    stopped = ApplyInstructions(state, [Instruction("stop")], world)
+    assert stopped.current.kind == "stop" and stopped.suspended.kind == "place"
+    assert np.linalg.norm(stopped.parameters.target_position - [0.5, 0.0, 0.9]) < 0.05
+    moved = ApplyInstructions(stopped, [Instruction("move", direction="left")], world)
+    np.testing.assert_allclose(moved.parameters.target_position, [0.5, 0.1, 0.9])
+    resumed = AdvanceTask(moved, arrive(moved, world))
+    assert resumed.current.kind == "place" and resumed.suspended is None
+
+
+def test_left_is_the_robots_unless_the_speaker_says_my_left():
+    world = make_world()
+    np.testing.assert_allclose(direction_vector("left", "robot", world), [0, 1, 0], atol=1e-12)
+    # The speaker faces the robot (yaw 180 deg): their left is the robot's right.
+    np.testing.assert_allclose(direction_vector("left", "speaker", world), [0, -1, 0], atol=1e-12)
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("move", direction="left", perspective="speaker", distance_m=0.2)], world)
+    np.testing.assert_allclose(state.parameters.target_position, world.robot.gripper_position + [0, -0.2, 0])
+
+
+def test_place_20_cm_left_of_the_red_block():
+    world = make_world()
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="red_1", relation="left_of", distance_m=0.2)], world)
+    spot = state.current.spot
+    np.testing.assert_allclose(spot[:2], world.object("red_1").position[:2] + [0, 0.2], atol=1e-9)
+    assert state.current.support == "table"
+
+
+def test_slowly_and_upright_set_the_speed_and_upvector_terms():
+    world = make_world()
+    base = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    slow = ApplyInstructions(base, [Instruction("modify", speed="slow", orientation="upright")], world)
+    assert slow.parameters.max_speed < base.parameters.max_speed
+    assert slow.parameters.speed_weight > 0 and base.parameters.speed_weight == 0
+    assert slow.parameters.upvector_weight > base.parameters.upvector_weight
+    # The goal did not change.
+    np.testing.assert_allclose(slow.parameters.target_position, base.parameters.target_position)
+
+
+def test_slow_near_the_person_is_a_speed_zone():
+    world = make_world()
+    person_world = dataclasses.replace(world, objects=world.objects + (dataclasses.replace(world.objects[0], name="bob", category="person", size=np.array([0.4, 0.4, 1.7]), X_WO=RigidTransform([0.9, -0.8, 0.85])),))
+    state = ApplyInstructions(TaskState.initial(person_world), [Instruction("place", reference="table", relation="on"), Instruction("modify", speed="slow", speed_zone="bob")], person_world)
+    H = state.parameters
+    np.testing.assert_allclose(H.speed_zone_center, [0.9, -0.8, 0.85])
+    assert H.speed_zone_radius > 0.4 and H.speed_weight > 0
+
+
+def test_impossible_commands_raise_mapping_errors():
+    world = make_world(holding=None)
+    with pytest.raises(MappingError, match="nothing to put down"):
+        ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    with pytest.raises(MappingError, match="not graspable"):
+        ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="table")], world)
+    with pytest.raises(MappingError, match="direction"):
+        ApplyInstructions(TaskState.initial(world), [Instruction("move")], world)
