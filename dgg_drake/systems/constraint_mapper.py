@@ -1,0 +1,133 @@
+"""ConstraintMapper: groundings in, cost parameters (and grasp commands) out, composing over time."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from pydrake.common.value import Value
+from pydrake.systems.framework import LeafSystem
+
+from dgg_drake.mapping import AdvanceTask, ApplyInstructions, MappingError, TaskState
+from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
+from dgg_drake.systems.scene_objects import GraspCommand
+from dgg_drake.world import World
+
+
+@dataclass(frozen=True)
+class MappingReport:
+    """What the mapper did with the latest command (the `mapping_report` port).
+
+    Attributes:
+        sequence: The grounding's sequence number (0: none yet).
+        time: When it was mapped [s].
+        applied: Whether the command changed the task.
+        message: What happened ("placing cube on table", "not understood: ...", ...).
+    """
+
+    sequence: int = 0
+    time: float = 0.0
+    applied: bool = False
+    message: str = ""
+
+
+@dataclass(frozen=True)
+class _MapperState:
+    task: TaskState
+    grounding_sequence: int
+    report: MappingReport
+    parameters_time: float = 0.0  # when task.parameters last changed [s]
+
+
+class ConstraintMapper(LeafSystem):
+    """Keeps the task state and turns each new grounding into cost parameters.
+
+    A grounding that was not understood, or that cannot be carried out, changes nothing (the
+    motion goes on as it was) and is reported on `mapping_report`. Between commands the mapper
+    watches the gripper: on arrival it grasps or releases and starts the next queued task.
+
+    Input ports:
+        grounding: GroundingMessage.
+        world_state: World.
+    Output ports:
+        cost_parameters: CostParametersCommand (its sequence increases when H changes).
+        grasp: GraspCommand for SceneObjects.
+        mapping_report: MappingReport.
+        task_state: TaskState (for logs and tests).
+    """
+
+    def __init__(self, initial_world: World, to_instructions, period: float = 0.01, offset: float = 0.002):
+        """
+        Args:
+            initial_world: The world at the start (what is held).
+            to_instructions: Callable(grounding result) -> list of mapping.Instruction, or None
+                when the result was not understood.
+            period: How often the mapper looks at its inputs [s].
+            offset: Offset of its periodic update [s]; keep it after the GroundingSystem's (events
+                at one instant see the state from before that instant's updates).
+        """
+        super().__init__()
+        self._to_instructions = to_instructions
+        initial = _MapperState(TaskState.initial(initial_world), 0, MappingReport())
+        self._state_index = self.DeclareAbstractState(Value(initial))
+        self._grounding_port = self.DeclareAbstractInputPort("grounding", Value(GroundingMessage()))
+        self._world_port = self.DeclareAbstractInputPort("world_state", Value(initial_world))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
+        self._cost_parameters_port = self.DeclareAbstractOutputPort(
+            "cost_parameters", lambda: Value(CostParametersCommand()), self._calc_cost_parameters
+        )
+        self._grasp_port = self.DeclareAbstractOutputPort(
+            "grasp", lambda: Value(GraspCommand()), self._calc_grasp
+        )
+        self._report_port = self.DeclareAbstractOutputPort(
+            "mapping_report", lambda: Value(MappingReport()), self._calc_report
+        )
+        self._task_port = self.DeclareAbstractOutputPort(
+            "task_state", lambda: Value(initial.task), self._calc_task
+        )
+        self.set_name("constraint_mapper")
+
+    def _get(self, context) -> _MapperState:
+        return context.get_abstract_state(self._state_index).get_value()
+
+    def _update(self, context, state):
+        current = self._get(context)
+        world = self._world_port.Eval(context)
+        task, report, sequence = current.task, current.report, current.grounding_sequence
+        message = self._grounding_port.Eval(context)
+        if message.sequence != sequence:
+            sequence = message.sequence
+            task, report = self._apply(task, message, world, context.get_time())
+        task = AdvanceTask(task, world)
+        if task is not current.task or sequence != current.grounding_sequence:
+            changed = task.sequence != current.task.sequence
+            state.get_mutable_abstract_state(self._state_index).set_value(
+                _MapperState(task, sequence, report,
+                             context.get_time() if changed else current.parameters_time)
+            )
+
+    def _apply(self, task: TaskState, message: GroundingMessage, world: World, time: float):
+        instructions = None if message.result is None else self._to_instructions(message.result)
+        if not instructions:
+            return task, MappingReport(message.sequence, time, False, "not understood; the motion goes on as it was")
+        try:
+            new = ApplyInstructions(task, instructions, world)
+        except MappingError as error:
+            return task, MappingReport(message.sequence, time, False, f"cannot do that: {error}")
+        return new, MappingReport(message.sequence, time, True, new.last_event)
+
+    def _calc_cost_parameters(self, context, output):
+        current = self._get(context)
+        task = current.task
+        output.set_value(
+            CostParametersCommand(task.sequence, current.parameters_time, task.parameters, task.holding)
+        )
+
+    def _calc_grasp(self, context, output):
+        task = self._get(context).task
+        output.set_value(GraspCommand(task.grasp_sequence, task.holding))
+
+    def _calc_report(self, context, output):
+        output.set_value(self._get(context).report)
+
+    def _calc_task(self, context, output):
+        output.set_value(self._get(context).task)
