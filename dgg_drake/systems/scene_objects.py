@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.common.eigen_geometry import AngleAxis
 from pydrake.common.value import Value
 from pydrake.geometry import (
     Box,
@@ -24,7 +25,7 @@ from pydrake.geometry import (
     MakePhongIllustrationProperties,
     ProximityProperties,
 )
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.world import World, WorldObject
@@ -49,6 +50,14 @@ PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
 
 
+X_GO_TOP_DOWN_GRASP = RigidTransform(
+    RotationMatrix(np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])), np.zeros(3)
+)
+"""How an object held from the start sits in the gripper (the scenario ignores its pose): centred on
+gripper_link's origin, between the fingers, with its z axis along the gripper's up axis (-x of
+gripper_link), so it is upright whenever the gripper points down, as in a top-down grasp."""
+
+
 @dataclass(frozen=True)
 class GraspCommand:
     """Which object the gripper should hold (the `grasp` input port).
@@ -68,6 +77,15 @@ class _ObjectsState:
     holding: str | None
     X_GO: RigidTransform  # held object in the gripper frame (identity when nothing is held)
     grasp_sequence: int
+
+
+def _minimal_rotation(a: np.ndarray, b: np.ndarray) -> RotationMatrix:
+    """The smallest rotation taking unit vector a to unit vector b."""
+    axis = np.cross(a, b)
+    sine = np.linalg.norm(axis)
+    if sine < 1e-12:
+        return RotationMatrix()
+    return RotationMatrix(AngleAxis(np.arctan2(sine, a @ b), axis / sine))
 
 
 class SceneObjects(LeafSystem):
@@ -150,14 +168,9 @@ class SceneObjects(LeafSystem):
     def _initialize(self, context, state):
         if self._initial_holding is None:
             return
-        # The scenario ignores a held object's pose: hold it centred on the gripper frame's origin,
-        # upright in the world at the initial configuration.
-        X_WG = self._X_WG(context)
-        held = self._objects[self._names.index(self._initial_holding)]
-        X_GO = RigidTransform(X_WG.rotation().inverse().multiply(held.X_WO.rotation()), np.zeros(3))
         current = context.get_abstract_state(self._state_index).get_value()
         state.get_mutable_abstract_state(self._state_index).set_value(
-            _ObjectsState(current.poses, self._initial_holding, X_GO, current.grasp_sequence)
+            _ObjectsState(current.poses, self._initial_holding, X_GO_TOP_DOWN_GRASP, current.grasp_sequence)
         )
 
     def _update(self, context, state):
@@ -187,8 +200,15 @@ class SceneObjects(LeafSystem):
         )
 
     def _dropped_pose(self, poses, index) -> RigidTransform:
-        """The pose of object `index` after it falls straight down onto what is below it."""
-        falling = self._objects[index].with_pose(poses[index])
+        """The pose of object `index` after it settles on its most nearly vertical axis and falls
+        straight down onto what is below it."""
+        R = poses[index].rotation().matrix()
+        axis = int(np.argmax(np.abs(R[2, :])))
+        u = R[:, axis] * np.sign(R[2, axis])  # the box axis closest to world up
+        settle = _minimal_rotation(u, np.array([0.0, 0.0, 1.0]))
+        falling = self._objects[index].with_pose(
+            RigidTransform(settle.multiply(poses[index].rotation()), poses[index].translation())
+        )
         bottom = float(np.min(falling.corners()[:, 2]))
         p = falling.position
         support_top = 0.0  # the floor
@@ -202,7 +222,7 @@ class SceneObjects(LeafSystem):
             )
             if inside and other.top_z <= bottom + PENETRATION_ALLOWANCE:
                 support_top = max(support_top, other.top_z)
-        return RigidTransform(poses[index].rotation(), p - np.array([0, 0, bottom - support_top]))
+        return RigidTransform(falling.X_WO.rotation(), p - np.array([0, 0, bottom - support_top]))
 
     def _calc_geometry_pose(self, context, output):
         state = context.get_abstract_state(self._state_index).get_value()

@@ -1,0 +1,22 @@
+# "the only yellow block": one yellow block among many others.
+name: pick_only_yellow
+random_seed: 0
+duration: 12.0
+robot:
+  base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}
+  torso_lift: 0.2
+  initial_positions: {shoulder_pan_joint: 1.32, shoulder_lift_joint: 1.40, upperarm_roll_joint: -0.2,
+                      elbow_flex_joint: 1.72, forearm_roll_joint: 0.0, wrist_flex_joint: 1.66,
+                      wrist_roll_joint: 0.0}
+speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
+objects:
+  - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
+  - {name: red_a, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.62, 0.2, 0.745]}}
+  - {name: red_b, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.25, 0.745]}}
+  - {name: yellow_a, category: block, color: yellow, size: [0.05, 0.05, 0.05], pose: {xyz: [0.75, 0.05, 0.745]}}
+  - {name: green_a, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.85, 0.3, 0.745]}}
+language:
+  - {time: 0.0, text: "pick up the only yellow block"}
+expect:
+  pick: {object: yellow_a}
+  collision_free: true
