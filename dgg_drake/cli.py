@@ -17,6 +17,7 @@ from dgg_drake import paths
 
 EPILOG_SIMULATE = f"""example:
   dgg-drake simulate scenarios/put_cube_dont_put_on_laptop.yaml --report report.json --html replay.html
+  dgg-drake simulate scenarios/put_cup_upright.yaml --plots plots/
 
 With no SCENARIO, simulates the default scenario ({paths.DEFAULT_SCENARIO.name}).
 The report is JSON: scenario, success, events, collisions, min_clearance_m, final_ee_position,
@@ -46,6 +47,7 @@ def _add_simulate(subparsers) -> None:
     )
     parser.add_argument("--report", metavar="FILE", help="write the JSON report here (default: print it)")
     parser.add_argument("--html", metavar="FILE", help="write a self-contained HTML replay here")
+    parser.add_argument("--plots", metavar="DIR", help="write PNG plots of the run into this folder")
     parser.add_argument(
         "--duration", type=_positive_float, metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
@@ -71,6 +73,9 @@ def _run_simulate(args) -> int:
         print(text)
     if args.html:
         print(f"wrote {args.html}", file=sys.stderr)
+    if args.plots:
+        for path in run.write_plots(args.plots):
+            print(f"wrote {path}", file=sys.stderr)
     return 0
 
 

@@ -22,6 +22,16 @@ class SimulationRun:
     simulation: SimulationDiagram
     report: dict
 
+    def write_plots(self, out_dir) -> list:
+        """PNG plots of the run (dgg_drake.plots) in `out_dir`; returns their paths."""
+        from dgg_drake import fetch
+        from dgg_drake.plots import plot_run
+
+        return plot_run(
+            out_dir, self.simulation.world_logger.worlds, self.simulation.clearance_monitor.log,
+            self.report["events"], fetch.arm_position_limits(), fetch.arm_velocity_limits(),
+        )
+
 
 def RunScenario(
     scenario: Scenario,

@@ -1,0 +1,29 @@
+"""`simulate --plots` writes the run's PNG plots."""
+
+from dgg_drake import cli
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def test_simulate_writes_plots_report_and_replay(tmp_path):
+    report, html, plots = tmp_path / "r.json", tmp_path / "r.html", tmp_path / "plots"
+    status = cli.main(["simulate", "--duration", "0.2", "--report", str(report), "--html", str(html),
+                       "--plots", str(plots)])
+    assert status == 0 and report.is_file() and html.is_file()
+    names = sorted(p.name for p in plots.iterdir())
+    assert {"joints.png", "end_effector_speed.png", "clearance.png"} <= set(names)
+    for name in names:
+        data = (plots / name).read_bytes()
+        assert data.startswith(PNG_SIGNATURE) and len(data) > 5000
+
+
+def test_cli_errors_are_one_line(tmp_path, capsys):
+    assert cli.main(["simulate", str(tmp_path / "missing.yaml")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"dgg-drake simulate: error: scenario file not found: {tmp_path / 'missing.yaml'}"]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("objects: [{name: a, color: purpel}]\n")
+    assert cli.main(["simulate", str(bad)]) == 2
+    assert "objects[0].color" in capsys.readouterr().err
+    assert cli.main(["simulate", "--report", str(tmp_path / "no" / "such" / "dir.json")]) == 2
+    assert "--report" in capsys.readouterr().err
