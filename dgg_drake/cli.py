@@ -79,6 +79,47 @@ def _run_simulate(args) -> int:
     return 0
 
 
+EPILOG_PLAN = """example:
+  dgg-drake plan scenarios/put_cube_dont_put_on_laptop.yaml --target 0.7,0.1,0.8 --avoid laptop --json
+
+Plans one motion from the scenario's initial state to the target (gripper_link's origin, world
+frame, metres) and prints the result's numbers: success, solver and winning start, solve time, the
+cost of each term, min clearance, terminal error and the worst joint-limit and velocity-limit
+violation. The exit status is 0 when the plan succeeded, 1 when it did not.
+"""
+
+
+def _add_plan(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "plan",
+        parents=[_common_options()],
+        help="solve one trajectory optimisation from a scenario's initial state",
+        description="Solve one trajectory optimisation problem (the paper's Sec. IV) and print its numbers.",
+        epilog=EPILOG_PLAN,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("scenario", help="scenario YAML file (its scene and initial state)")
+    parser.add_argument("--target", required=True, metavar="X,Y,Z", help="gripper target in the world [m]")
+    parser.add_argument("--avoid", nargs="*", default=[], metavar="NAME", help="objects to keep away from")
+    parser.add_argument("--solver", default="snopt", choices=("snopt", "ipopt"), help="default: %(default)s")
+    parser.add_argument("--json", action="store_true", help="print the whole result as JSON (default: a summary)")
+    parser.set_defaults(run=_run_plan)
+
+
+def _run_plan(args) -> int:
+    from dgg_drake.planning.commands import parse_xyz, plan_command
+
+    result = plan_command(args.scenario, parse_xyz(args.target), args.avoid, args.solver)
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        keys = ("success", "message", "solver", "start", "solve_time_ms", "duration_s",
+                "cost_terms", "min_clearance_m", "terminal_position_error_m",
+                "max_position_limit_violation_rad", "max_velocity_limit_violation_rad_per_s")
+        print(json.dumps({k: result[k] for k in keys if k in result}, indent=2))
+    return 0 if result["success"] else 1
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -103,6 +144,7 @@ def make_parser() -> argparse.ArgumentParser:
     )
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_simulate(subparsers)
+    _add_plan(subparsers)
     return parser
 
 

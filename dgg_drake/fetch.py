@@ -39,6 +39,11 @@ FINGER_JOINTS = ("r_gripper_finger_joint", "l_gripper_finger_joint")
 BASE_FRAME = "base_link"
 GRIPPER_FRAME = "gripper_link"
 
+GRIPPER_UP_AXIS_G = np.array([-1.0, 0.0, 0.0])
+"""The gripper's "up" axis in gripper_link's frame: -x, back out of the palm. It points up when the
+gripper points down, as in a top-down grasp, so the up-vector cost with target (0, 0, 1) keeps the
+gripper (and what it holds from above) upright."""
+
 ARM_ACCELERATION_LIMITS = np.array([1.5, 1.0, 1.5, 1.5, 1.5, 2.5, 2.5])
 """(7,) symmetric arm acceleration limits [rad/s^2] in FETCH_ARM_JOINTS order.
 

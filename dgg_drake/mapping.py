@@ -110,6 +110,63 @@ class Instruction:
     weights: CostParameters | None = None
 
 
+AMOUNT_DISTANCE = {"little": 0.05, "lot": 0.20}  # "a little" / "a lot" to the left [m]
+
+
+def instructions_from_grounding(result) -> list[Instruction] | None:
+    """The Instructions of a grounding result (dgg_drake.grounding.dgg.GroundingResult), one per
+    clause, or None if the command was not understood (then nothing changes)."""
+    if result is None or not result.understood or not result.clauses:
+        return None
+    instructions = []
+    for clause in result.clauses:
+        if not clause.understood:
+            return None
+        instructions.append(_instruction_of_clause(clause))
+    return instructions
+
+
+def _instruction_of_clause(c) -> Instruction:
+    distance = c.distance_m
+    if distance is None and c.amount is not None:
+        distance = AMOUNT_DISTANCE.get(c.amount)
+    command = c.command
+    if command == "pick_up":
+        kind = "pick"
+    elif command in ("place", "release"):
+        kind = "place"
+    elif command == "stop":
+        kind = "stop"
+    elif command == "move":
+        if c.direction is not None:
+            kind = "move"
+        elif c.reference is not None:
+            kind = "place"  # "move the can on the table"
+        elif c.object is not None:
+            kind = "pick"
+        else:
+            kind = "modify"  # "move slowly"
+    else:  # "keep" ("keep it upright") and anything else that only sets attributes
+        kind = "modify"
+    reference = c.reference if c.reference not in ("robot", "speaker") else None
+    return Instruction(
+        kind=kind,
+        negated=bool(c.negated),
+        object=c.object,
+        alternatives=tuple(name for name, _ in c.alternatives),
+        reference=reference,
+        relation=c.relation,
+        direction=c.direction,
+        perspective=c.perspective or "robot",
+        distance_m=distance,
+        speed=c.speed,
+        speed_zone=c.speed_zone,
+        orientation=c.orientation,
+        avoid=tuple(c.avoid),
+        weights=c.cost_parameters,
+    )
+
+
 # --- the task state -------------------------------------------------------------------------
 
 

@@ -72,17 +72,21 @@ class ConstraintMapper(LeafSystem):
         self._grounding_port = self.DeclareAbstractInputPort("grounding", Value(GroundingMessage()))
         self._world_port = self.DeclareAbstractInputPort("world_state", Value(initial_world))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
+        # Outputs are read from the state only (no direct feedthrough from the inputs).
+        from_state = {self.abstract_state_ticket(self._state_index)}
         self._cost_parameters_port = self.DeclareAbstractOutputPort(
-            "cost_parameters", lambda: Value(CostParametersCommand()), self._calc_cost_parameters
+            "cost_parameters", lambda: Value(CostParametersCommand()), self._calc_cost_parameters,
+            prerequisites_of_calc=from_state,
         )
         self._grasp_port = self.DeclareAbstractOutputPort(
-            "grasp", lambda: Value(GraspCommand()), self._calc_grasp
+            "grasp", lambda: Value(GraspCommand()), self._calc_grasp, prerequisites_of_calc=from_state
         )
         self._report_port = self.DeclareAbstractOutputPort(
-            "mapping_report", lambda: Value(MappingReport()), self._calc_report
+            "mapping_report", lambda: Value(MappingReport()), self._calc_report,
+            prerequisites_of_calc=from_state,
         )
         self._task_port = self.DeclareAbstractOutputPort(
-            "task_state", lambda: Value(initial.task), self._calc_task
+            "task_state", lambda: Value(initial.task), self._calc_task, prerequisites_of_calc=from_state
         )
         self.set_name("constraint_mapper")
 

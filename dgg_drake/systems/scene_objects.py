@@ -28,6 +28,7 @@ from pydrake.geometry import (
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
+from dgg_drake.fetch import GRIPPER_UP_AXIS_G
 from dgg_drake.world import World, WorldObject
 
 COLOR_RGBA = {
@@ -50,12 +51,10 @@ PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
 
 
-X_GO_TOP_DOWN_GRASP = RigidTransform(
-    RotationMatrix(np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])), np.zeros(3)
-)
+X_GO_TOP_DOWN_GRASP = RigidTransform(RotationMatrix.MakeFromOneVector(GRIPPER_UP_AXIS_G, 2), np.zeros(3))
 """How an object held from the start sits in the gripper (the scenario ignores its pose): centred on
-gripper_link's origin, between the fingers, with its z axis along the gripper's up axis (-x of
-gripper_link), so it is upright whenever the gripper points down, as in a top-down grasp."""
+gripper_link's origin, between the fingers, with its z axis along the gripper's up axis
+(fetch.GRIPPER_UP_AXIS_G), so it is upright whenever the gripper points down (a top-down grasp)."""
 
 
 @dataclass(frozen=True)
@@ -140,14 +139,19 @@ class SceneObjects(LeafSystem):
         self._state_index = self.DeclareAbstractState(Value(initial))
         self.DeclareInitializationUnrestrictedUpdateEvent(self._initialize)
         self.DeclarePeriodicUnrestrictedUpdateEvent(update_period, 0.0, self._update)
+        # Poses depend on the state and the gripper's pose, never directly on `grasp`.
+        from_state = {self.abstract_state_ticket(self._state_index)}
+        poses_depend_on = from_state | {self._body_poses_port.ticket()}
         self._geometry_pose_port = self.DeclareAbstractOutputPort(
-            "geometry_pose", lambda: Value(FramePoseVector()), self._calc_geometry_pose
+            "geometry_pose", lambda: Value(FramePoseVector()), self._calc_geometry_pose,
+            prerequisites_of_calc=poses_depend_on,
         )
         self._object_poses_port = self.DeclareAbstractOutputPort(
-            "object_poses", lambda: Value({}), self._calc_object_poses
+            "object_poses", lambda: Value({}), self._calc_object_poses,
+            prerequisites_of_calc=poses_depend_on,
         )
         self._holding_port = self.DeclareAbstractOutputPort(
-            "holding", lambda: Value(object()), self._calc_holding
+            "holding", lambda: Value(object()), self._calc_holding, prerequisites_of_calc=from_state
         )
         self.set_name("scene_objects")
 

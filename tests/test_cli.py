@@ -1,4 +1,4 @@
-"""`simulate --plots` writes the run's PNG plots."""
+"""The command line: simulate with its outputs, plan, and one-line errors."""
 
 from dgg_drake import cli
 
@@ -27,3 +27,15 @@ def test_cli_errors_are_one_line(tmp_path, capsys):
     assert "objects[0].color" in capsys.readouterr().err
     assert cli.main(["simulate", "--report", str(tmp_path / "no" / "such" / "dir.json")]) == 2
     assert "--report" in capsys.readouterr().err
+
+
+def test_plan_command_prints_the_numbers(capsys):
+    import json
+
+    status = cli.main(["plan", "scenarios/pick_only_yellow.yaml", "--target", "0.75,0.05,0.80", "--json"])
+    result = json.loads(capsys.readouterr().out)
+    assert status == 0 and result["success"]
+    assert result["terminal_position_error_m"] <= 0.01
+    assert result["min_clearance_m"] > 0 and result["max_velocity_limit_violation_rad_per_s"] <= 1e-6
+    assert cli.main(["plan", "scenarios/pick_only_yellow.yaml", "--target", "1,2"]) == 2
+    assert "--target" in capsys.readouterr().err

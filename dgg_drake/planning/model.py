@@ -1,0 +1,712 @@
+"""The planner's own model of the robot and the scene: one plant + SceneGraph per planner.
+
+`PlanningModel` holds a MultibodyPlant with the Fetch (base welded at the world's X_WB, the torso
+welded at the world's torso height, the fingers welded open, so the plant's q IS the arm's 7 joints)
+and one anchored collision box per object of the World. Nothing is simulated; the Diagram exists so
+that SceneGraph answers signed-distance queries for the plant's contexts.
+
+Objects move between plans (a placed object, a moved one) and the held object moves with the
+gripper. Rebuilding the plant for that costs ~40-70 ms here, so instead `configure()` edits a
+context in place: every object's box is moved with `SceneGraph.ChangeShape(context, ...)`, the held
+object is a box registered on gripper_link whose shape and pose are set the same way, and the
+per-plan exceptions are transient collision filters of that context. Always:
+
+* the held object's own world box is filtered out (the copy on the gripper stands for it), and
+  the held copy is never checked against the hand (wrist_roll_link, gripper_link, the fingers).
+
+The rest depends on the PHASE of the motion a context is configured for; the planner keeps one
+context per phase and checks each sample of a trajectory in the context of its phase:
+
+* "transit" (the middle of a motion): every object counts in full.
+* "start" (the first segment): pairs already closer than the safety margin at the start
+  configuration (the object just released between the fingers; a held object against the torso in
+  a tucked start) are not checked, and an object whose top face lies under the hand at the start
+  (the table a cube was just picked from) has its top lowered by `support_allowance`, so the arm
+  can leave the contact but must be clear after the first segment.
+* "approach" (the last part of a motion, and the IK goal): an object that contains the target point
+  (the thing being grasped) is not checked against the hand, so the fingers can close around it,
+  and an object whose top face lies under the target (the table a cube is placed on) has its top
+  lowered by `support_allowance`, so the final approach down to the table top is possible while
+  the arm still cannot sweep through the table on its way.
+
+The planner lowers supports by its safety margin in the contexts its constraints use (distance >=
+margin to a lowered support is distance >= 0 to the real one: touching, not penetrating) and not at
+all in the contexts of its final checks.
+
+Collisions between the robot's fixed bodies (base, torso, head) and the objects never change during
+a plan and are filtered permanently; the arm still collides with the base, torso and head.
+
+`ArmKinematics` is a vectorised numpy forward-kinematics of gripper_link over many samples at once,
+read from the same plant (joint frames and axes), used by the planner's Python cost so that one
+call evaluates a whole trajectory.
+
+Frames: W world, G gripper_link, O an object's box centre, F/M a joint's parent/child frames.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.geometry import Box, CollisionFilterDeclaration, GeometrySet
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, CoulombFriction
+from pydrake.multibody.tree import JacobianWrtVariable, RevoluteJoint
+from pydrake.systems.framework import DiagramBuilder
+
+from dgg_drake.fetch import (
+    FETCH_ARM_JOINTS,
+    FINGER_JOINTS,
+    GRIPPER_FRAME,
+    TORSO_JOINT,
+    AddFetch,
+    arm_joint_indices,
+)
+from dgg_drake.world import NUM_ARM_JOINTS, World, WorldObject
+
+HELD_OBJECT_GEOMETRY_NAME = "planner_held_object"
+SUPPORT_REACH = 0.1
+"""A support is lowered only if the point above it (the target, or the hand at the start) is at
+most this high above its top [m]: higher up the margin can be kept in full."""
+PHASES = ("transit", "start", "approach")
+"""The phases of a motion PlanningModel.configure can set a context up for."""
+# Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
+# (x from -0.154 to -0.032 m), so it can only touch what the palm touches anyway.
+_IDLE_HELD_POSE = RigidTransform([-0.093, 0.0, 0.0])
+_IDLE_HELD_SIZE = 1e-3
+_FRICTION = CoulombFriction(0.5, 0.5)
+_EYE3 = np.eye(3)
+
+NEVER_COLLIDING_LINK_PAIRS = (
+    ("elbow_flex_link", "gripper_link"),
+    ("elbow_flex_link", "l_gripper_finger_link"),
+    ("elbow_flex_link", "r_gripper_finger_link"),
+    ("elbow_flex_link", "shoulder_lift_link"),
+    ("elbow_flex_link", "shoulder_pan_link"),
+    ("elbow_flex_link", "wrist_flex_link"),
+    ("elbow_flex_link", "wrist_roll_link"),
+    ("forearm_roll_link", "gripper_link"),
+    ("forearm_roll_link", "l_gripper_finger_link"),
+    ("forearm_roll_link", "r_gripper_finger_link"),
+    ("forearm_roll_link", "upperarm_roll_link"),
+    ("forearm_roll_link", "wrist_roll_link"),
+    ("gripper_link", "upperarm_roll_link"),
+    ("gripper_link", "wrist_flex_link"),
+    ("head_pan_link", "shoulder_lift_link"),
+    ("head_pan_link", "shoulder_pan_link"),
+    ("head_tilt_link", "shoulder_lift_link"),
+    ("head_tilt_link", "shoulder_pan_link"),
+    ("l_gripper_finger_link", "upperarm_roll_link"),
+    ("l_gripper_finger_link", "wrist_flex_link"),
+    ("r_gripper_finger_link", "upperarm_roll_link"),
+    ("r_gripper_finger_link", "wrist_flex_link"),
+    ("shoulder_lift_link", "wrist_flex_link"),
+    ("shoulder_pan_link", "upperarm_roll_link"),
+    ("upperarm_roll_link", "wrist_flex_link"),
+    ("upperarm_roll_link", "wrist_roll_link"),
+)
+"""Robot link pairs whose boxes never touched in 20 000 uniformly random arm configurations within
+the joint limits (seed 0; tests/test_optimizer.py re-checks a sample). Like MoveIt's "never in
+collision" matrix, they are filtered so that every distance query skips them; several sit within a
+few centimetres of each other all the time (wrist_flex/gripper: 3.4 cm whatever the wrist roll),
+which would otherwise fill the margin's influence zone. Pairs with base_link or the wheels are not
+listed: their distance to the arm depends on the torso height."""
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b over the last axis (length 3), broadcasting; faster than np.cross on small stacks."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def _skew(v: np.ndarray) -> np.ndarray:
+    """Stack of cross-product matrices [v]x, (m, 3, 3) from (m, 3)."""
+    out = np.zeros(v.shape[:-1] + (3, 3))
+    out[..., 0, 1], out[..., 0, 2] = -v[..., 2], v[..., 1]
+    out[..., 1, 0], out[..., 1, 2] = v[..., 2], -v[..., 0]
+    out[..., 2, 0], out[..., 2, 1] = -v[..., 1], v[..., 0]
+    return out
+
+
+@dataclass(frozen=True)
+class ArmKinematicsSamples:
+    """Forward kinematics of gripper_link at m samples.
+
+    Attributes:
+        p_WG: (m, 3) gripper_link origin in W [m].
+        R_WG: (m, 3, 3) gripper_link rotation in W.
+        axes_W: (m, 7, 3) unit joint axes in W.
+        origins_W: (m, 7, 3) a point on each joint axis in W [m].
+        Jv: (m, 3, 7) translational Jacobian of G's origin, dv/dq' [m/rad].
+        Jw: (m, 3, 7) angular Jacobian, dw/dq' (= the joint axes).
+    """
+
+    p_WG: np.ndarray
+    R_WG: np.ndarray
+    axes_W: np.ndarray
+    origins_W: np.ndarray
+    Jv: np.ndarray
+    Jw: np.ndarray
+
+    def translational_velocity(self, qdot: np.ndarray) -> np.ndarray:
+        """v_WG = Jv q', (m, 3) for qdot of shape (m, 7)."""
+        return (self.Jv @ qdot[:, :, None])[:, :, 0]
+
+    def translational_velocity_gradient(self, qdot: np.ndarray, dcost_dv: np.ndarray) -> np.ndarray:
+        """d/dq of  sum_s dcost_dv[s] . v_WG(q_s, q'_s), holding q' fixed; shape (m, 7).
+
+        For a serial chain of revolute joints (J_i = z_i x (p - o_i)):
+            dv/dq_j = z_j x (sum_{i>j} q'_i J_i) + (sum_{i<=j} q'_i z_i) x J_j.
+        """
+        columns = np.swapaxes(self.Jv, 1, 2) * qdot[..., None]  # (m, 7, 3): q'_i J_i
+        distal = np.cumsum(columns[:, ::-1], axis=1)[:, ::-1] - columns  # sum over i > j
+        proximal = np.cumsum(self.axes_W * qdot[..., None], axis=1)  # sum over i <= j
+        dv_dq = cross(self.axes_W, distal) + cross(proximal, np.swapaxes(self.Jv, 1, 2))
+        return (dv_dq @ dcost_dv[:, :, None])[:, :, 0]
+
+
+class ArmKinematics:
+    """Vectorised forward kinematics of gripper_link for the arm's 7 revolute joints.
+
+    Read once from a plant whose q is the 7 arm joints (the PlanningModel's); everything proximal
+    to shoulder_pan_joint must be welded (it is: base and torso).
+
+    Args:
+        plant: Finalized plant.
+        plant_context: Any context of it (only fixed frame poses are read).
+        model: The Fetch model instance.
+    """
+
+    def __init__(self, plant, plant_context, model):
+        joints = [plant.GetJointByName(name, model) for name in FETCH_ARM_JOINTS]
+        for joint in joints:
+            if not isinstance(joint, RevoluteJoint):
+                raise TypeError(f"ArmKinematics needs revolute arm joints; {joint.name()} is not")
+        # Fixed transforms between consecutive joint frames: X_{M_{i-1} F_i}, with X_{W F_1} first.
+        offsets = [
+            plant.CalcRelativeTransform(
+                plant_context, plant.world_frame(), joints[0].frame_on_parent()
+            )
+        ]
+        for previous, joint in itertools.pairwise(joints):
+            X_CM = previous.frame_on_child().GetFixedPoseInBodyFrame()
+            X_CF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+            offsets.append(X_CM.inverse() @ X_CF)
+        last_body_frame = joints[-1].child_body().body_frame()
+        X_CG = plant.CalcRelativeTransform(
+            plant_context, last_body_frame, plant.GetFrameByName(GRIPPER_FRAME, model)
+        )
+        X_CM_last = joints[-1].frame_on_child().GetFixedPoseInBodyFrame()
+        offsets.append(X_CM_last.inverse() @ X_CG)
+        self._rotations = np.array([X.rotation().matrix() for X in offsets])  # (8, 3, 3)
+        self._translations = np.array([X.translation() for X in offsets])  # (8, 3)
+        self._axes = np.array([joint.revolute_axis() for joint in joints])  # (7, 3) in F_i
+        self._K = _skew(self._axes)  # [k]x per joint, for Rodrigues' formula
+        self._K2 = self._K @ self._K
+        self._nonzero_translation = [np.flatnonzero(np.abs(t) > 0) for t in self._translations]
+        self._identity_offsets = [
+            bool(np.allclose(R, np.eye(3), atol=1e-15)) for R in self._rotations
+        ]
+        # (index k, sign) when joint i's axis is +-e_k, else None.
+        self._coordinate_axes = []
+        for axis in self._axes:
+            k = int(np.argmax(np.abs(axis)))
+            is_coordinate = np.allclose(np.abs(axis), np.eye(3)[k], atol=1e-12)
+            self._coordinate_axes.append((k, float(np.sign(axis[k]))) if is_coordinate else None)
+
+    def forward(self, q) -> ArmKinematicsSamples:
+        """Gripper pose, joint axes and Jacobians at each row of q (m, 7) [rad]."""
+        q = np.atleast_2d(np.asarray(q, dtype=float))
+        num = len(q)
+        # The rotation of the current frame in W is kept as its three columns (each (m, 3)), so that
+        # a joint about a coordinate axis only mixes two of them (the Fetch's joints all are).
+        columns = [np.broadcast_to(self._rotations[0][:, k], (num, 3)) for k in range(3)]
+        p = np.broadcast_to(self._translations[0], (num, 3))
+        axes, origins = [], []
+        cos_q, sin_q = np.cos(q), np.sin(q)
+        for i in range(NUM_ARM_JOINTS):
+            origins.append(p)
+            c, s = cos_q[:, i, None], sin_q[:, i, None]
+            coordinate_axis = self._coordinate_axes[i]
+            if coordinate_axis is not None:
+                k, sign = coordinate_axis
+                axes.append(columns[k] if sign > 0 else -columns[k])
+                a, b = (k + 1) % 3, (k + 2) % 3
+                if sign < 0:
+                    s = -s
+                columns[a], columns[b] = (
+                    c * columns[a] + s * columns[b],
+                    c * columns[b] - s * columns[a],
+                )
+            else:  # a general axis: Rodrigues' formula on the stacked matrix
+                R = np.stack(columns, axis=2)
+                axes.append(R @ self._axes[i])
+                R = R @ (_EYE3 + s[:, :, None] * self._K[i] + (1 - c)[:, :, None] * self._K2[i])
+                columns = [R[:, :, k] for k in range(3)]
+            # Then the fixed offset to the next joint's F frame (or to gripper_link).
+            t = self._translations[i + 1]
+            for k in self._nonzero_translation[i + 1]:
+                p = p + columns[k] * t[k]
+            if not self._identity_offsets[i + 1]:
+                R_fixed = self._rotations[i + 1]
+                columns = [sum(columns[j] * R_fixed[j, k] for j in range(3)) for k in range(3)]
+        R_WG = np.stack(columns, axis=2)
+        axes_W, origins_W = np.stack(axes, axis=1), np.stack(origins, axis=1)
+        Jv = np.swapaxes(cross(axes_W, p[:, None, :] - origins_W), 1, 2)
+        return ArmKinematicsSamples(
+            p_WG=p,
+            R_WG=R_WG,
+            axes_W=axes_W,
+            origins_W=origins_W,
+            Jv=Jv,
+            Jw=np.swapaxes(axes_W, 1, 2),
+        )
+
+
+@dataclass(frozen=True)
+class SceneConfiguration:
+    """What `PlanningModel.configure` did to a context for one plan (for reports and tests).
+
+    Attributes:
+        holding: Name of the held object, or None.
+        X_GO: Pose of the held object's box centre in gripper_link (identity if none).
+        grasp_targets: Objects that contain the target point and are not checked against the hand.
+        lowered_supports: Objects under the target or the hand whose top was lowered.
+        start_contacts: "geometry|geometry" pairs closer than the margin at the start configuration,
+            not checked in a context configured with relax_start_contacts (the planner uses such a
+            context for the first segment of a motion only).
+    """
+
+    holding: str | None = None
+    X_GO: RigidTransform = field(default_factory=RigidTransform)
+    grasp_targets: tuple[str, ...] = ()
+    lowered_supports: tuple[str, ...] = ()
+    start_contacts: tuple[str, ...] = ()
+
+
+class PlanningContext:
+    """A diagram context of the PlanningModel, with the handles configure() needs."""
+
+    def __init__(self, model: PlanningModel):
+        self.diagram_context = model.diagram.CreateDefaultContext()
+        self.plant_context = model.plant.GetMyMutableContextFromRoot(self.diagram_context)
+        self.scene_graph_context = model.scene_graph.GetMyMutableContextFromRoot(
+            self.diagram_context
+        )
+        self.filter_ids: list = []
+        self.shapes: dict = {}  # geometry id -> (size, pose) last set with ChangeShape
+
+
+@dataclass(frozen=True)
+class SignedDistanceSamples:
+    """Geometry pairs closer than a query distance, at a stack of configurations.
+
+    Attributes:
+        sample_index: (N,) which configuration each pair belongs to.
+        distances: (N,) signed distances [m] (negative: penetration).
+        gradients: (N, 7) d distance / d q at that configuration.
+        names: (N,) "robot_geometry|obstacle_geometry" names, for messages.
+    """
+
+    sample_index: np.ndarray
+    distances: np.ndarray
+    gradients: np.ndarray
+    names: tuple[str, ...]
+
+
+class PlanningModel:
+    """The planner's plant + SceneGraph for one robot placement and one set of object names.
+
+    Args:
+        world: The scene; its objects become anchored collision boxes, its robot's X_WB and
+            torso_lift are welded in.
+        finger_position: Each finger's (welded) opening [m] (0 closed .. 0.05 open).
+    """
+
+    def __init__(self, world: World, finger_position: float = 0.04):
+        if not 0.0 <= finger_position <= 0.05:
+            raise ValueError(f"finger_position must be in [0, 0.05] m, got {finger_position}")
+        self.X_WB = world.robot.X_WB
+        self.torso_lift = float(world.robot.torso_lift)
+        self.object_names = world.object_names()
+        builder = DiagramBuilder()
+        self.plant, self.scene_graph = AddMultibodyPlantSceneGraph(builder, time_step=0.0)
+        self.plant.set_name("planning_plant")
+        self.model_instance = AddFetch(self.plant, X_WB=self.X_WB, name="fetch")
+        self._weld_joint(TORSO_JOINT, self.torso_lift)
+        for finger in FINGER_JOINTS:
+            self._weld_joint(finger, finger_position)
+        world_body = self.plant.world_body()
+        self._object_geometry = {}
+        for obj in world.objects:
+            self._object_geometry[obj.name] = self.plant.RegisterCollisionGeometry(
+                world_body, obj.X_WO, Box(*obj.size), f"object_{obj.name}", _FRICTION
+            )
+        self.gripper_frame = self.plant.GetFrameByName(GRIPPER_FRAME, self.model_instance)
+        self._gripper_body = self.gripper_frame.body()
+        self._held_geometry = self.plant.RegisterCollisionGeometry(
+            self._gripper_body,
+            _IDLE_HELD_POSE,
+            Box(*[_IDLE_HELD_SIZE] * 3),
+            HELD_OBJECT_GEOMETRY_NAME,
+            _FRICTION,
+        )
+        self.plant.Finalize()
+        self.diagram = builder.Build()
+        self.diagram.set_name("planning_model")
+        assert self.plant.num_positions() == NUM_ARM_JOINTS
+        assert np.array_equal(
+            arm_joint_indices(self.plant, self.model_instance), np.arange(NUM_ARM_JOINTS)
+        )
+
+        inspector = self.scene_graph.model_inspector()
+        self._hand_geometry = self._geometries_of(self.plant.GetBodiesWeldedTo(self._gripper_body))
+        self._hand_geometry.discard(self._held_geometry)
+        world_bodies = [
+            b for b in self.plant.GetBodiesWeldedTo(world_body) if b.index() != world_body.index()
+        ]
+        self._fixed_robot_geometry = self._geometries_of(world_bodies)
+        manager = self.scene_graph.collision_filter_manager()
+        manager.Apply(
+            CollisionFilterDeclaration().ExcludeBetween(
+                GeometrySet(list(self._fixed_robot_geometry)),
+                GeometrySet(list(self._object_geometry.values())),
+            )
+        )
+        manager.Apply(
+            CollisionFilterDeclaration().ExcludeBetween(
+                GeometrySet(self._held_geometry), GeometrySet(list(self._hand_geometry))
+            )
+        )
+        for link_a, link_b in NEVER_COLLIDING_LINK_PAIRS:
+            manager.Apply(
+                CollisionFilterDeclaration().ExcludeBetween(
+                    GeometrySet(
+                        list(
+                            self._geometries_of(
+                                [self.plant.GetBodyByName(link_a, self.model_instance)]
+                            )
+                        )
+                    ),
+                    GeometrySet(
+                        list(
+                            self._geometries_of(
+                                [self.plant.GetBodyByName(link_b, self.model_instance)]
+                            )
+                        )
+                    ),
+                )
+            )
+        self._geometry_names = {
+            gid: inspector.GetName(gid) for gid in inspector.GetAllGeometryIds()
+        }
+        self._frame_bodies = {}
+        self._default_context = self.create_context()
+        self.kinematics = ArmKinematics(
+            self.plant, self._default_context.plant_context, self.model_instance
+        )
+        lower = self.plant.GetPositionLowerLimits()
+        upper = self.plant.GetPositionUpperLimits()
+        self.position_lower, self.position_upper = lower, upper
+        self.velocity_upper = self.plant.GetVelocityUpperLimits()
+        self.acceleration_upper = self.plant.GetAccelerationUpperLimits()
+
+    def _weld_joint(self, joint_name: str, position: float) -> None:
+        plant = self.plant
+        joint = plant.GetJointByName(joint_name, self.model_instance)
+        for index in plant.GetJointActuatorIndices():
+            actuator = plant.get_joint_actuator(index)
+            if actuator.joint().index() == joint.index():
+                plant.RemoveJointActuator(actuator)
+        frame_on_parent, frame_on_child = joint.frame_on_parent(), joint.frame_on_child()
+        X_FM = RigidTransform(np.asarray(joint.translation_axis()) * position)
+        plant.RemoveJoint(joint)
+        plant.WeldFrames(frame_on_parent, frame_on_child, X_FM)
+
+    def _geometries_of(self, bodies) -> set:
+        ids = set()
+        for body in bodies:
+            ids.update(self.plant.GetCollisionGeometriesForBody(body))
+        return ids
+
+    def is_compatible(self, world: World) -> bool:
+        """Whether `world` can be planned in with this model (same objects, base and torso)."""
+        return (
+            world.object_names() == self.object_names
+            and np.allclose(world.robot.X_WB.GetAsMatrix4(), self.X_WB.GetAsMatrix4())
+            and abs(world.robot.torso_lift - self.torso_lift) < 1e-9
+        )
+
+    def create_context(self) -> PlanningContext:
+        return PlanningContext(self)
+
+    def gripper_pose(self, context: PlanningContext, q) -> RigidTransform:
+        """X_WG at arm configuration q (7,)."""
+        self.plant.SetPositions(context.plant_context, np.asarray(q, dtype=float))
+        return self.plant.CalcRelativeTransform(
+            context.plant_context, self.plant.world_frame(), self.gripper_frame
+        )
+
+    def geometry_name(self, geometry_id) -> str:
+        return self._geometry_names.get(geometry_id, str(geometry_id))
+
+    def configure(
+        self,
+        context: PlanningContext,
+        world: World,
+        q0,
+        holding: str | None,
+        target_position=None,
+        margin: float = 0.0,
+        phase: str = "transit",
+        support_allowance: float = 0.0,
+    ) -> SceneConfiguration:
+        """Puts the scene of `world` into `context` for one phase of one plan (module docstring).
+
+        Args:
+            context: A context from create_context(); earlier transient filters are removed.
+            world: The scene now (object poses); must be compatible with this model.
+            q0: (7,) the start configuration [rad] (for the held object's grasp and start contacts).
+            holding: Name of the held object, or None.
+            target_position: (3,) gripper_link target in W [m], or None.
+            margin: The planner's safety margin [m] (pairs closer than this at q0 are start
+                contacts).
+            phase: One of PHASES. "transit": every object counts in full. "start" (the first part
+                of a motion): also the supports under the hand at q0 are lowered and the pairs
+                closer than `margin` at q0 are not checked. "approach" (the end of a motion, and
+                the goal configuration): the supports under the target are lowered and an object
+                containing the target is not checked against the hand.
+            support_allowance: How far the top of a support (under the hand at the start, or
+                under the target) is lowered in the "start" and "approach" phases [m].
+
+        Returns:
+            What was configured.
+
+        Raises:
+            ValueError: `world` has other objects than the model, `holding` names no object, or
+                `phase` is unknown.
+        """
+        if phase not in PHASES:
+            raise ValueError(f"phase={phase!r}; expected one of {PHASES}")
+        if not support_allowance >= 0:
+            raise ValueError(f"support_allowance must be >= 0 m, got {support_allowance}")
+        if not self.is_compatible(world):
+            raise ValueError(
+                "world does not match the planning model (objects, base pose or torso height "
+                f"changed): model objects {self.object_names}, world objects {world.object_names()}"
+            )
+        if holding is not None and holding not in self.object_names:
+            raise ValueError(
+                f"holding={holding!r} names no object; "
+                f"the scene has: {', '.join(self.object_names)}"
+            )
+        sg = self.scene_graph
+        manager = sg.collision_filter_manager(context.scene_graph_context)
+        for filter_id in context.filter_ids:
+            manager.RemoveDeclaration(filter_id)
+        context.filter_ids = []
+        X_WG0 = self.gripper_pose(context, q0)
+
+        # The held object rides on the gripper (its world box is filtered out below).
+        X_GO = RigidTransform()
+        if holding is not None:
+            held = world.object(holding)
+            # The grasp as the world records it (robot.X_WG and the object's pose, both measured)
+            # when the world says this object is held; else relative to the gripper at q0.
+            X_WG_grasp = world.robot.X_WG if world.robot.holding == holding else X_WG0
+            X_GO = X_WG_grasp.inverse() @ held.X_WO
+            self._set_shape(context, self._held_geometry, held.size, X_GO)
+        else:
+            self._set_shape(context, self._held_geometry, [_IDLE_HELD_SIZE] * 3, _IDLE_HELD_POSE)
+
+        # Points whose supports get lowered in this phase: the hand and the held object at the
+        # start, or the target at the end.
+        points = []
+        if phase == "start":
+            points.append((X_WG0.translation(), SUPPORT_REACH))
+            if holding is not None:
+                points.append((world.object(holding).position, SUPPORT_REACH))
+        if phase == "approach" and target_position is not None:
+            points.append((np.asarray(target_position, dtype=float), SUPPORT_REACH))
+        grasp_targets, supports = [], []
+        for obj in world.objects:
+            size = np.asarray(obj.size, dtype=float)
+            X_WO = obj.X_WO
+            if obj.name == holding:
+                pass
+            elif (
+                phase == "approach"
+                and target_position is not None
+                and _contains(obj, target_position, inflate=0.01)
+            ):
+                grasp_targets.append(obj.name)
+            elif size[2] > support_allowance and any(
+                _supports(obj, p, reach) for p, reach in points
+            ):
+                supports.append(obj.name)
+                size = size - np.array([0.0, 0.0, support_allowance])
+                shift = X_WO.rotation().matrix()[:, 2] * (0.5 * support_allowance)
+                X_WO = RigidTransform(X_WO.rotation(), X_WO.translation() - shift)
+            self._set_shape(context, self._object_geometry[obj.name], size, X_WO)
+
+        # SceneGraph forgets a geometry's collision filters when its shape changes, so every
+        # filter is (re)declared here, on top of the model's.
+        hand = GeometrySet(list(self._hand_geometry))
+        everything = GeometrySet(list(self._geometry_names.keys()))
+        declaration = CollisionFilterDeclaration()
+        declaration.ExcludeBetween(
+            GeometrySet(list(self._fixed_robot_geometry)),
+            GeometrySet(list(self._object_geometry.values())),
+        )
+        declaration.ExcludeBetween(GeometrySet(self._held_geometry), hand)
+        if holding is not None:
+            declaration.ExcludeBetween(GeometrySet(self._object_geometry[holding]), everything)
+        else:
+            # The idle held-object box lies inside the palm: it stands for nothing.
+            declaration.ExcludeBetween(GeometrySet(self._held_geometry), everything)
+        if grasp_targets:
+            declaration.ExcludeBetween(
+                hand, GeometrySet([self._object_geometry[name] for name in grasp_targets])
+            )
+        context.filter_ids.append(manager.ApplyTransient(declaration))
+
+        # Pairs already closer than the margin at the start (the object just released between the
+        # fingers, a held object touching the torso in a tucked start) cannot be avoided at first.
+        start_contacts = []
+        if phase == "start":
+            query = self._query(context, q0)
+            declaration = CollisionFilterDeclaration()
+            for pair in query.ComputeSignedDistancePairwiseClosestPoints(max(margin, 1e-6)):
+                if pair.distance < margin:
+                    declaration.ExcludeBetween(GeometrySet(pair.id_A), GeometrySet(pair.id_B))
+                    start_contacts.append(
+                        f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}"
+                    )
+            if start_contacts:
+                context.filter_ids.append(manager.ApplyTransient(declaration))
+        return SceneConfiguration(
+            holding=holding,
+            X_GO=X_GO,
+            grasp_targets=tuple(grasp_targets),
+            lowered_supports=tuple(supports),
+            start_contacts=tuple(sorted(start_contacts)),
+        )
+
+    def _set_shape(self, context: PlanningContext, geometry_id, size, X_FG: RigidTransform) -> None:
+        """ChangeShape in the context, skipped when nothing changed (it resets the pair cache)."""
+        key = (
+            tuple(np.round(np.asarray(size, dtype=float), 12)),
+            tuple(np.round(X_FG.GetAsMatrix34().reshape(-1), 12)),
+        )
+        if context.shapes.get(geometry_id) == key:
+            return
+        self.scene_graph.ChangeShape(
+            context.scene_graph_context, self.plant.get_source_id(), geometry_id, Box(*size), X_FG
+        )
+        context.shapes[geometry_id] = key
+
+    def _query(self, context: PlanningContext, q):
+        self.plant.SetPositions(context.plant_context, np.asarray(q, dtype=float))
+        return self.plant.get_geometry_query_input_port().Eval(context.plant_context)
+
+    def _body_frame(self, geometry_id, inspector):
+        frame_id = inspector.GetFrameId(geometry_id)
+        if frame_id not in self._frame_bodies:
+            body = self.plant.GetBodyFromFrameId(frame_id)
+            self._frame_bodies[frame_id] = None if body is None else body.body_frame()
+        return self._frame_bodies[frame_id]
+
+    def signed_distances(
+        self, context: PlanningContext, q_samples, max_distance: float, with_gradients: bool = True
+    ) -> SignedDistanceSamples:
+        """All unfiltered geometry pairs closer than `max_distance` at each configuration.
+
+        The gradient of a pair's distance is n_BA_W . (J_A(Ca) - J_B(Cb)) with the witness points
+        Ca, Cb and the unit normal from B to A, evaluated with the double plant (box-box signed
+        distance has no AutoDiffXd implementation).
+
+        Args:
+            context: A configured context.
+            q_samples: (m, 7) configurations [rad].
+            max_distance: Only pairs closer than this are returned [m].
+            with_gradients: If False, gradients are zeros (cheaper).
+        """
+        q_samples = np.atleast_2d(np.asarray(q_samples, dtype=float))
+        plant, world_frame = self.plant, self.plant.world_frame()
+        indices, distances, gradients, names = [], [], [], []
+        for s, q in enumerate(q_samples):
+            query = self._query(context, q)
+            inspector = query.inspector()
+            for pair in query.ComputeSignedDistancePairwiseClosestPoints(max_distance):
+                indices.append(s)
+                distances.append(pair.distance)
+                names.append(f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}")
+                gradient = np.zeros(NUM_ARM_JOINTS)
+                if with_gradients:
+                    for geometry_id, p_GC, sign in (
+                        (pair.id_A, pair.p_ACa, 1.0),
+                        (pair.id_B, pair.p_BCb, -1.0),
+                    ):
+                        frame = self._body_frame(geometry_id, inspector)
+                        if frame is None or frame.body().index() == plant.world_body().index():
+                            continue
+                        p_BC = inspector.GetPoseInFrame(geometry_id) @ p_GC
+                        J = plant.CalcJacobianTranslationalVelocity(
+                            context.plant_context,
+                            JacobianWrtVariable.kQDot,
+                            frame,
+                            p_BC,
+                            world_frame,
+                            world_frame,
+                        )
+                        gradient += sign * (pair.nhat_BA_W @ J)
+                gradients.append(gradient)
+        return SignedDistanceSamples(
+            sample_index=np.array(indices, dtype=int),
+            distances=np.array(distances, dtype=float),
+            gradients=np.array(gradients, dtype=float).reshape(-1, NUM_ARM_JOINTS),
+            names=tuple(names),
+        )
+
+    def min_clearances(
+        self, context: PlanningContext, q_samples, horizon: float
+    ) -> tuple[np.ndarray, list]:
+        """Smallest signed distance at each configuration, capped at `horizon` [m].
+
+        Returns:
+            ((m,) clearances [m], list of the closest pair's names per sample, "" when none is
+            within the horizon).
+        """
+        q_samples = np.atleast_2d(np.asarray(q_samples, dtype=float))
+        clearance = np.full(len(q_samples), float(horizon))
+        closest = [""] * len(q_samples)
+        for s, q in enumerate(q_samples):
+            pairs = self._query(context, q).ComputeSignedDistancePairwiseClosestPoints(horizon)
+            if pairs:
+                nearest = min(pairs, key=lambda pair: pair.distance)
+                if nearest.distance < clearance[s]:
+                    clearance[s] = nearest.distance
+                    closest[s] = (
+                        f"{self.geometry_name(nearest.id_A)}|{self.geometry_name(nearest.id_B)}"
+                    )
+        return clearance, closest
+
+
+def _contains(obj: WorldObject, point, inflate: float) -> bool:
+    """Whether `point` lies inside obj's box grown by `inflate` on every side."""
+    p_O = obj.X_WO.inverse() @ np.asarray(point, dtype=float)
+    return bool(np.all(np.abs(p_O) <= 0.5 * np.asarray(obj.size) + inflate))
+
+
+def _supports(obj: WorldObject, point, reach: float = 0.3, inflate: float = 0.02) -> bool:
+    """Whether obj is upright and its top face lies under `point`, at most `reach` below it."""
+    R_WO = obj.X_WO.rotation().matrix()
+    if R_WO[2, 2] < 0.99:  # only an upright box has its top face on +z_O
+        return False
+    p_O = obj.X_WO.inverse() @ np.asarray(point, dtype=float)
+    half = 0.5 * np.asarray(obj.size)
+    inside_footprint = np.all(np.abs(p_O[:2]) <= half[:2] + inflate)
+    height_above_top = p_O[2] - half[2]
+    return bool(inside_footprint and -inflate <= height_above_top <= reach)

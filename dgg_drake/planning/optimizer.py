@@ -1,0 +1,1335 @@
+"""The trajectory optimiser of the paper's Sec. IV: min_Q sum_i w_i C_i(Q) s.t. joint limits, fast.
+
+The program (one MathematicalProgram per solve):
+
+* Decision variables x are the waypoints of the Hermite trajectory Q after the start: q_1..q_n and
+  q'_1..q'_{n-1} (n = num_segments, 3 by default). The start (q_0, q'_0) is fixed to the robot's
+  current reference state and q'_n = 0, so a replan continues the motion without a velocity jump.
+* Configurations, velocities and accelerations at any fixed times are LINEAR in x
+  (trajectory.hermite_sampling_matrices). Joint position, velocity and acceleration limits hold for
+  EVERY t, not only at samples, as linear constraints on each segment's Bezier control points
+  (trajectory.segment_hull_matrices: a Bezier curve stays in the hull of its control points; q'' is
+  linear per segment). C_smoothness = int |q'|^2 dt is an exact quadratic cost (3-point
+  Gauss-Legendre per segment).
+* Position, orientation, up-vector, speed and repulsion terms are ONE vectorised Python cost over
+  the whole trajectory: numpy forward kinematics of all quadrature samples at once
+  (model.ArmKinematics), the terms of dgg_drake.costs.terms, and the analytic chain rule back to x.
+  The integrals use Simpson's rule on `samples_per_segment` steps inside every segment.
+  Measured alternative: Drake's C++ PositionCost / OrientationCost / AngleBetweenVectorsCost on the
+  sampled-configuration variables solved ~30% faster, but from the same start converged to
+  trajectories 2.3x costlier on the paper's terms (a cost on the samples reaches x only through
+  the equality constraints' multipliers), and speed and repulsion have no C++ evaluator anyway.
+* The terminal version of the position term is a hard constraint (an infinite weight next to the
+  integral's position_weight): Drake's PositionConstraint puts gripper_link at the end within
+  +-target_tolerance/10 per axis of the goal point, which is the target when an IK solution reaches
+  it and otherwise the closest collision-free point (an unreachable target still gives a sensible
+  motion, reported as a failure). Measured here: as a stiff terminal COST (W = 1000 s x
+  position_weight) SNOPT needed ~240 evaluations and ~340 ms on the benchmark; as a constraint ~40
+  evaluations and ~50 ms, with the same trajectory. The integral keeps the paper's weight and shapes
+  how the arm approaches.
+* Collision keeps Drake's C++ evaluator ("constraint" mode, the default): configurations at
+  collision samples (spaced by the gripper's travel, see collision_sample_spacing) are extra
+  decision variables tied to x by linear equalities, each under a
+  MinimumDistanceLowerBoundConstraint with the safety margin as its bound; the joint position
+  limits are their box bounds. The paper's penalty form,
+  w_c * sum_s w_s sum_pairs max(0, margin - d)^2 with SceneGraph signed distances and
+  gradients n.(J_A - J_B) (terms.collision_cost), is "penalty" mode; it is what the cost breakdown
+  reports in both modes. Measured on the benchmark, penalty mode needs several times more SNOPT
+  evaluations (the squared hinge is a poorly scaled cost) and is ~3x slower (120 vs 40 ms).
+  Each sample is checked in the context of its phase of the motion (model.PHASES): "start" in the
+  first segment, "approach" in the last approach_fraction of the duration, "transit" between.
+
+The weights of H are multiplied by TERM_SCALES (the collision term's natural size is ~1e-5 m^2 s,
+the others' ~1), so that H's default weights of 1 are meaningful.
+
+Timing (duration T): the end-effector path is estimated as the straight line from the gripper to the
+target; T = 1.5 * length / H.max_speed (1.5 = peak/average speed of a rest-to-rest cubic, so the
+gripper's peak speed is about max_speed), at least 1.5 * max_i |q_goal_i - q0_i| / (0.8 vmax_i) and
+sqrt(6 |q_goal_i - q0_i| / (0.8 amax_i)) for the rest-to-rest joint-space motion to the IK goal
+within the velocity and acceleration limits, at least min_duration, at most max_duration.
+
+Initial guesses ("starts", in order): `straight` (rest-to-rest line in joint space from q0 to an IK
+solution at the target), `lifted` (through an IK solution 15 cm above the middle of the gripper's
+straight path), `ik_variant` (to a second IK solution from a random seed), `hold` (stay at q0).
+Each solution is checked densely (every check_spacing of gripper travel, at most check_time_step
+apart, refined around the closest approaches); if it collides, the margin is raised by 5 mm, the
+collision sampling doubled (at most 16 per segment) and the collision weight multiplied by 10, and
+it is re-solved from itself, at most max_collision_rounds times (the paper's loop). With
+stop_at_first_success (default) the first start whose result passes every check wins, else the
+best (feasible, converged, cheapest).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RotationMatrix
+from pydrake.multibody.inverse_kinematics import (
+    InverseKinematics,
+    MinimumDistanceLowerBoundConstraint,
+    PositionConstraint,
+)
+from pydrake.solvers import (
+    IpoptSolver,
+    MathematicalProgram,
+    SnoptSolver,
+    SolutionResult,
+    SolverOptions,
+)
+
+from dgg_drake.costs import terms
+from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.fetch import GRIPPER_UP_AXIS_G
+from dgg_drake.planning.model import PHASES, PlanningContext, PlanningModel, SceneConfiguration
+from dgg_drake.planning.trajectory import (
+    HermiteTrajectory,
+    hermite_sampling_matrices,
+    segment_hull_matrices,
+    segment_samples,
+)
+from dgg_drake.world import NUM_ARM_JOINTS, World
+
+TERM_SCALES = {
+    "collision": 1e4,  # [1/(m^2 s)]: a 5 mm margin violation held for 0.1 s then costs ~0.025
+    "smoothness": 1.0,
+    "position": 1.0,
+    "orientation": 1.0,
+    "upvector": 1.0,
+    "speed": 1.0,
+    "repulsion": 1.0,
+}
+"""Effective weight of term i = H's weight_i * TERM_SCALES[i]."""
+
+SOLVERS = ("snopt", "ipopt")
+START_NAMES = ("straight", "lifted", "ik_variant", "hold")
+COLLISION_MODES = ("constraint", "penalty")
+REFINED_MINIMA = 4
+"""The dense check re-samples 8 times finer around this many of its closest clearance minima."""
+REPORT_SAMPLES_PER_SEGMENT = 4
+"""Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
+TERMINAL_BOX_FRACTION = 0.1
+"""The terminal constraint's box is +-(this x target_tolerance) per axis around the goal point."""
+_KINEMATIC_TERMS = ("position", "orientation", "upvector", "speed", "repulsion")
+_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(3)
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Settings of the MotionPlanner (not part of H: they do not change with language).
+
+    Attributes:
+        solver: "snopt" (default) or "ipopt".
+        num_segments: Hermite segments n of a trajectory (>= 2). 3 by default: on the benchmark 4
+            segments lower the cost by 3% but take 50% longer.
+        samples_per_segment: Even number of quadrature steps per segment for the integrals
+            (Simpson's rule). 2 is as robust as 4 on 20 random scenes and ~10% faster; the
+            reported breakdown uses REPORT_SAMPLES_PER_SEGMENT.
+        collision_margin: Safety margin [m]: robot boxes must stay this far from obstacles at the
+            collision samples. 1.5 cm absorbs most of the corner cutting between samples (the dense
+            final check and the re-solve rounds catch the rest) and the controller's tracking
+            error, and is small next to the objects (>= 2 cm thick); the final approach still works
+            (supports are lowered by 4 cm, grasped objects are filtered).
+        collision_sample_spacing: Gripper travel between collision samples [m]; their number per
+            segment is chosen from the initial guess's gripper path (2 to 16). Measured on 20
+            random reach-with-obstacle scenes: 20/20 succeeded with no re-solve round at 3, 5
+            and 8 cm; 3 cm was ~20% slower.
+        collision_mode: "constraint" (Drake's MinimumDistanceLowerBoundConstraint in C++) or
+            "penalty" (the paper's squared-penetration cost in one Python call).
+        influence_distance_offset: How far beyond the margin the constraint looks [m].
+        target_tolerance: A plan with a target succeeds only if it ends this close to it [m].
+        starts: Initial guesses to try, in order (names from START_NAMES).
+        stop_at_first_success: Stop trying starts once one passes every check (faster replans);
+            False solves them all and keeps the best (feasible, converged, cheapest).
+        max_collision_rounds: Re-solves of a start after a failed dense collision check.
+        check_time_step: Largest time step of the dense final checks [s].
+        check_spacing: Largest gripper travel between two dense checks [m].
+        clearance_horizon: Clearances are measured up to this distance [m] (reported capped).
+        min_duration, max_duration: Bounds of the plan's duration T [s].
+        max_iterations: Solver iteration limit per solve.
+        limit_tolerance: Allowed joint-limit / velocity-limit violation [rad, rad/s].
+        approach_fraction: The last fraction of a motion's duration that is checked in the
+            "approach" phase (supports under the target lowered, a grasped object not checked
+            against the hand; see model.PHASES). 0.2 of a rest-to-rest motion is its last ~10% of
+            path.
+        limit_accelerations: Also bound q'' by the joints' acceleration limits (the Fetch's MoveIt
+            values, from the model). Not in the paper; it keeps the waypoint velocities from
+            swinging the cubics between samples and gives the controller a trackable reference.
+        finger_position: Each finger's welded opening in the planning model [m] (0.04, as the
+            simulation holds them).
+        random_seed: Seed of the random IK guesses (goal retries, the `ik_variant` start).
+    """
+
+    solver: str = "snopt"
+    num_segments: int = 3
+    samples_per_segment: int = 2
+    collision_margin: float = 0.015
+    collision_sample_spacing: float = 0.05
+    collision_mode: str = "constraint"
+    influence_distance_offset: float = 0.03
+    target_tolerance: float = 0.01
+    starts: tuple[str, ...] = ("straight", "lifted", "ik_variant")
+    stop_at_first_success: bool = True
+    max_collision_rounds: int = 2
+    check_time_step: float = 0.05
+    check_spacing: float = 0.01
+    clearance_horizon: float = 0.05
+    min_duration: float = 1.0
+    max_duration: float = 10.0
+    max_iterations: int = 300
+    limit_tolerance: float = 1e-4
+    limit_accelerations: bool = True
+    approach_fraction: float = 0.2
+    finger_position: float = 0.04
+    random_seed: int = 0
+
+    def __post_init__(self):
+        if self.solver not in SOLVERS:
+            raise ValueError(f"PlannerOptions.solver={self.solver!r}; expected one of {SOLVERS}")
+        if self.collision_mode not in COLLISION_MODES:
+            raise ValueError(
+                f"PlannerOptions.collision_mode={self.collision_mode!r}; "
+                f"expected one of {COLLISION_MODES}"
+            )
+        unknown = [s for s in self.starts if s not in START_NAMES]
+        if unknown or not self.starts:
+            raise ValueError(
+                f"PlannerOptions.starts={self.starts!r}; "
+                f"expected a non-empty tuple of {START_NAMES}"
+            )
+        if self.num_segments < 2:
+            raise ValueError(f"PlannerOptions.num_segments must be >= 2, got {self.num_segments}")
+        if self.samples_per_segment < 2 or self.samples_per_segment % 2:
+            raise ValueError(
+                "PlannerOptions.samples_per_segment must be even and >= 2, "
+                f"got {self.samples_per_segment}"
+            )
+        if self.collision_margin < 0 or self.target_tolerance <= 0:
+            raise ValueError(
+                "PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0"
+            )
+        for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")
+        if not 0 < self.min_duration <= self.max_duration:
+            raise ValueError("PlannerOptions needs 0 < min_duration <= max_duration")
+
+
+@dataclass(frozen=True)
+class StartReport:
+    """How one initial guess did: name, solver converged, checks passed, total cost, time [s] and
+    the collision re-solve rounds it took."""
+
+    name: str
+    solver_success: bool
+    passed: bool
+    total_cost: float
+    solve_time: float
+    collision_rounds: int = 0
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """The outcome of one MotionPlanner.plan() call. All numbers are measured, not assumed.
+
+    Attributes:
+        success: The trajectory passed every check, measured, not taken from the solver: no
+            collision on the dense check, terminal error <= target_tolerance when there is a
+            target, joint position, velocity (and acceleration) limits held.
+        message: Why not, or "ok" (noting when the solver stopped early: a trajectory that passes
+            every check is usable even if the solver did not certify optimality).
+        solver: "snopt" or "ipopt".
+        solver_success: Whether the solver reported convergence (kSolutionFound).
+        start: Name of the winning initial guess.
+        solve_time: Wall time of the whole plan() call [s].
+        duration: The trajectory's duration T [s].
+        cost_terms: Unweighted C_i of the final trajectory, by TERM_NAMES.
+        weighted_cost_terms: w_i * TERM_SCALES[i] * C_i (what the optimiser minimised).
+        min_clearance: Smallest robot-obstacle signed distance on the dense check [m] (capped at
+            clearance_horizon; negative means collision).
+        closest_pair: The geometries of min_clearance.
+        terminal_position_error: |p_ee(T) - p_target| [m], NaN without a target.
+        max_position_limit_violation: [rad], on the dense check.
+        max_velocity_limit_violation: [rad/s], on the dense check.
+        max_acceleration_limit_violation: [rad/s^2], exact (q'' is linear per segment); checked
+            for success only with PlannerOptions.limit_accelerations.
+        collision_rounds: Re-solves after dense collision checks.
+        starts: One StartReport per initial guess tried.
+        scene: What the planning scene filtered or lowered for this plan.
+        target_reachable: Whether an IK solution reaches the target (False without a target).
+        trajectory: The HermiteTrajectory (times from 0), or None if nothing was solved.
+    """
+
+    success: bool
+    message: str
+    solver: str
+    solver_success: bool
+    start: str
+    solve_time: float
+    duration: float
+    cost_terms: dict
+    weighted_cost_terms: dict
+    min_clearance: float
+    closest_pair: str
+    terminal_position_error: float
+    max_position_limit_violation: float
+    max_velocity_limit_violation: float
+    max_acceleration_limit_violation: float
+    collision_rounds: int
+    starts: tuple[StartReport, ...]
+    scene: SceneConfiguration = field(default_factory=SceneConfiguration)
+    target_reachable: bool = False
+    trajectory: HermiteTrajectory | None = None
+
+    @property
+    def total_cost(self) -> float:
+        return float(sum(self.weighted_cost_terms.values()))
+
+    def to_dict(self) -> dict:
+        """JSON-ready numbers (the trajectory as its waypoint lists)."""
+        out = {
+            "success": self.success,
+            "message": self.message,
+            "solver": self.solver,
+            "solver_success": self.solver_success,
+            "start": self.start,
+            "solve_time_ms": 1e3 * self.solve_time,
+            "duration_s": self.duration,
+            "total_cost": self.total_cost,
+            "cost_terms": dict(self.cost_terms),
+            "weighted_cost_terms": dict(self.weighted_cost_terms),
+            "min_clearance_m": self.min_clearance,
+            "closest_pair": self.closest_pair,
+            "terminal_position_error_m": None
+            if math.isnan(self.terminal_position_error)
+            else self.terminal_position_error,
+            "max_position_limit_violation_rad": self.max_position_limit_violation,
+            "max_velocity_limit_violation_rad_per_s": self.max_velocity_limit_violation,
+            "max_acceleration_limit_violation_rad_per_s2": self.max_acceleration_limit_violation,
+            "collision_rounds": self.collision_rounds,
+            "target_reachable": self.target_reachable,
+            "starts": [vars(s) for s in self.starts],
+            "scene": {
+                "holding": self.scene.holding,
+                "grasp_targets": list(self.scene.grasp_targets),
+                "lowered_supports": list(self.scene.lowered_supports),
+                "start_contacts": list(self.scene.start_contacts),
+            },
+        }
+        if self.trajectory is not None:
+            out["trajectory"] = {
+                "times": self.trajectory.times.tolist(),
+                "positions": self.trajectory.positions.tolist(),
+                "velocities": self.trajectory.velocities.tolist(),
+            }
+        return out
+
+
+class WaypointMap:
+    """The linear map from the decision vector x to sampled q and q'.
+
+    x = [q_1, .., q_n, q'_1, .., q'_{n-1}] (flattened rows of 7); q_0, q'_0 fixed; q'_n = 0.
+
+    Args:
+        knot_times: (n + 1,) waypoint times [s].
+        sample_times: (m,) times to sample [s].
+        q0, v0: (7,) start configuration and velocity.
+    """
+
+    def __init__(self, knot_times, sample_times, q0, v0):
+        self.knot_times = np.asarray(knot_times, dtype=float)
+        self.n = len(self.knot_times) - 1
+        self.q0, self.v0 = np.asarray(q0, dtype=float), np.asarray(v0, dtype=float)
+        self.num_variables = (2 * self.n - 1) * NUM_ARM_JOINTS
+        Cq, Cv = hermite_sampling_matrices(self.knot_times, sample_times, 0)
+        Dq, Dv = hermite_sampling_matrices(self.knot_times, sample_times, 1)
+        self._position_maps = (
+            Cq[:, 1:],
+            Cv[:, 1 : self.n],
+            Cq[:, :1] * self.q0 + Cv[:, :1] * self.v0,
+        )
+        self._velocity_maps = (
+            Dq[:, 1:],
+            Dv[:, 1 : self.n],
+            Dq[:, :1] * self.q0 + Dv[:, :1] * self.v0,
+        )
+
+    def split(self, x) -> tuple[np.ndarray, np.ndarray]:
+        """(P (n, 7), V (n - 1, 7)) from x."""
+        x = np.asarray(x).reshape(-1)
+        split = self.n * NUM_ARM_JOINTS
+        return x[:split].reshape(self.n, NUM_ARM_JOINTS), x[split:].reshape(
+            self.n - 1, NUM_ARM_JOINTS
+        )
+
+    def join(self, P, V) -> np.ndarray:
+        return np.concatenate([np.asarray(P).reshape(-1), np.asarray(V).reshape(-1)])
+
+    def positions(self, x) -> np.ndarray:
+        P, V = self.split(x)
+        A_P, A_V, b = self._position_maps
+        return A_P @ P + A_V @ V + b
+
+    def velocities(self, x) -> np.ndarray:
+        P, V = self.split(x)
+        A_P, A_V, b = self._velocity_maps
+        return A_P @ P + A_V @ V + b
+
+    def pull_back(self, dcost_dq, dcost_dqdot=None) -> np.ndarray:
+        """Gradient with respect to x of a cost whose gradients at the samples are given (m, 7)."""
+        A_P, A_V, _ = self._position_maps
+        gP, gV = A_P.T @ dcost_dq, A_V.T @ dcost_dq
+        if dcost_dqdot is not None:
+            B_P, B_V, _ = self._velocity_maps
+            gP, gV = gP + B_P.T @ dcost_dqdot, gV + B_V.T @ dcost_dqdot
+        return self.join(gP, gV)
+
+    def combination_map(self, Cq, Cv) -> tuple[np.ndarray, np.ndarray]:
+        """(A, b) with the flattened rows of Cq @ positions + Cv @ velocities = A x + b.
+
+        Args:
+            Cq, Cv: (m, n + 1) coefficients of the waypoint positions and velocities.
+        """
+        Cq, Cv = np.asarray(Cq, dtype=float), np.asarray(Cv, dtype=float)
+        b = Cq[:, :1] * self.q0 + Cv[:, :1] * self.v0
+        eye = np.eye(NUM_ARM_JOINTS)
+        A = np.hstack([np.kron(Cq[:, 1:], eye), np.kron(Cv[:, 1 : self.n], eye)])
+        return A, b.reshape(-1)
+
+    def linear_map(self, derivative_order: int) -> tuple[np.ndarray, np.ndarray]:
+        """(A (m*7, num_variables), b (m*7,)) with flattened samples = A x + b."""
+        A_P, A_V, b = self._position_maps if derivative_order == 0 else self._velocity_maps
+        eye = np.eye(NUM_ARM_JOINTS)
+        return np.hstack([np.kron(A_P, eye), np.kron(A_V, eye)]), b.reshape(-1)
+
+    def trajectory(self, x) -> HermiteTrajectory:
+        P, V = self.split(x)
+        positions = np.vstack([self.q0, P])
+        velocities = np.vstack([self.v0, V, np.zeros(NUM_ARM_JOINTS)])
+        return HermiteTrajectory(self.knot_times, positions, velocities)
+
+    def decision_vector(self, trajectory: HermiteTrajectory) -> np.ndarray:
+        """x of a trajectory with the same knot times (its start and end velocity are ignored)."""
+        return self.join(trajectory.positions[1:], trajectory.velocities[1:-1])
+
+
+@dataclass(frozen=True)
+class _Problem:
+    """What one solve needs that depends on H, the scene and the round, not on the start."""
+
+    H: CostParameters
+    target: np.ndarray | None  # (3,) target of gripper_link, None without a position term
+    R_target: np.ndarray  # (3, 3) target orientation of gripper_link in W
+    up_axis_G: np.ndarray  # (3,) the up axis of the gripper, or of the held object, in G
+    samples_per_segment: int  # quadrature steps per segment (even)
+    collision_samples_per_segment: int  # collision-constraint samples per segment (per start)
+    margin: float  # collision margin of this round [m]
+    collision_weight: float  # effective weight of the collision penalty of this round
+    goal_position: np.ndarray | None = None  # (3,) where the terminal constraint puts gripper_link
+    target_reachable: bool = False  # an IK solution reaches the target within tolerance
+
+
+class TrajectoryCost:
+    """The vectorised non-collision cost terms of one trajectory, as a function of x.
+
+    One call evaluates every sample: numpy forward kinematics of all sampled configurations, the
+    terms of dgg_drake.costs.terms, and the chain rule back to x through the Jacobians.
+
+    Args:
+        model: The planning model (for its kinematics).
+        waypoint_map: Sampling of the trajectory (quadrature samples).
+        sample_weights: (m,) quadrature weights [s].
+        problem: The problem's H and targets.
+    """
+
+    def __init__(
+        self, model: PlanningModel, waypoint_map: WaypointMap, sample_weights, problem: _Problem
+    ):
+        self.model = model
+        self.map = waypoint_map
+        self.weights = np.asarray(sample_weights, dtype=float)
+        self.problem = problem
+        H = problem.H
+        self.effective = {
+            name: getattr(H, f"{name}_weight") * TERM_SCALES[name] for name in terms.TERM_NAMES
+        }
+        if problem.target is None:
+            self.effective["position"] = 0.0
+        if len(H.repulsion_sources) == 0:
+            self.effective["repulsion"] = 0.0
+        self.active = any(self.effective[name] > 0 for name in _KINEMATIC_TERMS)
+
+    def terms_at(self, q, qdot, weights, gradients: bool = True):
+        """Unweighted C_i at samples, and (optionally) the weighted total's gradients.
+
+        Args:
+            q, qdot: (m, 7) sampled configurations and velocities.
+            weights: (m,) quadrature weights [s].
+            gradients: Whether to compute the gradients.
+
+        Returns:
+            (dict name -> unweighted C_i of the active terms, d total / d q (m, 7) or None,
+            d total / d q' (m, 7) or None).
+        """
+        H, problem, effective = self.problem.H, self.problem, self.effective
+        kin = self.model.kinematics.forward(q)
+        values = {}
+        g_p = np.zeros((len(q), 3))  # d total / d p_ee
+        g_w = np.zeros((len(q), 3))  # d total / d (world-frame rotation of the end effector)
+        g_v = np.zeros((len(q), 3))  # d total / d v_ee
+        if effective["position"] > 0:
+            values["position"], grad = terms.position_cost(weights, kin.p_WG, problem.target)
+            g_p += effective["position"] * grad
+        if effective["orientation"] > 0:
+            values["orientation"], grad = terms.orientation_cost(
+                weights, kin.R_WG, problem.R_target
+            )
+            g_w += effective["orientation"] * grad
+        if effective["upvector"] > 0:
+            n_up = kin.R_WG @ problem.up_axis_G
+            values["upvector"], grad = terms.upvector_cost(weights, n_up, H.target_upvector)
+            g_w += effective["upvector"] * grad
+        if effective["speed"] > 0:
+            v = kin.translational_velocity(qdot)
+            values["speed"], grad_v, grad_p = terms.speed_cost(
+                weights, v, H.target_velocity, kin.p_WG, H.speed_zone_center, H.speed_zone_radius
+            )
+            g_v += effective["speed"] * grad_v
+            g_p += effective["speed"] * grad_p
+        if effective["repulsion"] > 0:
+            values["repulsion"], grad = terms.repulsion_cost(
+                weights, kin.p_WG, H.repulsion_sources, H.repulsion_constant
+            )
+            g_p += effective["repulsion"] * grad
+        if not gradients:
+            return values, None, None
+        grad_q = (g_p[:, None, :] @ kin.Jv)[:, 0] + (g_w[:, None, :] @ kin.Jw)[:, 0]
+        grad_qdot = (g_v[:, None, :] @ kin.Jv)[:, 0]
+        if effective["speed"] > 0:
+            grad_q += kin.translational_velocity_gradient(qdot, g_v)
+        return values, grad_q, grad_qdot
+
+    def value_and_gradient(self, x) -> tuple[float, np.ndarray]:
+        """The weighted sum of the terms and its gradient (num_variables,) with respect to x."""
+        q, qdot = self.map.positions(x), self.map.velocities(x)
+        values, grad_q, grad_qdot = self.terms_at(q, qdot, self.weights)
+        total = sum(self.effective[name] * value for name, value in values.items())
+        return float(total), self.map.pull_back(grad_q, grad_qdot)
+
+    def __call__(self, x):
+        return _as_drake_cost(self.value_and_gradient, x)
+
+
+class CollisionPenaltyCost:
+    """The paper's collision term w_c sum_s w_s sum_pairs max(0, margin - d)^2 as a function of x.
+
+    Args:
+        model: The planning model.
+        contexts: One configured PlanningContext per sample (the start segment's tolerates the
+            start contacts).
+        waypoint_map, sample_weights: The sampling.
+        margin: Safety margin [m].
+        weight: Effective weight.
+    """
+
+    def __init__(
+        self,
+        model: PlanningModel,
+        contexts,
+        waypoint_map: WaypointMap,
+        sample_weights,
+        margin,
+        weight,
+    ):
+        self.model, self.contexts, self.map = model, list(contexts), waypoint_map
+        self.weights = np.asarray(sample_weights, dtype=float)
+        self.margin, self.weight = float(margin), float(weight)
+
+    def penetrations(self, q, with_gradients: bool = True):
+        """(sample index (N,), distances (N,), gradients (N, 7)) of the pairs within the margin."""
+        indices, distances, gradients = [], [], []
+        for context in {id(c): c for c in self.contexts}.values():
+            rows = np.array([i for i, c in enumerate(self.contexts) if c is context])
+            pairs = self.model.signed_distances(context, q[rows], self.margin, with_gradients)
+            indices.append(rows[pairs.sample_index])
+            distances.append(pairs.distances)
+            gradients.append(pairs.gradients)
+        return np.concatenate(indices), np.concatenate(distances), np.concatenate(gradients)
+
+    def value(self, q) -> float:
+        sample_index, distances, _ = self.penetrations(q, with_gradients=False)
+        return terms.collision_cost(self.weights, sample_index, distances, self.margin)[0]
+
+    def value_and_gradient(self, x) -> tuple[float, np.ndarray]:
+        q = self.map.positions(x)
+        sample_index, distances, gradients = self.penetrations(q)
+        value, d_distance = terms.collision_cost(self.weights, sample_index, distances, self.margin)
+        grad_q = np.zeros_like(q)
+        np.add.at(grad_q, sample_index, d_distance[:, None] * gradients)
+        return self.weight * value, self.weight * self.map.pull_back(grad_q)
+
+    def __call__(self, x):
+        return _as_drake_cost(self.value_and_gradient, x)
+
+
+def _as_drake_cost(value_and_gradient, x):
+    """Adapts a numpy (value, gradient) function to MathematicalProgram's float/AutoDiffXd calls."""
+    if x.dtype != object:
+        return value_and_gradient(x)[0]
+    value, gradient = value_and_gradient(ExtractValue(x).reshape(-1))
+    return AutoDiffXd(value, ExtractGradient(x).T @ gradient)
+
+
+class MotionPlanner:
+    """Plans arm trajectories in a World with the paper's cost terms.
+
+    Build one per robot placement; `plan()` reuses its planning model while the World's objects keep
+    their names (their poses may change) and rebuilds it otherwise.
+
+    Args:
+        world: The scene (objects, robot base pose and torso height).
+        options: PlannerOptions (defaults if None).
+    """
+
+    def __init__(self, world: World, options: PlannerOptions | None = None):
+        options = options or PlannerOptions()
+        self.options = options
+        self._build_model(world)
+        self._solver = SnoptSolver() if options.solver == "snopt" else IpoptSolver()
+        self._solver_options = SolverOptions()
+        if options.solver == "snopt":
+            snopt = SnoptSolver.id()
+            self._solver_options.SetOption(snopt, "Major iterations limit", options.max_iterations)
+            self._solver_options.SetOption(snopt, "Major optimality tolerance", 1e-3)
+            self._solver_options.SetOption(snopt, "Major feasibility tolerance", 1e-6)
+        else:
+            ipopt = IpoptSolver.id()
+            self._solver_options.SetOption(ipopt, "max_iter", options.max_iterations)
+            self._solver_options.SetOption(ipopt, "tol", 1e-5)
+            self._solver_options.SetOption(ipopt, "acceptable_tol", 1e-3)
+            self._solver_options.SetOption(ipopt, "acceptable_iter", 5)
+            self._solver_options.SetOption(ipopt, "print_level", 0)
+
+    def _build_model(self, world: World) -> None:
+        self.model = PlanningModel(world, self.options.finger_position)
+        # One context per phase of a motion (model.PHASES) for the constraints, where supports are
+        # lowered by the margin (the margin to them becomes "touching, not penetrating"), and one
+        # for the final checks, with the real geometry (transit has no lowering: one context).
+        self._contexts = {phase: self.model.create_context() for phase in PHASES}
+        self._check_contexts = {
+            phase: self._contexts[phase] if phase == "transit" else self.model.create_context()
+            for phase in PHASES
+        }
+
+    def _configure(self, world, q0, holding, target, margin: float) -> SceneConfiguration:
+        """Configures every context for this plan; returns the scene's summary."""
+        configured = {}
+        for phase in PHASES:
+            configured[phase] = self.model.configure(
+                self._contexts[phase],
+                world,
+                q0,
+                holding,
+                target,
+                margin,
+                phase=phase,
+                support_allowance=margin,
+            )
+            if self._check_contexts[phase] is not self._contexts[phase]:
+                self.model.configure(
+                    self._check_contexts[phase], world, q0, holding, target, margin, phase=phase
+                )
+        lowered = set(configured["start"].lowered_supports) | set(
+            configured["approach"].lowered_supports
+        )
+        return replace(
+            configured["approach"],
+            start_contacts=configured["start"].start_contacts,
+            lowered_supports=tuple(sorted(lowered)),
+        )
+
+    @property
+    def solver_options(self) -> SolverOptions:
+        """The SolverOptions every trajectory solve uses."""
+        return self._solver_options
+
+    @property
+    def context(self) -> PlanningContext:
+        """The context the optimiser's constraints and checks evaluate in (configured by plan())."""
+        return self._contexts["transit"]
+
+    def _contexts_at(self, times, knot_times, check: bool = False) -> list[PlanningContext]:
+        """The collision context of each time: "start" in the first segment, "approach" in the last
+        approach_fraction of the duration, "transit" in between (the check contexts if `check`)."""
+        contexts = self._check_contexts if check else self._contexts
+        approach_start = knot_times[-1] * (1.0 - self.options.approach_fraction)
+        chosen = []
+        for t in times:
+            phase = (
+                "start" if t <= knot_times[1] else "approach" if t >= approach_start else "transit"
+            )
+            chosen.append(contexts[phase])
+        return chosen
+
+    def _min_clearances(self, q, times, knot_times, horizon) -> tuple[np.ndarray, list[str]]:
+        """model.min_clearances at each (q, time), each in its check context (real geometry)."""
+        contexts = self._contexts_at(times, knot_times, check=True)
+        clearances, closest = np.empty(len(q)), [""] * len(q)
+        for context in self._check_contexts.values():
+            rows = [i for i, c in enumerate(contexts) if c is context]
+            if rows:
+                values, names = self.model.min_clearances(context, q[rows], horizon)
+                clearances[rows] = values
+                for row, name in zip(rows, names):
+                    closest[row] = name
+        return clearances, closest
+
+    # ------------------------------------------------------------------ the public call
+    def plan(
+        self, world: World, H: CostParameters, q0, v0=None, holding: str | None = None
+    ) -> PlanResult:
+        """Optimises a trajectory from (q0, v0) for the cost parameters H.
+
+        Args:
+            world: The scene now (object poses; if its objects, base pose or torso height differ
+                from the planner's, the planning model is rebuilt).
+            H: The cost parameters; a position_weight of 0 means "no target".
+            q0: (7,) start configuration [rad] (the reference state, for continuity).
+            v0: (7,) start velocity [rad/s]; zeros if None.
+            holding: Name of the held object (it moves with the gripper in collision checks and its
+                up axis is the up-vector), or None.
+
+        Returns:
+            A PlanResult. A failure (unreachable target, no collision-free solution) is a result
+            with success False and a message, never an exception.
+
+        Raises:
+            ValueError: q0/v0 of the wrong shape or not finite, or `holding` names no object.
+        """
+        started = time.perf_counter()
+        options = self.options
+        q0 = _checked_vector(q0, "q0")
+        v0 = np.zeros(NUM_ARM_JOINTS) if v0 is None else _checked_vector(v0, "v0")
+        if not self.model.is_compatible(world):
+            self._build_model(world)
+        target = np.array(H.target_position, dtype=float) if H.position_weight > 0 else None
+        scene = self._configure(world, q0, holding, target, options.collision_margin)
+        up_axis_G = GRIPPER_UP_AXIS_G
+        if holding is not None:
+            up_axis_G = scene.X_GO.rotation().matrix()[:, 2]
+        problem = _Problem(
+            H=H,
+            target=target,
+            R_target=RotationMatrix(Quaternion(H.target_orientation)).matrix(),
+            up_axis_G=up_axis_G,
+            samples_per_segment=options.samples_per_segment,
+            collision_samples_per_segment=2,
+            margin=options.collision_margin,
+            collision_weight=H.collision_weight * TERM_SCALES["collision"],
+        )
+        goal = q0.copy()
+        if target is not None:
+            goal, reachable = self._goal_configuration(q0, problem)
+            goal_position = (
+                target
+                if reachable
+                else self.model.gripper_pose(self._contexts["approach"], goal).translation()
+            )
+            problem = replace(problem, goal_position=goal_position, target_reachable=reachable)
+        duration = self._duration(q0, goal, H, target)
+        knot_times = np.linspace(0.0, duration, options.num_segments + 1)
+
+        reports, best, best_key = [], None, None
+        for name, seed in self._start_trajectories(knot_times, q0, v0, goal, problem):
+            solve_started = time.perf_counter()
+            start_problem = replace(
+                problem, collision_samples_per_segment=self._collision_samples_per_segment(seed)
+            )
+            x, solution_result = self._solve(start_problem, knot_times, q0, v0, seed)
+            evaluation = self._evaluate(start_problem, knot_times, q0, v0, x, solution_result)
+            # The paper's loop: if the dense check finds a collision, make collisions costlier
+            # (larger margin, denser collision samples, higher penalty weight) and re-solve from
+            # this solution, a warm start that is much cheaper than the next initial guess.
+            rounds = 0
+            while evaluation["collides"] and rounds < options.max_collision_rounds:
+                rounds += 1
+                start_problem = replace(
+                    start_problem,
+                    collision_samples_per_segment=min(
+                        2 * start_problem.collision_samples_per_segment, 16
+                    ),
+                    margin=start_problem.margin + 0.005,
+                    collision_weight=10.0 * start_problem.collision_weight,
+                )
+                # The supports' allowance follows the margin (touching stays legal).
+                self._configure(world, q0, holding, target, start_problem.margin)
+                previous = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
+                x_new, result_new = self._solve(start_problem, knot_times, q0, v0, previous)
+                evaluation_new = self._evaluate(
+                    start_problem, knot_times, q0, v0, x_new, result_new
+                )
+                if evaluation_new["violation"] <= evaluation["violation"]:
+                    x, evaluation = x_new, evaluation_new
+            if rounds:
+                self._configure(world, q0, holding, target, options.collision_margin)
+            reports.append(
+                StartReport(
+                    name,
+                    evaluation["solver_success"],
+                    evaluation["feasible"],
+                    evaluation["total"],
+                    time.perf_counter() - solve_started,
+                    rounds,
+                )
+            )
+            # Feasible (by the numbers) first, then converged, then least violation, then cost.
+            key = (
+                not evaluation["feasible"],
+                not evaluation["solver_success"],
+                evaluation["violation"],
+                evaluation["total"],
+            )
+            if best_key is None or key < best_key:
+                best, best_key = (name, x, evaluation, rounds), key
+            # A feasible plan ends the search (a replan must be quick; the solver status only
+            # says whether it certified optimality). With an unreachable target no start can pass;
+            # one that passes everything else will do.
+            good_enough = evaluation["feasible"] or (
+                not problem.target_reachable and evaluation["feasible_but_target"]
+            )
+            if good_enough and options.stop_at_first_success:
+                break
+        name, x, evaluation, rounds = best
+
+        message = evaluation["message"]
+        if (
+            problem.target is not None
+            and not problem.target_reachable
+            and not evaluation["feasible"]
+        ):
+            message = (
+                f"target {problem.target.tolist()} is out of reach "
+                "(no collision-free IK solution); " + message
+            )
+        return PlanResult(
+            success=evaluation["feasible"],
+            message=message,
+            solver=options.solver,
+            solver_success=evaluation["solver_success"],
+            start=name,
+            solve_time=time.perf_counter() - started,
+            duration=duration,
+            cost_terms=evaluation["terms"],
+            weighted_cost_terms=evaluation["weighted"],
+            min_clearance=evaluation["min_clearance"],
+            closest_pair=evaluation["closest_pair"],
+            terminal_position_error=evaluation["terminal_error"],
+            max_position_limit_violation=evaluation["position_violation"],
+            max_velocity_limit_violation=evaluation["velocity_violation"],
+            max_acceleration_limit_violation=evaluation["acceleration_violation"],
+            collision_rounds=rounds,
+            starts=tuple(reports),
+            scene=scene,
+            target_reachable=problem.target_reachable,
+            trajectory=WaypointMap(knot_times, [0.0], q0, v0).trajectory(x),
+        )
+
+    # ------------------------------------------------------------------ pieces
+    def _position_bounds(self, q0) -> tuple[np.ndarray, np.ndarray]:
+        """Joint limits, widened to include q0 (a start a hair outside a limit after tracking error
+        must not make the program infeasible). Continuous joints get -inf/inf."""
+        return np.minimum(self.model.position_lower, q0), np.maximum(self.model.position_upper, q0)
+
+    def _variable_bounds(self, q0) -> tuple[np.ndarray, np.ndarray]:
+        """Finite box bounds for configurations: the limits, and q0 +- 2 pi for continuous joints
+        (IPOPT, an interior-point method, does badly with unbounded variables)."""
+        lower, upper = self._position_bounds(q0)
+        return np.where(np.isfinite(lower), lower, q0 - 2 * np.pi), np.where(
+            np.isfinite(upper), upper, q0 + 2 * np.pi
+        )
+
+    def _goal_configuration(self, q0, problem: _Problem) -> tuple[np.ndarray, bool]:
+        """An arm configuration at the target: (q_goal, whether gripper_link reaches the target).
+
+        For q0 and then two seeded perturbations of it: a feasibility IK (position and collision
+        constraints, near q0). The orientation and up-vector terms are left to the trajectory
+        optimiser, which shapes the final configuration with them: as IK costs they cost ~3 ms and
+        did not change the optimised trajectory on the benchmark, and strong ones that fight the
+        geometry pull SNOPT into infeasible regions. If none reaches the target, the collision-free
+        configuration closest to it (least squares), so an unreachable target still gives a
+        sensible motion.
+        """
+        rng = np.random.default_rng(self.options.random_seed)
+        guesses = [q0] + [q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS) for _ in range(2)]
+        for guess in guesses:
+            q_goal, reached = self._solve_ik(q0, guess, problem.target, problem, terms=False)
+            if reached:
+                return q_goal, True
+        return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[
+            0
+        ], False
+
+    def _solve_ik(
+        self,
+        q0,
+        guess,
+        point,
+        problem: _Problem | None,
+        least_squares: bool = False,
+        collision: bool = True,
+        terms: bool = True,
+    ):
+        """IK for gripper_link at `point`; returns (q, whether it is feasible and within tolerance).
+
+        With `problem` None it is a plain position IK (no collision, no orientation terms). With
+        `collision` False collisions are ignored; with `terms` False the problem's orientation and
+        up-vector terms are left out (only closeness to q0 is a cost).
+        """
+        options, model, context = self.options, self.model, self._contexts["approach"]
+        ik = InverseKinematics(model.plant, context.plant_context, with_joint_limits=True)
+        q, prog = ik.q(), ik.get_mutable_prog()
+        world_frame = model.plant.world_frame()
+        tolerance = TERMINAL_BOX_FRACTION * options.target_tolerance
+        if least_squares:
+            ik.AddPositionCost(
+                model.gripper_frame, np.zeros(3), world_frame, point, 100.0 * np.eye(3)
+            )
+        else:
+            ik.AddPositionConstraint(
+                model.gripper_frame, np.zeros(3), world_frame, point - tolerance, point + tolerance
+            )
+        if problem is not None:
+            H = problem.H
+            if H.collision_weight > 0 and collision:
+                ik.AddMinimumDistanceLowerBoundConstraint(
+                    options.collision_margin, options.influence_distance_offset
+                )
+            if H.orientation_weight > 0 and terms:
+                ik.AddOrientationCost(
+                    world_frame,
+                    RotationMatrix(problem.R_target),
+                    model.gripper_frame,
+                    RotationMatrix(),
+                    H.orientation_weight,
+                )
+            if H.upvector_weight > 0 and terms:
+                ik.AddAngleBetweenVectorsCost(
+                    world_frame,
+                    H.target_upvector,
+                    model.gripper_frame,
+                    problem.up_axis_G,
+                    H.upvector_weight,
+                )
+        prog.AddQuadraticErrorCost(0.1 * np.eye(NUM_ARM_JOINTS), q0, q)
+        lower, upper = self._variable_bounds(q0)
+        # Continuous joints within q0 +- 2 pi, or IK lets them wander by many turns.
+        prog.AddBoundingBoxConstraint(lower, upper, q)
+        result = SnoptSolver().Solve(prog, np.clip(guess, lower, upper), None)
+        q_goal = result.GetSolution(q)
+        # Judged by the numbers, not the solver's status: a solution that is not certified
+        # optimal (the orientation costs fighting the geometry) can still be a feasible goal.
+        error = np.linalg.norm(model.gripper_pose(context, q_goal).translation() - point)
+        feasible = error <= options.target_tolerance
+        low, high = self._position_bounds(q0)
+        feasible &= bool(np.all(q_goal >= low - 1e-6) and np.all(q_goal <= high + 1e-6))
+        if feasible and collision and problem is not None and problem.H.collision_weight > 0:
+            clearance = model.min_clearances(context, q_goal[None], options.collision_margin)[0]
+            feasible &= bool(clearance[0] >= options.collision_margin - 1e-4)
+        return q_goal, bool(feasible)
+
+    def _duration(self, q0, goal, H: CostParameters, target) -> float:
+        """T from H.max_speed and the joint velocity and acceleration limits (module docstring)."""
+        options = self.options
+        duration = options.min_duration
+        if target is not None:
+            p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
+            duration = max(duration, 1.5 * float(np.linalg.norm(target - p_start)) / H.max_speed)
+        distance = np.abs(goal - q0)
+        duration = max(duration, 1.5 * float(np.max(distance / (0.8 * self.model.velocity_upper))))
+        if options.limit_accelerations:
+            # A rest-to-rest cubic over a distance d peaks at an acceleration of 6 d / T^2.
+            duration = max(
+                duration,
+                float(np.max(np.sqrt(6 * distance / (0.8 * self.model.acceleration_upper)))),
+            )
+        return float(min(duration, options.max_duration))
+
+    def _start_trajectories(self, knot_times, q0, v0, goal, problem: _Problem):
+        """Yields the initial guesses (name, trajectory on the knot times) in options.starts order.
+
+        A generator: the IK solves a start needs are only made if that start is tried.
+        """
+        duration = knot_times[-1]
+
+        def rest_to_rest(via):
+            # Piecewise rest-to-rest cubics through the via configurations, sampled at the knots.
+            points = [q0, *via]
+            phase = knot_times / duration * (len(points) - 1)
+            index = np.minimum(phase.astype(int), len(points) - 2)
+            s = phase - index
+            blend = 3 * s**2 - 2 * s**3
+            dblend = (6 * s - 6 * s**2) * (len(points) - 1) / duration
+            a, b = np.array([points[i] for i in index]), np.array([points[i + 1] for i in index])
+            velocities = dblend[:, None] * (b - a)
+            velocities[0], velocities[-1] = v0, 0.0
+            return HermiteTrajectory(knot_times, a + blend[:, None] * (b - a), velocities)
+
+        yielded = False
+        for name in self.options.starts:
+            if name == "straight":
+                yielded = True
+                yield name, rest_to_rest([goal])
+            elif name == "hold":
+                yielded = True
+                yield name, rest_to_rest([q0])
+            elif name == "ik_variant" and problem.target is not None:
+                rng = np.random.default_rng(self.options.random_seed + 1)
+                guess = q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS)
+                variant, _ = self._solve_ik(q0, guess, problem.goal_position, problem)
+                if np.max(np.abs(variant - goal)) > 1e-2:
+                    yielded = True
+                    yield name, rest_to_rest([variant])
+            elif name == "lifted" and problem.target is not None:
+                # Through a configuration 15 cm above the middle of the gripper's straight path.
+                p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
+                midpoint = 0.5 * (p_start + problem.goal_position) + np.array([0.0, 0.0, 0.15])
+                q_mid, reached = self._solve_ik(q0, 0.5 * (q0 + goal), midpoint, None)
+                if reached:
+                    yielded = True
+                    yield name, rest_to_rest([q_mid, goal])
+        if not yielded:  # none of the requested starts applies (e.g. only "lifted", no target)
+            yield "straight", rest_to_rest([goal])
+
+    def _collision_samples_per_segment(self, seed: HermiteTrajectory) -> int:
+        """Enough collision samples that the gripper moves <= collision_sample_spacing between two.
+
+        The gripper's path is taken as 1.2 x that of the initial guess (a straight line in joint
+        space can sweep the gripper along a long curve); the dense final check covers the rest.
+        """
+        options = self.options
+        times = np.linspace(0.0, seed.duration(), 33)
+        path = self.model.kinematics.forward(seed.value(times)).p_WG
+        length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+        count = math.ceil(1.2 * length / options.collision_sample_spacing / options.num_segments)
+        return int(np.clip(count, 2, 16))
+
+    def _sampling(self, problem: _Problem, knot_times):
+        samples = segment_samples(knot_times, problem.samples_per_segment)
+        return samples.times, samples.weights
+
+    def _solve(self, problem: _Problem, knot_times, q0, v0, seed: HermiteTrajectory):
+        """One solve from `seed`; returns (x, the solver's SolutionResult)."""
+        prog, x = self._build_program(problem, knot_times, q0, v0, seed)
+        result = self._solver.Solve(prog, None, self._solver_options)
+        return result.GetSolution(x), result.get_solution_result()
+
+    def _build_program(self, problem: _Problem, knot_times, q0, v0, seed: HermiteTrajectory):
+        """The MathematicalProgram of one solve, `seed` its initial guess; returns (prog, x)."""
+        options, model = self.options, self.model
+        sample_times, sample_weights = self._sampling(problem, knot_times)
+        collision_times = _collision_times(knot_times, problem.collision_samples_per_segment)
+        wmap = WaypointMap(knot_times, sample_times, q0, v0)
+        prog = MathematicalProgram()
+        x = prog.NewContinuousVariables(wmap.num_variables, "x")
+        P, V = wmap.split(x)
+        lower, upper = self._position_bounds(q0)
+        box_lower, box_upper = self._variable_bounds(q0)
+        vmax = np.maximum(model.velocity_upper, np.abs(v0))
+
+        # Box bounds on the waypoints themselves, then limits at every sample (linear in x).
+        prog.AddBoundingBoxConstraint(
+            np.tile(box_lower, len(P)), np.tile(box_upper, len(P)), P.reshape(-1)
+        )
+        prog.AddBoundingBoxConstraint(np.tile(-vmax, len(V)), np.tile(vmax, len(V)), V.reshape(-1))
+        # Limits for every t, not only at samples: each segment is a Bezier curve inside the hull
+        # of its control points (trajectory.segment_hull_matrices), so bounding the waypoints
+        # (above) and the inner control points bounds q and q'; q'' is linear per segment, so its
+        # values at the segment ends bound it.
+        hull = segment_hull_matrices(knot_times)
+        amax = np.maximum(model.acceleration_upper, 0.0)
+        bounds = [("position_1", lower, upper), ("position_2", lower, upper)]
+        bounds.append(("velocity_1", -vmax, vmax))
+        if options.limit_accelerations:
+            bounds += [("acceleration_start", -amax, amax), ("acceleration_end", -amax, amax)]
+        for name, low, high in bounds:
+            A, b = wmap.combination_map(*hull[name])
+            rows = np.tile(np.isfinite(low) & np.isfinite(high), wmap.n)
+            prog.AddLinearConstraint(
+                A[rows],
+                np.tile(low, wmap.n)[rows] - b[rows],
+                np.tile(high, wmap.n)[rows] - b[rows],
+                x,
+            )
+        use_sample_variables = (
+            problem.H.collision_weight > 0 and options.collision_mode == "constraint"
+        )
+
+        # C_smoothness: the exact integral of |q'|^2 (3 Gauss points per segment) as a quadratic.
+        if problem.H.smoothness_weight > 0:
+            gauss_times, gauss_weights = _gauss_samples(knot_times)
+            D, d = WaypointMap(knot_times, gauss_times, q0, v0).linear_map(1)
+            W = np.repeat(gauss_weights, NUM_ARM_JOINTS)
+            w = problem.H.smoothness_weight * TERM_SCALES["smoothness"]
+            DW = D.T * W
+            prog.AddQuadraticCost(
+                2 * w * DW @ D, 2 * w * DW @ d, w * float(d @ (W * d)), x, is_convex=True
+            )
+
+        # The terminal position: a hard constraint at the IK goal point (the target if reachable).
+        if problem.goal_position is not None:
+            tolerance = TERMINAL_BOX_FRACTION * options.target_tolerance
+            prog.AddConstraint(
+                PositionConstraint(
+                    model.plant,
+                    model.plant.world_frame(),
+                    problem.goal_position - tolerance,
+                    problem.goal_position + tolerance,
+                    model.gripper_frame,
+                    np.zeros(3),
+                    self.context.plant_context,
+                ),
+                P[-1],
+            )
+
+        cost = TrajectoryCost(model, wmap, sample_weights, problem)
+        if cost.active:
+            prog.AddCost(cost, x, description="trajectory_terms")
+
+        if problem.H.collision_weight > 0 and use_sample_variables:
+            # Configurations at the collision samples as variables tied to x by linear equalities,
+            # each under Drake's C++ minimum-distance constraint; the joint limits are their bounds.
+            A_c, b_c = WaypointMap(knot_times, collision_times, q0, v0).linear_map(0)
+            Y = prog.NewContinuousVariables(len(collision_times), NUM_ARM_JOINTS, "y")
+            prog.AddLinearEqualityConstraint(
+                np.hstack([np.eye(len(b_c)), -A_c]), b_c, np.concatenate([Y.reshape(-1), x])
+            )
+            prog.AddBoundingBoxConstraint(
+                np.tile(np.maximum(lower, box_lower), len(collision_times)),
+                np.tile(np.minimum(upper, box_upper), len(collision_times)),
+                Y.reshape(-1),
+            )
+            collision = {
+                id(context): MinimumDistanceLowerBoundConstraint(
+                    model.plant,
+                    problem.margin,
+                    context.plant_context,
+                    None,
+                    options.influence_distance_offset,
+                )
+                for context in self._contexts.values()
+            }
+            for row, context in zip(Y, self._contexts_at(collision_times, knot_times)):
+                prog.AddConstraint(collision[id(context)], row)
+            prog.SetInitialGuess(
+                Y,
+                (A_c @ wmap.decision_vector(seed) + b_c).reshape(
+                    len(collision_times), NUM_ARM_JOINTS
+                ),
+            )
+        elif problem.H.collision_weight > 0:
+            prog.AddCost(
+                CollisionPenaltyCost(
+                    model,
+                    self._contexts_at(sample_times, knot_times),
+                    wmap,
+                    sample_weights,
+                    problem.margin,
+                    problem.collision_weight,
+                ),
+                x,
+                description="collision",
+            )
+        prog.SetInitialGuess(
+            x, np.clip(wmap.decision_vector(seed), *_flat_bounds(wmap, box_lower, box_upper, vmax))
+        )
+        return prog, x
+
+    def _evaluate(self, problem: _Problem, knot_times, q0, v0, x, solution_result) -> dict:
+        """The cost breakdown and the numbers that decide whether a solution is usable."""
+        options, model = self.options, self.model
+        # The cost breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment, finer than the
+        # optimiser's (smoothness exactly; collision as the paper's squared penetration of the
+        # margin-inflated boxes).
+        samples = segment_samples(
+            knot_times, max(REPORT_SAMPLES_PER_SEGMENT, problem.samples_per_segment)
+        )
+        sample_times, sample_weights = samples.times, samples.weights
+        wmap = WaypointMap(knot_times, sample_times, q0, v0)
+        trajectory = wmap.trajectory(x)
+        cost = TrajectoryCost(model, wmap, sample_weights, problem)
+        values, _, _ = cost.terms_at(
+            wmap.positions(x), wmap.velocities(x), sample_weights, gradients=False
+        )
+        gauss_times, gauss_weights = _gauss_samples(knot_times)
+        values["smoothness"] = terms.smoothness_cost(
+            gauss_weights, trajectory.derivative(gauss_times)
+        )[0]
+        penalty = CollisionPenaltyCost(
+            model,
+            self._contexts_at(sample_times, knot_times),
+            wmap,
+            sample_weights,
+            problem.margin,
+            1.0,
+        )
+        values["collision"] = penalty.value(wmap.positions(x))
+        cost_terms = {name: float(values.get(name, 0.0)) for name in terms.TERM_NAMES}
+        weighted = {
+            name: float(cost.effective[name] * cost_terms[name]) for name in terms.TERM_NAMES
+        }
+        weighted["collision"] = float(problem.collision_weight * cost_terms["collision"])
+
+        # Dense checks along the Hermite segments.
+        # As many checks as the time step or the gripper's travel (check_spacing apart) asks for.
+        coarse = model.kinematics.forward(
+            trajectory.value(np.linspace(0.0, trajectory.duration(), 65))
+        ).p_WG
+        travel = float(np.sum(np.linalg.norm(np.diff(coarse, axis=0), axis=1)))
+        num_checks = max(
+            math.ceil(trajectory.duration() / options.check_time_step),
+            math.ceil(travel / options.check_spacing),
+            2,
+        )
+        check_times = np.linspace(0.0, trajectory.duration(), num_checks + 1)
+        q_dense, qdot_dense = trajectory.value(check_times), trajectory.derivative(check_times)
+        clearances, closest = self._min_clearances(
+            q_dense, check_times, knot_times, options.clearance_horizon
+        )
+        # Clearance dips can fall between checks: refine around the closest local minima.
+        is_minimum = (
+            np.r_[True, clearances[1:] <= clearances[:-1]]
+            & np.r_[clearances[:-1] <= clearances[1:], True]
+        )
+        candidates = np.flatnonzero(is_minimum & (clearances < options.collision_margin))
+        candidates = candidates[np.argsort(clearances[candidates])][:REFINED_MINIMA]
+        if len(candidates):
+            fine = np.concatenate(
+                [
+                    np.linspace(
+                        check_times[max(i - 1, 0)], check_times[min(i + 1, num_checks)], 10
+                    )[1:-1]
+                    for i in candidates
+                ]
+            )
+            fine_clearances, fine_closest = self._min_clearances(
+                trajectory.value(fine), fine, knot_times, options.clearance_horizon
+            )
+            check_times = np.concatenate([check_times, fine])
+            clearances = np.concatenate([clearances, fine_clearances])
+            closest = closest + fine_closest
+        worst = int(np.argmin(clearances))
+        lower, upper = self._position_bounds(q0)
+        position_violation = float(
+            np.max(np.maximum(0.0, np.maximum(lower - q_dense, q_dense - upper)))
+        )
+        vmax = np.maximum(model.velocity_upper, np.abs(v0))
+        velocity_violation = float(np.max(np.maximum(0.0, np.abs(qdot_dense) - vmax)))
+        # q'' is linear in each segment: its extremes are at the segment ends (exact, no sampling).
+        hull = segment_hull_matrices(knot_times)
+        accelerations = np.vstack(
+            [
+                Cq @ trajectory.positions + Cv @ trajectory.velocities
+                for Cq, Cv in (hull["acceleration_start"], hull["acceleration_end"])
+            ]
+        )
+        acceleration_violation = float(
+            np.max(np.maximum(0.0, np.abs(accelerations) - model.acceleration_upper))
+        )
+        terminal_error = float("nan")
+        if problem.target is not None:
+            p_end = model.kinematics.forward(q_dense[-1:]).p_WG[0]
+            terminal_error = float(np.linalg.norm(p_end - problem.target))
+        collides = problem.H.collision_weight > 0 and clearances[worst] < 0
+
+        solver_success = solution_result == SolutionResult.kSolutionFound
+        problems = []
+        if collides:
+            problems.append(
+                f"collision at t={check_times[worst]:.2f} s ({closest[worst]}, "
+                f"depth {-clearances[worst]:.4f} m)"
+            )
+        other_problems = list(problems)
+        if problem.target is not None and not terminal_error <= options.target_tolerance:
+            problems.append(
+                f"target not reached: ends {terminal_error:.3f} m from it "
+                f"(tolerance {options.target_tolerance} m)"
+            )
+        limit_problems = []
+        if position_violation > options.limit_tolerance:
+            limit_problems.append(f"joint limit exceeded by {position_violation:.2e} rad")
+        if velocity_violation > options.limit_tolerance:
+            limit_problems.append(f"velocity limit exceeded by {velocity_violation:.2e} rad/s")
+        if options.limit_accelerations and acceleration_violation > options.limit_tolerance:
+            limit_problems.append(
+                f"acceleration limit exceeded by {acceleration_violation:.2e} rad/s^2"
+            )
+        problems += limit_problems
+        other_problems += limit_problems
+        violation = max(0.0, -float(clearances[worst])) if collides else 0.0
+        if problem.target is not None:
+            violation += max(0.0, terminal_error - options.target_tolerance)
+        violation += position_violation + velocity_violation
+        if options.limit_accelerations:
+            violation += acceleration_violation
+        status = f"{options.solver} stopped early ({solution_result.name})"
+        if not problems:
+            message = "ok" if solver_success else f"ok: {status}, but every check passes"
+        else:
+            message = "; ".join(problems + ([] if solver_success else [status]))
+        return {
+            "feasible": not problems,
+            "feasible_but_target": not other_problems,
+            "solver_success": solver_success,
+            "message": message,
+            "terms": cost_terms,
+            "weighted": weighted,
+            "total": float(sum(weighted.values())),
+            "min_clearance": float(clearances[worst]),
+            "closest_pair": closest[worst],
+            "terminal_error": terminal_error,
+            "position_violation": position_violation,
+            "velocity_violation": velocity_violation,
+            "acceleration_violation": acceleration_violation,
+            "violation": violation,
+            "collides": bool(collides),
+        }
+
+
+def _flat_bounds(wmap: WaypointMap, box_lower, box_upper, vmax) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper bounds of x (positions in the box, velocities within +-vmax)."""
+    lower = wmap.join(np.tile(box_lower, (wmap.n, 1)), np.tile(-vmax, (wmap.n - 1, 1)))
+    upper = wmap.join(np.tile(box_upper, (wmap.n, 1)), np.tile(vmax, (wmap.n - 1, 1)))
+    return lower, upper
+
+
+def _collision_times(knot_times, per_segment: int) -> np.ndarray:
+    """per_segment equally spaced times in each segment, its end included, t_0 excluded (fixed)."""
+    return np.concatenate(
+        [
+            np.linspace(start, end, per_segment + 1)[1:]
+            for start, end in itertools.pairwise(knot_times)
+        ]
+    )
+
+
+def _gauss_samples(knot_times) -> tuple[np.ndarray, np.ndarray]:
+    """3-point Gauss-Legendre nodes and weights per segment: exact for |q'|^2 of cubic segments."""
+    starts, ends = knot_times[:-1], knot_times[1:]
+    half = 0.5 * (ends - starts)
+    times = (0.5 * (starts + ends))[:, None] + half[:, None] * _GAUSS_NODES[None, :]
+    weights = half[:, None] * _GAUSS_WEIGHTS[None, :]
+    return times.reshape(-1), weights.reshape(-1)
+
+
+def _checked_vector(value, name: str) -> np.ndarray:
+    array = np.asarray(value, dtype=float).reshape(-1)
+    if array.shape != (NUM_ARM_JOINTS,) or not np.all(np.isfinite(array)):
+        raise ValueError(
+            f"{name} must be {NUM_ARM_JOINTS} finite numbers (arm joints), got {value!r}"
+        )
+    return array
