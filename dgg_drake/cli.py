@@ -1,6 +1,9 @@
 """The `dgg-drake` command.
 
-    dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html]
+    dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html] [--plots DIR]
+    dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json]
+    dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--holding NAME] [--model DIR]
+    dgg-drake train --samples N --seed S --out DIR
 
 Errors are reported as one line on stderr (exit status 2); `--verbose` adds the traceback.
 """
@@ -120,6 +123,93 @@ def _run_plan(args) -> int:
     return 0 if result["success"] else 1
 
 
+EPILOG_GROUND = """examples:
+  dgg-drake ground --scenario scenarios/pick_leftmost_green.yaml --text "pick up the second green block from your right"
+  dgg-drake ground --scenario scenarios/put_cube_dont_put_on_laptop.yaml --text "put it on the table" --graph dgg.svg
+  dgg-drake ground --scenario scenarios/move_can_stop_dont_put_there.yaml --texts-file commands.txt
+
+Prints one JSON object per command (JSON Lines): text, understood, probability, parse, phrases,
+command, negated, object, reference, relation, avoid, direction, distance_m, speed, orientation,
+alternatives, cost_parameters (H, typed and as the flat vector) and dgg_ms. Several commands are
+grounded in order, as one conversation ("it", "that one", "there" refer back).
+"""
+
+EPILOG_TRAIN = """example:
+  dgg-drake train --samples 30000 --seed 0 --out my_model
+
+Generates a synthetic corpus (random table-top scenes, compositional commands, correspondence
+flipping), trains the log-linear factors and the latent Gaussian mixtures, saves the model as
+arrays + JSON (no pickles) and prints a summary with the held-out accuracy. Use the model with
+`dgg-drake ground --model my_model`.
+"""
+
+
+def _add_ground(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "ground",
+        parents=[_common_options()],
+        help="ground commands in a scenario's scene with the Dynamic Grounding Graph",
+        description="Parse and ground language commands against a scenario's scene (the paper's Sec. III).",
+        epilog=EPILOG_GROUND,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("--scenario", required=True, metavar="FILE", help="scenario YAML file (the scene)")
+    texts = parser.add_mutually_exclusive_group(required=True)
+    texts.add_argument("--text", action="append", metavar="TEXT", help="a command (repeatable)")
+    texts.add_argument("--texts-file", metavar="FILE", help="a file with one command per line")
+    parser.add_argument("--holding", metavar="NAME", help='the object in the gripper ("it")')
+    parser.add_argument("--model", metavar="DIR", help="a trained model directory (default: the shipped one)")
+    parser.add_argument("--graph", metavar="FILE.svg", help="draw the grounding graph of the (last) command")
+    parser.set_defaults(run=_run_ground)
+
+
+def _run_ground(args) -> int:
+    from dgg_drake.grounding.commands import ground_texts
+
+    if args.texts_file:
+        path = Path(args.texts_file)
+        if not path.is_file():
+            raise ValueError(f"--texts-file {path}: no such file")
+        texts = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+    else:
+        texts = args.text
+    if args.graph:
+        _check_writable(args.graph, "--graph")
+    results = ground_texts(args.scenario, texts, holding=args.holding, model_dir=args.model)
+    for result in results:
+        print(json.dumps(result))
+    if args.graph:
+        from dgg_drake.grounding.picture import render_grounding_graph
+
+        render_grounding_graph(results[-1], args.graph)
+        print(f"wrote {args.graph}", file=sys.stderr)
+    return 0
+
+
+def _add_train(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "train",
+        parents=[_common_options()],
+        help="train a grounding model on a synthetic corpus",
+        description="Train the Dynamic Grounding Graph's factors and latent H model.",
+        epilog=EPILOG_TRAIN,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("--samples", type=int, default=30000, help="training commands (default: %(default)s)")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
+    parser.add_argument("--out", required=True, metavar="DIR", help="where to write the model")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+    parser.set_defaults(run=_run_train)
+
+
+def _run_train(args) -> int:
+    from dgg_drake.grounding.commands import train_model
+
+    summary = train_model(args.samples, args.seed, args.out, progress=not args.quiet)
+    print(json.dumps(summary, indent=2))
+    return 0
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -145,6 +235,8 @@ def make_parser() -> argparse.ArgumentParser:
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_simulate(subparsers)
     _add_plan(subparsers)
+    _add_ground(subparsers)
+    _add_train(subparsers)
     return parser
 
 

@@ -1,11 +1,14 @@
 """Builds the simulation Diagram of a Scenario.
 
-    LanguageEventSource --command--> (grounding, mapping: later issues)
-    MultibodyPlant(Fetch) + SceneGraph <-- SceneObjects (kinematic boxes, grasp/release)
-          |  state, body poses                       |  object poses, holding
-          +------------> WorldStateSystem --world_state--> WorldStateLogger, planner
-    trajectory --> TrajectoryTracker --desired_state--> InverseDynamicsController --> plant
-    ClearanceMonitor (robot vs objects), MeshcatVisualizer (optional, may record a replay)
+    LanguageEventSource --command--> GroundingSystem --grounding--> ConstraintMapper
+                                        ^ (DGG)                        | (task state)   \ grasp
+                                        |                    cost_parameters            v
+    MultibodyPlant(Fetch) + SceneGraph <-+------------------------------|------- SceneObjects
+          | state, body poses            | world_state                  v   (kinematic boxes)
+          +----------> WorldStateSystem -+--------------------> TrajectoryOptimizer
+                                                                        | trajectory
+    plant <-- InverseDynamicsController <--desired_state-- TrajectoryTracker
+    ClearanceMonitor (robot vs objects), WorldStateLogger, MeshcatVisualizer (optional)
 
 The Fetch's base is welded at the scenario's base pose and its torso is held at the scenario's
 height; the scene's objects are kinematic (see systems/scene_objects.py for why).
@@ -16,7 +19,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.common.value import Value
 from pydrake.geometry import (
     CollisionFilterDeclaration,
     GeometrySet,
@@ -29,14 +31,19 @@ from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import ConstantValueSource
-from pydrake.trajectories import PiecewisePolynomial
 
-from dgg_drake import fetch
+from dgg_drake import fetch, paths
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.mapping import instructions_from_grounding
+from dgg_drake.planning.optimizer import PlannerOptions
 from dgg_drake.scenario import Scenario
 from dgg_drake.systems.clearance_monitor import ClearanceMonitor
+from dgg_drake.systems.constraint_mapper import ConstraintMapper
+from dgg_drake.systems.grounding_system import GroundingSystem
 from dgg_drake.systems.language_event_source import LanguageEventSource
+from dgg_drake.systems.pipeline_logger import PipelineLogger
 from dgg_drake.systems.scene_objects import SceneObjects
+from dgg_drake.systems.trajectory_optimizer import TrajectoryOptimizer
 from dgg_drake.systems.trajectory_tracker import TrajectoryTracker
 from dgg_drake.systems.world_state_logger import WorldStateLogger
 from dgg_drake.systems.world_state_system import WorldStateSystem
@@ -63,8 +70,12 @@ class SimulationDiagram:
     fetch: object  # ModelInstanceIndex of the robot
     scene_objects: SceneObjects
     language_source: LanguageEventSource
+    grounding: GroundingSystem
+    mapper: ConstraintMapper
+    optimizer: TrajectoryOptimizer
     world_state: WorldStateSystem
     world_logger: WorldStateLogger
+    pipeline_logger: PipelineLogger
     clearance_monitor: ClearanceMonitor
     initial_world: World
     initial_plant_positions: np.ndarray
@@ -79,17 +90,21 @@ class SimulationDiagram:
             self.plant.GetMyMutableContextFromRoot(context), self.initial_plant_positions
         )
         self.world_logger.reset()
+        self.pipeline_logger.reset()
         self.clearance_monitor.reset()
         simulator.Initialize()
         return simulator
 
 
-def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None) -> SimulationDiagram:
+def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder: Grounder | None = None,
+                planner_options: PlannerOptions | None = None) -> SimulationDiagram:
     """Builds the simulation Diagram of `scenario`.
 
     Args:
         scenario: A validated Scenario.
         meshcat: If given, a MeshcatVisualizer draws the robot and the objects in it.
+        grounder: The grounding model; defaults to the shipped one (dgg_drake/grounding/default_model).
+        planner_options: Settings of the trajectory optimiser; defaults to PlannerOptions().
 
     Returns:
         The SimulationDiagram (call create_simulator() to run it).
@@ -118,12 +133,16 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Simula
         scene_graph.get_source_pose_port(scene_objects.source_id),
     )
     builder.Connect(plant.get_body_poses_output_port(), scene_objects.GetInputPort("body_poses"))
-    # The objects are kinematic: the plant must never compute contact with them.
+    # The objects are kinematic: the plant must never compute contact with them, neither with the
+    # robot nor among themselves (it only knows its own geometry).
     robot_geometries = GeometrySet(
         [g for b in plant.GetBodyIndices(robot) for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))]
     )
+    object_geometries = GeometrySet(scene_objects.geometry_ids)
     scene_graph.collision_filter_manager().Apply(
-        CollisionFilterDeclaration().ExcludeBetween(robot_geometries, GeometrySet(scene_objects.geometry_ids))
+        CollisionFilterDeclaration()
+        .ExcludeBetween(robot_geometries, object_geometries)
+        .ExcludeWithin(object_geometries)
     )
 
     language_source = builder.AddSystem(
@@ -154,12 +173,33 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Simula
     )
     builder.Connect(scene_objects.GetOutputPort("holding"), clearance_monitor.GetInputPort("holding"))
 
-    # Until the planner drives it, the arm holds its initial configuration.
-    # TODO(issue 3): the TrajectoryOptimizer's `trajectory` output replaces this source.
-    hold = builder.AddSystem(ConstantValueSource(Value(PiecewisePolynomial(q_arm.reshape(-1, 1)))))
-    hold.set_name("initial_pose_trajectory")
+    if grounder is None:
+        grounder = Grounder.load(paths.DEFAULT_GROUNDING_MODEL_DIR)
+    grounding = builder.AddSystem(GroundingSystem(grounder, initial_world))
+    builder.Connect(language_source.GetOutputPort("command"), grounding.GetInputPort("command"))
+    builder.Connect(world_state.GetOutputPort("world_state"), grounding.GetInputPort("world_state"))
+
+    mapper = builder.AddSystem(ConstraintMapper(initial_world, instructions_from_grounding))
+    builder.Connect(grounding.GetOutputPort("grounding"), mapper.GetInputPort("grounding"))
+    builder.Connect(world_state.GetOutputPort("world_state"), mapper.GetInputPort("world_state"))
+    builder.Connect(mapper.GetOutputPort("grasp"), scene_objects.GetInputPort("grasp"))
+
+    optimizer = builder.AddSystem(
+        TrajectoryOptimizer(initial_world, planner_options or PlannerOptions())
+    )
+    builder.Connect(mapper.GetOutputPort("cost_parameters"), optimizer.GetInputPort("cost_parameters"))
+    builder.Connect(world_state.GetOutputPort("world_state"), optimizer.GetInputPort("world_state"))
+
+    builder.Connect(mapper.GetOutputPort("grasp_target"), clearance_monitor.GetInputPort("grasp_target"))
+
+    pipeline_logger = builder.AddSystem(PipelineLogger())
+    builder.Connect(grounding.GetOutputPort("grounding"), pipeline_logger.GetInputPort("grounding"))
+    for port in ("mapping_report", "cost_parameters"):
+        builder.Connect(mapper.GetOutputPort(port), pipeline_logger.GetInputPort(port))
+    builder.Connect(optimizer.GetOutputPort("plan_report"), pipeline_logger.GetInputPort("plan_report"))
+
     tracker = builder.AddSystem(TrajectoryTracker(arm_q, q0))
-    builder.Connect(hold.get_output_port(), tracker.GetInputPort("trajectory"))
+    builder.Connect(optimizer.GetOutputPort("trajectory"), tracker.GetInputPort("trajectory"))
 
     n = plant.num_positions()
     controller = builder.AddSystem(
@@ -195,8 +235,12 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None) -> Simula
         fetch=robot,
         scene_objects=scene_objects,
         language_source=language_source,
+        grounding=grounding,
+        mapper=mapper,
+        optimizer=optimizer,
         world_state=world_state,
         world_logger=world_logger,
+        pipeline_logger=pipeline_logger,
         clearance_monitor=clearance_monitor,
         initial_world=initial_world,
         initial_plant_positions=q0,

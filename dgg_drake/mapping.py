@@ -26,6 +26,7 @@ import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
+from pydrake.math import RotationMatrix
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.world import World, WorldObject
@@ -36,8 +37,13 @@ ARRIVAL_DISTANCE = 0.02  # the gripper has arrived within this of its goal [m] .
 ARRIVAL_SPEED = 0.03  # ... moving slower than this [m/s]
 GRASP_CLEARANCE = 0.012  # fingertips stay this far above the support when grasping [m]
 FINGERTIP_REACH = 0.031  # fingertips extend this far past gripper_link's origin along +x [m]
+PALM_OFFSET = 0.032  # the palm's box starts this far behind gripper_link's origin (-x) [m]
+PALM_CLEARANCE = 0.006  # the palm stays this far above a grasped object's top [m]
+GRASP_ORIENTATION_WEIGHT = 10.0  # aligns the fingers with the grasped box's faces
 PLACE_HEIGHT = 0.006  # a placed object is released with its bottom this far above the support [m]
 FOOTPRINT_MARGIN = 0.03  # free spots keep this much room around other objects [m]
+HAND_CLEARANCE = 0.09  # ... and this much from the spot's centre, for the open fingers [m]
+THERE_RADIUS = 0.15  # objects this close to a rejected spot are what "there" meant [m]
 REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion source [m]
 DEFAULT_MOVE_DISTANCE = 0.10  # "move left" [m]
 SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
@@ -409,8 +415,10 @@ def _unplace(state: TaskState, ins: Instruction, world: World) -> TaskState:
         keep_away = tuple(dict.fromkeys(keep_away + (named,)))
     elif state.current is not None and state.current.kind == "place" and state.current.spot is not None:
         sources.append(state.current.spot)
+        keep_away = _objects_near(state.current, world, keep_away)
     elif state.suspended is not None and state.suspended.kind == "place" and state.suspended.spot is not None:
         sources.append(state.suspended.spot)
+        keep_away = _objects_near(state.suspended, world, keep_away)
     else:
         # Nothing was being placed: "there" is under the hand.
         p = world.robot.gripper_position
@@ -429,6 +437,17 @@ def _unplace(state: TaskState, ins: Instruction, world: World) -> TaskState:
     spot = free_spot(support, held, world, state.repulsion_sources, state.keep_away)
     task = Task("place", object=target.object, support=support.name, goal=gripper_goal_for(held, spot, world), spot=spot)
     return dataclasses.replace(state, current=task, suspended=None, last_event=f"not there: placing at {np.round(spot, 3).tolist()}")
+
+
+def _objects_near(task: Task, world: World, keep_away: tuple[str, ...]) -> tuple[str, ...]:
+    """`keep_away` plus the objects within THERE_RADIUS of a rejected spot: "there" is the place
+    and what lies at it (the laptop the cube was about to land next to)."""
+    near = [
+        o.name for o in world.objects
+        if o.name not in (task.object, task.support) and o.category != "table"
+        and _xy_distance_to_box(task.spot, o) < THERE_RADIUS
+    ]
+    return tuple(dict.fromkeys(keep_away + tuple(near)))
 
 
 # --- progress of the task ------------------------------------------------------------------------
@@ -520,6 +539,11 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
         changes.update(speed_weight=max(w.speed_weight, 10.0), target_velocity=np.zeros(3))
     if task.kind == "stop":
         changes.update(smoothness_weight=3.0 * changes["smoothness_weight"], upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT)
+    if task.kind == "pick":
+        changes.update(
+            orientation_weight=max(w.orientation_weight, GRASP_ORIENTATION_WEIGHT),
+            target_orientation=grasp_orientation(world.object(task.object), world.robot.X_WG.rotation().matrix()),
+        )
     sources = [s for s in state.repulsion_sources if np.linalg.norm(s - task.goal) > 1e-6]
     sources += [world.object(n).position for n in state.keep_away]
     if sources:
@@ -534,12 +558,30 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
 
 
 def grasp_position(obj: WorldObject) -> np.ndarray:
-    """Where gripper_link's origin goes to grasp `obj` from above [m]: over its centre, low
-    enough for the fingers to hold it, high enough for the fingertips to clear the support."""
+    """Where gripper_link's origin goes to grasp `obj` from above [m]: over its centre, as low as
+    its centre, but high enough for the fingertips to clear the support and the palm to clear the
+    object's top (a tall can is held by its upper part)."""
     p = obj.position.copy()
-    half_height = 0.5 * (obj.top_z - float(np.min(obj.corners()[:, 2])))
-    p[2] += max(0.0, FINGERTIP_REACH + GRASP_CLEARANCE - half_height)
+    bottom = float(np.min(obj.corners()[:, 2]))
+    p[2] = max(p[2], bottom + FINGERTIP_REACH + GRASP_CLEARANCE, obj.top_z - PALM_OFFSET + PALM_CLEARANCE)
     return p
+
+
+def grasp_orientation(obj: WorldObject, R_WG_now) -> np.ndarray:
+    """Top-down gripper orientation (quaternion w, x, y, z) whose fingers close across one pair of
+    `obj`'s vertical faces: the one of the four yaws nearest to the gripper's current yaw."""
+    R_WO = obj.X_WO.rotation().matrix()
+    yaw_object = float(np.arctan2(R_WO[1, 0], R_WO[0, 0]))
+    y_now = np.asarray(R_WG_now)[:, 1]
+    yaw_now = float(np.arctan2(y_now[1], y_now[0]))
+    quarter = np.pi / 2
+    yaw = yaw_object + quarter * round((yaw_now - yaw_object) / quarter)
+    # x_G points down; y_G (the fingers' closing axis) lies along the chosen face normal.
+    y_G = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+    x_G = np.array([0.0, 0.0, -1.0])
+    R = np.column_stack([x_G, y_G, np.cross(x_G, y_G)])
+    q = RotationMatrix(R).ToQuaternion()
+    return np.array([q.w(), q.x(), q.y(), q.z()])
 
 
 def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.ndarray:
@@ -641,8 +683,8 @@ def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion
               keep_away=()) -> np.ndarray:
     """A free, reachable point on `support`'s top face for `placed`'s centre [m].
 
-    Free: the placed object's footprint (plus FOOTPRINT_MARGIN) overlaps no other object standing
-    on the support, and keeps REPULSION_KEEP_OUT from every repulsion source and kept-away object.
+    Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for
+    the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from every repulsion source and kept-away object.
     Among the free spots, the one nearest to a comfortable point in front of the robot wins
     (deterministic: ties break by grid order).
 
@@ -668,7 +710,8 @@ def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion
             p[2] = z
             if not reachable(world, p):
                 continue
-            if any(_xy_distance_to_box(p, o) < radius + FOOTPRINT_MARGIN for o in others if o.top_z > support.top_z - 0.01):
+            clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
+            if any(_xy_distance_to_box(p, o) < clearance for o in others if o.top_z > support.top_z - 0.01):
                 continue
             if any(np.linalg.norm((p - s)[:2]) < REPULSION_KEEP_OUT + radius for s in avoid_points):
                 continue

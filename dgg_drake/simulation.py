@@ -69,7 +69,8 @@ def RunScenario(
     if html is not None:
         ee_path = np.array([w.robot.gripper_position for w in simulation.world_logger.worlds])
         add_path_and_markers(meshcat, ee_path)
-        write_replay_html(meshcat, html, scenario.name, report["events"])
+        captions = [dict(e, understood=e.get("understood_summary")) for e in report["events"]]
+        write_replay_html(meshcat, html, scenario.name, captions)
     return SimulationRun(simulation=simulation, report=report)
 
 
@@ -82,7 +83,10 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         success: whether every `expect` check held; checks: each check's outcome and numbers.
         duration_s: from the first command to the completion of the task (null if never complete);
             smoothness: the smoothness cost per second of that duration (see dgg_drake.metrics).
-        events: one entry per language event: time [s], text.
+        events: one entry per language event: time [s], text, and what became of it (see
+            event_reports).
+        plans: every plan the optimiser made (also those started by task progress, e.g. the place
+            after a grasp): time, sequence, success, planning_ms, message.
         collisions: number of robot-object contacts that began during the run (not counting the
             gripper with what it holds, nor a held object with what it is being placed on).
         contacts: those contacts: time, robot part, object, depth [m].
@@ -100,7 +104,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         "checks": evaluation["checks"],
         "duration_s": evaluation["duration_s"],
         "smoothness": evaluation["smoothness"],
-        "events": [{"time": e.time, "text": e.text} for e in scenario.language],
+        "events": event_reports(scenario, simulation.pipeline_logger),
+        "plans": [_plan_entry(t, p) for t, p in simulation.pipeline_logger.plan_reports],
         "collisions": len(log.contacts),
         "contacts": [
             {"time": t, "robot_part": part, "object": obj, "depth_m": depth}
@@ -113,3 +118,53 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         "wall_time_s": wall_time,
         "real_time_factor": sim_time / wall_time if wall_time > 0 else None,
     }
+
+
+def event_reports(scenario: Scenario, log) -> list[dict]:
+    """One entry per language event: `time`, `text`, `understood`, `command`, `object`,
+    `reference`, `avoid`, `dgg_ms`, `mapped` (what the mapper did), `planning_ms` and `plan_success`
+    of the plan it caused (null when it caused none)."""
+    groundings = {m.sequence: m for _, m in log.groundings}
+    mappings = {r.sequence: r for _, r in log.mapping_reports}
+    plans = {p.sequence: p for _, p in log.plan_reports}
+    entries = []
+    for index, event in enumerate(scenario.language):
+        sequence = index + 1
+        entry = {"time": event.time, "text": event.text, "understood": None, "command": None,
+                 "object": None, "reference": None, "avoid": [], "dgg_ms": None, "mapped": None,
+                 "planning_ms": None, "plan_success": None}
+        message = groundings.get(sequence)
+        if message is not None and message.result is not None:
+            r = message.result
+            entry.update(understood=r.understood, command=r.command, object=r.object,
+                         reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms)
+            entry["understood_summary"] = _summary(r)
+        mapping = mappings.get(sequence)
+        if mapping is not None:
+            entry["mapped"] = mapping.message
+            if mapping.applied:
+                caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
+                plan = plans.get(caused[0].sequence) if caused else None
+                if plan is not None:
+                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
+        entries.append(entry)
+    return entries
+
+
+def _summary(result) -> str:
+    if not result.understood:
+        return "not understood"
+    words = []
+    for clause in result.clauses:
+        part = ("not " if clause.negated else "") + (clause.command or "?")
+        for value in (clause.object, clause.relation, clause.reference, clause.direction,
+                      clause.speed, clause.orientation):
+            if value:
+                part += f" {value}"
+        words.append(part)
+    return "; ".join(words)
+
+
+def _plan_entry(time: float, plan) -> dict:
+    return {"time": time, "sequence": plan.sequence, "success": plan.success,
+            "planning_ms": plan.planning_ms, "message": plan.message}

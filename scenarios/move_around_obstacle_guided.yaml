@@ -12,8 +12,8 @@ robot:
 speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
 objects:
   - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: green_block, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.8, 0.1, 0.745]}}
-  - {name: tall_box, category: box, color: brown, size: [0.1, 0.3, 0.3], pose: {xyz: [0.65, 0.05, 0.87]}}
+  - {name: green_block, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.82, 0.1, 0.745]}}
+  - {name: tall_box, category: box, color: brown, size: [0.08, 0.3, 0.2], pose: {xyz: [0.66, 0.05, 0.82]}}
 language:
   - {time: 0.0, text: "pick up the green block"}
   - {time: 1.0, text: "move right"}

@@ -46,7 +46,7 @@ def test_ports(setup):
     mapper, _, _ = setup
     assert [mapper.get_input_port(i).get_name() for i in range(mapper.num_input_ports())] == ["grounding", "world_state"]
     assert {mapper.get_output_port(i).get_name() for i in range(mapper.num_output_ports())} == {
-        "cost_parameters", "grasp", "mapping_report", "task_state"}
+        "cost_parameters", "grasp", "mapping_report", "task_state", "grasp_target"}
 
 
 def test_a_command_is_mapped_once_and_not_understood_changes_nothing(setup):

@@ -24,8 +24,9 @@ def scenario():
 def test_diagram_structure(scenario):
     sim = MakeDiagram(scenario)
     names = {s.get_name() for s in sim.diagram.GetSystems()}
-    for expected in ("plant", "scene_graph", "scene_objects", "language_event_source", "world_state",
-                     "trajectory_tracker", "inverse_dynamics_controller", "clearance_monitor"):
+    for expected in ("plant", "scene_graph", "scene_objects", "language_event_source", "grounding",
+                     "constraint_mapper", "trajectory_optimizer", "world_state", "trajectory_tracker",
+                     "inverse_dynamics_controller", "clearance_monitor"):
         assert expected in names
     assert sim.plant.num_positions() == 10 and sim.plant.num_actuators() == 10
     assert sim.language_source.GetOutputPort("command") is not None
@@ -50,8 +51,10 @@ def test_language_source_rejects_unordered_events():
         LanguageEventSource([(1.0, "a"), (0.5, "b")])
 
 
-def test_one_second_holds_the_initial_pose(scenario):
-    run = RunScenario(scenario, duration=1.0)
+def test_one_second_without_commands_holds_the_initial_pose(scenario):
+    quiet = copy.deepcopy(scenario)
+    quiet.language = []
+    run = RunScenario(quiet, duration=1.0)
     q0 = np.array([scenario.robot.initial_positions[n] for n in ARM_JOINT_NAMES])
     worlds = run.simulation.world_logger.worlds
     assert worlds[-1].time == pytest.approx(1.0)
@@ -64,16 +67,22 @@ def test_one_second_holds_the_initial_pose(scenario):
 
 
 def test_report_has_the_fields(scenario, tmp_path):
-    run = RunScenario(scenario, duration=0.5)
+    run = RunScenario(scenario, duration=0.05)
     report = json.loads(json.dumps(run.report))  # JSON-ready
     for key in ("scenario", "success", "events", "collisions", "min_clearance_m", "final_ee_position",
                 "sim_time_s", "wall_time_s"):
         assert key in report
     assert report["scenario"] == "put_cube_dont_put_on_laptop"
-    assert report["events"] == [{"time": 0.0, "text": "put the cube on the table"},
-                                {"time": 2.5, "text": "don't put it there"}]
+    assert [(e["time"], e["text"]) for e in report["events"]] == [
+        (0.0, "put the cube on the table"), (2.5, "don't put it there")]
+    first = report["events"][0]  # grounded at once; the second is said after the run's end
+    assert first["understood"] and first["command"] == "place" and first["object"] == "cube"
+    assert first["reference"] == "table" and first["dgg_ms"] > 0
+    for key in ("avoid", "planning_ms", "plan_success"):
+        assert key in first
+    assert report["events"][1]["understood"] is None
     assert report["collisions"] == 0
-    assert report["sim_time_s"] == 0.5 and report["wall_time_s"] > 0
+    assert report["sim_time_s"] == 0.05 and report["wall_time_s"] > 0
     # The tucked gripper is far above the table top (z = 0.72 m).
     assert report["final_ee_position"][2] > 0.9
     assert 0.0 < report["min_clearance_m"] < 1.0
@@ -83,6 +92,7 @@ def test_object_in_the_arm_counts_as_a_collision(scenario):
     # Put a box where the tucked gripper is: the monitor must see the penetration.
     s = copy.deepcopy(scenario)
     s.robot.holding = None
+    s.language = []
     s.objects.append(SceneObject(name="intruder", category="box", color="red", size=[0.1, 0.1, 0.1],
                                  pose=Pose(xyz=[0.05, -0.13, 0.94])))
     run = RunScenario(s, duration=0.1)

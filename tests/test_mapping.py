@@ -79,8 +79,12 @@ def test_dont_put_it_there_repels_from_the_old_spot_and_moves_the_goal():
     state2 = ApplyInstructions(state, [Instruction("place", negated=True, relation="there")], world)
     H = state2.parameters
     assert H.repulsion_weight > 0
-    np.testing.assert_allclose(H.repulsion_sources, [old_spot])
+    assert any(np.allclose(source, old_spot) for source in H.repulsion_sources)
     assert np.linalg.norm((state2.current.spot - old_spot)[:2]) >= REPULSION_KEEP_OUT
+    # "there" also means what lies there: objects next to the old spot are kept away from.
+    near = [o.name for o in world.objects if o.category != "table" and o.name != "cube"
+            and np.linalg.norm((o.position - old_spot)[:2]) < 0.15]
+    assert near and set(near) <= set(state2.keep_away)
     assert state2.current.support == "table" and state2.sequence == state.sequence + 1
 
 

@@ -65,6 +65,8 @@ class ClearanceMonitor(LeafSystem):
         body_poses: the plant's body poses.
         object_poses: dict name -> X_WO (SceneObjects.object_poses).
         holding: name of the held object or None.
+        grasp_target: name of the object the gripper is closing on (optional): the gripper and
+            fingers touching it do not count as contacts.
     """
 
     def __init__(self, plant, scene_graph, world: World, gripper_bodies, period: float = 0.02,
@@ -128,6 +130,7 @@ class ClearanceMonitor(LeafSystem):
         )
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
         self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
+        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
         self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
         self.set_name("clearance_monitor")
 
@@ -136,7 +139,7 @@ class ClearanceMonitor(LeafSystem):
         self.log = ClearanceLog()
         self._in_contact = set()
 
-    def measure(self, body_poses, object_poses: dict, holding: str | None):
+    def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None):
         """Signed distances of all counted pairs.
 
         Returns:
@@ -159,6 +162,8 @@ class ClearanceMonitor(LeafSystem):
             if a[0] == "robot":
                 if b[1] == holding:
                     continue  # the gripper may touch (and the arm pass near) what it carries
+                if b[1] == grasp_target and a[2] in self._gripper_bodies:
+                    continue  # ... and what it is closing on
                 pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies))
             else:  # object-object: only the held object's pairs matter
                 if holding not in (a[1], b[1]):
@@ -184,6 +189,7 @@ class ClearanceMonitor(LeafSystem):
             self._body_poses_port.Eval(context),
             self._object_poses_port.Eval(context),
             self._holding_port.Eval(context),
+            self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None,
         )
         t = context.get_time()
         nearest = min(pairs, default=(self._max_distance, None, None, False))

@@ -53,6 +53,7 @@ class ConstraintMapper(LeafSystem):
         grasp: GraspCommand for SceneObjects.
         mapping_report: MappingReport.
         task_state: TaskState (for logs and tests).
+        grasp_target: name of the object the gripper is reaching to grasp, or None.
     """
 
     def __init__(self, initial_world: World, to_instructions, period: float = 0.01, offset: float = 0.002):
@@ -87,6 +88,10 @@ class ConstraintMapper(LeafSystem):
         )
         self._task_port = self.DeclareAbstractOutputPort(
             "task_state", lambda: Value(initial.task), self._calc_task, prerequisites_of_calc=from_state
+        )
+        self._grasp_target_port = self.DeclareAbstractOutputPort(
+            "grasp_target", lambda: Value(object()), self._calc_grasp_target,
+            prerequisites_of_calc=from_state,
         )
         self.set_name("constraint_mapper")
 
@@ -135,3 +140,7 @@ class ConstraintMapper(LeafSystem):
 
     def _calc_task(self, context, output):
         output.set_value(self._get(context).task)
+
+    def _calc_grasp_target(self, context, output):
+        current = self._get(context).task.current
+        output.set_value(current.object if current is not None and current.kind == "pick" else None)

@@ -1,0 +1,82 @@
+"""Grounding accuracy against training-set size (as the paper's Table I does for success rate), the
+training time of each size, and DGG inference time (parse + features + inference + H).
+
+    python benchmarks/bench_grounding.py                 # sizes 1k 3k 10k 30k 100k
+    python benchmarks/bench_grounding.py --sizes 1000 3000 --test 500
+
+Accuracy is measured on a held-out generated test set (new scenes, held-out synonyms and sentence
+forms): a command is correct when the command, object and reference of every clause are right.
+Timings are on this machine, single process; nothing is asserted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+import warnings
+
+import numpy as np
+
+from dgg_drake.grounding.commands import TEST_SEED_OFFSET
+from dgg_drake.grounding.corpus import CorpusGenerator
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.training import evaluate, train_grounder
+
+TIMING_COMMANDS = [
+    "pick up the red block",
+    "the orange block closest to me",
+    "the second green block from your right",
+    "the yellow block between the two blue ones",
+    "put it 20 cm to the left of the red block",
+    "move the can on the table, but don't put it on the book",
+    "pick up one of the blue objects and put it on the plate",
+    "don't put it there",
+    "move a little to the left",
+    "please grab the only yellow block just in front of you slowly",
+]
+
+
+def timing(grounder: Grounder, samples, repeats: int = 3) -> tuple[float, float, int]:
+    """Median and p90 of dgg_ms over TIMING_COMMANDS in the test scenes with <= 15 objects."""
+    worlds = [s.world for s in samples if len(s.world.objects) <= 16][:20]
+    times = []
+    for world in worlds:
+        for text in TIMING_COMMANDS:
+            for _ in range(repeats):
+                times.append(grounder.ground(text, world).dgg_ms)
+    return float(np.median(times)), float(np.percentile(times, 90)), len(times)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 3000, 10000, 30000, 100000])
+    parser.add_argument("--test", type=int, default=1000, help="held-out test commands")
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+    warnings.filterwarnings("ignore", category=UserWarning)
+    warnings.filterwarnings("ignore", module="sklearn")
+    test = CorpusGenerator(seed=args.seed + TEST_SEED_OFFSET, held_out=True).samples(args.test)
+    print(f"held-out test set: {len(test)} commands, "
+          f"{sum(s.synonym_held_out for s in test)} with held-out synonyms, "
+          f"{sum('+' in s.form for s in test)} with held-out forms")
+    print(f"{'samples':>8} {'generate_s':>10} {'train_s':>8} {'accuracy':>8} {'synonyms':>8} {'forms':>8} "
+          f"{'median_ms':>9} {'p90_ms':>7}")
+    for size in args.sizes:
+        t0 = time.perf_counter()
+        train = CorpusGenerator(seed=args.seed).samples(size)
+        generate_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        grounder, _ = train_grounder(train, seed=args.seed)
+        train_s = time.perf_counter() - t0
+        result = evaluate(grounder, test)
+        median_ms, p90_ms, _ = timing(grounder, test)
+        print(f"{size:>8} {generate_s:>10.1f} {train_s:>8.1f} {result['accuracy']:>8.3f} "
+              f"{result['held_out_synonym_accuracy']:>8.3f} {result['held_out_form_accuracy']:>8.3f} "
+              f"{median_ms:>9.2f} {p90_ms:>7.2f}", flush=True)
+    print("accuracy: command, object and reference of every clause right; synonyms/forms: the commands "
+          "using a held-out synonym / sentence form; *_ms: dgg_ms over", len(TIMING_COMMANDS),
+          "commands x 20 scenes (<= 15 objects) x 3")
+
+
+if __name__ == "__main__":
+    main()

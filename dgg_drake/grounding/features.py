@@ -1,0 +1,718 @@
+"""Feature functions f(gamma_i, lambda_i, phi_i, gamma_i1..gamma_im, E) of the grounding graph.
+
+The paper's symbols: lambda_i is a word phrase (a parsing.PhraseNode), gamma_i its grounding, E
+the environment (a groundings.Scene). Features of one factor come in three blocks:
+
+* word x token (sparse, binary): one feature for every pair of a word of lambda_i (its own
+  words, their part-of-speech tags as "POS=VB", and structure markers such as "<has_pp>") with an
+  attribute token of gamma_i ("command=pick_up", "colour=red", "held", ...). These are the paper's
+  word/phrase occurrence and PoS features, made specific to the grounding.
+* unary dense: for every attribute slot of gamma_i (command, colour, relation, side, ...), the
+  GloVe cosine similarity of the phrase's words to the seed words of gamma_i's value, and whether
+  that value is the most similar one of its slot. This is what lets "grab" work like "pick up".
+  Location candidates add the relation x landmark-type compatibility.
+* pairwise dense, one block per (parent kind, child kind): the children's groundings and the
+  geometry of E: colour/category match of an object with its adjective/noun, whether it satisfies
+  a selector among the objects its description fits, how well it stands in a relation to a
+  landmark (and whether it is the best such object), command x object-type (e.g. place x held).
+
+Every pairwise feature involves the parent's grounding and one child's, so the log-linear score
+of a factor is a sum of terms each depending on gamma_i and at most one gamma_ij, and exact
+max-product inference over the tree is a cheap dynamic program (inference.py).
+
+Children that are *bound* share part of the parent's grounding: the landmark of a PP's Location
+is its NP's grounding, and a selector "closest to the cup" carries its anchor; for those the
+parent's candidate stores the child candidate index instead of having pair features.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.groundings import (
+    ADJ_CANDIDATES,
+    MOD_CANDIDATES,
+    NEG_CANDIDATES,
+    NOUN_CANDIDATES,
+    PERSPECTIVE_RELATIONS,
+    PP_RELATIONS,
+    SEL_FREE_CANDIDATES,
+    VP_CANDIDATES,
+    Agent,
+    Direction,
+    Distance,
+    Grounding,
+    Location,
+    NoGrounding,
+    ObjectGrounding,
+    ObjectSet,
+    Orientation,
+    Scene,
+    Select,
+    Speed,
+    dist_candidates,
+    np_candidates,
+    relation_scores,
+)
+from dgg_drake.grounding.parsing import PhraseNode
+from dgg_drake.grounding.similarity import WordSimilarity
+
+NODE_KINDS = ("NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST")
+
+PAIR_CHILD_KINDS = {
+    "NEG": ("VP",),
+    "VP": ("NP", "PP", "MOD", "DIST"),
+    "NP": ("ADJ", "NOUN", "SEL", "PP"),
+}
+"""Child kinds with a pairwise feature block, per parent kind (others: bound or ignored)."""
+
+BOUND_CHILD_KINDS = {"PP": "NP", "SEL": "NP"}
+
+SLOTS = {
+    "NEG": ("negated",),
+    "VP": ("command",),
+    "NP": (),
+    "ADJ": ("colour",),
+    "NOUN": ("category",),
+    "SEL": ("kind", "side", "n", "persp"),
+    "PP": ("relation", "persp"),
+    "MOD": ("direction", "persp", "speed", "orientation"),
+    "DIST": ("amount",),
+}
+
+_COMMAND_INDEX = {c: i for i, c in enumerate(lexicon.COMMANDS)}
+_RELATION_INDEX = {r: i for i, r in enumerate(PP_RELATIONS)}
+_NUM_COMMANDS = len(lexicon.COMMANDS)
+_NUM_RELATIONS = len(PP_RELATIONS)
+_NP_TYPES = ("held", "movable", "fixed", "support", "agent", "there", "set", "previous", "approached")
+_LANDMARK_TYPES = ("held", "movable", "fixed", "support", "agent", "set", "set2")
+
+UNARY_EXTRA = {"PP": _NUM_RELATIONS * len(_LANDMARK_TYPES), "SEL": 2}
+PAIR_SIZES = {
+    ("NEG", "VP"): 2 * _NUM_COMMANDS,
+    ("VP", "NP"): _NUM_COMMANDS * len(_NP_TYPES),
+    ("VP", "PP"): _NUM_COMMANDS * _NUM_RELATIONS + _NUM_COMMANDS * len(_LANDMARK_TYPES),
+    ("VP", "MOD"): _NUM_COMMANDS * 4,
+    ("VP", "DIST"): _NUM_COMMANDS * 2,
+    ("NP", "ADJ"): 7,
+    ("NP", "NOUN"): 10,
+    ("NP", "SEL"): 5,
+    ("NP", "PP"): _NUM_RELATIONS + 6,
+}
+
+
+def unary_dense_size(kind: str) -> int:
+    return 2 * len(SLOTS[kind]) + UNARY_EXTRA.get(kind, 0)
+
+
+def dense_size(kind: str) -> int:
+    """Length of the dense part of a factor's feature vector (unary + pair blocks)."""
+    return unary_dense_size(kind) + sum(PAIR_SIZES[(kind, c)] for c in PAIR_CHILD_KINDS.get(kind, ()))
+
+
+def dense_layout(kind: str) -> dict[str, tuple[int, int]]:
+    """Name -> (start, stop) of each dense block of `kind` ("unary", "pair:NP", ...)."""
+    out = {"unary": (0, unary_dense_size(kind))}
+    start = out["unary"][1]
+    for child in PAIR_CHILD_KINDS.get(kind, ()):
+        size = PAIR_SIZES[(kind, child)]
+        out[f"pair:{child}"] = (start, start + size)
+        start += size
+    return out
+
+
+# ------------------------------------------------------------------------------------ vocabulary
+@dataclass
+class FeatureSpace:
+    """Vocabularies of the sparse word x token block (fixed at training time, saved with a model).
+
+    Attributes:
+        words: Known words and markers (index = word id).
+        tokens: Per node kind, its known attribute tokens (index = token id).
+    """
+
+    words: list[str] = field(default_factory=list)
+    tokens: dict[str, list[str]] = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.word_index = {w: i for i, w in enumerate(self.words)}
+        self.token_index = {k: {t: i for i, t in enumerate(v)} for k, v in self.tokens.items()}
+
+    def num_tokens(self, kind: str) -> int:
+        return len(self.tokens.get(kind, ()))
+
+    def sparse_size(self, kind: str) -> int:
+        return len(self.words) * self.num_tokens(kind)
+
+
+def node_words(node: PhraseNode, parent_kind: str | None = None) -> list[str]:
+    """The features' view of lambda_i: own words, their tags, and structure markers."""
+    out = list(node.words) + [f"POS={t}" for t in node.tags]
+    if not node.words:
+        out.append("<empty>")
+    kinds = {c.kind for c in node.children}
+    for kind in sorted(kinds):
+        out.append(f"<has_{kind.lower()}>")
+    if node.kind == "VP":
+        for kind in ("NP", "PP", "MOD", "DIST"):
+            if kind not in kinds:
+                out.append(f"<no_{kind.lower()}>")
+    if node.kind == "NP":
+        nouns = [c for c in node.children if c.kind == "NOUN"]
+        if nouns and all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words):
+            out.append("<generic_noun>")
+        if any(w.endswith("s") and len(w) > 3 for c in nouns for w in c.words):
+            out.append("<plural>")
+    if parent_kind is not None:
+        out.append(f"<in_{parent_kind.lower()}>")
+    return out
+
+
+# ------------------------------------------------------------------------------------ seeds
+class SeedSimilarities:
+    """Cached similarity of words to every seed token (lexicon.SEEDS), vectorised over seeds."""
+
+    def __init__(self, similarity: WordSimilarity):
+        self.similarity = similarity
+        self.tokens = list(lexicon.SEEDS)
+        self.slot_of = {t: t.split("=")[0] for t in self.tokens}
+        self.slot_tokens: dict[str, list[int]] = {}
+        for i, t in enumerate(self.tokens):
+            self.slot_tokens.setdefault(self.slot_of[t], []).append(i)
+        self.token_position = {t: i for i, t in enumerate(self.tokens)}
+        self._word_cache: dict[str, np.ndarray] = {}
+        self._seed_matrix = None
+
+    def _matrix(self):
+        if self._seed_matrix is None:
+            rows, owner, seed_words = [], [], []
+            for i, t in enumerate(self.tokens):
+                for phrase in lexicon.SEEDS[t]:
+                    for w in phrase.split():
+                        v = self.similarity.vector(w)
+                        if v is not None:
+                            rows.append(v)
+                            owner.append(i)
+                            seed_words.append(w)
+            self._seed_matrix = (np.array(rows), np.array(owner), np.array(seed_words))
+        return self._seed_matrix
+
+    def of_word(self, word: str, leave_one_out: bool = False) -> np.ndarray:
+        """(len(SEEDS),) max cosine similarity of `word` to each seed token's seed words.
+
+        leave_one_out: ignore `word` itself as a seed (and exact matches), i.e. the similarities
+            the word would get if it were not a seed word -- used in training to simulate words
+            the model has never seen.
+        """
+        key = (word, leave_one_out)
+        cached = self._word_cache.get(key)
+        if cached is not None:
+            return cached
+        out = np.zeros(len(self.tokens))
+        v = self.similarity.vector(word) if not word.startswith(("POS=", "<")) else None
+        if v is not None:
+            matrix, owner, seed_words = self._matrix()
+            sims = matrix @ v
+            if leave_one_out:
+                sims = np.where(seed_words == word, -1.0, sims)
+            np.maximum.at(out, owner, sims)
+        if not leave_one_out:
+            exact = [i for i, t in enumerate(self.tokens) if word in lexicon.SEEDS[t]]
+            out[exact] = 1.0
+        self._word_cache[key] = out
+        return out
+
+    def of_phrase(self, words, leave_one_out: bool = False) -> np.ndarray:
+        content = [w for w in words if w not in lexicon.STOP_WORDS]
+        if not content:
+            return np.zeros(len(self.tokens))
+        return np.max([self.of_word(w, leave_one_out) for w in content], axis=0)
+
+
+# ------------------------------------------------------------------------------------ nodes
+@dataclass
+class NodeFeatures:
+    """Features of one node for all its candidates.
+
+    Attributes:
+        node: The phrase.
+        candidates: Candidate groundings (list of Grounding).
+        bound: For kinds with a bound child: (n_candidates,) index into that child's candidates
+            (-1: not bound, the child is free), else None.
+        word_ids: Known word ids of the phrase.
+        token_ids: Per candidate, an int array of its known token ids.
+        unary_dense: (n_candidates, unary_dense_size(kind)).
+        comparison: For NP: the (N, N) comparison-set matrix its description implies.
+    """
+
+    node: PhraseNode
+    candidates: list
+    bound: np.ndarray | None
+    word_ids: np.ndarray
+    token_ids: list
+    unary_dense: np.ndarray
+    comparison: np.ndarray | None = None
+    object_count: int = 0
+
+
+class FeatureContext:
+    """Everything the features of one clause need: the scene, the similarity source, the vocabulary."""
+
+    def __init__(self, scene: Scene, seeds: SeedSimilarities, space: FeatureSpace | None):
+        self.scene = scene
+        self.seeds = seeds
+        self.space = space
+        self._np_cache = None
+
+    def np_candidate_list(self):
+        if self._np_cache is None:
+            self._np_cache = np_candidates(self.scene)
+        return self._np_cache
+
+
+def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
+    """Attribute tokens of a candidate (context tokens for noun phrases come from the scene)."""
+    if kind != "NP":
+        return g.tokens()
+    if isinstance(g, ObjectGrounding):
+        i = scene.names.index(g.name)
+        out = ["np=object"]
+        if i == scene.held:
+            out.append("held")
+        if i == scene.previous:
+            out.append("previous")
+        approach = scene.gripper_approach()
+        if approach.size and int(np.argmax(approach)) == i and approach[i] > 0.2:
+            out.append("approached")
+        if not scene.movable[i]:
+            out.append("fixed")
+            out.append(f"cat={scene.categories[i]}")
+        return tuple(out)
+    if isinstance(g, ObjectSet):
+        return ("np=set", "set_size=2" if len(g.names) == 2 else "set_size=many")
+    if isinstance(g, Agent):
+        return (f"np=agent_{g.role}",)
+    if isinstance(g, Location):
+        return ("np=there",)
+    return ("np=other",)
+
+
+def _slot_features(kind: str, candidates, phrase_sims: np.ndarray, seeds: SeedSimilarities) -> np.ndarray:
+    slots = SLOTS[kind]
+    out = np.zeros((len(candidates), 2 * len(slots)))
+    if not slots:
+        return out
+    best_of_slot = {}
+    for slot in slots:
+        idx = seeds.slot_tokens.get(slot, [])
+        best_of_slot[slot] = float(phrase_sims[idx].max()) if idx else 0.0
+    for c, g in enumerate(candidates):
+        for t in g.tokens():
+            position = seeds.token_position.get(t)
+            if position is None:
+                continue
+            slot = seeds.slot_of[t]
+            if slot not in slots:
+                continue
+            s = slots.index(slot)
+            value = phrase_sims[position]
+            out[c, 2 * s] = value
+            # "Most similar of its slot" is left out for colours and categories: GloVe ranks shades
+            # poorly (crimson is nearer purple than red), and the scene decides better which of
+            # the close values is meant (joint inference with the object's colour).
+            if slot not in ("colour", "category"):
+                out[c, 2 * s + 1] = 1.0 if value >= best_of_slot[slot] - 1e-9 and value > 0.35 else 0.0
+    return out
+
+
+def _landmark_type(g: Grounding, scene: Scene) -> int:
+    if isinstance(g, ObjectGrounding):
+        i = scene.names.index(g.name)
+        if i == scene.held:
+            return 0
+        if not scene.movable[i]:
+            return 2
+        if scene.categories[i] in lexicon.SUPPORT_CATEGORIES:
+            return 3
+        return 1
+    if isinstance(g, Agent):
+        return 4
+    if isinstance(g, ObjectSet):
+        return 6 if len(g.names) == 2 else 5
+    return 1
+
+
+def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: FeatureContext,
+                        parent_kind: str | None, relation_beam: int | None = None,
+                        landmark_beam: np.ndarray | None = None, unseen_words: bool = False) -> NodeFeatures:
+    """Candidates and unary features of `node` given its children's NodeFeatures.
+
+    Args:
+        relation_beam: For PP: keep this many relations (best by their word/seed scores); None: all.
+        landmark_beam: For PP and anchored SEL: indices of the child's candidates to consider
+            (None: all).
+        unseen_words: Training only (word dropout): treat the phrase's own content words as never
+            seen -- no word features, leave-one-out seed similarities -- so the model learns to
+            ground words it has not met from their similarity and the context.
+    """
+    kind = node.kind
+    scene = ctx.scene
+    words = node_words(node, parent_kind)
+    phrase_sims = ctx.seeds.of_phrase(node.words, leave_one_out=unseen_words)
+    if unseen_words:
+        content = set(node.words) - set(lexicon.CLOSED_CLASS_TAGS)
+        words = [w for w in words if w not in content]
+    bound = None
+    comparison = None
+    if kind == "NEG":
+        candidates = list(NEG_CANDIDATES)
+    elif kind == "VP":
+        candidates = list(VP_CANDIDATES)
+    elif kind == "ADJ":
+        candidates = list(ADJ_CANDIDATES)
+    elif kind == "NOUN":
+        candidates = list(NOUN_CANDIDATES)
+    elif kind == "MOD":
+        candidates = list(MOD_CANDIDATES)
+    elif kind == "DIST":
+        candidates = dist_candidates(node.value)
+    elif kind == "NP":
+        candidates = list(ctx.np_candidate_list())
+        has_colour = any(c.node.kind == "ADJ" for c in children)
+        nouns = [c.node for c in children if c.node.kind == "NOUN"]
+        has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
+        comparison = scene.comparison_sets(has_colour, has_category)
+    elif kind == "PP":
+        landmarks = children[0].candidates if children else []
+        relations = list(PP_RELATIONS)
+        if relation_beam is not None and relation_beam < len(relations):
+            relations = _best_relations(node, words, phrase_sims, ctx, relation_beam)
+        allowed = range(len(landmarks)) if landmark_beam is None else landmark_beam
+        candidates, bound_list = [], []
+        for index in allowed:
+            g = landmarks[index]
+            if isinstance(g, Location):
+                continue
+            for r in relations:
+                if r in ("between", "member_of") and not isinstance(g, ObjectSet):
+                    continue
+                if r in PERSPECTIVE_RELATIONS and not isinstance(g, Agent):
+                    for p in lexicon.PERSPECTIVES:
+                        candidates.append(Location(r, g, p))
+                        bound_list.append(index)
+                else:
+                    candidates.append(Location(r, g))
+                    bound_list.append(index)
+        if not candidates:
+            candidates, bound_list = [NoGrounding()], [-1]
+        bound = np.array(bound_list, dtype=int)
+    elif kind == "SEL":
+        candidates = list(SEL_FREE_CANDIDATES)
+        bound_list = [-1] * len(candidates)
+        if children:
+            anchors = children[0].candidates
+            allowed = range(len(anchors)) if landmark_beam is None else landmark_beam
+            for index in allowed:
+                g = anchors[index]
+                if isinstance(g, Agent):
+                    for k in ("nearest", "farthest"):
+                        candidates.append(Select(k, anchor=g.role))
+                        bound_list.append(index)
+                elif isinstance(g, ObjectGrounding):
+                    for k in ("nearest", "farthest"):
+                        candidates.append(Select(k, anchor=g.name))
+                        bound_list.append(index)
+        bound = np.array(bound_list, dtype=int)
+    else:
+        candidates = [NoGrounding()]
+    unary = _slot_features(kind, candidates, phrase_sims, ctx.seeds)
+    if kind == "PP":
+        extra = np.zeros((len(candidates), UNARY_EXTRA["PP"]))
+        for c, g in enumerate(candidates):
+            if isinstance(g, Location) and g.relation in _RELATION_INDEX:
+                extra[c, _RELATION_INDEX[g.relation] * len(_LANDMARK_TYPES) + _landmark_type(g.landmark, scene)] = 1.0
+        unary = np.hstack([unary, extra])
+    elif kind == "SEL":
+        extra = np.zeros((len(candidates), 2))
+        for c, g in enumerate(candidates):
+            extra[c, 0] = 1.0 if bound[c] >= 0 else 0.0  # anchored to the said landmark
+            extra[c, 1] = 1.0 if (children and bound[c] < 0 and g.kind in ("nearest", "farthest")) else 0.0
+        unary = np.hstack([unary, extra])
+    space = ctx.space
+    if space is not None:
+        word_ids = np.array([space.word_index[w] for w in words if w in space.word_index], dtype=int)
+        token_index = space.token_index.get(kind, {})
+        token_ids = [np.array([token_index[t] for t in candidate_tokens(kind, g, scene) if t in token_index], dtype=int)
+                     for g in candidates]
+    else:
+        word_ids = np.zeros(0, dtype=int)
+        token_ids = [np.zeros(0, dtype=int) for _ in candidates]
+    return NodeFeatures(node, candidates, bound, word_ids, token_ids, unary, comparison,
+                        object_count=scene.count if kind == "NP" else 0)
+
+
+def _best_relations(node, words, phrase_sims, ctx, beam):
+    """Relations ranked by their seed similarity and (when a model is attached) word weights."""
+    seeds = ctx.seeds
+    scores = []
+    for r in PP_RELATIONS:
+        position = seeds.token_position.get(f"relation={r}")
+        scores.append(phrase_sims[position] if position is not None else 0.0)
+    scorer = getattr(ctx, "relation_scorer", None)
+    if scorer is not None:
+        scores = np.asarray(scores) + scorer(words)
+    order = np.argsort(-np.asarray(scores), kind="stable")[:beam]
+    return [PP_RELATIONS[i] for i in sorted(order)]
+
+
+# ------------------------------------------------------------------------------------ pairs
+def pair_features(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext) -> np.ndarray:
+    """(n_parent, n_child, PAIR_SIZES[(parent kind, child kind)]) pairwise features."""
+    kind, child_kind = parent.node.kind, child.node.kind
+    scene = ctx.scene
+    P, C = len(parent.candidates), len(child.candidates)
+    size = PAIR_SIZES[(kind, child_kind)]
+    if (kind, child_kind) == ("NEG", "VP"):
+        out = np.zeros((P, C, size))
+        for p, g in enumerate(parent.candidates):
+            for c, h in enumerate(child.candidates):
+                out[p, c, (0 if g.negated else 1) * _NUM_COMMANDS + _COMMAND_INDEX[h.kind]] = 1.0
+        return out
+    if kind == "VP":
+        return _vp_pairs(parent, child, scene, size)
+    if kind == "NP":
+        return _np_pairs(parent, child, ctx, size)
+    raise AssertionError(f"no pair features for {kind} -> {child_kind}")
+
+
+def _np_type_vector(g: Grounding, scene: Scene) -> np.ndarray:
+    v = np.zeros(len(_NP_TYPES))
+    if isinstance(g, ObjectGrounding):
+        i = scene.names.index(g.name)
+        if i == scene.held:
+            v[0] = 1
+        elif scene.movable[i]:
+            v[1] = 1
+        else:
+            v[2] = 1
+        if scene.categories[i] in lexicon.SUPPORT_CATEGORIES:
+            v[3] = 1
+        if i == scene.previous:
+            v[7] = 1
+        approach = scene.gripper_approach()
+        if int(np.argmax(approach)) == i and approach[i] > 0.2:
+            v[8] = 1
+    elif isinstance(g, Agent):
+        v[4] = 1
+    elif isinstance(g, Location):
+        v[5] = 1
+    elif isinstance(g, ObjectSet):
+        v[6] = 1
+    return v
+
+
+def _vp_pairs(parent: NodeFeatures, child: NodeFeatures, scene: Scene, size: int) -> np.ndarray:
+    P, C = len(parent.candidates), len(child.candidates)
+    commands = np.array([_COMMAND_INDEX[g.kind] for g in parent.candidates])
+    child_kind = child.node.kind
+    if child_kind == "NP":
+        types = np.array([_np_type_vector(h, scene) for h in child.candidates])  # (C, 9)
+        width = len(_NP_TYPES)
+    elif child_kind == "PP":
+        width = _NUM_RELATIONS + len(_LANDMARK_TYPES)
+        types = np.zeros((C, width))
+        for c, h in enumerate(child.candidates):
+            if isinstance(h, Location) and h.relation in _RELATION_INDEX:
+                types[c, _RELATION_INDEX[h.relation]] = 1.0
+                types[c, _NUM_RELATIONS + _landmark_type(h.landmark, scene)] = 1.0
+        out = np.zeros((P, C, size))
+        for p, k in enumerate(commands):
+            out[p, :, k * _NUM_RELATIONS:(k + 1) * _NUM_RELATIONS] = types[:, :_NUM_RELATIONS]
+            base = _NUM_COMMANDS * _NUM_RELATIONS + k * len(_LANDMARK_TYPES)
+            out[p, :, base:base + len(_LANDMARK_TYPES)] = types[:, _NUM_RELATIONS:]
+        return out
+    elif child_kind == "MOD":
+        width = 4
+        types = np.zeros((C, 4))
+        for c, h in enumerate(child.candidates):
+            types[c, 0 if isinstance(h, Direction) else 1 if isinstance(h, Speed) else 2 if isinstance(h, Orientation) else 3] = 1
+    else:  # DIST
+        width = 2
+        types = np.zeros((C, 2))
+        for c, h in enumerate(child.candidates):
+            types[c, 0 if isinstance(h, Distance) else 1] = 1
+    out = np.zeros((P, C, size))
+    for p, k in enumerate(commands):
+        out[p, :, k * width:(k + 1) * width] = types
+    return out
+
+
+def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, size: int) -> np.ndarray:
+    """Pair features of a noun phrase's candidates with one child's (ADJ, NOUN, SEL, PP).
+
+    Object candidates' features are computed for all N scene objects at once (vectorised over
+    objects), then gathered; sets, agents and "there" are handled one by one.
+    """
+    scene = ctx.scene
+    N = scene.count
+    object_index = np.array([scene.names.index(g.name) if isinstance(g, ObjectGrounding) else -1
+                             for g in parent.candidates])
+    is_object = object_index >= 0
+    full = _np_object_pairs(parent, child, ctx, size)  # (N, C, size)
+    out = np.zeros((len(parent.candidates), len(child.candidates), size))
+    out[is_object] = full[object_index[is_object]]
+    for p in np.flatnonzero(~is_object):
+        out[p] = _np_other_pairs(parent.candidates[p], child, scene, size)
+    return out
+
+
+def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, size: int) -> np.ndarray:
+    scene = ctx.scene
+    N, C = scene.count, len(child.candidates)
+    out = np.zeros((N, C, size))
+    child_kind = child.node.kind
+    if child_kind == "ADJ":
+        colours = np.array(scene.colors)
+        for c, h in enumerate(child.candidates):
+            if h.colour is None:
+                out[:, c, 2] = 1.0
+            else:
+                match = colours == h.colour
+                out[:, c, 0] = match
+                out[:, c, 1] = ~match
+        return out
+    if child_kind == "NOUN":
+        cats = scene.categories
+        for c, h in enumerate(child.candidates):
+            if h.category == "generic":
+                out[:, c, 3] = 1.0
+                continue
+            compatible = lexicon.COMPATIBLE_CATEGORIES.get(h.category, frozenset())
+            exact = np.array([cat == h.category for cat in cats])
+            compat = np.array([cat in compatible for cat in cats])
+            out[:, c, 0] = exact
+            out[:, c, 1] = compat
+            out[:, c, 2] = ~(exact | compat)
+        return out
+    if child_kind == "SEL":
+        comparison = parent.comparison
+        for c, h in enumerate(child.candidates):
+            anchor_point = None
+            if isinstance(h, Select) and h.anchor and h.anchor not in ("robot", "speaker") and h.anchor in scene.names:
+                anchor_point = scene.positions[scene.names.index(h.anchor)]
+            if not isinstance(h, Select):
+                continue
+            satisfied, graded = _select_vectorised(scene, h, comparison, anchor_point)
+            out[:, c, 0] = satisfied
+            out[:, c, 1] = graded
+            out[:, c, 2] = ~satisfied
+            if h.kind == "only":
+                out[:, c, 4] = comparison.sum(axis=1) == 1
+        return out
+    if child_kind == "PP":
+        comparison = parent.comparison
+        d_grip = scene.distances_to(scene.p_WG)
+        for c, h in enumerate(child.candidates):
+            if not isinstance(h, Location) or h.relation not in _RELATION_INDEX:
+                out[:, c, _NUM_RELATIONS + 5] = 1.0
+                continue
+            score = relation_scores(scene, h.relation, h.landmark, h.perspective or "robot")
+            r = _RELATION_INDEX[h.relation]
+            out[:, c, r] = score
+            # Best among the objects the description fits (row k of the comparison matrix).
+            masked = np.where(comparison, score[None, :], -np.inf)
+            best = masked.max(axis=1)
+            is_best = score >= best - 1e-9
+            second = np.where(comparison & (score[None, :] < score[:, None] - 1e-9), score[None, :], -np.inf).max(axis=1)
+            margin = np.where(is_best, np.clip(score - np.where(np.isfinite(second), second, 0.0), 0, 1), 0.0)
+            out[:, c, _NUM_RELATIONS] = is_best & (score > 0.05)
+            out[:, c, _NUM_RELATIONS + 1] = margin
+            landmark = h.landmark
+            if isinstance(landmark, ObjectGrounding) and landmark.name in scene.names:
+                out[scene.names.index(landmark.name), c, _NUM_RELATIONS + 2] = 1.0
+            elif isinstance(landmark, ObjectSet):
+                column = _NUM_RELATIONS + 3 if h.relation == "member_of" else _NUM_RELATIONS + 2
+                for name in landmark.names:
+                    out[scene.names.index(name), c, column] = 1.0
+            # Among the objects that stand in the relation well (>= half the best), the one
+            # nearest the gripper: "one of the red objects" means the handiest one (paper Table III).
+            good = comparison & (score[None, :] >= 0.5 * np.maximum(best[:, None], 1e-9)) & (score[None, :] > 0.05)
+            nearest = np.where(good, d_grip[None, :], np.inf).min(axis=1)
+            out[:, c, _NUM_RELATIONS + 4] = (d_grip <= nearest + 1e-9) & (score > 0.05)
+        return out
+    raise AssertionError(f"no NP pair features for child {child_kind}")
+
+
+def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) -> np.ndarray:
+    """(C, size) pair features of a non-object noun-phrase candidate (set, agent, "there")."""
+    C = len(child.candidates)
+    out = np.zeros((C, size))
+    child_kind = child.node.kind
+    members = [scene.names.index(n) for n in g.names] if isinstance(g, ObjectSet) else []
+    member_set = set(members)
+    movable = [i for i in range(scene.count) if scene.movable[i] and i != scene.held]
+    for c, h in enumerate(child.candidates):
+        if child_kind == "ADJ":
+            if isinstance(g, ObjectSet) and h.colour is not None:
+                all_match = all(scene.colors[i] == h.colour for i in members)
+                out[c, 4 if all_match else 5] = 1.0
+                # The set is every object of that colour ("the blue objects").
+                out[c, 6] = member_set == {i for i in movable if scene.colors[i] == h.colour}
+            elif h.colour is not None:
+                out[c, 3] = 1.0
+            else:
+                out[c, 2] = 1.0
+        elif child_kind == "NOUN":
+            if h.category == "generic":
+                out[c, 3] = 1.0
+                if members:
+                    # "the yellow things": a set cut down to one category fits a generic noun less.
+                    colours = {scene.colors[i] for i in members}
+                    out[c, 9] = len(colours) == 1 and member_set != {i for i in movable if scene.colors[i] in colours}
+            elif isinstance(g, ObjectSet):
+                compatible = lexicon.COMPATIBLE_CATEGORIES.get(h.category, frozenset())
+                fits = [i for i in movable if scene.categories[i] == h.category or scene.categories[i] in compatible]
+                ok = all(scene.categories[i] == h.category or scene.categories[i] in compatible for i in members)
+                out[c, 6 if ok else 7] = 1.0
+                out[c, 8] = member_set == set(fits)
+            elif isinstance(g, Agent) and h.category == "person":
+                out[c, 5] = 1.0
+            else:
+                out[c, 4] = 1.0
+        elif child_kind == "SEL":
+            out[c, 3] = 1.0
+        elif child_kind == "PP":
+            out[c, _NUM_RELATIONS + 5] = 1.0
+    return out
+
+
+def _select_vectorised(scene: Scene, select: Select, comparison: np.ndarray, anchor_point=None):
+    """Vectorised groundings.select_satisfaction (same definitions)."""
+    n = scene.count
+    if select.kind == "only":
+        size = comparison.sum(axis=1)
+        return size == 1, 1.0 / np.maximum(size, 1)
+    if select.kind == "middle":
+        y = scene.horizontal_in("robot")[:, 1]
+        above = (comparison & (y[None, :] > y[:, None] + 1e-9)).sum(axis=1)
+        size = comparison.sum(axis=1)
+        centre = (size - 1) / 2.0
+        satisfied = (size >= 3) & (np.abs(above - centre) <= 0.5 + 1e-9)
+        return satisfied, np.exp(-np.abs(above - centre))
+    if select.kind in ("nearest", "farthest"):
+        if anchor_point is None:
+            anchor_point = scene.agent_position(select.anchor or "robot")
+        d = scene.distances_to(anchor_point)
+        value = -d if select.kind == "nearest" else d
+        target = 1
+    else:
+        local = scene.horizontal_in(select.perspective or "robot")
+        value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[select.side]
+        target = select.n
+    rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
+    size = comparison.sum(axis=1)
+    satisfied = (rank == target) & (size >= target)
+    return satisfied, np.exp(-np.abs(rank - target))

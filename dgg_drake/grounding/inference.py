@@ -1,0 +1,218 @@
+"""Exact max-product inference over the grounding graph of one clause (paper Eq. 11).
+
+The graph follows the phrase tree, so the best joint assignment of groundings is found bottom-up
+by dynamic programming. For node i with candidates c, unary log-potential u_i(c), non-bound
+children j with pairwise terms P_ij(c, c') and messages m_j:
+
+    m_i(c) = u_i(c) + sum_j max_c' [P_ij(c, c') + m_j(c')] + sum_bound m_b(bound_i(c))
+
+and the root's best candidate is argmax m_root. A top-down pass gives every node's max-marginals
+(the best total score with that node fixed to each candidate), from which the alternatives and
+the ambiguity of a noun phrase are read.
+
+Candidate pruning (for speed): each PP or anchored selector considers only the `landmark_beam`
+best candidates of its noun phrase (by their subtree messages), and nodes with many candidates
+pass on only their `keep` best. The dynamic program is exact over the candidate sets that remain;
+with `landmark_beam=None, keep=None` nothing is pruned (tests compare that with brute force).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dgg_drake.grounding.factor_model import FactorModel
+from dgg_drake.grounding.features import (
+    BOUND_CHILD_KINDS,
+    PAIR_CHILD_KINDS,
+    FeatureContext,
+    NodeFeatures,
+    build_node_features,
+    pair_features,
+)
+from dgg_drake.grounding.parsing import PhraseNode
+
+GROUNDED_KINDS = frozenset({"NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST"})
+
+
+@dataclass
+class NodeInference:
+    """Inference state of one node.
+
+    Attributes:
+        features: Its NodeFeatures (candidates etc.).
+        children: Child NodeInference objects (grounded children only).
+        unary: (n,) unary log-potentials.
+        message: (n,) m_i: best score of the subtree for each candidate.
+        child_terms: Per child: (n,) max_c' [P + m_child] (non-bound) or m_child[bound] (bound).
+        child_argmax: Per child: (n,) the child's best candidate for each of this node's.
+        pair_scores: Per child: (n, n_child) P_ij, or None for bound children.
+        best: Index of this node's candidate in the best joint assignment (after backtracking).
+        max_marginal: (n,) best total score with this node fixed to each candidate.
+    """
+
+    features: NodeFeatures
+    children: list["NodeInference"]
+    unary: np.ndarray
+    message: np.ndarray
+    child_terms: list[np.ndarray]
+    child_argmax: list[np.ndarray]
+    pair_scores: list[np.ndarray | None]
+    best: int = -1
+    max_marginal: np.ndarray | None = None
+
+    @property
+    def node(self) -> PhraseNode:
+        return self.features.node
+
+    @property
+    def candidates(self):
+        return self.features.candidates
+
+    def local_score(self, index: int) -> float:
+        """theta^T f of this node's factor with its candidate `index` and the children's best."""
+        value = float(self.unary[index])
+        for child, pair in zip(self.children, self.pair_scores):
+            if pair is not None:
+                value += float(pair[index, child.best])
+        return value
+
+    def walk(self):
+        yield self
+        for c in self.children:
+            yield from c.walk()
+
+
+def _restrict(nf: NodeFeatures, keep: np.ndarray) -> NodeFeatures:
+    return NodeFeatures(
+        node=nf.node,
+        candidates=[nf.candidates[i] for i in keep],
+        bound=None if nf.bound is None else nf.bound[keep],
+        word_ids=nf.word_ids,
+        token_ids=[nf.token_ids[i] for i in keep],
+        unary_dense=nf.unary_dense[keep],
+        comparison=nf.comparison,
+        object_count=nf.object_count,
+    )
+
+
+def infer_node(node: PhraseNode, ctx: FeatureContext, model: FactorModel, parent_kind: str | None = None,
+               landmark_beam: int | None = 6, keep: int | None = 24) -> NodeInference:
+    """Bottom-up messages of the subtree at `node`."""
+    children = [infer_node(c, ctx, model, node.kind, landmark_beam, keep) for c in node.children if c.kind in GROUNDED_KINDS]
+    bound_kind = BOUND_CHILD_KINDS.get(node.kind)
+    beam_indices = None
+    if bound_kind is not None and children and landmark_beam is not None:
+        message = children[0].message
+        beam_indices = np.argsort(-message, kind="stable")[:landmark_beam]
+        beam_indices = np.sort(beam_indices)
+    nf = build_node_features(node, [c.features for c in children], ctx, parent_kind, landmark_beam=beam_indices)
+    unary = model.unary_scores(nf)
+    total = unary.copy()
+    child_terms, child_argmax, pair_list = [], [], []
+    for position, child in enumerate(children):
+        if bound_kind is not None and position == 0 and child.node.kind == bound_kind:
+            bound = nf.bound
+            best_free = float(child.message.max())
+            term = np.where(bound >= 0, child.message[np.maximum(bound, 0)], best_free)
+            argmax = np.where(bound >= 0, bound, int(np.argmax(child.message)))
+            child_terms.append(term)
+            child_argmax.append(argmax)
+            pair_list.append(None)
+        elif child.node.kind in PAIR_CHILD_KINDS.get(node.kind, ()):
+            pair = model.pair_scores(node.kind, child.node.kind, pair_features(nf, child.features, ctx))
+            combined = pair + child.message[None, :]
+            child_terms.append(combined.max(axis=1))
+            child_argmax.append(combined.argmax(axis=1))
+            pair_list.append(pair)
+        else:
+            # A child kind with no factor link (e.g. a stray MOD under NP): independent subtree.
+            child_terms.append(np.full(len(unary), float(child.message.max())))
+            child_argmax.append(np.full(len(unary), int(np.argmax(child.message))))
+            pair_list.append(None)
+        total = total + child_terms[-1]
+    result = NodeInference(nf, children, unary, total, child_terms, child_argmax, pair_list)
+    if keep is not None and len(nf.candidates) > keep and node.kind in ("PP", "SEL"):
+        order = np.sort(np.argsort(-total, kind="stable")[:keep])
+        result = NodeInference(_restrict(nf, order), children, unary[order], total[order],
+                               [t[order] for t in child_terms], [a[order] for a in child_argmax],
+                               [None if p is None else p[order] for p in pair_list])
+    return result
+
+
+def backtrack(root: NodeInference) -> None:
+    """Sets `best` on every node (the MAP assignment) and the max-marginals."""
+    root.best = int(np.argmax(root.message))
+    root.max_marginal = root.message.copy()
+    _down(root, np.zeros(len(root.message)))
+
+
+def _down(node: NodeInference, outside: np.ndarray) -> None:
+    node.max_marginal = outside + node.message
+    for position, child in enumerate(node.children):
+        child.best = int(node.child_argmax[position][node.best])
+        rest = node.max_marginal - node.child_terms[position]  # everything but this child, (n,)
+        pair = node.pair_scores[position]
+        if pair is not None:
+            child_outside = (rest[:, None] + pair).max(axis=0)
+        else:
+            child_outside = np.full(len(child.message), -np.inf)
+            bound = node.features.bound
+            if bound is not None and position == 0:
+                free = bound < 0
+                if np.any(free):
+                    child_outside[:] = rest[free].max()
+                for c in np.flatnonzero(~free):
+                    child_outside[bound[c]] = max(child_outside[bound[c]], rest[c])
+            else:
+                child_outside[:] = rest.max()
+        _down(child, child_outside)
+
+
+def infer_clause(clause: PhraseNode, ctx: FeatureContext, model: FactorModel, landmark_beam: int | None = 6,
+                 keep: int | None = 24) -> NodeInference:
+    """MAP groundings and max-marginals of one clause tree (its root is NEG or VP)."""
+    root = infer_node(clause, ctx, model, None, landmark_beam, keep)
+    backtrack(root)
+    return root
+
+
+def brute_force(clause: PhraseNode, ctx: FeatureContext, model: FactorModel):
+    """(best total score, best assignment as a list of candidate labels in tree order) by
+    enumerating every joint assignment -- exponential, for tests on tiny trees only.
+
+    Uses the same (unpruned) candidate sets and factors as infer_clause(..., None, None).
+    """
+    root = infer_node(clause, ctx, model, None, None, None)
+    nodes = list(root.walk())
+    best_score, best_labels = -np.inf, None
+    sizes = [len(n.candidates) for n in nodes]
+    if int(np.prod(sizes, dtype=float)) > 2_000_000:
+        raise ValueError(f"brute force over {sizes} candidates is too large")
+    parent_of = {}
+    for n in nodes:
+        for position, c in enumerate(n.children):
+            parent_of[id(c)] = (n, position)
+    for assignment in np.ndindex(*sizes):
+        choice = {id(n): a for n, a in zip(nodes, assignment)}
+        total = 0.0
+        consistent = True
+        for n in nodes:
+            a = choice[id(n)]
+            total += float(n.unary[a])
+            for position, child in enumerate(n.children):
+                pair = n.pair_scores[position]
+                if pair is not None:
+                    total += float(pair[a, choice[id(child)]])
+                elif n.features.bound is not None and position == 0:
+                    b = n.features.bound[a]
+                    if b >= 0 and b != choice[id(child)]:
+                        consistent = False
+                        break
+            if not consistent:
+                break
+        if consistent and total > best_score:
+            best_score = total
+            best_labels = [n.candidates[choice[id(n)]].label() for n in nodes]
+    return best_score, best_labels

@@ -1,0 +1,371 @@
+"""The words the grounding model knows in advance: seed words, synonyms, closed-class tags.
+
+Three kinds of word lists live here, and keeping them apart is what makes the unseen-word test honest:
+
+* Seed words (`SEEDS`): for every grounding attribute value (e.g. "command=pick_up", "colour=red"),
+  the words a user is expected to say. The features compare every word of a phrase with these by
+  GloVe cosine similarity (the paper's "pre-defined seed words"), so a word that never occurs in
+  training can still be grounded.
+* Training synonyms (`TRAIN_WORDS`): the surface forms the corpus generator uses in training
+  sentences. Every seed is one of them.
+* Held-out synonyms (`HELD_OUT_WORDS`): surface forms used only in the held-out test set. None of
+  them is a seed or a training word (checked at import time), so the model meets them for the
+  first time at test time and can only ground them through GloVe similarity and the scene.
+
+Also here: the coarse part-of-speech tag set of our tagger and the closed-class words whose tag
+never depends on context (determiners, prepositions, pronouns, ...). Open-class words (verbs,
+nouns, adjectives) are left to the trained perceptron tagger.
+"""
+
+from __future__ import annotations
+
+COLORS = (
+    "red",
+    "green",
+    "blue",
+    "yellow",
+    "orange",
+    "purple",
+    "pink",
+    "brown",
+    "black",
+    "white",
+    "gray",
+    "silver",
+)
+"""Object colours the grounding knows (scenario files use the same names; "grey" is stored as gray)."""
+
+CATEGORIES = (
+    "block",
+    "cube",
+    "cup",
+    "mug",
+    "can",
+    "bottle",
+    "bowl",
+    "box",
+    "book",
+    "laptop",
+    "plate",
+    "table",
+    "person",
+)
+"""Object categories the grounding knows."""
+
+FIXED_CATEGORIES = frozenset({"table", "person"})
+"""Categories the robot cannot pick up or move."""
+
+SUPPORT_CATEGORIES = frozenset({"table", "book", "plate", "box", "laptop", "bowl"})
+"""Categories something is usually put on or in."""
+
+COMPATIBLE_CATEGORIES = {
+    "block": frozenset({"cube"}),
+    "cube": frozenset({"block"}),
+    "cup": frozenset({"mug"}),
+    "mug": frozenset({"cup"}),
+    "book": frozenset(),
+    "laptop": frozenset(),
+}
+"""A word for one category that people also use for another (a cube is often called a block)."""
+
+COMMANDS = ("pick_up", "place", "move", "stop", "keep", "release")
+"""Command kinds. keep: keep a constraint while doing what the robot does ("keep it upright")."""
+
+RELATIONS = (
+    "on",
+    "in",
+    "above",
+    "under",
+    "near",
+    "next_to",
+    "left_of",
+    "right_of",
+    "in_front_of",
+    "behind",
+    "between",
+    "away_from",
+    "toward",
+    "at",
+    "member_of",
+)
+"""Spatial relations of a prepositional phrase. member_of is "one of <set>"; at is "to the box"."""
+
+SELECT_KINDS = ("rank", "nearest", "farthest", "middle", "only")
+SIDES = ("left", "right", "front", "back")
+PERSPECTIVES = ("robot", "speaker")
+DIRECTIONS = ("left", "right", "forward", "back", "up", "down")
+SPEEDS = ("slow", "fast")
+ORIENTATIONS = ("upright", "sideways", "upside_down")
+AMOUNTS = ("little", "lot")
+GENERIC_NOUNS = frozenset(
+    {"object", "objects", "thing", "things", "one", "ones", "item", "items", "stuff", "piece", "pieces"}
+)
+"""Nouns that name no category: "the red one" filters by colour only."""
+
+# ---------------------------------------------------------------------------------------------
+# Seeds: attribute token -> words. Multi-word values list their content words.
+SEEDS: dict[str, tuple[str, ...]] = {
+    "command=pick_up": ("pick", "take", "grasp", "lift", "get"),
+    "command=place": ("put", "place", "set", "lay", "drop"),
+    "command=move": ("move", "slide", "push", "carry", "bring"),
+    "command=stop": ("stop", "freeze", "wait", "pause"),
+    "command=keep": ("keep", "hold", "maintain"),
+    "command=release": ("release", "let", "open"),
+    "negated=yes": ("not", "never", "n't", "no"),
+    "colour=red": ("red", "scarlet", "maroon", "ruby"),
+    "colour=green": ("green", "lime", "olive"),
+    "colour=blue": ("blue", "navy", "cyan"),
+    "colour=yellow": ("yellow", "golden", "lemon"),
+    "colour=orange": ("orange", "tangerine", "amber"),
+    "colour=purple": ("purple", "violet", "lilac"),
+    "colour=pink": ("pink", "rose", "magenta"),
+    "colour=brown": ("brown", "tan", "chocolate"),
+    "colour=black": ("black", "ebony"),
+    "colour=white": ("white", "ivory"),
+    "colour=gray": ("gray", "grey"),
+    "colour=silver": ("silver", "metallic"),
+    "category=block": ("block", "brick"),
+    "category=cube": ("cube", "dice"),
+    "category=cup": ("cup", "glass"),
+    "category=mug": ("mug",),
+    "category=can": ("can", "soda", "tin"),
+    "category=bottle": ("bottle", "flask"),
+    "category=bowl": ("bowl",),
+    "category=box": ("box", "crate", "carton"),
+    "category=book": ("book", "novel"),
+    "category=laptop": ("laptop", "computer"),
+    "category=plate": ("plate", "dish"),
+    "category=table": ("table", "desk"),
+    "category=person": ("person", "human", "man", "woman", "people"),
+    "category=generic": ("object", "thing", "one", "item"),
+    "relation=on": ("on", "onto", "top"),
+    "relation=in": ("in", "into", "inside"),
+    "relation=above": ("above", "over"),
+    "relation=under": ("under", "below", "beneath"),
+    "relation=near": ("near", "close", "by"),
+    "relation=next_to": ("next", "beside", "alongside"),
+    "relation=left_of": ("left",),
+    "relation=right_of": ("right",),
+    "relation=in_front_of": ("front",),
+    "relation=behind": ("behind", "back"),
+    "relation=between": ("between",),
+    "relation=away_from": ("away", "far"),
+    "relation=toward": ("toward", "towards", "closer"),
+    "relation=at": ("to", "at"),
+    "relation=member_of": ("of",),
+    "kind=rank": ("leftmost", "rightmost", "first", "second", "third", "last"),
+    "kind=nearest": ("nearest", "closest"),
+    "kind=farthest": ("farthest", "furthest"),
+    "kind=middle": ("middle", "center", "centre"),
+    "kind=only": ("only", "single", "sole"),
+    "side=left": ("left", "leftmost"),
+    "side=right": ("right", "rightmost"),
+    "side=front": ("front", "frontmost"),
+    "side=back": ("back", "rear", "backmost"),
+    "n=1": ("first", "leftmost", "rightmost"),
+    "n=2": ("second", "2nd"),
+    "n=3": ("third", "3rd"),
+    "n=4": ("fourth", "4th"),
+    "persp=robot": ("your", "you"),
+    "persp=speaker": ("my", "me"),
+    "direction=left": ("left", "leftward"),
+    "direction=right": ("right", "rightward"),
+    "direction=forward": ("forward", "ahead", "forwards"),
+    "direction=back": ("back", "backward", "backwards"),
+    "direction=up": ("up", "upward", "higher", "raise"),
+    "direction=down": ("down", "downward", "lower"),
+    "speed=slow": ("slowly", "slow", "carefully", "gently"),
+    "speed=fast": ("quickly", "fast", "faster", "rapidly", "quick"),
+    "orientation=upright": ("upright", "vertical", "straight"),
+    "orientation=sideways": ("sideways", "horizontal"),
+    "orientation=upside_down": ("upside", "inverted"),
+    "amount=little": ("little", "bit", "slightly", "tad"),
+    "amount=lot": ("lot", "far", "much"),
+}
+
+# ---------------------------------------------------------------------------------------------
+# Surface forms the corpus generator uses. Each entry: value -> list of word sequences.
+TRAIN_WORDS: dict[str, tuple[str, ...]] = {
+    "pick_up": ("pick up", "pick", "take", "grasp", "lift", "get", "lift up"),
+    "place": ("put", "place", "set", "put down", "set down", "lay", "drop"),
+    "move": ("move", "slide", "push", "carry", "bring"),
+    "stop": ("stop", "freeze", "wait", "pause", "stop moving"),
+    "keep": ("keep", "hold", "maintain"),
+    "release": ("release", "let go of"),
+    "red": ("red", "scarlet", "maroon"),
+    "green": ("green", "lime"),
+    "blue": ("blue", "navy"),
+    "yellow": ("yellow", "golden"),
+    "orange": ("orange",),
+    "purple": ("purple", "violet"),
+    "pink": ("pink",),
+    "brown": ("brown",),
+    "black": ("black",),
+    "white": ("white",),
+    "gray": ("gray", "grey"),
+    "silver": ("silver",),
+    "block": ("block", "brick"),
+    "cube": ("cube",),
+    "cup": ("cup", "glass"),
+    "mug": ("mug",),
+    "can": ("can", "soda can", "tin"),
+    "bottle": ("bottle",),
+    "bowl": ("bowl",),
+    "box": ("box", "crate"),
+    "book": ("book",),
+    "laptop": ("laptop", "computer"),
+    "plate": ("plate", "dish"),
+    "table": ("table", "desk"),
+    "person": ("person", "human"),
+    "generic": ("object", "thing", "one", "item"),
+    "on": ("on", "onto", "on top of"),
+    "in": ("in", "into", "inside"),
+    "above": ("above", "over"),
+    "under": ("under", "below"),
+    "near": ("near", "close to", "by"),
+    "next_to": ("next to", "beside"),
+    "left_of": ("to the left of", "left of", "on the left of"),
+    "right_of": ("to the right of", "right of", "on the right of"),
+    "in_front_of": ("in front of",),
+    "behind": ("behind", "in back of"),
+    "between": ("between", "in between"),
+    "away_from": ("away from", "far from"),
+    "toward": ("toward", "towards", "closer to"),
+    "at": ("to", "over to"),
+    "member_of": ("of",),
+    "slow": ("slowly", "slow", "carefully", "gently", "more slowly"),
+    "fast": ("quickly", "fast", "faster", "rapidly"),
+    "upright": ("upright", "vertical", "straight"),
+    "sideways": ("sideways", "horizontal"),
+    "upside_down": ("upside down",),
+    "little": ("a little", "a bit", "slightly", "a little bit"),
+    "lot": ("a lot", "far"),
+}
+
+HELD_OUT_WORDS: dict[str, tuple[str, ...]] = {
+    "pick_up": ("grab", "fetch"),
+    "place": ("park",),
+    "move": ("shift",),
+    "stop": ("halt", "cease"),
+    "red": ("crimson",),
+    "block": ("cuboid",),
+    "cup": ("teacup",),
+    "slow": ("gradually",),
+    "near": ("nearby",),
+}
+"""Synonyms only the held-out test set uses (never a seed, never in a training sentence)."""
+
+
+def _check_held_out_words_are_unseen() -> None:
+    seeds = {w for words in SEEDS.values() for phrase in words for w in phrase.split()}
+    trained = {w for words in TRAIN_WORDS.values() for phrase in words for w in phrase.split()}
+    for value, words in HELD_OUT_WORDS.items():
+        for phrase in words:
+            for w in phrase.split():
+                assert w not in seeds and w not in trained, f"held-out word {w!r} ({value}) is also seen"
+
+
+_check_held_out_words_are_unseen()
+
+# ---------------------------------------------------------------------------------------------
+# Part-of-speech tags (a coarse set of our own, made for the phrase grammar in parsing.py):
+TAGS = (
+    "VB",  # verb
+    "RP",  # verb particle: pick *up*, set *down*, let *go*
+    "NEG",  # not, n't, never, no
+    "AUX",  # do, does, could, can, would, will, please-like auxiliaries
+    "DT",  # the, a, an, that, this, these, those, any, some, each
+    "PRP",  # it, them, you, me, this (as a pronoun is DT)
+    "PRPS",  # your, my, its
+    "CD",  # numbers: two, 20, half
+    "UNIT",  # cm, inches, metres
+    "AMT",  # little, bit, lot (in "a little", "a lot")
+    "ORD",  # first, second, third, last
+    "JJS",  # superlatives and selectors: closest, leftmost, only, middle
+    "JJ",  # adjectives: red, crimson, big
+    "NN",  # nouns
+    "NNS",  # plural nouns
+    "IN",  # prepositions
+    "RB",  # adverbs: slowly, just, carefully
+    "DIR",  # direction words: left, right, up, down, forward, back
+    "LOC",  # there, here
+    "CC",  # and, but, then
+    "PUNCT",  # , . ! ?
+    "UH",  # please, ok, hey, robot (vocatives and fillers)
+    "WRB",  # when, while, once
+)
+
+CLOSED_CLASS_TAGS: dict[str, str] = {}
+for _tag, _words in {
+    "NEG": "not n't never no",
+    "AUX": "do does did could can would will should must ca wo",
+    "DT": "the a an that this these those any some each another",
+    "PRP": "it them you me yourself i we us him her they",
+    "PRPS": "your my its our their his",
+    "CD": "one two three four five six seven eight nine ten half quarter zero",
+    "UNIT": "cm centimeter centimeters centimetre centimetres mm millimeter millimeters millimetres "
+    "m meter meters metre metres inch inches in. foot feet ft",
+    "AMT": "little bit lot tad",
+    "ORD": "first second third fourth last 2nd 3rd 4th 1st",
+    "JJS": "closest nearest farthest furthest leftmost rightmost frontmost backmost middle only "
+    "biggest largest smallest",
+    "IN": "on onto in into inside of to from near by next beside behind between above over under "
+    "below beneath toward towards away far at with like alongside atop",
+    "LOC": "there here",
+    "CC": "and but then",
+    "PUNCT": ", . ! ? ; :",
+    "UH": "please ok okay hey robot fetch_robot thanks",
+    "WRB": "when while once",
+}.items():
+    for _w in _words.split():
+        CLOSED_CLASS_TAGS[_w] = _tag
+# Words that are tagged by context (the perceptron decides): "one" (CD or NN), "in" (IN or UNIT),
+# "left"/"right" (DIR), "up"/"down" (RP or DIR), "back", "far", "close".
+for _ambiguous in ("one", "in", "far", "can", "fetch_robot"):
+    CLOSED_CLASS_TAGS.pop(_ambiguous, None)
+
+NUMBER_WORDS = {
+    "zero": 0.0,
+    "one": 1.0,
+    "two": 2.0,
+    "three": 3.0,
+    "four": 4.0,
+    "five": 5.0,
+    "six": 6.0,
+    "seven": 7.0,
+    "eight": 8.0,
+    "nine": 9.0,
+    "ten": 10.0,
+    "fifteen": 15.0,
+    "twenty": 20.0,
+    "thirty": 30.0,
+    "half": 0.5,
+    "quarter": 0.25,
+}
+
+UNIT_METRES = {
+    "cm": 0.01,
+    "centimeter": 0.01,
+    "centimeters": 0.01,
+    "centimetre": 0.01,
+    "centimetres": 0.01,
+    "mm": 0.001,
+    "millimeter": 0.001,
+    "millimeters": 0.001,
+    "millimetres": 0.001,
+    "m": 1.0,
+    "meter": 1.0,
+    "meters": 1.0,
+    "metre": 1.0,
+    "metres": 1.0,
+    "inch": 0.0254,
+    "inches": 0.0254,
+    "in": 0.0254,
+    "foot": 0.3048,
+    "feet": 0.3048,
+    "ft": 0.3048,
+}
+"""Length units -> metres (the only place units other than SI appear)."""
+
+STOP_WORDS = frozenset({"the", "a", "an", "please", "ok", "okay", "hey", ",", ".", "!", "?", "robot"})
+"""Words left out of similarity features (they carry no meaning a seed word could match)."""

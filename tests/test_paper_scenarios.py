@@ -1,0 +1,52 @@
+"""The paper's five scenarios run end to end, from their YAML files, to success.
+
+Each test simulates the whole Diagram (language -> DGG -> constraint mapping -> optimiser ->
+controller -> plant) and checks the numbers of the run, not only its `success` flag.
+"""
+
+import pytest
+
+from dgg_drake import paths
+from dgg_drake.scenario import LoadScenario
+from dgg_drake.simulation import RunScenario
+
+
+def run(name):
+    report = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml")).report
+    failed = {k: v for k, v in report["checks"].items() if not v["ok"]}
+    assert report["success"], f"{name}: failed checks {failed}; events {report['events']}"
+    assert report["collisions"] == 0
+    assert all(e["understood"] for e in report["events"]), report["events"]
+    return report
+
+
+def test_pick_up_one_of_the_red_objects_then_not_that_one():
+    report = run("pick_up_red_dont_pick_that_one")
+    first, second = report["events"]
+    assert first["command"] == "pick_up" and first["object"] == "red_near"
+    assert "red_far" in second["mapped"]
+    assert report["holding"] == "red_far"
+
+
+def test_put_the_cube_on_the_table_but_not_there():
+    report = run("put_cube_dont_put_on_laptop")
+    assert report["checks"]["avoid"]["closest_m"]["laptop"] >= 0.05
+    assert report["checks"]["place"]["on"] and report["holding"] is None
+
+
+def test_move_around_an_obstacle_guided_by_moves():
+    report = run("move_around_obstacle_guided")
+    assert [e["command"] for e in report["events"]] == ["pick_up", "move", "move", "move", "move"]
+    assert report["holding"] == "green_block"
+
+
+def test_move_the_can_but_not_on_the_book_in_one_sentence():
+    report = run("move_can_dont_put_on_book")
+    assert report["events"][0]["avoid"] == ["book"]
+    assert report["checks"]["avoid"]["closest_m"]["book"] >= 0.03
+
+
+def test_move_the_can_stop_then_not_there():
+    report = run("move_can_stop_dont_put_there")
+    assert [e["command"] for e in report["events"]] == ["move", "stop", "place"]
+    assert report["checks"]["place"]["on"]
