@@ -189,6 +189,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     )
     builder.Connect(mapper.GetOutputPort("cost_parameters"), optimizer.GetInputPort("cost_parameters"))
     builder.Connect(world_state.GetOutputPort("world_state"), optimizer.GetInputPort("world_state"))
+    builder.Connect(optimizer.GetOutputPort("plan_report"), mapper.GetInputPort("plan_report"))
 
     builder.Connect(mapper.GetOutputPort("grasp_target"), clearance_monitor.GetInputPort("grasp_target"))
 

@@ -39,6 +39,14 @@ FINGER_JOINTS = ("r_gripper_finger_joint", "l_gripper_finger_joint")
 BASE_FRAME = "base_link"
 GRIPPER_FRAME = "gripper_link"
 
+GRIPPER_FINGERTIP_REACH = 0.031
+"""The fingertips reach this far past gripper_link's origin along its +x axis [m] (the finger boxes'
+max x in fetch_kinematics.md)."""
+
+GRIPPER_PALM_OFFSET = 0.032
+"""gripper_link's own (palm) box ends this far behind its origin, at x = -0.032 m (fetch_kinematics.md):
+a grasped object's top must stay below it."""
+
 GRIPPER_UP_AXIS_G = np.array([-1.0, 0.0, 0.0])
 """The gripper's "up" axis in gripper_link's frame: -x, back out of the palm. It points up when the
 gripper points down, as in a top-down grasp, so the up-vector cost with target (0, 0, 1) keeps the
@@ -57,6 +65,12 @@ TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
 """(7,) the tucked arm of Fetch's tuck_arm script (fetch_teleop) [rad], FETCH_ARM_JOINTS order."""
 
 TUCKED_TORSO_LIFT = 0.05
+
+READY_ARM_POSITIONS = np.array([-0.346, -1.208, -0.028, 1.574, 0.009, 1.184, 0.0])
+"""(7,) a ready arm [rad]: with torso_lift 0.2 the gripper points straight down at (0.55, -0.2,
+0.9) m in base_link, over the front of a table. Found here by inverse kinematics (Drake's
+InverseKinematics, position + angle-between-vectors constraints); the planner passes through it
+when it must unfold the arm from a pose far away (e.g. tucked)."""
 """torso_lift_joint position [m] of the tucked pose."""
 
 # Positions handed in a little outside a joint's range by a solver's round-off are accepted.

@@ -29,15 +29,14 @@ import numpy as np
 from pydrake.math import RotationMatrix
 
 from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH, GRIPPER_PALM_OFFSET
 from dgg_drake.world import World, WorldObject
 
 # --- constants of the mapping (SI units) ------------------------------------------------------
 
 ARRIVAL_DISTANCE = 0.02  # the gripper has arrived within this of its goal [m] ...
 ARRIVAL_SPEED = 0.03  # ... moving slower than this [m/s]
-GRASP_CLEARANCE = 0.012  # fingertips stay this far above the support when grasping [m]
-FINGERTIP_REACH = 0.031  # fingertips extend this far past gripper_link's origin along +x [m]
-PALM_OFFSET = 0.032  # the palm's box starts this far behind gripper_link's origin (-x) [m]
+GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
 PALM_CLEARANCE = 0.006  # the palm stays this far above a grasped object's top [m]
 GRASP_ORIENTATION_WEIGHT = 10.0  # aligns the fingers with the grasped box's faces
 PLACE_HEIGHT = 0.006  # a placed object is released with its bottom this far above the support [m]
@@ -46,6 +45,8 @@ HAND_CLEARANCE = 0.09  # ... and this much from the spot's centre, for the open 
 THERE_RADIUS = 0.15  # objects this close to a rejected spot are what "there" meant [m]
 REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion source [m]
 DEFAULT_MOVE_DISTANCE = 0.10  # "move left" [m]
+RETREAT_HEIGHT = 0.06  # after a grasp or a release the hand rises this much [m]
+MAX_SPOT_RETRIES = 3  # a place whose plan fails tries this many other spots
 SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
 # The arm reaches a table-top point comfortably when it is this far (horizontally) from the
 # shoulder_lift joint; the numbers bracket the Fetch's reach with a top-down gripper.
@@ -144,8 +145,9 @@ def _instruction_of_clause(c) -> Instruction:
     elif command == "stop":
         kind = "stop"
     elif command == "move":
-        if c.direction is not None:
-            kind = "move"
+        if c.speed is not None and c.object is None and c.direction is None:
+            # "move slowly (when you get close to the person)": an attribute, and maybe its zone.
+            kind = "modify"
         elif c.reference is not None:
             kind = "place"  # "move the can on the table"
         elif c.object is not None:
@@ -155,6 +157,9 @@ def _instruction_of_clause(c) -> Instruction:
     else:  # "keep" ("keep it upright") and anything else that only sets attributes
         kind = "modify"
     reference = c.reference if c.reference not in ("robot", "speaker") else None
+    speed_zone = c.speed_zone
+    if kind == "modify" and speed_zone is None and c.speed is not None and c.relation in ("at", "near", "next_to", "toward"):
+        speed_zone = reference
     return Instruction(
         kind=kind,
         negated=bool(c.negated),
@@ -166,7 +171,7 @@ def _instruction_of_clause(c) -> Instruction:
         perspective=c.perspective or "robot",
         distance_m=distance,
         speed=c.speed,
-        speed_zone=c.speed_zone,
+        speed_zone=speed_zone,
         orientation=c.orientation,
         avoid=tuple(c.avoid),
         weights=c.cost_parameters,
@@ -181,7 +186,8 @@ class Task:
     """One thing to do.
 
     Attributes:
-        kind: "pick", "place", "move" or "stop".
+        kind: "pick", "place", "move", "stop" or "retreat" (the hand rising after a grasp or a
+            release).
         object: pick: what to grasp; place: what is placed (the held object).
         support: place: what it is put on.
         goal: (3,) where gripper_link's origin must go [m], world frame.
@@ -214,6 +220,7 @@ class TaskState:
         parameters: The cost parameters the planner has now (None: hold still).
         grasp_sequence, holding: What the gripper should hold (SceneObjects' grasp command).
         done: Number of tasks completed; last_event: a short description of the latest change.
+        failed_spots: Place spots whose plans failed (not tried again).
     """
 
     sequence: int = 0
@@ -233,6 +240,7 @@ class TaskState:
     holding: str | None = None
     done: int = 0
     last_event: str = ""
+    failed_spots: tuple = ()
 
     @staticmethod
     def initial(world: World) -> "TaskState":
@@ -470,12 +478,16 @@ def AdvanceTask(state: TaskState, world: World) -> TaskState:
     if task.kind == "stop":
         return state  # stays stopped until the next command
     changes = dict(current=None, done=state.done + 1)
+    retreat = None if state.queue else Task("retreat", goal=p + [0.0, 0.0, RETREAT_HEIGHT])
     if task.kind == "pick":
         changes.update(holding=task.object, grasp_sequence=state.grasp_sequence + 1,
-                       last_event=f"grasped {task.object}")
+                       last_event=f"grasped {task.object}", current=retreat)
     elif task.kind == "place":
         changes.update(holding=None, grasp_sequence=state.grasp_sequence + 1,
-                       last_event=f"released {task.object} on {task.support}")
+                       last_event=f"released {task.object} on {task.support}", current=retreat,
+                       failed_spots=())
+    elif task.kind == "retreat":
+        changes.update(done=state.done, last_event=state.last_event)
     else:
         changes.update(last_event="moved")
         if state.suspended is not None:  # a guiding move: go back to what was being done
@@ -485,6 +497,34 @@ def AdvanceTask(state: TaskState, world: World) -> TaskState:
         new = dataclasses.replace(new, current=None, queue=new.queue[1:])
         new = _start_queued(new, state.queue[0], world, just_grasped=changes.get("holding"))
     return _with_parameters(new, world)
+
+
+def PlanFailed(state: TaskState, world: World) -> TaskState:
+    """The task state after the planner could not plan the current task.
+
+    A move (or a retreat) is dropped and what it interrupted resumes; a place tries another free
+    spot (at most MAX_SPOT_RETRIES); a pick or a stop stays as it is (the arm holds still, and the
+    person can say something else).
+    """
+    task = state.current
+    if task is None:
+        return state
+    if task.kind in ("move", "retreat"):
+        new = dataclasses.replace(state, current=state.suspended, suspended=None,
+                                  last_event=f"could not {task.kind}; going on")
+        return _with_parameters(new, world)
+    if task.kind == "place" and task.spot is not None and len(state.failed_spots) < MAX_SPOT_RETRIES:
+        failed = state.failed_spots + (task.spot,)
+        held, support = world.object(task.object), world.object(task.support)
+        try:
+            spot = free_spot(support, held, world, state.repulsion_sources, state.keep_away, avoid_spots=failed)
+        except MappingError:
+            return dataclasses.replace(state, failed_spots=failed, last_event="no reachable free spot")
+        retry = Task("place", object=task.object, support=task.support, goal=gripper_goal_for(held, spot, world), spot=spot)
+        new = dataclasses.replace(state, current=retry, failed_spots=failed,
+                                  last_event=f"could not reach that spot; placing at {np.round(spot, 3).tolist()}")
+        return _with_parameters(new, world)
+    return state
 
 
 def _start_queued(state: TaskState, task: Task, world: World, just_grasped: str | None) -> TaskState:
@@ -531,7 +571,7 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
     if state.speed_zone is not None:
         zone = world.object(state.speed_zone)
         changes.update(
-            max_speed=SPEED_OF["normal"], speed_weight=max(w.speed_weight, 10.0),
+            max_speed=SPEED_OF["slow"], speed_weight=max(w.speed_weight, 10.0),
             target_velocity=np.zeros(3), speed_zone_center=zone.position,
             speed_zone_radius=SPEED_ZONE_RADIUS + 0.5 * float(np.max(zone.size[:2])),
         )
@@ -545,7 +585,8 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
             target_orientation=grasp_orientation(world.object(task.object), world.robot.X_WG.rotation().matrix()),
         )
     sources = [s for s in state.repulsion_sources if np.linalg.norm(s - task.goal) > 1e-6]
-    sources += [world.object(n).position for n in state.keep_away]
+    for name in state.keep_away:
+        sources += repulsion_points(world.object(name))
     if sources:
         changes.update(
             repulsion_weight=max(w.repulsion_weight, REPULSION_WEIGHT),
@@ -557,13 +598,24 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
 # --- geometry of goals --------------------------------------------------------------------------
 
 
+def repulsion_points(obj: WorldObject) -> list[np.ndarray]:
+    """Repulsion sources that cover an object to keep away from: its centre and the four corners
+    of its top face (one source at the centre of a 30 cm book would let the hand skim its edge)."""
+    points = [obj.position.copy()]
+    half = 0.5 * np.asarray(obj.size)
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            points.append(obj.X_WO.multiply(np.array([sx * half[0], sy * half[1], half[2]])))
+    return points
+
+
 def grasp_position(obj: WorldObject) -> np.ndarray:
     """Where gripper_link's origin goes to grasp `obj` from above [m]: over its centre, as low as
     its centre, but high enough for the fingertips to clear the support and the palm to clear the
     object's top (a tall can is held by its upper part)."""
     p = obj.position.copy()
     bottom = float(np.min(obj.corners()[:, 2]))
-    p[2] = max(p[2], bottom + FINGERTIP_REACH + GRASP_CLEARANCE, obj.top_z - PALM_OFFSET + PALM_CLEARANCE)
+    p[2] = max(p[2], bottom + GRIPPER_FINGERTIP_REACH + GRASP_CLEARANCE, obj.top_z - GRIPPER_PALM_OFFSET + PALM_CLEARANCE)
     return p
 
 
@@ -680,11 +732,12 @@ def reachable(world: World, p: np.ndarray) -> bool:
 
 
 def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion_sources,
-              keep_away=()) -> np.ndarray:
+              keep_away=(), avoid_spots=()) -> np.ndarray:
     """A free, reachable point on `support`'s top face for `placed`'s centre [m].
 
     Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for
-    the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from every repulsion source and kept-away object.
+    the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from
+    every repulsion source, spot to avoid (one whose plan failed) and kept-away object.
     Among the free spots, the one nearest to a comfortable point in front of the robot wins
     (deterministic: ties break by grid order).
 
@@ -700,6 +753,7 @@ def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion
     z = support.top_z + 0.5 * placed.size[2] + PLACE_HEIGHT
     others = [o for o in world.objects if o.name not in (support.name, placed.name)]
     avoid_points = [np.asarray(s, dtype=float) for s in np.asarray(repulsion_sources).reshape(-1, 3)]
+    avoid_points += [np.asarray(s, dtype=float) for s in avoid_spots]
     avoid_boxes = [world.object(n) for n in keep_away if n != support.name]
     p_WShoulder = world.robot.X_WB.multiply(p_BShoulder_at_zero_lift + [0, 0, world.robot.torso_lift])
     preferred = p_WShoulder + PREFERRED_REACH * world.robot.X_WB.rotation().matrix()[:, 0]

@@ -6,8 +6,9 @@ duration: 20.0
 robot:
   base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}
   torso_lift: 0.2
-  initial_positions: {shoulder_pan_joint: 1.32, shoulder_lift_joint: 1.40, upperarm_roll_joint: -0.2,
-                      elbow_flex_joint: 1.72, forearm_roll_joint: 0.0, wrist_flex_joint: 1.66,
+  # ready: the gripper points down over the front of the table, at (0.55, -0.2, 0.9)
+  initial_positions: {shoulder_pan_joint: -0.346, shoulder_lift_joint: -1.208, upperarm_roll_joint: -0.028,
+                      elbow_flex_joint: 1.574, forearm_roll_joint: 0.009, wrist_flex_joint: 1.184,
                       wrist_roll_joint: 0.0}
 speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
 objects:

@@ -44,7 +44,7 @@ def _step(mapper, simulator, message):
 
 def test_ports(setup):
     mapper, _, _ = setup
-    assert [mapper.get_input_port(i).get_name() for i in range(mapper.num_input_ports())] == ["grounding", "world_state"]
+    assert [mapper.get_input_port(i).get_name() for i in range(mapper.num_input_ports())] == ["grounding", "world_state", "plan_report"]
     assert {mapper.get_output_port(i).get_name() for i in range(mapper.num_output_ports())} == {
         "cost_parameters", "grasp", "mapping_report", "task_state", "grasp_target"}
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-import xml.etree.ElementTree as ElementTree
+from xml.etree import ElementTree
 
 import pytest
 from grounding_scenes import cluttered_blocks, kitchen
@@ -16,11 +16,14 @@ from dgg_drake.grounding.picture import (
     grounding_graph,
     grounding_graph_figure,
     grounding_graph_svg,
+    grounding_summary_html,
     render_grounding_graph,
 )
 
 SVG_NAMESPACE = "{http://www.w3.org/2000/svg}"
-LONG_COMMAND = "pick up the second green block from your right and put it slowly on the plate next to the cup"
+LONG_COMMAND = (
+    "pick up the second green block from your right and put it slowly on the plate next to the cup"
+)
 
 
 @pytest.fixture(scope="module")
@@ -84,7 +87,9 @@ def test_a_dict_read_back_from_json_gives_the_same_graph(grounder, put_cup):
 def test_a_clause_result_alone_can_be_drawn(grounder):
     result = grounder.ground("pick up the red block and put it on the plate", kitchen())
     graph = grounding_graph(result.clauses[1])
-    assert [p.grounding for p in graph.phrases()] == [e["grounding"] for e in result.clauses[1].phrases]
+    assert [p.grounding for p in graph.phrases()] == [
+        e["grounding"] for e in result.clauses[1].phrases
+    ]
     assert "Object(plate)" in _svg_text(grounding_graph_svg(result.clauses[1]))
 
 
@@ -120,7 +125,7 @@ def test_svg_file_is_xml_with_every_phrase_and_grounding(grounder, tmp_path, tex
         assert f"“{entry['words']}”" in words
         assert f"= {entry['grounding']}" in words
         assert f"p = {entry['probability']:.3f}" in words
-    assert "H  cost parameters" in words
+    assert "H cost parameters" in words
     assert text in words  # the title
 
 
@@ -142,12 +147,41 @@ def test_not_understood_text_is_drawn_with_its_reason(grounder, tmp_path):
         assert result.reason in " ".join(words.split())
 
 
+def test_summary_tables_list_groundings_alternatives_and_h(grounder):
+    result = grounder.ground("pick up one of the blue objects", cluttered_blocks())
+    page = grounding_summary_html(result)
+    root = ElementTree.fromstring(f"<div>{page}</div>")  # well-formed, so it displays as written
+    cells = [" ".join(cell.itertext()) for cell in root.iter("td")]
+    for entry in result.phrases:
+        assert entry["grounding"] in cells
+        assert f"{entry['probability']:.3f}" in cells
+    assert result.alternatives
+    assert any(
+        all(f"{name} ({p:.3f})" in cell for name, p in result.alternatives) for cell in cells
+    )
+    assert "target_position" in cells and "repulsion_sources" in cells
+    x, y, z = result.cost_parameters.target_position
+    assert f"({x:.3f}, {y:.3f}, {z:.3f}) [m]" in cells
+    junk = grounder.ground("asdf qwer zxcv", kitchen())
+    page = grounding_summary_html(junk)
+    assert "not understood" in page
+    assert (
+        ("H: none" in page)
+        if junk.cost_parameters is None
+        else ("best guess; not understood" in page)
+    )
+
+
 # -- readability ------------------------------------------------------------------------------------
 
 
 def _boxes_overlap(a, b, tolerance=0.5) -> bool:
-    return (a.x0 + tolerance < b.x1 and b.x0 + tolerance < a.x1
-            and a.y0 + tolerance < b.y1 and b.y0 + tolerance < a.y1)
+    return (
+        a.x0 + tolerance < b.x1
+        and b.x0 + tolerance < a.x1
+        and a.y0 + tolerance < b.y1
+        and b.y0 + tolerance < a.y1
+    )
 
 
 @pytest.mark.parametrize("text", ["put the cup on the table", LONG_COMMAND])

@@ -111,8 +111,12 @@ def test_pick_up_reaches_the_grasp_point_then_grasps():
     assert goal[2] > world.object("red_1").position[2]  # fingertips clear the table
     assert AdvanceTask(state, world) is state  # not there yet
     done = AdvanceTask(state, arrive(state, world))
-    assert done.holding == "red_1" and done.grasp_sequence == 1 and done.current is None
-    assert done.parameters is None and done.done == 1
+    assert done.holding == "red_1" and done.grasp_sequence == 1 and done.done == 1
+    # Picked up means lifted: the hand rises from the grasp, then the task is over.
+    assert done.current.kind == "retreat"
+    np.testing.assert_allclose(done.parameters.target_position, goal + [0, 0, 0.06])
+    lifted = AdvanceTask(done, arrive(done, world))
+    assert lifted.current is None and lifted.parameters is None and lifted.holding == "red_1"
 
 
 def test_dont_pick_up_that_one_switches_to_the_next_candidate():
@@ -193,3 +197,16 @@ def test_impossible_commands_raise_mapping_errors():
         ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="table")], world)
     with pytest.raises(MappingError, match="direction"):
         ApplyInstructions(TaskState.initial(world), [Instruction("move")], world)
+
+
+def test_a_failed_plan_drops_a_move_and_tries_another_spot_for_a_place():
+    from dgg_drake.mapping import PlanFailed
+
+    world = make_world()
+    placing = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    moving = ApplyInstructions(placing, [Instruction("move", direction="up")], world)
+    back = PlanFailed(moving, world)
+    assert back.current.kind == "place" and back.sequence == moving.sequence + 1
+    retry = PlanFailed(placing, world)
+    assert retry.current.kind == "place" and len(retry.failed_spots) == 1
+    assert np.linalg.norm((retry.current.spot - placing.current.spot)[:2]) >= REPULSION_KEEP_OUT

@@ -18,7 +18,8 @@ Flat layout (index: meaning), all SI units, world frame:
     12:15  target_upvector, unit direction (x, y, z)
     15     speed_weight
     16:19  target_velocity of the end effector (x, y, z) [m/s]
-    19     max_speed, the end-effector speed the plan's timing aims for [m/s]
+    19     max_speed, the end-effector speed the plan's timing aims for [m/s]; with a speed zone,
+           the speed inside the zone (outside it the plan is timed at a nominal speed)
     20:23  speed_zone_center (x, y, z) [m]
     23     speed_zone_radius [m]; 0 means the speed term applies everywhere
     24     repulsion_weight
@@ -63,7 +64,7 @@ class CostParameters:
     target_upvector: np.ndarray = field(default_factory=lambda: _vec(0, 0, 1))
     speed_weight: float = 0.0  # integral of |v_ee(t) - target_velocity|^2 (C_speed)
     target_velocity: np.ndarray = field(default_factory=lambda: _vec(0, 0, 0))
-    max_speed: float = 0.25  # end-effector speed the timing of a plan aims for [m/s]
+    max_speed: float = 0.25  # end-effector speed the timing aims for (inside the zone, if any) [m/s]
     speed_zone_center: np.ndarray = field(default_factory=lambda: _vec(0, 0, 0))
     speed_zone_radius: float = 0.0  # 0: the speed term applies along the whole trajectory
     repulsion_weight: float = 0.0  # integral of sum_r exp(-c |p_ee(t) - p_r|) (C_repulsion)

@@ -3,6 +3,8 @@
     result = Grounder.load().ground("put the cup on the table", world)
     render_grounding_graph(result, "dgg.svg")          # or .png / .pdf
     svg_text = grounding_graph_svg(result)             # e.g. for IPython.display.SVG
+    tables = grounding_summary_html(result)            # phrases, clauses and H as HTML tables
+    graph = grounding_graph(result)                    # the data drawn: phrase tree, labels, p
 
 For every word phrase lambda_i of the parse tree the picture has its grounding node gamma_i (the
 label of the grounding inference chose and p(phi_i = true), the probability the factor gives that
@@ -20,6 +22,7 @@ The Greek names follow the paper (lambda, gamma, phi, H, E).
 
 from __future__ import annotations
 
+import html
 import io
 import textwrap
 from dataclasses import dataclass
@@ -32,7 +35,7 @@ from matplotlib.font_manager import FontProperties
 from matplotlib.patches import Circle, FancyBboxPatch, Rectangle
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.grounding.dgg import ClauseResult, GroundingResult
+from dgg_drake.grounding.dgg import MIN_PHRASE_PROBABILITY, ClauseResult, GroundingResult
 from dgg_drake.grounding.inference import GROUNDED_KINDS
 from dgg_drake.grounding.parsing import PhraseNode
 
@@ -74,7 +77,7 @@ _H_COLOURS = ("#ffe2c2", "#c05a00")
 _E_COLOURS = ("#e6e6e6", "#555555")
 _EDGE_COLOUR = "#555555"
 _MUTED = "#666666"
-_WEAK_PROBABILITY = 0.5  # phi drawn red below this p(phi = true) (the Grounder's own threshold)
+_WEAK_PROBABILITY = MIN_PHRASE_PROBABILITY  # phi is drawn red below this p(phi = true)
 
 _SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
@@ -101,7 +104,7 @@ class GraphPhrase:
     words: tuple[str, ...]
     grounding: str | None
     probability: float | None
-    children: tuple["GraphPhrase", ...] = ()
+    children: tuple[GraphPhrase, ...] = ()
     alternatives: tuple[tuple[str, float], ...] = ()
     ambiguous: bool = False
 
@@ -198,31 +201,45 @@ def _result_summary(result) -> dict:
     """The fields a picture needs, from any accepted form of a result."""
     if isinstance(result, GroundingResult):
         return {
-            "text": result.text, "understood": result.understood, "reason": result.reason,
-            "probability": result.probability, "dgg_ms": result.dgg_ms, "parse": result.parse,
+            "text": result.text,
+            "understood": result.understood,
+            "reason": result.reason,
+            "probability": result.probability,
+            "dgg_ms": result.dgg_ms,
+            "parse": result.parse,
             "cost_parameters": result.cost_parameters,
             "clauses": [_clause_summary(c) for c in result.clauses],
         }
     if isinstance(result, ClauseResult):
         return {
-            "text": result.text, "understood": result.understood, "reason": "",
-            "probability": result.probability, "dgg_ms": None, "parse": result.parse,
-            "cost_parameters": result.cost_parameters, "clauses": [_clause_summary(result)],
+            "text": result.text,
+            "understood": result.understood,
+            "reason": "",
+            "probability": result.probability,
+            "dgg_ms": None,
+            "parse": result.parse,
+            "cost_parameters": result.cost_parameters,
+            "clauses": [_clause_summary(result)],
         }
     if isinstance(result, dict):
         try:
             if "clauses" in result:
                 return {
-                    "text": str(result["text"]), "understood": bool(result["understood"]),
+                    "text": str(result["text"]),
+                    "understood": bool(result["understood"]),
                     "reason": str(result.get("reason", "")),
-                    "probability": float(result["probability"]), "dgg_ms": result.get("dgg_ms"),
+                    "probability": float(result["probability"]),
+                    "dgg_ms": result.get("dgg_ms"),
                     "parse": str(result["parse"]),
                     "cost_parameters": _cost_parameters_from_dict(result.get("cost_parameters")),
                     "clauses": [_clause_summary_from_dict(c) for c in result["clauses"]],
                 }
             return {
-                "text": str(result["text"]), "understood": bool(result["understood"]), "reason": "",
-                "probability": float(result["probability"]), "dgg_ms": None,
+                "text": str(result["text"]),
+                "understood": bool(result["understood"]),
+                "reason": "",
+                "probability": float(result["probability"]),
+                "dgg_ms": None,
                 "parse": str(result["parse"]),
                 "cost_parameters": _cost_parameters_from_dict(result.get("cost_parameters")),
                 "clauses": [_clause_summary_from_dict(result)],
@@ -239,14 +256,26 @@ def _result_summary(result) -> dict:
 
 
 def _clause_summary(clause: ClauseResult) -> dict:
-    return {"parse": clause.parse, "phrases": clause.phrases, "alternatives": clause.alternatives,
-            "ambiguous": clause.ambiguous, "latent_key": clause.latent_key}
+    return {
+        "parse": clause.parse,
+        "phrases": clause.phrases,
+        "alternatives": clause.alternatives,
+        "ambiguous": clause.ambiguous,
+        "latent_key": clause.latent_key,
+    }
 
 
 def _clause_summary_from_dict(clause: dict) -> dict:
-    alternatives = tuple((str(a["object"]), float(a["probability"])) for a in clause.get("alternatives", ()))
-    return {"parse": str(clause["parse"]), "phrases": tuple(clause["phrases"]), "alternatives": alternatives,
-            "ambiguous": bool(clause.get("ambiguous", False)), "latent_key": str(clause.get("latent_key", ""))}
+    alternatives = tuple(
+        (str(a["object"]), float(a["probability"])) for a in clause.get("alternatives", ())
+    )
+    return {
+        "parse": str(clause["parse"]),
+        "phrases": tuple(clause["phrases"]),
+        "alternatives": alternatives,
+        "ambiguous": bool(clause.get("ambiguous", False)),
+        "latent_key": str(clause.get("latent_key", "")),
+    }
 
 
 def _cost_parameters_from_dict(value) -> CostParameters | None:
@@ -283,7 +312,9 @@ def _parse_bracketed(text: str, field: str) -> PhraseNode:
     def node() -> PhraseNode:
         nonlocal position
         if position + 1 >= len(tokens) or tokens[position] != "(" or tokens[position + 1] in "()":
-            raise ValueError(f"{field} {text!r} is not a bracketed phrase tree like '(VP put (NP it))'")
+            raise ValueError(
+                f"{field} {text!r} is not a bracketed phrase tree like '(VP put (NP it))'"
+            )
         kind = tokens[position + 1]
         position += 2
         words, children = [], []
@@ -314,15 +345,24 @@ def _object_phrase(clause: PhraseNode) -> PhraseNode | None:
     return next((c for c in verb_phrase.children if c.kind == "NP"), None)
 
 
-def _graph_phrase(node: PhraseNode, grounded: bool, phrases: list, counter: list, object_node,
-                  clause: dict, number: int) -> GraphPhrase:
+def _graph_phrase(
+    node: PhraseNode,
+    grounded: bool,
+    phrases: list,
+    counter: list,
+    object_node,
+    clause: dict,
+    number: int,
+) -> GraphPhrase:
     """Pairs the clause's phrases (inference's order: grounded nodes, parents first) with the tree."""
     counter[0] += 1
     index = counter[0]
     grounding = probability = None
     if grounded:
         if not phrases:
-            raise ValueError(f"clauses[{number}]: no phrase entry for {node.kind} {' '.join(node.words)!r}")
+            raise ValueError(
+                f"clauses[{number}]: no phrase entry for {node.kind} {' '.join(node.words)!r}"
+            )
         entry = phrases.pop(0)
         if entry.get("kind") != node.kind or entry.get("words") != " ".join(node.words):
             raise ValueError(
@@ -332,14 +372,26 @@ def _graph_phrase(node: PhraseNode, grounded: bool, phrases: list, counter: list
         grounding = str(entry["grounding"])
         probability = float(entry["probability"])
     children = tuple(
-        _graph_phrase(child, grounded and child.kind in GROUNDED_KINDS, phrases, counter, object_node,
-                      clause, number)
+        _graph_phrase(
+            child,
+            grounded and child.kind in GROUNDED_KINDS,
+            phrases,
+            counter,
+            object_node,
+            clause,
+            number,
+        )
         for child in node.children
     )
     is_object = node is object_node
     return GraphPhrase(
-        index=index, kind=node.kind, words=node.words, grounding=grounding, probability=probability,
-        children=children, alternatives=tuple(clause["alternatives"]) if is_object else (),
+        index=index,
+        kind=node.kind,
+        words=node.words,
+        grounding=grounding,
+        probability=probability,
+        children=children,
+        alternatives=tuple(clause["alternatives"]) if is_object else (),
         ambiguous=bool(clause["ambiguous"]) if is_object else False,
     )
 
@@ -365,8 +417,12 @@ class _TextMeasure:
     def width(self, line: _Line) -> float:
         key = (line.text, line.size, line.bold)
         if key not in self._cache:
-            font = FontProperties(family=_FONT_FAMILY, size=line.size, weight="bold" if line.bold else "normal")
-            width, _, _ = self._renderer.get_text_width_height_descent(line.text, font, ismath=False)
+            font = FontProperties(
+                family=_FONT_FAMILY, size=line.size, weight="bold" if line.bold else "normal"
+            )
+            width, _, _ = self._renderer.get_text_width_height_descent(
+                line.text, font, ismath=False
+            )
             self._cache[key] = float(width)
         return self._cache[key]
 
@@ -395,7 +451,7 @@ def _sub(i: int) -> str:
 def _phrase_lines(phrase: GraphPhrase) -> list[_Line]:
     words = " ".join(phrase.words)
     quoted = f"“{words}”" if words else "(no words of its own)"
-    return [_Line(f"λ{_sub(phrase.index)}  {phrase.kind}", _SMALL_SIZE, _MUTED)] + [
+    return [_Line(f"λ{_sub(phrase.index)} {phrase.kind}", _SMALL_SIZE, _MUTED)] + [
         _Line(line) for line in _wrap(quoted, max_lines=_MAX_PHRASE_LINES)
     ]
 
@@ -413,16 +469,25 @@ def _grounding_lines(phrase: GraphPhrase) -> list[_Line]:
 
 
 def _h_lines(graph: GroundingGraph) -> list[_Line]:
-    lines = [_Line("H  cost parameters", bold=True)]
-    keys = [f"{key} (γ{_sub(clause.index)})" for key, clause in zip(graph.latent_keys, graph.clauses) if key]
+    lines = [_Line("H cost parameters", bold=True)]
+    keys = [
+        f"{key} (γ{_sub(clause.index)})"
+        for key, clause in zip(graph.latent_keys, graph.clauses)
+        if key
+    ]
     if keys:
         text = "p(H | γ, E) of " + " + ".join(keys)
         lines.extend(_Line(line, _SMALL_SIZE) for line in _wrap(text, width=40))
     H = graph.cost_parameters
     if H is None:
-        lines.append(_Line("none (not understood)", _SMALL_SIZE, _MUTED))
+        lines.append(_Line("none", _SMALL_SIZE, _MUTED))
         return lines
-    lines.extend(_Line(line, _SMALL_SIZE) for line in _wrap("terms: " + ", ".join(H.active_terms()), width=40))
+    if not graph.understood:
+        lines.append(_Line("best guess (not understood)", _SMALL_SIZE, _PHI_WEAK_COLOURS[1]))
+    lines.extend(
+        _Line(line, _SMALL_SIZE)
+        for line in _wrap("terms: " + ", ".join(H.active_terms()), width=40)
+    )
     if H.position_weight > 0:
         x, y, z = H.target_position
         lines.append(_Line(f"target ({x:.2f}, {y:.2f}, {z:.2f}) m", _SMALL_SIZE))
@@ -438,8 +503,10 @@ def _h_lines(graph: GroundingGraph) -> list[_Line]:
 
 
 def _title_lines(graph: GroundingGraph) -> list[_Line]:
-    lines = [_Line(line, _TITLE_SIZE, bold=True) for line in _wrap(f"DGG of “{graph.text}”", width=70,
-                                                                   max_lines=_MAX_TITLE_LINES)]
+    lines = [
+        _Line(line, _TITLE_SIZE, bold=True)
+        for line in _wrap(f"DGG of “{graph.text}”", width=70, max_lines=_MAX_TITLE_LINES)
+    ]
     if graph.understood:
         status = f"understood · p(all φ = true) = {graph.probability:.3f}"
     else:
@@ -470,13 +537,25 @@ def _unit(phrase: GraphPhrase, measure: _TextMeasure) -> _Unit:
     phrase_w, phrase_h = measure.box(phrase_lines)
     if phrase.grounding is None:
         # No factor: the lambda box alone, centred on the anchor.
-        return _Unit(phrase_lines, (phrase_w, phrase_h), None, None,
-                     left=phrase_w / 2, right=phrase_w / 2, up=phrase_h / 2, down=phrase_h / 2)
+        return _Unit(
+            phrase_lines,
+            (phrase_w, phrase_h),
+            None,
+            None,
+            left=phrase_w / 2,
+            right=phrase_w / 2,
+            up=phrase_h / 2,
+            down=phrase_h / 2,
+        )
     grounding_lines = _grounding_lines(phrase)
     grounding_w, grounding_h = measure.box(grounding_lines)
     gamma_offset = max(phrase_h / 2, _PHI_RADIUS) + _GAMMA_CLEARANCE
     return _Unit(
-        phrase_lines, (phrase_w, phrase_h), grounding_lines, (grounding_w, grounding_h), gamma_offset,
+        phrase_lines,
+        (phrase_w, phrase_h),
+        grounding_lines,
+        (grounding_w, grounding_h),
+        gamma_offset,
         left=max(grounding_w / 2, _ARM + phrase_w),
         right=max(grounding_w / 2, _ARM + 2 * _PHI_RADIUS),
         up=gamma_offset + grounding_h,
@@ -514,7 +593,135 @@ def _place(phrase: GraphPhrase, units: dict, left: float, right: float, xs: dict
     return high - low
 
 
-def _depths(graph: GroundingGraph) -> dict:
+class _Canvas:
+    """Draws into one Axes whose data units are points, and keeps the extent of what it drew."""
+
+    def __init__(self, measure: _TextMeasure):
+        self.measure = measure
+        self.figure = Figure()
+        self.axes = self.figure.add_axes((0, 0, 1, 1))
+        self.axes.set_axis_off()
+        self.left = self.bottom = float("inf")
+        self.right = self.top = float("-inf")
+
+    def _grow(self, x0, y0, x1, y1) -> None:
+        self.left, self.bottom = min(self.left, x0), min(self.bottom, y0)
+        self.right, self.top = max(self.right, x1), max(self.top, y1)
+
+    def edge(self, points) -> None:
+        xs, ys = zip(*points)
+        self.axes.plot(xs, ys, color=_EDGE_COLOUR, linewidth=1.0, zorder=1)
+
+    def elbow(self, x0, y0, x1, y1, bus_y) -> None:
+        """From a factor at (x0, y0) down to a child's top at (x1, y1), across at bus_y."""
+        self.edge([(x0, y0), (x0, bus_y), (x1, bus_y), (x1, y1)])
+
+    def lines(self, lines: list[_Line], x, y_top, align: str = "center") -> None:
+        """Text lines from y_top down, centred on x (or starting at x for align="left")."""
+        cursor = y_top
+        for line in lines:
+            step = _LINE_SPACING * line.size
+            weight = "bold" if line.bold else "normal"
+            self.axes.text(
+                x,
+                cursor - step / 2,
+                line.text,
+                fontsize=line.size,
+                color=line.colour,
+                fontweight=weight,
+                ha=align,
+                va="center",
+                family=_FONT_FAMILIES,
+                parse_math=False,
+                zorder=3,
+            )
+            width = self.measure.width(line)
+            x0 = x - width / 2 if align == "center" else x
+            self._grow(x0, cursor - step, x0 + width, cursor)
+            cursor -= step
+
+    def box(self, lines, x_centre, y_top, size, colours, rounded: bool) -> None:
+        width, height = size
+        x0, y0 = x_centre - width / 2, y_top - height
+        style = "round,pad=0,rounding_size=6" if rounded else "square,pad=0"
+        self.axes.add_patch(
+            FancyBboxPatch(
+                (x0, y0),
+                width,
+                height,
+                boxstyle=style,
+                facecolor=colours[0],
+                edgecolor=colours[1],
+                linewidth=1.1,
+                zorder=2,
+            )
+        )
+        self.lines(lines, x_centre, y_top - _PAD)
+        self._grow(x0, y0, x0 + width, y_top)
+
+    def factor(self, x, y, side: float = _FACTOR_SIDE) -> None:
+        self.axes.add_patch(
+            Rectangle(
+                (x - side / 2, y - side / 2),
+                side,
+                side,
+                facecolor="black",
+                edgecolor="black",
+                zorder=3,
+            )
+        )
+        self._grow(x - side / 2, y - side / 2, x + side / 2, y + side / 2)
+
+    def circle(self, x, y, radius, label: str, colours) -> None:
+        self.axes.add_patch(
+            Circle(
+                (x, y), radius, facecolor=colours[0], edgecolor=colours[1], linewidth=1.1, zorder=2
+            )
+        )
+        if label:
+            self.axes.text(
+                x,
+                y,
+                label,
+                fontsize=_SMALL_SIZE,
+                ha="center",
+                va="center",
+                family=_FONT_FAMILIES,
+                parse_math=False,
+                zorder=3,
+            )
+        self._grow(x - radius, y - radius, x + radius, y + radius)
+
+    def finish(self) -> Figure:
+        """Fits the figure to what was drawn, plus a margin; 1 data unit = 1 pt = 1/72 in."""
+        left, bottom = self.left - _MARGIN, self.bottom - _MARGIN
+        right, top = self.right + _MARGIN, self.top + _MARGIN
+        self.axes.set_xlim(left, right)
+        self.axes.set_ylim(bottom, top)
+        self.figure.set_size_inches((right - left) / 72.0, (top - bottom) / 72.0)
+        return self.figure
+
+
+@dataclass
+class _Layout:
+    """Where every phrase's factor is [pt]: x by phrase index (0: the H factor), y by tree depth."""
+
+    units: dict
+    x: dict
+    depth: dict
+    row_y: list
+    row_down: list  # per row, how far its drawings reach below the factors
+
+    def top_of(self, phrase: GraphPhrase) -> float:
+        """Top of the phrase's highest drawing (where the edge from its parent ends)."""
+        unit = self.units[phrase.index]
+        y = self.row_y[self.depth[phrase.index]]
+        if unit.grounding_size is None:
+            return y + unit.phrase_size[1] / 2
+        return y + unit.gamma_offset + unit.grounding_size[1]
+
+
+def _layout(graph: GroundingGraph, units: dict, root_left: float, root_right: float) -> _Layout:
     depth = {}
 
     def visit(phrase, d):
@@ -524,7 +731,74 @@ def _depths(graph: GroundingGraph) -> dict:
 
     for clause in graph.clauses:
         visit(clause, 0)
-    return depth
+    x: dict = {}
+    root = GraphPhrase(0, "ROOT", (), None, None, children=graph.clauses)
+    _place(root, units, root_left, root_right, x)
+    # Every phrase of one depth has its factor on one line; a row is as tall as its tallest
+    # member, so it never reaches into the next one.
+    num_rows = max(depth.values()) + 1 if depth else 0
+    ups, downs = [0.0] * num_rows, [0.0] * num_rows
+    for index, d in depth.items():
+        ups[d] = max(ups[d], units[index].up)
+        downs[d] = max(downs[d], units[index].down)
+    row_y, y = [], 0.0
+    for d in range(num_rows):
+        y -= ups[d] if d == 0 else downs[d - 1] + _ROW_GAP + ups[d]
+        row_y.append(y)
+    return _Layout(units, x, depth, row_y, downs)
+
+
+def _draw_phrase(canvas: _Canvas, layout: _Layout, phrase: GraphPhrase) -> None:
+    """One phrase (lambda, and with a factor also gamma and phi), its edges down, its subtree."""
+    unit = layout.units[phrase.index]
+    d = layout.depth[phrase.index]
+    x, y = layout.x[phrase.index], layout.row_y[d]
+    phrase_w, phrase_h = unit.phrase_size
+    if unit.grounding_size is None:
+        canvas.box(
+            unit.phrase_lines,
+            x,
+            y + phrase_h / 2,
+            unit.phrase_size,
+            _UNGROUNDED_COLOURS,
+            rounded=False,
+        )
+        start_y = y - phrase_h / 2
+    else:
+        canvas.factor(x, y)
+        canvas.edge([(x - _ARM, y), (x + _ARM, y)])
+        canvas.box(
+            unit.phrase_lines,
+            x - _ARM - phrase_w / 2,
+            y + phrase_h / 2,
+            unit.phrase_size,
+            _PHRASE_COLOURS,
+            rounded=False,
+        )
+        gamma_bottom = y + unit.gamma_offset
+        canvas.edge([(x, y), (x, gamma_bottom)])
+        canvas.box(
+            unit.grounding_lines,
+            x,
+            gamma_bottom + unit.grounding_size[1],
+            unit.grounding_size,
+            _GROUNDING_COLOURS,
+            rounded=True,
+        )
+        weak = phrase.probability < _WEAK_PROBABILITY
+        canvas.circle(
+            x + _ARM + _PHI_RADIUS,
+            y,
+            _PHI_RADIUS,
+            f"φ{_sub(phrase.index)}",
+            _PHI_WEAK_COLOURS if weak else _PHI_TRUE_COLOURS,
+        )
+        start_y = y - _FACTOR_SIDE / 2
+    bus_y = y - layout.row_down[d] - _ROW_GAP / 2
+    for child in phrase.children:
+        child_x = layout.x[child.index]
+        canvas.elbow(x, start_y, child_x, layout.top_of(child), bus_y)
+        _draw_phrase(canvas, layout, child)
 
 
 def grounding_graph_figure(result, phrase_tree: PhraseNode | None = None) -> Figure:
@@ -540,197 +814,76 @@ def grounding_graph_figure(result, phrase_tree: PhraseNode | None = None) -> Fig
     graph = result if isinstance(result, GroundingGraph) else grounding_graph(result, phrase_tree)
     measure = _TextMeasure()
     units = {phrase.index: _unit(phrase, measure) for phrase in graph.phrases()}
-    depth = _depths(graph)
-
     # The p(H | gamma_1, E) factor is the root of the layout: H above it, E to its right.
     h_lines = _h_lines(graph)
     h_w, h_h = measure.box(h_lines)
-    root = GraphPhrase(0, "ROOT", (), None, None, children=graph.clauses)
-    xs: dict = {}
-    _place(root, units, max(h_w / 2, _FACTOR_SIDE), max(h_w / 2, _ARM + 2 * _E_RADIUS), xs)
-
-    # Rows: every phrase of one depth has its factor on one line; rows are as tall as their
-    # tallest member, so a row never reaches into the next one.
-    num_rows = max(depth.values()) + 1 if depth else 0
-    ups = [0.0] * num_rows
-    downs = [0.0] * num_rows
-    for index, d in depth.items():
-        ups[d] = max(ups[d], units[index].up)
-        downs[d] = max(downs[d], units[index].down)
-    row_y = []
-    y = 0.0
-    for d in range(num_rows):
-        y -= ups[d] if d == 0 else downs[d - 1] + _ROW_GAP + ups[d]
-        row_y.append(y)
-    root_y = _ROW_GAP + _FACTOR_SIDE / 2
-
-    figure = Figure()
-    axes = figure.add_axes((0, 0, 1, 1))
-    axes.set_axis_off()
-    extent = _Extent()
-
-    def edge(points, style="-"):
-        xs_, ys_ = zip(*points)
-        axes.plot(xs_, ys_, style, color=_EDGE_COLOUR, linewidth=1.0, zorder=1, solid_capstyle="butt")
-
-    def elbow(x0, y0, x1, y1, bus_y):
-        """Factor at (x0, y0) down to a child's top at (x1, y1) through a bus at bus_y."""
-        edge([(x0, y0), (x0, bus_y), (x1, bus_y), (x1, y1)])
-
-    def text_box(lines, x_centre, y_top, size, colours, rounded):
-        width, height = size
-        x0, y0 = x_centre - width / 2, y_top - height
-        style = "round,pad=0,rounding_size=6" if rounded else "square,pad=0"
-        axes.add_patch(FancyBboxPatch((x0, y0), width, height, boxstyle=style, facecolor=colours[0],
-                                      edgecolor=colours[1], linewidth=1.1, zorder=2))
-        cursor = y_top - _PAD
-        for line in lines:
-            step = _LINE_SPACING * line.size
-            axes.text(x_centre, cursor - step / 2, line.text, fontsize=line.size, color=line.colour,
-                      fontweight="bold" if line.bold else "normal", ha="center", va="center",
-                      family=_FONT_FAMILIES, parse_math=False, zorder=3)
-            cursor -= step
-        extent.add(x0, y0, x0 + width, y_top)
-
-    def factor(x, y):
-        side = _FACTOR_SIDE
-        axes.add_patch(Rectangle((x - side / 2, y - side / 2), side, side, facecolor="black",
-                                 edgecolor="black", zorder=3))
-        extent.add(x - side / 2, y - side / 2, x + side / 2, y + side / 2)
-
-    def circle(x, y, radius, label, colours):
-        axes.add_patch(Circle((x, y), radius, facecolor=colours[0], edgecolor=colours[1], linewidth=1.1,
-                              zorder=2))
-        axes.text(x, y, label, fontsize=_SMALL_SIZE, ha="center", va="center", family=_FONT_FAMILIES,
-                  parse_math=False, zorder=3)
-        extent.add(x - radius, y - radius, x + radius, y + radius)
-
-    def top_of(phrase, x, y):
-        unit = units[phrase.index]
-        if unit.grounding_size is None:
-            return y + unit.phrase_size[1] / 2
-        return y + unit.gamma_offset + unit.grounding_size[1]
-
-    def draw(phrase, d):
-        x, y = xs[phrase.index], row_y[d]
-        unit = units[phrase.index]
-        phrase_w, phrase_h = unit.phrase_size
-        if unit.grounding_size is None:
-            text_box(unit.phrase_lines, x, y + phrase_h / 2, unit.phrase_size, _UNGROUNDED_COLOURS, False)
-        else:
-            factor(x, y)
-            edge([(x, y), (x - _ARM, y)])
-            text_box(unit.phrase_lines, x - _ARM - phrase_w / 2, y + phrase_h / 2, unit.phrase_size,
-                     _PHRASE_COLOURS, False)
-            gamma_bottom = y + unit.gamma_offset
-            edge([(x, y), (x, gamma_bottom)])
-            text_box(unit.grounding_lines, x, gamma_bottom + unit.grounding_size[1], unit.grounding_size,
-                     _GROUNDING_COLOURS, True)
-            weak = phrase.probability < _WEAK_PROBABILITY
-            edge([(x, y), (x + _ARM, y)])
-            circle(x + _ARM + _PHI_RADIUS, y, _PHI_RADIUS, f"φ{_sub(phrase.index)}",
-                   _PHI_WEAK_COLOURS if weak else _PHI_TRUE_COLOURS)
-        bus_y = y - downs[d] - _ROW_GAP / 2
-        for child in phrase.children:
-            child_x, child_y = xs[child.index], row_y[d + 1]
-            start_y = y - _FACTOR_SIDE / 2 if unit.grounding_size is not None else y - phrase_h / 2
-            elbow(x, start_y, child_x, top_of(child, child_x, child_y), bus_y)
-            draw(child, d + 1)
-
-    root_x = xs[0]
+    layout = _layout(graph, units, max(h_w / 2, _FACTOR_SIDE), max(h_w / 2, _ARM + 2 * _E_RADIUS))
+    canvas = _Canvas(measure)
+    root_x, root_y = layout.x[0], _ROW_GAP + _FACTOR_SIDE / 2
+    h_top = h_h
     if graph.clauses:
-        factor(root_x, root_y)
-        for clause in graph.clauses:
-            cx = xs[clause.index]
-            elbow(root_x, root_y - _FACTOR_SIDE / 2, cx, top_of(clause, cx, row_y[0]), _ROW_GAP / 2)
-            draw(clause, 0)
-        edge([(root_x, root_y), (root_x + _ARM, root_y)])
-        circle(root_x + _ARM + _E_RADIUS, root_y, _E_RADIUS, "E", _E_COLOURS)
-        edge([(root_x, root_y), (root_x, root_y + _ARM)])
+        canvas.factor(root_x, root_y)
+        canvas.edge([(root_x, root_y), (root_x + _ARM, root_y)])
+        canvas.circle(root_x + _ARM + _E_RADIUS, root_y, _E_RADIUS, "E", _E_COLOURS)
+        canvas.edge([(root_x, root_y), (root_x, root_y + _ARM)])
         h_top = root_y + _ARM + h_h
-    else:
-        h_top = h_h
-    text_box(h_lines, root_x, h_top, (h_w, h_h), _H_COLOURS, True)
-
-    # Title above, legend below.
+        for clause in graph.clauses:
+            canvas.elbow(
+                root_x,
+                root_y - _FACTOR_SIDE / 2,
+                layout.x[clause.index],
+                layout.top_of(clause),
+                _ROW_GAP / 2,
+            )
+            _draw_phrase(canvas, layout, clause)
+    canvas.box(h_lines, root_x, h_top, (h_w, h_h), _H_COLOURS, rounded=True)
+    # The title above everything, the legend below.
     title = _title_lines(graph)
-    title_h = sum(_LINE_SPACING * line.size for line in title)
-    title_top = extent.top + 10 + title_h
-    cursor = title_top
-    for line in title:
-        step = _LINE_SPACING * line.size
-        axes.text(extent.left, cursor - step / 2, line.text, fontsize=line.size, color=line.colour,
-                  fontweight="bold" if line.bold else "normal", ha="left", va="center",
-                  family=_FONT_FAMILIES, parse_math=False)
-        extent.add(extent.left, cursor - step, extent.left + measure.width(line), cursor)
-        cursor -= step
-    _legend(axes, measure, extent, extent.left, extent.bottom - 16,
-            max(extent.right - extent.left, _LEGEND_MIN_WIDTH))
-
-    left, bottom = extent.left - _MARGIN, extent.bottom - _MARGIN
-    right, top = extent.right + _MARGIN, extent.top + _MARGIN
-    axes.set_xlim(left, right)
-    axes.set_ylim(bottom, top)
-    figure.set_size_inches((right - left) / 72.0, (top - bottom) / 72.0)
-    return figure
+    title_height = sum(_LINE_SPACING * line.size for line in title)
+    canvas.lines(title, canvas.left, canvas.top + 10 + title_height, align="left")
+    _legend(
+        canvas, canvas.left, canvas.bottom - 16, max(canvas.right - canvas.left, _LEGEND_MIN_WIDTH)
+    )
+    return canvas.finish()
 
 
-class _Extent:
-    """Bounding box of what has been drawn [pt]."""
-
-    def __init__(self):
-        self.left = self.bottom = float("inf")
-        self.right = self.top = float("-inf")
-
-    def add(self, x0, y0, x1, y1):
-        self.left, self.bottom = min(self.left, x0), min(self.bottom, y0)
-        self.right, self.top = max(self.right, x1), max(self.top, y1)
+_LEGEND = (
+    ("phrase", "λ word phrase (its own words)"),
+    ("grounding", "γ chosen grounding, p = p(φ = true)"),
+    ("phi", f"φ correspondence (red: p < {_WEAK_PROBABILITY:g})"),
+    ("factor", "factor"),
+    ("h", "H cost parameters"),
+    ("e", "E environment (every factor reads it)"),
+)
 
 
-def _legend(axes, measure: _TextMeasure, extent: _Extent, x: float, y: float, width: float) -> None:
-    """Sample shapes with what they mean, in rows at most `width` wide, the first centred at y."""
-    items = [
-        ("phrase", "λ word phrase (its own words)"),
-        ("grounding", "γ chosen grounding, p = p(φ = true)"),
-        ("phi", "φ correspondence (red: p < 0.5)"),
-        ("factor", "factor"),
-        ("h", "H cost parameters"),
-        ("e", "E environment (every factor reads it)"),
-    ]
+def _legend(canvas: _Canvas, x: float, y: float, width: float) -> None:
+    """A sample of each node kind with what it means, in rows at most `width` wide from (x, y)."""
     cursor = x
-    row_right = x
-    for kind, label in items:
-        item_width = 14 + 4 + measure.width(_Line(label, _SMALL_SIZE))
-        if cursor > x and cursor + item_width > x + width:
-            cursor, y = x, y - 16
-        if kind == "phrase":
-            axes.add_patch(Rectangle((cursor, y - 5), 14, 10, facecolor=_PHRASE_COLOURS[0],
-                                     edgecolor=_PHRASE_COLOURS[1]))
-            cursor += 14
-        elif kind in ("grounding", "h"):
-            colours = _GROUNDING_COLOURS if kind == "grounding" else _H_COLOURS
-            axes.add_patch(FancyBboxPatch((cursor, y - 5), 14, 10, boxstyle="round,pad=0,rounding_size=3",
-                                          facecolor=colours[0], edgecolor=colours[1]))
-            cursor += 14
-        elif kind in ("phi", "e"):
-            colours = _PHI_TRUE_COLOURS if kind == "phi" else _E_COLOURS
-            axes.add_patch(Circle((cursor + 5, y), 5, facecolor=colours[0], edgecolor=colours[1]))
-            cursor += 10
-        else:
-            axes.add_patch(Rectangle((cursor, y - 3.5), 7, 7, facecolor="black", edgecolor="black"))
-            cursor += 7
-        cursor += 4
+    for kind, label in _LEGEND:
         line = _Line(label, _SMALL_SIZE)
-        axes.text(cursor, y, label, fontsize=_SMALL_SIZE, ha="left", va="center", family=_FONT_FAMILIES,
-                  parse_math=False)
-        row_right = max(row_right, cursor + measure.width(line))
-        extent.add(x, y - 6, row_right, y + 6)
-        cursor += measure.width(line) + 14
+        sample_width = 10 if kind in ("phi", "e") else 14
+        if cursor > x and cursor + sample_width + 4 + canvas.measure.width(line) > x + width:
+            cursor, y = x, y - 16
+        if kind in ("phrase", "grounding", "h"):
+            colours = {"phrase": _PHRASE_COLOURS, "grounding": _GROUNDING_COLOURS, "h": _H_COLOURS}[
+                kind
+            ]
+            canvas.box([], cursor + 7, y + 5, (14, 10), colours, rounded=kind != "phrase")
+        elif kind in ("phi", "e"):
+            canvas.circle(cursor + 5, y, 5, "", _PHI_TRUE_COLOURS if kind == "phi" else _E_COLOURS)
+        else:
+            canvas.factor(cursor + 7, y)
+        cursor += sample_width + 4
+        canvas.lines([line], cursor, y + _LINE_SPACING * line.size / 2, align="left")
+        cursor += canvas.measure.width(line) + 14
 
 
 def _rc():
     # Text stays text in the SVG (searchable, selectable, small) rather than glyph outlines.
-    return rc_context({"svg.fonttype": "none", "font.family": _FONT_FAMILIES, "svg.hashsalt": "dgg-drake"})
+    return rc_context(
+        {"svg.fonttype": "none", "font.family": _FONT_FAMILIES, "svg.hashsalt": "dgg-drake"}
+    )
 
 
 def grounding_graph_svg(result, phrase_tree: PhraseNode | None = None) -> str:
@@ -771,3 +924,169 @@ def render_grounding_graph(result, path: str | Path, phrase_tree: PhraseNode | N
         path.parent.mkdir(parents=True, exist_ok=True)
         options = {"metadata": {"Date": None}} if suffix in (".svg", ".pdf") else {"dpi": PNG_DPI}
         figure.savefig(path, format=suffix[1:], **options)
+
+
+# -- tables ---------------------------------------------------------------------------------------------
+
+
+def grounding_summary_html(result) -> str:
+    """HTML tables of a grounded command, to show next to its picture (e.g. in a notebook).
+
+    Three tables: every phrase lambda_i with its chosen grounding gamma_i and p(phi_i = true); every
+    clause with what it was understood to say (command, object and the other objects the object
+    phrase may mean with their probabilities, reference, relation, avoid, ...); and the cost
+    parameters H, one row per field with its unit.
+
+    Args:
+        result: A GroundingResult, ClauseResult or the dict of their to_dict().
+
+    Returns:
+        An HTML fragment (escaped; no scripts, no styles beyond inline ones).
+    """
+    graph = grounding_graph(result)
+    summary = _result_summary(result)
+    parts = [
+        f"<p><b>{_escape(graph.text)}</b>: "
+        + ("understood" if graph.understood else f"not understood ({_escape(graph.reason)})")
+        + f", p(all φ = true) = {graph.probability:.3f}"
+        + (f", {graph.dgg_ms:.1f} ms" if graph.dgg_ms is not None else "")
+        + "</p>"
+    ]
+    rows = []
+    for phrase in graph.phrases():
+        rows.append(
+            [
+                f"λ{_sub(phrase.index)}",
+                phrase.kind,
+                " ".join(phrase.words),
+                "" if phrase.grounding is None else phrase.grounding,
+                "" if phrase.probability is None else f"{phrase.probability:.3f}",
+            ]
+        )
+    parts.append(
+        _html_table(
+            "Phrases and their groundings",
+            ["λ", "kind", "words", "grounding γ", "p(φ = true)"],
+            rows,
+        )
+    )
+    clause_rows = []
+    for number, clause in enumerate(_clause_fields(result)):
+        alternatives = ", ".join(f"{name} ({p:.3f})" for name, p in clause.get("alternatives", ()))
+        clause_rows.append(
+            [
+                str(number + 1),
+                clause.get("text", ""),
+                ("not " if clause.get("negated") else "") + str(clause.get("command")),
+                str(clause.get("object")),
+                alternatives + (" — ambiguous" if clause.get("ambiguous") else ""),
+                str(clause.get("relation")),
+                str(clause.get("reference")),
+                ", ".join(clause.get("avoid", ())),
+                "yes" if clause.get("understood") else "no",
+            ]
+        )
+    parts.append(
+        _html_table(
+            "Clauses",
+            [
+                "#",
+                "text",
+                "command",
+                "object",
+                "other objects it may mean",
+                "relation",
+                "reference",
+                "avoid",
+                "understood",
+            ],
+            clause_rows,
+        )
+    )
+    H = summary["cost_parameters"]
+    if H is None:
+        parts.append("<p>H: none</p>")
+    else:
+        caption = (
+            "Cost parameters H"
+            if graph.understood
+            else "Cost parameters H (best guess; not understood)"
+        )
+        parts.append(_html_table(caption, ["field", "value"], _cost_rows(H)))
+    return "\n".join(parts)
+
+
+def _clause_fields(result) -> list[dict]:
+    if isinstance(result, GroundingResult):
+        return [_clause_dict(c) for c in result.clauses]
+    if isinstance(result, ClauseResult):
+        return [_clause_dict(result)]
+    if isinstance(result, dict):
+        clauses = result.get("clauses", [result])
+        return [
+            dict(
+                c, alternatives=[(a["object"], a["probability"]) for a in c.get("alternatives", ())]
+            )
+            for c in clauses
+        ]
+    raise ValueError(f"cannot tabulate a {type(result).__name__}")
+
+
+def _clause_dict(clause: ClauseResult) -> dict:
+    return {
+        "text": clause.text,
+        "negated": clause.negated,
+        "command": clause.command,
+        "object": clause.object,
+        "alternatives": clause.alternatives,
+        "ambiguous": clause.ambiguous,
+        "relation": clause.relation,
+        "reference": clause.reference,
+        "avoid": clause.avoid,
+        "understood": clause.understood,
+    }
+
+
+_COST_UNITS = {
+    "target_position": "m",
+    "target_orientation": "quaternion wxyz",
+    "target_upvector": "unit vector",
+    "target_velocity": "m/s",
+    "max_speed": "m/s",
+    "speed_zone_center": "m",
+    "speed_zone_radius": "m",
+    "repulsion_constant": "1/m",
+    "repulsion_sources": "m",
+}
+
+
+def _cost_rows(H: CostParameters) -> list[list[str]]:
+    rows = []
+    for name, value in H.to_dict().items():
+        if isinstance(value, list) and not value:
+            text = "none"
+        elif isinstance(value, list):
+            if isinstance(value[0], list):
+                text = "; ".join("(" + ", ".join(f"{v:.3f}" for v in row) + ")" for row in value)
+            else:
+                text = "(" + ", ".join(f"{v:.3f}" for v in value) + ")"
+        else:
+            text = f"{value:.3f}"
+        unit = _COST_UNITS.get(name)
+        rows.append([name, text + (f" [{unit}]" if unit else "")])
+    return rows
+
+
+def _escape(value) -> str:
+    return html.escape(str(value), quote=True)
+
+
+def _html_table(caption: str, header: list[str], rows: list[list[str]]) -> str:
+    lines = [
+        f'<table><caption style="text-align:left"><b>{_escape(caption)}</b></caption>',
+        "<tr>" + "".join(f"<th>{_escape(h)}</th>" for h in header) + "</tr>",
+    ]
+    for row in rows:
+        lines.append("<tr>" + "".join(f"<td>{_escape(v)}</td>" for v in row) + "</tr>")
+    lines.append("</table>")
+    return "\n".join(lines)

@@ -85,7 +85,7 @@ from pydrake.solvers import (
 
 from dgg_drake.costs import terms
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.fetch import GRIPPER_UP_AXIS_G
+from dgg_drake.fetch import GRIPPER_UP_AXIS_G, READY_ARM_POSITIONS
 from dgg_drake.planning.model import PHASES, PlanningContext, PlanningModel, SceneConfiguration
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
@@ -94,6 +94,9 @@ from dgg_drake.planning.trajectory import (
     segment_samples,
 )
 from dgg_drake.world import NUM_ARM_JOINTS, World
+
+NOMINAL_SPEED = 0.25
+"""End-effector speed [m/s] that times a plan outside a speed zone."""
 
 TERM_SCALES = {
     "collision": 1e4,  # [1/(m^2 s)]: a 5 mm margin violation held for 0.1 s then costs ~0.025
@@ -107,7 +110,10 @@ TERM_SCALES = {
 """Effective weight of term i = H's weight_i * TERM_SCALES[i]."""
 
 SOLVERS = ("snopt", "ipopt")
-START_NAMES = ("straight", "lifted", "ik_variant", "hold")
+START_NAMES = ("ready", "straight", "lifted", "ik_variant", "hold")
+UNFOLD_DISTANCE = 1.5
+"""A start whose largest joint motion to the goal exceeds this [rad] is an unfolding (from tucked,
+say): the "ready" initial guess then goes through fetch.READY_ARM_POSITIONS."""
 COLLISION_MODES = ("constraint", "penalty")
 REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
@@ -173,7 +179,7 @@ class PlannerOptions:
     collision_mode: str = "constraint"
     influence_distance_offset: float = 0.03
     target_tolerance: float = 0.01
-    starts: tuple[str, ...] = ("straight", "lifted", "ik_variant")
+    starts: tuple[str, ...] = ("ready", "lifted", "straight", "ik_variant")
     stop_at_first_success: bool = True
     max_collision_rounds: int = 2
     check_time_step: float = 0.05
@@ -805,6 +811,9 @@ class MotionPlanner:
             if good_enough and options.stop_at_first_success:
                 break
         name, x, evaluation, rounds = best
+        trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
+        trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
+        duration *= slowed
 
         message = evaluation["message"]
         if (
@@ -836,8 +845,35 @@ class MotionPlanner:
             starts=tuple(reports),
             scene=scene,
             target_reachable=problem.target_reachable,
-            trajectory=WaypointMap(knot_times, [0.0], q0, v0).trajectory(x),
+            trajectory=trajectory,
         )
+
+    def _slowed_for_speed_limit(self, trajectory: HermiteTrajectory, H: CostParameters, v0):
+        """Stretches the plan in time when "slowly" (a speed term) asks for an end-effector speed
+        below H.max_speed (inside the speed zone, if one is set) and the optimised path is faster.
+
+        The speed cost alone cannot slow a motion whose duration is fixed, and a long detour (the
+        arm unfolding from its tucked pose) is faster than the straight-line estimate the duration
+        came from. Slowing the same path keeps its clearance and lowers every joint velocity and
+        acceleration. Only for plans that start at rest: stretching scales the start velocity too.
+
+        Returns:
+            (trajectory, the factor its duration was multiplied by).
+        """
+        if H.speed_weight <= 0 or np.max(np.abs(v0)) > 1e-3:
+            return trajectory, 1.0
+        times = np.linspace(trajectory.start_time(), trajectory.end_time(), 400)
+        kinematics = self.model.kinematics.forward(trajectory.value(times))
+        speeds = np.linalg.norm(kinematics.translational_velocity(trajectory.derivative(times)), axis=1)
+        if H.speed_zone_radius > 0:
+            inside = np.linalg.norm(kinematics.p_WG - H.speed_zone_center, axis=1) <= H.speed_zone_radius
+            speeds = speeds[inside]
+        peak = float(np.max(speeds, initial=0.0))
+        limit = 0.95 * H.max_speed  # a little under, for the tracking controller's lag
+        if peak <= limit:
+            return trajectory, 1.0
+        factor = peak / limit
+        return trajectory.time_scaled(factor), factor
 
     # ------------------------------------------------------------------ pieces
     def _position_bounds(self, q0) -> tuple[np.ndarray, np.ndarray]:
@@ -948,7 +984,10 @@ class MotionPlanner:
         duration = options.min_duration
         if target is not None:
             p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
-            duration = max(duration, 1.5 * float(np.linalg.norm(target - p_start)) / H.max_speed)
+            # With a speed zone, max_speed holds inside it; the rest of the motion is timed at the
+            # nominal speed and slowed afterwards if the zone needs it (_slowed_for_speed_limit).
+            speed = max(H.max_speed, NOMINAL_SPEED) if H.speed_zone_radius > 0 else H.max_speed
+            duration = max(duration, 1.5 * float(np.linalg.norm(target - p_start)) / speed)
         distance = np.abs(goal - q0)
         duration = max(duration, 1.5 * float(np.max(distance / (0.8 * self.model.velocity_upper))))
         if options.limit_accelerations:
@@ -987,6 +1026,11 @@ class MotionPlanner:
             elif name == "hold":
                 yielded = True
                 yield name, rest_to_rest([q0])
+            elif name == "ready" and np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE:
+                # Unfold through a ready pose over the table rather than sweep the hand low in
+                # front of the robot (what a straight line in joint space from tucked does).
+                yielded = True
+                yield name, rest_to_rest([READY_ARM_POSITIONS, goal])
             elif name == "ik_variant" and problem.target is not None:
                 rng = np.random.default_rng(self.options.random_seed + 1)
                 guess = q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS)

@@ -264,6 +264,14 @@ class HermiteTrajectory:
         """The same motion with all times moved by `time_offset` [s]."""
         return HermiteTrajectory(self._times + time_offset, self._positions, self._velocities)
 
+    def time_scaled(self, factor: float) -> HermiteTrajectory:
+        """The same path traversed `factor` times more slowly (factor > 1): times from the start
+        stretch by `factor`, velocities shrink by it (accelerations by its square)."""
+        if not factor > 0:
+            raise ValueError(f"time_scaled needs a factor > 0, got {factor}")
+        times = self._times[0] + factor * (self._times - self._times[0])
+        return HermiteTrajectory(times, self._positions, self._velocities / factor)
+
     def to_piecewise_polynomial(self, t0: float = 0.0) -> PiecewisePolynomial:
         """Drake's cubic Hermite PiecewisePolynomial of this trajectory, starting at time t0.
 

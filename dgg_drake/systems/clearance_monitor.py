@@ -144,7 +144,8 @@ class ClearanceMonitor(LeafSystem):
 
         Returns:
             list of (distance [m], robot part or held object's name, other object's name, whether
-            the part is the end effector or the held object).
+            the part is the end effector or the held object, whether the pair counts: the gripper
+            with what it holds or closes on, and a held object with what it rests on, do not).
         """
         poses = FramePoseVector()
         for index, frame in self._body_frames.items():
@@ -160,18 +161,15 @@ class ClearanceMonitor(LeafSystem):
                 a, b = b, a
             distance = result.distance
             if a[0] == "robot":
-                if b[1] == holding:
-                    continue  # the gripper may touch (and the arm pass near) what it carries
-                if b[1] == grasp_target and a[2] in self._gripper_bodies:
-                    continue  # ... and what it is closing on
-                pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies))
+                # The gripper may touch (and the arm pass near) what it carries or closes on.
+                excused = b[1] == holding or (b[1] == grasp_target and a[2] in self._gripper_bodies)
+                pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies, not excused))
             else:  # object-object: only the held object's pairs matter
                 if holding not in (a[1], b[1]):
                     continue
                 held, other = (a[1], b[1]) if a[1] == holding else (b[1], a[1])
-                if distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other):
-                    continue
-                pairs.append((distance, held, other, True))
+                resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other)
+                pairs.append((distance, held, other, True, not resting))
         return pairs
 
     def _is_below(self, object_poses, held: str, other: str) -> bool:
@@ -192,17 +190,19 @@ class ClearanceMonitor(LeafSystem):
             self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None,
         )
         t = context.get_time()
-        nearest = min(pairs, default=(self._max_distance, None, None, False))
+        counted = [p for p in pairs if p[4]]
+        nearest = min(counted, default=(self._max_distance, None, None, False, True))
         self.log.times.append(t)
         self.log.min_clearance.append(float(nearest[0]))
         self.log.nearest_pair.append((nearest[1], nearest[2]))
         approach = self.log.end_effector_approach
-        for distance, _, obj, is_end_effector in pairs:
+        for distance, _, obj, is_end_effector, _ in counted:
             if is_end_effector:
                 approach[obj] = min(approach.get(obj, np.inf), float(distance))
-        touching = {(p, o): d for d, p, o, _ in pairs if d < -CONTACT_TOLERANCE}
-        for pair, depth in touching.items():
-            if pair not in self._in_contact:
+        # A contact counts when it begins. One that goes on from an excused moment (the fingers
+        # around an object as it is released) is the same contact, not a new one.
+        touching = {(p, o): (d, c) for d, p, o, _, c in pairs if d < -CONTACT_TOLERANCE}
+        for pair, (depth, counts) in touching.items():
+            if counts and pair not in self._in_contact:
                 self.log.contacts.append((t, pair[0], pair[1], float(-depth)))
         self._in_contact = set(touching)
-

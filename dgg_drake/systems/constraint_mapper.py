@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.mapping import AdvanceTask, ApplyInstructions, MappingError, TaskState
+from dgg_drake.mapping import AdvanceTask, ApplyInstructions, MappingError, PlanFailed, TaskState
 from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
 from dgg_drake.systems.scene_objects import GraspCommand
 from dgg_drake.world import World
@@ -36,6 +36,7 @@ class _MapperState:
     grounding_sequence: int
     report: MappingReport
     parameters_time: float = 0.0  # when task.parameters last changed [s]
+    failure_handled: int = 0  # the cost-parameter sequence whose failed plan was last handled
 
 
 class ConstraintMapper(LeafSystem):
@@ -48,6 +49,9 @@ class ConstraintMapper(LeafSystem):
     Input ports:
         grounding: GroundingMessage.
         world_state: World.
+        plan_report: the TrajectoryOptimizer's PlanReport (optional): when the plan of the current
+            parameters fails, the mapper adapts (mapping.PlanFailed) -- the paper's feedback from
+            the executed plan to the language side.
     Output ports:
         cost_parameters: CostParametersCommand (its sequence increases when H changes).
         grasp: GraspCommand for SceneObjects.
@@ -72,6 +76,7 @@ class ConstraintMapper(LeafSystem):
         self._state_index = self.DeclareAbstractState(Value(initial))
         self._grounding_port = self.DeclareAbstractInputPort("grounding", Value(GroundingMessage()))
         self._world_port = self.DeclareAbstractInputPort("world_state", Value(initial_world))
+        self._plan_report_port = self.DeclareAbstractInputPort("plan_report", Value(object()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
         # Outputs are read from the state only (no direct feedthrough from the inputs).
         from_state = {self.abstract_state_ticket(self._state_index)}
@@ -106,12 +111,21 @@ class ConstraintMapper(LeafSystem):
         if message.sequence != sequence:
             sequence = message.sequence
             task, report = self._apply(task, message, world, context.get_time())
+        failure_handled = current.failure_handled
+        if self._plan_report_port.HasValue(context):
+            plan = self._plan_report_port.Eval(context)
+            failed = plan.sequence == task.sequence and plan.sequence > 0 and not plan.success
+            if failed and plan.sequence != failure_handled:
+                failure_handled = plan.sequence
+                task = PlanFailed(task, world)
         task = AdvanceTask(task, world)
-        if task is not current.task or sequence != current.grounding_sequence:
+        if (task is not current.task or sequence != current.grounding_sequence
+                or failure_handled != current.failure_handled):
             changed = task.sequence != current.task.sequence
             state.get_mutable_abstract_state(self._state_index).set_value(
                 _MapperState(task, sequence, report,
-                             context.get_time() if changed else current.parameters_time)
+                             context.get_time() if changed else current.parameters_time,
+                             failure_handled)
             )
 
     def _apply(self, task: TaskState, message: GroundingMessage, world: World, time: float):

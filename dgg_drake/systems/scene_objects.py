@@ -28,7 +28,7 @@ from pydrake.geometry import (
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.fetch import GRIPPER_UP_AXIS_G
+from dgg_drake.fetch import GRIPPER_PALM_OFFSET, GRIPPER_UP_AXIS_G
 from dgg_drake.world import World, WorldObject
 
 COLOR_RGBA = {
@@ -51,10 +51,18 @@ PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
 
 
-X_GO_TOP_DOWN_GRASP = RigidTransform(RotationMatrix.MakeFromOneVector(GRIPPER_UP_AXIS_G, 2), np.zeros(3))
-"""How an object held from the start sits in the gripper (the scenario ignores its pose): centred on
-gripper_link's origin, between the fingers, with its z axis along the gripper's up axis
-(fetch.GRIPPER_UP_AXIS_G), so it is upright whenever the gripper points down (a top-down grasp)."""
+PALM_CLEARANCE = 0.006
+"""A held object's top stays this far below the palm [m]."""
+
+
+def top_down_grasp(obj: WorldObject) -> RigidTransform:
+    """X_GO of an object held from the start (the scenario ignores its pose): between the fingers,
+    its z axis along the gripper's up axis (fetch.GRIPPER_UP_AXIS_G), so it is upright whenever the
+    gripper points down (a top-down grasp); centred on gripper_link's origin, or lower (along +x of
+    gripper_link) for a tall object, whose top must stay under the palm."""
+    half_height = 0.5 * float(obj.size[2])
+    depth = max(0.0, half_height - GRIPPER_PALM_OFFSET + PALM_CLEARANCE)
+    return RigidTransform(RotationMatrix.MakeFromOneVector(GRIPPER_UP_AXIS_G, 2), [depth, 0.0, 0.0])
 
 
 @dataclass(frozen=True)
@@ -173,8 +181,9 @@ class SceneObjects(LeafSystem):
         if self._initial_holding is None:
             return
         current = context.get_abstract_state(self._state_index).get_value()
+        held = self._objects[self._names.index(self._initial_holding)]
         state.get_mutable_abstract_state(self._state_index).set_value(
-            _ObjectsState(current.poses, self._initial_holding, X_GO_TOP_DOWN_GRASP, current.grasp_sequence)
+            _ObjectsState(current.poses, self._initial_holding, top_down_grasp(held), current.grasp_sequence)
         )
 
     def _update(self, context, state):
