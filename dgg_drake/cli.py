@@ -4,6 +4,7 @@
     dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json]
     dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
+    dgg-drake evaluate [--out DIR]
 
 Errors are reported as one line on stderr (exit status 2); `--verbose` adds the traceback.
 """
@@ -210,6 +211,52 @@ def _run_train(args) -> int:
     return 0
 
 
+EPILOG_EVALUATE = """examples:
+  dgg-drake evaluate --out evaluation/                      # scenarios and Table I (about 25 min)
+  dgg-drake evaluate --out evaluation/ --sizes 1000,3000    # a quicker Table I
+  dgg-drake evaluate --out evaluation/ --no-table-one       # only the scenarios (Table II)
+
+Writes evaluation.md (the tables), evaluation.json (every number) and table_one.png.
+"""
+
+
+def _add_evaluate(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "evaluate",
+        parents=[_common_options()],
+        help="run every scenario and the paper's Tables I and II",
+        description="Evaluate the whole system as the paper does (its Tables I and II).",
+        epilog=EPILOG_EVALUATE,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("--out", default="evaluation", metavar="DIR", help="output folder (default: %(default)s)")
+    parser.add_argument("--scenarios", nargs="*", metavar="FILE", help="scenario files (default: all in scenarios/)")
+    parser.add_argument("--sizes", default="1000,3000,10000,30000,100000", metavar="N,N,...",
+                        help="Table I training-set sizes (default: %(default)s)")
+    parser.add_argument("--trials", type=int, default=10, help="Table I trials per size (default: %(default)s)")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
+    parser.add_argument("--no-table-one", action="store_true", help="skip Table I (no training)")
+    parser.set_defaults(run=_run_evaluate)
+
+
+def _run_evaluate(args) -> int:
+    from dgg_drake.evaluation import evaluate_scenario_files, table_one, write_evaluation
+
+    try:
+        sizes = [int(x) for x in args.sizes.split(",") if x.strip()]
+    except ValueError:
+        raise ValueError(f"--sizes {args.sizes!r}: expected comma-separated integers, e.g. 1000,3000") from None
+    if any(n < 10 for n in sizes) or args.trials < 1:
+        raise ValueError("--sizes must be >= 10 samples each and --trials >= 1")
+    files = args.scenarios or sorted(str(p) for p in paths.SCENARIOS_DIR.glob("*.yaml"))
+    rows = evaluate_scenario_files(files)
+    table = None if args.no_table_one else table_one(sizes, args.trials, args.seed, Path(args.out) / "models")
+    for path in write_evaluation(args.out, rows, table):
+        print(f"wrote {path}", file=sys.stderr)
+    print((Path(args.out) / "evaluation.md").read_text(encoding="utf-8"))
+    return 0
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -237,6 +284,7 @@ def make_parser() -> argparse.ArgumentParser:
     _add_plan(subparsers)
     _add_ground(subparsers)
     _add_train(subparsers)
+    _add_evaluate(subparsers)
     return parser
 
 

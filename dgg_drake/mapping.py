@@ -54,7 +54,9 @@ REACH_MIN, REACH_MAX = 0.35, 0.82
 # shoulder_lift_joint's origin in base_link at torso_lift = 0 (sum of the torso, shoulder_pan and
 # shoulder_lift joint origins in shared/reference/fetch_kinematics.md) [m].
 p_BShoulder_at_zero_lift = np.array([-0.086875 + 0.119525 + 0.117, 0.0, 0.37743 + 0.34858 + 0.06])
-PREFERRED_REACH = 0.55  # placing prefers spots this far in front of the shoulder [m]
+PREFERRED_REACH = 0.55  # placing prefers spots this far in front of the shoulder [m] ...
+ROOM_BONUS = 0.5  # ... and with room around them: each metre of clearance (up to ROOM_CAP) is
+ROOM_CAP = 0.2  # worth this many metres of distance from the preferred point
 
 SPEED_OF = {"slow": 0.07, "normal": 0.25, "fast": 0.4}  # end-effector speeds [m/s]
 SPEED_ZONE_RADIUS = 0.45  # "slowly when close to the person": zone radius around them [m]
@@ -68,7 +70,7 @@ DEFAULT_WEIGHTS = CostParameters(
 """Weights used when the grounding proposes none (the paper's appendix: collision 1-3,
 smoothness 1-3, position 10, orientation/up-vector 30-100, repulsion 3 with constant 10)."""
 
-REPULSION_WEIGHT, REPULSION_CONSTANT = 3.0, 10.0
+REPULSION_WEIGHT, REPULSION_CONSTANT = 30.0, 10.0
 UPRIGHT_WEIGHT = 100.0
 
 
@@ -148,6 +150,8 @@ def _instruction_of_clause(c) -> Instruction:
         if c.speed is not None and c.object is None and c.direction is None:
             # "move slowly (when you get close to the person)": an attribute, and maybe its zone.
             kind = "modify"
+        elif c.direction is not None:
+            kind = "move"  # "move left", "move a little to the right"
         elif c.reference is not None:
             kind = "place"  # "move the can on the table"
         elif c.object is not None:
@@ -321,6 +325,7 @@ def _move(state: TaskState, ins: Instruction, world: World) -> TaskState:
     if ins.negated:  # "don't move left": go the other way a little
         direction = -direction
     goal = world.robot.gripper_position + distance * direction
+    goal[2] = max(goal[2], lowest_hand_height(goal, world))  # "move down" stops above the table
     suspended = state.current if state.current is not None and state.current.kind not in ("move", "stop") else state.suspended
     return dataclasses.replace(
         state, current=Task("move", goal=goal), suspended=suspended,
@@ -713,6 +718,18 @@ def support_under(obj: WorldObject, world: World) -> WorldObject:
     return best
 
 
+def lowest_hand_height(p: np.ndarray, world: World) -> float:
+    """The lowest height [m] gripper_link's origin may take over the horizontal point p: the
+    fingertips (or the bottom of what the hand holds) stay GRASP_CLEARANCE above the surface under
+    it."""
+    reach = GRIPPER_FINGERTIP_REACH
+    if world.robot.holding is not None:
+        held = world.object(world.robot.holding)
+        reach = max(reach, world.robot.gripper_position[2] - float(np.min(held.corners()[:, 2])))
+    surface = support_top_under(np.array([p[0], p[1], np.inf]), world)
+    return surface + reach + GRASP_CLEARANCE
+
+
 def support_top_under(p: np.ndarray, world: World) -> float:
     tops = [o.top_z for o in world.objects if _covers(o, p[:2]) and o.top_z <= p[2] + 1e-9]
     return max(tops, default=0.0)
@@ -738,8 +755,9 @@ def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion
     Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for
     the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from
     every repulsion source, spot to avoid (one whose plan failed) and kept-away object.
-    Among the free spots, the one nearest to a comfortable point in front of the robot wins
-    (deterministic: ties break by grid order).
+    Among the free spots, the one nearest to a comfortable point in front of the robot wins, with
+    a bonus for room around it (a spot that hugs another object makes the hand pass close to it);
+    ties break by grid order.
 
     Raises:
         MappingError: no spot is free.
@@ -771,7 +789,8 @@ def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion
                 continue
             if any(_xy_distance_to_box(p, o) < REPULSION_KEEP_OUT for o in avoid_boxes):
                 continue
-            score = np.linalg.norm((p - preferred)[:2])
+            room = min([_xy_distance_to_box(p, o) for o in others] + [ROOM_CAP])
+            score = np.linalg.norm((p - preferred)[:2]) - ROOM_BONUS * room
             if score < best_score - 1e-12:
                 best, best_score = p, score
     if best is None:

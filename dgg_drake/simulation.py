@@ -39,6 +39,7 @@ def RunScenario(
     html: str | Path | None = None,
     meshcat: Meshcat | None = None,
     duration: float | None = None,
+    grounder=None,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -47,13 +48,14 @@ def RunScenario(
         html: If given, the run is recorded and saved there as a self-contained HTML replay.
         meshcat: A Meshcat to draw in (one is made when `html` is given and this is None).
         duration: Simulated time [s]; defaults to scenario.duration.
+        grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
     """
     if html is not None and meshcat is None:
         meshcat = Meshcat()
-    simulation = MakeDiagram(scenario, meshcat=meshcat)
+    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
     simulator = simulation.create_simulator()
     if simulation.visualizer is not None:
         simulation.visualizer.StartRecording()
@@ -85,6 +87,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             smoothness: the smoothness cost per second of that duration (see dgg_drake.metrics).
         events: one entry per language event: time [s], text, and what became of it (see
             event_reports).
+        h_size: length of the flat cost-parameter vector H of the last task (the paper's |H|).
         plans: every plan the optimiser made (also those started by task progress, e.g. the place
             after a grasp): time, sequence, success, planning_ms, message.
         collisions: number of robot-object contacts that began during the run (not counting the
@@ -106,6 +109,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         "smoothness": evaluation["smoothness"],
         "events": event_reports(scenario, simulation.pipeline_logger),
         "plans": [_plan_entry(t, p) for t, p in simulation.pipeline_logger.plan_reports],
+        "h_size": _h_size(simulation.pipeline_logger),
         "collisions": len(log.contacts),
         "contacts": [
             {"time": t, "robot_part": part, "object": obj, "depth_m": depth}
@@ -168,3 +172,8 @@ def _summary(result) -> str:
 def _plan_entry(time: float, plan) -> dict:
     return {"time": time, "sequence": plan.sequence, "success": plan.success,
             "planning_ms": plan.planning_ms, "message": plan.message}
+
+
+def _h_size(log) -> int | None:
+    sizes = [len(c.parameters.to_vector()) for _, c in log.cost_parameters if c.parameters is not None]
+    return sizes[-1] if sizes else None

@@ -210,3 +210,39 @@ def test_a_failed_plan_drops_a_move_and_tries_another_spot_for_a_place():
     retry = PlanFailed(placing, world)
     assert retry.current.kind == "place" and len(retry.failed_spots) == 1
     assert np.linalg.norm((retry.current.spot - placing.current.spot)[:2]) >= REPULSION_KEEP_OUT
+
+
+def _clause(**fields):
+    from types import SimpleNamespace
+
+    base = dict(command=None, negated=False, object=None, alternatives=(), reference=None, relation=None,
+                direction=None, perspective="robot", distance_m=None, amount=None, speed=None,
+                speed_zone=None, orientation=None, avoid=(), cost_parameters=None, understood=True)
+    return SimpleNamespace(**{**base, **fields})
+
+
+@pytest.mark.parametrize(
+    "clause, kind",
+    [
+        (dict(command="pick_up", object="red_1"), "pick"),
+        (dict(command="place", object="cube", reference="table", relation="on"), "place"),
+        (dict(command="move", direction="right"), "move"),
+        (dict(command="move", direction="left", amount="little"), "move"),
+        (dict(command="move", object="can", reference="table", relation="on"), "place"),
+        (dict(command="move", speed="slow", reference="person", relation="at"), "modify"),
+        (dict(command="stop"), "stop"),
+        (dict(command="keep", orientation="upright"), "modify"),
+    ],
+)
+def test_grounded_clauses_become_instructions(clause, kind):
+    from dgg_drake.mapping import instructions_from_grounding
+    from types import SimpleNamespace
+
+    result = SimpleNamespace(understood=True, clauses=(_clause(**clause),))
+    (instruction,) = instructions_from_grounding(result)
+    assert instruction.kind == kind
+    if clause.get("amount") == "little":
+        assert instruction.distance_m == pytest.approx(0.05)
+    if kind == "modify" and clause.get("speed"):
+        assert instruction.speed_zone == "person"
+    assert instructions_from_grounding(SimpleNamespace(understood=False, clauses=())) is None

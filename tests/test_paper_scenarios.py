@@ -48,5 +48,6 @@ def test_move_the_can_but_not_on_the_book_in_one_sentence():
 
 def test_move_the_can_stop_then_not_there():
     report = run("move_can_stop_dont_put_there")
-    assert [e["command"] for e in report["events"]] == ["move", "stop", "place"]
+    # "move the can on the table" is a place ("move" is kept for hand motions: "move left").
+    assert [e["command"] for e in report["events"]] == ["place", "stop", "place"]
     assert report["checks"]["place"]["on"]

@@ -95,6 +95,9 @@ from dgg_drake.planning.trajectory import (
 )
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
+SLOWING_START_SPEED = 0.02
+"""A plan is slowed down in time only if no joint moves faster than this at its start [rad/s]."""
+
 NOMINAL_SPEED = 0.25
 """End-effector speed [m/s] that times a plan outside a speed zone."""
 
@@ -179,7 +182,7 @@ class PlannerOptions:
     collision_mode: str = "constraint"
     influence_distance_offset: float = 0.03
     target_tolerance: float = 0.01
-    starts: tuple[str, ...] = ("ready", "lifted", "straight", "ik_variant")
+    starts: tuple[str, ...] = ("ready", "straight", "lifted", "ik_variant")
     stop_at_first_success: bool = True
     max_collision_rounds: int = 2
     check_time_step: float = 0.05
@@ -855,12 +858,13 @@ class MotionPlanner:
         The speed cost alone cannot slow a motion whose duration is fixed, and a long detour (the
         arm unfolding from its tucked pose) is faster than the straight-line estimate the duration
         came from. Slowing the same path keeps its clearance and lowers every joint velocity and
-        acceleration. Only for plans that start at rest: stretching scales the start velocity too.
+        acceleration. Only for plans that start (nearly) at rest: stretching scales the start
+        velocity too, so the jump is at most SLOWING_START_SPEED.
 
         Returns:
             (trajectory, the factor its duration was multiplied by).
         """
-        if H.speed_weight <= 0 or np.max(np.abs(v0)) > 1e-3:
+        if H.speed_weight <= 0 or np.max(np.abs(v0)) > SLOWING_START_SPEED:
             return trajectory, 1.0
         times = np.linspace(trajectory.start_time(), trajectory.end_time(), 400)
         kinematics = self.model.kinematics.forward(trajectory.value(times))

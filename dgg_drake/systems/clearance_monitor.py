@@ -25,6 +25,10 @@ from dgg_drake.world import World
 CONTACT_TOLERANCE = 1e-3
 """Penetration deeper than this [m] counts as a contact (box-box distance has round-off)."""
 
+RELEASE_GRACE = 1.5
+"""For this long after a release [s] the fingers brushing the object they just let go of (as the
+hand rises from it) do not count as contacts."""
+
 RESTING_ALLOWANCE = 0.01
 """A held object touching the top of the object under it by less than this [m] is being placed,
 not colliding."""
@@ -124,6 +128,9 @@ class ClearanceMonitor(LeafSystem):
         self._geometry_context = self._geometry.CreateDefaultContext()
         self._pose_port = self._geometry.get_source_pose_port(source)
         self._in_contact = set()
+        self._initially_held = world.robot.holding
+        self._held_before = world.robot.holding
+        self._released = {}  # object name -> time of its release
 
         self._body_poses_port = self.DeclareAbstractInputPort(
             "body_poses", plant.get_body_poses_output_port().Allocate()
@@ -138,8 +145,11 @@ class ClearanceMonitor(LeafSystem):
         """Forget what was logged (before simulating again)."""
         self.log = ClearanceLog()
         self._in_contact = set()
+        self._held_before = self._initially_held
+        self._released = {}
 
-    def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None):
+    def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None,
+                just_released=()):
         """Signed distances of all counted pairs.
 
         Returns:
@@ -162,7 +172,8 @@ class ClearanceMonitor(LeafSystem):
             distance = result.distance
             if a[0] == "robot":
                 # The gripper may touch (and the arm pass near) what it carries or closes on.
-                excused = b[1] == holding or (b[1] == grasp_target and a[2] in self._gripper_bodies)
+                in_hand = b[1] == grasp_target or b[1] in just_released
+                excused = b[1] == holding or (in_hand and a[2] in self._gripper_bodies)
                 pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies, not excused))
             else:  # object-object: only the held object's pairs matter
                 if holding not in (a[1], b[1]):
@@ -183,13 +194,18 @@ class ClearanceMonitor(LeafSystem):
         )
 
     def _sample(self, context):
+        t = context.get_time()
+        holding = self._holding_port.Eval(context)
+        if self._held_before is not None and holding != self._held_before:
+            self._released[self._held_before] = t
+        self._held_before = holding
         pairs = self.measure(
             self._body_poses_port.Eval(context),
             self._object_poses_port.Eval(context),
-            self._holding_port.Eval(context),
+            holding,
             self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None,
+            just_released={name for name, when in self._released.items() if t - when <= RELEASE_GRACE},
         )
-        t = context.get_time()
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
         self.log.times.append(t)
