@@ -136,3 +136,43 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
         "duration_s": duration,
         "smoothness": smoothness / duration if duration else None,
     }
+
+
+def cost_term_integrands(worlds: list[World], parameters_at) -> dict:
+    """Each cost term's integrand along the executed motion, weighted by the H in force.
+
+    Args:
+        worlds: World samples of the run.
+        parameters_at: Callable(time) -> the CostParameters in force then, or None (idle).
+
+    Returns:
+        {"time": (m,), term name: (m,) w_i f_i(t)} for the terms of dgg_drake.costs.terms (collision
+        is left out: the run's clearance plot shows it).
+    """
+    from dgg_drake.costs import terms
+    from dgg_drake.fetch import GRIPPER_UP_AXIS_G
+
+    names = ("smoothness", "position", "upvector", "speed", "repulsion")
+    out = {"time": np.array([w.time for w in worlds]), **{n: np.zeros(len(worlds)) for n in names}}
+    one = [1.0]  # a unit quadrature weight: the term's value is its integrand at that sample
+    for i, w in enumerate(worlds):
+        H = parameters_at(w.time)
+        if H is None:
+            continue
+        p = w.robot.gripper_position[None]
+        R = w.robot.X_WG.rotation().matrix()
+        if w.robot.holding is not None:
+            up = w.object(w.robot.holding).X_WO.rotation().matrix()[:, 2]
+        else:
+            up = R @ GRIPPER_UP_AXIS_G
+        out["smoothness"][i] = H.smoothness_weight * terms.smoothness_cost(one, w.robot.v[None])[0]
+        out["position"][i] = H.position_weight * terms.position_cost(one, p, H.target_position)[0]
+        out["upvector"][i] = H.upvector_weight * terms.upvector_cost(one, up[None], H.target_upvector)[0]
+        out["speed"][i] = H.speed_weight * terms.speed_cost(
+            one, w.robot.V_WG[None, 3:], H.target_velocity, p, H.speed_zone_center, H.speed_zone_radius
+        )[0]
+        if len(H.repulsion_sources):
+            out["repulsion"][i] = H.repulsion_weight * terms.repulsion_cost(
+                one, p, H.repulsion_sources, H.repulsion_constant
+            )[0]
+    return out

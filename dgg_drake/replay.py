@@ -59,8 +59,14 @@ _OVERLAY = """
     setTimeout(function () {
       const match = window.location.hash.match(/t=([0-9.]+)/);
       if (typeof viewer !== "undefined") {
-        if (match) { viewer.animator.seek(parseFloat(match[1])); viewer.animator.time = parseFloat(match[1]); }
-        else { viewer.animator.play(); }
+        if (match) {
+          const t = parseFloat(match[1]);
+          viewer.animator.pause();
+          viewer.animator.seek(t);
+          viewer.animator.time = t;
+        } else if (!viewer.animator.playing) {
+          viewer.animator.play();
+        }
       }
       tick();
     }, 300);

@@ -10,7 +10,7 @@ import numpy as np
 from pydrake.geometry import Meshcat
 
 from dgg_drake.diagram import MakeDiagram, SimulationDiagram
-from dgg_drake.metrics import evaluate_expectations
+from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import add_path_and_markers, write_replay_html
 from dgg_drake.scenario import Scenario
 
@@ -27,9 +27,21 @@ class SimulationRun:
         from dgg_drake import fetch
         from dgg_drake.plots import plot_run
 
+        worlds = self.simulation.world_logger.worlds
+        timeline = [(t, c.parameters) for t, c in self.simulation.pipeline_logger.cost_parameters]
+
+        def parameters_at(time):
+            current = None
+            for t, parameters in timeline:
+                if t > time:
+                    break
+                current = parameters
+            return current
+
         return plot_run(
-            out_dir, self.simulation.world_logger.worlds, self.simulation.clearance_monitor.log,
-            self.report["events"], fetch.arm_position_limits(), fetch.arm_velocity_limits(),
+            out_dir, worlds, self.simulation.clearance_monitor.log, self.report["events"],
+            fetch.arm_position_limits(), fetch.arm_velocity_limits(),
+            cost_terms=cost_term_integrands(worlds, parameters_at),
         )
 
 
@@ -70,7 +82,7 @@ def RunScenario(
     report = make_report(scenario, simulation, sim_time=end_time, wall_time=wall_time)
     if html is not None:
         ee_path = np.array([w.robot.gripper_position for w in simulation.world_logger.worlds])
-        add_path_and_markers(meshcat, ee_path)
+        add_path_and_markers(meshcat, ee_path, _markers(simulation.pipeline_logger))
         captions = [dict(e, understood=e.get("understood_summary")) for e in report["events"]]
         write_replay_html(meshcat, html, scenario.name, captions)
     return SimulationRun(simulation=simulation, report=report)
@@ -177,3 +189,20 @@ def _plan_entry(time: float, plan) -> dict:
 def _h_size(log) -> int | None:
     sizes = [len(c.parameters.to_vector()) for _, c in log.cost_parameters if c.parameters is not None]
     return sizes[-1] if sizes else None
+
+
+def _markers(log) -> list:
+    """The targets (green) and repulsion sources (red) the robot was given, for the replay."""
+    markers, seen = [], set()
+    for _, command in log.cost_parameters:
+        H = command.parameters
+        if H is None:
+            continue
+        points = [("target", H.target_position, (0.1, 0.8, 0.2, 0.9))] if H.position_weight > 0 else []
+        points += [("repulsion", p, (0.9, 0.1, 0.1, 0.6)) for p in H.repulsion_sources]
+        for kind, p, rgba in points:
+            key = (kind, tuple(np.round(p, 3)))
+            if key not in seen:
+                seen.add(key)
+                markers.append((f"{kind}_{len(markers)}", np.asarray(p), rgba))
+    return markers

@@ -11,7 +11,7 @@ def test_simulate_writes_plots_report_and_replay(tmp_path):
                        "--plots", str(plots)])
     assert status == 0 and report.is_file() and html.is_file()
     names = sorted(p.name for p in plots.iterdir())
-    assert {"joints.png", "end_effector_speed.png", "clearance.png"} <= set(names)
+    assert {"joints.png", "end_effector_speed.png", "clearance.png", "cost_terms.png"} <= set(names)
     for name in names:
         data = (plots / name).read_bytes()
         assert data.startswith(PNG_SIGNATURE) and len(data) > 5000
