@@ -866,7 +866,7 @@ class MotionPlanner:
         """
         if H.speed_weight <= 0 or np.max(np.abs(v0)) > SLOWING_START_SPEED:
             return trajectory, 1.0
-        times = np.linspace(trajectory.start_time(), trajectory.end_time(), 400)
+        times = np.linspace(trajectory.start_time(), trajectory.end_time(), 120)
         kinematics = self.model.kinematics.forward(trajectory.value(times))
         speeds = np.linalg.norm(kinematics.translational_velocity(trajectory.derivative(times)), axis=1)
         if H.speed_zone_radius > 0:
