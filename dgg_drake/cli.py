@@ -30,20 +30,21 @@ in a browser and press play in the Animation controls.
 """
 
 
-def _common_options() -> argparse.ArgumentParser:
+def _subparser(subparsers, name: str, help: str, description: str, epilog: str):
+    """A command's parser, with the options every command has (--verbose) and its example."""
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--verbose", action="store_true", help="print the traceback of an error")
-    return common
+    return subparsers.add_parser(
+        name, parents=[common], help=help, description=description, epilog=epilog,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
 
 
 def _add_simulate(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "simulate",
-        parents=[_common_options()],
-        help="simulate a scenario file and write its report and replay",
-        description="Simulate a scenario in Drake: the Fetch, the scene and the timed language events.",
-        epilog=EPILOG_SIMULATE,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    parser = _subparser(
+        subparsers, "simulate", "simulate a scenario file and write its report and replay",
+        "Simulate a scenario in Drake: the Fetch, the scene and the timed language events.",
+        EPILOG_SIMULATE,
     )
     parser.add_argument(
         "scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO),
@@ -94,13 +95,10 @@ violation. The exit status is 0 when the plan succeeded, 1 when it did not.
 
 
 def _add_plan(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "plan",
-        parents=[_common_options()],
-        help="solve one trajectory optimisation from a scenario's initial state",
-        description="Solve one trajectory optimisation problem (the paper's Sec. IV) and print its numbers.",
-        epilog=EPILOG_PLAN,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    parser = _subparser(
+        subparsers, "plan", "solve one trajectory optimisation from a scenario's initial state",
+        "Solve one trajectory optimisation problem (the paper's Sec. IV) and print its numbers.",
+        EPILOG_PLAN,
     )
     parser.add_argument("scenario", help="scenario YAML file (its scene and initial state)")
     parser.add_argument("--target", required=True, metavar="X,Y,Z", help="gripper target in the world [m]")
@@ -146,13 +144,10 @@ arrays + JSON (no pickles) and prints a summary with the held-out accuracy. Use 
 
 
 def _add_ground(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "ground",
-        parents=[_common_options()],
-        help="ground commands in a scenario's scene with the Dynamic Grounding Graph",
-        description="Parse and ground language commands against a scenario's scene (the paper's Sec. III).",
-        epilog=EPILOG_GROUND,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    parser = _subparser(
+        subparsers, "ground", "ground commands in a scenario's scene with the Dynamic Grounding Graph",
+        "Parse and ground language commands against a scenario's scene (the paper's Sec. III).",
+        EPILOG_GROUND,
     )
     parser.add_argument("--scenario", required=True, metavar="FILE", help="scenario YAML file (the scene)")
     texts = parser.add_mutually_exclusive_group(required=True)
@@ -175,7 +170,11 @@ def _run_ground(args) -> int:
     else:
         texts = args.text
     if args.graph:
+        from dgg_drake.grounding.picture import PICTURE_SUFFIXES
+
         _check_writable(args.graph, "--graph")
+        if Path(args.graph).suffix.lower() not in PICTURE_SUFFIXES:
+            raise ValueError(f"--graph {args.graph}: expected a file ending in {', '.join(PICTURE_SUFFIXES)}")
     results = ground_texts(args.scenario, texts, holding=args.holding, model_dir=args.model)
     for result in results:
         print(json.dumps(result))
@@ -188,13 +187,10 @@ def _run_ground(args) -> int:
 
 
 def _add_train(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "train",
-        parents=[_common_options()],
-        help="train a grounding model on a synthetic corpus",
-        description="Train the Dynamic Grounding Graph's factors and latent H model.",
-        epilog=EPILOG_TRAIN,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    parser = _subparser(
+        subparsers, "train", "train a grounding model on a synthetic corpus",
+        "Train the Dynamic Grounding Graph's factors and latent H model.",
+        EPILOG_TRAIN,
     )
     parser.add_argument("--samples", type=int, default=30000, help="training commands (default: %(default)s)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
@@ -221,13 +217,10 @@ Writes evaluation.md (the tables), evaluation.json (every number) and table_one.
 
 
 def _add_evaluate(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "evaluate",
-        parents=[_common_options()],
-        help="run every scenario and the paper's Tables I and II",
-        description="Evaluate the whole system as the paper does (its Tables I and II).",
-        epilog=EPILOG_EVALUATE,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    parser = _subparser(
+        subparsers, "evaluate", "run every scenario and the paper's Tables I and II",
+        "Evaluate the whole system as the paper does (its Tables I and II).",
+        EPILOG_EVALUATE,
     )
     parser.add_argument("--out", default="evaluation", metavar="DIR", help="output folder (default: %(default)s)")
     parser.add_argument("--scenarios", nargs="*", metavar="FILE", help="scenario files (default: all in scenarios/)")

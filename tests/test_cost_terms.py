@@ -8,7 +8,7 @@ its own samples along the Hermite segments.
 import numpy as np
 import pytest
 from pydrake.common.eigen_geometry import Quaternion
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.math import RollPitchYaw, RotationMatrix
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from dgg_drake.costs import terms
@@ -22,27 +22,12 @@ from dgg_drake.planning.optimizer import (
     _Problem,
 )
 from dgg_drake.planning.trajectory import HermiteTrajectory, segment_samples
-from dgg_drake.world import RobotState, World, WorldObject
+from planning_scenes import READY, make_world
 
-READY = np.array([0.22, -0.75, -0.89, 1.22, -0.31, 1.68, 0.04])
 GOAL = np.array(
     [0.557, -0.441, -0.504, 0.78, -0.132, 1.151, 0.023]
 )  # gripper near (0.8, 0.15, 0.8)
 MARGIN = 0.015
-
-
-def make_world() -> World:
-    def box(name, size, xyz):
-        return WorldObject(name, "box", "white", np.array(size, float), RigidTransform(xyz))
-
-    objects = (
-        box("table", [0.8, 1.2, 0.72], [0.95, 0.0, 0.36]),
-        box("obstacle", [0.08, 0.08, 0.26], [0.65, -0.05, 0.85]),
-    )
-    return World(
-        objects=objects,
-        robot=RobotState(q=READY, v=np.zeros(7), X_WG=RigidTransform(), torso_lift=0.2),
-    )
 
 
 @pytest.fixture(scope="module")

@@ -3,7 +3,6 @@
 import numpy as np
 import pytest
 from pydrake.common.value import Value
-from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import ConstantValueSource
@@ -12,26 +11,11 @@ from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.model import ArmKinematics, PlanningModel
 from dgg_drake.systems.messages import CostParametersCommand
 from dgg_drake.systems.trajectory_optimizer import PlanReport, TrajectoryOptimizer
-from dgg_drake.world import RobotState, World, WorldObject
+from planning_scenes import READY, make_world
 
-READY = np.array([0.22, -0.75, -0.89, 1.22, -0.31, 1.68, 0.04])
 TARGET_A = np.array([0.80, 0.15, 0.80])
 TARGET_B = np.array([0.70, -0.40, 0.85])
 UNREACHABLE = np.array([1.6, 0.0, 0.9])
-
-
-def make_world() -> World:
-    def box(name, size, xyz):
-        return WorldObject(name, "box", "white", np.array(size, float), RigidTransform(xyz))
-
-    objects = (
-        box("table", [0.8, 1.2, 0.72], [0.95, 0.0, 0.36]),
-        box("obstacle", [0.08, 0.08, 0.26], [0.65, -0.05, 0.85]),
-    )
-    return World(
-        objects=objects,
-        robot=RobotState(q=READY, v=np.zeros(7), X_WG=RigidTransform(), torso_lift=0.2),
-    )
 
 
 class CommandSchedule(LeafSystem):
