@@ -120,6 +120,9 @@ class Instruction:
 
 
 AMOUNT_DISTANCE = {"little": 0.05, "lot": 0.20}  # "a little" / "a lot" to the left [m]
+MIN_CLAUSE_PROBABILITY = 0.01
+"""A clause whose best groundings have p(all phi = true) below this fits nothing in the scene
+("put the cup on the table" with no cup): it is treated as not understood."""
 
 
 def instructions_from_grounding(result) -> list[Instruction] | None:
@@ -129,7 +132,7 @@ def instructions_from_grounding(result) -> list[Instruction] | None:
         return None
     instructions = []
     for clause in result.clauses:
-        if not clause.understood:
+        if not clause.understood or clause.probability < MIN_CLAUSE_PROBABILITY:
             return None
         instructions.append(_instruction_of_clause(clause))
     return instructions

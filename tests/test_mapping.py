@@ -217,7 +217,8 @@ def _clause(**fields):
 
     base = dict(command=None, negated=False, object=None, alternatives=(), reference=None, relation=None,
                 direction=None, perspective="robot", distance_m=None, amount=None, speed=None,
-                speed_zone=None, orientation=None, avoid=(), cost_parameters=None, understood=True)
+                speed_zone=None, orientation=None, avoid=(), cost_parameters=None, understood=True,
+                probability=0.9)
     return SimpleNamespace(**{**base, **fields})
 
 
@@ -246,3 +247,6 @@ def test_grounded_clauses_become_instructions(clause, kind):
     if kind == "modify" and clause.get("speed"):
         assert instruction.speed_zone == "person"
     assert instructions_from_grounding(SimpleNamespace(understood=False, clauses=())) is None
+    # A clause whose groundings fit nothing in the scene (p ~ 0) is not acted on.
+    unlikely = SimpleNamespace(understood=True, clauses=(_clause(**clause, probability=0.001),))
+    assert instructions_from_grounding(unlikely) is None

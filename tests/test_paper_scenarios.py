@@ -51,3 +51,19 @@ def test_move_the_can_stop_then_not_there():
     # "move the can on the table" is a place ("move" is kept for hand motions: "move left").
     assert [e["command"] for e in report["events"]] == ["place", "stop", "place"]
     assert report["checks"]["place"]["on"]
+
+
+def test_a_command_not_understood_mid_motion_leaves_the_motion_as_it_was():
+    scenario = LoadScenario(filename=paths.DEFAULT_SCENARIO)
+    scenario.language[1].time = 1.0
+    scenario.language[1].text = "zorp the flibber quickly sideways"
+    run = RunScenario(scenario, duration=2.0)
+    report, log = run.report, run.simulation.pipeline_logger
+    assert report["events"][1]["understood"] is False
+    assert "not understood" in report["events"][1]["mapped"]
+    # Only the first command changed the cost parameters, and only it caused a plan.
+    assert [c.sequence for _, c in log.cost_parameters] == [1]
+    assert [p.sequence for _, p in log.plan_reports] == [1]
+    # The arm kept moving along that plan (towards the table, away from its tucked start).
+    speeds = [float((w.robot.V_WG[3:] ** 2).sum() ** 0.5) for w in run.simulation.world_logger.worlds if w.time > 1.0]
+    assert max(speeds) > 0.05
