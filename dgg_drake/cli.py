@@ -243,6 +243,7 @@ def _run_evaluate(args) -> int:
         raise ValueError("--sizes must be >= 10 samples each and --trials >= 1")
     files = args.scenarios or sorted(str(p) for p in paths.SCENARIOS_DIR.glob("*.yaml"))
     rows = evaluate_scenario_files(files)
+    write_evaluation(args.out, rows, None)  # the scenarios' results are kept even if Table I fails
     table = None if args.no_table_one else table_one(sizes, args.trials, args.seed, Path(args.out) / "models")
     for path in write_evaluation(args.out, rows, table):
         print(f"wrote {path}", file=sys.stderr)

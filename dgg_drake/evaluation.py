@@ -25,7 +25,7 @@ from tqdm import tqdm
 from dgg_drake import paths
 from dgg_drake.fetch import READY_ARM_POSITIONS
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.scenario import LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, ScenarioToYaml
+from dgg_drake.scenario import ARM_POSITION_LIMITS, LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, ScenarioToYaml
 from dgg_drake.simulation import RunScenario
 from dgg_drake.world import ARM_JOINT_NAMES
 
@@ -73,6 +73,10 @@ def randomized_pick_red_scenario(seed: int, instruction: tuple[str, str]) -> Sce
         for (name, color), p in zip(names_colors, positions)
     ]
     start = READY_ARM_POSITIONS + rng.uniform(-0.1, 0.1, size=len(READY_ARM_POSITIONS))
+    for i, name in enumerate(ARM_JOINT_NAMES):  # stay inside the joint limits
+        if name in ARM_POSITION_LIMITS:
+            low, high = ARM_POSITION_LIMITS[name]
+            start[i] = np.clip(start[i], low + 0.01, high - 0.01)
     scenario.robot.initial_positions = {n: float(q) for n, q in zip(ARM_JOINT_NAMES, start)}
     scenario.language = [LanguageEvent(0.0, instruction[0]), LanguageEvent(2.0, instruction[1])]
     scenario.expect.pick = None  # judged by pick_red_trial_outcome: the *other* red block
