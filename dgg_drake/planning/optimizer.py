@@ -182,7 +182,7 @@ class PlannerOptions:
     collision_mode: str = "constraint"
     influence_distance_offset: float = 0.03
     target_tolerance: float = 0.01
-    starts: tuple[str, ...] = ("ready", "straight", "lifted", "ik_variant")
+    starts: tuple[str, ...] = ("straight", "lifted", "ready", "ik_variant")
     stop_at_first_success: bool = True
     max_collision_rounds: int = 2
     check_time_step: float = 0.05
