@@ -19,38 +19,8 @@ nouns, adjectives) are left to the trained perceptron tagger.
 
 from __future__ import annotations
 
-COLORS = (
-    "red",
-    "green",
-    "blue",
-    "yellow",
-    "orange",
-    "purple",
-    "pink",
-    "brown",
-    "black",
-    "white",
-    "gray",
-    "silver",
-)
-"""Object colours the grounding knows (scenario files use the same names; "grey" is stored as gray)."""
-
-CATEGORIES = (
-    "block",
-    "cube",
-    "cup",
-    "mug",
-    "can",
-    "bottle",
-    "bowl",
-    "box",
-    "book",
-    "laptop",
-    "plate",
-    "table",
-    "person",
-)
-"""Object categories the grounding knows."""
+# The colours and categories are the scenario files' own (one list for both sides).
+from dgg_drake.scenario import CATEGORIES, COLORS  # noqa: E402,F401
 
 FIXED_CATEGORIES = frozenset({"table", "person"})
 """Categories the robot cannot pick up or move."""
