@@ -2,7 +2,8 @@
 
 * Scenarios: each file in scenarios/ is simulated; its success, metrics and per-event timings.
 * Table I (the paper's learning curve): for each training-set size a model is trained (the same
-  generator and seed as the shipped model), then 10 randomised versions of the "pick up one of the
+  generator and seed as the shipped model; a model already in the output's models/ folder is
+  reused), then 10 randomised versions of the "pick up one of the
   red objects" scenario (object poses and the robot's start drawn from a seed) are run, each with
   one of 21 instruction pairs (a way to say "pick up one of the red objects", then a way to say
   "don't pick up that one"). A trial succeeds when the robot ends holding the other red object,
@@ -23,7 +24,6 @@ import numpy as np
 from tqdm import tqdm
 
 from dgg_drake import paths
-from dgg_drake.fetch import READY_ARM_POSITIONS
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.scenario import ARM_POSITION_LIMITS, LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, ScenarioToYaml
 from dgg_drake.simulation import RunScenario
@@ -53,7 +53,7 @@ def randomized_pick_red_scenario(seed: int, instruction: tuple[str, str]) -> Sce
     """The paper's Fig. 4 scenario with random object poses and a perturbed start.
 
     Two red blocks and a blue one stand on the table, at least 15 cm apart, within the arm's
-    reach; the arm starts near the ready pose (each joint off by up to 0.1 rad).
+    reach; the arm starts near the scenario's tucked pose (each joint off by up to 0.1 rad).
     """
     rng = np.random.default_rng(seed)
     base = LoadScenario(filename=paths.SCENARIOS_DIR / "pick_up_red_dont_pick_that_one.yaml")
@@ -72,7 +72,10 @@ def randomized_pick_red_scenario(seed: int, instruction: tuple[str, str]) -> Sce
                     pose=Pose(xyz=[float(p[0]), float(p[1]), 0.745], rpy_deg=[0.0, 0.0, float(rng.uniform(0, 90))]))
         for (name, color), p in zip(names_colors, positions)
     ]
-    start = READY_ARM_POSITIONS + rng.uniform(-0.1, 0.1, size=len(READY_ARM_POSITIONS))
+    # The scenario's own (tucked) start, perturbed: far enough from the table that "don't pick up
+    # that one", said 2 s in, comes while the arm is still on its way.
+    tucked = np.array([base.robot.initial_positions[n] for n in ARM_JOINT_NAMES])
+    start = tucked + rng.uniform(-0.1, 0.1, size=len(tucked))
     for i, name in enumerate(ARM_JOINT_NAMES):  # stay inside the joint limits
         if name in ARM_POSITION_LIMITS:
             low, high = ARM_POSITION_LIMITS[name]
@@ -131,8 +134,12 @@ def table_one(sizes=TABLE_ONE_SIZES, trials: int = 10, seed: int = 0, model_root
     rows = []
     for size in sizes:
         model_dir = root / f"model_{size}"
-        summary = train_model(size, seed, str(model_dir), progress=progress)
-        grounder = Grounder.load(model_dir)
+        if (model_dir / "model.json").is_file():  # trained by an earlier run: reuse it
+            grounder = Grounder.load(model_dir)
+            summary = dict(grounder.metadata or {})
+        else:
+            summary = train_model(size, seed, str(model_dir), progress=progress)
+            grounder = Grounder.load(model_dir)
         outcomes = []
         for trial in tqdm(range(trials), desc=f"Table I, {size} samples", disable=not progress):
             instruction = PICK_RED_INSTRUCTIONS[(2 * trial) % len(PICK_RED_INSTRUCTIONS)]
