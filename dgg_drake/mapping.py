@@ -47,6 +47,7 @@ REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion sour
 DEFAULT_MOVE_DISTANCE = 0.10  # "move left" [m]
 RETREAT_HEIGHT = 0.06  # after a grasp or a release the hand rises this much [m]
 MAX_SPOT_RETRIES = 3  # a place whose plan fails tries this many other spots
+MAX_PLAN_RETRIES = 2  # a pick whose plan fails pauses and tries again this many times
 SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
 # The arm reaches a table-top point comfortably when it is this far (horizontally) from the
 # shoulder_lift joint; the numbers bracket the Fetch's reach with a top-down gripper.
@@ -228,6 +229,7 @@ class TaskState:
         grasp_sequence, holding: What the gripper should hold (SceneObjects' grasp command).
         done: Number of tasks completed; last_event: a short description of the latest change.
         failed_spots: Place spots whose plans failed (not tried again).
+        plan_retries: How often the current pick has paused to try again after a failed plan.
     """
 
     sequence: int = 0
@@ -248,6 +250,7 @@ class TaskState:
     done: int = 0
     last_event: str = ""
     failed_spots: tuple = ()
+    plan_retries: int = 0
 
     @staticmethod
     def initial(world: World) -> "TaskState":
@@ -273,7 +276,7 @@ def ApplyInstructions(state: TaskState, instructions, world: World) -> TaskState
         new = _apply(new, instruction, world)
     if new is state:
         return state
-    return _with_parameters(new, world)
+    return _with_parameters(dataclasses.replace(new, plan_retries=0), world)
 
 
 def _apply(state: TaskState, ins: Instruction, world: World) -> TaskState:
@@ -511,8 +514,9 @@ def PlanFailed(state: TaskState, world: World) -> TaskState:
     """The task state after the planner could not plan the current task.
 
     A move (or a retreat) is dropped and what it interrupted resumes; a place tries another free
-    spot (at most MAX_SPOT_RETRIES); a pick or a stop stays as it is (the arm holds still, and the
-    person can say something else).
+    spot (at most MAX_SPOT_RETRIES); a pick pauses (brakes where it is, rather than carry on along
+    the old plan, which may lead to an object the person just refused) and tries again from rest
+    (at most MAX_PLAN_RETRIES); a stop stays as it is.
     """
     task = state.current
     if task is None:
@@ -520,6 +524,13 @@ def PlanFailed(state: TaskState, world: World) -> TaskState:
     if task.kind in ("move", "retreat"):
         new = dataclasses.replace(state, current=state.suspended, suspended=None,
                                   last_event=f"could not {task.kind}; going on")
+        return _with_parameters(new, world)
+    if task.kind == "pick" and state.plan_retries < MAX_PLAN_RETRIES:
+        pause = Task("move", goal=world.robot.gripper_position + 0.25 * world.robot.V_WG[3:])
+        new = dataclasses.replace(
+            state, current=pause, suspended=task, plan_retries=state.plan_retries + 1,
+            last_event=f"could not plan the pick of {task.object} from here; pausing to try again",
+        )
         return _with_parameters(new, world)
     if task.kind == "place" and task.spot is not None and len(state.failed_spots) < MAX_SPOT_RETRIES:
         failed = state.failed_spots + (task.spot,)

@@ -250,3 +250,21 @@ def test_grounded_clauses_become_instructions(clause, kind):
     # A clause whose groundings fit nothing in the scene (p ~ 0) is not acted on.
     unlikely = SimpleNamespace(understood=True, clauses=(_clause(**clause, probability=0.001),))
     assert instructions_from_grounding(unlikely) is None
+
+
+def test_a_failed_pick_pauses_then_tries_again():
+    from dgg_drake.mapping import MAX_PLAN_RETRIES, PlanFailed
+
+    world = make_world(holding=None, speed=0.2)
+    picking = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_2")], world)
+    paused = PlanFailed(picking, world)
+    assert paused.current.kind == "move" and paused.suspended.object == "red_2"
+    # It brakes ahead of where it is, not at the old plan's end.
+    assert np.linalg.norm(paused.current.goal - world.robot.gripper_position) < 0.1
+    resumed = AdvanceTask(paused, arrive(paused, world))
+    assert resumed.current.kind == "pick" and resumed.current.object == "red_2"
+    assert resumed.sequence > paused.sequence  # a new plan, from rest
+    exhausted = picking
+    for _ in range(MAX_PLAN_RETRIES):
+        exhausted = AdvanceTask(PlanFailed(exhausted, world), arrive(PlanFailed(exhausted, world), world))
+    assert PlanFailed(exhausted, world) is exhausted  # no endless retries
