@@ -1014,18 +1014,7 @@ class _CommandWriter:
                 return None
             return [first] + second
         if kind == "move_neg":
-            object_index = s.held if s.held >= 0 else self._object_target()
-            if object_index is None:
-                return None
-            first = self._form_place(negated=False, command="move", object_index=object_index)
-            if first is None:
-                return None
-            self.r.add(", but", "PUNCT CC", "")
-            self._set_held(object_index, first[0].reference)
-            second = self._form_place(negated=True, object_index=object_index, first_clause=False)
-            if second is None:
-                return None
-            return first + second
+            return self._form_compound_move_neg()
         if kind == "place_keep":
             object_index = s.held if s.held >= 0 else self._object_target()
             if object_index is None:
