@@ -14,6 +14,7 @@ from pydrake.multibody.inverse_kinematics import (
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 from pydrake.systems.framework import DiagramBuilder
 
+from dgg_drake.costs import terms
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G
 from dgg_drake.fetch import TORSO_JOINT, AddFetch, arm_position_limits, fetch_plant_positions
@@ -343,15 +344,7 @@ def test_plan_command_solves_from_a_scenario_and_reports_json_numbers():
     assert out["success"], out["message"]
     assert out["terminal_position_error_m"] <= 0.01 and out["min_clearance_m"] >= 0.0
     assert out["scene"]["holding"] == "cube"  # the scenario starts holding the cube
-    assert set(out["cost_terms"]) == {
-        "collision",
-        "smoothness",
-        "position",
-        "orientation",
-        "upvector",
-        "speed",
-        "repulsion",
-    }
+    assert set(out["cost_terms"]) == set(terms.TERM_NAMES)
     assert out["cost_terms"]["repulsion"] > 0  # --avoid laptop became a repulsion source
     json.dumps(out)  # plain JSON types only
     assert parse_xyz("0.8, 0.1,0.8") == [0.8, 0.1, 0.8]

@@ -445,6 +445,18 @@ class _ClauseParser:
         self.i += count
         return idx
 
+    def _take_anchor(self, count, extra_words, children):
+        """Takes `count` words and the noun phrase after them (the anchor of "closest to me") into
+        extra_words and children; leaves everything as it was if no noun phrase follows."""
+        save = self.i
+        words = list(self.take(count))
+        anchor = self.try_np()
+        if anchor is None:
+            self.i = save
+        else:
+            extra_words.extend(words)
+            children.append(anchor)
+
     def node(self, kind, indices, children=(), value=None):
         return PhraseNode(kind, tuple(self.tokens[j] for j in indices), tuple(self.tags[j] for j in indices),
                           tuple(indices), tuple(children), value)
@@ -684,26 +696,12 @@ class _ClauseParser:
             sel_extra.extend(self.take(3))
         elif self.tag() == "JJS" and self.word(1) in ("to", "from"):
             # "the orange block closest to me"
-            save = self.i
-            words = list(self.take(2))
-            anchor = self.try_np()
-            if anchor is None:
-                self.i = save
-            else:
-                sel_extra.extend(words)
-                sel_children.append(anchor)
+            self._take_anchor(2, sel_extra, sel_children)
         elif self.tag() == "JJS" and self.tag(1) not in ("NN", "NNS"):
             sel_extra.extend(self.take())
         if sel_node is not None and not sel_extra and sel_node.words[-1] in _ANCHOR_SELECTORS and self.word() in ("to", "from"):
             # "the closest block to me"
-            save = self.i
-            words = list(self.take())
-            anchor = self.try_np()
-            if anchor is None:
-                self.i = save
-            else:
-                sel_extra.extend(words)
-                sel_children.append(anchor)
+            self._take_anchor(1, sel_extra, sel_children)
         if sel_extra or sel_children:
             if sel_node is not None:
                 indices = sel_node.token_indices + tuple(sel_extra)
