@@ -16,7 +16,7 @@ target (same tolerance box) and zero velocity at s=1, position and velocity boun
 margin and influence distance at 25 evenly spaced s, initial guess the straight joint-space line to
 an IK solution at the target (that IK solve is counted in its time). It uses the same planning plant
 and scene (same filters, same lowered table top) and SNOPT, once with the same options as ours
-(major optimality tolerance 1e-3, feasibility 1e-6) and once with SNOPT's defaults.
+(PlannerOptions.optimality_tolerance, feasibility 1e-6) and once with SNOPT's defaults.
 
 Both results are checked on the same dense grid (clearance, terminal error).
 

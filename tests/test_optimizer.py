@@ -220,6 +220,8 @@ def test_unreachable_target_is_a_result_not_an_exception(planner, world):
     start = planner.model.kinematics.forward(READY[None]).p_WG[0]
     assert error < np.linalg.norm(start - far) - 0.2
     assert result.to_dict()["success"] is False
+    # One start and no re-solve rounds: nothing better can come of them.
+    assert len(result.starts) == 1 and result.collision_rounds == 0
 
 
 def test_without_a_target_a_moving_arm_comes_smoothly_to_rest(planner, world):
@@ -387,3 +389,45 @@ def test_placing_the_held_cube_from_the_tucked_start_of_the_shipped_scenario():
     assert error <= 0.01 and clearance >= 0.0
     assert position_violation <= 1e-6 and velocity_violation <= 1e-6
     assert result.cost_terms["upvector"] > 0
+
+
+def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
+    # The fingers straddle a just-released cube (start contacts with it); a 6 cm retreat keeps
+    # them within the margin of it for longer than the first segment, and a constraint at the
+    # margin there would make the program infeasible. The start phase (contacts not checked) lasts
+    # until the straight retreat leaves the cube; the hand still never goes into it.
+    from dgg_drake.mapping import grasp_position
+
+    cube = box("cube", [0.05, 0.05, 0.05], [0.72, -0.3, 0.745], "cube")
+    scene_world = World(objects=world.objects + (cube,), robot=world.robot)
+    planner = MotionPlanner(scene_world, PlannerOptions())
+    grasp = grasp_position(cube)
+    down = dict(upvector_weight=30.0, target_upvector=[0.0, 0.0, 1.0], collision_weight=3.0)
+    reach = planner.plan(
+        scene_world, CostParameters(position_weight=10.0, target_position=grasp, **down), READY
+    )
+    assert reach.success, reach.message
+    q_release = reach.trajectory.positions[-1]
+    up = grasp + np.array([0.0, 0.0, 0.06])
+    retreat = planner.plan(
+        scene_world, CostParameters(position_weight=10.0, target_position=up, **down), q_release
+    )
+    contacts = retreat.scene.start_contacts
+    assert any("object_cube" in pair for pair in contacts)
+    knot_times = retreat.trajectory.times
+    goal = retreat.trajectory.positions[-1]
+    start_end, approach_start = planner._phase_times(knot_times, q_release, goal, contacts)
+    assert knot_times[1] < start_end <= approach_start
+    # A held object's start contacts (against the torso, say) do not extend it.
+    held = ("fetch::planner_held_object|fetch::torso_lift_link_collision",)
+    assert planner._phase_times(knot_times, q_release, goal, held)[0] == knot_times[1]
+
+    assert retreat.success and retreat.solver_success, retreat.message
+    model = PlanningModel(scene_world)
+    context = model.create_context()
+    model.configure(context, scene_world, q_release, None)
+    times = np.linspace(0.0, retreat.duration, 200)
+    clearances, names = model.min_clearances(context, retreat.trajectory.value(times), 0.05)
+    assert clearances.min() >= 0.0, names[int(np.argmin(clearances))]
+    assert clearances[-1] >= 0.015  # clear of it by the margin at the end
+    assert retreat.terminal_position_error <= 0.01

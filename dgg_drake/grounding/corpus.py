@@ -434,7 +434,7 @@ class _CommandWriter:
             self._np_word("it", "PRP", ObjectGrounding(name))
             return _Ref(ObjectGrounding(name), name)
         strategies = ["category", "colour_category", "colour_one", "select", "relation", "set_member", "that"]
-        p = np.array([0.14, 0.3, 0.07, 0.22, 0.15, 0.07, 0.05])
+        p = np.array([0.12, 0.27, 0.07, 0.20, 0.14, 0.12, 0.08])
         if landmark_mode:
             p = np.array([0.35, 0.45, 0.05, 0.1, 0.0, 0.0, 0.05])
         if not allow_relation:
@@ -449,7 +449,7 @@ class _CommandWriter:
         if strategy == "that":
             approach = s.gripper_approach()
             if not s.movable[target] or int(np.argmax(approach)) != target or approach[target] < 0.2:
-                if self.previous_object is None and self.rng.random() < 0.5 and s.movable[target]:
+                if self.previous_object is None and self.rng.random() < 0.7 and s.movable[target]:
                     self.previous_object = name  # context: the previous command was about it
                     s.previous = target
                 else:
@@ -532,9 +532,11 @@ class _CommandWriter:
         members = [i for i in range(s.count) if s.movable[i] and i != s.held and fits(i)]
         if len(members) < 2 or target not in members:
             return None
+        # The phrase means the member nearest the gripper, whichever member the form drew: the
+        # sample's truth becomes that member (rejecting the draw instead left only ~7 "one of"
+        # commands in 1,000 samples, too few to learn the member_of factor from).
         d = s.distances_to(s.p_WG)
-        if members[int(np.argmin(d[members]))] != target:
-            return None
+        target = members[int(np.argmin(d[members]))]
         # The set must be one of the candidate sets (groups by colour / category / both).
         names = tuple(s.names[i] for i in sorted(members))
         set_ground = ObjectSet(names)

@@ -51,6 +51,9 @@ MIN_PHRASE_PROBABILITY = 0.5
 MIN_KNOWN_FRACTION = 0.6
 """At least this fraction of the content words must be known (trained, or close to a seed word)."""
 KNOWN_WORD_SIMILARITY = 0.6
+VERB_SENSE_MIN_SIMILARITY = 0.45
+VERB_SENSE_MARGIN = 0.03
+"""An unknown verb's sense must beat the second most similar command by this much (cosine)."""
 OBJECT_COMMANDS = frozenset({"pick_up", "place", "keep", "release"})
 
 
@@ -284,12 +287,17 @@ class Grounder:
         return grounder
 
     def warm_up(self) -> None:
-        """Loads the word vectors and the seed-word similarities now (about 0.5 s) rather than
-        during the first command, so that every command's dgg_ms is the grounding alone."""
+        """Loads the word vectors and the seed-word similarities now (about 0.5 s) and grounds one
+        command in a small made-up scene, rather than during the first command, so that every
+        command's dgg_ms is the grounding alone. Changes no result (only caches are filled)."""
         self.seeds.of_word("pick")
         for word in self.space.words:
             if not word.startswith(("POS=", "<")):
                 self.seeds.of_word(word)
+        # One grounding through every stage (tokeniser, chunker regexes, each node kind, relation
+        # geometry) so that the first real command does not pay for cold caches (measured: the
+        # first command of a fresh Grounder took ~1 ms longer than the same command again).
+        self.ground(WARM_UP_COMMAND, _warm_up_world())
 
     def save(self, model_dir: str | Path) -> None:
         """Writes the model as model.json + model.npz + tagger.json (model_io.py)."""
@@ -308,13 +316,17 @@ class Grounder:
 
     # -- grounding -------------------------------------------------------------------------------------
     def _verb_sense(self, verb: str) -> str | None:
+        """The command an unknown verb most likely means, or None when GloVe cannot tell: its
+        similarity to the best command's seeds is below VERB_SENSE_MIN_SIMILARITY or within
+        VERB_SENSE_MARGIN of the second best (the parser then tries both attachments of a
+        trailing prepositional phrase and the grounder keeps the better grounded one)."""
         sims = self.seeds.of_word(verb)
-        best, best_value = None, 0.45
-        for command in lexicon.COMMANDS:
-            value = sims[self.seeds.token_position[f"command={command}"]]
-            if value > best_value:
-                best, best_value = command, value
-        return best
+        values = np.array([sims[self.seeds.token_position[f"command={c}"]] for c in lexicon.COMMANDS])
+        order = np.argsort(-values, kind="stable")
+        best, second = float(values[order[0]]), float(values[order[1]])
+        if best <= VERB_SENSE_MIN_SIMILARITY or best - second < VERB_SENSE_MARGIN:
+            return None
+        return lexicon.COMMANDS[int(order[0])]
 
     def parse(self, text: str) -> ParseResult:
         return self.parser.parse(text)
@@ -646,6 +658,23 @@ def _direction_vector(direction, perspective, scene: Scene, reference):
         return None
     xy = R @ np.array(local)
     return np.array([xy[0], xy[1], 0.0])
+
+
+WARM_UP_COMMAND = "don't pick up the second red block from your left, put the cup slowly 20 cm to the right of it"
+
+
+def _warm_up_world() -> World:
+    """Two red blocks and a cup on a table, for Grounder.warm_up."""
+    from dgg_drake.world import RobotState, WorldObject, pose_from_xyz_rpy_deg  # noqa: PLC0415
+
+    objects = [WorldObject("table", "table", "white", np.array([0.8, 1.2, 0.72]), pose_from_xyz_rpy_deg([0.95, 0.0, 0.36]))]
+    for name, category, colour, y in (("block_1", "block", "red", 0.2), ("block_2", "block", "red", -0.2),
+                                      ("cup", "cup", "white", 0.0)):
+        objects.append(WorldObject(name, category, colour, np.array([0.05, 0.05, 0.05]),
+                                   pose_from_xyz_rpy_deg([0.75, y, 0.745])))
+    robot = RobotState(q=np.zeros(7), v=np.zeros(7), X_WG=pose_from_xyz_rpy_deg([0.5, 0.0, 1.0]), V_WG=np.zeros(6),
+                       X_WB=pose_from_xyz_rpy_deg([0.0, 0.0, 0.0]), holding=None)
+    return World(objects=tuple(objects), robot=robot, X_WS=pose_from_xyz_rpy_deg([1.6, 0.0, 1.6], [0.0, 0.0, 180.0]))
 
 
 _GLOVE = None

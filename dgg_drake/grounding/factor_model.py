@@ -132,7 +132,12 @@ class FactorModel:
         if len(nf.word_ids):
             table = self.word_token_[kind]
             per_token = table[nf.word_ids].sum(axis=0)  # (n_tokens,)
-            scores = scores + np.array([per_token[t].sum() if len(t) else 0.0 for t in nf.token_ids])
+            lengths = [len(t) for t in nf.token_ids]
+            if sum(lengths):
+                # Sum per candidate of its tokens' weights, in one gather (candidate = segment).
+                flat = np.concatenate(nf.token_ids)
+                owner = np.repeat(np.arange(len(lengths)), lengths)
+                scores = scores + np.bincount(owner, weights=per_token[flat], minlength=len(lengths))
         return scores
 
     def pair_scores(self, kind: str, child_kind: str, features: np.ndarray) -> np.ndarray:

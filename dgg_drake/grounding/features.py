@@ -140,6 +140,17 @@ class FeatureSpace:
     def __post_init__(self):
         self.word_index = {w: i for i, w in enumerate(self.words)}
         self.token_index = {k: {t: i for i, t in enumerate(v)} for k, v in self.tokens.items()}
+        self._token_id_cache: dict[tuple[str, tuple[str, ...]], np.ndarray] = {}
+
+    def token_ids_of(self, kind: str, tokens: tuple[str, ...]) -> np.ndarray:
+        """Known token ids of a candidate's attribute tokens (cached; do not modify the result)."""
+        key = (kind, tokens)
+        ids = self._token_id_cache.get(key)
+        if ids is None:
+            token_index = self.token_index.get(kind, {})
+            ids = np.array([token_index[t] for t in tokens if t in token_index], dtype=int)
+            self._token_id_cache[key] = ids
+        return ids
 
     def num_tokens(self, kind: str) -> int:
         return len(self.tokens.get(kind, ()))
@@ -173,7 +184,16 @@ def node_words(node: PhraseNode, parent_kind: str | None = None) -> list[str]:
 
 # ------------------------------------------------------------------------------------ seeds
 class SeedSimilarities:
-    """Cached similarity of words to every seed token (lexicon.SEEDS), vectorised over seeds."""
+    """Cached similarity of words to every seed token (lexicon.SEEDS), vectorised over seeds.
+
+    The similarity of a word to a seed token is its GloVe cosine to the token's *prototype*: the
+    mean of the unit vectors of the token's seed words (a centroid, renormalised). The maximum over
+    single seed words, used before, let one noisy neighbour decide: GloVe 6B 50d puts "grab" at
+    0.70 from "drop" and "keep" but 0.68 from the nearest pick-up seed, while its cosine to the
+    pick-up prototype (0.76) beats every other command's (<= 0.69). On the held-out synonyms of
+    lexicon.HELD_OUT_WORDS the prototype ranks the right value first in 7 of 11 cases, the maximum
+    in 5 (measured with scratch/sim_study.py, see the grounding report).
+    """
 
     def __init__(self, similarity: WordSimilarity):
         self.similarity = similarity
@@ -183,29 +203,41 @@ class SeedSimilarities:
         for i, t in enumerate(self.tokens):
             self.slot_tokens.setdefault(self.slot_of[t], []).append(i)
         self.token_position = {t: i for i, t in enumerate(self.tokens)}
-        self._word_cache: dict[str, np.ndarray] = {}
-        self._seed_matrix = None
+        self._word_cache: dict[tuple[str, bool], np.ndarray] = {}
+        self.slot_code_cache: dict[tuple[str, tuple[str, ...]], tuple] = {}
+        self._prototypes = None
+        self._exact = {}
+        for i, t in enumerate(self.tokens):
+            for phrase in lexicon.SEEDS[t]:
+                self._exact.setdefault(phrase, []).append(i)
 
-    def _matrix(self):
-        if self._seed_matrix is None:
-            rows, owner, seed_words = [], [], []
+    def _prototype_sums(self):
+        """(sums (T, d), squared norms (T,), seed word -> token indices whose sum it is in)."""
+        if self._prototypes is None:
+            sums, members = [], {}
             for i, t in enumerate(self.tokens):
+                total = None
                 for phrase in lexicon.SEEDS[t]:
                     for w in phrase.split():
                         v = self.similarity.vector(w)
-                        if v is not None:
-                            rows.append(v)
-                            owner.append(i)
-                            seed_words.append(w)
-            self._seed_matrix = (np.array(rows), np.array(owner), np.array(seed_words))
-        return self._seed_matrix
+                        if v is None:
+                            continue
+                        total = v.copy() if total is None else total + v
+                        members.setdefault(w, []).append(i)
+                sums.append(total)
+            width = next(len(v) for v in sums if v is not None)
+            matrix = np.array([v if v is not None else np.zeros(width) for v in sums])
+            self._prototypes = (matrix, np.einsum("ij,ij->i", matrix, matrix), members)
+        return self._prototypes
 
     def of_word(self, word: str, leave_one_out: bool = False) -> np.ndarray:
-        """(len(SEEDS),) max cosine similarity of `word` to each seed token's seed words.
+        """(len(SEEDS),) cosine similarity of `word` to each seed token's prototype.
 
-        leave_one_out: ignore `word` itself as a seed (and exact matches), i.e. the similarities
-            the word would get if it were not a seed word -- used in training to simulate words
-            the model has never seen.
+        Exact seed words get 1.0 for their own tokens.
+
+        leave_one_out: compute the prototypes without `word` (and no exact matches), i.e. the
+            similarities the word would get if it were not a seed word -- used in training to
+            simulate words the model has never seen.
         """
         key = (word, leave_one_out)
         cached = self._word_cache.get(key)
@@ -214,14 +246,18 @@ class SeedSimilarities:
         out = np.zeros(len(self.tokens))
         v = self.similarity.vector(word) if not word.startswith(("POS=", "<")) else None
         if v is not None:
-            matrix, owner, seed_words = self._matrix()
-            sims = matrix @ v
-            if leave_one_out:
-                sims = np.where(seed_words == word, -1.0, sims)
-            np.maximum.at(out, owner, sims)
+            sums, squared_norms, members = self._prototype_sums()
+            dots = sums @ v
+            squared = squared_norms.copy()
+            if leave_one_out and word in members:
+                own = members[word]
+                # Remove the word's own unit vector from the sums it is part of (v . v = 1).
+                squared[own] = squared[own] - 2.0 * dots[own] + 1.0
+                dots[own] = dots[own] - 1.0
+            norms = np.sqrt(np.maximum(squared, 0.0))
+            out = np.where(norms > 1e-9, dots / np.maximum(norms, 1e-9), 0.0)
         if not leave_one_out:
-            exact = [i for i, t in enumerate(self.tokens) if word in lexicon.SEEDS[t]]
-            out[exact] = 1.0
+            out[self._exact.get(word, [])] = 1.0
         self._word_cache[key] = out
         return out
 
@@ -266,11 +302,22 @@ class FeatureContext:
         self.seeds = seeds
         self.space = space
         self._np_cache = None
+        self._np_token_cache = None
 
     def np_candidate_list(self):
         if self._np_cache is None:
             self._np_cache = np_candidates(self.scene)
         return self._np_cache
+
+    def np_token_ids(self, candidates) -> list:
+        """Known token ids of noun-phrase candidates (scene-dependent: held, previous, approached),
+        computed once per clause for the scene's candidate list."""
+        if candidates is not self._np_cache and candidates != self._np_cache:
+            return [self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene)) for g in candidates]
+        if self._np_token_cache is None:
+            self._np_token_cache = [self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
+                                    for g in self._np_cache]
+        return self._np_token_cache
 
 
 def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
@@ -300,31 +347,52 @@ def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
     return ("np=other",)
 
 
-def _slot_features(kind: str, candidates, phrase_sims: np.ndarray, seeds: SeedSimilarities) -> np.ndarray:
-    slots = SLOTS[kind]
-    out = np.zeros((len(candidates), 2 * len(slots)))
-    if not slots:
-        return out
-    best_of_slot = {}
-    for slot in slots:
-        idx = seeds.slot_tokens.get(slot, [])
-        best_of_slot[slot] = float(phrase_sims[idx].max()) if idx else 0.0
-    for c, g in enumerate(candidates):
-        for t in g.tokens():
+def _slot_codes(kind: str, tokens: tuple[str, ...], seeds: SeedSimilarities) -> tuple:
+    """(slot columns, seed-token positions, "most similar" allowed) of a candidate's tokens, cached
+    per (kind, tokens): candidates repeat across nodes and commands."""
+    key = (kind, tokens)
+    codes = seeds.slot_code_cache.get(key)
+    if codes is None:
+        slots = SLOTS[kind]
+        columns, positions, allowed = [], [], []
+        for t in tokens:
             position = seeds.token_position.get(t)
-            if position is None:
+            if position is None or seeds.slot_of[t] not in slots:
                 continue
-            slot = seeds.slot_of[t]
-            if slot not in slots:
-                continue
-            s = slots.index(slot)
-            value = phrase_sims[position]
-            out[c, 2 * s] = value
+            columns.append(slots.index(seeds.slot_of[t]))
+            positions.append(position)
             # "Most similar of its slot" is left out for colours and categories: GloVe ranks shades
             # poorly (crimson is nearer purple than red), and the scene decides better which of
             # the close values is meant (joint inference with the object's colour).
-            if slot not in ("colour", "category"):
-                out[c, 2 * s + 1] = 1.0 if value >= best_of_slot[slot] - 1e-9 and value > 0.35 else 0.0
+            allowed.append(seeds.slot_of[t] not in ("colour", "category"))
+        codes = (columns, positions, allowed)
+        seeds.slot_code_cache[key] = codes
+    return codes
+
+
+def _slot_features(kind: str, candidate_token_lists, phrase_sims: np.ndarray, seeds: SeedSimilarities) -> np.ndarray:
+    """(n_candidates, 2 * len(SLOTS[kind])): per slot, the phrase's similarity to the candidate's
+    value and whether that value is the most similar one of its slot (and > 0.35)."""
+    slots = SLOTS[kind]
+    out = np.zeros((len(candidate_token_lists), 2 * len(slots)))
+    if not slots:
+        return out
+    best_of_slot = np.array([float(phrase_sims[seeds.slot_tokens[slot]].max()) if seeds.slot_tokens.get(slot) else 0.0
+                             for slot in slots])
+    rows, columns, positions, allowed = [], [], [], []
+    for c, tokens in enumerate(candidate_token_lists):
+        cols, pos, ok = _slot_codes(kind, tokens, seeds)
+        rows.extend([c] * len(cols))
+        columns.extend(cols)
+        positions.extend(pos)
+        allowed.extend(ok)
+    if not rows:
+        return out
+    rows, columns = np.asarray(rows), np.asarray(columns)
+    value = phrase_sims[np.asarray(positions)]
+    out[rows, 2 * columns] = value
+    best = (value >= best_of_slot[columns] - 1e-9) & (value > 0.35) & np.asarray(allowed, dtype=bool)
+    out[rows, 2 * columns + 1] = best.astype(float)
     return out
 
 
@@ -428,7 +496,8 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         bound = np.array(bound_list, dtype=int)
     else:
         candidates = [NoGrounding()]
-    unary = _slot_features(kind, candidates, phrase_sims, ctx.seeds)
+    candidate_token_lists = [g.tokens() for g in candidates]
+    unary = _slot_features(kind, candidate_token_lists, phrase_sims, ctx.seeds)
     if kind == "PP":
         extra = np.zeros((len(candidates), UNARY_EXTRA["PP"]))
         for c, g in enumerate(candidates):
@@ -444,9 +513,10 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
     space = ctx.space
     if space is not None:
         word_ids = np.array([space.word_index[w] for w in words if w in space.word_index], dtype=int)
-        token_index = space.token_index.get(kind, {})
-        token_ids = [np.array([token_index[t] for t in candidate_tokens(kind, g, scene) if t in token_index], dtype=int)
-                     for g in candidates]
+        if kind == "NP":
+            token_ids = ctx.np_token_ids(candidates)
+        else:
+            token_ids = [space.token_ids_of(kind, tokens) for tokens in candidate_token_lists]
     else:
         word_ids = np.zeros(0, dtype=int)
         token_ids = [np.zeros(0, dtype=int) for _ in candidates]
@@ -615,21 +685,14 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
     if child_kind == "PP":
         comparison = parent.comparison
         d_grip = scene.distances_to(scene.p_WG)
+        valid, relation_columns, score_rows = [], [], []
         for c, h in enumerate(child.candidates):
             if not isinstance(h, Location) or h.relation not in _RELATION_INDEX:
                 out[:, c, _NUM_RELATIONS + 5] = 1.0
                 continue
-            score = relation_scores(scene, h.relation, h.landmark, h.perspective or "robot")
-            r = _RELATION_INDEX[h.relation]
-            out[:, c, r] = score
-            # Best among the objects the description fits (row k of the comparison matrix).
-            masked = np.where(comparison, score[None, :], -np.inf)
-            best = masked.max(axis=1)
-            is_best = score >= best - 1e-9
-            second = np.where(comparison & (score[None, :] < score[:, None] - 1e-9), score[None, :], -np.inf).max(axis=1)
-            margin = np.where(is_best, np.clip(score - np.where(np.isfinite(second), second, 0.0), 0, 1), 0.0)
-            out[:, c, _NUM_RELATIONS] = is_best & (score > 0.05)
-            out[:, c, _NUM_RELATIONS + 1] = margin
+            valid.append(c)
+            relation_columns.append(_RELATION_INDEX[h.relation])
+            score_rows.append(relation_scores(scene, h.relation, h.landmark, h.perspective or "robot"))
             landmark = h.landmark
             if isinstance(landmark, ObjectGrounding) and landmark.name in scene.names:
                 out[scene.names.index(landmark.name), c, _NUM_RELATIONS + 2] = 1.0
@@ -637,11 +700,26 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
                 column = _NUM_RELATIONS + 3 if h.relation == "member_of" else _NUM_RELATIONS + 2
                 for name in landmark.names:
                     out[scene.names.index(name), c, column] = 1.0
-            # Among the objects that stand in the relation well (>= half the best), the one
-            # nearest the gripper: "one of the red objects" means the handiest one (paper Table III).
-            good = comparison & (score[None, :] >= 0.5 * np.maximum(best[:, None], 1e-9)) & (score[None, :] > 0.05)
-            nearest = np.where(good, d_grip[None, :], np.inf).min(axis=1)
-            out[:, c, _NUM_RELATIONS + 4] = (d_grip <= nearest + 1e-9) & (score > 0.05)
+        if not valid:
+            return out
+        # All location candidates at once: score (V, N); [v, k, m] compares object k with m.
+        valid = np.asarray(valid)
+        score = np.asarray(score_rows)
+        out[:, valid, np.asarray(relation_columns)] = score.T
+        others = score[:, None, :]  # (V, 1, N): the score of each object m of k's comparison set
+        own = score[:, :, None]  # (V, N, 1)
+        # Best among the objects the description fits (row k of the comparison matrix).
+        best = np.where(comparison[None], others, -np.inf).max(axis=2)  # (V, N)
+        is_best = score >= best - 1e-9
+        second = np.where(comparison[None] & (others < own - 1e-9), others, -np.inf).max(axis=2)
+        margin = np.where(is_best, np.clip(score - np.where(np.isfinite(second), second, 0.0), 0, 1), 0.0)
+        out[:, valid, _NUM_RELATIONS] = (is_best & (score > 0.05)).T
+        out[:, valid, _NUM_RELATIONS + 1] = margin.T
+        # Among the objects that stand in the relation well (>= half the best), the one
+        # nearest the gripper: "one of the red objects" means the handiest one (paper Table III).
+        good = comparison[None] & (others >= 0.5 * np.maximum(best[:, :, None], 1e-9)) & (others > 0.05)
+        nearest = np.where(good, d_grip[None, None, :], np.inf).min(axis=2)  # (V, N)
+        out[:, valid, _NUM_RELATIONS + 4] = ((d_grip[None, :] <= nearest + 1e-9) & (score > 0.05)).T
         return out
     raise AssertionError(f"no NP pair features for child {child_kind}")
 

@@ -506,20 +506,35 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
     return score
 
 
+def _landmark_geometry(scene: Scene, j: int) -> tuple:
+    """The terms every relation to landmark object j shares, computed once per scene and landmark
+    (a PP offers every relation for each landmark, so recomputing them per relation dominated
+    the DGG time of commands with a relation)."""
+    key = ("landmark_geometry", j)
+    cached = scene._cache.get(key)
+    if cached is None:
+        P, S = scene.positions, scene.sizes
+        d = P - P[j]
+        # Landmark-frame horizontal offsets, for footprints of rotated boxes.
+        local = d[:, :2] @ scene.yaw_rotations[j]
+        hx, hy = 0.5 * S[j, 0], 0.5 * S[j, 1]
+        outside = np.maximum(np.abs(local[:, 0]) - hx, 0) + np.maximum(np.abs(local[:, 1]) - hy, 0)
+        inside = np.exp(-outside / 0.03)
+        bottom = P[:, 2] - 0.5 * S[:, 2]
+        top_j = P[j, 2] + 0.5 * S[j, 2]
+        bottom_j = P[j, 2] - 0.5 * S[j, 2]
+        radius = 0.25 * (S[:, 0] + S[:, 1])
+        horizontal = np.linalg.norm(d[:, :2], axis=1)
+        gap = np.maximum(horizontal - radius - 0.25 * (S[j, 0] + S[j, 1]), 0)
+        near = np.exp(-gap / 0.15)
+        cached = (d, outside, inside, bottom, top_j, bottom_j, near, horizontal)
+        scene._cache[key] = cached
+    return cached
+
+
 def _object_relation(scene: Scene, relation: str, j: int, perspective: str) -> np.ndarray:
     P, S = scene.positions, scene.sizes
-    d = P - P[j]
-    # Landmark-frame horizontal offsets, for footprints of rotated boxes.
-    local = d[:, :2] @ scene.yaw_rotations[j]
-    hx, hy = 0.5 * S[j, 0], 0.5 * S[j, 1]
-    outside = np.maximum(np.abs(local[:, 0]) - hx, 0) + np.maximum(np.abs(local[:, 1]) - hy, 0)
-    inside = np.exp(-outside / 0.03)
-    bottom = P[:, 2] - 0.5 * S[:, 2]
-    top_j = P[j, 2] + 0.5 * S[j, 2]
-    bottom_j = P[j, 2] - 0.5 * S[j, 2]
-    radius = 0.25 * (S[:, 0] + S[:, 1])
-    gap = np.maximum(np.linalg.norm(d[:, :2], axis=1) - radius - 0.25 * (S[j, 0] + S[j, 1]), 0)
-    near = np.exp(-gap / 0.15)
+    d, outside, inside, bottom, top_j, bottom_j, near, horizontal = _landmark_geometry(scene, j)
     if relation in ("on",):
         return inside * np.exp(-np.abs(bottom - top_j) / 0.03)
     if relation == "in":
@@ -531,13 +546,13 @@ def _object_relation(scene: Scene, relation: str, j: int, perspective: str) -> n
         footprint_k = np.exp(-outside / 0.03)
         return footprint_k * _sigmoid((bottom_j - top + 0.01) / 0.02)
     if relation in ("near", "next_to", "at", "toward"):
-        return near
+        return near.copy()  # the caller zeroes the landmark's own entry; keep the cache intact
     if relation == "away_from":
         return 1.0 - near
     if relation in ("left_of", "right_of", "in_front_of", "behind"):
         _, R = scene.frame_of(perspective)
         v = d[:, :2] @ R  # offset in the viewer's frame: x away from the viewer, y to their left
-        fade = np.exp(-np.linalg.norm(d[:, :2], axis=1) / 0.5)
+        fade = np.exp(-horizontal / 0.5)
         if relation == "left_of":
             return _sigmoid(v[:, 1] / 0.03) * fade
         if relation == "right_of":

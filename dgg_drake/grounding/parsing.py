@@ -280,6 +280,13 @@ DISTP: {<CD>+<DT>?<UNIT>}
 
 _INTENSIFIERS = frozenset({"just", "very", "really", "directly", "right", "exactly", "much", "more", "even", "straight"})
 _PLACE_SENSES = frozenset({"place", "move", "release"})
+
+
+def _is_of_phrase(pp: PhraseNode) -> bool:
+    """A prepositional phrase whose preposition is the bare "of"."""
+    return pp.kind == "PP" and tuple(pp.words) == ("of",)
+
+
 _SIDE_WORDS = frozenset({"left", "right", "front", "back"})
 _SEL_POST_PREPS = frozenset({"from", "on", "to", "at", "in"})
 _ANCHOR_SELECTORS = frozenset({"closest", "nearest", "farthest", "furthest", "close", "near"})
@@ -543,7 +550,7 @@ class _ClauseParser:
         sense = self.sense_of(self.tokens[verb_indices[0]]) if verb_indices else None
         pronoun_object = object_np is not None and not object_np.children and object_np.tags[:1] in (("PRP",), ("LOC",))
         ambiguous = (verb_indices and sense is None and object_np is not None and not pronoun_object
-                     and any(after for _, after in pps))
+                     and any(after and not _is_of_phrase(pp) for pp, after in pps))
         primary = self.assemble(object_np, other_nps, pps, mods, dists, verb_indices, neg_indices,
                                 destination_last=sense in _PLACE_SENSES or bool(ambiguous), pronoun_object=pronoun_object)
         if ambiguous:
@@ -555,9 +562,13 @@ class _ClauseParser:
     def assemble(self, object_np, other_nps, pps, mods, dists, verb_indices, neg_indices, destination_last: bool,
                  pronoun_object: bool) -> PhraseNode:
         vp_pps, np_pps = [], []
-        after_object = [pp for pp, after in pps if after]
+        # A bare "of" never names a destination or a path ("one of the red blocks", "any of the
+        # cups"): it always belongs to the noun phrase before it, whatever the verb.
+        after_object = [pp for pp, after in pps if after and not _is_of_phrase(pp)]
         for pp, after in pps:
-            if not after or object_np is None or pronoun_object:
+            if after and object_np is not None and _is_of_phrase(pp):
+                np_pps.append(pp)
+            elif not after or object_np is None or pronoun_object:
                 vp_pps.append(pp)
             elif destination_last and pp is after_object[-1]:
                 vp_pps.append(pp)

@@ -67,6 +67,7 @@ import time
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+import scipy.sparse  # noqa: F401  (pydrake imports it lazily in the first solve: ~0.3 s here)
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, ExtractValue
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RotationMatrix
@@ -86,7 +87,13 @@ from pydrake.solvers import (
 from dgg_drake.costs import terms
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G, READY_ARM_POSITIONS
-from dgg_drake.planning.model import PHASES, PlanningContext, PlanningModel, SceneConfiguration
+from dgg_drake.planning.model import (
+    HELD_OBJECT_GEOMETRY_NAME,
+    PHASES,
+    PlanningContext,
+    PlanningModel,
+    SceneConfiguration,
+)
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     hermite_sampling_matrices,
@@ -161,6 +168,8 @@ class PlannerOptions:
         clearance_horizon: Clearances are measured up to this distance [m] (reported capped).
         min_duration, max_duration: Bounds of the plan's duration T [s].
         max_iterations: Solver iteration limit per solve.
+        optimality_tolerance: The solver's (relative) optimality tolerance: SNOPT's "Major
+            optimality tolerance", IPOPT's "acceptable_tol".
         limit_tolerance: Allowed joint-limit / velocity-limit violation [rad, rad/s].
         approach_fraction: The last fraction of a motion's duration that is checked in the
             "approach" phase (supports under the target lowered, a grasped object not checked
@@ -191,6 +200,7 @@ class PlannerOptions:
     min_duration: float = 1.0
     max_duration: float = 10.0
     max_iterations: int = 300
+    optimality_tolerance: float = 1e-2
     limit_tolerance: float = 1e-4
     limit_accelerations: bool = True
     approach_fraction: float = 0.2
@@ -441,6 +451,8 @@ class _Problem:
     collision_weight: float  # effective weight of the collision penalty of this round
     goal_position: np.ndarray | None = None  # (3,) where the terminal constraint puts gripper_link
     target_reachable: bool = False  # an IK solution reaches the target within tolerance
+    start_phase_end: float = 0.0  # samples up to this time [s] are in the "start" phase
+    approach_phase_start: float = math.inf  # samples from this time [s] are in the "approach" phase
 
 
 class TrajectoryCost:
@@ -614,13 +626,15 @@ class MotionPlanner:
         if options.solver == "snopt":
             snopt = SnoptSolver.id()
             self._solver_options.SetOption(snopt, "Major iterations limit", options.max_iterations)
-            self._solver_options.SetOption(snopt, "Major optimality tolerance", 1e-3)
+            self._solver_options.SetOption(
+                snopt, "Major optimality tolerance", options.optimality_tolerance
+            )
             self._solver_options.SetOption(snopt, "Major feasibility tolerance", 1e-6)
         else:
             ipopt = IpoptSolver.id()
             self._solver_options.SetOption(ipopt, "max_iter", options.max_iterations)
             self._solver_options.SetOption(ipopt, "tol", 1e-5)
-            self._solver_options.SetOption(ipopt, "acceptable_tol", 1e-3)
+            self._solver_options.SetOption(ipopt, "acceptable_tol", options.optimality_tolerance)
             self._solver_options.SetOption(ipopt, "acceptable_iter", 5)
             self._solver_options.SetOption(ipopt, "print_level", 0)
 
@@ -672,22 +686,51 @@ class MotionPlanner:
         """The context the optimiser's constraints and checks evaluate in (configured by plan())."""
         return self._contexts["transit"]
 
-    def _contexts_at(self, times, knot_times, check: bool = False) -> list[PlanningContext]:
-        """The collision context of each time: "start" in the first segment, "approach" in the last
-        approach_fraction of the duration, "transit" in between (the check contexts if `check`)."""
+    def _contexts_at(self, times, problem: _Problem, check: bool = False) -> list[PlanningContext]:
+        """The collision context of each time: "start" up to problem.start_phase_end, "approach"
+        from problem.approach_phase_start, "transit" in between (the check contexts if `check`)."""
         contexts = self._check_contexts if check else self._contexts
-        approach_start = knot_times[-1] * (1.0 - self.options.approach_fraction)
         chosen = []
         for t in times:
-            phase = (
-                "start" if t <= knot_times[1] else "approach" if t >= approach_start else "transit"
-            )
-            chosen.append(contexts[phase])
+            if t <= problem.start_phase_end:
+                chosen.append(contexts["start"])
+            elif t >= problem.approach_phase_start:
+                chosen.append(contexts["approach"])
+            else:
+                chosen.append(contexts["transit"])
         return chosen
 
-    def _min_clearances(self, q, times, knot_times, horizon) -> tuple[np.ndarray, list[str]]:
+    def _phase_times(self, knot_times, q0, goal, start_contacts) -> tuple[float, float]:
+        """(start_phase_end, approach_phase_start) of a plan [s].
+
+        The start phase is the first segment, longer if the straight rest-to-rest motion to the goal
+        needs longer to leave the hand's start contacts with an object (the fingers around a
+        just-released object during a short retreat): it lasts until that motion has those pairs
+        at the margin again, at most until the approach. A held object's start contacts (with the
+        torso, in a tucked start) do not extend it: the arm must carry it clear within the first
+        segment. The approach is the last approach_fraction.
+        """
+        options = self.options
+        approach_start = knot_times[-1] * (1.0 - options.approach_fraction)
+        start_end = knot_times[1]
+        start_contacts = [c for c in start_contacts if HELD_OBJECT_GEOMETRY_NAME not in c]
+        if start_contacts:
+            s = np.linspace(0.0, 1.0, 21)
+            straight = q0 + (3 * s**2 - 2 * s**3)[:, None] * (goal - q0)
+            pairs = self.model.signed_distances(
+                self._contexts["transit"], straight, options.collision_margin, with_gradients=False
+            )
+            touching = [
+                i for i, name in zip(pairs.sample_index, pairs.names) if name in start_contacts
+            ]
+            if touching:
+                last = min(max(touching) + 1, len(s) - 1)
+                start_end = max(start_end, s[last] * knot_times[-1])
+        return min(start_end, approach_start), approach_start
+
+    def _min_clearances(self, q, times, problem: _Problem, horizon) -> tuple[np.ndarray, list[str]]:
         """model.min_clearances at each (q, time), each in its check context (real geometry)."""
-        contexts = self._contexts_at(times, knot_times, check=True)
+        contexts = self._contexts_at(times, problem, check=True)
         clearances, closest = np.empty(len(q)), [""] * len(q)
         for context in self._check_contexts.values():
             rows = [i for i, c in enumerate(contexts) if c is context]
@@ -752,7 +795,14 @@ class MotionPlanner:
             problem = replace(problem, goal_position=goal_position, target_reachable=reachable)
         duration = self._duration(q0, goal, H, target)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
+        start_end, approach_start = self._phase_times(knot_times, q0, goal, scene.start_contacts)
+        problem = replace(problem, start_phase_end=start_end, approach_phase_start=approach_start)
 
+        # A target no collision-free IK solution reaches cannot be planned to: one start and no
+        # re-solve rounds give the closest sensible motion for the report, in a fraction of the
+        # time (measured here: 9 s for every start and round on move_around_obstacle_guided).
+        unreachable = target is not None and not problem.target_reachable
+        max_rounds = 0 if unreachable else options.max_collision_rounds
         reports, best, best_key = [], None, None
         for name, seed in self._start_trajectories(knot_times, q0, v0, goal, problem):
             solve_started = time.perf_counter()
@@ -765,7 +815,7 @@ class MotionPlanner:
             # (larger margin, denser collision samples, higher penalty weight) and re-solve from
             # this solution, a warm start that is much cheaper than the next initial guess.
             rounds = 0
-            while evaluation["collides"] and rounds < options.max_collision_rounds:
+            while evaluation["collides"] and rounds < max_rounds:
                 rounds += 1
                 start_problem = replace(
                     start_problem,
@@ -811,7 +861,7 @@ class MotionPlanner:
             good_enough = evaluation["feasible"] or (
                 not problem.target_reachable and evaluation["feasible_but_target"]
             )
-            if good_enough and options.stop_at_first_success:
+            if (good_enough and options.stop_at_first_success) or unreachable:
                 break
         name, x, evaluation, rounds = best
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
@@ -906,6 +956,10 @@ class MotionPlanner:
         """
         rng = np.random.default_rng(self.options.random_seed)
         guesses = [q0] + [q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS) for _ in range(2)]
+        if np.max(np.abs(q0 - READY_ARM_POSITIONS)) > UNFOLD_DISTANCE:
+            # From a folded arm, IK seeded at q0 starts deep in the robot's own geometry (measured
+            # here: 40-280 ms per solve from tucked, ~6 ms from the ready pose).
+            guesses.insert(0, READY_ARM_POSITIONS)
         for guess in guesses:
             q_goal, reached = self._solve_ik(q0, guess, problem.target, problem, terms=False)
             if reached:
@@ -1171,7 +1225,7 @@ class MotionPlanner:
                 )
                 for context in self._contexts.values()
             }
-            for row, context in zip(Y, self._contexts_at(collision_times, knot_times)):
+            for row, context in zip(Y, self._contexts_at(collision_times, problem)):
                 prog.AddConstraint(collision[id(context)], row)
             prog.SetInitialGuess(
                 Y,
@@ -1183,7 +1237,7 @@ class MotionPlanner:
             prog.AddCost(
                 CollisionPenaltyCost(
                     model,
-                    self._contexts_at(sample_times, knot_times),
+                    self._contexts_at(sample_times, problem),
                     wmap,
                     sample_weights,
                     problem.margin,
@@ -1219,7 +1273,7 @@ class MotionPlanner:
         )[0]
         penalty = CollisionPenaltyCost(
             model,
-            self._contexts_at(sample_times, knot_times),
+            self._contexts_at(sample_times, problem),
             wmap,
             sample_weights,
             problem.margin,
@@ -1246,7 +1300,7 @@ class MotionPlanner:
         check_times = np.linspace(0.0, trajectory.duration(), num_checks + 1)
         q_dense, qdot_dense = trajectory.value(check_times), trajectory.derivative(check_times)
         clearances, closest = self._min_clearances(
-            q_dense, check_times, knot_times, options.clearance_horizon
+            q_dense, check_times, problem, options.clearance_horizon
         )
         # Clearance dips can fall between checks: refine around the closest local minima.
         is_minimum = (
@@ -1265,7 +1319,7 @@ class MotionPlanner:
                 ]
             )
             fine_clearances, fine_closest = self._min_clearances(
-                trajectory.value(fine), fine, knot_times, options.clearance_horizon
+                trajectory.value(fine), fine, problem, options.clearance_horizon
             )
             check_times = np.concatenate([check_times, fine])
             clearances = np.concatenate([clearances, fine_clearances])
