@@ -65,13 +65,16 @@ TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
 """(7,) the tucked arm of Fetch's tuck_arm script (fetch_teleop) [rad], FETCH_ARM_JOINTS order."""
 
 TUCKED_TORSO_LIFT = 0.05
-
-READY_ARM_POSITIONS = np.array([-0.346, -1.208, -0.028, 1.574, 0.009, 1.184, 0.0])
-"""(7,) a ready arm [rad]: with torso_lift 0.2 the gripper points straight down at (0.55, -0.2,
-0.9) m in base_link, over the front of a table. Found here by inverse kinematics (Drake's
-InverseKinematics, position + angle-between-vectors constraints); the planner passes through it
-when it must unfold the arm from a pose far away (e.g. tucked)."""
 """torso_lift_joint position [m] of the tucked pose."""
+
+READY_ARM_POSITIONS = np.array([0.211, -0.686, -1.384, 1.392, 0.856, 1.549, 0.04])
+"""(7,) a ready arm [rad]: with torso_lift 0.2 the gripper points straight down at (0.555, -0.205,
+0.895) m in base_link, over the front of a table, and every link is at least 6 cm from the rest of
+the robot. Found here by inverse kinematics (Drake's InverseKinematics: position, angle between
+vectors and MinimumDistanceLowerBoundConstraint(0.06) on the planning model, with no objects).
+The planner passes through it when it must unfold the arm from a pose far away (e.g. tucked) and
+seeds IK there. (An earlier ready pose, (-0.346, -1.208, -0.028, 1.574, 0.009, 1.184, 0), which
+some scenarios start from, has the upper arm 2.9 cm inside the head's box.)"""
 
 # Positions handed in a little outside a joint's range by a solver's round-off are accepted.
 _LIMIT_TOLERANCE = 1e-9

@@ -596,6 +596,11 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
         )
     elif state.speed == "slow":
         changes.update(speed_weight=max(w.speed_weight, 10.0), target_velocity=np.zeros(3))
+    if task.kind == "retreat" and state.holding is None:
+        # Lifting off a just-released object: the hand keeps its orientation. Turning it now (to
+        # point straight down) would sweep the fingers through the object (measured here: 3 cm
+        # deep, and ~1-4 s of solving for a 6 cm rise).
+        changes.update(upvector_weight=0.0)
     if task.kind == "stop":
         changes.update(smoothness_weight=3.0 * changes["smoothness_weight"], upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT)
     if task.kind == "pick":

@@ -416,11 +416,16 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
     assert any("object_cube" in pair for pair in contacts)
     knot_times = retreat.trajectory.times
     goal = retreat.trajectory.positions[-1]
-    start_end, approach_start = planner._phase_times(knot_times, q_release, goal, contacts)
+    phase_times = planner._phase_times
+    start_end, approach_start = phase_times(scene_world, knot_times, q_release, goal, contacts)
     assert knot_times[1] < start_end <= approach_start
-    # A held object's start contacts (against the torso, say) do not extend it.
-    held = ("fetch::planner_held_object|fetch::torso_lift_link_collision",)
-    assert planner._phase_times(knot_times, q_release, goal, held)[0] == knot_times[1]
+    # Other start contacts (a held object against the torso, the table under the fingertips) must
+    # be left within the first segment.
+    for pair in (
+        "fetch::planner_held_object|fetch::torso_lift_link_collision",
+        "fetch::l_gripper_finger_link_collision|object_table",
+    ):
+        assert phase_times(scene_world, knot_times, q_release, goal, (pair,))[0] == knot_times[1]
 
     assert retreat.success and retreat.solver_success, retreat.message
     model = PlanningModel(scene_world)
@@ -431,3 +436,22 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
     assert clearances.min() >= 0.0, names[int(np.argmin(clearances))]
     assert clearances[-1] >= 0.015  # clear of it by the margin at the end
     assert retreat.terminal_position_error <= 0.01
+
+
+def test_the_ready_pose_points_the_gripper_down_clear_of_the_robot():
+    # The planner unfolds the arm through it: it must be clear of the robot's own links.
+    from dgg_drake.fetch import READY_ARM_POSITIONS
+
+    empty = World(
+        objects=(),
+        robot=RobotState(q=READY, v=np.zeros(7), X_WG=RigidTransform(), torso_lift=0.2),
+    )
+    model = PlanningModel(empty)
+    context = model.create_context()
+    model.configure(context, empty, READY_ARM_POSITIONS, None)
+    clearance, _ = model.min_clearances(context, READY_ARM_POSITIONS[None], 0.1)
+    assert clearance[0] >= 0.05
+    X_WG = model.gripper_pose(context, READY_ARM_POSITIONS)
+    up = X_WG.rotation().matrix() @ GRIPPER_UP_AXIS_G
+    assert up[2] > np.cos(np.radians(2.0))
+    np.testing.assert_allclose(X_WG.translation(), [0.555, -0.205, 0.895], atol=0.01)

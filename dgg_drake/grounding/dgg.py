@@ -617,8 +617,17 @@ def _landmark_name(g, scene: Scene) -> str | None:
 
 
 def _alternatives(object_node: NodeInference, scene: Scene):
-    """Objects the phrase may mean (softmax of the max-marginals over object candidates)."""
-    mm = object_node.max_marginal
+    """Objects the phrase may mean, under the description the best grounding read: the score of
+    each object candidate with the phrase's children (its adjective, noun, "of the red blocks",
+    ...) fixed at their best groundings, softmaxed. Plain max-marginals let every object pick its
+    own reading of the children, so for "one of the red blocks" the blue block (read as "in front
+    of the red block") outranked the other red block, and "don't pick up that one" then switched
+    to the blue block (Table I trials 4, 8, 9 at 1k samples)."""
+    mm = object_node.max_marginal.copy()
+    for position, child in enumerate(object_node.children):
+        pair = object_node.pair_scores[position]
+        if pair is not None:
+            mm += pair[:, child.best] + child.message[child.best] - object_node.child_terms[position]
     names, scores = [], []
     for index, g in enumerate(object_node.candidates):
         if isinstance(g, ObjectGrounding):

@@ -539,7 +539,7 @@ class PlanningModel:
             elif (
                 phase == "approach"
                 and target_position is not None
-                and _contains(obj, target_position, inflate=0.01)
+                and box_contains(obj, target_position, inflate=0.01)
             ):
                 grasp_targets.append(obj.name)
             elif size[2] > support_allowance and any(
@@ -694,7 +694,7 @@ class PlanningModel:
         return clearance, closest
 
 
-def _contains(obj: WorldObject, point, inflate: float) -> bool:
+def box_contains(obj: WorldObject, point, inflate: float) -> bool:
     """Whether `point` lies inside obj's box grown by `inflate` on every side."""
     p_O = obj.X_WO.inverse() @ np.asarray(point, dtype=float)
     return bool(np.all(np.abs(p_O) <= 0.5 * np.asarray(obj.size) + inflate))

@@ -48,9 +48,13 @@ gripper's peak speed is about max_speed), at least 1.5 * max_i |q_goal_i - q0_i|
 sqrt(6 |q_goal_i - q0_i| / (0.8 amax_i)) for the rest-to-rest joint-space motion to the IK goal
 within the velocity and acceleration limits, at least min_duration, at most max_duration.
 
-Initial guesses ("starts", in order): `straight` (rest-to-rest line in joint space from q0 to an IK
-solution at the target), `lifted` (through an IK solution 15 cm above the middle of the gripper's
-straight path), `ik_variant` (to a second IK solution from a random seed), `hold` (stay at q0).
+Initial guesses ("starts", in the default order): `ready` (only when the arm must unfold, some
+joint moving more than UNFOLD_DISTANCE: rest-to-rest through fetch.READY_ARM_POSITIONS, over the
+table, instead of sweeping the hand low in front of the robot; measured on the scenarios' unfolds
+from tucked, 135-280 ms against 400-3800 ms for `straight` first), `straight` (rest-to-rest line
+in joint space from q0 to an IK solution at the target), `lifted` (through an IK solution 15 cm
+above the middle of the gripper's straight path), `ik_variant` (to a second IK solution from a
+random seed); `hold` (stay at q0) on request.
 Each solution is checked densely (every check_spacing of gripper travel, at most check_time_step
 apart, refined around the closest approaches); if it collides, the margin is raised by 5 mm, the
 collision sampling doubled (at most 16 per segment) and the collision weight multiplied by 10, and
@@ -88,11 +92,11 @@ from dgg_drake.costs import terms
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G, READY_ARM_POSITIONS
 from dgg_drake.planning.model import (
-    HELD_OBJECT_GEOMETRY_NAME,
     PHASES,
     PlanningContext,
     PlanningModel,
     SceneConfiguration,
+    box_contains,
 )
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
@@ -124,6 +128,9 @@ START_NAMES = ("ready", "straight", "lifted", "ik_variant", "hold")
 UNFOLD_DISTANCE = 1.5
 """A start whose largest joint motion to the goal exceeds this [rad] is an unfolding (from tucked,
 say): the "ready" initial guess then goes through fetch.READY_ARM_POSITIONS."""
+FOLDED_REACH = 0.3
+"""The arm counts as folded (tucked, say) when gripper_link is horizontally this close to the
+base's vertical axis [m]: its IK goals are then seeded at the ready pose."""
 COLLISION_MODES = ("constraint", "penalty")
 REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
@@ -191,7 +198,7 @@ class PlannerOptions:
     collision_mode: str = "constraint"
     influence_distance_offset: float = 0.03
     target_tolerance: float = 0.01
-    starts: tuple[str, ...] = ("straight", "lifted", "ready", "ik_variant")
+    starts: tuple[str, ...] = ("ready", "straight", "lifted", "ik_variant")
     stop_at_first_success: bool = True
     max_collision_rounds: int = 2
     check_time_step: float = 0.05
@@ -451,7 +458,8 @@ class _Problem:
     collision_weight: float  # effective weight of the collision penalty of this round
     goal_position: np.ndarray | None = None  # (3,) where the terminal constraint puts gripper_link
     target_reachable: bool = False  # an IK solution reaches the target within tolerance
-    start_phase_end: float = 0.0  # samples up to this time [s] are in the "start" phase
+    start_phase_end: float = 0.0  # constraint samples up to this time [s] are in the "start" phase
+    checked_start_phase_end: float = 0.0  # the same for the dense checks: the first segment [s]
     approach_phase_start: float = math.inf  # samples from this time [s] are in the "approach" phase
 
 
@@ -687,12 +695,14 @@ class MotionPlanner:
         return self._contexts["transit"]
 
     def _contexts_at(self, times, problem: _Problem, check: bool = False) -> list[PlanningContext]:
-        """The collision context of each time: "start" up to problem.start_phase_end, "approach"
-        from problem.approach_phase_start, "transit" in between (the check contexts if `check`)."""
+        """The collision context of each time: "start" up to problem.start_phase_end (the first
+        segment for the checks), "approach" from problem.approach_phase_start, "transit" in between
+        (the check contexts, with the real geometry, if `check`)."""
         contexts = self._check_contexts if check else self._contexts
+        start_end = problem.checked_start_phase_end if check else problem.start_phase_end
         chosen = []
         for t in times:
-            if t <= problem.start_phase_end:
+            if t <= start_end:
                 chosen.append(contexts["start"])
             elif t >= problem.approach_phase_start:
                 chosen.append(contexts["approach"])
@@ -700,20 +710,32 @@ class MotionPlanner:
                 chosen.append(contexts["transit"])
         return chosen
 
-    def _phase_times(self, knot_times, q0, goal, start_contacts) -> tuple[float, float]:
+    def _phase_times(self, world, knot_times, q0, goal, start_contacts) -> tuple[float, float]:
         """(start_phase_end, approach_phase_start) of a plan [s].
 
-        The start phase is the first segment, longer if the straight rest-to-rest motion to the goal
-        needs longer to leave the hand's start contacts with an object (the fingers around a
-        just-released object during a short retreat): it lasts until that motion has those pairs
-        at the margin again, at most until the approach. A held object's start contacts (with the
-        torso, in a tucked start) do not extend it: the arm must carry it clear within the first
-        segment. The approach is the last approach_fraction.
+        The start phase of the constraints is the first segment, longer if the straight
+        rest-to-rest motion to the goal needs longer to leave the start contacts with an object the
+        hand straddles (gripper_link's origin inside its box, as after a release: the fingers
+        around it during a short retreat): it lasts until that motion has those pairs at the
+        margin again, at most until the approach. Without it the margin constraints there make
+        the program infeasible (SNOPT ran to its iteration limit, ~1 s). Other start contacts (a
+        support under the fingertips, a held object against the torso in a tucked start) do not
+        extend it: the arm must leave them within the first segment. The dense checks count every
+        pair from the end of the first segment on, with the real geometry. The approach is the
+        last approach_fraction.
         """
         options = self.options
         approach_start = knot_times[-1] * (1.0 - options.approach_fraction)
         start_end = knot_times[1]
-        start_contacts = [c for c in start_contacts if HELD_OBJECT_GEOMETRY_NAME not in c]
+        p_WG0 = self.model.gripper_pose(self._contexts["transit"], q0).translation()
+        straddled = {
+            f"object_{obj.name}" for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01)
+        }
+        start_contacts = [
+            pair
+            for pair in start_contacts
+            if any(name.split("::")[-1] in straddled for name in pair.split("|"))
+        ]
         if start_contacts:
             s = np.linspace(0.0, 1.0, 21)
             straight = q0 + (3 * s**2 - 2 * s**3)[:, None] * (goal - q0)
@@ -795,8 +817,15 @@ class MotionPlanner:
             problem = replace(problem, goal_position=goal_position, target_reachable=reachable)
         duration = self._duration(q0, goal, H, target)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
-        start_end, approach_start = self._phase_times(knot_times, q0, goal, scene.start_contacts)
-        problem = replace(problem, start_phase_end=start_end, approach_phase_start=approach_start)
+        start_end, approach_start = self._phase_times(
+            world, knot_times, q0, goal, scene.start_contacts
+        )
+        problem = replace(
+            problem,
+            start_phase_end=start_end,
+            checked_start_phase_end=knot_times[1],
+            approach_phase_start=approach_start,
+        )
 
         # A target no collision-free IK solution reaches cannot be planned to: one start and no
         # re-solve rounds give the closest sensible motion for the report, in a fraction of the
@@ -956,9 +985,10 @@ class MotionPlanner:
         """
         rng = np.random.default_rng(self.options.random_seed)
         guesses = [q0] + [q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS) for _ in range(2)]
-        if np.max(np.abs(q0 - READY_ARM_POSITIONS)) > UNFOLD_DISTANCE:
-            # From a folded arm, IK seeded at q0 starts deep in the robot's own geometry (measured
-            # here: 40-280 ms per solve from tucked, ~6 ms from the ready pose).
+        if self._is_folded(q0):
+            # From a folded arm IK seeded at q0 starts deep in the robot's own geometry (measured
+            # here: 40-280 ms per solve from tucked, ~6 ms from the ready pose). Otherwise q0
+            # stays first, for a goal close to the arm's configuration.
             guesses.insert(0, READY_ARM_POSITIONS)
         for guess in guesses:
             q_goal, reached = self._solve_ik(q0, guess, problem.target, problem, terms=False)
@@ -967,6 +997,12 @@ class MotionPlanner:
         return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[
             0
         ], False
+
+    def _is_folded(self, q) -> bool:
+        """Whether gripper_link at q is within FOLDED_REACH of the base's vertical axis."""
+        p_WG = self.model.gripper_pose(self._contexts["approach"], q).translation()
+        p_BG = self.model.X_WB.inverse() @ p_WG
+        return bool(np.linalg.norm(p_BG[:2]) < FOLDED_REACH)
 
     def _solve_ik(
         self,

@@ -26,8 +26,9 @@ CONTACT_TOLERANCE = 1e-3
 """Penetration deeper than this [m] counts as a contact (box-box distance has round-off)."""
 
 RELEASE_GRACE = 1.5
-"""For this long after a release [s] the fingers brushing the object they just let go of (as the
-hand rises from it) do not count as contacts."""
+"""For this long after the gripper lets go of an object [s], by releasing it or by no longer
+closing on it (a new command interrupted the grasp), the fingers brushing that object as the hand
+leaves it do not count as contacts."""
 
 RESTING_ALLOWANCE = 0.01
 """A held object touching the top of the object under it by less than this [m] is being placed,
@@ -130,7 +131,8 @@ class ClearanceMonitor(LeafSystem):
         self._in_contact = set()
         self._initially_held = world.robot.holding
         self._held_before = world.robot.holding
-        self._released = {}  # object name -> time of its release
+        self._target_before = None
+        self._let_go = {}  # object name -> when the gripper last released it or stopped closing on it
 
         self._body_poses_port = self.DeclareAbstractInputPort(
             "body_poses", plant.get_body_poses_output_port().Allocate()
@@ -146,7 +148,8 @@ class ClearanceMonitor(LeafSystem):
         self.log = ClearanceLog()
         self._in_contact = set()
         self._held_before = self._initially_held
-        self._released = {}
+        self._target_before = None
+        self._let_go = {}
 
     def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None,
                 just_released=()):
@@ -196,15 +199,17 @@ class ClearanceMonitor(LeafSystem):
     def _sample(self, context):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
-        if self._held_before is not None and holding != self._held_before:
-            self._released[self._held_before] = t
-        self._held_before = holding
+        target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
+        for before, now in ((self._held_before, holding), (self._target_before, target)):
+            if before is not None and now != before and before != holding:
+                self._let_go[before] = t
+        self._held_before, self._target_before = holding, target
         pairs = self.measure(
             self._body_poses_port.Eval(context),
             self._object_poses_port.Eval(context),
             holding,
-            self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None,
-            just_released={name for name, when in self._released.items() if t - when <= RELEASE_GRACE},
+            target,
+            just_released={name for name, when in self._let_go.items() if t - when <= RELEASE_GRACE},
         )
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
