@@ -45,7 +45,10 @@ HAND_CLEARANCE = 0.09  # ... and this much from the spot's centre, for the open 
 THERE_RADIUS = 0.15  # objects this close to a rejected spot are what "there" meant [m]
 REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion source [m]
 DEFAULT_MOVE_DISTANCE = 0.10  # "move left" [m]
-RETREAT_HEIGHT = 0.06  # after a grasp or a release the hand rises this much [m]
+RETREAT_HEIGHT = 0.08
+"""After a grasp or a release the hand rises this much [m]: enough for the fingertips (2 cm over
+the support at a grasp) to clear a 5 cm object, and a held object the support, by the planner's
+1.5 cm margin (at 6 cm they ended 1.4 cm and 0.3 cm away, and the goal IK took ~100 ms)."""
 MAX_SPOT_RETRIES = 3  # a place whose plan fails tries this many other spots
 MAX_PLAN_RETRIES = 2  # a pick whose plan fails pauses and tries again this many times
 SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
@@ -599,7 +602,7 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
     if task.kind == "retreat" and state.holding is None:
         # Lifting off a just-released object: the hand keeps its orientation. Turning it now (to
         # point straight down) would sweep the fingers through the object (measured here: 3 cm
-        # deep, and ~1-4 s of solving for a 6 cm rise).
+        # deep, and ~1-4 s of solving for the rise).
         changes.update(upvector_weight=0.0)
     if task.kind == "stop":
         changes.update(smoothness_weight=3.0 * changes["smoothness_weight"], upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT)

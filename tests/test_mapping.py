@@ -8,6 +8,7 @@ from pydrake.math import RigidTransform
 
 from dgg_drake.mapping import (
     REPULSION_KEEP_OUT,
+    RETREAT_HEIGHT,
     AdvanceTask,
     ApplyInstructions,
     Instruction,
@@ -65,11 +66,11 @@ def test_place_on_the_table_targets_a_free_spot_on_its_top():
     np.testing.assert_allclose(H.target_position, spot)
     assert H.position_weight > 0 and H.collision_weight > 0 and H.upvector_weight > 0
     np.testing.assert_allclose(H.target_upvector, [0, 0, 1])
-    # Released on arrival: the hand rises 6 cm keeping its orientation (no up-vector term that
+    # Released on arrival: the hand rises 8 cm keeping its orientation (no up-vector term that
     # would turn the fingers through the released cube).
     released = AdvanceTask(state, arrive(state, world))
     assert released.holding is None and released.current.kind == "retreat"
-    np.testing.assert_allclose(released.parameters.target_position, spot + [0, 0, 0.06])
+    np.testing.assert_allclose(released.parameters.target_position, spot + [0, 0, RETREAT_HEIGHT])
     assert released.parameters.upvector_weight == 0.0
     # Free: clear of the laptop and the blocks standing on the table.
     for name in ("laptop", "red_1", "red_2"):
@@ -120,7 +121,7 @@ def test_pick_up_reaches_the_grasp_point_then_grasps():
     assert done.holding == "red_1" and done.grasp_sequence == 1 and done.done == 1
     # Picked up means lifted: the hand rises from the grasp, then the task is over.
     assert done.current.kind == "retreat"
-    np.testing.assert_allclose(done.parameters.target_position, goal + [0, 0, 0.06])
+    np.testing.assert_allclose(done.parameters.target_position, goal + [0, 0, RETREAT_HEIGHT])
     assert done.parameters.upvector_weight > 0  # it lifts what it holds the way it holds it
     lifted = AdvanceTask(done, arrive(done, world))
     assert lifted.current is None and lifted.parameters is None and lifted.holding == "red_1"

@@ -983,6 +983,16 @@ class MotionPlanner:
         configuration closest to it (least squares), so an unreachable target still gives a
         sensible motion.
         """
+        if not self._is_folded(q0):
+            # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
+            # is kept if it is clear by the margin, which is all the collision-constrained IK adds
+            # (that one took ~100 ms for the 6 cm lift off a just-grasped or released object,
+            # starting inside the margin).
+            q_goal, reached = self._solve_ik(
+                q0, q0, problem.target, problem, collision=False, terms=False
+            )
+            if reached and (problem.H.collision_weight <= 0 or self._is_clear_goal(q_goal)):
+                return q_goal, True
         rng = np.random.default_rng(self.options.random_seed)
         guesses = [q0] + [q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS) for _ in range(2)]
         if self._is_folded(q0):
@@ -1068,9 +1078,15 @@ class MotionPlanner:
         low, high = self._position_bounds(q0)
         feasible &= bool(np.all(q_goal >= low - 1e-6) and np.all(q_goal <= high + 1e-6))
         if feasible and collision and problem is not None and problem.H.collision_weight > 0:
-            clearance = model.min_clearances(context, q_goal[None], options.collision_margin)[0]
-            feasible &= bool(clearance[0] >= options.collision_margin - 1e-4)
+            feasible &= self._is_clear_goal(q_goal)
         return q_goal, bool(feasible)
+
+    def _is_clear_goal(self, q) -> bool:
+        """Whether the arm at q is at least the collision margin from everything (as the goal's
+        "approach" context counts it)."""
+        margin = self.options.collision_margin
+        clearance = self.model.min_clearances(self._contexts["approach"], q[None], margin)[0]
+        return bool(clearance[0] >= margin - 1e-4)
 
     def _duration(self, q0, goal, H: CostParameters, target) -> float:
         """T from H.max_speed and the joint velocity and acceleration limits (module docstring)."""
@@ -1194,15 +1210,17 @@ class MotionPlanner:
         bounds.append(("velocity_1", -vmax, vmax))
         if options.limit_accelerations:
             bounds += [("acceleration_start", -amax, amax), ("acceleration_end", -amax, amax)]
+        # One linear constraint for all of them (one call into Drake instead of five).
+        A_rows, low_rows, high_rows = [], [], []
         for name, low, high in bounds:
             A, b = wmap.combination_map(*hull[name])
             rows = np.tile(np.isfinite(low) & np.isfinite(high), wmap.n)
-            prog.AddLinearConstraint(
-                A[rows],
-                np.tile(low, wmap.n)[rows] - b[rows],
-                np.tile(high, wmap.n)[rows] - b[rows],
-                x,
-            )
+            A_rows.append(A[rows])
+            low_rows.append(np.tile(low, wmap.n)[rows] - b[rows])
+            high_rows.append(np.tile(high, wmap.n)[rows] - b[rows])
+        prog.AddLinearConstraint(
+            np.vstack(A_rows), np.concatenate(low_rows), np.concatenate(high_rows), x
+        )
         use_sample_variables = (
             problem.H.collision_weight > 0 and options.collision_mode == "constraint"
         )
@@ -1251,6 +1269,7 @@ class MotionPlanner:
                 np.tile(np.minimum(upper, box_upper), len(collision_times)),
                 Y.reshape(-1),
             )
+            sample_contexts = self._contexts_at(collision_times, problem)
             collision = {
                 id(context): MinimumDistanceLowerBoundConstraint(
                     model.plant,
@@ -1259,9 +1278,9 @@ class MotionPlanner:
                     None,
                     options.influence_distance_offset,
                 )
-                for context in self._contexts.values()
+                for context in {id(c): c for c in sample_contexts}.values()
             }
-            for row, context in zip(Y, self._contexts_at(collision_times, problem)):
+            for row, context in zip(Y, sample_contexts):
                 prog.AddConstraint(collision[id(context)], row)
             prog.SetInitialGuess(
                 Y,
