@@ -177,6 +177,8 @@ class PlannerOptions:
         max_iterations: Solver iteration limit per solve.
         optimality_tolerance: The solver's (relative) optimality tolerance: SNOPT's "Major
             optimality tolerance", IPOPT's "acceptable_tol".
+        feasibility_tolerance: SNOPT's "Major feasibility tolerance" (constraint violation, in
+            the constraints' units; every result is checked by its numbers anyway).
         limit_tolerance: Allowed joint-limit / velocity-limit violation [rad, rad/s].
         approach_fraction: The last fraction of a motion's duration that is checked in the
             "approach" phase (supports under the target lowered, a grasped object not checked
@@ -208,6 +210,7 @@ class PlannerOptions:
     max_duration: float = 10.0
     max_iterations: int = 300
     optimality_tolerance: float = 1e-2
+    feasibility_tolerance: float = 1e-4
     limit_tolerance: float = 1e-4
     limit_accelerations: bool = True
     approach_fraction: float = 0.2
@@ -637,7 +640,9 @@ class MotionPlanner:
             self._solver_options.SetOption(
                 snopt, "Major optimality tolerance", options.optimality_tolerance
             )
-            self._solver_options.SetOption(snopt, "Major feasibility tolerance", 1e-6)
+            self._solver_options.SetOption(
+                snopt, "Major feasibility tolerance", options.feasibility_tolerance
+            )
         else:
             ipopt = IpoptSolver.id()
             self._solver_options.SetOption(ipopt, "max_iter", options.max_iterations)
