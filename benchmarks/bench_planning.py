@@ -7,7 +7,8 @@ the target).
 
 Ours: MotionPlanner.plan() with collision (constraint mode), smoothness, position (+ terminal),
 orientation, up-vector, speed and repulsion terms all active; the time is the whole plan() call
-(scene configuration, IK goal, duration, solve, dense final checks).
+(scene configuration, IK goal, duration, solve, dense final checks). Also with KTO's terms only
+(collision, smoothness, position): the like-for-like comparison.
 
 Theirs: KinematicTrajectoryOptimization (cubic B-spline, 10 control points), set up the way Drake's
 examples do: start position and zero velocity at s=0, a PositionConstraint for the gripper at the
@@ -16,7 +17,7 @@ target (same tolerance box) and zero velocity at s=1, position and velocity boun
 margin and influence distance at 25 evenly spaced s, initial guess the straight joint-space line to
 an IK solution at the target (that IK solve is counted in its time). It uses the same planning plant
 and scene (same filters, same lowered table top) and SNOPT, once with the same options as ours
-(PlannerOptions.optimality_tolerance, feasibility 1e-6) and once with SNOPT's defaults.
+(PlannerOptions' optimality and feasibility tolerances) and once with SNOPT's defaults.
 
 Both results are checked on the same dense grid (clearance, terminal error).
 
@@ -26,6 +27,7 @@ Run:  /work/venv/bin/python benchmarks/bench_planning.py [--repeats 15] [--varia
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import statistics
 import time
 
@@ -187,9 +189,14 @@ def main() -> None:
 
     world = make_world()
     H = all_terms_parameters()
+    # KTO's terms: reach the target without collision along a short, smooth path.
+    H_kto_terms = dataclasses.replace(
+        H, orientation_weight=0.0, upvector_weight=0.0, speed_weight=0.0, repulsion_weight=0.0
+    )
     options = PlannerOptions()
     planner = MotionPlanner(world, options)
     solve_ours(planner, world, H)  # warm-up (first-call allocations)
+    solve_ours(planner, world, H_kto_terms)
 
     kto_model = PlanningModel(world, options.finger_position)
     kto_context = kto_model.create_context()
@@ -203,7 +210,7 @@ def main() -> None:
         f"{args.repeats} runs each"
     )
     # Interleave the runs so that machine load affects all alike.
-    ours, theirs, theirs_default = [], [], []
+    ours, ours_kto_terms, theirs, theirs_default = [], [], [], []
     kto_arguments = (
         kto_model,
         kto_context,
@@ -213,15 +220,18 @@ def main() -> None:
     )
     for _ in range(args.repeats):
         ours.append(solve_ours(planner, world, H))
+        ours_kto_terms.append(solve_ours(planner, world, H_kto_terms))
         theirs.append(solve_kto(*kto_arguments, planner.solver_options))
         theirs_default.append(solve_kto(*kto_arguments, SolverOptions()))
     ours_median = summarise("ours (MotionPlanner, all 7 terms, SNOPT)", ours)
+    same_terms_median = summarise("ours, KTO's terms only", ours_kto_terms)
     kto_median = summarise("Drake KTO, same SNOPT options as ours", theirs)
     kto_default_median = summarise("Drake KTO, SNOPT's default options", theirs_default)
     print(
-        f"ratio ours / KTO = {ours_median / kto_median:.2f} (same options), "
-        f"{ours_median / kto_default_median:.2f} (KTO with SNOPT defaults)   "
-        f"winning start: {ours[-1]['start']}"
+        f"ratio ours / KTO (same options): {same_terms_median / kto_median:.2f} with KTO's terms, "
+        f"{ours_median / kto_median:.2f} with all 7 terms; against KTO with SNOPT defaults: "
+        f"{same_terms_median / kto_default_median:.2f} and "
+        f"{ours_median / kto_default_median:.2f}   winning start: {ours[-1]['start']}"
     )
 
     if args.variants:
