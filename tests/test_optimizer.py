@@ -427,8 +427,19 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
     ):
         assert phase_times(scene_world, knot_times, q_release, goal, (pair,))[0] == knot_times[1]
 
-    assert retreat.success and retreat.solver_success, retreat.message
+    # The dense checks excuse only pairs touching at the start (2 mm), except for the object
+    # between the fingers, which is excused within the margin as for the constraints.
     model = PlanningModel(scene_world)
+    context = model.create_context()
+    strict = model.configure(context, scene_world, q_release, None, None, 0.002, phase="start")
+    assert not strict.start_contacts
+    loose = model.configure(
+        context, scene_world, q_release, None, None, 0.002, phase="start",
+        straddled=planner._straddled_objects(scene_world, q_release), straddled_margin=0.015,
+    )
+    assert set(loose.start_contacts) == {p for p in contacts if "object_cube" in p}
+
+    assert retreat.success and retreat.solver_success, retreat.message
     context = model.create_context()
     model.configure(context, scene_world, q_release, None)
     times = np.linspace(0.0, retreat.duration, 200)

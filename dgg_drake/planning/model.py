@@ -462,6 +462,8 @@ class PlanningModel:
         margin: float = 0.0,
         phase: str = "transit",
         support_allowance: float = 0.0,
+        straddled: tuple[str, ...] = (),
+        straddled_margin: float | None = None,
     ) -> SceneConfiguration:
         """Puts the scene of `world` into `context` for one phase of one plan (module docstring).
 
@@ -473,6 +475,9 @@ class PlanningModel:
             target_position: (3,) gripper_link target in W [m], or None.
             margin: The planner's safety margin [m] (pairs closer than this at q0 are start
                 contacts).
+            straddled, straddled_margin: Objects whose pairs are start contacts when closer than
+                straddled_margin (if given) instead of `margin` (the object between the fingers
+                at a release, for checks that otherwise excuse only real contacts).
             phase: One of PHASES. "transit": every object counts in full. "start" (the first part
                 of a motion): also the supports under the hand at q0 are lowered and the pairs
                 closer than `margin` at q0 are not checked. "approach" (the end of a motion, and
@@ -578,8 +583,11 @@ class PlanningModel:
         if phase == "start":
             query = self._query(context, q0)
             declaration = CollisionFilterDeclaration()
-            for pair in query.ComputeSignedDistancePairwiseClosestPoints(max(margin, 1e-6)):
-                if pair.distance < margin:
+            loose = {self._object_geometry[name] for name in straddled}
+            widest = max(margin, straddled_margin or 0.0, 1e-6)
+            for pair in query.ComputeSignedDistancePairwiseClosestPoints(widest):
+                involved = pair.id_A in loose or pair.id_B in loose
+                if pair.distance < (straddled_margin if involved and straddled_margin else margin):
                     declaration.ExcludeBetween(GeometrySet(pair.id_A), GeometrySet(pair.id_B))
                     start_contacts.append(
                         f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}"

@@ -37,7 +37,8 @@ The program (one MathematicalProgram per solve):
   reports in both modes. Measured on the benchmark, penalty mode needs several times more SNOPT
   evaluations (the squared hinge is a poorly scaled cost) and is ~3x slower (120 vs 40 ms).
   Each sample is checked in the context of its phase of the motion (model.PHASES): "start" in the
-  first segment, "approach" in the last approach_fraction of the duration, "transit" between.
+  first segment (longer for the constraints while a retreat leaves the object the hand straddles,
+  see _phase_times), "approach" in the last approach_fraction of the duration, "transit" between.
 
 The weights of H are multiplied by TERM_SCALES (the collision term's natural size is ~1e-5 m^2 s,
 the others' ~1), so that H's default weights of 1 are meaningful.
@@ -48,13 +49,24 @@ gripper's peak speed is about max_speed), at least 1.5 * max_i |q_goal_i - q0_i|
 sqrt(6 |q_goal_i - q0_i| / (0.8 amax_i)) for the rest-to-rest joint-space motion to the IK goal
 within the velocity and acceleration limits, at least min_duration, at most max_duration.
 
+The goal configuration is an IK solution at the target: first the position-only IK closest to q0
+(~1 ms), kept if it is clear of everything by the margin; else IK with the collision constraint,
+seeded at q0, then at random perturbations of it (at the ready pose first when the arm is folded).
+
+Solver settings: SNOPT with major optimality tolerance 1e-2 and feasibility tolerance 1e-4
+(PlannerOptions). Measured on the plans of all scenarios (replayed one by one): optimality 1e-3
+-> 1e-2 took the mean plan time from 443 to 265 ms (70 plans), feasibility 1e-6 -> 1e-4 from 164
+to 107 ms (68 plans), with the same successes and the same costs to ~1%. The tighter settings
+spent their time after the trajectory had stopped changing (e.g. 30 major iterations at a merit
+function constant to 8 digits, infeasibility stuck at 1.5e-4, unfolding from tucked with a cube).
+
 Initial guesses ("starts", in the default order): `ready` (only when the arm must unfold, some
 joint moving more than UNFOLD_DISTANCE: rest-to-rest through fetch.READY_ARM_POSITIONS, over the
-table, instead of sweeping the hand low in front of the robot; measured on the scenarios' unfolds
-from tucked, 135-280 ms against 400-3800 ms for `straight` first), `straight` (rest-to-rest line
-in joint space from q0 to an IK solution at the target), `lifted` (through an IK solution 15 cm
-above the middle of the gripper's straight path), `ik_variant` (to a second IK solution from a
-random seed); `hold` (stay at q0) on request.
+table, instead of sweeping the hand low in front of the robot; measured on three of the
+scenarios' unfolds from tucked: 135-280 ms against 400-3800 ms with `straight` first), `straight`
+(rest-to-rest line in joint space from q0 to an IK solution at the target), `lifted` (through an
+IK solution 15 cm above the middle of the gripper's straight path), `ik_variant` (to a second IK
+solution from a random seed); `hold` (stay at q0) on request.
 Each solution is checked densely (every check_spacing of gripper travel, at most check_time_step
 apart, refined around the closest approaches); if it collides, the margin is raised by 5 mm, the
 collision sampling doubled (at most 16 per segment) and the collision weight multiplied by 10, and
@@ -132,6 +144,9 @@ FOLDED_REACH = 0.3
 """The arm counts as folded (tucked, say) when gripper_link is horizontally this close to the
 base's vertical axis [m]: its IK goals are then seeded at the ready pose."""
 COLLISION_MODES = ("constraint", "penalty")
+CHECKED_START_CONTACT_DISTANCE = 0.002
+"""Pairs closer than this at the start [m] are start contacts for the dense checks (for the
+constraints, pairs closer than the collision margin are)."""
 REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 REPORT_SAMPLES_PER_SEGMENT = 4
@@ -664,6 +679,7 @@ class MotionPlanner:
 
     def _configure(self, world, q0, holding, target, margin: float) -> SceneConfiguration:
         """Configures every context for this plan; returns the scene's summary."""
+        straddled = self._straddled_objects(world, q0)
         configured = {}
         for phase in PHASES:
             configured[phase] = self.model.configure(
@@ -677,8 +693,21 @@ class MotionPlanner:
                 support_allowance=margin,
             )
             if self._check_contexts[phase] is not self._contexts[phase]:
+                # The checks excuse only the pairs already touching at the start, not every pair
+                # within the margin: a finger 1 cm above the table at a replan must not be carried
+                # into it by the arm's momentum unseen (measured: 3 mm, between two samples). The
+                # object between the fingers at a release is excused within the margin, as the
+                # constraints excuse it.
                 self.model.configure(
-                    self._check_contexts[phase], world, q0, holding, target, margin, phase=phase
+                    self._check_contexts[phase],
+                    world,
+                    q0,
+                    holding,
+                    target,
+                    CHECKED_START_CONTACT_DISTANCE,
+                    phase=phase,
+                    straddled=straddled,
+                    straddled_margin=margin,
                 )
         lowered = set(configured["start"].lowered_supports) | set(
             configured["approach"].lowered_supports
@@ -732,10 +761,7 @@ class MotionPlanner:
         options = self.options
         approach_start = knot_times[-1] * (1.0 - options.approach_fraction)
         start_end = knot_times[1]
-        p_WG0 = self.model.gripper_pose(self._contexts["transit"], q0).translation()
-        straddled = {
-            f"object_{obj.name}" for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01)
-        }
+        straddled = {f"object_{name}" for name in self._straddled_objects(world, q0)}
         start_contacts = [
             pair
             for pair in start_contacts
@@ -754,6 +780,14 @@ class MotionPlanner:
                 last = min(max(touching) + 1, len(s) - 1)
                 start_end = max(start_end, s[last] * knot_times[-1])
         return min(start_end, approach_start), approach_start
+
+    def _straddled_objects(self, world, q0) -> tuple[str, ...]:
+        """The objects whose box holds gripper_link's origin at q0 (+1 cm): what the fingers are
+        around (a just-released object, one about to be grasped)."""
+        p_WG0 = self.model.gripper_pose(self._contexts["transit"], q0).translation()
+        return tuple(
+            obj.name for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01)
+        )
 
     def _min_clearances(self, q, times, problem: _Problem, horizon) -> tuple[np.ndarray, list[str]]:
         """model.min_clearances at each (q, time), each in its check context (real geometry)."""
@@ -991,8 +1025,8 @@ class MotionPlanner:
         if not self._is_folded(q0):
             # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
             # is kept if it is clear by the margin, which is all the collision-constrained IK adds
-            # (that one took ~100 ms for the 6 cm lift off a just-grasped or released object,
-            # starting inside the margin).
+            # (that one took ~100 ms for the lift off a just-grasped or released object, starting
+            # inside the margin).
             q_goal, reached = self._solve_ik(
                 q0, q0, problem.target, problem, collision=False, terms=False
             )

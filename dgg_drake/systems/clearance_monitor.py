@@ -30,6 +30,28 @@ RELEASE_GRACE = 1.5
 closing on it (a new command interrupted the grasp), the fingers brushing that object as the hand
 leaves it do not count as contacts."""
 
+class LetGoTracker:
+    """Which objects the gripper let go of within the last RELEASE_GRACE seconds.
+
+    It lets go of an object when it stops holding it (a release) or stops closing on it without
+    holding it (a new command interrupted the grasp).
+
+    Args:
+        holding: What the gripper holds at the start (or None).
+    """
+
+    def __init__(self, holding: str | None = None):
+        self._holding, self._target, self._when = holding, None, {}
+
+    def update(self, t: float, holding: str | None, target: str | None) -> set[str]:
+        """Records the gripper's state at time t [s]; returns the objects let go of recently."""
+        for before, now in ((self._holding, holding), (self._target, target)):
+            if before is not None and now != before and before != holding:
+                self._when[before] = t
+        self._holding, self._target = holding, target
+        return {name for name, when in self._when.items() if t - when <= RELEASE_GRACE}
+
+
 RESTING_ALLOWANCE = 0.01
 """A held object touching the top of the object under it by less than this [m] is being placed,
 not colliding."""
@@ -130,9 +152,7 @@ class ClearanceMonitor(LeafSystem):
         self._pose_port = self._geometry.get_source_pose_port(source)
         self._in_contact = set()
         self._initially_held = world.robot.holding
-        self._held_before = world.robot.holding
-        self._target_before = None
-        self._let_go = {}  # object name -> when the gripper last released it or stopped closing on it
+        self._let_go = LetGoTracker(world.robot.holding)
 
         self._body_poses_port = self.DeclareAbstractInputPort(
             "body_poses", plant.get_body_poses_output_port().Allocate()
@@ -147,9 +167,7 @@ class ClearanceMonitor(LeafSystem):
         """Forget what was logged (before simulating again)."""
         self.log = ClearanceLog()
         self._in_contact = set()
-        self._held_before = self._initially_held
-        self._target_before = None
-        self._let_go = {}
+        self._let_go = LetGoTracker(self._initially_held)
 
     def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None,
                 just_released=()):
@@ -200,16 +218,12 @@ class ClearanceMonitor(LeafSystem):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
-        for before, now in ((self._held_before, holding), (self._target_before, target)):
-            if before is not None and now != before and before != holding:
-                self._let_go[before] = t
-        self._held_before, self._target_before = holding, target
         pairs = self.measure(
             self._body_poses_port.Eval(context),
             self._object_poses_port.Eval(context),
             holding,
             target,
-            just_released={name for name, when in self._let_go.items() if t - when <= RELEASE_GRACE},
+            just_released=self._let_go.update(t, holding, target),
         )
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
