@@ -1,4 +1,4 @@
-"""Builds the simulation Diagram of a Scenario.
+r"""Builds the simulation Diagram of a Scenario.
 
     LanguageEventSource --command--> GroundingSystem --grounding--> ConstraintMapper
                                         ^ (DGG)                        | (task state)   \ grasp

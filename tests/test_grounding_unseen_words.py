@@ -20,7 +20,7 @@ from dgg_drake.grounding.groundings import Scene
 from dgg_drake.grounding.inference import infer_node
 from dgg_drake.grounding.parsing import Parser
 from dgg_drake.grounding.training import train_grounder
-from tests.grounding_scenes import make_world
+from grounding_scenes import make_world
 
 
 @pytest.fixture(scope="module")
