@@ -4,6 +4,8 @@ Every solver result is checked by its numbers on an independent dense check (a f
 context, 400 samples): terminal error, clearance, joint position and velocity limits.
 """
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
@@ -466,3 +468,39 @@ def test_the_ready_pose_points_the_gripper_down_clear_of_the_robot():
     up = X_WG.rotation().matrix() @ GRIPPER_UP_AXIS_G
     assert up[2] > np.cos(np.radians(2.0))
     np.testing.assert_allclose(X_WG.translation(), [0.555, -0.205, 0.895], atol=0.01)
+
+
+def test_a_far_goal_is_chosen_with_the_orientation_terms_a_near_one_closest_to_the_start(
+    planner, world
+):
+    # For a far reach the IK goal already points the gripper the way the orientation term asks
+    # (the initial guesses then end there); a short move keeps the configuration closest to q0.
+    R_target = RotationMatrix(RollPitchYaw(0.0, np.pi / 2, 0.0))  # gripper x axis pointing down
+    quaternion = R_target.ToQuaternion()
+    H = CostParameters(
+        collision_weight=1.0,
+        position_weight=1.0,
+        target_position=TARGET,
+        orientation_weight=1.0,
+        target_orientation=[quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z()],
+    )
+    planner.plan(world, H, READY)  # configures the contexts
+    problem = _Problem(
+        H=H, target=TARGET, R_target=R_target.matrix(), up_axis_G=GRIPPER_UP_AXIS_G,
+        samples_per_segment=2, collision_samples_per_segment=2, margin=0.015,
+        collision_weight=1e4,
+    )
+    context = planner.context
+
+    def angle_to_target(q):
+        R = planner.model.gripper_pose(context, q).rotation()
+        return R.InvertAndCompose(R_target).ToAngleAxis().angle()
+
+    oriented, reached = planner._goal_configuration(READY, problem)
+    plain, plain_reached = planner._solve_ik(READY, READY, TARGET, problem, terms=False)
+    assert reached and plain_reached
+    assert angle_to_target(oriented) < angle_to_target(plain) - 0.1
+    near = planner.model.gripper_pose(context, READY).translation() + [0.0, 0.0, 0.05]
+    q_near, _ = planner._goal_configuration(READY, replace(problem, target=near))
+    q_plain, _ = planner._solve_ik(READY, READY, near, problem, collision=False, terms=False)
+    np.testing.assert_allclose(q_near, q_plain, atol=1e-6)

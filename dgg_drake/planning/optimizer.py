@@ -49,9 +49,14 @@ gripper's peak speed is about max_speed), at least 1.5 * max_i |q_goal_i - q0_i|
 sqrt(6 |q_goal_i - q0_i| / (0.8 amax_i)) for the rest-to-rest joint-space motion to the IK goal
 within the velocity and acceleration limits, at least min_duration, at most max_duration.
 
-The goal configuration is an IK solution at the target: first the position-only IK closest to q0
-(~1 ms), kept if it is clear of everything by the margin; else IK with the collision constraint,
+The goal configuration is an IK solution at the target: first the IK closest to q0 without the
+collision constraint (~1 ms), kept if it is clear of everything by the margin; else IK with it,
 seeded at q0, then at random perturbations of it (at the ready pose first when the arm is folded).
+For a target more than ORIENTED_GOAL_DISTANCE from the empty gripper these IKs also carry the
+orientation and up-vector terms as costs, so the initial guesses end the way those terms want.
+Measured: on the benchmark 51 -> 27 ms, total cost 3.08 -> 2.50; on the scenarios' 68 plans
+(replayed) mean 106 -> 92 ms, summed cost -8%, the same successes. For short moves it made plans
+slower and costlier (the goal turned away from q0), so they keep the goal closest to q0.
 
 Solver settings: SNOPT with major optimality tolerance 1e-2 and feasibility tolerance 1e-4
 (PlannerOptions). Measured on the plans of all scenarios (replayed one by one): optimality 1e-3
@@ -140,6 +145,9 @@ START_NAMES = ("ready", "straight", "lifted", "ik_variant", "hold")
 UNFOLD_DISTANCE = 1.5
 """A start whose largest joint motion to the goal exceeds this [rad] is an unfolding (from tucked,
 say): the "ready" initial guess then goes through fetch.READY_ARM_POSITIONS."""
+ORIENTED_GOAL_DISTANCE = 0.3
+"""A target farther than this from the gripper [m] gets a goal configuration whose IK includes the
+orientation and up-vector terms (see MotionPlanner._goal_configuration)."""
 FOLDED_REACH = 0.3
 """The arm counts as folded (tucked, say) when gripper_link is horizontally this close to the
 base's vertical axis [m]: its IK goals are then seeded at the ready pose."""
@@ -474,6 +482,7 @@ class _Problem:
     collision_samples_per_segment: int  # collision-constraint samples per segment (per start)
     margin: float  # collision margin of this round [m]
     collision_weight: float  # effective weight of the collision penalty of this round
+    holding: str | None = None  # the held object
     goal_position: np.ndarray | None = None  # (3,) where the terminal constraint puts gripper_link
     target_reachable: bool = False  # an IK solution reaches the target within tolerance
     start_phase_end: float = 0.0  # constraint samples up to this time [s] are in the "start" phase
@@ -844,6 +853,7 @@ class MotionPlanner:
             collision_samples_per_segment=2,
             margin=options.collision_margin,
             collision_weight=H.collision_weight * TERM_SCALES["collision"],
+            holding=holding,
         )
         goal = q0.copy()
         if target is not None:
@@ -986,10 +996,11 @@ class MotionPlanner:
             return trajectory, 1.0
         times = np.linspace(trajectory.start_time(), trajectory.end_time(), 120)
         kinematics = self.model.kinematics.forward(trajectory.value(times))
-        speeds = np.linalg.norm(kinematics.translational_velocity(trajectory.derivative(times)), axis=1)
+        velocities = kinematics.translational_velocity(trajectory.derivative(times))
+        speeds = np.linalg.norm(velocities, axis=1)
         if H.speed_zone_radius > 0:
-            inside = np.linalg.norm(kinematics.p_WG - H.speed_zone_center, axis=1) <= H.speed_zone_radius
-            speeds = speeds[inside]
+            distances = np.linalg.norm(kinematics.p_WG - H.speed_zone_center, axis=1)
+            speeds = speeds[distances <= H.speed_zone_radius]
         peak = float(np.max(speeds, initial=0.0))
         limit = 0.95 * H.max_speed  # a little under, for the tracking controller's lag
         if peak <= limit:
@@ -1015,20 +1026,28 @@ class MotionPlanner:
         """An arm configuration at the target: (q_goal, whether gripper_link reaches the target).
 
         For q0 and then two seeded perturbations of it: a feasibility IK (position and collision
-        constraints, near q0). The orientation and up-vector terms are left to the trajectory
-        optimiser, which shapes the final configuration with them: as IK costs they cost ~3 ms and
-        did not change the optimised trajectory on the benchmark, and strong ones that fight the
-        geometry pull SNOPT into infeasible regions. If none reaches the target, the collision-free
+        constraints, near q0). For a target farther than ORIENTED_GOAL_DISTANCE from the empty
+        gripper the IK also has the orientation and up-vector terms as costs, so that the initial
+        guesses end in the orientation the trajectory will want; for a short move, or carrying an
+        object (whose strong up-vector term tilted the hand over the placed object, and the
+        retreat from it then failed its checks), the goal stays closest to q0 and the trajectory
+        optimiser turns the wrist as far as the terms ask (module docstring: measured both ways).
+        If no oriented IK reaches the target (strong terms that fight the geometry), the same
+        without the terms. If none reaches it, the collision-free
         configuration closest to it (least squares), so an unreachable target still gives a
         sensible motion.
         """
+        p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
+        oriented = problem.holding is None and bool(
+            np.linalg.norm(problem.target - p_start) > ORIENTED_GOAL_DISTANCE
+        )
         if not self._is_folded(q0):
             # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
             # is kept if it is clear by the margin, which is all the collision-constrained IK adds
             # (that one took ~100 ms for the lift off a just-grasped or released object, starting
             # inside the margin).
             q_goal, reached = self._solve_ik(
-                q0, q0, problem.target, problem, collision=False, terms=False
+                q0, q0, problem.target, problem, collision=False, terms=oriented
             )
             if reached and (problem.H.collision_weight <= 0 or self._is_clear_goal(q_goal)):
                 return q_goal, True
@@ -1039,10 +1058,14 @@ class MotionPlanner:
             # here: 40-280 ms per solve from tucked, ~6 ms from the ready pose). Otherwise q0
             # stays first, for a goal close to the arm's configuration.
             guesses.insert(0, READY_ARM_POSITIONS)
-        for guess in guesses:
-            q_goal, reached = self._solve_ik(q0, guess, problem.target, problem, terms=False)
-            if reached:
-                return q_goal, True
+        # Strong orientation terms can keep SNOPT from reaching the target at all: then without.
+        for terms_in_ik in (True, False) if oriented else (False,):
+            for guess in guesses:
+                q_goal, reached = self._solve_ik(
+                    q0, guess, problem.target, problem, terms=terms_in_ik
+                )
+                if reached:
+                    return q_goal, True
         return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[
             0
         ], False
