@@ -1041,7 +1041,8 @@ class MotionPlanner:
         oriented = problem.holding is None and bool(
             np.linalg.norm(problem.target - p_start) > ORIENTED_GOAL_DISTANCE
         )
-        if not self._is_folded(q0):
+        folded = self._is_folded(q0)
+        if not folded:
             # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
             # is kept if it is clear by the margin, which is all the collision-constrained IK adds
             # (that one took ~100 ms for the lift off a just-grasped or released object, starting
@@ -1053,7 +1054,7 @@ class MotionPlanner:
                 return q_goal, True
         rng = np.random.default_rng(self.options.random_seed)
         guesses = [q0] + [q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS) for _ in range(2)]
-        if self._is_folded(q0):
+        if folded:
             # From a folded arm IK seeded at q0 starts deep in the robot's own geometry (measured
             # here: 40-280 ms per solve from tucked, ~6 ms from the ready pose). Otherwise q0
             # stays first, for a goal close to the arm's configuration.
