@@ -3,6 +3,13 @@ training time of each size, and DGG inference time (parse + features + inference
 
     python benchmarks/bench_grounding.py                 # sizes 1k 3k 10k 30k 100k
     python benchmarks/bench_grounding.py --sizes 1000 3000 --test 500
+    python benchmarks/bench_grounding.py --human         # the shipped model on the hand-written set
+
+`--human` scores the shipped model (or `--model DIR`) on benchmarks/language_eval/ (commands
+written by someone who never saw the corpus generator, split once into a dev half that may be
+looked at and a test half that is only scored): fully right, flagged among the wrong ones,
+expected calibration error with its reliability table, the breakdown by voice and tag, and the
+DGG latency over those commands.
 
 Accuracy is measured on a held-out generated test set (new scenes, held-out synonyms and sentence
 forms): a command is correct when the command, object and reference of every clause are right.
@@ -14,12 +21,14 @@ from __future__ import annotations
 import argparse
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 
 from dgg_drake.grounding.commands import TEST_SEED_OFFSET
 from dgg_drake.grounding.corpus import CorpusGenerator
 from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.language_eval import load_items, score_items
 from dgg_drake.grounding.training import evaluate, train_grounder
 
 TIMING_COMMANDS = [
@@ -47,14 +56,48 @@ def timing(grounder: Grounder, samples, repeats: int = 3) -> tuple[float, float,
     return float(np.median(times)), float(np.percentile(times, 90)), len(times)
 
 
+EVAL_DIR = Path(__file__).resolve().parent / "language_eval"
+
+
+def human(model_dir: str | None, halves: list[str], show_failures: bool) -> None:
+    """Scores a model on the hand-written evaluation set, one half at a time."""
+    grounder = Grounder.load(model_dir)
+    for half in halves:
+        scores = score_items(grounder, load_items(EVAL_DIR / f"{half}.yaml"))
+        s = scores.summary()
+        print(f"{half}: {s['count']} commands: fully right {s['fully_right']:.3f}; "
+              f"wrong {s['wrong']}, of which flagged (understood false or ambiguous) {s['flagged_among_wrong']:.3f}; "
+              f"expected calibration error {s['expected_calibration_error']:.3f}; "
+              f"dgg_ms median {s['median_ms']:.2f}, p99 {s['p99_ms']:.2f}")
+        print("  reliability (probability bin: readings right / count):",
+              ", ".join(f"[{lo:.1f},{hi:.1f}) {acc:.2f}/{n}" for lo, hi, acc, n in scores.reliability()))
+        for title, key in (("voice", lambda item: [item.voice]), ("tag", lambda item: item.tags)):
+            print(f"  by {title}:", ", ".join(f"{name} {acc:.2f} ({n})" for name, (n, acc) in scores.by(key).items()))
+        if show_failures and half == "dev":
+            for item_score in scores.items:
+                if not item_score.fully_right:
+                    r = item_score.result
+                    print(f"    {item_score.item.id}: {item_score.item.text!r} -> {r.command} {r.object} "
+                          f"{r.reference} {r.relation} understood={r.understood} ambiguous={r.ambiguous} "
+                          f"p={r.probability:.2f} {r.reason!r}; wrong: {', '.join(item_score.mismatches)}; "
+                          f"expected {item_score.item.expect}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 3000, 10000, 30000, 100000])
     parser.add_argument("--test", type=int, default=1000, help="held-out test commands")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--human", action="store_true", help="score the hand-written evaluation set instead")
+    parser.add_argument("--halves", nargs="+", default=["dev", "test"], choices=["dev", "test"])
+    parser.add_argument("--model", help="model directory for --human (default: the shipped one)")
+    parser.add_argument("--failures", action="store_true", help="with --human: list the dev half's failures")
     args = parser.parse_args()
     warnings.filterwarnings("ignore", category=UserWarning)
     warnings.filterwarnings("ignore", module="sklearn")
+    if args.human:
+        human(args.model, args.halves, args.failures)
+        return
     test = CorpusGenerator(seed=args.seed + TEST_SEED_OFFSET, held_out=True).samples(args.test)
     print(f"held-out test set: {len(test)} commands, "
           f"{sum(s.synonym_held_out for s in test)} with held-out synonyms, "

@@ -277,3 +277,18 @@ def SetFetchPositions(
         plant, model, q_arm, torso_lift, finger_position, q_start=plant.GetPositions(plant_context)
     )
     plant.SetPositions(plant_context, q)
+
+
+def initial_gripper_pose(robot_config) -> RigidTransform:
+    """X_WG of gripper_link at a scenario's initial robot configuration (forward kinematics).
+
+    Args:
+        robot_config: A dgg_drake.scenario.Robot (base pose, torso lift, arm positions).
+    """
+    plant = MultibodyPlant(0.0)
+    model = AddFetch(plant, robot_config.base_pose.to_rigid_transform())
+    plant.Finalize()
+    q_arm = np.array([robot_config.initial_positions[name] for name in ARM_JOINT_NAMES])
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, fetch_plant_positions(plant, model, q_arm, robot_config.torso_lift))
+    return plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(GRIPPER_FRAME, model))

@@ -23,12 +23,39 @@ TEST_SEED_OFFSET = 1_000_003
 TEST_SAMPLES = 1000
 
 
-def ground_texts(scenario_path: str, texts: list[str], holding: str | None = None, model_dir: str | None = None) -> list[dict]:
-    """One JSON-ready GroundingResult dict per command, each grounded in the scenario's initial world.
+def scenario_world(scenario_path: str):
+    """The initial World of a scenario file, the gripper where the initial joint positions put it
+    (forward kinematics), so that gripper-relative cues mean what they mean in a simulation."""
+    from dgg_drake.fetch import initial_gripper_pose  # noqa: PLC0415 -- Drake's plant only needed here
+    from dgg_drake.scenario import LoadScenario  # noqa: PLC0415 -- the scenario layer is only needed here
+    from dgg_drake.world import World  # noqa: PLC0415
 
-    The commands are grounded in order as one conversation: each gets the previous result as
-    context ("that one", "there"), and the object a command picked or moved is the held object
-    ("it") of the commands after it.
+    scenario = LoadScenario(filename=scenario_path)
+    return World.from_scenario(scenario, X_WG=initial_gripper_pose(scenario.robot))
+
+
+def ground_conversation(grounder: Grounder, world, texts: list[str], holding: str | None = None) -> list:
+    """The GroundingResult of each line of one conversation, grounded in order in `world`.
+
+    Each line gets the previous result as context ("that one", "there"), and the object a line
+    picked or moved is the held object ("it") of the lines after it.
+    """
+    results = []
+    previous = None
+    for text in texts:
+        result = grounder.ground(text, world, holding=holding, previous=previous)
+        results.append(result)
+        previous = result
+        acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
+                 and c.command in ("pick_up", "place", "move", "keep")]
+        if acted:
+            holding = acted[-1].object
+    return results
+
+
+def ground_texts(scenario_path: str, texts: list[str], holding: str | None = None, model_dir: str | None = None) -> list[dict]:
+    """One JSON-ready GroundingResult dict per command, grounded as one conversation
+    (`ground_conversation`) in the scenario's initial world (`scenario_world`).
 
     Args:
         scenario_path: A scenario YAML file (dgg_drake.scenario.LoadScenario).
@@ -38,28 +65,12 @@ def ground_texts(scenario_path: str, texts: list[str], holding: str | None = Non
     Raises:
         ValueError: unreadable scenario, unknown `holding` object, or a bad model directory.
     """
-    from dgg_drake.scenario import LoadScenario  # noqa: PLC0415 -- the scenario layer is only needed here
-    from dgg_drake.world import World  # noqa: PLC0415
-
-    scenario = LoadScenario(filename=scenario_path)
-    world = World.from_scenario(scenario)
+    world = scenario_world(scenario_path)
     if holding is not None and holding not in world.object_names():
         raise ValueError(f"--holding {holding!r} is not an object of {scenario_path}; its objects are: "
                          f"{', '.join(world.object_names())}")
     grounder = Grounder.load(model_dir)
-    out = []
-    previous = None
-    for text in texts:
-        result = grounder.ground(text, world, holding=holding, previous=previous)
-        out.append(result.to_dict())
-        previous = result
-        # The commands are a conversation: after "pick up the cup" (or "move the can on the
-        # table") the robot holds that object, so a later "it" means it.
-        acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
-                 and c.command in ("pick_up", "place", "move", "keep")]
-        if acted:
-            holding = acted[-1].object
-    return out
+    return [result.to_dict() for result in ground_conversation(grounder, world, texts, holding)]
 
 
 def train_model(samples: int, seed: int, out_dir: str, progress: bool = True) -> dict:
