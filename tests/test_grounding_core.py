@@ -11,7 +11,7 @@ from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.features import FeatureContext
 from dgg_drake.grounding.groundings import Scene
-from dgg_drake.grounding.inference import brute_force, infer_clause
+from dgg_drake.grounding.inference import brute_force, brute_force_marginals, infer_clause
 
 
 @pytest.fixture(scope="module")
@@ -241,3 +241,20 @@ def test_dynamic_program_equals_brute_force(grounder, text):
     assert dp_score == pytest.approx(bf_score, abs=1e-9)
     assert dp_labels == bf_labels
     assert float(root.max_marginal.max()) == pytest.approx(bf_score, abs=1e-9)
+
+
+@pytest.mark.parametrize("temperature", [1.0, 4.0])
+@pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "put it next to the cup"])
+def test_every_nodes_marginal_equals_enumeration(grounder, text, temperature):
+    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
+                        ("book", "book", "blue", (0.72, 0.3))], holding=None)
+    scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)
+    clause = grounder.parse(text).clauses[0]
+    ctx = FeatureContext(scene, grounder.seeds, grounder.space)
+    root = infer_clause(clause, ctx, grounder.factors, landmark_beam=None, keep=None, temperature=temperature)
+    expected = brute_force_marginals(clause, ctx, grounder.factors, temperature)
+    nodes = list(root.walk())
+    assert len(nodes) == len(expected) and len(nodes) >= 3
+    for node, marginal in zip(nodes, expected):
+        np.testing.assert_allclose(node.marginal, marginal, atol=1e-9)
+        assert node.marginal.sum() == pytest.approx(1.0)

@@ -10,6 +10,12 @@ and the root's best candidate is argmax m_root. A top-down pass gives every node
 (the best total score with that node fixed to each candidate), from which the alternatives and
 the ambiguity of a noun phrase are read.
 
+The same scores define a distribution over joint groundings, p(Gamma) = exp(score(Gamma) / T) / Z,
+whose mode is the assignment the max-product pass decodes. `sum_product` computes Z and every
+node's marginal under it (the same recursion with log-sum-exp in place of max), so the
+probabilities a result reports are those of the objective it was decoded with; the temperature T
+is fitted on held-out commands (calibration.py).
+
 Candidate pruning (for speed): each PP or anchored selector considers only the `landmark_beam`
 best candidates of its noun phrase (by their subtree messages), and nodes with many candidates
 pass on only their `keep` best. The dynamic program is exact over the candidate sets that remain;
@@ -21,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.special import logsumexp
 
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import (
@@ -50,6 +57,7 @@ class NodeInference:
         pair_scores: Per child: (n, n_child) P_ij, or None for bound children.
         best: Index of this node's candidate in the best joint assignment (after backtracking).
         max_marginal: (n,) best total score with this node fixed to each candidate.
+        marginal: (n,) p(this node's grounding = each candidate) under exp(score / T) / Z (sum_product).
     """
 
     features: NodeFeatures
@@ -61,6 +69,7 @@ class NodeInference:
     pair_scores: list[np.ndarray | None]
     best: int = -1
     max_marginal: np.ndarray | None = None
+    marginal: np.ndarray | None = None
 
     @property
     def node(self) -> PhraseNode:
@@ -170,12 +179,98 @@ def _down(node: NodeInference, outside: np.ndarray) -> None:
         _down(child, child_outside)
 
 
+def _is_bound(node: NodeInference, position: int) -> bool:
+    """Whether child `position` is tied to the node's candidates (a PP's or SEL's landmark)."""
+    return (position == 0 and node.features.bound is not None
+            and node.children[0].node.kind == BOUND_CHILD_KINDS.get(node.node.kind))
+
+
+def sum_product(root: NodeInference, temperature: float = 1.0) -> float:
+    """Sets every node's `marginal` under p(Gamma) = exp(score(Gamma) / temperature) / Z.
+
+    Returns:
+        log Z.
+    """
+    inside: dict[int, np.ndarray] = {}
+    terms: dict[int, list[np.ndarray]] = {}
+
+    def up(node: NodeInference) -> np.ndarray:
+        total = node.unary / temperature
+        node_terms = []
+        for position, child in enumerate(node.children):
+            child_inside = up(child)
+            pair = node.pair_scores[position]
+            if pair is not None:
+                term = logsumexp(pair / temperature + child_inside[None, :], axis=1)
+            elif _is_bound(node, position):
+                bound = node.features.bound
+                term = np.where(bound >= 0, child_inside[np.maximum(bound, 0)], logsumexp(child_inside))
+            else:
+                term = np.full(len(node.unary), logsumexp(child_inside))
+            node_terms.append(term)
+            total = total + term
+        inside[id(node)], terms[id(node)] = total, node_terms
+        return total
+
+    log_z = float(logsumexp(up(root)))
+
+    def down(node: NodeInference, outside: np.ndarray) -> None:
+        joint = outside + inside[id(node)]
+        node.marginal = np.exp(joint - log_z)
+        for position, child in enumerate(node.children):
+            rest = joint - terms[id(node)][position]
+            pair = node.pair_scores[position]
+            if pair is not None:
+                child_outside = logsumexp(rest[:, None] + pair / temperature, axis=0)
+            elif _is_bound(node, position):
+                bound = node.features.bound
+                free = bound < 0
+                child_outside = np.full(len(child.unary), logsumexp(rest[free]) if free.any() else -np.inf)
+                for c in np.flatnonzero(~free):
+                    child_outside[bound[c]] = np.logaddexp(child_outside[bound[c]], rest[c])
+            else:
+                child_outside = np.full(len(child.unary), logsumexp(rest))
+            down(child, child_outside)
+
+    down(root, np.zeros(len(root.unary)))
+    return log_z
+
+
 def infer_clause(clause: PhraseNode, ctx: FeatureContext, model: FactorModel, landmark_beam: int | None = 6,
-                 keep: int | None = 24) -> NodeInference:
-    """MAP groundings and max-marginals of one clause tree (its root is NEG or VP)."""
+                 keep: int | None = 24, temperature: float = 1.0) -> NodeInference:
+    """MAP groundings, max-marginals and marginals of one clause tree (its root is NEG or VP)."""
     root = infer_node(clause, ctx, model, None, landmark_beam, keep)
     backtrack(root)
+    sum_product(root, temperature)
     return root
+
+
+def _assignments(clause: PhraseNode, ctx: FeatureContext, model: FactorModel):
+    """(unpruned root, nodes in tree order, iterator of (assignment, total score)) over every
+    consistent joint assignment -- exponential, for tests on tiny trees only."""
+    root = infer_node(clause, ctx, model, None, None, None)
+    nodes = list(root.walk())
+    sizes = [len(n.candidates) for n in nodes]
+    if int(np.prod(sizes, dtype=float)) > 2_000_000:
+        raise ValueError(f"brute force over {sizes} candidates is too large")
+
+    def scored():
+        for assignment in np.ndindex(*sizes):
+            choice = {id(n): a for n, a in zip(nodes, assignment)}
+            total = 0.0
+            for n in nodes:
+                a = choice[id(n)]
+                total += float(n.unary[a])
+                for position, child in enumerate(n.children):
+                    pair = n.pair_scores[position]
+                    if pair is not None:
+                        total += float(pair[a, choice[id(child)]])
+                    elif _is_bound(n, position) and 0 <= n.features.bound[a] != choice[id(child)]:
+                        total = -np.inf
+            if total > -np.inf:
+                yield assignment, total
+
+    return root, nodes, scored()
 
 
 def brute_force(clause: PhraseNode, ctx: FeatureContext, model: FactorModel):
@@ -184,35 +279,24 @@ def brute_force(clause: PhraseNode, ctx: FeatureContext, model: FactorModel):
 
     Uses the same (unpruned) candidate sets and factors as infer_clause(..., None, None).
     """
-    root = infer_node(clause, ctx, model, None, None, None)
-    nodes = list(root.walk())
+    _, nodes, scored = _assignments(clause, ctx, model)
     best_score, best_labels = -np.inf, None
-    sizes = [len(n.candidates) for n in nodes]
-    if int(np.prod(sizes, dtype=float)) > 2_000_000:
-        raise ValueError(f"brute force over {sizes} candidates is too large")
-    parent_of = {}
-    for n in nodes:
-        for position, c in enumerate(n.children):
-            parent_of[id(c)] = (n, position)
-    for assignment in np.ndindex(*sizes):
-        choice = {id(n): a for n, a in zip(nodes, assignment)}
-        total = 0.0
-        consistent = True
-        for n in nodes:
-            a = choice[id(n)]
-            total += float(n.unary[a])
-            for position, child in enumerate(n.children):
-                pair = n.pair_scores[position]
-                if pair is not None:
-                    total += float(pair[a, choice[id(child)]])
-                elif n.features.bound is not None and position == 0:
-                    b = n.features.bound[a]
-                    if b >= 0 and b != choice[id(child)]:
-                        consistent = False
-                        break
-            if not consistent:
-                break
-        if consistent and total > best_score:
+    for assignment, total in scored:
+        if total > best_score:
             best_score = total
-            best_labels = [n.candidates[choice[id(n)]].label() for n in nodes]
+            best_labels = [n.candidates[a].label() for n, a in zip(nodes, assignment)]
     return best_score, best_labels
+
+
+def brute_force_marginals(clause: PhraseNode, ctx: FeatureContext, model: FactorModel,
+                          temperature: float = 1.0) -> list[np.ndarray]:
+    """Every node's marginal (tree order) under exp(score / temperature) / Z, by enumeration."""
+    _, nodes, scored = _assignments(clause, ctx, model)
+    assignments, totals = zip(*scored)
+    weights = np.exp((np.asarray(totals) - max(totals)) / temperature)
+    weights /= weights.sum()
+    marginals = [np.zeros(len(n.candidates)) for n in nodes]
+    for assignment, w in zip(assignments, weights):
+        for marginal, a in zip(marginals, assignment):
+            marginal[a] += w
+    return marginals
