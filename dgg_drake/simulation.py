@@ -153,7 +153,8 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
         if message is not None and message.result is not None:
             r = message.result
             entry.update(understood=r.understood, command=r.command, object=r.object,
-                         reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms)
+                         reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms,
+                         probability=r.probability, ambiguous=r.ambiguous, question=r.question, reason=r.reason)
             entry["understood_summary"] = _summary(r)
         mapping = mappings.get(sequence)
         if mapping is not None:
@@ -170,6 +171,8 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
 def _summary(result) -> str:
     if not result.understood:
         return "not understood"
+    if result.ambiguous:
+        return f"ambiguous: {result.question}"
     words = []
     for clause in result.clauses:
         part = ("not " if clause.negated else "") + (clause.command or "?")

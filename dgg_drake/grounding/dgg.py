@@ -13,6 +13,8 @@ result says `understood=False` and still carries its best guesses and their prob
 
 from __future__ import annotations
 
+import json
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +24,12 @@ import numpy as np
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
+from dgg_drake.grounding.calibration import (
+    CALIBRATION_JSON,
+    ConfidenceCalibrator,
+    evidence_vector,
+    read_calibration,
+)
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
 from dgg_drake.grounding.groundings import (
@@ -55,6 +63,15 @@ VERB_SENSE_MIN_SIMILARITY = 0.45
 VERB_SENSE_MARGIN = 0.03
 """An unknown verb's sense must beat the second most similar command by this much (cosine)."""
 OBJECT_COMMANDS = frozenset({"pick_up", "place", "keep", "release"})
+MAX_ATTRIBUTE_DISAGREEMENT = 3.0
+"""An attribute phrase (colour, category) whose own best reading beats the one the joint inference
+chose by more than this (in log-potential) names something the scene does not have ("purple"
+with no purple object; "cup" with no cup): the command relying on it is not understood."""
+ATTRIBUTE_KINDS = frozenset({"ADJ", "NOUN"})
+UNDERSTOOD_PROBABILITY = 0.5
+"""A command is acted on only if its calibrated probability of being read right is at least this."""
+INDEFINITE_WORDS = frozenset({"a", "an", "any", "some", "either"})
+"""Determiners that let the robot choose ("a red block", "any of them"): no need to ask which."""
 
 
 @dataclass(frozen=True)
@@ -92,6 +109,13 @@ class ClauseResult:
         understood: Whether this clause was grounded with confidence.
         cost_parameters: H of this clause alone.
         latent_key: The root-grounding key H came from.
+        outcome_probability: p(command, object, landmarks, modifiers as read) under the decoding
+            objective's distribution (inference.sum_product), uncalibrated.
+        weakest_phrase: (words, p(phi = true)) of the phrase whose best grounding fits worst.
+        disagreement: (words, their own best reading, by how much it beats the chosen one) of the
+            attribute phrase the joint inference overrode most ("purple" read as Colour(purple)
+            when the chosen object is red).
+        indefinite: The object phrase lets the robot choose ("a red block", "one of the ...").
     """
 
     text: str
@@ -117,6 +141,10 @@ class ClauseResult:
     cost_parameters: CostParameters | None
     latent_key: str
     phrases: tuple[dict, ...] = ()
+    outcome_probability: float = 0.0
+    weakest_phrase: tuple[str, float] = ("", 1.0)
+    disagreement: tuple[str, str, float] = ("", "", 0.0)
+    indefinite: bool = False
 
     def to_dict(self) -> dict:
         return {
@@ -162,8 +190,11 @@ class GroundingResult:
     Attributes:
         text: The command.
         understood: False if the text could not be grounded with confidence (junk, too long,
-            unknown words, no command); the fields then hold the best guesses.
-        probability: Product of the clauses' probabilities.
+            unknown words, no command, a word that matches nothing in the scene, or a calibrated
+            probability below UNDERSTOOD_PROBABILITY); the fields then hold the best guesses.
+        probability: The probability that this reading is what the person meant: calibrated on
+            commands the corpus generator did not write (calibration.py) when the model has a
+            calibration, else the decoding objective's own marginal of the reading.
         parse: Bracketed phrase tree of the whole text.
         phrases: Every phrase with its best grounding and p(phi = true), in tree order.
         command, negated, object, reference, relation, perspective, direction, distance_m, speed,
@@ -173,6 +204,9 @@ class GroundingResult:
         clauses: Per-clause results, in order.
         dgg_ms: Wall time of parse + features + inference + H [ms].
         reason: Why it was not understood ("" if it was).
+        question: When `ambiguous`, a question a person can answer ("Which red block: the one on
+            your left or the one on your right?"), else "".
+        evidence: What the probability was computed from (calibration.EVIDENCE).
     """
 
     text: str
@@ -197,6 +231,8 @@ class GroundingResult:
     clauses: tuple[ClauseResult, ...]
     dgg_ms: float
     reason: str = ""
+    question: str = ""
+    evidence: dict | None = None
 
     def to_dict(self) -> dict:
         """JSON-ready dict (H both typed, as a dict, and as the flat vector)."""
@@ -205,6 +241,7 @@ class GroundingResult:
             "understood": self.understood,
             "reason": self.reason,
             "probability": self.probability,
+            "question": self.question,
             "parse": self.parse,
             "phrases": list(self.phrases),
             "command": self.command,
@@ -222,6 +259,7 @@ class GroundingResult:
             "ambiguous": self.ambiguous,
             "cost_parameters": _cost_dict(self.cost_parameters),
             "clauses": [c.to_dict() for c in self.clauses],
+            "evidence": dict(self.evidence or {}),
             "dgg_ms": self.dgg_ms,
         }
 
@@ -243,11 +281,13 @@ class Grounder:
         similarity: Word similarity source (GloVe by default, loaded on first use).
         landmark_beam, keep: Inference pruning (inference.py); None disables it.
         metadata: Training summary etc. (saved with the model).
+        calibrator: Maps a result's evidence to a calibrated probability (calibration.py); None
+            reports the decoding objective's own marginal.
     """
 
     def __init__(self, tagger: Tagger, space: FeatureSpace, factors: FactorModel, latent: LatentParameterModel,
                  similarity: WordSimilarity | None = None, landmark_beam: int | None = 6, keep: int | None = 24,
-                 metadata: dict | None = None):
+                 metadata: dict | None = None, calibrator: ConfidenceCalibrator | None = None):
         self.tagger = tagger
         self.space = space
         self.factors = factors
@@ -258,6 +298,7 @@ class Grounder:
         self.landmark_beam = landmark_beam
         self.keep = keep
         self.metadata = dict(metadata or {})
+        self.calibrator = calibrator
 
     # -- loading / saving ----------------------------------------------------------------------------
     @staticmethod
@@ -282,7 +323,8 @@ class Grounder:
         factors = FactorModel.from_arrays(checked, space, factor_params)
         latent = LatentParameterModel.from_arrays(latent_keys, checked, **latent_params)
         tagger = Tagger.from_json(tagger_data)
-        grounder = Grounder(tagger, space, factors, latent, similarity=similarity, metadata=metadata.get("summary", {}))
+        grounder = Grounder(tagger, space, factors, latent, similarity=similarity, metadata=metadata.get("summary", {}),
+                            calibrator=read_calibration(model_dir))
         grounder.warm_up()
         return grounder
 
@@ -313,6 +355,15 @@ class Grounder:
             "summary": self.metadata,
         }
         model_io.write_model_files(model_dir, metadata, arrays, self.tagger.to_json())
+        if self.calibrator is not None:
+            self.save_calibration(model_dir)
+
+    def save_calibration(self, model_dir: str | Path) -> None:
+        """Writes the calibrator as calibration.json beside the model (atomically)."""
+        path = Path(model_dir) / CALIBRATION_JSON
+        temporary = path.with_name(path.name + ".tmp")
+        temporary.write_text(json.dumps(self.calibrator.to_json(), indent=1) + "\n", encoding="utf-8")
+        os.replace(temporary, path)
 
     # -- grounding -------------------------------------------------------------------------------------
     def _verb_sense(self, verb: str) -> str | None:
@@ -399,6 +450,7 @@ class Grounder:
         phrases = []
         log_probability = 0.0
         vp = root if root.node.kind == "VP" else next((n for n in nodes if n.node.kind == "VP"), None)
+        object_node = None
         for n in nodes:
             g = n.candidates[n.best]
             p = float(_sigmoid(n.local_score(n.best)))
@@ -464,6 +516,14 @@ class Grounder:
             elif command == "pick_up" and object_name is not None:
                 avoid = (object_name,)
         text = " ".join(parse.tokens[i] for i in clause_node.all_token_indices())
+        indefinite = object_node is not None and _is_indefinite(object_node)
+        decisions = _decision_nodes(root, vp, object_node if indefinite else None)
+        outcome_probability = float(np.prod([n.marginal[n.best] for n in decisions]))
+        weakest = min(((" ".join(n.node.words), float(_sigmoid(n.local_score(n.best)))) for n in nodes
+                       if n.node.words), key=lambda pair: pair[1], default=("", 1.0))
+        disagreement = max(((" ".join(n.node.words), n.candidates[int(np.argmax(n.unary))].label(),
+                             float(n.unary.max() - n.unary[n.best])) for n in nodes if n.node.kind in ATTRIBUTE_KINDS),
+                           key=lambda triple: triple[2], default=("", "", 0.0))
         fields = dict(command=command, negated=negated, object=object_name, reference=reference, relation=relation,
                       direction=direction, amount=amount, speed=speed, orientation=orientation, distance_m=distance,
                       relation_perspective=perspective, direction_vector_W=vector)
@@ -482,6 +542,8 @@ class Grounder:
             distance_m=distance, amount=amount, speed=speed, speed_zone=speed_zone, orientation=orientation,
             avoid=avoid, alternatives=alternatives, ambiguous=ambiguous, probability=float(np.exp(log_probability)),
             understood=understood, cost_parameters=H, latent_key=key, phrases=tuple(phrases),
+            outcome_probability=outcome_probability, weakest_phrase=weakest, disagreement=disagreement,
+            indefinite=indefinite,
         )
 
     def _cost_parameters(self, fields: dict, scene: Scene, avoid) -> tuple[str, CostParameters | None]:
@@ -509,13 +571,40 @@ class Grounder:
         if not reason and not all(c.understood for c in clauses):
             weak = [c.text for c in clauses if not c.understood]
             reason = "could not ground: " + "; ".join(weak)
-        understood = not reason
+        grounded = [c for c in clauses if c.command is not None]
+        weakest = min((c.weakest_phrase for c in grounded), key=lambda pair: pair[1], default=("", 1.0))
+        words, reading, gap = max((c.disagreement for c in grounded), key=lambda t: t[2], default=("", "", 0.0))
+        if not reason and gap > MAX_ATTRIBUTE_DISAGREEMENT:
+            reason = f"'{words}' ({reading}) matches nothing in the scene"
+        main_object = clauses[0] if clauses else None
+        runner_up = 0.0
+        if main_object is not None and main_object.object is not None and main_object.alternatives:
+            best_p = max(1.0 - sum(p for _, p in main_object.alternatives), 1e-12)
+            runner_up = min(main_object.alternatives[0][1] / best_p, 1.0)
+        evidence = {
+            "log_outcome_marginal": float(sum(np.log(max(c.outcome_probability, 1e-300)) for c in grounded))
+            if grounded else -300.0,
+            "log_min_correspondence": float(np.log(max(weakest[1], 1e-300))),
+            "attribute_disagreement": float(gap),
+            "known_fraction": float(known_fraction),
+            "runner_up_ratio": float(runner_up),
+            "corrections": float(len(getattr(parse, "corrections", ()) or ())),
+            "clauses_not_grounded": float(len(clauses) - len(grounded)),
+        }
+        if self.calibrator is not None:
+            probability = float(self.calibrator.predict_proba(evidence_vector(evidence)[None, :])[0])
+        else:
+            probability = float(np.exp(max(evidence["log_outcome_marginal"], -300.0)))
         main = clauses[0] if clauses else None
+        ambiguous = bool(main is not None and main.ambiguous and not main.indefinite and not reason)
+        if not reason and not ambiguous and probability < UNDERSTOOD_PROBABILITY:
+            reason = f"not confident of the reading (p = {probability:.2f})"
+        understood = not reason
         avoid = tuple(dict.fromkeys(name for c in clauses for name in c.avoid))
         H = None
         if main is not None and main.cost_parameters is not None and scene is not None:
             H = _merge_constraints(main, clauses[1:], avoid, scene, self)
-        probability = float(np.prod([c.probability for c in clauses])) if clauses else 0.0
+        question = _question(main, scene) if ambiguous else ""
         elapsed = 1000.0 * (time.perf_counter() - start)
         return GroundingResult(
             text=text, understood=understood, probability=probability, parse=root.bracketed(),
@@ -525,8 +614,9 @@ class Grounder:
             direction=main.direction if main else None, distance_m=main.distance_m if main else None,
             speed=next((c.speed for c in clauses if c.speed), None),
             orientation=next((c.orientation for c in clauses if c.orientation), None),
-            avoid=avoid, alternatives=main.alternatives if main else (), ambiguous=main.ambiguous if main else False,
-            cost_parameters=H, clauses=tuple(clauses), dgg_ms=elapsed, reason=reason,
+            avoid=avoid, alternatives=main.alternatives if main else (), ambiguous=ambiguous,
+            cost_parameters=H, clauses=tuple(clauses), dgg_ms=elapsed, reason=reason, question=question,
+            evidence=evidence,
         )
 
     def _known_fraction(self, parse: ParseResult) -> float:
@@ -572,6 +662,54 @@ def _merge_constraints(main: ClauseResult, others, avoid, scene, grounder) -> Co
         if c.speed:
             changes.update(speed_weight=c.cost_parameters.speed_weight, max_speed=c.cost_parameters.max_speed)
     return H.replace(**changes) if changes else H
+
+
+def _decision_nodes(root: NodeInference, vp: NodeInference | None,
+                    free_object: NodeInference | None = None) -> list[NodeInference]:
+    """The nodes whose groundings make the outcome: the root (a negation), the command, its
+    object, places, modifiers and distances, and the landmarks of its places. For an object the
+    speaker lets the robot choose (`free_object`), its description counts, not which one."""
+    nodes = [root] if root is not vp else []
+    if vp is not None:
+        nodes.append(vp)
+        for child in vp.children:
+            nodes.extend(child.children if child is free_object else [child])
+            if child.node.kind == "PP" and child.children:
+                nodes.append(child.children[0])
+    return nodes
+
+
+def _is_indefinite(object_node: NodeInference) -> bool:
+    """"a red block", "any one", "one of the red blocks": the speaker lets the robot choose."""
+    words = [w.lower() for w in object_node.node.words]
+    if words[:1] and words[0] in INDEFINITE_WORDS:
+        return True
+    return any(isinstance(c.candidates[c.best], Location) and c.candidates[c.best].relation == "member_of"
+               for c in object_node.walk() if c.node.kind == "PP")
+
+
+def _question(clause: "ClauseResult", scene: Scene) -> str:
+    """A question telling the best object from the runner-up by where they are, as the speaker
+    sees them ("Which red block: the one on your left or the one on your right?")."""
+    names = [clause.object, clause.alternatives[0][0]]
+    if any(n not in scene.names for n in names):
+        return "Which one do you mean?"
+    indices = [scene.names.index(n) for n in names]
+    first = scene.categories[indices[0]]
+    colour = scene.colors[indices[0]]
+    same_colour = scene.colors[indices[1]] == colour
+    noun = f"{colour} {first}" if same_colour and colour else first
+    local = scene.horizontal_in("speaker")[indices]
+    descriptions = []
+    for i, other in ((0, 1), (1, 0)):
+        dx, dy = local[i] - local[other]
+        if abs(dy) >= abs(dx):
+            descriptions.append("the one on your left" if dy > 0 else "the one on your right")
+        else:
+            descriptions.append("the one farther from you" if dx > 0 else "the one closer to you")
+    if descriptions[0] == descriptions[1]:
+        descriptions = [f"the one at ({scene.positions[i][0]:.2f}, {scene.positions[i][1]:.2f}) m" for i in indices]
+    return f"Which {noun}: {descriptions[0]} or {descriptions[1]}?"
 
 
 def _not_understood_clause(node) -> ClauseResult:

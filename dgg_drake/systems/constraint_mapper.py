@@ -129,9 +129,15 @@ class ConstraintMapper(LeafSystem):
             )
 
     def _apply(self, task: TaskState, message: GroundingMessage, world: World, time: float):
-        instructions = None if message.result is None else self._to_instructions(message.result)
+        result = message.result
+        if getattr(result, "understood", False) and getattr(result, "ambiguous", False):
+            return task, MappingReport(message.sequence, time, False,
+                                       f"ambiguous: {result.question}; the motion goes on as it was")
+        instructions = None if result is None else self._to_instructions(result)
         if not instructions:
-            return task, MappingReport(message.sequence, time, False, "not understood; the motion goes on as it was")
+            why = f" ({result.reason})" if getattr(result, "reason", "") else ""
+            return task, MappingReport(message.sequence, time, False,
+                                       f"not understood{why}; the motion goes on as it was")
         try:
             new = ApplyInstructions(task, instructions, world)
         except MappingError as error:

@@ -1,0 +1,125 @@
+"""Calibrated confidence: the probability that a grounding is what the person meant.
+
+The decoding objective's own marginals (inference.sum_product) are sharp on the language the
+corpus generator writes and far too sharp on language it did not write. `ConfidenceCalibrator`
+maps a result's evidence (those marginals, the weakest phrase-grounding correspondence, the
+share of known words, how close the runner-up object is, the spelling corrections) to the
+probability that the reading is right, with a logistic regression fitted on commands the
+generator did not write: the dev half of benchmarks/language_eval/ (`fit_calibration`, run by
+`dgg-drake calibrate`). It is saved beside the model as calibration.json (numbers only).
+
+    calibrator = ConfidenceCalibrator().fit(X, y)      # X: (n, len(EVIDENCE)), y: 0/1
+    calibrator.predict_proba(X)                        # (n,) calibrated probabilities
+
+Follows scikit-learn's estimator contract (`__init__` stores, `fit` returns self, learned
+attributes end in "_", an unfitted calibrator raises NotFittedError).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+from sklearn.exceptions import NotFittedError
+from sklearn.linear_model import LogisticRegression
+
+CALIBRATION_JSON = "calibration.json"
+EVIDENCE = (
+    "log_outcome_marginal",  # log of the product over clauses of p(command, object, landmark, ...)
+    "log_min_correspondence",  # log of the weakest p(phi = true) of any phrase's best grounding
+    "attribute_disagreement",  # how much a colour/category word's own reading beats the chosen one
+    "known_fraction",  # share of content words the model knows
+    "runner_up_ratio",  # p(second object) / p(best object) of the object phrase, 0 without one
+    "corrections",  # words the front end's spelling correction changed
+    "clauses_not_grounded",  # clauses with no command or object grounding
+)
+"""The evidence a result carries (GroundingResult.evidence), in the calibrator's column order."""
+LOG_FLOOR = -30.0
+"""Logs of probabilities are clipped here (a p of 1e-13 says no more than one of 1e-30)."""
+
+
+def evidence_vector(evidence: dict) -> np.ndarray:
+    """(len(EVIDENCE),) the evidence dict of a result in column order."""
+    return np.array([max(float(evidence.get(name, 0.0)), LOG_FLOOR) for name in EVIDENCE])
+
+
+class ConfidenceCalibrator:
+    """p(reading right | evidence) as a logistic regression.
+
+    Args:
+        C: Inverse L2 regularisation strength.
+    """
+
+    def __init__(self, C: float = 1.0):
+        self.C = C
+
+    def fit(self, X, y) -> "ConfidenceCalibrator":
+        X = np.asarray(X, dtype=float)
+        y = np.asarray(y, dtype=int)
+        if X.ndim != 2 or X.shape[1] != len(EVIDENCE) or len(X) != len(y):
+            raise ValueError(f"X must be (n, {len(EVIDENCE)}) and y (n,), got {X.shape} and {y.shape}")
+        if len(set(y.tolist())) < 2:
+            raise ValueError("calibration needs both right and wrong readings among its commands")
+        model = LogisticRegression(C=self.C, max_iter=1000).fit(X, y)
+        self.coef_ = model.coef_[0].copy()
+        self.intercept_ = float(model.intercept_[0])
+        self.n_samples_ = int(len(y))
+        return self
+
+    def predict_proba(self, X) -> np.ndarray:
+        if not hasattr(self, "coef_"):
+            raise NotFittedError("ConfidenceCalibrator is not fitted; call fit or load calibration.json")
+        z = np.asarray(X, dtype=float) @ self.coef_ + self.intercept_
+        return 1.0 / (1.0 + np.exp(-z))
+
+    def to_json(self) -> dict:
+        return {"evidence": list(EVIDENCE), "coef": self.coef_.tolist(), "intercept": self.intercept_,
+                "C": self.C, "n_samples": self.n_samples_}
+
+    @staticmethod
+    def from_json(data, source: str = CALIBRATION_JSON) -> "ConfidenceCalibrator":
+        """The calibrator saved by to_json; a damaged file is a ValueError naming `source`."""
+        if not isinstance(data, dict) or data.get("evidence") != list(EVIDENCE):
+            raise ValueError(f"{source}: 'evidence' must list {list(EVIDENCE)}")
+        coef, intercept, C = data.get("coef"), data.get("intercept"), data.get("C", 1.0)
+        numbers = coef if isinstance(coef, list) else []
+        if (len(numbers) != len(EVIDENCE) or not all(_finite(v) for v in [*numbers, intercept, C]) or C <= 0):
+            raise ValueError(f"{source}: 'coef' must be {len(EVIDENCE)} finite numbers, 'intercept' finite, 'C' > 0")
+        calibrator = ConfidenceCalibrator(C=float(C))
+        calibrator.coef_ = np.array(coef, dtype=float)
+        calibrator.intercept_ = float(intercept)
+        calibrator.n_samples_ = int(data.get("n_samples", 0)) if _finite(data.get("n_samples", 0)) else 0
+        return calibrator
+
+
+def _finite(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def read_calibration(model_dir: Path) -> ConfidenceCalibrator | None:
+    """The calibrator saved in `model_dir`, or None if it has none."""
+    path = Path(model_dir) / CALIBRATION_JSON
+    if not path.exists():
+        return None
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ValueError(f"{path}: not readable JSON ({error})") from error
+    return ConfidenceCalibrator.from_json(data, str(path))
+
+
+def fit_calibration(grounder, items, C: float = 1.0) -> ConfidenceCalibrator:
+    """Fits a calibrator to `grounder`'s readings of evaluation items (language_eval.EvalItem):
+    each item's evidence against whether its reading was right."""
+    from dgg_drake.grounding.language_eval import score_items  # noqa: PLC0415 -- evaluation sits above
+
+    saved, grounder.calibrator = grounder.calibrator, None
+    try:
+        scores = score_items(grounder, items)
+    finally:
+        grounder.calibrator = saved
+    X = np.array([evidence_vector(s.result.evidence) for s in scores.items])
+    y = np.array([s.reading_right for s in scores.items], dtype=int)
+    return ConfidenceCalibrator(C=C).fit(X, y)
