@@ -1,0 +1,73 @@
+"""The human-style language evaluation set (benchmarks/language_eval/) stays well-formed."""
+
+import importlib.util
+import shutil
+import sys
+from pathlib import Path
+
+import yaml
+
+EVAL_DIR = Path(__file__).resolve().parents[1] / "benchmarks" / "language_eval"
+
+
+def _module(name):
+    spec = importlib.util.spec_from_file_location(f"language_eval_{name}", EVAL_DIR / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+check_items = _module("check_items")
+split = _module("split")
+
+
+def test_every_scene_loads_and_every_item_is_well_formed():
+    report = check_items.check()
+    assert report.problems == []
+
+
+def test_both_halves_are_large_and_cover_cluttered_scenes():
+    report = check_items.check()
+    for half in ("dev", "test"):
+        scenes = report.scenes[half]
+        assert report.items[half] >= 150, half
+        assert len(scenes) >= 10, half
+        assert len(scenes & report.cluttered) >= 4, half
+
+
+def test_the_halves_are_what_the_seeded_split_gives():
+    assert split.check() == []
+
+
+def test_the_checks_catch_broken_items(tmp_path):
+    """A wrong object name, a YAML-1.1 `on` read as true, an unknown command, an id twice."""
+    shutil.copytree(EVAL_DIR / "scenes", tmp_path / "scenes")
+    scene = "scenes/clutter_landmarks.yaml"
+    base = {"voice": "plain", "tags": ["placement"], "holding": None, "context": []}
+    base["text"] = "put it on the plate"
+    dev = [
+        {"id": "x-1", "scene": scene, **base, "expect": {"object": "k99"}},
+        {"id": "x-2", "scene": scene, **base, "expect": {"relation": True}},
+    ]
+    test = [{"id": "x-1", "scene": scene, **base, "expect": {"command": "grab"}}]
+    for half, items in (("dev", dev), ("test", test)):
+        (tmp_path / f"{half}.yaml").write_text(yaml.safe_dump({"items": items}, sort_keys=False))
+    problems = "\n".join(check_items.check(tmp_path).problems)
+    assert "item 'x-1'.expect.object: 'k99' names no object" in problems
+    assert "item 'x-2'.expect.relation: True is not one of" in problems
+    assert "item 'x-1'.expect.command: 'grab' is not one of" in problems
+    assert "item 'x-1' appears in both halves" in problems
+
+
+def test_the_scene_checks_catch_overlapping_and_floating_objects(tmp_path):
+    scene = yaml.safe_load((EVAL_DIR / "scenes" / "simple_two_blocks.yaml").read_text())
+    scene["objects"][1]["pose"]["xyz"] = [0.85, 0.0, 0.745]  # red_block inside the box
+    scene["objects"][2]["pose"]["xyz"][2] = 0.9  # green_block in the air
+    path = tmp_path / "broken.yaml"
+    path.write_text(yaml.safe_dump(scene, sort_keys=False))
+    from dgg_drake.scenario import LoadScenario
+
+    problems = check_items.scene_problems(LoadScenario(filename=path))
+    assert "red_block and box overlap" in problems
+    assert any(p.startswith("green_block rests on nothing") for p in problems)
