@@ -207,6 +207,41 @@ def _run_train(args) -> int:
     return 0
 
 
+EPILOG_CALIBRATE = """example:
+  dgg-drake calibrate --items benchmarks/language_eval/dev.yaml --model dgg_drake/grounding/default_model
+
+Grounds every item of an evaluation file (benchmarks/language_eval/README.md gives the format) and
+fits the map from each result's evidence to the probability that its reading is right; writes it
+as calibration.json into the model directory (replacing the one there). Fit it on the dev half only.
+"""
+
+
+def _add_calibrate(subparsers) -> None:
+    parser = _subparser(
+        subparsers, "calibrate", "fit a grounding model's confidence on hand-written commands",
+        "Calibrate the probability a grounding model reports (calibration.py).",
+        EPILOG_CALIBRATE,
+    )
+    parser.add_argument("--items", required=True, metavar="FILE", help="evaluation items (YAML)")
+    parser.add_argument("--model", default=str(paths.DEFAULT_GROUNDING_MODEL_DIR), metavar="DIR",
+                        help="model directory to calibrate (default: the shipped one)")
+    parser.set_defaults(run=_run_calibrate)
+
+
+def _run_calibrate(args) -> int:
+    from dgg_drake.grounding.calibration import fit_calibration
+    from dgg_drake.grounding.dgg import Grounder
+    from dgg_drake.grounding.language_eval import load_items
+
+    if Path(args.items).resolve().name == "test.yaml":
+        raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use dev.yaml")
+    grounder = Grounder.load(args.model, calibrated=False)
+    grounder.calibrator = fit_calibration(grounder, load_items(args.items))
+    grounder.save_calibration(args.model)
+    print(json.dumps(grounder.calibrator.to_json()))
+    return 0
+
+
 EPILOG_EVALUATE = """examples:
   dgg-drake evaluate --out evaluation/                      # scenarios and Table I (about 25 min)
   dgg-drake evaluate --out evaluation/ --sizes 1000,3000    # a quicker Table I
@@ -278,6 +313,7 @@ def make_parser() -> argparse.ArgumentParser:
     _add_plan(subparsers)
     _add_ground(subparsers)
     _add_train(subparsers)
+    _add_calibrate(subparsers)
     _add_evaluate(subparsers)
     return parser
 

@@ -40,9 +40,23 @@ LOG_FLOOR = -30.0
 """Logs of probabilities are clipped here (a p of 1e-13 says no more than one of 1e-30)."""
 
 
+MAX_DISAGREEMENT = 10.0
+"""Attribute disagreements are clipped here (beyond it, the word plainly names something else)."""
+
+
 def evidence_vector(evidence: dict) -> np.ndarray:
     """(len(EVIDENCE),) the evidence dict of a result in column order."""
     return np.array([max(float(evidence.get(name, 0.0)), LOG_FLOOR) for name in EVIDENCE])
+
+
+def _design(X: np.ndarray) -> np.ndarray:
+    """The regression's columns: each log-probability both as a log and as a probability (right
+    readings pile up near p = 1, where the log is flat), the disagreement clipped, the rest as is.
+    Chosen by 5-fold cross-validation on the dev half (docs/design.md, 2026-12-16)."""
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    log_outcome, log_correspondence, disagreement = X[:, 0], X[:, 1], X[:, 2]
+    return np.column_stack([np.exp(log_outcome), log_outcome, np.exp(log_correspondence), log_correspondence,
+                            np.minimum(disagreement, MAX_DISAGREEMENT), X[:, 3:]])
 
 
 class ConfidenceCalibrator:
@@ -52,7 +66,7 @@ class ConfidenceCalibrator:
         C: Inverse L2 regularisation strength.
     """
 
-    def __init__(self, C: float = 1.0):
+    def __init__(self, C: float = 10.0):
         self.C = C
 
     def fit(self, X, y) -> "ConfidenceCalibrator":
@@ -62,7 +76,7 @@ class ConfidenceCalibrator:
             raise ValueError(f"X must be (n, {len(EVIDENCE)}) and y (n,), got {X.shape} and {y.shape}")
         if len(set(y.tolist())) < 2:
             raise ValueError("calibration needs both right and wrong readings among its commands")
-        model = LogisticRegression(C=self.C, max_iter=1000).fit(X, y)
+        model = LogisticRegression(C=self.C, max_iter=5000).fit(_design(X), y)
         self.coef_ = model.coef_[0].copy()
         self.intercept_ = float(model.intercept_[0])
         self.n_samples_ = int(len(y))
@@ -71,7 +85,7 @@ class ConfidenceCalibrator:
     def predict_proba(self, X) -> np.ndarray:
         if not hasattr(self, "coef_"):
             raise NotFittedError("ConfidenceCalibrator is not fitted; call fit or load calibration.json")
-        z = np.asarray(X, dtype=float) @ self.coef_ + self.intercept_
+        z = _design(X) @ self.coef_ + self.intercept_
         return 1.0 / (1.0 + np.exp(-z))
 
     def to_json(self) -> dict:
@@ -85,8 +99,9 @@ class ConfidenceCalibrator:
             raise ValueError(f"{source}: 'evidence' must list {list(EVIDENCE)}")
         coef, intercept, C = data.get("coef"), data.get("intercept"), data.get("C", 1.0)
         numbers = coef if isinstance(coef, list) else []
-        if (len(numbers) != len(EVIDENCE) or not all(_finite(v) for v in [*numbers, intercept, C]) or C <= 0):
-            raise ValueError(f"{source}: 'coef' must be {len(EVIDENCE)} finite numbers, 'intercept' finite, 'C' > 0")
+        columns = _design(np.zeros((1, len(EVIDENCE)))).shape[1]
+        if (len(numbers) != columns or not all(_finite(v) for v in [*numbers, intercept, C]) or C <= 0):
+            raise ValueError(f"{source}: 'coef' must be {columns} finite numbers, 'intercept' finite, 'C' > 0")
         calibrator = ConfidenceCalibrator(C=float(C))
         calibrator.coef_ = np.array(coef, dtype=float)
         calibrator.intercept_ = float(intercept)
@@ -110,7 +125,7 @@ def read_calibration(model_dir: Path) -> ConfidenceCalibrator | None:
     return ConfidenceCalibrator.from_json(data, str(path))
 
 
-def fit_calibration(grounder, items, C: float = 1.0) -> ConfidenceCalibrator:
+def fit_calibration(grounder, items, C: float = 10.0) -> ConfidenceCalibrator:
     """Fits a calibrator to `grounder`'s readings of evaluation items (language_eval.EvalItem):
     each item's evidence against whether its reading was right."""
     from dgg_drake.grounding.language_eval import score_items  # noqa: PLC0415 -- evaluation sits above

@@ -302,8 +302,10 @@ class Grounder:
 
     # -- loading / saving ----------------------------------------------------------------------------
     @staticmethod
-    def load(model_dir: str | Path | None = None, similarity: WordSimilarity | None = None) -> "Grounder":
-        """Loads a model directory (default: the shipped dgg_drake/grounding/default_model)."""
+    def load(model_dir: str | Path | None = None, similarity: WordSimilarity | None = None,
+             calibrated: bool = True) -> "Grounder":
+        """Loads a model directory (default: the shipped dgg_drake/grounding/default_model), with its
+        calibration.json unless `calibrated` is False."""
         from dgg_drake.paths import DEFAULT_GROUNDING_MODEL_DIR  # noqa: PLC0415 -- avoid a cycle at import
 
         model_dir = Path(model_dir) if model_dir is not None else DEFAULT_GROUNDING_MODEL_DIR
@@ -324,7 +326,7 @@ class Grounder:
         latent = LatentParameterModel.from_arrays(latent_keys, checked, **latent_params)
         tagger = Tagger.from_json(tagger_data)
         grounder = Grounder(tagger, space, factors, latent, similarity=similarity, metadata=metadata.get("summary", {}),
-                            calibrator=read_calibration(model_dir))
+                            calibrator=read_calibration(model_dir) if calibrated else None)
         grounder.warm_up()
         return grounder
 

@@ -1,0 +1,112 @@
+"""Honest confidence: calibrated probabilities, refusals of what the scene lacks, questions when
+two objects fit, and a mapper that does not act on an ambiguous command."""
+
+import json
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+from sklearn.exceptions import NotFittedError
+
+from dgg_drake.grounding.calibration import EVIDENCE, ConfidenceCalibrator, read_calibration
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.mapping import instructions_from_grounding
+from dgg_drake.systems.constraint_mapper import ConstraintMapper
+from dgg_drake.systems.messages import GroundingMessage
+from grounding_scenes import make_world
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder.load(calibrated=False)
+
+
+TWO_RED = [("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25)),
+           ("green", "block", "green", (0.6, 0.0))]
+
+
+def test_a_colour_the_scene_lacks_is_refused_with_the_word(grounder):
+    result = grounder.ground("pick up the purple block", make_world(TWO_RED))
+    assert not result.understood and "purple" in result.reason
+    result = grounder.ground("pick up the green cup", make_world(TWO_RED))
+    assert not result.understood and "cup" in result.reason
+    # The same sentence with a colour the scene has is understood and picks it.
+    result = grounder.ground("pick up the green block", make_world(TWO_RED))
+    assert result.understood and result.object == "green"
+
+
+def test_two_objects_that_fit_a_definite_description_make_a_question(grounder):
+    result = grounder.ground("pick up the red block", make_world(TWO_RED))
+    assert result.ambiguous and {result.object, result.alternatives[0][0]} == {"red_a", "red_b"}
+    # red_a is at +y, the robot's left: the speaker, facing the robot, sees it on their right.
+    first = "right" if result.object == "red_a" else "left"
+    second = "left" if first == "right" else "right"
+    assert result.question == f"Which red block: the one on your {first} or the one on your {second}?"
+    said_which = grounder.ground("pick up the red block on my left", make_world(TWO_RED))
+    assert not said_which.ambiguous and said_which.object == "red_b"
+
+
+@pytest.mark.parametrize("text", ["pick up a red block", "pick up one of the red blocks"])
+def test_an_indefinite_description_lets_the_robot_choose(grounder, text):
+    result = grounder.ground(text, make_world(TWO_RED))
+    assert result.understood and not result.ambiguous and result.object in ("red_a", "red_b")
+
+
+def test_the_evidence_is_reported_and_drives_the_calibrated_probability(grounder):
+    world = make_world(TWO_RED)
+    clear = grounder.ground("pick up the green block", world)
+    assert set(clear.evidence) == set(EVIDENCE)
+    calibrator = ConfidenceCalibrator()
+    calibrator.coef_ = np.zeros(9)
+    calibrator.coef_[0] = 4.0  # p(reading) of the decoding objective, as a probability
+    calibrator.intercept_, calibrator.n_samples_ = -2.0, 0
+    calibrated = Grounder(grounder.tagger, grounder.space, grounder.factors, grounder.latent,
+                          similarity=grounder.similarity, calibrator=calibrator)
+    p_outcome = np.exp(clear.evidence["log_outcome_marginal"])
+    assert calibrated.ground("pick up the green block", world).probability == pytest.approx(
+        1 / (1 + np.exp(-(4.0 * p_outcome - 2.0))))
+    # A calibrated probability below one half is not acted on, and the reason says why.
+    calibrator.intercept_ = -10.0
+    low = calibrated.ground("pick up the green block", world)
+    assert not low.understood and "not confident" in low.reason
+
+
+def test_the_calibrator_learns_a_known_probability_and_saves_as_numbers(tmp_path):
+    rng = np.random.default_rng(0)
+    X = np.zeros((4000, len(EVIDENCE)))
+    X[:, 0] = np.log(rng.uniform(0.01, 1.0, len(X)))  # log_outcome_marginal
+    truth = np.exp(X[:, 0])  # readings are right with exactly that probability
+    y = (rng.uniform(size=len(X)) < truth).astype(int)
+    calibrator = ConfidenceCalibrator().fit(X, y)
+    assert np.abs(calibrator.predict_proba(X) - truth).mean() < 0.05
+    (tmp_path / "calibration.json").write_text(json.dumps(calibrator.to_json()))
+    loaded = read_calibration(tmp_path)
+    np.testing.assert_array_equal(loaded.predict_proba(X), calibrator.predict_proba(X))
+    with pytest.raises(NotFittedError):
+        ConfidenceCalibrator().predict_proba(X)
+
+
+@pytest.mark.parametrize("damage", [
+    {"coef": [1.0]}, {"coef": [float("nan")] * 9}, {"C": 0}, {"intercept": "x"}, {"evidence": ["a"]},
+])
+def test_a_damaged_calibration_file_is_one_clear_error(tmp_path, damage):
+    good = {"evidence": list(EVIDENCE), "coef": [0.0] * 9, "intercept": 0.0, "C": 1.0, "n_samples": 1}
+    (tmp_path / "calibration.json").write_text(json.dumps({**good, **damage}))
+    with pytest.raises(ValueError, match="calibration.json"):
+        read_calibration(tmp_path)
+
+
+def test_the_mapper_does_not_act_on_an_ambiguous_command_and_says_why():
+    world = make_world(TWO_RED)
+    mapper = ConstraintMapper(world, to_instructions=instructions_from_grounding)
+    simulator = Simulator(mapper)
+    context = simulator.get_mutable_context()
+    mapper.GetInputPort("world_state").FixValue(context, world)
+    result = SimpleNamespace(understood=True, ambiguous=True, question="Which red block: A or B?", reason="",
+                             clauses=())
+    mapper.GetInputPort("grounding").FixValue(context, GroundingMessage(1, 0.0, result))
+    simulator.AdvanceTo(0.05)
+    report = mapper.GetOutputPort("mapping_report").Eval(context)
+    assert not report.applied and report.message.startswith("ambiguous: Which red block: A or B?")
+    assert mapper.GetOutputPort("cost_parameters").Eval(context).parameters is None
