@@ -5,8 +5,8 @@ A scenario is one typed dataclass (`Scenario`) loaded from YAML with `LoadScenar
 Every mistake in a file raises `ScenarioError` (a ValueError) whose message names the field path,
 e.g. ``objects[2].size``, and what is accepted.
 
-Adding a colour or a category: append it to `COLORS` or `CATEGORIES` below (and, for the language
-side, give it seed words in dgg_drake/grounding so that commands can name it).
+Adding a colour or a category is one edit, in dgg_drake/vocabulary.py (then retrain the grounding
+model so that commands can name it).
 """
 
 from __future__ import annotations
@@ -24,18 +24,8 @@ import yaml
 
 from dgg_drake.world import ARM_JOINT_NAMES, pose_from_xyz_rpy_deg
 
-COLORS = (
-    "red", "green", "blue", "yellow", "orange", "purple", "pink", "brown", "black", "white",
-    "gray", "silver",
-)  # fmt: skip
-"""Accepted object colours; "grey" is read as "gray"."""
-COLOR_ALIASES = {"grey": "gray"}
-
-CATEGORIES = (
-    "block", "cube", "cup", "mug", "can", "bottle", "bowl", "box", "book", "laptop", "plate",
-    "table", "person",
-)  # fmt: skip
-"""Accepted object categories."""
+# The accepted colours ("grey" is read as "gray") and categories are the vocabulary's.
+from dgg_drake.vocabulary import CATEGORIES, COLOR_ALIASES, COLORS  # noqa: E402,F401
 
 TUCKED_ARM_POSITIONS = {
     "shoulder_pan_joint": 1.32,

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.groundings import (
     Agent,
@@ -50,19 +51,7 @@ from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_de
 HELD_OUT_FORMS = ("particle_shift", "preverbal_adverb", "trailing_please")
 """Sentence forms only the held-out set uses: "pick the block up", "slowly move ...", "..., please"."""
 
-OBJECT_SIZES = {
-    "block": (0.05, 0.05, 0.05),
-    "cube": (0.05, 0.05, 0.05),
-    "cup": (0.08, 0.08, 0.10),
-    "mug": (0.09, 0.08, 0.10),
-    "can": (0.066, 0.066, 0.12),
-    "bottle": (0.07, 0.07, 0.22),
-    "bowl": (0.15, 0.15, 0.07),
-    "box": (0.20, 0.15, 0.12),
-    "book": (0.22, 0.16, 0.03),
-    "laptop": (0.33, 0.23, 0.02),
-    "plate": (0.22, 0.22, 0.02),
-}
+OBJECT_SIZES = vocabulary.OBJECT_SIZES
 TABLE_TOP_Z = 0.72
 TABLE_THICKNESS = 0.05
 

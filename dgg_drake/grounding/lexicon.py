@@ -19,24 +19,16 @@ nouns, adjectives) are left to the trained perceptron tagger.
 
 from __future__ import annotations
 
-# The colours and categories are the scenario files' own (one list for both sides).
-from dgg_drake.scenario import CATEGORIES, COLORS  # noqa: E402,F401
-
-FIXED_CATEGORIES = frozenset({"table", "person"})
-"""Categories the robot cannot pick up or move."""
-
-SUPPORT_CATEGORIES = frozenset({"table", "book", "plate", "box", "laptop", "bowl"})
-"""Categories something is usually put on or in."""
-
-COMPATIBLE_CATEGORIES = {
-    "block": frozenset({"cube"}),
-    "cube": frozenset({"block"}),
-    "cup": frozenset({"mug"}),
-    "mug": frozenset({"cup"}),
-    "book": frozenset(),
-    "laptop": frozenset(),
-}
-"""A word for one category that people also use for another (a cube is often called a block)."""
+# The colours and categories, and what the grounding needs to know about them, are the one
+# vocabulary's (dgg_drake/vocabulary.py): adding a colour or a category is one edit there.
+from dgg_drake import vocabulary
+from dgg_drake.vocabulary import (  # noqa: F401 -- re-exported: the grounding reads them from here
+    CATEGORIES,
+    COLORS,
+    COMPATIBLE_CATEGORIES,
+    FIXED_CATEGORIES,
+    SUPPORT_CATEGORIES,
+)
 
 COMMANDS = ("pick_up", "place", "move", "stop", "keep", "release")
 """Command kinds. keep: keep a constraint while doing what the robot does ("keep it upright")."""
@@ -82,31 +74,8 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "command=keep": ("keep", "hold", "maintain"),
     "command=release": ("release", "let", "open"),
     "negated=yes": ("not", "never", "n't", "no"),
-    "colour=red": ("red", "scarlet", "maroon", "ruby"),
-    "colour=green": ("green", "lime", "olive"),
-    "colour=blue": ("blue", "navy", "cyan"),
-    "colour=yellow": ("yellow", "golden", "lemon"),
-    "colour=orange": ("orange", "tangerine", "amber"),
-    "colour=purple": ("purple", "violet", "lilac"),
-    "colour=pink": ("pink", "rose", "magenta"),
-    "colour=brown": ("brown", "tan", "chocolate"),
-    "colour=black": ("black", "ebony"),
-    "colour=white": ("white", "ivory"),
-    "colour=gray": ("gray", "grey"),
-    "colour=silver": ("silver", "metallic"),
-    "category=block": ("block", "brick"),
-    "category=cube": ("cube", "dice"),
-    "category=cup": ("cup", "glass"),
-    "category=mug": ("mug",),
-    "category=can": ("can", "soda", "tin"),
-    "category=bottle": ("bottle", "flask"),
-    "category=bowl": ("bowl",),
-    "category=box": ("box", "crate", "carton"),
-    "category=book": ("book", "novel"),
-    "category=laptop": ("laptop", "computer"),
-    "category=plate": ("plate", "dish"),
-    "category=table": ("table", "desk"),
-    "category=person": ("person", "human", "man", "woman", "people"),
+    **{f"colour={c.name}": c.seed_words for c in vocabulary.COLOURS},
+    **{f"category={c.name}": c.seed_words for c in vocabulary.CATEGORY_INFO},
     "category=generic": ("object", "thing", "one", "item"),
     "relation=on": ("on", "onto", "top"),
     "relation=in": ("in", "into", "inside"),
@@ -162,31 +131,8 @@ TRAIN_WORDS: dict[str, tuple[str, ...]] = {
     "stop": ("stop", "freeze", "wait", "pause", "stop moving"),
     "keep": ("keep", "hold", "maintain"),
     "release": ("release", "let go of"),
-    "red": ("red", "scarlet", "maroon"),
-    "green": ("green", "lime"),
-    "blue": ("blue", "navy"),
-    "yellow": ("yellow", "golden"),
-    "orange": ("orange",),
-    "purple": ("purple", "violet"),
-    "pink": ("pink",),
-    "brown": ("brown",),
-    "black": ("black",),
-    "white": ("white",),
-    "gray": ("gray", "grey"),
-    "silver": ("silver",),
-    "block": ("block", "brick"),
-    "cube": ("cube",),
-    "cup": ("cup", "glass"),
-    "mug": ("mug",),
-    "can": ("can", "soda can", "tin"),
-    "bottle": ("bottle",),
-    "bowl": ("bowl",),
-    "box": ("box", "crate"),
-    "book": ("book",),
-    "laptop": ("laptop", "computer"),
-    "plate": ("plate", "dish"),
-    "table": ("table", "desk"),
-    "person": ("person", "human"),
+    **{c.name: c.training_words for c in vocabulary.COLOURS},
+    **{c.name: c.training_words for c in vocabulary.CATEGORY_INFO},
     "generic": ("object", "thing", "one", "item"),
     "on": ("on", "onto", "on top of"),
     "in": ("in", "into", "inside"),

@@ -29,23 +29,8 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.fetch import GRIPPER_PALM_OFFSET, GRIPPER_UP_AXIS_G
+from dgg_drake.vocabulary import COLOR_RGBA
 from dgg_drake.world import World, WorldObject
-
-COLOR_RGBA = {
-    "red": (0.85, 0.1, 0.1, 1.0),
-    "green": (0.1, 0.7, 0.2, 1.0),
-    "blue": (0.1, 0.3, 0.9, 1.0),
-    "yellow": (0.95, 0.85, 0.1, 1.0),
-    "orange": (1.0, 0.55, 0.0, 1.0),
-    "purple": (0.55, 0.2, 0.75, 1.0),
-    "pink": (1.0, 0.5, 0.7, 1.0),
-    "brown": (0.55, 0.35, 0.15, 1.0),
-    "black": (0.08, 0.08, 0.08, 1.0),
-    "white": (0.92, 0.92, 0.9, 1.0),
-    "gray": (0.5, 0.5, 0.52, 1.0),
-    "silver": (0.75, 0.75, 0.78, 1.0),
-}
-"""Display colour of each scenario colour (red, green, blue, alpha)."""
 
 PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
