@@ -13,6 +13,7 @@ result says `understood=False` and still carries its best guesses and their prob
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,6 +25,7 @@ from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
+from dgg_drake.grounding.frontend import KNOWN_GLOVE_WORDS, FrontEnd, Reading
 from dgg_drake.grounding.groundings import (
     Agent,
     Amount,
@@ -40,7 +42,7 @@ from dgg_drake.grounding.groundings import (
 )
 from dgg_drake.grounding.inference import NodeInference, infer_clause
 from dgg_drake.grounding.latent import LatentParameterModel
-from dgg_drake.grounding.parsing import ParseResult, Parser, Tagger
+from dgg_drake.grounding.parsing import MAX_TOKENS, ParseResult, Parser, Tagger
 from dgg_drake.grounding.similarity import GloveSimilarity, WordSimilarity
 from dgg_drake.world import World
 
@@ -171,8 +173,11 @@ class GroundingResult:
         avoid: Names to keep away from, from all clauses.
         cost_parameters: H (dgg_drake.costs.parameters.CostParameters) or None if not understood.
         clauses: Per-clause results, in order.
-        dgg_ms: Wall time of parse + features + inference + H [ms].
+        dgg_ms: Wall time of front end + parse + features + inference + H [ms].
         reason: Why it was not understood ("" if it was).
+        normalized_text: What the parser read (frontend.py: fillers, wrappers, spelling, numbers).
+        corrections: The front end's spelling corrections, (typed, read) pairs.
+        context: Set-up sentences the front end kept as context rather than as commands.
     """
 
     text: str
@@ -197,11 +202,17 @@ class GroundingResult:
     clauses: tuple[ClauseResult, ...]
     dgg_ms: float
     reason: str = ""
+    normalized_text: str = ""
+    corrections: tuple[tuple[str, str], ...] = ()
+    context: tuple[str, ...] = ()
 
     def to_dict(self) -> dict:
         """JSON-ready dict (H both typed, as a dict, and as the flat vector)."""
         return {
             "text": self.text,
+            "normalized_text": self.normalized_text,
+            "corrections": [{"from": typed, "to": read} for typed, read in self.corrections],
+            "context": list(self.context),
             "understood": self.understood,
             "reason": self.reason,
             "probability": self.probability,
@@ -258,6 +269,16 @@ class Grounder:
         self.landmark_beam = landmark_beam
         self.keep = keep
         self.metadata = dict(metadata or {})
+        self._front_end: FrontEnd | None = None
+
+    @property
+    def front_end(self) -> FrontEnd:
+        """The language front end (frontend.py), built on first use from the model's words and
+        the word source's frequent words (about 0.5 s; Grounder.load does it in warm_up)."""
+        if self._front_end is None:
+            self._front_end = FrontEnd(self.space.words, self.similarity.frequent_words(KNOWN_GLOVE_WORDS),
+                                       tag=self.tagger.tag)
+        return self._front_end
 
     # -- loading / saving ----------------------------------------------------------------------------
     @staticmethod
@@ -291,6 +312,7 @@ class Grounder:
         command in a small made-up scene, rather than during the first command, so that every
         command's dgg_ms is the grounding alone. Changes no result (only caches are filled)."""
         self.seeds.of_word("pick")
+        self.front_end.read(WARM_UP_COMMAND)
         for word in self.space.words:
             if not word.startswith(("POS=", "<")):
                 self.seeds.of_word(word)
@@ -329,7 +351,13 @@ class Grounder:
         return lexicon.COMMANDS[int(order[0])]
 
     def parse(self, text: str) -> ParseResult:
-        return self.parser.parse(text)
+        """The phrase tree of `text` as the grounder reads it (after the front end)."""
+        return self.parser.parse(self._read(text, ()).normalized or text)
+
+    def _read(self, text: str, scene_words) -> Reading:
+        reading = self.front_end.read(text, scene_words)
+        # A refused text is parsed as it was typed: the parser bounds its own work.
+        return reading if not reading.refusal else dataclasses.replace(reading, normalized=text)
 
     def ground(self, text: str, world: World, holding: str | None = None, previous: "GroundingResult | None" = None) -> GroundingResult:
         """Grounds `text` in `world`.
@@ -349,7 +377,8 @@ class Grounder:
         if holding is not None and holding not in world.object_names():
             raise ValueError(f"holding={holding!r} is not an object of the scene; the scene has: "
                              f"{', '.join(world.object_names())}")
-        parse = self.parser.parse(text)
+        reading = self._read(text, _scene_words(world))
+        parse = self.parser.parse(reading.normalized)
         best = None
         for root in (parse.root, *parse.alternatives):
             grounded = self._ground_tree(root, parse, world, holding, previous)
@@ -357,7 +386,13 @@ class Grounder:
             if best is None or score > best[0]:
                 best = (score, grounded, root)
         (clauses, phrases, scene), root = best[1], best[2]
-        return self._combine(text, parse, root, clauses, phrases, scene, start)
+        result = self._combine(text, parse, root, clauses, phrases, scene, start)
+        result = dataclasses.replace(
+            result, normalized_text=reading.normalized, context=reading.context,
+            corrections=tuple((c.typed, c.read) for c in reading.corrections))
+        if reading.refusal:
+            result = dataclasses.replace(result, understood=False, reason=reading.refusal, cost_parameters=None)
+        return result
 
     def _ground_tree(self, root, parse: ParseResult, world: World, holding, previous):
         previous_object = previous.object if previous is not None else None
@@ -498,7 +533,7 @@ class Grounder:
     def _combine(self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start) -> GroundingResult:
         reason = ""
         if parse.too_long:
-            reason = f"text too long ({len(parse.tokens)} tokens; at most 60 are grounded)"
+            reason = f"text too long ({len(parse.tokens)} tokens; at most {MAX_TOKENS} are grounded)"
         elif not parse.tokens:
             reason = "empty text"
         elif all(c.command is None for c in clauses):
@@ -540,6 +575,11 @@ class Grounder:
             elif float(self.seeds.of_word(w).max()) >= KNOWN_WORD_SIMILARITY:
                 known += 1
         return known / len(content)
+
+
+def _scene_words(world: World) -> list[str]:
+    """The scene's object names, colours and categories (known words for the front end)."""
+    return [word for o in world.objects for word in (o.name, o.color, o.category)]
 
 
 class _Fields:

@@ -40,6 +40,7 @@ Parsing never raises for any string: text it cannot analyse becomes FRAG nodes.
 from __future__ import annotations
 
 import json
+import math
 import random
 import re
 from dataclasses import dataclass
@@ -50,8 +51,9 @@ from nltk.tokenize import NLTKWordTokenizer
 from nltk.tree import Tree
 
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.frontend import distance_metres as _distance_metres
 
-MAX_TOKENS = 60
+MAX_TOKENS = 150
 """Longer input is not parsed (it is reported as not understood); keeps the worst case bounded."""
 
 _WORD_TOKENIZER = NLTKWordTokenizer()
@@ -136,6 +138,8 @@ class Tagger:
         out = []
         for i, word in enumerate(tokens):
             tag = lexicon.CLOSED_CLASS_TAGS.get(word) or perceptron.tagdict.get(word)
+            if not tag and _is_numeral(word):
+                tag = "CD"  # "25", "1.5": every numeral is a number, seen in training or not
             if not tag:
                 features = perceptron._get_features(i, word, context, prev, prev2)
                 scores: dict[str, float] = {}
@@ -192,6 +196,13 @@ def _pseudo_word(rng: random.Random, tag: str) -> str:
     if tag == "RB":
         return word + "ly"  # manner adverbs: the suffix the perceptron should learn to read
     return word + "s" if tag == "NNS" else word
+
+
+def _is_numeral(word: str) -> bool:
+    try:
+        return word[:1].isdigit() and math.isfinite(float(word))
+    except ValueError:
+        return False
 
 
 def _is_number(word: str) -> bool:
@@ -721,25 +732,6 @@ class _ClauseParser:
             else:
                 children.append(self.node("SEL", tuple(sel_extra), sel_children))
         return PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(children))
-
-
-def _distance_metres(words: list[str]) -> float | None:
-    """"20 cm" -> 0.2, "half a metre" -> 0.5, "10 inches" -> 0.254; amounts ("a little") -> None."""
-    number, unit = None, None
-    for w in words:
-        if w in lexicon.UNIT_METRES:
-            unit = lexicon.UNIT_METRES[w]
-        elif w in lexicon.NUMBER_WORDS:
-            number = lexicon.NUMBER_WORDS[w] if number is None else number * lexicon.NUMBER_WORDS[w]
-        else:
-            try:
-                value = float(w)
-            except ValueError:
-                continue
-            number = value if number is None else number * value
-    if unit is None:
-        return None
-    return (1.0 if number is None else number) * unit
 
 
 def parse_result_to_json(parse: ParseResult) -> str:

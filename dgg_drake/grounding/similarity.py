@@ -10,6 +10,7 @@ into a word -> row dict (about 0.5 s), and each (word, seed word) similarity is 
 from __future__ import annotations
 
 import abc
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +34,10 @@ class WordSimilarity(abc.ABC):
         if a is None or b is None:
             return 0.0
         return float(a @ b)
+
+    def frequent_words(self, count: int) -> tuple[str, ...]:
+        """Up to `count` of the source's words, most frequent first (none unless a source knows)."""
+        return ()
 
     def max_similarity(self, word: str, seeds: tuple[str, ...]) -> float:
         """The largest similarity of `word` to any of `seeds` (0 if there are none)."""
@@ -80,6 +85,12 @@ class GloveSimilarity(WordSimilarity):
             )
         self._matrix = matrix
         self._row_of = {w: i for i, w in enumerate(words)}
+
+    def frequent_words(self, count: int) -> tuple[str, ...]:
+        """GloVe's first `count` words: its rows are sorted by corpus frequency."""
+        if self._row_of is None:
+            self._load()
+        return tuple(itertools.islice(self._row_of, count))
 
     @property
     def loaded(self) -> bool:

@@ -1,0 +1,772 @@
+"""The language front end: what a person typed -> what the parser reads, and a report of what changed.
+
+    front_end = FrontEnd(known_words, frequent_words)      # built once (a spelling index)
+    reading = front_end.read("could you please, um, pik up the yelow block?", scene_words)
+    reading.normalized    # "pick up the yellow block"
+    reading.corrections   # (Correction("pik", "pick"), Correction("yelow", "yellow"))
+
+`FrontEnd.read` only rewrites text into the plain imperative sentences the corpus generator writes;
+it never decides a grounding (which command, which object): the learned factors do that on the
+text it returns. It handles:
+
+* junk: control and format characters, Unicode line separators, curly quotes, over-long text
+  (more than MAX_WORDS words is refused with a reason rather than half read);
+* sentences: split at . ! ? ; -- a set-up sentence before the command ("There are three green
+  blocks near you. Take the middle one.") is kept as `context`, and the colour and category it
+  names fill a bare "one"/"ones"/"it" of the command ("take the middle green block");
+* discourse fillers ("um", "okay so", "yeah,"), politeness ("please", "when you get a chance",
+  "if it's not too much trouble", "for me", "thanks") and request wrappers ("could you", "I need
+  you to", "would you mind putting" -> "put"), questions as requests ("can you hand me the cup?"),
+  and the request frames "get/hand/bring/give me X", "I want/need X" (-> the noun phrase X, which
+  the model reads as a request for X, as it reads any bare noun phrase);
+* apostrophe-less contractions ("dont", "lets", "thats", "its" where it means it is);
+* numbers: ordinals "2nd" -> "second"; number words before a unit ("twenty five cm" -> "25 cm",
+  "a couple of inches", "half a metre", "a quarter of a meter", "one and a half inches");
+  distances that cannot be meant are refused with a reason: negative ("-5 cm": say which way
+  instead), zero, not finite ("nan cm", "inf cm", "1e309 cm"), below 1 mm or above
+  MAX_DISTANCE_M. `distance_metres` is the one place a said distance becomes metres;
+* spelling: a word that is not a known word (the project's vocabulary, the scene's names,
+  colours and categories, GloVe's KNOWN_GLOVE_WORDS most frequent words) is corrected to the
+  nearest vocabulary or scene word within edit distance 1 (2 for words of 5+ letters), or, if
+  GloVe does not know it at all, to one of GloVe's TARGET_GLOVE_WORDS most frequent words within
+  distance 1. Ties go to the more frequent word. Every correction is reported.
+
+The spelling index is a deletion neighbourhood (every string one or two deletions away from a
+target word -> the targets), built once, so a lookup costs a few dictionary probes.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import unicodedata
+from dataclasses import dataclass
+from itertools import combinations
+from typing import Iterable, Sequence
+
+from dgg_drake import vocabulary
+from dgg_drake.grounding import lexicon
+
+MAX_WORDS = 120
+"""Text with more words than this is refused (not understood, with the reason); 80 are always read."""
+MAX_CHARACTERS = 2000
+"""Text longer than this (characters) is refused before it is tokenised."""
+MAX_DISTANCE_M = 10.0
+"""A said distance above this [m] is refused as not meant (the arm reaches about 1 m)."""
+MIN_DISTANCE_M = 0.001
+"""A said distance below this [m] (1 mm) is refused as not meant."""
+KNOWN_GLOVE_WORDS = 40_000
+"""GloVe's most frequent words count as known words (rarer GloVe entries are mostly typos and names)."""
+TARGET_GLOVE_WORDS = 30_000
+"""A word GloVe does not know at all may be corrected to one of GloVe's most frequent words."""
+
+
+@dataclass(frozen=True)
+class Correction:
+    """One spelling correction: the word as typed and the word read."""
+
+    typed: str
+    read: str
+
+    def to_dict(self) -> dict:
+        return {"from": self.typed, "to": self.read}
+
+
+@dataclass(frozen=True)
+class Reading:
+    """What the front end made of a text.
+
+    Attributes:
+        text: The text as given.
+        normalized: What the parser reads: lower-case, space-separated tokens in the corpus's style.
+        corrections: The spelling corrections, in text order.
+        context: Set-up sentences that are not commands ("there are three green blocks near you"),
+            normalised; what they name has been carried into `normalized`.
+        refusal: Why the text cannot be acted on ("" if it can): over-long text, or a distance that
+            cannot be meant. A refused text is reported as not understood.
+    """
+
+    text: str
+    normalized: str
+    corrections: tuple[Correction, ...] = ()
+    context: tuple[str, ...] = ()
+    refusal: str = ""
+
+    def to_dict(self) -> dict:
+        return {"normalized_text": self.normalized, "corrections": [c.to_dict() for c in self.corrections],
+                "context": list(self.context)}
+
+
+# ---------------------------------------------------------------------------------------- numbers
+_ONES = {w: float(i) for i, w in enumerate(
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
+    "seventeen eighteen nineteen".split())}
+_TENS = {w: 10.0 * (i + 2) for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())}
+NUMBER_WORDS = {**_ONES, **_TENS, "hundred": 100.0, "dozen": 12.0}
+_ORDINAL_DIGITS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh",
+                   8: "eighth", 9: "ninth", 10: "tenth"}
+_NOT_FINITE = frozenset({"nan", "inf", "infinity", "infinite"})
+_NEGATIVE_WORDS = frozenset({"minus", "negative"})
+
+
+def _number_value(token: str) -> float | None:
+    """The value of a numeral token ("20", "1.5", "-5", "1e309", "nan"), else None."""
+    if not token or not (token[0].isdigit() or token[0] in "-+." or token in _NOT_FINITE):
+        return None
+    try:
+        return float(token)
+    except (ValueError, OverflowError):
+        return None
+
+
+def distance_metres(words: Sequence[str]) -> float | None:
+    """A said distance in metres: "20 cm" -> 0.2, "half a metre" -> 0.5, "10 inches" -> 0.254.
+
+    The one place a distance becomes metres (the parser's DIST nodes use it). Returns None for an
+    amount with no unit ("a little") and for a distance that cannot be meant: not finite, zero,
+    negative, below MIN_DISTANCE_M or above MAX_DISTANCE_M (the front end refuses such text first,
+    with the reason).
+    """
+    number, unit = None, None
+    for w in words:
+        if w in lexicon.UNIT_METRES:
+            unit = lexicon.UNIT_METRES[w]
+            continue
+        value = lexicon.NUMBER_WORDS.get(w, NUMBER_WORDS.get(w))
+        if value is None:
+            value = _number_value(w)
+        if value is not None:
+            number = value if number is None else number * value
+    if unit is None:
+        return None
+    metres = (1.0 if number is None else number) * unit
+    if not math.isfinite(metres) or not MIN_DISTANCE_M <= metres <= MAX_DISTANCE_M:
+        return None
+    return metres
+
+
+def _unit_at(tokens: list[str], i: int) -> bool:
+    """Whether tokens[i] is a length unit ("in" only where it cannot be the preposition)."""
+    if i >= len(tokens):
+        return False
+    word = tokens[i]
+    if word == "in":
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        return following is None or following in _PUNCTUATION or following in _DIRECTION_WORDS
+    return word in lexicon.UNIT_METRES
+
+
+_DIRECTION_WORDS = frozenset({"left", "right", "up", "down", "forward", "forwards", "back", "backward", "backwards",
+                              "to", "toward", "towards", "closer", "further", "farther", "away", "higher", "lower",
+                              "and", "then", "slowly", "quickly"})
+
+
+def _read_quantity(tokens: list[str], i: int) -> tuple[float, int] | None:
+    """A quantity said in words or digits starting at tokens[i] ("twenty five", "a couple of",
+    "one and a half", "a quarter of a", "3/4"): (value, index after it), else None."""
+    n = len(tokens)
+
+    def at(k):
+        return tokens[k] if k < n else None
+
+    # Fractions and couples said as words.
+    if (at(i) in ("a", "an") and at(i + 1) in ("couple", "pair")) or at(i) == "couple":
+        j = i + 2 if at(i) in ("a", "an") else i + 1
+        return 2.0, j + 1 if at(j) == "of" else j
+    if at(i) == "half" and at(i + 1) in ("a", "an"):
+        return 0.5, i + 2
+    if at(i) in ("a", "an") and at(i + 1) == "half":
+        return 0.5, i + 2
+    if at(i) in ("a", "one") and at(i + 1) == "quarter" or at(i) == "quarter":
+        j = i + 2 if at(i) in ("a", "one") else i + 1
+        if at(j) == "of" and at(j + 1) in ("a", "an"):
+            j += 2
+        return 0.25, j
+    value, j = None, i
+    number = _number_value(at(i) or "")
+    if number is not None:
+        value, j = number, i + 1
+    else:
+        # Number words: [ones] hundred [and] [tens] [ones], or [tens] [ones].
+        total, current, j = 0.0, None, i
+        while at(j) in NUMBER_WORDS or (at(j) == "and" and current is not None and at(j + 1) in NUMBER_WORDS
+                                        and at(j + 1) not in ("zero",) and current >= 100):
+            word = at(j)
+            if word == "and":
+                j += 1
+                continue
+            v = NUMBER_WORDS[word]
+            if word == "hundred":
+                current = (current or 1.0) * 100.0
+            elif current is not None and current % 100 == 0 and current >= 100:
+                current += v
+            elif current is not None and current >= 20 and current % 10 == 0 and v < 10:
+                current += v
+            elif current is None:
+                current = v
+            else:
+                break
+            j += 1
+        if current is None:
+            return None
+        value = total + current
+    # "3/4", "1 / 2"
+    if at(j) == "/" and _number_value(at(j + 1) or "") not in (None, 0.0):
+        value, j = value / _number_value(at(j + 1)), j + 2
+    # "one and a half", "2 and a half"
+    if at(j) == "and" and at(j + 1) in ("a", "an") and at(j + 2) == "half":
+        value, j = value + 0.5, j + 3
+    elif at(j) in ("quarters", "quarter") and at(j + 1) == "of" and at(j + 2) in ("a", "an"):
+        value, j = value * 0.25, j + 3
+    elif at(j) == "half" and at(j + 1) in ("a", "an"):  # "two and half a" is rare; "one half a metre"
+        value, j = value * 0.5, j + 2
+    return value, j
+
+
+def _format_number(value: float) -> str:
+    return str(int(value)) if value.is_integer() and abs(value) < 1e15 else repr(value)
+
+
+# ------------------------------------------------------------------------------------ spelling
+def _edit_distance(a: str, b: str, limit: int) -> int:
+    """Optimal-string-alignment distance (insert, delete, substitute, swap two neighbours); any
+    value above `limit` is returned as limit + 1."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    previous2, previous = None, list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        current = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            current[j] = min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                current[j] = min(current[j], previous2[j - 2] + 1)
+        if min(current) > limit:
+            return limit + 1
+        previous2, previous = previous, current
+    return previous[-1]
+
+
+def _deletions(word: str, depth: int) -> set[str]:
+    out = {word}
+    for k in range(1, depth + 1):
+        if len(word) > k:
+            for positions in combinations(range(len(word)), k):
+                out.add("".join(c for i, c in enumerate(word) if i not in positions))
+    return out
+
+
+class SpellingIndex:
+    """Deletion-neighbourhood index of target words for edit distances up to `depth`.
+
+    Args:
+        words: Target words; earlier words win ties (pass them most frequent first).
+        depth: The largest edit distance looked up (1 or 2).
+    """
+
+    def __init__(self, words: Iterable[str], depth: int):
+        self.depth = depth
+        self.rank: dict[str, int] = {}
+        self._index: dict[str, list[str]] = {}
+        for word in words:
+            if word in self.rank or not word.isalpha():
+                continue
+            self.rank[word] = len(self.rank)
+            for variant in _deletions(word, depth):
+                self._index.setdefault(variant, []).append(word)
+
+    def candidates(self, word: str, limit: int) -> list[tuple[int, str]]:
+        """(distance, target) of every target within `limit` (<= depth) of `word`."""
+        limit = min(limit, self.depth)
+        found = set()
+        for variant in _deletions(word, limit):
+            found.update(self._index.get(variant, ()))
+        out = []
+        for target in found:
+            d = _edit_distance(word, target, limit)
+            if d <= limit:
+                out.append((d, target))
+        return out
+
+
+# ----------------------------------------------------------------------------------- word lists
+_PUNCTUATION = frozenset({",", ".", "!", "?", ";", ":"})
+_SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
+_CONTRACTIONS = {
+    "dont": "do n't", "doesnt": "does n't", "didnt": "did n't", "cant": "ca n't", "wont": "wo n't",
+    "isnt": "is n't", "arent": "are n't", "wasnt": "was n't", "couldnt": "could n't", "wouldnt": "would n't",
+    "shouldnt": "should n't", "thats": "that 's", "whats": "what 's", "theres": "there 's", "heres": "here 's",
+    "lets": "let 's", "im": "i 'm", "youre": "you 're", "ive": "i 've", "itll": "it 'll",
+    "don't": "do n't", "doesn't": "does n't", "didn't": "did n't", "can't": "ca n't", "won't": "wo n't",
+    "isn't": "is n't", "aren't": "are n't", "wasn't": "was n't", "couldn't": "could n't", "wouldn't": "would n't",
+    "shouldn't": "should n't", "that's": "that 's", "what's": "what 's", "there's": "there 's",
+    "here's": "here 's", "let's": "let 's", "it's": "it 's", "i'm": "i 'm", "you're": "you 're",
+    "i've": "i 've", "i'd": "i 'd", "i'll": "i 'll", "you'll": "you 'll", "we'll": "we 'll", "cannot": "ca n't",
+}
+_SHORTHAND = {"u": "you", "ur": "your", "pls": "please", "plz": "please", "plez": "please", "thx": "thanks",
+              "ty": "thanks", "gimme": "give me", "lemme": "let me", "wanna": "want to", "gonna": "going to",
+              "gotta": "got to", "cm.": "cm"}
+_FOLLOWS_ITS_AS_IT_IS = frozenset({"the", "a", "an", "not", "on", "in", "over", "under", "next", "near", "behind",
+                                   "that", "this", "there", "here", "too", "very", "fine", "ok", "okay", "going",
+                                   "one", "right", "left", "just", "already", "still", "now"})
+_FILLERS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "hmm", "hm", "mm", "ah", "oh"})
+_CLAUSE_OPENERS = frozenset({"okay", "ok", "alright", "yeah", "yes", "yep", "well", "so", "now", "hey", "hi",
+                             "hello", "robot", "sure", "actually", "basically", "anyway", "thanks"})
+_ANYWHERE_DROPPED = (
+    ("please",), ("kindly",), ("thanks",), ("thank", "you"), ("cheers",),
+    ("when", "you", "get", "a", "chance"), ("when", "you", "get", "the", "chance"), ("when", "you", "can"),
+    ("whenever", "you", "can"), ("when", "you", "have", "a", "moment"), ("when", "you", "have", "a", "sec"),
+    ("if", "you", "can"), ("if", "you", "could"), ("if", "you", "would"), ("if", "possible"),
+    ("if", "you", "do", "n't", "mind"), ("if", "you", "dont", "mind"),
+    ("if", "it", "'s", "not", "too", "much", "trouble"), ("if", "it", "is", "not", "too", "much", "trouble"),
+    ("if", "it", "'s", "no", "trouble"), ("if", "that", "'s", "ok"), ("if", "that", "'s", "okay"),
+    ("if", "that", "is", "ok"), ("if", "that", "is", "okay"), ("real", "quick"), ("for", "me", "please"),
+)
+_REQUEST_WRAPPERS = sorted((tuple(p.split()) for p in (
+    "could you", "can you", "would you", "will you", "could you possibly", "can you possibly",
+    "would you be able to", "are you able to", "would you be so kind as to", "do you think you could",
+    "do you think you can", "is it possible to", "is it possible for you to", "would it be possible to",
+    "would it be possible for you to", "i need you to", "i want you to", "i would like you to", "i 'd like you to",
+    "id like you to", "i would love for you to", "i 'd love for you to", "i need to", "i want to", "we need to",
+    "we need you to", "you need to", "you should", "you can", "you could", "you have to", "you must",
+    "you will", "you 're going to", "you are going to", "you 'll", "let 's", "let us", "go ahead and",
+    "try to", "try and", "could ya", "can ya", "i 'd like to", "i would like to",
+)), key=lambda p: -len(p))
+_GERUND_WRAPPERS = (("would", "you", "mind"), ("do", "you", "mind"), ("would", "you", "mind", "maybe"))
+_WANT_FRAMES = sorted((tuple(p.split()) for p in (
+    "i want", "i need", "i 'd like", "i would like", "id like", "i 'll take", "i 'll have", "i 'd love",
+    "give me", "hand me", "pass me", "bring me", "get me", "fetch me", "grab me",
+    "it 's", "it is", "that 's", "that is", "this is", "i mean", "i meant",
+)), key=lambda p: -len(p))
+_SETUP_OPENERS = tuple(tuple(p.split()) for p in (
+    "there is", "there are", "there 's", "there were", "there will be", "i see", "i can see", "you see",
+    "you can see", "you 'll see", "you will see", "you have", "we have", "i have", "here are", "here is",
+    "here 's", "in front of you are", "in front of you there", "on the table there", "on the table are",
+    "on the table is", "look at the table",
+))
+_DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
+                          "one", "my", "your", "its", "our", "their"})
+
+
+def _project_words() -> set[str]:
+    """The words the grounding knows in advance (seed, training and held-out words, closed classes,
+    numbers and units, colour and category names and their plurals)."""
+    words = set(lexicon.CLOSED_CLASS_TAGS) | set(lexicon.NUMBER_WORDS) | set(lexicon.UNIT_METRES) | set(NUMBER_WORDS)
+    for table in (lexicon.SEEDS, lexicon.TRAIN_WORDS, lexicon.HELD_OUT_WORDS):
+        for phrases in table.values():
+            for phrase in phrases:
+                words.update(phrase.split())
+    for item in (*vocabulary.COLOURS, *vocabulary.CATEGORY_INFO):
+        for phrase in (item.name, *getattr(item, "aliases", ()), *item.seed_words, *item.training_words):
+            words.update(phrase.split())
+    for category in vocabulary.category_words():
+        words.update(_plurals(category))
+    words.update(("ones", "please", "thanks", "okay", "mind", "want", "need", "hand", "give", "bring", "pass"))
+    return {w for w in words if w}
+
+
+_OPTIONS_CACHE_SIZE = 10_000
+"""At most this many typed words keep their correction candidates (a scene-independent cache)."""
+_COARSE_TAGS = {"NNS": "NN", "JJS": "JJ", "RP": "DIR"}
+
+
+def _word_tags() -> dict[str, set[str]]:
+    """The part of speech of the vocabulary's words, in the tagger's coarse tags (NNS as NN)."""
+    tags: dict[str, set[str]] = {}
+
+    def add(word, tag):
+        tags.setdefault(word, set()).add(_COARSE_TAGS.get(tag, tag))
+
+    for word, tag in lexicon.CLOSED_CLASS_TAGS.items():
+        add(word, tag)
+    for word in vocabulary.colour_words():
+        add(word, "JJ")
+    for word in vocabulary.category_words():
+        for form in (word, *_plurals(word)):
+            add(form, "NN")
+    for command in lexicon.COMMANDS:
+        for phrase in (*lexicon.TRAIN_WORDS[command], *lexicon.HELD_OUT_WORDS.get(command, ())):
+            add(phrase.split()[0], "VB")
+    for key, words in lexicon.SEEDS.items():
+        kind = key.split("=")[0]
+        tag = {"direction": "DIR", "speed": "RB", "orientation": "JJ", "command": "VB"}.get(kind)
+        if tag:
+            for phrase in words:
+                add(phrase.split()[0], tag)
+    return tags
+
+
+def _plurals(noun: str) -> tuple[str, ...]:
+    if noun.endswith(("s", "x", "sh", "ch")):
+        return (noun + "es",)
+    return (noun + "s",)
+
+
+def _singular(noun: str) -> str:
+    for suffix, replacement in (("ches", "ch"), ("shes", "sh"), ("xes", "x"), ("sses", "ss"), ("s", "")):
+        if noun.endswith(suffix) and len(noun) > len(suffix) + 2:
+            return noun[: -len(suffix)] + replacement
+    return noun
+
+
+_TOKEN = re.compile(r"(?<![\w.])[-+]?(?:\d+(?:\.\d+)?|\.\d+)(?:e[-+]?\d+)?(?![\w])|\w+(?:'\w+)?|'\w+|\S")
+_DIGIT_LETTER = re.compile(r"(\d)((?!e[-+]?\d)[a-z])")
+_ORDINAL = re.compile(r"\b(\d+)(?:st|nd|rd|th)\b")
+_QUOTES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2212": "-", "`": "'",
+                         "\u2013": "-", "\u2014": "-"})
+
+
+def clean(text: str) -> str:
+    """`text` with control, format and line/paragraph separator characters as spaces, quotes and
+    dashes as ASCII, lower-cased."""
+    text = unicodedata.normalize("NFKC", text).translate(_QUOTES)
+    return "".join(" " if unicodedata.category(c)[0] in "CZ" and c != " " else c for c in text).lower()
+
+
+class FrontEnd:
+    """Rewrites typed text into what the parser reads (see the module docstring).
+
+    Args:
+        known_words: Words of the model's own vocabulary (e.g. its feature words), besides the
+            lexicon's and the vocabulary's, which are always known.
+        frequent_words: A general word list, most frequent first (GloVe's rows).
+        tag: Optional part-of-speech tagger, tokens -> one tag per token (parsing.Tagger.tag):
+            when a typo is equally close to several words, the one whose part of speech the
+            tagger expects in that place wins ("pik up" -> "pick", not "pink").
+    """
+
+    def __init__(self, known_words: Iterable[str] = (), frequent_words: Sequence[str] = (), tag=None):
+        project = _project_words() | {w for w in known_words if w.isalpha()}
+        frequent = list(frequent_words[:KNOWN_GLOVE_WORDS])
+        self._frequent_set = frozenset(frequent_words)
+        self._known = frozenset(project) | frozenset(frequent)
+        rank = {w: i for i, w in enumerate(frequent)}
+        self._project = SpellingIndex(sorted(project, key=lambda w: (rank.get(w, len(rank)), w)), depth=2)
+        self._general = SpellingIndex(frequent[:TARGET_GLOVE_WORDS], depth=1)
+        self._rank = rank
+        self._colour_words = vocabulary.colour_words()
+        self._category_words = vocabulary.category_words()
+        self._tag = tag
+        self._word_options: dict[str, list[tuple[int, int, str]]] = {}
+        self._word_tags = _word_tags()
+
+    # -- the whole text -------------------------------------------------------------------------
+    def read(self, text: str, scene_words: Iterable[str] = ()) -> Reading:
+        """The Reading of `text`; `scene_words` are the scene's object names, colours and categories
+        (known words, and correction targets). Never raises for a str."""
+        if not isinstance(text, str):
+            raise ValueError(f"command text must be a str, got {type(text).__name__}")
+        if len(text) > MAX_CHARACTERS:
+            return Reading(text, "", refusal=f"text too long ({len(text)} characters; at most {MAX_CHARACTERS} are read)")
+        cleaned = clean(text)
+        cleaned = _ORDINAL.sub(lambda m: _ORDINAL_DIGITS.get(int(m.group(1)), m.group(0)), cleaned)
+        cleaned = _DIGIT_LETTER.sub(r"\1 \2", cleaned)
+        tokens = [t for t in _TOKEN.findall(cleaned) if t not in ('"', "-", "(", ")", "[", "]", "*", "'", "_", "~")]
+        words = sum(1 for t in tokens if t not in _PUNCTUATION)
+        if words > MAX_WORDS:
+            return Reading(text, " ".join(tokens[:MAX_WORDS]),
+                           refusal=f"text too long ({words} words; at most {MAX_WORDS} are read)")
+        scene = self._scene_words(scene_words)
+        tokens = self._expand(tokens)
+        tokens, corrections = self._correct(tokens, scene)
+        tokens, refusal = self._quantities(tokens)
+        sentences = self._sentences(tokens)
+        commands, context = [], []
+        for index, sentence in enumerate(sentences):
+            sentence = self._strip_wrappers(sentence)
+            if not sentence:
+                continue
+            if _starts_with(sentence, _SETUP_OPENERS) and index < len(sentences) - 1:
+                context.append(sentence)
+            else:
+                commands.append(sentence)
+        if not commands and context:
+            commands.append(context.pop())
+        if context:
+            commands = [self._fill_from_context(sentence, context) for sentence in commands]
+        normalized = " . ".join(" ".join(s) for s in commands)
+        return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
+
+    def _scene_words(self, scene_words: Iterable[str]) -> frozenset[str]:
+        out = set()
+        for name in scene_words:
+            for part in re.split(r"[^a-z]+", str(name).lower()):
+                if len(part) >= 2:
+                    out.add(part)
+                    out.update(_plurals(part))
+        return frozenset(out)
+
+    # -- word level -----------------------------------------------------------------------------
+    def _expand(self, tokens: list[str]) -> list[str]:
+        """Shorthand and contractions, with or without the apostrophe ("dont" -> "do n't")."""
+        out: list[str] = []
+        for i, token in enumerate(tokens):
+            following = tokens[i + 1] if i + 1 < len(tokens) else None
+            if token == "its" and following in _FOLLOWS_ITS_AS_IT_IS:
+                out.extend(("it", "'s"))
+            elif token in _SHORTHAND:
+                out.extend(_SHORTHAND[token].split())
+            elif token in _CONTRACTIONS:
+                out.extend(_CONTRACTIONS[token].split())
+            elif token.endswith("n't") and len(token) > 3:
+                out.extend((token[:-3], "n't"))
+            elif "'" in token[1:] and token[0] != "'":
+                head, tail = token.split("'", 1)
+                out.extend((head, "'" + tail))
+            else:
+                out.append(token)
+        return out
+
+    def is_known(self, word: str, scene: frozenset[str] = frozenset()) -> bool:
+        """Whether `word` is a known word (or a form of one), a number or not a word at all."""
+        if not word.isalpha() or word in self._known or word in scene:
+            return True
+        for suffix in ("s", "es", "ed", "ing", "ly", "er", "est"):
+            if word.endswith(suffix) and len(word) > len(suffix) + 2:
+                stem = word[: -len(suffix)]
+                if stem in self._known or stem + "e" in self._known or stem in scene:
+                    return True
+        return False
+
+    def correction(self, word: str, scene: frozenset[str] = frozenset()) -> str | None:
+        """The word `word` was probably meant to be, or None to leave it (a known word, too short,
+        or nothing close enough)."""
+        if len(word) < 3 or self.is_known(word, scene):
+            return None
+        limit = 1 if len(word) <= 4 else 2
+        options = self._options(word, scene)
+        return self._best(word, options, scene, None) if options else None
+
+    def _options(self, word: str, scene: frozenset[str]) -> list[tuple[int, int, str]]:
+        """(distance, tier, target) of the words `word` may be a typo of; tier 0: the vocabulary
+        and the scene, 1: GloVe's frequent words (only for a word GloVe does not know)."""
+        limit = 1 if len(word) <= 4 else 2
+        options = self._word_options.get(word)
+        if options is None:
+            options = [(d, 0, target) for d, target in self._project.candidates(word, limit)]
+            if word not in self._frequent_set:
+                options += [(d, 1, target) for d, target in self._general.candidates(word, 1)]
+            if len(self._word_options) < _OPTIONS_CACHE_SIZE:
+                self._word_options[word] = options
+        options = list(options)
+        options += [(d, 0, target) for target in scene if target not in self._project.rank
+                    and abs(len(target) - len(word)) <= limit and (d := _edit_distance(word, target, limit)) <= limit]
+        return options
+
+    def _best(self, word: str, options, scene: frozenset[str], expected_tag: str | None) -> str:
+        no_rank = len(self._rank) + 1
+
+        def key(option):
+            distance, tier, target = option
+            tags = self._word_tags.get(target)
+            fit = 1 if expected_tag is None or not tags else (0 if expected_tag in tags else 2)
+            return (distance, target[0] != word[0], fit, target not in scene, tier,
+                    self._rank.get(target, no_rank), target)
+
+        return min(options, key=key)[2]
+
+    def _correct(self, tokens: list[str], scene: frozenset[str]) -> tuple[list[str], list[Correction]]:
+        typos = {}
+        for i, token in enumerate(tokens):
+            if token.isalpha() and len(token) >= 3 and not self.is_known(token, scene):
+                options = self._options(token, scene)
+                if options:
+                    typos[i] = options
+        if not typos:
+            return tokens, []
+        expected = [None] * len(tokens)
+        if self._tag is not None and any(len({o[2] for o in options}) > 1 for options in typos.values()):
+            expected = [_COARSE_TAGS.get(t, t) for t in self._tag(tokens)]
+        out, corrections = list(tokens), []
+        for i, options in typos.items():
+            read = self._best(tokens[i], options, scene, expected[i])
+            if read != tokens[i]:
+                corrections.append(Correction(tokens[i], read))
+                out[i] = read
+        return out, corrections
+
+    def _quantities(self, tokens: list[str]) -> tuple[list[str], str]:
+        """Number words before a unit as digits; the first distance that cannot be meant -> refusal."""
+        out, refusal, i = [], "", 0
+        while i < len(tokens):
+            negative = tokens[i] in _NEGATIVE_WORDS
+            start = i + 1 if negative else i
+            quantity = _read_quantity(tokens, start)
+            if quantity is not None and _unit_at(tokens, quantity[1]):
+                value, end = quantity
+                unit = tokens[end]
+                said = " ".join(tokens[i:end + 1])
+                value = -value if negative else value
+                problem = _distance_problem(value, unit)
+                if problem and not refusal:
+                    refusal = f"distance '{said}' {problem}"
+                out.extend((_format_number(value) if math.isfinite(value) else tokens[start], unit))
+                i = end + 1
+                continue
+            out.append(tokens[i])
+            i += 1
+        return out, refusal
+
+    # -- sentence level ---------------------------------------------------------------------------
+    @staticmethod
+    def _sentences(tokens: list[str]) -> list[list[str]]:
+        sentences, current = [], []
+        for token in tokens:
+            if token in _SENTENCE_ENDS:
+                if current:
+                    sentences.append(current)
+                current = []
+            else:
+                current.append(token)
+        if current:
+            sentences.append(current)
+        return sentences
+
+    def _strip_wrappers(self, sentence: list[str]) -> list[str]:
+        """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
+        tokens = [t for t in sentence if t not in _FILLERS]
+        tokens = _drop_phrases(tokens, _ANYWHERE_DROPPED)
+        out: list[str] = []
+        i = 0
+        at_clause_start = True
+        while i < len(tokens):
+            if at_clause_start:
+                j = self._skip_opening(tokens, i)
+                if j != i:
+                    i = j
+                    continue
+            token = tokens[i]
+            if token == "," and at_clause_start:
+                i += 1
+                continue
+            if token == "for" and tokens[i + 1:i + 2] == ["me"] and (i + 2 >= len(tokens) or tokens[i + 2] in (",", "and", "then")):
+                i += 2
+                continue
+            out.append(token)
+            at_clause_start = token in (",", "and", "then", "but")
+            i += 1
+        while out and out[0] in _PUNCTUATION | {"and", "then", "but"}:
+            out.pop(0)
+        while out and out[-1] in _PUNCTUATION | {"and", "then", "but"}:
+            out.pop()
+        cleaned: list[str] = []
+        for token in out:
+            if token == "," and cleaned and cleaned[-1] in (",", "and", "then", "but"):
+                continue
+            cleaned.append(token)
+        return cleaned
+
+    def _skip_opening(self, tokens: list[str], i: int) -> int:
+        """Index after any opener, request wrapper or want frame starting at tokens[i] (i if none);
+        a gerund after "would you mind" becomes its verb in place."""
+        n = len(tokens)
+        if tokens[i] in _CLAUSE_OPENERS and (i + 1 < n):
+            return i + 1 + (1 if tokens[i + 1] == "," else 0)
+        for wrapper in _GERUND_WRAPPERS:
+            k = len(wrapper)
+            if tuple(tokens[i:i + k]) == wrapper and i + k < n:
+                j = i + k
+                while j < n - 1 and tokens[j] == ",":
+                    j += 1
+                if tokens[j] == "not":
+                    j += 1
+                if tokens[j:j + 1] and tokens[j].endswith("ing"):
+                    tokens[j] = self._verb_of_gerund(tokens[j])
+                    if j > i + k:  # "would you mind not putting" -> "do not put"
+                        tokens[i + k - 1] = "do"
+                        return i + k - 1
+                    return j
+        for wrapper in _REQUEST_WRAPPERS:
+            k = len(wrapper)
+            if tuple(tokens[i:i + k]) == wrapper and i + k < n:
+                return i + k
+        for frame in _WANT_FRAMES:
+            k = len(frame)
+            if tuple(tokens[i:i + k]) == frame and i + k < n and self._starts_noun_phrase(tokens[i + k]):
+                return i + k
+        return i
+
+    def _starts_noun_phrase(self, word: str) -> bool:
+        return (word in _DETERMINERS or word in self._colour_words or word in self._category_words
+                or word in lexicon.CLOSED_CLASS_TAGS and lexicon.CLOSED_CLASS_TAGS[word] in ("ORD", "JJS", "CD"))
+
+    def _verb_of_gerund(self, word: str) -> str:
+        stem = word[:-3]
+        options = []
+        if len(stem) >= 3 and stem[-1] == stem[-2] and stem[-1] not in "lsz":
+            options.append(stem[:-1])
+        options += [stem, stem + "e"]
+        for option in options:
+            if option in self._project.rank:
+                return option
+        for option in options:
+            if option in self._known:
+                return option
+        return stem
+
+    def _fill_from_context(self, sentence: list[str], context: list[list[str]]) -> list[str]:
+        """A bare "one"/"ones" (or "it"/"them") of a command filled with the one colour and the one
+        category the set-up sentences name ("take the middle one" -> "take the middle green block")."""
+        colours, categories = set(), set()
+        for setup in context:
+            for word in setup:
+                if word in self._colour_words:
+                    colours.add(self._colour_words[word])
+                singular = _singular(word)
+                if word in self._category_words or singular in self._category_words:
+                    categories.add(word if word in self._category_words else singular)
+        if not categories:
+            return sentence
+        own_category = any(w in self._category_words or _singular(w) in self._category_words for w in sentence)
+        out = []
+        for i, word in enumerate(sentence):
+            following = sentence[i + 1] if i + 1 < len(sentence) else None
+            before = sentence[max(0, i - 3):i]
+            if word in ("one", "ones") and i > 0 and following != "of" and len(categories) == 1 and not own_category:
+                noun = next(iter(categories))
+                if word == "ones":
+                    noun = _plurals(noun)[0]
+                colour = [next(iter(colours))] if len(colours) == 1 and not any(w in self._colour_words for w in before) else []
+                out.extend([*colour, noun])
+            elif word in ("it", "them") and len(categories) == 1 and not own_category and i > 0:
+                noun = next(iter(categories))
+                colour = [next(iter(colours))] if len(colours) == 1 else []
+                out.extend(["the", *colour, noun if word == "it" else _plurals(noun)[0]])
+            else:
+                out.append(word)
+        return out
+
+
+def _distance_problem(value: float, unit: str) -> str:
+    """Why a said distance cannot be meant ("" if it can)."""
+    if math.isnan(value):
+        return "is not a number"
+    if math.isinf(value):
+        return "is not finite"
+    if value < 0:
+        return "is negative: say which way instead (left, right, forward, back, up, down) and how far"
+    metres = value * lexicon.UNIT_METRES[unit]
+    if metres == 0:
+        return "is zero"
+    if metres < MIN_DISTANCE_M:
+        return f"is below {MIN_DISTANCE_M * 1000:g} mm"
+    if metres > MAX_DISTANCE_M:
+        return f"is beyond {MAX_DISTANCE_M:g} m"
+    return ""
+
+
+def _starts_with(tokens: list[str], phrases) -> bool:
+    return any(tuple(tokens[:len(p)]) == p for p in phrases)
+
+
+def _drop_phrases(tokens: list[str], phrases) -> list[str]:
+    out, i = [], 0
+    while i < len(tokens):
+        for phrase in phrases:
+            if tuple(tokens[i:i + len(phrase)]) == phrase:
+                i += len(phrase)
+                break
+        else:
+            out.append(tokens[i])
+            i += 1
+    return out
