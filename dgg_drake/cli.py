@@ -2,7 +2,7 @@
 
     dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html] [--plots DIR]
     dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json]
-    dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--holding NAME] [--model DIR]
+    dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--independent] [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
     dgg-drake evaluate [--out DIR]
 
@@ -127,10 +127,15 @@ EPILOG_GROUND = """examples:
   dgg-drake ground --scenario scenarios/put_cube_dont_put_on_laptop.yaml --text "put it on the table" --graph dgg.svg
   dgg-drake ground --scenario scenarios/move_can_stop_dont_put_there.yaml --texts-file commands.txt
 
-Prints one JSON object per command (JSON Lines): text, understood, probability, parse, phrases,
-command, negated, object, reference, relation, avoid, direction, distance_m, speed, orientation,
-alternatives, cost_parameters (H, typed and as the flat vector) and dgg_ms. Several commands are
-grounded in order, as one conversation ("it", "that one", "there" refer back).
+Prints one JSON object per command (JSON Lines): text, normalized_text, corrections, context,
+understood, reason, probability, parse, phrases, command, negated, object, reference, relation,
+avoid, direction, distance_m, speed, orientation, alternatives, cost_parameters (H, typed and as the
+flat vector) and dgg_ms. Several commands are grounded in order, as one conversation ("it", "that
+one", "there" refer back).
+
+--texts-file: one command per line, exactly one JSON line per non-blank line, in order (lines
+are split on newlines only); a blank line starts a new conversation. --independent makes every
+command its own conversation. The gripper is where the scenario's initial joint positions put it.
 """
 
 EPILOG_TRAIN = """example:
@@ -152,7 +157,10 @@ def _add_ground(subparsers) -> None:
     parser.add_argument("--scenario", required=True, metavar="FILE", help="scenario YAML file (the scene)")
     texts = parser.add_mutually_exclusive_group(required=True)
     texts.add_argument("--text", action="append", metavar="TEXT", help="a command (repeatable)")
-    texts.add_argument("--texts-file", metavar="FILE", help="a file with one command per line")
+    texts.add_argument("--texts-file", metavar="FILE",
+                       help="a file with one command per line; a blank line starts a new conversation")
+    parser.add_argument("--independent", action="store_true",
+                        help="ground every command as its own conversation (no context from the one before)")
     parser.add_argument("--holding", metavar="NAME", help='the object in the gripper ("it")')
     parser.add_argument("--model", metavar="DIR", help="a trained model directory (default: the shipped one)")
     parser.add_argument("--graph", metavar="FILE.svg", help="draw the grounding graph of the (last) command")
@@ -160,25 +168,28 @@ def _add_ground(subparsers) -> None:
 
 
 def _run_ground(args) -> int:
-    from dgg_drake.grounding.commands import ground_texts
+    from dgg_drake.grounding.commands import ground_texts, read_texts_file
 
     if args.texts_file:
-        path = Path(args.texts_file)
-        if not path.is_file():
-            raise ValueError(f"--texts-file {path}: no such file")
-        texts = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+        conversations, invalid_lines = read_texts_file(args.texts_file)
+        if invalid_lines:
+            shown = ", ".join(str(n) for n in invalid_lines[:10]) + (", ..." if len(invalid_lines) > 10 else "")
+            print(f"dgg-drake ground: warning: {args.texts_file}: line {shown} is not UTF-8 (read with U+FFFD)",
+                  file=sys.stderr)
     else:
-        texts = args.text
+        conversations = [args.text]
+    if args.independent:
+        conversations = [[text] for conversation in conversations for text in conversation]
     if args.graph:
         from dgg_drake.grounding.picture import PICTURE_SUFFIXES
 
         _check_writable(args.graph, "--graph")
         if Path(args.graph).suffix.lower() not in PICTURE_SUFFIXES:
             raise ValueError(f"--graph {args.graph}: expected a file ending in {', '.join(PICTURE_SUFFIXES)}")
-    results = ground_texts(args.scenario, texts, holding=args.holding, model_dir=args.model)
+    results = ground_texts(args.scenario, [], holding=args.holding, model_dir=args.model, conversations=conversations)
     for result in results:
         print(json.dumps(result))
-    if args.graph:
+    if args.graph and results:
         from dgg_drake.grounding.picture import render_grounding_graph
 
         render_grounding_graph(results[-1], args.graph)

@@ -1,6 +1,7 @@
 """The two commands the CLI wires up: `dgg-drake ground` and `dgg-drake train` (pure functions).
 
-    ground_texts(scenario_path, texts, holding, model_dir) -> list of JSON-ready dicts
+    ground_texts(scenario_path, texts, holding, model_dir, conversations) -> list of JSON-ready dicts
+    read_texts_file(path) -> the conversations of a --texts-file
     train_model(samples, seed, out_dir, progress) -> summary dict
 
 `train_model` is exactly what `dgg-drake train --samples N --seed S --out DIR` does; the shipped
@@ -15,6 +16,7 @@ from pathlib import Path
 from dgg_drake.grounding.corpus import CorpusGenerator
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.training import evaluate, train_grounder
+from dgg_drake.world import ARM_JOINT_NAMES, World
 
 DEFAULT_SAMPLES = 30000
 DEFAULT_TRAINING_COMMAND = "dgg-drake train --samples 30000 --seed 0 --out dgg_drake/grounding/default_model"
@@ -23,42 +25,108 @@ TEST_SEED_OFFSET = 1_000_003
 TEST_SAMPLES = 1000
 
 
-def ground_texts(scenario_path: str, texts: list[str], holding: str | None = None, model_dir: str | None = None) -> list[dict]:
-    """One JSON-ready GroundingResult dict per command, each grounded in the scenario's initial world.
+def read_texts_file(path: str | Path) -> tuple[list[list[str]], list[int]]:
+    """The conversations of a `--texts-file`: one command per line, a blank line between conversations.
 
-    The commands are grounded in order as one conversation: each gets the previous result as
+    Lines are split on "\\n" only ("\\r\\n" files work; form feeds and Unicode line separators are
+    part of a line), so every non-blank line is one command, in order. A line that is empty or
+    only whitespace is blank. Bytes that are not UTF-8 are read as U+FFFD.
+
+    Returns:
+        (conversations, invalid_lines): the commands of each conversation, and the 1-based numbers
+        of the lines that held invalid UTF-8.
+    Raises:
+        ValueError: the path is not a readable file.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"--texts-file {path}: no such file" if not path.exists() else
+                         f"--texts-file {path}: not a regular file")
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise ValueError(f"--texts-file {path}: cannot read it ({error.strerror or error})") from None
+    conversations: list[list[str]] = [[]]
+    invalid_lines = []
+    for number, raw in enumerate(data.split(b"\n"), start=1):
+        try:
+            line = raw.decode("utf-8")
+        except UnicodeDecodeError:
+            line = raw.decode("utf-8", errors="replace")
+            invalid_lines.append(number)
+        line = line.removesuffix("\r")
+        if line.strip():
+            conversations[-1].append(line.strip())
+        elif conversations[-1]:
+            conversations.append([])
+    return [c for c in conversations if c], invalid_lines
+
+
+def initial_world(scenario) -> World:
+    """The World at the start of `scenario` as a simulation sees it: the gripper where the initial
+    joint positions put it (forward kinematics of the Fetch model, as diagram.py does) and a held
+    object in the gripper with SceneObjects' grasp."""
+    from pydrake.multibody.plant import MultibodyPlant  # noqa: PLC0415 -- only the CLI needs the plant
+
+    from dgg_drake import fetch  # noqa: PLC0415
+    from dgg_drake.systems.scene_objects import top_down_grasp  # noqa: PLC0415 -- the simulation's grasp
+
+    plant = MultibodyPlant(0.0)
+    robot = fetch.AddFetch(plant, scenario.robot.base_pose.to_rigid_transform())
+    plant.Finalize()
+    q_arm = [scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES]
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift))
+    X_WG = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(fetch.GRIPPER_FRAME, robot))
+    world = World.from_scenario(scenario, X_WG=X_WG)
+    if world.robot.holding is not None:
+        held = world.object(world.robot.holding)
+        world = world.with_object_poses({held.name: X_WG @ top_down_grasp(held)})
+    return world
+
+
+def ground_texts(scenario_path: str, texts: list[str], holding: str | None = None, model_dir: str | None = None,
+                 conversations: list[list[str]] | None = None) -> list[dict]:
+    """One JSON-ready GroundingResult dict per command, each grounded in the scenario's initial world
+    (`initial_world`).
+
+    The commands of a conversation are grounded in order: each gets the previous result as
     context ("that one", "there"), and the object a command picked or moved is the held object
-    ("it") of the commands after it.
+    ("it") of the commands after it. Each conversation starts afresh.
 
     Args:
         scenario_path: A scenario YAML file (dgg_drake.scenario.LoadScenario).
-        texts: The commands.
-        holding: Name of the object in the gripper ("it"), overriding the scenario's robot.holding.
+        texts: The commands, one conversation (ignored when `conversations` is given).
+        holding: Name of the object in the gripper ("it") at the start of every conversation,
+            overriding the scenario's robot.holding.
         model_dir: A trained model directory; None for the shipped default model.
+        conversations: The commands as several conversations.
+    Returns:
+        The results of every command, in order (conversation by conversation).
     Raises:
         ValueError: unreadable scenario, unknown `holding` object, or a bad model directory.
     """
     from dgg_drake.scenario import LoadScenario  # noqa: PLC0415 -- the scenario layer is only needed here
-    from dgg_drake.world import World  # noqa: PLC0415
 
     scenario = LoadScenario(filename=scenario_path)
-    world = World.from_scenario(scenario)
+    world = initial_world(scenario)
     if holding is not None and holding not in world.object_names():
         raise ValueError(f"--holding {holding!r} is not an object of {scenario_path}; its objects are: "
                          f"{', '.join(world.object_names())}")
     grounder = Grounder.load(model_dir)
     out = []
-    previous = None
-    for text in texts:
-        result = grounder.ground(text, world, holding=holding, previous=previous)
-        out.append(result.to_dict())
-        previous = result
-        # The commands are a conversation: after "pick up the cup" (or "move the can on the
-        # table") the robot holds that object, so a later "it" means it.
-        acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
-                 and c.command in ("pick_up", "place", "move", "keep")]
-        if acted:
-            holding = acted[-1].object
+    for conversation in (conversations if conversations is not None else [texts]):
+        previous, held = None, holding
+        for text in conversation:
+            result = grounder.ground(text, world, holding=held, previous=previous)
+            out.append(result.to_dict())
+            previous = result
+            # After "pick up the cup" (or "move the can on the table") the robot holds that object,
+            # so a later "it" means it.
+            acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
+                     and c.command in ("pick_up", "place", "move", "keep")]
+            if acted:
+                held = acted[-1].object
     return out
 
 
