@@ -3,6 +3,7 @@ training time of each size, and DGG inference time (parse + features + inference
 
     python benchmarks/bench_grounding.py                 # sizes 1k 3k 10k 30k 100k
     python benchmarks/bench_grounding.py --sizes 1000 3000 --test 500
+    python benchmarks/bench_grounding.py --front-end --test 100    # the language front end's share
 
 Accuracy is measured on a held-out generated test set (new scenes, held-out synonyms and sentence
 forms): a command is correct when the command, object and reference of every clause are right.
@@ -47,15 +48,46 @@ def timing(grounder: Grounder, samples, repeats: int = 3) -> tuple[float, float,
     return float(np.median(times)), float(np.percentile(times, 90)), len(times)
 
 
+FRONT_END_COMMANDS = [
+    "could you please, um, pick up the red block",
+    "would you mind putting the yelow blok on the plate when you get a chance",
+    "There are three green blocks near you. Take the middle one.",
+    "can you hand me the cup?",
+    "move twenty five cm to the left",
+]
+
+
+def front_end_timing(grounder: Grounder, samples, repeats: int = 3) -> None:
+    """Prints the front end's median time beside the whole DGG's (which includes it), same commands
+    and scenes, in this process: the shipped model, TIMING_COMMANDS + FRONT_END_COMMANDS."""
+    worlds = [s.world for s in samples if len(s.world.objects) <= 16][:20]
+    front, whole = [], []
+    for world in worlds:
+        words = [w for o in world.objects for w in (o.name, o.color, o.category)]
+        for text in TIMING_COMMANDS + FRONT_END_COMMANDS:
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                grounder.front_end.read(text, words)
+                front.append(1000.0 * (time.perf_counter() - t0))
+                whole.append(grounder.ground(text, world).dgg_ms)
+    print(f"front end: median {np.median(front):.3f} ms, p99 {np.percentile(front, 99):.3f} ms; "
+          f"whole DGG: median {np.median(whole):.2f} ms, p99 {np.percentile(whole, 99):.2f} ms "
+          f"({len(front)} commands; front end {np.median(front) / np.median(whole):.0%} of the median)")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 3000, 10000, 30000, 100000])
     parser.add_argument("--test", type=int, default=1000, help="held-out test commands")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--front-end", action="store_true", help="only time the shipped model's front end")
     args = parser.parse_args()
     warnings.filterwarnings("ignore", category=UserWarning)
     warnings.filterwarnings("ignore", module="sklearn")
     test = CorpusGenerator(seed=args.seed + TEST_SEED_OFFSET, held_out=True).samples(args.test)
+    if args.front_end:
+        front_end_timing(Grounder.load(), test)
+        return
     print(f"held-out test set: {len(test)} commands, "
           f"{sum(s.synonym_held_out for s in test)} with held-out synonyms, "
           f"{sum('+' in s.form for s in test)} with held-out forms")

@@ -25,7 +25,7 @@ from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
-from dgg_drake.grounding.frontend import KNOWN_GLOVE_WORDS, FrontEnd, Reading
+from dgg_drake.grounding.frontend import FrontEnd, Reading
 from dgg_drake.grounding.groundings import (
     Agent,
     Amount,
@@ -57,6 +57,8 @@ VERB_SENSE_MIN_SIMILARITY = 0.45
 VERB_SENSE_MARGIN = 0.03
 """An unknown verb's sense must beat the second most similar command by this much (cosine)."""
 OBJECT_COMMANDS = frozenset({"pick_up", "place", "keep", "release"})
+ALL_WORDS = 10**6
+"""Ask the word source for all its words (GloVe has 400,000) for the front end's spelling."""
 
 
 @dataclass(frozen=True)
@@ -276,7 +278,7 @@ class Grounder:
         """The language front end (frontend.py), built on first use from the model's words and
         the word source's frequent words (about 0.5 s; Grounder.load does it in warm_up)."""
         if self._front_end is None:
-            self._front_end = FrontEnd(self.space.words, self.similarity.frequent_words(KNOWN_GLOVE_WORDS),
+            self._front_end = FrontEnd(self.space.words, self.similarity.frequent_words(ALL_WORDS),
                                        tag=self.tagger.tag)
         return self._front_end
 

@@ -247,6 +247,11 @@ def _edit_distance(a: str, b: str, limit: int) -> int:
     return previous[-1]
 
 
+def _is_subsequence(short: str, long: str) -> bool:
+    letters = iter(long)
+    return all(c in letters for c in short)
+
+
 def _deletions(word: str, depth: int) -> set[str]:
     out = {word}
     for k in range(1, depth + 1):
@@ -311,7 +316,20 @@ _FOLLOWS_ITS_AS_IT_IS = frozenset({"the", "a", "an", "not", "on", "in", "over", 
                                    "one", "right", "left", "just", "already", "still", "now"})
 _FILLERS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "hmm", "hm", "mm", "ah", "oh"})
 _CLAUSE_OPENERS = frozenset({"okay", "ok", "alright", "yeah", "yes", "yep", "well", "so", "now", "hey", "hi",
-                             "hello", "robot", "sure", "actually", "basically", "anyway", "thanks"})
+                             "hello", "robot", "sure", "actually", "basically", "anyway", "thanks", "yo", "whoa",
+                             "sorry", "oops", "hmm"})
+_OPENING_PHRASES = tuple(tuple(p.split()) for p in (
+    "sorry to bother you", "excuse me", "i think", "i guess", "i believe", "i suppose", "if you please",
+))
+_HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
+_SPEAKER_VIEW = tuple(tuple(p.split()) for p in (
+    "from my point of view", "from my perspective", "from my side", "from where i 'm standing",
+    "from where i am standing", "from where i stand", "as i see it", "as i look at it", "on my side",
+))
+_ROBOT_VIEW = tuple(tuple(p.split()) for p in (
+    "from your point of view", "from your perspective", "from your side", "as you see it", "as you look at it",
+    "from where you are", "from where you 're standing", "from where you are standing",
+))
 _ANYWHERE_DROPPED = (
     ("please",), ("kindly",), ("thanks",), ("thank", "you"), ("cheers",),
     ("when", "you", "get", "a", "chance"), ("when", "you", "get", "the", "chance"), ("when", "you", "can"),
@@ -362,6 +380,11 @@ def _project_words() -> set[str]:
     for category in vocabulary.category_words():
         words.update(_plurals(category))
     words.update(("ones", "please", "thanks", "okay", "mind", "want", "need", "hand", "give", "bring", "pass"))
+    words.update(_FILLERS, _CLAUSE_OPENERS, _HEDGES, _SHORTHAND, (w.replace("'", "") for w in _CONTRACTIONS))
+    for phrases in (_ANYWHERE_DROPPED, _REQUEST_WRAPPERS, _GERUND_WRAPPERS, _WANT_FRAMES, _SETUP_OPENERS,
+                    _OPENING_PHRASES, _SPEAKER_VIEW, _ROBOT_VIEW):
+        for phrase in phrases:
+            words.update(w for w in phrase if w.isalpha())
     return {w for w in words if w}
 
 
@@ -429,7 +452,9 @@ class FrontEnd:
     Args:
         known_words: Words of the model's own vocabulary (e.g. its feature words), besides the
             lexicon's and the vocabulary's, which are always known.
-        frequent_words: A general word list, most frequent first (GloVe's rows).
+        frequent_words: A general word list, most frequent first (all of GloVe's rows): its first
+            KNOWN_GLOVE_WORDS are known words, its first TARGET_GLOVE_WORDS correction targets for
+            words it does not hold at all.
         tag: Optional part-of-speech tagger, tokens -> one tag per token (parsing.Tagger.tag):
             when a typo is equally close to several words, the one whose part of speech the
             tagger expects in that place wins ("pik up" -> "pick", not "pink").
@@ -470,7 +495,7 @@ class FrontEnd:
         tokens = self._expand(tokens)
         tokens, corrections = self._correct(tokens, scene)
         tokens, refusal = self._quantities(tokens)
-        sentences = self._sentences(tokens)
+        sentences = _merge_afterthoughts(self._sentences(tokens))
         commands, context = [], []
         for index, sentence in enumerate(sentences):
             sentence = self._strip_wrappers(sentence)
@@ -560,8 +585,10 @@ class FrontEnd:
             distance, tier, target = option
             tags = self._word_tags.get(target)
             fit = 1 if expected_tag is None or not tags else (0 if expected_tag in tags else 2)
-            return (distance, target[0] != word[0], fit, target not in scene, tier,
-                    self._rank.get(target, no_rank), target)
+            # Typing too few letters ("nxt", "pik") is the commonest slip: a target that holds the
+            # typed letters in order beats one with a letter changed ("nxt" -> "next", not "not").
+            return (distance, target[0] != word[0], not _is_subsequence(word, target), fit, target not in scene,
+                    tier, self._rank.get(target, no_rank), target)
 
         return min(options, key=key)[2]
 
@@ -589,6 +616,9 @@ class FrontEnd:
         """Number words before a unit as digits; the first distance that cannot be meant -> refusal."""
         out, refusal, i = [], "", 0
         while i < len(tokens):
+            if tokens[i] in _HEDGES and (q := _read_quantity(tokens, i + 1)) is not None and _unit_at(tokens, q[1]):
+                i += 1  # "about 10 cm": the distance said is the distance meant
+                continue
             negative = tokens[i] in _NEGATIVE_WORDS
             start = i + 1 if negative else i
             quantity = _read_quantity(tokens, start)
@@ -626,6 +656,7 @@ class FrontEnd:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
         tokens = [t for t in sentence if t not in _FILLERS]
         tokens = _drop_phrases(tokens, _ANYWHERE_DROPPED)
+        tokens = _side_perspective(tokens)
         out: list[str] = []
         i = 0
         at_clause_start = True
@@ -660,6 +691,10 @@ class FrontEnd:
         """Index after any opener, request wrapper or want frame starting at tokens[i] (i if none);
         a gerund after "would you mind" becomes its verb in place."""
         n = len(tokens)
+        for phrase in _OPENING_PHRASES:
+            k = len(phrase)
+            if tuple(tokens[i:i + k]) == phrase and i + k < n:
+                return i + k
         if tokens[i] in _CLAUSE_OPENERS and (i + 1 < n):
             return i + 1 + (1 if tokens[i + 1] == "," else 0)
         for wrapper in _GERUND_WRAPPERS:
@@ -753,6 +788,52 @@ def _distance_problem(value: float, unit: str) -> str:
     if metres > MAX_DISTANCE_M:
         return f"is beyond {MAX_DISTANCE_M:g} m"
     return ""
+
+
+def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
+    """A sentence that only says whose side ("My left.", "From your point of view.") joins the one before."""
+    out: list[list[str]] = []
+    for sentence in sentences:
+        words = tuple(sentence)
+        side_only = len(words) == 2 and words[0] in ("my", "your") and words[1] in ("left", "right")
+        if out and (side_only or words in _SPEAKER_VIEW or words in _ROBOT_VIEW):
+            out[-1] = [*out[-1], ",", *sentence]
+        else:
+            out.append(list(sentence))
+    return out
+
+
+def _side_perspective(tokens: list[str]) -> list[str]:
+    """A left/right relation with whose side said afterwards, written as the corpus says it:
+    "to the left of the cup, my left" -> "to my left of the cup"; "..., your right" or "from your
+    point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
+    for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
+        for phrase in view:
+            for start in range(len(tokens) - len(phrase) + 1):
+                if tuple(tokens[start:start + len(phrase)]) == phrase:
+                    rewritten = _relation_side(tokens[:start], owner, None)
+                    if rewritten is not None:
+                        rest = tokens[start + len(phrase):]
+                        return [*rewritten[:len(rewritten) - (rewritten[-1:] == [","])], *rest]
+    for k in range(len(tokens) - 2):
+        if tokens[k] == "," and tokens[k + 1] in ("my", "your") and tokens[k + 2] in ("left", "right") and (
+                k + 3 == len(tokens) or tokens[k + 3] in (",", "and", "then")):
+            rewritten = _relation_side(tokens[:k], tokens[k + 1], tokens[k + 2])
+            if rewritten is not None:
+                return [*rewritten, *tokens[k + 3:]]
+    return tokens
+
+
+def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str] | None:
+    """`tokens` with its (last) "to/on the left of" relation said from `owner`'s side, or None if
+    it has none (of `side`, when given)."""
+    for k in range(len(tokens) - 1, -1, -1):
+        if tokens[k] in ("left", "right") and (side is None or tokens[k] == side) and k + 1 < len(tokens) \
+                and tokens[k + 1] == "of":
+            start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
+            prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
+            return [*tokens[:start], *prefix, *tokens[k + 2:]]
+    return None
 
 
 def _starts_with(tokens: list[str], phrases) -> bool:
