@@ -339,6 +339,7 @@ _ANYWHERE_DROPPED = (
     ("if", "it", "'s", "not", "too", "much", "trouble"), ("if", "it", "is", "not", "too", "much", "trouble"),
     ("if", "it", "'s", "no", "trouble"), ("if", "that", "'s", "ok"), ("if", "that", "'s", "okay"),
     ("if", "that", "is", "ok"), ("if", "that", "is", "okay"), ("real", "quick"), ("for", "me", "please"),
+    ("i", "think"), ("i", "guess"), ("i", "believe"), ("kind", "of"), ("sort", "of"),
 )
 _REQUEST_WRAPPERS = sorted((tuple(p.split()) for p in (
     "could you", "can you", "would you", "will you", "could you possibly", "can you possibly",
@@ -360,7 +361,7 @@ _SETUP_OPENERS = tuple(tuple(p.split()) for p in (
     "there is", "there are", "there 's", "there were", "there will be", "i see", "i can see", "you see",
     "you can see", "you 'll see", "you will see", "you have", "we have", "i have", "here are", "here is",
     "here 's", "in front of you are", "in front of you there", "on the table there", "on the table are",
-    "on the table is", "look at the table",
+    "on the table is", "look at",
 ))
 _DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
                           "one", "my", "your", "its", "our", "their"})
@@ -501,7 +502,7 @@ class FrontEnd:
             sentence = self._strip_wrappers(sentence)
             if not sentence:
                 continue
-            if _starts_with(sentence, _SETUP_OPENERS) and index < len(sentences) - 1:
+            if index < len(sentences) - 1 and (_starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)):
                 context.append(sentence)
             else:
                 commands.append(sentence)
@@ -834,6 +835,11 @@ def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str]
             prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
             return [*tokens[:start], *prefix, *tokens[k + 2:]]
     return None
+
+
+def _has_existential(tokens: list[str]) -> bool:
+    """Whether a sentence says what there is ("in the row closest to me there 's a blue one")."""
+    return any(tokens[k] == "there" and tokens[k + 1] in ("'s", "is", "are", "'re") for k in range(len(tokens) - 1))
 
 
 def _starts_with(tokens: list[str], phrases) -> bool:
