@@ -258,3 +258,17 @@ def test_every_nodes_marginal_equals_enumeration(grounder, text, temperature):
     for node, marginal in zip(nodes, expected):
         np.testing.assert_allclose(node.marginal, marginal, atol=1e-9)
         assert node.marginal.sum() == pytest.approx(1.0)
+
+
+def test_logsumexp_agrees_with_scipy_including_infinities():
+    from scipy.special import logsumexp as scipy_logsumexp
+
+    from dgg_drake.grounding.inference import logsumexp
+
+    x = np.random.default_rng(0).normal(size=(5, 7)) * 30
+    x[0, :] = -np.inf
+    x[1, 3] = -np.inf
+    for axis in (0, 1):
+        np.testing.assert_allclose(logsumexp(x, axis=axis), scipy_logsumexp(x, axis=axis))
+    assert logsumexp(x[2]) == pytest.approx(scipy_logsumexp(x[2]))
+    assert logsumexp(np.array([])) == -np.inf

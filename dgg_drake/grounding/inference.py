@@ -27,7 +27,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import logsumexp
 
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import (
@@ -177,6 +176,19 @@ def _down(node: NodeInference, outside: np.ndarray) -> None:
             else:
                 child_outside[:] = rest.max()
         _down(child, child_outside)
+
+
+def logsumexp(x: np.ndarray, axis: int | None = None) -> np.ndarray:
+    """log(sum(exp(x))) along `axis`, stable; -inf for an empty or all -inf input. (scipy's
+    version costs ~0.7 ms more per command here: its array-API checks dominate our small arrays.)"""
+    x = np.asarray(x, dtype=float)
+    if x.size == 0:
+        return np.float64(-np.inf) if axis is None else np.full(np.delete(x.shape, axis), -np.inf)
+    peak = np.max(x, axis=axis, keepdims=True)
+    peak = np.where(np.isfinite(peak), peak, 0.0)
+    with np.errstate(divide="ignore"):
+        out = np.log(np.sum(np.exp(x - peak), axis=axis, keepdims=True)) + peak
+    return out.item() if axis is None else np.squeeze(out, axis=axis)
 
 
 def _is_bound(node: NodeInference, position: int) -> bool:
