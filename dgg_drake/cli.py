@@ -54,33 +54,43 @@ def _add_simulate(subparsers) -> None:
     parser.add_argument("--html", metavar="FILE", help="write a self-contained HTML replay here")
     parser.add_argument("--plots", metavar="DIR", help="write PNG plots of the run into this folder")
     parser.add_argument(
-        "--duration", type=_positive_float, metavar="SECONDS",
+        "--duration", type=_seconds, metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
     parser.set_defaults(run=_run_simulate)
 
 
 def _run_simulate(args) -> int:
-    from dgg_drake.scenario import LoadScenario
+    from dgg_drake.output_files import StagedOutputs, check_output_dir, check_output_file
+    from dgg_drake.scenario import LoadScenario, check_duration
     from dgg_drake.simulation import RunScenario
 
+    outputs = [(args.report, "--report"), (args.html, "--html")]
+    for path, flag in outputs:
+        if path:
+            check_output_file(path, flag, inputs=[args.scenario])
+    if args.report and args.html and Path(args.report).resolve() == Path(args.html).resolve():
+        raise ValueError(f"--report and --html name the same file {args.report}")
+    if args.plots:
+        check_output_dir(args.plots, "--plots", inputs=[args.scenario])
+    if args.duration is not None:
+        check_duration(args.duration, "--duration")
     scenario = LoadScenario(filename=args.scenario)
-    if args.html:
-        _check_writable(args.html, "--html")
+    with StagedOutputs() as staged:  # nothing is replaced unless every output was written
+        html = staged.file(args.html) if args.html else None
+        run = RunScenario(scenario, html=html, duration=args.duration)
+        text = json.dumps(run.report, indent=2)
+        if args.report:
+            staged.file(args.report).write_text(text + "\n", encoding="utf-8")
+        plots = run.write_plots(staged.directory(args.plots)) if args.plots else []
     if args.report:
-        _check_writable(args.report, "--report")
-    run = RunScenario(scenario, html=args.html, duration=args.duration)
-    text = json.dumps(run.report, indent=2)
-    if args.report:
-        Path(args.report).write_text(text + "\n", encoding="utf-8")
         print(f"wrote {args.report}", file=sys.stderr)
     else:
         print(text)
     if args.html:
         print(f"wrote {args.html}", file=sys.stderr)
-    if args.plots:
-        for path in run.write_plots(args.plots):
-            print(f"wrote {path}", file=sys.stderr)
+    for path in plots:
+        print(f"wrote {Path(args.plots) / Path(path).name}", file=sys.stderr)
     return 0
 
 
@@ -171,8 +181,9 @@ def _run_ground(args) -> int:
         texts = args.text
     if args.graph:
         from dgg_drake.grounding.picture import PICTURE_SUFFIXES
+        from dgg_drake.output_files import check_output_file
 
-        _check_writable(args.graph, "--graph")
+        check_output_file(args.graph, "--graph", inputs=[args.scenario] + ([args.texts_file] if args.texts_file else []))
         if Path(args.graph).suffix.lower() not in PICTURE_SUFFIXES:
             raise ValueError(f"--graph {args.graph}: expected a file ending in {', '.join(PICTURE_SUFFIXES)}")
     results = ground_texts(args.scenario, texts, holding=args.holding, model_dir=args.model)
@@ -181,7 +192,10 @@ def _run_ground(args) -> int:
     if args.graph:
         from dgg_drake.grounding.picture import render_grounding_graph
 
-        render_grounding_graph(results[-1], args.graph)
+        from dgg_drake.output_files import atomic_path
+
+        with atomic_path(args.graph) as temporary:
+            render_grounding_graph(results[-1], temporary)
         print(f"wrote {args.graph}", file=sys.stderr)
     return 0
 
@@ -201,7 +215,9 @@ def _add_train(subparsers) -> None:
 
 def _run_train(args) -> int:
     from dgg_drake.grounding.commands import train_model
+    from dgg_drake.grounding.model_io import check_model_output_dir
 
+    check_model_output_dir(args.out, "--out")
     summary = train_model(args.samples, args.seed, args.out, progress=not args.quiet)
     print(json.dumps(summary, indent=2))
     return 0
@@ -242,6 +258,9 @@ def _run_evaluate(args) -> int:
     if any(n < 10 for n in sizes) or args.trials < 1:
         raise ValueError("--sizes must be >= 10 samples each and --trials >= 1")
     files = args.scenarios or sorted(str(p) for p in paths.SCENARIOS_DIR.glob("*.yaml"))
+    from dgg_drake.output_files import check_output_dir
+
+    check_output_dir(args.out, "--out", inputs=files)
     rows = evaluate_scenario_files(files)
     write_evaluation(args.out, rows, None)  # the scenarios' results are kept even if Table I fails
     table = None if args.no_table_one else table_one(sizes, args.trials, args.seed, Path(args.out) / "models")
@@ -251,20 +270,12 @@ def _run_evaluate(args) -> int:
     return 0
 
 
-def _positive_float(text: str) -> float:
+def _seconds(text: str) -> float:
+    """A number of seconds (its range is checked with the scenario's rule, scenario.check_duration)."""
     try:
-        value = float(text)
+        return float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
-    return value
-
-
-def _check_writable(path: str, flag: str) -> None:
-    parent = Path(path).resolve().parent
-    if not parent.is_dir():
-        raise ValueError(f"{flag} {path}: the folder {parent} does not exist")
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -290,10 +301,12 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return args.run(args)
-    except (ValueError, KeyError, FileNotFoundError, RuntimeError) as error:
+    except (ValueError, KeyError, OSError, RuntimeError) as error:
         if args.verbose:
             traceback.print_exc()
         message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        if isinstance(error, OSError) and error.filename is not None:
+            message = f"cannot write or read {error.filename}: {error.strerror or message}"
         print(f"dgg-drake {args.command}: error: {message}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -25,6 +25,7 @@ from tqdm import tqdm
 
 from dgg_drake import paths
 from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.output_files import atomic_path, write_text_atomic
 from dgg_drake.scenario import ARM_POSITION_LIMITS, LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, ScenarioToYaml
 from dgg_drake.simulation import RunScenario
 from dgg_drake.world import ARM_JOINT_NAMES
@@ -169,7 +170,7 @@ def write_evaluation(out_dir: str | Path, scenario_rows: list[dict], table_one_r
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "evaluation.json", out / "evaluation.md"]
-    written[0].write_text(json.dumps({"scenarios": scenario_rows, "table_one": table_one_rows}, indent=2) + "\n")
+    write_text_atomic(written[0], json.dumps({"scenarios": scenario_rows, "table_one": table_one_rows}, indent=2) + "\n")
     lines = ["# dgg-drake evaluation", "", "## Scenarios", "",
              "| scenario | success | duration s | smoothness | min clearance m | collisions | failed checks |",
              "|---|---|---|---|---|---|---|"]
@@ -193,7 +194,7 @@ def write_evaluation(out_dir: str | Path, scenario_rows: list[dict], table_one_r
                          f"{r['success']}/{r['trials']} | {_fmt(r['duration_mean_s'])} ({_fmt(r['duration_std_s'])}) | "
                          f"{_fmt(r['smoothness_mean'])} ({_fmt(r['smoothness_std'])}) |")
         written.append(_plot_table_one(out / "table_one.png", table_one_rows))
-    written[1].write_text("\n".join(lines) + "\n")
+    write_text_atomic(written[1], "\n".join(lines) + "\n")
     return written
 
 
@@ -212,7 +213,8 @@ def _plot_table_one(path: Path, rows) -> Path:
     ax.set_xlabel("training samples")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    with atomic_path(path) as temporary:
+        fig.savefig(temporary, dpi=100)
     plt.close(fig)
     return path
 

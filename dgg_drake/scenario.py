@@ -77,6 +77,19 @@ class ScenarioError(ValueError):
     """A scenario file is missing, malformed or inconsistent; the message names the field path."""
 
 
+MAX_DURATION = 3600.0
+"""The longest simulation a scenario (or `--duration`) may ask for [s]."""
+
+
+def check_duration(value: float, path: str = "duration") -> float:
+    """`value` if it is a finite number of seconds in (0, MAX_DURATION]; ScenarioError otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ScenarioError(f"{path}: expected a finite number of seconds, got {value!r}")
+    if not 0 < value <= MAX_DURATION:
+        raise ScenarioError(f"{path}: must be in (0, {MAX_DURATION:g}] seconds, got {value:g}")
+    return float(value)
+
+
 @dataclass
 class Pose:
     """A pose in the world frame."""
@@ -305,8 +318,7 @@ def _check_vector(values, path: str, length: int = 3):
 
 
 def _validate(s: Scenario) -> None:
-    if s.duration <= 0:
-        raise ScenarioError(f"duration: must be > 0 seconds, got {s.duration}")
+    check_duration(s.duration)
     if not s.name.strip():
         raise ScenarioError("name: must not be empty")
     _check_pose(s.robot.base_pose, "robot.base_pose")

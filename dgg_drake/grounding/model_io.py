@@ -18,23 +18,53 @@ from pathlib import Path
 
 import numpy as np
 
+from dgg_drake.output_files import OutputError, check_output_dir, replace_directory
+
 FORMAT_VERSION = 1
 MODEL_JSON, MODEL_NPZ, TAGGER_JSON = "model.json", "model.npz", "tagger.json"
+MODEL_FILES = (MODEL_JSON, MODEL_NPZ, TAGGER_JSON)
 
 
 def write_model_files(model_dir: str | Path, metadata: dict, arrays: dict[str, np.ndarray], tagger: dict) -> None:
-    """Writes the three files (creating the directory)."""
+    """Writes the three files into `model_dir`, replacing an existing model directory whole.
+
+    The files are written into a temporary folder beside `model_dir` that is then renamed into place
+    (output_files.replace_directory), so a failure (a full disk) leaves an existing model as it was.
+    An existing `model_dir` that holds anything but model files is refused (it is not ours to delete).
+    """
     model_dir = Path(model_dir)
-    model_dir.mkdir(parents=True, exist_ok=True)
+    check_model_output_dir(model_dir)
     for name, value in arrays.items():
         value = np.asarray(value)
         if value.dtype == object:
             raise ValueError(f"model array {name!r} has dtype object; only numeric arrays can be saved")
     metadata = {"format_version": FORMAT_VERSION, **metadata}
-    (model_dir / MODEL_JSON).write_text(json.dumps(metadata, indent=1, sort_keys=True))
-    # float64, so a saved and loaded model gives bit-identical scores (the file is ~0.1 MB compressed).
-    np.savez_compressed(model_dir / MODEL_NPZ, **{k: np.asarray(v, dtype=np.float64) for k, v in arrays.items()})
-    (model_dir / TAGGER_JSON).write_text(json.dumps(tagger, separators=(",", ":"), sort_keys=True))
+
+    def fill(folder: Path) -> None:
+        (folder / MODEL_JSON).write_text(json.dumps(metadata, indent=1, sort_keys=True))
+        # float64, so a saved and loaded model gives bit-identical scores (the file is ~0.1 MB compressed).
+        np.savez_compressed(folder / MODEL_NPZ, **{k: np.asarray(v, dtype=np.float64) for k, v in arrays.items()})
+        (folder / TAGGER_JSON).write_text(json.dumps(tagger, separators=(",", ":"), sort_keys=True))
+
+    if not model_dir.parent.exists():
+        model_dir.parent.mkdir(parents=True)
+    replace_directory(model_dir, fill)
+
+
+def check_model_output_dir(model_dir: str | Path, flag: str = "model directory") -> Path:
+    """Checks that a model can be written to `model_dir` (output_files.check_output_dir) and that
+    an existing `model_dir` is empty or a model directory; OutputError otherwise."""
+    model_dir = Path(model_dir)
+    if model_dir.is_dir():
+        foreign = sorted(p.name for p in model_dir.iterdir() if p.name not in MODEL_FILES)
+        if foreign:
+            raise OutputError(
+                f"{flag} {model_dir}: exists and holds other files than a model ({', '.join(foreign[:3])}); "
+                f"it would be replaced whole, so give a new or a model directory"
+            )
+    if model_dir.parent.exists() or model_dir.is_dir():
+        check_output_dir(model_dir, flag)
+    return model_dir
 
 
 def read_model_files(model_dir: str | Path) -> tuple[dict, dict[str, np.ndarray], dict]:
