@@ -12,7 +12,7 @@ from pydrake.geometry import Meshcat
 from dgg_drake.diagram import MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import add_path_and_markers, write_replay_html
-from dgg_drake.scenario import Scenario
+from dgg_drake.scenario import Scenario, check_duration
 
 
 @dataclass
@@ -64,14 +64,20 @@ def RunScenario(
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
+
+    Raises:
+        ScenarioError: `duration` is not a finite number of seconds in (0, 3600]. (A shorter
+            `duration` than the scenario's is allowed: events said after it are reported as such
+            and the run is not a success.)
     """
+    end_time = check_duration(scenario.duration if duration is None else duration,
+                              "duration" if duration is None else "--duration")
     if html is not None and meshcat is None:
         meshcat = Meshcat()
     simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
     simulator = simulation.create_simulator()
     if simulation.visualizer is not None:
         simulation.visualizer.StartRecording()
-    end_time = scenario.duration if duration is None else duration
     start = time.perf_counter()
     simulator.AdvanceTo(end_time)
     simulation.diagram.ForcedPublish(simulator.get_context())
@@ -94,7 +100,9 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
 
     Fields:
         scenario: the scenario's name.
-        success: whether every `expect` check held; checks: each check's outcome and numbers.
+        success: whether every `expect` check was tested and held, and every language event was
+            handled; checks: each check's outcome and numbers (`events_handled` lists the indices
+            of events the run ended before handling).
         duration_s: from the first command to the completion of the task (null if never complete);
             smoothness: the smoothness cost per second of that duration (see dgg_drake.metrics).
         events: one entry per language event: time [s], text, and what became of it (see
@@ -113,13 +121,17 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     worlds = simulation.world_logger.worlds
     final_world = worlds[-1]
     evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts))
+    events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
+    checks = dict(evaluation["checks"])
+    unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
+    checks["events_handled"] = {"ok": not unheard, "tested": True, "unhandled": unheard}
     return {
         "scenario": scenario.name,
-        "success": evaluation["success"],
-        "checks": evaluation["checks"],
+        "success": evaluation["success"] and not unheard,
+        "checks": checks,
         "duration_s": evaluation["duration_s"],
         "smoothness": evaluation["smoothness"],
-        "events": event_reports(scenario, simulation.pipeline_logger),
+        "events": events,
         "plans": [_plan_entry(t, p) for t, p in simulation.pipeline_logger.plan_reports],
         "h_size": _h_size(simulation.pipeline_logger),
         "collisions": len(log.contacts),
@@ -136,33 +148,52 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     }
 
 
-def event_reports(scenario: Scenario, log) -> list[dict]:
-    """One entry per language event: `time`, `text`, `understood`, `command`, `object`,
-    `reference`, `avoid`, `dgg_ms`, `mapped` (what the mapper did), `planning_ms` and `plan_success`
-    of the plan it caused (null when it caused none)."""
-    groundings = {m.sequence: m for _, m in log.groundings}
+OUTCOME_APPLIED = "applied"
+OUTCOME_NOT_UNDERSTOOD = "not understood"
+OUTCOME_NOT_CARRIED_OUT = "understood, not carried out"
+OUTCOME_NOT_MAPPED = "grounded, but the run ended before it was acted on"
+OUTCOME_NOT_GROUNDED = "the run ended before it was grounded"
+OUTCOME_AFTER_END = "said after the run ended (a shorter --duration than the scenario's)"
+UNHANDLED_OUTCOMES = (OUTCOME_NOT_MAPPED, OUTCOME_NOT_GROUNDED, OUTCOME_AFTER_END)
+
+
+def event_reports(scenario: Scenario, log, end_time: float | None = None) -> list[dict]:
+    """One entry per language event, in file order: `index` (in the file's `language` list),
+    `sequence`, `time`, `text`, `outcome` (one of the OUTCOME_* values: what became of it),
+    `grounded_at` [s], `understood`, `command`, `object`, `reference`, `avoid`, `dgg_ms`, `mapped`
+    (what the mapper did), `planning_ms` and `plan_success` of the plan it caused (null when it
+    caused none)."""
+    groundings = {m.sequence: (t, m) for t, m in log.groundings}
     mappings = {r.sequence: r for _, r in log.mapping_reports}
     plans = {p.sequence: p for _, p in log.plan_reports}
     entries = []
     for index, event in enumerate(scenario.language):
         sequence = index + 1
-        entry = {"time": event.time, "text": event.text, "understood": None, "command": None,
-                 "object": None, "reference": None, "avoid": [], "dgg_ms": None, "mapped": None,
-                 "planning_ms": None, "plan_success": None}
-        message = groundings.get(sequence)
-        if message is not None and message.result is not None:
-            r = message.result
-            entry.update(understood=r.understood, command=r.command, object=r.object,
-                         reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms)
+        entry = {"index": index, "sequence": sequence, "time": event.time, "text": event.text,
+                 "outcome": OUTCOME_NOT_GROUNDED, "grounded_at": None, "understood": None,
+                 "command": None, "object": None, "reference": None, "avoid": [], "dgg_ms": None,
+                 "mapped": None, "planning_ms": None, "plan_success": None}
+        if end_time is not None and event.time >= end_time:
+            entry["outcome"] = OUTCOME_AFTER_END
+        logged = groundings.get(sequence)
+        if logged is not None and logged[1].result is not None:
+            r = logged[1].result
+            entry.update(outcome=OUTCOME_NOT_MAPPED, grounded_at=logged[1].time, understood=r.understood,
+                         command=r.command, object=r.object, reference=r.reference, avoid=list(r.avoid),
+                         dgg_ms=r.dgg_ms)
             entry["understood_summary"] = _summary(r)
         mapping = mappings.get(sequence)
         if mapping is not None:
             entry["mapped"] = mapping.message
             if mapping.applied:
+                entry["outcome"] = OUTCOME_APPLIED
                 caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
                     entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
+            else:
+                not_understood = not entry["understood"] or mapping.message.startswith("not understood")
+                entry["outcome"] = OUTCOME_NOT_UNDERSTOOD if not_understood else OUTCOME_NOT_CARRIED_OUT
         entries.append(entry)
     return entries
 

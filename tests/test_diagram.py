@@ -39,11 +39,12 @@ def test_language_source_emits_exactly_at_the_scheduled_times():
     seen = []
     for t in (0.0, 0.729999, 0.73, 1.249999, 1.25, 1.5):
         simulator.AdvanceTo(t)
-        command = source.GetOutputPort("command").Eval(context)
-        seen.append((round(context.get_time(), 6), command.sequence, command.text, command.time))
-    assert seen == [(0.0, 1, "a", 0.0), (0.729999, 1, "a", 0.0), (0.73, 3, "c", 0.73),
-                    (1.249999, 3, "c", 0.73), (1.25, 4, "d", 1.25), (1.5, 4, "d", 1.25)]
-    assert source.command_at(-1.0) == LanguageCommand()
+        heard = source.GetOutputPort("command").Eval(context)
+        seen.append((round(context.get_time(), 6), "".join(c.text for c in heard), heard[-1].sequence))
+    # Both events at 0.73 s are heard, in file order (none is lost).
+    assert seen == [(0.0, "a", 1), (0.729999, "a", 1), (0.73, "abc", 3),
+                    (1.249999, "abc", 3), (1.25, "abcd", 4), (1.5, "abcd", 4)]
+    assert source.command_at(-1.0) == LanguageCommand() and source.heard_at(-1.0) == ()
 
 
 def test_language_source_rejects_unordered_events():

@@ -13,15 +13,17 @@ from dgg_drake.world import World
 class GroundingSystem(LeafSystem):
     """A thin shell over `Grounder.ground` (the Dynamic Grounding Graph).
 
-    A periodic unrestricted update looks at the `command` input; when its sequence number is new,
-    the command's text is grounded in the `world_state` input as it is at that instant, and the
+    A periodic unrestricted update looks at the `command` input (the commands heard so far); the
+    first one whose sequence number is past the last grounded one has its text grounded in the `world_state` input as it is at that instant, and the
     resulting GroundingMessage replaces the abstract state (a small immutable value, replaced with
     set_value, never mutated). The previous command's result is passed on as context ("that one",
     "there"). A command that is not understood still produces a message (its result says
-    understood=False); the consumer decides what to do.
+    understood=False); the consumer decides what to do. One command is grounded per update, so
+    commands said at the same instant are grounded one period apart, in the order they were said,
+    and the consumer (which also runs once per period) sees every one of them.
 
     Input ports:
-        command: LanguageCommand.
+        command: tuple of LanguageCommand (LanguageEventSource), or a single LanguageCommand.
         world_state: World.
     Output ports:
         grounding: GroundingMessage (sequence 0 and result None before the first command).
@@ -50,9 +52,9 @@ class GroundingSystem(LeafSystem):
         self.set_name("grounding")
 
     def _update(self, context, state):
-        command = self._command_port.Eval(context)
         current = context.get_abstract_state(self._state_index).get_value()
-        if command.sequence == 0 or command.sequence == current.sequence:
+        command = next_command(self._command_port.Eval(context), current.sequence)
+        if command is None:
             return
         world = self._world_port.Eval(context)
         result = self._grounder.ground(command.text, world, previous=current.result)
@@ -62,3 +64,12 @@ class GroundingSystem(LeafSystem):
 
     def _calc_grounding(self, context, output):
         output.set_value(context.get_abstract_state(self._state_index).get_value())
+
+
+def next_command(heard, last_sequence: int) -> LanguageCommand | None:
+    """The first command of `heard` (a LanguageCommand or a tuple of them, in order) whose sequence
+    number is past `last_sequence`, or None."""
+    for command in (heard,) if isinstance(heard, LanguageCommand) else heard:
+        if command.sequence > last_sequence:
+            return command
+    return None

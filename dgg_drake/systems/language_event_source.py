@@ -12,14 +12,15 @@ from dgg_drake.systems.messages import LanguageCommand
 
 
 class LanguageEventSource(LeafSystem):
-    """Emits the latest language event on its `command` output.
+    """Emits every language event heard so far on its `command` output.
 
-    The output at time t is the last event whose scheduled time is <= t, numbered from 1 in
-    scenario order (sequence 0, empty text, before the first event). It is a pure function of time,
-    so it changes at exactly the scheduled times; consumers act once per new sequence number.
+    The output at time t is the tuple of the events whose scheduled time is <= t, in scenario
+    (file) order, numbered from 1 (the empty tuple before the first event). It is a pure function of
+    time, so it changes at exactly the scheduled times. Several events at one instant all appear at
+    once; a consumer takes them one at a time by sequence number, so none is lost.
 
     Output ports:
-        command: LanguageCommand.
+        command: tuple[LanguageCommand, ...].
     """
 
     def __init__(self, events: Sequence[tuple[float, str]]):
@@ -36,14 +37,18 @@ class LanguageEventSource(LeafSystem):
             LanguageCommand(sequence=i + 1, time=t, text=text) for i, (t, text) in enumerate(events)
         )
         self._command_port = self.DeclareAbstractOutputPort(
-            "command", lambda: Value(LanguageCommand()), self._calc_command
+            "command", lambda: Value(()), self._calc_command
         )
         self.set_name("language_event_source")
 
+    def heard_at(self, time: float) -> tuple[LanguageCommand, ...]:
+        """Every event scheduled at or before `time`, in order."""
+        return self._commands[: bisect.bisect_right(self._times, time)]
+
     def command_at(self, time: float) -> LanguageCommand:
-        """The latest event scheduled at or before `time`."""
-        index = bisect.bisect_right(self._times, time)
-        return self._commands[index - 1] if index > 0 else LanguageCommand()
+        """The latest event scheduled at or before `time` (LanguageCommand() before the first)."""
+        heard = self.heard_at(time)
+        return heard[-1] if heard else LanguageCommand()
 
     def _calc_command(self, context, output):
-        output.set_value(self.command_at(context.get_time()))
+        output.set_value(self.heard_at(context.get_time()))
