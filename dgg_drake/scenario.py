@@ -486,18 +486,23 @@ def _validate(s: Scenario) -> None:
         if min(obj.size) <= 0:
             raise ScenarioError(f"{path}.size: every extent must be > 0 m, got {obj.size}")
         _check_pose(obj.pose, f"{path}.pose")
-        if obj.name != s.robot.holding and _overlaps_base(obj, s.robot.base_pose):
-            raise ScenarioError(
-                f"{path} ({obj.name!r}) overlaps the robot's base; move objects[{i}].pose away from "
-                f"robot.base_pose"
-            )
+        if obj.name != s.robot.holding:
+            depth = _base_overlap_depth(obj, s.robot.base_pose)
+            if depth > OVERLAP_TOLERANCE:
+                raise ScenarioError(
+                    f"{path} ({obj.name!r}) overlaps the robot's base by {depth * 1000:.1f} mm; move "
+                    f"{path}.pose away from robot.base_pose"
+                )
     if s.robot.holding is not None and s.robot.holding not in seen:
         raise ScenarioError(
             f"robot.holding: {s.robot.holding!r} names no object; objects are: {', '.join(seen) or '(none)'}"
         )
+    _check_physical_scene(s)
 
     previous = -math.inf
     for i, event in enumerate(s.language):
+        if not event.text.strip():
+            raise ScenarioError(f"language[{i}].text: must not be empty (what does the person say?)")
         if event.time < 0:
             raise ScenarioError(f"language[{i}].time: must be >= 0, got {event.time}")
         if event.time < previous:
@@ -533,15 +538,19 @@ def _validate(s: Scenario) -> None:
         check_name(name, f"expect.avoid[{i}]")
     if e.speed_limit is not None:
         check_name(e.speed_limit.near, "expect.speed_limit.near")
-        if e.speed_limit.max_mps <= 0:
-            raise ScenarioError(f"expect.speed_limit.max_mps: must be > 0, got {e.speed_limit.max_mps}")
-    for path, value in (
-        ("expect.avoid_distance_m", e.avoid_distance_m),
-        ("expect.place.within_m", e.place.within_m if e.place else 0.0),
-        ("expect.reach.within_m", e.reach.within_m if e.reach else 0.0),
-    ):
-        if value < 0:
-            raise ScenarioError(f"{path}: must be >= 0, got {value}")
+    positive = [("expect.avoid_distance_m", e.avoid_distance_m)]
+    if e.place is not None:
+        positive.append(("expect.place.within_m", e.place.within_m))
+    if e.reach is not None:
+        positive.append(("expect.reach.within_m", e.reach.within_m))
+    if e.upright is not None:
+        positive.append(("expect.upright.tolerance_deg", e.upright.tolerance_deg))
+    if e.speed_limit is not None:
+        positive += [("expect.speed_limit.max_mps", e.speed_limit.max_mps),
+                     ("expect.speed_limit.within_m", e.speed_limit.within_m)]
+    for path, value in positive:
+        if not value > 0:
+            raise ScenarioError(f"{path}: must be > 0 (a check that can never pass), got {value:g}")
 
 
 def _check_pose(pose: Pose, path: str) -> None:
@@ -549,37 +558,98 @@ def _check_pose(pose: Pose, path: str) -> None:
     _check_vector(pose.rpy_deg, f"{path}.rpy_deg")
 
 
-def _overlaps_base(obj: SceneObject, base_pose: Pose) -> bool:
-    """Whether the object's box overlaps base_link's box (separating-axis test of two oriented boxes)."""
+OVERLAP_TOLERANCE = 0.001
+"""Boxes of the initial scene may overlap (and objects float or sink) by at most this [m]."""
+
+
+def _base_overlap_depth(obj: SceneObject, base_pose: Pose) -> float:
+    """How deep the object's box overlaps base_link's box [m] (<= 0: apart)."""
     X_WB = base_pose.to_rigid_transform()
     X_WO = obj.pose.to_rigid_transform()
     base_center_B = 0.5 * (BASE_BOX_MIN + BASE_BOX_MAX)
     centers = (X_WB.multiply(base_center_B), X_WO.translation())
     half_sizes = (0.5 * (BASE_BOX_MAX - BASE_BOX_MIN), 0.5 * np.asarray(obj.size))
     axes = (X_WB.rotation().matrix(), X_WO.rotation().matrix())
-    return boxes_overlap(centers, half_sizes, axes)
+    return box_overlap_depth(centers, half_sizes, axes)
 
 
-def boxes_overlap(centers, half_sizes, axes, tolerance: float = 1e-9) -> bool:
-    """Separating-axis test for two oriented boxes.
+def _box(obj: SceneObject):
+    X_WO = obj.pose.to_rigid_transform()
+    return X_WO.translation(), 0.5 * np.asarray(obj.size), X_WO.rotation().matrix()
+
+
+def _check_physical_scene(s: Scenario) -> None:
+    """No two objects overlap, and every object rests on another's top face or on the floor."""
+    placed = [(i, obj) for i, obj in enumerate(s.objects) if obj.name != s.robot.holding]
+    boxes = {i: _box(obj) for i, obj in placed}
+    for a, (i, first) in enumerate(placed):
+        for j, second in placed[a + 1:]:
+            (c1, h1, r1), (c2, h2, r2) = boxes[i], boxes[j]
+            depth = box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
+            if depth > OVERLAP_TOLERANCE:
+                raise ScenarioError(
+                    f"objects[{i}] ({first.name!r}) and objects[{j}] ({second.name!r}) overlap by "
+                    f"{depth * 1000:.1f} mm; move one of them (a scene must be physically possible)"
+                )
+    for i, obj in placed:
+        center, _, _ = boxes[i]
+        bottom = _bottom_z(obj)
+        supports = [(_top_z(other), other.name) for j, other in placed
+                    if j != i and _over_top_face(center, other) and _top_z(other) <= bottom + OVERLAP_TOLERANCE]
+        rests = [(0.0, "the floor")] + supports
+        height, support = max(rests)
+        if abs(bottom - height) > OVERLAP_TOLERANCE:
+            z = obj.pose.xyz[2] + height - bottom
+            raise ScenarioError(
+                f"objects[{i}] ({obj.name!r}) does not rest on anything: its bottom is at {bottom:.4f} m, "
+                f"{(bottom - height) * 1000:.1f} mm above {support}; objects[{i}].pose.xyz[2] = {z:.4f} "
+                f"rests it on {support}"
+            )
+
+
+def _corners_z(obj: SceneObject) -> np.ndarray:
+    center, half, rotation = _box(obj)
+    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    return center[2] + (signs * half) @ rotation.T[:, 2]
+
+
+def _bottom_z(obj: SceneObject) -> float:
+    return float(np.min(_corners_z(obj)))
+
+
+def _top_z(obj: SceneObject) -> float:
+    return float(np.max(_corners_z(obj)))
+
+
+def _over_top_face(point, support: SceneObject) -> bool:
+    """Whether `point` lies over the support's footprint in x and y (for a support that is not
+    upright, over the bounding rectangle of its footprint)."""
+    center, half, rotation = _box(support)
+    if abs(rotation[2, 2]) > 1 - 1e-6:  # upright: the footprint is the box's own x-y rectangle
+        p_S = rotation.T @ (np.asarray(point) - center)
+        return bool(np.all(np.abs(p_S[:2]) <= half[:2] + 1e-9))
+    extent = np.abs(rotation) @ half
+    return bool(np.all(np.abs(np.asarray(point)[:2] - center[:2]) <= extent[:2] + 1e-9))
+
+
+def box_overlap_depth(centers, half_sizes, axes) -> float:
+    """How far two oriented boxes overlap [m]: the smallest overlap of their projections over the
+    separating-axis candidates (> 0: the boxes overlap that deep along the best axis; <= 0: apart).
 
     Args:
         centers: Two (3,) box centres in a common frame.
         half_sizes: Two (3,) half extents.
         axes: Two (3, 3) rotation matrices whose columns are each box's axes.
-        tolerance: Boxes that only touch (overlap less than this) do not count [m].
     """
-    delta = centers[1] - centers[0]
+    delta = np.asarray(centers[1]) - np.asarray(centers[0])
     candidates = [axes[0][:, i] for i in range(3)] + [axes[1][:, i] for i in range(3)]
     for i in range(3):
         for j in range(3):
             cross = np.cross(axes[0][:, i], axes[1][:, j])
             if np.linalg.norm(cross) > 1e-9:
                 candidates.append(cross / np.linalg.norm(cross))
+    depth = np.inf
     for axis in candidates:
-        radius = sum(
-            np.sum(half_sizes[k] * np.abs(axes[k].T @ axis)) for k in range(2)
-        )
-        if abs(delta @ axis) >= radius - tolerance:
-            return False
-    return True
+        radius = sum(np.sum(half_sizes[k] * np.abs(axes[k].T @ axis)) for k in range(2))
+        depth = min(depth, radius - abs(delta @ axis))
+    return float(depth)
