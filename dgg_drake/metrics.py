@@ -62,6 +62,21 @@ def smoothness_integral(worlds: list[World]) -> float:
     return float(np.sum(a**2 * np.diff(t)[:, None]))
 
 
+def tilt_deg(world: World) -> float:
+    """How far the held object's up axis (its z axis, either way up) is from vertical [deg]."""
+    z_axis = world.object(world.robot.holding).X_WO.rotation().matrix()[:, 2]
+    return float(np.degrees(np.arccos(np.clip(abs(z_axis[2]), -1.0, 1.0))))
+
+
+def speeds_in_zone(worlds: list[World], limit) -> list[float]:
+    """The end effector's speeds [m/s] at the samples where it is inside the zone of a
+    SpeedLimitExpectation (within `within_m` of the object `near`, or anywhere when near is None)."""
+    return [
+        float(np.linalg.norm(w.robot.V_WG[3:])) for w in worlds
+        if limit.near is None or point_to_box_distance(w.robot.gripper_position, w.object(limit.near)) <= limit.within_m
+    ]
+
+
 def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dict,
                           collisions: int) -> dict:
     """Checks every `expect` entry of the scenario against a run.
@@ -74,7 +89,8 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
         collisions: Number of robot-object contacts of the run.
 
     Returns:
-        dict with `checks` (name -> {"ok": bool, ...details}), `success` (all ok), `completion_time_s`,
+        dict with `checks` (name -> {"ok": bool, "tested": bool, ...details}), `success` (every check
+        tested and ok), `completion_time_s`,
         `duration_s` (first command to completion), `smoothness` (per second of duration).
     """
     e = scenario.expect
@@ -99,27 +115,22 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
         closest = min(float(np.linalg.norm(w.robot.gripper_position - e.reach.point)) for w in worlds)
         checks["reach"] = {"ok": closest <= e.reach.within_m, "closest_m": closest}
     if e.avoid:
+        # An object the monitor never measured (farther than its range all run) was kept away from.
         distances = {name: approach.get(name, np.inf) for name in e.avoid}
         checks["avoid"] = {
             "ok": all(d >= e.avoid_distance_m for d in distances.values()),
             "closest_m": {name: (d if np.isfinite(d) else None) for name, d in distances.items()},
         }
     if e.upright is not None:
-        worst = 0.0
-        for w in worlds:
-            if w.robot.holding is None:
-                continue
-            z_axis = w.object(w.robot.holding).X_WO.rotation().matrix()[:, 2]
-            worst = max(worst, float(np.degrees(np.arccos(np.clip(abs(z_axis[2]), -1.0, 1.0)))))
-        checks["upright"] = {"ok": worst <= e.upright.tolerance_deg, "worst_tilt_deg": worst}
+        tilts = [tilt_deg(w) for w in worlds if w.robot.holding is not None]
+        worst = max(tilts, default=None)
+        checks["upright"] = {"ok": bool(tilts) and worst <= e.upright.tolerance_deg, "tested": bool(tilts),
+                             "worst_tilt_deg": worst}
     if e.speed_limit is not None:
-        s = e.speed_limit
-        worst = 0.0
-        for w in worlds:
-            if s.near is not None and point_to_box_distance(w.robot.gripper_position, w.object(s.near)) > s.within_m:
-                continue
-            worst = max(worst, float(np.linalg.norm(w.robot.V_WG[3:])))
-        checks["speed_limit"] = {"ok": worst <= s.max_mps, "max_speed_mps": worst}
+        speeds = speeds_in_zone(worlds, e.speed_limit)
+        worst = max(speeds, default=None)
+        checks["speed_limit"] = {"ok": bool(speeds) and worst <= e.speed_limit.max_mps, "tested": bool(speeds),
+                                 "max_speed_mps": worst, "samples_in_zone": len(speeds)}
     if e.collision_free:
         checks["collision_free"] = {"ok": collisions == 0, "collisions": collisions}
     done = completion_time(worlds)
@@ -129,9 +140,12 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
     first_command = scenario.language[0].time if scenario.language else 0.0
     duration = None if done is None else max(done - first_command, 0.0)
     smoothness = smoothness_integral(worlds)
+    for check in checks.values():
+        check.setdefault("tested", True)
+        check["ok"] = bool(check["ok"])
     return {
         "checks": checks,
-        "success": all(c["ok"] for c in checks.values()),
+        "success": all(c["ok"] and c["tested"] for c in checks.values()),
         "completion_time_s": done,
         "duration_s": duration,
         "smoothness": smoothness / duration if duration else None,

@@ -114,6 +114,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             gripper with what it holds, nor a held object with what it is being placed on).
         contacts: those contacts: time, robot part, object, depth [m].
         min_clearance_m: smallest distance between the robot (or the held object) and an object.
+        min_clearance_by_part: for each robot part that was at some sample the nearest to an object,
+            its smallest clearance [m] at those samples, the object and the time (clearance_by_part).
         final_ee_position: gripper_link's origin at the end [m].
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
@@ -140,6 +142,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             for t, part, obj, depth in log.contacts
         ],
         "min_clearance_m": float(np.min(log.min_clearance)) if log.min_clearance else None,
+        "min_clearance_by_part": clearance_by_part(log),
         "final_ee_position": final_world.robot.gripper_position.tolist(),
         "holding": final_world.robot.holding,
         "sim_time_s": sim_time,
@@ -196,6 +199,19 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
                 entry["outcome"] = OUTCOME_NOT_UNDERSTOOD if not_understood else OUTCOME_NOT_CARRIED_OUT
         entries.append(entry)
     return entries
+
+
+def clearance_by_part(log) -> dict:
+    """robot part -> {"clearance_m", "object", "time"}: the smallest clearance of each part over the
+    samples where it was the robot's nearest part to an object (ClearanceLog.nearest_pair)."""
+    parts = {}
+    for t, clearance, pair in zip(log.times, log.min_clearance, log.nearest_pair):
+        if pair is None:
+            continue
+        part, obj = pair
+        if part not in parts or clearance < parts[part]["clearance_m"]:
+            parts[part] = {"clearance_m": float(clearance), "object": obj, "time": float(t)}
+    return parts
 
 
 def _summary(result) -> str:
