@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
+import stat
 import types
 import typing
 from dataclasses import dataclass, field
@@ -50,21 +51,82 @@ BASE_BOX_MIN = np.array([-0.2869, -0.2641, 0.0])
 BASE_BOX_MAX = np.array([0.2864, 0.2641, 0.3589])
 
 
-class _Yaml12BoolLoader(yaml.SafeLoader):
-    """PyYAML's SafeLoader, but only true/false are booleans (YAML 1.2), so `on: table` is a key."""
+MAX_FILE_BYTES = 1_000_000
+"""A scenario file may be at most this large [bytes]."""
+MAX_NESTING = 32
+"""Mappings and lists may nest at most this deep in a scenario file."""
+MAX_VALUES = 100_000
+"""A scenario may hold at most this many values (aliases counted each time they are used)."""
 
 
-_Yaml12BoolLoader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+class _Yaml12Loader(yaml.SafeLoader):
+    """PyYAML's SafeLoader with YAML 1.2's booleans and numbers, and no duplicate keys.
+
+    Only true/false are booleans, so `on: table` is a key; `1e6` and `-2.5E-3` are numbers (YAML 1.1
+    wants a dot: `1.0e6`); a key given twice in one mapping is an error (PyYAML keeps the last).
+    """
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            seen = {}
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    first = seen.get(key)
+                except TypeError:  # an unhashable key: let PyYAML report it
+                    break
+                if first is not None:
+                    raise ScenarioError(
+                        f"duplicate key {quote(key)} on line {key_node.start_mark.line + 1} "
+                        f"(first given on line {first}); each key may appear once in a mapping"
+                    )
+                seen[key] = key_node.start_mark.line + 1
+        return super().construct_mapping(node, deep=deep)
+
+
+_Yaml12Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers
+            if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:float")]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
-_Yaml12BoolLoader.add_implicit_resolver(
+_Yaml12Loader.add_implicit_resolver(
     "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
+)
+_Yaml12Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)?\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                  |[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+
+                  |[-+]?\.(?:inf|Inf|INF)
+                  |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."),
 )
 
 
 class ScenarioError(ValueError):
     """A scenario file is missing, malformed or inconsistent; the message names the field path."""
+
+
+MAX_DURATION = 3600.0
+"""The longest simulation a scenario (or `--duration`) may ask for [s]."""
+
+
+QUOTE_LIMIT = 80
+"""Error messages quote at most this many characters of a bad value."""
+
+
+def quote(value, limit: int = QUOTE_LIMIT) -> str:
+    """repr(value), cut to `limit` characters (with "..." and the full length when cut)."""
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
+
+
+def check_duration(value: float, path: str = "duration") -> float:
+    """`value` if it is a finite number of seconds in (0, MAX_DURATION]; ScenarioError otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ScenarioError(f"{path}: expected a finite number of seconds, got {value!r}")
+    if not 0 < value <= MAX_DURATION:
+        raise ScenarioError(f"{path}: must be in (0, {MAX_DURATION:g}] seconds, got {value:g}")
+    return float(value)
 
 
 @dataclass
@@ -205,20 +267,74 @@ def LoadScenario(*, filename: str | Path | None = None, data: str | None = None)
         raise ScenarioError("LoadScenario needs exactly one of filename=... or data=...")
     source = "scenario"
     if filename is not None:
-        path = Path(filename)
-        if not path.is_file():
-            raise ScenarioError(f"scenario file not found: {path}")
-        source = str(path)
-        data = path.read_text(encoding="utf-8")
+        source = str(filename)
+        data = _read_scenario_file(Path(filename))
+    if not isinstance(data, str):
+        raise ScenarioError(f"LoadScenario(data=...) needs the YAML text, got {type(data).__name__}")
+    if len(data.encode("utf-8", "surrogatepass")) > MAX_FILE_BYTES:
+        raise ScenarioError(f"{source} is larger than {MAX_FILE_BYTES:,} bytes; a scenario is a short text file")
     try:
-        tree = yaml.load(data, Loader=_Yaml12BoolLoader)
+        tree = yaml.load(data, Loader=_Yaml12Loader)
+    except ScenarioError as error:
+        raise ScenarioError(f"{source}: {error}") from None
     except yaml.YAMLError as e:
-        raise ScenarioError(f"{source} is not valid YAML: " + " ".join(str(e).split())) from None
+        raise ScenarioError(f"{source} is not valid YAML: " + _first_chars(" ".join(str(e).split()), 300)) from None
+    except RecursionError:
+        raise ScenarioError(f"{source} nests mappings or lists too deeply") from None
     if tree is None:
-        tree = {}
+        raise ScenarioError(f"{source} is empty (or holds only comments); a scenario needs at least its objects")
+    _check_size(tree, source)
     scenario = _build(Scenario, tree, "")
     _validate(scenario)
     return scenario
+
+
+def _read_scenario_file(path: Path) -> str:
+    """The text of a scenario file, refusing what is not a regular, small UTF-8 file."""
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        raise ScenarioError(f"scenario file not found: {path}") from None
+    except OSError as error:
+        raise ScenarioError(f"scenario file {path} cannot be read: {error.strerror}") from None
+    if stat.S_ISDIR(mode):
+        raise ScenarioError(f"scenario file {path} is a directory; give a .yaml file")
+    if stat.S_ISFIFO(mode):
+        raise ScenarioError(f"scenario file {path} is a FIFO (a named pipe); give a regular .yaml file")
+    if not stat.S_ISREG(mode):
+        raise ScenarioError(f"scenario file {path} is not a regular file; give a .yaml file")
+    try:
+        with open(path, "rb") as stream:
+            raw = stream.read(MAX_FILE_BYTES + 1)
+    except OSError as error:
+        raise ScenarioError(f"scenario file {path} cannot be read: {error.strerror}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise ScenarioError(f"{path} is larger than {MAX_FILE_BYTES:,} bytes; a scenario is a short text file")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise ScenarioError(f"{path} is not UTF-8 text (byte {error.start})") from None
+
+
+def _first_chars(text: str, limit: int) -> str:
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _check_size(tree, source: str) -> None:
+    """ScenarioError if the loaded YAML nests deeper than MAX_NESTING or holds more than MAX_VALUES
+    values (aliases make a short file a huge or even cyclic tree)."""
+    stack, count = [(tree, 0)], 0
+    while stack:
+        value, depth = stack.pop()
+        count += 1
+        if count > MAX_VALUES:
+            raise ScenarioError(f"{source} holds more than {MAX_VALUES:,} values (are aliases repeating it?)")
+        if depth > MAX_NESTING:
+            raise ScenarioError(f"{source} nests mappings or lists more than {MAX_NESTING} deep")
+        if isinstance(value, dict):
+            stack.extend((v, depth + 1) for pair in value.items() for v in pair)
+        elif isinstance(value, list):
+            stack.extend((v, depth + 1) for v in value)
 
 
 def ScenarioToYaml(scenario: Scenario) -> str:
@@ -234,7 +350,15 @@ def _join(path: str, key: str) -> str:
 
 
 def _describe(value) -> str:
-    return f"{type(value).__name__} {value!r}" if not isinstance(value, (dict, list)) else type(value).__name__
+    if isinstance(value, (dict, list)):
+        return type(value).__name__
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10**30:
+        return f"an integer of {len(str(abs(value)))} digits"
+    return f"{type(value).__name__} {quote(value)}"
+
+
+_REQUIRED_KEYS = {"LanguageEvent": ("time", "text")}
+"""Keys that have no sensible default: an event without them is a mistake."""
 
 
 def _build(cls, value, path: str):
@@ -253,8 +377,11 @@ def _build(cls, value, path: str):
         unknown = [k for k in value if k not in names]
         if unknown:
             raise ScenarioError(
-                f"unknown key {unknown[0]!r} in {path or 'the scenario'}; accepted keys: {', '.join(names)}"
+                f"unknown key {quote(unknown[0])} in {path or 'the scenario'}; accepted keys: {', '.join(names)}"
             )
+        missing = [k for k in _REQUIRED_KEYS.get(cls.__name__, ()) if k not in value]
+        if missing:
+            raise ScenarioError(f"{path or 'the scenario'}: the key {missing[0]!r} is required")
         kwargs = {k: _build(hints[k], v, _join(path, k)) for k, v in value.items()}
         return cls(**kwargs)
     if origin is list:
@@ -268,12 +395,15 @@ def _build(cls, value, path: str):
             raise ScenarioError(f"{path}: expected a mapping, got {_describe(value)}")
         return {_build(key_type, k, path): _build(item, v, _join(path, str(k))) for k, v in value.items()}
     if cls is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        number = _finite_float(value)
+        if number is None:
             raise ScenarioError(f"{path}: expected a finite number, got {_describe(value)}")
-        return float(value)
+        return number
     if cls is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ScenarioError(f"{path}: expected an integer, got {_describe(value)}")
+        if not 0 <= value < 2**32:
+            raise ScenarioError(f"{path}: expected an integer in [0, 2**32), got {_describe(value)}")
         return value
     if cls is bool:
         if not isinstance(value, bool):
@@ -286,6 +416,17 @@ def _build(cls, value, path: str):
     raise TypeError(f"scenario field type {cls} at {path} is not supported")  # a bug, not user input
 
 
+def _finite_float(value) -> float | None:
+    """float(value) for a finite int or float (a 400-digit integer overflows: None), else None."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    try:
+        number = float(value)
+    except OverflowError:
+        return None
+    return number if math.isfinite(number) else None
+
+
 # --- validation of meaning ---------------------------------------------------------------------
 
 
@@ -295,8 +436,7 @@ def _check_vector(values, path: str, length: int = 3):
 
 
 def _validate(s: Scenario) -> None:
-    if s.duration <= 0:
-        raise ScenarioError(f"duration: must be > 0 seconds, got {s.duration}")
+    check_duration(s.duration)
     if not s.name.strip():
         raise ScenarioError("name: must not be empty")
     _check_pose(s.robot.base_pose, "robot.base_pose")
@@ -336,18 +476,23 @@ def _validate(s: Scenario) -> None:
         if min(obj.size) <= 0:
             raise ScenarioError(f"{path}.size: every extent must be > 0 m, got {obj.size}")
         _check_pose(obj.pose, f"{path}.pose")
-        if obj.name != s.robot.holding and _overlaps_base(obj, s.robot.base_pose):
-            raise ScenarioError(
-                f"{path} ({obj.name!r}) overlaps the robot's base; move objects[{i}].pose away from "
-                f"robot.base_pose"
-            )
+        if obj.name != s.robot.holding:
+            depth = _base_overlap_depth(obj, s.robot.base_pose)
+            if depth > OVERLAP_TOLERANCE:
+                raise ScenarioError(
+                    f"{path} ({obj.name!r}) overlaps the robot's base by {depth * 1000:.1f} mm; move "
+                    f"{path}.pose away from robot.base_pose"
+                )
     if s.robot.holding is not None and s.robot.holding not in seen:
         raise ScenarioError(
             f"robot.holding: {s.robot.holding!r} names no object; objects are: {', '.join(seen) or '(none)'}"
         )
+    _check_physical_scene(s)
 
     previous = -math.inf
     for i, event in enumerate(s.language):
+        if not event.text.strip():
+            raise ScenarioError(f"language[{i}].text: must not be empty (what does the person say?)")
         if event.time < 0:
             raise ScenarioError(f"language[{i}].time: must be >= 0, got {event.time}")
         if event.time < previous:
@@ -355,8 +500,11 @@ def _validate(s: Scenario) -> None:
                 f"language[{i}].time: events must be in time order; {event.time} s comes after "
                 f"{previous} s"
             )
-        if event.time > s.duration:
-            raise ScenarioError(f"language[{i}].time: {event.time} s is after the scenario's end ({s.duration} s)")
+        if not event.time < s.duration:
+            raise ScenarioError(
+                f"language[{i}].time: {event.time:g} s is not before the scenario's end ({s.duration:g} s); "
+                f"an event must be said strictly inside [0, duration)"
+            )
         previous = event.time
 
     e = s.expect
@@ -380,15 +528,19 @@ def _validate(s: Scenario) -> None:
         check_name(name, f"expect.avoid[{i}]")
     if e.speed_limit is not None:
         check_name(e.speed_limit.near, "expect.speed_limit.near")
-        if e.speed_limit.max_mps <= 0:
-            raise ScenarioError(f"expect.speed_limit.max_mps: must be > 0, got {e.speed_limit.max_mps}")
-    for path, value in (
-        ("expect.avoid_distance_m", e.avoid_distance_m),
-        ("expect.place.within_m", e.place.within_m if e.place else 0.0),
-        ("expect.reach.within_m", e.reach.within_m if e.reach else 0.0),
-    ):
-        if value < 0:
-            raise ScenarioError(f"{path}: must be >= 0, got {value}")
+    positive = [("expect.avoid_distance_m", e.avoid_distance_m)]
+    if e.place is not None:
+        positive.append(("expect.place.within_m", e.place.within_m))
+    if e.reach is not None:
+        positive.append(("expect.reach.within_m", e.reach.within_m))
+    if e.upright is not None:
+        positive.append(("expect.upright.tolerance_deg", e.upright.tolerance_deg))
+    if e.speed_limit is not None:
+        positive += [("expect.speed_limit.max_mps", e.speed_limit.max_mps),
+                     ("expect.speed_limit.within_m", e.speed_limit.within_m)]
+    for path, value in positive:
+        if not value > 0:
+            raise ScenarioError(f"{path}: must be > 0 (a check that can never pass), got {value:g}")
 
 
 def _check_pose(pose: Pose, path: str) -> None:
@@ -396,37 +548,98 @@ def _check_pose(pose: Pose, path: str) -> None:
     _check_vector(pose.rpy_deg, f"{path}.rpy_deg")
 
 
-def _overlaps_base(obj: SceneObject, base_pose: Pose) -> bool:
-    """Whether the object's box overlaps base_link's box (separating-axis test of two oriented boxes)."""
+OVERLAP_TOLERANCE = 0.001
+"""Boxes of the initial scene may overlap (and objects float or sink) by at most this [m]."""
+
+
+def _base_overlap_depth(obj: SceneObject, base_pose: Pose) -> float:
+    """How deep the object's box overlaps base_link's box [m] (<= 0: apart)."""
     X_WB = base_pose.to_rigid_transform()
     X_WO = obj.pose.to_rigid_transform()
     base_center_B = 0.5 * (BASE_BOX_MIN + BASE_BOX_MAX)
     centers = (X_WB.multiply(base_center_B), X_WO.translation())
     half_sizes = (0.5 * (BASE_BOX_MAX - BASE_BOX_MIN), 0.5 * np.asarray(obj.size))
     axes = (X_WB.rotation().matrix(), X_WO.rotation().matrix())
-    return boxes_overlap(centers, half_sizes, axes)
+    return box_overlap_depth(centers, half_sizes, axes)
 
 
-def boxes_overlap(centers, half_sizes, axes, tolerance: float = 1e-9) -> bool:
-    """Separating-axis test for two oriented boxes.
+def _box(obj: SceneObject):
+    X_WO = obj.pose.to_rigid_transform()
+    return X_WO.translation(), 0.5 * np.asarray(obj.size), X_WO.rotation().matrix()
+
+
+def _check_physical_scene(s: Scenario) -> None:
+    """No two objects overlap, and every object rests on another's top face or on the floor."""
+    placed = [(i, obj) for i, obj in enumerate(s.objects) if obj.name != s.robot.holding]
+    boxes = {i: _box(obj) for i, obj in placed}
+    for a, (i, first) in enumerate(placed):
+        for j, second in placed[a + 1:]:
+            (c1, h1, r1), (c2, h2, r2) = boxes[i], boxes[j]
+            depth = box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
+            if depth > OVERLAP_TOLERANCE:
+                raise ScenarioError(
+                    f"objects[{i}] ({first.name!r}) and objects[{j}] ({second.name!r}) overlap by "
+                    f"{depth * 1000:.1f} mm; move one of them (a scene must be physically possible)"
+                )
+    for i, obj in placed:
+        center, _, _ = boxes[i]
+        bottom = _bottom_z(obj)
+        supports = [(_top_z(other), other.name) for j, other in placed
+                    if j != i and _over_top_face(center, other) and _top_z(other) <= bottom + OVERLAP_TOLERANCE]
+        rests = [(0.0, "the floor")] + supports
+        height, support = max(rests)
+        if abs(bottom - height) > OVERLAP_TOLERANCE:
+            z = obj.pose.xyz[2] + height - bottom
+            raise ScenarioError(
+                f"objects[{i}] ({obj.name!r}) does not rest on anything: its bottom is at {bottom:.4f} m, "
+                f"{(bottom - height) * 1000:.1f} mm above {support}; objects[{i}].pose.xyz[2] = {z:.4f} "
+                f"rests it on {support}"
+            )
+
+
+def _corners_z(obj: SceneObject) -> np.ndarray:
+    center, half, rotation = _box(obj)
+    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    return center[2] + (signs * half) @ rotation.T[:, 2]
+
+
+def _bottom_z(obj: SceneObject) -> float:
+    return float(np.min(_corners_z(obj)))
+
+
+def _top_z(obj: SceneObject) -> float:
+    return float(np.max(_corners_z(obj)))
+
+
+def _over_top_face(point, support: SceneObject) -> bool:
+    """Whether `point` lies over the support's footprint in x and y (for a support that is not
+    upright, over the bounding rectangle of its footprint)."""
+    center, half, rotation = _box(support)
+    if abs(rotation[2, 2]) > 1 - 1e-6:  # upright: the footprint is the box's own x-y rectangle
+        p_S = rotation.T @ (np.asarray(point) - center)
+        return bool(np.all(np.abs(p_S[:2]) <= half[:2] + 1e-9))
+    extent = np.abs(rotation) @ half
+    return bool(np.all(np.abs(np.asarray(point)[:2] - center[:2]) <= extent[:2] + 1e-9))
+
+
+def box_overlap_depth(centers, half_sizes, axes) -> float:
+    """How far two oriented boxes overlap [m]: the smallest overlap of their projections over the
+    separating-axis candidates (> 0: the boxes overlap that deep along the best axis; <= 0: apart).
 
     Args:
         centers: Two (3,) box centres in a common frame.
         half_sizes: Two (3,) half extents.
         axes: Two (3, 3) rotation matrices whose columns are each box's axes.
-        tolerance: Boxes that only touch (overlap less than this) do not count [m].
     """
-    delta = centers[1] - centers[0]
+    delta = np.asarray(centers[1]) - np.asarray(centers[0])
     candidates = [axes[0][:, i] for i in range(3)] + [axes[1][:, i] for i in range(3)]
     for i in range(3):
         for j in range(3):
             cross = np.cross(axes[0][:, i], axes[1][:, j])
             if np.linalg.norm(cross) > 1e-9:
                 candidates.append(cross / np.linalg.norm(cross))
+    depth = np.inf
     for axis in candidates:
-        radius = sum(
-            np.sum(half_sizes[k] * np.abs(axes[k].T @ axis)) for k in range(2)
-        )
-        if abs(delta @ axis) >= radius - tolerance:
-            return False
-    return True
+        radius = sum(np.sum(half_sizes[k] * np.abs(axes[k].T @ axis)) for k in range(2))
+        depth = min(depth, radius - abs(delta @ axis))
+    return float(depth)

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from dgg_drake.scenario import LoadScenario, Scenario, ScenarioError, boxes_overlap
+from dgg_drake.scenario import LoadScenario, Scenario, ScenarioError, box_overlap_depth
 
 HERE = Path(__file__).resolve().parent
 HALVES = ("dev", "test")
@@ -69,7 +69,7 @@ def scene_problems(s: Scenario) -> list[str]:
             boxes = (np.array(a.size) / 2, np.array(b.size) / 2)
             centres = (frames[a.name].translation(), frames[b.name].translation())
             axes = (frames[a.name].rotation().matrix(), frames[b.name].rotation().matrix())
-            if boxes_overlap(centres, boxes, axes, tolerance=1e-6):
+            if box_overlap_depth(centres, boxes, axes) > 1e-6:
                 problems.append(f"{a.name} and {b.name} overlap")
     for o in objects:
         x, y, z = o.pose.xyz
