@@ -57,6 +57,11 @@ def _add_simulate(subparsers) -> None:
         "--duration", type=_positive_float, metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
+    parser.add_argument(
+        "--planning-latency", type=_non_negative_float, metavar="SECONDS",
+        help="each plan takes effect this long after its request (reproducible runs); "
+        "default: the plan's measured wall time",
+    )
     parser.set_defaults(run=_run_simulate)
 
 
@@ -69,7 +74,8 @@ def _run_simulate(args) -> int:
         _check_writable(args.html, "--html")
     if args.report:
         _check_writable(args.report, "--report")
-    run = RunScenario(scenario, html=args.html, duration=args.duration)
+    run = RunScenario(scenario, html=args.html, duration=args.duration,
+                      planning_latency=args.planning_latency)
     text = json.dumps(run.report, indent=2)
     if args.report:
         Path(args.report).write_text(text + "\n", encoding="utf-8")
@@ -249,6 +255,11 @@ def _run_evaluate(args) -> int:
         print(f"wrote {path}", file=sys.stderr)
     print((Path(args.out) / "evaluation.md").read_text(encoding="utf-8"))
     return 0
+
+
+def _non_negative_float(text: str) -> float:
+    value = _positive_float(text) if text.strip() not in ("0", "0.0") else 0.0
+    return value
 
 
 def _positive_float(text: str) -> float:

@@ -16,7 +16,7 @@ height; the scene's objects are kinematic (see systems/scene_objects.py for why)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from pydrake.geometry import (
@@ -49,15 +49,59 @@ from dgg_drake.systems.world_state_logger import WorldStateLogger
 from dgg_drake.systems.world_state_system import WorldStateSystem
 from dgg_drake.world import ARM_JOINT_NAMES, World
 
-PLANT_TIME_STEP = 0.001
-"""Discrete time step of the MultibodyPlant [s]."""
+@dataclass(frozen=True)
+class PeriodicEvent:
+    """A periodic event's period and offset [s]."""
 
-FINGER_OPENING = 0.04
-"""Each finger joint's position [m] (0 closed .. 0.05 open); the fingers stay open (kinematic grasp)."""
+    period: float
+    offset: float
 
-CONTROLLER_KP, CONTROLLER_KD = 400.0, 40.0
-"""InverseDynamicsController gains per joint [1/s^2], [1/s]: critically damped, fast next to the
-plans' time scale of seconds."""
+
+@dataclass(frozen=True)
+class DiagramConfig:
+    """Every setting of the simulation Diagram that is not in the Scenario, in one table.
+
+    The periodic updates are ordered within each 10 ms tick by their offsets, because events at one
+    instant see the state from before that instant's updates: the scene objects move (0 ms), the
+    grounding reads a language event that fired at the tick (1 ms), the mapper reads the grounding
+    (2 ms), the optimiser reads the mapper's cost parameters (6 ms), the pipeline logger records what
+    all of them did (9 ms). The language events fire at the scenario's times (multiples of 10 ms
+    are on the tick, before the grounding's update). Samplers publish and change nothing.
+
+    Attributes:
+        plant_time_step: Discrete time step of the MultibodyPlant [s].
+        finger_opening: Each finger joint's position [m] (0 closed .. 0.05 open); the fingers stay
+            open (kinematic grasp).
+        controller_kp, controller_kd: InverseDynamicsController gains per joint [1/s^2], [1/s]:
+            critically damped, fast next to the plans' time scale of seconds.
+        planner_options: Settings of the trajectory optimiser.
+        planning_latency: Fixed time from a plan request to the moment the plan takes effect [s]
+            (reproducible runs); None: each plan's measured wall time (see TrajectoryOptimizer).
+        scene_objects, grounding, mapper, optimizer: Their periodic unrestricted updates.
+        pipeline_logger, world_logger, clearance_monitor: Their periodic publish (sampling) events.
+    """
+
+    plant_time_step: float = 0.001
+    finger_opening: float = 0.04
+    controller_kp: float = 400.0
+    controller_kd: float = 40.0
+    planner_options: PlannerOptions = field(default_factory=PlannerOptions)
+    planning_latency: float | None = None
+    scene_objects: PeriodicEvent = PeriodicEvent(0.01, 0.0)
+    grounding: PeriodicEvent = PeriodicEvent(0.01, 0.001)
+    mapper: PeriodicEvent = PeriodicEvent(0.01, 0.002)
+    optimizer: PeriodicEvent = PeriodicEvent(0.01, 0.006)
+    pipeline_logger: PeriodicEvent = PeriodicEvent(0.01, 0.009)
+    world_logger: PeriodicEvent = PeriodicEvent(0.02, 0.0)
+    clearance_monitor: PeriodicEvent = PeriodicEvent(0.02, 0.0)
+
+    def __post_init__(self):
+        if self.planning_latency is not None and not self.planning_latency >= 0:
+            raise ValueError(
+                f"DiagramConfig.planning_latency must be >= 0 s or None, got {self.planning_latency}"
+            )
+
+
 
 
 @dataclass
@@ -97,27 +141,33 @@ class SimulationDiagram:
 
 
 def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder: Grounder | None = None,
-                planner_options: PlannerOptions | None = None) -> SimulationDiagram:
+                planner_options: PlannerOptions | None = None,
+                config: DiagramConfig | None = None) -> SimulationDiagram:
     """Builds the simulation Diagram of `scenario`.
 
     Args:
         scenario: A validated Scenario.
         meshcat: If given, a MeshcatVisualizer draws the robot and the objects in it.
         grounder: The grounding model; defaults to the shipped one (dgg_drake/grounding/default_model).
-        planner_options: Settings of the trajectory optimiser; defaults to PlannerOptions().
+        planner_options: Settings of the trajectory optimiser; overrides config.planner_options.
+        config: The Diagram's settings (DiagramConfig() if None).
 
     Returns:
         The SimulationDiagram (call create_simulator() to run it).
     """
+    config = config or DiagramConfig()
+    if planner_options is not None:
+        config = replace(config, planner_options=planner_options)
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, PLANT_TIME_STEP)
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, config.plant_time_step)
     plant.set_name("plant")
     scene_graph.set_name("scene_graph")
     robot = fetch.AddFetch(plant, scenario.robot.base_pose.to_rigid_transform())
     plant.Finalize()
 
     q_arm = np.array([scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES])
-    q0 = fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift, FINGER_OPENING)
+    q0 = fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift,
+                                    config.finger_opening)
     arm_q = fetch.arm_joint_indices(plant, robot)
     arm_v = np.array([plant.GetJointByName(n, robot).velocity_start() for n in ARM_JOINT_NAMES])
     gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, robot)
@@ -125,9 +175,10 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
 
     initial_world = World.from_scenario(scenario, X_WG=_gripper_pose(plant, gripper, q0))
 
-    scene_objects = builder.AddSystem(
-        SceneObjects(initial_world, scene_graph, plant, gripper.index())
-    )
+    scene_objects = builder.AddNamedSystem("scene_objects", SceneObjects(
+        initial_world, scene_graph, plant, gripper.index(),
+        update_period=_on_tick(config.scene_objects),
+    ))
     builder.Connect(
         scene_objects.GetOutputPort("geometry_pose"),
         scene_graph.get_source_pose_port(scene_objects.source_id),
@@ -145,12 +196,12 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
         .ExcludeWithin(object_geometries)
     )
 
-    language_source = builder.AddSystem(
-        LanguageEventSource([(e.time, e.text) for e in scenario.language])
+    language_source = builder.AddNamedSystem(
+        "language_event_source", LanguageEventSource([(e.time, e.text) for e in scenario.language])
     )
 
-    world_state = builder.AddSystem(
-        WorldStateSystem(plant, initial_world, arm_q, arm_v, gripper.index())
+    world_state = builder.AddNamedSystem(
+        "world_state", WorldStateSystem(plant, initial_world, arm_q, arm_v, gripper.index())
     )
     builder.Connect(plant.get_state_output_port(), world_state.GetInputPort("robot_state"))
     builder.Connect(plant.get_body_poses_output_port(), world_state.GetInputPort("body_poses"))
@@ -161,12 +212,15 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     builder.Connect(scene_objects.GetOutputPort("object_poses"), world_state.GetInputPort("object_poses"))
     builder.Connect(scene_objects.GetOutputPort("holding"), world_state.GetInputPort("holding"))
 
-    world_logger = builder.AddSystem(WorldStateLogger())
+    world_logger = builder.AddNamedSystem(
+        "world_state_logger", WorldStateLogger(period=_on_tick(config.world_logger))
+    )
     builder.Connect(world_state.GetOutputPort("world_state"), world_logger.GetInputPort("world_state"))
 
-    clearance_monitor = builder.AddSystem(
-        ClearanceMonitor(plant, scene_graph, initial_world, [gripper.index(), *fingers])
-    )
+    clearance_monitor = builder.AddNamedSystem("clearance_monitor", ClearanceMonitor(
+        plant, scene_graph, initial_world, [gripper.index(), *fingers],
+        period=_on_tick(config.clearance_monitor),
+    ))
     builder.Connect(plant.get_body_poses_output_port(), clearance_monitor.GetInputPort("body_poses"))
     builder.Connect(
         scene_objects.GetOutputPort("object_poses"), clearance_monitor.GetInputPort("object_poses")
@@ -175,17 +229,29 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
 
     if grounder is None:
         grounder = Grounder.load(paths.DEFAULT_GROUNDING_MODEL_DIR)
-    grounding = builder.AddSystem(GroundingSystem(grounder, initial_world))
+    grounding = builder.AddNamedSystem("grounding", GroundingSystem(
+        grounder, initial_world, period=config.grounding.period, offset=config.grounding.offset
+    ))
     builder.Connect(language_source.GetOutputPort("command"), grounding.GetInputPort("command"))
     builder.Connect(world_state.GetOutputPort("world_state"), grounding.GetInputPort("world_state"))
 
-    mapper = builder.AddSystem(ConstraintMapper(initial_world, instructions_from_grounding))
+    mapper = builder.AddNamedSystem("constraint_mapper", ConstraintMapper(
+        initial_world, instructions_from_grounding, period=config.mapper.period,
+        offset=config.mapper.offset,
+    ))
     builder.Connect(grounding.GetOutputPort("grounding"), mapper.GetInputPort("grounding"))
     builder.Connect(world_state.GetOutputPort("world_state"), mapper.GetInputPort("world_state"))
     builder.Connect(mapper.GetOutputPort("grasp"), scene_objects.GetInputPort("grasp"))
 
-    optimizer = builder.AddSystem(
-        TrajectoryOptimizer(initial_world, planner_options or PlannerOptions())
+    optimizer = builder.AddNamedSystem(
+        "trajectory_optimizer",
+        TrajectoryOptimizer(
+            initial_world,
+            config.planner_options,
+            period=config.optimizer.period,
+            offset=config.optimizer.offset,
+            planning_latency=config.planning_latency,
+        )
     )
     builder.Connect(mapper.GetOutputPort("cost_parameters"), optimizer.GetInputPort("cost_parameters"))
     builder.Connect(world_state.GetOutputPort("world_state"), optimizer.GetInputPort("world_state"))
@@ -193,26 +259,28 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
 
     builder.Connect(mapper.GetOutputPort("grasp_target"), clearance_monitor.GetInputPort("grasp_target"))
 
-    pipeline_logger = builder.AddSystem(PipelineLogger())
+    pipeline_logger = builder.AddNamedSystem("pipeline_logger", PipelineLogger(
+        period=config.pipeline_logger.period, offset=config.pipeline_logger.offset
+    ))
     builder.Connect(grounding.GetOutputPort("grounding"), pipeline_logger.GetInputPort("grounding"))
     for port in ("mapping_report", "cost_parameters"):
         builder.Connect(mapper.GetOutputPort(port), pipeline_logger.GetInputPort(port))
     builder.Connect(optimizer.GetOutputPort("plan_report"), pipeline_logger.GetInputPort("plan_report"))
 
-    tracker = builder.AddSystem(TrajectoryTracker(arm_q, q0))
+    tracker = builder.AddNamedSystem("trajectory_tracker", TrajectoryTracker(arm_q, q0))
     builder.Connect(optimizer.GetOutputPort("trajectory"), tracker.GetInputPort("trajectory"))
 
     n = plant.num_positions()
-    controller = builder.AddSystem(
+    controller = builder.AddNamedSystem(
+        "inverse_dynamics_controller",
         InverseDynamicsController(
             plant,
-            kp=np.full(n, CONTROLLER_KP),
+            kp=np.full(n, config.controller_kp),
             ki=np.zeros(n),
-            kd=np.full(n, CONTROLLER_KD),
+            kd=np.full(n, config.controller_kd),
             has_reference_acceleration=True,
         )
     )
-    controller.set_name("inverse_dynamics_controller")
     builder.Connect(plant.get_state_output_port(), controller.get_input_port_estimated_state())
     builder.Connect(tracker.GetOutputPort("desired_state"), controller.get_input_port_desired_state())
     builder.Connect(
@@ -248,6 +316,13 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
         visualizer=visualizer,
         meshcat=meshcat,
     )
+
+
+def _on_tick(event: PeriodicEvent) -> float:
+    """The period of a system whose events always run at offset 0 (they take no offset)."""
+    if event.offset != 0.0:
+        raise ValueError(f"this system's periodic event has no offset; got {event}")
+    return event.period
 
 
 def _gripper_pose(plant, gripper_body, q):

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.geometry import Meshcat
 
-from dgg_drake.diagram import MakeDiagram, SimulationDiagram
+from dgg_drake.diagram import DiagramConfig, MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import add_path_and_markers, write_replay_html
 from dgg_drake.scenario import Scenario
@@ -52,6 +52,7 @@ def RunScenario(
     meshcat: Meshcat | None = None,
     duration: float | None = None,
     grounder=None,
+    planning_latency: float | None = None,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -61,13 +62,15 @@ def RunScenario(
         meshcat: A Meshcat to draw in (one is made when `html` is given and this is None).
         duration: Simulated time [s]; defaults to scenario.duration.
         grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
+        planning_latency: Fixed time from a plan request to its effect [s]; None: measured.
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
     """
     if html is not None and meshcat is None:
         meshcat = Meshcat()
-    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
+    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
+                             config=DiagramConfig(planning_latency=planning_latency))
     simulator = simulation.create_simulator()
     if simulation.visualizer is not None:
         simulation.visualizer.StartRecording()
@@ -139,7 +142,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
 def event_reports(scenario: Scenario, log) -> list[dict]:
     """One entry per language event: `time`, `text`, `understood`, `command`, `object`,
     `reference`, `avoid`, `dgg_ms`, `mapped` (what the mapper did), `planning_ms` and `plan_success`
-    of the plan it caused (null when it caused none)."""
+    of the plan it caused, and `reaction_s`: from the event to the moment the arm follows that plan
+    (null when it caused none or it failed)."""
     groundings = {m.sequence: m for _, m in log.groundings}
     mappings = {r.sequence: r for _, r in log.mapping_reports}
     plans = {p.sequence: p for _, p in log.plan_reports}
@@ -148,7 +152,7 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
         sequence = index + 1
         entry = {"time": event.time, "text": event.text, "understood": None, "command": None,
                  "object": None, "reference": None, "avoid": [], "dgg_ms": None, "mapped": None,
-                 "planning_ms": None, "plan_success": None}
+                 "planning_ms": None, "plan_success": None, "reaction_s": None}
         message = groundings.get(sequence)
         if message is not None and message.result is not None:
             r = message.result
@@ -162,7 +166,8 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
                 caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
-                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
+                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success,
+                                 reaction_s=plan.effective_time - event.time if plan.success else None)
         entries.append(entry)
     return entries
 
@@ -183,7 +188,9 @@ def _summary(result) -> str:
 
 def _plan_entry(time: float, plan) -> dict:
     return {"time": time, "sequence": plan.sequence, "success": plan.success,
-            "planning_ms": plan.planning_ms, "message": plan.message}
+            "planning_ms": plan.planning_ms,
+            "effective_time": plan.effective_time if plan.success else None,
+            "message": plan.message}
 
 
 def _h_size(log) -> int | None:

@@ -10,13 +10,21 @@ from dgg_drake import paths
 from dgg_drake.scenario import LoadScenario
 from dgg_drake.simulation import RunScenario
 
+PLANNING_LATENCY = 0.3
+"""Each plan takes effect this long after its request [s] (fixed, so that runs are reproducible)."""
+
 
 def run(name):
-    report = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml")).report
+    report = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"),
+                         planning_latency=PLANNING_LATENCY).report
     failed = {k: v for k, v in report["checks"].items() if not v["ok"]}
     assert report["success"], f"{name}: failed checks {failed}; events {report['events']}"
     assert report["collisions"] == 0
     assert all(e["understood"] for e in report["events"]), report["events"]
+    # Every plan an event caused took effect its latency after the optimiser's next tick.
+    for event in report["events"]:
+        if event["plan_success"]:
+            assert PLANNING_LATENCY <= event["reaction_s"] <= PLANNING_LATENCY + 0.011, event
     return report
 
 

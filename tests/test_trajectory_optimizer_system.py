@@ -45,7 +45,7 @@ def reach(sequence, target, time=0.0):
 def build(schedule):
     world = make_world()
     builder = DiagramBuilder()
-    optimizer = builder.AddSystem(TrajectoryOptimizer(world))
+    optimizer = builder.AddSystem(TrajectoryOptimizer(world, planning_latency=0.0))
     commands = builder.AddSystem(CommandSchedule(schedule))
     world_source = builder.AddSystem(ConstantValueSource(Value(world)))
     builder.Connect(commands.get_output_port(), optimizer.GetInputPort("cost_parameters"))
@@ -134,7 +134,7 @@ def test_a_change_mid_motion_changes_course_without_a_velocity_jump(kinematics):
     simulator.AdvanceTo(switch + 0.1)
     second, report = outputs(diagram, optimizer, simulator)
     assert report.sequence == 2 and report.success, report.message
-    t_replan = second.start_time()
+    t_replan = report.effective_time  # the output also holds the old plan up to here
     assert switch < t_replan <= switch + 0.02
     # The arm was moving when the change came, and the new plan starts from the reference state.
     v_before = first.EvalDerivative(t_replan, 1).ravel()
@@ -178,7 +178,7 @@ def test_the_simulated_arm_changes_course_without_a_velocity_jump():
     q0 = fetch.fetch_plant_positions(plant, robot, READY, 0.2, 0.04)
     arm = fetch.arm_joint_indices(plant, robot)
     switch = 1.2
-    optimizer = builder.AddSystem(TrajectoryOptimizer(world))
+    optimizer = builder.AddSystem(TrajectoryOptimizer(world, planning_latency=0.0))
     commands = builder.AddSystem(
         CommandSchedule([(0.0, reach(1, TARGET_A)), (switch, reach(2, TARGET_B, switch))])
     )

@@ -813,7 +813,13 @@ class MotionPlanner:
 
     # ------------------------------------------------------------------ the public call
     def plan(
-        self, world: World, H: CostParameters, q0, v0=None, holding: str | None = None
+        self,
+        world: World,
+        H: CostParameters,
+        q0,
+        v0=None,
+        holding: str | None = None,
+        warm_start: HermiteTrajectory | None = None,
     ) -> PlanResult:
         """Optimises a trajectory from (q0, v0) for the cost parameters H.
 
@@ -825,6 +831,8 @@ class MotionPlanner:
             v0: (7,) start velocity [rad/s]; zeros if None.
             holding: Name of the held object (it moves with the gripper in collision checks and its
                 up axis is the up-vector), or None.
+            warm_start: The rest of the running plan from (q0, v0) on (local times from 0), or
+                None: the first initial guess is then that path, bent to end at the new goal.
 
         Returns:
             A PlanResult. A failure (unreachable target, no collision-free solution) is a result
@@ -882,7 +890,12 @@ class MotionPlanner:
         unreachable = target is not None and not problem.target_reachable
         max_rounds = 0 if unreachable else options.max_collision_rounds
         reports, best, best_key = [], None, None
-        for name, seed in self._start_trajectories(knot_times, q0, v0, goal, problem):
+        seeds = self._start_trajectories(knot_times, q0, v0, goal, problem)
+        if warm_start is not None and warm_start.duration() > 0:
+            seeds = itertools.chain(
+                [("running", _bent_to(warm_start, knot_times, v0, goal))], seeds
+            )
+        for name, seed in seeds:
             solve_started = time.perf_counter()
             start_problem = replace(
                 problem, collision_samples_per_segment=self._collision_samples_per_segment(seed)
@@ -1518,6 +1531,21 @@ class MotionPlanner:
             "violation": violation,
             "collides": bool(collides),
         }
+
+
+def _bent_to(path: HermiteTrajectory, knot_times, v0, goal) -> HermiteTrajectory:
+    """`path` (which starts at the plan's start state) stretched onto knot_times and bent to end
+    at rest at `goal`: the correction goal - path's end is blended in with a rest-to-rest cubic."""
+    duration = knot_times[-1]
+    s = knot_times / duration
+    along = s * path.duration()
+    blend, dblend = 3 * s**2 - 2 * s**3, (6 * s - 6 * s**2) / duration
+    correction = np.asarray(goal) - path.value(path.end_time())
+    positions = path.value(along) + blend[:, None] * correction
+    velocities = path.derivative(along) * (path.duration() / duration)
+    velocities += dblend[:, None] * correction
+    velocities[0], velocities[-1] = v0, 0.0
+    return HermiteTrajectory(knot_times, positions, velocities)
 
 
 def _flat_bounds(wmap: WaypointMap, box_lower, box_upper, vmax) -> tuple[np.ndarray, np.ndarray]:

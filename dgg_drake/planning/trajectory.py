@@ -286,3 +286,68 @@ class HermiteTrajectory:
             f"HermiteTrajectory(num_segments={self.num_segments}, num_dofs={self.num_dofs}, "
             f"t=[{self.start_time():.3f}, {self.end_time():.3f}])"
         )
+
+
+def splice(
+    running: HermiteTrajectory | None,
+    running_start: float,
+    hold_position,
+    new: HermiteTrajectory,
+    switch_time: float,
+    keep_from: float,
+) -> HermiteTrajectory:
+    """One trajectory over absolute time: `running` until `switch_time`, then `new`.
+
+    A cubic Hermite segment cut at an interior time and re-interpolated from the value and
+    derivative there is the same cubic, so the result follows `running` exactly up to
+    `switch_time`. `new` (local times from 0) must start at running's state at switch_time (the
+    planner plans from it), so the result is continuous in q and q' there.
+
+    Args:
+        running: The trajectory followed now (local times; absolute = running_start + local), or
+            None when the arm holds `hold_position` at rest.
+        running_start: Absolute time of running's t = 0 [s].
+        hold_position: (d,) where the arm rests when `running` is None.
+        new: The trajectory that takes over, local times from 0.
+        switch_time: Absolute time at which `new` takes over [s].
+        keep_from: Knots of `running` before the last one at or before this absolute time are
+            dropped (they lie in the past and are never evaluated again).
+
+    Returns:
+        A HermiteTrajectory over absolute time.
+    """
+    new_times = new.times - new.times[0] + switch_time
+    if running is None:
+        q = np.asarray(hold_position, dtype=float)
+        start = min(keep_from, switch_time)
+        if start >= switch_time:
+            return HermiteTrajectory(new_times, new.positions, new.velocities)
+        head_t, head_q, head_v = [start], [q], [np.zeros_like(q)]
+    else:
+        absolute = running.times + running_start
+        past = absolute <= min(keep_from, switch_time)
+        first = max(int(np.count_nonzero(past)) - 1, 0)
+        keep = np.arange(first, len(absolute))
+        keep = keep[absolute[keep] < switch_time]
+        head_t = list(absolute[keep])
+        head_q = list(running.positions[keep])
+        head_v = list(running.velocities[keep])
+        if not head_t:
+            return HermiteTrajectory(new_times, new.positions, new.velocities)
+    times = np.concatenate([head_t, new_times])
+    positions = np.vstack([head_q, new.positions])
+    velocities = np.vstack([head_v, new.velocities])
+    return HermiteTrajectory(times, positions, velocities)
+
+
+def remainder(trajectory: HermiteTrajectory, start: float) -> HermiteTrajectory | None:
+    """The part of `trajectory` after local time `start`, re-based to start at 0 (None if it has
+    ended by then). Exact: the cut segment is re-interpolated from its value and derivative."""
+    if start >= trajectory.end_time() - 1e-9:
+        return None
+    start = max(start, trajectory.start_time())
+    later = trajectory.times > start + 1e-9
+    times = np.concatenate([[start], trajectory.times[later]]) - start
+    positions = np.vstack([trajectory.value(start), trajectory.positions[later]])
+    velocities = np.vstack([trajectory.derivative(start), trajectory.velocities[later]])
+    return HermiteTrajectory(times, positions, velocities)

@@ -25,13 +25,16 @@ from dgg_drake.world import World
 CONTACT_TOLERANCE = 1e-3
 """Penetration deeper than this [m] counts as a contact (box-box distance has round-off)."""
 
-RELEASE_GRACE = 1.5
-"""For this long after the gripper lets go of an object [s], by releasing it or by no longer
-closing on it (a new command interrupted the grasp), the fingers brushing that object as the hand
-leaves it do not count as contacts."""
+LET_GO_SEPARATION = 0.03
+"""After the gripper lets go of an object, by releasing it or by no longer closing on it (a new
+command interrupted the grasp), the fingers brushing that object as the hand leaves it do not count
+as contacts until the gripper and fingers have once been this far from it [m] (twice the planner's
+margin, within which its checks excuse the object between the fingers). Not a time: the
+arm may rest at the release for as long as the next plan takes.)"""
+
 
 class LetGoTracker:
-    """Which objects the gripper let go of within the last RELEASE_GRACE seconds.
+    """Which objects the gripper let go of and has not yet moved clear of.
 
     It lets go of an object when it stops holding it (a release) or stops closing on it without
     holding it (a new command interrupted the grasp).
@@ -41,15 +44,27 @@ class LetGoTracker:
     """
 
     def __init__(self, holding: str | None = None):
-        self._holding, self._target, self._when = holding, None, {}
+        self._holding, self._target, self._let_go = holding, None, frozenset()
 
-    def update(self, t: float, holding: str | None, target: str | None) -> set[str]:
-        """Records the gripper's state at time t [s]; returns the objects let go of recently."""
+    def update(self, holding: str | None, target: str | None, hand_distances: dict) -> set[str]:
+        """Records the gripper's state; returns the objects let go of and not yet left.
+
+        Args:
+            holding: The held object now, or None.
+            target: The object the gripper closes on now, or None.
+            hand_distances: object name -> the smallest distance [m] of the gripper and fingers to
+                it now (objects farther than the monitor measures may be absent: they are left).
+        """
+        let_go = set(self._let_go)
         for before, now in ((self._holding, holding), (self._target, target)):
             if before is not None and now != before and before != holding:
-                self._when[before] = t
-        self._holding, self._target = holding, target
-        return {name for name, when in self._when.items() if t - when <= RELEASE_GRACE}
+                let_go.add(before)
+        let_go = {
+            name for name in let_go
+            if hand_distances.get(name, np.inf) <= LET_GO_SEPARATION and name != holding
+        }
+        self._holding, self._target, self._let_go = holding, target, frozenset(let_go)
+        return let_go
 
 
 RESTING_ALLOWANCE = 0.01
@@ -218,13 +233,16 @@ class ClearanceMonitor(LeafSystem):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
-        pairs = self.measure(
-            self._body_poses_port.Eval(context),
-            self._object_poses_port.Eval(context),
-            holding,
-            target,
-            just_released=self._let_go.update(t, holding, target),
-        )
+        body_poses = self._body_poses_port.Eval(context)
+        object_poses = self._object_poses_port.Eval(context)
+        pairs = self.measure(body_poses, object_poses, holding, target)
+        hand_distances = {}
+        for distance, part, obj, is_end_effector, _ in pairs:
+            if is_end_effector and part != holding:
+                hand_distances[obj] = min(hand_distances.get(obj, np.inf), distance)
+        just_released = self._let_go.update(holding, target, hand_distances)
+        if just_released:
+            pairs = self.measure(body_poses, object_poses, holding, target, just_released)
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
         self.log.times.append(t)

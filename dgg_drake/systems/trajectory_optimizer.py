@@ -3,17 +3,28 @@
 A thin shell over dgg_drake.planning.optimizer.MotionPlanner. A periodic unrestricted update (every
 `period` seconds, offset from the other systems' updates and the language events, since events at
 one instant see the state from before that instant) compares the sequence number of the
-`cost_parameters` input with the last one it planned for. On a new number it plans from the
-REFERENCE state, its own current trajectory evaluated now (q and q'), so the new motion continues
-the old one without a velocity jump, in the scene of the `world_state` input. A successful plan
-replaces the trajectory; a failed one keeps the old trajectory and says why on `plan_report`.
+`cost_parameters` input with the last one it planned for.
 
-Abstract state: one small frozen _OptimizerState (the HermiteTrajectory, its absolute start time,
-the last report), replaced with set_value on every change, never mutated.
+Planning takes time, and a real arm keeps moving meanwhile: a plan requested at time t takes effect
+at t + L, where L is the planning latency (`planning_latency` if given, for reproducible runs;
+otherwise the measured wall time of the plan). The plan starts from the PREDICTED state at t + L,
+the running trajectory evaluated there (q and q'), so the arm follows the old plan until t + L and
+the new one from then on, continuous in position and velocity. With a measured latency the state
+at t + L must be predicted before the plan's wall time is known: the prediction uses the largest
+latency measured so far (a first guess of `initial_latency_estimate`); a plan that took longer is
+made again from the state at 1.25 x the time spent so far, until it is in time (at most
+MAX_PLAN_ATTEMPTS, after which the last plan takes effect at its predicted time; the total wall time
+is what is reported, and 1.25 x the last attempt's wall time is the next prediction). A replan is warm-started from the remainder of the
+running plan.
+
+Abstract state: one small frozen _OptimizerState (the spliced HermiteTrajectory over absolute time:
+the old plan up to the switch, the new one after; the last report; the latency estimate), replaced
+with set_value on every change, never mutated.
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,7 +34,7 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
-from dgg_drake.planning.trajectory import HermiteTrajectory
+from dgg_drake.planning.trajectory import HermiteTrajectory, remainder, splice
 from dgg_drake.systems.messages import CostParametersCommand
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
@@ -36,7 +47,9 @@ class PlanReport:
         sequence: The cost-parameter sequence number it answered (0: nothing planned yet).
         time: Simulation time of the request [s].
         success: Whether the new trajectory was adopted.
-        planning_ms: Wall time of the plan [ms].
+        planning_ms: Wall time of the plan [ms] (all its attempts, see the module docstring).
+        effective_time: Simulation time from which the arm follows the new trajectory [s]
+            (time + the planning latency; NaN when the plan failed and nothing changed).
         message: "ok", or why the old trajectory was kept.
         solver: "snopt" or "ipopt".
         solver_success: Whether the solver certified convergence (success is decided by the
@@ -52,6 +65,7 @@ class PlanReport:
     time: float = 0.0
     success: bool = False
     planning_ms: float = 0.0
+    effective_time: float = float("nan")
     message: str = "no plan yet"
     solver: str = ""
     solver_success: bool = False
@@ -62,13 +76,22 @@ class PlanReport:
     cost_terms: tuple = ()
 
 
+INITIAL_LATENCY_ESTIMATE = 0.3
+"""First guess of a plan's wall time [s] when the latency is measured, and the least prediction:
+after a plan its own wall time is the next one's, if longer."""
+LATE_PLAN_GROWTH = 1.25
+"""A plan that finished after its predicted switch is made again from the state at this many
+times the wall time spent so far."""
+MAX_PLAN_ATTEMPTS = 3
+
+
 @dataclass(frozen=True)
 class _OptimizerState:
     sequence: int  # last cost-parameter sequence number answered
-    trajectory: HermiteTrajectory | None  # None: hold `hold_position`
-    start_time: float  # absolute time of the trajectory's t = 0 [s]
+    trajectory: HermiteTrajectory | None  # over ABSOLUTE time; None: hold `hold_position`
     hold_position: np.ndarray  # (7,) where the arm rests before the first plan
     report: PlanReport
+    latency_estimate: float  # [s], the prediction horizon of the next plan (measured mode)
 
 
 class TrajectoryOptimizer(LeafSystem):
@@ -91,6 +114,8 @@ class TrajectoryOptimizer(LeafSystem):
         options: PlannerOptions | None = None,
         period: float = 0.01,
         offset: float = 0.006,
+        planning_latency: float | None = None,
+        initial_latency_estimate: float = INITIAL_LATENCY_ESTIMATE,
     ):
         """
         Args:
@@ -99,16 +124,27 @@ class TrajectoryOptimizer(LeafSystem):
             period: How often the sequence number is checked [s].
             offset: Offset of that periodic update [s]; keep it off the language-event times and
                 after the ConstraintMapper's update (offset 0.002 s, period 0.01 s).
+            planning_latency: Fixed time from a request to the moment its plan takes effect [s]
+                (reproducible runs, tests); None: the measured wall time of each plan.
+            initial_latency_estimate: The first prediction horizon when the latency is measured [s].
         """
         super().__init__()
         if period <= 0 or offset < 0:
             raise ValueError(
                 f"period must be > 0 and offset >= 0 s, got period={period}, offset={offset}"
             )
+        if planning_latency is not None and not planning_latency >= 0:
+            raise ValueError(f"planning_latency must be >= 0 s or None, got {planning_latency}")
+        if not initial_latency_estimate > 0:
+            raise ValueError(
+                f"initial_latency_estimate must be > 0 s, got {initial_latency_estimate}"
+            )
+        self._planning_latency = planning_latency
+        self._initial_latency_estimate = initial_latency_estimate
         self._planner = MotionPlanner(initial_world, options or PlannerOptions())
         hold = np.array(initial_world.robot.q, dtype=float).reshape(NUM_ARM_JOINTS)
         hold.setflags(write=False)
-        initial = _OptimizerState(0, None, 0.0, hold, PlanReport())
+        initial = _OptimizerState(0, None, hold, PlanReport(), initial_latency_estimate)
         self._state_index = self.DeclareAbstractState(Value(initial))
         self._cost_parameters_port = self.DeclareAbstractInputPort(
             "cost_parameters", Value(CostParametersCommand())
@@ -142,8 +178,7 @@ class TrajectoryOptimizer(LeafSystem):
         """(q, q') of the current trajectory at absolute `time` (the hold before the first plan)."""
         if state.trajectory is None:
             return np.array(state.hold_position), np.zeros(NUM_ARM_JOINTS)
-        local = time - state.start_time
-        return state.trajectory.value(local), state.trajectory.derivative(local)
+        return state.trajectory.value(time), state.trajectory.derivative(time)
 
     def _update(self, context, state):
         current = self._get(context)
@@ -152,15 +187,40 @@ class TrajectoryOptimizer(LeafSystem):
             return
         now = context.get_time()
         world = self._world_port.Eval(context)
-        q_ref, v_ref = self.reference_state(current, now)
         # No task: come smoothly to rest where the arm is (smoothness and collision only).
         H = command.parameters if command.parameters is not None else CostParameters()
-        result = self._planner.plan(world, H, q_ref, v_ref, command.holding)
+        fixed = self._planning_latency
+        latency = fixed if fixed is not None else current.latency_estimate
+        started = time.perf_counter()
+        late_plan = None
+        for _ in range(MAX_PLAN_ATTEMPTS):
+            switch = now + latency
+            q_ref, v_ref = self.reference_state(current, switch)
+            # Warm start: the plan that came too late (it starts a little earlier on the same
+            # running motion), else the rest of the running plan.
+            warm_start = late_plan
+            if warm_start is None and current.trajectory is not None:
+                warm_start = remainder(current.trajectory, switch)
+            attempt_started = time.perf_counter()
+            result = self._planner.plan(
+                world, H, q_ref, v_ref, command.holding, warm_start=warm_start
+            )
+            attempt = time.perf_counter() - attempt_started
+            elapsed = time.perf_counter() - started
+            if fixed is not None or elapsed <= latency:
+                break
+            # Too late for the predicted switch: plan again from further ahead.
+            latency = LATE_PLAN_GROWTH * elapsed
+            late_plan = result.trajectory if result.success else None
+        estimate = current.latency_estimate
+        if fixed is None:
+            estimate = max(self._initial_latency_estimate, LATE_PLAN_GROWTH * attempt)
         report = PlanReport(
             sequence=command.sequence,
             time=now,
             success=result.success,
-            planning_ms=1e3 * result.solve_time,
+            planning_ms=1e3 * elapsed,
+            effective_time=switch if result.success else float("nan"),
             message=result.message
             if result.success
             else f"kept the previous trajectory: {result.message}",
@@ -172,18 +232,12 @@ class TrajectoryOptimizer(LeafSystem):
             terminal_position_error=result.terminal_position_error,
             cost_terms=tuple(sorted(result.cost_terms.items())),
         )
+        trajectory = current.trajectory
         if result.success:
-            new = _OptimizerState(
-                command.sequence, result.trajectory, now, current.hold_position, report
+            trajectory = splice(
+                current.trajectory, 0.0, current.hold_position, result.trajectory, switch, now
             )
-        else:
-            new = _OptimizerState(
-                command.sequence,
-                current.trajectory,
-                current.start_time,
-                current.hold_position,
-                report,
-            )
+        new = _OptimizerState(command.sequence, trajectory, current.hold_position, report, estimate)
         state.get_mutable_abstract_state(self._state_index).set_value(new)
 
     def _calc_trajectory(self, context, output):
@@ -191,7 +245,9 @@ class TrajectoryOptimizer(LeafSystem):
         if state.trajectory is None:
             output.set_value(PiecewisePolynomial(np.asarray(state.hold_position).reshape(-1, 1)))
         else:
-            output.set_value(state.trajectory.to_piecewise_polynomial(state.start_time))
+            output.set_value(
+                state.trajectory.to_piecewise_polynomial(state.trajectory.start_time())
+            )
 
     def _calc_report(self, context, output):
         output.set_value(self._get(context).report)
