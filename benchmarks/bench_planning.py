@@ -1,38 +1,40 @@
-"""Planning speed: our MotionPlanner (all terms) vs Drake's KinematicTrajectoryOptimization (KTO).
+"""Planning: our MotionPlanner against Drake's KinematicTrajectoryOptimization (KTO), same limits.
 
-The problem is the paper's kind of reach: the Fetch starts at a ready pose with the gripper above
-the front edge of a table, the target is 8 cm above the table top on the far side, and one box
-stands on the table in the straight path (it blocks the straight line between the gripper and
-the target).
+Problems: 14 reaches in the scene of the planner tests (a table and a tall box standing on it in
+the straight path), from the ready pose and from the tucked pose (fetch.READY / TUCKED), to seven
+targets 8-20 cm above the table around the box. Per problem, interleaved in one process:
 
-Ours: MotionPlanner.plan() with collision (constraint mode), smoothness, position (+ terminal),
-orientation, up-vector, speed and repulsion terms all active; the time is the whole plan() call
-(scene configuration, IK goal, duration, solve, dense final checks). Also with KTO's terms only
-(collision, smoothness, position): the like-for-like comparison.
+Ours: MotionPlanner.plan() with KTO's terms (collision as a constraint, smoothness, the terminal
+position; the time-optimal retiming under the joint velocity and acceleration limits); its time
+is the whole plan() call.
 
-Theirs: KinematicTrajectoryOptimization (cubic B-spline, 10 control points), set up the way Drake's
-examples do: start position and zero velocity at s=0, a PositionConstraint for the gripper at the
-target (same tolerance box) and zero velocity at s=1, position and velocity bounds, duration in
-[0.5, 10] s, duration and path-length costs, MinimumDistanceLowerBoundConstraint with the same
-margin and influence distance at 25 evenly spaced s, initial guess the straight joint-space line to
-an IK solution at the target (that IK solve is counted in its time). It uses the same planning plant
-and scene (same filters, same lowered table top) and SNOPT, once with the same options as ours
-(PlannerOptions' optimality and feasibility tolerances) and once with SNOPT's defaults.
+Theirs: KTO (cubic B-spline, 10 control points) set up as Drake's examples do: start position and
+zero velocity at s=0, a PositionConstraint for the gripper at the target (the same tolerance box)
+and zero velocity at s=1, position, velocity AND acceleration bounds (the Fetch's limits, the same
+ours is retimed under), duration in [0.5, 10] s, duration and path-length costs,
+MinimumDistanceLowerBoundConstraint with the same margin and influence distance at 25 evenly
+spaced s, initial guess the straight joint-space line to a collision-free IK solution at the
+target (that IK is counted in its time; seeded at the ready pose from tucked, as ours is). Same
+planning plant and scene, SNOPT with our tolerances.
 
-Both results are checked on the same dense grid (clearance, terminal error).
+Both are checked on the same dense grid in the same context (every object in full): success =
+solver/plan success, clearance >= 0 and terminal error <= 1 cm. Printed per problem and in total:
+CPU time (process time) ratio, motion duration ratio, minimum clearance, the gripper's path length
+over the straight line, and its peak height above the higher of its start and end.
+Then the default scenario is simulated with the measured planning latency and the reaction time
+of each of its replans is printed.
 
-Run:  /work/venv/bin/python benchmarks/bench_planning.py [--repeats 15] [--variants]
+Run:  python benchmarks/bench_planning.py [--repeats 1] [--no-scenario]
 """
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import statistics
 import time
 
 import numpy as np
-from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import (
     InverseKinematics,
     MinimumDistanceLowerBoundConstraint,
@@ -43,14 +45,26 @@ from pydrake.solvers import SnoptSolver, SolverOptions
 from pydrake.trajectories import BsplineTrajectory
 
 from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.fetch import TUCKED_ARM_POSITIONS
 from dgg_drake.planning.model import PlanningModel
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
 from dgg_drake.world import RobotState, World, WorldObject
 
 READY = np.array([0.22, -0.75, -0.89, 1.22, -0.31, 1.68, 0.04])
-"""Ready pose [rad]: gripper_link at about (0.46, -0.26, 0.99) m, 5 cm from everything."""
-TARGET = np.array([0.80, 0.15, 0.80])
-"""gripper_link target [m]: 8 cm above the table top (0.72 m)."""
+"""The tests' ready pose [rad]: gripper_link at about (0.46, -0.26, 0.99) m, clear of everything."""
+STARTS = {"ready": READY, "tucked": TUCKED_ARM_POSITIONS}
+TARGETS = np.array(
+    [
+        [0.80, 0.15, 0.80],
+        [0.80, -0.25, 0.80],
+        [0.70, 0.30, 0.85],
+        [0.90, 0.00, 0.92],
+        [0.60, -0.35, 0.82],
+        [0.75, 0.05, 1.02],
+        [0.85, -0.10, 0.84],
+    ]
+)
+"""gripper_link targets [m]: 8-30 cm above the table top (0.72 m), around the box."""
 
 
 def make_world() -> World:
@@ -65,45 +79,35 @@ def make_world() -> World:
     return World(objects=objects, robot=robot)
 
 
-def all_terms_parameters() -> CostParameters:
-    quaternion = RotationMatrix(RollPitchYaw(0.0, 0.5, 0.0)).ToQuaternion()
-    return CostParameters(
-        collision_weight=1.0,
-        smoothness_weight=1.0,
-        position_weight=1.0,
-        target_position=TARGET,
-        orientation_weight=0.2,
-        target_orientation=[quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z()],
-        upvector_weight=0.5,
-        target_upvector=[0.0, 0.0, 1.0],
-        speed_weight=1.0,
-        target_velocity=[0.0, 0.0, 0.0],
-        repulsion_weight=0.5,
-        repulsion_constant=10.0,
-        repulsion_sources=[[0.65, -0.05, 1.0]],
-    )
+def path_shape(model: PlanningModel, positions: np.ndarray) -> tuple[float, float]:
+    """(gripper path length / straight line, peak height above the higher end [m])."""
+    p = model.kinematics.forward(positions).p_WG
+    length = float(np.sum(np.linalg.norm(np.diff(p, axis=0), axis=1)))
+    straight = float(np.linalg.norm(p[-1] - p[0]))
+    return length / max(straight, 1e-9), float(p[:, 2].max() - max(p[0, 2], p[-1, 2]))
 
 
-def dense_check(model: PlanningModel, context, positions: np.ndarray) -> tuple[float, float]:
-    """(min clearance [m], terminal error [m]) of a (m, 7) dense path."""
+def dense_check(model, context, positions, target) -> dict:
     clearance, _ = model.min_clearances(context, positions, 0.1)
-    error = float(np.linalg.norm(model.kinematics.forward(positions[-1:]).p_WG[0] - TARGET))
-    return float(clearance.min()), error
+    error = float(np.linalg.norm(model.kinematics.forward(positions[-1:]).p_WG[0] - target))
+    ratio, peak = path_shape(model, positions)
+    return {"clearance": float(clearance.min()), "error": error, "path_ratio": ratio, "peak": peak}
 
 
-def solve_kto(
-    model: PlanningModel, context, margin: float, influence: float, tolerance: float, solver_options
-) -> dict:
-    started = time.perf_counter()
+def solve_kto(model, context, start, target, options: PlannerOptions) -> dict:
+    started = time.process_time()
     plant, plant_context = model.plant, context.plant_context
     world_frame = plant.world_frame()
+    tolerance = 0.1 * options.target_tolerance
+    margin, influence = options.collision_margin, options.influence_distance_offset
     ik = InverseKinematics(plant, plant_context, with_joint_limits=True)
     ik.AddPositionConstraint(
-        model.gripper_frame, np.zeros(3), world_frame, TARGET - tolerance, TARGET + tolerance
+        model.gripper_frame, np.zeros(3), world_frame, target - tolerance, target + tolerance
     )
     ik.AddMinimumDistanceLowerBoundConstraint(margin, influence)
-    ik.get_mutable_prog().AddQuadraticErrorCost(0.1 * np.eye(7), READY, ik.q())
-    q_goal = SnoptSolver().Solve(ik.prog(), READY, None).GetSolution(ik.q())
+    ik.get_mutable_prog().AddQuadraticErrorCost(0.1 * np.eye(7), start, ik.q())
+    seed = READY if start is TUCKED_ARM_POSITIONS else start
+    q_goal = SnoptSolver().Solve(ik.prog(), seed, None).GetSolution(ik.q())
 
     num_control_points = 10
     trajopt = KinematicTrajectoryOptimization(7, num_control_points, 4, 2.0)
@@ -114,17 +118,13 @@ def solve_kto(
     upper = np.where(np.isfinite(model.position_upper), model.position_upper, 2 * np.pi)
     trajopt.AddPositionBounds(lower, upper)
     trajopt.AddVelocityBounds(-model.velocity_upper, model.velocity_upper)
+    trajopt.AddAccelerationBounds(-model.acceleration_upper, model.acceleration_upper)
     trajopt.AddDurationConstraint(0.5, 10.0)
-    trajopt.AddPathPositionConstraint(READY, READY, 0.0)
+    trajopt.AddPathPositionConstraint(start, start, 0.0)
     trajopt.AddPathVelocityConstraint(np.zeros(7), np.zeros(7), 0.0)
     goal = PositionConstraint(
-        plant,
-        world_frame,
-        TARGET - tolerance,
-        TARGET + tolerance,
-        model.gripper_frame,
-        np.zeros(3),
-        plant_context,
+        plant, world_frame, target - tolerance, target + tolerance, model.gripper_frame,
+        np.zeros(3), plant_context,
     )
     trajopt.AddPathPositionConstraint(goal, 1.0)
     trajopt.AddPathVelocityConstraint(np.zeros(7), np.zeros(7), 1.0)
@@ -132,122 +132,112 @@ def solve_kto(
     for s in np.linspace(0.0, 1.0, 25):
         trajopt.AddPathPositionConstraint(collision, s)
     trajopt.SetInitialGuess(
-        BsplineTrajectory(trajopt.basis(), np.linspace(READY, q_goal, num_control_points).T)
+        BsplineTrajectory(trajopt.basis(), np.linspace(start, q_goal, num_control_points).T)
     )
+    solver_options = SolverOptions()
+    solver_options.SetOption(SnoptSolver.id(), "Major optimality tolerance", options.optimality_tolerance)
+    solver_options.SetOption(SnoptSolver.id(), "Major feasibility tolerance", options.feasibility_tolerance)
     result = SnoptSolver().Solve(prog, None, solver_options)
-    elapsed = time.perf_counter() - started
+    elapsed = time.process_time() - started
     trajectory = trajopt.ReconstructTrajectory(result)
-    times = np.linspace(trajectory.start_time(), trajectory.end_time(), 200)
+    times = np.linspace(trajectory.start_time(), trajectory.end_time(), 400)
     positions = np.array([trajectory.value(t).ravel() for t in times])
-    clearance, error = dense_check(model, context, positions)
     return {
         "time": elapsed,
-        "solver_success": result.is_success(),
-        "clearance": clearance,
-        "error": error,
+        "solved": result.is_success(),
         "duration": trajectory.end_time() - trajectory.start_time(),
+        **dense_check(model, context, positions, target),
     }
 
 
-def solve_ours(planner: MotionPlanner, world: World, H: CostParameters) -> dict:
-    result = planner.plan(world, H, READY, np.zeros(7), None)
+def solve_ours(planner: MotionPlanner, world, start, target, check_model, check_context) -> dict:
+    H = CostParameters(collision_weight=1.0, smoothness_weight=1.0, position_weight=1.0,
+                       target_position=target)
+    started = time.process_time()
+    result = planner.plan(world, H, start, np.zeros(7), None)
+    elapsed = time.process_time() - started
     trajectory = result.trajectory
-    times = np.linspace(0.0, trajectory.duration(), 200)
-    clearance, error = dense_check(planner.model, planner.context, trajectory.value(times))
+    positions = trajectory.value(np.linspace(0.0, trajectory.duration(), 400))
     return {
-        "time": result.solve_time,
-        "solver_success": result.success,
-        "clearance": clearance,
-        "error": error,
+        "time": elapsed,
+        "solved": result.success,
         "duration": trajectory.duration(),
         "start": result.start,
-        "message": result.message,
+        **dense_check(check_model, check_context, positions, target),
     }
 
 
-def summarise(name: str, runs: list[dict]) -> float:
-    times = [1e3 * r["time"] for r in runs]
-    median = statistics.median(times)
-    ok = sum(bool(r["solver_success"]) and r["clearance"] >= 0 and r["error"] <= 0.01 for r in runs)
-    last = runs[-1]
-    print(
-        f"{name:44s} median {median:7.1f} ms  (min {min(times):6.1f}, max {max(times):6.1f})  "
-        f"ok {ok}/{len(runs)}  clearance {last['clearance']:+.4f} m  "
-        f"terminal error {last['error']:.4f} m  "
-        f"T {last['duration']:.2f} s"
-    )
-    return median
+def ok(run: dict) -> bool:
+    return bool(run["solved"]) and run["clearance"] >= 0 and run["error"] <= 0.01
+
+
+def reaction_times() -> None:
+    from dgg_drake import paths
+    from dgg_drake.scenario import LoadScenario
+    from dgg_drake.simulation import RunScenario
+
+    report = RunScenario(LoadScenario(filename=paths.DEFAULT_SCENARIO)).report
+    print(f"\nin-simulation replans of {paths.DEFAULT_SCENARIO.name} (measured latency): "
+          f"success {report['success']}, collisions {report['collisions']}")
+    for event in report["events"]:
+        print(f"  t={event['time']:5.2f} s  {event['text']!r:36s} planning {event['planning_ms'] or 0:7.1f} ms"
+              f"  reaction {event['reaction_s'] if event['reaction_s'] is not None else float('nan'):.3f} s")
+    for plan in report["plans"]:
+        reaction = (plan["effective_time"] - plan["time"]) if plan["effective_time"] is not None else float("nan")
+        print(f"  plan {plan['sequence']}: requested t={plan['time']:.3f} s, planning {plan['planning_ms']:.1f} ms,"
+              f" in effect after {reaction:.3f} s")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=15)
-    parser.add_argument(
-        "--variants", action="store_true", help="also time penalty mode, IPOPT, all starts"
-    )
+    parser.add_argument("--repeats", type=int, default=1, help="runs per problem (median time)")
+    parser.add_argument("--no-scenario", action="store_true", help="skip the simulated replans")
     args = parser.parse_args()
 
     world = make_world()
-    H = all_terms_parameters()
-    # KTO's terms: reach the target without collision along a short, smooth path.
-    H_kto_terms = dataclasses.replace(
-        H, orientation_weight=0.0, upvector_weight=0.0, speed_weight=0.0, repulsion_weight=0.0
-    )
     options = PlannerOptions()
     planner = MotionPlanner(world, options)
-    solve_ours(planner, world, H)  # warm-up (first-call allocations)
-    solve_ours(planner, world, H_kto_terms)
-
-    kto_model = PlanningModel(world, options.finger_position)
-    kto_context = kto_model.create_context()
-    # KTO checks its whole path in one context: every object in full ("transit"), which is what
-    # the planner uses for the middle of a motion; the target is 8 cm above the table top.
-    kto_model.configure(kto_context, world, READY, None, TARGET, options.collision_margin)
-    tolerance = 0.1 * options.target_tolerance
-
-    print(
-        f"reach with obstacle: start {READY.tolist()}, target {TARGET.tolist()}, "
-        f"{args.repeats} runs each"
-    )
-    # Interleave the runs so that machine load affects all alike.
-    ours, ours_kto_terms, theirs, theirs_default = [], [], [], []
-    kto_arguments = (
-        kto_model,
-        kto_context,
-        options.collision_margin,
-        options.influence_distance_offset,
-        tolerance,
-    )
-    for _ in range(args.repeats):
-        ours.append(solve_ours(planner, world, H))
-        ours_kto_terms.append(solve_ours(planner, world, H_kto_terms))
-        theirs.append(solve_kto(*kto_arguments, planner.solver_options))
-        theirs_default.append(solve_kto(*kto_arguments, SolverOptions()))
-    ours_median = summarise("ours (MotionPlanner, all 7 terms, SNOPT)", ours)
-    same_terms_median = summarise("ours, KTO's terms only", ours_kto_terms)
-    kto_median = summarise("Drake KTO, same SNOPT options as ours", theirs)
-    kto_default_median = summarise("Drake KTO, SNOPT's default options", theirs_default)
-    print(
-        f"ratio ours / KTO (same options): {same_terms_median / kto_median:.2f} with KTO's terms, "
-        f"{ours_median / kto_median:.2f} with all 7 terms; against KTO with SNOPT defaults: "
-        f"{same_terms_median / kto_default_median:.2f} and "
-        f"{ours_median / kto_default_median:.2f}   winning start: {ours[-1]['start']}"
-    )
-
-    if args.variants:
-        variants = {
-            "ours, collision as Python penalty": PlannerOptions(collision_mode="penalty"),
-            "ours, IPOPT": PlannerOptions(solver="ipopt"),
-            "ours, all starts (no early stop)": PlannerOptions(stop_at_first_success=False),
-            "ours, 4 segments": PlannerOptions(num_segments=4),
-        }
-        for name, variant in variants.items():
-            variant_planner = MotionPlanner(world, variant)
-            solve_ours(variant_planner, world, H)
-            summarise(
-                name,
-                [solve_ours(variant_planner, world, H) for _ in range(max(3, args.repeats // 3))],
-            )
+    check_model = PlanningModel(world, options.finger_position)
+    check_context = check_model.create_context()
+    print(f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
+          f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}")
+    rows = []
+    for start_name, start in STARTS.items():
+        for target in TARGETS:
+            # KTO checks its whole path in one context: every object in full ("transit").
+            check_model.configure(check_context, world, start, None, target, options.collision_margin)
+            solve_ours(planner, world, start, target, check_model, check_context)  # warm-up
+            ours, theirs = [], []
+            for _ in range(args.repeats):
+                ours.append(solve_ours(planner, world, start, target, check_model, check_context))
+                theirs.append(solve_kto(check_model, check_context, start, target, options))
+            o, k = ours[-1], theirs[-1]
+            o_time = statistics.median(r["time"] for r in ours)
+            k_time = statistics.median(r["time"] for r in theirs)
+            rows.append((o_time, k_time, o, k))
+            name = f"{start_name} -> {np.round(target, 2).tolist()}"
+            print(f"{name:30s} {1e3 * o_time:8.1f} {1e3 * k_time:8.1f} {o_time / k_time:5.2f} "
+                  f"{o['duration']:7.2f} {k['duration']:6.2f} {o['duration'] / k['duration']:5.2f} "
+                  f"{'Y' if ok(o) else 'n'}/{'Y' if ok(k) else 'n':3s} "
+                  f"{1e3 * o['clearance']:+6.1f}/{1e3 * k['clearance']:+6.1f} "
+                  f"{o['path_ratio']:4.2f}/{k['path_ratio']:4.2f} "
+                  f"{1e2 * o['peak']:5.1f}/{1e2 * k['peak']:5.1f}")
+    both = [(o_t, k_t, o, k) for o_t, k_t, o, k in rows if ok(o) and ok(k)]
+    print(f"\nsolved: ours {sum(ok(r[2]) for r in rows)}/{len(rows)}, "
+          f"KTO {sum(ok(r[3]) for r in rows)}/{len(rows)}")
+    print(f"total CPU time ratio ours/KTO: {sum(r[0] for r in rows) / sum(r[1] for r in rows):.2f} "
+          f"(median per problem {statistics.median(r[0] / r[1] for r in rows):.2f})")
+    if both:
+        print(f"motion duration ratio ours/KTO on the {len(both)} both solved: total "
+              f"{sum(r[2]['duration'] for r in both) / sum(r[3]['duration'] for r in both):.2f}, "
+              f"median {statistics.median(r[2]['duration'] / r[3]['duration'] for r in both):.2f}, "
+              f"max {max(r[2]['duration'] / r[3]['duration'] for r in both):.2f}")
+    print(f"min clearance: ours {1e3 * min(r[2]['clearance'] for r in rows):+.1f} mm, "
+          f"KTO {1e3 * min(r[3]['clearance'] for r in rows):+.1f} mm; "
+          f"path/line ours max {max(r[2]['path_ratio'] for r in rows):.2f}, "
+          f"peak height ours max {1e2 * max(r[2]['peak'] for r in rows):.1f} cm")
+    if not args.no_scenario:
+        reaction_times()
 
 
 if __name__ == "__main__":

@@ -206,7 +206,7 @@ def test_the_simulated_arm_changes_course_without_a_velocity_jump():
     simulator = Simulator(diagram)
     plant.SetPositions(plant.GetMyMutableContextFromRoot(simulator.get_mutable_context()), q0)
     simulator.Initialize()
-    simulator.AdvanceTo(switch + 0.6)
+    simulator.AdvanceTo(switch + 1.0)
 
     log = logger.FindLog(simulator.get_context())
     times, v_arm = log.sample_times(), log.data()[n + arm].T

@@ -115,6 +115,7 @@ from dgg_drake.planning.model import (
     SceneConfiguration,
     box_contains,
 )
+from dgg_drake.planning.timing import RetimeToLimits
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     hermite_sampling_matrices,
@@ -161,6 +162,11 @@ REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
 TERMINAL_BOX_FRACTION = 0.1
 """The terminal constraint's box is +-(this x target_tolerance) per axis around the goal point."""
+GOAL_TIME_WEIGHT = 1.0
+"""Weight of the goal IK's slowest-joint term tau [1/(rad/s^2)] next to its 0.1-weighted
+closeness to the start (see MotionPlanner._solve_ik)."""
+GOAL_PULL_WEIGHT = 10.0
+"""Weight of the quadratic pull of the trajectory's end to the goal IK's configuration [1/rad^2]."""
 _KINEMATIC_TERMS = ("position", "orientation", "upvector", "speed", "repulsion")
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(3)
 
@@ -213,6 +219,9 @@ class PlannerOptions:
         finger_position: Each finger's welded opening in the planning model [m] (0.04, as the
             simulation holds them).
         random_seed: Seed of the random IK guesses (goal retries, the `ik_variant` start).
+        time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
+            limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
+            Toppra); False keeps the optimiser's duration (stretched for "slowly").
     """
 
     solver: str = "snopt"
@@ -239,6 +248,7 @@ class PlannerOptions:
     approach_fraction: float = 0.2
     finger_position: float = 0.04
     random_seed: int = 0
+    time_optimal: bool = True
 
     def __post_init__(self):
         if self.solver not in SOLVERS:
@@ -484,6 +494,7 @@ class _Problem:
     collision_weight: float  # effective weight of the collision penalty of this round
     holding: str | None = None  # the held object
     goal_position: np.ndarray | None = None  # (3,) where the terminal constraint puts gripper_link
+    goal: np.ndarray | None = None  # (7,) the goal IK's configuration (the end is pulled to it)
     target_reachable: bool = False  # an IK solution reaches the target within tolerance
     start_phase_end: float = 0.0  # constraint samples up to this time [s] are in the "start" phase
     checked_start_phase_end: float = 0.0  # the same for the dense checks: the first segment [s]
@@ -677,6 +688,8 @@ class MotionPlanner:
 
     def _build_model(self, world: World) -> None:
         self.model = PlanningModel(world, self.options.finger_position)
+        acceleration = np.asarray(self.model.acceleration_upper, dtype=float)
+        self._joint_time_weights = acceleration.max() / acceleration
         # One context per phase of a motion (model.PHASES) for the constraints, where supports are
         # lowered by the margin (the margin to them becomes "touching, not penetrating"), and one
         # for the final checks, with the real geometry (transit has no lowering: one context).
@@ -871,7 +884,12 @@ class MotionPlanner:
                 if reachable
                 else self.model.gripper_pose(self._contexts["approach"], goal).translation()
             )
-            problem = replace(problem, goal_position=goal_position, target_reachable=reachable)
+            problem = replace(
+                problem,
+                goal_position=goal_position,
+                target_reachable=reachable,
+                goal=goal if self._is_far(q0, target) else None,
+            )
         duration = self._duration(q0, goal, H, target)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
         start_end, approach_start = self._phase_times(
@@ -956,8 +974,12 @@ class MotionPlanner:
                 break
         name, x, evaluation, rounds = best
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
-        trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
-        duration *= slowed
+        retimed = RetimeToLimits(self.model, trajectory, H, v0) if options.time_optimal else None
+        if retimed is not None:
+            trajectory, duration = retimed, retimed.duration()
+        else:
+            trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
+            duration *= slowed
 
         message = evaluation["message"]
         if (
@@ -1050,10 +1072,15 @@ class MotionPlanner:
         configuration closest to it (least squares), so an unreachable target still gives a
         sensible motion.
         """
-        p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
-        oriented = problem.holding is None and bool(
-            np.linalg.norm(problem.target - p_start) > ORIENTED_GOAL_DISTANCE
-        )
+        far = self._is_far(q0, problem.target)
+        oriented = problem.holding is None and far
+        H = problem.H
+        aligned = H.orientation_weight > 0 or H.upvector_weight > 0
+
+        def fast(terms_in_ik: bool) -> bool:
+            # A far goal is chosen for a fast motion unless orientation terms choose it.
+            return far and not (terms_in_ik and aligned)
+
         folded = self._is_folded(q0)
         if not folded:
             # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
@@ -1061,7 +1088,8 @@ class MotionPlanner:
             # (that one took ~100 ms for the lift off a just-grasped or released object, starting
             # inside the margin).
             q_goal, reached = self._solve_ik(
-                q0, q0, problem.target, problem, collision=False, terms=oriented
+                q0, q0, problem.target, problem, collision=False, terms=oriented,
+                fast=fast(oriented),
             )
             if reached and (problem.H.collision_weight <= 0 or self._is_clear_goal(q_goal)):
                 return q_goal, True
@@ -1076,13 +1104,18 @@ class MotionPlanner:
         for terms_in_ik in (True, False) if oriented else (False,):
             for guess in guesses:
                 q_goal, reached = self._solve_ik(
-                    q0, guess, problem.target, problem, terms=terms_in_ik
+                    q0, guess, problem.target, problem, terms=terms_in_ik, fast=fast(terms_in_ik)
                 )
                 if reached:
                     return q_goal, True
         return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[
             0
         ], False
+
+    def _is_far(self, q0, target) -> bool:
+        """Whether `target` is more than ORIENTED_GOAL_DISTANCE from gripper_link at q0."""
+        p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
+        return bool(np.linalg.norm(target - p_start) > ORIENTED_GOAL_DISTANCE)
 
     def _is_folded(self, q) -> bool:
         """Whether gripper_link at q is within FOLDED_REACH of the base's vertical axis."""
@@ -1099,12 +1132,14 @@ class MotionPlanner:
         least_squares: bool = False,
         collision: bool = True,
         terms: bool = True,
+        fast: bool = False,
     ):
         """IK for gripper_link at `point`; returns (q, whether it is feasible and within tolerance).
 
         With `problem` None it is a plain position IK (no collision, no orientation terms). With
         `collision` False collisions are ignored; with `terms` False the problem's orientation and
-        up-vector terms are left out (only closeness to q0 is a cost).
+        up-vector terms are left out (only closeness to q0 is a cost). With `fast` the slowest
+        joint's share of the motion is a cost too (GOAL_TIME_WEIGHT).
         """
         options, model, context = self.options, self.model, self._contexts["approach"]
         ik = InverseKinematics(model.plant, context.plant_context, with_joint_limits=True)
@@ -1141,11 +1176,26 @@ class MotionPlanner:
                     problem.up_axis_G,
                     H.upvector_weight,
                 )
-        prog.AddQuadraticErrorCost(0.1 * np.eye(NUM_ARM_JOINTS), q0, q)
         lower, upper = self._variable_bounds(q0)
+        initial = np.clip(guess, lower, upper)
+        if not fast:
+            prog.AddQuadraticErrorCost(0.1 * np.eye(NUM_ARM_JOINTS), q0, q)
+        else:
+            # Closeness to q0 in time rather than in radians: a rest-to-rest move of d takes
+            # ~2 sqrt(d / a_max) per joint, so joints with low acceleration limits weigh more.
+            prog.AddQuadraticErrorCost(0.1 * np.diag(self._joint_time_weights), q0, q)
+            # The slowest joint's share: min tau with |q_i - q0_i| <= tau a_max_i (the motion to
+            # the goal then takes ~2 sqrt(tau) at best, as fast as a freely chosen goal).
+            tau = prog.NewContinuousVariables(1, "tau")[0]
+            acceleration = np.asarray(model.acceleration_upper, dtype=float)
+            for i in range(NUM_ARM_JOINTS):
+                prog.AddLinearConstraint(q[i] - q0[i] - acceleration[i] * tau <= 0)
+                prog.AddLinearConstraint(q0[i] - q[i] - acceleration[i] * tau <= 0)
+            prog.AddLinearCost(GOAL_TIME_WEIGHT * tau)
+            initial = np.append(initial, np.max(np.abs(initial - q0) / acceleration))
         # Continuous joints within q0 +- 2 pi, or IK lets them wander by many turns.
         prog.AddBoundingBoxConstraint(lower, upper, q)
-        result = SnoptSolver().Solve(prog, np.clip(guess, lower, upper), None)
+        result = SnoptSolver().Solve(prog, initial, None)
         q_goal = result.GetSolution(q)
         # Judged by the numbers, not the solver's status: a solution that is not certified
         # optimal (the orientation costs fighting the geometry) can still be a feasible goal.
@@ -1301,16 +1351,26 @@ class MotionPlanner:
             problem.H.collision_weight > 0 and options.collision_mode == "constraint"
         )
 
-        # C_smoothness: the exact integral of |q'|^2 (3 Gauss points per segment) as a quadratic.
+        # C_smoothness: the exact integral of q'^T M q' (3 Gauss points per segment) as a
+        # quadratic, M the joints' time metric (mean 1): the motion the paths are retimed to
+        # takes ~2 sqrt(d / a_max) per joint, so the optimiser moves the joints that accelerate
+        # fast rather than the slow ones (the reported term stays |q'|^2).
         if problem.H.smoothness_weight > 0:
             gauss_times, gauss_weights = _gauss_samples(knot_times)
             D, d = WaypointMap(knot_times, gauss_times, q0, v0).linear_map(1)
-            W = np.repeat(gauss_weights, NUM_ARM_JOINTS)
+            metric = self._joint_time_weights / self._joint_time_weights.mean()
+            W = np.repeat(gauss_weights, NUM_ARM_JOINTS) * np.tile(metric, len(gauss_weights))
             w = problem.H.smoothness_weight * TERM_SCALES["smoothness"]
             DW = D.T * W
             prog.AddQuadraticCost(
                 2 * w * DW @ D, 2 * w * DW @ d, w * float(d @ (W * d)), x, is_convex=True
             )
+
+        # The end stays near the goal IK's configuration, which was chosen for a fast motion
+        # (_solve_ik): the smoothness term alone would pull it back towards the start.
+        if problem.goal is not None and problem.target_reachable:
+            metric = self._joint_time_weights / self._joint_time_weights.mean()
+            prog.AddQuadraticErrorCost(GOAL_PULL_WEIGHT * np.diag(metric), problem.goal, P[-1])
 
         # The terminal position: a hard constraint at the IK goal point (the target if reachable).
         if problem.goal_position is not None:

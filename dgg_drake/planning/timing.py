@@ -1,0 +1,114 @@
+"""Time-optimal retiming of an optimised path under the robot's limits, with Drake's Toppra.
+
+The trajectory optimiser fixes a duration before it solves (an estimate from the straight-line
+distance) and shapes the path within it; the path is then traversed as fast as the joint velocity
+and acceleration limits allow (TOPP-RA: Pham and Pham, "A new approach to Time-Optimal Path
+Parameterization based on Reachability Analysis", IEEE T-RO 2018, as implemented in
+pydrake.multibody.optimization.Toppra). "Slowly" stays an upper bound: the gripper's translational
+speed is capped by H.max_speed along the whole path, or only where the gripper is inside the speed
+zone when one is set.
+
+The path is the optimised HermiteTrajectory with its own time as the path parameter s, so a plan
+that starts moving (a replan, v0 != 0) starts with s' = 1: the retimed trajectory keeps v0 exactly.
+The retimed path q(s(t)) is sampled back into a HermiteTrajectory (q and q' at the time of every
+Toppra gridpoint), which the rest of the system (splicing, warm starts, the tracker) uses.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
+from pydrake.trajectories import PiecewisePolynomial
+
+from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.planning.trajectory import HermiteTrajectory
+
+LIMIT_FRACTION = 0.9
+"""Toppra gets this fraction of the joint velocity and acceleration limits, and of the asked
+gripper speed: the resampled cubics and the tracking controller's lag stay within the limits."""
+MOVING_START_SPEED = 1e-3
+"""A start faster than this [rad/s] keeps its velocity (s' = 1 at the start); slower is at rest."""
+UNCAPPED_SPEED = 100.0
+"""The gripper speed "limit" outside a speed zone [m/s] (no cap)."""
+
+
+def RetimeToLimits(
+    model,
+    trajectory: HermiteTrajectory,
+    H: CostParameters,
+    v0,
+    *,
+    min_duration: float = 0.0,
+) -> HermiteTrajectory | None:
+    """The path of `trajectory`, traversed as fast as the limits allow.
+
+    Args:
+        model: The PlanningModel (its plant's q is the arm; its limits and gripper frame are used).
+        trajectory: The optimised trajectory, local times from 0, ending at rest.
+        H: The cost parameters: a speed term (speed_weight > 0) caps the gripper's speed at
+            LIMIT_FRACTION x H.max_speed, inside the speed zone only when speed_zone_radius > 0.
+        v0: (7,) the start velocity [rad/s] (the trajectory's q'(0)).
+        min_duration: The retimed trajectory lasts at least this long [s] (it is stretched
+            uniformly if shorter; a stretch slows every joint, so the limits still hold).
+
+    Returns:
+        The retimed HermiteTrajectory (local times from 0), or None when Toppra finds no
+        parameterisation (e.g. the start velocity cannot be kept within the limits).
+    """
+    path = trajectory.to_piecewise_polynomial(0.0)
+    options = CalcGridPointsOptions()
+    options.max_seg_length = trajectory.duration() / 100
+    options.min_points = 100
+    # The path's own knots are gridpoints too: q_ss jumps there (the cubics are C1), so the knots
+    # of the resampled trajectory must lie there for it to follow the jump.
+    gridpoints = np.union1d(Toppra.CalcGridPoints(path, options).ravel(), trajectory.times)
+    moving = float(np.max(np.abs(v0))) > MOVING_START_SPEED
+    # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
+    # running plan was near them) is tried again with the full limits.
+    for fraction in (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,):
+        toppra = Toppra(path, model.plant, gridpoints)
+        velocity = fraction * np.asarray(model.velocity_upper, dtype=float)
+        acceleration = fraction * np.asarray(model.acceleration_upper, dtype=float)
+        toppra.AddJointVelocityLimit(-velocity, velocity)
+        toppra.AddJointAccelerationLimit(-acceleration, acceleration)
+        if H.speed_weight > 0:
+            cap = LIMIT_FRACTION * H.max_speed
+            if H.speed_zone_radius > 0:
+                toppra.AddFrameTranslationalSpeedLimit(
+                    model.gripper_frame, _zone_speed_limit(model, trajectory, gridpoints, H, cap)
+                )
+            else:
+                toppra.AddFrameTranslationalSpeedLimit(model.gripper_frame, cap)
+        s_of_t = toppra.SolvePathParameterization(1.0 if moving else 0.0, 0.0)
+        if s_of_t is not None:
+            break
+    if s_of_t is None:
+        return None
+    # Knots at the parameterisation's breaks (its gridpoints), where s'' jumps: between them
+    # q(s(t)) is smooth and the cubic through its values and derivatives follows it closely.
+    times = np.asarray(s_of_t.get_segment_times(), dtype=float)
+    s_values = s_of_t.vector_values(times).ravel()
+    s_rates = s_of_t.derivative(1).vector_values(times).ravel()
+    positions = path.vector_values(s_values).T
+    velocities = (path.derivative(1).vector_values(s_values) * s_rates).T
+    velocities[-1] = 0.0
+    if moving:
+        velocities[0] = v0
+    result = HermiteTrajectory(times - times[0], positions, velocities)
+    if result.duration() < min_duration and not moving:
+        result = result.time_scaled(min_duration / result.duration())
+    return result
+
+
+def _zone_speed_limit(model, trajectory, gridpoints, H: CostParameters, cap: float):
+    """The speed limit as a function of the path parameter: `cap` where the gripper is inside the
+    speed zone (at the gridpoint or its neighbours, so the limit holds as it enters), none
+    elsewhere."""
+    q = trajectory.value(np.asarray(gridpoints))
+    p_WG = model.kinematics.forward(q).p_WG
+    inside = np.linalg.norm(p_WG - np.asarray(H.speed_zone_center), axis=1) <= H.speed_zone_radius
+    inside = inside | np.roll(inside, 1) | np.roll(inside, -1)
+    limits = np.where(inside, cap, UNCAPPED_SPEED)
+    return PiecewisePolynomial.ZeroOrderHold(
+        np.asarray(gridpoints, dtype=float), limits.reshape(1, -1)
+    )
