@@ -66,7 +66,7 @@ def dense_numbers(world, result, q0, holding=None, target=TARGET):
     times = np.linspace(0.0, trajectory.duration(), 400)
     q, qdot = trajectory.value(times), trajectory.derivative(times)
     phases = np.where(
-        times <= trajectory.times[1],
+        times <= result.start_phase_end,
         "start",
         np.where(times >= 0.8 * trajectory.duration(), "approach", "transit"),
     )

@@ -402,6 +402,11 @@ class PlanningModel:
         self._geometry_names = {
             gid: inspector.GetName(gid) for gid in inspector.GetAllGeometryIds()
         }
+        self._robot_geometry = (
+            set(self._geometry_names)
+            - set(self._object_geometry.values())
+            - {self._held_geometry}
+        )
         self._frame_bodies = {}
         self._default_context = self.create_context()
         self.kinematics = ArmKinematics(
@@ -464,6 +469,7 @@ class PlanningModel:
         support_allowance: float = 0.0,
         straddled: tuple[str, ...] = (),
         straddled_margin: float | None = None,
+        self_collision: bool = True,
     ) -> SceneConfiguration:
         """Puts the scene of `world` into `context` for one phase of one plan (module docstring).
 
@@ -485,6 +491,9 @@ class PlanningModel:
                 containing the target is not checked against the hand.
             support_allowance: How far the top of a support (under the hand at the start, or
                 under the target) is lowered in the "start" and "approach" phases [m].
+            self_collision: False leaves the robot's links out against each other (the held
+                object still counts against the arm): the optimiser's constraints leave them to
+                the dense check, which keeps them (is_self_pair tells them apart).
 
         Returns:
             What was configured.
@@ -575,6 +584,8 @@ class PlanningModel:
             declaration.ExcludeBetween(
                 hand, GeometrySet([self._object_geometry[name] for name in grasp_targets])
             )
+        if not self_collision:
+            declaration.ExcludeWithin(GeometrySet(list(self._robot_geometry)))
         context.filter_ids.append(manager.ApplyTransient(declaration))
 
         # Pairs already closer than the margin at the start (the object just released between the
@@ -601,6 +612,12 @@ class PlanningModel:
             lowered_supports=tuple(supports),
             start_contacts=tuple(sorted(start_contacts)),
         )
+
+    def is_self_pair(self, pair: str) -> bool:
+        """Whether a pair name "A|B" (as min_clearances gives) is two of the robot's links."""
+        robot = {self._geometry_names[g] for g in self._robot_geometry}
+        names = pair.split("|")
+        return len(names) == 2 and all(name in robot for name in names)
 
     def _set_shape(self, context: PlanningContext, geometry_id, size, X_FG: RigidTransform) -> None:
         """ChangeShape in the context, skipped when nothing changed (it resets the pair cache)."""

@@ -156,6 +156,9 @@ COLLISION_MODES = ("constraint", "penalty")
 CHECKED_START_CONTACT_DISTANCE = 0.002
 """Pairs closer than this at the start [m] are start contacts for the dense checks (for the
 constraints, pairs closer than the collision margin are)."""
+CONTACT_DEEPENING_TOLERANCE = 0.002
+"""An excused start contact may get this much deeper than at the start [m] (the hand leaving a
+support it rests on rotates its corner a little into it)."""
 REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 REPORT_SAMPLES_PER_SEGMENT = 4
@@ -325,6 +328,8 @@ class PlanResult:
         scene: What the planning scene filtered or lowered for this plan.
         target_reachable: Whether an IK solution reaches the target (False without a target).
         trajectory: The HermiteTrajectory (times from 0), or None if nothing was solved.
+        start_phase_end: Until this time of `trajectory` [s] the dense check excused the pairs
+            touching at the start, as long as they got no deeper.
     """
 
     success: bool
@@ -347,6 +352,7 @@ class PlanResult:
     scene: SceneConfiguration = field(default_factory=SceneConfiguration)
     target_reachable: bool = False
     trajectory: HermiteTrajectory | None = None
+    start_phase_end: float = 0.0
 
     @property
     def total_cost(self) -> float:
@@ -693,13 +699,15 @@ class MotionPlanner:
         # One context per phase of a motion (model.PHASES) for the constraints, where supports are
         # lowered by the margin (the margin to them becomes "touching, not penetrating"), and one
         # for the final checks, with the real geometry (transit has no lowering: one context).
+        # The constraints of the start and transit phases leave the robot's links against each
+        # other to the dense check (re-solving with them only when it fails: measured 1.8x
+        # faster plans); the approach context, which the goal IK uses too, keeps them.
         self._contexts = {phase: self.model.create_context() for phase in PHASES}
-        self._check_contexts = {
-            phase: self._contexts[phase] if phase == "transit" else self.model.create_context()
-            for phase in PHASES
-        }
+        self._check_contexts = {phase: self.model.create_context() for phase in PHASES}
 
-    def _configure(self, world, q0, holding, target, margin: float) -> SceneConfiguration:
+    def _configure(
+        self, world, q0, holding, target, margin: float, self_collision: bool = False
+    ) -> SceneConfiguration:
         """Configures every context for this plan; returns the scene's summary."""
         straddled = self._straddled_objects(world, q0)
         configured = {}
@@ -713,8 +721,13 @@ class MotionPlanner:
                 margin,
                 phase=phase,
                 support_allowance=margin,
+                self_collision=self_collision or phase == "approach",
             )
-            if self._check_contexts[phase] is not self._contexts[phase]:
+            if phase == "transit":
+                self.model.configure(
+                    self._check_contexts[phase], world, q0, holding, target, margin
+                )
+            else:
                 # The checks excuse only the pairs already touching at the start, not every pair
                 # within the margin: a finger 1 cm above the table at a replan must not be carried
                 # into it by the arm's momentum unseen (measured: 3 mm, between two samples). The
@@ -810,6 +823,25 @@ class MotionPlanner:
         return tuple(
             obj.name for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01)
         )
+
+    def _start_contact_deepening(self, q0, q) -> list[tuple[float, str]] | None:
+        """Per row of q, (how much deeper than at q0 the deepest excused start contact is [m],
+        its pair), or None when no pair touches at q0. Measured in the transit check context,
+        where nothing is excused."""
+        context = self._check_contexts["transit"]
+        horizon = CHECKED_START_CONTACT_DISTANCE
+        at_start = self.model.signed_distances(context, q0[None], horizon, with_gradients=False)
+        start = dict(zip(at_start.names, at_start.distances))
+        if not start or len(q) == 0:
+            return None if not start else []
+        pairs = self.model.signed_distances(context, q, horizon, with_gradients=False)
+        worst = [(0.0, "")] * len(q)
+        for row, name, distance in zip(pairs.sample_index, pairs.names, pairs.distances):
+            if name in start:
+                deeper = min(start[name], 0.0) - distance - CONTACT_DEEPENING_TOLERANCE
+                if deeper > worst[row][0]:
+                    worst[row] = (float(deeper), name)
+        return worst
 
     def _min_clearances(self, q, times, problem: _Problem, horizon) -> tuple[np.ndarray, list[str]]:
         """model.min_clearances at each (q, time), each in its check context (real geometry)."""
@@ -908,6 +940,7 @@ class MotionPlanner:
         unreachable = target is not None and not problem.target_reachable
         max_rounds = 0 if unreachable else options.max_collision_rounds
         reports, best, best_key = [], None, None
+        self_collision = False
         seeds = self._start_trajectories(knot_times, q0, v0, goal, problem)
         if warm_start is not None and warm_start.duration() > 0:
             seeds = itertools.chain(
@@ -926,16 +959,20 @@ class MotionPlanner:
             rounds = 0
             while evaluation["collides"] and rounds < max_rounds:
                 rounds += 1
-                start_problem = replace(
-                    start_problem,
-                    collision_samples_per_segment=min(
-                        2 * start_problem.collision_samples_per_segment, 16
-                    ),
-                    margin=start_problem.margin + 0.005,
-                    collision_weight=10.0 * start_problem.collision_weight,
-                )
+                if not self_collision and self.model.is_self_pair(evaluation["closest_pair"]):
+                    # The robot against itself: the constraints take those pairs from now on.
+                    self_collision = True
+                else:
+                    start_problem = replace(
+                        start_problem,
+                        collision_samples_per_segment=min(
+                            2 * start_problem.collision_samples_per_segment, 16
+                        ),
+                        margin=start_problem.margin + 0.005,
+                        collision_weight=10.0 * start_problem.collision_weight,
+                    )
                 # The supports' allowance follows the margin (touching stays legal).
-                self._configure(world, q0, holding, target, start_problem.margin)
+                self._configure(world, q0, holding, target, start_problem.margin, self_collision)
                 previous = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
                 x_new, result_new = self._solve(start_problem, knot_times, q0, v0, previous)
                 evaluation_new = self._evaluate(
@@ -944,7 +981,9 @@ class MotionPlanner:
                 if evaluation_new["violation"] <= evaluation["violation"]:
                     x, evaluation = x_new, evaluation_new
             if rounds:
-                self._configure(world, q0, holding, target, options.collision_margin)
+                self._configure(
+                    world, q0, holding, target, options.collision_margin, self_collision
+                )
             reports.append(
                 StartReport(
                     name,
@@ -974,9 +1013,11 @@ class MotionPlanner:
                 break
         name, x, evaluation, rounds = best
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
+        start_phase_end = problem.checked_start_phase_end
         retimed = RetimeToLimits(self.model, trajectory, H, v0) if options.time_optimal else None
         if retimed is not None:
-            trajectory, duration = retimed, retimed.duration()
+            start_phase_end = float(np.interp(start_phase_end, *retimed.path_times))
+            trajectory, duration = retimed.trajectory, retimed.trajectory.duration()
         else:
             trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
             duration *= slowed
@@ -1012,6 +1053,7 @@ class MotionPlanner:
             scene=scene,
             target_reachable=problem.target_reachable,
             trajectory=trajectory,
+            start_phase_end=start_phase_end,
         )
 
     def _slowed_for_speed_limit(self, trajectory: HermiteTrajectory, H: CostParameters, v0):
@@ -1515,6 +1557,15 @@ class MotionPlanner:
             check_times = np.concatenate([check_times, fine])
             clearances = np.concatenate([clearances, fine_clearances])
             closest = closest + fine_closest
+        # A pair excused at the start (touching at q0) may only leave: at no check of the start
+        # phase may it be deeper than at q0 (measured: a held cube went 20 cm into the torso).
+        in_start = check_times <= problem.checked_start_phase_end
+        deepening = self._start_contact_deepening(q0, trajectory.value(check_times[in_start]))
+        if deepening is not None:
+            rows = np.flatnonzero(in_start)
+            for row, (depth, pair) in zip(rows, deepening):
+                if depth > 0 and -depth < clearances[row]:
+                    clearances[row], closest[row] = -depth, pair
         worst = int(np.argmin(clearances))
         lower, upper = self._position_bounds(q0)
         position_violation = float(

@@ -16,6 +16,8 @@ Toppra gridpoint), which the rest of the system (splicing, warm starts, the trac
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
 from pydrake.trajectories import PiecewisePolynomial
@@ -32,6 +34,20 @@ UNCAPPED_SPEED = 100.0
 """The gripper speed "limit" outside a speed zone [m/s] (no cap)."""
 
 
+@dataclass(frozen=True)
+class Retimed:
+    """A retimed trajectory and where on it the original times went.
+
+    Attributes:
+        trajectory: The HermiteTrajectory, local times from 0.
+        path_times: (original times, new times), increasing: np.interp(t, *path_times) is the
+            new time at which the path reaches the point the original reached at t.
+    """
+
+    trajectory: HermiteTrajectory
+    path_times: tuple
+
+
 def RetimeToLimits(
     model,
     trajectory: HermiteTrajectory,
@@ -39,7 +55,7 @@ def RetimeToLimits(
     v0,
     *,
     min_duration: float = 0.0,
-) -> HermiteTrajectory | None:
+) -> Retimed | None:
     """The path of `trajectory`, traversed as fast as the limits allow.
 
     Args:
@@ -52,7 +68,7 @@ def RetimeToLimits(
             uniformly if shorter; a stretch slows every joint, so the limits still hold).
 
     Returns:
-        The retimed HermiteTrajectory (local times from 0), or None when Toppra finds no
+        The Retimed trajectory (local times from 0), or None when Toppra finds no
         parameterisation (e.g. the start velocity cannot be kept within the limits).
     """
     path = trajectory.to_piecewise_polynomial(0.0)
@@ -95,9 +111,11 @@ def RetimeToLimits(
     if moving:
         velocities[0] = v0
     result = HermiteTrajectory(times - times[0], positions, velocities)
+    stretch = 1.0
     if result.duration() < min_duration and not moving:
-        result = result.time_scaled(min_duration / result.duration())
-    return result
+        stretch = min_duration / result.duration()
+        result = result.time_scaled(stretch)
+    return Retimed(result, (s_values, stretch * (times - times[0])))
 
 
 def _zone_speed_limit(model, trajectory, gridpoints, H: CostParameters, cap: float):
