@@ -57,6 +57,11 @@ def _add_simulate(subparsers) -> None:
         "--duration", type=_seconds, metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
+    parser.add_argument(
+        "--planning-latency", type=_non_negative_float, metavar="SECONDS",
+        help="each plan takes effect this long after its request (reproducible runs); "
+        "default: the plan's measured wall time",
+    )
     parser.set_defaults(run=_run_simulate)
 
 
@@ -78,7 +83,7 @@ def _run_simulate(args) -> int:
     scenario = LoadScenario(filename=args.scenario)
     with StagedOutputs() as staged:  # nothing is replaced unless every output was written
         html = staged.file(args.html) if args.html else None
-        run = RunScenario(scenario, html=html, duration=args.duration)
+        run = RunScenario(scenario, html=html, duration=args.duration, planning_latency=args.planning_latency)
         text = json.dumps(run.report, indent=2)
         if args.report:
             staged.file(args.report).write_text(text + "\n", encoding="utf-8")
@@ -314,6 +319,17 @@ def _run_evaluate(args) -> int:
         print(f"wrote {path}", file=sys.stderr)
     print((Path(args.out) / "evaluation.md").read_text(encoding="utf-8"))
     return 0
+
+
+def _non_negative_float(text: str) -> float:
+    """A number of seconds >= 0 (a flag's value)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not (value >= 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
+    return value
 
 
 def _seconds(text: str) -> float:

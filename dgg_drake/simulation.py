@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.geometry import Meshcat
 
-from dgg_drake.diagram import MakeDiagram, SimulationDiagram
+from dgg_drake.diagram import DiagramConfig, MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import add_path_and_markers, write_replay_html
 from dgg_drake.scenario import Scenario, check_duration
@@ -52,6 +52,7 @@ def RunScenario(
     meshcat: Meshcat | None = None,
     duration: float | None = None,
     grounder=None,
+    planning_latency: float | None = None,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -61,6 +62,7 @@ def RunScenario(
         meshcat: A Meshcat to draw in (one is made when `html` is given and this is None).
         duration: Simulated time [s]; defaults to scenario.duration.
         grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
+        planning_latency: Fixed time from a plan request to its effect [s]; None: measured.
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
@@ -74,7 +76,8 @@ def RunScenario(
                               "duration" if duration is None else "--duration")
     if html is not None and meshcat is None:
         meshcat = Meshcat()
-    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
+    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
+                             config=DiagramConfig(planning_latency=planning_latency))
     simulator = simulation.create_simulator()
     if simulation.visualizer is not None:
         simulation.visualizer.StartRecording()
@@ -164,8 +167,8 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
     """One entry per language event, in file order: `index` (in the file's `language` list),
     `sequence`, `time`, `text`, `outcome` (one of the OUTCOME_* values: what became of it),
     `grounded_at` [s], `understood`, `command`, `object`, `reference`, `avoid`, `dgg_ms`, `mapped`
-    (what the mapper did), `planning_ms` and `plan_success` of the plan it caused (null when it
-    caused none)."""
+    (what the mapper did), `planning_ms` and `plan_success` of the plan it caused, and `reaction_s`: from the event to
+    the moment the arm follows that plan (null when it caused none or it failed)."""
     groundings = {m.sequence: (t, m) for t, m in log.groundings}
     mappings = {r.sequence: r for _, r in log.mapping_reports}
     plans = {p.sequence: p for _, p in log.plan_reports}
@@ -175,7 +178,7 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
         entry = {"index": index, "sequence": sequence, "time": event.time, "text": event.text,
                  "outcome": OUTCOME_NOT_GROUNDED, "grounded_at": None, "understood": None,
                  "command": None, "object": None, "reference": None, "avoid": [], "dgg_ms": None,
-                 "mapped": None, "planning_ms": None, "plan_success": None}
+                 "mapped": None, "planning_ms": None, "plan_success": None, "reaction_s": None}
         if end_time is not None and event.time >= end_time:
             entry["outcome"] = OUTCOME_AFTER_END
         logged = groundings.get(sequence)
@@ -194,7 +197,8 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
                 caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
-                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
+                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success,
+                                 reaction_s=plan.effective_time - event.time if plan.success else None)
             else:
                 not_understood = not entry["understood"] or mapping.message.startswith("not understood")
                 entry["outcome"] = OUTCOME_NOT_UNDERSTOOD if not_understood else OUTCOME_NOT_CARRIED_OUT
@@ -233,7 +237,9 @@ def _summary(result) -> str:
 
 def _plan_entry(time: float, plan) -> dict:
     return {"time": time, "sequence": plan.sequence, "success": plan.success,
-            "planning_ms": plan.planning_ms, "message": plan.message}
+            "planning_ms": plan.planning_ms,
+            "effective_time": plan.effective_time if plan.success else None,
+            "message": plan.message}
 
 
 def _h_size(log) -> int | None:

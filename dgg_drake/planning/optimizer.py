@@ -115,6 +115,7 @@ from dgg_drake.planning.model import (
     SceneConfiguration,
     box_contains,
 )
+from dgg_drake.planning.timing import RetimeToLimits
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     hermite_sampling_matrices,
@@ -155,12 +156,20 @@ COLLISION_MODES = ("constraint", "penalty")
 CHECKED_START_CONTACT_DISTANCE = 0.002
 """Pairs closer than this at the start [m] are start contacts for the dense checks (for the
 constraints, pairs closer than the collision margin are)."""
+CONTACT_DEEPENING_TOLERANCE = 0.002
+"""An excused start contact may get this much deeper than at the start [m] (the hand leaving a
+support it rests on rotates its corner a little into it)."""
 REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
 TERMINAL_BOX_FRACTION = 0.1
 """The terminal constraint's box is +-(this x target_tolerance) per axis around the goal point."""
+GOAL_TIME_WEIGHT = 1.0
+"""Weight of the goal IK's slowest-joint term tau [1/(rad/s^2)] next to its 0.1-weighted
+closeness to the start (see MotionPlanner._solve_ik)."""
+GOAL_PULL_WEIGHT = 10.0
+"""Weight of the quadratic pull of the trajectory's end to the goal IK's configuration [1/rad^2]."""
 _KINEMATIC_TERMS = ("position", "orientation", "upvector", "speed", "repulsion")
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(3)
 
@@ -213,6 +222,9 @@ class PlannerOptions:
         finger_position: Each finger's welded opening in the planning model [m] (0.04, as the
             simulation holds them).
         random_seed: Seed of the random IK guesses (goal retries, the `ik_variant` start).
+        time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
+            limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
+            Toppra); False keeps the optimiser's duration (stretched for "slowly").
     """
 
     solver: str = "snopt"
@@ -239,6 +251,7 @@ class PlannerOptions:
     approach_fraction: float = 0.2
     finger_position: float = 0.04
     random_seed: int = 0
+    time_optimal: bool = True
 
     def __post_init__(self):
         if self.solver not in SOLVERS:
@@ -315,6 +328,8 @@ class PlanResult:
         scene: What the planning scene filtered or lowered for this plan.
         target_reachable: Whether an IK solution reaches the target (False without a target).
         trajectory: The HermiteTrajectory (times from 0), or None if nothing was solved.
+        start_phase_end: Until this time of `trajectory` [s] the dense check excused the pairs
+            touching at the start, as long as they got no deeper.
     """
 
     success: bool
@@ -337,6 +352,7 @@ class PlanResult:
     scene: SceneConfiguration = field(default_factory=SceneConfiguration)
     target_reachable: bool = False
     trajectory: HermiteTrajectory | None = None
+    start_phase_end: float = 0.0
 
     @property
     def total_cost(self) -> float:
@@ -484,6 +500,7 @@ class _Problem:
     collision_weight: float  # effective weight of the collision penalty of this round
     holding: str | None = None  # the held object
     goal_position: np.ndarray | None = None  # (3,) where the terminal constraint puts gripper_link
+    goal: np.ndarray | None = None  # (7,) the goal IK's configuration (the end is pulled to it)
     target_reachable: bool = False  # an IK solution reaches the target within tolerance
     start_phase_end: float = 0.0  # constraint samples up to this time [s] are in the "start" phase
     checked_start_phase_end: float = 0.0  # the same for the dense checks: the first segment [s]
@@ -677,16 +694,20 @@ class MotionPlanner:
 
     def _build_model(self, world: World) -> None:
         self.model = PlanningModel(world, self.options.finger_position)
+        acceleration = np.asarray(self.model.acceleration_upper, dtype=float)
+        self._joint_time_weights = acceleration.max() / acceleration
         # One context per phase of a motion (model.PHASES) for the constraints, where supports are
         # lowered by the margin (the margin to them becomes "touching, not penetrating"), and one
         # for the final checks, with the real geometry (transit has no lowering: one context).
+        # The constraints of the start and transit phases leave the robot's links against each
+        # other to the dense check (re-solving with them only when it fails: measured 1.8x
+        # faster plans); the approach context, which the goal IK uses too, keeps them.
         self._contexts = {phase: self.model.create_context() for phase in PHASES}
-        self._check_contexts = {
-            phase: self._contexts[phase] if phase == "transit" else self.model.create_context()
-            for phase in PHASES
-        }
+        self._check_contexts = {phase: self.model.create_context() for phase in PHASES}
 
-    def _configure(self, world, q0, holding, target, margin: float) -> SceneConfiguration:
+    def _configure(
+        self, world, q0, holding, target, margin: float, self_collision: bool = False
+    ) -> SceneConfiguration:
         """Configures every context for this plan; returns the scene's summary."""
         straddled = self._straddled_objects(world, q0)
         configured = {}
@@ -700,8 +721,13 @@ class MotionPlanner:
                 margin,
                 phase=phase,
                 support_allowance=margin,
+                self_collision=self_collision or phase == "approach",
             )
-            if self._check_contexts[phase] is not self._contexts[phase]:
+            if phase == "transit":
+                self.model.configure(
+                    self._check_contexts[phase], world, q0, holding, target, margin
+                )
+            else:
                 # The checks excuse only the pairs already touching at the start, not every pair
                 # within the margin: a finger 1 cm above the table at a replan must not be carried
                 # into it by the arm's momentum unseen (measured: 3 mm, between two samples). The
@@ -798,6 +824,25 @@ class MotionPlanner:
             obj.name for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01)
         )
 
+    def _start_contact_deepening(self, q0, q) -> list[tuple[float, str]] | None:
+        """Per row of q, (how much deeper than at q0 the deepest excused start contact is [m],
+        its pair), or None when no pair touches at q0. Measured in the transit check context,
+        where nothing is excused."""
+        context = self._check_contexts["transit"]
+        horizon = CHECKED_START_CONTACT_DISTANCE
+        at_start = self.model.signed_distances(context, q0[None], horizon, with_gradients=False)
+        start = dict(zip(at_start.names, at_start.distances))
+        if not start or len(q) == 0:
+            return None if not start else []
+        pairs = self.model.signed_distances(context, q, horizon, with_gradients=False)
+        worst = [(0.0, "")] * len(q)
+        for row, name, distance in zip(pairs.sample_index, pairs.names, pairs.distances):
+            if name in start:
+                deeper = min(start[name], 0.0) - distance - CONTACT_DEEPENING_TOLERANCE
+                if deeper > worst[row][0]:
+                    worst[row] = (float(deeper), name)
+        return worst
+
     def _min_clearances(self, q, times, problem: _Problem, horizon) -> tuple[np.ndarray, list[str]]:
         """model.min_clearances at each (q, time), each in its check context (real geometry)."""
         contexts = self._contexts_at(times, problem, check=True)
@@ -813,7 +858,13 @@ class MotionPlanner:
 
     # ------------------------------------------------------------------ the public call
     def plan(
-        self, world: World, H: CostParameters, q0, v0=None, holding: str | None = None
+        self,
+        world: World,
+        H: CostParameters,
+        q0,
+        v0=None,
+        holding: str | None = None,
+        warm_start: HermiteTrajectory | None = None,
     ) -> PlanResult:
         """Optimises a trajectory from (q0, v0) for the cost parameters H.
 
@@ -825,6 +876,8 @@ class MotionPlanner:
             v0: (7,) start velocity [rad/s]; zeros if None.
             holding: Name of the held object (it moves with the gripper in collision checks and its
                 up axis is the up-vector), or None.
+            warm_start: The rest of the running plan from (q0, v0) on (local times from 0), or
+                None: the first initial guess is then that path, bent to end at the new goal.
 
         Returns:
             A PlanResult. A failure (unreachable target, no collision-free solution) is a result
@@ -863,7 +916,12 @@ class MotionPlanner:
                 if reachable
                 else self.model.gripper_pose(self._contexts["approach"], goal).translation()
             )
-            problem = replace(problem, goal_position=goal_position, target_reachable=reachable)
+            problem = replace(
+                problem,
+                goal_position=goal_position,
+                target_reachable=reachable,
+                goal=goal if self._is_far(q0, target) else None,
+            )
         duration = self._duration(q0, goal, H, target)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
         start_end, approach_start = self._phase_times(
@@ -882,7 +940,13 @@ class MotionPlanner:
         unreachable = target is not None and not problem.target_reachable
         max_rounds = 0 if unreachable else options.max_collision_rounds
         reports, best, best_key = [], None, None
-        for name, seed in self._start_trajectories(knot_times, q0, v0, goal, problem):
+        self_collision = False
+        seeds = self._start_trajectories(knot_times, q0, v0, goal, problem)
+        if warm_start is not None and warm_start.duration() > 0:
+            seeds = itertools.chain(
+                [("running", _bent_to(warm_start, knot_times, v0, goal))], seeds
+            )
+        for name, seed in seeds:
             solve_started = time.perf_counter()
             start_problem = replace(
                 problem, collision_samples_per_segment=self._collision_samples_per_segment(seed)
@@ -895,16 +959,20 @@ class MotionPlanner:
             rounds = 0
             while evaluation["collides"] and rounds < max_rounds:
                 rounds += 1
-                start_problem = replace(
-                    start_problem,
-                    collision_samples_per_segment=min(
-                        2 * start_problem.collision_samples_per_segment, 16
-                    ),
-                    margin=start_problem.margin + 0.005,
-                    collision_weight=10.0 * start_problem.collision_weight,
-                )
+                if not self_collision and self.model.is_self_pair(evaluation["closest_pair"]):
+                    # The robot against itself: the constraints take those pairs from now on.
+                    self_collision = True
+                else:
+                    start_problem = replace(
+                        start_problem,
+                        collision_samples_per_segment=min(
+                            2 * start_problem.collision_samples_per_segment, 16
+                        ),
+                        margin=start_problem.margin + 0.005,
+                        collision_weight=10.0 * start_problem.collision_weight,
+                    )
                 # The supports' allowance follows the margin (touching stays legal).
-                self._configure(world, q0, holding, target, start_problem.margin)
+                self._configure(world, q0, holding, target, start_problem.margin, self_collision)
                 previous = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
                 x_new, result_new = self._solve(start_problem, knot_times, q0, v0, previous)
                 evaluation_new = self._evaluate(
@@ -913,7 +981,9 @@ class MotionPlanner:
                 if evaluation_new["violation"] <= evaluation["violation"]:
                     x, evaluation = x_new, evaluation_new
             if rounds:
-                self._configure(world, q0, holding, target, options.collision_margin)
+                self._configure(
+                    world, q0, holding, target, options.collision_margin, self_collision
+                )
             reports.append(
                 StartReport(
                     name,
@@ -943,8 +1013,14 @@ class MotionPlanner:
                 break
         name, x, evaluation, rounds = best
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
-        trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
-        duration *= slowed
+        start_phase_end = problem.checked_start_phase_end
+        retimed = RetimeToLimits(self.model, trajectory, H, v0) if options.time_optimal else None
+        if retimed is not None:
+            start_phase_end = float(np.interp(start_phase_end, *retimed.path_times))
+            trajectory, duration = retimed.trajectory, retimed.trajectory.duration()
+        else:
+            trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
+            duration *= slowed
 
         message = evaluation["message"]
         if (
@@ -977,6 +1053,7 @@ class MotionPlanner:
             scene=scene,
             target_reachable=problem.target_reachable,
             trajectory=trajectory,
+            start_phase_end=start_phase_end,
         )
 
     def _slowed_for_speed_limit(self, trajectory: HermiteTrajectory, H: CostParameters, v0):
@@ -1037,10 +1114,15 @@ class MotionPlanner:
         configuration closest to it (least squares), so an unreachable target still gives a
         sensible motion.
         """
-        p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
-        oriented = problem.holding is None and bool(
-            np.linalg.norm(problem.target - p_start) > ORIENTED_GOAL_DISTANCE
-        )
+        far = self._is_far(q0, problem.target)
+        oriented = problem.holding is None and far
+        H = problem.H
+        aligned = H.orientation_weight > 0 or H.upvector_weight > 0
+
+        def fast(terms_in_ik: bool) -> bool:
+            # A far goal is chosen for a fast motion unless orientation terms choose it.
+            return far and not (terms_in_ik and aligned)
+
         folded = self._is_folded(q0)
         if not folded:
             # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
@@ -1048,7 +1130,8 @@ class MotionPlanner:
             # (that one took ~100 ms for the lift off a just-grasped or released object, starting
             # inside the margin).
             q_goal, reached = self._solve_ik(
-                q0, q0, problem.target, problem, collision=False, terms=oriented
+                q0, q0, problem.target, problem, collision=False, terms=oriented,
+                fast=fast(oriented),
             )
             if reached and (problem.H.collision_weight <= 0 or self._is_clear_goal(q_goal)):
                 return q_goal, True
@@ -1063,13 +1146,18 @@ class MotionPlanner:
         for terms_in_ik in (True, False) if oriented else (False,):
             for guess in guesses:
                 q_goal, reached = self._solve_ik(
-                    q0, guess, problem.target, problem, terms=terms_in_ik
+                    q0, guess, problem.target, problem, terms=terms_in_ik, fast=fast(terms_in_ik)
                 )
                 if reached:
                     return q_goal, True
         return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[
             0
         ], False
+
+    def _is_far(self, q0, target) -> bool:
+        """Whether `target` is more than ORIENTED_GOAL_DISTANCE from gripper_link at q0."""
+        p_start = self.model.gripper_pose(self._contexts["approach"], q0).translation()
+        return bool(np.linalg.norm(target - p_start) > ORIENTED_GOAL_DISTANCE)
 
     def _is_folded(self, q) -> bool:
         """Whether gripper_link at q is within FOLDED_REACH of the base's vertical axis."""
@@ -1086,12 +1174,14 @@ class MotionPlanner:
         least_squares: bool = False,
         collision: bool = True,
         terms: bool = True,
+        fast: bool = False,
     ):
         """IK for gripper_link at `point`; returns (q, whether it is feasible and within tolerance).
 
         With `problem` None it is a plain position IK (no collision, no orientation terms). With
         `collision` False collisions are ignored; with `terms` False the problem's orientation and
-        up-vector terms are left out (only closeness to q0 is a cost).
+        up-vector terms are left out (only closeness to q0 is a cost). With `fast` the slowest
+        joint's share of the motion is a cost too (GOAL_TIME_WEIGHT).
         """
         options, model, context = self.options, self.model, self._contexts["approach"]
         ik = InverseKinematics(model.plant, context.plant_context, with_joint_limits=True)
@@ -1128,11 +1218,26 @@ class MotionPlanner:
                     problem.up_axis_G,
                     H.upvector_weight,
                 )
-        prog.AddQuadraticErrorCost(0.1 * np.eye(NUM_ARM_JOINTS), q0, q)
         lower, upper = self._variable_bounds(q0)
+        initial = np.clip(guess, lower, upper)
+        if not fast:
+            prog.AddQuadraticErrorCost(0.1 * np.eye(NUM_ARM_JOINTS), q0, q)
+        else:
+            # Closeness to q0 in time rather than in radians: a rest-to-rest move of d takes
+            # ~2 sqrt(d / a_max) per joint, so joints with low acceleration limits weigh more.
+            prog.AddQuadraticErrorCost(0.1 * np.diag(self._joint_time_weights), q0, q)
+            # The slowest joint's share: min tau with |q_i - q0_i| <= tau a_max_i (the motion to
+            # the goal then takes ~2 sqrt(tau) at best, as fast as a freely chosen goal).
+            tau = prog.NewContinuousVariables(1, "tau")[0]
+            acceleration = np.asarray(model.acceleration_upper, dtype=float)
+            for i in range(NUM_ARM_JOINTS):
+                prog.AddLinearConstraint(q[i] - q0[i] - acceleration[i] * tau <= 0)
+                prog.AddLinearConstraint(q0[i] - q[i] - acceleration[i] * tau <= 0)
+            prog.AddLinearCost(GOAL_TIME_WEIGHT * tau)
+            initial = np.append(initial, np.max(np.abs(initial - q0) / acceleration))
         # Continuous joints within q0 +- 2 pi, or IK lets them wander by many turns.
         prog.AddBoundingBoxConstraint(lower, upper, q)
-        result = SnoptSolver().Solve(prog, np.clip(guess, lower, upper), None)
+        result = SnoptSolver().Solve(prog, initial, None)
         q_goal = result.GetSolution(q)
         # Judged by the numbers, not the solver's status: a solution that is not certified
         # optimal (the orientation costs fighting the geometry) can still be a feasible goal.
@@ -1288,16 +1393,26 @@ class MotionPlanner:
             problem.H.collision_weight > 0 and options.collision_mode == "constraint"
         )
 
-        # C_smoothness: the exact integral of |q'|^2 (3 Gauss points per segment) as a quadratic.
+        # C_smoothness: the exact integral of q'^T M q' (3 Gauss points per segment) as a
+        # quadratic, M the joints' time metric (mean 1): the motion the paths are retimed to
+        # takes ~2 sqrt(d / a_max) per joint, so the optimiser moves the joints that accelerate
+        # fast rather than the slow ones (the reported term stays |q'|^2).
         if problem.H.smoothness_weight > 0:
             gauss_times, gauss_weights = _gauss_samples(knot_times)
             D, d = WaypointMap(knot_times, gauss_times, q0, v0).linear_map(1)
-            W = np.repeat(gauss_weights, NUM_ARM_JOINTS)
+            metric = self._joint_time_weights / self._joint_time_weights.mean()
+            W = np.repeat(gauss_weights, NUM_ARM_JOINTS) * np.tile(metric, len(gauss_weights))
             w = problem.H.smoothness_weight * TERM_SCALES["smoothness"]
             DW = D.T * W
             prog.AddQuadraticCost(
                 2 * w * DW @ D, 2 * w * DW @ d, w * float(d @ (W * d)), x, is_convex=True
             )
+
+        # The end stays near the goal IK's configuration, which was chosen for a fast motion
+        # (_solve_ik): the smoothness term alone would pull it back towards the start.
+        if problem.goal is not None and problem.target_reachable:
+            metric = self._joint_time_weights / self._joint_time_weights.mean()
+            prog.AddQuadraticErrorCost(GOAL_PULL_WEIGHT * np.diag(metric), problem.goal, P[-1])
 
         # The terminal position: a hard constraint at the IK goal point (the target if reachable).
         if problem.goal_position is not None:
@@ -1442,6 +1557,15 @@ class MotionPlanner:
             check_times = np.concatenate([check_times, fine])
             clearances = np.concatenate([clearances, fine_clearances])
             closest = closest + fine_closest
+        # A pair excused at the start (touching at q0) may only leave: at no check of the start
+        # phase may it be deeper than at q0 (measured: a held cube went 20 cm into the torso).
+        in_start = check_times <= problem.checked_start_phase_end
+        deepening = self._start_contact_deepening(q0, trajectory.value(check_times[in_start]))
+        if deepening is not None:
+            rows = np.flatnonzero(in_start)
+            for row, (depth, pair) in zip(rows, deepening):
+                if depth > 0 and -depth < clearances[row]:
+                    clearances[row], closest[row] = -depth, pair
         worst = int(np.argmin(clearances))
         lower, upper = self._position_bounds(q0)
         position_violation = float(
@@ -1518,6 +1642,21 @@ class MotionPlanner:
             "violation": violation,
             "collides": bool(collides),
         }
+
+
+def _bent_to(path: HermiteTrajectory, knot_times, v0, goal) -> HermiteTrajectory:
+    """`path` (which starts at the plan's start state) stretched onto knot_times and bent to end
+    at rest at `goal`: the correction goal - path's end is blended in with a rest-to-rest cubic."""
+    duration = knot_times[-1]
+    s = knot_times / duration
+    along = s * path.duration()
+    blend, dblend = 3 * s**2 - 2 * s**3, (6 * s - 6 * s**2) / duration
+    correction = np.asarray(goal) - path.value(path.end_time())
+    positions = path.value(along) + blend[:, None] * correction
+    velocities = path.derivative(along) * (path.duration() / duration)
+    velocities += dblend[:, None] * correction
+    velocities[0], velocities[-1] = v0, 0.0
+    return HermiteTrajectory(knot_times, positions, velocities)
 
 
 def _flat_bounds(wmap: WaypointMap, box_lower, box_upper, vmax) -> tuple[np.ndarray, np.ndarray]:
