@@ -70,6 +70,9 @@ MAX_ATTRIBUTE_DISAGREEMENT = 3.0
 chose by more than this (in log-potential) names something the scene does not have ("purple"
 with no purple object; "cup" with no cup): the command relying on it is not understood."""
 ATTRIBUTE_KINDS = frozenset({"ADJ", "NOUN"})
+NAMES_A_VALUE = 0.5
+"""...and only when the phrase plainly names that other value on its own (p(phi = true) of its own
+best reading at least this): "small" or "surrounded" read as an adjective name no colour."""
 UNDERSTOOD_PROBABILITY = 0.5
 """A command is acted on only if its calibrated probability of being read right is at least this."""
 INDEFINITE_WORDS = frozenset({"a", "an", "any", "some", "either"})
@@ -561,7 +564,8 @@ class Grounder:
         weakest = min(((" ".join(n.node.words), float(_sigmoid(n.local_score(n.best)))) for n in nodes
                        if n.node.words), key=lambda pair: pair[1], default=("", 1.0))
         disagreement = max(((" ".join(n.node.words), n.candidates[int(np.argmax(n.unary))].label(),
-                             float(n.unary.max() - n.unary[n.best])) for n in nodes if n.node.kind in ATTRIBUTE_KINDS),
+                             float(n.unary.max() - n.unary[n.best])) for n in nodes
+                            if n.node.kind in ATTRIBUTE_KINDS and _sigmoid(n.unary.max()) >= NAMES_A_VALUE),
                            key=lambda triple: triple[2], default=("", "", 0.0))
         fields = dict(command=command, negated=negated, object=object_name, reference=reference, relation=relation,
                       direction=direction, amount=amount, speed=speed, orientation=orientation, distance_m=distance,
