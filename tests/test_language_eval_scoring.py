@@ -87,3 +87,15 @@ def test_items_load_with_scene_paths_relative_to_their_file(tmp_path):
     (tmp_path / "bad.yaml").write_text("items: [{id: a}]")
     with pytest.raises(ValueError, match=r"items\[0\]"):
         load_items(tmp_path / "bad.yaml")
+
+
+def test_a_pick_and_place_in_one_command_is_scored_as_one_task():
+    world = _world(180.0)
+    pick = _result(command="pick_up", object="cup")
+    place = _result(command="place", object="cup", reference="book", relation="on")
+    result = _result(command="pick_up", object="cup", clauses=(pick, place))
+    assert score_result(_item(object="cup", reference="book", relation="on"), result, world).fully_right
+    assert not score_result(_item(reference="plate"), result, world).fully_right
+    # A main clause that names its own place keeps it.
+    own = _result(command="place", object="cup", reference="plate", relation="on", clauses=(place,))
+    assert score_result(_item(reference="plate"), own, world).fully_right

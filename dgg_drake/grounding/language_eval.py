@@ -15,7 +15,10 @@ right when its fields match whatever the flags say; the result's ``probability``
 chance of that, which is what the calibration error measures.
 
 Directions and left/right/front/behind relations are compared in the robot's frame (the set's
-convention): a result in the speaker's frame is turned into the robot's before comparing.
+convention): a result in the speaker's frame is turned into the robot's before comparing. A
+command of several clauses is read as one task: its command and object are the first clause's,
+its place (reference, relation, perspective, distance) the last clause's that names one ("pick up
+the cup and put it on the book": pick_up, cup, book, on).
 """
 
 from __future__ import annotations
@@ -199,7 +202,26 @@ def score_result(item: EvalItem, result, world: World) -> ItemScore:
                      mismatches if acted_on else (*mismatches, "not acted on"))
 
 
+PLACE_FIELDS = ("reference", "relation", "perspective", "distance_m")
+
+
+def task_view(result):
+    """The result as one task: the first clause's fields, with the place of the last clause that
+    names one (see the module docstring)."""
+    placing = [c for c in getattr(result, "clauses", ()) if c.reference is not None or c.relation is not None]
+    if not placing or result.reference is not None or result.relation is not None:
+        return result
+    last = placing[-1]
+
+    class _View:
+        def __getattr__(self, name):
+            return getattr(last if name in PLACE_FIELDS else result, name)
+
+    return _View()
+
+
 def _field_matches(name: str, expect: dict, result, world: World) -> bool:
+    result = task_view(result)
     wanted = expect[name]
     if name == "avoid":
         return set(wanted or ()) <= set(result.avoid)
