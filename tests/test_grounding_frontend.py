@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from dgg_drake.grounding import frontend
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.grounding.frontend import distance_metres
+from dgg_drake.grounding.numbers import distance_metres
 from grounding_scenes import make_world
 
 RED_GREEN = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),

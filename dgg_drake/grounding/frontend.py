@@ -23,16 +23,16 @@ text it returns. It handles:
 * numbers: ordinals "2nd" -> "second"; number words before a unit ("twenty five cm" -> "25 cm",
   "a couple of inches", "half a metre", "a quarter of a meter", "one and a half inches");
   distances that cannot be meant are refused with a reason: negative ("-5 cm": say which way
-  instead), zero, not finite ("nan cm", "inf cm", "1e309 cm"), below 1 mm or above
-  MAX_DISTANCE_M. `distance_metres` is the one place a said distance becomes metres;
+  instead), zero, not finite ("nan cm", "inf cm", "1e309 cm"), below 1 mm or above 10 m
+  (numbers.py, where `distance_metres` is the one place a said distance becomes metres);
 * spelling: a word that is not a known word (the project's vocabulary, the scene's names,
   colours and categories, GloVe's KNOWN_GLOVE_WORDS most frequent words) is corrected to the
   nearest vocabulary or scene word within edit distance 1 (2 for words of 5+ letters), or, if
   GloVe does not know it at all, to one of GloVe's TARGET_GLOVE_WORDS most frequent words within
   distance 1. Ties go to the more frequent word. Every correction is reported.
 
-The spelling index is a deletion neighbourhood (every string one or two deletions away from a
-target word -> the targets), built once, so a lookup costs a few dictionary probes.
+The spelling index (spelling.py) is a deletion neighbourhood built once, so a lookup costs a few
+dictionary probes.
 """
 
 from __future__ import annotations
@@ -41,20 +41,15 @@ import math
 import re
 import unicodedata
 from dataclasses import dataclass
-from itertools import combinations
 from typing import Iterable, Sequence
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import lexicon
+from dgg_drake.grounding import lexicon, numbers, spelling
 
 MAX_WORDS = 120
 """Text with more words than this is refused (not understood, with the reason); 80 are always read."""
 MAX_CHARACTERS = 2000
 """Text longer than this (characters) is refused before it is tokenised."""
-MAX_DISTANCE_M = 10.0
-"""A said distance above this [m] is refused as not meant (the arm reaches about 1 m)."""
-MIN_DISTANCE_M = 0.001
-"""A said distance below this [m] (1 mm) is refused as not meant."""
 KNOWN_GLOVE_WORDS = 40_000
 """GloVe's most frequent words count as known words (rarer GloVe entries are mostly typos and names)."""
 TARGET_GLOVE_WORDS = 30_000
@@ -97,205 +92,8 @@ class Reading:
                 "context": list(self.context)}
 
 
-# ---------------------------------------------------------------------------------------- numbers
-_ONES = {w: float(i) for i, w in enumerate(
-    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
-    "seventeen eighteen nineteen".split())}
-_TENS = {w: 10.0 * (i + 2) for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())}
-NUMBER_WORDS = {**_ONES, **_TENS, "hundred": 100.0, "dozen": 12.0}
-_ORDINAL_DIGITS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh",
-                   8: "eighth", 9: "ninth", 10: "tenth"}
-_NOT_FINITE = frozenset({"nan", "inf", "infinity", "infinite"})
-_NEGATIVE_WORDS = frozenset({"minus", "negative"})
-
-
-def _number_value(token: str) -> float | None:
-    """The value of a numeral token ("20", "1.5", "-5", "1e309", "nan"), else None."""
-    if not token or not (token[0].isdigit() or token[0] in "-+." or token in _NOT_FINITE):
-        return None
-    try:
-        return float(token)
-    except (ValueError, OverflowError):
-        return None
-
-
-def distance_metres(words: Sequence[str]) -> float | None:
-    """A said distance in metres: "20 cm" -> 0.2, "half a metre" -> 0.5, "10 inches" -> 0.254.
-
-    The one place a distance becomes metres (the parser's DIST nodes use it). Returns None for an
-    amount with no unit ("a little") and for a distance that cannot be meant: not finite, zero,
-    negative, below MIN_DISTANCE_M or above MAX_DISTANCE_M (the front end refuses such text first,
-    with the reason).
-    """
-    number, unit = None, None
-    for w in words:
-        if w in lexicon.UNIT_METRES:
-            unit = lexicon.UNIT_METRES[w]
-            continue
-        value = lexicon.NUMBER_WORDS.get(w, NUMBER_WORDS.get(w))
-        if value is None:
-            value = _number_value(w)
-        if value is not None:
-            number = value if number is None else number * value
-    if unit is None:
-        return None
-    metres = (1.0 if number is None else number) * unit
-    if not math.isfinite(metres) or not MIN_DISTANCE_M <= metres <= MAX_DISTANCE_M:
-        return None
-    return metres
-
-
-def _unit_at(tokens: list[str], i: int) -> bool:
-    """Whether tokens[i] is a length unit ("in" only where it cannot be the preposition)."""
-    if i >= len(tokens):
-        return False
-    word = tokens[i]
-    if word == "in":
-        following = tokens[i + 1] if i + 1 < len(tokens) else None
-        return following is None or following in _PUNCTUATION or following in _DIRECTION_WORDS
-    return word in lexicon.UNIT_METRES
-
-
-_DIRECTION_WORDS = frozenset({"left", "right", "up", "down", "forward", "forwards", "back", "backward", "backwards",
-                              "to", "toward", "towards", "closer", "further", "farther", "away", "higher", "lower",
-                              "and", "then", "slowly", "quickly"})
-
-
-def _read_quantity(tokens: list[str], i: int) -> tuple[float, int] | None:
-    """A quantity said in words or digits starting at tokens[i] ("twenty five", "a couple of",
-    "one and a half", "a quarter of a", "3/4"): (value, index after it), else None."""
-    n = len(tokens)
-
-    def at(k):
-        return tokens[k] if k < n else None
-
-    # Fractions and couples said as words.
-    if (at(i) in ("a", "an") and at(i + 1) in ("couple", "pair")) or at(i) == "couple":
-        j = i + 2 if at(i) in ("a", "an") else i + 1
-        return 2.0, j + 1 if at(j) == "of" else j
-    if at(i) == "half" and at(i + 1) in ("a", "an"):
-        return 0.5, i + 2
-    if at(i) in ("a", "an") and at(i + 1) == "half":
-        return 0.5, i + 2
-    if at(i) in ("a", "one") and at(i + 1) == "quarter" or at(i) == "quarter":
-        j = i + 2 if at(i) in ("a", "one") else i + 1
-        if at(j) == "of" and at(j + 1) in ("a", "an"):
-            j += 2
-        return 0.25, j
-    value, j = None, i
-    number = _number_value(at(i) or "")
-    if number is not None:
-        value, j = number, i + 1
-    else:
-        # Number words: [ones] hundred [and] [tens] [ones], or [tens] [ones].
-        total, current, j = 0.0, None, i
-        while at(j) in NUMBER_WORDS or (at(j) == "and" and current is not None and at(j + 1) in NUMBER_WORDS
-                                        and at(j + 1) not in ("zero",) and current >= 100):
-            word = at(j)
-            if word == "and":
-                j += 1
-                continue
-            v = NUMBER_WORDS[word]
-            if word == "hundred":
-                current = (current or 1.0) * 100.0
-            elif current is not None and current % 100 == 0 and current >= 100:
-                current += v
-            elif current is not None and current >= 20 and current % 10 == 0 and v < 10:
-                current += v
-            elif current is None:
-                current = v
-            else:
-                break
-            j += 1
-        if current is None:
-            return None
-        value = total + current
-    # "3/4", "1 / 2"
-    if at(j) == "/" and _number_value(at(j + 1) or "") not in (None, 0.0):
-        value, j = value / _number_value(at(j + 1)), j + 2
-    # "one and a half", "2 and a half"
-    if at(j) == "and" and at(j + 1) in ("a", "an") and at(j + 2) == "half":
-        value, j = value + 0.5, j + 3
-    elif at(j) in ("quarters", "quarter") and at(j + 1) == "of" and at(j + 2) in ("a", "an"):
-        value, j = value * 0.25, j + 3
-    elif at(j) == "half" and at(j + 1) in ("a", "an"):  # "two and half a" is rare; "one half a metre"
-        value, j = value * 0.5, j + 2
-    return value, j
-
-
-def _format_number(value: float) -> str:
-    return str(int(value)) if value.is_integer() and abs(value) < 1e15 else repr(value)
-
-
-# ------------------------------------------------------------------------------------ spelling
-def _edit_distance(a: str, b: str, limit: int) -> int:
-    """Optimal-string-alignment distance (insert, delete, substitute, swap two neighbours); any
-    value above `limit` is returned as limit + 1."""
-    if abs(len(a) - len(b)) > limit:
-        return limit + 1
-    previous2, previous = None, list(range(len(b) + 1))
-    for i in range(1, len(a) + 1):
-        current = [i] + [0] * len(b)
-        for j in range(1, len(b) + 1):
-            cost = 0 if a[i - 1] == b[j - 1] else 1
-            current[j] = min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost)
-            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
-                current[j] = min(current[j], previous2[j - 2] + 1)
-        if min(current) > limit:
-            return limit + 1
-        previous2, previous = previous, current
-    return previous[-1]
-
-
-def _is_subsequence(short: str, long: str) -> bool:
-    letters = iter(long)
-    return all(c in letters for c in short)
-
-
-def _deletions(word: str, depth: int) -> set[str]:
-    out = {word}
-    for k in range(1, depth + 1):
-        if len(word) > k:
-            for positions in combinations(range(len(word)), k):
-                out.add("".join(c for i, c in enumerate(word) if i not in positions))
-    return out
-
-
-class SpellingIndex:
-    """Deletion-neighbourhood index of target words for edit distances up to `depth`.
-
-    Args:
-        words: Target words; earlier words win ties (pass them most frequent first).
-        depth: The largest edit distance looked up (1 or 2).
-    """
-
-    def __init__(self, words: Iterable[str], depth: int):
-        self.depth = depth
-        self.rank: dict[str, int] = {}
-        self._index: dict[str, list[str]] = {}
-        for word in words:
-            if word in self.rank or not word.isalpha():
-                continue
-            self.rank[word] = len(self.rank)
-            for variant in _deletions(word, depth):
-                self._index.setdefault(variant, []).append(word)
-
-    def candidates(self, word: str, limit: int) -> list[tuple[int, str]]:
-        """(distance, target) of every target within `limit` (<= depth) of `word`."""
-        limit = min(limit, self.depth)
-        found = set()
-        for variant in _deletions(word, limit):
-            found.update(self._index.get(variant, ()))
-        out = []
-        for target in found:
-            d = _edit_distance(word, target, limit)
-            if d <= limit:
-                out.append((d, target))
-        return out
-
-
 # ----------------------------------------------------------------------------------- word lists
-_PUNCTUATION = frozenset({",", ".", "!", "?", ";", ":"})
+_PUNCTUATION = numbers.PUNCTUATION
 _SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 _CONTRACTIONS = {
     "dont": "do n't", "doesnt": "does n't", "didnt": "did n't", "cant": "ca n't", "wont": "wo n't",
@@ -370,7 +168,7 @@ _DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "a
 def _project_words() -> set[str]:
     """The words the grounding knows in advance (seed, training and held-out words, closed classes,
     numbers and units, colour and category names and their plurals)."""
-    words = set(lexicon.CLOSED_CLASS_TAGS) | set(lexicon.NUMBER_WORDS) | set(lexicon.UNIT_METRES) | set(NUMBER_WORDS)
+    words = set(lexicon.CLOSED_CLASS_TAGS) | set(lexicon.NUMBER_WORDS) | set(lexicon.UNIT_METRES) | set(numbers.NUMBER_WORDS)
     for table in (lexicon.SEEDS, lexicon.TRAIN_WORDS, lexicon.HELD_OUT_WORDS):
         for phrases in table.values():
             for phrase in phrases:
@@ -433,6 +231,8 @@ def _singular(noun: str) -> str:
     return noun
 
 
+_ORDINAL_DIGITS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh",
+                   8: "eighth", 9: "ninth", 10: "tenth"}
 _TOKEN = re.compile(r"(?<![\w.])[-+]?(?:\d+(?:\.\d+)?|\.\d+)(?:e[-+]?\d+)?(?![\w])|\w+(?:'\w+)?|'\w+|\S")
 _DIGIT_LETTER = re.compile(r"(\d)((?!e[-+]?\d)[a-z])")
 _ORDINAL = re.compile(r"\b(\d+)(?:st|nd|rd|th)\b")
@@ -467,8 +267,8 @@ class FrontEnd:
         self._frequent_set = frozenset(frequent_words)
         self._known = frozenset(project) | frozenset(frequent)
         rank = {w: i for i, w in enumerate(frequent)}
-        self._project = SpellingIndex(sorted(project, key=lambda w: (rank.get(w, len(rank)), w)), depth=2)
-        self._general = SpellingIndex(frequent[:TARGET_GLOVE_WORDS], depth=1)
+        self._project = spelling.SpellingIndex(sorted(project, key=lambda w: (rank.get(w, len(rank)), w)), depth=2)
+        self._general = spelling.SpellingIndex(frequent[:TARGET_GLOVE_WORDS], depth=1)
         self._rank = rank
         self._colour_words = vocabulary.colour_words()
         self._category_words = vocabulary.category_words()
@@ -576,7 +376,7 @@ class FrontEnd:
                 self._word_options[word] = options
         options = list(options)
         options += [(d, 0, target) for target in scene if target not in self._project.rank
-                    and abs(len(target) - len(word)) <= limit and (d := _edit_distance(word, target, limit)) <= limit]
+                    and abs(len(target) - len(word)) <= limit and (d := spelling.edit_distance(word, target, limit)) <= limit]
         return options
 
     def _best(self, word: str, options, scene: frozenset[str], expected_tag: str | None) -> str:
@@ -588,7 +388,7 @@ class FrontEnd:
             fit = 1 if expected_tag is None or not tags else (0 if expected_tag in tags else 2)
             # Typing too few letters ("nxt", "pik") is the commonest slip: a target that holds the
             # typed letters in order beats one with a letter changed ("nxt" -> "next", not "not").
-            return (distance, target[0] != word[0], not _is_subsequence(word, target), fit, target not in scene,
+            return (distance, target[0] != word[0], not spelling.is_subsequence(word, target), fit, target not in scene,
                     tier, self._rank.get(target, no_rank), target)
 
         return min(options, key=key)[2]
@@ -617,21 +417,21 @@ class FrontEnd:
         """Number words before a unit as digits; the first distance that cannot be meant -> refusal."""
         out, refusal, i = [], "", 0
         while i < len(tokens):
-            if tokens[i] in _HEDGES and (q := _read_quantity(tokens, i + 1)) is not None and _unit_at(tokens, q[1]):
+            if tokens[i] in _HEDGES and (q := numbers.read_quantity(tokens, i + 1)) is not None and numbers.unit_at(tokens, q[1]):
                 i += 1  # "about 10 cm": the distance said is the distance meant
                 continue
-            negative = tokens[i] in _NEGATIVE_WORDS
+            negative = tokens[i] in numbers.NEGATIVE_WORDS
             start = i + 1 if negative else i
-            quantity = _read_quantity(tokens, start)
-            if quantity is not None and _unit_at(tokens, quantity[1]):
+            quantity = numbers.read_quantity(tokens, start)
+            if quantity is not None and numbers.unit_at(tokens, quantity[1]):
                 value, end = quantity
                 unit = tokens[end]
                 said = " ".join(tokens[i:end + 1])
                 value = -value if negative else value
-                problem = _distance_problem(value, unit)
+                problem = numbers.distance_problem(value, unit)
                 if problem and not refusal:
                     refusal = f"distance '{said}' {problem}"
-                out.extend((_format_number(value) if math.isfinite(value) else tokens[start], unit))
+                out.extend((numbers.format_number(value) if math.isfinite(value) else tokens[start], unit))
                 i = end + 1
                 continue
             out.append(tokens[i])
@@ -771,24 +571,6 @@ class FrontEnd:
             else:
                 out.append(word)
         return out
-
-
-def _distance_problem(value: float, unit: str) -> str:
-    """Why a said distance cannot be meant ("" if it can)."""
-    if math.isnan(value):
-        return "is not a number"
-    if math.isinf(value):
-        return "is not finite"
-    if value < 0:
-        return "is negative: say which way instead (left, right, forward, back, up, down) and how far"
-    metres = value * lexicon.UNIT_METRES[unit]
-    if metres == 0:
-        return "is zero"
-    if metres < MIN_DISTANCE_M:
-        return f"is below {MIN_DISTANCE_M * 1000:g} mm"
-    if metres > MAX_DISTANCE_M:
-        return f"is beyond {MAX_DISTANCE_M:g} m"
-    return ""
 
 
 def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:

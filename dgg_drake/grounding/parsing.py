@@ -51,7 +51,7 @@ from nltk.tokenize import NLTKWordTokenizer
 from nltk.tree import Tree
 
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.frontend import distance_metres as _distance_metres
+from dgg_drake.grounding.numbers import distance_metres as _distance_metres
 
 MAX_TOKENS = 150
 """Longer input is not parsed (it is reported as not understood); keeps the worst case bounded."""
