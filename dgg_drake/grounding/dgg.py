@@ -25,7 +25,7 @@ from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
-from dgg_drake.grounding.frontend import FrontEnd, Reading
+from dgg_drake.grounding.frontend import MAX_CHARACTERS, FrontEnd, Reading
 from dgg_drake.grounding.groundings import (
     Agent,
     Amount,
@@ -358,8 +358,9 @@ class Grounder:
 
     def _read(self, text: str, scene_words) -> Reading:
         reading = self.front_end.read(text, scene_words)
-        # A refused text is parsed as it was typed: the parser bounds its own work.
-        return reading if not reading.refusal else dataclasses.replace(reading, normalized=text)
+        # A refused text is parsed as it was typed (its first MAX_CHARACTERS): the best guesses
+        # are reported, and the parser bounds its own work.
+        return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
 
     def ground(self, text: str, world: World, holding: str | None = None, previous: "GroundingResult | None" = None) -> GroundingResult:
         """Grounds `text` in `world`.
