@@ -16,7 +16,7 @@ from pathlib import Path
 from dgg_drake.grounding.corpus import CorpusGenerator
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.training import evaluate, train_grounder
-from dgg_drake.world import ARM_JOINT_NAMES, World
+from dgg_drake.world import World
 
 DEFAULT_SAMPLES = 30000
 DEFAULT_TRAINING_COMMAND = "dgg-drake train --samples 30000 --seed 0 --out dgg_drake/grounding/default_model"
@@ -66,23 +66,39 @@ def initial_world(scenario) -> World:
     """The World at the start of `scenario` as a simulation sees it: the gripper where the initial
     joint positions put it (forward kinematics of the Fetch model, as diagram.py does) and a held
     object in the gripper with SceneObjects' grasp."""
-    from pydrake.multibody.plant import MultibodyPlant  # noqa: PLC0415 -- only the CLI needs the plant
-
     from dgg_drake import fetch  # noqa: PLC0415
     from dgg_drake.systems.scene_objects import top_down_grasp  # noqa: PLC0415 -- the simulation's grasp
 
-    plant = MultibodyPlant(0.0)
-    robot = fetch.AddFetch(plant, scenario.robot.base_pose.to_rigid_transform())
-    plant.Finalize()
-    q_arm = [scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES]
-    context = plant.CreateDefaultContext()
-    plant.SetPositions(context, fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift))
-    X_WG = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(fetch.GRIPPER_FRAME, robot))
+    X_WG = fetch.initial_gripper_pose(scenario.robot)
     world = World.from_scenario(scenario, X_WG=X_WG)
     if world.robot.holding is not None:
         held = world.object(world.robot.holding)
         world = world.with_object_poses({held.name: X_WG @ top_down_grasp(held)})
     return world
+
+
+def scenario_world(scenario_path: str) -> World:
+    """`initial_world` of a scenario file."""
+    from dgg_drake.scenario import LoadScenario  # noqa: PLC0415 -- the scenario layer is only needed here
+
+    return initial_world(LoadScenario(filename=scenario_path))
+
+
+def ground_conversation(grounder: Grounder, world: World, texts: list[str], holding: str | None = None) -> list:
+    """The GroundingResult of each line of one conversation, grounded in order in `world`: each
+    line gets the previous result as context ("that one", "there"), and after "pick up the cup"
+    (or "move the can on the table") the robot holds that object, so a later "it" means it."""
+    results = []
+    previous = None
+    for text in texts:
+        result = grounder.ground(text, world, holding=holding, previous=previous)
+        results.append(result)
+        previous = result
+        acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
+                 and c.command in ("pick_up", "place", "move", "keep")]
+        if acted:
+            holding = acted[-1].object
+    return results
 
 
 def ground_texts(scenario_path: str, texts: list[str], holding: str | None = None, model_dir: str | None = None,
@@ -114,20 +130,8 @@ def ground_texts(scenario_path: str, texts: list[str], holding: str | None = Non
         raise ValueError(f"--holding {holding!r} is not an object of {scenario_path}; its objects are: "
                          f"{', '.join(world.object_names())}")
     grounder = Grounder.load(model_dir)
-    out = []
-    for conversation in (conversations if conversations is not None else [texts]):
-        previous, held = None, holding
-        for text in conversation:
-            result = grounder.ground(text, world, holding=held, previous=previous)
-            out.append(result.to_dict())
-            previous = result
-            # After "pick up the cup" (or "move the can on the table") the robot holds that object,
-            # so a later "it" means it.
-            acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
-                     and c.command in ("pick_up", "place", "move", "keep")]
-            if acted:
-                held = acted[-1].object
-    return out
+    return [result.to_dict() for conversation in (conversations if conversations is not None else [texts])
+            for result in ground_conversation(grounder, world, conversation, holding)]
 
 
 def train_model(samples: int, seed: int, out_dir: str, progress: bool = True) -> dict:
