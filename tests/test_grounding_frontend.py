@@ -227,3 +227,26 @@ def test_random_text_never_raises(grounder, two_blocks, text):
     json.dumps(data)
     if result.distance_m is not None:
         assert math.isfinite(result.distance_m) and result.distance_m > 0
+
+
+@pytest.mark.parametrize("text", ["Place it about 10 cm to the left of the cup, my left.",
+                                  "place it about 10 cm to the left of the cup from my point of view",
+                                  "Put it roughly ten centimetres to the left of the cup. My left."])
+def test_whose_side_said_afterwards_and_hedged_distances(grounder, holding_red, text):
+    result = grounder.ground(text, holding_red)
+    assert result.understood and (result.command, result.reference, result.relation) == ("place", "cup", "left_of")
+    assert result.perspective == "speaker" and result.distance_m == pytest.approx(0.1)
+    plain = grounder.ground("put it to the left of the cup", holding_red)
+    assert plain.perspective == "robot"  # without the afterthought the side is the robot's
+
+
+@pytest.mark.parametrize("text", ["Sorry to bother you, but could you pass me the green block?",
+                                  "Hey, so there's a green block on the right, I think. Could you grab it for me?"])
+def test_apologies_hedges_and_existential_set_ups(grounder, holding_red, text):
+    result = grounder.ground(text, holding_red)
+    assert result.understood and result.command == "pick_up" and result.object == "green_1"
+
+
+def test_a_dropped_letter_is_restored_rather_than_a_letter_changed(grounder, holding_red):
+    result = grounder.ground("drop it nxt to the plate", holding_red)
+    assert result.corrections == (("nxt", "next"),) and result.relation == "next_to" and not result.negated

@@ -29,7 +29,12 @@ text it returns. It handles:
   colours and categories, GloVe's KNOWN_GLOVE_WORDS most frequent words) is corrected to the
   nearest vocabulary or scene word within edit distance 1 (2 for words of 5+ letters), or, if
   GloVe does not know it at all, to one of GloVe's TARGET_GLOVE_WORDS most frequent words within
-  distance 1. Ties go to the more frequent word. Every correction is reported.
+  distance 1. Among equally close words, one that keeps the first letter, then one that holds
+  the typed letters in order ("nxt" -> "next"), then one of the part of speech the tagger expects
+  there ("pik up" -> "pick", not "pink"), then a scene word, then the more frequent word wins.
+  Every correction is reported;
+* hedges before a distance ("about 10 cm") and whose side a left/right relation is, said
+  afterwards ("to the left of the cup, my left" -> "to my left of the cup", the corpus's form).
 
 The spelling index (spelling.py) is a deletion neighbourhood built once, so a lookup costs a few
 dictionary probes.
@@ -359,7 +364,6 @@ class FrontEnd:
         or nothing close enough)."""
         if len(word) < 3 or self.is_known(word, scene):
             return None
-        limit = 1 if len(word) <= 4 else 2
         options = self._options(word, scene)
         return self._best(word, options, scene, None) if options else None
 
