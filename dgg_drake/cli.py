@@ -1,6 +1,7 @@
 """The `dgg-drake` command.
 
     dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html] [--plots DIR]
+                       [--check] [--quiet] [--meshcat]
     dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json]
     dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
@@ -22,8 +23,14 @@ from dgg_drake import paths
 EPILOG_SIMULATE = f"""example:
   dgg-drake simulate scenarios/put_cube_dont_put_on_laptop.yaml --report report.json --html replay.html
   dgg-drake simulate scenarios/put_cup_upright.yaml --plots plots/
+  dgg-drake simulate scenarios/pick_only_yellow.yaml --quiet --check && echo passed
 
 With no SCENARIO, simulates the default scenario ({paths.DEFAULT_SCENARIO.name}).
+It prints the story of the run: one line per language event (time, what was said, what it was
+understood as, what became of it) and a table of the scenario's checks (on stdout; on stderr when
+the JSON report goes to stdout). --check exits with status 1 when a check failed or was not
+tested; --quiet prints nothing but errors; --meshcat serves a live Meshcat (its URL is printed)
+and simulates at real-time rate.
 The report is JSON: scenario, success, events, collisions, min_clearance_m, final_ee_position,
 sim_time_s, wall_time_s. The replay is one self-contained HTML file (no network needed): open it
 in a browser and press play in the Animation controls.
@@ -57,7 +64,65 @@ def _add_simulate(subparsers) -> None:
         "--duration", type=_positive_float, metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
+    _add_story_options(parser)
     parser.set_defaults(run=_run_simulate)
+
+
+def _add_story_options(parser) -> None:
+    """simulate's terminal output: --check, --quiet, --meshcat."""
+    parser.add_argument("--check", action="store_true",
+                        help="exit with status 1 when any check failed or was not tested")
+    parser.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    parser.add_argument("--meshcat", action="store_true",
+                        help="watch it live: serve a Meshcat, print its URL, simulate at real-time rate")
+
+
+def _note(args, text: str) -> None:
+    """A line on stderr unless --quiet."""
+    if not getattr(args, "quiet", False):
+        print(text, file=sys.stderr)
+
+
+def _live_meshcat(args):
+    """With --meshcat: a served Meshcat whose URL is printed; otherwise None."""
+    if not getattr(args, "meshcat", False):
+        return None
+    import logging
+
+    from pydrake.geometry import Meshcat
+
+    if args.quiet:
+        logging.getLogger("drake").setLevel(logging.WARNING)  # Meshcat's "listening at" line
+    meshcat = Meshcat()
+    _note(args, f"Meshcat is live at {meshcat.web_url()} (open it in a browser)")
+    return meshcat
+
+
+def _keep_serving(args, meshcat) -> None:
+    """Keeps a live Meshcat up after the run until Enter, when a person is at the terminal."""
+    if meshcat is not None and sys.stdin.isatty():
+        _note(args, f"the run is over; {meshcat.web_url()} stays up until you press Enter")
+        try:
+            input()
+        except EOFError:
+            pass
+
+
+def _tell_story(args, run, report_text: str) -> int:
+    """Prints the run's story (narration.story_lines) and returns simulate's exit status.
+
+    The story goes to stdout, or to stderr when the JSON report itself goes to stdout.
+    """
+    from dgg_drake import narration
+
+    if not args.quiet:
+        story = "\n".join(narration.story_lines(run.report))
+        print(story, file=sys.stdout if args.report else sys.stderr)
+        if not args.report:
+            print(report_text)
+    if args.check and not narration.checks_hold(run.report["checks"]):
+        return 1
+    return 0
 
 
 def _run_simulate(args) -> int:
@@ -69,19 +134,21 @@ def _run_simulate(args) -> int:
         _check_writable(args.html, "--html")
     if args.report:
         _check_writable(args.report, "--report")
-    run = RunScenario(scenario, html=args.html, duration=args.duration)
+    meshcat = _live_meshcat(args)
+    run = RunScenario(scenario, html=args.html, duration=args.duration, meshcat=meshcat,
+                      realtime=meshcat is not None)
     text = json.dumps(run.report, indent=2)
     if args.report:
         Path(args.report).write_text(text + "\n", encoding="utf-8")
-        print(f"wrote {args.report}", file=sys.stderr)
-    else:
-        print(text)
+        _note(args, f"wrote {args.report}")
     if args.html:
-        print(f"wrote {args.html}", file=sys.stderr)
+        _note(args, f"wrote {args.html}")
     if args.plots:
         for path in run.write_plots(args.plots):
-            print(f"wrote {path}", file=sys.stderr)
-    return 0
+            _note(args, f"wrote {path}")
+    status = _tell_story(args, run, text)
+    _keep_serving(args, meshcat)
+    return status
 
 
 EPILOG_PLAN = """example:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 from pydrake.geometry import Meshcat
 
+from dgg_drake import narration
 from dgg_drake.diagram import MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import add_path_and_markers, write_replay_html
@@ -52,6 +53,7 @@ def RunScenario(
     meshcat: Meshcat | None = None,
     duration: float | None = None,
     grounder=None,
+    realtime: bool = False,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -61,6 +63,7 @@ def RunScenario(
         meshcat: A Meshcat to draw in (one is made when `html` is given and this is None).
         duration: Simulated time [s]; defaults to scenario.duration.
         grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
+        realtime: Simulate no faster than real time (for a live Meshcat).
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
@@ -69,21 +72,23 @@ def RunScenario(
         meshcat = Meshcat()
     simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
     simulator = simulation.create_simulator()
-    if simulation.visualizer is not None:
+    if realtime:
+        simulator.set_target_realtime_rate(1.0)
+    if simulation.visualizer is not None and html is not None:
         simulation.visualizer.StartRecording()
     end_time = scenario.duration if duration is None else duration
     start = time.perf_counter()
     simulator.AdvanceTo(end_time)
     simulation.diagram.ForcedPublish(simulator.get_context())
     wall_time = time.perf_counter() - start
-    if simulation.visualizer is not None:
+    if simulation.visualizer is not None and html is not None:
         simulation.visualizer.StopRecording()
         simulation.visualizer.PublishRecording()
     report = make_report(scenario, simulation, sim_time=end_time, wall_time=wall_time)
     if html is not None:
         ee_path = np.array([w.robot.gripper_position for w in simulation.world_logger.worlds])
         add_path_and_markers(meshcat, ee_path, _markers(simulation.pipeline_logger))
-        captions = [dict(e, understood=e.get("understood_summary")) for e in report["events"]]
+        captions = report["events"]
         write_replay_html(meshcat, html, scenario.name, captions)
     return SimulationRun(simulation=simulation, report=report)
 
@@ -137,9 +142,11 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
 
 
 def event_reports(scenario: Scenario, log) -> list[dict]:
-    """One entry per language event: `time`, `text`, `understood`, `command`, `object`,
-    `reference`, `avoid`, `dgg_ms`, `mapped` (what the mapper did), `planning_ms` and `plan_success`
-    of the plan it caused (null when it caused none)."""
+    """One entry per language event: `time`, `text`, `understood`, `reason` (why not), `command`,
+    `object`, `reference`, `avoid`, `dgg_ms`, `understood_as` and `question` (in words, see
+    dgg_drake.narration), `mapped` (what the mapper did) and `applied` (whether it changed the
+    task), `planning_ms`, `plan_success`, `plan_message` and `plan_sequence` of the plan it caused
+    (null when it caused none), and `outcome` (what became of it, in words)."""
     groundings = {m.sequence: m for _, m in log.groundings}
     mappings = {r.sequence: r for _, r in log.mapping_reports}
     plans = {p.sequence: p for _, p in log.plan_reports}
@@ -148,37 +155,27 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
         sequence = index + 1
         entry = {"time": event.time, "text": event.text, "understood": None, "command": None,
                  "object": None, "reference": None, "avoid": [], "dgg_ms": None, "mapped": None,
-                 "planning_ms": None, "plan_success": None}
+                 "planning_ms": None, "plan_success": None, "reason": None, "understood_as": None,
+                 "question": None, "applied": None, "plan_message": None, "plan_sequence": None}
         message = groundings.get(sequence)
         if message is not None and message.result is not None:
             r = message.result
             entry.update(understood=r.understood, command=r.command, object=r.object,
                          reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms)
-            entry["understood_summary"] = _summary(r)
+            entry.update(reason=r.reason or None, understood_as=narration.understood_as(r),
+                         question=narration.question(r))
         mapping = mappings.get(sequence)
         if mapping is not None:
-            entry["mapped"] = mapping.message
+            entry.update(mapped=mapping.message, applied=mapping.applied)
             if mapping.applied:
                 caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
-                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
+                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success,
+                                 plan_message=plan.message, plan_sequence=plan.sequence)
+        entry["outcome"] = narration.outcome(entry)
         entries.append(entry)
     return entries
-
-
-def _summary(result) -> str:
-    if not result.understood:
-        return "not understood"
-    words = []
-    for clause in result.clauses:
-        part = ("not " if clause.negated else "") + (clause.command or "?")
-        for value in (clause.object, clause.relation, clause.reference, clause.direction,
-                      clause.speed, clause.orientation):
-            if value:
-                part += f" {value}"
-        words.append(part)
-    return "; ".join(words)
 
 
 def _plan_entry(time: float, plan) -> dict:
