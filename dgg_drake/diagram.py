@@ -42,6 +42,7 @@ from dgg_drake.systems.constraint_mapper import ConstraintMapper
 from dgg_drake.systems.grounding_system import GroundingSystem
 from dgg_drake.systems.language_event_source import LanguageEventSource
 from dgg_drake.systems.pipeline_logger import PipelineLogger
+from dgg_drake.systems.plan_logger import PlanLogger
 from dgg_drake.systems.scene_objects import SceneObjects
 from dgg_drake.systems.trajectory_optimizer import TrajectoryOptimizer
 from dgg_drake.systems.trajectory_tracker import TrajectoryTracker
@@ -77,6 +78,7 @@ class SimulationDiagram:
     world_logger: WorldStateLogger
     pipeline_logger: PipelineLogger
     clearance_monitor: ClearanceMonitor
+    plan_logger: PlanLogger
     initial_world: World
     initial_plant_positions: np.ndarray
     visualizer: MeshcatVisualizer | None = None
@@ -91,6 +93,7 @@ class SimulationDiagram:
         )
         self.world_logger.reset()
         self.pipeline_logger.reset()
+        self.plan_logger.reset()
         self.clearance_monitor.reset()
         simulator.Initialize()
         return simulator
@@ -199,6 +202,10 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
         builder.Connect(mapper.GetOutputPort(port), pipeline_logger.GetInputPort(port))
     builder.Connect(optimizer.GetOutputPort("plan_report"), pipeline_logger.GetInputPort("plan_report"))
 
+    plan_logger = builder.AddSystem(PlanLogger())  # the replay draws each adopted plan
+    for port in ("plan_report", "trajectory"):
+        builder.Connect(optimizer.GetOutputPort(port), plan_logger.GetInputPort(port))
+
     tracker = builder.AddSystem(TrajectoryTracker(arm_q, q0))
     builder.Connect(optimizer.GetOutputPort("trajectory"), tracker.GetInputPort("trajectory"))
 
@@ -243,6 +250,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
         world_logger=world_logger,
         pipeline_logger=pipeline_logger,
         clearance_monitor=clearance_monitor,
+        plan_logger=plan_logger,
         initial_world=initial_world,
         initial_plant_positions=q0,
         visualizer=visualizer,

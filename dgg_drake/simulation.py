@@ -12,7 +12,7 @@ from pydrake.geometry import Meshcat
 from dgg_drake import narration
 from dgg_drake.diagram import MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
-from dgg_drake.replay import add_path_and_markers, write_replay_html
+from dgg_drake.replay import write_run_replay
 from dgg_drake.scenario import Scenario
 
 
@@ -86,10 +86,7 @@ def RunScenario(
         simulation.visualizer.PublishRecording()
     report = make_report(scenario, simulation, sim_time=end_time, wall_time=wall_time)
     if html is not None:
-        ee_path = np.array([w.robot.gripper_position for w in simulation.world_logger.worlds])
-        add_path_and_markers(meshcat, ee_path, _markers(simulation.pipeline_logger))
-        captions = report["events"]
-        write_replay_html(meshcat, html, scenario.name, captions)
+        write_run_replay(meshcat, html, simulation, report)
     return SimulationRun(simulation=simulation, report=report)
 
 
@@ -186,20 +183,3 @@ def _plan_entry(time: float, plan) -> dict:
 def _h_size(log) -> int | None:
     sizes = [len(c.parameters.to_vector()) for _, c in log.cost_parameters if c.parameters is not None]
     return sizes[-1] if sizes else None
-
-
-def _markers(log) -> list:
-    """The targets (green) and repulsion sources (red) the robot was given, for the replay."""
-    markers, seen = [], set()
-    for _, command in log.cost_parameters:
-        H = command.parameters
-        if H is None:
-            continue
-        points = [("target", H.target_position, (0.1, 0.8, 0.2, 0.9))] if H.position_weight > 0 else []
-        points += [("repulsion", p, (0.9, 0.1, 0.1, 0.6)) for p in H.repulsion_sources]
-        for kind, p, rgba in points:
-            key = (kind, tuple(np.round(p, 3)))
-            if key not in seen:
-                seen.add(key)
-                markers.append((f"{kind}_{len(markers)}", np.asarray(p), rgba))
-    return markers
