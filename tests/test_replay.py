@@ -20,6 +20,9 @@ def test_replay_is_self_contained_and_has_the_language(tmp_path):
     commands = re.findall(r'fetch\("data:application/octet-binary;base64,([A-Za-z0-9+/=]+)"\)', page)
     assert len(commands) > 10 and sum(map(len, commands)) > 50_000
     assert "dgg-caption" in page
-    events = json.loads(re.search(r"const events = (\[.*?\]);", page).group(1).replace("<\\/", "</"))
+    story = json.loads(re.search(r"const story = (\{.*?\});\n", page).group(1).replace("<\\/", "</"))
+    events = story["events"]
     assert [e["text"] for e in events] == ["put the cube on the table", "don't put it there"]
     assert [e["time"] for e in events] == [0.0, 2.5]
+    assert events[0]["understood"] == "put the cube on the table" and "planned in" in events[0]["outcome"]
+    assert [c["name"] for c in story["checks"]] == ["place", "avoid", "collision_free", "complete_before_end"]
