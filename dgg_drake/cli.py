@@ -2,7 +2,8 @@
 
     dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html] [--plots DIR]
                        [--check] [--quiet] [--meshcat]
-    dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json]
+    dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json] [--html F]
+    dgg-drake live [SCENARIO.yaml] [--record talk.html] [--rate 1.0]
     dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
     dgg-drake evaluate [--out DIR]
@@ -151,8 +152,74 @@ def _run_simulate(args) -> int:
     return status
 
 
+EPILOG_LIVE = f"""examples:
+  dgg-drake live                                  # the default scenario; type commands at the prompt
+  dgg-drake live scenarios/pick_only_yellow.yaml --record talk.html
+  printf 'pick up the red block\\nmove left\\n' | dgg-drake live scenarios/pick_red_put_on_plate.yaml --rate 0
+
+The scenario runs in real time in a live Meshcat (its URL is printed). Each line you type becomes a
+language event at the current time; the prompt answers with what it was understood as, the question
+when it is ambiguous, and what became of it. The scenario's own events happen too. Commands can
+come from a pipe, one per line; at the end of the input it runs on to the scenario's duration and
+exits 0. --record keeps a replay of the whole conversation. With no SCENARIO: {paths.DEFAULT_SCENARIO.name}.
+"""
+
+
+def _add_live(subparsers) -> None:
+    parser = _subparser(
+        subparsers, "live", "talk to the robot while it works (a live Meshcat and a prompt)",
+        "Simulate a scenario in real time and say commands to the robot as it works.", EPILOG_LIVE,
+    )
+    parser.add_argument("scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO),
+                        help="scenario YAML file (default: %(default)s)")
+    parser.add_argument("--record", metavar="FILE.html", help="write a replay of the whole conversation here")
+    parser.add_argument("--report", metavar="FILE", help="write the run's JSON report here")
+    parser.add_argument("--duration", type=_positive_float, metavar="SECONDS",
+                        help="run this long instead of the scenario's duration")
+    parser.add_argument("--rate", type=float, default=1.0, metavar="R",
+                        help="target real-time rate (default: %(default)s; 0: as fast as possible)")
+    parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
+    parser.set_defaults(run=_run_live)
+
+
+def _run_live(args) -> int:
+    from dgg_drake.live import LiveSession, run_conversation
+    from dgg_drake.scenario import LoadScenario
+
+    if not args.rate >= 0:
+        raise ValueError(f"--rate must be >= 0, got {args.rate}")
+    for path, flag in ((args.record, "--record"), (args.report, "--report")):
+        if path:
+            _check_writable(path, flag)
+    scenario = LoadScenario(filename=args.scenario)
+    if args.duration is not None:
+        scenario.duration = args.duration
+    meshcat = None
+    if not args.no_meshcat or args.record:
+        from pydrake.geometry import Meshcat
+
+        meshcat = Meshcat()
+        if not args.no_meshcat:
+            print(f"Meshcat is live at {meshcat.web_url()} (open it in a browser)", flush=True)
+    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record))
+    report = run_conversation(session, sys.stdin, lambda line: print(line, flush=True),
+                              prompt=sys.stdin.isatty())
+    from dgg_drake import narration
+
+    for line in narration.story_lines(report)[len(report["events"]) + 1:]:
+        print(line)  # the checks
+    if args.record:
+        session.write_replay(args.record, report)
+        print(f"wrote {args.record}", file=sys.stderr)
+    if args.report:
+        Path(args.report).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+        print(f"wrote {args.report}", file=sys.stderr)
+    return 0
+
+
 EPILOG_PLAN = """example:
   dgg-drake plan scenarios/put_cube_dont_put_on_laptop.yaml --target 0.7,0.1,0.8 --avoid laptop --json
+  dgg-drake plan scenarios/put_cube_dont_put_on_laptop.yaml --target 0.7,0.1,0.8 --html plan.html
 
 Plans one motion from the scenario's initial state to the target (gripper_link's origin, world
 frame, metres) and prints the result's numbers: success, solver and winning start, solve time, the
@@ -172,13 +239,23 @@ def _add_plan(subparsers) -> None:
     parser.add_argument("--avoid", nargs="*", default=[], metavar="NAME", help="objects to keep away from")
     parser.add_argument("--solver", default="snopt", choices=("snopt", "ipopt"), help="default: %(default)s")
     parser.add_argument("--json", action="store_true", help="print the whole result as JSON (default: a summary)")
+    parser.add_argument("--html", metavar="FILE", help="write a self-contained replay of the planned motion")
     parser.set_defaults(run=_run_plan)
 
 
 def _run_plan(args) -> int:
     from dgg_drake.planning.commands import parse_xyz, plan_command
 
-    result = plan_command(args.scenario, parse_xyz(args.target), args.avoid, args.solver)
+    if args.html:
+        _check_writable(args.html, "--html")
+    planned = {}
+    result = plan_command(args.scenario, parse_xyz(args.target), args.avoid, args.solver,
+                          on_result=lambda **parts: planned.update(parts) if args.html else None)
+    if args.html:
+        from dgg_drake.replay import write_plan_replay
+
+        write_plan_replay(args.html, result=result, **planned)
+        print(f"wrote {args.html}", file=sys.stderr)
     if args.json:
         print(json.dumps(result, indent=2))
     else:
@@ -343,6 +420,7 @@ def make_parser() -> argparse.ArgumentParser:
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_simulate(subparsers)
     _add_plan(subparsers)
+    _add_live(subparsers)
     _add_ground(subparsers)
     _add_train(subparsers)
     _add_evaluate(subparsers)

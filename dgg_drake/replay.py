@@ -328,3 +328,62 @@ def write_run_replay(meshcat: Meshcat, filename: str | Path, simulation, report:
     story.markers = draw_markers(meshcat, timeline)
     story.labels = draw_people_and_frames(meshcat, world.X_WS, world.robot.X_WB)
     write_replay_html(meshcat, filename, story, default_camera(world.X_WS, scene_focus(world)))
+
+
+def write_plan_replay(filename: str | Path, *, result: dict, scenario, world, parameters, plan) -> None:
+    """A self-contained replay of one planned motion (`dgg-drake plan ... --html`).
+
+    The arm follows the plan kinematically (no controller), so the travelled path is the plan.
+
+    Args:
+        filename: Output HTML file.
+        result: plan_command's JSON-ready result (success, message, solve_time_ms, ...).
+        scenario, world: The scenario and its initial World.
+        parameters: The plan's CostParameters (its target and repulsion sources are drawn).
+        plan: The PlanResult (its trajectory starts at t = 0).
+    """
+    import dataclasses
+
+    from dgg_drake import fetch
+    from dgg_drake.diagram import MakeDiagram
+
+    meshcat = Meshcat()
+    simulation = MakeDiagram(dataclasses.replace(scenario, language=[]), meshcat=meshcat)
+    plant, diagram = simulation.plant, simulation.diagram
+    context = diagram.CreateDefaultContext()
+    plant_context = plant.GetMyMutableContextFromRoot(context)
+    arm = fetch.arm_joint_indices(plant, simulation.fetch)
+    q = np.array(simulation.initial_plant_positions)
+    trajectory = plan.trajectory if plan.success else None
+    end = float(trajectory.end_time()) if trajectory is not None else 1.0
+    times = np.append(np.arange(0.0, end, PATH_SAMPLE_PERIOD / 2), end)
+    simulation.visualizer.StartRecording()
+    for t in times:
+        context.SetTime(float(t))
+        if trajectory is not None:
+            q[arm] = np.asarray(trajectory.value(t)).reshape(-1)
+        plant.SetPositions(plant_context, q)
+        diagram.ForcedPublish(context)
+    simulation.visualizer.StopRecording()
+    simulation.visualizer.PublishRecording()
+
+    target = ", ".join(f"{x:.2f}" for x in result["target"])
+    avoid = f", away from {', '.join(narration.object_words(n) for n in result['avoid'])}" if result["avoid"] else ""
+    outcome = (f"planned in {result['solve_time_ms']:.0f} ms ({result['solver']}, start {result['start']})"
+               if result["success"] else f"plan failed: {narration.plan_failure(result['message'])}")
+    events = color_events([{"time": 0.0, "text": f"plan --target {target}", "understood": True,
+                            "understood_as": f"move the hand to ({target}) m{avoid}", "outcome": outcome}])
+    checks = {"plan": {"ok": bool(result["success"]), "message": result["message"]},
+              "target": {"ok": bool(result["success"]),
+                         "terminal_position_error_m": result.get("terminal_position_error_m")},
+              "clearance": {"ok": bool(result["success"]), "min_clearance_m": result.get("min_clearance_m")}}
+    story = ReplayStory(scenario=f"{scenario.name}: one plan", duration=float(times[-1]), events=events,
+                        checks=checks)
+    gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, simulation.fetch)
+    path_of = gripper_path_function(plant, simulation.initial_plant_positions, arm, gripper)
+    if trajectory is not None:
+        executed = path_of(trajectory, times)
+        story.plans = draw_plans(meshcat, [(0.0, trajectory)], times, executed, path_of, events)
+    story.markers = draw_markers(meshcat, [(0.0, parameters)])
+    story.labels = draw_people_and_frames(meshcat, world.X_WS, world.robot.X_WB)
+    write_replay_html(meshcat, filename, story, default_camera(world.X_WS, scene_focus(world)))

@@ -165,7 +165,11 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
         if mapping is not None:
             entry.update(mapped=mapping.message, applied=mapping.applied)
             if mapping.applied:
-                caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
+                # The first new H after this mapping and before the next event's is what it caused.
+                later = [r.time for r in mappings.values() if r.sequence > sequence]
+                until = min(later) if later else np.inf
+                caused = [c for t, c in log.cost_parameters
+                          if mapping.time <= t < until and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
                     entry.update(planning_ms=plan.planning_ms, plan_success=plan.success,

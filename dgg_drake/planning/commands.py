@@ -55,7 +55,8 @@ def initial_world(scenario) -> World:
 
 
 def plan_command(
-    scenario_path: str, target_xyz: list[float], avoid: list[str], solver: str = "snopt"
+    scenario_path: str, target_xyz: list[float], avoid: list[str], solver: str = "snopt",
+    on_result=None,
 ) -> dict:
     """Plans from the scenario's initial state to `target_xyz` and returns the result's numbers.
 
@@ -64,6 +65,8 @@ def plan_command(
         target_xyz: gripper_link target [x, y, z] in the world [m].
         avoid: Names of scenario objects the end effector should keep away from (repulsion).
         solver: "snopt" or "ipopt".
+        on_result: Optional callable(scenario=, world=, parameters=, plan=) given the problem and
+            the PlanResult (for `plan --html`, which draws the planned motion).
 
     Returns:
         PlanResult.to_dict() plus "scenario", "target" and "avoid".
@@ -97,6 +100,8 @@ def plan_command(
     result = planner.plan(
         world, H, world.robot.q, np.zeros(len(world.robot.q)), world.robot.holding
     )
+    if on_result is not None:
+        on_result(scenario=scenario, world=world, parameters=H, plan=result)
     out = result.to_dict()
     out.update({"scenario": str(scenario_path), "target": target.tolist(), "avoid": list(avoid)})
     return out

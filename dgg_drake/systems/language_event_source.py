@@ -40,6 +40,19 @@ class LanguageEventSource(LeafSystem):
         )
         self.set_name("language_event_source")
 
+    def add_event(self, time: float, text: str) -> int:
+        """Adds an event said at `time` [s] (live use: `dgg-drake live`) and returns its index in
+        time order (0-based). It goes after every event at or before `time`, so the events already
+        emitted keep their sequence numbers; later scheduled ones are numbered after it."""
+        index = bisect.bisect_right(self._times, float(time))
+        self._times.insert(index, float(time))
+        texts = [c.text for c in self._commands]
+        texts.insert(index, text)
+        self._commands = tuple(
+            LanguageCommand(sequence=i + 1, time=t, text=x) for i, (t, x) in enumerate(zip(self._times, texts))
+        )
+        return index
+
     def command_at(self, time: float) -> LanguageCommand:
         """The latest event scheduled at or before `time`."""
         index = bisect.bisect_right(self._times, time)
