@@ -141,6 +141,8 @@ def question(result) -> str | None:
     """The question to ask when the object meant is ambiguous, else None."""
     if result is None or not _get(result, "ambiguous"):
         return None
+    if _get(result, "question"):  # the grounder's own question, by where the objects are
+        return _get(result, "question")
     chosen = _get(result, "object")
     others = []
     for alternative in _get(result, "alternatives", ()) or ():
@@ -169,8 +171,10 @@ def outcome(event: Mapping) -> str:
         prefix = ""
     if event.get("applied") is False:
         why = event.get("mapped") or "cannot be carried out"
+        if why.startswith("ambiguous:"):  # the mapper does not act on an ambiguous command
+            return why
         if why.startswith("not understood"):  # grounded, but it maps to nothing the robot can do
-            why = "nothing the robot can do with it; the motion goes on as it was"
+            why = "nothing the robot can do with it" + why.removeprefix("not understood")
         return prefix + f"refused: {why.removeprefix('cannot do that: ')}"
     if event.get("plan_success") is False:
         return prefix + f"plan failed: {plan_failure(event.get('plan_message'))}"

@@ -158,7 +158,8 @@ def event_reports(scenario: Scenario, log) -> list[dict]:
         if message is not None and message.result is not None:
             r = message.result
             entry.update(understood=r.understood, command=r.command, object=r.object,
-                         reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms)
+                         reference=r.reference, avoid=list(r.avoid), dgg_ms=r.dgg_ms,
+                         probability=r.probability, ambiguous=r.ambiguous)
             entry.update(reason=r.reason or None, understood_as=narration.understood_as(r),
                          question=narration.question(r))
         mapping = mappings.get(sequence)
