@@ -233,7 +233,7 @@ def test_each_link_has_one_collision_box_equal_to_the_reference_bounding_box(fet
     inspector = scene_graph.model_inspector()
     for link_name, (_, _, _, box_min, box_max) in REFERENCE_LINKS.items():
         frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(link_name, model).index())
-        for role in (Role.kProximity, Role.kIllustration):
+        for role in (Role.kProximity,):  # the visuals are rounder (tests/test_replay_fetch_visuals.py)
             geometry_ids = inspector.GetGeometries(frame_id, role)
             assert len(geometry_ids) == 1, (link_name, role)
             shape = inspector.GetShape(geometry_ids[0])
