@@ -1,5 +1,8 @@
 """SceneObjects: the scenario's objects as kinematic boxes in SceneGraph, with grasp and release.
 
+Collision sees each object's box; a person sees its category's shape inside it (`visual_shapes`:
+cylinders for cups, cans and bottles, discs for plates, open bowls and boxes).
+
 Why kinematic: the paper plans and judges motions geometrically (penetration depths of link boxes);
 it does not model contact forces. So the objects are not MultibodyPlant bodies: this system
 registers them with SceneGraph as a geometry source of its own and outputs their poses. A held
@@ -18,6 +21,7 @@ from pydrake.common.eigen_geometry import AngleAxis
 from pydrake.common.value import Value
 from pydrake.geometry import (
     Box,
+    Cylinder,
     FramePoseVector,
     GeometryFrame,
     GeometryInstance,
@@ -29,8 +33,11 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.fetch import GRIPPER_PALM_OFFSET, GRIPPER_UP_AXIS_G
-from dgg_drake.vocabulary import COLOR_RGBA
+from dgg_drake.vocabulary import CATEGORY_INFO, COLOR_RGBA
 from dgg_drake.world import World, WorldObject
+
+CATEGORY_SHAPES = {c.name: c.shape for c in CATEGORY_INFO}
+"""Each category's drawn shape ("cuboid", "cylinder", "disc", "slab", "bowl", "figure")."""
 
 PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
@@ -38,6 +45,45 @@ PENETRATION_ALLOWANCE = 0.02
 
 PALM_CLEARANCE = 0.006
 """A held object's top stays this far below the palm [m]."""
+
+
+CONTAINER_WALL = 0.006
+"""Wall thickness of a drawn open container (bowl, box) [m]."""
+BOWL_STAVES = 16
+"""A drawn bowl's wall is this many staves around its rim."""
+
+
+def visual_shapes(obj: WorldObject) -> list[tuple[RigidTransform, object]]:
+    """What a person sees of an object: (X_OV, Drake shape) pairs in the object's box frame O,
+    by its category's shape (dgg_drake.vocabulary): a cylinder for cups, cans and bottles, a disc for
+    a plate, an open bowl (a base and a ring of staves), an open box (a base and four walls), and the
+    box itself otherwise. Every shape lies inside the object's box, which stays its collision shape."""
+    sx, sy, sz = (float(x) for x in obj.size)
+    shape = CATEGORY_SHAPES.get(obj.category, "cuboid")
+    if shape in ("cylinder", "disc"):
+        return [(RigidTransform(), Cylinder(0.5 * min(sx, sy), sz))]
+    wall = min(CONTAINER_WALL, 0.25 * min(sx, sy, sz))
+    base = (RigidTransform([0, 0, -0.5 * sz + 0.5 * wall]), Box(sx, sy, wall))
+    if shape == "bowl":
+        radius = 0.5 * min(sx, sy)
+        base = (RigidTransform([0, 0, -0.5 * sz + 0.5 * wall]), Cylinder(0.6 * radius, wall))
+        staves = []
+        width = 2 * np.pi * radius / BOWL_STAVES
+        for k in range(BOWL_STAVES):
+            angle = 2 * np.pi * k / BOWL_STAVES
+            R = RotationMatrix.MakeZRotation(angle)
+            centre = R.multiply([radius - 0.5 * wall, 0.0, 0.5 * wall])
+            staves.append((RigidTransform(R, centre), Box(wall, width, sz - wall)))
+        return [base, *staves]
+    if obj.category == "box":  # an open box: things go in
+        walls = [
+            (RigidTransform([0.5 * (sx - wall), 0, 0.5 * wall]), Box(wall, sy, sz - wall)),
+            (RigidTransform([-0.5 * (sx - wall), 0, 0.5 * wall]), Box(wall, sy, sz - wall)),
+            (RigidTransform([0, 0.5 * (sy - wall), 0.5 * wall]), Box(sx - 2 * wall, wall, sz - wall)),
+            (RigidTransform([0, -0.5 * (sy - wall), 0.5 * wall]), Box(sx - 2 * wall, wall, sz - wall)),
+        ]
+        return [base, *walls]
+    return [(RigidTransform(), Box(sx, sy, sz))]
 
 
 def top_down_grasp(obj: WorldObject) -> RigidTransform:
@@ -110,12 +156,16 @@ class SceneObjects(LeafSystem):
         self.geometry_ids = []
         for obj in self._objects:
             frame_id = scene_graph.RegisterFrame(self._source_id, GeometryFrame(obj.name))
+            # Collision is the box (what the planner, the monitor and the metrics measure); what
+            # a person sees is the category's shape inside that box (visual_shapes).
             geometry = GeometryInstance(RigidTransform(), Box(*obj.size), obj.name)
-            geometry.set_illustration_properties(
-                MakePhongIllustrationProperties(np.array(COLOR_RGBA[obj.color]))
-            )
             geometry.set_proximity_properties(ProximityProperties())
             self.geometry_ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
+            color = MakePhongIllustrationProperties(np.array(COLOR_RGBA[obj.color]))
+            for k, (X_OV, shape) in enumerate(visual_shapes(obj)):
+                visual = GeometryInstance(X_OV, shape, f"{obj.name}_visual_{k}")
+                visual.set_illustration_properties(color)
+                scene_graph.RegisterGeometry(self._source_id, frame_id, visual)
             self._frame_ids.append(frame_id)
 
         self._body_poses_port = self.DeclareAbstractInputPort(
