@@ -16,6 +16,7 @@ def grounder():
 
 
 def run_cli(argv):
+    """cli.main's exit status, stdout and stderr (the exit-0 run is tests/test_replay_readme.py)."""
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         status = cli.main(argv)
@@ -71,18 +72,6 @@ def test_a_check_that_was_not_tested_does_not_hold():
     assert not narration.checks_hold({"place": {"ok": False}})
     assert not narration.checks_hold({})  # nothing checked is not a pass
     assert narration.check_status({"ok": True, "tested": False}) == "not tested"
-
-
-def test_simulate_prints_one_line_per_event_and_the_checks_and_check_exits_0(tmp_path):
-    status, out, err = run_cli(["simulate", "--report", str(tmp_path / "r.json"), "--check"])
-    assert status == 0, out + err
-    lines = out.splitlines()
-    said = [line for line in lines if line.lstrip().startswith(("0.00 s", "2.50 s"))]
-    assert said[0].startswith('  0.00 s  "put the cube on the table"  ->  put the cube on the table  ->  ')
-    assert "planned in" in said[0] and said[1].startswith('  2.50 s  "don\'t put it there"  ->  ')
-    table = lines[lines.index(next(line for line in lines if line.startswith("check "))):]
-    assert [row.split()[0] for row in table[1:-1]] == ["place", "avoid", "collision_free", "complete_before_end"]
-    assert all(row.split()[1] == "passed" for row in table[1:-1]) and table[-1] == "all 4 checks passed"
 
 
 def test_check_exits_1_when_a_check_fails_and_quiet_prints_nothing(tmp_path):
