@@ -1,7 +1,9 @@
 """The `dgg-drake` command.
 
     dgg-drake simulate [SCENARIO.yaml] [--report report.json] [--html replay.html] [--plots DIR]
-    dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json]
+                       [--check] [--quiet] [--meshcat]
+    dgg-drake plan SCENARIO.yaml --target x,y,z [--avoid NAME ...] [--solver snopt|ipopt] [--json] [--html F]
+    dgg-drake live [SCENARIO.yaml] [--record talk.html] [--rate 1.0]
     dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--independent] [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
     dgg-drake evaluate [--out DIR]
@@ -22,8 +24,14 @@ from dgg_drake import paths
 EPILOG_SIMULATE = f"""example:
   dgg-drake simulate scenarios/put_cube_dont_put_on_laptop.yaml --report report.json --html replay.html
   dgg-drake simulate scenarios/put_cup_upright.yaml --plots plots/
+  dgg-drake simulate scenarios/pick_only_yellow.yaml --quiet --check && echo passed
 
 With no SCENARIO, simulates the default scenario ({paths.DEFAULT_SCENARIO.name}).
+It prints the story of the run: one line per language event (time, what was said, what it was
+understood as, what became of it) and a table of the scenario's checks (on stdout; on stderr when
+the JSON report goes to stdout). --check exits with status 1 when a check failed or was not
+tested; --quiet prints nothing but errors; --meshcat serves a live Meshcat (its URL is printed)
+and simulates at real-time rate.
 The report is JSON: scenario, success, events, collisions, min_clearance_m, final_ee_position,
 sim_time_s, wall_time_s. The replay is one self-contained HTML file (no network needed): open it
 in a browser and press play in the Animation controls.
@@ -62,7 +70,65 @@ def _add_simulate(subparsers) -> None:
         help="each plan takes effect this long after its request (reproducible runs); "
         "default: the plan's measured wall time",
     )
+    _add_story_options(parser)
     parser.set_defaults(run=_run_simulate)
+
+
+def _add_story_options(parser) -> None:
+    """simulate's terminal output: --check, --quiet, --meshcat."""
+    parser.add_argument("--check", action="store_true",
+                        help="exit with status 1 when any check failed or was not tested")
+    parser.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    parser.add_argument("--meshcat", action="store_true",
+                        help="watch it live: serve a Meshcat, print its URL, simulate at real-time rate")
+
+
+def _note(args, text: str) -> None:
+    """A line on stderr unless --quiet."""
+    if not getattr(args, "quiet", False):
+        print(text, file=sys.stderr)
+
+
+def _live_meshcat(args):
+    """With --meshcat: a served Meshcat whose URL is printed; otherwise None."""
+    if not getattr(args, "meshcat", False):
+        return None
+    import logging
+
+    from pydrake.geometry import Meshcat
+
+    if args.quiet:
+        logging.getLogger("drake").setLevel(logging.WARNING)  # Meshcat's "listening at" line
+    meshcat = Meshcat()
+    _note(args, f"Meshcat is live at {meshcat.web_url()} (open it in a browser)")
+    return meshcat
+
+
+def _keep_serving(args, meshcat) -> None:
+    """Keeps a live Meshcat up after the run until Enter, when a person is at the terminal."""
+    if meshcat is not None and sys.stdin.isatty():
+        _note(args, f"the run is over; {meshcat.web_url()} stays up until you press Enter")
+        try:
+            input()
+        except EOFError:
+            pass
+
+
+def _tell_story(args, run, report_text: str) -> int:
+    """Prints the run's story (narration.story_lines) and returns simulate's exit status.
+
+    The story goes to stdout, or to stderr when the JSON report itself goes to stdout.
+    """
+    from dgg_drake import narration
+
+    if not args.quiet:
+        story = "\n".join(narration.story_lines(run.report))
+        print(story, file=sys.stdout if args.report else sys.stderr)
+        if not args.report:
+            print(report_text)
+    if args.check and not narration.checks_hold(run.report["checks"]):
+        return 1
+    return 0
 
 
 def _run_simulate(args) -> int:
@@ -81,26 +147,95 @@ def _run_simulate(args) -> int:
     if args.duration is not None:
         check_duration(args.duration, "--duration")
     scenario = LoadScenario(filename=args.scenario)
+    meshcat = _live_meshcat(args)
     with StagedOutputs() as staged:  # nothing is replaced unless every output was written
         html = staged.file(args.html) if args.html else None
-        run = RunScenario(scenario, html=html, duration=args.duration, planning_latency=args.planning_latency)
+        run = RunScenario(scenario, html=html, duration=args.duration, planning_latency=args.planning_latency,
+                          meshcat=meshcat, realtime=meshcat is not None)
         text = json.dumps(run.report, indent=2)
         if args.report:
             staged.file(args.report).write_text(text + "\n", encoding="utf-8")
         plots = run.write_plots(staged.directory(args.plots)) if args.plots else []
     if args.report:
-        print(f"wrote {args.report}", file=sys.stderr)
-    else:
-        print(text)
+        _note(args, f"wrote {args.report}")
     if args.html:
-        print(f"wrote {args.html}", file=sys.stderr)
+        _note(args, f"wrote {args.html}")
     for path in plots:
-        print(f"wrote {Path(args.plots) / Path(path).name}", file=sys.stderr)
+        _note(args, f"wrote {Path(args.plots) / Path(path).name}")
+    status = _tell_story(args, run, text)
+    _keep_serving(args, meshcat)
+    return status
+
+
+EPILOG_LIVE = f"""examples:
+  dgg-drake live                                  # the default scenario; type commands at the prompt
+  dgg-drake live scenarios/pick_only_yellow.yaml --record talk.html
+  printf 'pick up the red block\\nmove left\\n' | dgg-drake live scenarios/pick_red_put_on_plate.yaml --rate 0
+
+The scenario runs in real time in a live Meshcat (its URL is printed). Each line you type becomes a
+language event at the current time; the prompt answers with what it was understood as, the question
+when it is ambiguous, and what became of it. The scenario's own events happen too. Commands can
+come from a pipe, one per line; at the end of the input it runs on to the scenario's duration and
+exits 0. --record keeps a replay of the whole conversation. With no SCENARIO: {paths.DEFAULT_SCENARIO.name}.
+"""
+
+
+def _add_live(subparsers) -> None:
+    parser = _subparser(
+        subparsers, "live", "talk to the robot while it works (a live Meshcat and a prompt)",
+        "Simulate a scenario in real time and say commands to the robot as it works.", EPILOG_LIVE,
+    )
+    parser.add_argument("scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO),
+                        help="scenario YAML file (default: %(default)s)")
+    parser.add_argument("--record", metavar="FILE.html", help="write a replay of the whole conversation here")
+    parser.add_argument("--report", metavar="FILE", help="write the run's JSON report here")
+    parser.add_argument("--duration", type=_seconds, metavar="SECONDS",
+                        help="run this long instead of the scenario's duration")
+    parser.add_argument("--rate", type=float, default=1.0, metavar="R",
+                        help="target real-time rate (default: %(default)s; 0: as fast as possible)")
+    parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
+    parser.set_defaults(run=_run_live)
+
+
+def _run_live(args) -> int:
+    from dgg_drake.live import LiveSession, run_conversation
+    from dgg_drake.output_files import check_output_file, write_text_atomic
+    from dgg_drake.scenario import LoadScenario, check_duration
+
+    if not args.rate >= 0:
+        raise ValueError(f"--rate must be >= 0, got {args.rate}")
+    for path, flag in ((args.record, "--record"), (args.report, "--report")):
+        if path:
+            check_output_file(path, flag, inputs=[args.scenario])
+    scenario = LoadScenario(filename=args.scenario)
+    if args.duration is not None:
+        scenario.duration = check_duration(args.duration, "--duration")
+    meshcat = None
+    if not args.no_meshcat or args.record:
+        from pydrake.geometry import Meshcat
+
+        meshcat = Meshcat()
+        if not args.no_meshcat:
+            print(f"Meshcat is live at {meshcat.web_url()} (open it in a browser)", flush=True)
+    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record))
+    report = run_conversation(session, sys.stdin, lambda line: print(line, flush=True),
+                              prompt=sys.stdin.isatty())
+    from dgg_drake import narration
+
+    for line in narration.story_lines(report)[len(report["events"]) + 1:]:
+        print(line)  # the checks
+    if args.record:
+        session.write_replay(args.record, report)
+        print(f"wrote {args.record}", file=sys.stderr)
+    if args.report:
+        write_text_atomic(args.report, json.dumps(report, indent=2) + "\n")
+        print(f"wrote {args.report}", file=sys.stderr)
     return 0
 
 
 EPILOG_PLAN = """example:
   dgg-drake plan scenarios/put_cube_dont_put_on_laptop.yaml --target 0.7,0.1,0.8 --avoid laptop --json
+  dgg-drake plan scenarios/put_cube_dont_put_on_laptop.yaml --target 0.7,0.1,0.8 --html plan.html
 
 Plans one motion from the scenario's initial state to the target (gripper_link's origin, world
 frame, metres) and prints the result's numbers: success, solver and winning start, solve time, the
@@ -120,13 +255,25 @@ def _add_plan(subparsers) -> None:
     parser.add_argument("--avoid", nargs="*", default=[], metavar="NAME", help="objects to keep away from")
     parser.add_argument("--solver", default="snopt", choices=("snopt", "ipopt"), help="default: %(default)s")
     parser.add_argument("--json", action="store_true", help="print the whole result as JSON (default: a summary)")
+    parser.add_argument("--html", metavar="FILE", help="write a self-contained replay of the planned motion")
     parser.set_defaults(run=_run_plan)
 
 
 def _run_plan(args) -> int:
+    from dgg_drake.output_files import atomic_path, check_output_file
     from dgg_drake.planning.commands import parse_xyz, plan_command
 
-    result = plan_command(args.scenario, parse_xyz(args.target), args.avoid, args.solver)
+    if args.html:
+        check_output_file(args.html, "--html", inputs=[args.scenario])
+    planned = {}
+    result = plan_command(args.scenario, parse_xyz(args.target), args.avoid, args.solver,
+                          on_result=lambda **parts: planned.update(parts) if args.html else None)
+    if args.html:
+        from dgg_drake.replay import write_plan_replay
+
+        with atomic_path(args.html) as temporary:
+            write_plan_replay(temporary, result=result, **planned)
+        print(f"wrote {args.html}", file=sys.stderr)
     if args.json:
         print(json.dumps(result, indent=2))
     else:
@@ -349,6 +496,7 @@ def make_parser() -> argparse.ArgumentParser:
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     _add_simulate(subparsers)
     _add_plan(subparsers)
+    _add_live(subparsers)
     _add_ground(subparsers)
     _add_train(subparsers)
     _add_calibrate(subparsers)
