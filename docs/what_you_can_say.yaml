@@ -1,0 +1,53 @@
+# Examples of what the robot understands, one per phenomenon (README "What you can say").
+# Same format as benchmarks/language_eval/ (scene paths relative to this file). Written for the
+# README, not taken from the evaluation set; tests/test_what_you_can_say.py checks that every one
+# of them is grounded as written here with the shipped model.
+items:
+  - {id: plain, tags: [plain], scene: ../scenarios/pick_red_put_on_plate.yaml,
+     text: "pick up the red block and put it on the plate",
+     expect: {command: pick_up, object: red_block, reference: plate, relation: "on"}}
+  - {id: polite, tags: [politeness], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "could you please pick up the yellow block for me?", expect: {command: pick_up, object: yellow_1}}
+  - {id: filler, tags: [fillers], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "um, okay so, grab the red block", expect: {command: pick_up, object: red_1}}
+  - {id: typo, tags: [spelling], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pik up the yelow block", expect: {command: pick_up, object: yellow_1}}
+  - {id: question, tags: [question_as_request], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "can you hand me the red block?", expect: {command: pick_up, object: red_1}}
+  - {id: want, tags: [want], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "I want the yellow block", expect: {command: pick_up, object: yellow_1}}
+  - {id: setup, tags: [setup_sentence], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "There are two orange blocks. Take the one closest to me.", expect: {command: pick_up, object: orange_1}}
+  - {id: ordinal_speaker, tags: [ordinal, perspective], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the second green block from my left", expect: {command: pick_up, object: green_3}}
+  - {id: ordinal_robot, tags: [ordinal, perspective], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the second green block from your left", expect: {command: pick_up, object: green_2}}
+  - {id: superlative_anchor, tags: [superlative], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the green block closest to the yellow block", expect: {command: pick_up, object: green_2}}
+  - {id: relative_clause, tags: [relative_clause], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the orange block that is closest to you", expect: {command: pick_up, object: orange_2}}
+  - {id: reduced_relative, tags: [reduced_relative], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "grab the blue block sitting on my right", expect: {command: pick_up, object: blue_1}}
+  - {id: between, tags: [between], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the yellow block between the two blue ones", expect: {command: pick_up, object: yellow_1}}
+  - {id: distance_words, tags: [number_words, placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml,
+     holding: cube, text: "set it down twenty centimetres to the left of the green block",
+     expect: {command: place, object: cube, reference: green_block, relation: left_of, distance_m: 0.2}}
+  - {id: speed_orientation, tags: [speed, orientation], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
+     text: "put it on the plate slowly and keep it upright",
+     expect: {command: place, object: cup, reference: plate, relation: "on", speed: slow, orientation: upright}}
+  - {id: move, tags: [move, distance], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
+     text: "move up 10 cm", expect: {command: move, direction: up, distance_m: 0.1}}
+  - {id: negation, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,
+     text: "don't put it on the laptop", expect: {command: place, negated: true, avoid: [laptop]}}
+  - {id: stop, tags: [stop], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,
+     text: "stop", expect: {command: stop}}
+  - {id: correction, tags: [conversation], scene: ../scenarios/pick_red_on_my_left.yaml,
+     context: ["pick up the red block on my left"], text: "no, the other one",
+     expect: {command: pick_up, object: red_robot_left}}
+  - {id: absent_colour, tags: [refusal], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the purple block", expect: {understood: false}}
+  - {id: negative_distance, tags: [refusal], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
+     text: "move left -5 cm", expect: {understood: false}}
+  - {id: ambiguous, tags: [ambiguity], scene: ../scenarios/pick_red_on_my_left.yaml,
+     text: "pick up the red block", expect: {ambiguous: true}}
