@@ -1,0 +1,149 @@
+"""Every repository file that a docstring or comment in dgg_drake/ names exists.
+
+A reference is a path ending in .md, .sdf, .yaml or .py inside a docstring (any bare string
+statement: module, class, function and attribute docstrings) or a `#` comment. It resolves when
+some file of the repository has that path, or ends with it ("inference.py" names
+dgg_drake/grounding/inference.py; "models/fetch/fetch.sdf" must be exactly that).
+
+NOT_REPOSITORY_FILES are names that are not meant to be repository files (placeholders in usage
+lines, files of other projects cited as sources). KNOWN_DANGLING are the references that point
+outside the repository today; fix them and shrink the list (the test fails on a stale entry, so the
+list cannot outlive the fix).
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+import io
+import re
+import tokenize
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+PACKAGE = REPO / "dgg_drake"
+SKIPPED_DIRS = {".git", "__pycache__", ".ci-venv", ".venv", "build", "dist"}
+
+# A path: components joined by "/", which a docstring may wrap onto the next line after the slash.
+REFERENCE = re.compile(
+    r"(?<![\w./-])((?:[\w.-]+/(?:[ \t]*\n[ \t]*)?)*[\w-][\w.-]*\.(?:md|sdf|yaml|py))(?![\w/-])"
+)
+
+NOT_REPOSITORY_FILES = {
+    "SCENARIO.yaml": "placeholder in usage lines",
+    "S.yaml": "placeholder in usage lines",
+    "api.py": "NLTK's api.py, cited as the pattern",
+    "fetch_moveit_config/config/joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
+    "joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
+}
+
+KNOWN_DANGLING = {
+    # (file under dgg_drake/, reference): what it should point to.
+    ("dgg_drake/fetch.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
+    ("dgg_drake/fetch.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
+    ("dgg_drake/scenario.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
+    ("dgg_drake/scenario.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
+    ("dgg_drake/mapping.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
+    ("dgg_drake/systems/messages.py", "DESIGN.md"): "docs/design.md#lessons-from-drake",
+    ("dgg_drake/grounding/features.py", "scratch/sim_study.py"): "docs/design.md (entry 2026-12-16, seed prototypes)",
+}
+
+
+def repository_files(root: Path = REPO) -> list[str]:
+    """Every file under `root` as a POSIX path relative to it (build and cache folders skipped)."""
+    files = []
+    for path in root.rglob("*"):
+        relative = path.relative_to(root)
+        if path.is_file() and not SKIPPED_DIRS.intersection(relative.parts) and not any(
+            part.endswith(".egg-info") for part in relative.parts
+        ):
+            files.append(relative.as_posix())
+    return files
+
+
+def docstrings_and_comments(source: str) -> list[tuple[int, str]]:
+    """(first line, text) of every bare string statement and every comment of `source`."""
+    texts = []
+    for node in ast.walk(ast.parse(source)):
+        if (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant)
+                and isinstance(node.value.value, str)):
+            texts.append((node.lineno, node.value.value))
+    for token in tokenize.generate_tokens(io.StringIO(source).readline):
+        if token.type == tokenize.COMMENT:
+            texts.append((token.start[0], token.string))
+    return texts
+
+
+def references(source: str) -> list[tuple[int, str]]:
+    """(line, path) of every file name in the docstrings and comments of `source`."""
+    found = []
+    for line, text in docstrings_and_comments(source):
+        for match in REFERENCE.finditer(text):
+            at = line + text.count("\n", 0, match.start())
+            found.append((at, re.sub(r"\s+", "", match.group(1))))
+    return found
+
+
+def resolves(reference: str, files: list[str]) -> bool:
+    """Whether some repository file is `reference` or ends with "/" + `reference`."""
+    reference = reference.lstrip("./")
+    return any(f == reference or f.endswith("/" + reference) for f in files)
+
+
+@functools.cache
+def dangling_references() -> dict[tuple[str, str], list[int]]:
+    """(file, reference) -> lines, for every reference in dgg_drake/ that resolves to no file."""
+    files = repository_files()
+    dangling: dict[tuple[str, str], list[int]] = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        if "__pycache__" in path.parts:
+            continue
+        name = path.relative_to(REPO).as_posix()
+        for line, reference in references(path.read_text(encoding="utf-8")):
+            if reference in NOT_REPOSITORY_FILES or resolves(reference, files):
+                continue
+            dangling.setdefault((name, reference), []).append(line)
+    return dangling
+
+
+def test_the_checker_finds_a_missing_file_and_accepts_existing_ones():
+    source = '''"""Numbers from models/fetch/fetch.sdf and from shared/reference/
+    gone_reference.md."""
+x = 1  # see inference.py and notes/missing_notes.yaml
+y = "a string literal naming absent.md is code, not a docstring"
+'''
+    files = ["models/fetch/fetch.sdf", "dgg_drake/grounding/inference.py"]
+    found = references(source)
+    assert [r for _, r in found] == [
+        "models/fetch/fetch.sdf", "shared/reference/gone_reference.md",
+        "inference.py", "notes/missing_notes.yaml",
+    ]
+    assert [r for _, r in found if not resolves(r, files)] == [
+        "shared/reference/gone_reference.md", "notes/missing_notes.yaml",
+    ]
+    assert (3, "notes/missing_notes.yaml") in found
+
+
+def test_a_partial_path_must_match_whole_path_components():
+    files = ["dgg_drake/grounding/inference.py", "models/fetch/fetch.sdf"]
+    assert resolves("grounding/inference.py", files)
+    assert not resolves("rence.py", files)  # a suffix of a name is not a reference to it
+    assert not resolves("fetch/other.sdf", files)
+
+
+def test_every_docstring_and_comment_reference_in_the_package_resolves():
+    dangling = dangling_references()
+    new = {key: lines for key, lines in dangling.items() if key not in KNOWN_DANGLING}
+    assert not new, "references to files that are not in the repository: " + "; ".join(
+        f"{file}:{lines[0]} names {reference}" for (file, reference), lines in sorted(new.items())
+    )
+
+
+@pytest.mark.parametrize("key", sorted(KNOWN_DANGLING))
+def test_a_known_dangling_reference_is_still_dangling(key):
+    """When a reference is fixed, its KNOWN_DANGLING entry must go."""
+    assert key in dangling_references(), (
+        f"{key[0]} no longer names {key[1]!r} (or it now resolves): remove it from KNOWN_DANGLING"
+    )
