@@ -37,6 +37,7 @@ NOT_REPOSITORY_FILES = {
     "api.py": "NLTK's api.py, cited as the pattern",
     "fetch_moveit_config/config/joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
     "joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
+    "summary.md": "an output the benchmark runner writes (benchmark branch)",
 }
 
 KNOWN_DANGLING = {
@@ -51,8 +52,10 @@ KNOWN_DANGLING = {
 }
 
 
-def repository_files(root: Path = REPO) -> list[str]:
-    """Every file under `root` as a POSIX path relative to it (build and cache folders skipped)."""
+def repository_files(root: Path | None = None) -> list[str]:
+    """Every file under `root` (the repository) as a POSIX path relative to it (build and cache
+    folders skipped)."""
+    root = REPO if root is None else root
     files = []
     for path in root.rglob("*"):
         relative = path.relative_to(root)
