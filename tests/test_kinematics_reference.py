@@ -101,11 +101,12 @@ def test_link_agrees(name):
     centre_text, size_text = sdf_box.split("/")
     np.testing.assert_allclose(numbers(centre_text), (low + high) / 2, atol=1e-9)
     np.testing.assert_allclose(numbers(size_text), size, atol=1e-9)
-    for element in ("collision", "visual"):
-        np.testing.assert_allclose(numbers(link.find(f"{element}/pose").text)[:3], (low + high) / 2,
-                                   atol=1e-9)
-        np.testing.assert_allclose(numbers(link.find(f"{element}/geometry/box/size").text), size,
-                                   atol=1e-9)
+    # The collision box is the reference's; the visual shapes are drawing only (models/fetch/README.md).
+    collisions = link.findall("collision")
+    assert len(collisions) == 1
+    np.testing.assert_allclose(numbers(collisions[0].find("pose").text), list((low + high) / 2) + [0.0] * 3,
+                               atol=1e-9)
+    np.testing.assert_allclose(numbers(collisions[0].find("geometry/box/size").text), size, atol=1e-9)
 
 
 def test_the_finger_inertia_the_reference_states_is_the_solid_box():
