@@ -28,7 +28,7 @@ LAYERS = {
 """Each top-level module or package of dgg_drake and its layer in docs/design.md."""
 
 KNOWN_UPWARD = {
-    ("grounding/commands.py", "systems"): "top_down_grasp belongs below both (beside fetch or world)",
+    ("grounding/commands.py", "systems"): "top_down_grasp belongs below both (by fetch or world)",
 }
 """Imports that run up the layers today; fix them and shrink this list."""
 

@@ -56,7 +56,8 @@ def test_the_reference_tables_were_read():
 
 @pytest.mark.parametrize("name", sorted(JOINTS))
 def test_joint_agrees(name):
-    _, _, sdf_type, parent_child, origin, axis, lower, upper, velocity, moveit, effort = JOINTS[name]
+    _, _, sdf_type, parent_child, origin, axis, lower, upper, velocity, moveit, effort = (
+        JOINTS[name])
     joint = SDF_JOINTS[name]
     parent, child = (s.strip() for s in parent_child.split("→"))
     assert (joint.get("type"), joint.find("parent").text, joint.find("child").text) == (
@@ -101,15 +102,17 @@ def test_link_agrees(name):
     centre_text, size_text = sdf_box.split("/")
     np.testing.assert_allclose(numbers(centre_text), (low + high) / 2, atol=1e-9)
     np.testing.assert_allclose(numbers(size_text), size, atol=1e-9)
-    # The collision box is the reference's; the visual shapes are drawing only (models/fetch/README.md).
+    # The collision box is the reference's; the visual shapes only draw (models/fetch/README.md).
     collisions = link.findall("collision")
     assert len(collisions) == 1
-    np.testing.assert_allclose(numbers(collisions[0].find("pose").text), list((low + high) / 2) + [0.0] * 3,
+    np.testing.assert_allclose(numbers(collisions[0].find("pose").text),
+                               list((low + high) / 2) + [0.0] * 3, atol=1e-9)
+    np.testing.assert_allclose(numbers(collisions[0].find("geometry/box/size").text), size,
                                atol=1e-9)
-    np.testing.assert_allclose(numbers(collisions[0].find("geometry/box/size").text), size, atol=1e-9)
 
 
 def test_the_finger_inertia_the_reference_states_is_the_solid_box():
     stated = re.search(r"Ixx ([\d.e-]+),\s+Iyy ([\d.e-]+), Izz ([\d.e-]+) kg", REFERENCE)
     sdf = SDF_LINKS["r_gripper_finger_link"].find("inertial/inertia")
-    assert [float(x) for x in stated.groups()] == [float(sdf.find(k).text) for k in ("ixx", "iyy", "izz")]
+    assert [float(x) for x in stated.groups()] == [
+        float(sdf.find(k).text) for k in ("ixx", "iyy", "izz")]
