@@ -15,14 +15,14 @@ PACKAGE = Path(__file__).resolve().parents[1] / "dgg_drake"
 
 LAYERS = {
     "vocabulary": 0, "paths": 0, "output_files": 0, "costs": 0, "world": 0,
-    "narration": 0, "replay_overlay": 0,  # (replay branch)
+    "narration": 0, "replay_overlay": 0, "replay_browser": 0,
     "scenario": 1, "fetch": 1,
     "grounding": 2, "mapping": 2, "planning": 2, "metrics": 2, "plots": 2,
     "systems": 3,
     "diagram": 4,
     "replay": 5,
     "simulation": 6,
-    "evaluation": 7, "benchmark": 7, "live": 7,  # (live: replay branch)
+    "evaluation": 7, "benchmark": 7, "live": 7,
     "cli": 8,
 }
 """Each top-level module or package of dgg_drake and its layer in docs/design.md."""
@@ -76,6 +76,12 @@ def test_the_reader_sees_function_level_and_package_imports(tmp_path):
                       "def f():\n    from dgg_drake.systems.scene_objects import top_down_grasp\n"
                       "import dgg_drake.planning.optimizer\nimport numpy\n")
     assert imported_units(source) == {"fetch", "paths", "systems", "planning"}
+
+
+def test_every_module_has_a_layer():
+    units = {p.relative_to(PACKAGE).parts[0].removesuffix(".py") for p in PACKAGE.rglob("*.py")}
+    missing = sorted(units - {"__init__"} - set(LAYERS))
+    assert not missing, "add these to LAYERS and docs/design.md: " + ", ".join(missing)
 
 
 def test_no_module_imports_from_its_own_or_a_higher_layer():
