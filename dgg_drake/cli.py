@@ -5,6 +5,7 @@
     dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
     dgg-drake evaluate [--out DIR]
+    dgg-drake benchmark --episodes N --seed S --out DIR [--workers K | --scheduler ADDRESS] [--grounding-only]
 
 Errors are reported as one line on stderr (exit status 2); `--verbose` adds the traceback.
 """
@@ -251,6 +252,49 @@ def _run_evaluate(args) -> int:
     return 0
 
 
+EPILOG_BENCHMARK = """examples:
+  dgg-drake benchmark --episodes 200 --seed 0 --out bench/ --workers 2
+  dgg-drake benchmark --episodes 100000 --seed 0 --out bench_language/ --grounding-only
+  dgg-drake benchmark --episodes 1000 --seed 0 --out bench/ --scheduler tcp://host:8786
+
+Runs randomised episodes (a random table top, a robot start, 1-4 timed commands with their
+ground truth and success checks) on Dask: an embedded LocalCluster of K worker processes, or the
+cluster whose scheduler is at ADDRESS. Writes DIR/episodes.parquet (one row per episode),
+DIR/summary.json and DIR/summary.md, and each failed episode's scenario to DIR/failures/NAME.yaml
+(`dgg-drake simulate DIR/failures/NAME.yaml` reproduces it). Running again with the same --out
+skips the episodes it holds.
+"""
+
+
+def _add_benchmark(subparsers) -> None:
+    parser = _subparser(
+        subparsers, "benchmark", "run randomised episodes end to end on Dask and summarise them",
+        "A randomised end-to-end benchmark: seeded episodes run on Dask, locally or on a cluster.",
+        EPILOG_BENCHMARK,
+    )
+    parser.add_argument("--episodes", type=int, required=True, help="episodes in the run")
+    parser.add_argument("--seed", type=int, default=0, help="the run's seed (default: %(default)s)")
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (resumed if it holds the run)")
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, metavar="K", help="LocalCluster worker processes (default: the cores)")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, e.g. tcp://host:8786")
+    parser.add_argument("--grounding-only", action="store_true", help="ground every command, do not simulate")
+    parser.add_argument("--max-duration", type=_positive_float, metavar="SECONDS",
+                        help="cap each episode's simulated time (quick checks; not the benchmark's episodes)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.set_defaults(run=_run_benchmark)
+
+
+def _run_benchmark(args) -> int:
+    from dgg_drake.benchmark.runner import run_benchmark
+
+    summary = run_benchmark(args.out, args.episodes, args.seed, workers=args.workers, scheduler=args.scheduler,
+                            grounding_only=args.grounding_only, max_duration=args.max_duration,
+                            progress=not args.quiet)
+    print((Path(args.out) / "summary.md").read_text(encoding="utf-8"))
+    return 0 if summary["errors"] == 0 else 1
+
+
 def _positive_float(text: str) -> float:
     try:
         value = float(text)
@@ -279,6 +323,7 @@ def make_parser() -> argparse.ArgumentParser:
     _add_ground(subparsers)
     _add_train(subparsers)
     _add_evaluate(subparsers)
+    _add_benchmark(subparsers)
     return parser
 
 
