@@ -281,6 +281,9 @@ def _add_benchmark(subparsers) -> None:
     parser.add_argument("--grounding-only", action="store_true", help="ground every command, do not simulate")
     parser.add_argument("--max-duration", type=_positive_float, metavar="SECONDS",
                         help="cap each episode's simulated time (quick checks; not the benchmark's episodes)")
+    parser.add_argument("--kinds", metavar="KIND,KIND", help="only episodes of these kinds (default: all): "
+                        "pick, pick_negation, pick_correction, pick_and_place, place, place_distance, "
+                        "place_negation, place_correction, stop, move, speed, orientation")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.set_defaults(run=_run_benchmark)
 
@@ -290,7 +293,7 @@ def _run_benchmark(args) -> int:
 
     summary = run_benchmark(args.out, args.episodes, args.seed, workers=args.workers, scheduler=args.scheduler,
                             grounding_only=args.grounding_only, max_duration=args.max_duration,
-                            progress=not args.quiet)
+                            kinds=args.kinds.split(",") if args.kinds else None, progress=not args.quiet)
     print((Path(args.out) / "summary.md").read_text(encoding="utf-8"))
     return 0 if summary["errors"] == 0 else 1
 

@@ -156,6 +156,17 @@ class Episode:
 _Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter when there is one (~20x)
 
 
+def check_kinds(kinds) -> tuple[str, ...]:
+    """`kinds` as a tuple in KINDS order (all of KINDS for None); a ValueError names an unknown one."""
+    if kinds is None:
+        return KINDS
+    unknown = [k for k in kinds if k not in KINDS]
+    if unknown or not kinds:
+        raise ValueError(f"unknown episode kind {unknown[0] if unknown else '(none)'!r}; "
+                         f"expected some of: {', '.join(KINDS)}")
+    return tuple(k for k in KINDS if k in kinds)
+
+
 def episode_name(seed: int, index: int) -> str:
     return f"bench_s{seed}_e{index:06d}"
 
@@ -169,7 +180,8 @@ class _Rejected(Exception):
     """This draw cannot make the episode kind (e.g. no free spot); draw again."""
 
 
-def generate_episode(seed: int, index: int, max_duration: float | None = None) -> Episode:
+def generate_episode(seed: int, index: int, max_duration: float | None = None,
+                     kinds: tuple[str, ...] | None = None) -> Episode:
     """Episode `index` of the run with seed `seed`.
 
     Args:
@@ -177,11 +189,13 @@ def generate_episode(seed: int, index: int, max_duration: float | None = None) -
         index: The episode's number (>= 0).
         max_duration: If given, the scenario lasts at most this long [s] and commands said later
             are dropped (quick checks; the episode then is not the benchmark's).
+        kinds: Draw the episode's kind from these (a subset of KINDS) instead of all of them.
     """
     if seed < 0 or index < 0:
         raise ValueError(f"seed and index must be >= 0, got seed={seed}, index={index}")
+    kinds = check_kinds(kinds)
     rng = episode_rng(seed, index)
-    kind = str(rng.choice(KINDS))
+    kind = str(rng.choice(kinds))
     for _ in range(200):
         try:
             return _draw(rng, kind, seed, index, max_duration)

@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 from dgg_drake.benchmark import tasks
-from dgg_drake.benchmark.episodes import generate_episode
+from dgg_drake.benchmark.episodes import check_kinds, generate_episode
 from dgg_drake.benchmark.summary import failure_mode, summarise, summary_markdown
 
 EPISODES_FILE = "episodes.parquet"
@@ -71,7 +71,8 @@ def prepare_output(out_dir: str | Path, run_spec: dict) -> Path:
             previous = json.loads(run_file.read_text(encoding="utf-8"))
         except (OSError, json.JSONDecodeError) as error:
             raise ValueError(f"--out {out}: {RUN_FILE} is unreadable ({error}); use another folder") from None
-        for key in ("seed", "grounding_only", "max_duration"):
+        previous.setdefault("kinds", list(check_kinds(None)))
+        for key in ("seed", "grounding_only", "max_duration", "kinds"):
             if previous.get(key) != run_spec[key]:
                 raise ValueError(f"--out {out} holds a run with {key}={previous.get(key)!r}, not "
                                  f"{run_spec[key]!r}; use another folder to start a new run")
@@ -119,7 +120,7 @@ def _open_client(workers: int | None, scheduler: str | None):
     with dask.config.set({"distributed.scheduler.allowed-failures": 0,
                           "distributed.worker.daemon": False}):
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, memory_limit=0)
+                               dashboard_address=":0", memory_limit=0)
     return Client(cluster), cluster
 
 
@@ -132,6 +133,7 @@ def run_benchmark(
     scheduler: str | None = None,
     grounding_only: bool = False,
     max_duration: float | None = None,
+    kinds: tuple[str, ...] | None = None,
     progress: bool = True,
 ) -> dict:
     """Runs episodes 0 .. episodes-1 of run `seed` (those not already in `out_dir`) and writes
@@ -145,6 +147,7 @@ def run_benchmark(
         scheduler: Address of an existing Dask scheduler (then `workers` is not used).
         grounding_only: Ground every command without simulating.
         max_duration: Cap on each episode's simulated time [s] (quick checks).
+        kinds: Only episodes of these kinds (episodes.KINDS); None for all.
         progress: Show a progress bar.
 
     Returns:
@@ -158,14 +161,15 @@ def run_benchmark(
         raise ValueError(f"--workers must be >= 1, got {workers}")
     if max_duration is not None and not max_duration > 0:
         raise ValueError(f"--max-duration must be > 0 s, got {max_duration}")
-    spec = {"seed": seed, "grounding_only": grounding_only, "max_duration": max_duration}
+    kinds = check_kinds(kinds)
+    spec = {"seed": seed, "grounding_only": grounding_only, "max_duration": max_duration, "kinds": list(kinds)}
     out = prepare_output(out_dir, spec)
     rows = {row["index"]: row for row in read_rows(out)}
     todo = [i for i in range(episodes) if i not in rows]
     if todo:
         client, cluster = _open_client(workers or os.cpu_count() or 1, scheduler)
         try:
-            _run_tasks(client, out, rows, todo, seed, grounding_only, max_duration, progress)
+            _run_tasks(client, out, rows, todo, (seed, max_duration, kinds), grounding_only, progress)
         finally:
             client.close()
             if cluster is not None:
@@ -177,16 +181,19 @@ def run_benchmark(
     return summary
 
 
-def _run_tasks(client, out: Path, rows: dict, todo: list[int], seed: int, grounding_only: bool,
-               max_duration, progress: bool) -> None:
+def _run_tasks(client, out: Path, rows: dict, todo: list[int], episode_spec: tuple, grounding_only: bool,
+               progress: bool) -> None:
+    """Submits the episodes `todo`, retries a task whose worker died once, and records the rows;
+    episode_spec = (seed, max_duration, kinds)."""
     from distributed import as_completed  # noqa: PLC0415
     from tqdm import tqdm  # noqa: PLC0415
 
+    seed, max_duration, kinds = episode_spec
     if grounding_only:
         batches = [todo[i:i + GROUNDING_BATCH] for i in range(0, len(todo), GROUNDING_BATCH)]
-        submit = {tuple(b): (tasks.ground_episodes, seed, list(b), max_duration) for b in batches}
+        submit = {tuple(b): (tasks.ground_episodes, seed, list(b), max_duration, kinds) for b in batches}
     else:
-        submit = {(i,): (tasks.run_episode, seed, i, max_duration) for i in todo}
+        submit = {(i,): (tasks.run_episode, seed, i, max_duration, kinds) for i in todo}
     futures = {}
     for key, (function, *args) in submit.items():
         future = client.submit(function, *args, pure=False, key=f"{function.__name__}-{seed}-{key[0]}-a1")
@@ -209,7 +216,7 @@ def _run_tasks(client, out: Path, rows: dict, todo: list[int], seed: int, ground
                 continue
             else:
                 error = tasks.error_text(future.exception())
-                new = [_lost_row(seed, i, max_duration, f"worker lost {ATTEMPTS} times: {error}") for i in key]
+                new = [_lost_row(episode_spec, i, f"worker lost {ATTEMPTS} times: {error}") for i in key]
             for row in new:
                 row["attempts"] = attempt
                 _record(out, rows, row)
@@ -223,9 +230,10 @@ def _run_tasks(client, out: Path, rows: dict, todo: list[int], seed: int, ground
             write_rows(out, list(rows.values()))
 
 
-def _lost_row(seed: int, index: int, max_duration, error: str) -> dict:
+def _lost_row(episode_spec: tuple, index: int, error: str) -> dict:
     """The row of an episode whose task never finished (with its scenario, to reproduce it)."""
-    episode = generate_episode(seed, index, max_duration)
+    seed, max_duration, kinds = episode_spec
+    episode = generate_episode(seed, index, max_duration, kinds)
     return {**tasks.episode_columns(episode), "success": False, "error": error,
             "failure_yaml": episode.scenario_yaml}
 

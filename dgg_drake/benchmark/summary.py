@@ -106,8 +106,8 @@ def _by_command_kind(rows) -> dict:
 def _grounding(rows) -> dict:
     scored = [r for r in rows if r.get("grounding_correct") is not None]
     episodes_right = sum(bool(r["grounding_correct"]) for r in scored)
-    commands = sum(r["n_commands"] for r in scored)
-    commands_right = sum(r["commands_grounded_right"] for r in scored)
+    commands = sum(r.get("n_commands") or 0 for r in scored)
+    commands_right = sum(r.get("commands_grounded_right") or 0 for r in scored)
     return {
         "episodes": len(scored),
         "episodes_all_right": episodes_right,

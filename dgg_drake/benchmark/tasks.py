@@ -130,7 +130,8 @@ def _initial_world(episode: Episode):
     return World.from_scenario(episode.scenario, X_WG=start_gripper_poses()[episode.arm_pose])
 
 
-def ground_episodes(seed: int, indices: list[int], max_duration: float | None = None) -> list[dict]:
+def ground_episodes(seed: int, indices: list[int], max_duration: float | None = None,
+                    kinds: tuple[str, ...] | None = None) -> list[dict]:
     """Grounds every command of the episodes `indices` of run `seed`, without simulating.
 
     Each episode's commands are grounded in order, as one conversation, in its initial world (the
@@ -141,9 +142,9 @@ def ground_episodes(seed: int, indices: list[int], max_duration: float | None = 
     rows = []
     for index in indices:
         started = time.perf_counter()
-        row = {}
+        row = {"error": None}
         try:
-            episode = generate_episode(seed, index, max_duration)
+            episode = generate_episode(seed, index, max_duration, kinds)
             row.update(episode_columns(episode))
             world = _initial_world(episode)
             results, previous = [], None
@@ -165,7 +166,8 @@ def ground_episodes(seed: int, indices: list[int], max_duration: float | None = 
 # --- end to end ---------------------------------------------------------------------------------
 
 
-def run_episode(seed: int, index: int, max_duration: float | None = None) -> dict:
+def run_episode(seed: int, index: int, max_duration: float | None = None,
+                kinds: tuple[str, ...] | None = None) -> dict:
     """Simulates episode `index` of run `seed` end to end and returns its row.
 
     The row has the episode's columns, the grounding columns (from what the simulated grounding
@@ -174,11 +176,11 @@ def run_episode(seed: int, index: int, max_duration: float | None = None) -> dic
     the exception's one-line text). A failed episode's row carries its scenario in `failure_yaml`.
     """
     started = time.perf_counter()
-    row: dict = {"seed": seed, "index": index}
+    row: dict = {"seed": seed, "index": index, "error": None}
     try:
         from dgg_drake.simulation import RunScenario  # noqa: PLC0415 -- heavy; only in workers
 
-        episode = generate_episode(seed, index, max_duration)
+        episode = generate_episode(seed, index, max_duration, kinds)
         row.update(episode_columns(episode))
         run = RunScenario(episode.scenario, grounder=_grounder())
         report = run.report

@@ -1,0 +1,133 @@
+"""The benchmark's episode generator, ground-truth comparison and summary statistics (no Dask)."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from dgg_drake.benchmark.episodes import KINDS, CommandTruth, generate_episode
+from dgg_drake.benchmark.summary import failure_mode, summarise, wilson_interval
+from dgg_drake.benchmark.tasks import grounding_mismatch
+from dgg_drake.scenario import LoadScenario, boxes_overlap
+from dgg_drake.world import pose_from_xyz_rpy_deg
+
+SEED = 7
+EPISODES = 60
+
+
+@pytest.fixture(scope="module")
+def episodes():
+    return [generate_episode(SEED, i) for i in range(EPISODES)]
+
+
+def test_an_episode_depends_only_on_its_seed_and_index(episodes):
+    again = [generate_episode(SEED, i) for i in reversed(range(10))][::-1]
+    assert [e.scenario_yaml for e in again] == [e.scenario_yaml for e in episodes[:10]]
+    assert generate_episode(SEED + 1, 3).scenario_yaml != episodes[3].scenario_yaml
+
+
+def test_every_episode_is_a_valid_scenario_that_loads_back_to_itself(episodes):
+    for episode in episodes[:40]:
+        loaded = LoadScenario(data=episode.scenario_yaml)
+        assert loaded == episode.scenario
+        assert [e.text for e in loaded.language] == [c.text for c in episode.commands]
+
+
+def test_episodes_cover_every_kind_with_one_to_four_commands(episodes):
+    assert {e.kind for e in episodes} == set(KINDS)
+    assert {len(e.commands) for e in episodes} <= {1, 2, 3, 4}
+    assert {e.clutter for e in episodes} == {"cluttered", "sparse"}
+    assert {e.start for e in episodes} == {"tucked", "ready", "holding"}
+    assert all(3 <= e.n_objects <= 20 for e in episodes)
+
+
+def _box(obj):
+    X = pose_from_xyz_rpy_deg(obj.pose.xyz, obj.pose.rpy_deg)
+    return X.translation(), 0.5 * np.asarray(obj.size), X.rotation().matrix()
+
+
+def test_objects_rest_on_the_table_without_overlapping(episodes):
+    for episode in episodes:
+        s = episode.scenario
+        table = s.object("table")
+        top = table.pose.xyz[2] + table.size[2] / 2
+        on_table = [o for o in s.objects if o.name not in ("table", s.robot.holding)]
+        for obj in on_table:
+            assert obj.pose.xyz[2] == pytest.approx(top + obj.size[2] / 2, abs=1e-3), (episode.name, obj.name)
+        for i, a in enumerate(on_table):
+            for b in on_table[i + 1:]:
+                (ca, ha, ra), (cb, hb, rb) = _box(a), _box(b)
+                assert not boxes_overlap((ca, cb), (ha, hb), (ra, rb)), (episode.name, a.name, b.name)
+
+
+def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):
+    for episode in episodes:
+        names = {o.name for o in episode.scenario.objects}
+        for truth in episode.commands:
+            assert set(truth.objects) <= names
+            assert truth.reference is None or truth.reference in names
+        e = episode.scenario.expect
+        checked = [x for x in (e.pick, e.place, e.reach) if x is not None]
+        assert checked, episode.name  # every episode checks an outcome, not only the absence of collisions
+        assert e.collision_free
+
+
+def test_a_capped_episode_drops_the_commands_said_after_its_end():
+    full = next(generate_episode(SEED, i) for i in range(200) if generate_episode(SEED, i).kind == "stop")
+    capped = generate_episode(SEED, full.index, max_duration=2.0)
+    assert capped.scenario.duration == 2.0
+    assert all(c.time <= 2.0 for c in capped.commands) and len(capped.commands) < len(full.commands)
+    LoadScenario(data=capped.scenario_yaml)
+
+
+def _clause(**fields):
+    base = dict(command="pick_up", negated=False, object="red_cup_1", reference=None, relation=None,
+                direction=None, distance_m=None, speed=None, orientation=None)
+    return SimpleNamespace(**(base | fields))
+
+
+def _result(*clauses, understood=True):
+    return SimpleNamespace(understood=understood, reason="" if understood else "unknown words", clauses=clauses)
+
+
+def test_grounding_is_right_only_when_every_given_field_matches():
+    truth = CommandTruth(0.0, "pick up the red cup", "pick", "pick_up", objects=("red_cup_1",))
+    assert grounding_mismatch(truth, _result(_clause())) is None
+    assert "object" in grounding_mismatch(truth, _result(_clause(object="red_cup_2")))
+    assert "speed" in grounding_mismatch(truth, _result(_clause(speed="slow")))
+    assert "not understood" in grounding_mismatch(truth, _result(_clause(), understood=False))
+    assert "command" in grounding_mismatch(truth, _result(_clause(command="keep")))
+    # A leading "no," read as a clause of its own does not hide the pick that follows it.
+    assert grounding_mismatch(truth, _result(_clause(command="stop", negated=True, object=None), _clause())) is None
+    place = CommandTruth(0.0, "put it 25 cm to the left of the cup", "place_distance", "place", objects=("cube",),
+                         reference="cup", relation="left_of", distance_m=0.25)
+    right = _clause(command="place", object="cube", reference="cup", relation="left_of", distance_m=0.25)
+    assert grounding_mismatch(place, _result(right)) is None
+    assert "distance" in grounding_mismatch(place, _result(_clause(**{**vars(right), "distance_m": 0.01})))
+
+
+def test_wilson_interval_matches_its_formula_at_known_points():
+    low, high = wilson_interval(5, 10)
+    assert (low, high) == pytest.approx((0.2366, 0.7634), abs=1e-4)
+    assert wilson_interval(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
+    assert wilson_interval(10, 10)[0] == pytest.approx(0.7225, abs=1e-4)
+    assert wilson_interval(0, 0) == (0.0, 1.0)
+
+
+def test_the_summary_ranks_failure_modes_and_breaks_success_down():
+    rows = [
+        {"index": 0, "name": "a", "success": True, "kind": "pick", "clutter": "sparse", "start": "tucked",
+         "command_kinds": "pick", "n_objects": 4},
+        {"index": 1, "name": "b", "success": False, "kind": "pick", "clutter": "sparse", "start": "tucked",
+         "command_kinds": "pick", "n_objects": 4, "grounding_correct": True, "collisions": 2},
+        {"index": 2, "name": "c", "success": False, "error": "RuntimeError: boom", "kind": "move",
+         "command_kinds": "move", "n_objects": 12},
+        {"index": 3, "name": "d", "success": False, "kind": "move", "clutter": "cluttered", "start": "ready",
+         "command_kinds": "move", "n_objects": 12, "collisions": 1},
+    ]
+    summary = summarise(rows, {"seed": 0, "grounding_only": False, "max_duration": None, "episodes": 4})
+    assert summary["success"]["successes"] == 1 and summary["errors"] == 1
+    assert summary["by_kind"]["pick"]["rate"] == 0.5
+    assert summary["failure_modes"][0] == {"mode": "collision", "episodes": 2, "example": "b"}
+    assert failure_mode(rows[2]) == "error: RuntimeError"
+    assert failure_mode(rows[0]) is None

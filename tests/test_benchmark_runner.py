@@ -1,0 +1,142 @@
+"""The benchmark on Dask: a 2-worker LocalCluster, the same results with 1 worker, resuming, the
+output checks, and a real `dask scheduler` + `dask worker` reached through --scheduler.
+
+Episodes are capped at a few simulated seconds (max_duration) so that the file costs well under
+two minutes; what is checked is the machinery (the same rows whatever the workers, nothing redone),
+not the robot's success, which the full benchmark measures.
+"""
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from dgg_drake.benchmark.episodes import generate_episode
+from dgg_drake.benchmark.runner import FAILURES_DIR, prepare_output, read_rows, run_benchmark
+from dgg_drake.cli import main
+from dgg_drake.scenario import LoadScenario
+
+SEED = 3
+EPISODES = 6
+MAX_DURATION = 1.0  # simulated seconds per test episode
+KINDS = ("pick", "move")  # the kinds whose first plan is quick
+TIMING_COLUMNS = {"wall_time_s", "sim_wall_time_s", "real_time_factor", "planning_ms_max", "planning_ms_total",
+                  "dgg_ms_max", "worker", "reaction_s_max"}
+
+
+def _results(rows):
+    """Rows without what depends on timing or on which worker ran them."""
+    return {r["index"]: {k: v for k, v in r.items() if k not in TIMING_COLUMNS} for r in rows}
+
+
+@pytest.fixture(scope="module")
+def two_worker_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bench") / "two"
+    summary = run_benchmark(out, EPISODES, SEED, workers=2, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
+    return out, summary
+
+
+def test_a_two_worker_run_writes_one_row_per_episode_and_the_summaries(two_worker_run):
+    out, summary = two_worker_run
+    rows = read_rows(out)
+    assert sorted(r["index"] for r in rows) == list(range(EPISODES))
+    assert len({r["worker"] for r in rows}) == 2  # both workers ran episodes
+    assert all(r["error"] is None for r in rows), [r["error"] for r in rows]
+    assert all(r["sim_time_s"] == pytest.approx(MAX_DURATION) for r in rows)
+    assert {r["kind"] for r in rows} <= set(KINDS)
+    assert summary["episodes_in_run"] == EPISODES and summary["errors"] == 0
+    assert json.loads((out / "summary.json").read_text()) == json.loads(json.dumps(summary))
+    assert (out / "summary.md").read_text().startswith(f"# Benchmark: seed {SEED}, {EPISODES} of {EPISODES}")
+
+
+def test_a_failed_episode_is_written_as_a_scenario_that_reproduces_it(two_worker_run):
+    out, _ = two_worker_run
+    rows = read_rows(out)
+    failed = [r for r in rows if not r["success"]]
+    assert failed  # 1 simulated second is too short for the tasks
+    assert sorted(p.stem for p in (out / FAILURES_DIR).glob("*.yaml")) == sorted(r["name"] for r in failed)
+    for row in failed:
+        scenario = LoadScenario(filename=out / FAILURES_DIR / f"{row['name']}.yaml")
+        assert scenario == generate_episode(SEED, row["index"], MAX_DURATION, KINDS).scenario
+
+
+def test_one_worker_gives_the_same_results_as_two(two_worker_run, tmp_path):
+    out, _ = two_worker_run
+    run_benchmark(tmp_path / "one", EPISODES, SEED, workers=1, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
+    assert _results(read_rows(tmp_path / "one")) == _results(read_rows(out))
+
+
+def test_a_resumed_run_does_not_redo_finished_episodes(two_worker_run, tmp_path):
+    out, _ = two_worker_run
+    resumed = tmp_path / "resumed"
+    shutil.copytree(out, resumed)
+    before = {r["index"]: r for r in read_rows(resumed)}
+    summary = run_benchmark(resumed, EPISODES + 1, SEED, workers=1, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
+    after = {r["index"]: r for r in read_rows(resumed)}
+    assert sorted(after) == list(range(EPISODES + 1))
+    for index, row in before.items():  # the same worker and wall time: not run again
+        assert after[index] == row
+    assert summary["episodes_in_run"] == EPISODES + 1
+
+
+def test_an_output_folder_of_another_run_is_refused_before_any_work(two_worker_run, capsys):
+    out, _ = two_worker_run
+    with pytest.raises(ValueError, match="holds a run with seed=3"):
+        prepare_output(out, {"seed": 4, "grounding_only": False, "max_duration": MAX_DURATION, "kinds": list(KINDS)})
+    status = main(["benchmark", "--episodes", "2", "--seed", "4", "--out", str(out), "--max-duration", "1",
+                   "--kinds", ",".join(KINDS)])
+    assert status == 2
+    assert "holds a run with seed=3" in capsys.readouterr().err
+    assert main(["benchmark", "--episodes", "0", "--out", str(out.parent / "x")]) == 2
+
+
+def test_grounding_only_scores_every_command_without_simulating(tmp_path):
+    summary = run_benchmark(tmp_path / "g", 40, SEED, workers=1, grounding_only=True, progress=False)
+    rows = read_rows(tmp_path / "g")
+    assert len(rows) == 40 and summary["errors"] == 0
+    assert all(r["success"] == r["grounding_correct"] for r in rows)
+    assert all("sim_time_s" not in r or r["sim_time_s"] is None for r in rows)
+    assert summary["grounding"]["commands"] == sum(len(generate_episode(SEED, i).commands) for i in range(40))
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_two_episodes_run_on_a_real_dask_scheduler_and_worker(two_worker_run, tmp_path):
+    port = _free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    dask = [str(Path(sys.executable).with_name("dask"))]  # the venv's `dask` command
+    env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False")
+    scheduler = subprocess.Popen([*dask, "scheduler", "--host", "127.0.0.1", "--port", str(port),
+                                  "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    worker = subprocess.Popen([*dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard",
+                               "--memory-limit", "0"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    try:
+        from distributed import Client
+
+        with Client(address, timeout="60s") as client:
+            client.wait_for_workers(1, timeout=120)
+        summary = run_benchmark(tmp_path / "remote", 2, SEED, scheduler=address, max_duration=MAX_DURATION,
+                                kinds=KINDS, progress=False)
+        rows = read_rows(tmp_path / "remote")
+        assert summary["errors"] == 0 and sorted(r["index"] for r in rows) == [0, 1]
+        assert all(r["worker"].split(":")[1] != str(os.getpid()) for r in rows)  # ran in the worker
+        local = {i: r for i, r in _results(read_rows(two_worker_run[0])).items() if i < 2}
+        assert _results(rows) == local
+    finally:
+        for process in (worker, scheduler):
+            process.terminate()
+        for process in (worker, scheduler):
+            try:
+                process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
