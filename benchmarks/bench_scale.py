@@ -1,0 +1,99 @@
+"""How the benchmark scales on Dask: episodes per minute with 1 and 2 LocalCluster workers, and the
+time Dask adds to an episode.
+
+    python benchmarks/bench_scale.py                          # 6 episodes, each capped at 4 s
+    python benchmarks/bench_scale.py --episodes 8 --max-duration 0   # full-length episodes
+
+Three measurements of the same episodes (seed, indices), in one process, side by side:
+  1. in process: tasks.run_episode called one after the other (the grounding model loaded first);
+  2. on a 1-worker LocalCluster, and 3. on a 2-worker one, all episodes submitted together and
+     timed until the last row is back.
+Every process (this one, each worker) first loads the grounding model and runs one short episode
+of another seed, untimed.
+Dask's overhead per episode is (2) minus (1), per episode, as a share of (1); and, separately, the
+round trip of an empty task on the 1-worker cluster (200 of them, one at a time).
+Timings depend on what else runs on the machine: the script prints the load average with them.
+Nothing is asserted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+from dgg_drake.benchmark import tasks
+from dgg_drake.benchmark.runner import _open_client
+
+
+def _noop(x):
+    return x
+
+
+def _warm_up(seed: int, max_duration, kinds) -> None:
+    """Loads the grounding model and runs one short episode of another seed (untimed), so that
+    the timed episodes find the imports and caches of a process that has run an episode."""
+    tasks._grounder()
+    tasks.run_episode(seed + 1, 0, min(max_duration or 1.0, 1.0), kinds)
+
+
+def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None]:
+    """(seconds for the episodes after the warm-up, empty-task round trip [ms] or None)."""
+    client, cluster = _open_client(workers, None)
+    try:
+        client.wait_for_workers(workers)
+        client.run(_warm_up, seed, max_duration, kinds)  # on every worker
+        round_trip = None
+        if workers == 1:
+            client.submit(_noop, 0, pure=False).result()
+            started = time.perf_counter()
+            for i in range(200):
+                client.submit(_noop, i, pure=False).result()
+            round_trip = (time.perf_counter() - started) / 200 * 1e3
+        started = time.perf_counter()
+        futures = [client.submit(tasks.run_episode, seed, i, max_duration, kinds, pure=False) for i in indices]
+        rows = client.gather(futures)
+        elapsed = time.perf_counter() - started
+        errors = [r["error"] for r in rows if r.get("error")]
+        if errors:
+            print(f"  ({len(errors)} episodes ended in an error: {errors[0]})")
+        return elapsed, round_trip
+    finally:
+        client.close()
+        cluster.close()
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--episodes", type=int, default=6)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--max-duration", type=float, default=4.0, help="cap per episode [s]; 0 for none")
+    parser.add_argument("--kinds", default=None, help="comma-separated episode kinds (default: all)")
+    args = parser.parse_args()
+    max_duration = args.max_duration or None
+    kinds = tuple(args.kinds.split(",")) if args.kinds else None
+    indices = list(range(args.episodes))
+    print(f"{args.episodes} episodes of seed {args.seed}, capped at {max_duration} s; "
+          f"{os.cpu_count()} cores; load average before: {os.getloadavg()[0]:.1f}")
+
+    _warm_up(args.seed, max_duration, kinds)
+    started = time.perf_counter()
+    for i in indices:
+        tasks.run_episode(args.seed, i, max_duration, kinds)
+    direct = time.perf_counter() - started
+    print(f"in process:  {direct:7.1f} s  {60 * args.episodes / direct:6.2f} episodes/min  "
+          f"({direct / args.episodes:.2f} s per episode)  load {os.getloadavg()[0]:.1f}")
+
+    one, round_trip = _on_cluster(1, args.seed, indices, max_duration, kinds)
+    print(f"1 worker:    {one:7.1f} s  {60 * args.episodes / one:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
+    two, _ = _on_cluster(2, args.seed, indices, max_duration, kinds)
+    print(f"2 workers:   {two:7.1f} s  {60 * args.episodes / two:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
+    print(f"speed-up 2 vs 1 workers: {one / two:.2f}x (goal >= 1.8x)")
+    overhead = (one - direct) / args.episodes
+    print(f"Dask overhead per episode: {overhead:+.3f} s = {100 * overhead / (direct / args.episodes):+.1f}% of an "
+          f"episode (goal < 5%); an empty task's round trip: {round_trip:.1f} ms = "
+          f"{100 * round_trip / 1e3 / (direct / args.episodes):.3f}% of an episode")
+
+
+if __name__ == "__main__":
+    main()
