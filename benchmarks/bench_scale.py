@@ -37,7 +37,9 @@ def _warm_up(seed: int, max_duration, kinds) -> None:
     tasks.run_episode(seed + 1, 0, min(max_duration or 1.0, 1.0), kinds)
 
 
-def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None]:
+def _on_cluster(
+    workers: int, seed: int, indices, max_duration, kinds
+) -> tuple[float, float | None]:
     """(seconds for the episodes after the warm-up, empty-task round trip [ms] or None)."""
     client, cluster = _open_client(workers, None)
     try:
@@ -51,7 +53,10 @@ def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[
                 client.submit(_noop, i, pure=False).result()
             round_trip = (time.perf_counter() - started) / 200 * 1e3
         started = time.perf_counter()
-        futures = [client.submit(tasks.run_episode, seed, i, max_duration, kinds, pure=False) for i in indices]
+        futures = [
+            client.submit(tasks.run_episode, seed, i, max_duration, kinds, pure=False)
+            for i in indices
+        ]
         rows = client.gather(futures)
         elapsed = time.perf_counter() - started
         errors = [r["error"] for r in rows if r.get("error")]
@@ -64,35 +69,51 @@ def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--episodes", type=int, default=6)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--max-duration", type=float, default=4.0, help="cap per episode [s]; 0 for none")
-    parser.add_argument("--kinds", default=None, help="comma-separated episode kinds (default: all)")
+    parser.add_argument(
+        "--max-duration", type=float, default=4.0, help="cap per episode [s]; 0 for none"
+    )
+    parser.add_argument(
+        "--kinds", default=None, help="comma-separated episode kinds (default: all)"
+    )
     args = parser.parse_args()
     max_duration = args.max_duration or None
     kinds = tuple(args.kinds.split(",")) if args.kinds else None
     indices = list(range(args.episodes))
-    print(f"{args.episodes} episodes of seed {args.seed}, capped at {max_duration} s; "
-          f"{os.cpu_count()} cores; load average before: {os.getloadavg()[0]:.1f}")
+    print(
+        f"{args.episodes} episodes of seed {args.seed}, capped at {max_duration} s; "
+        f"{os.cpu_count()} cores; load average before: {os.getloadavg()[0]:.1f}"
+    )
 
     _warm_up(args.seed, max_duration, kinds)
     started = time.perf_counter()
     for i in indices:
         tasks.run_episode(args.seed, i, max_duration, kinds)
     direct = time.perf_counter() - started
-    print(f"in process:  {direct:7.1f} s  {60 * args.episodes / direct:6.2f} episodes/min  "
-          f"({direct / args.episodes:.2f} s per episode)  load {os.getloadavg()[0]:.1f}")
+    print(
+        f"in process:  {direct:7.1f} s  {60 * args.episodes / direct:6.2f} episodes/min  "
+        f"({direct / args.episodes:.2f} s per episode)  load {os.getloadavg()[0]:.1f}"
+    )
 
     one, round_trip = _on_cluster(1, args.seed, indices, max_duration, kinds)
-    print(f"1 worker:    {one:7.1f} s  {60 * args.episodes / one:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
+    print(
+        f"1 worker:    {one:7.1f} s  {60 * args.episodes / one:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}"
+    )
     two, _ = _on_cluster(2, args.seed, indices, max_duration, kinds)
-    print(f"2 workers:   {two:7.1f} s  {60 * args.episodes / two:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
+    print(
+        f"2 workers:   {two:7.1f} s  {60 * args.episodes / two:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}"
+    )
     print(f"speed-up 2 vs 1 workers: {one / two:.2f}x (goal >= 1.8x)")
     overhead = (one - direct) / args.episodes
-    print(f"Dask overhead per episode: {overhead:+.3f} s = {100 * overhead / (direct / args.episodes):+.1f}% of an "
-          f"episode (goal < 5%); an empty task's round trip: {round_trip:.1f} ms = "
-          f"{100 * round_trip / 1e3 / (direct / args.episodes):.3f}% of an episode")
+    print(
+        f"Dask overhead per episode: {overhead:+.3f} s = {100 * overhead / (direct / args.episodes):+.1f}% of an "
+        f"episode (goal < 5%); an empty task's round trip: {round_trip:.1f} ms = "
+        f"{100 * round_trip / 1e3 / (direct / args.episodes):.3f}% of an episode"
+    )
 
 
 if __name__ == "__main__":

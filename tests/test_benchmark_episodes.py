@@ -53,11 +53,18 @@ def test_objects_rest_on_the_table_without_overlapping(episodes):
         top = table.pose.xyz[2] + table.size[2] / 2
         on_table = [o for o in s.objects if o.name not in ("table", s.robot.holding)]
         for obj in on_table:
-            assert obj.pose.xyz[2] == pytest.approx(top + obj.size[2] / 2, abs=1e-3), (episode.name, obj.name)
+            assert obj.pose.xyz[2] == pytest.approx(top + obj.size[2] / 2, abs=1e-3), (
+                episode.name,
+                obj.name,
+            )
         for i, a in enumerate(on_table):
-            for b in on_table[i + 1:]:
+            for b in on_table[i + 1 :]:
                 (ca, ha, ra), (cb, hb, rb) = _box(a), _box(b)
-                assert not boxes_overlap((ca, cb), (ha, hb), (ra, rb)), (episode.name, a.name, b.name)
+                assert not boxes_overlap((ca, cb), (ha, hb), (ra, rb)), (
+                    episode.name,
+                    a.name,
+                    b.name,
+                )
 
 
 def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):
@@ -68,12 +75,16 @@ def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):
             assert truth.reference is None or truth.reference in names
         e = episode.scenario.expect
         checked = [x for x in (e.pick, e.place, e.reach) if x is not None]
-        assert checked, episode.name  # every episode checks an outcome, not only the absence of collisions
+        assert checked, (
+            episode.name
+        )  # every episode checks an outcome, not only the absence of collisions
         assert e.collision_free
 
 
 def test_a_capped_episode_drops_the_commands_said_after_its_end():
-    full = next(generate_episode(SEED, i) for i in range(200) if generate_episode(SEED, i).kind == "stop")
+    full = next(
+        generate_episode(SEED, i) for i in range(200) if generate_episode(SEED, i).kind == "stop"
+    )
     capped = generate_episode(SEED, full.index, max_duration=2.0)
     assert capped.scenario.duration == 2.0
     assert all(c.time <= 2.0 for c in capped.commands) and len(capped.commands) < len(full.commands)
@@ -81,13 +92,24 @@ def test_a_capped_episode_drops_the_commands_said_after_its_end():
 
 
 def _clause(**fields):
-    base = dict(command="pick_up", negated=False, object="red_cup_1", reference=None, relation=None,
-                direction=None, distance_m=None, speed=None, orientation=None)
+    base = dict(
+        command="pick_up",
+        negated=False,
+        object="red_cup_1",
+        reference=None,
+        relation=None,
+        direction=None,
+        distance_m=None,
+        speed=None,
+        orientation=None,
+    )
     return SimpleNamespace(**(base | fields))
 
 
 def _result(*clauses, understood=True):
-    return SimpleNamespace(understood=understood, reason="" if understood else "unknown words", clauses=clauses)
+    return SimpleNamespace(
+        understood=understood, reason="" if understood else "unknown words", clauses=clauses
+    )
 
 
 def test_grounding_is_right_only_when_every_given_field_matches():
@@ -98,12 +120,29 @@ def test_grounding_is_right_only_when_every_given_field_matches():
     assert "not understood" in grounding_mismatch(truth, _result(_clause(), understood=False))
     assert "command" in grounding_mismatch(truth, _result(_clause(command="keep")))
     # A leading "no," read as a clause of its own does not hide the pick that follows it.
-    assert grounding_mismatch(truth, _result(_clause(command="stop", negated=True, object=None), _clause())) is None
-    place = CommandTruth(0.0, "put it 25 cm to the left of the cup", "place_distance", "place", objects=("cube",),
-                         reference="cup", relation="left_of", distance_m=0.25)
-    right = _clause(command="place", object="cube", reference="cup", relation="left_of", distance_m=0.25)
+    assert (
+        grounding_mismatch(
+            truth, _result(_clause(command="stop", negated=True, object=None), _clause())
+        )
+        is None
+    )
+    place = CommandTruth(
+        0.0,
+        "put it 25 cm to the left of the cup",
+        "place_distance",
+        "place",
+        objects=("cube",),
+        reference="cup",
+        relation="left_of",
+        distance_m=0.25,
+    )
+    right = _clause(
+        command="place", object="cube", reference="cup", relation="left_of", distance_m=0.25
+    )
     assert grounding_mismatch(place, _result(right)) is None
-    assert "distance" in grounding_mismatch(place, _result(_clause(**{**vars(right), "distance_m": 0.01})))
+    assert "distance" in grounding_mismatch(
+        place, _result(_clause(**{**vars(right), "distance_m": 0.01}))
+    )
 
 
 def test_wilson_interval_matches_its_formula_at_known_points():
@@ -116,16 +155,52 @@ def test_wilson_interval_matches_its_formula_at_known_points():
 
 def test_the_summary_ranks_failure_modes_and_breaks_success_down():
     rows = [
-        {"index": 0, "name": "a", "success": True, "kind": "pick", "clutter": "sparse", "start": "tucked",
-         "command_kinds": "pick", "n_objects": 4},
-        {"index": 1, "name": "b", "success": False, "kind": "pick", "clutter": "sparse", "start": "tucked",
-         "command_kinds": "pick", "n_objects": 4, "grounding_correct": True, "collisions": 2},
-        {"index": 2, "name": "c", "success": False, "error": "RuntimeError: boom", "kind": "move",
-         "command_kinds": "move", "n_objects": 12},
-        {"index": 3, "name": "d", "success": False, "kind": "move", "clutter": "cluttered", "start": "ready",
-         "command_kinds": "move", "n_objects": 12, "collisions": 1},
+        {
+            "index": 0,
+            "name": "a",
+            "success": True,
+            "kind": "pick",
+            "clutter": "sparse",
+            "start": "tucked",
+            "command_kinds": "pick",
+            "n_objects": 4,
+        },
+        {
+            "index": 1,
+            "name": "b",
+            "success": False,
+            "kind": "pick",
+            "clutter": "sparse",
+            "start": "tucked",
+            "command_kinds": "pick",
+            "n_objects": 4,
+            "grounding_correct": True,
+            "collisions": 2,
+        },
+        {
+            "index": 2,
+            "name": "c",
+            "success": False,
+            "error": "RuntimeError: boom",
+            "kind": "move",
+            "command_kinds": "move",
+            "n_objects": 12,
+        },
+        {
+            "index": 3,
+            "name": "d",
+            "success": False,
+            "kind": "move",
+            "clutter": "cluttered",
+            "start": "ready",
+            "command_kinds": "move",
+            "n_objects": 12,
+            "collisions": 1,
+        },
     ]
-    summary = summarise(rows, {"seed": 0, "grounding_only": False, "max_duration": None, "episodes": 4})
+    summary = summarise(
+        rows, {"seed": 0, "grounding_only": False, "max_duration": None, "episodes": 4}
+    )
     assert summary["success"]["successes"] == 1 and summary["errors"] == 1
     assert summary["by_kind"]["pick"]["rate"] == 0.5
     assert summary["failure_modes"][0] == {"mode": "collision", "episodes": 2, "example": "b"}

@@ -25,8 +25,16 @@ SEED = 3
 EPISODES = 6
 MAX_DURATION = 1.0  # simulated seconds per test episode
 KINDS = ("pick", "move")  # the kinds whose first plan is quick
-TIMING_COLUMNS = {"wall_time_s", "sim_wall_time_s", "real_time_factor", "planning_ms_max", "planning_ms_total",
-                  "dgg_ms_max", "worker", "reaction_s_max"}
+TIMING_COLUMNS = {
+    "wall_time_s",
+    "sim_wall_time_s",
+    "real_time_factor",
+    "planning_ms_max",
+    "planning_ms_total",
+    "dgg_ms_max",
+    "worker",
+    "reaction_s_max",
+}
 
 
 def _results(rows):
@@ -37,7 +45,9 @@ def _results(rows):
 @pytest.fixture(scope="module")
 def two_worker_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("bench") / "two"
-    summary = run_benchmark(out, EPISODES, SEED, workers=2, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
+    summary = run_benchmark(
+        out, EPISODES, SEED, workers=2, max_duration=MAX_DURATION, kinds=KINDS, progress=False
+    )
     return out, summary
 
 
@@ -51,7 +61,11 @@ def test_a_two_worker_run_writes_one_row_per_episode_and_the_summaries(two_worke
     assert {r["kind"] for r in rows} <= set(KINDS)
     assert summary["episodes_in_run"] == EPISODES and summary["errors"] == 0
     assert json.loads((out / "summary.json").read_text()) == json.loads(json.dumps(summary))
-    assert (out / "summary.md").read_text().startswith(f"# Benchmark: seed {SEED}, {EPISODES} of {EPISODES}")
+    assert (
+        (out / "summary.md")
+        .read_text()
+        .startswith(f"# Benchmark: seed {SEED}, {EPISODES} of {EPISODES}")
+    )
 
 
 def test_a_failed_episode_is_written_as_a_scenario_that_reproduces_it(two_worker_run):
@@ -59,7 +73,9 @@ def test_a_failed_episode_is_written_as_a_scenario_that_reproduces_it(two_worker
     rows = read_rows(out)
     failed = [r for r in rows if not r["success"]]
     assert failed  # 1 simulated second is too short for the tasks
-    assert sorted(p.stem for p in (out / FAILURES_DIR).glob("*.yaml")) == sorted(r["name"] for r in failed)
+    assert sorted(p.stem for p in (out / FAILURES_DIR).glob("*.yaml")) == sorted(
+        r["name"] for r in failed
+    )
     for row in failed:
         scenario = LoadScenario(filename=out / FAILURES_DIR / f"{row['name']}.yaml")
         assert scenario == generate_episode(SEED, row["index"], MAX_DURATION, KINDS).scenario
@@ -67,7 +83,15 @@ def test_a_failed_episode_is_written_as_a_scenario_that_reproduces_it(two_worker
 
 def test_one_worker_gives_the_same_results_as_two(two_worker_run, tmp_path):
     out, _ = two_worker_run
-    run_benchmark(tmp_path / "one", EPISODES, SEED, workers=1, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
+    run_benchmark(
+        tmp_path / "one",
+        EPISODES,
+        SEED,
+        workers=1,
+        max_duration=MAX_DURATION,
+        kinds=KINDS,
+        progress=False,
+    )
     assert _results(read_rows(tmp_path / "one")) == _results(read_rows(out))
 
 
@@ -76,7 +100,15 @@ def test_a_resumed_run_does_not_redo_finished_episodes(two_worker_run, tmp_path)
     resumed = tmp_path / "resumed"
     shutil.copytree(out, resumed)
     before = {r["index"]: r for r in read_rows(resumed)}
-    summary = run_benchmark(resumed, EPISODES + 1, SEED, workers=1, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
+    summary = run_benchmark(
+        resumed,
+        EPISODES + 1,
+        SEED,
+        workers=1,
+        max_duration=MAX_DURATION,
+        kinds=KINDS,
+        progress=False,
+    )
     after = {r["index"]: r for r in read_rows(resumed)}
     assert sorted(after) == list(range(EPISODES + 1))
     for index, row in before.items():  # the same worker and wall time: not run again
@@ -87,21 +119,46 @@ def test_a_resumed_run_does_not_redo_finished_episodes(two_worker_run, tmp_path)
 def test_an_output_folder_of_another_run_is_refused_before_any_work(two_worker_run, capsys):
     out, _ = two_worker_run
     with pytest.raises(ValueError, match="holds a run with seed=3"):
-        prepare_output(out, {"seed": 4, "grounding_only": False, "max_duration": MAX_DURATION, "kinds": list(KINDS)})
-    status = main(["benchmark", "--episodes", "2", "--seed", "4", "--out", str(out), "--max-duration", "1",
-                   "--kinds", ",".join(KINDS)])
+        prepare_output(
+            out,
+            {
+                "seed": 4,
+                "grounding_only": False,
+                "max_duration": MAX_DURATION,
+                "kinds": list(KINDS),
+            },
+        )
+    status = main(
+        [
+            "benchmark",
+            "--episodes",
+            "2",
+            "--seed",
+            "4",
+            "--out",
+            str(out),
+            "--max-duration",
+            "1",
+            "--kinds",
+            ",".join(KINDS),
+        ]
+    )
     assert status == 2
     assert "holds a run with seed=3" in capsys.readouterr().err
     assert main(["benchmark", "--episodes", "0", "--out", str(out.parent / "x")]) == 2
 
 
 def test_grounding_only_scores_every_command_without_simulating(tmp_path):
-    summary = run_benchmark(tmp_path / "g", 40, SEED, workers=1, grounding_only=True, progress=False)
+    summary = run_benchmark(
+        tmp_path / "g", 40, SEED, workers=1, grounding_only=True, progress=False
+    )
     rows = read_rows(tmp_path / "g")
     assert len(rows) == 40 and summary["errors"] == 0
     assert all(r["success"] == r["grounding_correct"] for r in rows)
     assert all("sim_time_s" not in r or r["sim_time_s"] is None for r in rows)
-    assert summary["grounding"]["commands"] == sum(len(generate_episode(SEED, i).commands) for i in range(40))
+    assert summary["grounding"]["commands"] == sum(
+        len(generate_episode(SEED, i).commands) for i in range(40)
+    )
 
 
 def _free_port() -> int:
@@ -115,17 +172,43 @@ def test_two_episodes_run_on_a_real_dask_scheduler_and_worker(two_worker_run, tm
     address = f"tcp://127.0.0.1:{port}"
     dask = [str(Path(sys.executable).with_name("dask"))]  # the venv's `dask` command
     env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False")
-    scheduler = subprocess.Popen([*dask, "scheduler", "--host", "127.0.0.1", "--port", str(port),
-                                  "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
-    worker = subprocess.Popen([*dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard",
-                               "--memory-limit", "0"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    scheduler = subprocess.Popen(
+        [*dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=env,
+    )
+    worker = subprocess.Popen(
+        [
+            *dask,
+            "worker",
+            address,
+            "--nworkers",
+            "1",
+            "--nthreads",
+            "1",
+            "--no-dashboard",
+            "--memory-limit",
+            "0",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=env,
+    )
     try:
         from distributed import Client
 
         with Client(address, timeout="60s") as client:
             client.wait_for_workers(1, timeout=120)
-        summary = run_benchmark(tmp_path / "remote", 2, SEED, scheduler=address, max_duration=MAX_DURATION,
-                                kinds=KINDS, progress=False)
+        summary = run_benchmark(
+            tmp_path / "remote",
+            2,
+            SEED,
+            scheduler=address,
+            max_duration=MAX_DURATION,
+            kinds=KINDS,
+            progress=False,
+        )
         rows = read_rows(tmp_path / "remote")
         assert summary["errors"] == 0 and sorted(r["index"] for r in rows) == [0, 1]
         assert all(r["worker"].split(":")[1] != str(os.getpid()) for r in rows)  # ran in the worker

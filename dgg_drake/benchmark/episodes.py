@@ -18,7 +18,6 @@ Frames: W world (the robot's base_link sits at its origin, facing +x; +y is the 
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 import re
 from dataclasses import dataclass, field
@@ -26,6 +25,27 @@ from dataclasses import dataclass, field
 import numpy as np
 import yaml
 
+from dgg_drake.benchmark.tabletop import (
+    FINGER_ROOM,
+    GRASPABLE,
+    READY_ARM_POSITIONS,
+    READY_KEEP_OUT,
+    SPEAKER,
+    SPOT_ROOM,
+    SUPPORTS,
+    TORSO_LIFT,
+    UPRIGHT_CATEGORIES,
+    Rejected,
+    Scene,
+    TableObject,
+    free_spot,
+    random_size,
+    random_table,
+    reserved,
+    rounded,
+    start_gripper_position,
+    within_reach,
+)
 from dgg_drake.scenario import (
     COLORS,
     TUCKED_ARM_POSITIONS,
@@ -41,16 +61,6 @@ from dgg_drake.scenario import (
     SpeedLimitExpectation,
     UprightExpectation,
 )
-from dgg_drake.world import ARM_JOINT_NAMES
-
-READY_ARM_POSITIONS = {
-    "shoulder_pan_joint": -0.346, "shoulder_lift_joint": -1.208, "upperarm_roll_joint": -0.028,
-    "elbow_flex_joint": 1.574, "forearm_roll_joint": 0.009, "wrist_flex_joint": 1.184,
-    "wrist_roll_joint": 0.0,
-}  # fmt: skip
-"""The scenarios' ready pose: the gripper points down over the front of the table."""
-TORSO_LIFT = 0.2  # every episode's torso_lift [m] (the table's height varies instead)
-SPEAKER = Pose(xyz=[1.6, 0.0, 1.6], rpy_deg=[0.0, 0.0, 180.0])  # the person, facing the robot
 
 KINDS = (
     "pick", "pick_negation", "pick_correction", "pick_and_place", "place", "place_distance",
@@ -58,35 +68,7 @@ KINDS = (
 )  # fmt: skip
 """Episode kinds, drawn with equal probability."""
 
-# Sizes [m]: (x, y, z) ranges; "round" objects have equal x and y.
-_SIZES = {
-    "block": ((0.04, 0.06), None, None),
-    "cube": ((0.05, 0.07), None, None),
-    "cup": ((0.065, 0.08), "round", (0.08, 0.10)),
-    "mug": ((0.075, 0.085), "round", (0.09, 0.10)),
-    "can": ((0.062, 0.068), "round", (0.11, 0.125)),
-    "bottle": ((0.065, 0.075), "round", (0.16, 0.20)),
-    "bowl": ((0.14, 0.18), "round", (0.05, 0.07)),
-    "box": ((0.15, 0.24), (0.15, 0.24), (0.06, 0.10)),
-    "book": ((0.15, 0.22), (0.22, 0.29), (0.02, 0.04)),
-    "laptop": ((0.30, 0.34), (0.22, 0.24), (0.02, 0.025)),
-    "plate": ((0.18, 0.24), "round", (0.015, 0.02)),
-}
-GRASPABLE = ("block", "cube", "cup", "mug", "can", "bottle")
-SUPPORTS = ("plate", "book", "box", "laptop")  # besides the table
-UPRIGHT_CATEGORIES = ("cup", "mug", "can", "bottle")
-
-# The arm reaches a table-top point when its horizontal distance from the shoulder is in
-# REACH (mapping.REACH_MIN/MAX bracket it at 0.35-0.82 m; the benchmark keeps well inside).
-SHOULDER_XY = np.array([0.14965, 0.0])  # shoulder_lift_joint over base_link at any torso lift [m]
-REACH = (0.42, 0.70)
-REACH_MAX_Y = 0.42  # and |y| below this [m]
-EDGE_MARGIN = 0.04  # objects keep this far inside the table's edges [m]
-GAP = {"cluttered": 0.015, "sparse": 0.06}  # space between neighbouring footprints [m]
-FINGER_ROOM = 0.05  # an object to be grasped has this much free space around it [m]
-SPOT_ROOM = 0.10  # a place spot is this far from every other object [m]
-READY_KEEP_OUT = 0.14  # no object within this of the ready gripper, horizontally [m]
-MOVE_CM = (10, 15, 20)
+MOVE_CM = (10, 15, 20)  # the distances of "move left 15 cm" [cm]
 
 
 @dataclass(frozen=True)
@@ -138,7 +120,9 @@ class Episode:
     table_size: tuple[float, float, float]  # [m]
     table_yaw_deg: float
     commands: tuple[CommandTruth, ...]
-    scenario: Scenario = field(repr=False, compare=False)  # the episode as a scenario (do not mutate)
+    scenario: Scenario = field(
+        repr=False, compare=False
+    )  # the episode as a scenario (do not mutate)
 
     @property
     def name(self) -> str:
@@ -147,13 +131,22 @@ class Episode:
     @property
     def scenario_yaml(self) -> str:
         """The scenario file's text: `dgg-drake simulate` on it runs this episode."""
-        header = (f"# dgg-drake benchmark episode {self.index} of seed {self.seed} ({self.kind}); the "
-                  f"commands' ground truth is in the run's episodes.parquet\n")
-        return header + yaml.dump(dataclasses.asdict(self.scenario), Dumper=_Dumper, sort_keys=False,
-                                  default_flow_style=None, width=120)
+        header = (
+            f"# dgg-drake benchmark episode {self.index} of seed {self.seed} ({self.kind}); the "
+            f"commands' ground truth is in the run's episodes.parquet\n"
+        )
+        return header + yaml.dump(
+            dataclasses.asdict(self.scenario),
+            Dumper=_Dumper,
+            sort_keys=False,
+            default_flow_style=None,
+            width=120,
+        )
 
 
-_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter when there is one (~20x)
+_Dumper = getattr(
+    yaml, "CSafeDumper", yaml.SafeDumper
+)  # libyaml's emitter when there is one (~20x)
 
 
 def check_kinds(kinds) -> tuple[str, ...]:
@@ -162,8 +155,10 @@ def check_kinds(kinds) -> tuple[str, ...]:
         return KINDS
     unknown = [k for k in kinds if k not in KINDS]
     if unknown or not kinds:
-        raise ValueError(f"unknown episode kind {unknown[0] if unknown else '(none)'!r}; "
-                         f"expected some of: {', '.join(KINDS)}")
+        raise ValueError(
+            f"unknown episode kind {unknown[0] if unknown else '(none)'!r}; "
+            f"expected some of: {', '.join(KINDS)}"
+        )
     return tuple(k for k in KINDS if k in kinds)
 
 
@@ -176,12 +171,9 @@ def episode_rng(seed: int, index: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([int(seed), int(index)]))
 
 
-class _Rejected(Exception):
-    """This draw cannot make the episode kind (e.g. no free spot); draw again."""
-
-
-def generate_episode(seed: int, index: int, max_duration: float | None = None,
-                     kinds: tuple[str, ...] | None = None) -> Episode:
+def generate_episode(
+    seed: int, index: int, max_duration: float | None = None, kinds: tuple[str, ...] | None = None
+) -> Episode:
     """Episode `index` of the run with seed `seed`.
 
     Args:
@@ -199,172 +191,9 @@ def generate_episode(seed: int, index: int, max_duration: float | None = None,
     for _ in range(200):
         try:
             return _draw(rng, kind, seed, index, max_duration)
-        except _Rejected:
+        except Rejected:
             continue
     raise RuntimeError(f"episode {index} of seed {seed}: no valid draw in 200 tries")  # a bug
-
-
-# --- the scene ---------------------------------------------------------------------------------
-
-
-@dataclass
-class _Table:
-    size: np.ndarray
-    center: np.ndarray  # (3,)
-    yaw: float  # [rad]
-
-    @property
-    def top(self) -> float:
-        return float(self.size[2])
-
-    def _rotation(self) -> np.ndarray:
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        return np.array([[c, -s], [s, c]])
-
-    def to_world(self, uv) -> np.ndarray:
-        """Table-frame points (..., 2) to world xy [m]."""
-        return self.center[:2] + np.asarray(uv) @ self._rotation().T
-
-    def inside(self, xy, margin: float):
-        """Whether world points (..., 2) lie on the top face, `margin` inside its edges."""
-        uv = (np.asarray(xy) - self.center[:2]) @ self._rotation()
-        return (np.abs(uv[..., 0]) <= self.size[0] / 2 - margin) & (np.abs(uv[..., 1]) <= self.size[1] / 2 - margin)
-
-
-@dataclass
-class _Object:
-    name: str
-    category: str
-    color: str
-    size: np.ndarray
-    xy: np.ndarray
-    yaw_deg: float
-    room: float = 0.0  # free space it needs around it (fingers) [m]
-
-    def __post_init__(self):
-        self.radius = 0.5 * float(np.hypot(self.size[0], self.size[1]))  # the footprint's circle
-
-def _reachable(xy):
-    """Whether table-top points (..., 2) are inside the arm's comfortable reach."""
-    xy = np.asarray(xy)
-    distance = np.linalg.norm(xy - SHOULDER_XY, axis=-1)
-    return (REACH[0] <= distance) & (distance <= REACH[1]) & (np.abs(xy[..., 1]) <= REACH_MAX_Y)
-
-
-def _random_table(rng) -> _Table:
-    size = np.array([rng.uniform(0.6, 1.0), rng.uniform(0.9, 1.4), rng.uniform(0.66, 0.76)])
-    yaw = math.radians(rng.uniform(-8.0, 8.0)) if rng.random() < 0.5 else 0.0
-    near_edge = rng.uniform(0.44, 0.55)
-    center = np.array([near_edge + size[0] / 2, rng.uniform(-0.08, 0.08), size[2] / 2])
-    return _Table(size=size, center=center, yaw=yaw)
-
-
-def _random_size(rng, category: str) -> np.ndarray:
-    x_range, y_spec, z_range = _SIZES[category]
-    x = rng.uniform(*x_range)
-    if y_spec is None:  # a cube
-        return np.array([x, x, x])
-    y = x if y_spec == "round" else rng.uniform(*y_spec)
-    return np.array([x, y, rng.uniform(*z_range)])
-
-
-class _Scene:
-    """Objects placed one by one on the table, without overlaps."""
-
-    def __init__(self, rng, table: _Table, clutter: str, start: str):
-        self.rng, self.table, self.clutter, self.start = rng, table, clutter, start
-        self.objects: list[_Object] = []
-        self.reserved: list[_Object] = []  # free space kept (place spots, the hand's path), not objects
-        self.counts: dict[str, int] = {}
-
-    def feasible(self, xy: np.ndarray, radius: float, room: float = 0.0) -> np.ndarray:
-        """Which of the candidate centres `xy` (n, 2) [m] a footprint of `radius` fits at: inside
-        the table's edges, clear of the ready hand and of every object and reserved space."""
-        ok = self.table.inside(xy, EDGE_MARGIN + radius)
-        if self.start != "tucked":
-            ready_xy = start_gripper_position("ready")[:2]
-            ok &= np.linalg.norm(xy - ready_xy, axis=1) >= READY_KEEP_OUT + radius
-        others = self.objects + self.reserved
-        if others:
-            centers = np.array([o.xy for o in others])
-            needed = radius + np.array([o.radius + max(GAP[self.clutter], room, o.room) for o in others])
-            distances = np.linalg.norm(xy[:, None, :] - centers[None, :, :], axis=2)
-            ok &= np.all(distances >= needed[None, :], axis=1)
-        return ok
-
-    def add(self, category: str, color: str, reachable: bool | None = None, room: float = 0.0,
-            tries: int = 60) -> _Object:
-        """Places a new object at a random free spot (within reach, or out of it, if asked)."""
-        size = _random_size(self.rng, category)
-        uv = self.rng.uniform(-0.5, 0.5, size=(tries, 2)) * self.table.size[:2]
-        xy = self.table.to_world(uv)
-        yaw = self.rng.uniform(-45.0, 45.0, size=tries)
-        ok = self.feasible(xy, 0.5 * float(np.hypot(size[0], size[1])), room)
-        if reachable is not None:
-            ok &= _reachable(xy) == reachable
-        if not ok.any():
-            raise _Rejected()
-        i = int(np.argmax(ok))
-        k = self.counts.get(f"{color}_{category}", 0) + 1
-        obj = _Object(f"{color}_{category}_{k}", category, color, size, xy[i], float(yaw[i]), room)
-        self.counts[f"{color}_{category}"] = k
-        self.objects.append(obj)
-        return obj
-
-    def pair_count(self, color: str, category: str) -> int:
-        return sum(o.color == color and o.category == category for o in self.objects)
-
-    def unique_color_category(self, rng, categories, avoid_colors=()) -> tuple[str, str]:
-        """A colour and category that no object has yet."""
-        for _ in range(40):
-            color, category = str(rng.choice(COLORS)), str(rng.choice(categories))
-            if color not in avoid_colors and self.pair_count(color, category) == 0:
-                return color, category
-        raise _Rejected()
-
-    def scene_objects(self) -> list[SceneObject]:
-        t = self.table
-        objects = [SceneObject(
-            name="table", category="table", color="white", size=_rounded(t.size),
-            pose=Pose(xyz=_rounded(t.center), rpy_deg=[0.0, 0.0, round(math.degrees(t.yaw), 3)]),
-        )]
-        for o in self.objects:
-            z = t.top + o.size[2] / 2  # resting on the table top
-            objects.append(SceneObject(
-                name=o.name, category=o.category, color=o.color, size=_rounded(o.size),
-                pose=Pose(xyz=_rounded([o.xy[0], o.xy[1], z]), rpy_deg=[0.0, 0.0, round(o.yaw_deg, 3)]),
-            ))
-        return objects
-
-
-def _rounded(values, digits: int = 4) -> list[float]:
-    return [round(float(v), digits) for v in values]
-
-
-@functools.cache
-def start_gripper_poses() -> dict:
-    """X_WG, gripper_link's pose in the world, at the arm pose "tucked" and "ready" (forward
-    kinematics of our Fetch model with the base at the origin and torso_lift = TORSO_LIFT)."""
-    from pydrake.multibody.plant import MultibodyPlant  # noqa: PLC0415 -- only the generator's FK
-
-    from dgg_drake import fetch  # noqa: PLC0415
-
-    plant = MultibodyPlant(0.0)
-    model = fetch.AddFetch(plant)
-    plant.Finalize()
-    context = plant.CreateDefaultContext()
-    gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, model)
-    out = {}
-    for start, positions in (("tucked", TUCKED_ARM_POSITIONS), ("ready", READY_ARM_POSITIONS)):
-        q_arm = np.array([positions[name] for name in ARM_JOINT_NAMES])
-        plant.SetPositions(context, fetch.fetch_plant_positions(plant, model, q_arm, TORSO_LIFT))
-        out[start] = plant.EvalBodyPoseInWorld(context, gripper)
-    return out
-
-
-def start_gripper_position(arm_pose: str) -> np.ndarray:
-    """Where gripper_link starts for the arm pose "tucked" or "ready" [m]."""
-    return start_gripper_poses()[arm_pose].translation().copy()
 
 
 # --- commands ----------------------------------------------------------------------------------
@@ -374,7 +203,7 @@ def _pick_verb(rng) -> str:
     return str(rng.choice(["pick up", "grab", "pick up", "take"]))
 
 
-def _phrase(scene: _Scene, obj: _Object) -> str | None:
+def _phrase(scene: Scene, obj: TableObject) -> str | None:
     """How a person names `obj` unambiguously: "the red cup", or "the leftmost red cup" (the
     robot's left) when another red cup is at least 5 cm to one side; None if neither works."""
     same = [o for o in scene.objects if o.color == obj.color and o.category == obj.category]
@@ -387,7 +216,7 @@ def _phrase(scene: _Scene, obj: _Object) -> str | None:
     return None
 
 
-def _support_phrase(scene: _Scene, support: _Object | None) -> str:
+def _support_phrase(scene: Scene, support: TableObject | None) -> str:
     if support is None:
         return "the table"
     if sum(o.category == support.category for o in scene.objects) == 1:
@@ -395,35 +224,46 @@ def _support_phrase(scene: _Scene, support: _Object | None) -> str:
     return f"the {support.color} {support.category}"
 
 
-def _place_words(rng, held: _Object, support_phrase: str) -> str:
-    return str(rng.choice([
-        f"put the {held.category} on {support_phrase}",
-        f"put it on {support_phrase}",
-        f"place the {held.category} on {support_phrase}",
-        f"put the {held.color} {held.category} on {support_phrase}",
-    ]))
-
-
-def _free_spot(scene: _Scene, xy, held: _Object) -> bool:
-    room = max(held.radius + 0.03, SPOT_ROOM)
-    if not (scene.table.inside(xy, EDGE_MARGIN + held.radius + 0.02) and _reachable(xy)):
-        return False
-    return all(np.linalg.norm(np.asarray(xy) - o.xy) >= room + o.radius for o in scene.objects if o is not held)
+def _place_words(rng, held: TableObject, support_phrase: str) -> str:
+    return str(
+        rng.choice(
+            [
+                f"put the {held.category} on {support_phrase}",
+                f"put it on {support_phrase}",
+                f"place the {held.category} on {support_phrase}",
+                f"put the {held.color} {held.category} on {support_phrase}",
+            ]
+        )
+    )
 
 
 def _draw(rng, kind: str, seed: int, index: int, max_duration: float | None) -> Episode:
     clutter = "cluttered" if rng.random() < 0.5 else "sparse"
-    holds = kind in ("place", "place_distance", "place_negation", "place_correction", "stop", "speed", "orientation")
+    holds = kind in (
+        "place",
+        "place_distance",
+        "place_negation",
+        "place_correction",
+        "stop",
+        "speed",
+        "orientation",
+    )
     arm_pose = "ready" if kind == "move" else str(rng.choice(["tucked", "ready"]))
     start = "holding" if holds else arm_pose
-    table = _random_table(rng)
-    scene = _Scene(rng, table, clutter, arm_pose)
+    table = random_table(rng)
+    scene = Scene(rng, table, clutter, arm_pose)
     held = None
     if holds:
         category = str(rng.choice(UPRIGHT_CATEGORIES if kind == "orientation" else GRASPABLE))
         # The held object is off the table (its pose is ignored); it takes part in the naming.
-        held = _Object(f"held_{category}", category, str(rng.choice(COLORS)), _random_size(rng, category),
-                       np.array([0.0, 0.0]), 0.0)
+        held = TableObject(
+            f"held_{category}",
+            category,
+            str(rng.choice(COLORS)),
+            random_size(rng, category),
+            np.array([0.0, 0.0]),
+            0.0,
+        )
     commands, expect, duration = _commands(rng, kind, scene, held, arm_pose)
     # Distractors until the scene has its number of objects.
     n_target = int(rng.integers(10, 21)) if clutter == "cluttered" else int(rng.integers(3, 10))
@@ -437,12 +277,19 @@ def _draw(rng, kind: str, seed: int, index: int, max_duration: float | None) -> 
             continue
         try:
             scene.add(category, color, tries=15)
-        except _Rejected:
+        except Rejected:
             continue
     objects = scene.scene_objects()
     if held is not None:
-        objects.append(SceneObject(name=held.name, category=held.category, color=held.color,
-                                   size=_rounded(held.size), pose=Pose(xyz=[0.0, 0.0, 0.0])))
+        objects.append(
+            SceneObject(
+                name=held.name,
+                category=held.category,
+                color=held.color,
+                size=rounded(held.size),
+                pose=Pose(xyz=[0.0, 0.0, 0.0]),
+            )
+        )
     if max_duration is not None and max_duration < duration:
         duration = float(max_duration)
         commands = tuple(c for c in commands if c.time <= duration)
@@ -452,18 +299,31 @@ def _draw(rng, kind: str, seed: int, index: int, max_duration: float | None) -> 
         description=f"benchmark episode {index} of seed {seed}: {kind}, {clutter}, start {start}",
         random_seed=int(seed) * 1_000_003 + int(index),
         duration=float(duration),
-        robot=Robot(base_pose=Pose(), torso_lift=TORSO_LIFT, initial_positions=dict(positions),
-                    holding=held.name if held is not None else None),
+        robot=Robot(
+            base_pose=Pose(),
+            torso_lift=TORSO_LIFT,
+            initial_positions=dict(positions),
+            holding=held.name if held is not None else None,
+        ),
         speaker=dataclasses.replace(SPEAKER),
         objects=objects,
         language=[LanguageEvent(time=c.time, text=c.text) for c in commands],
         expect=expect,
     )
-    all_reachable = bool(all(_reachable(o.xy) for o in scene.objects))
+    all_reachable = bool(all(within_reach(o.xy) for o in scene.objects))
     return Episode(
-        seed=int(seed), index=int(index), kind=kind, clutter=clutter, start=start, arm_pose=arm_pose,
-        n_objects=len(objects) - 1, all_reachable=all_reachable, table_size=tuple(_rounded(table.size)),
-        table_yaw_deg=round(math.degrees(table.yaw), 3), commands=tuple(commands), scenario=scenario,
+        seed=int(seed),
+        index=int(index),
+        kind=kind,
+        clutter=clutter,
+        start=start,
+        arm_pose=arm_pose,
+        n_objects=len(objects) - 1,
+        all_reachable=all_reachable,
+        table_size=tuple(rounded(table.size)),
+        table_yaw_deg=round(math.degrees(table.yaw), 3),
+        commands=tuple(commands),
+        scenario=scenario,
     )
 
 
@@ -479,25 +339,23 @@ def _breaks_naming(color: str, category: str, named, commands) -> bool:
     return False
 
 
-def _reserved(xy, radius: float) -> _Object:
-    return _Object("reserved", "reserved", "none", np.array([2 * radius, 0.0, 0.0]), np.asarray(xy, dtype=float), 0.0)
-
-
-def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str):
+def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: str):
     """The timed commands (with truth), the expectation and the duration of an episode kind."""
     expect = Expectation(collision_free=True)
 
     def target(categories=GRASPABLE, room=FINGER_ROOM, avoid_colors=()):
         color, category = scene.unique_color_category(rng, categories, avoid_colors)
         obj = scene.add(category, color, reachable=True, room=room)
-        if rng.random() < 0.3 and category in GRASPABLE:  # a same-looking twin: "leftmost"/"rightmost"
+        if (
+            rng.random() < 0.3 and category in GRASPABLE
+        ):  # a same-looking twin: "leftmost"/"rightmost"
             try:
                 scene.add(category, color, reachable=True, room=room)
-            except _Rejected:
+            except Rejected:
                 pass
         phrase = _phrase(scene, obj)
         if phrase is None:
-            raise _Rejected()
+            raise Rejected()
         return obj, phrase
 
     def support(avoid=()):
@@ -505,7 +363,7 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
             return None, "table"
         color, category = scene.unique_color_category(rng, SUPPORTS)
         if any(o.category == category for o in avoid):
-            raise _Rejected()
+            raise Rejected()
         obj = scene.add(category, color, reachable=True, room=0.05)
         return obj, obj.name
 
@@ -523,15 +381,26 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
         a = scene.add(str(rng.choice(GRASPABLE)), color, reachable=True, room=FINGER_ROOM)
         b = scene.add(str(rng.choice(GRASPABLE)), color, reachable=True, room=FINGER_ROOM)
         p_G = start_gripper_position(arm_pose)
-        da, db = (float(np.linalg.norm(np.r_[o.xy, scene.table.top + o.size[2] / 2] - p_G)) for o in (a, b))
+        da, db = (
+            float(np.linalg.norm(np.r_[o.xy, scene.table.top + o.size[2] / 2] - p_G))
+            for o in (a, b)
+        )
         if abs(da - db) < 0.08:
-            raise _Rejected()  # "one of" means the member nearest the gripper: keep that clear
+            raise Rejected()  # "one of" means the member nearest the gripper: keep that clear
         first, other = (a, b) if da < db else (b, a)
         word = "objects" if a.category != b.category else f"{a.category}s"
         commands = (
-            CommandTruth(0.0, f"pick up one of the {color} {word}", "pick", "pick_up", objects=(first.name,)),
-            CommandTruth(t2, str(rng.choice(["don't pick up that one", "don't pick that one up"])),
-                         "negate_pick", "pick_up", negated=True, objects=(first.name,)),
+            CommandTruth(
+                0.0, f"pick up one of the {color} {word}", "pick", "pick_up", objects=(first.name,)
+            ),
+            CommandTruth(
+                t2,
+                str(rng.choice(["don't pick up that one", "don't pick that one up"])),
+                "negate_pick",
+                "pick_up",
+                negated=True,
+                objects=(first.name,),
+            ),
         )
         expect.pick = PickExpectation(object=other.name)
         return commands, expect, 14.0
@@ -539,11 +408,18 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
         a, phrase_a = target()
         b, phrase_b = target()
         if _phrase(scene, a) != phrase_a:
-            raise _Rejected()
+            raise Rejected()
         commands = (
-            CommandTruth(0.0, f"{_pick_verb(rng)} {phrase_a}", "pick", "pick_up", objects=(a.name,)),
-            CommandTruth(t2, f"{rng.choice(['no,', 'actually,', 'no, sorry,'])} {_pick_verb(rng)} {phrase_b}",
-                         "correct_pick", "pick_up", objects=(b.name,)),
+            CommandTruth(
+                0.0, f"{_pick_verb(rng)} {phrase_a}", "pick", "pick_up", objects=(a.name,)
+            ),
+            CommandTruth(
+                t2,
+                f"{rng.choice(['no,', 'actually,', 'no, sorry,'])} {_pick_verb(rng)} {phrase_b}",
+                "correct_pick",
+                "pick_up",
+                objects=(b.name,),
+            ),
         )
         expect.pick = PickExpectation(object=b.name)
         return commands, expect, 14.0
@@ -552,7 +428,11 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
         s, s_name = support()
         text = f"pick up {phrase} and put it on {_support_phrase(scene, s)}"
         expect.place = PlaceExpectation(object=obj.name, on=s_name)
-        return (CommandTruth(0.0, text, "pick_and_place", "pick_up", objects=(obj.name,)),), expect, 20.0
+        return (
+            (CommandTruth(0.0, text, "pick_and_place", "pick_up", objects=(obj.name,)),),
+            expect,
+            20.0,
+        )
     # The remaining kinds start holding `held` (except moves).
     if kind == "move":
         return _move_commands(rng, scene, expect)
@@ -576,7 +456,9 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
     if kind == "place_negation":
         commands = (
             place_truth(0.0, _place_words(rng, held, "the table"), "place", "table", relation="on"),
-            place_truth(t2, "don't put it there", "negate_place", None, negated=True, relation="there"),
+            place_truth(
+                t2, "don't put it there", "negate_place", None, negated=True, relation="there"
+            ),
         )
         expect.place = PlaceExpectation(object=held.name, on="table")
         return commands, expect, 14.0
@@ -584,11 +466,22 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
         a, a_name = support()
         b, b_name = support(avoid=[a] if a is not None else ())
         if a_name == b_name:
-            raise _Rejected()
+            raise Rejected()
         commands = (
-            place_truth(0.0, _place_words(rng, held, _support_phrase(scene, a)), "place", a_name, relation="on"),
-            place_truth(t2, f"{rng.choice(['no,', 'actually,'])} put it on {_support_phrase(scene, b)}",
-                        "correct_place", b_name, relation="on"),
+            place_truth(
+                0.0,
+                _place_words(rng, held, _support_phrase(scene, a)),
+                "place",
+                a_name,
+                relation="on",
+            ),
+            place_truth(
+                t2,
+                f"{rng.choice(['no,', 'actually,'])} put it on {_support_phrase(scene, b)}",
+                "correct_place",
+                b_name,
+                relation="on",
+            ),
         )
         expect.place = PlaceExpectation(object=held.name, on=b_name)
         return commands, expect, 14.0
@@ -596,26 +489,47 @@ def _commands(rng, kind: str, scene: _Scene, held: _Object | None, arm_pose: str
         t_stop = round(float(rng.uniform(2.0, 3.0)), 2)
         verb = str(rng.choice(["put", "move"]))
         commands = [
-            place_truth(0.0, f"{verb} the {held.category} on the table", "place", "table", relation="on"),
+            place_truth(
+                0.0, f"{verb} the {held.category} on the table", "place", "table", relation="on"
+            ),
             CommandTruth(t_stop, str(rng.choice(["stop", "stop!", "wait, stop"])), "stop", "stop"),
-            place_truth(t_stop + 1.0, "don't put it there", "negate_place", None, negated=True, relation="there"),
+            place_truth(
+                t_stop + 1.0,
+                "don't put it there",
+                "negate_place",
+                None,
+                negated=True,
+                relation="there",
+            ),
         ]
         expect.place = PlaceExpectation(object=held.name, on="table")
         if rng.random() < 0.5:
             s, s_name = support()
             if s is not None:
-                commands.append(place_truth(t_stop + 2.5, f"put it on {_support_phrase(scene, s)}", "place",
-                                            s_name, relation="on"))
+                commands.append(
+                    place_truth(
+                        t_stop + 2.5,
+                        f"put it on {_support_phrase(scene, s)}",
+                        "place",
+                        s_name,
+                        relation="on",
+                    )
+                )
                 expect.place = PlaceExpectation(object=held.name, on=s_name)
         return tuple(commands), expect, 20.0
     raise AssertionError(kind)
 
 
-_DIRECTIONS = {"left": (0.0, 1.0, 0.0), "right": (0.0, -1.0, 0.0), "up": (0.0, 0.0, 1.0),
-               "forward": (1.0, 0.0, 0.0), "back": (-1.0, 0.0, 0.0)}
+_DIRECTIONS = {
+    "left": (0.0, 1.0, 0.0),
+    "right": (0.0, -1.0, 0.0),
+    "up": (0.0, 0.0, 1.0),
+    "forward": (1.0, 0.0, 0.0),
+    "back": (-1.0, 0.0, 0.0),
+}
 
 
-def _move_commands(rng, scene: _Scene, expect: Expectation):
+def _move_commands(rng, scene: Scene, expect: Expectation):
     """One or two moves of the empty hand from the ready pose; the end point must be reached."""
     p = start_gripper_position("ready")
     commands = []
@@ -630,9 +544,11 @@ def _move_commands(rng, scene: _Scene, expect: Expectation):
             text, distance = f"move {direction}", None
         said = 0.10 if distance is None else distance  # mapping.DEFAULT_MOVE_DISTANCE
         p = p + said * np.array(_DIRECTIONS[direction])
-        scene.reserved.append(_reserved(p[:2], READY_KEEP_OUT))
-        commands.append(CommandTruth(4.0 * k, text, "move", "move", direction=direction, distance_m=distance))
-    expect.reach = ReachExpectation(point=_rounded(p), within_m=0.03)
+        scene.reserved.append(reserved(p[:2], READY_KEEP_OUT))
+        commands.append(
+            CommandTruth(4.0 * k, text, "move", "move", direction=direction, distance_m=distance)
+        )
+    expect.reach = ReachExpectation(point=rounded(p), within_m=0.03)
     # Something to see on the table, nothing under the hand's path.
     for _ in range(2):
         color, category = scene.unique_color_category(rng, GRASPABLE)
@@ -640,8 +556,8 @@ def _move_commands(rng, scene: _Scene, expect: Expectation):
     return tuple(commands), expect, 4.0 * len(commands) + 4.0
 
 
-def _place_distance(rng, scene: _Scene, held: _Object, expect: Expectation):
-    """"put it 20 cm to the left of the green block": the spot is the landmark's centre moved
+def _place_distance(rng, scene: Scene, held: TableObject, expect: Expectation):
+    """ "put it 20 cm to the left of the green block": the spot is the landmark's centre moved
     that far along the robot's left (+y) or right (-y)."""
     landmark, phrase = None, None
     color, category = scene.unique_color_category(rng, GRASPABLE + ("bowl",))
@@ -655,12 +571,21 @@ def _place_distance(rng, scene: _Scene, held: _Object, expect: Expectation):
         inches = int(rng.choice([4, 6, 8]))
         amount, distance = f"{inches} inches", inches * 0.0254
     spot = landmark.xy + np.array([0.0, distance if side == "left" else -distance])
-    if not _free_spot(scene, spot, held):
-        raise _Rejected()
-    scene.reserved.append(_reserved(spot, SPOT_ROOM))
+    if not free_spot(scene, spot, held):
+        raise Rejected()
+    scene.reserved.append(reserved(spot, SPOT_ROOM))
     text = f"put it {amount} to the {side} of {phrase}"
-    expect.place = PlaceExpectation(object=held.name, on="table", near=_rounded([*spot, scene.table.top]),
-                                    within_m=0.04)
-    truth = CommandTruth(0.0, text, "place_distance", "place", objects=(held.name,), reference=landmark.name,
-                         relation=f"{side}_of", distance_m=round(distance, 4))
+    expect.place = PlaceExpectation(
+        object=held.name, on="table", near=rounded([*spot, scene.table.top]), within_m=0.04
+    )
+    truth = CommandTruth(
+        0.0,
+        text,
+        "place_distance",
+        "place",
+        objects=(held.name,),
+        reference=landmark.name,
+        relation=f"{side}_of",
+        distance_m=round(distance, 4),
+    )
     return (truth,), expect, 12.0

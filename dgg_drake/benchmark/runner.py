@@ -70,12 +70,16 @@ def prepare_output(out_dir: str | Path, run_spec: dict) -> Path:
         try:
             previous = json.loads(run_file.read_text(encoding="utf-8"))
         except (OSError, json.JSONDecodeError) as error:
-            raise ValueError(f"--out {out}: {RUN_FILE} is unreadable ({error}); use another folder") from None
+            raise ValueError(
+                f"--out {out}: {RUN_FILE} is unreadable ({error}); use another folder"
+            ) from None
         previous.setdefault("kinds", list(check_kinds(None)))
         for key in ("seed", "grounding_only", "max_duration", "kinds"):
             if previous.get(key) != run_spec[key]:
-                raise ValueError(f"--out {out} holds a run with {key}={previous.get(key)!r}, not "
-                                 f"{run_spec[key]!r}; use another folder to start a new run")
+                raise ValueError(
+                    f"--out {out} holds a run with {key}={previous.get(key)!r}, not "
+                    f"{run_spec[key]!r}; use another folder to start a new run"
+                )
     else:
         write_atomically(run_file, json.dumps(run_spec, indent=2) + "\n")
     return out
@@ -117,10 +121,16 @@ def _open_client(workers: int | None, scheduler: str | None):
             raise ValueError(f"--scheduler {scheduler}: cannot connect ({error})") from None
     # A worker that dies while running an episode fails that task at once (no silent scheduler
     # retries); run_benchmark retries it once itself. Workers are not restarted for memory.
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0,
-                          "distributed.worker.daemon": False}):
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=":0", memory_limit=0)
+    with dask.config.set(
+        {"distributed.scheduler.allowed-failures": 0, "distributed.worker.daemon": False}
+    ):
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=":0",
+            memory_limit=0,
+        )
     return Client(cluster), cluster
 
 
@@ -162,14 +172,21 @@ def run_benchmark(
     if max_duration is not None and not max_duration > 0:
         raise ValueError(f"--max-duration must be > 0 s, got {max_duration}")
     kinds = check_kinds(kinds)
-    spec = {"seed": seed, "grounding_only": grounding_only, "max_duration": max_duration, "kinds": list(kinds)}
+    spec = {
+        "seed": seed,
+        "grounding_only": grounding_only,
+        "max_duration": max_duration,
+        "kinds": list(kinds),
+    }
     out = prepare_output(out_dir, spec)
     rows = {row["index"]: row for row in read_rows(out)}
     todo = [i for i in range(episodes) if i not in rows]
     if todo:
         client, cluster = _open_client(workers or os.cpu_count() or 1, scheduler)
         try:
-            _run_tasks(client, out, rows, todo, (seed, max_duration, kinds), grounding_only, progress)
+            _run_tasks(
+                client, out, rows, todo, (seed, max_duration, kinds), grounding_only, progress
+            )
         finally:
             client.close()
             if cluster is not None:
@@ -181,8 +198,15 @@ def run_benchmark(
     return summary
 
 
-def _run_tasks(client, out: Path, rows: dict, todo: list[int], episode_spec: tuple, grounding_only: bool,
-               progress: bool) -> None:
+def _run_tasks(
+    client,
+    out: Path,
+    rows: dict,
+    todo: list[int],
+    episode_spec: tuple,
+    grounding_only: bool,
+    progress: bool,
+) -> None:
     """Submits the episodes `todo`, retries a task whose worker died once, and records the rows;
     episode_spec = (seed, max_duration, kinds)."""
     from distributed import as_completed  # noqa: PLC0415
@@ -190,13 +214,17 @@ def _run_tasks(client, out: Path, rows: dict, todo: list[int], episode_spec: tup
 
     seed, max_duration, kinds = episode_spec
     if grounding_only:
-        batches = [todo[i:i + GROUNDING_BATCH] for i in range(0, len(todo), GROUNDING_BATCH)]
-        submit = {tuple(b): (tasks.ground_episodes, seed, list(b), max_duration, kinds) for b in batches}
+        batches = [todo[i : i + GROUNDING_BATCH] for i in range(0, len(todo), GROUNDING_BATCH)]
+        submit = {
+            tuple(b): (tasks.ground_episodes, seed, list(b), max_duration, kinds) for b in batches
+        }
     else:
         submit = {(i,): (tasks.run_episode, seed, i, max_duration, kinds) for i in todo}
     futures = {}
     for key, (function, *args) in submit.items():
-        future = client.submit(function, *args, pure=False, key=f"{function.__name__}-{seed}-{key[0]}-a1")
+        future = client.submit(
+            function, *args, pure=False, key=f"{function.__name__}-{seed}-{key[0]}-a1"
+        )
         futures[future] = (key, 1)
     bar = tqdm(total=len(todo), desc="episodes", unit="ep", disable=not progress, smoothing=0.05)
     last_flush = time.monotonic()
@@ -209,14 +237,21 @@ def _run_tasks(client, out: Path, rows: dict, todo: list[int], episode_spec: tup
                 new = result if isinstance(result, list) else [result]
             elif attempt < ATTEMPTS:  # the worker died (or the task could not run): once more
                 function, *args = submit[key]
-                retry = client.submit(function, *args, pure=False,
-                                      key=f"{function.__name__}-{seed}-{key[0]}-a{attempt + 1}")
+                retry = client.submit(
+                    function,
+                    *args,
+                    pure=False,
+                    key=f"{function.__name__}-{seed}-{key[0]}-a{attempt + 1}",
+                )
                 futures[retry] = (key, attempt + 1)
                 pending.add(retry)
                 continue
             else:
                 error = tasks.error_text(future.exception())
-                new = [_lost_row(episode_spec, i, f"worker lost {ATTEMPTS} times: {error}") for i in key]
+                new = [
+                    _lost_row(episode_spec, i, f"worker lost {ATTEMPTS} times: {error}")
+                    for i in key
+                ]
             for row in new:
                 row["attempts"] = attempt
                 _record(out, rows, row)
@@ -234,8 +269,12 @@ def _lost_row(episode_spec: tuple, index: int, error: str) -> dict:
     """The row of an episode whose task never finished (with its scenario, to reproduce it)."""
     seed, max_duration, kinds = episode_spec
     episode = generate_episode(seed, index, max_duration, kinds)
-    return {**tasks.episode_columns(episode), "success": False, "error": error,
-            "failure_yaml": episode.scenario_yaml}
+    return {
+        **tasks.episode_columns(episode),
+        "success": False,
+        "error": error,
+        "failure_yaml": episode.scenario_yaml,
+    }
 
 
 def _record(out: Path, rows: dict, row: dict) -> None:

@@ -69,11 +69,14 @@ def summarise(rows: list[dict], spec: dict) -> dict:
         "by_objects": _by(rows, "n_objects_band"),
         "collisions": int(sum(r.get("collisions") or 0 for r in rows)),
         "episodes_with_collisions": sum(bool(r.get("collisions")) for r in rows),
-        "min_clearance_m": min((r["min_clearance_m"] for r in rows if r.get("min_clearance_m") is not None),
-                               default=None),
+        "min_clearance_m": min(
+            (r["min_clearance_m"] for r in rows if r.get("min_clearance_m") is not None),
+            default=None,
+        ),
         "latency": _latency(finished),
-        "failure_modes": [{"mode": m, "episodes": n, "example": ex}
-                          for m, n, ex in _failure_modes(rows)],
+        "failure_modes": [
+            {"mode": m, "episodes": n, "example": ex} for m, n, ex in _failure_modes(rows)
+        ],
         "sim_time_s": float(sum(r.get("sim_time_s") or 0.0 for r in rows)),
         "wall_time_s": float(sum(r.get("wall_time_s") or 0.0 for r in rows)),
     }
@@ -124,8 +127,12 @@ def _latency(rows) -> dict:
     for column, label in LATENCY_COLUMNS.items():
         values = np.array([r[column] for r in rows if r.get(column) is not None], dtype=float)
         if values.size:
-            out[column] = {"label": label, "n": int(values.size), "max": float(values.max()),
-                           **{f"p{p}": float(np.percentile(values, p)) for p in PERCENTILES}}
+            out[column] = {
+                "label": label,
+                "n": int(values.size),
+                "max": float(values.max()),
+                **{f"p{p}": float(np.percentile(values, p)) for p in PERCENTILES},
+            }
     return out
 
 
@@ -156,35 +163,59 @@ def summary_markdown(summary: dict) -> str:
         f"# Benchmark: seed {run['seed']}, {summary['episodes_in_run']} of {run['episodes']} episodes, {mode}{cap}",
         "",
         "Success with its 95% Wilson interval (successes/episodes). "
-        + ("In grounding-only mode an episode succeeds when every command is grounded right."
-           if run["grounding_only"] else "An episode succeeds when every `expect` check holds."),
+        + (
+            "In grounding-only mode an episode succeeds when every command is grounded right."
+            if run["grounding_only"]
+            else "An episode succeeds when every `expect` check holds."
+        ),
         "",
         f"- **success: {_percent(summary['success'])}**",
         f"- errors: {summary['errors']}",
     ]
     if not run["grounding_only"]:
         clearance = summary["min_clearance_m"]
-        lines += [f"- collisions: {summary['collisions']} (in {summary['episodes_with_collisions']} episodes)",
-                  f"- smallest clearance: {'n/a' if clearance is None else f'{1000 * clearance:.1f} mm'}"]
+        lines += [
+            f"- collisions: {summary['collisions']} (in {summary['episodes_with_collisions']} episodes)",
+            f"- smallest clearance: {'n/a' if clearance is None else f'{1000 * clearance:.1f} mm'}",
+        ]
     g = summary["grounding"]
     if g["episodes"]:
         low, high = g["command_rate_ci95"]
-        lines.append(f"- commands grounded right: {100 * g['command_rate']:.1f}% [{100 * low:.1f}, "
-                     f"{100 * high:.1f}] ({g['commands_right']}/{g['commands']})")
-    lines.append(f"- simulated {summary['sim_time_s']:.0f} s in {summary['wall_time_s']:.0f} s of worker time")
-    for title, key in (("episode kind", "by_kind"), ("command kind (episodes containing it)", "by_command_kind"),
-                       ("clutter", "by_clutter"), ("start", "by_start"), ("objects on the table", "by_objects")):
+        lines.append(
+            f"- commands grounded right: {100 * g['command_rate']:.1f}% [{100 * low:.1f}, "
+            f"{100 * high:.1f}] ({g['commands_right']}/{g['commands']})"
+        )
+    lines.append(
+        f"- simulated {summary['sim_time_s']:.0f} s in {summary['wall_time_s']:.0f} s of worker time"
+    )
+    for title, key in (
+        ("episode kind", "by_kind"),
+        ("command kind (episodes containing it)", "by_command_kind"),
+        ("clutter", "by_clutter"),
+        ("start", "by_start"),
+        ("objects on the table", "by_objects"),
+    ):
         lines += ["", f"## By {title}", "", "| | success [95% CI] (k/n) |", "|---|---|"]
         lines += [f"| {name} | {_percent(rate)} |" for name, rate in summary[key].items()]
     if summary["latency"]:
-        lines += ["", "## Latency", "", "| | p50 | p90 | p99 | max | n |", "|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            "## Latency",
+            "",
+            "| | p50 | p90 | p99 | max | n |",
+            "|---|---|---|---|---|---|",
+        ]
         for value in summary["latency"].values():
-            lines.append(f"| {value['label']} | {value['p50']:.3g} | {value['p90']:.3g} | {value['p99']:.3g} | "
-                         f"{value['max']:.3g} | {value['n']} |")
+            lines.append(
+                f"| {value['label']} | {value['p50']:.3g} | {value['p90']:.3g} | {value['p99']:.3g} | "
+                f"{value['max']:.3g} | {value['n']} |"
+            )
     lines += ["", "## Failure modes, most frequent first", ""]
     if summary["failure_modes"]:
         lines += ["| mode | episodes | example (failures/NAME.yaml) |", "|---|---|---|"]
-        lines += [f"| {f['mode']} | {f['episodes']} | {f['example']} |" for f in summary["failure_modes"]]
+        lines += [
+            f"| {f['mode']} | {f['episodes']} | {f['example']} |" for f in summary["failure_modes"]
+        ]
     else:
         lines.append("none")
     return "\n".join(lines) + "\n"

@@ -16,7 +16,12 @@ import socket
 import time
 import traceback
 
-from dgg_drake.benchmark.episodes import CommandTruth, Episode, generate_episode, start_gripper_poses
+from dgg_drake.benchmark.episodes import (
+    CommandTruth,
+    Episode,
+    generate_episode,
+    start_gripper_poses,
+)
 
 CHECK_NAMES = ("pick", "place", "reach", "avoid", "upright", "speed_limit", "collision_free",
                "complete_before_end")  # fmt: skip
@@ -48,7 +53,9 @@ def grounding_mismatch(truth: CommandTruth, result) -> str | None:
     """
     if not result.understood:
         return f"not understood ({result.reason})"
-    clauses = [c for c in result.clauses if c.command == truth.command and c.negated == truth.negated]
+    clauses = [
+        c for c in result.clauses if c.command == truth.command and c.negated == truth.negated
+    ]
     if not clauses:
         said = ", ".join(("not " if c.negated else "") + str(c.command) for c in result.clauses)
         return f"command {'not ' if truth.negated else ''}{truth.command} expected, got {said}"
@@ -63,7 +70,10 @@ def grounding_mismatch(truth: CommandTruth, result) -> str | None:
         return f"direction {clause.direction} instead of {truth.direction}"
     if truth.command in ("move", "place") and (
         (truth.distance_m is None) != (clause.distance_m is None)
-        or (truth.distance_m is not None and abs(clause.distance_m - truth.distance_m) > DISTANCE_TOLERANCE)
+        or (
+            truth.distance_m is not None
+            and abs(clause.distance_m - truth.distance_m) > DISTANCE_TOLERANCE
+        )
     ):
         return f"distance {clause.distance_m} m instead of {truth.distance_m} m"
     speeds = {c.speed for c in result.clauses if c.speed is not None}
@@ -113,7 +123,9 @@ def episode_columns(episode: Episode) -> dict:
         "table_yaw_deg": episode.table_yaw_deg,
         "n_commands": len(episode.commands),
         "command_kinds": ",".join(c.kind for c in episode.commands),
-        "commands": json.dumps([{"time": c.time, "text": c.text, "kind": c.kind} for c in episode.commands]),
+        "commands": json.dumps(
+            [{"time": c.time, "text": c.text, "kind": c.kind} for c in episode.commands]
+        ),
     }
 
 
@@ -130,8 +142,12 @@ def _initial_world(episode: Episode):
     return World.from_scenario(episode.scenario, X_WG=start_gripper_poses()[episode.arm_pose])
 
 
-def ground_episodes(seed: int, indices: list[int], max_duration: float | None = None,
-                    kinds: tuple[str, ...] | None = None) -> list[dict]:
+def ground_episodes(
+    seed: int,
+    indices: list[int],
+    max_duration: float | None = None,
+    kinds: tuple[str, ...] | None = None,
+) -> list[dict]:
     """Grounds every command of the episodes `indices` of run `seed`, without simulating.
 
     Each episode's commands are grounded in order, as one conversation, in its initial world (the
@@ -166,8 +182,9 @@ def ground_episodes(seed: int, indices: list[int], max_duration: float | None = 
 # --- end to end ---------------------------------------------------------------------------------
 
 
-def run_episode(seed: int, index: int, max_duration: float | None = None,
-                kinds: tuple[str, ...] | None = None) -> dict:
+def run_episode(
+    seed: int, index: int, max_duration: float | None = None, kinds: tuple[str, ...] | None = None
+) -> dict:
     """Simulates episode `index` of run `seed` end to end and returns its row.
 
     The row has the episode's columns, the grounding columns (from what the simulated grounding
@@ -206,7 +223,10 @@ def _report_columns(report: dict) -> dict:
     failed = [name for name in CHECK_NAMES if name in checks and not checks[name]["ok"]]
     return {
         "success": bool(report["success"]),
-        **{f"check_{name}": (bool(checks[name]["ok"]) if name in checks else None) for name in CHECK_NAMES},
+        **{
+            f"check_{name}": (bool(checks[name]["ok"]) if name in checks else None)
+            for name in CHECK_NAMES
+        },
         "failed_checks": ",".join(failed) or None,
         "collisions": int(report["collisions"]),
         "min_clearance_m": report["min_clearance_m"],
