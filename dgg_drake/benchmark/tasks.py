@@ -16,12 +16,8 @@ import socket
 import time
 import traceback
 
-from dgg_drake.benchmark.episodes import (
-    CommandTruth,
-    Episode,
-    generate_episode,
-    start_gripper_poses,
-)
+from dgg_drake.benchmark.episodes import CommandTruth, Episode, generate_episode
+from dgg_drake.benchmark.tabletop import start_gripper_poses
 
 CHECK_NAMES = ("pick", "place", "reach", "avoid", "upright", "speed_limit", "collision_free",
                "complete_before_end")  # fmt: skip
