@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dgg_drake.mapping import p_BShoulder_at_zero_lift
 from dgg_drake.scenario import COLORS, TUCKED_ARM_POSITIONS, Pose, SceneObject
 from dgg_drake.world import ARM_JOINT_NAMES
 
@@ -44,7 +45,7 @@ UPRIGHT_CATEGORIES = ("cup", "mug", "can", "bottle")
 
 # The arm reaches a table-top point when its horizontal distance from the shoulder is in
 # REACH (mapping.REACH_MIN/MAX bracket it at 0.35-0.82 m; the benchmark keeps well inside).
-SHOULDER_XY = np.array([0.14965, 0.0])  # shoulder_lift_joint over base_link at any torso lift [m]
+SHOULDER_XY = p_BShoulder_at_zero_lift[:2]  # shoulder_lift_joint over base_link, any torso lift [m]
 REACH = (0.42, 0.70)
 REACH_MAX_Y = 0.42  # and |y| below this [m]
 EDGE_MARGIN = 0.04  # objects keep this far inside the table's edges [m]
@@ -60,6 +61,8 @@ class Rejected(Exception):
 
 @dataclass
 class Table:
+    """The table: its box extents [m], the centre of its box in the world, its yaw [rad]."""
+
     size: np.ndarray
     center: np.ndarray  # (3,)
     yaw: float  # [rad]
