@@ -262,7 +262,8 @@ ground truth and success checks) on Dask: an embedded LocalCluster of K worker p
 cluster whose scheduler is at ADDRESS. Writes DIR/episodes.parquet (one row per episode),
 DIR/summary.json and DIR/summary.md, and each failed episode's scenario to DIR/failures/NAME.yaml
 (`dgg-drake simulate DIR/failures/NAME.yaml` reproduces it). Running again with the same --out
-skips the episodes it holds.
+skips the episodes it holds. The exit status is 0, or 1 if an episode ended in an error.
+See docs/benchmark.md.
 """
 
 
