@@ -12,18 +12,25 @@ Every process (this one, each worker) first loads the grounding model and runs o
 of another seed, untimed.
 Dask's overhead per episode is (2) minus (1), per episode, as a share of (1); and, separately, the
 round trip of an empty task on the 1-worker cluster (200 of them, one at a time).
+This process runs with one BLAS/OpenMP thread, as Dask's nanny gives its workers
+(distributed.nanny.pre-spawn-environ); with the default threads the in-process episodes took
+2.4-3.9x as long on the shared machine, which made Dask look faster than no Dask.
 Timings depend on what else runs on the machine: the script prints the load average with them.
 Nothing is asserted.
 """
 
 from __future__ import annotations
 
-import argparse
 import os
-import time
 
-from dgg_drake.benchmark import tasks
-from dgg_drake.benchmark.runner import _open_client
+for _variable in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+    os.environ.setdefault(_variable, "1")  # before numpy is imported; as the Dask workers have it
+
+import argparse  # noqa: E402
+import time  # noqa: E402
+
+from dgg_drake.benchmark import tasks  # noqa: E402
+from dgg_drake.benchmark.runner import _open_client  # noqa: E402
 
 
 def _noop(x):
