@@ -194,12 +194,17 @@ def _add_live(subparsers) -> None:
     parser.add_argument("--rate", type=float, default=1.0, metavar="R",
                         help="target real-time rate (default: %(default)s; 0: as fast as possible)")
     parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
+    parser.add_argument(
+        "--planning-latency", type=_non_negative_float, metavar="SECONDS",
+        help="each plan takes effect this long after its request (reproducible runs); "
+        "default: the plan's measured wall time",
+    )
     parser.set_defaults(run=_run_live)
 
 
 def _run_live(args) -> int:
     from dgg_drake.live import LiveSession, run_conversation
-    from dgg_drake.output_files import check_output_file, write_text_atomic
+    from dgg_drake.output_files import atomic_path, check_output_file, write_text_atomic
     from dgg_drake.scenario import LoadScenario, check_duration
 
     if not args.rate >= 0:
@@ -217,7 +222,8 @@ def _run_live(args) -> int:
         meshcat = Meshcat()
         if not args.no_meshcat:
             print(f"Meshcat is live at {meshcat.web_url()} (open it in a browser)", flush=True)
-    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record))
+    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record),
+                          planning_latency=args.planning_latency)
     report = run_conversation(session, sys.stdin, lambda line: print(line, flush=True),
                               prompt=sys.stdin.isatty())
     from dgg_drake import narration
@@ -225,7 +231,8 @@ def _run_live(args) -> int:
     for line in narration.story_lines(report)[len(report["events"]) + 1:]:
         print(line)  # the checks
     if args.record:
-        session.write_replay(args.record, report)
+        with atomic_path(args.record) as temporary:
+            session.write_replay(temporary, report)
         print(f"wrote {args.record}", file=sys.stderr)
     if args.report:
         write_text_atomic(args.report, json.dumps(report, indent=2) + "\n")

@@ -21,7 +21,7 @@ from pathlib import Path
 from pydrake.geometry import Meshcat
 
 from dgg_drake import narration
-from dgg_drake.diagram import MakeDiagram
+from dgg_drake.diagram import DiagramConfig, MakeDiagram
 from dgg_drake.scenario import LanguageEvent, Scenario
 from dgg_drake.simulation import event_reports, make_report
 
@@ -40,13 +40,16 @@ class LiveSession:
         rate: Target real-time rate (1.0: real time; 0: as fast as possible).
         record: Keep a Meshcat recording for an HTML replay (`write_replay`).
         grounder: The grounding model; the shipped one if None.
+        planning_latency: Fixed time from a plan request to its effect [s] (reproducible runs);
+            None: each plan's measured wall time, as a real robot would wait for it.
     """
 
     def __init__(self, scenario: Scenario, meshcat: Meshcat | None = None, rate: float = 1.0,
-                 record: bool = False, grounder=None):
+                 record: bool = False, grounder=None, planning_latency: float | None = None):
         self.scenario = scenario
         self.meshcat = meshcat
-        self.simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
+        self.simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
+                                      config=DiagramConfig(planning_latency=planning_latency))
         self.simulator = self.simulation.create_simulator()
         self.simulator.set_target_realtime_rate(rate)
         self._record = record and self.simulation.visualizer is not None

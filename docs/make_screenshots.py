@@ -26,6 +26,7 @@ SHOTS = (
     (DOCS / "refused_command.yaml", (3.5,)),  # refused, plan failed, then picked
 )
 WIDTH, HEIGHT = 1280, 720
+PLANNING_LATENCY = 0.3  # [s], fixed so the picture does not depend on how busy the machine is
 
 
 def main(out: Path = DOCS / "replay.png") -> int:
@@ -33,7 +34,7 @@ def main(out: Path = DOCS / "replay.png") -> int:
     with tempfile.TemporaryDirectory() as folder, headless_chromium(WIDTH, HEIGHT) as driver:
         for scenario_file, times in SHOTS:
             html = Path(folder) / f"{Path(scenario_file).stem}.html"
-            RunScenario(LoadScenario(filename=scenario_file), html=html)
+            RunScenario(LoadScenario(filename=scenario_file), html=html, planning_latency=PLANNING_LATENCY)
             open_replay(driver, html, times[0])
             for t in times:
                 seek(driver, t)

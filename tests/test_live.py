@@ -33,7 +33,7 @@ def test_live_answers_each_piped_command_and_records_the_conversation(tmp_path, 
     scenario.write_text(yaml.safe_dump(scene))
     record, report = tmp_path / "talk.html", tmp_path / "report.json"
     status, out, err = run_with_stdin(
-        ["live", str(scenario), "--no-meshcat", "--rate", "0", "--duration", "3",
+        ["live", str(scenario), "--no-meshcat", "--rate", "0", "--duration", "3", "--planning-latency", "0.3",
          "--record", str(record), "--report", str(report)],
         "put the cube on the table\n\nzorp the flibber\n", monkeypatch)
     assert status == 0, err

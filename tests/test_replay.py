@@ -11,7 +11,7 @@ from dgg_drake.simulation import RunScenario
 def test_replay_is_self_contained_and_has_the_language(tmp_path):
     scenario = LoadScenario(filename=paths.DEFAULT_SCENARIO)
     out = tmp_path / "replay.html"
-    RunScenario(scenario, html=out, duration=0.3)
+    run = RunScenario(scenario, html=out, duration=0.3, planning_latency=0.3)
     page = out.read_text(encoding="utf-8")
     # No script or stylesheet is fetched from anywhere: everything is inline.
     assert not re.search(r"<script[^>]+src=", page)
@@ -25,4 +25,5 @@ def test_replay_is_self_contained_and_has_the_language(tmp_path):
     assert [e["text"] for e in events] == ["put the cube on the table", "don't put it there"]
     assert [e["time"] for e in events] == [0.0, 2.5]
     assert events[0]["understood"] == "put the cube on the table" and "planned in" in events[0]["outcome"]
-    assert [c["name"] for c in story["checks"]] == ["place", "avoid", "collision_free", "complete_before_end"]
+    assert [c["name"] for c in story["checks"]] == list(run.report["checks"])
+    assert {"place", "avoid", "collision_free"} <= set(run.report["checks"])

@@ -18,7 +18,8 @@ def simulate(tmp_path_factory, *scenario):
     out = tmp_path_factory.mktemp("replay")
     html, report = out / "replay.html", out / "report.json"
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
-        assert cli.main(["simulate", *scenario, "--html", str(html), "--report", str(report)]) == 0
+        assert cli.main(["simulate", *scenario, "--html", str(html), "--report", str(report),
+                         "--planning-latency", "0.3"]) == 0  # fixed: the run does not depend on the load
     return html, json.loads(report.read_text())
 
 
@@ -61,7 +62,7 @@ def test_the_caption_says_what_was_said_understood_and_what_became_of_it(default
     seek(browser, 4.0)
     text = caption_text(browser)
     assert "2.5 s: “don't put it there”" in text and "understood as: don't put the cube there" in text
-    assert report["events"][1]["outcome"] in text
+    assert report["events"][1]["outcome_words"] in text
 
 
 def test_meshcat_time_control_shows_the_time_of_the_url(default_page):

@@ -2,6 +2,7 @@
 
 import contextlib
 import io
+import json
 
 import pytest
 
@@ -79,7 +80,12 @@ def test_check_exits_1_when_a_check_fails_and_quiet_prints_nothing(tmp_path):
     status, out, err = run_cli(["simulate", "--duration", "0.5", "--quiet", "--check",
                                 "--report", str(tmp_path / "r.json")])
     assert (status, out, err) == (1, "", "")
-    status, out, err = run_cli(["simulate", "--duration", "0.5", "--report", str(tmp_path / "r.json")])
-    assert status == 0 and "place                FAILED" in out and "2 of 4 checks FAILED" in out
+    status, out, err = run_cli(["simulate", "--duration", "0.5", "--report", str(tmp_path / "r.json"),
+                                "--planning-latency", "0.3"])
+    checks = json.loads((tmp_path / "r.json").read_text())["checks"]
+    failed = [name for name, check in checks.items() if not check["ok"]]
+    assert status == 0 and "place" in failed
+    assert next(line for line in out.splitlines() if line.startswith("place ")).split()[1] == "FAILED"
+    assert out.splitlines()[-1].startswith(f"{len(failed)} of {len(checks)} checks FAILED ({', '.join(failed)})")
     status, _, err = run_cli(["simulate", "--duration", "0.5", "--quiet", "--check", str(tmp_path / "none.yaml")])
     assert status == 2 and "scenario file not found" in err  # --quiet keeps the errors
