@@ -456,6 +456,8 @@ class Grounder:
             speed_zone = reference
         if command == "move" and relation in ("toward", "away_from") and reference in ("speaker", "robot") and object_name is None:
             direction = f"{relation}_{reference}" if reference == "speaker" else direction
+        if command == "release" and object_name is None and scene.held >= 0:
+            object_name = scene.names[scene.held]  # "let go": of what the gripper holds (refexp hook)
         vector = _direction_vector(direction, perspective, scene, reference)
         avoid: tuple[str, ...] = ()
         if negated:

@@ -53,9 +53,14 @@ from dgg_drake.grounding.groundings import (
     Scene,
     Select,
     Speed,
+    Region,
     dist_candidates,
+    location_scores,
     np_candidates,
-    relation_scores,
+    pp_candidates,
+    sel_anchor_candidates,
+    select_satisfaction,
+    spatial_clusters,
 )
 from dgg_drake.grounding.parsing import PhraseNode
 from dgg_drake.grounding.similarity import WordSimilarity
@@ -78,7 +83,7 @@ SLOTS = {
     "ADJ": ("colour",),
     "NOUN": ("category",),
     "SEL": ("kind", "side", "n", "persp"),
-    "PP": ("relation", "persp"),
+    "PP": ("relation", "persp", "negated"),
     "MOD": ("direction", "persp", "speed", "orientation"),
     "DIST": ("amount",),
 }
@@ -87,8 +92,8 @@ _COMMAND_INDEX = {c: i for i, c in enumerate(lexicon.COMMANDS)}
 _RELATION_INDEX = {r: i for i, r in enumerate(PP_RELATIONS)}
 _NUM_COMMANDS = len(lexicon.COMMANDS)
 _NUM_RELATIONS = len(PP_RELATIONS)
-_NP_TYPES = ("held", "movable", "fixed", "support", "agent", "there", "set", "previous", "approached")
-_LANDMARK_TYPES = ("held", "movable", "fixed", "support", "agent", "set", "set2")
+_NP_TYPES = ("held", "movable", "fixed", "support", "agent", "there", "set", "previous", "approached", "region")
+_LANDMARK_TYPES = ("held", "movable", "fixed", "support", "agent", "set", "set2", "region")
 
 UNARY_EXTRA = {"PP": _NUM_RELATIONS * len(_LANDMARK_TYPES), "SEL": 2}
 PAIR_SIZES = {
@@ -98,9 +103,9 @@ PAIR_SIZES = {
     ("VP", "MOD"): _NUM_COMMANDS * 4,
     ("VP", "DIST"): _NUM_COMMANDS * 2,
     ("NP", "ADJ"): 7,
-    ("NP", "NOUN"): 10,
+    ("NP", "NOUN"): 14,
     ("NP", "SEL"): 5,
-    ("NP", "PP"): _NUM_RELATIONS + 6,
+    ("NP", "PP"): _NUM_RELATIONS + 7,
 }
 
 
@@ -331,6 +336,8 @@ def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
             out.append("held")
         if i == scene.previous:
             out.append("previous")
+        if i == scene.other_of_previous():
+            out.append("other_of_previous")
         approach = scene.gripper_approach()
         if approach.size and int(np.argmax(approach)) == i and approach[i] > 0.2:
             out.append("approached")
@@ -344,6 +351,8 @@ def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
         return (f"np=agent_{g.role}",)
     if isinstance(g, Location):
         return ("np=there",)
+    if isinstance(g, Region):
+        return ("np=region", f"region={g.name}") + ((f"persp={g.perspective}",) if g.perspective else ())
     return ("np=other",)
 
 
@@ -410,6 +419,8 @@ def _landmark_type(g: Grounding, scene: Scene) -> int:
         return 4
     if isinstance(g, ObjectSet):
         return 6 if len(g.names) == 2 else 5
+    if isinstance(g, Region):
+        return 7
     return 1
 
 
@@ -458,22 +469,10 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         relations = list(PP_RELATIONS)
         if relation_beam is not None and relation_beam < len(relations):
             relations = _best_relations(node, words, phrase_sims, ctx, relation_beam)
-        allowed = range(len(landmarks)) if landmark_beam is None else landmark_beam
-        candidates, bound_list = [], []
-        for index in allowed:
-            g = landmarks[index]
-            if isinstance(g, Location):
-                continue
-            for r in relations:
-                if r in ("between", "member_of") and not isinstance(g, ObjectSet):
-                    continue
-                if r in PERSPECTIVE_RELATIONS and not isinstance(g, Agent):
-                    for p in lexicon.PERSPECTIVES:
-                        candidates.append(Location(r, g, p))
-                        bound_list.append(index)
-                else:
-                    candidates.append(Location(r, g))
-                    bound_list.append(index)
+        # A negation word inside the phrase ("that isn't near the cup") offers the negated
+        # locations too; the factor decides between them.
+        negations = (False, True) if "NEG" in node.tags else (False,)
+        candidates, bound_list = pp_candidates(landmarks, relations, landmark_beam, negations)
         if not candidates:
             candidates, bound_list = [NoGrounding()], [-1]
         bound = np.array(bound_list, dtype=int)
@@ -481,18 +480,9 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         candidates = list(SEL_FREE_CANDIDATES)
         bound_list = [-1] * len(candidates)
         if children:
-            anchors = children[0].candidates
-            allowed = range(len(anchors)) if landmark_beam is None else landmark_beam
-            for index in allowed:
-                g = anchors[index]
-                if isinstance(g, Agent):
-                    for k in ("nearest", "farthest"):
-                        candidates.append(Select(k, anchor=g.role))
-                        bound_list.append(index)
-                elif isinstance(g, ObjectGrounding):
-                    for k in ("nearest", "farthest"):
-                        candidates.append(Select(k, anchor=g.name))
-                        bound_list.append(index)
+            anchored, anchored_bound = sel_anchor_candidates(children[0].candidates, landmark_beam)
+            candidates += anchored
+            bound_list += anchored_bound
         bound = np.array(bound_list, dtype=int)
     else:
         candidates = [NoGrounding()]
@@ -581,6 +571,8 @@ def _np_type_vector(g: Grounding, scene: Scene) -> np.ndarray:
         v[5] = 1
     elif isinstance(g, ObjectSet):
         v[6] = 1
+    elif isinstance(g, Region):
+        v[9] = 1
     return v
 
 
@@ -634,7 +626,22 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
     full = _np_object_pairs(parent, child, ctx, size)  # (N, C, size)
     out = np.zeros((len(parent.candidates), len(child.candidates), size))
     out[is_object] = full[object_index[is_object]]
-    for p in np.flatnonzero(~is_object):
+    others = np.flatnonzero(~is_object)
+    if child.node.kind in ("SEL", "PP"):
+        # Non-object candidates have one constant feature with a selector or a PP, and a set
+        # also the subset feature with the "of" phrases naming sets ("the pair of yellows").
+        out[others, :, 3 if child.node.kind == "SEL" else _NUM_RELATIONS + 5] = 1.0
+        if child.node.kind == "PP":
+            of_sets = [(c, frozenset(h.landmark.names)) for c, h in enumerate(child.candidates)
+                       if isinstance(h, Location) and h.relation == "member_of" and isinstance(h.landmark, ObjectSet)]
+            for p in others:
+                g = parent.candidates[p]
+                if isinstance(g, ObjectSet):
+                    for c, names in of_sets:
+                        if names.issuperset(g.names):
+                            out[p, c, _NUM_RELATIONS + 6] = 1.0
+        return out
+    for p in others:
         out[p] = _np_other_pairs(parent.candidates[p], child, scene, size)
     return out
 
@@ -675,7 +682,7 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
                 anchor_point = scene.positions[scene.names.index(h.anchor)]
             if not isinstance(h, Select):
                 continue
-            satisfied, graded = _select_vectorised(scene, h, comparison, anchor_point)
+            satisfied, graded = select_satisfaction(scene, h, comparison, anchor_point)
             out[:, c, 0] = satisfied
             out[:, c, 1] = graded
             out[:, c, 2] = ~satisfied
@@ -692,7 +699,7 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
                 continue
             valid.append(c)
             relation_columns.append(_RELATION_INDEX[h.relation])
-            score_rows.append(relation_scores(scene, h.relation, h.landmark, h.perspective or "robot"))
+            score_rows.append(location_scores(scene, h))
             landmark = h.landmark
             if isinstance(landmark, ObjectGrounding) and landmark.name in scene.names:
                 out[scene.names.index(landmark.name), c, _NUM_RELATIONS + 2] = 1.0
@@ -725,7 +732,8 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
 
 
 def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) -> np.ndarray:
-    """(C, size) pair features of a non-object noun-phrase candidate (set, agent, "there")."""
+    """(C, size) pair features of a non-object noun-phrase candidate (set, agent, "there",
+    region) with an ADJ or NOUN child (SEL and PP children: _np_pairs)."""
     C = len(child.candidates)
     out = np.zeros((C, size))
     child_kind = child.node.kind
@@ -758,39 +766,12 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
                 out[c, 8] = member_set == set(fits)
             elif isinstance(g, Agent) and h.category == "person":
                 out[c, 5] = 1.0
+            elif h.category == "group":
+                # "the pair of yellows", "the cluster of greens": a set that stands together.
+                is_cluster = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(spatial_clusters(scene))
+                out[c, 12 if is_cluster else 13] = 1.0
+            elif isinstance(g, Region) and h.category.startswith("region_"):
+                out[c, 10 if h.category == f"region_{g.name}" else 11] = 1.0
             else:
                 out[c, 4] = 1.0
-        elif child_kind == "SEL":
-            out[c, 3] = 1.0
-        elif child_kind == "PP":
-            out[c, _NUM_RELATIONS + 5] = 1.0
     return out
-
-
-def _select_vectorised(scene: Scene, select: Select, comparison: np.ndarray, anchor_point=None):
-    """Vectorised groundings.select_satisfaction (same definitions)."""
-    n = scene.count
-    if select.kind == "only":
-        size = comparison.sum(axis=1)
-        return size == 1, 1.0 / np.maximum(size, 1)
-    if select.kind == "middle":
-        y = scene.horizontal_in("robot")[:, 1]
-        above = (comparison & (y[None, :] > y[:, None] + 1e-9)).sum(axis=1)
-        size = comparison.sum(axis=1)
-        centre = (size - 1) / 2.0
-        satisfied = (size >= 3) & (np.abs(above - centre) <= 0.5 + 1e-9)
-        return satisfied, np.exp(-np.abs(above - centre))
-    if select.kind in ("nearest", "farthest"):
-        if anchor_point is None:
-            anchor_point = scene.agent_position(select.anchor or "robot")
-        d = scene.distances_to(anchor_point)
-        value = -d if select.kind == "nearest" else d
-        target = 1
-    else:
-        local = scene.horizontal_in(select.perspective or "robot")
-        value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[select.side]
-        target = select.n
-    rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
-    size = comparison.sum(axis=1)
-    satisfied = (rank == target) & (size >= target)
-    return satisfied, np.exp(-np.abs(rank - target))

@@ -136,12 +136,14 @@ class Select(Grounding):
     """Which of the matching objects: the paper's Select(nearest) and friends.
 
     Attributes:
-        kind: "rank" (n-th from a side; leftmost is rank 1 from the left), "nearest", "farthest",
-            "middle" (along left-right), "only".
-        n: For rank: 1, 2, 3, 4.
+        kind: "rank" (n-th from a side; leftmost is rank 1 from the left), "nearest", "farthest"
+            (n-th closest / farthest to an anchor), "middle" (along left-right), "only",
+            "largest", "smallest" (n-th by volume), "alone" (the one furthest from the others).
+        n: For rank: 1..5; for nearest/farthest/largest/smallest: 1..3 ("the second closest").
         side: For rank: left, right, front, back.
         perspective: For rank: "robot" or "speaker" (whose left/right/front).
-        anchor: For nearest/farthest: "robot", "speaker", or an object name.
+        anchor: For nearest/farthest: "robot", "speaker", an object name, or a table region
+            ("region:edge", "region:centre", "region:front@speaker", ...; see Region).
     """
 
     kind: str
@@ -155,17 +157,47 @@ class Select(Grounding):
         if self.kind == "rank":
             out += [f"n={self.n}", f"side={self.side}", f"persp={self.perspective}"]
         elif self.kind in ("nearest", "farthest"):
-            out.append(f"anchor={self.anchor}" if self.anchor in ("robot", "speaker") else "anchor=object")
             if self.anchor in ("robot", "speaker"):
-                out.append(f"persp={self.anchor}")
+                out += [f"anchor={self.anchor}", f"persp={self.anchor}"]
+            elif self.anchor.startswith("region:"):
+                out.append("anchor=region")
+            else:
+                out.append("anchor=object")
+            out.append(f"n={max(self.n, 1)}")
+        elif self.kind in ("largest", "smallest"):
+            out.append(f"n={max(self.n, 1)}")
         return tuple(out)
 
     def label(self):
         if self.kind == "rank":
             return f"Select(rank {self.n} from {self.side}, {self.perspective})"
         if self.kind in ("nearest", "farthest"):
-            return f"Select({self.kind} to {self.anchor})"
+            nth = f"{self.n}th " if self.n > 1 else ""
+            return f"Select({nth}{self.kind} to {self.anchor})"
+        if self.kind in ("largest", "smallest") and self.n > 1:
+            return f"Select({self.n}th {self.kind})"
         return f"Select({self.kind})"
+
+
+@dataclass(frozen=True)
+class Region(Grounding):
+    """A part of the table top: "the edge", "the corner", "the centre", "the back", "your left side".
+
+    Attributes:
+        name: "edge", "corner", "centre", or a side "front", "back", "left", "right".
+        perspective: For sides: whose front/left ("robot" or "speaker").
+    """
+
+    name: str
+    perspective: str = ""
+
+    def label(self):
+        persp = f", {self.perspective}" if self.perspective else ""
+        return f"Region({self.name}{persp})"
+
+    def key(self) -> str:
+        """The anchor string of a Select measured from this region ("region:front@speaker")."""
+        return f"region:{self.name}" + (f"@{self.perspective}" if self.perspective else "")
 
 
 @dataclass(frozen=True)
@@ -176,22 +208,26 @@ class Location(Grounding):
         relation: One of lexicon.RELATIONS, or "there" (the place the robot is heading for now).
         landmark: The landmark's grounding (ObjectGrounding, ObjectSet, Agent) or None for "there".
         perspective: For left_of/right_of/in_front_of/behind: whose view ("robot" or "speaker").
+        negated: The phrase says the object is *not* there ("the block that isn't near the cup").
     """
 
     relation: str
     landmark: Grounding | None = None
     perspective: str = ""
+    negated: bool = False
 
     def tokens(self):
         out = [f"relation={self.relation}"]
         if self.perspective:
             out.append(f"persp={self.perspective}")
+        out.append("negated=yes" if self.negated else "negated=no")
         return tuple(out)
 
     def label(self):
         landmark = self.landmark.label() if self.landmark is not None else ""
         persp = f", {self.perspective}" if self.perspective else ""
-        return f"Location({self.relation}{', ' + landmark if landmark else ''}{persp})"
+        neg = "not " if self.negated else ""
+        return f"Location({neg}{self.relation}{', ' + landmark if landmark else ''}{persp})"
 
 
 @dataclass(frozen=True)
@@ -425,6 +461,21 @@ class Scene:
             self._cache["approach"] = score
         return self._cache["approach"]
 
+    def other_of_previous(self) -> int:
+        """The object "the other one" means after a command about `previous`: of the movable
+        objects with the previous object's colour and category, the one nearest it; -1 if none."""
+        if "other" not in self._cache:
+            k = self.previous
+            best = -1
+            if k >= 0:
+                same = [i for i in range(self.count) if i != k and i != self.held and self.movable[i]
+                        and self.colors[i] == self.colors[k] and self.categories[i] == self.categories[k]]
+                if same:
+                    d = self.distances_to(self.positions[k])[same]
+                    best = same[int(np.argmin(d))]
+            self._cache["other"] = best
+        return self._cache["other"]
+
     def agent_position(self, role: str) -> np.ndarray:
         return self.p_WS if role == "speaker" else self.p_WB
 
@@ -465,6 +516,12 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
     cache = scene._cache
     if key in cache:
         return cache[key]
+    if isinstance(landmark, Region):
+        inside = region_membership(scene, landmark)
+        score = 1.0 - inside if relation == "away_from" else (inside if relation in REGION_RELATIONS else np.zeros(scene.count))
+        score = np.where(scene.movable, score, 0.0)
+        cache[key] = score
+        return score
     n = scene.count
     P = scene.positions
     half = 0.5 * scene.sizes
@@ -475,7 +532,7 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
         score[j] = 0.0
     elif isinstance(landmark, ObjectSet):
         members = [scene.index(m) for m in landmark.names if m in scene.names]
-        if relation == "member_of":
+        if relation in SET_MEMBER_RELATIONS:
             score[members] = 1.0
         elif relation == "between" and len(members) >= 2:
             score = _between(scene, members)
@@ -504,6 +561,120 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
     score = np.asarray(score, dtype=float)
     cache[key] = score
     return score
+
+
+SET_MEMBER_RELATIONS = frozenset({"member_of", "in"})
+"""Relations that, with a set of objects as landmark, mean membership ("one of the reds", "the one in the cluster of greens")."""
+CLUSTER_DISTANCE_M = 0.13
+"""Objects of one colour whose centres are at most this far apart [m] belong to one cluster (single linkage)."""
+
+
+def spatial_clusters(scene: Scene) -> list[tuple[int, ...]]:
+    """Groups of >= 2 movable objects of one colour standing together (connected components of
+    the CLUSTER_DISTANCE_M neighbour graph among that colour), in scene order."""
+    if "clusters" not in scene._cache:
+        out = []
+        d = np.linalg.norm(scene.positions[:, None, :2] - scene.positions[None, :, :2], axis=2)
+        for colour in dict.fromkeys(scene.colors):
+            members = [i for i in range(scene.count) if scene.colors[i] == colour and scene.movable[i] and i != scene.held]
+            unseen = set(members)
+            while unseen:
+                stack, component = [unseen.pop()], []
+                while stack:
+                    i = stack.pop()
+                    component.append(i)
+                    near = [j for j in unseen if d[i, j] <= CLUSTER_DISTANCE_M]
+                    unseen.difference_update(near)
+                    stack.extend(near)
+                if len(component) >= 2:
+                    out.append(tuple(sorted(component)))
+        scene._cache["clusters"] = out
+    return scene._cache["clusters"]
+
+
+def location_scores(scene: Scene, location: "Location") -> np.ndarray:
+    """(N,) how well each object is at `location`: relation_scores, or for a negated location
+    ("not near the cup") one minus it (the landmark itself and fixed objects never qualify)."""
+    score = relation_scores(scene, location.relation, location.landmark, location.perspective or "robot")
+    if not location.negated:
+        return score
+    key = ("not", location)
+    cached = scene._cache.get(key)
+    if cached is None:
+        cached = np.where(scene.movable, 1.0 - score, 0.0)
+        landmark = location.landmark
+        names = (landmark.name,) if isinstance(landmark, ObjectGrounding) else getattr(landmark, "names", ())
+        for name in names:
+            if name in scene.names:
+                cached[scene.index(name)] = 0.0
+        scene._cache[key] = cached
+    return cached
+
+
+REGION_RELATIONS = frozenset({"on", "in", "at", "near", "next_to"})
+"""Relations that, with a table region as landmark, mean "in that region" ("in the corner", "near the edge")."""
+REGION_SCALE_M = 0.12
+"""Distance from a region's edge line / point at which membership falls to 1/e [m]."""
+
+
+def table_frame(scene: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(centre (2,), horizontal rotation (2, 2), half extents (2,)) of the table top: the first
+    object of category table, else the bounding box of the movable objects (+5 cm)."""
+    key = "table_frame"
+    if key not in scene._cache:
+        tables = [i for i, c in enumerate(scene.categories) if c == "table"]
+        if tables:
+            i = tables[0]
+            frame = (scene.positions[i, :2].copy(), scene.yaw_rotations[i], 0.5 * scene.sizes[i, :2])
+        else:
+            P = scene.positions[scene.movable, :2] if scene.movable.any() else np.zeros((1, 2))
+            low, high = P.min(axis=0) - 0.05, P.max(axis=0) + 0.05
+            frame = (0.5 * (low + high), np.eye(2), 0.5 * (high - low))
+        scene._cache[key] = frame
+    return scene._cache[key]
+
+
+def region_distances(scene: Scene, region: Region) -> np.ndarray:
+    """(N,) horizontal distance of each object centre to `region` [m]: to the nearest table
+    edge, the nearest corner, the centre, or the edge on a side ("front" = the edge nearest the
+    viewer, "left" = the viewer's left edge)."""
+    key = ("region_distance", region)
+    if key not in scene._cache:
+        centre, R, half = table_frame(scene)
+        local = (scene.positions[:, :2] - centre) @ R
+        to_edges = half[None, :] - np.abs(local)
+        if region.name == "edge":
+            d = np.maximum(to_edges.min(axis=1), 0.0)
+        elif region.name == "corner":
+            d = np.linalg.norm(np.maximum(to_edges, 0.0), axis=1)
+        elif region.name == "centre":
+            d = np.linalg.norm(local, axis=1)
+        else:
+            # A side in the viewer's frame: the table edge whose outward normal points most along it.
+            _, R_view = scene.frame_of(region.perspective or "speaker")
+            outward_view = {"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[region.name]
+            outward_table = R.T @ (R_view @ np.asarray(outward_view))
+            axis = int(np.argmax(np.abs(outward_table)))
+            sign = np.sign(outward_table[axis])
+            d = np.maximum(half[axis] - sign * local[:, axis], 0.0)
+        scene._cache[key] = d
+    return scene._cache[key]
+
+
+def region_membership(scene: Scene, region: Region) -> np.ndarray:
+    """(N,) in [0, 1]: how much each object is in `region`. Sides and the centre are thirds of the
+    table (membership 1/2 at a third of the way in), the edge and corners exp(-d / REGION_SCALE_M)."""
+    d = region_distances(scene, region)
+    if region.name in ("edge", "corner"):
+        return np.exp(-d / REGION_SCALE_M)
+    centre, R, half = table_frame(scene)
+    if region.name == "centre":
+        return _sigmoid((np.min(half) / 2.0 - d) / 0.04)
+    _, R_view = scene.frame_of(region.perspective or "speaker")
+    outward = R.T @ (R_view @ np.asarray({"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0),
+                                          "right": (0.0, -1.0)}[region.name]))
+    width = 2.0 * float(half[int(np.argmax(np.abs(outward)))])
+    return _sigmoid((width / 3.0 - d) / 0.04)
 
 
 def _landmark_geometry(scene: Scene, j: int) -> tuple:
@@ -585,55 +756,69 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
     return out
 
 
+def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray:
+    """(N,) the quantity a rank / nearest / farthest / largest / smallest selector ranks by,
+    larger first: the coordinate towards the side in the viewer's frame, minus or plus the
+    horizontal distance to the anchor (an agent, an object at `anchor_point` (3,), or a table
+    region), or plus or minus the box volume."""
+    if select.kind in ("nearest", "farthest"):
+        if select.anchor.startswith("region:"):
+            name, _, perspective = select.anchor[len("region:"):].partition("@")
+            d = region_distances(scene, Region(name, perspective))
+        else:
+            if anchor_point is None:
+                anchor_point = scene.agent_position(select.anchor or "robot")
+            d = scene.distances_to(anchor_point)
+        return -d if select.kind == "nearest" else d
+    if select.kind in ("largest", "smallest"):
+        volume = np.prod(scene.sizes, axis=1)
+        return volume if select.kind == "largest" else -volume
+    if select.kind == "alone":
+        raise AssertionError("alone is ranked among the comparison set (select_satisfaction)")
+    local = scene.horizontal_in(select.perspective or "robot")
+    return {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[select.side or "left"]
+
+
 def select_satisfaction(scene: Scene, select: Select, comparison: np.ndarray, anchor_point=None) -> tuple[np.ndarray, np.ndarray]:
     """For each object k: (satisfied (N,) bool, graded (N,) in [0, 1]) of `select` among the
     objects its description fits (`comparison`, (N, N) bool rows from Scene.comparison_sets).
 
-    anchor_point: for nearest/farthest to an object, its position (3,); agents use their frames.
+    only: k is the one object its description fits; middle: the median along the robot's
+    left-right axis (of >= 3); the others: k is n-th by select_values.
     """
-    n = scene.count
     if select.kind == "only":
         size = comparison.sum(axis=1)
         return size == 1, 1.0 / np.maximum(size, 1)
-    if select.kind in ("nearest", "farthest"):
-        if anchor_point is None:
-            anchor_point = scene.agent_position(select.anchor or "robot")
-        d = scene.distances_to(anchor_point)
-        value = -d if select.kind == "nearest" else d
-    elif select.kind == "middle":
-        value = None
-    else:
-        local = scene.horizontal_in(select.perspective or "robot")
-        axis = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}
-        value = axis.get(select.side, local[:, 1])
-    satisfied = np.zeros(n, dtype=bool)
-    graded = np.zeros(n)
     if select.kind == "middle":
         y = scene.horizontal_in("robot")[:, 1]
-        for k in range(n):
-            members = np.flatnonzero(comparison[k])
-            order = members[np.argsort(-y[members])]
-            m = len(order)
-            if m >= 3:
-                middle = {order[(m - 1) // 2], order[m // 2]}
-                satisfied[k] = k in middle
-                rank = int(np.flatnonzero(order == k)[0])
-                graded[k] = np.exp(-abs(rank - (m - 1) / 2.0))
-        return satisfied, graded
-    target = select.n if select.kind == "rank" else 1
-    for k in range(n):
-        members = np.flatnonzero(comparison[k])
-        rank = 1 + int(np.sum(value[members] > value[k] + 1e-9))
-        satisfied[k] = rank == target and len(members) >= target
-        # graded: margin (m) over the next competitor, for "nearest"-like closeness
-        graded[k] = np.exp(-abs(rank - target))
-    return satisfied, graded
+        above = (comparison & (y[None, :] > y[:, None] + 1e-9)).sum(axis=1)
+        size = comparison.sum(axis=1)
+        centre = (size - 1) / 2.0
+        satisfied = (size >= 3) & (np.abs(above - centre) <= 0.5 + 1e-9)
+        return satisfied, np.exp(-np.abs(above - centre))
+    if select.kind == "alone":
+        # The one standing furthest from the others its description fits ("the lone blue block").
+        d = np.linalg.norm(scene.positions[:, None, :2] - scene.positions[None, :, :2], axis=2)
+        value = np.where(comparison & ~np.eye(scene.count, dtype=bool), d, np.inf).min(axis=1)
+        value = np.where(np.isfinite(value), value, 0.0)
+        # k is the lone one of its row when no other member of its row stands as far from the rest.
+        others = np.where(comparison, value[None, :], -np.inf)
+        rank = 1 + (others > value[:, None] + 1e-9).sum(axis=1)
+        size = comparison.sum(axis=1)
+        return (rank == 1) & (size >= 2), np.exp(-(rank - 1.0))
+    target = max(select.n, 1)
+    value = select_values(scene, select, anchor_point)
+    rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
+    size = comparison.sum(axis=1)
+    satisfied = (rank == target) & (size >= target)
+    return satisfied, np.exp(-np.abs(rank - target))
 
 
 # ------------------------------------------------------------------------------------ candidates
 def np_candidates(scene: Scene) -> list[Grounding]:
     """What a noun phrase can mean in this scene: every object, the groups of >= 2 objects that
-    share a colour and/or category (and all movable objects), the two agents, and "there"."""
+    share a colour and/or category (and all movable objects), the clusters of one colour that
+    stand together, the two agents, "there", and the table regions."""
     out: list[Grounding] = [ObjectGrounding(n) for n in scene.names]
     groups: dict[tuple, list[str]] = {}
     movable_names = [n for n, m in zip(scene.names, scene.movable) if m]
@@ -650,15 +835,32 @@ def np_candidates(scene: Scene) -> list[Grounding]:
             seen.add(key)
             out.append(ObjectSet(key))
     if len(movable_names) >= 2 and tuple(movable_names) not in seen:
+        seen.add(tuple(movable_names))
         out.append(ObjectSet(tuple(movable_names)))
+    for cluster in spatial_clusters(scene):
+        key = tuple(scene.names[i] for i in cluster)
+        if key not in seen:
+            seen.add(key)
+            out.append(ObjectSet(key))
     out += [Agent("robot"), Agent("speaker"), Location("there")]
+    out += list(REGIONS)
     return out
 
+
+RANKS = (1, 2, 3, 4, 5)
+"""Ordinals a selector can count from a side ("the fifth block from my right")."""
+NTH_DISTANCE = (1, 2, 3)
+"""n of "the (second / third) closest", "the (second) biggest"."""
+REGION_NAMES = ("edge", "corner", "centre", *lexicon.SIDES)
+REGIONS = tuple(Region(name) for name in ("edge", "corner", "centre")) + tuple(
+    Region(side, p) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
+"""The table regions a noun phrase can mean ("the edge", "the back", "your left side")."""
 
 VP_CANDIDATES = tuple(Command(k) for k in lexicon.COMMANDS)
 NEG_CANDIDATES = (Negation(True), Negation(False))
 ADJ_CANDIDATES = tuple(Colour(c) for c in lexicon.COLORS) + (Colour(None),)
-NOUN_CANDIDATES = tuple(Category(c) for c in lexicon.CATEGORIES) + (Category("generic"),)
+NOUN_CANDIDATES = (tuple(Category(c) for c in lexicon.CATEGORIES) + (Category("generic"), Category("group"))
+                   + tuple(Category(f"region_{r}") for r in REGION_NAMES))
 MOD_CANDIDATES = (
     tuple(Direction(d, p) for d in ("left", "right", "forward", "back") for p in lexicon.PERSPECTIVES)
     + (Direction("up"), Direction("down"))
@@ -667,41 +869,59 @@ MOD_CANDIDATES = (
     + (NoGrounding(),)
 )
 SEL_FREE_CANDIDATES = (
-    tuple(Select("rank", n, side, p) for n in (1, 2, 3, 4) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
-    + tuple(Select(kind, anchor=a) for kind in ("nearest", "farthest") for a in ("robot", "speaker"))
-    + (Select("middle"), Select("only"))
+    tuple(Select("rank", n, side, p) for n in RANKS for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
+    + tuple(Select(kind, n, anchor=a) for kind in ("nearest", "farthest") for n in NTH_DISTANCE for a in ("robot", "speaker"))
+    + tuple(Select(kind, n) for kind in ("largest", "smallest") for n in NTH_DISTANCE)
+    + (Select("middle"), Select("only"), Select("alone"))
 )
 PERSPECTIVE_RELATIONS = frozenset({"left_of", "right_of", "in_front_of", "behind"})
 PP_RELATIONS = tuple(r for r in lexicon.RELATIONS)
 
 
-def sel_anchor_candidates(anchor_np: list[Grounding]) -> list[tuple[Grounding, int]]:
-    """Select candidates bound to an anchor noun phrase ("closest to the cup"): (value, child index)."""
-    out = []
-    for index, g in enumerate(anchor_np):
+def sel_anchor_candidates(anchors: list[Grounding], allowed=None) -> tuple[list[Select], list[int]]:
+    """Select candidates bound to an anchor noun phrase ("closest to the cup", "second nearest to
+    you", "farthest from the edge"): (values, index of each one's anchor candidate)."""
+    values, bound = [], []
+    for index in (range(len(anchors)) if allowed is None else allowed):
+        g = anchors[index]
         if isinstance(g, Agent):
-            out += [(Select(kind, anchor=g.role), index) for kind in ("nearest", "farthest")]
+            anchor = g.role
         elif isinstance(g, ObjectGrounding):
-            out += [(Select(kind, anchor=g.name), index) for kind in ("nearest", "farthest")]
-    return out
+            anchor = g.name
+        elif isinstance(g, Region):
+            anchor = g.key()
+        else:
+            continue
+        for kind in ("nearest", "farthest"):
+            for n in NTH_DISTANCE:
+                values.append(Select(kind, n, anchor=anchor))
+                bound.append(int(index))
+    return values, bound
 
 
-def pp_candidates(landmarks: list[Grounding], relations=PP_RELATIONS) -> list[tuple[Location, int]]:
-    """Location candidates bound to the PP's noun phrase: (value, index of its landmark)."""
-    out = []
-    for index, g in enumerate(landmarks):
+def pp_candidates(landmarks: list[Grounding], relations=PP_RELATIONS, allowed=None,
+                  negations=(False,)) -> tuple[list[Location], list[int]]:
+    """Location candidates bound to the PP's noun phrase: (values, index of each one's landmark).
+
+    negations: (False,) or (False, True) when the phrase has a negation word ("that isn't near").
+    """
+    values, bound = [], []
+    for index in (range(len(landmarks)) if allowed is None else allowed):
+        g = landmarks[index]
         if isinstance(g, Location):
             continue  # "on there" -- no relation to a location
         for r in relations:
-            if r == "between" and not isinstance(g, ObjectSet):
+            if r in ("between", "member_of") and not isinstance(g, ObjectSet):
                 continue
-            if r == "member_of" and not isinstance(g, ObjectSet):
+            if isinstance(g, Region) and r not in REGION_RELATIONS and r != "away_from":
                 continue
-            if r in PERSPECTIVE_RELATIONS and not isinstance(g, Agent):
-                out += [(Location(r, g, p), index) for p in lexicon.PERSPECTIVES]
+            if r in PERSPECTIVE_RELATIONS and not isinstance(g, (Agent, Region)):
+                options = [Location(r, g, p, negated) for p in lexicon.PERSPECTIVES for negated in negations]
             else:
-                out.append((Location(r, g), index))
-    return out
+                options = [Location(r, g, negated=negated) for negated in negations]
+            values += options
+            bound += [int(index)] * len(options)
+    return values, bound
 
 
 def dist_candidates(value: float | None) -> list[Grounding]:

@@ -108,6 +108,14 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "category=table": ("table", "desk"),
     "category=person": ("person", "human", "man", "woman", "people"),
     "category=generic": ("object", "thing", "one", "item"),
+    "category=group": ("pair", "cluster", "group", "bunch", "pile", "clump"),
+    "category=region_edge": ("edge", "border", "rim"),
+    "category=region_corner": ("corner",),
+    "category=region_centre": ("middle", "center", "centre"),
+    "category=region_front": ("front", "bottom", "near"),
+    "category=region_back": ("back", "rear", "top", "far"),
+    "category=region_left": ("left",),
+    "category=region_right": ("right",),
     "relation=on": ("on", "onto", "top"),
     "relation=in": ("in", "into", "inside"),
     "relation=above": ("above", "over"),
@@ -128,6 +136,10 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "kind=farthest": ("farthest", "furthest"),
     "kind=middle": ("middle", "center", "centre"),
     "kind=only": ("only", "single", "sole"),
+    "kind=alone": ("lone", "isolated", "lonely", "alone"),
+    "kind=largest": ("biggest", "largest", "tallest"),
+    "kind=smallest": ("smallest", "tiniest", "shortest"),
+    "anchor=region": ("edge", "corner", "centre", "middle", "side"),
     "side=left": ("left", "leftmost"),
     "side=right": ("right", "rightmost"),
     "side=front": ("front", "frontmost"),
@@ -136,6 +148,7 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "n=2": ("second", "2nd"),
     "n=3": ("third", "3rd"),
     "n=4": ("fourth", "4th"),
+    "n=5": ("fifth", "5th"),
     "persp=robot": ("your", "you"),
     "persp=speaker": ("my", "me"),
     "direction=left": ("left", "leftward"),
@@ -161,7 +174,7 @@ TRAIN_WORDS: dict[str, tuple[str, ...]] = {
     "move": ("move", "slide", "push", "carry", "bring"),
     "stop": ("stop", "freeze", "wait", "pause", "stop moving"),
     "keep": ("keep", "hold", "maintain"),
-    "release": ("release", "let go of"),
+    "release": ("release", "let go of", "let go"),
     "red": ("red", "scarlet", "maroon"),
     "green": ("green", "lime"),
     "blue": ("blue", "navy"),
@@ -263,28 +276,32 @@ TAGS = (
     "PUNCT",  # , . ! ?
     "UH",  # please, ok, hey, robot (vocatives and fillers)
     "WRB",  # when, while, once
+    "BE",  # is, are, 's (in relative clauses: "the block that is next to the cup")
+    "WDT",  # which, who (relative pronouns; "that" stays DT)
 )
 
 CLOSED_CLASS_TAGS: dict[str, str] = {}
 for _tag, _words in {
     "NEG": "not n't never no",
     "AUX": "do does did could can would will should must ca wo",
-    "DT": "the a an that this these those any some each another",
+    "DT": "the a an that this these those any some each another other",
     "PRP": "it them you me yourself i we us him her they",
     "PRPS": "your my its our their his",
     "CD": "one two three four five six seven eight nine ten half quarter zero",
     "UNIT": "cm centimeter centimeters centimetre centimetres mm millimeter millimeters millimetres "
     "m meter meters metre metres inch inches in. foot feet ft",
     "AMT": "little bit lot tad",
-    "ORD": "first second third fourth last 2nd 3rd 4th 1st",
+    "ORD": "first second third fourth fifth last 2nd 3rd 4th 5th 1st",
     "JJS": "closest nearest farthest furthest leftmost rightmost frontmost backmost middle only "
-    "biggest largest smallest",
+    "biggest largest smallest tallest shortest tiniest topmost bottommost lone isolated lonely",
+    "BE": "is are 's was be",
+    "WDT": "which who",
     "IN": "on onto in into inside of to from near by next beside behind between above over under "
     "below beneath toward towards away far at with like alongside atop",
     "LOC": "there here",
     "CC": "and but then",
     "PUNCT": ", . ! ? ; :",
-    "UH": "please ok okay hey robot fetch_robot thanks",
+    "UH": "please ok okay hey robot fetch_robot thanks um uh umm hmm alright yeah well",
     "WRB": "when while once",
 }.items():
     for _w in _words.split():

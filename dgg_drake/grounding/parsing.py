@@ -55,7 +55,8 @@ MAX_TOKENS = 60
 """Longer input is not parsed (it is reported as not understood); keeps the worst case bounded."""
 
 _WORD_TOKENIZER = NLTKWordTokenizer()
-_NUMBER_UNIT = re.compile(r"(\d)([a-z])")
+_NUMBER_UNIT = re.compile(r"(\d)(?!(?:st|nd|rd|th)\b)([a-z])")
+"""A number glued to its unit ("20cm"), not an ordinal ("4th")."""
 _QUOTES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"'})
 
 
@@ -288,6 +289,20 @@ def _is_of_phrase(pp: PhraseNode) -> bool:
 
 
 _SIDE_WORDS = frozenset({"left", "right", "front", "back"})
+_OWNER_NOUNS = frozenset({"robot", "person", "speaker", "user", "human"})
+"""Possessors of a perspective: "the robot's left"."""
+_REGION_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom", "middle", "center", "centre", "far", "near",
+                           "edge", "corner", "rear"})
+_REGION_NOUNS = frozenset({"side", "edge", "end", "corner", "part", "area", "border", "rim", "corners", "edges"})
+_SIZE_ADJECTIVES = frozenset({"big", "large", "small", "tiny", "huge", "little", "tall", "short", "lone", "isolated",
+                              "lonely"})
+"""Adjectives that select among the objects the rest of the phrase describes (by size, by standing alone)."""
+_GROUP_NOUNS = frozenset({"pair", "cluster", "group", "bunch", "pile", "clump", "row", "line", "set"})
+_TABLE_WORDS = frozenset({"table", "desk"})
+_RELATIVE_PRONOUNS = frozenset({"that", "which", "who"})
+_LOCATIVE_VERBS = frozenset({"sitting", "sits", "lying", "lies", "located", "placed", "standing", "stands", "positioned",
+                             "resting", "rests", "situated", "found"})
+"""Verbs of being somewhere, which introduce a reduced relative clause ("the one sitting left of the bowl")."""
 _SEL_POST_PREPS = frozenset({"from", "on", "to", "at", "in"})
 _ANCHOR_SELECTORS = frozenset({"closest", "nearest", "farthest", "furthest", "close", "near"})
 _COMMAND_WORD_SENSES: dict[str, str] = {}
@@ -589,8 +604,13 @@ class _ClauseParser:
         return sense in ("pick_up", "place") and self.tokens[verb_indices[0]] not in ("move",)
 
     def skip_fillers(self):
-        while self.i < self.stop and (self.tag() in ("UH", "PUNCT", "CC") or self.word() in ("so", "also", "now")):
+        while self.i < self.stop and (self.tag() in ("UH", "PUNCT", "CC") or self.word() in ("so", "also", "now")
+                                      or self.is_interjection_no()):
             self.i += 1
+
+    def is_interjection_no(self) -> bool:
+        """"no, the other one", "no no, that one": an answer, not a negation of the command."""
+        return self.word() in ("no", "nope", "nah") and (self.tag(1) == "PUNCT" or self.word(1) in ("no", "nope"))
 
     def unparsed_if_meaningful(self):
         if self.tag() not in ("UH", "PUNCT", "CC"):
@@ -658,19 +678,32 @@ class _ClauseParser:
         if tag is None:
             return None
         if tag in ("PRP",) or tag == "LOC":
-            return self.node("NP", self.take())
+            return self.np_post_modifiers(self.node("NP", self.take()), None, pronoun=True)
         own, adjs, nouns, sel = [], [], [], []
         start = self.i
         while self.i < self.stop:
             t, w = self.tag(), self.word()
-            if t in ("DT", "PRPS") or (t == "CD" and not nouns):
+            owner = self.owner_length() if not (own or adjs or nouns or sel) else 0
+            if w in _LOCATIVE_VERBS and (own or adjs or nouns or sel):
+                break  # "the one sitting left of the bowl"
+            if owner > 1:
+                own.extend(self.take(owner))  # "the robot's leftmost block"
+            elif t in ("DT", "PRPS") or (t == "CD" and not nouns):
                 if adjs or nouns or (sel and t != "CD"):
                     break
                 own.extend(self.take())
-            elif t in ("ORD", "JJS") and not nouns:
+            elif not nouns and w in _REGION_WORDS and self.is_region_head():
+                nouns.extend(self.take())
+                while self.word() in _REGION_NOUNS:
+                    nouns.extend(self.take())
+            elif (t in ("ORD", "JJS") or (t == "JJ" and w in _SIZE_ADJECTIVES)) and not nouns:
+                # Size adjectives select by size among the objects the rest describes
+                # ("the small red one" of two red ones), like superlatives.
                 sel.extend(self.take())
             elif t == "JJ" and not nouns:
                 adjs.append(self.node("ADJ", self.take()))
+            elif t in ("NN", "NNS", "JJ") and not nouns and _is_plural_colour(w):
+                adjs.append(self.node("ADJ", self.take()))  # "the greens", "the pair of yellows"
             elif t in ("NN", "NNS"):
                 nouns.extend(self.take())
             elif w == "one" and not nouns:
@@ -679,40 +712,82 @@ class _ClauseParser:
                 break
         if self.i == start:
             return None
-        children = []
-        sel_node = None
-        if sel:
-            sel_node = self.node("SEL", tuple(sel))
+        if nouns and self.tokens[nouns[-1]] in _REGION_WORDS | _REGION_NOUNS and self.word() == "of" and (
+                self.word(1) in _TABLE_WORDS or (self.tag(1) == "DT" and self.word(2) in _TABLE_WORDS)):
+            # "the back of the table", "the middle of the desk": the table is the region's own.
+            own.extend(self.take(2 if self.word(1) in _TABLE_WORDS else 3))
+        group_of = None
+        if nouns and self.tokens[nouns[-1]] in _GROUP_NOUNS and self.word() == "of":
+            group_of = self.try_pp()  # "the pair of yellows": the "of" phrase says what the group is of
+        sel_node = self.node("SEL", tuple(sel)) if sel else None
         noun_node = self.node("NOUN", tuple(nouns)) if nouns else None
         # "one of ..." -> "one" is the NP's own word, not a noun.
         if noun_node is not None and noun_node.words == ("one",) and not own and not adjs and self.word() == "of":
             own, noun_node = list(nouns), None
         np = self.node("NP", tuple(own))
-        pieces = ([sel_node] if sel_node else []) + adjs + ([noun_node] if noun_node else [])
+        pieces = ([sel_node] if sel_node else []) + adjs + ([noun_node] if noun_node else []) + ([group_of] if group_of else [])
         np = PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(pieces))
         return self.np_post_modifiers(np, sel_node)
 
-    def np_post_modifiers(self, np: PhraseNode, sel_node: PhraseNode | None) -> PhraseNode:
-        """Selector continuations after the head: "from your right", "on the left", "closest to me"."""
+    def owner_length(self, k: int = 0) -> int:
+        """Tokens of a possessor at cursor + k: "your"/"my" (1), "the robot 's" (3), "robot 's" (2); else 0."""
+        if self.tag(k) == "PRPS":
+            return 1
+        if self.word(k) in _OWNER_NOUNS and self.word(k + 1) == "'s":
+            return 2
+        if self.tag(k) == "DT" and self.word(k + 1) in _OWNER_NOUNS and self.word(k + 2) == "'s":
+            return 3
+        return 0
+
+    def is_region_head(self) -> bool:
+        """A table-region word at an NP head: "the back", "the far side", "the left edge", "the
+        middle of the table" (not "the middle block", "the left of the cup")."""
+        nxt = self.word(1)
+        if nxt in _REGION_NOUNS:
+            return True
+        if self.word() in ("middle", "center", "centre", "top", "bottom"):
+            return nxt == "of" and (self.word(2) in _TABLE_WORDS or self.word(3) in _TABLE_WORDS) or (
+                self.word() in ("top", "bottom") and self.tag(1) not in ("NN", "NNS", "JJ"))
+        if self.word() in _REGION_NOUNS:
+            return True
+        if nxt == "of":
+            return self.word(2) in _TABLE_WORDS or self.word(3) in _TABLE_WORDS
+        return self.tag(1) not in ("NN", "NNS", "JJ", "ORD", "JJS") and self.word() not in ("far", "near")
+
+    def side_phrase_length(self, k: int = 0) -> int:
+        """Tokens of "[prep] <owner> [far] <side>" at cursor + k ("from my right", "on the far
+        left", "from the robot's left"), not followed by "of"; 0 if none."""
+        if self.word(k) not in _SEL_POST_PREPS:
+            return 0
+        j = k + 1
+        owner = self.owner_length(j) or (1 if self.tag(j) == "DT" else 0)
+        j += owner
+        if self.word(j) in ("far", "very"):
+            j += 1
+        if self.word(j) in _SIDE_WORDS and self.word(j + 1) != "of" and self.word(j + 1) not in _REGION_NOUNS:
+            return j + 1 - k
+        return 0
+
+    def np_post_modifiers(self, np: PhraseNode, sel_node: PhraseNode | None, pronoun: bool = False) -> PhraseNode:
+        """Selector continuations after the head ("from your right", "closest to me"), then
+        relative clauses ("that is next to the plate", "which isn't near the cup", "sitting left
+        of the bowl"), each a child of the noun phrase."""
         children = list(np.children)
         sel_extra, sel_children = [], []
-        # "second ... from your right", "the block on your left" (no "of": else it's a PP).
-        if self.word() in _SEL_POST_PREPS and self.tag(1) in ("DT", "PRPS") and self.word(2) in _SIDE_WORDS and self.word(3) != "of":
-            sel_extra.extend(self.take(3))
-        elif self.word() in ("from", "on") and self.word(1) in _SIDE_WORDS and self.word(2) != "of":
-            sel_extra.extend(self.take(2))
-        elif (self.word() in ("on", "at", "in") and self.tag(1) in ("DT",) and self.tag(2) in ("JJS",)
-              and self.tag(3) not in ("NN", "NNS", "JJ")):
-            # "the block on the leftmost", "the one in the middle"
-            sel_extra.extend(self.take(3))
-        elif self.tag() == "JJS" and self.word(1) in ("to", "from"):
-            # "the orange block closest to me"
-            self._take_anchor(2, sel_extra, sel_children)
-        elif self.tag() == "JJS" and self.tag(1) not in ("NN", "NNS"):
-            sel_extra.extend(self.take())
-        if sel_node is not None and not sel_extra and sel_node.words[-1] in _ANCHOR_SELECTORS and self.word() in ("to", "from"):
-            # "the closest block to me"
-            self._take_anchor(1, sel_extra, sel_children)
+        if not pronoun:
+            side = self.side_phrase_length()
+            if side:
+                # "second ... from your right", "the block on your left", "the one on the far right"
+                sel_extra.extend(self.take(side))
+            elif (self.word() in ("on", "at", "in") and self.tag(1) in ("DT",) and self.tag(2) in ("JJS",)
+                  and self.tag(3) not in ("NN", "NNS", "JJ") and self.word(3) != "of"):
+                # "the block on the leftmost", "the one in the middle"
+                sel_extra.extend(self.take(3))
+            elif self.tag() in ("JJS", "ORD"):
+                self.selector_continuation(sel_extra, sel_children)
+            if sel_node is not None and not sel_extra and sel_node.words[-1] in _ANCHOR_SELECTORS and self.word() in ("to", "from"):
+                # "the closest block to me"
+                self._take_anchor(1, sel_extra, sel_children)
         if sel_extra or sel_children:
             if sel_node is not None:
                 indices = sel_node.token_indices + tuple(sel_extra)
@@ -720,7 +795,68 @@ class _ClauseParser:
                 children = [new_sel if c is sel_node else c for c in children]
             else:
                 children.append(self.node("SEL", tuple(sel_extra), sel_children))
+        for _ in range(3):
+            relative = self.try_relative()
+            if relative is None:
+                break
+            children.append(relative)
         return PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(children))
+
+    def selector_continuation(self, extra: list, children: list) -> None:
+        """A selector after the head or in a relative clause: "closest to me", "second closest to
+        you", "furthest from the cup", "third from my left", "farthest to the left", "biggest"."""
+        while self.tag() in ("ORD", "JJS"):
+            extra.extend(self.take())
+        last = self.tokens[extra[-1]] if extra else ""
+        side = self.side_phrase_length()
+        if side:
+            extra.extend(self.take(side))
+        elif self.word() in _SIDE_WORDS and last in _ANCHOR_SELECTORS:
+            extra.extend(self.take())  # "farthest left"
+        elif self.word() in ("to", "from"):
+            self._take_anchor(1, extra, children)
+
+    def try_relative(self) -> PhraseNode | None:
+        """A (reduced) relative clause after a noun phrase, as a PP or SEL child whose own words
+        start with the clause's words ("that is n't", "which is", "sitting"): "the block that is
+        next to the plate", "the one sitting left of the bowl", "the red block not near the cup",
+        "the block that is closest to you". Leaves the cursor unchanged if there is none."""
+        save = self.i
+        lead = []
+        if self.word() == "," and (self.word(1) in _RELATIVE_PRONOUNS or self.word(1) in _LOCATIVE_VERBS):
+            lead.extend(self.take())
+        relative = False
+        if self.word() in _RELATIVE_PRONOUNS and (self.tag(1) in ("BE", "NEG", "AUX") or self.word(1) in _LOCATIVE_VERBS
+                                                  or self.tag(1) in ("IN", "JJS")):
+            lead.extend(self.take())
+            relative = True
+            if self.tag() == "AUX" and self.tag(1) == "NEG":
+                lead.extend(self.take())  # "that does n't sit ..."
+            if self.tag() == "BE":
+                lead.extend(self.take())
+        if self.tag() == "NEG" and (relative or self.match_preposition() == 0):
+            lead.extend(self.take())
+        while self.word() in _LOCATIVE_VERBS or (self.word() in _INTENSIFIERS and self.tag(1) in ("IN", "JJS", "DIR")):
+            lead.extend(self.take())
+        if not lead and not relative:
+            self.i = save
+            return None
+        if self.tag() in ("JJS", "ORD") or (self.tag() == "DT" and self.tag(1) in ("JJS", "ORD")):
+            if self.tag() == "DT":
+                lead.extend(self.take())
+            extra, children = [], []
+            self.selector_continuation(extra, children)
+            return self.node("SEL", tuple(lead + extra), children)
+        pp = self.try_pp()
+        if pp is None:
+            self.i = save
+            return None
+        return self.node("PP", tuple(lead) + pp.token_indices, pp.children)
+
+
+def _is_plural_colour(word: str) -> bool:
+    """"greens", "yellows", "greys": a colour used as a plural noun."""
+    return len(word) > 3 and word.endswith("s") and word[:-1] in lexicon.COLORS or word in ("greys",)
 
 
 def _distance_metres(words: list[str]) -> float | None:

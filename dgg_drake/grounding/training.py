@@ -31,6 +31,7 @@ from dgg_drake.grounding.features import (
     FeatureSpace,
     NodeFeatures,
     SeedSimilarities,
+    candidate_tokens,
     build_node_features,
     node_words,
     pair_features,
@@ -40,6 +41,7 @@ from dgg_drake.grounding.groundings import (
     MOD_CANDIDATES,
     NEG_CANDIDATES,
     NOUN_CANDIDATES,
+    REGIONS,
     SEL_FREE_CANDIDATES,
     VP_CANDIDATES,
     Location,
@@ -78,11 +80,12 @@ def static_tokens() -> dict[str, list[str]]:
         "NOUN": [t for g in NOUN_CANDIDATES for t in g.tokens()],
         "MOD": sorted({t for g in MOD_CANDIDATES for t in g.tokens()}),
         "DIST": ["distance", "amount=little", "amount=lot"],
-        "SEL": sorted({t for g in SEL_FREE_CANDIDATES for t in g.tokens()} | {"anchor=object"}),
+        "SEL": sorted({t for g in SEL_FREE_CANDIDATES for t in g.tokens()} | {"anchor=object", "anchor=region"}),
         "PP": sorted({f"relation={r}" for r in lexicon.RELATIONS} | {f"persp={p}" for p in lexicon.PERSPECTIVES}
-                     | {"none"}),
-        "NP": ["np=object", "held", "previous", "approached", "fixed", "cat=table", "cat=person", "np=set",
-               "set_size=2", "set_size=many", "np=agent_robot", "np=agent_speaker", "np=there", "np=other"],
+                     | {"none", "negated=yes", "negated=no"}),
+        "NP": ["np=object", "held", "previous", "other_of_previous", "approached", "fixed", "cat=table", "cat=person", "np=set",
+               "set_size=2", "set_size=many", "np=agent_robot", "np=agent_speaker", "np=there", "np=other",
+               "np=region", *(t for g in REGIONS for t in candidate_tokens("NP", g, None)[1:])],
     }
     return {k: list(dict.fromkeys(v)) for k, v in tokens.items()}
 

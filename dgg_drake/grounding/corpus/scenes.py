@@ -1,0 +1,158 @@
+"""Random table-top scenes for the corpus: sparse tables of mixed things, and cluttered ones.
+
+A cluttered table (about half of all scenes) holds 8-20 objects, most of them blocks in two to four
+colours, every colour at least twice, so colour alone never picks one out: the commands written
+for it need selectors, relations, regions or groups. Some cluttered tables put a row of same-colour
+blocks side by side (ordinals "the third green block from my right"), and some vary block sizes
+("the biggest red block", "the small one").
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.corpus.samples import OBJECT_SIZES, TABLE_THICKNESS, TABLE_TOP_Z
+from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
+
+CLUTTERED_FRACTION = 0.55
+LANDMARK_CATEGORIES = ("cup", "plate", "bowl", "laptop", "box", "book", "mug", "can", "bottle")
+SIZE_FACTORS = (0.7, 1.0, 1.45)
+"""Block scale factors of the tables with mixed block sizes."""
+
+
+def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
+    """A random table with objects, a robot state and a speaker (deterministic for the rng state)."""
+    table_x = rng.uniform(0.65, 0.9)
+    table_size = (rng.uniform(0.7, 1.0), rng.uniform(0.9, 1.4), TABLE_THICKNESS)
+    table = WorldObject("table", "table", str(rng.choice(["brown", "white", "gray"])), np.array(table_size),
+                        pose_from_xyz_rpy_deg([table_x, 0.0, TABLE_TOP_Z - TABLE_THICKNESS / 2]))
+    cluttered = rng.random() < CLUTTERED_FRACTION and max_objects >= 8
+    placer = _Placer(rng, table_x, table_size)
+    if cluttered:
+        _cluttered_objects(rng, placer, max_objects)
+    else:
+        for _ in range(int(rng.integers(2, min(max_objects, 10) + 1))):
+            placer.place(str(rng.choice(list(OBJECT_SIZES))), str(rng.choice(lexicon.COLORS)))
+    objects = [table] + placer.objects
+    if rng.random() < 0.15:
+        side = rng.choice([-1, 1])
+        objects.append(WorldObject("person", "person", str(rng.choice(lexicon.COLORS)), np.array([0.4, 0.3, 1.7]),
+                                   pose_from_xyz_rpy_deg([table_x + rng.uniform(-0.3, 0.3),
+                                                          side * (table_size[1] / 2 + 0.4), 0.85])))
+    # Robot base near the origin, facing the table; the speaker mostly across the table, facing
+    # the robot (as in the crowdsourced studies), sometimes beside it.
+    base_yaw = rng.uniform(-15, 15)
+    X_WB = pose_from_xyz_rpy_deg([rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), 0.0], [0, 0, base_yaw])
+    angle = (rng.uniform(-25, 25) if rng.random() < 0.6 else rng.uniform(-110, 110)) * np.pi / 180
+    radius = rng.uniform(0.8, 1.3)
+    speaker_xy = np.array([table_x + radius * math.cos(angle), radius * math.sin(angle)])
+    facing = math.degrees(math.atan2(-speaker_xy[1], table_x - speaker_xy[0]))
+    X_WS = pose_from_xyz_rpy_deg([speaker_xy[0], speaker_xy[1], 1.5], [0, 0, facing])
+    movable = [o for o in objects if o.category not in lexicon.FIXED_CATEGORIES]
+    holding = None
+    gripper = np.array([table_x + rng.uniform(-0.3, 0.2), rng.uniform(-0.4, 0.4), TABLE_TOP_Z + rng.uniform(0.1, 0.4)])
+    if movable and rng.random() < (0.25 if cluttered else 0.45):
+        held_obj = movable[int(rng.integers(len(movable)))]
+        holding = held_obj.name
+        index = objects.index(held_obj)
+        objects[index] = held_obj.with_pose(pose_from_xyz_rpy_deg(gripper - [0, 0, held_obj.size[2] / 2 + 0.02]))
+    velocity = np.zeros(6)
+    if rng.random() < 0.5:
+        velocity[3:6] = rng.normal(0, 0.1, 3)
+    robot = RobotState(q=rng.uniform(-1, 1, 7), v=rng.normal(0, 0.1, 7),
+                       X_WG=pose_from_xyz_rpy_deg(gripper), V_WG=velocity, X_WB=X_WB, holding=holding)
+    return World(objects=tuple(objects), robot=robot, X_WS=X_WS)
+
+
+def _cluttered_objects(rng: np.random.Generator, placer: "_Placer", max_objects: int) -> None:
+    count = int(rng.integers(8, max_objects + 1))
+    palette = [str(c) for c in rng.choice(lexicon.COLORS, size=int(rng.integers(2, 5)), replace=False)]
+    mixed_sizes = rng.random() < 0.3
+    landmarks = int(rng.choice([0, 1, 1, 2, 3]))
+    for _ in range(landmarks):
+        placer.place(str(rng.choice(LANDMARK_CATEGORIES)), str(rng.choice(lexicon.COLORS)))
+    if rng.random() < 0.3:
+        # A row of same-colour blocks across the table (left-right or front-back).
+        colour = palette[0]
+        length = int(rng.integers(4, 7))
+        along_y = rng.random() < 0.75
+        centre = placer.random_point()
+        spacing = rng.uniform(0.08, 0.14)
+        for k in range(length):
+            offset = (k - (length - 1) / 2) * spacing
+            jitter = rng.normal(0, 0.01, 2)
+            xy = centre + (np.array([jitter[0], offset + jitter[1]]) if along_y else np.array([offset + jitter[0], jitter[1]]))
+            placer.place("block", colour, xy=xy)
+    colours_used: list[str] = []
+    while len(placer.objects) < count and placer.failures < 40:
+        category = "block" if rng.random() < 0.9 else str(rng.choice(["cube", "cup", "can"]))
+        colour = str(rng.choice(palette))
+        scale = float(rng.choice(SIZE_FACTORS)) if mixed_sizes and category in ("block", "cube") else 1.0
+        if placer.place(category, colour, scale=scale):
+            colours_used.append(colour)
+    placer.recolour_singletons(palette)
+
+
+class _Placer:
+    """Puts non-overlapping objects on the table and names them colour_category_k."""
+
+    def __init__(self, rng: np.random.Generator, table_x: float, table_size):
+        self.rng = rng
+        self.table_x = table_x
+        self.table_size = table_size
+        self.objects: list[WorldObject] = []
+        self.placed: list[tuple[float, float, float]] = []
+        self.name_counts: dict[str, int] = {}
+        self.failures = 0
+
+    def random_point(self) -> np.ndarray:
+        return np.array([self.table_x + self.rng.uniform(-0.5, 0.5) * (self.table_size[0] - 0.1),
+                         self.rng.uniform(-0.5, 0.5) * (self.table_size[1] - 0.1)])
+
+    def place(self, category: str, colour: str, xy=None, scale: float = 1.0) -> bool:
+        """Puts one object at `xy` (or the first free one of 30 random points); False if none is free."""
+        rng = self.rng
+        size = np.array(OBJECT_SIZES[category]) * rng.uniform(0.9, 1.1) * scale
+        radius = 0.5 * math.hypot(size[0], size[1])
+        if xy is not None:
+            points = np.asarray(xy, dtype=float).reshape(1, 2)
+        else:
+            unit = rng.uniform(-0.5, 0.5, size=(30, 2))
+            points = np.column_stack([self.table_x + unit[:, 0] * (self.table_size[0] - 0.1),
+                                      unit[:, 1] * (self.table_size[1] - 0.1)])
+        free = (np.abs(points[:, 0] - self.table_x) < 0.5 * self.table_size[0] - 0.03) & (
+            np.abs(points[:, 1]) < 0.5 * self.table_size[1] - 0.03)
+        if self.placed:
+            placed = np.asarray(self.placed)
+            gaps = np.linalg.norm(points[:, None, :] - placed[None, :, :2], axis=2) - placed[None, :, 2]
+            free &= np.all(gaps > radius + 0.01, axis=1)
+        if not free.any():
+            self.failures += 1
+            return False
+        x, y = (float(v) for v in points[int(np.argmax(free))])
+        self.placed.append((x, y, radius))
+        self.name_counts[category] = self.name_counts.get(category, 0) + 1
+        name = f"{colour}_{category}_{self.name_counts[category]}"
+        yaw = rng.uniform(-40, 40)
+        self.objects.append(WorldObject(name, category, colour, size,
+                                        pose_from_xyz_rpy_deg([x, y, TABLE_TOP_Z + size[2] / 2], [0, 0, yaw])))
+        return True
+
+    def recolour_singletons(self, palette: list[str]) -> None:
+        """Gives every block whose colour no other block shares a colour of the palette that
+        others have, so that colour alone never identifies a block on a cluttered table."""
+        blocks = [i for i, o in enumerate(self.objects) if o.category in ("block", "cube")]
+        for i in blocks:
+            colour = self.objects[i].color
+            if sum(self.objects[j].color == colour for j in blocks) >= 2:
+                continue
+            shared = [c for c in palette if sum(self.objects[j].color == c for j in blocks) >= 2]
+            if shared:
+                o = self.objects[i]
+                new_colour = str(self.rng.choice(shared))
+                name = o.name.replace(f"{colour}_", f"{new_colour}_", 1)
+                self.objects[i] = WorldObject(name if all(p.name != name for p in self.objects) else name + "_b",
+                                              o.category, new_colour, o.size, o.X_WO)
