@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from dgg_drake.grounding.groundings import (
@@ -12,7 +11,6 @@ from dgg_drake.grounding.groundings import (
     NoGrounding,
 )
 from dgg_drake.grounding.corpus.samples import Sample
-
 
 
 def label_tree(sample: Sample, parse) -> list[list[tuple]] | None:

@@ -26,14 +26,12 @@ from dgg_drake.grounding.groundings import CLUSTER_DISTANCE_M, NTH_DISTANCE, RAN
 from dgg_drake.grounding.corpus.samples import _PREP_TAGS, TABLE_TOP_Z, _tags_for
 
 
-
 @dataclass
 class _Ref:
     """A way to refer to something (object, set, agent), to be realised as a noun phrase."""
 
     grounding: Grounding
     target: str | None  # object the phrase picks out (for "one of the X", the chosen member)
-
 
 
 class ReferringWriter:

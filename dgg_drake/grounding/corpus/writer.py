@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from dgg_drake.grounding import lexicon
@@ -26,7 +25,6 @@ from dgg_drake.world import World
 from dgg_drake.grounding.corpus import noise
 from dgg_drake.grounding.corpus.referring import ReferringWriter, _base
 from dgg_drake.grounding.corpus.samples import _MOD_TAGS, _PREP_TAGS, _VERB_TAGS, ClauseTruth, Sample, _Realiser, _tags_for
-
 
 
 class CommandWriter(ReferringWriter):
@@ -556,7 +554,6 @@ class CommandWriter(ReferringWriter):
         if second is None:
             return None
         return first + second
-
 
 
 def _direction_name(direction: str, perspective: str) -> str:
