@@ -37,7 +37,6 @@ from dgg_drake.grounding.groundings import (
     MOD_CANDIDATES,
     NEG_CANDIDATES,
     NOUN_CANDIDATES,
-    PERSPECTIVE_RELATIONS,
     PP_RELATIONS,
     SEL_FREE_CANDIDATES,
     VP_CANDIDATES,
@@ -317,12 +316,12 @@ class FeatureContext:
     def np_token_ids(self, candidates) -> list:
         """Known token ids of noun-phrase candidates (scene-dependent: held, previous, approached),
         computed once per clause for the scene's candidate list."""
-        if candidates is not self._np_cache and candidates != self._np_cache:
-            return [self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene)) for g in candidates]
         if self._np_token_cache is None:
-            self._np_token_cache = [self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
-                                    for g in self._np_cache]
-        return self._np_token_cache
+            self._np_token_cache = {g: self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
+                                    for g in self.np_candidate_list()}
+        cache = self._np_token_cache
+        return [cache[g] if g in cache else self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
+                for g in candidates]
 
 
 def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
@@ -460,6 +459,9 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         candidates = dist_candidates(node.value)
     elif kind == "NP":
         candidates = list(ctx.np_candidate_list())
+        heads = [w for c in children if c.node.kind == "NOUN" for w in c.node.words]
+        if not any(w in lexicon.REGION_HEAD_WORDS for w in heads):
+            candidates = [g for g in candidates if not isinstance(g, Region)]
         has_colour = any(c.node.kind == "ADJ" for c in children)
         nouns = [c.node for c in children if c.node.kind == "NOUN"]
         has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)

@@ -4,14 +4,17 @@ Every grounding is a small frozen dataclass. `tokens()` gives the attribute toke
 with words ("command=pick_up", "colour=red", "side=right", ...); `label()` a short readable form.
 
 Object-like groundings (what a noun phrase can mean): `ObjectGrounding` (one scene object),
-`ObjectSet` (several), `Agent` ("you" = the robot, "me" = the speaker) and `Location("there")`
-(the place the robot is putting something now). A prepositional phrase grounds to
-`Location(relation, landmark)`, whose landmark is the grounding of its noun phrase.
+`ObjectSet` (several: a colour or category group, or a cluster of one colour standing together),
+`Agent` ("you" = the robot, "me" = the speaker), `Region` (a part of the table: its edge, a corner,
+the centre, a side) and `Location("there")` (the place the robot is putting something now). A
+prepositional phrase grounds to `Location(relation, landmark, perspective, negated)`, whose landmark
+is the grounding of its noun phrase; a negated location holds where the relation does not.
 
 Frames and perspective: "your left" is the robot's left, i.e. +y of the robot base frame B;
 "my left" is the speaker's left, +y of the speaker frame S (the speaker faces +x). When a command
-names no perspective the robot's frame is used (the candidate with perspective "robot" is then
-the one the features favour, as the training data say). "front" as seen from a viewer is the side
+names no perspective, every perspective is a candidate and the learned features choose (the
+corpus says left/right unowned in the robot's frame and front/back/top/bottom unowned in the
+speaker's, who faces the robot across the table). "front" as seen from a viewer is the side
 nearer the viewer.
 
 `Scene` is the environment E reduced to arrays (positions, sizes, colours, the robot base and
@@ -138,7 +141,8 @@ class Select(Grounding):
     Attributes:
         kind: "rank" (n-th from a side; leftmost is rank 1 from the left), "nearest", "farthest"
             (n-th closest / farthest to an anchor), "middle" (along left-right), "only",
-            "largest", "smallest" (n-th by volume), "alone" (the one furthest from the others).
+            "largest", "smallest" (n-th by volume), "tallest", "shortest" (n-th by height),
+            "alone" (the one furthest from the others).
         n: For rank: 1..5; for nearest/farthest/largest/smallest: 1..3 ("the second closest").
         side: For rank: left, right, front, back.
         perspective: For rank: "robot" or "speaker" (whose left/right/front).
@@ -164,7 +168,7 @@ class Select(Grounding):
             else:
                 out.append("anchor=object")
             out.append(f"n={max(self.n, 1)}")
-        elif self.kind in ("largest", "smallest"):
+        elif self.kind in SIZE_KINDS:
             out.append(f"n={max(self.n, 1)}")
         return tuple(out)
 
@@ -174,7 +178,7 @@ class Select(Grounding):
         if self.kind in ("nearest", "farthest"):
             nth = f"{self.n}th " if self.n > 1 else ""
             return f"Select({nth}{self.kind} to {self.anchor})"
-        if self.kind in ("largest", "smallest") and self.n > 1:
+        if self.kind in SIZE_KINDS and self.n > 1:
             return f"Select({self.n}th {self.kind})"
         return f"Select({self.kind})"
 
@@ -536,6 +540,8 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
             score[members] = 1.0
         elif relation == "between" and len(members) >= 2:
             score = _between(scene, members)
+        elif relation == "surrounded_by" and len(members) >= 3:
+            score = _surrounded(scene, members)
         elif members:
             per = np.array([_object_relation(scene, relation, j, perspective) for j in members])
             score = per.max(axis=0)
@@ -718,6 +724,8 @@ def _object_relation(scene: Scene, relation: str, j: int, perspective: str) -> n
         return footprint_k * _sigmoid((bottom_j - top + 0.01) / 0.02)
     if relation in ("near", "next_to", "at", "toward"):
         return near.copy()  # the caller zeroes the landmark's own entry; keep the cache intact
+    if relation == "touching":
+        return np.exp(-np.maximum(outside_gap(scene, j), 0.0) / TOUCH_SCALE_M)
     if relation == "away_from":
         return 1.0 - near
     if relation in ("left_of", "right_of", "in_front_of", "behind"):
@@ -738,6 +746,42 @@ def _object_relation(scene: Scene, relation: str, j: int, perspective: str) -> n
     return np.zeros(scene.count)
 
 
+TOUCH_SCALE_M = 0.01
+"""Gap between two boxes' footprints at which "touching" falls to 1/e [m]."""
+
+
+def outside_gap(scene: Scene, j: int) -> np.ndarray:
+    """(N,) horizontal gap between each object's footprint and object j's, as axis-aligned boxes
+    in j's frame (0 when they touch or overlap) [m]."""
+    key = ("gap", j)
+    if key not in scene._cache:
+        d = (scene.positions[:, :2] - scene.positions[j, :2]) @ scene.yaw_rotations[j]
+        half = 0.5 * (scene.sizes[:, :2] + scene.sizes[j, :2])
+        gap = np.maximum(np.abs(d) - half, 0.0)
+        scene._cache[key] = np.linalg.norm(gap, axis=1)
+    return scene._cache[key]
+
+
+def _surrounded(scene: Scene, members: list[int]) -> np.ndarray:
+    """(N,) how much each object is ringed by `members`: the fraction of eight 45-degree sectors
+    around it that hold a member within 15 cm."""
+    P = scene.positions[:, :2]
+    out = np.zeros(scene.count)
+    M = np.asarray(members)
+    for k in range(scene.count):
+        others = M[M != k]
+        d = P[others] - P[k]
+        r = np.linalg.norm(d, axis=1)
+        close = others[r <= 0.15]
+        if len(close) < 3:
+            continue
+        angles = np.arctan2(d[r <= 0.15, 1], d[r <= 0.15, 0])
+        sectors = np.unique(np.floor((angles + np.pi) / (np.pi / 4)).astype(int) % 8)
+        # Opposite sides count: three members a quarter turn apart or more ring the object.
+        out[k] = min(1.0, len(sectors) / 4.0) * float(np.ptp(np.unwrap(np.sort(angles))) > np.pi)
+    return out
+
+
 def _between(scene: Scene, members: list[int]) -> np.ndarray:
     P = scene.positions[:, :2]
     out = np.zeros(scene.count)
@@ -754,6 +798,13 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
         off = np.linalg.norm(P[k] - closest)
         out[k] = _sigmoid((t - 0.05) / 0.05) * _sigmoid((0.95 - t) / 0.05) * np.exp(-off / 0.08)
     return out
+
+
+SIZE_KINDS = ("largest", "smallest", "tallest", "shortest")
+"""Selectors by size: volume ("the biggest") or height ("the tall box")."""
+TIE_M = 0.01
+"""Objects whose positions along a selector's axis (or distances to its anchor) differ by at most
+this much are tied [m]."""
 
 
 def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray:
@@ -773,6 +824,8 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
     if select.kind in ("largest", "smallest"):
         volume = np.prod(scene.sizes, axis=1)
         return volume if select.kind == "largest" else -volume
+    if select.kind in ("tallest", "shortest"):
+        return scene.sizes[:, 2] if select.kind == "tallest" else -scene.sizes[:, 2]
     if select.kind == "alone":
         raise AssertionError("alone is ranked among the comparison set (select_satisfaction)")
     local = scene.horizontal_in(select.perspective or "robot")
@@ -810,7 +863,11 @@ def select_satisfaction(scene: Scene, select: Select, comparison: np.ndarray, an
     value = select_values(scene, select, anchor_point)
     rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
     size = comparison.sum(axis=1)
-    satisfied = (rank == target) & (size >= target)
+    # A tie (another object as far along, within 1 cm or 5 % of a volume) leaves the rank open:
+    # of five blocks in a straight row, none is "the frontmost".
+    tolerance = 0.05 * np.abs(value) if select.kind in SIZE_KINDS else np.full(scene.count, TIE_M)
+    tied = (comparison & (np.abs(value[None, :] - value[:, None]) <= tolerance[:, None])).sum(axis=1) > 1
+    satisfied = (rank == target) & (size >= target) & ~tied
     return satisfied, np.exp(-np.abs(rank - target))
 
 
@@ -871,7 +928,7 @@ MOD_CANDIDATES = (
 SEL_FREE_CANDIDATES = (
     tuple(Select("rank", n, side, p) for n in RANKS for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
     + tuple(Select(kind, n, anchor=a) for kind in ("nearest", "farthest") for n in NTH_DISTANCE for a in ("robot", "speaker"))
-    + tuple(Select(kind, n) for kind in ("largest", "smallest") for n in NTH_DISTANCE)
+    + tuple(Select(kind, n) for kind in SIZE_KINDS for n in NTH_DISTANCE)
     + (Select("middle"), Select("only"), Select("alone"))
 )
 PERSPECTIVE_RELATIONS = frozenset({"left_of", "right_of", "in_front_of", "behind"})
@@ -911,7 +968,7 @@ def pp_candidates(landmarks: list[Grounding], relations=PP_RELATIONS, allowed=No
         if isinstance(g, Location):
             continue  # "on there" -- no relation to a location
         for r in relations:
-            if r in ("between", "member_of") and not isinstance(g, ObjectSet):
+            if r in ("between", "member_of", "surrounded_by") and not isinstance(g, ObjectSet):
                 continue
             if isinstance(g, Region) and r not in REGION_RELATIONS and r != "away_from":
                 continue

@@ -45,6 +45,8 @@ RELATIONS = (
     "in_front_of",
     "behind",
     "between",
+    "touching",
+    "surrounded_by",
     "away_from",
     "toward",
     "at",
@@ -96,18 +98,22 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "relation=in_front_of": ("front",),
     "relation=behind": ("behind", "back"),
     "relation=between": ("between",),
+    "relation=touching": ("touching", "against", "contact"),
+    "relation=surrounded_by": ("surrounded", "encircled", "around"),
     "relation=away_from": ("away", "far"),
     "relation=toward": ("toward", "towards", "closer"),
     "relation=at": ("to", "at"),
     "relation=member_of": ("of",),
     "kind=rank": ("leftmost", "rightmost", "first", "second", "third", "last"),
-    "kind=nearest": ("nearest", "closest"),
-    "kind=farthest": ("farthest", "furthest"),
+    "kind=nearest": ("nearest", "closest", "closer", "nearer"),
+    "kind=farthest": ("farthest", "furthest", "farther", "further"),
     "kind=middle": ("middle", "center", "centre"),
     "kind=only": ("only", "single", "sole"),
     "kind=alone": ("lone", "isolated", "lonely", "alone"),
-    "kind=largest": ("biggest", "largest", "tallest"),
-    "kind=smallest": ("smallest", "tiniest", "shortest"),
+    "kind=largest": ("biggest", "largest", "big"),
+    "kind=smallest": ("smallest", "tiniest", "small"),
+    "kind=tallest": ("tallest", "tall", "highest"),
+    "kind=shortest": ("shortest", "short", "lowest", "flattest"),
     "anchor=region": ("edge", "corner", "centre", "middle", "side"),
     "side=left": ("left", "leftmost"),
     "side=right": ("right", "rightmost"),
@@ -158,6 +164,8 @@ TRAIN_WORDS: dict[str, tuple[str, ...]] = {
     "in_front_of": ("in front of",),
     "behind": ("behind", "in back of"),
     "between": ("between", "in between"),
+    "touching": ("touching", "against", "right against"),
+    "surrounded_by": ("surrounded by", "encircled by"),
     "away_from": ("away from", "far from"),
     "toward": ("toward", "towards", "closer to"),
     "at": ("to", "over to"),
@@ -299,6 +307,20 @@ UNIT_METRES = {
     "ft": 0.3048,
 }
 """Length units -> metres (the only place units other than SI appear)."""
+
+VIEW_PHRASES = {
+    "speaker": ("from my point of view", "from my perspective", "from where i 'm standing", "from where i stand",
+                "as i see it", "from my side"),
+    "robot": ("from your point of view", "from your perspective", "from where you are", "as you see it",
+              "from your side", "from the robot 's point of view"),
+}
+"""Afterthoughts that say whose view a relation or selector is in ("behind the cup, from where I'm standing")."""
+
+REGION_HEAD_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom", "middle", "center", "centre", "far",
+                               "near", "edge", "corner", "rear", "side", "end", "part", "area", "border", "rim",
+                               "corners", "edges"})
+"""Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
+only such a phrase is offered the table regions as groundings (which region is learned)."""
 
 STOP_WORDS = frozenset({"the", "a", "an", "please", "ok", "okay", "hey", ",", ".", "!", "?", "robot"})
 """Words left out of similarity features (they carry no meaning a seed word could match)."""

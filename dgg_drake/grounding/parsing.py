@@ -3,9 +3,10 @@
 The paper parses with NLTK; NLTK's downloadable models cannot be used here (no network), so this
 module uses only what NLTK offers with no data:
 
-1. `tokenize`: NLTK's `NLTKWordTokenizer` (rule based) after lower-casing and splitting "20cm".
+1. `tokenize`: NLTK's `NLTKWordTokenizer` (rule based) after lower-casing and splitting "20cm"
+   (not "4th").
 2. `Tagger`: NLTK's averaged `PerceptronTagger(load=False)`, trained on the tagged sentences our own
-   corpus generator writes (`corpus.py`), in a coarse tag set made for this grammar
+   corpus generator writes (`corpus/`), in a coarse tag set made for this grammar
    (`lexicon.TAGS`). Closed-class words (determiners, prepositions, pronouns, ...) always get their
    lexicon tag. The weights are stored as JSON in the model directory.
 3. `Parser`: NLTK's `RegexpParser` chunks the tag sequence into base phrases (negation, verb group,
@@ -17,13 +18,19 @@ The tree (one `PhraseNode` per word phrase lambda_i of the paper) has these node
     NEG   negation ("don't", "do not", "never"); child: the VP it negates (paper Fig. 3b)
     VP    verb + particle ("pick up", "set ... down"); words may be empty for a bare noun phrase
           ("the green block next to the cup" means pick it up). Children: NP, PP, MOD, DIST.
-    NP    a noun phrase's own words (determiners, pronoun, number: "the", "it", "the two", "there");
-          children: ADJ, NOUN, SEL, PP (modifiers)
-    ADJ   one prenominal adjective ("green", "crimson", "big")
-    NOUN  the head noun(s) ("block", "soda can", "ones")
-    SEL   a selector: superlative / ordinal with its side and perspective ("second ... from your
-          right", "leftmost", "only", "closest to" + an anchor NP child)
-    PP    a preposition ("on", "next to", "just in front of"); child: its NP
+    NP    a noun phrase's own words (determiners, pronoun, number, possessor: "the", "it", "the
+          two", "there", "the robot 's", "the other"); children: ADJ, NOUN, SEL, PP (modifiers)
+    ADJ   one prenominal adjective ("green", "crimson", or a plural colour: "the greens")
+    NOUN  the head noun(s) ("block", "soda can", "ones", a table region: "edge", "left side",
+          "middle" of "the middle of the table", a group: "pair", "cluster")
+    SEL   a selector: superlative / ordinal / size adjective with its side and perspective
+          ("second ... from your right", "leftmost", "only", "lone", "small", "furthest to my
+          left", "closest to" + an anchor NP child), also in a relative clause ("that is the
+          second closest to you") and with a whose-view afterthought ("from your point of view")
+    PP    a preposition ("on", "next to", "just in front of", "touching", "surrounded by"); child:
+          its NP. A relative clause ("that is next to", "which isn't near", "sitting left of",
+          "not by") is a PP whose own words start with the clause's words; a negation among
+          them offers the negated locations too. "the pair of yellows" keeps its "of" phrase.
     MOD   an adverb / direction / orientation ("slowly", "left", "to my left", "upright")
     DIST  a distance or amount ("20 cm", "10 inches", "half a metre", "a little"); value in metres
     FRAG  fallback for text with no verb and no noun phrase: all its words
@@ -33,6 +40,10 @@ block on the table"): after a verb of placing or moving, the last such PP is the
 of the VP) and earlier ones modify the object; after any other verb all of them modify the object.
 The verb's sense is looked up among the training verbs and, for a verb never seen, taken as the
 sense whose seed words are most similar by GloVe.
+
+Word lists here decide structure only (which words form a relative clause, a region noun, a
+selector); what each phrase means is left to the learned factors. "no," at the start of a clause is
+an answer ("no, the other one"), not a negation.
 
 Parsing never raises for any string: text it cannot analyse becomes FRAG nodes.
 """
@@ -305,8 +316,9 @@ _OWNER_NOUNS = frozenset({"robot", "person", "speaker", "user", "human"})
 _REGION_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom", "middle", "center", "centre", "far", "near",
                            "edge", "corner", "rear"})
 _REGION_NOUNS = frozenset({"side", "edge", "end", "corner", "part", "area", "border", "rim", "corners", "edges"})
-_SIZE_ADJECTIVES = frozenset({"big", "large", "small", "tiny", "huge", "little", "tall", "short", "lone", "isolated",
-                              "lonely"})
+_ALONE_PHRASES = (("off", "by", "itself"), ("on", "its", "own"), ("by", "itself"), ("all", "alone"), ("alone",))
+_SIZE_ADJECTIVES = frozenset({"big", "large", "small", "tiny", "huge", "little", "tall", "short", "flat", "lone",
+                              "isolated", "lonely"})
 """Adjectives that select among the objects the rest of the phrase describes (by size, by standing alone)."""
 _GROUP_NOUNS = frozenset({"pair", "cluster", "group", "bunch", "pile", "clump", "row", "line", "set"})
 _TABLE_WORDS = frozenset({"table", "desk"})
@@ -315,7 +327,11 @@ _LOCATIVE_VERBS = frozenset({"sitting", "sits", "lying", "lies", "located", "pla
                              "resting", "rests", "situated", "found"})
 """Verbs of being somewhere, which introduce a reduced relative clause ("the one sitting left of the bowl")."""
 _SEL_POST_PREPS = frozenset({"from", "on", "to", "at", "in"})
-_ANCHOR_SELECTORS = frozenset({"closest", "nearest", "farthest", "furthest", "close", "near"})
+_ANCHOR_SELECTORS = frozenset({"closest", "nearest", "farthest", "furthest", "close", "near", "closer", "nearer",
+                               "farther", "further"})
+_COMPARATIVES = frozenset({"closer", "nearer", "farther", "further"})
+"""Comparatives that select like superlatives in a relative clause ("the cup that's farther from you")."""
+_VIEW_PHRASES = sorted((tuple(p.split()) for phrases in lexicon.VIEW_PHRASES.values() for p in phrases), key=lambda p: -len(p))
 _COMMAND_WORD_SENSES: dict[str, str] = {}
 for _command in lexicon.COMMANDS:
     for _phrase in lexicon.TRAIN_WORDS[_command]:
@@ -348,13 +364,16 @@ _MULTIWORD_PREPOSITIONS = sorted(
         ("to", "the", "left", "of"),
         ("to", "the", "right", "of"),
         ("in", "between"),
+        ("surrounded", "by"),
+        ("encircled", "by"),
+        ("right", "against"),
         ("in", "back", "of"),
         ("over", "to"),
     },
     key=lambda p: -len(p),
 )
 _SINGLE_PREPOSITIONS = frozenset(
-    {"on", "onto", "in", "into", "inside", "of", "to", "near", "by", "beside", "behind", "between", "above",
+    {"on", "onto", "in", "into", "inside", "of", "to", "near", "by", "beside", "behind", "between", "above", "touching",
      "over", "under", "below", "beneath", "toward", "towards", "at", "alongside", "atop", "from", "nearby",
      "around", "across", "past", "against", "within", "underneath", "off"}
 )
@@ -553,6 +572,14 @@ class _ClauseParser:
             if pp is not None:
                 pps.append((pp, object_np is not None))
                 continue
+            if tag == "JJ" and self.tag(1) in ("JJ", "NN", "NNS", "ORD", "JJS"):
+                np = self.try_np()  # a noun phrase with no determiner: "red block furthest to my left"
+                if np is not None:
+                    if object_np is None and not pps:
+                        object_np = np
+                    else:
+                        other_nps.append(np)
+                    continue
             if tag in ("RB", "JJ", "DIR") or (tag == "VB" and verb_indices and word in ("upright",)):
                 mods.append(self.modifier())
                 continue
@@ -621,7 +648,7 @@ class _ClauseParser:
 
     def is_interjection_no(self) -> bool:
         """"no, the other one", "no no, that one": an answer, not a negation of the command."""
-        return self.word() in ("no", "nope", "nah") and (self.tag(1) == "PUNCT" or self.word(1) in ("no", "nope"))
+        return self.word() in ("no", "nope", "nah") and (self.tag(1) in ("PUNCT", None) or self.word(1) in ("no", "nope"))
 
     def unparsed_if_meaningful(self):
         if self.tag() not in ("UH", "PUNCT", "CC"):
@@ -682,7 +709,17 @@ class _ClauseParser:
             # A preposition with no noun phrase: "put it on" -- no PP.
             self.i = save
             return None
-        return self.node("PP", tuple(prep), [np])
+        return self.node("PP", tuple(prep) + self.take(self.view_length()), [np])
+
+    def view_length(self) -> int:
+        """Tokens of a whose-view afterthought at the cursor (", from where I'm standing"), or 0:
+        it joins the relation or selector before it."""
+        k = 1 if self.word() == "," else 0
+        for phrase in _VIEW_PHRASES:
+            n = len(phrase)
+            if self.i + k + n <= self.stop and tuple(self.tokens[self.i + k:self.i + k + n]) == phrase:
+                return k + n
+        return 0
 
     def try_np(self) -> PhraseNode | None:
         tag, word = self.tag(), self.word()
@@ -707,7 +744,8 @@ class _ClauseParser:
                 nouns.extend(self.take())
                 while self.word() in _REGION_NOUNS:
                     nouns.extend(self.take())
-            elif (t in ("ORD", "JJS") or (t == "JJ" and w in _SIZE_ADJECTIVES)) and not nouns:
+            elif (t in ("ORD", "JJS") or (t == "JJ" and w in _SIZE_ADJECTIVES)
+                  or (w in ("top", "bottom") and self.tag(1) in ("JJ", "NN", "NNS"))) and not nouns:
                 # Size adjectives select by size among the objects the rest describes
                 # ("the small red one" of two red ones), like superlatives.
                 sel.extend(self.take())
@@ -725,8 +763,9 @@ class _ClauseParser:
             return None
         if nouns and self.tokens[nouns[-1]] in _REGION_WORDS | _REGION_NOUNS and self.word() == "of" and (
                 self.word(1) in _TABLE_WORDS or (self.tag(1) == "DT" and self.word(2) in _TABLE_WORDS)):
-            # "the back of the table", "the middle of the desk": the table is the region's own.
-            own.extend(self.take(2 if self.word(1) in _TABLE_WORDS else 3))
+            # "the back of the table", "the middle of the desk": the table is the region's own
+            # (its words belong to no phrase: "table" would pull the phrase to the table itself).
+            self.i += 2 if self.word(1) in _TABLE_WORDS else 3
         group_of = None
         if nouns and self.tokens[nouns[-1]] in _GROUP_NOUNS and self.word() == "of":
             group_of = self.try_pp()  # "the pair of yellows": the "of" phrase says what the group is of
@@ -799,6 +838,8 @@ class _ClauseParser:
             if sel_node is not None and not sel_extra and sel_node.words[-1] in _ANCHOR_SELECTORS and self.word() in ("to", "from"):
                 # "the closest block to me"
                 self._take_anchor(1, sel_extra, sel_children)
+        if sel_node is not None or sel_extra:
+            sel_extra.extend(self.take(self.view_length()))  # "the leftmost cup from your point of view"
         if sel_extra or sel_children:
             if sel_node is not None:
                 indices = sel_node.token_indices + tuple(sel_extra)
@@ -816,7 +857,7 @@ class _ClauseParser:
     def selector_continuation(self, extra: list, children: list) -> None:
         """A selector after the head or in a relative clause: "closest to me", "second closest to
         you", "furthest from the cup", "third from my left", "farthest to the left", "biggest"."""
-        while self.tag() in ("ORD", "JJS"):
+        while self.tag() in ("ORD", "JJS") or (self.word() in _COMPARATIVES and self.word(1) in ("to", "from")):
             extra.extend(self.take())
         last = self.tokens[extra[-1]] if extra else ""
         side = self.side_phrase_length()
@@ -826,6 +867,16 @@ class _ClauseParser:
             extra.extend(self.take())  # "farthest left"
         elif self.word() in ("to", "from"):
             self._take_anchor(1, extra, children)
+        elif last in _ANCHOR_SELECTORS and self.tag() in ("DT", "PRPS", "PRP"):
+            self._take_anchor(0, extra, children)  # "the cup nearest the plate"
+
+    def alone_phrase_length(self) -> int:
+        """Tokens of "on its own", "by itself", "off by itself", "all alone", "alone" at the cursor."""
+        for phrase in _ALONE_PHRASES:
+            n = len(phrase)
+            if tuple(self.tokens[self.i:self.i + n]) == phrase and self.i + n <= self.stop:
+                return n
+        return 0
 
     def try_relative(self) -> PhraseNode | None:
         """A (reduced) relative clause after a noun phrase, as a PP or SEL child whose own words
@@ -850,9 +901,16 @@ class _ClauseParser:
         while self.word() in _LOCATIVE_VERBS or (self.word() in _INTENSIFIERS and self.tag(1) in ("IN", "JJS", "DIR")):
             lead.extend(self.take())
         if not lead and not relative:
+            alone = self.alone_phrase_length()
+            if alone:
+                return self.node("SEL", self.take(alone))
             self.i = save
             return None
-        if self.tag() in ("JJS", "ORD") or (self.tag() == "DT" and self.tag(1) in ("JJS", "ORD")):
+        alone = self.alone_phrase_length()
+        if alone:
+            return self.node("SEL", tuple(lead) + self.take(alone))  # "that is on its own", "by itself"
+        if self.tag() in ("JJS", "ORD") or (self.tag() == "DT" and self.tag(1) in ("JJS", "ORD")) or (
+                self.word() in _COMPARATIVES and self.word(1) in ("to", "from")):
             if self.tag() == "DT":
                 lead.extend(self.take())
             extra, children = [], []

@@ -8,6 +8,13 @@ modifiers) and realised with synonyms and paraphrases; the paper's example comma
 forms. Every token of a generated command records the phrase kind it belongs to and its true
 grounding, so the parser's tree can be labelled node by node (`label_tree`).
 
+The package: `scenes.py` draws random tables (half of them cluttered: 8-20 blocks in few colours,
+colour alone never identifying one), `referring.py` writes the noun phrases that single out an
+object (colour, category, selectors against any anchor and side, ordinals to the fifth, relative
+clauses, negated relations, table regions, the table seen as a picture, sizes, groups),
+`writer.py` the sentence forms around them (pick, place, move, ..., answers in a conversation),
+`noise.py` fillers, politeness and typos, `labels.py` the node labels and correspondence flipping.
+
 `CorpusGenerator(seed).samples(n)` is deterministic for a seed. Held-out synonyms
 (lexicon.HELD_OUT_WORDS) and held-out sentence forms (`HELD_OUT_FORMS`) appear only when
 `held_out=True`, so the held-out test is honest.

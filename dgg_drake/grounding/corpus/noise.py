@@ -16,7 +16,9 @@ POLITE_OPENINGS = (("please", "UH"), ("could you", "AUX PRP"), ("can you", "AUX 
                    ("could you please", "AUX PRP UH"), ("robot , please", "UH PUNCT UH"))
 TYPO_FRACTION = 0.06
 """Fraction of commands with one misspelt content word."""
-TYPO_TAGS = frozenset({"NN", "NNS", "JJ", "VB"})
+TYPO_TAGS = frozenset({"VB"})
+"""Only verbs are misspelt: a misspelt landmark noun taught the model to fall back on the table, and
+misspelt adjectives taught the tagger that an unknown word after "the" is an adjective."""
 
 
 def opening(rng: np.random.Generator) -> tuple[str, str] | None:

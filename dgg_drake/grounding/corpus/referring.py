@@ -18,11 +18,18 @@ from dgg_drake.grounding.groundings import (
     Region,
     Select,
     location_scores,
+    outside_gap,
+    relation_scores,
     select_satisfaction,
     select_values,
     spatial_clusters,
 )
-from dgg_drake.grounding.groundings import CLUSTER_DISTANCE_M, NTH_DISTANCE, RANKS
+from dgg_drake.grounding.groundings import CLUSTER_DISTANCE_M, NTH_DISTANCE, RANKS, SIZE_KINDS
+
+INDEFINITE_RELATIONS = frozenset({"touching", "next_to", "near"})
+"""Relations whose landmark may be any object of a kind ("the yellow block touching a green one")."""
+TOUCH_GAP_M = 0.005
+"""The corpus calls two objects touching when their footprints are at most this far apart [m]."""
 from dgg_drake.grounding.corpus.samples import _PREP_TAGS, TABLE_TOP_Z, _tags_for
 
 
@@ -49,7 +56,7 @@ class ReferringWriter:
             return _Ref(ObjectGrounding(name), name)
         strategies = ["category", "colour_category", "colour_one", "select", "relation", "set_member", "that",
                       "not_relation", "region"]
-        p = np.array([0.08, 0.16, 0.05, 0.24, 0.16, 0.08, 0.05, 0.11, 0.07])
+        p = np.array([0.07, 0.13, 0.05, 0.23, 0.16, 0.07, 0.05, 0.12, 0.12])
         if landmark_mode:
             p = np.array([0.35, 0.45, 0.05, 0.1, 0.0, 0.0, 0.05, 0.0, 0.0])
         if not allow_relation:
@@ -99,7 +106,9 @@ class ReferringWriter:
         ground = ObjectGrounding(name)
         self.r.open_np(ground)
         determiner = self.choose(["the", "the", "the", "a"]) if select is None and strategy != "not_relation" else "the"
-        self.r.add(determiner, "DT", "NP")
+        said_first = not any(kind for kind in self.r.kinds)
+        if not (said_first and not landmark_mode and self.rng.random() < 0.3):
+            self.r.add(determiner, "DT", "NP")  # else terse: "red block furthest to my left", "tiny blue one"
         post_select = None
         if select is not None:
             post_select = self._realise_select_pre(select)
@@ -244,13 +253,22 @@ class ReferringWriter:
                         Select("nearest", 2, anchor=s.names[j])]
         for region in ("edge", "centre", "front@speaker", "back@speaker", "front@robot"):
             options += [Select("nearest", 1, anchor=f"region:{region}"), Select("farthest", 1, anchor=f"region:{region}")]
-        options += [Select("largest", n) for n in (1, 2)] + [Select("smallest", n) for n in (1, 2)]
+        options += [Select(kind, n) for kind in SIZE_KINDS for n in (1, 2)]
         if len(members) >= 3:
             options.append(Select("middle"))
         options += [Select("alone")] * 3
-        order = self.rng.permutation(len(options))
-        for index in order[:16]:
-            select = options[int(index)]
+        # Draw the kind first, then its parameters, so that rare kinds (size, alone) are taught
+        # as often as the many rank and distance variants.
+        by_kind: dict[str, list[Select]] = {}
+        for option in options:
+            by_kind.setdefault(option.kind, []).append(option)
+        kinds = list(by_kind)
+        weights = np.array([{"rank": 4.0, "nearest": 2.5, "farthest": 1.5, "only": 1.5}.get(k, 1.0) for k in kinds])
+        draws = []
+        for _ in range(16):
+            group = by_kind[kinds[int(self.rng.choice(len(kinds), p=weights / weights.sum()))]]
+            draws.append(group[int(self.rng.integers(len(group)))])
+        for select in draws:
             anchor_point = s.positions[s.index(select.anchor)] if select.anchor in s.names else None
             satisfied, _ = select_satisfaction(s, select, comparison_matrix, anchor_point)
             if not satisfied[target]:
@@ -280,7 +298,7 @@ class ReferringWriter:
         ordered = np.sort(values[members])[::-1]
         k = int(np.flatnonzero(ordered == values[target])[0])
         neighbours = [ordered[i] for i in (k - 1, k + 1) if 0 <= i < len(ordered)]
-        if select.kind in ("largest", "smallest"):
+        if select.kind in SIZE_KINDS:
             volume = abs(values[target])
             return all(abs(abs(v) - volume) > 0.2 * volume for v in neighbours)
         margin = 0.03 if select.kind == "rank" else 0.05
@@ -295,8 +313,14 @@ class ReferringWriter:
             r.add(self.choose(["only", "only", "single"]), "JJS", "SEL", select)
             return None
         if select.kind == "alone":
-            r.add(self.choose(["lone", "lone", "isolated", "lonely"]), "JJS", "SEL", select)
-            return None
+            if self.rng.random() < 0.6:
+                r.add(self.choose(["lone", "lone", "isolated", "lonely"]), "JJS", "SEL", select)
+                return None
+            words = self.choose(["on its own", "by itself", "that is on its own", "that 's by itself", "off by itself",
+                                 "that is all alone", "sitting by itself"])
+            tags = [{"that": "DT", "is": "BE", "'s": "BE", "its": "PRPS", "by": "IN", "on": "IN", "itself": "PRP",
+                     "own": "JJ", "off": "RP", "all": "DT", "alone": "RB", "sitting": "VB"}[w] for w in words.split()]
+            return lambda: r.add(words, tags, "SEL", select)
         if select.kind == "middle":
             form = self.rng.random()
             if form < 0.6:
@@ -306,30 +330,39 @@ class ReferringWriter:
         nth = ""
         if select.n > 1 and select.kind != "rank":
             nth = (short if self.rng.random() < 0.2 else ordinal)[select.n] + " "
-        if select.kind in ("largest", "smallest"):
-            words = ["biggest", "largest"] if select.kind == "largest" else ["smallest", "tiniest"]
-            if not nth and self.rng.random() < 0.3:
-                words = ["big", "large"] if select.kind == "largest" else ["small", "tiny"]
+        if select.kind in SIZE_KINDS:
+            words = {"largest": ["biggest", "largest"], "smallest": ["smallest", "tiniest"], "tallest": ["tallest", "highest"],
+                     "shortest": ["shortest", "lowest"]}[select.kind]
+            if not nth and self.rng.random() < 0.35:
+                words = {"largest": ["big", "large"], "smallest": ["small", "tiny"], "tallest": ["tall"],
+                         "shortest": ["short", "flat"]}[select.kind]
             word = nth + self.choose(words)
             r.add(word, ["ORD"] * bool(nth) + ["JJS"], "SEL", select)
             return None
         if select.kind in ("nearest", "farthest"):
             word = nth + self.choose(["nearest", "closest"] if select.kind == "nearest" else ["farthest", "furthest"])
-            prep = "to" if select.kind == "nearest" else self.choose(["from", "from", "to"])
+            prep = self.choose(["to", "to", "to", ""]) if select.kind == "nearest" else self.choose(["from", "from", "to"])
             tags = ["ORD"] * bool(nth) + ["JJS"]
 
             def anchor():
                 self._realise_anchor(select)
 
             form = self.rng.random()
-            if form < 0.35:
+            if form < 0.35 and prep:
                 r.add(word, tags, "SEL", select)
                 return lambda: (r.add(prep, "IN", "SEL", select), anchor())
+            prep_tags = ["IN"] if prep else []
+            words = f"{word} {prep}".strip()
             if form < 0.65:
-                return lambda: (r.add(f"{word} {prep}", tags + ["IN"], "SEL", select), anchor())
+                return lambda: (r.add(words, tags + prep_tags, "SEL", select), anchor())
             lead = self.choose(["that is", "which is", "that 's", "that is the", "which is the"])
             lead_tags = [{"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "the": "DT"}[w] for w in lead.split()]
-            return lambda: (r.add(f"{lead} {word} {prep}", lead_tags + tags + ["IN"], "SEL", select), anchor())
+            if select.n == 1 and not lead.endswith("the") and self.rng.random() < 0.3:
+                # "the cup that's farther from you" (of two)
+                word = self.choose(["closer", "nearer"] if select.kind == "nearest" else ["farther", "further"])
+                words = f"{word} {prep or 'to'}"
+                tags, prep_tags = ["JJS"], ["IN"]
+            return lambda: (r.add(f"{lead} {words}", lead_tags + tags + prep_tags, "SEL", select), anchor())
         return self._realise_rank(select, ordinal, short)
 
     def _realise_rank(self, select: Select, ordinal, short):
@@ -343,12 +376,19 @@ class ReferringWriter:
         owner_tags = {"your": "PRPS", "my": "PRPS", "the": "DT", "the robot 's": "DT UH BE"}[owner]
         if n == 1 and self.rng.random() < 0.5:
             form = self.rng.random()
+            if p == "speaker" and side in ("front", "back") and form < 0.15:
+                r.add({"front": "bottom", "back": "top"}[side], "JJ", "SEL", select)  # "the top green block"
+                return None
             if not explicit and form < 0.5:
                 most = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "back": "backmost"}[side]
                 if p == "speaker" and side in ("front", "back") and self.rng.random() < 0.4:
                     most = {"front": "bottommost", "back": "topmost"}[side]  # the table seen as a map
                 r.add(most, "JJS", "SEL", select)
                 return None
+            if self.rng.random() < 0.3:
+                # "the red block furthest to my left", "farthest to the right"
+                words = f"{self.choose(['furthest', 'farthest'])} to {owner} {side}"
+                return lambda: r.add(words, f"JJS IN {owner_tags} DIR", "SEL", select)
             far = "far " if self.rng.random() < 0.4 else ""
             words = f"{self.choose(['on', 'on', 'at'])} {owner} {far}{side}"
             return lambda: r.add(words, f"IN {owner_tags} {'AMT ' if far else ''}DIR", "SEL", select)
@@ -357,11 +397,24 @@ class ReferringWriter:
         if form < 0.6:
             r.add(word, "ORD", "SEL", select)
             return lambda: r.add(f"from {owner} {side}", f"IN {owner_tags} DIR", "SEL", select)
+        if form < 0.7 and owner == "the":
+            # "the third block from the left, from your point of view"
+            view = self.view_words(p)
+            return lambda: r.add(f"{word} from the {side} {view[0]}", f"ORD IN DT DIR {view[1]}", "SEL", select)
         lead = self.choose(["", "", "that is", "which is"])
         lead_tags = " ".join({"that": "DT", "which": "WDT", "is": "BE"}[w] for w in lead.split())
         words = f"{lead} {word} from {owner} {side}".strip()
         tags = f"{lead_tags} ORD IN {owner_tags} DIR".strip()
         return lambda: r.add(words, tags, "SEL", select)
+
+    def view_words(self, perspective: str) -> tuple[str, str]:
+        """An afterthought saying whose view, and its tags: (", from where i 'm standing", "PUNCT IN ...")."""
+        phrase = self.choose(list(lexicon.VIEW_PHRASES[perspective]))
+        tags = {"from": "IN", "my": "PRPS", "your": "PRPS", "point": "NN", "of": "IN", "view": "NN", "perspective": "NN",
+                "where": "WRB", "i": "PRP", "'m": "BE", "standing": "VB", "stand": "VB", "as": "IN", "see": "VB",
+                "it": "PRP", "side": "NN", "you": "PRP", "are": "BE", "the": "DT", "robot": "UH", "'s": "BE"}
+        comma = self.rng.random() < 0.5
+        return ("," * comma + " " * comma + phrase, " ".join((["PUNCT"] if comma else []) + [tags[w] for w in phrase.split()]))
 
     def _realise_anchor(self, select: Select):
         """The noun phrase a nearest/farthest selector is measured from: you, me, an object, a region."""
@@ -410,15 +463,20 @@ class ReferringWriter:
                     of_table = True  # "the back" alone is a selector ("the block at the back"); "the back of the table" a region
                 r.add(name + tail, "NN" + " NN" * bool(tail), "NOUN", Category(f"region_{name}"))
         if of_table:
-            r.add(self.choose(["of the table", "of the table", "of the desk"]), "IN DT NN", "NP")
+            r.add(self.choose(["of the table", "of the table", "of the desk"]), "IN DT NN", "")
         r.close_np()
 
     def _choose_relation(self, target, comparison) -> Location | None:
         """A location (relation to a landmark object, pair or agent) that singles out target."""
         s = self.scene
         relations = ["near", "next_to", "left_of", "right_of", "in_front_of", "behind", "on", "between",
-                     "in_front_of_agent", "away_from", "under", "group", "group"]
+                     "in_front_of_agent", "away_from", "under", "group", "group", "touching", "touching", "touching",
+                     "surrounded_by", "surrounded_by"]
         rel = self.choose(relations)
+        if self._touches_something(target) and self.rng.random() < 0.5:
+            rel = "touching"
+        elif self.rng.random() < 0.5 and self._is_ringed(target):
+            rel = "surrounded_by"
         candidates = []
         if rel == "between":
             # two objects of one colour group with target between them
@@ -428,11 +486,20 @@ class ReferringWriter:
                     candidates.append(Location("between", ObjectSet(tuple(s.names[i] for i in group))))
         elif rel == "in_front_of_agent":
             candidates += [Location("in_front_of", Agent("robot")), Location("in_front_of", Agent("speaker"))]
+        elif rel == "surrounded_by":
+            for colour in set(s.colors) - {s.colors[target]}:
+                group = tuple(s.names[i] for i in range(s.count) if s.colors[i] == colour and s.movable[i] and i != s.held)
+                if len(group) >= 3:
+                    candidates.append(Location("surrounded_by", ObjectSet(group)))
         elif rel == "group":
             # "the one in the cluster of greens", "the block next to the pair of yellows"
             for cluster in spatial_clusters(s):
                 names = ObjectSet(tuple(s.names[i] for i in cluster))
                 candidates.append(Location("in", names) if target in cluster else Location(self.choose(["next_to", "near"]), names))
+        elif rel == "touching":
+            gaps = outside_gap(s, target)
+            candidates += [Location("touching", ObjectGrounding(s.names[j])) for j in range(s.count)
+                           if j != target and j != s.held and s.movable[j] and gaps[j] < TOUCH_GAP_M]
         else:
             others = [j for j in range(s.count) if j != target and j != s.held]
             self.rng.shuffle(others)
@@ -444,9 +511,18 @@ class ReferringWriter:
         members = np.flatnonzero(comparison)
         for location in candidates:
             landmark = location.landmark
-            if isinstance(landmark, ObjectGrounding) and not self._landmark_describable(s.index(landmark.name)):
-                continue
             scores = location_scores(s, location)
+            if isinstance(landmark, ObjectGrounding) and not self._landmark_describable(s.index(landmark.name)):
+                if location.relation not in INDEFINITE_RELATIONS:
+                    continue
+                # "touching a green one": any object of the landmark's colour and category will do,
+                # so target must be the one that stands so to one of them.
+                j = s.index(landmark.name)
+                kind = np.flatnonzero(s.comparison_sets(True, True)[j])
+                scores = np.max([location_scores(s, Location(location.relation, ObjectGrounding(s.names[m]), location.perspective))
+                                 for m in kind], axis=0)
+                if target in kind:
+                    continue
             if self._singles_out(scores, target, members):
                 return location
         return None
@@ -458,6 +534,19 @@ class ReferringWriter:
             return False
         rest = np.sort(values)[:-1]
         return not (rest.size and rest[-1] > scores[target] - margin)
+
+    def _touches_something(self, i: int) -> bool:
+        s = self.scene
+        gaps = outside_gap(s, i)
+        return bool(np.any((gaps < TOUCH_GAP_M) & s.movable & (np.arange(s.count) != i) & (np.arange(s.count) != s.held)))
+
+    def _is_ringed(self, i: int) -> bool:
+        s = self.scene
+        for colour in set(s.colors) - {s.colors[i]}:
+            group = tuple(s.names[j] for j in range(s.count) if s.colors[j] == colour and s.movable[j] and j != s.held)
+            if len(group) >= 3 and relation_scores(s, "surrounded_by", ObjectSet(group))[i] > 0.5:
+                return True
+        return False
 
     def _choose_negated_relation(self, target, comparison) -> Location | None:
         """"the red block that isn't near the cup": a relation every other object of target's
@@ -485,7 +574,7 @@ class ReferringWriter:
         """A table region that target is in and the others of its description are not."""
         s = self.scene
         members = np.flatnonzero(comparison)
-        options = [Region("edge"), Region("corner"), Region("centre")] + [
+        options = [Region("edge"), Region("corner"), Region("centre")] * 4 + [
             Region(side, p) for side in ("front", "back", "left", "right") for p in ("speaker", "speaker", "robot")]
         for index in self.rng.permutation(len(options))[:5]:
             region = options[int(index)]
@@ -516,7 +605,11 @@ class ReferringWriter:
             return
         picture = (relation in ("behind", "in_front_of") and perspective == "speaker" and isinstance(landmark, ObjectGrounding)
                    and not self._anything_stacked() and self.rng.random() < 0.35)
-        if relation in ("left_of", "right_of", "in_front_of", "behind") and perspective == "speaker" and isinstance(landmark, ObjectGrounding):
+        view = None
+        if (relation in ("in_front_of", "behind") and perspective and isinstance(landmark, ObjectGrounding)
+                and self.rng.random() < 0.25):
+            view = self.view_words(perspective)  # "behind the cup, from where I'm standing"
+        elif relation in ("left_of", "right_of", "in_front_of", "behind") and perspective == "speaker" and isinstance(landmark, ObjectGrounding):
             side = {"left_of": "left", "right_of": "right"}.get(relation)
             if side:
                 phrase, tags = f"to my {side} of", "IN PRPS DIR IN"
@@ -529,6 +622,8 @@ class ReferringWriter:
         self.r.add(phrase, tags, "PP", location)
         if isinstance(landmark, Agent):
             self._np_word("you" if landmark.role == "robot" else "me", "PRP", landmark)
+        elif isinstance(landmark, ObjectSet) and relation == "surrounded_by":
+            self._realise_colour_set_np(landmark)
         elif isinstance(landmark, ObjectSet) and relation != "between" and self._is_cluster(landmark):
             self._realise_group_np(landmark)
         elif isinstance(landmark, ObjectSet):
@@ -545,9 +640,36 @@ class ReferringWriter:
             self.previous_object = landmark.name
             s.previous = s.index(landmark.name)
             self._np_word("it", "PRP", landmark)
+        elif relation in INDEFINITE_RELATIONS and not self._landmark_describable(s.index(landmark.name)):
+            j = s.index(landmark.name)
+            self.r.open_np(landmark)
+            self.r.add(self.choose(["a", "a", "another"]), "DT", "NP")
+            self.r.add(self.surface(s.colors[j]), "JJ", "ADJ", Colour(s.colors[j]))
+            noun = self.choose(["one", "one", "block"]) if _base(s.categories[j]) == "block" else "one"
+            self.r.add(noun, "NN", "NOUN", Category("block" if noun == "block" else "generic"))
+            self.r.close_np()
         else:
             self.describe(s.index(landmark.name), allow_pronoun=False, allow_relation=False, landmark_mode=True,
                           allow_set=False) or self._force_landmark(s.index(landmark.name))
+        if view is not None:
+            self.r.add(view[0], view[1], "PP", location)
+
+    def _realise_colour_set_np(self, group: ObjectSet):
+        """"red blocks", "the red ones", "reds": every movable object of one colour."""
+        s = self.scene
+        colour = s.colors[s.index(group.names[0])]
+        r = self.r
+        r.open_np(group)
+        if self.rng.random() < 0.5:
+            r.add("the", "DT", "NP")
+        if self.rng.random() < 0.3:
+            r.add(colour + "s", "NNS", "ADJ", Colour(colour))
+        else:
+            r.add(self.surface(colour), "JJ", "ADJ", Colour(colour))
+            blocks = all(_base(s.categories[s.index(n)]) == "block" for n in group.names)
+            noun = self.choose(["blocks", "ones"]) if blocks else "ones"
+            r.add(noun, "NNS", "NOUN", Category("block" if noun == "blocks" else "generic"))
+        r.close_np()
 
     def _is_cluster(self, group: ObjectSet) -> bool:
         s = self.scene
@@ -608,7 +730,7 @@ class ReferringWriter:
         if not options:
             return None
         # The table is a frequent destination.
-        weights = np.array([3.0 if s.categories[j] == "table" else 1.0 for j in options])
+        weights = np.array([1.5 if s.categories[j] == "table" else 1.0 for j in options])
         j = options[int(self.rng.choice(len(options), p=weights / weights.sum()))]
         return j, None
 

@@ -71,7 +71,7 @@ def _cluttered_objects(rng: np.random.Generator, placer: "_Placer", max_objects:
     count = int(rng.integers(8, max_objects + 1))
     palette = [str(c) for c in rng.choice(lexicon.COLORS, size=int(rng.integers(2, 5)), replace=False)]
     mixed_sizes = rng.random() < 0.3
-    landmarks = int(rng.choice([0, 1, 1, 2, 3]))
+    landmarks = int(rng.choice([1, 1, 2, 2, 3]))
     for _ in range(landmarks):
         placer.place(str(rng.choice(LANDMARK_CATEGORIES)), str(rng.choice(lexicon.COLORS)))
     if rng.random() < 0.3:
@@ -86,6 +86,21 @@ def _cluttered_objects(rng: np.random.Generator, placer: "_Placer", max_objects:
             jitter = rng.normal(0, 0.01, 2)
             xy = centre + (np.array([jitter[0], offset + jitter[1]]) if along_y else np.array([offset + jitter[0], jitter[1]]))
             placer.place("block", colour, xy=xy)
+    if rng.random() < 0.25:
+        # One block ringed by four of another colour ("the blue block surrounded by red ones").
+        centre, ring = placer.random_point(), [c for c in palette[1:]] or palette
+        placer.place("block", palette[0], xy=centre)
+        colour = str(rng.choice(ring))
+        for angle in rng.uniform(0, np.pi / 2) + np.arange(4) * np.pi / 2:
+            placer.place("block", colour, xy=centre + 0.085 * np.array([np.cos(angle), np.sin(angle)]))
+    for _ in range(int(rng.integers(0, 3))):
+        # Two blocks side by side, touching.
+        if placer.objects:
+            o = placer.objects[int(rng.integers(len(placer.objects)))]
+            if o.category == "block":
+                axis = o.X_WO.rotation().matrix()[:2, int(rng.integers(2))] * rng.choice([-1.0, 1.0])
+                offset = (0.5 * float(o.size[0]) + 0.027) * axis
+                placer.place("block", str(rng.choice(palette)), xy=o.position[:2] + offset, gap=-0.025)
     colours_used: list[str] = []
     while len(placer.objects) < count and placer.failures < 40:
         category = "block" if rng.random() < 0.9 else str(rng.choice(["cube", "cup", "can"]))
@@ -112,7 +127,7 @@ class _Placer:
         return np.array([self.table_x + self.rng.uniform(-0.5, 0.5) * (self.table_size[0] - 0.1),
                          self.rng.uniform(-0.5, 0.5) * (self.table_size[1] - 0.1)])
 
-    def place(self, category: str, colour: str, xy=None, scale: float = 1.0) -> bool:
+    def place(self, category: str, colour: str, xy=None, scale: float = 1.0, gap: float = 0.01) -> bool:
         """Puts one object at `xy` (or the first free one of 30 random points); False if none is free."""
         rng = self.rng
         size = np.array(OBJECT_SIZES[category]) * rng.uniform(0.9, 1.1) * scale
@@ -128,7 +143,7 @@ class _Placer:
         if self.placed:
             placed = np.asarray(self.placed)
             gaps = np.linalg.norm(points[:, None, :] - placed[None, :, :2], axis=2) - placed[None, :, 2]
-            free &= np.all(gaps > radius + 0.01, axis=1)
+            free &= np.all(gaps > radius + gap, axis=1)
         if not free.any():
             self.failures += 1
             return False

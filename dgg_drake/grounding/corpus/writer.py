@@ -154,6 +154,11 @@ class CommandWriter(ReferringWriter):
         options = [i for i in range(s.count) if s.movable[i] and (allow_held or i != s.held)]
         if not options:
             return None
+        if self.rng.random() < 0.3:
+            # Objects with a rarer way to single them out: touching another, ringed by others.
+            special = [i for i in options if self._touches_something(i) or self._is_ringed(i)]
+            if special:
+                return special[int(self.rng.integers(len(special)))]
         return options[int(self.rng.integers(len(options)))]
 
     def _form_pick(self, negated=None):
