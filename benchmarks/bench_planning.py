@@ -5,8 +5,9 @@ the straight path), from the ready pose and from the tucked pose (fetch.READY / 
 targets 8-20 cm above the table around the box. Per problem, interleaved in one process:
 
 Ours: MotionPlanner.plan() with KTO's terms (collision as a constraint, smoothness, the terminal
-position; the time-optimal retiming under the joint velocity and acceleration limits); its time
-is the whole plan() call.
+position; the time-optimal retiming under the joint velocity and acceleration limits, without the
+approach speed limit, which KTO does not have; the shipped setting's durations are printed too);
+its time is the whole plan() call.
 
 Theirs: KTO (cubic B-spline, 10 control points) set up as Drake's examples do: start position and
 zero velocity at s=0, a PositionConstraint for the gripper at the target (the same tolerance box)
@@ -30,6 +31,7 @@ Run:  python benchmarks/bench_planning.py [--repeats 1] [--no-scenario]
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import statistics
 import time
 
@@ -197,21 +199,27 @@ def main() -> None:
     world = make_world()
     options = PlannerOptions()
     planner = MotionPlanner(world, options)
+    # The same limits as KTO's: without the approach speed limit of the last 10 cm (as shipped).
+    free_planner = MotionPlanner(world, dataclasses.replace(options, approach_speed=None))
     check_model = PlanningModel(world, options.finger_position)
     check_context = check_model.create_context()
     print(f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
           f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}")
-    rows = []
+    rows, shipped_durations = [], []
     for start_name, start in STARTS.items():
         for target in TARGETS:
             # KTO checks its whole path in one context: every object in full ("transit").
             check_model.configure(check_context, world, start, None, target, options.collision_margin)
             solve_ours(planner, world, start, target, check_model, check_context)  # warm-up
-            ours, theirs = [], []
+            ours, theirs, shipped = [], [], []
             for _ in range(args.repeats):
-                ours.append(solve_ours(planner, world, start, target, check_model, check_context))
+                ours.append(
+                    solve_ours(free_planner, world, start, target, check_model, check_context)
+                )
+                shipped.append(solve_ours(planner, world, start, target, check_model, check_context))
                 theirs.append(solve_kto(check_model, check_context, start, target, options))
             o, k = ours[-1], theirs[-1]
+            shipped_durations.append(shipped[-1]["duration"] / k["duration"])
             o_time = statistics.median(r["time"] for r in ours)
             k_time = statistics.median(r["time"] for r in theirs)
             rows.append((o_time, k_time, o, k))
@@ -232,6 +240,8 @@ def main() -> None:
               f"{sum(r[2]['duration'] for r in both) / sum(r[3]['duration'] for r in both):.2f}, "
               f"median {statistics.median(r[2]['duration'] / r[3]['duration'] for r in both):.2f}, "
               f"max {max(r[2]['duration'] / r[3]['duration'] for r in both):.2f}")
+    print(f"with the shipped approach speed limit (0.2 m/s over the last 10 cm): duration ratio "
+          f"median {statistics.median(shipped_durations):.2f}, max {max(shipped_durations):.2f}")
     print(f"min clearance: ours {1e3 * min(r[2]['clearance'] for r in rows):+.1f} mm, "
           f"KTO {1e3 * min(r[3]['clearance'] for r in rows):+.1f} mm; "
           f"path/line ours max {max(r[2]['path_ratio'] for r in rows):.2f}, "

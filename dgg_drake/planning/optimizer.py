@@ -47,7 +47,16 @@ Timing (duration T): the end-effector path is estimated as the straight line fro
 target; T = 1.5 * length / H.max_speed (1.5 = peak/average speed of a rest-to-rest cubic, so the
 gripper's peak speed is about max_speed), at least 1.5 * max_i |q_goal_i - q0_i| / (0.8 vmax_i) and
 sqrt(6 |q_goal_i - q0_i| / (0.8 amax_i)) for the rest-to-rest joint-space motion to the IK goal
-within the velocity and acceleration limits, at least min_duration, at most max_duration.
+within the velocity and acceleration limits, at least min_duration, at most max_duration. That T
+only shapes the path: with PlannerOptions.time_optimal (default) the checked path is then retimed
+as fast as 0.9 x the joint velocity and acceleration limits allow, "slowly" a cap on the gripper's
+speed (planning.timing, Drake's Toppra). So that the retimed motion is short, the smoothness term
+weighs each joint by 1 / its acceleration limit, and a far goal's IK also minimises the slowest
+joint's share max_i |q_i - q0_i| / a_max_i, the trajectory's end pulled to it.
+
+Robot-robot pairs are not in the start and transit collision constraints (the dense check keeps
+them; when it fails on one, the plan re-solves with them), and a pair excused at the start may not
+get deeper than it was there.
 
 The goal configuration is an IK solution at the target: first the IK closest to q0 without the
 collision constraint (~1 ms), kept if it is clear of everything by the margin; else IK with it,
@@ -115,7 +124,7 @@ from dgg_drake.planning.model import (
     SceneConfiguration,
     box_contains,
 )
-from dgg_drake.planning.timing import RetimeToLimits
+from dgg_drake.planning.timing import APPROACH_SPEED, RetimeToLimits
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     hermite_sampling_matrices,
@@ -225,6 +234,9 @@ class PlannerOptions:
         time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
             limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
             Toppra); False keeps the optimiser's duration (stretched for "slowly").
+        approach_speed: With time_optimal, the gripper's speed limit over the last 10 cm of a
+            motion [m/s] (a grasp or a placement comes in at a speed a person can still
+            correct: "put the cube on the table" ... "don't put it there"); None: no limit.
     """
 
     solver: str = "snopt"
@@ -252,6 +264,7 @@ class PlannerOptions:
     finger_position: float = 0.04
     random_seed: int = 0
     time_optimal: bool = True
+    approach_speed: float | None = APPROACH_SPEED
 
     def __post_init__(self):
         if self.solver not in SOLVERS:
@@ -920,7 +933,7 @@ class MotionPlanner:
                 problem,
                 goal_position=goal_position,
                 target_reachable=reachable,
-                goal=goal if self._is_far(q0, target) else None,
+                goal=goal if holding is None and self._is_far(q0, target) else None,
             )
         duration = self._duration(q0, goal, H, target)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
@@ -1014,7 +1027,11 @@ class MotionPlanner:
         name, x, evaluation, rounds = best
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
         start_phase_end = problem.checked_start_phase_end
-        retimed = RetimeToLimits(self.model, trajectory, H, v0) if options.time_optimal else None
+        retimed = None
+        if options.time_optimal:
+            retimed = RetimeToLimits(
+                self.model, trajectory, H, v0, approach_speed=options.approach_speed
+            )
         if retimed is not None:
             start_phase_end = float(np.interp(start_phase_end, *retimed.path_times))
             trajectory, duration = retimed.trajectory, retimed.trajectory.duration()
@@ -1120,8 +1137,9 @@ class MotionPlanner:
         aligned = H.orientation_weight > 0 or H.upvector_weight > 0
 
         def fast(terms_in_ik: bool) -> bool:
-            # A far goal is chosen for a fast motion unless orientation terms choose it.
-            return far and not (terms_in_ik and aligned)
+            # A far goal for the empty gripper is chosen for a fast motion unless orientation
+            # terms choose it (carrying, the goal stays closest to q0: see above).
+            return far and problem.holding is None and not (terms_in_ik and aligned)
 
         folded = self._is_folded(q0)
         if not folded:
@@ -1143,10 +1161,13 @@ class MotionPlanner:
             # stays first, for a goal close to the arm's configuration.
             guesses.insert(0, READY_ARM_POSITIONS)
         # Strong orientation terms can keep SNOPT from reaching the target at all: then without.
-        for terms_in_ik in (True, False) if oriented else (False,):
+        variants = [(terms, fast(terms)) for terms in ((True, False) if oriented else (False,))]
+        if fast(False):
+            variants.append((False, False))  # the fast goal's IK found nothing: the closest
+        for terms_in_ik, fast_goal in variants:
             for guess in guesses:
                 q_goal, reached = self._solve_ik(
-                    q0, guess, problem.target, problem, terms=terms_in_ik, fast=fast(terms_in_ik)
+                    q0, guess, problem.target, problem, terms=terms_in_ik, fast=fast_goal
                 )
                 if reached:
                     return q_goal, True

@@ -32,6 +32,10 @@ MOVING_START_SPEED = 1e-3
 """A start faster than this [rad/s] keeps its velocity (s' = 1 at the start); slower is at rest."""
 UNCAPPED_SPEED = 100.0
 """The gripper speed "limit" outside a speed zone [m/s] (no cap)."""
+APPROACH_RADIUS = 0.10
+"""The last part of a motion, where the gripper is this close to where it ends [m], ..."""
+APPROACH_SPEED = 0.2
+"""... is approached at most at this gripper speed [m/s] by default (PlannerOptions)."""
 
 
 @dataclass(frozen=True)
@@ -55,6 +59,7 @@ def RetimeToLimits(
     v0,
     *,
     min_duration: float = 0.0,
+    approach_speed: float | None = APPROACH_SPEED,
 ) -> Retimed | None:
     """The path of `trajectory`, traversed as fast as the limits allow.
 
@@ -66,6 +71,8 @@ def RetimeToLimits(
         v0: (7,) the start velocity [rad/s] (the trajectory's q'(0)).
         min_duration: The retimed trajectory lasts at least this long [s] (it is stretched
             uniformly if shorter; a stretch slows every joint, so the limits still hold).
+        approach_speed: The gripper's speed limit within APPROACH_RADIUS of the end [m/s], or
+            None for no such limit.
 
     Returns:
         The Retimed trajectory (local times from 0), or None when Toppra finds no
@@ -78,6 +85,7 @@ def RetimeToLimits(
     # The path's own knots are gridpoints too: q_ss jumps there (the cubics are C1), so the knots
     # of the resampled trajectory must lie there for it to follow the jump.
     gridpoints = np.union1d(Toppra.CalcGridPoints(path, options).ravel(), trajectory.times)
+    speed_limits = _gripper_speed_limits(model, trajectory, gridpoints, H, approach_speed)
     moving = float(np.max(np.abs(v0))) > MOVING_START_SPEED
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
@@ -87,14 +95,8 @@ def RetimeToLimits(
         acceleration = fraction * np.asarray(model.acceleration_upper, dtype=float)
         toppra.AddJointVelocityLimit(-velocity, velocity)
         toppra.AddJointAccelerationLimit(-acceleration, acceleration)
-        if H.speed_weight > 0:
-            cap = LIMIT_FRACTION * H.max_speed
-            if H.speed_zone_radius > 0:
-                toppra.AddFrameTranslationalSpeedLimit(
-                    model.gripper_frame, _zone_speed_limit(model, trajectory, gridpoints, H, cap)
-                )
-            else:
-                toppra.AddFrameTranslationalSpeedLimit(model.gripper_frame, cap)
+        if speed_limits is not None:
+            toppra.AddFrameTranslationalSpeedLimit(model.gripper_frame, speed_limits)
         s_of_t = toppra.SolvePathParameterization(1.0 if moving else 0.0, 0.0)
         if s_of_t is not None:
             break
@@ -118,15 +120,31 @@ def RetimeToLimits(
     return Retimed(result, (s_values, stretch * (times - times[0])))
 
 
-def _zone_speed_limit(model, trajectory, gridpoints, H: CostParameters, cap: float):
-    """The speed limit as a function of the path parameter: `cap` where the gripper is inside the
-    speed zone (at the gridpoint or its neighbours, so the limit holds as it enters), none
-    elsewhere."""
+def _gripper_speed_limits(model, trajectory, gridpoints, H: CostParameters, approach_speed):
+    """The gripper's speed limit at each gridpoint as a function of the path parameter, or None.
+
+    "Slowly" (a speed term) caps it at LIMIT_FRACTION x H.max_speed, along the whole path or only
+    inside the speed zone when one is set; and within APPROACH_RADIUS of the path's end the
+    gripper approaches at most at `approach_speed` (a grasp, a placement: what a person watching
+    can still correct). A cap at a gridpoint also holds at its neighbours, so it holds as the
+    gripper enters a zone.
+    """
     q = trajectory.value(np.asarray(gridpoints))
     p_WG = model.kinematics.forward(q).p_WG
-    inside = np.linalg.norm(p_WG - np.asarray(H.speed_zone_center), axis=1) <= H.speed_zone_radius
-    inside = inside | np.roll(inside, 1) | np.roll(inside, -1)
-    limits = np.where(inside, cap, UNCAPPED_SPEED)
+    limits = np.full(len(gridpoints), UNCAPPED_SPEED)
+    if approach_speed is not None:
+        near_end = np.linalg.norm(p_WG - p_WG[-1], axis=1) <= APPROACH_RADIUS
+        limits[near_end] = approach_speed
+    if H.speed_weight > 0:
+        inside = np.ones(len(gridpoints), dtype=bool)
+        if H.speed_zone_radius > 0:
+            center = np.asarray(H.speed_zone_center, dtype=float)
+            inside = np.linalg.norm(p_WG - center, axis=1) <= H.speed_zone_radius
+        limits[inside] = np.minimum(limits[inside], LIMIT_FRACTION * H.max_speed)
+    padded = np.concatenate([[UNCAPPED_SPEED], limits, [UNCAPPED_SPEED]])
+    limits = np.minimum(limits, np.minimum(padded[:-2], padded[2:]))
+    if np.all(limits >= UNCAPPED_SPEED):
+        return None
     return PiecewisePolynomial.ZeroOrderHold(
         np.asarray(gridpoints, dtype=float), limits.reshape(1, -1)
     )
