@@ -109,6 +109,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             gripper with what it holds, nor a held object with what it is being placed on).
         contacts: those contacts: time, robot part, object, depth [m].
         min_clearance_m: smallest distance between the robot (or the held object) and an object.
+        min_clearance_per_link: per robot link (and the held object): its smallest distance [m] to
+            an object it may not touch, and that object.
         final_ee_position: gripper_link's origin at the end [m].
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
@@ -131,6 +133,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             for t, part, obj, depth in log.contacts
         ],
         "min_clearance_m": float(np.min(log.min_clearance)) if log.min_clearance else None,
+        "min_clearance_per_link": {part: {"m": d, "object": obj}
+                                   for part, (d, obj) in sorted(log.per_part.items())},
         "final_ee_position": final_world.robot.gripper_position.tolist(),
         "holding": final_world.robot.holding,
         "sim_time_s": sim_time,

@@ -21,6 +21,9 @@ def run(name):
     assert report["success"], f"{name}: failed checks {failed}; events {report['events']}"
     assert report["collisions"] == 0
     assert all(e["understood"] for e in report["events"]), report["events"]
+    # The per-link minima are the parts of the overall minimum.
+    per_link = report["min_clearance_per_link"]
+    assert min(v["m"] for v in per_link.values()) == pytest.approx(report["min_clearance_m"])
     # Every plan an event caused took effect its latency after the optimiser's next tick.
     for event in report["events"]:
         if event["plan_success"]:

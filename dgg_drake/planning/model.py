@@ -75,6 +75,11 @@ PHASES = ("transit", "start", "approach")
 # (x from -0.154 to -0.032 m), so it can only touch what the palm touches anyway.
 _IDLE_HELD_POSE = RigidTransform([-0.093, 0.0, 0.0])
 _IDLE_HELD_SIZE = 1e-3
+LOWERED_SUPPORT_COPIES = 3
+"""Boxes that stand in for lowered supports, for the hand and the held object only (the rest of
+the robot keeps the margin to the real support). More lowered supports than this in one phase are
+lowered for every link."""
+_IDLE_SUPPORT_POSE = RigidTransform([0.0, 0.0, -100.0])
 _FRICTION = CoulombFriction(0.5, 0.5)
 _EYE3 = np.eye(3)
 
@@ -353,6 +358,16 @@ class PlanningModel:
             HELD_OBJECT_GEOMETRY_NAME,
             _FRICTION,
         )
+        self._support_copies = [
+            self.plant.RegisterCollisionGeometry(
+                world_body,
+                _IDLE_SUPPORT_POSE,
+                Box(*[_IDLE_HELD_SIZE] * 3),
+                f"planner_lowered_support_{k}",
+                _FRICTION,
+            )
+            for k in range(LOWERED_SUPPORT_COPIES)
+        ]
         self.plant.Finalize()
         self.diagram = builder.Build()
         self.diagram.set_name("planning_model")
@@ -372,7 +387,7 @@ class PlanningModel:
         manager.Apply(
             CollisionFilterDeclaration().ExcludeBetween(
                 GeometrySet(list(self._fixed_robot_geometry)),
-                GeometrySet(list(self._object_geometry.values())),
+                GeometrySet(list(self._object_geometry.values()) + self._support_copies),
             )
         )
         manager.Apply(
@@ -405,6 +420,7 @@ class PlanningModel:
         self._robot_geometry = (
             set(self._geometry_names)
             - set(self._object_geometry.values())
+            - set(self._support_copies)
             - {self._held_geometry}
         )
         self._frame_bodies = {}
@@ -544,7 +560,7 @@ class PlanningModel:
                 points.append((world.object(holding).position, SUPPORT_REACH))
         if phase == "approach" and target_position is not None:
             points.append((np.asarray(target_position, dtype=float), SUPPORT_REACH))
-        grasp_targets, supports = [], []
+        grasp_targets, supports, copied = [], [], []
         for obj in world.objects:
             size = np.asarray(obj.size, dtype=float)
             X_WO = obj.X_WO
@@ -563,7 +579,15 @@ class PlanningModel:
                 size = size - np.array([0.0, 0.0, support_allowance])
                 shift = X_WO.rotation().matrix()[:, 2] * (0.5 * support_allowance)
                 X_WO = RigidTransform(X_WO.rotation(), X_WO.translation() - shift)
+                if len(copied) < len(self._support_copies):
+                    # The hand and the held object see the lowered copy, the rest the real box.
+                    copy = self._support_copies[len(copied)]
+                    self._set_shape(context, copy, size, X_WO)
+                    copied.append((obj.name, copy))
+                    size, X_WO = np.asarray(obj.size, dtype=float), obj.X_WO
             self._set_shape(context, self._object_geometry[obj.name], size, X_WO)
+        for copy in self._support_copies[len(copied):]:
+            self._set_shape(context, copy, [_IDLE_HELD_SIZE] * 3, _IDLE_SUPPORT_POSE)
 
         # SceneGraph forgets a geometry's collision filters when its shape changes, so every
         # filter is (re)declared here, on top of the model's.
@@ -584,6 +608,19 @@ class PlanningModel:
             declaration.ExcludeBetween(
                 hand, GeometrySet([self._object_geometry[name] for name in grasp_targets])
             )
+        hand_and_held = GeometrySet(list(self._hand_geometry) + [self._held_geometry])
+        not_hand = GeometrySet(
+            [
+                g
+                for g in self._geometry_names
+                if g not in self._hand_geometry and g != self._held_geometry
+            ]
+        )
+        for name, copy in copied:
+            declaration.ExcludeBetween(GeometrySet(self._object_geometry[name]), hand_and_held)
+            declaration.ExcludeBetween(GeometrySet(copy), not_hand)
+        for copy in self._support_copies[len(copied):]:
+            declaration.ExcludeBetween(GeometrySet(copy), everything)
         if not self_collision:
             declaration.ExcludeWithin(GeometrySet(list(self._robot_geometry)))
         context.filter_ids.append(manager.ApplyTransient(declaration))
@@ -591,18 +628,23 @@ class PlanningModel:
         # Pairs already closer than the margin at the start (the object just released between the
         # fingers, a held object touching the torso in a tucked start) cannot be avoided at first.
         start_contacts = []
+        copy_of = {copy: self._object_geometry[name] for name, copy in copied}
         if phase == "start":
             query = self._query(context, q0)
             declaration = CollisionFilterDeclaration()
             loose = {self._object_geometry[name] for name in straddled}
             widest = max(margin, straddled_margin or 0.0, 1e-6)
             for pair in query.ComputeSignedDistancePairwiseClosestPoints(widest):
-                involved = pair.id_A in loose or pair.id_B in loose
+                involved = copy_of.get(pair.id_A, pair.id_A) in loose or (
+                    copy_of.get(pair.id_B, pair.id_B) in loose
+                )
                 if pair.distance < (straddled_margin if involved and straddled_margin else margin):
                     declaration.ExcludeBetween(GeometrySet(pair.id_A), GeometrySet(pair.id_B))
-                    start_contacts.append(
-                        f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}"
+                    # A lowered support's copy is named as the support it stands for.
+                    name_a, name_b = (
+                        self.geometry_name(copy_of.get(g, g)) for g in (pair.id_A, pair.id_B)
                     )
+                    start_contacts.append(f"{name_a}|{name_b}")
             if start_contacts:
                 context.filter_ids.append(manager.ApplyTransient(declaration))
         return SceneConfiguration(

@@ -1609,7 +1609,8 @@ class MotionPlanner:
         if problem.target is not None:
             p_end = model.kinematics.forward(q_dense[-1:]).p_WG[0]
             terminal_error = float(np.linalg.norm(p_end - problem.target))
-        collides = problem.H.collision_weight > 0 and clearances[worst] < 0
+        # Any touch is a collision, as the simulation's ClearanceMonitor counts it.
+        collides = problem.H.collision_weight > 0 and clearances[worst] <= 0
 
         solver_success = solution_result == SolutionResult.kSolutionFound
         problems = []

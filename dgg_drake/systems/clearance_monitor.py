@@ -22,8 +22,10 @@ from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.world import World
 
-CONTACT_TOLERANCE = 1e-3
-"""Penetration deeper than this [m] counts as a contact (box-box distance has round-off)."""
+CONTACT_TOLERANCE = 0.0
+"""A signed distance <= -this [m] between parts that may not touch counts as a contact: 0, any
+touch counts (the planner's dense check counts the same; a 1 mm threshold hid links lying on the
+table at 0.0 mm)."""
 
 LET_GO_SEPARATION = 0.03
 """After the gripper lets go of an object, by releasing it or by no longer closing on it (a new
@@ -85,6 +87,8 @@ class ClearanceLog:
         end_effector_approach: object name -> the smallest distance [m] the end effector (gripper
             and fingers) or the held object ever came to it (objects never within max_distance are
             absent).
+        per_part: robot part (link, or the held object's name) -> (the smallest distance [m] it
+            ever had to an object it may not touch, that object).
     """
 
     times: list = field(default_factory=list)
@@ -92,6 +96,7 @@ class ClearanceLog:
     nearest_pair: list = field(default_factory=list)
     contacts: list = field(default_factory=list)
     end_effector_approach: dict = field(default_factory=dict)
+    per_part: dict = field(default_factory=dict)
 
 
 class ClearanceMonitor(LeafSystem):
@@ -249,12 +254,14 @@ class ClearanceMonitor(LeafSystem):
         self.log.min_clearance.append(float(nearest[0]))
         self.log.nearest_pair.append((nearest[1], nearest[2]))
         approach = self.log.end_effector_approach
-        for distance, _, obj, is_end_effector, _ in counted:
+        for distance, part, obj, is_end_effector, _ in counted:
             if is_end_effector:
                 approach[obj] = min(approach.get(obj, np.inf), float(distance))
+            if distance < self.log.per_part.get(part, (np.inf, None))[0]:
+                self.log.per_part[part] = (float(distance), obj)
         # A contact counts when it begins. One that goes on from an excused moment (the fingers
         # around an object as it is released) is the same contact, not a new one.
-        touching = {(p, o): (d, c) for d, p, o, _, c in pairs if d < -CONTACT_TOLERANCE}
+        touching = {(p, o): (d, c) for d, p, o, _, c in pairs if d <= -CONTACT_TOLERANCE}
         for pair, (depth, counts) in touching.items():
             if counts and pair not in self._in_contact:
                 self.log.contacts.append((t, pair[0], pair[1], float(-depth)))
