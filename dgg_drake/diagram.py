@@ -125,6 +125,12 @@ class SimulationDiagram:
     initial_plant_positions: np.ndarray
     visualizer: MeshcatVisualizer | None = None
     meshcat: Meshcat | None = None
+    simulator: Simulator | None = None  # the latest create_simulator()'s
+
+    def clearance_log(self):
+        """The ClearanceMonitor's log of the latest simulator's run."""
+        context = self.clearance_monitor.GetMyContextFromRoot(self.simulator.get_context())
+        return self.clearance_monitor.GetLog(context)
 
     def create_simulator(self) -> Simulator:
         """A Simulator with the robot at the scenario's initial configuration."""
@@ -135,8 +141,8 @@ class SimulationDiagram:
         )
         self.world_logger.reset()
         self.pipeline_logger.reset()
-        self.clearance_monitor.reset()
         simulator.Initialize()
+        self.simulator = simulator
         return simulator
 
 

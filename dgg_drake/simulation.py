@@ -39,7 +39,7 @@ class SimulationRun:
             return current
 
         return plot_run(
-            out_dir, worlds, self.simulation.clearance_monitor.log, self.report["events"],
+            out_dir, worlds, self.simulation.clearance_log(), self.report["events"],
             fetch.arm_position_limits(), fetch.arm_velocity_limits(),
             cost_terms=cost_term_integrands(worlds, parameters_at),
         )
@@ -114,7 +114,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         final_ee_position: gripper_link's origin at the end [m].
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
-    log = simulation.clearance_monitor.log
+    log = simulation.clearance_log()
     worlds = simulation.world_logger.worlds
     final_world = worlds[-1]
     evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts))

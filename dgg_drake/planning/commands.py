@@ -40,10 +40,16 @@ def parse_xyz(text: str) -> list[float]:
     return values
 
 
-def initial_world(scenario) -> World:
-    """The World at the scenario's start, with the gripper pose and a held object's pose set."""
+def initial_world(scenario, model: PlanningModel | None = None) -> World:
+    """The World at the scenario's start, with the gripper pose and a held object's pose set.
+
+    Args:
+        scenario: A validated Scenario.
+        model: The PlanningModel of its scene, for the gripper's forward kinematics (one is built
+            if None).
+    """
     world = World.from_scenario(scenario)
-    model = PlanningModel(world)
+    model = model or PlanningModel(world)
     X_WG = model.gripper_pose(model.create_context(), world.robot.q)
     world = World.from_scenario(scenario, X_WG=X_WG)
     if world.robot.holding is not None:
@@ -78,7 +84,10 @@ def plan_command(
     if target.shape != (3,) or not np.all(np.isfinite(target)):
         raise ValueError(f"--target {target_xyz!r}: expected three finite numbers x, y, z [m]")
     scenario = LoadScenario(filename=scenario_path)
-    world = initial_world(scenario)
+    # One planning model: the planner's, also for the gripper pose of the initial world (the
+    # poses in a World do not change which model fits it).
+    planner = MotionPlanner(World.from_scenario(scenario), PlannerOptions(solver=solver))
+    world = initial_world(scenario, planner.model)
     names = world.object_names()
     unknown = [name for name in avoid if name not in names]
     if unknown:
@@ -93,7 +102,6 @@ def plan_command(
         repulsion_constant=AVOID_REPULSION_CONSTANT,
         repulsion_sources=sources,
     )
-    planner = MotionPlanner(world, PlannerOptions(solver=solver))
     result = planner.plan(
         world, H, world.robot.q, np.zeros(len(world.robot.q)), world.robot.holding
     )

@@ -18,7 +18,8 @@ from pydrake.geometry import (
 )
 from pydrake.math import RigidTransform
 from pydrake.multibody.tree import BodyIndex
-from pydrake.systems.framework import LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import LeafSystem, ValueProducer
 
 from dgg_drake.world import World
 
@@ -99,6 +100,15 @@ class ClearanceLog:
     per_part: dict = field(default_factory=dict)
 
 
+class _Memory:
+    """What a monitor remembers in one context: its log, the pairs in contact, what it let go of."""
+
+    def __init__(self, holding: str | None):
+        self.log = ClearanceLog()
+        self.in_contact = set()
+        self.let_go = LetGoTracker(holding)
+
+
 class ClearanceMonitor(LeafSystem):
     """Samples robot-object signed distances and counts contacts.
 
@@ -128,7 +138,6 @@ class ClearanceMonitor(LeafSystem):
             max_distance: Distances beyond this [m] are not computed (reported as this value).
         """
         super().__init__()
-        self.log = ClearanceLog()
         self._max_distance = max_distance
         self._objects = world.objects
         self._names = world.object_names()
@@ -170,9 +179,18 @@ class ClearanceMonitor(LeafSystem):
         self._source = source
         self._geometry_context = self._geometry.CreateDefaultContext()
         self._pose_port = self._geometry.get_source_pose_port(source)
-        self._in_contact = set()
-        self._initially_held = world.robot.holding
-        self._let_go = LetGoTracker(world.robot.holding)
+        # The log lives in the context, in a cache entry used as storage (as Drake's
+        # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
+        # needs resetting. Its value is never computed, only written by the sampling event.
+        initially_held = world.robot.holding
+        self._memory_entry = self.DeclareCacheEntry(
+            "memory",
+            ValueProducer(
+                allocate=lambda: AbstractValue.Make(_Memory(initially_held)),
+                calc=lambda context, value: None,
+            ),
+            {self.nothing_ticket()},
+        )
 
         self._body_poses_port = self.DeclareAbstractInputPort(
             "body_poses", plant.get_body_poses_output_port().Allocate()
@@ -183,11 +201,12 @@ class ClearanceMonitor(LeafSystem):
         self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
         self.set_name("clearance_monitor")
 
-    def reset(self) -> None:
-        """Forget what was logged (before simulating again)."""
-        self.log = ClearanceLog()
-        self._in_contact = set()
-        self._let_go = LetGoTracker(self._initially_held)
+    def _memory(self, context) -> _Memory:
+        return self._memory_entry.get_mutable_cache_entry_value(context).GetMutableValueOrThrow()
+
+    def GetLog(self, context) -> ClearanceLog:
+        """The ClearanceLog of the simulation of `context` (this system's context)."""
+        return self._memory(context).log
 
     def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None,
                 just_released=()):
@@ -245,24 +264,26 @@ class ClearanceMonitor(LeafSystem):
         for distance, part, obj, is_end_effector, _ in pairs:
             if is_end_effector and part != holding:
                 hand_distances[obj] = min(hand_distances.get(obj, np.inf), distance)
-        just_released = self._let_go.update(holding, target, hand_distances)
+        memory = self._memory(context)
+        log = memory.log
+        just_released = memory.let_go.update(holding, target, hand_distances)
         if just_released:
             pairs = self.measure(body_poses, object_poses, holding, target, just_released)
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
-        self.log.times.append(t)
-        self.log.min_clearance.append(float(nearest[0]))
-        self.log.nearest_pair.append((nearest[1], nearest[2]))
-        approach = self.log.end_effector_approach
+        log.times.append(t)
+        log.min_clearance.append(float(nearest[0]))
+        log.nearest_pair.append((nearest[1], nearest[2]))
+        approach = log.end_effector_approach
         for distance, part, obj, is_end_effector, _ in counted:
             if is_end_effector:
                 approach[obj] = min(approach.get(obj, np.inf), float(distance))
-            if distance < self.log.per_part.get(part, (np.inf, None))[0]:
-                self.log.per_part[part] = (float(distance), obj)
+            if distance < log.per_part.get(part, (np.inf, None))[0]:
+                log.per_part[part] = (float(distance), obj)
         # A contact counts when it begins. One that goes on from an excused moment (the fingers
         # around an object as it is released) is the same contact, not a new one.
         touching = {(p, o): (d, c) for d, p, o, _, c in pairs if d <= -CONTACT_TOLERANCE}
         for pair, (depth, counts) in touching.items():
-            if counts and pair not in self._in_contact:
-                self.log.contacts.append((t, pair[0], pair[1], float(-depth)))
-        self._in_contact = set(touching)
+            if counts and pair not in memory.in_contact:
+                log.contacts.append((t, pair[0], pair[1], float(-depth)))
+        memory.in_contact = set(touching)
