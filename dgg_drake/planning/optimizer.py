@@ -94,7 +94,7 @@ from __future__ import annotations
 import itertools
 import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse  # noqa: F401  (pydrake imports it lazily in the first solve: ~0.3 s here)
@@ -124,13 +124,20 @@ from dgg_drake.planning.model import (
     SceneConfiguration,
     box_contains,
 )
-from dgg_drake.planning.timing import APPROACH_SPEED, RetimeToLimits
+from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, START_NAMES)
+    COLLISION_MODES,
+    SOLVERS,
+    START_NAMES,
+    PlannerOptions,
+)
+from dgg_drake.planning.results import PlanResult, StartReport
+from dgg_drake.planning.timing import RetimeToLimits
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
-    hermite_sampling_matrices,
     segment_hull_matrices,
     segment_samples,
 )
+from dgg_drake.planning.waypoints import WaypointMap
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
 SLOWING_START_SPEED = 0.02
@@ -150,8 +157,6 @@ TERM_SCALES = {
 }
 """Effective weight of term i = H's weight_i * TERM_SCALES[i]."""
 
-SOLVERS = ("snopt", "ipopt")
-START_NAMES = ("ready", "straight", "lifted", "ik_variant", "hold")
 UNFOLD_DISTANCE = 1.5
 """A start whose largest joint motion to the goal exceeds this [rad] is an unfolding (from tucked,
 say): the "ready" initial guess then goes through fetch.READY_ARM_POSITIONS."""
@@ -161,7 +166,6 @@ orientation and up-vector terms (see MotionPlanner._goal_configuration)."""
 FOLDED_REACH = 0.3
 """The arm counts as folded (tucked, say) when gripper_link is horizontally this close to the
 base's vertical axis [m]: its IK goals are then seeded at the ready pose."""
-COLLISION_MODES = ("constraint", "penalty")
 CHECKED_START_CONTACT_DISTANCE = 0.002
 """Pairs closer than this at the start [m] are start contacts for the dense checks (for the
 constraints, pairs closer than the collision margin are)."""
@@ -181,322 +185,6 @@ GOAL_PULL_WEIGHT = 10.0
 """Weight of the quadratic pull of the trajectory's end to the goal IK's configuration [1/rad^2]."""
 _KINEMATIC_TERMS = ("position", "orientation", "upvector", "speed", "repulsion")
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(3)
-
-
-@dataclass(frozen=True)
-class PlannerOptions:
-    """Settings of the MotionPlanner (not part of H: they do not change with language).
-
-    Attributes:
-        solver: "snopt" (default) or "ipopt".
-        num_segments: Hermite segments n of a trajectory (>= 2). 3 by default: on the benchmark 4
-            segments lower the cost by 3% but take 50% longer.
-        samples_per_segment: Even number of quadrature steps per segment for the integrals
-            (Simpson's rule). 2 is as robust as 4 on 20 random scenes and ~10% faster; the
-            reported breakdown uses REPORT_SAMPLES_PER_SEGMENT.
-        collision_margin: Safety margin [m]: robot boxes must stay this far from obstacles at the
-            collision samples. 1.5 cm absorbs most of the corner cutting between samples (the dense
-            final check and the re-solve rounds catch the rest) and the controller's tracking
-            error, and is small next to the objects (>= 2 cm thick); the final approach still works
-            (supports are lowered by 4 cm, grasped objects are filtered).
-        collision_sample_spacing: Gripper travel between collision samples [m]; their number per
-            segment is chosen from the initial guess's gripper path (2 to 16). Measured on 20
-            random reach-with-obstacle scenes: 20/20 succeeded with no re-solve round at 3, 5
-            and 8 cm; 3 cm was ~20% slower.
-        collision_mode: "constraint" (Drake's MinimumDistanceLowerBoundConstraint in C++) or
-            "penalty" (the paper's squared-penetration cost in one Python call).
-        influence_distance_offset: How far beyond the margin the constraint looks [m].
-        target_tolerance: A plan with a target succeeds only if it ends this close to it [m].
-        starts: Initial guesses to try, in order (names from START_NAMES).
-        stop_at_first_success: Stop trying starts once one passes every check (faster replans);
-            False solves them all and keeps the best (feasible, converged, cheapest).
-        max_collision_rounds: Re-solves of a start after a failed dense collision check.
-        check_time_step: Largest time step of the dense final checks [s].
-        check_spacing: Largest gripper travel between two dense checks [m].
-        clearance_horizon: Clearances are measured up to this distance [m] (reported capped).
-        min_duration, max_duration: Bounds of the plan's duration T [s].
-        max_iterations: Solver iteration limit per solve.
-        optimality_tolerance: The solver's (relative) optimality tolerance: SNOPT's "Major
-            optimality tolerance", IPOPT's "acceptable_tol".
-        feasibility_tolerance: SNOPT's "Major feasibility tolerance" (constraint violation, in
-            the constraints' units; every result is checked by its numbers anyway).
-        limit_tolerance: Allowed joint-limit / velocity-limit violation [rad, rad/s].
-        approach_fraction: The last fraction of a motion's duration that is checked in the
-            "approach" phase (supports under the target lowered, a grasped object not checked
-            against the hand; see model.PHASES). 0.2 of a rest-to-rest motion is its last ~10% of
-            path.
-        limit_accelerations: Also bound q'' by the joints' acceleration limits (the Fetch's MoveIt
-            values, from the model). Not in the paper; it keeps the waypoint velocities from
-            swinging the cubics between samples and gives the controller a trackable reference.
-        finger_position: Each finger's welded opening in the planning model [m] (0.04, as the
-            simulation holds them).
-        random_seed: Seed of the random IK guesses (goal retries, the `ik_variant` start).
-        time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
-            limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
-            Toppra); False keeps the optimiser's duration (stretched for "slowly").
-        approach_speed: With time_optimal, the gripper's speed limit over the last 10 cm of a
-            motion [m/s] (a grasp or a placement comes in at a speed a person can still
-            correct: "put the cube on the table" ... "don't put it there"); None: no limit.
-    """
-
-    solver: str = "snopt"
-    num_segments: int = 3
-    samples_per_segment: int = 2
-    collision_margin: float = 0.015
-    collision_sample_spacing: float = 0.05
-    collision_mode: str = "constraint"
-    influence_distance_offset: float = 0.03
-    target_tolerance: float = 0.01
-    starts: tuple[str, ...] = ("ready", "straight", "lifted", "ik_variant")
-    stop_at_first_success: bool = True
-    max_collision_rounds: int = 2
-    check_time_step: float = 0.05
-    check_spacing: float = 0.01
-    clearance_horizon: float = 0.05
-    min_duration: float = 1.0
-    max_duration: float = 10.0
-    max_iterations: int = 300
-    optimality_tolerance: float = 1e-2
-    feasibility_tolerance: float = 1e-4
-    limit_tolerance: float = 1e-4
-    limit_accelerations: bool = True
-    approach_fraction: float = 0.2
-    finger_position: float = 0.04
-    random_seed: int = 0
-    time_optimal: bool = True
-    approach_speed: float | None = APPROACH_SPEED
-
-    def __post_init__(self):
-        if self.solver not in SOLVERS:
-            raise ValueError(f"PlannerOptions.solver={self.solver!r}; expected one of {SOLVERS}")
-        if self.collision_mode not in COLLISION_MODES:
-            raise ValueError(
-                f"PlannerOptions.collision_mode={self.collision_mode!r}; "
-                f"expected one of {COLLISION_MODES}"
-            )
-        unknown = [s for s in self.starts if s not in START_NAMES]
-        if unknown or not self.starts:
-            raise ValueError(
-                f"PlannerOptions.starts={self.starts!r}; "
-                f"expected a non-empty tuple of {START_NAMES}"
-            )
-        if self.num_segments < 2:
-            raise ValueError(f"PlannerOptions.num_segments must be >= 2, got {self.num_segments}")
-        if self.samples_per_segment < 2 or self.samples_per_segment % 2:
-            raise ValueError(
-                "PlannerOptions.samples_per_segment must be even and >= 2, "
-                f"got {self.samples_per_segment}"
-            )
-        if self.collision_margin < 0 or self.target_tolerance <= 0:
-            raise ValueError(
-                "PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0"
-            )
-        for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")
-        if not 0 < self.min_duration <= self.max_duration:
-            raise ValueError("PlannerOptions needs 0 < min_duration <= max_duration")
-
-
-@dataclass(frozen=True)
-class StartReport:
-    """How one initial guess did: name, solver converged, checks passed, total cost, time [s] and
-    the collision re-solve rounds it took."""
-
-    name: str
-    solver_success: bool
-    passed: bool
-    total_cost: float
-    solve_time: float
-    collision_rounds: int = 0
-
-
-@dataclass(frozen=True)
-class PlanResult:
-    """The outcome of one MotionPlanner.plan() call. All numbers are measured, not assumed.
-
-    Attributes:
-        success: The trajectory passed every check, measured, not taken from the solver: no
-            collision on the dense check, terminal error <= target_tolerance when there is a
-            target, joint position, velocity (and acceleration) limits held.
-        message: Why not, or "ok" (noting when the solver stopped early: a trajectory that passes
-            every check is usable even if the solver did not certify optimality).
-        solver: "snopt" or "ipopt".
-        solver_success: Whether the solver reported convergence (kSolutionFound).
-        start: Name of the winning initial guess.
-        solve_time: Wall time of the whole plan() call [s].
-        duration: The trajectory's duration T [s].
-        cost_terms: Unweighted C_i of the final trajectory, by TERM_NAMES.
-        weighted_cost_terms: w_i * TERM_SCALES[i] * C_i (what the optimiser minimised).
-        min_clearance: Smallest robot-obstacle signed distance on the dense check [m] (capped at
-            clearance_horizon; negative means collision).
-        closest_pair: The geometries of min_clearance.
-        terminal_position_error: |p_ee(T) - p_target| [m], NaN without a target.
-        max_position_limit_violation: [rad], on the dense check.
-        max_velocity_limit_violation: [rad/s], on the dense check.
-        max_acceleration_limit_violation: [rad/s^2], exact (q'' is linear per segment); checked
-            for success only with PlannerOptions.limit_accelerations.
-        collision_rounds: Re-solves after dense collision checks.
-        starts: One StartReport per initial guess tried.
-        scene: What the planning scene filtered or lowered for this plan.
-        target_reachable: Whether an IK solution reaches the target (False without a target).
-        trajectory: The HermiteTrajectory (times from 0), or None if nothing was solved.
-        start_phase_end: Until this time of `trajectory` [s] the dense check excused the pairs
-            touching at the start, as long as they got no deeper.
-    """
-
-    success: bool
-    message: str
-    solver: str
-    solver_success: bool
-    start: str
-    solve_time: float
-    duration: float
-    cost_terms: dict
-    weighted_cost_terms: dict
-    min_clearance: float
-    closest_pair: str
-    terminal_position_error: float
-    max_position_limit_violation: float
-    max_velocity_limit_violation: float
-    max_acceleration_limit_violation: float
-    collision_rounds: int
-    starts: tuple[StartReport, ...]
-    scene: SceneConfiguration = field(default_factory=SceneConfiguration)
-    target_reachable: bool = False
-    trajectory: HermiteTrajectory | None = None
-    start_phase_end: float = 0.0
-
-    @property
-    def total_cost(self) -> float:
-        return float(sum(self.weighted_cost_terms.values()))
-
-    def to_dict(self) -> dict:
-        """JSON-ready numbers (the trajectory as its waypoint lists)."""
-        out = {
-            "success": self.success,
-            "message": self.message,
-            "solver": self.solver,
-            "solver_success": self.solver_success,
-            "start": self.start,
-            "solve_time_ms": 1e3 * self.solve_time,
-            "duration_s": self.duration,
-            "total_cost": self.total_cost,
-            "cost_terms": dict(self.cost_terms),
-            "weighted_cost_terms": dict(self.weighted_cost_terms),
-            "min_clearance_m": self.min_clearance,
-            "closest_pair": self.closest_pair,
-            "terminal_position_error_m": None
-            if math.isnan(self.terminal_position_error)
-            else self.terminal_position_error,
-            "max_position_limit_violation_rad": self.max_position_limit_violation,
-            "max_velocity_limit_violation_rad_per_s": self.max_velocity_limit_violation,
-            "max_acceleration_limit_violation_rad_per_s2": self.max_acceleration_limit_violation,
-            "collision_rounds": self.collision_rounds,
-            "target_reachable": self.target_reachable,
-            "starts": [vars(s) for s in self.starts],
-            "scene": {
-                "holding": self.scene.holding,
-                "grasp_targets": list(self.scene.grasp_targets),
-                "lowered_supports": list(self.scene.lowered_supports),
-                "start_contacts": list(self.scene.start_contacts),
-            },
-        }
-        if self.trajectory is not None:
-            out["trajectory"] = {
-                "times": self.trajectory.times.tolist(),
-                "positions": self.trajectory.positions.tolist(),
-                "velocities": self.trajectory.velocities.tolist(),
-            }
-        return out
-
-
-class WaypointMap:
-    """The linear map from the decision vector x to sampled q and q'.
-
-    x = [q_1, .., q_n, q'_1, .., q'_{n-1}] (flattened rows of 7); q_0, q'_0 fixed; q'_n = 0.
-
-    Args:
-        knot_times: (n + 1,) waypoint times [s].
-        sample_times: (m,) times to sample [s].
-        q0, v0: (7,) start configuration and velocity.
-    """
-
-    def __init__(self, knot_times, sample_times, q0, v0):
-        self.knot_times = np.asarray(knot_times, dtype=float)
-        self.n = len(self.knot_times) - 1
-        self.q0, self.v0 = np.asarray(q0, dtype=float), np.asarray(v0, dtype=float)
-        self.num_variables = (2 * self.n - 1) * NUM_ARM_JOINTS
-        Cq, Cv = hermite_sampling_matrices(self.knot_times, sample_times, 0)
-        Dq, Dv = hermite_sampling_matrices(self.knot_times, sample_times, 1)
-        self._position_maps = (
-            Cq[:, 1:],
-            Cv[:, 1 : self.n],
-            Cq[:, :1] * self.q0 + Cv[:, :1] * self.v0,
-        )
-        self._velocity_maps = (
-            Dq[:, 1:],
-            Dv[:, 1 : self.n],
-            Dq[:, :1] * self.q0 + Dv[:, :1] * self.v0,
-        )
-
-    def split(self, x) -> tuple[np.ndarray, np.ndarray]:
-        """(P (n, 7), V (n - 1, 7)) from x."""
-        x = np.asarray(x).reshape(-1)
-        split = self.n * NUM_ARM_JOINTS
-        return x[:split].reshape(self.n, NUM_ARM_JOINTS), x[split:].reshape(
-            self.n - 1, NUM_ARM_JOINTS
-        )
-
-    def join(self, P, V) -> np.ndarray:
-        return np.concatenate([np.asarray(P).reshape(-1), np.asarray(V).reshape(-1)])
-
-    def positions(self, x) -> np.ndarray:
-        P, V = self.split(x)
-        A_P, A_V, b = self._position_maps
-        return A_P @ P + A_V @ V + b
-
-    def velocities(self, x) -> np.ndarray:
-        P, V = self.split(x)
-        A_P, A_V, b = self._velocity_maps
-        return A_P @ P + A_V @ V + b
-
-    def pull_back(self, dcost_dq, dcost_dqdot=None) -> np.ndarray:
-        """Gradient with respect to x of a cost whose gradients at the samples are given (m, 7)."""
-        A_P, A_V, _ = self._position_maps
-        gP, gV = A_P.T @ dcost_dq, A_V.T @ dcost_dq
-        if dcost_dqdot is not None:
-            B_P, B_V, _ = self._velocity_maps
-            gP, gV = gP + B_P.T @ dcost_dqdot, gV + B_V.T @ dcost_dqdot
-        return self.join(gP, gV)
-
-    def combination_map(self, Cq, Cv) -> tuple[np.ndarray, np.ndarray]:
-        """(A, b) with the flattened rows of Cq @ positions + Cv @ velocities = A x + b.
-
-        Args:
-            Cq, Cv: (m, n + 1) coefficients of the waypoint positions and velocities.
-        """
-        Cq, Cv = np.asarray(Cq, dtype=float), np.asarray(Cv, dtype=float)
-        b = Cq[:, :1] * self.q0 + Cv[:, :1] * self.v0
-        eye = np.eye(NUM_ARM_JOINTS)
-        A = np.hstack([np.kron(Cq[:, 1:], eye), np.kron(Cv[:, 1 : self.n], eye)])
-        return A, b.reshape(-1)
-
-    def linear_map(self, derivative_order: int) -> tuple[np.ndarray, np.ndarray]:
-        """(A (m*7, num_variables), b (m*7,)) with flattened samples = A x + b."""
-        A_P, A_V, b = self._position_maps if derivative_order == 0 else self._velocity_maps
-        eye = np.eye(NUM_ARM_JOINTS)
-        return np.hstack([np.kron(A_P, eye), np.kron(A_V, eye)]), b.reshape(-1)
-
-    def trajectory(self, x) -> HermiteTrajectory:
-        P, V = self.split(x)
-        positions = np.vstack([self.q0, P])
-        velocities = np.vstack([self.v0, V, np.zeros(NUM_ARM_JOINTS)])
-        return HermiteTrajectory(self.knot_times, positions, velocities)
-
-    def decision_vector(self, trajectory: HermiteTrajectory) -> np.ndarray:
-        """x of a trajectory with the same knot times (its start and end velocity are ignored)."""
-        return self.join(trajectory.positions[1:], trajectory.velocities[1:-1])
 
 
 @dataclass(frozen=True)
@@ -1142,6 +830,7 @@ class MotionPlanner:
             return far and problem.holding is None and not (terms_in_ik and aligned)
 
         folded = self._is_folded(q0)
+        position_only = None
         if not folded:
             # The position-only IK closest to q0 (~1 ms) is the usual answer for a short move; it
             # is kept if it is clear by the margin, which is all the collision-constrained IK adds
@@ -1153,8 +842,13 @@ class MotionPlanner:
             )
             if reached and (problem.H.collision_weight <= 0 or self._is_clear_goal(q_goal)):
                 return q_goal, True
+            position_only = q_goal if reached else None
         rng = np.random.default_rng(self.options.random_seed)
         guesses = [q0] + [q0 + rng.normal(scale=1.0, size=NUM_ARM_JOINTS) for _ in range(2)]
+        if position_only is not None:
+            # The collision-constrained IK from the position-only solution, which is already at
+            # the target (measured on one problem: 378 -> 36 ms against seeding at q0).
+            guesses.insert(0, position_only)
         if folded:
             # From a folded arm IK seeded at q0 starts deep in the robot's own geometry (measured
             # here: 40-280 ms per solve from tucked, ~6 ms from the ready pose). Otherwise q0

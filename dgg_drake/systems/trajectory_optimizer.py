@@ -10,12 +10,11 @@ at t + L, where L is the planning latency (`planning_latency` if given, for repr
 otherwise the measured wall time of the plan). The plan starts from the PREDICTED state at t + L,
 the running trajectory evaluated there (q and q'), so the arm follows the old plan until t + L and
 the new one from then on, continuous in position and velocity. With a measured latency the state
-at t + L must be predicted before the plan's wall time is known: the prediction uses the largest
-latency measured so far (a first guess of `initial_latency_estimate`); a plan that took longer is
-made again from the state at 1.25 x the time spent so far, until it is in time (at most
-MAX_PLAN_ATTEMPTS, after which the last plan takes effect at its predicted time; the total wall time
-is what is reported, and 1.25 x the last attempt's wall time is the next prediction). A replan is warm-started from the remainder of the
-running plan.
+at t + L must be predicted before the plan's wall time is known: the prediction is 1.25 x the
+previous plan's wall time (at least `initial_latency_estimate`); a plan that took longer than
+predicted is made again from the state at 1.25 x the time spent so far, until it is in time (at
+most MAX_PLAN_ATTEMPTS, after which the last plan takes effect at its predicted time; the total
+wall time is what is reported). A replan is warm-started from the remainder of the running plan.
 
 Abstract state: one small frozen _OptimizerState (the spliced HermiteTrajectory over absolute time:
 the old plan up to the switch, the new one after; the last report; the latency estimate), replaced
@@ -77,8 +76,7 @@ class PlanReport:
 
 
 INITIAL_LATENCY_ESTIMATE = 0.3
-"""First guess of a plan's wall time [s] when the latency is measured, and the least prediction:
-after a plan its own wall time is the next one's, if longer."""
+"""First guess of a plan's wall time [s] when the latency is measured, and the least prediction."""
 LATE_PLAN_GROWTH = 1.25
 """A plan that finished after its predicted switch is made again from the state at this many
 times the wall time spent so far."""

@@ -1,0 +1,126 @@
+"""The MotionPlanner's settings (not part of H: they do not change with language)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from dgg_drake.planning.timing import APPROACH_SPEED
+
+SOLVERS = ("snopt", "ipopt")
+START_NAMES = ("ready", "straight", "lifted", "ik_variant", "hold")
+COLLISION_MODES = ("constraint", "penalty")
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Settings of the MotionPlanner (not part of H: they do not change with language).
+
+    Attributes:
+        solver: "snopt" (default) or "ipopt".
+        num_segments: Hermite segments n of a trajectory (>= 2). 3 by default: on the benchmark 4
+            segments lower the cost by 3% but take 50% longer.
+        samples_per_segment: Even number of quadrature steps per segment for the integrals
+            (Simpson's rule). 2 is as robust as 4 on 20 random scenes and ~10% faster; the
+            reported breakdown uses REPORT_SAMPLES_PER_SEGMENT.
+        collision_margin: Safety margin [m]: robot boxes must stay this far from obstacles at the
+            collision samples. 1.5 cm absorbs most of the corner cutting between samples (the dense
+            final check and the re-solve rounds catch the rest) and the controller's tracking
+            error, and is small next to the objects (>= 2 cm thick); the final approach still works
+            (supports are lowered by 4 cm, grasped objects are filtered).
+        collision_sample_spacing: Gripper travel between collision samples [m]; their number per
+            segment is chosen from the initial guess's gripper path (2 to 16). Measured on 20
+            random reach-with-obstacle scenes: 20/20 succeeded with no re-solve round at 3, 5
+            and 8 cm; 3 cm was ~20% slower.
+        collision_mode: "constraint" (Drake's MinimumDistanceLowerBoundConstraint in C++) or
+            "penalty" (the paper's squared-penetration cost in one Python call).
+        influence_distance_offset: How far beyond the margin the constraint looks [m].
+        target_tolerance: A plan with a target succeeds only if it ends this close to it [m].
+        starts: Initial guesses to try, in order (names from START_NAMES).
+        stop_at_first_success: Stop trying starts once one passes every check (faster replans);
+            False solves them all and keeps the best (feasible, converged, cheapest).
+        max_collision_rounds: Re-solves of a start after a failed dense collision check.
+        check_time_step: Largest time step of the dense final checks [s].
+        check_spacing: Largest gripper travel between two dense checks [m].
+        clearance_horizon: Clearances are measured up to this distance [m] (reported capped).
+        min_duration, max_duration: Bounds of the plan's duration T [s].
+        max_iterations: Solver iteration limit per solve.
+        optimality_tolerance: The solver's (relative) optimality tolerance: SNOPT's "Major
+            optimality tolerance", IPOPT's "acceptable_tol".
+        feasibility_tolerance: SNOPT's "Major feasibility tolerance" (constraint violation, in
+            the constraints' units; every result is checked by its numbers anyway).
+        limit_tolerance: Allowed joint-limit / velocity-limit violation [rad, rad/s].
+        approach_fraction: The last fraction of a motion's duration that is checked in the
+            "approach" phase (supports under the target lowered, a grasped object not checked
+            against the hand; see model.PHASES). 0.2 of a rest-to-rest motion is its last ~10% of
+            path.
+        limit_accelerations: Also bound q'' by the joints' acceleration limits (the Fetch's MoveIt
+            values, from the model). Not in the paper; it keeps the waypoint velocities from
+            swinging the cubics between samples and gives the controller a trackable reference.
+        finger_position: Each finger's welded opening in the planning model [m] (0.04, as the
+            simulation holds them).
+        random_seed: Seed of the random IK guesses (goal retries, the `ik_variant` start).
+        time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
+            limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
+            Toppra); False keeps the optimiser's duration (stretched for "slowly").
+        approach_speed: With time_optimal, the gripper's speed limit over the last 10 cm of a
+            motion [m/s] (a grasp or a placement comes in at a speed a person can still
+            correct: "put the cube on the table" ... "don't put it there"); None: no limit.
+    """
+
+    solver: str = "snopt"
+    num_segments: int = 3
+    samples_per_segment: int = 2
+    collision_margin: float = 0.015
+    collision_sample_spacing: float = 0.05
+    collision_mode: str = "constraint"
+    influence_distance_offset: float = 0.03
+    target_tolerance: float = 0.01
+    starts: tuple[str, ...] = ("ready", "straight", "lifted", "ik_variant")
+    stop_at_first_success: bool = True
+    max_collision_rounds: int = 2
+    check_time_step: float = 0.05
+    check_spacing: float = 0.01
+    clearance_horizon: float = 0.05
+    min_duration: float = 1.0
+    max_duration: float = 10.0
+    max_iterations: int = 300
+    optimality_tolerance: float = 1e-2
+    feasibility_tolerance: float = 1e-4
+    limit_tolerance: float = 1e-4
+    limit_accelerations: bool = True
+    approach_fraction: float = 0.2
+    finger_position: float = 0.04
+    random_seed: int = 0
+    time_optimal: bool = True
+    approach_speed: float | None = APPROACH_SPEED
+
+    def __post_init__(self):
+        if self.solver not in SOLVERS:
+            raise ValueError(f"PlannerOptions.solver={self.solver!r}; expected one of {SOLVERS}")
+        if self.collision_mode not in COLLISION_MODES:
+            raise ValueError(
+                f"PlannerOptions.collision_mode={self.collision_mode!r}; "
+                f"expected one of {COLLISION_MODES}"
+            )
+        unknown = [s for s in self.starts if s not in START_NAMES]
+        if unknown or not self.starts:
+            raise ValueError(
+                f"PlannerOptions.starts={self.starts!r}; "
+                f"expected a non-empty tuple of {START_NAMES}"
+            )
+        if self.num_segments < 2:
+            raise ValueError(f"PlannerOptions.num_segments must be >= 2, got {self.num_segments}")
+        if self.samples_per_segment < 2 or self.samples_per_segment % 2:
+            raise ValueError(
+                "PlannerOptions.samples_per_segment must be even and >= 2, "
+                f"got {self.samples_per_segment}"
+            )
+        if self.collision_margin < 0 or self.target_tolerance <= 0:
+            raise ValueError(
+                "PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0"
+            )
+        for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")
+        if not 0 < self.min_duration <= self.max_duration:
+            raise ValueError("PlannerOptions needs 0 < min_duration <= max_duration")
