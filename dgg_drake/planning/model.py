@@ -75,10 +75,12 @@ PHASES = ("transit", "start", "approach")
 # (x from -0.154 to -0.032 m), so it can only touch what the palm touches anyway.
 _IDLE_HELD_POSE = RigidTransform([-0.093, 0.0, 0.0])
 _IDLE_HELD_SIZE = 1e-3
-LOWERED_SUPPORT_COPIES = 3
+LOWERED_SUPPORT_COPIES = 0
 """Boxes that stand in for lowered supports, for the hand and the held object only (the rest of
 the robot keeps the margin to the real support). More lowered supports than this in one phase are
-lowered for every link."""
+lowered for every link. 0 (every link sees the lowered support) until the planner finds grasps
+with the wrist a margin above the table: with 3 (hand only) the low grasp of
+move_around_obstacle_guided fails its plans (measured 2026-12-16), issue 12."""
 _IDLE_SUPPORT_POSE = RigidTransform([0.0, 0.0, -100.0])
 _FRICTION = CoulombFriction(0.5, 0.5)
 _EYE3 = np.eye(3)
@@ -654,6 +656,11 @@ class PlanningModel:
             lowered_supports=tuple(supports),
             start_contacts=tuple(sorted(start_contacts)),
         )
+
+    def involves_hand(self, pair: str) -> bool:
+        """Whether a pair name "A|B" has gripper_link or a finger in it."""
+        hand = {self._geometry_names[g] for g in self._hand_geometry}
+        return any(name in hand for name in pair.split("|"))
 
     def is_self_pair(self, pair: str) -> bool:
         """Whether a pair name "A|B" (as min_clearances gives) is two of the robot's links."""

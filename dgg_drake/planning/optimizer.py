@@ -538,7 +538,8 @@ class MotionPlanner:
         pairs = self.model.signed_distances(context, q, horizon, with_gradients=False)
         worst = [(0.0, "")] * len(q)
         for row, name, distance in zip(pairs.sample_index, pairs.names, pairs.distances):
-            if name in start:
+            # The hand may close on what it grasps and brush what it lets go of or lifts off.
+            if name in start and not self.model.involves_hand(name):
                 deeper = min(start[name], 0.0) - distance - CONTACT_DEEPENING_TOLERANCE
                 if deeper > worst[row][0]:
                     worst[row] = (float(deeper), name)
