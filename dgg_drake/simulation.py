@@ -40,7 +40,7 @@ class SimulationRun:
             return current
 
         return plot_run(
-            out_dir, worlds, self.simulation.clearance_monitor.log, self.report["events"],
+            out_dir, worlds, self.simulation.clearance_log(), self.report["events"],
             fetch.arm_position_limits(), fetch.arm_velocity_limits(),
             cost_terms=cost_term_integrands(worlds, parameters_at),
         )
@@ -119,12 +119,12 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             gripper with what it holds, nor a held object with what it is being placed on).
         contacts: those contacts: time, robot part, object, depth [m].
         min_clearance_m: smallest distance between the robot (or the held object) and an object.
-        min_clearance_by_part: for each robot part that was at some sample the nearest to an object,
-            its smallest clearance [m] at those samples, the object and the time (clearance_by_part).
+        min_clearance_per_link: per robot link (and the held object): its smallest distance [m] to
+            an object it may not touch, and that object.
         final_ee_position: gripper_link's origin at the end [m].
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
-    log = simulation.clearance_monitor.log
+    log = simulation.clearance_log()
     worlds = simulation.world_logger.worlds
     final_world = worlds[-1]
     evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts))
@@ -147,7 +147,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
             for t, part, obj, depth in log.contacts
         ],
         "min_clearance_m": float(np.min(log.min_clearance)) if log.min_clearance else None,
-        "min_clearance_by_part": clearance_by_part(log),
+        "min_clearance_per_link": {part: {"m": d, "object": obj}
+                                   for part, (d, obj) in sorted(log.per_part.items())},
         "final_ee_position": final_world.robot.gripper_position.tolist(),
         "holding": final_world.robot.holding,
         "sim_time_s": sim_time,
@@ -216,19 +217,6 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
         entry["outcome_words"] = narration.outcome(entry)
         entries.append(entry)
     return entries
-
-
-def clearance_by_part(log) -> dict:
-    """robot part -> {"clearance_m", "object", "time"}: the smallest clearance of each part over the
-    samples where it was the robot's nearest part to an object (ClearanceLog.nearest_pair)."""
-    parts = {}
-    for t, clearance, pair in zip(log.times, log.min_clearance, log.nearest_pair):
-        if pair is None:
-            continue
-        part, obj = pair
-        if part not in parts or clearance < parts[part]["clearance_m"]:
-            parts[part] = {"clearance_m": float(clearance), "object": obj, "time": float(t)}
-    return parts
 
 
 def _plan_entry(time: float, plan) -> dict:

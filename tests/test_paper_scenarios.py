@@ -21,6 +21,9 @@ def run(name):
     assert report["success"], f"{name}: failed checks {failed}; events {report['events']}"
     assert report["collisions"] == 0
     assert all(e["understood"] for e in report["events"]), report["events"]
+    # The per-link minima are the parts of the overall minimum.
+    per_link = report["min_clearance_per_link"]
+    assert min(v["m"] for v in per_link.values()) == pytest.approx(report["min_clearance_m"])
     # Every plan an event caused took effect its latency after the optimiser's next tick.
     for event in report["events"]:
         if event["plan_success"]:
@@ -65,7 +68,7 @@ def test_a_command_not_understood_mid_motion_leaves_the_motion_as_it_was():
     scenario = LoadScenario(filename=paths.DEFAULT_SCENARIO)
     scenario.language[1].time = 1.0
     scenario.language[1].text = "zorp the flibber quickly sideways"
-    run = RunScenario(scenario, duration=2.0)
+    run = RunScenario(scenario, duration=2.0, planning_latency=PLANNING_LATENCY)
     report, log = run.report, run.simulation.pipeline_logger
     assert report["events"][1]["understood"] is False
     assert "not understood" in report["events"][1]["mapped"]
