@@ -1,0 +1,54 @@
+"""'Slowly' and speed zones in simulation: the plan is stretched in time and the hand keeps to the
+speed limit where the scenario asks (a zone it enters, so the check is really tested)."""
+
+import numpy as np
+import pytest
+
+from dgg_drake import paths
+from dgg_drake.mapping import SPEED_OF
+from dgg_drake.metrics import point_to_box_distance
+from dgg_drake.planning.trajectory import HermiteTrajectory
+from dgg_drake.scenario import LoadScenario
+from dgg_drake.simulation import RunScenario
+
+
+@pytest.fixture
+def time_scalings(monkeypatch):
+    """Records the factor of every HermiteTrajectory.time_scaled call (the planner's slowing)."""
+    factors = []
+    original = HermiteTrajectory.time_scaled
+
+    def recording(self, factor):
+        factors.append(factor)
+        return original(self, factor)
+
+    monkeypatch.setattr(HermiteTrajectory, "time_scaled", recording)
+    return factors
+
+
+def _run(name):
+    run = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"))
+    return run.report, run.simulation.world_logger.worlds
+
+
+def test_slowly_stretches_the_plan_and_keeps_the_hand_slow(time_scalings):
+    report, worlds = _run("put_cube_slowly")
+    assert report["success"], report["checks"]
+    assert time_scalings and max(time_scalings) > 1.5  # the optimised path was too fast: slowed down
+    check = report["checks"]["speed_limit"]
+    assert check["tested"] and check["samples_in_zone"] == len(worlds)  # no zone: everywhere
+    speeds = [float(np.linalg.norm(w.robot.V_WG[3:])) for w in worlds]
+    assert max(speeds) == pytest.approx(check["max_speed_mps"]) and max(speeds) <= 0.12
+    assert max(speeds) > 0.5 * SPEED_OF["slow"]  # it did move
+
+
+def test_a_speed_zone_near_the_person_is_entered_and_kept(time_scalings):
+    report, worlds = _run("put_cube_slowly_near_person")
+    assert report["success"], report["checks"]
+    check = report["checks"]["speed_limit"]
+    person = worlds[0].object("person")
+    inside = [w for w in worlds if point_to_box_distance(w.robot.gripper_position, person) <= 0.4]
+    assert check["tested"] and check["samples_in_zone"] == len(inside) > 100
+    moving_inside = [float(np.linalg.norm(w.robot.V_WG[3:])) for w in inside]
+    assert 0.05 < max(moving_inside) <= 0.12  # the hand moves in the zone, and slowly
+    assert report["checks"]["place"]["on"] and report["collisions"] == 0
