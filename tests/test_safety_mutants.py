@@ -292,3 +292,4 @@ def test_every_nodes_max_marginal_equals_brute_force(grounder, text):
                                                      grounder.factors, None, None, None))
     for node, marginal in zip(nodes, expected):
         np.testing.assert_allclose(node.max_marginal, marginal, atol=1e-9, err_msg=node.node.kind)
+        assert node.best == int(np.argmax(marginal))  # the MAP assignment, node by node
