@@ -153,6 +153,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
 
 OUTCOME_APPLIED = "applied"
 OUTCOME_NOT_UNDERSTOOD = "not understood"
+OUTCOME_AMBIGUOUS = "ambiguous: a question was asked, nothing done"
 OUTCOME_NOT_CARRIED_OUT = "understood, not carried out"
 OUTCOME_NOT_MAPPED = "grounded, but the run ended before it was acted on"
 OUTCOME_NOT_GROUNDED = "the run ended before it was grounded"
@@ -183,7 +184,8 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
             r = logged[1].result
             entry.update(outcome=OUTCOME_NOT_MAPPED, grounded_at=logged[1].time, understood=r.understood,
                          command=r.command, object=r.object, reference=r.reference, avoid=list(r.avoid),
-                         dgg_ms=r.dgg_ms)
+                         dgg_ms=r.dgg_ms, probability=r.probability, ambiguous=r.ambiguous,
+                         question=r.question, reason=r.reason)
             entry["understood_summary"] = _summary(r)
         mapping = mappings.get(sequence)
         if mapping is not None:
@@ -195,8 +197,12 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
                 if plan is not None:
                     entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
             else:
-                not_understood = not entry["understood"] or mapping.message.startswith("not understood")
-                entry["outcome"] = OUTCOME_NOT_UNDERSTOOD if not_understood else OUTCOME_NOT_CARRIED_OUT
+                if not entry["understood"] or mapping.message.startswith("not understood"):
+                    entry["outcome"] = OUTCOME_NOT_UNDERSTOOD
+                elif mapping.message.startswith("ambiguous"):
+                    entry["outcome"] = OUTCOME_AMBIGUOUS
+                else:
+                    entry["outcome"] = OUTCOME_NOT_CARRIED_OUT
         entries.append(entry)
     return entries
 
@@ -217,6 +223,8 @@ def clearance_by_part(log) -> dict:
 def _summary(result) -> str:
     if not result.understood:
         return "not understood"
+    if result.ambiguous:
+        return f"ambiguous: {result.question}"
     words = []
     for clause in result.clauses:
         part = ("not " if clause.negated else "") + (clause.command or "?")
