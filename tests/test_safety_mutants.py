@@ -4,6 +4,7 @@ relative placements and their directions, keep-out distances, every node's max-m
 brute force, smoothness with its time step, the speed-zone filter, a sunk object not resting."""
 
 import dataclasses
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -14,12 +15,14 @@ from dgg_drake.costs import terms
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.features import FeatureContext
 from dgg_drake.grounding.groundings import Scene
-from dgg_drake.grounding.inference import infer_clause, infer_node
+from dgg_drake.grounding.inference import _restrict, infer_clause, infer_node
 from dgg_drake.mapping import (
+    AMOUNT_DISTANCE,
     ARRIVAL_DISTANCE,
     ARRIVAL_SPEED,
     FOOTPRINT_MARGIN,
     HAND_CLEARANCE,
+    MIN_CLAUSE_PROBABILITY,
     PLACE_HEIGHT,
     REPULSION_KEEP_OUT,
     SPEED_OF,
@@ -32,9 +35,20 @@ from dgg_drake.mapping import (
     cost_parameters_for,
     free_spot,
     instructions_from_grounding,
+    relative_spot,
+    support_under,
 )
-from dgg_drake.metrics import SUPPORT_TOLERANCE, completion_time, point_to_box_distance, rests_on, smoothness_integral
-from dgg_drake.world import WorldObject
+from dgg_drake.metrics import (
+    SUPPORT_TOLERANCE,
+    completion_time,
+    evaluate_expectations,
+    point_to_box_distance,
+    rests_on,
+    smoothness_integral,
+    tilt_deg,
+)
+from dgg_drake.scenario import LoadScenario
+from dgg_drake.world import World, WorldObject
 
 GRIPPER = np.array([0.5, 0.0, 1.0])
 RED = np.array([0.7, 0.0])  # the reference block's centre
@@ -293,3 +307,209 @@ def test_every_nodes_max_marginal_equals_brute_force(grounder, text):
     for node, marginal in zip(nodes, expected):
         np.testing.assert_allclose(node.max_marginal, marginal, atol=1e-9, err_msg=node.node.kind)
         assert node.best == int(np.argmax(marginal))  # the MAP assignment, node by node
+
+
+# -- what the mapper makes of a clause --------------------------------------------------------------------
+
+def _clause(**fields):
+    base = dict(command=None, negated=False, object=None, alternatives=[], reference=None, relation=None,
+                direction=None, perspective=None, distance_m=None, amount=None, speed=None, speed_zone=None,
+                orientation=None, avoid=[], cost_parameters=None, understood=True, probability=0.9)
+    return SimpleNamespace(**{**base, **fields})
+
+
+def _result(*clauses, understood=True):
+    return SimpleNamespace(understood=understood, clauses=list(clauses))
+
+
+@pytest.mark.parametrize("fields, expected", [
+    (dict(command="pick_up", object="cup"), dict(kind="pick", object="cup")),
+    (dict(command="place", reference="table", relation="on"), dict(kind="place", reference="table", relation="on")),
+    (dict(command="release"), dict(kind="place")),
+    (dict(command="stop", negated=True), dict(kind="stop", negated=True)),
+    (dict(command="move", speed="slow"), dict(kind="modify", speed="slow")),
+    (dict(command="move", speed="slow", relation="near", reference="person"),
+     dict(kind="modify", speed="slow", speed_zone="person", reference="person")),
+    (dict(command="move", speed="slow", relation="on", reference="person"), dict(kind="modify", speed_zone=None)),
+    (dict(command="move", speed="slow", speed_zone="laptop"), dict(kind="modify", speed_zone="laptop")),
+    (dict(command="move", direction="left", amount="little"), dict(kind="move", direction="left", distance_m=AMOUNT_DISTANCE["little"])),
+    (dict(command="move", direction="left", amount="lot", distance_m=0.3), dict(kind="move", distance_m=0.3)),
+    (dict(command="move", reference="table", object="can"), dict(kind="place", reference="table", object="can")),
+    (dict(command="move", object="can"), dict(kind="pick", object="can")),
+    (dict(command="move"), dict(kind="modify")),
+    (dict(command="keep", orientation="upright"), dict(kind="modify", orientation="upright")),
+    (dict(command="place", reference="speaker", relation="near"), dict(kind="place", reference=None)),
+    (dict(command="place", reference="robot"), dict(kind="place", reference=None)),
+    (dict(command="pick_up", object="a", alternatives=[("b", 0.3), ("c", 0.1)], perspective="speaker", avoid=["d"]),
+     dict(kind="pick", alternatives=("b", "c"), perspective="speaker", avoid=("d",))),
+    (dict(command="pick_up", object="a"), dict(perspective="robot", alternatives=(), avoid=(), negated=False)),
+])
+def test_each_clause_becomes_the_right_instruction(fields, expected):
+    (instruction,) = instructions_from_grounding(_result(_clause(**fields)))
+    for name, value in expected.items():
+        assert getattr(instruction, name) == value, name
+
+
+def test_a_clause_that_fits_nothing_makes_the_command_not_understood():
+    good = _clause(command="stop")
+    assert instructions_from_grounding(None) is None
+    assert instructions_from_grounding(_result(good, understood=False)) is None
+    assert instructions_from_grounding(_result()) is None
+    assert instructions_from_grounding(_result(good, _clause(command="stop", understood=False))) is None
+    assert instructions_from_grounding(_result(good, _clause(command="stop", probability=0.5 * MIN_CLAUSE_PROBABILITY))) is None
+    assert len(instructions_from_grounding(_result(good, _clause(command="stop", probability=MIN_CLAUSE_PROBABILITY)))) == 2
+
+
+# -- "don't pick up that one" ----------------------------------------------------------------------------
+
+
+def _reds():
+    return make_world([("red_1", "block", "red", (0.6, 0.1)), ("red_2", "block", "red", (0.7, -0.2)),
+                       ("red_3", "block", "red", (0.9, 0.25)), ("blue", "block", "blue", (0.62, 0.0))], holding=None)
+
+
+def test_dont_pick_up_that_one_takes_the_next_candidate():
+    world = _reds()
+    state = ApplyInstructions(TaskState.initial(world),
+                              [Instruction("pick", object="red_1", alternatives=("red_3", "red_2"))], world)
+    assert state.current.object == "red_1" and state.candidates == ("red_1", "red_3", "red_2")
+    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    assert state.current.kind == "pick" and state.current.object == "red_3" and state.rejected == ("red_1",)
+    np.testing.assert_allclose(state.current.goal[:2], world.object("red_3").position[:2])
+    assert state.last_event == "not picking red_1; picking red_3 instead"
+    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    assert state.current.object == "red_2" and state.rejected == ("red_1", "red_3")
+    # No candidate left: stop where the hand is.
+    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    assert state.current.kind == "stop" and state.queue == () and state.rejected == ("red_1", "red_3", "red_2")
+    np.testing.assert_allclose(state.current.goal, world.robot.gripper_position)
+    assert state.last_event == "not picking red_2; no other candidate, stopping"
+
+
+def test_dont_pick_up_that_one_falls_back_on_the_nearest_object_of_its_colour():
+    world = _reds()
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_1")], world)
+    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    # red_2 is 0.32 m from red_1, red_3 0.33 m; the blue block (nearer) is not like it.
+    assert state.current.object == "red_2"
+
+
+def test_dont_pick_up_a_named_object_when_nothing_is_being_picked():
+    world = _reds()
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", negated=True, object="red_3")], world)
+    assert state.rejected == ("red_3",) and state.current.object == "red_1"  # the nearest other red one (0.34 m)
+    with pytest.raises(Exception, match="there is no pick to cancel"):
+        ApplyInstructions(TaskState.initial(world), [Instruction("pick", negated=True)], world)
+
+
+# -- placements that are not beside -------------------------------------------------------------------------
+
+
+def test_away_from_and_beside_spots():
+    world = _world()
+    red, cube = world.object("red_block"), world.object("cube")
+    # "away from": along the line from the robot's base through the reference, 0.25 m by default.
+    np.testing.assert_allclose(relative_spot(red, "away_from", None, "robot", world, cube)[:2], RED + [0.25, 0.0])
+    np.testing.assert_allclose(relative_spot(red, "away_from", 0.1, "robot", world, cube)[:2], RED + [0.1, 0.0])
+    np.testing.assert_allclose(relative_spot(red, "beside", None, "robot", world, cube)[:2], RED - [SIDE_BY_SIDE, 0.0])
+    with pytest.raises(Exception, match="cannot place something 'under' an object"):
+        relative_spot(red, "under", None, "robot", world, cube)
+
+
+def test_the_support_under_an_object_is_the_highest_top_face_below_it():
+    world = make_world([("book", "book", "brown", (0.7, 0.0)), ("plate", "plate", "blue", (0.7, 0.4))], holding=None)
+    book = world.object("book")
+    on_book = WorldObject("cube", "cube", "red", np.array([BLOCK] * 3), RigidTransform([0.7, 0.0, book.top_z + 0.025]))
+    world = dataclasses.replace(world, objects=world.objects + (on_book,))
+    assert support_under(on_book, world).name == "book"
+    assert support_under(world.object("book"), world).name == "table"
+    floating = on_book.with_pose(RigidTransform([0.7, 0.0, book.top_z + 0.025 + 0.019]))
+    assert support_under(floating, world).name == "book"  # within 2 cm above it
+    off_table = on_book.with_pose(RigidTransform([2.0, 0.0, 0.8]))
+    with pytest.raises(Exception, match="nothing is under 'cube' to put things on"):
+        support_under(off_table, world)
+
+
+# -- the checks' exact outputs ---------------------------------------------------------------------------
+
+
+def test_pick_reach_and_place_near_checks_exactly():
+    scenario = LoadScenario(data="""
+name: t
+objects:
+  - {name: table, category: table, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
+  - {name: cube, category: cube, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
+expect:
+  pick: {object: cube}
+  reach: {point: [0.5, 0.0, 1.125], within_m: 0.125}
+  collision_free: false
+  complete_before_end: false
+""")
+    world = _world(holding=None)
+    held = dataclasses.replace(world.robot, holding="cube")
+    worlds = [dataclasses.replace(world, time=0.0),
+              dataclasses.replace(world, time=0.5, robot=dataclasses.replace(held, X_WG=RigidTransform([0.5, 0.0, 1.0]))),
+              dataclasses.replace(world, time=1.0, robot=held)]
+    result = evaluate_expectations(scenario, worlds, {}, collisions=0)
+    assert result["checks"] == {
+        "pick": {"ok": True, "holding": "cube", "tested": True},
+        "reach": {"ok": True, "closest_m": 0.125, "tested": True},  # exactly the tolerance: passes
+    }
+    worlds[-1] = dataclasses.replace(worlds[-1], robot=dataclasses.replace(held, holding=None))
+    assert evaluate_expectations(scenario, worlds, {}, collisions=0)["checks"]["pick"] == {
+        "ok": False, "holding": None, "tested": True}
+    far = dataclasses.replace(scenario.expect.reach, within_m=0.1249)
+    scenario.expect.reach = far
+    assert evaluate_expectations(scenario, worlds, {}, collisions=0)["checks"]["reach"]["ok"] is False
+
+    place = LoadScenario(data="""
+name: t
+objects:
+  - {name: table, category: table, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
+  - {name: cube, category: cube, size: [0.05, 0.05, 0.05], pose: {xyz: [0.75, -0.25, 0.745]}}
+expect: {place: {object: cube, near: [0.75, -0.125, 0.745], within_m: 0.125}, collision_free: false, complete_before_end: false}
+""")
+    released = [World.from_scenario(place)]
+    checks = evaluate_expectations(place, released, {}, collisions=0)["checks"]
+    assert checks == {"place": {"ok": True, "released": True, "position": [0.75, -0.25, 0.745],
+                                "horizontal_distance_m": 0.125, "tested": True}}
+    place.expect.place.within_m = 0.1249
+    assert evaluate_expectations(place, released, {}, collisions=0)["checks"]["place"]["ok"] is False
+
+
+def test_rests_on_at_the_edges_of_its_support():
+    support = WorldObject("book", "book", "red", np.array([0.4, 0.2, 0.02]), RigidTransform([1.0, 0.5, 0.01]))
+    z = 0.02 + 0.025
+    for x, y, inside in ((1.2, 0.5, True), (0.8, 0.5, True), (1.0, 0.6, True), (1.0, 0.4, True),
+                         (1.2001, 0.5, False), (1.0, 0.6001, False), (0.7, 0.5, False), (1.0, 0.35, False)):
+        cube = WorldObject("c", "cube", "red", np.array([BLOCK] * 3), RigidTransform([x, y, z]))
+        assert rests_on(cube, support) is inside, (x, y)
+
+
+def test_tilt_is_measured_either_way_up():
+    world = _world()
+    for angle in (0.0, 30.0, 150.0, 180.0):
+        pose = RigidTransform(RigidTransform().rotation().MakeXRotation(np.radians(angle)), [0.5, 0.0, 0.97])
+        tilted = world.with_object_poses({"cube": pose})
+        assert tilt_deg(tilted) == pytest.approx(min(angle, 180.0 - angle), abs=1e-6)
+
+
+def test_rotation_angles_of_several_samples():
+    R = [RigidTransform().rotation().MakeZRotation(a).matrix() for a in (0.0, 0.5, 2.0)]
+    np.testing.assert_allclose(terms.rotation_angles(np.array(R)), [0.0, 0.5, 2.0], atol=1e-9)
+
+
+def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder):
+    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("book", "book", "brown", (0.9, 0.05))], holding="cup")
+    scene = Scene.from_world(world, holding="cup")
+    clause = grounder.parse("put it next to the book").clauses[0]
+    root = infer_clause(clause, FeatureContext(scene, grounder.seeds, grounder.space), grounder.factors, None, None)
+    node = next(n for n in root.walk() if n.features.bound is not None)
+    keep = np.array([0, 2])
+    restricted = _restrict(node.features, keep)
+    assert restricted.node is node.features.node and restricted.word_ids is node.features.word_ids
+    assert restricted.candidates == [node.features.candidates[i] for i in keep]
+    np.testing.assert_array_equal(restricted.bound, node.features.bound[keep])
+    assert restricted.token_ids == [node.features.token_ids[i] for i in keep]
+    np.testing.assert_array_equal(restricted.unary_dense, node.features.unary_dense[keep])
+    assert restricted.comparison is node.features.comparison and restricted.object_count == node.features.object_count

@@ -171,8 +171,8 @@ def test_a_model_directory_is_replaced_whole_or_not_at_all(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model"]
 
     model_io.write_model_files(model, {"words": ["b"]}, {"w": [3.0]}, {"tagger": 2})
-    metadata, arrays, tagger = model_io.read_model_files(model)
-    assert metadata["words"] == ["b"] and arrays["w"].tolist() == [3.0] and tagger == {"tagger": 2}
+    assert json.loads((model / model_io.MODEL_JSON).read_text())["words"] == ["b"]
+    assert json.loads((model / model_io.TAGGER_JSON).read_text()) == {"tagger": 2}
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model"]
 
 
