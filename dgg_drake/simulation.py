@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 from pydrake.geometry import Meshcat
 
-from dgg_drake.diagram import MakeDiagram, SimulationDiagram
+from dgg_drake import narration
+from dgg_drake.diagram import DiagramConfig, MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
-from dgg_drake.replay import add_path_and_markers, write_replay_html
+from dgg_drake.replay import write_run_replay
 from dgg_drake.scenario import Scenario, check_duration
 
 
@@ -52,6 +53,8 @@ def RunScenario(
     meshcat: Meshcat | None = None,
     duration: float | None = None,
     grounder=None,
+    planning_latency: float | None = None,
+    realtime: bool = False,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -61,6 +64,8 @@ def RunScenario(
         meshcat: A Meshcat to draw in (one is made when `html` is given and this is None).
         duration: Simulated time [s]; defaults to scenario.duration.
         grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
+        planning_latency: Fixed time from a plan request to its effect [s]; None: measured.
+        realtime: Simulate no faster than real time (for a live Meshcat).
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
@@ -74,23 +79,23 @@ def RunScenario(
                               "duration" if duration is None else "--duration")
     if html is not None and meshcat is None:
         meshcat = Meshcat()
-    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder)
+    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
+                             config=DiagramConfig(planning_latency=planning_latency))
     simulator = simulation.create_simulator()
-    if simulation.visualizer is not None:
+    if realtime:
+        simulator.set_target_realtime_rate(1.0)
+    if simulation.visualizer is not None and html is not None:
         simulation.visualizer.StartRecording()
     start = time.perf_counter()
     simulator.AdvanceTo(end_time)
     simulation.diagram.ForcedPublish(simulator.get_context())
     wall_time = time.perf_counter() - start
-    if simulation.visualizer is not None:
+    if simulation.visualizer is not None and html is not None:
         simulation.visualizer.StopRecording()
         simulation.visualizer.PublishRecording()
     report = make_report(scenario, simulation, sim_time=end_time, wall_time=wall_time)
     if html is not None:
-        ee_path = np.array([w.robot.gripper_position for w in simulation.world_logger.worlds])
-        add_path_and_markers(meshcat, ee_path, _markers(simulation.pipeline_logger))
-        captions = [dict(e, understood=e.get("understood_summary")) for e in report["events"]]
-        write_replay_html(meshcat, html, scenario.name, captions)
+        write_run_replay(meshcat, html, simulation, report)
     return SimulationRun(simulation=simulation, report=report)
 
 
@@ -165,8 +170,10 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
     """One entry per language event, in file order: `index` (in the file's `language` list),
     `sequence`, `time`, `text`, `outcome` (one of the OUTCOME_* values: what became of it),
     `grounded_at` [s], `understood`, `command`, `object`, `reference`, `avoid`, `dgg_ms`, `mapped`
-    (what the mapper did), `planning_ms` and `plan_success` of the plan it caused (null when it
-    caused none)."""
+    (what the mapper did) and `applied`, `planning_ms`, `plan_success`, `plan_message` and
+    `plan_sequence` of the plan it caused, `reaction_s`: from the event to the moment the arm follows
+    that plan (null when it caused none or it failed), `reason`, `understood_as` and `question` (in
+    words, dgg_drake.narration) and `outcome_words` (what became of it, in words)."""
     groundings = {m.sequence: (t, m) for t, m in log.groundings}
     mappings = {r.sequence: r for _, r in log.mapping_reports}
     plans = {p.sequence: p for _, p in log.plan_reports}
@@ -176,7 +183,9 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
         entry = {"index": index, "sequence": sequence, "time": event.time, "text": event.text,
                  "outcome": OUTCOME_NOT_GROUNDED, "grounded_at": None, "understood": None,
                  "command": None, "object": None, "reference": None, "avoid": [], "dgg_ms": None,
-                 "mapped": None, "planning_ms": None, "plan_success": None}
+                 "mapped": None, "applied": None, "planning_ms": None, "plan_success": None,
+                 "plan_message": None, "plan_sequence": None, "reaction_s": None, "reason": None,
+                 "understood_as": None, "question": None}
         if end_time is not None and event.time >= end_time:
             entry["outcome"] = OUTCOME_AFTER_END
         logged = groundings.get(sequence)
@@ -185,17 +194,23 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
             entry.update(outcome=OUTCOME_NOT_MAPPED, grounded_at=logged[1].time, understood=r.understood,
                          command=r.command, object=r.object, reference=r.reference, avoid=list(r.avoid),
                          dgg_ms=r.dgg_ms, probability=r.probability, ambiguous=r.ambiguous,
-                         question=r.question, reason=r.reason)
-            entry["understood_summary"] = _summary(r)
+                         reason=r.reason or None, understood_as=narration.understood_as(r),
+                         question=narration.question(r))
         mapping = mappings.get(sequence)
         if mapping is not None:
-            entry["mapped"] = mapping.message
+            entry.update(mapped=mapping.message, applied=mapping.applied)
             if mapping.applied:
                 entry["outcome"] = OUTCOME_APPLIED
-                caused = [c for t, c in log.cost_parameters if t >= mapping.time and c.parameters is not None]
+                # The first new H after this mapping and before the next event's is what it caused.
+                later = [r.time for r in mappings.values() if r.sequence > sequence]
+                until = min(later) if later else np.inf
+                caused = [c for t, c in log.cost_parameters
+                          if mapping.time <= t < until and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
-                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success)
+                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success,
+                                 plan_message=plan.message, plan_sequence=plan.sequence,
+                                 reaction_s=plan.effective_time - event.time if plan.success else None)
             else:
                 if not entry["understood"] or mapping.message.startswith("not understood"):
                     entry["outcome"] = OUTCOME_NOT_UNDERSTOOD
@@ -203,6 +218,7 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
                     entry["outcome"] = OUTCOME_AMBIGUOUS
                 else:
                     entry["outcome"] = OUTCOME_NOT_CARRIED_OUT
+        entry["outcome_words"] = narration.outcome(entry)
         entries.append(entry)
     return entries
 
@@ -220,44 +236,13 @@ def clearance_by_part(log) -> dict:
     return parts
 
 
-def _summary(result) -> str:
-    if not result.understood:
-        return "not understood"
-    if result.ambiguous:
-        return f"ambiguous: {result.question}"
-    words = []
-    for clause in result.clauses:
-        part = ("not " if clause.negated else "") + (clause.command or "?")
-        for value in (clause.object, clause.relation, clause.reference, clause.direction,
-                      clause.speed, clause.orientation):
-            if value:
-                part += f" {value}"
-        words.append(part)
-    return "; ".join(words)
-
-
 def _plan_entry(time: float, plan) -> dict:
     return {"time": time, "sequence": plan.sequence, "success": plan.success,
-            "planning_ms": plan.planning_ms, "message": plan.message}
+            "planning_ms": plan.planning_ms,
+            "effective_time": plan.effective_time if plan.success else None,
+            "message": plan.message}
 
 
 def _h_size(log) -> int | None:
     sizes = [len(c.parameters.to_vector()) for _, c in log.cost_parameters if c.parameters is not None]
     return sizes[-1] if sizes else None
-
-
-def _markers(log) -> list:
-    """The targets (green) and repulsion sources (red) the robot was given, for the replay."""
-    markers, seen = [], set()
-    for _, command in log.cost_parameters:
-        H = command.parameters
-        if H is None:
-            continue
-        points = [("target", H.target_position, (0.1, 0.8, 0.2, 0.9))] if H.position_weight > 0 else []
-        points += [("repulsion", p, (0.9, 0.1, 0.1, 0.6)) for p in H.repulsion_sources]
-        for kind, p, rgba in points:
-            key = (kind, tuple(np.round(p, 3)))
-            if key not in seen:
-                seen.add(key)
-                markers.append((f"{kind}_{len(markers)}", np.asarray(p), rgba))
-    return markers

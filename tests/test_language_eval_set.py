@@ -5,6 +5,7 @@ import shutil
 import sys
 from pathlib import Path
 
+import pytest
 import yaml
 
 EVAL_DIR = Path(__file__).resolve().parents[1] / "benchmarks" / "language_eval"
@@ -61,13 +62,16 @@ def test_the_checks_catch_broken_items(tmp_path):
 
 
 def test_the_scene_checks_catch_overlapping_and_floating_objects(tmp_path):
-    scene = yaml.safe_load((EVAL_DIR / "scenes" / "simple_two_blocks.yaml").read_text())
-    scene["objects"][1]["pose"]["xyz"] = [0.85, 0.0, 0.745]  # red_block inside the box
-    scene["objects"][2]["pose"]["xyz"][2] = 0.9  # green_block in the air
-    path = tmp_path / "broken.yaml"
-    path.write_text(yaml.safe_dump(scene, sort_keys=False))
-    from dgg_drake.scenario import LoadScenario
+    # The scenario loader itself now refuses both (dgg_drake/scenario.py), before check_items sees them.
+    from dgg_drake.scenario import LoadScenario, ScenarioError
 
-    problems = check_items.scene_problems(LoadScenario(filename=path))
-    assert "red_block and box overlap" in problems
-    assert any(p.startswith("green_block rests on nothing") for p in problems)
+    for change, message in (
+        (lambda scene: scene["objects"][1]["pose"].update(xyz=[0.85, 0.0, 0.745]), "'red_block'.*overlap"),
+        (lambda scene: scene["objects"][2]["pose"]["xyz"].__setitem__(2, 0.9), "green_block"),
+    ):
+        scene = yaml.safe_load((EVAL_DIR / "scenes" / "simple_two_blocks.yaml").read_text())
+        change(scene)  # red_block inside the box; green_block in the air
+        path = tmp_path / "broken.yaml"
+        path.write_text(yaml.safe_dump(scene, sort_keys=False))
+        with pytest.raises(ScenarioError, match=message):
+            LoadScenario(filename=path)
