@@ -5,6 +5,9 @@ the completion of the task), and a smoothness cost divided by that duration. Our
 is the integral of the squared joint accelerations, sum_i int q_i''(t)^2 dt [rad^2/s^3], from the
 logged joint velocities; divided by the duration it is the mean squared joint acceleration
 [rad^2/s^4].
+
+Every check says whether it was `tested`: a check the run never exercised (a speed zone the hand
+never entered, "upright" with nothing held) is not a pass, and success needs every check tested.
 """
 
 from __future__ import annotations
