@@ -513,3 +513,116 @@ def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder):
     assert restricted.token_ids == [node.features.token_ids[i] for i in keep]
     np.testing.assert_array_equal(restricted.unary_dense, node.features.unary_dense[keep])
     assert restricted.comparison is node.features.comparison and restricted.object_count == node.features.object_count
+
+
+# -- more exact values (surviving mutants of the first mutmut run) ----------------------------------------
+
+
+def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp():
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.8, -0.1))], holding=None)
+    state = ApplyInstructions(TaskState.initial(world),
+                              [Instruction("place", object="cube", reference="book", relation="on")], world)
+    assert state.current.kind == "pick" and [t.kind for t in state.queue] == ["place"]
+    at_cube = world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform(state.current.goal)))
+    after = AdvanceTask(state, at_cube)
+    assert after.holding == "cube" and after.queue == ()
+    place = after.current
+    assert place.kind == "place" and place.object == "cube" and place.support == "book"
+    book = world.object("book")
+    assert place.spot[2] == pytest.approx(book.top_z + 0.5 * BLOCK + PLACE_HEIGHT)
+    assert rests_on(world.object("cube").with_pose(RigidTransform(place.spot - [0, 0, PLACE_HEIGHT])), book)
+    # The cube hangs from the grasp it was just given: the goal is the spot plus that offset.
+    np.testing.assert_allclose(place.goal - place.spot, state.current.goal - world.object("cube").position, atol=1e-12)
+
+
+def test_stop_events_and_what_they_suspend():
+    world = _world(velocity=(0.1, 0.0, 0.0))
+    place = Task("place", object="cube", support="table", goal=np.array([0.8, 0.2, 0.9]))
+    state = dataclasses.replace(TaskState.initial(world), current=place)
+    stopped = ApplyInstructions(state, [Instruction("stop")], world)
+    assert stopped.last_event == "stopping"
+    again = ApplyInstructions(stopped, [Instruction("stop")], world)  # a second "stop" keeps the place suspended
+    assert again.suspended == place and again.current.kind == "stop"
+    resumed = ApplyInstructions(again, [Instruction("stop", negated=True)], world)
+    assert resumed.last_event == "resumed" and resumed.current == place
+
+
+def test_dont_pick_up_never_falls_back_on_a_table_or_a_person():
+    # From the cup: the white table's centre is 0.56 m away, the white person 0.6 m, the bowl 0.85 m.
+    world = make_world([("cup", "cup", "white", (0.6, 0.1)), ("bowl", "bowl", "white", (1.2, -0.5))], holding=None)
+    person = WorldObject("person", "person", "white", np.array([0.4, 0.4, 1.7]), RigidTransform([0.6, 0.7, 0.85]))
+    world = dataclasses.replace(world, objects=world.objects + (person,))
+    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="cup")], world)
+    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    assert state.current.object == "bowl"  # the white table and the white person are nearer, not graspable
+
+
+def test_dont_pick_up_the_named_one_while_placing_cancels_nothing_else():
+    world = _reds()
+    place = Task("place", object="red_1", support="table", goal=np.array([0.8, 0.2, 0.9]))
+    state = dataclasses.replace(TaskState.initial(world), current=place, candidates=("red_2", "red_3"))
+    after = ApplyInstructions(state, [Instruction("pick", negated=True, object="red_2")], world)
+    assert after.rejected == ("red_2",) and after.current.kind == "pick" and after.current.object == "red_3"
+
+
+def test_the_latent_weights_and_every_speed_zone_relation_reach_the_instruction():
+    weights = object()
+    (ins,) = instructions_from_grounding(_result(_clause(command="pick_up", object="a", cost_parameters=weights)))
+    assert ins.weights is weights
+    for relation in ("at", "near", "next_to", "toward"):
+        (ins,) = instructions_from_grounding(_result(_clause(command="move", speed="slow", relation=relation, reference="p")))
+        assert ins.speed_zone == "p", relation
+    (ins,) = instructions_from_grounding(_result(_clause(command="move", speed="slow", object="can")))
+    assert ins.kind == "pick"  # a speed with an object is not only an attribute
+
+
+def test_metric_details_exactly():
+    scenario = LoadScenario(data=SCENE_FOR_DETAILS)
+    world = _world(holding=None)
+    rest = dataclasses.replace(world.robot, V_WG=np.zeros(6))
+    moving = dataclasses.replace(world.robot, V_WG=np.array([0, 0, 0, 0.5, 0, 0]))
+    # At rest only at the last sample: complete at the end is not complete before it.
+    worlds = [dataclasses.replace(world, time=t, robot=moving) for t in (0.0, 0.5)] + [
+        dataclasses.replace(world, time=1.0, robot=rest)]
+    result = evaluate_expectations(scenario, worlds, {"table": 0.0625}, collisions=2)
+    assert result["checks"]["complete_before_end"] == {"ok": False, "completion_time_s": 1.0, "tested": True}
+    assert result["checks"]["collision_free"] == {"ok": False, "collisions": 2, "tested": True}
+    assert result["checks"]["avoid"] == {"ok": True, "closest_m": {"table": 0.0625}, "tested": True}  # exactly the distance
+    assert result["duration_s"] == pytest.approx(0.75)  # from the command at 0.25 s
+    # Two samples are enough for a smoothness: 0.5 rad/s gained in 0.5 s on one joint.
+    two = [dataclasses.replace(world, time=0.0, robot=rest),
+           dataclasses.replace(world, time=0.5, robot=dataclasses.replace(rest, v=np.array([0.5] + [0.0] * 6)))]
+    assert smoothness_integral(two) == pytest.approx(0.5)
+    never_done = evaluate_expectations(dataclasses.replace(scenario, language=[]), worlds + [
+        dataclasses.replace(world, time=3.0, robot=rest)], {}, collisions=0)
+    assert never_done["duration_s"] == pytest.approx(1.0)  # no command: from 0 s
+    early = dataclasses.replace(scenario, language=[dataclasses.replace(scenario.language[0], time=2.0)])
+    assert evaluate_expectations(early, worlds + [dataclasses.replace(world, time=3.0, robot=rest)], {},
+                                 collisions=0)["duration_s"] == 0.0  # done before it was said: 0, not negative
+    smooth = evaluate_expectations(scenario, [dataclasses.replace(w, robot=dataclasses.replace(w.robot, v=np.full(7, w.time)))
+                                              for w in worlds + [dataclasses.replace(world, time=3.0, robot=rest)]],
+                                   {}, collisions=0)
+    assert smooth["smoothness"] == pytest.approx(smoothness_integral(
+        [dataclasses.replace(w, robot=dataclasses.replace(w.robot, v=np.full(7, w.time)))
+         for w in worlds + [dataclasses.replace(world, time=3.0, robot=rest)]]) / smooth["duration_s"])
+
+
+SCENE_FOR_DETAILS = """
+name: t
+duration: 5.0
+objects:
+  - {name: table, category: table, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
+language: [{time: 0.25, text: "stop"}]
+expect: {avoid: [table], avoid_distance_m: 0.0625, collision_free: true, complete_before_end: true}
+"""
+
+
+def test_the_local_scores_of_the_map_add_up_to_its_score(grounder):
+    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("book", "book", "brown", (0.9, 0.05))], holding="cup")
+    scene = Scene.from_world(world, holding="cup")
+    for text in ("put it next to the book", "put it on the book"):
+        root = infer_clause(grounder.parse(text).clauses[0], FeatureContext(scene, grounder.seeds, grounder.space),
+                            grounder.factors, None, None)
+        assert sum(n.local_score(n.best) for n in root.walk()) == pytest.approx(float(root.message.max()), abs=1e-9)
+    free = dataclasses.replace(root.features, bound=None)
+    assert _restrict(free, np.array([0])).bound is None
