@@ -147,8 +147,8 @@ def metadata_problems(metadata: dict, arrays: dict[str, np.ndarray]) -> list[str
             if table is None:
                 problems.append(f"'tokens' has the node kind {kind!r:.80} but {MODEL_NPZ} has no factor for it")
             elif table.shape != (len(words), len(names)):
-                problems.append(f"factor {kind!r}: {MODEL_NPZ} holds a {table.shape} word x token table, but "
-                                f"'words' and 'tokens' give ({len(words)}, {len(names)})")
+                problems.append(f"factor {kind!r}: {MODEL_NPZ} holds a {table.shape} word x token table, the "
+                                f"vocabulary needs ({len(words)}, {len(names)}) ('words' x 'tokens')")
         for name in arrays:
             if name.startswith("factor_") and name.endswith("_word_token") and name[7:-11] not in tokens:
                 problems.append(f"'tokens' lacks the node kind {name[7:-11]!r} of {MODEL_NPZ}")
