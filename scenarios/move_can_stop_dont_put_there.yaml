@@ -18,7 +18,7 @@ objects:
 language:
   - {time: 0.0, text: "move the can on the table"}
   - {time: 2.4, text: "stop"}
-  - {time: 3.6, text: "don't put it there"}
+  - {time: 4.0, text: "don't put it there"}
 expect:
   place: {object: can, on: table}
   collision_free: true

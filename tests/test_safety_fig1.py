@@ -9,7 +9,8 @@ from dgg_drake.mapping import ARRIVAL_SPEED
 from dgg_drake.scenario import LoadScenario
 from dgg_drake.simulation import OUTCOME_APPLIED, RunScenario
 
-SETTLE_S = 0.5  # the arm is braked this long after "stop" is grounded [s]
+PLANNING_LATENCY = 0.3  # a fixed time from a plan request to its effect [s], for a reproducible run
+SETTLE_S = PLANNING_LATENCY + 0.7  # the arm is braked this long after "stop" is grounded [s]
 MIN_MOVE_AWAY = 0.15  # the can ends at least this far from the first spot [m]
 
 
@@ -20,7 +21,7 @@ def _speed(world) -> float:
 @pytest.fixture(scope="module")
 def fig1():
     scenario = LoadScenario(filename=paths.SCENARIOS_DIR / "move_can_stop_dont_put_there.yaml")
-    run = RunScenario(scenario)
+    run = RunScenario(scenario, planning_latency=PLANNING_LATENCY)
     return scenario, run.report, run.simulation.world_logger.worlds, run.simulation.pipeline_logger
 
 

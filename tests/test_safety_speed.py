@@ -26,8 +26,11 @@ def time_scalings(monkeypatch):
     return factors
 
 
+PLANNING_LATENCY = 0.3  # a fixed time from a plan request to its effect [s], for a reproducible run
+
+
 def _run(name):
-    run = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"))
+    run = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"), planning_latency=PLANNING_LATENCY)
     return run.report, run.simulation.world_logger.worlds
 
 
