@@ -7,6 +7,7 @@
     dgg-drake ground --scenario S.yaml (--text "..." | --texts-file F) [--independent] [--holding NAME] [--model DIR]
     dgg-drake train --samples N --seed S --out DIR
     dgg-drake evaluate [--out DIR]
+    dgg-drake benchmark --episodes N --seed S --out DIR [--workers K | --scheduler ADDRESS] [--grounding-only]
 
 Errors are reported as one line on stderr (exit status 2); `--verbose` adds the traceback.
 """
@@ -194,12 +195,17 @@ def _add_live(subparsers) -> None:
     parser.add_argument("--rate", type=float, default=1.0, metavar="R",
                         help="target real-time rate (default: %(default)s; 0: as fast as possible)")
     parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
+    parser.add_argument(
+        "--planning-latency", type=_non_negative_float, metavar="SECONDS",
+        help="each plan takes effect this long after its request (reproducible runs); "
+        "default: the plan's measured wall time",
+    )
     parser.set_defaults(run=_run_live)
 
 
 def _run_live(args) -> int:
     from dgg_drake.live import LiveSession, run_conversation
-    from dgg_drake.output_files import check_output_file, write_text_atomic
+    from dgg_drake.output_files import atomic_path, check_output_file, write_text_atomic
     from dgg_drake.scenario import LoadScenario, check_duration
 
     if not args.rate >= 0:
@@ -217,7 +223,8 @@ def _run_live(args) -> int:
         meshcat = Meshcat()
         if not args.no_meshcat:
             print(f"Meshcat is live at {meshcat.web_url()} (open it in a browser)", flush=True)
-    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record))
+    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record),
+                          planning_latency=args.planning_latency)
     report = run_conversation(session, sys.stdin, lambda line: print(line, flush=True),
                               prompt=sys.stdin.isatty())
     from dgg_drake import narration
@@ -225,7 +232,8 @@ def _run_live(args) -> int:
     for line in narration.story_lines(report)[len(report["events"]) + 1:]:
         print(line)  # the checks
     if args.record:
-        session.write_replay(args.record, report)
+        with atomic_path(args.record) as temporary:
+            session.write_replay(temporary, report)
         print(f"wrote {args.record}", file=sys.stderr)
     if args.report:
         write_text_atomic(args.report, json.dumps(report, indent=2) + "\n")
@@ -468,6 +476,53 @@ def _run_evaluate(args) -> int:
     return 0
 
 
+EPILOG_BENCHMARK = """examples:
+  dgg-drake benchmark --episodes 200 --seed 0 --out bench/ --workers 2
+  dgg-drake benchmark --episodes 100000 --seed 0 --out bench_language/ --grounding-only
+  dgg-drake benchmark --episodes 1000 --seed 0 --out bench/ --scheduler tcp://host:8786
+
+Runs randomised episodes (a random table top, a robot start, 1-4 timed commands with their
+ground truth and success checks) on Dask: an embedded LocalCluster of K worker processes, or the
+cluster whose scheduler is at ADDRESS. Writes DIR/episodes.parquet (one row per episode),
+DIR/summary.json and DIR/summary.md, and each failed episode's scenario to DIR/failures/NAME.yaml
+(`dgg-drake simulate DIR/failures/NAME.yaml` reproduces it). Running again with the same --out
+skips the episodes it holds. The exit status is 0, or 1 if an episode ended in an error.
+See docs/benchmark.md.
+"""
+
+
+def _add_benchmark(subparsers) -> None:
+    parser = _subparser(
+        subparsers, "benchmark", "run randomised episodes end to end on Dask and summarise them",
+        "A randomised end-to-end benchmark: seeded episodes run on Dask, locally or on a cluster.",
+        EPILOG_BENCHMARK,
+    )
+    parser.add_argument("--episodes", type=int, required=True, help="episodes in the run")
+    parser.add_argument("--seed", type=int, default=0, help="the run's seed (default: %(default)s)")
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (resumed if it holds the run)")
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, metavar="K", help="LocalCluster worker processes (default: the cores)")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, e.g. tcp://host:8786")
+    parser.add_argument("--grounding-only", action="store_true", help="ground every command, do not simulate")
+    parser.add_argument("--max-duration", type=_seconds, metavar="SECONDS",
+                        help="cap each episode's simulated time (quick checks; not the benchmark's episodes)")
+    parser.add_argument("--kinds", metavar="KIND,KIND", help="only episodes of these kinds (default: all): "
+                        "pick, pick_negation, pick_correction, pick_and_place, place, place_distance, "
+                        "place_negation, place_correction, stop, move, speed, orientation")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.set_defaults(run=_run_benchmark)
+
+
+def _run_benchmark(args) -> int:
+    from dgg_drake.benchmark.runner import run_benchmark
+
+    summary = run_benchmark(args.out, args.episodes, args.seed, workers=args.workers, scheduler=args.scheduler,
+                            grounding_only=args.grounding_only, max_duration=args.max_duration,
+                            kinds=args.kinds.split(",") if args.kinds else None, progress=not args.quiet)
+    print((Path(args.out) / "summary.md").read_text(encoding="utf-8"))
+    return 0 if summary["errors"] == 0 else 1
+
+
 def _non_negative_float(text: str) -> float:
     """A number of seconds >= 0 (a flag's value)."""
     try:
@@ -501,6 +556,7 @@ def make_parser() -> argparse.ArgumentParser:
     _add_train(subparsers)
     _add_calibrate(subparsers)
     _add_evaluate(subparsers)
+    _add_benchmark(subparsers)
     return parser
 
 

@@ -45,6 +45,8 @@ RELATIONS = (
     "in_front_of",
     "behind",
     "between",
+    "touching",
+    "surrounded_by",
     "away_from",
     "toward",
     "at",
@@ -77,6 +79,14 @@ SEEDS: dict[str, tuple[str, ...]] = {
     **{f"colour={c.name}": c.seed_words for c in vocabulary.COLOURS},
     **{f"category={c.name}": c.seed_words for c in vocabulary.CATEGORY_INFO},
     "category=generic": ("object", "thing", "one", "item"),
+    "category=group": ("pair", "cluster", "group", "bunch", "pile", "clump"),
+    "category=region_edge": ("edge", "border", "rim"),
+    "category=region_corner": ("corner",),
+    "category=region_centre": ("middle", "center", "centre"),
+    "category=region_front": ("front", "bottom", "near"),
+    "category=region_back": ("back", "rear", "top", "far"),
+    "category=region_left": ("left",),
+    "category=region_right": ("right",),
     "relation=on": ("on", "onto", "top"),
     "relation=in": ("in", "into", "inside"),
     "relation=above": ("above", "over"),
@@ -88,15 +98,23 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "relation=in_front_of": ("front",),
     "relation=behind": ("behind", "back"),
     "relation=between": ("between",),
+    "relation=touching": ("touching", "against", "contact"),
+    "relation=surrounded_by": ("surrounded", "encircled", "around"),
     "relation=away_from": ("away", "far"),
     "relation=toward": ("toward", "towards", "closer"),
     "relation=at": ("to", "at"),
     "relation=member_of": ("of",),
     "kind=rank": ("leftmost", "rightmost", "first", "second", "third", "last"),
-    "kind=nearest": ("nearest", "closest"),
-    "kind=farthest": ("farthest", "furthest"),
+    "kind=nearest": ("nearest", "closest", "closer", "nearer"),
+    "kind=farthest": ("farthest", "furthest", "farther", "further"),
     "kind=middle": ("middle", "center", "centre"),
     "kind=only": ("only", "single", "sole"),
+    "kind=alone": ("lone", "isolated", "lonely", "alone"),
+    "kind=largest": ("biggest", "largest", "big"),
+    "kind=smallest": ("smallest", "tiniest", "small"),
+    "kind=tallest": ("tallest", "tall", "highest"),
+    "kind=shortest": ("shortest", "short", "lowest", "flattest"),
+    "anchor=region": ("edge", "corner", "centre", "middle", "side"),
     "side=left": ("left", "leftmost"),
     "side=right": ("right", "rightmost"),
     "side=front": ("front", "frontmost"),
@@ -105,6 +123,7 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "n=2": ("second", "2nd"),
     "n=3": ("third", "3rd"),
     "n=4": ("fourth", "4th"),
+    "n=5": ("fifth", "5th"),
     "persp=robot": ("your", "you"),
     "persp=speaker": ("my", "me"),
     "direction=left": ("left", "leftward"),
@@ -130,7 +149,7 @@ TRAIN_WORDS: dict[str, tuple[str, ...]] = {
     "move": ("move", "slide", "push", "carry", "bring"),
     "stop": ("stop", "freeze", "wait", "pause", "stop moving"),
     "keep": ("keep", "hold", "maintain"),
-    "release": ("release", "let go of"),
+    "release": ("release", "let go of", "let go"),
     **{c.name: c.training_words for c in vocabulary.COLOURS},
     **{c.name: c.training_words for c in vocabulary.CATEGORY_INFO},
     "generic": ("object", "thing", "one", "item"),
@@ -145,6 +164,8 @@ TRAIN_WORDS: dict[str, tuple[str, ...]] = {
     "in_front_of": ("in front of",),
     "behind": ("behind", "in back of"),
     "between": ("between", "in between"),
+    "touching": ("touching", "against", "right against"),
+    "surrounded_by": ("surrounded by", "encircled by"),
     "away_from": ("away from", "far from"),
     "toward": ("toward", "towards", "closer to"),
     "at": ("to", "over to"),
@@ -209,28 +230,32 @@ TAGS = (
     "PUNCT",  # , . ! ?
     "UH",  # please, ok, hey, robot (vocatives and fillers)
     "WRB",  # when, while, once
+    "BE",  # is, are, 's (in relative clauses: "the block that is next to the cup")
+    "WDT",  # which, who (relative pronouns; "that" stays DT)
 )
 
 CLOSED_CLASS_TAGS: dict[str, str] = {}
 for _tag, _words in {
     "NEG": "not n't never no",
     "AUX": "do does did could can would will should must ca wo",
-    "DT": "the a an that this these those any some each another",
+    "DT": "the a an that this these those any some each another other",
     "PRP": "it them you me yourself i we us him her they",
     "PRPS": "your my its our their his",
     "CD": "one two three four five six seven eight nine ten half quarter zero",
     "UNIT": "cm centimeter centimeters centimetre centimetres mm millimeter millimeters millimetres "
     "m meter meters metre metres inch inches in. foot feet ft",
     "AMT": "little bit lot tad",
-    "ORD": "first second third fourth last 2nd 3rd 4th 1st",
+    "ORD": "first second third fourth fifth last 2nd 3rd 4th 5th 1st",
     "JJS": "closest nearest farthest furthest leftmost rightmost frontmost backmost middle only "
-    "biggest largest smallest",
+    "biggest largest smallest tallest shortest tiniest topmost bottommost lone isolated lonely",
+    "BE": "is are 's was be",
+    "WDT": "which who",
     "IN": "on onto in into inside of to from near by next beside behind between above over under "
     "below beneath toward towards away far at with like alongside atop",
     "LOC": "there here",
     "CC": "and but then",
     "PUNCT": ", . ! ? ; :",
-    "UH": "please ok okay hey robot fetch_robot thanks",
+    "UH": "please ok okay hey robot fetch_robot thanks um uh umm hmm alright yeah well",
     "WRB": "when while once",
 }.items():
     for _w in _words.split():
@@ -282,6 +307,20 @@ UNIT_METRES = {
     "ft": 0.3048,
 }
 """Length units -> metres (the only place units other than SI appear)."""
+
+VIEW_PHRASES = {
+    "speaker": ("from my point of view", "from my perspective", "from where i 'm standing", "from where i stand",
+                "as i see it", "from my side"),
+    "robot": ("from your point of view", "from your perspective", "from where you are", "as you see it",
+              "from your side", "from the robot 's point of view"),
+}
+"""Afterthoughts that say whose view a relation or selector is in ("behind the cup, from where I'm standing")."""
+
+REGION_HEAD_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom", "middle", "center", "centre", "far",
+                               "near", "edge", "corner", "rear", "side", "end", "part", "area", "border", "rim",
+                               "corners", "edges"})
+"""Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
+only such a phrase is offered the table regions as groundings (which region is learned)."""
 
 STOP_WORDS = frozenset({"the", "a", "an", "please", "ok", "okay", "hey", ",", ".", "!", "?", "robot"})
 """Words left out of similarity features (they carry no meaning a seed word could match)."""
