@@ -18,7 +18,7 @@ objects:
   - {name: blue_4, category: block, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, -0.3, 0.745]}}
   - {name: red_1, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.66, 0.18, 0.745]}}
   - {name: red_2, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.9, 0.22, 0.745]}}
-  - {name: red_3, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.72, -0.18, 0.745]}}
+  - {name: red_3, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.70, -0.18, 0.745]}}
   - {name: red_4, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.92, 0.02, 0.745]}}
   - {name: green_1, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.58, 0.05, 0.745]}}
   - {name: green_2, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.8, 0.3, 0.745]}}
