@@ -159,6 +159,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
 
 OUTCOME_APPLIED = "applied"
 OUTCOME_NOT_UNDERSTOOD = "not understood"
+OUTCOME_AMBIGUOUS = "ambiguous: a question was asked, nothing done"
 OUTCOME_NOT_CARRIED_OUT = "understood, not carried out"
 OUTCOME_NOT_MAPPED = "grounded, but the run ended before it was acted on"
 OUTCOME_NOT_GROUNDED = "the run ended before it was grounded"
@@ -212,8 +213,12 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
                                  plan_message=plan.message, plan_sequence=plan.sequence,
                                  reaction_s=plan.effective_time - event.time if plan.success else None)
             else:
-                not_understood = not entry["understood"] or mapping.message.startswith("not understood")
-                entry["outcome"] = OUTCOME_NOT_UNDERSTOOD if not_understood else OUTCOME_NOT_CARRIED_OUT
+                if not entry["understood"] or mapping.message.startswith("not understood"):
+                    entry["outcome"] = OUTCOME_NOT_UNDERSTOOD
+                elif mapping.message.startswith("ambiguous"):
+                    entry["outcome"] = OUTCOME_AMBIGUOUS
+                else:
+                    entry["outcome"] = OUTCOME_NOT_CARRIED_OUT
         entry["outcome_words"] = narration.outcome(entry)
         entries.append(entry)
     return entries
