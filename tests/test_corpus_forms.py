@@ -27,7 +27,7 @@ def test_the_table_one_command_is_never_in_the_corpus(samples):
     r"\b(fifth|5th) .*from (my|your|the|the robot 's) (left|right|front|back)\b",  # ordinals up to the fifth
     r"\b(closest|nearest) to the (edge|centre|center|middle)\b",  # superlatives against a region
     r"\b(biggest|largest|smallest|tiniest)\b",  # size
-    r"\b(lone|isolated)\b",  # groups
+    r"\b(lone|isolated|lonely|by itself|on its own|all alone)\b",  # groups
     r"\b(pair|cluster|group|bunch) of\b",
     r"\b(in|at|near) the (corner|edge)\b|\bof the (table|desk)\b",  # regions
     r"\b(top|bottom)\b|\b(above|below) the\b",  # the table seen as a picture
@@ -42,8 +42,12 @@ def test_the_corpus_writes_every_form(samples, pattern):
 def test_cluttered_tables_are_common_and_colour_alone_never_identifies_a_block_there(samples):
     cluttered = [s for s in samples if sum(o.category not in ("table", "person") for o in s.world.objects) >= 8]
     assert len(cluttered) >= 0.4 * len(samples)
+    checked = 0
     for s in cluttered[:300]:
-        blocks = [o for o in s.world.objects if o.category == "block"]
+        movable = [o for o in s.world.objects if o.category not in ("table", "person")]
+        blocks = [o for o in movable if o.category in ("block", "cube")]  # "block" says both
         colours = [o.color for o in blocks]
-        if len(blocks) >= 6:
+        if len(blocks) >= 0.7 * len(movable):  # a table of blocks, not a sparse table of mixed things
+            checked += 1
             assert all(colours.count(c) >= 2 for c in colours), [o.name for o in blocks]
+    assert checked >= 100

@@ -181,8 +181,6 @@ def test_table_regions(grounder):
     assert pick(grounder, "pick up the blue block at the back of the table", world).object == "blue_corner"
 
 
-@pytest.mark.xfail(strict=True, reason="picture-plane region nouns ('the top of the table') are not learned by "
-                   "the shipped model: 'top' is read as matching nothing in the scene")
 def test_picture_plane_top_is_the_far_side_from_the_speaker(grounder):
     # Nothing is stacked: "at the top" is away from the speaker (near the robot), not above anything.
     world = make_world([("green_top", "block", "green", (0.62, 0.05)), ("green_bottom", "block", "green", (1.25, 0.0)),

@@ -733,6 +733,15 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
     raise AssertionError(f"no NP pair features for child {child_kind}")
 
 
+def _category_members(scene: Scene, category: str, movable) -> set:
+    """The movable objects a category word fits (its own category or a compatible one), cached."""
+    key = ("category_members", category)
+    if key not in scene._cache:
+        compatible = lexicon.COMPATIBLE_CATEGORIES.get(category, frozenset())
+        scene._cache[key] = {i for i in movable if scene.categories[i] == category or scene.categories[i] in compatible}
+    return scene._cache[key]
+
+
 def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) -> np.ndarray:
     """(C, size) pair features of a non-object noun-phrase candidate (set, agent, "there",
     region) with an ADJ or NOUN child (SEL and PP children: _np_pairs)."""
@@ -760,18 +769,17 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
                     # "the yellow things": a set cut down to one category fits a generic noun less.
                     colours = {scene.colors[i] for i in members}
                     out[c, 9] = len(colours) == 1 and member_set != {i for i in movable if scene.colors[i] in colours}
-            elif isinstance(g, ObjectSet):
-                compatible = lexicon.COMPATIBLE_CATEGORIES.get(h.category, frozenset())
-                fits = [i for i in movable if scene.categories[i] == h.category or scene.categories[i] in compatible]
-                ok = all(scene.categories[i] == h.category or scene.categories[i] in compatible for i in members)
-                out[c, 6 if ok else 7] = 1.0
-                out[c, 8] = member_set == set(fits)
-            elif isinstance(g, Agent) and h.category == "person":
-                out[c, 5] = 1.0
             elif h.category == "group":
                 # "the pair of yellows", "the cluster of greens": a set that stands together.
                 is_cluster = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(spatial_clusters(scene))
                 out[c, 12 if is_cluster else 13] = 1.0
+            elif isinstance(g, ObjectSet):
+                fits = _category_members(scene, h.category, movable)
+                ok = member_set <= fits
+                out[c, 6 if ok else 7] = 1.0
+                out[c, 8] = member_set == fits
+            elif isinstance(g, Agent) and h.category == "person":
+                out[c, 5] = 1.0
             elif isinstance(g, Region) and h.category.startswith("region_"):
                 out[c, 10 if h.category == f"region_{g.name}" else 11] = 1.0
             else:

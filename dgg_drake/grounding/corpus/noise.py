@@ -14,8 +14,11 @@ FILLERS = (("um", "UH"), ("uh", "UH"), ("okay", "UH"), ("okay so", "UH UH"), ("s
            ("alright", "UH"), ("hmm", "UH"), ("hey robot ,", "UH UH PUNCT"), ("ok", "UH"), ("yeah", "UH"))
 POLITE_OPENINGS = (("please", "UH"), ("could you", "AUX PRP"), ("can you", "AUX PRP"), ("would you", "AUX PRP"),
                    ("could you please", "AUX PRP UH"), ("robot , please", "UH PUNCT UH"))
-TYPO_FRACTION = 0.06
-"""Fraction of commands with one misspelt content word."""
+TYPO_FRACTION = 0.0
+"""Fraction of commands with one misspelt content word. Off in the shipped corpus: the misspelt
+words became model words, and the front end's spelling correction then "corrected" nonsense into
+them ("zorp" -> "dorp", read as "drop"); the tagger's pseudo-words and the factors' word dropout
+already teach the model to ground words it does not know."""
 TYPO_TAGS = frozenset({"VB"})
 """Only verbs are misspelt: a misspelt landmark noun taught the model to fall back on the table, and
 misspelt adjectives taught the tagger that an unknown word after "the" is an adjective."""

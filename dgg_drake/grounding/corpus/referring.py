@@ -242,7 +242,8 @@ class ReferringWriter:
             for side in ("left", "right", "front", "back"):
                 for n in RANKS:
                     if n <= len(members):
-                        options.append(Select("rank", n, side, p))
+                        # The first from a side ("leftmost", "on my far right") is said most often.
+                        options += [Select("rank", n, side, p)] * (3 if n == 1 else 1)
         for a in ("robot", "speaker"):
             for n in NTH_DISTANCE:
                 options += [Select("nearest", n, anchor=a), Select("farthest", n, anchor=a)]
