@@ -8,7 +8,7 @@ import pytest
 from dgg_drake.benchmark.episodes import KINDS, CommandTruth, generate_episode
 from dgg_drake.benchmark.summary import failure_mode, summarise, wilson_interval
 from dgg_drake.benchmark.tasks import grounding_mismatch
-from dgg_drake.scenario import LoadScenario, boxes_overlap
+from dgg_drake.scenario import LoadScenario, box_overlap_depth
 from dgg_drake.world import pose_from_xyz_rpy_deg
 
 SEED = 7
@@ -60,7 +60,7 @@ def test_objects_rest_on_the_table_without_overlapping(episodes):
         for i, a in enumerate(on_table):
             for b in on_table[i + 1 :]:
                 (ca, ha, ra), (cb, hb, rb) = _box(a), _box(b)
-                assert not boxes_overlap((ca, cb), (ha, hb), (ra, rb)), (
+                assert box_overlap_depth((ca, cb), (ha, hb), (ra, rb)) <= 1e-9, (
                     episode.name,
                     a.name,
                     b.name,
