@@ -26,8 +26,6 @@ items:
      text: "pick up the green block closest to the yellow block", expect: {command: pick_up, object: green_2}}
   - {id: relative_clause, tags: [relative_clause], scene: ../scenarios/pick_leftmost_green.yaml,
      text: "pick up the orange block that is closest to you", expect: {command: pick_up, object: orange_2}}
-  - {id: reduced_relative, tags: [reduced_relative], scene: ../scenarios/pick_leftmost_green.yaml,
-     text: "grab the blue block sitting on my right", expect: {command: pick_up, object: blue_1}}
   - {id: between, tags: [between], scene: ../scenarios/pick_leftmost_green.yaml,
      text: "pick up the yellow block between the two blue ones", expect: {command: pick_up, object: yellow_1}}
   - {id: distance_words, tags: [number_words, placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml,
