@@ -1,6 +1,6 @@
 """What a Dask worker runs: one episode end to end, or the grounding of a batch of episodes.
 
-Workers get seeds and indices, never pydrake objects (DESIGN.md: Dask works here with Drake in
+Workers get seeds and indices, never pydrake objects (docs/design.md, "Lessons from Drake": Dask works here with Drake in
 the workers when only plain data crosses processes). Each task regenerates its episode from
 (seed, index), so a result depends on nothing but those numbers. The grounding model is loaded
 once per worker process (`_grounder`) and reused by every episode it runs.
