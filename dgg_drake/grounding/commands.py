@@ -86,18 +86,15 @@ def scenario_world(scenario_path: str) -> World:
 
 def ground_conversation(grounder: Grounder, world: World, texts: list[str], holding: str | None = None) -> list:
     """The GroundingResult of each line of one conversation, grounded in order in `world`: each
-    line gets the previous result as context ("that one", "there"), and after "pick up the cup"
-    (or "move the can on the table") the robot holds that object, so a later "it" means it."""
+    line gets the previous result as context ("that one", "it", "there"). The world, and what the
+    gripper holds, stay as they are when the lines are said: a simulation grounds a command in the
+    world of that moment, and a correction ("no, the other one") comes before the pick is done."""
     results = []
     previous = None
     for text in texts:
         result = grounder.ground(text, world, holding=holding, previous=previous)
         results.append(result)
         previous = result
-        acted = [c for c in result.clauses if c.understood and not c.negated and c.object is not None
-                 and c.command in ("pick_up", "place", "move", "keep")]
-        if acted:
-            holding = acted[-1].object
     return results
 
 
