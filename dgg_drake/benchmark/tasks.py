@@ -27,6 +27,12 @@ DISTANCE_TOLERANCE = 0.005  # a said distance is grounded right within this [m]
 _GROUNDER = None
 
 
+
+EPISODE_PLANNING_LATENCY = 0.3
+"""Every plan of an episode takes effect this long after its request [s] (`--planning-latency`):
+an episode's result must not depend on how loaded its worker is, so the same seed gives the same
+rows whatever the number of workers. The planning time itself is still measured and reported."""
+
 def _grounder():
     """The shipped grounding model, loaded once per process."""
     global _GROUNDER
@@ -195,7 +201,7 @@ def run_episode(
 
         episode = generate_episode(seed, index, max_duration, kinds)
         row.update(episode_columns(episode))
-        run = RunScenario(episode.scenario, grounder=_grounder())
+        run = RunScenario(episode.scenario, grounder=_grounder(), planning_latency=EPISODE_PLANNING_LATENCY)
         report = run.report
         by_sequence = {m.sequence: m.result for _, m in run.simulation.pipeline_logger.groundings}
         results = [by_sequence.get(i + 1) for i in range(len(episode.commands))]

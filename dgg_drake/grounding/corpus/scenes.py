@@ -18,6 +18,8 @@ from dgg_drake.grounding.corpus.samples import OBJECT_SIZES, TABLE_THICKNESS, TA
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
 CLUTTERED_FRACTION = 0.55
+PERSON_FRACTION = 0.3
+"""Share of tables with a person beside them (speed zones "when you get close to the person")."""
 LANDMARK_CATEGORIES = ("cup", "plate", "bowl", "laptop", "box", "book", "mug", "can", "bottle")
 SIZE_FACTORS = (0.7, 1.0, 1.45)
 """Block scale factors of the tables with mixed block sizes."""
@@ -37,7 +39,7 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
         for _ in range(int(rng.integers(2, min(max_objects, 10) + 1))):
             placer.place(str(rng.choice(list(OBJECT_SIZES))), str(rng.choice(lexicon.COLORS)))
     objects = [table] + placer.objects
-    if rng.random() < 0.15:
+    if rng.random() < PERSON_FRACTION:
         side = rng.choice([-1, 1])
         objects.append(WorldObject("person", "person", str(rng.choice(lexicon.COLORS)), np.array([0.4, 0.3, 1.7]),
                                    pose_from_xyz_rpy_deg([table_x + rng.uniform(-0.3, 0.3),

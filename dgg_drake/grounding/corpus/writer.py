@@ -380,7 +380,7 @@ class CommandWriter(ReferringWriter):
         speed = self.speed_mod()
         s = self.scene
         relation = reference = None
-        if self.rng.random() < 0.3:
+        if self.rng.random() < 0.5:
             persons = [i for i in range(s.count) if s.categories[i] == "person"]
             if persons:
                 self.r.add("when you get", "WRB PRP VB", "")
