@@ -124,19 +124,18 @@ class Instruction:
 
 
 AMOUNT_DISTANCE = {"little": 0.05, "lot": 0.20}  # "a little" / "a lot" to the left [m]
-MIN_CLAUSE_PROBABILITY = 0.01
-"""A clause whose best groundings have p(all phi = true) below this fits nothing in the scene
-("put the cup on the table" with no cup): it is treated as not understood."""
-
-
 def instructions_from_grounding(result) -> list[Instruction] | None:
     """The Instructions of a grounding result (dgg_drake.grounding.dgg.GroundingResult), one per
-    clause, or None if the command was not understood (then nothing changes)."""
+    clause, or None if the command was not understood (then nothing changes).
+
+    Whether a command fits the scene is the grounding's call ("put the cup on the table" with no
+    cup, or a calibrated probability below one half, is `understood: false`); the raw product of
+    a clause's factor probabilities is not a confidence and is not read here."""
     if result is None or not result.understood or not result.clauses:
         return None
     instructions = []
     for clause in result.clauses:
-        if not clause.understood or clause.probability < MIN_CLAUSE_PROBABILITY:
+        if not clause.understood:
             return None
         instructions.append(_instruction_of_clause(clause))
     return instructions

@@ -255,9 +255,9 @@ def test_grounded_clauses_become_instructions(clause, kind):
     if kind == "modify" and clause.get("speed"):
         assert instruction.speed_zone == "person"
     assert instructions_from_grounding(SimpleNamespace(understood=False, clauses=())) is None
-    # A clause whose groundings fit nothing in the scene (p ~ 0) is not acted on.
-    unlikely = SimpleNamespace(understood=True, clauses=(_clause(**clause, probability=0.001),))
-    assert instructions_from_grounding(unlikely) is None
+    # A clause the grounding did not understand (it fits nothing in the scene) is not acted on.
+    unfit = SimpleNamespace(understood=True, clauses=(_clause(**clause, understood=False),))
+    assert instructions_from_grounding(unfit) is None
 
 
 def test_a_failed_pick_pauses_then_tries_again():

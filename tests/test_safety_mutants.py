@@ -22,7 +22,6 @@ from dgg_drake.mapping import (
     ARRIVAL_SPEED,
     FOOTPRINT_MARGIN,
     HAND_CLEARANCE,
-    MIN_CLAUSE_PROBABILITY,
     PLACE_HEIGHT,
     REPULSION_KEEP_OUT,
     SPEED_OF,
@@ -356,8 +355,8 @@ def test_a_clause_that_fits_nothing_makes_the_command_not_understood():
     assert instructions_from_grounding(_result(good, understood=False)) is None
     assert instructions_from_grounding(_result()) is None
     assert instructions_from_grounding(_result(good, _clause(command="stop", understood=False))) is None
-    assert instructions_from_grounding(_result(good, _clause(command="stop", probability=0.5 * MIN_CLAUSE_PROBABILITY))) is None
-    assert len(instructions_from_grounding(_result(good, _clause(command="stop", probability=MIN_CLAUSE_PROBABILITY)))) == 2
+    # An understood clause is acted on however small its raw factor product (not a confidence).
+    assert len(instructions_from_grounding(_result(good, _clause(command="stop", probability=1e-6)))) == 2
 
 
 # -- "don't pick up that one" ----------------------------------------------------------------------------
