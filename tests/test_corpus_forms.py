@@ -11,7 +11,7 @@ from dgg_drake.grounding.corpus import EXCLUDED_TEXTS, CorpusGenerator
 
 @pytest.fixture(scope="module")
 def samples():
-    return CorpusGenerator(seed=5).samples(2500)
+    return CorpusGenerator(seed=5).samples(4000)  # "closest to the edge" is rare: about 1 in 4,000
 
 
 def test_the_table_one_command_is_never_in_the_corpus(samples):

@@ -47,8 +47,6 @@ def test_slowly_stretches_the_plan_and_keeps_the_hand_slow(time_scalings):
     assert max(speeds) > 0.5 * SPEED_OF["slow"]  # it did move
 
 
-@pytest.mark.xfail(strict=True, reason="grounding regression on main db2812b (retrained model and calibration): "
-                   "'move slowly when you get close to the person' is not confident (p = 0.20), so no zone is set")
 def test_a_speed_zone_near_the_person_is_entered_and_kept(time_scalings):
     report, worlds = _run("put_cube_slowly_near_person")
     assert report["success"], report["checks"]
