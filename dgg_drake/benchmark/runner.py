@@ -16,13 +16,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import time
 from pathlib import Path
 
 from dgg_drake.benchmark import tasks
 from dgg_drake.benchmark.episodes import check_kinds, generate_episode
 from dgg_drake.benchmark.summary import failure_mode, summarise, summary_markdown
+from dgg_drake.output_files import atomic_path
 
 EPISODES_FILE = "episodes.parquet"
 RUN_FILE = "run.json"
@@ -33,20 +33,14 @@ ATTEMPTS = 2  # a task whose worker died is tried this many times in all
 
 
 def write_atomically(path: Path, data: bytes | str) -> None:
-    """Writes `data` to `path` through a temporary file in the same folder and a rename."""
-    path = Path(path)
+    """Writes `data` to `path` through a temporary file in the same folder and a rename
+    (output_files.atomic_path)."""
     payload = data.encode("utf-8") if isinstance(data, str) else data
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "wb") as f:
+    with atomic_path(path) as temporary:
+        with open(temporary, "wb") as f:
             f.write(payload)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise
 
 
 def prepare_output(out_dir: str | Path, run_spec: dict) -> Path:

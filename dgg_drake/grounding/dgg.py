@@ -14,7 +14,6 @@ result says `understood=False` and still carries its best guesses and their prob
 from __future__ import annotations
 
 import json
-import os
 import dataclasses
 import time
 from dataclasses import dataclass
@@ -23,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.output_files import write_text_atomic
 from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
 from dgg_drake.grounding.calibration import (
@@ -389,10 +389,7 @@ class Grounder:
 
     def save_calibration(self, model_dir: str | Path) -> None:
         """Writes the calibrator as calibration.json beside the model (atomically)."""
-        path = Path(model_dir) / CALIBRATION_JSON
-        temporary = path.with_name(path.name + ".tmp")
-        temporary.write_text(json.dumps(self.calibrator.to_json(), indent=1) + "\n", encoding="utf-8")
-        os.replace(temporary, path)
+        write_text_atomic(Path(model_dir) / CALIBRATION_JSON, json.dumps(self.calibrator.to_json(), indent=1) + "\n")
 
     # -- grounding -------------------------------------------------------------------------------------
     def _verb_sense(self, verb: str) -> str | None:
