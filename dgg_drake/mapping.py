@@ -36,6 +36,7 @@ from dgg_drake.world import World, WorldObject
 
 ARRIVAL_DISTANCE = 0.02  # the gripper has arrived within this of its goal [m] ...
 ARRIVAL_SPEED = 0.03  # ... moving slower than this [m/s]
+STOP_LOOKAHEAD = 0.25  # "stop": the hand comes to rest at its position + this [s] x its velocity
 GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
 PALM_CLEARANCE = 0.006  # the palm stays this far above a grasped object's top [m]
 GRASP_ORIENTATION_WEIGHT = 10.0  # aligns the fingers with the grasped box's faces
@@ -318,7 +319,7 @@ def _stop(state: TaskState, world: World, negated: bool) -> TaskState:
     p = world.robot.gripper_position
     v = world.robot.V_WG[3:]
     # Come to rest a little ahead, as a person braking would, rather than snapping back.
-    stop_at = p + 0.25 * v
+    stop_at = p + STOP_LOOKAHEAD * v
     suspended = state.current if state.current is not None and state.current.kind != "stop" else state.suspended
     return dataclasses.replace(
         state, current=Task("stop", goal=stop_at), suspended=suspended, last_event="stopping"

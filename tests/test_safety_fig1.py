@@ -33,9 +33,6 @@ def test_every_command_of_fig1_is_acted_on_and_the_run_succeeds(fig1):
     assert report["success"] and report["collisions"] == 0
 
 
-@pytest.mark.xfail(strict=True, reason="known bug since the planner reacts after its latency: the stop's "
-                   "rest point is chosen when 'stop' is grounded, the hand passes it during the 0.3 s "
-                   "before the stopping plan takes effect, and the plan brings it back (0.19 m/s 1 s later)")
 def test_stop_halts_the_arm_mid_motion_with_the_can_in_the_gripper(fig1):
     _, report, worlds, log = fig1
     stop, there = report["events"][1]["grounded_at"], report["events"][2]["grounded_at"]

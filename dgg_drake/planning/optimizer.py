@@ -143,6 +143,10 @@ from dgg_drake.world import NUM_ARM_JOINTS, World
 SLOWING_START_SPEED = 0.02
 """A plan is slowed down in time only if no joint moves faster than this at its start [rad/s]."""
 
+BRAKING_START_SPEED = 0.05
+"""A start whose gripper moves towards the target faster than this [m/s] may get a duration
+shorter than min_duration: the time to brake to rest there (MotionPlanner._braking_duration)."""
+
 NOMINAL_SPEED = 0.25
 """End-effector speed [m/s] that times a plan outside a speed zone."""
 
@@ -624,7 +628,7 @@ class MotionPlanner:
                 target_reachable=reachable,
                 goal=goal if holding is None and self._is_far(q0, target) else None,
             )
-        duration = self._duration(q0, goal, H, target)
+        duration = self._duration(q0, goal, H, target, v0)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
         start_end, approach_start = self._phase_times(
             world, knot_times, q0, goal, scene.start_contacts
@@ -972,7 +976,7 @@ class MotionPlanner:
         clearance = self.model.min_clearances(self._contexts["approach"], q[None], margin)[0]
         return bool(clearance[0] >= margin - 1e-4)
 
-    def _duration(self, q0, goal, H: CostParameters, target) -> float:
+    def _duration(self, q0, goal, H: CostParameters, target, v0) -> float:
         """T from H.max_speed and the joint velocity and acceleration limits (module docstring)."""
         options = self.options
         duration = options.min_duration
@@ -990,7 +994,30 @@ class MotionPlanner:
                 duration,
                 float(np.max(np.sqrt(6 * distance / (0.8 * self.model.acceleration_upper)))),
             )
-        return float(min(duration, options.max_duration))
+        duration = min(duration, options.max_duration)
+        if target is not None:
+            duration = min(duration, self._braking_duration(q0, v0, target))
+        return float(duration)
+
+    def _braking_duration(self, q0, v0, target) -> float:
+        """How long a start moving towards a near target takes to come to rest there [s] (inf
+        when it does not move towards it): 2 d / v at constant deceleration, and at least the
+        time each joint needs to stop within 0.8 x its acceleration limit.
+
+        The start velocity is fixed, so a longer duration stretches the path along it and
+        carries the hand past the target and back (measured on Fig. 1's stop: 1.5 cm past it,
+        then back at 0.06 m/s).
+        """
+        kinematics = self.model.kinematics.forward(q0[None])
+        p_start = kinematics.p_WG[0]
+        v_start = kinematics.translational_velocity(v0[None])[0]
+        offset = target - p_start
+        distance = float(np.linalg.norm(offset))
+        toward = float(v_start @ offset) / max(distance, 1e-9)
+        if toward < BRAKING_START_SPEED:
+            return math.inf
+        joints = float(np.max(np.abs(v0) / (0.8 * self.model.acceleration_upper)))
+        return max(2.0 * distance / toward, joints)
 
     def _start_trajectories(self, knot_times, q0, v0, goal, problem: _Problem):
         """Yields the initial guesses (name, trajectory on the knot times) in options.starts order.

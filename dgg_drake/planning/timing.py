@@ -32,6 +32,8 @@ MOVING_START_SPEED = 1e-3
 """A start faster than this [rad/s] keeps its velocity (s' = 1 at the start); slower is at rest."""
 UNCAPPED_SPEED = 100.0
 """The gripper speed "limit" outside a speed zone [m/s] (no cap)."""
+BRAKING_DECELERATION = 1.0
+"""A moving hand faster than a speed cap slows to it at this gripper deceleration [m/s^2]."""
 APPROACH_RADIUS = 0.10
 """The last part of a motion, where the gripper is this close to where it ends [m], ..."""
 APPROACH_SPEED = 0.2
@@ -85,8 +87,14 @@ def RetimeToLimits(
     # The path's own knots are gridpoints too: q_ss jumps there (the cubics are C1), so the knots
     # of the resampled trajectory must lie there for it to follow the jump.
     gridpoints = np.union1d(Toppra.CalcGridPoints(path, options).ravel(), trajectory.times)
-    speed_limits = _gripper_speed_limits(model, trajectory, gridpoints, H, approach_speed)
     moving = float(np.max(np.abs(v0))) > MOVING_START_SPEED
+    start_speed = 0.0
+    if moving:
+        start = model.kinematics.forward(np.atleast_2d(trajectory.value(0.0)))
+        start_speed = float(np.linalg.norm(start.translational_velocity(np.asarray(v0)[None])[0]))
+    speed_limits = _gripper_speed_limits(
+        model, trajectory, gridpoints, H, approach_speed, start_speed
+    )
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
     for fraction in (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,):
@@ -120,7 +128,9 @@ def RetimeToLimits(
     return Retimed(result, (s_values, stretch * (times - times[0])))
 
 
-def _gripper_speed_limits(model, trajectory, gridpoints, H: CostParameters, approach_speed):
+def _gripper_speed_limits(
+    model, trajectory, gridpoints, H: CostParameters, approach_speed, start_speed: float = 0.0
+):
     """The gripper's speed limit at each gridpoint as a function of the path parameter, or None.
 
     "Slowly" (a speed term) caps it at LIMIT_FRACTION x H.max_speed, along the whole path or only
@@ -143,6 +153,13 @@ def _gripper_speed_limits(model, trajectory, gridpoints, H: CostParameters, appr
         limits[inside] = np.minimum(limits[inside], LIMIT_FRACTION * H.max_speed)
     padded = np.concatenate([[UNCAPPED_SPEED], limits, [UNCAPPED_SPEED]])
     limits = np.minimum(limits, np.minimum(padded[:-2], padded[2:]))
+    if start_speed > 0:
+        # A hand already moving faster than a cap cannot obey it at once (Toppra then finds no
+        # parameterisation: "initial velocity not controllable"): the cap is reached by braking
+        # at BRAKING_DECELERATION along the path.
+        travelled = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p_WG, axis=0), axis=1))])
+        braking = np.sqrt(np.maximum(0.0, start_speed**2 - 2.0 * BRAKING_DECELERATION * travelled))
+        limits = np.maximum(limits, braking / LIMIT_FRACTION)
     if np.all(limits >= UNCAPPED_SPEED):
         return None
     return PiecewisePolynomial.ZeroOrderHold(

@@ -7,7 +7,14 @@ from dataclasses import dataclass
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.mapping import AdvanceTask, ApplyInstructions, MappingError, PlanFailed, TaskState
+from dgg_drake.mapping import (
+    STOP_LOOKAHEAD,
+    AdvanceTask,
+    ApplyInstructions,
+    MappingError,
+    PlanFailed,
+    TaskState,
+)
 from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
 from dgg_drake.systems.scene_objects import GraspCommand
 from dgg_drake.world import World
@@ -147,8 +154,11 @@ class ConstraintMapper(LeafSystem):
     def _calc_cost_parameters(self, context, output):
         current = self._get(context)
         task = current.task
+        # A stop's rest point is chosen by the planner, from the state when its plan takes effect.
+        stopping = task.current is not None and task.current.kind == "stop"
         output.set_value(
-            CostParametersCommand(task.sequence, current.parameters_time, task.parameters, task.holding)
+            CostParametersCommand(task.sequence, current.parameters_time, task.parameters, task.holding,
+                                  STOP_LOOKAHEAD if stopping else None)
         )
 
     def _calc_grasp(self, context, output):

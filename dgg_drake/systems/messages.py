@@ -53,9 +53,14 @@ class CostParametersCommand:
         parameters: The cost parameters H, or None for "no task: hold still".
         holding: Name of the object in the gripper (it moves with the gripper and is checked for
             collisions as part of the robot), or None.
+        brake_lookahead: A stop: the planner puts the target where the hand comes to rest, its
+            position + this [s] x its velocity in the state PREDICTED for the moment the plan
+            takes effect (not the one when "stop" was grounded, which the hand has passed by
+            then); None: the target is H's.
     """
 
     sequence: int = 0
     time: float = 0.0
     parameters: CostParameters | None = None
     holding: str | None = None
+    brake_lookahead: float | None = None

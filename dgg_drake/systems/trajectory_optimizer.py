@@ -24,7 +24,7 @@ with set_value on every change, never mutated.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from pydrake.common.value import Value
@@ -201,7 +201,12 @@ class TrajectoryOptimizer(LeafSystem):
                 warm_start = remainder(current.trajectory, switch)
             attempt_started = time.perf_counter()
             result = self._planner.plan(
-                world, H, q_ref, v_ref, command.holding, warm_start=warm_start
+                world,
+                _braking_target(self._planner, H, q_ref, v_ref, command.brake_lookahead),
+                q_ref,
+                v_ref,
+                command.holding,
+                warm_start=warm_start,
             )
             attempt = time.perf_counter() - attempt_started
             elapsed = time.perf_counter() - started
@@ -249,3 +254,18 @@ class TrajectoryOptimizer(LeafSystem):
 
     def _calc_report(self, context, output):
         output.set_value(self._get(context).report)
+
+
+def _braking_target(planner: MotionPlanner, H: CostParameters, q, v, lookahead: float | None):
+    """H with a stop's target where the hand comes to rest from (q, v), the state predicted for
+    the moment the plan takes effect: the gripper's position + lookahead x its velocity (as a
+    person braking would, ahead along the motion); H itself when `lookahead` is None.
+
+    The mapper chose its stop point when "stop" was grounded; by the time the plan takes effect
+    the hand has passed it, and a plan to it would bring the hand back.
+    """
+    if lookahead is None or H.position_weight <= 0:
+        return H
+    kinematics = planner.model.kinematics.forward(np.asarray(q, dtype=float)[None])
+    velocity = kinematics.translational_velocity(np.asarray(v, dtype=float)[None])[0]
+    return replace(H, target_position=kinematics.p_WG[0] + lookahead * velocity)
