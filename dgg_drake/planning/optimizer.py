@@ -132,6 +132,7 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
 )
 from dgg_drake.planning.results import PlanResult, StartReport
 from dgg_drake.planning.timing import RetimeToLimits
+from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     segment_hull_matrices,
@@ -210,6 +211,7 @@ class _Problem:
     start_phase_end: float = 0.0  # constraint samples up to this time [s] are in the "start" phase
     checked_start_phase_end: float = 0.0  # the same for the dense checks: the first segment [s]
     approach_phase_start: float = math.inf  # samples from this time [s] are in the "approach" phase
+    fixed_goal: bool = False  # the trajectory ends exactly at `goal` (a waypoint, no target)
 
 
 class TrajectoryCost:
@@ -592,10 +594,41 @@ class MotionPlanner:
         Raises:
             ValueError: q0/v0 of the wrong shape or not finite, or `holding` names no object.
         """
-        started = time.perf_counter()
-        options = self.options
         q0 = _checked_vector(q0, "q0")
         v0 = np.zeros(NUM_ARM_JOINTS) if v0 is None else _checked_vector(v0, "v0")
+        if not self.model.is_compatible(world):
+            self._build_model(world)
+        folded_at_rest = (
+            H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and self._is_folded(q0)
+        )
+        if folded_at_rest:
+            # Unfolding from a folded arm: through the waypoint first (measured from tucked: 0.9 s
+            # for both legs against 6-25 s for one direct plan, which failed on a held cube).
+            unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
+            if unfolded.success:
+                return unfolded
+        direct = self._plan_once(world, H, q0, v0, holding, warm_start)
+        if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
+            return direct
+        return plan_through_waypoint(self, world, H, q0, holding, direct)
+
+    def plan_to_configuration(
+        self, world: World, H: CostParameters, q0, goal, holding: str | None = None
+    ) -> PlanResult:
+        """A rest-to-rest trajectory from q0 that ends exactly at the configuration `goal` (7,)
+        [rad], H's target ignored (its other terms, e.g. upright and slowly, kept)."""
+        q0, goal = _checked_vector(q0, "q0"), _checked_vector(goal, "goal")
+        H = replace(H, position_weight=0.0, orientation_weight=0.0)
+        return self._plan_once(
+            world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal
+        )
+
+    def _plan_once(
+        self, world, H, q0, v0, holding, warm_start, goal_configuration=None
+    ) -> PlanResult:
+        """plan() without the unfold waypoint; or, with `goal_configuration`, to that q."""
+        started = time.perf_counter()
+        options = self.options
         if not self.model.is_compatible(world):
             self._build_model(world)
         target = np.array(H.target_position, dtype=float) if H.position_weight > 0 else None
@@ -628,6 +661,9 @@ class MotionPlanner:
                 target_reachable=reachable,
                 goal=goal if holding is None and self._is_far(q0, target) else None,
             )
+        elif goal_configuration is not None:
+            goal = np.array(goal_configuration, dtype=float)
+            problem = replace(problem, goal=goal, fixed_goal=True)
         duration = self._duration(q0, goal, H, target, v0)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
         start_end, approach_start = self._phase_times(
@@ -1047,7 +1083,11 @@ class MotionPlanner:
             elif name == "hold":
                 yielded = True
                 yield name, rest_to_rest([q0])
-            elif name == "ready" and np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE:
+            elif (
+                name == "ready"
+                and np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE
+                and np.max(np.abs(goal - READY_ARM_POSITIONS)) > 1e-6
+            ):
                 # Unfold through a ready pose over the table rather than sweep the hand low in
                 # front of the robot (what a straight line in joint space from tucked does).
                 yielded = True
@@ -1156,6 +1196,9 @@ class MotionPlanner:
         if problem.goal is not None and problem.target_reachable:
             metric = self._joint_time_weights / self._joint_time_weights.mean()
             prog.AddQuadraticErrorCost(GOAL_PULL_WEIGHT * np.diag(metric), problem.goal, P[-1])
+
+        if problem.fixed_goal:
+            prog.AddBoundingBoxConstraint(problem.goal, problem.goal, P[-1])
 
         # The terminal position: a hard constraint at the IK goal point (the target if reachable).
         if problem.goal_position is not None:
