@@ -433,6 +433,7 @@ EPILOG_EVALUATE = """examples:
   dgg-drake evaluate --out evaluation/                      # scenarios and Table I (about 25 min)
   dgg-drake evaluate --out evaluation/ --sizes 1000,3000    # a quicker Table I
   dgg-drake evaluate --out evaluation/ --no-table-one       # only the scenarios (Table II)
+  dgg-drake evaluate --out evaluation/ --starts             # every scenario from 5 starts (about 2 h)
 
 Writes evaluation.md (the tables), evaluation.json (every number) and table_one.png.
 """
@@ -451,6 +452,11 @@ def _add_evaluate(subparsers) -> None:
     parser.add_argument("--trials", type=int, default=10, help="Table I trials per size (default: %(default)s)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
     parser.add_argument("--no-table-one", action="store_true", help="skip Table I (no training)")
+    parser.add_argument("--starts", action="store_true",
+                        help="instead: every scenario from tucked, ready and --random-starts seeded random starts "
+                             "(starts.md, starts.json)")
+    parser.add_argument("--random-starts", type=int, default=3, metavar="N",
+                        help="random starts per scenario with --starts (default: %(default)s)")
     parser.set_defaults(run=_run_evaluate)
 
 
@@ -467,12 +473,28 @@ def _run_evaluate(args) -> int:
     from dgg_drake.output_files import check_output_dir
 
     check_output_dir(args.out, "--out", inputs=files)
+    if args.starts:
+        return _run_evaluate_starts(args, files)
     rows = evaluate_scenario_files(files)
     write_evaluation(args.out, rows, None)  # the scenarios' results are kept even if Table I fails
     table = None if args.no_table_one else table_one(sizes, args.trials, args.seed, Path(args.out) / "models")
     for path in write_evaluation(args.out, rows, table):
         print(f"wrote {path}", file=sys.stderr)
     print((Path(args.out) / "evaluation.md").read_text(encoding="utf-8"))
+    return 0
+
+
+def _run_evaluate_starts(args, files) -> int:
+    from dgg_drake.evaluation_starts import evaluate_starts, write_starts
+
+    if args.random_starts < 0:
+        raise ValueError(f"--random-starts {args.random_starts}: expected a number >= 0")
+    command = "dgg-drake evaluate --starts" + (f" --random-starts {args.random_starts}" if args.random_starts != 3 else "") \
+        + (f" --seed {args.seed}" if args.seed else "") + (f" --scenarios {' '.join(args.scenarios)}" if args.scenarios else "")
+    rows = evaluate_starts(files, random_starts=args.random_starts, seed=args.seed)
+    for path in write_starts(args.out, rows, command):
+        print(f"wrote {path}", file=sys.stderr)
+    print((Path(args.out) / "starts.md").read_text(encoding="utf-8"))
     return 0
 
 

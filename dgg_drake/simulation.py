@@ -132,6 +132,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
     checks["events_handled"] = {"ok": not unheard, "tested": True, "unhandled": unheard}
+    _explain_late_completion(checks, scenario, simulation.pipeline_logger, sim_time)
     return {
         "scenario": scenario.name,
         "success": evaluation["success"] and not unheard,
@@ -222,6 +223,23 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
         entry["outcome_words"] = narration.outcome(entry)
         entries.append(entry)
     return entries
+
+
+def _explain_late_completion(checks: dict, scenario: Scenario, log, sim_time: float) -> None:
+    """When the task did not complete in time because the last motion (e.g. at the asked speed)
+    runs past the end, the complete_before_end check says so: the time the task needed."""
+    check = checks.get("complete_before_end")
+    plans = [p for _, p in log.plan_reports if p.success]
+    if check is None or check["ok"] or not plans:
+        return
+    last = plans[-1]
+    planned_end = last.effective_time + last.duration
+    if planned_end > sim_time:
+        first = scenario.language[0].time if scenario.language else 0.0
+        check["needs_s"] = planned_end - first
+        check["reason"] = (f"the run ends at {sim_time:.1f} s, but the motion planned at {last.time:.2f} s "
+                           f"(duration {last.duration:.1f} s, at the asked speed) ends at {planned_end:.1f} s: "
+                           f"the task needs at least {planned_end - first:.1f} s from the first command")
 
 
 def _plan_entry(time: float, plan) -> dict:

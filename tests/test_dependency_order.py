@@ -22,7 +22,7 @@ LAYERS = {
     "diagram": 4,
     "replay": 5,
     "simulation": 6,
-    "evaluation": 7, "benchmark": 7, "live": 7,
+    "evaluation": 7, "evaluation_starts": 7, "benchmark": 7, "live": 7,
     "cli": 8,
 }
 """Each top-level module or package of dgg_drake and its layer in docs/design.md."""

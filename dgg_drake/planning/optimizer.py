@@ -623,6 +623,31 @@ class MotionPlanner:
             world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal
         )
 
+    def upright_waypoint(self, world: World, H: CostParameters, q0, holding: str) -> np.ndarray | None:
+        """A waypoint near the ready pose with the held object as H's up-vector term wants it
+        (its gripper point the ready pose's), clear by the margin; None if IK finds none.
+
+        A held object whose grasp was taken in another pose (tucked, say) is not upright at the
+        ready pose; the motion on from there would have to turn the wrist a long way."""
+        q0 = _checked_vector(q0, "q0")
+        scene = self._configure(world, q0, holding, None, self.options.collision_margin)
+        problem = _Problem(
+            H=H, target=None, R_target=np.eye(3), up_axis_G=scene.X_GO.rotation().matrix()[:, 2],
+            samples_per_segment=self.options.samples_per_segment, collision_samples_per_segment=2,
+            margin=self.options.collision_margin,
+            collision_weight=H.collision_weight * TERM_SCALES["collision"], holding=holding,
+        )
+        point = self.model.gripper_pose(self._contexts["approach"], READY_ARM_POSITIONS).translation()
+        rng = np.random.default_rng(self.options.random_seed)
+        guesses = [READY_ARM_POSITIONS] + [
+            READY_ARM_POSITIONS + rng.normal(scale=0.5, size=NUM_ARM_JOINTS) for _ in range(2)
+        ]
+        for guess in guesses:
+            q, reached = self._solve_ik(READY_ARM_POSITIONS, guess, point, problem, terms=True)
+            if reached:
+                return q
+        return None
+
     def _plan_once(
         self, world, H, q0, v0, holding, warm_start, goal_configuration=None
     ) -> PlanResult:
@@ -759,7 +784,12 @@ class MotionPlanner:
         retimed = None
         if options.time_optimal:
             retimed = RetimeToLimits(
-                self.model, trajectory, H, v0, approach_speed=options.approach_speed
+                self.model,
+                trajectory,
+                H,
+                v0,
+                approach_speed=options.approach_speed,
+                slow_near=[obj for obj in world.objects if obj.name != holding],
             )
         if retimed is not None:
             start_phase_end = float(np.interp(start_phase_end, *retimed.path_times))

@@ -34,6 +34,10 @@ UNCAPPED_SPEED = 100.0
 """The gripper speed "limit" outside a speed zone [m/s] (no cap)."""
 BRAKING_DECELERATION = 1.0
 """A moving hand faster than a speed cap slows to it at this gripper deceleration [m/s^2]."""
+SLOW_NEAR_DISTANCE = 0.2
+"""'Slowly' (without a speed zone) caps the gripper where it is this close to an object [m]:
+around the ready pose, 0.18 m over the table, and everything below it; not the tucked pose
+(0.54 m from the table) nor most of the unfold from it."""
 APPROACH_RADIUS = 0.10
 """The last part of a motion, where the gripper is this close to where it ends [m], ..."""
 APPROACH_SPEED = 0.2
@@ -62,6 +66,7 @@ def RetimeToLimits(
     *,
     min_duration: float = 0.0,
     approach_speed: float | None = APPROACH_SPEED,
+    slow_near=None,
 ) -> Retimed | None:
     """The path of `trajectory`, traversed as fast as the limits allow.
 
@@ -75,6 +80,9 @@ def RetimeToLimits(
             uniformly if shorter; a stretch slows every joint, so the limits still hold).
         approach_speed: The gripper's speed limit within APPROACH_RADIUS of the end [m/s], or
             None for no such limit.
+        slow_near: The scene's objects (world.WorldObject boxes): "slowly" without a speed zone
+            caps the gripper only within SLOW_NEAR_DISTANCE of one of them (the task, not an
+            unfold far from everything); None: everywhere.
 
     Returns:
         The Retimed trajectory (local times from 0), or None when Toppra finds no
@@ -93,7 +101,7 @@ def RetimeToLimits(
         start = model.kinematics.forward(np.atleast_2d(trajectory.value(0.0)))
         start_speed = float(np.linalg.norm(start.translational_velocity(np.asarray(v0)[None])[0]))
     speed_limits = _gripper_speed_limits(
-        model, trajectory, gridpoints, H, approach_speed, start_speed
+        model, trajectory, gridpoints, H, approach_speed, start_speed, slow_near
     )
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
@@ -129,7 +137,13 @@ def RetimeToLimits(
 
 
 def _gripper_speed_limits(
-    model, trajectory, gridpoints, H: CostParameters, approach_speed, start_speed: float = 0.0
+    model,
+    trajectory,
+    gridpoints,
+    H: CostParameters,
+    approach_speed,
+    start_speed: float = 0.0,
+    slow_near=None,
 ):
     """The gripper's speed limit at each gridpoint as a function of the path parameter, or None.
 
@@ -150,6 +164,8 @@ def _gripper_speed_limits(
         if H.speed_zone_radius > 0:
             center = np.asarray(H.speed_zone_center, dtype=float)
             inside = np.linalg.norm(p_WG - center, axis=1) <= H.speed_zone_radius
+        elif slow_near is not None:
+            inside = _distance_to_boxes(p_WG, slow_near) <= SLOW_NEAR_DISTANCE
         limits[inside] = np.minimum(limits[inside], LIMIT_FRACTION * H.max_speed)
     padded = np.concatenate([[UNCAPPED_SPEED], limits, [UNCAPPED_SPEED]])
     limits = np.minimum(limits, np.minimum(padded[:-2], padded[2:]))
@@ -165,3 +181,14 @@ def _gripper_speed_limits(
     return PiecewisePolynomial.ZeroOrderHold(
         np.asarray(gridpoints, dtype=float), limits.reshape(1, -1)
     )
+
+
+def _distance_to_boxes(points, objects) -> np.ndarray:
+    """(m,) distance [m] of each point (m, 3) to the nearest object box (0 inside one)."""
+    nearest = np.full(len(points), np.inf)
+    for obj in objects:
+        X_OW = obj.X_WO.inverse()
+        p_O = (X_OW.rotation().matrix() @ np.asarray(points).T).T + X_OW.translation()
+        outside = np.maximum(np.abs(p_O) - 0.5 * np.asarray(obj.size), 0.0)
+        nearest = np.minimum(nearest, np.linalg.norm(outside, axis=1))
+    return nearest

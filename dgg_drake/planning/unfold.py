@@ -4,8 +4,9 @@ From the tucked pose (or any start far from the workspace) one optimised traject
 cubic segments must both unfold the arm out of the robot's own geometry and come down onto a
 table among objects, often with an object in the hand; when it finds no collision-free solution,
 the motion is planned in two legs instead: to a waypoint (fetch.READY_ARM_POSITIONS, the arm clear
-of the robot over the front of the table; or, if the scene blocks it, the same pose raised by
-the shoulder), then from there to the target, and joined into one trajectory, continuous in
+of the robot over the front of the table; with a held object that should stay upright, a pose
+found by IK at the same gripper point that holds it so; if the scene blocks it, the ready pose
+raised by the shoulder), then from there to the target, and joined into one trajectory, continuous in
 position and velocity (it passes the waypoint at rest). The first leg keeps H's terms except the
 target (an upright cup stays upright, "slowly" stays slow where it applies).
 """
@@ -46,8 +47,13 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
     started = time.perf_counter()
     failed = None
     tried = []
-    for offset in RAISED_WAYPOINT_OFFSETS:
-        waypoint = READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0])
+    waypoints = [READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0])
+                 for offset in RAISED_WAYPOINT_OFFSETS]
+    if holding is not None and H.upvector_weight > 0:
+        found = planner.upright_waypoint(world, H, q0, holding)
+        if found is not None:
+            waypoints.insert(0, found)
+    for waypoint in waypoints:
         first = planner.plan_to_configuration(world, H, q0, waypoint, holding)
         if not first.success:
             tried.append(f"to the waypoint: {first.message}")

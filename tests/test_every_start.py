@@ -1,0 +1,104 @@
+"""Issue 17: every task from every start. A small representative subset of
+`dgg-drake evaluate --starts` (the whole table is in docs/evaluation.md, "Every start")."""
+
+import copy
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from dgg_drake import paths
+from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.fetch import TUCKED_ARM_POSITIONS
+from dgg_drake.grounding.commands import initial_world
+from dgg_drake.planning.model import PlanningModel
+from dgg_drake.planning.optimizer import MotionPlanner
+from dgg_drake.evaluation_starts import (
+    START_CLEARANCE,
+    is_clear_start,
+    random_clear_starts,
+    start_configuration,
+    start_names,
+    with_start,
+)
+from dgg_drake.scenario import LoadScenario
+from dgg_drake.simulation import RunScenario, _explain_late_completion
+from dgg_drake.world import World
+
+TARGET_TOLERANCE = 0.01  # PlannerOptions.target_tolerance [m]
+
+
+def _scenario(name):
+    return LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml")
+
+
+def test_random_starts_are_seeded_inside_the_limits_and_clear():
+    scenario = _scenario("put_cube_slowly")
+    model = PlanningModel(World.from_scenario(scenario))
+    first = random_clear_starts(scenario, 3, seed=0, model=model)
+    again = random_clear_starts(scenario, 3, seed=0, model=model)
+    other = random_clear_starts(scenario, 3, seed=1, model=model)
+    assert all(np.array_equal(a, b) for a, b in zip(first, again))
+    assert not any(np.allclose(a, b) for a, b in zip(first, other))
+    for q in first:
+        finite = np.isfinite(model.position_lower)
+        assert np.all(q[finite] >= model.position_lower[finite])
+        assert np.all(q[finite] <= model.position_upper[finite])
+        assert is_clear_start(scenario, q, model)  # with the cube in the hand
+    assert start_names(3) == ("tucked", "ready", "random_0", "random_1", "random_2")
+    assert np.array_equal(start_configuration(scenario, "random_2", 0, model), first[2])
+    with pytest.raises(ValueError, match="unknown start 'sideways'"):
+        start_configuration(scenario, "sideways")
+
+
+def test_a_start_in_collision_is_not_a_clear_start():
+    scenario = _scenario("put_cube_slowly")
+    model = PlanningModel(World.from_scenario(scenario))
+    # Tucked with the cube in the hand: the cube lies against the torso, closer than START_CLEARANCE.
+    world = initial_world(with_start(scenario, TUCKED_ARM_POSITIONS))
+    context = model.create_context()
+    model.configure(context, world, TUCKED_ARM_POSITIONS, "cube")
+    clearance = model.min_clearances(context, TUCKED_ARM_POSITIONS[None], START_CLEARANCE)[0][0]
+    assert is_clear_start(scenario, TUCKED_ARM_POSITIONS, model) == (clearance >= START_CLEARANCE)
+
+
+def test_from_tucked_holding_the_largest_object_a_place_gets_a_plan():
+    # The 12 cm can (the tallest object our scenes hold), from the tucked pose, onto the table
+    # beside the book: the plan issue 17 found none for (958 ms, plan_success false).
+    scenario = copy.deepcopy(_scenario("move_can_dont_put_on_book"))
+    scenario.robot.holding = "can"
+    scenario = with_start(scenario, TUCKED_ARM_POSITIONS)
+    planner = MotionPlanner(World.from_scenario(scenario))
+    world = initial_world(scenario)
+    target = np.array([0.7, -0.25, 0.72 + 0.06 + 0.02])
+    H = CostParameters(position_weight=1.0, target_position=target)
+    result = planner.plan(world, H, world.robot.q, None, "can")
+    assert result.success, result.message
+    assert result.terminal_position_error <= TARGET_TOLERANCE
+    assert result.min_clearance > 0.0
+    end = result.trajectory.value(result.trajectory.end_time())
+    assert np.linalg.norm(planner.model.gripper_pose(planner.context, end).translation() - target) <= TARGET_TOLERANCE
+    assert np.allclose(result.trajectory.value(0.0), TUCKED_ARM_POSITIONS)
+    assert np.allclose(result.trajectory.derivative(0.0), 0.0)
+
+
+def test_slowly_near_the_person_from_tucked_holding_the_cube_succeeds():
+    run = RunScenario(_scenario("put_cube_slowly_near_person_from_tucked"), planning_latency=0.3)
+    report = run.report
+    assert report["success"], report["checks"]
+    assert report["collisions"] == 0
+    assert report["checks"]["speed_limit"]["tested"]
+
+
+def test_a_run_too_short_for_the_motion_says_what_it_needed():
+    plan = SimpleNamespace(success=True, time=1.0, effective_time=1.3, duration=25.0)
+    log = SimpleNamespace(plan_reports=[(1.0, plan)])
+    scenario = SimpleNamespace(language=[SimpleNamespace(time=0.5)])
+    checks = {"complete_before_end": {"ok": False, "completion_time_s": None}}
+    _explain_late_completion(checks, scenario, log, sim_time=20.0)
+    check = checks["complete_before_end"]
+    assert check["needs_s"] == pytest.approx(1.3 + 25.0 - 0.5)
+    assert "needs at least 25.8 s" in check["reason"]
+    done = {"complete_before_end": {"ok": True, "completion_time_s": 5.0}}
+    _explain_late_completion(done, scenario, log, sim_time=20.0)
+    assert "reason" not in done["complete_before_end"]
