@@ -491,7 +491,8 @@ def _run_evaluate_starts(args, files) -> int:
         raise ValueError(f"--random-starts {args.random_starts}: expected a number >= 0")
     command = "dgg-drake evaluate --starts" + (f" --random-starts {args.random_starts}" if args.random_starts != 3 else "") \
         + (f" --seed {args.seed}" if args.seed else "") + (f" --scenarios {' '.join(args.scenarios)}" if args.scenarios else "")
-    rows = evaluate_starts(files, random_starts=args.random_starts, seed=args.seed)
+    rows = evaluate_starts(files, random_starts=args.random_starts, seed=args.seed,
+                           on_row=lambda rows: write_starts(args.out, rows, command))
     for path in write_starts(args.out, rows, command):
         print(f"wrote {path}", file=sys.stderr)
     print((Path(args.out) / "starts.md").read_text(encoding="utf-8"))

@@ -112,9 +112,12 @@ def is_clear_start(scenario: Scenario, q, model: PlanningModel, context=None) ->
 
 def evaluate_starts(
     files, *, random_starts: int = 3, seed: int = 0, grounder=None, progress: bool = True,
-    planning_latency: float = STARTS_PLANNING_LATENCY,
+    planning_latency: float = STARTS_PLANNING_LATENCY, on_row=None,
 ) -> list[dict]:
-    """Simulates every scenario file from every start; one row per (scenario, start)."""
+    """Simulates every scenario file from every start; one row per (scenario, start).
+
+    `on_row(rows so far)` is called after each run (the CLI writes the files each time, so a
+    long evaluation stopped early keeps what it measured)."""
     if grounder is None:
         from dgg_drake.grounding.dgg import Grounder
 
@@ -130,6 +133,8 @@ def evaluate_starts(
         run = RunScenario(with_start(scenario, q), grounder=grounder,
                           planning_latency=planning_latency)
         rows.append(start_row(scenario.name, name, q, run))
+        if on_row is not None:
+            on_row(rows)
     return rows
 
 
