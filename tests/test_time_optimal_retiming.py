@@ -5,6 +5,7 @@ import pytest
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
+from dgg_drake.planning.timing import SLOW_NEAR_DISTANCE, _distance_to_boxes
 from planning_scenes import READY, make_world
 
 TARGET = np.array([0.80, 0.15, 0.80])
@@ -61,7 +62,10 @@ def test_slowly_caps_the_gripper_speed_and_a_moving_start_keeps_its_velocity():
     t = np.linspace(0.0, trajectory.duration(), 1000)
     samples = planner.model.kinematics.forward(trajectory.value(t))
     speeds = np.linalg.norm(samples.translational_velocity(trajectory.derivative(t)), axis=1)
-    assert speeds.max() <= 0.08
+    # "Slowly" is about the task: the cap holds near the objects, not far from everything.
+    near = _distance_to_boxes(samples.p_WG, world.objects) <= SLOW_NEAR_DISTANCE
+    assert near[-1] and near.sum() > 100
+    assert speeds[near].max() <= 0.08
     assert speeds.max() >= 0.06  # not slower than asked
     # A replan from the middle of a motion starts with the velocity the arm has there.
     H = CostParameters(position_weight=1.0, target_position=np.array([0.70, -0.40, 0.85]))

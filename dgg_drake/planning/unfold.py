@@ -115,4 +115,12 @@ def joined(first: PlanResult, second: PlanResult, solve_time: float) -> PlanResu
         starts=first.starts + second.starts,
         trajectory=trajectory,
         start_phase_end=first.start_phase_end,
+        # The plan's start is the first leg's: its start contacts; the supports either lowered.
+        scene=replace(
+            second.scene,
+            start_contacts=first.scene.start_contacts,
+            lowered_supports=tuple(
+                sorted(set(first.scene.lowered_supports) | set(second.scene.lowered_supports))
+            ),
+        ),
     )
