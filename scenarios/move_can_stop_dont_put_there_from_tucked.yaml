@@ -1,9 +1,11 @@
 # The tucked-start twin of move_can_stop_dont_put_there.yaml (issue 17: a user does not choose where the arm is).
-# The paper's Fig. 1: "move the can on the table", then "stop" while the can is on its way (the
-# arm carries it from about 1.5 s to 3 s), then "don't put it there": the can goes elsewhere.
+# The paper's Fig. 1: "move the can on the table", then "stop" while the can is on its way,
+# then "don't put it there": the can goes elsewhere.
 name: move_can_stop_dont_put_there_from_tucked
 random_seed: 0
-duration: 10.0
+# The events come 4.8 s later than in the original: the unfold from tucked to the can takes
+# ~6.1 s instead of 1.5 s (measured, planning latency 0.3 s), so 'stop' still comes mid-carry.
+duration: 15.0
 robot:
   base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}
   torso_lift: 0.2
@@ -18,8 +20,8 @@ objects:
   - {name: book, category: book, color: blue, size: [0.22, 0.3, 0.03], pose: {xyz: [0.72, 0.1, 0.735]}}
 language:
   - {time: 0.0, text: "move the can on the table"}
-  - {time: 2.4, text: "stop"}
-  - {time: 4.0, text: "don't put it there"}
+  - {time: 7.2, text: "stop"}
+  - {time: 8.8, text: "don't put it there"}
 expect:
   place: {object: can, on: table}
   collision_free: true

@@ -607,7 +607,7 @@ class MotionPlanner:
             unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
             if unfolded.success:
                 return unfolded
-        direct = self._plan_once(world, H, q0, v0, holding, warm_start)
+        direct = self.plan_direct(world, H, q0, v0, holding, warm_start)
         if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
             return direct
         return plan_through_waypoint(self, world, H, q0, holding, direct)
@@ -619,7 +619,7 @@ class MotionPlanner:
         [rad], H's target ignored (its other terms, e.g. upright and slowly, kept)."""
         q0, goal = _checked_vector(q0, "q0"), _checked_vector(goal, "goal")
         H = replace(H, position_weight=0.0, orientation_weight=0.0)
-        return self._plan_once(
+        return self.plan_direct(
             world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal
         )
 
@@ -648,10 +648,10 @@ class MotionPlanner:
                 return q
         return None
 
-    def _plan_once(
+    def plan_direct(
         self, world, H, q0, v0, holding, warm_start, goal_configuration=None
     ) -> PlanResult:
-        """plan() without the unfold waypoint; or, with `goal_configuration`, to that q."""
+        """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q."""
         started = time.perf_counter()
         options = self.options
         if not self.model.is_compatible(world):

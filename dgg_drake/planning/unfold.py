@@ -4,8 +4,8 @@ From the tucked pose (or any start far from the workspace) one optimised traject
 cubic segments must both unfold the arm out of the robot's own geometry and come down onto a
 table among objects, often with an object in the hand; when it finds no collision-free solution,
 the motion is planned in two legs instead: to a waypoint (fetch.READY_ARM_POSITIONS, the arm clear
-of the robot over the front of the table; with a held object that should stay upright, a pose
-found by IK at the same gripper point that holds it so; if the scene blocks it, the ready pose
+of the robot over the front of the table; if the scene blocks it, with a held object that should
+stay upright, a pose found by IK at the same gripper point that holds it so, then the ready pose
 raised by the shoulder), then from there to the target, and joined into one trajectory, continuous in
 position and velocity (it passes the waypoint at rest). The first leg keeps H's terms except the
 target (an upright cup stays upright, "slowly" stays slow where it applies).
@@ -47,19 +47,13 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
     started = time.perf_counter()
     failed = None
     tried = []
-    waypoints = [READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0])
-                 for offset in RAISED_WAYPOINT_OFFSETS]
-    if holding is not None and H.upvector_weight > 0:
-        found = planner.upright_waypoint(world, H, q0, holding)
-        if found is not None:
-            waypoints.insert(0, found)
-    for waypoint in waypoints:
+    for waypoint in _waypoints(planner, world, H, q0, holding):
         first = planner.plan_to_configuration(world, H, q0, waypoint, holding)
         if not first.success:
             tried.append(f"to the waypoint: {first.message}")
             failed = failed or first
             continue
-        second = planner._plan_once(
+        second = planner.plan_direct(
             world, H, waypoint, np.zeros(len(waypoint)), holding, None
         )
         earlier = 0.0 if direct is None else direct.solve_time
@@ -78,6 +72,20 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
         message=f"{direct.message}; through the unfold waypoint: {'; '.join(tried)}",
         solve_time=direct.solve_time + time.perf_counter() - started,
     )
+
+
+def _waypoints(planner, world, H, q0, holding):
+    """The waypoints to try, in order (module docstring); the IK-found one only if reached."""
+    raised = [READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0])
+              for offset in RAISED_WAYPOINT_OFFSETS]
+    yield raised[0]
+    if holding is not None and H.upvector_weight > 0:
+        # After the ready pose: its first leg failed on 4 of 4 held-cube unfolds from tucked
+        # where the ready pose worked (2-7 s each, measured under load).
+        found = planner.upright_waypoint(world, H, q0, holding)
+        if found is not None:
+            yield found
+    yield from raised[1:]
 
 
 def joined(first: PlanResult, second: PlanResult, solve_time: float) -> PlanResult:
