@@ -68,7 +68,8 @@ def human(model_dir: str | None, halves: list[str], show_failures: bool) -> None
         s = scores.summary()
         print(f"{half}: {s['count']} commands: fully right {s['fully_right']:.3f}; "
               f"wrong {s['wrong']}, of which flagged (understood false or ambiguous) {s['flagged_among_wrong']:.3f}; "
-              f"expected calibration error {s['expected_calibration_error']:.3f}; "
+              f"expected calibration error {s['expected_calibration_error']:.3f} "
+              f"(a perfectly calibrated model would show {s['calibrated_ece'][0]:.3f}, p90 {s['calibrated_ece'][1]:.3f}); "
               f"dgg_ms median {s['median_ms']:.2f}, p99 {s['p99_ms']:.2f}")
         print("  reliability (probability bin: readings right / count):",
               ", ".join(f"[{lo:.1f},{hi:.1f}) {acc:.2f}/{n}" for lo, hi, acc, n in scores.reliability()))

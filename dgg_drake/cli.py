@@ -416,16 +416,21 @@ def _add_calibrate(subparsers) -> None:
 
 
 def _run_calibrate(args) -> int:
-    from dgg_drake.grounding.calibration import fit_calibration
+    from dgg_drake.grounding.calibration import ConfidenceCalibrator, calibration_data, cross_validate
     from dgg_drake.grounding.dgg import Grounder
     from dgg_drake.grounding.language_eval import load_items
 
     if Path(args.items).resolve().name == "test.yaml":
         raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use dev.yaml")
     grounder = Grounder.load(args.model, calibrated=False)
-    grounder.calibrator = fit_calibration(grounder, load_items(args.items))
+    X, y = calibration_data(grounder, load_items(args.items))
+    grounder.calibrator = ConfidenceCalibrator().fit(X, y)
     grounder.save_calibration(args.model)
     print(json.dumps(grounder.calibrator.to_json()))
+    held = cross_validate(X, y, C=grounder.calibrator.C)
+    print(f"{held['folds']}-fold cross-validated on {len(y)} items: ECE {held['ece']:.3f} (a perfectly calibrated "
+          f"model would show {held['calibrated_ece']:.3f}); wrong readings refused {held['wrong_refused']:.2f}, "
+          f"right ones acted on {held['right_acted_on']:.2f}")
     return 0
 
 

@@ -9,7 +9,8 @@ import pytest
 from pydrake.systems.analysis import Simulator
 from sklearn.exceptions import NotFittedError
 
-from dgg_drake.grounding.calibration import EVIDENCE, ConfidenceCalibrator, read_calibration
+from dgg_drake.grounding.calibration import EVIDENCE, ConfidenceCalibrator, cross_validate, read_calibration
+from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.mapping import instructions_from_grounding
 from dgg_drake.systems.constraint_mapper import ConstraintMapper
@@ -85,6 +86,29 @@ def test_the_calibrator_learns_a_known_probability_and_saves_as_numbers(tmp_path
     np.testing.assert_array_equal(loaded.predict_proba(X), calibrator.predict_proba(X))
     with pytest.raises(NotFittedError):
         ConfidenceCalibrator().predict_proba(X)
+
+
+def test_the_cross_validated_estimate_tells_an_honest_calibration_from_an_overfitted_one():
+    rng = np.random.default_rng(1)
+    X = np.zeros((400, len(EVIDENCE)))
+    X[:, 0] = np.log(rng.uniform(0.01, 1.0, len(X)))
+    y = (rng.uniform(size=len(X)) < np.exp(X[:, 0])).astype(int)
+    honest = cross_validate(X, y)
+    assert abs(honest["ece"] - honest["calibrated_ece"]) < 0.04
+    assert honest["wrong_refused"] > 0.5 and honest["right_acted_on"] > 0.7
+    # Pure noise in the other columns: fitted in sample it looks calibrated, out of fold it is not.
+    X_noise = X.copy()
+    X_noise[:, 3:] = rng.normal(size=(len(X), len(EVIDENCE) - 3))
+    y_noise = rng.integers(0, 2, len(X))
+    in_sample = expected_calibration_error(ConfidenceCalibrator(C=1e4).fit(X_noise, y_noise).predict_proba(X_noise), y_noise)
+    assert cross_validate(X_noise, y_noise, C=1e4)["ece"] > in_sample
+
+
+def test_a_perfectly_calibrated_model_has_a_finite_sample_ece_floor():
+    p = np.random.default_rng(2).uniform(0.0, 1.0, 205)
+    mean, p90 = calibrated_ece(p)
+    assert 0.03 < mean < p90 < 0.12  # 205 items cannot show an ECE much below ~0.05
+    assert calibrated_ece(np.full(20_000, 0.7))[0] < 0.01
 
 
 @pytest.mark.parametrize("damage", [

@@ -5,8 +5,9 @@ corpus generator writes and far too sharp on language it did not write. `Confide
 maps a result's evidence (those marginals, the weakest phrase-grounding correspondence, the
 share of known words, how close the runner-up object is, the spelling corrections) to the
 probability that the reading is right, with a logistic regression fitted on commands the
-generator did not write: the dev half of benchmarks/language_eval/ (`fit_calibration`, run by
-`dgg-drake calibrate`). It is saved beside the model as calibration.json (numbers only).
+generator did not write: the dev half of benchmarks/language_eval/ (`calibration_data`, run by
+`dgg-drake calibrate`, which also prints the `cross_validate` estimate). It is saved beside the
+model as calibration.json (numbers only).
 
     calibrator = ConfidenceCalibrator().fit(X, y)      # X: (n, len(EVIDENCE)), y: 0/1
     calibrator.predict_proba(X)                        # (n,) calibrated probabilities
@@ -125,9 +126,9 @@ def read_calibration(model_dir: Path) -> ConfidenceCalibrator | None:
     return ConfidenceCalibrator.from_json(data, str(path))
 
 
-def fit_calibration(grounder, items, C: float = 10.0) -> ConfidenceCalibrator:
-    """Fits a calibrator to `grounder`'s readings of evaluation items (language_eval.EvalItem):
-    each item's evidence against whether its reading was right."""
+def calibration_data(grounder, items) -> tuple[np.ndarray, np.ndarray]:
+    """(X, y): `grounder`'s uncalibrated evidence on evaluation items (language_eval.EvalItem),
+    (n, len(EVIDENCE)), and whether each reading was right, (n,) of 0/1."""
     from dgg_drake.grounding.language_eval import score_items  # noqa: PLC0415 -- evaluation sits above
 
     saved, grounder.calibrator = grounder.calibrator, None
@@ -137,4 +138,28 @@ def fit_calibration(grounder, items, C: float = 10.0) -> ConfidenceCalibrator:
         grounder.calibrator = saved
     X = np.array([evidence_vector(s.result.evidence) for s in scores.items])
     y = np.array([s.reading_right for s in scores.items], dtype=int)
-    return ConfidenceCalibrator(C=C).fit(X, y)
+    return X, y
+
+
+def cross_validate(X, y, C: float = 10.0, folds: int = 5, seed: int = 0) -> dict:
+    """Out-of-fold scores of the calibrator on (X, y): what a calibration fitted on these items
+    may be expected to do on items it was not fitted on (the in-sample ECE flatters it).
+
+    Returns ECE, the ECE a perfectly calibrated model would show with the same probabilities
+    (language_eval.calibrated_ece), the share of wrong readings below p = 0.5 (refused) and of
+    right ones at or above it (acted on)."""
+    from sklearn.model_selection import StratifiedKFold  # noqa: PLC0415 -- only the calibrate command
+
+    from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error  # noqa: PLC0415
+
+    X, y = np.asarray(X, dtype=float), np.asarray(y, dtype=int)
+    p = np.zeros(len(y))
+    for train, held in StratifiedKFold(folds, shuffle=True, random_state=seed).split(X, y):
+        p[held] = ConfidenceCalibrator(C=C).fit(X[train], y[train]).predict_proba(X[held])
+    return {
+        "folds": folds,
+        "ece": expected_calibration_error(p, y),
+        "calibrated_ece": calibrated_ece(p)[0],
+        "wrong_refused": float(np.mean(p[y == 0] < 0.5)) if (y == 0).any() else float("nan"),
+        "right_acted_on": float(np.mean(p[y == 1] >= 0.5)) if (y == 1).any() else float("nan"),
+    }

@@ -95,6 +95,7 @@ class Scores:
             "wrong": int(wrong.sum()),
             "flagged_among_wrong": float(flagged[wrong].mean()) if wrong.any() else float("nan"),
             "expected_calibration_error": expected_calibration_error(probability, reading, bins),
+            "calibrated_ece": calibrated_ece(probability, bins),
             "median_ms": float(np.median([s.result.dgg_ms for s in self.items])) if n else float("nan"),
             "p99_ms": float(np.percentile([s.result.dgg_ms for s in self.items], 99)) if n else float("nan"),
         }
@@ -140,6 +141,26 @@ def expected_calibration_error(probability: np.ndarray, outcome: np.ndarray, bin
         if members.any():
             error += members.mean() * abs(probability[members].mean() - outcome[members].mean())
     return float(error)
+
+
+def calibrated_ece(probability: np.ndarray, bins: int = 10, draws: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """(mean, 90th percentile) of the ECE that a perfectly calibrated predictor giving these same
+    probabilities would show on this many items: the outcomes drawn as Bernoulli(p), `draws` times.
+
+    The ECE of a finite set is not zero even when every probability is right; this is the floor
+    below which a measured ECE says nothing (for 205 dev items it is about 0.05).
+
+    >>> mean, p90 = calibrated_ece(np.full(10_000, 0.5))
+    >>> mean < 0.01
+    True
+    """
+    probability = np.asarray(probability, dtype=float)
+    if len(probability) == 0:
+        return float("nan"), float("nan")
+    rng = np.random.default_rng(seed)
+    errors = [expected_calibration_error(probability, rng.random(len(probability)) < probability, bins)
+              for _ in range(draws)]
+    return float(np.mean(errors)), float(np.percentile(errors, 90))
 
 
 def load_items(path: str | Path) -> list[EvalItem]:
