@@ -26,7 +26,7 @@ from tqdm import tqdm
 from dgg_drake import paths
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.output_files import atomic_path, write_text_atomic
-from dgg_drake.scenario import ARM_POSITION_LIMITS, LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, ScenarioToYaml
+from dgg_drake.scenario import ARM_POSITION_LIMITS, LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, scenario_to_yaml
 from dgg_drake.simulation import RunScenario
 from dgg_drake.world import ARM_JOINT_NAMES
 
@@ -84,7 +84,7 @@ def randomized_pick_red_scenario(seed: int, instruction: tuple[str, str]) -> Sce
     scenario.robot.initial_positions = {n: float(q) for n, q in zip(ARM_JOINT_NAMES, start)}
     scenario.language = [LanguageEvent(0.0, instruction[0]), LanguageEvent(2.0, instruction[1])]
     scenario.expect.pick = None  # judged by pick_red_trial_outcome: the *other* red block
-    return LoadScenario(data=ScenarioToYaml(scenario))  # validated like any scenario file
+    return LoadScenario(data=scenario_to_yaml(scenario))  # validated like any scenario file
 
 
 def pick_red_trial_outcome(report: dict) -> dict:

@@ -261,7 +261,7 @@ def fetch_plant_positions(
     return q
 
 
-def SetFetchPositions(
+def set_fetch_positions(
     plant: MultibodyPlant,
     plant_context,
     model: ModelInstanceIndex,

@@ -7,8 +7,8 @@ it, the repulsion sources and the attributes in force) and turns it into the con
 the optimiser gets: target positions on the objects' surfaces, repulsion sources where the robot
 must not go, the up-vector and speed terms.
 
-Everything here is pure: `ApplyInstructions(state, instructions, world)` and
-`AdvanceTask(state, world)` return new, immutable TaskStates. The ConstraintMapper LeafSystem
+Everything here is pure: `apply_instructions(state, instructions, world)` and
+`advance_task(state, world)` return new, immutable TaskStates. The ConstraintMapper LeafSystem
 (dgg_drake/systems/constraint_mapper.py) is the thin shell that calls them.
 
 Grasping is kinematic (SceneObjects): the gripper's origin is brought to the object's grasp point,
@@ -266,7 +266,7 @@ class MappingError(ValueError):
 # --- applying a command ------------------------------------------------------------------------
 
 
-def ApplyInstructions(state: TaskState, instructions, world: World) -> TaskState:
+def apply_instructions(state: TaskState, instructions, world: World) -> TaskState:
     """The task state after a command's clauses, in order.
 
     Raises:
@@ -474,7 +474,7 @@ def _objects_near(task: Task, world: World, keep_away: tuple[str, ...]) -> tuple
 # --- progress of the task ------------------------------------------------------------------------
 
 
-def AdvanceTask(state: TaskState, world: World) -> TaskState:
+def advance_task(state: TaskState, world: World) -> TaskState:
     """Grasps, releases and moves on to the next task when the gripper has arrived at its goal.
 
     Returns `state` itself when nothing changes.
@@ -512,7 +512,7 @@ def AdvanceTask(state: TaskState, world: World) -> TaskState:
     return _with_parameters(new, world)
 
 
-def PlanFailed(state: TaskState, world: World) -> TaskState:
+def on_plan_failed(state: TaskState, world: World) -> TaskState:
     """The task state after the planner could not plan the current task.
 
     A move (or a retreat) is dropped and what it interrupted resumes; a place tries another free

@@ -337,8 +337,8 @@ def _check_size(tree, source: str) -> None:
             stack.extend((v, depth + 1) for v in value)
 
 
-def ScenarioToYaml(scenario: Scenario) -> str:
-    """The YAML text of a scenario (LoadScenario(data=ScenarioToYaml(s)) gives s back)."""
+def scenario_to_yaml(scenario: Scenario) -> str:
+    """The YAML text of a scenario (LoadScenario(data=scenario_to_yaml(s)) gives s back)."""
     return yaml.safe_dump(dataclasses.asdict(scenario), sort_keys=False, default_flow_style=None)
 
 

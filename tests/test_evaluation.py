@@ -8,14 +8,14 @@ from dgg_drake.evaluation import (
     randomized_pick_red_scenario,
     write_evaluation,
 )
-from dgg_drake.scenario import ScenarioToYaml
+from dgg_drake.scenario import scenario_to_yaml
 
 
 def test_randomised_scenarios_are_valid_distinct_and_reproducible():
     assert len(PICK_RED_INSTRUCTIONS) == 21 and len(set(PICK_RED_INSTRUCTIONS)) == 21
     a = randomized_pick_red_scenario(3, PICK_RED_INSTRUCTIONS[0])
-    assert ScenarioToYaml(a) == ScenarioToYaml(randomized_pick_red_scenario(3, PICK_RED_INSTRUCTIONS[0]))
-    assert ScenarioToYaml(a) != ScenarioToYaml(randomized_pick_red_scenario(4, PICK_RED_INSTRUCTIONS[0]))
+    assert scenario_to_yaml(a) == scenario_to_yaml(randomized_pick_red_scenario(3, PICK_RED_INSTRUCTIONS[0]))
+    assert scenario_to_yaml(a) != scenario_to_yaml(randomized_pick_red_scenario(4, PICK_RED_INSTRUCTIONS[0]))
     assert sorted(o.color for o in a.objects if o.category == "block") == ["blue", "red", "red"]
     assert [e.text for e in a.language] == list(PICK_RED_INSTRUCTIONS[0])
 

@@ -125,7 +125,7 @@ def set_pose_and_query(fetch_diagram, q_arm, torso_lift, finger_position):
     diagram, plant, scene_graph, model = fetch_diagram
     context = diagram.CreateDefaultContext()
     plant_context = plant.GetMyContextFromRoot(context)
-    fetch.SetFetchPositions(plant, plant_context, model, q_arm, torso_lift, finger_position)
+    fetch.set_fetch_positions(plant, plant_context, model, q_arm, torso_lift, finger_position)
     query: QueryObject = scene_graph.get_query_output_port().Eval(
         scene_graph.GetMyContextFromRoot(context)
     )
@@ -195,7 +195,7 @@ def test_inverse_dynamics_controller_holds_the_robot_against_gravity():
     controller = InverseDynamicsController(plant, kp, np.zeros(10), 2 * np.sqrt(kp), False)
     controller_context = controller.CreateDefaultContext()
     plant_context = plant.CreateDefaultContext()
-    fetch.SetFetchPositions(plant, plant_context, model, TUCKED_ARM, 0.2, 0.02)
+    fetch.set_fetch_positions(plant, plant_context, model, TUCKED_ARM, 0.2, 0.02)
     state = plant.GetPositionsAndVelocities(plant_context)
     controller.get_input_port_estimated_state().FixValue(controller_context, state)
     controller.get_input_port_desired_state().FixValue(controller_context, state)
@@ -321,7 +321,7 @@ def test_add_fetch_places_base_at_X_WB_and_renames():
     plant.Finalize()
     assert plant.GetModelInstanceName(model) == "robot"
     context = plant.CreateDefaultContext()
-    fetch.SetFetchPositions(plant, context, model, TUCKED_ARM, 0.2)
+    fetch.set_fetch_positions(plant, context, model, TUCKED_ARM, 0.2)
     X_WG = plant.CalcRelativeTransform(
         context, plant.world_frame(), plant.GetFrameByName(fetch.GRIPPER_FRAME, model)
     )

@@ -9,8 +9,8 @@ from pydrake.math import RigidTransform
 from dgg_drake.mapping import (
     REPULSION_KEEP_OUT,
     RETREAT_HEIGHT,
-    AdvanceTask,
-    ApplyInstructions,
+    advance_task,
+    apply_instructions,
     Instruction,
     MappingError,
     TaskState,
@@ -57,7 +57,7 @@ def arrive(state, world):
 
 def test_place_on_the_table_targets_a_free_spot_on_its_top():
     world = make_world()
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
     H = state.parameters
     assert state.current.kind == "place" and state.current.support == "table"
     spot = state.current.spot
@@ -68,7 +68,7 @@ def test_place_on_the_table_targets_a_free_spot_on_its_top():
     np.testing.assert_allclose(H.target_upvector, [0, 0, 1])
     # Released on arrival: the hand rises 8 cm keeping its orientation (no up-vector term that
     # would turn the fingers through the released cube).
-    released = AdvanceTask(state, arrive(state, world))
+    released = advance_task(state, arrive(state, world))
     assert released.holding is None and released.current.kind == "retreat"
     np.testing.assert_allclose(released.parameters.target_position, spot + [0, 0, RETREAT_HEIGHT])
     assert released.parameters.upvector_weight == 0.0
@@ -81,9 +81,9 @@ def test_place_on_the_table_targets_a_free_spot_on_its_top():
 
 def test_dont_put_it_there_repels_from_the_old_spot_and_moves_the_goal():
     world = make_world()
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
     old_spot = state.current.spot
-    state2 = ApplyInstructions(state, [Instruction("place", negated=True, relation="there")], world)
+    state2 = apply_instructions(state, [Instruction("place", negated=True, relation="there")], world)
     H = state2.parameters
     assert H.repulsion_weight > 0
     assert any(np.allclose(source, old_spot) for source in H.repulsion_sources)
@@ -97,7 +97,7 @@ def test_dont_put_it_there_repels_from_the_old_spot_and_moves_the_goal():
 
 def test_dont_put_it_on_the_laptop_keeps_away_from_the_laptop():
     world = make_world()
-    state = ApplyInstructions(
+    state = apply_instructions(
         TaskState.initial(world),
         [Instruction("place", reference="table", relation="on"),
          Instruction("place", negated=True, reference="laptop", relation="on")],
@@ -112,34 +112,34 @@ def test_dont_put_it_on_the_laptop_keeps_away_from_the_laptop():
 
 def test_pick_up_reaches_the_grasp_point_then_grasps():
     world = make_world(holding=None)
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
     goal = state.current.goal
     np.testing.assert_allclose(goal, grasp_position(world.object("red_1")))
     assert goal[2] > world.object("red_1").position[2]  # fingertips clear the table
-    assert AdvanceTask(state, world) is state  # not there yet
-    done = AdvanceTask(state, arrive(state, world))
+    assert advance_task(state, world) is state  # not there yet
+    done = advance_task(state, arrive(state, world))
     assert done.holding == "red_1" and done.grasp_sequence == 1 and done.done == 1
     # Picked up means lifted: the hand rises from the grasp, then the task is over.
     assert done.current.kind == "retreat"
     np.testing.assert_allclose(done.parameters.target_position, goal + [0, 0, RETREAT_HEIGHT])
     assert done.parameters.upvector_weight > 0  # it lifts what it holds the way it holds it
-    lifted = AdvanceTask(done, arrive(done, world))
+    lifted = advance_task(done, arrive(done, world))
     assert lifted.current is None and lifted.parameters is None and lifted.holding == "red_1"
 
 
 def test_dont_pick_up_that_one_switches_to_the_next_candidate():
     world = make_world(holding=None)
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
-    state2 = ApplyInstructions(state, [Instruction("pick", negated=True, object="red_1")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
+    state2 = apply_instructions(state, [Instruction("pick", negated=True, object="red_1")], world)
     assert state2.current.object == "red_2" and "red_1" in state2.rejected
     np.testing.assert_allclose(state2.parameters.target_position, grasp_position(world.object("red_2")))
 
 
 def test_move_the_can_on_the_table_picks_then_places():
     world = make_world(holding=None)
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", object="red_1", reference="table", relation="on")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("place", object="red_1", reference="table", relation="on")], world)
     assert state.current.kind == "pick" and [t.kind for t in state.queue] == ["place"]
-    grasped = AdvanceTask(state, arrive(state, world))
+    grasped = advance_task(state, arrive(state, world))
     assert grasped.holding == "red_1" and grasped.current.kind == "place"
     spot = grasped.current.spot
     assert abs(spot[2] - (0.72 + 0.025 + 0.006)) < 1e-9
@@ -150,13 +150,13 @@ def test_move_the_can_on_the_table_picks_then_places():
 
 def test_stop_halts_near_where_it_is_and_a_move_resumes_the_task():
     world = make_world(p_WG=(0.5, 0.0, 0.9), speed=0.1)
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
-    stopped = ApplyInstructions(state, [Instruction("stop")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    stopped = apply_instructions(state, [Instruction("stop")], world)
     assert stopped.current.kind == "stop" and stopped.suspended.kind == "place"
     assert np.linalg.norm(stopped.parameters.target_position - [0.5, 0.0, 0.9]) < 0.05
-    moved = ApplyInstructions(stopped, [Instruction("move", direction="left")], world)
+    moved = apply_instructions(stopped, [Instruction("move", direction="left")], world)
     np.testing.assert_allclose(moved.parameters.target_position, [0.5, 0.1, 0.9])
-    resumed = AdvanceTask(moved, arrive(moved, world))
+    resumed = advance_task(moved, arrive(moved, world))
     assert resumed.current.kind == "place" and resumed.suspended is None
 
 
@@ -165,13 +165,13 @@ def test_left_is_the_robots_unless_the_speaker_says_my_left():
     np.testing.assert_allclose(direction_vector("left", "robot", world), [0, 1, 0], atol=1e-12)
     # The speaker faces the robot (yaw 180 deg): their left is the robot's right.
     np.testing.assert_allclose(direction_vector("left", "speaker", world), [0, -1, 0], atol=1e-12)
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("move", direction="left", perspective="speaker", distance_m=0.2)], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("move", direction="left", perspective="speaker", distance_m=0.2)], world)
     np.testing.assert_allclose(state.parameters.target_position, world.robot.gripper_position + [0, -0.2, 0])
 
 
 def test_place_20_cm_left_of_the_red_block():
     world = make_world()
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="red_1", relation="left_of", distance_m=0.2)], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="red_1", relation="left_of", distance_m=0.2)], world)
     spot = state.current.spot
     np.testing.assert_allclose(spot[:2], world.object("red_1").position[:2] + [0, 0.2], atol=1e-9)
     assert state.current.support == "table"
@@ -179,8 +179,8 @@ def test_place_20_cm_left_of_the_red_block():
 
 def test_slowly_and_upright_set_the_speed_and_upvector_terms():
     world = make_world()
-    base = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
-    slow = ApplyInstructions(base, [Instruction("modify", speed="slow", orientation="upright")], world)
+    base = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    slow = apply_instructions(base, [Instruction("modify", speed="slow", orientation="upright")], world)
     assert slow.parameters.max_speed < base.parameters.max_speed
     assert slow.parameters.speed_weight > 0 and base.parameters.speed_weight == 0
     assert slow.parameters.upvector_weight > base.parameters.upvector_weight
@@ -191,7 +191,7 @@ def test_slowly_and_upright_set_the_speed_and_upvector_terms():
 def test_slow_near_the_person_is_a_speed_zone():
     world = make_world()
     person_world = dataclasses.replace(world, objects=world.objects + (dataclasses.replace(world.objects[0], name="bob", category="person", size=np.array([0.4, 0.4, 1.7]), X_WO=RigidTransform([0.9, -0.8, 0.85])),))
-    state = ApplyInstructions(TaskState.initial(person_world), [Instruction("place", reference="table", relation="on"), Instruction("modify", speed="slow", speed_zone="bob")], person_world)
+    state = apply_instructions(TaskState.initial(person_world), [Instruction("place", reference="table", relation="on"), Instruction("modify", speed="slow", speed_zone="bob")], person_world)
     H = state.parameters
     np.testing.assert_allclose(H.speed_zone_center, [0.9, -0.8, 0.85])
     assert H.speed_zone_radius > 0.4 and H.speed_weight > 0
@@ -200,22 +200,22 @@ def test_slow_near_the_person_is_a_speed_zone():
 def test_impossible_commands_raise_mapping_errors():
     world = make_world(holding=None)
     with pytest.raises(MappingError, match="nothing to put down"):
-        ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+        apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
     with pytest.raises(MappingError, match="not graspable"):
-        ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="table")], world)
+        apply_instructions(TaskState.initial(world), [Instruction("pick", object="table")], world)
     with pytest.raises(MappingError, match="direction"):
-        ApplyInstructions(TaskState.initial(world), [Instruction("move")], world)
+        apply_instructions(TaskState.initial(world), [Instruction("move")], world)
 
 
 def test_a_failed_plan_drops_a_move_and_tries_another_spot_for_a_place():
-    from dgg_drake.mapping import PlanFailed
+    from dgg_drake.mapping import on_plan_failed
 
     world = make_world()
-    placing = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
-    moving = ApplyInstructions(placing, [Instruction("move", direction="up")], world)
-    back = PlanFailed(moving, world)
+    placing = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    moving = apply_instructions(placing, [Instruction("move", direction="up")], world)
+    back = on_plan_failed(moving, world)
     assert back.current.kind == "place" and back.sequence == moving.sequence + 1
-    retry = PlanFailed(placing, world)
+    retry = on_plan_failed(placing, world)
     assert retry.current.kind == "place" and len(retry.failed_spots) == 1
     assert np.linalg.norm((retry.current.spot - placing.current.spot)[:2]) >= REPULSION_KEEP_OUT
 
@@ -261,18 +261,18 @@ def test_grounded_clauses_become_instructions(clause, kind):
 
 
 def test_a_failed_pick_pauses_then_tries_again():
-    from dgg_drake.mapping import MAX_PLAN_RETRIES, PlanFailed
+    from dgg_drake.mapping import MAX_PLAN_RETRIES, on_plan_failed
 
     world = make_world(holding=None, speed=0.2)
-    picking = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_2")], world)
-    paused = PlanFailed(picking, world)
+    picking = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_2")], world)
+    paused = on_plan_failed(picking, world)
     assert paused.current.kind == "move" and paused.suspended.object == "red_2"
     # It brakes ahead of where it is, not at the old plan's end.
     assert np.linalg.norm(paused.current.goal - world.robot.gripper_position) < 0.1
-    resumed = AdvanceTask(paused, arrive(paused, world))
+    resumed = advance_task(paused, arrive(paused, world))
     assert resumed.current.kind == "pick" and resumed.current.object == "red_2"
     assert resumed.sequence > paused.sequence  # a new plan, from rest
     exhausted = picking
     for _ in range(MAX_PLAN_RETRIES):
-        exhausted = AdvanceTask(PlanFailed(exhausted, world), arrive(PlanFailed(exhausted, world), world))
-    assert PlanFailed(exhausted, world) is exhausted  # no endless retries
+        exhausted = advance_task(on_plan_failed(exhausted, world), arrive(on_plan_failed(exhausted, world), world))
+    assert on_plan_failed(exhausted, world) is exhausted  # no endless retries

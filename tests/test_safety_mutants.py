@@ -26,8 +26,8 @@ from dgg_drake.mapping import (
     REPULSION_KEEP_OUT,
     SPEED_OF,
     SPEED_ZONE_RADIUS,
-    AdvanceTask,
-    ApplyInstructions,
+    advance_task,
+    apply_instructions,
     Instruction,
     Task,
     TaskState,
@@ -71,11 +71,11 @@ def test_stop_brakes_ahead_of_the_moving_hand():
     world = _world(velocity=(0.2, -0.1, 0.04))
     place = Task("place", object="cube", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place)
-    stopped = ApplyInstructions(state, [Instruction("stop")], world)
+    stopped = apply_instructions(state, [Instruction("stop")], world)
     assert stopped.current.kind == "stop" and stopped.suspended == place
     np.testing.assert_allclose(stopped.current.goal, GRIPPER + 0.25 * np.array([0.2, -0.1, 0.04]), atol=1e-12)
     assert stopped.parameters is not None and np.allclose(stopped.parameters.target_position, stopped.current.goal)
-    resumed = ApplyInstructions(stopped, [Instruction("stop", negated=True)], world)
+    resumed = apply_instructions(stopped, [Instruction("stop", negated=True)], world)
     assert resumed.current == place and resumed.suspended is None
 
 
@@ -90,7 +90,7 @@ def test_a_grasp_waits_until_the_hand_is_at_the_goal_and_at_rest(offset, speed, 
     world = _world(velocity=(0.0, speed, 0.0), holding=None)
     goal = GRIPPER + [offset, 0.0, 0.0]
     state = dataclasses.replace(TaskState.initial(world), current=Task("pick", object="red_block", goal=goal))
-    after = AdvanceTask(state, world)
+    after = advance_task(state, world)
     if arrives:
         assert after.holding == "red_block" and after.grasp_sequence == 1 and after.current.kind == "retreat"
     else:
@@ -102,7 +102,7 @@ def test_a_release_waits_until_the_hand_is_at_rest(speed, releases):
     world = _world(velocity=(speed, 0.0, 0.0))
     place = Task("place", object="cube", support="table", goal=GRIPPER.copy())
     state = dataclasses.replace(TaskState.initial(world), current=place)
-    after = AdvanceTask(state, world)
+    after = advance_task(state, world)
     assert (after.holding is None and after.grasp_sequence == 1) if releases else after is state
 
 
@@ -128,7 +128,7 @@ SIDE_BY_SIDE = 0.5 * BLOCK + 0.5 * BLOCK + FOOTPRINT_MARGIN  # centre to centre,
 def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, text, offset):
     world = _world()
     instructions = instructions_from_grounding(grounder.ground(text, world))
-    state = ApplyInstructions(TaskState.initial(world), instructions, world)
+    state = apply_instructions(TaskState.initial(world), instructions, world)
     task = state.current
     assert task.kind == "place" and task.object == "cube" and task.support == "table"
     expected = [RED[0] + offset[0], RED[1] + offset[1], TABLE_TOP + 0.5 * BLOCK + PLACE_HEIGHT]
@@ -147,7 +147,7 @@ def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, tex
 def test_relative_directions_from_each_point_of_view(relation, perspective, direction):
     world = _world()
     ins = Instruction("place", reference="red_block", relation=relation, perspective=perspective, distance_m=0.1)
-    spot = ApplyInstructions(TaskState.initial(world), [ins], world).current.spot
+    spot = apply_instructions(TaskState.initial(world), [ins], world).current.spot
     np.testing.assert_allclose(spot[:2], RED + 0.1 * np.array(direction), atol=1e-9)
 
 
@@ -176,8 +176,8 @@ def test_a_free_spot_keeps_its_distances(grounder):
 
 def test_dont_put_it_there_chooses_a_spot_a_keep_out_away():
     world = _world()
-    first = ApplyInstructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
-    again = ApplyInstructions(first, [Instruction("place", negated=True, relation="there")], world)
+    first = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    again = apply_instructions(first, [Instruction("place", negated=True, relation="there")], world)
     radius = 0.5 * float(np.hypot(BLOCK, BLOCK))
     assert np.linalg.norm(_xy(again.current.spot) - _xy(first.current.spot)) >= REPULSION_KEEP_OUT + radius
     np.testing.assert_allclose(again.repulsion_sources, [first.current.spot])
@@ -369,17 +369,17 @@ def _reds():
 
 def test_dont_pick_up_that_one_takes_the_next_candidate():
     world = _reds()
-    state = ApplyInstructions(TaskState.initial(world),
+    state = apply_instructions(TaskState.initial(world),
                               [Instruction("pick", object="red_1", alternatives=("red_3", "red_2"))], world)
     assert state.current.object == "red_1" and state.candidates == ("red_1", "red_3", "red_2")
-    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     assert state.current.kind == "pick" and state.current.object == "red_3" and state.rejected == ("red_1",)
     np.testing.assert_allclose(state.current.goal[:2], world.object("red_3").position[:2])
     assert state.last_event == "not picking red_1; picking red_3 instead"
-    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     assert state.current.object == "red_2" and state.rejected == ("red_1", "red_3")
     # No candidate left: stop where the hand is.
-    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     assert state.current.kind == "stop" and state.queue == () and state.rejected == ("red_1", "red_3", "red_2")
     np.testing.assert_allclose(state.current.goal, world.robot.gripper_position)
     assert state.last_event == "not picking red_2; no other candidate, stopping"
@@ -387,18 +387,18 @@ def test_dont_pick_up_that_one_takes_the_next_candidate():
 
 def test_dont_pick_up_that_one_falls_back_on_the_nearest_object_of_its_colour():
     world = _reds()
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="red_1")], world)
-    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_1")], world)
+    state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     # red_2 is 0.32 m from red_1, red_3 0.33 m; the blue block (nearer) is not like it.
     assert state.current.object == "red_2"
 
 
 def test_dont_pick_up_a_named_object_when_nothing_is_being_picked():
     world = _reds()
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", negated=True, object="red_3")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("pick", negated=True, object="red_3")], world)
     assert state.rejected == ("red_3",) and state.current.object == "red_1"  # the nearest other red one (0.34 m)
     with pytest.raises(Exception, match="there is no pick to cancel"):
-        ApplyInstructions(TaskState.initial(world), [Instruction("pick", negated=True)], world)
+        apply_instructions(TaskState.initial(world), [Instruction("pick", negated=True)], world)
 
 
 # -- placements that are not beside -------------------------------------------------------------------------
@@ -519,11 +519,11 @@ def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder):
 
 def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp():
     world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.8, -0.1))], holding=None)
-    state = ApplyInstructions(TaskState.initial(world),
+    state = apply_instructions(TaskState.initial(world),
                               [Instruction("place", object="cube", reference="book", relation="on")], world)
     assert state.current.kind == "pick" and [t.kind for t in state.queue] == ["place"]
     at_cube = world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform(state.current.goal)))
-    after = AdvanceTask(state, at_cube)
+    after = advance_task(state, at_cube)
     assert after.holding == "cube" and after.queue == ()
     place = after.current
     assert place.kind == "place" and place.object == "cube" and place.support == "book"
@@ -538,11 +538,11 @@ def test_stop_events_and_what_they_suspend():
     world = _world(velocity=(0.1, 0.0, 0.0))
     place = Task("place", object="cube", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place)
-    stopped = ApplyInstructions(state, [Instruction("stop")], world)
+    stopped = apply_instructions(state, [Instruction("stop")], world)
     assert stopped.last_event == "stopping"
-    again = ApplyInstructions(stopped, [Instruction("stop")], world)  # a second "stop" keeps the place suspended
+    again = apply_instructions(stopped, [Instruction("stop")], world)  # a second "stop" keeps the place suspended
     assert again.suspended == place and again.current.kind == "stop"
-    resumed = ApplyInstructions(again, [Instruction("stop", negated=True)], world)
+    resumed = apply_instructions(again, [Instruction("stop", negated=True)], world)
     assert resumed.last_event == "resumed" and resumed.current == place
 
 
@@ -551,8 +551,8 @@ def test_dont_pick_up_never_falls_back_on_a_table_or_a_person():
     world = make_world([("cup", "cup", "white", (0.6, 0.1)), ("bowl", "bowl", "white", (1.2, -0.5))], holding=None)
     person = WorldObject("person", "person", "white", np.array([0.4, 0.4, 1.7]), RigidTransform([0.6, 0.7, 0.85]))
     world = dataclasses.replace(world, objects=world.objects + (person,))
-    state = ApplyInstructions(TaskState.initial(world), [Instruction("pick", object="cup")], world)
-    state = ApplyInstructions(state, [Instruction("pick", negated=True)], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="cup")], world)
+    state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     assert state.current.object == "bowl"  # the white table and the white person are nearer, not graspable
 
 
@@ -560,7 +560,7 @@ def test_dont_pick_up_the_named_one_while_placing_cancels_nothing_else():
     world = _reds()
     place = Task("place", object="red_1", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place, candidates=("red_2", "red_3"))
-    after = ApplyInstructions(state, [Instruction("pick", negated=True, object="red_2")], world)
+    after = apply_instructions(state, [Instruction("pick", negated=True, object="red_2")], world)
     assert after.rejected == ("red_2",) and after.current.kind == "pick" and after.current.object == "red_3"
 
 

@@ -119,7 +119,7 @@ def test_a_mutated_scenario_that_loads_runs_or_fails_in_one_line(tmp_path, capsy
 @pytest.mark.parametrize("name", sorted(SCENARIO_TEXTS))
 def test_each_shipped_file_is_its_own_fixed_point(name):
     # The loader's YAML round trip keeps every shipped scenario (what the mutations start from).
-    from dgg_drake.scenario import ScenarioToYaml
+    from dgg_drake.scenario import scenario_to_yaml
 
     scenario = LoadScenario(data=SCENARIO_TEXTS[name])
-    assert LoadScenario(data=ScenarioToYaml(scenario)) == scenario
+    assert LoadScenario(data=scenario_to_yaml(scenario)) == scenario

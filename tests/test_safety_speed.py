@@ -14,9 +14,9 @@ from dgg_drake.simulation import RunScenario
 
 @pytest.fixture
 def time_scalings(monkeypatch):
-    """Records the speed cap of every retiming under a speed term (planning.timing.RetimeToLimits)."""
+    """Records the speed cap of every retiming under a speed term (planning.timing.retime_to_limits)."""
     caps = []
-    original = optimizer.RetimeToLimits
+    original = optimizer.retime_to_limits
 
     def recording(model, trajectory, H, v0, *args, **kwargs):
         retimed = original(model, trajectory, H, v0, *args, **kwargs)
@@ -24,7 +24,7 @@ def time_scalings(monkeypatch):
             caps.append(H.max_speed)
         return retimed
 
-    monkeypatch.setattr(optimizer, "RetimeToLimits", recording)
+    monkeypatch.setattr(optimizer, "retime_to_limits", recording)
     return caps
 
 

@@ -5,7 +5,7 @@ import textwrap
 import pytest
 
 from dgg_drake import paths
-from dgg_drake.scenario import CATEGORIES, COLORS, LoadScenario, ScenarioError, ScenarioToYaml
+from dgg_drake.scenario import CATEGORIES, COLORS, LoadScenario, ScenarioError, scenario_to_yaml
 
 EXAMPLE = textwrap.dedent(
     """\
@@ -55,12 +55,12 @@ def test_example_loads_as_written():
 
 def test_example_file_in_scenarios_matches_the_issue():
     from_file = LoadScenario(filename=paths.DEFAULT_SCENARIO)
-    assert ScenarioToYaml(from_file) == ScenarioToYaml(LoadScenario(data=EXAMPLE))
+    assert scenario_to_yaml(from_file) == scenario_to_yaml(LoadScenario(data=EXAMPLE))
 
 
 def test_round_trip_through_yaml():
     s = LoadScenario(data=EXAMPLE)
-    assert ScenarioToYaml(LoadScenario(data=ScenarioToYaml(s))) == ScenarioToYaml(s)
+    assert scenario_to_yaml(LoadScenario(data=scenario_to_yaml(s))) == scenario_to_yaml(s)
 
 
 def test_accepted_colours_and_categories():

@@ -131,7 +131,7 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
     PlannerOptions,
 )
 from dgg_drake.planning.results import PlanResult, StartReport
-from dgg_drake.planning.timing import RetimeToLimits
+from dgg_drake.planning.timing import retime_to_limits
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     segment_hull_matrices,
@@ -718,7 +718,7 @@ class MotionPlanner:
         start_phase_end = problem.checked_start_phase_end
         retimed = None
         if options.time_optimal:
-            retimed = RetimeToLimits(
+            retimed = retime_to_limits(
                 self.model, trajectory, H, v0, approach_speed=options.approach_speed
             )
         if retimed is not None:

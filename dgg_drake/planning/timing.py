@@ -52,7 +52,7 @@ class Retimed:
     path_times: tuple
 
 
-def RetimeToLimits(
+def retime_to_limits(
     model,
     trajectory: HermiteTrajectory,
     H: CostParameters,

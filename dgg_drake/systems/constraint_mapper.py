@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.mapping import AdvanceTask, ApplyInstructions, MappingError, PlanFailed, TaskState
+from dgg_drake.mapping import advance_task, apply_instructions, MappingError, on_plan_failed, TaskState
 from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
 from dgg_drake.systems.scene_objects import GraspCommand
 from dgg_drake.world import World
@@ -50,7 +50,7 @@ class ConstraintMapper(LeafSystem):
         grounding: GroundingMessage.
         world_state: World.
         plan_report: the TrajectoryOptimizer's PlanReport (optional): when the plan of the current
-            parameters fails, the mapper adapts (mapping.PlanFailed) -- the paper's feedback from
+            parameters fails, the mapper adapts (mapping.on_plan_failed) -- the paper's feedback from
             the executed plan to the language side.
     Output ports:
         cost_parameters: CostParametersCommand (its sequence increases when H changes).
@@ -117,8 +117,8 @@ class ConstraintMapper(LeafSystem):
             failed = plan.sequence == task.sequence and plan.sequence > 0 and not plan.success
             if failed and plan.sequence != failure_handled:
                 failure_handled = plan.sequence
-                task = PlanFailed(task, world)
-        task = AdvanceTask(task, world)
+                task = on_plan_failed(task, world)
+        task = advance_task(task, world)
         if (task is not current.task or sequence != current.grounding_sequence
                 or failure_handled != current.failure_handled):
             changed = task.sequence != current.task.sequence
@@ -139,7 +139,7 @@ class ConstraintMapper(LeafSystem):
             return task, MappingReport(message.sequence, time, False,
                                        f"not understood{why}; the motion goes on as it was")
         try:
-            new = ApplyInstructions(task, instructions, world)
+            new = apply_instructions(task, instructions, world)
         except MappingError as error:
             return task, MappingReport(message.sequence, time, False, f"cannot do that: {error}")
         return new, MappingReport(message.sequence, time, True, new.last_event)
