@@ -362,7 +362,6 @@ def _run_ground(args) -> int:
         print(json.dumps(result))
     if args.graph and results:
         from dgg_drake.grounding.picture import render_grounding_graph
-
         from dgg_drake.output_files import atomic_path
 
         with atomic_path(args.graph) as temporary:

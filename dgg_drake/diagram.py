@@ -50,6 +50,7 @@ from dgg_drake.systems.world_state_logger import WorldStateLogger
 from dgg_drake.systems.world_state_system import WorldStateSystem
 from dgg_drake.world import ARM_JOINT_NAMES, World
 
+
 @dataclass(frozen=True)
 class PeriodicEvent:
     """A periodic event's period and offset [s]."""

@@ -26,7 +26,15 @@ from tqdm import tqdm
 from dgg_drake import paths
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.output_files import atomic_path, write_text_atomic
-from dgg_drake.scenario import ARM_POSITION_LIMITS, LanguageEvent, LoadScenario, Pose, Scenario, SceneObject, scenario_to_yaml
+from dgg_drake.scenario import (
+    ARM_POSITION_LIMITS,
+    LanguageEvent,
+    LoadScenario,
+    Pose,
+    Scenario,
+    SceneObject,
+    scenario_to_yaml,
+)
 from dgg_drake.simulation import RunScenario
 from dgg_drake.world import ARM_JOINT_NAMES
 

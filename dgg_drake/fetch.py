@@ -82,7 +82,7 @@ _LIMIT_TOLERANCE = 1e-9
 
 def AddFetch(
     plant: MultibodyPlant,
-    X_WB: RigidTransform = RigidTransform(),
+    X_WB: RigidTransform = RigidTransform(),  # noqa: B008 (only read, never changed)
     name: str = "fetch",
     sdf_path: Path | str | None = None,
 ) -> ModelInstanceIndex:

@@ -255,7 +255,7 @@ class TaskState:
     plan_retries: int = 0
 
     @staticmethod
-    def initial(world: World) -> "TaskState":
+    def initial(world: World) -> TaskState:
         return TaskState(holding=world.robot.holding)
 
 

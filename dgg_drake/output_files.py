@@ -192,7 +192,7 @@ class StagedOutputs:
             shutil.rmtree(temporary, ignore_errors=True)
         self._files, self._directories = [], []
 
-    def __enter__(self) -> "StagedOutputs":
+    def __enter__(self) -> StagedOutputs:
         return self
 
     def __exit__(self, kind, value, tb) -> None:

@@ -23,10 +23,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from dgg_drake.world import ARM_JOINT_NAMES, pose_from_xyz_rpy_deg
-
 # The accepted colours ("grey" is read as "gray") and categories are the vocabulary's.
 from dgg_drake.vocabulary import CATEGORIES, COLOR_ALIASES, COLORS  # noqa: E402,F401
+from dgg_drake.world import ARM_JOINT_NAMES, pose_from_xyz_rpy_deg
 
 TUCKED_ARM_POSITIONS = {
     "shoulder_pan_joint": 1.32,

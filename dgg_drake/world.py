@@ -66,7 +66,7 @@ class WorldObject:
         local = 0.5 * signs * np.asarray(self.size)
         return (self.X_WO.rotation().matrix() @ local.T).T + self.position
 
-    def with_pose(self, X_WO: RigidTransform) -> "WorldObject":
+    def with_pose(self, X_WO: RigidTransform) -> WorldObject:
         return dataclasses.replace(self, X_WO=X_WO)
 
 
@@ -129,10 +129,10 @@ class World:
     def speaker_position(self) -> np.ndarray:
         return self.X_WS.translation()
 
-    def with_robot(self, robot: RobotState) -> "World":
+    def with_robot(self, robot: RobotState) -> World:
         return dataclasses.replace(self, robot=robot)
 
-    def with_object_poses(self, poses: dict[str, RigidTransform]) -> "World":
+    def with_object_poses(self, poses: dict[str, RigidTransform]) -> World:
         """A copy with the named objects moved to the given poses."""
         return dataclasses.replace(
             self,
@@ -140,7 +140,7 @@ class World:
         )
 
     @staticmethod
-    def from_scenario(scenario, X_WG: RigidTransform | None = None) -> "World":
+    def from_scenario(scenario, X_WG: RigidTransform | None = None) -> World:
         """The world at the start of `scenario` (a dgg_drake.scenario.Scenario).
 
         Args:

@@ -7,6 +7,7 @@ its own samples along the Hermite segments.
 
 import numpy as np
 import pytest
+from planning_scenes import READY, make_world
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 from pydrake.multibody.tree import JacobianWrtVariable
@@ -22,7 +23,6 @@ from dgg_drake.planning.optimizer import (
     _Problem,
 )
 from dgg_drake.planning.trajectory import HermiteTrajectory, segment_samples
-from planning_scenes import READY, make_world
 
 GOAL = np.array(
     [0.557, -0.441, -0.504, 0.78, -0.132, 1.151, 0.023]

@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from grounding_scenes import make_world
 from pydrake.systems.analysis import Simulator
 from sklearn.exceptions import NotFittedError
 
@@ -14,7 +15,6 @@ from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.mapping import instructions_from_grounding
 from dgg_drake.systems.constraint_mapper import ConstraintMapper
 from dgg_drake.systems.messages import GroundingMessage
-from grounding_scenes import make_world
 
 
 @pytest.fixture(scope="module")

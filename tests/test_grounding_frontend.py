@@ -5,13 +5,13 @@ import json
 import math
 
 import pytest
+from grounding_scenes import make_world
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from dgg_drake.grounding import frontend
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.numbers import distance_metres
-from grounding_scenes import make_world
 
 RED_GREEN = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
              ("cup", "cup", "white", (0.6, 0.0)), ("plate", "plate", "blue", (0.9, 0.3))]

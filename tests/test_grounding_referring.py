@@ -12,11 +12,10 @@ import dataclasses
 
 import numpy as np
 import pytest
+from grounding_scenes import make_world
 
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.parsing import tokenize
-
-from grounding_scenes import make_world
 
 
 @pytest.fixture(scope="module")

@@ -11,6 +11,7 @@ import warnings
 
 import numpy as np
 import pytest
+from grounding_scenes import make_world
 
 from dgg_drake.grounding import features, lexicon
 from dgg_drake.grounding.corpus import CorpusGenerator
@@ -20,7 +21,6 @@ from dgg_drake.grounding.groundings import Scene
 from dgg_drake.grounding.inference import infer_node
 from dgg_drake.grounding.parsing import Parser
 from dgg_drake.grounding.training import train_grounder
-from grounding_scenes import make_world
 
 
 @pytest.fixture(scope="module")

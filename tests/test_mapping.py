@@ -9,11 +9,11 @@ from pydrake.math import RigidTransform
 from dgg_drake.mapping import (
     REPULSION_KEEP_OUT,
     RETREAT_HEIGHT,
-    advance_task,
-    apply_instructions,
     Instruction,
     MappingError,
     TaskState,
+    advance_task,
+    apply_instructions,
     direction_vector,
     grasp_position,
 )
@@ -244,8 +244,9 @@ def _clause(**fields):
     ],
 )
 def test_grounded_clauses_become_instructions(clause, kind):
-    from dgg_drake.mapping import instructions_from_grounding
     from types import SimpleNamespace
+
+    from dgg_drake.mapping import instructions_from_grounding
 
     result = SimpleNamespace(understood=True, clauses=(_clause(**clause),))
     (instruction,) = instructions_from_grounding(result)

@@ -18,8 +18,13 @@ from pydrake.systems.framework import DiagramBuilder
 
 from dgg_drake.costs import terms
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.fetch import GRIPPER_UP_AXIS_G
-from dgg_drake.fetch import TORSO_JOINT, AddFetch, arm_position_limits, fetch_plant_positions
+from dgg_drake.fetch import (
+    GRIPPER_UP_AXIS_G,
+    TORSO_JOINT,
+    AddFetch,
+    arm_position_limits,
+    fetch_plant_positions,
+)
 from dgg_drake.planning.model import NEVER_COLLIDING_LINK_PAIRS, PlanningModel
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions, WaypointMap, _Problem
 from dgg_drake.world import RobotState, World, WorldObject

@@ -2,15 +2,15 @@
 
 import numpy as np
 import pytest
+from planning_scenes import make_world
 from pydrake.common.value import Value
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantValueSource
+from test_trajectory_optimizer_system import TARGET_A, TARGET_B, CommandSchedule, reach
 
 from dgg_drake.planning.model import PlanningModel
 from dgg_drake.systems.trajectory_optimizer import TrajectoryOptimizer
-from planning_scenes import make_world
-from test_trajectory_optimizer_system import TARGET_A, TARGET_B, CommandSchedule, reach
 
 LATENCY = 0.4
 SECOND_REQUEST = 1.0

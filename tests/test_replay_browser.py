@@ -8,7 +8,14 @@ import json
 import pytest
 
 from dgg_drake import cli, paths
-from dgg_drake.replay_browser import caption_text, find_browser, headless_chromium, open_replay, results_text, seek
+from dgg_drake.replay_browser import (
+    caption_text,
+    find_browser,
+    headless_chromium,
+    open_replay,
+    results_text,
+    seek,
+)
 
 pytestmark = pytest.mark.skipif(find_browser() is None, reason="needs chromium and chromedriver")
 REFUSED_SCENARIO = paths.REPO_DIR / "docs" / "refused_command.yaml"

@@ -7,17 +7,12 @@ import pytest
 from pydrake.math import RigidTransform
 
 from dgg_drake.metrics import (
-    REST_SPEED,
-    SUPPORT_TOLERANCE,
-    completion_time,
     evaluate_expectations,
     point_to_box_distance,
-    rests_on,
-    smoothness_integral,
     speeds_in_zone,
 )
 from dgg_drake.scenario import LoadScenario, SpeedLimitExpectation
-from dgg_drake.world import World, WorldObject
+from dgg_drake.world import World
 
 DT = 0.1  # time step of the hand-made runs [s]
 SCENE = """

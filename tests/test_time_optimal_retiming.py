@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from planning_scenes import READY, make_world
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
-from planning_scenes import READY, make_world
 
 TARGET = np.array([0.80, 0.15, 0.80])
 

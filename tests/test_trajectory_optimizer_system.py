@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from planning_scenes import READY, make_world
 from pydrake.common.value import Value
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
@@ -11,7 +12,6 @@ from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.model import ArmKinematics, PlanningModel
 from dgg_drake.systems.messages import CostParametersCommand
 from dgg_drake.systems.trajectory_optimizer import PlanReport, TrajectoryOptimizer
-from planning_scenes import READY, make_world
 
 TARGET_A = np.array([0.80, 0.15, 0.80])
 TARGET_B = np.array([0.70, -0.40, 0.85])

@@ -116,7 +116,7 @@ class CostParameters:
         )
 
     @staticmethod
-    def from_vector(H) -> "CostParameters":
+    def from_vector(H) -> CostParameters:
         """The inverse of to_vector(); raises ValueError if the length does not match the layout."""
         H = np.asarray(H, dtype=float).reshape(-1)
         if len(H) < FIXED_LENGTH:
@@ -146,7 +146,7 @@ class CostParameters:
             repulsion_sources=H[27:].reshape(k, 3),
         )
 
-    def replace(self, **changes) -> "CostParameters":
+    def replace(self, **changes) -> CostParameters:
         """A copy with some fields changed (dataclasses.replace)."""
         return dataclasses.replace(self, **changes)
 

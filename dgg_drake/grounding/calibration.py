@@ -69,7 +69,7 @@ class ConfidenceCalibrator:
     def __init__(self, C: float = 10.0):
         self.C = C
 
-    def fit(self, X, y) -> "ConfidenceCalibrator":
+    def fit(self, X, y) -> ConfidenceCalibrator:
         X = np.asarray(X, dtype=float)
         y = np.asarray(y, dtype=int)
         if X.ndim != 2 or X.shape[1] != len(EVIDENCE) or len(X) != len(y):
@@ -93,7 +93,7 @@ class ConfidenceCalibrator:
                 "C": self.C, "n_samples": self.n_samples_}
 
     @staticmethod
-    def from_json(data, source: str = CALIBRATION_JSON) -> "ConfidenceCalibrator":
+    def from_json(data, source: str = CALIBRATION_JSON) -> ConfidenceCalibrator:
         """The calibrator saved by to_json; a damaged file is a ValueError naming `source`."""
         if not isinstance(data, dict) or data.get("evidence") != list(EVIDENCE):
             raise ValueError(f"{source}: 'evidence' must list {list(EVIDENCE)}")

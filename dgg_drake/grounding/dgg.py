@@ -13,8 +13,8 @@ result says `understood=False` and still carries its best guesses and their prob
 
 from __future__ import annotations
 
-import json
 import dataclasses
+import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +22,6 @@ from pathlib import Path
 import numpy as np
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.output_files import write_text_atomic
 from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
 from dgg_drake.grounding.calibration import (
@@ -50,8 +49,9 @@ from dgg_drake.grounding.groundings import (
 )
 from dgg_drake.grounding.inference import NodeInference, infer_clause
 from dgg_drake.grounding.latent import LatentParameterModel
-from dgg_drake.grounding.parsing import MAX_TOKENS, ParseResult, Parser, Tagger
+from dgg_drake.grounding.parsing import MAX_TOKENS, Parser, ParseResult, Tagger
 from dgg_drake.grounding.similarity import GloveSimilarity, WordSimilarity
+from dgg_drake.output_files import write_text_atomic
 from dgg_drake.world import World
 
 AMBIGUITY_RATIO = 0.5
@@ -329,7 +329,7 @@ class Grounder:
     # -- loading / saving ----------------------------------------------------------------------------
     @staticmethod
     def load(model_dir: str | Path | None = None, similarity: WordSimilarity | None = None,
-             calibrated: bool = True) -> "Grounder":
+             calibrated: bool = True) -> Grounder:
         """Loads a model directory (default: the shipped dgg_drake/grounding/default_model), with its
         calibration.json unless `calibrated` is False."""
         from dgg_drake.paths import DEFAULT_GROUNDING_MODEL_DIR  # noqa: PLC0415 -- avoid a cycle at import
@@ -415,7 +415,7 @@ class Grounder:
         # are reported, and the parser bounds its own work.
         return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
 
-    def ground(self, text: str, world: World, holding: str | None = None, previous: "GroundingResult | None" = None) -> GroundingResult:
+    def ground(self, text: str, world: World, holding: str | None = None, previous: GroundingResult | None = None) -> GroundingResult:
         """Grounds `text` in `world`.
 
         Args:
@@ -737,7 +737,7 @@ def _is_indefinite(object_node: NodeInference) -> bool:
                for c in object_node.walk() if c.node.kind == "PP")
 
 
-def _question(clause: "ClauseResult", scene: Scene) -> str:
+def _question(clause: ClauseResult, scene: Scene) -> str:
     """A question telling the best object from the runner-up by where they are, as the speaker
     sees them ("Which red block: the one on your left or the one on your right?")."""
     names = [clause.object, clause.alternatives[0][0]]

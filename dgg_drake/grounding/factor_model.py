@@ -79,7 +79,7 @@ class FactorModel:
         self.max_iter = max_iter
         self.random_state = random_state
 
-    def fit(self, rows: dict[str, FactorRows], space: FeatureSpace) -> "FactorModel":
+    def fit(self, rows: dict[str, FactorRows], space: FeatureSpace) -> FactorModel:
         """Fits one logistic regression per kind that has rows of both labels."""
         if self.C <= 0:
             raise ValueError(f"C must be > 0, got {self.C}")
@@ -166,7 +166,7 @@ class FactorModel:
         return out
 
     @staticmethod
-    def from_arrays(arrays, space: FeatureSpace, params: dict) -> "FactorModel":
+    def from_arrays(arrays, space: FeatureSpace, params: dict) -> FactorModel:
         model = FactorModel(**params)
         model.space_ = space
         model.word_token_, model.dense_coef_, model.intercept_, model.trained_rows_ = {}, {}, {}, {}

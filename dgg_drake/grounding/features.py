@@ -49,10 +49,10 @@ from dgg_drake.grounding.groundings import (
     ObjectGrounding,
     ObjectSet,
     Orientation,
+    Region,
     Scene,
     Select,
     Speed,
-    Region,
     dist_candidates,
     location_scores,
     np_candidates,
@@ -621,7 +621,6 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
     objects), then gathered; sets, agents and "there" are handled one by one.
     """
     scene = ctx.scene
-    N = scene.count
     object_index = np.array([scene.names.index(g.name) if isinstance(g, ObjectGrounding) else -1
                              for g in parent.candidates])
     is_object = object_index >= 0

@@ -45,8 +45,8 @@ from __future__ import annotations
 import math
 import re
 import unicodedata
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Iterable, Sequence
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon, numbers, spelling

@@ -347,7 +347,7 @@ class Scene:
 
     @staticmethod
     def from_world(world: World, previous_object: str | None = None, previous_reference: str | None = None,
-                   holding: str | None = None) -> "Scene":
+                   holding: str | None = None) -> Scene:
         """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause)."""
         objects = world.objects
         names = tuple(o.name for o in objects)
@@ -598,7 +598,7 @@ def spatial_clusters(scene: Scene) -> list[tuple[int, ...]]:
     return scene._cache["clusters"]
 
 
-def location_scores(scene: Scene, location: "Location") -> np.ndarray:
+def location_scores(scene: Scene, location: Location) -> np.ndarray:
     """(N,) how well each object is at `location`: relation_scores, or for a negated location
     ("not near the cup") one minus it (the landmark itself and fixed objects never qualify)."""
     score = relation_scores(scene, location.relation, location.landmark, location.perspective or "robot")

@@ -60,7 +60,7 @@ class NodeInference:
     """
 
     features: NodeFeatures
-    children: list["NodeInference"]
+    children: list[NodeInference]
     unary: np.ndarray
     message: np.ndarray
     child_terms: list[np.ndarray]

@@ -129,7 +129,7 @@ class LatentParameterModel:
         self.max_components = max_components
         self.random_state = random_state
 
-    def fit(self, keys: list[str], values: np.ndarray) -> "LatentParameterModel":
+    def fit(self, keys: list[str], values: np.ndarray) -> LatentParameterModel:
         """Fits one mixture per key to the rows of `values` ((n, NUM_RELATIVE)) with that key."""
         values = np.asarray(values, dtype=float)
         if values.ndim != 2 or values.shape[1] != NUM_RELATIVE or len(keys) != len(values):
@@ -192,7 +192,7 @@ class LatentParameterModel:
         return out
 
     @staticmethod
-    def from_arrays(keys: list[str], arrays, max_components: int, random_state: int) -> "LatentParameterModel":
+    def from_arrays(keys: list[str], arrays, max_components: int, random_state: int) -> LatentParameterModel:
         model = LatentParameterModel(max_components=max_components, random_state=random_state)
         model.keys_ = list(keys)
         model.weights_, model.means_, model.variances_ = {}, {}, {}

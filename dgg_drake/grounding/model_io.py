@@ -76,7 +76,7 @@ def read_model_files(model_dir: str | Path) -> tuple[dict, dict[str, np.ndarray]
         raise ValueError(f"grounding model directory {model_dir} does not exist; train one with "
                          f"`dgg-drake train --samples N --seed 0 --out {model_dir}`")
     paths = {name: model_dir / name for name in (MODEL_JSON, MODEL_NPZ, TAGGER_JSON)}
-    for name, path in paths.items():
+    for path in paths.values():
         if not path.is_file():
             raise ValueError(f"grounding model file {path} is missing (a model directory holds {MODEL_JSON}, "
                              f"{MODEL_NPZ} and {TAGGER_JSON})")

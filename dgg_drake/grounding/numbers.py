@@ -9,7 +9,7 @@ range), which the front end reports as the reason a command is refused.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from dgg_drake.grounding import lexicon
 

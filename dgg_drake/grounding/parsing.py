@@ -108,7 +108,7 @@ class Tagger:
         self._known_words: frozenset[str] = frozenset()
         self._trained = False
 
-    def train(self, tagged_sentences: list[list[tuple[str, str]]], seed: int = 0, iterations: int = 5) -> "Tagger":
+    def train(self, tagged_sentences: list[list[tuple[str, str]]], seed: int = 0, iterations: int = 5) -> Tagger:
         """Trains on sentences of (word, tag) pairs; deterministic for a given seed."""
         if not tagged_sentences:
             raise ValueError("Tagger.train needs at least one tagged sentence")
@@ -178,7 +178,7 @@ class Tagger:
                 "known_words": sorted(self._known_words)}
 
     @staticmethod
-    def from_json(data: dict) -> "Tagger":
+    def from_json(data: dict) -> Tagger:
         """The inverse of to_json(); ValueError if the data is not a tagger."""
         if not isinstance(data, dict) or set(data) != {"weights", "tagdict", "classes", "known_words"}:
             raise ValueError("tagger data must be a JSON object with keys weights, tagdict, classes, known_words")
@@ -238,7 +238,7 @@ class PhraseNode:
     words: tuple[str, ...] = ()
     tags: tuple[str, ...] = ()
     token_indices: tuple[int, ...] = ()
-    children: tuple["PhraseNode", ...] = ()
+    children: tuple[PhraseNode, ...] = ()
     value: float | None = None
 
     def bracketed(self) -> str:
@@ -722,7 +722,7 @@ class _ClauseParser:
         return 0
 
     def try_np(self) -> PhraseNode | None:
-        tag, word = self.tag(), self.word()
+        tag = self.tag()
         if tag is None:
             return None
         if tag in ("PRP",) or tag == "LOC":

@@ -8,8 +8,9 @@ with the optimal-string-alignment distance (insertions, deletions, substitutions
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from itertools import combinations
-from typing import Iterable
+
 
 def edit_distance(a: str, b: str, limit: int) -> int:
     """Optimal-string-alignment distance (insert, delete, substitute, swap two neighbours); any

@@ -31,8 +31,8 @@ from dgg_drake.grounding.features import (
     FeatureSpace,
     NodeFeatures,
     SeedSimilarities,
-    candidate_tokens,
     build_node_features,
+    candidate_tokens,
     node_words,
     pair_features,
 )
@@ -51,7 +51,7 @@ from dgg_drake.grounding.groundings import (
     Select,
 )
 from dgg_drake.grounding.inference import GROUNDED_KINDS, _restrict
-from dgg_drake.grounding.latent import LatentParameterModel, NUM_RELATIVE
+from dgg_drake.grounding.latent import NUM_RELATIVE, LatentParameterModel
 from dgg_drake.grounding.parsing import Parser, Tagger
 from dgg_drake.grounding.similarity import WordSimilarity
 

@@ -7,7 +7,13 @@ from dataclasses import dataclass
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.mapping import advance_task, apply_instructions, MappingError, on_plan_failed, TaskState
+from dgg_drake.mapping import (
+    MappingError,
+    TaskState,
+    advance_task,
+    apply_instructions,
+    on_plan_failed,
+)
 from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
 from dgg_drake.systems.scene_objects import GraspCommand
 from dgg_drake.world import World

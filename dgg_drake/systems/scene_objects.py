@@ -25,7 +25,6 @@ from pydrake.geometry import (
     FramePoseVector,
     GeometryFrame,
     GeometryInstance,
-    IllustrationProperties,
     MakePhongIllustrationProperties,
     ProximityProperties,
 )

@@ -8,7 +8,7 @@ import numpy as np
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.world import RobotState, World
+from dgg_drake.world import World
 
 
 class WorldStateSystem(LeafSystem):

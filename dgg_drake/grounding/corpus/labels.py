@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from dgg_drake.grounding.corpus.samples import Sample
 from dgg_drake.grounding.groundings import (
     Colour,
     Command,
     Grounding,
     NoGrounding,
 )
-from dgg_drake.grounding.corpus.samples import Sample
 
 
 def label_tree(sample: Sample, parse) -> list[list[tuple]] | None:

@@ -7,7 +7,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.corpus.samples import _PREP_TAGS, TABLE_TOP_Z, _tags_for
 from dgg_drake.grounding.groundings import (
+    CLUSTER_DISTANCE_M,
+    NTH_DISTANCE,
+    RANKS,
+    SIZE_KINDS,
     Agent,
     Category,
     Colour,
@@ -24,13 +29,11 @@ from dgg_drake.grounding.groundings import (
     select_values,
     spatial_clusters,
 )
-from dgg_drake.grounding.groundings import CLUSTER_DISTANCE_M, NTH_DISTANCE, RANKS, SIZE_KINDS
 
 INDEFINITE_RELATIONS = frozenset({"touching", "next_to", "near"})
 """Relations whose landmark may be any object of a kind ("the yellow block touching a green one")."""
 TOUCH_GAP_M = 0.005
 """The corpus calls two objects touching when their footprints are at most this far apart [m]."""
-from dgg_drake.grounding.corpus.samples import _PREP_TAGS, TABLE_TOP_Z, _tags_for
 
 
 @dataclass

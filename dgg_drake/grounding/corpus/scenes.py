@@ -69,7 +69,7 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
     return World(objects=tuple(objects), robot=robot, X_WS=X_WS)
 
 
-def _cluttered_objects(rng: np.random.Generator, placer: "_Placer", max_objects: int) -> None:
+def _cluttered_objects(rng: np.random.Generator, placer: _Placer, max_objects: int) -> None:
     count = int(rng.integers(8, max_objects + 1))
     palette = [str(c) for c in rng.choice(lexicon.COLORS, size=int(rng.integers(2, 5)), replace=False)]
     mixed_sizes = rng.random() < 0.3

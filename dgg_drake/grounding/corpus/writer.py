@@ -5,11 +5,22 @@ from __future__ import annotations
 import numpy as np
 
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.corpus import noise
+from dgg_drake.grounding.corpus.referring import ReferringWriter, _base
+from dgg_drake.grounding.corpus.samples import (
+    _MOD_TAGS,
+    _PREP_TAGS,
+    _VERB_TAGS,
+    ClauseTruth,
+    Sample,
+    _Realiser,
+    _tags_for,
+)
 from dgg_drake.grounding.groundings import (
-    Colour,
     Agent,
     Amount,
     Category,
+    Colour,
     Command,
     Direction,
     Distance,
@@ -21,10 +32,6 @@ from dgg_drake.grounding.groundings import (
     Speed,
 )
 from dgg_drake.world import World
-from dgg_drake.world import World
-from dgg_drake.grounding.corpus import noise
-from dgg_drake.grounding.corpus.referring import ReferringWriter, _base
-from dgg_drake.grounding.corpus.samples import _MOD_TAGS, _PREP_TAGS, _VERB_TAGS, ClauseTruth, Sample, _Realiser, _tags_for
 
 
 class CommandWriter(ReferringWriter):
@@ -162,7 +169,6 @@ class CommandWriter(ReferringWriter):
         return options[int(self.rng.integers(len(options)))]
 
     def _form_pick(self, negated=None):
-        s = self.scene
         target = self._object_target(allow_held=False)
         if target is None:
             return None
