@@ -1,4 +1,4 @@
-"""DGG pictures (dgg_drake/grounding/picture.py): structure, files, readability, errors."""
+"""DGG pictures (dgg_drake/grounding/picture/): structure, files, readability, errors."""
 
 from __future__ import annotations
 
