@@ -47,8 +47,6 @@ KNOWN_DANGLING = {
     ("dgg_drake/scenario.py", "shared/reference/fetch_kinematics.md"):
         "models/fetch/KINEMATICS.md#poses",
     ("dgg_drake/scenario.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md#joints",
-    ("dgg_drake/mapping.py", "shared/reference/fetch_kinematics.md"):
-        "models/fetch/KINEMATICS.md#joints",
     ("dgg_drake/systems/messages.py", "DESIGN.md"): "docs/design.md#lessons-from-drake",
     ("dgg_drake/grounding/features.py", "scratch/sim_study.py"):
         "docs/design.md#grounding-grounding (seed-word prototypes, 2026-12-12)",

@@ -1,0 +1,232 @@
+"""Where the hand goes: grasp points and orientations, free spots on a support, spoken
+directions and spots beside a landmark (pure geometry on the World; SI units, world frame W)."""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.math import RotationMatrix
+
+from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH, GRIPPER_PALM_OFFSET
+from dgg_drake.world import World, WorldObject
+
+GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
+PALM_CLEARANCE = 0.006  # the palm stays this far above a grasped object's top [m]
+PLACE_HEIGHT = 0.006  # a placed object is released with its bottom this far above the support [m]
+FOOTPRINT_MARGIN = 0.03  # free spots keep this much room around other objects [m]
+HAND_CLEARANCE = 0.09  # ... and this much from the spot's centre, for the open fingers [m]
+REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion source [m]
+SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
+# The arm reaches a table-top point comfortably when it is this far (horizontally) from the
+# shoulder_lift joint; the numbers bracket the Fetch's reach with a top-down gripper.
+REACH_MIN, REACH_MAX = 0.35, 0.82
+# shoulder_lift_joint's origin in base_link at torso_lift = 0 (sum of the torso, shoulder_pan and
+# shoulder_lift joint origins in models/fetch/KINEMATICS.md) [m].
+p_BShoulder_at_zero_lift = np.array([-0.086875 + 0.119525 + 0.117, 0.0, 0.37743 + 0.34858 + 0.06])
+PREFERRED_REACH = 0.55  # placing prefers spots this far in front of the shoulder [m] ...
+ROOM_BONUS = 0.5  # ... and with room around them: each metre of clearance (up to ROOM_CAP) is
+ROOM_CAP = 0.2  # worth this many metres of distance from the preferred point
+
+
+class MappingError(ValueError):
+    """A command that is understood but cannot be carried out here (nothing to pick, no free spot)."""
+
+
+def repulsion_points(obj: WorldObject) -> list[np.ndarray]:
+    """Repulsion sources that cover an object to keep away from: its centre and the four corners
+    of its top face (one source at the centre of a 30 cm book would let the hand skim its edge)."""
+    points = [obj.position.copy()]
+    half = 0.5 * np.asarray(obj.size)
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            points.append(obj.X_WO.multiply(np.array([sx * half[0], sy * half[1], half[2]])))
+    return points
+
+
+def grasp_position(obj: WorldObject) -> np.ndarray:
+    """Where gripper_link's origin goes to grasp `obj` from above [m]: over its centre, as low as
+    its centre, but high enough for the fingertips to clear the support and the palm to clear the
+    object's top (a tall can is held by its upper part)."""
+    p = obj.position.copy()
+    bottom = float(np.min(obj.corners()[:, 2]))
+    p[2] = max(p[2], bottom + GRIPPER_FINGERTIP_REACH + GRASP_CLEARANCE, obj.top_z - GRIPPER_PALM_OFFSET + PALM_CLEARANCE)
+    return p
+
+
+def grasp_orientation(obj: WorldObject, R_WG_now) -> np.ndarray:
+    """Top-down gripper orientation (quaternion w, x, y, z) whose fingers close across one pair of
+    `obj`'s vertical faces: the one of the four yaws nearest to the gripper's current yaw."""
+    R_WO = obj.X_WO.rotation().matrix()
+    yaw_object = float(np.arctan2(R_WO[1, 0], R_WO[0, 0]))
+    y_now = np.asarray(R_WG_now)[:, 1]
+    yaw_now = float(np.arctan2(y_now[1], y_now[0]))
+    quarter = np.pi / 2
+    yaw = yaw_object + quarter * round((yaw_now - yaw_object) / quarter)
+    # x_G points down; y_G (the fingers' closing axis) lies along the chosen face normal.
+    y_G = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+    x_G = np.array([0.0, 0.0, -1.0])
+    R = np.column_stack([x_G, y_G, np.cross(x_G, y_G)])
+    q = RotationMatrix(R).ToQuaternion()
+    return np.array([q.w(), q.x(), q.y(), q.z()])
+
+
+def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.ndarray:
+    """Where gripper_link's origin goes so that the held object's centre ends at `spot` [m]."""
+    p_GO_W = held.position - world.robot.gripper_position
+    if world.robot.holding != held.name or np.linalg.norm(p_GO_W) > 0.3:
+        # Not attached yet (a queued place): it will be held at its grasp point.
+        p_GO_W = held.position - grasp_position(held)
+    return np.asarray(spot, dtype=float) - p_GO_W
+
+
+def direction_vector(direction: str, perspective: str, world: World) -> np.ndarray:
+    """Unit vector in the world for a spoken direction, from the robot's or the speaker's view."""
+    if perspective == "speaker":
+        R = world.X_WS.rotation().matrix()
+    else:
+        R = world.robot.X_WB.rotation().matrix()
+    forward = _horizontal(R[:, 0])
+    left = _horizontal(R[:, 1])
+    to_speaker = _horizontal(world.speaker_position - world.robot.gripper_position)
+    table = {
+        "left": left, "right": -left, "forward": forward, "back": -forward, "backward": -forward,
+        "up": np.array([0.0, 0.0, 1.0]), "down": np.array([0.0, 0.0, -1.0]),
+        "toward_speaker": to_speaker, "away_from_speaker": -to_speaker,
+    }
+    if direction not in table:
+        raise MappingError(f"unknown direction {direction!r}; expected one of: {', '.join(table)}")
+    return table[direction]
+
+
+def _horizontal(v: np.ndarray) -> np.ndarray:
+    v = np.array([v[0], v[1], 0.0])
+    n = np.linalg.norm(v)
+    return v / n if n > 1e-9 else np.array([1.0, 0.0, 0.0])
+
+
+def relative_spot(reference: WorldObject, relation: str, distance_m: float | None, perspective: str,
+                  world: World, placed: WorldObject) -> np.ndarray:
+    """A point next to `reference`: "20 cm to the left of the red block" [m].
+
+    Without a metric distance, the spot is beside the reference with a gap of FOOTPRINT_MARGIN.
+    """
+    directions = {
+        "left_of": "left", "right_of": "right", "in_front_of": "back", "behind": "forward",
+    }
+    if relation in directions:
+        u = direction_vector(directions[relation], perspective, world)
+    elif relation in ("near", "next_to", "beside"):
+        u = _horizontal(world.robot.gripper_position - reference.position)
+    elif relation == "away_from":
+        u = _horizontal(reference.position - world.robot.X_WB.translation())
+        distance_m = distance_m or 0.25
+    else:
+        raise MappingError(f"cannot place something {relation!r} an object")
+    if distance_m is None:
+        distance_m = _extent_along(reference, u) + _extent_along(placed, u) + FOOTPRINT_MARGIN
+    return reference.position + distance_m * u
+
+
+def _extent_along(obj: WorldObject, u: np.ndarray) -> float:
+    """Half the width of `obj`'s box along the horizontal direction u [m]."""
+    R = obj.X_WO.rotation().matrix()
+    return float(0.5 * np.sum(np.abs(R.T @ u) * obj.size))
+
+
+def support_under(obj: WorldObject, world: World) -> WorldObject:
+    """The object whose top face is right under `obj` (the table under a block)."""
+    best = None
+    bottom = float(np.min(obj.corners()[:, 2]))
+    for other in world.objects:
+        if other.name == obj.name or not _covers(other, obj.position[:2]):
+            continue
+        if other.top_z <= bottom + 0.02 and (best is None or other.top_z > best.top_z):
+            best = other
+    if best is None:
+        raise MappingError(f"nothing is under {obj.name!r} to put things on")
+    return best
+
+
+def lowest_hand_height(p: np.ndarray, world: World) -> float:
+    """The lowest height [m] gripper_link's origin may take over the horizontal point p: the
+    fingertips (or the bottom of what the hand holds) stay GRASP_CLEARANCE above the surface under
+    it."""
+    reach = GRIPPER_FINGERTIP_REACH
+    if world.robot.holding is not None:
+        held = world.object(world.robot.holding)
+        reach = max(reach, world.robot.gripper_position[2] - float(np.min(held.corners()[:, 2])))
+    surface = support_top_under(np.array([p[0], p[1], np.inf]), world)
+    return surface + reach + GRASP_CLEARANCE
+
+
+def support_top_under(p: np.ndarray, world: World) -> float:
+    tops = [o.top_z for o in world.objects if _covers(o, p[:2]) and o.top_z <= p[2] + 1e-9]
+    return max(tops, default=0.0)
+
+
+def _covers(obj: WorldObject, xy, inset: float = 0.0) -> bool:
+    p_O = obj.X_WO.inverse().multiply(np.array([xy[0], xy[1], obj.position[2]]))
+    return bool(np.all(np.abs(p_O[:2]) <= 0.5 * np.asarray(obj.size[:2]) - inset))
+
+
+def reachable(world: World, p: np.ndarray) -> bool:
+    """Whether a table-top point is within the arm's comfortable top-down reach."""
+    p_WShoulder = world.robot.X_WB.multiply(p_BShoulder_at_zero_lift + [0, 0, world.robot.torso_lift])
+    horizontal = np.linalg.norm((p - p_WShoulder)[:2])
+    forward = world.robot.X_WB.rotation().matrix()[:, 0] @ (p - p_WShoulder)
+    return bool(REACH_MIN <= horizontal <= REACH_MAX and forward > 0.2)
+
+
+def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion_sources,
+              keep_away=(), avoid_spots=()) -> np.ndarray:
+    """A free, reachable point on `support`'s top face for `placed`'s centre [m].
+
+    Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for
+    the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from
+    every repulsion source, spot to avoid (one whose plan failed) and kept-away object.
+    Among the free spots, the one nearest to a comfortable point in front of the robot wins, with
+    a bonus for room around it (a spot that hugs another object makes the hand pass close to it);
+    ties break by grid order.
+
+    Raises:
+        MappingError: no spot is free.
+    """
+    radius = 0.5 * float(np.hypot(placed.size[0], placed.size[1]))
+    half = 0.5 * np.asarray(support.size[:2]) - radius - 0.01
+    if np.any(half < 0):
+        raise MappingError(f"{placed.name!r} does not fit on {support.name!r}")
+    xs = np.arange(-half[0], half[0] + 1e-9, SPOT_GRID)
+    ys = np.arange(-half[1], half[1] + 1e-9, SPOT_GRID)
+    z = support.top_z + 0.5 * placed.size[2] + PLACE_HEIGHT
+    others = [o for o in world.objects if o.name not in (support.name, placed.name)]
+    avoid_points = [np.asarray(s, dtype=float) for s in np.asarray(repulsion_sources).reshape(-1, 3)]
+    avoid_points += [np.asarray(s, dtype=float) for s in avoid_spots]
+    avoid_boxes = [world.object(n) for n in keep_away if n != support.name]
+    p_WShoulder = world.robot.X_WB.multiply(p_BShoulder_at_zero_lift + [0, 0, world.robot.torso_lift])
+    preferred = p_WShoulder + PREFERRED_REACH * world.robot.X_WB.rotation().matrix()[:, 0]
+    best, best_score = None, np.inf
+    for x in xs:
+        for y in ys:
+            p = support.X_WO.multiply(np.array([x, y, 0.0]))
+            p[2] = z
+            if not reachable(world, p):
+                continue
+            clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
+            if any(_xy_distance_to_box(p, o) < clearance for o in others if o.top_z > support.top_z - 0.01):
+                continue
+            if any(np.linalg.norm((p - s)[:2]) < REPULSION_KEEP_OUT + radius for s in avoid_points):
+                continue
+            if any(_xy_distance_to_box(p, o) < REPULSION_KEEP_OUT for o in avoid_boxes):
+                continue
+            room = min([_xy_distance_to_box(p, o) for o in others] + [ROOM_CAP])
+            score = np.linalg.norm((p - preferred)[:2]) - ROOM_BONUS * room
+            if score < best_score - 1e-12:
+                best, best_score = p, score
+    if best is None:
+        raise MappingError(f"no free spot on {support.name!r} for {placed.name!r} within reach")
+    return best
+
+
+def _xy_distance_to_box(p: np.ndarray, box: WorldObject) -> float:
+    p_O = box.X_WO.inverse().multiply(np.array([p[0], p[1], box.position[2]]))
+    excess = np.maximum(np.abs(p_O[:2]) - 0.5 * np.asarray(box.size[:2]), 0.0)
+    return float(np.linalg.norm(excess))
