@@ -14,7 +14,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "dgg_drake"
 
 LAYERS = {
-    "vocabulary": 0, "paths": 0, "output_files": 0, "costs": 0, "world": 0,
+    "vocabulary": 0, "paths": 0, "output_files": 0, "costs": 0, "world": 0, "scenario_files": 0,
     "narration": 0, "replay_overlay": 0, "replay_browser": 0,
     "scenario": 1, "fetch": 1,
     "grounding": 2, "mapping": 2, "planning": 2, "metrics": 2, "plots": 2,

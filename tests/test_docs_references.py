@@ -44,9 +44,6 @@ KNOWN_DANGLING = {
     # (file under dgg_drake/, reference): what it should point to.
     ("dgg_drake/fetch.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
     ("dgg_drake/fetch.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md#links",
-    ("dgg_drake/scenario.py", "shared/reference/fetch_kinematics.md"):
-        "models/fetch/KINEMATICS.md#poses",
-    ("dgg_drake/scenario.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md#joints",
     ("dgg_drake/systems/messages.py", "DESIGN.md"): "docs/design.md#lessons-from-drake",
     ("dgg_drake/grounding/features.py", "scratch/sim_study.py"):
         "docs/design.md#grounding-grounding (seed-word prototypes, 2026-12-12)",
