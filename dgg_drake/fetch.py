@@ -25,7 +25,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
 
 from dgg_drake import paths
-from dgg_drake.world import ARM_JOINT_NAMES, NUM_ARM_JOINTS
+from dgg_drake.world import ARM_JOINT_NAMES, NUM_ARM_JOINTS, TUCKED_ARM_POSITIONS  # noqa: F401 (fetch.TUCKED_ARM_POSITIONS)
 
 FETCH_ARM_JOINTS = ARM_JOINT_NAMES
 """The paper's 7 arm joints, shoulder_pan .. wrist_roll, in the order used for arm q and v."""
@@ -60,9 +60,6 @@ configuration (fetch_moveit_config/config/joint_limits.yaml), as listed in the "
 (MoveIt)" column of shared/reference/fetch_kinematics.md. fetch.sdf carries the same numbers as
 drake:acceleration, so `plant.GetAccelerationUpperLimits()` agrees (a test checks it).
 """
-
-TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
-"""(7,) the tucked arm of Fetch's tuck_arm script (fetch_teleop) [rad], FETCH_ARM_JOINTS order."""
 
 TUCKED_TORSO_LIFT = 0.05
 """torso_lift_joint position [m] of the tucked pose."""

@@ -34,17 +34,10 @@ from dgg_drake.scenario_files import (  # noqa: F401
 # The accepted colours ("grey" is read as "gray") and categories are the vocabulary's.
 from dgg_drake.vocabulary import CATEGORIES, COLOR_ALIASES, COLORS  # noqa: E402,F401
 from dgg_drake.world import ARM_JOINT_NAMES, pose_from_xyz_rpy_deg
+from dgg_drake.world import TUCKED_ARM_POSITIONS as TUCKED_ARM
 
-TUCKED_ARM_POSITIONS = {
-    "shoulder_pan_joint": 1.32,
-    "shoulder_lift_joint": 1.40,
-    "upperarm_roll_joint": -0.2,
-    "elbow_flex_joint": 1.72,
-    "forearm_roll_joint": 0.0,
-    "wrist_flex_joint": 1.66,
-    "wrist_roll_joint": 0.0,
-}
-"""Fetch's own tuck_arm configuration (models/fetch/KINEMATICS.md, Poses), the default start."""
+TUCKED_ARM_POSITIONS = dict(zip(ARM_JOINT_NAMES, map(float, TUCKED_ARM)))
+"""world.TUCKED_ARM_POSITIONS by joint name [rad]: Fetch's tuck_arm configuration, the default start."""
 
 TORSO_LIFT_LIMITS = (0.0, 0.38615)  # torso_lift_joint limits [m] (models/fetch/KINEMATICS.md, Joints)
 ARM_POSITION_LIMITS = {  # revolute arm joints' limits [rad] (KINEMATICS.md); the rest are continuous

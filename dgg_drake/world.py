@@ -31,6 +31,11 @@ ARM_JOINT_NAMES = (
 
 NUM_ARM_JOINTS = len(ARM_JOINT_NAMES)
 
+TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
+"""(7,) the tucked arm of Fetch's tuck_arm script (fetch_teleop) [rad], ARM_JOINT_NAMES order
+(models/fetch/KINEMATICS.md, Poses): the scenarios' default start. fetch.TUCKED_ARM_POSITIONS and,
+by joint name, scenario.TUCKED_ARM_POSITIONS are this array."""
+
 
 @dataclass(frozen=True)
 class WorldObject:

@@ -7,6 +7,7 @@ import pytest
 from pydrake.math import RigidTransform
 
 from dgg_drake.mapping import (
+    PLACE_HEIGHT,
     REPULSION_KEEP_OUT,
     RETREAT_HEIGHT,
     Instruction,
@@ -61,7 +62,8 @@ def test_place_on_the_table_targets_a_free_spot_on_its_top():
     H = state.parameters
     assert state.current.kind == "place" and state.current.support == "table"
     spot = state.current.spot
-    assert spot[2] == pytest.approx(0.72 + 0.025 + 0.006)  # bottom just above the top face
+    top, half_height = world.object("table").top_z, 0.5 * world.object("cube").size[2]
+    assert spot[2] == pytest.approx(top + half_height + PLACE_HEIGHT)  # bottom just above the top face
     # The held cube is centred on the gripper, so the gripper goes to the spot itself.
     np.testing.assert_allclose(H.target_position, spot)
     assert H.position_weight > 0 and H.collision_weight > 0 and H.upvector_weight > 0
@@ -142,7 +144,7 @@ def test_move_the_can_on_the_table_picks_then_places():
     grasped = advance_task(state, arrive(state, world))
     assert grasped.holding == "red_1" and grasped.current.kind == "place"
     spot = grasped.current.spot
-    assert abs(spot[2] - (0.72 + 0.025 + 0.006)) < 1e-9
+    assert abs(spot[2] - (world.object("table").top_z + 0.5 * world.object("red_1").size[2] + PLACE_HEIGHT)) < 1e-9
     # The gripper holds red_1 above its centre: the goal is above the spot by that offset.
     offset = grasp_position(world.object("red_1")) - world.object("red_1").position
     np.testing.assert_allclose(grasped.current.goal, spot + offset, atol=1e-9)

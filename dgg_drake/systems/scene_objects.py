@@ -32,6 +32,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.fetch import GRIPPER_PALM_OFFSET, GRIPPER_UP_AXIS_G
+from dgg_drake.mapping import PALM_CLEARANCE  # a held object's top stays this far below the palm
 from dgg_drake.vocabulary import CATEGORY_INFO, COLOR_RGBA
 from dgg_drake.world import World, WorldObject
 
@@ -40,10 +41,6 @@ CATEGORY_SHAPES = {c.name: c.shape for c in CATEGORY_INFO}
 
 PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
-
-
-PALM_CLEARANCE = 0.006
-"""A held object's top stays this far below the palm [m]."""
 
 
 CONTAINER_WALL = 0.006
