@@ -29,6 +29,7 @@ from dgg_drake.world import World
 
 ARRIVAL_DISTANCE = 0.02  # the gripper has arrived within this of its goal [m] ...
 ARRIVAL_SPEED = 0.03  # ... moving slower than this [m/s]
+STOP_LOOKAHEAD = 0.25  # "stop": the hand comes to rest at its position + this [s] x its velocity
 THERE_RADIUS = 0.15  # objects this close to a rejected spot are what "there" meant [m]
 DEFAULT_MOVE_DISTANCE = 0.10  # "move left" [m]
 RETREAT_HEIGHT = 0.08
@@ -161,7 +162,7 @@ def _stop(state: TaskState, world: World, negated: bool) -> TaskState:
     p = world.robot.gripper_position
     v = world.robot.V_WG[3:]
     # Come to rest a little ahead, as a person braking would, rather than snapping back.
-    stop_at = p + 0.25 * v
+    stop_at = p + STOP_LOOKAHEAD * v
     suspended = state.current if state.current is not None and state.current.kind != "stop" else state.suspended
     return dataclasses.replace(
         state, current=Task("stop", goal=stop_at), suspended=suspended, last_event="stopping"

@@ -132,6 +132,7 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
 )
 from dgg_drake.planning.results import PlanResult, StartReport
 from dgg_drake.planning.timing import retime_to_limits
+from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     segment_hull_matrices,
@@ -142,6 +143,10 @@ from dgg_drake.world import NUM_ARM_JOINTS, World
 
 SLOWING_START_SPEED = 0.02
 """A plan is slowed down in time only if no joint moves faster than this at its start [rad/s]."""
+
+BRAKING_START_SPEED = 0.05
+"""A start whose gripper moves towards the target faster than this [m/s] may get a duration
+shorter than min_duration: the time to brake to rest there (MotionPlanner._braking_duration)."""
 
 NOMINAL_SPEED = 0.25
 """End-effector speed [m/s] that times a plan outside a speed zone."""
@@ -206,6 +211,7 @@ class _Problem:
     start_phase_end: float = 0.0  # constraint samples up to this time [s] are in the "start" phase
     checked_start_phase_end: float = 0.0  # the same for the dense checks: the first segment [s]
     approach_phase_start: float = math.inf  # samples from this time [s] are in the "approach" phase
+    fixed_goal: bool = False  # the trajectory ends exactly at `goal` (a waypoint, no target)
 
 
 class TrajectoryCost:
@@ -588,10 +594,66 @@ class MotionPlanner:
         Raises:
             ValueError: q0/v0 of the wrong shape or not finite, or `holding` names no object.
         """
-        started = time.perf_counter()
-        options = self.options
         q0 = _checked_vector(q0, "q0")
         v0 = np.zeros(NUM_ARM_JOINTS) if v0 is None else _checked_vector(v0, "v0")
+        if not self.model.is_compatible(world):
+            self._build_model(world)
+        folded_at_rest = (
+            H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and self._is_folded(q0)
+        )
+        if folded_at_rest:
+            # Unfolding from a folded arm: through the waypoint first (measured from tucked: 0.9 s
+            # for both legs against 6-25 s for one direct plan, which failed on a held cube).
+            unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
+            if unfolded.success:
+                return unfolded
+        direct = self._plan_once(world, H, q0, v0, holding, warm_start)
+        if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
+            return direct
+        return plan_through_waypoint(self, world, H, q0, holding, direct)
+
+    def plan_to_configuration(
+        self, world: World, H: CostParameters, q0, goal, holding: str | None = None
+    ) -> PlanResult:
+        """A rest-to-rest trajectory from q0 that ends exactly at the configuration `goal` (7,)
+        [rad], H's target ignored (its other terms, e.g. upright and slowly, kept)."""
+        q0, goal = _checked_vector(q0, "q0"), _checked_vector(goal, "goal")
+        H = replace(H, position_weight=0.0, orientation_weight=0.0)
+        return self._plan_once(
+            world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal
+        )
+
+    def upright_waypoint(self, world: World, H: CostParameters, q0, holding: str) -> np.ndarray | None:
+        """A waypoint near the ready pose with the held object as H's up-vector term wants it
+        (its gripper point the ready pose's), clear by the margin; None if IK finds none.
+
+        A held object whose grasp was taken in another pose (tucked, say) is not upright at the
+        ready pose; the motion on from there would have to turn the wrist a long way."""
+        q0 = _checked_vector(q0, "q0")
+        scene = self._configure(world, q0, holding, None, self.options.collision_margin)
+        problem = _Problem(
+            H=H, target=None, R_target=np.eye(3), up_axis_G=scene.X_GO.rotation().matrix()[:, 2],
+            samples_per_segment=self.options.samples_per_segment, collision_samples_per_segment=2,
+            margin=self.options.collision_margin,
+            collision_weight=H.collision_weight * TERM_SCALES["collision"], holding=holding,
+        )
+        point = self.model.gripper_pose(self._contexts["approach"], READY_ARM_POSITIONS).translation()
+        rng = np.random.default_rng(self.options.random_seed)
+        guesses = [READY_ARM_POSITIONS] + [
+            READY_ARM_POSITIONS + rng.normal(scale=0.5, size=NUM_ARM_JOINTS) for _ in range(2)
+        ]
+        for guess in guesses:
+            q, reached = self._solve_ik(READY_ARM_POSITIONS, guess, point, problem, terms=True)
+            if reached:
+                return q
+        return None
+
+    def _plan_once(
+        self, world, H, q0, v0, holding, warm_start, goal_configuration=None
+    ) -> PlanResult:
+        """plan() without the unfold waypoint; or, with `goal_configuration`, to that q."""
+        started = time.perf_counter()
+        options = self.options
         if not self.model.is_compatible(world):
             self._build_model(world)
         target = np.array(H.target_position, dtype=float) if H.position_weight > 0 else None
@@ -624,7 +686,10 @@ class MotionPlanner:
                 target_reachable=reachable,
                 goal=goal if holding is None and self._is_far(q0, target) else None,
             )
-        duration = self._duration(q0, goal, H, target)
+        elif goal_configuration is not None:
+            goal = np.array(goal_configuration, dtype=float)
+            problem = replace(problem, goal=goal, fixed_goal=True)
+        duration = self._duration(q0, goal, H, target, v0)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
         start_end, approach_start = self._phase_times(
             world, knot_times, q0, goal, scene.start_contacts
@@ -719,7 +784,12 @@ class MotionPlanner:
         retimed = None
         if options.time_optimal:
             retimed = retime_to_limits(
-                self.model, trajectory, H, v0, approach_speed=options.approach_speed
+                self.model,
+                trajectory,
+                H,
+                v0,
+                approach_speed=options.approach_speed,
+                slow_near=[obj for obj in world.objects if obj.name != holding],
             )
         if retimed is not None:
             start_phase_end = float(np.interp(start_phase_end, *retimed.path_times))
@@ -972,7 +1042,7 @@ class MotionPlanner:
         clearance = self.model.min_clearances(self._contexts["approach"], q[None], margin)[0]
         return bool(clearance[0] >= margin - 1e-4)
 
-    def _duration(self, q0, goal, H: CostParameters, target) -> float:
+    def _duration(self, q0, goal, H: CostParameters, target, v0) -> float:
         """T from H.max_speed and the joint velocity and acceleration limits (module docstring)."""
         options = self.options
         duration = options.min_duration
@@ -990,7 +1060,30 @@ class MotionPlanner:
                 duration,
                 float(np.max(np.sqrt(6 * distance / (0.8 * self.model.acceleration_upper)))),
             )
-        return float(min(duration, options.max_duration))
+        duration = min(duration, options.max_duration)
+        if target is not None:
+            duration = min(duration, self._braking_duration(q0, v0, target))
+        return float(duration)
+
+    def _braking_duration(self, q0, v0, target) -> float:
+        """How long a start moving towards a near target takes to come to rest there [s] (inf
+        when it does not move towards it): 2 d / v at constant deceleration, and at least the
+        time each joint needs to stop within 0.8 x its acceleration limit.
+
+        The start velocity is fixed, so a longer duration stretches the path along it and
+        carries the hand past the target and back (measured on Fig. 1's stop: 1.5 cm past it,
+        then back at 0.06 m/s).
+        """
+        kinematics = self.model.kinematics.forward(q0[None])
+        p_start = kinematics.p_WG[0]
+        v_start = kinematics.translational_velocity(v0[None])[0]
+        offset = target - p_start
+        distance = float(np.linalg.norm(offset))
+        toward = float(v_start @ offset) / max(distance, 1e-9)
+        if toward < BRAKING_START_SPEED:
+            return math.inf
+        joints = float(np.max(np.abs(v0) / (0.8 * self.model.acceleration_upper)))
+        return max(2.0 * distance / toward, joints)
 
     def _start_trajectories(self, knot_times, q0, v0, goal, problem: _Problem):
         """Yields the initial guesses (name, trajectory on the knot times) in options.starts order.
@@ -1020,7 +1113,11 @@ class MotionPlanner:
             elif name == "hold":
                 yielded = True
                 yield name, rest_to_rest([q0])
-            elif name == "ready" and np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE:
+            elif (
+                name == "ready"
+                and np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE
+                and np.max(np.abs(goal - READY_ARM_POSITIONS)) > 1e-6
+            ):
                 # Unfold through a ready pose over the table rather than sweep the hand low in
                 # front of the robot (what a straight line in joint space from tucked does).
                 yielded = True
@@ -1129,6 +1226,9 @@ class MotionPlanner:
         if problem.goal is not None and problem.target_reachable:
             metric = self._joint_time_weights / self._joint_time_weights.mean()
             prog.AddQuadraticErrorCost(GOAL_PULL_WEIGHT * np.diag(metric), problem.goal, P[-1])
+
+        if problem.fixed_goal:
+            prog.AddBoundingBoxConstraint(problem.goal, problem.goal, P[-1])
 
         # The terminal position: a hard constraint at the IK goal point (the target if reachable).
         if problem.goal_position is not None:

@@ -8,6 +8,7 @@ from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.mapping import (
+    STOP_LOOKAHEAD,
     MappingError,
     TaskState,
     advance_task,
@@ -153,8 +154,11 @@ class ConstraintMapper(LeafSystem):
     def _calc_cost_parameters(self, context, output):
         current = self._get(context)
         task = current.task
+        # A stop's rest point is chosen by the planner, from the state when its plan takes effect.
+        stopping = task.current is not None and task.current.kind == "stop"
         output.set_value(
-            CostParametersCommand(task.sequence, current.parameters_time, task.parameters, task.holding)
+            CostParametersCommand(task.sequence, current.parameters_time, task.parameters, task.holding,
+                                  STOP_LOOKAHEAD if stopping else None)
         )
 
     def _calc_grasp(self, context, output):
