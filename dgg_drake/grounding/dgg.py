@@ -409,8 +409,8 @@ class Grounder:
         """The phrase tree of `text` as the grounder reads it (after the front end)."""
         return self.parser.parse(self._read(text, ()).normalized or text)
 
-    def _read(self, text: str, scene_words) -> Reading:
-        reading = self.front_end.read(text, scene_words)
+    def _read(self, text: str, scene_words, previous: str = "") -> Reading:
+        reading = self.front_end.read(text, scene_words, previous)
         # A refused text is parsed as it was typed (its first MAX_CHARACTERS): the best guesses
         # are reported, and the parser bounds its own work.
         return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
@@ -433,7 +433,7 @@ class Grounder:
         if holding is not None and holding not in world.object_names():
             raise ValueError(f"holding={holding!r} is not an object of the scene; the scene has: "
                              f"{', '.join(world.object_names())}")
-        reading = self._read(text, _scene_words(world))
+        reading = self._read(text, _scene_words(world), getattr(previous, "normalized_text", ""))
         parse = self.parser.parse(reading.normalized)
         best = None
         for root in (parse.root, *parse.alternatives):

@@ -49,7 +49,7 @@ from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import lexicon, numbers, spelling
+from dgg_drake.grounding import discourse, lexicon, numbers, spelling
 
 MAX_WORDS = 120
 """Text with more words than this is refused (not understood, with the reason); 80 are always read."""
@@ -57,6 +57,8 @@ MAX_CHARACTERS = 2000
 """Text longer than this (characters) is refused before it is tokenised."""
 KNOWN_GLOVE_WORDS = 40_000
 """GloVe's most frequent words count as known words (rarer GloVe entries are mostly typos and names)."""
+RARE_GLOVE_RANK = 10_000
+"""A GloVe word this rare or rarer that is two swapped letters of a function word is that word mistyped."""
 TARGET_GLOVE_WORDS = 30_000
 """A word GloVe does not know at all may be corrected to one of GloVe's most frequent words."""
 
@@ -164,7 +166,7 @@ _SETUP_OPENERS = tuple(tuple(p.split()) for p in (
     "there is", "there are", "there 's", "there were", "there will be", "i see", "i can see", "you see",
     "you can see", "you 'll see", "you will see", "you have", "we have", "i have", "here are", "here is",
     "here 's", "in front of you are", "in front of you there", "on the table there", "on the table are",
-    "on the table is", "look at",
+    "on the table is", "look at", "you know", "do you see", "can you see",
 ))
 _DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
                           "one", "my", "your", "its", "our", "their"})
@@ -282,9 +284,11 @@ class FrontEnd:
         self._word_tags = _word_tags()
 
     # -- the whole text -------------------------------------------------------------------------
-    def read(self, text: str, scene_words: Iterable[str] = ()) -> Reading:
+    def read(self, text: str, scene_words: Iterable[str] = (), previous: str = "") -> Reading:
         """The Reading of `text`; `scene_words` are the scene's object names, colours and categories
-        (known words, and correction targets). Never raises for a str."""
+        (known words, and correction targets); `previous` is what the parser read of the previous
+        line of the conversation (its `normalized`), which a correction ("no, not the bowl, the
+        plate") rewrites. Never raises for a str."""
         if not isinstance(text, str):
             raise ValueError(f"command text must be a str, got {type(text).__name__}")
         if len(text) > MAX_CHARACTERS:
@@ -307,16 +311,45 @@ class FrontEnd:
             sentence = self._strip_wrappers(sentence)
             if not sentence:
                 continue
-            if index < len(sentences) - 1 and (_starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)):
+            if index < len(sentences) - 1 and (_starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
+                                               or context and discourse.is_rejection(sentence)):
                 context.append(sentence)
             else:
                 commands.append(sentence)
         if not commands and context:
             commands.append(context.pop())
+        commands = [self._discourse(sentence, index == 0 and previous, scene) for index, sentence in enumerate(commands)]
         if context:
+            described = [d for setup in context for d in discourse.described_objects(setup, self._tags(setup))]
+            commands = [discourse.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands]
             commands = [self._fill_from_context(sentence, context) for sentence in commands]
         normalized = " . ".join(" ".join(s) for s in commands)
         return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
+
+    def _tags(self, tokens: list[str]) -> list[str]:
+        return discourse.tags_of(self._tag, tokens)
+
+    def _discourse(self, sentence: list[str], previous: str, scene: frozenset[str]) -> list[str]:
+        """One command sentence with its discourse rewrites (discourse.py): a correction of the
+        previous line, a noun phrase said before its pronoun, a "don't" clause said first, a
+        fragment, a "put it down" that says no place. The tagger runs only on a sentence one of
+        them may apply to."""
+        if "table" in scene:
+            sentence = discourse.complete_put_down(sentence, ())
+        if not sentence or "," not in sentence and not (previous and "not" in sentence) \
+                and sentence[0] not in discourse.FRAGMENT_STARTS and sentence[0] not in discourse.HAND_OVER_VERBS:
+            return sentence
+        tags = self._tags(sentence)
+        if previous:
+            corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split())
+            if corrected is not sentence:
+                sentence, tags = corrected, self._tags(corrected)
+        for rewrite in (discourse.resolve_topic, discourse.hand_over, discourse.negation_last,
+                        discourse.attach_side, discourse.complete_fragment):
+            rewritten = rewrite(sentence, tags)
+            if rewritten is not sentence:
+                sentence, tags = rewritten, self._tags(rewritten)
+        return sentence
 
     def _scene_words(self, scene_words: Iterable[str]) -> frozenset[str]:
         out = set()
@@ -397,6 +430,18 @@ class FrontEnd:
 
         return min(options, key=key)[2]
 
+    def _swapped_function_word(self, word: str, scene: frozenset[str]) -> str | None:
+        """The function word `word` is two swapped letters of, when `word` is a rare word GloVe
+        knows and no project word ("teh" -> "the", "nad" -> "and"): GloVe learned such typos
+        as words, so they would pass as known."""
+        if word in self._project.rank or word in scene or self._rank.get(word, 0) < RARE_GLOVE_RANK:
+            return None
+        for k in range(len(word) - 1):
+            swapped = word[:k] + word[k + 1] + word[k] + word[k + 2:]
+            if swapped in lexicon.CLOSED_CLASS_TAGS:
+                return swapped
+        return None
+
     def _correct(self, tokens: list[str], scene: frozenset[str]) -> tuple[list[str], list[Correction]]:
         typos = {}
         for i, token in enumerate(tokens):
@@ -404,6 +449,8 @@ class FrontEnd:
                 options = self._options(token, scene)
                 if options:
                     typos[i] = options
+            elif token.isalpha() and len(token) >= 3 and (swapped := self._swapped_function_word(token, scene)):
+                typos[i] = [(1, 0, swapped)]
         if not typos:
             return tokens, []
         expected = [None] * len(tokens)
@@ -545,33 +592,49 @@ class FrontEnd:
         return stem
 
     def _fill_from_context(self, sentence: list[str], context: list[list[str]]) -> list[str]:
-        """A bare "one"/"ones" (or "it"/"them") of a command filled with the one colour and the one
-        category the set-up sentences name ("take the middle one" -> "take the middle green block")."""
+        """A bare "one"/"ones" (or "it"/"them") of a command filled with what the set-up sentences
+        name: their one category and, if they name one, their one colour ("There are four blue
+        blocks. Take the one nearest the middle" -> "take the blue block nearest the middle");
+        with several categories, only their one colour ("There's a green block and a green
+        bottle. I want the one on my right." -> "the green one on my right"). Words after a
+        place word ("on the table") say where, not what, and do not count."""
         colours, categories = set(), set()
         for setup in context:
+            where = False
             for word in setup:
+                if word in ("and", ","):
+                    where = False
+                elif word in discourse.PLACE_PREPOSITIONS:
+                    where = True
+                if where:
+                    continue
                 if word in self._colour_words:
                     colours.add(self._colour_words[word])
                 singular = _singular(word)
                 if word in self._category_words or singular in self._category_words:
-                    categories.add(word if word in self._category_words else singular)
+                    categories.add(self._category_words.get(word) or self._category_words[singular])
         if not categories:
             return sentence
         own_category = any(w in self._category_words or _singular(w) in self._category_words for w in sentence)
+        colour = next(iter(colours)) if len(colours) == 1 else None
         out = []
         for i, word in enumerate(sentence):
             following = sentence[i + 1] if i + 1 < len(sentence) else None
-            before = sentence[max(0, i - 3):i]
-            if word in ("one", "ones") and i > 0 and following != "of" and len(categories) == 1 and not own_category:
-                noun = next(iter(categories))
-                if word == "ones":
-                    noun = _plurals(noun)[0]
-                colour = [next(iter(colours))] if len(colours) == 1 and not any(w in self._colour_words for w in before) else []
-                out.extend([*colour, noun])
+            start = max((k + 1 for k in range(i) if sentence[k] in _DETERMINERS or sentence[k] in discourse.PLACE_PREPOSITIONS), default=0)
+            own = sentence[start:i]
+            described = any(w in self._category_words or _singular(w) in self._category_words for w in own)
+            has_colour = any(w in self._colour_words for w in own)
+            if word in ("one", "ones") and i > 0 and following != "of" and following not in self._category_words \
+                    and not described:
+                if len(categories) == 1:
+                    noun = next(iter(categories))
+                    out.extend([*([colour] if colour and not has_colour else []),
+                                _plurals(noun)[0] if word == "ones" else noun])
+                else:
+                    out.extend([*([colour] if colour and not has_colour else []), word])
             elif word in ("it", "them") and len(categories) == 1 and not own_category and i > 0:
                 noun = next(iter(categories))
-                colour = [next(iter(colours))] if len(colours) == 1 else []
-                out.extend(["the", *colour, noun if word == "it" else _plurals(noun)[0]])
+                out.extend(["the", *([colour] if colour else []), noun if word == "it" else _plurals(noun)[0]])
             else:
                 out.append(word)
         return out
