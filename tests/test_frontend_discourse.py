@@ -155,3 +155,20 @@ def test_a_swapped_function_word_that_glove_knows_is_still_a_typo(grounder):
     result = ground(grounder, RED_GREEN, "hand me teh green block")
     assert ("teh", "the") in result.corrections
     assert result.understood and result.command == "pick_up" and result.object == "green_1"
+
+
+@pytest.mark.parametrize("text, normalized", [
+    ("I want the green one. Could you pick it up?", "pick the green one up"),
+    ("The green block. Grab it, please.", "grab the green block"),
+])
+def test_a_noun_phrase_sentence_before_its_pronoun_is_one_command(grounder, text, normalized):
+    result = ground(grounder, RED_GREEN, text, holding=None)
+    assert result.normalized_text == normalized
+    assert result.understood and result.command == "pick_up" and result.object == "green_1"
+
+
+def test_on_my_left_said_after_a_left_of_is_whose_left(grounder):
+    result = ground(grounder, RED_GREEN, "put it down just to the left of the cup, on my left", holding="red_1")
+    assert result.normalized_text == "put it down just to my left of the cup"
+    assert result.understood and result.command == "place" and result.reference == "cup"
+    assert result.relation == "left_of" and result.perspective == "speaker"

@@ -15,6 +15,7 @@ a command or a relation: the learned factors read the rewritten sentence, and th
 it (`normalized_text`).
 
     resolve_topic(tokens, tags)                 # "the red one , pick it up" -> "pick the red one up"
+    merge_topic_sentences(sentences, tag)       # "the red one . pick it up" -> one sentence, as above
     complete_fragment(tokens, tags)             # "on the plate" -> "put it on the plate"
     negation_last(tokens)                       # "do n't put it on x , put it on y" -> "put it on y , but do n't put it on x"
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
@@ -133,6 +134,22 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
         topic = ["the", *topic[1:]]
     rewritten = [*command[:at], *topic, *command[at + width:]]
     return _join([rewritten, *parts[index + 1:]])
+
+
+def merge_topic_sentences(sentences: list[list[str]], tag) -> list[list[str]]:
+    """A sentence that is only a noun phrase followed by a command whose pronoun takes it, made
+    one sentence ("I want the third green one. Please pick it up slowly." -> "pick the third
+    green one up slowly"), by `resolve_topic`."""
+    out: list[list[str]] = []
+    for sentence in sentences:
+        if out and "," not in out[-1] and _is_noun_phrase(out[-1], tags_of(tag, out[-1])):
+            joined = [*out[-1], ",", *sentence]
+            merged = resolve_topic(joined, tags_of(tag, joined))
+            if merged is not joined:
+                out[-1] = merged
+                continue
+        out.append(sentence)
+    return out
 
 
 def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:

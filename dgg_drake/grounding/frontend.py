@@ -318,6 +318,8 @@ class FrontEnd:
                 commands.append(sentence)
         if not commands and context:
             commands.append(context.pop())
+        if len(commands) > 1:
+            commands = discourse.merge_topic_sentences(commands, self._tag)
         commands = [self._discourse(sentence, index == 0 and previous, scene) for index, sentence in enumerate(commands)]
         if context:
             described = [d for setup in context for d in discourse.described_objects(setup, self._tags(setup))]
@@ -602,7 +604,7 @@ class FrontEnd:
         for setup in context:
             where = False
             for word in setup:
-                if word in ("and", ","):
+                if word in ("and", ",", "there"):  # "in the row closest to me there 's a blue one"
                     where = False
                 elif word in discourse.PLACE_PREPOSITIONS:
                     where = True
@@ -655,7 +657,7 @@ def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
 
 def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
-    "to the left of the cup, my left" -> "to my left of the cup"; "..., your right" or "from your
+    "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
         for phrase in view:
@@ -666,11 +668,14 @@ def _side_perspective(tokens: list[str]) -> list[str]:
                         rest = tokens[start + len(phrase):]
                         return [*rewritten[:len(rewritten) - (rewritten[-1:] == [","])], *rest]
     for k in range(len(tokens) - 2):
-        if tokens[k] == "," and tokens[k + 1] in ("my", "your") and tokens[k + 2] in ("left", "right") and (
-                k + 3 == len(tokens) or tokens[k + 3] in (",", "and", "then")):
-            rewritten = _relation_side(tokens[:k], tokens[k + 1], tokens[k + 2])
+        if tokens[k] != ",":
+            continue
+        owner = k + 2 if tokens[k + 1] in ("on", "to") else k + 1  # ", my left" or ", on my left"
+        if owner + 1 < len(tokens) and tokens[owner] in ("my", "your") and tokens[owner + 1] in ("left", "right") and (
+                owner + 2 == len(tokens) or tokens[owner + 2] in (",", "and", "then")):
+            rewritten = _relation_side(tokens[:k], tokens[owner], tokens[owner + 1])
             if rewritten is not None:
-                return [*rewritten, *tokens[k + 3:]]
+                return [*rewritten, *tokens[owner + 2:]]
     return tokens
 
 
