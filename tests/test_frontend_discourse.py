@@ -33,6 +33,7 @@ def ground(grounder, objects, *texts, holding=None):
     ("the green block, yes that one, can you pick it up", "pick the green block up"),
     ("um the green one, grab that", "grab the green one"),
     ("the block, it's on my left, grab it", "grab the block on my left"),  # the speaker's left is the robot's right
+    ("that one, the green block, grab it", "grab the green block"),
 ])
 def test_a_noun_phrase_said_first_is_what_the_pronoun_takes(grounder, text, normalized):
     result = ground(grounder, RED_GREEN, text)
@@ -172,3 +173,32 @@ def test_on_my_left_said_after_a_left_of_is_whose_left(grounder):
     assert result.normalized_text == "put it down just to my left of the cup"
     assert result.understood and result.command == "place" and result.reference == "cup"
     assert result.relation == "left_of" and result.perspective == "speaker"
+
+
+@pytest.mark.parametrize("correction", ["no, on the plate", "not there, on the plate"])
+def test_a_place_fragment_after_no_is_the_new_place(grounder, correction):
+    result = ground(grounder, RED_GREEN, "put it next to the cup", correction, holding="red_1")
+    assert result.normalized_text == "put it on the plate"
+    assert result.understood and result.command == "place" and result.object == "red_1"
+    assert result.reference == "plate" and result.relation == "on" and "plate" not in result.avoid
+
+
+@pytest.mark.parametrize("first, correction, reference, relation", [
+    ("put it on the plate", "no wait, the bowl", "bowl", "in"),
+    ("put it in the bowl", "no sorry, the plate", "plate", "on"),
+])
+def test_no_and_a_new_landmark_corrects_the_place(grounder, first, correction, reference, relation):
+    result = ground(grounder, PLATE_AND_BOWL, first, correction, holding="block")
+    assert result.understood and result.command == "place" and result.object == "block"
+    assert result.reference == reference and result.relation == relation
+
+
+def test_no_and_a_new_object_after_a_pick_is_the_object(grounder):
+    result = ground(grounder, RED_GREEN, "pick up the red block", "no, the green block")
+    assert result.understood and result.command == "pick_up" and result.object == "green_1"
+
+
+def test_a_bit_more_is_a_bit(grounder):
+    result = ground(grounder, RED_GREEN, "a bit more to the right", holding="red_1")
+    assert result.normalized_text == "move a bit to the right"
+    assert result.understood and result.command == "move" and result.direction == "right"

@@ -110,6 +110,8 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
         parts.append(part)
         part_tags.append(list(tags[k:k + len(part)]))
         k += len(part) + 1
+    while len(parts) > 2 and tuple(parts[0]) in ECHO_SEGMENTS:  # "that one , the green block , grab it"
+        parts, part_tags = parts[1:], part_tags[1:]
     if not _is_noun_phrase(parts[0], part_tags[0]):
         return tokens
     topic = list(parts[0])
@@ -160,10 +162,26 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
     phrase as a request for it), are returned as they are."""
     if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS for w, t in zip(tokens, tags)):
         return tokens
+    parts = segments(tokens)
+    if len(parts) > 1 and tuple(parts[0]) in CORRECTION_MARKERS:  # "no , on the plate"
+        rest = tokens[len(parts[0]) + 1:]
+        completed = complete_fragment(rest, tags[len(parts[0]) + 1:])
+        return completed if completed is not rest else tokens
+    if len(parts) == 2 and parts[0][:1] == ["not"]:  # "not there , on the plate"
+        first, second = parts[0], parts[1]
+        done_first = complete_fragment(first, tags[:len(first)])
+        done_second = complete_fragment(second, tags[len(first) + 1:])
+        if done_first is not first and done_second is not second:
+            # "not there": where the previous line was going, which the new place replaces
+            # (kept, "there" would be read as this sentence's own place)
+            return done_second if first[1:] in (["there"], ["here"]) else [*done_second, ",", "but", *done_first]
+        return tokens
     negation: list[str] = []
     body = list(tokens)
     if body[0] == "not" and len(body) > 1:
         negation, body = ["do", "n't"], body[1:]
+        if body in (["there"], ["here"]):
+            return [*negation, "put", "it", *body]
     first = body[0]
     if first in PLACE_PREPOSITIONS and first not in DIRECTION_WORDS - {"right", "back"} and len(body) > 1 \
             and any(w in PLACE_PREPOSITIONS for w in body[:3]) and _has_landmark(body):
@@ -220,12 +238,20 @@ def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[
     (vocabulary.Category.holds). Returns `tokens` when the sentence is not such a correction or
     the previous sentence does not hold the noun phrase corrected."""
     parts = [p for p in segments(tokens) if p]
-    if parts and parts[0] in (["no"], ["sorry"], ["no", "sorry"], ["oops"], ["wait"]):
+    marked = bool(parts) and tuple(parts[0]) in CORRECTION_MARKERS
+    if marked:
         parts = parts[1:]
     if len(parts) == 1 and "not" in parts[0][1:]:
         k = parts[0].index("not")  # "the plate not the bowl"
         parts = [parts[0][:k], parts[0][k:]]
-    if len(parts) != 2 or not previous:
+    if not previous:
+        return tokens
+    if marked and len(parts) == 1 and parts[0][0] in ("the", "that", "this") and _head(parts[0]) in _HOLDERS:
+        # "no , the bowl" after "put it on the plate": a new landmark for the place
+        landmark = _landmark_span(previous)
+        if landmark is not None:
+            return _replace(previous, landmark, ["the", *parts[0][1:]])
+    if len(parts) != 2:
         return tokens
     negated = [p for p in parts if p[0] == "not"]
     if len(negated) != 1:
@@ -238,10 +264,29 @@ def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[
     start = _find(previous, wrong)
     if start < 0:
         return tokens
-    before = list(previous[:start])
-    if before and before[-1] in SUPPORT_WORDS:
-        before[-1] = _preposition_for(before[-1], right_head)
-    return [*before, *right, *previous[start + len(wrong):]]
+    return _replace(previous, (start, start + len(wrong)), right)
+
+
+def _replace(previous: Sequence[str], span: tuple[int, int], noun_phrase: list[str]) -> list[str]:
+    """`previous` with the noun phrase at `span` replaced, its preposition fitted to the new one."""
+    before = list(previous[:span[0]])
+    head = _head(noun_phrase)
+    if before and before[-1] in SUPPORT_WORDS and head is not None:
+        before[-1] = _preposition_for(before[-1], head)
+    return [*before, *noun_phrase, *previous[span[1]:]]
+
+
+def _landmark_span(previous: Sequence[str]) -> tuple[int, int] | None:
+    """The (start, end) of the landmark of the last "on/in the X" of a sentence, X something
+    things go on or in, or None."""
+    for k in range(len(previous) - 2, -1, -1):
+        if previous[k] in SUPPORT_WORDS and previous[k + 1] in ("the", "that", "this"):
+            end = k + 2
+            while end < len(previous) and previous[end] not in _CATEGORY_WORDS and previous[end] not in (",", "and"):
+                end += 1
+            if end < len(previous) and _CATEGORY_WORDS.get(previous[end]) in _HOLDERS:
+                return k + 1, end + 1
+    return None
 
 
 def _head(noun_phrase: Sequence[str]) -> str | None:
@@ -260,6 +305,10 @@ def _find(tokens: Sequence[str], phrase: Sequence[str]) -> int:
 
 
 _HOLDS = {c.name: c.holds for c in vocabulary.CATEGORY_INFO}
+_HOLDERS = frozenset(vocabulary.SUPPORT_CATEGORIES)
+CORRECTION_MARKERS = frozenset({("no",), ("sorry",), ("no", "sorry"), ("oops",), ("wait",), ("no", "wait"), ("no", "no"),
+                                ("nope",), ("no", "no", "no")})
+"""Comma-separated words a correction starts with ("no, not the bowl, the plate")."""
 
 
 def _preposition_for(preposition: str, category: str) -> str:

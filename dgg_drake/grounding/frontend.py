@@ -126,6 +126,7 @@ _CLAUSE_OPENERS = frozenset({"okay", "ok", "alright", "yeah", "yes", "yep", "wel
 _OPENING_PHRASES = tuple(tuple(p.split()) for p in (
     "sorry to bother you", "excuse me", "i think", "i guess", "i believe", "i suppose", "if you please",
 ))
+_AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
 _SPEAKER_VIEW = tuple(tuple(p.split()) for p in (
     "from my point of view", "from my perspective", "from my side", "from where i 'm standing",
@@ -338,6 +339,8 @@ class FrontEnd:
         them may apply to."""
         if "table" in scene:
             sentence = discourse.complete_put_down(sentence, ())
+        if "more" in sentence:  # "a bit more to the left": the amount is "a bit"
+            sentence = [w for i, w in enumerate(sentence) if not (w == "more" and i and sentence[i - 1] in _AMOUNTS)]
         if not sentence or "," not in sentence and not (previous and "not" in sentence) \
                 and sentence[0] not in discourse.FRAGMENT_STARTS and sentence[0] not in discourse.HAND_OVER_VERBS:
             return sentence
