@@ -38,6 +38,7 @@ NOT_REPOSITORY_FILES = {
     "fetch_moveit_config/config/joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
     "joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
     "summary.md": "an output the benchmark runner writes (benchmark branch)",
+    "starts.md": "an output dgg-drake evaluate --starts writes",
 }
 
 KNOWN_DANGLING = {
