@@ -25,7 +25,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
 
 from dgg_drake import paths
-from dgg_drake.world import ARM_JOINT_NAMES, NUM_ARM_JOINTS
+from dgg_drake.world import ARM_JOINT_NAMES, NUM_ARM_JOINTS, TUCKED_ARM_POSITIONS  # noqa: F401 (fetch.TUCKED_ARM_POSITIONS)
 
 FETCH_ARM_JOINTS = ARM_JOINT_NAMES
 """The paper's 7 arm joints, shoulder_pan .. wrist_roll, in the order used for arm q and v."""
@@ -61,9 +61,6 @@ configuration (fetch_moveit_config/config/joint_limits.yaml), as listed in the "
 drake:acceleration, so `plant.GetAccelerationUpperLimits()` agrees (a test checks it).
 """
 
-TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
-"""(7,) the tucked arm of Fetch's tuck_arm script (fetch_teleop) [rad], FETCH_ARM_JOINTS order."""
-
 TUCKED_TORSO_LIFT = 0.05
 """torso_lift_joint position [m] of the tucked pose."""
 
@@ -82,7 +79,7 @@ _LIMIT_TOLERANCE = 1e-9
 
 def AddFetch(
     plant: MultibodyPlant,
-    X_WB: RigidTransform = RigidTransform(),
+    X_WB: RigidTransform = RigidTransform(),  # noqa: B008 (only read, never changed)
     name: str = "fetch",
     sdf_path: Path | str | None = None,
 ) -> ModelInstanceIndex:
@@ -261,7 +258,7 @@ def fetch_plant_positions(
     return q
 
 
-def SetFetchPositions(
+def set_fetch_positions(
     plant: MultibodyPlant,
     plant_context,
     model: ModelInstanceIndex,

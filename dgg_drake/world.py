@@ -31,6 +31,11 @@ ARM_JOINT_NAMES = (
 
 NUM_ARM_JOINTS = len(ARM_JOINT_NAMES)
 
+TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
+"""(7,) the tucked arm of Fetch's tuck_arm script (fetch_teleop) [rad], ARM_JOINT_NAMES order
+(models/fetch/KINEMATICS.md, Poses): the scenarios' default start. fetch.TUCKED_ARM_POSITIONS and,
+by joint name, scenario.TUCKED_ARM_POSITIONS are this array."""
+
 
 @dataclass(frozen=True)
 class WorldObject:
@@ -66,7 +71,7 @@ class WorldObject:
         local = 0.5 * signs * np.asarray(self.size)
         return (self.X_WO.rotation().matrix() @ local.T).T + self.position
 
-    def with_pose(self, X_WO: RigidTransform) -> "WorldObject":
+    def with_pose(self, X_WO: RigidTransform) -> WorldObject:
         return dataclasses.replace(self, X_WO=X_WO)
 
 
@@ -129,10 +134,10 @@ class World:
     def speaker_position(self) -> np.ndarray:
         return self.X_WS.translation()
 
-    def with_robot(self, robot: RobotState) -> "World":
+    def with_robot(self, robot: RobotState) -> World:
         return dataclasses.replace(self, robot=robot)
 
-    def with_object_poses(self, poses: dict[str, RigidTransform]) -> "World":
+    def with_object_poses(self, poses: dict[str, RigidTransform]) -> World:
         """A copy with the named objects moved to the given poses."""
         return dataclasses.replace(
             self,
@@ -140,7 +145,7 @@ class World:
         )
 
     @staticmethod
-    def from_scenario(scenario, X_WG: RigidTransform | None = None) -> "World":
+    def from_scenario(scenario, X_WG: RigidTransform | None = None) -> World:
         """The world at the start of `scenario` (a dgg_drake.scenario.Scenario).
 
         Args:

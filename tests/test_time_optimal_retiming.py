@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
+from planning_scenes import READY, make_world
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
 from dgg_drake.planning.timing import SLOW_NEAR_DISTANCE, _distance_to_boxes
-from planning_scenes import READY, make_world
 
 TARGET = np.array([0.80, 0.15, 0.80])
 
