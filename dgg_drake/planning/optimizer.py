@@ -130,7 +130,7 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
     START_NAMES,
     PlannerOptions,
 )
-from dgg_drake.planning.results import PlanResult, StartReport
+from dgg_drake.planning.results import DenseCheck, PlanResult, StartReport
 from dgg_drake.planning.timing import retime_to_limits
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
@@ -724,9 +724,9 @@ class MotionPlanner:
             # (larger margin, denser collision samples, higher penalty weight) and re-solve from
             # this solution, a warm start that is much cheaper than the next initial guess.
             rounds = 0
-            while evaluation["collides"] and rounds < max_rounds:
+            while evaluation.collides and rounds < max_rounds:
                 rounds += 1
-                if not self_collision and self.model.is_self_pair(evaluation["closest_pair"]):
+                if not self_collision and self.model.is_self_pair(evaluation.closest_pair):
                     # The robot against itself: the constraints take those pairs from now on.
                     self_collision = True
                 else:
@@ -745,7 +745,7 @@ class MotionPlanner:
                 evaluation_new = self._evaluate(
                     start_problem, knot_times, q0, v0, x_new, result_new
                 )
-                if evaluation_new["violation"] <= evaluation["violation"]:
+                if evaluation_new.violation <= evaluation.violation:
                     x, evaluation = x_new, evaluation_new
             if rounds:
                 self._configure(
@@ -754,27 +754,27 @@ class MotionPlanner:
             reports.append(
                 StartReport(
                     name,
-                    evaluation["solver_success"],
-                    evaluation["feasible"],
-                    evaluation["total"],
+                    evaluation.solver_success,
+                    evaluation.feasible,
+                    evaluation.total,
                     time.perf_counter() - solve_started,
                     rounds,
                 )
             )
             # Feasible (by the numbers) first, then converged, then least violation, then cost.
             key = (
-                not evaluation["feasible"],
-                not evaluation["solver_success"],
-                evaluation["violation"],
-                evaluation["total"],
+                not evaluation.feasible,
+                not evaluation.solver_success,
+                evaluation.violation,
+                evaluation.total,
             )
             if best_key is None or key < best_key:
                 best, best_key = (name, x, evaluation, rounds), key
             # A feasible plan ends the search (a replan must be quick; the solver status only
             # says whether it certified optimality). With an unreachable target no start can pass;
             # one that passes everything else will do.
-            good_enough = evaluation["feasible"] or (
-                not problem.target_reachable and evaluation["feasible_but_target"]
+            good_enough = evaluation.feasible or (
+                not problem.target_reachable and evaluation.feasible_but_target
             )
             if (good_enough and options.stop_at_first_success) or unreachable:
                 break
@@ -798,32 +798,32 @@ class MotionPlanner:
             trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
             duration *= slowed
 
-        message = evaluation["message"]
+        message = evaluation.message
         if (
             problem.target is not None
             and not problem.target_reachable
-            and not evaluation["feasible"]
+            and not evaluation.feasible
         ):
             message = (
                 f"target {problem.target.tolist()} is out of reach "
                 "(no collision-free IK solution); " + message
             )
         return PlanResult(
-            success=evaluation["feasible"],
+            success=evaluation.feasible,
             message=message,
             solver=options.solver,
-            solver_success=evaluation["solver_success"],
+            solver_success=evaluation.solver_success,
             start=name,
             solve_time=time.perf_counter() - started,
             duration=duration,
-            cost_terms=evaluation["terms"],
-            weighted_cost_terms=evaluation["weighted"],
-            min_clearance=evaluation["min_clearance"],
-            closest_pair=evaluation["closest_pair"],
-            terminal_position_error=evaluation["terminal_error"],
-            max_position_limit_violation=evaluation["position_violation"],
-            max_velocity_limit_violation=evaluation["velocity_violation"],
-            max_acceleration_limit_violation=evaluation["acceleration_violation"],
+            cost_terms=evaluation.terms,
+            weighted_cost_terms=evaluation.weighted,
+            min_clearance=evaluation.min_clearance,
+            closest_pair=evaluation.closest_pair,
+            terminal_position_error=evaluation.terminal_error,
+            max_position_limit_violation=evaluation.position_violation,
+            max_velocity_limit_violation=evaluation.velocity_violation,
+            max_acceleration_limit_violation=evaluation.acceleration_violation,
             collision_rounds=rounds,
             starts=tuple(reports),
             scene=scene,
@@ -1300,7 +1300,7 @@ class MotionPlanner:
         )
         return prog, x
 
-    def _evaluate(self, problem: _Problem, knot_times, q0, v0, x, solution_result) -> dict:
+    def _evaluate(self, problem: _Problem, knot_times, q0, v0, x, solution_result) -> DenseCheck:
         """The cost breakdown and the numbers that decide whether a solution is usable."""
         options, model = self.options, self.model
         # The cost breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment, finer than the
@@ -1442,23 +1442,23 @@ class MotionPlanner:
             message = "ok" if solver_success else f"ok: {status}, but every check passes"
         else:
             message = "; ".join(problems + ([] if solver_success else [status]))
-        return {
-            "feasible": not problems,
-            "feasible_but_target": not other_problems,
-            "solver_success": solver_success,
-            "message": message,
-            "terms": cost_terms,
-            "weighted": weighted,
-            "total": float(sum(weighted.values())),
-            "min_clearance": float(clearances[worst]),
-            "closest_pair": closest[worst],
-            "terminal_error": terminal_error,
-            "position_violation": position_violation,
-            "velocity_violation": velocity_violation,
-            "acceleration_violation": acceleration_violation,
-            "violation": violation,
-            "collides": bool(collides),
-        }
+        return DenseCheck(
+            feasible=not problems,
+            feasible_but_target=not other_problems,
+            solver_success=solver_success,
+            message=message,
+            terms=cost_terms,
+            weighted=weighted,
+            total=float(sum(weighted.values())),
+            min_clearance=float(clearances[worst]),
+            closest_pair=closest[worst],
+            terminal_error=terminal_error,
+            position_violation=position_violation,
+            velocity_violation=velocity_violation,
+            acceleration_violation=acceleration_violation,
+            violation=violation,
+            collides=bool(collides),
+        )
 
 
 def _bent_to(path: HermiteTrajectory, knot_times, v0, goal) -> HermiteTrajectory:

@@ -23,6 +23,42 @@ class StartReport:
 
 
 @dataclass(frozen=True)
+class DenseCheck:
+    """The cost breakdown and the dense checks of one solution (what decides whether it is usable).
+
+    Attributes:
+        feasible: Every check passed (no collision, the target reached, the limits held).
+        feasible_but_target: Every check but the target's passed.
+        solver_success: The solver reported convergence.
+        message: "ok", or the problems found.
+        terms, weighted: Unweighted and weighted cost terms, by name.
+        total: Sum of the weighted terms.
+        min_clearance, closest_pair: Smallest signed distance on the dense check [m] and its pair.
+        terminal_error: Distance of the end from the target [m] (NaN without a target).
+        position_violation, velocity_violation, acceleration_violation: Largest limit
+            violations [rad, rad/s, rad/s^2].
+        violation: Their sum with the collision depth and the target error beyond tolerance.
+        collides: Some pair touches (signed distance <= 0).
+    """
+
+    feasible: bool
+    feasible_but_target: bool
+    solver_success: bool
+    message: str
+    terms: dict
+    weighted: dict
+    total: float
+    min_clearance: float
+    closest_pair: str
+    terminal_error: float
+    position_violation: float
+    velocity_violation: float
+    acceleration_violation: float
+    violation: float
+    collides: bool
+
+
+@dataclass(frozen=True)
 class PlanResult:
     """The outcome of one MotionPlanner.plan() call. All numbers are measured, not assumed.
 
