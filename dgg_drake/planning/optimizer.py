@@ -81,6 +81,8 @@ scenarios' unfolds from tucked: 135-280 ms against 400-3800 ms with `straight` f
 (rest-to-rest line in joint space from q0 to an IK solution at the target), `lifted` (through an
 IK solution 15 cm above the middle of the gripper's straight path), `ik_variant` (to a second IK
 solution from a random seed); `hold` (stay at q0) on request.
+A folded arm at rest plans through an unfold waypoint instead (planning.unfold), the direct
+problem being the fallback (and the other way round from any start far from the ready pose).
 Each solution is checked densely (every check_spacing of gripper travel, at most check_time_step
 apart, refined around the closest approaches); if it collides, the margin is raised by 5 mm, the
 collision sampling doubled (at most 16 per segment) and the collision weight multiplied by 10, and
@@ -575,6 +577,10 @@ class MotionPlanner:
         warm_start: HermiteTrajectory | None = None,
     ) -> PlanResult:
         """Optimises a trajectory from (q0, v0) for the cost parameters H.
+
+        A folded arm at rest (tucked, say) unfolds through a waypoint first (planning.unfold:
+        two legs joined into one trajectory); when that fails, and whenever a direct plan from far
+        from the ready pose fails, the other is tried.
 
         Args:
             world: The scene now (object poses; if its objects, base pose or torso height differ
