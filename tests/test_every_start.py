@@ -102,3 +102,29 @@ def test_a_run_too_short_for_the_motion_says_what_it_needed():
     done = {"complete_before_end": {"ok": True, "completion_time_s": 5.0}}
     _explain_late_completion(done, scenario, log, sim_time=20.0)
     assert "reason" not in done["complete_before_end"]
+
+
+def test_a_speed_zone_around_the_person_holds_around_their_whole_box():
+    # From this random start the hand passes 0.55 m under the person's centre, inside 0.4 m of
+    # them, outside the sphere of the zone's radius at their centre (measured: 0.73 m/s there).
+    from dgg_drake.planning.timing import _distance_to_boxes
+
+    scenario = _scenario("put_cube_slowly_near_person")
+    world = initial_world(with_start(scenario, start_configuration(scenario, "random_1")))
+    person, plate = world.object("person"), world.object("plate")
+    slow = 0.07  # [m/s] "slowly"
+    H = CostParameters(
+        position_weight=1.0, target_position=plate.position + np.array([0.0, 0.0, 0.05]),
+        speed_weight=10.0, max_speed=slow, target_velocity=np.zeros(3),
+        speed_zone_center=person.position, speed_zone_radius=0.45 + 0.5 * float(np.max(person.size[:2])),
+        upvector_weight=100.0,
+    )
+    planner = MotionPlanner(world)
+    result = planner.plan(world, H, world.robot.q, None, "cube")
+    assert result.success, result.message
+    t = np.linspace(0.0, result.trajectory.duration(), 2000)
+    samples = planner.model.kinematics.forward(result.trajectory.value(t))
+    speeds = np.linalg.norm(samples.translational_velocity(result.trajectory.derivative(t)), axis=1)
+    near = _distance_to_boxes(samples.p_WG, [person]) <= 0.4  # the scenario's speed_limit.within_m
+    assert near.sum() > 100
+    assert speeds[near].max() <= slow

@@ -82,7 +82,8 @@ def retime_to_limits(
             None for no such limit.
         slow_near: The scene's objects (world.WorldObject boxes): "slowly" without a speed zone
             caps the gripper only within SLOW_NEAR_DISTANCE of one of them (the task, not an
-            unfold far from everything); None: everywhere.
+            unfold far from everything); None: everywhere. A speed zone centred on one of them
+            also holds within (radius - half its width) of its box.
 
     Returns:
         The Retimed trajectory (local times from 0), or None when Toppra finds no
@@ -164,6 +165,14 @@ def _gripper_speed_limits(
         if H.speed_zone_radius > 0:
             center = np.asarray(H.speed_zone_center, dtype=float)
             inside = np.linalg.norm(p_WG - center, axis=1) <= H.speed_zone_radius
+            # A zone around an object (the person) holds around its whole box, not a sphere at
+            # its centre: the mapper's radius is the zone's reach plus half the object's width.
+            # (Measured from a random start: the hand 0.55 m under the person's centre, inside
+            # 0.4 m of them, moved at 0.73 m/s outside the sphere.)
+            for obj in slow_near or ():
+                if np.linalg.norm(np.asarray(obj.position) - center) < 1e-6:
+                    reach = H.speed_zone_radius - 0.5 * float(np.max(obj.size[:2]))
+                    inside |= _distance_to_boxes(p_WG, [obj]) <= reach
         elif slow_near is not None:
             inside = _distance_to_boxes(p_WG, slow_near) <= SLOW_NEAR_DISTANCE
         limits[inside] = np.minimum(limits[inside], LIMIT_FRACTION * H.max_speed)
