@@ -128,3 +128,19 @@ def test_a_speed_zone_around_the_person_holds_around_their_whole_box():
     near = _distance_to_boxes(samples.p_WG, [person]) <= 0.4  # the scenario's speed_limit.within_m
     assert near.sum() > 100
     assert speeds[near].max() <= slow
+
+
+def test_the_place_goal_of_a_held_object_does_not_depend_on_the_pose_it_is_held_in():
+    # The cup held from the tucked arm is tilted; placed upright, the gripper must end where it
+    # would holding the cup from the ready pose (it was 3.8 cm lower: inside the plate, no plan).
+    from dgg_drake.mapping import gripper_goal_for
+
+    scenario = _scenario("put_cup_upright")
+    own = np.array(list(scenario.robot.initial_positions.values()))
+    spot = np.array([0.75, 0.15, 0.785])
+    goals = []
+    for q in (own, TUCKED_ARM_POSITIONS):
+        world = initial_world(with_start(scenario, q))
+        goals.append(gripper_goal_for(world.object("cup"), spot, world))
+    assert np.linalg.norm(goals[0] - goals[1]) < 1e-3
+    assert goals[0][2] > spot[2]  # the gripper is above the cup's centre

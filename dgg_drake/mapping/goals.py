@@ -75,6 +75,16 @@ def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.nd
     if world.robot.holding != held.name or np.linalg.norm(p_GO_W) > 0.3:
         # Not attached yet (a queued place): it will be held at its grasp point.
         p_GO_W = held.position - grasp_position(held)
+    else:
+        # Placed upright: the grasp offset turns with the object, from its frame now to the
+        # object standing on its base (its yaw kept). Held in a tilted pose (from the tucked
+        # arm, say) the offset in the world differs from the one at the place (measured: a cup
+        # held from tucked got a goal 3.8 cm too low, inside the plate, and no plan).
+        R_WO = held.X_WO.rotation().matrix()
+        yaw = np.arctan2(R_WO[1, 0], R_WO[0, 0]) if abs(R_WO[2, 0]) < 0.99 else 0.0
+        R_upright = np.array([[np.cos(yaw), -np.sin(yaw), 0.0], [np.sin(yaw), np.cos(yaw), 0.0],
+                              [0.0, 0.0, 1.0]])
+        p_GO_W = R_upright @ (R_WO.T @ p_GO_W)
     return np.asarray(spot, dtype=float) - p_GO_W
 
 
