@@ -35,6 +35,7 @@ from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.groundings import (
     ADJ_CANDIDATES,
     MOD_CANDIDATES,
+    NEGATED_ADJ_CANDIDATES,
     NEG_CANDIDATES,
     NOUN_CANDIDATES,
     PP_RELATIONS,
@@ -59,6 +60,9 @@ from dgg_drake.grounding.groundings import (
     pp_candidates,
     sel_anchor_candidates,
     select_satisfaction,
+    row_of,
+    row_selection,
+    rows,
     spatial_clusters,
 )
 from dgg_drake.grounding.parsing import PhraseNode
@@ -161,6 +165,28 @@ class FeatureSpace:
 
     def sparse_size(self, kind: str) -> int:
         return len(self.words) * self.num_tokens(kind)
+
+
+NEGATED_ATTRIBUTE_WORDS = frozenset({"or", "nor"})
+"""Words that carry a relative clause's negation on to the next adjective ("not red or blue")."""
+
+
+ROW_MEMBER_PREPOSITIONS = frozenset({"of", "in", "from", "on", "at"})
+
+
+def names_row_membership(node: PhraseNode) -> bool:
+    """Whether a noun phrase's child says which row the object stands in ("in the front row",
+    "of the row nearest you"): a PP of membership whose noun phrase's head is a row noun."""
+    if node.kind != "PP" or not node.words or node.words[-1] not in ROW_MEMBER_PREPOSITIONS:
+        return False
+    return any(w in lexicon.ROW_NOUNS for np_child in node.children for c in np_child.children
+               if c.kind == "NOUN" for w in c.words)
+
+
+def is_negated_attribute(node: PhraseNode) -> bool:
+    """Whether an adjective phrase may mean the colour an object is *not* (it holds a negation,
+    or continues one: "that isn't red", "or blue"); the learned factor decides whether it does."""
+    return node.kind == "ADJ" and ("NEG" in node.tags or any(w in NEGATED_ATTRIBUTE_WORDS for w in node.words))
 
 
 def node_words(node: PhraseNode, parent_kind: str | None = None) -> list[str]:
@@ -451,6 +477,8 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         candidates = list(VP_CANDIDATES)
     elif kind == "ADJ":
         candidates = list(ADJ_CANDIDATES)
+        if is_negated_attribute(node):
+            candidates += NEGATED_ADJ_CANDIDATES  # "that isn't red", "... or blue": the factor decides
     elif kind == "NOUN":
         candidates = list(NOUN_CANDIDATES)
     elif kind == "MOD":
@@ -462,10 +490,15 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         heads = [w for c in children if c.node.kind == "NOUN" for w in c.node.words]
         if not any(w in lexicon.REGION_HEAD_WORDS for w in heads):
             candidates = [g for g in candidates if not isinstance(g, Region)]
-        has_colour = any(c.node.kind == "ADJ" for c in children)
+        # A negated colour ("the block that isn't red") does not narrow the comparison to one colour.
+        has_colour = any(c.node.kind == "ADJ" and not is_negated_attribute(c.node) for c in children)
         nouns = [c.node for c in children if c.node.kind == "NOUN"]
         has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
         comparison = scene.comparison_sets(has_colour, has_category)
+        if any(names_row_membership(c.node) for c in children):
+            # "the middle block of the row nearest you": selectors count among k's row mates
+            # (which row is the PP's to choose).
+            comparison = comparison & row_of(scene)
     elif kind == "PP":
         landmarks = children[0].candidates if children else []
         relations = list(PP_RELATIONS)
@@ -633,6 +666,16 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
         # Non-object candidates have one constant feature with a selector or a PP, and a set
         # also the subset feature with the "of" phrases naming sets ("the pair of yellows").
         out[others, :, 3 if child.node.kind == "SEL" else _NUM_RELATIONS + 5] = 1.0
+        if child.node.kind == "SEL":
+            # A row is selected among the rows as an object among objects ("the row nearest you").
+            row_sets = rows(scene)
+            for p in others:
+                g = parent.candidates[p]
+                if isinstance(g, ObjectSet) and len(row_sets) >= 2:
+                    members = tuple(sorted(scene.names.index(n) for n in g.names))
+                    if members in row_sets:
+                        satisfied, graded = row_selection(scene, child.candidates, row_sets, row_sets.index(members))
+                        out[p, :, 0], out[p, :, 1], out[p, :, 2] = satisfied, graded, 1.0 - satisfied
         if child.node.kind == "PP":
             of_sets = [(c, frozenset(h.landmark.names)) for c, h in enumerate(child.candidates)
                        if isinstance(h, Location) and h.relation == "member_of" and isinstance(h.landmark, ObjectSet)]
@@ -659,7 +702,8 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
             if h.colour is None:
                 out[:, c, 2] = 1.0
             else:
-                match = colours == h.colour
+                # The object fits the adjective: has the colour, or (negated) has another one.
+                match = (colours != h.colour) if h.negated else (colours == h.colour)
                 out[:, c, 0] = match
                 out[:, c, 1] = ~match
         return out
@@ -754,10 +798,10 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
     for c, h in enumerate(child.candidates):
         if child_kind == "ADJ":
             if isinstance(g, ObjectSet) and h.colour is not None:
-                all_match = all(scene.colors[i] == h.colour for i in members)
+                all_match = all((scene.colors[i] == h.colour) != h.negated for i in members)
                 out[c, 4 if all_match else 5] = 1.0
                 # The set is every object of that colour ("the blue objects").
-                out[c, 6] = member_set == {i for i in movable if scene.colors[i] == h.colour}
+                out[c, 6] = not h.negated and member_set == {i for i in movable if scene.colors[i] == h.colour}
             elif h.colour is not None:
                 out[c, 3] = 1.0
             else:
@@ -769,10 +813,12 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
                     # "the yellow things": a set cut down to one category fits a generic noun less.
                     colours = {scene.colors[i] for i in members}
                     out[c, 9] = len(colours) == 1 and member_set != {i for i in movable if scene.colors[i] in colours}
-            elif h.category == "group":
-                # "the pair of yellows", "the cluster of greens": a set that stands together.
-                is_cluster = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(spatial_clusters(scene))
-                out[c, 12 if is_cluster else 13] = 1.0
+            elif h.category in ("group", "row"):
+                # "the pair of yellows", "the cluster of greens": a set that stands together;
+                # "the row nearest you": a set that stands in a line.
+                shapes = spatial_clusters(scene) if h.category == "group" else rows(scene)
+                fits = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(shapes)
+                out[c, 12 if fits else 13] = 1.0
             elif isinstance(g, ObjectSet):
                 fits = _category_members(scene, h.category, movable)
                 ok = member_set <= fits

@@ -112,13 +112,19 @@ class Agent(Grounding):
 
 @dataclass(frozen=True)
 class Colour(Grounding):
+    """A colour an adjective names, or (negated) the colour the object is not: "the block which
+    is not red", "the cup that's not red or blue" (one negated Colour per colour said)."""
+
     colour: str | None
+    negated: bool = False
 
     def tokens(self):
-        return (f"colour={self.colour}",) if self.colour else ("colour=none",)
+        if not self.colour:
+            return ("colour=none",)
+        return (f"colour={self.colour}", "negated=yes") if self.negated else (f"colour={self.colour}",)
 
     def label(self):
-        return f"Color({self.colour})"
+        return f"Color({'not ' if self.negated else ''}{self.colour})"
 
 
 @dataclass(frozen=True)
@@ -598,6 +604,84 @@ def spatial_clusters(scene: Scene) -> list[tuple[int, ...]]:
     return scene._cache["clusters"]
 
 
+ROW_MIN_MEMBERS = 4
+"""A row is at least this many movable objects standing in a line."""
+ROW_DEPTH_M = 0.035
+"""Objects of one row are at most this far from the next along the row's normal (single linkage) [m]."""
+ROW_GAP_M = 0.22
+"""Neighbours along a row are at most this far apart [m]."""
+
+
+def rows(scene: Scene) -> list[tuple[int, ...]]:
+    """Lines of >= ROW_MIN_MEMBERS movable objects, any colours, along either side of the table
+    (in the table's frame), in scene order: "the row closest to me". An object belongs to at
+    most one row of each direction."""
+    if "rows" not in scene._cache:
+        centre, R, _ = table_frame(scene)
+        local = (scene.positions[:, :2] - centre) @ R
+        candidates = [i for i in range(scene.count) if scene.movable[i] and i != scene.held]
+        out = []
+        for across, along in ((0, 1), (1, 0)):
+            order = sorted(candidates, key=lambda i: local[i, across])
+            groups, current = [], []
+            for i in order:
+                if current and local[i, across] - local[current[-1], across] > ROW_DEPTH_M:
+                    groups.append(current)
+                    current = []
+                current.append(i)
+            groups.append(current)
+            for group in groups:
+                runs: list[list[int]] = [[]]
+                for i in sorted(group, key=lambda i: local[i, along]):
+                    if runs[-1] and local[i, along] - local[runs[-1][-1], along] > ROW_GAP_M:
+                        runs.append([])
+                    runs[-1].append(i)
+                out += [tuple(sorted(run)) for run in runs
+                        if len(run) >= ROW_MIN_MEMBERS and np.ptp(local[run, across]) <= 2 * ROW_DEPTH_M]
+        scene._cache["rows"] = list(dict.fromkeys(out))
+    return scene._cache["rows"]
+
+
+def row_of(scene: Scene) -> np.ndarray:
+    """(N, N) bool: [k, m] when k and m stand in one row (k with itself always)."""
+    if "row_of" not in scene._cache:
+        m = np.eye(scene.count, dtype=bool)
+        for row in rows(scene):
+            index = np.asarray(row)
+            m[np.ix_(index, index)] = True
+        scene._cache["row_of"] = m
+    return scene._cache["row_of"]
+
+
+def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
+    """(satisfied, graded) of each selector for row `index` of `row_sets`, the rows ranked by
+    their centres as objects are: "the row closest to me", "the front row", "the middle row"."""
+    centres = np.array([scene.positions[list(r), :2].mean(axis=0) for r in row_sets])
+    satisfied, graded = np.zeros(len(selects)), np.zeros(len(selects))
+    for c, h in enumerate(selects):
+        if not isinstance(h, Select):
+            continue
+        n = max(h.n, 1)
+        if h.kind in ("nearest", "farthest", "middle") and (h.anchor in ("robot", "speaker", "") or h.kind == "middle"):
+            d = np.linalg.norm(centres - scene.agent_position(h.anchor or "speaker")[:2], axis=1)
+            value = -d if h.kind == "nearest" else d
+            if h.kind == "middle":
+                if len(row_sets) % 2 == 0:
+                    continue
+                n = (len(row_sets) + 1) // 2
+        elif h.kind == "rank":
+            origin, R = scene.frame_of(h.perspective or "robot")
+            local = (centres - origin[:2]) @ R
+            value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[h.side or "left"]
+        else:
+            continue
+        rank = 1 + int((value > value[index] + TIE_M).sum())
+        tied = int((np.abs(value - value[index]) <= TIE_M).sum()) > 1
+        satisfied[c] = float(rank == n and not tied and n <= len(row_sets))
+        graded[c] = float(np.exp(-abs(rank - n)))
+    return satisfied, graded
+
+
 def location_scores(scene: Scene, location: "Location") -> np.ndarray:
     """(N,) how well each object is at `location`: relation_scores, or for a negated location
     ("not near the cup") one minus it (the landmark itself and fixed objects never qualify)."""
@@ -894,8 +978,8 @@ def np_candidates(scene: Scene) -> list[Grounding]:
     if len(movable_names) >= 2 and tuple(movable_names) not in seen:
         seen.add(tuple(movable_names))
         out.append(ObjectSet(tuple(movable_names)))
-    for cluster in spatial_clusters(scene):
-        key = tuple(scene.names[i] for i in cluster)
+    for group in spatial_clusters(scene) + rows(scene):
+        key = tuple(scene.names[i] for i in group)
         if key not in seen:
             seen.add(key)
             out.append(ObjectSet(key))
@@ -916,7 +1000,9 @@ REGIONS = tuple(Region(name) for name in ("edge", "corner", "centre")) + tuple(
 VP_CANDIDATES = tuple(Command(k) for k in lexicon.COMMANDS)
 NEG_CANDIDATES = (Negation(True), Negation(False))
 ADJ_CANDIDATES = tuple(Colour(c) for c in lexicon.COLORS) + (Colour(None),)
-NOUN_CANDIDATES = (tuple(Category(c) for c in lexicon.CATEGORIES) + (Category("generic"), Category("group"))
+NEGATED_ADJ_CANDIDATES = tuple(Colour(c, negated=True) for c in lexicon.COLORS)
+"""Offered to an adjective phrase with a negation or a disjunction in it ("that isn't red", "or blue")."""
+NOUN_CANDIDATES = (tuple(Category(c) for c in lexicon.CATEGORIES) + (Category("generic"), Category("group"), Category("row"))
                    + tuple(Category(f"region_{r}") for r in REGION_NAMES))
 MOD_CANDIDATES = (
     tuple(Direction(d, p) for d in ("left", "right", "forward", "back") for p in lexicon.PERSPECTIVES)

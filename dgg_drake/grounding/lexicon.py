@@ -322,5 +322,9 @@ REGION_HEAD_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom"
 """Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
 only such a phrase is offered the table regions as groundings (which region is learned)."""
 
+ROW_NOUNS = frozenset({"row", "rows", "line", "lines"})
+"""Head nouns of a noun phrase that can name a row of objects ("the row nearest you"): with one
+as the landmark of "in" / "of", selectors count among the object's row mates."""
+
 STOP_WORDS = frozenset({"the", "a", "an", "please", "ok", "okay", "hey", ",", ".", "!", "?", "robot"})
 """Words left out of similarity features (they carry no meaning a seed word could match)."""

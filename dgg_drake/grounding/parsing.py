@@ -20,13 +20,15 @@ The tree (one `PhraseNode` per word phrase lambda_i of the paper) has these node
           ("the green block next to the cup" means pick it up). Children: NP, PP, MOD, DIST.
     NP    a noun phrase's own words (determiners, pronoun, number, possessor: "the", "it", "the
           two", "there", "the robot 's", "the other"); children: ADJ, NOUN, SEL, PP (modifiers)
-    ADJ   one prenominal adjective ("green", "crimson", or a plural colour: "the greens")
+    ADJ   one prenominal adjective ("green", "crimson", or a plural colour: "the greens"), or a
+          colour said in a relative clause, one ADJ per colour ("which is not red", "or blue")
     NOUN  the head noun(s) ("block", "soda can", "ones", a table region: "edge", "left side",
-          "middle" of "the middle of the table", a group: "pair", "cluster")
+          "middle" of "the middle of the table", a group: "pair", "cluster", a row: "row", "line")
     SEL   a selector: superlative / ordinal / size adjective with its side and perspective
           ("second ... from your right", "leftmost", "only", "lone", "small", "furthest to my
           left", "closest to" + an anchor NP child), also in a relative clause ("that is the
-          second closest to you") and with a whose-view afterthought ("from your point of view")
+          second closest to you") and with a whose-view afterthought ("from your point of view");
+          "at my left end" (of a row); "front", "back", "far" before a row noun ("the front row")
     PP    a preposition ("on", "next to", "just in front of", "touching", "surrounded by"); child:
           its NP. A relative clause ("that is next to", "which isn't near", "sitting left of",
           "not by") is a PP whose own words start with the clause's words; a negation among
@@ -320,6 +322,8 @@ _ALONE_PHRASES = (("off", "by", "itself"), ("on", "its", "own"), ("by", "itself"
 _SIZE_ADJECTIVES = frozenset({"big", "large", "small", "tiny", "huge", "little", "tall", "short", "flat", "lone",
                               "isolated", "lonely"})
 """Adjectives that select among the objects the rest of the phrase describes (by size, by standing alone)."""
+_ROW_SELECTOR_WORDS = frozenset({"front", "back", "far", "near", "rear", "closer", "nearer", "farther", "further"})
+"""Words that select a row before its noun ("the front row", "the far row")."""
 _GROUP_NOUNS = frozenset({"pair", "cluster", "group", "bunch", "pile", "clump", "row", "line", "set"})
 _TABLE_WORDS = frozenset({"table", "desk"})
 _RELATIVE_PRONOUNS = frozenset({"that", "which", "who"})
@@ -745,7 +749,8 @@ class _ClauseParser:
                 while self.word() in _REGION_NOUNS:
                     nouns.extend(self.take())
             elif (t in ("ORD", "JJS") or (t == "JJ" and w in _SIZE_ADJECTIVES)
-                  or (w in ("top", "bottom") and self.tag(1) in ("JJ", "NN", "NNS"))) and not nouns:
+                  or (w in ("top", "bottom") and self.tag(1) in ("JJ", "NN", "NNS"))
+                  or (w in _ROW_SELECTOR_WORDS and self.word(1) in lexicon.ROW_NOUNS)) and not nouns:
                 # Size adjectives select by size among the objects the rest describes
                 # ("the small red one" of two red ones), like superlatives.
                 sel.extend(self.take())
@@ -753,7 +758,7 @@ class _ClauseParser:
                 adjs.append(self.node("ADJ", self.take()))
             elif t in ("NN", "NNS", "JJ") and not nouns and _is_plural_colour(w):
                 adjs.append(self.node("ADJ", self.take()))  # "the greens", "the pair of yellows"
-            elif t in ("NN", "NNS"):
+            elif t in ("NN", "NNS") or (w in lexicon.ROW_NOUNS and not nouns):
                 nouns.extend(self.take())
             elif w == "one" and not nouns:
                 nouns.extend(self.take())
@@ -793,6 +798,8 @@ class _ClauseParser:
         """A table-region word at an NP head: "the back", "the far side", "the left edge", "the
         middle of the table" (not "the middle block", "the left of the cup")."""
         nxt = self.word(1)
+        if nxt in lexicon.ROW_NOUNS:
+            return False  # "the back row" is a row
         if nxt in _REGION_NOUNS:
             return True
         if self.word() in ("middle", "center", "centre", "top", "bottom"):
@@ -814,9 +821,17 @@ class _ClauseParser:
         j += owner
         if self.word(j) in ("far", "very"):
             j += 1
-        if self.word(j) in _SIDE_WORDS and self.word(j + 1) != "of" and self.word(j + 1) not in _REGION_NOUNS:
-            return j + 1 - k
+        if self.word(j) in _SIDE_WORDS and self.word(j + 1) == "end" and (
+                self.word(j + 2) in (",", None) or self.row_follows(j + 3)):
+            return j + 2 - k  # "at my left end (of the row)": the first from that side
+        if (self.word(j) in _SIDE_WORDS and (self.word(j + 1) != "of" or self.row_follows(j + 2))
+                and self.word(j + 1) not in _REGION_NOUNS and self.word(j + 1) not in lexicon.ROW_NOUNS):
+            return j + 1 - k  # "from my right" ("... of the back row": counted in the row)
         return 0
+
+    def row_follows(self, k: int) -> bool:
+        """A row noun phrase at cursor + k ("row", "the row", "the front row")."""
+        return any(self.word(k + j) in lexicon.ROW_NOUNS for j in range(3))
 
     def np_post_modifiers(self, np: PhraseNode, sel_node: PhraseNode | None, pronoun: bool = False) -> PhraseNode:
         """Selector continuations after the head ("from your right", "closest to me"), then
@@ -830,8 +845,8 @@ class _ClauseParser:
                 # "second ... from your right", "the block on your left", "the one on the far right"
                 sel_extra.extend(self.take(side))
             elif (self.word() in ("on", "at", "in") and self.tag(1) in ("DT",) and self.tag(2) in ("JJS",)
-                  and self.tag(3) not in ("NN", "NNS", "JJ") and self.word(3) != "of"):
-                # "the block on the leftmost", "the one in the middle"
+                  and self.tag(3) not in ("NN", "NNS", "JJ") and (self.word(3) != "of" or self.row_follows(4))):
+                # "the block on the leftmost", "the one in the middle (of the row)"
                 sel_extra.extend(self.take(3))
             elif self.tag() in ("JJS", "ORD"):
                 self.selector_continuation(sel_extra, sel_children)
@@ -851,7 +866,7 @@ class _ClauseParser:
             relative = self.try_relative()
             if relative is None:
                 break
-            children.append(relative)
+            children.extend(relative)
         return PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(children))
 
     def selector_continuation(self, extra: list, children: list) -> None:
@@ -878,11 +893,12 @@ class _ClauseParser:
                 return n
         return 0
 
-    def try_relative(self) -> PhraseNode | None:
-        """A (reduced) relative clause after a noun phrase, as a PP or SEL child whose own words
-        start with the clause's words ("that is n't", "which is", "sitting"): "the block that is
-        next to the plate", "the one sitting left of the bowl", "the red block not near the cup",
-        "the block that is closest to you". Leaves the cursor unchanged if there is none."""
+    def try_relative(self) -> tuple[PhraseNode, ...] | None:
+        """A (reduced) relative clause after a noun phrase, as PP, SEL or ADJ children whose own
+        words start with the clause's words ("that is n't", "which is", "sitting"): "the block
+        that is next to the plate", "the one sitting left of the bowl", "the red block not near
+        the cup", "the block that is closest to you", "the cup which is not red or blue" (one ADJ
+        per colour: "which is not red", "or blue"). Leaves the cursor unchanged if there is none."""
         save = self.i
         lead = []
         if self.word() == "," and (self.word(1) in _RELATIVE_PRONOUNS or self.word(1) in _LOCATIVE_VERBS):
@@ -903,24 +919,42 @@ class _ClauseParser:
         if not lead and not relative:
             alone = self.alone_phrase_length()
             if alone:
-                return self.node("SEL", self.take(alone))
+                return (self.node("SEL", self.take(alone)),)
             self.i = save
             return None
         alone = self.alone_phrase_length()
         if alone:
-            return self.node("SEL", tuple(lead) + self.take(alone))  # "that is on its own", "by itself"
+            return (self.node("SEL", tuple(lead) + self.take(alone)),)  # "that is on its own", "by itself"
+        if (relative or "NEG" in (self.tags[j] for j in lead)) and self.is_attribute_adjective(0):
+            # "which is not red", "that 's not red or blue", "that is green": what the object's
+            # colour is (or is not) said in a clause.
+            adjectives = [self.node("ADJ", tuple(lead) + self.take())]
+            while self.word() in ("or", "nor") and self.is_attribute_adjective(1):
+                adjectives.append(self.node("ADJ", self.take(2)))
+            return tuple(adjectives)
         if self.tag() in ("JJS", "ORD") or (self.tag() == "DT" and self.tag(1) in ("JJS", "ORD")) or (
                 self.word() in _COMPARATIVES and self.word(1) in ("to", "from")):
             if self.tag() == "DT":
                 lead.extend(self.take())
             extra, children = [], []
             self.selector_continuation(extra, children)
-            return self.node("SEL", tuple(lead + extra), children)
+            return (self.node("SEL", tuple(lead + extra), children),)
         pp = self.try_pp()
         if pp is None:
             self.i = save
             return None
-        return self.node("PP", tuple(lead) + pp.token_indices, pp.children)
+        return (self.node("PP", tuple(lead) + pp.token_indices, pp.children),)
+
+    def is_attribute_adjective(self, k: int) -> bool:
+        """An adjective at cursor + k that says what an object is (a colour word, not a size or
+        a selector), ending the phrase: not "red block" (a new noun phrase)."""
+        word = self.word(k)
+        if word is None or word in _SIZE_ADJECTIVES:
+            return False
+        is_adjective = self.tag(k) == "JJ" or word in lexicon.COLORS
+        if self.word(k + 1) in ("or", "nor"):
+            return is_adjective
+        return is_adjective and self.tag(k + 1) not in ("NN", "NNS", "JJ") and self.word(k + 1) != "one"
 
 
 def _is_plural_colour(word: str) -> bool:

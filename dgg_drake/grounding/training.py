@@ -38,6 +38,7 @@ from dgg_drake.grounding.features import (
 )
 from dgg_drake.grounding.groundings import (
     ADJ_CANDIDATES,
+    NEGATED_ADJ_CANDIDATES,
     MOD_CANDIDATES,
     NEG_CANDIDATES,
     NOUN_CANDIDATES,
@@ -76,7 +77,7 @@ def static_tokens() -> dict[str, list[str]]:
     tokens = {
         "NEG": [t for g in NEG_CANDIDATES for t in g.tokens()],
         "VP": [t for g in VP_CANDIDATES for t in g.tokens()],
-        "ADJ": [t for g in ADJ_CANDIDATES for t in g.tokens()],
+        "ADJ": [t for g in ADJ_CANDIDATES + NEGATED_ADJ_CANDIDATES for t in g.tokens()],
         "NOUN": [t for g in NOUN_CANDIDATES for t in g.tokens()],
         "MOD": sorted({t for g in MOD_CANDIDATES for t in g.tokens()}),
         "DIST": ["distance", "amount=little", "amount=lot"],

@@ -19,7 +19,11 @@ from dgg_drake.grounding.groundings import (
     Select,
     location_scores,
     outside_gap,
+    region_membership,
     relation_scores,
+    row_of,
+    row_selection,
+    rows,
     select_satisfaction,
     select_values,
     spatial_clusters,
@@ -55,12 +59,16 @@ class ReferringWriter:
             self._np_word("it", "PRP", ObjectGrounding(name))
             return _Ref(ObjectGrounding(name), name)
         strategies = ["category", "colour_category", "colour_one", "select", "relation", "set_member", "that",
-                      "not_relation", "region"]
-        p = np.array([0.07, 0.13, 0.05, 0.23, 0.16, 0.07, 0.05, 0.12, 0.12])
+                      "not_relation", "region", "not_colour", "in_row"]
+        p = np.array([0.07, 0.13, 0.05, 0.23, 0.16, 0.07, 0.05, 0.12, 0.12, 0.08, 0.0])
+        if len(rows(s)) >= 2 and any(target in row for row in rows(s)):
+            p[10] = 1.0  # a table of rows is talked about by its rows
+        if self._in_corner(target):
+            p[8] = 0.5  # and a thing in a corner by its corner
         if landmark_mode:
-            p = np.array([0.35, 0.45, 0.05, 0.1, 0.0, 0.0, 0.05, 0.0, 0.0])
+            p = np.array([0.35, 0.45, 0.05, 0.1, 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0])
         if not allow_relation:
-            p[[4, 7, 8]] = 0
+            p[[4, 7, 8, 9, 10]] = 0
         if not allow_set:
             p[5] = 0
         if not allow_pronoun:
@@ -72,6 +80,10 @@ class ReferringWriter:
             return self._that_one(target)
         if strategy == "set_member":
             return self._set_member(target)
+        if strategy == "not_colour":
+            return self._not_colour(target)
+        if strategy == "in_row":
+            return self._in_row(target)
         described = strategy in ("select", "relation", "not_relation", "region")
         use_colour = strategy in ("colour_category", "colour_one") or (described and self.rng.random() < 0.7)
         use_category = strategy != "colour_one" and (strategy != "select" or self.rng.random() < 0.85)
@@ -146,6 +158,132 @@ class ReferringWriter:
         self.r.close_np()
         return _Ref(ObjectGrounding(name), name)
 
+    def _in_row(self, target: int) -> _Ref | None:
+        """"the middle block of the row nearest you", "the second red one from my left in the
+        back row", "the green block at my right end of the front row": a selector (or a colour
+        alone) among target's row mates, and which row by a selector among the rows."""
+        s = self.scene
+        row_sets = rows(s)
+        mine = [k for k, row in enumerate(row_sets) if target in row]
+        if len(row_sets) < 2 or not mine:
+            return None
+        index = mine[0]
+        row = ObjectSet(tuple(s.names[i] for i in row_sets[index]))
+        options = [Select("nearest", 1, anchor="speaker"), Select("nearest", 1, anchor="robot"),
+                   Select("farthest", 1, anchor="speaker"), Select("farthest", 1, anchor="robot"),
+                   Select("rank", 1, "front", "speaker"), Select("rank", 1, "back", "speaker"), Select("middle")]
+        satisfied, _ = row_selection(s, options, row_sets, index)
+        row_selects = [o for o, ok in zip(options, satisfied) if ok]
+        if not row_selects:
+            return None
+        row_select = self.choose(row_selects)
+        use_colour = self.rng.random() < 0.6
+        use_category = self.rng.random() < 0.8
+        mates = s.comparison_sets(use_colour, use_category) & row_of(s)
+        select = None
+        if mates[target].sum() > 1:
+            for _ in range(3):
+                select = self._choose_select(target, mates)
+                # Within a row: counted from its ends, by size, the middle, or from a person.
+                if select is not None and not (select.kind == "rank" and select.side in ("front", "back")) and (
+                        not select.anchor or select.anchor in ("robot", "speaker")):
+                    break
+            else:
+                return None
+        name = s.names[target]
+        ground = ObjectGrounding(name)
+        self.r.open_np(ground)
+        self.r.add("the", "DT", "NP")
+        post_select = None
+        end_words = None
+        if select is not None and select.kind == "rank" and select.n == 1 and select.side in ("left", "right") \
+                and self.rng.random() < 0.4:
+            owner = {"speaker": "my", "robot": "your"}[select.perspective]
+            end_words = (f"{self.choose(['at', 'on'])} {owner} {select.side} end", "IN PRPS DIR NN")
+        elif select is not None:
+            post_select = self._realise_select_pre(select)
+        if use_colour:
+            self.r.add(self.surface(s.colors[target]), "JJ", "ADJ", Colour(s.colors[target]))
+        if use_category:
+            noun = self.surface(s.categories[target])
+            self.r.add(noun, _tags_for(noun, "NN"), "NOUN", Category(s.categories[target]))
+        else:
+            self.r.add(self.choose(["one", "one", "block"]) if s.categories[target] == "block" else "one", "NN", "NOUN",
+                       Category("block" if self.r.tokens[-1] == "block" else "generic"))
+        if post_select is not None:
+            post_select()
+        if end_words is not None:
+            self.r.add(end_words[0], end_words[1], "SEL", select)
+        relation = self.choose(["in", "in", "member_of"])
+        self.r.add({"in": "in", "member_of": self.choose(["of", "from"])}[relation], "IN", "PP", Location(relation, row))
+        self.r.open_np(row)
+        self.r.add("the", "DT", "NP")
+        noun = self.choose(["row", "row", "row", "line"])
+        if row_select.kind == "rank":
+            words = {"front": ["front", "near"], "back": ["back", "far", "rear"]}[row_select.side]
+            self.r.add(self.choose(words), "JJS", "SEL", row_select)
+            self.r.add(noun, "NN", "NOUN", Category("row"))
+        elif row_select.kind == "middle":
+            self.r.add("middle", "JJS", "SEL", row_select)
+            self.r.add(noun, "NN", "NOUN", Category("row"))
+        else:
+            self.r.add(noun, "NN", "NOUN", Category("row"))
+            near = row_select.kind == "nearest"
+            word = self.choose(["closest", "nearest", "closer", "nearer"] if near else ["farthest", "furthest", "farther"])
+            prep = self.choose(["to", "to", ""]) if near else self.choose(["from", "from", "to"])
+            if word in ("closer", "nearer", "farther"):
+                prep = "to" if near else "from"
+                lead = self.choose(["", "that is ", "that 's ", "which is "])
+            else:
+                lead = self.choose(["", "", "that is "])
+            words = f"{lead}{word} {prep}".split()
+            tags = [{"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "to": "IN", "from": "IN"}.get(w, "JJS") for w in words]
+            self.r.add(" ".join(words), tags, "SEL", row_select)
+            self._realise_anchor(row_select)
+        self.r.close_np()
+        self.r.close_np()
+        return _Ref(ground, name)
+
+    def _not_colour(self, target: int) -> _Ref | None:
+        """"the block which is not red", "the cup that isn't green or white": the one object of
+        its kind whose colour is none of the one or two colours all the others have."""
+        s = self.scene
+        if not s.movable[target]:
+            return None
+        for use_category in ((True, False) if self.rng.random() < 0.75 else (False, True)):
+            comparison = s.comparison_sets(False, use_category)[target]
+            others = [i for i in np.flatnonzero(comparison) if i != target]
+            colours = sorted({s.colors[i] for i in others})
+            if others and 1 <= len(colours) <= 2 and s.colors[target] not in colours:
+                break
+        else:
+            return None
+        if len(colours) == 1 and self.rng.random() < 0.3:
+            # Naming a colour nobody has as well is still true: "not red or yellow" of red ones.
+            extra = [c for c in lexicon.COLORS if c != s.colors[target] and c not in colours]
+            colours.append(self.choose(extra))
+        colours = [colours[int(i)] for i in self.rng.permutation(len(colours))]
+        name = s.names[target]
+        ground = ObjectGrounding(name)
+        self.r.open_np(ground)
+        self.r.add("the", "DT", "NP")
+        if use_category:
+            noun = self.surface(s.categories[target])
+            self.r.add(noun, _tags_for(noun, "NN"), "NOUN", Category(s.categories[target]))
+        else:
+            self.r.add(self.choose(["one", "object", "thing"]), "NN", "NOUN", Category("generic"))
+        lead = self.choose(["that is not", "which is not", "that is n't", "which is n't", "that 's not",
+                            "which 's not", "that is not coloured", "that is n't painted"])
+        tags = [{"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "n't": "NEG", "not": "NEG"}.get(w, "VB")
+                for w in lead.split()]
+        first = self.surface(colours[0])
+        self.r.add(f"{lead} {first}", tags + ["JJ"], "ADJ", Colour(colours[0], negated=True))
+        if len(colours) == 2:
+            joint = self.choose(["or", "or", "nor"])
+            self.r.add(f"{joint} {self.surface(colours[1])}", "CC JJ", "ADJ", Colour(colours[1], negated=True))
+        self.r.close_np()
+        return _Ref(ground, name)
+
     def _realise_relative_lead(self, location: Location):
         """The words of a relative clause before a relation's preposition ("that is", "which is
         not", "sitting"), or none (a plain post-nominal PP); a negated location always gets some."""
@@ -172,7 +310,7 @@ class ReferringWriter:
         colour, category = s.colors[target], s.categories[target]
         base = "block" if category == "cube" else ("cup" if category == "mug" else category)
         clusters = [c for c in spatial_clusters(s) if target in c]
-        mode = self.choose(["colour", "category", "both", "cluster"])
+        mode = self.choose(["colour", "category", "both", "cluster", "cluster"])
         if mode == "cluster":
             if not clusters:
                 return None
@@ -266,6 +404,10 @@ class ReferringWriter:
         kinds = list(by_kind)
         weights = np.array([{"rank": 4.0, "nearest": 2.5, "farthest": 1.5, "only": 1.5}.get(k, 1.0) for k in kinds])
         draws = []
+        if self.rng.random() < 0.4:
+            # Sizes first: when the sizes differ, people say "the tall box" more than a count.
+            draws += [Select(str(kind), int(n)) for kind, n in self.rng.permutation(
+                [(k, n) for k in SIZE_KINDS for n in (1, 1, 2)]).tolist()]
         for _ in range(16):
             group = by_kind[kinds[int(self.rng.choice(len(kinds), p=weights / weights.sum()))]]
             draws.append(group[int(self.rng.integers(len(group)))])
@@ -478,6 +620,8 @@ class ReferringWriter:
             rel = "touching"
         elif self.rng.random() < 0.5 and self._is_ringed(target):
             rel = "surrounded_by"
+        elif self.rng.random() < 0.3 and spatial_clusters(s):
+            rel = "group"  # a table with groups on it is talked about by its groups
         candidates = []
         if rel == "between":
             # two objects of one colour group with target between them
@@ -536,6 +680,9 @@ class ReferringWriter:
         rest = np.sort(values)[:-1]
         return not (rest.size and rest[-1] > scores[target] - margin)
 
+    def _in_corner(self, i: int) -> bool:
+        return bool(region_membership(self.scene, Region("corner"))[i] > 0.5)
+
     def _touches_something(self, i: int) -> bool:
         s = self.scene
         gaps = outside_gap(s, i)
@@ -575,7 +722,7 @@ class ReferringWriter:
         """A table region that target is in and the others of its description are not."""
         s = self.scene
         members = np.flatnonzero(comparison)
-        options = [Region("edge"), Region("corner"), Region("centre")] * 4 + [
+        options = [Region("edge"), Region("corner"), Region("corner"), Region("centre")] * 4 + [
             Region(side, p) for side in ("front", "back", "left", "right") for p in ("speaker", "speaker", "robot")]
         for index in self.rng.permutation(len(options))[:5]:
             region = options[int(index)]
@@ -688,7 +835,7 @@ class ReferringWriter:
             noun = self.choose(["cluster", "group"])
         r.add(noun, "NN", "NOUN", Category("group"))
         whole = tuple(n for n in s.names if s.colors[s.index(n)] == colour and s.movable[s.index(n)] and s.index(n) != s.held)
-        if len(whole) >= 2:
+        if len(whole) >= 2 and (len(spatial_clusters(s)) > 1 or self.rng.random() < 0.6):
             r.add("of", "IN", "PP", Location("member_of", ObjectSet(whole)))
             r.open_np(ObjectSet(whole))
             if self.rng.random() < 0.6:

@@ -21,8 +21,16 @@ CLUTTERED_FRACTION = 0.55
 PERSON_FRACTION = 0.3
 """Share of tables with a person beside them (speed zones "when you get close to the person")."""
 LANDMARK_CATEGORIES = ("cup", "plate", "bowl", "laptop", "box", "book", "mug", "can", "bottle")
+CORNER_FRACTION = 0.35
+"""Share of tables with something standing in one of the table's corners."""
+PARALLEL_ROWS_FRACTION = 0.3
+"""Share of cluttered tables laid out as two or three parallel rows of blocks."""
 SIZE_FACTORS = (0.7, 1.0, 1.45)
 """Block scale factors of the tables with mixed block sizes."""
+HEIGHT_FACTORS = (0.6, 1.0, 1.0, 2.0)
+"""Extra height factors of objects on tables with mixed sizes (a tall box is not the biggest one)."""
+SIZED_SPARSE_FRACTION = 0.2
+"""Share of sparse tables where several things of one kind differ in size and height."""
 
 
 def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
@@ -33,11 +41,28 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
                         pose_from_xyz_rpy_deg([table_x, 0.0, TABLE_TOP_Z - TABLE_THICKNESS / 2]))
     cluttered = rng.random() < CLUTTERED_FRACTION and max_objects >= 8
     placer = _Placer(rng, table_x, table_size)
+    if rng.random() < CORNER_FRACTION:
+        # Something in a corner of the table ("the block in the corner on my right"): random
+        # points are seldom that close to two edges at once.
+        sx, sy = rng.choice([-1.0, 1.0], size=2)
+        inset = rng.uniform(0.035, 0.055, size=2)
+        corner = np.array([table_x + sx * (table_size[0] / 2 - inset[0]), sy * (table_size[1] / 2 - inset[1])])
+        kind = "block" if cluttered or rng.random() < 0.5 else str(rng.choice(["cup", "can", "cube", "bottle"]))
+        # Placed first, so it is free; a cluttered table recolours it if its colour is alone.
+        placer.place(kind, str(rng.choice(lexicon.COLORS)), xy=corner)
     if cluttered:
         _cluttered_objects(rng, placer, max_objects)
     else:
+        # Some sparse tables hold things of one kind in different sizes and heights ("the tall
+        # box", "the small cup"): a height of its own tells tallest from biggest.
+        sized = rng.random() < SIZED_SPARSE_FRACTION
+        kind = str(rng.choice(list(OBJECT_SIZES)))
         for _ in range(int(rng.integers(2, min(max_objects, 10) + 1))):
-            placer.place(str(rng.choice(list(OBJECT_SIZES))), str(rng.choice(lexicon.COLORS)))
+            if sized and rng.random() < 0.6:
+                placer.place(kind, str(rng.choice(lexicon.COLORS)), scale=float(rng.choice(SIZE_FACTORS)),
+                             height_scale=float(rng.choice(HEIGHT_FACTORS)))
+            else:
+                placer.place(str(rng.choice(list(OBJECT_SIZES))), str(rng.choice(lexicon.COLORS)))
     objects = [table] + placer.objects
     if rng.random() < PERSON_FRACTION:
         side = rng.choice([-1, 1])
@@ -72,11 +97,25 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
 def _cluttered_objects(rng: np.random.Generator, placer: "_Placer", max_objects: int) -> None:
     count = int(rng.integers(8, max_objects + 1))
     palette = [str(c) for c in rng.choice(lexicon.COLORS, size=int(rng.integers(2, 5)), replace=False)]
-    mixed_sizes = rng.random() < 0.3
+    mixed_sizes = rng.random() < 0.4
     landmarks = int(rng.choice([1, 1, 2, 2, 3]))
     for _ in range(landmarks):
         placer.place(str(rng.choice(LANDMARK_CATEGORIES)), str(rng.choice(lexicon.COLORS)))
-    if rng.random() < 0.3:
+    if rng.random() < PARALLEL_ROWS_FRACTION:
+        # Two or three parallel rows of blocks in mixed colours across the table ("the middle
+        # block of the row nearest you", "the third green one from my left in the back row").
+        count_rows = int(rng.choice([2, 2, 3]))
+        depth = rng.uniform(0.1, 0.16)
+        spacing = rng.uniform(0.09, 0.15)
+        centre = np.array([placer.table_x, rng.uniform(-0.08, 0.08)])
+        for row in range(count_rows):
+            length = int(rng.integers(4, 8))
+            for k in range(length):
+                offset = (k - (length - 1) / 2) * spacing
+                jitter = rng.normal(0, 0.008, 2)
+                xy = centre + np.array([(row - (count_rows - 1) / 2) * depth + jitter[0], offset + jitter[1]])
+                placer.place("block", str(rng.choice(palette)), xy=xy)
+    elif rng.random() < 0.3:
         # A row of same-colour blocks across the table (left-right or front-back).
         colour = palette[0]
         length = int(rng.integers(4, 7))
@@ -108,7 +147,8 @@ def _cluttered_objects(rng: np.random.Generator, placer: "_Placer", max_objects:
         category = "block" if rng.random() < 0.9 else str(rng.choice(["cube", "cup", "can"]))
         colour = str(rng.choice(palette))
         scale = float(rng.choice(SIZE_FACTORS)) if mixed_sizes and category in ("block", "cube") else 1.0
-        if placer.place(category, colour, scale=scale):
+        height = float(rng.choice(HEIGHT_FACTORS)) if mixed_sizes and rng.random() < 0.3 else 1.0
+        if placer.place(category, colour, scale=scale, height_scale=height):
             colours_used.append(colour)
     placer.recolour_singletons(palette)
 
@@ -129,10 +169,12 @@ class _Placer:
         return np.array([self.table_x + self.rng.uniform(-0.5, 0.5) * (self.table_size[0] - 0.1),
                          self.rng.uniform(-0.5, 0.5) * (self.table_size[1] - 0.1)])
 
-    def place(self, category: str, colour: str, xy=None, scale: float = 1.0, gap: float = 0.01) -> bool:
+    def place(self, category: str, colour: str, xy=None, scale: float = 1.0, gap: float = 0.01,
+              height_scale: float = 1.0) -> bool:
         """Puts one object at `xy` (or the first free one of 30 random points); False if none is free."""
         rng = self.rng
         size = np.array(OBJECT_SIZES[category]) * rng.uniform(0.9, 1.1) * scale
+        size[2] *= height_scale
         radius = 0.5 * math.hypot(size[0], size[1])
         if xy is not None:
             points = np.asarray(xy, dtype=float).reshape(1, 2)

@@ -66,7 +66,7 @@ class CommandWriter(ReferringWriter):
     def write(self) -> Sample | None:
         forms = ["pick", "bare", "place", "move_direction", "move_object", "move_to", "move_speed", "stop", "keep",
                  "release", "compound", "paper", "conversation"]
-        p = np.array([0.22, 0.08, 0.2, 0.08, 0.07, 0.03, 0.03, 0.04, 0.04, 0.02, 0.14, 0.06, 0.05])
+        p = np.array([0.22, 0.08, 0.2, 0.08, 0.07, 0.04, 0.03, 0.04, 0.04, 0.02, 0.14, 0.06, 0.05])
         form = self.choose(forms, p / p.sum())
         movable = [n for n, m in zip(self.scene.names, self.scene.movable) if m]
         if not movable:
@@ -156,7 +156,7 @@ class CommandWriter(ReferringWriter):
             return None
         if self.rng.random() < 0.3:
             # Objects with a rarer way to single them out: touching another, ringed by others.
-            special = [i for i in options if self._touches_something(i) or self._is_ringed(i)]
+            special = [i for i in options if self._touches_something(i) or self._is_ringed(i) or self._in_corner(i)]
             if special:
                 return special[int(self.rng.integers(len(special)))]
         return options[int(self.rng.integers(len(options)))]
@@ -367,6 +367,8 @@ class CommandWriter(ReferringWriter):
             j = pick[0]
             self._realise_pp("at", ObjectGrounding(s.names[j]), "")
             return [self._truth("move", False, None, s.names[j], "at")]
+        if self.rng.random() < 0.4:
+            return self._move_toward_object()
         relation = self.choose(["toward", "away_from"])
         agent = self.choose(["speaker", "robot"]) if relation == "away_from" else "speaker"
         phrase = self.surface(relation)
@@ -374,6 +376,23 @@ class CommandWriter(ReferringWriter):
         self.r.add(phrase, _PREP_TAGS.get(phrase, _tags_for(phrase, "IN")), "PP", location)
         self._np_word("me" if agent == "speaker" else "you", "PRP", Agent(agent))
         return [self._truth("move", False, None, agent, relation)]
+
+    def _move_toward_object(self):
+        """"move it towards the person", "move the cup closer to the plate", "move away from the
+        laptop": a motion along the line to a landmark, with or without the held object said."""
+        s = self.scene
+        obj = None
+        if s.held >= 0 and self.rng.random() < 0.7:
+            obj = s.names[s.held]
+            self._np_word("it", "PRP", ObjectGrounding(obj))
+        # Not the table: the gripper is always over it.
+        pick = self.landmark_ref({s.held} | {i for i in range(s.count) if s.categories[i] == "table"})
+        if pick is None:
+            return None
+        j = pick[0]
+        relation = self.choose(["toward", "toward", "away_from"])
+        self._realise_pp(relation, ObjectGrounding(s.names[j]), "")
+        return [self._truth("move", False, obj, s.names[j], relation)]
 
     def _form_move_speed(self):
         self.verb("move", particle_shift_ok=False)

@@ -1,0 +1,100 @@
+"""Rows of objects and negated colours: the groundings computed from geometry, the phrase trees,
+and the shipped model's readings (each scene built so that the wrong reading picks another object).
+
+The robot stands at the origin facing +x (its left is +y); the speaker stands across the table at
+x = 1.6 m facing the robot, so the speaker's left is the robot's right (-y).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.groundings import ObjectSet, Scene, Select, np_candidates, row_selection, rows
+
+from grounding_scenes import make_world
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder.load()
+
+
+def two_rows():
+    """A near row (x = 0.66, by the robot) and a far row (x = 0.9, by the speaker) of mixed
+    colours, five blocks each from the robot's left (+y) to its right, and two yellow blocks
+    between the rows that are no row."""
+    near = ["green", "red", "green", "red", "green"]
+    far = ["red", "green", "red", "green", "red"]
+    ys = [0.32, 0.16, 0.0, -0.16, -0.32]
+    objects = [(f"near_{k + 1}", "block", c, (0.66, y)) for k, (c, y) in enumerate(zip(near, ys))]
+    objects += [(f"far_{k + 1}", "block", c, (0.9, y)) for k, (c, y) in enumerate(zip(far, ys))]
+    objects += [("yellow_1", "block", "yellow", (0.78, 0.22)), ("yellow_2", "block", "yellow", (0.78, -0.22))]
+    return make_world(objects)
+
+
+def pick(grounder, text, world):
+    result = grounder.ground(text, world)
+    assert result.understood, (text, result.reason, result.parse)
+    return result.object
+
+
+# ------------------------------------------------------------------------------------ geometry
+def test_rows_are_the_lines_of_four_or_more_objects_and_are_noun_phrase_groundings():
+    scene = Scene.from_world(two_rows())
+    found = {tuple(scene.names[i] for i in row) for row in rows(scene)}
+    assert found == {tuple(f"near_{k}" for k in range(1, 6)), tuple(f"far_{k}" for k in range(1, 6))}
+    sets = {g.names for g in np_candidates(scene) if isinstance(g, ObjectSet)}
+    assert found <= sets
+
+
+def test_a_row_is_selected_among_the_rows_by_its_centre():
+    scene = Scene.from_world(two_rows())
+    row_sets = rows(scene)
+    near = next(k for k, r in enumerate(row_sets) if scene.names[r[0]].startswith("near"))
+    selects = [Select("nearest", 1, anchor="robot"), Select("nearest", 1, anchor="speaker"),
+               Select("rank", 1, "front", "speaker"), Select("farthest", 1, anchor="speaker")]
+    satisfied, _ = row_selection(scene, selects, row_sets, near)
+    assert satisfied.tolist() == [1.0, 0.0, 0.0, 1.0]
+
+
+# ------------------------------------------------------------------------------------ parsing
+def test_a_negated_colour_in_a_relative_clause_is_one_adjective_phrase_per_colour(grounder):
+    tree = grounder.parse("grab the cup that is not red or blue").root.bracketed()
+    assert "(ADJ that is not red) (ADJ or blue)" in tree
+
+
+def test_a_row_and_its_selector_are_the_landmark_of_the_membership_phrase(grounder):
+    tree = grounder.parse("the middle block of the row nearest you").root.bracketed()
+    assert "(PP of (NP the (NOUN row) (SEL nearest (NP you))))" in tree
+    tree = grounder.parse("take the red block at my left end of the back row").root.bracketed()
+    assert "(SEL at my left end) (PP of (NP the (SEL back) (NOUN row)))" in tree
+
+
+# ------------------------------------------------------------------------------------ readings
+@pytest.mark.parametrize("text, expected", [
+    # The middle of the near row is near_3 (green); of the far row, far_3 (red); of all blocks
+    # along the left-right axis, a yellow-free middle would be near_3 or far_3 alike.
+    ("pick up the middle block of the row nearest you", "near_3"),
+    ("pick up the block in the middle of the row closest to me", "far_3"),
+    # The front row is the speaker's (nearer the speaker: the far row), counted in the row from
+    # the speaker's left (-y): far_5 red, far_4 green, far_3 red.
+    ("pick up the second red block from my left in the front row", "far_3"),
+    ("take the green block at my right end of the row farthest from you", "far_2"),
+])
+def test_selectors_count_among_the_row_mates_of_the_row_said(grounder, text, expected):
+    assert pick(grounder, text, two_rows()) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("pick up the block which is not red", "green_1"),
+    ("grab the one that isn't green", "red_1"),
+    ("grab the cup that's not white or blue", "cup_green"),
+])
+def test_a_negated_colour_picks_the_object_of_another_colour(grounder, text, expected):
+    world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.75, -0.2)),
+                        ("cup_white", "cup", "white", (0.9, 0.3)), ("cup_blue", "cup", "blue", (0.92, 0.0)),
+                        ("cup_green", "cup", "green", (0.9, -0.3))])
+    if "cup" not in text:
+        world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.75, -0.2))])
+    assert pick(grounder, text, world) == expected
