@@ -7,12 +7,17 @@ x = 1.6 m facing the robot, so the speaker's left is the robot's right (-y).
 
 from __future__ import annotations
 
+import dataclasses
+
+import numpy as np
 import pytest
 
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.groundings import ObjectSet, Scene, Select, np_candidates, row_selection, rows
 
-from grounding_scenes import make_world
+from dgg_drake.world import pose_from_xyz_rpy_deg
+
+from grounding_scenes import TABLE_TOP, make_world
 
 
 @pytest.fixture(scope="module")
@@ -98,3 +103,33 @@ def test_a_negated_colour_picks_the_object_of_another_colour(grounder, text, exp
     if "cup" not in text:
         world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.75, -0.2))])
     assert pick(grounder, text, world) == expected
+
+
+def sizes_world():
+    """Three boxes: the tallest (box_tall) is not the biggest (box_big); three blue blocks of
+    different sizes."""
+    world = make_world([("box_big", "box", "brown", (0.9, 0.3)), ("box_tall", "box", "brown", (0.9, 0.0)),
+                        ("box_small", "box", "brown", (0.9, -0.3)), ("blue_small", "block", "blue", (0.65, 0.2)),
+                        ("blue_mid", "block", "blue", (0.65, 0.0)), ("blue_large", "block", "blue", (0.65, -0.2))])
+    sizes = {"box_big": (0.26, 0.26, 0.12), "box_tall": (0.1, 0.1, 0.28), "box_small": (0.1, 0.1, 0.08),
+             "blue_small": (0.03, 0.03, 0.03), "blue_mid": (0.05, 0.05, 0.05), "blue_large": (0.075, 0.075, 0.075)}
+    objects = tuple(dataclasses.replace(o, size=np.array(sizes[o.name]), X_WO=pose_from_xyz_rpy_deg(
+        [o.position[0], o.position[1], TABLE_TOP + sizes[o.name][2] / 2])) if o.name in sizes else o for o in world.objects)
+    return dataclasses.replace(world, objects=objects)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("the tall box", "box_tall"),  # by height: the biggest box is another one
+    ("pick up the biggest box", "box_big"),
+    ("tiny blue one", "blue_small"),  # a size adjective first is no verb
+])
+def test_size_words_select_by_height_or_volume(grounder, text, expected):
+    assert pick(grounder, text, sizes_world()) == expected
+
+
+def test_move_it_towards_a_landmark_is_a_motion_toward_it(grounder):
+    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("plate", "plate", "white", (0.8, -0.25)),
+                        ("box", "box", "brown", (1.0, 0.1))], holding="cup")
+    result = grounder.ground("move it towards the plate", world)
+    assert result.understood, result.reason
+    assert (result.command, result.relation, result.reference) == ("move", "toward", "plate")
