@@ -248,6 +248,7 @@ for _tag, _words in {
     "ORD": "first second third fourth fifth last 2nd 3rd 4th 5th 1st",
     "JJS": "closest nearest farthest furthest leftmost rightmost frontmost backmost middle only "
     "biggest largest smallest tallest shortest tiniest topmost bottommost lone isolated lonely",
+    "JJ": "big large small tiny huge tall short",  # size adjectives, never verbs ("tiny blue one")
     "BE": "is are 's was be",
     "WDT": "which who",
     "IN": "on onto in into inside of to from near by next beside behind between above over under "

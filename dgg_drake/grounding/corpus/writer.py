@@ -367,7 +367,7 @@ class CommandWriter(ReferringWriter):
             j = pick[0]
             self._realise_pp("at", ObjectGrounding(s.names[j]), "")
             return [self._truth("move", False, None, s.names[j], "at")]
-        if self.rng.random() < 0.4:
+        if self.rng.random() < 0.3:
             return self._move_toward_object()
         relation = self.choose(["toward", "away_from"])
         agent = self.choose(["speaker", "robot"]) if relation == "away_from" else "speaker"
@@ -385,8 +385,9 @@ class CommandWriter(ReferringWriter):
         if s.held >= 0 and self.rng.random() < 0.7:
             obj = s.names[s.held]
             self._np_word("it", "PRP", ObjectGrounding(obj))
-        # Not the table: the gripper is always over it.
-        pick = self.landmark_ref({s.held} | {i for i in range(s.count) if s.categories[i] == "table"})
+        # Landmarks drawn as for a placement, the table included: a place reading of the same
+        # words is a flipped example, and leaving the table out taught that placements go there.
+        pick = self.landmark_ref({s.held})
         if pick is None:
             return None
         j = pick[0]
