@@ -14,7 +14,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "dgg_drake"
 
 LAYERS = {
-    "vocabulary": 0, "paths": 0, "output_files": 0, "costs": 0, "world": 0,
+    "vocabulary": 0, "paths": 0, "output_files": 0, "costs": 0, "world": 0, "scenario_files": 0,
     "narration": 0, "replay_overlay": 0, "replay_browser": 0,
     "scenario": 1, "fetch": 1,
     "grounding": 2, "mapping": 2, "planning": 2, "metrics": 2, "plots": 2,
@@ -22,7 +22,7 @@ LAYERS = {
     "diagram": 4,
     "replay": 5,
     "simulation": 6,
-    "evaluation": 7, "benchmark": 7, "live": 7,
+    "evaluation": 7, "evaluation_starts": 7, "benchmark": 7, "live": 7,
     "cli": 8,
 }
 """Each top-level module or package of dgg_drake and its layer in docs/design.md."""

@@ -11,13 +11,18 @@ import dataclasses
 
 import numpy as np
 import pytest
+from grounding_scenes import TABLE_TOP, make_world
 
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.grounding.groundings import ObjectSet, Scene, Select, np_candidates, row_selection, rows
-
+from dgg_drake.grounding.groundings import (
+    ObjectSet,
+    Scene,
+    Select,
+    np_candidates,
+    row_selection,
+    rows,
+)
 from dgg_drake.world import pose_from_xyz_rpy_deg
-
-from grounding_scenes import TABLE_TOP, make_world
 
 
 @pytest.fixture(scope="module")

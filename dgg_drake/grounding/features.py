@@ -35,8 +35,8 @@ from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.groundings import (
     ADJ_CANDIDATES,
     MOD_CANDIDATES,
-    NEGATED_ADJ_CANDIDATES,
     NEG_CANDIDATES,
+    NEGATED_ADJ_CANDIDATES,
     NOUN_CANDIDATES,
     PP_RELATIONS,
     SEL_FREE_CANDIDATES,
@@ -50,19 +50,19 @@ from dgg_drake.grounding.groundings import (
     ObjectGrounding,
     ObjectSet,
     Orientation,
+    Region,
     Scene,
     Select,
     Speed,
-    Region,
     dist_candidates,
     location_scores,
     np_candidates,
     pp_candidates,
-    sel_anchor_candidates,
-    select_satisfaction,
     row_of,
     row_selection,
     rows,
+    sel_anchor_candidates,
+    select_satisfaction,
     spatial_clusters,
 )
 from dgg_drake.grounding.parsing import PhraseNode
@@ -654,7 +654,6 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
     objects), then gathered; sets, agents and "there" are handled one by one.
     """
     scene = ctx.scene
-    N = scene.count
     object_index = np.array([scene.names.index(g.name) if isinstance(g, ObjectGrounding) else -1
                              for g in parent.candidates])
     is_object = object_index >= 0

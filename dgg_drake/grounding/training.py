@@ -31,16 +31,16 @@ from dgg_drake.grounding.features import (
     FeatureSpace,
     NodeFeatures,
     SeedSimilarities,
-    candidate_tokens,
     build_node_features,
+    candidate_tokens,
     node_words,
     pair_features,
 )
 from dgg_drake.grounding.groundings import (
     ADJ_CANDIDATES,
-    NEGATED_ADJ_CANDIDATES,
     MOD_CANDIDATES,
     NEG_CANDIDATES,
+    NEGATED_ADJ_CANDIDATES,
     NOUN_CANDIDATES,
     REGIONS,
     SEL_FREE_CANDIDATES,
@@ -52,7 +52,7 @@ from dgg_drake.grounding.groundings import (
     Select,
 )
 from dgg_drake.grounding.inference import GROUNDED_KINDS, _restrict
-from dgg_drake.grounding.latent import LatentParameterModel, NUM_RELATIVE
+from dgg_drake.grounding.latent import NUM_RELATIVE, LatentParameterModel
 from dgg_drake.grounding.parsing import Parser, Tagger
 from dgg_drake.grounding.similarity import WordSimilarity
 
