@@ -75,8 +75,8 @@ def test_a_negated_colour_in_a_relative_clause_is_one_adjective_phrase_per_colou
 
 
 def test_a_row_and_its_selector_are_the_landmark_of_the_membership_phrase(grounder):
-    tree = grounder.parse("the middle block of the row nearest you").root.bracketed()
-    assert "(PP of (NP the (NOUN row) (SEL nearest (NP you))))" in tree
+    tree = grounder.parse("grab the middle cube of the row nearest to you").root.bracketed()
+    assert "(PP of (NP the (NOUN row) (SEL nearest to (NP you))))" in tree
     tree = grounder.parse("take the red block at my left end of the back row").root.bracketed()
     assert "(SEL at my left end) (PP of (NP the (SEL back) (NOUN row)))" in tree
 
@@ -85,8 +85,8 @@ def test_a_row_and_its_selector_are_the_landmark_of_the_membership_phrase(ground
 @pytest.mark.parametrize("text, expected", [
     # The middle of the near row is near_3 (green); of the far row, far_3 (red); of all blocks
     # along the left-right axis, a yellow-free middle would be near_3 or far_3 alike.
-    ("pick up the middle block of the row nearest you", "near_3"),
-    ("pick up the block in the middle of the row closest to me", "far_3"),
+    ("take the middle block of the line nearest to you", "near_3"),
+    ("grab the one in the middle of the row that is closer to me", "far_3"),
     # The front row is the speaker's (nearer the speaker: the far row), counted in the row from
     # the speaker's left (-y): far_5 red, far_4 green, far_3 red.
     ("pick up the second red block from my left in the front row", "far_3"),
@@ -97,8 +97,8 @@ def test_selectors_count_among_the_row_mates_of_the_row_said(grounder, text, exp
 
 
 @pytest.mark.parametrize("text, expected", [
-    ("pick up the block which is not red", "green_1"),
-    ("grab the one that isn't green", "red_1"),
+    ("pick up the block that is not red", "green_1"),
+    ("get the one which isn't green", "red_1"),
     ("grab the cup that's not white or blue", "cup_green"),
 ])
 def test_a_negated_colour_picks_the_object_of_another_colour(grounder, text, expected):
@@ -124,9 +124,9 @@ def sizes_world():
 
 
 @pytest.mark.parametrize("text, expected", [
-    ("the tall box", "box_tall"),  # by height: the biggest box is another one
+    ("pick up the tall brown box", "box_tall"),  # by height: the biggest box is another one
     ("pick up the biggest box", "box_big"),
-    ("tiny blue one", "blue_small"),  # a size adjective first is no verb
+    ("tiny blue block", "blue_small"),  # a size adjective first is no verb
 ])
 def test_size_words_select_by_height_or_volume(grounder, text, expected):
     assert pick(grounder, text, sizes_world()) == expected

@@ -169,14 +169,13 @@ class FeatureSpace:
 
 NEGATED_ATTRIBUTE_WORDS = frozenset({"or", "nor"})
 """Words that carry a relative clause's negation on to the next adjective ("not red or blue")."""
-
-
 ROW_MEMBER_PREPOSITIONS = frozenset({"of", "in", "from", "on", "at"})
+"""Last words of a PP that says which row an object stands in ("in the front row", "of the row")."""
 
 
 def names_row_membership(node: PhraseNode) -> bool:
     """Whether a noun phrase's child says which row the object stands in ("in the front row",
-    "of the row nearest you"): a PP of membership whose noun phrase's head is a row noun."""
+    "of the line closest to you"): a PP of membership whose noun phrase's head is a row noun."""
     if node.kind != "PP" or not node.words or node.words[-1] not in ROW_MEMBER_PREPOSITIONS:
         return False
     return any(w in lexicon.ROW_NOUNS for np_child in node.children for c in np_child.children
@@ -496,7 +495,7 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
         has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
         comparison = scene.comparison_sets(has_colour, has_category)
         if any(names_row_membership(c.node) for c in children):
-            # "the middle block of the row nearest you": selectors count among k's row mates
+            # "the middle cube of the line closest to you": selectors count among k's row mates
             # (which row is the PP's to choose).
             comparison = comparison & row_of(scene)
     elif kind == "PP":
@@ -666,7 +665,7 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
         # also the subset feature with the "of" phrases naming sets ("the pair of yellows").
         out[others, :, 3 if child.node.kind == "SEL" else _NUM_RELATIONS + 5] = 1.0
         if child.node.kind == "SEL":
-            # A row is selected among the rows as an object among objects ("the row nearest you").
+            # A row is selected among the rows as an object among objects ("the line farthest from me").
             row_sets = rows(scene)
             for p in others:
                 g = parent.candidates[p]
@@ -814,7 +813,7 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
                     out[c, 9] = len(colours) == 1 and member_set != {i for i in movable if scene.colors[i] in colours}
             elif h.category in ("group", "row"):
                 # "the pair of yellows", "the cluster of greens": a set that stands together;
-                # "the row nearest you": a set that stands in a line.
+                # "the back row": a set that stands in a line.
                 shapes = spatial_clusters(scene) if h.category == "group" else rows(scene)
                 fits = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(shapes)
                 out[c, 12 if fits else 13] = 1.0

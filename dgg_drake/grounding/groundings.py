@@ -614,7 +614,7 @@ ROW_GAP_M = 0.22
 
 def rows(scene: Scene) -> list[tuple[int, ...]]:
     """Lines of >= ROW_MIN_MEMBERS movable objects, any colours, along either side of the table
-    (in the table's frame), in scene order: "the row closest to me". An object belongs to at
+    (in the table's frame), in scene order: "the line farthest from you". An object belongs to at
     most one row of each direction."""
     if "rows" not in scene._cache:
         centre, R, _ = table_frame(scene)
@@ -655,7 +655,7 @@ def row_of(scene: Scene) -> np.ndarray:
 
 def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
     """(satisfied, graded) of each selector for row `index` of `row_sets`, the rows ranked by
-    their centres as objects are: "the row closest to me", "the front row", "the middle row"."""
+    their centres as objects are: "the line closer to you", "the front row", "the middle row"."""
     centres = np.array([scene.positions[list(r), :2].mean(axis=0) for r in row_sets])
     satisfied, graded = np.zeros(len(selects)), np.zeros(len(selects))
     for c, h in enumerate(selects):

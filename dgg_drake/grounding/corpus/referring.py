@@ -123,7 +123,7 @@ class ReferringWriter:
         determiner = self.choose(["the", "the", "the", "a"]) if select is None and strategy != "not_relation" else "the"
         said_first = not any(kind for kind in self.r.kinds)
         if not (said_first and not landmark_mode and self.rng.random() < 0.3):
-            self.r.add(determiner, "DT", "NP")  # else terse: "red block furthest to my left", "tiny blue one"
+            self.r.add(determiner, "DT", "NP")  # else terse: "green cube furthest to your right", "small red one"
         post_select = None
         if select is not None:
             post_select = self._realise_select_pre(select)
@@ -162,7 +162,7 @@ class ReferringWriter:
         return _Ref(ObjectGrounding(name), name)
 
     def _in_row(self, target: int) -> _Ref | None:
-        """"the middle block of the row nearest you", "the second red one from my left in the
+        """"the middle cube of the line closest to you", "the second red one from my left in the
         back row", "the green block at my right end of the front row": a selector (or a colour
         alone) among target's row mates, and which row by a selector among the rows."""
         s = self.scene
@@ -248,7 +248,7 @@ class ReferringWriter:
         return _Ref(ground, name)
 
     def _not_colour(self, target: int) -> _Ref | None:
-        """"the block which is not red", "the cup that isn't green or white": the one object of
+        """"the cube that is not yellow", "the cup that isn't green or white": the one object of
         its kind whose colour is none of the one or two colours all the others have."""
         s = self.scene
         if not s.movable[target]:

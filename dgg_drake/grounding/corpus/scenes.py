@@ -103,7 +103,7 @@ def _cluttered_objects(rng: np.random.Generator, placer: _Placer, max_objects: i
         placer.place(str(rng.choice(LANDMARK_CATEGORIES)), str(rng.choice(lexicon.COLORS)))
     if rng.random() < PARALLEL_ROWS_FRACTION:
         # Two or three parallel rows of blocks in mixed colours across the table ("the middle
-        # block of the row nearest you", "the third green one from my left in the back row").
+        # cube of the line closest to you", "the third green one from my left in the back row").
         count_rows = int(rng.choice([2, 2, 3]))
         depth = rng.uniform(0.1, 0.16)
         spacing = rng.uniform(0.09, 0.15)
