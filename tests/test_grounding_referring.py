@@ -169,8 +169,6 @@ def test_negative_selection_picks_the_object_without_the_relation(grounder, text
 
 
 # ------------------------------------------------------------------------------------ regions
-@pytest.mark.xfail(strict=True, reason="regions: the shipped model grounds 'in the corner' to the middle block "
-                   "(too few region commands in the corpus to learn the NP-region factor)")
 def test_table_regions(grounder):
     world = make_world([("blue_corner", "block", "blue", (0.6, 0.55)), ("blue_middle", "block", "blue", (0.95, 0.0)),
                         ("blue_back", "block", "blue", (1.28, -0.1)), ("red_1", "block", "red", (0.7, -0.3))])
