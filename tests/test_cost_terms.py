@@ -7,7 +7,6 @@ its own samples along the Hermite segments.
 
 import numpy as np
 import pytest
-from planning_scenes import READY, make_world
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 from pydrake.multibody.tree import JacobianWrtVariable
@@ -31,18 +30,18 @@ MARGIN = 0.015
 
 
 @pytest.fixture(scope="module")
-def scene():
-    world = make_world()
+def scene(planning_world, ready_arm):
+    world = planning_world()
     model = PlanningModel(world)
     context = model.create_context()
-    model.configure(context, world, READY, None, None, MARGIN)
+    model.configure(context, world, ready_arm, None, None, MARGIN)
     # A known motion: rest-to-rest in joint space from READY to GOAL, through the obstacle.
     knots = np.linspace(0.0, 2.0, 5)
     s = knots / 2.0
     trajectory = HermiteTrajectory(
         knots,
-        READY + (3 * s**2 - 2 * s**3)[:, None] * (GOAL - READY),
-        ((6 * s - 6 * s**2) / 2.0)[:, None] * (GOAL - READY),
+        ready_arm + (3 * s**2 - 2 * s**3)[:, None] * (GOAL - ready_arm),
+        ((6 * s - 6 * s**2) / 2.0)[:, None] * (GOAL - ready_arm),
     )
     return model, context, trajectory
 

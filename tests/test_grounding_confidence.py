@@ -6,7 +6,6 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from grounding_scenes import make_world
 from pydrake.systems.analysis import Simulator
 from sklearn.exceptions import NotFittedError
 
@@ -26,7 +25,7 @@ TWO_RED = [("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.
            ("green", "block", "green", (0.6, 0.0))]
 
 
-def test_a_colour_the_scene_lacks_is_refused_with_the_word(grounder):
+def test_a_colour_the_scene_lacks_is_refused_with_the_word(grounder, make_world):
     result = grounder.ground("pick up the purple block", make_world(TWO_RED))
     assert not result.understood and "purple" in result.reason
     result = grounder.ground("pick up the green cup", make_world(TWO_RED))
@@ -36,7 +35,7 @@ def test_a_colour_the_scene_lacks_is_refused_with_the_word(grounder):
     assert result.understood and result.object == "green"
 
 
-def test_two_objects_that_fit_a_definite_description_make_a_question(grounder):
+def test_two_objects_that_fit_a_definite_description_make_a_question(grounder, make_world):
     result = grounder.ground("pick up the red block", make_world(TWO_RED))
     assert result.ambiguous and {result.object, result.alternatives[0][0]} == {"red_a", "red_b"}
     # red_a is at +y, the robot's left: the speaker, facing the robot, sees it on their right.
@@ -48,12 +47,12 @@ def test_two_objects_that_fit_a_definite_description_make_a_question(grounder):
 
 
 @pytest.mark.parametrize("text", ["pick up a red block", "pick up one of the red blocks"])
-def test_an_indefinite_description_lets_the_robot_choose(grounder, text):
+def test_an_indefinite_description_lets_the_robot_choose(grounder, text, make_world):
     result = grounder.ground(text, make_world(TWO_RED))
     assert result.understood and not result.ambiguous and result.object in ("red_a", "red_b")
 
 
-def test_the_evidence_is_reported_and_drives_the_calibrated_probability(grounder):
+def test_the_evidence_is_reported_and_drives_the_calibrated_probability(grounder, make_world):
     world = make_world(TWO_RED)
     clear = grounder.ground("pick up the green block", world)
     assert set(clear.evidence) == set(EVIDENCE)
@@ -97,7 +96,7 @@ def test_a_damaged_calibration_file_is_one_clear_error(tmp_path, damage):
         read_calibration(tmp_path)
 
 
-def test_the_mapper_does_not_act_on_an_ambiguous_command_and_says_why():
+def test_the_mapper_does_not_act_on_an_ambiguous_command_and_says_why(make_world):
     world = make_world(TWO_RED)
     mapper = ConstraintMapper(world, to_instructions=instructions_from_grounding)
     simulator = Simulator(mapper)

@@ -5,7 +5,6 @@ import json
 
 import numpy as np
 import pytest
-from grounding_scenes import cluttered_blocks, kitchen, make_world
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.grounding.dgg import Grounder
@@ -20,25 +19,25 @@ def grounder():
 
 
 # -- the probes people wrote (issue "How well") ---------------------------------------------------
-def test_orange_block_closest_to_me(grounder):
+def test_orange_block_closest_to_me(grounder, cluttered_blocks):
     r = grounder.ground("the orange block closest to me", cluttered_blocks())
     # orange_1 at x = 0.9 is nearer the speaker (x = 1.6) than orange_2 at x = 0.58.
     assert r.understood and r.command == "pick_up" and r.object == "orange_1"
 
 
-def test_second_green_block_from_your_right(grounder):
+def test_second_green_block_from_your_right(grounder, cluttered_blocks):
     r = grounder.ground("the second green block from your right", cluttered_blocks())
     # From the robot's right (-y): green_4 (y=-0.28), then green_3 (y=-0.08).
     assert r.understood and r.object == "green_3"
 
 
-def test_second_green_block_from_my_right_uses_the_speakers_frame(grounder):
+def test_second_green_block_from_my_right_uses_the_speakers_frame(grounder, cluttered_blocks):
     r = grounder.ground("pick up the second green block from my right", cluttered_blocks())
     # The speaker faces the robot: their right is +y, so green_1 (y=0.3) first, green_2 second.
     assert r.object == "green_2"
 
 
-def test_yellow_block_between_the_two_blue_ones(grounder):
+def test_yellow_block_between_the_two_blue_ones(grounder, make_world):
     world = make_world([
         ("blue_a", "block", "blue", (0.82, 0.25)), ("blue_b", "block", "blue", (0.82, -0.21)),
         ("yellow_mid", "block", "yellow", (0.82, 0.02)), ("yellow_side", "block", "yellow", (0.6, 0.35)),
@@ -48,7 +47,7 @@ def test_yellow_block_between_the_two_blue_ones(grounder):
     assert r.understood and r.object == "yellow_mid"
 
 
-def test_only_yellow_block(grounder):
+def test_only_yellow_block(grounder, make_world):
     world = make_world([
         ("yellow_block", "block", "yellow", (0.7, 0.1)), ("yellow_cup", "cup", "yellow", (0.8, -0.2)),
         ("green_1", "block", "green", (0.6, -0.1)), ("green_2", "block", "green", (0.9, 0.25)),
@@ -57,7 +56,7 @@ def test_only_yellow_block(grounder):
     assert r.understood and r.object == "yellow_block"
 
 
-def test_blue_block_just_in_front_of_you(grounder):
+def test_blue_block_just_in_front_of_you(grounder, make_world):
     world = make_world([
         ("blue_front", "block", "blue", (0.55, 0.02)), ("blue_left", "block", "blue", (0.6, 0.4)),
         ("blue_far_right", "block", "blue", (0.95, -0.35)), ("red_1", "block", "red", (0.7, 0.1)),
@@ -72,12 +71,12 @@ def test_blue_block_just_in_front_of_you(grounder):
     ("pick up the red block on my left", "red_robot_right"),
     ("pick up the leftmost red block", "red_robot_left"),  # no perspective said: the robot's
 ])
-def test_your_left_is_the_robots_and_my_left_the_speakers(grounder, text, expected):
+def test_your_left_is_the_robots_and_my_left_the_speakers(grounder, text, expected, make_world):
     world = make_world([("red_robot_left", "block", "red", (0.7, 0.25)), ("red_robot_right", "block", "red", (0.7, -0.25))])
     assert grounder.ground(text, world).object == expected
 
 
-def test_direction_vectors_follow_the_perspective(grounder):
+def test_direction_vectors_follow_the_perspective(grounder, kitchen):
     world = kitchen()
     robot_left = grounder.ground("move left", world)
     speaker_left = grounder.ground("move to my left", world)
@@ -90,7 +89,7 @@ def test_direction_vectors_follow_the_perspective(grounder):
 
 
 # -- every grounding type ------------------------------------------------------------------------------
-def test_commands_objects_relations_and_negation(grounder):
+def test_commands_objects_relations_and_negation(grounder, kitchen):
     world = kitchen()
     r = grounder.ground("put it on the book", world)
     assert (r.command, r.object, r.reference, r.relation, r.negated) == ("place", "can", "book", "on", False)
@@ -114,12 +113,12 @@ def test_commands_objects_relations_and_negation(grounder):
     ("put it on the table", "on", "table"),
     ("put it away from the book", "away_from", "book"),
 ])
-def test_relations(grounder, text, relation, reference):
+def test_relations(grounder, text, relation, reference, kitchen):
     r = grounder.ground(text, kitchen())
     assert (r.command, r.relation, r.reference) == ("place", relation, reference)
 
 
-def test_distances_and_amounts(grounder):
+def test_distances_and_amounts(grounder, kitchen):
     world = kitchen()
     r = grounder.ground("put it 20 cm to the left of the red block", world)
     assert r.distance_m == pytest.approx(0.2) and r.relation == "left_of"
@@ -131,7 +130,7 @@ def test_distances_and_amounts(grounder):
     assert r.clauses[0].amount == "little" and r.direction == "left"
 
 
-def test_colour_category_and_bare_description_mean_pick_up(grounder):
+def test_colour_category_and_bare_description_mean_pick_up(grounder, kitchen):
     world = kitchen()
     r = grounder.ground("the green block next to the cup", world)
     assert r.understood and r.command == "pick_up" and r.object == "green_block"
@@ -141,7 +140,7 @@ def test_colour_category_and_bare_description_mean_pick_up(grounder):
     assert r.object == "cup"
 
 
-def test_one_of_a_set(grounder):
+def test_one_of_a_set(grounder, make_world):
     world = make_world([("blue_near", "block", "blue", (0.55, 0.05)), ("blue_far", "block", "blue", (0.95, -0.3)),
                         ("red_1", "block", "red", (0.6, -0.2))], gripper=(0.5, 0.0, 0.9))
     r = grounder.ground("pick up one of the blue objects", world)
@@ -151,7 +150,7 @@ def test_one_of_a_set(grounder):
     assert sets and "blue_far" in sets[0]["grounding"]
 
 
-def test_that_one_is_the_object_approached(grounder):
+def test_that_one_is_the_object_approached(grounder, make_world):
     world = make_world([("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25))],
                        gripper=(0.65, -0.2, 0.85), gripper_velocity=(0.05, -0.05, -0.1))
     first = grounder.ground("pick up one of the red objects", world)
@@ -159,7 +158,7 @@ def test_that_one_is_the_object_approached(grounder):
     assert r.negated and r.command == "pick_up" and r.object == "red_b" and r.avoid == ("red_b",)
 
 
-def test_ambiguous_description_reports_both_candidates(grounder):
+def test_ambiguous_description_reports_both_candidates(grounder, make_world):
     world = make_world([("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.72, -0.25)),
                         ("green_1", "block", "green", (0.8, 0.0))])
     r = grounder.ground("pick up the red block", world)
@@ -168,7 +167,7 @@ def test_ambiguous_description_reports_both_candidates(grounder):
     assert {a[0] for a in r.alternatives} >= ({"red_a", "red_b"} - {r.object})
 
 
-def test_compound_commands_keep_their_clauses_in_order(grounder):
+def test_compound_commands_keep_their_clauses_in_order(grounder, kitchen):
     world = kitchen()
     world = world.with_robot(world.robot.__class__(**{**world.robot.__dict__, "holding": None}))
     r = grounder.ground("pick up the cup and put it on the plate", world)
@@ -181,7 +180,7 @@ def test_compound_commands_keep_their_clauses_in_order(grounder):
     assert len(r.cost_parameters.repulsion_sources) == 1
 
 
-def test_result_is_json_ready_with_cost_parameters(grounder):
+def test_result_is_json_ready_with_cost_parameters(grounder, kitchen):
     r = grounder.ground("put it on the book", kitchen())
     d = json.loads(json.dumps(r.to_dict()))
     for key in ("text", "understood", "probability", "parse", "phrases", "command", "negated", "object", "reference",
@@ -201,7 +200,7 @@ def test_result_is_json_ready_with_cost_parameters(grounder):
     ("halt", "stop"),
     ("grab the crimson block", "pick up the red block"),
 ])
-def test_unseen_synonyms_ground_like_their_seed_words(grounder, unseen, seen):
+def test_unseen_synonyms_ground_like_their_seed_words(grounder, unseen, seen, make_world):
     world = make_world([("red_block", "block", "red", (0.7, 0.2)), ("green_block", "block", "green", (0.7, -0.2)),
                         ("white_cup", "cup", "white", (0.85, 0.0))])
     a, b = grounder.ground(unseen, world), grounder.ground(seen, world)
@@ -212,13 +211,13 @@ def test_unseen_synonyms_ground_like_their_seed_words(grounder, unseen, seen):
 @pytest.mark.parametrize("text", ["", "   ", "!!!", "asdf qwer zxcv", "Nimm den roten Block und leg ihn hin",
                                   "これは日本語です", "the the the", "blorp snerf the glimbo",
                                   " ".join(["lorem ipsum dolor sit amet"] * 100)])
-def test_junk_is_not_understood_and_never_raises(grounder, text):
+def test_junk_is_not_understood_and_never_raises(grounder, text, kitchen):
     r = grounder.ground(text, kitchen())
     assert r.understood is False and r.reason
     json.dumps(r.to_dict())
 
 
-def test_bad_arguments_raise_value_errors(grounder):
+def test_bad_arguments_raise_value_errors(grounder, kitchen):
     with pytest.raises(ValueError, match="holding"):
         grounder.ground("put it down", kitchen(), holding="no_such_thing")
     with pytest.raises(ValueError, match="str"):
@@ -228,7 +227,7 @@ def test_bad_arguments_raise_value_errors(grounder):
 # -- exactness of the tree inference -----------------------------------------------------------------------
 @pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "move a little to the left",
                                   "pick up the green block", "put it next to the cup", "move slowly"])
-def test_dynamic_program_equals_brute_force(grounder, text):
+def test_dynamic_program_equals_brute_force(grounder, text, make_world):
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
                         ("green_block", "block", "green", (0.72, 0.3))], holding=None)
     scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)
@@ -245,7 +244,7 @@ def test_dynamic_program_equals_brute_force(grounder, text):
 
 @pytest.mark.parametrize("temperature", [1.0, 4.0])
 @pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "put it next to the cup"])
-def test_every_nodes_marginal_equals_enumeration(grounder, text, temperature):
+def test_every_nodes_marginal_equals_enumeration(grounder, text, temperature, make_world):
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
                         ("book", "book", "blue", (0.72, 0.3))], holding=None)
     scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)

@@ -5,7 +5,6 @@ import json
 import math
 
 import pytest
-from grounding_scenes import make_world
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -23,13 +22,13 @@ def grounder():
 
 
 @pytest.fixture(scope="module")
-def two_blocks():
+def two_blocks(make_world):
     """A red and a green block, a cup and a plate: "keep"/"stop" or the other block are wrong readings."""
     return make_world(RED_GREEN)
 
 
 @pytest.fixture(scope="module")
-def holding_red():
+def holding_red(make_world):
     return make_world(RED_GREEN, holding="red_1")
 
 
@@ -100,7 +99,7 @@ def test_numbers_in_words_and_fractions_become_distances(grounder, holding_red, 
     assert result.distance_m == pytest.approx(metres)
 
 
-def test_digit_ordinals_read_as_the_ordinal_words(grounder):
+def test_digit_ordinals_read_as_the_ordinal_words(grounder, make_world):
     row = make_world([("green_1", "block", "green", (0.75, 0.3)), ("green_2", "block", "green", (0.75, 0.15)),
                       ("green_3", "block", "green", (0.75, 0.0)), ("red_1", "block", "red", (0.75, -0.15)),
                       ("red_2", "block", "red", (0.75, -0.3))])
@@ -134,7 +133,7 @@ def test_distance_metres_is_the_one_conversion_and_rejects_what_cannot_be_meant(
         assert distance_metres(words) is None
 
 
-def test_a_typo_is_corrected_to_the_scene_colour_and_reported(grounder):
+def test_a_typo_is_corrected_to_the_scene_colour_and_reported(grounder, make_world):
     world = make_world([("yellow_1", "block", "yellow", (0.7, 0.25)), ("green_1", "block", "green", (0.62, 0.0)),
                         ("green_2", "block", "green", (0.75, -0.25))])
     result = grounder.ground("pick up the yelow block", world)
@@ -149,14 +148,14 @@ def test_typos_of_verb_colour_and_noun_are_corrected(grounder, two_blocks):
     assert result.understood and result.command == "pick_up" and result.object == "red_1"
 
 
-def test_an_equally_close_word_of_the_wrong_part_of_speech_loses(grounder):
+def test_an_equally_close_word_of_the_wrong_part_of_speech_loses(grounder, make_world):
     # "pik" is one edit from "pick" and from "pink", a colour of this scene: the verb slot wins.
     world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("pink_1", "block", "pink", (0.7, -0.2))])
     result = grounder.ground("pik up the red block", world)
     assert result.corrections == (("pik", "pick"),) and result.object == "red_1"
 
 
-def test_a_typo_of_a_scene_name_is_corrected_to_the_name(grounder):
+def test_a_typo_of_a_scene_name_is_corrected_to_the_name(grounder, make_world):
     world = make_world([("stapler", "box", "black", (0.7, 0.2)), ("red_1", "block", "red", (0.7, -0.2))])
     result = grounder.ground("pick up the staplr", world)
     assert result.corrections == (("staplr", "stapler"),) and result.object == "stapler"
@@ -174,7 +173,7 @@ def test_no_vocabulary_word_is_ever_corrected(grounder, word):
     assert grounder.front_end.correction(word) is None
 
 
-def test_a_set_up_sentence_is_context_for_the_command(grounder):
+def test_a_set_up_sentence_is_context_for_the_command(grounder, make_world):
     row = make_world([("green_1", "block", "green", (0.75, 0.3)), ("green_2", "block", "green", (0.75, 0.15)),
                       ("green_3", "block", "green", (0.75, 0.0)), ("red_1", "block", "red", (0.75, -0.15)),
                       ("red_2", "block", "red", (0.75, -0.3))])

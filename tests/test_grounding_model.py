@@ -5,7 +5,6 @@ import shutil
 
 import numpy as np
 import pytest
-from grounding_scenes import kitchen
 
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.corpus import CorpusGenerator, label_tree
@@ -67,7 +66,7 @@ def test_estimators_follow_the_sklearn_contract():
     assert latent.fit(["a"] * 10, np.ones((10, 11))) is latent
 
 
-def test_saved_and_loaded_model_gives_identical_outputs(tiny):
+def test_saved_and_loaded_model_gives_identical_outputs(tiny, kitchen):
     grounder, directory, summary = tiny
     assert summary["samples_used"] > 350
     loaded = Grounder.load(directory)

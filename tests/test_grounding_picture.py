@@ -6,7 +6,6 @@ import json
 from xml.etree import ElementTree
 
 import pytest
-from grounding_scenes import cluttered_blocks, kitchen
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.patches import Patch
 
@@ -32,7 +31,7 @@ def grounder() -> Grounder:
 
 
 @pytest.fixture(scope="module")
-def put_cup(grounder):
+def put_cup(grounder, kitchen):
     return grounder.ground("put the cup on the table", kitchen())
 
 
@@ -68,7 +67,7 @@ def test_graph_follows_the_parse_tree_and_the_chosen_groundings(put_cup):
     assert graph.latent_keys == (put_cup.clauses[0].latent_key,)
 
 
-def test_every_clause_is_a_tree_under_the_root(grounder):
+def test_every_clause_is_a_tree_under_the_root(grounder, kitchen):
     result = grounder.ground("move the can on the table, but don't put it on the book", kitchen())
     graph = grounding_graph(result)
     assert [c.kind for c in graph.clauses] == ["VP", "NEG"]
@@ -78,13 +77,13 @@ def test_every_clause_is_a_tree_under_the_root(grounder):
     assert graph.num_factors == len(result.phrases) + 1
 
 
-def test_a_dict_read_back_from_json_gives_the_same_graph(grounder, put_cup):
+def test_a_dict_read_back_from_json_gives_the_same_graph(grounder, put_cup, cluttered_blocks):
     result = grounder.ground("pick up one of the blue objects", cluttered_blocks())
     for r in (put_cup, result):
         assert grounding_graph(json.loads(json.dumps(r.to_dict()))) == grounding_graph(r)
 
 
-def test_a_clause_result_alone_can_be_drawn(grounder):
+def test_a_clause_result_alone_can_be_drawn(grounder, kitchen):
     result = grounder.ground("pick up the red block and put it on the plate", kitchen())
     graph = grounding_graph(result.clauses[1])
     assert [p.grounding for p in graph.phrases()] == [
@@ -108,13 +107,13 @@ def test_the_parsed_tree_may_be_passed_and_must_be_the_chosen_one(grounder, put_
 @pytest.mark.parametrize(
     "text, scene",
     [
-        ("put the cup on the table", kitchen),
-        ("don't put it there", kitchen),
-        ("pick up one of the blue objects", cluttered_blocks),
+        ("put the cup on the table", "kitchen"),
+        ("don't put it there", "kitchen"),
+        ("pick up one of the blue objects", "cluttered_blocks"),
     ],
 )
-def test_svg_file_is_xml_with_every_phrase_and_grounding(grounder, tmp_path, text, scene):
-    result = grounder.ground(text, scene())
+def test_svg_file_is_xml_with_every_phrase_and_grounding(grounder, tmp_path, text, scene, request):
+    result = grounder.ground(text, request.getfixturevalue(scene)())
     path = tmp_path / "dgg.svg"
     render_grounding_graph(result, str(path))
     svg = path.read_text(encoding="utf-8")
@@ -138,7 +137,7 @@ def test_png_and_pdf_are_written(put_cup, tmp_path):
     assert pdf.read_bytes()[:5] == b"%PDF-"
 
 
-def test_not_understood_text_is_drawn_with_its_reason(grounder, tmp_path):
+def test_not_understood_text_is_drawn_with_its_reason(grounder, tmp_path, kitchen):
     for text in ("", "asdf qwer zxcv", "banana " * 70):
         result = grounder.ground(text, kitchen())
         assert not result.understood
@@ -147,7 +146,7 @@ def test_not_understood_text_is_drawn_with_its_reason(grounder, tmp_path):
         assert result.reason in " ".join(words.split())
 
 
-def test_summary_tables_list_groundings_alternatives_and_h(grounder):
+def test_summary_tables_list_groundings_alternatives_and_h(grounder, cluttered_blocks, kitchen):
     result = grounder.ground("pick up one of the blue objects", cluttered_blocks())
     page = grounding_summary_html(result)
     root = ElementTree.fromstring(f"<div>{page}</div>")  # well-formed, so it displays as written
@@ -185,7 +184,7 @@ def _boxes_overlap(a, b, tolerance=0.5) -> bool:
 
 
 @pytest.mark.parametrize("text", ["put the cup on the table", LONG_COMMAND])
-def test_no_two_labels_or_nodes_overlap(grounder, text):
+def test_no_two_labels_or_nodes_overlap(grounder, text, kitchen):
     """Every text's drawn extent and every node shape are disjoint, and all lie inside the figure."""
     result = grounder.ground(text, kitchen())
     assert len(text.split()) <= 20

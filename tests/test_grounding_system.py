@@ -1,7 +1,6 @@
 """GroundingSystem: ports, grounding once per new sequence number, against the world at that moment."""
 
 import pytest
-from grounding_scenes import kitchen, make_world
 from pydrake.systems.analysis import Simulator
 
 from dgg_drake.grounding.dgg import Grounder
@@ -14,7 +13,7 @@ def grounder():
     return Grounder.load()
 
 
-def test_ports_and_name(grounder):
+def test_ports_and_name(grounder, kitchen):
     system = GroundingSystem(grounder, kitchen())
     assert system.get_name() == "grounding"
     assert system.GetInputPort("command").get_name() == "command"
@@ -25,7 +24,7 @@ def test_ports_and_name(grounder):
     assert isinstance(message, GroundingMessage) and message.sequence == 0 and message.result is None
 
 
-def test_grounds_each_new_command_once_against_the_current_world(grounder):
+def test_grounds_each_new_command_once_against_the_current_world(grounder, kitchen, make_world):
     world = kitchen()
     system = GroundingSystem(grounder, world, period=0.01)
     context = system.CreateDefaultContext()
@@ -51,7 +50,7 @@ def test_grounds_each_new_command_once_against_the_current_world(grounder):
     assert message.result.cost_parameters.target_position[1] == pytest.approx(-0.25, abs=1e-6)
 
 
-def test_previous_result_is_context_for_there(grounder):
+def test_previous_result_is_context_for_there(grounder, kitchen):
     world = kitchen()
     system = GroundingSystem(grounder, world, period=0.01)
     context = system.CreateDefaultContext()
@@ -65,6 +64,6 @@ def test_previous_result_is_context_for_there(grounder):
     assert result.negated and result.avoid == ("book",)
 
 
-def test_bad_period_is_a_value_error(grounder):
+def test_bad_period_is_a_value_error(grounder, kitchen):
     with pytest.raises(ValueError, match="period"):
         GroundingSystem(grounder, kitchen(), period=0.0)

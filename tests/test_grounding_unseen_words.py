@@ -11,7 +11,6 @@ import warnings
 
 import numpy as np
 import pytest
-from grounding_scenes import make_world
 
 from dgg_drake.grounding import features, lexicon
 from dgg_drake.grounding.corpus import CorpusGenerator
@@ -31,7 +30,7 @@ def small_grounder():
     return grounder
 
 
-def _two_red_one_blue():
+def _two_red_one_blue(make_world):
     # Gripper nearer red_b, so "one of the red ..." means red_b (the handiest member).
     return make_world([("red_a", "block", "red", (0.75, 0.25)), ("red_b", "block", "red", (0.7, -0.2)),
                        ("blue_a", "block", "blue", (0.62, 0.02))], gripper=(0.55, -0.15, 1.0))
@@ -65,8 +64,8 @@ def test_of_phrase_stays_with_the_noun_phrase_even_after_a_placing_verb(small_gr
 
 @pytest.mark.parametrize("text", ["grab one of the red objects", "pick up one of the red blocks",
                                   "take one of the red things"])
-def test_one_of_a_set_grounds_to_the_handiest_member(small_grounder, text):
-    world = _two_red_one_blue()
+def test_one_of_a_set_grounds_to_the_handiest_member(small_grounder, text, make_world):
+    world = _two_red_one_blue(make_world)
     result = small_grounder.ground(text, world)
     assert result.understood, result.reason
     assert (result.command, result.object) == ("pick_up", "red_b"), result.parse
@@ -75,7 +74,7 @@ def test_one_of_a_set_grounds_to_the_handiest_member(small_grounder, text):
     assert (refusal.command, refusal.negated, refusal.object) == ("pick_up", True, "red_b")
 
 
-def test_vectorised_pp_pair_features_equal_per_candidate_ones(small_grounder):
+def test_vectorised_pp_pair_features_equal_per_candidate_ones(small_grounder, make_world):
     world = make_world([("red_a", "block", "red", (0.75, 0.25)), ("red_b", "block", "red", (0.7, -0.2)),
                         ("blue_a", "block", "blue", (0.62, 0.02)), ("cup", "cup", "white", (0.9, 0.1)),
                         ("plate", "plate", "green", (0.85, -0.3))])

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from planning_scenes import make_world
 from pydrake.common.value import Value
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -17,8 +16,8 @@ SECOND_REQUEST = 1.0
 
 
 @pytest.fixture(scope="module")
-def run():
-    world = make_world()
+def run(planning_world):
+    world = planning_world()
     builder = DiagramBuilder()
     optimizer = builder.AddNamedSystem(
         "trajectory_optimizer", TrajectoryOptimizer(world, planning_latency=LATENCY)

@@ -7,7 +7,6 @@ import shutil
 
 import numpy as np
 import pytest
-from grounding_scenes import kitchen
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -19,7 +18,7 @@ from dgg_drake.paths import DEFAULT_GROUNDING_MODEL_DIR
 COMMANDS = ("put it on the book", "pick up the red cup", "don't put it there", "move left slowly")
 
 
-def _results(grounder: Grounder) -> list[dict]:
+def _results(grounder: Grounder, kitchen) -> list[dict]:
     world = kitchen()
     results = [grounder.ground(COMMANDS[0], world)]
     for text in COMMANDS[1:]:
@@ -28,8 +27,8 @@ def _results(grounder: Grounder) -> list[dict]:
 
 
 @pytest.fixture(scope="module")
-def reference():
-    return _results(Grounder.load())
+def reference(kitchen):
+    return _results(Grounder.load(), kitchen)
 
 
 @pytest.fixture
@@ -167,7 +166,7 @@ def _apply_json(model_dir, file_name, path, change):
     file.write_text(json.dumps(data, allow_nan=True))
 
 
-def _load_and_compare(model_dir, reference):
+def _load_and_compare(model_dir, reference, kitchen):
     """A clean ValueError naming a file of `model_dir`, or a model that grounds exactly as before."""
     try:
         grounder = Grounder.load(model_dir)
@@ -175,7 +174,7 @@ def _load_and_compare(model_dir, reference):
         first = str(error).splitlines()[0]
         assert str(model_dir) in first, first
         return "error"
-    assert _results(grounder) == reference
+    assert _results(grounder, kitchen) == reference
     return "same"
 
 
@@ -186,17 +185,17 @@ FAST = settings(max_examples=25, deadline=None, derandomize=True, database=None,
 @FAST
 @given(st.sampled_from([model_io.MODEL_JSON, model_io.TAGGER_JSON]).flatmap(
     lambda name: st.tuples(st.just(name), json_damage(name))))
-def test_random_damage_to_the_json_files_is_a_clean_error_or_changes_nothing(tmp_path_factory, reference, damage):
+def test_random_damage_to_the_json_files_is_a_clean_error_or_changes_nothing(tmp_path_factory, reference, kitchen, damage):
     name, (path, change) = damage
     model_dir = tmp_path_factory.mktemp("damaged") / "model"
     shutil.copytree(DEFAULT_GROUNDING_MODEL_DIR, model_dir)
     _apply_json(model_dir, name, path, change)
-    _load_and_compare(model_dir, reference)
+    _load_and_compare(model_dir, reference, kitchen)
 
 
 @FAST
 @given(st.data())
-def test_random_damage_to_the_arrays_is_a_clean_error_or_changes_nothing(tmp_path_factory, reference, data):
+def test_random_damage_to_the_arrays_is_a_clean_error_or_changes_nothing(tmp_path_factory, reference, kitchen, data):
     model_dir = tmp_path_factory.mktemp("damaged") / "model"
     shutil.copytree(DEFAULT_GROUNDING_MODEL_DIR, model_dir)
     path = model_dir / model_io.MODEL_NPZ
@@ -222,4 +221,4 @@ def test_random_damage_to_the_arrays_is_a_clean_error_or_changes_nothing(tmp_pat
             flat[data.draw(st.integers(0, flat.size - 1))] = {"nan": np.nan, "inf": -np.inf, "zero_variance": 0.0}[kind]
             arrays[name] = flat.reshape(arrays[name].shape)
         np.savez_compressed(path, **arrays)
-    _load_and_compare(model_dir, reference)
+    _load_and_compare(model_dir, reference, kitchen)

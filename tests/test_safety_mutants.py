@@ -8,7 +8,6 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from grounding_scenes import TABLE_TOP, make_world
 from pydrake.math import RigidTransform
 
 from dgg_drake.costs import terms
@@ -59,7 +58,7 @@ def grounder():
     return Grounder.load()
 
 
-def _world(velocity=(0.0, 0.0, 0.0), holding="cube", gripper=GRIPPER):
+def _world(make_world, velocity=(0.0, 0.0, 0.0), holding="cube", gripper=GRIPPER):
     return make_world([("red_block", "block", "red", tuple(RED)), ("cube", "cube", "blue", (0.6, 0.3))],
                       holding=holding, gripper=tuple(gripper), gripper_velocity=velocity)
 
@@ -67,8 +66,8 @@ def _world(velocity=(0.0, 0.0, 0.0), holding="cube", gripper=GRIPPER):
 # -- stopping and arriving ------------------------------------------------------------------------------
 
 
-def test_stop_brakes_ahead_of_the_moving_hand():
-    world = _world(velocity=(0.2, -0.1, 0.04))
+def test_stop_brakes_ahead_of_the_moving_hand(make_world):
+    world = _world(make_world, velocity=(0.2, -0.1, 0.04))
     place = Task("place", object="cube", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place)
     stopped = apply_instructions(state, [Instruction("stop")], world)
@@ -86,8 +85,8 @@ def test_stop_brakes_ahead_of_the_moving_hand():
     (0.0, ARRIVAL_SPEED * 1.01, False),  # at the goal but still moving: no grasp yet
     (0.0, 0.3, False),
 ])
-def test_a_grasp_waits_until_the_hand_is_at_the_goal_and_at_rest(offset, speed, arrives):
-    world = _world(velocity=(0.0, speed, 0.0), holding=None)
+def test_a_grasp_waits_until_the_hand_is_at_the_goal_and_at_rest(offset, speed, arrives, make_world):
+    world = _world(make_world, velocity=(0.0, speed, 0.0), holding=None)
     goal = GRIPPER + [offset, 0.0, 0.0]
     state = dataclasses.replace(TaskState.initial(world), current=Task("pick", object="red_block", goal=goal))
     after = advance_task(state, world)
@@ -98,8 +97,8 @@ def test_a_grasp_waits_until_the_hand_is_at_the_goal_and_at_rest(offset, speed, 
 
 
 @pytest.mark.parametrize("speed, releases", [(ARRIVAL_SPEED * 0.99, True), (ARRIVAL_SPEED * 1.01, False)])
-def test_a_release_waits_until_the_hand_is_at_rest(speed, releases):
-    world = _world(velocity=(speed, 0.0, 0.0))
+def test_a_release_waits_until_the_hand_is_at_rest(speed, releases, make_world):
+    world = _world(make_world, velocity=(speed, 0.0, 0.0))
     place = Task("place", object="cube", support="table", goal=GRIPPER.copy())
     state = dataclasses.replace(TaskState.initial(world), current=place)
     after = advance_task(state, world)
@@ -125,13 +124,13 @@ SIDE_BY_SIDE = 0.5 * BLOCK + 0.5 * BLOCK + FOOTPRINT_MARGIN  # centre to centre,
     # The speaker faces the robot: their left is the robot's right.
     ("put it to my left of the red block", (0.0, -SIDE_BY_SIDE)),
 ])
-def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, text, offset):
-    world = _world()
+def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, text, offset, table_top, make_world):
+    world = _world(make_world)
     instructions = instructions_from_grounding(grounder.ground(text, world))
     state = apply_instructions(TaskState.initial(world), instructions, world)
     task = state.current
     assert task.kind == "place" and task.object == "cube" and task.support == "table"
-    expected = [RED[0] + offset[0], RED[1] + offset[1], TABLE_TOP + 0.5 * BLOCK + PLACE_HEIGHT]
+    expected = [RED[0] + offset[0], RED[1] + offset[1], table_top + 0.5 * BLOCK + PLACE_HEIGHT]
     np.testing.assert_allclose(task.spot, expected, atol=1e-9)
     # The gripper goes where the held cube's centre ends on the spot.
     cube = world.object("cube")
@@ -144,8 +143,8 @@ def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, tex
     ("left_of", "speaker", (0, -1)), ("right_of", "speaker", (0, 1)),
     ("in_front_of", "speaker", (1, 0)), ("behind", "speaker", (-1, 0)),
 ])
-def test_relative_directions_from_each_point_of_view(relation, perspective, direction):
-    world = _world()
+def test_relative_directions_from_each_point_of_view(relation, perspective, direction, make_world):
+    world = _world(make_world)
     ins = Instruction("place", reference="red_block", relation=relation, perspective=perspective, distance_m=0.1)
     spot = apply_instructions(TaskState.initial(world), [ins], world).current.spot
     np.testing.assert_allclose(spot[:2], RED + 0.1 * np.array(direction), atol=1e-9)
@@ -158,7 +157,7 @@ def _xy(p):
     return np.asarray(p, dtype=float)[:2]
 
 
-def test_a_free_spot_keeps_its_distances(grounder):
+def test_a_free_spot_keeps_its_distances(grounder, make_world):
     world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("cup", "cup", "white", (0.75, -0.1))], holding="cube")
     table, cube = world.object("table"), world.object("cube")
     unconstrained = free_spot(table, cube, world, np.zeros((0, 3)))
@@ -174,8 +173,8 @@ def test_a_free_spot_keeps_its_distances(grounder):
     assert REPULSION_KEEP_OUT <= point_to_box_distance([*cup_spot[:2], world.object("cup").position[2]], world.object("cup"))
 
 
-def test_dont_put_it_there_chooses_a_spot_a_keep_out_away():
-    world = _world()
+def test_dont_put_it_there_chooses_a_spot_a_keep_out_away(make_world):
+    world = _world(make_world)
     first = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
     again = apply_instructions(first, [Instruction("place", negated=True, relation="there")], world)
     radius = 0.5 * float(np.hypot(BLOCK, BLOCK))
@@ -183,8 +182,8 @@ def test_dont_put_it_there_chooses_a_spot_a_keep_out_away():
     np.testing.assert_allclose(again.repulsion_sources, [first.current.spot])
 
 
-def test_a_speed_zone_is_around_the_named_object():
-    world = _world()
+def test_a_speed_zone_is_around_the_named_object(make_world):
+    world = _world(make_world)
     place = Task("place", object="cube", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place, speed_zone="red_block")
     H = cost_parameters_for(state, world)
@@ -200,10 +199,10 @@ def test_a_speed_zone_is_around_the_named_object():
 # -- cost terms and metrics, exactly ------------------------------------------------------------------------
 
 
-def test_smoothness_integral_uses_the_time_step():
+def test_smoothness_integral_uses_the_time_step(make_world):
     # Every joint's velocity grows 2 rad/s each second, sampled every 0.1 s for 0.9 s: the squared
     # acceleration 4 rad^2/s^4 integrated over 0.9 s on 7 joints is 25.2 rad^2/s^3.
-    world = _world()
+    world = _world(make_world)
     worlds = [dataclasses.replace(world, time=0.1 * i, robot=dataclasses.replace(world.robot, v=np.full(7, 0.2 * i)))
               for i in range(10)]
     assert smoothness_integral(worlds) == pytest.approx(7 * 4.0 * 0.9)
@@ -231,23 +230,23 @@ def test_the_speed_zone_weight_is_one_inside_and_zero_outside():
     assert terms.speed_zone_weights([[5.0, 0, 0]], [0, 0, 0], 0.0)[0].tolist() == [1.0]  # no zone: everywhere
 
 
-def test_a_sunk_or_floating_object_does_not_rest_on_its_support():
+def test_a_sunk_or_floating_object_does_not_rest_on_its_support(table_top):
     table = WorldObject("table", "table", "white", np.array([0.8, 1.2, 0.72]), RigidTransform([0.95, 0, 0.36]))
-    cube = WorldObject("cube", "cube", "blue", np.array([BLOCK] * 3), RigidTransform([0.7, 0, TABLE_TOP + 0.5 * BLOCK]))
+    cube = WorldObject("cube", "cube", "blue", np.array([BLOCK] * 3), RigidTransform([0.7, 0, table_top + 0.5 * BLOCK]))
     assert rests_on(cube, table)
     for dz, rests in ((0.99 * SUPPORT_TOLERANCE, True), (-0.99 * SUPPORT_TOLERANCE, True),
                       (1.01 * SUPPORT_TOLERANCE, False), (-1.01 * SUPPORT_TOLERANCE, False), (-0.04, False)):
         moved = cube.with_pose(RigidTransform(cube.position + [0, 0, dz]))
         assert rests_on(moved, table) is rests, dz
-    assert not rests_on(cube.with_pose(RigidTransform([1.4, 0, TABLE_TOP + 0.025])), table)  # off the edge
-    assert not rests_on(cube.with_pose(RigidTransform([0.7, 0.65, TABLE_TOP + 0.025])), table)
+    assert not rests_on(cube.with_pose(RigidTransform([1.4, 0, table_top + 0.025])), table)  # off the edge
+    assert not rests_on(cube.with_pose(RigidTransform([0.7, 0.65, table_top + 0.025])), table)
 
 
-def test_point_to_box_distance_and_completion_time_exactly():
+def test_point_to_box_distance_and_completion_time_exactly(make_world):
     box = WorldObject("b", "box", "red", np.array([0.2, 0.4, 0.6]), RigidTransform([1.0, 0, 0]))
     assert point_to_box_distance([1.3, 0.5, 0.0], box) == pytest.approx(np.hypot(0.2, 0.3))
     assert point_to_box_distance([1.0, 0.0, -0.5], box) == pytest.approx(0.2)
-    world = _world()
+    world = _world(make_world)
     speeds = [0.3, 0.3, 0.01, 0.0, 0.0]
     worlds = [dataclasses.replace(world, time=0.5 * i,
                                   robot=dataclasses.replace(world.robot, V_WG=np.array([0, 0, 0, s, 0, 0])))
@@ -292,7 +291,7 @@ def _brute_force_max_marginals(root):
 
 @pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "put it next to the cup",
                                   "move slowly to the left"])
-def test_every_nodes_max_marginal_equals_brute_force(grounder, text):
+def test_every_nodes_max_marginal_equals_brute_force(grounder, text, make_world):
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
                         ("book", "book", "brown", (0.9, 0.05))], holding=None)
     scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)
@@ -362,13 +361,13 @@ def test_a_clause_that_fits_nothing_makes_the_command_not_understood():
 # -- "don't pick up that one" ----------------------------------------------------------------------------
 
 
-def _reds():
+def _reds(make_world):
     return make_world([("red_1", "block", "red", (0.6, 0.1)), ("red_2", "block", "red", (0.7, -0.2)),
                        ("red_3", "block", "red", (0.9, 0.25)), ("blue", "block", "blue", (0.62, 0.0))], holding=None)
 
 
-def test_dont_pick_up_that_one_takes_the_next_candidate():
-    world = _reds()
+def test_dont_pick_up_that_one_takes_the_next_candidate(make_world):
+    world = _reds(make_world)
     state = apply_instructions(TaskState.initial(world),
                               [Instruction("pick", object="red_1", alternatives=("red_3", "red_2"))], world)
     assert state.current.object == "red_1" and state.candidates == ("red_1", "red_3", "red_2")
@@ -385,16 +384,16 @@ def test_dont_pick_up_that_one_takes_the_next_candidate():
     assert state.last_event == "not picking red_2; no other candidate, stopping"
 
 
-def test_dont_pick_up_that_one_falls_back_on_the_nearest_object_of_its_colour():
-    world = _reds()
+def test_dont_pick_up_that_one_falls_back_on_the_nearest_object_of_its_colour(make_world):
+    world = _reds(make_world)
     state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_1")], world)
     state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     # red_2 is 0.32 m from red_1, red_3 0.33 m; the blue block (nearer) is not like it.
     assert state.current.object == "red_2"
 
 
-def test_dont_pick_up_a_named_object_when_nothing_is_being_picked():
-    world = _reds()
+def test_dont_pick_up_a_named_object_when_nothing_is_being_picked(make_world):
+    world = _reds(make_world)
     state = apply_instructions(TaskState.initial(world), [Instruction("pick", negated=True, object="red_3")], world)
     assert state.rejected == ("red_3",) and state.current.object == "red_1"  # the nearest other red one (0.34 m)
     with pytest.raises(Exception, match="there is no pick to cancel"):
@@ -404,8 +403,8 @@ def test_dont_pick_up_a_named_object_when_nothing_is_being_picked():
 # -- placements that are not beside -------------------------------------------------------------------------
 
 
-def test_away_from_and_beside_spots():
-    world = _world()
+def test_away_from_and_beside_spots(make_world):
+    world = _world(make_world)
     red, cube = world.object("red_block"), world.object("cube")
     # "away from": along the line from the robot's base through the reference, 0.25 m by default.
     np.testing.assert_allclose(relative_spot(red, "away_from", None, "robot", world, cube)[:2], RED + [0.25, 0.0])
@@ -415,7 +414,7 @@ def test_away_from_and_beside_spots():
         relative_spot(red, "under", None, "robot", world, cube)
 
 
-def test_the_support_under_an_object_is_the_highest_top_face_below_it():
+def test_the_support_under_an_object_is_the_highest_top_face_below_it(make_world):
     world = make_world([("book", "book", "brown", (0.7, 0.0)), ("plate", "plate", "blue", (0.7, 0.4))], holding=None)
     book = world.object("book")
     on_book = WorldObject("cube", "cube", "red", np.array([BLOCK] * 3), RigidTransform([0.7, 0.0, book.top_z + 0.025]))
@@ -432,7 +431,7 @@ def test_the_support_under_an_object_is_the_highest_top_face_below_it():
 # -- the checks' exact outputs ---------------------------------------------------------------------------
 
 
-def test_pick_reach_and_place_near_checks_exactly():
+def test_pick_reach_and_place_near_checks_exactly(make_world):
     scenario = LoadScenario(data="""
 name: t
 objects:
@@ -444,7 +443,7 @@ expect:
   collision_free: false
   complete_before_end: false
 """)
-    world = _world(holding=None)
+    world = _world(make_world, holding=None)
     held = dataclasses.replace(world.robot, holding="cube")
     worlds = [dataclasses.replace(world, time=0.0),
               dataclasses.replace(world, time=0.5, robot=dataclasses.replace(held, X_WG=RigidTransform([0.5, 0.0, 1.0]))),
@@ -485,8 +484,8 @@ def test_rests_on_at_the_edges_of_its_support():
         assert rests_on(cube, support) is inside, (x, y)
 
 
-def test_tilt_is_measured_either_way_up():
-    world = _world()
+def test_tilt_is_measured_either_way_up(make_world):
+    world = _world(make_world)
     for angle in (0.0, 30.0, 150.0, 180.0):
         pose = RigidTransform(RigidTransform().rotation().MakeXRotation(np.radians(angle)), [0.5, 0.0, 0.97])
         tilted = world.with_object_poses({"cube": pose})
@@ -498,7 +497,7 @@ def test_rotation_angles_of_several_samples():
     np.testing.assert_allclose(terms.rotation_angles(np.array(R)), [0.0, 0.5, 2.0], atol=1e-9)
 
 
-def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder):
+def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder, make_world):
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("book", "book", "brown", (0.9, 0.05))], holding="cup")
     scene = Scene.from_world(world, holding="cup")
     clause = grounder.parse("put it next to the book").clauses[0]
@@ -517,7 +516,7 @@ def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder):
 # -- more exact values (surviving mutants of the first mutmut run) ----------------------------------------
 
 
-def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp():
+def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp(make_world):
     world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.8, -0.1))], holding=None)
     state = apply_instructions(TaskState.initial(world),
                               [Instruction("place", object="cube", reference="book", relation="on")], world)
@@ -534,8 +533,8 @@ def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp
     np.testing.assert_allclose(place.goal - place.spot, state.current.goal - world.object("cube").position, atol=1e-12)
 
 
-def test_stop_events_and_what_they_suspend():
-    world = _world(velocity=(0.1, 0.0, 0.0))
+def test_stop_events_and_what_they_suspend(make_world):
+    world = _world(make_world, velocity=(0.1, 0.0, 0.0))
     place = Task("place", object="cube", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place)
     stopped = apply_instructions(state, [Instruction("stop")], world)
@@ -546,7 +545,7 @@ def test_stop_events_and_what_they_suspend():
     assert resumed.last_event == "resumed" and resumed.current == place
 
 
-def test_dont_pick_up_never_falls_back_on_a_table_or_a_person():
+def test_dont_pick_up_never_falls_back_on_a_table_or_a_person(make_world):
     # From the cup: the white table's centre is 0.56 m away, the white person 0.6 m, the bowl 0.85 m.
     world = make_world([("cup", "cup", "white", (0.6, 0.1)), ("bowl", "bowl", "white", (1.2, -0.5))], holding=None)
     person = WorldObject("person", "person", "white", np.array([0.4, 0.4, 1.7]), RigidTransform([0.6, 0.7, 0.85]))
@@ -556,8 +555,8 @@ def test_dont_pick_up_never_falls_back_on_a_table_or_a_person():
     assert state.current.object == "bowl"  # the white table and the white person are nearer, not graspable
 
 
-def test_dont_pick_up_the_named_one_while_placing_cancels_nothing_else():
-    world = _reds()
+def test_dont_pick_up_the_named_one_while_placing_cancels_nothing_else(make_world):
+    world = _reds(make_world)
     place = Task("place", object="red_1", support="table", goal=np.array([0.8, 0.2, 0.9]))
     state = dataclasses.replace(TaskState.initial(world), current=place, candidates=("red_2", "red_3"))
     after = apply_instructions(state, [Instruction("pick", negated=True, object="red_2")], world)
@@ -575,9 +574,9 @@ def test_the_latent_weights_and_every_speed_zone_relation_reach_the_instruction(
     assert ins.kind == "pick"  # a speed with an object is not only an attribute
 
 
-def test_metric_details_exactly():
+def test_metric_details_exactly(make_world):
     scenario = LoadScenario(data=SCENE_FOR_DETAILS)
-    world = _world(holding=None)
+    world = _world(make_world, holding=None)
     rest = dataclasses.replace(world.robot, V_WG=np.zeros(6))
     moving = dataclasses.replace(world.robot, V_WG=np.array([0, 0, 0, 0.5, 0, 0]))
     # At rest only at the last sample: complete at the end is not complete before it.
@@ -616,7 +615,7 @@ expect: {avoid: [table], avoid_distance_m: 0.0625, collision_free: true, complet
 """
 
 
-def test_the_local_scores_of_the_map_add_up_to_its_score(grounder):
+def test_the_local_scores_of_the_map_add_up_to_its_score(grounder, make_world):
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("book", "book", "brown", (0.9, 0.05))], holding="cup")
     scene = Scene.from_world(world, holding="cup")
     for text in ("put it next to the book", "put it on the book"):

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from planning_scenes import READY, make_world
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
@@ -11,12 +10,12 @@ TARGET = np.array([0.80, 0.15, 0.80])
 
 
 @pytest.fixture(scope="module")
-def plans():
-    world = make_world()
+def plans(planning_world, ready_arm):
+    world = planning_world()
     H = CostParameters(position_weight=1.0, target_position=TARGET)
-    fast = MotionPlanner(world).plan(world, H, READY, np.zeros(7))
+    fast = MotionPlanner(world).plan(world, H, ready_arm, np.zeros(7))
     fixed = MotionPlanner(world, PlannerOptions(time_optimal=False)).plan(
-        world, H, READY, np.zeros(7)
+        world, H, ready_arm, np.zeros(7)
     )
     return fast, fixed
 
@@ -28,11 +27,11 @@ def _limit_ratios(model, trajectory):
     return velocity.max(), acceleration.max()
 
 
-def test_the_retimed_motion_is_faster_within_the_limits_on_the_same_path(plans):
+def test_the_retimed_motion_is_faster_within_the_limits_on_the_same_path(plans, planning_world):
     fast, fixed = plans
     assert fast.success and fixed.success
     assert fast.duration < 0.8 * fixed.duration
-    model = MotionPlanner(make_world()).model
+    model = MotionPlanner(planning_world()).model
     velocity, acceleration = _limit_ratios(model, fast.trajectory)
     assert velocity <= 1.0 and acceleration <= 1.0
     # One of the limits is what bounds it (time-optimal: some joint is near a limit).
@@ -49,13 +48,13 @@ def test_the_retimed_motion_is_faster_within_the_limits_on_the_same_path(plans):
     assert np.linalg.norm(p_end - TARGET) <= 0.01
 
 
-def test_slowly_caps_the_gripper_speed_and_a_moving_start_keeps_its_velocity():
-    world = make_world()
+def test_slowly_caps_the_gripper_speed_and_a_moving_start_keeps_its_velocity(planning_world, ready_arm):
+    world = planning_world()
     planner = MotionPlanner(world)
     slow = CostParameters(
         position_weight=1.0, target_position=TARGET, speed_weight=1.0, max_speed=0.08
     )
-    result = planner.plan(world, slow, READY, np.zeros(7))
+    result = planner.plan(world, slow, ready_arm, np.zeros(7))
     assert result.success
     trajectory = result.trajectory
     t = np.linspace(0.0, trajectory.duration(), 1000)

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from planning_scenes import READY, make_world
 from pydrake.common.value import Value
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
@@ -42,8 +41,8 @@ def reach(sequence, target, time=0.0):
     )
 
 
-def build(schedule):
-    world = make_world()
+def build(schedule, planning_world):
+    world = planning_world()
     builder = DiagramBuilder()
     optimizer = builder.AddSystem(TrajectoryOptimizer(world, planning_latency=0.0))
     commands = builder.AddSystem(CommandSchedule(schedule))
@@ -65,13 +64,13 @@ def outputs(diagram, optimizer, simulator):
 
 
 @pytest.fixture(scope="module")
-def kinematics():
-    model = PlanningModel(make_world())
+def kinematics(planning_world):
+    model = PlanningModel(planning_world())
     return ArmKinematics(model.plant, model.create_context().plant_context, model.model_instance)
 
 
-def test_ports_and_name():
-    optimizer = TrajectoryOptimizer(make_world())
+def test_ports_and_name(planning_world):
+    optimizer = TrajectoryOptimizer(planning_world())
     assert optimizer.get_name() == "trajectory_optimizer"
     assert [optimizer.get_input_port(i).get_name() for i in range(optimizer.num_input_ports())] == [
         "cost_parameters",
@@ -85,24 +84,24 @@ def test_ports_and_name():
     ]
 
 
-def test_before_any_plan_it_holds_the_initial_configuration():
-    diagram, optimizer, simulator = build([])
+def test_before_any_plan_it_holds_the_initial_configuration(ready_arm, planning_world):
+    diagram, optimizer, simulator = build([], planning_world)
     simulator.AdvanceTo(0.3)
     trajectory, report = outputs(diagram, optimizer, simulator)
     for t in (0.0, 0.3, 5.0):
-        np.testing.assert_allclose(trajectory.value(t).ravel(), READY)
+        np.testing.assert_allclose(trajectory.value(t).ravel(), ready_arm)
     assert report == PlanReport()
 
 
-def test_a_new_sequence_number_triggers_a_plan_to_the_target(kinematics):
-    diagram, optimizer, simulator = build([(0.1, reach(1, TARGET_A, 0.1))])
+def test_a_new_sequence_number_triggers_a_plan_to_the_target(kinematics, ready_arm, planning_world):
+    diagram, optimizer, simulator = build([(0.1, reach(1, TARGET_A, 0.1))], planning_world)
     simulator.AdvanceTo(0.2)
     trajectory, report = outputs(diagram, optimizer, simulator)
     assert report.sequence == 1 and report.success, report.message
     # Planned at the first update after the command (period 0.01 s, offset 0.006 s), absolute time.
     assert 0.1 < trajectory.start_time() <= 0.12
     assert report.time == pytest.approx(trajectory.start_time())
-    np.testing.assert_allclose(trajectory.value(trajectory.start_time()).ravel(), READY, atol=1e-9)
+    np.testing.assert_allclose(trajectory.value(trajectory.start_time()).ravel(), ready_arm, atol=1e-9)
     end = kinematics.forward(trajectory.value(trajectory.end_time()).reshape(1, 7)).p_WG[0]
     assert np.linalg.norm(end - TARGET_A) <= 0.01
     # A repeat of the same sequence number does not replan.
@@ -111,9 +110,9 @@ def test_a_new_sequence_number_triggers_a_plan_to_the_target(kinematics):
     assert again.start_time() == trajectory.start_time() and report_again == report
 
 
-def test_a_failed_plan_keeps_the_previous_trajectory_and_says_why():
+def test_a_failed_plan_keeps_the_previous_trajectory_and_says_why(planning_world):
     schedule = [(0.0, reach(1, TARGET_A)), (0.5, reach(2, UNREACHABLE, 0.5))]
-    diagram, optimizer, simulator = build(schedule)
+    diagram, optimizer, simulator = build(schedule, planning_world)
     simulator.AdvanceTo(0.3)
     before, _ = outputs(diagram, optimizer, simulator)
     simulator.AdvanceTo(0.7)
@@ -125,10 +124,10 @@ def test_a_failed_plan_keeps_the_previous_trajectory_and_says_why():
         np.testing.assert_array_equal(after.value(t), before.value(t))
 
 
-def test_a_change_mid_motion_changes_course_without_a_velocity_jump(kinematics):
+def test_a_change_mid_motion_changes_course_without_a_velocity_jump(kinematics, planning_world):
     switch = 1.2
     schedule = [(0.0, reach(1, TARGET_A)), (switch, reach(2, TARGET_B, switch))]
-    diagram, optimizer, simulator = build(schedule)
+    diagram, optimizer, simulator = build(schedule, planning_world)
     simulator.AdvanceTo(switch - 0.05)
     first, _ = outputs(diagram, optimizer, simulator)
     simulator.AdvanceTo(switch + 0.1)
@@ -161,7 +160,7 @@ def test_a_change_mid_motion_changes_course_without_a_velocity_jump(kinematics):
     assert np.linalg.norm(end - TARGET_A) > 0.3
 
 
-def test_the_simulated_arm_changes_course_without_a_velocity_jump():
+def test_the_simulated_arm_changes_course_without_a_velocity_jump(planning_world, ready_arm):
     """The optimiser driving the Fetch plant through the tracker and inverse-dynamics control."""
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.controllers import InverseDynamicsController
@@ -170,12 +169,12 @@ def test_the_simulated_arm_changes_course_without_a_velocity_jump():
     from dgg_drake import fetch
     from dgg_drake.systems.trajectory_tracker import TrajectoryTracker
 
-    world = make_world()
+    world = planning_world()
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlantSceneGraph(builder, 0.001)
     robot = fetch.AddFetch(plant)
     plant.Finalize()
-    q0 = fetch.fetch_plant_positions(plant, robot, READY, 0.2, 0.04)
+    q0 = fetch.fetch_plant_positions(plant, robot, ready_arm, 0.2, 0.04)
     arm = fetch.arm_joint_indices(plant, robot)
     switch = 1.2
     optimizer = builder.AddSystem(TrajectoryOptimizer(world, planning_latency=0.0))
