@@ -9,10 +9,6 @@ import pytest
 
 from dgg_drake import paths
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.fetch import TUCKED_ARM_POSITIONS
-from dgg_drake.grounding.commands import initial_world
-from dgg_drake.planning.model import PlanningModel
-from dgg_drake.planning.optimizer import MotionPlanner
 from dgg_drake.evaluation_starts import (
     START_CLEARANCE,
     is_clear_start,
@@ -21,6 +17,10 @@ from dgg_drake.evaluation_starts import (
     start_names,
     with_start,
 )
+from dgg_drake.fetch import TUCKED_ARM_POSITIONS
+from dgg_drake.grounding.commands import initial_world
+from dgg_drake.planning.model import PlanningModel
+from dgg_drake.planning.optimizer import MotionPlanner
 from dgg_drake.scenario import LoadScenario
 from dgg_drake.simulation import RunScenario, _explain_late_completion
 from dgg_drake.world import World

@@ -9,9 +9,14 @@ import pytest
 from pydrake.systems.analysis import Simulator
 from sklearn.exceptions import NotFittedError
 
-from dgg_drake.grounding.calibration import EVIDENCE, ConfidenceCalibrator, cross_validate, read_calibration
-from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error
+from dgg_drake.grounding.calibration import (
+    EVIDENCE,
+    ConfidenceCalibrator,
+    cross_validate,
+    read_calibration,
+)
 from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error
 from dgg_drake.mapping import instructions_from_grounding
 from dgg_drake.systems.constraint_mapper import ConstraintMapper
 from dgg_drake.systems.messages import GroundingMessage

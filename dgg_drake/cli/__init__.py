@@ -200,7 +200,11 @@ def _add_calibrate(subparsers) -> None:
 
 
 def _run_calibrate(args) -> int:
-    from dgg_drake.grounding.calibration import ConfidenceCalibrator, calibration_data, cross_validate
+    from dgg_drake.grounding.calibration import (
+        ConfidenceCalibrator,
+        calibration_data,
+        cross_validate,
+    )
     from dgg_drake.grounding.dgg import Grounder
     from dgg_drake.grounding.language_eval import load_items
 

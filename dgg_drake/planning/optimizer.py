@@ -132,12 +132,12 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
 )
 from dgg_drake.planning.results import PlanResult, StartReport
 from dgg_drake.planning.timing import retime_to_limits
-from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     segment_hull_matrices,
     segment_samples,
 )
+from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
 from dgg_drake.planning.waypoints import WaypointMap
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
