@@ -38,13 +38,13 @@ NOT_REPOSITORY_FILES = {
     "fetch_moveit_config/config/joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
     "joint_limits.yaml": "Fetch's MoveIt package, cited as the source",
     "summary.md": "an output the benchmark runner writes (benchmark branch)",
+    "starts.md": "an output `dgg-drake evaluate --starts` writes (evaluation_starts.py)",
 }
 
 KNOWN_DANGLING = {
     # (file under dgg_drake/, reference): what it should point to.
     ("dgg_drake/fetch.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
     ("dgg_drake/fetch.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md#links",
-    ("dgg_drake/systems/messages.py", "DESIGN.md"): "docs/design.md#lessons-from-drake",
     ("dgg_drake/grounding/features.py", "scratch/sim_study.py"):
         "docs/design.md#grounding-grounding (seed-word prototypes, 2026-12-12)",
 }

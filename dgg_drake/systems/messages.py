@@ -1,8 +1,9 @@
 """The values that travel on the Diagram's abstract ports.
 
-Each is a small frozen dataclass (DESIGN.md: `Value[object]` state is deep-copied on every update,
-so keep it small and immutable). Every message carries a `sequence` number: a consumer acts once per
-new sequence number and ignores repeats. Sequence 0 means "nothing yet".
+Each is a small frozen dataclass (`Value[object]` state is deep-copied on every update, so keep it
+small and immutable: docs/design.md, Lessons from Drake). Every message carries a `sequence`
+number: a consumer acts once per new sequence number and ignores repeats. Sequence 0 means
+"nothing yet".
 """
 
 from __future__ import annotations
