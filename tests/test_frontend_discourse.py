@@ -202,3 +202,55 @@ def test_a_bit_more_is_a_bit(grounder):
     result = ground(grounder, RED_GREEN, "a bit more to the right", holding="red_1")
     assert result.normalized_text == "move a bit to the right"
     assert result.understood and result.command == "move" and result.direction == "right"
+
+
+@pytest.mark.parametrize("text, normalized", [
+    ("pick up the block, the green one", "pick up the green block"),
+    ("the block - could you pick it up", "pick the block up"),
+])
+def test_an_apposition_narrows_the_noun_phrase_before_it(grounder, text, normalized):
+    near_plate = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
+                  ("plate", "plate", "blue", (0.9, -0.3))]
+    plain = ground(grounder, near_plate, "pick up the block")
+    result = ground(grounder, near_plate, text)
+    assert result.normalized_text == normalized
+    if "green" in text:
+        assert plain.object == "red_1"  # "the block" alone: the red one, the nearer to the gripper
+        assert result.understood and not result.ambiguous and result.object == "green_1"
+    else:  # a dash is a pause, as a comma is: the pronoun takes the noun phrase
+        assert result.command == "pick_up" and result.object == plain.object
+
+
+def test_an_apposition_with_a_place_narrows_the_noun_phrase(grounder):
+    result = ground(grounder, RED_GREEN, "the block, the one by the plate, pick that up")
+    assert result.normalized_text == "pick the block by the plate up"
+    assert result.understood and result.object == "red_1"  # the plate is on the robot's left, by red_1
+
+
+@pytest.mark.parametrize("text", ["slower", "slower please", "move slower"])
+def test_slower_is_a_slow_motion_not_a_stop_or_a_direction(grounder, text):
+    result = ground(grounder, RED_GREEN, text, holding="red_1")
+    assert result.understood and result.command == "move" and result.speed == "slow" and result.direction is None
+
+
+def test_a_see_question_is_a_set_up(grounder):
+    result = ground(grounder, TWO_YELLOW, "see the plate? grab the block closest to it")
+    assert result.context == ("see the plate",)
+    assert result.understood and result.object == "block_b"  # the plate is at y = -0.3, by block_b
+
+
+@pytest.mark.parametrize("text, normalized", [
+    ("the green block is heavy, pick it up slowly", "pick the green block up slowly"),
+    ("this one is fragile, the green block has a crack in it, could you pick it up gently",
+     "pick the green block up gently"),
+    ("the green block is next to the cup, grab it", "grab the green block next to the cup"),
+])
+def test_a_remark_before_the_command_names_what_its_pronoun_takes(grounder, text, normalized):
+    result = ground(grounder, RED_GREEN, text)
+    assert result.normalized_text == normalized
+    assert result.understood and result.command == "pick_up" and result.object == "green_1"
+
+
+def test_a_relative_clause_is_no_remark():
+    sentence = "the block that is on the plate , put it next to the cup".split()
+    assert discourse.drop_remarks(sentence, discourse.tags_of(None, sentence)) is sentence

@@ -14,6 +14,8 @@ before a direction, as the question it answers would have said it). They never c
 a command or a relation: the learned factors read the rewritten sentence, and the result shows
 it (`normalized_text`).
 
+    merge_apposition(tokens, tags)              # "grab the block , the one by the cup" -> "grab the block by the cup"
+    drop_remarks(tokens, tags)                  # "the cup is full , carry it slowly" -> "carry the cup slowly"
     resolve_topic(tokens, tags)                 # "the red one , pick it up" -> "pick the red one up"
     merge_topic_sentences(sentences, tag)       # "the red one . pick it up" -> one sentence, as above
     complete_fragment(tokens, tags)             # "on the plate" -> "put it on the plate"
@@ -49,8 +51,10 @@ PLACE_PREPOSITIONS = frozenset({"on", "onto", "in", "into", "inside", "next", "b
 DIRECTION_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("direction=")
                             for word in words) | {"forwards", "backwards", "upwards", "downwards", "further"}
 """Words that name a direction of motion ("up", "left", "higher")."""
+SPEED_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("speed=") for word in words)
+"""Words that name a speed ("slowly", "faster")."""
 NEGATIONS = (("do", "n't"), ("do", "not"), ("never",), ("not",))
-FRAGMENT_STARTS = PLACE_PREPOSITIONS | DIRECTION_WORDS | {"not", "a", "an", "some", "do", "never"}
+FRAGMENT_STARTS = PLACE_PREPOSITIONS | DIRECTION_WORDS | SPEED_WORDS | {"not", "a", "an", "some", "do", "never", "more"}
 """First words of a sentence `complete_fragment` or `negation_last` may rewrite."""
 SUPPORT_WORDS = frozenset({"on", "onto", "in", "into", "inside"})
 
@@ -90,12 +94,86 @@ def _pronoun_position(tokens: Sequence[str], tags: Sequence[str]) -> int:
         word = tokens[k]
         if word in ("it", "them"):
             return k
-        if word in ("that", "this") and (k + 1 == len(tokens) or tags[k + 1] not in ("NN", "NNS", "JJ", "JJS", "ORD")
-                                         and tokens[k + 1] != "one"):
+        if word in ("that", "this") and (k + 1 == len(tokens) or tokens[k + 1] in _AFTER_PRONOUN
+                                         or tags[k + 1] not in ("NN", "NNS", "JJ", "JJS", "ORD") and tokens[k + 1] != "one"):
             return k
         if word in ("that", "this") and tokens[k + 1:k + 2] == ["one"]:
             return k
     return -1
+
+
+def merge_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
+    """A "the one ..." said after a noun phrase to narrow it down, made part of it: "grab the
+    block , the one next to the plate" -> "grab the block next to the plate"; "pick up the block ,
+    the green one" -> "pick up the green block"."""
+    if "," not in tokens or "one" not in tokens:
+        return tokens
+    parts = segments(tokens)
+    out = [parts[0]]
+    for part in parts[1:]:
+        previous = out[-1]
+        if part[:1] in (["the"], ["that"]) and "one" in part[1:4] and previous and previous[-1] in _CATEGORY_WORDS:
+            k = part.index("one")
+            adjectives, rest = part[1:k], part[k + 1:]
+            if all(w in _COLOUR_WORDS or lexicon.CLOSED_CLASS_TAGS.get(w) in ("JJ", "JJS") or w in ("big", "small", "little", "large", "tall")
+                   for w in adjectives) and (adjectives or rest):
+                out[-1] = [*previous[:-1], *[w for w in adjectives if w not in previous], previous[-1], *rest]
+                continue
+        out.append(part)
+    return tokens if len(out) == len(parts) else _join(out)
+
+
+REMARK_VERBS = frozenset({"is", "'s", "are", "'re", "was", "has", "have", "looks", "seems", "feels", "contains"})
+"""Verbs of a remark about an object ("the cup is full", "the mug has water in it")."""
+
+
+def _remark_subject(part: Sequence[str]) -> list[str] | None:
+    """The subject of a remark segment ("the cup" of "the cup has water in it"; [] for "this one
+    is delicate" or "it 's heavy"), with a place it says it is in ("the block" + "on the plate"),
+    or None if the segment is no remark."""
+    for h, word in enumerate(part[:5]):
+        if word in REMARK_VERBS:
+            subject = list(part[:h])
+            if not subject or subject[0] not in ("the", "this", "that", "it", "my", "your") and not h == 0:
+                return None
+            if not subject or subject in (["it"], ["this"], ["that"]) or not any(w in _CATEGORY_WORDS for w in subject):
+                return []
+            rest = list(part[h + 1:])
+            return subject + rest if rest[:1] and rest[0] in PLACE_PREPOSITIONS and rest[0] != "in" else subject
+        if word in _CATEGORY_WORDS or word == "one" or h == 0 and word in ("it", "this", "that"):
+            continue  # ("that" after a noun starts a relative clause: no remark)
+        if word not in _COLOUR_WORDS and word not in ("the", "my", "your", "big", "small", "little", "tall"):
+            return None
+    return None
+
+
+def drop_remarks(tokens: list[str], tags: Sequence[str]) -> list[str]:
+    """Remarks about an object said before the command ("this one is a bit delicate , the cup has
+    water in it , carry it over ...") left out, and the object they were about put in the
+    command's pronoun ("carry the cup over ...")."""
+    if "," not in tokens:
+        return tokens
+    parts, k, part_tags = segments(tokens), 0, []
+    for part in parts:
+        part_tags.append(tags[k:k + len(part)])
+        k += len(part) + 1
+    subject: list[str] = []
+    index = 0
+    while index < len(parts) and (found := _remark_subject(parts[index])) is not None:
+        subject = found or subject
+        index += 1
+    if index == 0 or index >= len(parts) or part_tags[index][:1] != ["VB"]:
+        return tokens
+    command = parts[index]
+    at = _pronoun_position(command, part_tags[index]) if subject else -1
+    if at >= 0:
+        width = 2 if command[at + 1:at + 2] == ["one"] else 1
+        command = [*command[:at], *subject, *command[at + width:]]
+    return _join([command, *parts[index + 1:]])
+
+
+_AFTER_PRONOUN = PLACE_PREPOSITIONS | {"up", "down", "over", "away", "there", "here", "for", "and", "then"}
+"""Words after "that" that make it a pronoun ("pick that up", "put that on the plate")."""
 
 
 def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
@@ -192,6 +270,9 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
             return ["move", first]
         if amount[0] in ("a", "an", "some") or tags[len(tokens) - len(amount)] in ("CD", "AMT"):
             return ["move", *amount, first]
+    if not negation and (first in SPEED_WORDS or first == "more" and body[1:2] and body[1] in SPEED_WORDS) \
+            and all(w in SPEED_WORDS or w in ("more", "a", "bit", "little", "lot", "much") for w in body):
+        return ["move", *body]  # "slower" (frontend: "more slowly"), "faster"
     if not negation and first in ("a", "an", "some") and len(body) > 2 and tags[1] == "AMT" \
             and any(w in DIRECTION_WORDS for w in body[2:]):
         return ["move", *body]

@@ -115,7 +115,7 @@ _CONTRACTIONS = {
 }
 _SHORTHAND = {"u": "you", "ur": "your", "pls": "please", "plz": "please", "plez": "please", "thx": "thanks",
               "ty": "thanks", "gimme": "give me", "lemme": "let me", "wanna": "want to", "gonna": "going to",
-              "gotta": "got to", "cm.": "cm"}
+              "gotta": "got to", "cm.": "cm", "slower": "more slowly"}
 _FOLLOWS_ITS_AS_IT_IS = frozenset({"the", "a", "an", "not", "on", "in", "over", "under", "next", "near", "behind",
                                    "that", "this", "there", "here", "too", "very", "fine", "ok", "okay", "going",
                                    "one", "right", "left", "just", "already", "still", "now"})
@@ -167,7 +167,7 @@ _SETUP_OPENERS = tuple(tuple(p.split()) for p in (
     "there is", "there are", "there 's", "there were", "there will be", "i see", "i can see", "you see",
     "you can see", "you 'll see", "you will see", "you have", "we have", "i have", "here are", "here is",
     "here 's", "in front of you are", "in front of you there", "on the table there", "on the table are",
-    "on the table is", "look at", "you know", "do you see", "can you see",
+    "on the table is", "look at", "you know", "do you see", "can you see", "see", "notice", "you notice",
 ))
 _DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
                           "one", "my", "your", "its", "our", "their"})
@@ -297,7 +297,8 @@ class FrontEnd:
         cleaned = clean(text)
         cleaned = _ORDINAL.sub(lambda m: _ORDINAL_DIGITS.get(int(m.group(1)), m.group(0)), cleaned)
         cleaned = _DIGIT_LETTER.sub(r"\1 \2", cleaned)
-        tokens = [t for t in _TOKEN.findall(cleaned) if t not in ('"', "-", "(", ")", "[", "]", "*", "'", "_", "~")]
+        tokens = ["," if t == "-" else t for t in _TOKEN.findall(cleaned)  # "the red one - grab it": a pause
+                  if t not in ('"', "(", ")", "[", "]", "*", "'", "_", "~")]
         words = sum(1 for t in tokens if t not in _PUNCTUATION)
         if words > MAX_WORDS:
             return Reading(text, " ".join(tokens[:MAX_WORDS]),
@@ -339,6 +340,10 @@ class FrontEnd:
         them may apply to."""
         if "table" in scene:
             sentence = discourse.complete_put_down(sentence, ())
+        if "nice" in sentence:  # "nice and slowly": slowly
+            sentence = [w for i, w in enumerate(sentence) if not (
+                w == "nice" and sentence[i + 1:i + 2] == ["and"] and sentence[i + 2:i + 3] and sentence[i + 2] in discourse.SPEED_WORDS
+                or w == "and" and sentence[i - 1:i] == ["nice"] and sentence[i + 1:i + 2] and sentence[i + 1] in discourse.SPEED_WORDS)]
         if "more" in sentence:  # "a bit more to the left": the amount is "a bit"
             sentence = [w for i, w in enumerate(sentence) if not (w == "more" and i and sentence[i - 1] in _AMOUNTS)]
         if not sentence or "," not in sentence and not (previous and "not" in sentence) \
@@ -349,7 +354,7 @@ class FrontEnd:
             corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split())
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
-        for rewrite in (discourse.resolve_topic, discourse.hand_over, discourse.negation_last,
+        for rewrite in (discourse.merge_apposition, discourse.drop_remarks, discourse.resolve_topic, discourse.hand_over, discourse.negation_last,
                         discourse.attach_side, discourse.complete_fragment):
             rewritten = rewrite(sentence, tags)
             if rewritten is not sentence:
