@@ -4,11 +4,11 @@ Each test grounds the text in a scene where the reading without the rewrite give
 answer (another object, no command, or not understood), and checks the rewrite is shown."""
 
 import pytest
+from grounding_scenes import make_world
 
 from dgg_drake.grounding import discourse
 from dgg_drake.grounding.commands import ground_conversation
 from dgg_drake.grounding.dgg import Grounder
-from grounding_scenes import make_world
 
 RED_GREEN = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
              ("cup", "cup", "white", (0.6, 0.0)), ("plate", "plate", "blue", (0.9, 0.3))]

@@ -29,7 +29,7 @@ it (`normalized_text`).
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
