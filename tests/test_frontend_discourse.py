@@ -254,3 +254,35 @@ def test_a_remark_before_the_command_names_what_its_pronoun_takes(grounder, text
 def test_a_relative_clause_is_no_remark():
     sentence = "the block that is on the plate , put it next to the cup".split()
     assert discourse.drop_remarks(sentence, discourse.tags_of(None, sentence)) is sentence
+
+
+BEHIND_THE_CUP = [("red_near", "block", "red", (0.6, 0.25)), ("red_far", "block", "red", (0.9, 0.0)),
+                  ("cup", "cup", "white", (0.7, 0.0)), ("plate", "plate", "blue", (0.7, -0.3))]
+
+
+def test_it_of_the_first_verb_is_the_object_the_set_up_placed(grounder):
+    result = ground(grounder, BEHIND_THE_CUP, "There's a red block behind the cup. Pick it up and put it on the plate.")
+    assert result.normalized_text == "pick the red block behind the cup up and put it on the plate"
+    assert result.understood and result.object == "red_far"
+    assert result.clauses[1].object == "red_far" and result.clauses[1].reference == "plate"
+
+
+def test_a_place_said_after_the_topic_belongs_to_it(grounder):
+    cups = [("cup_a", "cup", "blue", (0.7, 0.3)), ("cup_b", "cup", "blue", (0.7, -0.3)), ("book", "book", "red", (0.75, -0.1))]
+    plain = ground(grounder, cups, "bring me the blue cup")
+    result = ground(grounder, cups, "The blue cup, over by the book, could you bring it here?")
+    assert plain.ambiguous
+    assert result.normalized_text == "the blue cup over by the book"
+    assert result.understood and not result.ambiguous and result.command == "pick_up" and result.object == "cup_b"
+
+
+def test_not_this_one_said_first_is_the_one_to_avoid(grounder):
+    result = ground(grounder, RED_GREEN, "not the red one, the green one")
+    assert result.normalized_text == "the green one , not the red one"
+    assert result.understood and result.object == "green_1" and "red_1" in result.avoid
+
+
+def test_filler_sentences_between_sentences_are_dropped(grounder):
+    result = ground(grounder, RED_GREEN, "okay the green block. yeah. pick it up.")
+    assert result.normalized_text == "pick the green block up"
+    assert result.understood and result.object == "green_1"

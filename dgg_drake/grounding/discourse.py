@@ -201,6 +201,9 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
         elif part[:1] in (["it"], ["that"], ["which"]) and part[1:2] in (["'s"], ["is"]) and len(part) > 2:
             topic += part[2:]  # "..., it 's on my left, ..." says where the topic is
             index += 1
+        elif part[0] in PLACE_PREPOSITIONS | {"over"} and _has_landmark(part) and "VB" not in part_tags[index]:
+            topic += part  # "the blue cup , over by the book , ..."
+            index += 1
         else:
             break
     if index >= len(parts) or part_tags[index][:1] != ["VB"]:
@@ -238,8 +241,9 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
     on the book", "up a bit" -> "move a bit up", "a little to the left" -> "move a little to the
     left". Sentences with a verb, and noun phrases ("the red one": the model reads a bare noun
     phrase as a request for it), are returned as they are."""
-    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS for w, t in zip(tokens, tags)):
-        return tokens
+    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS and not (k == 0 and w in FRAGMENT_STARTS)
+                         for k, (w, t) in enumerate(zip(tokens, tags))):
+        return tokens  # ("closer" and "higher" may be tagged as verbs)
     parts = segments(tokens)
     if len(parts) > 1 and tuple(parts[0]) in CORRECTION_MARKERS:  # "no , on the plate"
         rest = tokens[len(parts[0]) + 1:]
@@ -298,15 +302,19 @@ def _negation_length(tokens: Sequence[str]) -> int:
 def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
     """A "don't" clause said before the clause that says what to do instead moved after it, as
     the corpus says it: "do n't put it on the laptop , put it on the book" -> "put it on the book
-    , but do n't put it on the laptop" (the first clause is the main one)."""
+    , but do n't put it on the laptop" (the first clause is the main one); "not the red one , the
+    green one" -> "the green one , not the red one"."""
     parts = segments(tokens)
-    if len(parts) != 2 or not _negation_length(parts[0]):
+    if len(parts) != 2:
         return tokens
     second = parts[1]
     if second[:1] in (["but"], ["and"], ["instead"]):
         second = second[1:]
     start = len(parts[0]) + 1 + (len(parts[1]) - len(second))
-    if not second or tags[start] not in VERB_TAGS or _negation_length(second):
+    if parts[0][:1] == ["not"] and len(parts[0]) > 1 and parts[0][1] in ("the", "that", "this") \
+            and _is_noun_phrase(second, tags[start:]):
+        return [*second, ",", *parts[0]]
+    if not _negation_length(parts[0]) or not second or tags[start] not in VERB_TAGS or _negation_length(second):
         return tokens
     return [*second, ",", "but", *parts[0]]
 
@@ -481,12 +489,15 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
     """A command's pointers at what the set-up sentences described, replaced by the description:
     "that red block" -> "the red block right next to the cup" when the set-up said "right next
     to it (the cup) there 's a red block"; "next to it" -> "next to the big box" after "you know
-    the big box over there ?". Only demonstratives ("that", "this") and an "it" after a
-    preposition are replaced, and only by a description whose colour and category fit."""
+    the big box over there ?"; the first object "it" of a verb ("pick it up") -> the one object
+    described, when the command names nothing of its category. Only demonstratives ("that",
+    "this") and "it" are replaced, and a demonstrative only by a description whose colour and
+    category fit."""
     if not described:
         return tokens
     out: list[str] = []
     k = 0
+    first_taken = False
     while k < len(tokens):
         word = tokens[k]
         if word in ("that", "this") and k + 1 < len(tokens) and tags[k + 1] in ("JJ", "NN", "NNS"):
@@ -502,6 +513,12 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
                     continue
         if word == "it" and k > 0 and tags[k - 1] == "IN" and len(described) == 1:
             out.extend(_bare(described[0]))
+            k += 1
+            continue
+        if word in ("it", "them") and k > 0 and tags[k - 1] == "VB" and len(described) == 1 and not first_taken \
+                and _CATEGORY_WORDS.get(_bare(described[0])[-1]) not in {_CATEGORY_WORDS.get(w) for w in tokens}:
+            out.extend(described[0])  # "There 's a red block behind the cup . Pick it up"
+            first_taken = True
             k += 1
             continue
         out.append(word)
@@ -544,10 +561,11 @@ HAND_OVER_VERBS = frozenset({"bring", "hand", "give", "pass", "fetch", "get"})
 
 
 def hand_over(tokens: list[str], tags: Sequence[str]) -> list[str]:
-    """"bring the white can to me" said as the front end says "bring me the white can": the noun
+    """"bring the white can to me" (or "... here") said as the front end says "bring me the white can": the noun
     phrase alone, which the model reads as a request for it (frontend.py's want frames)."""
-    if len(tokens) > 3 and tokens[0] in HAND_OVER_VERBS and tokens[-2:] == ["to", "me"]:
-        middle, middle_tags = tokens[1:-2], tags[1:-2]
+    end = 2 if tokens[-2:] == ["to", "me"] else 1 if tokens[-1:] == ["here"] else 0
+    if len(tokens) > end + 1 and end and tokens[0] in HAND_OVER_VERBS:
+        middle, middle_tags = tokens[1:-end], tags[1:-end]
         if middle[-1:] == ["over"]:
             middle, middle_tags = middle[:-1], middle_tags[:-1]
         if middle and middle_tags[0] in NP_START_TAGS and not any(t in VERB_TAGS for t in middle_tags) \

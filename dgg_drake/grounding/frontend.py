@@ -311,8 +311,8 @@ class FrontEnd:
         commands, context = [], []
         for index, sentence in enumerate(sentences):
             sentence = self._strip_wrappers(sentence)
-            if not sentence:
-                continue
+            if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
+                continue  # "yeah." between two sentences
             if index < len(sentences) - 1 and (_starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
                                                or context and discourse.is_rejection(sentence)):
                 context.append(sentence)
