@@ -286,3 +286,8 @@ def test_filler_sentences_between_sentences_are_dropped(grounder):
     result = ground(grounder, RED_GREEN, "okay the green block. yeah. pick it up.")
     assert result.normalized_text == "pick the green block up"
     assert result.understood and result.object == "green_1"
+
+
+def test_a_set_up_of_several_objects_gives_no_it(grounder):
+    reading = grounder.front_end.read("There are two red blocks behind the cup. Pick it up.", ["block", "cup"])
+    assert "behind the cup" not in reading.normalized  # "it" is not "the two red blocks"

@@ -449,7 +449,7 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
 def _bare(noun_phrase: Sequence[str]) -> list[str]:
     """A described noun phrase without what it says of where the object is ("the cup")."""
     for k, word in enumerate(noun_phrase):
-        if word in _CATEGORY_WORDS:
+        if word in _CATEGORY_WORDS or _singular(word) in _CATEGORY_WORDS:
             return list(noun_phrase[:k + 1])
     return list(noun_phrase)
 
@@ -515,9 +515,10 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
             out.extend(_bare(described[0]))
             k += 1
             continue
-        if word in ("it", "them") and k > 0 and tags[k - 1] == "VB" and len(described) == 1 and not first_taken \
-                and _CATEGORY_WORDS.get(_bare(described[0])[-1]) not in {_CATEGORY_WORDS.get(w) for w in tokens}:
-            out.extend(described[0])  # "There 's a red block behind the cup . Pick it up"
+        if word == "it" and k > 0 and tags[k - 1] == "VB" and len(described) == 1 and not first_taken \
+                and _bare(described[0])[-1] in _CATEGORY_WORDS \
+                and _CATEGORY_WORDS[_bare(described[0])[-1]] not in {_CATEGORY_WORDS.get(w) for w in tokens}:
+            out.extend(described[0])  # "There 's a red block behind the cup . Pick it up" (one object, not "blocks")
             first_taken = True
             k += 1
             continue
