@@ -42,4 +42,4 @@ def test_the_front_end_knows_every_vocabulary_word():
     for colour in vocabulary.COLOURS:
         assert set(colour.seed_words) <= words
     for category in vocabulary.CATEGORY_INFO:
-        assert category.name in words and frontend._plurals(category.name)[0] in words
+        assert category.name in words and frontend.plural(category.name) in words

@@ -23,8 +23,8 @@ it (`normalized_text`).
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
     hand_over(tokens, tags)                     # "bring the cup to me" -> "the cup" (as "bring me the cup")
     attach_side(tokens, tags)                   # "block , your side" -> "block on your side"
-    is_rejection(tokens)                        # "not those" (of what a set-up sentence showed)
-    describe_context(sentences, tags_of)        # what set-up sentences describe ("a red block right next to the cup")
+
+Set-up sentences ("There's a red block behind the cup.") are setup_sentences.py's.
 """
 
 from __future__ import annotations
@@ -350,7 +350,7 @@ def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[
     wrong_head, right_head = _head(wrong), _head(right)
     if not wrong or not right or wrong_head is None or right_head is None or wrong_head == right_head and wrong == right:
         return tokens
-    start = _find(previous, wrong)
+    start = find_phrase(previous, wrong)
     if start < 0:
         return tokens
     return _replace(previous, (start, start + len(wrong)), right)
@@ -385,7 +385,8 @@ def _head(noun_phrase: Sequence[str]) -> str | None:
     return None
 
 
-def _find(tokens: Sequence[str], phrase: Sequence[str]) -> int:
+def find_phrase(tokens: Sequence[str], phrase: Sequence[str]) -> int:
+    """Index of the first occurrence of `phrase` in `tokens`, or -1."""
     n = len(phrase)
     for k in range(len(tokens) - n + 1):
         if list(tokens[k:k + n]) == list(phrase):
@@ -407,133 +408,6 @@ def _preposition_for(preposition: str, category: str) -> str:
     if len(holds) == 1 and kind not in holds:
         return next(iter(holds))
     return preposition
-
-
-# ------------------------------------------------------------------------------ set-up sentences
-EXISTENTIAL = (("there", "'s"), ("there", "is"), ("there", "are"), ("there", "'re"), ("there", "were"))
-
-
-def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list[str]]:
-    """The objects a set-up sentence describes, each as a definite noun phrase with what the
-    sentence says of where it is: "there 's a cup over on your right side and right next to it
-    there 's a red block" -> [the cup over on your right side], [the red block right next to the
-    cup]; "you know the big box over there" -> [the big box over there]."""
-    out: list[list[str]] = []
-    for clause in _conjuncts(sentence, tags):
-        words, clause_tags = clause
-        before: list[str] = []
-        k = 0
-        for phrase in EXISTENTIAL:
-            at = _find(words, phrase)
-            if at >= 0:
-                before, k = list(words[:at]), at + len(phrase)
-                break
-        noun_phrase, end = _noun_phrase(words, clause_tags, k)
-        if not noun_phrase:
-            continue
-        after = list(words[end:])
-        after = after[:after.index(",")] if "," in after else after
-        if before and before[0] in PLACE_PREPOSITIONS:
-            where = before
-        elif after and after[0] in PLACE_PREPOSITIONS | {"sitting", "standing", "lying", "that", "which"}:
-            where = after
-        else:
-            where = []
-        if out and "it" in where:  # "right next to it": the object described before
-            where = [w for part in (_bare(out[-1]) if w == "it" else [w] for w in where) for w in part]
-        out.append(["the", *noun_phrase[1:]] + where if noun_phrase[0] in ("a", "an", "the", "one", "that", "this")
-                   else ["the", *noun_phrase] + where)
-    return out
-
-
-def _bare(noun_phrase: Sequence[str]) -> list[str]:
-    """A described noun phrase without what it says of where the object is ("the cup")."""
-    for k, word in enumerate(noun_phrase):
-        if word in _CATEGORY_WORDS or _singular(word) in _CATEGORY_WORDS:
-            return list(noun_phrase[:k + 1])
-    return list(noun_phrase)
-
-
-def _conjuncts(sentence: Sequence[str], tags: Sequence[str]):
-    """The sentence split at "and" between clauses (before an existential or a place phrase)."""
-    out, start = [], 0
-    for k, word in enumerate(sentence):
-        if word == "and" and k > start and (tuple(sentence[k + 1:k + 3]) in EXISTENTIAL
-                                             or sentence[k + 1:k + 2] and sentence[k + 1] in PLACE_PREPOSITIONS):
-            out.append((sentence[start:k], tags[start:k]))
-            start = k + 1
-    out.append((sentence[start:], tags[start:]))
-    return out
-
-
-def _noun_phrase(words: Sequence[str], tags: Sequence[str], k: int) -> tuple[list[str], int]:
-    """The noun phrase starting at or after words[k] (determiner, adjectives, nouns), and its end."""
-    while k < len(words) and tags[k] not in NP_START_TAGS:
-        k += 1
-    start = k
-    while k < len(words) and tags[k] in NP_START_TAGS and tags[k] != "PRPS" or (k < len(words) and words[k] == "one"):
-        k += 1
-        if k > start and tags[k - 1] in ("NN", "NNS") and (k >= len(words) or tags[k] not in ("NN", "NNS")):
-            break
-    phrase = list(words[start:k])
-    if not any(w in _CATEGORY_WORDS or _singular(w) in _CATEGORY_WORDS for w in phrase):
-        return [], k
-    return phrase, k
-
-
-def _singular(word: str) -> str:
-    return word[:-2] if word.endswith("es") and word[:-2] in _CATEGORY_WORDS else word[:-1] if word.endswith("s") else word
-
-
-def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequence[Sequence[str]]) -> list[str]:
-    """A command's pointers at what the set-up sentences described, replaced by the description:
-    "that red block" -> "the red block right next to the cup" when the set-up said "right next
-    to it (the cup) there 's a red block"; "next to it" -> "next to the big box" after "you know
-    the big box over there ?"; the first object "it" of a verb ("pick it up") -> the one object
-    described, when the command names nothing of its category. Only demonstratives ("that",
-    "this") and "it" are replaced, and a demonstrative only by a description whose colour and
-    category fit."""
-    if not described:
-        return tokens
-    out: list[str] = []
-    k = 0
-    first_taken = False
-    while k < len(tokens):
-        word = tokens[k]
-        if word in ("that", "this") and k + 1 < len(tokens) and tags[k + 1] in ("JJ", "NN", "NNS"):
-            end = k + 1
-            while end < len(tokens) and tags[end] == "JJ":
-                end += 1
-            if end < len(tokens) and tokens[end] in _CATEGORY_WORDS:
-                said = tokens[k + 1:end + 1]
-                match = [d for d in described if _fits(said, d)]
-                if len(match) == 1:
-                    out.extend(match[0])
-                    k = end + 1
-                    continue
-        if word == "it" and k > 0 and tags[k - 1] == "IN" and len(described) == 1:
-            out.extend(_bare(described[0]))
-            k += 1
-            continue
-        if word == "it" and k > 0 and tags[k - 1] == "VB" and len(described) == 1 and not first_taken \
-                and _bare(described[0])[-1] in _CATEGORY_WORDS \
-                and _CATEGORY_WORDS[_bare(described[0])[-1]] not in {_CATEGORY_WORDS.get(w) for w in tokens}:
-            out.extend(described[0])  # "There 's a red block behind the cup . Pick it up" (one object, not "blocks")
-            first_taken = True
-            k += 1
-            continue
-        out.append(word)
-        k += 1
-    return out
-
-
-def _fits(said: Sequence[str], description: Sequence[str]) -> bool:
-    head = _bare(description)
-    category = _CATEGORY_WORDS.get(said[-1])
-    if category is None or _CATEGORY_WORDS.get(head[-1]) != category:
-        return False
-    colours = {_COLOUR_WORDS[w] for w in said if w in _COLOUR_WORDS}
-    return colours <= {_COLOUR_WORDS[w] for w in head if w in _COLOUR_WORDS}
 
 
 def tags_of(tag: Callable[[list[str]], Sequence[str]] | None, tokens: list[str]) -> list[str]:
@@ -593,14 +467,3 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
         else:
             out.append(part)
     return tokens if len(out) == len(parts) else _join(out)
-
-
-REJECTED = frozenset({("those",), ("these",), ("them",), ("that", "one"), ("this", "one"), ("that",), ("this",),
-                      ("those", "ones"), ("these", "ones")})
-
-
-def is_rejection(tokens: Sequence[str]) -> bool:
-    """Whether a sentence only says which objects are not meant ("Not those.", "not that one"):
-    after a set-up sentence it points at what the set-up showed, and the next sentence says
-    which one is meant."""
-    return tokens[:1] == ["not"] and tuple(tokens[1:]) in REJECTED

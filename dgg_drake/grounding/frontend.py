@@ -12,8 +12,16 @@ text it returns. It handles:
 * junk: control and format characters, Unicode line separators, curly quotes, over-long text
   (more than MAX_WORDS words is refused with a reason rather than half read);
 * sentences: split at . ! ? ; -- a set-up sentence before the command ("There are three green
-  blocks near you. Take the middle one.") is kept as `context`, and the colour and category it
-  names fill a bare "one"/"ones"/"it" of the command ("take the middle green block");
+  blocks near you. Take the middle one.", "You know the big box? ...", and a "Not those." after
+  it) is kept as `context`, and what it describes is written into the command
+  (setup_sentences.py: "take the middle green block", "that red block" -> "the red block right
+  next to the cup", "next to it" -> "next to the big box");
+* discourse (discourse.py): a noun phrase said before the pronoun that takes it ("the red block,
+  yeah that one, could you grab it" -> "grab the red block"), appositions and remarks ("grab the
+  block, the one by the plate"; "the cup is full, so put it down slowly"), fragments ("on the
+  plate" -> "put it on the plate", "not on the book", "up a bit" -> "move a bit up", "slower"),
+  "put it down" with no place (-> on the table), a correction of the previous line's noun phrase
+  ("no, not the bowl, the plate"), and a "don't" clause said before what to do instead;
 * discourse fillers ("um", "okay so", "yeah,"), politeness ("please", "when you get a chance",
   "if it's not too much trouble", "for me", "thanks") and request wrappers ("could you", "I need
   you to", "would you mind putting" -> "put"), questions as requests ("can you hand me the cup?"),
@@ -32,6 +40,7 @@ text it returns. It handles:
   distance 1. Among equally close words, one that keeps the first letter, then one that holds
   the typed letters in order ("nxt" -> "next"), then one of the part of speech the tagger expects
   there ("pik up" -> "pick", not "pink"), then a scene word, then the more frequent word wins.
+  A rare GloVe word that is a function word with two letters swapped ("teh") is that word.
   Every correction is reported;
 * hedges before a distance ("about 10 cm") and whose side a left/right relation is, said
   afterwards ("to the left of the cup, my left" -> "to my left of the cup", the corpus's form).
@@ -49,7 +58,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import discourse, lexicon, numbers, spelling
+from dgg_drake.grounding import discourse, lexicon, numbers, setup_sentences, spelling
+from dgg_drake.grounding.setup_sentences import DETERMINERS, plural
 
 MAX_WORDS = 120
 """Text with more words than this is refused (not understood, with the reason); 80 are always read."""
@@ -169,9 +179,6 @@ _SETUP_OPENERS = tuple(tuple(p.split()) for p in (
     "here 's", "in front of you are", "in front of you there", "on the table there", "on the table are",
     "on the table is", "look at", "you know", "do you see", "can you see", "see", "notice", "you notice",
 ))
-_DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
-                          "one", "my", "your", "its", "our", "their"})
-
 
 def _project_words() -> set[str]:
     """The words the grounding knows in advance (seed, training and held-out words, closed classes,
@@ -185,7 +192,7 @@ def _project_words() -> set[str]:
         for phrase in (item.name, *getattr(item, "aliases", ()), *item.seed_words, *item.training_words):
             words.update(phrase.split())
     for category in vocabulary.category_words():
-        words.update(_plurals(category))
+        words.add(plural(category))
     words.update(("ones", "please", "thanks", "okay", "mind", "want", "need", "hand", "give", "bring", "pass"))
     words.update(_FILLERS, _CLAUSE_OPENERS, _HEDGES, _SHORTHAND, (w.replace("'", "") for w in _CONTRACTIONS))
     for phrases in (_ANYWHERE_DROPPED, _REQUEST_WRAPPERS, _GERUND_WRAPPERS, _WANT_FRAMES, _SETUP_OPENERS,
@@ -212,7 +219,7 @@ def _word_tags() -> dict[str, set[str]]:
     for word in vocabulary.colour_words():
         add(word, "JJ")
     for word in vocabulary.category_words():
-        for form in (word, *_plurals(word)):
+        for form in (word, plural(word)):
             add(form, "NN")
     for command in lexicon.COMMANDS:
         for phrase in (*lexicon.TRAIN_WORDS[command], *lexicon.HELD_OUT_WORDS.get(command, ())):
@@ -224,19 +231,6 @@ def _word_tags() -> dict[str, set[str]]:
             for phrase in words:
                 add(phrase.split()[0], tag)
     return tags
-
-
-def _plurals(noun: str) -> tuple[str, ...]:
-    if noun.endswith(("s", "x", "sh", "ch")):
-        return (noun + "es",)
-    return (noun + "s",)
-
-
-def _singular(noun: str) -> str:
-    for suffix, replacement in (("ches", "ch"), ("shes", "sh"), ("xes", "x"), ("sses", "ss"), ("s", "")):
-        if noun.endswith(suffix) and len(noun) > len(suffix) + 2:
-            return noun[: -len(suffix)] + replacement
-    return noun
 
 
 _ORDINAL_DIGITS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh",
@@ -314,7 +308,7 @@ class FrontEnd:
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
             if index < len(sentences) - 1 and (_starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
-                                               or context and discourse.is_rejection(sentence)):
+                                               or context and setup_sentences.is_rejection(sentence)):
                 context.append(sentence)
             else:
                 commands.append(sentence)
@@ -324,9 +318,9 @@ class FrontEnd:
             commands = discourse.merge_topic_sentences(commands, self._tag)
         commands = [self._discourse(sentence, index == 0 and previous, scene) for index, sentence in enumerate(commands)]
         if context:
-            described = [d for setup in context for d in discourse.described_objects(setup, self._tags(setup))]
-            commands = [discourse.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands]
-            commands = [self._fill_from_context(sentence, context) for sentence in commands]
+            described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]
+            commands = [setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands]
+            commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
         normalized = " . ".join(" ".join(s) for s in commands)
         return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
 
@@ -367,7 +361,7 @@ class FrontEnd:
             for part in re.split(r"[^a-z]+", str(name).lower()):
                 if len(part) >= 2:
                     out.add(part)
-                    out.update(_plurals(part))
+                    out.add(plural(part))
         return frozenset(out)
 
     # -- word level -----------------------------------------------------------------------------
@@ -584,7 +578,7 @@ class FrontEnd:
         return i
 
     def _starts_noun_phrase(self, word: str) -> bool:
-        return (word in _DETERMINERS or word in self._colour_words or word in self._category_words
+        return (word in DETERMINERS or word in self._colour_words or word in self._category_words
                 or word in lexicon.CLOSED_CLASS_TAGS and lexicon.CLOSED_CLASS_TAGS[word] in ("ORD", "JJS", "CD"))
 
     def _verb_of_gerund(self, word: str) -> str:
@@ -600,54 +594,6 @@ class FrontEnd:
             if option in self._known:
                 return option
         return stem
-
-    def _fill_from_context(self, sentence: list[str], context: list[list[str]]) -> list[str]:
-        """A bare "one"/"ones" (or "it"/"them") of a command filled with what the set-up sentences
-        name: their one category and, if they name one, their one colour ("There are four blue
-        blocks. Take the one nearest the middle" -> "take the blue block nearest the middle");
-        with several categories, only their one colour ("There's a green block and a green
-        bottle. I want the one on my right." -> "the green one on my right"). Words after a
-        place word ("on the table") say where, not what, and do not count."""
-        colours, categories = set(), set()
-        for setup in context:
-            where = False
-            for word in setup:
-                if word in ("and", ",", "there"):  # "in the row closest to me there 's a blue one"
-                    where = False
-                elif word in discourse.PLACE_PREPOSITIONS:
-                    where = True
-                if where:
-                    continue
-                if word in self._colour_words:
-                    colours.add(self._colour_words[word])
-                singular = _singular(word)
-                if word in self._category_words or singular in self._category_words:
-                    categories.add(self._category_words.get(word) or self._category_words[singular])
-        if not categories:
-            return sentence
-        own_category = any(w in self._category_words or _singular(w) in self._category_words for w in sentence)
-        colour = next(iter(colours)) if len(colours) == 1 else None
-        out = []
-        for i, word in enumerate(sentence):
-            following = sentence[i + 1] if i + 1 < len(sentence) else None
-            start = max((k + 1 for k in range(i) if sentence[k] in _DETERMINERS or sentence[k] in discourse.PLACE_PREPOSITIONS), default=0)
-            own = sentence[start:i]
-            described = any(w in self._category_words or _singular(w) in self._category_words for w in own)
-            has_colour = any(w in self._colour_words for w in own)
-            if word in ("one", "ones") and i > 0 and following != "of" and following not in self._category_words \
-                    and not described:
-                if len(categories) == 1:
-                    noun = next(iter(categories))
-                    out.extend([*([colour] if colour and not has_colour else []),
-                                _plurals(noun)[0] if word == "ones" else noun])
-                else:
-                    out.extend([*([colour] if colour and not has_colour else []), word])
-            elif word in ("it", "them") and len(categories) == 1 and not own_category and i > 0:
-                noun = next(iter(categories))
-                out.extend(["the", *([colour] if colour else []), noun if word == "it" else _plurals(noun)[0]])
-            else:
-                out.append(word)
-        return out
 
 
 def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:

@@ -1,0 +1,225 @@
+"""Set-up sentences: what a sentence before the command describes, and what it fills in the command.
+
+People often set the scene first ("There's a cup on your right and right next to it there's a
+red block.", "You know the big box over there?", "There are four blue blocks.") and then say
+the command with a pointer at it ("grab that red block", "the blue book right next to it",
+"take the one nearest the middle"). frontend.py keeps such sentences as the Reading's `context`
+and calls these functions to write what they describe into the command, in words the person
+said ("grab the red block right next to the cup", "take the blue block nearest the middle").
+They never choose an object: the learned factors ground the rewritten command.
+
+    described_objects(sentence, tags)           # [the cup over on your right side], [the red block right next to the cup]
+    resolve_from_context(tokens, tags, described)   # "that red block" -> "the red block right next to the cup"
+    fill_from_context(tokens, context)          # "the one" -> "the blue block" after "there are four blue blocks"
+    is_rejection(tokens)                        # "not those" (of what a set-up sentence showed)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from dgg_drake import vocabulary
+from dgg_drake.grounding.discourse import NP_START_TAGS, PLACE_PREPOSITIONS, find_phrase
+
+_CATEGORY_WORDS = vocabulary.category_words()
+_COLOUR_WORDS = vocabulary.colour_words()
+
+DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
+                          "one", "my", "your", "its", "our", "their"})
+
+
+def plural(noun: str) -> str:
+    """The plural of a category name ("box" -> "boxes")."""
+    if noun.endswith(("s", "x", "sh", "ch")):
+        return noun + "es"
+    return noun + "s"
+
+
+def singular(noun: str) -> str:
+    """A plural noun's singular ("boxes" -> "box"); other words as they are."""
+    for suffix, replacement in (("ches", "ch"), ("shes", "sh"), ("xes", "x"), ("sses", "ss"), ("s", "")):
+        if noun.endswith(suffix) and len(noun) > len(suffix) + 2:
+            return noun[: -len(suffix)] + replacement
+    return noun
+
+
+EXISTENTIAL = (("there", "'s"), ("there", "is"), ("there", "are"), ("there", "'re"), ("there", "were"))
+
+
+def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list[str]]:
+    """The objects a set-up sentence describes, each as a definite noun phrase with what the
+    sentence says of where it is: "there 's a cup over on your right side and right next to it
+    there 's a red block" -> [the cup over on your right side], [the red block right next to the
+    cup]; "you know the big box over there" -> [the big box over there]."""
+    out: list[list[str]] = []
+    for clause in _conjuncts(sentence, tags):
+        words, clause_tags = clause
+        before: list[str] = []
+        k = 0
+        for phrase in EXISTENTIAL:
+            at = find_phrase(words, phrase)
+            if at >= 0:
+                before, k = list(words[:at]), at + len(phrase)
+                break
+        noun_phrase, end = _noun_phrase(words, clause_tags, k)
+        if not noun_phrase:
+            continue
+        after = list(words[end:])
+        after = after[:after.index(",")] if "," in after else after
+        if before and before[0] in PLACE_PREPOSITIONS:
+            where = before
+        elif after and after[0] in PLACE_PREPOSITIONS | {"sitting", "standing", "lying", "that", "which"}:
+            where = after
+        else:
+            where = []
+        if out and "it" in where:  # "right next to it": the object described before
+            where = [w for part in (_bare(out[-1]) if w == "it" else [w] for w in where) for w in part]
+        out.append(["the", *noun_phrase[1:]] + where if noun_phrase[0] in ("a", "an", "the", "one", "that", "this")
+                   else ["the", *noun_phrase] + where)
+    return out
+
+
+def _bare(noun_phrase: Sequence[str]) -> list[str]:
+    """A described noun phrase without what it says of where the object is ("the cup")."""
+    for k, word in enumerate(noun_phrase):
+        if word in _CATEGORY_WORDS or singular(word) in _CATEGORY_WORDS:
+            return list(noun_phrase[:k + 1])
+    return list(noun_phrase)
+
+
+def _conjuncts(sentence: Sequence[str], tags: Sequence[str]):
+    """The sentence split at "and" between clauses (before an existential or a place phrase)."""
+    out, start = [], 0
+    for k, word in enumerate(sentence):
+        if word == "and" and k > start and (tuple(sentence[k + 1:k + 3]) in EXISTENTIAL
+                                             or sentence[k + 1:k + 2] and sentence[k + 1] in PLACE_PREPOSITIONS):
+            out.append((sentence[start:k], tags[start:k]))
+            start = k + 1
+    out.append((sentence[start:], tags[start:]))
+    return out
+
+
+def _noun_phrase(words: Sequence[str], tags: Sequence[str], k: int) -> tuple[list[str], int]:
+    """The noun phrase starting at or after words[k] (determiner, adjectives, nouns), and its end."""
+    while k < len(words) and tags[k] not in NP_START_TAGS:
+        k += 1
+    start = k
+    while k < len(words) and tags[k] in NP_START_TAGS and tags[k] != "PRPS" or (k < len(words) and words[k] == "one"):
+        k += 1
+        if k > start and tags[k - 1] in ("NN", "NNS") and (k >= len(words) or tags[k] not in ("NN", "NNS")):
+            break
+    phrase = list(words[start:k])
+    if not any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in phrase):
+        return [], k
+    return phrase, k
+
+
+def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequence[Sequence[str]]) -> list[str]:
+    """A command's pointers at what the set-up sentences described, replaced by the description:
+    "that red block" -> "the red block right next to the cup" when the set-up said "right next
+    to it (the cup) there 's a red block"; "next to it" -> "next to the big box" after "you know
+    the big box over there ?"; the first object "it" of a verb ("pick it up") -> the one object
+    described, when the command names nothing of its category. Only demonstratives ("that",
+    "this") and "it" are replaced, and a demonstrative only by a description whose colour and
+    category fit."""
+    if not described:
+        return tokens
+    out: list[str] = []
+    k = 0
+    first_taken = False
+    while k < len(tokens):
+        word = tokens[k]
+        if word in ("that", "this") and k + 1 < len(tokens) and tags[k + 1] in ("JJ", "NN", "NNS"):
+            end = k + 1
+            while end < len(tokens) and tags[end] == "JJ":
+                end += 1
+            if end < len(tokens) and tokens[end] in _CATEGORY_WORDS:
+                said = tokens[k + 1:end + 1]
+                match = [d for d in described if _fits(said, d)]
+                if len(match) == 1:
+                    out.extend(match[0])
+                    k = end + 1
+                    continue
+        if word == "it" and k > 0 and tags[k - 1] == "IN" and len(described) == 1:
+            out.extend(_bare(described[0]))
+            k += 1
+            continue
+        if word == "it" and k > 0 and tags[k - 1] == "VB" and len(described) == 1 and not first_taken \
+                and _bare(described[0])[-1] in _CATEGORY_WORDS \
+                and _CATEGORY_WORDS[_bare(described[0])[-1]] not in {_CATEGORY_WORDS.get(w) for w in tokens}:
+            out.extend(described[0])  # "There 's a red block behind the cup . Pick it up" (one object, not "blocks")
+            first_taken = True
+            k += 1
+            continue
+        out.append(word)
+        k += 1
+    return out
+
+
+def _fits(said: Sequence[str], description: Sequence[str]) -> bool:
+    head = _bare(description)
+    category = _CATEGORY_WORDS.get(said[-1])
+    if category is None or _CATEGORY_WORDS.get(head[-1]) != category:
+        return False
+    colours = {_COLOUR_WORDS[w] for w in said if w in _COLOUR_WORDS}
+    return colours <= {_COLOUR_WORDS[w] for w in head if w in _COLOUR_WORDS}
+
+
+def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str]:
+    """A bare "one"/"ones" (or "it"/"them") of a command filled with what the set-up sentences
+    name: their one category and, if they name one, their one colour ("There are four blue
+    blocks. Take the one nearest the middle" -> "take the blue block nearest the middle");
+    with several categories, only their one colour ("There's a green block and a green
+    bottle. I want the one on my right." -> "the green one on my right"). Words after a
+    place word ("on the table") say where, not what, and do not count."""
+    colours, categories = set(), set()
+    for setup in context:
+        where = False
+        for word in setup:
+            if word in ("and", ",", "there"):  # "in the row closest to me there 's a blue one"
+                where = False
+            elif word in PLACE_PREPOSITIONS:
+                where = True
+            if where:
+                continue
+            if word in _COLOUR_WORDS:
+                colours.add(_COLOUR_WORDS[word])
+            one = singular(word)
+            if word in _CATEGORY_WORDS or one in _CATEGORY_WORDS:
+                categories.add(_CATEGORY_WORDS.get(word) or _CATEGORY_WORDS[one])
+    if not categories:
+        return sentence
+    own_category = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in sentence)
+    colour = next(iter(colours)) if len(colours) == 1 else None
+    out = []
+    for i, word in enumerate(sentence):
+        following = sentence[i + 1] if i + 1 < len(sentence) else None
+        start = max((k + 1 for k in range(i) if sentence[k] in DETERMINERS or sentence[k] in PLACE_PREPOSITIONS), default=0)
+        own = sentence[start:i]
+        described = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in own)
+        has_colour = any(w in _COLOUR_WORDS for w in own)
+        if word in ("one", "ones") and i > 0 and following != "of" and following not in _CATEGORY_WORDS \
+                and not described:
+            if len(categories) == 1:
+                noun = next(iter(categories))
+                out.extend([*([colour] if colour and not has_colour else []),
+                            plural(noun) if word == "ones" else noun])
+            else:
+                out.extend([*([colour] if colour and not has_colour else []), word])
+        elif word in ("it", "them") and len(categories) == 1 and not own_category and i > 0:
+            noun = next(iter(categories))
+            out.extend(["the", *([colour] if colour else []), noun if word == "it" else plural(noun)])
+        else:
+            out.append(word)
+    return out
+
+
+REJECTED = frozenset({("those",), ("these",), ("them",), ("that", "one"), ("this", "one"), ("that",), ("this",),
+                      ("those", "ones"), ("these", "ones")})
+
+
+def is_rejection(tokens: Sequence[str]) -> bool:
+    """Whether a sentence only says which objects are not meant ("Not those.", "not that one"):
+    after a set-up sentence it points at what the set-up showed, and the next sentence says
+    which one is meant."""
+    return tokens[:1] == ["not"] and tuple(tokens[1:]) in REJECTED
