@@ -291,3 +291,15 @@ def test_filler_sentences_between_sentences_are_dropped(grounder):
 def test_a_set_up_of_several_objects_gives_no_it(grounder):
     reading = grounder.front_end.read("There are two red blocks behind the cup. Pick it up.", ["block", "cup"])
     assert "behind the cup" not in reading.normalized  # "it" is not "the two red blocks"
+
+
+@pytest.mark.parametrize("correction", ["actually, the bowl", "sorry, I meant the bowl", "oh wait, in the bowl"])
+def test_a_correction_word_the_wrappers_drop_still_makes_a_correction(grounder, correction):
+    result = ground(grounder, PLATE_AND_BOWL, "put it on the plate", correction, holding="block")
+    assert result.normalized_text == "put it in the bowl"
+    assert result.understood and result.command == "place" and result.reference == "bowl" and result.relation == "in"
+
+
+def test_a_bare_noun_phrase_without_a_correction_word_is_a_new_request(grounder):
+    result = ground(grounder, PLATE_AND_BOWL, "put it on the plate", "the bowl", holding="block")
+    assert result.normalized_text == "the bowl"

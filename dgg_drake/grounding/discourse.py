@@ -241,14 +241,14 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
     on the book", "up a bit" -> "move a bit up", "a little to the left" -> "move a little to the
     left". Sentences with a verb, and noun phrases ("the red one": the model reads a bare noun
     phrase as a request for it), are returned as they are."""
-    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS and not (k == 0 and w in FRAGMENT_STARTS)
-                         for k, (w, t) in enumerate(zip(tokens, tags))):
-        return tokens  # ("closer" and "higher" may be tagged as verbs)
     parts = segments(tokens)
     if len(parts) > 1 and tuple(parts[0]) in CORRECTION_MARKERS:  # "no , on the plate"
         rest = tokens[len(parts[0]) + 1:]
         completed = complete_fragment(rest, tags[len(parts[0]) + 1:])
         return completed if completed is not rest else tokens
+    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS and not (k == 0 and w in FRAGMENT_STARTS)
+                         for k, (w, t) in enumerate(zip(tokens, tags))):
+        return tokens  # ("closer" and "higher" may be tagged as verbs)
     if len(parts) == 2 and parts[0][:1] == ["not"]:  # "not there , on the plate"
         first, second = parts[0], parts[1]
         done_first = complete_fragment(first, tags[:len(first)])
@@ -319,17 +319,18 @@ def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
     return [*second, ",", "but", *parts[0]]
 
 
-def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[str]) -> list[str]:
+def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[str], marked: bool = False) -> list[str]:
     """A correction of one noun phrase of the previous sentence ("not the bowl , the plate", "the
     plate , not the bowl", "no , the plate not the bowl") said as the previous sentence with the
     noun phrase replaced: after "put it in the bowl" -> "put it on the plate". The preposition
     before it changes only when the new object is one things go on and not in, or the reverse
-    (vocabulary.Category.holds). Returns `tokens` when the sentence is not such a correction or
-    the previous sentence does not hold the noun phrase corrected."""
+    (vocabulary.Category.holds). A bare new landmark ("no , the bowl") needs a correction word:
+    "no", "wait" in the sentence, or `marked` (the line started with "actually", "sorry", "I
+    meant", which the front end drops). Returns `tokens` when the sentence is not such a
+    correction or the previous sentence does not hold the noun phrase corrected."""
     parts = [p for p in segments(tokens) if p]
-    marked = bool(parts) and tuple(parts[0]) in CORRECTION_MARKERS
-    if marked:
-        parts = parts[1:]
+    if parts and tuple(parts[0]) in CORRECTION_MARKERS:
+        parts, marked = parts[1:], True
     if len(parts) == 1 and "not" in parts[0][1:]:
         k = parts[0].index("not")  # "the plate not the bowl"
         parts = [parts[0][:k], parts[0][k:]]

@@ -136,6 +136,8 @@ _CLAUSE_OPENERS = frozenset({"okay", "ok", "alright", "yeah", "yes", "yep", "wel
 _OPENING_PHRASES = tuple(tuple(p.split()) for p in (
     "sorry to bother you", "excuse me", "i think", "i guess", "i believe", "i suppose", "if you please",
 ))
+_CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops", "oh"})
+"""A line that starts with one of these corrects the line before ("actually, the bowl")."""
 _AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
 _SPEAKER_VIEW = tuple(tuple(p.split()) for p in (
@@ -303,7 +305,11 @@ class FrontEnd:
         tokens, refusal = self._quantities(tokens)
         sentences = _merge_afterthoughts(self._sentences(tokens))
         commands, context = [], []
+        correcting = False
         for index, sentence in enumerate(sentences):
+            if not commands:  # "actually, the bowl": a correction, whatever the wrappers dropped
+                said = [t for t in sentence if t not in _FILLERS and t != ","][:2]
+                correcting = bool(said) and (said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean")))
             sentence = self._strip_wrappers(sentence)
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
@@ -316,7 +322,8 @@ class FrontEnd:
             commands.append(context.pop())
         if len(commands) > 1:
             commands = discourse.merge_topic_sentences(commands, self._tag)
-        commands = [self._discourse(sentence, index == 0 and previous, scene) for index, sentence in enumerate(commands)]
+        commands = [self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
+                    for index, sentence in enumerate(commands)]
         if context:
             described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]
             commands = [setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands]
@@ -327,7 +334,7 @@ class FrontEnd:
     def _tags(self, tokens: list[str]) -> list[str]:
         return discourse.tags_of(self._tag, tokens)
 
-    def _discourse(self, sentence: list[str], previous: str, scene: frozenset[str]) -> list[str]:
+    def _discourse(self, sentence: list[str], previous: str, scene: frozenset[str], correcting: bool = False) -> list[str]:
         """One command sentence with its discourse rewrites (discourse.py): a correction of the
         previous line, a noun phrase said before its pronoun, a "don't" clause said first, a
         fragment, a "put it down" that says no place. The tagger runs only on a sentence one of
@@ -340,12 +347,12 @@ class FrontEnd:
                 or w == "and" and sentence[i - 1:i] == ["nice"] and sentence[i + 1:i + 2] and sentence[i + 1] in discourse.SPEED_WORDS)]
         if "more" in sentence:  # "a bit more to the left": the amount is "a bit"
             sentence = [w for i, w in enumerate(sentence) if not (w == "more" and i and sentence[i - 1] in _AMOUNTS)]
-        if not sentence or "," not in sentence and not (previous and "not" in sentence) \
+        if not sentence or "," not in sentence and not (previous and ("not" in sentence or correcting)) \
                 and sentence[0] not in discourse.FRAGMENT_STARTS and sentence[0] not in discourse.HAND_OVER_VERBS:
             return sentence
         tags = self._tags(sentence)
         if previous:
-            corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split())
+            corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split(), correcting)
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
         for rewrite in (discourse.merge_apposition, discourse.drop_remarks, discourse.resolve_topic, discourse.hand_over, discourse.negation_last,
