@@ -108,28 +108,25 @@ def test_dont_said_first_is_the_place_to_avoid_not_the_place(grounder, text, ref
     assert result.reference == reference and avoided in result.avoid
 
 
-def test_a_set_up_naming_one_colour_restricts_the_one(grounder):
-    plain = ground(grounder, GREEN_THINGS, "Take the one on your left.")
-    result = ground(grounder, GREEN_THINGS, "There is a green block and a green cup. Take the one on your left.")
-    assert plain.object == "red_block"  # the leftmost thing, without the set-up
-    assert result.normalized_text == "take the green one on your left"
-    assert result.understood and result.object == "green_block"
-
-
-def test_a_set_up_category_is_the_head_even_with_a_place_after_it(grounder):
-    plain = ground(grounder, GREEN_THINGS, "Grab the one on my right.")
-    result = ground(grounder, GREEN_THINGS, "There are two cups on the table. Grab the one on my right.")
-    assert plain.object == "red_block"
-    assert result.normalized_text == "grab the cup on my right"
-    assert result.understood and result.object == "green_cup"
-
-
-def test_that_block_is_the_block_the_set_up_placed(grounder):
-    plain = ground(grounder, TWO_YELLOW, "pick up that block")
-    result = ground(grounder, TWO_YELLOW, "there's a plate on your right and next to it there's a block. pick up that block")
-    assert plain.object == "block_a"
-    assert result.normalized_text == "pick up the block next to the plate"
-    assert result.understood and result.object == "block_b"
+@pytest.mark.parametrize("objects, plain_text, plain_object, text, normalized, wanted", [
+    # one colour named: "the one" is a green thing (the leftmost thing without the set-up)
+    (GREEN_THINGS, "Take the one on your left.", "red_block",
+     "There is a green block and a green cup. Take the one on your left.", "take the green one on your left",
+     "green_block"),
+    # one category named, a place after it: "the one" is a cup
+    (GREEN_THINGS, "Grab the one on my right.", "red_block",
+     "There are two cups on the table. Grab the one on my right.", "grab the cup on my right", "green_cup"),
+    # "that block" is the block the set-up put next to the plate
+    (TWO_YELLOW, "pick up that block", "block_a",
+     "there's a plate on your right and next to it there's a block. pick up that block",
+     "pick up the block next to the plate", "block_b"),
+])
+def test_a_set_up_sentence_restricts_what_the_command_points_at(grounder, objects, plain_text, plain_object, text,
+                                                                 normalized, wanted):
+    assert ground(grounder, objects, plain_text).object == plain_object
+    result = ground(grounder, objects, text)
+    assert result.normalized_text == normalized
+    assert result.understood and result.object == wanted
 
 
 def test_it_in_the_command_is_what_a_you_see_question_named(grounder):

@@ -22,6 +22,7 @@ it (`normalized_text`).
     negation_last(tokens)                       # "do n't put it on x , put it on y" -> "put it on y , but do n't put it on x"
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
     hand_over(tokens, tags)                     # "bring the cup to me" -> "the cup" (as "bring me the cup")
+    plain_manner(tokens)                        # "nice and slowly" -> "slowly"; "a bit more" -> "a bit"
     attach_side(tokens, tags)                   # "block , your side" -> "block on your side"
 
 Set-up sentences ("There's a red block behind the cup.") are setup_sentences.py's.
@@ -468,3 +469,24 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
         else:
             out.append(part)
     return tokens if len(out) == len(parts) else _join(out)
+
+
+_AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
+
+
+def plain_manner(tokens: list[str]) -> list[str]:
+    """"nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
+    is "a bit")."""
+    if "nice" not in tokens and "more" not in tokens:
+        return tokens
+    out = []
+    for i, word in enumerate(tokens):
+        following = tokens[i + 1:i + 3]
+        if word == "nice" and following[:1] == ["and"] and following[1:] and following[1] in SPEED_WORDS:
+            continue
+        if word == "and" and tokens[i - 1:i] == ["nice"] and following[:1] and following[0] in SPEED_WORDS:
+            continue
+        if word == "more" and i and tokens[i - 1] in _AMOUNTS:
+            continue
+        out.append(word)
+    return out

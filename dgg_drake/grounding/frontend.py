@@ -138,7 +138,6 @@ _OPENING_PHRASES = tuple(tuple(p.split()) for p in (
 ))
 _CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops", "oh"})
 """A line that starts with one of these corrects the line before ("actually, the bowl")."""
-_AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
 _SPEAKER_VIEW = tuple(tuple(p.split()) for p in (
     "from my point of view", "from my perspective", "from my side", "from where i 'm standing",
@@ -341,12 +340,7 @@ class FrontEnd:
         them may apply to."""
         if "table" in scene:
             sentence = discourse.complete_put_down(sentence, ())
-        if "nice" in sentence:  # "nice and slowly": slowly
-            sentence = [w for i, w in enumerate(sentence) if not (
-                w == "nice" and sentence[i + 1:i + 2] == ["and"] and sentence[i + 2:i + 3] and sentence[i + 2] in discourse.SPEED_WORDS
-                or w == "and" and sentence[i - 1:i] == ["nice"] and sentence[i + 1:i + 2] and sentence[i + 1] in discourse.SPEED_WORDS)]
-        if "more" in sentence:  # "a bit more to the left": the amount is "a bit"
-            sentence = [w for i, w in enumerate(sentence) if not (w == "more" and i and sentence[i - 1] in _AMOUNTS)]
+        sentence = discourse.plain_manner(sentence)
         if not sentence or "," not in sentence and not (previous and ("not" in sentence or correcting)) \
                 and sentence[0] not in discourse.FRAGMENT_STARTS and sentence[0] not in discourse.HAND_OVER_VERBS:
             return sentence
@@ -355,8 +349,9 @@ class FrontEnd:
             corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split(), correcting)
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
-        for rewrite in (discourse.merge_apposition, discourse.drop_remarks, discourse.resolve_topic, discourse.hand_over, discourse.negation_last,
-                        discourse.attach_side, discourse.complete_fragment):
+        for rewrite in (discourse.merge_apposition, discourse.drop_remarks, discourse.resolve_topic,
+                        discourse.hand_over, discourse.negation_last, discourse.attach_side,
+                        discourse.complete_fragment):
             rewritten = rewrite(sentence, tags)
             if rewritten is not sentence:
                 sentence, tags = rewritten, self._tags(rewritten)
