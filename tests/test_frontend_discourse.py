@@ -4,6 +4,7 @@ Each test grounds the text in a scene where the reading without the rewrite give
 answer (another object, no command, or not understood), and checks the rewrite is shown."""
 
 import pytest
+from grounding_scenes import make_world
 
 from dgg_drake.grounding import discourse
 from dgg_drake.grounding.commands import ground_conversation
@@ -111,28 +112,25 @@ def test_dont_said_first_is_the_place_to_avoid_not_the_place(grounder, text, ref
     assert result.reference == reference and avoided in result.avoid
 
 
-def test_a_set_up_naming_one_colour_restricts_the_one(grounder, ground):
-    plain = ground(grounder, GREEN_THINGS, "Take the one on your left.")
-    result = ground(grounder, GREEN_THINGS, "There is a green block and a green cup. Take the one on your left.")
-    assert plain.object == "red_block"  # the leftmost thing, without the set-up
-    assert result.normalized_text == "take the green one on your left"
-    assert result.understood and result.object == "green_block"
-
-
-def test_a_set_up_category_is_the_head_even_with_a_place_after_it(grounder, ground):
-    plain = ground(grounder, GREEN_THINGS, "Grab the one on my right.")
-    result = ground(grounder, GREEN_THINGS, "There are two cups on the table. Grab the one on my right.")
-    assert plain.object == "red_block"
-    assert result.normalized_text == "grab the cup on my right"
-    assert result.understood and result.object == "green_cup"
-
-
-def test_that_block_is_the_block_the_set_up_placed(grounder, ground):
-    plain = ground(grounder, TWO_YELLOW, "pick up that block")
-    result = ground(grounder, TWO_YELLOW, "there's a plate on your right and next to it there's a block. pick up that block")
-    assert plain.object == "block_a"
-    assert result.normalized_text == "pick up the block next to the plate"
-    assert result.understood and result.object == "block_b"
+@pytest.mark.parametrize("objects, plain_text, plain_object, text, normalized, wanted", [
+    # one colour named: "the one" is a green thing (the leftmost thing without the set-up)
+    (GREEN_THINGS, "Take the one on your left.", "red_block",
+     "There is a green block and a green cup. Take the one on your left.", "take the green one on your left",
+     "green_block"),
+    # one category named, a place after it: "the one" is a cup
+    (GREEN_THINGS, "Grab the one on my right.", "red_block",
+     "There are two cups on the table. Grab the one on my right.", "grab the cup on my right", "green_cup"),
+    # "that block" is the block the set-up put next to the plate
+    (TWO_YELLOW, "pick up that block", "block_a",
+     "there's a plate on your right and next to it there's a block. pick up that block",
+     "pick up the block next to the plate", "block_b"),
+])
+def test_a_set_up_sentence_restricts_what_the_command_points_at(grounder, ground, objects, plain_text, plain_object, text,
+                                                                 normalized, wanted):
+    assert ground(grounder, objects, plain_text).object == plain_object
+    result = ground(grounder, objects, text)
+    assert result.normalized_text == normalized
+    assert result.understood and result.object == wanted
 
 
 def test_it_in_the_command_is_what_a_you_see_question_named(grounder, ground):
@@ -205,3 +203,104 @@ def test_a_bit_more_is_a_bit(grounder, ground):
     result = ground(grounder, RED_GREEN, "a bit more to the right", holding="red_1")
     assert result.normalized_text == "move a bit to the right"
     assert result.understood and result.command == "move" and result.direction == "right"
+
+
+@pytest.mark.parametrize("text, normalized", [
+    ("pick up the block, the green one", "pick up the green block"),
+    ("the block - could you pick it up", "pick the block up"),
+])
+def test_an_apposition_narrows_the_noun_phrase_before_it(grounder, text, normalized):
+    near_plate = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
+                  ("plate", "plate", "blue", (0.9, -0.3))]
+    plain = ground(grounder, near_plate, "pick up the block")
+    result = ground(grounder, near_plate, text)
+    assert result.normalized_text == normalized
+    if "green" in text:
+        assert plain.object == "red_1"  # "the block" alone: the red one, the nearer to the gripper
+        assert result.understood and not result.ambiguous and result.object == "green_1"
+    else:  # a dash is a pause, as a comma is: the pronoun takes the noun phrase
+        assert result.command == "pick_up" and result.object == plain.object
+
+
+def test_an_apposition_with_a_place_narrows_the_noun_phrase(grounder):
+    result = ground(grounder, RED_GREEN, "the block, the one by the plate, pick that up")
+    assert result.normalized_text == "pick the block by the plate up"
+    assert result.understood and result.object == "red_1"  # the plate is on the robot's left, by red_1
+
+
+@pytest.mark.parametrize("text", ["slower", "slower please", "move slower"])
+def test_slower_is_a_slow_motion_not_a_stop_or_a_direction(grounder, text):
+    result = ground(grounder, RED_GREEN, text, holding="red_1")
+    assert result.understood and result.command == "move" and result.speed == "slow" and result.direction is None
+
+
+def test_a_see_question_is_a_set_up(grounder):
+    result = ground(grounder, TWO_YELLOW, "see the plate? grab the block closest to it")
+    assert result.context == ("see the plate",)
+    assert result.understood and result.object == "block_b"  # the plate is at y = -0.3, by block_b
+
+
+@pytest.mark.parametrize("text, normalized", [
+    ("the green block is heavy, pick it up slowly", "pick the green block up slowly"),
+    ("this one is fragile, the green block has a crack in it, could you pick it up gently",
+     "pick the green block up gently"),
+    ("the green block is next to the cup, grab it", "grab the green block next to the cup"),
+])
+def test_a_remark_before_the_command_names_what_its_pronoun_takes(grounder, text, normalized):
+    result = ground(grounder, RED_GREEN, text)
+    assert result.normalized_text == normalized
+    assert result.understood and result.command == "pick_up" and result.object == "green_1"
+
+
+def test_a_relative_clause_is_no_remark():
+    sentence = "the block that is on the plate , put it next to the cup".split()
+    assert discourse.drop_remarks(sentence, discourse.tags_of(None, sentence)) is sentence
+
+
+BEHIND_THE_CUP = [("red_near", "block", "red", (0.6, 0.25)), ("red_far", "block", "red", (0.9, 0.0)),
+                  ("cup", "cup", "white", (0.7, 0.0)), ("plate", "plate", "blue", (0.7, -0.3))]
+
+
+def test_it_of_the_first_verb_is_the_object_the_set_up_placed(grounder):
+    result = ground(grounder, BEHIND_THE_CUP, "There's a red block behind the cup. Pick it up and put it on the plate.")
+    assert result.normalized_text == "pick the red block behind the cup up and put it on the plate"
+    assert result.understood and result.object == "red_far"
+    assert result.clauses[1].object == "red_far" and result.clauses[1].reference == "plate"
+
+
+def test_a_place_said_after_the_topic_belongs_to_it(grounder):
+    cups = [("cup_a", "cup", "blue", (0.7, 0.3)), ("cup_b", "cup", "blue", (0.7, -0.3)), ("book", "book", "red", (0.75, -0.1))]
+    plain = ground(grounder, cups, "bring me the blue cup")
+    result = ground(grounder, cups, "The blue cup, over by the book, could you bring it here?")
+    assert plain.ambiguous
+    assert result.normalized_text == "the blue cup over by the book"
+    assert result.understood and not result.ambiguous and result.command == "pick_up" and result.object == "cup_b"
+
+
+def test_not_this_one_said_first_is_the_one_to_avoid(grounder):
+    result = ground(grounder, RED_GREEN, "not the red one, the green one")
+    assert result.normalized_text == "the green one , not the red one"
+    assert result.understood and result.object == "green_1" and "red_1" in result.avoid
+
+
+def test_filler_sentences_between_sentences_are_dropped(grounder):
+    result = ground(grounder, RED_GREEN, "okay the green block. yeah. pick it up.")
+    assert result.normalized_text == "pick the green block up"
+    assert result.understood and result.object == "green_1"
+
+
+def test_a_set_up_of_several_objects_gives_no_it(grounder):
+    reading = grounder.front_end.read("There are two red blocks behind the cup. Pick it up.", ["block", "cup"])
+    assert "behind the cup" not in reading.normalized  # "it" is not "the two red blocks"
+
+
+@pytest.mark.parametrize("correction", ["actually, the bowl", "sorry, I meant the bowl", "oh wait, in the bowl"])
+def test_a_correction_word_the_wrappers_drop_still_makes_a_correction(grounder, correction):
+    result = ground(grounder, PLATE_AND_BOWL, "put it on the plate", correction, holding="block")
+    assert result.normalized_text == "put it in the bowl"
+    assert result.understood and result.command == "place" and result.reference == "bowl" and result.relation == "in"
+
+
+def test_a_bare_noun_phrase_without_a_correction_word_is_a_new_request(grounder):
+    result = ground(grounder, PLATE_AND_BOWL, "put it on the plate", "the bowl", holding="block")
+    assert result.normalized_text == "the bowl"

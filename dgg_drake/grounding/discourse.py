@@ -14,15 +14,18 @@ before a direction, as the question it answers would have said it). They never c
 a command or a relation: the learned factors read the rewritten sentence, and the result shows
 it (`normalized_text`).
 
+    merge_apposition(tokens, tags)              # "grab the block , the one by the cup" -> "grab the block by the cup"
+    drop_remarks(tokens, tags)                  # "the cup is full , carry it slowly" -> "carry the cup slowly"
     resolve_topic(tokens, tags)                 # "the red one , pick it up" -> "pick the red one up"
     merge_topic_sentences(sentences, tag)       # "the red one . pick it up" -> one sentence, as above
     complete_fragment(tokens, tags)             # "on the plate" -> "put it on the plate"
     negation_last(tokens)                       # "do n't put it on x , put it on y" -> "put it on y , but do n't put it on x"
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
     hand_over(tokens, tags)                     # "bring the cup to me" -> "the cup" (as "bring me the cup")
+    plain_manner(tokens)                        # "nice and slowly" -> "slowly"; "a bit more" -> "a bit"
     attach_side(tokens, tags)                   # "block , your side" -> "block on your side"
-    is_rejection(tokens)                        # "not those" (of what a set-up sentence showed)
-    describe_context(sentences, tags_of)        # what set-up sentences describe ("a red block right next to the cup")
+
+Set-up sentences ("There's a red block behind the cup.") are setup_sentences.py's.
 """
 
 from __future__ import annotations
@@ -49,8 +52,10 @@ PLACE_PREPOSITIONS = frozenset({"on", "onto", "in", "into", "inside", "next", "b
 DIRECTION_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("direction=")
                             for word in words) | {"forwards", "backwards", "upwards", "downwards", "further"}
 """Words that name a direction of motion ("up", "left", "higher")."""
+SPEED_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("speed=") for word in words)
+"""Words that name a speed ("slowly", "faster")."""
 NEGATIONS = (("do", "n't"), ("do", "not"), ("never",), ("not",))
-FRAGMENT_STARTS = PLACE_PREPOSITIONS | DIRECTION_WORDS | {"not", "a", "an", "some", "do", "never"}
+FRAGMENT_STARTS = PLACE_PREPOSITIONS | DIRECTION_WORDS | SPEED_WORDS | {"not", "a", "an", "some", "do", "never", "more"}
 """First words of a sentence `complete_fragment` or `negation_last` may rewrite."""
 SUPPORT_WORDS = frozenset({"on", "onto", "in", "into", "inside"})
 
@@ -90,12 +95,86 @@ def _pronoun_position(tokens: Sequence[str], tags: Sequence[str]) -> int:
         word = tokens[k]
         if word in ("it", "them"):
             return k
-        if word in ("that", "this") and (k + 1 == len(tokens) or tags[k + 1] not in ("NN", "NNS", "JJ", "JJS", "ORD")
-                                         and tokens[k + 1] != "one"):
+        if word in ("that", "this") and (k + 1 == len(tokens) or tokens[k + 1] in _AFTER_PRONOUN
+                                         or tags[k + 1] not in ("NN", "NNS", "JJ", "JJS", "ORD") and tokens[k + 1] != "one"):
             return k
         if word in ("that", "this") and tokens[k + 1:k + 2] == ["one"]:
             return k
     return -1
+
+
+def merge_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
+    """A "the one ..." said after a noun phrase to narrow it down, made part of it: "grab the
+    block , the one next to the plate" -> "grab the block next to the plate"; "pick up the block ,
+    the green one" -> "pick up the green block"."""
+    if "," not in tokens or "one" not in tokens:
+        return tokens
+    parts = segments(tokens)
+    out = [parts[0]]
+    for part in parts[1:]:
+        previous = out[-1]
+        if part[:1] in (["the"], ["that"]) and "one" in part[1:4] and previous and previous[-1] in _CATEGORY_WORDS:
+            k = part.index("one")
+            adjectives, rest = part[1:k], part[k + 1:]
+            if all(w in _COLOUR_WORDS or lexicon.CLOSED_CLASS_TAGS.get(w) in ("JJ", "JJS") or w in ("big", "small", "little", "large", "tall")
+                   for w in adjectives) and (adjectives or rest):
+                out[-1] = [*previous[:-1], *[w for w in adjectives if w not in previous], previous[-1], *rest]
+                continue
+        out.append(part)
+    return tokens if len(out) == len(parts) else _join(out)
+
+
+REMARK_VERBS = frozenset({"is", "'s", "are", "'re", "was", "has", "have", "looks", "seems", "feels", "contains"})
+"""Verbs of a remark about an object ("the cup is full", "the mug has water in it")."""
+
+
+def _remark_subject(part: Sequence[str]) -> list[str] | None:
+    """The subject of a remark segment ("the cup" of "the cup has water in it"; [] for "this one
+    is delicate" or "it 's heavy"), with a place it says it is in ("the block" + "on the plate"),
+    or None if the segment is no remark."""
+    for h, word in enumerate(part[:5]):
+        if word in REMARK_VERBS:
+            subject = list(part[:h])
+            if not subject or subject[0] not in ("the", "this", "that", "it", "my", "your") and not h == 0:
+                return None
+            if not subject or subject in (["it"], ["this"], ["that"]) or not any(w in _CATEGORY_WORDS for w in subject):
+                return []
+            rest = list(part[h + 1:])
+            return subject + rest if rest[:1] and rest[0] in PLACE_PREPOSITIONS and rest[0] != "in" else subject
+        if word in _CATEGORY_WORDS or word == "one" or h == 0 and word in ("it", "this", "that"):
+            continue  # ("that" after a noun starts a relative clause: no remark)
+        if word not in _COLOUR_WORDS and word not in ("the", "my", "your", "big", "small", "little", "tall"):
+            return None
+    return None
+
+
+def drop_remarks(tokens: list[str], tags: Sequence[str]) -> list[str]:
+    """Remarks about an object said before the command ("this one is a bit delicate , the cup has
+    water in it , carry it over ...") left out, and the object they were about put in the
+    command's pronoun ("carry the cup over ...")."""
+    if "," not in tokens:
+        return tokens
+    parts, k, part_tags = segments(tokens), 0, []
+    for part in parts:
+        part_tags.append(tags[k:k + len(part)])
+        k += len(part) + 1
+    subject: list[str] = []
+    index = 0
+    while index < len(parts) and (found := _remark_subject(parts[index])) is not None:
+        subject = found or subject
+        index += 1
+    if index == 0 or index >= len(parts) or part_tags[index][:1] != ["VB"]:
+        return tokens
+    command = parts[index]
+    at = _pronoun_position(command, part_tags[index]) if subject else -1
+    if at >= 0:
+        width = 2 if command[at + 1:at + 2] == ["one"] else 1
+        command = [*command[:at], *subject, *command[at + width:]]
+    return _join([command, *parts[index + 1:]])
+
+
+_AFTER_PRONOUN = PLACE_PREPOSITIONS | {"up", "down", "over", "away", "there", "here", "for", "and", "then"}
+"""Words after "that" that make it a pronoun ("pick that up", "put that on the plate")."""
 
 
 def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
@@ -122,6 +201,9 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
             index += 1
         elif part[:1] in (["it"], ["that"], ["which"]) and part[1:2] in (["'s"], ["is"]) and len(part) > 2:
             topic += part[2:]  # "..., it 's on my left, ..." says where the topic is
+            index += 1
+        elif part[0] in PLACE_PREPOSITIONS | {"over"} and _has_landmark(part) and "VB" not in part_tags[index]:
+            topic += part  # "the blue cup , over by the book , ..."
             index += 1
         else:
             break
@@ -160,13 +242,14 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
     on the book", "up a bit" -> "move a bit up", "a little to the left" -> "move a little to the
     left". Sentences with a verb, and noun phrases ("the red one": the model reads a bare noun
     phrase as a request for it), are returned as they are."""
-    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS for w, t in zip(tokens, tags)):
-        return tokens
     parts = segments(tokens)
     if len(parts) > 1 and tuple(parts[0]) in CORRECTION_MARKERS:  # "no , on the plate"
         rest = tokens[len(parts[0]) + 1:]
         completed = complete_fragment(rest, tags[len(parts[0]) + 1:])
         return completed if completed is not rest else tokens
+    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS and not (k == 0 and w in FRAGMENT_STARTS)
+                         for k, (w, t) in enumerate(zip(tokens, tags))):
+        return tokens  # ("closer" and "higher" may be tagged as verbs)
     if len(parts) == 2 and parts[0][:1] == ["not"]:  # "not there , on the plate"
         first, second = parts[0], parts[1]
         done_first = complete_fragment(first, tags[:len(first)])
@@ -192,6 +275,9 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
             return ["move", first]
         if amount[0] in ("a", "an", "some") or tags[len(tokens) - len(amount)] in ("CD", "AMT"):
             return ["move", *amount, first]
+    if not negation and (first in SPEED_WORDS or first == "more" and body[1:2] and body[1] in SPEED_WORDS) \
+            and all(w in SPEED_WORDS or w in ("more", "a", "bit", "little", "lot", "much") for w in body):
+        return ["move", *body]  # "slower" (frontend: "more slowly"), "faster"
     if not negation and first in ("a", "an", "some") and len(body) > 2 and tags[1] == "AMT" \
             and any(w in DIRECTION_WORDS for w in body[2:]):
         return ["move", *body]
@@ -217,30 +303,35 @@ def _negation_length(tokens: Sequence[str]) -> int:
 def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
     """A "don't" clause said before the clause that says what to do instead moved after it, as
     the corpus says it: "do n't put it on the laptop , put it on the book" -> "put it on the book
-    , but do n't put it on the laptop" (the first clause is the main one)."""
+    , but do n't put it on the laptop" (the first clause is the main one); "not the red one , the
+    green one" -> "the green one , not the red one"."""
     parts = segments(tokens)
-    if len(parts) != 2 or not _negation_length(parts[0]):
+    if len(parts) != 2:
         return tokens
     second = parts[1]
     if second[:1] in (["but"], ["and"], ["instead"]):
         second = second[1:]
     start = len(parts[0]) + 1 + (len(parts[1]) - len(second))
-    if not second or tags[start] not in VERB_TAGS or _negation_length(second):
+    if parts[0][:1] == ["not"] and len(parts[0]) > 1 and parts[0][1] in ("the", "that", "this") \
+            and _is_noun_phrase(second, tags[start:]):
+        return [*second, ",", *parts[0]]
+    if not _negation_length(parts[0]) or not second or tags[start] not in VERB_TAGS or _negation_length(second):
         return tokens
     return [*second, ",", "but", *parts[0]]
 
 
-def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[str]) -> list[str]:
+def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[str], marked: bool = False) -> list[str]:
     """A correction of one noun phrase of the previous sentence ("not the bowl , the plate", "the
     plate , not the bowl", "no , the plate not the bowl") said as the previous sentence with the
     noun phrase replaced: after "put it in the bowl" -> "put it on the plate". The preposition
     before it changes only when the new object is one things go on and not in, or the reverse
-    (vocabulary.Category.holds). Returns `tokens` when the sentence is not such a correction or
-    the previous sentence does not hold the noun phrase corrected."""
+    (vocabulary.Category.holds). A bare new landmark ("no , the bowl") needs a correction word:
+    "no", "wait" in the sentence, or `marked` (the line started with "actually", "sorry", "I
+    meant", which the front end drops). Returns `tokens` when the sentence is not such a
+    correction or the previous sentence does not hold the noun phrase corrected."""
     parts = [p for p in segments(tokens) if p]
-    marked = bool(parts) and tuple(parts[0]) in CORRECTION_MARKERS
-    if marked:
-        parts = parts[1:]
+    if parts and tuple(parts[0]) in CORRECTION_MARKERS:
+        parts, marked = parts[1:], True
     if len(parts) == 1 and "not" in parts[0][1:]:
         k = parts[0].index("not")  # "the plate not the bowl"
         parts = [parts[0][:k], parts[0][k:]]
@@ -261,7 +352,7 @@ def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[
     wrong_head, right_head = _head(wrong), _head(right)
     if not wrong or not right or wrong_head is None or right_head is None or wrong_head == right_head and wrong == right:
         return tokens
-    start = _find(previous, wrong)
+    start = find_phrase(previous, wrong)
     if start < 0:
         return tokens
     return _replace(previous, (start, start + len(wrong)), right)
@@ -296,7 +387,8 @@ def _head(noun_phrase: Sequence[str]) -> str | None:
     return None
 
 
-def _find(tokens: Sequence[str], phrase: Sequence[str]) -> int:
+def find_phrase(tokens: Sequence[str], phrase: Sequence[str]) -> int:
+    """Index of the first occurrence of `phrase` in `tokens`, or -1."""
     n = len(phrase)
     for k in range(len(tokens) - n + 1):
         if list(tokens[k:k + n]) == list(phrase):
@@ -318,123 +410,6 @@ def _preposition_for(preposition: str, category: str) -> str:
     if len(holds) == 1 and kind not in holds:
         return next(iter(holds))
     return preposition
-
-
-# ------------------------------------------------------------------------------ set-up sentences
-EXISTENTIAL = (("there", "'s"), ("there", "is"), ("there", "are"), ("there", "'re"), ("there", "were"))
-
-
-def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list[str]]:
-    """The objects a set-up sentence describes, each as a definite noun phrase with what the
-    sentence says of where it is: "there 's a cup over on your right side and right next to it
-    there 's a red block" -> [the cup over on your right side], [the red block right next to the
-    cup]; "you know the big box over there" -> [the big box over there]."""
-    out: list[list[str]] = []
-    for clause in _conjuncts(sentence, tags):
-        words, clause_tags = clause
-        before: list[str] = []
-        k = 0
-        for phrase in EXISTENTIAL:
-            at = _find(words, phrase)
-            if at >= 0:
-                before, k = list(words[:at]), at + len(phrase)
-                break
-        noun_phrase, end = _noun_phrase(words, clause_tags, k)
-        if not noun_phrase:
-            continue
-        after = list(words[end:])
-        after = after[:after.index(",")] if "," in after else after
-        if before and before[0] in PLACE_PREPOSITIONS:
-            where = before
-        elif after and after[0] in PLACE_PREPOSITIONS | {"sitting", "standing", "lying", "that", "which"}:
-            where = after
-        else:
-            where = []
-        if out and "it" in where:  # "right next to it": the object described before
-            where = [w for part in (_bare(out[-1]) if w == "it" else [w] for w in where) for w in part]
-        out.append(["the", *noun_phrase[1:]] + where if noun_phrase[0] in ("a", "an", "the", "one", "that", "this")
-                   else ["the", *noun_phrase] + where)
-    return out
-
-
-def _bare(noun_phrase: Sequence[str]) -> list[str]:
-    """A described noun phrase without what it says of where the object is ("the cup")."""
-    for k, word in enumerate(noun_phrase):
-        if word in _CATEGORY_WORDS:
-            return list(noun_phrase[:k + 1])
-    return list(noun_phrase)
-
-
-def _conjuncts(sentence: Sequence[str], tags: Sequence[str]):
-    """The sentence split at "and" between clauses (before an existential or a place phrase)."""
-    out, start = [], 0
-    for k, word in enumerate(sentence):
-        if word == "and" and k > start and (tuple(sentence[k + 1:k + 3]) in EXISTENTIAL
-                                             or sentence[k + 1:k + 2] and sentence[k + 1] in PLACE_PREPOSITIONS):
-            out.append((sentence[start:k], tags[start:k]))
-            start = k + 1
-    out.append((sentence[start:], tags[start:]))
-    return out
-
-
-def _noun_phrase(words: Sequence[str], tags: Sequence[str], k: int) -> tuple[list[str], int]:
-    """The noun phrase starting at or after words[k] (determiner, adjectives, nouns), and its end."""
-    while k < len(words) and tags[k] not in NP_START_TAGS:
-        k += 1
-    start = k
-    while k < len(words) and tags[k] in NP_START_TAGS and tags[k] != "PRPS" or (k < len(words) and words[k] == "one"):
-        k += 1
-        if k > start and tags[k - 1] in ("NN", "NNS") and (k >= len(words) or tags[k] not in ("NN", "NNS")):
-            break
-    phrase = list(words[start:k])
-    if not any(w in _CATEGORY_WORDS or _singular(w) in _CATEGORY_WORDS for w in phrase):
-        return [], k
-    return phrase, k
-
-
-def _singular(word: str) -> str:
-    return word[:-2] if word.endswith("es") and word[:-2] in _CATEGORY_WORDS else word[:-1] if word.endswith("s") else word
-
-
-def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequence[Sequence[str]]) -> list[str]:
-    """A command's pointers at what the set-up sentences described, replaced by the description:
-    "that red block" -> "the red block right next to the cup" when the set-up said "right next
-    to it (the cup) there 's a red block"; "next to it" -> "next to the big box" after "you know
-    the big box over there ?". Only demonstratives ("that", "this") and an "it" after a
-    preposition are replaced, and only by a description whose colour and category fit."""
-    if not described:
-        return tokens
-    out: list[str] = []
-    k = 0
-    while k < len(tokens):
-        word = tokens[k]
-        if word in ("that", "this") and k + 1 < len(tokens) and tags[k + 1] in ("JJ", "NN", "NNS"):
-            end = k + 1
-            while end < len(tokens) and tags[end] == "JJ":
-                end += 1
-            if end < len(tokens) and tokens[end] in _CATEGORY_WORDS:
-                said = tokens[k + 1:end + 1]
-                match = [d for d in described if _fits(said, d)]
-                if len(match) == 1:
-                    out.extend(match[0])
-                    k = end + 1
-                    continue
-        if word == "it" and k > 0 and tags[k - 1] == "IN" and len(described) == 1:
-            out.extend(_bare(described[0]))
-            k += 1
-            continue
-        out.append(word)
-        k += 1
-    return out
-
-
-def _fits(said: Sequence[str], description: Sequence[str]) -> bool:
-    head = _bare(description)
-    category = _CATEGORY_WORDS.get(said[-1])
-    if category is None or _CATEGORY_WORDS.get(head[-1]) != category:
-        return False
-    colours = {_COLOUR_WORDS[w] for w in said if w in _COLOUR_WORDS}
-    return colours <= {_COLOUR_WORDS[w] for w in head if w in _COLOUR_WORDS}
 
 
 def tags_of(tag: Callable[[list[str]], Sequence[str]] | None, tokens: list[str]) -> list[str]:
@@ -463,10 +438,11 @@ HAND_OVER_VERBS = frozenset({"bring", "hand", "give", "pass", "fetch", "get"})
 
 
 def hand_over(tokens: list[str], tags: Sequence[str]) -> list[str]:
-    """"bring the white can to me" said as the front end says "bring me the white can": the noun
+    """"bring the white can to me" (or "... here") said as the front end says "bring me the white can": the noun
     phrase alone, which the model reads as a request for it (frontend.py's want frames)."""
-    if len(tokens) > 3 and tokens[0] in HAND_OVER_VERBS and tokens[-2:] == ["to", "me"]:
-        middle, middle_tags = tokens[1:-2], tags[1:-2]
+    end = 2 if tokens[-2:] == ["to", "me"] else 1 if tokens[-1:] == ["here"] else 0
+    if len(tokens) > end + 1 and end and tokens[0] in HAND_OVER_VERBS:
+        middle, middle_tags = tokens[1:-end], tags[1:-end]
         if middle[-1:] == ["over"]:
             middle, middle_tags = middle[:-1], middle_tags[:-1]
         if middle and middle_tags[0] in NP_START_TAGS and not any(t in VERB_TAGS for t in middle_tags) \
@@ -495,12 +471,22 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
     return tokens if len(out) == len(parts) else _join(out)
 
 
-REJECTED = frozenset({("those",), ("these",), ("them",), ("that", "one"), ("this", "one"), ("that",), ("this",),
-                      ("those", "ones"), ("these", "ones")})
+_AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
 
 
-def is_rejection(tokens: Sequence[str]) -> bool:
-    """Whether a sentence only says which objects are not meant ("Not those.", "not that one"):
-    after a set-up sentence it points at what the set-up showed, and the next sentence says
-    which one is meant."""
-    return tokens[:1] == ["not"] and tuple(tokens[1:]) in REJECTED
+def plain_manner(tokens: list[str]) -> list[str]:
+    """"nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
+    is "a bit")."""
+    if "nice" not in tokens and "more" not in tokens:
+        return tokens
+    out = []
+    for i, word in enumerate(tokens):
+        following = tokens[i + 1:i + 3]
+        if word == "nice" and following[:1] == ["and"] and following[1:] and following[1] in SPEED_WORDS:
+            continue
+        if word == "and" and tokens[i - 1:i] == ["nice"] and following[:1] and following[0] in SPEED_WORDS:
+            continue
+        if word == "more" and i and tokens[i - 1] in _AMOUNTS:
+            continue
+        out.append(word)
+    return out
