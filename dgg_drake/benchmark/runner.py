@@ -28,6 +28,7 @@ EPISODES_FILE = "episodes.parquet"
 RUN_FILE = "run.json"
 FAILURES_DIR = "failures"
 FLUSH_SECONDS = 15.0  # episodes.parquet is rewritten at most this often (and at the end)
+FLUSH_SHARE = 0.05  # ... and at most this share of the time: a rewrite costs ~1 s at 80,000 rows
 GROUNDING_BATCH = 250  # episodes per Dask task in --grounding-only mode
 ATTEMPTS = 2  # a task whose worker died is tried this many times in all
 
@@ -221,7 +222,7 @@ def _run_tasks(
         )
         futures[future] = (key, 1)
     bar = tqdm(total=len(todo), desc="episodes", unit="ep", disable=not progress, smoothing=0.05)
-    last_flush = time.monotonic()
+    next_flush = time.monotonic() + FLUSH_SECONDS
     pending = as_completed(list(futures))
     try:
         for future in pending:
@@ -250,9 +251,11 @@ def _run_tasks(
                 row["attempts"] = attempt
                 _record(out, rows, row)
             bar.update(len(new))
-            if time.monotonic() - last_flush > FLUSH_SECONDS:
+            if time.monotonic() > next_flush:
+                started = time.monotonic()
                 write_rows(out, list(rows.values()))
-                last_flush = time.monotonic()
+                spent = time.monotonic() - started
+                next_flush = time.monotonic() + max(FLUSH_SECONDS, spent / FLUSH_SHARE)
     finally:
         bar.close()
         if rows:
