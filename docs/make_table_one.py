@@ -43,6 +43,15 @@ PAPER = {  # Park et al., Table I ("Planning performances with varying sizes of 
     100_000: (10, 12.57, 0.97, 0.72, 0.10),
 }
 """size: (successes of 10, duration mean [s], std, smoothness cost mean, std)."""
+EARLIER = {  # ours, `dgg-drake evaluate` on 2026-12-12 (commit 63e5699, docs/evaluation.md)
+    1_000: (10, 6.60, 1.10, 0.955),
+    3_000: (10, 6.61, 1.11, 0.968),
+    10_000: (10, 6.68, 1.15, 0.968),
+    30_000: (10, 6.60, 1.11, 0.969),
+    100_000: (10, 6.61, 1.11, 0.964),
+}
+"""size: (successes of 10, duration mean [s], std, held-out accuracy); drawn where this script
+has not measured the size (each plan then took effect after its measured wall time)."""
 
 
 def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -96,26 +105,35 @@ def plot(rows: list[dict], path: Path) -> None:
 
     rows = sorted(rows, key=lambda r: r["training_samples"])
     sizes = np.array([r["training_samples"] for r in rows])
+    earlier = sorted(set(EARLIER) - set(sizes))
     paper_sizes = np.array(sorted(PAPER))
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     rate = np.array([r["success"] / r["trials"] for r in rows])
-    bounds = np.array([wilson(r["success"], r["trials"]) for r in rows])
+    bounds = np.array([wilson(r["success"], r["trials"]) for r in rows]).reshape(-1, 2)
     left.errorbar(sizes, rate, yerr=[rate - bounds[:, 0], bounds[:, 1] - rate], fmt="o-", capsize=3,
-                  label="success, ours (95% Wilson interval)")
-    left.plot(sizes, [r["held_out_accuracy"] for r in rows], "s--",
+                  color="tab:blue", label="success, ours (95% Wilson interval)")
+    left.plot(sizes, [r["held_out_accuracy"] for r in rows], "s--", color="tab:orange",
               label="held-out grounding accuracy, ours")
+    if earlier:
+        left.plot(earlier, [EARLIER[s][0] / 10 for s in earlier], "o", mfc="none", color="tab:blue",
+                  label="success, ours, 2026-12-12 run")
+        left.plot(earlier, [EARLIER[s][3] for s in earlier], "s", mfc="none", color="tab:orange",
+                  label="held-out accuracy, ours, 2026-12-12 run")
     left.plot(paper_sizes, [PAPER[s][0] / 10 for s in paper_sizes], "^:", color="black",
               label="success, paper (Table I)")
     left.set_xscale("log")
     left.set_ylim(0, 1.05)
     left.set_xlabel("training samples (log scale)")
-    left.set_ylabel("fraction of the 10 trials / of 1,000 held-out commands")
+    left.set_ylabel("share of the 10 trials\n(accuracy: of 1,000 held-out commands)")
     left.set_title("Table I: success")
-    left.legend(fontsize=8, loc="lower right")
+    left.legend(fontsize=7, loc="lower right")
     measured = [r for r in rows if r["duration_mean_s"] is not None]
     right.errorbar([r["training_samples"] for r in measured], [r["duration_mean_s"] for r in measured],
-                   yerr=[r["duration_std_s"] for r in measured], fmt="o-", capsize=3,
+                   yerr=[r["duration_std_s"] for r in measured], fmt="o-", capsize=3, color="tab:blue",
                    label="ours (successful trials, mean and std)")
+    if earlier:
+        right.errorbar(earlier, [EARLIER[s][1] for s in earlier], yerr=[EARLIER[s][2] for s in earlier],
+                       fmt="o", mfc="none", capsize=3, color="tab:blue", label="ours, 2026-12-12 run")
     right.errorbar(paper_sizes, [PAPER[s][1] for s in paper_sizes], yerr=[PAPER[s][2] for s in paper_sizes],
                    fmt="^:", color="black", capsize=3, label="paper (Table I)")
     right.set_xscale("log")
@@ -123,7 +141,7 @@ def plot(rows: list[dict], path: Path) -> None:
     right.set_xlabel("training samples (log scale)")
     right.set_ylabel("trajectory duration [s]")
     right.set_title("Table I: duration, first command to task done")
-    right.legend(fontsize=8)
+    right.legend(fontsize=7)
     fig.tight_layout()
     with atomic_path(path) as temporary:
         fig.savefig(temporary, dpi=100, format="png")
@@ -157,6 +175,8 @@ def main(argv=None) -> int:
         plot(list(rows.values()), args.out.with_suffix(".png"))
         print(f"{size}: {rows[size]['success']}/{args.trials}, held-out {rows[size]['held_out_accuracy']}",
               flush=True)
+    if rows:
+        plot(list(rows.values()), args.out.with_suffix(".png"))  # also when every size was done before
     return 0
 
 
