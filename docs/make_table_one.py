@@ -25,8 +25,11 @@ from pathlib import Path
 import numpy as np
 
 import dgg_drake
-
-from dgg_drake.evaluation import PICK_RED_INSTRUCTIONS, pick_red_trial_outcome, randomized_pick_red_scenario
+from dgg_drake.evaluation import (
+    PICK_RED_INSTRUCTIONS,
+    pick_red_trial_outcome,
+    randomized_pick_red_scenario,
+)
 from dgg_drake.grounding.commands import train_model
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.output_files import atomic_path, write_text_atomic
