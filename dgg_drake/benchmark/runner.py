@@ -28,7 +28,7 @@ EPISODES_FILE = "episodes.parquet"
 RUN_FILE = "run.json"
 FAILURES_DIR = "failures"
 FLUSH_SECONDS = 15.0  # episodes.parquet is rewritten at most this often (and at the end)
-FLUSH_SHARE = 0.05  # ... and at most this share of the time: a rewrite costs ~1 s at 80,000 rows
+FLUSH_SHARE = 0.02  # ... and at most this share of the time: a rewrite costs ~1 s at 80,000 rows
 GROUNDING_BATCH = 250  # episodes per Dask task in --grounding-only mode
 ATTEMPTS = 2  # a task whose worker died is tried this many times in all
 
