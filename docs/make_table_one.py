@@ -9,8 +9,8 @@ run with it (dgg_drake.evaluation: the "pick up one of the red objects" ... "don
 scenario, object poses and start drawn from the trial's seed, the instruction pairs in the same
 order). One difference from `dgg-drake evaluate`: every plan takes effect a fixed 0.3 s after its
 request (as in `dgg-drake benchmark`), so that the outcome does not depend on how busy the machine
-is. Rows are written after each size, so a stopped run keeps the sizes it finished; a size already
-in table_one.json from the same commit is not run again.
+is. table_one.json is rewritten after each trial, so a stopped run keeps the trials it finished and
+goes on from there when run again at the same commit.
 """
 
 from __future__ import annotations
@@ -19,7 +19,6 @@ import argparse
 import json
 import math
 import subprocess
-import time
 from pathlib import Path
 
 import numpy as np
@@ -65,22 +64,31 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
     return centre - half, centre + half
 
 
-def run_size(size: int, trials: int, seed: int, models: Path) -> dict:
-    """Trains (or reuses) the model of `size` samples and runs the trials with it."""
+def run_size(size: int, trials: int, seed: int, models: Path, done: list[dict], save) -> dict:
+    """Trains (or reuses) the model of `size` samples and runs the trials not in `done` with it;
+    `save(row)` is called after each trial with the row so far (a stopped run keeps its trials)."""
     model_dir = models / f"model_{size}"
     if (model_dir / "model.json").is_file():
         summary = dict(Grounder.load(model_dir).metadata or {})
     else:
         summary = train_model(size, seed, str(model_dir), progress=False)
     grounder = Grounder.load(model_dir)
-    outcomes = []
-    for trial in range(trials):
+    outcomes = list(done)
+    row = _row(size, trials, summary, outcomes)
+    for trial in range(len(outcomes), trials):
         instruction = PICK_RED_INSTRUCTIONS[(2 * trial) % len(PICK_RED_INSTRUCTIONS)]
         scenario = randomized_pick_red_scenario(seed + trial, instruction)
         report = RunScenario(scenario, grounder=grounder, planning_latency=PLANNING_LATENCY).report
         outcomes.append({"instruction": list(instruction), **pick_red_trial_outcome(report)})
         print(f"  {size}: trial {trial}: {outcomes[-1]['success']} ({outcomes[-1]['first']} -> "
               f"{outcomes[-1]['holding']})", flush=True)
+        row = _row(size, trials, summary, outcomes)
+        save(row)
+    return row
+
+
+def _row(size: int, trials: int, summary: dict, outcomes: list[dict]) -> dict:
+    """A Table I row from the trials run so far (`trials_run` of `trials`)."""
     good = [o for o in outcomes if o["success"]]
     durations = [o["duration_s"] for o in good if o["duration_s"] is not None]
     smoothness = [o["smoothness"] for o in good if o["smoothness"] is not None]
@@ -90,6 +98,7 @@ def run_size(size: int, trials: int, seed: int, models: Path) -> dict:
         "held_out_accuracy": summary.get("test", {}).get("accuracy"),
         "success": len(good),
         "trials": trials,
+        "trials_run": len(outcomes),
         "duration_mean_s": float(np.mean(durations)) if durations else None,
         "duration_std_s": float(np.std(durations)) if durations else None,
         "smoothness_mean": float(np.mean(smoothness)) if smoothness else None,
@@ -106,13 +115,14 @@ def plot(rows: list[dict], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = sorted(rows, key=lambda r: r["training_samples"])
+    rows = sorted((r for r in rows if r.get("trials_run", r["trials"])), key=lambda r: r["training_samples"])
     sizes = np.array([r["training_samples"] for r in rows])
     earlier = sorted(set(EARLIER) - set(sizes))
     paper_sizes = np.array(sorted(PAPER))
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
-    rate = np.array([r["success"] / r["trials"] for r in rows])
-    bounds = np.array([wilson(r["success"], r["trials"]) for r in rows]).reshape(-1, 2)
+    runs = [r.get("trials_run", r["trials"]) for r in rows]  # a stopped run: the trials it finished
+    rate = np.array([r["success"] / n for r, n in zip(rows, runs)])
+    bounds = np.array([wilson(r["success"], n) for r, n in zip(rows, runs)]).reshape(-1, 2)
     left.errorbar(sizes, rate, yerr=[rate - bounds[:, 0], bounds[:, 1] - rate], fmt="o-", capsize=3,
                   color="tab:blue", label="success, ours (95% Wilson interval)")
     left.plot(sizes, [r["held_out_accuracy"] for r in rows], "s--", color="tab:orange",
@@ -166,18 +176,21 @@ def main(argv=None) -> int:
     previous = json.loads(args.out.read_text()) if args.out.is_file() else {}
     rows = {r["training_samples"]: r for r in previous.get("rows", [])
             if previous.get("commit") == commit and r["trials"] == args.trials}
-    for size in sizes:
-        if size in rows:
-            continue
-        started = time.perf_counter()
-        rows[size] = run_size(size, args.trials, args.seed, args.models)
-        rows[size]["wall_s"] = round(time.perf_counter() - started, 1)
-        document = {"commit": commit, "command": f"python docs/make_table_one.py --sizes {args.sizes} --trials {args.trials} --seed {args.seed}",
-                    "planning_latency_s": PLANNING_LATENCY, "rows": sorted(rows.values(), key=lambda r: r["training_samples"])}
+
+    def save(row: dict) -> None:
+        rows[row["training_samples"]] = row
+        document = {"commit": commit, "planning_latency_s": PLANNING_LATENCY,
+                    "command": f"python docs/make_table_one.py --sizes {args.sizes} --trials {args.trials} --seed {args.seed}",
+                    "rows": sorted(rows.values(), key=lambda r: r["training_samples"])}
         write_text_atomic(args.out, json.dumps(document, indent=2) + "\n")
+
+    for size in sizes:
+        done = rows[size]["outcomes"] if size in rows else []
+        if len(done) >= args.trials:
+            continue
+        row = run_size(size, args.trials, args.seed, args.models, done, save)
         plot(list(rows.values()), args.out.with_suffix(".png"))
-        print(f"{size}: {rows[size]['success']}/{args.trials}, held-out {rows[size]['held_out_accuracy']}",
-              flush=True)
+        print(f"{size}: {row['success']}/{row['trials_run']}, held-out {row['held_out_accuracy']}", flush=True)
     if rows:
         plot(list(rows.values()), args.out.with_suffix(".png"))  # also when every size was done before
     return 0
