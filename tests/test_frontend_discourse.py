@@ -4,7 +4,6 @@ Each test grounds the text in a scene where the reading without the rewrite give
 answer (another object, no command, or not understood), and checks the rewrite is shown."""
 
 import pytest
-from grounding_scenes import make_world
 
 from dgg_drake.grounding import discourse
 from dgg_drake.grounding.commands import ground_conversation
@@ -209,7 +208,7 @@ def test_a_bit_more_is_a_bit(grounder, ground):
     ("pick up the block, the green one", "pick up the green block"),
     ("the block - could you pick it up", "pick the block up"),
 ])
-def test_an_apposition_narrows_the_noun_phrase_before_it(grounder, text, normalized):
+def test_an_apposition_narrows_the_noun_phrase_before_it(grounder, ground, text, normalized):
     near_plate = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
                   ("plate", "plate", "blue", (0.9, -0.3))]
     plain = ground(grounder, near_plate, "pick up the block")
@@ -222,19 +221,19 @@ def test_an_apposition_narrows_the_noun_phrase_before_it(grounder, text, normali
         assert result.command == "pick_up" and result.object == plain.object
 
 
-def test_an_apposition_with_a_place_narrows_the_noun_phrase(grounder):
+def test_an_apposition_with_a_place_narrows_the_noun_phrase(grounder, ground):
     result = ground(grounder, RED_GREEN, "the block, the one by the plate, pick that up")
     assert result.normalized_text == "pick the block by the plate up"
     assert result.understood and result.object == "red_1"  # the plate is on the robot's left, by red_1
 
 
 @pytest.mark.parametrize("text", ["slower", "slower please", "move slower"])
-def test_slower_is_a_slow_motion_not_a_stop_or_a_direction(grounder, text):
+def test_slower_is_a_slow_motion_not_a_stop_or_a_direction(grounder, ground, text):
     result = ground(grounder, RED_GREEN, text, holding="red_1")
     assert result.understood and result.command == "move" and result.speed == "slow" and result.direction is None
 
 
-def test_a_see_question_is_a_set_up(grounder):
+def test_a_see_question_is_a_set_up(grounder, ground):
     result = ground(grounder, TWO_YELLOW, "see the plate? grab the block closest to it")
     assert result.context == ("see the plate",)
     assert result.understood and result.object == "block_b"  # the plate is at y = -0.3, by block_b
@@ -246,7 +245,7 @@ def test_a_see_question_is_a_set_up(grounder):
      "pick the green block up gently"),
     ("the green block is next to the cup, grab it", "grab the green block next to the cup"),
 ])
-def test_a_remark_before_the_command_names_what_its_pronoun_takes(grounder, text, normalized):
+def test_a_remark_before_the_command_names_what_its_pronoun_takes(grounder, ground, text, normalized):
     result = ground(grounder, RED_GREEN, text)
     assert result.normalized_text == normalized
     assert result.understood and result.command == "pick_up" and result.object == "green_1"
@@ -261,14 +260,14 @@ BEHIND_THE_CUP = [("red_near", "block", "red", (0.6, 0.25)), ("red_far", "block"
                   ("cup", "cup", "white", (0.7, 0.0)), ("plate", "plate", "blue", (0.7, -0.3))]
 
 
-def test_it_of_the_first_verb_is_the_object_the_set_up_placed(grounder):
+def test_it_of_the_first_verb_is_the_object_the_set_up_placed(grounder, ground):
     result = ground(grounder, BEHIND_THE_CUP, "There's a red block behind the cup. Pick it up and put it on the plate.")
     assert result.normalized_text == "pick the red block behind the cup up and put it on the plate"
     assert result.understood and result.object == "red_far"
     assert result.clauses[1].object == "red_far" and result.clauses[1].reference == "plate"
 
 
-def test_a_place_said_after_the_topic_belongs_to_it(grounder):
+def test_a_place_said_after_the_topic_belongs_to_it(grounder, ground):
     cups = [("cup_a", "cup", "blue", (0.7, 0.3)), ("cup_b", "cup", "blue", (0.7, -0.3)), ("book", "book", "red", (0.75, -0.1))]
     plain = ground(grounder, cups, "bring me the blue cup")
     result = ground(grounder, cups, "The blue cup, over by the book, could you bring it here?")
@@ -277,13 +276,13 @@ def test_a_place_said_after_the_topic_belongs_to_it(grounder):
     assert result.understood and not result.ambiguous and result.command == "pick_up" and result.object == "cup_b"
 
 
-def test_not_this_one_said_first_is_the_one_to_avoid(grounder):
+def test_not_this_one_said_first_is_the_one_to_avoid(grounder, ground):
     result = ground(grounder, RED_GREEN, "not the red one, the green one")
     assert result.normalized_text == "the green one , not the red one"
     assert result.understood and result.object == "green_1" and "red_1" in result.avoid
 
 
-def test_filler_sentences_between_sentences_are_dropped(grounder):
+def test_filler_sentences_between_sentences_are_dropped(grounder, ground):
     result = ground(grounder, RED_GREEN, "okay the green block. yeah. pick it up.")
     assert result.normalized_text == "pick the green block up"
     assert result.understood and result.object == "green_1"
@@ -295,12 +294,12 @@ def test_a_set_up_of_several_objects_gives_no_it(grounder):
 
 
 @pytest.mark.parametrize("correction", ["actually, the bowl", "sorry, I meant the bowl", "oh wait, in the bowl"])
-def test_a_correction_word_the_wrappers_drop_still_makes_a_correction(grounder, correction):
+def test_a_correction_word_the_wrappers_drop_still_makes_a_correction(grounder, ground, correction):
     result = ground(grounder, PLATE_AND_BOWL, "put it on the plate", correction, holding="block")
     assert result.normalized_text == "put it in the bowl"
     assert result.understood and result.command == "place" and result.reference == "bowl" and result.relation == "in"
 
 
-def test_a_bare_noun_phrase_without_a_correction_word_is_a_new_request(grounder):
+def test_a_bare_noun_phrase_without_a_correction_word_is_a_new_request(grounder, ground):
     result = ground(grounder, PLATE_AND_BOWL, "put it on the plate", "the bowl", holding="block")
     assert result.normalized_text == "the bowl"
