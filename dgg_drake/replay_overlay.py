@@ -20,7 +20,8 @@ OVERLAY = r"""
   #dgg-legend { left: 12px; top: 12px; font-size: 12px; }
   .dgg-swatch { display: inline-block; width: 11px; height: 11px; border-radius: 6px; margin-right: 5px;
                 vertical-align: -1px; }
-  #dgg-results { right: 12px; bottom: 12px; max-width: 40%; display: none; }
+  #dgg-results { right: 12px; bottom: 12px; max-width: 55%; max-height: calc(100% - 24px); overflow-y: auto;
+                 display: none; }
   #dgg-results table { border-collapse: collapse; font-size: 13px; }
   #dgg-results td { padding: 2px 8px 2px 0; vertical-align: top; }
   .dgg-passed { color: #8f8; } .dgg-FAILED { color: #f88; } .dgg-not-tested { color: #fd6; }
