@@ -11,7 +11,6 @@ import dataclasses
 
 import numpy as np
 import pytest
-from grounding_scenes import TABLE_TOP, make_world
 
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.groundings import (
@@ -30,7 +29,7 @@ def grounder():
     return Grounder.load()
 
 
-def two_rows():
+def two_rows(make_world):
     """A near row (x = 0.66, by the robot) and a far row (x = 0.9, by the speaker) of mixed
     colours, five blocks each from the robot's left (+y) to its right, and two yellow blocks
     between the rows that are no row."""
@@ -50,16 +49,16 @@ def pick(grounder, text, world):
 
 
 # ------------------------------------------------------------------------------------ geometry
-def test_rows_are_the_lines_of_four_or_more_objects_and_are_noun_phrase_groundings():
-    scene = Scene.from_world(two_rows())
+def test_rows_are_the_lines_of_four_or_more_objects_and_are_noun_phrase_groundings(make_world):
+    scene = Scene.from_world(two_rows(make_world))
     found = {tuple(scene.names[i] for i in row) for row in rows(scene)}
     assert found == {tuple(f"near_{k}" for k in range(1, 6)), tuple(f"far_{k}" for k in range(1, 6))}
     sets = {g.names for g in np_candidates(scene) if isinstance(g, ObjectSet)}
     assert found <= sets
 
 
-def test_a_row_is_selected_among_the_rows_by_its_centre():
-    scene = Scene.from_world(two_rows())
+def test_a_row_is_selected_among_the_rows_by_its_centre(make_world):
+    scene = Scene.from_world(two_rows(make_world))
     row_sets = rows(scene)
     near = next(k for k, r in enumerate(row_sets) if scene.names[r[0]].startswith("near"))
     selects = [Select("nearest", 1, anchor="robot"), Select("nearest", 1, anchor="speaker"),
@@ -92,8 +91,8 @@ def test_a_row_and_its_selector_are_the_landmark_of_the_membership_phrase(ground
     ("pick up the second red block from my left in the front row", "far_3"),
     ("take the green block at my right end of the row farthest from you", "far_2"),
 ])
-def test_selectors_count_among_the_row_mates_of_the_row_said(grounder, text, expected):
-    assert pick(grounder, text, two_rows()) == expected
+def test_selectors_count_among_the_row_mates_of_the_row_said(grounder, make_world, text, expected):
+    assert pick(grounder, text, two_rows(make_world)) == expected
 
 
 @pytest.mark.parametrize("text, expected", [
@@ -101,7 +100,7 @@ def test_selectors_count_among_the_row_mates_of_the_row_said(grounder, text, exp
     ("get the one which isn't green", "red_1"),
     ("grab the cup that's not white or blue", "cup_green"),
 ])
-def test_a_negated_colour_picks_the_object_of_another_colour(grounder, text, expected):
+def test_a_negated_colour_picks_the_object_of_another_colour(grounder, make_world, text, expected):
     world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.75, -0.2)),
                         ("cup_white", "cup", "white", (0.9, 0.3)), ("cup_blue", "cup", "blue", (0.92, 0.0)),
                         ("cup_green", "cup", "green", (0.9, -0.3))])
@@ -110,7 +109,7 @@ def test_a_negated_colour_picks_the_object_of_another_colour(grounder, text, exp
     assert pick(grounder, text, world) == expected
 
 
-def sizes_world():
+def sizes_world(make_world, table_top):
     """Three boxes: the tallest (box_tall) is not the biggest (box_big); three blue blocks of
     different sizes."""
     world = make_world([("box_big", "box", "brown", (0.9, 0.3)), ("box_tall", "box", "brown", (0.9, 0.0)),
@@ -119,7 +118,7 @@ def sizes_world():
     sizes = {"box_big": (0.26, 0.26, 0.12), "box_tall": (0.1, 0.1, 0.28), "box_small": (0.1, 0.1, 0.08),
              "blue_small": (0.03, 0.03, 0.03), "blue_mid": (0.05, 0.05, 0.05), "blue_large": (0.075, 0.075, 0.075)}
     objects = tuple(dataclasses.replace(o, size=np.array(sizes[o.name]), X_WO=pose_from_xyz_rpy_deg(
-        [o.position[0], o.position[1], TABLE_TOP + sizes[o.name][2] / 2])) if o.name in sizes else o for o in world.objects)
+        [o.position[0], o.position[1], table_top + sizes[o.name][2] / 2])) if o.name in sizes else o for o in world.objects)
     return dataclasses.replace(world, objects=objects)
 
 
@@ -128,11 +127,11 @@ def sizes_world():
     ("pick up the biggest box", "box_big"),
     ("tiny blue block", "blue_small"),  # a size adjective first is no verb
 ])
-def test_size_words_select_by_height_or_volume(grounder, text, expected):
-    assert pick(grounder, text, sizes_world()) == expected
+def test_size_words_select_by_height_or_volume(grounder, make_world, table_top, text, expected):
+    assert pick(grounder, text, sizes_world(make_world, table_top)) == expected
 
 
-def test_moving_towards_a_landmark_is_a_motion_toward_it(grounder):
+def test_moving_towards_a_landmark_is_a_motion_toward_it(grounder, make_world):
     # Not a placement on the plate (the reading the words "move ... the plate" would give).
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("plate", "plate", "white", (0.8, -0.25)),
                         ("box", "box", "brown", (1.0, 0.1))], holding="cup")
