@@ -42,7 +42,7 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
     cluttered = rng.random() < CLUTTERED_FRACTION and max_objects >= 8
     placer = _Placer(rng, table_x, table_size)
     if rng.random() < CORNER_FRACTION:
-        # Something in a corner of the table ("the block in the corner on my right"): random
+        # Something in a corner of the table ("the cup in the corner"): random
         # points are seldom that close to two edges at once.
         sx, sy = rng.choice([-1.0, 1.0], size=2)
         inset = rng.uniform(0.035, 0.055, size=2)

@@ -384,8 +384,8 @@ class CommandWriter(ReferringWriter):
         return [self._truth("move", False, None, agent, relation)]
 
     def _move_toward_object(self):
-        """"move it towards the person", "move the cup closer to the plate", "move away from the
-        laptop": a motion along the line to a landmark, with or without the held object said."""
+        """"move it toward the box", "go closer to the bowl", "slide away from the laptop": a
+        motion along the line to a landmark, with the held object said as "it" or not said."""
         s = self.scene
         obj = None
         if s.held >= 0 and self.rng.random() < 0.7:
