@@ -248,6 +248,7 @@ for _tag, _words in {
     "ORD": "first second third fourth fifth last 2nd 3rd 4th 5th 1st",
     "JJS": "closest nearest farthest furthest leftmost rightmost frontmost backmost middle only "
     "biggest largest smallest tallest shortest tiniest topmost bottommost lone isolated lonely",
+    "JJ": "big large small tiny huge tall short",  # size adjectives, never verbs ("tiny blue one")
     "BE": "is are 's was be",
     "WDT": "which who",
     "IN": "on onto in into inside of to from near by next beside behind between above over under "
@@ -321,6 +322,10 @@ REGION_HEAD_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom"
                                "corners", "edges"})
 """Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
 only such a phrase is offered the table regions as groundings (which region is learned)."""
+
+ROW_NOUNS = frozenset({"row", "rows", "line", "lines"})
+"""Head nouns of a noun phrase that can name a row of objects ("the row nearest you"): with one
+as the landmark of "in" / "of", selectors count among the object's row mates."""
 
 STOP_WORDS = frozenset({"the", "a", "an", "please", "ok", "okay", "hey", ",", ".", "!", "?", "robot"})
 """Words left out of similarity features (they carry no meaning a seed word could match)."""
