@@ -71,6 +71,11 @@ def _add_simulate(subparsers) -> None:
         help="each plan takes effect this long after its request (reproducible runs); "
         "default: the plan's measured wall time",
     )
+    parser.add_argument(
+        "--physics", action=argparse.BooleanOptionalAction, default=False,
+        help="the objects are bodies of the plant and grasps weld constraints (--no-physics: "
+        "kinematic objects); default: %(default)s",
+    )
     _add_story_options(parser)
     parser.set_defaults(run=_run_simulate)
 
@@ -152,7 +157,7 @@ def _run_simulate(args) -> int:
     with StagedOutputs() as staged:  # nothing is replaced unless every output was written
         html = staged.file(args.html) if args.html else None
         run = RunScenario(scenario, html=html, duration=args.duration, planning_latency=args.planning_latency,
-                          meshcat=meshcat, realtime=meshcat is not None)
+                          meshcat=meshcat, realtime=meshcat is not None, physics=args.physics)
         text = json.dumps(run.report, indent=2)
         if args.report:
             staged.file(args.report).write_text(text + "\n", encoding="utf-8")

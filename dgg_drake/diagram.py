@@ -27,7 +27,12 @@ from pydrake.geometry import (
     MeshcatVisualizerParams,
     Role,
 )
-from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.multibody.plant import (
+    AddMultibodyPlantSceneGraph,
+    ContactModel,
+    DiscreteContactApproximation,
+    MultibodyPlant,
+)
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.framework import Diagram, DiagramBuilder
@@ -43,6 +48,8 @@ from dgg_drake.systems.grounding_system import GroundingSystem
 from dgg_drake.systems.language_event_source import LanguageEventSource
 from dgg_drake.systems.pipeline_logger import PipelineLogger
 from dgg_drake.systems.plan_logger import PlanLogger
+from dgg_drake.systems.physical_objects import PhysicalObjects
+from dgg_drake.systems.scene_bodies import AddSceneBodies
 from dgg_drake.systems.scene_objects import SceneObjects
 from dgg_drake.systems.trajectory_optimizer import TrajectoryOptimizer
 from dgg_drake.systems.trajectory_tracker import TrajectoryTracker
@@ -71,6 +78,9 @@ class DiagramConfig:
 
     Attributes:
         plant_time_step: Discrete time step of the MultibodyPlant [s].
+        physics: The scene's objects are bodies of the plant (systems/scene_bodies.py) and grasps
+            weld constraints (systems/physical_objects.py); False: kinematic SceneGraph boxes
+            (systems/scene_objects.py).
         finger_opening: Each finger joint's position [m] (0 closed .. 0.05 open); the fingers stay
             open (kinematic grasp).
         controller_kp, controller_kd: InverseDynamicsController gains per joint [1/s^2], [1/s]:
@@ -83,6 +93,7 @@ class DiagramConfig:
     """
 
     plant_time_step: float = 0.001
+    physics: bool = False
     finger_opening: float = 0.04
     controller_kp: float = 400.0
     controller_kd: float = 40.0
@@ -113,7 +124,8 @@ class SimulationDiagram:
     plant: MultibodyPlant
     scene_graph: object
     fetch: object  # ModelInstanceIndex of the robot
-    scene_objects: SceneObjects
+    scene_objects: SceneObjects | None  # kinematic objects (DiagramConfig.physics False)
+    physical_objects: PhysicalObjects | None  # objects as plant bodies (DiagramConfig.physics True)
     language_source: LanguageEventSource
     grounding: GroundingSystem
     mapper: ConstraintMapper
@@ -134,13 +146,22 @@ class SimulationDiagram:
         context = self.clearance_monitor.GetMyContextFromRoot(self.simulator.get_context())
         return self.clearance_monitor.GetLog(context)
 
+    def grasp_attempts(self) -> list:
+        """The grasps the latest simulator's run tried (PhysicalObjects.GraspAttempt); empty for
+        kinematic objects, whose grasps cannot fail."""
+        if self.physical_objects is None:
+            return []
+        context = self.physical_objects.GetMyContextFromRoot(self.simulator.get_context())
+        return list(self.physical_objects.GetOutputPort("grasps").Eval(context))
+
     def create_simulator(self) -> Simulator:
         """A Simulator with the robot at the scenario's initial configuration."""
         simulator = Simulator(self.diagram)
         context = simulator.get_mutable_context()
-        self.plant.SetPositions(
-            self.plant.GetMyMutableContextFromRoot(context), self.initial_plant_positions
-        )
+        plant_context = self.plant.GetMyMutableContextFromRoot(context)
+        self.plant.SetPositions(plant_context, self.initial_plant_positions)
+        if self.physical_objects is not None:  # the grasp welds' status lives in the plant context
+            self.physical_objects.apply(plant_context)
         self.world_logger.reset()
         self.pipeline_logger.reset()
         self.plan_logger.reset()
@@ -171,44 +192,64 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, config.plant_time_step)
     plant.set_name("plant")
     scene_graph.set_name("scene_graph")
-    robot = fetch.AddFetch(plant, scenario.robot.base_pose.to_rigid_transform())
+    if config.physics:
+        plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)  # welds need SAP
+        plant.set_contact_model(ContactModel.kPoint)
+    X_WB = scenario.robot.base_pose.to_rigid_transform()
+    robot = fetch.AddFetch(plant, X_WB)
+    gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, robot)
+    bodies = None
+    if config.physics:
+        bodies = AddSceneBodies(plant, scene_graph, scenario, gripper, fetch.initial_gripper_pose(scenario.robot))
     plant.Finalize()
 
     q_arm = np.array([scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES])
     q0 = fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift,
                                     config.finger_opening)
-    arm_q = fetch.arm_joint_indices(plant, robot)
     arm_v = np.array([plant.GetJointByName(n, robot).velocity_start() for n in ARM_JOINT_NAMES])
-    gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, robot)
     fingers = [plant.GetJointByName(j, robot).child_body().index() for j in fetch.FINGER_JOINTS]
 
-    initial_world = World.from_scenario(scenario, X_WG=_gripper_pose(plant, gripper, q0))
+    plant_context = plant.CreateDefaultContext()
+    plant.SetPositions(plant_context, q0)
+    initial_world = World.from_scenario(scenario, X_WG=plant.EvalBodyPoseInWorld(plant_context, gripper))
+    if bodies is not None:  # an object held from the start is where its weld puts it
+        initial_world = initial_world.with_object_poses(
+            {b.name: plant.EvalBodyPoseInWorld(plant_context, plant.get_body(b.body_index)) for b in bodies}
+        )
 
-    scene_objects = builder.AddNamedSystem("scene_objects", SceneObjects(
-        initial_world, scene_graph, plant, gripper.index(),
-        update_period=_on_tick(config.scene_objects),
-    ))
-    builder.Connect(
-        scene_objects.GetOutputPort("geometry_pose"),
-        scene_graph.get_source_pose_port(scene_objects.source_id),
-    )
-    builder.Connect(plant.get_body_poses_output_port(), scene_objects.GetInputPort("body_poses"))
-    # The objects are kinematic: the plant must never compute contact with them, neither with the
-    # robot nor among themselves (it only knows its own geometry).
-    robot_geometries = GeometrySet(
-        [g for b in plant.GetBodyIndices(robot) for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))]
-    )
-    object_geometries = GeometrySet(scene_objects.geometry_ids)
-    scene_graph.collision_filter_manager().Apply(
-        CollisionFilterDeclaration()
-        .ExcludeBetween(robot_geometries, object_geometries)
-        .ExcludeWithin(object_geometries)
-    )
+    scene_objects = physical_objects = None
+    if bodies is not None:
+        objects = physical_objects = builder.AddNamedSystem("physical_objects", PhysicalObjects(
+            plant, bodies, gripper.index(), config.finger_opening,
+            update_period=_on_tick(config.scene_objects),
+        ))
+    else:
+        objects = scene_objects = builder.AddNamedSystem("scene_objects", SceneObjects(
+            initial_world, scene_graph, plant, gripper.index(),
+            update_period=_on_tick(config.scene_objects),
+        ))
+        builder.Connect(
+            scene_objects.GetOutputPort("geometry_pose"),
+            scene_graph.get_source_pose_port(scene_objects.source_id),
+        )
+        # The objects are kinematic: the plant must never compute contact with them, neither with
+        # the robot nor among themselves (it only knows its own geometry).
+        robot_geometries = GeometrySet(
+            [g for b in plant.GetBodyIndices(robot) for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))]
+        )
+        object_geometries = GeometrySet(scene_objects.geometry_ids)
+        scene_graph.collision_filter_manager().Apply(
+            CollisionFilterDeclaration()
+            .ExcludeBetween(robot_geometries, object_geometries)
+            .ExcludeWithin(object_geometries)
+        )
+    builder.Connect(plant.get_body_poses_output_port(), objects.GetInputPort("body_poses"))
 
     language_source = builder.AddNamedSystem(
         "language_event_source", LanguageEventSource([(e.time, e.text) for e in scenario.language])
     )
 
+    arm_q = fetch.arm_joint_indices(plant, robot)
     world_state = builder.AddNamedSystem(
         "world_state", WorldStateSystem(plant, initial_world, arm_q, arm_v, gripper.index())
     )
@@ -218,8 +259,8 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
         plant.get_body_spatial_velocities_output_port(),
         world_state.GetInputPort("body_spatial_velocities"),
     )
-    builder.Connect(scene_objects.GetOutputPort("object_poses"), world_state.GetInputPort("object_poses"))
-    builder.Connect(scene_objects.GetOutputPort("holding"), world_state.GetInputPort("holding"))
+    builder.Connect(objects.GetOutputPort("object_poses"), world_state.GetInputPort("object_poses"))
+    builder.Connect(objects.GetOutputPort("holding"), world_state.GetInputPort("holding"))
 
     world_logger = builder.AddNamedSystem(
         "world_state_logger", WorldStateLogger(period=_on_tick(config.world_logger))
@@ -229,12 +270,15 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     clearance_monitor = builder.AddNamedSystem("clearance_monitor", ClearanceMonitor(
         plant, scene_graph, initial_world, [gripper.index(), *fingers],
         period=_on_tick(config.clearance_monitor),
+        object_geometries=None if bodies is None else {b.name: b.box_geometry for b in bodies},
     ))
+    if bodies is not None:
+        builder.Connect(scene_graph.get_query_output_port(), clearance_monitor.GetInputPort("query"))
     builder.Connect(plant.get_body_poses_output_port(), clearance_monitor.GetInputPort("body_poses"))
     builder.Connect(
-        scene_objects.GetOutputPort("object_poses"), clearance_monitor.GetInputPort("object_poses")
+        objects.GetOutputPort("object_poses"), clearance_monitor.GetInputPort("object_poses")
     )
-    builder.Connect(scene_objects.GetOutputPort("holding"), clearance_monitor.GetInputPort("holding"))
+    builder.Connect(objects.GetOutputPort("holding"), clearance_monitor.GetInputPort("holding"))
 
     if grounder is None:
         grounder = Grounder.load(paths.DEFAULT_GROUNDING_MODEL_DIR)
@@ -250,7 +294,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     ))
     builder.Connect(grounding.GetOutputPort("grounding"), mapper.GetInputPort("grounding"))
     builder.Connect(world_state.GetOutputPort("world_state"), mapper.GetInputPort("world_state"))
-    builder.Connect(mapper.GetOutputPort("grasp"), scene_objects.GetInputPort("grasp"))
+    builder.Connect(mapper.GetOutputPort("grasp"), objects.GetInputPort("grasp"))
 
     optimizer = builder.AddNamedSystem(
         "trajectory_optimizer",
@@ -280,27 +324,35 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     for port in ("plan_report", "trajectory"):
         builder.Connect(optimizer.GetOutputPort(port), plan_logger.GetInputPort(port))
 
-    tracker = builder.AddNamedSystem("trajectory_tracker", TrajectoryTracker(arm_q, q0))
+    # The controller drives the robot alone: a plant of the same Fetch model (its q is the robot
+    # instance's q of the simulation plant, in the same order).
+    control_plant = MultibodyPlant(0.0)
+    control_robot = fetch.AddFetch(control_plant, X_WB)
+    control_plant.Finalize()
+    assert control_plant.GetPositionNames(control_robot) == plant.GetPositionNames(robot)
+    tracker = builder.AddNamedSystem("trajectory_tracker", TrajectoryTracker(
+        fetch.arm_joint_indices(control_plant, control_robot), plant.GetPositions(plant_context, robot)
+    ))
     builder.Connect(optimizer.GetOutputPort("trajectory"), tracker.GetInputPort("trajectory"))
 
-    n = plant.num_positions()
+    n = control_plant.num_positions()
     controller = builder.AddNamedSystem(
         "inverse_dynamics_controller",
         InverseDynamicsController(
-            plant,
+            control_plant,
             kp=np.full(n, config.controller_kp),
             ki=np.zeros(n),
             kd=np.full(n, config.controller_kd),
             has_reference_acceleration=True,
         )
     )
-    builder.Connect(plant.get_state_output_port(), controller.get_input_port_estimated_state())
+    builder.Connect(plant.get_state_output_port(robot), controller.get_input_port_estimated_state())
     builder.Connect(tracker.GetOutputPort("desired_state"), controller.get_input_port_desired_state())
     builder.Connect(
         tracker.GetOutputPort("desired_acceleration"),
         controller.get_input_port_desired_acceleration(),
     )
-    builder.Connect(controller.get_output_port_control(), plant.get_actuation_input_port())
+    builder.Connect(controller.get_output_port_control(), plant.get_actuation_input_port(robot))
 
     visualizer = None
     if meshcat is not None:
@@ -316,6 +368,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
         scene_graph=scene_graph,
         fetch=robot,
         scene_objects=scene_objects,
+        physical_objects=physical_objects,
         language_source=language_source,
         grounding=grounding,
         mapper=mapper,
@@ -339,7 +392,3 @@ def _on_tick(event: PeriodicEvent) -> float:
     return event.period
 
 
-def _gripper_pose(plant, gripper_body, q):
-    context = plant.CreateDefaultContext()
-    plant.SetPositions(context, q)
-    return plant.EvalBodyPoseInWorld(context, gripper_body)

@@ -47,6 +47,21 @@ GRIPPER_PALM_OFFSET = 0.032
 """gripper_link's own (palm) box ends this far behind its origin, at x = -0.032 m (fetch_kinematics.md):
 a grasped object's top must stay below it."""
 
+FINGER_PAD_INNER_Y = 0.015425 - 0.008575 - 0.0072
+"""Where a finger pad's inner face sits, along the finger's opening axis, from gripper_link's x axis
+with the finger joint at 0 [m] (models/fetch/fetch.sdf: the finger joint at 0.015425 m, its box
+centre 0.008575 m back towards the axis, half its 0.0144 m width): negative, the closed pads overlap."""
+
+GRIPPER_PAD_LENGTH = (-0.029, GRIPPER_FINGERTIP_REACH)
+"""The finger pads' extent along gripper_link's +x axis [m] (box centre 0.001 m, length 0.06 m)."""
+
+
+def finger_pad_gap(finger_position: float) -> float:
+    """The distance between the two finger pads' inner faces [m] with each finger joint at
+    `finger_position` [m] (0.0793 m at the simulation's opening of 0.04 m)."""
+    return 2.0 * (finger_position + FINGER_PAD_INNER_Y)
+
+
 GRIPPER_UP_AXIS_G = np.array([-1.0, 0.0, 0.0])
 """The gripper's "up" axis in gripper_link's frame: -x, back out of the palm. It points up when the
 gripper points down, as in a top-down grasp, so the up-vector cost with target (0, 0, 1) keeps the

@@ -42,6 +42,30 @@ def rests_on(obj: WorldObject, support: WorldObject) -> bool:
     return bool(inside and abs(bottom - support.top_z) <= SUPPORT_TOLERANCE)
 
 
+DISTURB_DISTANCE = 0.02
+"""An object moved farther than this [m] without being commanded was disturbed..."""
+DISTURB_TILT_DEG = 10.0
+"""... or one whose up axis turned more than this [deg]."""
+
+
+def disturbed_objects(worlds: list[World]) -> list[str]:
+    """The objects that end more than DISTURB_DISTANCE from where they started, or tilted more than
+    DISTURB_TILT_DEG, without having been commanded (held by the gripper at any time of the run)."""
+    commanded = {w.robot.holding for w in worlds} - {None}
+    first, final = worlds[0], worlds[-1]
+    out = []
+    for obj in first.objects:
+        if obj.name in commanded:
+            continue
+        end = final.object(obj.name)
+        moved = float(np.linalg.norm(end.position - obj.position))
+        z0, z1 = obj.X_WO.rotation().matrix()[:, 2], end.X_WO.rotation().matrix()[:, 2]
+        tilt = float(np.degrees(np.arccos(np.clip(z0 @ z1, -1.0, 1.0))))
+        if moved > DISTURB_DISTANCE or tilt > DISTURB_TILT_DEG:
+            out.append(obj.name)
+    return out
+
+
 def completion_time(worlds: list[World]) -> float | None:
     """When the task was done: the earliest time after which what is held never changes again and
     the end effector stays at rest; None if the run ends moving."""
@@ -81,7 +105,7 @@ def speeds_in_zone(worlds: list[World], limit) -> list[float]:
 
 
 def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dict,
-                          collisions: int) -> dict:
+                          collisions: int, failed_grasps: list | None = None) -> dict:
     """Checks every `expect` entry of the scenario against a run.
 
     Args:
@@ -90,6 +114,8 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
         approach: object name -> closest distance of the end effector or held object to it [m]
             (ClearanceLog.end_effector_approach).
         collisions: Number of robot-object contacts of the run.
+        failed_grasps: The objects of the grasps that found nothing between the fingers (None: the
+            run cannot tell, kinematic objects).
 
     Returns:
         dict with `checks` (name -> {"ok": bool, "tested": bool, ...details}), `success` (every check
@@ -136,6 +162,11 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
                                  "max_speed_mps": worst, "samples_in_zone": len(speeds)}
     if e.collision_free:
         checks["collision_free"] = {"ok": collisions == 0, "collisions": collisions}
+    disturbed = disturbed_objects(worlds)
+    unexpected = [name for name in disturbed if name not in e.may_disturb]
+    checks["undisturbed"] = {"ok": not unexpected, "disturbed": disturbed, "may_disturb": list(e.may_disturb)}
+    if failed_grasps:
+        checks["grasps"] = {"ok": False, "failed": list(failed_grasps)}
     done = completion_time(worlds)
     if e.complete_before_end:
         checks["complete_before_end"] = {"ok": done is not None and done < worlds[-1].time, "completion_time_s": done}

@@ -161,6 +161,8 @@ class SceneObject:
     color: str = "white"  # one of COLORS
     size: list[float] = field(default_factory=lambda: [0.05, 0.05, 0.05])  # box extents x, y, z [m]
     pose: Pose = field(default_factory=Pose)  # pose of the box centre in the world
+    fixed: bool | None = None  # welded in place (furniture); None: by category (tables and people are)
+    mass: float | None = None  # [kg]; None: the category's typical mass scaled by volume
 
 
 @dataclass
@@ -224,6 +226,7 @@ class Expectation:
     upright: UprightExpectation | None = None  # keep the held object upright
     speed_limit: SpeedLimitExpectation | None = None  # slow down in a zone
     collision_free: bool = True  # no robot-object contact (other than grasp and placement)
+    may_disturb: list[str] = field(default_factory=list)  # objects that may be moved without a command
     complete_before_end: bool = True  # the last task is done before `duration`
 
 
@@ -476,6 +479,10 @@ def _validate(s: Scenario) -> None:
         if min(obj.size) <= 0:
             raise ScenarioError(f"{path}.size: every extent must be > 0 m, got {obj.size}")
         _check_pose(obj.pose, f"{path}.pose")
+        if obj.mass is not None and not obj.mass > 0:
+            raise ScenarioError(f"{path}.mass: must be > 0 kg (or left out for the category's), got {obj.mass:g}")
+        if obj.fixed and obj.name == s.robot.holding:
+            raise ScenarioError(f"{path}.fixed: {obj.name!r} is fixed in place, so robot.holding cannot name it")
         if obj.name != s.robot.holding:
             depth = _base_overlap_depth(obj, s.robot.base_pose)
             if depth > OVERLAP_TOLERANCE:
@@ -526,6 +533,8 @@ def _validate(s: Scenario) -> None:
         _check_vector(e.reach.point, "expect.reach.point")
     for i, name in enumerate(e.avoid):
         check_name(name, f"expect.avoid[{i}]")
+    for i, name in enumerate(e.may_disturb):
+        check_name(name, f"expect.may_disturb[{i}]")
     if e.speed_limit is not None:
         check_name(e.speed_limit.near, "expect.speed_limit.near")
     positive = [("expect.avoid_distance_m", e.avoid_distance_m)]

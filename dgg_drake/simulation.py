@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Meshcat
+from pydrake.math import RollPitchYaw
 
 from dgg_drake import narration
 from dgg_drake.diagram import DiagramConfig, MakeDiagram, SimulationDiagram
@@ -55,6 +56,7 @@ def RunScenario(
     grounder=None,
     planning_latency: float | None = None,
     realtime: bool = False,
+    physics: bool = False,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -66,6 +68,7 @@ def RunScenario(
         grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
         planning_latency: Fixed time from a plan request to its effect [s]; None: measured.
         realtime: Simulate no faster than real time (for a live Meshcat).
+        physics: The objects are bodies of the plant, grasps weld constraints (DiagramConfig.physics).
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.
@@ -80,7 +83,7 @@ def RunScenario(
     if html is not None and meshcat is None:
         meshcat = Meshcat()
     simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
-                             config=DiagramConfig(planning_latency=planning_latency))
+                             config=DiagramConfig(planning_latency=planning_latency, physics=physics))
     simulator = simulation.create_simulator()
     if realtime:
         simulator.set_target_realtime_rate(1.0)
@@ -122,12 +125,20 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         min_clearance_per_link: per robot link (and the held object): its smallest distance [m] to
             an object it may not touch, and that object.
         final_ee_position: gripper_link's origin at the end [m].
+        objects: every object's final pose (name, xyz [m], rpy_deg), from the plant when the objects
+            are bodies.
+        disturbed: the objects moved more than 2 cm or tilted more than 10 deg without being
+            commanded (dgg_drake.metrics.disturbed_objects).
+        grasps: every grasp the fingers tried (physics only): time, object, held, message (why not).
+        physics: whether the objects were bodies of the plant (DiagramConfig.physics).
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
     log = simulation.clearance_log()
     worlds = simulation.world_logger.worlds
     final_world = worlds[-1]
-    evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts))
+    grasps = simulation.grasp_attempts()
+    evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts),
+                                       failed_grasps=[g.object for g in grasps if not g.held])
     events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
@@ -150,6 +161,10 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         "min_clearance_per_link": {part: {"m": d, "object": obj}
                                    for part, (d, obj) in sorted(log.per_part.items())},
         "final_ee_position": final_world.robot.gripper_position.tolist(),
+        "objects": [object_pose_entry(o) for o in final_world.objects],
+        "disturbed": checks["undisturbed"]["disturbed"],
+        "grasps": [{"time": g.time, "object": g.object, "held": g.held, "message": g.message} for g in grasps],
+        "physics": simulation.physical_objects is not None,
         "holding": final_world.robot.holding,
         "sim_time_s": sim_time,
         "wall_time_s": wall_time,
@@ -222,6 +237,13 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
         entry["outcome_words"] = narration.outcome(entry)
         entries.append(entry)
     return entries
+
+
+def object_pose_entry(obj) -> dict:
+    """An object's pose for a report: name, xyz [m], rpy_deg (roll, pitch, yaw)."""
+    rpy = RollPitchYaw(obj.X_WO.rotation()).vector()
+    return {"name": obj.name, "xyz": [float(x) for x in obj.position],
+            "rpy_deg": [float(x) for x in np.degrees(rpy)]}
 
 
 def _plan_entry(time: float, plan) -> dict:

@@ -8,6 +8,9 @@ import numpy as np
 from pydrake.common.value import Value
 from pydrake.geometry import (
     Box,
+    Capsule,
+    Cylinder,
+    Sphere,
     CollisionFilterDeclaration,
     FramePoseVector,
     GeometryFrame,
@@ -109,6 +112,19 @@ class _Memory:
         self.let_go = LetGoTracker(holding)
 
 
+def _bounding_radius(shape) -> float:
+    """The radius [m] of a sphere about a shape's frame origin that holds the whole shape."""
+    if isinstance(shape, Box):
+        return 0.5 * float(np.linalg.norm(shape.size()))
+    if isinstance(shape, Sphere):
+        return float(shape.radius())
+    if isinstance(shape, Cylinder):
+        return float(np.hypot(shape.radius(), 0.5 * shape.length()))
+    if isinstance(shape, Capsule):
+        return float(shape.radius() + 0.5 * shape.length())
+    raise TypeError(f"the clearance monitor has no bound for a {type(shape).__name__}")
+
+
 class ClearanceMonitor(LeafSystem):
     """Samples robot-object signed distances and counts contacts.
 
@@ -127,27 +143,77 @@ class ClearanceMonitor(LeafSystem):
     """
 
     def __init__(self, plant, scene_graph, world: World, gripper_bodies, period: float = 0.02,
-                 max_distance: float = 1.0):
+                 max_distance: float = 1.0, object_geometries: dict | None = None):
         """
         Args:
-            plant: The simulation plant (finalized), whose collision geometry is copied.
-            scene_graph: The simulation's SceneGraph (for the plant's geometry shapes).
+            plant: The simulation plant (finalized).
+            scene_graph: The simulation's SceneGraph.
             world: The initial world (object boxes).
             gripper_bodies: BodyIndex values of the gripper and finger links (may touch a held object).
             period: Sampling period [s].
             max_distance: Distances beyond this [m] are not computed (reported as this value).
+            object_geometries: object name -> GeometryId of its collision box, when the objects are
+                bodies of the plant: the monitor then reads the simulation's own query object (the
+                `query` input port). None (kinematic objects): it keeps a private SceneGraph with a
+                copy of the robot's boxes and the objects' boxes.
         """
         super().__init__()
         self._max_distance = max_distance
         self._objects = world.objects
         self._names = world.object_names()
         self._gripper_bodies = {int(b) for b in gripper_bodies}
+        self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
+        self._geometry = None
+        if object_geometries is not None:
+            object_bodies = {int(plant.GetBodyFromFrameId(scene_graph.model_inspector().GetFrameId(g)).index())
+                             for g in object_geometries.values()}
+            self._robot_geometries = []
+            for index in range(plant.num_bodies()):
+                if index in object_bodies:
+                    continue
+                body = plant.get_body(BodyIndex(index))
+                for geometry_id in plant.GetCollisionGeometriesForBody(body):
+                    self._part_of[geometry_id] = ("robot", body.name(), index)
+                    self._robot_geometries.append(
+                        (geometry_id, _bounding_radius(scene_graph.model_inspector().GetShape(geometry_id))))
+            self._object_geometries = dict(object_geometries)
+            for name, geometry_id in object_geometries.items():
+                self._part_of[geometry_id] = ("object", name)
+            self._query_port = self.DeclareAbstractInputPort(
+                "query", scene_graph.get_query_output_port().Allocate()
+            )
+        else:
+            self._copy_geometry(plant, scene_graph)
+        # The log lives in the context, in a cache entry used as storage (as Drake's
+        # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
+        # needs resetting. Its value is never computed, only written by the sampling event.
+        initially_held = world.robot.holding
+        self._memory_entry = self.DeclareCacheEntry(
+            "memory",
+            ValueProducer(
+                allocate=lambda: AbstractValue.Make(_Memory(initially_held)),
+                calc=lambda context, value: None,
+            ),
+            {self.nothing_ticket()},
+        )
 
+        self._body_poses_port = self.DeclareAbstractInputPort(
+            "body_poses", plant.get_body_poses_output_port().Allocate()
+        )
+        self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
+        self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
+        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
+        self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
+        self.set_name("clearance_monitor")
+
+    def _copy_geometry(self, plant, scene_graph) -> None:
+        """A private, geometry-only SceneGraph with a copy of the robot's collision boxes (read from
+        the plant) and the objects' boxes (kinematic objects: the simulation's SceneGraph filters
+        robot-object pairs, since the plant must not feel them)."""
         self._geometry = SceneGraph()
         source = self._geometry.RegisterSource("clearance_monitor")
         inspector = scene_graph.model_inspector()
         self._body_frames = {}  # BodyIndex -> FrameId in the private SceneGraph
-        self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
         robot_geometries, object_geometries = [], {}
         for index in range(plant.num_bodies()):
             body = plant.get_body(BodyIndex(index))
@@ -179,27 +245,6 @@ class ClearanceMonitor(LeafSystem):
         self._source = source
         self._geometry_context = self._geometry.CreateDefaultContext()
         self._pose_port = self._geometry.get_source_pose_port(source)
-        # The log lives in the context, in a cache entry used as storage (as Drake's
-        # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
-        # needs resetting. Its value is never computed, only written by the sampling event.
-        initially_held = world.robot.holding
-        self._memory_entry = self.DeclareCacheEntry(
-            "memory",
-            ValueProducer(
-                allocate=lambda: AbstractValue.Make(_Memory(initially_held)),
-                calc=lambda context, value: None,
-            ),
-            {self.nothing_ticket()},
-        )
-
-        self._body_poses_port = self.DeclareAbstractInputPort(
-            "body_poses", plant.get_body_poses_output_port().Allocate()
-        )
-        self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
-        self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
-        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
-        self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
-        self.set_name("clearance_monitor")
 
     def _memory(self, context) -> _Memory:
         return self._memory_entry.get_mutable_cache_entry_value(context).GetMutableValueOrThrow()
@@ -208,8 +253,35 @@ class ClearanceMonitor(LeafSystem):
         """The ClearanceLog of the simulation of `context` (this system's context)."""
         return self._memory(context).log
 
+    def _private_query(self, body_poses, object_poses):
+        poses = FramePoseVector()
+        for index, frame in self._body_frames.items():
+            poses.set_value(frame, body_poses[index])
+        for name, frame in zip(self._names, self._object_frames):
+            poses.set_value(frame, object_poses[name])
+        self._pose_port.FixValue(self._geometry_context, poses)
+        return self._geometry.get_query_output_port().Eval(self._geometry_context)
+
+    def _plant_pairs(self, query, object_poses: dict, holding: str | None) -> list:
+        """The signed distances, from the simulation's query object, of each robot geometry and the
+        held object's box to each object's box within max_distance (bounding spheres first).
+        Box-box pairs among objects are filtered out of the plant's contact (their corners touch
+        instead), so these are asked for pair by pair, which ignores the filters."""
+        out = []
+        reach = {name: 0.5 * float(np.linalg.norm(o.size)) for name, o in zip(self._names, self._objects)}
+        centres = {name: X.translation() for name, X in object_poses.items()}
+        robot = [(g, query.GetPoseInWorld(g).translation(), r) for g, r in self._robot_geometries]
+        for name, box in self._object_geometries.items():
+            for geometry_id, centre, radius in robot:
+                if np.linalg.norm(centre - centres[name]) <= self._max_distance + reach[name] + radius:
+                    out.append(query.ComputeSignedDistancePairClosestPoints(geometry_id, box))
+            if holding is not None and name != holding:
+                if np.linalg.norm(centres[holding] - centres[name]) <= self._max_distance + reach[name] + reach[holding]:
+                    out.append(query.ComputeSignedDistancePairClosestPoints(self._object_geometries[holding], box))
+        return [r for r in out if r.distance <= self._max_distance]
+
     def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None,
-                just_released=()):
+                just_released=(), query=None):
         """Signed distances of all counted pairs.
 
         Returns:
@@ -217,16 +289,16 @@ class ClearanceMonitor(LeafSystem):
             the part is the end effector or the held object, whether the pair counts: the gripper
             with what it holds or closes on, and a held object with what it rests on, do not).
         """
-        poses = FramePoseVector()
-        for index, frame in self._body_frames.items():
-            poses.set_value(frame, body_poses[index])
-        for name, frame in zip(self._names, self._object_frames):
-            poses.set_value(frame, object_poses[name])
-        self._pose_port.FixValue(self._geometry_context, poses)
-        query = self._geometry.get_query_output_port().Eval(self._geometry_context)
+        if query is None:
+            results = self._private_query(body_poses, object_poses).ComputeSignedDistancePairwiseClosestPoints(
+                self._max_distance)
+        else:
+            results = self._plant_pairs(query, object_poses, holding)
         pairs = []
-        for result in query.ComputeSignedDistancePairwiseClosestPoints(self._max_distance):
+        for result in results:
             a, b = self._part_of[result.id_A], self._part_of[result.id_B]
+            if a[0] == "robot" and b[0] == "robot":
+                continue  # the robot's own pairs are the planner's (and not filtered here)
             if a[0] == "object" and b[0] != "object":
                 a, b = b, a
             distance = result.distance
@@ -259,7 +331,8 @@ class ClearanceMonitor(LeafSystem):
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
         body_poses = self._body_poses_port.Eval(context)
         object_poses = self._object_poses_port.Eval(context)
-        pairs = self.measure(body_poses, object_poses, holding, target)
+        query = None if self._geometry is not None else self._query_port.Eval(context)
+        pairs = self.measure(body_poses, object_poses, holding, target, query=query)
         hand_distances = {}
         for distance, part, obj, is_end_effector, _ in pairs:
             if is_end_effector and part != holding:
@@ -268,7 +341,7 @@ class ClearanceMonitor(LeafSystem):
         log = memory.log
         just_released = memory.let_go.update(holding, target, hand_distances)
         if just_released:
-            pairs = self.measure(body_poses, object_poses, holding, target, just_released)
+            pairs = self.measure(body_poses, object_poses, holding, target, just_released, query=query)
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
         log.times.append(t)

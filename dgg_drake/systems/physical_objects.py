@@ -1,0 +1,211 @@
+"""PhysicalObjects: the scene's objects as they are in the plant, and grasps as weld constraints.
+
+The objects are plant bodies (systems/scene_bodies.py); this system reads their poses from the
+plant and turns the mapper's grasp commands into weld constraints:
+
+- grasp: the fingers close on the object only if it is between the finger pads: its centre within
+  GRASP_POSITION_TOLERANCE of a grasp point between the pads (where mapping.grasp_position brings
+  the gripper), its yaw within GRASP_ANGLE_TOLERANCE of a grasp with a pair of its faces against the
+  pads, and no wider across the pads than their opening. Then the weld of that grasp is switched
+  on (the object is pulled the last few millimetres into it) and the object moves with the hand
+  as a plant body. Otherwise nothing is held and a failed grasp is logged with the reason.
+- release: the weld is switched off; the object falls and settles on whatever is under it.
+
+Drake keeps a constraint's active status in the plant context's parameters, which no system may
+change from an event of its own. So the status this system wants is its state, and `apply`
+writes it into a plant context: SimulationDiagram.create_simulator calls it before the run and
+binds the simulator's plant context, to which this system's periodic publish (right after its
+update) writes every change.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.common.value import Value
+from pydrake.systems.framework import LeafSystem
+
+from dgg_drake.fetch import finger_pad_gap
+from dgg_drake.systems.scene_objects import GraspCommand
+
+GRASP_POSITION_TOLERANCE = 0.015
+"""The object's centre must be within this [m] of a grasp point between the pads to be held."""
+GRASP_ANGLE_TOLERANCE_DEG = 20.0
+"""... and its orientation within this [deg] of a face-aligned top-down grasp."""
+
+
+@dataclass(frozen=True)
+class GraspAttempt:
+    """One grasp the gripper tried (the `grasps` output).
+
+    Attributes:
+        time: When the fingers closed [s].
+        object: The object the mapper meant to grasp.
+        held: Whether it was between the pads (the weld is on).
+        message: "held", or why not.
+    """
+
+    time: float
+    object: str
+    held: bool
+    message: str
+
+
+@dataclass(frozen=True)
+class _State:
+    holding: str | None
+    weld: tuple | None  # (object index, weld index) of the active weld
+    grasp_sequence: int
+    attempts: tuple  # of GraspAttempt
+
+
+def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float):
+    """Which weld of an object fits its pose in the hand, or why none does.
+
+    Args:
+        X_WG: gripper_link's pose; X_WO: the object's pose; size: its box (3,) [m].
+        welds: (X_GO, constraint id) of the object's grasps (scene_bodies.ObjectBody.welds).
+        pad_gap: The distance between the finger pads' inner faces [m].
+
+    Returns:
+        (index into welds, "held") or (None, the reason).
+    """
+    if not welds:
+        return None, "it is fixed in place"
+    X_GO = X_WG.inverse().multiply(X_WO)
+    best = None
+    for k, (X_GO_nominal, _) in enumerate(welds):
+        offset = float(np.linalg.norm(X_GO.translation() - X_GO_nominal.translation()))
+        R = X_GO_nominal.rotation().inverse().multiply(X_GO.rotation()).matrix()
+        angle = float(np.degrees(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))))
+        # The object's extent across the pads (along y of gripper_link) in this grasp.
+        width = float(np.abs(X_GO_nominal.rotation().matrix()[1, :]) @ np.asarray(size))
+        key = (width > pad_gap, offset + np.radians(angle) * 0.05)
+        if best is None or key < best[0]:
+            best = (key, k, offset, angle, width)
+    _, k, offset, angle, width = best
+    if width > pad_gap:
+        return None, f"it is {width * 1000:.0f} mm across, wider than the open fingers ({pad_gap * 1000:.0f} mm)"
+    if offset > GRASP_POSITION_TOLERANCE:
+        return None, (f"it is not between the fingers: its centre is {offset * 1000:.0f} mm from the grasp "
+                      f"point (tolerance {GRASP_POSITION_TOLERANCE * 1000:.0f} mm)")
+    if angle > GRASP_ANGLE_TOLERANCE_DEG:
+        return None, (f"it is turned {angle:.0f} deg from a grasp across its faces "
+                      f"(tolerance {GRASP_ANGLE_TOLERANCE_DEG:.0f} deg)")
+    return k, "held"
+
+
+class PhysicalObjects(LeafSystem):
+    """Object poses from the plant, and grasp and release as weld constraints.
+
+    Input ports:
+        body_poses: the plant's body poses.
+        grasp: GraspCommand (optional; unconnected means "keep what is held").
+    Output ports:
+        object_poses: dict name -> RigidTransform X_WO (from the plant).
+        holding: the name of the object welded to the gripper, or None (abstract).
+        grasps: tuple of GraspAttempt, every grasp so far.
+    """
+
+    def __init__(self, plant, bodies, gripper_body_index, finger_opening: float, update_period=0.01):
+        """
+        Args:
+            plant: The finalized MultibodyPlant holding the robot and the objects.
+            bodies: scene_bodies.AddSceneBodies' list (scenario order).
+            gripper_body_index: BodyIndex of gripper_link.
+            finger_opening: Each finger joint's position [m] (the pads' opening follows from it).
+            update_period: How often grasp commands are checked [s].
+        """
+        super().__init__()
+        self._plant = plant
+        self._bodies = bodies
+        self._names = [b.name for b in bodies]
+        self._gripper = int(gripper_body_index)
+        self._pad_gap = finger_pad_gap(finger_opening)
+        self._bound = None  # (plant context, applied weld key)
+        initial_holding, initial_weld = None, None
+        for i, body in enumerate(bodies):
+            if body.initial_weld is not None:
+                initial_holding, initial_weld = body.name, (i, body.initial_weld)
+        self._initial = _State(initial_holding, initial_weld, 0, ())
+        self._body_poses_port = self.DeclareAbstractInputPort(
+            "body_poses", plant.get_body_poses_output_port().Allocate()
+        )
+        self._grasp_port = self.DeclareAbstractInputPort("grasp", Value(GraspCommand()))
+        self._state_index = self.DeclareAbstractState(Value(self._initial))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(update_period, 0.0, self._update)
+        self.DeclarePeriodicPublishEvent(update_period, 0.0, self._publish)
+        from_state = {self.abstract_state_ticket(self._state_index)}
+        self.DeclareAbstractOutputPort(
+            "object_poses", lambda: Value({}), self._calc_object_poses,
+            prerequisites_of_calc={self._body_poses_port.ticket()},
+        )
+        self.DeclareAbstractOutputPort(
+            "holding", lambda: Value(object()), self._calc_holding, prerequisites_of_calc=from_state
+        )
+        self.DeclareAbstractOutputPort(
+            "grasps", lambda: Value(()), self._calc_grasps, prerequisites_of_calc=from_state
+        )
+        self.set_name("physical_objects")
+
+    # --- the plant's constraint status ------------------------------------------------------
+
+    def apply(self, plant_context, state: _State | None = None) -> None:
+        """Writes the weld status of `state` (default: the initial one) into `plant_context`, and
+        binds it: from now on this system's publish events keep it in step."""
+        state = self._initial if state is None else state
+        for i, body in enumerate(self._bodies):
+            for k, (_, constraint) in enumerate(body.welds):
+                self._plant.SetConstraintActiveStatus(plant_context, constraint, state.weld == (i, k))
+        self._bound = (plant_context, state.weld)
+
+    def _publish(self, context):
+        if self._bound is None:
+            return
+        plant_context, applied = self._bound
+        wanted = context.get_abstract_state(self._state_index).get_value().weld
+        if wanted == applied:
+            return
+        for weld, active in ((applied, False), (wanted, True)):
+            if weld is not None:
+                i, k = weld
+                self._plant.SetConstraintActiveStatus(plant_context, self._bodies[i].welds[k][1], active)
+        self._bound = (plant_context, wanted)
+
+    # --- grasp and release ------------------------------------------------------------------
+
+    def _update(self, context, state):
+        current = context.get_abstract_state(self._state_index).get_value()
+        if not self._grasp_port.HasValue(context):
+            return
+        command = self._grasp_port.Eval(context)
+        if command.sequence == current.grasp_sequence:
+            return
+        holding, weld, attempts = current.holding, current.weld, current.attempts
+        if command.holding != holding:
+            holding, weld = None, None  # release (or let go to grasp another)
+            if command.holding is not None:
+                if command.holding not in self._names:
+                    raise ValueError(f"grasp: unknown object {command.holding!r}; known: {self._names}")
+                index = self._names.index(command.holding)
+                poses = self._body_poses_port.Eval(context)
+                body = self._bodies[index]
+                k, message = grasp_fit(poses[self._gripper], poses[int(body.body_index)],
+                                       body.size, body.welds, self._pad_gap)
+                if k is not None:
+                    holding, weld = command.holding, (index, k)
+                attempts = attempts + (GraspAttempt(context.get_time(), command.holding, k is not None, message),)
+        state.get_mutable_abstract_state(self._state_index).set_value(
+            _State(holding, weld, command.sequence, attempts)
+        )
+
+    def _calc_object_poses(self, context, output):
+        poses = self._body_poses_port.Eval(context)
+        output.set_value({b.name: poses[int(b.body_index)] for b in self._bodies})
+
+    def _calc_holding(self, context, output):
+        output.set_value(context.get_abstract_state(self._state_index).get_value().holding)
+
+    def _calc_grasps(self, context, output):
+        output.set_value(context.get_abstract_state(self._state_index).get_value().attempts)
