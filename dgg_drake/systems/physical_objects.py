@@ -3,10 +3,12 @@
 The objects are plant bodies (systems/scene_bodies.py); this system reads their poses from the
 plant and turns the mapper's grasp commands into weld constraints:
 
-- grasp: the fingers close on the object only if it is between the finger pads: its centre within
-  GRASP_POSITION_TOLERANCE of a grasp point between the pads (where mapping.grasp_position brings
-  the gripper), its yaw within GRASP_ANGLE_TOLERANCE of a grasp with a pair of its faces against the
-  pads, and no wider across the pads than their opening. Then the weld of that grasp is switched
+- grasp: the fingers close on the object only if it is between the finger pads: no wider across
+  the pads than their opening, its centre near the grasp point between them (where
+  mapping.grasp_position brings the gripper: within GRASP_APPROACH_TOLERANCE along the approach,
+  within the free space beside it plus GRASP_ACROSS_TOLERANCE across the pads, within
+  GRASP_ALONG_PAD_TOLERANCE along them), and turned at most GRASP_ANGLE_TOLERANCE_DEG from a grasp
+  with a pair of its faces against the pads. Then the weld of that grasp is switched
   on (the object is pulled the last few millimetres into it) and the object moves with the hand
   as a plant body. Otherwise nothing is held and a failed grasp is logged with the reason.
 - release: the weld is switched off; the object falls and settles on whatever is under it.
@@ -29,10 +31,18 @@ from pydrake.systems.framework import LeafSystem
 from dgg_drake.fetch import finger_pad_gap
 from dgg_drake.systems.scene_objects import GraspCommand
 
-GRASP_POSITION_TOLERANCE = 0.015
-"""The object's centre must be within this [m] of a grasp point between the pads to be held."""
+GRASP_APPROACH_TOLERANCE = 0.025
+"""How far [m] the object's centre may be from the grasp point along the gripper's approach axis (+x
+of gripper_link): the mapper counts the gripper arrived within 20 mm of its goal (mapping.ARRIVAL_
+DISTANCE), and 25 mm off still leaves the pads on the object."""
+GRASP_ACROSS_TOLERANCE = 0.005
+"""How far [m] beyond the free space between the pads and the object the object may sit across the
+pads (along y of gripper_link): a pad pressing 5 mm into it would have pushed it aside."""
+GRASP_ALONG_PAD_TOLERANCE = 0.02
+"""How far [m] the object's centre may be from the pads' centre line along the pads' width (z of
+gripper_link): the pads are 26 mm wide, so a centre 20 mm off still has a face between them."""
 GRASP_ANGLE_TOLERANCE_DEG = 20.0
-"""... and its orientation within this [deg] of a face-aligned top-down grasp."""
+"""How far [deg] the object may be turned from a face-aligned top-down grasp."""
 
 
 @dataclass(frozen=True)
@@ -76,20 +86,23 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float):
     X_GO = X_WG.inverse().multiply(X_WO)
     best = None
     for k, (X_GO_nominal, _) in enumerate(welds):
-        offset = float(np.linalg.norm(X_GO.translation() - X_GO_nominal.translation()))
+        d = X_GO.translation() - X_GO_nominal.translation()  # in G: approach, across, along the pads
         R = X_GO_nominal.rotation().inverse().multiply(X_GO.rotation()).matrix()
         angle = float(np.degrees(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))))
         # The object's extent across the pads (along y of gripper_link) in this grasp.
         width = float(np.abs(X_GO_nominal.rotation().matrix()[1, :]) @ np.asarray(size))
-        key = (width > pad_gap, offset + np.radians(angle) * 0.05)
+        key = (width > pad_gap, angle)
         if best is None or key < best[0]:
-            best = (key, k, offset, angle, width)
-    _, k, offset, angle, width = best
+            best = (key, k, d, angle, width)
+    _, k, d, angle, width = best
     if width > pad_gap:
         return None, f"it is {width * 1000:.0f} mm across, wider than the open fingers ({pad_gap * 1000:.0f} mm)"
-    if offset > GRASP_POSITION_TOLERANCE:
-        return None, (f"it is not between the fingers: its centre is {offset * 1000:.0f} mm from the grasp "
-                      f"point (tolerance {GRASP_POSITION_TOLERANCE * 1000:.0f} mm)")
+    limits = (GRASP_APPROACH_TOLERANCE, 0.5 * (pad_gap - width) + GRASP_ACROSS_TOLERANCE, GRASP_ALONG_PAD_TOLERANCE)
+    for axis, offset, limit in zip(("along the approach", "across the fingers", "along the finger pads"),
+                                   np.abs(d), limits):
+        if offset > limit:
+            return None, (f"it is not between the fingers: its centre is {offset * 1000:.0f} mm from the "
+                          f"grasp point {axis} (tolerance {limit * 1000:.0f} mm)")
     if angle > GRASP_ANGLE_TOLERANCE_DEG:
         return None, (f"it is turned {angle:.0f} deg from a grasp across its faces "
                       f"(tolerance {GRASP_ANGLE_TOLERANCE_DEG:.0f} deg)")
