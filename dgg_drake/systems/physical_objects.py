@@ -7,10 +7,9 @@ plant and turns the mapper's grasp commands into weld constraints:
   the pads than their opening, its centre near the grasp point between them (where
   mapping.grasp_position brings the gripper: within GRASP_APPROACH_TOLERANCE along the approach,
   within the free space beside it plus GRASP_ACROSS_TOLERANCE across the pads, within
-  GRASP_ALONG_PAD_TOLERANCE along them), and turned at most GRASP_ANGLE_TOLERANCE_DEG from a grasp
-  with a pair of its faces against the pads. Then the weld of that grasp is switched
-  on (the object is pulled the last few millimetres into it) and the object moves with the hand
-  as a plant body. Otherwise nothing is held and a failed grasp is logged with the reason.
+  GRASP_ALONG_PAD_TOLERANCE along them), and tilted at most GRASP_TILT_TOLERANCE_DEG; the closing
+  pads turn it face-on to them. Then the weld of the nearest face-on grasp is switched on (the
+  object is pulled the last millimetres into it) and it moves with the hand as a plant body. Otherwise nothing is held and a failed grasp is logged with the reason.
 - release: the weld is switched off; the object falls and settles on whatever is under it.
 
 Drake keeps a constraint's active status in the plant context's parameters, which no system may
@@ -28,7 +27,7 @@ import numpy as np
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
-from dgg_drake.fetch import finger_pad_gap
+from dgg_drake.fetch import GRIPPER_UP_AXIS_G, finger_pad_gap
 from dgg_drake.systems.scene_objects import GraspCommand
 
 GRASP_APPROACH_TOLERANCE = 0.025
@@ -41,8 +40,10 @@ pads (along y of gripper_link): a pad pressing 5 mm into it would have pushed it
 GRASP_ALONG_PAD_TOLERANCE = 0.02
 """How far [m] the object's centre may be from the pads' centre line along the pads' width (z of
 gripper_link): the pads are 26 mm wide, so a centre 20 mm off still has a face between them."""
-GRASP_ANGLE_TOLERANCE_DEG = 20.0
-"""How far [deg] the object may be turned from a face-aligned top-down grasp."""
+GRASP_TILT_TOLERANCE_DEG = 20.0
+"""How far [deg] the object's up axis may be from the gripper's up axis. About that axis it may be
+turned any way that fits between the pads: closing, they turn it face-on (the nearest of the
+four grasps, scene_bodies.nominal_grasps)."""
 
 
 @dataclass(frozen=True)
@@ -84,28 +85,28 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float):
     if not welds:
         return None, "it is fixed in place"
     X_GO = X_WG.inverse().multiply(X_WO)
-    best = None
-    for k, (X_GO_nominal, _) in enumerate(welds):
-        d = X_GO.translation() - X_GO_nominal.translation()  # in G: approach, across, along the pads
-        R = X_GO_nominal.rotation().inverse().multiply(X_GO.rotation()).matrix()
-        angle = float(np.degrees(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))))
-        # The object's extent across the pads (along y of gripper_link) in this grasp.
-        width = float(np.abs(X_GO_nominal.rotation().matrix()[1, :]) @ np.asarray(size))
-        key = (width > pad_gap, angle)
-        if best is None or key < best[0]:
-            best = (key, k, d, angle, width)
-    _, k, d, angle, width = best
+    R_GO = X_GO.rotation().matrix()
+    # The object's extent across the pads (along y of gripper_link) as it is now.
+    width = float(np.abs(R_GO[1, :]) @ np.asarray(size))
     if width > pad_gap:
         return None, f"it is {width * 1000:.0f} mm across, wider than the open fingers ({pad_gap * 1000:.0f} mm)"
+    tilt = float(np.degrees(np.arccos(np.clip(R_GO[:, 2] @ GRIPPER_UP_AXIS_G, -1.0, 1.0))))
+    if tilt > GRASP_TILT_TOLERANCE_DEG:
+        return None, (f"it is tilted {tilt:.0f} deg from the gripper's up axis "
+                      f"(tolerance {GRASP_TILT_TOLERANCE_DEG:.0f} deg)")
+    # The closing fingers turn it to the nearest grasp with a pair of its faces against the pads.
+    angles = []
+    for X_GO_nominal, _ in welds:
+        R = X_GO_nominal.rotation().inverse().multiply(X_GO.rotation()).matrix()
+        angles.append(float(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))))
+    k = int(np.argmin(angles))
+    d = X_GO.translation() - welds[k][0].translation()  # in G: along the approach, across, along the pads
     limits = (GRASP_APPROACH_TOLERANCE, 0.5 * (pad_gap - width) + GRASP_ACROSS_TOLERANCE, GRASP_ALONG_PAD_TOLERANCE)
     for axis, offset, limit in zip(("along the approach", "across the fingers", "along the finger pads"),
                                    np.abs(d), limits):
         if offset > limit:
             return None, (f"it is not between the fingers: its centre is {offset * 1000:.0f} mm from the "
                           f"grasp point {axis} (tolerance {limit * 1000:.0f} mm)")
-    if angle > GRASP_ANGLE_TOLERANCE_DEG:
-        return None, (f"it is turned {angle:.0f} deg from a grasp across its faces "
-                      f"(tolerance {GRASP_ANGLE_TOLERANCE_DEG:.0f} deg)")
     return k, "held"
 
 
