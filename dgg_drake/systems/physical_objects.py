@@ -71,13 +71,14 @@ class _State:
     attempts: tuple  # of GraspAttempt
 
 
-def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float):
+def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float, round_shape: bool = False):
     """Which weld of an object fits its pose in the hand, or why none does.
 
     Args:
         X_WG: gripper_link's pose; X_WO: the object's pose; size: its box (3,) [m].
         welds: (X_GO, constraint id) of the object's grasps (scene_bodies.ObjectBody.welds).
         pad_gap: The distance between the finger pads' inner faces [m].
+        round_shape: The object is round about its up axis (the pads meet its diameter).
 
     Returns:
         (index into welds, "held") or (None, the reason).
@@ -87,7 +88,7 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float):
     X_GO = X_WG.inverse().multiply(X_WO)
     R_GO = X_GO.rotation().matrix()
     # The object's extent across the pads (along y of gripper_link) as it is now.
-    width = float(np.abs(R_GO[1, :]) @ np.asarray(size))
+    width = float(min(size[0], size[1]) if round_shape else np.abs(R_GO[1, :]) @ np.asarray(size))
     if width > pad_gap:
         return None, f"it is {width * 1000:.0f} mm across, wider than the open fingers ({pad_gap * 1000:.0f} mm)"
     tilt = float(np.degrees(np.arccos(np.clip(R_GO[:, 2] @ GRIPPER_UP_AXIS_G, -1.0, 1.0))))
@@ -206,7 +207,7 @@ class PhysicalObjects(LeafSystem):
                 poses = self._body_poses_port.Eval(context)
                 body = self._bodies[index]
                 k, message = grasp_fit(poses[self._gripper], poses[int(body.body_index)],
-                                       body.size, body.welds, self._pad_gap)
+                                       body.size, body.welds, self._pad_gap, body.round)
                 if k is not None:
                     holding, weld = command.holding, (index, k)
                 attempts = attempts + (GraspAttempt(context.get_time(), command.holding, k is not None, message),)

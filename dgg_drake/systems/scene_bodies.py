@@ -77,6 +77,9 @@ GRASP_YAWS = 4
 """Quarter turns about the object's up axis: the top-down grasps one weld constraint each."""
 
 _GRASPABLE = {c.name: c.graspable for c in CATEGORY_INFO}
+_SHAPES = {c.name: c.shape for c in CATEGORY_INFO}
+ROUND_SHAPES = ("cylinder", "bowl")
+"""Category shapes (vocabulary.Category.shape) that are round about their up axis."""
 
 
 def is_furniture(obj) -> bool:
@@ -126,6 +129,8 @@ class ObjectBody:
         mass: [kg] (0 for furniture).
         size: (3,) its box [m].
         box_geometry: GeometryId of its collision box (what the clearance monitor measures).
+        round: Its category's shape is round about its up axis (a cup, a can, a bowl): the finger pads
+            meet its diameter, min(size x, size y), however its box is turned.
         welds: (X_GO, ConstraintId) of each grasp weld (empty for furniture).
         initial_weld: Index into `welds` of the grasp it starts in, or None when not held at the start.
     """
@@ -136,6 +141,7 @@ class ObjectBody:
     mass: float
     size: np.ndarray
     box_geometry: object = None
+    round: bool = False
     welds: list = field(default_factory=list)
     initial_weld: int | None = None
 
@@ -182,7 +188,8 @@ def AddSceneBodies(plant: MultibodyPlant, scene_graph, scenario, gripper_body,
         for k, (X_OV, visual) in enumerate(visual_shapes(shape)):
             plant.RegisterVisualGeometry(body, X_OV, visual, f"{obj.name}_visual_{k}", color)
         X_WO = obj.pose.to_rigid_transform()
-        entry = ObjectBody(obj.name, body.index(), fixed, 0.0 if fixed else mass, size, box)
+        entry = ObjectBody(obj.name, body.index(), fixed, 0.0 if fixed else mass, size, box,
+                           _SHAPES.get(obj.category) in ROUND_SHAPES)
         if fixed:
             plant.WeldFrames(plant.world_frame(), body.body_frame(), X_WO)
         else:
