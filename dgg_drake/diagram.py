@@ -77,10 +77,14 @@ class DiagramConfig:
     are on the tick, before the grounding's update). Samplers publish and change nothing.
 
     Attributes:
-        plant_time_step: Discrete time step of the MultibodyPlant [s].
+        plant_time_step: Discrete time step of the MultibodyPlant with kinematic objects [s].
         physics: The scene's objects are bodies of the plant (systems/scene_bodies.py) and grasps
             weld constraints (systems/physical_objects.py); False: kinematic SceneGraph boxes
             (systems/scene_objects.py).
+        physics_time_step: The plant's time step with physics [s]. SAP with the objects' contacts
+            at 2 ms cost what the kinematic plant did at 1 ms (pick_leftmost_green, 8 s simulated,
+            side by side: 67 s and 70 s of wall time on a loaded machine; at 1 ms 113 s), and a
+            block rests within 0.1 mm of where it stands.
         finger_opening: Each finger joint's position [m] (0 closed .. 0.05 open); the fingers stay
             open (kinematic grasp).
         controller_kp, controller_kd: InverseDynamicsController gains per joint [1/s^2], [1/s]:
@@ -94,6 +98,7 @@ class DiagramConfig:
 
     plant_time_step: float = 0.001
     physics: bool = False
+    physics_time_step: float = 0.002
     finger_opening: float = 0.04
     controller_kp: float = 400.0
     controller_kd: float = 40.0
@@ -189,7 +194,9 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     if planner_options is not None:
         config = replace(config, planner_options=planner_options)
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, config.plant_time_step)
+    plant, scene_graph = AddMultibodyPlantSceneGraph(
+        builder, config.physics_time_step if config.physics else config.plant_time_step
+    )
     plant.set_name("plant")
     scene_graph.set_name("scene_graph")
     if config.physics:

@@ -23,6 +23,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from dgg_drake import fetch
+from dgg_drake.diagram import DiagramConfig
 from dgg_drake.scenario import LoadScenario, ScenarioError
 from dgg_drake.simulation import RunScenario
 from dgg_drake.systems.physical_objects import GRASP_ALONG_PAD_TOLERANCE, PhysicalObjects, grasp_fit
@@ -50,7 +51,7 @@ def simulate_release(scenario, seconds: float = 1.2, grasp: str | None = None):
     each object's pose (name -> X_WO) at the end, what was held at the start and at the end, and
     the grasps tried."""
     builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.001)
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, DiagramConfig().physics_time_step)
     plant.set_discrete_contact_approximation(DiscreteContactApproximation.kSap)
     plant.set_contact_model(ContactModel.kPoint)
     robot = fetch.AddFetch(plant)
