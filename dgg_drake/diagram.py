@@ -3,15 +3,18 @@ r"""Builds the simulation Diagram of a Scenario.
     LanguageEventSource --command--> GroundingSystem --grounding--> ConstraintMapper
                                         ^ (DGG)                        | (task state)   \ grasp
                                         |                    cost_parameters            v
-    MultibodyPlant(Fetch) + SceneGraph <-+------------------------------|------- SceneObjects
-          | state, body poses            | world_state                  v   (kinematic boxes)
+    MultibodyPlant(Fetch + objects) + SceneGraph ---------------|---- PhysicalObjects (welds)
+          | state, body poses            | world_state             |     or SceneObjects (kinematic)
           +----------> WorldStateSystem -+--------------------> TrajectoryOptimizer
                                                                         | trajectory
-    plant <-- InverseDynamicsController <--desired_state-- TrajectoryTracker
+    plant <-- InverseDynamicsController(robot) <--desired_state-- TrajectoryTracker
     ClearanceMonitor (robot vs objects), WorldStateLogger, MeshcatVisualizer (optional)
 
 The Fetch's base is welded at the scenario's base pose and its torso is held at the scenario's
-height; the scene's objects are kinematic (see systems/scene_objects.py for why).
+height. With DiagramConfig.physics the scene's objects are bodies of the same plant (furniture
+welded, the rest free; systems/scene_bodies.py) and a grasp is a weld constraint
+(systems/physical_objects.py); the controller drives the robot's model instance through a plant
+of the robot alone. Without it they are kinematic boxes beside the plant (systems/scene_objects.py).
 """
 
 from __future__ import annotations
