@@ -23,7 +23,7 @@ objects:
   - {name: green_1, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.58, 0.05, 0.745]}}
   - {name: green_2, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.8, 0.3, 0.745]}}
   - {name: green_3, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.76, 0.12, 0.745]}}
-  - {name: green_4, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.93, -0.3, 0.765]}}
+  - {name: green_4, category: block, color: green, size: [0.05, 0.05, 0.05], pose: {xyz: [0.92, -0.3, 0.765]}}
 language:
   - {time: 0.0, text: "pick up the blue block that is next to the plate"}
 expect:
