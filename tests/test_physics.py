@@ -26,7 +26,7 @@ from dgg_drake import fetch
 from dgg_drake.diagram import DiagramConfig
 from dgg_drake.scenario import LoadScenario, ScenarioError
 from dgg_drake.simulation import RunScenario
-from dgg_drake.systems.physical_objects import GRASP_ALONG_PAD_TOLERANCE, PhysicalObjects, grasp_fit
+from dgg_drake.systems.physical_objects import PhysicalObjects, grasp_fit
 from dgg_drake.systems.scene_bodies import AddSceneBodies, is_furniture, nominal_grasps, object_mass
 from dgg_drake.systems.scene_objects import GraspCommand
 
@@ -119,8 +119,11 @@ def test_a_grasp_with_the_object_outside_the_fingers_fails_with_the_reason():
     X_WG = RigidTransform(RotationMatrix.MakeYRotation(np.pi / 2), [0.6, 0.0, 0.8])  # pointing down
     X_WO = X_WG.multiply(welds[1][0])
     assert grasp_fit(X_WG, X_WO, size, welds, 0.079) == (1, "held")
-    # 40 mm off along the pads' width (world y here: the gripper's z axis).
-    off = RigidTransform(X_WO.rotation(), X_WO.translation() + X_WG.rotation().matrix()[:, 2] * 2 * GRASP_ALONG_PAD_TOLERANCE)
+    # Along the pads' width (the gripper's z axis): 30 mm off, 8 mm of the block is between the pads;
+    # 40 mm off, none is.
+    z_G = X_WG.rotation().matrix()[:, 2]
+    assert grasp_fit(X_WG, RigidTransform(X_WO.rotation(), X_WO.translation() + 0.03 * z_G), size, welds, 0.079)[0] == 1
+    off = RigidTransform(X_WO.rotation(), X_WO.translation() + 0.04 * z_G)
     k, why = grasp_fit(X_WG, off, size, welds, 0.079)
     assert k is None and why.startswith("it is not between the fingers: its centre is 40 mm from the grasp point along")
     k, why = grasp_fit(X_WG, X_WO, np.array([0.1, 0.1, 0.05]), welds, 0.079)

@@ -6,8 +6,8 @@ plant and turns the mapper's grasp commands into weld constraints:
 - grasp: the fingers close on the object only if it is between the finger pads: no wider across
   the pads than their opening, its centre near the grasp point between them (where
   mapping.grasp_position brings the gripper: within GRASP_APPROACH_TOLERANCE along the approach,
-  within the free space beside it plus GRASP_ACROSS_TOLERANCE across the pads, within
-  GRASP_ALONG_PAD_TOLERANCE along them), and tilted at most GRASP_TILT_TOLERANCE_DEG; the closing
+  within the free space beside it plus GRASP_ACROSS_TOLERANCE across the pads, and at least
+  GRASP_PAD_OVERLAP of it between them along their width), and tilted at most GRASP_TILT_TOLERANCE_DEG; the closing
   pads turn it face-on to them. Then the weld of the nearest face-on grasp is switched on (the
   object is pulled the last millimetres into it) and it moves with the hand as a plant body. Otherwise nothing is held and a failed grasp is logged with the reason.
 - release: the weld is switched off; the object falls and settles on whatever is under it.
@@ -37,9 +37,13 @@ DISTANCE), and 25 mm off still leaves the pads on the object."""
 GRASP_ACROSS_TOLERANCE = 0.005
 """How far [m] beyond the free space between the pads and the object the object may sit across the
 pads (along y of gripper_link): a pad pressing 5 mm into it would have pushed it aside."""
-GRASP_ALONG_PAD_TOLERANCE = 0.02
-"""How far [m] the object's centre may be from the pads' centre line along the pads' width (z of
-gripper_link): the pads are 26 mm wide, so a centre 20 mm off still has a face between them."""
+GRASP_PAD_OVERLAP = 0.005
+"""Along the pads' width (z of gripper_link) at least this much [m] of the object must lie between
+the pads (they are 26.4 mm wide): its centre may be off their centre line by half their width plus
+its own half extent, less this (33 mm for a 5 cm block). A hand that bumped its target on the way
+down still picks it up by its edge."""
+GRASP_PAD_HALF_WIDTH = 0.0132
+"""Half the finger pads' width along z of gripper_link [m] (the finger boxes, models/fetch/fetch.sdf)."""
 GRASP_TILT_TOLERANCE_DEG = 20.0
 """How far [deg] the object's up axis may be from the gripper's up axis. About that axis it may be
 turned any way that fits between the pads: closing, they turn it face-on (the nearest of the
@@ -102,7 +106,9 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float, round_shape: bool = False
         angles.append(float(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0))))
     k = int(np.argmin(angles))
     d = X_GO.translation() - welds[k][0].translation()  # in G: along the approach, across, along the pads
-    limits = (GRASP_APPROACH_TOLERANCE, 0.5 * (pad_gap - width) + GRASP_ACROSS_TOLERANCE, GRASP_ALONG_PAD_TOLERANCE)
+    extent_along_pads = float(np.abs(R_GO[2, :]) @ np.asarray(size))
+    limits = (GRASP_APPROACH_TOLERANCE, 0.5 * (pad_gap - width) + GRASP_ACROSS_TOLERANCE,
+              GRASP_PAD_HALF_WIDTH + 0.5 * extent_along_pads - GRASP_PAD_OVERLAP)
     for axis, offset, limit in zip(("along the approach", "across the fingers", "along the finger pads"),
                                    np.abs(d), limits):
         if offset > limit:
