@@ -49,9 +49,9 @@ from dgg_drake.systems.clearance_monitor import ClearanceMonitor
 from dgg_drake.systems.constraint_mapper import ConstraintMapper
 from dgg_drake.systems.grounding_system import GroundingSystem
 from dgg_drake.systems.language_event_source import LanguageEventSource
+from dgg_drake.systems.physical_objects import PhysicalObjects
 from dgg_drake.systems.pipeline_logger import PipelineLogger
 from dgg_drake.systems.plan_logger import PlanLogger
-from dgg_drake.systems.physical_objects import PhysicalObjects
 from dgg_drake.systems.scene_bodies import AddSceneBodies
 from dgg_drake.systems.scene_objects import SceneObjects
 from dgg_drake.systems.trajectory_optimizer import TrajectoryOptimizer

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from pydrake.common.value import Value
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import (
     AddMultibodyPlantSceneGraph,
@@ -158,7 +157,7 @@ STRUCK_CUP = """
 name: struck_cup
 description: the hand starts with a finger in the side of a tall cup, then moves away to the left
 duration: 6.0
-robot: {torso_lift: 0.2, initial_positions: {%s}}
+robot: {torso_lift: 0.2, initial_positions: READY}
 objects:
   - {name: table, category: table, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
   - {name: cup, category: cup, color: white, size: [0.08, 0.08, 0.16], pose: {xyz: [0.615, -0.205, 0.80]}}
@@ -166,7 +165,7 @@ language:
   - {time: 0.5, text: "move left"}
 expect:
   collision_free: false
-"""  % ", ".join(f"{k}: {v}" for k, v in READY.items())
+""".replace("READY", "{" + ", ".join(f"{k}: {v}" for k, v in READY.items()) + "}")
 
 
 def test_a_cup_struck_by_the_hand_is_disturbed_and_the_run_fails():

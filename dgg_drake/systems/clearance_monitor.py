@@ -9,15 +9,15 @@ from pydrake.common.value import AbstractValue, Value
 from pydrake.geometry import (
     Box,
     Capsule,
-    Cylinder,
-    Sphere,
     CollisionFilterDeclaration,
+    Cylinder,
     FramePoseVector,
     GeometryFrame,
     GeometryInstance,
     GeometrySet,
     ProximityProperties,
     SceneGraph,
+    Sphere,
 )
 from pydrake.math import RigidTransform
 from pydrake.multibody.tree import BodyIndex

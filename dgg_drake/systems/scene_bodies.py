@@ -111,10 +111,10 @@ def nominal_grasps(size) -> list[RigidTransform]:
     """X_GO of the GRASP_YAWS top-down grasps of an object of box `size` (the object's z along the
     gripper's up axis, its centre grasp_offset(size) out along +x of gripper_link)."""
     # Columns: the object's x, y, z axes in G. z_O = up axis; x_O along the fingers' closing axis y_G.
-    R0 = RotationMatrix(np.column_stack([[0.0, 1.0, 0.0], np.cross(GRIPPER_UP_AXIS_G, [0.0, 1.0, 0.0]),
+    R_GO0 = RotationMatrix(np.column_stack([[0.0, 1.0, 0.0], np.cross(GRIPPER_UP_AXIS_G, [0.0, 1.0, 0.0]),
                                          GRIPPER_UP_AXIS_G]))
     p = [grasp_offset(size), 0.0, 0.0]
-    return [RigidTransform(R0.multiply(RotationMatrix.MakeZRotation(k * np.pi / 2)), p)
+    return [RigidTransform(R_GO0.multiply(RotationMatrix.MakeZRotation(k * np.pi / 2)), p)
             for k in range(GRASP_YAWS)]
 
 
