@@ -81,6 +81,8 @@ scenarios' unfolds from tucked: 135-280 ms against 400-3800 ms with `straight` f
 (rest-to-rest line in joint space from q0 to an IK solution at the target), `lifted` (through an
 IK solution 15 cm above the middle of the gripper's straight path), `ik_variant` (to a second IK
 solution from a random seed); `hold` (stay at q0) on request.
+A folded arm at rest plans through an unfold waypoint instead (planning.unfold), the direct
+problem being the fallback (and the other way round from any start far from the ready pose).
 Each solution is checked densely (every check_spacing of gripper travel, at most check_time_step
 apart, refined around the closest approaches); if it collides, the margin is raised by 5 mm, the
 collision sampling doubled (at most 16 per segment) and the collision weight multiplied by 10, and
@@ -130,14 +132,14 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
     START_NAMES,
     PlannerOptions,
 )
-from dgg_drake.planning.results import PlanResult, StartReport
+from dgg_drake.planning.results import DenseCheck, PlanResult, StartReport
 from dgg_drake.planning.timing import retime_to_limits
-from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
 from dgg_drake.planning.trajectory import (
     HermiteTrajectory,
     segment_hull_matrices,
     segment_samples,
 )
+from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
 from dgg_drake.planning.waypoints import WaypointMap
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
@@ -576,6 +578,10 @@ class MotionPlanner:
     ) -> PlanResult:
         """Optimises a trajectory from (q0, v0) for the cost parameters H.
 
+        A folded arm at rest (tucked, say) unfolds through a waypoint first (planning.unfold:
+        two legs joined into one trajectory); when that fails, and whenever a direct plan from far
+        from the ready pose fails, the other is tried.
+
         Args:
             world: The scene now (object poses; if its objects, base pose or torso height differ
                 from the planner's, the planning model is rebuilt).
@@ -607,7 +613,7 @@ class MotionPlanner:
             unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
             if unfolded.success:
                 return unfolded
-        direct = self._plan_once(world, H, q0, v0, holding, warm_start)
+        direct = self.plan_direct(world, H, q0, v0, holding, warm_start)
         if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
             return direct
         return plan_through_waypoint(self, world, H, q0, holding, direct)
@@ -619,7 +625,7 @@ class MotionPlanner:
         [rad], H's target ignored (its other terms, e.g. upright and slowly, kept)."""
         q0, goal = _checked_vector(q0, "q0"), _checked_vector(goal, "goal")
         H = replace(H, position_weight=0.0, orientation_weight=0.0)
-        return self._plan_once(
+        return self.plan_direct(
             world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal
         )
 
@@ -648,10 +654,10 @@ class MotionPlanner:
                 return q
         return None
 
-    def _plan_once(
+    def plan_direct(
         self, world, H, q0, v0, holding, warm_start, goal_configuration=None
     ) -> PlanResult:
-        """plan() without the unfold waypoint; or, with `goal_configuration`, to that q."""
+        """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q."""
         started = time.perf_counter()
         options = self.options
         if not self.model.is_compatible(world):
@@ -724,9 +730,9 @@ class MotionPlanner:
             # (larger margin, denser collision samples, higher penalty weight) and re-solve from
             # this solution, a warm start that is much cheaper than the next initial guess.
             rounds = 0
-            while evaluation["collides"] and rounds < max_rounds:
+            while evaluation.collides and rounds < max_rounds:
                 rounds += 1
-                if not self_collision and self.model.is_self_pair(evaluation["closest_pair"]):
+                if not self_collision and self.model.is_self_pair(evaluation.closest_pair):
                     # The robot against itself: the constraints take those pairs from now on.
                     self_collision = True
                 else:
@@ -745,7 +751,7 @@ class MotionPlanner:
                 evaluation_new = self._evaluate(
                     start_problem, knot_times, q0, v0, x_new, result_new
                 )
-                if evaluation_new["violation"] <= evaluation["violation"]:
+                if evaluation_new.violation <= evaluation.violation:
                     x, evaluation = x_new, evaluation_new
             if rounds:
                 self._configure(
@@ -754,27 +760,27 @@ class MotionPlanner:
             reports.append(
                 StartReport(
                     name,
-                    evaluation["solver_success"],
-                    evaluation["feasible"],
-                    evaluation["total"],
+                    evaluation.solver_success,
+                    evaluation.feasible,
+                    evaluation.total,
                     time.perf_counter() - solve_started,
                     rounds,
                 )
             )
             # Feasible (by the numbers) first, then converged, then least violation, then cost.
             key = (
-                not evaluation["feasible"],
-                not evaluation["solver_success"],
-                evaluation["violation"],
-                evaluation["total"],
+                not evaluation.feasible,
+                not evaluation.solver_success,
+                evaluation.violation,
+                evaluation.total,
             )
             if best_key is None or key < best_key:
                 best, best_key = (name, x, evaluation, rounds), key
             # A feasible plan ends the search (a replan must be quick; the solver status only
             # says whether it certified optimality). With an unreachable target no start can pass;
             # one that passes everything else will do.
-            good_enough = evaluation["feasible"] or (
-                not problem.target_reachable and evaluation["feasible_but_target"]
+            good_enough = evaluation.feasible or (
+                not problem.target_reachable and evaluation.feasible_but_target
             )
             if (good_enough and options.stop_at_first_success) or unreachable:
                 break
@@ -798,32 +804,32 @@ class MotionPlanner:
             trajectory, slowed = self._slowed_for_speed_limit(trajectory, H, v0)
             duration *= slowed
 
-        message = evaluation["message"]
+        message = evaluation.message
         if (
             problem.target is not None
             and not problem.target_reachable
-            and not evaluation["feasible"]
+            and not evaluation.feasible
         ):
             message = (
                 f"target {problem.target.tolist()} is out of reach "
                 "(no collision-free IK solution); " + message
             )
         return PlanResult(
-            success=evaluation["feasible"],
+            success=evaluation.feasible,
             message=message,
             solver=options.solver,
-            solver_success=evaluation["solver_success"],
+            solver_success=evaluation.solver_success,
             start=name,
             solve_time=time.perf_counter() - started,
             duration=duration,
-            cost_terms=evaluation["terms"],
-            weighted_cost_terms=evaluation["weighted"],
-            min_clearance=evaluation["min_clearance"],
-            closest_pair=evaluation["closest_pair"],
-            terminal_position_error=evaluation["terminal_error"],
-            max_position_limit_violation=evaluation["position_violation"],
-            max_velocity_limit_violation=evaluation["velocity_violation"],
-            max_acceleration_limit_violation=evaluation["acceleration_violation"],
+            cost_terms=evaluation.terms,
+            weighted_cost_terms=evaluation.weighted,
+            min_clearance=evaluation.min_clearance,
+            closest_pair=evaluation.closest_pair,
+            terminal_position_error=evaluation.terminal_error,
+            max_position_limit_violation=evaluation.position_violation,
+            max_velocity_limit_violation=evaluation.velocity_violation,
+            max_acceleration_limit_violation=evaluation.acceleration_violation,
             collision_rounds=rounds,
             starts=tuple(reports),
             scene=scene,
@@ -1300,7 +1306,7 @@ class MotionPlanner:
         )
         return prog, x
 
-    def _evaluate(self, problem: _Problem, knot_times, q0, v0, x, solution_result) -> dict:
+    def _evaluate(self, problem: _Problem, knot_times, q0, v0, x, solution_result) -> DenseCheck:
         """The cost breakdown and the numbers that decide whether a solution is usable."""
         options, model = self.options, self.model
         # The cost breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment, finer than the
@@ -1442,23 +1448,23 @@ class MotionPlanner:
             message = "ok" if solver_success else f"ok: {status}, but every check passes"
         else:
             message = "; ".join(problems + ([] if solver_success else [status]))
-        return {
-            "feasible": not problems,
-            "feasible_but_target": not other_problems,
-            "solver_success": solver_success,
-            "message": message,
-            "terms": cost_terms,
-            "weighted": weighted,
-            "total": float(sum(weighted.values())),
-            "min_clearance": float(clearances[worst]),
-            "closest_pair": closest[worst],
-            "terminal_error": terminal_error,
-            "position_violation": position_violation,
-            "velocity_violation": velocity_violation,
-            "acceleration_violation": acceleration_violation,
-            "violation": violation,
-            "collides": bool(collides),
-        }
+        return DenseCheck(
+            feasible=not problems,
+            feasible_but_target=not other_problems,
+            solver_success=solver_success,
+            message=message,
+            terms=cost_terms,
+            weighted=weighted,
+            total=float(sum(weighted.values())),
+            min_clearance=float(clearances[worst]),
+            closest_pair=closest[worst],
+            terminal_error=terminal_error,
+            position_violation=position_violation,
+            velocity_violation=velocity_violation,
+            acceleration_violation=acceleration_violation,
+            violation=violation,
+            collides=bool(collides),
+        )
 
 
 def _bent_to(path: HermiteTrajectory, knot_times, v0, goal) -> HermiteTrajectory:
