@@ -7,9 +7,11 @@ plant and turns the mapper's grasp commands into weld constraints:
   the pads than their opening, its centre near the grasp point between them (where
   mapping.grasp_position brings the gripper: within GRASP_APPROACH_TOLERANCE along the approach,
   within the free space beside it plus GRASP_ACROSS_TOLERANCE across the pads, and at least
-  GRASP_PAD_OVERLAP of it between them along their width), and tilted at most GRASP_TILT_TOLERANCE_DEG; the closing
+  GRASP_PAD_OVERLAP of it between them along their width), and tilted at most
+  GRASP_TILT_TOLERANCE_DEG towards a pad and GRASP_CLAMP_TILT_TOLERANCE_DEG along them; the closing
   pads turn it face-on to them. Then the weld of the nearest face-on grasp is switched on (the
-  object is pulled the last millimetres into it) and it moves with the hand as a plant body. Otherwise nothing is held and a failed grasp is logged with the reason.
+  object is pulled the last millimetres into it) and it moves with the hand as a plant body.
+  Otherwise nothing is held and a failed grasp is logged with the reason.
 - release: the weld is switched off; the object falls and settles on whatever is under it.
 
 Drake keeps a constraint's active status in the plant context's parameters, which no system may
@@ -45,9 +47,13 @@ down still picks it up by its edge."""
 GRASP_PAD_HALF_WIDTH = 0.0132
 """Half the finger pads' width along z of gripper_link [m] (the finger boxes, models/fetch/fetch.sdf)."""
 GRASP_TILT_TOLERANCE_DEG = 20.0
-"""How far [deg] the object's up axis may be from the gripper's up axis. About that axis it may be
-turned any way that fits between the pads: closing, they turn it face-on (the nearest of the
-four grasps, scene_bodies.nominal_grasps)."""
+"""How far [deg] the object's up axis may lean from the gripper's up axis towards a finger pad (its
+faces then meet the pads at that angle). About the up axis it may be turned any way that fits
+between the pads: closing, they turn it face-on (the nearest of the four grasps,
+scene_bodies.nominal_grasps)."""
+GRASP_CLAMP_TILT_TOLERANCE_DEG = 40.0
+"""How far [deg] it may lean along the pads (about the closing axis): the pads still lie flat on its
+faces; the weld then stands it up in the hand."""
 
 
 @dataclass(frozen=True)
@@ -95,10 +101,17 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float, round_shape: bool = False
     width = float(min(size[0], size[1]) if round_shape else np.abs(R_GO[1, :]) @ np.asarray(size))
     if width > pad_gap:
         return None, f"it is {width * 1000:.0f} mm across, wider than the open fingers ({pad_gap * 1000:.0f} mm)"
-    tilt = float(np.degrees(np.arccos(np.clip(R_GO[:, 2] @ GRIPPER_UP_AXIS_G, -1.0, 1.0))))
-    if tilt > GRASP_TILT_TOLERANCE_DEG:
-        return None, (f"it is tilted {tilt:.0f} deg from the gripper's up axis "
+    # Its up axis in G (nominally GRIPPER_UP_AXIS_G = -x): leaning towards a pad (y) turns its faces
+    # against the pads; leaning along them (z), about the closing axis, leaves them flat on its faces.
+    up = R_GO[:, 2]
+    towards_pad = float(np.degrees(np.arcsin(np.clip(abs(up[1]), 0.0, 1.0))))
+    along_pads = float(np.degrees(np.arctan2(abs(up[2]), up @ GRIPPER_UP_AXIS_G)))
+    if towards_pad > GRASP_TILT_TOLERANCE_DEG:
+        return None, (f"it is tilted {towards_pad:.0f} deg towards a finger pad "
                       f"(tolerance {GRASP_TILT_TOLERANCE_DEG:.0f} deg)")
+    if along_pads > GRASP_CLAMP_TILT_TOLERANCE_DEG:
+        return None, (f"it is tilted {along_pads:.0f} deg along the finger pads "
+                      f"(tolerance {GRASP_CLAMP_TILT_TOLERANCE_DEG:.0f} deg)")
     # The closing fingers turn it to the nearest grasp with a pair of its faces against the pads.
     angles = []
     for X_GO_nominal, _ in welds:
