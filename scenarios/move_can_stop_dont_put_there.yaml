@@ -1,8 +1,8 @@
 # The paper's Fig. 1: "move the can on the table", then "stop" while the can is on its way (the
-# arm carries it from about 1.5 s to 3 s), then "don't put it there": the can goes elsewhere.
+# arm carries it from about 2.4 s to 4 s), then "don't put it there": the can goes elsewhere.
 name: move_can_stop_dont_put_there
 random_seed: 0
-duration: 10.0
+duration: 12.0
 robot:
   base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}
   torso_lift: 0.2
@@ -17,8 +17,8 @@ objects:
   - {name: book, category: book, color: blue, size: [0.22, 0.3, 0.03], pose: {xyz: [0.72, 0.1, 0.735]}}
 language:
   - {time: 0.0, text: "move the can on the table"}
-  - {time: 2.4, text: "stop"}
-  - {time: 4.0, text: "don't put it there"}
+  - {time: 2.8, text: "stop"}
+  - {time: 4.5, text: "don't put it there"}
 expect:
   place: {object: can, on: table}
   collision_free: true

@@ -61,8 +61,15 @@ def test_dont_put_it_there_puts_the_can_away_from_the_first_spot(fig1):
 
 
 def test_no_grasp_or_release_while_the_hand_moves(fig1):
-    _, _, worlds, _ = fig1
+    _, report, worlds, _ = fig1
     changes = [(a, b) for a, b in zip(worlds, worlds[1:]) if a.robot.holding != b.robot.holding]
     assert [(a.robot.holding, b.robot.holding) for a, b in changes] == [(None, "can"), ("can", None)]
-    for before, _ in changes:  # the last sample before the grasp (after it, the retreat starts at once)
-        assert _speed(before) <= ARRIVAL_SPEED
+    # The mapper decides (and asks for the next plan) just before the holding changes, between two
+    # logged samples 0.02 s apart, while a braking hand slows by up to 0.04 m/s: the hand's speed at
+    # the decision is interpolated between the samples around it.
+    times = np.array([w.time for w in worlds])
+    speeds = np.array([_speed(w) for w in worlds])
+    for before, after in changes:
+        decided = max(p["time"] for p in report["plans"] if p["time"] <= after.time)
+        assert after.time - decided < 0.05  # the decision that changed the holding
+        assert np.interp(decided, times, speeds) <= ARRIVAL_SPEED, decided
