@@ -37,7 +37,6 @@ def test_the_table_one_command_is_never_in_the_corpus(samples):
     r"\b(that|which) (is|'s) (n't|not) (coloured |painted )?\w+ (or|nor) \w+",  # negated colours
     r"\b(in|of|from) the (front |back |far |near |rear |middle )?(row|line)\b",  # rows
     r"\b(at|on) (my|your) (left|right) end\b",  # a row's ends
-    r"\b(toward|towards|closer to) the\b",  # moving toward a landmark
     r"\b(tall|tallest)\b",  # height, not volume
     r"\bin the corner\b",
 ])

@@ -129,12 +129,3 @@ def sizes_world(make_world, table_top):
 ])
 def test_size_words_select_by_height_or_volume(grounder, make_world, table_top, text, expected):
     assert pick(grounder, text, sizes_world(make_world, table_top)) == expected
-
-
-def test_moving_towards_a_landmark_is_a_motion_toward_it(grounder, make_world):
-    # Not a placement on the plate (the reading the words "move ... the plate" would give).
-    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("plate", "plate", "white", (0.8, -0.25)),
-                        ("box", "box", "brown", (1.0, 0.1))], holding="cup")
-    result = grounder.ground("move towards the plate", world)
-    assert result.understood, result.reason
-    assert (result.command, result.relation, result.reference) == ("move", "toward", "plate")

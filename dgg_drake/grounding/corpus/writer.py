@@ -73,7 +73,7 @@ class CommandWriter(ReferringWriter):
     def write(self) -> Sample | None:
         forms = ["pick", "bare", "place", "move_direction", "move_object", "move_to", "move_speed", "stop", "keep",
                  "release", "compound", "paper", "conversation"]
-        p = np.array([0.22, 0.08, 0.2, 0.08, 0.07, 0.04, 0.03, 0.04, 0.04, 0.02, 0.14, 0.06, 0.05])
+        p = np.array([0.22, 0.08, 0.2, 0.08, 0.07, 0.03, 0.03, 0.04, 0.04, 0.02, 0.14, 0.06, 0.05])
         form = self.choose(forms, p / p.sum())
         movable = [n for n, m in zip(self.scene.names, self.scene.movable) if m]
         if not movable:
@@ -373,8 +373,6 @@ class CommandWriter(ReferringWriter):
             j = pick[0]
             self._realise_pp("at", ObjectGrounding(s.names[j]), "")
             return [self._truth("move", False, None, s.names[j], "at")]
-        if self.rng.random() < 0.3:
-            return self._move_toward_object()
         relation = self.choose(["toward", "away_from"])
         agent = self.choose(["speaker", "robot"]) if relation == "away_from" else "speaker"
         phrase = self.surface(relation)
@@ -382,24 +380,6 @@ class CommandWriter(ReferringWriter):
         self.r.add(phrase, _PREP_TAGS.get(phrase, _tags_for(phrase, "IN")), "PP", location)
         self._np_word("me" if agent == "speaker" else "you", "PRP", Agent(agent))
         return [self._truth("move", False, None, agent, relation)]
-
-    def _move_toward_object(self):
-        """"move it toward the box", "go closer to the bowl", "slide away from the laptop": a
-        motion along the line to a landmark, with the held object said as "it" or not said."""
-        s = self.scene
-        obj = None
-        if s.held >= 0 and self.rng.random() < 0.7:
-            obj = s.names[s.held]
-            self._np_word("it", "PRP", ObjectGrounding(obj))
-        # Landmarks drawn as for a placement, the table included: a place reading of the same
-        # words is a flipped example, and leaving the table out taught that placements go there.
-        pick = self.landmark_ref({s.held})
-        if pick is None:
-            return None
-        j = pick[0]
-        relation = self.choose(["toward", "toward", "away_from"])
-        self._realise_pp(relation, ObjectGrounding(s.names[j]), "")
-        return [self._truth("move", False, obj, s.names[j], relation)]
 
     def _form_move_speed(self):
         self.verb("move", particle_shift_ok=False)
