@@ -69,7 +69,7 @@ def test_no_grasp_or_release_while_the_hand_moves(fig1):
     # the decision is interpolated between the samples around it.
     times = np.array([w.time for w in worlds])
     speeds = np.array([_speed(w) for w in worlds])
-    for before, after in changes:
+    for _, after in changes:
         decided = max(p["time"] for p in report["plans"] if p["time"] <= after.time)
         assert after.time - decided < 0.05  # the decision that changed the holding
         assert np.interp(decided, times, speeds) <= ARRIVAL_SPEED, decided
