@@ -162,9 +162,10 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
                                  "max_speed_mps": worst, "samples_in_zone": len(speeds)}
     if e.collision_free:
         checks["collision_free"] = {"ok": collisions == 0, "collisions": collisions}
-    disturbed = disturbed_objects(worlds)
-    unexpected = [name for name in disturbed if name not in e.may_disturb]
-    checks["undisturbed"] = {"ok": not unexpected, "disturbed": disturbed, "may_disturb": list(e.may_disturb)}
+    if failed_grasps is not None:  # objects are bodies: they can be bumped (kinematic ones cannot)
+        disturbed = disturbed_objects(worlds)
+        unexpected = [name for name in disturbed if name not in e.may_disturb]
+        checks["undisturbed"] = {"ok": not unexpected, "disturbed": disturbed, "may_disturb": list(e.may_disturb)}
     if failed_grasps:
         checks["grasps"] = {"ok": False, "failed": list(failed_grasps)}
     done = completion_time(worlds)

@@ -138,7 +138,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     final_world = worlds[-1]
     grasps = simulation.grasp_attempts()
     evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts),
-                                       failed_grasps=[g.object for g in grasps if not g.held])
+                                       failed_grasps=None if simulation.physical_objects is None
+                                       else [g.object for g in grasps if not g.held])
     events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
@@ -163,7 +164,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
                                    for part, (d, obj) in sorted(log.per_part.items())},
         "final_ee_position": final_world.robot.gripper_position.tolist(),
         "objects": [object_pose_entry(o) for o in final_world.objects],
-        "disturbed": checks["undisturbed"]["disturbed"],
+        "disturbed": checks["undisturbed"]["disturbed"] if "undisturbed" in checks else None,  # None: not measured
         "grasps": [{"time": g.time, "object": g.object, "held": g.held, "message": g.message} for g in grasps],
         "physics": simulation.physical_objects is not None,
         "holding": final_world.robot.holding,
