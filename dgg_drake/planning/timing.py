@@ -16,6 +16,8 @@ Toppra gridpoint), which the rest of the system (splicing, warm starts, the trac
 
 from __future__ import annotations
 
+import contextlib
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -114,7 +116,8 @@ def retime_to_limits(
         toppra.AddJointAccelerationLimit(-acceleration, acceleration)
         if speed_limits is not None:
             toppra.AddFrameTranslationalSpeedLimit(model.gripper_frame, speed_limits)
-        s_of_t = toppra.SolvePathParameterization(1.0 if moving else 0.0, 0.0)
+        with _drake_log_quiet():  # no parameterisation is an answer (None), handled below
+            s_of_t = toppra.SolvePathParameterization(1.0 if moving else 0.0, 0.0)
         if s_of_t is not None:
             break
     if s_of_t is None:
@@ -201,3 +204,16 @@ def _distance_to_boxes(points, objects) -> np.ndarray:
         outside = np.maximum(np.abs(p_O) - 0.5 * np.asarray(obj.size), 0.0)
         nearest = np.minimum(nearest, np.linalg.norm(outside, axis=1))
     return nearest
+
+
+@contextlib.contextmanager
+def _drake_log_quiet():
+    """Drake's log without its ERROR lines: Toppra logs one for every path it cannot parameterise
+    ("Initial velocity not controllable"), which here is an answer the caller handles."""
+    logger = logging.getLogger("drake")
+    level = logger.level
+    logger.setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
