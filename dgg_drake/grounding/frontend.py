@@ -331,13 +331,7 @@ class FrontEnd:
         return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
 
     def _tags(self, tokens: list[str]) -> list[str]:
-        """The tagger's tags, except that a word the vocabulary knows only as a command verb is a
-        verb at the start of a clause (the tagger reads "grab" in ", grab that" as a noun)."""
-        tags = discourse.tags_of(self._tag, tokens)
-        for k, word in enumerate(tokens):
-            if (k == 0 or tokens[k - 1] == ",") and self._word_tags.get(word) == {"VB"}:
-                tags[k] = "VB"
-        return tags
+        return discourse.tags_of(self._tag, tokens)
 
     def _discourse(self, sentence: list[str], previous: str, scene: frozenset[str], correcting: bool = False) -> list[str]:
         """One command sentence with its discourse rewrites (discourse.py): a correction of the
