@@ -66,23 +66,32 @@ def human(model_dir: str | None, halves: list[str], show_failures: bool) -> None
     for half in halves:
         scores = score_items(grounder, load_items(EVAL_DIR / f"{half}.yaml"))
         s = scores.summary()
-        print(f"{half}: {s['count']} commands: fully right {s['fully_right']:.3f}; "
-              f"wrong {s['wrong']}, of which flagged (understood false or ambiguous) {s['flagged_among_wrong']:.3f}; "
-              f"expected calibration error {s['expected_calibration_error']:.3f} "
-              f"(a perfectly calibrated model would show {s['calibrated_ece'][0]:.3f}, p90 {s['calibrated_ece'][1]:.3f}); "
-              f"dgg_ms median {s['median_ms']:.2f}, p99 {s['p99_ms']:.2f}")
-        print("  reliability (probability bin: readings right / count):",
-              ", ".join(f"[{lo:.1f},{hi:.1f}) {acc:.2f}/{n}" for lo, hi, acc, n in scores.reliability()))
+        print(
+            f"{half}: {s['count']} commands: fully right {s['fully_right']:.3f}; "
+            f"wrong {s['wrong']}, of which flagged (understood false or ambiguous) {s['flagged_among_wrong']:.3f}; "
+            f"expected calibration error {s['expected_calibration_error']:.3f} "
+            f"(a perfectly calibrated model would show {s['calibrated_ece'][0]:.3f}, "
+            f"p90 {s['calibrated_ece'][1]:.3f}); "
+            f"dgg_ms median {s['median_ms']:.2f}, p99 {s['p99_ms']:.2f}"
+        )
+        print(
+            "  reliability (probability bin: readings right / count):",
+            ", ".join(f"[{lo:.1f},{hi:.1f}) {acc:.2f}/{n}" for lo, hi, acc, n in scores.reliability()),
+        )
         for title, key in (("voice", lambda item: [item.voice]), ("tag", lambda item: item.tags)):
             print(f"  by {title}:", ", ".join(f"{name} {acc:.2f} ({n})" for name, (n, acc) in scores.by(key).items()))
         if show_failures and half == "dev":
             for item_score in scores.items:
                 if not item_score.fully_right:
                     r = item_score.result
-                    print(f"    {item_score.item.id}: {item_score.item.text!r} -> {r.command} {r.object} "
-                          f"{r.reference} {r.relation} understood={r.understood} ambiguous={r.ambiguous} "
-                          f"p={r.probability:.2f} {r.reason!r}; wrong: {', '.join(item_score.mismatches)}; "
-                          f"expected {item_score.item.expect}")
+                    print(
+                        f"    {item_score.item.id}: {item_score.item.text!r} -> {r.command} {r.object} "
+                        f"{r.reference} {r.relation} understood={r.understood} ambiguous={r.ambiguous} "
+                        f"p={r.probability:.2f} {r.reason!r}; wrong: {', '.join(item_score.mismatches)}; "
+                        f"expected {item_score.item.expect}"
+                    )
+
+
 FRONT_END_COMMANDS = [
     "could you please, um, pick up the red block",
     "would you mind putting the yelow blok on the plate when you get a chance",
@@ -105,9 +114,11 @@ def front_end_timing(grounder: Grounder, samples, repeats: int = 3) -> None:
                 grounder.front_end.read(text, words)
                 front.append(1000.0 * (time.perf_counter() - t0))
                 whole.append(grounder.ground(text, world).dgg_ms)
-    print(f"front end: median {np.median(front):.3f} ms, p99 {np.percentile(front, 99):.3f} ms; "
-          f"whole DGG: median {np.median(whole):.2f} ms, p99 {np.percentile(whole, 99):.2f} ms "
-          f"({len(front)} commands; front end {np.median(front) / np.median(whole):.0%} of the median)")
+    print(
+        f"front end: median {np.median(front):.3f} ms, p99 {np.percentile(front, 99):.3f} ms; "
+        f"whole DGG: median {np.median(whole):.2f} ms, p99 {np.percentile(whole, 99):.2f} ms "
+        f"({len(front)} commands; front end {np.median(front) / np.median(whole):.0%} of the median)"
+    )
 
 
 def main():
@@ -130,11 +141,15 @@ def main():
     if args.front_end:
         front_end_timing(Grounder.load(), test)
         return
-    print(f"held-out test set: {len(test)} commands, "
-          f"{sum(s.synonym_held_out for s in test)} with held-out synonyms, "
-          f"{sum('+' in s.form for s in test)} with held-out forms")
-    print(f"{'samples':>8} {'generate_s':>10} {'train_s':>8} {'accuracy':>8} {'synonyms':>8} {'forms':>8} "
-          f"{'median_ms':>9} {'p90_ms':>7}")
+    print(
+        f"held-out test set: {len(test)} commands, "
+        f"{sum(s.synonym_held_out for s in test)} with held-out synonyms, "
+        f"{sum('+' in s.form for s in test)} with held-out forms"
+    )
+    print(
+        f"{'samples':>8} {'generate_s':>10} {'train_s':>8} {'accuracy':>8} {'synonyms':>8} {'forms':>8} "
+        f"{'median_ms':>9} {'p90_ms':>7}"
+    )
     for size in args.sizes:
         t0 = time.perf_counter()
         train = CorpusGenerator(seed=args.seed).samples(size)
@@ -144,12 +159,18 @@ def main():
         train_s = time.perf_counter() - t0
         result = evaluate(grounder, test)
         median_ms, p90_ms, _ = timing(grounder, test)
-        print(f"{size:>8} {generate_s:>10.1f} {train_s:>8.1f} {result['accuracy']:>8.3f} "
-              f"{result['held_out_synonym_accuracy']:>8.3f} {result['held_out_form_accuracy']:>8.3f} "
-              f"{median_ms:>9.2f} {p90_ms:>7.2f}", flush=True)
-    print("accuracy: command, object and reference of every clause right; synonyms/forms: the commands "
-          "using a held-out synonym / sentence form; *_ms: dgg_ms over", len(TIMING_COMMANDS),
-          "commands x 20 scenes (<= 15 objects) x 3")
+        print(
+            f"{size:>8} {generate_s:>10.1f} {train_s:>8.1f} {result['accuracy']:>8.3f} "
+            f"{result['held_out_synonym_accuracy']:>8.3f} {result['held_out_form_accuracy']:>8.3f} "
+            f"{median_ms:>9.2f} {p90_ms:>7.2f}",
+            flush=True,
+        )
+    print(
+        "accuracy: command, object and reference of every clause right; synonyms/forms: the commands "
+        "using a held-out synonym / sentence form; *_ms: dgg_ms over",
+        len(TIMING_COMMANDS),
+        "commands x 20 scenes (<= 15 objects) x 3",
+    )
 
 
 if __name__ == "__main__":

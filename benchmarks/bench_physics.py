@@ -41,14 +41,16 @@ def main(argv=None) -> int:
         walls = {}
         for _ in range(args.repeat):
             for physics in (False, True):
-                run = RunScenario(scenario, grounder=grounder, planning_latency=args.planning_latency,
-                                  physics=physics)
+                run = RunScenario(scenario, grounder=grounder, planning_latency=args.planning_latency, physics=physics)
                 r = run.report
                 mode = "physics" if physics else "kinematic"
                 walls.setdefault(mode, []).append(r["wall_time_s"])
-                print(f"{scenario.name:40s} {mode:10s} {'yes' if r['success'] else 'NO ':3s} "
-                      f"{r['collisions']:4d} {','.join(r['disturbed']) or '-':10s} {r['sim_time_s']:6.1f} "
-                      f"{r['wall_time_s']:7.2f} {r['real_time_factor']:5.2f}", flush=True)
+                print(
+                    f"{scenario.name:40s} {mode:10s} {'yes' if r['success'] else 'NO ':3s} "
+                    f"{r['collisions']:4d} {','.join(r['disturbed']) or '-':10s} {r['sim_time_s']:6.1f} "
+                    f"{r['wall_time_s']:7.2f} {r['real_time_factor']:5.2f}",
+                    flush=True,
+                )
         ratio = sum(walls["physics"]) / sum(walls["kinematic"])
         ratios.append(ratio)
         print(f"{scenario.name:40s} wall time physics / kinematic: {ratio:.2f}", flush=True)

@@ -103,9 +103,7 @@ def solve_kto(model, context, start, target, options: PlannerOptions) -> dict:
     tolerance = 0.1 * options.target_tolerance
     margin, influence = options.collision_margin, options.influence_distance_offset
     ik = InverseKinematics(plant, plant_context, with_joint_limits=True)
-    ik.AddPositionConstraint(
-        model.gripper_frame, np.zeros(3), world_frame, target - tolerance, target + tolerance
-    )
+    ik.AddPositionConstraint(model.gripper_frame, np.zeros(3), world_frame, target - tolerance, target + tolerance)
     ik.AddMinimumDistanceLowerBoundConstraint(margin, influence)
     ik.get_mutable_prog().AddQuadraticErrorCost(0.1 * np.eye(7), start, ik.q())
     seed = READY if start is TUCKED_ARM_POSITIONS else start
@@ -125,17 +123,20 @@ def solve_kto(model, context, start, target, options: PlannerOptions) -> dict:
     trajopt.AddPathPositionConstraint(start, start, 0.0)
     trajopt.AddPathVelocityConstraint(np.zeros(7), np.zeros(7), 0.0)
     goal = PositionConstraint(
-        plant, world_frame, target - tolerance, target + tolerance, model.gripper_frame,
-        np.zeros(3), plant_context,
+        plant,
+        world_frame,
+        target - tolerance,
+        target + tolerance,
+        model.gripper_frame,
+        np.zeros(3),
+        plant_context,
     )
     trajopt.AddPathPositionConstraint(goal, 1.0)
     trajopt.AddPathVelocityConstraint(np.zeros(7), np.zeros(7), 1.0)
     collision = MinimumDistanceLowerBoundConstraint(plant, margin, plant_context, None, influence)
     for s in np.linspace(0.0, 1.0, 25):
         trajopt.AddPathPositionConstraint(collision, s)
-    trajopt.SetInitialGuess(
-        BsplineTrajectory(trajopt.basis(), np.linspace(start, q_goal, num_control_points).T)
-    )
+    trajopt.SetInitialGuess(BsplineTrajectory(trajopt.basis(), np.linspace(start, q_goal, num_control_points).T))
     solver_options = SolverOptions()
     solver_options.SetOption(SnoptSolver.id(), "Major optimality tolerance", options.optimality_tolerance)
     solver_options.SetOption(SnoptSolver.id(), "Major feasibility tolerance", options.feasibility_tolerance)
@@ -153,8 +154,7 @@ def solve_kto(model, context, start, target, options: PlannerOptions) -> dict:
 
 
 def solve_ours(planner: MotionPlanner, world, start, target, check_model, check_context) -> dict:
-    H = CostParameters(collision_weight=1.0, smoothness_weight=1.0, position_weight=1.0,
-                       target_position=target)
+    H = CostParameters(collision_weight=1.0, smoothness_weight=1.0, position_weight=1.0, target_position=target)
     started = time.process_time()
     result = planner.plan(world, H, start, np.zeros(7), None)
     elapsed = time.process_time() - started
@@ -179,15 +179,21 @@ def reaction_times() -> None:
     from dgg_drake.simulation import RunScenario
 
     report = RunScenario(LoadScenario(filename=paths.DEFAULT_SCENARIO)).report
-    print(f"\nin-simulation replans of {paths.DEFAULT_SCENARIO.name} (measured latency): "
-          f"success {report['success']}, collisions {report['collisions']}")
+    print(
+        f"\nin-simulation replans of {paths.DEFAULT_SCENARIO.name} (measured latency): "
+        f"success {report['success']}, collisions {report['collisions']}"
+    )
     for event in report["events"]:
-        print(f"  t={event['time']:5.2f} s  {event['text']!r:36s} planning {event['planning_ms'] or 0:7.1f} ms"
-              f"  reaction {event['reaction_s'] if event['reaction_s'] is not None else float('nan'):.3f} s")
+        print(
+            f"  t={event['time']:5.2f} s  {event['text']!r:36s} planning {event['planning_ms'] or 0:7.1f} ms"
+            f"  reaction {event['reaction_s'] if event['reaction_s'] is not None else float('nan'):.3f} s"
+        )
     for plan in report["plans"]:
         reaction = (plan["effective_time"] - plan["time"]) if plan["effective_time"] is not None else float("nan")
-        print(f"  plan {plan['sequence']}: requested t={plan['time']:.3f} s, planning {plan['planning_ms']:.1f} ms,"
-              f" in effect after {reaction:.3f} s")
+        print(
+            f"  plan {plan['sequence']}: requested t={plan['time']:.3f} s, planning {plan['planning_ms']:.1f} ms,"
+            f" in effect after {reaction:.3f} s"
+        )
 
 
 def main() -> None:
@@ -203,8 +209,10 @@ def main() -> None:
     free_planner = MotionPlanner(world, dataclasses.replace(options, approach_speed=None))
     check_model = PlanningModel(world, options.finger_position)
     check_context = check_model.create_context()
-    print(f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
-          f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}")
+    print(
+        f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
+        f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}"
+    )
     rows, shipped_durations = [], []
     for start_name, start in STARTS.items():
         for target in TARGETS:
@@ -213,9 +221,7 @@ def main() -> None:
             solve_ours(planner, world, start, target, check_model, check_context)  # warm-up
             ours, theirs, shipped = [], [], []
             for _ in range(args.repeats):
-                ours.append(
-                    solve_ours(free_planner, world, start, target, check_model, check_context)
-                )
+                ours.append(solve_ours(free_planner, world, start, target, check_model, check_context))
                 shipped.append(solve_ours(planner, world, start, target, check_model, check_context))
                 theirs.append(solve_kto(check_model, check_context, start, target, options))
             o, k = ours[-1], theirs[-1]
@@ -224,28 +230,37 @@ def main() -> None:
             k_time = statistics.median(r["time"] for r in theirs)
             rows.append((o_time, k_time, o, k))
             name = f"{start_name} -> {np.round(target, 2).tolist()}"
-            print(f"{name:30s} {1e3 * o_time:8.1f} {1e3 * k_time:8.1f} {o_time / k_time:5.2f} "
-                  f"{o['duration']:7.2f} {k['duration']:6.2f} {o['duration'] / k['duration']:5.2f} "
-                  f"{'Y' if ok(o) else 'n'}/{'Y' if ok(k) else 'n':3s} "
-                  f"{1e3 * o['clearance']:+6.1f}/{1e3 * k['clearance']:+6.1f} "
-                  f"{o['path_ratio']:4.2f}/{k['path_ratio']:4.2f} "
-                  f"{1e2 * o['peak']:5.1f}/{1e2 * k['peak']:5.1f}")
+            print(
+                f"{name:30s} {1e3 * o_time:8.1f} {1e3 * k_time:8.1f} {o_time / k_time:5.2f} "
+                f"{o['duration']:7.2f} {k['duration']:6.2f} {o['duration'] / k['duration']:5.2f} "
+                f"{'Y' if ok(o) else 'n'}/{'Y' if ok(k) else 'n':3s} "
+                f"{1e3 * o['clearance']:+6.1f}/{1e3 * k['clearance']:+6.1f} "
+                f"{o['path_ratio']:4.2f}/{k['path_ratio']:4.2f} "
+                f"{1e2 * o['peak']:5.1f}/{1e2 * k['peak']:5.1f}"
+            )
     both = [(o_t, k_t, o, k) for o_t, k_t, o, k in rows if ok(o) and ok(k)]
-    print(f"\nsolved: ours {sum(ok(r[2]) for r in rows)}/{len(rows)}, "
-          f"KTO {sum(ok(r[3]) for r in rows)}/{len(rows)}")
-    print(f"total CPU time ratio ours/KTO: {sum(r[0] for r in rows) / sum(r[1] for r in rows):.2f} "
-          f"(median per problem {statistics.median(r[0] / r[1] for r in rows):.2f})")
+    print(f"\nsolved: ours {sum(ok(r[2]) for r in rows)}/{len(rows)}, KTO {sum(ok(r[3]) for r in rows)}/{len(rows)}")
+    print(
+        f"total CPU time ratio ours/KTO: {sum(r[0] for r in rows) / sum(r[1] for r in rows):.2f} "
+        f"(median per problem {statistics.median(r[0] / r[1] for r in rows):.2f})"
+    )
     if both:
-        print(f"motion duration ratio ours/KTO on the {len(both)} both solved: total "
-              f"{sum(r[2]['duration'] for r in both) / sum(r[3]['duration'] for r in both):.2f}, "
-              f"median {statistics.median(r[2]['duration'] / r[3]['duration'] for r in both):.2f}, "
-              f"max {max(r[2]['duration'] / r[3]['duration'] for r in both):.2f}")
-    print(f"with the shipped approach speed limit (0.2 m/s over the last 10 cm): duration ratio "
-          f"median {statistics.median(shipped_durations):.2f}, max {max(shipped_durations):.2f}")
-    print(f"min clearance: ours {1e3 * min(r[2]['clearance'] for r in rows):+.1f} mm, "
-          f"KTO {1e3 * min(r[3]['clearance'] for r in rows):+.1f} mm; "
-          f"path/line ours max {max(r[2]['path_ratio'] for r in rows):.2f}, "
-          f"peak height ours max {1e2 * max(r[2]['peak'] for r in rows):.1f} cm")
+        print(
+            f"motion duration ratio ours/KTO on the {len(both)} both solved: total "
+            f"{sum(r[2]['duration'] for r in both) / sum(r[3]['duration'] for r in both):.2f}, "
+            f"median {statistics.median(r[2]['duration'] / r[3]['duration'] for r in both):.2f}, "
+            f"max {max(r[2]['duration'] / r[3]['duration'] for r in both):.2f}"
+        )
+    print(
+        f"with the shipped approach speed limit (0.2 m/s over the last 10 cm): duration ratio "
+        f"median {statistics.median(shipped_durations):.2f}, max {max(shipped_durations):.2f}"
+    )
+    print(
+        f"min clearance: ours {1e3 * min(r[2]['clearance'] for r in rows):+.1f} mm, "
+        f"KTO {1e3 * min(r[3]['clearance'] for r in rows):+.1f} mm; "
+        f"path/line ours max {max(r[2]['path_ratio'] for r in rows):.2f}, "
+        f"peak height ours max {1e2 * max(r[2]['peak'] for r in rows):.1f} cm"
+    )
     if not args.no_scenario:
         reaction_times()
 

@@ -44,9 +44,7 @@ def _warm_up(seed: int, max_duration, kinds) -> None:
     tasks.run_episode(seed + 1, 0, min(max_duration or 1.0, 1.0), kinds)
 
 
-def _on_cluster(
-    workers: int, seed: int, indices, max_duration, kinds
-) -> tuple[float, float | None]:
+def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None]:
     """(seconds for the episodes after the warm-up, empty-task round trip [ms] or None)."""
     client, cluster = _open_client(workers, None)
     try:
@@ -60,10 +58,7 @@ def _on_cluster(
                 client.submit(_noop, i, pure=False).result()
             round_trip = (time.perf_counter() - started) / 200 * 1e3
         started = time.perf_counter()
-        futures = [
-            client.submit(tasks.run_episode, seed, i, max_duration, kinds, pure=False)
-            for i in indices
-        ]
+        futures = [client.submit(tasks.run_episode, seed, i, max_duration, kinds, pure=False) for i in indices]
         rows = client.gather(futures)
         elapsed = time.perf_counter() - started
         errors = [r["error"] for r in rows if r.get("error")]
@@ -76,17 +71,11 @@ def _on_cluster(
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
-    )
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--episodes", type=int, default=6)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument(
-        "--max-duration", type=float, default=4.0, help="cap per episode [s]; 0 for none"
-    )
-    parser.add_argument(
-        "--kinds", default=None, help="comma-separated episode kinds (default: all)"
-    )
+    parser.add_argument("--max-duration", type=float, default=4.0, help="cap per episode [s]; 0 for none")
+    parser.add_argument("--kinds", default=None, help="comma-separated episode kinds (default: all)")
     args = parser.parse_args()
     max_duration = args.max_duration or None
     kinds = tuple(args.kinds.split(",")) if args.kinds else None
@@ -107,13 +96,9 @@ def main() -> None:
     )
 
     one, round_trip = _on_cluster(1, args.seed, indices, max_duration, kinds)
-    print(
-        f"1 worker:    {one:7.1f} s  {60 * args.episodes / one:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}"
-    )
+    print(f"1 worker:    {one:7.1f} s  {60 * args.episodes / one:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
     two, _ = _on_cluster(2, args.seed, indices, max_duration, kinds)
-    print(
-        f"2 workers:   {two:7.1f} s  {60 * args.episodes / two:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}"
-    )
+    print(f"2 workers:   {two:7.1f} s  {60 * args.episodes / two:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
     print(f"speed-up 2 vs 1 workers: {one / two:.2f}x (goal >= 1.8x)")
     overhead = (one - direct) / args.episodes
     print(

@@ -118,11 +118,7 @@ class DiagramConfig:
 
     def __post_init__(self):
         if self.planning_latency is not None and not self.planning_latency >= 0:
-            raise ValueError(
-                f"DiagramConfig.planning_latency must be >= 0 s or None, got {self.planning_latency}"
-            )
-
-
+            raise ValueError(f"DiagramConfig.planning_latency must be >= 0 s or None, got {self.planning_latency}")
 
 
 @dataclass
@@ -179,9 +175,14 @@ class SimulationDiagram:
         return simulator
 
 
-def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder: Grounder | None = None,
-                planner_options: PlannerOptions | None = None,
-                config: DiagramConfig | None = None) -> SimulationDiagram:
+def MakeDiagram(
+    scenario: Scenario,
+    *,
+    meshcat: Meshcat | None = None,
+    grounder: Grounder | None = None,
+    planner_options: PlannerOptions | None = None,
+    config: DiagramConfig | None = None,
+) -> SimulationDiagram:
     """Builds the simulation Diagram of `scenario`.
 
     Args:
@@ -215,8 +216,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     plant.Finalize()
 
     q_arm = np.array([scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES])
-    q0 = fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift,
-                                    config.finger_opening)
+    q0 = fetch.fetch_plant_positions(plant, robot, q_arm, scenario.robot.torso_lift, config.finger_opening)
     arm_v = np.array([plant.GetJointByName(n, robot).velocity_start() for n in ARM_JOINT_NAMES])
     fingers = [plant.GetJointByName(j, robot).child_body().index() for j in fetch.FINGER_JOINTS]
 
@@ -230,15 +230,27 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
 
     scene_objects = physical_objects = None
     if bodies is not None:
-        objects = physical_objects = builder.AddNamedSystem("physical_objects", PhysicalObjects(
-            plant, bodies, gripper.index(), config.finger_opening,
-            update_period=_on_tick(config.scene_objects),
-        ))
+        objects = physical_objects = builder.AddNamedSystem(
+            "physical_objects",
+            PhysicalObjects(
+                plant,
+                bodies,
+                gripper.index(),
+                config.finger_opening,
+                update_period=_on_tick(config.scene_objects),
+            ),
+        )
     else:
-        objects = scene_objects = builder.AddNamedSystem("scene_objects", SceneObjects(
-            initial_world, scene_graph, plant, gripper.index(),
-            update_period=_on_tick(config.scene_objects),
-        ))
+        objects = scene_objects = builder.AddNamedSystem(
+            "scene_objects",
+            SceneObjects(
+                initial_world,
+                scene_graph,
+                plant,
+                gripper.index(),
+                update_period=_on_tick(config.scene_objects),
+            ),
+        )
         builder.Connect(
             scene_objects.GetOutputPort("geometry_pose"),
             scene_graph.get_source_pose_port(scene_objects.source_id),
@@ -273,36 +285,44 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     builder.Connect(objects.GetOutputPort("object_poses"), world_state.GetInputPort("object_poses"))
     builder.Connect(objects.GetOutputPort("holding"), world_state.GetInputPort("holding"))
 
-    world_logger = builder.AddNamedSystem(
-        "world_state_logger", WorldStateLogger(period=_on_tick(config.world_logger))
-    )
+    world_logger = builder.AddNamedSystem("world_state_logger", WorldStateLogger(period=_on_tick(config.world_logger)))
     builder.Connect(world_state.GetOutputPort("world_state"), world_logger.GetInputPort("world_state"))
 
-    clearance_monitor = builder.AddNamedSystem("clearance_monitor", ClearanceMonitor(
-        plant, scene_graph, initial_world, [gripper.index(), *fingers],
-        period=_on_tick(config.clearance_monitor),
-        object_geometries=None if bodies is None else {b.name: b.box_geometry for b in bodies},
-    ))
+    clearance_monitor = builder.AddNamedSystem(
+        "clearance_monitor",
+        ClearanceMonitor(
+            plant,
+            scene_graph,
+            initial_world,
+            [gripper.index(), *fingers],
+            period=_on_tick(config.clearance_monitor),
+            object_geometries=None if bodies is None else {b.name: b.box_geometry for b in bodies},
+        ),
+    )
     if bodies is not None:
         builder.Connect(scene_graph.get_query_output_port(), clearance_monitor.GetInputPort("query"))
     builder.Connect(plant.get_body_poses_output_port(), clearance_monitor.GetInputPort("body_poses"))
-    builder.Connect(
-        objects.GetOutputPort("object_poses"), clearance_monitor.GetInputPort("object_poses")
-    )
+    builder.Connect(objects.GetOutputPort("object_poses"), clearance_monitor.GetInputPort("object_poses"))
     builder.Connect(objects.GetOutputPort("holding"), clearance_monitor.GetInputPort("holding"))
 
     if grounder is None:
         grounder = Grounder.load(paths.DEFAULT_GROUNDING_MODEL_DIR)
-    grounding = builder.AddNamedSystem("grounding", GroundingSystem(
-        grounder, initial_world, period=config.grounding.period, offset=config.grounding.offset
-    ))
+    grounding = builder.AddNamedSystem(
+        "grounding",
+        GroundingSystem(grounder, initial_world, period=config.grounding.period, offset=config.grounding.offset),
+    )
     builder.Connect(language_source.GetOutputPort("command"), grounding.GetInputPort("command"))
     builder.Connect(world_state.GetOutputPort("world_state"), grounding.GetInputPort("world_state"))
 
-    mapper = builder.AddNamedSystem("constraint_mapper", ConstraintMapper(
-        initial_world, instructions_from_grounding, period=config.mapper.period,
-        offset=config.mapper.offset,
-    ))
+    mapper = builder.AddNamedSystem(
+        "constraint_mapper",
+        ConstraintMapper(
+            initial_world,
+            instructions_from_grounding,
+            period=config.mapper.period,
+            offset=config.mapper.offset,
+        ),
+    )
     builder.Connect(grounding.GetOutputPort("grounding"), mapper.GetInputPort("grounding"))
     builder.Connect(world_state.GetOutputPort("world_state"), mapper.GetInputPort("world_state"))
     builder.Connect(mapper.GetOutputPort("grasp"), objects.GetInputPort("grasp"))
@@ -315,7 +335,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
             period=config.optimizer.period,
             offset=config.optimizer.offset,
             planning_latency=config.planning_latency,
-        )
+        ),
     )
     builder.Connect(mapper.GetOutputPort("cost_parameters"), optimizer.GetInputPort("cost_parameters"))
     builder.Connect(world_state.GetOutputPort("world_state"), optimizer.GetInputPort("world_state"))
@@ -323,9 +343,9 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
 
     builder.Connect(mapper.GetOutputPort("grasp_target"), clearance_monitor.GetInputPort("grasp_target"))
 
-    pipeline_logger = builder.AddNamedSystem("pipeline_logger", PipelineLogger(
-        period=config.pipeline_logger.period, offset=config.pipeline_logger.offset
-    ))
+    pipeline_logger = builder.AddNamedSystem(
+        "pipeline_logger", PipelineLogger(period=config.pipeline_logger.period, offset=config.pipeline_logger.offset)
+    )
     builder.Connect(grounding.GetOutputPort("grounding"), pipeline_logger.GetInputPort("grounding"))
     for port in ("mapping_report", "cost_parameters"):
         builder.Connect(mapper.GetOutputPort(port), pipeline_logger.GetInputPort(port))
@@ -341,9 +361,12 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
     control_robot = fetch.AddFetch(control_plant, X_WB)
     control_plant.Finalize()
     assert control_plant.GetPositionNames(control_robot) == plant.GetPositionNames(robot)
-    tracker = builder.AddNamedSystem("trajectory_tracker", TrajectoryTracker(
-        fetch.arm_joint_indices(control_plant, control_robot), plant.GetPositions(plant_context, robot)
-    ))
+    tracker = builder.AddNamedSystem(
+        "trajectory_tracker",
+        TrajectoryTracker(
+            fetch.arm_joint_indices(control_plant, control_robot), plant.GetPositions(plant_context, robot)
+        ),
+    )
     builder.Connect(optimizer.GetOutputPort("trajectory"), tracker.GetInputPort("trajectory"))
 
     n = control_plant.num_positions()
@@ -355,7 +378,7 @@ def MakeDiagram(scenario: Scenario, *, meshcat: Meshcat | None = None, grounder:
             ki=np.zeros(n),
             kd=np.full(n, config.controller_kd),
             has_reference_acceleration=True,
-        )
+        ),
     )
     builder.Connect(plant.get_state_output_port(robot), controller.get_input_port_estimated_state())
     builder.Connect(tracker.GetOutputPort("desired_state"), controller.get_input_port_desired_state())
@@ -401,5 +424,3 @@ def _on_tick(event: PeriodicEvent) -> float:
     if event.offset != 0.0:
         raise ValueError(f"this system's periodic event has no offset; got {event}")
     return event.period
-
-

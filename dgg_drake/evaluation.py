@@ -77,8 +77,13 @@ def randomized_pick_red_scenario(seed: int, instruction: tuple[str, str]) -> Sce
     names_colors = (("red_1", "red"), ("red_2", "red"), ("blue_1", "blue"))
     table = [o for o in scenario.objects if o.category == "table"]
     scenario.objects = table + [
-        SceneObject(name=name, category="block", color=color, size=[0.05, 0.05, 0.05],
-                    pose=Pose(xyz=[float(p[0]), float(p[1]), 0.745], rpy_deg=[0.0, 0.0, float(rng.uniform(0, 90))]))
+        SceneObject(
+            name=name,
+            category="block",
+            color=color,
+            size=[0.05, 0.05, 0.05],
+            pose=Pose(xyz=[float(p[0]), float(p[1]), 0.745], rpy_deg=[0.0, 0.0, float(rng.uniform(0, 90))]),
+        )
         for (name, color), p in zip(names_colors, positions)
     ]
     # The scenario's own (tucked) start, perturbed: far enough from the table that "don't pick up
@@ -102,11 +107,19 @@ def pick_red_trial_outcome(report: dict) -> dict:
     holding = report.get("holding")
     reds = {"red_1", "red_2"}
     ok = (
-        first in reds and holding in reds and holding != first and report["collisions"] == 0
+        first in reds
+        and holding in reds
+        and holding != first
+        and report["collisions"] == 0
         and report["checks"].get("complete_before_end", {"ok": True})["ok"]
     )
-    return {"success": bool(ok), "first": first, "holding": holding, "duration_s": report["duration_s"],
-            "smoothness": report["smoothness"]}
+    return {
+        "success": bool(ok),
+        "first": first,
+        "holding": holding,
+        "duration_s": report["duration_s"],
+        "smoothness": report["smoothness"],
+    }
 
 
 def evaluate_scenario_files(files, grounder: Grounder | None = None, progress: bool = True) -> list[dict]:
@@ -117,25 +130,28 @@ def evaluate_scenario_files(files, grounder: Grounder | None = None, progress: b
         report = RunScenario(scenario, grounder=grounder).report
         dgg = [e["dgg_ms"] for e in report["events"] if e["dgg_ms"] is not None]
         planning = [p["planning_ms"] for p in report["plans"]]
-        rows.append({
-            "scenario": scenario.name,
-            "success": report["success"],
-            "failed_checks": sorted(k for k, v in report["checks"].items() if not v["ok"]),
-            "instructions": len(scenario.language),
-            "h_size": report.get("h_size"),
-            "duration_s": report["duration_s"],
-            "smoothness": report["smoothness"],
-            "min_clearance_m": report["min_clearance_m"],
-            "collisions": report["collisions"],
-            "median_dgg_ms": statistics.median(dgg) if dgg else None,
-            "median_planning_ms": statistics.median(planning) if planning else None,
-            "real_time_factor": report["real_time_factor"],
-        })
+        rows.append(
+            {
+                "scenario": scenario.name,
+                "success": report["success"],
+                "failed_checks": sorted(k for k, v in report["checks"].items() if not v["ok"]),
+                "instructions": len(scenario.language),
+                "h_size": report.get("h_size"),
+                "duration_s": report["duration_s"],
+                "smoothness": report["smoothness"],
+                "min_clearance_m": report["min_clearance_m"],
+                "collisions": report["collisions"],
+                "median_dgg_ms": statistics.median(dgg) if dgg else None,
+                "median_planning_ms": statistics.median(planning) if planning else None,
+                "real_time_factor": report["real_time_factor"],
+            }
+        )
     return rows
 
 
-def table_one(sizes=TABLE_ONE_SIZES, trials: int = 10, seed: int = 0, model_root: str | Path | None = None,
-              progress: bool = True) -> list[dict]:
+def table_one(
+    sizes=TABLE_ONE_SIZES, trials: int = 10, seed: int = 0, model_root: str | Path | None = None, progress: bool = True
+) -> list[dict]:
     """The paper's Table I, measured: one row per training-set size."""
     from dgg_drake.grounding.commands import train_model
 
@@ -158,18 +174,20 @@ def table_one(sizes=TABLE_ONE_SIZES, trials: int = 10, seed: int = 0, model_root
         good = [o for o in outcomes if o["success"]]
         durations = [o["duration_s"] for o in good if o["duration_s"] is not None]
         smoothness = [o["smoothness"] for o in good if o["smoothness"] is not None]
-        rows.append({
-            "training_samples": size,
-            "train_s": summary.get("train_total_s"),
-            "held_out_accuracy": summary.get("test", {}).get("accuracy"),
-            "success": len(good),
-            "trials": trials,
-            "duration_mean_s": float(np.mean(durations)) if durations else None,
-            "duration_std_s": float(np.std(durations)) if durations else None,
-            "smoothness_mean": float(np.mean(smoothness)) if smoothness else None,
-            "smoothness_std": float(np.std(smoothness)) if smoothness else None,
-            "outcomes": outcomes,
-        })
+        rows.append(
+            {
+                "training_samples": size,
+                "train_s": summary.get("train_total_s"),
+                "held_out_accuracy": summary.get("test", {}).get("accuracy"),
+                "success": len(good),
+                "trials": trials,
+                "duration_mean_s": float(np.mean(durations)) if durations else None,
+                "duration_std_s": float(np.std(durations)) if durations else None,
+                "smoothness_mean": float(np.mean(smoothness)) if smoothness else None,
+                "smoothness_std": float(np.std(smoothness)) if smoothness else None,
+                "outcomes": outcomes,
+            }
+        )
     return rows
 
 
@@ -178,29 +196,52 @@ def write_evaluation(out_dir: str | Path, scenario_rows: list[dict], table_one_r
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "evaluation.json", out / "evaluation.md"]
-    write_text_atomic(written[0], json.dumps({"scenarios": scenario_rows, "table_one": table_one_rows}, indent=2) + "\n")
-    lines = ["# dgg-drake evaluation", "", "## Scenarios", "",
-             "| scenario | success | duration s | smoothness | min clearance m | collisions | failed checks |",
-             "|---|---|---|---|---|---|---|"]
+    write_text_atomic(
+        written[0], json.dumps({"scenarios": scenario_rows, "table_one": table_one_rows}, indent=2) + "\n"
+    )
+    lines = [
+        "# dgg-drake evaluation",
+        "",
+        "## Scenarios",
+        "",
+        "| scenario | success | duration s | smoothness | min clearance m | collisions | failed checks |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for r in scenario_rows:
-        lines.append(f"| {r['scenario']} | {r['success']} | {_fmt(r['duration_s'])} | {_fmt(r['smoothness'])} | "
-                     f"{_fmt(r['min_clearance_m'], 3)} | {r['collisions']} | {', '.join(r['failed_checks'])} |")
+        lines.append(
+            f"| {r['scenario']} | {r['success']} | {_fmt(r['duration_s'])} | {_fmt(r['smoothness'])} | "
+            f"{_fmt(r['min_clearance_m'], 3)} | {r['collisions']} | {', '.join(r['failed_checks'])} |"
+        )
     passed = sum(r["success"] for r in scenario_rows)
-    lines += ["", f"{passed}/{len(scenario_rows)} scenarios succeed.", "",
-              "## Table II: running time per scenario (ms, this machine)", "",
-              "| scenario | instructions | median DGG ms | median planning ms | real-time factor |",
-              "|---|---|---|---|---|"]
+    lines += [
+        "",
+        f"{passed}/{len(scenario_rows)} scenarios succeed.",
+        "",
+        "## Table II: running time per scenario (ms, this machine)",
+        "",
+        "| scenario | instructions | median DGG ms | median planning ms | real-time factor |",
+        "|---|---|---|---|---|",
+    ]
     for r in scenario_rows:
-        lines.append(f"| {r['scenario']} | {r['instructions']} | {_fmt(r['median_dgg_ms'])} | "
-                     f"{_fmt(r['median_planning_ms'], 0)} | {_fmt(r['real_time_factor'])} |")
+        lines.append(
+            f"| {r['scenario']} | {r['instructions']} | {_fmt(r['median_dgg_ms'])} | "
+            f"{_fmt(r['median_planning_ms'], 0)} | {_fmt(r['real_time_factor'])} |"
+        )
     if table_one_rows:
-        lines += ["", "## Table I: success against training-set size", "",
-                  "| training samples | train s | held-out accuracy | success | duration s, mean (std) | smoothness, mean (std) |",
-                  "|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            "## Table I: success against training-set size",
+            "",
+            "| training samples | train s | held-out accuracy | success "
+            "| duration s, mean (std) | smoothness, mean (std) |",
+            "|---|---|---|---|---|---|",
+        ]
         for r in table_one_rows:
-            lines.append(f"| {r['training_samples']:,} | {_fmt(r['train_s'], 0)} | {_fmt(r['held_out_accuracy'], 3)} | "
-                         f"{r['success']}/{r['trials']} | {_fmt(r['duration_mean_s'])} ({_fmt(r['duration_std_s'])}) | "
-                         f"{_fmt(r['smoothness_mean'])} ({_fmt(r['smoothness_std'])}) |")
+            lines.append(
+                f"| {r['training_samples']:,} | {_fmt(r['train_s'], 0)} | {_fmt(r['held_out_accuracy'], 3)} | "
+                f"{r['success']}/{r['trials']} | {_fmt(r['duration_mean_s'])} ({_fmt(r['duration_std_s'])}) | "
+                f"{_fmt(r['smoothness_mean'])} ({_fmt(r['smoothness_std'])}) |"
+            )
         written.append(_plot_table_one(out / "table_one.png", table_one_rows))
     write_text_atomic(written[1], "\n".join(lines) + "\n")
     return written

@@ -55,9 +55,7 @@ def with_start(scenario: Scenario, q) -> Scenario:
     return changed
 
 
-def start_configuration(
-    scenario: Scenario, name: str, seed: int = 0, model: PlanningModel | None = None
-) -> np.ndarray:
+def start_configuration(scenario: Scenario, name: str, seed: int = 0, model: PlanningModel | None = None) -> np.ndarray:
     """The arm configuration (7,) of start `name` for `scenario` (see start_names).
 
     "random_k" is the k-th clear random start drawn with `seed` (the same seed and scene give the
@@ -68,9 +66,9 @@ def start_configuration(
     """
     if name in NAMED_STARTS:
         return np.array(NAMED_STARTS[name], dtype=float)
-    if not name.startswith("random_") or not name[len("random_"):].isdigit():
+    if not name.startswith("random_") or not name[len("random_") :].isdigit():
         raise ValueError(f"unknown start {name!r}; expected tucked, ready or random_<k>")
-    index = int(name[len("random_"):])
+    index = int(name[len("random_") :])
     return random_clear_starts(scenario, index + 1, seed, model)[index]
 
 
@@ -111,8 +109,14 @@ def is_clear_start(scenario: Scenario, q, model: PlanningModel, context=None) ->
 
 
 def evaluate_starts(
-    files, *, random_starts: int = 3, seed: int = 0, grounder=None, progress: bool = True,
-    planning_latency: float = STARTS_PLANNING_LATENCY, on_row=None,
+    files,
+    *,
+    random_starts: int = 3,
+    seed: int = 0,
+    grounder=None,
+    progress: bool = True,
+    planning_latency: float = STARTS_PLANNING_LATENCY,
+    on_row=None,
 ) -> list[dict]:
     """Simulates every scenario file from every start; one row per (scenario, start).
 
@@ -130,8 +134,7 @@ def evaluate_starts(
             jobs.append((scenario, name, start_configuration(scenario, name, seed, model)))
     rows = []
     for scenario, name, q in tqdm(jobs, desc="scenario starts", disable=not progress):
-        run = RunScenario(with_start(scenario, q), grounder=grounder,
-                          planning_latency=planning_latency)
+        run = RunScenario(with_start(scenario, q), grounder=grounder, planning_latency=planning_latency)
         rows.append(start_row(scenario.name, name, q, run))
         if on_row is not None:
             on_row(rows)
@@ -177,23 +180,32 @@ def starts_markdown(rows: list[dict], command: str) -> str:
     by_scenario: dict[str, dict[str, dict]] = {}
     for r in rows:
         by_scenario.setdefault(r["scenario"], {})[r["start"]] = r
-    lines = ["## Every start", "",
-             f"Command: `{command}`. Each cell: success, collisions, planning time of the first "
-             "plan [ms] (the unfold, except from the ready pose).", "",
-             "| scenario | " + " | ".join(starts) + " |",
-             "|---|" + "---|" * len(starts)]
+    lines = [
+        "## Every start",
+        "",
+        f"Command: `{command}`. Each cell: success, collisions, planning time of the first "
+        "plan [ms] (the unfold, except from the ready pose).",
+        "",
+        "| scenario | " + " | ".join(starts) + " |",
+        "|---|" + "---|" * len(starts),
+    ]
     for scenario, cells in by_scenario.items():
         lines.append(f"| {scenario} | " + " | ".join(_cell(cells.get(s)) for s in starts) + " |")
     passed = sum(r["success"] and r["collisions"] == 0 for r in rows)
     lines += ["", f"{passed}/{len(rows)} runs succeed with 0 collisions."]
     failures = [r for r in rows if not (r["success"] and r["collisions"] == 0)]
     for r in failures:
-        lines.append(f"- {r['scenario']} from {r['start']}: {r['collisions']} collisions; "
-                     + "; ".join(f"{k}: {v}" for k, v in r["failed_checks"].items()))
+        lines.append(
+            f"- {r['scenario']} from {r['start']}: {r['collisions']} collisions; "
+            + "; ".join(f"{k}: {v}" for k, v in r["failed_checks"].items())
+        )
     unfolds = [r["first_plan_ms"] for r in rows if r["start"] != "ready" and r["first_plan_ms"]]
     if unfolds:
-        lines += ["", f"Unfold planning time (first plan, every start but ready, {len(unfolds)} "
-                  f"plans): median {statistics.median(unfolds):.0f} ms, max {max(unfolds):.0f} ms."]
+        lines += [
+            "",
+            f"Unfold planning time (first plan, every start but ready, {len(unfolds)} "
+            f"plans): median {statistics.median(unfolds):.0f} ms, max {max(unfolds):.0f} ms.",
+        ]
     return "\n".join(lines) + "\n"
 
 

@@ -122,13 +122,9 @@ def AddFetch(
     if plant.is_finalized():
         raise ValueError("AddFetch needs a plant that is not finalized; call it before Finalize()")
     if plant.HasModelInstanceNamed(name):
-        raise ValueError(
-            f"AddFetch name {name!r} is already a model instance of the plant; pass another name"
-        )
+        raise ValueError(f"AddFetch name {name!r} is already a model instance of the plant; pass another name")
     if not path.is_file():
-        raise FileNotFoundError(
-            f"Fetch model file not found: {path} (the repository ships models/fetch/fetch.sdf)"
-        )
+        raise FileNotFoundError(f"Fetch model file not found: {path} (the repository ships models/fetch/fetch.sdf)")
 
     parser = Parser(plant)
     # The SDF names its model "fetch"; auto-renaming lets a second robot parse before it is renamed.
@@ -143,9 +139,7 @@ def AddFetch(
 
     required_joints = (TORSO_JOINT, *FETCH_ARM_JOINTS, *FINGER_JOINTS)
     missing = [joint for joint in required_joints if not plant.HasJointNamed(joint, model)]
-    missing += [
-        frame for frame in (BASE_FRAME, GRIPPER_FRAME) if not plant.HasFrameNamed(frame, model)
-    ]
+    missing += [frame for frame in (BASE_FRAME, GRIPPER_FRAME) if not plant.HasFrameNamed(frame, model)]
     if missing:
         raise RuntimeError(f"Fetch model file {path} lacks: {', '.join(missing)}")
 
@@ -200,9 +194,7 @@ def arm_joint_indices(plant: MultibodyPlant, model: ModelInstanceIndex) -> np.nd
         plant: A finalized plant holding the robot.
         model: The instance returned by AddFetch.
     """
-    return np.array(
-        [plant.GetJointByName(joint, model).position_start() for joint in FETCH_ARM_JOINTS]
-    )
+    return np.array([plant.GetJointByName(joint, model).position_start() for joint in FETCH_ARM_JOINTS])
 
 
 def torso_joint_index(plant: MultibodyPlant, model: ModelInstanceIndex) -> int:
@@ -212,9 +204,7 @@ def torso_joint_index(plant: MultibodyPlant, model: ModelInstanceIndex) -> int:
 
 def finger_joint_indices(plant: MultibodyPlant, model: ModelInstanceIndex) -> np.ndarray:
     """Returns the (2,) indices of the finger joints (FINGER_JOINTS order) in the plant's q, v."""
-    return np.array(
-        [plant.GetJointByName(joint, model).position_start() for joint in FINGER_JOINTS]
-    )
+    return np.array([plant.GetJointByName(joint, model).position_start() for joint in FINGER_JOINTS])
 
 
 def _check_in_joint_range(plant, model, joint_name: str, value: float, field: str) -> None:
@@ -264,9 +254,7 @@ def fetch_plant_positions(
     else:
         q = np.array(q_start, dtype=float)
         if q.shape != (plant.num_positions(),):
-            raise ValueError(
-                f"q_start must have shape ({plant.num_positions()},), got shape {q.shape}"
-            )
+            raise ValueError(f"q_start must have shape ({plant.num_positions()},), got shape {q.shape}")
     q[arm_joint_indices(plant, model)] = q_arm
     q[torso_joint_index(plant, model)] = torso_lift
     q[finger_joint_indices(plant, model)] = finger_position

@@ -44,12 +44,20 @@ class LiveSession:
             None: each plan's measured wall time, as a real robot would wait for it.
     """
 
-    def __init__(self, scenario: Scenario, meshcat: Meshcat | None = None, rate: float = 1.0,
-                 record: bool = False, grounder=None, planning_latency: float | None = None):
+    def __init__(
+        self,
+        scenario: Scenario,
+        meshcat: Meshcat | None = None,
+        rate: float = 1.0,
+        record: bool = False,
+        grounder=None,
+        planning_latency: float | None = None,
+    ):
         self.scenario = scenario
         self.meshcat = meshcat
-        self.simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
-                                      config=DiagramConfig(planning_latency=planning_latency))
+        self.simulation = MakeDiagram(
+            scenario, meshcat=meshcat, grounder=grounder, config=DiagramConfig(planning_latency=planning_latency)
+        )
         self.simulator = self.simulation.create_simulator()
         self.simulator.set_target_realtime_rate(rate)
         self._record = record and self.simulation.visualizer is not None
@@ -94,8 +102,9 @@ class LiveSession:
         if self._record:
             self.simulation.visualizer.StopRecording()
             self.simulation.visualizer.PublishRecording()
-        return make_report(self.scenario, self.simulation, sim_time=self.time,
-                           wall_time=wall_clock.perf_counter() - self._started)
+        return make_report(
+            self.scenario, self.simulation, sim_time=self.time, wall_time=wall_clock.perf_counter() - self._started
+        )
 
     def write_replay(self, filename: str | Path, report: dict) -> None:
         """The whole conversation as a self-contained HTML replay (after `finish`)."""
@@ -153,7 +162,7 @@ def run_conversation(session: LiveSession, stream, write, prompt: bool) -> dict:
                 text = line.strip()
                 waiting = session.say(text)
                 said.add(id(waiting))
-                write(f"{session.time:6.2f} s  {'' if prompt else '> '}\"{text}\"")
+                write(f'{session.time:6.2f} s  {"" if prompt else "> "}"{text}"')
         if session.time >= session.scenario.duration - 1e-9:
             break
         session.advance_to(session.time + STEP)
@@ -172,7 +181,7 @@ def _tell_answers(session: LiveSession, write, told: set, said: set, waiting, fi
         if not (final or overdue) and session.answer(index + 1) is None:
             continue
         if id(event) not in said:
-            write(f"{event.time:6.2f} s  \"{event.text}\"  (from the scenario)")
+            write(f'{event.time:6.2f} s  "{event.text}"  (from the scenario)')
         for line in answer_lines(entry):
             write(line)
         told.add(id(event))

@@ -99,13 +99,15 @@ def speeds_in_zone(worlds: list[World], limit) -> list[float]:
     """The end effector's speeds [m/s] at the samples where it is inside the zone of a
     SpeedLimitExpectation (within `within_m` of the object `near`, or anywhere when near is None)."""
     return [
-        float(np.linalg.norm(w.robot.V_WG[3:])) for w in worlds
+        float(np.linalg.norm(w.robot.V_WG[3:]))
+        for w in worlds
         if limit.near is None or point_to_box_distance(w.robot.gripper_position, w.object(limit.near)) <= limit.within_m
     ]
 
 
-def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dict,
-                          collisions: int, failed_grasps: list | None = None) -> dict:
+def evaluate_expectations(
+    scenario: Scenario, worlds: list[World], approach: dict, collisions: int, failed_grasps: list | None = None
+) -> dict:
     """Checks every `expect` entry of the scenario against a run.
 
     Args:
@@ -153,13 +155,20 @@ def evaluate_expectations(scenario: Scenario, worlds: list[World], approach: dic
     if e.upright is not None:
         tilts = [tilt_deg(w) for w in worlds if w.robot.holding is not None]
         worst = max(tilts, default=None)
-        checks["upright"] = {"ok": bool(tilts) and worst <= e.upright.tolerance_deg, "tested": bool(tilts),
-                             "worst_tilt_deg": worst}
+        checks["upright"] = {
+            "ok": bool(tilts) and worst <= e.upright.tolerance_deg,
+            "tested": bool(tilts),
+            "worst_tilt_deg": worst,
+        }
     if e.speed_limit is not None:
         speeds = speeds_in_zone(worlds, e.speed_limit)
         worst = max(speeds, default=None)
-        checks["speed_limit"] = {"ok": bool(speeds) and worst <= e.speed_limit.max_mps, "tested": bool(speeds),
-                                 "max_speed_mps": worst, "samples_in_zone": len(speeds)}
+        checks["speed_limit"] = {
+            "ok": bool(speeds) and worst <= e.speed_limit.max_mps,
+            "tested": bool(speeds),
+            "max_speed_mps": worst,
+            "samples_in_zone": len(speeds),
+        }
     if e.collision_free:
         checks["collision_free"] = {"ok": collisions == 0, "collisions": collisions}
     if failed_grasps is not None:  # objects are bodies: they can be bumped (kinematic ones cannot)
@@ -217,11 +226,14 @@ def cost_term_integrands(worlds: list[World], parameters_at) -> dict:
         out["smoothness"][i] = H.smoothness_weight * terms.smoothness_cost(one, w.robot.v[None])[0]
         out["position"][i] = H.position_weight * terms.position_cost(one, p, H.target_position)[0]
         out["upvector"][i] = H.upvector_weight * terms.upvector_cost(one, up[None], H.target_upvector)[0]
-        out["speed"][i] = H.speed_weight * terms.speed_cost(
-            one, w.robot.V_WG[None, 3:], H.target_velocity, p, H.speed_zone_center, H.speed_zone_radius
-        )[0]
-        if len(H.repulsion_sources):
-            out["repulsion"][i] = H.repulsion_weight * terms.repulsion_cost(
-                one, p, H.repulsion_sources, H.repulsion_constant
+        out["speed"][i] = (
+            H.speed_weight
+            * terms.speed_cost(
+                one, w.robot.V_WG[None, 3:], H.target_velocity, p, H.speed_zone_center, H.speed_zone_radius
             )[0]
+        )
+        if len(H.repulsion_sources):
+            out["repulsion"][i] = (
+                H.repulsion_weight * terms.repulsion_cost(one, p, H.repulsion_sources, H.repulsion_constant)[0]
+            )
     return out

@@ -17,13 +17,30 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 _RELATION_WORDS = {
-    "on": "on", "in": "in", "above": "above", "under": "under", "near": "near", "next_to": "next to",
-    "left_of": "left of", "right_of": "right of", "in_front_of": "in front of", "behind": "behind",
-    "between": "between", "away_from": "away from", "toward": "toward", "at": "at",
+    "on": "on",
+    "in": "in",
+    "above": "above",
+    "under": "under",
+    "near": "near",
+    "next_to": "next to",
+    "left_of": "left of",
+    "right_of": "right of",
+    "in_front_of": "in front of",
+    "behind": "behind",
+    "between": "between",
+    "away_from": "away from",
+    "toward": "toward",
+    "at": "at",
 }
 _DIRECTION_WORDS = {
-    "left": "left", "right": "right", "forward": "forward", "back": "back", "up": "up", "down": "down",
-    "toward_speaker": "toward you", "away_from_speaker": "away from you",
+    "left": "left",
+    "right": "right",
+    "forward": "forward",
+    "back": "back",
+    "up": "up",
+    "down": "down",
+    "toward_speaker": "toward you",
+    "away_from_speaker": "away from you",
 }
 _SIDED = ("left", "right", "left_of", "right_of", "in_front_of", "behind")
 _ORIENTATION_WORDS = {"upright": "upright", "sideways": "on its side", "upside_down": "upside down"}
@@ -91,8 +108,11 @@ def clause_words(clause) -> str:
         direction = _get(clause, "direction")
         if direction:
             distance = _get(clause, "distance_m")
-            amount = f" {100 * distance:.0f} cm" if distance else (
-                {"little": " a little", "lot": " a lot"}.get(_get(clause, "amount"), ""))
+            amount = (
+                f" {100 * distance:.0f} cm"
+                if distance
+                else ({"little": " a little", "lot": " a lot"}.get(_get(clause, "amount"), ""))
+            )
             words = f"move{amount} {_DIRECTION_WORDS.get(direction, direction)}{_perspective(clause, direction)}"
         elif _get(clause, "speed") and _get(clause, "speed_zone"):
             words = "move"
@@ -128,8 +148,13 @@ def understood_as(result) -> str:
     previous = None
     for clause in _get(result, "clauses", ()) or ():
         negated_place = _get(clause, "command") == "place" and _get(clause, "negated")
-        if (negated_place and previous is not None and _get(previous, "command") == "place"
-                and not _get(previous, "negated") and _get(clause, "reference")):
+        if (
+            negated_place
+            and previous is not None
+            and _get(previous, "command") == "place"
+            and not _get(previous, "negated")
+            and _get(clause, "reference")
+        ):
             parts[-1] += f", away from {object_words(_get(clause, 'reference'))}"
         else:
             parts.append(clause_words(clause))
@@ -222,14 +247,13 @@ def event_line(event: Mapping) -> str:
     understood = event.get("understood_as") or ("not understood" if event.get("understood") is False else "-")
     reaction = event.get("reaction_s")
     tail = f" (reacted in {reaction:.2f} s)" if isinstance(reaction, (int, float)) else ""
-    return f"{event['time']:6.2f} s  \"{event['text']}\"  ->  {understood}  ->  {outcome(event)}{tail}"
+    return f'{event["time"]:6.2f} s  "{event["text"]}"  ->  {understood}  ->  {outcome(event)}{tail}'
 
 
 def story_lines(report: Mapping) -> list[str]:
     """The terminal's story of a run: a header, one line per event, the plans that failed outside
     any event, and a table of the checks with a verdict."""
-    lines = [f"{report['scenario']}: {len(report['events'])} command(s), "
-             f"{report['sim_time_s']:.1f} s simulated"]
+    lines = [f"{report['scenario']}: {len(report['events'])} command(s), {report['sim_time_s']:.1f} s simulated"]
     for event in report["events"]:
         lines.append(event_line(event))
     caused = {e.get("plan_sequence") for e in report["events"]}

@@ -112,8 +112,7 @@ def check_output_dir(path: str | Path, flag: str, inputs: Iterable[str | Path] =
 
 def _temporary_sibling(path: Path) -> Path:
     """A new empty file beside `path` whose name keeps `path`'s suffix (writers pick formats by it)."""
-    descriptor, name = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.stem}.",
-                                        suffix=f".tmp{path.suffix}")
+    descriptor, name = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
     os.close(descriptor)
     return Path(name)
 

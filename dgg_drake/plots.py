@@ -20,12 +20,22 @@ def _mark_events(ax, events, labels: bool = True) -> None:
     for e in events:
         ax.axvline(e["time"], color="tab:red", alpha=0.5, linewidth=1)
         if labels:
-            ax.text(e["time"], 1.0, " " + e["text"][:28], transform=ax.get_xaxis_transform(),
-                    rotation=90, va="top", ha="left", fontsize=7, color="tab:red")
+            ax.text(
+                e["time"],
+                1.0,
+                " " + e["text"][:28],
+                transform=ax.get_xaxis_transform(),
+                rotation=90,
+                va="top",
+                ha="left",
+                fontsize=7,
+                color="tab:red",
+            )
 
 
-def plot_run(out_dir: str | Path, worlds, clearance_log, events, position_limits, velocity_limits,
-             cost_terms: dict | None = None) -> list[Path]:
+def plot_run(
+    out_dir: str | Path, worlds, clearance_log, events, position_limits, velocity_limits, cost_terms: dict | None = None
+) -> list[Path]:
     """Writes the run's plots into `out_dir` and returns their paths.
 
     Args:

@@ -33,8 +33,7 @@ COMMAND_COLORS = ("#e6550d", "#3182bd", "#31a354", "#756bb1", "#d6616b", "#8c6d3
 """One colour per language event, in order (cycled): its caption swatch and the paths it made."""
 
 MARKER_COLORS = {"target": "#2ca02c", "repulsion": "#d62728", "slow_zone": "#9467bd"}
-MARKER_LABELS = {"target": "target of the hand", "repulsion": "kept away from",
-                 "slow_zone": "slow zone"}
+MARKER_LABELS = {"target": "target of the hand", "repulsion": "kept away from", "slow_zone": "slow zone"}
 PATH_SAMPLE_PERIOD = 0.04
 """Time between the samples of a drawn path [s]."""
 TRAVELLED_POINT_SIZE = 0.03
@@ -107,8 +106,9 @@ def densify(times: np.ndarray, positions: np.ndarray, spacing: float) -> tuple[n
     return np.concatenate(out_t), np.concatenate(out_p)
 
 
-def draw_plans(meshcat: Meshcat, plans, executed_times, executed_positions, gripper_path_of,
-               events: list[dict]) -> list[dict]:
+def draw_plans(
+    meshcat: Meshcat, plans, executed_times, executed_positions, gripper_path_of, events: list[dict]
+) -> list[dict]:
     """Draws each adopted plan: as planned (thin, faint) and as travelled (thick, solid).
 
     Args:
@@ -132,13 +132,23 @@ def draw_plans(meshcat: Meshcat, plans, executed_times, executed_positions, grip
         draw_path(meshcat, f"{base}/planned", planned, _rgba(color), points=False)
         upto = replaced if replaced is not None else np.inf
         keep = (executed_times >= start - 1e-9) & (executed_times <= upto + 1e-9)
-        times, positions = densify(executed_times[keep], executed_positions[keep], 0.004) \
-            if keep.sum() >= 1 else (np.zeros(0), np.zeros((0, 3)))
+        times, positions = (
+            densify(executed_times[keep], executed_positions[keep], 0.004)
+            if keep.sum() >= 1
+            else (np.zeros(0), np.zeros((0, 3)))
+        )
         if len(times):
             draw_path(meshcat, f"{base}/travelled", positions, _rgba(color), points=True)
-        entries.append({"planned": f"{base}/planned", "travelled": f"{base}/travelled",
-                        "times": np.round(times, 3).tolist(), "start": float(start),
-                        "replaced": replaced, "color": color})
+        entries.append(
+            {
+                "planned": f"{base}/planned",
+                "travelled": f"{base}/travelled",
+                "times": np.round(times, 3).tolist(),
+                "start": float(start),
+                "replaced": replaced,
+                "color": color,
+            }
+        )
     return entries
 
 
@@ -173,9 +183,11 @@ def draw_markers(meshcat: Meshcat, cost_timeline) -> list[dict]:
 
 def _draw_triad(meshcat: Meshcat, path: str, X_WF: RigidTransform, length: float = 0.25) -> None:
     """x (red), y (green), z (blue) axes of frame F as thin cylinders."""
-    axes = {"x": (RotationMatrix.MakeYRotation(np.pi / 2), "#e41a1c"),
-            "y": (RotationMatrix.MakeXRotation(-np.pi / 2), "#4daf4a"),
-            "z": (RotationMatrix(), "#377eb8")}
+    axes = {
+        "x": (RotationMatrix.MakeYRotation(np.pi / 2), "#e41a1c"),
+        "y": (RotationMatrix.MakeXRotation(-np.pi / 2), "#4daf4a"),
+        "z": (RotationMatrix(), "#377eb8"),
+    }
     meshcat.SetTransform(path, X_WF)
     for name, (R, color) in axes.items():
         meshcat.SetObject(f"{path}/{name}", Cylinder(0.008, length), _rgba(color))
@@ -187,8 +199,9 @@ def draw_people_and_frames(meshcat: Meshcat, X_WS: RigidTransform, X_WB: RigidTr
     "me" (the robot's base B) and "you" (the speaker S). Returns the 3D labels."""
     p_S = X_WS.translation()
     head_z = max(p_S[2], 0.4)
-    yaw = RotationMatrix.MakeZRotation(float(np.arctan2(X_WS.rotation().matrix()[1, 0],
-                                                        X_WS.rotation().matrix()[0, 0])))
+    yaw = RotationMatrix.MakeZRotation(
+        float(np.arctan2(X_WS.rotation().matrix()[1, 0], X_WS.rotation().matrix()[0, 0]))
+    )
     body_height = max(head_z - 0.12, 0.2)
     meshcat.SetObject("/dgg/speaker/body", Cylinder(0.13, body_height), _rgba("#5b7fa6", 0.55))
     meshcat.SetTransform("/dgg/speaker/body", RigidTransform(yaw, [p_S[0], p_S[1], body_height / 2]))
@@ -230,8 +243,9 @@ def default_camera(X_WS: RigidTransform, focus: np.ndarray) -> tuple[np.ndarray,
     return position, np.asarray(focus, dtype=float)
 
 
-def write_replay_html(meshcat: Meshcat, filename: str | Path, story: ReplayStory,
-                      camera: tuple[np.ndarray, np.ndarray]) -> None:
+def write_replay_html(
+    meshcat: Meshcat, filename: str | Path, story: ReplayStory, camera: tuple[np.ndarray, np.ndarray]
+) -> None:
     """Writes meshcat.StaticHtml() with the story's overlay (captions, legend, results card).
 
     Args:
@@ -243,14 +257,22 @@ def write_replay_html(meshcat: Meshcat, filename: str | Path, story: ReplayStory
     meshcat.SetCameraPose(camera[0], camera[1])
     page = meshcat.StaticHtml()
     data = {
-        "scenario": html.escape(story.scenario), "duration": story.duration,
+        "scenario": html.escape(story.scenario),
+        "duration": story.duration,
         "events": [_caption(e) for e in story.events],
-        "checks": [{"name": name, "status": narration.check_status(c),
-                    "details": narration.check_details(c)} for name, c in story.checks.items()],
+        "checks": [
+            {"name": name, "status": narration.check_status(c), "details": narration.check_details(c)}
+            for name, c in story.checks.items()
+        ],
         "verdict": narration.verdict(story.checks),
-        "plans": story.plans, "markers": story.markers, "labels": story.labels,
-        "legend": [{"label": MARKER_LABELS[k], "color": c} for k, c in MARKER_COLORS.items()
-                   if any(m["kind"] == k for m in story.markers)],
+        "plans": story.plans,
+        "markers": story.markers,
+        "labels": story.labels,
+        "legend": [
+            {"label": MARKER_LABELS[k], "color": c}
+            for k, c in MARKER_COLORS.items()
+            if any(m["kind"] == k for m in story.markers)
+        ],
     }
     overlay = OVERLAY.replace("__STORY__", json.dumps(data).replace("</", "<\\/"))
     closing = page.rfind("</body>")
@@ -260,9 +282,13 @@ def write_replay_html(meshcat: Meshcat, filename: str | Path, story: ReplayStory
 
 
 def _caption(event: dict) -> dict:
-    return {"time": float(event["time"]), "text": str(event["text"]),
-            "understood": event.get("understood_as") or ("not understood" if event.get("understood") is False else ""),
-            "outcome": event.get("outcome_words") or narration.outcome(event), "color": event.get("color", "#777777")}
+    return {
+        "time": float(event["time"]),
+        "text": str(event["text"]),
+        "understood": event.get("understood_as") or ("not understood" if event.get("understood") is False else ""),
+        "outcome": event.get("outcome_words") or narration.outcome(event),
+        "color": event.get("color", "#777777"),
+    }
 
 
 def color_events(events: list[dict]) -> list[dict]:
@@ -316,13 +342,15 @@ def write_run_replay(meshcat: Meshcat, filename: str | Path, simulation, report:
     worlds = simulation.world_logger.worlds
     events = color_events(report["events"])
     gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, simulation.fetch)
-    path_of = gripper_path_function(plant, simulation.initial_plant_positions,
-                                    fetch.arm_joint_indices(plant, simulation.fetch), gripper)
+    path_of = gripper_path_function(
+        plant, simulation.initial_plant_positions, fetch.arm_joint_indices(plant, simulation.fetch), gripper
+    )
     executed_t = np.array([w.time for w in worlds])
     executed_p = np.array([w.robot.gripper_position for w in worlds]).reshape(-1, 3)
     plans = [(t, trajectory) for t, _, trajectory in simulation.plan_logger.plans]
-    story = ReplayStory(scenario=report["scenario"], duration=float(report["sim_time_s"]), events=events,
-                        checks=report["checks"])
+    story = ReplayStory(
+        scenario=report["scenario"], duration=float(report["sim_time_s"]), events=events, checks=report["checks"]
+    )
     story.plans = draw_plans(meshcat, plans, executed_t, executed_p, path_of, events)
     timeline = [(t, c.parameters) for t, c in simulation.pipeline_logger.cost_parameters]
     story.markers = draw_markers(meshcat, timeline)
@@ -369,16 +397,28 @@ def write_plan_replay(filename: str | Path, *, result: dict, scenario, world, pa
 
     target = ", ".join(f"{x:.2f}" for x in result["target"])
     avoid = f", away from {', '.join(narration.object_words(n) for n in result['avoid'])}" if result["avoid"] else ""
-    outcome = (f"planned in {result['solve_time_ms']:.0f} ms ({result['solver']}, start {result['start']})"
-               if result["success"] else f"plan failed: {narration.plan_failure(result['message'])}")
-    events = color_events([{"time": 0.0, "text": f"plan --target {target}", "understood": True,
-                            "understood_as": f"move the hand to ({target}) m{avoid}", "outcome": outcome}])
-    checks = {"plan": {"ok": bool(result["success"]), "message": result["message"]},
-              "target": {"ok": bool(result["success"]),
-                         "terminal_position_error_m": result.get("terminal_position_error_m")},
-              "clearance": {"ok": bool(result["success"]), "min_clearance_m": result.get("min_clearance_m")}}
-    story = ReplayStory(scenario=f"{scenario.name}: one plan", duration=float(times[-1]), events=events,
-                        checks=checks)
+    outcome = (
+        f"planned in {result['solve_time_ms']:.0f} ms ({result['solver']}, start {result['start']})"
+        if result["success"]
+        else f"plan failed: {narration.plan_failure(result['message'])}"
+    )
+    events = color_events(
+        [
+            {
+                "time": 0.0,
+                "text": f"plan --target {target}",
+                "understood": True,
+                "understood_as": f"move the hand to ({target}) m{avoid}",
+                "outcome": outcome,
+            }
+        ]
+    )
+    checks = {
+        "plan": {"ok": bool(result["success"]), "message": result["message"]},
+        "target": {"ok": bool(result["success"]), "terminal_position_error_m": result.get("terminal_position_error_m")},
+        "clearance": {"ok": bool(result["success"]), "min_clearance_m": result.get("min_clearance_m")},
+    }
+    story = ReplayStory(scenario=f"{scenario.name}: one plan", duration=float(times[-1]), events=events, checks=checks)
     gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, simulation.fetch)
     path_of = gripper_path_function(plant, simulation.initial_plant_positions, arm, gripper)
     if trajectory is not None:

@@ -12,8 +12,14 @@ from contextlib import contextmanager
 from pathlib import Path
 
 CHROMIUM_FLAGS = (
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
     "--enable-unsafe-swiftshader",  # WebGL on the CPU (no GPU in CI)
 )
 BROWSER_NAMES = ("chromium", "chromium-browser", "google-chrome")
@@ -67,9 +73,7 @@ def wait_for_time(driver, time: float) -> None:
     from selenium.webdriver.support.ui import WebDriverWait
 
     title = f"t = {time:.2f} s"
-    WebDriverWait(driver, PAGE_TIMEOUT_S).until(
-        lambda d: title in d.find_element("id", "dgg-title").text
-    )
+    WebDriverWait(driver, PAGE_TIMEOUT_S).until(lambda d: title in d.find_element("id", "dgg-title").text)
     # One more animation frame so the scene (paths, markers, labels) is drawn for that time too.
     driver.execute_async_script("const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(done));")
 

@@ -115,7 +115,8 @@ OVERLAY = r"""
       setLook(plan.travelled, shown && count > 0, replaced ? 0.3 : 1.0, count);
     }
     for (const m of story.markers) {
-      setLook(m.path, time >= m.start - 1e-9 && (m.end === null || time < m.end - 1e-9), m.kind === "slow_zone" ? 0.12 : 0.85);
+      const inForce = time >= m.start - 1e-9 && (m.end === null || time < m.end - 1e-9);
+      setLook(m.path, inForce, m.kind === "slow_zone" ? 0.12 : 0.85);
     }
   }
   function showLabels() {

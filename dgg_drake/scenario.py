@@ -256,8 +256,7 @@ def _validate(s: Scenario) -> None:
             )
         if obj.category not in CATEGORIES:
             raise ScenarioError(
-                f"unknown object category {obj.category!r} in {path}.category; "
-                f"expected one of: {', '.join(CATEGORIES)}"
+                f"unknown object category {obj.category!r} in {path}.category; expected one of: {', '.join(CATEGORIES)}"
             )
         _check_vector(obj.size, f"{path}.size")
         if min(obj.size) <= 0:
@@ -288,8 +287,7 @@ def _validate(s: Scenario) -> None:
             raise ScenarioError(f"language[{i}].time: must be >= 0, got {event.time}")
         if event.time < previous:
             raise ScenarioError(
-                f"language[{i}].time: events must be in time order; {event.time} s comes after "
-                f"{previous} s"
+                f"language[{i}].time: events must be in time order; {event.time} s comes after {previous} s"
             )
         if not event.time < s.duration:
             raise ScenarioError(
@@ -329,8 +327,10 @@ def _validate(s: Scenario) -> None:
     if e.upright is not None:
         positive.append(("expect.upright.tolerance_deg", e.upright.tolerance_deg))
     if e.speed_limit is not None:
-        positive += [("expect.speed_limit.max_mps", e.speed_limit.max_mps),
-                     ("expect.speed_limit.within_m", e.speed_limit.within_m)]
+        positive += [
+            ("expect.speed_limit.max_mps", e.speed_limit.max_mps),
+            ("expect.speed_limit.within_m", e.speed_limit.within_m),
+        ]
     for path, value in positive:
         if not value > 0:
             raise ScenarioError(f"{path}: must be > 0 (a check that can never pass), got {value:g}")
@@ -366,7 +366,7 @@ def _check_physical_scene(s: Scenario) -> None:
     placed = [(i, obj) for i, obj in enumerate(s.objects) if obj.name != s.robot.holding]
     boxes = {i: _box(obj) for i, obj in placed}
     for a, (i, first) in enumerate(placed):
-        for j, second in placed[a + 1:]:
+        for j, second in placed[a + 1 :]:
             (c1, h1, r1), (c2, h2, r2) = boxes[i], boxes[j]
             depth = box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
             if depth > OVERLAP_TOLERANCE:
@@ -377,8 +377,11 @@ def _check_physical_scene(s: Scenario) -> None:
     for i, obj in placed:
         center, _, _ = boxes[i]
         bottom = _bottom_z(obj)
-        supports = [(_top_z(other), other.name) for j, other in placed
-                    if j != i and _over_top_face(center, other) and _top_z(other) <= bottom + OVERLAP_TOLERANCE]
+        supports = [
+            (_top_z(other), other.name)
+            for j, other in placed
+            if j != i and _over_top_face(center, other) and _top_z(other) <= bottom + OVERLAP_TOLERANCE
+        ]
         rests = [(0.0, "the floor")] + supports
         height, support = max(rests)
         if abs(bottom - height) > OVERLAP_TOLERANCE:

@@ -41,8 +41,12 @@ class SimulationRun:
             return current
 
         return plot_run(
-            out_dir, worlds, self.simulation.clearance_log(), self.report["events"],
-            fetch.arm_position_limits(), fetch.arm_velocity_limits(),
+            out_dir,
+            worlds,
+            self.simulation.clearance_log(),
+            self.report["events"],
+            fetch.arm_position_limits(),
+            fetch.arm_velocity_limits(),
             cost_terms=cost_term_integrands(worlds, parameters_at),
         )
 
@@ -78,12 +82,17 @@ def RunScenario(
             `duration` than the scenario's is allowed: events said after it are reported as such
             and the run is not a success.)
     """
-    end_time = check_duration(scenario.duration if duration is None else duration,
-                              "duration" if duration is None else "--duration")
+    end_time = check_duration(
+        scenario.duration if duration is None else duration, "duration" if duration is None else "--duration"
+    )
     if html is not None and meshcat is None:
         meshcat = Meshcat()
-    simulation = MakeDiagram(scenario, meshcat=meshcat, grounder=grounder,
-                             config=DiagramConfig(planning_latency=planning_latency, physics=physics))
+    simulation = MakeDiagram(
+        scenario,
+        meshcat=meshcat,
+        grounder=grounder,
+        config=DiagramConfig(planning_latency=planning_latency, physics=physics),
+    )
     simulator = simulation.create_simulator()
     if realtime:
         simulator.set_target_realtime_rate(1.0)
@@ -102,8 +111,7 @@ def RunScenario(
     return SimulationRun(simulation=simulation, report=report)
 
 
-def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: float,
-                wall_time: float) -> dict:
+def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: float, wall_time: float) -> dict:
     """The JSON-ready report of a finished run.
 
     Fields:
@@ -137,9 +145,13 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     worlds = simulation.world_logger.worlds
     final_world = worlds[-1]
     grasps = simulation.grasp_attempts()
-    evaluation = evaluate_expectations(scenario, worlds, log.end_effector_approach, len(log.contacts),
-                                       failed_grasps=None if simulation.physical_objects is None
-                                       else [g.object for g in grasps if not g.held])
+    evaluation = evaluate_expectations(
+        scenario,
+        worlds,
+        log.end_effector_approach,
+        len(log.contacts),
+        failed_grasps=None if simulation.physical_objects is None else [g.object for g in grasps if not g.held],
+    )
     events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
@@ -156,12 +168,10 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         "h_size": _h_size(simulation.pipeline_logger),
         "collisions": len(log.contacts),
         "contacts": [
-            {"time": t, "robot_part": part, "object": obj, "depth_m": depth}
-            for t, part, obj, depth in log.contacts
+            {"time": t, "robot_part": part, "object": obj, "depth_m": depth} for t, part, obj, depth in log.contacts
         ],
         "min_clearance_m": float(np.min(log.min_clearance)) if log.min_clearance else None,
-        "min_clearance_per_link": {part: {"m": d, "object": obj}
-                                   for part, (d, obj) in sorted(log.per_part.items())},
+        "min_clearance_per_link": {part: {"m": d, "object": obj} for part, (d, obj) in sorted(log.per_part.items())},
         "final_ee_position": final_world.robot.gripper_position.tolist(),
         "objects": [object_pose_entry(o) for o in final_world.objects],
         "disturbed": checks["undisturbed"]["disturbed"] if "undisturbed" in checks else None,  # None: not measured
@@ -198,22 +208,50 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
     entries = []
     for index, event in enumerate(scenario.language):
         sequence = index + 1
-        entry = {"index": index, "sequence": sequence, "time": event.time, "text": event.text,
-                 "outcome": OUTCOME_NOT_GROUNDED, "grounded_at": None, "understood": None,
-                 "command": None, "object": None, "reference": None, "avoid": [], "dgg_ms": None,
-                 "mapped": None, "applied": None, "planning_ms": None, "plan_success": None,
-                 "plan_message": None, "plan_sequence": None, "reaction_s": None, "reason": None,
-                 "understood_as": None, "question": None}
+        entry = {
+            "index": index,
+            "sequence": sequence,
+            "time": event.time,
+            "text": event.text,
+            "outcome": OUTCOME_NOT_GROUNDED,
+            "grounded_at": None,
+            "understood": None,
+            "command": None,
+            "object": None,
+            "reference": None,
+            "avoid": [],
+            "dgg_ms": None,
+            "mapped": None,
+            "applied": None,
+            "planning_ms": None,
+            "plan_success": None,
+            "plan_message": None,
+            "plan_sequence": None,
+            "reaction_s": None,
+            "reason": None,
+            "understood_as": None,
+            "question": None,
+        }
         if end_time is not None and event.time >= end_time:
             entry["outcome"] = OUTCOME_AFTER_END
         logged = groundings.get(sequence)
         if logged is not None and logged[1].result is not None:
             r = logged[1].result
-            entry.update(outcome=OUTCOME_NOT_MAPPED, grounded_at=logged[1].time, understood=r.understood,
-                         command=r.command, object=r.object, reference=r.reference, avoid=list(r.avoid),
-                         dgg_ms=r.dgg_ms, probability=r.probability, ambiguous=r.ambiguous,
-                         reason=r.reason or None, understood_as=narration.understood_as(r),
-                         question=narration.question(r))
+            entry.update(
+                outcome=OUTCOME_NOT_MAPPED,
+                grounded_at=logged[1].time,
+                understood=r.understood,
+                command=r.command,
+                object=r.object,
+                reference=r.reference,
+                avoid=list(r.avoid),
+                dgg_ms=r.dgg_ms,
+                probability=r.probability,
+                ambiguous=r.ambiguous,
+                reason=r.reason or None,
+                understood_as=narration.understood_as(r),
+                question=narration.question(r),
+            )
         mapping = mappings.get(sequence)
         if mapping is not None:
             entry.update(mapped=mapping.message, applied=mapping.applied)
@@ -222,13 +260,16 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
                 # The first new H after this mapping and before the next event's is what it caused.
                 later = [r.time for r in mappings.values() if r.sequence > sequence]
                 until = min(later) if later else np.inf
-                caused = [c for t, c in log.cost_parameters
-                          if mapping.time <= t < until and c.parameters is not None]
+                caused = [c for t, c in log.cost_parameters if mapping.time <= t < until and c.parameters is not None]
                 plan = plans.get(caused[0].sequence) if caused else None
                 if plan is not None:
-                    entry.update(planning_ms=plan.planning_ms, plan_success=plan.success,
-                                 plan_message=plan.message, plan_sequence=plan.sequence,
-                                 reaction_s=plan.effective_time - event.time if plan.success else None)
+                    entry.update(
+                        planning_ms=plan.planning_ms,
+                        plan_success=plan.success,
+                        plan_message=plan.message,
+                        plan_sequence=plan.sequence,
+                        reaction_s=plan.effective_time - event.time if plan.success else None,
+                    )
             else:
                 if not entry["understood"] or mapping.message.startswith("not understood"):
                     entry["outcome"] = OUTCOME_NOT_UNDERSTOOD
@@ -244,8 +285,7 @@ def event_reports(scenario: Scenario, log, end_time: float | None = None) -> lis
 def object_pose_entry(obj) -> dict:
     """An object's pose for a report: name, xyz [m], rpy_deg (roll, pitch, yaw)."""
     rpy = RollPitchYaw(obj.X_WO.rotation()).vector()
-    return {"name": obj.name, "xyz": [float(x) for x in obj.position],
-            "rpy_deg": [float(x) for x in np.degrees(rpy)]}
+    return {"name": obj.name, "xyz": [float(x) for x in obj.position], "rpy_deg": [float(x) for x in np.degrees(rpy)]}
 
 
 def _explain_late_completion(checks: dict, scenario: Scenario, log, sim_time: float) -> None:
@@ -260,16 +300,22 @@ def _explain_late_completion(checks: dict, scenario: Scenario, log, sim_time: fl
     if planned_end > sim_time:
         first = scenario.language[0].time if scenario.language else 0.0
         check["needs_s"] = planned_end - first
-        check["reason"] = (f"the run ends at {sim_time:.1f} s, but the motion planned at {last.time:.2f} s "
-                           f"(duration {last.duration:.1f} s, at the asked speed) ends at {planned_end:.1f} s: "
-                           f"the task needs at least {planned_end - first:.1f} s from the first command")
+        check["reason"] = (
+            f"the run ends at {sim_time:.1f} s, but the motion planned at {last.time:.2f} s "
+            f"(duration {last.duration:.1f} s, at the asked speed) ends at {planned_end:.1f} s: "
+            f"the task needs at least {planned_end - first:.1f} s from the first command"
+        )
 
 
 def _plan_entry(time: float, plan) -> dict:
-    return {"time": time, "sequence": plan.sequence, "success": plan.success,
-            "planning_ms": plan.planning_ms,
-            "effective_time": plan.effective_time if plan.success else None,
-            "message": plan.message}
+    return {
+        "time": time,
+        "sequence": plan.sequence,
+        "success": plan.success,
+        "planning_ms": plan.planning_ms,
+        "effective_time": plan.effective_time if plan.success else None,
+        "message": plan.message,
+    }
 
 
 def _h_size(log) -> int | None:

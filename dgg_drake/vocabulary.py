@@ -129,7 +129,9 @@ FIXED_CATEGORIES: frozenset[str] = frozenset(c.name for c in CATEGORY_INFO if no
 """Categories the robot cannot pick up or move."""
 SUPPORT_CATEGORIES: frozenset[str] = frozenset(c.name for c in CATEGORY_INFO if c.holds)
 """Categories something is usually put on or in."""
-COMPATIBLE_CATEGORIES: dict[str, frozenset[str]] = {c.name: frozenset(c.also_called) for c in CATEGORY_INFO if c.also_called}
+COMPATIBLE_CATEGORIES: dict[str, frozenset[str]] = {
+    c.name: frozenset(c.also_called) for c in CATEGORY_INFO if c.also_called
+}
 """A word for one category that people also use for another (a cube is often called a block)."""
 OBJECT_SIZES: dict[str, tuple[float, float, float]] = {c.name: c.size for c in CATEGORY_INFO if c.size is not None}
 """Typical box size [m] of each category that has one."""

@@ -80,8 +80,11 @@ def run_size(size: int, trials: int, seed: int, models: Path, done: list[dict], 
         scenario = randomized_pick_red_scenario(seed + trial, instruction)
         report = RunScenario(scenario, grounder=grounder, planning_latency=PLANNING_LATENCY).report
         outcomes.append({"instruction": list(instruction), **pick_red_trial_outcome(report)})
-        print(f"  {size}: trial {trial}: {outcomes[-1]['success']} ({outcomes[-1]['first']} -> "
-              f"{outcomes[-1]['holding']})", flush=True)
+        print(
+            f"  {size}: trial {trial}: {outcomes[-1]['success']} ({outcomes[-1]['first']} -> "
+            f"{outcomes[-1]['holding']})",
+            flush=True,
+        )
         row = _row(size, trials, summary, outcomes)
         save(row)
     return row
@@ -123,17 +126,42 @@ def plot(rows: list[dict], path: Path) -> None:
     runs = [r.get("trials_run", r["trials"]) for r in rows]  # a stopped run: the trials it finished
     rate = np.array([r["success"] / n for r, n in zip(rows, runs)])
     bounds = np.array([wilson(r["success"], n) for r, n in zip(rows, runs)]).reshape(-1, 2)
-    left.errorbar(sizes, rate, yerr=[rate - bounds[:, 0], bounds[:, 1] - rate], fmt="o-", capsize=3,
-                  color="tab:blue", label="success, ours (95% Wilson interval)")
-    left.plot(sizes, [r["held_out_accuracy"] for r in rows], "s--", color="tab:orange",
-              label="held-out grounding accuracy, ours")
+    left.errorbar(
+        sizes,
+        rate,
+        yerr=[rate - bounds[:, 0], bounds[:, 1] - rate],
+        fmt="o-",
+        capsize=3,
+        color="tab:blue",
+        label="success, ours (95% Wilson interval)",
+    )
+    left.plot(
+        sizes,
+        [r["held_out_accuracy"] for r in rows],
+        "s--",
+        color="tab:orange",
+        label="held-out grounding accuracy, ours",
+    )
     if earlier:
-        left.plot(earlier, [EARLIER[s][0] / 10 for s in earlier], "o", mfc="none", color="tab:blue",
-                  label="success, ours, 2026-12-12 run")
-        left.plot(earlier, [EARLIER[s][3] for s in earlier], "s", mfc="none", color="tab:orange",
-                  label="held-out accuracy, ours, 2026-12-12 run")
-    left.plot(paper_sizes, [PAPER[s][0] / 10 for s in paper_sizes], "^:", color="black",
-              label="success, paper (Table I)")
+        left.plot(
+            earlier,
+            [EARLIER[s][0] / 10 for s in earlier],
+            "o",
+            mfc="none",
+            color="tab:blue",
+            label="success, ours, 2026-12-12 run",
+        )
+        left.plot(
+            earlier,
+            [EARLIER[s][3] for s in earlier],
+            "s",
+            mfc="none",
+            color="tab:orange",
+            label="held-out accuracy, ours, 2026-12-12 run",
+        )
+    left.plot(
+        paper_sizes, [PAPER[s][0] / 10 for s in paper_sizes], "^:", color="black", label="success, paper (Table I)"
+    )
     left.set_xscale("log")
     left.set_ylim(0, 1.05)
     left.set_xlabel("training samples (log scale)")
@@ -141,14 +169,35 @@ def plot(rows: list[dict], path: Path) -> None:
     left.set_title("Table I: success")
     left.legend(fontsize=7, loc="lower right")
     measured = [r for r in rows if r["duration_mean_s"] is not None]
-    right.errorbar([r["training_samples"] for r in measured], [r["duration_mean_s"] for r in measured],
-                   yerr=[r["duration_std_s"] for r in measured], fmt="o-", capsize=3, color="tab:blue",
-                   label="ours (successful trials, mean and std)")
+    right.errorbar(
+        [r["training_samples"] for r in measured],
+        [r["duration_mean_s"] for r in measured],
+        yerr=[r["duration_std_s"] for r in measured],
+        fmt="o-",
+        capsize=3,
+        color="tab:blue",
+        label="ours (successful trials, mean and std)",
+    )
     if earlier:
-        right.errorbar(earlier, [EARLIER[s][1] for s in earlier], yerr=[EARLIER[s][2] for s in earlier],
-                       fmt="o", mfc="none", capsize=3, color="tab:blue", label="ours, 2026-12-12 run")
-    right.errorbar(paper_sizes, [PAPER[s][1] for s in paper_sizes], yerr=[PAPER[s][2] for s in paper_sizes],
-                   fmt="^:", color="black", capsize=3, label="paper (Table I)")
+        right.errorbar(
+            earlier,
+            [EARLIER[s][1] for s in earlier],
+            yerr=[EARLIER[s][2] for s in earlier],
+            fmt="o",
+            mfc="none",
+            capsize=3,
+            color="tab:blue",
+            label="ours, 2026-12-12 run",
+        )
+    right.errorbar(
+        paper_sizes,
+        [PAPER[s][1] for s in paper_sizes],
+        yerr=[PAPER[s][2] for s in paper_sizes],
+        fmt="^:",
+        color="black",
+        capsize=3,
+        label="paper (Table I)",
+    )
     right.set_xscale("log")
     right.set_ylim(0, None)
     right.set_xlabel("training samples (log scale)")
@@ -166,22 +215,40 @@ def main(argv=None) -> int:
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="training-set sizes, comma-separated")
     parser.add_argument("--trials", type=int, default=10)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--models", type=Path, default=Path("/tmp/table_one_models"),
-                        help="where the trained models are kept (and reused)")
+    parser.add_argument(
+        "--models",
+        type=Path,
+        default=Path("/tmp/table_one_models"),
+        help="where the trained models are kept (and reused)",
+    )
     parser.add_argument("--out", type=Path, default=DOCS / "table_one.json")
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(dgg_drake.__file__).parent,
-                            capture_output=True, text=True, check=False).stdout.strip() or None
+    commit = (
+        subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=Path(dgg_drake.__file__).parent,
+            capture_output=True,
+            text=True,
+            check=False,
+        ).stdout.strip()
+        or None
+    )
     previous = json.loads(args.out.read_text()) if args.out.is_file() else {}
-    rows = {r["training_samples"]: r for r in previous.get("rows", [])
-            if previous.get("commit") == commit and r["trials"] == args.trials}
+    rows = {
+        r["training_samples"]: r
+        for r in previous.get("rows", [])
+        if previous.get("commit") == commit and r["trials"] == args.trials
+    }
 
     def save(row: dict) -> None:
         rows[row["training_samples"]] = row
-        document = {"commit": commit, "planning_latency_s": PLANNING_LATENCY,
-                    "command": f"python docs/make_table_one.py --sizes {args.sizes} --trials {args.trials} --seed {args.seed}",
-                    "rows": sorted(rows.values(), key=lambda r: r["training_samples"])}
+        document = {
+            "commit": commit,
+            "planning_latency_s": PLANNING_LATENCY,
+            "command": f"python docs/make_table_one.py --sizes {args.sizes} --trials {args.trials} --seed {args.seed}",
+            "rows": sorted(rows.values(), key=lambda r: r["training_samples"]),
+        }
         write_text_atomic(args.out, json.dumps(document, indent=2) + "\n")
 
     for size in sizes:

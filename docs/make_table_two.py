@@ -4,7 +4,8 @@ shipped scenarios that stand for the paper's five.
     python docs/make_table_two.py
 
 Each scenario is simulated once with the shipped model, every plan taking effect a fixed 0.3 s
-after its request (so that the outcome does not depend on how busy the machine is); per scenario: the language events, |H|
+after its request (so that the outcome does not depend on how busy the machine is); per scenario: the language
+events, |H|
 (the length of the flat cost-parameter vector of the last task), the median DGG and planning times
 of its commands and plans, and the machine's load average before and after (the times are wall
 times, so a busy machine inflates them: compare ratios, or runs made at a low load).
@@ -38,8 +39,16 @@ PAPER = (  # Park et al., Table II: scenario, instructions, |H|, DGG ms, plannin
 
 
 def main() -> int:
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(dgg_drake.__file__).parent,
-                            capture_output=True, text=True, check=False).stdout.strip() or None
+    commit = (
+        subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=Path(dgg_drake.__file__).parent,
+            capture_output=True,
+            text=True,
+            check=False,
+        ).stdout.strip()
+        or None
+    )
     rows = []
     for paper_name, instructions, h_size, dgg_ms, planning_ms, name in PAPER:
         load_before = os.getloadavg()[0]
@@ -48,24 +57,33 @@ def main() -> int:
         report = RunScenario(scenario, planning_latency=PLANNING_LATENCY).report
         dgg = [e["dgg_ms"] for e in report["events"] if e.get("dgg_ms") is not None]
         planning = [p["planning_ms"] for p in report["plans"] if p.get("planning_ms") is not None]
-        rows.append({
-            "paper": {"scenario": paper_name, "instructions": instructions, "h_size": h_size,
-                      "dgg_ms": dgg_ms, "planning_ms": planning_ms},
-            "scenario": name,
-            "success": report["success"],
-            "language_events": len(report["events"]),
-            "h_size": report.get("h_size"),
-            "median_dgg_ms": statistics.median(dgg) if dgg else None,
-            "median_planning_ms": statistics.median(planning) if planning else None,
-            "plans": len(planning),
-            "wall_s": round(time.perf_counter() - started, 1),
-            "cpu_s": round(time.process_time() - cpu, 1),
-            "load_before": round(load_before, 1),
-            "load_after": round(os.getloadavg()[0], 1),
-        })
+        rows.append(
+            {
+                "paper": {
+                    "scenario": paper_name,
+                    "instructions": instructions,
+                    "h_size": h_size,
+                    "dgg_ms": dgg_ms,
+                    "planning_ms": planning_ms,
+                },
+                "scenario": name,
+                "success": report["success"],
+                "language_events": len(report["events"]),
+                "h_size": report.get("h_size"),
+                "median_dgg_ms": statistics.median(dgg) if dgg else None,
+                "median_planning_ms": statistics.median(planning) if planning else None,
+                "plans": len(planning),
+                "wall_s": round(time.perf_counter() - started, 1),
+                "cpu_s": round(time.process_time() - cpu, 1),
+                "load_before": round(load_before, 1),
+                "load_after": round(os.getloadavg()[0], 1),
+            }
+        )
         print(json.dumps({k: v for k, v in rows[-1].items() if k != "paper"}), flush=True)
-    write_text_atomic(DOCS / "table_two.json", json.dumps(
-        {"commit": commit, "command": "python docs/make_table_two.py", "rows": rows}, indent=2) + "\n")
+    write_text_atomic(
+        DOCS / "table_two.json",
+        json.dumps({"commit": commit, "command": "python docs/make_table_two.py", "rows": rows}, indent=2) + "\n",
+    )
     return 0
 
 

@@ -75,16 +75,12 @@ def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):
             assert truth.reference is None or truth.reference in names
         e = episode.scenario.expect
         checked = [x for x in (e.pick, e.place, e.reach) if x is not None]
-        assert checked, (
-            episode.name
-        )  # every episode checks an outcome, not only the absence of collisions
+        assert checked, episode.name  # every episode checks an outcome, not only the absence of collisions
         assert e.collision_free
 
 
 def test_a_capped_episode_drops_the_commands_said_after_its_end():
-    full = next(
-        generate_episode(SEED, i) for i in range(200) if generate_episode(SEED, i).kind == "stop"
-    )
+    full = next(generate_episode(SEED, i) for i in range(200) if generate_episode(SEED, i).kind == "stop")
     capped = generate_episode(SEED, full.index, max_duration=2.0)
     assert capped.scenario.duration == 2.0
     assert all(c.time <= 2.0 for c in capped.commands) and len(capped.commands) < len(full.commands)
@@ -107,9 +103,7 @@ def _clause(**fields):
 
 
 def _result(*clauses, understood=True):
-    return SimpleNamespace(
-        understood=understood, reason="" if understood else "unknown words", clauses=clauses
-    )
+    return SimpleNamespace(understood=understood, reason="" if understood else "unknown words", clauses=clauses)
 
 
 def test_grounding_is_right_only_when_every_given_field_matches():
@@ -120,12 +114,7 @@ def test_grounding_is_right_only_when_every_given_field_matches():
     assert "not understood" in grounding_mismatch(truth, _result(_clause(), understood=False))
     assert "command" in grounding_mismatch(truth, _result(_clause(command="keep")))
     # A leading "no," read as a clause of its own does not hide the pick that follows it.
-    assert (
-        grounding_mismatch(
-            truth, _result(_clause(command="stop", negated=True, object=None), _clause())
-        )
-        is None
-    )
+    assert grounding_mismatch(truth, _result(_clause(command="stop", negated=True, object=None), _clause())) is None
     place = CommandTruth(
         0.0,
         "put it 25 cm to the left of the cup",
@@ -136,13 +125,9 @@ def test_grounding_is_right_only_when_every_given_field_matches():
         relation="left_of",
         distance_m=0.25,
     )
-    right = _clause(
-        command="place", object="cube", reference="cup", relation="left_of", distance_m=0.25
-    )
+    right = _clause(command="place", object="cube", reference="cup", relation="left_of", distance_m=0.25)
     assert grounding_mismatch(place, _result(right)) is None
-    assert "distance" in grounding_mismatch(
-        place, _result(_clause(**{**vars(right), "distance_m": 0.01}))
-    )
+    assert "distance" in grounding_mismatch(place, _result(_clause(**{**vars(right), "distance_m": 0.01})))
 
 
 def test_wilson_interval_matches_its_formula_at_known_points():
@@ -198,9 +183,7 @@ def test_the_summary_ranks_failure_modes_and_breaks_success_down():
             "collisions": 1,
         },
     ]
-    summary = summarise(
-        rows, {"seed": 0, "grounding_only": False, "max_duration": None, "episodes": 4}
-    )
+    summary = summarise(rows, {"seed": 0, "grounding_only": False, "max_duration": None, "episodes": 4})
     assert summary["success"]["successes"] == 1 and summary["errors"] == 1
     assert summary["by_kind"]["pick"]["rate"] == 0.5
     assert summary["failure_modes"][0] == {"mode": "collision", "episodes": 2, "example": "b"}

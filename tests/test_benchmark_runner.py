@@ -45,9 +45,7 @@ def _results(rows):
 @pytest.fixture(scope="module")
 def two_worker_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("bench") / "two"
-    summary = run_benchmark(
-        out, EPISODES, SEED, workers=2, max_duration=MAX_DURATION, kinds=KINDS, progress=False
-    )
+    summary = run_benchmark(out, EPISODES, SEED, workers=2, max_duration=MAX_DURATION, kinds=KINDS, progress=False)
     return out, summary
 
 
@@ -61,11 +59,7 @@ def test_a_two_worker_run_writes_one_row_per_episode_and_the_summaries(two_worke
     assert {r["kind"] for r in rows} <= set(KINDS)
     assert summary["episodes_in_run"] == EPISODES and summary["errors"] == 0
     assert json.loads((out / "summary.json").read_text()) == json.loads(json.dumps(summary))
-    assert (
-        (out / "summary.md")
-        .read_text()
-        .startswith(f"# Benchmark: seed {SEED}, {EPISODES} of {EPISODES}")
-    )
+    assert (out / "summary.md").read_text().startswith(f"# Benchmark: seed {SEED}, {EPISODES} of {EPISODES}")
 
 
 def test_a_failed_episode_is_written_as_a_scenario_that_reproduces_it(two_worker_run):
@@ -73,9 +67,7 @@ def test_a_failed_episode_is_written_as_a_scenario_that_reproduces_it(two_worker
     rows = read_rows(out)
     failed = [r for r in rows if not r["success"]]
     assert failed  # 1 simulated second is too short for the tasks
-    assert sorted(p.stem for p in (out / FAILURES_DIR).glob("*.yaml")) == sorted(
-        r["name"] for r in failed
-    )
+    assert sorted(p.stem for p in (out / FAILURES_DIR).glob("*.yaml")) == sorted(r["name"] for r in failed)
     for row in failed:
         scenario = LoadScenario(filename=out / FAILURES_DIR / f"{row['name']}.yaml")
         assert scenario == generate_episode(SEED, row["index"], MAX_DURATION, KINDS).scenario
@@ -149,16 +141,12 @@ def test_an_output_folder_of_another_run_is_refused_before_any_work(two_worker_r
 
 
 def test_grounding_only_scores_every_command_without_simulating(tmp_path):
-    summary = run_benchmark(
-        tmp_path / "g", 40, SEED, workers=1, grounding_only=True, progress=False
-    )
+    summary = run_benchmark(tmp_path / "g", 40, SEED, workers=1, grounding_only=True, progress=False)
     rows = read_rows(tmp_path / "g")
     assert len(rows) == 40 and summary["errors"] == 0
     assert all(r["success"] == r["grounding_correct"] for r in rows)
     assert all("sim_time_s" not in r or r["sim_time_s"] is None for r in rows)
-    assert summary["grounding"]["commands"] == sum(
-        len(generate_episode(SEED, i).commands) for i in range(40)
-    )
+    assert summary["grounding"]["commands"] == sum(len(generate_episode(SEED, i).commands) for i in range(40))
 
 
 def _free_port() -> int:

@@ -7,8 +7,9 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 def test_simulate_writes_plots_report_and_replay(tmp_path):
     report, html, plots = tmp_path / "r.json", tmp_path / "r.html", tmp_path / "plots"
-    status = cli.main(["simulate", "--duration", "0.2", "--report", str(report), "--html", str(html),
-                       "--plots", str(plots)])
+    status = cli.main(
+        ["simulate", "--duration", "0.2", "--report", str(report), "--html", str(html), "--plots", str(plots)]
+    )
     assert status == 0 and report.is_file() and html.is_file()
     names = sorted(p.name for p in plots.iterdir())
     assert {"joints.png", "end_effector_speed.png", "clearance.png", "cost_terms.png"} <= set(names)

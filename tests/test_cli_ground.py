@@ -36,11 +36,17 @@ def ground_file(tmp_path, capsys, data: bytes, *flags):
 
 
 def test_one_line_per_non_blank_line_with_form_feeds_separators_and_crlf(tmp_path, capsys):
-    data = ("pick up the red block\r\n\r\nput it on\x0cthe plate\n  \nmove left\u2028slowly\n\u2029\n"
-            "stop\x1c\x1d\x1e\x85now\n").encode("utf-8")
+    data = (
+        "pick up the red block\r\n\r\nput it on\x0cthe plate\n  \nmove left\u2028slowly\n\u2029\n"
+        "stop\x1c\x1d\x1e\x85now\n"
+    ).encode("utf-8")
     out, _ = ground_file(tmp_path, capsys, data)
-    assert [r["text"] for r in out] == ["pick up the red block", "put it on\x0cthe plate", "move left\u2028slowly",
-                                        "stop\x1c\x1d\x1e\x85now"]
+    assert [r["text"] for r in out] == [
+        "pick up the red block",
+        "put it on\x0cthe plate",
+        "move left\u2028slowly",
+        "stop\x1c\x1d\x1e\x85now",
+    ]
     assert out[0]["object"] == "red_block"
 
 
@@ -94,13 +100,18 @@ def test_the_gripper_is_where_the_initial_joint_positions_put_it():
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(st.lists(st.one_of(st.text(max_size=40), st.sampled_from(["", " ", "\r", "\x0c", "\u2028", "\t",
-                                                                   "pick up the red block", "put it on the plate"])),
-                max_size=12))
+@given(
+    st.lists(
+        st.one_of(
+            st.text(max_size=40),
+            st.sampled_from(["", " ", "\r", "\x0c", "\u2028", "\t", "pick up the red block", "put it on the plate"]),
+        ),
+        max_size=12,
+    )
+)
 def test_random_files_give_one_line_per_non_blank_line(tmp_path, capsys, lines):
     data = "\n".join(lines).encode("utf-8", errors="surrogatepass")
-    expected = [line for line in data.decode("utf-8", errors="replace").split("\n")
-                if line.removesuffix("\r").strip()]
+    expected = [line for line in data.decode("utf-8", errors="replace").split("\n") if line.removesuffix("\r").strip()]
     if not expected:
         return
     out, _ = ground_file(tmp_path, capsys, data)

@@ -44,14 +44,25 @@ def _step(mapper, simulator, message):
 
 def test_ports(setup):
     mapper, _, _ = setup
-    assert [mapper.get_input_port(i).get_name() for i in range(mapper.num_input_ports())] == ["grounding", "world_state", "plan_report"]
+    assert [mapper.get_input_port(i).get_name() for i in range(mapper.num_input_ports())] == [
+        "grounding",
+        "world_state",
+        "plan_report",
+    ]
     assert {mapper.get_output_port(i).get_name() for i in range(mapper.num_output_ports())} == {
-        "cost_parameters", "grasp", "mapping_report", "task_state", "grasp_target"}
+        "cost_parameters",
+        "grasp",
+        "mapping_report",
+        "task_state",
+        "grasp_target",
+    }
 
 
 def test_a_command_is_mapped_once_and_not_understood_changes_nothing(setup):
     mapper, context, _ = setup
-    command, report = _step(mapper, context, GroundingMessage(1, 0.0, [Instruction("place", reference="table", relation="on")]))
+    command, report = _step(
+        mapper, context, GroundingMessage(1, 0.0, [Instruction("place", reference="table", relation="on")])
+    )
     assert command.sequence == 1 and command.parameters is not None and report.applied
     target = command.parameters.target_position.copy()
     # The same grounding again (same sequence number) is not applied twice.
@@ -65,5 +76,7 @@ def test_a_command_is_mapped_once_and_not_understood_changes_nothing(setup):
     after, report = _step(mapper, context, GroundingMessage(3, 1.5, [Instruction("pick", object="table")]))
     assert after.sequence == 1 and not report.applied and "cannot do that" in report.message
     # A later, understood command changes them.
-    moved, report = _step(mapper, context, GroundingMessage(4, 2.0, [Instruction("place", negated=True, relation="there")]))
+    moved, report = _step(
+        mapper, context, GroundingMessage(4, 2.0, [Instruction("place", negated=True, relation="there")])
+    )
     assert moved.sequence == 2 and report.applied and moved.parameters.repulsion_weight > 0

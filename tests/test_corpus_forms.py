@@ -19,27 +19,30 @@ def test_the_table_one_command_is_never_in_the_corpus(samples):
     assert not any(s.text.rstrip(".!") in EXCLUDED_TEXTS for s in samples)
 
 
-@pytest.mark.parametrize("pattern", [
-    r"\b(that|which) (is|'s) (next to|near|behind|beside|left of|right of|on|in front of)\b",  # relative clauses
-    r"\b(sitting|located|lying|standing) ",  # reduced relative clauses
-    r"\b(that|which) (is|'s) n[o']t\b|\bnot (near|next to|behind|beside)\b",  # negative selection
-    r"\b(second|third|2nd|3rd) (closest|nearest|farthest|furthest|biggest|smallest)\b",  # n-th superlatives
-    r"\b(fifth|5th) .*from (my|your|the|the robot 's) (left|right|front|back)\b",  # ordinals up to the fifth
-    r"\b(closest|nearest) to the (edge|centre|center|middle)\b",  # superlatives against a region
-    r"\b(biggest|largest|smallest|tiniest)\b",  # size
-    r"\b(lone|isolated|lonely|by itself|on its own|all alone)\b",  # groups
-    r"\b(pair|cluster|group|bunch) of\b",
-    r"\b(in|at|near) the (corner|edge)\b|\bof the (table|desk)\b",  # regions
-    r"\b(top|bottom)\b|\b(above|below) the\b",  # the table seen as a picture
-    r"\bthe robot 's\b",  # perspective in the robot's name
-    r"\bthe other (one|block)\b",  # conversation
-    r"^(um|uh|okay|so|well|hmm|alright)\b",  # fillers
-    r"\b(that|which) (is|'s) (n't|not) (coloured |painted )?\w+ (or|nor) \w+",  # negated colours
-    r"\b(in|of|from) the (front |back |far |near |rear |middle )?(row|line)\b",  # rows
-    r"\b(at|on) (my|your) (left|right) end\b",  # a row's ends
-    r"\b(tall|tallest)\b",  # height, not volume
-    r"\bin the corner\b",
-])
+@pytest.mark.parametrize(
+    "pattern",
+    [
+        r"\b(that|which) (is|'s) (next to|near|behind|beside|left of|right of|on|in front of)\b",  # relative clauses
+        r"\b(sitting|located|lying|standing) ",  # reduced relative clauses
+        r"\b(that|which) (is|'s) n[o']t\b|\bnot (near|next to|behind|beside)\b",  # negative selection
+        r"\b(second|third|2nd|3rd) (closest|nearest|farthest|furthest|biggest|smallest)\b",  # n-th superlatives
+        r"\b(fifth|5th) .*from (my|your|the|the robot 's) (left|right|front|back)\b",  # ordinals up to the fifth
+        r"\b(closest|nearest) to the (edge|centre|center|middle)\b",  # superlatives against a region
+        r"\b(biggest|largest|smallest|tiniest)\b",  # size
+        r"\b(lone|isolated|lonely|by itself|on its own|all alone)\b",  # groups
+        r"\b(pair|cluster|group|bunch) of\b",
+        r"\b(in|at|near) the (corner|edge)\b|\bof the (table|desk)\b",  # regions
+        r"\b(top|bottom)\b|\b(above|below) the\b",  # the table seen as a picture
+        r"\bthe robot 's\b",  # perspective in the robot's name
+        r"\bthe other (one|block)\b",  # conversation
+        r"^(um|uh|okay|so|well|hmm|alright)\b",  # fillers
+        r"\b(that|which) (is|'s) (n't|not) (coloured |painted )?\w+ (or|nor) \w+",  # negated colours
+        r"\b(in|of|from) the (front |back |far |near |rear |middle )?(row|line)\b",  # rows
+        r"\b(at|on) (my|your) (left|right) end\b",  # a row's ends
+        r"\b(tall|tallest)\b",  # height, not volume
+        r"\bin the corner\b",
+    ],
+)
 def test_the_corpus_writes_every_form(samples, pattern):
     assert any(re.search(pattern, s.text) for s in samples), pattern
 

@@ -23,9 +23,7 @@ from dgg_drake.planning.optimizer import (
 )
 from dgg_drake.planning.trajectory import HermiteTrajectory, segment_samples
 
-GOAL = np.array(
-    [0.557, -0.441, -0.504, 0.78, -0.132, 1.151, 0.023]
-)  # gripper near (0.8, 0.15, 0.8)
+GOAL = np.array([0.557, -0.441, -0.504, 0.78, -0.132, 1.151, 0.023])  # gripper near (0.8, 0.15, 0.8)
 MARGIN = 0.015
 
 
@@ -79,14 +77,10 @@ def problem_for(H: CostParameters, up_axis_G=(0.0, 0.0, 1.0)) -> _Problem:
 
 def planner_terms(model, trajectory, H, per_segment=8):
     samples = segment_samples(trajectory.times, per_segment)
-    wmap = WaypointMap(
-        trajectory.times, samples.times, trajectory.positions[0], trajectory.velocities[0]
-    )
+    wmap = WaypointMap(trajectory.times, samples.times, trajectory.positions[0], trajectory.velocities[0])
     cost = TrajectoryCost(model, wmap, samples.weights, problem_for(H))
     x = wmap.decision_vector(trajectory)
-    values, _, _ = cost.terms_at(
-        wmap.positions(x), wmap.velocities(x), samples.weights, gradients=False
-    )
+    values, _, _ = cost.terms_at(wmap.positions(x), wmap.velocities(x), samples.weights, gradients=False)
     return values
 
 
@@ -94,10 +88,7 @@ def direct_integrands(model, context, trajectory, H, times):
     """The paper's integrands from the plant itself, at each time."""
     plant, world_frame = model.plant, model.plant.world_frame()
     target_quaternion = Quaternion(H.target_orientation)
-    rows = {
-        name: []
-        for name in ("position", "orientation", "upvector", "speed", "repulsion", "smoothness")
-    }
+    rows = {name: [] for name in ("position", "orientation", "upvector", "speed", "repulsion", "smoothness")}
     for t in times:
         q, qdot = trajectory.value(t), trajectory.derivative(t)
         plant.SetPositions(context.plant_context, q)
@@ -120,18 +111,11 @@ def direct_integrands(model, context, trajectory, H, times):
         zone = 1.0
         if H.speed_zone_radius > 0:
             zone = 0.5 * (
-                1
-                - np.tanh(
-                    (np.linalg.norm(p - H.speed_zone_center) - H.speed_zone_radius)
-                    / terms.SPEED_ZONE_EDGE
-                )
+                1 - np.tanh((np.linalg.norm(p - H.speed_zone_center) - H.speed_zone_radius) / terms.SPEED_ZONE_EDGE)
             )
         rows["speed"].append(zone * np.sum((v - H.target_velocity) ** 2))
         rows["repulsion"].append(
-            sum(
-                np.exp(-H.repulsion_constant * np.linalg.norm(p - source))
-                for source in H.repulsion_sources
-            )
+            sum(np.exp(-H.repulsion_constant * np.linalg.norm(p - source)) for source in H.repulsion_sources)
         )
         rows["smoothness"].append(np.sum(qdot**2))
     return {name: np.array(values) for name, values in rows.items()}
@@ -163,12 +147,8 @@ def test_smoothness_is_exact_and_matches_the_direct_integral(scene):
 def test_collision_term_matches_the_direct_integral_of_squared_penetration(scene):
     model, context, trajectory = scene
     samples = segment_samples(trajectory.times, 16)
-    wmap = WaypointMap(
-        trajectory.times, samples.times, trajectory.positions[0], trajectory.velocities[0]
-    )
-    penalty = CollisionPenaltyCost(
-        model, [context] * len(samples.times), wmap, samples.weights, MARGIN, 1.0
-    )
+    wmap = WaypointMap(trajectory.times, samples.times, trajectory.positions[0], trajectory.velocities[0])
+    penalty = CollisionPenaltyCost(model, [context] * len(samples.times), wmap, samples.weights, MARGIN, 1.0)
     ours = penalty.value(trajectory.value(samples.times))
     # Direct: SceneGraph's signed distances at 2001 times, every pair within the margin.
     times = np.linspace(0.0, trajectory.end_time(), 2001)
@@ -177,9 +157,7 @@ def test_collision_term_matches_the_direct_integral_of_squared_penetration(scene
         model.plant.SetPositions(context.plant_context, trajectory.value(t))
         query = model.plant.get_geometry_query_input_port().Eval(context.plant_context)
         pairs = query.ComputeSignedDistancePairwiseClosestPoints(MARGIN)
-        integrand.append(
-            sum((MARGIN - pair.distance) ** 2 for pair in pairs if pair.distance < MARGIN)
-        )
+        integrand.append(sum((MARGIN - pair.distance) ** 2 for pair in pairs if pair.distance < MARGIN))
     direct = np.trapezoid(integrand, times)
     assert direct > 1e-4  # the trajectory does pass through the obstacle
     assert ours == pytest.approx(direct, rel=0.02)
@@ -212,12 +190,8 @@ def test_trajectory_cost_gradient_matches_finite_differences(scene):
 def test_collision_penalty_gradient_matches_finite_differences(scene):
     model, context, trajectory = scene
     samples = segment_samples(trajectory.times, 4)
-    wmap = WaypointMap(
-        trajectory.times, samples.times, trajectory.positions[0], trajectory.velocities[0]
-    )
-    penalty = CollisionPenaltyCost(
-        model, [context] * len(samples.times), wmap, samples.weights, MARGIN, 1.0
-    )
+    wmap = WaypointMap(trajectory.times, samples.times, trajectory.positions[0], trajectory.velocities[0])
+    penalty = CollisionPenaltyCost(model, [context] * len(samples.times), wmap, samples.weights, MARGIN, 1.0)
     x = wmap.decision_vector(trajectory)
     value, gradient = penalty.value_and_gradient(x)
     numeric = finite_difference(lambda y: penalty.value_and_gradient(y)[0], x, step=1e-7)
@@ -262,12 +236,8 @@ def test_per_sample_term_gradients_match_finite_differences():
         terms.repulsion_cost(weights, p, sources, 7.0)[1],
     )
     _, grad_v, grad_p = terms.speed_cost(weights, v, [0.1, 0, 0], p, [0.0, 0.0, 0.0], 0.3)
-    check(
-        lambda y: terms.speed_cost(weights, y, [0.1, 0, 0], p, [0.0, 0.0, 0.0], 0.3)[0], v, grad_v
-    )
-    check(
-        lambda y: terms.speed_cost(weights, v, [0.1, 0, 0], y, [0.0, 0.0, 0.0], 0.3)[0], p, grad_p
-    )
+    check(lambda y: terms.speed_cost(weights, y, [0.1, 0, 0], p, [0.0, 0.0, 0.0], 0.3)[0], v, grad_v)
+    check(lambda y: terms.speed_cost(weights, v, [0.1, 0, 0], y, [0.0, 0.0, 0.0], 0.3)[0], p, grad_p)
 
     # Rotation gradients are with respect to a small world-frame rotation w of each sample.
     def rotated(w_flat):

@@ -14,15 +14,30 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "dgg_drake"
 
 LAYERS = {
-    "vocabulary": 0, "paths": 0, "output_files": 0, "costs": 0, "world": 0, "scenario_files": 0,
-    "narration": 0, "replay_overlay": 0, "replay_browser": 0,
-    "scenario": 1, "fetch": 1,
-    "grounding": 2, "mapping": 2, "planning": 2, "metrics": 2, "plots": 2,
+    "vocabulary": 0,
+    "paths": 0,
+    "output_files": 0,
+    "costs": 0,
+    "world": 0,
+    "scenario_files": 0,
+    "narration": 0,
+    "replay_overlay": 0,
+    "replay_browser": 0,
+    "scenario": 1,
+    "fetch": 1,
+    "grounding": 2,
+    "mapping": 2,
+    "planning": 2,
+    "metrics": 2,
+    "plots": 2,
     "systems": 3,
     "diagram": 4,
     "replay": 5,
     "simulation": 6,
-    "evaluation": 7, "evaluation_starts": 7, "benchmark": 7, "live": 7,
+    "evaluation": 7,
+    "evaluation_starts": 7,
+    "benchmark": 7,
+    "live": 7,
     "cli": 8,
 }
 """Each top-level module or package of dgg_drake and its layer in docs/design.md."""
@@ -66,15 +81,18 @@ def upward_imports() -> dict[tuple[str, str], str]:
                 found[(relative.as_posix(), imported)] = f"{unit} or {imported} has no layer"
             elif LAYERS[imported] >= LAYERS[unit]:
                 found[(relative.as_posix(), imported)] = (
-                    f"layer {LAYERS[unit]} ({unit}) imports layer {LAYERS[imported]} ({imported})")
+                    f"layer {LAYERS[unit]} ({unit}) imports layer {LAYERS[imported]} ({imported})"
+                )
     return found
 
 
 def test_the_reader_sees_function_level_and_package_imports(tmp_path):
     source = tmp_path / "x.py"
-    source.write_text("from dgg_drake import fetch, paths\n"
-                      "def f():\n    from dgg_drake.systems.scene_objects import top_down_grasp\n"
-                      "import dgg_drake.planning.optimizer\nimport numpy\n")
+    source.write_text(
+        "from dgg_drake import fetch, paths\n"
+        "def f():\n    from dgg_drake.systems.scene_objects import top_down_grasp\n"
+        "import dgg_drake.planning.optimizer\nimport numpy\n"
+    )
     assert imported_units(source) == {"fetch", "paths", "systems", "planning"}
 
 
@@ -87,7 +105,8 @@ def test_every_module_has_a_layer():
 def test_no_module_imports_from_its_own_or_a_higher_layer():
     new = {k: v for k, v in upward_imports().items() if k not in KNOWN_UPWARD}
     assert not new, "imports against docs/design.md's layers: " + "; ".join(
-        f"dgg_drake/{file} imports {unit} ({why})" for (file, unit), why in sorted(new.items()))
+        f"dgg_drake/{file} imports {unit} ({why})" for (file, unit), why in sorted(new.items())
+    )
 
 
 @pytest.mark.parametrize("key", sorted(KNOWN_UPWARD))

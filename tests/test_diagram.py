@@ -24,9 +24,19 @@ def scenario():
 def test_diagram_structure(scenario):
     sim = MakeDiagram(scenario)
     names = {s.get_name() for s in sim.diagram.GetSystems()}
-    for expected in ("plant", "scene_graph", "scene_objects", "language_event_source", "grounding",
-                     "constraint_mapper", "trajectory_optimizer", "world_state", "trajectory_tracker",
-                     "inverse_dynamics_controller", "clearance_monitor"):
+    for expected in (
+        "plant",
+        "scene_graph",
+        "scene_objects",
+        "language_event_source",
+        "grounding",
+        "constraint_mapper",
+        "trajectory_optimizer",
+        "world_state",
+        "trajectory_tracker",
+        "inverse_dynamics_controller",
+        "clearance_monitor",
+    ):
         assert expected in names
     assert sim.plant.num_positions() == 10 and sim.plant.num_actuators() == 10
     assert sim.language_source.GetOutputPort("command") is not None
@@ -42,8 +52,14 @@ def test_language_source_emits_exactly_at_the_scheduled_times():
         heard = source.GetOutputPort("command").Eval(context)
         seen.append((round(context.get_time(), 6), "".join(c.text for c in heard), heard[-1].sequence))
     # Both events at 0.73 s are heard, in file order (none is lost).
-    assert seen == [(0.0, "a", 1), (0.729999, "a", 1), (0.73, "abc", 3),
-                    (1.249999, "abc", 3), (1.25, "abcd", 4), (1.5, "abcd", 4)]
+    assert seen == [
+        (0.0, "a", 1),
+        (0.729999, "a", 1),
+        (0.73, "abc", 3),
+        (1.249999, "abc", 3),
+        (1.25, "abcd", 4),
+        (1.5, "abcd", 4),
+    ]
     assert source.command_at(-1.0) == LanguageCommand() and source.heard_at(-1.0) == ()
 
 
@@ -70,12 +86,22 @@ def test_one_second_without_commands_holds_the_initial_pose(scenario):
 def test_report_has_the_fields(scenario, tmp_path):
     run = RunScenario(scenario, duration=0.05)
     report = json.loads(json.dumps(run.report))  # JSON-ready
-    for key in ("scenario", "success", "events", "collisions", "min_clearance_m", "final_ee_position",
-                "sim_time_s", "wall_time_s"):
+    for key in (
+        "scenario",
+        "success",
+        "events",
+        "collisions",
+        "min_clearance_m",
+        "final_ee_position",
+        "sim_time_s",
+        "wall_time_s",
+    ):
         assert key in report
     assert report["scenario"] == "put_cube_dont_put_on_laptop"
     assert [(e["time"], e["text"]) for e in report["events"]] == [
-        (0.0, "put the cube on the table"), (2.5, "don't put it there")]
+        (0.0, "put the cube on the table"),
+        (2.5, "don't put it there"),
+    ]
     first = report["events"][0]  # grounded at once; the second is said after the run's end
     assert first["understood"] and first["command"] == "place" and first["object"] == "cube"
     assert first["reference"] == "table" and first["dgg_ms"] > 0
@@ -94,8 +120,11 @@ def test_object_in_the_arm_counts_as_a_collision(scenario):
     s = copy.deepcopy(scenario)
     s.robot.holding = None
     s.language = []
-    s.objects.append(SceneObject(name="intruder", category="box", color="red", size=[0.1, 0.1, 0.1],
-                                 pose=Pose(xyz=[0.05, -0.13, 0.94])))
+    s.objects.append(
+        SceneObject(
+            name="intruder", category="box", color="red", size=[0.1, 0.1, 0.1], pose=Pose(xyz=[0.05, -0.13, 0.94])
+        )
+    )
     run = RunScenario(s, duration=0.1)
     assert run.report["collisions"] >= 1
     assert {c["object"] for c in run.report["contacts"]} == {"intruder"}

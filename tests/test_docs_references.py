@@ -27,9 +27,7 @@ PACKAGE = REPO / "dgg_drake"
 SKIPPED_DIRS = {".git", "__pycache__", ".ci-venv", ".venv", "build", "dist"}
 
 # A path: components joined by "/", which a docstring may wrap onto the next line after the slash.
-REFERENCE = re.compile(
-    r"(?<![\w./-])((?:[\w.-]+/(?:[ \t]*\n[ \t]*)?)*[\w-][\w.-]*\.(?:md|sdf|yaml|py))(?![\w/-])"
-)
+REFERENCE = re.compile(r"(?<![\w./-])((?:[\w.-]+/(?:[ \t]*\n[ \t]*)?)*[\w-][\w.-]*\.(?:md|sdf|yaml|py))(?![\w/-])")
 
 NOT_REPOSITORY_FILES = {
     "SCENARIO.yaml": "placeholder in usage lines",
@@ -45,8 +43,10 @@ KNOWN_DANGLING = {
     # (file under dgg_drake/, reference): what it should point to.
     ("dgg_drake/fetch.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
     ("dgg_drake/fetch.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md#links",
-    ("dgg_drake/grounding/features.py", "scratch/sim_study.py"):
-        "docs/design.md#grounding-grounding (seed-word prototypes, 2026-12-12)",
+    (
+        "dgg_drake/grounding/features.py",
+        "scratch/sim_study.py",
+    ): "docs/design.md#grounding-grounding (seed-word prototypes, 2026-12-12)",
 }
 
 
@@ -57,8 +57,10 @@ def repository_files(root: Path | None = None) -> list[str]:
     files = []
     for path in root.rglob("*"):
         relative = path.relative_to(root)
-        if path.is_file() and not SKIPPED_DIRS.intersection(relative.parts) and not any(
-            part.endswith(".egg-info") for part in relative.parts
+        if (
+            path.is_file()
+            and not SKIPPED_DIRS.intersection(relative.parts)
+            and not any(part.endswith(".egg-info") for part in relative.parts)
         ):
             files.append(relative.as_posix())
     return files
@@ -68,8 +70,7 @@ def docstrings_and_comments(source: str) -> list[tuple[int, str]]:
     """(first line, text) of every bare string statement and every comment of `source`."""
     texts = []
     for node in ast.walk(ast.parse(source)):
-        if (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant)
-                and isinstance(node.value.value, str)):
+        if isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
             texts.append((node.lineno, node.value.value))
     for token in tokenize.generate_tokens(io.StringIO(source).readline):
         if token.type == tokenize.COMMENT:
@@ -118,11 +119,14 @@ y = "a string literal naming absent.md is code, not a docstring"
     files = ["models/fetch/fetch.sdf", "dgg_drake/grounding/inference.py"]
     found = references(source)
     assert [r for _, r in found] == [
-        "models/fetch/fetch.sdf", "shared/reference/gone_reference.md",
-        "inference.py", "notes/missing_notes.yaml",
+        "models/fetch/fetch.sdf",
+        "shared/reference/gone_reference.md",
+        "inference.py",
+        "notes/missing_notes.yaml",
     ]
     assert [r for _, r in found if not resolves(r, files)] == [
-        "shared/reference/gone_reference.md", "notes/missing_notes.yaml",
+        "shared/reference/gone_reference.md",
+        "notes/missing_notes.yaml",
     ]
     assert (3, "notes/missing_notes.yaml") in found
 

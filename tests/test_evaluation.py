@@ -21,8 +21,14 @@ def test_randomised_scenarios_are_valid_distinct_and_reproducible():
 
 
 def _report(first, holding, collisions=0):
-    return {"events": [{"object": first}], "holding": holding, "collisions": collisions,
-            "checks": {"complete_before_end": {"ok": True}}, "duration_s": 5.0, "smoothness": 1.0}
+    return {
+        "events": [{"object": first}],
+        "holding": holding,
+        "collisions": collisions,
+        "checks": {"complete_before_end": {"ok": True}},
+        "duration_s": 5.0,
+        "smoothness": 1.0,
+    }
 
 
 def test_a_trial_succeeds_only_with_the_other_red_block():
@@ -33,12 +39,36 @@ def test_a_trial_succeeds_only_with_the_other_red_block():
 
 
 def test_the_report_has_both_tables(tmp_path):
-    rows = [{"scenario": "s", "success": True, "failed_checks": [], "instructions": 2, "h_size": 30,
-             "duration_s": 4.0, "smoothness": 2.0, "min_clearance_m": 0.01, "collisions": 0,
-             "median_dgg_ms": 2.0, "median_planning_ms": 50.0, "real_time_factor": 2.0}]
-    table = [{"training_samples": 1000, "train_s": 4.0, "held_out_accuracy": 0.93, "success": 9,
-              "trials": 10, "duration_mean_s": 5.0, "duration_std_s": 0.5, "smoothness_mean": 3.0,
-              "smoothness_std": 1.0, "outcomes": []}]
+    rows = [
+        {
+            "scenario": "s",
+            "success": True,
+            "failed_checks": [],
+            "instructions": 2,
+            "h_size": 30,
+            "duration_s": 4.0,
+            "smoothness": 2.0,
+            "min_clearance_m": 0.01,
+            "collisions": 0,
+            "median_dgg_ms": 2.0,
+            "median_planning_ms": 50.0,
+            "real_time_factor": 2.0,
+        }
+    ]
+    table = [
+        {
+            "training_samples": 1000,
+            "train_s": 4.0,
+            "held_out_accuracy": 0.93,
+            "success": 9,
+            "trials": 10,
+            "duration_mean_s": 5.0,
+            "duration_std_s": 0.5,
+            "smoothness_mean": 3.0,
+            "smoothness_std": 1.0,
+            "outcomes": [],
+        }
+    ]
     written = write_evaluation(tmp_path, rows, table)
     text = (tmp_path / "evaluation.md").read_text()
     assert "1/1 scenarios succeed" in text and "| 1,000 |" in text and "9/10" in text

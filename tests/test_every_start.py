@@ -114,9 +114,13 @@ def test_a_speed_zone_around_the_person_holds_around_their_whole_box():
     person, plate = world.object("person"), world.object("plate")
     slow = 0.07  # [m/s] "slowly"
     H = CostParameters(
-        position_weight=1.0, target_position=plate.position + np.array([0.0, 0.0, 0.05]),
-        speed_weight=10.0, max_speed=slow, target_velocity=np.zeros(3),
-        speed_zone_center=person.position, speed_zone_radius=0.45 + 0.5 * float(np.max(person.size[:2])),
+        position_weight=1.0,
+        target_position=plate.position + np.array([0.0, 0.0, 0.05]),
+        speed_weight=10.0,
+        max_speed=slow,
+        target_velocity=np.zeros(3),
+        speed_zone_center=person.position,
+        speed_zone_radius=0.45 + 0.5 * float(np.max(person.size[:2])),
         upvector_weight=100.0,
     )
     planner = MotionPlanner(world)

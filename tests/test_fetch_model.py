@@ -34,7 +34,11 @@ REFERENCE_JOINTS = {
 }
 # Wheels and head are fixed in our model; gripper_axis is fixed in the URDF too.
 REFERENCE_FIXED_JOINTS = (
-    "r_wheel_joint", "l_wheel_joint", "head_pan_joint", "head_tilt_joint", "gripper_axis",
+    "r_wheel_joint",
+    "l_wheel_joint",
+    "head_pan_joint",
+    "head_tilt_joint",
+    "gripper_axis",
 )
 # (joint, origin xyz in the parent link, axis in the child link): base_link to gripper_link.
 REFERENCE_CHAIN = [
@@ -52,57 +56,130 @@ ARM_ACCELERATION_LIMITS_MOVEIT = [1.5, 1.0, 1.5, 1.5, 1.5, 2.5, 2.5]
 TUCKED_ARM = [1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0]
 # link: (mass, com, (ixx, ixy, ixz, iyy, iyz, izz), box min, box max); finger inertia: see the test.
 REFERENCE_LINKS = {
-    "base_link": (70.1294, (-0.0036, 0.0, 0.0014), (1.225, 0.0099, 0.0062, 1.2853, -0.0034, 0.987),
-                  (-0.2869, -0.2641, 0.0000), (0.2864, 0.2641, 0.3589)),
-    "r_wheel_link": (4.3542, (0, 0, 0), (0.0045, 0, 0, 0.005, 0, 0.0045),
-                     (-0.0602, -0.0448, -0.0603), (0.0603, 0.0448, 0.0603)),
-    "l_wheel_link": (4.3542, (0, 0, 0), (0.0045, 0, 0, 0.005, 0, 0.0045),
-                     (-0.0602, -0.0448, -0.0603), (0.0603, 0.0448, 0.0603)),
-    "torso_lift_link": (10.7796, (-0.0013, -0.0009, 0.2935),
-                        (0.3354, 0.0, -0.0162, 0.3354, -0.0006, 0.0954),
-                        (-0.1852, -0.1708, 0.0285), (0.1716, 0.1708, 0.6030)),
-    "head_pan_link": (2.2556, (0.0321, 0.0161, 0.0390),
-                      (0.0129, 0.0002, 0.0007, 0.0095, -0.0, 0.0184),
-                      (-0.1249, -0.1430, -0.0030), (0.1975, 0.1430, 0.1130)),
-    "head_tilt_link": (0.9087, (0.0081, 0.0025, 0.0113),
-                       (0.0061, -0.0, 0.0002, 0.0014, -0.0001, 0.0061),
-                       (-0.0550, -0.1050, -0.0550), (0.0550, 0.1050, 0.0550)),
-    "shoulder_pan_link": (2.5587, (0.0927, -0.0056, 0.0564),
-                          (0.0043, -0.0001, 0.001, 0.0087, -0.0001, 0.0087),
-                          (-0.0520, -0.0745, -0.0480), (0.1775, 0.0520, 0.1205)),
-    "shoulder_lift_link": (2.6615, (0.1432, 0.0072, -0.0001),
-                           (0.0028, -0.0021, -0.0, 0.0111, -0.0, 0.0112),
-                           (-0.0600, -0.0520, -0.0597), (0.1720, 0.0705, 0.0597)),
-    "upperarm_roll_link": (2.3311, (0.1165, 0.0014, 0.0000),
-                           (0.0019, -0.0001, 0.0, 0.0045, 0.0, 0.0047),
-                           (-0.0480, -0.0705, -0.0520), (0.1850, 0.0520, 0.0520)),
-    "elbow_flex_link": (2.1299, (0.1279, 0.0073, 0.0000),
-                        (0.0024, -0.0016, 0.0, 0.0082, -0.0, 0.0084),
-                        (-0.0520, -0.0520, -0.0520), (0.1660, 0.0705, 0.0520)),
-    "forearm_roll_link": (1.6563, (0.1097, -0.0266, 0.0000),
-                          (0.0016, -0.0003, 0.0, 0.003, -0.0, 0.0035),
-                          (-0.0320, -0.0870, -0.0520), (0.1765, 0.0520, 0.0520)),
-    "wrist_flex_link": (1.725, (0.0882, 0.0009, -0.0001),
-                        (0.0018, -0.0001, -0.0, 0.0042, 0.0, 0.0042),
-                        (-0.0520, -0.0540, -0.0520), (0.1165, 0.0670, 0.0520)),
-    "wrist_roll_link": (0.1354, (0.0095, 0.0004, -0.0002),
-                        (0.0001, 0.0, 0.0, 0.0001, 0.0, 0.0001),
-                        (-0.0230, -0.0519, -0.0520), (0.0195, 0.0519, 0.0520)),
-    "gripper_link": (1.5175, (-0.0900, -0.0001, -0.0017),
-                     (0.0013, -0.0, 0.0, 0.0019, -0.0, 0.0024),
-                     (-0.1540, -0.0630, -0.0399), (-0.0320, 0.0630, 0.0396)),
+    "base_link": (
+        70.1294,
+        (-0.0036, 0.0, 0.0014),
+        (1.225, 0.0099, 0.0062, 1.2853, -0.0034, 0.987),
+        (-0.2869, -0.2641, 0.0000),
+        (0.2864, 0.2641, 0.3589),
+    ),
+    "r_wheel_link": (
+        4.3542,
+        (0, 0, 0),
+        (0.0045, 0, 0, 0.005, 0, 0.0045),
+        (-0.0602, -0.0448, -0.0603),
+        (0.0603, 0.0448, 0.0603),
+    ),
+    "l_wheel_link": (
+        4.3542,
+        (0, 0, 0),
+        (0.0045, 0, 0, 0.005, 0, 0.0045),
+        (-0.0602, -0.0448, -0.0603),
+        (0.0603, 0.0448, 0.0603),
+    ),
+    "torso_lift_link": (
+        10.7796,
+        (-0.0013, -0.0009, 0.2935),
+        (0.3354, 0.0, -0.0162, 0.3354, -0.0006, 0.0954),
+        (-0.1852, -0.1708, 0.0285),
+        (0.1716, 0.1708, 0.6030),
+    ),
+    "head_pan_link": (
+        2.2556,
+        (0.0321, 0.0161, 0.0390),
+        (0.0129, 0.0002, 0.0007, 0.0095, -0.0, 0.0184),
+        (-0.1249, -0.1430, -0.0030),
+        (0.1975, 0.1430, 0.1130),
+    ),
+    "head_tilt_link": (
+        0.9087,
+        (0.0081, 0.0025, 0.0113),
+        (0.0061, -0.0, 0.0002, 0.0014, -0.0001, 0.0061),
+        (-0.0550, -0.1050, -0.0550),
+        (0.0550, 0.1050, 0.0550),
+    ),
+    "shoulder_pan_link": (
+        2.5587,
+        (0.0927, -0.0056, 0.0564),
+        (0.0043, -0.0001, 0.001, 0.0087, -0.0001, 0.0087),
+        (-0.0520, -0.0745, -0.0480),
+        (0.1775, 0.0520, 0.1205),
+    ),
+    "shoulder_lift_link": (
+        2.6615,
+        (0.1432, 0.0072, -0.0001),
+        (0.0028, -0.0021, -0.0, 0.0111, -0.0, 0.0112),
+        (-0.0600, -0.0520, -0.0597),
+        (0.1720, 0.0705, 0.0597),
+    ),
+    "upperarm_roll_link": (
+        2.3311,
+        (0.1165, 0.0014, 0.0000),
+        (0.0019, -0.0001, 0.0, 0.0045, 0.0, 0.0047),
+        (-0.0480, -0.0705, -0.0520),
+        (0.1850, 0.0520, 0.0520),
+    ),
+    "elbow_flex_link": (
+        2.1299,
+        (0.1279, 0.0073, 0.0000),
+        (0.0024, -0.0016, 0.0, 0.0082, -0.0, 0.0084),
+        (-0.0520, -0.0520, -0.0520),
+        (0.1660, 0.0705, 0.0520),
+    ),
+    "forearm_roll_link": (
+        1.6563,
+        (0.1097, -0.0266, 0.0000),
+        (0.0016, -0.0003, 0.0, 0.003, -0.0, 0.0035),
+        (-0.0320, -0.0870, -0.0520),
+        (0.1765, 0.0520, 0.0520),
+    ),
+    "wrist_flex_link": (
+        1.725,
+        (0.0882, 0.0009, -0.0001),
+        (0.0018, -0.0001, -0.0, 0.0042, 0.0, 0.0042),
+        (-0.0520, -0.0540, -0.0520),
+        (0.1165, 0.0670, 0.0520),
+    ),
+    "wrist_roll_link": (
+        0.1354,
+        (0.0095, 0.0004, -0.0002),
+        (0.0001, 0.0, 0.0, 0.0001, 0.0, 0.0001),
+        (-0.0230, -0.0519, -0.0520),
+        (0.0195, 0.0519, 0.0520),
+    ),
+    "gripper_link": (
+        1.5175,
+        (-0.0900, -0.0001, -0.0017),
+        (0.0013, -0.0, 0.0, 0.0019, -0.0, 0.0024),
+        (-0.1540, -0.0630, -0.0399),
+        (-0.0320, 0.0630, 0.0396),
+    ),
     # Finger boxes are in the finger mesh frame, which the URDF's collision origin puts at
     # y = +0.101425 (r) / -0.101425 (l) in the finger link frame.
-    "r_gripper_finger_link": (0.0798, (-0.01, 0, 0), None,
-                              (-0.0290, -0.1172 + 0.101425, -0.0132),
-                              (0.0310, -0.1028 + 0.101425, 0.0132)),
-    "l_gripper_finger_link": (0.0798, (-0.01, 0, 0), None,
-                              (-0.0290, 0.1028 - 0.101425, -0.0132),
-                              (0.0310, 0.1172 - 0.101425, 0.0132)),
+    "r_gripper_finger_link": (
+        0.0798,
+        (-0.01, 0, 0),
+        None,
+        (-0.0290, -0.1172 + 0.101425, -0.0132),
+        (0.0310, -0.1028 + 0.101425, 0.0132),
+    ),
+    "l_gripper_finger_link": (
+        0.0798,
+        (-0.01, 0, 0),
+        None,
+        (-0.0290, 0.1028 - 0.101425, -0.0132),
+        (0.0310, 0.1172 - 0.101425, 0.0132),
+    ),
 }
 ARM_LINKS_PAST_SHOULDER_PAN = (
-    "shoulder_lift_link", "upperarm_roll_link", "elbow_flex_link", "forearm_roll_link",
-    "wrist_flex_link", "wrist_roll_link", "gripper_link", "r_gripper_finger_link",
+    "shoulder_lift_link",
+    "upperarm_roll_link",
+    "elbow_flex_link",
+    "forearm_roll_link",
+    "wrist_flex_link",
+    "wrist_roll_link",
+    "gripper_link",
+    "r_gripper_finger_link",
     "l_gripper_finger_link",
 )
 
@@ -126,9 +203,7 @@ def set_pose_and_query(fetch_diagram, q_arm, torso_lift, finger_position):
     context = diagram.CreateDefaultContext()
     plant_context = plant.GetMyContextFromRoot(context)
     fetch.set_fetch_positions(plant, plant_context, model, q_arm, torso_lift, finger_position)
-    query: QueryObject = scene_graph.get_query_output_port().Eval(
-        scene_graph.GetMyContextFromRoot(context)
-    )
+    query: QueryObject = scene_graph.get_query_output_port().Eval(scene_graph.GetMyContextFromRoot(context))
     return plant_context, query
 
 
@@ -224,8 +299,7 @@ def test_masses_coms_and_inertias_match_reference(fetch_diagram):
             continue
         ixx, ixy, ixz, iyy, iyz, izz = inertia
         expected = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-        np.testing.assert_allclose(I_BBcm_B.CopyToFullMatrix3(), expected, atol=1e-9,
-                                   err_msg=link_name)
+        np.testing.assert_allclose(I_BBcm_B.CopyToFullMatrix3(), expected, atol=1e-9, err_msg=link_name)
 
 
 def test_each_link_has_one_collision_box_equal_to_the_reference_bounding_box(fetch_diagram):
@@ -238,11 +312,9 @@ def test_each_link_has_one_collision_box_equal_to_the_reference_bounding_box(fet
             assert len(geometry_ids) == 1, (link_name, role)
             shape = inspector.GetShape(geometry_ids[0])
             assert isinstance(shape, Box), link_name
-            np.testing.assert_allclose(shape.size(), np.subtract(box_max, box_min), atol=1e-9,
-                                       err_msg=link_name)
+            np.testing.assert_allclose(shape.size(), np.subtract(box_max, box_min), atol=1e-9, err_msg=link_name)
             X_LG = inspector.GetPoseInFrame(geometry_ids[0])
-            np.testing.assert_allclose(X_LG.translation(), np.add(box_min, box_max) / 2,
-                                       atol=1e-9, err_msg=link_name)
+            np.testing.assert_allclose(X_LG.translation(), np.add(box_min, box_max) / 2, atol=1e-9, err_msg=link_name)
             np.testing.assert_allclose(X_LG.rotation().matrix(), np.eye(3), atol=1e-12)
 
 
@@ -251,9 +323,7 @@ def test_arm_limit_helpers_match_reference():
     inf = math.inf
     np.testing.assert_array_equal(lower, [-1.6056, -1.221, -inf, -2.251, -inf, -2.16, -inf])
     np.testing.assert_array_equal(upper, [1.6056, 1.518, inf, 2.251, inf, 2.16, inf])
-    np.testing.assert_array_equal(
-        fetch.arm_velocity_limits(), [1.256, 1.454, 1.571, 1.521, 1.571, 2.268, 2.268]
-    )
+    np.testing.assert_array_equal(fetch.arm_velocity_limits(), [1.256, 1.454, 1.571, 1.521, 1.571, 2.268, 2.268])
     # Callers get copies, so the cached limits cannot be changed by accident.
     lower[0] = 0.0
     assert fetch.arm_position_limits()[0][0] == -1.6056
@@ -288,7 +358,8 @@ def test_tucked_gripper_position_matches_reference_and_independent_chain(fetch_d
     _, plant, _, model = fetch_diagram
     plant_context, _ = set_pose_and_query(fetch_diagram, TUCKED_ARM, torso_lift, 0.0)
     X_BG = plant.CalcRelativeTransform(
-        plant_context, plant.GetFrameByName("base_link", model),
+        plant_context,
+        plant.GetFrameByName("base_link", model),
         plant.GetFrameByName(fetch.GRIPPER_FRAME, model),
     )
     p_BG_chain = chain_gripper_position(TUCKED_ARM, torso_lift)
@@ -308,7 +379,8 @@ def test_drake_and_chain_agree_at_random_configurations(fetch_diagram):
         torso_lift = rng.uniform(0.0, 0.38615)
         plant_context, _ = set_pose_and_query(fetch_diagram, q_arm, torso_lift, 0.0)
         p_BG = plant.CalcRelativeTransform(
-            plant_context, plant.GetFrameByName("base_link", model),
+            plant_context,
+            plant.GetFrameByName("base_link", model),
             plant.GetFrameByName(fetch.GRIPPER_FRAME, model),
         ).translation()
         np.testing.assert_allclose(p_BG, chain_gripper_position(q_arm, torso_lift), atol=1e-12)
@@ -322,12 +394,8 @@ def test_add_fetch_places_base_at_X_WB_and_renames():
     assert plant.GetModelInstanceName(model) == "robot"
     context = plant.CreateDefaultContext()
     fetch.set_fetch_positions(plant, context, model, TUCKED_ARM, 0.2)
-    X_WG = plant.CalcRelativeTransform(
-        context, plant.world_frame(), plant.GetFrameByName(fetch.GRIPPER_FRAME, model)
-    )
-    np.testing.assert_allclose(
-        X_WG.translation(), X_WB @ chain_gripper_position(TUCKED_ARM, 0.2), atol=1e-12
-    )
+    X_WG = plant.CalcRelativeTransform(context, plant.world_frame(), plant.GetFrameByName(fetch.GRIPPER_FRAME, model))
+    np.testing.assert_allclose(X_WG.translation(), X_WB @ chain_gripper_position(TUCKED_ARM, 0.2), atol=1e-12)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -368,15 +436,16 @@ def test_only_the_documented_pairs_are_filtered(fetch_diagram):
     assert filtered("r_gripper_finger_link", "l_gripper_finger_link")
     # The planner needs the arm against the base, the wheels, the head and itself.
     for link_name in ARM_LINKS_PAST_SHOULDER_PAN:
-        for body in ("base_link", "r_wheel_link", "l_wheel_link", "head_pan_link",
-                     "head_tilt_link"):
+        for body in ("base_link", "r_wheel_link", "l_wheel_link", "head_pan_link", "head_tilt_link"):
             assert not filtered(body, link_name), (body, link_name)
-    for link_a, link_b in [("shoulder_pan_link", "gripper_link"),
-                           ("shoulder_lift_link", "forearm_roll_link"),
-                           ("upperarm_roll_link", "wrist_flex_link"),
-                           ("forearm_roll_link", "wrist_roll_link"),
-                           ("wrist_flex_link", "gripper_link"),
-                           ("wrist_flex_link", "r_gripper_finger_link")]:
+    for link_a, link_b in [
+        ("shoulder_pan_link", "gripper_link"),
+        ("shoulder_lift_link", "forearm_roll_link"),
+        ("upperarm_roll_link", "wrist_flex_link"),
+        ("forearm_roll_link", "wrist_roll_link"),
+        ("wrist_flex_link", "gripper_link"),
+        ("wrist_flex_link", "r_gripper_finger_link"),
+    ]:
         assert not filtered(link_a, link_b), (link_a, link_b)
     # 16 boxes give 120 pairs. Drake removes the 15 joint-adjacent pairs and 2 inside welded groups
     # (r_wheel-l_wheel, torso_lift-head_tilt); our SDF removes the 9 torso pairs and the fingers'.
@@ -472,15 +541,21 @@ def test_position_helpers_place_values_and_keep_other_models():
     np.testing.assert_array_equal(q[fetch.arm_joint_indices(plant, second)], TUCKED_ARM)
     assert q[fetch.torso_joint_index(plant, second)] == 0.3
     np.testing.assert_array_equal(q[fetch.finger_joint_indices(plant, second)], [0.01, 0.01])
-    first_indices = np.concatenate([
-        fetch.arm_joint_indices(plant, first), [fetch.torso_joint_index(plant, first)],
-        fetch.finger_joint_indices(plant, first),
-    ])
+    first_indices = np.concatenate(
+        [
+            fetch.arm_joint_indices(plant, first),
+            [fetch.torso_joint_index(plant, first)],
+            fetch.finger_joint_indices(plant, first),
+        ]
+    )
     np.testing.assert_array_equal(q[first_indices], q_start[first_indices])
-    second_indices = np.concatenate([
-        fetch.arm_joint_indices(plant, second), [fetch.torso_joint_index(plant, second)],
-        fetch.finger_joint_indices(plant, second),
-    ])
+    second_indices = np.concatenate(
+        [
+            fetch.arm_joint_indices(plant, second),
+            [fetch.torso_joint_index(plant, second)],
+            fetch.finger_joint_indices(plant, second),
+        ]
+    )
     assert sorted(np.concatenate([first_indices, second_indices])) == list(range(20))
     # Joint names map to the same plant joints as the indices.
     context = plant.CreateDefaultContext()
@@ -498,8 +573,7 @@ def test_position_helpers_place_values_and_keep_other_models():
         ([0.0] * 7, math.nan, 0.0, r"torso_lift = nan"),
     ],
 )
-def test_position_helpers_reject_bad_input(fetch_diagram, q_arm, torso_lift, finger_position,
-                                           message):
+def test_position_helpers_reject_bad_input(fetch_diagram, q_arm, torso_lift, finger_position, message):
     _, plant, _, model = fetch_diagram
     with pytest.raises(ValueError, match=message):
         fetch.fetch_plant_positions(plant, model, q_arm, torso_lift, finger_position)

@@ -9,14 +9,29 @@ from dgg_drake.grounding import discourse
 from dgg_drake.grounding.commands import ground_conversation
 from dgg_drake.grounding.dgg import Grounder
 
-RED_GREEN = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
-             ("cup", "cup", "white", (0.6, 0.0)), ("plate", "plate", "blue", (0.9, 0.3))]
-PLATE_AND_BOWL = [("block", "block", "red", (0.6, 0.0)), ("plate", "plate", "white", (0.8, 0.3)),
-                  ("bowl", "bowl", "blue", (0.8, -0.3))]
-GREEN_THINGS = [("green_block", "block", "green", (0.7, 0.2)), ("green_cup", "cup", "green", (0.7, -0.2)),
-                ("red_block", "block", "red", (0.7, 0.35)), ("red_cup", "cup", "red", (0.7, -0.35))]
-TWO_YELLOW = [("block_a", "block", "yellow", (0.65, 0.3)), ("block_b", "block", "yellow", (0.65, -0.3)),
-              ("plate", "plate", "white", (0.9, -0.3)), ("cup", "cup", "white", (0.9, 0.3))]
+RED_GREEN = [
+    ("red_1", "block", "red", (0.7, 0.2)),
+    ("green_1", "block", "green", (0.7, -0.2)),
+    ("cup", "cup", "white", (0.6, 0.0)),
+    ("plate", "plate", "blue", (0.9, 0.3)),
+]
+PLATE_AND_BOWL = [
+    ("block", "block", "red", (0.6, 0.0)),
+    ("plate", "plate", "white", (0.8, 0.3)),
+    ("bowl", "bowl", "blue", (0.8, -0.3)),
+]
+GREEN_THINGS = [
+    ("green_block", "block", "green", (0.7, 0.2)),
+    ("green_cup", "cup", "green", (0.7, -0.2)),
+    ("red_block", "block", "red", (0.7, 0.35)),
+    ("red_cup", "cup", "red", (0.7, -0.35)),
+]
+TWO_YELLOW = [
+    ("block_a", "block", "yellow", (0.65, 0.3)),
+    ("block_b", "block", "yellow", (0.65, -0.3)),
+    ("plate", "plate", "white", (0.9, -0.3)),
+    ("cup", "cup", "white", (0.9, 0.3)),
+]
 
 
 @pytest.fixture(scope="module")
@@ -27,20 +42,31 @@ def grounder():
 @pytest.fixture(scope="module")
 def ground(make_world):
     """ground(grounder, objects, *texts, holding=None): the last result of a conversation in a scene."""
+
     def conversation_end(grounder, objects, *texts, holding=None):
         return ground_conversation(grounder, make_world(objects, holding=holding), list(texts))[-1]
+
     return conversation_end
 
 
-@pytest.mark.parametrize("text, normalized", [
-    ("the green block, yes that one, can you pick it up", "pick the green block up"),
-    pytest.param("um the green one, grab that", "grab the green one", marks=pytest.mark.xfail(
-        strict=True, reason="the retrained tagger (ce97f3e) tags 'grab' in ', grab that' as a noun; a fix in "
-        "the front end changed the dev evidence, and the refitted calibration then refused the shipped "
-        "speed-zone scenario's sentence (p = 0.32): left for the next retrain")),
-    ("the block, it's on my left, grab it", "grab the block on my left"),  # the speaker's left is the robot's right
-    ("that one, the green block, grab it", "grab the green block"),
-])
+@pytest.mark.parametrize(
+    "text, normalized",
+    [
+        ("the green block, yes that one, can you pick it up", "pick the green block up"),
+        pytest.param(
+            "um the green one, grab that",
+            "grab the green one",
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="the retrained tagger (ce97f3e) tags 'grab' in ', grab that' as a noun; a fix in "
+                "the front end changed the dev evidence, and the refitted calibration then refused the shipped "
+                "speed-zone scenario's sentence (p = 0.32): left for the next retrain",
+            ),
+        ),
+        ("the block, it's on my left, grab it", "grab the block on my left"),  # the speaker's left is the robot's right
+        ("that one, the green block, grab it", "grab the green block"),
+    ],
+)
 def test_a_noun_phrase_said_first_is_what_the_pronoun_takes(grounder, text, normalized, ground):
     result = ground(grounder, RED_GREEN, text)
     assert result.normalized_text == normalized
@@ -54,10 +80,13 @@ def test_a_hand_over_to_me_is_a_request_for_the_object(grounder, ground):
     assert result.understood and result.command == "pick_up" and result.object == "green_1"
 
 
-@pytest.mark.parametrize("text, relation, reference", [
-    ("on the plate", "on", "plate"),
-    ("next to the cup", "next_to", "cup"),
-])
+@pytest.mark.parametrize(
+    "text, relation, reference",
+    [
+        ("on the plate", "on", "plate"),
+        ("next to the cup", "next_to", "cup"),
+    ],
+)
 def test_a_place_fragment_places_the_held_object(grounder, text, relation, reference, ground):
     result = ground(grounder, RED_GREEN, text, holding="red_1")
     assert result.normalized_text == "put it " + text
@@ -71,8 +100,9 @@ def test_a_negated_place_fragment_is_a_place_to_avoid(grounder, ground):
     assert result.understood and result.negated and result.avoid == ("plate",)
 
 
-@pytest.mark.parametrize("text, direction", [("up a little", "up"), ("down a bit", "down"),
-                                             ("a bit to the left", "left")])
+@pytest.mark.parametrize(
+    "text, direction", [("up a little", "up"), ("down a bit", "down"), ("a bit to the left", "left")]
+)
 def test_a_direction_fragment_moves_the_hand(grounder, text, direction, ground):
     result = ground(grounder, RED_GREEN, text, holding="red_1")
     assert result.normalized_text.startswith("move ")
@@ -86,11 +116,16 @@ def test_put_it_down_with_no_place_puts_it_on_the_table(grounder, ground):
     assert result.reference == "table" and result.relation == "on" and result.speed == "slow"
 
 
-@pytest.mark.parametrize("first, correction, reference, relation", [
-    ("put it on the plate", "no, not the plate, the bowl", "bowl", "in"),
-    ("put it in the bowl", "the plate, not the bowl", "plate", "on"),
-])
-def test_a_correction_replaces_the_landmark_of_the_previous_line(grounder, first, correction, reference, relation, ground):
+@pytest.mark.parametrize(
+    "first, correction, reference, relation",
+    [
+        ("put it on the plate", "no, not the plate, the bowl", "bowl", "in"),
+        ("put it in the bowl", "the plate, not the bowl", "plate", "on"),
+    ],
+)
+def test_a_correction_replaces_the_landmark_of_the_previous_line(
+    grounder, first, correction, reference, relation, ground
+):
     result = ground(grounder, PLATE_AND_BOWL, first, correction, holding="block")
     assert result.normalized_text == f"put it {relation} the {reference}"
     assert result.understood and result.command == "place" and result.object == "block"
@@ -104,31 +139,54 @@ def test_a_correction_needs_the_previous_line():
     assert discourse.correct_previous(sentence, tags, "pick up the cup".split()) is sentence
 
 
-@pytest.mark.parametrize("text, reference, avoided", [
-    ("do not put it on the plate, put it in the bowl", "bowl", "plate"),
-    ("never put it in the bowl, put it on the plate", "plate", "bowl"),
-])
+@pytest.mark.parametrize(
+    "text, reference, avoided",
+    [
+        ("do not put it on the plate, put it in the bowl", "bowl", "plate"),
+        ("never put it in the bowl, put it on the plate", "plate", "bowl"),
+    ],
+)
 def test_dont_said_first_is_the_place_to_avoid_not_the_place(grounder, text, reference, avoided, ground):
     result = ground(grounder, PLATE_AND_BOWL, text, holding="block")
     assert result.understood and result.command == "place" and not result.negated
     assert result.reference == reference and avoided in result.avoid
 
 
-@pytest.mark.parametrize("objects, plain_text, plain_object, text, normalized, wanted", [
-    # one colour named: "the one" is a green thing (the leftmost thing without the set-up)
-    (GREEN_THINGS, "Take the one on your left.", "red_block",
-     "There is a green block and a green cup. Take the one on your left.", "take the green one on your left",
-     "green_block"),
-    # one category named, a place after it: "the one" is a cup
-    (GREEN_THINGS, "Grab the one on my right.", "red_block",
-     "There are two cups on the table. Grab the one on my right.", "grab the cup on my right", "green_cup"),
-    # "that block" is the block the set-up put next to the plate
-    (TWO_YELLOW, "pick up that block", "block_a",
-     "there's a plate on your right and next to it there's a block. pick up that block",
-     "pick up the block next to the plate", "block_b"),
-])
-def test_a_set_up_sentence_restricts_what_the_command_points_at(grounder, ground, objects, plain_text, plain_object, text,
-                                                                 normalized, wanted):
+@pytest.mark.parametrize(
+    "objects, plain_text, plain_object, text, normalized, wanted",
+    [
+        # one colour named: "the one" is a green thing (the leftmost thing without the set-up)
+        (
+            GREEN_THINGS,
+            "Take the one on your left.",
+            "red_block",
+            "There is a green block and a green cup. Take the one on your left.",
+            "take the green one on your left",
+            "green_block",
+        ),
+        # one category named, a place after it: "the one" is a cup
+        (
+            GREEN_THINGS,
+            "Grab the one on my right.",
+            "red_block",
+            "There are two cups on the table. Grab the one on my right.",
+            "grab the cup on my right",
+            "green_cup",
+        ),
+        # "that block" is the block the set-up put next to the plate
+        (
+            TWO_YELLOW,
+            "pick up that block",
+            "block_a",
+            "there's a plate on your right and next to it there's a block. pick up that block",
+            "pick up the block next to the plate",
+            "block_b",
+        ),
+    ],
+)
+def test_a_set_up_sentence_restricts_what_the_command_points_at(
+    grounder, ground, objects, plain_text, plain_object, text, normalized, wanted
+):
     assert ground(grounder, objects, plain_text).object == plain_object
     result = ground(grounder, objects, text)
     assert result.normalized_text == normalized
@@ -161,10 +219,13 @@ def test_a_swapped_function_word_that_glove_knows_is_still_a_typo(grounder, grou
     assert result.understood and result.command == "pick_up" and result.object == "green_1"
 
 
-@pytest.mark.parametrize("text, normalized", [
-    ("I want the green one. Could you pick it up?", "pick the green one up"),
-    ("The green block. Grab it, please.", "grab the green block"),
-])
+@pytest.mark.parametrize(
+    "text, normalized",
+    [
+        ("I want the green one. Could you pick it up?", "pick the green one up"),
+        ("The green block. Grab it, please.", "grab the green block"),
+    ],
+)
 def test_a_noun_phrase_sentence_before_its_pronoun_is_one_command(grounder, text, normalized, ground):
     result = ground(grounder, RED_GREEN, text, holding=None)
     assert result.normalized_text == normalized
@@ -186,10 +247,13 @@ def test_a_place_fragment_after_no_is_the_new_place(grounder, correction, ground
     assert result.reference == "plate" and result.relation == "on" and "plate" not in result.avoid
 
 
-@pytest.mark.parametrize("first, correction, reference, relation", [
-    ("put it on the plate", "no wait, the bowl", "bowl", "in"),
-    ("put it in the bowl", "no sorry, the plate", "plate", "on"),
-])
+@pytest.mark.parametrize(
+    "first, correction, reference, relation",
+    [
+        ("put it on the plate", "no wait, the bowl", "bowl", "in"),
+        ("put it in the bowl", "no sorry, the plate", "plate", "on"),
+    ],
+)
 def test_no_and_a_new_landmark_corrects_the_place(grounder, first, correction, reference, relation, ground):
     result = ground(grounder, PLATE_AND_BOWL, first, correction, holding="block")
     assert result.understood and result.command == "place" and result.object == "block"
@@ -207,13 +271,19 @@ def test_a_bit_more_is_a_bit(grounder, ground):
     assert result.understood and result.command == "move" and result.direction == "right"
 
 
-@pytest.mark.parametrize("text, normalized", [
-    ("pick up the block, the green one", "pick up the green block"),
-    ("the block - could you pick it up", "pick the block up"),
-])
+@pytest.mark.parametrize(
+    "text, normalized",
+    [
+        ("pick up the block, the green one", "pick up the green block"),
+        ("the block - could you pick it up", "pick the block up"),
+    ],
+)
 def test_an_apposition_narrows_the_noun_phrase_before_it(grounder, ground, text, normalized):
-    near_plate = [("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.7, -0.2)),
-                  ("plate", "plate", "blue", (0.9, -0.3))]
+    near_plate = [
+        ("red_1", "block", "red", (0.7, 0.2)),
+        ("green_1", "block", "green", (0.7, -0.2)),
+        ("plate", "plate", "blue", (0.9, -0.3)),
+    ]
     plain = ground(grounder, near_plate, "pick up the block")
     result = ground(grounder, near_plate, text)
     assert result.normalized_text == normalized
@@ -242,12 +312,17 @@ def test_a_see_question_is_a_set_up(grounder, ground):
     assert result.understood and result.object == "block_b"  # the plate is at y = -0.3, by block_b
 
 
-@pytest.mark.parametrize("text, normalized", [
-    ("the green block is heavy, pick it up slowly", "pick the green block up slowly"),
-    ("this one is fragile, the green block has a crack in it, could you pick it up gently",
-     "pick the green block up gently"),
-    ("the green block is next to the cup, grab it", "grab the green block next to the cup"),
-])
+@pytest.mark.parametrize(
+    "text, normalized",
+    [
+        ("the green block is heavy, pick it up slowly", "pick the green block up slowly"),
+        (
+            "this one is fragile, the green block has a crack in it, could you pick it up gently",
+            "pick the green block up gently",
+        ),
+        ("the green block is next to the cup, grab it", "grab the green block next to the cup"),
+    ],
+)
 def test_a_remark_before_the_command_names_what_its_pronoun_takes(grounder, ground, text, normalized):
     result = ground(grounder, RED_GREEN, text)
     assert result.normalized_text == normalized
@@ -259,8 +334,12 @@ def test_a_relative_clause_is_no_remark():
     assert discourse.drop_remarks(sentence, discourse.tags_of(None, sentence)) is sentence
 
 
-BEHIND_THE_CUP = [("red_near", "block", "red", (0.6, 0.25)), ("red_far", "block", "red", (0.9, 0.0)),
-                  ("cup", "cup", "white", (0.7, 0.0)), ("plate", "plate", "blue", (0.7, -0.3))]
+BEHIND_THE_CUP = [
+    ("red_near", "block", "red", (0.6, 0.25)),
+    ("red_far", "block", "red", (0.9, 0.0)),
+    ("cup", "cup", "white", (0.7, 0.0)),
+    ("plate", "plate", "blue", (0.7, -0.3)),
+]
 
 
 def test_it_of_the_first_verb_is_the_object_the_set_up_placed(grounder, ground):
@@ -271,7 +350,11 @@ def test_it_of_the_first_verb_is_the_object_the_set_up_placed(grounder, ground):
 
 
 def test_a_place_said_after_the_topic_belongs_to_it(grounder, ground):
-    cups = [("cup_a", "cup", "blue", (0.7, 0.3)), ("cup_b", "cup", "blue", (0.7, -0.3)), ("book", "book", "red", (0.75, -0.1))]
+    cups = [
+        ("cup_a", "cup", "blue", (0.7, 0.3)),
+        ("cup_b", "cup", "blue", (0.7, -0.3)),
+        ("book", "book", "red", (0.75, -0.1)),
+    ]
     plain = ground(grounder, cups, "bring me the blue cup")
     result = ground(grounder, cups, "The blue cup, over by the book, could you bring it here?")
     assert plain.ambiguous

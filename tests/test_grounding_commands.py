@@ -12,8 +12,12 @@ SCENARIO = SCENARIOS_DIR / "pick_second_green_from_your_right.yaml"
 
 
 def test_ground_texts_on_a_scenario_file():
-    out = ground_texts(str(SCENARIO), ["pick up the second green block from your right", "put it on the table",
-                                       "xyzzy plugh"], None, None)
+    out = ground_texts(
+        str(SCENARIO),
+        ["pick up the second green block from your right", "put it on the table", "xyzzy plugh"],
+        None,
+        None,
+    )
     assert len(out) == 3
     json.dumps(out)
     assert out[0]["understood"] and out[0]["object"] == "green_3"

@@ -27,8 +27,11 @@ def grounder():
     return Grounder.load(calibrated=False)
 
 
-TWO_RED = [("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25)),
-           ("green", "block", "green", (0.6, 0.0))]
+TWO_RED = [
+    ("red_a", "block", "red", (0.7, 0.25)),
+    ("red_b", "block", "red", (0.7, -0.25)),
+    ("green", "block", "green", (0.6, 0.0)),
+]
 
 
 def test_a_colour_the_scene_lacks_is_refused_with_the_word(grounder, make_world):
@@ -66,11 +69,18 @@ def test_the_evidence_is_reported_and_drives_the_calibrated_probability(grounder
     calibrator.coef_ = np.zeros(9)
     calibrator.coef_[0] = 4.0  # p(reading) of the decoding objective, as a probability
     calibrator.intercept_, calibrator.n_samples_ = -2.0, 0
-    calibrated = Grounder(grounder.tagger, grounder.space, grounder.factors, grounder.latent,
-                          similarity=grounder.similarity, calibrator=calibrator)
+    calibrated = Grounder(
+        grounder.tagger,
+        grounder.space,
+        grounder.factors,
+        grounder.latent,
+        similarity=grounder.similarity,
+        calibrator=calibrator,
+    )
     p_outcome = np.exp(clear.evidence["log_outcome_marginal"])
     assert calibrated.ground("pick up the green block", world).probability == pytest.approx(
-        1 / (1 + np.exp(-(4.0 * p_outcome - 2.0))))
+        1 / (1 + np.exp(-(4.0 * p_outcome - 2.0)))
+    )
     # A calibrated probability below one half is not acted on, and the reason says why.
     calibrator.intercept_ = -10.0
     low = calibrated.ground("pick up the green block", world)
@@ -104,7 +114,9 @@ def test_the_cross_validated_estimate_tells_an_honest_calibration_from_an_overfi
     X_noise = X.copy()
     X_noise[:, 3:] = rng.normal(size=(len(X), len(EVIDENCE) - 3))
     y_noise = rng.integers(0, 2, len(X))
-    in_sample = expected_calibration_error(ConfidenceCalibrator(C=1e4).fit(X_noise, y_noise).predict_proba(X_noise), y_noise)
+    in_sample = expected_calibration_error(
+        ConfidenceCalibrator(C=1e4).fit(X_noise, y_noise).predict_proba(X_noise), y_noise
+    )
     assert cross_validate(X_noise, y_noise, C=1e4)["ece"] > in_sample
 
 
@@ -115,9 +127,16 @@ def test_a_perfectly_calibrated_model_has_a_finite_sample_ece_floor():
     assert calibrated_ece(np.full(20_000, 0.7))[0] < 0.01
 
 
-@pytest.mark.parametrize("damage", [
-    {"coef": [1.0]}, {"coef": [float("nan")] * 9}, {"C": 0}, {"intercept": "x"}, {"evidence": ["a"]},
-])
+@pytest.mark.parametrize(
+    "damage",
+    [
+        {"coef": [1.0]},
+        {"coef": [float("nan")] * 9},
+        {"C": 0},
+        {"intercept": "x"},
+        {"evidence": ["a"]},
+    ],
+)
 def test_a_damaged_calibration_file_is_one_clear_error(tmp_path, damage):
     good = {"evidence": list(EVIDENCE), "coef": [0.0] * 9, "intercept": 0.0, "C": 1.0, "n_samples": 1}
     (tmp_path / "calibration.json").write_text(json.dumps({**good, **damage}))
@@ -131,8 +150,9 @@ def test_the_mapper_does_not_act_on_an_ambiguous_command_and_says_why(make_world
     simulator = Simulator(mapper)
     context = simulator.get_mutable_context()
     mapper.GetInputPort("world_state").FixValue(context, world)
-    result = SimpleNamespace(understood=True, ambiguous=True, question="Which red block: A or B?", reason="",
-                             clauses=())
+    result = SimpleNamespace(
+        understood=True, ambiguous=True, question="Which red block: A or B?", reason="", clauses=()
+    )
     mapper.GetInputPort("grounding").FixValue(context, GroundingMessage(1, 0.0, result))
     simulator.AdvanceTo(0.05)
     report = mapper.GetOutputPort("mapping_report").Eval(context)

@@ -38,41 +38,58 @@ def test_second_green_block_from_my_right_uses_the_speakers_frame(grounder, clut
 
 
 def test_yellow_block_between_the_two_blue_ones(grounder, make_world):
-    world = make_world([
-        ("blue_a", "block", "blue", (0.82, 0.25)), ("blue_b", "block", "blue", (0.82, -0.21)),
-        ("yellow_mid", "block", "yellow", (0.82, 0.02)), ("yellow_side", "block", "yellow", (0.6, 0.35)),
-        ("red_1", "block", "red", (0.65, -0.1)),
-    ])
+    world = make_world(
+        [
+            ("blue_a", "block", "blue", (0.82, 0.25)),
+            ("blue_b", "block", "blue", (0.82, -0.21)),
+            ("yellow_mid", "block", "yellow", (0.82, 0.02)),
+            ("yellow_side", "block", "yellow", (0.6, 0.35)),
+            ("red_1", "block", "red", (0.65, -0.1)),
+        ]
+    )
     r = grounder.ground("the yellow block between the two blue ones", world)
     assert r.understood and r.object == "yellow_mid"
 
 
 def test_only_yellow_block(grounder, make_world):
-    world = make_world([
-        ("yellow_block", "block", "yellow", (0.7, 0.1)), ("yellow_cup", "cup", "yellow", (0.8, -0.2)),
-        ("green_1", "block", "green", (0.6, -0.1)), ("green_2", "block", "green", (0.9, 0.25)),
-    ])
+    world = make_world(
+        [
+            ("yellow_block", "block", "yellow", (0.7, 0.1)),
+            ("yellow_cup", "cup", "yellow", (0.8, -0.2)),
+            ("green_1", "block", "green", (0.6, -0.1)),
+            ("green_2", "block", "green", (0.9, 0.25)),
+        ]
+    )
     r = grounder.ground("pick up the only yellow block", world)
     assert r.understood and r.object == "yellow_block"
 
 
 def test_blue_block_just_in_front_of_you(grounder, make_world):
-    world = make_world([
-        ("blue_front", "block", "blue", (0.55, 0.02)), ("blue_left", "block", "blue", (0.6, 0.4)),
-        ("blue_far_right", "block", "blue", (0.95, -0.35)), ("red_1", "block", "red", (0.7, 0.1)),
-    ])
+    world = make_world(
+        [
+            ("blue_front", "block", "blue", (0.55, 0.02)),
+            ("blue_left", "block", "blue", (0.6, 0.4)),
+            ("blue_far_right", "block", "blue", (0.95, -0.35)),
+            ("red_1", "block", "red", (0.7, 0.1)),
+        ]
+    )
     r = grounder.ground("the blue block just in front of you", world)
     assert r.understood and r.object == "blue_front"
 
 
 # -- perspective -------------------------------------------------------------------------------------
-@pytest.mark.parametrize("text, expected", [
-    ("pick up the red block on your left", "red_robot_left"),
-    ("pick up the red block on my left", "red_robot_right"),
-    ("pick up the leftmost red block", "red_robot_left"),  # no perspective said: the robot's
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("pick up the red block on your left", "red_robot_left"),
+        ("pick up the red block on my left", "red_robot_right"),
+        ("pick up the leftmost red block", "red_robot_left"),  # no perspective said: the robot's
+    ],
+)
 def test_your_left_is_the_robots_and_my_left_the_speakers(grounder, text, expected, make_world):
-    world = make_world([("red_robot_left", "block", "red", (0.7, 0.25)), ("red_robot_right", "block", "red", (0.7, -0.25))])
+    world = make_world(
+        [("red_robot_left", "block", "red", (0.7, 0.25)), ("red_robot_right", "block", "red", (0.7, -0.25))]
+    )
     assert grounder.ground(text, world).object == expected
 
 
@@ -104,15 +121,18 @@ def test_commands_objects_relations_and_negation(grounder, kitchen):
     assert r.command == "move" and r.speed == "slow"
 
 
-@pytest.mark.parametrize("text, relation, reference", [
-    ("put it next to the cup", "next_to", "cup"),
-    ("put it to the left of the red block", "left_of", "red_block"),
-    ("put it behind the book", "behind", "book"),
-    ("put it in front of the laptop", "in_front_of", "laptop"),
-    ("put it near the plate", "near", "plate"),
-    ("put it on the table", "on", "table"),
-    ("put it away from the book", "away_from", "book"),
-])
+@pytest.mark.parametrize(
+    "text, relation, reference",
+    [
+        ("put it next to the cup", "next_to", "cup"),
+        ("put it to the left of the red block", "left_of", "red_block"),
+        ("put it behind the book", "behind", "book"),
+        ("put it in front of the laptop", "in_front_of", "laptop"),
+        ("put it near the plate", "near", "plate"),
+        ("put it on the table", "on", "table"),
+        ("put it away from the book", "away_from", "book"),
+    ],
+)
 def test_relations(grounder, text, relation, reference, kitchen):
     r = grounder.ground(text, kitchen())
     assert (r.command, r.relation, r.reference) == ("place", relation, reference)
@@ -141,8 +161,14 @@ def test_colour_category_and_bare_description_mean_pick_up(grounder, kitchen):
 
 
 def test_one_of_a_set(grounder, make_world):
-    world = make_world([("blue_near", "block", "blue", (0.55, 0.05)), ("blue_far", "block", "blue", (0.95, -0.3)),
-                        ("red_1", "block", "red", (0.6, -0.2))], gripper=(0.5, 0.0, 0.9))
+    world = make_world(
+        [
+            ("blue_near", "block", "blue", (0.55, 0.05)),
+            ("blue_far", "block", "blue", (0.95, -0.3)),
+            ("red_1", "block", "red", (0.6, -0.2)),
+        ],
+        gripper=(0.5, 0.0, 0.9),
+    )
     r = grounder.ground("pick up one of the blue objects", world)
     # The paper's Select(nearest): the member nearest the gripper.
     assert r.understood and r.object == "blue_near"
@@ -151,16 +177,24 @@ def test_one_of_a_set(grounder, make_world):
 
 
 def test_that_one_is_the_object_approached(grounder, make_world):
-    world = make_world([("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25))],
-                       gripper=(0.65, -0.2, 0.85), gripper_velocity=(0.05, -0.05, -0.1))
+    world = make_world(
+        [("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25))],
+        gripper=(0.65, -0.2, 0.85),
+        gripper_velocity=(0.05, -0.05, -0.1),
+    )
     first = grounder.ground("pick up one of the red objects", world)
     r = grounder.ground("don't pick up that one", world, previous=first)
     assert r.negated and r.command == "pick_up" and r.object == "red_b" and r.avoid == ("red_b",)
 
 
 def test_ambiguous_description_reports_both_candidates(grounder, make_world):
-    world = make_world([("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.72, -0.25)),
-                        ("green_1", "block", "green", (0.8, 0.0))])
+    world = make_world(
+        [
+            ("red_a", "block", "red", (0.7, 0.25)),
+            ("red_b", "block", "red", (0.72, -0.25)),
+            ("green_1", "block", "green", (0.8, 0.0)),
+        ]
+    )
     r = grounder.ground("pick up the red block", world)
     assert r.object in ("red_a", "red_b")
     assert r.ambiguous
@@ -183,9 +217,27 @@ def test_compound_commands_keep_their_clauses_in_order(grounder, kitchen):
 def test_result_is_json_ready_with_cost_parameters(grounder, kitchen):
     r = grounder.ground("put it on the book", kitchen())
     d = json.loads(json.dumps(r.to_dict()))
-    for key in ("text", "understood", "probability", "parse", "phrases", "command", "negated", "object", "reference",
-                "relation", "avoid", "direction", "distance_m", "speed", "orientation", "alternatives",
-                "cost_parameters", "dgg_ms", "clauses"):
+    for key in (
+        "text",
+        "understood",
+        "probability",
+        "parse",
+        "phrases",
+        "command",
+        "negated",
+        "object",
+        "reference",
+        "relation",
+        "avoid",
+        "direction",
+        "distance_m",
+        "speed",
+        "orientation",
+        "alternatives",
+        "cost_parameters",
+        "dgg_ms",
+        "clauses",
+    ):
         assert key in d
     H = CostParameters.from_vector(d["cost_parameters"]["vector"])
     book = kitchen().object("book")
@@ -195,22 +247,41 @@ def test_result_is_json_ready_with_cost_parameters(grounder, kitchen):
 
 
 # -- unseen synonyms (never in training, nor seeds) -------------------------------------------------------
-@pytest.mark.parametrize("unseen, seen", [
-    ("grab the red block", "pick up the red block"),
-    ("halt", "stop"),
-    ("grab the crimson block", "pick up the red block"),
-])
+@pytest.mark.parametrize(
+    "unseen, seen",
+    [
+        ("grab the red block", "pick up the red block"),
+        ("halt", "stop"),
+        ("grab the crimson block", "pick up the red block"),
+    ],
+)
 def test_unseen_synonyms_ground_like_their_seed_words(grounder, unseen, seen, make_world):
-    world = make_world([("red_block", "block", "red", (0.7, 0.2)), ("green_block", "block", "green", (0.7, -0.2)),
-                        ("white_cup", "cup", "white", (0.85, 0.0))])
+    world = make_world(
+        [
+            ("red_block", "block", "red", (0.7, 0.2)),
+            ("green_block", "block", "green", (0.7, -0.2)),
+            ("white_cup", "cup", "white", (0.85, 0.0)),
+        ]
+    )
     a, b = grounder.ground(unseen, world), grounder.ground(seen, world)
     assert a.understood and (a.command, a.object) == (b.command, b.object)
 
 
 # -- junk ------------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("text", ["", "   ", "!!!", "asdf qwer zxcv", "Nimm den roten Block und leg ihn hin",
-                                  "これは日本語です", "the the the", "blorp snerf the glimbo",
-                                  " ".join(["lorem ipsum dolor sit amet"] * 100)])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "",
+        "   ",
+        "!!!",
+        "asdf qwer zxcv",
+        "Nimm den roten Block und leg ihn hin",
+        "これは日本語です",
+        "the the the",
+        "blorp snerf the glimbo",
+        " ".join(["lorem ipsum dolor sit amet"] * 100),
+    ],
+)
 def test_junk_is_not_understood_and_never_raises(grounder, text, kitchen):
     r = grounder.ground(text, kitchen())
     assert r.understood is False and r.reason
@@ -225,11 +296,26 @@ def test_bad_arguments_raise_value_errors(grounder, kitchen):
 
 
 # -- exactness of the tree inference -----------------------------------------------------------------------
-@pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "move a little to the left",
-                                  "pick up the green block", "put it next to the cup", "move slowly"])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "put it on the book",
+        "don't pick up the red block",
+        "move a little to the left",
+        "pick up the green block",
+        "put it next to the cup",
+        "move slowly",
+    ],
+)
 def test_dynamic_program_equals_brute_force(grounder, text, make_world):
-    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
-                        ("green_block", "block", "green", (0.72, 0.3))], holding=None)
+    world = make_world(
+        [
+            ("cup", "cup", "white", (0.7, 0.2)),
+            ("red_block", "block", "red", (0.6, -0.05)),
+            ("green_block", "block", "green", (0.72, 0.3)),
+        ],
+        holding=None,
+    )
     scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)
     clause = grounder.parse(text).clauses[0]
     ctx = FeatureContext(scene, grounder.seeds, grounder.space)
@@ -245,8 +331,14 @@ def test_dynamic_program_equals_brute_force(grounder, text, make_world):
 @pytest.mark.parametrize("temperature", [1.0, 4.0])
 @pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "put it next to the cup"])
 def test_every_nodes_marginal_equals_enumeration(grounder, text, temperature, make_world):
-    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
-                        ("book", "book", "blue", (0.72, 0.3))], holding=None)
+    world = make_world(
+        [
+            ("cup", "cup", "white", (0.7, 0.2)),
+            ("red_block", "block", "red", (0.6, -0.05)),
+            ("book", "book", "blue", (0.72, 0.3)),
+        ],
+        holding=None,
+    )
     scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)
     clause = grounder.parse(text).clauses[0]
     ctx = FeatureContext(scene, grounder.seeds, grounder.space)

@@ -13,8 +13,15 @@ from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.latent import LatentParameterModel
 from dgg_drake.grounding.training import train_grounder
 
-COMMANDS = ["put it on the book", "pick up the red block", "the green block next to the cup", "move left",
-            "don't put it there", "stop", "grab the cup slowly"]
+COMMANDS = [
+    "put it on the book",
+    "pick up the red block",
+    "the green block next to the cup",
+    "move left",
+    "don't put it there",
+    "stop",
+    "grab the cup slowly",
+]
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,18 @@ def grounder():
 
 
 def test_tokenize_splits_contractions_numbers_and_units():
-    assert tokenize("Don't put it 20cm to the LEFT.") == ["do", "n't", "put", "it", "20", "cm", "to", "the", "left", "."]
+    assert tokenize("Don't put it 20cm to the LEFT.") == [
+        "do",
+        "n't",
+        "put",
+        "it",
+        "20",
+        "cm",
+        "to",
+        "the",
+        "left",
+        ".",
+    ]
     assert tokenize("a 10-inch gap") == ["a", "10", "inch", "gap"]
     with pytest.raises(ValueError, match="str"):
         tokenize(None)
@@ -32,18 +43,28 @@ def test_tokenize_splits_contractions_numbers_and_units():
         ("stop", "(S (VP stop))"),
         ("move left", "(S (VP move (MOD left)))"),
         ("move a little to the left", "(S (VP move (DIST a little) (MOD to the left)))"),
-        ("pick up the cup and put it on the plate",
-         "(S (VP pick up (NP the (NOUN cup))) (VP put (NP it) (PP on (NP the (NOUN plate)))))"),
-        ("move the can on the table, but don't put it on the book",
-         "(S (VP move (NP the (NOUN can)) (PP on (NP the (NOUN table)))) "
-         "(NEG do n't (VP put (NP it) (PP on (NP the (NOUN book))))))"),
-        ("the second green block from your right",
-         "(S (VP (NP the (SEL second from your right) (ADJ green) (NOUN block))))"),
+        (
+            "pick up the cup and put it on the plate",
+            "(S (VP pick up (NP the (NOUN cup))) (VP put (NP it) (PP on (NP the (NOUN plate)))))",
+        ),
+        (
+            "move the can on the table, but don't put it on the book",
+            "(S (VP move (NP the (NOUN can)) (PP on (NP the (NOUN table)))) "
+            "(NEG do n't (VP put (NP it) (PP on (NP the (NOUN book))))))",
+        ),
+        (
+            "the second green block from your right",
+            "(S (VP (NP the (SEL second from your right) (ADJ green) (NOUN block))))",
+        ),
         ("the orange block closest to me", "(S (VP (NP the (ADJ orange) (NOUN block) (SEL closest to (NP me)))))"),
-        ("the yellow block between the two blue ones",
-         "(S (VP (NP the (ADJ yellow) (NOUN block) (PP between (NP the two (ADJ blue) (NOUN ones))))))"),
-        ("the blue block just in front of you",
-         "(S (VP (NP the (ADJ blue) (NOUN block) (PP just in front of (NP you)))))"),
+        (
+            "the yellow block between the two blue ones",
+            "(S (VP (NP the (ADJ yellow) (NOUN block) (PP between (NP the two (ADJ blue) (NOUN ones))))))",
+        ),
+        (
+            "the blue block just in front of you",
+            "(S (VP (NP the (ADJ blue) (NOUN block) (PP just in front of (NP you)))))",
+        ),
         ("keep it upright and move slowly", "(S (VP keep (NP it) (MOD upright)) (VP move (MOD slowly)))"),
         ("pick the red block up", "(S (VP pick up (NP the (ADJ red) (NOUN block))))"),
     ],
@@ -52,8 +73,14 @@ def test_paper_examples_have_the_paper_structure(grounder, text, expected):
     assert grounder.parse(text).root.bracketed() == expected
 
 
-@pytest.mark.parametrize("text, metres", [("put it 20 cm to the left of the cup", 0.2),
-                                          ("move 10 inches up", 0.254), ("move half a metre to the right", 0.5)])
+@pytest.mark.parametrize(
+    "text, metres",
+    [
+        ("put it 20 cm to the left of the cup", 0.2),
+        ("move 10 inches up", 0.254),
+        ("move half a metre to the right", 0.5),
+    ],
+)
 def test_distances_are_converted_to_metres(grounder, text, metres):
     dist = [n for n in grounder.parse(text).root.walk() if n.kind == "DIST"]
     assert len(dist) == 1 and dist[0].value == pytest.approx(metres)
@@ -66,8 +93,21 @@ def test_negation_is_the_parent_of_the_verb_phrase(grounder):
     assert clause.children[0].words == ("put",)
 
 
-@pytest.mark.parametrize("text", ["", "!!!", "   ", "asdf qwer zxcv", "ünïcödé ☃ 日本語のテキスト", "the the the",
-                                  "Nimm den roten Block", "(((", "of of of to to", "1 2 3 4 5"])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "",
+        "!!!",
+        "   ",
+        "asdf qwer zxcv",
+        "ünïcödé ☃ 日本語のテキスト",
+        "the the the",
+        "Nimm den roten Block",
+        "(((",
+        "of of of to to",
+        "1 2 3 4 5",
+    ],
+)
 def test_any_text_gives_a_tree(grounder, text):
     parse = grounder.parse(text)
     assert parse.root.kind == "S" and parse.root.children

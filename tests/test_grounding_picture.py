@@ -20,9 +20,7 @@ from dgg_drake.grounding.picture import (
 )
 
 SVG_NAMESPACE = "{http://www.w3.org/2000/svg}"
-LONG_COMMAND = (
-    "pick up the second green block from your right and put it slowly on the plate next to the cup"
-)
+LONG_COMMAND = "pick up the second green block from your right and put it slowly on the plate next to the cup"
 
 
 @pytest.fixture(scope="module")
@@ -86,9 +84,7 @@ def test_a_dict_read_back_from_json_gives_the_same_graph(grounder, put_cup, clut
 def test_a_clause_result_alone_can_be_drawn(grounder, kitchen):
     result = grounder.ground("pick up the red block and put it on the plate", kitchen())
     graph = grounding_graph(result.clauses[1])
-    assert [p.grounding for p in graph.phrases()] == [
-        e["grounding"] for e in result.clauses[1].phrases
-    ]
+    assert [p.grounding for p in graph.phrases()] == [e["grounding"] for e in result.clauses[1].phrases]
     assert "Object(plate)" in _svg_text(grounding_graph_svg(result.clauses[1]))
 
 
@@ -155,32 +151,21 @@ def test_summary_tables_list_groundings_alternatives_and_h(grounder, cluttered_b
         assert entry["grounding"] in cells
         assert f"{entry['probability']:.3f}" in cells
     assert result.alternatives
-    assert any(
-        all(f"{name} ({p:.3f})" in cell for name, p in result.alternatives) for cell in cells
-    )
+    assert any(all(f"{name} ({p:.3f})" in cell for name, p in result.alternatives) for cell in cells)
     assert "target_position" in cells and "repulsion_sources" in cells
     x, y, z = result.cost_parameters.target_position
     assert f"({x:.3f}, {y:.3f}, {z:.3f}) [m]" in cells
     junk = grounder.ground("asdf qwer zxcv", kitchen())
     page = grounding_summary_html(junk)
     assert "not understood" in page
-    assert (
-        ("H: none" in page)
-        if junk.cost_parameters is None
-        else ("best guess; not understood" in page)
-    )
+    assert ("H: none" in page) if junk.cost_parameters is None else ("best guess; not understood" in page)
 
 
 # -- readability ------------------------------------------------------------------------------------
 
 
 def _boxes_overlap(a, b, tolerance=0.5) -> bool:
-    return (
-        a.x0 + tolerance < b.x1
-        and b.x0 + tolerance < a.x1
-        and a.y0 + tolerance < b.y1
-        and b.y0 + tolerance < a.y1
-    )
+    return a.x0 + tolerance < b.x1 and b.x0 + tolerance < a.x1 and a.y0 + tolerance < b.y1 and b.y0 + tolerance < a.y1
 
 
 @pytest.mark.parametrize("text", ["put the cup on the table", LONG_COMMAND])

@@ -61,8 +61,12 @@ def test_a_row_is_selected_among_the_rows_by_its_centre(make_world):
     scene = Scene.from_world(two_rows(make_world))
     row_sets = rows(scene)
     near = next(k for k, r in enumerate(row_sets) if scene.names[r[0]].startswith("near"))
-    selects = [Select("nearest", 1, anchor="robot"), Select("nearest", 1, anchor="speaker"),
-               Select("rank", 1, "front", "speaker"), Select("farthest", 1, anchor="speaker")]
+    selects = [
+        Select("nearest", 1, anchor="robot"),
+        Select("nearest", 1, anchor="speaker"),
+        Select("rank", 1, "front", "speaker"),
+        Select("farthest", 1, anchor="speaker"),
+    ]
     satisfied, _ = row_selection(scene, selects, row_sets, near)
     assert satisfied.tolist() == [1.0, 0.0, 0.0, 1.0]
 
@@ -81,29 +85,41 @@ def test_a_row_and_its_selector_are_the_landmark_of_the_membership_phrase(ground
 
 
 # ------------------------------------------------------------------------------------ readings
-@pytest.mark.parametrize("text, expected", [
-    # The middle of the near row is near_3 (green); of the far row, far_3 (red); of all blocks
-    # along the left-right axis, a yellow-free middle would be near_3 or far_3 alike.
-    ("take the middle block of the line nearest to you", "near_3"),
-    ("grab the one in the middle of the row that is closer to me", "far_3"),
-    # The front row is the speaker's (nearer the speaker: the far row), counted in the row from
-    # the speaker's left (-y): far_5 red, far_4 green, far_3 red.
-    ("pick up the second red block from my left in the front row", "far_3"),
-    ("take the green block at my right end of the row farthest from you", "far_2"),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # The middle of the near row is near_3 (green); of the far row, far_3 (red); of all blocks
+        # along the left-right axis, a yellow-free middle would be near_3 or far_3 alike.
+        ("take the middle block of the line nearest to you", "near_3"),
+        ("grab the one in the middle of the row that is closer to me", "far_3"),
+        # The front row is the speaker's (nearer the speaker: the far row), counted in the row from
+        # the speaker's left (-y): far_5 red, far_4 green, far_3 red.
+        ("pick up the second red block from my left in the front row", "far_3"),
+        ("take the green block at my right end of the row farthest from you", "far_2"),
+    ],
+)
 def test_selectors_count_among_the_row_mates_of_the_row_said(grounder, make_world, text, expected):
     assert pick(grounder, text, two_rows(make_world)) == expected
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("pick up the block that is not red", "green_1"),
-    ("get the one which isn't green", "red_1"),
-    ("grab the cup that's not white or blue", "cup_green"),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("pick up the block that is not red", "green_1"),
+        ("get the one which isn't green", "red_1"),
+        ("grab the cup that's not white or blue", "cup_green"),
+    ],
+)
 def test_a_negated_colour_picks_the_object_of_another_colour(grounder, make_world, text, expected):
-    world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.75, -0.2)),
-                        ("cup_white", "cup", "white", (0.9, 0.3)), ("cup_blue", "cup", "blue", (0.92, 0.0)),
-                        ("cup_green", "cup", "green", (0.9, -0.3))])
+    world = make_world(
+        [
+            ("red_1", "block", "red", (0.7, 0.2)),
+            ("green_1", "block", "green", (0.75, -0.2)),
+            ("cup_white", "cup", "white", (0.9, 0.3)),
+            ("cup_blue", "cup", "blue", (0.92, 0.0)),
+            ("cup_green", "cup", "green", (0.9, -0.3)),
+        ]
+    )
     if "cup" not in text:
         world = make_world([("red_1", "block", "red", (0.7, 0.2)), ("green_1", "block", "green", (0.75, -0.2))])
     assert pick(grounder, text, world) == expected
@@ -112,20 +128,44 @@ def test_a_negated_colour_picks_the_object_of_another_colour(grounder, make_worl
 def sizes_world(make_world, table_top):
     """Three boxes: the tallest (box_tall) is not the biggest (box_big); three blue blocks of
     different sizes."""
-    world = make_world([("box_big", "box", "brown", (0.9, 0.3)), ("box_tall", "box", "brown", (0.9, 0.0)),
-                        ("box_small", "box", "brown", (0.9, -0.3)), ("blue_small", "block", "blue", (0.65, 0.2)),
-                        ("blue_mid", "block", "blue", (0.65, 0.0)), ("blue_large", "block", "blue", (0.65, -0.2))])
-    sizes = {"box_big": (0.26, 0.26, 0.12), "box_tall": (0.1, 0.1, 0.28), "box_small": (0.1, 0.1, 0.08),
-             "blue_small": (0.03, 0.03, 0.03), "blue_mid": (0.05, 0.05, 0.05), "blue_large": (0.075, 0.075, 0.075)}
-    objects = tuple(dataclasses.replace(o, size=np.array(sizes[o.name]), X_WO=pose_from_xyz_rpy_deg(
-        [o.position[0], o.position[1], table_top + sizes[o.name][2] / 2])) if o.name in sizes else o for o in world.objects)
+    world = make_world(
+        [
+            ("box_big", "box", "brown", (0.9, 0.3)),
+            ("box_tall", "box", "brown", (0.9, 0.0)),
+            ("box_small", "box", "brown", (0.9, -0.3)),
+            ("blue_small", "block", "blue", (0.65, 0.2)),
+            ("blue_mid", "block", "blue", (0.65, 0.0)),
+            ("blue_large", "block", "blue", (0.65, -0.2)),
+        ]
+    )
+    sizes = {
+        "box_big": (0.26, 0.26, 0.12),
+        "box_tall": (0.1, 0.1, 0.28),
+        "box_small": (0.1, 0.1, 0.08),
+        "blue_small": (0.03, 0.03, 0.03),
+        "blue_mid": (0.05, 0.05, 0.05),
+        "blue_large": (0.075, 0.075, 0.075),
+    }
+    objects = tuple(
+        dataclasses.replace(
+            o,
+            size=np.array(sizes[o.name]),
+            X_WO=pose_from_xyz_rpy_deg([o.position[0], o.position[1], table_top + sizes[o.name][2] / 2]),
+        )
+        if o.name in sizes
+        else o
+        for o in world.objects
+    )
     return dataclasses.replace(world, objects=objects)
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("pick up the tall brown box", "box_tall"),  # by height: the biggest box is another one
-    ("pick up the biggest box", "box_big"),
-    ("tiny blue block", "blue_small"),  # a size adjective first is no verb
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("pick up the tall brown box", "box_tall"),  # by height: the biggest box is another one
+        ("pick up the biggest box", "box_big"),
+        ("tiny blue block", "blue_small"),  # a size adjective first is no verb
+    ],
+)
 def test_size_words_select_by_height_or_volume(grounder, make_world, table_top, text, expected):
     assert pick(grounder, text, sizes_world(make_world, table_top)) == expected

@@ -32,8 +32,14 @@ def small_grounder():
 
 def _two_red_one_blue(make_world):
     # Gripper nearer red_b, so "one of the red ..." means red_b (the handiest member).
-    return make_world([("red_a", "block", "red", (0.75, 0.25)), ("red_b", "block", "red", (0.7, -0.2)),
-                       ("blue_a", "block", "blue", (0.62, 0.02))], gripper=(0.55, -0.15, 1.0))
+    return make_world(
+        [
+            ("red_a", "block", "red", (0.75, 0.25)),
+            ("red_b", "block", "red", (0.7, -0.2)),
+            ("blue_a", "block", "blue", (0.62, 0.02)),
+        ],
+        gripper=(0.55, -0.15, 1.0),
+    )
 
 
 def test_grab_is_nearest_the_pick_up_prototype_and_the_prototype_leaves_the_word_out():
@@ -62,8 +68,9 @@ def test_of_phrase_stays_with_the_noun_phrase_even_after_a_placing_verb(small_gr
     assert [c.kind for c in placed.children] == ["NP", "PP"]
 
 
-@pytest.mark.parametrize("text", ["grab one of the red objects", "pick up one of the red blocks",
-                                  "take one of the red things"])
+@pytest.mark.parametrize(
+    "text", ["grab one of the red objects", "pick up one of the red blocks", "take one of the red things"]
+)
 def test_one_of_a_set_grounds_to_the_handiest_member(small_grounder, text, make_world):
     world = _two_red_one_blue(make_world)
     result = small_grounder.ground(text, world)
@@ -75,9 +82,15 @@ def test_one_of_a_set_grounds_to_the_handiest_member(small_grounder, text, make_
 
 
 def test_vectorised_pp_pair_features_equal_per_candidate_ones(small_grounder, make_world):
-    world = make_world([("red_a", "block", "red", (0.75, 0.25)), ("red_b", "block", "red", (0.7, -0.2)),
-                        ("blue_a", "block", "blue", (0.62, 0.02)), ("cup", "cup", "white", (0.9, 0.1)),
-                        ("plate", "plate", "green", (0.85, -0.3))])
+    world = make_world(
+        [
+            ("red_a", "block", "red", (0.75, 0.25)),
+            ("red_b", "block", "red", (0.7, -0.2)),
+            ("blue_a", "block", "blue", (0.62, 0.02)),
+            ("cup", "cup", "white", (0.9, 0.1)),
+            ("plate", "plate", "green", (0.85, -0.3)),
+        ]
+    )
     parse = small_grounder.parse("pick up the red block between the two blue ones near the cup")
     ctx = FeatureContext(Scene.from_world(world), small_grounder.seeds, small_grounder.space)
     vp = parse.clauses[0]
@@ -91,6 +104,12 @@ def test_vectorised_pp_pair_features_equal_per_candidate_ones(small_grounder, ma
         full = features._np_object_pairs(parent, child, ctx, size)
         assert len(child.candidates) > 10
         for c in range(len(child.candidates)):
-            single = features.NodeFeatures(child.node, [child.candidates[c]], None, child.word_ids,
-                                           [child.token_ids[c]], child.unary_dense[c:c + 1])
-            np.testing.assert_array_equal(full[:, c:c + 1], features._np_object_pairs(parent, single, ctx, size))
+            single = features.NodeFeatures(
+                child.node,
+                [child.candidates[c]],
+                None,
+                child.word_ids,
+                [child.token_ids[c]],
+                child.unary_dense[c : c + 1],
+            )
+            np.testing.assert_array_equal(full[:, c : c + 1], features._np_object_pairs(parent, single, ctx, size))

@@ -56,12 +56,10 @@ def test_the_reference_tables_were_read():
 
 @pytest.mark.parametrize("name", sorted(JOINTS))
 def test_joint_agrees(name):
-    _, _, sdf_type, parent_child, origin, axis, lower, upper, velocity, moveit, effort = (
-        JOINTS[name])
+    _, _, sdf_type, parent_child, origin, axis, lower, upper, velocity, moveit, effort = JOINTS[name]
     joint = SDF_JOINTS[name]
     parent, child = (s.strip() for s in parent_child.split("→"))
-    assert (joint.get("type"), joint.find("parent").text, joint.find("child").text) == (
-        sdf_type, parent, child)
+    assert (joint.get("type"), joint.find("parent").text, joint.find("child").text) == (sdf_type, parent, child)
     pose = SDF_LINKS[child].find("pose")
     assert pose.get("relative_to") == parent
     np.testing.assert_array_equal(numbers(pose.text), numbers(origin) + [0.0, 0.0, 0.0])
@@ -70,7 +68,8 @@ def test_joint_agrees(name):
         return
     np.testing.assert_array_equal(numbers(joint.find("axis/xyz").text), numbers(axis))
     assert (limit(joint, "lower"), limit(joint, "upper")) == (
-        (None, None) if lower == "-" else (float(lower), float(upper)))
+        (None, None) if lower == "-" else (float(lower), float(upper))
+    )
     assert limit(joint, "velocity") == float(velocity)
     assert limit(joint, "effort") == float(effort)
     acceleration = limit(joint, f"{DRAKE_NS}acceleration")
@@ -87,8 +86,7 @@ def test_link_agrees(name):
     inertial = link.find("inertial")
     assert float(inertial.find("mass").text) == float(mass)
     np.testing.assert_array_equal(numbers(inertial.find("pose").text), numbers(com) + [0.0] * 3)
-    sdf_inertia = [float(inertial.find(f"inertia/{k}").text)
-                   for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")]
+    sdf_inertia = [float(inertial.find(f"inertia/{k}").text) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")]
     low, high = np.array(numbers(box_min)), np.array(numbers(box_max))
     low[1] += FINGER_MESH_OFFSET_Y.get(name, 0.0)
     high[1] += FINGER_MESH_OFFSET_Y.get(name, 0.0)
@@ -105,14 +103,11 @@ def test_link_agrees(name):
     # The collision box is the reference's; the visual shapes only draw (models/fetch/README.md).
     collisions = link.findall("collision")
     assert len(collisions) == 1
-    np.testing.assert_allclose(numbers(collisions[0].find("pose").text),
-                               list((low + high) / 2) + [0.0] * 3, atol=1e-9)
-    np.testing.assert_allclose(numbers(collisions[0].find("geometry/box/size").text), size,
-                               atol=1e-9)
+    np.testing.assert_allclose(numbers(collisions[0].find("pose").text), list((low + high) / 2) + [0.0] * 3, atol=1e-9)
+    np.testing.assert_allclose(numbers(collisions[0].find("geometry/box/size").text), size, atol=1e-9)
 
 
 def test_the_finger_inertia_the_reference_states_is_the_solid_box():
     stated = re.search(r"Ixx ([\d.e-]+),\s+Iyy ([\d.e-]+), Izz ([\d.e-]+) kg", REFERENCE)
     sdf = SDF_LINKS["r_gripper_finger_link"].find("inertial/inertia")
-    assert [float(x) for x in stated.groups()] == [
-        float(sdf.find(k).text) for k in ("ixx", "iyy", "izz")]
+    assert [float(x) for x in stated.groups()] == [float(sdf.find(k).text) for k in ("ixx", "iyy", "izz")]

@@ -16,14 +16,30 @@ from dgg_drake.world import World, pose_from_xyz_rpy_deg
 
 
 def _world(speaker_yaw_deg: float) -> World:
-    return SimpleNamespace(X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, speaker_yaw_deg]),
-                           robot=SimpleNamespace(X_WB=pose_from_xyz_rpy_deg([0, 0, 0])))
+    return SimpleNamespace(
+        X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, speaker_yaw_deg]),
+        robot=SimpleNamespace(X_WB=pose_from_xyz_rpy_deg([0, 0, 0])),
+    )
 
 
 def _result(**fields):
-    base = dict(understood=True, ambiguous=False, probability=0.9, command="move", object=None, reference=None,
-                relation=None, perspective="robot", negated=False, direction=None, distance_m=None, speed=None,
-                orientation=None, avoid=(), dgg_ms=1.0)
+    base = dict(
+        understood=True,
+        ambiguous=False,
+        probability=0.9,
+        command="move",
+        object=None,
+        reference=None,
+        relation=None,
+        perspective="robot",
+        negated=False,
+        direction=None,
+        distance_m=None,
+        speed=None,
+        orientation=None,
+        avoid=(),
+        dgg_ms=1.0,
+    )
     base.update(fields)
     return SimpleNamespace(**base)
 
@@ -77,10 +93,12 @@ def test_expected_calibration_error_on_hand_computed_bins():
 
 
 def test_items_load_with_scene_paths_relative_to_their_file(tmp_path):
-    (tmp_path / "items.yaml").write_text(textwrap.dedent("""
+    (tmp_path / "items.yaml").write_text(
+        textwrap.dedent("""
         items:
           - {id: a, scene: scenes/s.yaml, text: "pick it up", context: ["hi"], expect: {command: pick_up}}
-    """))
+    """)
+    )
     (item,) = load_items(tmp_path / "items.yaml")
     assert item.scene == (tmp_path / "scenes" / "s.yaml").resolve()
     assert item.context == ("hi",) and item.expect == {"command": "pick_up"}

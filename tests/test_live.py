@@ -33,9 +33,24 @@ def test_live_answers_each_piped_command_and_records_the_conversation(tmp_path, 
     scenario.write_text(yaml.safe_dump(scene))
     record, report = tmp_path / "talk.html", tmp_path / "report.json"
     status, out, err = run_with_stdin(
-        ["live", str(scenario), "--no-meshcat", "--rate", "0", "--duration", "3", "--planning-latency", "0.3",
-         "--record", str(record), "--report", str(report)],
-        "put the cube on the table\n\nzorp the flibber\n", monkeypatch)
+        [
+            "live",
+            str(scenario),
+            "--no-meshcat",
+            "--rate",
+            "0",
+            "--duration",
+            "3",
+            "--planning-latency",
+            "0.3",
+            "--record",
+            str(record),
+            "--report",
+            str(report),
+        ],
+        "put the cube on the table\n\nzorp the flibber\n",
+        monkeypatch,
+    )
     assert status == 0, err
     lines = out.splitlines()
     first = next(i for i, line in enumerate(lines) if line.endswith('> "put the cube on the table"'))
@@ -60,8 +75,9 @@ def test_live_answers_each_piped_command_and_records_the_conversation(tmp_path, 
 
 def test_plan_html_replays_the_planned_motion(tmp_path, capsys):
     out = tmp_path / "plan.html"
-    status = cli.main(["plan", str(paths.DEFAULT_SCENARIO), "--target", "0.7,0.1,0.8", "--avoid", "laptop",
-                       "--html", str(out)])
+    status = cli.main(
+        ["plan", str(paths.DEFAULT_SCENARIO), "--target", "0.7,0.1,0.8", "--avoid", "laptop", "--html", str(out)]
+    )
     assert status == 0
     result = json.loads(capsys.readouterr().out)
     story = story_of(out)

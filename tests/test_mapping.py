@@ -27,7 +27,8 @@ robot: {torso_lift: 0.2, holding: cube}
 speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
 objects:
   - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02], pose: {xyz: [0.8, 0.2, 0.73], rpy_deg: [0, 0, 15]}}
+  - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02],
+      pose: {xyz: [0.8, 0.2, 0.73], rpy_deg: [0, 0, 15]}}
   - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
   - {name: red_1, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.2, 0.745]}}
   - {name: red_2, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.75, 0.0, 0.745]}}
@@ -37,8 +38,9 @@ objects:
 def make_world(holding="cube", p_WG=(0.4, -0.1, 0.95), speed=0.0):
     scenario = LoadScenario(data=SCENE)
     world = World.from_scenario(scenario)
-    robot = dataclasses.replace(world.robot, holding=holding, X_WG=RigidTransform(np.array(p_WG)),
-                                V_WG=np.array([0, 0, 0, speed, 0, 0]))
+    robot = dataclasses.replace(
+        world.robot, holding=holding, X_WG=RigidTransform(np.array(p_WG)), V_WG=np.array([0, 0, 0, speed, 0, 0])
+    )
     world = world.with_robot(robot)
     if holding is not None:  # the held object sits at the gripper
         world = world.with_object_poses({holding: RigidTransform(np.array(p_WG))})
@@ -58,7 +60,9 @@ def arrive(state, world):
 
 def test_place_on_the_table_targets_a_free_spot_on_its_top():
     world = make_world()
-    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world
+    )
     H = state.parameters
     assert state.current.kind == "place" and state.current.support == "table"
     spot = state.current.spot
@@ -83,7 +87,9 @@ def test_place_on_the_table_targets_a_free_spot_on_its_top():
 
 def test_dont_put_it_there_repels_from_the_old_spot_and_moves_the_goal():
     world = make_world()
-    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world
+    )
     old_spot = state.current.spot
     state2 = apply_instructions(state, [Instruction("place", negated=True, relation="there")], world)
     H = state2.parameters
@@ -91,8 +97,11 @@ def test_dont_put_it_there_repels_from_the_old_spot_and_moves_the_goal():
     assert any(np.allclose(source, old_spot) for source in H.repulsion_sources)
     assert np.linalg.norm((state2.current.spot - old_spot)[:2]) >= REPULSION_KEEP_OUT
     # "there" also means what lies there: objects next to the old spot are kept away from.
-    near = [o.name for o in world.objects if o.category != "table" and o.name != "cube"
-            and np.linalg.norm((o.position - old_spot)[:2]) < 0.15]
+    near = [
+        o.name
+        for o in world.objects
+        if o.category != "table" and o.name != "cube" and np.linalg.norm((o.position - old_spot)[:2]) < 0.15
+    ]
     assert near and set(near) <= set(state2.keep_away)
     assert state2.current.support == "table" and state2.sequence == state.sequence + 1
 
@@ -101,8 +110,10 @@ def test_dont_put_it_on_the_laptop_keeps_away_from_the_laptop():
     world = make_world()
     state = apply_instructions(
         TaskState.initial(world),
-        [Instruction("place", reference="table", relation="on"),
-         Instruction("place", negated=True, reference="laptop", relation="on")],
+        [
+            Instruction("place", reference="table", relation="on"),
+            Instruction("place", negated=True, reference="laptop", relation="on"),
+        ],
         world,
     )
     H = state.parameters
@@ -114,7 +125,9 @@ def test_dont_put_it_on_the_laptop_keeps_away_from_the_laptop():
 
 def test_pick_up_reaches_the_grasp_point_then_grasps():
     world = make_world(holding=None)
-    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world
+    )
     goal = state.current.goal
     np.testing.assert_allclose(goal, grasp_position(world.object("red_1")))
     assert goal[2] > world.object("red_1").position[2]  # fingertips clear the table
@@ -131,7 +144,9 @@ def test_pick_up_reaches_the_grasp_point_then_grasps():
 
 def test_dont_pick_up_that_one_switches_to_the_next_candidate():
     world = make_world(holding=None)
-    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_2",))], world
+    )
     state2 = apply_instructions(state, [Instruction("pick", negated=True, object="red_1")], world)
     assert state2.current.object == "red_2" and "red_1" in state2.rejected
     np.testing.assert_allclose(state2.parameters.target_position, grasp_position(world.object("red_2")))
@@ -139,7 +154,9 @@ def test_dont_pick_up_that_one_switches_to_the_next_candidate():
 
 def test_move_the_can_on_the_table_picks_then_places():
     world = make_world(holding=None)
-    state = apply_instructions(TaskState.initial(world), [Instruction("place", object="red_1", reference="table", relation="on")], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", object="red_1", reference="table", relation="on")], world
+    )
     assert state.current.kind == "pick" and [t.kind for t in state.queue] == ["place"]
     grasped = advance_task(state, arrive(state, world))
     assert grasped.holding == "red_1" and grasped.current.kind == "place"
@@ -152,7 +169,9 @@ def test_move_the_can_on_the_table_picks_then_places():
 
 def test_stop_halts_near_where_it_is_and_a_move_resumes_the_task():
     world = make_world(p_WG=(0.5, 0.0, 0.9), speed=0.1)
-    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world
+    )
     stopped = apply_instructions(state, [Instruction("stop")], world)
     assert stopped.current.kind == "stop" and stopped.suspended.kind == "place"
     assert np.linalg.norm(stopped.parameters.target_position - [0.5, 0.0, 0.9]) < 0.05
@@ -167,13 +186,17 @@ def test_left_is_the_robots_unless_the_speaker_says_my_left():
     np.testing.assert_allclose(direction_vector("left", "robot", world), [0, 1, 0], atol=1e-12)
     # The speaker faces the robot (yaw 180 deg): their left is the robot's right.
     np.testing.assert_allclose(direction_vector("left", "speaker", world), [0, -1, 0], atol=1e-12)
-    state = apply_instructions(TaskState.initial(world), [Instruction("move", direction="left", perspective="speaker", distance_m=0.2)], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("move", direction="left", perspective="speaker", distance_m=0.2)], world
+    )
     np.testing.assert_allclose(state.parameters.target_position, world.robot.gripper_position + [0, -0.2, 0])
 
 
 def test_place_20_cm_left_of_the_red_block():
     world = make_world()
-    state = apply_instructions(TaskState.initial(world), [Instruction("place", reference="red_1", relation="left_of", distance_m=0.2)], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", reference="red_1", relation="left_of", distance_m=0.2)], world
+    )
     spot = state.current.spot
     np.testing.assert_allclose(spot[:2], world.object("red_1").position[:2] + [0, 0.2], atol=1e-9)
     assert state.current.support == "table"
@@ -192,8 +215,24 @@ def test_slowly_and_upright_set_the_speed_and_upvector_terms():
 
 def test_slow_near_the_person_is_a_speed_zone():
     world = make_world()
-    person_world = dataclasses.replace(world, objects=world.objects + (dataclasses.replace(world.objects[0], name="bob", category="person", size=np.array([0.4, 0.4, 1.7]), X_WO=RigidTransform([0.9, -0.8, 0.85])),))
-    state = apply_instructions(TaskState.initial(person_world), [Instruction("place", reference="table", relation="on"), Instruction("modify", speed="slow", speed_zone="bob")], person_world)
+    person_world = dataclasses.replace(
+        world,
+        objects=world.objects
+        + (
+            dataclasses.replace(
+                world.objects[0],
+                name="bob",
+                category="person",
+                size=np.array([0.4, 0.4, 1.7]),
+                X_WO=RigidTransform([0.9, -0.8, 0.85]),
+            ),
+        ),
+    )
+    state = apply_instructions(
+        TaskState.initial(person_world),
+        [Instruction("place", reference="table", relation="on"), Instruction("modify", speed="slow", speed_zone="bob")],
+        person_world,
+    )
     H = state.parameters
     np.testing.assert_allclose(H.speed_zone_center, [0.9, -0.8, 0.85])
     assert H.speed_zone_radius > 0.4 and H.speed_weight > 0
@@ -213,7 +252,9 @@ def test_a_failed_plan_drops_a_move_and_tries_another_spot_for_a_place():
     from dgg_drake.mapping import on_plan_failed
 
     world = make_world()
-    placing = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    placing = apply_instructions(
+        TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world
+    )
     moving = apply_instructions(placing, [Instruction("move", direction="up")], world)
     back = on_plan_failed(moving, world)
     assert back.current.kind == "place" and back.sequence == moving.sequence + 1
@@ -225,10 +266,25 @@ def test_a_failed_plan_drops_a_move_and_tries_another_spot_for_a_place():
 def _clause(**fields):
     from types import SimpleNamespace
 
-    base = dict(command=None, negated=False, object=None, alternatives=(), reference=None, relation=None,
-                direction=None, perspective="robot", distance_m=None, amount=None, speed=None,
-                speed_zone=None, orientation=None, avoid=(), cost_parameters=None, understood=True,
-                probability=0.9)
+    base = dict(
+        command=None,
+        negated=False,
+        object=None,
+        alternatives=(),
+        reference=None,
+        relation=None,
+        direction=None,
+        perspective="robot",
+        distance_m=None,
+        amount=None,
+        speed=None,
+        speed_zone=None,
+        orientation=None,
+        avoid=(),
+        cost_parameters=None,
+        understood=True,
+        probability=0.9,
+    )
     return SimpleNamespace(**{**base, **fields})
 
 

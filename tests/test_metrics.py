@@ -33,8 +33,11 @@ def _run(speeds, holding, cube_positions):
     worlds = []
     for i, (speed, held, p) in enumerate(zip(speeds, holding, cube_positions)):
         robot = dataclasses.replace(
-            base.robot, X_WG=RigidTransform(np.asarray(p) + [0, 0, 0.03]),
-            V_WG=np.array([0, 0, 0, speed, 0, 0]), v=np.full(7, speed), holding=held,
+            base.robot,
+            X_WG=RigidTransform(np.asarray(p) + [0, 0, 0.03]),
+            V_WG=np.array([0, 0, 0, speed, 0, 0]),
+            v=np.full(7, speed),
+            holding=held,
         )
         world = base.with_object_poses({"cube": RigidTransform(np.asarray(p))})
         worlds.append(dataclasses.replace(world, robot=robot, time=0.1 * i))

@@ -45,12 +45,8 @@ def test_notebook_is_committed_without_outputs(path):
     notebook = nbformat.read(path, as_version=4)
     nbformat.validate(notebook)
     for number, cell in enumerate(_code_cells(notebook)):
-        assert cell.outputs == [], (
-            f"{path.name}: code cell {number} has outputs; clear them before committing"
-        )
-        assert cell.execution_count is None, (
-            f"{path.name}: code cell {number} has an execution count"
-        )
+        assert cell.outputs == [], f"{path.name}: code cell {number} has outputs; clear them before committing"
+        assert cell.execution_count is None, f"{path.name}: code cell {number} has an execution count"
     assert "widgets" not in notebook.metadata, f"{path.name}: widget state is committed"
     first = _code_cells(notebook)[0].source
     assert FLAG_LINE in first, f"{path.name}: the first code cell must define running_as_test"
@@ -76,12 +72,8 @@ def test_notebook_runs_top_to_bottom(path, monkeypatch):
             texts["text/plain"] = texts.get("text/plain", "") + output.text
         elif output.output_type in ("display_data", "execute_result"):
             for mime, data in output.data.items():
-                texts[mime] = texts.get(mime, "") + (
-                    data if isinstance(data, str) else "".join(data)
-                )
-    assert "running_as_test = True" in texts.get("text/plain", ""), (
-        "the flag did not reach the kernel"
-    )
+                texts[mime] = texts.get(mime, "") + (data if isinstance(data, str) else "".join(data))
+    assert "running_as_test = True" in texts.get("text/plain", ""), "the flag did not reach the kernel"
     for mime, content in EXPECTED_DISPLAYS.get(path.name, []):
         assert mime in texts, f"{path.name} showed nothing of type {mime}"
         assert content in texts[mime], f"{path.name}: its {mime} output lacks {content!r}"

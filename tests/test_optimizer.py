@@ -80,14 +80,8 @@ def dense_numbers(world, result, q0, holding=None, target=TARGET):
         context = model.create_context()
         model.configure(context, world, q0, holding, target, 0.015, phase=phase)
         if np.any(phases == phase):
-            clearance = min(
-                clearance, model.min_clearances(context, q[phases == phase], 0.05)[0].min()
-            )
-    error = (
-        np.linalg.norm(model.kinematics.forward(q[-1:]).p_WG[0] - target)
-        if target is not None
-        else 0.0
-    )
+            clearance = min(clearance, model.min_clearances(context, q[phases == phase], 0.05)[0].min())
+    error = np.linalg.norm(model.kinematics.forward(q[-1:]).p_WG[0] - target) if target is not None else 0.0
     lower, upper = arm_position_limits()
     position_violation = np.max(np.maximum(0, np.maximum(lower - q, q - upper)))
     velocity_violation = np.max(np.maximum(0, np.abs(qdot) - model.velocity_upper))
@@ -149,9 +143,7 @@ def test_reach_around_an_obstacle(world, solver):
     # The reported numbers agree with the independent check.
     assert result.terminal_position_error == pytest.approx(error, abs=1e-6)
     np.testing.assert_allclose(result.trajectory.value(0.0), READY, atol=1e-12)
-    np.testing.assert_allclose(
-        result.trajectory.derivative(result.duration), np.zeros(7), atol=1e-12
-    )
+    np.testing.assert_allclose(result.trajectory.derivative(result.duration), np.zeros(7), atol=1e-12)
 
 
 def test_raising_repulsion_moves_the_path_away_from_the_source(planner, world):
@@ -218,9 +210,7 @@ def test_unreachable_target_is_a_result_not_an_exception(planner, world):
     assert not result.success
     assert not result.target_reachable
     assert "out of reach" in result.message
-    clearance, error, position_violation, velocity_violation = dense_numbers(
-        world, result, READY, target=far
-    )
+    clearance, error, position_violation, velocity_violation = dense_numbers(world, result, READY, target=far)
     assert error > 0.3  # it says so because it is so
     assert clearance >= 0.0 and position_violation <= 1e-6 and velocity_violation <= 1e-6
     # It still moves towards the target as far as it can.
@@ -236,9 +226,7 @@ def test_without_a_target_a_moving_arm_comes_smoothly_to_rest(planner, world):
     result = planner.plan(world, CostParameters(), READY, v0)
     assert result.success, result.message
     np.testing.assert_allclose(result.trajectory.derivative(0.0), v0, atol=1e-12)
-    np.testing.assert_allclose(
-        result.trajectory.derivative(result.duration), np.zeros(7), atol=1e-12
-    )
+    np.testing.assert_allclose(result.trajectory.derivative(result.duration), np.zeros(7), atol=1e-12)
     assert np.isnan(result.terminal_position_error)
     assert np.abs(result.trajectory.positions[-1] - READY).max() < 0.3
 
@@ -286,18 +274,14 @@ def test_grasp_target_and_support_are_configured_for_the_final_approach(world):
     scene_world = World(objects=world.objects + (cube,), robot=world.robot)
     model = PlanningModel(scene_world)
     context = model.create_context()
-    scene = model.configure(
-        context, scene_world, READY, None, cube.position, 0.015, phase="approach"
-    )
+    scene = model.configure(context, scene_world, READY, None, cube.position, 0.015, phase="approach")
     assert scene.grasp_targets == ("cube",)
     assert scene.lowered_supports == ("table",)  # the table under the target
     # On the way there both count in full.
     scene = model.configure(context, scene_world, READY, None, cube.position, 0.015)
     assert scene.grasp_targets == () and scene.lowered_supports == ()
     planner = MotionPlanner(scene_world, PlannerOptions())
-    result = planner.plan(
-        scene_world, CostParameters(position_weight=1.0, target_position=cube.position), READY
-    )
+    result = planner.plan(scene_world, CostParameters(position_weight=1.0, target_position=cube.position), READY)
     assert result.success, result.message
     assert result.terminal_position_error <= 0.01
 
@@ -336,10 +320,7 @@ def test_never_colliding_pairs_do_not_touch_in_random_configurations():
         plant.SetPositions(plant_context, q)
         query = plant.get_geometry_query_input_port().Eval(plant_context)
         for pair in query.ComputeSignedDistancePairwiseClosestPoints(0.0):
-            names = frozenset(
-                plant.GetBodyFromFrameId(inspector.GetFrameId(g)).name()
-                for g in (pair.id_A, pair.id_B)
-            )
+            names = frozenset(plant.GetBodyFromFrameId(inspector.GetFrameId(g)).name() for g in (pair.id_A, pair.id_B))
             assert not (names in pairs and pair.distance < 0), names
 
 
@@ -359,9 +340,7 @@ def test_plan_command_solves_from_a_scenario_and_reports_json_numbers():
     assert parse_xyz("0.8, 0.1,0.8") == [0.8, 0.1, 0.8]
     with pytest.raises(ValueError, match="--target '0.8,0.1'"):
         parse_xyz("0.8,0.1")
-    with pytest.raises(
-        ValueError, match="--avoid sofa: no such object; the scenario has: table, laptop, cube"
-    ):
+    with pytest.raises(ValueError, match="--avoid sofa: no such object; the scenario has: table, laptop, cube"):
         plan_command(str(DEFAULT_SCENARIO), [0.75, -0.2, 0.80], ["sofa"], "snopt")
     with pytest.raises(ValueError, match="--solver 'gurobi'"):
         plan_command(str(DEFAULT_SCENARIO), [0.75, -0.2, 0.80], [], "gurobi")
@@ -410,15 +389,11 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
     planner = MotionPlanner(scene_world, PlannerOptions())
     grasp = grasp_position(cube)
     down = dict(upvector_weight=30.0, target_upvector=[0.0, 0.0, 1.0], collision_weight=3.0)
-    reach = planner.plan(
-        scene_world, CostParameters(position_weight=10.0, target_position=grasp, **down), READY
-    )
+    reach = planner.plan(scene_world, CostParameters(position_weight=10.0, target_position=grasp, **down), READY)
     assert reach.success, reach.message
     q_release = reach.trajectory.positions[-1]
     up = grasp + np.array([0.0, 0.0, 0.06])
-    retreat = planner.plan(
-        scene_world, CostParameters(position_weight=10.0, target_position=up, **down), q_release
-    )
+    retreat = planner.plan(scene_world, CostParameters(position_weight=10.0, target_position=up, **down), q_release)
     contacts = retreat.scene.start_contacts
     assert any("object_cube" in pair for pair in contacts)
     knot_times = retreat.trajectory.times
@@ -441,8 +416,15 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
     strict = model.configure(context, scene_world, q_release, None, None, 0.002, phase="start")
     assert not strict.start_contacts
     loose = model.configure(
-        context, scene_world, q_release, None, None, 0.002, phase="start",
-        straddled=planner._straddled_objects(scene_world, q_release), straddled_margin=0.015,
+        context,
+        scene_world,
+        q_release,
+        None,
+        None,
+        0.002,
+        phase="start",
+        straddled=planner._straddled_objects(scene_world, q_release),
+        straddled_margin=0.015,
     )
     assert set(loose.start_contacts) == {p for p in contacts if "object_cube" in p}
 
@@ -475,9 +457,7 @@ def test_the_ready_pose_points_the_gripper_down_clear_of_the_robot():
     np.testing.assert_allclose(X_WG.translation(), [0.555, -0.205, 0.895], atol=0.01)
 
 
-def test_a_far_goal_is_chosen_with_the_orientation_terms_a_near_one_closest_to_the_start(
-    planner, world
-):
+def test_a_far_goal_is_chosen_with_the_orientation_terms_a_near_one_closest_to_the_start(planner, world):
     # For a far reach the IK goal already points the gripper the way the orientation term asks
     # (the initial guesses then end there); a short move keeps the configuration closest to q0.
     R_target = RotationMatrix(RollPitchYaw(0.0, np.pi / 2, 0.0))  # gripper x axis pointing down
@@ -491,8 +471,13 @@ def test_a_far_goal_is_chosen_with_the_orientation_terms_a_near_one_closest_to_t
     )
     planner.plan(world, H, READY)  # configures the contexts
     problem = _Problem(
-        H=H, target=TARGET, R_target=R_target.matrix(), up_axis_G=GRIPPER_UP_AXIS_G,
-        samples_per_segment=2, collision_samples_per_segment=2, margin=0.015,
+        H=H,
+        target=TARGET,
+        R_target=R_target.matrix(),
+        up_axis_G=GRIPPER_UP_AXIS_G,
+        samples_per_segment=2,
+        collision_samples_per_segment=2,
+        margin=0.015,
         collision_weight=1e4,
     )
     context = planner.context

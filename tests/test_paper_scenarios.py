@@ -15,8 +15,9 @@ PLANNING_LATENCY = 0.3
 
 
 def run(name):
-    report = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"),
-                         planning_latency=PLANNING_LATENCY).report
+    report = RunScenario(
+        LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"), planning_latency=PLANNING_LATENCY
+    ).report
     failed = {k: v for k, v in report["checks"].items() if not v["ok"]}
     assert report["success"], f"{name}: failed checks {failed}; events {report['events']}"
     assert report["collisions"] == 0

@@ -36,13 +36,15 @@ TABLE_TOP = 0.72
 
 def scene(objects: str, holding: str | None = "held") -> object:
     positions = ", ".join(f"{k}: {v}" for k, v in READY.items())
-    return LoadScenario(data=f"""
+    return LoadScenario(
+        data=f"""
 name: physics_test
-robot: {{torso_lift: 0.2, initial_positions: {{{positions}}}, holding: {holding or 'null'}}}
+robot: {{torso_lift: 0.2, initial_positions: {{{positions}}}, holding: {holding or "null"}}}
 objects:
   - {{name: table, category: table, size: [0.8, 1.2, {TABLE_TOP}], pose: {{xyz: [0.8, 0, {TABLE_TOP / 2}]}}}}
 {objects}
-""")
+"""
+    )
 
 
 def simulate_release(scenario, seconds: float = 1.2, grasp: str | None = None):
@@ -62,8 +64,11 @@ def simulate_release(scenario, seconds: float = 1.2, grasp: str | None = None):
     control.Finalize()
     q = fetch.fetch_plant_positions(control, control_robot, fetch.READY_ARM_POSITIONS, 0.2, 0.04)
     n = control.num_positions()
-    controller = builder.AddSystem(InverseDynamicsController(
-        control, kp=np.full(n, 400.0), ki=np.zeros(n), kd=np.full(n, 40.0), has_reference_acceleration=False))
+    controller = builder.AddSystem(
+        InverseDynamicsController(
+            control, kp=np.full(n, 400.0), ki=np.zeros(n), kd=np.full(n, 40.0), has_reference_acceleration=False
+        )
+    )
     desired = builder.AddSystem(ConstantVectorSource(np.concatenate([q, np.zeros(n)])))
     builder.Connect(plant.get_state_output_port(robot), controller.get_input_port_estimated_state())
     builder.Connect(desired.get_output_port(), controller.get_input_port_desired_state())
@@ -85,14 +90,18 @@ def simulate_release(scenario, seconds: float = 1.2, grasp: str | None = None):
     grasp_port.FixValue(object_context, GraspCommand(1, grasp))
     simulator.AdvanceTo(seconds)
     poses = objects.GetOutputPort("object_poses").Eval(object_context)
-    return (poses, held_at_start, objects.GetOutputPort("holding").Eval(object_context),
-            objects.GetOutputPort("grasps").Eval(object_context))
+    return (
+        poses,
+        held_at_start,
+        objects.GetOutputPort("holding").Eval(object_context),
+        objects.GetOutputPort("grasps").Eval(object_context),
+    )
 
 
 def test_a_released_block_falls_onto_the_table_below():
-    poses, held_at_start, held_at_end, _ = simulate_release(scene(
-        "  - {name: held, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, 0.3, 0.745]}}"
-    ))
+    poses, held_at_start, held_at_end, _ = simulate_release(
+        scene("  - {name: held, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, 0.3, 0.745]}}")
+    )
     assert (held_at_start, held_at_end) == ("held", None)
     X = poses["held"]
     # It fell from under the gripper (0.895 m) straight down onto the table top.
@@ -103,11 +112,13 @@ def test_a_released_block_falls_onto_the_table_below():
 
 
 def test_a_block_released_over_another_rests_on_top_of_it():
-    poses, _, _, _ = simulate_release(scene(
-        "  - {name: held, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, 0.3, 0.745]}}\n"
-        "  - {name: below, category: block, color: blue, size: [0.06, 0.06, 0.05], "
-        "pose: {xyz: [0.555, -0.205, 0.745]}}"
-    ))
+    poses, _, _, _ = simulate_release(
+        scene(
+            "  - {name: held, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, 0.3, 0.745]}}\n"
+            "  - {name: below, category: block, color: blue, size: [0.06, 0.06, 0.05], "
+            "pose: {xyz: [0.555, -0.205, 0.745]}}"
+        )
+    )
     assert poses["held"].translation()[2] == pytest.approx(TABLE_TOP + 0.05 + 0.025, abs=0.005)
     assert poses["below"].translation() == pytest.approx([0.555, -0.205, 0.745], abs=0.005)
 
@@ -130,9 +141,14 @@ def test_a_grasp_with_the_object_outside_the_fingers_fails_with_the_reason():
 
 
 def test_a_grasp_with_nothing_between_the_fingers_is_reported_and_holds_nothing():
-    poses, held_at_start, held_at_end, grasps = simulate_release(scene(
-        "  - {name: far, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, 0.3, 0.745]}}",
-        holding=None), seconds=0.3, grasp="far")
+    poses, held_at_start, held_at_end, grasps = simulate_release(
+        scene(
+            "  - {name: far, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, 0.3, 0.745]}}",
+            holding=None,
+        ),
+        seconds=0.3,
+        grasp="far",
+    )
     assert (held_at_start, held_at_end) == (None, None)
     (attempt,) = grasps
     assert attempt.object == "far" and not attempt.held and "not between the fingers" in attempt.message
@@ -140,17 +156,21 @@ def test_a_grasp_with_nothing_between_the_fingers_is_reported_and_holds_nothing(
 
 
 def test_furniture_and_mass_come_from_the_file_or_the_category():
-    s = scene("  - {name: shelf, category: box, size: [0.2, 0.2, 0.2], fixed: true, pose: {xyz: [0.7, 0.4, 0.82]}}\n"
-              "  - {name: heavy, category: block, size: [0.05, 0.05, 0.05], mass: 2.5, pose: {xyz: [0.7, 0, 0.745]}}\n"
-              "  - {name: big, category: block, size: [0.1, 0.05, 0.05], pose: {xyz: [0.9, 0, 0.745]}}",
-              holding=None)
+    s = scene(
+        "  - {name: shelf, category: box, size: [0.2, 0.2, 0.2], fixed: true, pose: {xyz: [0.7, 0.4, 0.82]}}\n"
+        "  - {name: heavy, category: block, size: [0.05, 0.05, 0.05], mass: 2.5, pose: {xyz: [0.7, 0, 0.745]}}\n"
+        "  - {name: big, category: block, size: [0.1, 0.05, 0.05], pose: {xyz: [0.9, 0, 0.745]}}",
+        holding=None,
+    )
     table, shelf, heavy, big = s.objects
     assert [is_furniture(o) for o in s.objects] == [True, True, False, False]
     assert object_mass(heavy) == 2.5
     assert object_mass(big) == pytest.approx(2 * 0.075)  # a block twice the typical volume
     with pytest.raises(ScenarioError, match=r"objects\[1\]\.mass: must be > 0"):
-        scene("  - {name: x, category: block, size: [0.05, 0.05, 0.05], mass: 0, pose: {xyz: [0.7, 0, 0.745]}}",
-              holding=None)
+        scene(
+            "  - {name: x, category: block, size: [0.05, 0.05, 0.05], mass: 0, pose: {xyz: [0.7, 0, 0.745]}}",
+            holding=None,
+        )
 
 
 STRUCK_CUP = """
@@ -178,9 +198,11 @@ def test_a_cup_struck_by_the_hand_is_disturbed_and_the_run_fails():
 
 
 def test_the_same_scene_falls_the_same_way_twice():
-    s = scene("  - {name: held, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, 0.3, 0.745]}}\n"
-              "  - {name: below, category: block, color: blue, size: [0.06, 0.06, 0.05], "
-              "pose: {xyz: [0.57, -0.205, 0.745]}}")
+    s = scene(
+        "  - {name: held, category: block, color: red, size: [0.05, 0.05, 0.05], pose: {xyz: [0.6, 0.3, 0.745]}}\n"
+        "  - {name: below, category: block, color: blue, size: [0.06, 0.06, 0.05], "
+        "pose: {xyz: [0.57, -0.205, 0.745]}}"
+    )
     first, second = simulate_release(s, seconds=0.6)[0], simulate_release(s, seconds=0.6)[0]
     for name in first:
         assert np.array_equal(first[name].GetAsMatrix4(), second[name].GetAsMatrix4()), name

@@ -19,9 +19,7 @@ SECOND_REQUEST = 1.0
 def run(planning_world):
     world = planning_world()
     builder = DiagramBuilder()
-    optimizer = builder.AddNamedSystem(
-        "trajectory_optimizer", TrajectoryOptimizer(world, planning_latency=LATENCY)
-    )
+    optimizer = builder.AddNamedSystem("trajectory_optimizer", TrajectoryOptimizer(world, planning_latency=LATENCY))
     commands = builder.AddSystem(
         CommandSchedule([(0.0, reach(1, TARGET_A)), (SECOND_REQUEST, reach(2, TARGET_B, 1.0))])
     )
@@ -73,7 +71,5 @@ def test_the_arm_follows_the_old_plan_until_the_switch_and_the_new_one_after(run
     end = second.value(second.end_time()).ravel()
     p_end = model.gripper_pose(model.create_context(), end).translation()
     assert np.linalg.norm(p_end - TARGET_B) <= 0.01
-    p_old_end = model.gripper_pose(
-        model.create_context(), first.value(first.end_time()).ravel()
-    ).translation()
+    p_old_end = model.gripper_pose(model.create_context(), first.value(first.end_time()).ravel()).translation()
     assert np.linalg.norm(p_old_end - TARGET_A) <= 0.01

@@ -25,8 +25,10 @@ def simulate(tmp_path_factory, *scenario):
     out = tmp_path_factory.mktemp("replay")
     html, report = out / "replay.html", out / "report.json"
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
-        assert cli.main(["simulate", *scenario, "--html", str(html), "--report", str(report),
-                         "--planning-latency", "0.3"]) == 0  # fixed: the run does not depend on the load
+        assert (
+            cli.main(["simulate", *scenario, "--html", str(html), "--report", str(report), "--planning-latency", "0.3"])
+            == 0
+        )  # fixed: the run does not depend on the load
     return html, json.loads(report.read_text())
 
 
@@ -62,7 +64,7 @@ def test_the_caption_says_what_was_said_understood_and_what_became_of_it(default
     browser, report = default_page
     seek(browser, 1.5)
     text = caption_text(browser)
-    assert '0.0 s: “put the cube on the table”' in text
+    assert "0.0 s: “put the cube on the table”" in text
     assert "understood as: put the cube on the table" in text and "planned in" in text
     assert "don't put it there" not in text  # not said yet
     assert results_text(browser) == ""  # the results card comes at the end

@@ -31,8 +31,12 @@ def contains(X_OV, shape, point):
 
 
 def test_cups_cans_and_bottles_are_cylinders_and_plates_discs():
-    for category, size in (("cup", (0.08, 0.08, 0.10)), ("can", (0.066, 0.066, 0.12)),
-                           ("bottle", (0.07, 0.07, 0.22)), ("plate", (0.22, 0.22, 0.02))):
+    for category, size in (
+        ("cup", (0.08, 0.08, 0.10)),
+        ("can", (0.066, 0.066, 0.12)),
+        ("bottle", (0.07, 0.07, 0.22)),
+        ("plate", (0.22, 0.22, 0.02)),
+    ):
         [(X_OV, shape)] = visual_shapes(thing(category, size))
         assert isinstance(shape, Cylinder) and shape.radius() == min(size[:2]) / 2 and shape.length() == size[2]
         assert X_OV.IsExactlyIdentity()

@@ -41,27 +41,41 @@ def test_moves_sides_and_manners_read_as_a_person_says_them(grounder):
     [result] = ground_conversation(grounder, world, ["put it 20 cm to the left of the red block"])
     assert narration.understood_as(result) == "put the blue block 20 cm left of the red block"
     assert narration.clause_words({"command": "move", "direction": "left", "perspective": "speaker"}) == (
-        "move left (your left)")
+        "move left (your left)"
+    )
 
 
 def test_an_ambiguous_object_asks_which_one():
-    result = {"understood": True, "ambiguous": True, "object": "red_near",
-              "alternatives": [{"object": "red_far", "probability": 0.4}]}
+    result = {
+        "understood": True,
+        "ambiguous": True,
+        "object": "red_near",
+        "alternatives": [{"object": "red_far", "probability": 0.4}],
+    }
     assert narration.question(result) == "do you mean the red near or the red far?"
     assert narration.question(dict(result, ambiguous=False)) is None
 
 
 def test_each_outcome_says_what_became_of_the_command():
-    planned = {"understood": True, "applied": True, "mapped": "picking up cube", "planning_ms": 53.4,
-               "plan_success": True}
+    planned = {
+        "understood": True,
+        "applied": True,
+        "mapped": "picking up cube",
+        "planning_ms": 53.4,
+        "plan_success": True,
+    }
     assert narration.outcome(planned) == "picking up cube; planned in 53 ms"
-    failed = dict(planned, plan_success=False, plan_message=(
-        "kept the previous trajectory: target [1.3, 0.75, 0.77] is out of reach; collision at t=1 s"))
+    failed = dict(
+        planned,
+        plan_success=False,
+        plan_message=("kept the previous trajectory: target [1.3, 0.75, 0.77] is out of reach; collision at t=1 s"),
+    )
     assert narration.outcome(failed) == "plan failed: target [1.3, 0.75, 0.77] is out of reach"
     refused = {"understood": True, "applied": False, "mapped": "cannot do that: cannot pick up 'table'"}
     assert narration.outcome(refused) == "refused: cannot pick up 'table'"
     assert narration.outcome({"understood": False, "reason": "unknown word 'zorp'"}).startswith(
-        "not understood: unknown word 'zorp'")
+        "not understood: unknown word 'zorp'"
+    )
     asked = dict(planned, question="do you mean the red near or the red far?")
     assert narration.outcome(asked).startswith("ambiguous: do you mean the red near or the red far? picking")
 
@@ -77,11 +91,13 @@ def test_a_check_that_was_not_tested_does_not_hold():
 
 def test_check_exits_1_when_a_check_fails_and_quiet_prints_nothing(tmp_path):
     # Half a second in, the cube is still in the hand: the place check fails.
-    status, out, err = run_cli(["simulate", "--duration", "0.5", "--quiet", "--check",
-                                "--report", str(tmp_path / "r.json")])
+    status, out, err = run_cli(
+        ["simulate", "--duration", "0.5", "--quiet", "--check", "--report", str(tmp_path / "r.json")]
+    )
     assert (status, out, err) == (1, "", "")
-    status, out, err = run_cli(["simulate", "--duration", "0.5", "--report", str(tmp_path / "r.json"),
-                                "--planning-latency", "0.3"])
+    status, out, err = run_cli(
+        ["simulate", "--duration", "0.5", "--report", str(tmp_path / "r.json"), "--planning-latency", "0.3"]
+    )
     checks = json.loads((tmp_path / "r.json").read_text())["checks"]
     failed = [name for name, check in checks.items() if not check["ok"]]
     assert status == 0 and "place" in failed

@@ -1,5 +1,6 @@
-"""The style settings in pyproject.toml are checked: `ruff check` passes on the repository, and the
-naming rule it checks is CONTRIBUTING.md's (CamelCase only for builders, monogram names allowed)."""
+"""The style settings in pyproject.toml are checked: the repository is as `ruff format` writes it,
+`ruff check` passes on it, and the naming rule it checks is CONTRIBUTING.md's (CamelCase only for builders,
+monogram names allowed)."""
 
 import subprocess
 import sys
@@ -13,8 +14,13 @@ PYPROJECT = REPO_DIR / "pyproject.toml"
 
 
 def _ruff_check(*arguments: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "ruff", "check", "--no-cache", *arguments],
-                          cwd=REPO_DIR, capture_output=True, text=True, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "ruff", "check", "--no-cache", *arguments],
+        cwd=REPO_DIR,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
 
 
 def test_ruff_check_passes_on_the_repository():
@@ -22,21 +28,32 @@ def test_ruff_check_passes_on_the_repository():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
+def test_the_repository_is_formatted_by_ruff_format():
+    result = subprocess.run(
+        [sys.executable, "-m", "ruff", "format", "--check", "--no-cache"],
+        cwd=REPO_DIR,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert result.returncode == 0, "run `ruff format`:\n" + result.stdout + result.stderr
+
+
 def test_the_naming_rule_allows_builders_and_monogram_names_and_nothing_else_in_camel_case(tmp_path):
     sample = tmp_path / "sample.py"
     sample.write_text(
-        "def MakeThing():\n"          # a builder: allowed
-        "    X_WG = 1\n"              # monogram notation: allowed
+        "def MakeThing():\n"  # a builder: allowed
+        "    X_WG = 1\n"  # monogram notation: allowed
         "    R_target = 2\n"
         "    return X_WG + R_target\n"
         "\n"
         "\n"
-        "def ApplyThing(p_WQ):\n"     # CamelCase that is not a builder: N802
-        "    camelCase = p_WQ\n"      # mixed case that is not monogram notation: N806
+        "def ApplyThing(p_WQ):\n"  # CamelCase that is not a builder: N802
+        "    camelCase = p_WQ\n"  # mixed case that is not monogram notation: N806
         "    return camelCase\n"
     )
-    result = _ruff_check("--config", str(PYPROJECT), "--select", "N", "--output-format", "concise",
-                         str(sample))
-    reported = sorted(line.split(": ")[1].split()[0] + " " + line.split("`")[1]
-                      for line in result.stdout.splitlines() if "`" in line)
+    result = _ruff_check("--config", str(PYPROJECT), "--select", "N", "--output-format", "concise", str(sample))
+    reported = sorted(
+        line.split(": ")[1].split()[0] + " " + line.split("`")[1] for line in result.stdout.splitlines() if "`" in line
+    )
     assert reported == ["N802 ApplyThing", "N806 camelCase"], result.stdout

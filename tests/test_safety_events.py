@@ -57,24 +57,30 @@ def test_an_event_the_run_ends_before_grounding_is_reported(place_scenario):
     assert report["success"] is False
 
 
-@pytest.mark.parametrize("time, message", [
-    (12.0, r"language\[1\].time: 12 s is not before the scenario's end \(12 s\)"),
-    (13.0, r"language\[1\].time: 13 s is not before"),
-    (-0.5, r"language\[1\].time: must be >= 0"),
-])
+@pytest.mark.parametrize(
+    "time, message",
+    [
+        (12.0, r"language\[1\].time: 12 s is not before the scenario's end \(12 s\)"),
+        (13.0, r"language\[1\].time: 13 s is not before"),
+        (-0.5, r"language\[1\].time: must be >= 0"),
+    ],
+)
 def test_events_must_be_inside_the_run(time, message):
     text = PLACE_SCENARIO.read_text().replace("time: 2.5", f"time: {time}")
     with pytest.raises(ScenarioError, match=message):
         LoadScenario(data=text)
 
 
-@pytest.mark.parametrize("duration, message", [
-    ("1000000", r"duration: must be in \(0, 3600\] seconds, got 1e\+06"),
-    (".inf", "duration: expected a finite number"),
-    (".nan", "duration: expected a finite number"),
-    ("0", r"duration: must be in \(0, 3600\]"),
-    ("1" + "0" * 400, "duration: expected a finite number"),
-])
+@pytest.mark.parametrize(
+    "duration, message",
+    [
+        ("1000000", r"duration: must be in \(0, 3600\] seconds, got 1e\+06"),
+        (".inf", "duration: expected a finite number"),
+        (".nan", "duration: expected a finite number"),
+        ("0", r"duration: must be in \(0, 3600\]"),
+        ("1" + "0" * 400, "duration: expected a finite number"),
+    ],
+)
 def test_durations_are_bounded(duration, message):
     text = PLACE_SCENARIO.read_text().replace("duration: 12.0", f"duration: {duration}")
     with pytest.raises(ScenarioError, match=message):

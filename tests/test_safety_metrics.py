@@ -33,8 +33,13 @@ def _run(expect: str, gripper_path, speeds, holding):
     base = World.from_scenario(scenario)
     worlds = []
     for i, (p, speed, held) in enumerate(zip(gripper_path, speeds, holding)):
-        robot = dataclasses.replace(base.robot, X_WG=RigidTransform(np.asarray(p, dtype=float)),
-                                    V_WG=np.array([0, 0, 0, speed, 0, 0.0]), v=np.full(7, speed), holding=held)
+        robot = dataclasses.replace(
+            base.robot,
+            X_WG=RigidTransform(np.asarray(p, dtype=float)),
+            V_WG=np.array([0, 0, 0, speed, 0, 0.0]),
+            v=np.full(7, speed),
+            holding=held,
+        )
         world = base
         if held == "cube":
             world = base.with_object_poses({"cube": RigidTransform(np.asarray(p, dtype=float) - [0, 0, 0.03])})
@@ -47,7 +52,9 @@ NEAR_LAPTOP = [0.8, 0.3, 0.8]  # 6 cm above the laptop
 
 
 def test_a_speed_zone_the_hand_never_entered_is_not_tested_and_not_passed():
-    expect = "{speed_limit: {max_mps: 0.1, near: laptop, within_m: 0.1}, collision_free: false, complete_before_end: false}"
+    expect = (
+        "{speed_limit: {max_mps: 0.1, near: laptop, within_m: 0.1}, collision_free: false, complete_before_end: false}"
+    )
     scenario, worlds = _run(expect, [FAR] * 10, [0.5] * 10, [None] * 10)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     check = result["checks"]["speed_limit"]
@@ -57,7 +64,9 @@ def test_a_speed_zone_the_hand_never_entered_is_not_tested_and_not_passed():
 
 def test_the_zone_filter_keeps_the_samples_inside_only():
     # Fast (0.5 m/s) outside the zone, slow (0.08 m/s) in it: the check sees 0.08 only.
-    expect = "{speed_limit: {max_mps: 0.1, near: laptop, within_m: 0.1}, collision_free: false, complete_before_end: false}"
+    expect = (
+        "{speed_limit: {max_mps: 0.1, near: laptop, within_m: 0.1}, collision_free: false, complete_before_end: false}"
+    )
     path = [FAR] * 5 + [NEAR_LAPTOP] * 3 + [FAR] * 2
     scenario, worlds = _run(expect, path, [0.5] * 5 + [0.08] * 3 + [0.5] * 2, [None] * 10)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
@@ -85,7 +94,10 @@ def test_success_needs_every_asked_check_tested_and_passed():
     scenario, worlds = _run(expect, [FAR] * 6, [0.0] * 6, ["cube"] * 6)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     assert {name: (c["ok"], c["tested"]) for name, c in result["checks"].items()} == {
-        "upright": (True, True), "collision_free": (True, True), "complete_before_end": (True, True)}
+        "upright": (True, True),
+        "collision_free": (True, True),
+        "complete_before_end": (True, True),
+    }
     assert result["checks"]["upright"]["worst_tilt_deg"] == pytest.approx(0.0, abs=1e-9)
     assert result["success"] is True
     assert evaluate_expectations(scenario, worlds, {}, collisions=1)["success"] is False

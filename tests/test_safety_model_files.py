@@ -53,17 +53,20 @@ def _expect_problem(model_dir, fragment: str):
     return lines
 
 
-@pytest.mark.parametrize("edit, fragment", [
-    (lambda m: m["factor_params"].update(C=math.nan), "'factor_params.C' must be a finite number > 0, got nan"),
-    (lambda m: m["factor_params"].update(C=0), "'factor_params.C' must be a finite number > 0, got 0"),
-    (lambda m: m["factor_params"].update(max_iter="400"), "'factor_params.max_iter' must be an integer"),
-    (lambda m: m.update(latent_keys=m["latent_keys"][:-1]), "pair mixtures with the wrong keys"),
-    (lambda m: m.update(words=m["words"][:-1]), "word x token table"),
-    (lambda m: m.update(words=7), "'words' must be a non-empty list of distinct strings"),
-    (lambda m: m.pop("tokens"), "lacks the entry 'tokens'"),
-    (lambda m: m.update(extra=1), "unknown entry 'extra'"),
-    (lambda m: m.update(summary=[]), "'summary' must be an object"),
-])
+@pytest.mark.parametrize(
+    "edit, fragment",
+    [
+        (lambda m: m["factor_params"].update(C=math.nan), "'factor_params.C' must be a finite number > 0, got nan"),
+        (lambda m: m["factor_params"].update(C=0), "'factor_params.C' must be a finite number > 0, got 0"),
+        (lambda m: m["factor_params"].update(max_iter="400"), "'factor_params.max_iter' must be an integer"),
+        (lambda m: m.update(latent_keys=m["latent_keys"][:-1]), "pair mixtures with the wrong keys"),
+        (lambda m: m.update(words=m["words"][:-1]), "word x token table"),
+        (lambda m: m.update(words=7), "'words' must be a non-empty list of distinct strings"),
+        (lambda m: m.pop("tokens"), "lacks the entry 'tokens'"),
+        (lambda m: m.update(extra=1), "unknown entry 'extra'"),
+        (lambda m: m.update(summary=[]), "'summary' must be an object"),
+    ],
+)
 def test_model_json_problems_are_named(model_copy, edit, fragment):
     _edit_json(model_copy / model_io.MODEL_JSON, edit)
     lines = _expect_problem(model_copy, fragment)
@@ -78,13 +81,16 @@ def _edit_arrays(model_dir, edit):
     np.savez_compressed(path, **arrays)
 
 
-@pytest.mark.parametrize("edit, fragment", [
-    (lambda a: a["latent_0_variances"].__setitem__((0, 0), 0.0), "mixture latent_0: variances must be > 0"),
-    (lambda a: a["latent_3_variances"].__setitem__((1, 2), -1.0), "mixture latent_3: variances must be > 0"),
-    (lambda a: a["latent_1_weights"].__setitem__(0, 5.0), "weights must be >= 0 and sum to 1"),
-    (lambda a: a["factor_VP_dense"].__setitem__(3, np.inf), "array 'factor_VP_dense' has non-finite values"),
-    (lambda a: a.update(latent_2_means=a["latent_2_means"][:1]), "mixture latent_2: weights (3,), means (1, 11)"),
-])
+@pytest.mark.parametrize(
+    "edit, fragment",
+    [
+        (lambda a: a["latent_0_variances"].__setitem__((0, 0), 0.0), "mixture latent_0: variances must be > 0"),
+        (lambda a: a["latent_3_variances"].__setitem__((1, 2), -1.0), "mixture latent_3: variances must be > 0"),
+        (lambda a: a["latent_1_weights"].__setitem__(0, 5.0), "weights must be >= 0 and sum to 1"),
+        (lambda a: a["factor_VP_dense"].__setitem__(3, np.inf), "array 'factor_VP_dense' has non-finite values"),
+        (lambda a: a.update(latent_2_means=a["latent_2_means"][:1]), "mixture latent_2: weights (3,), means (1, 11)"),
+    ],
+)
 def test_model_array_problems_are_named(model_copy, edit, fragment):
     _edit_arrays(model_copy, edit)
     _expect_problem(model_copy, fragment)
@@ -100,8 +106,9 @@ def test_several_problems_are_one_line_each(model_copy):
 
 def test_a_damaged_model_is_one_cli_line(model_copy, capsys):
     _edit_json(model_copy / model_io.MODEL_JSON, lambda m: m["factor_params"].update(C="one"))
-    status = cli.main(["ground", "--scenario", "scenarios/pick_only_yellow.yaml", "--text", "pick it up",
-                       "--model", str(model_copy)])
+    status = cli.main(
+        ["ground", "--scenario", "scenarios/pick_only_yellow.yaml", "--text", "pick it up", "--model", str(model_copy)]
+    )
     err = capsys.readouterr().err.strip().splitlines()
     assert status == 2 and len(err) == 1 and "'factor_params.C' must be a finite number > 0, got 'one'" in err[0]
 
@@ -178,14 +185,24 @@ def _load_and_compare(model_dir, reference, kitchen):
     return "same"
 
 
-FAST = settings(max_examples=25, deadline=None, derandomize=True, database=None,
-                suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+FAST = settings(
+    max_examples=25,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
 
 
 @FAST
-@given(st.sampled_from([model_io.MODEL_JSON, model_io.TAGGER_JSON]).flatmap(
-    lambda name: st.tuples(st.just(name), json_damage(name))))
-def test_random_damage_to_the_json_files_is_a_clean_error_or_changes_nothing(tmp_path_factory, reference, kitchen, damage):
+@given(
+    st.sampled_from([model_io.MODEL_JSON, model_io.TAGGER_JSON]).flatmap(
+        lambda name: st.tuples(st.just(name), json_damage(name))
+    )
+)
+def test_random_damage_to_the_json_files_is_a_clean_error_or_changes_nothing(
+    tmp_path_factory, reference, kitchen, damage
+):
     name, (path, change) = damage
     model_dir = tmp_path_factory.mktemp("damaged") / "model"
     shutil.copytree(DEFAULT_GROUNDING_MODEL_DIR, model_dir)
@@ -211,7 +228,9 @@ def test_random_damage_to_the_arrays_is_a_clean_error_or_changes_nothing(tmp_pat
     else:
         with np.load(path) as npz:
             arrays = {k: npz[k] for k in npz.files}
-        name = data.draw(st.sampled_from(sorted(k for k in arrays if kind != "zero_variance" or k.endswith("variances"))))
+        name = data.draw(
+            st.sampled_from(sorted(k for k in arrays if kind != "zero_variance" or k.endswith("variances")))
+        )
         if kind == "delete":
             del arrays[name]
         elif kind == "shorten":

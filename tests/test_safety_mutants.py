@@ -59,8 +59,12 @@ def grounder():
 
 
 def _world(make_world, velocity=(0.0, 0.0, 0.0), holding="cube", gripper=GRIPPER):
-    return make_world([("red_block", "block", "red", tuple(RED)), ("cube", "cube", "blue", (0.6, 0.3))],
-                      holding=holding, gripper=tuple(gripper), gripper_velocity=velocity)
+    return make_world(
+        [("red_block", "block", "red", tuple(RED)), ("cube", "cube", "blue", (0.6, 0.3))],
+        holding=holding,
+        gripper=tuple(gripper),
+        gripper_velocity=velocity,
+    )
 
 
 # -- stopping and arriving ------------------------------------------------------------------------------
@@ -78,13 +82,16 @@ def test_stop_brakes_ahead_of_the_moving_hand(make_world):
     assert resumed.current == place and resumed.suspended is None
 
 
-@pytest.mark.parametrize("offset, speed, arrives", [
-    (0.0, 0.0, True),
-    (ARRIVAL_DISTANCE * 0.99, ARRIVAL_SPEED * 0.99, True),
-    (ARRIVAL_DISTANCE * 1.01, 0.0, False),
-    (0.0, ARRIVAL_SPEED * 1.01, False),  # at the goal but still moving: no grasp yet
-    (0.0, 0.3, False),
-])
+@pytest.mark.parametrize(
+    "offset, speed, arrives",
+    [
+        (0.0, 0.0, True),
+        (ARRIVAL_DISTANCE * 0.99, ARRIVAL_SPEED * 0.99, True),
+        (ARRIVAL_DISTANCE * 1.01, 0.0, False),
+        (0.0, ARRIVAL_SPEED * 1.01, False),  # at the goal but still moving: no grasp yet
+        (0.0, 0.3, False),
+    ],
+)
 def test_a_grasp_waits_until_the_hand_is_at_the_goal_and_at_rest(offset, speed, arrives, make_world):
     world = _world(make_world, velocity=(0.0, speed, 0.0), holding=None)
     goal = GRIPPER + [offset, 0.0, 0.0]
@@ -110,20 +117,23 @@ def test_a_release_waits_until_the_hand_is_at_rest(speed, releases, make_world):
 SIDE_BY_SIDE = 0.5 * BLOCK + 0.5 * BLOCK + FOOTPRINT_MARGIN  # centre to centre, without a distance
 
 
-@pytest.mark.parametrize("text, offset", [
-    # The robot faces +x: its left is +y; "in front of" the block is between it and the robot.
-    ("put it to the left of the red block", (0.0, SIDE_BY_SIDE)),
-    ("put it to the right of the red block", (0.0, -SIDE_BY_SIDE)),
-    ("put it in front of the red block", (-SIDE_BY_SIDE, 0.0)),
-    ("put it behind the red block", (SIDE_BY_SIDE, 0.0)),
-    # "near" and "next to": on the side of the block the hand comes from (the hand is at x = 0.5).
-    ("put it near the red block", (-SIDE_BY_SIDE, 0.0)),
-    ("put it next to the red block", (-SIDE_BY_SIDE, 0.0)),
-    ("put it 20 cm to the right of the red block", (0.0, -0.20)),
-    ("put it 10 inches to the left of the red block", (0.0, 0.254)),
-    # The speaker faces the robot: their left is the robot's right.
-    ("put it to my left of the red block", (0.0, -SIDE_BY_SIDE)),
-])
+@pytest.mark.parametrize(
+    "text, offset",
+    [
+        # The robot faces +x: its left is +y; "in front of" the block is between it and the robot.
+        ("put it to the left of the red block", (0.0, SIDE_BY_SIDE)),
+        ("put it to the right of the red block", (0.0, -SIDE_BY_SIDE)),
+        ("put it in front of the red block", (-SIDE_BY_SIDE, 0.0)),
+        ("put it behind the red block", (SIDE_BY_SIDE, 0.0)),
+        # "near" and "next to": on the side of the block the hand comes from (the hand is at x = 0.5).
+        ("put it near the red block", (-SIDE_BY_SIDE, 0.0)),
+        ("put it next to the red block", (-SIDE_BY_SIDE, 0.0)),
+        ("put it 20 cm to the right of the red block", (0.0, -0.20)),
+        ("put it 10 inches to the left of the red block", (0.0, 0.254)),
+        # The speaker faces the robot: their left is the robot's right.
+        ("put it to my left of the red block", (0.0, -SIDE_BY_SIDE)),
+    ],
+)
 def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, text, offset, table_top, make_world):
     world = _world(make_world)
     instructions = instructions_from_grounding(grounder.ground(text, world))
@@ -137,12 +147,19 @@ def test_each_relative_placement_puts_the_object_where_it_was_said(grounder, tex
     np.testing.assert_allclose(task.goal - (world.robot.gripper_position - cube.position), expected, atol=1e-9)
 
 
-@pytest.mark.parametrize("relation, perspective, direction", [
-    ("left_of", "robot", (0, 1)), ("right_of", "robot", (0, -1)),
-    ("in_front_of", "robot", (-1, 0)), ("behind", "robot", (1, 0)),
-    ("left_of", "speaker", (0, -1)), ("right_of", "speaker", (0, 1)),
-    ("in_front_of", "speaker", (1, 0)), ("behind", "speaker", (-1, 0)),
-])
+@pytest.mark.parametrize(
+    "relation, perspective, direction",
+    [
+        ("left_of", "robot", (0, 1)),
+        ("right_of", "robot", (0, -1)),
+        ("in_front_of", "robot", (-1, 0)),
+        ("behind", "robot", (1, 0)),
+        ("left_of", "speaker", (0, -1)),
+        ("right_of", "speaker", (0, 1)),
+        ("in_front_of", "speaker", (1, 0)),
+        ("behind", "speaker", (-1, 0)),
+    ],
+)
 def test_relative_directions_from_each_point_of_view(relation, perspective, direction, make_world):
     world = _world(make_world)
     ins = Instruction("place", reference="red_block", relation=relation, perspective=perspective, distance_m=0.1)
@@ -162,7 +179,10 @@ def test_a_free_spot_keeps_its_distances(grounder, make_world):
     table, cube = world.object("table"), world.object("cube")
     unconstrained = free_spot(table, cube, world, np.zeros((0, 3)))
     radius = 0.5 * float(np.hypot(BLOCK, BLOCK))
-    assert point_to_box_distance(unconstrained, world.object("cup")) >= max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE) - 1e-9
+    assert (
+        point_to_box_distance(unconstrained, world.object("cup"))
+        >= max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE) - 1e-9
+    )
     # A repulsion source on that very spot pushes the next spot out by the full keep-out distance ...
     source = np.array([unconstrained])
     spot = free_spot(table, cube, world, source)
@@ -170,12 +190,16 @@ def test_a_free_spot_keeps_its_distances(grounder, make_world):
     assert REPULSION_KEEP_OUT + radius <= gap <= REPULSION_KEEP_OUT + radius + 0.05  # ... and no farther than needed
     # ... and a kept-away object keeps every spot REPULSION_KEEP_OUT from its box.
     cup_spot = free_spot(table, cube, world, np.zeros((0, 3)), keep_away=("cup",))
-    assert REPULSION_KEEP_OUT <= point_to_box_distance([*cup_spot[:2], world.object("cup").position[2]], world.object("cup"))
+    assert REPULSION_KEEP_OUT <= point_to_box_distance(
+        [*cup_spot[:2], world.object("cup").position[2]], world.object("cup")
+    )
 
 
 def test_dont_put_it_there_chooses_a_spot_a_keep_out_away(make_world):
     world = _world(make_world)
-    first = apply_instructions(TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world)
+    first = apply_instructions(
+        TaskState.initial(world), [Instruction("place", reference="table", relation="on")], world
+    )
     again = apply_instructions(first, [Instruction("place", negated=True, relation="there")], world)
     radius = 0.5 * float(np.hypot(BLOCK, BLOCK))
     assert np.linalg.norm(_xy(again.current.spot) - _xy(first.current.spot)) >= REPULSION_KEEP_OUT + radius
@@ -203,13 +227,17 @@ def test_smoothness_integral_uses_the_time_step(make_world):
     # Every joint's velocity grows 2 rad/s each second, sampled every 0.1 s for 0.9 s: the squared
     # acceleration 4 rad^2/s^4 integrated over 0.9 s on 7 joints is 25.2 rad^2/s^3.
     world = _world(make_world)
-    worlds = [dataclasses.replace(world, time=0.1 * i, robot=dataclasses.replace(world.robot, v=np.full(7, 0.2 * i)))
-              for i in range(10)]
+    worlds = [
+        dataclasses.replace(world, time=0.1 * i, robot=dataclasses.replace(world.robot, v=np.full(7, 0.2 * i)))
+        for i in range(10)
+    ]
     assert smoothness_integral(worlds) == pytest.approx(7 * 4.0 * 0.9)
     # Uneven steps: 1 rad/s over 0.5 s (a = 2) then 1 rad/s over 0.25 s (a = 4), one joint moving.
     times, speeds = [0.0, 0.5, 0.75], [0.0, 1.0, 2.0]
-    uneven = [dataclasses.replace(world, time=t, robot=dataclasses.replace(world.robot, v=np.array([s] + [0.0] * 6)))
-              for t, s in zip(times, speeds)]
+    uneven = [
+        dataclasses.replace(world, time=t, robot=dataclasses.replace(world.robot, v=np.array([s] + [0.0] * 6)))
+        for t, s in zip(times, speeds)
+    ]
     assert smoothness_integral(uneven) == pytest.approx(4.0 * 0.5 + 16.0 * 0.25)
     assert smoothness_integral(worlds[:1]) == 0.0
 
@@ -224,8 +252,9 @@ def test_the_speed_zone_weight_is_one_inside_and_zero_outside():
     z, _ = terms.speed_zone_weights([[0, 0, 0], [0.1, 0, 0], [0.5, 0, 0], [2.0, 0, 0]], [0, 0, 0], 0.3)
     assert z[0] == pytest.approx(1.0, abs=1e-6) and z[1] == pytest.approx(1.0, abs=1e-3)
     assert z[2] == pytest.approx(0.0, abs=1e-3) and z[3] == pytest.approx(0.0, abs=1e-9)
-    value, dv, _ = terms.speed_cost([1.0, 1.0], [[0.2, 0, 0], [0.2, 0, 0]], [0, 0, 0],
-                                    [[0, 0, 0], [2.0, 0, 0]], [0, 0, 0], 0.3)
+    value, dv, _ = terms.speed_cost(
+        [1.0, 1.0], [[0.2, 0, 0], [0.2, 0, 0]], [0, 0, 0], [[0, 0, 0], [2.0, 0, 0]], [0, 0, 0], 0.3
+    )
     assert value == pytest.approx(0.04, rel=1e-6)  # only the sample inside the zone counts
     assert terms.speed_zone_weights([[5.0, 0, 0]], [0, 0, 0], 0.0)[0].tolist() == [1.0]  # no zone: everywhere
 
@@ -234,8 +263,13 @@ def test_a_sunk_or_floating_object_does_not_rest_on_its_support(table_top):
     table = WorldObject("table", "table", "white", np.array([0.8, 1.2, 0.72]), RigidTransform([0.95, 0, 0.36]))
     cube = WorldObject("cube", "cube", "blue", np.array([BLOCK] * 3), RigidTransform([0.7, 0, table_top + 0.5 * BLOCK]))
     assert rests_on(cube, table)
-    for dz, rests in ((0.99 * SUPPORT_TOLERANCE, True), (-0.99 * SUPPORT_TOLERANCE, True),
-                      (1.01 * SUPPORT_TOLERANCE, False), (-1.01 * SUPPORT_TOLERANCE, False), (-0.04, False)):
+    for dz, rests in (
+        (0.99 * SUPPORT_TOLERANCE, True),
+        (-0.99 * SUPPORT_TOLERANCE, True),
+        (1.01 * SUPPORT_TOLERANCE, False),
+        (-1.01 * SUPPORT_TOLERANCE, False),
+        (-0.04, False),
+    ):
         moved = cube.with_pose(RigidTransform(cube.position + [0, 0, dz]))
         assert rests_on(moved, table) is rests, dz
     assert not rests_on(cube.with_pose(RigidTransform([1.4, 0, table_top + 0.025])), table)  # off the edge
@@ -248,9 +282,12 @@ def test_point_to_box_distance_and_completion_time_exactly(make_world):
     assert point_to_box_distance([1.0, 0.0, -0.5], box) == pytest.approx(0.2)
     world = _world(make_world)
     speeds = [0.3, 0.3, 0.01, 0.0, 0.0]
-    worlds = [dataclasses.replace(world, time=0.5 * i,
-                                  robot=dataclasses.replace(world.robot, V_WG=np.array([0, 0, 0, s, 0, 0])))
-              for i, s in enumerate(speeds)]
+    worlds = [
+        dataclasses.replace(
+            world, time=0.5 * i, robot=dataclasses.replace(world.robot, V_WG=np.array([0, 0, 0, s, 0, 0]))
+        )
+        for i, s in enumerate(speeds)
+    ]
     assert completion_time(worlds) == 1.0
     worlds[-1] = dataclasses.replace(worlds[-1], robot=dataclasses.replace(worlds[-1].robot, holding=None))
     assert completion_time(worlds) == 2.0  # what is held changed at the last sample
@@ -289,19 +326,28 @@ def _brute_force_max_marginals(root):
     return [total.max(axis=tuple(k for k in range(len(nodes)) if k != i)) for i in range(len(nodes))]
 
 
-@pytest.mark.parametrize("text", ["put it on the book", "don't pick up the red block", "put it next to the cup",
-                                  "move slowly to the left"])
+@pytest.mark.parametrize(
+    "text", ["put it on the book", "don't pick up the red block", "put it next to the cup", "move slowly to the left"]
+)
 def test_every_nodes_max_marginal_equals_brute_force(grounder, text, make_world):
-    world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("red_block", "block", "red", (0.6, -0.05)),
-                        ("book", "book", "brown", (0.9, 0.05))], holding=None)
+    world = make_world(
+        [
+            ("cup", "cup", "white", (0.7, 0.2)),
+            ("red_block", "block", "red", (0.6, -0.05)),
+            ("book", "book", "brown", (0.9, 0.05)),
+        ],
+        holding=None,
+    )
     scene = Scene.from_world(world, holding="cup" if "it" in text.split() else None)
     clause = grounder.parse(text).clauses[0]
-    root = infer_clause(clause, FeatureContext(scene, grounder.seeds, grounder.space), grounder.factors,
-                        landmark_beam=None, keep=None)
+    root = infer_clause(
+        clause, FeatureContext(scene, grounder.seeds, grounder.space), grounder.factors, landmark_beam=None, keep=None
+    )
     nodes = list(root.walk())
     assert len(nodes) >= 3  # below the root, too
-    expected = _brute_force_max_marginals(infer_node(clause, FeatureContext(scene, grounder.seeds, grounder.space),
-                                                     grounder.factors, None, None, None))
+    expected = _brute_force_max_marginals(
+        infer_node(clause, FeatureContext(scene, grounder.seeds, grounder.space), grounder.factors, None, None, None)
+    )
     for node, marginal in zip(nodes, expected):
         np.testing.assert_allclose(node.max_marginal, marginal, atol=1e-9, err_msg=node.node.kind)
         assert node.best == int(np.argmax(marginal))  # the MAP assignment, node by node
@@ -309,10 +355,27 @@ def test_every_nodes_max_marginal_equals_brute_force(grounder, text, make_world)
 
 # -- what the mapper makes of a clause --------------------------------------------------------------------
 
+
 def _clause(**fields):
-    base = dict(command=None, negated=False, object=None, alternatives=[], reference=None, relation=None,
-                direction=None, perspective=None, distance_m=None, amount=None, speed=None, speed_zone=None,
-                orientation=None, avoid=[], cost_parameters=None, understood=True, probability=0.9)
+    base = dict(
+        command=None,
+        negated=False,
+        object=None,
+        alternatives=[],
+        reference=None,
+        relation=None,
+        direction=None,
+        perspective=None,
+        distance_m=None,
+        amount=None,
+        speed=None,
+        speed_zone=None,
+        orientation=None,
+        avoid=[],
+        cost_parameters=None,
+        understood=True,
+        probability=0.9,
+    )
     return SimpleNamespace(**{**base, **fields})
 
 
@@ -320,28 +383,40 @@ def _result(*clauses, understood=True):
     return SimpleNamespace(understood=understood, clauses=list(clauses))
 
 
-@pytest.mark.parametrize("fields, expected", [
-    (dict(command="pick_up", object="cup"), dict(kind="pick", object="cup")),
-    (dict(command="place", reference="table", relation="on"), dict(kind="place", reference="table", relation="on")),
-    (dict(command="release"), dict(kind="place")),
-    (dict(command="stop", negated=True), dict(kind="stop", negated=True)),
-    (dict(command="move", speed="slow"), dict(kind="modify", speed="slow")),
-    (dict(command="move", speed="slow", relation="near", reference="person"),
-     dict(kind="modify", speed="slow", speed_zone="person", reference="person")),
-    (dict(command="move", speed="slow", relation="on", reference="person"), dict(kind="modify", speed_zone=None)),
-    (dict(command="move", speed="slow", speed_zone="laptop"), dict(kind="modify", speed_zone="laptop")),
-    (dict(command="move", direction="left", amount="little"), dict(kind="move", direction="left", distance_m=AMOUNT_DISTANCE["little"])),
-    (dict(command="move", direction="left", amount="lot", distance_m=0.3), dict(kind="move", distance_m=0.3)),
-    (dict(command="move", reference="table", object="can"), dict(kind="place", reference="table", object="can")),
-    (dict(command="move", object="can"), dict(kind="pick", object="can")),
-    (dict(command="move"), dict(kind="modify")),
-    (dict(command="keep", orientation="upright"), dict(kind="modify", orientation="upright")),
-    (dict(command="place", reference="speaker", relation="near"), dict(kind="place", reference=None)),
-    (dict(command="place", reference="robot"), dict(kind="place", reference=None)),
-    (dict(command="pick_up", object="a", alternatives=[("b", 0.3), ("c", 0.1)], perspective="speaker", avoid=["d"]),
-     dict(kind="pick", alternatives=("b", "c"), perspective="speaker", avoid=("d",))),
-    (dict(command="pick_up", object="a"), dict(perspective="robot", alternatives=(), avoid=(), negated=False)),
-])
+@pytest.mark.parametrize(
+    "fields, expected",
+    [
+        (dict(command="pick_up", object="cup"), dict(kind="pick", object="cup")),
+        (dict(command="place", reference="table", relation="on"), dict(kind="place", reference="table", relation="on")),
+        (dict(command="release"), dict(kind="place")),
+        (dict(command="stop", negated=True), dict(kind="stop", negated=True)),
+        (dict(command="move", speed="slow"), dict(kind="modify", speed="slow")),
+        (
+            dict(command="move", speed="slow", relation="near", reference="person"),
+            dict(kind="modify", speed="slow", speed_zone="person", reference="person"),
+        ),
+        (dict(command="move", speed="slow", relation="on", reference="person"), dict(kind="modify", speed_zone=None)),
+        (dict(command="move", speed="slow", speed_zone="laptop"), dict(kind="modify", speed_zone="laptop")),
+        (
+            dict(command="move", direction="left", amount="little"),
+            dict(kind="move", direction="left", distance_m=AMOUNT_DISTANCE["little"]),
+        ),
+        (dict(command="move", direction="left", amount="lot", distance_m=0.3), dict(kind="move", distance_m=0.3)),
+        (dict(command="move", reference="table", object="can"), dict(kind="place", reference="table", object="can")),
+        (dict(command="move", object="can"), dict(kind="pick", object="can")),
+        (dict(command="move"), dict(kind="modify")),
+        (dict(command="keep", orientation="upright"), dict(kind="modify", orientation="upright")),
+        (dict(command="place", reference="speaker", relation="near"), dict(kind="place", reference=None)),
+        (dict(command="place", reference="robot"), dict(kind="place", reference=None)),
+        (
+            dict(
+                command="pick_up", object="a", alternatives=[("b", 0.3), ("c", 0.1)], perspective="speaker", avoid=["d"]
+            ),
+            dict(kind="pick", alternatives=("b", "c"), perspective="speaker", avoid=("d",)),
+        ),
+        (dict(command="pick_up", object="a"), dict(perspective="robot", alternatives=(), avoid=(), negated=False)),
+    ],
+)
 def test_each_clause_becomes_the_right_instruction(fields, expected):
     (instruction,) = instructions_from_grounding(_result(_clause(**fields)))
     for name, value in expected.items():
@@ -362,14 +437,22 @@ def test_a_clause_that_fits_nothing_makes_the_command_not_understood():
 
 
 def _reds(make_world):
-    return make_world([("red_1", "block", "red", (0.6, 0.1)), ("red_2", "block", "red", (0.7, -0.2)),
-                       ("red_3", "block", "red", (0.9, 0.25)), ("blue", "block", "blue", (0.62, 0.0))], holding=None)
+    return make_world(
+        [
+            ("red_1", "block", "red", (0.6, 0.1)),
+            ("red_2", "block", "red", (0.7, -0.2)),
+            ("red_3", "block", "red", (0.9, 0.25)),
+            ("blue", "block", "blue", (0.62, 0.0)),
+        ],
+        holding=None,
+    )
 
 
 def test_dont_pick_up_that_one_takes_the_next_candidate(make_world):
     world = _reds(make_world)
-    state = apply_instructions(TaskState.initial(world),
-                              [Instruction("pick", object="red_1", alternatives=("red_3", "red_2"))], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("pick", object="red_1", alternatives=("red_3", "red_2"))], world
+    )
     assert state.current.object == "red_1" and state.candidates == ("red_1", "red_3", "red_2")
     state = apply_instructions(state, [Instruction("pick", negated=True)], world)
     assert state.current.kind == "pick" and state.current.object == "red_3" and state.rejected == ("red_1",)
@@ -432,7 +515,8 @@ def test_the_support_under_an_object_is_the_highest_top_face_below_it(make_world
 
 
 def test_pick_reach_and_place_near_checks_exactly(make_world):
-    scenario = LoadScenario(data="""
+    scenario = LoadScenario(
+        data="""
 name: t
 objects:
   - {name: table, category: table, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
@@ -442,12 +526,15 @@ expect:
   reach: {point: [0.5, 0.0, 1.125], within_m: 0.125}
   collision_free: false
   complete_before_end: false
-""")
+"""
+    )
     world = _world(make_world, holding=None)
     held = dataclasses.replace(world.robot, holding="cube")
-    worlds = [dataclasses.replace(world, time=0.0),
-              dataclasses.replace(world, time=0.5, robot=dataclasses.replace(held, X_WG=RigidTransform([0.5, 0.0, 1.0]))),
-              dataclasses.replace(world, time=1.0, robot=held)]
+    worlds = [
+        dataclasses.replace(world, time=0.0),
+        dataclasses.replace(world, time=0.5, robot=dataclasses.replace(held, X_WG=RigidTransform([0.5, 0.0, 1.0]))),
+        dataclasses.replace(world, time=1.0, robot=held),
+    ]
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     assert result["checks"] == {
         "pick": {"ok": True, "holding": "cube", "tested": True},
@@ -455,22 +542,35 @@ expect:
     }
     worlds[-1] = dataclasses.replace(worlds[-1], robot=dataclasses.replace(held, holding=None))
     assert evaluate_expectations(scenario, worlds, {}, collisions=0)["checks"]["pick"] == {
-        "ok": False, "holding": None, "tested": True}
+        "ok": False,
+        "holding": None,
+        "tested": True,
+    }
     far = dataclasses.replace(scenario.expect.reach, within_m=0.1249)
     scenario.expect.reach = far
     assert evaluate_expectations(scenario, worlds, {}, collisions=0)["checks"]["reach"]["ok"] is False
 
-    place = LoadScenario(data="""
+    place = LoadScenario(
+        data="""
 name: t
 objects:
   - {name: table, category: table, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
   - {name: cube, category: cube, size: [0.05, 0.05, 0.05], pose: {xyz: [0.75, -0.25, 0.745]}}
-expect: {place: {object: cube, near: [0.75, -0.125, 0.745], within_m: 0.125}, collision_free: false, complete_before_end: false}
-""")
+expect: {place: {object: cube, near: [0.75, -0.125, 0.745], within_m: 0.125},
+  collision_free: false, complete_before_end: false}
+"""
+    )
     released = [World.from_scenario(place)]
     checks = evaluate_expectations(place, released, {}, collisions=0)["checks"]
-    assert checks == {"place": {"ok": True, "released": True, "position": [0.75, -0.25, 0.745],
-                                "horizontal_distance_m": 0.125, "tested": True}}
+    assert checks == {
+        "place": {
+            "ok": True,
+            "released": True,
+            "position": [0.75, -0.25, 0.745],
+            "horizontal_distance_m": 0.125,
+            "tested": True,
+        }
+    }
     place.expect.place.within_m = 0.1249
     assert evaluate_expectations(place, released, {}, collisions=0)["checks"]["place"]["ok"] is False
 
@@ -478,8 +578,16 @@ expect: {place: {object: cube, near: [0.75, -0.125, 0.745], within_m: 0.125}, co
 def test_rests_on_at_the_edges_of_its_support():
     support = WorldObject("book", "book", "red", np.array([0.4, 0.2, 0.02]), RigidTransform([1.0, 0.5, 0.01]))
     z = 0.02 + 0.025
-    for x, y, inside in ((1.2, 0.5, True), (0.8, 0.5, True), (1.0, 0.6, True), (1.0, 0.4, True),
-                         (1.2001, 0.5, False), (1.0, 0.6001, False), (0.7, 0.5, False), (1.0, 0.35, False)):
+    for x, y, inside in (
+        (1.2, 0.5, True),
+        (0.8, 0.5, True),
+        (1.0, 0.6, True),
+        (1.0, 0.4, True),
+        (1.2001, 0.5, False),
+        (1.0, 0.6001, False),
+        (0.7, 0.5, False),
+        (1.0, 0.35, False),
+    ):
         cube = WorldObject("c", "cube", "red", np.array([BLOCK] * 3), RigidTransform([x, y, z]))
         assert rests_on(cube, support) is inside, (x, y)
 
@@ -518,8 +626,9 @@ def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder, make_wor
 
 def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp(make_world):
     world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.8, -0.1))], holding=None)
-    state = apply_instructions(TaskState.initial(world),
-                              [Instruction("place", object="cube", reference="book", relation="on")], world)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", object="cube", reference="book", relation="on")], world
+    )
     assert state.current.kind == "pick" and [t.kind for t in state.queue] == ["place"]
     at_cube = world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform(state.current.goal)))
     after = advance_task(state, at_cube)
@@ -568,7 +677,9 @@ def test_the_latent_weights_and_every_speed_zone_relation_reach_the_instruction(
     (ins,) = instructions_from_grounding(_result(_clause(command="pick_up", object="a", cost_parameters=weights)))
     assert ins.weights is weights
     for relation in ("at", "near", "next_to", "toward"):
-        (ins,) = instructions_from_grounding(_result(_clause(command="move", speed="slow", relation=relation, reference="p")))
+        (ins,) = instructions_from_grounding(
+            _result(_clause(command="move", speed="slow", relation=relation, reference="p"))
+        )
         assert ins.speed_zone == "p", relation
     (ins,) = instructions_from_grounding(_result(_clause(command="move", speed="slow", object="can")))
     assert ins.kind == "pick"  # a speed with an object is not only an attribute
@@ -581,28 +692,55 @@ def test_metric_details_exactly(make_world):
     moving = dataclasses.replace(world.robot, V_WG=np.array([0, 0, 0, 0.5, 0, 0]))
     # At rest only at the last sample: complete at the end is not complete before it.
     worlds = [dataclasses.replace(world, time=t, robot=moving) for t in (0.0, 0.5)] + [
-        dataclasses.replace(world, time=1.0, robot=rest)]
+        dataclasses.replace(world, time=1.0, robot=rest)
+    ]
     result = evaluate_expectations(scenario, worlds, {"table": 0.0625}, collisions=2)
     assert result["checks"]["complete_before_end"] == {"ok": False, "completion_time_s": 1.0, "tested": True}
     assert result["checks"]["collision_free"] == {"ok": False, "collisions": 2, "tested": True}
-    assert result["checks"]["avoid"] == {"ok": True, "closest_m": {"table": 0.0625}, "tested": True}  # exactly the distance
+    assert result["checks"]["avoid"] == {
+        "ok": True,
+        "closest_m": {"table": 0.0625},
+        "tested": True,
+    }  # exactly the distance
     assert result["duration_s"] == pytest.approx(0.75)  # from the command at 0.25 s
     # Two samples are enough for a smoothness: 0.5 rad/s gained in 0.5 s on one joint.
-    two = [dataclasses.replace(world, time=0.0, robot=rest),
-           dataclasses.replace(world, time=0.5, robot=dataclasses.replace(rest, v=np.array([0.5] + [0.0] * 6)))]
+    two = [
+        dataclasses.replace(world, time=0.0, robot=rest),
+        dataclasses.replace(world, time=0.5, robot=dataclasses.replace(rest, v=np.array([0.5] + [0.0] * 6))),
+    ]
     assert smoothness_integral(two) == pytest.approx(0.5)
-    never_done = evaluate_expectations(dataclasses.replace(scenario, language=[]), worlds + [
-        dataclasses.replace(world, time=3.0, robot=rest)], {}, collisions=0)
+    never_done = evaluate_expectations(
+        dataclasses.replace(scenario, language=[]),
+        worlds + [dataclasses.replace(world, time=3.0, robot=rest)],
+        {},
+        collisions=0,
+    )
     assert never_done["duration_s"] == pytest.approx(1.0)  # no command: from 0 s
     early = dataclasses.replace(scenario, language=[dataclasses.replace(scenario.language[0], time=2.0)])
-    assert evaluate_expectations(early, worlds + [dataclasses.replace(world, time=3.0, robot=rest)], {},
-                                 collisions=0)["duration_s"] == 0.0  # done before it was said: 0, not negative
-    smooth = evaluate_expectations(scenario, [dataclasses.replace(w, robot=dataclasses.replace(w.robot, v=np.full(7, w.time)))
-                                              for w in worlds + [dataclasses.replace(world, time=3.0, robot=rest)]],
-                                   {}, collisions=0)
-    assert smooth["smoothness"] == pytest.approx(smoothness_integral(
-        [dataclasses.replace(w, robot=dataclasses.replace(w.robot, v=np.full(7, w.time)))
-         for w in worlds + [dataclasses.replace(world, time=3.0, robot=rest)]]) / smooth["duration_s"])
+    assert (
+        evaluate_expectations(early, worlds + [dataclasses.replace(world, time=3.0, robot=rest)], {}, collisions=0)[
+            "duration_s"
+        ]
+        == 0.0
+    )  # done before it was said: 0, not negative
+    smooth = evaluate_expectations(
+        scenario,
+        [
+            dataclasses.replace(w, robot=dataclasses.replace(w.robot, v=np.full(7, w.time)))
+            for w in worlds + [dataclasses.replace(world, time=3.0, robot=rest)]
+        ],
+        {},
+        collisions=0,
+    )
+    assert smooth["smoothness"] == pytest.approx(
+        smoothness_integral(
+            [
+                dataclasses.replace(w, robot=dataclasses.replace(w.robot, v=np.full(7, w.time)))
+                for w in worlds + [dataclasses.replace(world, time=3.0, robot=rest)]
+            ]
+        )
+        / smooth["duration_s"]
+    )
 
 
 SCENE_FOR_DETAILS = """
@@ -619,8 +757,13 @@ def test_the_local_scores_of_the_map_add_up_to_its_score(grounder, make_world):
     world = make_world([("cup", "cup", "white", (0.7, 0.2)), ("book", "book", "brown", (0.9, 0.05))], holding="cup")
     scene = Scene.from_world(world, holding="cup")
     for text in ("put it next to the book", "put it on the book"):
-        root = infer_clause(grounder.parse(text).clauses[0], FeatureContext(scene, grounder.seeds, grounder.space),
-                            grounder.factors, None, None)
+        root = infer_clause(
+            grounder.parse(text).clauses[0],
+            FeatureContext(scene, grounder.seeds, grounder.space),
+            grounder.factors,
+            None,
+            None,
+        )
         assert sum(n.local_score(n.best) for n in root.walk()) == pytest.approx(float(root.message.max()), abs=1e-9)
     free = dataclasses.replace(root.features, bound=None)
     assert _restrict(free, np.array([0])).bound is None

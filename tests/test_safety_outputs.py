@@ -89,8 +89,7 @@ def test_a_failing_run_leaves_every_old_output_intact(tmp_path, monkeypatch, cap
         raise RuntimeError("the simulator gave up")
 
     monkeypatch.setattr(simulation, "RunScenario", run_then_fail)
-    status = cli.main(["simulate", SHORT_SCENARIO, "--report", str(report), "--html", str(html),
-                       "--plots", str(plots)])
+    status = cli.main(["simulate", SHORT_SCENARIO, "--report", str(report), "--html", str(html), "--plots", str(plots)])
     assert status == 2 and "the simulator gave up" in _error_line(capsys)
     assert report.read_bytes() == OLD and html.read_bytes() == OLD
     assert (plots / "joints.png").read_bytes() == OLD
@@ -120,7 +119,10 @@ def test_an_oserror_is_one_line_naming_the_path(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(output_files.os, "replace", refuse)
     status = cli.main(["simulate", SHORT_SCENARIO, "--duration", "0.05", "--report", str(tmp_path / "r.json")])
     line = _error_line(capsys)
-    assert status == 2 and line == f"dgg-drake simulate: error: cannot write or read {tmp_path / 'r.json'}: Permission denied"
+    assert (
+        status == 2
+        and line == f"dgg-drake simulate: error: cannot write or read {tmp_path / 'r.json'}: Permission denied"
+    )
 
 
 def test_atomic_writes_keep_the_suffix_and_the_mode(tmp_path):

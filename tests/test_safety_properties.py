@@ -13,15 +13,27 @@ from dgg_drake.scenario import LoadScenario, Scenario, ScenarioError
 
 SCENARIO_TEXTS = {p.name: p.read_text() for p in sorted(paths.SCENARIOS_DIR.glob("*.yaml"))}
 MAX_MESSAGE = 400  # an error is one line, and a bad value is quoted to 80 characters
-PROFILE = settings(max_examples=200, deadline=None, derandomize=True, database=None,
-                   suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+PROFILE = settings(
+    max_examples=200,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
 
 YAML_CHARACTERS = string.ascii_letters + string.digits + " \t\n[]{}:,-#&*!|>'\"%@`.~+_=\\\x00\u2028é"
 
 junk = st.recursive(
-    st.none() | st.booleans() | st.integers() | st.integers(min_value=10**300, max_value=10**400)
-    | st.floats(allow_nan=True, allow_infinity=True) | st.text(YAML_CHARACTERS, max_size=200),
-    lambda children: st.lists(children, max_size=4) | st.dictionaries(st.text(string.ascii_lowercase, max_size=8), children, max_size=4),
+    st.none()
+    | st.booleans()
+    | st.integers()
+    | st.integers(min_value=10**300, max_value=10**400)
+    | st.floats(allow_nan=True, allow_infinity=True)
+    | st.text(YAML_CHARACTERS, max_size=200),
+    lambda children: (
+        st.lists(children, max_size=4)
+        | st.dictionaries(st.text(string.ascii_lowercase, max_size=8), children, max_size=4)
+    ),
     max_leaves=8,
 )
 
@@ -64,7 +76,7 @@ def text_mutation(draw):
         action = draw(st.sampled_from(["replace", "insert", "delete_line", "repeat_line", "cut"]))
         position = draw(st.integers(0, max(len(text) - 1, 0)))
         if action == "replace":
-            text = text[:position] + draw(st.text(YAML_CHARACTERS, min_size=1, max_size=3)) + text[position + 1:]
+            text = text[:position] + draw(st.text(YAML_CHARACTERS, min_size=1, max_size=3)) + text[position + 1 :]
         elif action == "insert":
             text = text[:position] + draw(st.text(YAML_CHARACTERS, max_size=20)) + text[position:]
         elif action == "cut":
@@ -73,7 +85,7 @@ def text_mutation(draw):
             lines = text.splitlines(keepends=True)
             if lines:
                 i = draw(st.integers(0, len(lines) - 1))
-                lines[i:i + 1] = [] if action == "delete_line" else [lines[i], lines[i]]
+                lines[i : i + 1] = [] if action == "delete_line" else [lines[i], lines[i]]
                 text = "".join(lines)
     return text
 
@@ -105,8 +117,13 @@ def test_random_edits_of_every_scenario_file_give_a_clean_error_or_a_valid_scena
     _load_cleanly(text)
 
 
-@settings(max_examples=3, deadline=None, derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@settings(
+    max_examples=3,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
 @given(tree_mutation().filter(lambda text: _load_cleanly(text) is not None))
 def test_a_mutated_scenario_that_loads_runs_or_fails_in_one_line(tmp_path, capsys, text):
     path = tmp_path / "mutated.yaml"

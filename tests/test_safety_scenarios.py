@@ -18,8 +18,10 @@ def scene(*objects: str, extra: str = "") -> str:
 
 
 def cube(name="cube", x=0.7, y=-0.3, z=CUBE_Z, size=0.05, yaw=0.0):
-    return (f"{{name: {name}, category: cube, color: blue, size: [{size}, {size}, {size}], "
-            f"pose: {{xyz: [{x}, {y}, {z}], rpy_deg: [0, 0, {yaw}]}}}}")
+    return (
+        f"{{name: {name}, category: cube, color: blue, size: [{size}, {size}, {size}], "
+        f"pose: {{xyz: [{x}, {y}, {z}], rpy_deg: [0, 0, {yaw}]}}}}"
+    )
 
 
 @pytest.mark.parametrize("path", sorted(paths.SCENARIOS_DIR.glob("*.yaml")), ids=lambda p: p.stem)
@@ -53,12 +55,21 @@ def test_a_long_bad_value_is_quoted_to_80_characters():
     assert "(5002 characters)" in message and len(message) < 200
 
 
-@pytest.mark.parametrize("text, message", [
-    ("duration: " + "9" * 400, r"duration: expected a finite number, got an integer of 400 digits"),
-    ("random_seed: " + "9" * 400, r"random_seed: expected an integer in \[0, 2\*\*32\), got an integer of 400 digits"),
-    ("duration: 1e400", "duration: expected a finite number, got float inf"),
-    ("speaker: {xyz: [1, 2, .nan]}", r"speaker\.xyz\[2\]: expected a finite number|speaker\.xyz: expected a finite number"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("duration: " + "9" * 400, r"duration: expected a finite number, got an integer of 400 digits"),
+        (
+            "random_seed: " + "9" * 400,
+            r"random_seed: expected an integer in \[0, 2\*\*32\), got an integer of 400 digits",
+        ),
+        ("duration: 1e400", "duration: expected a finite number, got float inf"),
+        (
+            "speaker: {xyz: [1, 2, .nan]}",
+            r"speaker\.xyz\[2\]: expected a finite number|speaker\.xyz: expected a finite number",
+        ),
+    ],
+)
 def test_overflow_and_non_finite_numbers_are_field_errors(text, message):
     with pytest.raises(ScenarioError, match=message):
         LoadScenario(data=text + "\n" + scene())
@@ -81,31 +92,38 @@ def test_size_and_nesting_limits_give_clear_errors(tmp_path):
     with pytest.raises(ScenarioError, match="nests mappings or lists"):
         LoadScenario(data="description: " + "[" * 5000 + "]" * 5000)
     laughs = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
-        f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join([f'*{chr(97 + i)}'] * 10)}]\n" for i in range(8))
+        f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join([f'*{chr(97 + i)}'] * 10)}]\n" for i in range(8)
+    )
     with pytest.raises(ScenarioError, match="holds more than 100,000 values"):
         LoadScenario(data=laughs)
     with pytest.raises(ScenarioError, match="holds more than|nests"):
         LoadScenario(data="description: &a [*a]\n")  # a cycle
 
 
-@pytest.mark.parametrize("event, message", [
-    ("{time: 1.0}", r"language\[0\]: the key 'text' is required"),
-    ("{text: stop}", r"language\[0\]: the key 'time' is required"),
-    ("{time: 1.0, text: '  '}", r"language\[0\]\.text: must not be empty"),
-])
+@pytest.mark.parametrize(
+    "event, message",
+    [
+        ("{time: 1.0}", r"language\[0\]: the key 'text' is required"),
+        ("{text: stop}", r"language\[0\]: the key 'time' is required"),
+        ("{time: 1.0, text: '  '}", r"language\[0\]\.text: must not be empty"),
+    ],
+)
 def test_a_language_event_needs_its_text_and_time(event, message):
     with pytest.raises(ScenarioError, match=message):
         LoadScenario(data=scene(extra=f"language: [{event}]\n"))
 
 
-@pytest.mark.parametrize("expect, path", [
-    ("{avoid: [table], avoid_distance_m: -0.1}", "expect.avoid_distance_m"),
-    ("{place: {object: cube, on: table, within_m: 0}}", "expect.place.within_m"),
-    ("{reach: {point: [0.5, 0, 1], within_m: -1}}", "expect.reach.within_m"),
-    ("{upright: {tolerance_deg: -5}}", "expect.upright.tolerance_deg"),
-    ("{speed_limit: {max_mps: 0}}", "expect.speed_limit.max_mps"),
-    ("{speed_limit: {near: cube, within_m: -0.4}}", "expect.speed_limit.within_m"),
-])
+@pytest.mark.parametrize(
+    "expect, path",
+    [
+        ("{avoid: [table], avoid_distance_m: -0.1}", "expect.avoid_distance_m"),
+        ("{place: {object: cube, on: table, within_m: 0}}", "expect.place.within_m"),
+        ("{reach: {point: [0.5, 0, 1], within_m: -1}}", "expect.reach.within_m"),
+        ("{upright: {tolerance_deg: -5}}", "expect.upright.tolerance_deg"),
+        ("{speed_limit: {max_mps: 0}}", "expect.speed_limit.max_mps"),
+        ("{speed_limit: {near: cube, within_m: -0.4}}", "expect.speed_limit.within_m"),
+    ],
+)
 def test_tolerances_and_zones_must_be_positive(expect, path):
     with pytest.raises(ScenarioError, match=rf"{path}: must be > 0 \(a check that can never pass\)"):
         LoadScenario(data=scene(cube(), extra=f"expect: {expect}\n"))
@@ -128,15 +146,24 @@ def test_an_object_overlapping_the_robot_is_an_error_with_the_overlap():
 
 
 def test_a_sunk_object_is_an_overlap_with_its_support():
-    with pytest.raises(ScenarioError, match=r"objects\[0\] \('table'\) and objects\[1\] \('cube'\) overlap by 15\.0 mm"):
+    with pytest.raises(
+        ScenarioError, match=r"objects\[0\] \('table'\) and objects\[1\] \('cube'\) overlap by 15\.0 mm"
+    ):
         LoadScenario(data=scene(cube(z=CUBE_Z - 0.015)))
 
 
 def test_a_floating_object_is_an_error_saying_what_z_rests_it():
-    with pytest.raises(ScenarioError, match=(r"objects\[1\] \('cube'\) does not rest on anything: its bottom is at "
-                                             r"0\.7500 m, 30\.0 mm above table; objects\[1\]\.pose\.xyz\[2\] = 0\.7450 rests it on table")):
+    with pytest.raises(
+        ScenarioError,
+        match=(
+            r"objects\[1\] \('cube'\) does not rest on anything: its bottom is at "
+            r"0\.7500 m, 30\.0 mm above table; objects\[1\]\.pose\.xyz\[2\] = 0\.7450 rests it on table"
+        ),
+    ):
         LoadScenario(data=scene(cube(z=CUBE_Z + 0.03)))
-    with pytest.raises(ScenarioError, match=r"40\.0 mm above the floor; objects\[1\]\.pose\.xyz\[2\] = 0\.0250 rests it on the floor"):
+    with pytest.raises(
+        ScenarioError, match=r"40\.0 mm above the floor; objects\[1\]\.pose\.xyz\[2\] = 0\.0250 rests it on the floor"
+    ):
         LoadScenario(data=scene(cube(x=1.6, z=0.065)))
     # On another object: a cube on a book on the table.
     book = "{name: book, category: book, color: red, size: [0.2, 0.3, 0.03], pose: {xyz: [0.7, 0, 0.735]}}"

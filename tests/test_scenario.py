@@ -22,7 +22,8 @@ EXAMPLE = textwrap.dedent(
     speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}  # where the person giving commands stands
     objects:
       - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-      - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02], pose: {xyz: [0.8, 0.2, 0.73], rpy_deg: [0, 0, 15]}}
+      - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02],
+          pose: {xyz: [0.8, 0.2, 0.73], rpy_deg: [0, 0, 15]}}
       - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
     language:
       - {time: 0.0, text: "put the cube on the table"}
@@ -64,13 +65,40 @@ def test_round_trip_through_yaml():
 
 
 def test_accepted_colours_and_categories():
-    for colour in ("red", "green", "blue", "yellow", "orange", "purple", "pink", "brown", "black",
-                   "white", "gray", "silver"):
+    for colour in (
+        "red",
+        "green",
+        "blue",
+        "yellow",
+        "orange",
+        "purple",
+        "pink",
+        "brown",
+        "black",
+        "white",
+        "gray",
+        "silver",
+    ):
         assert colour in COLORS
-    for category in ("block", "cube", "cup", "mug", "can", "bottle", "bowl", "box", "book", "laptop",
-                     "plate", "table", "person"):
+    for category in (
+        "block",
+        "cube",
+        "cup",
+        "mug",
+        "can",
+        "bottle",
+        "bowl",
+        "box",
+        "book",
+        "laptop",
+        "plate",
+        "table",
+        "person",
+    ):
         assert category in CATEGORIES
-    s = LoadScenario(data=f"objects: [{TABLE}, {{name: b, color: grey, size: [.05, .05, .05], pose: {{xyz: [0.7, 0, 0.745]}}}}]")
+    s = LoadScenario(
+        data=f"objects: [{TABLE}, {{name: b, color: grey, size: [.05, .05, .05], pose: {{xyz: [0.7, 0, 0.745]}}}}]"
+    )
     assert s.objects[1].color == "gray"
 
 
@@ -102,8 +130,16 @@ def cube(name="c", category="cube", color="red", size="[0.05, 0.05, 0.05]", xyz=
         ("language: [{time: -1, text: a}]", r"language\[0\]\.time", ">= 0"),
         ("duration: 5\nlanguage: [{time: 6, text: a}]", r"language\[0\]\.time", "not before the scenario's end"),
         ("robot: {holding: mug}\n" + _objects(), r"robot\.holding", "names no object; objects are: table"),
-        ("robot: {initial_positions: {elbow: 1.0}}", r"robot\.initial_positions\.elbow", "accepted: shoulder_pan_joint"),
-        ("robot: {initial_positions: {elbow_flex_joint: 3.0}}", r"robot\.initial_positions\.elbow_flex_joint", "outside the joint limits"),
+        (
+            "robot: {initial_positions: {elbow: 1.0}}",
+            r"robot\.initial_positions\.elbow",
+            "accepted: shoulder_pan_joint",
+        ),
+        (
+            "robot: {initial_positions: {elbow_flex_joint: 3.0}}",
+            r"robot\.initial_positions\.elbow_flex_joint",
+            "outside the joint limits",
+        ),
         ("robot: {torso_lift: 0.5}", r"robot\.torso_lift", "must be in"),
         ("duration: 0", r"duration", "must be in (0, 3600]"),
         ("expect: {avoid: [sofa]}\n" + _objects(), r"expect\.avoid\[0\]", "names no object"),

@@ -16,8 +16,9 @@ def simulation():
 
 def _poses(sim, simulator):
     context = sim.scene_objects.GetMyContextFromRoot(simulator.get_context())
-    return sim.scene_objects.GetOutputPort("object_poses").Eval(context), \
-        sim.scene_objects.GetOutputPort("holding").Eval(context)
+    return sim.scene_objects.GetOutputPort("object_poses").Eval(context), sim.scene_objects.GetOutputPort(
+        "holding"
+    ).Eval(context)
 
 
 def test_release_drops_onto_the_floor_when_nothing_is_below(simulation):

@@ -15,9 +15,7 @@ def plans(planning_world, ready_arm):
     world = planning_world()
     H = CostParameters(position_weight=1.0, target_position=TARGET)
     fast = MotionPlanner(world).plan(world, H, ready_arm, np.zeros(7))
-    fixed = MotionPlanner(world, PlannerOptions(time_optimal=False)).plan(
-        world, H, ready_arm, np.zeros(7)
-    )
+    fixed = MotionPlanner(world, PlannerOptions(time_optimal=False)).plan(world, H, ready_arm, np.zeros(7))
     return fast, fixed
 
 
@@ -52,9 +50,7 @@ def test_the_retimed_motion_is_faster_within_the_limits_on_the_same_path(plans, 
 def test_slowly_caps_the_gripper_speed_and_a_moving_start_keeps_its_velocity(planning_world, ready_arm):
     world = planning_world()
     planner = MotionPlanner(world)
-    slow = CostParameters(
-        position_weight=1.0, target_position=TARGET, speed_weight=1.0, max_speed=0.08
-    )
+    slow = CostParameters(position_weight=1.0, target_position=TARGET, speed_weight=1.0, max_speed=0.08)
     result = planner.plan(world, slow, ready_arm, np.zeros(7))
     assert result.success
     trajectory = result.trajectory

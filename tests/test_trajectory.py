@@ -21,14 +21,10 @@ def random_trajectory(seed=0, num_segments=4, dofs=7):
 def test_interpolant_passes_through_waypoints_with_their_velocities():
     trajectory = random_trajectory()
     np.testing.assert_allclose(trajectory.value(trajectory.times), trajectory.positions, atol=1e-12)
-    np.testing.assert_allclose(
-        trajectory.derivative(trajectory.times), trajectory.velocities, atol=1e-12
-    )
+    np.testing.assert_allclose(trajectory.derivative(trajectory.times), trajectory.velocities, atol=1e-12)
     # A scalar time gives one configuration.
     assert trajectory.value(trajectory.times[2]).shape == (7,)
-    np.testing.assert_allclose(
-        trajectory.value(trajectory.times[2]), trajectory.positions[2], atol=1e-12
-    )
+    np.testing.assert_allclose(trajectory.value(trajectory.times[2]), trajectory.positions[2], atol=1e-12)
 
 
 def test_derivatives_match_finite_differences_inside_segments():
@@ -38,9 +34,7 @@ def test_derivatives_match_finite_differences_inside_segments():
     times = times[np.min(np.abs(times[:, None] - trajectory.times[None, :]), axis=1) > 1e-3]
     h = 1e-6
     numeric_velocity = (trajectory.value(times + h) - trajectory.value(times - h)) / (2 * h)
-    numeric_acceleration = (trajectory.derivative(times + h) - trajectory.derivative(times - h)) / (
-        2 * h
-    )
+    numeric_acceleration = (trajectory.derivative(times + h) - trajectory.derivative(times - h)) / (2 * h)
     np.testing.assert_allclose(trajectory.derivative(times), numeric_velocity, atol=1e-6)
     np.testing.assert_allclose(trajectory.second_derivative(times), numeric_acceleration, atol=1e-5)
 
@@ -72,21 +66,15 @@ def test_sampling_matrices_are_the_linear_map_from_waypoints(order):
     Cq, Cv = hermite_sampling_matrices(trajectory.times, times, order)
     assert Cq.shape == Cv.shape == (33, trajectory.num_segments + 1)
     direct = [trajectory.value, trajectory.derivative, trajectory.second_derivative][order](times)
-    np.testing.assert_allclose(
-        Cq @ trajectory.positions + Cv @ trajectory.velocities, direct, atol=1e-12
-    )
+    np.testing.assert_allclose(Cq @ trajectory.positions + Cv @ trajectory.velocities, direct, atol=1e-12)
     # Each sample depends on the two waypoints of its own segment only.
     assert np.all(np.count_nonzero(np.abs(Cq) + np.abs(Cv), axis=1) <= 2)
 
 
 def test_outside_the_interval_the_trajectory_holds_its_end_values():
     trajectory = random_trajectory(seed=4)
-    np.testing.assert_allclose(
-        trajectory.value(trajectory.end_time() + 3.0), trajectory.positions[-1]
-    )
-    np.testing.assert_allclose(
-        trajectory.value(trajectory.start_time() - 1.0), trajectory.positions[0]
-    )
+    np.testing.assert_allclose(trajectory.value(trajectory.end_time() + 3.0), trajectory.positions[-1])
+    np.testing.assert_allclose(trajectory.value(trajectory.start_time() - 1.0), trajectory.positions[0])
     np.testing.assert_array_equal(trajectory.derivative(trajectory.end_time() + 3.0), np.zeros(7))
     np.testing.assert_array_equal(trajectory.second_derivative(-5.0), np.zeros(7))
 
@@ -100,9 +88,7 @@ def test_drake_piecewise_polynomial_is_the_same_curve_shifted_to_absolute_time()
     assert drake_trajectory.end_time() == pytest.approx(t0 + trajectory.duration())
     for t in np.linspace(trajectory.start_time(), trajectory.end_time(), 23):
         absolute = t - trajectory.start_time() + t0
-        np.testing.assert_allclose(
-            drake_trajectory.value(absolute).ravel(), trajectory.value(t), atol=1e-10
-        )
+        np.testing.assert_allclose(drake_trajectory.value(absolute).ravel(), trajectory.value(t), atol=1e-10)
         np.testing.assert_allclose(
             drake_trajectory.EvalDerivative(absolute, 1).ravel(),
             trajectory.derivative(t),
@@ -122,9 +108,7 @@ def test_segment_samples_lie_inside_segments_and_integrate_cubics_exactly():
     assert set(knots).issubset(set(np.round(samples.times, 12)))
     # Simpson's rule per segment is exact for cubics; the weights sum to the duration.
     assert samples.weights.sum() == pytest.approx(2.0)
-    assert samples.weights @ (samples.times**3 - 2 * samples.times) == pytest.approx(
-        2.0**4 / 4 - 2.0**2
-    )
+    assert samples.weights @ (samples.times**3 - 2 * samples.times) == pytest.approx(2.0**4 / 4 - 2.0**2)
 
 
 def test_invalid_waypoints_are_rejected_with_the_reason():
@@ -162,12 +146,8 @@ def test_segment_hulls_bound_the_trajectory_everywhere():
                 trajectory.positions[j + 1],
             ]
         )
-        velocities = np.stack(
-            [trajectory.velocities[j], value("velocity_1")[j], trajectory.velocities[j + 1]]
-        )
-        assert np.all(q >= positions.min(axis=0) - 1e-12) and np.all(
-            q <= positions.max(axis=0) + 1e-12
-        )
+        velocities = np.stack([trajectory.velocities[j], value("velocity_1")[j], trajectory.velocities[j + 1]])
+        assert np.all(q >= positions.min(axis=0) - 1e-12) and np.all(q <= positions.max(axis=0) + 1e-12)
         assert np.all(qdot >= velocities.min(axis=0) - 1e-12)
         assert np.all(qdot <= velocities.max(axis=0) + 1e-12)
         # The hull is tight at the ends: the curve starts and ends on its control points.
@@ -176,6 +156,4 @@ def test_segment_hulls_bound_the_trajectory_everywhere():
         np.testing.assert_allclose(
             value("acceleration_start")[j], trajectory.second_derivative(start + 1e-9), atol=1e-6
         )
-        np.testing.assert_allclose(
-            value("acceleration_end")[j], trajectory.second_derivative(end - 1e-9), atol=1e-6
-        )
+        np.testing.assert_allclose(value("acceleration_end")[j], trajectory.second_derivative(end - 1e-9), atol=1e-6)

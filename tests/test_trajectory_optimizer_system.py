@@ -23,9 +23,7 @@ class CommandSchedule(LeafSystem):
     def __init__(self, schedule):
         super().__init__()
         self._schedule = schedule  # [(time, CostParametersCommand)], sorted by time
-        self.DeclareAbstractOutputPort(
-            "cost_parameters", lambda: Value(CostParametersCommand()), self._calc
-        )
+        self.DeclareAbstractOutputPort("cost_parameters", lambda: Value(CostParametersCommand()), self._calc)
 
     def _calc(self, context, output):
         current = CostParametersCommand()
@@ -36,9 +34,7 @@ class CommandSchedule(LeafSystem):
 
 
 def reach(sequence, target, time=0.0):
-    return CostParametersCommand(
-        sequence, time, CostParameters(position_weight=1.0, target_position=target), None
-    )
+    return CostParametersCommand(sequence, time, CostParameters(position_weight=1.0, target_position=target), None)
 
 
 def build(schedule, planning_world):
@@ -76,9 +72,7 @@ def test_ports_and_name(planning_world):
         "cost_parameters",
         "world_state",
     ]
-    assert [
-        optimizer.get_output_port(i).get_name() for i in range(optimizer.num_output_ports())
-    ] == [
+    assert [optimizer.get_output_port(i).get_name() for i in range(optimizer.num_output_ports())] == [
         "trajectory",
         "plan_report",
     ]
@@ -139,9 +133,7 @@ def test_a_change_mid_motion_changes_course_without_a_velocity_jump(kinematics, 
     v_before = first.EvalDerivative(t_replan, 1).ravel()
     v_after = second.EvalDerivative(t_replan, 1).ravel()
     assert np.linalg.norm(v_before) > 0.05
-    np.testing.assert_allclose(
-        second.value(t_replan).ravel(), first.value(t_replan).ravel(), atol=1e-9
-    )
+    np.testing.assert_allclose(second.value(t_replan).ravel(), first.value(t_replan).ravel(), atol=1e-9)
     assert np.max(np.abs(v_after - v_before)) <= 1e-6  # the bound on the velocity jump [rad/s]
     # Sampled across the switch the reference velocity has no jump larger than its normal change.
     step = 1e-3
@@ -149,10 +141,7 @@ def test_a_change_mid_motion_changes_course_without_a_velocity_jump(kinematics, 
     def combined(t):
         return (first if t < t_replan else second).value(t).ravel()
 
-    velocities = [
-        (combined(t + step) - combined(t)) / step
-        for t in np.arange(t_replan - 0.05, t_replan + 0.05, step)
-    ]
+    velocities = [(combined(t + step) - combined(t)) / step for t in np.arange(t_replan - 0.05, t_replan + 0.05, step)]
     assert np.max(np.abs(np.diff(velocities, axis=0))) < 0.01
     # And it changed course: it ends at the new target, far from the old one.
     end = kinematics.forward(second.value(second.end_time()).reshape(1, 7)).p_WG[0]
@@ -178,9 +167,7 @@ def test_the_simulated_arm_changes_course_without_a_velocity_jump(planning_world
     arm = fetch.arm_joint_indices(plant, robot)
     switch = 1.2
     optimizer = builder.AddSystem(TrajectoryOptimizer(world, planning_latency=0.0))
-    commands = builder.AddSystem(
-        CommandSchedule([(0.0, reach(1, TARGET_A)), (switch, reach(2, TARGET_B, switch))])
-    )
+    commands = builder.AddSystem(CommandSchedule([(0.0, reach(1, TARGET_A)), (switch, reach(2, TARGET_B, switch))]))
     world_source = builder.AddSystem(ConstantValueSource(Value(world)))
     tracker = builder.AddSystem(TrajectoryTracker(arm, q0))
     n = plant.num_positions()
@@ -192,9 +179,7 @@ def test_the_simulated_arm_changes_course_without_a_velocity_jump(planning_world
     builder.Connect(world_source.get_output_port(), optimizer.GetInputPort("world_state"))
     builder.Connect(optimizer.GetOutputPort("trajectory"), tracker.GetInputPort("trajectory"))
     builder.Connect(plant.get_state_output_port(), controller.get_input_port_estimated_state())
-    builder.Connect(
-        tracker.GetOutputPort("desired_state"), controller.get_input_port_desired_state()
-    )
+    builder.Connect(tracker.GetOutputPort("desired_state"), controller.get_input_port_desired_state())
     builder.Connect(
         tracker.GetOutputPort("desired_acceleration"),
         controller.get_input_port_desired_acceleration(),
@@ -215,9 +200,7 @@ def test_the_simulated_arm_changes_course_without_a_velocity_jump(planning_world
     assert np.max(np.abs(np.diff(v_arm[around], axis=0))) < 0.02
     # Course change: after the switch the gripper heads for B, away from A.
     model = PlanningModel(world)
-    kinematics = ArmKinematics(
-        model.plant, model.create_context().plant_context, model.model_instance
-    )
+    kinematics = ArmKinematics(model.plant, model.create_context().plant_context, model.model_instance)
     q_arm = log.data()[arm].T
     p_switch = kinematics.forward(q_arm[np.argmin(np.abs(times - switch))][None]).p_WG[0]
     p_after = kinematics.forward(q_arm[-1][None]).p_WG[0]

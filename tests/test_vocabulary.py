@@ -30,8 +30,10 @@ def test_the_derived_tables_hold_the_facts_the_model_was_trained_with():
 
 def test_a_scenario_accepts_every_vocabulary_colour_and_alias():
     for name in (*vocabulary.COLORS, *vocabulary.COLOR_ALIASES):
-        loaded = scenario.LoadScenario(data=f"objects:\n  - {{name: a, category: block, color: {name}, "
-                                            "size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, 0, 0.025]}}\n")
+        loaded = scenario.LoadScenario(
+            data=f"objects:\n  - {{name: a, category: block, color: {name}, "
+            "size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, 0, 0.025]}}\n"
+        )
         assert loaded.objects[-1].color == vocabulary.COLOR_ALIASES.get(name, name)
     with pytest.raises(scenario.ScenarioError, match=r"objects\[0\]\.color"):
         scenario.LoadScenario(data="objects:\n  - {name: a, category: block, color: teal}\n")

@@ -23,6 +23,6 @@ def test_the_readme_example_is_grounded_as_it_says(scores, item):
 
 def test_every_example_is_in_the_readme():
     readme = (paths.REPO_DIR / "README.md").read_text(encoding="utf-8")
-    section = readme[readme.index("## What you can say"):]
+    section = readme[readme.index("## What you can say") :]
     for item in EXAMPLES:
         assert item.text in section, item.text

@@ -65,7 +65,7 @@ def scene_problems(s: Scenario) -> list[str]:
     objects = [o for o in s.objects if o.name != s.robot.holding]
     frames = {o.name: o.pose.to_rigid_transform() for o in objects}
     for i, a in enumerate(objects):
-        for b in objects[i + 1:]:
+        for b in objects[i + 1 :]:
             boxes = (np.array(a.size) / 2, np.array(b.size) / 2)
             centres = (frames[a.name].translation(), frames[b.name].translation())
             axes = (frames[a.name].rotation().matrix(), frames[b.name].rotation().matrix())
@@ -76,10 +76,7 @@ def scene_problems(s: Scenario) -> list[str]:
         bottom = z - o.size[2] / 2
         if o.category in UNSUPPORTED:
             if abs(bottom) > 1e-6:
-                problems.append(
-                    f"{o.name} ({o.category}) does not stand on the floor "
-                    f"(bottom at z = {bottom:.3f} m)"
-                )
+                problems.append(f"{o.name} ({o.category}) does not stand on the floor (bottom at z = {bottom:.3f} m)")
             continue
         supports = [
             p.name for p in objects
@@ -89,9 +86,7 @@ def scene_problems(s: Scenario) -> list[str]:
         if not supports:
             problems.append(f"{o.name} rests on nothing (bottom at z = {bottom:.3f} m)")
         if not (REACH_X[0] <= x <= REACH_X[1] and abs(y) <= REACH_Y):
-            problems.append(
-                f"{o.name} at ({x:.2f}, {y:.2f}) is out of reach (x in {REACH_X}, |y| <= {REACH_Y})"
-            )
+            problems.append(f"{o.name} at ({x:.2f}, {y:.2f}) is out of reach (x in {REACH_X}, |y| <= {REACH_Y})")
     return problems
 
 
@@ -113,9 +108,7 @@ def item_problems(item: dict, names: set[str]) -> list[str]:
     where = f"item {item.get('id')!r}"
     problems = []
     if list(item) != list(ITEM_KEYS):
-        problems.append(
-            f"{where}: keys must be {', '.join(ITEM_KEYS)} in that order, got {', '.join(item)}"
-        )
+        problems.append(f"{where}: keys must be {', '.join(ITEM_KEYS)} in that order, got {', '.join(item)}")
         return problems
     if item["voice"] not in VOICES:
         problems.append(f"{where}.voice: {item['voice']!r} is not one of {', '.join(VOICES)}")
@@ -146,10 +139,7 @@ def item_problems(item: dict, names: set[str]) -> list[str]:
         elif key in NAMES and value not in names:
             problems.append(f"{path}: {value!r} names no object of {item['scene']}")
         elif key == "avoid" and not (isinstance(value, list) and value and set(value) <= names):
-            problems.append(
-                f"{path}: expected a non-empty list of object names of {item['scene']}, "
-                f"got {value!r}"
-            )
+            problems.append(f"{path}: expected a non-empty list of object names of {item['scene']}, got {value!r}")
         elif key == "distance_m" and not _is_positive_number(value):
             problems.append(f"{path}: expected a positive number of metres, got {value!r}")
     if expect.get("understood") is False and set(expect) - {"understood"}:

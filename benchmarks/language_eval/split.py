@@ -62,9 +62,7 @@ def read_sources(source_dir: Path) -> list[dict]:
             item = {"scene": tree.get("scene"), "holding": None, "context": [], **raw}
             unknown = set(item) - set(ITEM_KEYS)
             if unknown:
-                raise SystemExit(
-                    f"{path}: item {raw.get('id')!r} has unknown keys {sorted(unknown)}"
-                )
+                raise SystemExit(f"{path}: item {raw.get('id')!r} has unknown keys {sorted(unknown)}")
             items.append({key: item.get(key) for key in ITEM_KEYS})
     return items
 
@@ -76,9 +74,7 @@ def dump(items: list[dict], half: str) -> str:
         "# never edit, move or re-split items "
         "(README.md says which fixes are allowed and lists them).\n"
     )
-    body = yaml.safe_dump(
-        {"items": items}, sort_keys=False, default_flow_style=None, width=1000, allow_unicode=True
-    )
+    body = yaml.safe_dump({"items": items}, sort_keys=False, default_flow_style=None, width=1000, allow_unicode=True)
     return header + body
 
 

@@ -120,9 +120,7 @@ class Episode:
     table_size: tuple[float, float, float]  # [m]
     table_yaw_deg: float
     commands: tuple[CommandTruth, ...]
-    scenario: Scenario = field(
-        repr=False, compare=False
-    )  # the episode as a scenario (do not mutate)
+    scenario: Scenario = field(repr=False, compare=False)  # the episode as a scenario (do not mutate)
 
     @property
     def name(self) -> str:
@@ -144,9 +142,7 @@ class Episode:
         )
 
 
-_Dumper = getattr(
-    yaml, "CSafeDumper", yaml.SafeDumper
-)  # libyaml's emitter when there is one (~20x)
+_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter when there is one (~20x)
 
 
 def check_kinds(kinds) -> tuple[str, ...]:
@@ -156,8 +152,7 @@ def check_kinds(kinds) -> tuple[str, ...]:
     unknown = [k for k in kinds if k not in KINDS]
     if unknown or not kinds:
         raise ValueError(
-            f"unknown episode kind {unknown[0] if unknown else '(none)'!r}; "
-            f"expected some of: {', '.join(KINDS)}"
+            f"unknown episode kind {unknown[0] if unknown else '(none)'!r}; expected some of: {', '.join(KINDS)}"
         )
     return tuple(k for k in KINDS if k in kinds)
 
@@ -346,9 +341,7 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
     def target(categories=GRASPABLE, room=FINGER_ROOM, avoid_colors=()):
         color, category = scene.unique_color_category(rng, categories, avoid_colors)
         obj = scene.add(category, color, reachable=True, room=room)
-        if (
-            rng.random() < 0.3 and category in GRASPABLE
-        ):  # a same-looking twin: "leftmost"/"rightmost"
+        if rng.random() < 0.3 and category in GRASPABLE:  # a same-looking twin: "leftmost"/"rightmost"
             try:
                 scene.add(category, color, reachable=True, room=room)
             except Rejected:
@@ -381,18 +374,13 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         a = scene.add(str(rng.choice(GRASPABLE)), color, reachable=True, room=FINGER_ROOM)
         b = scene.add(str(rng.choice(GRASPABLE)), color, reachable=True, room=FINGER_ROOM)
         p_G = start_gripper_position(arm_pose)
-        da, db = (
-            float(np.linalg.norm(np.r_[o.xy, scene.table.top + o.size[2] / 2] - p_G))
-            for o in (a, b)
-        )
+        da, db = (float(np.linalg.norm(np.r_[o.xy, scene.table.top + o.size[2] / 2] - p_G)) for o in (a, b))
         if abs(da - db) < 0.08:
             raise Rejected()  # "one of" means the member nearest the gripper: keep that clear
         first, other = (a, b) if da < db else (b, a)
         word = "objects" if a.category != b.category else f"{a.category}s"
         commands = (
-            CommandTruth(
-                0.0, f"pick up one of the {color} {word}", "pick", "pick_up", objects=(first.name,)
-            ),
+            CommandTruth(0.0, f"pick up one of the {color} {word}", "pick", "pick_up", objects=(first.name,)),
             CommandTruth(
                 t2,
                 str(rng.choice(["don't pick up that one", "don't pick that one up"])),
@@ -410,9 +398,7 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         if _phrase(scene, a) != phrase_a:
             raise Rejected()
         commands = (
-            CommandTruth(
-                0.0, f"{_pick_verb(rng)} {phrase_a}", "pick", "pick_up", objects=(a.name,)
-            ),
+            CommandTruth(0.0, f"{_pick_verb(rng)} {phrase_a}", "pick", "pick_up", objects=(a.name,)),
             CommandTruth(
                 t2,
                 f"{rng.choice(['no,', 'actually,', 'no, sorry,'])} {_pick_verb(rng)} {phrase_b}",
@@ -456,9 +442,7 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
     if kind == "place_negation":
         commands = (
             place_truth(0.0, _place_words(rng, held, "the table"), "place", "table", relation="on"),
-            place_truth(
-                t2, "don't put it there", "negate_place", None, negated=True, relation="there"
-            ),
+            place_truth(t2, "don't put it there", "negate_place", None, negated=True, relation="there"),
         )
         expect.place = PlaceExpectation(object=held.name, on="table")
         return commands, expect, 14.0
@@ -489,9 +473,7 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         t_stop = round(float(rng.uniform(2.0, 3.0)), 2)
         verb = str(rng.choice(["put", "move"]))
         commands = [
-            place_truth(
-                0.0, f"{verb} the {held.category} on the table", "place", "table", relation="on"
-            ),
+            place_truth(0.0, f"{verb} the {held.category} on the table", "place", "table", relation="on"),
             CommandTruth(t_stop, str(rng.choice(["stop", "stop!", "wait, stop"])), "stop", "stop"),
             place_truth(
                 t_stop + 1.0,
@@ -545,9 +527,7 @@ def _move_commands(rng, scene: Scene, expect: Expectation):
         said = 0.10 if distance is None else distance  # mapping.DEFAULT_MOVE_DISTANCE
         p = p + said * np.array(_DIRECTIONS[direction])
         scene.reserved.append(reserved(p[:2], READY_KEEP_OUT))
-        commands.append(
-            CommandTruth(4.0 * k, text, "move", "move", direction=direction, distance_m=distance)
-        )
+        commands.append(CommandTruth(4.0 * k, text, "move", "move", direction=direction, distance_m=distance))
     expect.reach = ReachExpectation(point=rounded(p), within_m=0.03)
     # Something to see on the table, nothing under the hand's path.
     for _ in range(2):
@@ -575,9 +555,7 @@ def _place_distance(rng, scene: Scene, held: TableObject, expect: Expectation):
         raise Rejected()
     scene.reserved.append(reserved(spot, SPOT_ROOM))
     text = f"put it {amount} to the {side} of {phrase}"
-    expect.place = PlaceExpectation(
-        object=held.name, on="table", near=rounded([*spot, scene.table.top]), within_m=0.04
-    )
+    expect.place = PlaceExpectation(object=held.name, on="table", near=rounded([*spot, scene.table.top]), within_m=0.04)
     truth = CommandTruth(
         0.0,
         text,

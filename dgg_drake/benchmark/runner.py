@@ -65,9 +65,7 @@ def prepare_output(out_dir: str | Path, run_spec: dict) -> Path:
         try:
             previous = json.loads(run_file.read_text(encoding="utf-8"))
         except (OSError, json.JSONDecodeError) as error:
-            raise ValueError(
-                f"--out {out}: {RUN_FILE} is unreadable ({error}); use another folder"
-            ) from None
+            raise ValueError(f"--out {out}: {RUN_FILE} is unreadable ({error}); use another folder") from None
         previous.setdefault("kinds", list(check_kinds(None)))
         for key in ("seed", "grounding_only", "max_duration", "kinds"):
             if previous.get(key) != run_spec[key]:
@@ -116,9 +114,7 @@ def _open_client(workers: int | None, scheduler: str | None):
             raise ValueError(f"--scheduler {scheduler}: cannot connect ({error})") from None
     # A worker that dies while running an episode fails that task at once (no silent scheduler
     # retries); run_benchmark retries it once itself. Workers are not restarted for memory.
-    with dask.config.set(
-        {"distributed.scheduler.allowed-failures": 0, "distributed.worker.daemon": False}
-    ):
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0, "distributed.worker.daemon": False}):
         cluster = LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
@@ -179,9 +175,7 @@ def run_benchmark(
     if todo:
         client, cluster = _open_client(workers or os.cpu_count() or 1, scheduler)
         try:
-            _run_tasks(
-                client, out, rows, todo, (seed, max_duration, kinds), grounding_only, progress
-            )
+            _run_tasks(client, out, rows, todo, (seed, max_duration, kinds), grounding_only, progress)
         finally:
             client.close()
             if cluster is not None:
@@ -210,16 +204,12 @@ def _run_tasks(
     seed, max_duration, kinds = episode_spec
     if grounding_only:
         batches = [todo[i : i + GROUNDING_BATCH] for i in range(0, len(todo), GROUNDING_BATCH)]
-        submit = {
-            tuple(b): (tasks.ground_episodes, seed, list(b), max_duration, kinds) for b in batches
-        }
+        submit = {tuple(b): (tasks.ground_episodes, seed, list(b), max_duration, kinds) for b in batches}
     else:
         submit = {(i,): (tasks.run_episode, seed, i, max_duration, kinds) for i in todo}
     futures = {}
     for key, (function, *args) in submit.items():
-        future = client.submit(
-            function, *args, pure=False, key=f"{function.__name__}-{seed}-{key[0]}-a1"
-        )
+        future = client.submit(function, *args, pure=False, key=f"{function.__name__}-{seed}-{key[0]}-a1")
         futures[future] = (key, 1)
     bar = tqdm(total=len(todo), desc="episodes", unit="ep", disable=not progress, smoothing=0.05)
     next_flush = time.monotonic() + FLUSH_SECONDS
@@ -243,10 +233,7 @@ def _run_tasks(
                 continue
             else:
                 error = tasks.error_text(future.exception())
-                new = [
-                    _lost_row(episode_spec, i, f"worker lost {ATTEMPTS} times: {error}")
-                    for i in key
-                ]
+                new = [_lost_row(episode_spec, i, f"worker lost {ATTEMPTS} times: {error}") for i in key]
             for row in new:
                 row["attempts"] = attempt
                 _record(out, rows, row)

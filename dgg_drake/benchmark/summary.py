@@ -74,9 +74,7 @@ def summarise(rows: list[dict], spec: dict) -> dict:
             default=None,
         ),
         "latency": _latency(finished),
-        "failure_modes": [
-            {"mode": m, "episodes": n, "example": ex} for m, n, ex in _failure_modes(rows)
-        ],
+        "failure_modes": [{"mode": m, "episodes": n, "example": ex} for m, n, ex in _failure_modes(rows)],
         "sim_time_s": float(sum(r.get("sim_time_s") or 0.0 for r in rows)),
         "wall_time_s": float(sum(r.get("wall_time_s") or 0.0 for r in rows)),
     }
@@ -185,9 +183,7 @@ def summary_markdown(summary: dict) -> str:
             f"- commands grounded right: {100 * g['command_rate']:.1f}% [{100 * low:.1f}, "
             f"{100 * high:.1f}] ({g['commands_right']}/{g['commands']})"
         )
-    lines.append(
-        f"- simulated {summary['sim_time_s']:.0f} s in {summary['wall_time_s']:.0f} s of worker time"
-    )
+    lines.append(f"- simulated {summary['sim_time_s']:.0f} s in {summary['wall_time_s']:.0f} s of worker time")
     for title, key in (
         ("episode kind", "by_kind"),
         ("command kind (episodes containing it)", "by_command_kind"),
@@ -213,9 +209,7 @@ def summary_markdown(summary: dict) -> str:
     lines += ["", "## Failure modes, most frequent first", ""]
     if summary["failure_modes"]:
         lines += ["| mode | episodes | example (failures/NAME.yaml) |", "|---|---|---|"]
-        lines += [
-            f"| {f['mode']} | {f['episodes']} | {f['example']} |" for f in summary["failure_modes"]
-        ]
+        lines += [f"| {f['mode']} | {f['episodes']} | {f['example']} |" for f in summary["failure_modes"]]
     else:
         lines.append("none")
     return "\n".join(lines) + "\n"

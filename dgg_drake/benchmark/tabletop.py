@@ -82,9 +82,7 @@ class Table:
     def inside(self, xy, margin: float):
         """Whether world points (..., 2) lie on the top face, `margin` inside its edges."""
         uv = (np.asarray(xy) - self.center[:2]) @ self._rotation()
-        return (np.abs(uv[..., 0]) <= self.size[0] / 2 - margin) & (
-            np.abs(uv[..., 1]) <= self.size[1] / 2 - margin
-        )
+        return (np.abs(uv[..., 0]) <= self.size[0] / 2 - margin) & (np.abs(uv[..., 1]) <= self.size[1] / 2 - margin)
 
 
 @dataclass
@@ -131,9 +129,7 @@ class Scene:
     def __init__(self, rng, table: Table, clutter: str, start: str):
         self.rng, self.table, self.clutter, self.start = rng, table, clutter, start
         self.objects: list[TableObject] = []
-        self.reserved: list[
-            TableObject
-        ] = []  # free space kept (place spots, the hand's path), not objects
+        self.reserved: list[TableObject] = []  # free space kept (place spots, the hand's path), not objects
         self.counts: dict[str, int] = {}
 
     def feasible(self, xy: np.ndarray, radius: float, room: float = 0.0) -> np.ndarray:
@@ -146,9 +142,7 @@ class Scene:
         others = self.objects + self.reserved
         if others:
             centers = np.array([o.xy for o in others])
-            needed = radius + np.array(
-                [o.radius + max(GAP[self.clutter], room, o.room) for o in others]
-            )
+            needed = radius + np.array([o.radius + max(GAP[self.clutter], room, o.room) for o in others])
             distances = np.linalg.norm(xy[:, None, :] - centers[None, :, :], axis=2)
             ok &= np.all(distances >= needed[None, :], axis=1)
         return ok
@@ -173,9 +167,7 @@ class Scene:
             raise Rejected()
         i = int(np.argmax(ok))
         k = self.counts.get(f"{color}_{category}", 0) + 1
-        obj = TableObject(
-            f"{color}_{category}_{k}", category, color, size, xy[i], float(yaw[i]), room
-        )
+        obj = TableObject(f"{color}_{category}_{k}", category, color, size, xy[i], float(yaw[i]), room)
         self.counts[f"{color}_{category}"] = k
         self.objects.append(obj)
         return obj
@@ -210,9 +202,7 @@ class Scene:
                     category=o.category,
                     color=o.color,
                     size=rounded(o.size),
-                    pose=Pose(
-                        xyz=rounded([o.xy[0], o.xy[1], z]), rpy_deg=[0.0, 0.0, round(o.yaw_deg, 3)]
-                    ),
+                    pose=Pose(xyz=rounded([o.xy[0], o.xy[1], z]), rpy_deg=[0.0, 0.0, round(o.yaw_deg, 3)]),
                 )
             )
         return objects
@@ -252,11 +242,7 @@ def free_spot(scene: Scene, xy, held: TableObject) -> bool:
     room = max(held.radius + 0.03, SPOT_ROOM)
     if not (scene.table.inside(xy, EDGE_MARGIN + held.radius + 0.02) and within_reach(xy)):
         return False
-    return all(
-        np.linalg.norm(np.asarray(xy) - o.xy) >= room + o.radius
-        for o in scene.objects
-        if o is not held
-    )
+    return all(np.linalg.norm(np.asarray(xy) - o.xy) >= room + o.radius for o in scene.objects if o is not held)
 
 
 def reserved(xy, radius: float) -> TableObject:

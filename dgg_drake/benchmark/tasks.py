@@ -1,7 +1,7 @@
 """What a Dask worker runs: one episode end to end, or the grounding of a batch of episodes.
 
-Workers get seeds and indices, never pydrake objects (docs/design.md, "Lessons from Drake": Dask works here with Drake in
-the workers when only plain data crosses processes). Each task regenerates its episode from
+Workers get seeds and indices, never pydrake objects (docs/design.md, "Lessons from Drake": Dask works here with
+Drake in the workers when only plain data crosses processes). Each task regenerates its episode from
 (seed, index), so a result depends on nothing but those numbers. The grounding model is loaded
 once per worker process (`_grounder`) and reused by every episode it runs.
 
@@ -27,11 +27,11 @@ DISTANCE_TOLERANCE = 0.005  # a said distance is grounded right within this [m]
 _GROUNDER = None
 
 
-
 EPISODE_PLANNING_LATENCY = 0.3
 """Every plan of an episode takes effect this long after its request [s] (`--planning-latency`):
 an episode's result must not depend on how loaded its worker is, so the same seed gives the same
 rows whatever the number of workers. The planning time itself is still measured and reported."""
+
 
 def _grounder():
     """The shipped grounding model, loaded once per process."""
@@ -55,9 +55,7 @@ def grounding_mismatch(truth: CommandTruth, result) -> str | None:
     """
     if not result.understood:
         return f"not understood ({result.reason})"
-    clauses = [
-        c for c in result.clauses if c.command == truth.command and c.negated == truth.negated
-    ]
+    clauses = [c for c in result.clauses if c.command == truth.command and c.negated == truth.negated]
     if not clauses:
         said = ", ".join(("not " if c.negated else "") + str(c.command) for c in result.clauses)
         return f"command {'not ' if truth.negated else ''}{truth.command} expected, got {said}"
@@ -72,10 +70,7 @@ def grounding_mismatch(truth: CommandTruth, result) -> str | None:
         return f"direction {clause.direction} instead of {truth.direction}"
     if truth.command in ("move", "place") and (
         (truth.distance_m is None) != (clause.distance_m is None)
-        or (
-            truth.distance_m is not None
-            and abs(clause.distance_m - truth.distance_m) > DISTANCE_TOLERANCE
-        )
+        or (truth.distance_m is not None and abs(clause.distance_m - truth.distance_m) > DISTANCE_TOLERANCE)
     ):
         return f"distance {clause.distance_m} m instead of {truth.distance_m} m"
     speeds = {c.speed for c in result.clauses if c.speed is not None}
@@ -125,9 +120,7 @@ def episode_columns(episode: Episode) -> dict:
         "table_yaw_deg": episode.table_yaw_deg,
         "n_commands": len(episode.commands),
         "command_kinds": ",".join(c.kind for c in episode.commands),
-        "commands": json.dumps(
-            [{"time": c.time, "text": c.text, "kind": c.kind} for c in episode.commands]
-        ),
+        "commands": json.dumps([{"time": c.time, "text": c.text, "kind": c.kind} for c in episode.commands]),
     }
 
 
@@ -184,9 +177,7 @@ def ground_episodes(
 # --- end to end ---------------------------------------------------------------------------------
 
 
-def run_episode(
-    seed: int, index: int, max_duration: float | None = None, kinds: tuple[str, ...] | None = None
-) -> dict:
+def run_episode(seed: int, index: int, max_duration: float | None = None, kinds: tuple[str, ...] | None = None) -> dict:
     """Simulates episode `index` of run `seed` end to end and returns its row.
 
     The row has the episode's columns, the grounding columns (from what the simulated grounding
@@ -225,10 +216,7 @@ def _report_columns(report: dict) -> dict:
     failed = [name for name in CHECK_NAMES if name in checks and not checks[name]["ok"]]
     return {
         "success": bool(report["success"]),
-        **{
-            f"check_{name}": (bool(checks[name]["ok"]) if name in checks else None)
-            for name in CHECK_NAMES
-        },
+        **{f"check_{name}": (bool(checks[name]["ok"]) if name in checks else None) for name in CHECK_NAMES},
         "failed_checks": ",".join(failed) or None,
         "collisions": int(report["collisions"]),
         "min_clearance_m": report["min_clearance_m"],

@@ -39,7 +39,9 @@ violation. The exit status is 0 when the plan succeeded, 1 when it did not.
 
 def _add_plan(subparsers) -> None:
     parser = _subparser(
-        subparsers, "plan", "solve one trajectory optimisation from a scenario's initial state",
+        subparsers,
+        "plan",
+        "solve one trajectory optimisation from a scenario's initial state",
         "Solve one trajectory optimisation problem (the paper's Sec. IV) and print its numbers.",
         EPILOG_PLAN,
     )
@@ -59,8 +61,13 @@ def _run_plan(args) -> int:
     if args.html:
         check_output_file(args.html, "--html", inputs=[args.scenario])
     planned = {}
-    result = plan_command(args.scenario, parse_xyz(args.target), args.avoid, args.solver,
-                          on_result=lambda **parts: planned.update(parts) if args.html else None)
+    result = plan_command(
+        args.scenario,
+        parse_xyz(args.target),
+        args.avoid,
+        args.solver,
+        on_result=lambda **parts: planned.update(parts) if args.html else None,
+    )
     if args.html:
         from dgg_drake.replay import write_plan_replay
 
@@ -70,9 +77,19 @@ def _run_plan(args) -> int:
     if args.json:
         print(json.dumps(result, indent=2))
     else:
-        keys = ("success", "message", "solver", "start", "solve_time_ms", "duration_s",
-                "cost_terms", "min_clearance_m", "terminal_position_error_m",
-                "max_position_limit_violation_rad", "max_velocity_limit_violation_rad_per_s")
+        keys = (
+            "success",
+            "message",
+            "solver",
+            "start",
+            "solve_time_ms",
+            "duration_s",
+            "cost_terms",
+            "min_clearance_m",
+            "terminal_position_error_m",
+            "max_position_limit_violation_rad",
+            "max_velocity_limit_violation_rad_per_s",
+        )
         print(json.dumps({k: result[k] for k in keys if k in result}, indent=2))
     return 0 if result["success"] else 1
 
@@ -105,17 +122,23 @@ arrays + JSON (no pickles) and prints a summary with the held-out accuracy. Use 
 
 def _add_ground(subparsers) -> None:
     parser = _subparser(
-        subparsers, "ground", "ground commands in a scenario's scene with the Dynamic Grounding Graph",
+        subparsers,
+        "ground",
+        "ground commands in a scenario's scene with the Dynamic Grounding Graph",
         "Parse and ground language commands against a scenario's scene (the paper's Sec. III).",
         EPILOG_GROUND,
     )
     parser.add_argument("--scenario", required=True, metavar="FILE", help="scenario YAML file (the scene)")
     texts = parser.add_mutually_exclusive_group(required=True)
     texts.add_argument("--text", action="append", metavar="TEXT", help="a command (repeatable)")
-    texts.add_argument("--texts-file", metavar="FILE",
-                       help="a file with one command per line; a blank line starts a new conversation")
-    parser.add_argument("--independent", action="store_true",
-                        help="ground every command as its own conversation (no context from the one before)")
+    texts.add_argument(
+        "--texts-file", metavar="FILE", help="a file with one command per line; a blank line starts a new conversation"
+    )
+    parser.add_argument(
+        "--independent",
+        action="store_true",
+        help="ground every command as its own conversation (no context from the one before)",
+    )
     parser.add_argument("--holding", metavar="NAME", help='the object in the gripper ("it")')
     parser.add_argument("--model", metavar="DIR", help="a trained model directory (default: the shipped one)")
     parser.add_argument("--graph", metavar="FILE.svg", help="draw the grounding graph of the (last) command")
@@ -129,8 +152,10 @@ def _run_ground(args) -> int:
         conversations, invalid_lines = read_texts_file(args.texts_file)
         if invalid_lines:
             shown = ", ".join(str(n) for n in invalid_lines[:10]) + (", ..." if len(invalid_lines) > 10 else "")
-            print(f"dgg-drake ground: warning: {args.texts_file}: line {shown} is not UTF-8 (read with U+FFFD)",
-                  file=sys.stderr)
+            print(
+                f"dgg-drake ground: warning: {args.texts_file}: line {shown} is not UTF-8 (read with U+FFFD)",
+                file=sys.stderr,
+            )
     else:
         conversations = [args.text]
     if args.independent:
@@ -139,7 +164,9 @@ def _run_ground(args) -> int:
         from dgg_drake.grounding.picture import PICTURE_SUFFIXES
         from dgg_drake.output_files import check_output_file
 
-        check_output_file(args.graph, "--graph", inputs=[args.scenario] + ([args.texts_file] if args.texts_file else []))
+        check_output_file(
+            args.graph, "--graph", inputs=[args.scenario] + ([args.texts_file] if args.texts_file else [])
+        )
         if Path(args.graph).suffix.lower() not in PICTURE_SUFFIXES:
             raise ValueError(f"--graph {args.graph}: expected a file ending in {', '.join(PICTURE_SUFFIXES)}")
     results = ground_texts(args.scenario, [], holding=args.holding, model_dir=args.model, conversations=conversations)
@@ -157,7 +184,9 @@ def _run_ground(args) -> int:
 
 def _add_train(subparsers) -> None:
     parser = _subparser(
-        subparsers, "train", "train a grounding model on a synthetic corpus",
+        subparsers,
+        "train",
+        "train a grounding model on a synthetic corpus",
         "Train the Dynamic Grounding Graph's factors and latent H model.",
         EPILOG_TRAIN,
     )
@@ -189,13 +218,19 @@ as calibration.json into the model directory (replacing the one there). Fit it o
 
 def _add_calibrate(subparsers) -> None:
     parser = _subparser(
-        subparsers, "calibrate", "fit a grounding model's confidence on hand-written commands",
+        subparsers,
+        "calibrate",
+        "fit a grounding model's confidence on hand-written commands",
         "Calibrate the probability a grounding model reports (calibration.py).",
         EPILOG_CALIBRATE,
     )
     parser.add_argument("--items", required=True, metavar="FILE", help="evaluation items (YAML)")
-    parser.add_argument("--model", default=str(paths.DEFAULT_GROUNDING_MODEL_DIR), metavar="DIR",
-                        help="model directory to calibrate (default: the shipped one)")
+    parser.add_argument(
+        "--model",
+        default=str(paths.DEFAULT_GROUNDING_MODEL_DIR),
+        metavar="DIR",
+        help="model directory to calibrate (default: the shipped one)",
+    )
     parser.set_defaults(run=_run_calibrate)
 
 
@@ -216,9 +251,11 @@ def _run_calibrate(args) -> int:
     grounder.save_calibration(args.model)
     print(json.dumps(grounder.calibrator.to_json()))
     held = cross_validate(X, y, C=grounder.calibrator.C)
-    print(f"{held['folds']}-fold cross-validated on {len(y)} items: ECE {held['ece']:.3f} (a perfectly calibrated "
-          f"model would show {held['calibrated_ece']:.3f}); wrong readings refused {held['wrong_refused']:.2f}, "
-          f"right ones acted on {held['right_acted_on']:.2f}")
+    print(
+        f"{held['folds']}-fold cross-validated on {len(y)} items: ECE {held['ece']:.3f} (a perfectly calibrated "
+        f"model would show {held['calibrated_ece']:.3f}); wrong readings refused {held['wrong_refused']:.2f}, "
+        f"right ones acted on {held['right_acted_on']:.2f}"
+    )
     return 0
 
 
@@ -234,22 +271,36 @@ Writes evaluation.md (the tables), evaluation.json (every number) and table_one.
 
 def _add_evaluate(subparsers) -> None:
     parser = _subparser(
-        subparsers, "evaluate", "run every scenario and the paper's Tables I and II",
+        subparsers,
+        "evaluate",
+        "run every scenario and the paper's Tables I and II",
         "Evaluate the whole system as the paper does (its Tables I and II).",
         EPILOG_EVALUATE,
     )
     parser.add_argument("--out", default="evaluation", metavar="DIR", help="output folder (default: %(default)s)")
     parser.add_argument("--scenarios", nargs="*", metavar="FILE", help="scenario files (default: all in scenarios/)")
-    parser.add_argument("--sizes", default="1000,3000,10000,30000,100000", metavar="N,N,...",
-                        help="Table I training-set sizes (default: %(default)s)")
+    parser.add_argument(
+        "--sizes",
+        default="1000,3000,10000,30000,100000",
+        metavar="N,N,...",
+        help="Table I training-set sizes (default: %(default)s)",
+    )
     parser.add_argument("--trials", type=int, default=10, help="Table I trials per size (default: %(default)s)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: %(default)s)")
     parser.add_argument("--no-table-one", action="store_true", help="skip Table I (no training)")
-    parser.add_argument("--starts", action="store_true",
-                        help="instead: every scenario from tucked, ready and --random-starts seeded random starts "
-                             "(starts.md, starts.json)")
-    parser.add_argument("--random-starts", type=int, default=3, metavar="N",
-                        help="random starts per scenario with --starts (default: %(default)s)")
+    parser.add_argument(
+        "--starts",
+        action="store_true",
+        help="instead: every scenario from tucked, ready and --random-starts seeded random starts "
+        "(starts.md, starts.json)",
+    )
+    parser.add_argument(
+        "--random-starts",
+        type=int,
+        default=3,
+        metavar="N",
+        help="random starts per scenario with --starts (default: %(default)s)",
+    )
     parser.set_defaults(run=_run_evaluate)
 
 
@@ -282,10 +333,18 @@ def _run_evaluate_starts(args, files) -> int:
 
     if args.random_starts < 0:
         raise ValueError(f"--random-starts {args.random_starts}: expected a number >= 0")
-    command = "dgg-drake evaluate --starts" + (f" --random-starts {args.random_starts}" if args.random_starts != 3 else "") \
-        + (f" --seed {args.seed}" if args.seed else "") + (f" --scenarios {' '.join(args.scenarios)}" if args.scenarios else "")
-    rows = evaluate_starts(files, random_starts=args.random_starts, seed=args.seed,
-                           on_row=lambda rows: write_starts(args.out, rows, command))
+    command = (
+        "dgg-drake evaluate --starts"
+        + (f" --random-starts {args.random_starts}" if args.random_starts != 3 else "")
+        + (f" --seed {args.seed}" if args.seed else "")
+        + (f" --scenarios {' '.join(args.scenarios)}" if args.scenarios else "")
+    )
+    rows = evaluate_starts(
+        files,
+        random_starts=args.random_starts,
+        seed=args.seed,
+        on_row=lambda rows: write_starts(args.out, rows, command),
+    )
     for path in write_starts(args.out, rows, command):
         print(f"wrote {path}", file=sys.stderr)
     print((Path(args.out) / "starts.md").read_text(encoding="utf-8"))
@@ -309,7 +368,9 @@ See docs/benchmark.md.
 
 def _add_benchmark(subparsers) -> None:
     parser = _subparser(
-        subparsers, "benchmark", "run randomised episodes end to end on Dask and summarise them",
+        subparsers,
+        "benchmark",
+        "run randomised episodes end to end on Dask and summarise them",
         "A randomised end-to-end benchmark: seeded episodes run on Dask, locally or on a cluster.",
         EPILOG_BENCHMARK,
     )
@@ -320,11 +381,19 @@ def _add_benchmark(subparsers) -> None:
     where.add_argument("--workers", type=int, metavar="K", help="LocalCluster worker processes (default: the cores)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, e.g. tcp://host:8786")
     parser.add_argument("--grounding-only", action="store_true", help="ground every command, do not simulate")
-    parser.add_argument("--max-duration", type=_seconds, metavar="SECONDS",
-                        help="cap each episode's simulated time (quick checks; not the benchmark's episodes)")
-    parser.add_argument("--kinds", metavar="KIND,KIND", help="only episodes of these kinds (default: all): "
-                        "pick, pick_negation, pick_correction, pick_and_place, place, place_distance, "
-                        "place_negation, place_correction, stop, move, speed, orientation")
+    parser.add_argument(
+        "--max-duration",
+        type=_seconds,
+        metavar="SECONDS",
+        help="cap each episode's simulated time (quick checks; not the benchmark's episodes)",
+    )
+    parser.add_argument(
+        "--kinds",
+        metavar="KIND,KIND",
+        help="only episodes of these kinds (default: all): "
+        "pick, pick_negation, pick_correction, pick_and_place, place, place_distance, "
+        "place_negation, place_correction, stop, move, speed, orientation",
+    )
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.set_defaults(run=_run_benchmark)
 
@@ -332,9 +401,17 @@ def _add_benchmark(subparsers) -> None:
 def _run_benchmark(args) -> int:
     from dgg_drake.benchmark.runner import run_benchmark
 
-    summary = run_benchmark(args.out, args.episodes, args.seed, workers=args.workers, scheduler=args.scheduler,
-                            grounding_only=args.grounding_only, max_duration=args.max_duration,
-                            kinds=args.kinds.split(",") if args.kinds else None, progress=not args.quiet)
+    summary = run_benchmark(
+        args.out,
+        args.episodes,
+        args.seed,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        grounding_only=args.grounding_only,
+        max_duration=args.max_duration,
+        kinds=args.kinds.split(",") if args.kinds else None,
+        progress=not args.quiet,
+    )
     print((Path(args.out) / "summary.md").read_text(encoding="utf-8"))
     return 0 if summary["errors"] == 0 else 1
 

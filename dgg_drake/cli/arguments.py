@@ -11,7 +11,11 @@ def _subparser(subparsers, name: str, help: str, description: str, epilog: str):
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--verbose", action="store_true", help="print the traceback of an error")
     return subparsers.add_parser(
-        name, parents=[common], help=help, description=description, epilog=epilog,
+        name,
+        parents=[common],
+        help=help,
+        description=description,
+        epilog=epilog,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
 

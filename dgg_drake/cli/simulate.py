@@ -30,28 +30,38 @@ in a browser and press play in the Animation controls.
 
 def _add_simulate(subparsers) -> None:
     parser = _subparser(
-        subparsers, "simulate", "simulate a scenario file and write its report and replay",
+        subparsers,
+        "simulate",
+        "simulate a scenario file and write its report and replay",
         "Simulate a scenario in Drake: the Fetch, the scene and the timed language events.",
         EPILOG_SIMULATE,
     )
     parser.add_argument(
-        "scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO),
+        "scenario",
+        nargs="?",
+        default=str(paths.DEFAULT_SCENARIO),
         help="scenario YAML file (default: %(default)s)",
     )
     parser.add_argument("--report", metavar="FILE", help="write the JSON report here (default: print it)")
     parser.add_argument("--html", metavar="FILE", help="write a self-contained HTML replay here")
     parser.add_argument("--plots", metavar="DIR", help="write PNG plots of the run into this folder")
     parser.add_argument(
-        "--duration", type=_seconds, metavar="SECONDS",
+        "--duration",
+        type=_seconds,
+        metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
     parser.add_argument(
-        "--planning-latency", type=_non_negative_float, metavar="SECONDS",
+        "--planning-latency",
+        type=_non_negative_float,
+        metavar="SECONDS",
         help="each plan takes effect this long after its request (reproducible runs); "
         "default: the plan's measured wall time",
     )
     parser.add_argument(
-        "--physics", action=argparse.BooleanOptionalAction, default=False,
+        "--physics",
+        action=argparse.BooleanOptionalAction,
+        default=False,
         help="the objects are bodies of the plant and grasps weld constraints (--no-physics: "
         "kinematic objects); default: %(default)s",
     )
@@ -61,11 +71,15 @@ def _add_simulate(subparsers) -> None:
 
 def _add_story_options(parser) -> None:
     """simulate's terminal output: --check, --quiet, --meshcat."""
-    parser.add_argument("--check", action="store_true",
-                        help="exit with status 1 when any check failed or was not tested")
+    parser.add_argument(
+        "--check", action="store_true", help="exit with status 1 when any check failed or was not tested"
+    )
     parser.add_argument("--quiet", action="store_true", help="print nothing but errors")
-    parser.add_argument("--meshcat", action="store_true",
-                        help="watch it live: serve a Meshcat, print its URL, simulate at real-time rate")
+    parser.add_argument(
+        "--meshcat",
+        action="store_true",
+        help="watch it live: serve a Meshcat, print its URL, simulate at real-time rate",
+    )
 
 
 def _note(args, text: str) -> None:
@@ -135,8 +149,15 @@ def _run_simulate(args) -> int:
     meshcat = _live_meshcat(args)
     with StagedOutputs() as staged:  # nothing is replaced unless every output was written
         html = staged.file(args.html) if args.html else None
-        run = RunScenario(scenario, html=html, duration=args.duration, planning_latency=args.planning_latency,
-                          meshcat=meshcat, realtime=meshcat is not None, physics=args.physics)
+        run = RunScenario(
+            scenario,
+            html=html,
+            duration=args.duration,
+            planning_latency=args.planning_latency,
+            meshcat=meshcat,
+            realtime=meshcat is not None,
+            physics=args.physics,
+        )
         text = json.dumps(run.report, indent=2)
         if args.report:
             staged.file(args.report).write_text(text + "\n", encoding="utf-8")
@@ -167,20 +188,32 @@ exits 0. --record keeps a replay of the whole conversation. With no SCENARIO: {p
 
 def _add_live(subparsers) -> None:
     parser = _subparser(
-        subparsers, "live", "talk to the robot while it works (a live Meshcat and a prompt)",
-        "Simulate a scenario in real time and say commands to the robot as it works.", EPILOG_LIVE,
+        subparsers,
+        "live",
+        "talk to the robot while it works (a live Meshcat and a prompt)",
+        "Simulate a scenario in real time and say commands to the robot as it works.",
+        EPILOG_LIVE,
     )
-    parser.add_argument("scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO),
-                        help="scenario YAML file (default: %(default)s)")
+    parser.add_argument(
+        "scenario", nargs="?", default=str(paths.DEFAULT_SCENARIO), help="scenario YAML file (default: %(default)s)"
+    )
     parser.add_argument("--record", metavar="FILE.html", help="write a replay of the whole conversation here")
     parser.add_argument("--report", metavar="FILE", help="write the run's JSON report here")
-    parser.add_argument("--duration", type=_seconds, metavar="SECONDS",
-                        help="run this long instead of the scenario's duration")
-    parser.add_argument("--rate", type=float, default=1.0, metavar="R",
-                        help="target real-time rate (default: %(default)s; 0: as fast as possible)")
+    parser.add_argument(
+        "--duration", type=_seconds, metavar="SECONDS", help="run this long instead of the scenario's duration"
+    )
+    parser.add_argument(
+        "--rate",
+        type=float,
+        default=1.0,
+        metavar="R",
+        help="target real-time rate (default: %(default)s; 0: as fast as possible)",
+    )
     parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
     parser.add_argument(
-        "--planning-latency", type=_non_negative_float, metavar="SECONDS",
+        "--planning-latency",
+        type=_non_negative_float,
+        metavar="SECONDS",
         help="each plan takes effect this long after its request (reproducible runs); "
         "default: the plan's measured wall time",
     )
@@ -207,13 +240,13 @@ def _run_live(args) -> int:
         meshcat = Meshcat()
         if not args.no_meshcat:
             print(f"Meshcat is live at {meshcat.web_url()} (open it in a browser)", flush=True)
-    session = LiveSession(scenario, meshcat, rate=args.rate, record=bool(args.record),
-                          planning_latency=args.planning_latency)
-    report = run_conversation(session, sys.stdin, lambda line: print(line, flush=True),
-                              prompt=sys.stdin.isatty())
+    session = LiveSession(
+        scenario, meshcat, rate=args.rate, record=bool(args.record), planning_latency=args.planning_latency
+    )
+    report = run_conversation(session, sys.stdin, lambda line: print(line, flush=True), prompt=sys.stdin.isatty())
     from dgg_drake import narration
 
-    for line in narration.story_lines(report)[len(report["events"]) + 1:]:
+    for line in narration.story_lines(report)[len(report["events"]) + 1 :]:
         print(line)  # the checks
     if args.record:
         with atomic_path(args.record) as temporary:

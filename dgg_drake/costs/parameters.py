@@ -124,8 +124,7 @@ class CostParameters:
         k = int(round(H[26]))
         if k < 0 or len(H) != FIXED_LENGTH + 3 * k:
             raise ValueError(
-                f"a cost-parameter vector with {k} repulsion sources has {FIXED_LENGTH + 3 * k} "
-                f"entries, got {len(H)}"
+                f"a cost-parameter vector with {k} repulsion sources has {FIXED_LENGTH + 3 * k} entries, got {len(H)}"
             )
         return CostParameters(
             collision_weight=H[0],

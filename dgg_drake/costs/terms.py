@@ -201,9 +201,7 @@ def speed_zone_weights(p_WE, center, radius: float) -> tuple[np.ndarray, np.ndar
     distance = np.linalg.norm(offset, axis=1)
     tanh = np.tanh((distance - radius) / SPEED_ZONE_EDGE)
     z = 0.5 * (1.0 - tanh)
-    direction = np.divide(
-        offset, distance[:, None], out=np.zeros_like(offset), where=distance[:, None] > 0
-    )
+    direction = np.divide(offset, distance[:, None], out=np.zeros_like(offset), where=distance[:, None] > 0)
     dz_dp = (-0.5 * (1.0 - tanh**2) / SPEED_ZONE_EDGE)[:, None] * direction
     return z, dz_dp
 
@@ -256,9 +254,7 @@ def repulsion_cost(weights, p_WE, sources, constant: float) -> tuple[float, np.n
     offset = p_WE[:, None, :] - sources[None, :, :]  # (m, k, 3)
     distance = np.linalg.norm(offset, axis=2)
     potential = np.exp(-constant * distance)
-    unit = np.divide(
-        offset, distance[..., None], out=np.zeros_like(offset), where=distance[..., None] > 0
-    )
+    unit = np.divide(offset, distance[..., None], out=np.zeros_like(offset), where=distance[..., None] > 0)
     gradient = -constant * np.sum((potential[..., None] * unit), axis=1) * w[:, None]
     return float(w @ potential.sum(axis=1)), gradient
 

@@ -56,8 +56,16 @@ def _design(X: np.ndarray) -> np.ndarray:
     Chosen by 5-fold cross-validation on the dev half (docs/design.md, 2026-12-16)."""
     X = np.atleast_2d(np.asarray(X, dtype=float))
     log_outcome, log_correspondence, disagreement = X[:, 0], X[:, 1], X[:, 2]
-    return np.column_stack([np.exp(log_outcome), log_outcome, np.exp(log_correspondence), log_correspondence,
-                            np.minimum(disagreement, MAX_DISAGREEMENT), X[:, 3:]])
+    return np.column_stack(
+        [
+            np.exp(log_outcome),
+            log_outcome,
+            np.exp(log_correspondence),
+            log_correspondence,
+            np.minimum(disagreement, MAX_DISAGREEMENT),
+            X[:, 3:],
+        ]
+    )
 
 
 class ConfidenceCalibrator:
@@ -90,8 +98,13 @@ class ConfidenceCalibrator:
         return 1.0 / (1.0 + np.exp(-z))
 
     def to_json(self) -> dict:
-        return {"evidence": list(EVIDENCE), "coef": self.coef_.tolist(), "intercept": self.intercept_,
-                "C": self.C, "n_samples": self.n_samples_}
+        return {
+            "evidence": list(EVIDENCE),
+            "coef": self.coef_.tolist(),
+            "intercept": self.intercept_,
+            "C": self.C,
+            "n_samples": self.n_samples_,
+        }
 
     @staticmethod
     def from_json(data, source: str = CALIBRATION_JSON) -> ConfidenceCalibrator:
@@ -101,7 +114,7 @@ class ConfidenceCalibrator:
         coef, intercept, C = data.get("coef"), data.get("intercept"), data.get("C", 1.0)
         numbers = coef if isinstance(coef, list) else []
         columns = _design(np.zeros((1, len(EVIDENCE)))).shape[1]
-        if (len(numbers) != columns or not all(_finite(v) for v in [*numbers, intercept, C]) or C <= 0):
+        if len(numbers) != columns or not all(_finite(v) for v in [*numbers, intercept, C]) or C <= 0:
             raise ValueError(f"{source}: 'coef' must be {columns} finite numbers, 'intercept' finite, 'C' > 0")
         calibrator = ConfidenceCalibrator(C=float(C))
         calibrator.coef_ = np.array(coef, dtype=float)

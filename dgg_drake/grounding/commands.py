@@ -40,8 +40,9 @@ def read_texts_file(path: str | Path) -> tuple[list[list[str]], list[int]]:
     """
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"--texts-file {path}: no such file" if not path.exists() else
-                         f"--texts-file {path}: not a regular file")
+        raise ValueError(
+            f"--texts-file {path}: no such file" if not path.exists() else f"--texts-file {path}: not a regular file"
+        )
     try:
         data = path.read_bytes()
     except OSError as error:
@@ -98,8 +99,13 @@ def ground_conversation(grounder: Grounder, world: World, texts: list[str], hold
     return results
 
 
-def ground_texts(scenario_path: str, texts: list[str], holding: str | None = None, model_dir: str | None = None,
-                 conversations: list[list[str]] | None = None) -> list[dict]:
+def ground_texts(
+    scenario_path: str,
+    texts: list[str],
+    holding: str | None = None,
+    model_dir: str | None = None,
+    conversations: list[list[str]] | None = None,
+) -> list[dict]:
     """One JSON-ready GroundingResult dict per command, each grounded in the scenario's initial world
     (`initial_world`).
 
@@ -124,11 +130,16 @@ def ground_texts(scenario_path: str, texts: list[str], holding: str | None = Non
     scenario = LoadScenario(filename=scenario_path)
     world = initial_world(scenario)
     if holding is not None and holding not in world.object_names():
-        raise ValueError(f"--holding {holding!r} is not an object of {scenario_path}; its objects are: "
-                         f"{', '.join(world.object_names())}")
+        raise ValueError(
+            f"--holding {holding!r} is not an object of {scenario_path}; its objects are: "
+            f"{', '.join(world.object_names())}"
+        )
     grounder = Grounder.load(model_dir)
-    return [result.to_dict() for conversation in (conversations if conversations is not None else [texts])
-            for result in ground_conversation(grounder, world, conversation, holding)]
+    return [
+        result.to_dict()
+        for conversation in (conversations if conversations is not None else [texts])
+        for result in ground_conversation(grounder, world, conversation, holding)
+    ]
 
 
 def train_model(samples: int, seed: int, out_dir: str, progress: bool = True) -> dict:

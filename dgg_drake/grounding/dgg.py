@@ -301,9 +301,18 @@ class Grounder:
             reports the decoding objective's own marginal.
     """
 
-    def __init__(self, tagger: Tagger, space: FeatureSpace, factors: FactorModel, latent: LatentParameterModel,
-                 similarity: WordSimilarity | None = None, landmark_beam: int | None = 6, keep: int | None = 24,
-                 metadata: dict | None = None, calibrator: ConfidenceCalibrator | None = None):
+    def __init__(
+        self,
+        tagger: Tagger,
+        space: FeatureSpace,
+        factors: FactorModel,
+        latent: LatentParameterModel,
+        similarity: WordSimilarity | None = None,
+        landmark_beam: int | None = 6,
+        keep: int | None = 24,
+        metadata: dict | None = None,
+        calibrator: ConfidenceCalibrator | None = None,
+    ):
         self.tagger = tagger
         self.space = space
         self.factors = factors
@@ -322,14 +331,14 @@ class Grounder:
         """The language front end (frontend.py), built on first use from the model's words and
         the word source's frequent words (about 0.5 s; Grounder.load does it in warm_up)."""
         if self._front_end is None:
-            self._front_end = FrontEnd(self.space.words, self.similarity.frequent_words(ALL_WORDS),
-                                       tag=self.tagger.tag)
+            self._front_end = FrontEnd(self.space.words, self.similarity.frequent_words(ALL_WORDS), tag=self.tagger.tag)
         return self._front_end
 
     # -- loading / saving ----------------------------------------------------------------------------
     @staticmethod
-    def load(model_dir: str | Path | None = None, similarity: WordSimilarity | None = None,
-             calibrated: bool = True) -> Grounder:
+    def load(
+        model_dir: str | Path | None = None, similarity: WordSimilarity | None = None, calibrated: bool = True
+    ) -> Grounder:
         """Loads a model directory (default: the shipped dgg_drake/grounding/default_model), with its
         calibration.json unless `calibrated` is False."""
         from dgg_drake.paths import DEFAULT_GROUNDING_MODEL_DIR  # noqa: PLC0415 -- avoid a cycle at import
@@ -351,8 +360,15 @@ class Grounder:
         factors = FactorModel.from_arrays(checked, space, factor_params)
         latent = LatentParameterModel.from_arrays(latent_keys, checked, **latent_params)
         tagger = Tagger.from_json(tagger_data)
-        grounder = Grounder(tagger, space, factors, latent, similarity=similarity, metadata=metadata.get("summary", {}),
-                            calibrator=read_calibration(model_dir) if calibrated else None)
+        grounder = Grounder(
+            tagger,
+            space,
+            factors,
+            latent,
+            similarity=similarity,
+            metadata=metadata.get("summary", {}),
+            calibrator=read_calibration(model_dir) if calibrated else None,
+        )
         grounder.warm_up()
         return grounder
 
@@ -376,11 +392,13 @@ class Grounder:
         metadata = {
             "words": self.space.words,
             "tokens": self.space.tokens,
-            "factor_params": {"C": self.factors.C, "max_iter": self.factors.max_iter,
-                              "random_state": self.factors.random_state},
+            "factor_params": {
+                "C": self.factors.C,
+                "max_iter": self.factors.max_iter,
+                "random_state": self.factors.random_state,
+            },
             "latent_keys": self.latent.keys_,
-            "latent_params": {"max_components": self.latent.max_components,
-                              "random_state": self.latent.random_state},
+            "latent_params": {"max_components": self.latent.max_components, "random_state": self.latent.random_state},
             "summary": self.metadata,
         }
         model_io.write_model_files(model_dir, metadata, arrays, self.tagger.to_json())
@@ -415,7 +433,9 @@ class Grounder:
         # are reported, and the parser bounds its own work.
         return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
 
-    def ground(self, text: str, world: World, holding: str | None = None, previous: GroundingResult | None = None) -> GroundingResult:
+    def ground(
+        self, text: str, world: World, holding: str | None = None, previous: GroundingResult | None = None
+    ) -> GroundingResult:
         """Grounds `text` in `world`.
 
         Args:
@@ -431,8 +451,9 @@ class Grounder:
         if not isinstance(text, str):
             raise ValueError(f"command text must be a str, got {type(text).__name__}")
         if holding is not None and holding not in world.object_names():
-            raise ValueError(f"holding={holding!r} is not an object of the scene; the scene has: "
-                             f"{', '.join(world.object_names())}")
+            raise ValueError(
+                f"holding={holding!r} is not an object of the scene; the scene has: {', '.join(world.object_names())}"
+            )
         reading = self._read(text, _scene_words(world), getattr(previous, "normalized_text", ""))
         parse = self.parser.parse(reading.normalized)
         best = None
@@ -444,8 +465,11 @@ class Grounder:
         (clauses, phrases, scene), root = best[1], best[2]
         result = self._combine(text, parse, root, clauses, phrases, scene, start, len(reading.corrections))
         result = dataclasses.replace(
-            result, normalized_text=reading.normalized, context=reading.context,
-            corrections=tuple((c.typed, c.read) for c in reading.corrections))
+            result,
+            normalized_text=reading.normalized,
+            context=reading.context,
+            corrections=tuple((c.typed, c.read) for c in reading.corrections),
+        )
         if reading.refusal:
             result = dataclasses.replace(result, understood=False, reason=reading.refusal, cost_parameters=None)
         return result
@@ -458,8 +482,9 @@ class Grounder:
         phrases: list[dict] = []
         scene_for_h = None
         for clause_node in root.children:
-            scene = Scene.from_world(world, previous_object=previous_object, previous_reference=previous_reference,
-                                     holding=held)
+            scene = Scene.from_world(
+                world, previous_object=previous_object, previous_reference=previous_reference, holding=held
+            )
             scene_for_h = scene_for_h or scene
             if clause_node.kind == "FRAG":
                 clauses.append(_not_understood_clause(clause_node))
@@ -470,7 +495,11 @@ class Grounder:
             clauses.append(result)
             phrases.extend(result.phrases)
             # Context for the next clause: "it" is what this clause picked or moved.
-            if result.object is not None and result.command in ("pick_up", "place", "move", "keep") and not result.negated:
+            if (
+                result.object is not None
+                and result.command in ("pick_up", "place", "move", "keep")
+                and not result.negated
+            ):
                 held = result.object
             previous_object = result.object or previous_object
             previous_reference = result.reference or previous_reference
@@ -495,8 +524,14 @@ class Grounder:
             g = n.candidates[n.best]
             p = float(_sigmoid(n.local_score(n.best)))
             log_probability += np.log(max(p, 1e-12))
-            phrases.append({"kind": n.node.kind, "words": " ".join(n.node.words), "grounding": g.label(),
-                            "probability": round(p, 4)})
+            phrases.append(
+                {
+                    "kind": n.node.kind,
+                    "words": " ".join(n.node.words),
+                    "grounding": g.label(),
+                    "probability": round(p, 4),
+                }
+            )
             if n.node.kind == "NEG" and isinstance(g, Negation):
                 negated = g.negated
         if vp is not None:
@@ -546,7 +581,12 @@ class Grounder:
                 alternatives, ambiguous = _alternatives(object_node, scene)
         if speed is not None and relation == "near" and command == "move" and object_name is None:
             speed_zone = reference
-        if command == "move" and relation in ("toward", "away_from") and reference in ("speaker", "robot") and object_name is None:
+        if (
+            command == "move"
+            and relation in ("toward", "away_from")
+            and reference in ("speaker", "robot")
+            and object_name is None
+        ):
             direction = f"{relation}_{reference}" if reference == "speaker" else direction
         if command == "release" and object_name is None and scene.held >= 0:
             object_name = scene.names[scene.held]  # "let go": of what the gripper holds (refexp hook)
@@ -561,15 +601,38 @@ class Grounder:
         indefinite = object_node is not None and _is_indefinite(object_node)
         decisions = _decision_nodes(root, vp, object_node if indefinite else None)
         outcome_probability = float(np.prod([n.marginal[n.best] for n in decisions]))
-        weakest = min(((" ".join(n.node.words), float(_sigmoid(n.local_score(n.best)))) for n in nodes
-                       if n.node.words), key=lambda pair: pair[1], default=("", 1.0))
-        disagreement = max(((" ".join(n.node.words), n.candidates[int(np.argmax(n.unary))].label(),
-                             float(n.unary.max() - n.unary[n.best])) for n in nodes
-                            if n.node.kind in ATTRIBUTE_KINDS and _sigmoid(n.unary.max()) >= NAMES_A_VALUE),
-                           key=lambda triple: triple[2], default=("", "", 0.0))
-        fields = dict(command=command, negated=negated, object=object_name, reference=reference, relation=relation,
-                      direction=direction, amount=amount, speed=speed, orientation=orientation, distance_m=distance,
-                      relation_perspective=perspective, direction_vector_W=vector)
+        weakest = min(
+            ((" ".join(n.node.words), float(_sigmoid(n.local_score(n.best)))) for n in nodes if n.node.words),
+            key=lambda pair: pair[1],
+            default=("", 1.0),
+        )
+        disagreement = max(
+            (
+                (
+                    " ".join(n.node.words),
+                    n.candidates[int(np.argmax(n.unary))].label(),
+                    float(n.unary.max() - n.unary[n.best]),
+                )
+                for n in nodes
+                if n.node.kind in ATTRIBUTE_KINDS and _sigmoid(n.unary.max()) >= NAMES_A_VALUE
+            ),
+            key=lambda triple: triple[2],
+            default=("", "", 0.0),
+        )
+        fields = dict(
+            command=command,
+            negated=negated,
+            object=object_name,
+            reference=reference,
+            relation=relation,
+            direction=direction,
+            amount=amount,
+            speed=speed,
+            orientation=orientation,
+            distance_m=distance,
+            relation_perspective=perspective,
+            direction_vector_W=vector,
+        )
         key, H = self._cost_parameters(fields, scene, avoid)
         understood = command is not None and command_probability >= MIN_PHRASE_PROBABILITY
         if command in OBJECT_COMMANDS and command != "place":
@@ -579,13 +642,32 @@ class Grounder:
         if command == "move" and object_name is None and direction is None and reference is None and speed is None:
             understood = False
         return ClauseResult(
-            text=text, parse=clause_node.bracketed(), command=command, negated=negated, object=object_name,
-            reference=reference, relation=relation, perspective=perspective, direction=direction,
+            text=text,
+            parse=clause_node.bracketed(),
+            command=command,
+            negated=negated,
+            object=object_name,
+            reference=reference,
+            relation=relation,
+            perspective=perspective,
+            direction=direction,
             direction_vector_W=tuple(float(x) for x in vector) if vector is not None else None,
-            distance_m=distance, amount=amount, speed=speed, speed_zone=speed_zone, orientation=orientation,
-            avoid=avoid, alternatives=alternatives, ambiguous=ambiguous, probability=float(np.exp(log_probability)),
-            understood=understood, cost_parameters=H, latent_key=key, phrases=tuple(phrases),
-            outcome_probability=outcome_probability, weakest_phrase=weakest, disagreement=disagreement,
+            distance_m=distance,
+            amount=amount,
+            speed=speed,
+            speed_zone=speed_zone,
+            orientation=orientation,
+            avoid=avoid,
+            alternatives=alternatives,
+            ambiguous=ambiguous,
+            probability=float(np.exp(log_probability)),
+            understood=understood,
+            cost_parameters=H,
+            latent_key=key,
+            phrases=tuple(phrases),
+            outcome_probability=outcome_probability,
+            weakest_phrase=weakest,
+            disagreement=disagreement,
             indefinite=indefinite,
         )
 
@@ -600,8 +682,9 @@ class Grounder:
         relative = self.latent.most_probable(known)
         return known, latent_module.to_cost_parameters(relative, fields, scene, avoid=list(avoid))
 
-    def _combine(self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start,
-                 corrections: int = 0) -> GroundingResult:
+    def _combine(
+        self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start, corrections: int = 0
+    ) -> GroundingResult:
         reason = ""
         if parse.too_long:
             reason = f"text too long ({len(parse.tokens)} tokens; at most {MAX_TOKENS} are grounded)"
@@ -627,7 +710,8 @@ class Grounder:
             runner_up = min(main_object.alternatives[0][1] / best_p, 1.0)
         evidence = {
             "log_outcome_marginal": float(sum(np.log(max(c.outcome_probability, 1e-300)) for c in grounded))
-            if grounded else -300.0,
+            if grounded
+            else -300.0,
             "log_min_correspondence": float(np.log(max(weakest[1], 1e-300))),
             "attribute_disagreement": float(gap),
             "known_fraction": float(known_fraction),
@@ -651,15 +735,29 @@ class Grounder:
         question = _question(main, scene) if ambiguous else ""
         elapsed = 1000.0 * (time.perf_counter() - start)
         return GroundingResult(
-            text=text, understood=understood, probability=probability, parse=root.bracketed(),
-            phrases=tuple(phrases), command=main.command if main else None, negated=main.negated if main else False,
-            object=main.object if main else None, reference=main.reference if main else None,
-            relation=main.relation if main else None, perspective=main.perspective if main else "robot",
-            direction=main.direction if main else None, distance_m=main.distance_m if main else None,
+            text=text,
+            understood=understood,
+            probability=probability,
+            parse=root.bracketed(),
+            phrases=tuple(phrases),
+            command=main.command if main else None,
+            negated=main.negated if main else False,
+            object=main.object if main else None,
+            reference=main.reference if main else None,
+            relation=main.relation if main else None,
+            perspective=main.perspective if main else "robot",
+            direction=main.direction if main else None,
+            distance_m=main.distance_m if main else None,
             speed=next((c.speed for c in clauses if c.speed), None),
             orientation=next((c.orientation for c in clauses if c.orientation), None),
-            avoid=avoid, alternatives=main.alternatives if main else (), ambiguous=ambiguous,
-            cost_parameters=H, clauses=tuple(clauses), dgg_ms=elapsed, reason=reason, question=question,
+            avoid=avoid,
+            alternatives=main.alternatives if main else (),
+            ambiguous=ambiguous,
+            cost_parameters=H,
+            clauses=tuple(clauses),
+            dgg_ms=elapsed,
+            reason=reason,
+            question=question,
             evidence=evidence,
         )
 
@@ -700,21 +798,27 @@ def _merge_constraints(main: ClauseResult, others, avoid, scene, grounder) -> Co
                 p[2] += 0.5 * scene.sizes[i, 2] + 0.05
                 if not any(np.allclose(p, s) for s in sources):
                     sources.append(p)
-        changes.update(repulsion_sources=np.array(sources).reshape(-1, 3), repulsion_weight=max(H.repulsion_weight, 3.0),
-                       repulsion_constant=H.repulsion_constant)
+        changes.update(
+            repulsion_sources=np.array(sources).reshape(-1, 3),
+            repulsion_weight=max(H.repulsion_weight, 3.0),
+            repulsion_constant=H.repulsion_constant,
+        )
     for c in others:
         if c.cost_parameters is None:
             continue
         if c.orientation:
-            changes.update(upvector_weight=max(H.upvector_weight, c.cost_parameters.upvector_weight),
-                           target_upvector=c.cost_parameters.target_upvector)
+            changes.update(
+                upvector_weight=max(H.upvector_weight, c.cost_parameters.upvector_weight),
+                target_upvector=c.cost_parameters.target_upvector,
+            )
         if c.speed:
             changes.update(speed_weight=c.cost_parameters.speed_weight, max_speed=c.cost_parameters.max_speed)
     return H.replace(**changes) if changes else H
 
 
-def _decision_nodes(root: NodeInference, vp: NodeInference | None,
-                    free_object: NodeInference | None = None) -> list[NodeInference]:
+def _decision_nodes(
+    root: NodeInference, vp: NodeInference | None, free_object: NodeInference | None = None
+) -> list[NodeInference]:
     """The nodes whose groundings make the outcome: the root (a negation), the command, its
     object, places, modifiers and distances, and the landmarks of its places. For an object the
     speaker lets the robot choose (`free_object`), its description counts, not which one."""
@@ -729,12 +833,15 @@ def _decision_nodes(root: NodeInference, vp: NodeInference | None,
 
 
 def _is_indefinite(object_node: NodeInference) -> bool:
-    """"a red block", "any one", "one of the red blocks": the speaker lets the robot choose."""
+    """ "a red block", "any one", "one of the red blocks": the speaker lets the robot choose."""
     words = [w.lower() for w in object_node.node.words]
     if words[:1] and words[0] in INDEFINITE_WORDS:
         return True
-    return any(isinstance(c.candidates[c.best], Location) and c.candidates[c.best].relation == "member_of"
-               for c in object_node.walk() if c.node.kind == "PP")
+    return any(
+        isinstance(c.candidates[c.best], Location) and c.candidates[c.best].relation == "member_of"
+        for c in object_node.walk()
+        if c.node.kind == "PP"
+    )
 
 
 def _question(clause: ClauseResult, scene: Scene) -> str:
@@ -762,12 +869,31 @@ def _question(clause: ClauseResult, scene: Scene) -> str:
 
 
 def _not_understood_clause(node) -> ClauseResult:
-    return ClauseResult(text=" ".join(node.words), parse=node.bracketed(), command=None, negated=False, object=None,
-                        reference=None, relation=None, perspective="robot", direction=None, direction_vector_W=None,
-                        distance_m=None, amount=None, speed=None, speed_zone=None, orientation=None, avoid=(),
-                        alternatives=(), ambiguous=False, probability=0.0, understood=False, cost_parameters=None,
-                        latent_key="", phrases=({"kind": node.kind, "words": " ".join(node.words), "grounding": "None",
-                                                 "probability": 0.0},))
+    return ClauseResult(
+        text=" ".join(node.words),
+        parse=node.bracketed(),
+        command=None,
+        negated=False,
+        object=None,
+        reference=None,
+        relation=None,
+        perspective="robot",
+        direction=None,
+        direction_vector_W=None,
+        distance_m=None,
+        amount=None,
+        speed=None,
+        speed_zone=None,
+        orientation=None,
+        avoid=(),
+        alternatives=(),
+        ambiguous=False,
+        probability=0.0,
+        understood=False,
+        cost_parameters=None,
+        latent_key="",
+        phrases=({"kind": node.kind, "words": " ".join(node.words), "grounding": "None", "probability": 0.0},),
+    )
 
 
 def _sigmoid(x):
@@ -863,13 +989,25 @@ def _warm_up_world() -> World:
     """Two red blocks and a cup on a table, for Grounder.warm_up."""
     from dgg_drake.world import RobotState, WorldObject, pose_from_xyz_rpy_deg  # noqa: PLC0415
 
-    objects = [WorldObject("table", "table", "white", np.array([0.8, 1.2, 0.72]), pose_from_xyz_rpy_deg([0.95, 0.0, 0.36]))]
-    for name, category, colour, y in (("block_1", "block", "red", 0.2), ("block_2", "block", "red", -0.2),
-                                      ("cup", "cup", "white", 0.0)):
-        objects.append(WorldObject(name, category, colour, np.array([0.05, 0.05, 0.05]),
-                                   pose_from_xyz_rpy_deg([0.75, y, 0.745])))
-    robot = RobotState(q=np.zeros(7), v=np.zeros(7), X_WG=pose_from_xyz_rpy_deg([0.5, 0.0, 1.0]), V_WG=np.zeros(6),
-                       X_WB=pose_from_xyz_rpy_deg([0.0, 0.0, 0.0]), holding=None)
+    objects = [
+        WorldObject("table", "table", "white", np.array([0.8, 1.2, 0.72]), pose_from_xyz_rpy_deg([0.95, 0.0, 0.36]))
+    ]
+    for name, category, colour, y in (
+        ("block_1", "block", "red", 0.2),
+        ("block_2", "block", "red", -0.2),
+        ("cup", "cup", "white", 0.0),
+    ):
+        objects.append(
+            WorldObject(name, category, colour, np.array([0.05, 0.05, 0.05]), pose_from_xyz_rpy_deg([0.75, y, 0.745]))
+        )
+    robot = RobotState(
+        q=np.zeros(7),
+        v=np.zeros(7),
+        X_WG=pose_from_xyz_rpy_deg([0.5, 0.0, 1.0]),
+        V_WG=np.zeros(6),
+        X_WB=pose_from_xyz_rpy_deg([0.0, 0.0, 0.0]),
+        holding=None,
+    )
     return World(objects=tuple(objects), robot=robot, X_WS=pose_from_xyz_rpy_deg([1.6, 0.0, 1.6], [0.0, 0.0, 180.0]))
 
 

@@ -19,7 +19,8 @@ it (`normalized_text`).
     resolve_topic(tokens, tags)                 # "the red one , pick it up" -> "pick the red one up"
     merge_topic_sentences(sentences, tag)       # "the red one . pick it up" -> one sentence, as above
     complete_fragment(tokens, tags)             # "on the plate" -> "put it on the plate"
-    negation_last(tokens)                       # "do n't put it on x , put it on y" -> "put it on y , but do n't put it on x"
+    negation_last(tokens)                       # "do n't put it on x , put it on y"
+                                                #   -> "put it on y , but do n't put it on x"
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
     hand_over(tokens, tags)                     # "bring the cup to me" -> "the cup" (as "bring me the cup")
     plain_manner(tokens)                        # "nice and slowly" -> "slowly"; "a bit more" -> "a bit"
@@ -40,17 +41,56 @@ NP_START_TAGS = frozenset({"DT", "JJ", "JJS", "ORD", "NN", "NNS", "CD", "PRPS"})
 VERB_TAGS = frozenset({"VB"})
 OBJECT_PRONOUNS = frozenset({"it", "them", "that", "this", "those", "these"})
 """Words that stand for an object named elsewhere ("grab it", "grab that")."""
-ECHO_SEGMENTS = frozenset({("that", "one"), ("this", "one"), ("that",), ("this",), ("that", "one", "there"),
-                           ("the", "one"), ("that", "'s", "the", "one"), ("that", "is", "the", "one"),
-                           ("yes",), ("right",)})
+ECHO_SEGMENTS = frozenset(
+    {
+        ("that", "one"),
+        ("this", "one"),
+        ("that",),
+        ("this",),
+        ("that", "one", "there"),
+        ("the", "one"),
+        ("that", "'s", "the", "one"),
+        ("that", "is", "the", "one"),
+        ("yes",),
+        ("right",),
+    }
+)
 """Comma-separated asides that only point again at the noun phrase just said ("the red block, yeah that one, ...")."""
-PLACE_PREPOSITIONS = frozenset({"on", "onto", "in", "into", "inside", "next", "beside", "near", "behind", "between",
-                                "under", "over", "above", "below", "atop", "to", "by", "alongside", "right", "just",
-                                "closer", "toward", "towards", "away", "far", "back"})
+PLACE_PREPOSITIONS = frozenset(
+    {
+        "on",
+        "onto",
+        "in",
+        "into",
+        "inside",
+        "next",
+        "beside",
+        "near",
+        "behind",
+        "between",
+        "under",
+        "over",
+        "above",
+        "below",
+        "atop",
+        "to",
+        "by",
+        "alongside",
+        "right",
+        "just",
+        "closer",
+        "toward",
+        "towards",
+        "away",
+        "far",
+        "back",
+    }
+)
 """Words a place phrase may start with ("on the plate", "next to the cup", "to the left of the bowl",
 "right next to it", "back in the bowl")."""
-DIRECTION_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("direction=")
-                            for word in words) | {"forwards", "backwards", "upwards", "downwards", "further"}
+DIRECTION_WORDS = frozenset(
+    word for key, words in lexicon.SEEDS.items() if key.startswith("direction=") for word in words
+) | {"forwards", "backwards", "upwards", "downwards", "further"}
 """Words that name a direction of motion ("up", "left", "higher")."""
 SPEED_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("speed=") for word in words)
 """Words that name a speed ("slowly", "faster")."""
@@ -84,9 +124,14 @@ def _join(parts: Sequence[Sequence[str]]) -> list[str]:
 
 def _is_noun_phrase(tokens: Sequence[str], tags: Sequence[str]) -> bool:
     """Whether a segment is a noun phrase on its own: it starts like one, names a noun and has no verb."""
-    return (bool(tokens) and tags[0] in NP_START_TAGS and tokens[0] not in OBJECT_PRONOUNS - {"that", "this"}
-            and any(t in ("NN", "NNS") for t in tags) and not any(t in VERB_TAGS for t in tags)
-            and tuple(tokens) not in ECHO_SEGMENTS)
+    return (
+        bool(tokens)
+        and tags[0] in NP_START_TAGS
+        and tokens[0] not in OBJECT_PRONOUNS - {"that", "this"}
+        and any(t in ("NN", "NNS") for t in tags)
+        and not any(t in VERB_TAGS for t in tags)
+        and tuple(tokens) not in ECHO_SEGMENTS
+    )
 
 
 def _pronoun_position(tokens: Sequence[str], tags: Sequence[str]) -> int:
@@ -95,10 +140,14 @@ def _pronoun_position(tokens: Sequence[str], tags: Sequence[str]) -> int:
         word = tokens[k]
         if word in ("it", "them"):
             return k
-        if word in ("that", "this") and (k + 1 == len(tokens) or tokens[k + 1] in _AFTER_PRONOUN
-                                         or tags[k + 1] not in ("NN", "NNS", "JJ", "JJS", "ORD") and tokens[k + 1] != "one"):
+        if word in ("that", "this") and (
+            k + 1 == len(tokens)
+            or tokens[k + 1] in _AFTER_PRONOUN
+            or tags[k + 1] not in ("NN", "NNS", "JJ", "JJS", "ORD")
+            and tokens[k + 1] != "one"
+        ):
             return k
-        if word in ("that", "this") and tokens[k + 1:k + 2] == ["one"]:
+        if word in ("that", "this") and tokens[k + 1 : k + 2] == ["one"]:
             return k
     return -1
 
@@ -115,9 +164,13 @@ def merge_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
         previous = out[-1]
         if part[:1] in (["the"], ["that"]) and "one" in part[1:4] and previous and previous[-1] in _CATEGORY_WORDS:
             k = part.index("one")
-            adjectives, rest = part[1:k], part[k + 1:]
-            if all(w in _COLOUR_WORDS or lexicon.CLOSED_CLASS_TAGS.get(w) in ("JJ", "JJS") or w in ("big", "small", "little", "large", "tall")
-                   for w in adjectives) and (adjectives or rest):
+            adjectives, rest = part[1:k], part[k + 1 :]
+            if all(
+                w in _COLOUR_WORDS
+                or lexicon.CLOSED_CLASS_TAGS.get(w) in ("JJ", "JJS")
+                or w in ("big", "small", "little", "large", "tall")
+                for w in adjectives
+            ) and (adjectives or rest):
                 out[-1] = [*previous[:-1], *[w for w in adjectives if w not in previous], previous[-1], *rest]
                 continue
         out.append(part)
@@ -139,7 +192,7 @@ def _remark_subject(part: Sequence[str]) -> list[str] | None:
                 return None
             if not subject or subject in (["it"], ["this"], ["that"]) or not any(w in _CATEGORY_WORDS for w in subject):
                 return []
-            rest = list(part[h + 1:])
+            rest = list(part[h + 1 :])
             return subject + rest if rest[:1] and rest[0] in PLACE_PREPOSITIONS and rest[0] != "in" else subject
         if word in _CATEGORY_WORDS or word == "one" or h == 0 and word in ("it", "this", "that"):
             continue  # ("that" after a noun starts a relative clause: no remark)
@@ -156,7 +209,7 @@ def drop_remarks(tokens: list[str], tags: Sequence[str]) -> list[str]:
         return tokens
     parts, k, part_tags = segments(tokens), 0, []
     for part in parts:
-        part_tags.append(tags[k:k + len(part)])
+        part_tags.append(tags[k : k + len(part)])
         k += len(part) + 1
     subject: list[str] = []
     index = 0
@@ -168,9 +221,9 @@ def drop_remarks(tokens: list[str], tags: Sequence[str]) -> list[str]:
     command = parts[index]
     at = _pronoun_position(command, part_tags[index]) if subject else -1
     if at >= 0:
-        width = 2 if command[at + 1:at + 2] == ["one"] else 1
-        command = [*command[:at], *subject, *command[at + width:]]
-    return _join([command, *parts[index + 1:]])
+        width = 2 if command[at + 1 : at + 2] == ["one"] else 1
+        command = [*command[:at], *subject, *command[at + width :]]
+    return _join([command, *parts[index + 1 :]])
 
 
 _AFTER_PRONOUN = PLACE_PREPOSITIONS | {"up", "down", "over", "away", "there", "here", "for", "and", "then"}
@@ -187,7 +240,7 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
     parts, part_tags, k = [], [], 0
     for part in segments(tokens):
         parts.append(part)
-        part_tags.append(list(tags[k:k + len(part)]))
+        part_tags.append(list(tags[k : k + len(part)]))
         k += len(part) + 1
     while len(parts) > 2 and tuple(parts[0]) in ECHO_SEGMENTS:  # "that one , the green block , grab it"
         parts, part_tags = parts[1:], part_tags[1:]
@@ -213,11 +266,11 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
     at = _pronoun_position(command, command_tags)
     if at < 0:
         return tokens
-    width = 2 if command[at + 1:at + 2] == ["one"] else 1
+    width = 2 if command[at + 1 : at + 2] == ["one"] else 1
     if topic[0] in ("that", "this", "those", "these"):
         topic = ["the", *topic[1:]]
-    rewritten = [*command[:at], *topic, *command[at + width:]]
-    return _join([rewritten, *parts[index + 1:]])
+    rewritten = [*command[:at], *topic, *command[at + width :]]
+    return _join([rewritten, *parts[index + 1 :]])
 
 
 def merge_topic_sentences(sentences: list[list[str]], tag) -> list[list[str]]:
@@ -244,16 +297,18 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
     phrase as a request for it), are returned as they are."""
     parts = segments(tokens)
     if len(parts) > 1 and tuple(parts[0]) in CORRECTION_MARKERS:  # "no , on the plate"
-        rest = tokens[len(parts[0]) + 1:]
-        completed = complete_fragment(rest, tags[len(parts[0]) + 1:])
+        rest = tokens[len(parts[0]) + 1 :]
+        completed = complete_fragment(rest, tags[len(parts[0]) + 1 :])
         return completed if completed is not rest else tokens
-    if not tokens or any(t in VERB_TAGS and w not in DIRECTION_WORDS and not (k == 0 and w in FRAGMENT_STARTS)
-                         for k, (w, t) in enumerate(zip(tokens, tags))):
+    if not tokens or any(
+        t in VERB_TAGS and w not in DIRECTION_WORDS and not (k == 0 and w in FRAGMENT_STARTS)
+        for k, (w, t) in enumerate(zip(tokens, tags))
+    ):
         return tokens  # ("closer" and "higher" may be tagged as verbs)
     if len(parts) == 2 and parts[0][:1] == ["not"]:  # "not there , on the plate"
         first, second = parts[0], parts[1]
-        done_first = complete_fragment(first, tags[:len(first)])
-        done_second = complete_fragment(second, tags[len(first) + 1:])
+        done_first = complete_fragment(first, tags[: len(first)])
+        done_second = complete_fragment(second, tags[len(first) + 1 :])
         if done_first is not first and done_second is not second:
             # "not there": where the previous line was going, which the new place replaces
             # (kept, "there" would be read as this sentence's own place)
@@ -266,8 +321,13 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
         if body in (["there"], ["here"]):
             return [*negation, "put", "it", *body]
     first = body[0]
-    if first in PLACE_PREPOSITIONS and first not in DIRECTION_WORDS - {"right", "back"} and len(body) > 1 \
-            and any(w in PLACE_PREPOSITIONS for w in body[:3]) and _has_landmark(body):
+    if (
+        first in PLACE_PREPOSITIONS
+        and first not in DIRECTION_WORDS - {"right", "back"}
+        and len(body) > 1
+        and any(w in PLACE_PREPOSITIONS for w in body[:3])
+        and _has_landmark(body)
+    ):
         return [*negation, "put", "it", *body]
     if not negation and first in DIRECTION_WORDS:
         amount = body[1:]
@@ -275,18 +335,30 @@ def complete_fragment(tokens: list[str], tags: Sequence[str]) -> list[str]:
             return ["move", first]
         if amount[0] in ("a", "an", "some") or tags[len(tokens) - len(amount)] in ("CD", "AMT"):
             return ["move", *amount, first]
-    if not negation and (first in SPEED_WORDS or first == "more" and body[1:2] and body[1] in SPEED_WORDS) \
-            and all(w in SPEED_WORDS or w in ("more", "a", "bit", "little", "lot", "much") for w in body):
+    if (
+        not negation
+        and (first in SPEED_WORDS or first == "more" and body[1:2] and body[1] in SPEED_WORDS)
+        and all(w in SPEED_WORDS or w in ("more", "a", "bit", "little", "lot", "much") for w in body)
+    ):
         return ["move", *body]  # "slower" (frontend: "more slowly"), "faster"
-    if not negation and first in ("a", "an", "some") and len(body) > 2 and tags[1] == "AMT" \
-            and any(w in DIRECTION_WORDS for w in body[2:]):
+    if (
+        not negation
+        and first in ("a", "an", "some")
+        and len(body) > 2
+        and tags[1] == "AMT"
+        and any(w in DIRECTION_WORDS for w in body[2:])
+    ):
         return ["move", *body]
     return tokens
 
 
 def _has_landmark(body: Sequence[str]) -> bool:
-    return any(w in ("the", "it", "that", "this", "there", "here", "me", "you", "them") or w in _CATEGORY_WORDS
-               or w in _COLOUR_WORDS for w in body[1:])
+    return any(
+        w in ("the", "it", "that", "this", "there", "here", "me", "you", "them")
+        or w in _CATEGORY_WORDS
+        or w in _COLOUR_WORDS
+        for w in body[1:]
+    )
 
 
 _CATEGORY_WORDS = vocabulary.category_words()
@@ -295,7 +367,7 @@ _COLOUR_WORDS = vocabulary.colour_words()
 
 def _negation_length(tokens: Sequence[str]) -> int:
     for phrase in NEGATIONS[:3]:
-        if tuple(tokens[:len(phrase)]) == phrase:
+        if tuple(tokens[: len(phrase)]) == phrase:
             return len(phrase)
     return 0
 
@@ -312,15 +384,21 @@ def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
     if second[:1] in (["but"], ["and"], ["instead"]):
         second = second[1:]
     start = len(parts[0]) + 1 + (len(parts[1]) - len(second))
-    if parts[0][:1] == ["not"] and len(parts[0]) > 1 and parts[0][1] in ("the", "that", "this") \
-            and _is_noun_phrase(second, tags[start:]):
+    if (
+        parts[0][:1] == ["not"]
+        and len(parts[0]) > 1
+        and parts[0][1] in ("the", "that", "this")
+        and _is_noun_phrase(second, tags[start:])
+    ):
         return [*second, ",", *parts[0]]
     if not _negation_length(parts[0]) or not second or tags[start] not in VERB_TAGS or _negation_length(second):
         return tokens
     return [*second, ",", "but", *parts[0]]
 
 
-def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[str], marked: bool = False) -> list[str]:
+def correct_previous(
+    tokens: list[str], tags: Sequence[str], previous: Sequence[str], marked: bool = False
+) -> list[str]:
     """A correction of one noun phrase of the previous sentence ("not the bowl , the plate", "the
     plate , not the bowl", "no , the plate not the bowl") said as the previous sentence with the
     noun phrase replaced: after "put it in the bowl" -> "put it on the plate". The preposition
@@ -350,7 +428,14 @@ def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[
     wrong = negated[0][1:]
     right = parts[1] if parts[0] is negated[0] else parts[0]
     wrong_head, right_head = _head(wrong), _head(right)
-    if not wrong or not right or wrong_head is None or right_head is None or wrong_head == right_head and wrong == right:
+    if (
+        not wrong
+        or not right
+        or wrong_head is None
+        or right_head is None
+        or wrong_head == right_head
+        and wrong == right
+    ):
         return tokens
     start = find_phrase(previous, wrong)
     if start < 0:
@@ -360,11 +445,11 @@ def correct_previous(tokens: list[str], tags: Sequence[str], previous: Sequence[
 
 def _replace(previous: Sequence[str], span: tuple[int, int], noun_phrase: list[str]) -> list[str]:
     """`previous` with the noun phrase at `span` replaced, its preposition fitted to the new one."""
-    before = list(previous[:span[0]])
+    before = list(previous[: span[0]])
     head = _head(noun_phrase)
     if before and before[-1] in SUPPORT_WORDS and head is not None:
         before[-1] = _preposition_for(before[-1], head)
-    return [*before, *noun_phrase, *previous[span[1]:]]
+    return [*before, *noun_phrase, *previous[span[1] :]]
 
 
 def _landmark_span(previous: Sequence[str]) -> tuple[int, int] | None:
@@ -391,20 +476,31 @@ def find_phrase(tokens: Sequence[str], phrase: Sequence[str]) -> int:
     """Index of the first occurrence of `phrase` in `tokens`, or -1."""
     n = len(phrase)
     for k in range(len(tokens) - n + 1):
-        if list(tokens[k:k + n]) == list(phrase):
+        if list(tokens[k : k + n]) == list(phrase):
             return k
     return -1
 
 
 _HOLDS = {c.name: c.holds for c in vocabulary.CATEGORY_INFO}
 _HOLDERS = frozenset(vocabulary.SUPPORT_CATEGORIES)
-CORRECTION_MARKERS = frozenset({("no",), ("sorry",), ("no", "sorry"), ("oops",), ("wait",), ("no", "wait"), ("no", "no"),
-                                ("nope",), ("no", "no", "no")})
+CORRECTION_MARKERS = frozenset(
+    {
+        ("no",),
+        ("sorry",),
+        ("no", "sorry"),
+        ("oops",),
+        ("wait",),
+        ("no", "wait"),
+        ("no", "no"),
+        ("nope",),
+        ("no", "no", "no"),
+    }
+)
 """Comma-separated words a correction starts with ("no, not the bowl, the plate")."""
 
 
 def _preposition_for(preposition: str, category: str) -> str:
-    """"in" becomes "on" before a category things only go on (a plate), and the reverse."""
+    """ "in" becomes "on" before a category things only go on (a plate), and the reverse."""
     holds = _HOLDS.get(category, frozenset())
     kind = "in" if preposition in ("in", "into", "inside") else "on"
     if len(holds) == 1 and kind not in holds:
@@ -423,14 +519,14 @@ PUT_DOWN_VERBS = frozenset({"put", "set", "lay", "place"})
 
 
 def complete_put_down(tokens: list[str], tags: Sequence[str]) -> list[str]:
-    """"put it down" that says no place, said with the place "down" means here, the table under
+    """ "put it down" that says no place, said with the place "down" means here, the table under
     it: "put it down gently" -> "put it down on the table gently"."""
     for k in range(2, len(tokens)):
         if tokens[k] == "down" and tokens[k - 2] in PUT_DOWN_VERBS and tokens[k - 1] in ("it", "them", "that", "this"):
-            rest = tokens[k + 1:]
+            rest = tokens[k + 1 :]
             if any(w in PLACE_PREPOSITIONS - {"right", "just"} or w in ("there", "here", "where") for w in rest):
                 return tokens
-            return [*tokens[:k + 1], "on", "the", "table", *rest]
+            return [*tokens[: k + 1], "on", "the", "table", *rest]
     return tokens
 
 
@@ -438,15 +534,19 @@ HAND_OVER_VERBS = frozenset({"bring", "hand", "give", "pass", "fetch", "get"})
 
 
 def hand_over(tokens: list[str], tags: Sequence[str]) -> list[str]:
-    """"bring the white can to me" (or "... here") said as the front end says "bring me the white can": the noun
+    """ "bring the white can to me" (or "... here") said as the front end says "bring me the white can": the noun
     phrase alone, which the model reads as a request for it (frontend.py's want frames)."""
     end = 2 if tokens[-2:] == ["to", "me"] else 1 if tokens[-1:] == ["here"] else 0
     if len(tokens) > end + 1 and end and tokens[0] in HAND_OVER_VERBS:
         middle, middle_tags = tokens[1:-end], tags[1:-end]
         if middle[-1:] == ["over"]:
             middle, middle_tags = middle[:-1], middle_tags[:-1]
-        if middle and middle_tags[0] in NP_START_TAGS and not any(t in VERB_TAGS for t in middle_tags) \
-                and middle[0] not in OBJECT_PRONOUNS:
+        if (
+            middle
+            and middle_tags[0] in NP_START_TAGS
+            and not any(t in VERB_TAGS for t in middle_tags)
+            and middle[0] not in OBJECT_PRONOUNS
+        ):
             return list(middle)
     return tokens
 
@@ -463,8 +563,13 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
         return tokens
     out = [parts[0]]
     for part in parts[1:]:
-        if len(part) == 2 and part[0] in ("my", "your") and part[1] in SIDE_WORDS and out[-1] \
-                and not any(w in ("left", "right", "side") for w in out[-1]):
+        if (
+            len(part) == 2
+            and part[0] in ("my", "your")
+            and part[1] in SIDE_WORDS
+            and out[-1]
+            and not any(w in ("left", "right", "side") for w in out[-1])
+        ):
             out[-1] = [*out[-1], "on", *part]
         else:
             out.append(part)
@@ -475,16 +580,16 @@ _AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag ==
 
 
 def plain_manner(tokens: list[str]) -> list[str]:
-    """"nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
+    """ "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
     is "a bit")."""
     if "nice" not in tokens and "more" not in tokens:
         return tokens
     out = []
     for i, word in enumerate(tokens):
-        following = tokens[i + 1:i + 3]
+        following = tokens[i + 1 : i + 3]
         if word == "nice" and following[:1] == ["and"] and following[1:] and following[1] in SPEED_WORDS:
             continue
-        if word == "and" and tokens[i - 1:i] == ["nice"] and following[:1] and following[0] in SPEED_WORDS:
+        if word == "and" and tokens[i - 1 : i] == ["nice"] and following[:1] and following[0] in SPEED_WORDS:
             continue
         if word == "more" and i and tokens[i - 1] in _AMOUNTS:
             continue

@@ -100,7 +100,7 @@ class FactorModel:
                     classifier.fit(X, y)
                     coef = classifier.coef_[0]
                     table = coef[: n_words * n_tokens].reshape(n_words, n_tokens)
-                    dense = coef[n_words * n_tokens:]
+                    dense = coef[n_words * n_tokens :]
                     intercept = float(classifier.intercept_[0])
                 self.trained_rows_[kind] = len(y)
             self.word_token_[kind] = table
@@ -176,9 +176,13 @@ class FactorModel:
             intercept = np.asarray(arrays[f"factor_{kind}_intercept"], dtype=float)
             expected = (len(space.words), space.num_tokens(kind))
             if table.shape != expected:
-                raise ValueError(f"factor {kind}: word x token table has shape {table.shape}, the vocabulary needs {expected}")
+                raise ValueError(
+                    f"factor {kind}: word x token table has shape {table.shape}, the vocabulary needs {expected}"
+                )
             if dense.shape != (dense_size(kind),):
-                raise ValueError(f"factor {kind}: dense coefficients have shape {dense.shape}, expected ({dense_size(kind)},)")
+                raise ValueError(
+                    f"factor {kind}: dense coefficients have shape {dense.shape}, expected ({dense_size(kind)},)"
+                )
             if intercept.shape != (1,) or not np.all(np.isfinite(table)) or not np.all(np.isfinite(dense)):
                 raise ValueError(f"factor {kind}: coefficients are not finite or the intercept is malformed")
             model.word_token_[kind], model.dense_coef_[kind], model.intercept_[kind] = table, dense, float(intercept[0])

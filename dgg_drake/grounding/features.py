@@ -178,8 +178,13 @@ def names_row_membership(node: PhraseNode) -> bool:
     "of the line closest to you"): a PP of membership whose noun phrase's head is a row noun."""
     if node.kind != "PP" or not node.words or node.words[-1] not in ROW_MEMBER_PREPOSITIONS:
         return False
-    return any(w in lexicon.ROW_NOUNS for np_child in node.children for c in np_child.children
-               if c.kind == "NOUN" for w in c.words)
+    return any(
+        w in lexicon.ROW_NOUNS
+        for np_child in node.children
+        for c in np_child.children
+        if c.kind == "NOUN"
+        for w in c.words
+    )
 
 
 def is_negated_attribute(node: PhraseNode) -> bool:
@@ -342,11 +347,15 @@ class FeatureContext:
         """Known token ids of noun-phrase candidates (scene-dependent: held, previous, approached),
         computed once per clause for the scene's candidate list."""
         if self._np_token_cache is None:
-            self._np_token_cache = {g: self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
-                                    for g in self.np_candidate_list()}
+            self._np_token_cache = {
+                g: self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
+                for g in self.np_candidate_list()
+            }
         cache = self._np_token_cache
-        return [cache[g] if g in cache else self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
-                for g in candidates]
+        return [
+            cache[g] if g in cache else self.space.token_ids_of("NP", candidate_tokens("NP", g, self.scene))
+            for g in candidates
+        ]
 
 
 def candidate_tokens(kind: str, g: Grounding, scene: Scene) -> tuple[str, ...]:
@@ -410,8 +419,9 @@ def _slot_features(kind: str, candidate_token_lists, phrase_sims: np.ndarray, se
     out = np.zeros((len(candidate_token_lists), 2 * len(slots)))
     if not slots:
         return out
-    best_of_slot = np.array([float(phrase_sims[seeds.slot_tokens[slot]].max()) if seeds.slot_tokens.get(slot) else 0.0
-                             for slot in slots])
+    best_of_slot = np.array(
+        [float(phrase_sims[seeds.slot_tokens[slot]].max()) if seeds.slot_tokens.get(slot) else 0.0 for slot in slots]
+    )
     rows, columns, positions, allowed = [], [], [], []
     for c, tokens in enumerate(candidate_token_lists):
         cols, pos, ok = _slot_codes(kind, tokens, seeds)
@@ -448,9 +458,15 @@ def _landmark_type(g: Grounding, scene: Scene) -> int:
     return 1
 
 
-def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: FeatureContext,
-                        parent_kind: str | None, relation_beam: int | None = None,
-                        landmark_beam: np.ndarray | None = None, unseen_words: bool = False) -> NodeFeatures:
+def build_node_features(
+    node: PhraseNode,
+    children: list[NodeFeatures],
+    ctx: FeatureContext,
+    parent_kind: str | None,
+    relation_beam: int | None = None,
+    landmark_beam: np.ndarray | None = None,
+    unseen_words: bool = False,
+) -> NodeFeatures:
     """Candidates and unary features of `node` given its children's NodeFeatures.
 
     Args:
@@ -544,8 +560,9 @@ def build_node_features(node: PhraseNode, children: list[NodeFeatures], ctx: Fea
     else:
         word_ids = np.zeros(0, dtype=int)
         token_ids = [np.zeros(0, dtype=int) for _ in candidates]
-    return NodeFeatures(node, candidates, bound, word_ids, token_ids, unary, comparison,
-                        object_count=scene.count if kind == "NP" else 0)
+    return NodeFeatures(
+        node, candidates, bound, word_ids, token_ids, unary, comparison, object_count=scene.count if kind == "NP" else 0
+    )
 
 
 def _best_relations(node, words, phrase_sims, ctx, beam):
@@ -626,15 +643,24 @@ def _vp_pairs(parent: NodeFeatures, child: NodeFeatures, scene: Scene, size: int
                 types[c, _NUM_RELATIONS + _landmark_type(h.landmark, scene)] = 1.0
         out = np.zeros((P, C, size))
         for p, k in enumerate(commands):
-            out[p, :, k * _NUM_RELATIONS:(k + 1) * _NUM_RELATIONS] = types[:, :_NUM_RELATIONS]
+            out[p, :, k * _NUM_RELATIONS : (k + 1) * _NUM_RELATIONS] = types[:, :_NUM_RELATIONS]
             base = _NUM_COMMANDS * _NUM_RELATIONS + k * len(_LANDMARK_TYPES)
-            out[p, :, base:base + len(_LANDMARK_TYPES)] = types[:, _NUM_RELATIONS:]
+            out[p, :, base : base + len(_LANDMARK_TYPES)] = types[:, _NUM_RELATIONS:]
         return out
     elif child_kind == "MOD":
         width = 4
         types = np.zeros((C, 4))
         for c, h in enumerate(child.candidates):
-            types[c, 0 if isinstance(h, Direction) else 1 if isinstance(h, Speed) else 2 if isinstance(h, Orientation) else 3] = 1
+            types[
+                c,
+                0
+                if isinstance(h, Direction)
+                else 1
+                if isinstance(h, Speed)
+                else 2
+                if isinstance(h, Orientation)
+                else 3,
+            ] = 1
     else:  # DIST
         width = 2
         types = np.zeros((C, 2))
@@ -642,7 +668,7 @@ def _vp_pairs(parent: NodeFeatures, child: NodeFeatures, scene: Scene, size: int
             types[c, 0 if isinstance(h, Distance) else 1] = 1
     out = np.zeros((P, C, size))
     for p, k in enumerate(commands):
-        out[p, :, k * width:(k + 1) * width] = types
+        out[p, :, k * width : (k + 1) * width] = types
     return out
 
 
@@ -653,8 +679,9 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
     objects), then gathered; sets, agents and "there" are handled one by one.
     """
     scene = ctx.scene
-    object_index = np.array([scene.names.index(g.name) if isinstance(g, ObjectGrounding) else -1
-                             for g in parent.candidates])
+    object_index = np.array(
+        [scene.names.index(g.name) if isinstance(g, ObjectGrounding) else -1 for g in parent.candidates]
+    )
     is_object = object_index >= 0
     full = _np_object_pairs(parent, child, ctx, size)  # (N, C, size)
     out = np.zeros((len(parent.candidates), len(child.candidates), size))
@@ -675,8 +702,11 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
                         satisfied, graded = row_selection(scene, child.candidates, row_sets, row_sets.index(members))
                         out[p, :, 0], out[p, :, 1], out[p, :, 2] = satisfied, graded, 1.0 - satisfied
         if child.node.kind == "PP":
-            of_sets = [(c, frozenset(h.landmark.names)) for c, h in enumerate(child.candidates)
-                       if isinstance(h, Location) and h.relation == "member_of" and isinstance(h.landmark, ObjectSet)]
+            of_sets = [
+                (c, frozenset(h.landmark.names))
+                for c, h in enumerate(child.candidates)
+                if isinstance(h, Location) and h.relation == "member_of" and isinstance(h.landmark, ObjectSet)
+            ]
             for p in others:
                 g = parent.candidates[p]
                 if isinstance(g, ObjectSet):

@@ -105,86 +105,343 @@ class Reading:
     refusal: str = ""
 
     def to_dict(self) -> dict:
-        return {"normalized_text": self.normalized, "corrections": [c.to_dict() for c in self.corrections],
-                "context": list(self.context)}
+        return {
+            "normalized_text": self.normalized,
+            "corrections": [c.to_dict() for c in self.corrections],
+            "context": list(self.context),
+        }
 
 
 # ----------------------------------------------------------------------------------- word lists
 _PUNCTUATION = numbers.PUNCTUATION
 _SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
 _CONTRACTIONS = {
-    "dont": "do n't", "doesnt": "does n't", "didnt": "did n't", "cant": "ca n't", "wont": "wo n't",
-    "isnt": "is n't", "arent": "are n't", "wasnt": "was n't", "couldnt": "could n't", "wouldnt": "would n't",
-    "shouldnt": "should n't", "thats": "that 's", "whats": "what 's", "theres": "there 's", "heres": "here 's",
-    "lets": "let 's", "im": "i 'm", "youre": "you 're", "ive": "i 've", "itll": "it 'll",
-    "don't": "do n't", "doesn't": "does n't", "didn't": "did n't", "can't": "ca n't", "won't": "wo n't",
-    "isn't": "is n't", "aren't": "are n't", "wasn't": "was n't", "couldn't": "could n't", "wouldn't": "would n't",
-    "shouldn't": "should n't", "that's": "that 's", "what's": "what 's", "there's": "there 's",
-    "here's": "here 's", "let's": "let 's", "it's": "it 's", "i'm": "i 'm", "you're": "you 're",
-    "i've": "i 've", "i'd": "i 'd", "i'll": "i 'll", "you'll": "you 'll", "we'll": "we 'll", "cannot": "ca n't",
+    "dont": "do n't",
+    "doesnt": "does n't",
+    "didnt": "did n't",
+    "cant": "ca n't",
+    "wont": "wo n't",
+    "isnt": "is n't",
+    "arent": "are n't",
+    "wasnt": "was n't",
+    "couldnt": "could n't",
+    "wouldnt": "would n't",
+    "shouldnt": "should n't",
+    "thats": "that 's",
+    "whats": "what 's",
+    "theres": "there 's",
+    "heres": "here 's",
+    "lets": "let 's",
+    "im": "i 'm",
+    "youre": "you 're",
+    "ive": "i 've",
+    "itll": "it 'll",
+    "don't": "do n't",
+    "doesn't": "does n't",
+    "didn't": "did n't",
+    "can't": "ca n't",
+    "won't": "wo n't",
+    "isn't": "is n't",
+    "aren't": "are n't",
+    "wasn't": "was n't",
+    "couldn't": "could n't",
+    "wouldn't": "would n't",
+    "shouldn't": "should n't",
+    "that's": "that 's",
+    "what's": "what 's",
+    "there's": "there 's",
+    "here's": "here 's",
+    "let's": "let 's",
+    "it's": "it 's",
+    "i'm": "i 'm",
+    "you're": "you 're",
+    "i've": "i 've",
+    "i'd": "i 'd",
+    "i'll": "i 'll",
+    "you'll": "you 'll",
+    "we'll": "we 'll",
+    "cannot": "ca n't",
 }
-_SHORTHAND = {"u": "you", "ur": "your", "pls": "please", "plz": "please", "plez": "please", "thx": "thanks",
-              "ty": "thanks", "gimme": "give me", "lemme": "let me", "wanna": "want to", "gonna": "going to",
-              "gotta": "got to", "cm.": "cm", "slower": "more slowly"}
-_FOLLOWS_ITS_AS_IT_IS = frozenset({"the", "a", "an", "not", "on", "in", "over", "under", "next", "near", "behind",
-                                   "that", "this", "there", "here", "too", "very", "fine", "ok", "okay", "going",
-                                   "one", "right", "left", "just", "already", "still", "now"})
+_SHORTHAND = {
+    "u": "you",
+    "ur": "your",
+    "pls": "please",
+    "plz": "please",
+    "plez": "please",
+    "thx": "thanks",
+    "ty": "thanks",
+    "gimme": "give me",
+    "lemme": "let me",
+    "wanna": "want to",
+    "gonna": "going to",
+    "gotta": "got to",
+    "cm.": "cm",
+    "slower": "more slowly",
+}
+_FOLLOWS_ITS_AS_IT_IS = frozenset(
+    {
+        "the",
+        "a",
+        "an",
+        "not",
+        "on",
+        "in",
+        "over",
+        "under",
+        "next",
+        "near",
+        "behind",
+        "that",
+        "this",
+        "there",
+        "here",
+        "too",
+        "very",
+        "fine",
+        "ok",
+        "okay",
+        "going",
+        "one",
+        "right",
+        "left",
+        "just",
+        "already",
+        "still",
+        "now",
+    }
+)
 _FILLERS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "hmm", "hm", "mm", "ah", "oh"})
-_CLAUSE_OPENERS = frozenset({"okay", "ok", "alright", "yeah", "yes", "yep", "well", "so", "now", "hey", "hi",
-                             "hello", "robot", "sure", "actually", "basically", "anyway", "thanks", "yo", "whoa",
-                             "sorry", "oops", "hmm"})
-_OPENING_PHRASES = tuple(tuple(p.split()) for p in (
-    "sorry to bother you", "excuse me", "i think", "i guess", "i believe", "i suppose", "if you please",
-))
+_CLAUSE_OPENERS = frozenset(
+    {
+        "okay",
+        "ok",
+        "alright",
+        "yeah",
+        "yes",
+        "yep",
+        "well",
+        "so",
+        "now",
+        "hey",
+        "hi",
+        "hello",
+        "robot",
+        "sure",
+        "actually",
+        "basically",
+        "anyway",
+        "thanks",
+        "yo",
+        "whoa",
+        "sorry",
+        "oops",
+        "hmm",
+    }
+)
+_OPENING_PHRASES = tuple(
+    tuple(p.split())
+    for p in (
+        "sorry to bother you",
+        "excuse me",
+        "i think",
+        "i guess",
+        "i believe",
+        "i suppose",
+        "if you please",
+    )
+)
 _CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops", "oh"})
 """A line that starts with one of these corrects the line before ("actually, the bowl")."""
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
-_SPEAKER_VIEW = tuple(tuple(p.split()) for p in (
-    "from my point of view", "from my perspective", "from my side", "from where i 'm standing",
-    "from where i am standing", "from where i stand", "as i see it", "as i look at it", "on my side",
-))
-_ROBOT_VIEW = tuple(tuple(p.split()) for p in (
-    "from your point of view", "from your perspective", "from your side", "as you see it", "as you look at it",
-    "from where you are", "from where you 're standing", "from where you are standing",
-))
-_ANYWHERE_DROPPED = (
-    ("please",), ("kindly",), ("thanks",), ("thank", "you"), ("cheers",),
-    ("when", "you", "get", "a", "chance"), ("when", "you", "get", "the", "chance"), ("when", "you", "can"),
-    ("whenever", "you", "can"), ("when", "you", "have", "a", "moment"), ("when", "you", "have", "a", "sec"),
-    ("if", "you", "can"), ("if", "you", "could"), ("if", "you", "would"), ("if", "possible"),
-    ("if", "you", "do", "n't", "mind"), ("if", "you", "dont", "mind"),
-    ("if", "it", "'s", "not", "too", "much", "trouble"), ("if", "it", "is", "not", "too", "much", "trouble"),
-    ("if", "it", "'s", "no", "trouble"), ("if", "that", "'s", "ok"), ("if", "that", "'s", "okay"),
-    ("if", "that", "is", "ok"), ("if", "that", "is", "okay"), ("real", "quick"), ("for", "me", "please"),
-    ("i", "think"), ("i", "guess"), ("i", "believe"), ("kind", "of"), ("sort", "of"),
+_SPEAKER_VIEW = tuple(
+    tuple(p.split())
+    for p in (
+        "from my point of view",
+        "from my perspective",
+        "from my side",
+        "from where i 'm standing",
+        "from where i am standing",
+        "from where i stand",
+        "as i see it",
+        "as i look at it",
+        "on my side",
+    )
 )
-_REQUEST_WRAPPERS = sorted((tuple(p.split()) for p in (
-    "could you", "can you", "would you", "will you", "could you possibly", "can you possibly",
-    "would you be able to", "are you able to", "would you be so kind as to", "do you think you could",
-    "do you think you can", "is it possible to", "is it possible for you to", "would it be possible to",
-    "would it be possible for you to", "i need you to", "i want you to", "i would like you to", "i 'd like you to",
-    "id like you to", "i would love for you to", "i 'd love for you to", "i need to", "i want to", "we need to",
-    "we need you to", "you need to", "you should", "you can", "you could", "you have to", "you must",
-    "you will", "you 're going to", "you are going to", "you 'll", "let 's", "let us", "go ahead and",
-    "try to", "try and", "could ya", "can ya", "i 'd like to", "i would like to",
-)), key=lambda p: -len(p))
+_ROBOT_VIEW = tuple(
+    tuple(p.split())
+    for p in (
+        "from your point of view",
+        "from your perspective",
+        "from your side",
+        "as you see it",
+        "as you look at it",
+        "from where you are",
+        "from where you 're standing",
+        "from where you are standing",
+    )
+)
+_ANYWHERE_DROPPED = (
+    ("please",),
+    ("kindly",),
+    ("thanks",),
+    ("thank", "you"),
+    ("cheers",),
+    ("when", "you", "get", "a", "chance"),
+    ("when", "you", "get", "the", "chance"),
+    ("when", "you", "can"),
+    ("whenever", "you", "can"),
+    ("when", "you", "have", "a", "moment"),
+    ("when", "you", "have", "a", "sec"),
+    ("if", "you", "can"),
+    ("if", "you", "could"),
+    ("if", "you", "would"),
+    ("if", "possible"),
+    ("if", "you", "do", "n't", "mind"),
+    ("if", "you", "dont", "mind"),
+    ("if", "it", "'s", "not", "too", "much", "trouble"),
+    ("if", "it", "is", "not", "too", "much", "trouble"),
+    ("if", "it", "'s", "no", "trouble"),
+    ("if", "that", "'s", "ok"),
+    ("if", "that", "'s", "okay"),
+    ("if", "that", "is", "ok"),
+    ("if", "that", "is", "okay"),
+    ("real", "quick"),
+    ("for", "me", "please"),
+    ("i", "think"),
+    ("i", "guess"),
+    ("i", "believe"),
+    ("kind", "of"),
+    ("sort", "of"),
+)
+_REQUEST_WRAPPERS = sorted(
+    (
+        tuple(p.split())
+        for p in (
+            "could you",
+            "can you",
+            "would you",
+            "will you",
+            "could you possibly",
+            "can you possibly",
+            "would you be able to",
+            "are you able to",
+            "would you be so kind as to",
+            "do you think you could",
+            "do you think you can",
+            "is it possible to",
+            "is it possible for you to",
+            "would it be possible to",
+            "would it be possible for you to",
+            "i need you to",
+            "i want you to",
+            "i would like you to",
+            "i 'd like you to",
+            "id like you to",
+            "i would love for you to",
+            "i 'd love for you to",
+            "i need to",
+            "i want to",
+            "we need to",
+            "we need you to",
+            "you need to",
+            "you should",
+            "you can",
+            "you could",
+            "you have to",
+            "you must",
+            "you will",
+            "you 're going to",
+            "you are going to",
+            "you 'll",
+            "let 's",
+            "let us",
+            "go ahead and",
+            "try to",
+            "try and",
+            "could ya",
+            "can ya",
+            "i 'd like to",
+            "i would like to",
+        )
+    ),
+    key=lambda p: -len(p),
+)
 _GERUND_WRAPPERS = (("would", "you", "mind"), ("do", "you", "mind"), ("would", "you", "mind", "maybe"))
-_WANT_FRAMES = sorted((tuple(p.split()) for p in (
-    "i want", "i need", "i 'd like", "i would like", "id like", "i 'll take", "i 'll have", "i 'd love",
-    "give me", "hand me", "pass me", "bring me", "get me", "fetch me", "grab me",
-    "it 's", "it is", "that 's", "that is", "this is", "i mean", "i meant",
-)), key=lambda p: -len(p))
-_SETUP_OPENERS = tuple(tuple(p.split()) for p in (
-    "there is", "there are", "there 's", "there were", "there will be", "i see", "i can see", "you see",
-    "you can see", "you 'll see", "you will see", "you have", "we have", "i have", "here are", "here is",
-    "here 's", "in front of you are", "in front of you there", "on the table there", "on the table are",
-    "on the table is", "look at", "you know", "do you see", "can you see", "see", "notice", "you notice",
-))
+_WANT_FRAMES = sorted(
+    (
+        tuple(p.split())
+        for p in (
+            "i want",
+            "i need",
+            "i 'd like",
+            "i would like",
+            "id like",
+            "i 'll take",
+            "i 'll have",
+            "i 'd love",
+            "give me",
+            "hand me",
+            "pass me",
+            "bring me",
+            "get me",
+            "fetch me",
+            "grab me",
+            "it 's",
+            "it is",
+            "that 's",
+            "that is",
+            "this is",
+            "i mean",
+            "i meant",
+        )
+    ),
+    key=lambda p: -len(p),
+)
+_SETUP_OPENERS = tuple(
+    tuple(p.split())
+    for p in (
+        "there is",
+        "there are",
+        "there 's",
+        "there were",
+        "there will be",
+        "i see",
+        "i can see",
+        "you see",
+        "you can see",
+        "you 'll see",
+        "you will see",
+        "you have",
+        "we have",
+        "i have",
+        "here are",
+        "here is",
+        "here 's",
+        "in front of you are",
+        "in front of you there",
+        "on the table there",
+        "on the table are",
+        "on the table is",
+        "look at",
+        "you know",
+        "do you see",
+        "can you see",
+        "see",
+        "notice",
+        "you notice",
+    )
+)
+
 
 def _project_words() -> set[str]:
     """The words the grounding knows in advance (seed, training and held-out words, closed classes,
     numbers and units, colour and category names and their plurals)."""
-    words = set(lexicon.CLOSED_CLASS_TAGS) | set(lexicon.NUMBER_WORDS) | set(lexicon.UNIT_METRES) | set(numbers.NUMBER_WORDS)
+    words = (
+        set(lexicon.CLOSED_CLASS_TAGS)
+        | set(lexicon.NUMBER_WORDS)
+        | set(lexicon.UNIT_METRES)
+        | set(numbers.NUMBER_WORDS)
+    )
     for table in (lexicon.SEEDS, lexicon.TRAIN_WORDS, lexicon.HELD_OUT_WORDS):
         for phrases in table.values():
             for phrase in phrases:
@@ -196,8 +453,16 @@ def _project_words() -> set[str]:
         words.add(plural(category))
     words.update(("ones", "please", "thanks", "okay", "mind", "want", "need", "hand", "give", "bring", "pass"))
     words.update(_FILLERS, _CLAUSE_OPENERS, _HEDGES, _SHORTHAND, (w.replace("'", "") for w in _CONTRACTIONS))
-    for phrases in (_ANYWHERE_DROPPED, _REQUEST_WRAPPERS, _GERUND_WRAPPERS, _WANT_FRAMES, _SETUP_OPENERS,
-                    _OPENING_PHRASES, _SPEAKER_VIEW, _ROBOT_VIEW):
+    for phrases in (
+        _ANYWHERE_DROPPED,
+        _REQUEST_WRAPPERS,
+        _GERUND_WRAPPERS,
+        _WANT_FRAMES,
+        _SETUP_OPENERS,
+        _OPENING_PHRASES,
+        _SPEAKER_VIEW,
+        _ROBOT_VIEW,
+    ):
         for phrase in phrases:
             words.update(w for w in phrase if w.isalpha())
     return {w for w in words if w}
@@ -234,13 +499,24 @@ def _word_tags() -> dict[str, set[str]]:
     return tags
 
 
-_ORDINAL_DIGITS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth", 7: "seventh",
-                   8: "eighth", 9: "ninth", 10: "tenth"}
+_ORDINAL_DIGITS = {
+    1: "first",
+    2: "second",
+    3: "third",
+    4: "fourth",
+    5: "fifth",
+    6: "sixth",
+    7: "seventh",
+    8: "eighth",
+    9: "ninth",
+    10: "tenth",
+}
 _TOKEN = re.compile(r"(?<![\w.])[-+]?(?:\d+(?:\.\d+)?|\.\d+)(?:e[-+]?\d+)?(?![\w])|\w+(?:'\w+)?|'\w+|\S")
 _DIGIT_LETTER = re.compile(r"(\d)((?!e[-+]?\d)[a-z])")
 _ORDINAL = re.compile(r"\b(\d+)(?:st|nd|rd|th)\b")
-_QUOTES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2212": "-", "`": "'",
-                         "\u2013": "-", "\u2014": "-"})
+_QUOTES = str.maketrans(
+    {"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2212": "-", "`": "'", "\u2013": "-", "\u2014": "-"}
+)
 
 
 def clean(text: str) -> str:
@@ -288,16 +564,24 @@ class FrontEnd:
         if not isinstance(text, str):
             raise ValueError(f"command text must be a str, got {type(text).__name__}")
         if len(text) > MAX_CHARACTERS:
-            return Reading(text, "", refusal=f"text too long ({len(text)} characters; at most {MAX_CHARACTERS} are read)")
+            return Reading(
+                text, "", refusal=f"text too long ({len(text)} characters; at most {MAX_CHARACTERS} are read)"
+            )
         cleaned = clean(text)
         cleaned = _ORDINAL.sub(lambda m: _ORDINAL_DIGITS.get(int(m.group(1)), m.group(0)), cleaned)
         cleaned = _DIGIT_LETTER.sub(r"\1 \2", cleaned)
-        tokens = ["," if t == "-" else t for t in _TOKEN.findall(cleaned)  # "the red one - grab it": a pause
-                  if t not in ('"', "(", ")", "[", "]", "*", "'", "_", "~")]
+        tokens = [
+            "," if t == "-" else t
+            for t in _TOKEN.findall(cleaned)  # "the red one - grab it": a pause
+            if t not in ('"', "(", ")", "[", "]", "*", "'", "_", "~")
+        ]
         words = sum(1 for t in tokens if t not in _PUNCTUATION)
         if words > MAX_WORDS:
-            return Reading(text, " ".join(tokens[:MAX_WORDS]),
-                           refusal=f"text too long ({words} words; at most {MAX_WORDS} are read)")
+            return Reading(
+                text,
+                " ".join(tokens[:MAX_WORDS]),
+                refusal=f"text too long ({words} words; at most {MAX_WORDS} are read)",
+            )
         scene = self._scene_words(scene_words)
         tokens = self._expand(tokens)
         tokens, corrections = self._correct(tokens, scene)
@@ -308,12 +592,18 @@ class FrontEnd:
         for index, sentence in enumerate(sentences):
             if not commands:  # "actually, the bowl": a correction, whatever the wrappers dropped
                 said = [t for t in sentence if t not in _FILLERS and t != ","][:2]
-                correcting = bool(said) and (said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean")))
+                correcting = bool(said) and (
+                    said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
+                )
             sentence = self._strip_wrappers(sentence)
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
-            if index < len(sentences) - 1 and (_starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
-                                               or context and setup_sentences.is_rejection(sentence)):
+            if index < len(sentences) - 1 and (
+                _starts_with(sentence, _SETUP_OPENERS)
+                or _has_existential(sentence)
+                or context
+                and setup_sentences.is_rejection(sentence)
+            ):
                 context.append(sentence)
             else:
                 commands.append(sentence)
@@ -321,11 +611,15 @@ class FrontEnd:
             commands.append(context.pop())
         if len(commands) > 1:
             commands = discourse.merge_topic_sentences(commands, self._tag)
-        commands = [self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
-                    for index, sentence in enumerate(commands)]
+        commands = [
+            self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
+            for index, sentence in enumerate(commands)
+        ]
         if context:
             described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]
-            commands = [setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands]
+            commands = [
+                setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands
+            ]
             commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
         normalized = " . ".join(" ".join(s) for s in commands)
         return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
@@ -333,7 +627,9 @@ class FrontEnd:
     def _tags(self, tokens: list[str]) -> list[str]:
         return discourse.tags_of(self._tag, tokens)
 
-    def _discourse(self, sentence: list[str], previous: str, scene: frozenset[str], correcting: bool = False) -> list[str]:
+    def _discourse(
+        self, sentence: list[str], previous: str, scene: frozenset[str], correcting: bool = False
+    ) -> list[str]:
         """One command sentence with its discourse rewrites (discourse.py): a correction of the
         previous line, a noun phrase said before its pronoun, a "don't" clause said first, a
         fragment, a "put it down" that says no place. The tagger runs only on a sentence one of
@@ -341,17 +637,28 @@ class FrontEnd:
         if "table" in scene:
             sentence = discourse.complete_put_down(sentence, ())
         sentence = discourse.plain_manner(sentence)
-        if not sentence or "," not in sentence and not (previous and ("not" in sentence or correcting)) \
-                and sentence[0] not in discourse.FRAGMENT_STARTS and sentence[0] not in discourse.HAND_OVER_VERBS:
+        if (
+            not sentence
+            or "," not in sentence
+            and not (previous and ("not" in sentence or correcting))
+            and sentence[0] not in discourse.FRAGMENT_STARTS
+            and sentence[0] not in discourse.HAND_OVER_VERBS
+        ):
             return sentence
         tags = self._tags(sentence)
         if previous:
             corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split(), correcting)
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
-        for rewrite in (discourse.merge_apposition, discourse.drop_remarks, discourse.resolve_topic,
-                        discourse.hand_over, discourse.negation_last, discourse.attach_side,
-                        discourse.complete_fragment):
+        for rewrite in (
+            discourse.merge_apposition,
+            discourse.drop_remarks,
+            discourse.resolve_topic,
+            discourse.hand_over,
+            discourse.negation_last,
+            discourse.attach_side,
+            discourse.complete_fragment,
+        ):
             rewritten = rewrite(sentence, tags)
             if rewritten is not sentence:
                 sentence, tags = rewritten, self._tags(rewritten)
@@ -418,8 +725,13 @@ class FrontEnd:
             if len(self._word_options) < _OPTIONS_CACHE_SIZE:
                 self._word_options[word] = options
         options = list(options)
-        options += [(d, 0, target) for target in scene if target not in self._project.rank
-                    and abs(len(target) - len(word)) <= limit and (d := spelling.edit_distance(word, target, limit)) <= limit]
+        options += [
+            (d, 0, target)
+            for target in scene
+            if target not in self._project.rank
+            and abs(len(target) - len(word)) <= limit
+            and (d := spelling.edit_distance(word, target, limit)) <= limit
+        ]
         return options
 
     def _best(self, word: str, options, scene: frozenset[str], expected_tag: str | None) -> str:
@@ -431,8 +743,16 @@ class FrontEnd:
             fit = 1 if expected_tag is None or not tags else (0 if expected_tag in tags else 2)
             # Typing too few letters ("nxt", "pik") is the commonest slip: a target that holds the
             # typed letters in order beats one with a letter changed ("nxt" -> "next", not "not").
-            return (distance, target[0] != word[0], not spelling.is_subsequence(word, target), fit, target not in scene,
-                    tier, self._rank.get(target, no_rank), target)
+            return (
+                distance,
+                target[0] != word[0],
+                not spelling.is_subsequence(word, target),
+                fit,
+                target not in scene,
+                tier,
+                self._rank.get(target, no_rank),
+                target,
+            )
 
         return min(options, key=key)[2]
 
@@ -443,7 +763,7 @@ class FrontEnd:
         if word in self._project.rank or word in scene or self._rank.get(word, 0) < RARE_GLOVE_RANK:
             return None
         for k in range(len(word) - 1):
-            swapped = word[:k] + word[k + 1] + word[k] + word[k + 2:]
+            swapped = word[:k] + word[k + 1] + word[k] + word[k + 2 :]
             if swapped in lexicon.CLOSED_CLASS_TAGS:
                 return swapped
         return None
@@ -474,7 +794,11 @@ class FrontEnd:
         """Number words before a unit as digits; the first distance that cannot be meant -> refusal."""
         out, refusal, i = [], "", 0
         while i < len(tokens):
-            if tokens[i] in _HEDGES and (q := numbers.read_quantity(tokens, i + 1)) is not None and numbers.unit_at(tokens, q[1]):
+            if (
+                tokens[i] in _HEDGES
+                and (q := numbers.read_quantity(tokens, i + 1)) is not None
+                and numbers.unit_at(tokens, q[1])
+            ):
                 i += 1  # "about 10 cm": the distance said is the distance meant
                 continue
             negative = tokens[i] in numbers.NEGATIVE_WORDS
@@ -483,7 +807,7 @@ class FrontEnd:
             if quantity is not None and numbers.unit_at(tokens, quantity[1]):
                 value, end = quantity
                 unit = tokens[end]
-                said = " ".join(tokens[i:end + 1])
+                said = " ".join(tokens[i : end + 1])
                 value = -value if negative else value
                 problem = numbers.distance_problem(value, unit)
                 if problem and not refusal:
@@ -528,7 +852,11 @@ class FrontEnd:
             if token == "," and at_clause_start:
                 i += 1
                 continue
-            if token == "for" and tokens[i + 1:i + 2] == ["me"] and (i + 2 >= len(tokens) or tokens[i + 2] in (",", "and", "then")):
+            if (
+                token == "for"
+                and tokens[i + 1 : i + 2] == ["me"]
+                and (i + 2 >= len(tokens) or tokens[i + 2] in (",", "and", "then"))
+            ):
                 i += 2
                 continue
             out.append(token)
@@ -551,19 +879,19 @@ class FrontEnd:
         n = len(tokens)
         for phrase in _OPENING_PHRASES:
             k = len(phrase)
-            if tuple(tokens[i:i + k]) == phrase and i + k < n:
+            if tuple(tokens[i : i + k]) == phrase and i + k < n:
                 return i + k
         if tokens[i] in _CLAUSE_OPENERS and (i + 1 < n):
             return i + 1 + (1 if tokens[i + 1] == "," else 0)
         for wrapper in _GERUND_WRAPPERS:
             k = len(wrapper)
-            if tuple(tokens[i:i + k]) == wrapper and i + k < n:
+            if tuple(tokens[i : i + k]) == wrapper and i + k < n:
                 j = i + k
                 while j < n - 1 and tokens[j] == ",":
                     j += 1
                 if tokens[j] == "not":
                     j += 1
-                if tokens[j:j + 1] and tokens[j].endswith("ing"):
+                if tokens[j : j + 1] and tokens[j].endswith("ing"):
                     tokens[j] = self._verb_of_gerund(tokens[j])
                     if j > i + k:  # "would you mind not putting" -> "do not put"
                         tokens[i + k - 1] = "do"
@@ -571,17 +899,22 @@ class FrontEnd:
                     return j
         for wrapper in _REQUEST_WRAPPERS:
             k = len(wrapper)
-            if tuple(tokens[i:i + k]) == wrapper and i + k < n:
+            if tuple(tokens[i : i + k]) == wrapper and i + k < n:
                 return i + k
         for frame in _WANT_FRAMES:
             k = len(frame)
-            if tuple(tokens[i:i + k]) == frame and i + k < n and self._starts_noun_phrase(tokens[i + k]):
+            if tuple(tokens[i : i + k]) == frame and i + k < n and self._starts_noun_phrase(tokens[i + k]):
                 return i + k
         return i
 
     def _starts_noun_phrase(self, word: str) -> bool:
-        return (word in DETERMINERS or word in self._colour_words or word in self._category_words
-                or word in lexicon.CLOSED_CLASS_TAGS and lexicon.CLOSED_CLASS_TAGS[word] in ("ORD", "JJS", "CD"))
+        return (
+            word in DETERMINERS
+            or word in self._colour_words
+            or word in self._category_words
+            or word in lexicon.CLOSED_CLASS_TAGS
+            and lexicon.CLOSED_CLASS_TAGS[word] in ("ORD", "JJS", "CD")
+        )
 
     def _verb_of_gerund(self, word: str) -> str:
         stem = word[:-3]
@@ -618,20 +951,24 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
         for phrase in view:
             for start in range(len(tokens) - len(phrase) + 1):
-                if tuple(tokens[start:start + len(phrase)]) == phrase:
+                if tuple(tokens[start : start + len(phrase)]) == phrase:
                     rewritten = _relation_side(tokens[:start], owner, None)
                     if rewritten is not None:
-                        rest = tokens[start + len(phrase):]
-                        return [*rewritten[:len(rewritten) - (rewritten[-1:] == [","])], *rest]
+                        rest = tokens[start + len(phrase) :]
+                        return [*rewritten[: len(rewritten) - (rewritten[-1:] == [","])], *rest]
     for k in range(len(tokens) - 2):
         if tokens[k] != ",":
             continue
         owner = k + 2 if tokens[k + 1] in ("on", "to") else k + 1  # ", my left" or ", on my left"
-        if owner + 1 < len(tokens) and tokens[owner] in ("my", "your") and tokens[owner + 1] in ("left", "right") and (
-                owner + 2 == len(tokens) or tokens[owner + 2] in (",", "and", "then")):
+        if (
+            owner + 1 < len(tokens)
+            and tokens[owner] in ("my", "your")
+            and tokens[owner + 1] in ("left", "right")
+            and (owner + 2 == len(tokens) or tokens[owner + 2] in (",", "and", "then"))
+        ):
             rewritten = _relation_side(tokens[:k], tokens[owner], tokens[owner + 1])
             if rewritten is not None:
-                return [*rewritten, *tokens[owner + 2:]]
+                return [*rewritten, *tokens[owner + 2 :]]
     return tokens
 
 
@@ -639,11 +976,15 @@ def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str]
     """`tokens` with its (last) "to/on the left of" relation said from `owner`'s side, or None if
     it has none (of `side`, when given)."""
     for k in range(len(tokens) - 1, -1, -1):
-        if tokens[k] in ("left", "right") and (side is None or tokens[k] == side) and k + 1 < len(tokens) \
-                and tokens[k + 1] == "of":
+        if (
+            tokens[k] in ("left", "right")
+            and (side is None or tokens[k] == side)
+            and k + 1 < len(tokens)
+            and tokens[k + 1] == "of"
+        ):
             start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
             prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
-            return [*tokens[:start], *prefix, *tokens[k + 2:]]
+            return [*tokens[:start], *prefix, *tokens[k + 2 :]]
     return None
 
 
@@ -653,14 +994,14 @@ def _has_existential(tokens: list[str]) -> bool:
 
 
 def _starts_with(tokens: list[str], phrases) -> bool:
-    return any(tuple(tokens[:len(p)]) == p for p in phrases)
+    return any(tuple(tokens[: len(p)]) == p for p in phrases)
 
 
 def _drop_phrases(tokens: list[str], phrases) -> list[str]:
     out, i = [], 0
     while i < len(tokens):
         for phrase in phrases:
-            if tuple(tokens[i:i + len(phrase)]) == phrase:
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
                 i += len(phrase)
                 break
         else:

@@ -352,8 +352,12 @@ class Scene:
     _cache: dict = field(default_factory=dict, repr=False)
 
     @staticmethod
-    def from_world(world: World, previous_object: str | None = None, previous_reference: str | None = None,
-                   holding: str | None = None) -> Scene:
+    def from_world(
+        world: World,
+        previous_object: str | None = None,
+        previous_reference: str | None = None,
+        holding: str | None = None,
+    ) -> Scene:
         """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause)."""
         objects = world.objects
         names = tuple(o.name for o in objects)
@@ -478,8 +482,15 @@ class Scene:
             k = self.previous
             best = -1
             if k >= 0:
-                same = [i for i in range(self.count) if i != k and i != self.held and self.movable[i]
-                        and self.colors[i] == self.colors[k] and self.categories[i] == self.categories[k]]
+                same = [
+                    i
+                    for i in range(self.count)
+                    if i != k
+                    and i != self.held
+                    and self.movable[i]
+                    and self.colors[i] == self.colors[k]
+                    and self.categories[i] == self.categories[k]
+                ]
                 if same:
                     d = self.distances_to(self.positions[k])[same]
                     best = same[int(np.argmin(d))]
@@ -528,7 +539,11 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
         return cache[key]
     if isinstance(landmark, Region):
         inside = region_membership(scene, landmark)
-        score = 1.0 - inside if relation == "away_from" else (inside if relation in REGION_RELATIONS else np.zeros(scene.count))
+        score = (
+            1.0 - inside
+            if relation == "away_from"
+            else (inside if relation in REGION_RELATIONS else np.zeros(scene.count))
+        )
         score = np.where(scene.movable, score, 0.0)
         cache[key] = score
         return score
@@ -576,7 +591,8 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
 
 
 SET_MEMBER_RELATIONS = frozenset({"member_of", "in"})
-"""Relations that, with a set of objects as landmark, mean membership ("one of the reds", "the one in the cluster of greens")."""
+"""Relations that, with a set of objects as landmark, mean membership ("one of the reds", "the one in the cluster
+of greens")."""
 CLUSTER_DISTANCE_M = 0.13
 """Objects of one colour whose centres are at most this far apart [m] belong to one cluster (single linkage)."""
 
@@ -588,7 +604,9 @@ def spatial_clusters(scene: Scene) -> list[tuple[int, ...]]:
         out = []
         d = np.linalg.norm(scene.positions[:, None, :2] - scene.positions[None, :, :2], axis=2)
         for colour in dict.fromkeys(scene.colors):
-            members = [i for i in range(scene.count) if scene.colors[i] == colour and scene.movable[i] and i != scene.held]
+            members = [
+                i for i in range(scene.count) if scene.colors[i] == colour and scene.movable[i] and i != scene.held
+            ]
             unseen = set(members)
             while unseen:
                 stack, component = [unseen.pop()], []
@@ -636,8 +654,11 @@ def rows(scene: Scene) -> list[tuple[int, ...]]:
                     if runs[-1] and local[i, along] - local[runs[-1][-1], along] > ROW_GAP_M:
                         runs.append([])
                     runs[-1].append(i)
-                out += [tuple(sorted(run)) for run in runs
-                        if len(run) >= ROW_MIN_MEMBERS and np.ptp(local[run, across]) <= 2 * ROW_DEPTH_M]
+                out += [
+                    tuple(sorted(run))
+                    for run in runs
+                    if len(run) >= ROW_MIN_MEMBERS and np.ptp(local[run, across]) <= 2 * ROW_DEPTH_M
+                ]
         scene._cache["rows"] = list(dict.fromkeys(out))
     return scene._cache["rows"]
 
@@ -672,7 +693,9 @@ def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarr
         elif h.kind == "rank":
             origin, R = scene.frame_of(h.perspective or "robot")
             local = (centres - origin[:2]) @ R
-            value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[h.side or "left"]
+            value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[
+                h.side or "left"
+            ]
         else:
             continue
         rank = 1 + int((value > value[index] + TIE_M).sum())
@@ -742,7 +765,9 @@ def region_distances(scene: Scene, region: Region) -> np.ndarray:
         else:
             # A side in the viewer's frame: the table edge whose outward normal points most along it.
             _, R_view = scene.frame_of(region.perspective or "speaker")
-            outward_view = {"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[region.name]
+            outward_view = {"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[
+                region.name
+            ]
             outward_table = R.T @ (R_view @ np.asarray(outward_view))
             axis = int(np.argmax(np.abs(outward_table)))
             sign = np.sign(outward_table[axis])
@@ -761,8 +786,10 @@ def region_membership(scene: Scene, region: Region) -> np.ndarray:
     if region.name == "centre":
         return _sigmoid((np.min(half) / 2.0 - d) / 0.04)
     _, R_view = scene.frame_of(region.perspective or "speaker")
-    outward = R.T @ (R_view @ np.asarray({"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0),
-                                          "right": (0.0, -1.0)}[region.name]))
+    outward = R.T @ (
+        R_view
+        @ np.asarray({"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[region.name])
+    )
     width = 2.0 * float(half[int(np.argmax(np.abs(outward)))])
     return _sigmoid((width / 3.0 - d) / 0.04)
 
@@ -898,7 +925,7 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
     region), or plus or minus the box volume."""
     if select.kind in ("nearest", "farthest"):
         if select.anchor.startswith("region:"):
-            name, _, perspective = select.anchor[len("region:"):].partition("@")
+            name, _, perspective = select.anchor[len("region:") :].partition("@")
             d = region_distances(scene, Region(name, perspective))
         else:
             if anchor_point is None:
@@ -913,10 +940,14 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
     if select.kind == "alone":
         raise AssertionError("alone is ranked among the comparison set (select_satisfaction)")
     local = scene.horizontal_in(select.perspective or "robot")
-    return {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[select.side or "left"]
+    return {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[
+        select.side or "left"
+    ]
 
 
-def select_satisfaction(scene: Scene, select: Select, comparison: np.ndarray, anchor_point=None) -> tuple[np.ndarray, np.ndarray]:
+def select_satisfaction(
+    scene: Scene, select: Select, comparison: np.ndarray, anchor_point=None
+) -> tuple[np.ndarray, np.ndarray]:
     """For each object k: (satisfied (N,) bool, graded (N,) in [0, 1]) of `select` among the
     objects its description fits (`comparison`, (N, N) bool rows from Scene.comparison_sets).
 
@@ -994,7 +1025,8 @@ NTH_DISTANCE = (1, 2, 3)
 """n of "the (second / third) closest", "the (second) biggest"."""
 REGION_NAMES = ("edge", "corner", "centre", *lexicon.SIDES)
 REGIONS = tuple(Region(name) for name in ("edge", "corner", "centre")) + tuple(
-    Region(side, p) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
+    Region(side, p) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES
+)
 """The table regions a noun phrase can mean ("the edge", "the back", "your left side")."""
 
 VP_CANDIDATES = tuple(Command(k) for k in lexicon.COMMANDS)
@@ -1002,8 +1034,11 @@ NEG_CANDIDATES = (Negation(True), Negation(False))
 ADJ_CANDIDATES = tuple(Colour(c) for c in lexicon.COLORS) + (Colour(None),)
 NEGATED_ADJ_CANDIDATES = tuple(Colour(c, negated=True) for c in lexicon.COLORS)
 """Offered to an adjective phrase with a negation or a disjunction in it ("that isn't red", "or blue")."""
-NOUN_CANDIDATES = (tuple(Category(c) for c in lexicon.CATEGORIES) + (Category("generic"), Category("group"), Category("row"))
-                   + tuple(Category(f"region_{r}") for r in REGION_NAMES))
+NOUN_CANDIDATES = (
+    tuple(Category(c) for c in lexicon.CATEGORIES)
+    + (Category("generic"), Category("group"), Category("row"))
+    + tuple(Category(f"region_{r}") for r in REGION_NAMES)
+)
 MOD_CANDIDATES = (
     tuple(Direction(d, p) for d in ("left", "right", "forward", "back") for p in lexicon.PERSPECTIVES)
     + (Direction("up"), Direction("down"))
@@ -1013,7 +1048,12 @@ MOD_CANDIDATES = (
 )
 SEL_FREE_CANDIDATES = (
     tuple(Select("rank", n, side, p) for n in RANKS for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
-    + tuple(Select(kind, n, anchor=a) for kind in ("nearest", "farthest") for n in NTH_DISTANCE for a in ("robot", "speaker"))
+    + tuple(
+        Select(kind, n, anchor=a)
+        for kind in ("nearest", "farthest")
+        for n in NTH_DISTANCE
+        for a in ("robot", "speaker")
+    )
     + tuple(Select(kind, n) for kind in SIZE_KINDS for n in NTH_DISTANCE)
     + (Select("middle"), Select("only"), Select("alone"))
 )
@@ -1025,7 +1065,7 @@ def sel_anchor_candidates(anchors: list[Grounding], allowed=None) -> tuple[list[
     """Select candidates bound to an anchor noun phrase ("closest to the cup", "second nearest to
     you", "farthest from the edge"): (values, index of each one's anchor candidate)."""
     values, bound = [], []
-    for index in (range(len(anchors)) if allowed is None else allowed):
+    for index in range(len(anchors)) if allowed is None else allowed:
         g = anchors[index]
         if isinstance(g, Agent):
             anchor = g.role
@@ -1042,14 +1082,15 @@ def sel_anchor_candidates(anchors: list[Grounding], allowed=None) -> tuple[list[
     return values, bound
 
 
-def pp_candidates(landmarks: list[Grounding], relations=PP_RELATIONS, allowed=None,
-                  negations=(False,)) -> tuple[list[Location], list[int]]:
+def pp_candidates(
+    landmarks: list[Grounding], relations=PP_RELATIONS, allowed=None, negations=(False,)
+) -> tuple[list[Location], list[int]]:
     """Location candidates bound to the PP's noun phrase: (values, index of each one's landmark).
 
     negations: (False,) or (False, True) when the phrase has a negation word ("that isn't near").
     """
     values, bound = [], []
-    for index in (range(len(landmarks)) if allowed is None else allowed):
+    for index in range(len(landmarks)) if allowed is None else allowed:
         g = landmarks[index]
         if isinstance(g, Location):
             continue  # "on there" -- no relation to a location

@@ -105,10 +105,18 @@ def _restrict(nf: NodeFeatures, keep: np.ndarray) -> NodeFeatures:
     )
 
 
-def infer_node(node: PhraseNode, ctx: FeatureContext, model: FactorModel, parent_kind: str | None = None,
-               landmark_beam: int | None = 6, keep: int | None = 24) -> NodeInference:
+def infer_node(
+    node: PhraseNode,
+    ctx: FeatureContext,
+    model: FactorModel,
+    parent_kind: str | None = None,
+    landmark_beam: int | None = 6,
+    keep: int | None = 24,
+) -> NodeInference:
     """Bottom-up messages of the subtree at `node`."""
-    children = [infer_node(c, ctx, model, node.kind, landmark_beam, keep) for c in node.children if c.kind in GROUNDED_KINDS]
+    children = [
+        infer_node(c, ctx, model, node.kind, landmark_beam, keep) for c in node.children if c.kind in GROUNDED_KINDS
+    ]
     bound_kind = BOUND_CHILD_KINDS.get(node.kind)
     beam_indices = None
     if bound_kind is not None and children and landmark_beam is not None:
@@ -143,9 +151,15 @@ def infer_node(node: PhraseNode, ctx: FeatureContext, model: FactorModel, parent
     result = NodeInference(nf, children, unary, total, child_terms, child_argmax, pair_list)
     if keep is not None and len(nf.candidates) > keep and node.kind in ("PP", "SEL"):
         order = np.sort(np.argsort(-total, kind="stable")[:keep])
-        result = NodeInference(_restrict(nf, order), children, unary[order], total[order],
-                               [t[order] for t in child_terms], [a[order] for a in child_argmax],
-                               [None if p is None else p[order] for p in pair_list])
+        result = NodeInference(
+            _restrict(nf, order),
+            children,
+            unary[order],
+            total[order],
+            [t[order] for t in child_terms],
+            [a[order] for a in child_argmax],
+            [None if p is None else p[order] for p in pair_list],
+        )
     return result
 
 
@@ -193,8 +207,11 @@ def logsumexp(x: np.ndarray, axis: int | None = None) -> np.ndarray:
 
 def _is_bound(node: NodeInference, position: int) -> bool:
     """Whether child `position` is tied to the node's candidates (a PP's or SEL's landmark)."""
-    return (position == 0 and node.features.bound is not None
-            and node.children[0].node.kind == BOUND_CHILD_KINDS.get(node.node.kind))
+    return (
+        position == 0
+        and node.features.bound is not None
+        and node.children[0].node.kind == BOUND_CHILD_KINDS.get(node.node.kind)
+    )
 
 
 def sum_product(root: NodeInference, temperature: float = 1.0) -> float:
@@ -248,8 +265,14 @@ def sum_product(root: NodeInference, temperature: float = 1.0) -> float:
     return log_z
 
 
-def infer_clause(clause: PhraseNode, ctx: FeatureContext, model: FactorModel, landmark_beam: int | None = 6,
-                 keep: int | None = 24, temperature: float = 1.0) -> NodeInference:
+def infer_clause(
+    clause: PhraseNode,
+    ctx: FeatureContext,
+    model: FactorModel,
+    landmark_beam: int | None = 6,
+    keep: int | None = 24,
+    temperature: float = 1.0,
+) -> NodeInference:
     """MAP groundings, max-marginals and marginals of one clause tree (its root is NEG or VP)."""
     root = infer_node(clause, ctx, model, None, landmark_beam, keep)
     backtrack(root)
@@ -300,8 +323,9 @@ def brute_force(clause: PhraseNode, ctx: FeatureContext, model: FactorModel):
     return best_score, best_labels
 
 
-def brute_force_marginals(clause: PhraseNode, ctx: FeatureContext, model: FactorModel,
-                          temperature: float = 1.0) -> list[np.ndarray]:
+def brute_force_marginals(
+    clause: PhraseNode, ctx: FeatureContext, model: FactorModel, temperature: float = 1.0
+) -> list[np.ndarray]:
     """Every node's marginal (tree order) under exp(score / temperature) / Z, by enumeration."""
     _, nodes, scored = _assignments(clause, ctx, model)
     assignments, totals = zip(*scored)

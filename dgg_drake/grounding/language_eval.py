@@ -31,8 +31,18 @@ import yaml
 
 from dgg_drake.world import World
 
-COMPARED_FIELDS = ("command", "object", "reference", "relation", "negated", "direction", "distance_m", "speed",
-                   "orientation", "avoid")
+COMPARED_FIELDS = (
+    "command",
+    "object",
+    "reference",
+    "relation",
+    "negated",
+    "direction",
+    "distance_m",
+    "speed",
+    "orientation",
+    "avoid",
+)
 DISTANCE_TOLERANCE = (0.01, 0.1)
 """A distance matches within max(1 cm, 10%)."""
 _ROBOT_FRAME_DIRECTIONS = {"forward": (1.0, 0.0), "back": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
@@ -158,8 +168,9 @@ def calibrated_ece(probability: np.ndarray, bins: int = 10, draws: int = 2000, s
     if len(probability) == 0:
         return float("nan"), float("nan")
     rng = np.random.default_rng(seed)
-    errors = [expected_calibration_error(probability, rng.random(len(probability)) < probability, bins)
-              for _ in range(draws)]
+    errors = [
+        expected_calibration_error(probability, rng.random(len(probability)) < probability, bins) for _ in range(draws)
+    ]
     return float(np.mean(errors)), float(np.percentile(errors, 90))
 
 
@@ -173,11 +184,18 @@ def load_items(path: str | Path) -> list[EvalItem]:
     for index, raw in enumerate(data["items"]):
         if not isinstance(raw, dict) or not isinstance(raw.get("text"), str) or "scene" not in raw:
             raise ValueError(f"{path}: items[{index}] needs a 'text' string and a 'scene'")
-        items.append(EvalItem(
-            id=str(raw.get("id", index)), scene=(path.parent / str(raw["scene"])).resolve(), text=raw["text"],
-            expect=dict(raw.get("expect") or {}), context=tuple(raw.get("context") or ()),
-            holding=raw.get("holding"), voice=str(raw.get("voice") or ""), tags=tuple(raw.get("tags") or ()),
-        ))
+        items.append(
+            EvalItem(
+                id=str(raw.get("id", index)),
+                scene=(path.parent / str(raw["scene"])).resolve(),
+                text=raw["text"],
+                expect=dict(raw.get("expect") or {}),
+                context=tuple(raw.get("context") or ()),
+                holding=raw.get("holding"),
+                voice=str(raw.get("voice") or ""),
+                tags=tuple(raw.get("tags") or ()),
+            )
+        )
     return items
 
 
@@ -213,14 +231,23 @@ def score_result(item: EvalItem, result, world: World) -> ItemScore:
     acted_on = bool(result.understood) and not bool(result.ambiguous)
     flagged = not acted_on
     if expect.get("ambiguous"):
-        return ItemScore(item, result, False, bool(result.ambiguous), flagged, () if result.ambiguous else ("ambiguous",))
+        return ItemScore(
+            item, result, False, bool(result.ambiguous), flagged, () if result.ambiguous else ("ambiguous",)
+        )
     if expect.get("understood", True) is False:
         return ItemScore(item, result, False, flagged, flagged, () if flagged else ("understood",))
-    mismatches = tuple(name for name in COMPARED_FIELDS if name in expect
-                       and not _field_matches(name, expect, result, world))
+    mismatches = tuple(
+        name for name in COMPARED_FIELDS if name in expect and not _field_matches(name, expect, result, world)
+    )
     reading_right = not mismatches
-    return ItemScore(item, result, reading_right, reading_right and acted_on, flagged,
-                     mismatches if acted_on else (*mismatches, "not acted on"))
+    return ItemScore(
+        item,
+        result,
+        reading_right,
+        reading_right and acted_on,
+        flagged,
+        mismatches if acted_on else (*mismatches, "not acted on"),
+    )
 
 
 PLACE_FIELDS = ("reference", "relation", "perspective", "distance_m")

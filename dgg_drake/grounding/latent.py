@@ -81,8 +81,10 @@ def sample_relative(clause, rng: np.random.Generator) -> np.ndarray:
         h[_F["position_weight"]] = 10.0
         h[_F["upvector_weight"]] = 30.0
         h[_F["height"]] = rng.normal(0.0, 0.003)
-    elif command in ("place", "move") and clause.relation not in (None, "toward", "away_from", "at") or (
-        command == "move" and clause.relation == "at"
+    elif (
+        command in ("place", "move")
+        and clause.relation not in (None, "toward", "away_from", "at")
+        or (command == "move" and clause.relation == "at")
     ):
         h[_F["position_weight"]] = 10.0
         h[_F["upvector_weight"]] = 100.0 if command == "place" else 30.0
@@ -133,7 +135,9 @@ class LatentParameterModel:
         """Fits one mixture per key to the rows of `values` ((n, NUM_RELATIVE)) with that key."""
         values = np.asarray(values, dtype=float)
         if values.ndim != 2 or values.shape[1] != NUM_RELATIVE or len(keys) != len(values):
-            raise ValueError(f"values must be (n, {NUM_RELATIVE}) with one key per row; got {values.shape}, {len(keys)} keys")
+            raise ValueError(
+                f"values must be (n, {NUM_RELATIVE}) with one key per row; got {values.shape}, {len(keys)} keys"
+            )
         if self.max_components < 1:
             raise ValueError(f"max_components must be >= 1, got {self.max_components}")
         keys = np.asarray(keys)
@@ -147,8 +151,13 @@ class LatentParameterModel:
                 self.means_[key] = rows[:1].copy()
                 self.variances_[key] = np.full((1, NUM_RELATIVE), 1e-6)
                 continue
-            gmm = GaussianMixture(n_components=components, covariance_type="diag", reg_covar=1e-6,
-                                  random_state=self.random_state, max_iter=200)
+            gmm = GaussianMixture(
+                n_components=components,
+                covariance_type="diag",
+                reg_covar=1e-6,
+                random_state=self.random_state,
+                max_iter=200,
+            )
             gmm.fit(rows)
             self.weights_[key] = gmm.weights_.copy()
             self.means_[key] = gmm.means_.copy()
@@ -201,13 +210,20 @@ class LatentParameterModel:
             m = np.asarray(arrays[f"latent_{i}_means"], dtype=float)
             v = np.asarray(arrays[f"latent_{i}_variances"], dtype=float)
             if w.ndim != 1 or m.shape != (len(w), NUM_RELATIVE) or v.shape != m.shape:
-                raise ValueError(f"latent model arrays for key {key!r} have inconsistent shapes {w.shape} {m.shape} {v.shape}")
+                raise ValueError(
+                    f"latent model arrays for key {key!r} have inconsistent shapes {w.shape} {m.shape} {v.shape}"
+                )
             model.weights_[key], model.means_[key], model.variances_[key] = w, m, v
         return model
 
 
 # ------------------------------------------------------------------------------------ mapping
-_RELATION_DIRECTIONS = {"left_of": (0.0, 1.0), "right_of": (0.0, -1.0), "in_front_of": (-1.0, 0.0), "behind": (1.0, 0.0)}
+_RELATION_DIRECTIONS = {
+    "left_of": (0.0, 1.0),
+    "right_of": (0.0, -1.0),
+    "in_front_of": (-1.0, 0.0),
+    "behind": (1.0, 0.0),
+}
 
 
 def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[str] = ()) -> CostParameters:
@@ -251,7 +267,11 @@ def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[st
         held_half_height = 0.5 * scene.sizes[names.index(obj), 2]
     if command == "pick_up" and obj in names:
         target = position(obj) + np.array([0, 0, r["height"]])
-    elif command in ("place", "move", "release") and reference is not None and relation not in (None, "there", "toward", "away_from"):
+    elif (
+        command in ("place", "move", "release")
+        and reference is not None
+        and relation not in (None, "there", "toward", "away_from")
+    ):
         p_ref = position(reference)
         if p_ref is not None:
             target = p_ref.copy()

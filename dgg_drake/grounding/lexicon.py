@@ -310,16 +310,51 @@ UNIT_METRES = {
 """Length units -> metres (the only place units other than SI appear)."""
 
 VIEW_PHRASES = {
-    "speaker": ("from my point of view", "from my perspective", "from where i 'm standing", "from where i stand",
-                "as i see it", "from my side"),
-    "robot": ("from your point of view", "from your perspective", "from where you are", "as you see it",
-              "from your side", "from the robot 's point of view"),
+    "speaker": (
+        "from my point of view",
+        "from my perspective",
+        "from where i 'm standing",
+        "from where i stand",
+        "as i see it",
+        "from my side",
+    ),
+    "robot": (
+        "from your point of view",
+        "from your perspective",
+        "from where you are",
+        "as you see it",
+        "from your side",
+        "from the robot 's point of view",
+    ),
 }
 """Afterthoughts that say whose view a relation or selector is in ("behind the cup, from where I'm standing")."""
 
-REGION_HEAD_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom", "middle", "center", "centre", "far",
-                               "near", "edge", "corner", "rear", "side", "end", "part", "area", "border", "rim",
-                               "corners", "edges"})
+REGION_HEAD_WORDS = frozenset(
+    {
+        "left",
+        "right",
+        "front",
+        "back",
+        "top",
+        "bottom",
+        "middle",
+        "center",
+        "centre",
+        "far",
+        "near",
+        "edge",
+        "corner",
+        "rear",
+        "side",
+        "end",
+        "part",
+        "area",
+        "border",
+        "rim",
+        "corners",
+        "edges",
+    }
+)
 """Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
 only such a phrase is offered the table regions as groundings (which region is learned)."""
 

@@ -73,20 +73,26 @@ def read_model_files(model_dir: str | Path) -> tuple[dict, dict[str, np.ndarray]
     """(metadata, arrays, tagger data) of a model directory; ValueError if anything is wrong."""
     model_dir = Path(model_dir)
     if not model_dir.is_dir():
-        raise ValueError(f"grounding model directory {model_dir} does not exist; train one with "
-                         f"`dgg-drake train --samples N --seed 0 --out {model_dir}`")
+        raise ValueError(
+            f"grounding model directory {model_dir} does not exist; train one with "
+            f"`dgg-drake train --samples N --seed 0 --out {model_dir}`"
+        )
     paths = {name: model_dir / name for name in (MODEL_JSON, MODEL_NPZ, TAGGER_JSON)}
     for path in paths.values():
         if not path.is_file():
-            raise ValueError(f"grounding model file {path} is missing (a model directory holds {MODEL_JSON}, "
-                             f"{MODEL_NPZ} and {TAGGER_JSON})")
+            raise ValueError(
+                f"grounding model file {path} is missing (a model directory holds {MODEL_JSON}, "
+                f"{MODEL_NPZ} and {TAGGER_JSON})"
+            )
     metadata = _read_json(paths[MODEL_JSON])
     if not isinstance(metadata, dict):
         raise ValueError(f"{paths[MODEL_JSON]} must hold a JSON object")
     version = metadata.get("format_version")
     if version != FORMAT_VERSION:
-        raise ValueError(f"{paths[MODEL_JSON]} has format_version {version!r}; this code reads version "
-                         f"{FORMAT_VERSION}. Retrain the model with `dgg-drake train`.")
+        raise ValueError(
+            f"{paths[MODEL_JSON]} has format_version {version!r}; this code reads version "
+            f"{FORMAT_VERSION}. Retrain the model with `dgg-drake train`."
+        )
     try:
         with np.load(paths[MODEL_NPZ], allow_pickle=False) as data:
             arrays = {k: np.asarray(data[k], dtype=float) for k in data.files}
@@ -147,8 +153,10 @@ def metadata_problems(metadata: dict, arrays: dict[str, np.ndarray]) -> list[str
             if table is None:
                 problems.append(f"'tokens' has the node kind {kind!r:.80} but {MODEL_NPZ} has no factor for it")
             elif table.shape != (len(words), len(names)):
-                problems.append(f"factor {kind!r}: {MODEL_NPZ} holds a {table.shape} word x token table, the "
-                                f"vocabulary needs ({len(words)}, {len(names)}) ('words' x 'tokens')")
+                problems.append(
+                    f"factor {kind!r}: {MODEL_NPZ} holds a {table.shape} word x token table, the "
+                    f"vocabulary needs ({len(words)}, {len(names)}) ('words' x 'tokens')"
+                )
         for name in arrays:
             if name.startswith("factor_") and name.endswith("_word_token") and name[7:-11] not in tokens:
                 problems.append(f"'tokens' lacks the node kind {name[7:-11]!r} of {MODEL_NPZ}")
@@ -166,11 +174,14 @@ def metadata_problems(metadata: dict, arrays: dict[str, np.ndarray]) -> list[str
     if not _strings(keys) or len(set(keys)) != len(keys):
         problems.append("'latent_keys' must be a list of distinct strings")
     else:
-        groups = {int(name.split("_")[1]) for name in arrays
-                  if name.startswith("latent_") and name.split("_")[1].isdigit()}
+        groups = {
+            int(name.split("_")[1]) for name in arrays if name.startswith("latent_") and name.split("_")[1].isdigit()
+        }
         if groups != set(range(len(keys))):
-            problems.append(f"'latent_keys' names {len(keys)} mixtures but {MODEL_NPZ} holds {len(groups)}: "
-                            f"a shortened or lengthened list would pair mixtures with the wrong keys")
+            problems.append(
+                f"'latent_keys' names {len(keys)} mixtures but {MODEL_NPZ} holds {len(groups)}: "
+                f"a shortened or lengthened list would pair mixtures with the wrong keys"
+            )
     latent_params = metadata["latent_params"]
     if not isinstance(latent_params, dict) or set(latent_params) != {"max_components", "random_state"}:
         problems.append("'latent_params' must be an object with max_components and random_state")
@@ -195,11 +206,14 @@ def array_problems(arrays: dict[str, np.ndarray]) -> list[str]:
             problems.append(f"lacks an array of the factor {kind!r} (its word_token, dense or intercept)")
             continue
         if dense.shape != (dense_size(kind),):
-            problems.append(f"array 'factor_{kind}_dense' has shape {dense.shape}, the features need ({dense_size(kind)},)")
+            problems.append(
+                f"array 'factor_{kind}_dense' has shape {dense.shape}, the features need ({dense_size(kind)},)"
+            )
         if intercept.shape != (1,):
             problems.append(f"array 'factor_{kind}_intercept' must hold one number, has shape {intercept.shape}")
-    groups = sorted({int(name.split("_")[1]) for name in arrays
-                     if name.startswith("latent_") and name.split("_")[1].isdigit()})
+    groups = sorted(
+        {int(name.split("_")[1]) for name in arrays if name.startswith("latent_") and name.split("_")[1].isdigit()}
+    )
     for index in groups:
         w, m, v = (arrays.get(f"latent_{index}_{part}") for part in ("weights", "means", "variances"))
         label = f"mixture latent_{index}"

@@ -20,9 +20,13 @@ MIN_DISTANCE_M = 0.001
 PUNCTUATION = frozenset({",", ".", "!", "?", ";", ":"})
 """Punctuation tokens (a unit "in" may be followed by one)."""
 
-_ONES = {w: float(i) for i, w in enumerate(
-    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
-    "seventeen eighteen nineteen".split())}
+_ONES = {
+    w: float(i)
+    for i, w in enumerate(
+        "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
+        "seventeen eighteen nineteen".split()
+    )
+}
 _TENS = {w: 10.0 * (i + 2) for i, w in enumerate("twenty thirty forty fifty sixty seventy eighty ninety".split())}
 NUMBER_WORDS = {**_ONES, **_TENS, "hundred": 100.0, "dozen": 12.0}
 _NOT_FINITE = frozenset({"nan", "inf", "infinity", "infinite"})
@@ -76,9 +80,32 @@ def unit_at(tokens: list[str], i: int) -> bool:
     return word in lexicon.UNIT_METRES
 
 
-_DIRECTION_WORDS = frozenset({"left", "right", "up", "down", "forward", "forwards", "back", "backward", "backwards",
-                              "to", "toward", "towards", "closer", "further", "farther", "away", "higher", "lower",
-                              "and", "then", "slowly", "quickly"})
+_DIRECTION_WORDS = frozenset(
+    {
+        "left",
+        "right",
+        "up",
+        "down",
+        "forward",
+        "forwards",
+        "back",
+        "backward",
+        "backwards",
+        "to",
+        "toward",
+        "towards",
+        "closer",
+        "further",
+        "farther",
+        "away",
+        "higher",
+        "lower",
+        "and",
+        "then",
+        "slowly",
+        "quickly",
+    }
+)
 
 
 def read_quantity(tokens: list[str], i: int) -> tuple[float, int] | None:
@@ -109,8 +136,13 @@ def read_quantity(tokens: list[str], i: int) -> tuple[float, int] | None:
     else:
         # Number words: [ones] hundred [and] [tens] [ones], or [tens] [ones].
         current, j = None, i
-        while at(j) in NUMBER_WORDS or (at(j) == "and" and current is not None and at(j + 1) in NUMBER_WORDS
-                                        and at(j + 1) not in ("zero",) and current >= 100):
+        while at(j) in NUMBER_WORDS or (
+            at(j) == "and"
+            and current is not None
+            and at(j + 1) in NUMBER_WORDS
+            and at(j + 1) not in ("zero",)
+            and current >= 100
+        ):
             word = at(j)
             if word == "and":
                 j += 1

@@ -121,8 +121,11 @@ class Tagger:
         rng = random.Random(seed)
         augmented = [list(s) for s in tagged_sentences]
         for sentence in tagged_sentences:
-            open_positions = [i for i, (w, t) in enumerate(sentence) if t in ("VB", "JJ", "NN", "NNS", "RB")
-                              and w not in lexicon.CLOSED_CLASS_TAGS]
+            open_positions = [
+                i
+                for i, (w, t) in enumerate(sentence)
+                if t in ("VB", "JJ", "NN", "NNS", "RB") and w not in lexicon.CLOSED_CLASS_TAGS
+            ]
             if open_positions and rng.random() < 0.6:
                 copy = list(sentence)
                 for i in rng.sample(open_positions, min(len(open_positions), rng.choice((1, 2)))):
@@ -176,8 +179,12 @@ class Tagger:
         # Rounded weights keep the shipped file small; tags are decided by clear margins.
         weights = {f: {t: round(w, 3) for t, w in v.items() if abs(w) >= 1e-3} for f, v in weights.items()}
         weights = {f: v for f, v in weights.items() if v}
-        return {"weights": weights, "tagdict": tagdict, "classes": sorted(classes),
-                "known_words": sorted(self._known_words)}
+        return {
+            "weights": weights,
+            "tagdict": tagdict,
+            "classes": sorted(classes),
+            "known_words": sorted(self._known_words),
+        }
 
     @staticmethod
     def from_json(data: dict) -> Tagger:
@@ -303,7 +310,9 @@ DISTP: {<CD>+<DT>?<UNIT>}
        {<DT>?<AMT>+<AMT|NN>?}
 """
 
-_INTENSIFIERS = frozenset({"just", "very", "really", "directly", "right", "exactly", "much", "more", "even", "straight"})
+_INTENSIFIERS = frozenset(
+    {"just", "very", "really", "directly", "right", "exactly", "much", "more", "even", "straight"}
+)
 _PLACE_SENSES = frozenset({"place", "move", "release"})
 
 
@@ -315,27 +324,62 @@ def _is_of_phrase(pp: PhraseNode) -> bool:
 _SIDE_WORDS = frozenset({"left", "right", "front", "back"})
 _OWNER_NOUNS = frozenset({"robot", "person", "speaker", "user", "human"})
 """Possessors of a perspective: "the robot's left"."""
-_REGION_WORDS = frozenset({"left", "right", "front", "back", "top", "bottom", "middle", "center", "centre", "far", "near",
-                           "edge", "corner", "rear"})
+_REGION_WORDS = frozenset(
+    {
+        "left",
+        "right",
+        "front",
+        "back",
+        "top",
+        "bottom",
+        "middle",
+        "center",
+        "centre",
+        "far",
+        "near",
+        "edge",
+        "corner",
+        "rear",
+    }
+)
 _REGION_NOUNS = frozenset({"side", "edge", "end", "corner", "part", "area", "border", "rim", "corners", "edges"})
 _ALONE_PHRASES = (("off", "by", "itself"), ("on", "its", "own"), ("by", "itself"), ("all", "alone"), ("alone",))
-_SIZE_ADJECTIVES = frozenset({"big", "large", "small", "tiny", "huge", "little", "tall", "short", "flat", "lone",
-                              "isolated", "lonely"})
+_SIZE_ADJECTIVES = frozenset(
+    {"big", "large", "small", "tiny", "huge", "little", "tall", "short", "flat", "lone", "isolated", "lonely"}
+)
 """Adjectives that select among the objects the rest of the phrase describes (by size, by standing alone)."""
 _ROW_SELECTOR_WORDS = frozenset({"front", "back", "far", "near", "rear", "closer", "nearer", "farther", "further"})
 """Words that select a row before its noun ("the front row", "the far row")."""
 _GROUP_NOUNS = frozenset({"pair", "cluster", "group", "bunch", "pile", "clump", "row", "line", "set"})
 _TABLE_WORDS = frozenset({"table", "desk"})
 _RELATIVE_PRONOUNS = frozenset({"that", "which", "who"})
-_LOCATIVE_VERBS = frozenset({"sitting", "sits", "lying", "lies", "located", "placed", "standing", "stands", "positioned",
-                             "resting", "rests", "situated", "found"})
+_LOCATIVE_VERBS = frozenset(
+    {
+        "sitting",
+        "sits",
+        "lying",
+        "lies",
+        "located",
+        "placed",
+        "standing",
+        "stands",
+        "positioned",
+        "resting",
+        "rests",
+        "situated",
+        "found",
+    }
+)
 """Verbs of being somewhere, which introduce a reduced relative clause ("the one sitting left of the bowl")."""
 _SEL_POST_PREPS = frozenset({"from", "on", "to", "at", "in"})
-_ANCHOR_SELECTORS = frozenset({"closest", "nearest", "farthest", "furthest", "close", "near", "closer", "nearer",
-                               "farther", "further"})
+_ANCHOR_SELECTORS = frozenset(
+    {"closest", "nearest", "farthest", "furthest", "close", "near", "closer", "nearer", "farther", "further"}
+)
 _COMPARATIVES = frozenset({"closer", "nearer", "farther", "further"})
 """Comparatives that select like superlatives in a relative clause ("the cup that's farther from you")."""
-_VIEW_PHRASES = sorted((tuple(p.split()) for phrases in lexicon.VIEW_PHRASES.values() for p in phrases), key=lambda p: -len(p))
+_VIEW_PHRASES = sorted(
+    (tuple(p.split()) for phrases in lexicon.VIEW_PHRASES.values() for p in phrases), key=lambda p: -len(p)
+)
 _COMMAND_WORD_SENSES: dict[str, str] = {}
 for _command in lexicon.COMMANDS:
     for _phrase in lexicon.TRAIN_WORDS[_command]:
@@ -343,12 +387,7 @@ for _command in lexicon.COMMANDS:
 
 # Multi-word prepositions, longest first (a closed class: the relation they mean is learned).
 _MULTIWORD_PREPOSITIONS = sorted(
-    {
-        tuple(p.split())
-        for r in lexicon.RELATIONS
-        for p in lexicon.TRAIN_WORDS[r]
-        if len(p.split()) > 1
-    }
+    {tuple(p.split()) for r in lexicon.RELATIONS for p in lexicon.TRAIN_WORDS[r] if len(p.split()) > 1}
     | {
         ("to", "your", "left", "of"),
         ("to", "your", "right", "of"),
@@ -377,9 +416,40 @@ _MULTIWORD_PREPOSITIONS = sorted(
     key=lambda p: -len(p),
 )
 _SINGLE_PREPOSITIONS = frozenset(
-    {"on", "onto", "in", "into", "inside", "of", "to", "near", "by", "beside", "behind", "between", "above", "touching",
-     "over", "under", "below", "beneath", "toward", "towards", "at", "alongside", "atop", "from", "nearby",
-     "around", "across", "past", "against", "within", "underneath", "off"}
+    {
+        "on",
+        "onto",
+        "in",
+        "into",
+        "inside",
+        "of",
+        "to",
+        "near",
+        "by",
+        "beside",
+        "behind",
+        "between",
+        "above",
+        "touching",
+        "over",
+        "under",
+        "below",
+        "beneath",
+        "toward",
+        "towards",
+        "at",
+        "alongside",
+        "atop",
+        "from",
+        "nearby",
+        "around",
+        "across",
+        "past",
+        "against",
+        "within",
+        "underneath",
+        "off",
+    }
 )
 
 
@@ -402,8 +472,13 @@ class Parser:
         tokens = tokenize(text)
         if len(tokens) > MAX_TOKENS:
             frag = PhraseNode("FRAG", tuple(tokens[:MAX_TOKENS]), ("UH",) * MAX_TOKENS, tuple(range(MAX_TOKENS)))
-            return ParseResult(tuple(tokens), ("UH",) * len(tokens), PhraseNode("S", children=(frag,)),
-                               unparsed=tuple(range(len(tokens))), too_long=True)
+            return ParseResult(
+                tuple(tokens),
+                ("UH",) * len(tokens),
+                PhraseNode("S", children=(frag,)),
+                unparsed=tuple(range(len(tokens))),
+                too_long=True,
+            )
         tags = self._tagger.tag(tokens)
         return self.parse_tagged(tokens, tags)
 
@@ -427,8 +502,13 @@ class Parser:
             changed = list(clauses)
             changed[position] = alternative
             variants.append(PhraseNode("S", children=tuple(changed)))
-        return ParseResult(tuple(tokens), tuple(tags), PhraseNode("S", children=tuple(clauses)),
-                           unparsed=tuple(sorted(set(unparsed))), alternatives=tuple(variants))
+        return ParseResult(
+            tuple(tokens),
+            tuple(tags),
+            PhraseNode("S", children=tuple(clauses)),
+            unparsed=tuple(sorted(set(unparsed))),
+            alternatives=tuple(variants),
+        )
 
     def _sense_of(self, verb: str) -> str | None:
         sense = _COMMAND_WORD_SENSES.get(verb)
@@ -461,8 +541,7 @@ class Parser:
                 while j < n and (tags[j] in ("CC", "PUNCT", "UH") or tokens[j] in ("so", "also", "now")):
                     j += 1
                 starts_clause = j < n and (
-                    tags[j] in ("VB", "NEG", "AUX", "WRB")
-                    or (tags[j] == "RB" and j + 1 < n and tags[j + 1] == "VB")
+                    tags[j] in ("VB", "NEG", "AUX", "WRB") or (tags[j] == "RB" and j + 1 < n and tags[j + 1] == "VB")
                 )
                 ends_text = j >= n
                 if starts_clause or ends_text:
@@ -514,8 +593,14 @@ class _ClauseParser:
             children.append(anchor)
 
     def node(self, kind, indices, children=(), value=None):
-        return PhraseNode(kind, tuple(self.tokens[j] for j in indices), tuple(self.tags[j] for j in indices),
-                          tuple(indices), tuple(children), value)
+        return PhraseNode(
+            kind,
+            tuple(self.tokens[j] for j in indices),
+            tuple(self.tags[j] for j in indices),
+            tuple(indices),
+            tuple(children),
+            value,
+        )
 
     # -- clause --------------------------------------------------------------------------
     def parse(self) -> PhraseNode | None:
@@ -538,7 +623,9 @@ class _ClauseParser:
         verb_indices: list[int] = []
         if self.tag() == "VB":
             verb_indices.extend(self.take())
-            if self.tag() == "RP" or (self.tag() == "DIR" and self.word() in ("up", "down") and self.is_particle_verb(verb_indices)):
+            if self.tag() == "RP" or (
+                self.tag() == "DIR" and self.word() in ("up", "down") and self.is_particle_verb(verb_indices)
+            ):
                 verb_indices.extend(self.take())
             if self.word() == "of" and self.tokens[verb_indices[-1]] == "go":
                 verb_indices.extend(self.take())
@@ -552,15 +639,25 @@ class _ClauseParser:
             if tag == "RP" and verb_indices:
                 verb_indices.extend(self.take())
                 continue
-            if (word in ("up", "down") and verb_indices and object_np is not None and len(verb_indices) == 1
-                    and self.is_particle_verb(verb_indices) and self.word(1) not in ("to",)):
+            if (
+                word in ("up", "down")
+                and verb_indices
+                and object_np is not None
+                and len(verb_indices) == 1
+                and self.is_particle_verb(verb_indices)
+                and self.word(1) not in ("to",)
+            ):
                 # Particle shift: "pick the red block up", "set it down on the table".
                 verb_indices.extend(self.take())
                 continue
             if tag == "WRB":
                 # "when you get close to the person": keep the condition's prepositional phrase.
                 self.i += 1
-                while self.i < self.stop and self.tag() in ("PRP", "VB", "AUX", "RB") and self.word() not in ("close", "near"):
+                while (
+                    self.i < self.stop
+                    and self.tag() in ("PRP", "VB", "AUX", "RB")
+                    and self.word() not in ("close", "near")
+                ):
                     self.i += 1
                 continue
             chunk = self.chunk_of.get(self.i)
@@ -606,18 +703,51 @@ class _ClauseParser:
         # Attach prepositional phrases (see the module docstring).
         sense = self.sense_of(self.tokens[verb_indices[0]]) if verb_indices else None
         pronoun_object = object_np is not None and not object_np.children and object_np.tags[:1] in (("PRP",), ("LOC",))
-        ambiguous = (verb_indices and sense is None and object_np is not None and not pronoun_object
-                     and any(after and not _is_of_phrase(pp) for pp, after in pps))
-        primary = self.assemble(object_np, other_nps, pps, mods, dists, verb_indices, neg_indices,
-                                destination_last=sense in _PLACE_SENSES or bool(ambiguous), pronoun_object=pronoun_object)
+        ambiguous = (
+            verb_indices
+            and sense is None
+            and object_np is not None
+            and not pronoun_object
+            and any(after and not _is_of_phrase(pp) for pp, after in pps)
+        )
+        primary = self.assemble(
+            object_np,
+            other_nps,
+            pps,
+            mods,
+            dists,
+            verb_indices,
+            neg_indices,
+            destination_last=sense in _PLACE_SENSES or bool(ambiguous),
+            pronoun_object=pronoun_object,
+        )
         if ambiguous:
             # An unknown verb: the grounder tries both attachments and keeps the better grounded one.
-            self.alternative = self.assemble(object_np, other_nps, pps, mods, dists, verb_indices, neg_indices,
-                                             destination_last=False, pronoun_object=pronoun_object)
+            self.alternative = self.assemble(
+                object_np,
+                other_nps,
+                pps,
+                mods,
+                dists,
+                verb_indices,
+                neg_indices,
+                destination_last=False,
+                pronoun_object=pronoun_object,
+            )
         return primary
 
-    def assemble(self, object_np, other_nps, pps, mods, dists, verb_indices, neg_indices, destination_last: bool,
-                 pronoun_object: bool) -> PhraseNode:
+    def assemble(
+        self,
+        object_np,
+        other_nps,
+        pps,
+        mods,
+        dists,
+        verb_indices,
+        neg_indices,
+        destination_last: bool,
+        pronoun_object: bool,
+    ) -> PhraseNode:
         vp_pps, np_pps = [], []
         # A bare "of" never names a destination or a path ("one of the red blocks", "any of the
         # cups"): it always belongs to the noun phrase before it, whatever the verb.
@@ -632,8 +762,13 @@ class _ClauseParser:
             else:
                 np_pps.append(pp)
         if object_np is not None and np_pps:
-            object_np = PhraseNode(object_np.kind, object_np.words, object_np.tags, object_np.token_indices,
-                                   object_np.children + tuple(np_pps))
+            object_np = PhraseNode(
+                object_np.kind,
+                object_np.words,
+                object_np.tags,
+                object_np.token_indices,
+                object_np.children + tuple(np_pps),
+            )
         children = ([object_np] if object_np is not None else []) + other_nps + vp_pps + mods + dists
         children.sort(key=lambda n: min(n.all_token_indices(), default=0))
         vp = self.node("VP", tuple(verb_indices), children)
@@ -646,13 +781,16 @@ class _ClauseParser:
         return sense in ("pick_up", "place") and self.tokens[verb_indices[0]] not in ("move",)
 
     def skip_fillers(self):
-        while self.i < self.stop and (self.tag() in ("UH", "PUNCT", "CC") or self.word() in ("so", "also", "now")
-                                      or self.is_interjection_no()):
+        while self.i < self.stop and (
+            self.tag() in ("UH", "PUNCT", "CC") or self.word() in ("so", "also", "now") or self.is_interjection_no()
+        ):
             self.i += 1
 
     def is_interjection_no(self) -> bool:
-        """"no, the other one", "no no, that one": an answer, not a negation of the command."""
-        return self.word() in ("no", "nope", "nah") and (self.tag(1) in ("PUNCT", None) or self.word(1) in ("no", "nope"))
+        """ "no, the other one", "no no, that one": an answer, not a negation of the command."""
+        return self.word() in ("no", "nope", "nah") and (
+            self.tag(1) in ("PUNCT", None) or self.word(1) in ("no", "nope")
+        )
 
     def unparsed_if_meaningful(self):
         if self.tag() not in ("UH", "PUNCT", "CC"):
@@ -661,9 +799,13 @@ class _ClauseParser:
 
     # -- phrases ------------------------------------------------------------------------------
     def try_direction_mod(self) -> PhraseNode | None:
-        """"left", "to the left", "to your right", "upward" (not followed by "of": that is a PP)."""
+        """ "left", "to the left", "to your right", "upward" (not followed by "of": that is a PP)."""
         j = self.i
-        if self.word() in ("to", "toward", "towards") and (self.tag(1) in ("DT", "PRPS")) and self.word(2) in _SIDE_WORDS:
+        if (
+            self.word() in ("to", "toward", "towards")
+            and (self.tag(1) in ("DT", "PRPS"))
+            and self.word(2) in _SIDE_WORDS
+        ):
             if self.word(3) != "of":
                 return self.node("MOD", self.take(3))
             return None
@@ -692,7 +834,7 @@ class _ClauseParser:
         """Number of tokens of a preposition starting at the cursor (0 if none)."""
         for phrase in _MULTIWORD_PREPOSITIONS:
             n = len(phrase)
-            if self.i + n <= self.stop and tuple(self.tokens[self.i:self.i + n]) == phrase:
+            if self.i + n <= self.stop and tuple(self.tokens[self.i : self.i + n]) == phrase:
                 return n
         if self.tag() == "IN" or self.word() in _SINGLE_PREPOSITIONS:
             return 1
@@ -721,7 +863,7 @@ class _ClauseParser:
         k = 1 if self.word() == "," else 0
         for phrase in _VIEW_PHRASES:
             n = len(phrase)
-            if self.i + k + n <= self.stop and tuple(self.tokens[self.i + k:self.i + k + n]) == phrase:
+            if self.i + k + n <= self.stop and tuple(self.tokens[self.i + k : self.i + k + n]) == phrase:
                 return k + n
         return 0
 
@@ -748,9 +890,12 @@ class _ClauseParser:
                 nouns.extend(self.take())
                 while self.word() in _REGION_NOUNS:
                     nouns.extend(self.take())
-            elif (t in ("ORD", "JJS") or (t == "JJ" and w in _SIZE_ADJECTIVES)
-                  or (w in ("top", "bottom") and self.tag(1) in ("JJ", "NN", "NNS"))
-                  or (w in _ROW_SELECTOR_WORDS and self.word(1) in lexicon.ROW_NOUNS)) and not nouns:
+            elif (
+                t in ("ORD", "JJS")
+                or (t == "JJ" and w in _SIZE_ADJECTIVES)
+                or (w in ("top", "bottom") and self.tag(1) in ("JJ", "NN", "NNS"))
+                or (w in _ROW_SELECTOR_WORDS and self.word(1) in lexicon.ROW_NOUNS)
+            ) and not nouns:
                 # Size adjectives select by size among the objects the rest describes
                 # ("the small red one" of two red ones), like superlatives.
                 sel.extend(self.take())
@@ -766,8 +911,12 @@ class _ClauseParser:
                 break
         if self.i == start:
             return None
-        if nouns and self.tokens[nouns[-1]] in _REGION_WORDS | _REGION_NOUNS and self.word() == "of" and (
-                self.word(1) in _TABLE_WORDS or (self.tag(1) == "DT" and self.word(2) in _TABLE_WORDS)):
+        if (
+            nouns
+            and self.tokens[nouns[-1]] in _REGION_WORDS | _REGION_NOUNS
+            and self.word() == "of"
+            and (self.word(1) in _TABLE_WORDS or (self.tag(1) == "DT" and self.word(2) in _TABLE_WORDS))
+        ):
             # "the back of the table", "the middle of the desk": the table is the region's own
             # (its words belong to no phrase: "table" would pull the phrase to the table itself).
             self.i += 2 if self.word(1) in _TABLE_WORDS else 3
@@ -780,7 +929,12 @@ class _ClauseParser:
         if noun_node is not None and noun_node.words == ("one",) and not own and not adjs and self.word() == "of":
             own, noun_node = list(nouns), None
         np = self.node("NP", tuple(own))
-        pieces = ([sel_node] if sel_node else []) + adjs + ([noun_node] if noun_node else []) + ([group_of] if group_of else [])
+        pieces = (
+            ([sel_node] if sel_node else [])
+            + adjs
+            + ([noun_node] if noun_node else [])
+            + ([group_of] if group_of else [])
+        )
         np = PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(pieces))
         return self.np_post_modifiers(np, sel_node)
 
@@ -803,8 +957,11 @@ class _ClauseParser:
         if nxt in _REGION_NOUNS:
             return True
         if self.word() in ("middle", "center", "centre", "top", "bottom"):
-            return nxt == "of" and (self.word(2) in _TABLE_WORDS or self.word(3) in _TABLE_WORDS) or (
-                self.word() in ("top", "bottom") and self.tag(1) not in ("NN", "NNS", "JJ"))
+            return (
+                nxt == "of"
+                and (self.word(2) in _TABLE_WORDS or self.word(3) in _TABLE_WORDS)
+                or (self.word() in ("top", "bottom") and self.tag(1) not in ("NN", "NNS", "JJ"))
+            )
         if self.word() in _REGION_NOUNS:
             return True
         if nxt == "of":
@@ -821,11 +978,18 @@ class _ClauseParser:
         j += owner
         if self.word(j) in ("far", "very"):
             j += 1
-        if self.word(j) in _SIDE_WORDS and self.word(j + 1) == "end" and (
-                self.word(j + 2) in (",", None) or self.row_follows(j + 3)):
+        if (
+            self.word(j) in _SIDE_WORDS
+            and self.word(j + 1) == "end"
+            and (self.word(j + 2) in (",", None) or self.row_follows(j + 3))
+        ):
             return j + 2 - k  # "at my left end (of the row)": the first from that side
-        if (self.word(j) in _SIDE_WORDS and (self.word(j + 1) != "of" or self.row_follows(j + 2))
-                and self.word(j + 1) not in _REGION_NOUNS and self.word(j + 1) not in lexicon.ROW_NOUNS):
+        if (
+            self.word(j) in _SIDE_WORDS
+            and (self.word(j + 1) != "of" or self.row_follows(j + 2))
+            and self.word(j + 1) not in _REGION_NOUNS
+            and self.word(j + 1) not in lexicon.ROW_NOUNS
+        ):
             return j + 1 - k  # "from my right" ("... of the back row": counted in the row)
         return 0
 
@@ -844,13 +1008,23 @@ class _ClauseParser:
             if side:
                 # "second ... from your right", "the block on your left", "the one on the far right"
                 sel_extra.extend(self.take(side))
-            elif (self.word() in ("on", "at", "in") and self.tag(1) in ("DT",) and self.tag(2) in ("JJS",)
-                  and self.tag(3) not in ("NN", "NNS", "JJ") and (self.word(3) != "of" or self.row_follows(4))):
+            elif (
+                self.word() in ("on", "at", "in")
+                and self.tag(1) in ("DT",)
+                and self.tag(2) in ("JJS",)
+                and self.tag(3) not in ("NN", "NNS", "JJ")
+                and (self.word(3) != "of" or self.row_follows(4))
+            ):
                 # "the block on the leftmost", "the one in the middle (of the row)"
                 sel_extra.extend(self.take(3))
             elif self.tag() in ("JJS", "ORD"):
                 self.selector_continuation(sel_extra, sel_children)
-            if sel_node is not None and not sel_extra and sel_node.words[-1] in _ANCHOR_SELECTORS and self.word() in ("to", "from"):
+            if (
+                sel_node is not None
+                and not sel_extra
+                and sel_node.words[-1] in _ANCHOR_SELECTORS
+                and self.word() in ("to", "from")
+            ):
                 # "the closest block to me"
                 self._take_anchor(1, sel_extra, sel_children)
         if sel_node is not None or sel_extra:
@@ -889,7 +1063,7 @@ class _ClauseParser:
         """Tokens of "on its own", "by itself", "off by itself", "all alone", "alone" at the cursor."""
         for phrase in _ALONE_PHRASES:
             n = len(phrase)
-            if tuple(self.tokens[self.i:self.i + n]) == phrase and self.i + n <= self.stop:
+            if tuple(self.tokens[self.i : self.i + n]) == phrase and self.i + n <= self.stop:
                 return n
         return 0
 
@@ -904,8 +1078,9 @@ class _ClauseParser:
         if self.word() == "," and (self.word(1) in _RELATIVE_PRONOUNS or self.word(1) in _LOCATIVE_VERBS):
             lead.extend(self.take())
         relative = False
-        if self.word() in _RELATIVE_PRONOUNS and (self.tag(1) in ("BE", "NEG", "AUX") or self.word(1) in _LOCATIVE_VERBS
-                                                  or self.tag(1) in ("IN", "JJS")):
+        if self.word() in _RELATIVE_PRONOUNS and (
+            self.tag(1) in ("BE", "NEG", "AUX") or self.word(1) in _LOCATIVE_VERBS or self.tag(1) in ("IN", "JJS")
+        ):
             lead.extend(self.take())
             relative = True
             if self.tag() == "AUX" and self.tag(1) == "NEG":
@@ -932,8 +1107,11 @@ class _ClauseParser:
             while self.word() in ("or", "nor") and self.is_attribute_adjective(1):
                 adjectives.append(self.node("ADJ", self.take(2)))
             return tuple(adjectives)
-        if self.tag() in ("JJS", "ORD") or (self.tag() == "DT" and self.tag(1) in ("JJS", "ORD")) or (
-                self.word() in _COMPARATIVES and self.word(1) in ("to", "from")):
+        if (
+            self.tag() in ("JJS", "ORD")
+            or (self.tag() == "DT" and self.tag(1) in ("JJS", "ORD"))
+            or (self.word() in _COMPARATIVES and self.word(1) in ("to", "from"))
+        ):
             if self.tag() == "DT":
                 lead.extend(self.take())
             extra, children = [], []
@@ -958,7 +1136,7 @@ class _ClauseParser:
 
 
 def _is_plural_colour(word: str) -> bool:
-    """"greens", "yellows", "greys": a colour used as a plural noun."""
+    """ "greens", "yellows", "greys": a colour used as a plural noun."""
     return len(word) > 3 and word.endswith("s") and word[:-1] in lexicon.COLORS or word in ("greys",)
 
 

@@ -8,7 +8,8 @@ and calls these functions to write what they describe into the command, in words
 said ("grab the red block right next to the cup", "take the blue block nearest the middle").
 They never choose an object: the learned factors ground the rewritten command.
 
-    described_objects(sentence, tags)           # [the cup over on your right side], [the red block right next to the cup]
+    described_objects(sentence, tags)           # [the cup over on your right side],
+                                                #   [the red block right next to the cup]
     resolve_from_context(tokens, tags, described)   # "that red block" -> "the red block right next to the cup"
     fill_from_context(tokens, context)          # "the one" -> "the blue block" after "there are four blue blocks"
     is_rejection(tokens)                        # "not those" (of what a set-up sentence showed)
@@ -24,8 +25,27 @@ from dgg_drake.grounding.discourse import NP_START_TAGS, PLACE_PREPOSITIONS, fin
 _CATEGORY_WORDS = vocabulary.category_words()
 _COLOUR_WORDS = vocabulary.colour_words()
 
-DETERMINERS = frozenset({"the", "a", "an", "that", "this", "these", "those", "any", "some", "each", "another",
-                          "one", "my", "your", "its", "our", "their"})
+DETERMINERS = frozenset(
+    {
+        "the",
+        "a",
+        "an",
+        "that",
+        "this",
+        "these",
+        "those",
+        "any",
+        "some",
+        "each",
+        "another",
+        "one",
+        "my",
+        "your",
+        "its",
+        "our",
+        "their",
+    }
+)
 
 
 def plural(noun: str) -> str:
@@ -65,7 +85,7 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
         if not noun_phrase:
             continue
         after = list(words[end:])
-        after = after[:after.index(",")] if "," in after else after
+        after = after[: after.index(",")] if "," in after else after
         if before and before[0] in PLACE_PREPOSITIONS:
             where = before
         elif after and after[0] in PLACE_PREPOSITIONS | {"sitting", "standing", "lying", "that", "which"}:
@@ -74,8 +94,11 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
             where = []
         if out and "it" in where:  # "right next to it": the object described before
             where = [w for part in (_bare(out[-1]) if w == "it" else [w] for w in where) for w in part]
-        out.append(["the", *noun_phrase[1:]] + where if noun_phrase[0] in ("a", "an", "the", "one", "that", "this")
-                   else ["the", *noun_phrase] + where)
+        out.append(
+            ["the", *noun_phrase[1:]] + where
+            if noun_phrase[0] in ("a", "an", "the", "one", "that", "this")
+            else ["the", *noun_phrase] + where
+        )
     return out
 
 
@@ -83,7 +106,7 @@ def _bare(noun_phrase: Sequence[str]) -> list[str]:
     """A described noun phrase without what it says of where the object is ("the cup")."""
     for k, word in enumerate(noun_phrase):
         if word in _CATEGORY_WORDS or singular(word) in _CATEGORY_WORDS:
-            return list(noun_phrase[:k + 1])
+            return list(noun_phrase[: k + 1])
     return list(noun_phrase)
 
 
@@ -91,8 +114,15 @@ def _conjuncts(sentence: Sequence[str], tags: Sequence[str]):
     """The sentence split at "and" between clauses (before an existential or a place phrase)."""
     out, start = [], 0
     for k, word in enumerate(sentence):
-        if word == "and" and k > start and (tuple(sentence[k + 1:k + 3]) in EXISTENTIAL
-                                             or sentence[k + 1:k + 2] and sentence[k + 1] in PLACE_PREPOSITIONS):
+        if (
+            word == "and"
+            and k > start
+            and (
+                tuple(sentence[k + 1 : k + 3]) in EXISTENTIAL
+                or sentence[k + 1 : k + 2]
+                and sentence[k + 1] in PLACE_PREPOSITIONS
+            )
+        ):
             out.append((sentence[start:k], tags[start:k]))
             start = k + 1
     out.append((sentence[start:], tags[start:]))
@@ -134,7 +164,7 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
             while end < len(tokens) and tags[end] == "JJ":
                 end += 1
             if end < len(tokens) and tokens[end] in _CATEGORY_WORDS:
-                said = tokens[k + 1:end + 1]
+                said = tokens[k + 1 : end + 1]
                 match = [d for d in described if _fits(said, d)]
                 if len(match) == 1:
                     out.extend(match[0])
@@ -144,9 +174,15 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
             out.extend(_bare(described[0]))
             k += 1
             continue
-        if word == "it" and k > 0 and tags[k - 1] == "VB" and len(described) == 1 and not first_taken \
-                and _bare(described[0])[-1] in _CATEGORY_WORDS \
-                and _CATEGORY_WORDS[_bare(described[0])[-1]] not in {_CATEGORY_WORDS.get(w) for w in tokens}:
+        if (
+            word == "it"
+            and k > 0
+            and tags[k - 1] == "VB"
+            and len(described) == 1
+            and not first_taken
+            and _bare(described[0])[-1] in _CATEGORY_WORDS
+            and _CATEGORY_WORDS[_bare(described[0])[-1]] not in {_CATEGORY_WORDS.get(w) for w in tokens}
+        ):
             out.extend(described[0])  # "There 's a red block behind the cup . Pick it up" (one object, not "blocks")
             first_taken = True
             k += 1
@@ -194,16 +230,22 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     out = []
     for i, word in enumerate(sentence):
         following = sentence[i + 1] if i + 1 < len(sentence) else None
-        start = max((k + 1 for k in range(i) if sentence[k] in DETERMINERS or sentence[k] in PLACE_PREPOSITIONS), default=0)
+        start = max(
+            (k + 1 for k in range(i) if sentence[k] in DETERMINERS or sentence[k] in PLACE_PREPOSITIONS), default=0
+        )
         own = sentence[start:i]
         described = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in own)
         has_colour = any(w in _COLOUR_WORDS for w in own)
-        if word in ("one", "ones") and i > 0 and following != "of" and following not in _CATEGORY_WORDS \
-                and not described:
+        if (
+            word in ("one", "ones")
+            and i > 0
+            and following != "of"
+            and following not in _CATEGORY_WORDS
+            and not described
+        ):
             if len(categories) == 1:
                 noun = next(iter(categories))
-                out.extend([*([colour] if colour and not has_colour else []),
-                            plural(noun) if word == "ones" else noun])
+                out.extend([*([colour] if colour and not has_colour else []), plural(noun) if word == "ones" else noun])
             else:
                 out.extend([*([colour] if colour and not has_colour else []), word])
         elif word in ("it", "them") and len(categories) == 1 and not own_category and i > 0:
@@ -214,8 +256,19 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     return out
 
 
-REJECTED = frozenset({("those",), ("these",), ("them",), ("that", "one"), ("this", "one"), ("that",), ("this",),
-                      ("those", "ones"), ("these", "ones")})
+REJECTED = frozenset(
+    {
+        ("those",),
+        ("these",),
+        ("them",),
+        ("that", "one"),
+        ("this", "one"),
+        ("that",),
+        ("this",),
+        ("those", "ones"),
+        ("these", "ones"),
+    }
+)
 
 
 def is_rejection(tokens: Sequence[str]) -> bool:

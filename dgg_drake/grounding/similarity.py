@@ -80,9 +80,7 @@ class GloveSimilarity(WordSimilarity):
         matrix = np.load(embedding_path, mmap_mode="r", allow_pickle=False)
         words = pq.read_table(index_path).column(0).to_pylist()
         if matrix.ndim != 2 or matrix.shape[0] != len(words):
-            raise ValueError(
-                f"GloVe files do not match: {matrix.shape} vectors for {len(words)} words in {data_dir}"
-            )
+            raise ValueError(f"GloVe files do not match: {matrix.shape} vectors for {len(words)} words in {data_dir}")
         self._matrix = matrix
         self._row_of = {w: i for i, w in enumerate(words)}
 

@@ -82,11 +82,30 @@ def static_tokens() -> dict[str, list[str]]:
         "MOD": sorted({t for g in MOD_CANDIDATES for t in g.tokens()}),
         "DIST": ["distance", "amount=little", "amount=lot"],
         "SEL": sorted({t for g in SEL_FREE_CANDIDATES for t in g.tokens()} | {"anchor=object", "anchor=region"}),
-        "PP": sorted({f"relation={r}" for r in lexicon.RELATIONS} | {f"persp={p}" for p in lexicon.PERSPECTIVES}
-                     | {"none", "negated=yes", "negated=no"}),
-        "NP": ["np=object", "held", "previous", "other_of_previous", "approached", "fixed", "cat=table", "cat=person", "np=set",
-               "set_size=2", "set_size=many", "np=agent_robot", "np=agent_speaker", "np=there", "np=other",
-               "np=region", *(t for g in REGIONS for t in candidate_tokens("NP", g, None)[1:])],
+        "PP": sorted(
+            {f"relation={r}" for r in lexicon.RELATIONS}
+            | {f"persp={p}" for p in lexicon.PERSPECTIVES}
+            | {"none", "negated=yes", "negated=no"}
+        ),
+        "NP": [
+            "np=object",
+            "held",
+            "previous",
+            "other_of_previous",
+            "approached",
+            "fixed",
+            "cat=table",
+            "cat=person",
+            "np=set",
+            "set_size=2",
+            "set_size=many",
+            "np=agent_robot",
+            "np=agent_speaker",
+            "np=there",
+            "np=other",
+            "np=region",
+            *(t for g in REGIONS for t in candidate_tokens("NP", g, None)[1:]),
+        ],
     }
     return {k: list(dict.fromkeys(v)) for k, v in tokens.items()}
 
@@ -97,8 +116,11 @@ def clause_scenes(sample: Sample) -> list[Scene]:
     held = sample.world.robot.holding
     previous_object, previous_reference = sample.previous_object, sample.previous_reference
     for truth in sample.clauses:
-        scenes.append(Scene.from_world(sample.world, previous_object=previous_object,
-                                       previous_reference=previous_reference, holding=held))
+        scenes.append(
+            Scene.from_world(
+                sample.world, previous_object=previous_object, previous_reference=previous_reference, holding=held
+            )
+        )
         if truth.object is not None and truth.command in ("pick_up", "place", "move", "keep") and not truth.negated:
             held = truth.object
         previous_object = truth.object or previous_object
@@ -106,8 +128,13 @@ def clause_scenes(sample: Sample) -> list[Scene]:
     return scenes
 
 
-def train_grounder(samples: list[Sample], seed: int = 0, similarity: WordSimilarity | None = None,
-                   progress: bool = False, C: float = FACTOR_C):
+def train_grounder(
+    samples: list[Sample],
+    seed: int = 0,
+    similarity: WordSimilarity | None = None,
+    progress: bool = False,
+    C: float = FACTOR_C,
+):
     """A trained Grounder and a summary dict (counts and times [s])."""
     from dgg_drake.grounding.dgg import Grounder, _shared_glove  # noqa: PLC0415 -- dgg imports this module's users
 
@@ -149,7 +176,9 @@ def train_grounder(samples: list[Sample], seed: int = 0, similarity: WordSimilar
 
         iterator = tqdm(labelled, desc="features", unit="sample")
     for sample, parse, labels in iterator:
-        for clause_node, clause_labels, scene, truth in zip(parse.clauses, labels, clause_scenes(sample), sample.clauses):
+        for clause_node, clause_labels, scene, truth in zip(
+            parse.clauses, labels, clause_scenes(sample), sample.clauses
+        ):
             ctx = FeatureContext(scene, seeds, space)
             truth_of = {id(node): g for node, g in clause_labels}
             _add_rows(clause_node, None, truth_of, ctx, rows, rng)
@@ -265,7 +294,11 @@ def _hard_negatives(truth, candidates, scene: Scene) -> list[int]:
                     out.append(i)
     elif isinstance(truth, Location):
         for i, g in enumerate(candidates):
-            if isinstance(g, Location) and g != truth and (g.landmark == truth.landmark or g.relation == truth.relation):
+            if (
+                isinstance(g, Location)
+                and g != truth
+                and (g.landmark == truth.landmark or g.relation == truth.relation)
+            ):
                 out.append(i)
     elif isinstance(truth, Select):
         for i, g in enumerate(candidates):
@@ -304,7 +337,8 @@ def evaluate(grounder, samples: list[Sample]) -> dict:
         result = grounder.ground(sample.text, sample.world, previous=_previous(sample))
         times.append(result.dgg_ms)
         ok = len(result.clauses) == len(sample.clauses) and all(
-            clause_correct(c, t) for c, t in zip(result.clauses, sample.clauses))
+            clause_correct(c, t) for c, t in zip(result.clauses, sample.clauses)
+        )
         correct.append(ok)
         if sample.synonym_held_out:
             synonym.append(ok)
@@ -312,8 +346,14 @@ def evaluate(grounder, samples: list[Sample]) -> dict:
             form.append(ok)
         per_form.setdefault(sample.form.split("+")[0], []).append(ok)
         if not ok and len(failures) < 30:
-            failures.append((sample.text, result.parse, [(c.command, c.object, c.reference) for c in result.clauses],
-                             [(t.command, t.object, t.reference) for t in sample.clauses]))
+            failures.append(
+                (
+                    sample.text,
+                    result.parse,
+                    [(c.command, c.object, c.reference) for c in result.clauses],
+                    [(t.command, t.object, t.reference) for t in sample.clauses],
+                )
+            )
     return {
         "count": len(samples),
         "accuracy": float(np.mean(correct)) if correct else 0.0,

@@ -48,7 +48,9 @@ def grasp_position(obj: WorldObject) -> np.ndarray:
     object's top (a tall can is held by its upper part)."""
     p = obj.position.copy()
     bottom = float(np.min(obj.corners()[:, 2]))
-    p[2] = max(p[2], bottom + GRIPPER_FINGERTIP_REACH + GRASP_CLEARANCE, obj.top_z - GRIPPER_PALM_OFFSET + PALM_CLEARANCE)
+    p[2] = max(
+        p[2], bottom + GRIPPER_FINGERTIP_REACH + GRASP_CLEARANCE, obj.top_z - GRIPPER_PALM_OFFSET + PALM_CLEARANCE
+    )
     return p
 
 
@@ -82,8 +84,7 @@ def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.nd
         # held from tucked got a goal 3.8 cm too low, inside the plate, and no plan).
         R_WO = held.X_WO.rotation().matrix()
         yaw = np.arctan2(R_WO[1, 0], R_WO[0, 0]) if abs(R_WO[2, 0]) < 0.99 else 0.0
-        R_upright = np.array([[np.cos(yaw), -np.sin(yaw), 0.0], [np.sin(yaw), np.cos(yaw), 0.0],
-                              [0.0, 0.0, 1.0]])
+        R_upright = np.array([[np.cos(yaw), -np.sin(yaw), 0.0], [np.sin(yaw), np.cos(yaw), 0.0], [0.0, 0.0, 1.0]])
         p_GO_W = R_upright @ (R_WO.T @ p_GO_W)
     return np.asarray(spot, dtype=float) - p_GO_W
 
@@ -98,9 +99,15 @@ def direction_vector(direction: str, perspective: str, world: World) -> np.ndarr
     left = _horizontal(R[:, 1])
     to_speaker = _horizontal(world.speaker_position - world.robot.gripper_position)
     table = {
-        "left": left, "right": -left, "forward": forward, "back": -forward, "backward": -forward,
-        "up": np.array([0.0, 0.0, 1.0]), "down": np.array([0.0, 0.0, -1.0]),
-        "toward_speaker": to_speaker, "away_from_speaker": -to_speaker,
+        "left": left,
+        "right": -left,
+        "forward": forward,
+        "back": -forward,
+        "backward": -forward,
+        "up": np.array([0.0, 0.0, 1.0]),
+        "down": np.array([0.0, 0.0, -1.0]),
+        "toward_speaker": to_speaker,
+        "away_from_speaker": -to_speaker,
     }
     if direction not in table:
         raise MappingError(f"unknown direction {direction!r}; expected one of: {', '.join(table)}")
@@ -113,14 +120,18 @@ def _horizontal(v: np.ndarray) -> np.ndarray:
     return v / n if n > 1e-9 else np.array([1.0, 0.0, 0.0])
 
 
-def relative_spot(reference: WorldObject, relation: str, distance_m: float | None, perspective: str,
-                  world: World, placed: WorldObject) -> np.ndarray:
+def relative_spot(
+    reference: WorldObject, relation: str, distance_m: float | None, perspective: str, world: World, placed: WorldObject
+) -> np.ndarray:
     """A point next to `reference`: "20 cm to the left of the red block" [m].
 
     Without a metric distance, the spot is beside the reference with a gap of FOOTPRINT_MARGIN.
     """
     directions = {
-        "left_of": "left", "right_of": "right", "in_front_of": "back", "behind": "forward",
+        "left_of": "left",
+        "right_of": "right",
+        "in_front_of": "back",
+        "behind": "forward",
     }
     if relation in directions:
         u = direction_vector(directions[relation], perspective, world)
@@ -186,8 +197,9 @@ def reachable(world: World, p: np.ndarray) -> bool:
     return bool(REACH_MIN <= horizontal <= REACH_MAX and forward > 0.2)
 
 
-def free_spot(support: WorldObject, placed: WorldObject, world: World, repulsion_sources,
-              keep_away=(), avoid_spots=()) -> np.ndarray:
+def free_spot(
+    support: WorldObject, placed: WorldObject, world: World, repulsion_sources, keep_away=(), avoid_spots=()
+) -> np.ndarray:
     """A free, reachable point on `support`'s top face for `placed`'s centre [m].
 
     Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for

@@ -50,6 +50,8 @@ class Instruction:
 
 
 AMOUNT_DISTANCE = {"little": 0.05, "lot": 0.20}  # "a little" / "a lot" to the left [m]
+
+
 def instructions_from_grounding(result) -> list[Instruction] | None:
     """The Instructions of a grounding result (dgg_drake.grounding.dgg.GroundingResult), one per
     clause, or None if the command was not understood (then nothing changes).
@@ -94,7 +96,12 @@ def _instruction_of_clause(c) -> Instruction:
         kind = "modify"
     reference = c.reference if c.reference not in ("robot", "speaker") else None
     speed_zone = c.speed_zone
-    if kind == "modify" and speed_zone is None and c.speed is not None and c.relation in ("at", "near", "next_to", "toward"):
+    if (
+        kind == "modify"
+        and speed_zone is None
+        and c.speed is not None
+        and c.relation in ("at", "near", "next_to", "toward")
+    ):
         speed_zone = reference
     return Instruction(
         kind=kind,

@@ -164,9 +164,7 @@ def _stop(state: TaskState, world: World, negated: bool) -> TaskState:
     # Come to rest a little ahead, as a person braking would, rather than snapping back.
     stop_at = p + STOP_LOOKAHEAD * v
     suspended = state.current if state.current is not None and state.current.kind != "stop" else state.suspended
-    return dataclasses.replace(
-        state, current=Task("stop", goal=stop_at), suspended=suspended, last_event="stopping"
-    )
+    return dataclasses.replace(state, current=Task("stop", goal=stop_at), suspended=suspended, last_event="stopping")
 
 
 def _move(state: TaskState, ins: Instruction, world: World) -> TaskState:
@@ -178,9 +176,13 @@ def _move(state: TaskState, ins: Instruction, world: World) -> TaskState:
         direction = -direction
     goal = world.robot.gripper_position + distance * direction
     goal[2] = max(goal[2], lowest_hand_height(goal, world))  # "move down" stops above the table
-    suspended = state.current if state.current is not None and state.current.kind not in ("move", "stop") else state.suspended
+    suspended = (
+        state.current if state.current is not None and state.current.kind not in ("move", "stop") else state.suspended
+    )
     return dataclasses.replace(
-        state, current=Task("move", goal=goal), suspended=suspended,
+        state,
+        current=Task("move", goal=goal),
+        suspended=suspended,
         last_event=f"moving {ins.direction} {distance:.2f} m",
     )
 
@@ -196,7 +198,11 @@ def _pick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     candidates = tuple(dict.fromkeys((obj.name, *ins.alternatives)))
     task = Task("pick", object=obj.name, goal=grasp_position(obj))
     return dataclasses.replace(
-        state, current=task, queue=(), suspended=None, candidates=candidates,
+        state,
+        current=task,
+        queue=(),
+        suspended=None,
+        candidates=candidates,
         last_event=f"picking up {obj.name}",
     )
 
@@ -214,18 +220,24 @@ def _unpick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     if not remaining:  # fall back on objects like the rejected one
         like = world.object(target)
         remaining = [
-            o.name for o in sorted(world.objects, key=lambda o: np.linalg.norm(o.position - like.position))
+            o.name
+            for o in sorted(world.objects, key=lambda o: np.linalg.norm(o.position - like.position))
             if o.name not in rejected and o.color == like.color and o.category not in ("table", "person")
         ]
     if not remaining:
         return dataclasses.replace(
-            state, current=Task("stop", goal=world.robot.gripper_position.copy()), queue=(),
-            rejected=rejected, last_event=f"not picking {target}; no other candidate, stopping",
+            state,
+            current=Task("stop", goal=world.robot.gripper_position.copy()),
+            queue=(),
+            rejected=rejected,
+            last_event=f"not picking {target}; no other candidate, stopping",
         )
     new_target = world.object(remaining[0])
     return dataclasses.replace(
-        state, current=Task("pick", object=new_target.name, goal=grasp_position(new_target)),
-        rejected=rejected, last_event=f"not picking {target}; picking {new_target.name} instead",
+        state,
+        current=Task("pick", object=new_target.name, goal=grasp_position(new_target)),
+        rejected=rejected,
+        last_event=f"not picking {target}; picking {new_target.name} instead",
     )
 
 
@@ -240,8 +252,12 @@ def _place(state: TaskState, ins: Instruction, world: World) -> TaskState:
         pick = Task("pick", object=placed, goal=grasp_position(obj))
         place = Task("place", object=placed, support=_support_of(ins, world))
         return dataclasses.replace(
-            state, current=pick, queue=(place,), suspended=None,
-            candidates=(placed,), last_event=f"picking up {placed} to place it",
+            state,
+            current=pick,
+            queue=(place,),
+            suspended=None,
+            candidates=(placed,),
+            last_event=f"picking up {placed} to place it",
         )
     task = _place_task(state, ins, world, placed)
     return dataclasses.replace(state, current=task, suspended=None, last_event=f"placing {placed} on {task.support}")
@@ -300,16 +316,22 @@ def _unplace(state: TaskState, ins: Instruction, world: World) -> TaskState:
     held = world.object(target.object)
     support = world.object(target.support)
     spot = free_spot(support, held, world, state.repulsion_sources, state.keep_away)
-    task = Task("place", object=target.object, support=support.name, goal=gripper_goal_for(held, spot, world), spot=spot)
-    return dataclasses.replace(state, current=task, suspended=None, last_event=f"not there: placing at {np.round(spot, 3).tolist()}")
+    task = Task(
+        "place", object=target.object, support=support.name, goal=gripper_goal_for(held, spot, world), spot=spot
+    )
+    return dataclasses.replace(
+        state, current=task, suspended=None, last_event=f"not there: placing at {np.round(spot, 3).tolist()}"
+    )
 
 
 def _objects_near(task: Task, world: World, keep_away: tuple[str, ...]) -> tuple[str, ...]:
     """`keep_away` plus the objects within THERE_RADIUS of a rejected spot: "there" is the place
     and what lies at it (the laptop the cube was about to land next to)."""
     near = [
-        o.name for o in world.objects
-        if o.name not in (task.object, task.support) and o.category != "table"
+        o.name
+        for o in world.objects
+        if o.name not in (task.object, task.support)
+        and o.category != "table"
         and _xy_distance_to_box(task.spot, o) < THERE_RADIUS
     ]
     return tuple(dict.fromkeys(keep_away + tuple(near)))
@@ -337,12 +359,20 @@ def advance_task(state: TaskState, world: World) -> TaskState:
     changes = dict(current=None, done=state.done + 1)
     retreat = None if state.queue else Task("retreat", goal=p + [0.0, 0.0, RETREAT_HEIGHT])
     if task.kind == "pick":
-        changes.update(holding=task.object, grasp_sequence=state.grasp_sequence + 1,
-                       last_event=f"grasped {task.object}", current=retreat)
+        changes.update(
+            holding=task.object,
+            grasp_sequence=state.grasp_sequence + 1,
+            last_event=f"grasped {task.object}",
+            current=retreat,
+        )
     elif task.kind == "place":
-        changes.update(holding=None, grasp_sequence=state.grasp_sequence + 1,
-                       last_event=f"released {task.object} on {task.support}", current=retreat,
-                       failed_spots=())
+        changes.update(
+            holding=None,
+            grasp_sequence=state.grasp_sequence + 1,
+            last_event=f"released {task.object} on {task.support}",
+            current=retreat,
+            failed_spots=(),
+        )
     elif task.kind == "retreat":
         changes.update(done=state.done, last_event=state.last_event)
     else:
@@ -368,13 +398,17 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
     if task is None:
         return state
     if task.kind in ("move", "retreat"):
-        new = dataclasses.replace(state, current=state.suspended, suspended=None,
-                                  last_event=f"could not {task.kind}; going on")
+        new = dataclasses.replace(
+            state, current=state.suspended, suspended=None, last_event=f"could not {task.kind}; going on"
+        )
         return _with_parameters(new, world)
     if task.kind == "pick" and state.plan_retries < MAX_PLAN_RETRIES:
         pause = Task("move", goal=world.robot.gripper_position + 0.25 * world.robot.V_WG[3:])
         new = dataclasses.replace(
-            state, current=pause, suspended=task, plan_retries=state.plan_retries + 1,
+            state,
+            current=pause,
+            suspended=task,
+            plan_retries=state.plan_retries + 1,
             last_event=f"could not plan the pick of {task.object} from here; pausing to try again",
         )
         return _with_parameters(new, world)
@@ -385,9 +419,15 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
             spot = free_spot(support, held, world, state.repulsion_sources, state.keep_away, avoid_spots=failed)
         except MappingError:
             return dataclasses.replace(state, failed_spots=failed, last_event="no reachable free spot")
-        retry = Task("place", object=task.object, support=task.support, goal=gripper_goal_for(held, spot, world), spot=spot)
-        new = dataclasses.replace(state, current=retry, failed_spots=failed,
-                                  last_event=f"could not reach that spot; placing at {np.round(spot, 3).tolist()}")
+        retry = Task(
+            "place", object=task.object, support=task.support, goal=gripper_goal_for(held, spot, world), spot=spot
+        )
+        new = dataclasses.replace(
+            state,
+            current=retry,
+            failed_spots=failed,
+            last_event=f"could not reach that spot; placing at {np.round(spot, 3).tolist()}",
+        )
         return _with_parameters(new, world)
     return state
 
@@ -400,7 +440,6 @@ def _start_queued(state: TaskState, task: Task, world: World, just_grasped: str 
     world = world.with_robot(dataclasses.replace(world.robot, holding=just_grasped or world.robot.holding))
     instruction = Instruction("place", object=task.object, reference=task.support, relation="on")
     return dataclasses.replace(state, current=_place_task(state, instruction, world, task.object))
-
 
 
 def _with_parameters(state: TaskState, world: World) -> TaskState:

@@ -43,7 +43,9 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
         position_weight=w.position_weight if w.position_weight > 0 else DEFAULT_WEIGHTS.position_weight,
         target_position=task.goal,
         # Top-down grasps and places: the gripper's up axis (-x of gripper_link) points up.
-        upvector_weight=max(w.upvector_weight, DEFAULT_WEIGHTS.upvector_weight, UPRIGHT_WEIGHT if state.upright else 0.0),
+        upvector_weight=max(
+            w.upvector_weight, DEFAULT_WEIGHTS.upvector_weight, UPRIGHT_WEIGHT if state.upright else 0.0
+        ),
         target_upvector=np.array([0.0, 0.0, 1.0]),
         max_speed=speed,
         speed_weight=0.0,
@@ -54,8 +56,10 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
     if state.speed_zone is not None:
         zone = world.object(state.speed_zone)
         changes.update(
-            max_speed=SPEED_OF["slow"], speed_weight=max(w.speed_weight, 10.0),
-            target_velocity=np.zeros(3), speed_zone_center=zone.position,
+            max_speed=SPEED_OF["slow"],
+            speed_weight=max(w.speed_weight, 10.0),
+            target_velocity=np.zeros(3),
+            speed_zone_center=zone.position,
             speed_zone_radius=SPEED_ZONE_RADIUS + 0.5 * float(np.max(zone.size[:2])),
         )
     elif state.speed == "slow":
@@ -65,7 +69,10 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
         # sweep the fingers through the object (docs/design.md, Mapping).
         changes.update(upvector_weight=0.0)
     if task.kind == "stop":
-        changes.update(smoothness_weight=3.0 * changes["smoothness_weight"], upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT)
+        changes.update(
+            smoothness_weight=3.0 * changes["smoothness_weight"],
+            upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT,
+        )
     if task.kind == "pick":
         changes.update(
             orientation_weight=max(w.orientation_weight, GRASP_ORIENTATION_WEIGHT),

@@ -34,9 +34,7 @@ def parse_xyz(text: str) -> list[float]:
     except ValueError:
         values = []
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise ValueError(
-            f"--target {text!r}: expected three numbers x,y,z in metres, e.g. 0.8,0.1,0.8"
-        )
+        raise ValueError(f"--target {text!r}: expected three numbers x,y,z in metres, e.g. 0.8,0.1,0.8")
     return values
 
 
@@ -54,14 +52,15 @@ def initial_world(scenario, model: PlanningModel | None = None) -> World:
     world = World.from_scenario(scenario, X_WG=X_WG)
     if world.robot.holding is not None:
         held = world.object(world.robot.holding)
-        world = world.with_object_poses(
-            {held.name: RigidTransform(held.X_WO.rotation(), X_WG.translation())}
-        )
+        world = world.with_object_poses({held.name: RigidTransform(held.X_WO.rotation(), X_WG.translation())})
     return world
 
 
 def plan_command(
-    scenario_path: str, target_xyz: list[float], avoid: list[str], solver: str = "snopt",
+    scenario_path: str,
+    target_xyz: list[float],
+    avoid: list[str],
+    solver: str = "snopt",
     on_result=None,
 ) -> dict:
     """Plans from the scenario's initial state to `target_xyz` and returns the result's numbers.
@@ -94,9 +93,7 @@ def plan_command(
     names = world.object_names()
     unknown = [name for name in avoid if name not in names]
     if unknown:
-        raise ValueError(
-            f"--avoid {', '.join(unknown)}: no such object; the scenario has: {', '.join(names)}"
-        )
+        raise ValueError(f"--avoid {', '.join(unknown)}: no such object; the scenario has: {', '.join(names)}")
     sources = np.array([world.object(name).position for name in avoid]).reshape(-1, 3)
     H = CostParameters(
         position_weight=1.0,
@@ -105,9 +102,7 @@ def plan_command(
         repulsion_constant=AVOID_REPULSION_CONSTANT,
         repulsion_sources=sources,
     )
-    result = planner.plan(
-        world, H, world.robot.q, np.zeros(len(world.robot.q)), world.robot.holding
-    )
+    result = planner.plan(world, H, world.robot.q, np.zeros(len(world.robot.q)), world.robot.holding)
     if on_result is not None:
         on_result(scenario=scenario, world=world, parameters=H, plan=result)
     out = result.to_dict()

@@ -192,19 +192,13 @@ class ArmKinematics:
             if not isinstance(joint, RevoluteJoint):
                 raise TypeError(f"ArmKinematics needs revolute arm joints; {joint.name()} is not")
         # Fixed transforms between consecutive joint frames: X_{M_{i-1} F_i}, with X_{W F_1} first.
-        offsets = [
-            plant.CalcRelativeTransform(
-                plant_context, plant.world_frame(), joints[0].frame_on_parent()
-            )
-        ]
+        offsets = [plant.CalcRelativeTransform(plant_context, plant.world_frame(), joints[0].frame_on_parent())]
         for previous, joint in itertools.pairwise(joints):
             X_CM = previous.frame_on_child().GetFixedPoseInBodyFrame()
             X_CF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
             offsets.append(X_CM.inverse() @ X_CF)
         last_body_frame = joints[-1].child_body().body_frame()
-        X_CG = plant.CalcRelativeTransform(
-            plant_context, last_body_frame, plant.GetFrameByName(GRIPPER_FRAME, model)
-        )
+        X_CG = plant.CalcRelativeTransform(plant_context, last_body_frame, plant.GetFrameByName(GRIPPER_FRAME, model))
         X_CM_last = joints[-1].frame_on_child().GetFixedPoseInBodyFrame()
         offsets.append(X_CM_last.inverse() @ X_CG)
         self._rotations = np.array([X.rotation().matrix() for X in offsets])  # (8, 3, 3)
@@ -213,9 +207,7 @@ class ArmKinematics:
         self._K = _skew(self._axes)  # [k]x per joint, for Rodrigues' formula
         self._K2 = self._K @ self._K
         self._nonzero_translation = [np.flatnonzero(np.abs(t) > 0) for t in self._translations]
-        self._identity_offsets = [
-            bool(np.allclose(R, np.eye(3), atol=1e-15)) for R in self._rotations
-        ]
+        self._identity_offsets = [bool(np.allclose(R, np.eye(3), atol=1e-15)) for R in self._rotations]
         # (index k, sign) when joint i's axis is +-e_k, else None.
         self._coordinate_axes = []
         for axis in self._axes:
@@ -299,9 +291,7 @@ class PlanningContext:
     def __init__(self, model: PlanningModel):
         self.diagram_context = model.diagram.CreateDefaultContext()
         self.plant_context = model.plant.GetMyMutableContextFromRoot(self.diagram_context)
-        self.scene_graph_context = model.scene_graph.GetMyMutableContextFromRoot(
-            self.diagram_context
-        )
+        self.scene_graph_context = model.scene_graph.GetMyMutableContextFromRoot(self.diagram_context)
         self.filter_ids: list = []
         self.shapes: dict = {}  # geometry id -> (size, pose) last set with ChangeShape
 
@@ -374,16 +364,12 @@ class PlanningModel:
         self.diagram = builder.Build()
         self.diagram.set_name("planning_model")
         assert self.plant.num_positions() == NUM_ARM_JOINTS
-        assert np.array_equal(
-            arm_joint_indices(self.plant, self.model_instance), np.arange(NUM_ARM_JOINTS)
-        )
+        assert np.array_equal(arm_joint_indices(self.plant, self.model_instance), np.arange(NUM_ARM_JOINTS))
 
         inspector = self.scene_graph.model_inspector()
         self._hand_geometry = self._geometries_of(self.plant.GetBodiesWeldedTo(self._gripper_body))
         self._hand_geometry.discard(self._held_geometry)
-        world_bodies = [
-            b for b in self.plant.GetBodiesWeldedTo(world_body) if b.index() != world_body.index()
-        ]
+        world_bodies = [b for b in self.plant.GetBodiesWeldedTo(world_body) if b.index() != world_body.index()]
         self._fixed_robot_geometry = self._geometries_of(world_bodies)
         manager = self.scene_graph.collision_filter_manager()
         manager.Apply(
@@ -400,25 +386,11 @@ class PlanningModel:
         for link_a, link_b in NEVER_COLLIDING_LINK_PAIRS:
             manager.Apply(
                 CollisionFilterDeclaration().ExcludeBetween(
-                    GeometrySet(
-                        list(
-                            self._geometries_of(
-                                [self.plant.GetBodyByName(link_a, self.model_instance)]
-                            )
-                        )
-                    ),
-                    GeometrySet(
-                        list(
-                            self._geometries_of(
-                                [self.plant.GetBodyByName(link_b, self.model_instance)]
-                            )
-                        )
-                    ),
+                    GeometrySet(list(self._geometries_of([self.plant.GetBodyByName(link_a, self.model_instance)]))),
+                    GeometrySet(list(self._geometries_of([self.plant.GetBodyByName(link_b, self.model_instance)]))),
                 )
             )
-        self._geometry_names = {
-            gid: inspector.GetName(gid) for gid in inspector.GetAllGeometryIds()
-        }
+        self._geometry_names = {gid: inspector.GetName(gid) for gid in inspector.GetAllGeometryIds()}
         self._robot_geometry = (
             set(self._geometry_names)
             - set(self._object_geometry.values())
@@ -427,9 +399,7 @@ class PlanningModel:
         )
         self._frame_bodies = {}
         self._default_context = self.create_context()
-        self.kinematics = ArmKinematics(
-            self.plant, self._default_context.plant_context, self.model_instance
-        )
+        self.kinematics = ArmKinematics(self.plant, self._default_context.plant_context, self.model_instance)
         lower = self.plant.GetPositionLowerLimits()
         upper = self.plant.GetPositionUpperLimits()
         self.position_lower, self.position_upper = lower, upper
@@ -468,9 +438,7 @@ class PlanningModel:
     def gripper_pose(self, context: PlanningContext, q) -> RigidTransform:
         """X_WG at arm configuration q (7,)."""
         self.plant.SetPositions(context.plant_context, np.asarray(q, dtype=float))
-        return self.plant.CalcRelativeTransform(
-            context.plant_context, self.plant.world_frame(), self.gripper_frame
-        )
+        return self.plant.CalcRelativeTransform(context.plant_context, self.plant.world_frame(), self.gripper_frame)
 
     def geometry_name(self, geometry_id) -> str:
         return self._geometry_names.get(geometry_id, str(geometry_id))
@@ -530,10 +498,7 @@ class PlanningModel:
                 f"changed): model objects {self.object_names}, world objects {world.object_names()}"
             )
         if holding is not None and holding not in self.object_names:
-            raise ValueError(
-                f"holding={holding!r} names no object; "
-                f"the scene has: {', '.join(self.object_names)}"
-            )
+            raise ValueError(f"holding={holding!r} names no object; the scene has: {', '.join(self.object_names)}")
         sg = self.scene_graph
         manager = sg.collision_filter_manager(context.scene_graph_context)
         for filter_id in context.filter_ids:
@@ -569,14 +534,10 @@ class PlanningModel:
             if obj.name == holding:
                 pass
             elif (
-                phase == "approach"
-                and target_position is not None
-                and box_contains(obj, target_position, inflate=0.01)
+                phase == "approach" and target_position is not None and box_contains(obj, target_position, inflate=0.01)
             ):
                 grasp_targets.append(obj.name)
-            elif size[2] > support_allowance and any(
-                _supports(obj, p, reach) for p, reach in points
-            ):
+            elif size[2] > support_allowance and any(_supports(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
                 size = size - np.array([0.0, 0.0, support_allowance])
                 shift = X_WO.rotation().matrix()[:, 2] * (0.5 * support_allowance)
@@ -588,7 +549,7 @@ class PlanningModel:
                     copied.append((obj.name, copy))
                     size, X_WO = np.asarray(obj.size, dtype=float), obj.X_WO
             self._set_shape(context, self._object_geometry[obj.name], size, X_WO)
-        for copy in self._support_copies[len(copied):]:
+        for copy in self._support_copies[len(copied) :]:
             self._set_shape(context, copy, [_IDLE_HELD_SIZE] * 3, _IDLE_SUPPORT_POSE)
 
         # SceneGraph forgets a geometry's collision filters when its shape changes, so every
@@ -607,21 +568,15 @@ class PlanningModel:
             # The idle held-object box lies inside the palm: it stands for nothing.
             declaration.ExcludeBetween(GeometrySet(self._held_geometry), everything)
         if grasp_targets:
-            declaration.ExcludeBetween(
-                hand, GeometrySet([self._object_geometry[name] for name in grasp_targets])
-            )
+            declaration.ExcludeBetween(hand, GeometrySet([self._object_geometry[name] for name in grasp_targets]))
         hand_and_held = GeometrySet(list(self._hand_geometry) + [self._held_geometry])
         not_hand = GeometrySet(
-            [
-                g
-                for g in self._geometry_names
-                if g not in self._hand_geometry and g != self._held_geometry
-            ]
+            [g for g in self._geometry_names if g not in self._hand_geometry and g != self._held_geometry]
         )
         for name, copy in copied:
             declaration.ExcludeBetween(GeometrySet(self._object_geometry[name]), hand_and_held)
             declaration.ExcludeBetween(GeometrySet(copy), not_hand)
-        for copy in self._support_copies[len(copied):]:
+        for copy in self._support_copies[len(copied) :]:
             declaration.ExcludeBetween(GeometrySet(copy), everything)
         if not self_collision:
             declaration.ExcludeWithin(GeometrySet(list(self._robot_geometry)))
@@ -637,15 +592,11 @@ class PlanningModel:
             loose = {self._object_geometry[name] for name in straddled}
             widest = max(margin, straddled_margin or 0.0, 1e-6)
             for pair in query.ComputeSignedDistancePairwiseClosestPoints(widest):
-                involved = copy_of.get(pair.id_A, pair.id_A) in loose or (
-                    copy_of.get(pair.id_B, pair.id_B) in loose
-                )
+                involved = copy_of.get(pair.id_A, pair.id_A) in loose or (copy_of.get(pair.id_B, pair.id_B) in loose)
                 if pair.distance < (straddled_margin if involved and straddled_margin else margin):
                     declaration.ExcludeBetween(GeometrySet(pair.id_A), GeometrySet(pair.id_B))
                     # A lowered support's copy is named as the support it stands for.
-                    name_a, name_b = (
-                        self.geometry_name(copy_of.get(g, g)) for g in (pair.id_A, pair.id_B)
-                    )
+                    name_a, name_b = (self.geometry_name(copy_of.get(g, g)) for g in (pair.id_A, pair.id_B))
                     start_contacts.append(f"{name_a}|{name_b}")
             if start_contacts:
                 context.filter_ids.append(manager.ApplyTransient(declaration))
@@ -744,9 +695,7 @@ class PlanningModel:
             names=tuple(names),
         )
 
-    def min_clearances(
-        self, context: PlanningContext, q_samples, horizon: float
-    ) -> tuple[np.ndarray, list]:
+    def min_clearances(self, context: PlanningContext, q_samples, horizon: float) -> tuple[np.ndarray, list]:
         """Smallest signed distance at each configuration, capped at `horizon` [m].
 
         Returns:
@@ -762,9 +711,7 @@ class PlanningModel:
                 nearest = min(pairs, key=lambda pair: pair.distance)
                 if nearest.distance < clearance[s]:
                     clearance[s] = nearest.distance
-                    closest[s] = (
-                        f"{self.geometry_name(nearest.id_A)}|{self.geometry_name(nearest.id_B)}"
-                    )
+                    closest[s] = f"{self.geometry_name(nearest.id_A)}|{self.geometry_name(nearest.id_B)}"
         return clearance, closest
 
 

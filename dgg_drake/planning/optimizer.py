@@ -229,17 +229,13 @@ class TrajectoryCost:
         problem: The problem's H and targets.
     """
 
-    def __init__(
-        self, model: PlanningModel, waypoint_map: WaypointMap, sample_weights, problem: _Problem
-    ):
+    def __init__(self, model: PlanningModel, waypoint_map: WaypointMap, sample_weights, problem: _Problem):
         self.model = model
         self.map = waypoint_map
         self.weights = np.asarray(sample_weights, dtype=float)
         self.problem = problem
         H = problem.H
-        self.effective = {
-            name: getattr(H, f"{name}_weight") * TERM_SCALES[name] for name in terms.TERM_NAMES
-        }
+        self.effective = {name: getattr(H, f"{name}_weight") * TERM_SCALES[name] for name in terms.TERM_NAMES}
         if problem.target is None:
             self.effective["position"] = 0.0
         if len(H.repulsion_sources) == 0:
@@ -268,9 +264,7 @@ class TrajectoryCost:
             values["position"], grad = terms.position_cost(weights, kin.p_WG, problem.target)
             g_p += effective["position"] * grad
         if effective["orientation"] > 0:
-            values["orientation"], grad = terms.orientation_cost(
-                weights, kin.R_WG, problem.R_target
-            )
+            values["orientation"], grad = terms.orientation_cost(weights, kin.R_WG, problem.R_target)
             g_w += effective["orientation"] * grad
         if effective["upvector"] > 0:
             n_up = kin.R_WG @ problem.up_axis_G
@@ -387,12 +381,8 @@ class MotionPlanner:
         if options.solver == "snopt":
             snopt = SnoptSolver.id()
             self._solver_options.SetOption(snopt, "Major iterations limit", options.max_iterations)
-            self._solver_options.SetOption(
-                snopt, "Major optimality tolerance", options.optimality_tolerance
-            )
-            self._solver_options.SetOption(
-                snopt, "Major feasibility tolerance", options.feasibility_tolerance
-            )
+            self._solver_options.SetOption(snopt, "Major optimality tolerance", options.optimality_tolerance)
+            self._solver_options.SetOption(snopt, "Major feasibility tolerance", options.feasibility_tolerance)
         else:
             ipopt = IpoptSolver.id()
             self._solver_options.SetOption(ipopt, "max_iter", options.max_iterations)
@@ -414,9 +404,7 @@ class MotionPlanner:
         self._contexts = {phase: self.model.create_context() for phase in PHASES}
         self._check_contexts = {phase: self.model.create_context() for phase in PHASES}
 
-    def _configure(
-        self, world, q0, holding, target, margin: float, self_collision: bool = False
-    ) -> SceneConfiguration:
+    def _configure(self, world, q0, holding, target, margin: float, self_collision: bool = False) -> SceneConfiguration:
         """Configures every context for this plan; returns the scene's summary."""
         straddled = self._straddled_objects(world, q0)
         configured = {}
@@ -433,9 +421,7 @@ class MotionPlanner:
                 self_collision=self_collision or phase == "approach",
             )
             if phase == "transit":
-                self.model.configure(
-                    self._check_contexts[phase], world, q0, holding, target, margin
-                )
+                self.model.configure(self._check_contexts[phase], world, q0, holding, target, margin)
             else:
                 # The checks excuse only the pairs already touching at the start, not every pair
                 # within the margin: a finger 1 cm above the table at a replan must not be carried
@@ -453,9 +439,7 @@ class MotionPlanner:
                     straddled=straddled,
                     straddled_margin=margin,
                 )
-        lowered = set(configured["start"].lowered_supports) | set(
-            configured["approach"].lowered_supports
-        )
+        lowered = set(configured["start"].lowered_supports) | set(configured["approach"].lowered_supports)
         return replace(
             configured["approach"],
             start_contacts=configured["start"].start_contacts,
@@ -507,9 +491,7 @@ class MotionPlanner:
         start_end = knot_times[1]
         straddled = {f"object_{name}" for name in self._straddled_objects(world, q0)}
         start_contacts = [
-            pair
-            for pair in start_contacts
-            if any(name.split("::")[-1] in straddled for name in pair.split("|"))
+            pair for pair in start_contacts if any(name.split("::")[-1] in straddled for name in pair.split("|"))
         ]
         if start_contacts:
             s = np.linspace(0.0, 1.0, 21)
@@ -517,9 +499,7 @@ class MotionPlanner:
             pairs = self.model.signed_distances(
                 self._contexts["transit"], straight, options.collision_margin, with_gradients=False
             )
-            touching = [
-                i for i, name in zip(pairs.sample_index, pairs.names) if name in start_contacts
-            ]
+            touching = [i for i, name in zip(pairs.sample_index, pairs.names) if name in start_contacts]
             if touching:
                 last = min(max(touching) + 1, len(s) - 1)
                 start_end = max(start_end, s[last] * knot_times[-1])
@@ -529,9 +509,7 @@ class MotionPlanner:
         """The objects whose box holds gripper_link's origin at q0 (+1 cm): what the fingers are
         around (a just-released object, one about to be grasped)."""
         p_WG0 = self.model.gripper_pose(self._contexts["transit"], q0).translation()
-        return tuple(
-            obj.name for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01)
-        )
+        return tuple(obj.name for obj in world.objects if box_contains(obj, p_WG0, inflate=0.01))
 
     def _start_contact_deepening(self, q0, q) -> list[tuple[float, str]] | None:
         """Per row of q, (how much deeper than at q0 the deepest excused start contact is [m],
@@ -604,9 +582,7 @@ class MotionPlanner:
         v0 = np.zeros(NUM_ARM_JOINTS) if v0 is None else _checked_vector(v0, "v0")
         if not self.model.is_compatible(world):
             self._build_model(world)
-        folded_at_rest = (
-            H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and self._is_folded(q0)
-        )
+        folded_at_rest = H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and self._is_folded(q0)
         if folded_at_rest:
             # Unfolding from a folded arm: through the waypoint first (measured from tucked: 0.9 s
             # for both legs against 6-25 s for one direct plan, which failed on a held cube).
@@ -625,9 +601,7 @@ class MotionPlanner:
         [rad], H's target ignored (its other terms, e.g. upright and slowly, kept)."""
         q0, goal = _checked_vector(q0, "q0"), _checked_vector(goal, "goal")
         H = replace(H, position_weight=0.0, orientation_weight=0.0)
-        return self.plan_direct(
-            world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal
-        )
+        return self.plan_direct(world, H, q0, np.zeros(NUM_ARM_JOINTS), holding, None, goal_configuration=goal)
 
     def upright_waypoint(self, world: World, H: CostParameters, q0, holding: str) -> np.ndarray | None:
         """A waypoint near the ready pose with the held object as H's up-vector term wants it
@@ -638,10 +612,15 @@ class MotionPlanner:
         q0 = _checked_vector(q0, "q0")
         scene = self._configure(world, q0, holding, None, self.options.collision_margin)
         problem = _Problem(
-            H=H, target=None, R_target=np.eye(3), up_axis_G=scene.X_GO.rotation().matrix()[:, 2],
-            samples_per_segment=self.options.samples_per_segment, collision_samples_per_segment=2,
+            H=H,
+            target=None,
+            R_target=np.eye(3),
+            up_axis_G=scene.X_GO.rotation().matrix()[:, 2],
+            samples_per_segment=self.options.samples_per_segment,
+            collision_samples_per_segment=2,
             margin=self.options.collision_margin,
-            collision_weight=H.collision_weight * TERM_SCALES["collision"], holding=holding,
+            collision_weight=H.collision_weight * TERM_SCALES["collision"],
+            holding=holding,
         )
         point = self.model.gripper_pose(self._contexts["approach"], READY_ARM_POSITIONS).translation()
         rng = np.random.default_rng(self.options.random_seed)
@@ -654,9 +633,7 @@ class MotionPlanner:
                 return q
         return None
 
-    def plan_direct(
-        self, world, H, q0, v0, holding, warm_start, goal_configuration=None
-    ) -> PlanResult:
+    def plan_direct(self, world, H, q0, v0, holding, warm_start, goal_configuration=None) -> PlanResult:
         """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q."""
         started = time.perf_counter()
         options = self.options
@@ -682,9 +659,7 @@ class MotionPlanner:
         if target is not None:
             goal, reachable = self._goal_configuration(q0, problem)
             goal_position = (
-                target
-                if reachable
-                else self.model.gripper_pose(self._contexts["approach"], goal).translation()
+                target if reachable else self.model.gripper_pose(self._contexts["approach"], goal).translation()
             )
             problem = replace(
                 problem,
@@ -697,9 +672,7 @@ class MotionPlanner:
             problem = replace(problem, goal=goal, fixed_goal=True)
         duration = self._duration(q0, goal, H, target, v0)
         knot_times = np.linspace(0.0, duration, options.num_segments + 1)
-        start_end, approach_start = self._phase_times(
-            world, knot_times, q0, goal, scene.start_contacts
-        )
+        start_end, approach_start = self._phase_times(world, knot_times, q0, goal, scene.start_contacts)
         problem = replace(
             problem,
             start_phase_end=start_end,
@@ -716,14 +689,10 @@ class MotionPlanner:
         self_collision = False
         seeds = self._start_trajectories(knot_times, q0, v0, goal, problem)
         if warm_start is not None and warm_start.duration() > 0:
-            seeds = itertools.chain(
-                [("running", _bent_to(warm_start, knot_times, v0, goal))], seeds
-            )
+            seeds = itertools.chain([("running", _bent_to(warm_start, knot_times, v0, goal))], seeds)
         for name, seed in seeds:
             solve_started = time.perf_counter()
-            start_problem = replace(
-                problem, collision_samples_per_segment=self._collision_samples_per_segment(seed)
-            )
+            start_problem = replace(problem, collision_samples_per_segment=self._collision_samples_per_segment(seed))
             x, solution_result = self._solve(start_problem, knot_times, q0, v0, seed)
             evaluation = self._evaluate(start_problem, knot_times, q0, v0, x, solution_result)
             # The paper's loop: if the dense check finds a collision, make collisions costlier
@@ -738,9 +707,7 @@ class MotionPlanner:
                 else:
                     start_problem = replace(
                         start_problem,
-                        collision_samples_per_segment=min(
-                            2 * start_problem.collision_samples_per_segment, 16
-                        ),
+                        collision_samples_per_segment=min(2 * start_problem.collision_samples_per_segment, 16),
                         margin=start_problem.margin + 0.005,
                         collision_weight=10.0 * start_problem.collision_weight,
                     )
@@ -748,15 +715,11 @@ class MotionPlanner:
                 self._configure(world, q0, holding, target, start_problem.margin, self_collision)
                 previous = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
                 x_new, result_new = self._solve(start_problem, knot_times, q0, v0, previous)
-                evaluation_new = self._evaluate(
-                    start_problem, knot_times, q0, v0, x_new, result_new
-                )
+                evaluation_new = self._evaluate(start_problem, knot_times, q0, v0, x_new, result_new)
                 if evaluation_new.violation <= evaluation.violation:
                     x, evaluation = x_new, evaluation_new
             if rounds:
-                self._configure(
-                    world, q0, holding, target, options.collision_margin, self_collision
-                )
+                self._configure(world, q0, holding, target, options.collision_margin, self_collision)
             reports.append(
                 StartReport(
                     name,
@@ -779,9 +742,7 @@ class MotionPlanner:
             # A feasible plan ends the search (a replan must be quick; the solver status only
             # says whether it certified optimality). With an unreachable target no start can pass;
             # one that passes everything else will do.
-            good_enough = evaluation.feasible or (
-                not problem.target_reachable and evaluation.feasible_but_target
-            )
+            good_enough = evaluation.feasible or (not problem.target_reachable and evaluation.feasible_but_target)
             if (good_enough and options.stop_at_first_success) or unreachable:
                 break
         name, x, evaluation, rounds = best
@@ -805,15 +766,8 @@ class MotionPlanner:
             duration *= slowed
 
         message = evaluation.message
-        if (
-            problem.target is not None
-            and not problem.target_reachable
-            and not evaluation.feasible
-        ):
-            message = (
-                f"target {problem.target.tolist()} is out of reach "
-                "(no collision-free IK solution); " + message
-            )
+        if problem.target is not None and not problem.target_reachable and not evaluation.feasible:
+            message = f"target {problem.target.tolist()} is out of reach (no collision-free IK solution); " + message
         return PlanResult(
             success=evaluation.feasible,
             message=message,
@@ -877,9 +831,7 @@ class MotionPlanner:
         """Finite box bounds for configurations: the limits, and q0 +- 2 pi for continuous joints
         (IPOPT, an interior-point method, does badly with unbounded variables)."""
         lower, upper = self._position_bounds(q0)
-        return np.where(np.isfinite(lower), lower, q0 - 2 * np.pi), np.where(
-            np.isfinite(upper), upper, q0 + 2 * np.pi
-        )
+        return np.where(np.isfinite(lower), lower, q0 - 2 * np.pi), np.where(np.isfinite(upper), upper, q0 + 2 * np.pi)
 
     def _goal_configuration(self, q0, problem: _Problem) -> tuple[np.ndarray, bool]:
         """An arm configuration at the target: (q_goal, whether gripper_link reaches the target).
@@ -914,7 +866,12 @@ class MotionPlanner:
             # (that one took ~100 ms for the lift off a just-grasped or released object, starting
             # inside the margin).
             q_goal, reached = self._solve_ik(
-                q0, q0, problem.target, problem, collision=False, terms=oriented,
+                q0,
+                q0,
+                problem.target,
+                problem,
+                collision=False,
+                terms=oriented,
                 fast=fast(oriented),
             )
             if reached and (problem.H.collision_weight <= 0 or self._is_clear_goal(q_goal)):
@@ -937,14 +894,10 @@ class MotionPlanner:
             variants.append((False, False))  # the fast goal's IK found nothing: the closest
         for terms_in_ik, fast_goal in variants:
             for guess in guesses:
-                q_goal, reached = self._solve_ik(
-                    q0, guess, problem.target, problem, terms=terms_in_ik, fast=fast_goal
-                )
+                q_goal, reached = self._solve_ik(q0, guess, problem.target, problem, terms=terms_in_ik, fast=fast_goal)
                 if reached:
                     return q_goal, True
-        return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[
-            0
-        ], False
+        return self._solve_ik(q0, q0, problem.target, problem, least_squares=True, terms=False)[0], False
 
     def _is_far(self, q0, target) -> bool:
         """Whether `target` is more than ORIENTED_GOAL_DISTANCE from gripper_link at q0."""
@@ -981,9 +934,7 @@ class MotionPlanner:
         world_frame = model.plant.world_frame()
         tolerance = TERMINAL_BOX_FRACTION * options.target_tolerance
         if least_squares:
-            ik.AddPositionCost(
-                model.gripper_frame, np.zeros(3), world_frame, point, 100.0 * np.eye(3)
-            )
+            ik.AddPositionCost(model.gripper_frame, np.zeros(3), world_frame, point, 100.0 * np.eye(3))
         else:
             ik.AddPositionConstraint(
                 model.gripper_frame, np.zeros(3), world_frame, point - tolerance, point + tolerance
@@ -991,9 +942,7 @@ class MotionPlanner:
         if problem is not None:
             H = problem.H
             if H.collision_weight > 0 and collision:
-                ik.AddMinimumDistanceLowerBoundConstraint(
-                    options.collision_margin, options.influence_distance_offset
-                )
+                ik.AddMinimumDistanceLowerBoundConstraint(options.collision_margin, options.influence_distance_offset)
             if H.orientation_weight > 0 and terms:
                 ik.AddOrientationCost(
                     world_frame,
@@ -1183,9 +1132,7 @@ class MotionPlanner:
         vmax = np.maximum(model.velocity_upper, np.abs(v0))
 
         # Box bounds on the waypoints themselves, then limits at every sample (linear in x).
-        prog.AddBoundingBoxConstraint(
-            np.tile(box_lower, len(P)), np.tile(box_upper, len(P)), P.reshape(-1)
-        )
+        prog.AddBoundingBoxConstraint(np.tile(box_lower, len(P)), np.tile(box_upper, len(P)), P.reshape(-1))
         prog.AddBoundingBoxConstraint(np.tile(-vmax, len(V)), np.tile(vmax, len(V)), V.reshape(-1))
         # Limits for every t, not only at samples: each segment is a Bezier curve inside the hull
         # of its control points (trajectory.segment_hull_matrices), so bounding the waypoints
@@ -1205,12 +1152,8 @@ class MotionPlanner:
             A_rows.append(A[rows])
             low_rows.append(np.tile(low, wmap.n)[rows] - b[rows])
             high_rows.append(np.tile(high, wmap.n)[rows] - b[rows])
-        prog.AddLinearConstraint(
-            np.vstack(A_rows), np.concatenate(low_rows), np.concatenate(high_rows), x
-        )
-        use_sample_variables = (
-            problem.H.collision_weight > 0 and options.collision_mode == "constraint"
-        )
+        prog.AddLinearConstraint(np.vstack(A_rows), np.concatenate(low_rows), np.concatenate(high_rows), x)
+        use_sample_variables = problem.H.collision_weight > 0 and options.collision_mode == "constraint"
 
         # C_smoothness: the exact integral of q'^T M q' (3 Gauss points per segment) as a
         # quadratic, M the joints' time metric (mean 1): the motion the paths are retimed to
@@ -1223,9 +1166,7 @@ class MotionPlanner:
             W = np.repeat(gauss_weights, NUM_ARM_JOINTS) * np.tile(metric, len(gauss_weights))
             w = problem.H.smoothness_weight * TERM_SCALES["smoothness"]
             DW = D.T * W
-            prog.AddQuadraticCost(
-                2 * w * DW @ D, 2 * w * DW @ d, w * float(d @ (W * d)), x, is_convex=True
-            )
+            prog.AddQuadraticCost(2 * w * DW @ D, 2 * w * DW @ d, w * float(d @ (W * d)), x, is_convex=True)
 
         # The end stays near the goal IK's configuration, which was chosen for a fast motion
         # (_solve_ik): the smoothness term alone would pull it back towards the start.
@@ -1284,9 +1225,7 @@ class MotionPlanner:
                 prog.AddConstraint(collision[id(context)], row)
             prog.SetInitialGuess(
                 Y,
-                (A_c @ wmap.decision_vector(seed) + b_c).reshape(
-                    len(collision_times), NUM_ARM_JOINTS
-                ),
+                (A_c @ wmap.decision_vector(seed) + b_c).reshape(len(collision_times), NUM_ARM_JOINTS),
             )
         elif problem.H.collision_weight > 0:
             prog.AddCost(
@@ -1301,9 +1240,7 @@ class MotionPlanner:
                 x,
                 description="collision",
             )
-        prog.SetInitialGuess(
-            x, np.clip(wmap.decision_vector(seed), *_flat_bounds(wmap, box_lower, box_upper, vmax))
-        )
+        prog.SetInitialGuess(x, np.clip(wmap.decision_vector(seed), *_flat_bounds(wmap, box_lower, box_upper, vmax)))
         return prog, x
 
     def _evaluate(self, problem: _Problem, knot_times, q0, v0, x, solution_result) -> DenseCheck:
@@ -1312,20 +1249,14 @@ class MotionPlanner:
         # The cost breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment, finer than the
         # optimiser's (smoothness exactly; collision as the paper's squared penetration of the
         # margin-inflated boxes).
-        samples = segment_samples(
-            knot_times, max(REPORT_SAMPLES_PER_SEGMENT, problem.samples_per_segment)
-        )
+        samples = segment_samples(knot_times, max(REPORT_SAMPLES_PER_SEGMENT, problem.samples_per_segment))
         sample_times, sample_weights = samples.times, samples.weights
         wmap = WaypointMap(knot_times, sample_times, q0, v0)
         trajectory = wmap.trajectory(x)
         cost = TrajectoryCost(model, wmap, sample_weights, problem)
-        values, _, _ = cost.terms_at(
-            wmap.positions(x), wmap.velocities(x), sample_weights, gradients=False
-        )
+        values, _, _ = cost.terms_at(wmap.positions(x), wmap.velocities(x), sample_weights, gradients=False)
         gauss_times, gauss_weights = _gauss_samples(knot_times)
-        values["smoothness"] = terms.smoothness_cost(
-            gauss_weights, trajectory.derivative(gauss_times)
-        )[0]
+        values["smoothness"] = terms.smoothness_cost(gauss_weights, trajectory.derivative(gauss_times))[0]
         penalty = CollisionPenaltyCost(
             model,
             self._contexts_at(sample_times, problem),
@@ -1336,16 +1267,12 @@ class MotionPlanner:
         )
         values["collision"] = penalty.value(wmap.positions(x))
         cost_terms = {name: float(values.get(name, 0.0)) for name in terms.TERM_NAMES}
-        weighted = {
-            name: float(cost.effective[name] * cost_terms[name]) for name in terms.TERM_NAMES
-        }
+        weighted = {name: float(cost.effective[name] * cost_terms[name]) for name in terms.TERM_NAMES}
         weighted["collision"] = float(problem.collision_weight * cost_terms["collision"])
 
         # Dense checks along the Hermite segments.
         # As many checks as the time step or the gripper's travel (check_spacing apart) asks for.
-        coarse = model.kinematics.forward(
-            trajectory.value(np.linspace(0.0, trajectory.duration(), 65))
-        ).p_WG
+        coarse = model.kinematics.forward(trajectory.value(np.linspace(0.0, trajectory.duration(), 65))).p_WG
         travel = float(np.sum(np.linalg.norm(np.diff(coarse, axis=0), axis=1)))
         num_checks = max(
             math.ceil(trajectory.duration() / options.check_time_step),
@@ -1354,22 +1281,15 @@ class MotionPlanner:
         )
         check_times = np.linspace(0.0, trajectory.duration(), num_checks + 1)
         q_dense, qdot_dense = trajectory.value(check_times), trajectory.derivative(check_times)
-        clearances, closest = self._min_clearances(
-            q_dense, check_times, problem, options.clearance_horizon
-        )
+        clearances, closest = self._min_clearances(q_dense, check_times, problem, options.clearance_horizon)
         # Clearance dips can fall between checks: refine around the closest local minima.
-        is_minimum = (
-            np.r_[True, clearances[1:] <= clearances[:-1]]
-            & np.r_[clearances[:-1] <= clearances[1:], True]
-        )
+        is_minimum = np.r_[True, clearances[1:] <= clearances[:-1]] & np.r_[clearances[:-1] <= clearances[1:], True]
         candidates = np.flatnonzero(is_minimum & (clearances < options.collision_margin))
         candidates = candidates[np.argsort(clearances[candidates])][:REFINED_MINIMA]
         if len(candidates):
             fine = np.concatenate(
                 [
-                    np.linspace(
-                        check_times[max(i - 1, 0)], check_times[min(i + 1, num_checks)], 10
-                    )[1:-1]
+                    np.linspace(check_times[max(i - 1, 0)], check_times[min(i + 1, num_checks)], 10)[1:-1]
                     for i in candidates
                 ]
             )
@@ -1390,9 +1310,7 @@ class MotionPlanner:
                     clearances[row], closest[row] = -depth, pair
         worst = int(np.argmin(clearances))
         lower, upper = self._position_bounds(q0)
-        position_violation = float(
-            np.max(np.maximum(0.0, np.maximum(lower - q_dense, q_dense - upper)))
-        )
+        position_violation = float(np.max(np.maximum(0.0, np.maximum(lower - q_dense, q_dense - upper))))
         vmax = np.maximum(model.velocity_upper, np.abs(v0))
         velocity_violation = float(np.max(np.maximum(0.0, np.abs(qdot_dense) - vmax)))
         # q'' is linear in each segment: its extremes are at the segment ends (exact, no sampling).
@@ -1403,9 +1321,7 @@ class MotionPlanner:
                 for Cq, Cv in (hull["acceleration_start"], hull["acceleration_end"])
             ]
         )
-        acceleration_violation = float(
-            np.max(np.maximum(0.0, np.abs(accelerations) - model.acceleration_upper))
-        )
+        acceleration_violation = float(np.max(np.maximum(0.0, np.abs(accelerations) - model.acceleration_upper)))
         terminal_error = float("nan")
         if problem.target is not None:
             p_end = model.kinematics.forward(q_dense[-1:]).p_WG[0]
@@ -1417,14 +1333,12 @@ class MotionPlanner:
         problems = []
         if collides:
             problems.append(
-                f"collision at t={check_times[worst]:.2f} s ({closest[worst]}, "
-                f"depth {-clearances[worst]:.4f} m)"
+                f"collision at t={check_times[worst]:.2f} s ({closest[worst]}, depth {-clearances[worst]:.4f} m)"
             )
         other_problems = list(problems)
         if problem.target is not None and not terminal_error <= options.target_tolerance:
             problems.append(
-                f"target not reached: ends {terminal_error:.3f} m from it "
-                f"(tolerance {options.target_tolerance} m)"
+                f"target not reached: ends {terminal_error:.3f} m from it (tolerance {options.target_tolerance} m)"
             )
         limit_problems = []
         if position_violation > options.limit_tolerance:
@@ -1432,9 +1346,7 @@ class MotionPlanner:
         if velocity_violation > options.limit_tolerance:
             limit_problems.append(f"velocity limit exceeded by {velocity_violation:.2e} rad/s")
         if options.limit_accelerations and acceleration_violation > options.limit_tolerance:
-            limit_problems.append(
-                f"acceleration limit exceeded by {acceleration_violation:.2e} rad/s^2"
-            )
+            limit_problems.append(f"acceleration limit exceeded by {acceleration_violation:.2e} rad/s^2")
         problems += limit_problems
         other_problems += limit_problems
         violation = max(0.0, -float(clearances[worst])) if collides else 0.0
@@ -1492,10 +1404,7 @@ def _flat_bounds(wmap: WaypointMap, box_lower, box_upper, vmax) -> tuple[np.ndar
 def _collision_times(knot_times, per_segment: int) -> np.ndarray:
     """per_segment equally spaced times in each segment, its end included, t_0 excluded (fixed)."""
     return np.concatenate(
-        [
-            np.linspace(start, end, per_segment + 1)[1:]
-            for start, end in itertools.pairwise(knot_times)
-        ]
+        [np.linspace(start, end, per_segment + 1)[1:] for start, end in itertools.pairwise(knot_times)]
     )
 
 
@@ -1511,7 +1420,5 @@ def _gauss_samples(knot_times) -> tuple[np.ndarray, np.ndarray]:
 def _checked_vector(value, name: str) -> np.ndarray:
     array = np.asarray(value, dtype=float).reshape(-1)
     if array.shape != (NUM_ARM_JOINTS,) or not np.all(np.isfinite(array)):
-        raise ValueError(
-            f"{name} must be {NUM_ARM_JOINTS} finite numbers (arm joints), got {value!r}"
-        )
+        raise ValueError(f"{name} must be {NUM_ARM_JOINTS} finite numbers (arm joints), got {value!r}")
     return array

@@ -99,26 +99,19 @@ class PlannerOptions:
             raise ValueError(f"PlannerOptions.solver={self.solver!r}; expected one of {SOLVERS}")
         if self.collision_mode not in COLLISION_MODES:
             raise ValueError(
-                f"PlannerOptions.collision_mode={self.collision_mode!r}; "
-                f"expected one of {COLLISION_MODES}"
+                f"PlannerOptions.collision_mode={self.collision_mode!r}; expected one of {COLLISION_MODES}"
             )
         unknown = [s for s in self.starts if s not in START_NAMES]
         if unknown or not self.starts:
-            raise ValueError(
-                f"PlannerOptions.starts={self.starts!r}; "
-                f"expected a non-empty tuple of {START_NAMES}"
-            )
+            raise ValueError(f"PlannerOptions.starts={self.starts!r}; expected a non-empty tuple of {START_NAMES}")
         if self.num_segments < 2:
             raise ValueError(f"PlannerOptions.num_segments must be >= 2, got {self.num_segments}")
         if self.samples_per_segment < 2 or self.samples_per_segment % 2:
             raise ValueError(
-                "PlannerOptions.samples_per_segment must be even and >= 2, "
-                f"got {self.samples_per_segment}"
+                f"PlannerOptions.samples_per_segment must be even and >= 2, got {self.samples_per_segment}"
             )
         if self.collision_margin < 0 or self.target_tolerance <= 0:
-            raise ValueError(
-                "PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0"
-            )
+            raise ValueError("PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0")
         for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")

@@ -103,9 +103,7 @@ def retime_to_limits(
     if moving:
         start = model.kinematics.forward(np.atleast_2d(trajectory.value(0.0)))
         start_speed = float(np.linalg.norm(start.translational_velocity(np.asarray(v0)[None])[0]))
-    speed_limits = _gripper_speed_limits(
-        model, trajectory, gridpoints, H, approach_speed, start_speed, slow_near
-    )
+    speed_limits = _gripper_speed_limits(model, trajectory, gridpoints, H, approach_speed, start_speed, slow_near)
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
     for fraction in (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,):
@@ -190,9 +188,7 @@ def _gripper_speed_limits(
         limits = np.maximum(limits, braking / LIMIT_FRACTION)
     if np.all(limits >= UNCAPPED_SPEED):
         return None
-    return PiecewisePolynomial.ZeroOrderHold(
-        np.asarray(gridpoints, dtype=float), limits.reshape(1, -1)
-    )
+    return PiecewisePolynomial.ZeroOrderHold(np.asarray(gridpoints, dtype=float), limits.reshape(1, -1))
 
 
 def _distance_to_boxes(points, objects) -> np.ndarray:

@@ -194,10 +194,7 @@ class HermiteTrajectory:
         if positions.ndim != 2 or positions.shape[0] != len(times):
             raise ValueError(f"positions must have shape ({len(times)}, d), got {positions.shape}")
         if velocities.shape != positions.shape:
-            raise ValueError(
-                f"velocities must have the shape of positions {positions.shape}, "
-                f"got {velocities.shape}"
-            )
+            raise ValueError(f"velocities must have the shape of positions {positions.shape}, got {velocities.shape}")
         if not (np.all(np.isfinite(positions)) and np.all(np.isfinite(velocities))):
             raise ValueError("waypoint positions and velocities must be finite")
         for array in (times, positions, velocities):

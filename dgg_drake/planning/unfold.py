@@ -53,9 +53,7 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
             tried.append(f"to the waypoint: {first.message}")
             failed = failed or first
             continue
-        second = planner.plan_direct(
-            world, H, waypoint, np.zeros(len(waypoint)), holding, None
-        )
+        second = planner.plan_direct(world, H, waypoint, np.zeros(len(waypoint)), holding, None)
         earlier = 0.0 if direct is None else direct.solve_time
         if second.success:
             return joined(first, second, time.perf_counter() - started + earlier)
@@ -76,8 +74,7 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
 
 def _waypoints(planner, world, H, q0, holding):
     """The waypoints to try, in order (module docstring); the IK-found one only if reached."""
-    raised = [READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0])
-              for offset in RAISED_WAYPOINT_OFFSETS]
+    raised = [READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0]) for offset in RAISED_WAYPOINT_OFFSETS]
     yield raised[0]
     if holding is not None and H.upvector_weight > 0:
         # After the ready pose: its first leg failed on 4 of 4 held-cube unfolds from tucked
@@ -105,17 +102,12 @@ def joined(first: PlanResult, second: PlanResult, solve_time: float) -> PlanResu
         duration=trajectory.duration(),
         cost_terms={k: first.cost_terms.get(k, 0.0) + v for k, v in second.cost_terms.items()},
         weighted_cost_terms={
-            k: first.weighted_cost_terms.get(k, 0.0) + v
-            for k, v in second.weighted_cost_terms.items()
+            k: first.weighted_cost_terms.get(k, 0.0) + v for k, v in second.weighted_cost_terms.items()
         },
         min_clearance=worst.min_clearance,
         closest_pair=worst.closest_pair,
-        max_position_limit_violation=max(
-            first.max_position_limit_violation, second.max_position_limit_violation
-        ),
-        max_velocity_limit_violation=max(
-            first.max_velocity_limit_violation, second.max_velocity_limit_violation
-        ),
+        max_position_limit_violation=max(first.max_position_limit_violation, second.max_position_limit_violation),
+        max_velocity_limit_violation=max(first.max_velocity_limit_violation, second.max_velocity_limit_violation),
         max_acceleration_limit_violation=max(
             first.max_acceleration_limit_violation, second.max_acceleration_limit_violation
         ),
@@ -127,8 +119,6 @@ def joined(first: PlanResult, second: PlanResult, solve_time: float) -> PlanResu
         scene=replace(
             second.scene,
             start_contacts=first.scene.start_contacts,
-            lowered_supports=tuple(
-                sorted(set(first.scene.lowered_supports) | set(second.scene.lowered_supports))
-            ),
+            lowered_supports=tuple(sorted(set(first.scene.lowered_supports) | set(second.scene.lowered_supports))),
         ),
     )

@@ -41,9 +41,7 @@ class WaypointMap:
         """(P (n, 7), V (n - 1, 7)) from x."""
         x = np.asarray(x).reshape(-1)
         split = self.n * NUM_ARM_JOINTS
-        return x[:split].reshape(self.n, NUM_ARM_JOINTS), x[split:].reshape(
-            self.n - 1, NUM_ARM_JOINTS
-        )
+        return x[:split].reshape(self.n, NUM_ARM_JOINTS), x[split:].reshape(self.n - 1, NUM_ARM_JOINTS)
 
     def join(self, P, V) -> np.ndarray:
         return np.concatenate([np.asarray(P).reshape(-1), np.asarray(V).reshape(-1)])

@@ -64,10 +64,7 @@ class LetGoTracker:
         for before, now in ((self._holding, holding), (self._target, target)):
             if before is not None and now != before and before != holding:
                 let_go.add(before)
-        let_go = {
-            name for name in let_go
-            if hand_distances.get(name, np.inf) <= LET_GO_SEPARATION and name != holding
-        }
+        let_go = {name for name in let_go if hand_distances.get(name, np.inf) <= LET_GO_SEPARATION and name != holding}
         self._holding, self._target, self._let_go = holding, target, frozenset(let_go)
         return let_go
 
@@ -141,8 +138,16 @@ class ClearanceMonitor(LeafSystem):
             fingers touching it do not count as contacts.
     """
 
-    def __init__(self, plant, scene_graph, world: World, gripper_bodies, period: float = 0.02,
-                 max_distance: float = 1.0, object_geometries: dict | None = None):
+    def __init__(
+        self,
+        plant,
+        scene_graph,
+        world: World,
+        gripper_bodies,
+        period: float = 0.02,
+        max_distance: float = 1.0,
+        object_geometries: dict | None = None,
+    ):
         """
         Args:
             plant: The simulation plant (finalized).
@@ -164,8 +169,10 @@ class ClearanceMonitor(LeafSystem):
         self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
         self._geometry = None
         if object_geometries is not None:
-            object_bodies = {int(plant.GetBodyFromFrameId(scene_graph.model_inspector().GetFrameId(g)).index())
-                             for g in object_geometries.values()}
+            object_bodies = {
+                int(plant.GetBodyFromFrameId(scene_graph.model_inspector().GetFrameId(g)).index())
+                for g in object_geometries.values()
+            }
             self._robot_geometries = []
             for index in range(plant.num_bodies()):
                 if index in object_bodies:
@@ -174,13 +181,12 @@ class ClearanceMonitor(LeafSystem):
                 for geometry_id in plant.GetCollisionGeometriesForBody(body):
                     self._part_of[geometry_id] = ("robot", body.name(), index)
                     self._robot_geometries.append(
-                        (geometry_id, _bounding_radius(scene_graph.model_inspector().GetShape(geometry_id))))
+                        (geometry_id, _bounding_radius(scene_graph.model_inspector().GetShape(geometry_id)))
+                    )
             self._object_geometries = dict(object_geometries)
             for name, geometry_id in object_geometries.items():
                 self._part_of[geometry_id] = ("object", name)
-            self._query_port = self.DeclareAbstractInputPort(
-                "query", scene_graph.get_query_output_port().Allocate()
-            )
+            self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
         else:
             self._copy_geometry(plant, scene_graph)
         # The log lives in the context, in a cache entry used as storage (as Drake's
@@ -275,12 +281,22 @@ class ClearanceMonitor(LeafSystem):
                 if np.linalg.norm(centre - centres[name]) <= self._max_distance + reach[name] + radius:
                     out.append(query.ComputeSignedDistancePairClosestPoints(geometry_id, box))
             if holding is not None and name != holding:
-                if np.linalg.norm(centres[holding] - centres[name]) <= self._max_distance + reach[name] + reach[holding]:
+                if (
+                    np.linalg.norm(centres[holding] - centres[name])
+                    <= self._max_distance + reach[name] + reach[holding]
+                ):
                     out.append(query.ComputeSignedDistancePairClosestPoints(self._object_geometries[holding], box))
         return [r for r in out if r.distance <= self._max_distance]
 
-    def measure(self, body_poses, object_poses: dict, holding: str | None, grasp_target: str | None = None,
-                just_released=(), query=None):
+    def measure(
+        self,
+        body_poses,
+        object_poses: dict,
+        holding: str | None,
+        grasp_target: str | None = None,
+        just_released=(),
+        query=None,
+    ):
         """Signed distances of all counted pairs.
 
         Returns:
@@ -290,7 +306,8 @@ class ClearanceMonitor(LeafSystem):
         """
         if query is None:
             results = self._private_query(body_poses, object_poses).ComputeSignedDistancePairwiseClosestPoints(
-                self._max_distance)
+                self._max_distance
+            )
         else:
             results = self._plant_pairs(query, object_poses, holding)
         pairs = []
@@ -320,8 +337,7 @@ class ClearanceMonitor(LeafSystem):
         p = object_poses[held].translation()
         c = o.corners()
         return bool(
-            c[:, 0].min() <= p[0] <= c[:, 0].max() and c[:, 1].min() <= p[1] <= c[:, 1].max()
-            and o.top_z <= p[2]
+            c[:, 0].min() <= p[0] <= c[:, 0].max() and c[:, 1].min() <= p[1] <= c[:, 1].max() and o.top_z <= p[2]
         )
 
     def _sample(self, context):

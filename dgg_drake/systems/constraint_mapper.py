@@ -88,21 +88,27 @@ class ConstraintMapper(LeafSystem):
         # Outputs are read from the state only (no direct feedthrough from the inputs).
         from_state = {self.abstract_state_ticket(self._state_index)}
         self._cost_parameters_port = self.DeclareAbstractOutputPort(
-            "cost_parameters", lambda: Value(CostParametersCommand()), self._calc_cost_parameters,
+            "cost_parameters",
+            lambda: Value(CostParametersCommand()),
+            self._calc_cost_parameters,
             prerequisites_of_calc=from_state,
         )
         self._grasp_port = self.DeclareAbstractOutputPort(
             "grasp", lambda: Value(GraspCommand()), self._calc_grasp, prerequisites_of_calc=from_state
         )
         self._report_port = self.DeclareAbstractOutputPort(
-            "mapping_report", lambda: Value(MappingReport()), self._calc_report,
+            "mapping_report",
+            lambda: Value(MappingReport()),
+            self._calc_report,
             prerequisites_of_calc=from_state,
         )
         self._task_port = self.DeclareAbstractOutputPort(
             "task_state", lambda: Value(initial.task), self._calc_task, prerequisites_of_calc=from_state
         )
         self._grasp_target_port = self.DeclareAbstractOutputPort(
-            "grasp_target", lambda: Value(object()), self._calc_grasp_target,
+            "grasp_target",
+            lambda: Value(object()),
+            self._calc_grasp_target,
             prerequisites_of_calc=from_state,
         )
         self.set_name("constraint_mapper")
@@ -126,25 +132,30 @@ class ConstraintMapper(LeafSystem):
                 failure_handled = plan.sequence
                 task = on_plan_failed(task, world)
         task = advance_task(task, world)
-        if (task is not current.task or sequence != current.grounding_sequence
-                or failure_handled != current.failure_handled):
+        if (
+            task is not current.task
+            or sequence != current.grounding_sequence
+            or failure_handled != current.failure_handled
+        ):
             changed = task.sequence != current.task.sequence
             state.get_mutable_abstract_state(self._state_index).set_value(
-                _MapperState(task, sequence, report,
-                             context.get_time() if changed else current.parameters_time,
-                             failure_handled)
+                _MapperState(
+                    task, sequence, report, context.get_time() if changed else current.parameters_time, failure_handled
+                )
             )
 
     def _apply(self, task: TaskState, message: GroundingMessage, world: World, time: float):
         result = message.result
         if getattr(result, "understood", False) and getattr(result, "ambiguous", False):
-            return task, MappingReport(message.sequence, time, False,
-                                       f"ambiguous: {result.question}; the motion goes on as it was")
+            return task, MappingReport(
+                message.sequence, time, False, f"ambiguous: {result.question}; the motion goes on as it was"
+            )
         instructions = None if result is None else self._to_instructions(result)
         if not instructions:
             why = f" ({result.reason})" if getattr(result, "reason", "") else ""
-            return task, MappingReport(message.sequence, time, False,
-                                       f"not understood{why}; the motion goes on as it was")
+            return task, MappingReport(
+                message.sequence, time, False, f"not understood{why}; the motion goes on as it was"
+            )
         try:
             new = apply_instructions(task, instructions, world)
         except MappingError as error:
@@ -157,8 +168,13 @@ class ConstraintMapper(LeafSystem):
         # A stop's rest point is chosen by the planner, from the state when its plan takes effect.
         stopping = task.current is not None and task.current.kind == "stop"
         output.set_value(
-            CostParametersCommand(task.sequence, current.parameters_time, task.parameters, task.holding,
-                                  STOP_LOOKAHEAD if stopping else None)
+            CostParametersCommand(
+                task.sequence,
+                current.parameters_time,
+                task.parameters,
+                task.holding,
+                STOP_LOOKAHEAD if stopping else None,
+            )
         )
 
     def _calc_grasp(self, context, output):

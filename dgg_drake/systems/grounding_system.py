@@ -14,7 +14,8 @@ class GroundingSystem(LeafSystem):
     """A thin shell over `Grounder.ground` (the Dynamic Grounding Graph).
 
     A periodic unrestricted update looks at the `command` input (the commands heard so far); the
-    first one whose sequence number is past the last grounded one has its text grounded in the `world_state` input as it is at that instant, and the
+    first one whose sequence number is past the last grounded one has its text grounded in the `world_state`
+    input as it is at that instant, and the
     resulting GroundingMessage replaces the abstract state (a small immutable value, replaced with
     set_value, never mutated). The previous command's result is passed on as context ("that one",
     "there"). A command that is not understood still produces a message (its result says

@@ -33,12 +33,8 @@ class LanguageEventSource(LeafSystem):
         if times != sorted(times):
             raise ValueError(f"language events must be in time order, got times {times}")
         self._times = times
-        self._commands = tuple(
-            LanguageCommand(sequence=i + 1, time=t, text=text) for i, (t, text) in enumerate(events)
-        )
-        self._command_port = self.DeclareAbstractOutputPort(
-            "command", lambda: Value(()), self._calc_command
-        )
+        self._commands = tuple(LanguageCommand(sequence=i + 1, time=t, text=text) for i, (t, text) in enumerate(events))
+        self._command_port = self.DeclareAbstractOutputPort("command", lambda: Value(()), self._calc_command)
         self.set_name("language_event_source")
 
     def heard_at(self, time: float) -> tuple[LanguageCommand, ...]:

@@ -107,11 +107,14 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float, round_shape: bool = False
     towards_pad = float(np.degrees(np.arcsin(np.clip(abs(up[1]), 0.0, 1.0))))
     along_pads = float(np.degrees(np.arctan2(abs(up[2]), up @ GRIPPER_UP_AXIS_G)))
     if towards_pad > GRASP_TILT_TOLERANCE_DEG:
-        return None, (f"it is tilted {towards_pad:.0f} deg towards a finger pad "
-                      f"(tolerance {GRASP_TILT_TOLERANCE_DEG:.0f} deg)")
+        return None, (
+            f"it is tilted {towards_pad:.0f} deg towards a finger pad (tolerance {GRASP_TILT_TOLERANCE_DEG:.0f} deg)"
+        )
     if along_pads > GRASP_CLAMP_TILT_TOLERANCE_DEG:
-        return None, (f"it is tilted {along_pads:.0f} deg along the finger pads "
-                      f"(tolerance {GRASP_CLAMP_TILT_TOLERANCE_DEG:.0f} deg)")
+        return None, (
+            f"it is tilted {along_pads:.0f} deg along the finger pads "
+            f"(tolerance {GRASP_CLAMP_TILT_TOLERANCE_DEG:.0f} deg)"
+        )
     # The closing fingers turn it to the nearest grasp with a pair of its faces against the pads.
     angles = []
     for X_GO_nominal, _ in welds:
@@ -120,13 +123,19 @@ def grasp_fit(X_WG, X_WO, size, welds, pad_gap: float, round_shape: bool = False
     k = int(np.argmin(angles))
     d = X_GO.translation() - welds[k][0].translation()  # in G: along the approach, across, along the pads
     extent_along_pads = float(np.abs(R_GO[2, :]) @ np.asarray(size))
-    limits = (GRASP_APPROACH_TOLERANCE, 0.5 * (pad_gap - width) + GRASP_ACROSS_TOLERANCE,
-              GRASP_PAD_HALF_WIDTH + 0.5 * extent_along_pads - GRASP_PAD_OVERLAP)
-    for axis, offset, limit in zip(("along the approach", "across the fingers", "along the finger pads"),
-                                   np.abs(d), limits):
+    limits = (
+        GRASP_APPROACH_TOLERANCE,
+        0.5 * (pad_gap - width) + GRASP_ACROSS_TOLERANCE,
+        GRASP_PAD_HALF_WIDTH + 0.5 * extent_along_pads - GRASP_PAD_OVERLAP,
+    )
+    for axis, offset, limit in zip(
+        ("along the approach", "across the fingers", "along the finger pads"), np.abs(d), limits
+    ):
         if offset > limit:
-            return None, (f"it is not between the fingers: its centre is {offset * 1000:.0f} mm from the "
-                          f"grasp point {axis} (tolerance {limit * 1000:.0f} mm)")
+            return None, (
+                f"it is not between the fingers: its centre is {offset * 1000:.0f} mm from the "
+                f"grasp point {axis} (tolerance {limit * 1000:.0f} mm)"
+            )
     return k, "held"
 
 
@@ -172,15 +181,15 @@ class PhysicalObjects(LeafSystem):
         self.DeclarePeriodicPublishEvent(update_period, 0.0, self._publish)
         from_state = {self.abstract_state_ticket(self._state_index)}
         self.DeclareAbstractOutputPort(
-            "object_poses", lambda: Value({}), self._calc_object_poses,
+            "object_poses",
+            lambda: Value({}),
+            self._calc_object_poses,
             prerequisites_of_calc={self._body_poses_port.ticket()},
         )
         self.DeclareAbstractOutputPort(
             "holding", lambda: Value(object()), self._calc_holding, prerequisites_of_calc=from_state
         )
-        self.DeclareAbstractOutputPort(
-            "grasps", lambda: Value(()), self._calc_grasps, prerequisites_of_calc=from_state
-        )
+        self.DeclareAbstractOutputPort("grasps", lambda: Value(()), self._calc_grasps, prerequisites_of_calc=from_state)
         self.set_name("physical_objects")
 
     # --- the plant's constraint status ------------------------------------------------------
@@ -225,14 +234,13 @@ class PhysicalObjects(LeafSystem):
                 index = self._names.index(command.holding)
                 poses = self._body_poses_port.Eval(context)
                 body = self._bodies[index]
-                k, message = grasp_fit(poses[self._gripper], poses[int(body.body_index)],
-                                       body.size, body.welds, self._pad_gap, body.round)
+                k, message = grasp_fit(
+                    poses[self._gripper], poses[int(body.body_index)], body.size, body.welds, self._pad_gap, body.round
+                )
                 if k is not None:
                     holding, weld = command.holding, (index, k)
                 attempts = attempts + (GraspAttempt(context.get_time(), command.holding, k is not None, message),)
-        state.get_mutable_abstract_state(self._state_index).set_value(
-            _State(holding, weld, command.sequence, attempts)
-        )
+        state.get_mutable_abstract_state(self._state_index).set_value(_State(holding, weld, command.sequence, attempts))
 
     def _calc_object_poses(self, context, output):
         poses = self._body_poses_port.Eval(context)

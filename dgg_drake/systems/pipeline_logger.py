@@ -27,9 +27,7 @@ class PipelineLogger(LeafSystem):
         self._ports = {
             "groundings": self.DeclareAbstractInputPort("grounding", Value(GroundingMessage())),
             "mapping_reports": self.DeclareAbstractInputPort("mapping_report", Value(object())),
-            "cost_parameters": self.DeclareAbstractInputPort(
-                "cost_parameters", Value(CostParametersCommand())
-            ),
+            "cost_parameters": self.DeclareAbstractInputPort("cost_parameters", Value(CostParametersCommand())),
             "plan_reports": self.DeclareAbstractInputPort("plan_report", Value(object())),
         }
         self.reset()

@@ -111,11 +111,11 @@ def nominal_grasps(size) -> list[RigidTransform]:
     """X_GO of the GRASP_YAWS top-down grasps of an object of box `size` (the object's z along the
     gripper's up axis, its centre grasp_offset(size) out along +x of gripper_link)."""
     # Columns: the object's x, y, z axes in G. z_O = up axis; x_O along the fingers' closing axis y_G.
-    R_GO0 = RotationMatrix(np.column_stack([[0.0, 1.0, 0.0], np.cross(GRIPPER_UP_AXIS_G, [0.0, 1.0, 0.0]),
-                                         GRIPPER_UP_AXIS_G]))
+    R_GO0 = RotationMatrix(
+        np.column_stack([[0.0, 1.0, 0.0], np.cross(GRIPPER_UP_AXIS_G, [0.0, 1.0, 0.0]), GRIPPER_UP_AXIS_G])
+    )
     p = [grasp_offset(size), 0.0, 0.0]
-    return [RigidTransform(R_GO0.multiply(RotationMatrix.MakeZRotation(k * np.pi / 2)), p)
-            for k in range(GRASP_YAWS)]
+    return [RigidTransform(R_GO0.multiply(RotationMatrix.MakeZRotation(k * np.pi / 2)), p) for k in range(GRASP_YAWS)]
 
 
 @dataclass
@@ -146,8 +146,9 @@ class ObjectBody:
     initial_weld: int | None = None
 
 
-def AddSceneBodies(plant: MultibodyPlant, scene_graph, scenario, gripper_body,
-                   X_WG0: RigidTransform) -> list[ObjectBody]:
+def AddSceneBodies(
+    plant: MultibodyPlant, scene_graph, scenario, gripper_body, X_WG0: RigidTransform
+) -> list[ObjectBody]:
     """Adds the scenario's objects to `plant` (not finalized; registered with `scene_graph`), and
     filters the contacts that would only repeat others: box with box among the objects and the
     furniture (their corner spheres touch instead), corner with corner, robot with corner (the robot
@@ -163,8 +164,9 @@ def AddSceneBodies(plant: MultibodyPlant, scene_graph, scenario, gripper_body,
     Returns:
         One ObjectBody per scenario object, in scenario order.
     """
-    robot_geometries = [g for b in range(plant.num_bodies())
-                        for g in plant.GetCollisionGeometriesForBody(plant.get_body(BodyIndex(b)))]
+    robot_geometries = [
+        g for b in range(plant.num_bodies()) for g in plant.GetCollisionGeometriesForBody(plant.get_body(BodyIndex(b)))
+    ]
     instance = plant.AddModelInstance("scene")
     out, boxes, corners = [], [], []
     for obj in scenario.objects:
@@ -173,23 +175,27 @@ def AddSceneBodies(plant: MultibodyPlant, scene_graph, scenario, gripper_body,
         mass = object_mass(obj)
         body = plant.AddRigidBody(obj.name, instance, SpatialInertia.SolidBoxWithMass(mass, *size))
         properties = ProximityProperties()
-        AddContactMaterial(friction=CoulombFriction(*FRICTION.get(obj.category, DEFAULT_FRICTION)),
-                           properties=properties)
+        AddContactMaterial(
+            friction=CoulombFriction(*FRICTION.get(obj.category, DEFAULT_FRICTION)), properties=properties
+        )
         box = plant.RegisterCollisionGeometry(body, RigidTransform(), Box(*size), obj.name, properties)
         boxes.append(box)
         if not fixed:
             inset = 0.5 * size - CORNER_RADIUS
             for k, signs in enumerate(np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).T.reshape(-1, 3)):
-                corners.append(plant.RegisterCollisionGeometry(
-                    body, RigidTransform(signs * inset), Sphere(CORNER_RADIUS), f"{obj.name}_corner_{k}",
-                    properties))
+                corners.append(
+                    plant.RegisterCollisionGeometry(
+                        body, RigidTransform(signs * inset), Sphere(CORNER_RADIUS), f"{obj.name}_corner_{k}", properties
+                    )
+                )
         shape = WorldObject(obj.name, obj.category, obj.color, size, RigidTransform())
         color = np.array(COLOR_RGBA[obj.color])
         for k, (X_OV, visual) in enumerate(visual_shapes(shape)):
             plant.RegisterVisualGeometry(body, X_OV, visual, f"{obj.name}_visual_{k}", color)
         X_WO = obj.pose.to_rigid_transform()
-        entry = ObjectBody(obj.name, body.index(), fixed, 0.0 if fixed else mass, size, box,
-                           _SHAPES.get(obj.category) in ROUND_SHAPES)
+        entry = ObjectBody(
+            obj.name, body.index(), fixed, 0.0 if fixed else mass, size, box, _SHAPES.get(obj.category) in ROUND_SHAPES
+        )
         if fixed:
             plant.WeldFrames(plant.world_frame(), body.body_frame(), X_WO)
         else:

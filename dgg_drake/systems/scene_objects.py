@@ -182,11 +182,15 @@ class SceneObjects(LeafSystem):
         from_state = {self.abstract_state_ticket(self._state_index)}
         poses_depend_on = from_state | {self._body_poses_port.ticket()}
         self._geometry_pose_port = self.DeclareAbstractOutputPort(
-            "geometry_pose", lambda: Value(FramePoseVector()), self._calc_geometry_pose,
+            "geometry_pose",
+            lambda: Value(FramePoseVector()),
+            self._calc_geometry_pose,
             prerequisites_of_calc=poses_depend_on,
         )
         self._object_poses_port = self.DeclareAbstractOutputPort(
-            "object_poses", lambda: Value({}), self._calc_object_poses,
+            "object_poses",
+            lambda: Value({}),
+            self._calc_object_poses,
             prerequisites_of_calc=poses_depend_on,
         )
         self._holding_port = self.DeclareAbstractOutputPort(

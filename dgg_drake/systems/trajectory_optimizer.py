@@ -128,15 +128,11 @@ class TrajectoryOptimizer(LeafSystem):
         """
         super().__init__()
         if period <= 0 or offset < 0:
-            raise ValueError(
-                f"period must be > 0 and offset >= 0 s, got period={period}, offset={offset}"
-            )
+            raise ValueError(f"period must be > 0 and offset >= 0 s, got period={period}, offset={offset}")
         if planning_latency is not None and not planning_latency >= 0:
             raise ValueError(f"planning_latency must be >= 0 s or None, got {planning_latency}")
         if not initial_latency_estimate > 0:
-            raise ValueError(
-                f"initial_latency_estimate must be > 0 s, got {initial_latency_estimate}"
-            )
+            raise ValueError(f"initial_latency_estimate must be > 0 s, got {initial_latency_estimate}")
         self._planning_latency = planning_latency
         self._initial_latency_estimate = initial_latency_estimate
         self._planner = MotionPlanner(initial_world, options or PlannerOptions())
@@ -144,9 +140,7 @@ class TrajectoryOptimizer(LeafSystem):
         hold.setflags(write=False)
         initial = _OptimizerState(0, None, hold, PlanReport(), initial_latency_estimate)
         self._state_index = self.DeclareAbstractState(Value(initial))
-        self._cost_parameters_port = self.DeclareAbstractInputPort(
-            "cost_parameters", Value(CostParametersCommand())
-        )
+        self._cost_parameters_port = self.DeclareAbstractInputPort("cost_parameters", Value(CostParametersCommand()))
         self._world_port = self.DeclareAbstractInputPort("world_state", Value(initial_world))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
         state_ticket = {self.abstract_state_ticket(self._state_index)}
@@ -224,9 +218,7 @@ class TrajectoryOptimizer(LeafSystem):
             success=result.success,
             planning_ms=1e3 * elapsed,
             effective_time=switch if result.success else float("nan"),
-            message=result.message
-            if result.success
-            else f"kept the previous trajectory: {result.message}",
+            message=result.message if result.success else f"kept the previous trajectory: {result.message}",
             solver=result.solver,
             solver_success=result.solver_success,
             start=result.start,
@@ -237,9 +229,7 @@ class TrajectoryOptimizer(LeafSystem):
         )
         trajectory = current.trajectory
         if result.success:
-            trajectory = splice(
-                current.trajectory, 0.0, current.hold_position, result.trajectory, switch, now
-            )
+            trajectory = splice(current.trajectory, 0.0, current.hold_position, result.trajectory, switch, now)
         new = _OptimizerState(command.sequence, trajectory, current.hold_position, report, estimate)
         state.get_mutable_abstract_state(self._state_index).set_value(new)
 
@@ -248,9 +238,7 @@ class TrajectoryOptimizer(LeafSystem):
         if state.trajectory is None:
             output.set_value(PiecewisePolynomial(np.asarray(state.hold_position).reshape(-1, 1)))
         else:
-            output.set_value(
-                state.trajectory.to_piecewise_polynomial(state.trajectory.start_time())
-            )
+            output.set_value(state.trajectory.to_piecewise_polynomial(state.trajectory.start_time()))
 
     def _calc_report(self, context, output):
         output.set_value(self._get(context).report)

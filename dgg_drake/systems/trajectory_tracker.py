@@ -36,9 +36,7 @@ class TrajectoryTracker(LeafSystem):
         self._trajectory_port = self.DeclareAbstractInputPort(
             "trajectory", Value(PiecewisePolynomial(np.zeros((len(self._arm), 1))))
         )
-        self._state_port = self.DeclareVectorOutputPort(
-            "desired_state", BasicVector(2 * n), self._calc_desired_state
-        )
+        self._state_port = self.DeclareVectorOutputPort("desired_state", BasicVector(2 * n), self._calc_desired_state)
         self._acceleration_port = self.DeclareVectorOutputPort(
             "desired_acceleration", BasicVector(n), self._calc_desired_acceleration
         )

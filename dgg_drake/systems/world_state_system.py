@@ -25,8 +25,7 @@ class WorldStateSystem(LeafSystem):
         world_state: World.
     """
 
-    def __init__(self, plant, initial_world: World, arm_position_indices, arm_velocity_indices,
-                 gripper_body_index):
+    def __init__(self, plant, initial_world: World, arm_position_indices, arm_velocity_indices, gripper_body_index):
         """
         Args:
             plant: The simulation plant (finalized).
@@ -41,9 +40,7 @@ class WorldStateSystem(LeafSystem):
         self._arm_v = np.asarray(arm_velocity_indices, dtype=int)
         self._num_positions = plant.num_positions()
         self._gripper = int(gripper_body_index)
-        self._robot_state_port = self.DeclareVectorInputPort(
-            "robot_state", plant.num_multibody_states()
-        )
+        self._robot_state_port = self.DeclareVectorInputPort("robot_state", plant.num_multibody_states())
         self._body_poses_port = self.DeclareAbstractInputPort(
             "body_poses", plant.get_body_poses_output_port().Allocate()
         )

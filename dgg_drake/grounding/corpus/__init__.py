@@ -37,7 +37,16 @@ SAMPLES_PER_SCENE = 3
 EXCLUDED_TEXTS = frozenset({"pick up one of the red objects"})
 """Commands the corpus never writes: the paper's Table I command is measured on, never trained on."""
 
-__all__ = ["EXCLUDED_TEXTS", "HELD_OUT_FORMS", "OBJECT_SIZES", "ClauseTruth", "CorpusGenerator", "Sample", "flip_correspondences", "label_tree"]
+__all__ = [
+    "EXCLUDED_TEXTS",
+    "HELD_OUT_FORMS",
+    "OBJECT_SIZES",
+    "ClauseTruth",
+    "CorpusGenerator",
+    "Sample",
+    "flip_correspondences",
+    "label_tree",
+]
 
 
 class CorpusGenerator:

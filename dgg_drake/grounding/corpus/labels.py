@@ -36,8 +36,18 @@ def label_tree(sample: Sample, parse) -> list[list[tuple]] | None:
 def _node_truth(sample: Sample, node) -> Grounding | None:
     kind = node.kind
     if kind == "NP":
-        indices = list(node.token_indices) + [i for c in node.children if c.kind in ("ADJ", "NOUN", "SEL") for i in c.token_indices if sample.kinds[i] != "SEL" or True]
-        ids = {sample.np_ids[i] for i in indices if sample.np_ids[i] >= 0 and sample.kinds[i] in ("NP", "ADJ", "NOUN", "SEL")}
+        indices = list(node.token_indices) + [
+            i
+            for c in node.children
+            if c.kind in ("ADJ", "NOUN", "SEL")
+            for i in c.token_indices
+            if sample.kinds[i] != "SEL" or True
+        ]
+        ids = {
+            sample.np_ids[i]
+            for i in indices
+            if sample.np_ids[i] >= 0 and sample.kinds[i] in ("NP", "ADJ", "NOUN", "SEL")
+        }
         own_ids = {sample.np_ids[i] for i in node.token_indices if sample.np_ids[i] >= 0}
         ids = own_ids or ids
         if len(ids) != 1:
@@ -61,8 +71,9 @@ def _node_truth(sample: Sample, node) -> Grounding | None:
 
 
 # ------------------------------------------------------------------------------------ flipping
-def flip_correspondences(true_grounding: Grounding, candidates: list, rng: np.random.Generator,
-                         count: int, hard: list | None = None) -> list[int]:
+def flip_correspondences(
+    true_grounding: Grounding, candidates: list, rng: np.random.Generator, count: int, hard: list | None = None
+) -> list[int]:
     """Indices of wrong candidates to pair with phi = false (the paper's correspondence flipping).
 
     Args:

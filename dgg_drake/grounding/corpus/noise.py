@@ -10,10 +10,27 @@ from __future__ import annotations
 
 import numpy as np
 
-FILLERS = (("um", "UH"), ("uh", "UH"), ("okay", "UH"), ("okay so", "UH UH"), ("so", "UH"), ("well", "UH"),
-           ("alright", "UH"), ("hmm", "UH"), ("hey robot ,", "UH UH PUNCT"), ("ok", "UH"), ("yeah", "UH"))
-POLITE_OPENINGS = (("please", "UH"), ("could you", "AUX PRP"), ("can you", "AUX PRP"), ("would you", "AUX PRP"),
-                   ("could you please", "AUX PRP UH"), ("robot , please", "UH PUNCT UH"))
+FILLERS = (
+    ("um", "UH"),
+    ("uh", "UH"),
+    ("okay", "UH"),
+    ("okay so", "UH UH"),
+    ("so", "UH"),
+    ("well", "UH"),
+    ("alright", "UH"),
+    ("hmm", "UH"),
+    ("hey robot ,", "UH UH PUNCT"),
+    ("ok", "UH"),
+    ("yeah", "UH"),
+)
+POLITE_OPENINGS = (
+    ("please", "UH"),
+    ("could you", "AUX PRP"),
+    ("can you", "AUX PRP"),
+    ("would you", "AUX PRP"),
+    ("could you please", "AUX PRP UH"),
+    ("robot , please", "UH PUNCT UH"),
+)
 TYPO_FRACTION = 0.0
 """Fraction of commands with one misspelt content word. Off in the shipped corpus: the misspelt
 words became model words, and the front end's spelling correction then "corrected" nonsense into
@@ -32,7 +49,10 @@ def opening(rng: np.random.Generator) -> tuple[str, str] | None:
     if r < 0.17:
         return POLITE_OPENINGS[int(rng.integers(len(POLITE_OPENINGS)))]
     if r < 0.2:
-        filler, polite = FILLERS[int(rng.integers(len(FILLERS)))], POLITE_OPENINGS[int(rng.integers(len(POLITE_OPENINGS)))]
+        filler, polite = (
+            FILLERS[int(rng.integers(len(FILLERS)))],
+            POLITE_OPENINGS[int(rng.integers(len(POLITE_OPENINGS)))],
+        )
         return f"{filler[0]} {polite[0]}", f"{filler[1]} {polite[1]}"
     return None
 
@@ -44,20 +64,22 @@ def misspell(word: str, rng: np.random.Generator) -> str:
     i = int(rng.integers(1, len(word) - 1))
     kind = int(rng.integers(4))
     if kind == 0:
-        return word[:i] + word[i + 1:]
+        return word[:i] + word[i + 1 :]
     if kind == 1:
         return word[:i] + word[i] + word[i:]
     if kind == 2:
-        return word[:i] + word[i + 1] + word[i] + word[i + 2:]
+        return word[:i] + word[i + 1] + word[i] + word[i + 2 :]
     letters = "abcdefghijklmnopqrstuvwxyz"
-    return word[:i] + letters[int(rng.integers(26))] + word[i + 1:]
+    return word[:i] + letters[int(rng.integers(26))] + word[i + 1 :]
 
 
 def add_typo(tokens: list[str], tags: list[str], rng: np.random.Generator, protected=frozenset()) -> None:
     """Misspells one open-class token in place (TYPO_FRACTION of the calls), never a `protected` word."""
     if rng.random() >= TYPO_FRACTION:
         return
-    positions = [i for i, (w, t) in enumerate(zip(tokens, tags)) if t in TYPO_TAGS and w not in protected and len(w) >= 4]
+    positions = [
+        i for i, (w, t) in enumerate(zip(tokens, tags)) if t in TYPO_TAGS and w not in protected and len(w) >= 4
+    ]
     if positions:
         i = positions[int(rng.integers(len(positions)))]
         tokens[i] = misspell(tokens[i], rng)

@@ -52,8 +52,9 @@ class ReferringWriter:
     """Mixin of the command writer: writes noun phrases (needs self.r, self.rng, self.scene)."""
 
     # -- referring expressions ----------------------------------------------------------------------
-    def describe(self, target: int, allow_pronoun=True, allow_relation=True, landmark_mode=False,
-                 allow_set=True) -> _Ref | None:
+    def describe(
+        self, target: int, allow_pronoun=True, allow_relation=True, landmark_mode=False, allow_set=True
+    ) -> _Ref | None:
         """Writes a noun phrase that picks out object `target` (index) in the scene; None if the
         chosen strategy does not single it out."""
         s = self.scene
@@ -61,8 +62,19 @@ class ReferringWriter:
         if allow_pronoun and target == s.held and self.rng.random() < 0.7:
             self._np_word("it", "PRP", ObjectGrounding(name))
             return _Ref(ObjectGrounding(name), name)
-        strategies = ["category", "colour_category", "colour_one", "select", "relation", "set_member", "that",
-                      "not_relation", "region", "not_colour", "in_row"]
+        strategies = [
+            "category",
+            "colour_category",
+            "colour_one",
+            "select",
+            "relation",
+            "set_member",
+            "that",
+            "not_relation",
+            "region",
+            "not_colour",
+            "in_row",
+        ]
         p = np.array([0.07, 0.13, 0.05, 0.23, 0.16, 0.07, 0.05, 0.12, 0.12, 0.08, 0.0])
         if len(rows(s)) >= 2 and any(target in row for row in rows(s)):
             p[10] = 1.0  # a table of rows is talked about by its rows
@@ -131,7 +143,9 @@ class ReferringWriter:
             self.r.add(self.surface(colour), "JJ", "ADJ", Colour(colour))
         if use_category:
             noun = self.surface("block" if category == "cube" and self.rng.random() < 0.3 else category)
-            cat_value = "block" if noun in lexicon.TRAIN_WORDS["block"] + lexicon.HELD_OUT_WORDS.get("block", ()) else category
+            cat_value = (
+                "block" if noun in lexicon.TRAIN_WORDS["block"] + lexicon.HELD_OUT_WORDS.get("block", ()) else category
+            )
             self.r.add(noun, _tags_for(noun, "NN"), "NOUN", Category(cat_value))
         else:
             noun = self.choose(["one", "object", "thing"])
@@ -145,7 +159,7 @@ class ReferringWriter:
         return _Ref(ground, name)
 
     def _that_one(self, target: int) -> _Ref | None:
-        """"that one": the object the gripper is heading for, or the previous command's object."""
+        """ "that one": the object the gripper is heading for, or the previous command's object."""
         s = self.scene
         name = s.names[target]
         approach = s.gripper_approach()
@@ -162,7 +176,7 @@ class ReferringWriter:
         return _Ref(ObjectGrounding(name), name)
 
     def _in_row(self, target: int) -> _Ref | None:
-        """"the middle cube of the line closest to you", "the second red one from my left in the
+        """ "the middle cube of the line closest to you", "the second red one from my left in the
         back row", "the green block at my right end of the front row": a selector (or a colour
         alone) among target's row mates, and which row by a selector among the rows."""
         s = self.scene
@@ -172,9 +186,15 @@ class ReferringWriter:
             return None
         index = mine[0]
         row = ObjectSet(tuple(s.names[i] for i in row_sets[index]))
-        options = [Select("nearest", 1, anchor="speaker"), Select("nearest", 1, anchor="robot"),
-                   Select("farthest", 1, anchor="speaker"), Select("farthest", 1, anchor="robot"),
-                   Select("rank", 1, "front", "speaker"), Select("rank", 1, "back", "speaker"), Select("middle")]
+        options = [
+            Select("nearest", 1, anchor="speaker"),
+            Select("nearest", 1, anchor="robot"),
+            Select("farthest", 1, anchor="speaker"),
+            Select("farthest", 1, anchor="robot"),
+            Select("rank", 1, "front", "speaker"),
+            Select("rank", 1, "back", "speaker"),
+            Select("middle"),
+        ]
         satisfied, _ = row_selection(s, options, row_sets, index)
         row_selects = [o for o, ok in zip(options, satisfied) if ok]
         if not row_selects:
@@ -188,8 +208,11 @@ class ReferringWriter:
             for _ in range(3):
                 select = self._choose_select(target, mates)
                 # Within a row: counted from its ends, by size, the middle, or from a person.
-                if select is not None and not (select.kind == "rank" and select.side in ("front", "back")) and (
-                        not select.anchor or select.anchor in ("robot", "speaker")):
+                if (
+                    select is not None
+                    and not (select.kind == "rank" and select.side in ("front", "back"))
+                    and (not select.anchor or select.anchor in ("robot", "speaker"))
+                ):
                     break
             else:
                 return None
@@ -199,8 +222,13 @@ class ReferringWriter:
         self.r.add("the", "DT", "NP")
         post_select = None
         end_words = None
-        if select is not None and select.kind == "rank" and select.n == 1 and select.side in ("left", "right") \
-                and self.rng.random() < 0.4:
+        if (
+            select is not None
+            and select.kind == "rank"
+            and select.n == 1
+            and select.side in ("left", "right")
+            and self.rng.random() < 0.4
+        ):
             owner = {"speaker": "my", "robot": "your"}[select.perspective]
             end_words = (f"{self.choose(['at', 'on'])} {owner} {select.side} end", "IN PRPS DIR NN")
         elif select is not None:
@@ -211,14 +239,20 @@ class ReferringWriter:
             noun = self.surface(s.categories[target])
             self.r.add(noun, _tags_for(noun, "NN"), "NOUN", Category(s.categories[target]))
         else:
-            self.r.add(self.choose(["one", "one", "block"]) if s.categories[target] == "block" else "one", "NN", "NOUN",
-                       Category("block" if self.r.tokens[-1] == "block" else "generic"))
+            self.r.add(
+                self.choose(["one", "one", "block"]) if s.categories[target] == "block" else "one",
+                "NN",
+                "NOUN",
+                Category("block" if self.r.tokens[-1] == "block" else "generic"),
+            )
         if post_select is not None:
             post_select()
         if end_words is not None:
             self.r.add(end_words[0], end_words[1], "SEL", select)
         relation = self.choose(["in", "in", "member_of"])
-        self.r.add({"in": "in", "member_of": self.choose(["of", "from"])}[relation], "IN", "PP", Location(relation, row))
+        self.r.add(
+            {"in": "in", "member_of": self.choose(["of", "from"])}[relation], "IN", "PP", Location(relation, row)
+        )
         self.r.open_np(row)
         self.r.add("the", "DT", "NP")
         noun = self.choose(["row", "row", "row", "line"])
@@ -232,7 +266,9 @@ class ReferringWriter:
         else:
             self.r.add(noun, "NN", "NOUN", Category("row"))
             near = row_select.kind == "nearest"
-            word = self.choose(["closest", "nearest", "closer", "nearer"] if near else ["farthest", "furthest", "farther"])
+            word = self.choose(
+                ["closest", "nearest", "closer", "nearer"] if near else ["farthest", "furthest", "farther"]
+            )
             prep = self.choose(["to", "to", ""]) if near else self.choose(["from", "from", "to"])
             if word in ("closer", "nearer", "farther"):
                 prep = "to" if near else "from"
@@ -240,7 +276,10 @@ class ReferringWriter:
             else:
                 lead = self.choose(["", "", "that is "])
             words = f"{lead}{word} {prep}".split()
-            tags = [{"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "to": "IN", "from": "IN"}.get(w, "JJS") for w in words]
+            tags = [
+                {"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "to": "IN", "from": "IN"}.get(w, "JJS")
+                for w in words
+            ]
             self.r.add(" ".join(words), tags, "SEL", row_select)
             self._realise_anchor(row_select)
         self.r.close_np()
@@ -248,12 +287,12 @@ class ReferringWriter:
         return _Ref(ground, name)
 
     def _not_colour(self, target: int) -> _Ref | None:
-        """"the cube that is not yellow", "the cup that isn't green or white": the one object of
+        """ "the cube that is not yellow", "the cup that isn't green or white": the one object of
         its kind whose colour is none of the one or two colours all the others have."""
         s = self.scene
         if not s.movable[target]:
             return None
-        for use_category in ((True, False) if self.rng.random() < 0.75 else (False, True)):
+        for use_category in (True, False) if self.rng.random() < 0.75 else (False, True):
             comparison = s.comparison_sets(False, use_category)[target]
             others = [i for i in np.flatnonzero(comparison) if i != target]
             colours = sorted({s.colors[i] for i in others})
@@ -275,10 +314,22 @@ class ReferringWriter:
             self.r.add(noun, _tags_for(noun, "NN"), "NOUN", Category(s.categories[target]))
         else:
             self.r.add(self.choose(["one", "object", "thing"]), "NN", "NOUN", Category("generic"))
-        lead = self.choose(["that is not", "which is not", "that is n't", "which is n't", "that 's not",
-                            "which 's not", "that is not coloured", "that is n't painted"])
-        tags = [{"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "n't": "NEG", "not": "NEG"}.get(w, "VB")
-                for w in lead.split()]
+        lead = self.choose(
+            [
+                "that is not",
+                "which is not",
+                "that is n't",
+                "which is n't",
+                "that 's not",
+                "which 's not",
+                "that is not coloured",
+                "that is n't painted",
+            ]
+        )
+        tags = [
+            {"that": "DT", "which": "WDT", "is": "BE", "'s": "BE", "n't": "NEG", "not": "NEG"}.get(w, "VB")
+            for w in lead.split()
+        ]
         first = self.surface(colours[0])
         self.r.add(f"{lead} {first}", tags + ["JJ"], "ADJ", Colour(colours[0], negated=True))
         if len(colours) == 2:
@@ -292,13 +343,36 @@ class ReferringWriter:
         not", "sitting"), or none (a plain post-nominal PP); a negated location always gets some."""
         r = self.r
         if location.negated:
-            lead = self.choose(["that is n't", "that is not", "which is not", "which is n't", "not", "that 's not",
-                                "that is n't sitting"])
+            lead = self.choose(
+                [
+                    "that is n't",
+                    "that is not",
+                    "which is not",
+                    "which is n't",
+                    "not",
+                    "that 's not",
+                    "that is n't sitting",
+                ]
+            )
         elif self.rng.random() < 0.5:
             return
         else:
-            lead = self.choose(["that is", "which is", "that 's", "sitting", "located", "that is sitting", "lying",
-                                "that sits", "which is located", "standing", "placed", "resting"])
+            lead = self.choose(
+                [
+                    "that is",
+                    "which is",
+                    "that 's",
+                    "sitting",
+                    "located",
+                    "that is sitting",
+                    "lying",
+                    "that sits",
+                    "which is located",
+                    "standing",
+                    "placed",
+                    "resting",
+                ]
+            )
         tags = {"that": "DT", "which": "WDT", "who": "WDT", "is": "BE", "'s": "BE", "n't": "NEG", "not": "NEG"}
         r.add(lead, [tags.get(w, "VB") for w in lead.split()], "PP", location)
 
@@ -308,7 +382,7 @@ class ReferringWriter:
         self.r.close_np()
 
     def _set_member(self, target: int) -> _Ref | None:
-        """"one of the blue objects": the truth is the member nearest the gripper (paper Table III)."""
+        """ "one of the blue objects": the truth is the member nearest the gripper (paper Table III)."""
         s = self.scene
         colour, category = s.colors[target], s.categories[target]
         base = "block" if category == "cube" else ("cup" if category == "mug" else category)
@@ -364,7 +438,12 @@ class ReferringWriter:
             self.r.add(noun, "NNS", "NOUN", Category("generic"))
         else:
             noun = self.surface(base) + "s"
-            noun = noun.replace("boxs", "boxes").replace("glasss", "glasses").replace("dishs", "dishes").replace("soda cans", "cans")
+            noun = (
+                noun.replace("boxs", "boxes")
+                .replace("glasss", "glasses")
+                .replace("dishs", "dishes")
+                .replace("soda cans", "cans")
+            )
             self.r.add(noun, _tags_for(noun, "NNS"), "NOUN", Category(base))
         self.r.close_np()
         self.r.close_np()
@@ -388,13 +467,26 @@ class ReferringWriter:
         for a in ("robot", "speaker"):
             for n in NTH_DISTANCE:
                 options += [Select("nearest", n, anchor=a), Select("farthest", n, anchor=a)]
-        others = [j for j in range(s.count) if j != target and j != s.held and s.categories[j] != "person"
-                  and self._landmark_describable(j) and not comparison[j]]
+        others = [
+            j
+            for j in range(s.count)
+            if j != target
+            and j != s.held
+            and s.categories[j] != "person"
+            and self._landmark_describable(j)
+            and not comparison[j]
+        ]
         for j in others[:3]:
-            options += [Select("nearest", 1, anchor=s.names[j]), Select("farthest", 1, anchor=s.names[j]),
-                        Select("nearest", 2, anchor=s.names[j])]
+            options += [
+                Select("nearest", 1, anchor=s.names[j]),
+                Select("farthest", 1, anchor=s.names[j]),
+                Select("nearest", 2, anchor=s.names[j]),
+            ]
         for region in ("edge", "centre", "front@speaker", "back@speaker", "front@robot"):
-            options += [Select("nearest", 1, anchor=f"region:{region}"), Select("farthest", 1, anchor=f"region:{region}")]
+            options += [
+                Select("nearest", 1, anchor=f"region:{region}"),
+                Select("farthest", 1, anchor=f"region:{region}"),
+            ]
         options += [Select(kind, n) for kind in SIZE_KINDS for n in (1, 2)]
         if len(members) >= 3:
             options.append(Select("middle"))
@@ -409,8 +501,10 @@ class ReferringWriter:
         draws = []
         if self.rng.random() < 0.4:
             # Sizes first: when the sizes differ, people say "the tall box" more than a count.
-            draws += [Select(str(kind), int(n)) for kind, n in self.rng.permutation(
-                [(k, n) for k in SIZE_KINDS for n in (1, 1, 2)]).tolist()]
+            draws += [
+                Select(str(kind), int(n))
+                for kind, n in self.rng.permutation([(k, n) for k in SIZE_KINDS for n in (1, 1, 2)]).tolist()
+            ]
         for _ in range(16):
             group = by_kind[kinds[int(self.rng.choice(len(kinds), p=weights / weights.sum()))]]
             draws.append(group[int(self.rng.integers(len(group)))])
@@ -421,7 +515,9 @@ class ReferringWriter:
                 continue
             if select.kind == "alone" and not self._alone_margin_ok(target, comparison):
                 continue
-            if select.kind not in ("middle", "alone") and not self._select_margin_ok(select, target, comparison, anchor_point):
+            if select.kind not in ("middle", "alone") and not self._select_margin_ok(
+                select, target, comparison, anchor_point
+            ):
                 continue
             return select
         return None
@@ -462,10 +558,34 @@ class ReferringWriter:
             if self.rng.random() < 0.6:
                 r.add(self.choose(["lone", "lone", "isolated", "lonely"]), "JJS", "SEL", select)
                 return None
-            words = self.choose(["on its own", "by itself", "that is on its own", "that 's by itself", "off by itself",
-                                 "that is all alone", "sitting by itself"])
-            tags = [{"that": "DT", "is": "BE", "'s": "BE", "its": "PRPS", "by": "IN", "on": "IN", "itself": "PRP",
-                     "own": "JJ", "off": "RP", "all": "DT", "alone": "RB", "sitting": "VB"}[w] for w in words.split()]
+            words = self.choose(
+                [
+                    "on its own",
+                    "by itself",
+                    "that is on its own",
+                    "that 's by itself",
+                    "off by itself",
+                    "that is all alone",
+                    "sitting by itself",
+                ]
+            )
+            tags = [
+                {
+                    "that": "DT",
+                    "is": "BE",
+                    "'s": "BE",
+                    "its": "PRPS",
+                    "by": "IN",
+                    "on": "IN",
+                    "itself": "PRP",
+                    "own": "JJ",
+                    "off": "RP",
+                    "all": "DT",
+                    "alone": "RB",
+                    "sitting": "VB",
+                }[w]
+                for w in words.split()
+            ]
             return lambda: r.add(words, tags, "SEL", select)
         if select.kind == "middle":
             form = self.rng.random()
@@ -477,17 +597,27 @@ class ReferringWriter:
         if select.n > 1 and select.kind != "rank":
             nth = (short if self.rng.random() < 0.2 else ordinal)[select.n] + " "
         if select.kind in SIZE_KINDS:
-            words = {"largest": ["biggest", "largest"], "smallest": ["smallest", "tiniest"], "tallest": ["tallest", "highest"],
-                     "shortest": ["shortest", "lowest"]}[select.kind]
+            words = {
+                "largest": ["biggest", "largest"],
+                "smallest": ["smallest", "tiniest"],
+                "tallest": ["tallest", "highest"],
+                "shortest": ["shortest", "lowest"],
+            }[select.kind]
             if not nth and self.rng.random() < 0.35:
-                words = {"largest": ["big", "large"], "smallest": ["small", "tiny"], "tallest": ["tall"],
-                         "shortest": ["short", "flat"]}[select.kind]
+                words = {
+                    "largest": ["big", "large"],
+                    "smallest": ["small", "tiny"],
+                    "tallest": ["tall"],
+                    "shortest": ["short", "flat"],
+                }[select.kind]
             word = nth + self.choose(words)
             r.add(word, ["ORD"] * bool(nth) + ["JJS"], "SEL", select)
             return None
         if select.kind in ("nearest", "farthest"):
             word = nth + self.choose(["nearest", "closest"] if select.kind == "nearest" else ["farthest", "furthest"])
-            prep = self.choose(["to", "to", "to", ""]) if select.kind == "nearest" else self.choose(["from", "from", "to"])
+            prep = (
+                self.choose(["to", "to", "to", ""]) if select.kind == "nearest" else self.choose(["from", "from", "to"])
+            )
             tags = ["ORD"] * bool(nth) + ["JJS"]
 
             def anchor():
@@ -556,11 +686,34 @@ class ReferringWriter:
     def view_words(self, perspective: str) -> tuple[str, str]:
         """An afterthought saying whose view, and its tags: (", from where i 'm standing", "PUNCT IN ...")."""
         phrase = self.choose(list(lexicon.VIEW_PHRASES[perspective]))
-        tags = {"from": "IN", "my": "PRPS", "your": "PRPS", "point": "NN", "of": "IN", "view": "NN", "perspective": "NN",
-                "where": "WRB", "i": "PRP", "'m": "BE", "standing": "VB", "stand": "VB", "as": "IN", "see": "VB",
-                "it": "PRP", "side": "NN", "you": "PRP", "are": "BE", "the": "DT", "robot": "UH", "'s": "BE"}
+        tags = {
+            "from": "IN",
+            "my": "PRPS",
+            "your": "PRPS",
+            "point": "NN",
+            "of": "IN",
+            "view": "NN",
+            "perspective": "NN",
+            "where": "WRB",
+            "i": "PRP",
+            "'m": "BE",
+            "standing": "VB",
+            "stand": "VB",
+            "as": "IN",
+            "see": "VB",
+            "it": "PRP",
+            "side": "NN",
+            "you": "PRP",
+            "are": "BE",
+            "the": "DT",
+            "robot": "UH",
+            "'s": "BE",
+        }
         comma = self.rng.random() < 0.5
-        return ("," * comma + " " * comma + phrase, " ".join((["PUNCT"] if comma else []) + [tags[w] for w in phrase.split()]))
+        return (
+            "," * comma + " " * comma + phrase,
+            " ".join((["PUNCT"] if comma else []) + [tags[w] for w in phrase.split()]),
+        )
 
     def _realise_anchor(self, select: Select):
         """The noun phrase a nearest/farthest selector is measured from: you, me, an object, a region."""
@@ -569,22 +722,26 @@ class ReferringWriter:
         if anchor in ("robot", "speaker"):
             self._np_word("you" if anchor == "robot" else "me", "PRP", Agent(anchor))
         elif anchor.startswith("region:"):
-            name, _, perspective = anchor[len("region:"):].partition("@")
+            name, _, perspective = anchor[len("region:") :].partition("@")
             self._realise_region_np(Region(name, perspective))
         else:
             j = s.index(anchor)
-            self.describe(j, allow_pronoun=False, allow_relation=False, landmark_mode=True,
-                          allow_set=False) or self._force_landmark(j)
+            self.describe(
+                j, allow_pronoun=False, allow_relation=False, landmark_mode=True, allow_set=False
+            ) or self._force_landmark(j)
 
     def _realise_region_np(self, region: Region):
-        """"the edge", "the corner", "the middle of the table", "the back", "your left side", "my side"."""
+        """ "the edge", "the corner", "the middle of the table", "the back", "your left side", "my side"."""
         r = self.r
         r.open_np(region)
         name, perspective = region.name, region.perspective
         of_table = self.rng.random() < 0.3
         if name in ("edge", "corner", "centre"):
-            noun = {"edge": self.choose(["edge", "edge", "border"]), "corner": "corner",
-                    "centre": self.choose(["middle", "centre", "center"])}[name]
+            noun = {
+                "edge": self.choose(["edge", "edge", "border"]),
+                "corner": "corner",
+                "centre": self.choose(["middle", "centre", "center"]),
+            }[name]
             if name == "centre":
                 of_table = of_table or noun == "middle"
             r.add("the", "DT", "NP")
@@ -603,10 +760,14 @@ class ReferringWriter:
             if picture:
                 r.add({"front": "bottom", "back": "top"}[name], "NN", "NOUN", Category(f"region_{name}"))
             else:
-                tail = self.choose(["", " side", " side", " part"]) if name in ("left", "right") else self.choose(
-                    ["", " side", " end", " part"])
+                tail = (
+                    self.choose(["", " side", " side", " part"])
+                    if name in ("left", "right")
+                    else self.choose(["", " side", " end", " part"])
+                )
                 if not tail and not of_table:
-                    of_table = True  # "the back" alone is a selector ("the block at the back"); "the back of the table" a region
+                    # "the back" alone is a selector ("the block at the back"); "the back of the table" a region
+                    of_table = True
                 r.add(name + tail, "NN" + " NN" * bool(tail), "NOUN", Category(f"region_{name}"))
         if of_table:
             r.add(self.choose(["of the table", "of the table", "of the desk"]), "IN DT NN", "")
@@ -615,9 +776,26 @@ class ReferringWriter:
     def _choose_relation(self, target, comparison) -> Location | None:
         """A location (relation to a landmark object, pair or agent) that singles out target."""
         s = self.scene
-        relations = ["near", "next_to", "left_of", "right_of", "in_front_of", "behind", "on", "between",
-                     "in_front_of_agent", "away_from", "under", "group", "group", "touching", "touching", "touching",
-                     "surrounded_by", "surrounded_by"]
+        relations = [
+            "near",
+            "next_to",
+            "left_of",
+            "right_of",
+            "in_front_of",
+            "behind",
+            "on",
+            "between",
+            "in_front_of_agent",
+            "away_from",
+            "under",
+            "group",
+            "group",
+            "touching",
+            "touching",
+            "touching",
+            "surrounded_by",
+            "surrounded_by",
+        ]
         rel = self.choose(relations)
         if self._touches_something(target) and self.rng.random() < 0.5:
             rel = "touching"
@@ -629,31 +807,42 @@ class ReferringWriter:
         if rel == "between":
             # two objects of one colour group with target between them
             for colour in set(s.colors):
-                group = [i for i in range(s.count) if s.colors[i] == colour and s.movable[i] and i != target and i != s.held]
+                group = [
+                    i for i in range(s.count) if s.colors[i] == colour and s.movable[i] and i != target and i != s.held
+                ]
                 if len(group) == 2:
                     candidates.append(Location("between", ObjectSet(tuple(s.names[i] for i in group))))
         elif rel == "in_front_of_agent":
             candidates += [Location("in_front_of", Agent("robot")), Location("in_front_of", Agent("speaker"))]
         elif rel == "surrounded_by":
             for colour in set(s.colors) - {s.colors[target]}:
-                group = tuple(s.names[i] for i in range(s.count) if s.colors[i] == colour and s.movable[i] and i != s.held)
+                group = tuple(
+                    s.names[i] for i in range(s.count) if s.colors[i] == colour and s.movable[i] and i != s.held
+                )
                 if len(group) >= 3:
                     candidates.append(Location("surrounded_by", ObjectSet(group)))
         elif rel == "group":
             # "the one in the cluster of greens", "the block next to the pair of yellows"
             for cluster in spatial_clusters(s):
                 names = ObjectSet(tuple(s.names[i] for i in cluster))
-                candidates.append(Location("in", names) if target in cluster else Location(self.choose(["next_to", "near"]), names))
+                candidates.append(
+                    Location("in", names) if target in cluster else Location(self.choose(["next_to", "near"]), names)
+                )
         elif rel == "touching":
             gaps = outside_gap(s, target)
-            candidates += [Location("touching", ObjectGrounding(s.names[j])) for j in range(s.count)
-                           if j != target and j != s.held and s.movable[j] and gaps[j] < TOUCH_GAP_M]
+            candidates += [
+                Location("touching", ObjectGrounding(s.names[j]))
+                for j in range(s.count)
+                if j != target and j != s.held and s.movable[j] and gaps[j] < TOUCH_GAP_M
+            ]
         else:
             others = [j for j in range(s.count) if j != target and j != s.held]
             self.rng.shuffle(others)
             for j in others[:6]:
                 if rel in ("left_of", "right_of", "in_front_of", "behind"):
-                    candidates.append(Location(rel, ObjectGrounding(s.names[j]), self.choose(["robot", "robot", "speaker"])))
+                    candidates.append(
+                        Location(rel, ObjectGrounding(s.names[j]), self.choose(["robot", "robot", "speaker"]))
+                    )
                 else:
                     candidates.append(Location(rel, ObjectGrounding(s.names[j])))
         members = np.flatnonzero(comparison)
@@ -667,8 +856,15 @@ class ReferringWriter:
                 # so target must be the one that stands so to one of them.
                 j = s.index(landmark.name)
                 kind = np.flatnonzero(s.comparison_sets(True, True)[j])
-                scores = np.max([location_scores(s, Location(location.relation, ObjectGrounding(s.names[m]), location.perspective))
-                                 for m in kind], axis=0)
+                scores = np.max(
+                    [
+                        location_scores(
+                            s, Location(location.relation, ObjectGrounding(s.names[m]), location.perspective)
+                        )
+                        for m in kind
+                    ],
+                    axis=0,
+                )
                 if target in kind:
                     continue
             if self._singles_out(scores, target, members):
@@ -689,7 +885,9 @@ class ReferringWriter:
     def _touches_something(self, i: int) -> bool:
         s = self.scene
         gaps = outside_gap(s, i)
-        return bool(np.any((gaps < TOUCH_GAP_M) & s.movable & (np.arange(s.count) != i) & (np.arange(s.count) != s.held)))
+        return bool(
+            np.any((gaps < TOUCH_GAP_M) & s.movable & (np.arange(s.count) != i) & (np.arange(s.count) != s.held))
+        )
 
     def _is_ringed(self, i: int) -> bool:
         s = self.scene
@@ -700,14 +898,17 @@ class ReferringWriter:
         return False
 
     def _choose_negated_relation(self, target, comparison) -> Location | None:
-        """"the red block that isn't near the cup": a relation every other object of target's
+        """ "the red block that isn't near the cup": a relation every other object of target's
         description has (score >= 0.3) and target lacks (<= 0.15); 1-6 such other objects."""
         s = self.scene
         members = [m for m in np.flatnonzero(comparison) if m != target]
         if not members or len(members) > 6:
             return None
-        others = [j for j in range(s.count) if j != target and j != s.held and not comparison[j]
-                  and s.categories[j] != "table"]
+        others = [
+            j
+            for j in range(s.count)
+            if j != target and j != s.held and not comparison[j] and s.categories[j] != "table"
+        ]
         self.rng.shuffle(others)
         relations = ["near", "next_to", "left_of", "right_of", "in_front_of", "behind", "near"]
         for j in others[:12]:
@@ -715,7 +916,11 @@ class ReferringWriter:
                 continue
             for rel in self.rng.permutation(relations)[:4]:
                 rel = str(rel)
-                persp = self.choose(["robot", "robot", "speaker"]) if rel in ("left_of", "right_of", "in_front_of", "behind") else ""
+                persp = (
+                    self.choose(["robot", "robot", "speaker"])
+                    if rel in ("left_of", "right_of", "in_front_of", "behind")
+                    else ""
+                )
                 positive = location_scores(s, Location(rel, ObjectGrounding(s.names[j]), persp))
                 if positive[target] <= 0.15 and np.all(positive[members] >= 0.3):
                     return Location(rel, ObjectGrounding(s.names[j]), persp, negated=True)
@@ -726,11 +931,15 @@ class ReferringWriter:
         s = self.scene
         members = np.flatnonzero(comparison)
         options = [Region("edge"), Region("corner"), Region("corner"), Region("centre")] * 4 + [
-            Region(side, p) for side in ("front", "back", "left", "right") for p in ("speaker", "speaker", "robot")]
+            Region(side, p) for side in ("front", "back", "left", "right") for p in ("speaker", "speaker", "robot")
+        ]
         for index in self.rng.permutation(len(options))[:5]:
             region = options[int(index)]
-            relation = {"edge": self.choose(["near", "at", "on"]), "corner": self.choose(["in", "at", "near"]),
-                        "centre": self.choose(["in", "at", "near"])}.get(region.name, self.choose(["at", "on", "at", "near"]))
+            relation = {
+                "edge": self.choose(["near", "at", "on"]),
+                "corner": self.choose(["in", "at", "near"]),
+                "centre": self.choose(["in", "at", "near"]),
+            }.get(region.name, self.choose(["at", "on", "at", "near"]))
             location = Location(relation, region)
             if self._singles_out(location_scores(s, location), target, members, floor=0.5, margin=0.3):
                 return location
@@ -751,21 +960,36 @@ class ReferringWriter:
         phrase = self.surface(relation)
         tags = _PREP_TAGS.get(phrase, _tags_for(phrase, "IN"))
         if isinstance(landmark, Region):
-            self.r.add(relation.replace("next_to", "next to"), "IN" if relation != "next_to" else "IN IN", "PP", location)
+            self.r.add(
+                relation.replace("next_to", "next to"), "IN" if relation != "next_to" else "IN IN", "PP", location
+            )
             self._realise_region_np(landmark)
             return
-        picture = (relation in ("behind", "in_front_of") and perspective == "speaker" and isinstance(landmark, ObjectGrounding)
-                   and not self._anything_stacked() and self.rng.random() < 0.35)
+        picture = (
+            relation in ("behind", "in_front_of")
+            and perspective == "speaker"
+            and isinstance(landmark, ObjectGrounding)
+            and not self._anything_stacked()
+            and self.rng.random() < 0.35
+        )
         view = None
-        if (relation in ("in_front_of", "behind") and perspective and isinstance(landmark, ObjectGrounding)
-                and self.rng.random() < 0.25):
+        if (
+            relation in ("in_front_of", "behind")
+            and perspective
+            and isinstance(landmark, ObjectGrounding)
+            and self.rng.random() < 0.25
+        ):
             view = self.view_words(perspective)  # "behind the cup, from where I'm standing"
-        elif relation in ("left_of", "right_of", "in_front_of", "behind") and perspective == "speaker" and isinstance(landmark, ObjectGrounding):
+        elif (
+            relation in ("left_of", "right_of", "in_front_of", "behind")
+            and perspective == "speaker"
+            and isinstance(landmark, ObjectGrounding)
+        ):
             side = {"left_of": "left", "right_of": "right"}.get(relation)
             if side:
                 phrase, tags = f"to my {side} of", "IN PRPS DIR IN"
             else:
-                phrase, tags = (("in front of", "IN NN IN") if relation == "in_front_of" else ("behind", "IN"))
+                phrase, tags = ("in front of", "IN NN IN") if relation == "in_front_of" else ("behind", "IN")
             if picture:
                 phrase, tags = {"behind": ("above", "IN"), "in_front_of": ("below", "IN")}[relation]
         if relation == "in_front_of" and isinstance(landmark, Agent) and self.rng.random() < 0.4:
@@ -782,11 +1006,19 @@ class ReferringWriter:
             colour = s.colors[s.index(landmark.names[0])]
             self.r.add("the two", "DT CD", "NP")
             self.r.add(self.surface(colour), "JJ", "ADJ", Colour(colour))
-            noun = self.choose(["ones", "blocks", "objects"]) if all(_base(s.categories[s.index(n)]) == "block" for n in landmark.names) else self.choose(["ones", "objects"])
+            noun = (
+                self.choose(["ones", "blocks", "objects"])
+                if all(_base(s.categories[s.index(n)]) == "block" for n in landmark.names)
+                else self.choose(["ones", "objects"])
+            )
             self.r.add(noun, "NNS", "NOUN", Category("block" if noun == "blocks" else "generic"))
             self.r.close_np()
-        elif (s.held < 0 and self.previous_object is None and s.movable[s.index(landmark.name)]
-              and self.rng.random() < 0.15):
+        elif (
+            s.held < 0
+            and self.previous_object is None
+            and s.movable[s.index(landmark.name)]
+            and self.rng.random() < 0.15
+        ):
             # "the one next to it": the landmark is what the previous command was about.
             self.previous_object = landmark.name
             s.previous = s.index(landmark.name)
@@ -800,13 +1032,14 @@ class ReferringWriter:
             self.r.add(noun, "NN", "NOUN", Category("block" if noun == "block" else "generic"))
             self.r.close_np()
         else:
-            self.describe(s.index(landmark.name), allow_pronoun=False, allow_relation=False, landmark_mode=True,
-                          allow_set=False) or self._force_landmark(s.index(landmark.name))
+            self.describe(
+                s.index(landmark.name), allow_pronoun=False, allow_relation=False, landmark_mode=True, allow_set=False
+            ) or self._force_landmark(s.index(landmark.name))
         if view is not None:
             self.r.add(view[0], view[1], "PP", location)
 
     def _realise_colour_set_np(self, group: ObjectSet):
-        """"red blocks", "the red ones", "reds": every movable object of one colour."""
+        """ "red blocks", "the red ones", "reds": every movable object of one colour."""
         s = self.scene
         colour = s.colors[s.index(group.names[0])]
         r = self.r
@@ -827,7 +1060,7 @@ class ReferringWriter:
         return tuple(sorted(s.index(n) for n in group.names)) in set(spatial_clusters(s))
 
     def _realise_group_np(self, group: ObjectSet):
-        """"the pair of yellows", "the cluster of green blocks", "the group of greens"."""
+        """ "the pair of yellows", "the cluster of green blocks", "the group of greens"."""
         s = self.scene
         colour = s.colors[s.index(group.names[0])]
         r = self.r
@@ -837,12 +1070,16 @@ class ReferringWriter:
         if len(group.names) > 2 and self.rng.random() < 0.3:
             noun = self.choose(["cluster", "group"])
         r.add(noun, "NN", "NOUN", Category("group"))
-        whole = tuple(n for n in s.names if s.colors[s.index(n)] == colour and s.movable[s.index(n)] and s.index(n) != s.held)
+        whole = tuple(
+            n for n in s.names if s.colors[s.index(n)] == colour and s.movable[s.index(n)] and s.index(n) != s.held
+        )
         if len(whole) >= 2 and (len(spatial_clusters(s)) > 1 or self.rng.random() < 0.6):
             r.add("of", "IN", "PP", Location("member_of", ObjectSet(whole)))
             r.open_np(ObjectSet(whole))
             if self.rng.random() < 0.6:
-                r.add(colour + "s" if colour != "gray" else self.choose(["grays", "greys"]), "NNS", "ADJ", Colour(colour))
+                r.add(
+                    colour + "s" if colour != "gray" else self.choose(["grays", "greys"]), "NNS", "ADJ", Colour(colour)
+                )
             else:
                 r.add(self.surface(colour), "JJ", "ADJ", Colour(colour))
                 blocks = all(_base(s.categories[s.index(n)]) == "block" for n in whole)
@@ -874,8 +1111,11 @@ class ReferringWriter:
 
     def landmark_ref(self, exclude: set[int], support_only=False) -> tuple[int, _Ref] | None:
         s = self.scene
-        options = [j for j in range(s.count) if j not in exclude and j != s.held and s.categories[j] != "person"
-                   and self._landmark_describable(j)]
+        options = [
+            j
+            for j in range(s.count)
+            if j not in exclude and j != s.held and s.categories[j] != "person" and self._landmark_describable(j)
+        ]
         if support_only:
             options = [j for j in options if s.categories[j] in lexicon.SUPPORT_CATEGORIES]
         if not options:
@@ -888,5 +1128,3 @@ class ReferringWriter:
 
 def _base(category: str) -> str:
     return "block" if category == "cube" else ("cup" if category == "mug" else category)
-
-

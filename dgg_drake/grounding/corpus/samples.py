@@ -128,23 +128,46 @@ class _Realiser:
 
 # ------------------------------------------------------------------------------------ words
 _VERB_TAGS = {
-    "pick up": "VB RP", "lift up": "VB RP", "put down": "VB RP", "set down": "VB RP", "let go of": "VB RP IN",
+    "pick up": "VB RP",
+    "lift up": "VB RP",
+    "put down": "VB RP",
+    "set down": "VB RP",
+    "let go of": "VB RP IN",
     "stop moving": "VB VB",
 }
 _PREP_TAGS = {
-    "on top of": "IN NN IN", "close to": "JJ IN", "next to": "IN IN", "to the left of": "IN DT DIR IN",
-    "left of": "DIR IN", "on the left of": "IN DT DIR IN", "to the right of": "IN DT DIR IN",
-    "right of": "DIR IN", "on the right of": "IN DT DIR IN", "in front of": "IN NN IN",
-    "in back of": "IN DIR IN", "in between": "IN IN", "surrounded by": "VB IN", "encircled by": "VB IN",
-    "right against": "RB IN", "away from": "IN IN", "far from": "IN IN",
-    "closer to": "JJ IN", "over to": "IN IN",
+    "on top of": "IN NN IN",
+    "close to": "JJ IN",
+    "next to": "IN IN",
+    "to the left of": "IN DT DIR IN",
+    "left of": "DIR IN",
+    "on the left of": "IN DT DIR IN",
+    "to the right of": "IN DT DIR IN",
+    "right of": "DIR IN",
+    "on the right of": "IN DT DIR IN",
+    "in front of": "IN NN IN",
+    "in back of": "IN DIR IN",
+    "in between": "IN IN",
+    "surrounded by": "VB IN",
+    "encircled by": "VB IN",
+    "right against": "RB IN",
+    "away from": "IN IN",
+    "far from": "IN IN",
+    "closer to": "JJ IN",
+    "over to": "IN IN",
 }
-_MOD_TAGS = {"more slowly": "RB RB", "upside down": "RB DIR", "a little": "DT AMT", "a bit": "DT AMT",
-             "a little bit": "DT AMT AMT", "a lot": "DT AMT", "slightly": "AMT", "far": "AMT"}
+_MOD_TAGS = {
+    "more slowly": "RB RB",
+    "upside down": "RB DIR",
+    "a little": "DT AMT",
+    "a bit": "DT AMT",
+    "a little bit": "DT AMT AMT",
+    "a lot": "DT AMT",
+    "slightly": "AMT",
+    "far": "AMT",
+}
 
 
 def _tags_for(phrase: str, default: str) -> str:
     n = len(phrase.split())
     return " ".join([default] * n)
-
-

@@ -37,8 +37,13 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
     """A random table with objects, a robot state and a speaker (deterministic for the rng state)."""
     table_x = rng.uniform(0.65, 0.9)
     table_size = (rng.uniform(0.7, 1.0), rng.uniform(0.9, 1.4), TABLE_THICKNESS)
-    table = WorldObject("table", "table", str(rng.choice(["brown", "white", "gray"])), np.array(table_size),
-                        pose_from_xyz_rpy_deg([table_x, 0.0, TABLE_TOP_Z - TABLE_THICKNESS / 2]))
+    table = WorldObject(
+        "table",
+        "table",
+        str(rng.choice(["brown", "white", "gray"])),
+        np.array(table_size),
+        pose_from_xyz_rpy_deg([table_x, 0.0, TABLE_TOP_Z - TABLE_THICKNESS / 2]),
+    )
     cluttered = rng.random() < CLUTTERED_FRACTION and max_objects >= 8
     placer = _Placer(rng, table_x, table_size)
     if rng.random() < CORNER_FRACTION:
@@ -59,16 +64,26 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
         kind = str(rng.choice(list(OBJECT_SIZES)))
         for _ in range(int(rng.integers(2, min(max_objects, 10) + 1))):
             if sized and rng.random() < 0.6:
-                placer.place(kind, str(rng.choice(lexicon.COLORS)), scale=float(rng.choice(SIZE_FACTORS)),
-                             height_scale=float(rng.choice(HEIGHT_FACTORS)))
+                placer.place(
+                    kind,
+                    str(rng.choice(lexicon.COLORS)),
+                    scale=float(rng.choice(SIZE_FACTORS)),
+                    height_scale=float(rng.choice(HEIGHT_FACTORS)),
+                )
             else:
                 placer.place(str(rng.choice(list(OBJECT_SIZES))), str(rng.choice(lexicon.COLORS)))
     objects = [table] + placer.objects
     if rng.random() < PERSON_FRACTION:
         side = rng.choice([-1, 1])
-        objects.append(WorldObject("person", "person", str(rng.choice(lexicon.COLORS)), np.array([0.4, 0.3, 1.7]),
-                                   pose_from_xyz_rpy_deg([table_x + rng.uniform(-0.3, 0.3),
-                                                          side * (table_size[1] / 2 + 0.4), 0.85])))
+        objects.append(
+            WorldObject(
+                "person",
+                "person",
+                str(rng.choice(lexicon.COLORS)),
+                np.array([0.4, 0.3, 1.7]),
+                pose_from_xyz_rpy_deg([table_x + rng.uniform(-0.3, 0.3), side * (table_size[1] / 2 + 0.4), 0.85]),
+            )
+        )
     # Robot base near the origin, facing the table; the speaker mostly across the table, facing
     # the robot (as in the crowdsourced studies), sometimes beside it.
     base_yaw = rng.uniform(-15, 15)
@@ -89,8 +104,14 @@ def random_scene(rng: np.random.Generator, max_objects: int = 20) -> World:
     velocity = np.zeros(6)
     if rng.random() < 0.5:
         velocity[3:6] = rng.normal(0, 0.1, 3)
-    robot = RobotState(q=rng.uniform(-1, 1, 7), v=rng.normal(0, 0.1, 7),
-                       X_WG=pose_from_xyz_rpy_deg(gripper), V_WG=velocity, X_WB=X_WB, holding=holding)
+    robot = RobotState(
+        q=rng.uniform(-1, 1, 7),
+        v=rng.normal(0, 0.1, 7),
+        X_WG=pose_from_xyz_rpy_deg(gripper),
+        V_WG=velocity,
+        X_WB=X_WB,
+        holding=holding,
+    )
     return World(objects=tuple(objects), robot=robot, X_WS=X_WS)
 
 
@@ -125,7 +146,9 @@ def _cluttered_objects(rng: np.random.Generator, placer: _Placer, max_objects: i
         for k in range(length):
             offset = (k - (length - 1) / 2) * spacing
             jitter = rng.normal(0, 0.01, 2)
-            xy = centre + (np.array([jitter[0], offset + jitter[1]]) if along_y else np.array([offset + jitter[0], jitter[1]]))
+            xy = centre + (
+                np.array([jitter[0], offset + jitter[1]]) if along_y else np.array([offset + jitter[0], jitter[1]])
+            )
             placer.place("block", colour, xy=xy)
     if rng.random() < 0.25:
         # One block ringed by four of another colour ("the blue block surrounded by red ones").
@@ -166,11 +189,16 @@ class _Placer:
         self.failures = 0
 
     def random_point(self) -> np.ndarray:
-        return np.array([self.table_x + self.rng.uniform(-0.5, 0.5) * (self.table_size[0] - 0.1),
-                         self.rng.uniform(-0.5, 0.5) * (self.table_size[1] - 0.1)])
+        return np.array(
+            [
+                self.table_x + self.rng.uniform(-0.5, 0.5) * (self.table_size[0] - 0.1),
+                self.rng.uniform(-0.5, 0.5) * (self.table_size[1] - 0.1),
+            ]
+        )
 
-    def place(self, category: str, colour: str, xy=None, scale: float = 1.0, gap: float = 0.01,
-              height_scale: float = 1.0) -> bool:
+    def place(
+        self, category: str, colour: str, xy=None, scale: float = 1.0, gap: float = 0.01, height_scale: float = 1.0
+    ) -> bool:
         """Puts one object at `xy` (or the first free one of 30 random points); False if none is free."""
         rng = self.rng
         size = np.array(OBJECT_SIZES[category]) * rng.uniform(0.9, 1.1) * scale
@@ -180,10 +208,12 @@ class _Placer:
             points = np.asarray(xy, dtype=float).reshape(1, 2)
         else:
             unit = rng.uniform(-0.5, 0.5, size=(30, 2))
-            points = np.column_stack([self.table_x + unit[:, 0] * (self.table_size[0] - 0.1),
-                                      unit[:, 1] * (self.table_size[1] - 0.1)])
+            points = np.column_stack(
+                [self.table_x + unit[:, 0] * (self.table_size[0] - 0.1), unit[:, 1] * (self.table_size[1] - 0.1)]
+            )
         free = (np.abs(points[:, 0] - self.table_x) < 0.5 * self.table_size[0] - 0.03) & (
-            np.abs(points[:, 1]) < 0.5 * self.table_size[1] - 0.03)
+            np.abs(points[:, 1]) < 0.5 * self.table_size[1] - 0.03
+        )
         if self.placed:
             placed = np.asarray(self.placed)
             gaps = np.linalg.norm(points[:, None, :] - placed[None, :, :2], axis=2) - placed[None, :, 2]
@@ -196,8 +226,11 @@ class _Placer:
         self.name_counts[category] = self.name_counts.get(category, 0) + 1
         name = f"{colour}_{category}_{self.name_counts[category]}"
         yaw = rng.uniform(-40, 40)
-        self.objects.append(WorldObject(name, category, colour, size,
-                                        pose_from_xyz_rpy_deg([x, y, TABLE_TOP_Z + size[2] / 2], [0, 0, yaw])))
+        self.objects.append(
+            WorldObject(
+                name, category, colour, size, pose_from_xyz_rpy_deg([x, y, TABLE_TOP_Z + size[2] / 2], [0, 0, yaw])
+            )
+        )
         return True
 
     def recolour_singletons(self, palette: list[str]) -> None:
@@ -213,5 +246,10 @@ class _Placer:
                 o = self.objects[i]
                 new_colour = str(self.rng.choice(shared))
                 name = o.name.replace(f"{colour}_", f"{new_colour}_", 1)
-                self.objects[i] = WorldObject(name if all(p.name != name for p in self.objects) else name + "_b",
-                                              o.category, new_colour, o.size, o.X_WO)
+                self.objects[i] = WorldObject(
+                    name if all(p.name != name for p in self.objects) else name + "_b",
+                    o.category,
+                    new_colour,
+                    o.size,
+                    o.X_WO,
+                )

@@ -71,8 +71,21 @@ class CommandWriter(ReferringWriter):
 
     # -- top level ---------------------------------------------------------------------------------
     def write(self) -> Sample | None:
-        forms = ["pick", "bare", "place", "move_direction", "move_object", "move_to", "move_speed", "stop", "keep",
-                 "release", "compound", "paper", "conversation"]
+        forms = [
+            "pick",
+            "bare",
+            "place",
+            "move_direction",
+            "move_object",
+            "move_to",
+            "move_speed",
+            "stop",
+            "keep",
+            "release",
+            "compound",
+            "paper",
+            "conversation",
+        ]
         p = np.array([0.22, 0.08, 0.2, 0.08, 0.07, 0.03, 0.03, 0.04, 0.04, 0.02, 0.14, 0.06, 0.05])
         form = self.choose(forms, p / p.sum())
         movable = [n for n, m in zip(self.scene.names, self.scene.movable) if m]
@@ -116,8 +129,12 @@ class CommandWriter(ReferringWriter):
         command = meaning or command
         tags = _VERB_TAGS.get(phrase, _tags_for(phrase, "VB"))
         words = phrase.split()
-        if (particle_shift_ok and len(words) == 2 and tags.split()[1] == "RP"
-                and self.held_out_form("particle_shift", 0.5)):
+        if (
+            particle_shift_ok
+            and len(words) == 2
+            and tags.split()[1] == "RP"
+            and self.held_out_form("particle_shift", 0.5)
+        ):
             self.r.add(words[0], "VB", "VP", Command(command))
             return words[1]
         if self.held_out_form("preverbal_adverb", 0.15):
@@ -211,8 +228,18 @@ class CommandWriter(ReferringWriter):
             return [self._truth("place", False, s.names[s.held], s.names[s.there_index()], "there")]
         if self.previous_object is not None:
             return None
-        pairs = [(i, j) for i in range(s.count) for j in range(s.count) if i != j and s.movable[i] and s.movable[j]
-                 and i != s.held and j != s.held and s.colors[i] == s.colors[j] and s.categories[i] == s.categories[j]]
+        pairs = [
+            (i, j)
+            for i in range(s.count)
+            for j in range(s.count)
+            if i != j
+            and s.movable[i]
+            and s.movable[j]
+            and i != s.held
+            and j != s.held
+            and s.colors[i] == s.colors[j]
+            and s.categories[i] == s.categories[j]
+        ]
         if not pairs:
             return None
         previous, _ = pairs[int(self.rng.integers(len(pairs)))]
@@ -255,8 +282,22 @@ class CommandWriter(ReferringWriter):
             reference = s.names[ref_index] if ref_index >= 0 else None
             return dict(reference=reference, relation="there")
         exclude = {object_index} if object_index is not None else set()
-        relation = self.choose(["on", "on", "on", "in", "near", "next_to", "left_of", "right_of", "in_front_of", "behind",
-                                "away_from", "above"])
+        relation = self.choose(
+            [
+                "on",
+                "on",
+                "on",
+                "in",
+                "near",
+                "next_to",
+                "left_of",
+                "right_of",
+                "in_front_of",
+                "behind",
+                "away_from",
+                "above",
+            ]
+        )
         pick = self.landmark_ref(exclude, support_only=relation in ("on", "in"))
         if pick is None:
             return None
@@ -264,7 +305,11 @@ class CommandWriter(ReferringWriter):
         if relation == "in" and s.categories[j] not in ("bowl", "box", "cup", "mug"):
             relation = "on"
         distance = amount = None
-        if allow_distance and relation in ("left_of", "right_of", "in_front_of", "behind", "away_from", "near") and self.rng.random() < 0.45:
+        if (
+            allow_distance
+            and relation in ("left_of", "right_of", "in_front_of", "behind", "away_from", "near")
+            and self.rng.random() < 0.45
+        ):
             if self.rng.random() < 0.7:
                 distance = self._distance_words()
             else:
@@ -278,8 +323,21 @@ class CommandWriter(ReferringWriter):
         return dict(reference=s.names[j], relation=relation, distance_m=distance, amount=amount)
 
     def _distance_words(self) -> float:
-        value, unit = self.choose([(5, "cm"), (10, "cm"), (20, "cm"), (15, "centimeters"), (30, "cm"), (10, "inches"),
-                                   (5, "inches"), (0.5, "metre"), (1, "foot"), (0.2, "meters"), (50, "mm")])
+        value, unit = self.choose(
+            [
+                (5, "cm"),
+                (10, "cm"),
+                (20, "cm"),
+                (15, "centimeters"),
+                (30, "cm"),
+                (10, "inches"),
+                (5, "inches"),
+                (0.5, "metre"),
+                (1, "foot"),
+                (0.2, "meters"),
+                (50, "mm"),
+            ]
+        )
         metres = value * lexicon.UNIT_METRES[unit]
         if value == 0.5 and self.rng.random() < 0.6:
             self.r.add(f"half a {unit}", "CD DT UNIT", "DIST", Distance(metres))
@@ -351,14 +409,27 @@ class CommandWriter(ReferringWriter):
             else:
                 self.r.add(direction, "DIR", "MOD", g)
         else:
-            word = {"forward": self.choose(["forward", "forwards", "ahead"]), "back": self.choose(["back", "backward", "backwards"]),
-                    "up": self.choose(["up", "upward", "higher"]), "down": self.choose(["down", "downward", "lower"])}[direction]
+            word = {
+                "forward": self.choose(["forward", "forwards", "ahead"]),
+                "back": self.choose(["back", "backward", "backwards"]),
+                "up": self.choose(["up", "upward", "higher"]),
+                "down": self.choose(["down", "downward", "lower"]),
+            }[direction]
             self.r.add(word, "DIR", "MOD", g)
         speed = self.pending_speed
         if speed is None and self.rng.random() < 0.15:
             speed = self.speed_mod()
-        return [self._truth("move", False, obj, direction=_direction_name(direction, perspective), amount=amount,
-                            distance_m=distance, speed=speed)]
+        return [
+            self._truth(
+                "move",
+                False,
+                obj,
+                direction=_direction_name(direction, perspective),
+                amount=amount,
+                distance_m=distance,
+                speed=speed,
+            )
+        ]
 
     def _form_move_object(self):
         return self._form_place(negated=False, command="move")
@@ -421,8 +492,12 @@ class CommandWriter(ReferringWriter):
                 return None
         orientation = self.choose(["upright", "upright", "sideways", "upside_down"])
         phrase = self.surface(orientation)
-        self.r.add(phrase, _MOD_TAGS.get(phrase, _tags_for(phrase, "JJ" if orientation != "sideways" else "RB")),
-                   "MOD", Orientation(orientation))
+        self.r.add(
+            phrase,
+            _MOD_TAGS.get(phrase, _tags_for(phrase, "JJ" if orientation != "sideways" else "RB")),
+            "MOD",
+            Orientation(orientation),
+        )
         return [self._truth("keep", False, s.names[object_index], orientation=orientation)]
 
     def _form_release(self):
@@ -495,8 +570,20 @@ class CommandWriter(ReferringWriter):
     def _form_paper(self):
         """The paper's own examples, with the scene's objects."""
         s = self.scene
-        options = ["pick_one_of", "put_cup_table", "dont_put_there", "dont_pick_that", "dont_put_on", "move_dir",
-                   "move_little_left", "put_keep_upright", "move_on_but", "pick_near_you", "move_to_box", "stop"]
+        options = [
+            "pick_one_of",
+            "put_cup_table",
+            "dont_put_there",
+            "dont_pick_that",
+            "dont_put_on",
+            "move_dir",
+            "move_little_left",
+            "put_keep_upright",
+            "move_on_but",
+            "pick_near_you",
+            "move_to_box",
+            "stop",
+        ]
         choice = self.choose(options)
         if choice == "pick_one_of":
             for target in self.rng.permutation(s.count):
@@ -572,4 +659,3 @@ def _direction_name(direction: str, perspective: str) -> str:
     if direction in ("up", "down") or perspective == "robot":
         return direction
     return f"{direction}@speaker"
-

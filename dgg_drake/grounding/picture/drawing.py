@@ -133,11 +133,7 @@ class _Canvas:
         self._grow(x - side / 2, y - side / 2, x + side / 2, y + side / 2)
 
     def circle(self, x, y, radius, label: str, colours) -> None:
-        self.axes.add_patch(
-            Circle(
-                (x, y), radius, facecolor=colours[0], edgecolor=colours[1], linewidth=1.1, zorder=2
-            )
-        )
+        self.axes.add_patch(Circle((x, y), radius, facecolor=colours[0], edgecolor=colours[1], linewidth=1.1, zorder=2))
         if label:
             self.axes.text(
                 x,
@@ -255,9 +251,7 @@ def grounding_graph_figure(result, phrase_tree: PhraseNode | None = None) -> Fig
     title = _title_lines(graph)
     title_height = sum(_LINE_SPACING * line.size for line in title)
     canvas.lines(title, canvas.left, canvas.top + 10 + title_height, align="left")
-    _legend(
-        canvas, canvas.left, canvas.bottom - 16, max(canvas.right - canvas.left, _LEGEND_MIN_WIDTH)
-    )
+    _legend(canvas, canvas.left, canvas.bottom - 16, max(canvas.right - canvas.left, _LEGEND_MIN_WIDTH))
     return canvas.finish()
 
 
@@ -280,9 +274,7 @@ def _legend(canvas: _Canvas, x: float, y: float, width: float) -> None:
         if cursor > x and cursor + sample_width + 4 + canvas.measure.width(line) > x + width:
             cursor, y = x, y - 16
         if kind in ("phrase", "grounding", "h"):
-            colours = {"phrase": _PHRASE_COLOURS, "grounding": _GROUNDING_COLOURS, "h": _H_COLOURS}[
-                kind
-            ]
+            colours = {"phrase": _PHRASE_COLOURS, "grounding": _GROUNDING_COLOURS, "h": _H_COLOURS}[kind]
             canvas.box([], cursor + 7, y + 5, (14, 10), colours, rounded=kind != "phrase")
         elif kind in ("phi", "e"):
             canvas.circle(cursor + 5, y, 5, "", _PHI_TRUE_COLOURS if kind == "phi" else _E_COLOURS)
@@ -295,9 +287,7 @@ def _legend(canvas: _Canvas, x: float, y: float, width: float) -> None:
 
 def _rc():
     # Text stays text in the SVG (searchable, selectable, small) rather than glyph outlines.
-    return rc_context(
-        {"svg.fonttype": "none", "font.family": _FONT_FAMILIES, "svg.hashsalt": "dgg-drake"}
-    )
+    return rc_context({"svg.fonttype": "none", "font.family": _FONT_FAMILIES, "svg.hashsalt": "dgg-drake"})
 
 
 def grounding_graph_svg(result, phrase_tree: PhraseNode | None = None) -> str:

@@ -195,9 +195,7 @@ def _clause_summary(clause: ClauseResult) -> dict:
 
 
 def _clause_summary_from_dict(clause: dict) -> dict:
-    alternatives = tuple(
-        (str(a["object"]), float(a["probability"])) for a in clause.get("alternatives", ())
-    )
+    alternatives = tuple((str(a["object"]), float(a["probability"])) for a in clause.get("alternatives", ()))
     return {
         "parse": str(clause["parse"]),
         "phrases": tuple(clause["phrases"]),
@@ -241,9 +239,7 @@ def _parse_bracketed(text: str, field: str) -> PhraseNode:
     def node() -> PhraseNode:
         nonlocal position
         if position + 1 >= len(tokens) or tokens[position] != "(" or tokens[position + 1] in "()":
-            raise ValueError(
-                f"{field} {text!r} is not a bracketed phrase tree like '(VP put (NP it))'"
-            )
+            raise ValueError(f"{field} {text!r} is not a bracketed phrase tree like '(VP put (NP it))'")
         kind = tokens[position + 1]
         position += 2
         words, children = [], []
@@ -289,9 +285,7 @@ def _graph_phrase(
     grounding = probability = None
     if grounded:
         if not phrases:
-            raise ValueError(
-                f"clauses[{number}]: no phrase entry for {node.kind} {' '.join(node.words)!r}"
-            )
+            raise ValueError(f"clauses[{number}]: no phrase entry for {node.kind} {' '.join(node.words)!r}")
         entry = phrases.pop(0)
         if entry.get("kind") != node.kind or entry.get("words") != " ".join(node.words):
             raise ValueError(

@@ -54,12 +54,8 @@ class _TextMeasure:
     def width(self, line: _Line) -> float:
         key = (line.text, line.size, line.bold)
         if key not in self._cache:
-            font = FontProperties(
-                family=_FONT_FAMILY, size=line.size, weight="bold" if line.bold else "normal"
-            )
-            width, _, _ = self._renderer.get_text_width_height_descent(
-                line.text, font, ismath=False
-            )
+            font = FontProperties(family=_FONT_FAMILY, size=line.size, weight="bold" if line.bold else "normal")
+            width, _, _ = self._renderer.get_text_width_height_descent(line.text, font, ismath=False)
             self._cache[key] = float(width)
         return self._cache[key]
 
@@ -107,11 +103,7 @@ def _grounding_lines(phrase: GraphPhrase) -> list[_Line]:
 
 def _h_lines(graph: GroundingGraph) -> list[_Line]:
     lines = [_Line("H cost parameters", bold=True)]
-    keys = [
-        f"{key} (γ{_sub(clause.index)})"
-        for key, clause in zip(graph.latent_keys, graph.clauses)
-        if key
-    ]
+    keys = [f"{key} (γ{_sub(clause.index)})" for key, clause in zip(graph.latent_keys, graph.clauses) if key]
     if keys:
         text = "p(H | γ, E) of " + " + ".join(keys)
         lines.extend(_Line(line, _SMALL_SIZE) for line in _wrap(text, width=40))
@@ -121,10 +113,7 @@ def _h_lines(graph: GroundingGraph) -> list[_Line]:
         return lines
     if not graph.understood:
         lines.append(_Line("best guess (not understood)", _SMALL_SIZE, _PHI_WEAK_COLOURS[1]))
-    lines.extend(
-        _Line(line, _SMALL_SIZE)
-        for line in _wrap("terms: " + ", ".join(H.active_terms()), width=40)
-    )
+    lines.extend(_Line(line, _SMALL_SIZE) for line in _wrap("terms: " + ", ".join(H.active_terms()), width=40))
     if H.position_weight > 0:
         x, y, z = H.target_position
         lines.append(_Line(f"target ({x:.2f}, {y:.2f}, {z:.2f}) m", _SMALL_SIZE))

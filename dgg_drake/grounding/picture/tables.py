@@ -93,11 +93,7 @@ def grounding_summary_html(result) -> str:
     if H is None:
         parts.append("<p>H: none</p>")
     else:
-        caption = (
-            "Cost parameters H"
-            if graph.understood
-            else "Cost parameters H (best guess; not understood)"
-        )
+        caption = "Cost parameters H" if graph.understood else "Cost parameters H (best guess; not understood)"
         parts.append(_html_table(caption, ["field", "value"], _cost_rows(H)))
     return "\n".join(parts)
 
@@ -110,10 +106,7 @@ def _clause_fields(result) -> list[dict]:
     if isinstance(result, dict):
         clauses = result.get("clauses", [result])
         return [
-            dict(
-                c, alternatives=[(a["object"], a["probability"]) for a in c.get("alternatives", ())]
-            )
-            for c in clauses
+            dict(c, alternatives=[(a["object"], a["probability"]) for a in c.get("alternatives", ())]) for c in clauses
         ]
     raise ValueError(f"cannot tabulate a {type(result).__name__}")
 
