@@ -296,7 +296,7 @@ def MakeDiagram(
             initial_world,
             [gripper.index(), *fingers],
             period=_on_tick(config.clearance_monitor),
-            object_geometries=None if bodies is None else {b.name: b.box_geometry for b in bodies},
+            object_geometries=None if bodies is None else {b.name: b.collision_geometries for b in bodies},
         ),
     )
     if bodies is not None:

@@ -42,6 +42,21 @@ def rests_on(obj: WorldObject, support: WorldObject) -> bool:
     return bool(inside and abs(bottom - support.top_z) <= SUPPORT_TOLERANCE)
 
 
+INSIDE_TOLERANCE = 0.002
+"""An object is within a container's walls when its box's corners are at most this [m] beyond them."""
+
+
+def rests_inside(obj: WorldObject, container: WorldObject) -> bool:
+    """Whether `obj` is in the open `container`: every corner of its box within the container's walls
+    (its inner footprint) and its bottom on the container's floor."""
+    if not container.is_container:
+        return False
+    corners_C = container.X_WO.inverse().multiply(obj.corners().T).T
+    within = bool(np.all(np.abs(corners_C[:, :2]) <= 0.5 * container.inner_size[:2] + INSIDE_TOLERANCE))
+    bottom = float(np.min(obj.corners()[:, 2]))
+    return within and abs(bottom - container.floor_top_z) <= SUPPORT_TOLERANCE
+
+
 DISTURB_DISTANCE = 0.02
 """An object moved farther than this [m] without being commanded was disturbed..."""
 DISTURB_TILT_DEG = 10.0
@@ -137,6 +152,10 @@ def evaluate_expectations(
             on = rests_on(obj, final.object(e.place.on))
             detail["on"] = on
             ok = ok and on
+        if e.place.inside is not None:
+            inside = rests_inside(obj, final.object(e.place.inside))
+            detail["inside"] = inside
+            ok = ok and inside
         if e.place.near is not None:
             distance = float(np.linalg.norm(obj.position[:2] - np.asarray(e.place.near)[:2]))
             detail["horizontal_distance_m"] = distance

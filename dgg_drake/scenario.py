@@ -32,8 +32,8 @@ from dgg_drake.scenario_files import (  # noqa: F401
 )
 
 # The accepted colours ("grey" is read as "gray") and categories are the vocabulary's.
-from dgg_drake.vocabulary import CATEGORIES, COLOR_ALIASES, COLORS  # noqa: E402,F401
-from dgg_drake.world import ARM_JOINT_NAMES, pose_from_xyz_rpy_deg
+from dgg_drake.vocabulary import BODY_SHAPES, CATEGORIES, COLOR_ALIASES, COLORS, default_body_shape  # noqa: E402,F401
+from dgg_drake.world import ARM_JOINT_NAMES, WorldObject, pose_from_xyz_rpy_deg
 from dgg_drake.world import TUCKED_ARM_POSITIONS as TUCKED_ARM
 
 TUCKED_ARM_POSITIONS = dict(zip(ARM_JOINT_NAMES, map(float, TUCKED_ARM)))
@@ -89,7 +89,7 @@ class Robot:
 
 @dataclass
 class SceneObject:
-    """A box-shaped object of the scene."""
+    """An object of the scene, within its box."""
 
     name: str = ""  # unique name, used by commands' groundings and by `expect`
     category: str = "block"  # one of CATEGORIES
@@ -98,6 +98,7 @@ class SceneObject:
     pose: Pose = field(default_factory=Pose)  # pose of the box centre in the world
     fixed: bool | None = None  # welded in place (furniture); None: by category (tables and people are)
     mass: float | None = None  # [kg]; None: the category's typical mass scaled by volume
+    shape: str | None = None  # "box", "cylinder" or "container" (open: a floor and walls); None: by category
 
 
 @dataclass
@@ -117,10 +118,11 @@ class PickExpectation:
 
 @dataclass
 class PlaceExpectation:
-    """The object must end released, resting on `on` and/or within `within_m` of `near`."""
+    """The object must end released, resting on `on` or `inside`, and/or within `within_m` of `near`."""
 
     object: str = ""  # name of the placed object
     on: str | None = None  # the supporting object (its top face), or None
+    inside: str | None = None  # a container it must end in (on its floor, within its walls), or None
     near: list[float] | None = None  # a point [m] the object's centre must end near, or None
     within_m: float = 0.05  # tolerance for `near` [m]
 
@@ -261,6 +263,11 @@ def _validate(s: Scenario) -> None:
         _check_vector(obj.size, f"{path}.size")
         if min(obj.size) <= 0:
             raise ScenarioError(f"{path}.size: every extent must be > 0 m, got {obj.size}")
+        if obj.shape is not None and obj.shape not in BODY_SHAPES:
+            raise ScenarioError(
+                f"unknown shape {obj.shape!r} in {path}.shape; expected one of: {', '.join(BODY_SHAPES)} "
+                "(or leave it out for the category's)"
+            )
         _check_pose(obj.pose, f"{path}.pose")
         if obj.mass is not None and not obj.mass > 0:
             raise ScenarioError(f"{path}.mass: must be > 0 kg (or left out for the category's), got {obj.mass:g}")
@@ -307,10 +314,18 @@ def _validate(s: Scenario) -> None:
     if e.place is not None:
         check_name(e.place.object, "expect.place.object")
         check_name(e.place.on, "expect.place.on")
+        check_name(e.place.inside, "expect.place.inside")
+        for key, name, wanted in (("inside", e.place.inside, True), ("on", e.place.on, False)):
+            if name is not None and _is_container(s.objects[seen[name]]) != wanted:
+                raise ScenarioError(
+                    f"expect.place.{key}: {name!r} is "
+                    + ("not an open container (its shape is not `container`); use expect.place.on" if wanted
+                       else "an open container (things rest on its floor); use expect.place.inside")
+                )  # fmt: skip
         if e.place.near is not None:
             _check_vector(e.place.near, "expect.place.near")
-        if e.place.on is None and e.place.near is None:
-            raise ScenarioError("expect.place: give `on` (an object) or `near` (a point), or both")
+        if e.place.on is None and e.place.inside is None and e.place.near is None:
+            raise ScenarioError("expect.place: give `on` (an object), `inside` (a container) or `near` (a point)")
     if e.reach is not None:
         _check_vector(e.reach.point, "expect.reach.point")
     for i, name in enumerate(e.avoid):
@@ -336,6 +351,10 @@ def _validate(s: Scenario) -> None:
             raise ScenarioError(f"{path}: must be > 0 (a check that can never pass), got {value:g}")
 
 
+def _is_container(obj: SceneObject) -> bool:
+    return (obj.shape or default_body_shape(obj.category)) == "container"
+
+
 def _check_pose(pose: Pose, path: str) -> None:
     _check_vector(pose.xyz, f"{path}.xyz")
     _check_vector(pose.rpy_deg, f"{path}.rpy_deg")
@@ -356,31 +375,40 @@ def _base_overlap_depth(obj: SceneObject, base_pose: Pose) -> float:
     return box_overlap_depth(centers, half_sizes, axes)
 
 
-def _box(obj: SceneObject):
-    X_WO = obj.pose.to_rigid_transform()
-    return X_WO.translation(), 0.5 * np.asarray(obj.size), X_WO.rotation().matrix()
+def _boxes(obj: SceneObject) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
+    """(name, centre, half extents, rotation) in the world of each solid box of the object: its own
+    box, or a container's floor and walls (world.WorldObject.obstacle_boxes)."""
+    whole = WorldObject(obj.name, obj.category, obj.color, np.asarray(obj.size, dtype=float),
+                        obj.pose.to_rigid_transform(), shape=obj.shape)  # fmt: skip
+    return [(b.name, b.position, 0.5 * np.asarray(b.size), b.X_WO.rotation().matrix()) for b in whole.obstacle_boxes()]
 
 
 def _check_physical_scene(s: Scenario) -> None:
-    """No two objects overlap, and every object rests on another's top face or on the floor."""
+    """No two objects overlap, and every object rests on another's top face (a container's floor)
+    or on the floor. A container is its floor and walls, so an object may start inside one."""
     placed = [(i, obj) for i, obj in enumerate(s.objects) if obj.name != s.robot.holding]
-    boxes = {i: _box(obj) for i, obj in placed}
+    boxes = {i: _boxes(obj) for i, obj in placed}
     for a, (i, first) in enumerate(placed):
         for j, second in placed[a + 1 :]:
-            (c1, h1, r1), (c2, h2, r2) = boxes[i], boxes[j]
-            depth = box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
+            depth = max(
+                box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
+                for _, c1, h1, r1 in boxes[i]
+                for _, c2, h2, r2 in boxes[j]
+            )
             if depth > OVERLAP_TOLERANCE:
                 raise ScenarioError(
                     f"objects[{i}] ({first.name!r}) and objects[{j}] ({second.name!r}) overlap by "
                     f"{depth * 1000:.1f} mm; move one of them (a scene must be physically possible)"
                 )
     for i, obj in placed:
-        center, _, _ = boxes[i]
-        bottom = _bottom_z(obj)
+        center = obj.pose.to_rigid_transform().translation()
+        bottom = float(min(_extent_z(box)[0] for box in boxes[i]))
         supports = [
-            (_top_z(other), other.name)
+            (_extent_z(box)[1], other.name)
             for j, other in placed
-            if j != i and _over_top_face(center, other) and _top_z(other) <= bottom + OVERLAP_TOLERANCE
+            if j != i
+            for box in boxes[j]
+            if _over_top_face(center, box) and _extent_z(box)[1] <= bottom + OVERLAP_TOLERANCE
         ]
         rests = [(0.0, "the floor")] + supports
         height, support = max(rests)
@@ -393,24 +421,17 @@ def _check_physical_scene(s: Scenario) -> None:
             )
 
 
-def _corners_z(obj: SceneObject) -> np.ndarray:
-    center, half, rotation = _box(obj)
-    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
-    return center[2] + (signs * half) @ rotation.T[:, 2]
+def _extent_z(box) -> tuple[float, float]:
+    """(bottom, top) heights of a box (name, centre, half extents, rotation) in the world [m]."""
+    _, center, half, rotation = box
+    reach = float(np.abs(rotation[2, :]) @ half)
+    return float(center[2]) - reach, float(center[2]) + reach
 
 
-def _bottom_z(obj: SceneObject) -> float:
-    return float(np.min(_corners_z(obj)))
-
-
-def _top_z(obj: SceneObject) -> float:
-    return float(np.max(_corners_z(obj)))
-
-
-def _over_top_face(point, support: SceneObject) -> bool:
-    """Whether `point` lies over the support's footprint in x and y (for a support that is not
-    upright, over the bounding rectangle of its footprint)."""
-    center, half, rotation = _box(support)
+def _over_top_face(point, box) -> bool:
+    """Whether `point` lies over a box's footprint in x and y (for a box that is not upright, over
+    the bounding rectangle of its footprint)."""
+    _, center, half, rotation = box
     if abs(rotation[2, 2]) > 1 - 1e-6:  # upright: the footprint is the box's own x-y rectangle
         p_S = rotation.T @ (np.asarray(point) - center)
         return bool(np.all(np.abs(p_S[:2]) <= half[:2] + 1e-9))

@@ -137,6 +137,24 @@ OBJECT_SIZES: dict[str, tuple[float, float, float]] = {c.name: c.size for c in C
 """Typical box size [m] of each category that has one."""
 
 
+BODY_SHAPES: tuple[str, ...] = ("box", "cylinder", "container")
+"""What an object's body is, as a scenario's `shape` says it: a solid box, a solid cylinder standing in
+its box (round about its up axis), or an open container (a floor and four walls, open at the top: things
+go in it)."""
+
+
+def default_body_shape(category: str) -> str:
+    """The body shape of an object of `category` when its scenario entry names none: a container for a
+    bowl, a cylinder for the round ones (cups, cans, bottles, plates), a box otherwise. A box is closed
+    (things go on it) unless its entry says `shape: container` (an open box: things go in it)."""
+    info = next((c for c in CATEGORY_INFO if c.name == category), None)
+    if info is None:
+        return "box"
+    if info.shape == "bowl":
+        return "container"
+    return "cylinder" if info.shape in ("cylinder", "disc") else "box"
+
+
 def colour_words() -> dict[str, str]:
     """Every word that names a colour (names, aliases, training words) -> the colour."""
     out = {}

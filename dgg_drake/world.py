@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
+from dgg_drake.vocabulary import default_body_shape
+
 ARM_JOINT_NAMES = (
     "shoulder_pan_joint",
     "shoulder_lift_joint",
@@ -37,9 +39,24 @@ TUCKED_ARM_POSITIONS = np.array([1.32, 1.40, -0.2, 1.72, 0.0, 1.66, 0.0])
 by joint name, scenario.TUCKED_ARM_POSITIONS are this array."""
 
 
+CONTAINER_WALL = 0.01
+"""Wall and floor thickness of an open container [m] (a plastic bowl or a cardboard box is thinner;
+1 cm keeps the walls' signed distances well conditioned and SAP's contacts from tunnelling). A container
+under 4 cm across has walls a quarter of its smallest extent instead."""
+
+PLANNING_FLOOR_BELOW = 0.05
+"""For the planner a container's floor box reaches this far below the container [m]: the planner
+lowers the top of a support under its target by its collision margin (1.5 cm by default) only when
+the support is thicker than that, and a 1 cm floor is not (measured: no collision-free goal inside a
+bowl until it was). Under the floor is what the container stands on, so nothing is hidden."""
+
+PART_SEPARATOR = "/"
+"""An obstacle box that is part of a container is named "<container>/<part>" ("bowl/wall_x+")."""
+
+
 @dataclass(frozen=True)
 class WorldObject:
-    """One box-shaped object of the scene.
+    """One object of the scene, within its box.
 
     Attributes:
         name: Unique name from the scenario file (e.g. "laptop").
@@ -47,6 +64,10 @@ class WorldObject:
         color: e.g. "red" (see scenario.COLORS); "gray" and "grey" are both stored as "gray".
         size: (3,) full box extents along the object's own x, y, z axes [m].
         X_WO: Pose of the box centre in the world.
+        shape: Its body, one of vocabulary.BODY_SHAPES, or None: by its category
+            (vocabulary.default_body_shape). Collision sees the whole box of a "box" or a "cylinder"
+            (a cylinder is drawn round inside it); a "container" is a floor and four walls
+            (collision_boxes), open at the top.
     """
 
     name: str
@@ -54,6 +75,78 @@ class WorldObject:
     color: str
     size: np.ndarray
     X_WO: RigidTransform
+    shape: str | None = None
+
+    @property
+    def body_shape(self) -> str:
+        """ "box", "cylinder" or "container" (the scenario's `shape`, else the category's)."""
+        return self.shape if self.shape is not None else default_body_shape(self.category)
+
+    @property
+    def is_container(self) -> bool:
+        return self.body_shape == "container"
+
+    @property
+    def wall_thickness(self) -> float:
+        """A container's wall and floor thickness [m] (CONTAINER_WALL, or less for a small one)."""
+        return min(CONTAINER_WALL, 0.25 * float(np.min(self.size)))
+
+    @property
+    def inner_size(self) -> np.ndarray:
+        """(3,) the free space inside a container, along its x, y, z [m]: its size less two walls
+        across and the floor in height (the whole box for a solid object)."""
+        if not self.is_container:
+            return np.asarray(self.size, dtype=float)
+        w = self.wall_thickness
+        return np.asarray(self.size, dtype=float) - np.array([2 * w, 2 * w, w])
+
+    @property
+    def floor_top_z(self) -> float:
+        """Height of a container's floor top in the world [m] (an upright container's bottom plus
+        its floor); the top of a solid object."""
+        if not self.is_container:
+            return self.top_z
+        return float(self.X_WO.multiply([0.0, 0.0, -0.5 * self.size[2] + self.wall_thickness])[2])
+
+    def collision_boxes(self) -> tuple[tuple[str, RigidTransform, np.ndarray], ...]:
+        """What collision sees of the object: (part name, X_OP, size) of each box, in its frame O.
+
+        One box (the whole object, part name "") for a solid object; a container's floor (the full
+        footprint, wall_thickness high) and its four walls standing on it (wall_thickness thick, up to
+        the rim), so that its inside is free."""
+        size = np.asarray(self.size, dtype=float)
+        if not self.is_container:
+            return (("", RigidTransform(), size),)
+        sx, sy, sz = size
+        w = self.wall_thickness
+        height, z = sz - w, 0.5 * w
+        return (
+            ("floor", RigidTransform([0.0, 0.0, -0.5 * (sz - w)]), np.array([sx, sy, w])),
+            ("wall_x+", RigidTransform([0.5 * (sx - w), 0.0, z]), np.array([w, sy, height])),
+            ("wall_x-", RigidTransform([-0.5 * (sx - w), 0.0, z]), np.array([w, sy, height])),
+            ("wall_y+", RigidTransform([0.0, 0.5 * (sy - w), z]), np.array([sx - 2 * w, w, height])),
+            ("wall_y-", RigidTransform([0.0, -0.5 * (sy - w), z]), np.array([sx - 2 * w, w, height])),
+        )
+
+    def obstacle_boxes(self, floor_below: float = 0.0) -> tuple[WorldObject, ...]:
+        """The object as solid boxes in the world: itself when it is solid; a container's floor
+        (named as the container, so that what rests in it rests on its floor) and its walls (named
+        "<container>/<wall>").
+
+        Args:
+            floor_below: A container's floor box reaches this much further down, below the
+                container [m] (into what it stands on: the planner lowers a support's top by its
+                margin only when the support is thicker than that)."""
+        if not self.is_container:
+            return (self,)
+        out = []
+        for part, X_OP, size in self.collision_boxes():
+            if part == "floor" and floor_below > 0:
+                X_OP = X_OP.multiply(RigidTransform([0.0, 0.0, -0.5 * floor_below]))
+                size = size + np.array([0.0, 0.0, floor_below])
+            name = self.name + PART_SEPARATOR + part if part != "floor" else self.name
+            out.append(WorldObject(name, self.category, self.color, size, self.X_WO.multiply(X_OP), shape="box"))
+        return tuple(out)
 
     @property
     def position(self) -> np.ndarray:
@@ -134,6 +227,16 @@ class World:
     def speaker_position(self) -> np.ndarray:
         return self.X_WS.translation()
 
+    def as_obstacle_boxes(self, keep_whole: str | None = None, floor_below: float = PLANNING_FLOOR_BELOW) -> World:
+        """A copy whose containers are solid boxes each (WorldObject.obstacle_boxes), for code that
+        sees every object as one box (the planner's collision model): the floor keeps the
+        container's name and reaches `floor_below` [m] under the container, the walls are objects of
+        their own. `keep_whole` (the held object) stays one box: it moves as one."""
+        objects = tuple(
+            box for o in self.objects for box in (o.obstacle_boxes(floor_below) if o.name != keep_whole else (o,))
+        )
+        return dataclasses.replace(self, objects=objects)
+
     def with_robot(self, robot: RobotState) -> World:
         return dataclasses.replace(self, robot=robot)
 
@@ -160,6 +263,7 @@ class World:
                 color=o.color,
                 size=np.asarray(o.size, dtype=float),
                 X_WO=o.pose.to_rigid_transform(),
+                shape=getattr(o, "shape", None),
             )
             for o in scenario.objects
         )

@@ -1,5 +1,6 @@
-"""Where the hand goes: grasp points and orientations, free spots on a support, spoken
-directions and spots beside a landmark (pure geometry on the World; SI units, world frame W)."""
+"""Where the hand goes: grasp points and orientations, free spots on a support, the spot inside a
+container, spoken directions and spots beside a landmark (pure geometry on the World; SI units, world
+frame W)."""
 
 from __future__ import annotations
 
@@ -246,6 +247,41 @@ def free_spot(
     if best is None:
         raise MappingError(f"no free spot on {support.name!r} for {placed.name!r} within reach")
     return best
+
+
+FIT_MARGIN = 0.01
+"""An object put in a container keeps at least this much room to its walls all round [m]."""
+
+
+def container_spot(container: WorldObject, placed: WorldObject, world: World) -> np.ndarray:
+    """Where `placed`'s centre goes to rest inside an open `container` [m]: centred over its floor,
+    its bottom PLACE_HEIGHT above the floor (it drops onto it when released).
+
+    It fits when its footprint at any yaw (a circle of its box's horizontal diagonal) with FIT_MARGIN
+    all round lies within the container's inside (for a bowl, the circle its walls are drawn on); it
+    may stand taller than the rim.
+
+    Raises:
+        MappingError: `container` is not a container, `placed` does not fit in it, or it is out of
+            the arm's reach.
+    """
+    if not container.is_container:
+        raise MappingError(
+            f"cannot put something in {container.name!r}: it is not an open container (its shape is "
+            f"{container.body_shape}; a scenario entry with `shape: container` makes it one)"
+        )
+    inner = container.inner_size
+    across = float(np.hypot(placed.size[0], placed.size[1]))
+    if across + 2 * FIT_MARGIN > float(min(inner[:2])):
+        raise MappingError(
+            f"{placed.name!r} ({across * 100:.1f} cm across) does not fit in {container.name!r} (inside "
+            f"{inner[0] * 100:.1f} x {inner[1] * 100:.1f} cm, {FIT_MARGIN * 100:.0f} cm kept to its walls)"
+        )
+    spot = container.position.copy()
+    spot[2] = container.floor_top_z + 0.5 * float(placed.size[2]) + PLACE_HEIGHT
+    if not reachable(world, spot):
+        raise MappingError(f"{container.name!r} is out of the arm's reach: cannot put {placed.name!r} in it")
+    return spot
 
 
 def _xy_distance_to_box(p: np.ndarray, box: WorldObject) -> float:

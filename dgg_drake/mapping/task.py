@@ -14,6 +14,7 @@ from dgg_drake.mapping.goals import (
     PLACE_HEIGHT,
     MappingError,
     _xy_distance_to_box,
+    container_spot,
     direction_vector,
     free_spot,
     grasp_position,
@@ -260,7 +261,14 @@ def _place(state: TaskState, ins: Instruction, world: World) -> TaskState:
             last_event=f"picking up {placed} to place it",
         )
     task = _place_task(state, ins, world, placed)
-    return dataclasses.replace(state, current=task, suspended=None, last_event=f"placing {placed} on {task.support}")
+    return dataclasses.replace(
+        state, current=task, suspended=None, last_event=f"placing {placed} {_on_or_in(task, world)} {task.support}"
+    )
+
+
+def _on_or_in(task: Task, world: World) -> str:
+    """ "in" for a place into an open container, else "on"."""
+    return "in" if world.object(task.support).is_container else "on"
 
 
 def _support_of(ins: Instruction, world: World) -> str:
@@ -281,6 +289,10 @@ def _place_task(state: TaskState, ins: Instruction, world: World, placed: str) -
         reference = world.object(ins.reference)
         spot = relative_spot(reference, ins.relation, ins.distance_m, ins.perspective, world, obj)
         spot = np.array([spot[0], spot[1], support.top_z + 0.5 * obj.size[2] + PLACE_HEIGHT])
+    elif support.is_container or ins.relation in ("in", "into"):
+        # Into an open container ("on" the bowl too: its rim is no top face), on its floor; "in"
+        # something that is not a container is a MappingError.
+        spot = container_spot(support, obj, world)
     else:
         spot = free_spot(support, obj, world, state.repulsion_sources, state.keep_away)
     return Task("place", object=placed, support=support.name, goal=gripper_goal_for(obj, spot, world), spot=spot)
@@ -315,6 +327,8 @@ def _unplace(state: TaskState, ins: Instruction, world: World) -> TaskState:
         target = Task("place", object=world.robot.holding, support=_support_of(Instruction("place"), world))
     held = world.object(target.object)
     support = world.object(target.support)
+    if support.is_container:  # not in the container: on what it stands on
+        support = support_under(support, world)
     spot = free_spot(support, held, world, state.repulsion_sources, state.keep_away)
     task = Task(
         "place", object=target.object, support=support.name, goal=gripper_goal_for(held, spot, world), spot=spot
@@ -369,7 +383,7 @@ def advance_task(state: TaskState, world: World) -> TaskState:
         changes.update(
             holding=None,
             grasp_sequence=state.grasp_sequence + 1,
-            last_event=f"released {task.object} on {task.support}",
+            last_event=f"released {task.object} {_on_or_in(task, world)} {task.support}",
             current=retreat,
             failed_spots=(),
         )
@@ -412,6 +426,9 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
             last_event=f"could not plan the pick of {task.object} from here; pausing to try again",
         )
         return _with_parameters(new, world)
+    if task.kind == "place" and world.object(task.support).is_container:
+        # A container has one spot, its middle: there is no other to try.
+        return dataclasses.replace(state, last_event=f"could not plan putting {task.object} in {task.support}")
     if task.kind == "place" and task.spot is not None and len(state.failed_spots) < MAX_SPOT_RETRIES:
         failed = state.failed_spots + (task.spot,)
         held, support = world.object(task.object), world.object(task.support)

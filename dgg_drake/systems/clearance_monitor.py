@@ -19,11 +19,10 @@ from pydrake.geometry import (
     SceneGraph,
     Sphere,
 )
-from pydrake.math import RigidTransform
 from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
-from dgg_drake.world import World
+from dgg_drake.world import World, WorldObject
 
 CONTACT_TOLERANCE = 0.0
 """A signed distance <= -this [m] between parts that may not touch counts as a contact: 0, any
@@ -156,8 +155,9 @@ class ClearanceMonitor(LeafSystem):
             gripper_bodies: BodyIndex values of the gripper and finger links (may touch a held object).
             period: Sampling period [s].
             max_distance: Distances beyond this [m] are not computed (reported as this value).
-            object_geometries: object name -> GeometryId of its collision box, when the objects are
-                bodies of the plant: the monitor then reads the simulation's own query object (the
+            object_geometries: object name -> the GeometryIds of its collision boxes (its box, or a
+                container's floor and walls, in WorldObject.collision_boxes order), when the objects
+                are bodies of the plant: the monitor then reads the simulation's own query object (the
                 `query` input port). None (kinematic objects): it keeps a private SceneGraph with a
                 copy of the robot's boxes and the objects' boxes.
         """
@@ -167,11 +167,13 @@ class ClearanceMonitor(LeafSystem):
         self._names = world.object_names()
         self._gripper_bodies = {int(b) for b in gripper_bodies}
         self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
+        self._box_of = {}  # an object's GeometryId -> (X_OP, size) of that box in the object's frame
         self._geometry = None
         if object_geometries is not None:
             object_bodies = {
                 int(plant.GetBodyFromFrameId(scene_graph.model_inspector().GetFrameId(g)).index())
-                for g in object_geometries.values()
+                for ids in object_geometries.values()
+                for g in ids
             }
             self._robot_geometries = []
             for index in range(plant.num_bodies()):
@@ -183,9 +185,11 @@ class ClearanceMonitor(LeafSystem):
                     self._robot_geometries.append(
                         (geometry_id, _bounding_radius(scene_graph.model_inspector().GetShape(geometry_id)))
                     )
-            self._object_geometries = dict(object_geometries)
-            for name, geometry_id in object_geometries.items():
-                self._part_of[geometry_id] = ("object", name)
+            self._object_geometries = {name: tuple(ids) for name, ids in object_geometries.items()}
+            for obj in self._objects:
+                for geometry_id, (_, X_OP, size) in zip(self._object_geometries[obj.name], obj.collision_boxes()):
+                    self._part_of[geometry_id] = ("object", obj.name)
+                    self._box_of[geometry_id] = (X_OP, size)
             self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
         else:
             self._copy_geometry(plant, scene_graph)
@@ -238,11 +242,13 @@ class ClearanceMonitor(LeafSystem):
         self._object_frames = []
         for obj in self._objects:
             frame = self._geometry.RegisterFrame(source, GeometryFrame("object_" + obj.name))
-            instance = GeometryInstance(RigidTransform(), Box(*np.asarray(obj.size, dtype=float)), obj.name)
-            instance.set_proximity_properties(ProximityProperties())
-            new_id = self._geometry.RegisterGeometry(source, frame, instance)
-            self._part_of[new_id] = ("object", obj.name)
-            object_geometries[obj.name] = new_id
+            for part, X_OP, size in obj.collision_boxes():
+                instance = GeometryInstance(X_OP, Box(*size), obj.name + (f"/{part}" if part else ""))
+                instance.set_proximity_properties(ProximityProperties())
+                new_id = self._geometry.RegisterGeometry(source, frame, instance)
+                self._part_of[new_id] = ("object", obj.name)
+                self._box_of[new_id] = (X_OP, size)
+                object_geometries.setdefault(obj.name, []).append(new_id)
             self._object_frames.append(frame)
         self._geometry.collision_filter_manager().Apply(
             CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
@@ -276,16 +282,20 @@ class ClearanceMonitor(LeafSystem):
         reach = {name: 0.5 * float(np.linalg.norm(o.size)) for name, o in zip(self._names, self._objects)}
         centres = {name: X.translation() for name, X in object_poses.items()}
         robot = [(g, query.GetPoseInWorld(g).translation(), r) for g, r in self._robot_geometries]
-        for name, box in self._object_geometries.items():
+        for name, boxes in self._object_geometries.items():
             for geometry_id, centre, radius in robot:
                 if np.linalg.norm(centre - centres[name]) <= self._max_distance + reach[name] + radius:
-                    out.append(query.ComputeSignedDistancePairClosestPoints(geometry_id, box))
+                    out += [query.ComputeSignedDistancePairClosestPoints(geometry_id, box) for box in boxes]
             if holding is not None and name != holding:
                 if (
                     np.linalg.norm(centres[holding] - centres[name])
                     <= self._max_distance + reach[name] + reach[holding]
                 ):
-                    out.append(query.ComputeSignedDistancePairClosestPoints(self._object_geometries[holding], box))
+                    out += [
+                        query.ComputeSignedDistancePairClosestPoints(held, box)
+                        for held in self._object_geometries[holding]
+                        for box in boxes
+                    ]
         return [r for r in out if r.distance <= self._max_distance]
 
     def measure(
@@ -327,13 +337,16 @@ class ClearanceMonitor(LeafSystem):
                 if holding not in (a[1], b[1]):
                     continue
                 held, other = (a[1], b[1]) if a[1] == holding else (b[1], a[1])
-                resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other)
+                other_box = result.id_B if b[1] == other else result.id_A
+                resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other, other_box)
                 pairs.append((distance, held, other, True, not resting))
         return pairs
 
-    def _is_below(self, object_poses, held: str, other: str) -> bool:
-        """Whether `other`'s top is under the centre of `held` (it is what `held` rests on)."""
-        o = self._objects[self._names.index(other)].with_pose(object_poses[other])
+    def _is_below(self, object_poses, held: str, other: str, other_box) -> bool:
+        """Whether the top of `other`'s box `other_box` (a GeometryId: the object's box, or a
+        container's floor) is under the centre of `held` (it is what `held` rests on)."""
+        X_OP, size = self._box_of[other_box]
+        o = WorldObject(other, "block", "white", size, object_poses[other].multiply(X_OP), shape="box")
         p = object_poses[held].translation()
         c = o.corners()
         return bool(

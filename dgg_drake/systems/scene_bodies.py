@@ -10,8 +10,9 @@ the person). Everything else is a free body with a mass (`mass` in the file, or 
 typical mass scaled by its volume), the inertia of a solid box of its size, and its category's
 friction; it collides with the robot, the furniture and the other objects.
 
-Collision sees each object's box (what the planner and the monitor measure); a person sees its
-category's shape inside it (scene_objects.visual_shapes).
+Collision sees each object's box, or an open container's floor and walls (WorldObject.collision_boxes:
+what the planner and the monitor measure); a person sees its shape inside them
+(scene_objects.visual_shapes). A container's inertia is still that of a solid box of its size and mass.
 
 A grasp is a weld constraint between gripper_link and the object (SAP enforces it). Drake fixes a
 weld's relative pose when it is added, so each free object gets one constraint per top-down grasp
@@ -128,7 +129,8 @@ class ObjectBody:
         fixed: Welded to the world (furniture).
         mass: [kg] (0 for furniture).
         size: (3,) its box [m].
-        box_geometry: GeometryId of its collision box (what the clearance monitor measures).
+        collision_geometries: GeometryIds of its collision boxes (what the clearance monitor
+            measures): its box, or a container's floor and walls.
         round: Its category's shape is round about its up axis (a cup, a can, a bowl): the finger pads
             meet its diameter, min(size x, size y), however its box is turned.
         welds: (X_GO, ConstraintId) of each grasp weld (empty for furniture).
@@ -140,7 +142,7 @@ class ObjectBody:
     fixed: bool
     mass: float
     size: np.ndarray
-    box_geometry: object = None
+    collision_geometries: tuple = ()
     round: bool = False
     welds: list = field(default_factory=list)
     initial_weld: int | None = None
@@ -178,8 +180,14 @@ def AddSceneBodies(
         AddContactMaterial(
             friction=CoulombFriction(*FRICTION.get(obj.category, DEFAULT_FRICTION)), properties=properties
         )
-        box = plant.RegisterCollisionGeometry(body, RigidTransform(), Box(*size), obj.name, properties)
-        boxes.append(box)
+        shape = WorldObject(obj.name, obj.category, obj.color, size, RigidTransform(), shape=obj.shape)
+        parts = tuple(
+            plant.RegisterCollisionGeometry(
+                body, X_OP, Box(*part_size), obj.name + (f"/{part}" if part else ""), properties
+            )
+            for part, X_OP, part_size in shape.collision_boxes()
+        )
+        boxes.extend(parts)
         if not fixed:
             inset = 0.5 * size - CORNER_RADIUS
             for k, signs in enumerate(np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).T.reshape(-1, 3)):
@@ -188,13 +196,18 @@ def AddSceneBodies(
                         body, RigidTransform(signs * inset), Sphere(CORNER_RADIUS), f"{obj.name}_corner_{k}", properties
                     )
                 )
-        shape = WorldObject(obj.name, obj.category, obj.color, size, RigidTransform())
         color = np.array(COLOR_RGBA[obj.color])
         for k, (X_OV, visual) in enumerate(visual_shapes(shape)):
             plant.RegisterVisualGeometry(body, X_OV, visual, f"{obj.name}_visual_{k}", color)
         X_WO = obj.pose.to_rigid_transform()
         entry = ObjectBody(
-            obj.name, body.index(), fixed, 0.0 if fixed else mass, size, box, _SHAPES.get(obj.category) in ROUND_SHAPES
+            obj.name,
+            body.index(),
+            fixed,
+            0.0 if fixed else mass,
+            size,
+            parts,
+            _SHAPES.get(obj.category) in ROUND_SHAPES or shape.body_shape == "cylinder",
         )
         if fixed:
             plant.WeldFrames(plant.world_frame(), body.body_frame(), X_WO)

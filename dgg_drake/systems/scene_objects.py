@@ -1,7 +1,8 @@
 """SceneObjects: the scenario's objects as kinematic boxes in SceneGraph, with grasp and release.
 
-Collision sees each object's box; a person sees its category's shape inside it (`visual_shapes`:
-cylinders for cups, cans and bottles, discs for plates, open bowls and boxes).
+Collision sees each object's box, or an open container's floor and walls (WorldObject.collision_boxes);
+a person sees its shape inside them (`visual_shapes`: cylinders for cups, cans and bottles, discs for
+plates, open bowls and boxes).
 
 Why kinematic: the paper plans and judges motions geometrically (penetration depths of link boxes);
 it does not model contact forces. So the objects are not MultibodyPlant bodies: this system
@@ -43,43 +44,32 @@ PENETRATION_ALLOWANCE = 0.02
 """A released object pressed up to this far [m] into a support still lands on top of it."""
 
 
-CONTAINER_WALL = 0.006
-"""Wall thickness of a drawn open container (bowl, box) [m]."""
 BOWL_STAVES = 16
 """A drawn bowl's wall is this many staves around its rim."""
 
 
 def visual_shapes(obj: WorldObject) -> list[tuple[RigidTransform, object]]:
-    """What a person sees of an object: (X_OV, Drake shape) pairs in the object's box frame O,
-    by its category's shape (dgg_drake.vocabulary): a cylinder for cups, cans and bottles, a disc for
-    a plate, an open bowl (a base and a ring of staves), an open box (a base and four walls), and the
-    box itself otherwise. Every shape lies inside the object's box, which stays its collision shape."""
+    """What a person sees of an object: (X_OV, Drake shape) pairs in the object's box frame O, by its
+    body shape (WorldObject.body_shape): a cylinder (cups, cans, bottles, plates), an open container
+    (a bowl: a round floor and a ring of staves; any other: its collision floor and walls), or the
+    box itself. Every shape lies inside the object's box; a container's floor and rim are where
+    collision has them (WorldObject.collision_boxes), so what is put in it shows resting on its floor."""
     sx, sy, sz = (float(x) for x in obj.size)
-    shape = CATEGORY_SHAPES.get(obj.category, "cuboid")
-    if shape in ("cylinder", "disc"):
+    shape = obj.body_shape
+    if shape == "cylinder":
         return [(RigidTransform(), Cylinder(0.5 * min(sx, sy), sz))]
-    wall = min(CONTAINER_WALL, 0.25 * min(sx, sy, sz))
-    base = (RigidTransform([0, 0, -0.5 * sz + 0.5 * wall]), Box(sx, sy, wall))
-    if shape == "bowl":
+    if shape == "container" and CATEGORY_SHAPES.get(obj.category) == "bowl":
+        wall = obj.wall_thickness
         radius = 0.5 * min(sx, sy)
-        base = (RigidTransform([0, 0, -0.5 * sz + 0.5 * wall]), Cylinder(0.6 * radius, wall))
+        floor = (RigidTransform([0, 0, -0.5 * sz + 0.5 * wall]), Cylinder(radius, wall))
         staves = []
         width = 2 * np.pi * radius / BOWL_STAVES
         for k in range(BOWL_STAVES):
-            angle = 2 * np.pi * k / BOWL_STAVES
-            R = RotationMatrix.MakeZRotation(angle)
+            R = RotationMatrix.MakeZRotation(2 * np.pi * k / BOWL_STAVES)
             centre = R.multiply([radius - 0.5 * wall, 0.0, 0.5 * wall])
             staves.append((RigidTransform(R, centre), Box(wall, width, sz - wall)))
-        return [base, *staves]
-    if obj.category == "box":  # an open box: things go in
-        walls = [
-            (RigidTransform([0.5 * (sx - wall), 0, 0.5 * wall]), Box(wall, sy, sz - wall)),
-            (RigidTransform([-0.5 * (sx - wall), 0, 0.5 * wall]), Box(wall, sy, sz - wall)),
-            (RigidTransform([0, 0.5 * (sy - wall), 0.5 * wall]), Box(sx - 2 * wall, wall, sz - wall)),
-            (RigidTransform([0, -0.5 * (sy - wall), 0.5 * wall]), Box(sx - 2 * wall, wall, sz - wall)),
-        ]
-        return [base, *walls]
-    return [(RigidTransform(), Box(sx, sy, sz))]
+        return [floor, *staves]
+    return [(X_OP, Box(*size)) for _, X_OP, size in obj.collision_boxes()]
 
 
 def top_down_grasp(obj: WorldObject) -> RigidTransform:
@@ -152,11 +142,13 @@ class SceneObjects(LeafSystem):
         self.geometry_ids = []
         for obj in self._objects:
             frame_id = scene_graph.RegisterFrame(self._source_id, GeometryFrame(obj.name))
-            # Collision is the box (what the planner, the monitor and the metrics measure); what
-            # a person sees is the category's shape inside that box (visual_shapes).
-            geometry = GeometryInstance(RigidTransform(), Box(*obj.size), obj.name)
-            geometry.set_proximity_properties(ProximityProperties())
-            self.geometry_ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
+            # Collision is the object's boxes (its box, or a container's floor and walls: what the
+            # planner, the monitor and the metrics measure); what a person sees is its shape inside
+            # them (visual_shapes).
+            for part, X_OP, size in obj.collision_boxes():
+                geometry = GeometryInstance(X_OP, Box(*size), obj.name + (f"/{part}" if part else ""))
+                geometry.set_proximity_properties(ProximityProperties())
+                self.geometry_ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
             color = MakePhongIllustrationProperties(np.array(COLOR_RGBA[obj.color]))
             for k, (X_OV, shape) in enumerate(visual_shapes(obj)):
                 visual = GeometryInstance(X_OV, shape, f"{obj.name}_visual_{k}")
@@ -263,13 +255,13 @@ class SceneObjects(LeafSystem):
         for i, obj in enumerate(self._objects):
             if i == index:
                 continue
-            other = obj.with_pose(poses[i])
-            corners = other.corners()
-            inside = (corners[:, 0].min() <= p[0] <= corners[:, 0].max()) and (
-                corners[:, 1].min() <= p[1] <= corners[:, 1].max()
-            )
-            if inside and other.top_z <= bottom + PENETRATION_ALLOWANCE:
-                support_top = max(support_top, other.top_z)
+            for other in obj.with_pose(poses[i]).obstacle_boxes():  # a container: its floor and walls
+                corners = other.corners()
+                inside = (corners[:, 0].min() <= p[0] <= corners[:, 0].max()) and (
+                    corners[:, 1].min() <= p[1] <= corners[:, 1].max()
+                )
+                if inside and other.top_z <= bottom + PENETRATION_ALLOWANCE:
+                    support_top = max(support_top, other.top_z)
         return RigidTransform(falling.X_WO.rotation(), p - np.array([0, 0, bottom - support_top]))
 
     def _calc_geometry_pose(self, context, output):

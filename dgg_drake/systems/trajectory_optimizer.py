@@ -135,7 +135,10 @@ class TrajectoryOptimizer(LeafSystem):
             raise ValueError(f"initial_latency_estimate must be > 0 s, got {initial_latency_estimate}")
         self._planning_latency = planning_latency
         self._initial_latency_estimate = initial_latency_estimate
-        self._planner = MotionPlanner(initial_world, options or PlannerOptions())
+        # The planner sees every object as one box: an open container as its floor and walls.
+        self._planner = MotionPlanner(
+            initial_world.as_obstacle_boxes(initial_world.robot.holding), options or PlannerOptions()
+        )
         hold = np.array(initial_world.robot.q, dtype=float).reshape(NUM_ARM_JOINTS)
         hold.setflags(write=False)
         initial = _OptimizerState(0, None, hold, PlanReport(), initial_latency_estimate)
@@ -178,7 +181,7 @@ class TrajectoryOptimizer(LeafSystem):
         if command.sequence == current.sequence or command.sequence == 0:
             return
         now = context.get_time()
-        world = self._world_port.Eval(context)
+        world = self._world_port.Eval(context).as_obstacle_boxes(keep_whole=command.holding)
         # No task: come smoothly to rest where the arm is (smoothness and collision only).
         H = command.parameters if command.parameters is not None else CostParameters()
         fixed = self._planning_latency
