@@ -1,5 +1,5 @@
-"""Objects are drawn by their category's shape (cylinders, discs, open bowls and boxes) inside
-their collision box, which stays the only shape that collision checking sees."""
+"""Objects are drawn by their shape (cylinders, discs, open bowls and boxes) inside their box;
+collision checking sees that box, or an open container's floor and walls (tests/test_containers.py)."""
 
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Role
@@ -9,8 +9,8 @@ from dgg_drake.systems.scene_objects import visual_shapes
 from dgg_drake.world import WorldObject
 
 
-def thing(category, size):
-    return WorldObject(name=category, category=category, color="red", size=np.array(size), X_WO=RigidTransform())
+def thing(category, size, shape=None):
+    return WorldObject(category, category, "red", np.array(size), RigidTransform(), shape=shape)
 
 
 def inside(X_OV, shape, size, slack=0.003):
@@ -46,14 +46,19 @@ def test_cups_cans_and_bottles_are_cylinders_and_plates_discs():
 
 def test_bowls_and_boxes_are_open_containers_inside_their_box():
     for category, size in (("bowl", (0.15, 0.15, 0.07)), ("box", (0.2, 0.15, 0.12))):
-        shapes = visual_shapes(thing(category, size))
+        shapes = visual_shapes(thing(category, size, shape="container"))
         assert len(shapes) > 1 and all(inside(X, s, size) for X, s in shapes), category
         # Open: nothing fills the middle above the base, so something put in it shows.
         assert not any(contains(X, s, (0.0, 0.0, 0.0)) for X, s in shapes), category
         assert any(contains(X, s, (0.0, 0.0, -0.5 * size[2] + 0.001)) for X, s in shapes), category
 
 
-def test_collision_sees_only_each_objects_box(tmp_path):
+def test_a_box_is_closed_unless_its_entry_says_container():
+    [(_, box)] = visual_shapes(thing("box", (0.2, 0.15, 0.12)))
+    assert isinstance(box, Box) and np.allclose(box.size(), (0.2, 0.15, 0.12))
+
+
+def test_collision_sees_each_objects_box_or_a_containers_floor_and_walls(tmp_path):
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
 
@@ -82,9 +87,12 @@ objects:
     plant.Finalize()
     objects = SceneObjects(world, scene_graph, plant, plant.GetBodyByName(fetch.GRIPPER_FRAME, robot).index())
     inspector = scene_graph.model_inspector()
-    for geometry_id, name in zip(objects.geometry_ids, ("table", "bowl", "cup")):
-        frame_id = inspector.GetFrameId(geometry_id)
-        [proximity] = inspector.GetGeometries(frame_id, Role.kProximity)
-        assert proximity == geometry_id and isinstance(inspector.GetShape(proximity), Box), name
+    frames = dict.fromkeys(inspector.GetFrameId(g) for g in objects.geometry_ids)
+    assert len(frames) == 3
+    for frame_id, name in zip(frames, ("table", "bowl", "cup")):
+        proximity = inspector.GetGeometries(frame_id, Role.kProximity)
+        assert set(proximity) <= set(objects.geometry_ids), name
+        assert len(proximity) == {"table": 1, "bowl": 5, "cup": 1}[name]
+        assert all(isinstance(inspector.GetShape(g), Box) for g in proximity), name
         drawn = inspector.GetGeometries(frame_id, Role.kIllustration)
-        assert geometry_id not in drawn and len(drawn) == {"table": 1, "bowl": 17, "cup": 1}[name]
+        assert not set(proximity) & set(drawn) and len(drawn) == {"table": 1, "bowl": 17, "cup": 1}[name]

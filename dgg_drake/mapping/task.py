@@ -252,6 +252,8 @@ def _place(state: TaskState, ins: Instruction, world: World) -> TaskState:
         obj = world.object(placed)
         pick = Task("pick", object=placed, goal=grasp_position(obj))
         place = Task("place", object=placed, support=_support_of(ins, world))
+        if _into_container(ins, world.object(place.support)):
+            container_spot(world.object(place.support), obj, world)  # refused now if it does not fit
         return dataclasses.replace(
             state,
             current=pick,
@@ -282,6 +284,13 @@ def _support_of(ins: Instruction, world: World) -> str:
     return tables[0].name
 
 
+def _into_container(ins: Instruction, support) -> bool:
+    """Whether a place goes into `support`: it is an open container ("on" the bowl too: its rim is
+    no top face), or the command says "in" (container_spot refuses what is not a container)."""
+    relative = ins.reference is not None and ins.relation not in (None, "on", "onto", "in", "into", "there")
+    return not relative and (support.is_container or ins.relation in ("in", "into"))
+
+
 def _place_task(state: TaskState, ins: Instruction, world: World, placed: str) -> Task:
     obj = world.object(placed)
     support = world.object(_support_of(ins, world))
@@ -289,9 +298,7 @@ def _place_task(state: TaskState, ins: Instruction, world: World, placed: str) -
         reference = world.object(ins.reference)
         spot = relative_spot(reference, ins.relation, ins.distance_m, ins.perspective, world, obj)
         spot = np.array([spot[0], spot[1], support.top_z + 0.5 * obj.size[2] + PLACE_HEIGHT])
-    elif support.is_container or ins.relation in ("in", "into"):
-        # Into an open container ("on" the bowl too: its rim is no top face), on its floor; "in"
-        # something that is not a container is a MappingError.
+    elif _into_container(ins, support):
         spot = container_spot(support, obj, world)
     else:
         spot = free_spot(support, obj, world, state.repulsion_sources, state.keep_away)
