@@ -88,7 +88,9 @@ def plan_command(
     scenario = LoadScenario(filename=scenario_path)
     # One planning model: the planner's, also for the gripper pose of the initial world (the
     # poses in a World do not change which model fits it).
-    planner = MotionPlanner(World.from_scenario(scenario), PlannerOptions(solver=solver))
+    # The planner sees every object as one box: an open container as its floor and walls.
+    holding = scenario.robot.holding
+    planner = MotionPlanner(World.from_scenario(scenario).as_obstacle_boxes(holding), PlannerOptions(solver=solver))
     world = initial_world(scenario, planner.model)
     names = world.object_names()
     unknown = [name for name in avoid if name not in names]
@@ -102,7 +104,7 @@ def plan_command(
         repulsion_constant=AVOID_REPULSION_CONSTANT,
         repulsion_sources=sources,
     )
-    result = planner.plan(world, H, world.robot.q, np.zeros(len(world.robot.q)), world.robot.holding)
+    result = planner.plan(world.as_obstacle_boxes(holding), H, world.robot.q, np.zeros(len(world.robot.q)), holding)
     if on_result is not None:
         on_result(scenario=scenario, world=world, parameters=H, plan=result)
     out = result.to_dict()
