@@ -34,6 +34,8 @@ items:
   - {id: speed_orientation, tags: [speed, orientation], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
      text: "put it on the plate slowly and keep it upright",
      expect: {command: place, object: cup, reference: plate, relation: "on", speed: slow, orientation: upright}}
+  - {id: in_container, tags: [container], scene: ../scenarios/put_block_in_bowl.yaml, holding: red_block,
+     text: "put it in the bowl", expect: {command: place, object: red_block, reference: bowl, relation: "in"}}
   - {id: move, tags: [move, distance], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
      text: "move up 10 cm", expect: {command: move, direction: up, distance_m: 0.1}}
   - {id: negation, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,

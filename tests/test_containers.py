@@ -207,3 +207,18 @@ def test_a_released_object_over_the_bowl_lands_on_its_floor(diagrams):
     poses = sim.scene_objects.GetOutputPort("object_poses").Eval(context)
     # It stays on the floor (0.73 m), not dropped through it to the table (0.72 m) or put on the rim.
     assert poses["red_block"].translation()[2] == pytest.approx(0.755, abs=1e-9)
+
+
+def test_the_shipped_scenario_puts_the_block_in_the_bowl_without_touching_its_walls():
+    from dgg_drake import paths
+    from dgg_drake.simulation import RunScenario
+
+    scenario = LoadScenario(filename=paths.SCENARIOS_DIR / "put_block_in_bowl.yaml")
+    report = RunScenario(scenario, planning_latency=0.3).report
+    assert report["success"] and report["checks"]["place"]["inside"], report["checks"]
+    assert report["collisions"] == 0 and report["min_clearance_m"] >= 0.0
+    assert report["holding"] is None
+    final = {o["name"]: np.array(o["xyz"]) for o in report["objects"]}
+    np.testing.assert_allclose(final["red_block"][:2], final["bowl"][:2], atol=0.01)  # centred
+    floor_top = final["bowl"][2] - 0.04 + CONTAINER_WALL
+    assert final["red_block"][2] == pytest.approx(floor_top + 0.025, abs=0.002)  # on the floor, under the rim
