@@ -209,12 +209,28 @@ def test_a_released_object_over_the_bowl_lands_on_its_floor(diagrams):
     assert poses["red_block"].translation()[2] == pytest.approx(0.755, abs=1e-9)
 
 
-def test_the_shipped_scenario_puts_the_block_in_the_bowl_without_touching_its_walls():
-    from dgg_drake import paths
-    from dgg_drake.simulation import RunScenario
+@pytest.fixture(scope="module")
+def bowl_run(tmp_path_factory):
+    """The shipped put_block_in_bowl scenario simulated by the CLI: (replay.html, report)."""
+    import contextlib
+    import io
+    import json
 
-    scenario = LoadScenario(filename=paths.SCENARIOS_DIR / "put_block_in_bowl.yaml")
-    report = RunScenario(scenario, planning_latency=0.3).report
+    from dgg_drake import cli, paths
+
+    out = tmp_path_factory.mktemp("bowl")
+    html, report = out / "replay.html", out / "report.json"
+    scenario = str(paths.SCENARIOS_DIR / "put_block_in_bowl.yaml")
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        code = cli.main(
+            ["simulate", scenario, "--html", str(html), "--report", str(report), "--planning-latency", "0.3"]
+        )
+    assert code == 0
+    return html, json.loads(report.read_text())
+
+
+def test_the_shipped_scenario_puts_the_block_in_the_bowl_without_touching_its_walls(bowl_run):
+    report = bowl_run[1]
     assert report["success"] and report["checks"]["place"]["inside"], report["checks"]
     assert report["collisions"] == 0 and report["min_clearance_m"] >= 0.0
     assert report["holding"] is None
@@ -222,3 +238,30 @@ def test_the_shipped_scenario_puts_the_block_in_the_bowl_without_touching_its_wa
     np.testing.assert_allclose(final["red_block"][:2], final["bowl"][:2], atol=0.01)  # centred
     floor_top = final["bowl"][2] - 0.04 + CONTAINER_WALL
     assert final["red_block"][2] == pytest.approx(floor_top + 0.025, abs=0.002)  # on the floor, under the rim
+
+
+def test_the_replay_draws_the_block_in_the_bowl_at_the_end(bowl_run):
+    from dgg_drake.replay_browser import find_browser, headless_chromium, open_replay
+
+    if find_browser() is None:
+        pytest.skip("needs chromium and chromedriver")
+    html, report = bowl_run
+    drawn = """
+      const out = {};
+      viewer.scene_tree.object.traverse(o => {
+        if (o.name === "red_block" || o.name === "bowl") {
+          o.updateWorldMatrix(true, false);
+          const e = o.matrixWorld.elements;
+          out[o.name] = [e[12], -e[14], e[13]];  // Meshcat's frame is y up: back to x, y, z
+        }
+      });
+      return out;"""
+    with headless_chromium(width=640, height=360) as driver:
+        open_replay(driver, html, 0.0)
+        start = driver.execute_script(drawn)
+        open_replay(driver, html, 19.9)
+        end = driver.execute_script(drawn)
+    np.testing.assert_allclose(start["red_block"], [0.65, -0.2, 0.745], atol=1e-3)  # on the table
+    np.testing.assert_allclose(end["bowl"], [0.72, 0.2, 0.76], atol=1e-6)
+    np.testing.assert_allclose(end["red_block"][:2], end["bowl"][:2], atol=0.01)  # drawn in the bowl ...
+    assert end["red_block"][2] == pytest.approx(0.72 + CONTAINER_WALL + 0.025, abs=0.002)  # ... on its floor
