@@ -39,6 +39,8 @@ def test_grounds_each_new_command_once_against_the_current_world(grounder, kitch
     # Same sequence number: not grounded again (the message keeps the time it was grounded at).
     again = system.GetOutputPort("grounding").Eval(context)
     assert again.sequence == 1 and again.time == first.time
+    # ... and the state Drake copies on every update still holds that very result, not a deep copy.
+    assert again.result is first.result
 
     # A new command, in a world where the book has moved away and a plate is the only support left.
     moved = make_world([("plate", "plate", "blue", (0.75, -0.25)), ("can", "can", "silver", (0.5, 0.0))], holding="can")

@@ -43,6 +43,12 @@ class GroundingMessage:
     time: float = 0.0
     result: Any = None
 
+    def __deepcopy__(self, memo: dict) -> GroundingMessage:
+        """The message itself: it is frozen and its result is never changed after grounding, so the
+        copies Drake makes of abstract state on every update (Value[object] clones by deep copy) may
+        share it. Copying the whole result cost 23% of an episode's time (docs/benchmark.md)."""
+        return self
+
 
 @dataclass(frozen=True)
 class CostParametersCommand:
