@@ -326,6 +326,8 @@ def MakeDiagram(
     builder.Connect(grounding.GetOutputPort("grounding"), mapper.GetInputPort("grounding"))
     builder.Connect(world_state.GetOutputPort("world_state"), mapper.GetInputPort("world_state"))
     builder.Connect(mapper.GetOutputPort("grasp"), objects.GetInputPort("grasp"))
+    if bodies is not None:  # grasps of bodies can close on nothing; the mapper reacts
+        builder.Connect(objects.GetOutputPort("grasps"), mapper.GetInputPort("grasp_attempts"))
 
     optimizer = builder.AddNamedSystem(
         "trajectory_optimizer",

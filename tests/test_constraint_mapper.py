@@ -48,6 +48,7 @@ def test_ports(setup):
         "grounding",
         "world_state",
         "plan_report",
+        "grasp_attempts",
     ]
     assert {mapper.get_output_port(i).get_name() for i in range(mapper.num_output_ports())} == {
         "cost_parameters",
@@ -80,3 +81,32 @@ def test_a_command_is_mapped_once_and_not_understood_changes_nothing(setup):
         mapper, context, GroundingMessage(4, 2.0, [Instruction("place", negated=True, relation="there")])
     )
     assert moved.sequence == 2 and report.applied and moved.parameters.repulsion_weight > 0
+
+
+def test_a_failed_grasp_on_grasp_attempts_makes_the_mapper_try_again(setup):
+    from dgg_drake.mapping import grasp_position
+    from dgg_drake.systems.physical_objects import GraspAttempt
+
+    mapper, simulator, world = setup
+    context = simulator.get_mutable_context()
+    empty = world.with_robot(dataclasses.replace(world.robot, holding=None))
+    empty = empty.with_object_poses({"cube": RigidTransform([0.7, -0.3, 0.745])})
+    mapper.GetInputPort("world_state").FixValue(context, empty)
+    _step(mapper, simulator, GroundingMessage(1, 0.0, [Instruction("pick", object="cube")]))
+    # The gripper arrives at the grasp point: the mapper commands the grasp.
+    goal = grasp_position(empty.object("cube"))
+    at_goal = empty.with_robot(dataclasses.replace(empty.robot, X_WG=RigidTransform(goal)))
+    mapper.GetInputPort("world_state").FixValue(context, at_goal)
+    simulator.AdvanceTo(context.get_time() + 0.01)
+    grasp = mapper.GetOutputPort("grasp").Eval(context)
+    assert grasp.holding == "cube" and grasp.sequence == 1
+    # The objects report that the fingers closed on nothing.
+    attempt = GraspAttempt(context.get_time(), "cube", False, "it is not between the fingers")
+    mapper.GetInputPort("grasp_attempts").FixValue(context, (attempt,))
+    simulator.AdvanceTo(context.get_time() + 0.01)
+    task = mapper.GetOutputPort("task_state").Eval(context)
+    assert task.holding is None and task.current.kind == "move" and task.suspended.object == "cube"
+    assert "grasp of cube failed" in task.last_event
+    # The same attempt seen again is not a second failure.
+    simulator.AdvanceTo(context.get_time() + 0.05)
+    assert mapper.GetOutputPort("task_state").Eval(context).grasp_retries == 1

@@ -335,3 +335,41 @@ def test_a_failed_pick_pauses_then_tries_again():
     for _ in range(MAX_PLAN_RETRIES):
         exhausted = advance_task(on_plan_failed(exhausted, world), arrive(on_plan_failed(exhausted, world), world))
     assert on_plan_failed(exhausted, world) is exhausted  # no endless retries
+
+
+def test_a_grasp_that_closes_on_nothing_lifts_and_picks_again_where_the_object_now_is():
+    from dgg_drake.mapping import MAX_GRASP_RETRIES, on_grasp_failed
+
+    world = make_world(holding=None)
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", object="red_1", reference="table", relation="on")], world
+    )
+    at_grasp = arrive(state, world)
+    grasped = advance_task(state, at_grasp)
+    assert grasped.holding == "red_1" and grasped.current.kind == "place"
+    # The hand pushed red_1 2 cm aside on the way down: the fingers closed on nothing.
+    pushed = at_grasp.with_object_poses({"red_1": RigidTransform(world.object("red_1").position + [0.0, 0.02, 0.0])})
+    failed = on_grasp_failed(grasped, pushed, "red_1", "it is not between the fingers")
+    assert failed.holding is None and failed.grasp_sequence == grasped.grasp_sequence  # nothing to release
+    assert failed.done == 0 and "grasp of red_1 failed" in failed.last_event
+    # First up out of the way, then the pick again at the pushed pose, and the place still after it.
+    assert failed.current.kind == "move"
+    np.testing.assert_allclose(failed.current.goal, at_grasp.robot.gripper_position + [0, 0, RETREAT_HEIGHT])
+    np.testing.assert_allclose(failed.parameters.target_position, failed.current.goal)
+    again = advance_task(failed, arrive(failed, pushed))
+    assert again.current.kind == "pick" and again.current.object == "red_1"
+    np.testing.assert_allclose(again.current.goal, grasp_position(pushed.object("red_1")))
+    assert [(t.kind, t.object, t.support) for t in again.queue] == [("place", "red_1", "table")]
+    # A stale report (of a grasp no longer in force) changes nothing.
+    assert on_grasp_failed(again, pushed, "red_1", "late") is again
+
+    # After MAX_GRASP_RETRIES more failures the robot holds still and says why.
+    state = again
+    for _ in range(MAX_GRASP_RETRIES):
+        state = advance_task(state, arrive(state, pushed))  # arrives at the pick: grasps
+        assert state.holding == "red_1"
+        state = on_grasp_failed(state, pushed, "red_1", "it is not between the fingers")
+        if state.current is not None:
+            state = advance_task(state, arrive(state, pushed))  # the lift, back to the pick
+    assert state.current is None and state.queue == () and state.parameters is None and state.holding is None
+    assert state.last_event.startswith("could not grasp red_1") and "holding still" in state.last_event

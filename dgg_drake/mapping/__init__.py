@@ -15,10 +15,11 @@ Modules, in the order the data flows: `instructions` (a grounding result's claus
 Instructions), `task` (the TaskState and how commands, arrivals and failed plans change it),
 `task_costs` (from the task to H), `goals` (grasp points, free spots, directions: the geometry).
 
-Grasping is kinematic (SceneObjects): the gripper's origin is brought to the object's grasp point,
-from above (the gripper's x axis pointing down), and on arrival the object is attached to the
-gripper; placing brings the held object's bottom just above a free spot of the support's top face
-and releases it there.
+The gripper's origin is brought to the object's grasp point, from above (the gripper's x axis
+pointing down), and on arrival the object is attached to the gripper (kinematically by
+SceneObjects, or with objects as bodies by PhysicalObjects' weld, which can find nothing between
+the fingers: then `on_grasp_failed` tries again); placing brings the held object's bottom just
+above a free spot of the support's top face and releases it there.
 
 Frames: W world, B the robot's base_link (+x forward, +y the robot's left), S the speaker (+x the
 direction they face, +y their left), G gripper_link, O an object's box centre.
@@ -60,6 +61,7 @@ from dgg_drake.mapping.task import (
     ARRIVAL_DISTANCE,
     ARRIVAL_SPEED,
     DEFAULT_MOVE_DISTANCE,
+    MAX_GRASP_RETRIES,
     MAX_PLAN_RETRIES,
     MAX_SPOT_RETRIES,
     RETREAT_HEIGHT,
@@ -69,6 +71,7 @@ from dgg_drake.mapping.task import (
     TaskState,
     advance_task,
     apply_instructions,
+    on_grasp_failed,
     on_plan_failed,
 )
 from dgg_drake.mapping.task_costs import (
@@ -93,6 +96,7 @@ __all__ = [
     "GRASP_ORIENTATION_WEIGHT",
     "HAND_CLEARANCE",
     "Instruction",
+    "MAX_GRASP_RETRIES",
     "MAX_PLAN_RETRIES",
     "MAX_SPOT_RETRIES",
     "MappingError",
@@ -125,6 +129,7 @@ __all__ = [
     "gripper_goal_for",
     "instructions_from_grounding",
     "lowest_hand_height",
+    "on_grasp_failed",
     "on_plan_failed",
     "p_BShoulder_at_zero_lift",
     "reachable",

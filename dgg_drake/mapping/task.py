@@ -1,5 +1,6 @@
 """The task state that commands compose into, and how it changes: a command applied
-(apply_instructions), the gripper arriving (advance_task), a plan failing (on_plan_failed).
+(apply_instructions), the gripper arriving (advance_task), a plan failing (on_plan_failed), a grasp
+closing on nothing (on_grasp_failed).
 Every function returns a new, immutable TaskState."""
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ RETREAT_HEIGHT = 0.08
 5 cm object, and a held object its support, by the planner's margin (docs/design.md, Mapping)."""
 MAX_SPOT_RETRIES = 3  # a place whose plan fails tries this many other spots
 MAX_PLAN_RETRIES = 2  # a pick whose plan fails pauses and tries again this many times
+MAX_GRASP_RETRIES = 2  # a grasp that closes on nothing is tried again this many times
 
 
 @dataclass(frozen=True)
@@ -80,6 +82,7 @@ class TaskState:
         done: Number of tasks completed; last_event: a short description of the latest change.
         failed_spots: Place spots whose plans failed (not tried again).
         plan_retries: How often the current pick has paused to try again after a failed plan.
+        grasp_retries: How often the current pick has been tried again after its grasp failed.
     """
 
     sequence: int = 0
@@ -101,6 +104,7 @@ class TaskState:
     last_event: str = ""
     failed_spots: tuple = ()
     plan_retries: int = 0
+    grasp_retries: int = 0
 
     @staticmethod
     def initial(world: World) -> TaskState:
@@ -122,7 +126,7 @@ def apply_instructions(state: TaskState, instructions, world: World) -> TaskStat
         new = _apply(new, instruction, world)
     if new is state:
         return state
-    return _with_parameters(dataclasses.replace(new, plan_retries=0), world)
+    return _with_parameters(dataclasses.replace(new, plan_retries=0, grasp_retries=0), world)
 
 
 def _apply(state: TaskState, ins: Instruction, world: World) -> TaskState:
@@ -430,6 +434,44 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
         )
         return _with_parameters(new, world)
     return state
+
+
+def on_grasp_failed(state: TaskState, world: World, obj: str, reason: str) -> TaskState:
+    """The task state after the fingers closed on nothing when grasping `obj` (objects as bodies:
+    the object was not between the pads, e.g. the hand pushed it on the way down).
+
+    Nothing is held. The hand rises by RETREAT_HEIGHT and picks `obj` again where it now is, with
+    the place that was to follow still queued (at most MAX_GRASP_RETRIES times); after that the
+    robot holds still and says why. A failure of an earlier grasp than the one in force is ignored.
+    """
+    if state.holding != obj:
+        return state
+    task = state.current
+    queue = state.queue
+    if task is not None and task.kind == "place" and task.object == obj:
+        queue = (Task("place", object=obj, support=task.support), *queue)
+    if state.grasp_retries >= MAX_GRASP_RETRIES:
+        new = dataclasses.replace(
+            state,
+            current=None,
+            queue=(),
+            suspended=None,
+            holding=None,
+            last_event=f"could not grasp {obj} ({reason}) in {state.grasp_retries + 1} tries; holding still",
+        )
+        return _with_parameters(new, world)
+    lift = Task("move", goal=world.robot.gripper_position + [0.0, 0.0, RETREAT_HEIGHT])
+    new = dataclasses.replace(
+        state,
+        current=lift,
+        suspended=Task("pick", object=obj, goal=grasp_position(world.object(obj))),
+        queue=queue,
+        holding=None,
+        done=state.done - 1,  # the pick counted as done on arrival is not
+        grasp_retries=state.grasp_retries + 1,
+        last_event=f"the grasp of {obj} failed ({reason}); trying again",
+    )
+    return _with_parameters(new, world)
 
 
 def _start_queued(state: TaskState, task: Task, world: World, just_grasped: str | None) -> TaskState:

@@ -13,6 +13,7 @@ from dgg_drake.mapping import (
     TaskState,
     advance_task,
     apply_instructions,
+    on_grasp_failed,
     on_plan_failed,
 )
 from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
@@ -44,6 +45,7 @@ class _MapperState:
     report: MappingReport
     parameters_time: float = 0.0  # when task.parameters last changed [s]
     failure_handled: int = 0  # the cost-parameter sequence whose failed plan was last handled
+    grasps_seen: int = 0  # how many of the grasp attempts on `grasp_attempts` have been looked at
 
 
 class ConstraintMapper(LeafSystem):
@@ -59,6 +61,8 @@ class ConstraintMapper(LeafSystem):
         plan_report: the TrajectoryOptimizer's PlanReport (optional): when the plan of the current
             parameters fails, the mapper adapts (mapping.on_plan_failed) -- the paper's feedback from
             the executed plan to the language side.
+        grasp_attempts: PhysicalObjects' `grasps` (optional; objects as bodies): when a grasp closed
+            on nothing, the mapper tries again or holds still and says why (mapping.on_grasp_failed).
     Output ports:
         cost_parameters: CostParametersCommand (its sequence increases when H changes).
         grasp: GraspCommand for SceneObjects.
@@ -84,6 +88,7 @@ class ConstraintMapper(LeafSystem):
         self._grounding_port = self.DeclareAbstractInputPort("grounding", Value(GroundingMessage()))
         self._world_port = self.DeclareAbstractInputPort("world_state", Value(initial_world))
         self._plan_report_port = self.DeclareAbstractInputPort("plan_report", Value(object()))
+        self._grasp_attempts_port = self.DeclareAbstractInputPort("grasp_attempts", Value(()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
         # Outputs are read from the state only (no direct feedthrough from the inputs).
         from_state = {self.abstract_state_ticket(self._state_index)}
@@ -131,17 +136,24 @@ class ConstraintMapper(LeafSystem):
             if failed and plan.sequence != failure_handled:
                 failure_handled = plan.sequence
                 task = on_plan_failed(task, world)
+        grasps_seen = current.grasps_seen
+        if self._grasp_attempts_port.HasValue(context):
+            attempts = self._grasp_attempts_port.Eval(context)
+            for attempt in attempts[grasps_seen:]:
+                if not attempt.held:
+                    task = on_grasp_failed(task, world, attempt.object, attempt.message)
+            grasps_seen = len(attempts)
         task = advance_task(task, world)
         if (
             task is not current.task
             or sequence != current.grounding_sequence
             or failure_handled != current.failure_handled
+            or grasps_seen != current.grasps_seen
         ):
             changed = task.sequence != current.task.sequence
+            parameters_time = context.get_time() if changed else current.parameters_time
             state.get_mutable_abstract_state(self._state_index).set_value(
-                _MapperState(
-                    task, sequence, report, context.get_time() if changed else current.parameters_time, failure_handled
-                )
+                _MapperState(task, sequence, report, parameters_time, failure_handled, grasps_seen)
             )
 
     def _apply(self, task: TaskState, message: GroundingMessage, world: World, time: float):
