@@ -105,7 +105,7 @@ def test_a_failed_grasp_on_grasp_attempts_makes_the_mapper_try_again(setup):
     mapper.GetInputPort("grasp_attempts").FixValue(context, (attempt,))
     simulator.AdvanceTo(context.get_time() + 0.01)
     task = mapper.GetOutputPort("task_state").Eval(context)
-    assert task.holding is None and task.current.kind == "move" and task.suspended.object == "cube"
+    assert task.holding is None and task.current.kind == "retreat" and task.queue[0].object == "cube"
     assert "grasp of cube failed" in task.last_event
     # The same attempt seen again is not a second failure.
     simulator.AdvanceTo(context.get_time() + 0.05)

@@ -338,7 +338,7 @@ def test_a_failed_pick_pauses_then_tries_again():
 
 
 def test_a_grasp_that_closes_on_nothing_lifts_and_picks_again_where_the_object_now_is():
-    from dgg_drake.mapping import MAX_GRASP_RETRIES, on_grasp_failed
+    from dgg_drake.mapping import MAX_GRASP_RETRIES, on_grasp_failed, on_plan_failed
 
     world = make_world(holding=None)
     state = apply_instructions(
@@ -352,14 +352,18 @@ def test_a_grasp_that_closes_on_nothing_lifts_and_picks_again_where_the_object_n
     failed = on_grasp_failed(grasped, pushed, "red_1", "it is not between the fingers")
     assert failed.holding is None and failed.grasp_sequence == grasped.grasp_sequence  # nothing to release
     assert failed.done == 0 and "grasp of red_1 failed" in failed.last_event
-    # First up out of the way, then the pick again at the pushed pose, and the place still after it.
-    assert failed.current.kind == "move"
+    # First up off it, then the pick again at the pushed pose, and the place still after it.
+    assert failed.current.kind == "retreat" and failed.current.object == "red_1"
     np.testing.assert_allclose(failed.current.goal, at_grasp.robot.gripper_position + [0, 0, RETREAT_HEIGHT])
     np.testing.assert_allclose(failed.parameters.target_position, failed.current.goal)
     again = advance_task(failed, arrive(failed, pushed))
     assert again.current.kind == "pick" and again.current.object == "red_1"
     np.testing.assert_allclose(again.current.goal, grasp_position(pushed.object("red_1")))
     assert [(t.kind, t.object, t.support) for t in again.queue] == [("place", "red_1", "table")]
+    # If the hand cannot rise off it (the planner found no way), it holds still and says so.
+    stuck = on_plan_failed(failed, pushed)
+    assert stuck.current is None and stuck.queue == () and stuck.parameters is None
+    assert "could not grasp red_1, nor rise away from it" in stuck.last_event
     # A stale report (of a grasp no longer in force) changes nothing.
     assert on_grasp_failed(again, pushed, "red_1", "late") is again
 

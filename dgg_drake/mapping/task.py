@@ -48,7 +48,8 @@ class Task:
     Attributes:
         kind: "pick", "place", "move", "stop" or "retreat" (the hand rising after a grasp or a
             release).
-        object: pick: what to grasp; place: what is placed (the held object).
+        object: pick: what to grasp; place: what is placed (the held object); retreat: the object
+            whose grasp failed, when rising off it (on_grasp_failed), else None.
         support: place: what it is put on.
         goal: (3,) where gripper_link's origin must go [m], world frame.
         spot: place: (3,) where the placed object's centre goes [m].
@@ -393,7 +394,8 @@ def advance_task(state: TaskState, world: World) -> TaskState:
 def on_plan_failed(state: TaskState, world: World) -> TaskState:
     """The task state after the planner could not plan the current task.
 
-    A move (or a retreat) is dropped and what it interrupted resumes; a place tries another free
+    A move (or a retreat) is dropped and what it interrupted resumes, except the hand rising off a
+    grasp that failed, after which the robot holds still; a place tries another free
     spot (at most MAX_SPOT_RETRIES); a pick pauses (brakes where it is, rather than carry on along
     the old plan, which may lead to an object the person just refused) and tries again from rest
     (at most MAX_PLAN_RETRIES); a stop stays as it is.
@@ -401,6 +403,14 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
     task = state.current
     if task is None:
         return state
+    if task.kind == "retreat" and task.object is not None:  # rising off a grasp that failed
+        new = dataclasses.replace(
+            state,
+            current=None,
+            queue=(),
+            last_event=f"could not grasp {task.object}, nor rise away from it; holding still",
+        )
+        return _with_parameters(new, world)
     if task.kind in ("move", "retreat"):
         new = dataclasses.replace(
             state, current=state.suspended, suspended=None, last_event=f"could not {task.kind}; going on"
@@ -440,8 +450,9 @@ def on_grasp_failed(state: TaskState, world: World, obj: str, reason: str) -> Ta
     """The task state after the fingers closed on nothing when grasping `obj` (objects as bodies:
     the object was not between the pads, e.g. the hand pushed it on the way down).
 
-    Nothing is held. The hand rises by RETREAT_HEIGHT and picks `obj` again where it now is, with
-    the place that was to follow still queued (at most MAX_GRASP_RETRIES times); after that the
+    Nothing is held. The hand rises by RETREAT_HEIGHT off the object (a retreat naming it) and then
+    picks `obj` again where it now is, with the place that was to follow still queued (at most
+    MAX_GRASP_RETRIES times); after that, or when the hand cannot rise from it (on_plan_failed), the
     robot holds still and says why. A failure of an earlier grasp than the one in force is ignored.
     """
     if state.holding != obj:
@@ -460,12 +471,12 @@ def on_grasp_failed(state: TaskState, world: World, obj: str, reason: str) -> Ta
             last_event=f"could not grasp {obj} ({reason}) in {state.grasp_retries + 1} tries; holding still",
         )
         return _with_parameters(new, world)
-    lift = Task("move", goal=world.robot.gripper_position + [0.0, 0.0, RETREAT_HEIGHT])
+    lift = Task("retreat", object=obj, goal=world.robot.gripper_position + [0.0, 0.0, RETREAT_HEIGHT])
     new = dataclasses.replace(
         state,
         current=lift,
-        suspended=Task("pick", object=obj, goal=grasp_position(world.object(obj))),
-        queue=queue,
+        suspended=None,
+        queue=(Task("pick", object=obj, goal=grasp_position(world.object(obj))), *queue),
         holding=None,
         done=state.done - 1,  # the pick counted as done on arrival is not
         grasp_retries=state.grasp_retries + 1,
