@@ -41,6 +41,33 @@ def test_the_halves_are_what_the_seeded_split_gives():
     assert split.check() == []
 
 
+def test_the_calibration_set_is_well_formed_and_apart_from_the_halves():
+    """calibration.yaml (it only fits the confidence) passes the halves' item and scene checks."""
+    from dgg_drake.scenario import LoadScenario
+
+    items = yaml.safe_load((EVAL_DIR / "calibration.yaml").read_text(encoding="utf-8"))["items"]
+    problems, names, cluttered = [], {}, set()
+    for item in items:
+        if item["scene"] not in names:
+            scenario = LoadScenario(filename=EVAL_DIR / item["scene"])
+            names[item["scene"]] = {o.name for o in scenario.objects}
+            problems += [f"{item['scene']}: {p}" for p in check_items.scene_problems(scenario)]
+            if check_items.is_cluttered(scenario):
+                cluttered.add(item["scene"])
+        problems += check_items.item_problems(item, names[item["scene"]])
+    assert problems == []
+    ids = [item["id"] for item in items]
+    assert len(set(ids)) == len(ids) >= 220
+    halves = {
+        item["id"]
+        for half in ("dev", "test")
+        for item in yaml.safe_load((EVAL_DIR / f"{half}.yaml").read_text(encoding="utf-8"))["items"]
+    }
+    shared = set(ids) & halves
+    assert not shared
+    assert len(names) >= 10 and len(cluttered) >= 4
+
+
 def test_the_checks_catch_broken_items(tmp_path):
     """A wrong object name, a YAML-1.1 `on` read as true, an unknown command, an id twice."""
     shutil.copytree(EVAL_DIR / "scenes", tmp_path / "scenes")
