@@ -127,7 +127,14 @@ def main():
     parser.add_argument("--test", type=int, default=1000, help="held-out test commands")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--human", action="store_true", help="score the hand-written evaluation set instead")
-    parser.add_argument("--halves", nargs="+", default=["dev", "test"], choices=["dev", "test"])
+    parser.add_argument(
+        "--halves",
+        nargs="+",
+        default=["dev", "test"],
+        choices=["dev", "test", "calibration"],
+        help="which sets to score: the dev half, the test half, and/or the calibration set (calibration.yaml, "
+        "written apart from both; the calibration is fitted on it, so its ECE there is not a held-out one)",
+    )
     parser.add_argument("--model", help="model directory for --human (default: the shipped one)")
     parser.add_argument("--failures", action="store_true", help="with --human: list the dev half's failures")
     parser.add_argument("--front-end", action="store_true", help="only time the shipped model's front end")

@@ -208,11 +208,13 @@ def _run_train(args) -> int:
 
 
 EPILOG_CALIBRATE = """example:
-  dgg-drake calibrate --items benchmarks/language_eval/dev.yaml --model dgg_drake/grounding/default_model
+  dgg-drake calibrate --items benchmarks/language_eval/calibration.yaml --model dgg_drake/grounding/default_model
 
 Grounds every item of an evaluation file (benchmarks/language_eval/README.md gives the format) and
 fits the map from each result's evidence to the probability that its reading is right; writes it
-as calibration.json into the model directory (replacing the one there). Fit it on the dev half only.
+as calibration.json into the model directory (replacing the one there). Fit it on commands nobody
+tuned the grounding on: the shipped model is fitted on calibration.yaml, written for that alone (a
+fit on the tuned dev half is overconfident on new commands). The test half is refused.
 """
 
 
@@ -244,7 +246,7 @@ def _run_calibrate(args) -> int:
     from dgg_drake.grounding.language_eval import load_items
 
     if Path(args.items).resolve().name == "test.yaml":
-        raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use dev.yaml")
+        raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use calibration.yaml")
     grounder = Grounder.load(args.model, calibrated=False)
     X, y = calibration_data(grounder, load_items(args.items))
     grounder.calibrator = ConfidenceCalibrator().fit(X, y)

@@ -5,8 +5,8 @@ corpus generator writes and far too sharp on language it did not write. `Confide
 maps a result's evidence (those marginals, the weakest phrase-grounding correspondence, the
 share of known words, how close the runner-up object is, the spelling corrections) to the
 probability that the reading is right, with a logistic regression fitted on commands the
-generator did not write: the dev half of benchmarks/language_eval/ (`calibration_data`, run by
-`dgg-drake calibrate`, which also prints the `cross_validate` estimate). It is saved beside the
+generator did not write and nobody tuned the grounding on:
+benchmarks/language_eval/calibration.yaml (`calibration_data`, run by `dgg-drake calibrate`, which also prints the `cross_validate` estimate). It is saved beside the
 model as calibration.json (numbers only).
 
     calibrator = ConfidenceCalibrator().fit(X, y)      # X: (n, len(EVIDENCE)), y: 0/1
@@ -53,7 +53,7 @@ def evidence_vector(evidence: dict) -> np.ndarray:
 def _design(X: np.ndarray) -> np.ndarray:
     """The regression's columns: each log-probability both as a log and as a probability (right
     readings pile up near p = 1, where the log is flat), the disagreement clipped, the rest as is.
-    Chosen by 5-fold cross-validation on the dev half (docs/design.md, 2026-12-16)."""
+    Chosen by 5-fold cross-validation on the dev half; C checked on the calibration set (docs/design.md)."""
     X = np.atleast_2d(np.asarray(X, dtype=float))
     log_outcome, log_correspondence, disagreement = X[:, 0], X[:, 1], X[:, 2]
     return np.column_stack(
