@@ -6,8 +6,9 @@ maps a result's evidence (those marginals, the weakest phrase-grounding correspo
 share of known words, how close the runner-up object is, the spelling corrections) to the
 probability that the reading is right, with a logistic regression fitted on commands the
 generator did not write and nobody tuned the grounding on:
-benchmarks/language_eval/calibration.yaml (`calibration_data`, run by `dgg-drake calibrate`, which also prints the `cross_validate` estimate). It is saved beside the
-model as calibration.json (numbers only).
+benchmarks/language_eval/calibration.yaml (`calibration_data`, run by `dgg-drake calibrate`,
+which also prints the `cross_validate` estimate). It is saved beside the model as calibration.json
+(numbers only).
 
     calibrator = ConfidenceCalibrator().fit(X, y)      # X: (n, len(EVIDENCE)), y: 0/1
     calibrator.predict_proba(X)                        # (n,) calibrated probabilities
