@@ -13,15 +13,11 @@ from pydrake.multibody.tree import JacobianWrtVariable
 
 from dgg_drake.costs import terms
 from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.planning.cost_functions import CollisionPenaltyCost, TrajectoryCost
 from dgg_drake.planning.model import PlanningModel
-from dgg_drake.planning.optimizer import (
-    CollisionPenaltyCost,
-    TrajectoryCost,
-    WaypointMap,
-    _gauss_samples,
-    _Problem,
-)
-from dgg_drake.planning.trajectory import HermiteTrajectory, segment_samples
+from dgg_drake.planning.problem import TrajectoryProblem
+from dgg_drake.planning.trajectory import HermiteTrajectory, gauss_samples, segment_samples
+from dgg_drake.planning.waypoints import WaypointMap
 
 GOAL = np.array([0.557, -0.441, -0.504, 0.78, -0.132, 1.151, 0.023])  # gripper near (0.8, 0.15, 0.8)
 MARGIN = 0.015
@@ -62,8 +58,8 @@ def all_terms(**changes) -> CostParameters:
     return CostParameters(**(base | changes))
 
 
-def problem_for(H: CostParameters, up_axis_G=(0.0, 0.0, 1.0)) -> _Problem:
-    return _Problem(
+def problem_for(H: CostParameters, up_axis_G=(0.0, 0.0, 1.0)) -> TrajectoryProblem:
+    return TrajectoryProblem(
         H=H,
         target=np.asarray(H.target_position),
         R_target=RotationMatrix(Quaternion(H.target_orientation)).matrix(),
@@ -139,7 +135,7 @@ def test_smoothness_is_exact_and_matches_the_direct_integral(scene):
 
     times = np.linspace(0.0, trajectory.end_time(), 4001)
     direct = np.trapezoid(np.sum(trajectory.derivative(times) ** 2, axis=1), times)
-    gauss_times, gauss_weights = _gauss_samples(trajectory.times)
+    gauss_times, gauss_weights = gauss_samples(trajectory.times)
     exact, _ = terms.smoothness_cost(gauss_weights, trajectory.derivative(gauss_times))
     assert exact == pytest.approx(direct, rel=1e-6)
 

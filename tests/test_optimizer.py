@@ -25,8 +25,12 @@ from dgg_drake.fetch import (
     arm_position_limits,
     fetch_plant_positions,
 )
+from dgg_drake.planning import goal_ik
 from dgg_drake.planning.model import NEVER_COLLIDING_LINK_PAIRS, PlanningModel
-from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions, WaypointMap, _Problem
+from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
+from dgg_drake.planning.problem import TrajectoryProblem
+from dgg_drake.planning.program import build_program
+from dgg_drake.planning.waypoints import WaypointMap
 from dgg_drake.world import RobotState, World, WorldObject
 
 READY = np.array([0.22, -0.75, -0.89, 1.22, -0.31, 1.68, 0.04])  # gripper at ~(0.46, -0.26, 0.99)
@@ -97,7 +101,7 @@ def test_program_structure(planner, world):
     )
     planner.plan(world, H, READY)  # configures the planner's contexts
     knot_times = np.linspace(0.0, 2.0, 5)
-    problem = _Problem(
+    problem = TrajectoryProblem(
         H=H,
         target=TARGET,
         R_target=np.eye(3),
@@ -110,7 +114,7 @@ def test_program_structure(planner, world):
         target_reachable=True,
     )
     seed = WaypointMap(knot_times, [0.0], READY, np.zeros(7)).trajectory(np.tile(READY, 7))
-    prog, x = planner._build_program(problem, knot_times, READY, np.zeros(7), seed)
+    prog, x = build_program(planner.contexts, problem, knot_times, READY, np.zeros(7), seed)
     assert x.size == (2 * 4 - 1) * 7
     # One exact quadratic smoothness cost and one vectorised Python cost for everything kinematic.
     assert len(prog.quadratic_costs()) == 1
@@ -398,7 +402,7 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
     assert any("object_cube" in pair for pair in contacts)
     knot_times = retreat.trajectory.times
     goal = retreat.trajectory.positions[-1]
-    phase_times = planner._phase_times
+    phase_times = planner.contexts.phase_times
     start_end, approach_start = phase_times(scene_world, knot_times, q_release, goal, contacts)
     assert knot_times[1] < start_end <= approach_start
     # Other start contacts (a held object against the torso, the table under the fingertips) must
@@ -423,7 +427,7 @@ def test_the_start_phase_lasts_until_a_retreat_leaves_the_released_cube(world):
         None,
         0.002,
         phase="start",
-        straddled=planner._straddled_objects(scene_world, q_release),
+        straddled=planner.contexts.straddled_objects(scene_world, q_release),
         straddled_margin=0.015,
     )
     assert set(loose.start_contacts) == {p for p in contacts if "object_cube" in p}
@@ -470,7 +474,7 @@ def test_a_far_goal_is_chosen_with_the_orientation_terms_a_near_one_closest_to_t
         target_orientation=[quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z()],
     )
     planner.plan(world, H, READY)  # configures the contexts
-    problem = _Problem(
+    problem = TrajectoryProblem(
         H=H,
         target=TARGET,
         R_target=R_target.matrix(),
@@ -486,11 +490,11 @@ def test_a_far_goal_is_chosen_with_the_orientation_terms_a_near_one_closest_to_t
         R = planner.model.gripper_pose(context, q).rotation()
         return R.InvertAndCompose(R_target).ToAngleAxis().angle()
 
-    oriented, reached = planner._goal_configuration(READY, problem)
-    plain, plain_reached = planner._solve_ik(READY, READY, TARGET, problem, terms=False)
+    oriented, reached = goal_ik.goal_configuration(planner.contexts, READY, problem)
+    plain, plain_reached = goal_ik.solve_ik(planner.contexts, READY, READY, TARGET, problem, terms=False)
     assert reached and plain_reached
     assert angle_to_target(oriented) < angle_to_target(plain) - 0.1
     near = planner.model.gripper_pose(context, READY).translation() + [0.0, 0.0, 0.05]
-    q_near, _ = planner._goal_configuration(READY, replace(problem, target=near))
-    q_plain, _ = planner._solve_ik(READY, READY, near, problem, collision=False, terms=False)
+    q_near, _ = goal_ik.goal_configuration(planner.contexts, READY, replace(problem, target=near))
+    q_plain, _ = goal_ik.solve_ik(planner.contexts, READY, READY, near, problem, collision=False, terms=False)
     np.testing.assert_allclose(q_near, q_plain, atol=1e-6)

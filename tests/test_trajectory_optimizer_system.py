@@ -8,7 +8,8 @@ from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import ConstantValueSource
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.planning.model import ArmKinematics, PlanningModel
+from dgg_drake.planning.arm_kinematics import ArmKinematics
+from dgg_drake.planning.model import PlanningModel
 from dgg_drake.systems.messages import CostParametersCommand
 from dgg_drake.systems.trajectory_optimizer import PlanReport, TrajectoryOptimizer
 

@@ -1,4 +1,7 @@
-"""The MotionPlanner's settings (not part of H: they do not change with language)."""
+"""The MotionPlanner's settings (not part of H: they do not change with language).
+
+docs/design.md ("Decisions and measurements", Planner) gives the measurements behind the defaults.
+"""
 
 from __future__ import annotations
 
@@ -17,20 +20,14 @@ class PlannerOptions:
 
     Attributes:
         solver: "snopt" (default) or "ipopt".
-        num_segments: Hermite segments n of a trajectory (>= 2). 3 by default: on the benchmark 4
-            segments lower the cost by 3% but take 50% longer.
+        num_segments: Hermite segments n of a trajectory (>= 2).
         samples_per_segment: Even number of quadrature steps per segment for the integrals
-            (Simpson's rule). 2 is as robust as 4 on 20 random scenes and ~10% faster; the
-            reported breakdown uses REPORT_SAMPLES_PER_SEGMENT.
+            (Simpson's rule); the reported breakdown uses checks.REPORT_SAMPLES_PER_SEGMENT.
         collision_margin: Safety margin [m]: robot boxes must stay this far from obstacles at the
-            collision samples. 1.5 cm absorbs most of the corner cutting between samples (the dense
-            final check and the re-solve rounds catch the rest) and the controller's tracking
-            error, and is small next to the objects (>= 2 cm thick); the final approach still works
-            (supports are lowered by 4 cm, grasped objects are filtered).
+            collision samples (supports under the hand or the target are lowered by it, grasped
+            objects are filtered, so the final approach still works).
         collision_sample_spacing: Gripper travel between collision samples [m]; their number per
-            segment is chosen from the initial guess's gripper path (2 to 16). Measured on 20
-            random reach-with-obstacle scenes: 20/20 succeeded with no re-solve round at 3, 5
-            and 8 cm; 3 cm was ~20% slower.
+            segment is chosen from the initial guess's gripper path (2 to 16).
         collision_mode: "constraint" (Drake's MinimumDistanceLowerBoundConstraint in C++) or
             "penalty" (the paper's squared-penetration cost in one Python call).
         influence_distance_offset: How far beyond the margin the constraint looks [m].

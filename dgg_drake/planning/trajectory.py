@@ -174,6 +174,20 @@ def segment_samples(knot_times: np.ndarray, per_segment: int) -> SegmentSamples:
     return SegmentSamples(times=np.concatenate(times), weights=weights)
 
 
+_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(3)
+
+
+def gauss_samples(knot_times) -> tuple[np.ndarray, np.ndarray]:
+    """3-point Gauss-Legendre nodes and weights per segment [s], each (3 n,): exact for |q'|^2 of
+    cubic segments."""
+    knot_times = np.asarray(knot_times, dtype=float)
+    starts, ends = knot_times[:-1], knot_times[1:]
+    half = 0.5 * (ends - starts)
+    times = (0.5 * (starts + ends))[:, None] + half[:, None] * _GAUSS_NODES[None, :]
+    weights = half[:, None] * _GAUSS_WEIGHTS[None, :]
+    return times.reshape(-1), weights.reshape(-1)
+
+
 class HermiteTrajectory:
     """A piecewise cubic Hermite trajectory through waypoints (the paper's Q).
 

@@ -75,6 +75,17 @@ class PlanReport:
     cost_terms: tuple = ()
 
 
+REPORTED_PLAN_FIELDS = (
+    "success",
+    "solver",
+    "solver_success",
+    "start",
+    "duration",
+    "min_clearance",
+    "terminal_position_error",
+)
+"""The PlanResult fields a PlanReport carries as they are."""
+
 INITIAL_LATENCY_ESTIMATE = 0.3
 """First guess of a plan's wall time [s] when the latency is measured, and the least prediction."""
 LATE_PLAN_GROWTH = 1.25
@@ -215,17 +226,11 @@ class TrajectoryOptimizer(LeafSystem):
         report = PlanReport(
             sequence=command.sequence,
             time=now,
-            success=result.success,
             planning_ms=1e3 * elapsed,
             effective_time=switch if result.success else float("nan"),
             message=result.message if result.success else f"kept the previous trajectory: {result.message}",
-            solver=result.solver,
-            solver_success=result.solver_success,
-            start=result.start,
-            duration=result.duration,
-            min_clearance=result.min_clearance,
-            terminal_position_error=result.terminal_position_error,
             cost_terms=tuple(sorted(result.cost_terms.items())),
+            **{name: getattr(result, name) for name in REPORTED_PLAN_FIELDS},
         )
         trajectory = current.trajectory
         if result.success:
@@ -254,6 +259,5 @@ def _braking_target(planner: MotionPlanner, H: CostParameters, q, v, lookahead: 
     """
     if lookahead is None or H.position_weight <= 0:
         return H
-    kinematics = planner.model.kinematics.forward(np.asarray(q, dtype=float)[None])
-    velocity = kinematics.translational_velocity(np.asarray(v, dtype=float)[None])[0]
-    return replace(H, target_position=kinematics.p_WG[0] + lookahead * velocity)
+    p_WG, v_WG = planner.model.kinematics.gripper_motion(q, v)
+    return replace(H, target_position=p_WG + lookahead * v_WG)
