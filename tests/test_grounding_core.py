@@ -9,8 +9,8 @@ import pytest
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.features import FeatureContext
-from dgg_drake.grounding.groundings import Scene
 from dgg_drake.grounding.inference import brute_force, brute_force_marginals, infer_clause
+from dgg_drake.grounding.scene import Scene
 
 
 @pytest.fixture(scope="module")

@@ -12,15 +12,11 @@ import dataclasses
 import numpy as np
 import pytest
 
+from dgg_drake.grounding.candidates import np_candidates
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.grounding.groundings import (
-    ObjectSet,
-    Scene,
-    Select,
-    np_candidates,
-    row_selection,
-    rows,
-)
+from dgg_drake.grounding.groundings import ObjectSet, Select
+from dgg_drake.grounding.scene import Scene
+from dgg_drake.grounding.scene_geometry import row_selection, rows
 from dgg_drake.world import pose_from_xyz_rpy_deg
 
 

@@ -16,9 +16,9 @@ from dgg_drake.grounding import features, lexicon
 from dgg_drake.grounding.corpus import CorpusGenerator
 from dgg_drake.grounding.dgg import _shared_glove
 from dgg_drake.grounding.features import FeatureContext, SeedSimilarities, build_node_features
-from dgg_drake.grounding.groundings import Scene
 from dgg_drake.grounding.inference import infer_node
 from dgg_drake.grounding.parsing import Parser
+from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.training import train_grounder
 
 

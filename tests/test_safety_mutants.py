@@ -13,8 +13,8 @@ from pydrake.math import RigidTransform
 from dgg_drake.costs import terms
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.features import FeatureContext
-from dgg_drake.grounding.groundings import Scene
 from dgg_drake.grounding.inference import _restrict, infer_clause, infer_node
+from dgg_drake.grounding.scene import Scene
 from dgg_drake.mapping import (
     AMOUNT_DISTANCE,
     ARRIVAL_DISTANCE,

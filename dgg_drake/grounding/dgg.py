@@ -44,12 +44,12 @@ from dgg_drake.grounding.groundings import (
     ObjectGrounding,
     ObjectSet,
     Orientation,
-    Scene,
     Speed,
 )
 from dgg_drake.grounding.inference import NodeInference, infer_clause
 from dgg_drake.grounding.latent import LatentParameterModel
 from dgg_drake.grounding.parsing import MAX_TOKENS, Parser, ParseResult, Tagger
+from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import GloveSimilarity, WordSimilarity
 from dgg_drake.output_files import write_text_atomic
 from dgg_drake.world import World

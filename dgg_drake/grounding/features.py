@@ -1,7 +1,7 @@
 """Feature functions f(gamma_i, lambda_i, phi_i, gamma_i1..gamma_im, E) of the grounding graph.
 
 The paper's symbols: lambda_i is a word phrase (a parsing.PhraseNode), gamma_i its grounding, E
-the environment (a groundings.Scene). Features of one factor come in three blocks:
+the environment (a scene.Scene). Features of one factor come in three blocks:
 
 * word x token (sparse, binary): one feature for every pair of a word of lambda_i (its own
   words, their part-of-speech tags as "POS=VB", and structure markers such as "<has_pp>") with an
@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.groundings import (
+from dgg_drake.grounding.candidates import (
     ADJ_CANDIDATES,
     MOD_CANDIDATES,
     NEG_CANDIDATES,
@@ -41,6 +41,12 @@ from dgg_drake.grounding.groundings import (
     PP_RELATIONS,
     SEL_FREE_CANDIDATES,
     VP_CANDIDATES,
+    dist_candidates,
+    np_candidates,
+    pp_candidates,
+    sel_anchor_candidates,
+)
+from dgg_drake.grounding.groundings import (
     Agent,
     Direction,
     Distance,
@@ -51,21 +57,19 @@ from dgg_drake.grounding.groundings import (
     ObjectSet,
     Orientation,
     Region,
-    Scene,
     Select,
     Speed,
-    dist_candidates,
+)
+from dgg_drake.grounding.parsing import PhraseNode
+from dgg_drake.grounding.scene import Scene
+from dgg_drake.grounding.scene_geometry import (
     location_scores,
-    np_candidates,
-    pp_candidates,
     row_of,
     row_selection,
     rows,
-    sel_anchor_candidates,
     select_satisfaction,
     spatial_clusters,
 )
-from dgg_drake.grounding.parsing import PhraseNode
 from dgg_drake.grounding.similarity import WordSimilarity
 
 NODE_KINDS = ("NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST")

@@ -233,7 +233,7 @@ def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[st
         relative: (NUM_RELATIVE,) in RELATIVE_FIELDS order.
         clause: The clause's result fields: command, object, reference, relation, direction
             (with "direction_vector_W"), distance_m.
-        scene: The groundings.Scene (positions in W).
+        scene: The scene.Scene (positions in W).
         avoid: Names of objects to put repulsion sources on.
     Returns:
         CostParameters with target_position, repulsion sources, up-vector and speed set.

@@ -21,6 +21,16 @@ from collections import Counter
 import numpy as np
 
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.candidates import (
+    ADJ_CANDIDATES,
+    MOD_CANDIDATES,
+    NEG_CANDIDATES,
+    NEGATED_ADJ_CANDIDATES,
+    NOUN_CANDIDATES,
+    REGIONS,
+    SEL_FREE_CANDIDATES,
+    VP_CANDIDATES,
+)
 from dgg_drake.grounding.corpus import Sample, flip_correspondences, label_tree
 from dgg_drake.grounding.factor_model import FactorModel, FactorRows
 from dgg_drake.grounding.features import (
@@ -36,24 +46,11 @@ from dgg_drake.grounding.features import (
     node_words,
     pair_features,
 )
-from dgg_drake.grounding.groundings import (
-    ADJ_CANDIDATES,
-    MOD_CANDIDATES,
-    NEG_CANDIDATES,
-    NEGATED_ADJ_CANDIDATES,
-    NOUN_CANDIDATES,
-    REGIONS,
-    SEL_FREE_CANDIDATES,
-    VP_CANDIDATES,
-    Location,
-    ObjectGrounding,
-    ObjectSet,
-    Scene,
-    Select,
-)
+from dgg_drake.grounding.groundings import Location, ObjectGrounding, ObjectSet, Select
 from dgg_drake.grounding.inference import GROUNDED_KINDS, _restrict
 from dgg_drake.grounding.latent import NUM_RELATIVE, LatentParameterModel
 from dgg_drake.grounding.parsing import Parser, Tagger
+from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import WordSimilarity
 
 NEGATIVES_PER_NODE = 6

@@ -24,6 +24,8 @@ from dgg_drake.grounding.groundings import (
     ObjectGrounding,
     ObjectSet,
     Region,
+)
+from dgg_drake.grounding.scene_geometry import (
     location_scores,
     outside_gap,
     region_membership,

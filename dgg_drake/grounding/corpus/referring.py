@@ -16,18 +16,8 @@ from dgg_drake.grounding.corpus.locating import _LocationWriter
 from dgg_drake.grounding.corpus.reference import _base, _Ref
 from dgg_drake.grounding.corpus.samples import _tags_for
 from dgg_drake.grounding.corpus.selecting import _SelectionWriter
-from dgg_drake.grounding.groundings import (
-    Category,
-    Colour,
-    Location,
-    ObjectGrounding,
-    ObjectSet,
-    Select,
-    row_of,
-    row_selection,
-    rows,
-    spatial_clusters,
-)
+from dgg_drake.grounding.groundings import Category, Colour, Location, ObjectGrounding, ObjectSet, Select
+from dgg_drake.grounding.scene_geometry import row_of, row_selection, rows, spatial_clusters
 
 
 class ReferringWriter(_SelectionWriter, _LocationWriter):

@@ -12,17 +12,9 @@ from __future__ import annotations
 import numpy as np
 
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.groundings import (
-    CLUSTER_DISTANCE_M,
-    NTH_DISTANCE,
-    RANKS,
-    SIZE_KINDS,
-    Agent,
-    Region,
-    Select,
-    select_satisfaction,
-    select_values,
-)
+from dgg_drake.grounding.candidates import NTH_DISTANCE, RANKS
+from dgg_drake.grounding.groundings import SIZE_KINDS, Agent, Region, Select
+from dgg_drake.grounding.scene_geometry import CLUSTER_DISTANCE_M, select_satisfaction, select_values
 
 
 class _SelectionWriter:

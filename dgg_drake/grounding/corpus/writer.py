@@ -31,9 +31,9 @@ from dgg_drake.grounding.groundings import (
     Negation,
     ObjectGrounding,
     Orientation,
-    Scene,
     Speed,
 )
+from dgg_drake.grounding.scene import Scene
 from dgg_drake.world import World
 
 
