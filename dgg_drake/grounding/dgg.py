@@ -7,8 +7,10 @@
 `Grounder.ground` parses the text (parsing.py), builds each clause's factor graph with the
 candidates the World E offers, infers the best groundings exactly (inference.py), infers the cost
 parameters H from the root grounding with the latent Gaussian-mixture model (latent.py) and packs
-everything into a `GroundingResult`. Text the model cannot ground is never an exception: the
-result says `understood=False` and still carries its best guesses and their probabilities.
+everything into a `GroundingResult` (grounding_result.py). Text the model cannot ground is never an
+exception: the result says `understood=False` and still carries its best guesses and their
+probabilities. The per-clause fields are read by clause_fields.py, the decision to act (refusal
+reason, calibrated probability, ambiguity) is made in understanding.py.
 """
 
 from __future__ import annotations
@@ -16,7 +18,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -27,12 +28,22 @@ from dgg_drake.grounding import lexicon, model_io
 from dgg_drake.grounding.calibration import (
     CALIBRATION_JSON,
     ConfidenceCalibrator,
-    evidence_vector,
     read_calibration,
+)
+from dgg_drake.grounding.clause_fields import (
+    _alternatives,
+    _decision_nodes,
+    _direction_vector,
+    _Fields,
+    _is_indefinite,
+    _landmark_name,
+    _object_name,
+    _sigmoid,
 )
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
 from dgg_drake.grounding.frontend import MAX_CHARACTERS, FrontEnd, Reading
+from dgg_drake.grounding.grounding_result import ClauseResult, GroundingResult, _not_understood_clause
 from dgg_drake.grounding.groundings import (
     Agent,
     Amount,
@@ -41,252 +52,35 @@ from dgg_drake.grounding.groundings import (
     Distance,
     Location,
     Negation,
-    ObjectGrounding,
-    ObjectSet,
     Orientation,
     Speed,
 )
 from dgg_drake.grounding.inference import NodeInference, infer_clause
 from dgg_drake.grounding.latent import LatentParameterModel
-from dgg_drake.grounding.parsing import MAX_TOKENS, Parser, ParseResult, Tagger
+from dgg_drake.grounding.parsing import Parser, ParseResult, Tagger
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import GloveSimilarity, WordSimilarity
+from dgg_drake.grounding.understanding import _Understanding
 from dgg_drake.output_files import write_text_atomic
 from dgg_drake.world import World
 
-AMBIGUITY_RATIO = 0.5
-"""A noun phrase is ambiguous when its second-best object is at least this probable relative to the best."""
+__all__ = ["ClauseResult", "Grounder", "GroundingResult", "MIN_PHRASE_PROBABILITY"]
+
 MIN_PHRASE_PROBABILITY = 0.5
 """The command and the object phrase must each correspond with at least this probability."""
-MIN_KNOWN_FRACTION = 0.6
-"""At least this fraction of the content words must be known (trained, or close to a seed word)."""
-KNOWN_WORD_SIMILARITY = 0.6
 VERB_SENSE_MIN_SIMILARITY = 0.45
 VERB_SENSE_MARGIN = 0.03
 """An unknown verb's sense must beat the second most similar command by this much (cosine)."""
 OBJECT_COMMANDS = frozenset({"pick_up", "place", "keep", "release"})
-MAX_ATTRIBUTE_DISAGREEMENT = 3.0
-"""An attribute phrase (colour, category) whose own best reading beats the one the joint inference
-chose by more than this (in log-potential) names something the scene does not have ("purple"
-with no purple object; "cup" with no cup): the command relying on it is not understood."""
 ATTRIBUTE_KINDS = frozenset({"ADJ", "NOUN"})
 NAMES_A_VALUE = 0.5
 """...and only when the phrase plainly names that other value on its own (p(phi = true) of its own
 best reading at least this): "small" or "surrounded" read as an adjective name no colour."""
-UNDERSTOOD_PROBABILITY = 0.5
-"""A command is acted on only if its calibrated probability of being read right is at least this."""
-INDEFINITE_WORDS = frozenset({"a", "an", "any", "some", "either"})
-"""Determiners that let the robot choose ("a red block", "any of them"): no need to ask which."""
 ALL_WORDS = 10**6
 """Ask the word source for all its words (GloVe has 400,000) for the front end's spelling."""
 
 
-@dataclass(frozen=True)
-class ClauseResult:
-    """The grounding of one clause ("pick up the cup" in "pick up the cup and put it on the plate").
-
-    Attributes:
-        text: The clause's words.
-        parse: Its bracketed phrase tree.
-        command: One of lexicon.COMMANDS ("pick_up", "place", "move", "stop", "keep", "release").
-            It is the task, whatever verb said it: "move the can on the table" (an object and a
-            destination) is a "place" of the can; "move" is a motion of the hand ("move left",
-            "move it up", "move to the box", "move toward me").
-        negated: True for "don't ..." / "never ...".
-        object: Scene name of the object picked, placed, moved or kept ("it" = the held object, or
-            the previous clause's object); None if the clause names none.
-        reference: The landmark of a place or move ("on the book" -> "book"); "robot"/"speaker" for
-            "toward me"/"away from you"; for "there", the object the robot is heading for.
-        relation: "on", "in", "above", "under", "near", "next_to", "left_of", "right_of",
-            "in_front_of", "behind", "between", "away_from", "toward", "at", "there", or None.
-        perspective: Whose left/right/front the relation or direction uses: "robot" or "speaker".
-        direction: For moves: "left", "right", "forward", "back", "up", "down",
-            "toward_speaker", "away_from_speaker", or None.
-        direction_vector_W: That direction as a unit vector in the world frame, or None.
-        distance_m: A said distance [m] ("20 cm" -> 0.2), or None.
-        amount: "little" / "lot" for "a little" / "a lot", or None.
-        speed: "slow", "fast" or None. speed_zone: object to be slow near ("when you get close to
-            the person"), or None.
-        orientation: "upright", "sideways", "upside_down" or None.
-        avoid: Names this clause says to keep away from (the reference of a negated place, the
-            object of a negated pick).
-        alternatives: Other objects the object phrase may mean, best first, with probabilities.
-        ambiguous: True if the second-best object is nearly as probable as the best.
-        probability: p(all phi = true) of this clause's factors at the best groundings.
-        understood: Whether this clause was grounded with confidence.
-        cost_parameters: H of this clause alone.
-        latent_key: The root-grounding key H came from.
-        outcome_probability: p(command, object, landmarks, modifiers as read) under the decoding
-            objective's distribution (inference.sum_product), uncalibrated.
-        weakest_phrase: (words, p(phi = true)) of the phrase whose best grounding fits worst.
-        disagreement: (words, their own best reading, by how much it beats the chosen one) of the
-            attribute phrase the joint inference overrode most ("purple" read as Colour(purple)
-            when the chosen object is red).
-        indefinite: The object phrase lets the robot choose ("a red block", "one of the ...").
-    """
-
-    text: str
-    parse: str
-    command: str | None
-    negated: bool
-    object: str | None
-    reference: str | None
-    relation: str | None
-    perspective: str
-    direction: str | None
-    direction_vector_W: tuple[float, float, float] | None
-    distance_m: float | None
-    amount: str | None
-    speed: str | None
-    speed_zone: str | None
-    orientation: str | None
-    avoid: tuple[str, ...]
-    alternatives: tuple[tuple[str, float], ...]
-    ambiguous: bool
-    probability: float
-    understood: bool
-    cost_parameters: CostParameters | None
-    latent_key: str
-    phrases: tuple[dict, ...] = ()
-    outcome_probability: float = 0.0
-    weakest_phrase: tuple[str, float] = ("", 1.0)
-    disagreement: tuple[str, str, float] = ("", "", 0.0)
-    indefinite: bool = False
-
-    def to_dict(self) -> dict:
-        return {
-            "text": self.text,
-            "parse": self.parse,
-            "command": self.command,
-            "negated": self.negated,
-            "object": self.object,
-            "reference": self.reference,
-            "relation": self.relation,
-            "perspective": self.perspective,
-            "direction": self.direction,
-            "direction_vector_W": list(self.direction_vector_W) if self.direction_vector_W else None,
-            "distance_m": self.distance_m,
-            "amount": self.amount,
-            "speed": self.speed,
-            "speed_zone": self.speed_zone,
-            "orientation": self.orientation,
-            "avoid": list(self.avoid),
-            "alternatives": [{"object": n, "probability": p} for n, p in self.alternatives],
-            "ambiguous": self.ambiguous,
-            "probability": self.probability,
-            "understood": self.understood,
-            "latent_key": self.latent_key,
-            "phrases": list(self.phrases),
-            "cost_parameters": _cost_dict(self.cost_parameters),
-        }
-
-
-@dataclass(frozen=True)
-class GroundingResult:
-    """The grounding of a whole command (what `dgg-drake ground` prints, one per line).
-
-    The top-level fields describe the *main* clause (the first one), except `avoid`, which collects
-    the names every clause says to keep away from, and `cost_parameters`, which is H of the main
-    clause combined with the constraints of the others (their repulsion sources, up-vector and
-    speed terms). `clauses` holds every clause's own result in the order they were said; a
-    consumer that sequences tasks ("pick up the cup and put it on the plate": pick, then place)
-    reads them from there. "move the can on the table, but don't put it on the book" gives
-    command "place" (moving an object onto a destination is placing it), object "can", reference
-    "table", relation "on" and avoid ["book"].
-
-    Attributes:
-        text: The command.
-        understood: False if the text could not be grounded with confidence (junk, too long,
-            unknown words, no command, a word that matches nothing in the scene, or a calibrated
-            probability below UNDERSTOOD_PROBABILITY); the fields then hold the best guesses.
-        probability: The probability that this reading is what the person meant: calibrated on
-            commands the corpus generator did not write (calibration.py) when the model has a
-            calibration, else the decoding objective's own marginal of the reading.
-        parse: Bracketed phrase tree of the whole text.
-        phrases: Every phrase with its best grounding and p(phi = true), in tree order.
-        command, negated, object, reference, relation, perspective, direction, distance_m, speed,
-        orientation, alternatives, ambiguous: Of the main clause (see ClauseResult).
-        avoid: Names to keep away from, from all clauses.
-        cost_parameters: H (dgg_drake.costs.parameters.CostParameters) or None if not understood.
-        clauses: Per-clause results, in order.
-        dgg_ms: Wall time of front end + parse + features + inference + H [ms].
-        reason: Why it was not understood ("" if it was).
-        question: When `ambiguous`, a question a person can answer ("Which red block: the one on
-            your left or the one on your right?"), else "".
-        evidence: What the probability was computed from (calibration.EVIDENCE).
-        normalized_text: What the parser read (frontend.py: fillers, wrappers, spelling, numbers).
-        corrections: The front end's spelling corrections, (typed, read) pairs.
-        context: Set-up sentences the front end kept as context rather than as commands.
-    """
-
-    text: str
-    understood: bool
-    probability: float
-    parse: str
-    phrases: tuple[dict, ...]
-    command: str | None
-    negated: bool
-    object: str | None
-    reference: str | None
-    relation: str | None
-    perspective: str
-    direction: str | None
-    distance_m: float | None
-    speed: str | None
-    orientation: str | None
-    avoid: tuple[str, ...]
-    alternatives: tuple[tuple[str, float], ...]
-    ambiguous: bool
-    cost_parameters: CostParameters | None
-    clauses: tuple[ClauseResult, ...]
-    dgg_ms: float
-    reason: str = ""
-    question: str = ""
-    evidence: dict | None = None
-    normalized_text: str = ""
-    corrections: tuple[tuple[str, str], ...] = ()
-    context: tuple[str, ...] = ()
-
-    def to_dict(self) -> dict:
-        """JSON-ready dict (H both typed, as a dict, and as the flat vector)."""
-        return {
-            "text": self.text,
-            "normalized_text": self.normalized_text,
-            "corrections": [{"from": typed, "to": read} for typed, read in self.corrections],
-            "context": list(self.context),
-            "understood": self.understood,
-            "reason": self.reason,
-            "probability": self.probability,
-            "question": self.question,
-            "parse": self.parse,
-            "phrases": list(self.phrases),
-            "command": self.command,
-            "negated": self.negated,
-            "object": self.object,
-            "reference": self.reference,
-            "relation": self.relation,
-            "perspective": self.perspective,
-            "direction": self.direction,
-            "distance_m": self.distance_m,
-            "speed": self.speed,
-            "orientation": self.orientation,
-            "avoid": list(self.avoid),
-            "alternatives": [{"object": n, "probability": p} for n, p in self.alternatives],
-            "ambiguous": self.ambiguous,
-            "cost_parameters": _cost_dict(self.cost_parameters),
-            "clauses": [c.to_dict() for c in self.clauses],
-            "evidence": dict(self.evidence or {}),
-            "dgg_ms": self.dgg_ms,
-        }
-
-
-def _cost_dict(H: CostParameters | None):
-    if H is None:
-        return None
-    return {"typed": H.to_dict(), "vector": H.to_vector().tolist()}
-
-
-class Grounder:
+class Grounder(_Understanding):
     """A trained Dynamic Grounding Graph model.
 
     Args:
@@ -682,304 +476,10 @@ class Grounder:
         relative = self.latent.most_probable(known)
         return known, latent_module.to_cost_parameters(relative, fields, scene, avoid=list(avoid))
 
-    def _combine(
-        self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start, corrections: int = 0
-    ) -> GroundingResult:
-        reason = ""
-        if parse.too_long:
-            reason = f"text too long ({len(parse.tokens)} tokens; at most {MAX_TOKENS} are grounded)"
-        elif not parse.tokens:
-            reason = "empty text"
-        elif all(c.command is None for c in clauses):
-            reason = "no command or object phrase found"
-        known_fraction = self._known_fraction(parse)
-        if not reason and known_fraction < MIN_KNOWN_FRACTION:
-            reason = f"too many unknown words ({known_fraction:.0%} known)"
-        if not reason and not all(c.understood for c in clauses):
-            weak = [c.text for c in clauses if not c.understood]
-            reason = "could not ground: " + "; ".join(weak)
-        grounded = [c for c in clauses if c.command is not None]
-        weakest = min((c.weakest_phrase for c in grounded), key=lambda pair: pair[1], default=("", 1.0))
-        words, reading, gap = max((c.disagreement for c in grounded), key=lambda t: t[2], default=("", "", 0.0))
-        if not reason and gap > MAX_ATTRIBUTE_DISAGREEMENT:
-            reason = f"'{words}' ({reading}) matches nothing in the scene"
-        main_object = clauses[0] if clauses else None
-        runner_up = 0.0
-        if main_object is not None and main_object.object is not None and main_object.alternatives:
-            best_p = max(1.0 - sum(p for _, p in main_object.alternatives), 1e-12)
-            runner_up = min(main_object.alternatives[0][1] / best_p, 1.0)
-        evidence = {
-            "log_outcome_marginal": float(sum(np.log(max(c.outcome_probability, 1e-300)) for c in grounded))
-            if grounded
-            else -300.0,
-            "log_min_correspondence": float(np.log(max(weakest[1], 1e-300))),
-            "attribute_disagreement": float(gap),
-            "known_fraction": float(known_fraction),
-            "runner_up_ratio": float(runner_up),
-            "corrections": float(corrections),
-            "clauses_not_grounded": float(len(clauses) - len(grounded)),
-        }
-        if self.calibrator is not None:
-            probability = float(self.calibrator.predict_proba(evidence_vector(evidence)[None, :])[0])
-        else:
-            probability = float(np.exp(max(evidence["log_outcome_marginal"], -300.0)))
-        main = clauses[0] if clauses else None
-        ambiguous = bool(main is not None and main.ambiguous and not main.indefinite and not reason)
-        if not reason and not ambiguous and probability < UNDERSTOOD_PROBABILITY:
-            reason = f"not confident of the reading (p = {probability:.2f})"
-        understood = not reason
-        avoid = tuple(dict.fromkeys(name for c in clauses for name in c.avoid))
-        H = None
-        if main is not None and main.cost_parameters is not None and scene is not None:
-            H = _merge_constraints(main, clauses[1:], avoid, scene, self)
-        question = _question(main, scene) if ambiguous else ""
-        elapsed = 1000.0 * (time.perf_counter() - start)
-        return GroundingResult(
-            text=text,
-            understood=understood,
-            probability=probability,
-            parse=root.bracketed(),
-            phrases=tuple(phrases),
-            command=main.command if main else None,
-            negated=main.negated if main else False,
-            object=main.object if main else None,
-            reference=main.reference if main else None,
-            relation=main.relation if main else None,
-            perspective=main.perspective if main else "robot",
-            direction=main.direction if main else None,
-            distance_m=main.distance_m if main else None,
-            speed=next((c.speed for c in clauses if c.speed), None),
-            orientation=next((c.orientation for c in clauses if c.orientation), None),
-            avoid=avoid,
-            alternatives=main.alternatives if main else (),
-            ambiguous=ambiguous,
-            cost_parameters=H,
-            clauses=tuple(clauses),
-            dgg_ms=elapsed,
-            reason=reason,
-            question=question,
-            evidence=evidence,
-        )
-
-    def _known_fraction(self, parse: ParseResult) -> float:
-        content = [w for w, t in zip(parse.tokens, parse.tags) if w not in lexicon.STOP_WORDS and t not in ("PUNCT",)]
-        if not content:
-            return 0.0
-        known = 0
-        for w in content:
-            if w in self.space.word_index or w in lexicon.CLOSED_CLASS_TAGS or _is_number(w):
-                known += 1
-            elif float(self.seeds.of_word(w).max()) >= KNOWN_WORD_SIMILARITY:
-                known += 1
-        return known / len(content)
-
 
 def _scene_words(world: World) -> list[str]:
     """The scene's object names, colours and categories (known words for the front end)."""
     return [word for o in world.objects for word in (o.name, o.color, o.category)]
-
-
-class _Fields:
-    """Attribute view of a dict for latent.latent_key."""
-
-    def __init__(self, d):
-        self.__dict__.update(d)
-
-
-def _merge_constraints(main: ClauseResult, others, avoid, scene, grounder) -> CostParameters:
-    H = main.cost_parameters
-    sources = [s for s in H.repulsion_sources]
-    changes = {}
-    if avoid:
-        for name in avoid:
-            if name in scene.names:
-                i = scene.names.index(name)
-                p = scene.positions[i].copy()
-                p[2] += 0.5 * scene.sizes[i, 2] + 0.05
-                if not any(np.allclose(p, s) for s in sources):
-                    sources.append(p)
-        changes.update(
-            repulsion_sources=np.array(sources).reshape(-1, 3),
-            repulsion_weight=max(H.repulsion_weight, 3.0),
-            repulsion_constant=H.repulsion_constant,
-        )
-    for c in others:
-        if c.cost_parameters is None:
-            continue
-        if c.orientation:
-            changes.update(
-                upvector_weight=max(H.upvector_weight, c.cost_parameters.upvector_weight),
-                target_upvector=c.cost_parameters.target_upvector,
-            )
-        if c.speed:
-            changes.update(speed_weight=c.cost_parameters.speed_weight, max_speed=c.cost_parameters.max_speed)
-    return H.replace(**changes) if changes else H
-
-
-def _decision_nodes(
-    root: NodeInference, vp: NodeInference | None, free_object: NodeInference | None = None
-) -> list[NodeInference]:
-    """The nodes whose groundings make the outcome: the root (a negation), the command, its
-    object, places, modifiers and distances, and the landmarks of its places. For an object the
-    speaker lets the robot choose (`free_object`), its description counts, not which one."""
-    nodes = [root] if root is not vp else []
-    if vp is not None:
-        nodes.append(vp)
-        for child in vp.children:
-            nodes.extend(child.children if child is free_object else [child])
-            if child.node.kind == "PP" and child.children:
-                nodes.append(child.children[0])
-    return nodes
-
-
-def _is_indefinite(object_node: NodeInference) -> bool:
-    """ "a red block", "any one", "one of the red blocks": the speaker lets the robot choose."""
-    words = [w.lower() for w in object_node.node.words]
-    if words[:1] and words[0] in INDEFINITE_WORDS:
-        return True
-    return any(
-        isinstance(c.candidates[c.best], Location) and c.candidates[c.best].relation == "member_of"
-        for c in object_node.walk()
-        if c.node.kind == "PP"
-    )
-
-
-def _question(clause: ClauseResult, scene: Scene) -> str:
-    """A question telling the best object from the runner-up by where they are, as the speaker
-    sees them ("Which red block: the one on your left or the one on your right?")."""
-    names = [clause.object, clause.alternatives[0][0]]
-    if any(n not in scene.names for n in names):
-        return "Which one do you mean?"
-    indices = [scene.names.index(n) for n in names]
-    first = scene.categories[indices[0]]
-    colour = scene.colors[indices[0]]
-    same_colour = scene.colors[indices[1]] == colour
-    noun = f"{colour} {first}" if same_colour and colour else first
-    local = scene.horizontal_in("speaker")[indices]
-    descriptions = []
-    for i, other in ((0, 1), (1, 0)):
-        dx, dy = local[i] - local[other]
-        if abs(dy) >= abs(dx):
-            descriptions.append("the one on your left" if dy > 0 else "the one on your right")
-        else:
-            descriptions.append("the one farther from you" if dx > 0 else "the one closer to you")
-    if descriptions[0] == descriptions[1]:
-        descriptions = [f"the one at ({scene.positions[i][0]:.2f}, {scene.positions[i][1]:.2f}) m" for i in indices]
-    return f"Which {noun}: {descriptions[0]} or {descriptions[1]}?"
-
-
-def _not_understood_clause(node) -> ClauseResult:
-    return ClauseResult(
-        text=" ".join(node.words),
-        parse=node.bracketed(),
-        command=None,
-        negated=False,
-        object=None,
-        reference=None,
-        relation=None,
-        perspective="robot",
-        direction=None,
-        direction_vector_W=None,
-        distance_m=None,
-        amount=None,
-        speed=None,
-        speed_zone=None,
-        orientation=None,
-        avoid=(),
-        alternatives=(),
-        ambiguous=False,
-        probability=0.0,
-        understood=False,
-        cost_parameters=None,
-        latent_key="",
-        phrases=({"kind": node.kind, "words": " ".join(node.words), "grounding": "None", "probability": 0.0},),
-    )
-
-
-def _sigmoid(x):
-    return 1.0 / (1.0 + np.exp(-x))
-
-
-def _is_number(word: str) -> bool:
-    try:
-        float(word)
-    except ValueError:
-        return False
-    return True
-
-
-def _object_name(g, scene: Scene) -> str | None:
-    if isinstance(g, ObjectGrounding):
-        return g.name
-    if isinstance(g, ObjectSet) and g.names:
-        # A set as the object ("pick up the red blocks"): the member nearest the gripper.
-        indices = [scene.names.index(n) for n in g.names]
-        d = scene.distances_to(scene.p_WG)[indices]
-        return g.names[int(np.argmin(d))]
-    return None
-
-
-def _landmark_name(g, scene: Scene) -> str | None:
-    if isinstance(g, ObjectGrounding):
-        return g.name
-    if isinstance(g, Agent):
-        return g.role
-    if isinstance(g, ObjectSet):
-        return g.names[0] if len(g.names) == 1 else ",".join(g.names)
-    return None
-
-
-def _alternatives(object_node: NodeInference, scene: Scene):
-    """Objects the phrase may mean, under the description the best grounding read: the score of
-    each object candidate with the phrase's children (its adjective, noun, "of the red blocks",
-    ...) fixed at their best groundings, softmaxed. Plain max-marginals let every object pick its
-    own reading of the children, so for "one of the red blocks" the blue block (read as "in front
-    of the red block") outranked the other red block, and "don't pick up that one" then switched
-    to the blue block (Table I trials 4, 8, 9 at 1k samples)."""
-    mm = object_node.max_marginal.copy()
-    for position, child in enumerate(object_node.children):
-        pair = object_node.pair_scores[position]
-        if pair is not None:
-            mm += pair[:, child.best] + child.message[child.best] - object_node.child_terms[position]
-    names, scores = [], []
-    for index, g in enumerate(object_node.candidates):
-        if isinstance(g, ObjectGrounding):
-            names.append(g.name)
-            scores.append(mm[index])
-    if not names:
-        return (), False
-    scores = np.asarray(scores)
-    p = np.exp(scores - scores.max())
-    p /= p.sum()
-    order = np.argsort(-p)[:4]
-    best_grounding = object_node.candidates[object_node.best]
-    best_name = best_grounding.name if isinstance(best_grounding, ObjectGrounding) else None
-    alternatives = tuple((names[i], round(float(p[i]), 4)) for i in order if names[i] != best_name)[:3]
-    ambiguous = False
-    if best_name is not None and alternatives:
-        best_p = float(p[names.index(best_name)])
-        ambiguous = alternatives[0][1] >= AMBIGUITY_RATIO * best_p
-    return alternatives, ambiguous
-
-
-def _direction_vector(direction, perspective, scene: Scene, reference):
-    if direction is None:
-        return None
-    if direction == "up":
-        return np.array([0.0, 0.0, 1.0])
-    if direction == "down":
-        return np.array([0.0, 0.0, -1.0])
-    if direction in ("toward_speaker", "away_from_speaker"):
-        d = scene.p_WS - scene.p_WG
-        d[2] = 0.0
-        d /= np.linalg.norm(d) + 1e-9
-        return d if direction == "toward_speaker" else -d
-    _, R = scene.frame_of(perspective)
-    local = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}.get(direction)
-    if local is None:
-        return None
-    xy = R @ np.array(local)
-    return np.array([xy[0], xy[1], 0.0])
 
 
 WARM_UP_COMMAND = "don't pick up the second red block from your left, put the cup slowly 20 cm to the right of it"

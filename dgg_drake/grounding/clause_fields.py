@@ -1,0 +1,137 @@
+"""From a clause's inferred groundings to the fields of its ClauseResult: the object and landmark
+named, the runner-up objects, the direction vector in W, which nodes decide the outcome and whether
+the speaker lets the robot choose ("a red block"). Pure functions of the inference and the Scene.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dgg_drake.grounding.groundings import (
+    Agent,
+    Location,
+    ObjectGrounding,
+    ObjectSet,
+)
+from dgg_drake.grounding.inference import NodeInference
+from dgg_drake.grounding.scene import Scene
+
+AMBIGUITY_RATIO = 0.5
+"""A noun phrase is ambiguous when its second-best object is at least this probable relative to the best."""
+
+
+INDEFINITE_WORDS = frozenset({"a", "an", "any", "some", "either"})
+"""Determiners that let the robot choose ("a red block", "any of them"): no need to ask which."""
+
+
+class _Fields:
+    """Attribute view of a dict for latent.latent_key."""
+
+    def __init__(self, d):
+        self.__dict__.update(d)
+
+
+def _decision_nodes(
+    root: NodeInference, vp: NodeInference | None, free_object: NodeInference | None = None
+) -> list[NodeInference]:
+    """The nodes whose groundings make the outcome: the root (a negation), the command, its
+    object, places, modifiers and distances, and the landmarks of its places. For an object the
+    speaker lets the robot choose (`free_object`), its description counts, not which one."""
+    nodes = [root] if root is not vp else []
+    if vp is not None:
+        nodes.append(vp)
+        for child in vp.children:
+            nodes.extend(child.children if child is free_object else [child])
+            if child.node.kind == "PP" and child.children:
+                nodes.append(child.children[0])
+    return nodes
+
+
+def _is_indefinite(object_node: NodeInference) -> bool:
+    """ "a red block", "any one", "one of the red blocks": the speaker lets the robot choose."""
+    words = [w.lower() for w in object_node.node.words]
+    if words[:1] and words[0] in INDEFINITE_WORDS:
+        return True
+    return any(
+        isinstance(c.candidates[c.best], Location) and c.candidates[c.best].relation == "member_of"
+        for c in object_node.walk()
+        if c.node.kind == "PP"
+    )
+
+
+def _sigmoid(x):
+    return 1.0 / (1.0 + np.exp(-x))
+
+
+def _object_name(g, scene: Scene) -> str | None:
+    if isinstance(g, ObjectGrounding):
+        return g.name
+    if isinstance(g, ObjectSet) and g.names:
+        # A set as the object ("pick up the red blocks"): the member nearest the gripper.
+        indices = [scene.names.index(n) for n in g.names]
+        d = scene.distances_to(scene.p_WG)[indices]
+        return g.names[int(np.argmin(d))]
+    return None
+
+
+def _landmark_name(g, scene: Scene) -> str | None:
+    if isinstance(g, ObjectGrounding):
+        return g.name
+    if isinstance(g, Agent):
+        return g.role
+    if isinstance(g, ObjectSet):
+        return g.names[0] if len(g.names) == 1 else ",".join(g.names)
+    return None
+
+
+def _alternatives(object_node: NodeInference, scene: Scene):
+    """Objects the phrase may mean, under the description the best grounding read: the score of
+    each object candidate with the phrase's children (its adjective, noun, "of the red blocks",
+    ...) fixed at their best groundings, softmaxed. Plain max-marginals let every object pick its
+    own reading of the children, so for "one of the red blocks" the blue block (read as "in front
+    of the red block") outranked the other red block, and "don't pick up that one" then switched
+    to the blue block (Table I trials 4, 8, 9 at 1k samples)."""
+    mm = object_node.max_marginal.copy()
+    for position, child in enumerate(object_node.children):
+        pair = object_node.pair_scores[position]
+        if pair is not None:
+            mm += pair[:, child.best] + child.message[child.best] - object_node.child_terms[position]
+    names, scores = [], []
+    for index, g in enumerate(object_node.candidates):
+        if isinstance(g, ObjectGrounding):
+            names.append(g.name)
+            scores.append(mm[index])
+    if not names:
+        return (), False
+    scores = np.asarray(scores)
+    p = np.exp(scores - scores.max())
+    p /= p.sum()
+    order = np.argsort(-p)[:4]
+    best_grounding = object_node.candidates[object_node.best]
+    best_name = best_grounding.name if isinstance(best_grounding, ObjectGrounding) else None
+    alternatives = tuple((names[i], round(float(p[i]), 4)) for i in order if names[i] != best_name)[:3]
+    ambiguous = False
+    if best_name is not None and alternatives:
+        best_p = float(p[names.index(best_name)])
+        ambiguous = alternatives[0][1] >= AMBIGUITY_RATIO * best_p
+    return alternatives, ambiguous
+
+
+def _direction_vector(direction, perspective, scene: Scene, reference):
+    if direction is None:
+        return None
+    if direction == "up":
+        return np.array([0.0, 0.0, 1.0])
+    if direction == "down":
+        return np.array([0.0, 0.0, -1.0])
+    if direction in ("toward_speaker", "away_from_speaker"):
+        d = scene.p_WS - scene.p_WG
+        d[2] = 0.0
+        d /= np.linalg.norm(d) + 1e-9
+        return d if direction == "toward_speaker" else -d
+    _, R = scene.frame_of(perspective)
+    local = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}.get(direction)
+    if local is None:
+        return None
+    xy = R @ np.array(local)
+    return np.array([xy[0], xy[1], 0.0])

@@ -1,0 +1,194 @@
+"""Whether a grounded command is understood: the refusal reason, the calibrated probability, ambiguity
+and the question to ask, and the cost parameters H merged over the command's clauses.
+
+`_Understanding` is a mixin of `Grounder` (dgg.py) and is not used alone: `_combine` reads the
+grounder's `calibrator`, `space` and `seeds` and returns the `GroundingResult` of the whole text.
+A command is acted on only when no reason refuses it, it is not ambiguous and its calibrated
+probability is at least UNDERSTOOD_PROBABILITY.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.calibration import (
+    evidence_vector,
+)
+from dgg_drake.grounding.grounding_result import ClauseResult, GroundingResult
+from dgg_drake.grounding.parsing import MAX_TOKENS, ParseResult
+from dgg_drake.grounding.scene import Scene
+
+MIN_KNOWN_FRACTION = 0.6
+"""At least this fraction of the content words must be known (trained, or close to a seed word)."""
+
+
+KNOWN_WORD_SIMILARITY = 0.6
+
+
+MAX_ATTRIBUTE_DISAGREEMENT = 3.0
+"""An attribute phrase (colour, category) whose own best reading beats the one the joint inference
+chose by more than this (in log-potential) names something the scene does not have ("purple"
+with no purple object; "cup" with no cup): the command relying on it is not understood."""
+
+
+UNDERSTOOD_PROBABILITY = 0.5
+"""A command is acted on only if its calibrated probability of being read right is at least this."""
+
+
+class _Understanding:
+    def _combine(
+        self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start, corrections: int = 0
+    ) -> GroundingResult:
+        reason = ""
+        if parse.too_long:
+            reason = f"text too long ({len(parse.tokens)} tokens; at most {MAX_TOKENS} are grounded)"
+        elif not parse.tokens:
+            reason = "empty text"
+        elif all(c.command is None for c in clauses):
+            reason = "no command or object phrase found"
+        known_fraction = self._known_fraction(parse)
+        if not reason and known_fraction < MIN_KNOWN_FRACTION:
+            reason = f"too many unknown words ({known_fraction:.0%} known)"
+        if not reason and not all(c.understood for c in clauses):
+            weak = [c.text for c in clauses if not c.understood]
+            reason = "could not ground: " + "; ".join(weak)
+        grounded = [c for c in clauses if c.command is not None]
+        weakest = min((c.weakest_phrase for c in grounded), key=lambda pair: pair[1], default=("", 1.0))
+        words, reading, gap = max((c.disagreement for c in grounded), key=lambda t: t[2], default=("", "", 0.0))
+        if not reason and gap > MAX_ATTRIBUTE_DISAGREEMENT:
+            reason = f"'{words}' ({reading}) matches nothing in the scene"
+        main_object = clauses[0] if clauses else None
+        runner_up = 0.0
+        if main_object is not None and main_object.object is not None and main_object.alternatives:
+            best_p = max(1.0 - sum(p for _, p in main_object.alternatives), 1e-12)
+            runner_up = min(main_object.alternatives[0][1] / best_p, 1.0)
+        evidence = {
+            "log_outcome_marginal": float(sum(np.log(max(c.outcome_probability, 1e-300)) for c in grounded))
+            if grounded
+            else -300.0,
+            "log_min_correspondence": float(np.log(max(weakest[1], 1e-300))),
+            "attribute_disagreement": float(gap),
+            "known_fraction": float(known_fraction),
+            "runner_up_ratio": float(runner_up),
+            "corrections": float(corrections),
+            "clauses_not_grounded": float(len(clauses) - len(grounded)),
+        }
+        if self.calibrator is not None:
+            probability = float(self.calibrator.predict_proba(evidence_vector(evidence)[None, :])[0])
+        else:
+            probability = float(np.exp(max(evidence["log_outcome_marginal"], -300.0)))
+        main = clauses[0] if clauses else None
+        ambiguous = bool(main is not None and main.ambiguous and not main.indefinite and not reason)
+        if not reason and not ambiguous and probability < UNDERSTOOD_PROBABILITY:
+            reason = f"not confident of the reading (p = {probability:.2f})"
+        understood = not reason
+        avoid = tuple(dict.fromkeys(name for c in clauses for name in c.avoid))
+        H = None
+        if main is not None and main.cost_parameters is not None and scene is not None:
+            H = _merge_constraints(main, clauses[1:], avoid, scene, self)
+        question = _question(main, scene) if ambiguous else ""
+        elapsed = 1000.0 * (time.perf_counter() - start)
+        return GroundingResult(
+            text=text,
+            understood=understood,
+            probability=probability,
+            parse=root.bracketed(),
+            phrases=tuple(phrases),
+            command=main.command if main else None,
+            negated=main.negated if main else False,
+            object=main.object if main else None,
+            reference=main.reference if main else None,
+            relation=main.relation if main else None,
+            perspective=main.perspective if main else "robot",
+            direction=main.direction if main else None,
+            distance_m=main.distance_m if main else None,
+            speed=next((c.speed for c in clauses if c.speed), None),
+            orientation=next((c.orientation for c in clauses if c.orientation), None),
+            avoid=avoid,
+            alternatives=main.alternatives if main else (),
+            ambiguous=ambiguous,
+            cost_parameters=H,
+            clauses=tuple(clauses),
+            dgg_ms=elapsed,
+            reason=reason,
+            question=question,
+            evidence=evidence,
+        )
+
+    def _known_fraction(self, parse: ParseResult) -> float:
+        content = [w for w, t in zip(parse.tokens, parse.tags) if w not in lexicon.STOP_WORDS and t not in ("PUNCT",)]
+        if not content:
+            return 0.0
+        known = 0
+        for w in content:
+            if w in self.space.word_index or w in lexicon.CLOSED_CLASS_TAGS or _is_number(w):
+                known += 1
+            elif float(self.seeds.of_word(w).max()) >= KNOWN_WORD_SIMILARITY:
+                known += 1
+        return known / len(content)
+
+
+def _merge_constraints(main: ClauseResult, others, avoid, scene, grounder) -> CostParameters:
+    H = main.cost_parameters
+    sources = [s for s in H.repulsion_sources]
+    changes = {}
+    if avoid:
+        for name in avoid:
+            if name in scene.names:
+                i = scene.names.index(name)
+                p = scene.positions[i].copy()
+                p[2] += 0.5 * scene.sizes[i, 2] + 0.05
+                if not any(np.allclose(p, s) for s in sources):
+                    sources.append(p)
+        changes.update(
+            repulsion_sources=np.array(sources).reshape(-1, 3),
+            repulsion_weight=max(H.repulsion_weight, 3.0),
+            repulsion_constant=H.repulsion_constant,
+        )
+    for c in others:
+        if c.cost_parameters is None:
+            continue
+        if c.orientation:
+            changes.update(
+                upvector_weight=max(H.upvector_weight, c.cost_parameters.upvector_weight),
+                target_upvector=c.cost_parameters.target_upvector,
+            )
+        if c.speed:
+            changes.update(speed_weight=c.cost_parameters.speed_weight, max_speed=c.cost_parameters.max_speed)
+    return H.replace(**changes) if changes else H
+
+
+def _question(clause: ClauseResult, scene: Scene) -> str:
+    """A question telling the best object from the runner-up by where they are, as the speaker
+    sees them ("Which red block: the one on your left or the one on your right?")."""
+    names = [clause.object, clause.alternatives[0][0]]
+    if any(n not in scene.names for n in names):
+        return "Which one do you mean?"
+    indices = [scene.names.index(n) for n in names]
+    first = scene.categories[indices[0]]
+    colour = scene.colors[indices[0]]
+    same_colour = scene.colors[indices[1]] == colour
+    noun = f"{colour} {first}" if same_colour and colour else first
+    local = scene.horizontal_in("speaker")[indices]
+    descriptions = []
+    for i, other in ((0, 1), (1, 0)):
+        dx, dy = local[i] - local[other]
+        if abs(dy) >= abs(dx):
+            descriptions.append("the one on your left" if dy > 0 else "the one on your right")
+        else:
+            descriptions.append("the one farther from you" if dx > 0 else "the one closer to you")
+    if descriptions[0] == descriptions[1]:
+        descriptions = [f"the one at ({scene.positions[i][0]:.2f}, {scene.positions[i][1]:.2f}) m" for i in indices]
+    return f"Which {noun}: {descriptions[0]} or {descriptions[1]}?"
+
+
+def _is_number(word: str) -> bool:
+    try:
+        float(word)
+    except ValueError:
+        return False
+    return True
