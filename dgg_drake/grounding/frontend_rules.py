@@ -1,0 +1,498 @@
+"""The front end's rules as data: the word lists and phrase tables it rewrites by (contractions,
+shorthand, fillers, request wrappers, hedges, view phrases, set-up openers), the regular expressions
+of its tokens, the project's known words and their tags, and the token-list helpers that apply a
+table (`_drop_phrases`, `_starts_with`, `_merge_afterthoughts`, `_side_perspective`, ...).
+
+Phrases are tuples of tokens as `FrontEnd` splits them ("there 's"); the tables decide only how text
+is rewritten, never what it means. `_project_words()` and `_word_tags()` are computed on call.
+"""
+
+from __future__ import annotations
+
+import re
+
+from dgg_drake import vocabulary
+from dgg_drake.grounding import lexicon, numbers
+from dgg_drake.grounding.setup_sentences import plural
+
+# ----------------------------------------------------------------------------------- word lists
+_PUNCTUATION = numbers.PUNCTUATION
+_SENTENCE_ENDS = frozenset({".", "!", "?", ";"})
+_CONTRACTIONS = {
+    "dont": "do n't",
+    "doesnt": "does n't",
+    "didnt": "did n't",
+    "cant": "ca n't",
+    "wont": "wo n't",
+    "isnt": "is n't",
+    "arent": "are n't",
+    "wasnt": "was n't",
+    "couldnt": "could n't",
+    "wouldnt": "would n't",
+    "shouldnt": "should n't",
+    "thats": "that 's",
+    "whats": "what 's",
+    "theres": "there 's",
+    "heres": "here 's",
+    "lets": "let 's",
+    "im": "i 'm",
+    "youre": "you 're",
+    "ive": "i 've",
+    "itll": "it 'll",
+    "don't": "do n't",
+    "doesn't": "does n't",
+    "didn't": "did n't",
+    "can't": "ca n't",
+    "won't": "wo n't",
+    "isn't": "is n't",
+    "aren't": "are n't",
+    "wasn't": "was n't",
+    "couldn't": "could n't",
+    "wouldn't": "would n't",
+    "shouldn't": "should n't",
+    "that's": "that 's",
+    "what's": "what 's",
+    "there's": "there 's",
+    "here's": "here 's",
+    "let's": "let 's",
+    "it's": "it 's",
+    "i'm": "i 'm",
+    "you're": "you 're",
+    "i've": "i 've",
+    "i'd": "i 'd",
+    "i'll": "i 'll",
+    "you'll": "you 'll",
+    "we'll": "we 'll",
+    "cannot": "ca n't",
+}
+_SHORTHAND = {
+    "u": "you",
+    "ur": "your",
+    "pls": "please",
+    "plz": "please",
+    "plez": "please",
+    "thx": "thanks",
+    "ty": "thanks",
+    "gimme": "give me",
+    "lemme": "let me",
+    "wanna": "want to",
+    "gonna": "going to",
+    "gotta": "got to",
+    "cm.": "cm",
+    "slower": "more slowly",
+}
+_FOLLOWS_ITS_AS_IT_IS = frozenset(
+    {
+        "the",
+        "a",
+        "an",
+        "not",
+        "on",
+        "in",
+        "over",
+        "under",
+        "next",
+        "near",
+        "behind",
+        "that",
+        "this",
+        "there",
+        "here",
+        "too",
+        "very",
+        "fine",
+        "ok",
+        "okay",
+        "going",
+        "one",
+        "right",
+        "left",
+        "just",
+        "already",
+        "still",
+        "now",
+    }
+)
+_FILLERS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "hmm", "hm", "mm", "ah", "oh"})
+_CLAUSE_OPENERS = frozenset(
+    {
+        "okay",
+        "ok",
+        "alright",
+        "yeah",
+        "yes",
+        "yep",
+        "well",
+        "so",
+        "now",
+        "hey",
+        "hi",
+        "hello",
+        "robot",
+        "sure",
+        "actually",
+        "basically",
+        "anyway",
+        "thanks",
+        "yo",
+        "whoa",
+        "sorry",
+        "oops",
+        "hmm",
+    }
+)
+_OPENING_PHRASES = tuple(
+    tuple(p.split())
+    for p in (
+        "sorry to bother you",
+        "excuse me",
+        "i think",
+        "i guess",
+        "i believe",
+        "i suppose",
+        "if you please",
+    )
+)
+_CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops", "oh"})
+"""A line that starts with one of these corrects the line before ("actually, the bowl")."""
+_HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
+_SPEAKER_VIEW = tuple(
+    tuple(p.split())
+    for p in (
+        "from my point of view",
+        "from my perspective",
+        "from my side",
+        "from where i 'm standing",
+        "from where i am standing",
+        "from where i stand",
+        "as i see it",
+        "as i look at it",
+        "on my side",
+    )
+)
+_ROBOT_VIEW = tuple(
+    tuple(p.split())
+    for p in (
+        "from your point of view",
+        "from your perspective",
+        "from your side",
+        "as you see it",
+        "as you look at it",
+        "from where you are",
+        "from where you 're standing",
+        "from where you are standing",
+    )
+)
+_ANYWHERE_DROPPED = (
+    ("please",),
+    ("kindly",),
+    ("thanks",),
+    ("thank", "you"),
+    ("cheers",),
+    ("when", "you", "get", "a", "chance"),
+    ("when", "you", "get", "the", "chance"),
+    ("when", "you", "can"),
+    ("whenever", "you", "can"),
+    ("when", "you", "have", "a", "moment"),
+    ("when", "you", "have", "a", "sec"),
+    ("if", "you", "can"),
+    ("if", "you", "could"),
+    ("if", "you", "would"),
+    ("if", "possible"),
+    ("if", "you", "do", "n't", "mind"),
+    ("if", "you", "dont", "mind"),
+    ("if", "it", "'s", "not", "too", "much", "trouble"),
+    ("if", "it", "is", "not", "too", "much", "trouble"),
+    ("if", "it", "'s", "no", "trouble"),
+    ("if", "that", "'s", "ok"),
+    ("if", "that", "'s", "okay"),
+    ("if", "that", "is", "ok"),
+    ("if", "that", "is", "okay"),
+    ("real", "quick"),
+    ("for", "me", "please"),
+    ("i", "think"),
+    ("i", "guess"),
+    ("i", "believe"),
+    ("kind", "of"),
+    ("sort", "of"),
+)
+_REQUEST_WRAPPERS = sorted(
+    (
+        tuple(p.split())
+        for p in (
+            "could you",
+            "can you",
+            "would you",
+            "will you",
+            "could you possibly",
+            "can you possibly",
+            "would you be able to",
+            "are you able to",
+            "would you be so kind as to",
+            "do you think you could",
+            "do you think you can",
+            "is it possible to",
+            "is it possible for you to",
+            "would it be possible to",
+            "would it be possible for you to",
+            "i need you to",
+            "i want you to",
+            "i would like you to",
+            "i 'd like you to",
+            "id like you to",
+            "i would love for you to",
+            "i 'd love for you to",
+            "i need to",
+            "i want to",
+            "we need to",
+            "we need you to",
+            "you need to",
+            "you should",
+            "you can",
+            "you could",
+            "you have to",
+            "you must",
+            "you will",
+            "you 're going to",
+            "you are going to",
+            "you 'll",
+            "let 's",
+            "let us",
+            "go ahead and",
+            "try to",
+            "try and",
+            "could ya",
+            "can ya",
+            "i 'd like to",
+            "i would like to",
+        )
+    ),
+    key=lambda p: -len(p),
+)
+_GERUND_WRAPPERS = (("would", "you", "mind"), ("do", "you", "mind"), ("would", "you", "mind", "maybe"))
+_WANT_FRAMES = sorted(
+    (
+        tuple(p.split())
+        for p in (
+            "i want",
+            "i need",
+            "i 'd like",
+            "i would like",
+            "id like",
+            "i 'll take",
+            "i 'll have",
+            "i 'd love",
+            "give me",
+            "hand me",
+            "pass me",
+            "bring me",
+            "get me",
+            "fetch me",
+            "grab me",
+            "it 's",
+            "it is",
+            "that 's",
+            "that is",
+            "this is",
+            "i mean",
+            "i meant",
+        )
+    ),
+    key=lambda p: -len(p),
+)
+_SETUP_OPENERS = tuple(
+    tuple(p.split())
+    for p in (
+        "there is",
+        "there are",
+        "there 's",
+        "there were",
+        "there will be",
+        "i see",
+        "i can see",
+        "you see",
+        "you can see",
+        "you 'll see",
+        "you will see",
+        "you have",
+        "we have",
+        "i have",
+        "here are",
+        "here is",
+        "here 's",
+        "in front of you are",
+        "in front of you there",
+        "on the table there",
+        "on the table are",
+        "on the table is",
+        "look at",
+        "you know",
+        "do you see",
+        "can you see",
+        "see",
+        "notice",
+        "you notice",
+    )
+)
+
+
+def _project_words() -> set[str]:
+    """The words the grounding knows in advance (seed, training and held-out words, closed classes,
+    numbers and units, colour and category names and their plurals)."""
+    words = (
+        set(lexicon.CLOSED_CLASS_TAGS)
+        | set(lexicon.NUMBER_WORDS)
+        | set(lexicon.UNIT_METRES)
+        | set(numbers.NUMBER_WORDS)
+    )
+    for table in (lexicon.SEEDS, lexicon.TRAIN_WORDS, lexicon.HELD_OUT_WORDS):
+        for phrases in table.values():
+            for phrase in phrases:
+                words.update(phrase.split())
+    for item in (*vocabulary.COLOURS, *vocabulary.CATEGORY_INFO):
+        for phrase in (item.name, *getattr(item, "aliases", ()), *item.seed_words, *item.training_words):
+            words.update(phrase.split())
+    for category in vocabulary.category_words():
+        words.add(plural(category))
+    words.update(("ones", "please", "thanks", "okay", "mind", "want", "need", "hand", "give", "bring", "pass"))
+    words.update(_FILLERS, _CLAUSE_OPENERS, _HEDGES, _SHORTHAND, (w.replace("'", "") for w in _CONTRACTIONS))
+    for phrases in (
+        _ANYWHERE_DROPPED,
+        _REQUEST_WRAPPERS,
+        _GERUND_WRAPPERS,
+        _WANT_FRAMES,
+        _SETUP_OPENERS,
+        _OPENING_PHRASES,
+        _SPEAKER_VIEW,
+        _ROBOT_VIEW,
+    ):
+        for phrase in phrases:
+            words.update(w for w in phrase if w.isalpha())
+    return {w for w in words if w}
+
+
+_OPTIONS_CACHE_SIZE = 10_000
+"""At most this many typed words keep their correction candidates (a scene-independent cache)."""
+_COARSE_TAGS = {"NNS": "NN", "JJS": "JJ", "RP": "DIR"}
+
+
+def _word_tags() -> dict[str, set[str]]:
+    """The part of speech of the vocabulary's words, in the tagger's coarse tags (NNS as NN)."""
+    tags: dict[str, set[str]] = {}
+
+    def add(word, tag):
+        tags.setdefault(word, set()).add(_COARSE_TAGS.get(tag, tag))
+
+    for word, tag in lexicon.CLOSED_CLASS_TAGS.items():
+        add(word, tag)
+    for word in vocabulary.colour_words():
+        add(word, "JJ")
+    for word in vocabulary.category_words():
+        for form in (word, plural(word)):
+            add(form, "NN")
+    for command in lexicon.COMMANDS:
+        for phrase in (*lexicon.TRAIN_WORDS[command], *lexicon.HELD_OUT_WORDS.get(command, ())):
+            add(phrase.split()[0], "VB")
+    for key, words in lexicon.SEEDS.items():
+        kind = key.split("=")[0]
+        tag = {"direction": "DIR", "speed": "RB", "orientation": "JJ", "command": "VB"}.get(kind)
+        if tag:
+            for phrase in words:
+                add(phrase.split()[0], tag)
+    return tags
+
+
+_ORDINAL_DIGITS = {
+    1: "first",
+    2: "second",
+    3: "third",
+    4: "fourth",
+    5: "fifth",
+    6: "sixth",
+    7: "seventh",
+    8: "eighth",
+    9: "ninth",
+    10: "tenth",
+}
+_TOKEN = re.compile(r"(?<![\w.])[-+]?(?:\d+(?:\.\d+)?|\.\d+)(?:e[-+]?\d+)?(?![\w])|\w+(?:'\w+)?|'\w+|\S")
+_DIGIT_LETTER = re.compile(r"(\d)((?!e[-+]?\d)[a-z])")
+_ORDINAL = re.compile(r"\b(\d+)(?:st|nd|rd|th)\b")
+
+
+def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
+    """A sentence that only says whose side ("My left.", "From your point of view.") joins the one before."""
+    out: list[list[str]] = []
+    for sentence in sentences:
+        words = tuple(sentence)
+        side_only = len(words) == 2 and words[0] in ("my", "your") and words[1] in ("left", "right")
+        if out and (side_only or words in _SPEAKER_VIEW or words in _ROBOT_VIEW):
+            out[-1] = [*out[-1], ",", *sentence]
+        else:
+            out.append(list(sentence))
+    return out
+
+
+def _side_perspective(tokens: list[str]) -> list[str]:
+    """A left/right relation with whose side said afterwards, written as the corpus says it:
+    "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
+    point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
+    for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
+        for phrase in view:
+            for start in range(len(tokens) - len(phrase) + 1):
+                if tuple(tokens[start : start + len(phrase)]) == phrase:
+                    rewritten = _relation_side(tokens[:start], owner, None)
+                    if rewritten is not None:
+                        rest = tokens[start + len(phrase) :]
+                        return [*rewritten[: len(rewritten) - (rewritten[-1:] == [","])], *rest]
+    for k in range(len(tokens) - 2):
+        if tokens[k] != ",":
+            continue
+        owner = k + 2 if tokens[k + 1] in ("on", "to") else k + 1  # ", my left" or ", on my left"
+        if (
+            owner + 1 < len(tokens)
+            and tokens[owner] in ("my", "your")
+            and tokens[owner + 1] in ("left", "right")
+            and (owner + 2 == len(tokens) or tokens[owner + 2] in (",", "and", "then"))
+        ):
+            rewritten = _relation_side(tokens[:k], tokens[owner], tokens[owner + 1])
+            if rewritten is not None:
+                return [*rewritten, *tokens[owner + 2 :]]
+    return tokens
+
+
+def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str] | None:
+    """`tokens` with its (last) "to/on the left of" relation said from `owner`'s side, or None if
+    it has none (of `side`, when given)."""
+    for k in range(len(tokens) - 1, -1, -1):
+        if (
+            tokens[k] in ("left", "right")
+            and (side is None or tokens[k] == side)
+            and k + 1 < len(tokens)
+            and tokens[k + 1] == "of"
+        ):
+            start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
+            prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
+            return [*tokens[:start], *prefix, *tokens[k + 2 :]]
+    return None
+
+
+def _has_existential(tokens: list[str]) -> bool:
+    """Whether a sentence says what there is ("in the row closest to me there 's a blue one")."""
+    return any(tokens[k] == "there" and tokens[k + 1] in ("'s", "is", "are", "'re") for k in range(len(tokens) - 1))
+
+
+def _starts_with(tokens: list[str], phrases) -> bool:
+    return any(tuple(tokens[: len(p)]) == p for p in phrases)
+
+
+def _drop_phrases(tokens: list[str], phrases) -> list[str]:
+    out, i = [], 0
+    while i < len(tokens):
+        for phrase in phrases:
+            if tuple(tokens[i : i + len(phrase)]) == phrase:
+                i += len(phrase)
+                break
+        else:
+            out.append(tokens[i])
+            i += 1
+    return out
