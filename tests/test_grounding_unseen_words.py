@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 import pytest
 
-from dgg_drake.grounding import features, lexicon
+from dgg_drake.grounding import features, lexicon, pair_features
 from dgg_drake.grounding.corpus import CorpusGenerator
 from dgg_drake.grounding.dgg import _shared_glove
 from dgg_drake.grounding.features import FeatureContext, SeedSimilarities, build_node_features
@@ -101,7 +101,7 @@ def test_vectorised_pp_pair_features_equal_per_candidate_ones(small_grounder, ma
         if child.node.kind != "PP":
             continue
         size = features.PAIR_SIZES[("NP", "PP")]
-        full = features._np_object_pairs(parent, child, ctx, size)
+        full = pair_features._np_object_pairs(parent, child, ctx, size)
         assert len(child.candidates) > 10
         for c in range(len(child.candidates)):
             single = features.NodeFeatures(
@@ -112,4 +112,4 @@ def test_vectorised_pp_pair_features_equal_per_candidate_ones(small_grounder, ma
                 [child.token_ids[c]],
                 child.unary_dense[c : c + 1],
             )
-            np.testing.assert_array_equal(full[:, c : c + 1], features._np_object_pairs(parent, single, ctx, size))
+            np.testing.assert_array_equal(full[:, c : c + 1], pair_features._np_object_pairs(parent, single, ctx, size))

@@ -35,8 +35,8 @@ from dgg_drake.grounding.features import (
     FeatureContext,
     NodeFeatures,
     build_node_features,
-    pair_features,
 )
+from dgg_drake.grounding.pair_features import pair_features
 from dgg_drake.grounding.parsing import PhraseNode
 
 GROUNDED_KINDS = frozenset({"NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST"})

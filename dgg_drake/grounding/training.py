@@ -44,11 +44,11 @@ from dgg_drake.grounding.features import (
     build_node_features,
     candidate_tokens,
     node_words,
-    pair_features,
 )
 from dgg_drake.grounding.groundings import Location, ObjectGrounding, ObjectSet, Select
 from dgg_drake.grounding.inference import GROUNDED_KINDS, _restrict
 from dgg_drake.grounding.latent import NUM_RELATIVE, LatentParameterModel
+from dgg_drake.grounding.pair_features import pair_features
 from dgg_drake.grounding.parsing import Parser, Tagger
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import WordSimilarity
