@@ -7,9 +7,9 @@ leaves 10 actuated degrees of freedom (torso_lift_joint, the 7 arm joints, the 2
 Frames: W is the world, B the robot's base_link, G gripper_link (the end effector; its +x axis
 points out of the palm). Lengths in metres, angles in radians.
 
-Every number in the model comes from shared/reference/fetch_kinematics.md (fetch_description 0.8.3
-URDF and fetch_moveit_config joint_limits.yaml); models/fetch/README.md says which and what was
-simplified.
+Every number in the model comes from models/fetch/KINEMATICS.md (our tables of the fetch_description
+0.8.3 URDF and fetch_moveit_config joint_limits.yaml); models/fetch/README.md says how the SDF file is
+built from them and what was simplified.
 """
 
 from __future__ import annotations
@@ -41,11 +41,11 @@ GRIPPER_FRAME = "gripper_link"
 
 GRIPPER_FINGERTIP_REACH = 0.031
 """The fingertips reach this far past gripper_link's origin along its +x axis [m] (the finger boxes'
-max x in fetch_kinematics.md)."""
+max x in models/fetch/KINEMATICS.md, "Links")."""
 
 GRIPPER_PALM_OFFSET = 0.032
-"""gripper_link's own (palm) box ends this far behind its origin, at x = -0.032 m (fetch_kinematics.md):
-a grasped object's top must stay below it."""
+"""gripper_link's own (palm) box ends this far behind its origin, at x = -0.032 m
+(models/fetch/KINEMATICS.md): a grasped object's top must stay below it."""
 
 FINGER_PAD_INNER_Y = 0.015425 - 0.008575 - 0.0072
 """Where a finger pad's inner face sits, along the finger's opening axis, from gripper_link's x axis
@@ -71,8 +71,8 @@ ARM_ACCELERATION_LIMITS = np.array([1.5, 1.0, 1.5, 1.5, 1.5, 2.5, 2.5])
 """(7,) symmetric arm acceleration limits [rad/s^2] in FETCH_ARM_JOINTS order.
 
 The URDF has no acceleration limits; these are the `max_acceleration` values of Fetch's MoveIt
-configuration (fetch_moveit_config/config/joint_limits.yaml), as listed in the "max vel / max acc
-(MoveIt)" column of shared/reference/fetch_kinematics.md. fetch.sdf carries the same numbers as
+configuration (fetch_moveit_config/config/joint_limits.yaml), as listed in the "max vel / acc
+MoveIt" column of models/fetch/KINEMATICS.md. fetch.sdf carries the same numbers as
 drake:acceleration, so `plant.GetAccelerationUpperLimits()` agrees (a test checks it).
 """
 

@@ -1,4 +1,4 @@
-"""Every repository file that a docstring or comment in dgg_drake/ names exists.
+"""Every repository file that a docstring or comment in dgg_drake/, tests/ or benchmarks/ names exists.
 
 A reference is a path ending in .md, .sdf, .yaml or .py inside a docstring (any bare string
 statement: module, class, function and attribute docstrings) or a `#` comment. It resolves when
@@ -20,10 +20,8 @@ import re
 import tokenize
 from pathlib import Path
 
-import pytest
-
 REPO = Path(__file__).resolve().parents[1]
-PACKAGE = REPO / "dgg_drake"
+CHECKED_DIRS = (REPO / "dgg_drake", REPO / "tests", REPO / "benchmarks")
 SKIPPED_DIRS = {".git", "__pycache__", ".ci-venv", ".venv", "build", "dist"}
 
 # A path: components joined by "/", which a docstring may wrap onto the next line after the slash.
@@ -39,14 +37,8 @@ NOT_REPOSITORY_FILES = {
     "starts.md": "an output dgg-drake evaluate --starts writes",
 }
 
-KNOWN_DANGLING = {
-    # (file under dgg_drake/, reference): what it should point to.
-    ("dgg_drake/fetch.py", "shared/reference/fetch_kinematics.md"): "models/fetch/KINEMATICS.md",
-    ("dgg_drake/fetch.py", "fetch_kinematics.md"): "models/fetch/KINEMATICS.md#links",
-    (
-        "dgg_drake/grounding/features.py",
-        "scratch/sim_study.py",
-    ): "docs/design.md#grounding-grounding (seed-word prototypes, 2026-12-12)",
+KNOWN_DANGLING: dict[tuple[str, str], str] = {
+    # (file, reference): what it should point to. Empty: every reference resolves.
 }
 
 
@@ -96,10 +88,11 @@ def resolves(reference: str, files: list[str]) -> bool:
 
 @functools.cache
 def dangling_references() -> dict[tuple[str, str], list[int]]:
-    """(file, reference) -> lines, for every reference in dgg_drake/ that resolves to no file."""
+    """(file, reference) -> lines, for every reference in dgg_drake/, tests/ and benchmarks/ that resolves
+    to no file."""
     files = repository_files()
     dangling: dict[tuple[str, str], list[int]] = {}
-    for path in sorted(PACKAGE.rglob("*.py")):
+    for path in sorted(path for folder in CHECKED_DIRS for path in folder.rglob("*.py")):
         if "__pycache__" in path.parts:
             continue
         name = path.relative_to(REPO).as_posix()
@@ -146,9 +139,10 @@ def test_every_docstring_and_comment_reference_in_the_package_resolves():
     )
 
 
-@pytest.mark.parametrize("key", sorted(KNOWN_DANGLING))
-def test_a_known_dangling_reference_is_still_dangling(key):
+def test_every_known_dangling_reference_is_still_dangling():
     """When a reference is fixed, its KNOWN_DANGLING entry must go."""
-    assert key in dangling_references(), (
-        f"{key[0]} no longer names {key[1]!r} (or it now resolves): remove it from KNOWN_DANGLING"
+    stale = [key for key in sorted(KNOWN_DANGLING) if key not in dangling_references()]
+    assert not stale, "; ".join(
+        f"{file} no longer names {reference!r} (or it now resolves): remove it from KNOWN_DANGLING"
+        for file, reference in stale
     )

@@ -1,4 +1,4 @@
-"""Tests of models/fetch/fetch.sdf and dgg_drake.fetch against shared/reference/fetch_kinematics.md.
+"""Tests of models/fetch/fetch.sdf and dgg_drake.fetch against models/fetch/KINEMATICS.md.
 
 The expected numbers below are literals copied from the reference tables, not read back from the
 model, so a mistyped number in fetch.sdf fails a test.

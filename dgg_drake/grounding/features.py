@@ -216,12 +216,9 @@ class SeedSimilarities:
     """Cached similarity of words to every seed token (lexicon.SEEDS), vectorised over seeds.
 
     The similarity of a word to a seed token is its GloVe cosine to the token's *prototype*: the
-    mean of the unit vectors of the token's seed words (a centroid, renormalised). The maximum over
-    single seed words, used before, let one noisy neighbour decide: GloVe 6B 50d puts "grab" at
-    0.70 from "drop" and "keep" but 0.68 from the nearest pick-up seed, while its cosine to the
-    pick-up prototype (0.76) beats every other command's (<= 0.69). On the held-out synonyms of
-    lexicon.HELD_OUT_WORDS the prototype ranks the right value first in 7 of 11 cases, the maximum
-    in 5 (measured with scratch/sim_study.py, see the grounding report).
+    mean of the unit vectors of the token's seed words (a centroid, renormalised), not the maximum
+    over single seed words, which lets one noisy neighbour decide (docs/design.md, "Grounding":
+    seed-word prototypes, 2026-12-12).
     """
 
     def __init__(self, similarity: WordSimilarity):
