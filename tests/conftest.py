@@ -10,12 +10,19 @@ Scenes are fixtures (a test asks for them by name): `make_world`, `kitchen` and 
 is the robot's right), `table_top` (their table's top [m]), `planning_world` and `ready_arm` (the
 planner tests' table with one obstacle box in the straight path, and their start). Scene fixtures
 return the function that builds the World, so each call gives a fresh one.
+
+Scenario text: `scene_yaml` writes a scenario's YAML with the tests' table (TABLE_ROW, the same table
+as make_world's) and the objects given; `hand_made_run` turns a scenario text and a path of the
+gripper into the Worlds a simulation would have logged, for the metrics tests.
 """
+
+import dataclasses
 
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
+from dgg_drake.scenario import LoadScenario
 from dgg_drake.systems import trajectory_optimizer
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
@@ -178,3 +185,55 @@ def planning_world():
 def ready_arm():
     """(7,) the planner tests' start [rad]: gripper_link near (0.46, -0.26, 0.99) m."""
     return _PLANNING_READY
+
+
+# --- scenario text and hand-made runs ------------------------------------------------------------
+
+TABLE_ROW = "{name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}"
+"""The tests' table as a scenario object: 0.8 x 1.2 m, its top at z = 0.72 m, centred at x = 0.95 m."""
+
+
+def _scene_yaml(fields: str, *objects: str) -> str:
+    """Scenario YAML text: `fields` (top-level YAML, e.g. "name: t\nduration: 3.0\n"), then an
+    `objects:` list holding the tests' table and `objects` (each one flow-style YAML mapping)."""
+    rows = "".join(f"  - {row}\n" for row in (TABLE_ROW, *objects))
+    return fields.rstrip("\n") + "\nobjects:\n" + rows
+
+
+def _hand_made_run(scenario_text, gripper_positions, speeds, holding, object_positions=None, dt=0.1):
+    """(scenario, worlds): the scenario loaded from `scenario_text` and one World per step i at time
+    dt * i [s], the gripper at gripper_positions[i] (W, m) moving along +x at speeds[i] [m/s] (every
+    arm joint at that speed too), holding holding[i] (an object name or None), and the objects of
+    object_positions[i] ({name: xyz}; the scenario's poses where None) moved there."""
+    scenario = LoadScenario(data=scenario_text)
+    base = World.from_scenario(scenario)
+    object_positions = object_positions or [None] * len(gripper_positions)
+    worlds = []
+    for i, (p_WG, speed, held, moved) in enumerate(zip(gripper_positions, speeds, holding, object_positions)):
+        robot = dataclasses.replace(
+            base.robot,
+            X_WG=RigidTransform(np.asarray(p_WG, dtype=float)),
+            V_WG=np.array([0, 0, 0, speed, 0, 0.0]),
+            v=np.full(7, speed),
+            holding=held,
+        )
+        world = base
+        if moved:
+            world = base.with_object_poses(
+                {name: RigidTransform(np.asarray(p, dtype=float)) for name, p in moved.items()}
+            )
+        worlds.append(dataclasses.replace(world, robot=robot, time=dt * i))
+    return scenario, worlds
+
+
+@pytest.fixture(scope="session")
+def scene_yaml():
+    """scene_yaml(fields, *objects) -> scenario YAML text with the tests' table (TABLE_ROW) first."""
+    return _scene_yaml
+
+
+@pytest.fixture(scope="session")
+def hand_made_run():
+    """hand_made_run(scenario_text, gripper_positions, speeds, holding, object_positions=None, dt=0.1)
+    -> (scenario, worlds): a logged run made by hand (see _hand_made_run)."""
+    return _hand_made_run

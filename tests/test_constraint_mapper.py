@@ -13,18 +13,16 @@ from dgg_drake.systems.constraint_mapper import ConstraintMapper
 from dgg_drake.systems.messages import GroundingMessage
 from dgg_drake.world import World
 
-SCENE = """
+FIELDS = """
 name: mapper_system_test
 robot: {holding: cube}
-objects:
-  - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
 """
+CUBE = "{name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}"
 
 
 @pytest.fixture
-def setup():
-    world = World.from_scenario(LoadScenario(data=SCENE))
+def setup(scene_yaml):
+    world = World.from_scenario(LoadScenario(data=scene_yaml(FIELDS, CUBE)))
     world = world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform([0.4, -0.1, 0.95])))
     world = world.with_object_poses({"cube": RigidTransform([0.4, -0.1, 0.95])})
     # The grounding result in these tests is already a list of Instructions (or None).

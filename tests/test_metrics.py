@@ -1,22 +1,15 @@
 """The expect checks and the paper's metrics, on hand-made runs."""
 
-import dataclasses
-
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
 from dgg_drake.metrics import evaluate_expectations, point_to_box_distance, rests_on
-from dgg_drake.scenario import LoadScenario
-from dgg_drake.world import World, WorldObject
+from dgg_drake.world import WorldObject
 
-SCENARIO = """
+FIELDS = """
 name: t
 duration: 3.0
-objects:
-  - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
-  - {name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02], pose: {xyz: [0.8, 0.2, 0.73]}}
 language: [{time: 0.5, text: "put the cube on the table"}]
 expect:
   place: {object: cube, on: table, near: [0.7, -0.1, 0.745], within_m: 0.05}
@@ -24,32 +17,31 @@ expect:
   upright: {tolerance_deg: 10}
   speed_limit: {max_mps: 0.3}
 """
+OBJECTS = (
+    "{name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}",
+    "{name: laptop, category: laptop, color: gray, size: [0.33, 0.23, 0.02], pose: {xyz: [0.8, 0.2, 0.73]}}",
+)
 
 
-def _run(speeds, holding, cube_positions):
-    """Worlds at 0.1 s steps with the gripper moving at the given speeds."""
-    scenario = LoadScenario(data=SCENARIO)
-    base = World.from_scenario(scenario)
-    worlds = []
-    for i, (speed, held, p) in enumerate(zip(speeds, holding, cube_positions)):
-        robot = dataclasses.replace(
-            base.robot,
-            X_WG=RigidTransform(np.asarray(p) + [0, 0, 0.03]),
-            V_WG=np.array([0, 0, 0, speed, 0, 0]),
-            v=np.full(7, speed),
-            holding=held,
-        )
-        world = base.with_object_poses({"cube": RigidTransform(np.asarray(p))})
-        worlds.append(dataclasses.replace(world, robot=robot, time=0.1 * i))
-    return scenario, worlds
+@pytest.fixture
+def run(scene_yaml, hand_made_run):
+    """run(speeds, holding, cube_positions) -> (scenario, worlds) at 0.1 s steps: the cube at each
+    position, the gripper 3 cm above it, moving at the given speeds."""
+
+    def worlds_along(speeds, holding, cube_positions):
+        gripper = [np.asarray(p) + [0, 0, 0.03] for p in cube_positions]
+        cubes = [{"cube": p} for p in cube_positions]
+        return hand_made_run(scene_yaml(FIELDS, *OBJECTS), gripper, speeds, holding, cubes)
+
+    return worlds_along
 
 
-def test_a_good_place_passes_every_check():
+def test_a_good_place_passes_every_check(run):
     n = 30
     path = np.linspace([0.3, -0.2, 0.9], [0.7, -0.1, 0.745], 20).tolist() + [[0.7, -0.1, 0.745]] * 10
     speeds = [0.2] * 19 + [0.0] * 11
     holding = ["cube"] * 20 + [None] * 10
-    scenario, worlds = _run(speeds, holding, path)
+    scenario, worlds = run(speeds, holding, path)
     result = evaluate_expectations(scenario, worlds, {"laptop": 0.2}, collisions=0)
     assert result["success"], result["checks"]
     assert result["completion_time_s"] == pytest.approx(2.0)
@@ -58,10 +50,10 @@ def test_a_good_place_passes_every_check():
     assert len(worlds) == n
 
 
-def test_each_failure_is_reported():
+def test_each_failure_is_reported(run):
     path = [[0.7, -0.1, 0.9]] * 30  # released in the air, not on the table
     speeds = [0.5] * 30  # too fast, and never at rest
-    scenario, worlds = _run(speeds, ["cube"] * 10 + [None] * 20, path)
+    scenario, worlds = run(speeds, ["cube"] * 10 + [None] * 20, path)
     result = evaluate_expectations(scenario, worlds, {"laptop": 0.01}, collisions=2)
     checks = result["checks"]
     assert not result["success"]
@@ -72,8 +64,8 @@ def test_each_failure_is_reported():
     assert not checks["complete_before_end"]["ok"] and result["duration_s"] is None
 
 
-def test_tilted_held_object_fails_upright():
-    scenario, worlds = _run([0.0] * 5, ["cube"] * 5, [[0.7, -0.1, 0.9]] * 5)
+def test_tilted_held_object_fails_upright(run):
+    scenario, worlds = run([0.0] * 5, ["cube"] * 5, [[0.7, -0.1, 0.9]] * 5)
     tilted = RigidTransform(RigidTransform().rotation().MakeXRotation(np.radians(30)), [0.7, -0.1, 0.9])
     worlds[2] = worlds[2].with_object_poses({"cube": tilted})
     checks = evaluate_expectations(scenario, worlds, {}, collisions=0)["checks"]

@@ -4,71 +4,65 @@ import dataclasses
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform
 
 from dgg_drake.metrics import (
     evaluate_expectations,
     point_to_box_distance,
     speeds_in_zone,
 )
-from dgg_drake.scenario import LoadScenario, SpeedLimitExpectation
-from dgg_drake.world import World
+from dgg_drake.scenario import SpeedLimitExpectation
 
 DT = 0.1  # time step of the hand-made runs [s]
-SCENE = """
+FIELDS = """
 name: t
 duration: 3.0
-objects:
-  - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}
-  - {name: laptop, category: laptop, color: gray, size: [0.3, 0.2, 0.02], pose: {xyz: [0.8, 0.3, 0.73]}}
 language: [{time: 0.5, text: "put the cube on the table"}]
 """
+OBJECTS = (
+    "{name: cube, category: cube, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, -0.3, 0.745]}}",
+    "{name: laptop, category: laptop, color: gray, size: [0.3, 0.2, 0.02], pose: {xyz: [0.8, 0.3, 0.73]}}",
+)
 
 
-def _run(expect: str, gripper_path, speeds, holding):
-    """A scenario with `expect` and worlds at DT steps: the gripper along `gripper_path`, moving
-    along +x at `speeds`, holding what `holding` says (a held cube hangs 3 cm below the gripper)."""
-    scenario = LoadScenario(data=SCENE + "expect: " + expect + "\n")
-    base = World.from_scenario(scenario)
-    worlds = []
-    for i, (p, speed, held) in enumerate(zip(gripper_path, speeds, holding)):
-        robot = dataclasses.replace(
-            base.robot,
-            X_WG=RigidTransform(np.asarray(p, dtype=float)),
-            V_WG=np.array([0, 0, 0, speed, 0, 0.0]),
-            v=np.full(7, speed),
-            holding=held,
-        )
-        world = base
-        if held == "cube":
-            world = base.with_object_poses({"cube": RigidTransform(np.asarray(p, dtype=float) - [0, 0, 0.03])})
-        worlds.append(dataclasses.replace(world, robot=robot, time=DT * i))
-    return scenario, worlds
+@pytest.fixture
+def run(scene_yaml, hand_made_run):
+    """run(expect, gripper_path, speeds, holding) -> (scenario, worlds): a scenario with `expect` and
+    worlds at DT steps: the gripper along `gripper_path`, moving along +x at `speeds`, holding what
+    `holding` says (a held cube hangs 3 cm below the gripper)."""
+
+    def worlds_along(expect: str, gripper_path, speeds, holding):
+        text = scene_yaml(FIELDS + "expect: " + expect + "\n", *OBJECTS)
+        cubes = [
+            {"cube": np.asarray(p, dtype=float) - [0, 0, 0.03]} if held == "cube" else None
+            for p, held in zip(gripper_path, holding)
+        ]
+        return hand_made_run(text, gripper_path, speeds, holding, cubes, dt=DT)
+
+    return worlds_along
 
 
 FAR = [0.4, -0.4, 1.0]  # 0.4 m from the laptop's nearest face, at least
 NEAR_LAPTOP = [0.8, 0.3, 0.8]  # 6 cm above the laptop
 
 
-def test_a_speed_zone_the_hand_never_entered_is_not_tested_and_not_passed():
+def test_a_speed_zone_the_hand_never_entered_is_not_tested_and_not_passed(run):
     expect = (
         "{speed_limit: {max_mps: 0.1, near: laptop, within_m: 0.1}, collision_free: false, complete_before_end: false}"
     )
-    scenario, worlds = _run(expect, [FAR] * 10, [0.5] * 10, [None] * 10)
+    scenario, worlds = run(expect, [FAR] * 10, [0.5] * 10, [None] * 10)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     check = result["checks"]["speed_limit"]
     assert check == {"ok": False, "tested": False, "max_speed_mps": None, "samples_in_zone": 0}
     assert result["success"] is False
 
 
-def test_the_zone_filter_keeps_the_samples_inside_only():
+def test_the_zone_filter_keeps_the_samples_inside_only(run):
     # Fast (0.5 m/s) outside the zone, slow (0.08 m/s) in it: the check sees 0.08 only.
     expect = (
         "{speed_limit: {max_mps: 0.1, near: laptop, within_m: 0.1}, collision_free: false, complete_before_end: false}"
     )
     path = [FAR] * 5 + [NEAR_LAPTOP] * 3 + [FAR] * 2
-    scenario, worlds = _run(expect, path, [0.5] * 5 + [0.08] * 3 + [0.5] * 2, [None] * 10)
+    scenario, worlds = run(expect, path, [0.5] * 5 + [0.08] * 3 + [0.5] * 2, [None] * 10)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     check = result["checks"]["speed_limit"]
     assert check == {"ok": True, "tested": True, "max_speed_mps": 0.08, "samples_in_zone": 3}
@@ -81,17 +75,17 @@ def test_the_zone_filter_keeps_the_samples_inside_only():
     assert speeds_in_zone(worlds, dataclasses.replace(zone, within_m=gap - 1e-6)) == []
 
 
-def test_upright_is_not_tested_when_nothing_was_held():
+def test_upright_is_not_tested_when_nothing_was_held(run):
     expect = "{upright: {tolerance_deg: 10}, collision_free: false, complete_before_end: false}"
-    scenario, worlds = _run(expect, [FAR] * 4, [0.0] * 4, [None] * 4)
+    scenario, worlds = run(expect, [FAR] * 4, [0.0] * 4, [None] * 4)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     assert result["checks"]["upright"] == {"ok": False, "tested": False, "worst_tilt_deg": None}
     assert not result["success"]
 
 
-def test_success_needs_every_asked_check_tested_and_passed():
+def test_success_needs_every_asked_check_tested_and_passed(run):
     expect = "{upright: {tolerance_deg: 10}, collision_free: true, complete_before_end: true}"
-    scenario, worlds = _run(expect, [FAR] * 6, [0.0] * 6, ["cube"] * 6)
+    scenario, worlds = run(expect, [FAR] * 6, [0.0] * 6, ["cube"] * 6)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
     assert {name: (c["ok"], c["tested"]) for name, c in result["checks"].items()} == {
         "upright": (True, True),
