@@ -329,7 +329,7 @@ VIEW_PHRASES = {
 }
 """Afterthoughts that say whose view a relation or selector is in ("behind the cup, from where I'm standing")."""
 
-REGION_HEAD_WORDS = frozenset(
+REGION_WORDS = frozenset(
     {
         "left",
         "right",
@@ -345,16 +345,12 @@ REGION_HEAD_WORDS = frozenset(
         "edge",
         "corner",
         "rear",
-        "side",
-        "end",
-        "part",
-        "area",
-        "border",
-        "rim",
-        "corners",
-        "edges",
     }
 )
+"""Words that name where on the table a region is ("the left side", "the far edge", "the middle")."""
+REGION_NOUNS = frozenset({"side", "edge", "end", "corner", "part", "area", "border", "rim", "corners", "edges"})
+"""Nouns of a part of the table ("side", "edge", "corner")."""
+REGION_HEAD_WORDS = REGION_WORDS | REGION_NOUNS
 """Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
 only such a phrase is offered the table regions as groundings (which region is learned)."""
 

@@ -33,25 +33,8 @@ def _is_of_phrase(pp: PhraseNode) -> bool:
 _SIDE_WORDS = frozenset({"left", "right", "front", "back"})
 _OWNER_NOUNS = frozenset({"robot", "person", "speaker", "user", "human"})
 """Possessors of a perspective: "the robot's left"."""
-_REGION_WORDS = frozenset(
-    {
-        "left",
-        "right",
-        "front",
-        "back",
-        "top",
-        "bottom",
-        "middle",
-        "center",
-        "centre",
-        "far",
-        "near",
-        "edge",
-        "corner",
-        "rear",
-    }
-)
-_REGION_NOUNS = frozenset({"side", "edge", "end", "corner", "part", "area", "border", "rim", "corners", "edges"})
+_REGION_WORDS = lexicon.REGION_WORDS
+_REGION_NOUNS = lexicon.REGION_NOUNS
 _ALONE_PHRASES = (("off", "by", "itself"), ("on", "its", "own"), ("by", "itself"), ("all", "alone"), ("alone",))
 _SIZE_ADJECTIVES = frozenset(
     {"big", "large", "small", "tiny", "huge", "little", "tall", "short", "flat", "lone", "isolated", "lonely"}
