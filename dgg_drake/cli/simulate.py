@@ -28,6 +28,17 @@ in a browser and press play in the Animation controls.
 """
 
 
+def _add_planning_latency(parser) -> None:
+    """--planning-latency SECONDS, which simulate and live share."""
+    parser.add_argument(
+        "--planning-latency",
+        type=_non_negative_float,
+        metavar="SECONDS",
+        help="each plan takes effect this long after its request (reproducible runs); "
+        "default: the plan's measured wall time",
+    )
+
+
 def _add_simulate(subparsers) -> None:
     parser = _subparser(
         subparsers,
@@ -51,13 +62,7 @@ def _add_simulate(subparsers) -> None:
         metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
-    parser.add_argument(
-        "--planning-latency",
-        type=_non_negative_float,
-        metavar="SECONDS",
-        help="each plan takes effect this long after its request (reproducible runs); "
-        "default: the plan's measured wall time",
-    )
+    _add_planning_latency(parser)
     parser.add_argument(
         "--physics",
         action=argparse.BooleanOptionalAction,
@@ -210,13 +215,7 @@ def _add_live(subparsers) -> None:
         help="target real-time rate (default: %(default)s; 0: as fast as possible)",
     )
     parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
-    parser.add_argument(
-        "--planning-latency",
-        type=_non_negative_float,
-        metavar="SECONDS",
-        help="each plan takes effect this long after its request (reproducible runs); "
-        "default: the plan's measured wall time",
-    )
+    _add_planning_latency(parser)
     parser.set_defaults(run=_run_live)
 
 
