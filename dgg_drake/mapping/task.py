@@ -1,5 +1,6 @@
 """The task state that commands compose into, and how it changes: a command applied
-(apply_instructions), the gripper arriving (advance_task), a plan failing (on_plan_failed).
+(apply_instructions), the gripper arriving (advance_task), a plan failing (on_plan_failed), a grasp
+closing on nothing (on_grasp_failed).
 Every function returns a new, immutable TaskState."""
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ RETREAT_HEIGHT = 0.08
 5 cm object, and a held object its support, by the planner's margin (docs/design.md, Mapping)."""
 MAX_SPOT_RETRIES = 3  # a place whose plan fails tries this many other spots
 MAX_PLAN_RETRIES = 2  # a pick whose plan fails pauses and tries again this many times
+MAX_GRASP_RETRIES = 2  # a grasp that closes on nothing is tried again this many times
 
 
 @dataclass(frozen=True)
@@ -47,7 +49,8 @@ class Task:
     Attributes:
         kind: "pick", "place", "move", "stop" or "retreat" (the hand rising after a grasp or a
             release).
-        object: pick: what to grasp; place: what is placed (the held object).
+        object: pick: what to grasp; place: what is placed (the held object); retreat: the object
+            whose grasp failed, when rising off it (on_grasp_failed), else None.
         support: place: what it is put on.
         goal: (3,) where gripper_link's origin must go [m], world frame.
         spot: place: (3,) where the placed object's centre goes [m].
@@ -81,6 +84,7 @@ class TaskState:
         done: Number of tasks completed; last_event: a short description of the latest change.
         failed_spots: Place spots whose plans failed (not tried again).
         plan_retries: How often the current pick has paused to try again after a failed plan.
+        grasp_retries: How often the current pick has been tried again after its grasp failed.
     """
 
     sequence: int = 0
@@ -102,6 +106,7 @@ class TaskState:
     last_event: str = ""
     failed_spots: tuple = ()
     plan_retries: int = 0
+    grasp_retries: int = 0
 
     @staticmethod
     def initial(world: World) -> TaskState:
@@ -123,7 +128,7 @@ def apply_instructions(state: TaskState, instructions, world: World) -> TaskStat
         new = _apply(new, instruction, world)
     if new is state:
         return state
-    return _with_parameters(dataclasses.replace(new, plan_retries=0), world)
+    return _with_parameters(dataclasses.replace(new, plan_retries=0, grasp_retries=0), world)
 
 
 def _apply(state: TaskState, ins: Instruction, world: World) -> TaskState:
@@ -410,7 +415,8 @@ def advance_task(state: TaskState, world: World) -> TaskState:
 def on_plan_failed(state: TaskState, world: World) -> TaskState:
     """The task state after the planner could not plan the current task.
 
-    A move (or a retreat) is dropped and what it interrupted resumes; a place tries another free
+    A move (or a retreat) is dropped and what it interrupted resumes, except the hand rising off a
+    grasp that failed, after which the robot holds still; a place tries another free
     spot (at most MAX_SPOT_RETRIES); a pick pauses (brakes where it is, rather than carry on along
     the old plan, which may lead to an object the person just refused) and tries again from rest
     (at most MAX_PLAN_RETRIES); a stop stays as it is.
@@ -418,6 +424,14 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
     task = state.current
     if task is None:
         return state
+    if task.kind == "retreat" and task.object is not None:  # rising off a grasp that failed
+        new = dataclasses.replace(
+            state,
+            current=None,
+            queue=(),
+            last_event=f"could not grasp {task.object}, nor rise away from it; holding still",
+        )
+        return _with_parameters(new, world)
     if task.kind in ("move", "retreat"):
         new = dataclasses.replace(
             state, current=state.suspended, suspended=None, last_event=f"could not {task.kind}; going on"
@@ -454,6 +468,45 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
         )
         return _with_parameters(new, world)
     return state
+
+
+def on_grasp_failed(state: TaskState, world: World, obj: str, reason: str) -> TaskState:
+    """The task state after the fingers closed on nothing when grasping `obj` (objects as bodies:
+    the object was not between the pads, e.g. the hand pushed it on the way down).
+
+    Nothing is held. The hand rises by RETREAT_HEIGHT off the object (a retreat naming it) and then
+    picks `obj` again where it now is, with the place that was to follow still queued (at most
+    MAX_GRASP_RETRIES times); after that, or when the hand cannot rise from it (on_plan_failed), the
+    robot holds still and says why. A failure of an earlier grasp than the one in force is ignored.
+    """
+    if state.holding != obj:
+        return state
+    task = state.current
+    queue = state.queue
+    if task is not None and task.kind == "place" and task.object == obj:
+        queue = (Task("place", object=obj, support=task.support), *queue)
+    if state.grasp_retries >= MAX_GRASP_RETRIES:
+        new = dataclasses.replace(
+            state,
+            current=None,
+            queue=(),
+            suspended=None,
+            holding=None,
+            last_event=f"could not grasp {obj} ({reason}) in {state.grasp_retries + 1} tries; holding still",
+        )
+        return _with_parameters(new, world)
+    lift = Task("retreat", object=obj, goal=world.robot.gripper_position + [0.0, 0.0, RETREAT_HEIGHT])
+    new = dataclasses.replace(
+        state,
+        current=lift,
+        suspended=None,
+        queue=(Task("pick", object=obj, goal=grasp_position(world.object(obj))), *queue),
+        holding=None,
+        done=state.done - 1,  # the pick counted as done on arrival is not
+        grasp_retries=state.grasp_retries + 1,
+        last_event=f"the grasp of {obj} failed ({reason}); trying again",
+    )
+    return _with_parameters(new, world)
 
 
 def _start_queued(state: TaskState, task: Task, world: World, just_grasped: str | None) -> TaskState:
