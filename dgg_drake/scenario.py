@@ -378,8 +378,8 @@ def _base_overlap_depth(obj: SceneObject, base_pose: Pose) -> float:
 def _boxes(obj: SceneObject) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
     """(name, centre, half extents, rotation) in the world of each solid box of the object: its own
     box, or a container's floor and walls (world.WorldObject.obstacle_boxes)."""
-    whole = WorldObject(obj.name, obj.category, obj.color, np.asarray(obj.size, dtype=float),
-                        obj.pose.to_rigid_transform(), shape=obj.shape)  # fmt: skip
+    size = np.asarray(obj.size, dtype=float)
+    whole = WorldObject(obj.name, obj.category, obj.color, size, obj.pose.to_rigid_transform(), shape=obj.shape)
     return [(b.name, b.position, 0.5 * np.asarray(b.size), b.X_WO.rotation().matrix()) for b in whole.obstacle_boxes()]
 
 

@@ -128,6 +128,11 @@ class WorldObject:
             ("wall_y-", RigidTransform([0.0, -0.5 * (sy - w), z]), np.array([sx - 2 * w, w, height])),
         )
 
+    def part_name(self, part: str) -> str:
+        """The name of one of collision_boxes()' boxes as geometry: the object's name for its whole
+        box (part ""), else "<object>/<part>" ("bowl/wall_x+")."""
+        return self.name + PART_SEPARATOR + part if part else self.name
+
     def obstacle_boxes(self, floor_below: float = 0.0) -> tuple[WorldObject, ...]:
         """The object as solid boxes in the world: itself when it is solid; a container's floor
         (named as the container, so that what rests in it rests on its floor) and its walls (named
@@ -144,7 +149,7 @@ class WorldObject:
             if part == "floor" and floor_below > 0:
                 X_OP = X_OP.multiply(RigidTransform([0.0, 0.0, -0.5 * floor_below]))
                 size = size + np.array([0.0, 0.0, floor_below])
-            name = self.name + PART_SEPARATOR + part if part != "floor" else self.name
+            name = self.part_name(part) if part != "floor" else self.name
             out.append(WorldObject(name, self.category, self.color, size, self.X_WO.multiply(X_OP), shape="box"))
         return tuple(out)
 

@@ -243,7 +243,7 @@ class ClearanceMonitor(LeafSystem):
         for obj in self._objects:
             frame = self._geometry.RegisterFrame(source, GeometryFrame("object_" + obj.name))
             for part, X_OP, size in obj.collision_boxes():
-                instance = GeometryInstance(X_OP, Box(*size), obj.name + (f"/{part}" if part else ""))
+                instance = GeometryInstance(X_OP, Box(*size), obj.part_name(part))
                 instance.set_proximity_properties(ProximityProperties())
                 new_id = self._geometry.RegisterGeometry(source, frame, instance)
                 self._part_of[new_id] = ("object", obj.name)

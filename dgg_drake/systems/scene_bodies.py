@@ -182,9 +182,7 @@ def AddSceneBodies(
         )
         shape = WorldObject(obj.name, obj.category, obj.color, size, RigidTransform(), shape=obj.shape)
         parts = tuple(
-            plant.RegisterCollisionGeometry(
-                body, X_OP, Box(*part_size), obj.name + (f"/{part}" if part else ""), properties
-            )
+            plant.RegisterCollisionGeometry(body, X_OP, Box(*part_size), shape.part_name(part), properties)
             for part, X_OP, part_size in shape.collision_boxes()
         )
         boxes.extend(parts)

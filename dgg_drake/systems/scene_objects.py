@@ -146,7 +146,7 @@ class SceneObjects(LeafSystem):
             # planner, the monitor and the metrics measure); what a person sees is its shape inside
             # them (visual_shapes).
             for part, X_OP, size in obj.collision_boxes():
-                geometry = GeometryInstance(X_OP, Box(*size), obj.name + (f"/{part}" if part else ""))
+                geometry = GeometryInstance(X_OP, Box(*size), obj.part_name(part))
                 geometry.set_proximity_properties(ProximityProperties())
                 self.geometry_ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
             color = MakePhongIllustrationProperties(np.array(COLOR_RGBA[obj.color]))
