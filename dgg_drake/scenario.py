@@ -100,6 +100,11 @@ class SceneObject:
     mass: float | None = None  # [kg]; None: the category's typical mass scaled by volume
     shape: str | None = None  # "box", "cylinder" or "container" (open: a floor and walls); None: by category
 
+    @property
+    def body_shape(self) -> str:
+        """`shape`, or its category's when the file gives none (vocabulary.default_body_shape)."""
+        return self.shape if self.shape is not None else default_body_shape(self.category)
+
 
 @dataclass
 class LanguageEvent:
@@ -352,7 +357,7 @@ def _validate(s: Scenario) -> None:
 
 
 def _is_container(obj: SceneObject) -> bool:
-    return (obj.shape or default_body_shape(obj.category)) == "container"
+    return obj.body_shape == "container"
 
 
 def _check_pose(pose: Pose, path: str) -> None:
@@ -379,7 +384,7 @@ def _boxes(obj: SceneObject) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarr
     """(name, centre, half extents, rotation) in the world of each solid box of the object: its own
     box, or a container's floor and walls (world.WorldObject.obstacle_boxes)."""
     size = np.asarray(obj.size, dtype=float)
-    whole = WorldObject(obj.name, obj.category, obj.color, size, obj.pose.to_rigid_transform(), shape=obj.shape)
+    whole = WorldObject(obj.name, obj.category, obj.color, size, obj.pose.to_rigid_transform(), shape=obj.body_shape)
     return [(b.name, b.position, 0.5 * np.asarray(b.size), b.X_WO.rotation().matrix()) for b in whole.obstacle_boxes()]
 
 

@@ -18,8 +18,6 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
-from dgg_drake.vocabulary import default_body_shape
-
 ARM_JOINT_NAMES = (
     "shoulder_pan_joint",
     "shoulder_lift_joint",
@@ -64,10 +62,10 @@ class WorldObject:
         color: e.g. "red" (see scenario.COLORS); "gray" and "grey" are both stored as "gray".
         size: (3,) full box extents along the object's own x, y, z axes [m].
         X_WO: Pose of the box centre in the world.
-        shape: Its body, one of vocabulary.BODY_SHAPES, or None: by its category
-            (vocabulary.default_body_shape). Collision sees the whole box of a "box" or a "cylinder"
-            (a cylinder is drawn round inside it); a "container" is a floor and four walls
-            (collision_boxes), open at the top.
+        shape: Its body, one of vocabulary.BODY_SHAPES (a scenario's objects have the scenario's
+            `shape` or their category's: scenario.SceneObject.body_shape). Collision sees the whole box
+            of a "box" or a "cylinder" (a cylinder is drawn round inside it); a "container" is a floor
+            and four walls (collision_boxes), open at the top.
     """
 
     name: str
@@ -75,16 +73,11 @@ class WorldObject:
     color: str
     size: np.ndarray
     X_WO: RigidTransform
-    shape: str | None = None
-
-    @property
-    def body_shape(self) -> str:
-        """ "box", "cylinder" or "container" (the scenario's `shape`, else the category's)."""
-        return self.shape if self.shape is not None else default_body_shape(self.category)
+    shape: str = "box"
 
     @property
     def is_container(self) -> bool:
-        return self.body_shape == "container"
+        return self.shape == "container"
 
     @property
     def wall_thickness(self) -> float:
@@ -268,7 +261,7 @@ class World:
                 color=o.color,
                 size=np.asarray(o.size, dtype=float),
                 X_WO=o.pose.to_rigid_transform(),
-                shape=getattr(o, "shape", None),
+                shape=o.body_shape,
             )
             for o in scenario.objects
         )

@@ -23,7 +23,7 @@ objects:
 """
 
 
-def obj(name, category, size, xyz, shape=None):
+def obj(name, category, size, xyz, shape="box"):
     return WorldObject(name, category, "red", np.array(size, dtype=float), RigidTransform(xyz), shape=shape)
 
 
@@ -32,7 +32,7 @@ def held_world(held):
     gripper origin)."""
     objects = (
         obj("table", "table", (0.8, 1.2, 0.72), (0.95, 0, 0.36)),
-        obj("bowl", "bowl", BOWL_SIZE, (0.72, 0.2, 0.76)),
+        obj("bowl", "bowl", BOWL_SIZE, (0.72, 0.2, 0.76), shape="container"),
         obj("plate", "plate", (0.2, 0.2, 0.02), (0.7, -0.25, 0.73)),
         held,
     )
@@ -46,7 +46,7 @@ def inside_any(boxes, point):
 
 
 def test_a_container_is_a_floor_and_four_walls_open_at_the_top():
-    bowl = obj("bowl", "bowl", BOWL_SIZE, (0.72, 0.2, 0.76))
+    bowl = obj("bowl", "bowl", BOWL_SIZE, (0.72, 0.2, 0.76), shape="container")
     assert bowl.is_container and bowl.wall_thickness == CONTAINER_WALL
     boxes = bowl.obstacle_boxes()
     assert [b.name for b in boxes] == ["bowl", "bowl/wall_x+", "bowl/wall_x-", "bowl/wall_y+", "bowl/wall_y-"]
@@ -117,7 +117,7 @@ def test_an_object_that_does_not_fit_or_a_support_that_is_no_container_is_refuse
 def test_the_scenario_says_the_shape_and_an_object_may_start_inside_a_container():
     scenario = LoadScenario(data=SCENE)  # the block rests on the bowl's floor, inside its walls
     world = World.from_scenario(scenario)
-    assert world.object("bowl").is_container and world.object("plate").body_shape == "cylinder"
+    assert world.object("bowl").is_container and world.object("plate").shape == "cylinder"
     assert rests_inside(world.object("red_block"), world.object("bowl"))
     on_the_rim = world.object("red_block").with_pose(RigidTransform([0.72, 0.2, 0.825]))
     assert not rests_inside(on_the_rim, world.object("bowl"))

@@ -6,10 +6,13 @@ from pydrake.geometry import Box, Cylinder, Role
 from pydrake.math import RigidTransform
 
 from dgg_drake.systems.scene_objects import visual_shapes
+from dgg_drake.vocabulary import default_body_shape
 from dgg_drake.world import WorldObject
 
 
 def thing(category, size, shape=None):
+    """An object of `category`, of `shape` or (None) its category's (as a scenario gives it)."""
+    shape = shape or default_body_shape(category)
     return WorldObject(category, category, "red", np.array(size), RigidTransform(), shape=shape)
 
 

@@ -268,7 +268,7 @@ def container_spot(container: WorldObject, placed: WorldObject, world: World) ->
     if not container.is_container:
         raise MappingError(
             f"cannot put something in {container.name!r}: it is not an open container (its shape is "
-            f"{container.body_shape}; a scenario entry with `shape: container` makes it one)"
+            f"{container.shape}; a scenario entry with `shape: container` makes it one)"
         )
     inner = container.inner_size
     across = float(np.hypot(placed.size[0], placed.size[1]))

@@ -180,7 +180,7 @@ def AddSceneBodies(
         AddContactMaterial(
             friction=CoulombFriction(*FRICTION.get(obj.category, DEFAULT_FRICTION)), properties=properties
         )
-        shape = WorldObject(obj.name, obj.category, obj.color, size, RigidTransform(), shape=obj.shape)
+        shape = WorldObject(obj.name, obj.category, obj.color, size, RigidTransform(), shape=obj.body_shape)
         parts = tuple(
             plant.RegisterCollisionGeometry(body, X_OP, Box(*part_size), shape.part_name(part), properties)
             for part, X_OP, part_size in shape.collision_boxes()
@@ -205,7 +205,7 @@ def AddSceneBodies(
             0.0 if fixed else mass,
             size,
             parts,
-            _SHAPES.get(obj.category) in ROUND_SHAPES or shape.body_shape == "cylinder",
+            _SHAPES.get(obj.category) in ROUND_SHAPES or shape.shape == "cylinder",
         )
         if fixed:
             plant.WeldFrames(plant.world_frame(), body.body_frame(), X_WO)

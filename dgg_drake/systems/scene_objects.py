@@ -50,12 +50,12 @@ BOWL_STAVES = 16
 
 def visual_shapes(obj: WorldObject) -> list[tuple[RigidTransform, object]]:
     """What a person sees of an object: (X_OV, Drake shape) pairs in the object's box frame O, by its
-    body shape (WorldObject.body_shape): a cylinder (cups, cans, bottles, plates), an open container
+    body shape (WorldObject.shape): a cylinder (cups, cans, bottles, plates), an open container
     (a bowl: a round floor and a ring of staves; any other: its collision floor and walls), or the
     box itself. Every shape lies inside the object's box; a container's floor and rim are where
     collision has them (WorldObject.collision_boxes), so what is put in it shows resting on its floor."""
     sx, sy, sz = (float(x) for x in obj.size)
-    shape = obj.body_shape
+    shape = obj.shape
     if shape == "cylinder":
         return [(RigidTransform(), Cylinder(0.5 * min(sx, sy), sz))]
     if shape == "container" and CATEGORY_SHAPES.get(obj.category) == "bowl":
