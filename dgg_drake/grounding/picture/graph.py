@@ -126,75 +126,58 @@ def grounding_graph(result, phrase_tree: PhraseNode | None = None) -> GroundingG
     )
 
 
-def _result_summary(result) -> dict:
-    """The fields a picture needs, from any accepted form of a result."""
-    if isinstance(result, GroundingResult):
-        return {
-            "text": result.text,
-            "understood": result.understood,
-            "reason": result.reason,
-            "probability": result.probability,
-            "dgg_ms": result.dgg_ms,
-            "parse": result.parse,
-            "cost_parameters": result.cost_parameters,
-            "clauses": [_clause_summary(c) for c in result.clauses],
-        }
-    if isinstance(result, ClauseResult):
-        return {
-            "text": result.text,
-            "understood": result.understood,
-            "reason": "",
-            "probability": result.probability,
-            "dgg_ms": None,
-            "parse": result.parse,
-            "cost_parameters": result.cost_parameters,
-            "clauses": [_clause_summary(result)],
-        }
+def result_dict(result) -> dict:
+    """The dict of `result` (a GroundingResult, a ClauseResult or the dict of their to_dict()): the one
+    form the picture and its tables read."""
+    if isinstance(result, (GroundingResult, ClauseResult)):
+        return result.to_dict()
     if isinstance(result, dict):
-        try:
-            if "clauses" in result:
-                return {
-                    "text": str(result["text"]),
-                    "understood": bool(result["understood"]),
-                    "reason": str(result.get("reason", "")),
-                    "probability": float(result["probability"]),
-                    "dgg_ms": result.get("dgg_ms"),
-                    "parse": str(result["parse"]),
-                    "cost_parameters": _cost_parameters_from_dict(result.get("cost_parameters")),
-                    "clauses": [_clause_summary_from_dict(c) for c in result["clauses"]],
-                }
-            return {
-                "text": str(result["text"]),
-                "understood": bool(result["understood"]),
-                "reason": "",
-                "probability": float(result["probability"]),
-                "dgg_ms": None,
-                "parse": str(result["parse"]),
-                "cost_parameters": _cost_parameters_from_dict(result.get("cost_parameters")),
-                "clauses": [_clause_summary_from_dict(result)],
-            }
-        except KeyError as error:
-            raise ValueError(
-                f"grounding result dict lacks the key {error}; expected the dict of "
-                "GroundingResult.to_dict() or ClauseResult.to_dict()"
-            ) from error
+        return result
     raise ValueError(
         f"cannot draw a grounding graph of a {type(result).__name__}; expected a GroundingResult, "
         "a ClauseResult or the dict of their to_dict()"
     )
 
 
-def _clause_summary(clause: ClauseResult) -> dict:
-    return {
-        "parse": clause.parse,
-        "phrases": clause.phrases,
-        "alternatives": clause.alternatives,
-        "ambiguous": clause.ambiguous,
-        "latent_key": clause.latent_key,
-    }
+def _result_summary(result) -> dict:
+    """The fields a picture needs, from any accepted form of a result."""
+    summary = _dict_summary(result_dict(result))
+    if isinstance(result, (GroundingResult, ClauseResult)):
+        summary["cost_parameters"] = result.cost_parameters  # the same H, not one rebuilt from its vector
+    return summary
 
 
-def _clause_summary_from_dict(clause: dict) -> dict:
+def _dict_summary(result: dict) -> dict:
+    try:
+        if "clauses" in result:
+            return {
+                "text": str(result["text"]),
+                "understood": bool(result["understood"]),
+                "reason": str(result.get("reason", "")),
+                "probability": float(result["probability"]),
+                "dgg_ms": result.get("dgg_ms"),
+                "parse": str(result["parse"]),
+                "cost_parameters": _cost_parameters_from_dict(result.get("cost_parameters")),
+                "clauses": [_clause_summary(c) for c in result["clauses"]],
+            }
+        return {
+            "text": str(result["text"]),
+            "understood": bool(result["understood"]),
+            "reason": "",
+            "probability": float(result["probability"]),
+            "dgg_ms": None,
+            "parse": str(result["parse"]),
+            "cost_parameters": _cost_parameters_from_dict(result.get("cost_parameters")),
+            "clauses": [_clause_summary(result)],
+        }
+    except KeyError as error:
+        raise ValueError(
+            f"grounding result dict lacks the key {error}; expected the dict of "
+            "GroundingResult.to_dict() or ClauseResult.to_dict()"
+        ) from error
+
+
+def _clause_summary(clause: dict) -> dict:
     alternatives = tuple((str(a["object"]), float(a["probability"])) for a in clause.get("alternatives", ()))
     return {
         "parse": str(clause["parse"]),

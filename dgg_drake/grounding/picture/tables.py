@@ -5,10 +5,10 @@ from __future__ import annotations
 import html
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.grounding.dgg import ClauseResult, GroundingResult
 from dgg_drake.grounding.picture.graph import (
     _result_summary,
     grounding_graph,
+    result_dict,
 )
 from dgg_drake.grounding.picture.layout import (
     _sub,
@@ -99,31 +99,12 @@ def grounding_summary_html(result) -> str:
 
 
 def _clause_fields(result) -> list[dict]:
-    if isinstance(result, GroundingResult):
-        return [_clause_dict(c) for c in result.clauses]
-    if isinstance(result, ClauseResult):
-        return [_clause_dict(result)]
-    if isinstance(result, dict):
-        clauses = result.get("clauses", [result])
-        return [
-            dict(c, alternatives=[(a["object"], a["probability"]) for a in c.get("alternatives", ())]) for c in clauses
-        ]
-    raise ValueError(f"cannot tabulate a {type(result).__name__}")
-
-
-def _clause_dict(clause: ClauseResult) -> dict:
-    return {
-        "text": clause.text,
-        "negated": clause.negated,
-        "command": clause.command,
-        "object": clause.object,
-        "alternatives": clause.alternatives,
-        "ambiguous": clause.ambiguous,
-        "relation": clause.relation,
-        "reference": clause.reference,
-        "avoid": clause.avoid,
-        "understood": clause.understood,
-    }
+    """The dict of every clause of `result` (any form result_dict accepts), alternatives as (name, p)."""
+    result = result_dict(result)
+    return [
+        dict(c, alternatives=[(a["object"], a["probability"]) for a in c.get("alternatives", ())])
+        for c in result.get("clauses", [result])
+    ]
 
 
 _COST_UNITS = {
