@@ -43,6 +43,7 @@ from dgg_drake.benchmark.tabletop import (
     random_table,
     reserved,
     rounded,
+    scene_object,
     start_gripper_position,
     within_reach,
 )
@@ -57,7 +58,6 @@ from dgg_drake.scenario import (
     ReachExpectation,
     Robot,
     Scenario,
-    SceneObject,
     SpeedLimitExpectation,
     UprightExpectation,
 )
@@ -194,6 +194,17 @@ def generate_episode(
 # --- commands ----------------------------------------------------------------------------------
 
 
+def _pick_then(first_text: str, first: TableObject, t2: float, second_text: str, second_kind: str, second: TableObject):
+    """A pick of `first` said at 0 s, then at `t2` [s] a second pick command of kind `second_kind`
+    (negate_pick: negated, about `first`; correct_pick: about the object `second`)."""
+    return (
+        CommandTruth(0.0, first_text, "pick", "pick_up", objects=(first.name,)),
+        CommandTruth(
+            t2, second_text, second_kind, "pick_up", negated=second_kind == "negate_pick", objects=(second.name,)
+        ),
+    )
+
+
 def _pick_verb(rng) -> str:
     return str(rng.choice(["pick up", "grab", "pick up", "take"]))
 
@@ -276,15 +287,7 @@ def _draw(rng, kind: str, seed: int, index: int, max_duration: float | None) -> 
             continue
     objects = scene.scene_objects()
     if held is not None:
-        objects.append(
-            SceneObject(
-                name=held.name,
-                category=held.category,
-                color=held.color,
-                size=rounded(held.size),
-                pose=Pose(xyz=[0.0, 0.0, 0.0]),
-            )
-        )
+        objects.append(scene_object(held, Pose(xyz=[0.0, 0.0, 0.0])))
     if max_duration is not None and max_duration < duration:
         duration = float(max_duration)
         commands = tuple(c for c in commands if c.time <= duration)
@@ -379,17 +382,8 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
             raise Rejected()  # "one of" means the member nearest the gripper: keep that clear
         first, other = (a, b) if da < db else (b, a)
         word = "objects" if a.category != b.category else f"{a.category}s"
-        commands = (
-            CommandTruth(0.0, f"pick up one of the {color} {word}", "pick", "pick_up", objects=(first.name,)),
-            CommandTruth(
-                t2,
-                str(rng.choice(["don't pick up that one", "don't pick that one up"])),
-                "negate_pick",
-                "pick_up",
-                negated=True,
-                objects=(first.name,),
-            ),
-        )
+        negation = str(rng.choice(["don't pick up that one", "don't pick that one up"]))
+        commands = _pick_then(f"pick up one of the {color} {word}", first, t2, negation, "negate_pick", first)
         expect.pick = PickExpectation(object=other.name)
         return commands, expect, 14.0
     if kind == "pick_correction":
@@ -397,16 +391,9 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         b, phrase_b = target()
         if _phrase(scene, a) != phrase_a:
             raise Rejected()
-        commands = (
-            CommandTruth(0.0, f"{_pick_verb(rng)} {phrase_a}", "pick", "pick_up", objects=(a.name,)),
-            CommandTruth(
-                t2,
-                f"{rng.choice(['no,', 'actually,', 'no, sorry,'])} {_pick_verb(rng)} {phrase_b}",
-                "correct_pick",
-                "pick_up",
-                objects=(b.name,),
-            ),
-        )
+        first_text = f"{_pick_verb(rng)} {phrase_a}"
+        correction = f"{rng.choice(['no,', 'actually,', 'no, sorry,'])} {_pick_verb(rng)} {phrase_b}"
+        commands = _pick_then(first_text, a, t2, correction, "correct_pick", b)
         expect.pick = PickExpectation(object=b.name)
         return commands, expect, 14.0
     if kind == "pick_and_place":

@@ -196,16 +196,14 @@ class Scene:
         ]
         for o in self.objects:
             z = t.top + o.size[2] / 2  # resting on the table top
-            objects.append(
-                SceneObject(
-                    name=o.name,
-                    category=o.category,
-                    color=o.color,
-                    size=rounded(o.size),
-                    pose=Pose(xyz=rounded([o.xy[0], o.xy[1], z]), rpy_deg=[0.0, 0.0, round(o.yaw_deg, 3)]),
-                )
-            )
+            pose = Pose(xyz=rounded([o.xy[0], o.xy[1], z]), rpy_deg=[0.0, 0.0, round(o.yaw_deg, 3)])
+            objects.append(scene_object(o, pose))
         return objects
+
+
+def scene_object(item: TableObject, pose: Pose) -> SceneObject:
+    """The scenario's object for `item` (its name, category, colour and rounded size) at `pose`."""
+    return SceneObject(name=item.name, category=item.category, color=item.color, size=rounded(item.size), pose=pose)
 
 
 def rounded(values, digits: int = 4) -> list[float]:
