@@ -193,8 +193,8 @@ def _down(node: NodeInference, outside: np.ndarray) -> None:
 
 
 def logsumexp(x: np.ndarray, axis: int | None = None) -> np.ndarray:
-    """log(sum(exp(x))) along `axis`, stable; -inf for an empty or all -inf input. (scipy's
-    version costs ~0.7 ms more per command here: its array-API checks dominate our small arrays.)"""
+    """log(sum(exp(x))) along `axis`, stable; -inf for an empty or all -inf input. (Not scipy's: its
+    array-API checks cost more than our small arrays; docs/design.md, "Grounding", 2026-12-16.)"""
     x = np.asarray(x, dtype=float)
     if x.size == 0:
         return np.float64(-np.inf) if axis is None else np.full(np.delete(x.shape, axis), -np.inf)

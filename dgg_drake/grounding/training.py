@@ -61,12 +61,8 @@ DROPOUT_KINDS = frozenset({"VP", "NOUN", "PP", "MOD", "SEL"})
 similarities of colour words teach the model that similarity means a *different* colour."""
 TAGGER_SENTENCES = 6000
 FACTOR_C = 1.0
-"""Inverse L2 strength of the factors' logistic regressions. Measured on the held-out test set
-(seed 0, training sizes 1k / 3k / 10k): C = 0.3 gave 0.934 / 0.962 / 0.963, C = 1 0.947 / 0.968 /
-0.968, C = 3 0.958 / 0.969 / 0.969 (C = 10: 0.963 at 3k). C = 3 made the 30k model ground "the cup"
-in "put it next to the cup" as the table (the destination prior outweighed the noun), so 1. Weaker
-regularisation than 0.3 lets the few examples of a rare form (a contextual "that one") move its
-word x token weights far enough."""
+"""Inverse L2 strength of the factors' logistic regressions (float > 0). Why 1: docs/design.md,
+"Grounding", factor regularisation C = 1 (2026-12-12)."""
 
 
 def static_tokens() -> dict[str, list[str]]:
