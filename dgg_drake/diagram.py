@@ -175,6 +175,24 @@ class SimulationDiagram:
         return simulator
 
 
+EXPORTED_OUTPUTS = (
+    "query_object",
+    "robot_state",
+    "body_poses",
+    "command",
+    "grounding",
+    "cost_parameters",
+    "trajectory",
+    "desired_state",
+    "world_state",
+)
+"""The Diagram's output ports, by stable name: SceneGraph's QueryObject, the Fetch's state [q; v]
+(its model instance's positions and velocities), every body's pose in W, the spoken commands
+(LanguageEventSource), the GroundingResult, the cost parameters H, the adopted trajectory, the
+tracker's desired state and the WorldState. The Diagram has no input ports: the scenario's language
+events drive it."""
+
+
 def MakeDiagram(
     scenario: Scenario,
     *,
@@ -396,6 +414,21 @@ def MakeDiagram(
             builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
         )
 
+    # The exported ports (EXPORTED_OUTPUTS), so the Diagram can be nested in a bigger one.
+    exported = {
+        "query_object": scene_graph.get_query_output_port(),
+        "robot_state": plant.get_state_output_port(robot),
+        "body_poses": plant.get_body_poses_output_port(),
+        "command": language_source.GetOutputPort("command"),
+        "grounding": grounding.GetOutputPort("grounding"),
+        "cost_parameters": mapper.GetOutputPort("cost_parameters"),
+        "trajectory": optimizer.GetOutputPort("trajectory"),
+        "desired_state": tracker.GetOutputPort("desired_state"),
+        "world_state": world_state.GetOutputPort("world_state"),
+    }
+    assert tuple(exported) == EXPORTED_OUTPUTS
+    for name, port in exported.items():
+        builder.ExportOutput(port, name)
     diagram = builder.Build()
     diagram.set_name(f"dgg_drake_{scenario.name}")
     return SimulationDiagram(
