@@ -27,6 +27,8 @@ from dgg_drake.scenario_files import (  # noqa: F401
     QUOTE_LIMIT,
     ScenarioError,
     build_typed,
+    layered,
+    named_scenario,
     quote,
     read_yaml_tree,
 )
@@ -188,12 +190,28 @@ class Scenario:
         raise KeyError(name)
 
 
-def LoadScenario(*, filename: str | Path | None = None, data: str | None = None) -> Scenario:
+def LoadScenario(
+    *,
+    filename: str | Path | None = None,
+    data: str | None = None,
+    scenario_name: str | None = None,
+    scenario_text: str | None = None,
+    defaults: Scenario | None = None,
+) -> Scenario:
     """Loads and validates a scenario from a YAML file or a YAML string.
+
+    Layers, lowest first (as manipulation's and Drake's hardware_sim's loaders do): `defaults`, the
+    file (or its entry `scenario_name`), then `scenario_text`. Mappings merge key by key; a list or
+    a value replaces the one below (`scenario_text="{robot: {torso_lift: 0.3}}"` keeps the rest of
+    `robot`; `"{objects: [...]}"` replaces every object).
 
     Args:
         filename: Path of a YAML file.
         data: YAML text (used when `filename` is None).
+        scenario_name: The file holds several scenarios, a mapping from names to scenarios: load
+            this one.
+        scenario_text: YAML text of a mapping laid over the scenario (e.g. from the command line).
+        defaults: A Scenario whose fields stand where the file and `scenario_text` say nothing.
 
     Returns:
         The validated Scenario.
@@ -204,6 +222,19 @@ def LoadScenario(*, filename: str | Path | None = None, data: str | None = None)
     if (filename is None) == (data is None):
         raise ScenarioError("LoadScenario needs exactly one of filename=... or data=...")
     tree = read_yaml_tree(filename=filename, data=data)
+    if scenario_name is not None:
+        tree = named_scenario(tree, scenario_name, str(filename) if filename is not None else "scenario")
+    if scenario_text is not None:
+        if not isinstance(tree, dict):
+            build_typed(Scenario, tree, "")  # raises: the file is not a mapping of fields
+        overrides = read_yaml_tree(data=scenario_text)
+        if not isinstance(overrides, dict):
+            raise ScenarioError(f"scenario_text must be a YAML mapping of fields, got {quote(scenario_text)}")
+        tree = layered(tree, overrides)
+    if defaults is not None:
+        if not isinstance(defaults, Scenario):
+            raise ScenarioError(f"defaults must be a Scenario, got {type(defaults).__name__}")
+        tree = layered(dataclasses.asdict(defaults), tree)
     scenario = build_typed(Scenario, tree, "")
     _validate(scenario)
     return scenario

@@ -110,6 +110,27 @@ def read_yaml_tree(*, filename: str | Path | None = None, data: str | None = Non
     return tree
 
 
+def layered(base, overrides):
+    """`overrides` laid over `base` (plain YAML data): mappings merge key by key, recursively; any
+    other value (a list, a scalar) in `overrides` replaces the one in `base`."""
+    if isinstance(base, dict) and isinstance(overrides, dict):
+        merged = dict(base)
+        for key, value in overrides.items():
+            merged[key] = layered(base[key], value) if key in base else value
+        return merged
+    return overrides
+
+
+def named_scenario(tree, name: str, source: str):
+    """The scenario called `name` in a file that holds several (a mapping from names to scenarios)."""
+    if not isinstance(tree, dict) or not all(isinstance(v, dict) for v in tree.values()):
+        raise ScenarioError(f"{source}: scenario_name {name!r} given, but the file is not a mapping of named scenarios")
+    if name not in tree:
+        names = ", ".join(sorted(str(k) for k in tree))
+        raise ScenarioError(f"{source} holds no scenario named {name!r}; it holds: {names}")
+    return tree[name]
+
+
 def _read_scenario_file(path: Path) -> str:
     """The text of a scenario file, refusing what is not a regular, small UTF-8 file."""
     try:

@@ -39,6 +39,24 @@ def _add_planning_latency(parser) -> None:
     )
 
 
+def _add_scenario_layers(parser) -> None:
+    """--scenario-name and --scenario-text, which simulate and live share (LoadScenario's layers)."""
+    parser.add_argument(
+        "--scenario-name", metavar="NAME", help="the file holds several scenarios by name: run this one"
+    )
+    parser.add_argument(
+        "--scenario-text",
+        metavar="YAML",
+        help='a YAML mapping laid over the scenario, e.g. "{duration: 5, robot: {torso_lift: 0.3}}"',
+    )
+
+
+def _load_scenario(args):
+    from dgg_drake.scenario import LoadScenario
+
+    return LoadScenario(filename=args.scenario, scenario_name=args.scenario_name, scenario_text=args.scenario_text)
+
+
 def _add_simulate(subparsers) -> None:
     parser = _subparser(
         subparsers,
@@ -63,6 +81,7 @@ def _add_simulate(subparsers) -> None:
         help="simulate this long instead of the scenario's duration",
     )
     _add_planning_latency(parser)
+    _add_scenario_layers(parser)
     parser.add_argument(
         "--physics",
         action=argparse.BooleanOptionalAction,
@@ -137,7 +156,7 @@ def _tell_story(args, run, report_text: str) -> int:
 
 def _run_simulate(args) -> int:
     from dgg_drake.output_files import StagedOutputs, check_output_dir, check_output_file
-    from dgg_drake.scenario import LoadScenario, check_duration
+    from dgg_drake.scenario import check_duration
     from dgg_drake.simulation import RunScenario
 
     outputs = [(args.report, "--report"), (args.html, "--html")]
@@ -150,7 +169,7 @@ def _run_simulate(args) -> int:
         check_output_dir(args.plots, "--plots", inputs=[args.scenario])
     if args.duration is not None:
         check_duration(args.duration, "--duration")
-    scenario = LoadScenario(filename=args.scenario)
+    scenario = _load_scenario(args)
     meshcat = _live_meshcat(args)
     with StagedOutputs() as staged:  # nothing is replaced unless every output was written
         html = staged.file(args.html) if args.html else None
@@ -216,20 +235,21 @@ def _add_live(subparsers) -> None:
     )
     parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
     _add_planning_latency(parser)
+    _add_scenario_layers(parser)
     parser.set_defaults(run=_run_live)
 
 
 def _run_live(args) -> int:
     from dgg_drake.live import LiveSession, run_conversation
     from dgg_drake.output_files import atomic_path, check_output_file, write_text_atomic
-    from dgg_drake.scenario import LoadScenario, check_duration
+    from dgg_drake.scenario import check_duration
 
     if not args.rate >= 0:
         raise ValueError(f"--rate must be >= 0, got {args.rate}")
     for path, flag in ((args.record, "--record"), (args.report, "--report")):
         if path:
             check_output_file(path, flag, inputs=[args.scenario])
-    scenario = LoadScenario(filename=args.scenario)
+    scenario = _load_scenario(args)
     if args.duration is not None:
         scenario.duration = check_duration(args.duration, "--duration")
     meshcat = None
