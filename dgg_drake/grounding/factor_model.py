@@ -26,6 +26,7 @@ from dgg_drake.grounding.features import (
     dense_layout,
     dense_size,
 )
+from dgg_drake.grounding.not_fitted import ModelNotFittedError
 
 
 class FactorRows:
@@ -121,7 +122,7 @@ class FactorModel:
 
     def _check_fitted(self):
         if not hasattr(self, "word_token_"):
-            raise RuntimeError("FactorModel is not fitted; call fit() or load a trained model")
+            raise ModelNotFittedError("FactorModel is not fitted; call fit() or load a trained model")
 
     # -- scoring ----------------------------------------------------------------------------------
     def unary_scores(self, nf: NodeFeatures) -> np.ndarray:

@@ -22,6 +22,7 @@ import numpy as np
 from sklearn.mixture import GaussianMixture
 
 from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.grounding.not_fitted import ModelNotFittedError
 
 RELATIVE_FIELDS = (
     "collision_weight",
@@ -166,7 +167,7 @@ class LatentParameterModel:
 
     def _check_fitted(self):
         if not hasattr(self, "keys_"):
-            raise RuntimeError("LatentParameterModel is not fitted; call fit() or load a model")
+            raise ModelNotFittedError("LatentParameterModel is not fitted; call fit() or load a model")
 
     def most_probable(self, key: str) -> np.ndarray | None:
         """The mean of the most probable component for `key` ((NUM_RELATIVE,)), None if unknown."""

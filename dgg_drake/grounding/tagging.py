@@ -17,6 +17,7 @@ from nltk.tag.perceptron import PerceptronTagger
 from nltk.tokenize import NLTKWordTokenizer
 
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.not_fitted import ModelNotFittedError
 
 _WORD_TOKENIZER = NLTKWordTokenizer()
 
@@ -98,7 +99,7 @@ class Tagger:
     def tag(self, tokens: list[str]) -> list[str]:
         """One tag per token."""
         if not self._trained:
-            raise RuntimeError("the Tagger is not trained; call train() or Tagger.from_json()")
+            raise ModelNotFittedError("the Tagger is not trained; call train() or Tagger.from_json()")
         if not tokens:
             return []
         perceptron = self._perceptron
@@ -127,7 +128,7 @@ class Tagger:
     def to_json(self) -> dict:
         """Weights, tag dictionary, classes and known words as plain JSON types."""
         if not self._trained:
-            raise RuntimeError("the Tagger is not trained")
+            raise ModelNotFittedError("the Tagger is not trained")
         weights, tagdict, classes = self._perceptron.encode_json_obj()
         # Rounded weights keep the shipped file small; tags are decided by clear margins.
         weights = {f: {t: round(w, 3) for t, w in v.items() if abs(w) >= 1e-3} for f, v in weights.items()}
