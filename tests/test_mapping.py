@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
+from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH
 from dgg_drake.mapping import (
+    FINGERTIP_RELEASE_CLEARANCE,
     PLACE_HEIGHT,
     REPULSION_KEEP_OUT,
     RETREAT_HEIGHT,
@@ -67,7 +69,10 @@ def test_place_on_the_table_targets_a_free_spot_on_its_top():
     assert state.current.kind == "place" and state.current.support == "table"
     spot = state.current.spot
     top, half_height = world.object("table").top_z, 0.5 * world.object("cube").size[2]
-    assert spot[2] == pytest.approx(top + half_height + PLACE_HEIGHT)  # bottom just above the top face
+    # Released just above the top face: the cube's bottom at least PLACE_HEIGHT above it, and the
+    # fingertips of the hand it is centred in (they reach below its bottom) FINGERTIP_RELEASE_CLEARANCE.
+    assert spot[2] - half_height >= top + PLACE_HEIGHT
+    assert spot[2] == pytest.approx(top + GRIPPER_FINGERTIP_REACH + FINGERTIP_RELEASE_CLEARANCE)
     # The held cube is centred on the gripper, so the gripper goes to the spot itself.
     np.testing.assert_allclose(H.target_position, spot)
     assert H.position_weight > 0 and H.collision_weight > 0 and H.upvector_weight > 0

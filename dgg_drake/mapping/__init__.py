@@ -26,6 +26,7 @@ direction they face, +y their left), G gripper_link, O an object's box centre.
 """
 
 from dgg_drake.mapping.goals import (
+    FINGERTIP_RELEASE_CLEARANCE,
     FOOTPRINT_MARGIN,
     GRASP_CLEARANCE,
     HAND_CLEARANCE,
@@ -48,6 +49,7 @@ from dgg_drake.mapping.goals import (
     p_BShoulder_at_zero_lift,
     reachable,
     relative_spot,
+    release_height,
     repulsion_points,
     support_top_under,
     support_under,
@@ -101,6 +103,7 @@ __all__ = [
     "MAX_SPOT_RETRIES",
     "MappingError",
     "PALM_CLEARANCE",
+    "FINGERTIP_RELEASE_CLEARANCE",
     "PLACE_HEIGHT",
     "PREFERRED_REACH",
     "REACH_MAX",
@@ -134,6 +137,7 @@ __all__ = [
     "p_BShoulder_at_zero_lift",
     "reachable",
     "relative_spot",
+    "release_height",
     "repulsion_points",
     "support_top_under",
     "support_under",

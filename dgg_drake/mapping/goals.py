@@ -13,6 +13,10 @@ from dgg_drake.world import World, WorldObject
 GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
 PALM_CLEARANCE = 0.006  # the palm stays this far above a grasped object's top [m]
 PLACE_HEIGHT = 0.006  # a placed object is released with its bottom this far above the support [m]
+FINGERTIP_RELEASE_CLEARANCE = 0.004
+"""... and the fingertips of the hand that holds it at least this far above the support [m]: a block
+held centred in the hand has its bottom only 6 mm above the fingertips, so PLACE_HEIGHT alone brought
+them to the table's top (by micrometres into it with objects as bodies)."""
 FOOTPRINT_MARGIN = 0.03  # free spots keep this much room around other objects [m]
 HAND_CLEARANCE = 0.09  # ... and this much from the spot's centre, for the open fingers [m]
 REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion source [m]
@@ -88,6 +92,15 @@ def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.nd
         R_upright = np.array([[np.cos(yaw), -np.sin(yaw), 0.0], [np.sin(yaw), np.cos(yaw), 0.0], [0.0, 0.0, 1.0]])
         p_GO_W = R_upright @ (R_WO.T @ p_GO_W)
     return np.asarray(spot, dtype=float) - p_GO_W
+
+
+def release_height(placed: WorldObject, world: World) -> float:
+    """How far [m] above its support's top the centre of `placed` is when it is released: its bottom
+    PLACE_HEIGHT above the support, and the fingertips of a hand pointing down (at its grasp, see
+    gripper_goal_for) at least FINGERTIP_RELEASE_CLEARANCE above it."""
+    hand_above_centre = float(gripper_goal_for(placed, np.zeros(3), world)[2])
+    fingertips = GRIPPER_FINGERTIP_REACH - hand_above_centre + FINGERTIP_RELEASE_CLEARANCE
+    return max(0.5 * float(placed.size[2]) + PLACE_HEIGHT, fingertips)
 
 
 def direction_vector(direction: str, perspective: str, world: World) -> np.ndarray:
@@ -219,7 +232,7 @@ def free_spot(
         raise MappingError(f"{placed.name!r} does not fit on {support.name!r}")
     xs = np.arange(-half[0], half[0] + 1e-9, SPOT_GRID)
     ys = np.arange(-half[1], half[1] + 1e-9, SPOT_GRID)
-    z = support.top_z + 0.5 * placed.size[2] + PLACE_HEIGHT
+    z = support.top_z + release_height(placed, world)
     others = [o for o in world.objects if o.name not in (support.name, placed.name)]
     avoid_points = [np.asarray(s, dtype=float) for s in np.asarray(repulsion_sources).reshape(-1, 3)]
     avoid_points += [np.asarray(s, dtype=float) for s in avoid_spots]
@@ -255,7 +268,7 @@ FIT_MARGIN = 0.01
 
 def container_spot(container: WorldObject, placed: WorldObject, world: World) -> np.ndarray:
     """Where `placed`'s centre goes to rest inside an open `container` [m]: centred over its floor,
-    its bottom PLACE_HEIGHT above the floor (it drops onto it when released).
+    released at release_height above the floor (it drops onto it).
 
     It fits when its footprint at any yaw (a circle of its box's horizontal diagonal) with FIT_MARGIN
     all round lies within the container's inside (for a bowl, the circle its walls are drawn on); it
@@ -278,7 +291,7 @@ def container_spot(container: WorldObject, placed: WorldObject, world: World) ->
             f"{inner[0] * 100:.1f} x {inner[1] * 100:.1f} cm, {FIT_MARGIN * 100:.0f} cm kept to its walls)"
         )
     spot = container.position.copy()
-    spot[2] = container.floor_top_z + 0.5 * float(placed.size[2]) + PLACE_HEIGHT
+    spot[2] = container.floor_top_z + release_height(placed, world)
     if not reachable(world, spot):
         raise MappingError(f"{container.name!r} is out of the arm's reach: cannot put {placed.name!r} in it")
     return spot

@@ -12,7 +12,6 @@ import numpy as np
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.mapping.goals import (
-    PLACE_HEIGHT,
     MappingError,
     _xy_distance_to_box,
     container_spot,
@@ -22,6 +21,7 @@ from dgg_drake.mapping.goals import (
     gripper_goal_for,
     lowest_hand_height,
     relative_spot,
+    release_height,
     support_top_under,
     support_under,
 )
@@ -302,7 +302,7 @@ def _place_task(state: TaskState, ins: Instruction, world: World, placed: str) -
     if ins.reference is not None and ins.relation not in (None, "on", "onto", "in", "into", "there"):
         reference = world.object(ins.reference)
         spot = relative_spot(reference, ins.relation, ins.distance_m, ins.perspective, world, obj)
-        spot = np.array([spot[0], spot[1], support.top_z + 0.5 * obj.size[2] + PLACE_HEIGHT])
+        spot = np.array([spot[0], spot[1], support.top_z + release_height(obj, world)])
     elif _into_container(ins, support):
         spot = container_spot(support, obj, world)
     else:
