@@ -7,7 +7,8 @@ targets 8-20 cm above the table around the box. Per problem, interleaved in one 
 Ours: MotionPlanner.plan() with KTO's terms (collision as a constraint, smoothness, the terminal
 position; the time-optimal retiming under the joint velocity and acceleration limits, without the
 approach speed limit, which KTO does not have; the shipped setting's durations are printed too);
-its time is the whole plan() call.
+its time is the whole plan() call. The same with the unfold waypoint first from tucked
+(direct_first_for_empty_hand=False, the planner before that option) is summed on one line.
 
 Theirs: KTO (cubic B-spline, 10 control points) set up as Drake's examples do: start position and
 zero velocity at s=0, a PositionConstraint for the gripper at the target (the same tolerance box)
@@ -207,25 +208,31 @@ def main() -> None:
     planner = MotionPlanner(world, options)
     # The same limits as KTO's: without the approach speed limit of the last 10 cm (as shipped).
     free_planner = MotionPlanner(world, dataclasses.replace(options, approach_speed=None))
+    # As before "direct first for an empty hand": the unfold waypoint first from tucked.
+    waypoint_planner = MotionPlanner(
+        world, dataclasses.replace(options, approach_speed=None, direct_first_for_empty_hand=False)
+    )
     check_model = PlanningModel(world, options.finger_position)
     check_context = check_model.create_context()
     print(
         f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
         f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}"
     )
-    rows, shipped_durations = [], []
+    rows, shipped_durations, waypoint_rows = [], [], []
     for start_name, start in STARTS.items():
         for target in TARGETS:
             # KTO checks its whole path in one context: every object in full ("transit").
             check_model.configure(check_context, world, start, None, target, options.collision_margin)
             solve_ours(planner, world, start, target, check_model, check_context)  # warm-up
-            ours, theirs, shipped = [], [], []
+            ours, theirs, shipped, waypoint = [], [], [], []
             for _ in range(args.repeats):
                 ours.append(solve_ours(free_planner, world, start, target, check_model, check_context))
                 shipped.append(solve_ours(planner, world, start, target, check_model, check_context))
+                waypoint.append(solve_ours(waypoint_planner, world, start, target, check_model, check_context))
                 theirs.append(solve_kto(check_model, check_context, start, target, options))
             o, k = ours[-1], theirs[-1]
             shipped_durations.append(shipped[-1]["duration"] / k["duration"])
+            waypoint_rows.append((statistics.median(r["time"] for r in waypoint), waypoint[-1]))
             o_time = statistics.median(r["time"] for r in ours)
             k_time = statistics.median(r["time"] for r in theirs)
             rows.append((o_time, k_time, o, k))
@@ -250,6 +257,16 @@ def main() -> None:
             f"{sum(r[2]['duration'] for r in both) / sum(r[3]['duration'] for r in both):.2f}, "
             f"median {statistics.median(r[2]['duration'] / r[3]['duration'] for r in both):.2f}, "
             f"max {max(r[2]['duration'] / r[3]['duration'] for r in both):.2f}"
+        )
+    waypoint_both = [(w, r[3]) for (_, w), r in zip(waypoint_rows, rows) if ok(w) and ok(r[3])]
+    if waypoint_both:
+        print(
+            f"with the unfold waypoint first from tucked (before 'direct first for an empty hand'): solved "
+            f"{sum(ok(w) for _, w in waypoint_rows)}/{len(rows)}, CPU time ratio "
+            f"{sum(t for t, _ in waypoint_rows) / sum(r[1] for r in rows):.2f}, duration ratio on the "
+            f"{len(waypoint_both)} both solved: total "
+            f"{sum(w['duration'] for w, _ in waypoint_both) / sum(k['duration'] for _, k in waypoint_both):.2f}, "
+            f"median {statistics.median(w['duration'] / k['duration'] for w, k in waypoint_both):.2f}"
         )
     print(
         f"with the shipped approach speed limit (0.2 m/s over the last 10 cm): duration ratio "

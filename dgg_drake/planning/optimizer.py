@@ -20,9 +20,9 @@ How one plan is made, and where each part lives:
    collision of the robot with itself instead adds the robot's own pairs to the constraints. With
    stop_at_first_success the first guess that passes every check wins, else the best (feasible,
    converged, least violation, cheapest).
-4. A folded arm at rest (tucked, say) plans through an unfold waypoint first (planning.unfold), the
-   direct problem being the fallback, and the other way round from any start far from the ready
-   pose.
+4. A folded arm at rest (tucked, say) plans through an unfold waypoint (planning.unfold), the
+   direct problem being the fallback, after one quick direct try with an empty hand; the other
+   way round from any other start far from the ready pose.
 
 docs/design.md ("Decisions and measurements", Planner) records why each number is what it is.
 """
@@ -62,6 +62,10 @@ from dgg_drake.world import NUM_ARM_JOINTS, World
 
 MARGIN_GROWTH = 0.005
 """A collision re-solve round raises the collision margin by this much [m]."""
+DIRECT_UNFOLD_CLEARANCE = 0.001
+"""A quick direct unfold of an empty hand is kept only if its dense check's clearance is at least
+this [m]; else the unfold waypoint (a direct unfold from tucked can end with the wrist grazing
+the table, whose top the approach lowers for every link)."""
 MAX_COLLISION_SAMPLES_PER_SEGMENT = 16
 """A collision re-solve round doubles the collision sampling up to this many per segment."""
 
@@ -122,9 +126,11 @@ class MotionPlanner:
     ) -> PlanResult:
         """Optimises a trajectory from (q0, v0) for the cost parameters H.
 
-        A folded arm at rest (tucked, say) unfolds through a waypoint first (planning.unfold:
-        two legs joined into one trajectory); when that fails, and whenever a direct plan from far
-        from the ready pose fails, the other is tried.
+        A folded arm at rest (tucked, say) unfolds through a waypoint (planning.unfold: two legs
+        joined into one trajectory, at rest at the waypoint), the direct plan its fallback; with an
+        empty hand (PlannerOptions.direct_first_for_empty_hand) a quick direct plan comes first and
+        is kept if it passes clear by DIRECT_UNFOLD_CLEARANCE. Whenever a direct plan from far from
+        the ready pose fails, the waypoint is tried.
 
         Args:
             world: The scene now (object poses; if its objects, base pose or torso height differ
@@ -151,10 +157,19 @@ class MotionPlanner:
         folded_at_rest = (
             H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and goal_ik.is_folded(self.contexts, q0)
         )
+        spent = 0.0
+        if folded_at_rest and holding is None and self.options.direct_first_for_empty_hand:
+            # An empty hand's direct motion does not stop at the waypoint: one quick try first
+            # (through the ready pose, no re-solve rounds), kept only if clear of everything by
+            # DIRECT_UNFOLD_CLEARANCE (docs/design.md, "direct first for an empty hand").
+            quick = self.plan_direct(world, H, q0, v0, holding, warm_start, quick=True)
+            if quick.success and quick.min_clearance >= DIRECT_UNFOLD_CLEARANCE:
+                return quick
+            spent = quick.solve_time
         if folded_at_rest:
             unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
             if unfolded.success:
-                return unfolded
+                return replace(unfolded, solve_time=unfolded.solve_time + spent)
         direct = self.plan_direct(world, H, q0, v0, holding, warm_start)
         if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
             return direct
@@ -180,14 +195,18 @@ class MotionPlanner:
         problem = self._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], holding)
         return goal_ik.upright_configuration(self.contexts, problem)
 
-    def plan_direct(self, world, H, q0, v0, holding, warm_start, goal_configuration=None) -> PlanResult:
-        """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q."""
+    def plan_direct(
+        self, world, H, q0, v0, holding, warm_start, goal_configuration=None, quick: bool = False
+    ) -> PlanResult:
+        """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q;
+        `quick` (a folded arm's quick try): only the first initial guess, "ready" if it is in
+        options.starts, with no collision re-solve rounds."""
         started = time.perf_counter()
         if not self.model.is_compatible(world):
             self._build_model(world)
         problem, knot_times, goal, scene = self._prepare(world, H, q0, v0, holding, goal_configuration)
         name, x, evaluation, rounds, reports = self._solve_from_starts(
-            world, problem, knot_times, q0, v0, goal, warm_start
+            world, problem, knot_times, q0, v0, goal, warm_start, quick
         )
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
         trajectory, start_phase_end = self._timed(world, trajectory, problem, v0)
@@ -267,7 +286,7 @@ class MotionPlanner:
         )
         return problem, knot_times, goal, scene
 
-    def _solve_from_starts(self, world, problem: TrajectoryProblem, knot_times, q0, v0, goal, warm_start):
+    def _solve_from_starts(self, world, problem: TrajectoryProblem, knot_times, q0, v0, goal, warm_start, quick):
         """Solves from each initial guess in turn (module docstring, step 3).
 
         Returns:
@@ -278,10 +297,10 @@ class MotionPlanner:
         # A target no collision-free IK solution reaches cannot be planned to: one start and no
         # re-solve rounds give the closest sensible motion for the report, in a fraction of the time.
         unreachable = problem.target is not None and not problem.target_reachable
-        max_rounds = 0 if unreachable else options.max_collision_rounds
+        max_rounds = 0 if unreachable or quick else options.max_collision_rounds
         reports, best, best_key = [], None, None
         self_collision = False
-        starts = seeds.start_trajectories(self.contexts, knot_times, q0, v0, goal, problem)
+        starts = seeds.start_trajectories(self.contexts, knot_times, q0, v0, goal, problem, unfolding=quick)
         if warm_start is not None and warm_start.duration() > 0:
             starts = itertools.chain([("running", seeds.bent_to(warm_start, knot_times, v0, goal))], starts)
         for name, seed in starts:
@@ -335,7 +354,7 @@ class MotionPlanner:
             # says whether it certified optimality). With an unreachable target no start can pass;
             # one that passes everything else will do.
             good_enough = evaluation.feasible or (not problem.target_reachable and evaluation.feasible_but_target)
-            if (good_enough and options.stop_at_first_success) or unreachable:
+            if (good_enough and options.stop_at_first_success) or unreachable or quick:
                 break
         return (*best, reports)
 

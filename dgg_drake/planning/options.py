@@ -59,6 +59,9 @@ class PlannerOptions:
         time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
             limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
             Toppra); False keeps the optimiser's duration (stretched for "slowly").
+        direct_first_for_empty_hand: A folded arm at rest with an empty hand tries one quick
+            direct plan before the unfold waypoint (where the arm stops); False: the waypoint
+            first, as with an object in the hand.
         approach_speed: With time_optimal, the gripper's speed limit over the last 10 cm of a
             motion [m/s] (a grasp or a placement comes in at a speed a person can still
             correct: "put the cube on the table" ... "don't put it there"); None: no limit.
@@ -90,6 +93,7 @@ class PlannerOptions:
     random_seed: int = 0
     time_optimal: bool = True
     approach_speed: float | None = APPROACH_SPEED
+    direct_first_for_empty_hand: bool = True
 
     def __post_init__(self):
         if self.solver not in SOLVERS:

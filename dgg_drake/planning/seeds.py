@@ -28,10 +28,13 @@ UNFOLD_DISTANCE = 1.5
 say): the "ready" initial guess then goes through fetch.READY_ARM_POSITIONS."""
 
 
-def start_trajectories(contexts: PhaseContexts, knot_times, q0, v0, goal, problem: TrajectoryProblem):
+def start_trajectories(
+    contexts: PhaseContexts, knot_times, q0, v0, goal, problem: TrajectoryProblem, unfolding: bool = False
+):
     """Yields the initial guesses (name, trajectory on the knot times) in options.starts order.
 
-    A generator: the IK solves a start needs are only made if that start is tried.
+    A generator: the IK solves a start needs are only made if that start is tried. With
+    `unfolding` the "ready" guess applies whatever the joints' distance to the goal (a folded arm).
     """
     duration = knot_times[-1]
 
@@ -58,7 +61,7 @@ def start_trajectories(contexts: PhaseContexts, knot_times, q0, v0, goal, proble
             yield name, rest_to_rest([q0])
         elif (
             name == "ready"
-            and np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE
+            and (unfolding or np.max(np.abs(goal - q0)) > UNFOLD_DISTANCE)
             and np.max(np.abs(goal - READY_ARM_POSITIONS)) > 1e-6
         ):
             # Unfold through a ready pose over the table rather than sweep the hand low in
