@@ -276,6 +276,9 @@ class MotionPlanner:
             goal = np.array(goal_configuration, dtype=float)
             problem = replace(problem, goal=goal, fixed_goal=True)
         duration = nominal_duration(self.contexts, q0, goal, H, target, v0)
+        if self.options.time_optimal and float(np.max(np.abs(v0))) < 1e-3:
+            # Only the path's shape comes from T here (it is retimed to the limits afterwards).
+            duration *= self.options.path_duration_factor
         knot_times = np.linspace(0.0, duration, self.options.num_segments + 1)
         start_end, approach_start = self.contexts.phase_times(world, knot_times, q0, goal, scene.start_contacts)
         problem = replace(

@@ -59,6 +59,8 @@ class PlannerOptions:
         time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
             limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
             Toppra); False keeps the optimiser's duration (stretched for "slowly").
+        path_duration_factor: With time_optimal, a plan from rest is optimised over this fraction
+            of its nominal duration (planning.durations) before it is retimed: in (0, 1].
         direct_first_for_empty_hand: A folded arm at rest with an empty hand tries one quick
             direct plan before the unfold waypoint (where the arm stops); False: the waypoint
             first, as with an object in the hand.
@@ -94,6 +96,7 @@ class PlannerOptions:
     time_optimal: bool = True
     approach_speed: float | None = APPROACH_SPEED
     direct_first_for_empty_hand: bool = True
+    path_duration_factor: float = 1.0
 
     def __post_init__(self):
         if self.solver not in SOLVERS:
@@ -116,5 +119,7 @@ class PlannerOptions:
         for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")
+        if not 0 < self.path_duration_factor <= 1:
+            raise ValueError(f"PlannerOptions.path_duration_factor must be in (0, 1], got {self.path_duration_factor}")
         if not 0 < self.min_duration <= self.max_duration:
             raise ValueError("PlannerOptions needs 0 < min_duration <= max_duration")
