@@ -28,6 +28,35 @@ in a browser and press play in the Animation controls.
 """
 
 
+def _add_planning_latency(parser) -> None:
+    """--planning-latency SECONDS, which simulate and live share."""
+    parser.add_argument(
+        "--planning-latency",
+        type=_non_negative_float,
+        metavar="SECONDS",
+        help="each plan takes effect this long after its request (reproducible runs); "
+        "default: the plan's measured wall time",
+    )
+
+
+def _add_scenario_layers(parser) -> None:
+    """--scenario-name and --scenario-text, which simulate and live share (LoadScenario's layers)."""
+    parser.add_argument(
+        "--scenario-name", metavar="NAME", help="the file holds several scenarios by name: run this one"
+    )
+    parser.add_argument(
+        "--scenario-text",
+        metavar="YAML",
+        help='a YAML mapping laid over the scenario, e.g. "{duration: 5, robot: {torso_lift: 0.3}}"',
+    )
+
+
+def _load_scenario(args):
+    from dgg_drake.scenario import LoadScenario
+
+    return LoadScenario(filename=args.scenario, scenario_name=args.scenario_name, scenario_text=args.scenario_text)
+
+
 def _add_simulate(subparsers) -> None:
     parser = _subparser(
         subparsers,
@@ -51,13 +80,8 @@ def _add_simulate(subparsers) -> None:
         metavar="SECONDS",
         help="simulate this long instead of the scenario's duration",
     )
-    parser.add_argument(
-        "--planning-latency",
-        type=_non_negative_float,
-        metavar="SECONDS",
-        help="each plan takes effect this long after its request (reproducible runs); "
-        "default: the plan's measured wall time",
-    )
+    _add_planning_latency(parser)
+    _add_scenario_layers(parser)
     parser.add_argument(
         "--physics",
         action=argparse.BooleanOptionalAction,
@@ -132,7 +156,7 @@ def _tell_story(args, run, report_text: str) -> int:
 
 def _run_simulate(args) -> int:
     from dgg_drake.output_files import StagedOutputs, check_output_dir, check_output_file
-    from dgg_drake.scenario import LoadScenario, check_duration
+    from dgg_drake.scenario import check_duration
     from dgg_drake.simulation import RunScenario
 
     outputs = [(args.report, "--report"), (args.html, "--html")]
@@ -145,7 +169,7 @@ def _run_simulate(args) -> int:
         check_output_dir(args.plots, "--plots", inputs=[args.scenario])
     if args.duration is not None:
         check_duration(args.duration, "--duration")
-    scenario = LoadScenario(filename=args.scenario)
+    scenario = _load_scenario(args)
     meshcat = _live_meshcat(args)
     with StagedOutputs() as staged:  # nothing is replaced unless every output was written
         html = staged.file(args.html) if args.html else None
@@ -210,27 +234,22 @@ def _add_live(subparsers) -> None:
         help="target real-time rate (default: %(default)s; 0: as fast as possible)",
     )
     parser.add_argument("--no-meshcat", action="store_true", help="no live Meshcat (e.g. in a test)")
-    parser.add_argument(
-        "--planning-latency",
-        type=_non_negative_float,
-        metavar="SECONDS",
-        help="each plan takes effect this long after its request (reproducible runs); "
-        "default: the plan's measured wall time",
-    )
+    _add_planning_latency(parser)
+    _add_scenario_layers(parser)
     parser.set_defaults(run=_run_live)
 
 
 def _run_live(args) -> int:
     from dgg_drake.live import LiveSession, run_conversation
     from dgg_drake.output_files import atomic_path, check_output_file, write_text_atomic
-    from dgg_drake.scenario import LoadScenario, check_duration
+    from dgg_drake.scenario import check_duration
 
     if not args.rate >= 0:
         raise ValueError(f"--rate must be >= 0, got {args.rate}")
     for path, flag in ((args.record, "--record"), (args.report, "--report")):
         if path:
             check_output_file(path, flag, inputs=[args.scenario])
-    scenario = LoadScenario(filename=args.scenario)
+    scenario = _load_scenario(args)
     if args.duration is not None:
         scenario.duration = check_duration(args.duration, "--duration")
     meshcat = None

@@ -22,6 +22,7 @@ import numpy as np
 from sklearn.mixture import GaussianMixture
 
 from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.grounding.not_fitted import ModelNotFittedError
 
 RELATIVE_FIELDS = (
     "collision_weight",
@@ -166,7 +167,7 @@ class LatentParameterModel:
 
     def _check_fitted(self):
         if not hasattr(self, "keys_"):
-            raise RuntimeError("LatentParameterModel is not fitted; call fit() or load a model")
+            raise ModelNotFittedError("LatentParameterModel is not fitted; call fit() or load a model")
 
     def most_probable(self, key: str) -> np.ndarray | None:
         """The mean of the most probable component for `key` ((NUM_RELATIVE,)), None if unknown."""
@@ -233,7 +234,7 @@ def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[st
         relative: (NUM_RELATIVE,) in RELATIVE_FIELDS order.
         clause: The clause's result fields: command, object, reference, relation, direction
             (with "direction_vector_W"), distance_m.
-        scene: The groundings.Scene (positions in W).
+        scene: The scene.Scene (positions in W).
         avoid: Names of objects to put repulsion sources on.
     Returns:
         CostParameters with target_position, repulsion sources, up-vector and speed set.
