@@ -99,27 +99,32 @@ class PlannerOptions:
     path_duration_factor: float = 1.0
 
     def __post_init__(self):
-        if self.solver not in SOLVERS:
-            raise ValueError(f"PlannerOptions.solver={self.solver!r}; expected one of {SOLVERS}")
-        if self.collision_mode not in COLLISION_MODES:
-            raise ValueError(
-                f"PlannerOptions.collision_mode={self.collision_mode!r}; expected one of {COLLISION_MODES}"
-            )
+        for name, choices in _CHOICES.items():
+            if getattr(self, name) not in choices:
+                raise ValueError(f"PlannerOptions.{name}={getattr(self, name)!r}; expected one of {choices}")
         unknown = [s for s in self.starts if s not in START_NAMES]
         if unknown or not self.starts:
             raise ValueError(f"PlannerOptions.starts={self.starts!r}; expected a non-empty tuple of {START_NAMES}")
-        if self.num_segments < 2:
-            raise ValueError(f"PlannerOptions.num_segments must be >= 2, got {self.num_segments}")
-        if self.samples_per_segment < 2 or self.samples_per_segment % 2:
+        for name, (holds, rule) in _BOUNDS.items():
+            if not holds(getattr(self, name)):
+                raise ValueError(f"PlannerOptions.{name} must be {rule}, got {getattr(self, name)!r}")
+        if not self.min_duration <= self.max_duration:
             raise ValueError(
-                f"PlannerOptions.samples_per_segment must be even and >= 2, got {self.samples_per_segment}"
+                f"PlannerOptions needs min_duration <= max_duration, got {self.min_duration} > {self.max_duration}"
             )
-        if self.collision_margin < 0 or self.target_tolerance <= 0:
-            raise ValueError("PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0")
-        for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")
-        if not 0 < self.path_duration_factor <= 1:
-            raise ValueError(f"PlannerOptions.path_duration_factor must be in (0, 1], got {self.path_duration_factor}")
-        if not 0 < self.min_duration <= self.max_duration:
-            raise ValueError("PlannerOptions needs 0 < min_duration <= max_duration")
+
+
+_CHOICES = {"solver": SOLVERS, "collision_mode": COLLISION_MODES}
+"""The options that name one of a few choices, and the choices."""
+_BOUNDS = {
+    "num_segments": (lambda v: v >= 2, ">= 2"),
+    "samples_per_segment": (lambda v: v >= 2 and v % 2 == 0, "even and >= 2"),
+    "collision_margin": (lambda v: v >= 0, ">= 0"),
+    "target_tolerance": (lambda v: v > 0, "> 0"),
+    "collision_sample_spacing": (lambda v: v > 0, "> 0"),
+    "check_time_step": (lambda v: v > 0, "> 0"),
+    "check_spacing": (lambda v: v > 0, "> 0"),
+    "path_duration_factor": (lambda v: 0 < v <= 1, "in (0, 1]"),
+    "min_duration": (lambda v: v > 0, "> 0"),
+}
+"""The numeric options' constraints: name -> (test, the rule as the error states it)."""
