@@ -9,7 +9,8 @@ guess that won and the motion's duration.
 
 A random start is drawn uniformly inside the limits (the continuous roll joints in [-pi, pi))
 and kept only if the arm, and the object the scenario holds (in the simulation's grasp), is at
-least START_CLEARANCE from everything, itself included: a pose the robot could really rest in.
+least START_CLEARANCE from everything, itself included: a pose the robot could really rest in
+(and, where the scenario keeps the held object upright, one that holds it upright).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from tqdm import tqdm
 
 from dgg_drake.fetch import READY_ARM_POSITIONS, TUCKED_ARM_POSITIONS
 from dgg_drake.grounding.commands import initial_world
+from dgg_drake.metrics import tilt_deg
 from dgg_drake.output_files import write_text_atomic
 from dgg_drake.planning.model import PlanningModel
 from dgg_drake.scenario import LoadScenario, Scenario
@@ -36,6 +38,10 @@ STARTS_PLANNING_LATENCY = 0.3
 START_CLEARANCE = 0.03
 """A random start keeps every link and the held object this far from everything [m] (twice the
 planner's 1.5 cm margin: a start inside the margin is a start contact, not a resting pose)."""
+START_UPRIGHT_TILT_DEG = 5.0
+"""A random start of a scenario that expects the held object upright holds it this upright [deg]
+(in the simulation's grasp, systems.scene_objects.start_grasp): "keep it upright" is said of a cup
+that is upright, and a cup held tilted in a random pose would have spilled before the command."""
 MAX_DRAWS = 2000
 """Random configurations drawn per start before giving up."""
 NAMED_STARTS = {"tucked": TUCKED_ARM_POSITIONS, "ready": READY_ARM_POSITIONS}
@@ -100,9 +106,13 @@ def random_clear_starts(
 
 
 def is_clear_start(scenario: Scenario, q, model: PlanningModel, context=None) -> bool:
-    """Whether the arm at q, holding the scenario's held object, is START_CLEARANCE from all."""
+    """Whether the arm at q, holding the scenario's held object, is START_CLEARANCE from all, and
+    the held object of a scenario that keeps it upright is within START_UPRIGHT_TILT_DEG of it."""
     context = context or model.create_context()
     world = initial_world(with_start(scenario, q))  # the held object in the simulation's grasp
+    if world.robot.holding is not None and scenario.expect.upright is not None:
+        if tilt_deg(world) > START_UPRIGHT_TILT_DEG:
+            return False
     model.configure(context, world, q, world.robot.holding)
     clearance, _ = model.min_clearances(context, np.asarray(q)[None], START_CLEARANCE)
     return bool(clearance[0] >= START_CLEARANCE)

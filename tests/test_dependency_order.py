@@ -43,7 +43,7 @@ LAYERS = {
 """Each top-level module or package of dgg_drake and its layer in docs/design.md."""
 
 KNOWN_UPWARD = {
-    ("grounding/commands.py", "systems"): "top_down_grasp belongs below both (by fetch or world)",
+    ("grounding/commands.py", "systems"): "start_grasp belongs below both (by fetch or world)",
 }
 """Imports that run up the layers today; fix them and shrink this list."""
 

@@ -66,15 +66,15 @@ def read_texts_file(path: str | Path) -> tuple[list[list[str]], list[int]]:
 def initial_world(scenario) -> World:
     """The World at the start of `scenario` as a simulation sees it: the gripper where the initial
     joint positions put it (forward kinematics of the Fetch model, as diagram.py does) and a held
-    object in the gripper with SceneObjects' grasp."""
+    object in the gripper with SceneObjects' grasp (start_grasp: as upright as the gripper allows)."""
     from dgg_drake import fetch  # noqa: PLC0415
-    from dgg_drake.systems.scene_objects import top_down_grasp  # noqa: PLC0415 -- the simulation's grasp
+    from dgg_drake.systems.scene_objects import start_grasp  # noqa: PLC0415 -- the simulation's grasp
 
     X_WG = fetch.initial_gripper_pose(scenario.robot)
     world = World.from_scenario(scenario, X_WG=X_WG)
     if world.robot.holding is not None:
         held = world.object(world.robot.holding)
-        world = world.with_object_poses({held.name: X_WG @ top_down_grasp(held)})
+        world = world.with_object_poses({held.name: X_WG @ start_grasp(held, X_WG)})
     return world
 
 

@@ -92,6 +92,27 @@ def top_down_grasp(obj: WorldObject) -> RigidTransform:
     return RigidTransform(RotationMatrix.MakeFromOneVector(GRIPPER_UP_AXIS_G, 2), [depth, 0.0, 0.0])
 
 
+def start_grasp(obj: WorldObject, X_WG: RigidTransform) -> RigidTransform:
+    """X_GO of an object held from the start with the gripper at X_WG: between the pads (its y axis
+    across them, along y of gripper_link), turned about that axis to be as upright as this gripper
+    allows without the palm under it (a grasp it could not set down: the hand would be under the
+    support), and as deep as top_down_grasp keeps it under the palm. Equal to top_down_grasp when
+    the gripper points down; a side grasp (its z along +-z of gripper_link) when the gripper
+    points up, as tucked; the top-down grasp when the pads close vertically (no turn helps)."""
+    up_G = X_WG.rotation().inverse().multiply(np.array([0.0, 0.0, 1.0]))
+    # World up in the plane the object can turn in between the pads, kept on the fingers' side.
+    up = np.array([min(up_G[0], 0.0), 0.0, up_G[2]])
+    if np.linalg.norm(up) < 1e-6:
+        return top_down_grasp(obj)
+    up = up / np.linalg.norm(up)
+    across = np.array([0.0, 1.0, 0.0])
+    R_GO = np.column_stack([np.cross(across, up), across, up])
+    # Its reach along the approach axis (+x) on the palm's side: for a top-down grasp, its half height.
+    reach = float(np.abs(R_GO[0]) @ (0.5 * np.asarray(obj.size, dtype=float)))
+    depth = max(0.0, reach - GRIPPER_PALM_OFFSET + PALM_CLEARANCE)
+    return RigidTransform(RotationMatrix(R_GO), [depth, 0.0, 0.0])
+
+
 @dataclass(frozen=True)
 class GraspCommand:
     """Which object the gripper should hold (the `grasp` input port).
@@ -217,8 +238,9 @@ class SceneObjects(LeafSystem):
             return
         current = context.get_abstract_state(self._state_index).get_value()
         held = self._objects[self._names.index(self._initial_holding)]
+        X_GO = start_grasp(held, self._X_WG(context))
         state.get_mutable_abstract_state(self._state_index).set_value(
-            _ObjectsState(current.poses, self._initial_holding, top_down_grasp(held), current.grasp_sequence)
+            _ObjectsState(current.poses, self._initial_holding, X_GO, current.grasp_sequence)
         )
 
     def _update(self, context, state):
