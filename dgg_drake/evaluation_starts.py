@@ -127,22 +127,34 @@ def evaluate_starts(
     progress: bool = True,
     planning_latency: float = STARTS_PLANNING_LATENCY,
     on_row=None,
+    done: list[dict] | None = None,
 ) -> list[dict]:
     """Simulates every scenario file from every start; one row per (scenario, start).
 
-    `on_row(rows so far)` is called after each run (the CLI writes the files each time, so a
-    long evaluation stopped early keeps what it measured)."""
+    The runs go start by start (every scenario from tucked, then from random_0, ..., the ready
+    pose last), so an evaluation stopped early has whole columns. `on_row(rows so far)` is called
+    after each run (the CLI writes the files each time, so a long evaluation stopped early keeps
+    what it measured); `done` holds rows of an earlier run of the same evaluation, kept as they
+    are and not run again (a row counts as done for the same scenario, start and configuration)."""
     if grounder is None:
         from dgg_drake.grounding.dgg import Grounder
 
         grounder = Grounder.load()
-    jobs = []
+    rows = list(done or [])
+    finished = {(r["scenario"], r["start"], tuple(r["q"])) for r in rows}
+    names = [n for n in start_names(random_starts) if n != "ready"] + ["ready"]
+    configurations = {}
     for path in files:
         scenario = LoadScenario(filename=path)
         model = PlanningModel(World.from_scenario(scenario))
-        for name in start_names(random_starts):
-            jobs.append((scenario, name, start_configuration(scenario, name, seed, model)))
-    rows = []
+        for name in names:
+            configurations[(path, name)] = (scenario, start_configuration(scenario, name, seed, model))
+    jobs = []
+    for name in names:
+        for path in files:
+            scenario, q = configurations[(path, name)]
+            if (scenario.name, name, tuple(round(float(x), 4) for x in q)) not in finished:
+                jobs.append((scenario, name, q))
     for scenario, name, q in tqdm(jobs, desc="scenario starts", disable=not progress):
         run = RunScenario(with_start(scenario, q), grounder=grounder, planning_latency=planning_latency)
         rows.append(start_row(scenario.name, name, q, run))
@@ -186,7 +198,7 @@ def _why(check: dict) -> str:
 
 def starts_markdown(rows: list[dict], command: str) -> str:
     """The "Every start" section: one line per scenario, a cell per start, then unfold times."""
-    starts = list(dict.fromkeys(r["start"] for r in rows))
+    starts = sorted({r["start"] for r in rows}, key=_start_order)
     by_scenario: dict[str, dict[str, dict]] = {}
     for r in rows:
         by_scenario.setdefault(r["scenario"], {})[r["start"]] = r
@@ -219,6 +231,12 @@ def starts_markdown(rows: list[dict], command: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _start_order(name: str) -> tuple[int, int]:
+    """tucked, ready, random_0, random_1, ... (the columns' order)."""
+    named = list(NAMED_STARTS)
+    return (named.index(name), 0) if name in named else (len(named), int(name[len("random_") :]))
+
+
 def _cell(row: dict | None) -> str:
     if row is None:
         return "-"
@@ -227,11 +245,38 @@ def _cell(row: dict | None) -> str:
     return f"{ok}, {row['collisions']}, {ms}"
 
 
-def write_starts(out_dir: str | Path, rows: list[dict], command: str) -> list[Path]:
-    """Writes starts.json and starts.md into out_dir."""
+def write_starts(
+    out_dir: str | Path, rows: list[dict], command: str, seed: int = 0, random_starts: int = 3
+) -> list[Path]:
+    """Writes starts.json (with the seed and number of random starts, for read_done_rows) and
+    starts.md into out_dir."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "starts.json", out / "starts.md"]
-    write_text_atomic(written[0], json.dumps({"command": command, "rows": rows}, indent=2) + "\n")
+    record = {"command": command, "seed": seed, "random_starts": random_starts, "rows": rows}
+    write_text_atomic(written[0], json.dumps(record, indent=2) + "\n")
     write_text_atomic(written[1], starts_markdown(rows, command))
     return written
+
+
+def read_done_rows(path: str | Path, seed: int, random_starts: int) -> list[dict]:
+    """The rows of an earlier evaluation in starts.json at `path` to resume (none if no file).
+
+    Raises:
+        ValueError: The file is not a starts.json, or its run had another seed or number of
+            random starts (its random starts are other configurations).
+    """
+    path = Path(path)
+    if not path.exists():
+        return []
+    try:
+        record = json.loads(path.read_text(encoding="utf-8"))
+        rows, earlier = record["rows"], (record["seed"], record["random_starts"])
+    except (json.JSONDecodeError, KeyError, TypeError) as error:
+        raise ValueError(f"--resume: {path} is not the starts.json of an evaluation ({error})") from None
+    if earlier != (seed, random_starts):
+        raise ValueError(
+            f"--resume: {path} was run with --seed {earlier[0]} --random-starts {earlier[1]}, "
+            f"not --seed {seed} --random-starts {random_starts}"
+        )
+    return rows

@@ -264,6 +264,7 @@ EPILOG_EVALUATE = """examples:
   dgg-drake evaluate --out evaluation/ --sizes 1000,3000    # a quicker Table I
   dgg-drake evaluate --out evaluation/ --no-table-one       # only the scenarios (Table II)
   dgg-drake evaluate --out evaluation/ --starts             # every scenario from 5 starts (about 2 h)
+  dgg-drake evaluate --out evaluation/ --starts --resume    # go on with a --starts run stopped early
 
 Writes evaluation.md (the tables), evaluation.json (every number) and table_one.png.
 """
@@ -301,6 +302,12 @@ def _add_evaluate(subparsers) -> None:
         metavar="N",
         help="random starts per scenario with --starts (default: %(default)s)",
     )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="with --starts: keep the rows already in DIR/starts.json (an earlier run of the same "
+        "--seed and --random-starts) and run only the others",
+    )
     parser.set_defaults(run=_run_evaluate)
 
 
@@ -317,6 +324,8 @@ def _run_evaluate(args) -> int:
     from dgg_drake.output_files import check_output_dir
 
     check_output_dir(args.out, "--out", inputs=files)
+    if args.resume and not args.starts:
+        raise ValueError("--resume goes with --starts")
     if args.starts:
         return _run_evaluate_starts(args, files)
     rows = evaluate_scenario_files(files)
@@ -329,7 +338,7 @@ def _run_evaluate(args) -> int:
 
 
 def _run_evaluate_starts(args, files) -> int:
-    from dgg_drake.evaluation_starts import evaluate_starts, write_starts
+    from dgg_drake.evaluation_starts import evaluate_starts, read_done_rows, write_starts
 
     if args.random_starts < 0:
         raise ValueError(f"--random-starts {args.random_starts}: expected a number >= 0")
@@ -339,13 +348,15 @@ def _run_evaluate_starts(args, files) -> int:
         + (f" --seed {args.seed}" if args.seed else "")
         + (f" --scenarios {' '.join(args.scenarios)}" if args.scenarios else "")
     )
+    done = read_done_rows(Path(args.out) / "starts.json", args.seed, args.random_starts) if args.resume else None
     rows = evaluate_starts(
         files,
         random_starts=args.random_starts,
         seed=args.seed,
-        on_row=lambda rows: write_starts(args.out, rows, command),
+        on_row=lambda rows: write_starts(args.out, rows, command, args.seed, args.random_starts),
+        done=done,
     )
-    for path in write_starts(args.out, rows, command):
+    for path in write_starts(args.out, rows, command, args.seed, args.random_starts):
         print(f"wrote {path}", file=sys.stderr)
     print((Path(args.out) / "starts.md").read_text(encoding="utf-8"))
     return 0
