@@ -36,6 +36,14 @@ def test_the_grasp_of_a_gripper_pointing_down_is_the_top_down_grasp():
         np.testing.assert_allclose(X.GetAsMatrix4(), top_down_grasp(obj).GetAsMatrix4(), atol=1e-12)
 
 
+def test_a_box_held_from_the_start_keeps_the_top_down_grasp_whatever_way_the_gripper_points():
+    cube = WorldObject("cube", "cube", "red", np.array([0.05, 0.05, 0.05]), RigidTransform())
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        X_WG = RigidTransform(RotationMatrix(RollPitchYaw(rng.uniform(-np.pi, np.pi, 3))), np.zeros(3))
+        np.testing.assert_allclose(start_grasp(cube, X_WG).GetAsMatrix4(), top_down_grasp(cube).GetAsMatrix4())
+
+
 def test_the_held_object_is_as_upright_as_the_pads_allow_and_never_over_the_palm():
     rng = np.random.default_rng(3)
     for _ in range(200):

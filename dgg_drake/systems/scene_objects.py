@@ -92,13 +92,22 @@ def top_down_grasp(obj: WorldObject) -> RigidTransform:
     return RigidTransform(RotationMatrix.MakeFromOneVector(GRIPPER_UP_AXIS_G, 2), [depth, 0.0, 0.0])
 
 
+UPRIGHT_SHAPES = frozenset({"cylinder", "bowl"})
+"""The shapes that have a top (cups, mugs, cans, bottles, bowls: what spills): held from the start,
+they sit in the hand as upright as it allows (start_grasp). A box rests on any face: it keeps the
+top-down grasp, whose up-vector term turns the hand to point down, as placing it wants."""
+
+
 def start_grasp(obj: WorldObject, X_WG: RigidTransform) -> RigidTransform:
-    """X_GO of an object held from the start with the gripper at X_WG: between the pads (its y axis
-    across them, along y of gripper_link), turned about that axis to be as upright as this gripper
-    allows without the palm under it (a grasp it could not set down: the hand would be under the
-    support), and as deep as top_down_grasp keeps it under the palm. Equal to top_down_grasp when
-    the gripper points down; a side grasp (its z along +-z of gripper_link) when the gripper
-    points up, as tucked; the top-down grasp when the pads close vertically (no turn helps)."""
+    """X_GO of an object held from the start with the gripper at X_WG. An object of UPRIGHT_SHAPES
+    sits between the pads (its y axis across them, along y of gripper_link), turned about that
+    axis to be as upright as this gripper allows without the palm under it (a grasp it could not
+    set down: the hand would be under the support), and as deep as top_down_grasp keeps it under
+    the palm: equal to top_down_grasp when the gripper points down, a side grasp (its z along +-z
+    of gripper_link) when the gripper points up, as tucked, and the top-down grasp when the pads
+    close vertically (no turn helps). Any other object: top_down_grasp."""
+    if CATEGORY_SHAPES.get(obj.category) not in UPRIGHT_SHAPES:
+        return top_down_grasp(obj)
     up_G = X_WG.rotation().inverse().multiply(np.array([0.0, 0.0, 1.0]))
     # World up in the plane the object can turn in between the pads, kept on the fingers' side.
     up = np.array([min(up_G[0], 0.0), 0.0, up_G[2]])
