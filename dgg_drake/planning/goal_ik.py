@@ -6,7 +6,8 @@ seeded at that solution, at q0 and at seeded random perturbations of it (at the 
 when the arm is folded). For a target farther than ORIENTED_GOAL_DISTANCE from the empty gripper
 the IKs also carry H's orientation and up-vector terms as costs (the initial guesses then end the
 way those terms want) and the slowest joint's share of the motion (a goal chosen for a fast
-motion); short moves and moves with a held object keep the goal closest to q0. If no IK reaches
+motion), and so do far moves carrying an object to keep upright (UPRIGHT_CARRY_WEIGHT); other
+short moves and moves with a held object keep the goal closest to q0. If no IK reaches
 the target, the collision-free configuration closest to it (least squares), reported unreachable.
 docs/design.md ("Planner: goals and initial guesses") has the measurements behind each choice.
 
@@ -31,6 +32,9 @@ orientation and up-vector terms."""
 FOLDED_REACH = 0.3
 """The arm counts as folded (tucked, say) when gripper_link is horizontally this close to the
 base's vertical axis [m]: its IK goals are then seeded at the ready pose."""
+UPRIGHT_CARRY_WEIGHT = 100.0
+"""An up-vector weight this strong with an object in the hand is "keep it upright" (the mapper's
+mapping.UPRIGHT_WEIGHT): a far goal's IK then has the terms although the hand is carrying."""
 GOAL_TIME_WEIGHT = 1.0
 """Weight of the goal IK's slowest-joint term tau [1/(rad/s^2)] next to its 0.1-weighted
 closeness to the start (see solve_ik)."""
@@ -42,9 +46,10 @@ def goal_configuration(contexts: PhaseContexts, q0, problem: TrajectoryProblem) 
     For q0 and then two seeded perturbations of it: a feasibility IK (position and collision
     constraints, near q0). For a target farther than ORIENTED_GOAL_DISTANCE from the empty
     gripper the IK also has the orientation and up-vector terms as costs, so that the initial
-    guesses end in the orientation the trajectory will want; for a short move, or carrying an
-    object (whose strong up-vector term tilted the hand over the placed object, and the
-    retreat from it then failed its checks), the goal stays closest to q0 and the trajectory
+    guesses end in the orientation the trajectory will want (carrying, only an object to keep
+    upright); for a short move, or carrying another object (whose strong up-vector term tilted
+    the hand over the placed object, and the retreat from it then failed its checks), the goal
+    stays closest to q0 and the trajectory
     optimiser turns the wrist as far as the terms ask (docs/design.md: measured both ways).
     If no oriented IK reaches the target (strong terms that fight the geometry), the same
     without the terms. If none reaches it, the collision-free
@@ -52,7 +57,10 @@ def goal_configuration(contexts: PhaseContexts, q0, problem: TrajectoryProblem) 
     sensible motion.
     """
     far = is_far(contexts, q0, problem.target)
-    oriented = problem.holding is None and far
+    # Carrying something to keep upright, the goal must hold it upright too: closest to q0, from a
+    # start whose gripper does not point down, the cup ended 79 degrees over (issue 17).
+    upright = problem.holding is not None and problem.H.upvector_weight >= UPRIGHT_CARRY_WEIGHT
+    oriented = far and (problem.holding is None or upright)
     H = problem.H
     aligned = H.orientation_weight > 0 or H.upvector_weight > 0
 
