@@ -221,13 +221,19 @@ def starts_markdown(rows: list[dict], command: str) -> str:
             f"- {r['scenario']} from {r['start']}: {r['collisions']} collisions; "
             + "; ".join(f"{k}: {v}" for k, v in r["failed_checks"].items())
         )
-    unfolds = [r["first_plan_ms"] for r in rows if r["start"] != "ready" and r["first_plan_ms"]]
-    if unfolds:
-        lines += [
-            "",
-            f"Unfold planning time (first plan, every start but ready, {len(unfolds)} "
-            f"plans): median {statistics.median(unfolds):.0f} ms, max {max(unfolds):.0f} ms.",
-        ]
+    firsts = [r for r in rows if r["start"] != "ready" and r["first_plan_ms"]]
+    through = [r for r in firsts if str(r["first_plan_start"]).startswith("waypoint+")]
+    for label, chosen in (
+        ("first plan from every start but ready", firsts),
+        ("of those, the unfolds through the waypoint (start waypoint+...)", through),
+        ("from tucked", [r for r in firsts if r["start"] == "tucked"]),
+    ):
+        if chosen:
+            times = [r["first_plan_ms"] for r in chosen]
+            lines.append(
+                f"{'' if chosen is not firsts else chr(10)}Planning time, {label} ({len(times)} plans): "
+                f"median {statistics.median(times):.0f} ms, max {max(times):.0f} ms."
+            )
     return "\n".join(lines) + "\n"
 
 
