@@ -60,9 +60,12 @@ def test_the_runs_go_start_by_start_and_resume_skips_what_is_done(fake_runs):
 def test_resume_reads_its_own_rows_and_refuses_another_seed(tmp_path):
     assert read_done_rows(tmp_path / "starts.json", 0, 3) == []
     row = {"scenario": "s", "start": "tucked", "q": [0.0] * 7, "success": True, "collisions": 0}
-    rows = [dict(row, failed_checks={}, first_plan_ms=812.0)]
+    rows = [dict(row, failed_checks={}, first_plan_ms=812.0, first_plan_start="waypoint+ready")]
     write_starts(tmp_path, rows, "dgg-drake evaluate --starts", seed=2, random_starts=3)
     assert read_done_rows(tmp_path / "starts.json", 2, 3) == rows
+    markdown = (tmp_path / "starts.md").read_text(encoding="utf-8")
+    assert "| s | ok, 0, 812 |" in markdown
+    assert "the unfolds through the waypoint (start waypoint+...) (1 plans): median 812 ms, max 812 ms" in markdown
     with pytest.raises(ValueError, match="--seed 2 --random-starts 3, not --seed 0 --random-starts 3"):
         read_done_rows(tmp_path / "starts.json", 0, 3)
     (tmp_path / "starts.json").write_text(json.dumps({"rows": rows}), encoding="utf-8")
