@@ -223,6 +223,8 @@ def starts_markdown(rows: list[dict], command: str) -> str:
         )
     firsts = [r for r in rows if r["start"] != "ready" and r["first_plan_ms"]]
     through = [r for r in firsts if str(r["first_plan_start"]).startswith("waypoint+")]
+    if firsts:
+        lines.append("")
     for label, chosen in (
         ("first plan from every start but ready", firsts),
         ("of those, the unfolds through the waypoint (start waypoint+...)", through),
@@ -231,7 +233,7 @@ def starts_markdown(rows: list[dict], command: str) -> str:
         if chosen:
             times = [r["first_plan_ms"] for r in chosen]
             lines.append(
-                f"{'' if chosen is not firsts else chr(10)}Planning time, {label} ({len(times)} plans): "
+                f"Planning time, {label} ({len(times)} plans): "
                 f"median {statistics.median(times):.0f} ms, max {max(times):.0f} ms."
             )
     return "\n".join(lines) + "\n"

@@ -49,8 +49,8 @@ def goal_configuration(contexts: PhaseContexts, q0, problem: TrajectoryProblem) 
     guesses end in the orientation the trajectory will want (carrying, only an object to keep
     upright); for a short move, or carrying another object (whose strong up-vector term tilted
     the hand over the placed object, and the retreat from it then failed its checks), the goal
-    stays closest to q0 and the trajectory
-    optimiser turns the wrist as far as the terms ask (docs/design.md: measured both ways).
+    stays closest to q0 and the trajectory optimiser turns the wrist as far as the terms ask
+    (docs/design.md: measured both ways).
     If no oriented IK reaches the target (strong terms that fight the geometry), the same
     without the terms. If none reaches it, the collision-free
     configuration closest to it (least squares), so an unreachable target still gives a
