@@ -134,17 +134,24 @@ def test_a_speed_zone_around_the_person_holds_around_their_whole_box():
     assert speeds[near].max() <= slow
 
 
-def test_the_place_goal_of_a_held_object_does_not_depend_on_the_pose_it_is_held_in():
-    # The cup held from the tucked arm is tilted; placed upright, the gripper must end where it
-    # would holding the cup from the ready pose (it was 3.8 cm lower: inside the plate, no plan).
+def test_the_place_goal_of_a_held_object_follows_the_grasp_it_is_held_in():
+    # Placed upright, the cup's centre lands on the spot whatever grasp holds it: from its own
+    # start (top-down) the gripper ends straight above it; from tucked (the side grasp of
+    # start_grasp) beside it at its height. Before the grasp offset turned upright the goal of a
+    # tilted cup was 3.8 cm low: inside the plate, and no plan.
     from dgg_drake.mapping import gripper_goal_for
 
     scenario = _scenario("put_cup_upright")
     own = np.array(list(scenario.robot.initial_positions.values()))
     spot = np.array([0.75, 0.15, 0.785])
-    goals = []
-    for q in (own, TUCKED_ARM_POSITIONS):
+    for q, vertical in ((own, True), (TUCKED_ARM_POSITIONS, False)):
         world = initial_world(with_start(scenario, q))
-        goals.append(gripper_goal_for(world.object("cup"), spot, world))
-    assert np.linalg.norm(goals[0] - goals[1]) < 1e-3
-    assert goals[0][2] > spot[2]  # the gripper is above the cup's centre
+        cup = world.object("cup")
+        p_GO = (world.robot.X_WG.inverse() @ cup.X_WO).translation()
+        goal = gripper_goal_for(cup, spot, world)
+        offset = goal - spot
+        assert np.linalg.norm(offset) == pytest.approx(np.linalg.norm(p_GO), abs=1e-6)
+        if vertical:
+            assert np.linalg.norm(offset[:2]) < 1e-3 and offset[2] > 0.0  # above the cup's centre
+        else:
+            assert abs(offset[2]) < 1e-3  # beside it
