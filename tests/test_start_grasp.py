@@ -7,7 +7,7 @@ import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from dgg_drake import paths
-from dgg_drake.diagram import MakeDiagram
+from dgg_drake.diagram import DiagramConfig, MakeDiagram
 from dgg_drake.evaluation_starts import START_UPRIGHT_TILT_DEG, is_clear_start, random_clear_starts, with_start
 from dgg_drake.fetch import GRIPPER_PALM_OFFSET, TUCKED_ARM_POSITIONS
 from dgg_drake.grounding.commands import initial_world
@@ -69,11 +69,13 @@ def test_the_cup_held_from_a_leaning_start_is_upright_in_the_simulation_and_for_
     X_WG = world.robot.X_WG
     old = X_WG @ top_down_grasp(world.object("cup"))
     assert np.degrees(np.arccos(abs(old.rotation().matrix()[2, 2]))) > 20.0  # the fixed grasp tilted it
-    simulation = MakeDiagram(scenario)
-    simulator = simulation.create_simulator()
-    context = simulation.scene_objects.GetMyContextFromRoot(simulator.get_context())
-    X_WO = simulation.scene_objects.GetOutputPort("object_poses").Eval(context)["cup"]
-    np.testing.assert_allclose(X_WO.GetAsMatrix4(), world.object("cup").X_WO.GetAsMatrix4(), atol=1e-9)
+    for physics in (False, True):  # kinematic objects, and objects as plant bodies welded in the hand
+        simulation = MakeDiagram(scenario, config=DiagramConfig(physics=physics))
+        simulator = simulation.create_simulator()
+        objects = simulation.physical_objects if physics else simulation.scene_objects
+        context = objects.GetMyContextFromRoot(simulator.get_context())
+        X_WO = objects.GetOutputPort("object_poses").Eval(context)["cup"]
+        np.testing.assert_allclose(X_WO.GetAsMatrix4(), world.object("cup").X_WO.GetAsMatrix4(), atol=1e-6)
 
 
 def test_a_random_start_of_an_upright_task_holds_the_cup_upright():

@@ -40,7 +40,7 @@ from pydrake.multibody.tree import BodyIndex, SpatialInertia
 
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G
 from dgg_drake.mapping import grasp_position
-from dgg_drake.systems.scene_objects import top_down_grasp, visual_shapes
+from dgg_drake.systems.scene_objects import start_grasp, visual_shapes
 from dgg_drake.vocabulary import CATEGORY_INFO, COLOR_RGBA, OBJECT_SIZES
 from dgg_drake.world import WorldObject
 
@@ -201,7 +201,7 @@ def AddSceneBodies(
         else:
             grasps = nominal_grasps(size)
             if obj.name == scenario.robot.holding:
-                grasps.append(top_down_grasp(shape))
+                grasps.append(start_grasp(shape, X_WG0))  # as SceneObjects holds it from the start
                 entry.initial_weld = len(grasps) - 1
                 X_WO = X_WG0.multiply(grasps[-1])
             for X_GO in grasps:
