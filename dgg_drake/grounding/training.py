@@ -21,6 +21,16 @@ from collections import Counter
 import numpy as np
 
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.candidates import (
+    ADJ_CANDIDATES,
+    MOD_CANDIDATES,
+    NEG_CANDIDATES,
+    NEGATED_ADJ_CANDIDATES,
+    NOUN_CANDIDATES,
+    REGIONS,
+    SEL_FREE_CANDIDATES,
+    VP_CANDIDATES,
+)
 from dgg_drake.grounding.corpus import Sample, flip_correspondences, label_tree
 from dgg_drake.grounding.factor_model import FactorModel, FactorRows
 from dgg_drake.grounding.features import (
@@ -34,26 +44,13 @@ from dgg_drake.grounding.features import (
     build_node_features,
     candidate_tokens,
     node_words,
-    pair_features,
 )
-from dgg_drake.grounding.groundings import (
-    ADJ_CANDIDATES,
-    MOD_CANDIDATES,
-    NEG_CANDIDATES,
-    NEGATED_ADJ_CANDIDATES,
-    NOUN_CANDIDATES,
-    REGIONS,
-    SEL_FREE_CANDIDATES,
-    VP_CANDIDATES,
-    Location,
-    ObjectGrounding,
-    ObjectSet,
-    Scene,
-    Select,
-)
+from dgg_drake.grounding.groundings import Location, ObjectGrounding, ObjectSet, Select
 from dgg_drake.grounding.inference import GROUNDED_KINDS, _restrict
 from dgg_drake.grounding.latent import NUM_RELATIVE, LatentParameterModel
+from dgg_drake.grounding.pair_features import pair_features
 from dgg_drake.grounding.parsing import Parser, Tagger
+from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import WordSimilarity
 
 NEGATIVES_PER_NODE = 6
@@ -64,12 +61,8 @@ DROPOUT_KINDS = frozenset({"VP", "NOUN", "PP", "MOD", "SEL"})
 similarities of colour words teach the model that similarity means a *different* colour."""
 TAGGER_SENTENCES = 6000
 FACTOR_C = 1.0
-"""Inverse L2 strength of the factors' logistic regressions. Measured on the held-out test set
-(seed 0, training sizes 1k / 3k / 10k): C = 0.3 gave 0.934 / 0.962 / 0.963, C = 1 0.947 / 0.968 /
-0.968, C = 3 0.958 / 0.969 / 0.969 (C = 10: 0.963 at 3k). C = 3 made the 30k model ground "the cup"
-in "put it next to the cup" as the table (the destination prior outweighed the noun), so 1. Weaker
-regularisation than 0.3 lets the few examples of a rare form (a contextual "that one") move its
-word x token weights far enough."""
+"""Inverse L2 strength of the factors' logistic regressions (float > 0). Why 1: docs/design.md,
+"Grounding", factor regularisation C = 1 (2026-12-12)."""
 
 
 def static_tokens() -> dict[str, list[str]]:
