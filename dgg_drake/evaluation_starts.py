@@ -9,7 +9,8 @@ guess that won and the motion's duration.
 
 A random start is drawn uniformly inside the limits (the continuous roll joints in [-pi, pi))
 and kept only if the arm, and the object the scenario holds (in the simulation's grasp), is at
-least START_CLEARANCE from everything, itself included: a pose the robot could really rest in.
+least START_CLEARANCE from everything, itself included: a pose the robot could really rest in
+(and, where the scenario keeps the held object upright, one that holds it upright).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from tqdm import tqdm
 
 from dgg_drake.fetch import READY_ARM_POSITIONS, TUCKED_ARM_POSITIONS
 from dgg_drake.grounding.commands import initial_world
+from dgg_drake.metrics import tilt_deg
 from dgg_drake.output_files import write_text_atomic
 from dgg_drake.planning.model import PlanningModel
 from dgg_drake.scenario import LoadScenario, Scenario
@@ -36,6 +38,10 @@ STARTS_PLANNING_LATENCY = 0.3
 START_CLEARANCE = 0.03
 """A random start keeps every link and the held object this far from everything [m] (twice the
 planner's 1.5 cm margin: a start inside the margin is a start contact, not a resting pose)."""
+START_UPRIGHT_TILT_DEG = 5.0
+"""A random start of a scenario that expects the held object upright holds it this upright [deg]
+(in the simulation's grasp, systems.scene_objects.start_grasp): "keep it upright" is said of a cup
+that is upright, and a cup held tilted in a random pose would have spilled before the command."""
 MAX_DRAWS = 2000
 """Random configurations drawn per start before giving up."""
 NAMED_STARTS = {"tucked": TUCKED_ARM_POSITIONS, "ready": READY_ARM_POSITIONS}
@@ -100,9 +106,13 @@ def random_clear_starts(
 
 
 def is_clear_start(scenario: Scenario, q, model: PlanningModel, context=None) -> bool:
-    """Whether the arm at q, holding the scenario's held object, is START_CLEARANCE from all."""
+    """Whether the arm at q, holding the scenario's held object, is START_CLEARANCE from all, and
+    the held object of a scenario that keeps it upright is within START_UPRIGHT_TILT_DEG of it."""
     context = context or model.create_context()
     world = initial_world(with_start(scenario, q))  # the held object in the simulation's grasp
+    if world.robot.holding is not None and scenario.expect.upright is not None:
+        if tilt_deg(world) > START_UPRIGHT_TILT_DEG:
+            return False
     model.configure(context, world, q, world.robot.holding)
     clearance, _ = model.min_clearances(context, np.asarray(q)[None], START_CLEARANCE)
     return bool(clearance[0] >= START_CLEARANCE)
@@ -117,22 +127,34 @@ def evaluate_starts(
     progress: bool = True,
     planning_latency: float = STARTS_PLANNING_LATENCY,
     on_row=None,
+    done: list[dict] | None = None,
 ) -> list[dict]:
     """Simulates every scenario file from every start; one row per (scenario, start).
 
-    `on_row(rows so far)` is called after each run (the CLI writes the files each time, so a
-    long evaluation stopped early keeps what it measured)."""
+    The runs go start by start (every scenario from tucked, then from random_0, ..., the ready
+    pose last), so an evaluation stopped early has whole columns. `on_row(rows so far)` is called
+    after each run (the CLI writes the files each time, so a long evaluation stopped early keeps
+    what it measured); `done` holds rows of an earlier run of the same evaluation, kept as they
+    are and not run again (a row counts as done for the same scenario, start and configuration)."""
     if grounder is None:
         from dgg_drake.grounding.dgg import Grounder
 
         grounder = Grounder.load()
-    jobs = []
+    rows = list(done or [])
+    finished = {(r["scenario"], r["start"], tuple(r["q"])) for r in rows}
+    names = [n for n in start_names(random_starts) if n != "ready"] + ["ready"]
+    configurations = {}
     for path in files:
         scenario = LoadScenario(filename=path)
         model = PlanningModel(World.from_scenario(scenario))
-        for name in start_names(random_starts):
-            jobs.append((scenario, name, start_configuration(scenario, name, seed, model)))
-    rows = []
+        for name in names:
+            configurations[(path, name)] = (scenario, start_configuration(scenario, name, seed, model))
+    jobs = []
+    for name in names:
+        for path in files:
+            scenario, q = configurations[(path, name)]
+            if (scenario.name, name, tuple(round(float(x), 4) for x in q)) not in finished:
+                jobs.append((scenario, name, q))
     for scenario, name, q in tqdm(jobs, desc="scenario starts", disable=not progress):
         run = RunScenario(with_start(scenario, q), grounder=grounder, planning_latency=planning_latency)
         rows.append(start_row(scenario.name, name, q, run))
@@ -176,7 +198,7 @@ def _why(check: dict) -> str:
 
 def starts_markdown(rows: list[dict], command: str) -> str:
     """The "Every start" section: one line per scenario, a cell per start, then unfold times."""
-    starts = list(dict.fromkeys(r["start"] for r in rows))
+    starts = sorted({r["start"] for r in rows}, key=_start_order)
     by_scenario: dict[str, dict[str, dict]] = {}
     for r in rows:
         by_scenario.setdefault(r["scenario"], {})[r["start"]] = r
@@ -199,14 +221,28 @@ def starts_markdown(rows: list[dict], command: str) -> str:
             f"- {r['scenario']} from {r['start']}: {r['collisions']} collisions; "
             + "; ".join(f"{k}: {v}" for k, v in r["failed_checks"].items())
         )
-    unfolds = [r["first_plan_ms"] for r in rows if r["start"] != "ready" and r["first_plan_ms"]]
-    if unfolds:
-        lines += [
-            "",
-            f"Unfold planning time (first plan, every start but ready, {len(unfolds)} "
-            f"plans): median {statistics.median(unfolds):.0f} ms, max {max(unfolds):.0f} ms.",
-        ]
+    firsts = [r for r in rows if r["start"] != "ready" and r["first_plan_ms"]]
+    through = [r for r in firsts if str(r["first_plan_start"]).startswith("waypoint+")]
+    if firsts:
+        lines.append("")
+    for label, chosen in (
+        ("first plan from every start but ready", firsts),
+        ("of those, the unfolds through the waypoint (start waypoint+...)", through),
+        ("from tucked", [r for r in firsts if r["start"] == "tucked"]),
+    ):
+        if chosen:
+            times = [r["first_plan_ms"] for r in chosen]
+            lines.append(
+                f"Planning time, {label} ({len(times)} plans): "
+                f"median {statistics.median(times):.0f} ms, max {max(times):.0f} ms."
+            )
     return "\n".join(lines) + "\n"
+
+
+def _start_order(name: str) -> tuple[int, int]:
+    """tucked, ready, random_0, random_1, ... (the columns' order)."""
+    named = list(NAMED_STARTS)
+    return (named.index(name), 0) if name in named else (len(named), int(name[len("random_") :]))
 
 
 def _cell(row: dict | None) -> str:
@@ -217,11 +253,38 @@ def _cell(row: dict | None) -> str:
     return f"{ok}, {row['collisions']}, {ms}"
 
 
-def write_starts(out_dir: str | Path, rows: list[dict], command: str) -> list[Path]:
-    """Writes starts.json and starts.md into out_dir."""
+def write_starts(
+    out_dir: str | Path, rows: list[dict], command: str, seed: int = 0, random_starts: int = 3
+) -> list[Path]:
+    """Writes starts.json (with the seed and number of random starts, for read_done_rows) and
+    starts.md into out_dir."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "starts.json", out / "starts.md"]
-    write_text_atomic(written[0], json.dumps({"command": command, "rows": rows}, indent=2) + "\n")
+    record = {"command": command, "seed": seed, "random_starts": random_starts, "rows": rows}
+    write_text_atomic(written[0], json.dumps(record, indent=2) + "\n")
     write_text_atomic(written[1], starts_markdown(rows, command))
     return written
+
+
+def read_done_rows(path: str | Path, seed: int, random_starts: int) -> list[dict]:
+    """The rows of an earlier evaluation in starts.json at `path` to resume (none if no file).
+
+    Raises:
+        ValueError: The file is not a starts.json, or its run had another seed or number of
+            random starts (its random starts are other configurations).
+    """
+    path = Path(path)
+    if not path.exists():
+        return []
+    try:
+        record = json.loads(path.read_text(encoding="utf-8"))
+        rows, earlier = record["rows"], (record["seed"], record["random_starts"])
+    except (json.JSONDecodeError, KeyError, TypeError) as error:
+        raise ValueError(f"--resume: {path} is not the starts.json of an evaluation ({error})") from None
+    if earlier != (seed, random_starts):
+        raise ValueError(
+            f"--resume: {path} was run with --seed {earlier[0]} --random-starts {earlier[1]}, "
+            f"not --seed {seed} --random-starts {random_starts}"
+        )
+    return rows
