@@ -1,7 +1,7 @@
-# Speed: "slowly" keeps the end effector slow all the way.
+# Speed: "slowly" keeps the end effector slow near the objects (here the table: within 0.2 m of it).
 name: put_cube_slowly
 random_seed: 0
-duration: 20.0
+duration: 30.0
 robot:
   base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}
   torso_lift: 0.2
@@ -18,5 +18,5 @@ language:
   - {time: 0.0, text: "put the cube on the table slowly"}
 expect:
   place: {object: cube, on: table}
-  speed_limit: {max_mps: 0.12}
+  speed_limit: {max_mps: 0.12, near: table, within_m: 0.2}
   collision_free: true

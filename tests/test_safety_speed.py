@@ -41,7 +41,10 @@ def test_slowly_stretches_the_plan_and_keeps_the_hand_slow(time_scalings):
     assert report["success"], report["checks"]
     assert time_scalings and set(time_scalings) == {SPEED_OF["slow"]}  # retimed under the slow cap
     check = report["checks"]["speed_limit"]
-    assert check["tested"] and check["samples_in_zone"] == len(worlds)  # no zone: everywhere
+    # The check covers the hand within 0.2 m of the table, which from this (ready) start is all the way.
+    table = worlds[0].object("table")
+    near = [w for w in worlds if point_to_box_distance(w.robot.gripper_position, table) <= 0.2]
+    assert check["tested"] and check["samples_in_zone"] == len(near) == len(worlds)
     speeds = [float(np.linalg.norm(w.robot.V_WG[3:])) for w in worlds]
     assert max(speeds) == pytest.approx(check["max_speed_mps"]) and max(speeds) <= 0.12
     assert max(speeds) > 0.5 * SPEED_OF["slow"]  # it did move
