@@ -17,7 +17,7 @@ objects:
   - {name: blue_block, category: block, color: blue, size: [0.05, 0.05, 0.05], pose: {xyz: [0.7, 0.0, 0.745]}}
 language:
   - {time: 0.0, text: "pick up one of the red objects"}
-  - {time: 2.0, text: "don't pick up that one"}
+  - {time: 0.5, text: "don't pick up that one"}
 expect:
   pick: {object: red_far}
   collision_free: true
