@@ -4,6 +4,7 @@ relative placements and their directions, keep-out distances, every node's max-m
 brute force, smoothness with its time step, the speed-zone filter, a sunk object not resting."""
 
 import dataclasses
+import functools
 from types import SimpleNamespace
 
 import numpy as np
@@ -14,7 +15,7 @@ from dgg_drake.costs import terms
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.features import FeatureContext
 from dgg_drake.grounding.groundings import Scene
-from dgg_drake.grounding.inference import _restrict, infer_clause, infer_node
+from dgg_drake.grounding.inference import _restrict, infer_clause, infer_node, logsumexp
 from dgg_drake.mapping import (
     AMOUNT_DISTANCE,
     ARRIVAL_DISTANCE,
@@ -53,9 +54,16 @@ RED = np.array([0.7, 0.0])  # the reference block's centre
 BLOCK = 0.05  # the blocks' and the cube's size [m]
 
 
+@functools.cache
+def _shared_grounder() -> Grounder:
+    # Loaded once per process: mutmut forks a worker per mutant from the process that collected the
+    # test statistics, and each worker would otherwise load the model again (~5 s) for these tests.
+    return Grounder.load()
+
+
 @pytest.fixture(scope="module")
 def grounder():
-    return Grounder.load()
+    return _shared_grounder()
 
 
 def _world(make_world, velocity=(0.0, 0.0, 0.0), holding="cube", gripper=GRIPPER):
@@ -296,9 +304,9 @@ def test_point_to_box_distance_and_completion_time_exactly(make_world):
 # -- exact inference: every node's max-marginal -----------------------------------------------------------
 
 
-def _brute_force_max_marginals(root):
-    """Per node (tree order): the (n,) best total score with that node fixed to each candidate, from
-    the table of every joint assignment's score (one axis per node, built by broadcasting)."""
+def _joint_scores(root):
+    """The table of every joint assignment's total score (one axis per node in tree order, built by
+    broadcasting; -inf where a landmark is not the one its PP or SEL candidate is bound to)."""
     nodes = list(root.walk())
     sizes = [len(n.candidates) for n in nodes]
     assert np.prod(sizes, dtype=float) <= 5_000_000, sizes
@@ -323,7 +331,23 @@ def _brute_force_max_marginals(root):
                 bound = n.features.bound
                 allowed = (bound[:, None] < 0) | (bound[:, None] == np.arange(sizes[j])[None, :])
                 total = total + along(np.where(allowed, 0.0, -np.inf), [i, j])
-    return [total.max(axis=tuple(k for k in range(len(nodes)) if k != i)) for i in range(len(nodes))]
+    return total
+
+
+def _brute_force_max_marginals(root):
+    """Per node (tree order): the (n,) best total score with that node fixed to each candidate."""
+    total = _joint_scores(root)
+    return [total.max(axis=tuple(k for k in range(total.ndim) if k != i)) for i in range(total.ndim)]
+
+
+def _brute_force_marginals(root, temperature):
+    """Per node (tree order): p(node = each candidate) under exp(score / temperature) / Z."""
+    scaled = _joint_scores(root) / temperature
+    log_z = logsumexp(scaled)
+    return [
+        np.exp(logsumexp(scaled, axis=tuple(k for k in range(scaled.ndim) if k != i)) - log_z)
+        for i in range(scaled.ndim)
+    ]
 
 
 @pytest.mark.parametrize(
@@ -351,6 +375,20 @@ def test_every_nodes_max_marginal_equals_brute_force(grounder, text, make_world)
     for node, marginal in zip(nodes, expected):
         np.testing.assert_allclose(node.max_marginal, marginal, atol=1e-9, err_msg=node.node.kind)
         assert node.best == int(np.argmax(marginal))  # the MAP assignment, node by node
+    # The marginals of the same scores at the default temperature (1) and at another, against the same table.
+    for node, marginal in zip(nodes, _brute_force_marginals(root, 1.0)):
+        np.testing.assert_allclose(node.marginal, marginal, atol=1e-9, err_msg=node.node.kind)
+    root = infer_clause(
+        clause,
+        FeatureContext(scene, grounder.seeds, grounder.space),
+        grounder.factors,
+        landmark_beam=None,
+        keep=None,
+        temperature=0.7,
+    )
+    expected = _brute_force_marginals(root, 0.7)
+    for node, marginal in zip(root.walk(), expected):
+        np.testing.assert_allclose(node.marginal, marginal, atol=1e-9, err_msg=node.node.kind)
 
 
 # -- what the mapper makes of a clause --------------------------------------------------------------------
