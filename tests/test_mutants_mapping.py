@@ -251,3 +251,20 @@ def test_the_lowest_hand_height_counts_what_the_hand_holds(make_world, table_top
     hang = holding.robot.gripper_position[2] - can_bottom
     assert hang > GRIPPER_FINGERTIP_REACH
     assert lowest_hand_height(p, holding) == pytest.approx(table_top + hang + GRASP_CLEARANCE)
+
+
+# -- moves ------------------------------------------------------------------------------------------------------------
+
+
+def test_dont_move_left_goes_the_other_way_and_a_move_during_a_move_keeps_the_task_it_interrupted(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    hand = world.robot.gripper_position
+    with pytest.raises(MappingError, match=r"^a move needs a direction \(left, right, up, down, forward, back\)$"):
+        apply_instructions(TaskState.initial(world), [Instruction("move")], world)
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    moved = apply_instructions(_state_with(world, current=pick), [Instruction("move", direction="left")], world)
+    np.testing.assert_allclose(moved.current.goal, hand + [0.0, 0.1, 0.0])
+    assert moved.suspended == pick and moved.last_event == "moving left 0.10 m"
+    back = apply_instructions(moved, [Instruction("move", direction="left", negated=True, distance_m=0.05)], world)
+    np.testing.assert_allclose(back.current.goal, hand + [0.0, -0.05, 0.0])  # "don't move left": right
+    assert back.suspended == pick and back.last_event == "moving left 0.05 m"

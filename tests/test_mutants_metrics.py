@@ -145,3 +145,37 @@ def test_an_object_exactly_the_support_tolerance_above_its_support_rests_on_it(m
     support = _box("support", [2.0, 2.0, 2.0], [0.0, 0.0, 0.0])
     assert rests_on(_box("block", [0.5, 0.5, 0.5], [0.0, 0.0, 1.5]), support)
     assert not rests_on(_box("block", [0.5, 0.5, 0.5], [0.0, 0.0, 1.5 + 2**-20]), support)
+
+
+def _moved(world, poses):
+    return world.with_object_poses({name: RigidTransform(RotationMatrix(R), xyz) for name, (R, xyz) in poses.items()})
+
+
+LAPTOP_XYZ = np.array([0.8, 0.3, 0.73])
+TIPPED = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # its up axis exactly along +x
+
+
+def test_disturbed_compares_the_first_and_the_last_sample_and_skips_only_what_was_held():
+    scenario = _scenario("{collision_free: false}")
+    worlds = _worlds(scenario, [0.0, 0.0, 0.0])
+    # The laptop slid 5 cm between the first two samples; the cube (first in the scene) was held at one.
+    worlds[1] = _moved(worlds[1], {"laptop": (np.eye(3), LAPTOP_XYZ + [0.05, 0, 0])})
+    worlds[2] = _moved(worlds[2], {"laptop": (np.eye(3), LAPTOP_XYZ + [0.05, 0, 0])})
+    worlds[1] = dataclasses.replace(worlds[1], robot=dataclasses.replace(worlds[1].robot, holding="cube"))
+    worlds[2] = _moved(worlds[2], {"cube": (np.eye(3), [0.5, 0.0, 0.745])})
+    assert metrics.disturbed_objects(worlds) == ["laptop"]
+
+
+def test_an_object_tipped_over_or_flipped_in_place_was_disturbed(monkeypatch):
+    scenario = _scenario("{collision_free: false}")
+    first, last = _worlds(scenario, [0.0, 0.0])
+    assert metrics.disturbed_objects([first, _moved(last, {"laptop": (TIPPED, LAPTOP_XYZ)})]) == ["laptop"]
+    flipped = np.diag([1.0, -1.0, -1.0 - 4.4e-16])  # upside down, with a rounding error past -1
+    assert metrics.disturbed_objects([first, _moved(last, {"laptop": (flipped, LAPTOP_XYZ)})]) == ["laptop"]
+    # Exactly at the limits is not disturbed (limits exact in binary: 90 deg, 0.25 m).
+    monkeypatch.setattr(metrics, "DISTURB_TILT_DEG", 90.0)
+    monkeypatch.setattr(metrics, "DISTURB_DISTANCE", 0.25)
+    assert metrics.disturbed_objects([first, _moved(last, {"laptop": (TIPPED, LAPTOP_XYZ)})]) == []
+    slid = LAPTOP_XYZ + [0.25, 0.0, 0.0]
+    assert np.linalg.norm(slid - LAPTOP_XYZ) == 0.25
+    assert metrics.disturbed_objects([first, _moved(last, {"laptop": (np.eye(3), slid)})]) == []

@@ -11,6 +11,7 @@ from dgg_drake.costs import terms
 def test_a_speed_zone_of_radius_zero_weights_every_sample_fully():
     p = np.array([[0.1, 0.2, 0.3], [1.0, -1.0, 0.5]])
     z, dz_dp = terms.speed_zone_weights(p, [0.0, 0.0, 0.0], 0.0)
+    assert z.shape == (2,) and dz_dp.shape == (2, 3)
     np.testing.assert_array_equal(z, [1.0, 1.0])
     np.testing.assert_array_equal(dz_dp, np.zeros((2, 3)))
 
