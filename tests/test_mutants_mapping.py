@@ -30,6 +30,7 @@ from dgg_drake.mapping import (
     lowest_hand_height,
     on_plan_failed,
     relative_spot,
+    support_top_under,
     support_under,
 )
 from dgg_drake.world import WorldObject
@@ -268,3 +269,106 @@ def test_dont_move_left_goes_the_other_way_and_a_move_during_a_move_keeps_the_ta
     back = apply_instructions(moved, [Instruction("move", direction="left", negated=True, distance_m=0.05)], world)
     np.testing.assert_allclose(back.current.goal, hand + [0.0, -0.05, 0.0])  # "don't move left": right
     assert back.suspended == pick and back.last_event == "moving left 0.05 m"
+
+
+# -- "don't put it there": each case of what "there" is ------------------------------------------------------------
+
+
+def _placing_world(make_world):
+    return make_world(
+        [("cube", "cube", "blue", (0.6, 0.3)), ("laptop", "laptop", "black", (0.8, -0.3))], holding="cube"
+    )
+
+
+def _place_at(world, spot):
+    cube = world.object("cube")
+    return Task("place", object="cube", support="table", goal=gripper_goal_for(cube, spot, world), spot=spot)
+
+
+def test_dont_put_it_on_a_named_object_repels_from_that_object_only(make_world):
+    world = _placing_world(make_world)
+    state = _state_with(world, holding="cube", current=_place_at(world, np.array([0.7, 0.25, 0.751])))
+    after = apply_instructions(state, [Instruction("place", negated=True, reference="laptop", relation="on")], world)
+    np.testing.assert_array_equal(after.repulsion_sources, world.object("laptop").position[None])
+    assert after.keep_away == ("laptop",) and after.current.kind == "place" and after.suspended is None
+    assert after.last_event == f"not there: placing at {np.round(after.current.spot, 3).tolist()}"
+
+
+def test_dont_put_it_there_repels_from_the_spot_being_placed_at_and_what_lies_at_it(make_world):
+    world = _placing_world(make_world)
+    spot = np.array([0.8, -0.12, 0.751])  # 6.5 cm from the laptop's edge: "there" is the laptop too
+    state = _state_with(world, holding="cube", current=_place_at(world, spot))
+    after = apply_instructions(state, [Instruction("place", negated=True, reference="table", relation="there")], world)
+    np.testing.assert_array_equal(after.repulsion_sources, spot[None])
+    assert after.keep_away == ("laptop",)
+    far = _state_with(world, holding="cube", current=_place_at(world, np.array([0.7, 0.3, 0.751])))
+    after = apply_instructions(far, [Instruction("place", negated=True, relation="there")], world)
+    assert after.keep_away == ()  # nothing but the cube and the table within THERE_RADIUS
+
+
+def test_dont_put_it_there_after_a_stop_repels_from_the_suspended_place_and_resumes_it_elsewhere(make_world):
+    world = _placing_world(make_world)
+    spot = np.array([0.8, -0.12, 0.751])
+    state = _state_with(
+        world, holding="cube", current=Task("stop", goal=world.robot.gripper_position), suspended=_place_at(world, spot)
+    )
+    after = apply_instructions(state, [Instruction("place", negated=True)], world)
+    np.testing.assert_array_equal(after.repulsion_sources, spot[None])
+    assert after.keep_away == ("laptop",) and after.suspended is None
+    assert after.current.kind == "place" and after.current.object == "cube" and after.current.support == "table"
+    assert np.linalg.norm((after.current.spot - spot)[:2]) >= REPULSION_KEEP_OUT
+
+
+def test_dont_put_it_there_with_nothing_being_placed_repels_from_under_the_hand(make_world):
+    world = _placing_world(make_world)
+    after = apply_instructions(_state_with(world, holding="cube"), [Instruction("place", negated=True)], world)
+    hand = world.robot.gripper_position
+    # Under the hand, on the top face below it.
+    np.testing.assert_array_equal(after.repulsion_sources, [[hand[0], hand[1], support_top_under(hand, world)]])
+    assert after.current.kind == "place" and after.current.object == "cube" and after.current.support == "table"
+    assert np.linalg.norm((after.current.spot - hand)[:2]) >= REPULSION_KEEP_OUT
+    # Holding nothing and nothing queued: only keep away from there.
+    empty = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    kept = apply_instructions(TaskState.initial(empty), [Instruction("place", negated=True)], empty)
+    assert kept.current is None and kept.last_event == "will keep away from there"
+    assert kept.repulsion_sources.shape == (1, 3)
+
+
+def test_dont_put_it_there_before_the_pick_is_done_waits_for_the_queued_place(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    queued = Task("place", object="cube", support="table")
+    state = _state_with(world, current=pick, queue=(queued,))
+    after = apply_instructions(state, [Instruction("place", negated=True)], world)
+    assert after.current == pick and after.queue == (queued,) and after.last_event == "will not put it there"
+    assert after.repulsion_sources.shape == (1, 3)
+
+
+# -- arriving ------------------------------------------------------------------------------------------------------
+
+
+def test_arrivals_grasp_release_and_retreat_with_their_events(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    goal = grasp_position(world.object("cube"))
+    at = world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform(goal)))
+    grasped = advance_task(_state_with(world, current=Task("pick", object="cube", goal=goal), done=4), at)
+    assert grasped.holding == "cube" and grasped.last_event == "grasped cube" and grasped.done == 5
+    assert grasped.current.kind == "retreat"
+    np.testing.assert_allclose(grasped.current.goal, goal + [0.0, 0.0, 0.08])
+    # The retreat's arrival keeps the count and the event.
+    up = at.with_robot(dataclasses.replace(at.robot, X_WG=RigidTransform(grasped.current.goal), holding="cube"))
+    risen = advance_task(grasped, up)
+    assert risen.current is None and risen.done == 5 and risen.last_event == "grasped cube"
+    # A place waits for the grasp; its arrival releases and forgets the failed spots.
+    place = Task("place", object="cube", support="table", goal=goal, spot=goal)
+    waiting = _state_with(world, current=place, failed_spots=(goal,))
+    assert advance_task(waiting, at) is waiting  # the cube is not in the hand yet
+    held = at.with_robot(dataclasses.replace(at.robot, holding="cube"))
+    released = advance_task(dataclasses.replace(waiting, holding="cube"), held)
+    assert released.holding is None and released.failed_spots == () and released.current.kind == "retreat"
+    assert released.last_event == "released cube on table"
+    # A stop stays until the next command, and no task is no change.
+    stop = _state_with(world, current=Task("stop", goal=goal))
+    assert advance_task(stop, at) is stop
+    idle = TaskState.initial(world)
+    assert advance_task(idle, at) is idle
