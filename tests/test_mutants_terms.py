@@ -39,3 +39,22 @@ def test_the_collision_term_takes_column_vectors_and_lists_alike():
     assert same[0] == value
     np.testing.assert_array_equal(same[1], gradient)
     assert terms.collision_cost([0.5, 0.25], [], [], margin=0.03)[0] == 0.0
+
+
+def test_one_repulsion_source_costs_and_none_costs_nothing():
+    p = np.array([[0.0, 0.0, 0.0], [0.3, 0.0, 0.0]])
+    value, gradient = terms.repulsion_cost([1.0, 0.5], p, [[0.0, 0.0, 0.0]], constant=10.0)
+    assert value == pytest.approx(1.0 + 0.5 * np.exp(-3.0))
+    assert gradient.shape == (2, 3)
+    np.testing.assert_array_equal(gradient[0], np.zeros(3))  # at the source itself: the peak, no gradient
+    np.testing.assert_allclose(gradient[1], [-10.0 * np.exp(-3.0) * 0.5, 0.0, 0.0])
+    value, gradient = terms.repulsion_cost([1.0, 0.5], p, np.zeros((0, 3)), constant=10.0)
+    assert value == 0.0 and gradient.shape == (2, 3) and not gradient.any()
+
+
+def test_the_upvector_target_is_normalised():
+    n_up = np.array([[0.0, np.sin(0.3), np.cos(0.3)]])
+    unit = terms.upvector_cost([1.0], n_up, [0.0, 0.0, 1.0])
+    scaled = terms.upvector_cost([1.0], n_up, [0.0, 0.0, 2.5])
+    assert unit[0] == pytest.approx(0.09) and scaled[0] == pytest.approx(unit[0])
+    np.testing.assert_allclose(scaled[1], unit[1])
