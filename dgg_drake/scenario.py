@@ -27,13 +27,15 @@ from dgg_drake.scenario_files import (  # noqa: F401
     QUOTE_LIMIT,
     ScenarioError,
     build_typed,
+    layered,
+    named_scenario,
     quote,
     read_yaml_tree,
 )
 
 # The accepted colours ("grey" is read as "gray") and categories are the vocabulary's.
-from dgg_drake.vocabulary import CATEGORIES, COLOR_ALIASES, COLORS  # noqa: E402,F401
-from dgg_drake.world import ARM_JOINT_NAMES, pose_from_xyz_rpy_deg
+from dgg_drake.vocabulary import BODY_SHAPES, CATEGORIES, COLOR_ALIASES, COLORS, default_body_shape  # noqa: E402,F401
+from dgg_drake.world import ARM_JOINT_NAMES, WorldObject, pose_from_xyz_rpy_deg
 from dgg_drake.world import TUCKED_ARM_POSITIONS as TUCKED_ARM
 
 TUCKED_ARM_POSITIONS = dict(zip(ARM_JOINT_NAMES, map(float, TUCKED_ARM)))
@@ -89,7 +91,7 @@ class Robot:
 
 @dataclass
 class SceneObject:
-    """A box-shaped object of the scene."""
+    """An object of the scene, within its box."""
 
     name: str = ""  # unique name, used by commands' groundings and by `expect`
     category: str = "block"  # one of CATEGORIES
@@ -98,6 +100,12 @@ class SceneObject:
     pose: Pose = field(default_factory=Pose)  # pose of the box centre in the world
     fixed: bool | None = None  # welded in place (furniture); None: by category (tables and people are)
     mass: float | None = None  # [kg]; None: the category's typical mass scaled by volume
+    shape: str | None = None  # "box", "cylinder" or "container" (open: a floor and walls); None: by category
+
+    @property
+    def body_shape(self) -> str:
+        """`shape`, or its category's when the file gives none (vocabulary.default_body_shape)."""
+        return self.shape if self.shape is not None else default_body_shape(self.category)
 
 
 @dataclass
@@ -117,10 +125,11 @@ class PickExpectation:
 
 @dataclass
 class PlaceExpectation:
-    """The object must end released, resting on `on` and/or within `within_m` of `near`."""
+    """The object must end released, resting on `on` or `inside`, and/or within `within_m` of `near`."""
 
     object: str = ""  # name of the placed object
     on: str | None = None  # the supporting object (its top face), or None
+    inside: str | None = None  # a container it must end in (on its floor, within its walls), or None
     near: list[float] | None = None  # a point [m] the object's centre must end near, or None
     within_m: float = 0.05  # tolerance for `near` [m]
 
@@ -188,12 +197,28 @@ class Scenario:
         raise KeyError(name)
 
 
-def LoadScenario(*, filename: str | Path | None = None, data: str | None = None) -> Scenario:
+def LoadScenario(
+    *,
+    filename: str | Path | None = None,
+    data: str | None = None,
+    scenario_name: str | None = None,
+    scenario_text: str | None = None,
+    defaults: Scenario | None = None,
+) -> Scenario:
     """Loads and validates a scenario from a YAML file or a YAML string.
+
+    Layers, lowest first (as manipulation's and Drake's hardware_sim's loaders do): `defaults`, the
+    file (or its entry `scenario_name`), then `scenario_text`. Mappings merge key by key; a list or
+    a value replaces the one below (`scenario_text="{robot: {torso_lift: 0.3}}"` keeps the rest of
+    `robot`; `"{objects: [...]}"` replaces every object).
 
     Args:
         filename: Path of a YAML file.
         data: YAML text (used when `filename` is None).
+        scenario_name: The file holds several scenarios, a mapping from names to scenarios: load
+            this one.
+        scenario_text: YAML text of a mapping laid over the scenario (e.g. from the command line).
+        defaults: A Scenario whose fields stand where the file and `scenario_text` say nothing.
 
     Returns:
         The validated Scenario.
@@ -204,6 +229,19 @@ def LoadScenario(*, filename: str | Path | None = None, data: str | None = None)
     if (filename is None) == (data is None):
         raise ScenarioError("LoadScenario needs exactly one of filename=... or data=...")
     tree = read_yaml_tree(filename=filename, data=data)
+    if scenario_name is not None:
+        tree = named_scenario(tree, scenario_name, str(filename) if filename is not None else "scenario")
+    if scenario_text is not None:
+        if not isinstance(tree, dict):
+            build_typed(Scenario, tree, "")  # raises: the file is not a mapping of fields
+        overrides = read_yaml_tree(data=scenario_text)
+        if not isinstance(overrides, dict):
+            raise ScenarioError(f"scenario_text must be a YAML mapping of fields, got {quote(scenario_text)}")
+        tree = layered(tree, overrides)
+    if defaults is not None:
+        if not isinstance(defaults, Scenario):
+            raise ScenarioError(f"defaults must be a Scenario, got {type(defaults).__name__}")
+        tree = layered(dataclasses.asdict(defaults), tree)
     scenario = build_typed(Scenario, tree, "")
     _validate(scenario)
     return scenario
@@ -261,6 +299,11 @@ def _validate(s: Scenario) -> None:
         _check_vector(obj.size, f"{path}.size")
         if min(obj.size) <= 0:
             raise ScenarioError(f"{path}.size: every extent must be > 0 m, got {obj.size}")
+        if obj.shape is not None and obj.shape not in BODY_SHAPES:
+            raise ScenarioError(
+                f"unknown shape {obj.shape!r} in {path}.shape; expected one of: {', '.join(BODY_SHAPES)} "
+                "(or leave it out for the category's)"
+            )
         _check_pose(obj.pose, f"{path}.pose")
         if obj.mass is not None and not obj.mass > 0:
             raise ScenarioError(f"{path}.mass: must be > 0 kg (or left out for the category's), got {obj.mass:g}")
@@ -307,10 +350,18 @@ def _validate(s: Scenario) -> None:
     if e.place is not None:
         check_name(e.place.object, "expect.place.object")
         check_name(e.place.on, "expect.place.on")
+        check_name(e.place.inside, "expect.place.inside")
+        for key, name, wanted in (("inside", e.place.inside, True), ("on", e.place.on, False)):
+            if name is not None and _is_container(s.objects[seen[name]]) != wanted:
+                raise ScenarioError(
+                    f"expect.place.{key}: {name!r} is "
+                    + ("not an open container (its shape is not `container`); use expect.place.on" if wanted
+                       else "an open container (things rest on its floor); use expect.place.inside")
+                )  # fmt: skip
         if e.place.near is not None:
             _check_vector(e.place.near, "expect.place.near")
-        if e.place.on is None and e.place.near is None:
-            raise ScenarioError("expect.place: give `on` (an object) or `near` (a point), or both")
+        if e.place.on is None and e.place.inside is None and e.place.near is None:
+            raise ScenarioError("expect.place: give `on` (an object), `inside` (a container) or `near` (a point)")
     if e.reach is not None:
         _check_vector(e.reach.point, "expect.reach.point")
     for i, name in enumerate(e.avoid):
@@ -336,6 +387,10 @@ def _validate(s: Scenario) -> None:
             raise ScenarioError(f"{path}: must be > 0 (a check that can never pass), got {value:g}")
 
 
+def _is_container(obj: SceneObject) -> bool:
+    return obj.body_shape == "container"
+
+
 def _check_pose(pose: Pose, path: str) -> None:
     _check_vector(pose.xyz, f"{path}.xyz")
     _check_vector(pose.rpy_deg, f"{path}.rpy_deg")
@@ -356,31 +411,40 @@ def _base_overlap_depth(obj: SceneObject, base_pose: Pose) -> float:
     return box_overlap_depth(centers, half_sizes, axes)
 
 
-def _box(obj: SceneObject):
-    X_WO = obj.pose.to_rigid_transform()
-    return X_WO.translation(), 0.5 * np.asarray(obj.size), X_WO.rotation().matrix()
+def _boxes(obj: SceneObject) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
+    """(name, centre, half extents, rotation) in the world of each solid box of the object: its own
+    box, or a container's floor and walls (world.WorldObject.obstacle_boxes)."""
+    size = np.asarray(obj.size, dtype=float)
+    whole = WorldObject(obj.name, obj.category, obj.color, size, obj.pose.to_rigid_transform(), shape=obj.body_shape)
+    return [(b.name, b.position, 0.5 * np.asarray(b.size), b.X_WO.rotation().matrix()) for b in whole.obstacle_boxes()]
 
 
 def _check_physical_scene(s: Scenario) -> None:
-    """No two objects overlap, and every object rests on another's top face or on the floor."""
+    """No two objects overlap, and every object rests on another's top face (a container's floor)
+    or on the floor. A container is its floor and walls, so an object may start inside one."""
     placed = [(i, obj) for i, obj in enumerate(s.objects) if obj.name != s.robot.holding]
-    boxes = {i: _box(obj) for i, obj in placed}
+    boxes = {i: _boxes(obj) for i, obj in placed}
     for a, (i, first) in enumerate(placed):
         for j, second in placed[a + 1 :]:
-            (c1, h1, r1), (c2, h2, r2) = boxes[i], boxes[j]
-            depth = box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
+            depth = max(
+                box_overlap_depth((c1, c2), (h1, h2), (r1, r2))
+                for _, c1, h1, r1 in boxes[i]
+                for _, c2, h2, r2 in boxes[j]
+            )
             if depth > OVERLAP_TOLERANCE:
                 raise ScenarioError(
                     f"objects[{i}] ({first.name!r}) and objects[{j}] ({second.name!r}) overlap by "
                     f"{depth * 1000:.1f} mm; move one of them (a scene must be physically possible)"
                 )
     for i, obj in placed:
-        center, _, _ = boxes[i]
-        bottom = _bottom_z(obj)
+        center = obj.pose.to_rigid_transform().translation()
+        bottom = float(min(_extent_z(box)[0] for box in boxes[i]))
         supports = [
-            (_top_z(other), other.name)
+            (_extent_z(box)[1], other.name)
             for j, other in placed
-            if j != i and _over_top_face(center, other) and _top_z(other) <= bottom + OVERLAP_TOLERANCE
+            if j != i
+            for box in boxes[j]
+            if _over_top_face(center, box) and _extent_z(box)[1] <= bottom + OVERLAP_TOLERANCE
         ]
         rests = [(0.0, "the floor")] + supports
         height, support = max(rests)
@@ -393,24 +457,17 @@ def _check_physical_scene(s: Scenario) -> None:
             )
 
 
-def _corners_z(obj: SceneObject) -> np.ndarray:
-    center, half, rotation = _box(obj)
-    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
-    return center[2] + (signs * half) @ rotation.T[:, 2]
+def _extent_z(box) -> tuple[float, float]:
+    """(bottom, top) heights of a box (name, centre, half extents, rotation) in the world [m]."""
+    _, center, half, rotation = box
+    reach = float(np.abs(rotation[2, :]) @ half)
+    return float(center[2]) - reach, float(center[2]) + reach
 
 
-def _bottom_z(obj: SceneObject) -> float:
-    return float(np.min(_corners_z(obj)))
-
-
-def _top_z(obj: SceneObject) -> float:
-    return float(np.max(_corners_z(obj)))
-
-
-def _over_top_face(point, support: SceneObject) -> bool:
-    """Whether `point` lies over the support's footprint in x and y (for a support that is not
-    upright, over the bounding rectangle of its footprint)."""
-    center, half, rotation = _box(support)
+def _over_top_face(point, box) -> bool:
+    """Whether `point` lies over a box's footprint in x and y (for a box that is not upright, over
+    the bounding rectangle of its footprint)."""
+    _, center, half, rotation = box
     if abs(rotation[2, 2]) > 1 - 1e-6:  # upright: the footprint is the box's own x-y rectangle
         p_S = rotation.T @ (np.asarray(point) - center)
         return bool(np.all(np.abs(p_S[:2]) <= half[:2] + 1e-9))

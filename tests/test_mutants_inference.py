@@ -11,8 +11,8 @@ import pytest
 
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.features import BOUND_CHILD_KINDS, FeatureContext
-from dgg_drake.grounding.groundings import Scene
 from dgg_drake.grounding.inference import infer_clause, infer_node, logsumexp
+from dgg_drake.grounding.scene import Scene
 
 BEAM, KEEP = 6, 24
 TEXTS = (

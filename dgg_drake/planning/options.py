@@ -1,4 +1,7 @@
-"""The MotionPlanner's settings (not part of H: they do not change with language)."""
+"""The MotionPlanner's settings (not part of H: they do not change with language).
+
+docs/design.md ("Decisions and measurements", Planner) gives the measurements behind the defaults.
+"""
 
 from __future__ import annotations
 
@@ -17,20 +20,14 @@ class PlannerOptions:
 
     Attributes:
         solver: "snopt" (default) or "ipopt".
-        num_segments: Hermite segments n of a trajectory (>= 2). 3 by default: on the benchmark 4
-            segments lower the cost by 3% but take 50% longer.
+        num_segments: Hermite segments n of a trajectory (>= 2).
         samples_per_segment: Even number of quadrature steps per segment for the integrals
-            (Simpson's rule). 2 is as robust as 4 on 20 random scenes and ~10% faster; the
-            reported breakdown uses REPORT_SAMPLES_PER_SEGMENT.
+            (Simpson's rule); the reported breakdown uses checks.REPORT_SAMPLES_PER_SEGMENT.
         collision_margin: Safety margin [m]: robot boxes must stay this far from obstacles at the
-            collision samples. 1.5 cm absorbs most of the corner cutting between samples (the dense
-            final check and the re-solve rounds catch the rest) and the controller's tracking
-            error, and is small next to the objects (>= 2 cm thick); the final approach still works
-            (supports are lowered by 4 cm, grasped objects are filtered).
+            collision samples (supports under the hand or the target are lowered by it, grasped
+            objects are filtered, so the final approach still works).
         collision_sample_spacing: Gripper travel between collision samples [m]; their number per
-            segment is chosen from the initial guess's gripper path (2 to 16). Measured on 20
-            random reach-with-obstacle scenes: 20/20 succeeded with no re-solve round at 3, 5
-            and 8 cm; 3 cm was ~20% slower.
+            segment is chosen from the initial guess's gripper path (2 to 16).
         collision_mode: "constraint" (Drake's MinimumDistanceLowerBoundConstraint in C++) or
             "penalty" (the paper's squared-penetration cost in one Python call).
         influence_distance_offset: How far beyond the margin the constraint looks [m].
@@ -62,6 +59,11 @@ class PlannerOptions:
         time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
             limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
             Toppra); False keeps the optimiser's duration (stretched for "slowly").
+        path_duration_factor: With time_optimal, a plan from rest is optimised over this fraction
+            of its nominal duration (planning.durations) before it is retimed: in (0, 1].
+        direct_first_for_empty_hand: A folded arm at rest with an empty hand tries one quick
+            direct plan before the unfold waypoint (where the arm stops); False: the waypoint
+            first, as with an object in the hand.
         approach_speed: With time_optimal, the gripper's speed limit over the last 10 cm of a
             motion [m/s] (a grasp or a placement comes in at a speed a person can still
             correct: "put the cube on the table" ... "don't put it there"); None: no limit.
@@ -93,27 +95,36 @@ class PlannerOptions:
     random_seed: int = 0
     time_optimal: bool = True
     approach_speed: float | None = APPROACH_SPEED
+    direct_first_for_empty_hand: bool = True
+    path_duration_factor: float = 1.0
 
     def __post_init__(self):
-        if self.solver not in SOLVERS:
-            raise ValueError(f"PlannerOptions.solver={self.solver!r}; expected one of {SOLVERS}")
-        if self.collision_mode not in COLLISION_MODES:
-            raise ValueError(
-                f"PlannerOptions.collision_mode={self.collision_mode!r}; expected one of {COLLISION_MODES}"
-            )
+        for name, choices in _CHOICES.items():
+            if getattr(self, name) not in choices:
+                raise ValueError(f"PlannerOptions.{name}={getattr(self, name)!r}; expected one of {choices}")
         unknown = [s for s in self.starts if s not in START_NAMES]
         if unknown or not self.starts:
             raise ValueError(f"PlannerOptions.starts={self.starts!r}; expected a non-empty tuple of {START_NAMES}")
-        if self.num_segments < 2:
-            raise ValueError(f"PlannerOptions.num_segments must be >= 2, got {self.num_segments}")
-        if self.samples_per_segment < 2 or self.samples_per_segment % 2:
+        for name, (holds, rule) in _BOUNDS.items():
+            if not holds(getattr(self, name)):
+                raise ValueError(f"PlannerOptions.{name} must be {rule}, got {getattr(self, name)!r}")
+        if not self.min_duration <= self.max_duration:
             raise ValueError(
-                f"PlannerOptions.samples_per_segment must be even and >= 2, got {self.samples_per_segment}"
+                f"PlannerOptions needs min_duration <= max_duration, got {self.min_duration} > {self.max_duration}"
             )
-        if self.collision_margin < 0 or self.target_tolerance <= 0:
-            raise ValueError("PlannerOptions.collision_margin must be >= 0 and target_tolerance > 0")
-        for name in ("collision_sample_spacing", "check_time_step", "check_spacing"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"PlannerOptions.{name} must be > 0, got {getattr(self, name)}")
-        if not 0 < self.min_duration <= self.max_duration:
-            raise ValueError("PlannerOptions needs 0 < min_duration <= max_duration")
+
+
+_CHOICES = {"solver": SOLVERS, "collision_mode": COLLISION_MODES}
+"""The options that name one of a few choices, and the choices."""
+_BOUNDS = {
+    "num_segments": (lambda v: v >= 2, ">= 2"),
+    "samples_per_segment": (lambda v: v >= 2 and v % 2 == 0, "even and >= 2"),
+    "collision_margin": (lambda v: v >= 0, ">= 0"),
+    "target_tolerance": (lambda v: v > 0, "> 0"),
+    "collision_sample_spacing": (lambda v: v > 0, "> 0"),
+    "check_time_step": (lambda v: v > 0, "> 0"),
+    "check_spacing": (lambda v: v > 0, "> 0"),
+    "path_duration_factor": (lambda v: 0 < v <= 1, "in (0, 1]"),
+    "min_duration": (lambda v: v > 0, "> 0"),
+}
+"""The numeric options' constraints: name -> (test, the rule as the error states it)."""
