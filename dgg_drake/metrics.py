@@ -172,12 +172,17 @@ def evaluate_expectations(
             "closest_m": {name: (d if np.isfinite(d) else None) for name, d in distances.items()},
         }
     if e.upright is not None:
-        tilts = [tilt_deg(w) for w in worlds if w.robot.holding is not None]
-        worst = max(tilts, default=None)
+        # Counted from the first moment the held object is upright: one held from a start that tilts
+        # it (a cup in a tucked arm's hand) is where the robot starts, not what it did; never upright fails.
+        held = [(w.time, tilt_deg(w)) for w in worlds if w.robot.holding is not None]
+        first = next((i for i, (_, tilt) in enumerate(held) if tilt <= e.upright.tolerance_deg), None)
+        counted = held if first is None else held[first:]
+        worst = max((tilt for _, tilt in counted), default=None)
         checks["upright"] = {
-            "ok": bool(tilts) and worst <= e.upright.tolerance_deg,
-            "tested": bool(tilts),
+            "ok": first is not None and worst <= e.upright.tolerance_deg,
+            "tested": bool(held),
             "worst_tilt_deg": worst,
+            "upright_from_s": None if first is None else held[first][0],
         }
     if e.speed_limit is not None:
         speeds = speeds_in_zone(worlds, e.speed_limit)

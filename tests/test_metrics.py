@@ -82,3 +82,18 @@ def test_geometry_helpers():
     assert rests_on(on_top, box)
     assert not rests_on(on_top.with_pose(RigidTransform([1.0, 0, 0.2])), box)
     assert not rests_on(on_top.with_pose(RigidTransform([1.3, 0, 0.125])), box)
+
+
+def test_upright_counts_from_the_first_upright_moment_and_fails_if_never_upright(run):
+    scenario, worlds = run([0.0] * 5, ["cube"] * 5, [[0.7, -0.1, 0.9]] * 5)
+    tilted = RigidTransform(RigidTransform().rotation().MakeXRotation(np.radians(60)), [0.7, -0.1, 0.9])
+    # Held tilted from the start (as a tucked arm holds a cup), righted at the third sample, kept upright.
+    started_tilted = [w.with_object_poses({"cube": tilted}) if i < 2 else w for i, w in enumerate(worlds)]
+    checks = evaluate_expectations(scenario, started_tilted, {}, collisions=0)["checks"]
+    assert checks["upright"]["ok"] and checks["upright"]["worst_tilt_deg"] == pytest.approx(0.0, abs=1e-9)
+    assert checks["upright"]["upright_from_s"] == started_tilted[2].time
+    # Never upright while held: not a pass, and the worst tilt is reported.
+    never = [w.with_object_poses({"cube": tilted}) for w in worlds]
+    checks = evaluate_expectations(scenario, never, {}, collisions=0)["checks"]
+    assert not checks["upright"]["ok"] and checks["upright"]["upright_from_s"] is None
+    assert checks["upright"]["worst_tilt_deg"] == pytest.approx(60.0)

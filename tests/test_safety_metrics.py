@@ -79,7 +79,7 @@ def test_upright_is_not_tested_when_nothing_was_held(run):
     expect = "{upright: {tolerance_deg: 10}, collision_free: false, complete_before_end: false}"
     scenario, worlds = run(expect, [FAR] * 4, [0.0] * 4, [None] * 4)
     result = evaluate_expectations(scenario, worlds, {}, collisions=0)
-    assert result["checks"]["upright"] == {"ok": False, "tested": False, "worst_tilt_deg": None}
+    assert result["checks"]["upright"] == {"ok": False, "tested": False, "worst_tilt_deg": None, "upright_from_s": None}
     assert not result["success"]
 
 
