@@ -105,9 +105,10 @@ def smoothness_integral(worlds: list[World]) -> float:
 
 
 def tilt_deg(world: World) -> float:
-    """How far the held object's up axis (its z axis, either way up) is from vertical [deg]."""
+    """How far the held object's up axis (its z axis) is from pointing up [deg]: 180 upside down (a cup
+    held upside down has spilled, however vertical its axis)."""
     z_axis = world.object(world.robot.holding).X_WO.rotation().matrix()[:, 2]
-    return float(np.degrees(np.arccos(np.clip(abs(z_axis[2]), -1.0, 1.0))))
+    return float(np.degrees(np.arccos(np.clip(z_axis[2], -1.0, 1.0))))
 
 
 def speeds_in_zone(worlds: list[World], limit) -> list[float]:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
-from dgg_drake.metrics import evaluate_expectations, point_to_box_distance, rests_on
+from dgg_drake.metrics import evaluate_expectations, point_to_box_distance, rests_on, tilt_deg
 from dgg_drake.world import WorldObject
 
 FIELDS = """
@@ -97,3 +97,12 @@ def test_upright_counts_from_the_first_upright_moment_and_fails_if_never_upright
     checks = evaluate_expectations(scenario, never, {}, collisions=0)["checks"]
     assert not checks["upright"]["ok"] and checks["upright"]["upright_from_s"] is None
     assert checks["upright"]["worst_tilt_deg"] == pytest.approx(60.0)
+
+
+def test_an_object_held_upside_down_is_not_upright(run):
+    scenario, worlds = run([0.0] * 3, ["cube"] * 3, [[0.7, -0.1, 0.9]] * 3)
+    flipped = RigidTransform(RigidTransform().rotation().MakeXRotation(np.pi), [0.7, -0.1, 0.9])
+    assert tilt_deg(worlds[0].with_object_poses({"cube": flipped})) == pytest.approx(180.0)
+    upright_then_flipped = [worlds[0], *(w.with_object_poses({"cube": flipped}) for w in worlds[1:])]
+    checks = evaluate_expectations(scenario, upright_then_flipped, {}, collisions=0)["checks"]
+    assert not checks["upright"]["ok"] and checks["upright"]["worst_tilt_deg"] == pytest.approx(180.0)
