@@ -382,3 +382,12 @@ def test_a_grasp_that_closes_on_nothing_lifts_and_picks_again_where_the_object_n
             state = advance_task(state, arrive(state, pushed))  # the lift, back to the pick
     assert state.current is None and state.queue == () and state.parameters is None and state.holding is None
     assert state.last_event.startswith("could not grasp red_1") and "holding still" in state.last_event
+
+
+def test_dont_put_it_there_with_nothing_being_placed_repels_from_the_table_under_the_hand_not_the_held_object():
+    # The hand holds the cube just above the table at (0.6, 0.1); its centre (and top) below the gripper point.
+    world = make_world(holding="cube", p_WG=(0.6, 0.1, 0.80))
+    world = world.with_object_poses({"cube": RigidTransform(np.array([0.6, 0.1, 0.77]))})
+    state = apply_instructions(TaskState.initial(world), [Instruction("place", negated=True, relation="there")], world)
+    (source,) = state.repulsion_sources
+    np.testing.assert_allclose(source, [0.6, 0.1, world.object("table").top_z])

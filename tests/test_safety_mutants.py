@@ -630,12 +630,12 @@ def test_rests_on_at_the_edges_of_its_support():
         assert rests_on(cube, support) is inside, (x, y)
 
 
-def test_tilt_is_measured_either_way_up(make_world):
+def test_tilt_is_measured_from_pointing_up(make_world):
     world = _world(make_world)
     for angle in (0.0, 30.0, 150.0, 180.0):
         pose = RigidTransform(RigidTransform().rotation().MakeXRotation(np.radians(angle)), [0.5, 0.0, 0.97])
         tilted = world.with_object_poses({"cube": pose})
-        assert tilt_deg(tilted) == pytest.approx(min(angle, 180.0 - angle), abs=1e-6)
+        assert tilt_deg(tilted) == pytest.approx(angle, abs=1e-6)  # upside down is 180, not 0
 
 
 def test_rotation_angles_of_several_samples():

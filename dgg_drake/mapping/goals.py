@@ -194,7 +194,11 @@ def lowest_hand_height(p: np.ndarray, world: World) -> float:
 
 
 def support_top_under(p: np.ndarray, world: World) -> float:
-    tops = [o.top_z for o in world.objects if _covers(o, p[:2]) and o.top_z <= p[2] + 1e-9]
+    """The highest top face [m] under the point p (of objects covering its x, y, at or below its
+    height), not counting the object in the hand; 0 (the floor) if none."""
+    tops = [
+        o.top_z for o in world.objects if o.name != world.robot.holding and _covers(o, p[:2]) and o.top_z <= p[2] + 1e-9
+    ]
     return max(tops, default=0.0)
 
 
