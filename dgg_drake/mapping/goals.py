@@ -13,10 +13,11 @@ from dgg_drake.world import World, WorldObject
 GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
 PALM_CLEARANCE = 0.006  # the palm stays this far above a grasped object's top [m]
 PLACE_HEIGHT = 0.006  # a placed object is released with its bottom this far above the support [m]
-FINGERTIP_RELEASE_CLEARANCE = 0.004
+FINGERTIP_RELEASE_CLEARANCE = 0.01
 """... and the fingertips of the hand that holds it at least this far above the support [m]: a block
 held centred in the hand has its bottom only 6 mm above the fingertips, so PLACE_HEIGHT alone brought
-them to the table's top (by micrometres into it with objects as bodies)."""
+them to the table's top (by micrometres into it with objects as bodies); at 4 mm a hand tilted 12 deg
+at a far spot (x = 0.87 m) still dragged a finger's corner over the table as it rose."""
 FOOTPRINT_MARGIN = 0.03  # free spots keep this much room around other objects [m]
 HAND_CLEARANCE = 0.09  # ... and this much from the spot's centre, for the open fingers [m]
 REPULSION_KEEP_OUT = 0.15  # a new goal keeps this far from every repulsion source [m]
