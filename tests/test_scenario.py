@@ -1,4 +1,4 @@
-"""Scenario files: the issue's example loads as written; every mistake names its field path."""
+"""Scenario files: a complete example, as a user writes one, loads; every mistake names its field path."""
 
 import textwrap
 
