@@ -381,6 +381,7 @@ def test_a_grasp_that_closes_on_nothing_lifts_and_picks_again_where_the_object_n
         if state.current is not None:
             state = advance_task(state, arrive(state, pushed))  # the lift, back to the pick
     assert state.current is None and state.queue == () and state.parameters is None and state.holding is None
+    assert state.done == 0  # no pick was done
     assert state.last_event.startswith("could not grasp red_1") and "holding still" in state.last_event
 
 

@@ -481,30 +481,30 @@ def on_grasp_failed(state: TaskState, world: World, obj: str, reason: str) -> Ta
     """
     if state.holding != obj:
         return state
-    task = state.current
-    queue = state.queue
-    if task is not None and task.kind == "place" and task.object == obj:
-        queue = (Task("place", object=obj, support=task.support), *queue)
+    not_held = dict(holding=None, done=state.done - 1)  # the pick counted as done on arrival is not
     if state.grasp_retries >= MAX_GRASP_RETRIES:
         new = dataclasses.replace(
             state,
             current=None,
             queue=(),
             suspended=None,
-            holding=None,
             last_event=f"could not grasp {obj} ({reason}) in {state.grasp_retries + 1} tries; holding still",
+            **not_held,
         )
         return _with_parameters(new, world)
+    queue = state.queue
+    task = state.current
+    if task is not None and task.kind == "place" and task.object == obj:  # the place had started: again later
+        queue = (Task("place", object=obj, support=task.support), *queue)
     lift = Task("retreat", object=obj, goal=world.robot.gripper_position + [0.0, 0.0, RETREAT_HEIGHT])
     new = dataclasses.replace(
         state,
         current=lift,
         suspended=None,
         queue=(Task("pick", object=obj, goal=grasp_position(world.object(obj))), *queue),
-        holding=None,
-        done=state.done - 1,  # the pick counted as done on arrival is not
         grasp_retries=state.grasp_retries + 1,
         last_event=f"the grasp of {obj} failed ({reason}); trying again",
+        **not_held,
     )
     return _with_parameters(new, world)
 
