@@ -70,10 +70,13 @@ RANKS = (1, 2, 3, 4, 5)
 NTH_DISTANCE = (1, 2, 3)
 """n of "the (second / third) closest", "the (second) biggest"."""
 REGION_NAMES = ("edge", "corner", "centre", *lexicon.SIDES)
-REGIONS = tuple(Region(name) for name in ("edge", "corner", "centre")) + tuple(
-    Region(side, p) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES
+REGIONS = (
+    tuple(Region(name) for name in ("edge", "corner", "centre"))
+    + tuple(Region(side, p) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
+    + tuple(Region("corner", p, side) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
 )
-"""The table regions a noun phrase can mean ("the edge", "the back", "your left side")."""
+"""The table regions a noun phrase can mean ("the edge", "the back", "your left side", "the corner
+on my right")."""
 
 VP_CANDIDATES = tuple(Command(k) for k in lexicon.COMMANDS)
 NEG_CANDIDATES = (Negation(True), Negation(False))

@@ -59,6 +59,7 @@ from dgg_drake.grounding.groundings import (
 from dgg_drake.grounding.parsing import PhraseNode
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import (
+    cluster_of,
     row_of,
 )
 from dgg_drake.grounding.similarity import WordSimilarity
@@ -168,18 +169,16 @@ ROW_MEMBER_PREPOSITIONS = frozenset({"of", "in", "from", "on", "at"})
 """Last words of a PP that says which row an object stands in ("in the front row", "of the row")."""
 
 
-def names_row_membership(node: PhraseNode) -> bool:
+def names_row_membership(node: PhraseNode, nouns=lexicon.ROW_NOUNS, one_word=False) -> bool:
     """Whether a noun phrase's child says which row the object stands in ("in the front row",
-    "of the line closest to you"): a PP of membership whose noun phrase's head is a row noun."""
+    "of the line closest to you"): a PP of membership whose noun phrase's head is a row noun
+    (or one of `nouns`: lexicon.GROUP_NOUNS for "in the pair of yellows"; `one_word`: the PP is
+    that preposition alone, so "left of the cluster" is not membership)."""
     if node.kind != "PP" or not node.words or node.words[-1] not in ROW_MEMBER_PREPOSITIONS:
         return False
-    return any(
-        w in lexicon.ROW_NOUNS
-        for np_child in node.children
-        for c in np_child.children
-        if c.kind == "NOUN"
-        for w in c.words
-    )
+    if one_word and len(node.words) != 1:
+        return False
+    return any(w in nouns for np_child in node.children for c in np_child.children if c.kind == "NOUN" for w in c.words)
 
 
 def is_negated_attribute(node: PhraseNode) -> bool:
@@ -506,6 +505,9 @@ def build_node_features(
             # "the middle cube of the line closest to you": selectors count among k's row mates
             # (which row is the PP's to choose).
             comparison = comparison & row_of(scene)
+        if any(names_row_membership(c.node, lexicon.GROUP_NOUNS, one_word=True) for c in children):
+            # "the one on my left in the pair of yellows": among k's cluster mates.
+            comparison = comparison & cluster_of(scene)
     elif kind == "PP":
         landmarks = children[0].candidates if children else []
         relations = list(PP_RELATIONS)

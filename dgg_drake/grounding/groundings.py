@@ -194,19 +194,30 @@ class Region(Grounding):
 
     Attributes:
         name: "edge", "corner", "centre", or a side "front", "back", "left", "right".
-        perspective: For sides: whose front/left ("robot" or "speaker").
+        perspective: For sides and sided corners: whose front/left ("robot" or "speaker").
+        side: For a corner: the side whose two corners it means ("the corner on my right"), or "".
     """
 
     name: str
     perspective: str = ""
+    side: str = ""
 
     def label(self):
+        side = f", {self.side}" if self.side else ""
         persp = f", {self.perspective}" if self.perspective else ""
-        return f"Region({self.name}{persp})"
+        return f"Region({self.name}{side}{persp})"
 
     def key(self) -> str:
         """The anchor string of a Select measured from this region ("region:front@speaker")."""
-        return f"region:{self.name}" + (f"@{self.perspective}" if self.perspective else "")
+        side = f"_{self.side}" if self.side else ""
+        return f"region:{self.name}{side}" + (f"@{self.perspective}" if self.perspective else "")
+
+    @classmethod
+    def from_key(cls, key: str) -> Region:
+        """The region of an anchor string made by `key` ("region:corner_right@speaker")."""
+        name, _, perspective = key.removeprefix("region:").partition("@")
+        name, _, side = name.partition("_")
+        return cls(name, perspective, side)
 
 
 @dataclass(frozen=True)

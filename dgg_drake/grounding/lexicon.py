@@ -354,6 +354,9 @@ REGION_HEAD_WORDS = REGION_WORDS | REGION_NOUNS
 """Head nouns of a noun phrase that can name a part of the table ("the edge", "your left side"):
 only such a phrase is offered the table regions as groundings (which region is learned)."""
 
+GROUP_NOUNS = frozenset({"pair", "cluster", "group", "bunch", "pile", "clump", "couple", "huddle"})
+"""Head nouns of a noun phrase that can name a cluster of objects ("the pair of yellows"): with one
+as the landmark of "in" / "of", selectors count among the object's cluster mates."""
 ROW_NOUNS = frozenset({"row", "rows", "line", "lines"})
 """Head nouns of a noun phrase that can name a row of objects ("the row nearest you"): with one
 as the landmark of "in" / "of", selectors count among the object's row mates."""

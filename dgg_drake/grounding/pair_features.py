@@ -165,6 +165,13 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
             row_sets = rows(scene)
             for p in others:
                 g = parent.candidates[p]
+                if isinstance(g, Region) and g.side:
+                    # "the corner on my right": the selector names the side of a sided corner.
+                    for c, h in enumerate(child.candidates):
+                        if isinstance(h, Select) and h.kind == "rank" and h.n == 1:
+                            fits = (h.side, h.perspective) == (g.side, g.perspective)
+                            out[p, c, 3] = 0.0
+                            out[p, c, 0 if fits else 2] = 1.0
                 if isinstance(g, ObjectSet) and len(row_sets) >= 2:
                     members = tuple(sorted(scene.names.index(n) for n in g.names))
                     if members in row_sets:

@@ -178,6 +178,17 @@ def row_of(scene: Scene) -> np.ndarray:
     return scene._cache["row_of"]
 
 
+def cluster_of(scene: Scene) -> np.ndarray:
+    """(N, N) bool: [k, m] when k and m stand in one spatial cluster (k with itself always)."""
+    if "cluster_of" not in scene._cache:
+        m = np.eye(scene.count, dtype=bool)
+        for cluster in spatial_clusters(scene):
+            index = np.asarray(cluster)
+            m[np.ix_(index, index)] = True
+        scene._cache["cluster_of"] = m
+    return scene._cache["cluster_of"]
+
+
 def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
     """(satisfied, graded) of each selector for row `index` of `row_sets`, the rows ranked by
     their centres as objects are: "the line closer to you", "the front row", "the middle row"."""
@@ -251,6 +262,16 @@ def table_frame(scene: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return scene._cache[key]
 
 
+def _side_axis(scene: Scene, side: str, perspective: str, R: np.ndarray) -> tuple[int, float]:
+    """(axis, sign) in the table frame of the table edge on `side` in the viewer's frame: the edge
+    whose outward normal points most along it."""
+    _, R_view = scene.frame_of(perspective or "speaker")
+    outward_view = {"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[side]
+    outward_table = R.T @ (R_view @ np.asarray(outward_view))
+    axis = int(np.argmax(np.abs(outward_table)))
+    return axis, float(np.sign(outward_table[axis]))
+
+
 def region_distances(scene: Scene, region: Region) -> np.ndarray:
     """(N,) horizontal distance of each object centre to `region` [m]: to the nearest table
     edge, the nearest corner, the centre, or the edge on a side ("front" = the edge nearest the
@@ -262,19 +283,17 @@ def region_distances(scene: Scene, region: Region) -> np.ndarray:
         to_edges = half[None, :] - np.abs(local)
         if region.name == "edge":
             d = np.maximum(to_edges.min(axis=1), 0.0)
+        elif region.name == "corner" and region.side:
+            # The two corners on that side: to that edge along its normal, to either end along it.
+            axis, sign = _side_axis(scene, region.side, region.perspective, R)
+            along = np.maximum(half[1 - axis] - np.abs(local[:, 1 - axis]), 0.0)
+            d = np.hypot(np.maximum(half[axis] - sign * local[:, axis], 0.0), along)
         elif region.name == "corner":
             d = np.linalg.norm(np.maximum(to_edges, 0.0), axis=1)
         elif region.name == "centre":
             d = np.linalg.norm(local, axis=1)
         else:
-            # A side in the viewer's frame: the table edge whose outward normal points most along it.
-            _, R_view = scene.frame_of(region.perspective or "speaker")
-            outward_view = {"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[
-                region.name
-            ]
-            outward_table = R.T @ (R_view @ np.asarray(outward_view))
-            axis = int(np.argmax(np.abs(outward_table)))
-            sign = np.sign(outward_table[axis])
+            axis, sign = _side_axis(scene, region.name, region.perspective, R)
             d = np.maximum(half[axis] - sign * local[:, axis], 0.0)
         scene._cache[key] = d
     return scene._cache[key]
@@ -289,13 +308,8 @@ def region_membership(scene: Scene, region: Region) -> np.ndarray:
     centre, R, half = table_frame(scene)
     if region.name == "centre":
         return _sigmoid((np.min(half) / 2.0 - d) / 0.04)
-    _, R_view = scene.frame_of(region.perspective or "speaker")
-    outward = R.T @ (
-        R_view
-        @ np.asarray({"front": (-1.0, 0.0), "back": (1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}[region.name])
-    )
-    width = 2.0 * float(half[int(np.argmax(np.abs(outward)))])
-    return _sigmoid((width / 3.0 - d) / 0.04)
+    axis, _ = _side_axis(scene, region.name, region.perspective, R)
+    return _sigmoid((2.0 * float(half[axis]) / 3.0 - d) / 0.04)
 
 
 def _landmark_geometry(scene: Scene, j: int) -> tuple:
@@ -416,8 +430,22 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
 
 
 TIE_M = 0.01
-"""Objects whose positions along a selector's axis (or distances to its anchor) differ by at most
-this much are tied [m]."""
+"""Rows whose centres along a selector's axis (or distances to its anchor) differ by at most this
+much are tied [m]."""
+RANK_TIE_M = 0.02
+"""Objects whose positions along a side differ by at most this much are tied for a rank [m]: a
+person calls neither of them "the leftmost" (the corpus only says a rank that clears 3 cm)."""
+DISTANCE_TIE_M = 0.02
+"""Objects whose distances to a selector's anchor differ by at most this much are tied [m]."""
+SIZE_TIE_FRACTION = 0.2
+"""Objects whose volumes (heights) differ by at most this fraction are tied for a size rank."""
+
+
+def tie_tolerance(select: Select, value: np.ndarray) -> np.ndarray:
+    """(N,) how far another object's `select_values` may lie from each object's and still tie."""
+    if select.kind in SIZE_KINDS:
+        return SIZE_TIE_FRACTION * np.abs(value)
+    return np.full(value.shape, DISTANCE_TIE_M if select.kind in ("nearest", "farthest") else RANK_TIE_M)
 
 
 def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray:
@@ -427,8 +455,7 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
     region), or plus or minus the box volume."""
     if select.kind in ("nearest", "farthest"):
         if select.anchor.startswith("region:"):
-            name, _, perspective = select.anchor[len("region:") :].partition("@")
-            d = region_distances(scene, Region(name, perspective))
+            d = region_distances(scene, Region.from_key(select.anchor))
         else:
             if anchor_point is None:
                 anchor_point = scene.agent_position(select.anchor or "robot")
@@ -478,11 +505,10 @@ def select_satisfaction(
         return (rank == 1) & (size >= 2), np.exp(-(rank - 1.0))
     target = max(select.n, 1)
     value = select_values(scene, select, anchor_point)
-    rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
     size = comparison.sum(axis=1)
-    # A tie (another object as far along, within 1 cm or 5 % of a volume) leaves the rank open:
-    # of five blocks in a straight row, none is "the frontmost".
-    tolerance = 0.05 * np.abs(value) if select.kind in SIZE_KINDS else np.full(scene.count, TIE_M)
-    tied = (comparison & (np.abs(value[None, :] - value[:, None]) <= tolerance[:, None])).sum(axis=1) > 1
-    satisfied = (rank == target) & (size >= target) & ~tied
+    # Tied objects (tie_tolerance) share a rank, and each of them satisfies it: of two red blocks
+    # of one size, both are "the biggest red block", and the reading is ambiguous between them.
+    tolerance = tie_tolerance(select, value)
+    rank = 1 + (comparison & (value[None, :] > value[:, None] + tolerance[:, None])).sum(axis=1)
+    satisfied = (rank == target) & (size >= target)
     return satisfied, np.exp(-np.abs(rank - target))
