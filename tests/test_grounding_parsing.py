@@ -29,6 +29,20 @@ def test_tokenize_splits_contractions_numbers_and_units():
         tokenize(None)
 
 
+def test_the_front_ends_text_is_split_as_nltk_splits_it(grounder):
+    """tokenize skips NLTK for text that is already split (the front end's): the tokens must be
+    the same as NLTK's on every text the front end writes."""
+    from dgg_drake.grounding.corpus import CorpusGenerator  # noqa: PLC0415
+    from dgg_drake.grounding.tagging import nltk_tokenize  # noqa: PLC0415
+
+    texts = [s.text for s in CorpusGenerator(seed=11, held_out=True).samples(300)]
+    texts += ["dont put it on the plate, it's 2.5 cm!", "can't you; grab it: now?", "I'd say the 3rd one's fine"]
+    normalized = [grounder.front_end.read(text).normalized for text in texts]
+    assert sum(tokenize(n) == n.split() for n in normalized) > 0.95 * len(normalized)  # the fast way is taken
+    for text in [*normalized, *texts]:
+        assert tokenize(text) == nltk_tokenize(text), text
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [

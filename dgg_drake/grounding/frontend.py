@@ -58,7 +58,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import discourse, lexicon, numbers, setup_sentences, spelling
+from dgg_drake.grounding import chatter, discourse, lexicon, numbers, setup_sentences, spelling
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -89,7 +89,12 @@ from dgg_drake.grounding.frontend_rules import (
     _starts_with,
     _word_tags,
 )
-from dgg_drake.grounding.setup_sentences import DETERMINERS, plural
+from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
+
+_PHRASE_ENDS = frozenset(
+    {"on", "in", "into", "onto", "next", "near", "by", "behind", "to", "and", "then", "that", "which"}
+)
+"""Words after which a noun phrase has ended ("the bowel on the left": "bowel" ends its phrase)."""
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
@@ -217,10 +222,11 @@ class FrontEnd:
         tokens, corrections = self._correct(tokens, scene)
         tokens, refusal = self._quantities(tokens)
         sentences = _merge_afterthoughts(self._sentences(tokens))
-        commands, context = [], []
+        commands, context, remarks = [], [], []
         correcting = False
-        for index, sentence in enumerate(sentences):
-            if not commands:  # "actually, the bowl": a correction, whatever the wrappers dropped
+        stripped = []
+        for sentence in sentences:
+            if not stripped:  # "actually, the bowl": a correction, whatever the wrappers dropped
                 said = [t for t in sentence if t not in _FILLERS and t != ","][:2]
                 correcting = bool(said) and (
                     said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
@@ -228,7 +234,26 @@ class FrontEnd:
             sentence = self._strip_wrappers(sentence)
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
-            if index < len(sentences) - 1 and (
+            sentence = chatter.manner_of_without(chatter.drop_asides(sentence))
+            sentence, said_aside = chatter.split_remarks(sentence)
+            remarks.extend(said_aside)
+            stripped.append(chatter.place_said_first(sentence))
+        if len(stripped) > 1 and any(not chatter.is_remark(s) for s in stripped):
+            # "Be careful.", "There isn't much room." after the command (before it, a sentence that
+            # says what there is sets the scene)
+            seen_command = False
+            kept = []
+            for sentence in stripped:
+                if chatter.is_remark(sentence) and (seen_command or not _has_existential(sentence)):
+                    remarks.append(" ".join(sentence))
+                    continue
+                seen_command = seen_command or not (
+                    _starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
+                )
+                kept.append(sentence)
+            stripped = kept
+        for index, sentence in enumerate(stripped):
+            if index < len(stripped) - 1 and (
                 _starts_with(sentence, _SETUP_OPENERS)
                 or _has_existential(sentence)
                 or context
@@ -252,7 +277,8 @@ class FrontEnd:
             ]
             commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
         normalized = " . ".join(" ".join(s) for s in commands)
-        return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
+        context_said = (*(" ".join(s) for s in context), *remarks)
+        return Reading(text, normalized, tuple(corrections), context_said, refusal)
 
     def _tags(self, tokens: list[str]) -> list[str]:
         return discourse.tags_of(self._tag, tokens)
@@ -407,6 +433,7 @@ class FrontEnd:
                     typos[i] = options
             elif token.isalpha() and len(token) >= 3 and (swapped := self._swapped_function_word(token, scene)):
                 typos[i] = [(1, 0, swapped)]
+        typos.update(self._scene_typos(tokens, scene, typos))
         if not typos:
             return tokens, []
         expected = [None] * len(tokens)
@@ -419,6 +446,49 @@ class FrontEnd:
                 corrections.append(Correction(tokens[i], read))
                 out[i] = read
         return out, corrections
+
+    def _scene_typos(self, tokens: list[str], scene: frozenset[str], typos: dict) -> dict:
+        """Words that the general word list knows but that stand where a colour or an object of
+        the scene is named and are a slip of one ("the blu block", "the orng one", "a rd cup",
+        "in the bowel"): a word that is not one of the project's own, keeps the first letter of
+        exactly one of the scene's colour or category words and is within edit distance 1 of it,
+        or 2 when its letters are that word's with some left out ("orng"), read as that word
+        (rather than as a rare general word it is also close to: "orng" is not "ong")."""
+        names = [w for w in scene if w in self._colour_words or w in self._category_words]
+        out = {}
+        for i, token in enumerate(tokens):
+            if (
+                any(tier == 0 for _, tier, _ in typos.get(i, ()))  # a slip of a project word already
+                or not token.isalpha()
+                or len(token) < 2
+                or token in self._project.rank
+                or token in scene
+                or not self._names_a_thing_here(tokens, i, scene)
+            ):
+                continue
+            close = set()
+            for name in names:
+                if name[0] != token[0] or abs(len(name) - len(token)) > 2:
+                    continue
+                distance = spelling.edit_distance(token, name, 2)
+                if distance == 1 or distance == 2 and len(token) >= 3 and spelling.is_subsequence(token, name):
+                    close.add((distance, name))
+            if close:
+                best = min(close)
+                if sum(1 for d, _ in close if d == best[0]) == 1:
+                    out[i] = [(best[0], 0, best[1])]
+        return out
+
+    def _names_a_thing_here(self, tokens: list[str], i: int, scene: frozenset[str]) -> bool:
+        """Whether tokens[i] stands where a noun phrase says a colour or its noun: before a
+        category word or "one(s)", or after a determiner or colour at the end of the phrase."""
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        previous = tokens[i - 1] if i > 0 else None
+        if following in self._category_words or following in ("one", "ones") or following in scene:
+            return True
+        return (previous in DETERMINERS or previous in self._colour_words) and (
+            following is None or following in _PUNCTUATION or not following.isalpha() or following in _PHRASE_ENDS
+        )
 
     def _quantities(self, tokens: list[str]) -> tuple[list[str], str]:
         """Number words before a unit as digits; the first distance that cannot be meant -> refusal."""
@@ -534,8 +604,21 @@ class FrontEnd:
         for frame in _WANT_FRAMES:
             k = len(frame)
             if tuple(tokens[i : i + k]) == frame and i + k < n and self._starts_noun_phrase(tokens[i + k]):
+                if frame in chatter.COPULA_STARTS and not self._names_an_object(tokens, i + k):
+                    continue  # "it 's a bit fragile": a remark (chatter.py), not "I want a bit fragile"
                 return i + k
         return i
+
+    def _names_an_object(self, tokens: list[str], start: int) -> bool:
+        """Whether tokens[start:] up to the next comma name a colour, a category or "one"."""
+        for word in tokens[start:]:
+            if word == ",":
+                return False
+            if word in self._colour_words or word in self._category_words or word in ("one", "ones"):
+                return True
+            if singular(word) in self._category_words:
+                return True
+        return False
 
     def _starts_noun_phrase(self, word: str) -> bool:
         return (

@@ -147,6 +147,8 @@ class GroundingResult:
         normalized_text: What the parser read (frontend.py: fillers, wrappers, spelling, numbers).
         corrections: The front end's spelling corrections, (typed, read) pairs.
         context: Set-up sentences the front end kept as context rather than as commands.
+        ignored: Clauses of a longer text that name nothing the task uses ("be careful"), left
+            out of `clauses` (understanding.py).
     """
 
     text: str
@@ -176,6 +178,7 @@ class GroundingResult:
     normalized_text: str = ""
     corrections: tuple[tuple[str, str], ...] = ()
     context: tuple[str, ...] = ()
+    ignored: tuple[str, ...] = ()
 
     def to_dict(self) -> dict:
         """JSON-ready dict (H both typed, as a dict, and as the flat vector)."""
@@ -184,6 +187,7 @@ class GroundingResult:
             "normalized_text": self.normalized_text,
             "corrections": [{"from": typed, "to": read} for typed, read in self.corrections],
             "context": list(self.context),
+            "ignored": list(self.ignored),
             "understood": self.understood,
             "reason": self.reason,
             "probability": self.probability,

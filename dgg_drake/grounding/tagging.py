@@ -29,10 +29,23 @@ _NUMBER_UNIT = re.compile(r"(\d)(?!(?:st|nd|rd|th)\b)([a-z])")
 _QUOTES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"'})
 
 
+_PLAIN_TOKEN = re.compile(r"(?:[a-z]+|\d+(?:\.\d+)?|[,.!?;:]|'s|'re|'ll|'m|'ve|'d|n't)\Z")
+"""A token the NLTK tokenizer leaves as it is when it stands between spaces (the front end's output
+is made of these: tests/test_grounding_parsing.py checks that both ways give the same tokens)."""
+
+
 def tokenize(text: str) -> list[str]:
     """Lower-cased word tokens of `text` ("Don't" -> "do", "n't"; "20cm" -> "20", "cm")."""
     if not isinstance(text, str):
         raise ValueError(f"command text must be a str, got {type(text).__name__}")
+    parts = text.split()
+    if all(_PLAIN_TOKEN.match(part) for part in parts):
+        return parts  # already split (the front end's normalized text): NLTK would return the same
+    return nltk_tokenize(text)
+
+
+def nltk_tokenize(text: str) -> list[str]:
+    """`tokenize` by NLTK's tokenizer alone, whatever the text (about 0.3 ms a command)."""
     text = text.translate(_QUOTES).lower()
     text = _NUMBER_UNIT.sub(r"\1 \2", text)
     tokens = []

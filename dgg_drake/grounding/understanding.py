@@ -9,6 +9,7 @@ probability is at least UNDERSTOOD_PROBABILITY.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
@@ -19,6 +20,7 @@ from dgg_drake.grounding.calibration import (
     evidence_vector,
 )
 from dgg_drake.grounding.grounding_result import ClauseResult, GroundingResult
+from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
 from dgg_drake.grounding.parsing import MAX_TOKENS, ParseResult
 from dgg_drake.grounding.scene import Scene
 
@@ -43,6 +45,9 @@ class _Understanding:
     def _combine(
         self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start, corrections: int = 0
     ) -> GroundingResult:
+        clauses, ignored, carried = _clause_roles(
+            clauses, lambda c: self._cost_parameters(_fields_of(c), scene, c.avoid)
+        )
         reason = ""
         if parse.too_long:
             reason = f"text too long ({len(parse.tokens)} tokens; at most {MAX_TOKENS} are grounded)"
@@ -56,7 +61,9 @@ class _Understanding:
         if not reason and not all(c.understood for c in clauses):
             weak = [c.text for c in clauses if not c.understood]
             reason = "could not ground: " + "; ".join(weak)
-        grounded = [c for c in clauses if c.command is not None]
+        # The evidence is that of the clauses grounded as commands; a clause read only for the
+        # manner or the landmark it carries has its verb's uncertainty, which the task does not use.
+        grounded = [c for c in clauses if c.command is not None and all(c is not k for k in carried)]
         weakest = min((c.weakest_phrase for c in grounded), key=lambda pair: pair[1], default=("", 1.0))
         words, reading, gap = max((c.disagreement for c in grounded), key=lambda t: t[2], default=("", "", 0.0))
         if not reason and gap > MAX_ATTRIBUTE_DISAGREEMENT:
@@ -117,6 +124,7 @@ class _Understanding:
             reason=reason,
             question=question,
             evidence=evidence,
+            ignored=ignored,
         )
 
     def _known_fraction(self, parse: ParseResult) -> float:
@@ -130,6 +138,111 @@ class _Understanding:
             elif float(self.seeds.of_word(w).max()) >= KNOWN_WORD_SIMILARITY:
                 known += 1
         return known / len(content)
+
+
+def _clause_roles(
+    clauses: list[ClauseResult], cost_parameters_of
+) -> tuple[list[ClauseResult], tuple[str, ...], list[ClauseResult]]:
+    """The clauses a long instruction's task is made of, the texts of those that only chat, and the
+    kept clauses that were read only for what they carry (below).
+
+    When at least one clause of a text is a grounded command, the other clauses are read by what
+    they carry: one after the first whose only grounded part is a manner ("carry it over slowly",
+    "move it across carefully") gives the task that speed or orientation, as "move slowly" / "keep
+    it upright" do; a negated one with a landmark that is not understood, or that moves the hand
+    ("don't go anywhere near the laptop"), gives the landmark to keep away from (its `avoid`, as
+    a "keep" clause); one that is not understood, names no place or manner, no object but "it",
+    and whose verb is none the model was trained on ("tell me", "be careful", "count them") is
+    chatter, left out and listed. Any other clause that is not understood still makes the whole
+    text not understood. A text none of whose clauses is a grounded command is returned as it is.
+
+    Args:
+        clauses: The clauses, in order.
+        cost_parameters_of: ClauseResult -> (latent key, H) of a clause's fields (the grounder's).
+    """
+    if not any(c.understood for c in clauses):
+        return clauses, (), []
+    kept, ignored, carried = [], [], []
+    for index, clause in enumerate(clauses):
+        manner_only = (
+            index > 0
+            and clause.reference is None
+            and (clause.speed or clause.orientation)
+            and not clause.negated
+            and clause.command in ("place", "move", "keep", None)
+            and (clause.command is not None or not clause.understood)
+        )
+        if manner_only:
+            changed = dataclasses.replace(
+                clause,
+                command="keep" if clause.orientation and not clause.speed else "move",
+                object=None,
+                relation=None,
+                direction=None,
+                direction_vector_W=None,
+                distance_m=None,
+                amount=None,
+                alternatives=(),
+                ambiguous=False,
+                understood=True,
+            )
+        elif (
+            clause.negated
+            and clause.avoid
+            and (clause.command == "move" or not clause.understood and clause.command == "place")
+        ):
+            changed = dataclasses.replace(
+                clause, command="keep", object=None, reference=None, relation=None, alternatives=(), understood=True
+            )
+        elif not clause.understood and _is_chatter(clause):
+            ignored.append(clause.text)
+            continue
+        else:
+            kept.append(clause)
+            continue
+        key, H = cost_parameters_of(changed)
+        changed = dataclasses.replace(changed, latent_key=key, cost_parameters=H)
+        carried.append(changed)
+        kept.append(changed)
+    return kept, tuple(ignored), carried
+
+
+def _is_chatter(clause: ClauseResult) -> bool:
+    """A clause that names nothing the task could use: no place, direction, distance, amount,
+    speed, orientation or negation, no object but a pronoun, and a verb the model was not trained on."""
+    said = clause.text.split()
+    verb = next((p["words"].split() for p in clause.phrases if p["kind"] == "VP" and p["words"]), [""])[0]
+    named_object = clause.object is not None and not set(said) & {"it", "them", "me", "you", "that", "this"}
+    return not (
+        named_object
+        or clause.reference not in (None, "robot", "speaker")
+        or clause.direction
+        or clause.distance_m is not None
+        or clause.amount
+        or clause.speed
+        or clause.orientation
+        or clause.negated
+        or clause.command == "stop"
+        or verb in _COMMAND_WORD_SENSES
+    )
+
+
+def _fields_of(clause: ClauseResult) -> dict:
+    """The fields of a clause as Grounder._cost_parameters reads them."""
+    return dict(
+        command=clause.command,
+        negated=clause.negated,
+        object=clause.object,
+        reference=clause.reference,
+        relation=clause.relation,
+        direction=clause.direction,
+        amount=clause.amount,
+        speed=clause.speed,
+        orientation=clause.orientation,
+        distance_m=clause.distance_m,
+        relation_perspective=clause.perspective,
+        direction_vector_W=None if clause.direction_vector_W is None else np.array(clause.direction_vector_W),
+    )
 
 
 def _merge_constraints(main: ClauseResult, others, avoid, scene, grounder) -> CostParameters:

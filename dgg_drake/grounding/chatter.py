@@ -1,0 +1,226 @@
+"""What in a long instruction is not the command: asides, remarks and the order people say places in.
+
+A person who explains a task says more than the task: why ("because there's a lot of stuff around
+it"), while when ("while you're doing it"), what they think of it ("which is kind of annoying",
+"be careful", "there isn't much room"), and they may say where before what ("In the row farther
+from you, pick up the third green block"). frontend.py calls these functions on one sentence's
+tokens (already lower-cased, split, spelled and stripped of politeness):
+
+    drop_asides(tokens)          # "pick it up , because it 's heavy" -> "pick it up"
+    split_remarks(tokens)        # "pick it up slowly , there is n't much room"
+                                 #   -> ("pick it up slowly", ["there is n't much room"])
+    is_remark(tokens)            # a whole sentence that is one ("Be careful.", "There's not much room.")
+    manner_of_without(tokens)    # "set it down without tilting it" -> "set it down , keep it upright"
+    place_said_first(tokens)     # "in the row farther from you , pick up the block"
+                                 #   -> "pick up the block in the row farther from you"
+
+They only drop or move words the person said (or, for "without tilting it", say the same manner
+the way the corpus does); what a clause means is left to the learned factors. A part that carries
+a speed or an orientation word is never dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from dgg_drake import vocabulary
+from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS, SPEED_WORDS, segments
+from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
+
+SUBORDINATORS = (
+    ("because",),
+    ("cause",),
+    ("'cause",),
+    ("since",),
+    ("so", "that"),
+    ("in", "case"),
+    ("otherwise",),
+    ("while", "you"),
+    ("while", "i"),
+    ("while", "doing"),
+    ("as", "it"),
+    ("as", "there"),
+    ("as", "i"),
+    ("as", "you"),
+    ("as", "they"),
+    ("as", "that"),
+    ("when", "you", "'re", "done"),
+    ("when", "you", "are", "done"),
+    ("once", "you", "'re", "done"),
+)
+"""Words that start a clause of reason or time said beside the command ("because it 's heavy")."""
+MANNER_WORDS = SPEED_WORDS | frozenset({"upright", "level", "straight", "vertical", "sideways", "upside", "tilt"})
+"""Words that make a part of a sentence carry a manner of the task, so that it is never dropped."""
+EXISTENTIAL_STARTS = frozenset({("there", "'s"), ("there", "is"), ("there", "are"), ("there", "'re"), ("there", "was")})
+REMARK_STARTS = tuple(
+    tuple(p.split())
+    for p in (
+        "be careful",
+        "careful",
+        "watch out",
+        "take care",
+        "take your time",
+        "no rush",
+        "no hurry",
+        "that would be great",
+        "that 'd be great",
+        "that would be nice",
+        "that 'd be nice",
+        "that 's it",
+        "that 's all",
+        "this one is",
+        "this is",
+        "it 's",
+        "it is",
+        "they 're",
+        "they are",
+        "which is",
+        "which was",
+        "i know",
+        "i think",
+        "i guess",
+        "you know",
+        "good",
+        "great",
+        "awesome",
+        "perfect",
+        "nice",
+        "thanks",
+        "thank you",
+        "no worries",
+    )
+)
+"""How a remark about the task starts ("be careful", "it 's a bit heavy", "which is kind of annoying")."""
+COPULA_STARTS = frozenset(
+    tuple(p.split())
+    for p in ("this one is", "this is", "it 's", "it is", "they 're", "they are", "which is", "which was")
+)
+"""A remark that starts so is about how the object is ("it 's heavy"), if it names no colour or object."""
+_CATEGORY_WORDS = vocabulary.category_words()
+_COLOUR_WORDS = vocabulary.colour_words()
+TILT_WORDS = frozenset({"tilting", "tipping", "spilling", "turning", "tilt", "tip", "spill", "dropping", "sloshing"})
+"""Gerunds of "without tilting it" (said as "keep it upright")."""
+CONNECTIVES = frozenset({"and", "but", "so"})
+
+
+def _carries_manner(part: Sequence[str]) -> bool:
+    return any(word in MANNER_WORDS for word in part)
+
+
+_VERB_SENSES = {
+    phrase.split()[0]: command
+    for command in reversed(lexicon.COMMANDS)
+    for phrase in (*lexicon.HELD_OUT_WORDS.get(command, ()), *lexicon.TRAIN_WORDS[command])
+}
+_VERB_SENSES.update(_COMMAND_WORD_SENSES)
+
+
+def _is_command_verb(word: str) -> bool:
+    """Whether `word` is a verb of one of the commands (a training or held-out word)."""
+    return word in _VERB_SENSES
+
+
+def drop_asides(tokens: list[str]) -> list[str]:
+    """`tokens` without the clauses of reason or time said beside the command: from "because",
+    "since", "while you", "as it", ... to the next comma or the end ("grab the cup , because it
+    's full" -> "grab the cup"), unless the aside carries a manner ("while moving slowly")."""
+    out: list[str] = []
+    k = 0
+    while k < len(tokens):
+        phrase = next((p for p in SUBORDINATORS if tuple(tokens[k : k + len(p)]) == p), None)
+        if phrase is not None and out:
+            end = k + len(phrase)
+            while end < len(tokens) and tokens[end] != ",":
+                end += 1
+            if not _carries_manner(tokens[k:end]):
+                while out and out[-1] in (",", *CONNECTIVES):
+                    out.pop()
+                k = end
+                continue
+        out.append(tokens[k])
+        k += 1
+    return out if len(out) != len(tokens) else tokens
+
+
+def is_remark(tokens: Sequence[str]) -> bool:
+    """Whether a sentence (or a comma part of one) is a remark about the task rather than part of
+    it: it says what there is ("there is n't much room"), warns ("be careful") or comments ("it 's
+    heavy", "which is annoying"), and has no command verb, place word with a landmark or manner."""
+    words = list(tokens)
+    while words and words[0] in CONNECTIVES:
+        words = words[1:]
+    if not words or _carries_manner(words):
+        return False
+    if tuple(words[:2]) in EXISTENTIAL_STARTS:
+        return True
+    start = next((p for p in REMARK_STARTS if tuple(words[: len(p)]) == p), None)
+    if start is None:
+        return False
+    rest = words[len(start) :]
+    if start in COPULA_STARTS and any(
+        w in _CATEGORY_WORDS or w in _COLOUR_WORDS or w in ("not", "n't", "one") for w in rest
+    ):
+        return False  # "it 's not the cup", "this is the red one": says which, not how
+    return not any(_is_command_verb(w) for w in rest[:1]) and not any(w in PLACE_PREPOSITIONS for w in rest)
+
+
+def split_remarks(tokens: list[str]) -> tuple[list[str], list[str]]:
+    """`tokens` without the comma parts after the first that are remarks (is_remark), and those
+    remarks joined as one text ("pick it up slowly , there is n't much room" -> ("pick it up
+    slowly", ["there is n't much room"]))."""
+    parts = segments(tokens)
+    if len(parts) < 2:
+        return tokens, []
+    kept, remarks = [parts[0]], []
+    for part in parts[1:]:
+        if part and is_remark(part):
+            remarks.append(" ".join(part))
+        else:
+            kept.append(part)
+    if not remarks:
+        return tokens, []
+    out: list[str] = []
+    for part in kept:
+        if out and part:
+            out.append(",")
+        out.extend(part)
+    while out and out[-1] in (",", *CONNECTIVES):
+        out.pop()
+    return out, remarks
+
+
+def manner_of_without(tokens: list[str]) -> list[str]:
+    """ "without tilting it" (spilling, tipping it over) said as the corpus says that manner:
+    "set it down there without tilting it" -> "set it down there , keep it upright"."""
+    for k, word in enumerate(tokens):
+        if word == "without" and k + 1 < len(tokens) and tokens[k + 1] in TILT_WORDS:
+            end = k + 2
+            while end < len(tokens) and tokens[end] not in (",", "and", "then", "but"):
+                end += 1
+            before = tokens[:k]
+            while before and before[-1] in (",", "and"):
+                before.pop()
+            return [*before, ",", "keep", "it", "upright", *tokens[end:]]
+    return tokens
+
+
+def place_said_first(tokens: list[str]) -> list[str]:
+    """A place phrase said before a command to pick something, put after the thing it narrows
+    down: "in the row farther from you , pick up the third green block" -> "pick up the third
+    green block in the row farther from you". A command that places (its verb is not one of
+    picking) keeps the order: there the place may be the destination."""
+    parts = segments(tokens)
+    if len(parts) < 2 or len(parts[0]) < 3 or parts[0][0] not in PLACE_PREPOSITIONS | {"at", "from", "among"}:
+        return tokens
+    first, command = parts[0], parts[1]
+    if (
+        not any(w in ("the", "my", "your", "that", "this") for w in first[1:4])
+        or not command
+        or not _is_command_verb(command[0])
+    ):
+        return tokens
+    if _VERB_SENSES.get(command[0]) != "pick_up":
+        return tokens
+    rest = [t for part in parts[2:] for t in (",", *part)]
+    return [*command, *first, *rest]
