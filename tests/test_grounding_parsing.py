@@ -43,6 +43,28 @@ def test_the_front_ends_text_is_split_as_nltk_splits_it(grounder):
         assert tokenize(text) == nltk_tokenize(text), text
 
 
+def test_every_chunk_of_the_grammar_needs_a_chunk_tag(grounder):
+    """The parser skips the chunker for a tag sequence with no _CHUNK_TAGS tag: every rule of the
+    grammar must hold one such tag that is not optional, and the spans must come out the same."""
+    import re  # noqa: PLC0415
+
+    from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _CHUNK_TAGS  # noqa: PLC0415
+
+    rules = re.findall(r"\{([^}]*)\}", _CHUNK_GRAMMAR)
+    assert len(rules) == 4
+    for rule in rules:
+        required = re.sub(r"<[^>]*>\?", "", rule)
+        assert any(f"<{tag}>" in required or f"<{tag}|" in required for tag in _CHUNK_TAGS), rule
+    parser = grounder.parser
+    for text in ("pick up the red block", "do n't put it 5 cm to the left", "move a bit up", "put it on the plate"):
+        tokens = tokenize(text)
+        tags = grounder.tagger.tag(tokens)
+        tree = parser._chunker.parse(list(zip(range(len(tokens)), tags)))
+        chunked = sum(1 for item in tree if hasattr(item, "label"))
+        assert bool(parser._chunk_spans(tokens, tags)) == bool(chunked), text
+        assert len(parser._chunk_spans(tokens, tags)) == chunked
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [

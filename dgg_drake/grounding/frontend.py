@@ -188,6 +188,7 @@ class FrontEnd:
         self._category_words = vocabulary.category_words()
         self._tag = tag
         self._word_options: dict[str, list[tuple[int, int, str]]] = {}
+        self._scene_cache: dict[tuple[str, ...], frozenset[str]] = {}
         self._word_tags = _word_tags()
 
     # -- the whole text -------------------------------------------------------------------------
@@ -321,6 +322,16 @@ class FrontEnd:
         return sentence
 
     def _scene_words(self, scene_words: Iterable[str]) -> frozenset[str]:
+        said = tuple(scene_words)
+        known = self._scene_cache.get(said)
+        if known is None:
+            known = self._scene_word_set(said)
+            if len(self._scene_cache) < _OPTIONS_CACHE_SIZE:
+                self._scene_cache[said] = known
+        return known
+
+    @staticmethod
+    def _scene_word_set(scene_words: Sequence[str]) -> frozenset[str]:
         out = set()
         for name in scene_words:
             for part in re.split(r"[^a-z]+", str(name).lower()):

@@ -183,6 +183,7 @@ _ROBOT_VIEW = tuple(
         "from where you are standing",
     )
 )
+_VIEW_FIRST_WORDS = frozenset(phrase[0] for phrase in (*_SPEAKER_VIEW, *_ROBOT_VIEW))
 _ANYWHERE_DROPPED = (
     ("please",),
     ("kindly",),
@@ -436,6 +437,8 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
+    if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
+        return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
         for phrase in view:
             for start in range(len(tokens) - len(phrase) + 1):
@@ -486,9 +489,11 @@ def _starts_with(tokens: list[str], phrases) -> bool:
 
 
 def _drop_phrases(tokens: list[str], phrases) -> list[str]:
+    """`tokens` without the phrases of the table `phrases` (at each place the first that matches)."""
+    by_first = _by_first_word(phrases)
     out, i = [], 0
     while i < len(tokens):
-        for phrase in phrases:
+        for phrase in by_first.get(tokens[i], ()):
             if tuple(tokens[i : i + len(phrase)]) == phrase:
                 i += len(phrase)
                 break
@@ -496,3 +501,18 @@ def _drop_phrases(tokens: list[str], phrases) -> list[str]:
             out.append(tokens[i])
             i += 1
     return out
+
+
+_FIRST_WORD_INDEX: dict[int, tuple[object, dict[str, list[tuple[str, ...]]]]] = {}
+
+
+def _by_first_word(phrases) -> dict[str, list[tuple[str, ...]]]:
+    """The phrases of a table by their first word, in table order (built once per table)."""
+    held = _FIRST_WORD_INDEX.get(id(phrases))
+    if held is None or held[0] is not phrases:
+        index: dict[str, list[tuple[str, ...]]] = {}
+        for phrase in phrases:
+            index.setdefault(phrase[0], []).append(phrase)
+        held = (phrases, index)
+        _FIRST_WORD_INDEX[id(phrases)] = held
+    return held[1]

@@ -18,6 +18,9 @@ DISTP: {<CD>+<DT>?<UNIT>}
        {<DT>?<UNIT>}
        {<DT>?<AMT>+<AMT|NN>?}
 """
+_CHUNK_TAGS = frozenset({"NEG", "UNIT", "AMT"})
+"""Every chunk of _CHUNK_GRAMMAR holds one of these tags, so a tag sequence with none has no chunk
+(parsing.py then skips the chunker; tests/test_grounding_parsing.py checks the grammar)."""
 
 _INTENSIFIERS = frozenset(
     {"just", "very", "really", "directly", "right", "exactly", "much", "more", "even", "straight"}

@@ -57,7 +57,7 @@ from nltk.chunk import RegexpParser
 from nltk.tree import Tree
 
 from dgg_drake.grounding.clause_parser import _ClauseParser
-from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _COMMAND_WORD_SENSES
+from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _CHUNK_TAGS, _COMMAND_WORD_SENSES
 from dgg_drake.grounding.phrase_tree import ParseResult, PhraseNode, parse_result_to_json
 from dgg_drake.grounding.tagging import OPEN_CLASS_TAGS, Tagger, tokenize
 
@@ -141,7 +141,7 @@ class Parser:
 
     def _chunk_spans(self, tokens, tags) -> dict[int, tuple[str, int]]:
         """token index -> (chunk label, end index) for the chunker's base phrases starting there."""
-        if not tokens:
+        if not tokens or _CHUNK_TAGS.isdisjoint(tags):
             return {}
         tree = self._chunker.parse(list(zip(range(len(tokens)), tags)))
         spans, position = {}, 0
