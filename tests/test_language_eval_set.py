@@ -41,11 +41,12 @@ def test_the_halves_are_what_the_seeded_split_gives():
     assert split.check() == []
 
 
-def test_the_calibration_set_is_well_formed_and_apart_from_the_halves():
-    """calibration.yaml (it only fits the confidence) passes the halves' item and scene checks."""
+@pytest.mark.parametrize("name", ["calibration", "dev2"])
+def test_the_calibration_set_is_well_formed_and_apart_from_the_halves(name):
+    """calibration.yaml (it only fits the confidence) and dev2.yaml pass the halves' item and scene checks."""
     from dgg_drake.scenario import LoadScenario
 
-    items = yaml.safe_load((EVAL_DIR / "calibration.yaml").read_text(encoding="utf-8"))["items"]
+    items = yaml.safe_load((EVAL_DIR / f"{name}.yaml").read_text(encoding="utf-8"))["items"]
     problems, names, cluttered = [], {}, set()
     for item in items:
         if item["scene"] not in names:
