@@ -2551,3 +2551,115 @@ items:
     context: []
     text: "Pick up the blue block that's farther from the bowl."
     expect: {understood: true, command: pick_up, object: block_b}
+  - id: d2-318
+    scene: scenes/fresh_ring.yaml
+    voice: polite
+    tags: [polite_wrapper, superlative, robot]
+    holding: null
+    context: []
+    text: "When you get a chance, bring me the green block closest to you."
+    expect: {understood: true, command: pick_up, object: q06}
+  - id: d2-319
+    scene: scenes/fresh_ring.yaml
+    voice: plain
+    tags: [perspective, robot_named]
+    holding: null
+    context: []
+    text: "Pick up the blue block on the robot's right."
+    expect: {understood: true, command: pick_up, object: q07}
+  - id: d2-320
+    scene: scenes/fresh_ring.yaml
+    voice: careless
+    tags: [contraction, relation, perspective]
+    holding: null
+    context: []
+    text: "lets grab the red one on ur right side of the bowl"
+    expect: {understood: true, command: pick_up, object: q08}
+  - id: d2-321
+    scene: scenes/fresh_ring.yaml
+    voice: chatty
+    tags: [polite_wrapper, between]
+    holding: null
+    context: []
+    text: "I need you to take the blue block that's between the red one on my left and the green one at the back."
+    expect: {understood: true, command: pick_up, object: q07}
+  - id: d2-322
+    scene: scenes/fresh_ring.yaml
+    voice: precise
+    tags: [pick_and_place, superlative, distance, perspective, number_words]
+    holding: null
+    context: []
+    text: "Take the green block nearest me and put it five centimetres in front of the cup, in front from my side."
+    expect: {understood: true, object: q09, reference: q12, relation: in_front_of, perspective: speaker, distance_m: 0.05}
+  - id: d2-323
+    scene: scenes/fresh_stacks.yaml
+    voice: careless
+    tags: [question, contraction, stacking, perspective]
+    holding: null
+    context: []
+    text: "whats on top of the short stack on my left? grab that"
+    expect: {understood: true, command: pick_up, object: s07}
+  - id: d2-324
+    scene: scenes/fresh_stacks.yaml
+    voice: polite
+    tags: [pick_and_place, stacking, robot_named]
+    holding: null
+    context: []
+    text: "Would you mind taking the red block off the short stack on the robot's left and putting it on the plate?"
+    expect: {understood: true, object: s02, reference: s11, relation: 'on'}
+  - id: d2-325
+    scene: scenes/fresh_stacks.yaml
+    voice: plain
+    tags: [stacking, superlative, relation]
+    holding: null
+    context: []
+    text: "bring me the bottom block of the stack closest to the box"
+    expect: {understood: true, command: pick_up, object: s03}
+  - id: d2-326
+    scene: scenes/fresh_stacks.yaml
+    voice: plain
+    tags: [conversation, correction, stacking]
+    holding: null
+    context: ["pick up the top block of the tall stack"]
+    text: "no, the one under it"
+    expect: {understood: true, command: pick_up, object: s04}
+  - id: d2-327
+    scene: scenes/fresh_clusters.yaml
+    voice: plain
+    tags: [group, superlative, relation]
+    holding: null
+    context: []
+    text: "Bring me the blue block in the square that's nearest the can."
+    expect: {understood: true, command: pick_up, object: c03}
+  - id: d2-328
+    scene: scenes/fresh_clusters.yaml
+    voice: plain
+    tags: [placement]
+    holding: c09
+    context: []
+    text: "put it on the book next to the orange block"
+    expect: {understood: true, command: place, object: c09, reference: c11, relation: 'on'}
+  - id: d2-329
+    scene: scenes/fresh_clusters.yaml
+    voice: polite
+    tags: [polite_wrapper, pick_and_place]
+    holding: null
+    context: []
+    text: "when you get a chance, put the mug next to the can"
+    expect: {understood: true, object: c10, reference: c13, relation: next_to}
+  - id: d2-330
+    scene: scenes/clutter_mixed.yaml
+    voice: precise
+    tags: [superlative, robot_named]
+    holding: null
+    context: []
+    text: "Bring me the leftmost cup, left from the robot's side."
+    expect: {understood: true, command: pick_up, object: m01}
+  - id: d2-331
+    scene: scenes/simple_desk.yaml
+    voice: careless
+    tags: [contraction, pick_and_place]
+    holding: null
+    context: []
+    text: "lets put the cup on the book"
+    expect: {understood: true, object: cup, reference: book, relation: 'on'}
