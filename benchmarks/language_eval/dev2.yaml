@@ -6,14 +6,16 @@
 # model), the grounding tests, benchmarks/bench_grounding.py, docs/evaluation.md, or the existing item
 # files (dev.yaml, test.yaml, calibration.yaml); it grounded no item with the Grounder or
 # `dgg-drake ground` and did not run the grounding benchmark. It read only README.md here (item format,
-# voices, frames), check_items.py, the scene files, dgg_drake/scenario.py, the paper and the README's
-# "What you can say". Every expected object was worked out from the scene geometry with a scratch
-# script kept outside the repository and checked a second time against the scene. Three scenes were
-# made new for this set (scenes/fresh_ring.yaml, fresh_stacks.yaml, fresh_clusters.yaml: a ring around
-# a bowl, stacks of blocks, clusters), so that it also tests layouts nobody tuned on.
+# voices, frames), check_items.py, the scene files, dgg_drake/scenario.py and the list of colours and
+# categories in dgg_drake/vocabulary.py. Every expected object was worked out from the scene geometry
+# with a scratch script kept outside the repository and checked a second time against the scene.
+# Three scenes were made new for this set (scenes/fresh_ring.yaml, fresh_stacks.yaml,
+# fresh_clusters.yaml: a ring around a bowl, stacks of blocks, clusters), so that it also tests layouts
+# nobody tuned on; 126 of the 331 items use them.
 # Item format, fields and frames: README.md ("Item format", "What a scorer must know"). The speaker
 # stands at (1.6, 0, 1.6) facing the robot: the speaker's left is -y, "closest to me" is the +x side,
-# "top"/"at the back" in the speaker's words is the robot's side of the table.
+# "top"/"at the back" in the speaker's words is the robot's side of the table. Tags are free words for
+# slicing results; items tagged `abstain` (43) are ones the robot should not act on.
 items:
   - id: d2-001
     scene: scenes/fresh_ring.yaml
@@ -26,7 +28,7 @@ items:
   - id: d2-002
     scene: scenes/fresh_ring.yaml
     voice: plain
-    tags: [negative, group]
+    tags: [negative, group, relative_clause]
     holding: null
     context: []
     text: "Pick up the red block that's not part of the circle."
@@ -58,7 +60,7 @@ items:
   - id: d2-006
     scene: scenes/fresh_ring.yaml
     voice: polite
-    tags: [relation, superlative]
+    tags: [relation, superlative, relative_clause]
     holding: null
     context: []
     text: "Could you please hand me the yellow block that's nearest to the cup?"
@@ -82,7 +84,7 @@ items:
   - id: d2-009
     scene: scenes/fresh_ring.yaml
     voice: chatty
-    tags: [filler, superlative, speaker]
+    tags: [filler, superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "um okay so, uh, the blue one that's closest to me, can you grab that"
@@ -114,7 +116,7 @@ items:
   - id: d2-013
     scene: scenes/fresh_ring.yaml
     voice: polite
-    tags: [between, question]
+    tags: [between, question, relative_clause]
     holding: null
     context: []
     text: "Would you mind picking up the block that sits between the bowl and you?"
@@ -130,7 +132,7 @@ items:
   - id: d2-015
     scene: scenes/fresh_ring.yaml
     voice: chatty
-    tags: [setup, superlative, speaker]
+    tags: [setup, superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "You see the two yellow blocks? I want the one that's farther away from me."
@@ -186,7 +188,7 @@ items:
   - id: d2-022
     scene: scenes/fresh_ring.yaml
     voice: chatty
-    tags: [conversation, correction, superlative]
+    tags: [conversation, correction, superlative, filler]
     holding: null
     context: ["can you pick up the green block"]
     text: "oh sorry, I mean the one closer to me"
@@ -258,7 +260,7 @@ items:
   - id: d2-031
     scene: scenes/fresh_ring.yaml
     voice: careless
-    tags: [release]
+    tags: [release, filler]
     holding: q02
     context: []
     text: "ok let go of it"
@@ -266,7 +268,7 @@ items:
   - id: d2-032
     scene: scenes/fresh_ring.yaml
     voice: chatty
-    tags: [long, setup, perspective, negative]
+    tags: [long, setup, perspective, negative, relative_clause]
     holding: null
     context: []
     text: "Alright, so here's the thing, I'm trying to sort these out by colour and I've already got the reds where I want them, except for one. There's a red block that isn't part of the ring around the bowl; it's sitting way off near the corner on your right-hand side. Could you pick that one up for me?"
@@ -314,7 +316,7 @@ items:
   - id: d2-038
     scene: scenes/fresh_ring.yaml
     voice: chatty
-    tags: [negated, placement]
+    tags: [negated, placement, filler]
     holding: q04
     context: []
     text: "hmm, put it down somewhere, just not in the bowl okay?"
@@ -330,7 +332,7 @@ items:
   - id: d2-040
     scene: scenes/fresh_stacks.yaml
     voice: plain
-    tags: [stacking, relation]
+    tags: [stacking, relation, relative_clause]
     holding: null
     context: []
     text: "Pick up the red block that's under the green one."
@@ -362,7 +364,7 @@ items:
   - id: d2-044
     scene: scenes/fresh_stacks.yaml
     voice: polite
-    tags: [negative, group, stacking]
+    tags: [negative, group, stacking, relative_clause]
     holding: null
     context: []
     text: "Could you please pick up the green block that isn't part of a stack?"
@@ -402,7 +404,7 @@ items:
   - id: d2-049
     scene: scenes/fresh_stacks.yaml
     voice: careless
-    tags: [group, typo]
+    tags: [group, typo, relative_clause]
     holding: null
     context: []
     text: "the red one thats sitting by itself"
@@ -458,7 +460,7 @@ items:
   - id: d2-056
     scene: scenes/fresh_stacks.yaml
     voice: chatty
-    tags: [abstain, absent_object]
+    tags: [abstain, absent_object, relative_clause]
     holding: null
     context: []
     text: "okay can you pick up the can that's behind the tower"
@@ -546,7 +548,7 @@ items:
   - id: d2-067
     scene: scenes/fresh_stacks.yaml
     voice: polite
-    tags: [question, stacking]
+    tags: [question, stacking, relative_clause]
     holding: null
     context: []
     text: "Can you get me the block that's sitting on the red one in the tall stack?"
@@ -626,7 +628,7 @@ items:
   - id: d2-077
     scene: scenes/fresh_clusters.yaml
     voice: precise
-    tags: [group, superlative, speaker]
+    tags: [group, superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "In the square of four blocks, pick up the blue one that's closer to me."
@@ -650,7 +652,7 @@ items:
   - id: d2-080
     scene: scenes/fresh_clusters.yaml
     voice: polite
-    tags: [superlative, relation]
+    tags: [superlative, relation, relative_clause]
     holding: null
     context: []
     text: "Would you mind grabbing the blue block that's closest to the mug?"
@@ -698,7 +700,7 @@ items:
   - id: d2-086
     scene: scenes/fresh_clusters.yaml
     voice: plain
-    tags: [negative, group]
+    tags: [negative, group, relative_clause]
     holding: null
     context: []
     text: "Pick up the orange block that isn't near anything else."
@@ -802,7 +804,7 @@ items:
   - id: d2-099
     scene: scenes/fresh_clusters.yaml
     voice: precise
-    tags: [long, setup, group, perspective]
+    tags: [long, setup, group, perspective, relative_clause]
     holding: null
     context: []
     text: "There are two groups of blocks on the table: a square of four on my right near you, and a row of three close to me. I'd like the blue block from the square, specifically the one that's farther from me and closer to the edge of the table on my right."
@@ -890,7 +892,7 @@ items:
   - id: d2-110
     scene: scenes/clutter_groups.yaml
     voice: plain
-    tags: [group, relation]
+    tags: [group, relation, relative_clause]
     holding: null
     context: []
     text: "Pick up the blue block that's surrounded by red ones."
@@ -898,7 +900,7 @@ items:
   - id: d2-111
     scene: scenes/clutter_groups.yaml
     voice: polite
-    tags: [group, negative]
+    tags: [group, negative, relative_clause]
     holding: null
     context: []
     text: "Could you grab the yellow block that isn't part of the pair?"
@@ -906,7 +908,7 @@ items:
   - id: d2-112
     scene: scenes/clutter_groups.yaml
     voice: chatty
-    tags: [setup, group, superlative, perspective]
+    tags: [setup, group, superlative, perspective, relative_clause]
     holding: null
     context: []
     text: "See the bunch of green blocks? Take the one in that bunch that's closest to me and furthest to my left."
@@ -914,7 +916,7 @@ items:
   - id: d2-113
     scene: scenes/clutter_groups.yaml
     voice: precise
-    tags: [group, perspective]
+    tags: [group, perspective, relative_clause]
     holding: null
     context: []
     text: "Of the two yellow blocks that are side by side, pick up the one on your right."
@@ -986,7 +988,7 @@ items:
   - id: d2-122
     scene: scenes/clutter_groups.yaml
     voice: careless
-    tags: [negative, group]
+    tags: [negative, group, relative_clause]
     holding: null
     context: []
     text: "blue one thats not boxed in by the reds"
@@ -1034,7 +1036,7 @@ items:
   - id: d2-128
     scene: scenes/clutter_groups.yaml
     voice: plain
-    tags: [group, one_of]
+    tags: [group, one_of, relative_clause]
     holding: null
     context: []
     text: "Pick up one of the two yellow blocks that are touching."
@@ -1058,7 +1060,7 @@ items:
   - id: d2-131
     scene: scenes/clutter_groups.yaml
     voice: chatty
-    tags: [long, setup, group, pick_and_place, perspective]
+    tags: [long, setup, group, pick_and_place, perspective, relative_clause]
     holding: null
     context: []
     text: "So on the right side of the table from where I'm standing there's a cluster of four green blocks, and a bit closer to me there are two yellow blocks right next to each other. I'd like you to take the yellow one of that pair that's further to my right and put it on the book."
@@ -1090,7 +1092,7 @@ items:
   - id: d2-135
     scene: scenes/clutter_groups.yaml
     voice: chatty
-    tags: [abstain, ambiguous, group]
+    tags: [abstain, ambiguous, group, filler]
     holding: null
     context: []
     text: "oh, the yellow block by the other yellow one"
@@ -1146,7 +1148,7 @@ items:
   - id: d2-142
     scene: scenes/clutter_landmarks.yaml
     voice: polite
-    tags: [superlative, speaker]
+    tags: [superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "Could you pick up the red block that's closest to me, please?"
@@ -1154,7 +1156,7 @@ items:
   - id: d2-143
     scene: scenes/clutter_landmarks.yaml
     voice: chatty
-    tags: [setup, region]
+    tags: [setup, region, relative_clause]
     holding: null
     context: []
     text: "There are four red blocks. I want the one that's right in the middle of the table, not next to anything."
@@ -1162,7 +1164,7 @@ items:
   - id: d2-144
     scene: scenes/clutter_landmarks.yaml
     voice: precise
-    tags: [superlative, speaker]
+    tags: [superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "Pick up the green block that is farthest away from me."
@@ -1306,7 +1308,7 @@ items:
   - id: d2-162
     scene: scenes/clutter_landmarks.yaml
     voice: chatty
-    tags: [long, filler, pick_and_place, relation]
+    tags: [long, filler, pick_and_place, relation, relative_clause]
     holding: null
     context: []
     text: "Okay so, I'm setting the table and there's one thing out of place. On the plate there's a blue block that shouldn't be there. Could you, um, take it off the plate and drop it into the bowl, which is over on my left, nearer to me than the cup is? Thanks a lot."
@@ -1402,7 +1404,7 @@ items:
   - id: d2-174
     scene: scenes/clutter_sizes.yaml
     voice: chatty
-    tags: [setup, size, superlative]
+    tags: [setup, size, superlative, relative_clause]
     holding: null
     context: []
     text: "there are three brown boxes, get me the one that's the biggest"
@@ -1410,7 +1412,7 @@ items:
   - id: d2-175
     scene: scenes/clutter_sizes.yaml
     voice: precise
-    tags: [size, superlative, robot]
+    tags: [size, superlative, robot, relative_clause]
     holding: null
     context: []
     text: "Of the blue blocks, pick up the medium-sized one that's closest to you."
@@ -1482,7 +1484,7 @@ items:
   - id: d2-184
     scene: scenes/clutter_sizes.yaml
     voice: plain
-    tags: [negative, group]
+    tags: [negative, group, relative_clause]
     holding: null
     context: []
     text: "the blue block that isn't in the back row"
@@ -1522,7 +1524,7 @@ items:
   - id: d2-189
     scene: scenes/clutter_sizes.yaml
     voice: precise
-    tags: [long, setup, size, negative, pick_and_place, perspective]
+    tags: [long, setup, size, negative, pick_and_place, perspective, relative_clause]
     holding: null
     context: []
     text: "On your left side of the table, near the tall box, there are a few things. I want the red one that's small, not the one on top of the little box. Pick it up and set it on the plate closest to me."
@@ -1602,7 +1604,7 @@ items:
   - id: d2-199
     scene: scenes/clutter_mixed.yaml
     voice: polite
-    tags: [superlative, speaker]
+    tags: [superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "Would you mind picking up the red block that's closest to me?"
@@ -1642,7 +1644,7 @@ items:
   - id: d2-204
     scene: scenes/clutter_mixed.yaml
     voice: plain
-    tags: [negative, relation]
+    tags: [negative, relation, relative_clause]
     holding: null
     context: []
     text: "Pick up the blue block that's not next to the bowl."
@@ -1898,7 +1900,7 @@ items:
   - id: d2-236
     scene: scenes/simple_kitchen.yaml
     voice: chatty
-    tags: [long, pick_and_place, speed, perspective]
+    tags: [long, pick_and_place, speed, perspective, relative_clause]
     holding: null
     context: []
     text: "I'm going to need the counter cleared a bit before I start cooking. First thing, could you take the red mug that's over on your left and put it into the blue bowl? And please go slowly and carefully, because I'm standing right here next to the table."
@@ -2058,7 +2060,7 @@ items:
   - id: d2-256
     scene: scenes/simple_desk.yaml
     voice: precise
-    tags: [long, pick_and_place, speed, negated, perspective]
+    tags: [long, pick_and_place, speed, negated, perspective, relative_clause]
     holding: null
     context: []
     text: "I'd like you to pick up the green can, which is on your left at the edge of the table, and put it on the book, moving slowly as you pass the laptop, and please don't put it down on the laptop itself."
@@ -2090,7 +2092,7 @@ items:
   - id: d2-260
     scene: scenes/simple_cups.yaml
     voice: polite
-    tags: [superlative, relation]
+    tags: [superlative, relation, relative_clause]
     holding: null
     context: []
     text: "could you please pick up the cup that's closer to the plate?"
@@ -2218,7 +2220,7 @@ items:
   - id: d2-276
     scene: scenes/simple_books.yaml
     voice: precise
-    tags: [long, setup, pick_and_place, perspective]
+    tags: [long, setup, pick_and_place, perspective, relative_clause]
     holding: null
     context: []
     text: "There are two blocks on the table, a yellow one and an orange one, at opposite ends on your side. Please take the one that's on your right-hand side and put it on top of the red book, which is the one on my left."
@@ -2234,7 +2236,7 @@ items:
   - id: d2-278
     scene: scenes/simple_box.yaml
     voice: precise
-    tags: [superlative, speaker]
+    tags: [superlative, speaker, relative_clause]
     holding: null
     context: []
     text: "Pick up the blue block that's closer to me."
@@ -2250,7 +2252,7 @@ items:
   - id: d2-280
     scene: scenes/simple_box.yaml
     voice: polite
-    tags: [superlative, relation]
+    tags: [superlative, relation, relative_clause]
     holding: null
     context: []
     text: "Could you hand me the blue block that's closest to the bottle?"
@@ -2338,7 +2340,7 @@ items:
   - id: d2-291
     scene: scenes/clutter_blocks_a.yaml
     voice: precise
-    tags: [superlative, ordinal, speaker]
+    tags: [superlative, ordinal, speaker, relative_clause]
     holding: null
     context: []
     text: "Pick up the blue block that's second closest to me."
@@ -2402,7 +2404,7 @@ items:
   - id: d2-299
     scene: scenes/clutter_blocks_a.yaml
     voice: polite
-    tags: [negative, group]
+    tags: [negative, group, relative_clause]
     holding: null
     context: []
     text: "Could you take the red block that's neither in the back row nor in the row next to me?"
@@ -2434,7 +2436,7 @@ items:
   - id: d2-303
     scene: scenes/clutter_blocks_a.yaml
     voice: precise
-    tags: [superlative, ordinal, robot]
+    tags: [superlative, ordinal, robot, relative_clause]
     holding: null
     context: []
     text: "Pick up the yellow block that's second closest to you."
@@ -2530,7 +2532,7 @@ items:
   - id: d2-315
     scene: scenes/clutter_groups.yaml
     voice: plain
-    tags: [negative, relation]
+    tags: [negative, relation, relative_clause]
     holding: null
     context: []
     text: "Pick up the blue block that's farther from the red ones."
@@ -2546,7 +2548,7 @@ items:
   - id: d2-317
     scene: scenes/simple_box.yaml
     voice: plain
-    tags: [superlative, relation]
+    tags: [superlative, relation, relative_clause]
     holding: null
     context: []
     text: "Pick up the blue block that's farther from the bowl."
@@ -2578,7 +2580,7 @@ items:
   - id: d2-321
     scene: scenes/fresh_ring.yaml
     voice: chatty
-    tags: [polite_wrapper, between]
+    tags: [polite_wrapper, between, relative_clause]
     holding: null
     context: []
     text: "I need you to take the blue block that's between the red one on my left and the green one at the back."
@@ -2626,7 +2628,7 @@ items:
   - id: d2-327
     scene: scenes/fresh_clusters.yaml
     voice: plain
-    tags: [group, superlative, relation]
+    tags: [group, superlative, relation, relative_clause]
     holding: null
     context: []
     text: "Bring me the blue block in the square that's nearest the can."
