@@ -224,3 +224,19 @@ def place_said_first(tokens: list[str]) -> list[str]:
         return tokens
     rest = [t for part in parts[2:] for t in (",", *part)]
     return [*command, *first, *rest]
+
+
+def separate_remark_sentences(sentences: list[list[str]], remarks: list[str], is_setup) -> list[list[str]]:
+    """The sentences without those that are remarks ("Be careful.", "There isn't much room."
+    after the command), which are added to `remarks`; a sentence that says what there is before
+    the command (`is_setup`) sets the scene and stays. A text of remarks only is left whole."""
+    if len(sentences) < 2 or all(is_remark(s) for s in sentences):
+        return sentences
+    seen_command, kept = False, []
+    for sentence in sentences:
+        if is_remark(sentence) and (seen_command or not is_setup(sentence)):
+            remarks.append(" ".join(sentence))
+            continue
+        seen_command = seen_command or not is_setup(sentence)
+        kept.append(sentence)
+    return kept

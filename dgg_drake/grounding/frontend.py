@@ -83,6 +83,7 @@ from dgg_drake.grounding.frontend_rules import (
     _WANT_FRAMES,
     _drop_phrases,
     _has_existential,
+    _is_setup,
     _merge_afterthoughts,
     _project_words,
     _side_perspective,
@@ -90,11 +91,6 @@ from dgg_drake.grounding.frontend_rules import (
     _word_tags,
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
-
-_PHRASE_ENDS = frozenset(
-    {"on", "in", "into", "onto", "next", "near", "by", "behind", "to", "and", "then", "that", "which"}
-)
-"""Words after which a noun phrase has ended ("the bowel on the left": "bowel" ends its phrase)."""
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
@@ -130,7 +126,8 @@ class Reading:
         normalized: What the parser reads: lower-case, space-separated tokens in the corpus's style.
         corrections: The spelling corrections, in text order.
         context: Set-up sentences that are not commands ("there are three green blocks near you"),
-            normalised; what they name has been carried into `normalized`.
+            normalised (what they name has been carried into `normalized`), then the remarks
+            and asides left out of the command ("there is n't much room", chatter.py).
         refusal: Why the text cannot be acted on ("" if it can): over-long text, or a distance that
             cannot be meant. A refused text is reported as not understood.
     """
@@ -239,20 +236,7 @@ class FrontEnd:
             sentence, said_aside = chatter.split_remarks(sentence)
             remarks.extend(said_aside)
             stripped.append(chatter.place_said_first(sentence))
-        if len(stripped) > 1 and any(not chatter.is_remark(s) for s in stripped):
-            # "Be careful.", "There isn't much room." after the command (before it, a sentence that
-            # says what there is sets the scene)
-            seen_command = False
-            kept = []
-            for sentence in stripped:
-                if chatter.is_remark(sentence) and (seen_command or not _has_existential(sentence)):
-                    remarks.append(" ".join(sentence))
-                    continue
-                seen_command = seen_command or not (
-                    _starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
-                )
-                kept.append(sentence)
-            stripped = kept
+        stripped = chatter.separate_remark_sentences(stripped, remarks, _is_setup)
         for index, sentence in enumerate(stripped):
             if index < len(stripped) - 1 and (
                 _starts_with(sentence, _SETUP_OPENERS)
@@ -444,7 +428,9 @@ class FrontEnd:
                     typos[i] = options
             elif token.isalpha() and len(token) >= 3 and (swapped := self._swapped_function_word(token, scene)):
                 typos[i] = [(1, 0, swapped)]
-        typos.update(self._scene_typos(tokens, scene, typos))
+        typos.update(
+            spelling.scene_slips(tokens, scene, typos, self._project.rank, self._colour_words, self._category_words)
+        )
         if not typos:
             return tokens, []
         expected = [None] * len(tokens)
@@ -457,49 +443,6 @@ class FrontEnd:
                 corrections.append(Correction(tokens[i], read))
                 out[i] = read
         return out, corrections
-
-    def _scene_typos(self, tokens: list[str], scene: frozenset[str], typos: dict) -> dict:
-        """Words that the general word list knows but that stand where a colour or an object of
-        the scene is named and are a slip of one ("the blu block", "the orng one", "a rd cup",
-        "in the bowel"): a word that is not one of the project's own, keeps the first letter of
-        exactly one of the scene's colour or category words and is within edit distance 1 of it,
-        or 2 when its letters are that word's with some left out ("orng"), read as that word
-        (rather than as a rare general word it is also close to: "orng" is not "ong")."""
-        names = [w for w in scene if w in self._colour_words or w in self._category_words]
-        out = {}
-        for i, token in enumerate(tokens):
-            if (
-                any(tier == 0 for _, tier, _ in typos.get(i, ()))  # a slip of a project word already
-                or not token.isalpha()
-                or len(token) < 2
-                or token in self._project.rank
-                or token in scene
-                or not self._names_a_thing_here(tokens, i, scene)
-            ):
-                continue
-            close = set()
-            for name in names:
-                if name[0] != token[0] or abs(len(name) - len(token)) > 2:
-                    continue
-                distance = spelling.edit_distance(token, name, 2)
-                if distance == 1 or distance == 2 and len(token) >= 3 and spelling.is_subsequence(token, name):
-                    close.add((distance, name))
-            if close:
-                best = min(close)
-                if sum(1 for d, _ in close if d == best[0]) == 1:
-                    out[i] = [(best[0], 0, best[1])]
-        return out
-
-    def _names_a_thing_here(self, tokens: list[str], i: int, scene: frozenset[str]) -> bool:
-        """Whether tokens[i] stands where a noun phrase says a colour or its noun: before a
-        category word or "one(s)", or after a determiner or colour at the end of the phrase."""
-        following = tokens[i + 1] if i + 1 < len(tokens) else None
-        previous = tokens[i - 1] if i > 0 else None
-        if following in self._category_words or following in ("one", "ones") or following in scene:
-            return True
-        return (previous in DETERMINERS or previous in self._colour_words) and (
-            following is None or following in _PUNCTUATION or not following.isalpha() or following in _PHRASE_ENDS
-        )
 
     def _quantities(self, tokens: list[str]) -> tuple[list[str], str]:
         """Number words before a unit as digits; the first distance that cannot be meant -> refusal."""

@@ -484,6 +484,11 @@ def _has_existential(tokens: list[str]) -> bool:
     return any(tokens[k] == "there" and tokens[k + 1] in ("'s", "is", "are", "'re") for k in range(len(tokens) - 1))
 
 
+def _is_setup(sentence: list[str]) -> bool:
+    """Whether a sentence sets the scene ("there are ...", "you see ...")."""
+    return _starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
+
+
 def _starts_with(tokens: list[str], phrases) -> bool:
     return any(tuple(tokens[: len(p)]) == p for p in phrases)
 

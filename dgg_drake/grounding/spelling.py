@@ -11,6 +11,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from itertools import combinations
 
+from dgg_drake.grounding.setup_sentences import DETERMINERS
+
 
 def edit_distance(a: str, b: str, limit: int) -> int:
     """Optimal-string-alignment distance (insert, delete, substitute, swap two neighbours); any
@@ -76,3 +78,66 @@ class SpellingIndex:
             if d <= limit:
                 out.append((d, target))
         return out
+
+
+_PHRASE_ENDS = frozenset(
+    {"on", "in", "into", "onto", "next", "near", "by", "behind", "to", "and", "then", "that", "which"}
+)
+"""Words after which a noun phrase has ended ("the bowel on the left": "bowel" ends its phrase)."""
+
+
+def scene_slips(
+    tokens: list[str], scene: frozenset[str], typos: dict, project_words, colour_words, category_words
+) -> dict[int, list[tuple[int, int, str]]]:
+    """Words that the general word list knows but that stand where a colour or an object of
+    the scene is named and are a slip of one ("the blu block", "the orng one", "a rd cup", "in the
+    bowel"): a word that is not one of `project_words`, keeps the first letter of exactly one of
+    the scene's colour or category words and is within edit distance 1 of it, or 2 when its
+    letters are that word's with some left out ("orng"), read as that word (rather than as a rare
+    general word it is also close to: "orng" is not "ong").
+
+    Args:
+        tokens: The text's tokens.
+        scene: The scene's words (FrontEnd._scene_words).
+        typos: The corrections found so far: token index -> (distance, tier, target) options.
+        project_words, colour_words, category_words: The project's own words, colour and
+            category words (containers supporting `in`).
+    Returns:
+        token index -> [(distance, 0, scene word)] for each slip found.
+    """
+    names = [w for w in scene if w in colour_words or w in category_words]
+    out = {}
+    for i, token in enumerate(tokens):
+        if (
+            any(tier == 0 for _, tier, _ in typos.get(i, ()))  # a slip of a project word already
+            or not token.isalpha()
+            or len(token) < 2
+            or token in project_words
+            or token in scene
+            or not _names_a_thing_here(tokens, i, scene, colour_words, category_words)
+        ):
+            continue
+        close = set()
+        for name in names:
+            if name[0] != token[0] or abs(len(name) - len(token)) > 2:
+                continue
+            distance = edit_distance(token, name, 2)
+            if distance == 1 or distance == 2 and len(token) >= 3 and is_subsequence(token, name):
+                close.add((distance, name))
+        if close:
+            best = min(close)
+            if sum(1 for d, _ in close if d == best[0]) == 1:
+                out[i] = [(best[0], 0, best[1])]
+    return out
+
+
+def _names_a_thing_here(tokens: list[str], i: int, scene: frozenset[str], colour_words, category_words) -> bool:
+    """Whether tokens[i] stands where a noun phrase says a colour or its noun: before a
+    category word or "one(s)", or after a determiner or colour at the end of the phrase."""
+    following = tokens[i + 1] if i + 1 < len(tokens) else None
+    previous = tokens[i - 1] if i > 0 else None
+    if following in category_words or following in ("one", "ones") or following in scene:
+        return True
+    return (previous in DETERMINERS or previous in colour_words) and (
+        following is None or not following.isalpha() or following in _PHRASE_ENDS
+    )
