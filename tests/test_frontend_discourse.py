@@ -53,16 +53,7 @@ def ground(make_world):
     "text, normalized",
     [
         ("the green block, yes that one, can you pick it up", "pick the green block up"),
-        pytest.param(
-            "um the green one, grab that",
-            "grab the green one",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="the retrained tagger (ce97f3e) tags 'grab' in ', grab that' as a noun; a fix in "
-                "the front end changed the dev evidence, and the refitted calibration then refused the shipped "
-                "speed-zone scenario's sentence (p = 0.32): left for the next retrain",
-            ),
-        ),
+        ("um the green one, grab that", "grab the green one"),  # "grab" tagged a noun after a noun phrase
         ("the block, it's on my left, grab it", "grab the block on my left"),  # the speaker's left is the robot's right
         ("that one, the green block, grab it", "grab the green block"),
     ],

@@ -168,3 +168,100 @@ def test_a_misspelt_colour_is_read_as_the_scene_colour_and_shown(grounder, groun
 def test_a_general_word_that_is_no_slip_of_a_scene_word_is_left(grounder):
     reading = grounder.front_end.read("put the blu ray next to the cup", ["cup", "white", "cup"])
     assert reading.corrections == ()
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "yeah just, like, don't put it on the laptop",
+        "don't put it on the laptop, okay?",
+        "so, you know, don't put it on the laptop",
+    ],
+)
+def test_parts_that_only_fill_a_pause_are_dropped(grounder, ground, text):
+    result = ground(grounder, DESK, text, holding="cup")
+    assert result.normalized_text == "do n't put it on the laptop"
+    assert result.understood and result.negated and "laptop" in result.avoid, result.reason
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["the cup on your right-hand side", "the cup on your right hand side", "the cup on your right-handed side"],
+)
+def test_a_hand_side_is_a_side(grounder, text):
+    assert grounder.front_end.read(text).normalized == "the cup on your right side"
+
+
+def test_a_dash_between_spaces_is_still_a_pause_and_a_minus_still_a_minus(grounder):
+    assert grounder.front_end.read("the red one - grab it").normalized.startswith("grab")
+    assert grounder.front_end.read("move it -5 cm to the left").refusal
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "There are two blocks here, get me the red one",
+        "there's a red block and a green block, grab the red one",
+        "you see the blocks, pick up the red one",
+    ],
+)
+def test_a_set_up_said_first_in_the_same_sentence_sets_the_scene(grounder, ground, text):
+    result = ground(grounder, DESK, text)
+    assert result.context and result.context[0].startswith(("there", "you see"))
+    assert result.understood and result.object == "red_block", result.reason
+
+
+@pytest.mark.parametrize("text", ["don't tip the cup over", "never tilt the cup", "do not spill it"])
+def test_dont_tip_it_is_keeping_it_upright(grounder, ground, text):
+    result = ground(grounder, DESK, text, holding="cup")
+    assert "upright" in result.normalized_text.split()
+    assert result.understood and result.orientation == "upright" and not result.negated, result.reason
+
+
+@pytest.mark.parametrize(
+    "first",
+    [
+        "I'm cleaning up after lunch.",
+        "I've been tidying the desk all morning.",
+        "We're setting up for a meeting.",
+    ],
+)
+def test_a_sentence_about_the_speaker_is_a_remark(grounder, ground, first):
+    result = ground(grounder, DESK, f"{first} Could you grab the red block?")
+    assert result.normalized_text == "grab the red block"
+    assert result.understood and result.object == "red_block", result.reason
+
+
+@pytest.mark.parametrize(
+    "previous, answer, expected",
+    [
+        ("pick up the green block", "the one closer to me", "g2"),
+        ("pick up the green block", "sorry, I mean the one on my left", "g4"),
+        ("grab the red block", "no, the one closest to the plate", "r1"),
+    ],
+)
+def test_a_bare_one_takes_what_the_previous_line_named(grounder, ground, previous, answer, expected):
+    result = ground(grounder, ROW, previous, answer)
+    assert "one" not in result.normalized_text.split()
+    assert result.understood and result.object == expected, result.reason
+
+
+@pytest.mark.parametrize(
+    "text", ["the red block, grab that", "um, the red block, grab it", "hmm, the red block, could you grab the block"]
+)
+def test_a_noun_phrase_said_first_then_a_command(grounder, ground, text):
+    result = ground(grounder, DESK, text)
+    assert result.normalized_text in ("grab the red block", "grab the block")
+    assert result.understood and result.object == "red_block", result.reason
+
+
+@pytest.mark.parametrize("text", ["carry the cup really slowly, it's full", "move it slowly", "carry it slowly"])
+def test_a_manner_alone_said_of_the_held_object_is_understood(grounder, ground, text):
+    result = ground(grounder, DESK, text, holding="cup")
+    assert result.understood and result.speed == "slow", result.reason
+    assert result.reference is None
+
+
+def test_a_manner_alone_with_nothing_held_is_not_a_task(grounder, ground):
+    result = ground(grounder, DESK, "carry the cup really slowly")
+    assert not (result.understood and result.command == "move" and result.object is None)

@@ -13,6 +13,13 @@ tokens (already lower-cased, split, spelled and stripped of politeness):
     manner_of_without(tokens)    # "set it down without tilting it" -> "set it down , keep it upright"
     place_said_first(tokens)     # "in the row farther from you , pick up the block"
                                  #   -> "pick up the block in the row farther from you"
+    drop_filler_segments(tokens) # "just , like , do n't put it there okay" -> "do n't put it there"
+    negated_tilt(tokens)         # "do n't tip the mug over" -> "keep the mug upright"
+    setup_said_first(tokens, is_setup)   # "there are three boxes , get me the biggest" -> two sentences
+    join_compounds(text)         # "right-hand side" -> "right side", "10-inch" -> "10 inch"
+    with_command_verbs(tokens, tags)     # "the cup , grab that": "grab" is the verb, whatever the tagger says
+    drop_repeated_topic(tokens, tags)    # "the cup , grab the cup" -> "grab the cup"
+    without_chatter(sentence, remarks, is_setup)   # all of the sentence-level ones, in order
 
 They only drop or move words the person said (or, for "without tilting it", say the same manner
 the way the corpus does); what a clause means is left to the learned factors. A part that carries
@@ -21,6 +28,7 @@ a speed or an orientation word is never dropped.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from dgg_drake import vocabulary
@@ -101,7 +109,13 @@ _CATEGORY_WORDS = vocabulary.category_words()
 _COLOUR_WORDS = vocabulary.colour_words()
 TILT_WORDS = frozenset({"tilting", "tipping", "spilling", "turning", "tilt", "tip", "spill", "dropping", "sloshing"})
 """Gerunds of "without tilting it" (said as "keep it upright")."""
+TILT_VERBS = frozenset({"tip", "tilt", "spill", "slosh"})
 CONNECTIVES = frozenset({"and", "but", "so"})
+FIRST_PERSON_STARTS = tuple(
+    tuple(p.split())
+    for p in ("i 'm", "i am", "i 've", "i have", "i was", "we 're", "we are", "i 'll be", "i 've been", "i messed")
+)
+"""How a sentence about the speaker starts ("i 'm cleaning up after lunch"): a remark, if it names no colour."""
 
 
 def _carries_manner(part: Sequence[str]) -> bool:
@@ -154,6 +168,8 @@ def is_remark(tokens: Sequence[str]) -> bool:
         return False
     if tuple(words[:2]) in EXISTENTIAL_STARTS:
         return True
+    if any(tuple(words[: len(p)]) == p for p in FIRST_PERSON_STARTS):
+        return not any(w in _COLOUR_WORDS for w in words)
     start = next((p for p in REMARK_STARTS if tuple(words[: len(p)]) == p), None)
     if start is None:
         return False
@@ -240,3 +256,132 @@ def separate_remark_sentences(sentences: list[list[str]], remarks: list[str], is
         seen_command = seen_command or not is_setup(sentence)
         kept.append(sentence)
     return kept
+
+
+_HAND_SIDE = re.compile(r"\b(left|right)[- ]hand(ed)?\b")
+_COMPOUND_HYPHEN = re.compile(r"(?<=[a-z0-9])-(?=[a-z])")
+
+
+def join_compounds(text: str) -> str:
+    """Hyphenated words as words: "right-hand side" -> "right side", "10-inch" -> "10 inch" (a
+    dash between spaces is a pause and stays; so does a minus before a number, "-5 cm")."""
+    return _COMPOUND_HYPHEN.sub(" ", _HAND_SIDE.sub(r"\1", text))
+
+
+FILLER_SEGMENTS = frozenset(
+    tuple(p.split())
+    for p in (
+        "just",
+        "like",
+        "okay",
+        "ok",
+        "right",
+        "yeah",
+        "so",
+        "you know",
+        "i mean",
+        "first",
+        "first thing",
+        "first of all",
+        "to start",
+        "to start with",
+        "for starters",
+        "okay ?",
+        "alright",
+        "then",
+        "anyway",
+        "well",
+        "basically",
+    )
+)
+"""Comma parts that only fill a pause ("yeah just , like , don 't put it there", "first thing , take ...")."""
+TRAILING_FILLERS = frozenset({"okay", "ok", "alright", "right", "yeah", "please", "thanks", "then"})
+
+
+def drop_filler_segments(tokens: list[str]) -> list[str]:
+    """`tokens` without comma parts that only fill a pause ("just , like , do n't put it on the
+    laptop" -> "do n't put it on the laptop") and without a filler said last ("... in the bowl
+    okay"). A sentence that is nothing else is left as it is."""
+    parts = segments(tokens)
+    kept = [part for part in parts if tuple(part) not in FILLER_SEGMENTS]
+    if not any(kept):
+        return tokens
+    out: list[str] = []
+    for part in kept:
+        if out and part:
+            out.append(",")
+        out.extend(part)
+    while len(out) > 2 and out[-1] in TRAILING_FILLERS and out[-2] not in ("the", "my", "your", "to", "on", "a"):
+        out.pop()
+        while out and out[-1] == ",":
+            out.pop()
+    return out if out != tokens else tokens
+
+
+def setup_said_first(tokens: list[str], is_setup) -> tuple[list[str], list[str]]:
+    """A set-up said as the first comma part of the command's sentence split off as its own
+    sentence: "there are three brown boxes , get me the one that 's the biggest" -> ("there are
+    three brown boxes", "get me the one ..."). Returns ([], tokens) when there is none."""
+    parts = segments(tokens)
+    if len(parts) < 2 or not parts[0] or not is_setup(parts[0]) or not parts[1]:
+        return [], tokens
+    rest = tokens[len(parts[0]) + 1 :]
+    if is_setup(parts[1]) or not (_is_command_verb(parts[1][0]) or parts[1][0] in ("the", "a", "an", "that", "this")):
+        return [], tokens
+    return parts[0], rest
+
+
+_NEGATIONS = (("do", "n't"), ("do", "not"), ("never",))
+
+
+def negated_tilt(tokens: list[str]) -> list[str]:
+    """ "don't tip the mug over" (tilt, spill it) said as the corpus says that manner: "keep
+    the mug upright"."""
+    for k in range(len(tokens)):
+        for negation in _NEGATIONS:
+            n = len(negation)
+            if tuple(tokens[k : k + n]) == negation and k + n < len(tokens) and tokens[k + n] in TILT_VERBS:
+                end = k + n + 1
+                while end < len(tokens) and tokens[end] not in (",", "and", "but", "then", "over"):
+                    end += 1
+                thing = tokens[k + n + 1 : end] or ["it"]
+                after = end + 1 if end < len(tokens) and tokens[end] == "over" else end
+                return [*tokens[:k], "keep", *thing, "upright", *tokens[after:]]
+    return tokens
+
+
+def with_command_verbs(tokens: Sequence[str], tags: list[str]) -> list[str]:
+    """`tags` with a command verb that starts a comma part tagged as the verb it is ("the cup ,
+    grab that": the tagger may read "grab" after a noun phrase as a noun)."""
+    out = list(tags)
+    for k, word in enumerate(tokens):
+        if (k == 0 or tokens[k - 1] == ",") and _is_command_verb(word) and out[k] in ("NN", "NNS", "JJ"):
+            out[k] = "VB"
+    return out
+
+
+def drop_repeated_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
+    """A noun phrase said first and then again in the command left out: "the cup , grab the cup"
+    -> "grab the cup" (the command names what the first part named)."""
+    parts = segments(tokens)
+    if len(parts) < 2 or not parts[0] or not parts[1] or not _is_command_verb(parts[1][0]):
+        return tokens
+    if any(tag == "VB" for tag in tags[: len(parts[0])]) or parts[0][0] not in ("the", "a", "that", "this"):
+        return tokens
+    heads = [w for w in parts[0] if w in _CATEGORY_WORDS]
+    if not heads or heads[-1] not in parts[1]:
+        return tokens
+    return tokens[len(parts[0]) + 1 :]
+
+
+def without_chatter(sentence: list[str], remarks: list[str], is_setup) -> list[list[str]]:
+    """One sentence (wrappers already stripped) with every rewrite of this module applied: its
+    filler parts, asides and remarks dropped (the remarks added to `remarks`), "without tilting
+    it" and "don't tip it over" said as keeping it upright, a set-up said first split off as a
+    sentence of its own, a place said first moved after the object. Returns the sentences."""
+    sentence = drop_filler_segments(sentence)
+    sentence = negated_tilt(manner_of_without(drop_asides(sentence)))
+    sentence, said_aside = split_remarks(sentence)
+    remarks.extend(said_aside)
+    setup, sentence = setup_said_first(sentence, is_setup)
+    return [*([setup] if setup else []), place_said_first(sentence)]

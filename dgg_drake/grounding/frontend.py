@@ -77,17 +77,14 @@ from dgg_drake.grounding.frontend_rules import (
     _PUNCTUATION,
     _REQUEST_WRAPPERS,
     _SENTENCE_ENDS,
-    _SETUP_OPENERS,
     _SHORTHAND,
     _TOKEN,
     _WANT_FRAMES,
     _drop_phrases,
-    _has_existential,
     _is_setup,
     _merge_afterthoughts,
     _project_words,
     _side_perspective,
-    _starts_with,
     _word_tags,
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
@@ -203,6 +200,7 @@ class FrontEnd:
         cleaned = clean(text)
         cleaned = _ORDINAL.sub(lambda m: _ORDINAL_DIGITS.get(int(m.group(1)), m.group(0)), cleaned)
         cleaned = _DIGIT_LETTER.sub(r"\1 \2", cleaned)
+        cleaned = chatter.join_compounds(cleaned)  # "right-hand side": one word, not a pause
         tokens = [
             "," if t == "-" else t
             for t in _TOKEN.findall(cleaned)  # "the red one - grab it": a pause
@@ -232,17 +230,11 @@ class FrontEnd:
             sentence = self._strip_wrappers(sentence)
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
-            sentence = chatter.manner_of_without(chatter.drop_asides(sentence))
-            sentence, said_aside = chatter.split_remarks(sentence)
-            remarks.extend(said_aside)
-            stripped.append(chatter.place_said_first(sentence))
+            stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
         stripped = chatter.separate_remark_sentences(stripped, remarks, _is_setup)
         for index, sentence in enumerate(stripped):
             if index < len(stripped) - 1 and (
-                _starts_with(sentence, _SETUP_OPENERS)
-                or _has_existential(sentence)
-                or context
-                and setup_sentences.is_rejection(sentence)
+                _is_setup(sentence) or context and setup_sentences.is_rejection(sentence)
             ):
                 context.append(sentence)
             else:
@@ -255,6 +247,8 @@ class FrontEnd:
             self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
             for index, sentence in enumerate(commands)
         ]
+        if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
+            commands[0] = setup_sentences.fill_one_from(commands[0], previous.split(" . ")[0].split())
         if context:
             described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]
             commands = [
@@ -266,7 +260,7 @@ class FrontEnd:
         return Reading(text, normalized, tuple(corrections), context_said, refusal)
 
     def _tags(self, tokens: list[str]) -> list[str]:
-        return discourse.tags_of(self._tag, tokens)
+        return chatter.with_command_verbs(tokens, discourse.tags_of(self._tag, tokens))
 
     def _discourse(
         self, sentence: list[str], previous: str, scene: frozenset[str], correcting: bool = False
@@ -292,6 +286,7 @@ class FrontEnd:
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
         for rewrite in (
+            chatter.drop_repeated_topic,
             discourse.merge_apposition,
             discourse.drop_remarks,
             discourse.resolve_topic,

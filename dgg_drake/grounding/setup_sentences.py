@@ -256,6 +256,15 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     return out
 
 
+def fill_one_from(sentence: list[str], previous: list[str]) -> list[str]:
+    """A bare "one" of a line that answers the line before filled with what that line named
+    (fill_from_context): "the one closer to me" after "pick up the green block" -> "the green
+    block closer to me". A line with "it" or "them" is left (they are the held or last object)."""
+    if "one" not in sentence or "it" in sentence or "them" in sentence:
+        return sentence
+    return fill_from_context(sentence, [previous])
+
+
 REJECTED = frozenset(
     {
         ("those",),

@@ -45,8 +45,9 @@ class _Understanding:
     def _combine(
         self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start, corrections: int = 0
     ) -> GroundingResult:
+        held = scene.names[scene.held] if scene is not None and scene.held >= 0 else None
         clauses, ignored, carried = _clause_roles(
-            clauses, lambda c: self._cost_parameters(_fields_of(c), scene, c.avoid)
+            clauses, lambda c: self._cost_parameters(_fields_of(c), scene, c.avoid), held
         )
         reason = ""
         if parse.too_long:
@@ -63,7 +64,9 @@ class _Understanding:
             reason = "could not ground: " + "; ".join(weak)
         # The evidence is that of the clauses grounded as commands; a clause read only for the
         # manner or the landmark it carries has its verb's uncertainty, which the task does not use.
-        grounded = [c for c in clauses if c.command is not None and all(c is not k for k in carried)]
+        grounded = [c for c in clauses if c.command is not None and all(c is not k for k in carried)] or [
+            c for c in clauses if c.command is not None
+        ]
         weakest = min((c.weakest_phrase for c in grounded), key=lambda pair: pair[1], default=("", 1.0))
         words, reading, gap = max((c.disagreement for c in grounded), key=lambda t: t[2], default=("", "", 0.0))
         if not reason and gap > MAX_ATTRIBUTE_DISAGREEMENT:
@@ -141,7 +144,7 @@ class _Understanding:
 
 
 def _clause_roles(
-    clauses: list[ClauseResult], cost_parameters_of
+    clauses: list[ClauseResult], cost_parameters_of, held: str | None = None
 ) -> tuple[list[ClauseResult], tuple[str, ...], list[ClauseResult]]:
     """The clauses a long instruction's task is made of, the texts of those that only chat, and the
     kept clauses that were read only for what they carry (below).
@@ -159,24 +162,25 @@ def _clause_roles(
     Args:
         clauses: The clauses, in order.
         cost_parameters_of: ClauseResult -> (latent key, H) of a clause's fields (the grounder's).
+        held: The object in the gripper, if any: a text whose clauses all only say how to carry it
+            ("carry the cup really slowly") gives the current task that manner.
     """
-    if not any(c.understood for c in clauses):
+    if not any(c.understood for c in clauses) and not (
+        held is not None and all(c.object in (None, held) and _says_only_how(c) for c in clauses)
+    ):
         return clauses, (), []
     kept, ignored, carried = [], [], []
     for index, clause in enumerate(clauses):
         manner_only = (
-            index > 0
-            and clause.reference is None
-            and (clause.speed or clause.orientation)
-            and not clause.negated
+            _says_only_how(clause)
             and clause.command in ("place", "move", "keep", None)
-            and (clause.command is not None or not clause.understood)
+            and (index > 0 or not clause.understood and held is not None and clause.object in (None, held))
         )
         if manner_only:
             changed = dataclasses.replace(
                 clause,
                 command="keep" if clause.orientation and not clause.speed else "move",
-                object=None,
+                object=clause.object if clause.command == "keep" else None,
                 relation=None,
                 direction=None,
                 direction_vector_W=None,
@@ -205,6 +209,17 @@ def _clause_roles(
         carried.append(changed)
         kept.append(changed)
     return kept, tuple(ignored), carried
+
+
+def _says_only_how(clause: ClauseResult) -> bool:
+    """A clause with a speed or orientation and no place, direction, distance or negation."""
+    return bool(
+        (clause.speed or clause.orientation)
+        and clause.reference is None
+        and not clause.negated
+        and clause.direction is None
+        and clause.distance_m is None
+    )
 
 
 def _is_chatter(clause: ClauseResult) -> bool:
