@@ -265,3 +265,70 @@ def test_a_manner_alone_said_of_the_held_object_is_understood(grounder, ground, 
 def test_a_manner_alone_with_nothing_held_is_not_a_task(grounder, ground):
     result = ground(grounder, DESK, "carry the cup really slowly")
     assert not (result.understood and result.command == "move" and result.object is None)
+
+
+@pytest.mark.parametrize(
+    "text, normalized",
+    [
+        ("pick up the second green block, counting from my left", "pick up the second green block from my left"),
+        ("take the second green block, starting from my left", "take the second green block from my left"),
+        ("grab the second green block, going from my left", "grab the second green block from my left"),
+    ],
+)
+def test_counting_from_a_side_said_afterwards_is_the_ordinals_side(grounder, ground, text, normalized):
+    result = ground(grounder, ROW, text)
+    assert result.normalized_text == normalized
+    assert result.understood and result.object == "g3", result.reason
+
+
+@pytest.mark.parametrize(
+    "text, metres",
+    [("move it up a bit, like five centimeters", 0.05), ("move it left a little, say 10 cm", 0.1)],
+)
+def test_a_distance_said_after_an_amount_replaces_it(grounder, ground, text, metres):
+    result = ground(grounder, DESK, text, holding="cup")
+    assert "bit" not in result.normalized_text.split() and "little" not in result.normalized_text.split()
+    assert result.understood and result.distance_m == pytest.approx(metres), result.reason
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["slowly, put it on the book", "carefully and slowly, put it on the book", "very slowly, place it on the book"],
+)
+def test_a_manner_said_first_is_the_commands(grounder, ground, text):
+    result = ground(grounder, DESK, text, holding="cup")
+    assert result.normalized_text.startswith(("put it on the book", "place it on the book"))
+    assert result.understood and result.reference == "book" and result.speed == "slow", result.reason
+
+
+@pytest.mark.parametrize(
+    "previous, text",
+    [
+        ("pick up the green block", "not that one, the red one next to the plate"),
+        ("pick up the green block", "the red one next to the plate, not that one"),
+    ],
+)
+def test_not_that_one_beside_the_one_meant_is_left_out(grounder, ground, previous, text):
+    result = ground(grounder, ROW, previous, text)
+    assert "not" not in result.normalized_text.split()
+    assert result.understood and result.object == "r1", result.reason
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("Of the red blocks, pick up the one on my left.", "r2"),
+        ("Of the green blocks, take the one closest to the plate.", "g2"),
+        ("Of the blocks that are red, grab the one on your left.", "r0"),
+    ],
+)
+def test_a_group_said_first_is_what_the_one_is_picked_from(grounder, ground, text, expected):
+    result = ground(grounder, ROW, text)
+    assert result.normalized_text.split()[0] in ("pick", "take", "grab") and "one" not in result.normalized_text.split()
+    assert result.understood and result.object == expected, result.reason
+
+
+def test_a_side_said_of_a_side_of_an_object(grounder, ground):
+    result = ground(grounder, DESK, "set it down on the left side of the book, my left", holding="cup")
+    assert result.normalized_text == "set it down to my left of the book"
+    assert result.understood and result.reference == "book" and result.perspective == "speaker", result.reason

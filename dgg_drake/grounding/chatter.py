@@ -35,6 +35,7 @@ from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS, SPEED_WORDS, segments
 from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
+from dgg_drake.grounding.setup_sentences import singular
 
 SUBORDINATORS = (
     ("because",),
@@ -107,6 +108,7 @@ COPULA_STARTS = frozenset(
 """A remark that starts so is about how the object is ("it 's heavy"), if it names no colour or object."""
 _CATEGORY_WORDS = vocabulary.category_words()
 _COLOUR_WORDS = vocabulary.colour_words()
+_SIZE_WORDS = frozenset({"big", "small", "little", "large", "tall", "short", "tiny", "huge"})
 TILT_WORDS = frozenset({"tilting", "tipping", "spilling", "turning", "tilt", "tip", "spill", "dropping", "sloshing"})
 """Gerunds of "without tilting it" (said as "keep it upright")."""
 TILT_VERBS = frozenset({"tip", "tilt", "spill", "slosh"})
@@ -147,7 +149,7 @@ def drop_asides(tokens: list[str]) -> list[str]:
             end = k + len(phrase)
             while end < len(tokens) and tokens[end] != ",":
                 end += 1
-            if not _carries_manner(tokens[k:end]):
+            if not _carries_manner(tokens[k:end]) and not any(_is_command_verb(w) for w in tokens[k:end]):
                 while out and out[-1] in (",", *CONNECTIVES):
                     out.pop()
                 k = end
@@ -189,8 +191,9 @@ def split_remarks(tokens: list[str]) -> tuple[list[str], list[str]]:
     if len(parts) < 2:
         return tokens, []
     kept, remarks = [parts[0]], []
+    commanded = bool(parts[0]) and _is_command_verb(parts[0][0])
     for part in parts[1:]:
-        if part and is_remark(part):
+        if part and is_remark(part) and (commanded or tuple(part[:2]) not in EXISTENTIAL_STARTS):
             remarks.append(" ".join(part))
         else:
             kept.append(part)
@@ -379,9 +382,90 @@ def without_chatter(sentence: list[str], remarks: list[str], is_setup) -> list[l
     filler parts, asides and remarks dropped (the remarks added to `remarks`), "without tilting
     it" and "don't tip it over" said as keeping it upright, a set-up said first split off as a
     sentence of its own, a place said first moved after the object. Returns the sentences."""
-    sentence = drop_filler_segments(sentence)
+    sentence = join_afterthoughts(drop_filler_segments(sentence))
     sentence = negated_tilt(manner_of_without(drop_asides(sentence)))
     sentence, said_aside = split_remarks(sentence)
     remarks.extend(said_aside)
     setup, sentence = setup_said_first(sentence, is_setup)
-    return [*([setup] if setup else []), place_said_first(sentence)]
+    return [*([setup] if setup else []), place_said_first(partitive_said_first(sentence))]
+
+
+COUNTING_WORDS = frozenset({"counting", "starting", "going", "count", "start"})
+AMOUNT_WORDS = (("a", "bit"), ("a", "little"), ("a", "tad"), ("slightly",), ("a", "little", "bit"))
+ECHO_NEGATIONS = frozenset(
+    {("not", "that", "one"), ("not", "this", "one"), ("not", "that"), ("not", "this"), ("not", "those")}
+)
+
+
+def join_afterthoughts(tokens: list[str]) -> list[str]:
+    """Comma parts that finish the part before, said as part of it: "the second red block ,
+    counting from my left" -> "the second red block from my left"; "move it up a bit , like 5 cm"
+    (the hedge already dropped) -> "move it up 5 cm"; a manner said first, "carefully and slowly ,
+    put it in the mug" -> "put it in the mug carefully and slowly"; and "not that one" beside the
+    noun phrase that says which one is meant left out."""
+    parts = segments(tokens)
+    if len(parts) < 2:
+        return tokens
+    if (
+        all(w in SPEED_WORDS or w in ("and", "very", "really", "nice", "carefully", "gently") for w in parts[0])
+        and _carries_manner(parts[0])
+        and parts[1]
+        and _is_command_verb(parts[1][0])
+    ):
+        parts = [*parts[1:-1], [*parts[-1], *parts[0]]]
+    out: list[list[str]] = []
+    for part in parts:
+        if out and len(part) > 2 and part[0] in COUNTING_WORDS and part[1] in ("from", "at"):
+            out[-1] = [*out[-1], "from", *part[2:]]
+            continue
+        if out and 2 <= len(part) <= 3 and _is_distance(part):
+            previous = out[-1]
+            for amount in AMOUNT_WORDS:
+                n = len(amount)
+                at = next((k for k in range(len(previous) - n + 1) if tuple(previous[k : k + n]) == amount), -1)
+                if at >= 0:
+                    out[-1] = [*previous[:at], *part, *previous[at + n :]]
+                    break
+            else:
+                out.append(part)
+            continue
+        if tuple(part) in ECHO_NEGATIONS and len(parts) > 1:
+            continue
+        out.append(part)
+    joined: list[str] = []
+    for part in out:
+        if joined and part:
+            joined.append(",")
+        joined.extend(part)
+    return joined if joined != tokens else tokens
+
+
+def _is_distance(part: Sequence[str]) -> bool:
+    try:
+        float(part[0])
+    except ValueError:
+        return False
+    return part[-1] in lexicon.UNIT_METRES
+
+
+def partitive_said_first(tokens: list[str]) -> list[str]:
+    """ "Of the X , take the one ..." said as the corpus says it, the group's words in the one
+    picked: "of the two green blocks on my left , take the one closer to me" -> "take the green
+    block closer to me on my left"; "of the blocks that are n't stacked , pick up the one furthest
+    from me" -> "pick up the block furthest from me that is n't stacked"."""
+    parts = segments(tokens)
+    if len(parts) < 2 or len(parts[0]) < 3 or parts[0][0] != "of" or parts[0][1] not in ("the", "these", "those"):
+        return tokens
+    command = parts[1]
+    if not command or not _is_command_verb(command[0]) or "one" not in command:
+        return tokens
+    group = parts[0][2:]
+    head = next((k for k, w in enumerate(group) if singular(w) in _CATEGORY_WORDS), -1)
+    if head < 0:
+        return tokens
+    described = [w for w in group[:head] if w in _COLOUR_WORDS or w in _SIZE_WORDS] + [singular(group[head])]
+    after = [{"are": "is", "'re": "is"}.get(w, w) for w in group[head + 1 :]]
+    one = command.index("one")
+    rewritten = [*command[:one], *[w for w in described if w not in command[:one]], *command[one + 1 :], *after]
+    rest = [t for part in parts[2:] for t in (",", *part)]
+    return [*rewritten, *rest]

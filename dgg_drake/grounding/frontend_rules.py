@@ -80,6 +80,7 @@ _SHORTHAND = {
     "gotta": "got to",
     "cm.": "cm",
     "slower": "more slowly",
+    "lil": "little",
 }
 _FOLLOWS_ITS_AS_IT_IS = frozenset(
     {
@@ -139,6 +140,9 @@ _CLAUSE_OPENERS = frozenset(
         "sorry",
         "oops",
         "hmm",
+        "specifically",
+        "namely",
+        "precisely",
     }
 )
 _OPENING_PHRASES = tuple(
@@ -471,11 +475,12 @@ def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str]
             tokens[k] in ("left", "right")
             and (side is None or tokens[k] == side)
             and k + 1 < len(tokens)
-            and tokens[k + 1] == "of"
+            and (tokens[k + 1] == "of" or tokens[k + 1 : k + 3] == ["side", "of"])
         ):
+            of = k + 1 if tokens[k + 1] == "of" else k + 2
             start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
             prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
-            return [*tokens[:start], *prefix, *tokens[k + 2 :]]
+            return [*tokens[:start], *prefix, *tokens[of + 1 :]]
     return None
 
 
