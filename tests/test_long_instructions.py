@@ -95,7 +95,7 @@ def test_a_remark_after_or_before_the_command_is_context_not_a_clause(grounder, 
         "pick up the red block, because there's a lot of stuff around it",
         "pick up the red block while you're at it",
         "grab the red block since I need it",
-        "pick up the red block as I want to build something",
+        "pick up the red block as it is heavy",
     ],
 )
 def test_an_aside_of_reason_or_time_is_left_out(grounder, ground, text):

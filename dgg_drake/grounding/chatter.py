@@ -50,8 +50,6 @@ SUBORDINATORS = (
     ("while", "doing"),
     ("as", "it"),
     ("as", "there"),
-    ("as", "i"),
-    ("as", "you"),
     ("as", "they"),
     ("as", "that"),
     ("when", "you", "'re", "done"),
@@ -298,7 +296,8 @@ FILLER_SEGMENTS = frozenset(
     )
 )
 """Comma parts that only fill a pause ("yeah just , like , don 't put it there", "first thing , take ...")."""
-TRAILING_FILLERS = frozenset({"okay", "ok", "alright", "right", "yeah", "please", "thanks", "then"})
+TRAILING_FILLERS = frozenset({"okay", "ok", "alright", "yeah", "please", "thanks"})
+"""Words said last that only close the sentence ("... in the bowl okay"; not "right": "move right")."""
 
 
 def drop_filler_segments(tokens: list[str]) -> list[str]:

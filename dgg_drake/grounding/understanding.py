@@ -176,10 +176,12 @@ def _clause_roles(
             and clause.command in ("place", "move", "keep", None)
             and (index > 0 or not clause.understood and held is not None and clause.object in (None, held))
         )
-        if manner_only:
+        if manner_only and clause.understood and clause.command == "keep":
+            changed = clause  # "keep it upright" already is such a clause (carried for the evidence only)
+        elif manner_only:
             changed = dataclasses.replace(
                 clause,
-                command="keep" if clause.orientation and not clause.speed else "move",
+                command="keep" if clause.orientation else "move",
                 object=clause.object if clause.command == "keep" else None,
                 relation=None,
                 direction=None,
@@ -204,8 +206,15 @@ def _clause_roles(
         else:
             kept.append(clause)
             continue
-        key, H = cost_parameters_of(changed)
-        changed = dataclasses.replace(changed, latent_key=key, cost_parameters=H)
+        if changed is not clause or clause.speed:
+            key, H = cost_parameters_of(changed)
+            if changed.speed and changed.orientation and H is not None:  # both terms: "carry it slowly, upright"
+                _, H_speed = cost_parameters_of(
+                    dataclasses.replace(changed, command="move", orientation=None, object=None)
+                )
+                if H_speed is not None:
+                    H = H.replace(speed_weight=H_speed.speed_weight, max_speed=H_speed.max_speed)
+            changed = dataclasses.replace(changed, latent_key=key, cost_parameters=H)
         carried.append(changed)
         kept.append(changed)
     return kept, tuple(ignored), carried
