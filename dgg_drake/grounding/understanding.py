@@ -85,7 +85,7 @@ class _Understanding:
             "known_fraction": float(known_fraction),
             "runner_up_ratio": float(runner_up),
             "corrections": float(corrections),
-            "clauses_not_grounded": float(len(clauses) - len(grounded)),
+            "clauses_not_grounded": float(sum(1 for c in clauses if c.command is None)),
         }
         if self.calibrator is not None:
             probability = float(self.calibrator.predict_proba(evidence_vector(evidence)[None, :])[0])
