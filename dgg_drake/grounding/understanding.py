@@ -152,8 +152,8 @@ def _clause_roles(
     When at least one clause of a text is a grounded command, the other clauses are read by what
     they carry: one after the first whose only grounded part is a manner ("carry it over slowly",
     "move it across carefully") gives the task that speed or orientation, as "move slowly" / "keep
-    it upright" do; a negated one with a landmark that is not understood, or that moves the hand
-    ("don't go anywhere near the laptop"), gives the landmark to keep away from (its `avoid`, as
+    it upright" do; a negated one after the first with a landmark that is not understood, or that
+    moves the hand ("don't go anywhere near the laptop"), gives the landmark to keep away from (its `avoid`, as
     a "keep" clause); one that is not understood, names no place or manner, no object but "it",
     and whose verb is none the model was trained on ("tell me", "be careful", "count them") is
     chatter, left out and listed. Any other clause that is not understood still makes the whole
@@ -193,7 +193,8 @@ def _clause_roles(
                 understood=True,
             )
         elif (
-            clause.negated
+            index > 0
+            and clause.negated
             and clause.avoid
             and (clause.command == "move" or not clause.understood and clause.command == "place")
         ):
