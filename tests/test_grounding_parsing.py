@@ -29,6 +29,42 @@ def test_tokenize_splits_contractions_numbers_and_units():
         tokenize(None)
 
 
+def test_the_front_ends_text_is_split_as_nltk_splits_it(grounder):
+    """tokenize skips NLTK for text that is already split (the front end's): the tokens must be
+    the same as NLTK's on every text the front end writes."""
+    from dgg_drake.grounding.corpus import CorpusGenerator  # noqa: PLC0415
+    from dgg_drake.grounding.tagging import nltk_tokenize  # noqa: PLC0415
+
+    texts = [s.text for s in CorpusGenerator(seed=11, held_out=True).samples(300)]
+    texts += ["dont put it on the plate, it's 2.5 cm!", "can't you; grab it: now?", "I'd say the 3rd one's fine"]
+    normalized = [grounder.front_end.read(text).normalized for text in texts]
+    assert sum(tokenize(n) == n.split() for n in normalized) > 0.95 * len(normalized)  # the fast way is taken
+    for text in [*normalized, *texts]:
+        assert tokenize(text) == nltk_tokenize(text), text
+
+
+def test_every_chunk_of_the_grammar_needs_a_chunk_tag(grounder):
+    """The parser skips the chunker for a tag sequence with no _CHUNK_TAGS tag: every rule of the
+    grammar must hold one such tag that is not optional, and the spans must come out the same."""
+    import re  # noqa: PLC0415
+
+    from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _CHUNK_TAGS  # noqa: PLC0415
+
+    rules = re.findall(r"\{([^}]*)\}", _CHUNK_GRAMMAR)
+    assert len(rules) == 4
+    for rule in rules:
+        required = re.sub(r"<[^>]*>\?", "", rule)
+        assert any(f"<{tag}>" in required or f"<{tag}|" in required for tag in _CHUNK_TAGS), rule
+    parser = grounder.parser
+    for text in ("pick up the red block", "do n't put it 5 cm to the left", "move a bit up", "put it on the plate"):
+        tokens = tokenize(text)
+        tags = grounder.tagger.tag(tokens)
+        tree = parser._chunker.parse(list(zip(range(len(tokens)), tags)))
+        chunked = sum(1 for item in tree if hasattr(item, "label"))
+        assert bool(parser._chunk_spans(tokens, tags)) == bool(chunked), text
+        assert len(parser._chunk_spans(tokens, tags)) == chunked
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [

@@ -58,7 +58,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import discourse, lexicon, numbers, setup_sentences, spelling
+from dgg_drake.grounding import chatter, discourse, lexicon, numbers, setup_sentences, spelling
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -77,19 +77,17 @@ from dgg_drake.grounding.frontend_rules import (
     _PUNCTUATION,
     _REQUEST_WRAPPERS,
     _SENTENCE_ENDS,
-    _SETUP_OPENERS,
     _SHORTHAND,
     _TOKEN,
     _WANT_FRAMES,
     _drop_phrases,
-    _has_existential,
+    _is_setup,
     _merge_afterthoughts,
     _project_words,
     _side_perspective,
-    _starts_with,
     _word_tags,
 )
-from dgg_drake.grounding.setup_sentences import DETERMINERS, plural
+from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
@@ -125,7 +123,8 @@ class Reading:
         normalized: What the parser reads: lower-case, space-separated tokens in the corpus's style.
         corrections: The spelling corrections, in text order.
         context: Set-up sentences that are not commands ("there are three green blocks near you"),
-            normalised; what they name has been carried into `normalized`.
+            normalised (what they name has been carried into `normalized`), then the remarks
+            and asides left out of the command ("there is n't much room", chatter.py).
         refusal: Why the text cannot be acted on ("" if it can): over-long text, or a distance that
             cannot be meant. A refused text is reported as not understood.
     """
@@ -183,6 +182,7 @@ class FrontEnd:
         self._category_words = vocabulary.category_words()
         self._tag = tag
         self._word_options: dict[str, list[tuple[int, int, str]]] = {}
+        self._scene_cache: dict[tuple[str, ...], frozenset[str]] = {}
         self._word_tags = _word_tags()
 
     # -- the whole text -------------------------------------------------------------------------
@@ -200,6 +200,7 @@ class FrontEnd:
         cleaned = clean(text)
         cleaned = _ORDINAL.sub(lambda m: _ORDINAL_DIGITS.get(int(m.group(1)), m.group(0)), cleaned)
         cleaned = _DIGIT_LETTER.sub(r"\1 \2", cleaned)
+        cleaned = chatter.join_compounds(cleaned)  # "right-hand side": one word, not a pause
         tokens = [
             "," if t == "-" else t
             for t in _TOKEN.findall(cleaned)  # "the red one - grab it": a pause
@@ -217,10 +218,11 @@ class FrontEnd:
         tokens, corrections = self._correct(tokens, scene)
         tokens, refusal = self._quantities(tokens)
         sentences = _merge_afterthoughts(self._sentences(tokens))
-        commands, context = [], []
+        commands, context, remarks = [], [], []
         correcting = False
-        for index, sentence in enumerate(sentences):
-            if not commands:  # "actually, the bowl": a correction, whatever the wrappers dropped
+        stripped = []
+        for sentence in sentences:
+            if not stripped:  # "actually, the bowl": a correction, whatever the wrappers dropped
                 said = [t for t in sentence if t not in _FILLERS and t != ","][:2]
                 correcting = bool(said) and (
                     said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
@@ -228,11 +230,11 @@ class FrontEnd:
             sentence = self._strip_wrappers(sentence)
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
-            if index < len(sentences) - 1 and (
-                _starts_with(sentence, _SETUP_OPENERS)
-                or _has_existential(sentence)
-                or context
-                and setup_sentences.is_rejection(sentence)
+            stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
+        stripped = chatter.separate_remark_sentences(stripped, remarks, _is_setup)
+        for index, sentence in enumerate(stripped):
+            if index < len(stripped) - 1 and (
+                _is_setup(sentence) or context and setup_sentences.is_rejection(sentence)
             ):
                 context.append(sentence)
             else:
@@ -245,6 +247,8 @@ class FrontEnd:
             self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
             for index, sentence in enumerate(commands)
         ]
+        if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
+            commands[0] = setup_sentences.fill_one_from(commands[0], previous.split(" . ")[0].split())
         if context:
             described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]
             commands = [
@@ -252,10 +256,11 @@ class FrontEnd:
             ]
             commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
         normalized = " . ".join(" ".join(s) for s in commands)
-        return Reading(text, normalized, tuple(corrections), tuple(" ".join(s) for s in context), refusal)
+        context_said = (*(" ".join(s) for s in context), *remarks)
+        return Reading(text, normalized, tuple(corrections), context_said, refusal)
 
     def _tags(self, tokens: list[str]) -> list[str]:
-        return discourse.tags_of(self._tag, tokens)
+        return chatter.with_command_verbs(tokens, discourse.tags_of(self._tag, tokens))
 
     def _discourse(
         self, sentence: list[str], previous: str, scene: frozenset[str], correcting: bool = False
@@ -281,6 +286,7 @@ class FrontEnd:
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
         for rewrite in (
+            chatter.drop_repeated_topic,
             discourse.merge_apposition,
             discourse.drop_remarks,
             discourse.resolve_topic,
@@ -295,6 +301,16 @@ class FrontEnd:
         return sentence
 
     def _scene_words(self, scene_words: Iterable[str]) -> frozenset[str]:
+        said = tuple(scene_words)
+        known = self._scene_cache.get(said)
+        if known is None:
+            known = self._scene_word_set(said)
+            if len(self._scene_cache) < _OPTIONS_CACHE_SIZE:
+                self._scene_cache[said] = known
+        return known
+
+    @staticmethod
+    def _scene_word_set(scene_words: Sequence[str]) -> frozenset[str]:
         out = set()
         for name in scene_words:
             for part in re.split(r"[^a-z]+", str(name).lower()):
@@ -407,6 +423,9 @@ class FrontEnd:
                     typos[i] = options
             elif token.isalpha() and len(token) >= 3 and (swapped := self._swapped_function_word(token, scene)):
                 typos[i] = [(1, 0, swapped)]
+        typos.update(
+            spelling.scene_slips(tokens, scene, typos, self._project.rank, self._colour_words, self._category_words)
+        )
         if not typos:
             return tokens, []
         expected = [None] * len(tokens)
@@ -534,8 +553,21 @@ class FrontEnd:
         for frame in _WANT_FRAMES:
             k = len(frame)
             if tuple(tokens[i : i + k]) == frame and i + k < n and self._starts_noun_phrase(tokens[i + k]):
+                if frame in chatter.COPULA_STARTS and not self._names_an_object(tokens, i + k):
+                    continue  # "it 's a bit fragile": a remark (chatter.py), not "I want a bit fragile"
                 return i + k
         return i
+
+    def _names_an_object(self, tokens: list[str], start: int) -> bool:
+        """Whether tokens[start:] up to the next comma name a colour, a category or "one"."""
+        for word in tokens[start:]:
+            if word == ",":
+                return False
+            if word in self._colour_words or word in self._category_words or word in ("one", "ones"):
+                return True
+            if singular(word) in self._category_words:
+                return True
+        return False
 
     def _starts_noun_phrase(self, word: str) -> bool:
         return (
