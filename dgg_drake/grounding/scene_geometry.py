@@ -432,9 +432,11 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
 TIE_M = 0.01
 """Rows whose centres along a selector's axis (or distances to its anchor) differ by at most this
 much are tied [m]."""
-RANK_TIE_M = 0.02
+RANK_TIE_M = 0.01
 """Objects whose positions along a side differ by at most this much are tied for a rank [m]: a
-person calls neither of them "the leftmost" (the corpus only says a rank that clears 3 cm)."""
+person calls neither of them "the leftmost" (the corpus only says a rank that clears 3 cm). At
+2 cm the shipped model, which reads an unowned "leftmost" partly as the robot's front, found
+scenarios/pick_leftmost_green.yaml ambiguous."""
 DISTANCE_TIE_M = 0.02
 """Objects whose distances to a selector's anchor differ by at most this much are tied [m]."""
 SIZE_TIE_FRACTION = 0.2
