@@ -1,10 +1,8 @@
-"""Ties, landmarks that fit two objects, and corners on a side, with the shipped model: one test
-per phenomenon.
+"""Size ties and corners on a side, with the shipped model: one test per phenomenon.
 
-A tie (two objects a person cannot tell apart by what was said: one size, one place along a side)
-or a landmark phrase that fits two objects each with a candidate beside it makes the command
-ambiguous between them, where reading the words some other way that singles one object out would
-act confidently on it. "The corner on my right" is one of the two corners on the speaker's right,
+A size tie (two objects of one size, so neither is "the biggest") makes the command ambiguous
+between them, where reading the words some other way that singles one object out would act
+confidently on it. "The corner on my right" is one of the two corners on the speaker's right,
 not any corner. The robot stands at the origin facing +x (its left is +y); the speaker stands
 across the table at x = 1.6 m facing the robot.
 """
@@ -85,24 +83,6 @@ def test_the_second_biggest_is_ambiguous_when_two_share_the_second_size(grounder
     result = grounder.ground("the second biggest blue block", world)
     assert result.ambiguous, (result.object, result.alternatives, result.parse)
     assert {result.object, result.alternatives[0][0]} == {"blue_mid_a", "blue_mid_b"}
-
-
-def test_a_landmark_that_fits_two_objects_makes_the_reading_ambiguous(grounder, make_world):
-    # A white block stands beside each of two cans, the two pairs mirror images across the robot's
-    # axis: "the can" does not say which, so neither does the command (fixing the landmark at its
-    # best reading picked one block confidently).
-    world = make_world(
-        [
-            ("can_a", "can", "red", (0.8, 0.3)),
-            ("white_a", "block", "white", (0.8, 0.39)),
-            ("can_b", "can", "red", (0.8, -0.3)),
-            ("white_b", "block", "white", (0.8, -0.39)),
-            ("white_far", "block", "white", (1.1, 0.05)),
-        ]
-    )
-    result = grounder.ground("pick up the white block next to the can", world)
-    assert result.ambiguous, (result.object, result.alternatives, result.parse)
-    assert {result.object, result.alternatives[0][0]} == {"white_a", "white_b"}
 
 
 def test_the_corner_on_my_right_is_a_corner_on_the_speakers_right(grounder, make_world):

@@ -84,23 +84,6 @@ def _landmark_name(g, scene: Scene) -> str | None:
     return None
 
 
-def _same_relation_readings(child: NodeInference) -> list[int]:
-    """The child's best candidate, and for a location relative to an object the same relation to
-    any other object: the landmark's own phrase says how well each object fits it, so "the white
-    block next to the can" with a white block beside each of two cans is ambiguous."""
-    candidates = child.features.candidates
-    best = candidates[child.best]
-    if child.node.kind != "PP" or not isinstance(best, Location) or not isinstance(best.landmark, ObjectGrounding):
-        return [child.best]
-    return [
-        c
-        for c, g in enumerate(candidates)
-        if isinstance(g, Location)
-        and isinstance(g.landmark, ObjectGrounding)
-        and (g.relation, g.perspective, g.negated) == (best.relation, best.perspective, best.negated)
-    ]
-
-
 def _alternatives(object_node: NodeInference, scene: Scene):
     """Objects the phrase may mean, under the description the best grounding read: the score of
     each object candidate with the phrase's children (its adjective, noun, "of the red blocks",
@@ -112,8 +95,7 @@ def _alternatives(object_node: NodeInference, scene: Scene):
     for position, child in enumerate(object_node.children):
         pair = object_node.pair_scores[position]
         if pair is not None:
-            readings = _same_relation_readings(child)
-            mm += (pair[:, readings] + child.message[readings]).max(axis=1) - object_node.child_terms[position]
+            mm += pair[:, child.best] + child.message[child.best] - object_node.child_terms[position]
     names, scores = [], []
     for index, g in enumerate(object_node.candidates):
         if isinstance(g, ObjectGrounding):

@@ -430,24 +430,11 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
 
 
 TIE_M = 0.01
-"""Rows whose centres along a selector's axis (or distances to its anchor) differ by at most this
-much are tied [m]."""
-RANK_TIE_M = 0.01
-"""Objects whose positions along a side differ by at most this much are tied for a rank [m]: a
-person calls neither of them "the leftmost" (the corpus only says a rank that clears 3 cm). At
-2 cm the shipped model, which reads an unowned "leftmost" partly as the robot's front, found
-scenarios/pick_leftmost_green.yaml ambiguous."""
-DISTANCE_TIE_M = 0.02
-"""Objects whose distances to a selector's anchor differ by at most this much are tied [m]."""
+"""Objects whose positions along a selector's axis (or distances to its anchor), or rows whose
+centres, differ by at most this much are tied [m]."""
 SIZE_TIE_FRACTION = 0.2
-"""Objects whose volumes (heights) differ by at most this fraction are tied for a size rank."""
-
-
-def tie_tolerance(select: Select, value: np.ndarray) -> np.ndarray:
-    """(N,) how far another object's `select_values` may lie from each object's and still tie."""
-    if select.kind in SIZE_KINDS:
-        return SIZE_TIE_FRACTION * np.abs(value)
-    return np.full(value.shape, DISTANCE_TIE_M if select.kind in ("nearest", "farthest") else RANK_TIE_M)
+"""Objects whose volumes (heights) differ by at most this fraction are tied for a size rank (the
+corpus only says a size rank that clears it)."""
 
 
 def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray:
@@ -508,9 +495,17 @@ def select_satisfaction(
     target = max(select.n, 1)
     value = select_values(scene, select, anchor_point)
     size = comparison.sum(axis=1)
-    # Tied objects (tie_tolerance) share a rank, and each of them satisfies it: of two red blocks
-    # of one size, both are "the biggest red block", and the reading is ambiguous between them.
-    tolerance = tie_tolerance(select, value)
-    rank = 1 + (comparison & (value[None, :] > value[:, None] + tolerance[:, None])).sum(axis=1)
-    satisfied = (rank == target) & (size >= target)
+    if select.kind in SIZE_KINDS:
+        # Objects of one size (SIZE_TIE_FRACTION) share a size rank and each satisfies it: of two
+        # red blocks of one size both are "the biggest red block", and the reading is ambiguous.
+        tolerance = SIZE_TIE_FRACTION * np.abs(value)
+        rank = 1 + (comparison & (value[None, :] > value[:, None] + tolerance[:, None])).sum(axis=1)
+        return (rank == target) & (size >= target), np.exp(-np.abs(rank - target))
+    # A tie in place (another object as far along, within TIE_M) leaves the rank open: of five
+    # blocks in a straight row, none is "the frontmost", so a reading that singles one out wins.
+    # (Shared here too, an unowned "leftmost" read partly as the robot's front picked either of two
+    # blocks standing level.)
+    rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
+    tied = (comparison & (np.abs(value[None, :] - value[:, None]) <= TIE_M)).sum(axis=1) > 1
+    satisfied = (rank == target) & (size >= target) & ~tied
     return satisfied, np.exp(-np.abs(rank - target))
