@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.math import RotationMatrix
 
-from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH, GRIPPER_PALM_OFFSET
+from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH, GRIPPER_PALM_OFFSET, finger_pad_gap
 from dgg_drake.world import World, WorldObject
 
 GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
@@ -60,21 +60,59 @@ def grasp_position(obj: WorldObject) -> np.ndarray:
     return p
 
 
-def grasp_orientation(obj: WorldObject, R_WG_now) -> np.ndarray:
+OPEN_FINGER_POSITION = 0.04  # each finger joint's opening as the robot approaches a grasp [m]
+FINGER_THICKNESS = 0.0144  # a finger box's extent along the closing axis [m] (models/fetch/KINEMATICS.md)
+FINGER_HALF_WIDTH = 0.0132  # ... and half its extent along the pads [m]
+FINGER_ROOM = 0.015
+"""A grasp's fingers need this much room [m] beside and under them, from every other object whose
+top is higher than this below their tips (the planner's collision margin): a finger over a plate
+next to the block made the planner tilt the hand 36 deg to keep it off the plate."""
+
+
+def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) -> np.ndarray:
     """Top-down gripper orientation (quaternion w, x, y, z) whose fingers close across one pair of
-    `obj`'s vertical faces: the one of the four yaws nearest to the gripper's current yaw."""
+    `obj`'s vertical faces: of the four yaws, one whose fingers have FINGER_ROOM from the other
+    objects of `world` (finger_room; all count as roomy without a world), the nearest to the
+    gripper's current yaw among them (among all four when none has room)."""
     R_WO = obj.X_WO.rotation().matrix()
     yaw_object = float(np.arctan2(R_WO[1, 0], R_WO[0, 0]))
     y_now = np.asarray(R_WG_now)[:, 1]
     yaw_now = float(np.arctan2(y_now[1], y_now[0]))
     quarter = np.pi / 2
-    yaw = yaw_object + quarter * round((yaw_now - yaw_object) / quarter)
+    nearest = round((yaw_now - yaw_object) / quarter)
+    # The four quarter turns, nearest to the current yaw first (ties: the lower turn first).
+    turns = sorted(range(nearest - 2, nearest + 2), key=lambda k: (abs(yaw_object + k * quarter - yaw_now), k))
+    yaws = [yaw_object + quarter * k for k in turns]
+    if world is not None:
+        roomy = [yaw for yaw in yaws if finger_room(obj, yaw, world)]
+        yaws = roomy or yaws
+    yaw = yaws[0]
     # x_G points down; y_G (the fingers' closing axis) lies along the chosen face normal.
     y_G = np.array([np.cos(yaw), np.sin(yaw), 0.0])
     x_G = np.array([0.0, 0.0, -1.0])
     R = np.column_stack([x_G, y_G, np.cross(x_G, y_G)])
     q = RotationMatrix(R).ToQuaternion()
     return np.array([q.w(), q.x(), q.y(), q.z()])
+
+
+def finger_room(obj: WorldObject, yaw: float, world: World) -> bool:
+    """Whether the open fingers of a top-down grasp of `obj` at `yaw` (of the closing axis y_G, in
+    the world's xy plane) have FINGER_ROOM from every other object that reaches higher than
+    FINGER_ROOM below their tips at the grasp (grasp_position): the floor of their footprints
+    (the finger boxes, models/fetch/KINEMATICS.md) is sampled on a grid."""
+    p = grasp_position(obj)
+    tips = p[2] - GRIPPER_FINGERTIP_REACH
+    across = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+    along = np.array([-np.sin(yaw), np.cos(yaw), 0.0])
+    inner = 0.5 * finger_pad_gap(OPEN_FINGER_POSITION)
+    others = [o for o in world.objects if o.name != obj.name and o.top_z > tips - FINGER_ROOM]
+    for side in (-1.0, 1.0):
+        for a in np.linspace(inner, inner + FINGER_THICKNESS, 3):
+            for b in np.linspace(-FINGER_HALF_WIDTH, FINGER_HALF_WIDTH, 3):
+                point = p + side * a * across + b * along
+                if any(_xy_distance_to_box(point, o) < FINGER_ROOM for o in others):
+                    return False
+    return True
 
 
 def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.ndarray:

@@ -75,8 +75,11 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
         )
     if task.kind == "pick":
         changes.update(
+            upvector_weight=max(changes["upvector_weight"], UPRIGHT_WEIGHT),
             orientation_weight=max(w.orientation_weight, GRASP_ORIENTATION_WEIGHT),
-            target_orientation=grasp_orientation(world.object(task.object), world.robot.X_WG.rotation().matrix()),
+            target_orientation=grasp_orientation(
+                world.object(task.object), world.robot.X_WG.rotation().matrix(), world
+            ),
         )
     sources = [s for s in state.repulsion_sources if np.linalg.norm(s - task.goal) > 1e-6]
     for name in state.keep_away:

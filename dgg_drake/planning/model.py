@@ -67,6 +67,10 @@ HELD_OBJECT_GEOMETRY_NAME = "planner_held_object"
 SUPPORT_REACH = 0.1
 """A support is lowered only if the point above it (the target, or the hand at the start) is at
 most this high above its top [m]: higher up the margin can be kept in full."""
+GRASP_TARGET_CLEARANCE = 0.005
+"""In the approach of a pick the hand keeps this far [m] from the object it closes around, at the
+collision samples (less than the margin: the open fingers have 14.6 mm beside a 5 cm block, 6.5 mm
+beside a 66 mm can); the dense check then finds no finger in it between the samples."""
 PHASES = ("transit", "start", "approach")
 """The phases of a motion PlanningModel.configure can set a context up for."""
 # Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
@@ -395,6 +399,12 @@ class PlanningModel:
                 phase == "approach" and target_position is not None and box_contains(obj, target_position, inflate=0.01)
             ):
                 grasp_targets.append(obj.name)
+                if holding is None:
+                    # A pick: the fingers close around the object, never through it (with objects
+                    # as bodies a finger swept through it pushes it away). Its box shrunk on every
+                    # side keeps the hand GRASP_TARGET_CLEARANCE out of the real one at the samples.
+                    shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, 0.0)
+                    size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
             elif size[2] > support_allowance and any(_supports(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
                 size = size - np.array([0.0, 0.0, support_allowance])
@@ -425,7 +435,7 @@ class PlanningModel:
         else:
             # The idle held-object box lies inside the palm: it stands for nothing.
             declaration.ExcludeBetween(GeometrySet(self._held_geometry), everything)
-        if grasp_targets:
+        if grasp_targets and holding is not None:
             declaration.ExcludeBetween(hand, GeometrySet([self._object_geometry[name] for name in grasp_targets]))
         hand_and_held = GeometrySet(list(self._hand_geometry) + [self._held_geometry])
         not_hand = GeometrySet(
