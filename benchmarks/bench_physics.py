@@ -45,10 +45,12 @@ def main(argv=None) -> int:
                 r = run.report
                 mode = "physics" if physics else "kinematic"
                 walls.setdefault(mode, []).append(r["wall_time_s"])
+                failed = [name for name, check in r["checks"].items() if not check.get("ok")]
                 print(
                     f"{scenario.name:40s} {mode:10s} {'yes' if r['success'] else 'NO ':3s} "
-                    f"{r['collisions']:4d} {','.join(r['disturbed']) or '-':10s} {r['sim_time_s']:6.1f} "
-                    f"{r['wall_time_s']:7.2f} {r['real_time_factor']:5.2f}",
+                    f"{r['collisions']:4d} {','.join(r['disturbed'] or []) or '-':10s} {r['sim_time_s']:6.1f} "
+                    f"{r['wall_time_s']:7.2f} {r['real_time_factor']:5.2f}"
+                    + (f"  failed: {', '.join(failed)}" if failed else ""),
                     flush=True,
                 )
         ratio = sum(walls["physics"]) / sum(walls["kinematic"])
