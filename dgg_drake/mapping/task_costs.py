@@ -74,6 +74,9 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
             upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT,
         )
     if task.kind == "pick":
+        # A pick comes in top-down (the up-vector as for "upright"): at 30 the planner let the hand
+        # lean 35 deg along the pads to keep a finger off the plate beside the block, and the weld
+        # then turned the block upright in the hand, into the plate (objects as bodies).
         changes.update(
             upvector_weight=max(changes["upvector_weight"], UPRIGHT_WEIGHT),
             orientation_weight=max(w.orientation_weight, GRASP_ORIENTATION_WEIGHT),
