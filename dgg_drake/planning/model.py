@@ -24,8 +24,8 @@ context per phase and checks each sample of a trajectory in the context of its p
   (the table a cube was just picked from) has its top lowered by `support_allowance`, so the arm
   can leave the contact but must be clear after the first segment.
 * "approach" (the last part of a motion, and the IK goal): an object that contains the target point
-  (the thing being grasped) is not checked against the hand, so the fingers can close around it,
-  and an object whose top face lies under the target (the table a cube is placed on) has its top
+  (the thing grasped) is checked against the hand shrunk, so the fingers close around it, not
+  through it (holding something, it is not checked against the hand), and an object whose top face lies under the target (the table a cube is placed on) has its top
   lowered by `support_allowance`, so the final approach down to the table top is possible while
   the arm still cannot sweep through the table on its way.
 
@@ -68,9 +68,8 @@ SUPPORT_REACH = 0.1
 """A support is lowered only if the point above it (the target, or the hand at the start) is at
 most this high above its top [m]: higher up the margin can be kept in full."""
 GRASP_TARGET_CLEARANCE = 0.005
-"""In the approach of a pick the hand keeps this far [m] from the object it closes around, at the
-collision samples (less than the margin: the open fingers have 14.6 mm beside a 5 cm block, 6.5 mm
-beside a 66 mm can); the dense check then finds no finger in it between the samples."""
+"""A pick's approach keeps the hand this far [m] out of its target at the collision samples (the open
+fingers have 14.6 mm beside a 5 cm block, 6.5 mm beside a 66 mm can)."""
 PHASES = ("transit", "start", "approach")
 """The phases of a motion PlanningModel.configure can set a context up for."""
 # Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
