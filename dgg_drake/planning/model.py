@@ -25,9 +25,9 @@ context per phase and checks each sample of a trajectory in the context of its p
   can leave the contact but must be clear after the first segment.
 * "approach" (the last part of a motion, and the IK goal): an object that contains the target point
   (the thing grasped) is checked against the hand shrunk, so the fingers close around it, not
-  through it (holding something, it is not checked against the hand), and an object whose top face lies under the target (the table a cube is placed on) has its top
-  lowered by `support_allowance`, so the final approach down to the table top is possible while
-  the arm still cannot sweep through the table on its way.
+  through it (holding something, it is not checked against the hand), and an object whose top
+  face lies under the target (the table a cube is placed on) has its top lowered by
+  `support_allowance`: the final approach down to the table top is possible, not a sweep through it.
 
 The planner lowers supports by its safety margin in the contexts its constraints use (distance >=
 margin to a lowered support is distance >= 0 to the real one: touching, not penetrating) and not at
