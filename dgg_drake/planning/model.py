@@ -335,7 +335,7 @@ class PlanningModel:
                 of a motion): also the supports under the hand at q0 are lowered and the pairs
                 closer than `margin` at q0 are not checked. "approach" (the end of a motion, and
                 the goal configuration): the supports under the target are lowered and an object
-                containing the target is not checked against the hand.
+                containing the target is shrunk for the hand (not checked with it when holding).
             support_allowance: How far the top of a support (under the hand at the start, or
                 under the target) is lowered in the "start" and "approach" phases [m].
             self_collision: False leaves the robot's links out against each other (the held
