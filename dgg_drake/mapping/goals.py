@@ -66,7 +66,7 @@ FINGER_HALF_WIDTH = 0.0132  # ... and half its extent along the pads [m]
 FINGER_ROOM = 0.015
 """A grasp's fingers need this much room [m] beside and under them, from every other object whose
 top is higher than this below their tips (the planner's collision margin): a finger over a plate
-next to the block made the planner tilt the hand 36 deg to keep it off the plate."""
+next to the block made the planner tilt the hand 21 deg to keep it off the plate."""
 
 
 def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) -> np.ndarray:
@@ -98,8 +98,8 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
 def finger_room(obj: WorldObject, yaw: float, world: World) -> bool:
     """Whether the open fingers of a top-down grasp of `obj` at `yaw` (of the closing axis y_G, in
     the world's xy plane) have FINGER_ROOM from every other object that reaches higher than
-    FINGER_ROOM below their tips at the grasp (grasp_position): the floor of their footprints
-    (the finger boxes, models/fetch/KINEMATICS.md) is sampled on a grid."""
+    FINGER_ROOM below their tips at the grasp (grasp_position): their footprints (the finger
+    boxes, models/fetch/KINEMATICS.md) are sampled on a grid."""
     p = grasp_position(obj)
     tips = p[2] - GRIPPER_FINGERTIP_REACH
     across = np.array([np.cos(yaw), np.sin(yaw), 0.0])

@@ -75,8 +75,8 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
         )
     if task.kind == "pick":
         # A pick comes in top-down (the up-vector as for "upright"): at 30 the planner let the hand
-        # lean 35 deg along the pads to keep a finger off the plate beside the block, and the weld
-        # then turned the block upright in the hand, into the plate (objects as bodies).
+        # lean 35 deg along the pads over blue_3 (pick_blue_next_to_plate_in_clutter), and the weld
+        # then turned the block upright in the hand, into the plate beside it (objects as bodies).
         changes.update(
             upvector_weight=max(changes["upvector_weight"], UPRIGHT_WEIGHT),
             orientation_weight=max(w.orientation_weight, GRASP_ORIENTATION_WEIGHT),
