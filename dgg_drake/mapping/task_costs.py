@@ -74,9 +74,15 @@ def cost_parameters_for(state: TaskState, world: World) -> CostParameters | None
             upvector_weight=0.0 if not state.upright else UPRIGHT_WEIGHT,
         )
     if task.kind == "pick":
+        # A pick comes in top-down (the up-vector as for "upright"): at 30 the planner let the hand
+        # lean 35 deg along the pads over blue_3 (pick_blue_next_to_plate_in_clutter), and the weld
+        # then turned the block upright in the hand, into the plate beside it (objects as bodies).
         changes.update(
+            upvector_weight=max(changes["upvector_weight"], UPRIGHT_WEIGHT),
             orientation_weight=max(w.orientation_weight, GRASP_ORIENTATION_WEIGHT),
-            target_orientation=grasp_orientation(world.object(task.object), world.robot.X_WG.rotation().matrix()),
+            target_orientation=grasp_orientation(
+                world.object(task.object), world.robot.X_WG.rotation().matrix(), world
+            ),
         )
     sources = [s for s in state.repulsion_sources if np.linalg.norm(s - task.goal) > 1e-6]
     for name in state.keep_away:

@@ -24,10 +24,10 @@ context per phase and checks each sample of a trajectory in the context of its p
   (the table a cube was just picked from) has its top lowered by `support_allowance`, so the arm
   can leave the contact but must be clear after the first segment.
 * "approach" (the last part of a motion, and the IK goal): an object that contains the target point
-  (the thing being grasped) is not checked against the hand, so the fingers can close around it,
-  and an object whose top face lies under the target (the table a cube is placed on) has its top
-  lowered by `support_allowance`, so the final approach down to the table top is possible while
-  the arm still cannot sweep through the table on its way.
+  (the thing grasped) is checked against the hand shrunk, so the fingers close around it, not
+  through it (holding something, it is not checked against the hand), and an object whose top
+  face lies under the target (the table a cube is placed on) has its top lowered by
+  `support_allowance`: the final approach down to the table top is possible, not a sweep through it.
 
 The planner lowers supports by its safety margin in the contexts its constraints use (distance >=
 margin to a lowered support is distance >= 0 to the real one: touching, not penetrating) and not at
@@ -67,6 +67,9 @@ HELD_OBJECT_GEOMETRY_NAME = "planner_held_object"
 SUPPORT_REACH = 0.1
 """A support is lowered only if the point above it (the target, or the hand at the start) is at
 most this high above its top [m]: higher up the margin can be kept in full."""
+GRASP_TARGET_CLEARANCE = 0.005
+"""A pick's approach keeps the hand this far [m] out of its target at the collision samples (the open
+fingers have 14.6 mm beside a 5 cm block, 6.5 mm beside a 66 mm can)."""
 PHASES = ("transit", "start", "approach")
 """The phases of a motion PlanningModel.configure can set a context up for."""
 # Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
@@ -332,7 +335,7 @@ class PlanningModel:
                 of a motion): also the supports under the hand at q0 are lowered and the pairs
                 closer than `margin` at q0 are not checked. "approach" (the end of a motion, and
                 the goal configuration): the supports under the target are lowered and an object
-                containing the target is not checked against the hand.
+                containing the target is shrunk for the hand (not checked with it when holding).
             support_allowance: How far the top of a support (under the hand at the start, or
                 under the target) is lowered in the "start" and "approach" phases [m].
             self_collision: False leaves the robot's links out against each other (the held
@@ -395,6 +398,12 @@ class PlanningModel:
                 phase == "approach" and target_position is not None and box_contains(obj, target_position, inflate=0.01)
             ):
                 grasp_targets.append(obj.name)
+                if holding is None:
+                    # A pick: the fingers close around the object, never through it (with objects
+                    # as bodies a finger swept through it pushes it away). Its box shrunk on every
+                    # side keeps the hand GRASP_TARGET_CLEARANCE out of the real one at the samples.
+                    shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, 0.0)
+                    size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
             elif size[2] > support_allowance and any(_supports(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
                 size = size - np.array([0.0, 0.0, support_allowance])
@@ -425,7 +434,7 @@ class PlanningModel:
         else:
             # The idle held-object box lies inside the palm: it stands for nothing.
             declaration.ExcludeBetween(GeometrySet(self._held_geometry), everything)
-        if grasp_targets:
+        if grasp_targets and holding is not None:
             declaration.ExcludeBetween(hand, GeometrySet([self._object_geometry[name] for name in grasp_targets]))
         hand_and_held = GeometrySet(list(self._hand_geometry) + [self._held_geometry])
         not_hand = GeometrySet(
