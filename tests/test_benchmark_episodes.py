@@ -189,3 +189,31 @@ def test_the_summary_ranks_failure_modes_and_breaks_success_down():
     assert summary["failure_modes"][0] == {"mode": "collision", "episodes": 2, "example": "b"}
     assert failure_mode(rows[2]) == "error: RuntimeError"
     assert failure_mode(rows[0]) is None
+
+
+def test_a_slowly_episode_checks_the_speed_only_where_the_planner_slows_the_hand(episodes):
+    """The speed check holds the hand to "slowly" only where planning.timing caps its speed
+    (within SLOW_NEAR_DISTANCE of an object other than the held one), and does hold it there
+    over the table; a check everywhere failed episodes whose tucked arm unfolded above the robot."""
+    from dgg_drake.benchmark.tabletop import start_gripper_poses
+    from dgg_drake.metrics import point_to_box_distance
+    from dgg_drake.planning.timing import SLOW_NEAR_DISTANCE
+    from dgg_drake.world import World
+
+    speed = [e for e in episodes if e.kind == "speed"]
+    assert speed
+    rng = np.random.default_rng(0)
+    for episode in speed:
+        limit = episode.scenario.expect.speed_limit
+        world = World.from_scenario(episode.scenario, X_WG=start_gripper_poses()[episode.arm_pose])
+        others = [o for o in world.objects if o.name != world.robot.holding]
+        table = world.object("table")
+        counted = 0
+        for p in rng.uniform([-0.2, -0.8, 0.3], [1.6, 0.8, 1.6], size=(400, 3)):
+            checked = limit.near is None or point_to_box_distance(p, world.object(limit.near)) <= limit.within_m
+            slowed = min(point_to_box_distance(p, o) for o in others) <= SLOW_NEAR_DISTANCE
+            assert not checked or slowed, (episode.name, p)
+            counted += checked
+        above_table = table.position + [0.0, 0.0, 0.5 * table.size[2] + 0.1]
+        assert point_to_box_distance(above_table, world.object(limit.near)) <= limit.within_m
+        assert 0 < counted < 400

@@ -69,6 +69,8 @@ KINDS = (
 """Episode kinds, drawn with equal probability."""
 
 MOVE_CM = (10, 15, 20)  # the distances of "move left 15 cm" [cm]
+SLOW_ZONE_M = 0.2
+"""A "slowly" episode checks the gripper's speed where it is this close to the table [m]."""
 
 
 @dataclass(frozen=True)
@@ -415,7 +417,10 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         truth = {}
         if kind == "speed":
             words = str(rng.choice([f"{words} slowly", f"slowly {words}"]))
-            expect.speed_limit = SpeedLimitExpectation(max_mps=0.12)
+            # "Slowly" is held where the hand works: within SLOW_ZONE_M of the table (what the
+            # hand-written "slowly" scenarios check, and inside the zone where the planner slows the
+            # hand, planning.timing), not on the way from or back to a tucked arm above the robot.
+            expect.speed_limit = SpeedLimitExpectation(max_mps=0.12, near="table", within_m=SLOW_ZONE_M)
             truth = {"speed": "slow"}
         if kind == "orientation":
             words = f"{words} and keep it upright"
