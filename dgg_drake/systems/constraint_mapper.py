@@ -47,6 +47,11 @@ class _MapperState:
     failure_handled: int = 0  # the cost-parameter sequence whose failed plan was last handled
     grasps_seen: int = 0  # how many of the grasp attempts on `grasp_attempts` have been looked at
 
+    def __deepcopy__(self, memo: dict) -> _MapperState:
+        """The state itself: it is frozen and replaced (set_value), never changed in place, so the copy
+        Drake makes of abstract state before every update may share it (docs/benchmark.md)."""
+        return self
+
 
 class ConstraintMapper(LeafSystem):
     """Keeps the task state and turns each new grounding into cost parameters.

@@ -132,6 +132,11 @@ class _ObjectsState:
     X_GO: RigidTransform  # held object in the gripper frame (identity when nothing is held)
     grasp_sequence: int
 
+    def __deepcopy__(self, memo: dict) -> _ObjectsState:
+        """The state itself: it is frozen and replaced (set_value), never changed in place, so the copy
+        Drake makes of abstract state before every update may share it (docs/benchmark.md)."""
+        return self
+
 
 def _minimal_rotation(a: np.ndarray, b: np.ndarray) -> RotationMatrix:
     """The smallest rotation taking unit vector a to unit vector b."""

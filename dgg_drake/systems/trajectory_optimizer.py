@@ -102,6 +102,11 @@ class _OptimizerState:
     report: PlanReport
     latency_estimate: float  # [s], the prediction horizon of the next plan (measured mode)
 
+    def __deepcopy__(self, memo: dict) -> _OptimizerState:
+        """The state itself: it is frozen and replaced (set_value), never changed in place, so the copy
+        Drake makes of abstract state before every update may share it (docs/benchmark.md)."""
+        return self
+
 
 class TrajectoryOptimizer(LeafSystem):
     """Plans 7-joint arm trajectories from cost parameters; keeps the previous one on failure.
