@@ -36,7 +36,7 @@ from pydrake.multibody.plant import (
     DiscreteContactApproximation,
     MultibodyPlant,
 )
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
@@ -162,6 +162,11 @@ class SimulationDiagram:
     def create_simulator(self) -> Simulator:
         """A Simulator with the robot at the scenario's initial configuration."""
         simulator = Simulator(self.diagram)
+        # The diagram's only continuous state is the controller's PID integral, which ki = 0 leaves
+        # unused: one explicit Euler step per plant step integrates it. The default error-controlled
+        # RK3 evaluated the tracker and the controller at ~2 more times per plant step (26% of an
+        # episode's CPU, the same results: docs/benchmark.md).
+        ResetIntegratorFromFlags(simulator, "explicit_euler", self.plant.time_step())
         context = simulator.get_mutable_context()
         plant_context = self.plant.GetMyMutableContextFromRoot(context)
         self.plant.SetPositions(plant_context, self.initial_plant_positions)
