@@ -11,7 +11,9 @@ Three measurements of the same episodes (seed, indices), in one process, side by
 Every process (this one, each worker) first loads the grounding model and runs one short episode
 of another seed, untimed.
 Dask's overhead per episode is (2) minus (1), per episode, as a share of (1); and, separately, the
-round trip of an empty task on the 1-worker cluster (200 of them, one at a time).
+round trip of an empty task on the 1-worker cluster (200 of them, one at a time). The same overhead
+in CPU time, which the machine's load changes much less than wall time: the CPU the worker process
+used (every thread: the episode's and Dask's own) for the episodes, against this process's for (1).
 This process runs with one BLAS/OpenMP thread, as Dask's nanny gives its workers
 (distributed.nanny.pre-spawn-environ); with the default threads the in-process episodes took
 2.4-3.9x as long on the shared machine, which made Dask look faster than no Dask.
@@ -37,6 +39,14 @@ def _noop(x):
     return x
 
 
+def _episodes_cpu(seed: int, indices, max_duration, kinds) -> float:
+    """CPU time [s] of this whole process (every thread) while it runs the episodes one by one."""
+    started = time.process_time()
+    for i in indices:
+        tasks.run_episode(seed, i, max_duration, kinds)
+    return time.process_time() - started
+
+
 def _warm_up(seed: int, max_duration, kinds) -> None:
     """Loads the grounding model and runs one short episode of another seed (untimed), so that
     the timed episodes find the imports and caches of a process that has run an episode."""
@@ -44,14 +54,16 @@ def _warm_up(seed: int, max_duration, kinds) -> None:
     tasks.run_episode(seed + 1, 0, min(max_duration or 1.0, 1.0), kinds)
 
 
-def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None]:
-    """(seconds for the episodes after the warm-up, empty-task round trip [ms] or None)."""
+def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None, float | None]:
+    """(seconds for the episodes after the warm-up, empty-task round trip [ms] or None, the worker
+    process's CPU time for the episodes [s] or None); the last two on a 1-worker cluster only."""
     client, cluster = _open_client(workers, None)
     try:
         client.wait_for_workers(workers)
         client.run(_warm_up, seed, max_duration, kinds)  # on every worker
-        round_trip = None
+        round_trip = cpu = None
         if workers == 1:
+            cpu = client.submit(_episodes_cpu, seed, indices, max_duration, kinds, pure=False).result()
             client.submit(_noop, 0, pure=False).result()
             started = time.perf_counter()
             for i in range(200):
@@ -64,7 +76,7 @@ def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[
         errors = [r["error"] for r in rows if r.get("error")]
         if errors:
             print(f"  ({len(errors)} episodes ended in an error: {errors[0]})")
-        return elapsed, round_trip
+        return elapsed, round_trip, cpu
     finally:
         client.close()
         cluster.close()
@@ -86,18 +98,19 @@ def main() -> None:
     )
 
     _warm_up(args.seed, max_duration, kinds)
-    started = time.perf_counter()
+    started, cpu_started = time.perf_counter(), time.process_time()
     for i in indices:
         tasks.run_episode(args.seed, i, max_duration, kinds)
     direct = time.perf_counter() - started
+    direct_cpu = time.process_time() - cpu_started
     print(
         f"in process:  {direct:7.1f} s  {60 * args.episodes / direct:6.2f} episodes/min  "
         f"({direct / args.episodes:.2f} s per episode)  load {os.getloadavg()[0]:.1f}"
     )
 
-    one, round_trip = _on_cluster(1, args.seed, indices, max_duration, kinds)
+    one, round_trip, worker_cpu = _on_cluster(1, args.seed, indices, max_duration, kinds)
     print(f"1 worker:    {one:7.1f} s  {60 * args.episodes / one:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
-    two, _ = _on_cluster(2, args.seed, indices, max_duration, kinds)
+    two, _, _ = _on_cluster(2, args.seed, indices, max_duration, kinds)
     print(f"2 workers:   {two:7.1f} s  {60 * args.episodes / two:6.2f} episodes/min  load {os.getloadavg()[0]:.1f}")
     print(f"speed-up 2 vs 1 workers: {one / two:.2f}x (goal >= 1.8x)")
     overhead = (one - direct) / args.episodes
@@ -105,6 +118,10 @@ def main() -> None:
         f"Dask overhead per episode: {overhead:+.3f} s = {100 * overhead / (direct / args.episodes):+.1f}% of an "
         f"episode (goal < 5%); an empty task's round trip: {round_trip:.1f} ms = "
         f"{100 * round_trip / 1e3 / (direct / args.episodes):.3f}% of an episode"
+    )
+    print(
+        f"CPU for the episodes: {direct_cpu:.2f} s in process, {worker_cpu:.2f} s in the worker process: "
+        f"Dask adds {100 * (worker_cpu - direct_cpu) / direct_cpu:+.1f}% (goal < 5%)"
     )
 
 

@@ -31,6 +31,15 @@ FLUSH_SECONDS = 15.0  # episodes.parquet is rewritten at most this often (and at
 FLUSH_SHARE = 0.02  # ... and at most this share of the time: a rewrite costs ~1 s at 80,000 rows
 GROUNDING_BATCH = 250  # episodes per Dask task in --grounding-only mode
 ATTEMPTS = 2  # a task whose worker died is tried this many times in all
+QUIET_WORKER = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+}
+"""The LocalCluster's worker settings that keep its own threads off the episode's core: Dask's
+statistical profiler (a stack sample every 10 ms), the event-loop tick (20 ms) and the system
+monitor (0.5 s) took 15% on top of an episode's CPU in a worker process (docs/benchmark.md). On
+an external cluster, start the workers with the same settings (DASK_DISTRIBUTED__... variables)."""
 
 
 def write_atomically(path: Path, data: bytes | str) -> None:
@@ -114,7 +123,9 @@ def _open_client(workers: int | None, scheduler: str | None):
             raise ValueError(f"--scheduler {scheduler}: cannot connect ({error})") from None
     # A worker that dies while running an episode fails that task at once (no silent scheduler
     # retries); run_benchmark retries it once itself. Workers are not restarted for memory.
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0, "distributed.worker.daemon": False}):
+    with dask.config.set(
+        {"distributed.scheduler.allowed-failures": 0, "distributed.worker.daemon": False, **QUIET_WORKER}
+    ):
         cluster = LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
