@@ -12,8 +12,10 @@ Every process (this one, each worker) first loads the grounding model and runs o
 of another seed, untimed.
 Dask's overhead per episode is (2) minus (1), per episode, as a share of (1); and, separately, the
 round trip of an empty task on the 1-worker cluster (200 of them, one at a time). The same overhead
-in CPU time, which the machine's load changes much less than wall time: the CPU the worker process
-used (every thread: the episode's and Dask's own) for the episodes, against this process's for (1).
+in CPU time, which the machine's load changes much less than wall time: what the worker process's
+other threads (Dask's event loop, profiler, monitors) used next to its task thread while it ran the
+episodes, and the worker process's CPU against this process's for (1) (under heavy load, CPU times
+of the same episode still vary by 20-40%: cache and core sharing).
 This process runs with one BLAS/OpenMP thread, as Dask's nanny gives its workers
 (distributed.nanny.pre-spawn-environ); with the default threads the in-process episodes took
 2.4-3.9x as long on the shared machine, which made Dask look faster than no Dask.
@@ -39,12 +41,13 @@ def _noop(x):
     return x
 
 
-def _episodes_cpu(seed: int, indices, max_duration, kinds) -> float:
-    """CPU time [s] of this whole process (every thread) while it runs the episodes one by one."""
-    started = time.process_time()
+def _episodes_cpu(seed: int, indices, max_duration, kinds) -> tuple[float, float]:
+    """CPU time [s] of this whole process (every thread) and of the calling thread while it runs the
+    episodes one by one."""
+    started, thread_started = time.process_time(), time.thread_time()
     for i in indices:
         tasks.run_episode(seed, i, max_duration, kinds)
-    return time.process_time() - started
+    return time.process_time() - started, time.thread_time() - thread_started
 
 
 def _warm_up(seed: int, max_duration, kinds) -> None:
@@ -54,9 +57,10 @@ def _warm_up(seed: int, max_duration, kinds) -> None:
     tasks.run_episode(seed + 1, 0, min(max_duration or 1.0, 1.0), kinds)
 
 
-def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None, float | None]:
+def _on_cluster(workers: int, seed: int, indices, max_duration, kinds) -> tuple[float, float | None, tuple | None]:
     """(seconds for the episodes after the warm-up, empty-task round trip [ms] or None, the worker
-    process's CPU time for the episodes [s] or None); the last two on a 1-worker cluster only."""
+    process's and its task thread's CPU time for the episodes [s] or None); the last two on a 1-worker
+    cluster only."""
     client, cluster = _open_client(workers, None)
     try:
         client.wait_for_workers(workers)
@@ -119,9 +123,12 @@ def main() -> None:
         f"episode (goal < 5%); an empty task's round trip: {round_trip:.1f} ms = "
         f"{100 * round_trip / 1e3 / (direct / args.episodes):.3f}% of an episode"
     )
+    worker_process, worker_thread = worker_cpu
     print(
-        f"CPU for the episodes: {direct_cpu:.2f} s in process, {worker_cpu:.2f} s in the worker process: "
-        f"Dask adds {100 * (worker_cpu - direct_cpu) / direct_cpu:+.1f}% (goal < 5%)"
+        f"CPU for the episodes: {direct_cpu:.2f} s in process; {worker_process:.2f} s in the worker process, "
+        f"{worker_thread:.2f} s of it the task's thread: Dask's own threads add "
+        f"{100 * (worker_process - worker_thread) / worker_thread:+.1f}% (goal < 5%); the whole worker process "
+        f"{100 * (worker_process - direct_cpu) / direct_cpu:+.1f}% on this process"
     )
 
 
