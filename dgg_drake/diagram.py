@@ -164,8 +164,8 @@ class SimulationDiagram:
         simulator = Simulator(self.diagram)
         # The diagram's only continuous state is the controller's PID integral, which ki = 0 leaves
         # unused: one explicit Euler step per plant step integrates it. The default error-controlled
-        # RK3 evaluated the tracker and the controller at ~2 more times per plant step (26% of an
-        # episode's CPU, the same results: docs/benchmark.md).
+        # RK3 evaluated the tracker and the controller at ~2 more times per plant step (65% of the
+        # tracker's evaluations; the same results: docs/benchmark.md).
         ResetIntegratorFromFlags(simulator, "explicit_euler", self.plant.time_step())
         context = simulator.get_mutable_context()
         plant_context = self.plant.GetMyMutableContextFromRoot(context)

@@ -215,7 +215,7 @@ def test_two_episodes_run_on_a_real_dask_scheduler_and_worker(two_worker_run, tm
 
 def test_the_local_workers_run_without_dasks_profiler_and_fast_ticks():
     """The settings that kept Dask's own threads off the episodes' core reach the worker processes
-    (QUIET_WORKER: they took 15% on top of an episode's CPU there)."""
+    (QUIET_WORKER: they took 8-15% on top of an episode's CPU there)."""
     import dask
 
     from dgg_drake.benchmark.runner import QUIET_WORKER, _open_client

@@ -38,7 +38,7 @@ QUIET_WORKER = {
 }
 """The LocalCluster's worker settings that keep its own threads off the episode's core: Dask's
 statistical profiler (a stack sample every 10 ms), the event-loop tick (20 ms) and the system
-monitor (0.5 s) took 15% on top of an episode's CPU in a worker process (docs/benchmark.md). On
+monitor (0.5 s) took 8-15% on top of an episode's CPU in a worker process (docs/benchmark.md). On
 an external cluster, start the workers with the same settings (DASK_DISTRIBUTED__... variables)."""
 
 
