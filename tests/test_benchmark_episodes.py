@@ -217,3 +217,20 @@ def test_a_slowly_episode_checks_the_speed_only_where_the_planner_slows_the_hand
         above_table = table.position + [0.0, 0.0, 0.5 * table.size[2] + 0.1]
         assert point_to_box_distance(above_table, world.object(limit.near)) <= limit.within_m
         assert 0 < counted < 400
+
+
+def test_an_episode_that_asked_a_question_instead_of_acting_says_so():
+    """Grounded right but found ambiguous (a question, nothing done): the failure mode names the
+    question and its command, not only the check it then failed (episode 25 of seed 0 read
+    "pick check failed")."""
+    from dgg_drake.benchmark.tasks import _questions_asked
+    from dgg_drake.simulation import OUTCOME_AMBIGUOUS, OUTCOME_APPLIED
+
+    episode = next(e for e in (generate_episode(0, i) for i in range(40)) if e.kind == "pick_negation")
+    report = {"events": [{"index": 0, "outcome": OUTCOME_APPLIED}, {"index": 1, "outcome": OUTCOME_AMBIGUOUS}]}
+    asked = _questions_asked(episode, report)
+    assert asked == episode.commands[1].kind == "negate_pick"
+    row = {"success": False, "grounding_correct": True, "collisions": 0, "failed_checks": "pick"}
+    assert failure_mode(row) == "pick check failed"
+    assert failure_mode({**row, "questions_asked": asked}) == "asked a question instead of acting: negate_pick"
+    assert _questions_asked(episode, {"events": report["events"][:1]}) is None

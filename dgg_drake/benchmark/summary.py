@@ -47,6 +47,8 @@ def failure_mode(row: dict) -> str | None:
         return f"grounding wrong: {row.get('grounding_error_kind')} ({row.get('grounding_error_field')})"
     if row.get("collisions"):
         return "collision"
+    if row.get("questions_asked"):  # grounded right, but found ambiguous: nothing was done
+        return f"asked a question instead of acting: {row['questions_asked'].split(',')[0]}"
     if row.get("failed_checks"):
         after = ", after a failed plan" if row.get("plans_failed") else ""
         return f"{row['failed_checks']} check failed{after}"

@@ -198,6 +198,7 @@ def run_episode(seed: int, index: int, max_duration: float | None = None, kinds:
         results = [by_sequence.get(i + 1) for i in range(len(episode.commands))]
         row.update(_grounding_columns(episode, results))
         row.update(_report_columns(report))
+        row["questions_asked"] = _questions_asked(episode, report)
         if not row["success"]:
             row["failure_yaml"] = episode.scenario_yaml
     except Exception as error:  # noqa: BLE001 -- recorded, the run goes on
@@ -206,6 +207,15 @@ def run_episode(seed: int, index: int, max_duration: float | None = None, kinds:
     row["wall_time_s"] = time.perf_counter() - started
     row["worker"] = _worker_name()
     return row
+
+
+def _questions_asked(episode: Episode, report: dict) -> str | None:
+    """The kinds of the commands the robot answered with a question (found them ambiguous) instead of
+    acting, comma-separated, or None."""
+    from dgg_drake.simulation import OUTCOME_AMBIGUOUS  # noqa: PLC0415 -- heavy; only in workers
+
+    asked = [episode.commands[e["index"]].kind for e in report["events"] if e["outcome"] == OUTCOME_AMBIGUOUS]
+    return ",".join(asked) or None
 
 
 def _report_columns(report: dict) -> dict:
