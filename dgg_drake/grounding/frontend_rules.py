@@ -80,6 +80,7 @@ _SHORTHAND = {
     "gotta": "got to",
     "cm.": "cm",
     "slower": "more slowly",
+    "lil": "little",
 }
 _FOLLOWS_ITS_AS_IT_IS = frozenset(
     {
@@ -139,6 +140,9 @@ _CLAUSE_OPENERS = frozenset(
         "sorry",
         "oops",
         "hmm",
+        "specifically",
+        "namely",
+        "precisely",
     }
 )
 _OPENING_PHRASES = tuple(
@@ -183,6 +187,7 @@ _ROBOT_VIEW = tuple(
         "from where you are standing",
     )
 )
+_VIEW_FIRST_WORDS = frozenset(phrase[0] for phrase in (*_SPEAKER_VIEW, *_ROBOT_VIEW))
 _ANYWHERE_DROPPED = (
     ("please",),
     ("kindly",),
@@ -436,6 +441,8 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
+    if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
+        return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
         for phrase in view:
             for start in range(len(tokens) - len(phrase) + 1):
@@ -468,11 +475,12 @@ def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str]
             tokens[k] in ("left", "right")
             and (side is None or tokens[k] == side)
             and k + 1 < len(tokens)
-            and tokens[k + 1] == "of"
+            and (tokens[k + 1] == "of" or tokens[k + 1 : k + 3] == ["side", "of"])
         ):
+            of = k + 1 if tokens[k + 1] == "of" else k + 2
             start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
             prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
-            return [*tokens[:start], *prefix, *tokens[k + 2 :]]
+            return [*tokens[:start], *prefix, *tokens[of + 1 :]]
     return None
 
 
@@ -481,14 +489,21 @@ def _has_existential(tokens: list[str]) -> bool:
     return any(tokens[k] == "there" and tokens[k + 1] in ("'s", "is", "are", "'re") for k in range(len(tokens) - 1))
 
 
+def _is_setup(sentence: list[str]) -> bool:
+    """Whether a sentence sets the scene ("there are ...", "you see ...")."""
+    return _starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
+
+
 def _starts_with(tokens: list[str], phrases) -> bool:
     return any(tuple(tokens[: len(p)]) == p for p in phrases)
 
 
 def _drop_phrases(tokens: list[str], phrases) -> list[str]:
+    """`tokens` without the phrases of the table `phrases` (at each place the first that matches)."""
+    by_first = _by_first_word(phrases)
     out, i = [], 0
     while i < len(tokens):
-        for phrase in phrases:
+        for phrase in by_first.get(tokens[i], ()):
             if tuple(tokens[i : i + len(phrase)]) == phrase:
                 i += len(phrase)
                 break
@@ -496,3 +511,18 @@ def _drop_phrases(tokens: list[str], phrases) -> list[str]:
             out.append(tokens[i])
             i += 1
     return out
+
+
+_FIRST_WORD_INDEX: dict[int, tuple[object, dict[str, list[tuple[str, ...]]]]] = {}
+
+
+def _by_first_word(phrases) -> dict[str, list[tuple[str, ...]]]:
+    """The phrases of a table by their first word, in table order (built once per table)."""
+    held = _FIRST_WORD_INDEX.get(id(phrases))
+    if held is None or held[0] is not phrases:
+        index: dict[str, list[tuple[str, ...]]] = {}
+        for phrase in phrases:
+            index.setdefault(phrase[0], []).append(phrase)
+        held = (phrases, index)
+        _FIRST_WORD_INDEX[id(phrases)] = held
+    return held[1]
