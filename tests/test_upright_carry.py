@@ -47,3 +47,48 @@ def test_a_cup_carried_upright_from_a_leaning_start_stays_upright_all_the_way():
     assert max(tilts) <= 15.0  # the scenario's tolerance
     end = planner.model.gripper_pose(planner.context, trajectory.value(trajectory.end_time())).translation()
     assert np.linalg.norm(end - target) <= 0.01  # PlannerOptions.target_tolerance
+
+
+def test_a_plan_that_leans_the_cup_it_keeps_upright_fails_its_checks():
+    # From tucked the soft up-vector term righted the cup, then let it lean 22.5 degrees on the
+    # way: "keep it upright" is now also a bound (planning.checks.UPRIGHT_TOLERANCE_DEG).
+    from pydrake.solvers import SolutionResult
+
+    from dgg_drake.fetch import READY_ARM_POSITIONS
+    from dgg_drake.planning.checks import UPRIGHT_TOLERANCE_DEG, check_solution
+    from dgg_drake.planning.trajectory import HermiteTrajectory
+    from dgg_drake.planning.waypoints import WaypointMap
+
+    scenario = with_start(_cup_scenario(), READY_ARM_POSITIONS)
+    world = initial_world(scenario)
+    assert tilt_deg(world) <= START_UPRIGHT_TILT_DEG
+    planner = MotionPlanner(World.from_scenario(scenario))
+    H = CostParameters(
+        collision_weight=3.0, smoothness_weight=3.0, upvector_weight=UPRIGHT_WEIGHT, target_upvector=[0.0, 0.0, 1.0]
+    )
+    q_end = np.array(READY_ARM_POSITIONS, dtype=float)
+    wrist_flex = np.eye(7)[5]
+
+    def check(start_offset, peak_offset):
+        # A 6 s motion whose wrist flex goes from start_offset to peak_offset [rad] and back to 0
+        # (the cup tilts about as much).
+        q0 = q_end + wrist_flex * start_offset
+        scene = planner.contexts.configure(world, q0, "cup", None, planner.options.collision_margin)
+        problem = planner._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], "cup")
+        knot_times = np.linspace(0.0, 6.0, 4)
+        positions = np.array([q0, q_end + wrist_flex * peak_offset, q_end + wrist_flex * peak_offset / 2, q_end])
+        trajectory = HermiteTrajectory(knot_times, positions, np.zeros((4, 7)))
+        x = WaypointMap(knot_times, [0.0], q0, np.zeros(7)).decision_vector(trajectory)
+        return check_solution(planner.contexts, problem, knot_times, q0, np.zeros(7), x, SolutionResult.kSolutionFound)
+
+    leaning = check(0.0, np.radians(25.0))
+    assert not leaning.feasible and leaning.tilts
+    assert leaning.worst_tilt_deg > UPRIGHT_TOLERANCE_DEG
+    assert "tilts" in leaning.message
+    steady = check(0.0, np.radians(4.0))
+    assert steady.feasible, steady.message
+    assert steady.worst_tilt_deg < UPRIGHT_TOLERANCE_DEG
+    # Held tilted at the start (a grasp taken in another pose) and righted: counted from upright on.
+    righted = check(np.radians(40.0), np.radians(4.0))
+    assert righted.feasible, righted.message
+    assert righted.worst_tilt_deg < UPRIGHT_TOLERANCE_DEG

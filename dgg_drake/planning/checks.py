@@ -5,8 +5,9 @@ breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment (smoothness exactly;
 paper's squared penetration of the margin), a dense clearance check along the Hermite segments
 (every check_spacing of gripper travel, at most check_time_step apart, refined around the closest
 approaches, each sample in its phase's check context), the start contacts that may not get deeper,
-the joint position, velocity and acceleration limits, and the distance of the end from the target.
-Any touch (signed distance <= 0) is a collision, as the simulation's ClearanceMonitor counts it.
+the joint position, velocity and acceleration limits, the distance of the end from the target and,
+carrying an object to keep upright, its tilt (UPRIGHT_TOLERANCE_DEG). Any touch (signed
+distance <= 0) is a collision, as the simulation's ClearanceMonitor counts it.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from pydrake.solvers import SolutionResult
 from dgg_drake.costs import terms
 from dgg_drake.planning.cost_functions import CollisionPenaltyCost, TrajectoryCost
 from dgg_drake.planning.phases import PhaseContexts
-from dgg_drake.planning.problem import TrajectoryProblem, position_bounds
+from dgg_drake.planning.problem import TrajectoryProblem, keeps_upright, position_bounds
 from dgg_drake.planning.results import DenseCheck
 from dgg_drake.planning.trajectory import gauss_samples, segment_hull_matrices, segment_samples
 from dgg_drake.planning.waypoints import WaypointMap
@@ -28,6 +29,12 @@ REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
+UPRIGHT_TOLERANCE_DEG = 10.0
+"""A plan carrying an object to keep upright (problem.keeps_upright) tilts it at most this far from
+the up-vector target [deg], counted from the first check at which it is within this (a grasp taken
+in a tucked arm's hand holds it tilted until the arm rights it): the up-vector term is soft, and
+from tucked the cup was righted and then leaned 22.5 degrees on the way (issue 17). Under the 15-20
+degrees the scenarios check, for the tracking error."""
 
 
 def check_solution(
@@ -117,6 +124,12 @@ def check_solution(
         ]
     )
     acceleration_violation = float(np.max(np.maximum(0.0, np.abs(accelerations) - model.acceleration_upper)))
+    tilts_deg = held_tilts_deg(model, problem, q_dense)
+    worst_tilt = 0.0
+    if tilts_deg is not None:
+        within = np.flatnonzero(tilts_deg <= UPRIGHT_TOLERANCE_DEG)
+        worst_tilt = float(np.max(tilts_deg[within[0] :] if len(within) else tilts_deg))
+    tilts = worst_tilt > UPRIGHT_TOLERANCE_DEG
     terminal_error = float("nan")
     if problem.target is not None:
         p_end = model.kinematics.forward(q_dense[-1:]).p_WG[0]
@@ -129,6 +142,10 @@ def check_solution(
     if collides:
         problems.append(
             f"collision at t={check_times[worst]:.2f} s ({closest[worst]}, depth {-clearances[worst]:.4f} m)"
+        )
+    if tilts:
+        problems.append(
+            f"the held object tilts {worst_tilt:.1f} deg from upright (tolerance {UPRIGHT_TOLERANCE_DEG:g} deg)"
         )
     other_problems = list(problems)
     if problem.target is not None and not terminal_error <= options.target_tolerance:
@@ -148,6 +165,7 @@ def check_solution(
     if problem.target is not None:
         violation += max(0.0, terminal_error - options.target_tolerance)
     violation += position_violation + velocity_violation
+    violation += math.radians(max(0.0, worst_tilt - UPRIGHT_TOLERANCE_DEG))
     if options.limit_accelerations:
         violation += acceleration_violation
     status = f"{options.solver} stopped early ({solution_result.name})"
@@ -171,4 +189,17 @@ def check_solution(
         acceleration_violation=acceleration_violation,
         violation=violation,
         collides=bool(collides),
+        worst_tilt_deg=worst_tilt,
+        tilts=bool(tilts),
     )
+
+
+def held_tilts_deg(model, problem: TrajectoryProblem, q) -> np.ndarray | None:
+    """The angle [deg] of the held object's up axis from H's target up-vector at each row of q
+    (m, 7), or None unless the problem keeps it upright."""
+    if not keeps_upright(problem):
+        return None
+    n_up = model.kinematics.forward(q).R_WG @ problem.up_axis_G
+    target = np.asarray(problem.H.target_upvector, dtype=float)
+    cosines = n_up @ (target / np.linalg.norm(target)) / np.linalg.norm(n_up, axis=1)
+    return np.degrees(np.arccos(np.clip(cosines, -1.0, 1.0)))

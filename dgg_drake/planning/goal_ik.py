@@ -23,7 +23,13 @@ from pydrake.solvers import SnoptSolver
 
 from dgg_drake.fetch import READY_ARM_POSITIONS
 from dgg_drake.planning.phases import PhaseContexts
-from dgg_drake.planning.problem import TERMINAL_BOX_FRACTION, TrajectoryProblem, position_bounds, variable_bounds
+from dgg_drake.planning.problem import (
+    TERMINAL_BOX_FRACTION,
+    TrajectoryProblem,
+    keeps_upright,
+    position_bounds,
+    variable_bounds,
+)
 from dgg_drake.world import NUM_ARM_JOINTS
 
 ORIENTED_GOAL_DISTANCE = 0.3
@@ -32,9 +38,6 @@ orientation and up-vector terms."""
 FOLDED_REACH = 0.3
 """The arm counts as folded (tucked, say) when gripper_link is horizontally this close to the
 base's vertical axis [m]: its IK goals are then seeded at the ready pose."""
-UPRIGHT_CARRY_WEIGHT = 100.0
-"""An up-vector weight this strong with an object in the hand is "keep it upright" (the mapper's
-mapping.UPRIGHT_WEIGHT): a far goal's IK then has the terms although the hand is carrying."""
 GOAL_TIME_WEIGHT = 1.0
 """Weight of the goal IK's slowest-joint term tau [1/(rad/s^2)] next to its 0.1-weighted
 closeness to the start (see solve_ik)."""
@@ -59,7 +62,7 @@ def goal_configuration(contexts: PhaseContexts, q0, problem: TrajectoryProblem) 
     far = is_far(contexts, q0, problem.target)
     # Carrying something to keep upright, the goal must hold it upright too: closest to q0, from a
     # start whose gripper does not point down, the cup ended 79 degrees over (issue 17).
-    upright = problem.holding is not None and problem.H.upvector_weight >= UPRIGHT_CARRY_WEIGHT
+    upright = keeps_upright(problem)
     oriented = far and (problem.holding is None or upright)
     H = problem.H
     aligned = H.orientation_weight > 0 or H.upvector_weight > 0

@@ -17,7 +17,9 @@ How one plan is made, and where each part lives:
    solved with SNOPT (or IPOPT) and checked densely. If it collides, the margin grows by 5 mm, the
    collision sampling doubles (at most 16 per segment) and the collision weight is multiplied by
    10, and it is re-solved from itself, at most max_collision_rounds times (the paper's loop); a
-   collision of the robot with itself instead adds the robot's own pairs to the constraints. With
+   collision of the robot with itself instead adds the robot's own pairs to the constraints. An
+   object kept upright that leans too far (checks.UPRIGHT_TOLERANCE_DEG) makes the round's
+   up-vector weight UPRIGHT_GROWTH times larger. With
    stop_at_first_success the first guess that passes every check wins, else the best (feasible,
    converged, least violation, cheapest).
 4. A folded arm at rest (tucked, say) plans through an unfold waypoint (planning.unfold), the
@@ -68,6 +70,9 @@ this [m]; else the unfold waypoint (a direct unfold from tucked can end with the
 the table, whose top the approach lowers for every link)."""
 MAX_COLLISION_SAMPLES_PER_SEGMENT = 16
 """A collision re-solve round doubles the collision sampling up to this many per segment."""
+UPRIGHT_GROWTH = 10.0
+"""A re-solve round of a plan that tilts the object it keeps upright beyond
+checks.UPRIGHT_TOLERANCE_DEG multiplies the up-vector weight by this."""
 
 
 class MotionPlanner:
@@ -314,11 +319,16 @@ class MotionPlanner:
             # The paper's loop: if the dense check finds a collision, make collisions costlier and
             # re-solve from this solution, a warm start much cheaper than the next initial guess.
             rounds = 0
-            while evaluation.collides and rounds < max_rounds:
+            while (evaluation.collides or evaluation.tilts) and rounds < max_rounds:
                 rounds += 1
-                if not self_collision and self.model.is_self_pair(evaluation.closest_pair):
+                if evaluation.tilts:  # the held object leans: keeping it upright weighs more
+                    H = start_problem.H
+                    start_problem = replace(
+                        start_problem, H=replace(H, upvector_weight=UPRIGHT_GROWTH * H.upvector_weight)
+                    )
+                if evaluation.collides and not self_collision and self.model.is_self_pair(evaluation.closest_pair):
                     self_collision = True  # the robot against itself: the constraints take those pairs
-                else:
+                elif evaluation.collides:
                     start_problem = replace(
                         start_problem,
                         collision_samples_per_segment=min(

@@ -34,6 +34,12 @@ TERMINAL_BOX_FRACTION = 0.1
 around the goal point."""
 
 
+UPRIGHT_CARRY_WEIGHT = 100.0
+"""An up-vector weight this strong with an object in the hand is "keep it upright" (the mapper's
+mapping.UPRIGHT_WEIGHT): a far goal's IK then has the terms although the hand is carrying, and the
+plan's tilt is checked (planning.checks.UPRIGHT_TOLERANCE_DEG)."""
+
+
 @dataclass(frozen=True)
 class TrajectoryProblem:
     """What one solve needs that depends on H, the scene and the round, not on the start."""
@@ -67,3 +73,8 @@ def variable_bounds(model, q0) -> tuple[np.ndarray, np.ndarray]:
     joints (IPOPT, an interior-point method, does badly with unbounded variables)."""
     lower, upper = position_bounds(model, q0)
     return np.where(np.isfinite(lower), lower, q0 - 2 * np.pi), np.where(np.isfinite(upper), upper, q0 + 2 * np.pi)
+
+
+def keeps_upright(problem: TrajectoryProblem) -> bool:
+    """Whether the problem carries an object to keep upright (UPRIGHT_CARRY_WEIGHT)."""
+    return problem.holding is not None and problem.H.upvector_weight >= UPRIGHT_CARRY_WEIGHT
