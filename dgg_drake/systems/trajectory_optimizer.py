@@ -9,8 +9,10 @@ Planning takes time, and a real arm keeps moving meanwhile: a plan requested at 
 at t + L, where L is the planning latency (`planning_latency` if given, for reproducible runs;
 otherwise the measured wall time of the plan). The plan starts from the PREDICTED state at t + L,
 the running trajectory evaluated there (q and q'), so the arm follows the old plan until t + L and
-the new one from then on, continuous in position and velocity. With a measured latency the state
-at t + L must be predicted before the plan's wall time is known: the prediction is 1.25 x the
+the new one from then on, continuous in position and velocity. A "stop" plans to where the hand
+comes to rest ahead along its motion, or, when no plan reaches that point, to rest without a target
+(plan_with_brake). With a measured latency the state at t + L must be predicted before the plan's
+wall time is known: the prediction is 1.25 x the
 previous plan's wall time (at least `initial_latency_estimate`); a plan that took longer than
 predicted is made again from the state at 1.25 x the time spent so far, until it is in time (at
 most MAX_PLAN_ATTEMPTS, after which the last plan takes effect at its predicted time; the total
@@ -208,13 +210,8 @@ class TrajectoryOptimizer(LeafSystem):
             if warm_start is None and current.trajectory is not None:
                 warm_start = remainder(current.trajectory, switch)
             attempt_started = time.perf_counter()
-            result = self._planner.plan(
-                world,
-                _braking_target(self._planner, H, q_ref, v_ref, command.brake_lookahead),
-                q_ref,
-                v_ref,
-                command.holding,
-                warm_start=warm_start,
+            result = plan_with_brake(
+                self._planner, world, H, q_ref, v_ref, command.holding, warm_start, command.brake_lookahead
             )
             attempt = time.perf_counter() - attempt_started
             elapsed = time.perf_counter() - started
@@ -264,3 +261,23 @@ def _braking_target(planner: MotionPlanner, H: CostParameters, q, v, lookahead: 
         return H
     p_WG, v_WG = planner.model.kinematics.gripper_motion(q, v)
     return replace(H, target_position=p_WG + lookahead * v_WG)
+
+
+def plan_with_brake(planner: MotionPlanner, world, H: CostParameters, q, v, holding, warm_start, lookahead):
+    """planner.plan from (q, v) for H, a stop's target at its braking point (_braking_target).
+
+    A stop whose braking point no plan reaches (measured: 5 cm above the can the hand was coming
+    down to grasp, where the fingers cannot be clear of it) comes to rest where the smoothness and
+    collision terms bring it, H without its target; if that fails too, the braking plan's result."""
+    braked = _braking_target(planner, H, q, v, lookahead)
+    result = planner.plan(world, braked, q, v, holding, warm_start=warm_start)
+    if result.success or braked is H:
+        return result
+    rest = planner.plan(world, replace(braked, position_weight=0.0), q, v, holding)
+    if not rest.success:
+        return result
+    return replace(
+        rest,
+        message=f"ok: came to rest short of the braking point, which no plan reached ({result.message})",
+        solve_time=result.solve_time + rest.solve_time,
+    )
