@@ -44,7 +44,7 @@ from pydrake.solvers import IpoptSolver, SnoptSolver, SolverOptions
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G
 from dgg_drake.planning import goal_ik, seeds
-from dgg_drake.planning.checks import check_solution
+from dgg_drake.planning.checks import check_solution, held_tilts_deg
 from dgg_drake.planning.durations import nominal_duration, slowed_for_speed_limit
 from dgg_drake.planning.model import PlanningContext, PlanningModel
 from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, START_NAMES)
@@ -199,6 +199,13 @@ class MotionPlanner:
         scene = self.contexts.configure(world, q0, holding, None, self.options.collision_margin)
         problem = self._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], holding)
         return goal_ik.upright_configuration(self.contexts, problem)
+
+    def held_tilts_deg(self, world: World, H: CostParameters, q0, holding: str | None, q) -> np.ndarray | None:
+        """The held object's tilt from H's up-vector [deg] at each row of q (m, 7), in the grasp it
+        has at q0; None unless H keeps it upright (planning.checks.held_tilts_deg)."""
+        scene = self.contexts.configure(world, q0, holding, None, self.options.collision_margin)
+        problem = self._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], holding)
+        return held_tilts_deg(self.model, problem, np.atleast_2d(q))
 
     def plan_direct(
         self, world, H, q0, v0, holding, warm_start, goal_configuration=None, quick: bool = False

@@ -19,6 +19,7 @@ from dataclasses import replace
 import numpy as np
 
 from dgg_drake.fetch import READY_ARM_POSITIONS
+from dgg_drake.planning.checks import UPRIGHT_TOLERANCE_DEG
 from dgg_drake.planning.results import PlanResult
 from dgg_drake.planning.trajectory import HermiteTrajectory
 
@@ -73,16 +74,21 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
 
 
 def _waypoints(planner, world, H, q0, holding):
-    """The waypoints to try, in order (module docstring); the IK-found one only if reached."""
+    """The waypoints to try, in order (module docstring); the IK-found one only if reached. An
+    object kept upright goes only through waypoints that hold it upright (in a grasp taken in a
+    tucked arm's hand, the ready pose holds a cup on its side: its first leg cannot pass the checks)."""
     raised = [READY_ARM_POSITIONS + np.array([0.0, offset, 0, 0, 0, 0, 0]) for offset in RAISED_WAYPOINT_OFFSETS]
-    yield raised[0]
+    tilts = planner.held_tilts_deg(world, H, q0, holding, np.array(raised))
+    upright = np.ones(len(raised), dtype=bool) if tilts is None else tilts <= UPRIGHT_TOLERANCE_DEG
+    if upright[0]:
+        yield raised[0]
     if holding is not None and H.upvector_weight > 0:
         # After the ready pose: its first leg failed on 4 of 4 held-cube unfolds from tucked
         # where the ready pose worked (2-7 s each, measured under load).
         found = planner.upright_waypoint(world, H, q0, holding)
         if found is not None:
             yield found
-    yield from raised[1:]
+    yield from (q for q, ok in zip(raised[1:], upright[1:]) if ok)
 
 
 def joined(first: PlanResult, second: PlanResult, solve_time: float) -> PlanResult:
