@@ -25,6 +25,9 @@ How one plan is made, and where each part lives:
 4. A folded arm at rest (tucked, say) plans through an unfold waypoint (planning.unfold), the
    direct problem being the fallback, after one quick direct try with an empty hand; the other
    way round from any other start far from the ready pose.
+5. Throughout, the objects H's repulsion sources lie on ("don't put it on the book") are grown by
+   planning.keep_away.KEEP_AWAY_PADDING for the whole plan: keeping away is a bound, not only the
+   soft repulsion term.
 
 docs/design.md ("Decisions and measurements", Planner) records why each number is what it is.
 """
@@ -46,6 +49,7 @@ from dgg_drake.fetch import GRIPPER_UP_AXIS_G
 from dgg_drake.planning import goal_ik, seeds
 from dgg_drake.planning.checks import check_solution, held_tilts_deg
 from dgg_drake.planning.durations import nominal_duration, slowed_for_speed_limit
+from dgg_drake.planning.keep_away import kept_away_objects, with_kept_away_padded
 from dgg_drake.planning.model import PlanningContext, PlanningModel
 from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, START_NAMES)
     SOLVERS,
@@ -159,6 +163,7 @@ class MotionPlanner:
         v0 = np.zeros(NUM_ARM_JOINTS) if v0 is None else _checked_vector(v0, "v0")
         if not self.model.is_compatible(world):
             self._build_model(world)
+        world = with_kept_away_padded(world, kept_away_objects(world, H, holding))
         folded_at_rest = (
             H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and goal_ik.is_folded(self.contexts, q0)
         )
