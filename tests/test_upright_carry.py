@@ -69,26 +69,28 @@ def test_a_plan_that_leans_the_cup_it_keeps_upright_fails_its_checks():
     q_end = np.array(READY_ARM_POSITIONS, dtype=float)
     wrist_flex = np.eye(7)[5]
 
-    def check(start_offset, peak_offset):
-        # A 6 s motion whose wrist flex goes from start_offset to peak_offset [rad] and back to 0
-        # (the cup tilts about as much).
-        q0 = q_end + wrist_flex * start_offset
+    def check(*degrees):
+        # A 6 s motion through 4 waypoints whose wrist flex is `degrees` from the ready pose's (the
+        # cup tilts about as much), at rest at each.
+        positions = np.array([q_end + wrist_flex * np.radians(d) for d in degrees])
+        q0 = positions[0]
         scene = planner.contexts.configure(world, q0, "cup", None, planner.options.collision_margin)
         problem = planner._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], "cup")
         knot_times = np.linspace(0.0, 6.0, 4)
-        positions = np.array([q0, q_end + wrist_flex * peak_offset, q_end + wrist_flex * peak_offset / 2, q_end])
         trajectory = HermiteTrajectory(knot_times, positions, np.zeros((4, 7)))
         x = WaypointMap(knot_times, [0.0], q0, np.zeros(7)).decision_vector(trajectory)
         return check_solution(planner.contexts, problem, knot_times, q0, np.zeros(7), x, SolutionResult.kSolutionFound)
 
-    leaning = check(0.0, np.radians(25.0))
+    leaning = check(0, 25, 12, 0)
     assert not leaning.feasible and leaning.tilts
-    assert leaning.worst_tilt_deg > UPRIGHT_TOLERANCE_DEG
-    assert "tilts" in leaning.message
-    steady = check(0.0, np.radians(4.0))
+    assert leaning.tilt_excess_deg > 25.0 - UPRIGHT_TOLERANCE_DEG - 3.0
+    assert "leans" in leaning.message
+    steady = check(0, 4, 2, 0)
     assert steady.feasible, steady.message
-    assert steady.worst_tilt_deg < UPRIGHT_TOLERANCE_DEG
-    # Held tilted at the start (a grasp taken in another pose) and righted: counted from upright on.
-    righted = check(np.radians(40.0), np.radians(4.0))
+    assert steady.tilt_excess_deg == 0.0
+    # Held tilted at the start (a grasp taken in another pose) and righted on the way.
+    righted = check(40, 4, 2, 0)
     assert righted.feasible, righted.message
-    assert righted.worst_tilt_deg < UPRIGHT_TOLERANCE_DEG
+    # Righted part of the way, then leaning back over (from tucked: 12.6 degrees, then 22.5).
+    leaning_back = check(40, 14, 25, 0)
+    assert not leaning_back.feasible and leaning_back.tilts

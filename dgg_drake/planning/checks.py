@@ -29,12 +29,16 @@ REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
-UPRIGHT_TOLERANCE_DEG = 10.0
+UPRIGHT_TOLERANCE_DEG = 12.0
 """A plan carrying an object to keep upright (problem.keeps_upright) tilts it at most this far from
-the up-vector target [deg], counted from the first check at which it is within half of this (a
-grasp taken in a tucked arm's hand holds it tilted until the arm rights it): the up-vector term is soft, and
-from tucked the cup was righted and then leaned 22.5 degrees on the way (issue 17). Under the 15-20
-degrees the scenarios check, for the tracking error."""
+the up-vector target [deg], except while it rights it (a grasp taken in a tucked arm's hand holds a
+cup on its side at first), and then the tilt may not rise more than UPRIGHT_SLACK_DEG above its
+least so far: the up-vector term is soft, and from tucked the cup was righted to 12.6 degrees and
+then leaned to 22.5 on the way (issue 17). The goal's IK, whose up-vector term is a cost too, left
+the cup 10 degrees over there; the scenarios check 15-20."""
+UPRIGHT_SLACK_DEG = 2.0
+"""While an object kept upright is being righted, its tilt may rise this much above its least so
+far [deg] (the sampled motion wobbles)."""
 
 
 def check_solution(
@@ -125,15 +129,14 @@ def check_solution(
     )
     acceleration_violation = float(np.max(np.maximum(0.0, np.abs(accelerations) - model.acceleration_upper)))
     tilts_deg = held_tilts_deg(model, problem, q_dense)
-    worst_tilt = 0.0
+    worst_tilt, excess = 0.0, 0.0
     if tilts_deg is not None:
-        # Counted once it is well upright (half the tolerance): the arm righting it may overshoot
-        # the boundary on the way in (measured from tucked: 9 then 10.1 degrees, then 2).
-        upright = np.flatnonzero(tilts_deg <= 0.5 * UPRIGHT_TOLERANCE_DEG)
-        if not len(upright):
-            upright = np.flatnonzero(tilts_deg <= UPRIGHT_TOLERANCE_DEG)
-        worst_tilt = float(np.max(tilts_deg[upright[0] :] if len(upright) else tilts_deg))
-    tilts = worst_tilt > UPRIGHT_TOLERANCE_DEG
+        # Beyond the tolerance the object may only be righted: never more than UPRIGHT_SLACK_DEG
+        # above the least tilt so far.
+        bound = np.maximum(UPRIGHT_TOLERANCE_DEG, np.minimum.accumulate(tilts_deg) + UPRIGHT_SLACK_DEG)
+        excess = float(np.max(tilts_deg - bound))
+        worst_tilt = float(tilts_deg[int(np.argmax(tilts_deg - bound))])
+    tilts = tilts_deg is not None and excess > 0.0
     terminal_error = float("nan")
     if problem.target is not None:
         p_end = model.kinematics.forward(q_dense[-1:]).p_WG[0]
@@ -149,7 +152,8 @@ def check_solution(
         )
     if tilts:
         problems.append(
-            f"the held object tilts {worst_tilt:.1f} deg from upright (tolerance {UPRIGHT_TOLERANCE_DEG:g} deg)"
+            f"the held object leans to {worst_tilt:.1f} deg from upright (tolerance {UPRIGHT_TOLERANCE_DEG:g} deg, "
+            "or no more than it was while being righted)"
         )
     other_problems = list(problems)
     if problem.target is not None and not terminal_error <= options.target_tolerance:
@@ -169,7 +173,7 @@ def check_solution(
     if problem.target is not None:
         violation += max(0.0, terminal_error - options.target_tolerance)
     violation += position_violation + velocity_violation
-    violation += math.radians(max(0.0, worst_tilt - UPRIGHT_TOLERANCE_DEG))
+    violation += math.radians(excess)
     if options.limit_accelerations:
         violation += acceleration_violation
     status = f"{options.solver} stopped early ({solution_result.name})"
@@ -193,7 +197,7 @@ def check_solution(
         acceleration_violation=acceleration_violation,
         violation=violation,
         collides=bool(collides),
-        worst_tilt_deg=worst_tilt,
+        tilt_excess_deg=max(excess, 0.0),
         tilts=bool(tilts),
     )
 

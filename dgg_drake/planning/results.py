@@ -39,9 +39,9 @@ class DenseCheck:
             violations [rad, rad/s, rad/s^2].
         violation: Their sum with the collision depth and the target error beyond tolerance.
         collides: Some pair touches (signed distance <= 0).
-        worst_tilt_deg: The held object's largest tilt from the up-vector target once it is
-            within UPRIGHT_TOLERANCE_DEG of it [deg] (planning.checks; 0 unless keeping it upright).
-        tilts: It tilts beyond UPRIGHT_TOLERANCE_DEG (or is never within it).
+        tilt_excess_deg: How far the held object kept upright leans beyond what planning.checks
+            allows (UPRIGHT_TOLERANCE_DEG, or more while it is being righted) [deg]; 0 if never.
+        tilts: tilt_excess_deg > 0.
     """
 
     feasible: bool
@@ -59,7 +59,7 @@ class DenseCheck:
     acceleration_violation: float
     violation: float
     collides: bool
-    worst_tilt_deg: float = 0.0
+    tilt_excess_deg: float = 0.0
     tilts: bool = False
 
 
