@@ -82,7 +82,7 @@ def test_a_plan_that_leans_the_cup_it_keeps_upright_fails_its_checks():
         return check_solution(planner.contexts, problem, knot_times, q0, np.zeros(7), x, SolutionResult.kSolutionFound)
 
     leaning = check(0, 25, 12, 0)
-    assert not leaning.feasible and leaning.tilts
+    assert not leaning.feasible and leaning.tilts and leaning.feasible_but_tilt
     assert leaning.tilt_excess_deg > 25.0 - UPRIGHT_TOLERANCE_DEG - 3.0
     assert "leans" in leaning.message
     steady = check(0, 4, 2, 0)

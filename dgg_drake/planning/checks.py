@@ -150,11 +150,12 @@ def check_solution(
         problems.append(
             f"collision at t={check_times[worst]:.2f} s ({closest[worst]}, depth {-clearances[worst]:.4f} m)"
         )
+    tilt_problem = (
+        f"the held object leans to {worst_tilt:.1f} deg from upright (tolerance {UPRIGHT_TOLERANCE_DEG:g} deg, "
+        "or no more than it was while being righted)"
+    )
     if tilts:
-        problems.append(
-            f"the held object leans to {worst_tilt:.1f} deg from upright (tolerance {UPRIGHT_TOLERANCE_DEG:g} deg, "
-            "or no more than it was while being righted)"
-        )
+        problems.append(tilt_problem)
     other_problems = list(problems)
     if problem.target is not None and not terminal_error <= options.target_tolerance:
         problems.append(
@@ -184,6 +185,7 @@ def check_solution(
     return DenseCheck(
         feasible=not problems,
         feasible_but_target=not other_problems,
+        feasible_but_tilt=bool(tilts) and problems == [tilt_problem],
         solver_success=solver_success,
         message=message,
         terms=cost_terms,

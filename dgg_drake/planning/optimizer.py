@@ -19,7 +19,8 @@ How one plan is made, and where each part lives:
    10, and it is re-solved from itself, at most max_collision_rounds times (the paper's loop); a
    collision of the robot with itself instead adds the robot's own pairs to the constraints. An
    object kept upright that leans too far (checks.UPRIGHT_TOLERANCE_DEG) makes the round's
-   up-vector weight UPRIGHT_GROWTH times larger. With
+   up-vector weight UPRIGHT_GROWTH times larger, and such a plan wins only if no start keeps it
+   upright (a plan then still passes: the bound chooses among plans, it never leaves the arm still). With
    stop_at_first_success the first guess that passes every check wins, else the best (feasible,
    converged, least violation, cheapest).
 4. A folded arm at rest (tucked, say) plans through an unfold waypoint (planning.unfold), the
@@ -176,11 +177,15 @@ class MotionPlanner:
             if quick.success and quick.min_clearance >= DIRECT_UNFOLD_CLEARANCE:
                 return quick
             spent = quick.solve_time
+        unfolded = None
         if folded_at_rest:
             unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
-            if unfolded.success:
-                return replace(unfolded, solve_time=unfolded.solve_time + spent)
+            unfolded = replace(unfolded, solve_time=unfolded.solve_time + spent)
+            if unfolded.success and not unfolded.leans:
+                return unfolded
         direct = self.plan_direct(world, H, q0, v0, holding, warm_start)
+        if unfolded is not None and unfolded.success and (direct.leans or not direct.success):
+            return replace(unfolded, solve_time=unfolded.solve_time + direct.solve_time)
         if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
             return direct
         return plan_through_waypoint(self, world, H, q0, holding, direct)
@@ -228,10 +233,14 @@ class MotionPlanner:
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
         trajectory, start_phase_end = self._timed(world, trajectory, problem, v0)
         message = evaluation.message
+        if evaluation.feasible_but_tilt:
+            # No start kept it upright: the least leaning plan that passes every other check (the
+            # planner before the bound would have taken one too).
+            message = f"ok, but no plan kept the held object upright: {message}"
         if problem.target is not None and not problem.target_reachable and not evaluation.feasible:
             message = f"target {problem.target.tolist()} is out of reach (no collision-free IK solution); " + message
         return PlanResult(
-            success=evaluation.feasible,
+            success=evaluation.feasible or evaluation.feasible_but_tilt,
             message=message,
             solver=self.options.solver,
             solver_success=evaluation.solver_success,
@@ -252,6 +261,7 @@ class MotionPlanner:
             target_reachable=problem.target_reachable,
             trajectory=trajectory,
             start_phase_end=start_phase_end,
+            leans=evaluation.feasible_but_tilt,
         )
 
     # ------------------------------------------------------------------ the steps of plan_direct

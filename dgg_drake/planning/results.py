@@ -29,6 +29,7 @@ class DenseCheck:
     Attributes:
         feasible: Every check passed (no collision, the target reached, the limits held).
         feasible_but_target: Every check but the target's passed.
+        feasible_but_tilt: Every check but the upright one (tilts) passed.
         solver_success: The solver reported convergence.
         message: "ok", or the problems found.
         terms, weighted: Unweighted and weighted cost terms, by name.
@@ -60,6 +61,7 @@ class DenseCheck:
     violation: float
     collides: bool
     tilt_excess_deg: float = 0.0
+    feasible_but_tilt: bool = False
     tilts: bool = False
 
 
@@ -95,6 +97,8 @@ class PlanResult:
         trajectory: The HermiteTrajectory (times from 0), or None if nothing was solved.
         start_phase_end: Until this time of `trajectory` [s] the dense check excused the pairs
             touching at the start, as long as they got no deeper.
+        leans: A success that leans the object it keeps upright beyond planning.checks' bound
+            (no plan kept it upright; DenseCheck.feasible_but_tilt).
     """
 
     success: bool
@@ -118,6 +122,7 @@ class PlanResult:
     target_reachable: bool = False
     trajectory: HermiteTrajectory | None = None
     start_phase_end: float = 0.0
+    leans: bool = False
 
     @property
     def total_cost(self) -> float:

@@ -121,6 +121,7 @@ def joined(first: PlanResult, second: PlanResult, solve_time: float) -> PlanResu
         starts=first.starts + second.starts,
         trajectory=trajectory,
         start_phase_end=first.start_phase_end,
+        leans=first.leans or second.leans,
         # The plan's start is the first leg's: its start contacts; the supports either lowered.
         scene=replace(
             second.scene,
