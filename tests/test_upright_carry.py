@@ -47,3 +47,50 @@ def test_a_cup_carried_upright_from_a_leaning_start_stays_upright_all_the_way():
     assert max(tilts) <= 15.0  # the scenario's tolerance
     end = planner.model.gripper_pose(planner.context, trajectory.value(trajectory.end_time())).translation()
     assert np.linalg.norm(end - target) <= 0.01  # PlannerOptions.target_tolerance
+
+
+def test_a_plan_that_leans_the_cup_it_keeps_upright_fails_its_checks():
+    # From tucked the soft up-vector term righted the cup, then let it lean 22.5 degrees on the
+    # way: "keep it upright" is now also a bound (planning.checks.UPRIGHT_TOLERANCE_DEG).
+    from pydrake.solvers import SolutionResult
+
+    from dgg_drake.fetch import READY_ARM_POSITIONS
+    from dgg_drake.planning.checks import UPRIGHT_TOLERANCE_DEG, check_solution
+    from dgg_drake.planning.trajectory import HermiteTrajectory
+    from dgg_drake.planning.waypoints import WaypointMap
+
+    scenario = with_start(_cup_scenario(), READY_ARM_POSITIONS)
+    world = initial_world(scenario)
+    assert tilt_deg(world) <= START_UPRIGHT_TILT_DEG
+    planner = MotionPlanner(World.from_scenario(scenario))
+    H = CostParameters(
+        collision_weight=3.0, smoothness_weight=3.0, upvector_weight=UPRIGHT_WEIGHT, target_upvector=[0.0, 0.0, 1.0]
+    )
+    q_end = np.array(READY_ARM_POSITIONS, dtype=float)
+    wrist_flex = np.eye(7)[5]
+
+    def check(*degrees):
+        # A 6 s motion through 4 waypoints whose wrist flex is `degrees` from the ready pose's (the
+        # cup tilts about as much), at rest at each.
+        positions = np.array([q_end + wrist_flex * np.radians(d) for d in degrees])
+        q0 = positions[0]
+        scene = planner.contexts.configure(world, q0, "cup", None, planner.options.collision_margin)
+        problem = planner._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], "cup")
+        knot_times = np.linspace(0.0, 6.0, 4)
+        trajectory = HermiteTrajectory(knot_times, positions, np.zeros((4, 7)))
+        x = WaypointMap(knot_times, [0.0], q0, np.zeros(7)).decision_vector(trajectory)
+        return check_solution(planner.contexts, problem, knot_times, q0, np.zeros(7), x, SolutionResult.kSolutionFound)
+
+    leaning = check(0, 25, 12, 0)
+    assert not leaning.feasible and leaning.tilts and leaning.feasible_but_tilt
+    assert leaning.tilt_excess_deg > 25.0 - UPRIGHT_TOLERANCE_DEG - 3.0
+    assert "leans" in leaning.message
+    steady = check(0, 4, 2, 0)
+    assert steady.feasible, steady.message
+    assert steady.tilt_excess_deg == 0.0
+    # Held tilted at the start (a grasp taken in another pose) and righted on the way.
+    righted = check(40, 4, 2, 0)
+    assert righted.feasible, righted.message
+    # Righted part of the way, then leaning back over (from tucked: 12.6 degrees, then 22.5).
+    leaning_back = check(40, 14, 25, 0)
+    assert not leaning_back.feasible and leaning_back.tilts

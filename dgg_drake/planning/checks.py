@@ -5,8 +5,9 @@ breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment (smoothness exactly;
 paper's squared penetration of the margin), a dense clearance check along the Hermite segments
 (every check_spacing of gripper travel, at most check_time_step apart, refined around the closest
 approaches, each sample in its phase's check context), the start contacts that may not get deeper,
-the joint position, velocity and acceleration limits, and the distance of the end from the target.
-Any touch (signed distance <= 0) is a collision, as the simulation's ClearanceMonitor counts it.
+the joint position, velocity and acceleration limits, the distance of the end from the target and,
+carrying an object to keep upright, its tilt (UPRIGHT_TOLERANCE_DEG). Any touch (signed
+distance <= 0) is a collision, as the simulation's ClearanceMonitor counts it.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from pydrake.solvers import SolutionResult
 from dgg_drake.costs import terms
 from dgg_drake.planning.cost_functions import CollisionPenaltyCost, TrajectoryCost
 from dgg_drake.planning.phases import PhaseContexts
-from dgg_drake.planning.problem import TrajectoryProblem, position_bounds
+from dgg_drake.planning.problem import TrajectoryProblem, keeps_upright, position_bounds
 from dgg_drake.planning.results import DenseCheck
 from dgg_drake.planning.trajectory import gauss_samples, segment_hull_matrices, segment_samples
 from dgg_drake.planning.waypoints import WaypointMap
@@ -28,6 +29,16 @@ REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
+UPRIGHT_TOLERANCE_DEG = 12.0
+"""A plan carrying an object to keep upright (problem.keeps_upright) tilts it at most this far from
+the up-vector target [deg], except while it rights it (a grasp taken in a tucked arm's hand holds a
+cup on its side at first), and then the tilt may not rise more than UPRIGHT_SLACK_DEG above its
+least so far: the up-vector term is soft, and from tucked the cup was righted to 12.6 degrees and
+then leaned to 22.5 on the way (issue 17). The goal's IK, whose up-vector term is a cost too, left
+the cup 10 degrees over there; the scenarios check 15-20."""
+UPRIGHT_SLACK_DEG = 2.0
+"""While an object kept upright is being righted, its tilt may rise this much above its least so
+far [deg] (the sampled motion wobbles)."""
 
 
 def check_solution(
@@ -117,6 +128,15 @@ def check_solution(
         ]
     )
     acceleration_violation = float(np.max(np.maximum(0.0, np.abs(accelerations) - model.acceleration_upper)))
+    tilts_deg = held_tilts_deg(model, problem, q_dense)
+    worst_tilt, excess = 0.0, 0.0
+    if tilts_deg is not None:
+        # Beyond the tolerance the object may only be righted: never more than UPRIGHT_SLACK_DEG
+        # above the least tilt so far.
+        bound = np.maximum(UPRIGHT_TOLERANCE_DEG, np.minimum.accumulate(tilts_deg) + UPRIGHT_SLACK_DEG)
+        excess = float(np.max(tilts_deg - bound))
+        worst_tilt = float(tilts_deg[int(np.argmax(tilts_deg - bound))])
+    tilts = tilts_deg is not None and excess > 0.0
     terminal_error = float("nan")
     if problem.target is not None:
         p_end = model.kinematics.forward(q_dense[-1:]).p_WG[0]
@@ -130,6 +150,12 @@ def check_solution(
         problems.append(
             f"collision at t={check_times[worst]:.2f} s ({closest[worst]}, depth {-clearances[worst]:.4f} m)"
         )
+    tilt_problem = (
+        f"the held object leans to {worst_tilt:.1f} deg from upright (tolerance {UPRIGHT_TOLERANCE_DEG:g} deg, "
+        "or no more than it was while being righted)"
+    )
+    if tilts:
+        problems.append(tilt_problem)
     other_problems = list(problems)
     if problem.target is not None and not terminal_error <= options.target_tolerance:
         problems.append(
@@ -148,6 +174,7 @@ def check_solution(
     if problem.target is not None:
         violation += max(0.0, terminal_error - options.target_tolerance)
     violation += position_violation + velocity_violation
+    violation += math.radians(excess)
     if options.limit_accelerations:
         violation += acceleration_violation
     status = f"{options.solver} stopped early ({solution_result.name})"
@@ -158,6 +185,7 @@ def check_solution(
     return DenseCheck(
         feasible=not problems,
         feasible_but_target=not other_problems,
+        feasible_but_tilt=bool(tilts) and problems == [tilt_problem],
         solver_success=solver_success,
         message=message,
         terms=cost_terms,
@@ -171,4 +199,17 @@ def check_solution(
         acceleration_violation=acceleration_violation,
         violation=violation,
         collides=bool(collides),
+        tilt_excess_deg=max(excess, 0.0),
+        tilts=bool(tilts),
     )
+
+
+def held_tilts_deg(model, problem: TrajectoryProblem, q) -> np.ndarray | None:
+    """The angle [deg] of the held object's up axis from H's target up-vector at each row of q
+    (m, 7), or None unless the problem keeps it upright."""
+    if not keeps_upright(problem):
+        return None
+    n_up = model.kinematics.forward(q).R_WG @ problem.up_axis_G
+    target = np.asarray(problem.H.target_upvector, dtype=float)
+    cosines = n_up @ (target / np.linalg.norm(target)) / np.linalg.norm(n_up, axis=1)
+    return np.degrees(np.arccos(np.clip(cosines, -1.0, 1.0)))

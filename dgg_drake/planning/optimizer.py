@@ -17,12 +17,18 @@ How one plan is made, and where each part lives:
    solved with SNOPT (or IPOPT) and checked densely. If it collides, the margin grows by 5 mm, the
    collision sampling doubles (at most 16 per segment) and the collision weight is multiplied by
    10, and it is re-solved from itself, at most max_collision_rounds times (the paper's loop); a
-   collision of the robot with itself instead adds the robot's own pairs to the constraints. With
+   collision of the robot with itself instead adds the robot's own pairs to the constraints. An
+   object kept upright that leans too far (checks.UPRIGHT_TOLERANCE_DEG) makes the round's
+   up-vector weight UPRIGHT_GROWTH times larger, and such a plan wins only if no start keeps it
+   upright (a plan then still passes: the bound chooses among plans, it never leaves the arm still). With
    stop_at_first_success the first guess that passes every check wins, else the best (feasible,
    converged, least violation, cheapest).
 4. A folded arm at rest (tucked, say) plans through an unfold waypoint (planning.unfold), the
    direct problem being the fallback, after one quick direct try with an empty hand; the other
    way round from any other start far from the ready pose.
+5. Throughout, the objects H's repulsion sources lie on ("don't put it on the book") are grown by
+   planning.keep_away.KEEP_AWAY_PADDING for the whole plan: keeping away is a bound, not only the
+   soft repulsion term.
 
 docs/design.md ("Decisions and measurements", Planner) records why each number is what it is.
 """
@@ -42,8 +48,9 @@ from pydrake.solvers import IpoptSolver, SnoptSolver, SolverOptions
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G
 from dgg_drake.planning import goal_ik, seeds
-from dgg_drake.planning.checks import check_solution
+from dgg_drake.planning.checks import check_solution, held_tilts_deg
 from dgg_drake.planning.durations import nominal_duration, slowed_for_speed_limit
+from dgg_drake.planning.keep_away import kept_away_objects, with_kept_away_padded
 from dgg_drake.planning.model import PlanningContext, PlanningModel
 from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, START_NAMES)
     SOLVERS,
@@ -68,6 +75,9 @@ this [m]; else the unfold waypoint (a direct unfold from tucked can end with the
 the table, whose top the approach lowers for every link)."""
 MAX_COLLISION_SAMPLES_PER_SEGMENT = 16
 """A collision re-solve round doubles the collision sampling up to this many per segment."""
+UPRIGHT_GROWTH = 10.0
+"""A re-solve round of a plan that tilts the object it keeps upright beyond
+checks.UPRIGHT_TOLERANCE_DEG multiplies the up-vector weight by this."""
 
 
 class MotionPlanner:
@@ -154,6 +164,7 @@ class MotionPlanner:
         v0 = np.zeros(NUM_ARM_JOINTS) if v0 is None else _checked_vector(v0, "v0")
         if not self.model.is_compatible(world):
             self._build_model(world)
+        world = with_kept_away_padded(world, kept_away_objects(world, H, holding))
         folded_at_rest = (
             H.position_weight > 0 and float(np.max(np.abs(v0))) < 1e-3 and goal_ik.is_folded(self.contexts, q0)
         )
@@ -166,11 +177,15 @@ class MotionPlanner:
             if quick.success and quick.min_clearance >= DIRECT_UNFOLD_CLEARANCE:
                 return quick
             spent = quick.solve_time
+        unfolded = None
         if folded_at_rest:
             unfolded = plan_through_waypoint(self, world, H, q0, holding, None)
-            if unfolded.success:
-                return replace(unfolded, solve_time=unfolded.solve_time + spent)
+            unfolded = replace(unfolded, solve_time=unfolded.solve_time + spent)
+            if unfolded.success and not unfolded.leans:
+                return unfolded
         direct = self.plan_direct(world, H, q0, v0, holding, warm_start)
+        if unfolded is not None and unfolded.success and (direct.leans or not direct.success):
+            return replace(unfolded, solve_time=unfolded.solve_time + direct.solve_time)
         if direct.success or folded_at_rest or not may_unfold(direct, q0, v0):
             return direct
         return plan_through_waypoint(self, world, H, q0, holding, direct)
@@ -195,6 +210,13 @@ class MotionPlanner:
         problem = self._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], holding)
         return goal_ik.upright_configuration(self.contexts, problem)
 
+    def held_tilts_deg(self, world: World, H: CostParameters, q0, holding: str | None, q) -> np.ndarray | None:
+        """The held object's tilt from H's up-vector [deg] at each row of q (m, 7), in the grasp it
+        has at q0; None unless H keeps it upright (planning.checks.held_tilts_deg)."""
+        scene = self.contexts.configure(world, q0, holding, None, self.options.collision_margin)
+        problem = self._problem(H, None, np.eye(3), scene.X_GO.rotation().matrix()[:, 2], holding)
+        return held_tilts_deg(self.model, problem, np.atleast_2d(q))
+
     def plan_direct(
         self, world, H, q0, v0, holding, warm_start, goal_configuration=None, quick: bool = False
     ) -> PlanResult:
@@ -211,10 +233,14 @@ class MotionPlanner:
         trajectory = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
         trajectory, start_phase_end = self._timed(world, trajectory, problem, v0)
         message = evaluation.message
+        if evaluation.feasible_but_tilt:
+            # No start kept it upright: the least leaning plan that passes every other check (the
+            # planner before the bound would have taken one too).
+            message = f"ok, but no plan kept the held object upright: {message}"
         if problem.target is not None and not problem.target_reachable and not evaluation.feasible:
             message = f"target {problem.target.tolist()} is out of reach (no collision-free IK solution); " + message
         return PlanResult(
-            success=evaluation.feasible,
+            success=evaluation.feasible or evaluation.feasible_but_tilt,
             message=message,
             solver=self.options.solver,
             solver_success=evaluation.solver_success,
@@ -235,6 +261,7 @@ class MotionPlanner:
             target_reachable=problem.target_reachable,
             trajectory=trajectory,
             start_phase_end=start_phase_end,
+            leans=evaluation.feasible_but_tilt,
         )
 
     # ------------------------------------------------------------------ the steps of plan_direct
@@ -314,11 +341,16 @@ class MotionPlanner:
             # The paper's loop: if the dense check finds a collision, make collisions costlier and
             # re-solve from this solution, a warm start much cheaper than the next initial guess.
             rounds = 0
-            while evaluation.collides and rounds < max_rounds:
+            while (evaluation.collides or evaluation.tilts) and rounds < max_rounds:
                 rounds += 1
-                if not self_collision and self.model.is_self_pair(evaluation.closest_pair):
+                if evaluation.tilts:  # the held object leans: keeping it upright weighs more
+                    H = start_problem.H
+                    start_problem = replace(
+                        start_problem, H=replace(H, upvector_weight=UPRIGHT_GROWTH * H.upvector_weight)
+                    )
+                if evaluation.collides and not self_collision and self.model.is_self_pair(evaluation.closest_pair):
                     self_collision = True  # the robot against itself: the constraints take those pairs
-                else:
+                elif evaluation.collides:
                     start_problem = replace(
                         start_problem,
                         collision_samples_per_segment=min(

@@ -29,6 +29,7 @@ class DenseCheck:
     Attributes:
         feasible: Every check passed (no collision, the target reached, the limits held).
         feasible_but_target: Every check but the target's passed.
+        feasible_but_tilt: Every check but the upright one (tilts) passed.
         solver_success: The solver reported convergence.
         message: "ok", or the problems found.
         terms, weighted: Unweighted and weighted cost terms, by name.
@@ -39,6 +40,9 @@ class DenseCheck:
             violations [rad, rad/s, rad/s^2].
         violation: Their sum with the collision depth and the target error beyond tolerance.
         collides: Some pair touches (signed distance <= 0).
+        tilt_excess_deg: How far the held object kept upright leans beyond what planning.checks
+            allows (UPRIGHT_TOLERANCE_DEG, or more while it is being righted) [deg]; 0 if never.
+        tilts: tilt_excess_deg > 0.
     """
 
     feasible: bool
@@ -56,6 +60,9 @@ class DenseCheck:
     acceleration_violation: float
     violation: float
     collides: bool
+    tilt_excess_deg: float = 0.0
+    feasible_but_tilt: bool = False
+    tilts: bool = False
 
 
 @dataclass(frozen=True)
@@ -90,6 +97,8 @@ class PlanResult:
         trajectory: The HermiteTrajectory (times from 0), or None if nothing was solved.
         start_phase_end: Until this time of `trajectory` [s] the dense check excused the pairs
             touching at the start, as long as they got no deeper.
+        leans: A success that leans the object it keeps upright beyond planning.checks' bound
+            (no plan kept it upright; DenseCheck.feasible_but_tilt).
     """
 
     success: bool
@@ -113,6 +122,7 @@ class PlanResult:
     target_reachable: bool = False
     trajectory: HermiteTrajectory | None = None
     start_phase_end: float = 0.0
+    leans: bool = False
 
     @property
     def total_cost(self) -> float:
