@@ -28,6 +28,13 @@ items:
      text: "pick up the orange block that is closest to you", expect: {command: pick_up, object: orange_2}}
   - {id: between, tags: [between], scene: ../scenarios/pick_leftmost_green.yaml,
      text: "pick up the yellow block between the two blue ones", expect: {command: pick_up, object: yellow_1}}
+  - {id: scene_spelling, tags: [spelling], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "grab the orng block closest to me", expect: {command: pick_up, object: orange_1}}
+  - {id: long_instruction, tags: [long, setup_sentence], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "Okay, I'm tidying up the table after lunch. Could you grab the yellow block for me, and be careful, there isn't much room around it.",
+     expect: {command: pick_up, object: yellow_1}}
+  - {id: size_tie, tags: [size, ambiguous], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the biggest green block", expect: {ambiguous: true}}
   - {id: distance_words, tags: [number_words, placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml,
      holding: cube, text: "set it down twenty centimetres to the left of the green block",
      expect: {command: place, object: cube, reference: green_block, relation: left_of, distance_m: 0.2}}
@@ -51,3 +58,9 @@ items:
      text: "move left -5 cm", expect: {understood: false}}
   - {id: ambiguous, tags: [ambiguity], scene: ../scenarios/pick_red_on_my_left.yaml,
      text: "pick up the red block", expect: {ambiguous: true}}
+  - {id: manner_clause, tags: [speed], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
+     text: "put it on the plate. go slowly, it's full",
+     expect: {command: place, object: cup, reference: plate, relation: "on", speed: slow}}
+  - {id: keep_away_clause, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,
+     text: "put it on the table, and don't go anywhere near the laptop",
+     expect: {command: place, object: cube, reference: table, relation: "on", avoid: [laptop]}}
