@@ -1,0 +1,88 @@
+"""Exact inference (dgg_drake.grounding.inference) against brute force with random factors: the trained
+model seldom lets a selector's free reading ("the nearest block", to no landmark) beat its anchored ones,
+so the mutants of that branch lived (docs/evaluation.md, Mutation testing). Factors with random
+coefficients of the trained model's shapes reach every branch; the max-product and sum-product passes
+must be exact whatever the factors are. Also: the features inference builds see each node's parent, as
+the training rows did."""
+
+import functools
+
+import numpy as np
+import pytest
+from test_safety_mutants import _brute_force_marginals, _brute_force_max_marginals
+
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.factor_model import FactorModel
+from dgg_drake.grounding.features import FeatureContext, node_words
+from dgg_drake.grounding.inference import infer_clause, infer_node
+from dgg_drake.grounding.scene import Scene
+
+SEEDS = range(6)
+TEXTS = ("take the closest to you", "put it near you", "pick up the block closest to you")
+
+
+@functools.cache
+def _grounder() -> Grounder:
+    return Grounder.load()  # once per process (see tests/test_safety_mutants.py)
+
+
+@functools.cache
+def _random_factors(seed: int) -> FactorModel:
+    """A FactorModel of the trained one's shapes with standard normal coefficients."""
+    grounder = _grounder()
+    rng = np.random.default_rng(seed)
+    arrays = {key: rng.normal(size=np.shape(value)) for key, value in grounder.factors.to_arrays().items()}
+    return FactorModel.from_arrays(arrays, grounder.space, {"C": grounder.factors.C})
+
+
+def _context(make_world):
+    world = make_world(
+        [
+            ("cup", "cup", "white", (0.7, 0.2)),
+            ("red_block", "block", "red", (0.6, -0.05)),
+            ("book", "book", "brown", (0.9, 0.05)),
+        ]
+    )
+    grounder = _grounder()
+    return FeatureContext(Scene.from_world(world, holding="cup"), grounder.seeds, grounder.space)
+
+
+@pytest.mark.parametrize("text", TEXTS)
+def test_max_marginals_marginals_and_the_map_equal_brute_force_for_random_factors(text, make_world):
+    ctx = _context(make_world)
+    clause = _grounder().parse(text).clauses[0]
+    free_readings = 0
+    for seed in SEEDS:
+        factors = _random_factors(seed)
+        root = infer_clause(clause, ctx, factors, landmark_beam=None, keep=None, temperature=0.8)
+        nodes = list(root.walk())
+        unpruned = infer_node(clause, ctx, factors, None, None, None)
+        for node, expected in zip(nodes, _brute_force_max_marginals(unpruned)):
+            np.testing.assert_allclose(node.max_marginal, expected, atol=1e-9, err_msg=f"{seed} {node.node.kind}")
+            assert node.best == int(np.argmax(expected)), (seed, node.node.kind)
+        for node, expected in zip(nodes, _brute_force_marginals(root, 0.8)):
+            np.testing.assert_allclose(node.marginal, expected, atol=1e-9, err_msg=f"{seed} {node.node.kind}")
+        for node in nodes:
+            bound = node.features.bound
+            if bound is not None and node.children and bound[node.best] < 0:
+                free_readings += 1  # the MAP reading is free: its landmark is the landmark phrase's own best
+                assert node.children[0].best == int(np.argmax(node.children[0].message))
+    if "closest" in text:
+        assert free_readings >= 1  # the branch was exercised
+
+
+def test_every_node_is_scored_with_its_parents_kind_as_in_training(make_world):
+    ctx = _context(make_world)
+    clause = _grounder().parse("pick up the block closest to the cup").clauses[0]  # NPs under a VP and a SEL
+    root = infer_clause(clause, ctx, _grounder().factors, landmark_beam=6, keep=24)
+    index = _grounder().space.word_index
+
+    def check(node, parent_kind):
+        expected = [index[w] for w in node_words(node.node, parent_kind) if w in index]
+        np.testing.assert_array_equal(node.features.word_ids, expected, err_msg=node.node.kind)
+        for child in node.children:
+            check(child, node.node.kind)
+
+    check(root, None)
+    kinds = [n.node.kind for n in root.walk()]
+    assert "SEL" in kinds and kinds.count("NP") == 2

@@ -1,0 +1,137 @@
+"""Exact task states of the mapper (dgg_drake.mapping.task) where mutmut found mutants alive
+(docs/evaluation.md, Mutation testing): "onto" a support or a container, "don't put it there" twice, on a
+support other than the table and with an object kept away, a guiding move's arrival, two queued tasks."""
+
+import dataclasses
+
+import numpy as np
+from pydrake.math import RigidTransform
+
+from dgg_drake.mapping import (
+    REPULSION_KEEP_OUT,
+    Instruction,
+    Task,
+    TaskState,
+    advance_task,
+    apply_instructions,
+    free_spot,
+    grasp_position,
+    gripper_goal_for,
+)
+from dgg_drake.mapping.goals import _xy_distance_to_box, container_spot
+from dgg_drake.world import WorldObject
+
+
+def _state_with(world, **fields):
+    return dataclasses.replace(TaskState.initial(world), **fields)
+
+
+def _with_objects(world, *objects):
+    return dataclasses.replace(world, objects=world.objects + objects)
+
+
+def _at(world, p):
+    return world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform(p)))
+
+
+# -- "onto" ------------------------------------------------------------------------------------------------------
+
+
+def test_onto_names_the_support_itself_not_what_it_stands_on(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.75, -0.1))])
+    state = apply_instructions(
+        TaskState.initial(world), [Instruction("place", object="cube", reference="book", relation="onto")], world
+    )
+    assert state.current.kind == "pick" and [(t.kind, t.support) for t in state.queue] == [("place", "book")]
+
+
+def test_onto_an_open_container_puts_it_on_the_containers_floor(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))], holding="cube")
+    bowl = WorldObject(
+        "bowl", "bowl", "blue", np.array([0.24, 0.24, 0.08]), RigidTransform([0.72, -0.1, 0.76]), shape="container"
+    )
+    world = _with_objects(world, bowl)
+    state = apply_instructions(
+        _state_with(world, holding="cube"), [Instruction("place", reference="bowl", relation="onto")], world
+    )
+    spot = container_spot(bowl, world.object("cube"), world)
+    assert state.current.kind == "place" and state.current.support == "bowl"
+    np.testing.assert_array_equal(state.current.spot, spot)
+    assert state.last_event == "placing cube in bowl"
+
+
+# -- "don't put it there" ----------------------------------------------------------------------------------------
+
+
+def _placing(world, support, spot):
+    cube = world.object("cube")
+    return Task("place", object="cube", support=support, goal=gripper_goal_for(cube, spot, world), spot=spot)
+
+
+def test_dont_put_it_there_twice_keeps_away_from_both_spots(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))], holding="cube")
+    first = free_spot(world.object("table"), world.object("cube"), world, np.zeros((0, 3)))
+    state = _state_with(world, holding="cube", current=_placing(world, "table", first))
+    once = apply_instructions(state, [Instruction("place", negated=True)], world)
+    second = once.current.spot
+    twice = apply_instructions(once, [Instruction("place", negated=True)], world)
+    np.testing.assert_array_equal(twice.repulsion_sources, [first, second])
+    radius = 0.5 * np.hypot(0.05, 0.05)
+    for rejected in (first, second):
+        assert np.linalg.norm((twice.current.spot - rejected)[:2]) >= REPULSION_KEEP_OUT + radius
+    # H repels from both rejected spots.
+    np.testing.assert_array_equal(twice.parameters.repulsion_sources, [first, second])
+
+
+def test_dont_put_it_there_on_a_tray_chooses_another_spot_on_the_tray(make_world):
+    # A 40 x 60 cm tray on the table: "there" is the spot on the tray, not the table it stands on.
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))], holding="cube")
+    tray = WorldObject("tray", "tray", "grey", np.array([0.4, 0.6, 0.02]), RigidTransform([0.7, 0.0, 0.73]))
+    world = _with_objects(world, tray)
+    first = free_spot(tray, world.object("cube"), world, np.zeros((0, 3)))
+    state = _state_with(world, holding="cube", current=_placing(world, "tray", first))
+    after = apply_instructions(state, [Instruction("place", negated=True)], world)
+    assert after.current.kind == "place" and after.current.object == "cube" and after.current.support == "tray"
+    assert after.keep_away == ()  # the table under the tray is not what "there" meant
+    np.testing.assert_array_equal(after.repulsion_sources, [first])
+    spot = after.current.spot
+    assert _xy_distance_to_box(spot, tray) == 0.0 and spot[2] == first[2]  # on the tray, released as high
+    assert np.linalg.norm((spot - first)[:2]) >= REPULSION_KEEP_OUT + 0.5 * np.hypot(0.05, 0.05)
+    assert after.last_event == f"not there: placing at {np.round(spot, 3).tolist()}"
+
+
+def test_dont_put_it_there_with_nothing_being_placed_still_keeps_away_from_what_was_refused(make_world):
+    # The laptop was refused earlier ("don't go near the laptop"): the new spot keeps away from it too.
+    world = make_world(
+        [("cube", "cube", "blue", (0.6, 0.3)), ("laptop", "laptop", "black", (0.75, -0.2))], holding="cube"
+    )
+    laptop = world.object("laptop")
+    after = apply_instructions(
+        _state_with(world, holding="cube", keep_away=("laptop",)), [Instruction("place", negated=True)], world
+    )
+    assert after.current.kind == "place" and after.current.support == "table" and after.keep_away == ("laptop",)
+    assert _xy_distance_to_box(after.current.spot, laptop) >= REPULSION_KEEP_OUT
+
+
+# -- arriving ------------------------------------------------------------------------------------------------------
+
+
+def test_a_guiding_move_arrives_and_goes_back_to_the_task_it_interrupted_without_counting(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    goal = np.array([0.5, 0.1, 1.0])
+    guided = _state_with(world, current=Task("move", goal=goal), suspended=pick, done=3, last_event="moving left")
+    after = advance_task(guided, _at(world, goal))
+    assert after.current == pick and after.suspended is None and after.done == 3 and after.last_event == "moved"
+    np.testing.assert_array_equal(after.parameters.target_position, pick.goal)
+    plain = advance_task(dataclasses.replace(guided, suspended=None), _at(world, goal))
+    assert plain.current is None and plain.done == 4 and plain.last_event == "moved" and plain.parameters is None
+
+
+def test_two_queued_tasks_start_one_after_the_other(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    goal = grasp_position(world.object("cube"))
+    first, second = Task("move", goal=np.array([0.5, 0.1, 1.0])), Task("move", goal=np.array([0.5, -0.1, 1.0]))
+    state = _state_with(world, current=Task("pick", object="cube", goal=goal), queue=(first, second))
+    after = advance_task(state, _at(world, goal))
+    assert after.holding == "cube" and after.current is first and after.queue == (second,) and after.done == 1
