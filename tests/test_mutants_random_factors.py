@@ -5,6 +5,7 @@ coefficients of the trained model's shapes reach every branch; the max-product a
 must be exact whatever the factors are. Also: the features inference builds see each node's parent, as
 the training rows did."""
 
+import dataclasses
 import functools
 
 import numpy as np
@@ -86,3 +87,47 @@ def test_every_node_is_scored_with_its_parents_kind_as_in_training(make_world):
     check(root, None)
     kinds = [n.node.kind for n in root.walk()]
     assert "SEL" in kinds and kinds.count("NP") == 2
+
+
+def test_a_second_landmark_phrase_under_a_pp_is_an_independent_subtree(make_world):
+    # "put it near you" with its landmark NP given twice: only the first is the PP's bound landmark; the
+    # second has no factor link to the PP and must be scored as a subtree of its own.
+    ctx = _context(make_world)
+    vp = _grounder().parse("put it near you").clauses[0]
+
+    def doubled(node):
+        if node.kind == "PP":
+            return dataclasses.replace(node, children=(node.children[0], node.children[0]))
+        return dataclasses.replace(node, children=tuple(doubled(c) for c in node.children))
+
+    clause = doubled(vp)
+    for seed in SEEDS[:3]:
+        factors = _random_factors(seed)
+        root = infer_clause(clause, ctx, factors, landmark_beam=None, keep=None, temperature=1.0)
+        nodes = list(root.walk())
+        (pp,) = [n for n in nodes if n.node.kind == "PP"]
+        assert len(pp.children) == 2 and pp.pair_scores == [None, None]
+        second = pp.children[1]
+        np.testing.assert_array_equal(pp.child_terms[1], np.full(len(pp.unary), second.message.max()))
+        unpruned = infer_node(clause, ctx, factors, None, None, None)
+        for node, expected in zip(nodes, _brute_force_max_marginals(unpruned)):
+            np.testing.assert_allclose(node.max_marginal, expected, atol=1e-9, err_msg=f"{seed} {node.node.kind}")
+        for node, expected in zip(nodes, _brute_force_marginals(root, 1.0)):
+            np.testing.assert_allclose(node.marginal, expected, atol=1e-9, err_msg=f"{seed} {node.node.kind}")
+
+
+def test_only_pps_and_selectors_are_pruned_however_many_objects_the_scene_has(make_world):
+    # 30 blocks: the noun phrases keep every object, however many there are beyond the keep limit.
+    blocks = [
+        (f"block_{i}", "block", "red" if i % 2 else "green", (0.6 + 0.06 * (i % 6), -0.3 + 0.12 * (i // 6)))
+        for i in range(30)
+    ]
+    world = make_world(blocks)
+    grounder = _grounder()
+    ctx = FeatureContext(Scene.from_world(world, holding=None), grounder.seeds, grounder.space)
+    clause = grounder.parse("pick up the red block").clauses[0]
+    pruned = list(infer_clause(clause, ctx, grounder.factors, landmark_beam=6, keep=24).walk())
+    free = list(infer_node(clause, ctx, grounder.factors, None, None, None).walk())
+    (np_pruned,), (np_free,) = [n for n in pruned if n.node.kind == "NP"], [n for n in free if n.node.kind == "NP"]
+    assert len(np_pruned.candidates) == len(np_free.candidates) > 30
+    np.testing.assert_array_equal(np_pruned.message, np_free.message)
