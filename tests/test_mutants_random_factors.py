@@ -131,3 +131,31 @@ def test_only_pps_and_selectors_are_pruned_however_many_objects_the_scene_has(ma
     (np_pruned,), (np_free,) = [n for n in pruned if n.node.kind == "NP"], [n for n in free if n.node.kind == "NP"]
     assert len(np_pruned.candidates) == len(np_free.candidates) > 30
     np.testing.assert_array_equal(np_pruned.message, np_free.message)
+
+
+def _first_best(scores, count):
+    """Indices of the `count` best scores, ties broken by index (scene order), ascending."""
+    return sorted(sorted(range(len(scores)), key=lambda i: (-scores[i], i))[:count])
+
+
+@pytest.mark.parametrize(
+    "text", ["pick up the block left of the red block", "pick up the block closest to the red block"]
+)
+def test_the_beam_and_the_keep_limit_break_ties_by_scene_order(text, make_world):
+    # 30 red blocks: many landmarks and candidates score exactly alike. Which of them the pruning keeps
+    # must not depend on the sort NumPy picks (its SIMD quicksort orders ties differently per CPU).
+    blocks = [(f"block_{i}", "block", "red", (0.6 + 0.06 * (i % 6), -0.3 + 0.12 * (i // 6))) for i in range(30)]
+    world = make_world(blocks)
+    grounder = _grounder()
+    ctx = FeatureContext(Scene.from_world(world, holding=None), grounder.seeds, grounder.space)
+    clause = grounder.parse(text).clauses[0]
+    beam_only = {n.node.kind: n for n in infer_node(clause, ctx, grounder.factors, None, 6, None).walk()}
+    pruned = {n.node.kind: n for n in infer_node(clause, ctx, grounder.factors, None, 6, 24).walk()}
+    kind = "PP" if "left" in text else "SEL"
+    landmark = beam_only[kind].children[0]
+    assert len(np.unique(landmark.message)) < len(landmark.message) - 6  # ties, plenty of them
+    bound = beam_only[kind].features.bound
+    used = sorted(set(bound[bound >= 0].tolist()))
+    assert used == _first_best(landmark.message, 6)
+    kept = _first_best(beam_only[kind].message, 24)
+    assert [c.label() for c in pruned[kind].candidates] == [beam_only[kind].candidates[i].label() for i in kept]
