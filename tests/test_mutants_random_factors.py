@@ -138,9 +138,7 @@ def _first_best(scores, count):
     return sorted(sorted(range(len(scores)), key=lambda i: (-scores[i], i))[:count])
 
 
-@pytest.mark.parametrize(
-    "text", ["pick up the block left of the red block", "pick up the block closest to the red block"]
-)
+@pytest.mark.parametrize("text", ["pick up the block near the red block", "pick up the block closest to the red block"])
 def test_the_beam_and_the_keep_limit_break_ties_by_scene_order(text, make_world):
     # 30 red blocks: many landmarks and candidates score exactly alike. Which of them the pruning keeps
     # must not depend on the sort NumPy picks (its SIMD quicksort orders ties differently per CPU).
@@ -151,11 +149,13 @@ def test_the_beam_and_the_keep_limit_break_ties_by_scene_order(text, make_world)
     clause = grounder.parse(text).clauses[0]
     beam_only = {n.node.kind: n for n in infer_node(clause, ctx, grounder.factors, None, 6, None).walk()}
     pruned = {n.node.kind: n for n in infer_node(clause, ctx, grounder.factors, None, 6, 24).walk()}
-    kind = "PP" if "left" in text else "SEL"
+    kind = "PP" if "near" in text else "SEL"
     landmark = beam_only[kind].children[0]
     assert len(np.unique(landmark.message)) < len(landmark.message) - 6  # ties, plenty of them
     bound = beam_only[kind].features.bound
     used = sorted(set(bound[bound >= 0].tolist()))
     assert used == _first_best(landmark.message, 6)
     kept = _first_best(beam_only[kind].message, 24)
+    if kind == "PP":  # the 24th and the 25th best score alike: the keep limit cuts through a tie
+        assert np.sort(beam_only[kind].message)[-24] == np.sort(beam_only[kind].message)[-25]
     assert [c.label() for c in pruned[kind].candidates] == [beam_only[kind].candidates[i].label() for i in kept]

@@ -120,6 +120,10 @@ def test_refused_places_and_kept_away_objects_repel_with_the_spoken_constant(mak
     spoken = dataclasses.replace(DEFAULT_WEIGHTS, repulsion_weight=50.0, repulsion_constant=4.0)
     h = _h(world, Task("move", goal=GOAL), repulsion_sources=refused, weights=spoken)
     assert h.repulsion_weight == 50.0 and h.repulsion_constant == 4.0
+    # However small the spoken weight, its constant is used (the weight is raised to the minimum).
+    light = dataclasses.replace(DEFAULT_WEIGHTS, repulsion_weight=0.5, repulsion_constant=4.0)
+    h = _h(world, Task("move", goal=GOAL), repulsion_sources=refused, weights=light)
+    assert h.repulsion_weight == REPULSION_WEIGHT and h.repulsion_constant == 4.0
     # A spoken constant without a spoken repulsion weight is not used.
     unweighted = dataclasses.replace(DEFAULT_WEIGHTS, repulsion_constant=4.0)
     assert _h(world, Task("move", goal=GOAL), weights=unweighted).repulsion_constant == REPULSION_CONSTANT
