@@ -1,6 +1,7 @@
 """Exact task states of the mapper (dgg_drake.mapping.task) where mutmut found mutants alive
 (docs/evaluation.md, Mutation testing): "onto" a support or a container, "don't put it there" twice, on a
-support other than the table and with an object kept away, a guiding move's arrival, two queued tasks."""
+support other than the table and with an object kept away, a guiding move's arrival, two queued tasks, a
+grasp that fails with nothing under way and the last one that fails."""
 
 import dataclasses
 
@@ -8,6 +9,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from dgg_drake.mapping import (
+    MAX_GRASP_RETRIES,
     REPULSION_KEEP_OUT,
     Instruction,
     Task,
@@ -17,6 +19,7 @@ from dgg_drake.mapping import (
     free_spot,
     grasp_position,
     gripper_goal_for,
+    on_grasp_failed,
 )
 from dgg_drake.mapping.goals import _xy_distance_to_box, container_spot
 from dgg_drake.world import WorldObject
@@ -135,3 +138,37 @@ def test_two_queued_tasks_start_one_after_the_other(make_world):
     state = _state_with(world, current=Task("pick", object="cube", goal=goal), queue=(first, second))
     after = advance_task(state, _at(world, goal))
     assert after.holding == "cube" and after.current is first and after.queue == (second,) and after.done == 1
+
+
+# -- a grasp that closes on nothing --------------------------------------------------------------------------------
+
+
+def test_a_grasp_that_fails_after_the_rise_lifts_and_picks_again_keeping_the_speed_zone(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("laptop", "laptop", "black", (0.8, -0.3))])
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    # Nothing current (the rise after the grasp is done), a stop's task still suspended, "slowly near the laptop".
+    state = _state_with(world, holding="cube", done=1, suspended=pick, speed_zone="laptop")
+    failed = on_grasp_failed(state, world, "cube", "it slipped")
+    assert failed.current.kind == "retreat" and failed.current.object == "cube" and failed.suspended is None
+    assert [(t.kind, t.object) for t in failed.queue] == [("pick", "cube")]  # no place was under way
+    assert failed.holding is None and failed.done == 0 and failed.grasp_retries == 1
+    assert failed.parameters.speed_zone_radius > 0  # the zone is still in force while rising
+    np.testing.assert_array_equal(failed.parameters.speed_zone_center, world.object("laptop").position)
+
+
+def test_the_last_failed_grasp_holds_still_and_forgets_every_task(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))])
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    state = _state_with(
+        world,
+        holding="cube",
+        current=Task("retreat", goal=np.array([0.6, 0.3, 0.9])),
+        queue=(Task("place", object="cube", support="table"),),
+        suspended=pick,
+        grasp_retries=MAX_GRASP_RETRIES,
+        done=1,
+    )
+    after = on_grasp_failed(state, world, "cube", "it slipped")
+    assert after.current is None and after.queue == () and after.suspended is None and after.parameters is None
+    assert after.holding is None and after.done == 0
+    assert after.last_event == f"could not grasp cube (it slipped) in {MAX_GRASP_RETRIES + 1} tries; holding still"
