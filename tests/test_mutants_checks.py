@@ -1,10 +1,14 @@
 """The scenario check `expect: place: {inside: ...}` (dgg_drake.metrics.evaluate_expectations) on hand-made
 runs, where mutmut found mutants alive (docs/evaluation.md, Mutation testing): a block released on the
-bowl's floor passes, one released on the table beside the bowl or still held fails, with the detail said."""
+bowl's floor passes, one released on the table beside the bowl or still held fails, with the detail said;
+the tilt of a held object turned upside down."""
 
+import numpy as np
 import pytest
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RigidTransform, RotationMatrix
 
-from dgg_drake.metrics import evaluate_expectations
+from dgg_drake.metrics import evaluate_expectations, tilt_deg
 from dgg_drake.scenario import LoadScenario
 from dgg_drake.world import World
 
@@ -36,3 +40,14 @@ def test_a_block_beside_the_bowl_or_still_held_is_not_inside_it(scene_yaml, hand
     assert beside["ok"] is False and beside["inside"] is False and beside["released"] is True
     held = _place_check(scene_yaml, hand_made_run, [0.5, 0.0, 0.945], held_at_end="block")
     assert held["ok"] is False and held["released"] is False
+
+
+def test_a_held_object_turned_upside_down_is_tilted_180_degrees_even_past_rounding(make_world):
+    # This quaternion's rotation matrix has R[2, 2] = -1.0000000000000002: unclipped, arccos gives NaN,
+    # and a NaN tilt is never above the tolerance (a spilled cup would count as upright).
+    angle = 0.10384619671527331
+    R = RotationMatrix(Quaternion(0.0, np.cos(angle), np.sin(angle), 0.0))
+    assert R.matrix()[2, 2] < -1.0
+    world = make_world([("cup", "cup", "white", (0.7, 0.2))], holding="cup")
+    flipped = world.with_object_poses({"cup": RigidTransform(R, world.object("cup").position)})
+    assert tilt_deg(flipped) == 180.0
