@@ -1,17 +1,20 @@
 """Exact task states of the mapper (dgg_drake.mapping.task) where mutmut found mutants alive
 (docs/evaluation.md, Mutation testing): "onto" a support or a container, "don't put it there" twice, on a
 support other than the table and with an object kept away, a guiding move's arrival, two queued tasks, a
-grasp that fails with nothing under way and the last one that fails."""
+grasp that fails with nothing under way and the last one that fails, places in and out of containers,
+a pick that cannot be planned."""
 
 import dataclasses
 
 import numpy as np
+import pytest
 from pydrake.math import RigidTransform
 
 from dgg_drake.mapping import (
     MAX_GRASP_RETRIES,
     REPULSION_KEEP_OUT,
     Instruction,
+    MappingError,
     Task,
     TaskState,
     advance_task,
@@ -20,6 +23,8 @@ from dgg_drake.mapping import (
     grasp_position,
     gripper_goal_for,
     on_grasp_failed,
+    on_plan_failed,
+    repulsion_points,
 )
 from dgg_drake.mapping.goals import _xy_distance_to_box, container_spot
 from dgg_drake.world import WorldObject
@@ -172,3 +177,63 @@ def test_the_last_failed_grasp_holds_still_and_forgets_every_task(make_world):
     assert after.current is None and after.queue == () and after.suspended is None and after.parameters is None
     assert after.holding is None and after.done == 0
     assert after.last_event == f"could not grasp cube (it slipped) in {MAX_GRASP_RETRIES + 1} tries; holding still"
+
+
+# -- containers, a stop's suspended place, a pick that cannot be planned ------------------------------------------
+
+
+def _bowl_world(make_world, holding="cube"):
+    world = make_world(
+        [("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.75, -0.25))], holding=holding
+    )
+    bowl = WorldObject(
+        "bowl", "bowl", "blue", np.array([0.24, 0.24, 0.08]), RigidTransform([0.72, 0.05, 0.76]), shape="container"
+    )
+    return _with_objects(world, bowl)
+
+
+def test_there_on_a_container_is_in_it_and_into_what_is_no_container_is_refused(make_world):
+    world = _bowl_world(make_world)
+    held = _state_with(world, holding="cube")
+    there = apply_instructions(held, [Instruction("place", reference="bowl", relation="there")], world)
+    np.testing.assert_array_equal(there.current.spot, container_spot(world.object("bowl"), world.object("cube"), world))
+    with pytest.raises(MappingError, match="^cannot put something in 'book': it is not an open container"):
+        apply_instructions(held, [Instruction("place", reference="book", relation="into")], world)
+
+
+def test_dont_put_it_there_in_a_container_places_it_on_what_the_container_stands_on(make_world):
+    world = _bowl_world(make_world)
+    spot = container_spot(world.object("bowl"), world.object("cube"), world)
+    state = _state_with(world, holding="cube", current=_placing(world, "bowl", spot))
+    after = apply_instructions(state, [Instruction("place", negated=True)], world)
+    assert after.current.kind == "place" and after.current.support == "table"
+    assert np.linalg.norm((after.current.spot - spot)[:2]) >= REPULSION_KEEP_OUT
+
+
+def test_a_place_in_a_container_whose_plan_fails_has_no_other_spot_to_try(make_world):
+    world = _bowl_world(make_world)
+    spot = container_spot(world.object("bowl"), world.object("cube"), world)
+    place = _placing(world, "bowl", spot)
+    state = _state_with(world, holding="cube", current=place)
+    after = on_plan_failed(state, world)
+    assert after.current == place and after.failed_spots == () and after.holding == "cube"
+    assert after.last_event == "could not plan putting cube in bowl"
+
+
+def test_dont_put_it_there_after_a_stop_keeps_the_suspended_places_support(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3))], holding="cube")
+    tray = WorldObject("tray", "tray", "grey", np.array([0.4, 0.6, 0.02]), RigidTransform([0.7, 0.0, 0.73]))
+    world = _with_objects(world, tray)
+    first = free_spot(tray, world.object("cube"), world, np.zeros((0, 3)))
+    stop = Task("stop", goal=world.robot.gripper_position)
+    state = _state_with(world, holding="cube", current=stop, suspended=_placing(world, "tray", first))
+    after = apply_instructions(state, [Instruction("place", negated=True)], world)
+    assert after.current.kind == "place" and after.current.support == "tray" and after.suspended is None
+
+
+def test_a_pick_that_cannot_be_planned_pauses_still_keeping_away_from_what_was_refused(make_world):
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("laptop", "laptop", "black", (0.8, -0.3))])
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    paused = on_plan_failed(_state_with(world, current=pick, keep_away=("laptop",)), world)
+    assert paused.current.kind == "move" and paused.suspended == pick
+    np.testing.assert_array_equal(paused.parameters.repulsion_sources, repulsion_points(world.object("laptop")))
