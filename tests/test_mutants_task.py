@@ -237,3 +237,56 @@ def test_a_pick_that_cannot_be_planned_pauses_still_keeping_away_from_what_was_r
     paused = on_plan_failed(_state_with(world, current=pick, keep_away=("laptop",)), world)
     assert paused.current.kind == "move" and paused.suspended == pick
     np.testing.assert_array_equal(paused.parameters.repulsion_sources, repulsion_points(world.object("laptop")))
+
+
+# -- attributes and the task state's bookkeeping ------------------------------------------------------------------
+
+
+def test_attributes_change_the_manner_of_the_task_and_say_so(make_world):
+    world = make_world(
+        [
+            ("cube", "cube", "blue", (0.6, 0.3)),
+            ("laptop", "laptop", "black", (0.8, -0.3)),
+            ("cup", "cup", "white", (0.7, 0.0)),
+        ]
+    )
+    pick = Task("pick", object="cube", goal=grasp_position(world.object("cube")))
+    state = _state_with(world, current=pick, keep_away=("cup",), plan_retries=1, grasp_retries=1)
+    slow = apply_instructions(state, [Instruction("modify", speed="slow", avoid=("laptop", "cup"))], world)
+    assert slow.last_event == "attributes changed" and slow.current == pick and slow.speed == "slow"
+    assert slow.keep_away == ("cup", "laptop") and slow.plan_retries == 0 and slow.grasp_retries == 0
+    normal = apply_instructions(slow, [Instruction("modify", speed="slow", negated=True)], world)
+    assert normal.speed == "normal"  # "don't go slowly"
+    # "slowly" said with a command: that command's manner, even when the command is negated.
+    moved = apply_instructions(slow, [Instruction("move", direction="left", negated=True, speed="slow")], world)
+    assert moved.speed == "slow"
+    upright = apply_instructions(state, [Instruction("modify", orientation="upright")], world)
+    assert upright.upright is True
+    assert (
+        apply_instructions(upright, [Instruction("modify", orientation="upright", negated=True)], world).upright
+        is False
+    )
+    with pytest.raises(MappingError, match="^unknown instruction kind 'dance'$"):
+        apply_instructions(state, [Instruction("dance")], world)
+
+
+def test_placing_what_is_not_held_picks_it_first_and_says_so(make_world):
+    world = _bowl_world(make_world, holding=None)
+    stop = Task("stop", goal=world.robot.gripper_position)
+    state = _state_with(world, current=stop, suspended=Task("move", goal=np.array([0.5, 0.0, 1.0])))
+    after = apply_instructions(state, [Instruction("place", object="cube", reference="bowl", relation="in")], world)
+    assert after.current.kind == "pick" and after.current.object == "cube" and after.suspended is None
+    assert [(t.kind, t.support) for t in after.queue] == [("place", "bowl")] and after.candidates == ("cube",)
+    assert after.last_event == "picking up cube to place it"
+    held = _state_with(world, holding=None, suspended=Task("move", goal=np.array([0.5, 0.0, 1.0])))
+    held_world = _bowl_world(make_world)
+    placed = apply_instructions(
+        dataclasses.replace(held, holding="cube"), [Instruction("place", reference="bowl", relation="in")], held_world
+    )
+    assert placed.suspended is None and placed.last_event == "placing cube in bowl"
+    with pytest.raises(MappingError, match="^nothing to put down: the robot holds nothing and no object is named$"):
+        apply_instructions(TaskState.initial(world), [Instruction("place")], world)
+    no_table = dataclasses.replace(world, objects=tuple(o for o in world.objects if o.category != "table"))
+    with pytest.raises(MappingError, match="^no place named and no table in the scene$"):
+        apply_instructions(TaskState.initial(no_table), [Instruction("place", object="cube")], no_table)
+    assert TaskState.initial(held_world).holding == "cube"
