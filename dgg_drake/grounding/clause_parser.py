@@ -178,20 +178,9 @@ class _ClauseParser(_NounPhraseParser):
             and not pronoun_object
             and any(after and not _is_of_phrase(pp) for pp, after in pps)
         )
-        primary = self.assemble(
-            object_np,
-            other_nps,
-            pps,
-            mods,
-            dists,
-            verb_indices,
-            neg_indices,
-            destination_last=sense in _PLACE_SENSES or bool(ambiguous),
-            pronoun_object=pronoun_object,
-        )
-        if ambiguous:
-            # An unknown verb: the grounder tries both attachments and keeps the better grounded one.
-            self.alternative = self.assemble(
+
+        def assemble(destination_last: bool):
+            return self.assemble(
                 object_np,
                 other_nps,
                 pps,
@@ -199,9 +188,14 @@ class _ClauseParser(_NounPhraseParser):
                 dists,
                 verb_indices,
                 neg_indices,
-                destination_last=False,
+                destination_last=destination_last,
                 pronoun_object=pronoun_object,
             )
+
+        primary = assemble(sense in _PLACE_SENSES or bool(ambiguous))
+        if ambiguous:
+            # An unknown verb: the grounder tries both attachments and keeps the better grounded one.
+            self.alternative = assemble(False)
         return primary
 
     def assemble(

@@ -167,26 +167,25 @@ def rows(scene: Scene) -> list[tuple[int, ...]]:
     return scene._cache["rows"]
 
 
+def _same_group(scene: Scene, key: str, groups) -> np.ndarray:
+    """(N, N) bool, cached under `key`: [k, m] when k and m are in one of `groups(scene)` (k with itself always)."""
+    if key not in scene._cache:
+        m = np.eye(scene.count, dtype=bool)
+        for group in groups(scene):
+            index = np.asarray(group)
+            m[np.ix_(index, index)] = True
+        scene._cache[key] = m
+    return scene._cache[key]
+
+
 def row_of(scene: Scene) -> np.ndarray:
     """(N, N) bool: [k, m] when k and m stand in one row (k with itself always)."""
-    if "row_of" not in scene._cache:
-        m = np.eye(scene.count, dtype=bool)
-        for row in rows(scene):
-            index = np.asarray(row)
-            m[np.ix_(index, index)] = True
-        scene._cache["row_of"] = m
-    return scene._cache["row_of"]
+    return _same_group(scene, "row_of", rows)
 
 
 def cluster_of(scene: Scene) -> np.ndarray:
     """(N, N) bool: [k, m] when k and m stand in one spatial cluster (k with itself always)."""
-    if "cluster_of" not in scene._cache:
-        m = np.eye(scene.count, dtype=bool)
-        for cluster in spatial_clusters(scene):
-            index = np.asarray(cluster)
-            m[np.ix_(index, index)] = True
-        scene._cache["cluster_of"] = m
-    return scene._cache["cluster_of"]
+    return _same_group(scene, "cluster_of", spatial_clusters)
 
 
 def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
