@@ -4,10 +4,11 @@
 breakdown on REPORT_SAMPLES_PER_SEGMENT samples per segment (smoothness exactly; collision as the
 paper's squared penetration of the margin), a dense clearance check along the Hermite segments
 (every check_spacing of gripper travel, at most check_time_step apart, refined around the closest
-approaches, each sample in its phase's check context), the start contacts that may not get deeper,
-the joint position, velocity and acceleration limits, the distance of the end from the target and,
-carrying an object to keep upright, its tilt (UPRIGHT_TOLERANCE_DEG). Any touch (signed
-distance <= 0) is a collision, as the simulation's ClearanceMonitor counts it.
+approaches down to the bottom of each dip, each sample in its phase's check context), the start
+contacts that may not get deeper, the joint position, velocity and acceleration limits, the
+distance of the end from the target and, carrying an object to keep upright, its tilt
+(UPRIGHT_TOLERANCE_DEG). Any touch (signed distance <= 0) is a collision, as the simulation's
+ClearanceMonitor counts it.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import math
 
 import numpy as np
 from pydrake.solvers import SolutionResult
+from scipy.optimize import minimize_scalar
 
 from dgg_drake.costs import terms
 from dgg_drake.planning.cost_functions import CollisionPenaltyCost, TrajectoryCost
@@ -27,6 +29,8 @@ from dgg_drake.planning.waypoints import WaypointMap
 
 REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
+DIP_TIME_TOLERANCE = 1e-5
+"""The dense check finds the bottom of each refined clearance dip to this [s] of path time."""
 REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
 UPRIGHT_TOLERANCE_DEG = 12.0
@@ -96,15 +100,21 @@ def check_solution(
     candidates = np.flatnonzero(is_minimum & (clearances < options.collision_margin))
     candidates = candidates[np.argsort(clearances[candidates])][:REFINED_MINIMA]
     if len(candidates):
-        fine = np.concatenate(
-            [np.linspace(check_times[max(i - 1, 0)], check_times[min(i + 1, num_checks)], 10)[1:-1] for i in candidates]
+        fine = np.stack(
+            [np.linspace(check_times[max(i - 1, 0)], check_times[min(i + 1, num_checks)], 10) for i in candidates]
         )
         fine_clearances, fine_closest = contexts.min_clearances(
-            trajectory.value(fine), fine, problem, options.clearance_horizon
+            trajectory.value(fine[:, 1:-1].ravel()), fine[:, 1:-1].ravel(), problem, options.clearance_horizon
         )
-        check_times = np.concatenate([check_times, fine])
-        clearances = np.concatenate([clearances, fine_clearances])
-        closest = closest + fine_closest
+        # Then to the bottom of each dip, between the fine samples around its least one.
+        least = np.argmin(fine_clearances.reshape(len(candidates), 8), axis=1) + 1
+        bottoms = [
+            _bottom_of_dip(contexts, trajectory, problem, row[k - 1], row[k + 1], options.clearance_horizon)
+            for row, k in zip(fine, least)
+        ]
+        check_times = np.concatenate([check_times, fine[:, 1:-1].ravel(), [t for t, _, _ in bottoms]])
+        clearances = np.concatenate([clearances, fine_clearances, [c for _, c, _ in bottoms]])
+        closest = closest + fine_closest + [name for _, _, name in bottoms]
     # A pair excused at the start (touching at q0) may only leave: at no check of the start
     # phase may it be deeper than at q0 (measured: a held cube went 20 cm into the torso).
     in_start = check_times <= problem.checked_start_phase_end
@@ -202,6 +212,22 @@ def check_solution(
         tilt_excess_deg=max(excess, 0.0),
         tilts=bool(tilts),
     )
+
+
+def _bottom_of_dip(contexts: PhaseContexts, trajectory, problem, t_low, t_high, horizon) -> tuple[float, float, str]:
+    """(time [s], clearance [m], closest pair) at the least clearance between t_low and t_high,
+    by Brent's bounded search to DIP_TIME_TOLERANCE: a touch between the samples is found (a place
+    from tucked measured +2.9e-9 m at its samples and went 4.5 um into the table between two)."""
+    found = {}
+
+    def clearance(t: float) -> float:
+        values, names = contexts.min_clearances(trajectory.value([t]), np.array([t]), problem, horizon)
+        found[t] = (float(values[0]), names[0])
+        return float(values[0])
+
+    result = minimize_scalar(clearance, bounds=(t_low, t_high), method="bounded", options={"xatol": DIP_TIME_TOLERANCE})
+    t = min(found, key=lambda time: found[time][0]) if found else float(result.x)
+    return float(t), *found[t]
 
 
 def held_tilts_deg(model, problem: TrajectoryProblem, q) -> np.ndarray | None:

@@ -21,17 +21,18 @@ context per phase and checks each sample of a trajectory in the context of its p
 * "start" (the first segment): pairs already closer than the safety margin at the start
   configuration (the object just released between the fingers; a held object against the torso in
   a tucked start) are not checked, and an object whose top face lies under the hand at the start
-  (the table a cube was just picked from) has its top lowered by `support_allowance`, so the arm
-  can leave the contact but must be clear after the first segment.
+  (the table a cube was just picked from) has its top lowered by `support_allowance` less
+  SUPPORT_CLEARANCE, so the arm can leave the contact but must be clear after the first segment.
 * "approach" (the last part of a motion, and the IK goal): an object that contains the target point
   (the thing grasped) is checked against the hand shrunk, so the fingers close around it, not
   through it (holding something, it is not checked against the hand), and an object whose top
   face lies under the target (the table a cube is placed on) has its top lowered by
-  `support_allowance`: the final approach down to the table top is possible, not a sweep through it.
+  `support_allowance` less SUPPORT_CLEARANCE: the final approach down to the table top is possible,
+  not a sweep through it.
 
-The planner lowers supports by its safety margin in the contexts its constraints use (distance >=
-margin to a lowered support is distance >= 0 to the real one: touching, not penetrating) and not at
-all in the contexts of its final checks.
+The planner's constraint contexts take its safety margin as the allowance (distance >= margin to a
+lowered support is distance >= SUPPORT_CLEARANCE to the real one: near, never touching); the
+contexts of its final checks lower nothing.
 
 Collisions between the robot's fixed bodies (base, torso, head) and the objects never change during
 a plan and are filtered permanently; the arm still collides with the base, torso and head.
@@ -70,6 +71,13 @@ most this high above its top [m]: higher up the margin can be kept in full."""
 GRASP_TARGET_CLEARANCE = 0.005
 """A pick's approach keeps the hand this far [m] out of its target at the collision samples (the open
 fingers have 14.6 mm beside a 5 cm block, 6.5 mm beside a 66 mm can)."""
+SUPPORT_CLEARANCE = 0.003
+"""A support under the hand or the target is lowered by this much less than the allowance [m]:
+with the margin as the allowance, the constraints keep every link (the hand at a place or a
+release too) and a held object this far from a support's real top, never touching it. Lowered by
+the whole margin, the constraints allowed a touch: a place from tucked ended with gripper_link
+lying on the table at +2.9e-9 m at a check sample and 4.5 um into it between two (issues 12, 14).
+Below the 6 mm a placed object's bottom is released above its support (mapping.goals)."""
 PHASES = ("transit", "start", "approach")
 """The phases of a motion PlanningModel.configure can set a context up for."""
 # Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
@@ -337,7 +345,8 @@ class PlanningModel:
                 the goal configuration): the supports under the target are lowered and an object
                 containing the target is shrunk for the hand (not checked with it when holding).
             support_allowance: How far the top of a support (under the hand at the start, or
-                under the target) is lowered in the "start" and "approach" phases [m].
+                under the target) may be approached in the "start" and "approach" phases [m]: it is
+                lowered by this less SUPPORT_CLEARANCE (not at all if that is <= 0).
             self_collision: False leaves the robot's links out against each other (the held
                 object still counts against the arm): the optimiser's constraints leave them to
                 the dense check, which keeps them (is_self_pair tells them apart).
@@ -388,6 +397,8 @@ class PlanningModel:
                 points.append((world.object(holding).position, SUPPORT_REACH))
         if phase == "approach" and target_position is not None:
             points.append((np.asarray(target_position, dtype=float), SUPPORT_REACH))
+        # A support is lowered by less than the allowance: SUPPORT_CLEARANCE of its top stays.
+        lowering = max(support_allowance - SUPPORT_CLEARANCE, 0.0)
         grasp_targets, supports, copied = [], [], []
         for obj in world.objects:
             size = np.asarray(obj.size, dtype=float)
@@ -404,10 +415,10 @@ class PlanningModel:
                     # side keeps the hand GRASP_TARGET_CLEARANCE out of the real one at the samples.
                     shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, 0.0)
                     size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
-            elif size[2] > support_allowance and any(_supports(obj, p, reach) for p, reach in points):
+            elif size[2] > lowering and any(_supports(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
-                size = size - np.array([0.0, 0.0, support_allowance])
-                shift = X_WO.rotation().matrix()[:, 2] * (0.5 * support_allowance)
+                size = size - np.array([0.0, 0.0, lowering])
+                shift = X_WO.rotation().matrix()[:, 2] * (0.5 * lowering)
                 X_WO = RigidTransform(X_WO.rotation(), X_WO.translation() - shift)
                 if len(copied) < len(self._support_copies):
                     # The hand and the held object see the lowered copy, the rest the real box.

@@ -22,7 +22,7 @@ How one plan is made, and where each part lives:
    up-vector weight UPRIGHT_GROWTH times larger, and such a plan wins only if no start keeps it
    upright (a plan then still passes: the bound chooses among plans, it never leaves the arm still). With
    stop_at_first_success the first guess that passes every check wins, else the best (feasible,
-   converged, least violation, cheapest).
+   then only leaning, converged, least violation, cheapest; `preference`).
 4. A folded arm at rest (tucked, say) plans through an unfold waypoint (planning.unfold), the
    direct problem being the fallback, after one quick direct try with an empty hand; the other
    way round from any other start far from the ready pose.
@@ -60,7 +60,7 @@ from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, S
 from dgg_drake.planning.phases import PhaseContexts
 from dgg_drake.planning.problem import TERM_SCALES, TrajectoryProblem
 from dgg_drake.planning.program import build_program
-from dgg_drake.planning.results import PlanResult, StartReport
+from dgg_drake.planning.results import DenseCheck, PlanResult, StartReport
 from dgg_drake.planning.timing import retime_to_limits
 from dgg_drake.planning.trajectory import HermiteTrajectory
 from dgg_drake.planning.unfold import may_unfold, plan_through_waypoint
@@ -359,13 +359,13 @@ class MotionPlanner:
                         margin=start_problem.margin + MARGIN_GROWTH,
                         collision_weight=10.0 * start_problem.collision_weight,
                     )
-                # The supports' allowance follows the margin (touching stays legal).
+                # The supports' allowance follows the margin (SUPPORT_CLEARANCE of them stays).
                 self.contexts.configure(
                     world, q0, problem.holding, problem.target, start_problem.margin, self_collision
                 )
                 previous = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
                 x_new, evaluation_new = self._solve(start_problem, knot_times, q0, v0, previous)
-                if evaluation_new.violation <= evaluation.violation:
+                if standing(evaluation_new) <= standing(evaluation):
                     x, evaluation = x_new, evaluation_new
             if rounds:
                 self.contexts.configure(
@@ -381,8 +381,7 @@ class MotionPlanner:
                     rounds,
                 )
             )
-            # Feasible (by the numbers) first, then converged, then least violation, then cost.
-            key = (not evaluation.feasible, not evaluation.solver_success, evaluation.violation, evaluation.total)
+            key = preference(evaluation)
             if best_key is None or key < best_key:
                 best, best_key = (name, x, evaluation, rounds), key
             # A feasible plan ends the search (a replan must be quick; the solver status only
@@ -422,6 +421,21 @@ class MotionPlanner:
         if retimed is None:
             return slowed_for_speed_limit(self.model, trajectory, H, v0)[0], start_phase_end
         return retimed.trajectory, float(np.interp(start_phase_end, *retimed.path_times))
+
+
+def standing(evaluation: DenseCheck) -> tuple:
+    """How good a checked solution is, best first: feasible, then one that only leans (it may
+    still win: the upright bound chooses among plans), then the least violation. Violations of
+    different kinds are not compared: a lean of 39 deg (0.68 rad) must not lose to a held object
+    10 cm in the torso (0.10 m), as it did from tucked holding a bottle (benchmark seed 14,
+    episode 51: every plan failed and the arm never moved)."""
+    return (not evaluation.feasible, not evaluation.feasible_but_tilt, evaluation.violation)
+
+
+def preference(evaluation: DenseCheck) -> tuple:
+    """The sort key of the starts' solutions, best first: by `standing`'s classes, then converged,
+    then least violation, then cost."""
+    return (*standing(evaluation)[:2], not evaluation.solver_success, evaluation.violation, evaluation.total)
 
 
 def _checked_vector(value, name: str) -> np.ndarray:

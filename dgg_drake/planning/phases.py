@@ -4,11 +4,11 @@ A motion has three phases (model.PHASES): "start" (the first segment, longer whi
 leaves an object the hand straddles), "approach" (the last approach_fraction of the duration) and
 "transit" between. `PhaseContexts.configure` sets up, for one plan:
 
-* the constraint contexts, where supports are lowered by the margin (distance >= margin to a
-  lowered support is distance >= 0 to the real one: touching, not penetrating), and the robot's
-  links are left out against each other in the start and transit phases (the dense check keeps
-  them; a plan that fails there re-solves with them, `self_collision`); the approach context,
-  which the goal IK uses too, always keeps them;
+* the constraint contexts, where supports are lowered by the margin less model.SUPPORT_CLEARANCE
+  (distance >= margin to a lowered support is distance >= SUPPORT_CLEARANCE to the real one: near,
+  never touching), and the robot's links are left out against each other in the start and
+  transit phases (the dense check keeps them; a plan that fails there re-solves with them,
+  `self_collision`); the approach context, which the goal IK uses too, always keeps them;
 * the check contexts, with the real geometry, which excuse only the pairs already touching at the
   start (CHECKED_START_CONTACT_DISTANCE), and the object between the fingers within the margin.
 
