@@ -78,6 +78,9 @@ release too) and a held object this far from a support's real top, never touchin
 the whole margin, the constraints allowed a touch: a place from tucked ended with gripper_link
 lying on the table at +2.9e-9 m at a check sample and 4.5 um into it between two (issues 12, 14).
 Below the 6 mm a placed object's bottom is released above its support (mapping.goals)."""
+STRADDLED_CORE_GAP = 0.001
+"""A straddled object's core (configure's straddled_core) is this much farther than the margin from
+the hand at the start [m], so the hand starts clear of the constraint."""
 PHASES = ("transit", "start", "approach")
 """The phases of a motion PlanningModel.configure can set a context up for."""
 # Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
@@ -324,6 +327,7 @@ class PlanningModel:
         support_allowance: float = 0.0,
         straddled: tuple[str, ...] = (),
         straddled_margin: float | None = None,
+        straddled_core: bool = False,
         self_collision: bool = True,
     ) -> SceneConfiguration:
         """Puts the scene of `world` into `context` for one phase of one plan (module docstring).
@@ -339,6 +343,11 @@ class PlanningModel:
             straddled, straddled_margin: Objects whose pairs are start contacts when closer than
                 straddled_margin (if given) instead of `margin` (the object between the fingers
                 at a release, for checks that otherwise excuse only real contacts).
+            straddled_core: In the "start" phase, instead of excusing the hand's pairs with a
+                straddled object, shrink that object (for every link) to the core the hand at q0
+                is margin + STRADDLED_CORE_GAP from: the hand may slide out along the object, not
+                cut through it (its hand pairs within the margin of the real box are still
+                reported in start_contacts, which phases.phase_times reads).
             phase: One of PHASES. "transit": every object counts in full. "start" (the first part
                 of a motion): also the supports under the hand at q0 are lowered and the pairs
                 closer than `margin` at q0 are not checked. "approach" (the end of a motion, and
@@ -429,6 +438,11 @@ class PlanningModel:
             self._set_shape(context, self._object_geometry[obj.name], size, X_WO)
         for copy in self._support_copies[len(copied) :]:
             self._set_shape(context, copy, [_IDLE_HELD_SIZE] * 3, _IDLE_SUPPORT_POSE)
+        cored = []
+        if phase == "start" and straddled_core:
+            for name in straddled:
+                if name != holding:
+                    cored += self._shrink_to_core(context, world.object(name), q0, margin)
 
         # SceneGraph forgets a geometry's collision filters when its shape changes, so every
         # filter is (re)declared here, on top of the model's.
@@ -478,6 +492,7 @@ class PlanningModel:
                     start_contacts.append(f"{name_a}|{name_b}")
             if start_contacts:
                 context.filter_ids.append(manager.ApplyTransient(declaration))
+            start_contacts += [pair for pair in cored if pair not in start_contacts]
         return SceneConfiguration(
             holding=holding,
             X_GO=X_GO,
@@ -485,6 +500,23 @@ class PlanningModel:
             lowered_supports=tuple(supports),
             start_contacts=tuple(sorted(start_contacts)),
         )
+
+    def _shrink_to_core(self, context: PlanningContext, obj: WorldObject, q0, margin: float) -> list[str]:
+        """Shrinks the straddled `obj` in `context` to the core the hand at q0 is margin +
+        STRADDLED_CORE_GAP from; returns its hand pairs within the margin of the real box ([] and
+        the real box if none)."""
+        geometry = self._object_geometry[obj.name]
+        self._set_shape(context, geometry, obj.size, obj.X_WO)
+        pairs = [
+            pair
+            for pair in self._query(context, q0).ComputeSignedDistancePairwiseClosestPoints(margin)
+            if geometry in (pair.id_A, pair.id_B) and ({pair.id_A, pair.id_B} & self._hand_geometry)
+        ]
+        if not pairs:
+            return []
+        shrink = margin - min(pair.distance for pair in pairs) + STRADDLED_CORE_GAP
+        self._set_shape(context, geometry, np.maximum(np.asarray(obj.size) - 2.0 * shrink, _IDLE_HELD_SIZE), obj.X_WO)
+        return [f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}" for pair in pairs]
 
     def involves_hand(self, pair: str) -> bool:
         """Whether a pair name "A|B" has gripper_link or a finger in it."""

@@ -8,9 +8,12 @@ leaves an object the hand straddles), "approach" (the last approach_fraction of 
   (distance >= margin to a lowered support is distance >= SUPPORT_CLEARANCE to the real one: near,
   never touching), and the robot's links are left out against each other in the start and
   transit phases (the dense check keeps them; a plan that fails there re-solves with them,
-  `self_collision`); the approach context, which the goal IK uses too, always keeps them;
+  `self_collision`); the approach context, which the goal IK uses too, always keeps them; in the
+  start context an object the hand straddles (straddled_objects) is shrunk to the core the hand is
+  clear of, not excused, so the hand slides out of it rather than cutting through it;
 * the check contexts, with the real geometry, which excuse only the pairs already touching at the
-  start (CHECKED_START_CONTACT_DISTANCE), and the object between the fingers within the margin.
+  start (CHECKED_START_CONTACT_DISTANCE), and the object between the fingers within the margin;
+  an excused pair may not get deeper than it was (start_contact_deepening).
 
 `contexts_at` gives each sample time the context of its phase; `min_clearances` and
 `start_contact_deepening` are the dense checks' distance queries.
@@ -44,6 +47,7 @@ class PhaseContexts:
 
     def __init__(self, model: PlanningModel, options: PlannerOptions):
         self.model, self.options = model, options
+        self._straddled, self._margin = (), options.collision_margin  # set by configure
         self.constraint = {phase: model.create_context() for phase in PHASES}
         self.check = {phase: model.create_context() for phase in PHASES}
 
@@ -55,6 +59,7 @@ class PhaseContexts:
     def configure(self, world, q0, holding, target, margin: float, self_collision: bool = False) -> SceneConfiguration:
         """Configures every context for this plan; returns the scene's summary."""
         straddled = self.straddled_objects(world, q0)
+        self._straddled, self._margin = straddled, margin
         configured = {}
         for phase in PHASES:
             configured[phase] = self.model.configure(
@@ -66,6 +71,8 @@ class PhaseContexts:
                 margin,
                 phase=phase,
                 support_allowance=margin,
+                straddled=straddled,
+                straddled_core=True,
                 self_collision=self_collision or phase == "approach",
             )
             if phase == "transit":
@@ -151,19 +158,32 @@ class PhaseContexts:
 
     def start_contact_deepening(self, q0, q) -> list[tuple[float, str]] | None:
         """Per row of q, (how much deeper than at q0 the deepest excused start contact is [m],
-        its pair), or None when no pair touches at q0. Measured in the transit check context,
-        where nothing is excused."""
+        its pair), or None when no pair is excused at q0. Measured in the transit check context,
+        where nothing is excused.
+
+        The excused pairs are those touching at q0 (CHECKED_START_CONTACT_DISTANCE) and those of
+        an object the hand straddles within the margin (as the start check context excuses them).
+        An excused pair may only leave: it may come no deeper than min(its distance at q0, 0) +
+        CONTACT_DEEPENING_TOLERANCE, the hand's pairs too. So the hand may touch the object it lets
+        go of or was about to grasp while that object stays between the fingers, and a finger
+        moving sideways cuts into it only as far as that tolerance (issue 17: from random_1 a
+        finger of move_around_obstacle_guided cut 3 cm into the block it had straddled)."""
         context = self.check["transit"]
         horizon = CHECKED_START_CONTACT_DISTANCE
-        at_start = self.model.signed_distances(context, q0[None], horizon, with_gradients=False)
-        start = dict(zip(at_start.names, at_start.distances))
+        straddled = {f"object_{name}" for name in self._straddled}
+        widest = max(horizon, self._margin) if straddled else horizon
+        at_start = self.model.signed_distances(context, q0[None], widest, with_gradients=False)
+        start = {
+            name: distance
+            for name, distance in zip(at_start.names, at_start.distances)
+            if distance < horizon or any(part in straddled for part in name.split("|"))
+        }
         if not start or len(q) == 0:
             return None if not start else []
         pairs = self.model.signed_distances(context, q, horizon, with_gradients=False)
         worst = [(0.0, "")] * len(q)
         for row, name, distance in zip(pairs.sample_index, pairs.names, pairs.distances):
-            # The hand may close on what it grasps and brush what it lets go of or lifts off.
-            if name in start and not self.model.involves_hand(name):
+            if name in start:
                 deeper = min(start[name], 0.0) - distance - CONTACT_DEEPENING_TOLERANCE
                 if deeper > worst[row][0]:
                     worst[row] = (float(deeper), name)
