@@ -437,10 +437,72 @@ def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
     return out
 
 
+_VIEW_SYNONYMS = {
+    ("from", "the", "robot", "'s", "side"): ("from", "your", "side"),
+    ("from", "the", "robot", "'s", "perspective"): ("from", "your", "perspective"),
+    ("as", "seen", "from", "me"): ("from", "my", "point", "of", "view"),
+    ("as", "seen", "by", "me"): ("from", "my", "point", "of", "view"),
+    ("seen", "from", "me"): ("from", "my", "point", "of", "view"),
+    ("as", "seen", "from", "you"): ("from", "your", "point", "of", "view"),
+    ("as", "seen", "by", "you"): ("from", "your", "point", "of", "view"),
+    ("seen", "from", "you"): ("from", "your", "point", "of", "view"),
+}
+"""Whose view, said in other words: the view phrase the parser knows."""
+_RESTATED_RELATIONS = {
+    ("left",): ("left",),
+    ("right",): ("right",),
+    ("in", "front"): ("front",),
+    ("front",): ("front",),
+    ("behind",): ("behind",),
+    ("to", "the", "left"): ("left",),
+    ("to", "the", "right"): ("right",),
+    ("on", "the", "left"): ("left",),
+    ("on", "the", "right"): ("right",),
+}
+"""The relation word said again before a view phrase (", left from where I'm standing"), and the
+words of the relation it restates ("left" of "to the left of", "front" of "in front of")."""
+
+
+def _restated_view(tokens: list[str]) -> list[str]:
+    """An afterthought that says a relation again with whose view it is, as the view alone:
+    "ten cm to the left of the cup, left from where I'm standing" -> "... the cup, from where I'm
+    standing"; "in front of the box, in front from my side" -> "..., from my side". The restated
+    words go only when the sentence said that relation (or its superlative, "leftmost") before
+    them, so "..., left of the cup from my side" keeps its words."""
+    if "," not in tokens or _VIEW_FIRST_WORDS.isdisjoint(tokens) and "seen" not in tokens:
+        return tokens
+    out = list(tokens)
+    for k in range(len(out)):
+        for said, view in _VIEW_SYNONYMS.items():
+            if tuple(out[k : k + len(said)]) == said:
+                out[k : k + len(said)] = view
+    views = (*_SPEAKER_VIEW, *_ROBOT_VIEW)
+    for k in range(len(out) - 1, 0, -1):
+        if out[k] != ",":
+            continue
+        for restated, relation_words in _RESTATED_RELATIONS.items():
+            after = k + 1 + len(restated)
+            if tuple(out[k + 1 : after]) != restated or not any(tuple(out[after : after + len(v)]) == v for v in views):
+                continue
+            before = out[:k]
+            word = relation_words[-1]
+            if any(
+                tuple(before[j : j + len(relation_words)]) == relation_words
+                and before[j + len(relation_words) : j + len(relation_words) + 1] in (["of"], ["side"])
+                or before[j] == f"{word}most"
+                or word == "behind" == before[j]
+                for j in range(len(before))
+            ):
+                del out[k + 1 : after]
+                break
+    return out
+
+
 def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
+    tokens = _restated_view(tokens)
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):

@@ -157,6 +157,16 @@ class _NounPhraseParser:
             return j + 1 - k  # "from my right" ("... of the back row": counted in the row)
         return 0
 
+    @staticmethod
+    def counts_from_a_side(sel_node: PhraseNode) -> bool:
+        """Whether a selector before the noun counts from a side ("leftmost", "third", "top"), so a
+        view phrase after the noun says whose side; a size or "only" has no side ("the big box, from
+        my side": the view is the relation's)."""
+        return any(
+            w.endswith("most") or w in _SIDE_WORDS or w in ("top", "bottom") or t == "ORD"
+            for w, t in zip(sel_node.words, sel_node.tags)
+        )
+
     def row_follows(self, k: int) -> bool:
         """A row noun phrase at cursor + k ("row", "the row", "the front row")."""
         return any(self.word(k + j) in lexicon.ROW_NOUNS for j in range(3))
@@ -191,7 +201,7 @@ class _NounPhraseParser:
             ):
                 # "the closest block to me"
                 self._take_anchor(1, sel_extra, sel_children)
-        if sel_node is not None or sel_extra:
+        if sel_extra or (sel_node is not None and self.counts_from_a_side(sel_node)):
             sel_extra.extend(self.take(self.view_length()))  # "the leftmost cup from your point of view"
         if sel_extra or sel_children:
             if sel_node is not None:
