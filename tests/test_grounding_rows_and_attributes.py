@@ -45,12 +45,41 @@ def pick(grounder, text, world):
 
 
 # ------------------------------------------------------------------------------------ geometry
-def test_rows_are_the_lines_of_four_or_more_objects_and_are_noun_phrase_groundings(make_world):
+def test_rows_are_the_lines_of_three_or_more_objects_and_are_noun_phrase_groundings(make_world):
     scene = Scene.from_world(two_rows(make_world))
     found = {tuple(scene.names[i] for i in row) for row in rows(scene)}
     assert found == {tuple(f"near_{k}" for k in range(1, 6)), tuple(f"far_{k}" for k in range(1, 6))}
     sets = {g.names for g in np_candidates(scene) if isinstance(g, ObjectSet)}
     assert found <= sets
+
+
+def rows_of_three(make_world):
+    """Two rows of three blocks, a near one (x = 0.62) and a far one (x = 0.9), colours mixed, and a
+    stray green block off to the robot's right that is in no row."""
+    ys = [0.25, 0.1, -0.05]
+    objects = [(f"near_{k + 1}", "block", c, (0.62, y)) for k, (c, y) in enumerate(zip(["blue", "red", "blue"], ys))]
+    objects += [(f"far_{k + 1}", "block", c, (0.9, y)) for k, (c, y) in enumerate(zip(["red", "blue", "red"], ys))]
+    objects += [("green_1", "block", "green", (0.75, -0.35))]
+    return make_world(objects)
+
+
+def test_three_in_a_line_are_a_row(make_world):
+    scene = Scene.from_world(rows_of_three(make_world))
+    found = {tuple(scene.names[i] for i in row) for row in rows(scene)}
+    assert found == {("near_1", "near_2", "near_3"), ("far_1", "far_2", "far_3")}
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("pick up the middle block of the row closest to you", "near_2"),
+        ("grab the block in the middle of the row nearest me", "far_2"),
+        ("take the red one in the row that's closer to you", "near_2"),
+    ],
+)
+def test_a_row_of_three_is_talked_about_by_its_row(grounder, make_world, text, expected):
+    # Before, rows needed four objects: "row" matched nothing and the command was refused.
+    assert pick(grounder, text, rows_of_three(make_world)) == expected
 
 
 def test_a_row_is_selected_among_the_rows_by_its_centre(make_world):

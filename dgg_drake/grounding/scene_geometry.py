@@ -126,7 +126,7 @@ def spatial_clusters(scene: Scene) -> list[tuple[int, ...]]:
     return scene._cache["clusters"]
 
 
-ROW_MIN_MEMBERS = 4
+ROW_MIN_MEMBERS = 3
 """A row is at least this many movable objects standing in a line."""
 ROW_DEPTH_M = 0.035
 """Objects of one row are at most this far from the next along the row's normal (single linkage) [m]."""
