@@ -431,6 +431,10 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
 TIE_M = 0.01
 """Objects whose positions along a selector's axis (or distances to its anchor), or rows whose
 centres, differ by at most this much are tied [m]."""
+CLEAR_MARGIN_M = {"rank": 0.03}
+"""A selector of this kind singles an object out clearly when the next object of its description
+is this far from it along the selector's axis [m] (the margins the corpus writer keeps,
+corpus.selecting._select_margin_ok)."""
 SIZE_TIE_FRACTION = 0.2
 """Objects whose volumes (heights) differ by at most this fraction are tied for a size rank (the
 corpus only says a size rank that clears it)."""
@@ -505,6 +509,14 @@ def select_satisfaction(
     # (Shared here too, an unowned "leftmost" read partly as the robot's front picked either of two
     # blocks standing level.)
     rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
-    tied = (comparison & (np.abs(value[None, :] - value[:, None]) <= TIE_M)).sum(axis=1) > 1
+    apart = np.abs(value[None, :] - value[:, None])
+    tied = (comparison & (apart <= TIE_M)).sum(axis=1) > 1
     satisfied = (rank == target) & (size >= target) & ~tied
-    return satisfied, np.exp(-np.abs(rank - target))
+    # How clearly k stands apart from the next of its description along the selector's axis: a
+    # rank that holds by 2 cm is not what a person sees (the corpus says a selector only with
+    # CLEAR_MARGIN_M to spare), so the graded fit falls with the gap below that margin.
+    graded = np.exp(-np.abs(rank - target))
+    if select.kind in CLEAR_MARGIN_M:
+        gap = np.where(comparison & ~np.eye(scene.count, dtype=bool), apart, np.inf).min(axis=1)
+        graded = np.where(rank == target, graded * np.clip(gap / CLEAR_MARGIN_M[select.kind], 0.0, 1.0), graded)
+    return satisfied, graded
