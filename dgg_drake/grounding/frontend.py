@@ -244,7 +244,7 @@ class FrontEnd:
         if len(commands) > 1:
             commands = discourse.merge_topic_sentences(commands, self._tag)
         commands = [
-            self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
+            self._with_article(self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting))
             for index, sentence in enumerate(commands)
         ]
         if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
@@ -258,6 +258,13 @@ class FrontEnd:
         normalized = " . ".join(" ".join(s) for s in commands)
         context_said = (*(" ".join(s) for s in context), *remarks)
         return Reading(text, normalized, tuple(corrections), context_said, refusal)
+
+    def _with_article(self, sentence: list[str]) -> list[str]:
+        """A command that starts with a bare object noun ("bottle", "book please", "mug, slowly") as
+        the noun phrase the parser reads ("the bottle"): a terse request names the object alone."""
+        if sentence and sentence[0] in self._category_words and (len(sentence) == 1 or sentence[1] in (",", "please")):
+            return ["the", *sentence]
+        return sentence
 
     def _tags(self, tokens: list[str]) -> list[str]:
         return chatter.with_command_verbs(tokens, discourse.tags_of(self._tag, tokens))
@@ -461,6 +468,8 @@ class FrontEnd:
                 problem = numbers.distance_problem(value, unit)
                 if problem and not refusal:
                     refusal = f"distance '{said}' {problem}"
+                if out and out[-1] == "by":
+                    out.pop()  # "raise it by 3 cm": the distance itself
                 out.extend((numbers.format_number(value) if math.isfinite(value) else tokens[start], unit))
                 i = end + 1
                 continue

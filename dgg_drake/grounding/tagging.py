@@ -122,6 +122,8 @@ class Tagger:
         out = []
         for i, word in enumerate(tokens):
             tag = lexicon.CLOSED_CLASS_TAGS.get(word) or perceptron.tagdict.get(word)
+            if word == "little" and i and tokens[i - 1] in _SIZE_DETERMINERS:
+                tag = "JJ"  # "the little red one" is a size, "a little" an amount
             if not tag and _is_numeral(word):
                 tag = "CD"  # "25", "1.5": every numeral is a number, seen in training or not
             if not tag:
@@ -176,6 +178,10 @@ class Tagger:
         tagger._known_words = frozenset(str(w) for w in data["known_words"])
         tagger._trained = True
         return tagger
+
+
+_SIZE_DETERMINERS = frozenset({"the", "that", "this", "my", "your", "those", "these"})
+"""Determiners after which "little" is the size ("the little cup"), not the amount of "a little"."""
 
 
 def _pseudo_word(rng: random.Random, tag: str) -> str:
