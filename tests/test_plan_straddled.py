@@ -105,3 +105,21 @@ def test_the_constraints_keep_the_straddled_block_as_a_core_the_hand_slides_out_
     assert block_distance(moved_hand(planner, q0, 0.03 * R_WG[:, 1])) < 0.0
     for fraction in (0.25, 0.5, 1.0):
         assert block_distance(moved_hand(planner, q0, -0.08 * fraction * R_WG[:, 0])) >= margin - 1e-3
+
+
+def test_the_dense_check_lets_the_hand_touch_the_block_it_grasps_but_not_cut_into_it(at_the_grasp):
+    from dgg_drake.planning.model import GRASP_TOUCH
+
+    planner, world, q0 = at_the_grasp
+    model = planner.model
+    block = world.object("block")
+    touching = {}
+    for phase in ("approach", "transit"):
+        context = model.create_context()
+        model.configure(context, world, q0, None, block.position, 0.002, phase=phase)
+        pairs = model.signed_distances(context, q0[None], 0.1, with_gradients=False)
+        touching[phase] = min(d for name, d in zip(pairs.names, pairs.distances) if "object_block" in name)
+    # In the approach phase the grasp target is GRASP_TOUCH smaller (a touch passes), elsewhere not.
+    # (at least that much farther from the hand; a little more where the closest feature is an edge)
+    assert GRASP_TOUCH - 1e-9 <= touching["approach"] - touching["transit"] <= np.sqrt(3) * GRASP_TOUCH
+    assert 0.0 < GRASP_TOUCH <= 0.001

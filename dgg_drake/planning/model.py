@@ -81,6 +81,10 @@ Below the 6 mm a placed object's bottom is released above its support (mapping.g
 STRADDLED_CORE_GAP = 0.001
 """A straddled object's core (configure's straddled_core) is this much farther than the margin from
 the hand at the start [m], so the hand starts clear of the constraint."""
+GRASP_TOUCH = 0.001
+"""The dense checks let the hand touch the object a pick grasps, at the end of the motion, this
+deep [m]: the hand may touch what it grasps (pick_yellow_between_blue from ready ended with a
+finger 0.1 mm into the block between two others, and every plan of the pick failed)."""
 PHASES = ("transit", "start", "approach")
 """The phases of a motion PlanningModel.configure can set a context up for."""
 # Where the held-object box sits when nothing is held: a 1 mm cube inside gripper_link's palm box
@@ -422,7 +426,9 @@ class PlanningModel:
                     # A pick: the fingers close around the object, never through it (with objects
                     # as bodies a finger swept through it pushes it away). Its box shrunk on every
                     # side keeps the hand GRASP_TARGET_CLEARANCE out of the real one at the samples.
-                    shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, 0.0)
+                    # With no allowance (the dense checks) it is shrunk by GRASP_TOUCH: touching
+                    # what it grasps is allowed, cutting into it is not.
+                    shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, GRASP_TOUCH)
                     size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
             elif size[2] > lowering and any(_supports(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
