@@ -9,12 +9,15 @@ failed run or a full disk leaves an existing output as it was, byte for byte. `S
 the several outputs of one run back until all of them are written; `replace_directory` replaces a
 whole directory (a trained model) or nothing.
 
-All problems are raised as `OutputError` (a ValueError) with one line naming the path.
+All problems found before the work are raised as `OutputError` (a ValueError) with one line naming
+the path. A write that fails later (a full disk: a stream's `write` names no file) is re-raised as an
+OSError whose `filename` is the output it stopped, so the command's message can name it.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import shutil
 import stat
@@ -110,6 +113,21 @@ def check_output_dir(path: str | Path, flag: str, inputs: Iterable[str | Path] =
     return path
 
 
+WRITE_ERRORS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EROFS})
+"""The errors of writing to a file (a full disk, a quota, a file too large, a failing or read-only
+device): a stream's `write` raises them without the file's name, which these helpers add back."""
+
+
+def _naming(error: BaseException, path: Path) -> BaseException:
+    """`error` with `path` as its file name if it is a write error that names no file (so the
+    command's one-line message can say which output failed), else `error` itself."""
+    if isinstance(error, OSError) and error.filename is None and error.errno in WRITE_ERRORS:
+        named = OSError(error.errno, error.strerror, str(path))
+        named.__cause__ = error
+        return named
+    return error
+
+
 def _temporary_sibling(path: Path) -> Path:
     """A new empty file beside `path` whose name keeps `path`'s suffix (writers pick formats by it)."""
     descriptor, name = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
@@ -134,8 +152,11 @@ def atomic_path(path: str | Path):
     try:
         yield temporary
         _move_into_place(temporary, path)
-    except BaseException:
+    except BaseException as error:
         temporary.unlink(missing_ok=True)
+        named = _naming(error, path)
+        if named is not error:
+            raise named from error
         raise
 
 
@@ -194,14 +215,29 @@ class StagedOutputs:
     def __enter__(self) -> StagedOutputs:
         return self
 
+    def _last_written(self) -> Path | None:
+        """The output whose temporary was written last (the one a full disk stopped), if any."""
+        written = []
+        for path, temporary in self._files:
+            if temporary.exists():
+                written.append((temporary.stat().st_mtime_ns, path))
+        for path, temporary in self._directories:
+            times = [p.stat().st_mtime_ns for p in (temporary, *temporary.iterdir())] if temporary.exists() else []
+            written += [(max(times), path)] if times else []
+        return max(written, key=lambda pair: pair[0])[1] if written else None
+
     def __exit__(self, kind, value, tb) -> None:
         if kind is None:
             try:
                 self.commit()
             finally:
                 self.discard()
-        else:
-            self.discard()
+            return
+        last = self._last_written() if isinstance(value, OSError) else None
+        self.discard()
+        named = _naming(value, last) if last is not None else value
+        if named is not value:
+            raise named from value
 
 
 def replace_directory(path: str | Path, fill: Callable[[Path], None]) -> None:
@@ -216,7 +252,13 @@ def replace_directory(path: str | Path, fill: Callable[[Path], None]) -> None:
     parent = path.resolve().parent
     staging = Path(tempfile.mkdtemp(dir=parent, prefix=f".{path.name}.", suffix=".tmp"))
     try:
-        fill(staging)
+        try:
+            fill(staging)
+        except OSError as error:
+            named = _naming(error, path)
+            if named is not error:
+                raise named from error
+            raise
         os.chmod(staging, _default_mode(directory=True))
         if path.exists():
             old = Path(tempfile.mkdtemp(dir=parent, prefix=f".{path.name}.", suffix=".old"))

@@ -60,7 +60,7 @@ MAX_DURATION = 3600.0
 def check_duration(value: float, path: str = "duration") -> float:
     """`value` if it is a finite number of seconds in (0, MAX_DURATION]; ScenarioError otherwise."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ScenarioError(f"{path}: expected a finite number of seconds, got {value!r}")
+        raise ScenarioError(f"{path}: expected a finite number of seconds, got {quote(value)}")
     if not 0 < value <= MAX_DURATION:
         raise ScenarioError(f"{path}: must be in (0, {MAX_DURATION:g}] seconds, got {value:g}")
     return float(value)
@@ -270,9 +270,9 @@ def _validate(s: Scenario) -> None:
     if not low <= s.robot.torso_lift <= high:
         raise ScenarioError(f"robot.torso_lift: must be in [{low}, {high}] m, got {s.robot.torso_lift}")
     for joint, value in s.robot.initial_positions.items():
-        jpath = f"robot.initial_positions.{joint}"
+        jpath = f"robot.initial_positions.{joint if len(joint) <= QUOTE_LIMIT else joint[:QUOTE_LIMIT] + '...'}"
         if joint not in ARM_JOINT_NAMES:
-            raise ScenarioError(f"unknown joint {joint!r} in {jpath}; accepted: {', '.join(ARM_JOINT_NAMES)}")
+            raise ScenarioError(f"unknown joint {quote(joint)} in {jpath}; accepted: {', '.join(ARM_JOINT_NAMES)}")
         if joint in ARM_POSITION_LIMITS:
             low, high = ARM_POSITION_LIMITS[joint]
             if not low <= value <= high:
@@ -285,41 +285,40 @@ def _validate(s: Scenario) -> None:
         if not obj.name.strip():
             raise ScenarioError(f"{path}.name: must not be empty")
         if obj.name in seen:
-            raise ScenarioError(f"{path}.name: {obj.name!r} is already the name of objects[{seen[obj.name]}]")
+            raise ScenarioError(f"{path}.name: {quote(obj.name)} is already the name of objects[{seen[obj.name]}]")
         seen[obj.name] = i
         obj.color = COLOR_ALIASES.get(obj.color, obj.color)
         if obj.color not in COLORS:
             raise ScenarioError(
-                f"unknown object colour {obj.color!r} in {path}.color; expected one of: {', '.join(COLORS)}"
+                f"unknown object colour {quote(obj.color)} in {path}.color; expected one of: {', '.join(COLORS)}"
             )
         if obj.category not in CATEGORIES:
             raise ScenarioError(
-                f"unknown object category {obj.category!r} in {path}.category; expected one of: {', '.join(CATEGORIES)}"
+                f"unknown object category {quote(obj.category)} in {path}.category; "
+                f"expected one of: {', '.join(CATEGORIES)}"
             )
         _check_vector(obj.size, f"{path}.size")
         if min(obj.size) <= 0:
             raise ScenarioError(f"{path}.size: every extent must be > 0 m, got {obj.size}")
         if obj.shape is not None and obj.shape not in BODY_SHAPES:
             raise ScenarioError(
-                f"unknown shape {obj.shape!r} in {path}.shape; expected one of: {', '.join(BODY_SHAPES)} "
+                f"unknown shape {quote(obj.shape)} in {path}.shape; expected one of: {', '.join(BODY_SHAPES)} "
                 "(or leave it out for the category's)"
             )
         _check_pose(obj.pose, f"{path}.pose")
         if obj.mass is not None and not obj.mass > 0:
             raise ScenarioError(f"{path}.mass: must be > 0 kg (or left out for the category's), got {obj.mass:g}")
         if obj.fixed and obj.name == s.robot.holding:
-            raise ScenarioError(f"{path}.fixed: {obj.name!r} is fixed in place, so robot.holding cannot name it")
+            raise ScenarioError(f"{path}.fixed: {quote(obj.name)} is fixed in place, so robot.holding cannot name it")
         if obj.name != s.robot.holding:
             depth = _base_overlap_depth(obj, s.robot.base_pose)
             if depth > OVERLAP_TOLERANCE:
                 raise ScenarioError(
-                    f"{path} ({obj.name!r}) overlaps the robot's base by {depth * 1000:.1f} mm; move "
+                    f"{path} ({quote(obj.name)}) overlaps the robot's base by {depth * 1000:.1f} mm; move "
                     f"{path}.pose away from robot.base_pose"
                 )
     if s.robot.holding is not None and s.robot.holding not in seen:
-        raise ScenarioError(
-            f"robot.holding: {s.robot.holding!r} names no object; objects are: {', '.join(seen) or '(none)'}"
-        )
+        raise ScenarioError(f"robot.holding: {quote(s.robot.holding)} names no object; objects are: {_listed(seen)}")
     _check_physical_scene(s)
 
     previous = -math.inf
@@ -343,7 +342,7 @@ def _validate(s: Scenario) -> None:
 
     def check_name(name, path):
         if name is not None and name not in seen:
-            raise ScenarioError(f"{path}: {name!r} names no object; objects are: {', '.join(seen) or '(none)'}")
+            raise ScenarioError(f"{path}: {quote(name)} names no object; objects are: {_listed(seen)}")
 
     if e.pick is not None:
         check_name(e.pick.object, "expect.pick.object")
@@ -354,7 +353,7 @@ def _validate(s: Scenario) -> None:
         for key, name, wanted in (("inside", e.place.inside, True), ("on", e.place.on, False)):
             if name is not None and _is_container(s.objects[seen[name]]) != wanted:
                 raise ScenarioError(
-                    f"expect.place.{key}: {name!r} is "
+                    f"expect.place.{key}: {quote(name)} is "
                     + ("not an open container (its shape is not `container`); use expect.place.on" if wanted
                        else "an open container (things rest on its floor); use expect.place.inside")
                 )  # fmt: skip
@@ -385,6 +384,12 @@ def _validate(s: Scenario) -> None:
     for path, value in positive:
         if not value > 0:
             raise ScenarioError(f"{path}: must be > 0 (a check that can never pass), got {value:g}")
+
+
+def _listed(names) -> str:
+    """The names, comma-separated, each cut to QUOTE_LIMIT characters and the whole to 300."""
+    text = ", ".join(n if len(n) <= QUOTE_LIMIT else n[:QUOTE_LIMIT] + "..." for n in names) or "(none)"
+    return text if len(text) <= 300 else text[:300] + ", ..."
 
 
 def _is_container(obj: SceneObject) -> bool:
@@ -433,7 +438,7 @@ def _check_physical_scene(s: Scenario) -> None:
             )
             if depth > OVERLAP_TOLERANCE:
                 raise ScenarioError(
-                    f"objects[{i}] ({first.name!r}) and objects[{j}] ({second.name!r}) overlap by "
+                    f"objects[{i}] ({quote(first.name)}) and objects[{j}] ({quote(second.name)}) overlap by "
                     f"{depth * 1000:.1f} mm; move one of them (a scene must be physically possible)"
                 )
     for i, obj in placed:
@@ -451,7 +456,7 @@ def _check_physical_scene(s: Scenario) -> None:
         if abs(bottom - height) > OVERLAP_TOLERANCE:
             z = obj.pose.xyz[2] + height - bottom
             raise ScenarioError(
-                f"objects[{i}] ({obj.name!r}) does not rest on anything: its bottom is at {bottom:.4f} m, "
+                f"objects[{i}] ({quote(obj.name)}) does not rest on anything: its bottom is at {bottom:.4f} m, "
                 f"{(bottom - height) * 1000:.1f} mm above {support}; objects[{i}].pose.xyz[2] = {z:.4f} "
                 f"rests it on {support}"
             )

@@ -124,10 +124,12 @@ def layered(base, overrides):
 def named_scenario(tree, name: str, source: str):
     """The scenario called `name` in a file that holds several (a mapping from names to scenarios)."""
     if not isinstance(tree, dict) or not all(isinstance(v, dict) for v in tree.values()):
-        raise ScenarioError(f"{source}: scenario_name {name!r} given, but the file is not a mapping of named scenarios")
+        raise ScenarioError(
+            f"{source}: scenario_name {quote(name)} given, but the file is not a mapping of named scenarios"
+        )
     if name not in tree:
-        names = ", ".join(sorted(str(k) for k in tree))
-        raise ScenarioError(f"{source} holds no scenario named {name!r}; it holds: {names}")
+        names = _first_chars(", ".join(sorted(str(k) for k in tree)), QUOTE_LIMIT)
+        raise ScenarioError(f"{source} holds no scenario named {quote(name)}; it holds: {names}")
     return tree[name]
 
 
@@ -230,7 +232,10 @@ def build_typed(cls, value, path: str):
         key_type, item = typing.get_args(cls)
         if not isinstance(value, dict):
             raise ScenarioError(f"{path}: expected a mapping, got {_describe(value)}")
-        return {build_typed(key_type, k, path): build_typed(item, v, _join(path, str(k))) for k, v in value.items()}
+        return {
+            build_typed(key_type, k, path): build_typed(item, v, _join(path, _first_chars(str(k), QUOTE_LIMIT)))
+            for k, v in value.items()
+        }
     if cls is float:
         number = _finite_float(value)
         if number is None:

@@ -58,7 +58,7 @@ def _run_plan(args) -> int:
     from dgg_drake.output_files import atomic_path, check_output_file
     from dgg_drake.planning.commands import parse_xyz, plan_command
 
-    if args.html:
+    if args.html is not None:
         check_output_file(args.html, "--html", inputs=[args.scenario])
     planned = {}
     result = plan_command(
@@ -160,7 +160,7 @@ def _run_ground(args) -> int:
         conversations = [args.text]
     if args.independent:
         conversations = [[text] for conversation in conversations for text in conversation]
-    if args.graph:
+    if args.graph is not None:
         from dgg_drake.grounding.picture import PICTURE_SUFFIXES
         from dgg_drake.output_files import check_output_file
 
@@ -238,16 +238,20 @@ def _add_calibrate(subparsers) -> None:
 
 def _run_calibrate(args) -> int:
     from dgg_drake.grounding.calibration import (
+        CALIBRATION_JSON,
         ConfidenceCalibrator,
         calibration_data,
         cross_validate,
     )
     from dgg_drake.grounding.dgg import Grounder
     from dgg_drake.grounding.language_eval import load_items
+    from dgg_drake.output_files import check_output_file
 
     if Path(args.items).resolve().name == "test.yaml":
         raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use calibration.yaml")
     grounder = Grounder.load(args.model, calibrated=False)
+    # Where the fit goes is checked before the items are grounded (which takes minutes).
+    check_output_file(Path(args.model) / CALIBRATION_JSON, "--model", inputs=[args.items])
     X, y = calibration_data(grounder, load_items(args.items))
     grounder.calibrator = ConfidenceCalibrator().fit(X, y)
     grounder.save_calibration(args.model)

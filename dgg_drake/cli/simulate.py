@@ -161,11 +161,11 @@ def _run_simulate(args) -> int:
 
     outputs = [(args.report, "--report"), (args.html, "--html")]
     for path, flag in outputs:
-        if path:
+        if path is not None:  # an empty name is refused, not taken for "no output"
             check_output_file(path, flag, inputs=[args.scenario])
     if args.report and args.html and Path(args.report).resolve() == Path(args.html).resolve():
         raise ValueError(f"--report and --html name the same file {args.report}")
-    if args.plots:
+    if args.plots is not None:
         check_output_dir(args.plots, "--plots", inputs=[args.scenario])
     if args.duration is not None:
         check_duration(args.duration, "--duration")
@@ -241,13 +241,13 @@ def _add_live(subparsers) -> None:
 
 def _run_live(args) -> int:
     from dgg_drake.live import LiveSession, run_conversation
-    from dgg_drake.output_files import atomic_path, check_output_file, write_text_atomic
+    from dgg_drake.output_files import StagedOutputs, check_output_file
     from dgg_drake.scenario import check_duration
 
     if not args.rate >= 0:
         raise ValueError(f"--rate must be >= 0, got {args.rate}")
     for path, flag in ((args.record, "--record"), (args.report, "--report")):
-        if path:
+        if path is not None:  # an empty name is refused, not taken for "no output"
             check_output_file(path, flag, inputs=[args.scenario])
     scenario = _load_scenario(args)
     if args.duration is not None:
@@ -267,11 +267,12 @@ def _run_live(args) -> int:
 
     for line in narration.story_lines(report)[len(report["events"]) + 1 :]:
         print(line)  # the checks
-    if args.record:
-        with atomic_path(args.record) as temporary:
-            session.write_replay(temporary, report)
-        print(f"wrote {args.record}", file=sys.stderr)
-    if args.report:
-        write_text_atomic(args.report, json.dumps(report, indent=2) + "\n")
-        print(f"wrote {args.report}", file=sys.stderr)
+    with StagedOutputs() as staged:  # both outputs are replaced, or neither
+        if args.record:
+            session.write_replay(staged.file(args.record), report)
+        if args.report:
+            staged.file(args.report).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+    for path in (args.record, args.report):
+        if path:
+            print(f"wrote {path}", file=sys.stderr)
     return 0
