@@ -14,7 +14,7 @@ from dgg_drake import narration
 from dgg_drake.diagram import DiagramConfig, MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import write_run_replay
-from dgg_drake.scenario import Scenario, check_duration
+from dgg_drake.scenario import OVERLAP_TOLERANCE, Scenario, ScenarioError, check_duration, quote
 
 
 @dataclass
@@ -78,7 +78,8 @@ def RunScenario(
         The SimulationRun; its report has the fields listed in `make_report`.
 
     Raises:
-        ScenarioError: `duration` is not a finite number of seconds in (0, 3600]. (A shorter
+        ScenarioError: the robot at its initial positions overlaps an object (check_initial_overlaps),
+            or `duration` is not a finite number of seconds in (0, 3600]. (A shorter
             `duration` than the scenario's is allowed: events said after it are reported as such
             and the run is not a success.)
     """
@@ -94,6 +95,7 @@ def RunScenario(
         config=DiagramConfig(planning_latency=planning_latency, physics=physics),
     )
     simulator = simulation.create_simulator()
+    check_initial_overlaps(scenario, simulation, simulator.get_context())
     if realtime:
         simulator.set_target_realtime_rate(1.0)
     if simulation.visualizer is not None and html is not None:
@@ -109,6 +111,23 @@ def RunScenario(
     if html is not None:
         write_run_replay(meshcat, html, simulation, report)
     return SimulationRun(simulation=simulation, report=report)
+
+
+def check_initial_overlaps(scenario: Scenario, simulation: SimulationDiagram, context) -> None:
+    """ScenarioError if the robot at its initial positions (or what it holds) overlaps an object by
+    more than OVERLAP_TOLERANCE: the scene is not physically possible (scenario.py checks the
+    objects against each other and the robot's base; the arm's pose needs the plant)."""
+    monitor = simulation.clearance_monitor
+    overlaps = monitor.overlaps(monitor.GetMyContextFromRoot(context), OVERLAP_TOLERANCE)
+    if not overlaps:
+        return
+    depth, part, name = overlaps[0]
+    index = [o.name for o in scenario.objects].index(name)
+    what = f"the held object {quote(part)}" if part == scenario.robot.holding else f"the robot's {part}"
+    raise ScenarioError(
+        f"objects[{index}] ({quote(name)}) and {what} overlap by {depth * 1000:.1f} mm at "
+        f"robot.initial_positions; move objects[{index}].pose or change robot.initial_positions"
+    )
 
 
 def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: float, wall_time: float) -> dict:

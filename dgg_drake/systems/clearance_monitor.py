@@ -353,6 +353,23 @@ class ClearanceMonitor(LeafSystem):
             c[:, 0].min() <= p[0] <= c[:, 0].max() and c[:, 1].min() <= p[1] <= c[:, 1].max() and o.top_z <= p[2]
         )
 
+    def overlaps(self, context, tolerance: float = 0.0) -> list[tuple[float, str, str]]:
+        """The counted pairs that overlap by more than `tolerance` [m] in `context` (this system's).
+
+        Returns:
+            (depth [m], robot part or held object's name, other object's name), deepest first.
+        """
+        target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
+        query = None if self._geometry is not None else self._query_port.Eval(context)
+        pairs = self.measure(
+            self._body_poses_port.Eval(context),
+            self._object_poses_port.Eval(context),
+            self._holding_port.Eval(context),
+            target,
+            query=query,
+        )
+        return sorted(((-d, part, obj) for d, part, obj, _, counts in pairs if counts and -d > tolerance), reverse=True)
+
     def _sample(self, context):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
