@@ -28,8 +28,24 @@ class _Yaml12Loader(yaml.SafeLoader):
     """PyYAML's SafeLoader with YAML 1.2's booleans and numbers, and no duplicate keys.
 
     Only true/false are booleans, so `on: table` is a key; `1e6` and `-2.5E-3` are numbers (YAML 1.1
-    wants a dot: `1.0e6`); a key given twice in one mapping is an error (PyYAML keeps the last).
+    wants a dot: `1.0e6`); a lone `.` and a date are strings (YAML 1.2 has no timestamps); a key
+    given twice in one mapping is an error (PyYAML keeps the last). A value that an explicit tag
+    cannot hold (`!!int x`, `!!timestamp x`, `0b_`) is a ScenarioError naming its line, not
+    PyYAML's ValueError or AttributeError.
     """
+
+    def construct_object(self, node, deep=False):
+        try:
+            return super().construct_object(node, deep=deep)
+        except (ScenarioError, RecursionError):
+            raise
+        except (ValueError, TypeError, AttributeError, OverflowError) as error:
+            kind = node.tag.rsplit(":", 1)[-1]
+            value = node.value if isinstance(node, yaml.ScalarNode) else f"a {kind}"
+            raise ScenarioError(
+                f"line {node.start_mark.line + 1}: {quote(value)} is not a valid {kind} "
+                f"({_first_chars(str(error), QUOTE_LIMIT)})"
+            ) from None
 
     def construct_mapping(self, node, deep=False):
         if isinstance(node, yaml.MappingNode):
@@ -51,7 +67,9 @@ class _Yaml12Loader(yaml.SafeLoader):
 
 _Yaml12Loader.yaml_implicit_resolvers = {
     first: [
-        (tag, regexp) for tag, regexp in resolvers if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:float")
+        (tag, regexp)
+        for tag, regexp in resolvers
+        if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:float", "tag:yaml.org,2002:timestamp")
     ]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
@@ -61,7 +79,7 @@ _Yaml12Loader.add_implicit_resolver(
 _Yaml12Loader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
     re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)?\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        r"""^(?:[-+]?(?:[0-9][0-9_]*\.[0-9_]*|\.[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)?
                   |[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+
                   |[-+]?\.(?:inf|Inf|INF)
                   |\.(?:nan|NaN|NAN))$""",

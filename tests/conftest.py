@@ -20,6 +20,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from hypothesis import settings
 from pydrake.math import RigidTransform
 
 from dgg_drake.scenario import LoadScenario
@@ -27,6 +28,9 @@ from dgg_drake.systems import trajectory_optimizer
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
 TEST_PLANNING_LATENCY = 0.3  # [s]
+
+
+settings.register_profile("long", deadline=None)  # hypothesis_budget.examples scales the examples
 
 
 def pytest_configure(config):

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from hypothesis_budget import examples
 
 from dgg_drake import cli
 from dgg_drake.grounding.commands import initial_world, read_texts_file
@@ -99,7 +100,7 @@ def test_the_gripper_is_where_the_initial_joint_positions_put_it():
     assert np.linalg.norm(cube.position - np.array([0.7, -0.3, 0.745])) > 0.1
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(25), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(
     st.lists(
         st.one_of(

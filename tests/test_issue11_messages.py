@@ -64,3 +64,33 @@ def test_a_long_scenario_name_is_quoted_to_80_characters():
     with pytest.raises(ScenarioError, match="holds no scenario named") as error:
         LoadScenario(data="first: {duration: 5}\nsecond: {duration: 6}\n", scenario_name=LONG)
     assert max(len(run) for run in re.findall("x+", str(error.value))) <= QUOTE_LIMIT
+
+
+@pytest.mark.parametrize(
+    "value, message",
+    [
+        (".", r"^duration: expected a finite number, got str '\.'$"),  # was: float('.') ValueError
+        ("-.", r"^duration: expected a finite number, got str '-\.'$"),
+        ("2026-13-45", r"^duration: expected a finite number, got str '2026-13-45'$"),  # was: a date's ValueError
+        ("2001-12-14 25:00:00", r"^duration: expected a finite number, got str"),
+        ("0b_", r"^scenario: line 1: '0b_' is not a valid int \("),  # was: int('', 2) ValueError
+        ("!!int x", r"^scenario: line 1: 'x' is not a valid int \("),
+        ("!!float x", r"^scenario: line 1: 'x' is not a valid float \("),
+        ("!!timestamp x", r"^scenario: line 1: 'x' is not a valid timestamp \("),  # was: AttributeError
+    ],
+)
+def test_values_yaml_cannot_construct_are_scenario_errors(value, message):
+    with pytest.raises(ScenarioError, match=message):
+        LoadScenario(data=f"duration: {value}\n" + scene(cube()))
+
+
+def test_an_attribute_error_of_yaml_is_one_cli_line_not_a_traceback(tmp_path, capsys):
+    from dgg_drake import cli
+
+    path = tmp_path / "s.yaml"
+    path.write_text("duration: !!timestamp x\n" + scene(cube()))
+    assert cli.main(["simulate", str(path), "--duration", "0.05"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(
+        f"dgg-drake simulate: error: {path}: line 1: 'x' is not a valid timestamp"
+    )

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from hypothesis_budget import examples
 
 from dgg_drake import cli
 from dgg_drake.grounding import model_io
@@ -186,7 +187,7 @@ def _load_and_compare(model_dir, reference, kitchen):
 
 
 FAST = settings(
-    max_examples=25,
+    max_examples=examples(25),
     deadline=None,
     derandomize=True,
     database=None,

@@ -7,6 +7,7 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
+from hypothesis_budget import examples
 
 from dgg_drake import cli, paths
 from dgg_drake.scenario import LoadScenario, Scenario, ScenarioError
@@ -14,7 +15,7 @@ from dgg_drake.scenario import LoadScenario, Scenario, ScenarioError
 SCENARIO_TEXTS = {p.name: p.read_text() for p in sorted(paths.SCENARIOS_DIR.glob("*.yaml"))}
 MAX_MESSAGE = 400  # an error is one line, and a bad value is quoted to 80 characters
 PROFILE = settings(
-    max_examples=200,
+    max_examples=examples(200),
     deadline=None,
     derandomize=True,
     database=None,
@@ -118,7 +119,7 @@ def test_random_edits_of_every_scenario_file_give_a_clean_error_or_a_valid_scena
 
 
 @settings(
-    max_examples=3,
+    max_examples=examples(3),
     deadline=None,
     derandomize=True,
     database=None,
