@@ -136,8 +136,9 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     Fields:
         scenario: the scenario's name.
         success: whether every `expect` check was tested and held, and every language event was
-            handled; checks: each check's outcome and numbers (`events_handled` lists the indices
-            of events the run ended before handling).
+            handled (a run with no event is not a success: `events_handled` is then not tested);
+            checks: each check's outcome and numbers (`events_handled` lists the indices of events
+            the run ended before handling).
         duration_s: from the first command to the completion of the task (null if never complete);
             smoothness: the smoothness cost per second of that duration (see dgg_drake.metrics).
         events: one entry per language event: time [s], text, and what became of it (see
@@ -174,11 +175,12 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
-    checks["events_handled"] = {"ok": not unheard, "tested": True, "unhandled": unheard}
+    # A run with no language event exercised nothing of what it exists to test: not a pass.
+    checks["events_handled"] = {"ok": not unheard, "tested": bool(events), "unhandled": unheard}
     _explain_late_completion(checks, scenario, simulation.pipeline_logger, sim_time)
     return {
         "scenario": scenario.name,
-        "success": evaluation["success"] and not unheard,
+        "success": evaluation["success"] and not unheard and bool(events),
         "checks": checks,
         "duration_s": evaluation["duration_s"],
         "smoothness": evaluation["smoothness"],

@@ -79,3 +79,12 @@ def test_a_link_touching_an_object_by_a_micrometre_is_a_collision(grounder):
     # 5 mm below the finger the same scene has no collision.
     clear = RunScenario(LoadScenario(data=crate_scene(touching - 0.005)), duration=0.05, grounder=grounder).report
     assert clear["collisions"] == 0 and clear["min_clearance_m"] > 0.003
+
+
+def test_a_run_with_no_command_is_not_a_success(grounder):
+    # Nothing asked and nothing said: no check was exercised, so nothing passed (it used to report
+    # success with events_handled "tested").
+    text = crate_scene(0.05).replace("expect: {collision_free: true, complete_before_end: false}", "expect: {}")
+    report = RunScenario(LoadScenario(data=text), duration=0.1, grounder=grounder).report
+    assert report["checks"]["events_handled"] == {"ok": True, "tested": False, "unhandled": []}
+    assert report["success"] is False
