@@ -182,3 +182,11 @@ def test_live_replaces_its_replay_and_report_together_or_not_at_all(tmp_path, mo
     assert status == 2 and "Circular reference" in _error_line(capsys)
     assert report.read_bytes() == OLD and html.read_bytes() == OLD  # the replay was not replaced alone
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.html", "r.json"]
+
+
+def test_the_report_and_the_replay_may_not_be_one_file(tmp_path, capsys, nothing_runs):
+    same = tmp_path / "out"
+    same.write_bytes(OLD)
+    assert cli.main(["simulate", SCENARIO, "--report", str(same), "--html", str(tmp_path / "." / "out")]) == 2
+    assert _error_line(capsys) == f"dgg-drake simulate: error: --report and --html name the same file {same}"
+    assert same.read_bytes() == OLD
