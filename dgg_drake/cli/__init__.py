@@ -417,6 +417,10 @@ def _add_benchmark(subparsers) -> None:
 
 def _run_benchmark(args) -> int:
     from dgg_drake.benchmark.runner import run_benchmark
+    from dgg_drake.scenario import check_duration
+
+    if args.max_duration is not None:
+        check_duration(args.max_duration, "--max-duration")  # finite, as every duration
 
     summary = run_benchmark(
         args.out,
