@@ -118,14 +118,11 @@ WRITE_ERRORS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, er
 device): a stream's `write` raises them without the file's name, which these helpers add back."""
 
 
-def _naming(error: BaseException, path: Path) -> BaseException:
-    """`error` with `path` as its file name if it is a write error that names no file (so the
-    command's one-line message can say which output failed), else `error` itself."""
-    if isinstance(error, OSError) and error.filename is None and error.errno in WRITE_ERRORS:
-        named = OSError(error.errno, error.strerror, str(path))
-        named.__cause__ = error
-        return named
-    return error
+def _raise_naming(error: BaseException, path: Path | None) -> None:
+    """Raises `error` again with `path` as its file name if it is a write error that names no file
+    (so the command's one-line message can say which output failed); returns otherwise."""
+    if path is not None and isinstance(error, OSError) and error.filename is None and error.errno in WRITE_ERRORS:
+        raise OSError(error.errno, error.strerror, str(path)) from error
 
 
 def _temporary_sibling(path: Path) -> Path:
@@ -154,9 +151,7 @@ def atomic_path(path: str | Path):
         _move_into_place(temporary, path)
     except BaseException as error:
         temporary.unlink(missing_ok=True)
-        named = _naming(error, path)
-        if named is not error:
-            raise named from error
+        _raise_naming(error, path)
         raise
 
 
@@ -235,9 +230,7 @@ class StagedOutputs:
             return
         last = self._last_written() if isinstance(value, OSError) else None
         self.discard()
-        named = _naming(value, last) if last is not None else value
-        if named is not value:
-            raise named from value
+        _raise_naming(value, last)
 
 
 def replace_directory(path: str | Path, fill: Callable[[Path], None]) -> None:
@@ -255,9 +248,7 @@ def replace_directory(path: str | Path, fill: Callable[[Path], None]) -> None:
         try:
             fill(staging)
         except OSError as error:
-            named = _naming(error, path)
-            if named is not error:
-                raise named from error
+            _raise_naming(error, path)
             raise
         os.chmod(staging, _default_mode(directory=True))
         if path.exists():

@@ -31,6 +31,7 @@ from dgg_drake.scenario_files import (  # noqa: F401
     named_scenario,
     quote,
     read_yaml_tree,
+    shorten,
 )
 
 # The accepted colours ("grey" is read as "gray") and categories are the vocabulary's.
@@ -270,7 +271,7 @@ def _validate(s: Scenario) -> None:
     if not low <= s.robot.torso_lift <= high:
         raise ScenarioError(f"robot.torso_lift: must be in [{low}, {high}] m, got {s.robot.torso_lift}")
     for joint, value in s.robot.initial_positions.items():
-        jpath = f"robot.initial_positions.{joint if len(joint) <= QUOTE_LIMIT else joint[:QUOTE_LIMIT] + '...'}"
+        jpath = f"robot.initial_positions.{shorten(joint)}"
         if joint not in ARM_JOINT_NAMES:
             raise ScenarioError(f"unknown joint {quote(joint)} in {jpath}; accepted: {', '.join(ARM_JOINT_NAMES)}")
         if joint in ARM_POSITION_LIMITS:
@@ -388,8 +389,7 @@ def _validate(s: Scenario) -> None:
 
 def _listed(names) -> str:
     """The names, comma-separated, each cut to QUOTE_LIMIT characters and the whole to 300."""
-    text = ", ".join(n if len(n) <= QUOTE_LIMIT else n[:QUOTE_LIMIT] + "..." for n in names) or "(none)"
-    return text if len(text) <= 300 else text[:300] + ", ..."
+    return shorten(", ".join(shorten(n) for n in names) or "(none)", 300)
 
 
 def _is_container(obj: SceneObject) -> bool:

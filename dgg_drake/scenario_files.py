@@ -44,7 +44,7 @@ class _Yaml12Loader(yaml.SafeLoader):
             value = node.value if isinstance(node, yaml.ScalarNode) else f"a {kind}"
             raise ScenarioError(
                 f"line {node.start_mark.line + 1}: {quote(value)} is not a valid {kind} "
-                f"({_first_chars(str(error), QUOTE_LIMIT)})"
+                f"({shorten(str(error), QUOTE_LIMIT)})"
             ) from None
 
     def construct_mapping(self, node, deep=False):
@@ -119,7 +119,7 @@ def read_yaml_tree(*, filename: str | Path | None = None, data: str | None = Non
     except ScenarioError as error:
         raise ScenarioError(f"{source}: {error}") from None
     except yaml.YAMLError as e:
-        raise ScenarioError(f"{source} is not valid YAML: " + _first_chars(" ".join(str(e).split()), 300)) from None
+        raise ScenarioError(f"{source} is not valid YAML: " + shorten(" ".join(str(e).split()), 300)) from None
     except RecursionError:
         raise ScenarioError(f"{source} nests mappings or lists too deeply") from None
     if tree is None:
@@ -146,7 +146,7 @@ def named_scenario(tree, name: str, source: str):
             f"{source}: scenario_name {quote(name)} given, but the file is not a mapping of named scenarios"
         )
     if name not in tree:
-        names = _first_chars(", ".join(sorted(str(k) for k in tree)), QUOTE_LIMIT)
+        names = shorten(", ".join(sorted(str(k) for k in tree)), QUOTE_LIMIT)
         raise ScenarioError(f"{source} holds no scenario named {quote(name)}; it holds: {names}")
     return tree[name]
 
@@ -178,7 +178,8 @@ def _read_scenario_file(path: Path) -> str:
         raise ScenarioError(f"{path} is not UTF-8 text (byte {error.start})") from None
 
 
-def _first_chars(text: str, limit: int) -> str:
+def shorten(text: str, limit: int = QUOTE_LIMIT) -> str:
+    """`text` cut to `limit` characters (with "..." when cut)."""
     return text if len(text) <= limit else text[:limit] + "..."
 
 
@@ -251,7 +252,7 @@ def build_typed(cls, value, path: str):
         if not isinstance(value, dict):
             raise ScenarioError(f"{path}: expected a mapping, got {_describe(value)}")
         return {
-            build_typed(key_type, k, path): build_typed(item, v, _join(path, _first_chars(str(k), QUOTE_LIMIT)))
+            build_typed(key_type, k, path): build_typed(item, v, _join(path, shorten(str(k), QUOTE_LIMIT)))
             for k, v in value.items()
         }
     if cls is float:
