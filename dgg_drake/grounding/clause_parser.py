@@ -133,7 +133,10 @@ class _ClauseParser(_NounPhraseParser):
                 indices = self.take(chunk[1] - self.i)
                 dists.append(self.node("DIST", indices, value=_distance_metres([self.tokens[j] for j in indices])))
                 continue
-            direction = self.try_direction_mod()
+            if word in _INTENSIFIERS and self.tag(1) == "LOC":
+                self.i += 1  # "put it right there": "right" only stresses "there"
+                continue
+            direction = None if self.intensified_preposition() else self.try_direction_mod()
             if direction is not None:
                 mods.append(direction)
                 continue
@@ -292,6 +295,16 @@ class _ClauseParser(_NounPhraseParser):
             indices.extend(self.take())
         return self.node("MOD", tuple(indices))
 
+    def intensified_preposition(self) -> bool:
+        """An intensifier before a preposition at the cursor ("right next to", "just in front of"):
+        the start of a prepositional phrase, not a direction or a manner."""
+        if self.word() not in _INTENSIFIERS:
+            return False
+        self.i += 1
+        follows = self.match_preposition() > 0
+        self.i -= 1
+        return follows
+
     def match_preposition(self) -> int:
         """Number of tokens of a preposition starting at the cursor (0 if none)."""
         for phrase in _MULTIWORD_PREPOSITIONS:
@@ -305,7 +318,9 @@ class _ClauseParser(_NounPhraseParser):
     def try_pp(self) -> PhraseNode | None:
         save = self.i
         lead = []
-        while self.word() in _INTENSIFIERS and self.tag() in ("RB", "DIR", "JJ", "JJS"):
+        while self.word() in _INTENSIFIERS and (
+            self.tag() in ("RB", "DIR", "JJ", "JJS") or self.intensified_preposition()
+        ):
             lead.extend(self.take())
         n = self.match_preposition()
         if n == 0:

@@ -541,6 +541,8 @@ class FrontEnd:
                 return i + k
         if tokens[i] in _CLAUSE_OPENERS and (i + 1 < n):
             return i + 1 + (1 if tokens[i + 1] == "," else 0)
+        if tokens[i] in ("just", "simply") and i + 1 < n and "VB" in self._word_tags.get(tokens[i + 1], ()):
+            return i + 1  # "just grab one": the hedge before a command verb
         for wrapper in _GERUND_WRAPPERS:
             k = len(wrapper)
             if tuple(tokens[i : i + k]) == wrapper and i + k < n:

@@ -211,6 +211,8 @@ class _NounPhraseParser:
             else:
                 children.append(self.node("SEL", tuple(sel_extra), sel_children))
         for _ in range(3):
+            if pronoun and self.word() in _INTENSIFIERS:
+                break  # "put it right next to the box": the place is the verb's, not a clause of "it"
             relative = self.try_relative()
             if relative is None:
                 break
