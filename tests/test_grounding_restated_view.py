@@ -85,3 +85,49 @@ def test_a_size_selector_does_not_take_the_relations_view(grounder):
     tree = grounder.parse("put it in front of the big box, from my side").root.bracketed()
     assert "(SEL big)" in tree, tree
     assert "in front of , from my side" in tree, tree
+
+
+@pytest.fixture(scope="module")
+def bowl_between(make_world):
+    # Red blocks round the bowl (red_plus_y on the robot's left, the speaker's right), and one far
+    # out on the robot's right side of the table, right of everything but not beside the bowl.
+    return make_world(
+        [
+            ("bowl", "bowl", "gray", (0.8, 0.0)),
+            ("red_plus_y", "block", "red", (0.8, 0.2)),
+            ("red_minus_y", "block", "red", (0.8, -0.2)),
+            ("red_near", "block", "red", (0.62, 0.0)),
+            ("red_far", "block", "red", (0.98, 0.0)),
+            ("red_edge", "block", "red", (0.7, -0.5)),
+        ]
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("grab the red one on your right side of the bowl", "red_minus_y"),
+        ("grab the red one on your left side of the bowl", "red_plus_y"),
+        ("grab the red one on my right side of the bowl", "red_plus_y"),
+    ],
+)
+def test_a_side_of_a_landmark_in_someones_view(grounder, bowl_between, text, expected):
+    # Before: "your right side" was a region of the table and "of the bowl" a second phrase.
+    result = grounder.ground(text, bowl_between)
+    assert result.understood, (result.reason, result.parse)
+    assert result.object == expected, result.parse
+
+
+def test_the_end_of_a_line_on_a_side(grounder, make_world):
+    # A line of three blocks across the table; the robot's left end is end_plus_y.
+    world = make_world(
+        [
+            ("end_plus_y", "block", "blue", (0.7, 0.2)),
+            ("middle", "block", "orange", (0.7, 0.05)),
+            ("end_minus_y", "block", "blue", (0.7, -0.1)),
+        ]
+    )
+    tree = grounder.parse(grounder._read("take the one on the end to your left", ()).normalized).root.bracketed()
+    assert "(SEL at your left end)" in tree, tree
+    result = grounder.ground("take the one on the end to your left", world)
+    assert result.understood and result.object == "end_plus_y", (result.reason, result.parse)

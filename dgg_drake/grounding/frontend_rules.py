@@ -503,11 +503,44 @@ def _restated_view(tokens: list[str]) -> list[str]:
     return out
 
 
+def _side_phrases(tokens: list[str]) -> list[str]:
+    """Sides said in other words, as the corpus says them: "on your right side of the bowl" ->
+    "to the right of the bowl" (the robot's side is what "the right of" means), "on my left side
+    of" -> "to my left of"; "on the end to your left" / "at the end on my right" -> "at your left
+    end", "at my right end"."""
+    if "side" not in tokens and "end" not in tokens:
+        return tokens
+    out = list(tokens)
+    k = 0
+    while k < len(out):
+        window = out[k : k + 5]
+        if (
+            len(window) == 5
+            and window[0] in ("on", "to", "at")
+            and window[1] in ("my", "your")
+            and window[2] in ("left", "right")
+            and window[3:] == ["side", "of"]
+        ):
+            out[k : k + 5] = ["to", "my" if window[1] == "my" else "the", window[2], "of"]
+        elif (
+            len(window) == 5
+            and window[0] in ("on", "at")
+            and window[1:3] == ["the", "end"]
+            and window[3] in ("to", "on")
+            and k + 5 < len(out)
+            and window[4] in ("my", "your")
+            and out[k + 5] in ("left", "right")
+        ):
+            out[k : k + 6] = ["at", window[4], out[k + 5], "end"]
+        k += 1
+    return out
+
+
 def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(tokens)
+    tokens = _restated_view(_side_phrases(tokens))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
