@@ -194,3 +194,23 @@ def sizes_world(make_world, table_top):
 )
 def test_size_words_select_by_height_or_volume(grounder, make_world, table_top, text, expected):
     assert pick(grounder, text, sizes_world(make_world, table_top)) == expected
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "pick up the yellow block furthest to your left in front of the far row",
+        "pick up the leftmost yellow block in front of the far row",
+    ],
+)
+def test_a_relation_to_a_row_is_no_membership_of_it(grounder, make_world, text):
+    # The two yellow blocks stand between the rows, in no row: "in front of the far row" relates
+    # them to the row. Before, any phrase ending in "of" before a row counted the selector among
+    # row mates (none), so each yellow block was "furthest to your left" and the command ambiguous;
+    # and "leftmost ... in front of" was read as "leftmost from the front".
+    world = two_rows(make_world)
+    tree = grounder.parse(text).root.bracketed()
+    assert "(PP in front of (NP the (SEL far) (NOUN row)))" in tree, tree
+    result = grounder.ground(text, world)
+    assert result.understood and not result.ambiguous, (result.reason, result.parse, result.alternatives)
+    assert result.object == "yellow_1"

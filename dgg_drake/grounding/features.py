@@ -501,7 +501,7 @@ def build_node_features(
         nouns = [c.node for c in children if c.node.kind == "NOUN"]
         has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
         comparison = scene.comparison_sets(has_colour, has_category)
-        if any(names_row_membership(c.node) for c in children):
+        if any(names_row_membership(c.node, one_word=True) for c in children):
             # "the middle cube of the line closest to you": selectors count among k's row mates
             # (which row is the PP's to choose).
             comparison = comparison & row_of(scene)

@@ -135,8 +135,8 @@ class _NounPhraseParser:
     def side_phrase_length(self, k: int = 0) -> int:
         """Tokens of "[prep] <owner> [far] <side>" at cursor + k ("from my right", "on the far
         left", "from the robot's left"), not followed by "of"; 0 if none."""
-        if self.word(k) not in _SEL_POST_PREPS:
-            return 0
+        if self.word(k) not in _SEL_POST_PREPS or self.word(k) == "in" and self.word(k + 1) == "front":
+            return 0  # "in front of the far row" is a relation, not "from the front"
         j = k + 1
         owner = self.owner_length(j) or (1 if self.tag(j) == "DT" else 0)
         j += owner
