@@ -169,14 +169,12 @@ ROW_MEMBER_PREPOSITIONS = frozenset({"of", "in", "from", "on", "at"})
 """Last words of a PP that says which row an object stands in ("in the front row", "of the row")."""
 
 
-def names_row_membership(node: PhraseNode, nouns=lexicon.ROW_NOUNS, one_word=False) -> bool:
+def names_row_membership(node: PhraseNode, nouns=lexicon.ROW_NOUNS) -> bool:
     """Whether a noun phrase's child says which row the object stands in ("in the front row",
-    "of the line closest to you"): a PP of membership whose noun phrase's head is a row noun
-    (or one of `nouns`: lexicon.GROUP_NOUNS for "in the pair of yellows"; `one_word`: the PP is
-    that preposition alone, so "left of the cluster" is not membership)."""
-    if node.kind != "PP" or not node.words or node.words[-1] not in ROW_MEMBER_PREPOSITIONS:
-        return False
-    if one_word and len(node.words) != 1:
+    "of the line closest to you"): a PP of one membership preposition whose noun phrase's head is
+    a row noun (or one of `nouns`: lexicon.GROUP_NOUNS for "in the pair of yellows"), so "left of
+    the cluster" and "in front of the far row" are relations, not membership."""
+    if node.kind != "PP" or len(node.words) != 1 or node.words[0] not in ROW_MEMBER_PREPOSITIONS:
         return False
     return any(w in nouns for np_child in node.children for c in np_child.children if c.kind == "NOUN" for w in c.words)
 
@@ -501,11 +499,11 @@ def build_node_features(
         nouns = [c.node for c in children if c.node.kind == "NOUN"]
         has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
         comparison = scene.comparison_sets(has_colour, has_category)
-        if any(names_row_membership(c.node, one_word=True) for c in children):
+        if any(names_row_membership(c.node) for c in children):
             # "the middle cube of the line closest to you": selectors count among k's row mates
             # (which row is the PP's to choose).
             comparison = comparison & row_of(scene)
-        if any(names_row_membership(c.node, lexicon.GROUP_NOUNS, one_word=True) for c in children):
+        if any(names_row_membership(c.node, lexicon.GROUP_NOUNS) for c in children):
             # "the one on my left in the pair of yellows": among k's cluster mates.
             comparison = comparison & cluster_of(scene)
     elif kind == "PP":
