@@ -108,6 +108,17 @@ def test_put_it_down_with_no_place_puts_it_on_the_table(grounder, ground):
 
 
 @pytest.mark.parametrize(
+    "text, reference, relation",
+    [("actually, put it back down", "table", "on"), ("set it back on the plate", "plate", "on")],
+)
+def test_put_it_back_is_put_it_down_again(grounder, ground, text, reference, relation):
+    # Before: "back" was a move backwards ("put it back down" a move, with no place).
+    result = ground(grounder, RED_GREEN, text, holding="red_1")
+    assert result.understood and result.command == "place" and result.object == "red_1", result.parse
+    assert (result.reference, result.relation, result.direction) == (reference, relation, None)
+
+
+@pytest.mark.parametrize(
     "first, correction, reference, relation",
     [
         ("put it on the plate", "no, not the plate, the bowl", "bowl", "in"),

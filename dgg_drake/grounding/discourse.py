@@ -516,11 +516,18 @@ def tags_of(tag: Callable[[list[str]], Sequence[str]] | None, tokens: list[str])
 
 
 PUT_DOWN_VERBS = frozenset({"put", "set", "lay", "place"})
+_AGAIN_PLACES = frozenset({"down", "on", "in", "onto", "into"})
+"""What follows the "back" of "put it back down / on the plate / in the bowl"."""
 
 
 def complete_put_down(tokens: list[str], tags: Sequence[str]) -> list[str]:
     """ "put it down" that says no place, said with the place "down" means here, the table under
-    it: "put it down gently" -> "put it down on the table gently"."""
+    it: "put it down gently" -> "put it down on the table gently"; "put it back down", "set it back
+    on the plate" put it down again ("back" is no direction there)."""
+    for k in range(3, len(tokens)):
+        if tokens[k] in _AGAIN_PLACES and tokens[k - 1] == "back" and tokens[k - 3] in PUT_DOWN_VERBS:
+            tokens = [*tokens[: k - 1], *tokens[k:]]
+            break
     for k in range(2, len(tokens)):
         if tokens[k] == "down" and tokens[k - 2] in PUT_DOWN_VERBS and tokens[k - 1] in ("it", "them", "that", "this"):
             rest = tokens[k + 1 :]
