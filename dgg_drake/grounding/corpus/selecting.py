@@ -14,7 +14,7 @@ import numpy as np
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.candidates import NTH_DISTANCE, RANKS
 from dgg_drake.grounding.groundings import SIZE_KINDS, Agent, Region, Select
-from dgg_drake.grounding.scene_geometry import CLUSTER_DISTANCE_M, select_satisfaction, select_values
+from dgg_drake.grounding.scene_geometry import CLEAR_MARGIN_M, CLUSTER_DISTANCE_M, select_satisfaction, select_values
 
 
 class _SelectionWriter:
@@ -112,7 +112,7 @@ class _SelectionWriter:
         if select.kind in SIZE_KINDS:
             volume = abs(values[target])
             return all(abs(abs(v) - volume) > 0.2 * volume for v in neighbours)
-        margin = 0.03 if select.kind == "rank" else 0.05
+        margin = CLEAR_MARGIN_M.get(select.kind, 0.05)
         return all(abs(v - values[target]) > margin for v in neighbours)
 
     def _realise_select_pre(self, select: Select):
