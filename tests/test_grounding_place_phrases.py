@@ -1,11 +1,16 @@
-"""A relation said again with whose view it is (", in front from my side"), with the shipped model.
+"""Places and sides said in other words, with the shipped model.
 
-People name a relation and then, as an afterthought, say it again with the view it is meant in:
-"ten centimetres to the left of the cup, left from where I'm standing", "in front of the box, in
-front from my side", "behind the bowl, behind as seen from me", "the leftmost cup, left from the
-robot's side". The restated word is read as part of the view, not as a second relation, a
-direction or a region of the table. The robot stands at the origin facing +x (its left is +y);
-the speaker stands across the table at x = 1.6 m facing the robot, so the two views disagree.
+- A relation said again with whose view it is: "ten centimetres to the left of the cup, left from
+  where I'm standing", "in front of the box, in front from my side", "behind the bowl, behind as
+  seen from me", "the leftmost cup, left from the robot's side". The restated word is read as part
+  of the view, not as a second relation, a direction or a region of the table.
+- Intensifiers and hedges ("right next to", "just in front of", "right there", "just put it")
+  stress a place or a command: they are neither a direction nor a clause of "it".
+- A side of a landmark in someone's view ("on your right side of the bowl") and the end of a line
+  on a side ("on the end to your left").
+
+The robot stands at the origin facing +x (its left is +y); the speaker stands across the table at
+x = 1.6 m facing the robot, so the two views disagree.
 """
 
 from __future__ import annotations
@@ -46,14 +51,37 @@ def test_a_front_or_back_said_again_with_the_speakers_view(grounder, landmarks, 
     # Before: "in front from my side" was a second place ("the front" of the table), so the
     # command was refused or put the block by the table's edge.
     result = grounder.ground(text, landmarks)
-    assert result.understood, (result.reason, result.parse)
-    assert (result.command, result.object, result.reference, result.relation) == (
-        "place",
-        "red_block",
-        reference,
-        relation,
-    ), result.parse
+    assert placed(result) == ("red_block", reference, relation), (result.reason, result.parse)
     assert result.perspective == "speaker", result.parse
+
+
+def placed(result) -> tuple | None:
+    """(object, reference, relation) of an understood place command with no direction, else None."""
+    if not result.understood or result.command != "place" or result.direction is not None:
+        return None
+    return result.object, result.reference, result.relation
+
+
+@pytest.mark.parametrize(
+    ("text", "reference", "relation"),
+    [
+        ("put it right next to the box", "box", "next_to"),
+        ("put it just in front of the box", "box", "in_front_of"),
+        ("set it down right on the box", "box", "on"),
+        ("just put it in the bowl", "bowl", "in"),
+    ],
+)
+def test_an_intensified_place_is_the_place(grounder, landmarks, text, reference, relation):
+    # Before: "right" was a move to the right, or "right next to the box" a clause of "it" and the
+    # place had no landmark (not understood).
+    result = grounder.ground(text, landmarks)
+    assert placed(result) == ("red_block", reference, relation), (result.reason, result.parse)
+
+
+def test_right_there_is_there_not_a_direction(grounder):
+    for text in ("put it right there", "right there, let it go"):
+        tree = grounder.parse(text).root.bracketed()
+        assert "(NP there)" in tree and "MOD right" not in tree, tree
 
 
 def test_a_left_said_again_is_the_speakers_left(grounder, landmarks):
