@@ -39,43 +39,34 @@ def landmarks(make_world):
 
 
 @pytest.mark.parametrize(
-    ("text", "reference", "relation"),
+    ("text", "reference", "relation", "perspective"),
     [
-        ("Place it 15 cm in front of the box, in front from my side.", "box", "in_front_of"),
-        ("put it in front of the box, in front from my side", "box", "in_front_of"),
-        ("Place it five inches behind the bowl, behind as seen from me.", "bowl", "behind"),
-        ("put it behind the cup, behind from my side", "cup", "behind"),
+        # Before: "in front from my side" was a second place ("the front" of the table), so the
+        # command was refused or put the block by the table's edge.
+        ("Place it 15 cm in front of the box, in front from my side.", "box", "in_front_of", "speaker"),
+        ("put it in front of the box, in front from my side", "box", "in_front_of", "speaker"),
+        ("Place it five inches behind the bowl, behind as seen from me.", "bowl", "behind", "speaker"),
+        ("put it behind the cup, behind from my side", "cup", "behind", "speaker"),
+        # Before: "right" was a move to the right, or "right next to the box" a clause of "it" and
+        # the place had no landmark (not understood).
+        ("put it right next to the box", "box", "next_to", None),
+        ("put it just in front of the box", "box", "in_front_of", None),
+        ("set it down right on the box", "box", "on", None),
+        ("just put it in the bowl", "bowl", "in", None),
     ],
 )
-def test_a_front_or_back_said_again_with_the_speakers_view(grounder, landmarks, text, reference, relation):
-    # Before: "in front from my side" was a second place ("the front" of the table), so the
-    # command was refused or put the block by the table's edge.
+def test_a_place_said_otherwise_is_the_place(grounder, landmarks, text, reference, relation, perspective):
     result = grounder.ground(text, landmarks)
-    assert placed(result) == ("red_block", reference, relation), (result.reason, result.parse)
-    assert result.perspective == "speaker", result.parse
-
-
-def placed(result) -> tuple | None:
-    """(object, reference, relation) of an understood place command with no direction, else None."""
-    if not result.understood or result.command != "place" or result.direction is not None:
-        return None
-    return result.object, result.reference, result.relation
-
-
-@pytest.mark.parametrize(
-    ("text", "reference", "relation"),
-    [
-        ("put it right next to the box", "box", "next_to"),
-        ("put it just in front of the box", "box", "in_front_of"),
-        ("set it down right on the box", "box", "on"),
-        ("just put it in the bowl", "bowl", "in"),
-    ],
-)
-def test_an_intensified_place_is_the_place(grounder, landmarks, text, reference, relation):
-    # Before: "right" was a move to the right, or "right next to the box" a clause of "it" and the
-    # place had no landmark (not understood).
-    result = grounder.ground(text, landmarks)
-    assert placed(result) == ("red_block", reference, relation), (result.reason, result.parse)
+    assert result.understood, (result.reason, result.parse)
+    assert (result.command, result.object, result.reference, result.relation, result.direction) == (
+        "place",
+        "red_block",
+        reference,
+        relation,
+        None,
+    ), result.parse
+    if perspective:
+        assert result.perspective == perspective, result.parse
 
 
 def test_right_there_is_there_not_a_direction(grounder):
