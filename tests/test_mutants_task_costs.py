@@ -7,7 +7,8 @@ import dataclasses
 
 import numpy as np
 import pytest
-from pydrake.math import RigidTransform
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.math import RigidTransform, RotationMatrix
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.mapping import Task, TaskState, grasp_orientation, grasp_position, repulsion_points
@@ -93,6 +94,23 @@ def test_a_pick_turns_the_fingers_to_the_grasped_faces(make_world):
     spoken = dataclasses.replace(DEFAULT_WEIGHTS, orientation_weight=25.0)
     assert _h(world, Task("pick", object="cube", goal=grasp_position(cube)), weights=spoken).orientation_weight == 25.0
     assert _h(world, Task("move", goal=GOAL), weights=spoken).orientation_weight == 0.0  # only a pick turns
+
+
+def test_a_pick_comes_in_top_down_with_its_fingers_where_they_have_room(make_world):
+    # The scene of pick_blue_next_to_plate_in_clutter: a plate 5 mm beside the block. The hand now
+    # closes along the world's y (make_world's gripper is not turned), which would put a finger over
+    # the plate: the pick turns a quarter, to close along x.
+    world = make_world([("blue_3", "block", "blue", (0.82, -0.08)), ("plate", "plate", "blue", (0.84, -0.22))])
+    block = world.object("blue_3")
+    h = _h(world, Task("pick", object="blue_3", goal=grasp_position(block)))
+    R_WG = RotationMatrix(Quaternion(h.target_orientation)).matrix()
+    np.testing.assert_allclose(R_WG[:, 1], [1.0, 0.0, 0.0], atol=1e-12)  # the closing axis
+    np.testing.assert_allclose(R_WG[:, 0], [0.0, 0.0, -1.0], atol=1e-12)  # pointing down
+    alone = RotationMatrix(Quaternion(grasp_orientation(block, world.robot.X_WG.rotation().matrix()))).matrix()
+    np.testing.assert_allclose(alone[:, 1], [0.0, 1.0, 0.0], atol=1e-12)  # without the plate: along y
+    # ... and with the up-vector weight of "upright" (a move keeps the default 30).
+    assert h.upvector_weight == UPRIGHT_WEIGHT == 100.0
+    assert _h(world, Task("move", goal=GOAL)).upvector_weight == 30.0
 
 
 def test_slowly_everywhere_and_slowly_near_a_tall_person(make_world):
