@@ -64,7 +64,7 @@ def test_the_fingers_need_their_room_on_every_side_of_their_footprint(side):
         world = World(objects=(TABLE, BLOCK, _obstacle(side, gap)), robot=_robot())
         assert finger_room(BLOCK, YAW, world) is roomy, (side, gap)
         assert finger_room(BLOCK, YAW + np.pi, world) is roomy, (side, gap)  # the same two fingers
-    # A wall 1 cm outside the block's x faces, under the fingertips' level less FINGER_ROOM, is no obstacle.
+    # A mat all round, its top 1 mm under the fingertips' level less FINGER_ROOM, is no obstacle.
     tips = grasp_position(BLOCK)[2] - GRIPPER_FINGERTIP_REACH
     low = WorldObject(
         "mat",
@@ -77,7 +77,9 @@ def test_the_fingers_need_their_room_on_every_side_of_their_footprint(side):
 
 
 def test_a_far_object_leaves_the_fingers_their_room_and_only_other_objects_count():
-    far = _beside_block(0.3, 0.0, 0.05, 0.05)  # 25 cm beyond the fingers along the closing axis
+    # 25 cm beyond the fingers along the closing axis; the grasped block itself (14.7 mm from the
+    # fingers' inner faces) does not count.
+    far = _beside_block(0.3, 0.0, 0.05, 0.05)
     assert finger_room(BLOCK, YAW, World(objects=(TABLE, BLOCK, far), robot=_robot()))
 
 
@@ -101,7 +103,7 @@ def test_the_yaw_nearest_the_grippers_for_an_object_turned_past_ninety_degrees()
 CUP = WorldObject("cup", "cup", "white", np.array([0.08, 0.08, 0.1]), RigidTransform([0.7, 0.1, 0.77]))
 SPOT = np.array([0.6, -0.2, 0.78])
 P_O = np.array([0.01, -0.02, -0.03])
-"""The held object's centre in gripper_link's position, in the object's own frame [m]."""
+"""The held object's centre from gripper_link's origin, in the object's own frame [m]."""
 
 
 def test_an_object_not_held_yet_is_placed_from_its_grasp_point():

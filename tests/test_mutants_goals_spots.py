@@ -20,10 +20,8 @@ PREFERRED_X = SHOULDER_X + 0.55
 NONE = np.zeros((0, 3))
 
 
-def _box(name, size, xyz, category="block", shape="box", rpy=(0.0, 0.0, 0.0)):
-    return WorldObject(
-        name, category, "white", np.array(size, float), RigidTransform(RollPitchYaw(*rpy), list(xyz)), shape
-    )
+def _box(name, size, xyz, category="block", shape="box"):
+    return WorldObject(name, category, "white", np.array(size, float), RigidTransform(list(xyz)), shape)
 
 
 def _world(*objects, X_WB=None, torso_lift=0.0):
