@@ -9,8 +9,7 @@
 it never decides a grounding (which command, which object): the learned factors do that on the
 text it returns. It handles:
 
-* junk: control and format characters, Unicode line separators, curly quotes, over-long text
-  (more than MAX_WORDS words is refused with a reason rather than half read);
+* junk: control and format characters, Unicode line separators, curly quotes; over MAX_WORDS words is refused;
 * sentences: split at . ! ? ; -- a set-up sentence before the command ("There are three green
   blocks near you. Take the middle one.", "You know the big box? ...", and a "Not those." after
   it) is kept as `context`, and what it describes is written into the command
@@ -33,15 +32,14 @@ text it returns. It handles:
   distances that cannot be meant are refused with a reason: negative ("-5 cm": say which way
   instead), zero, not finite ("nan cm", "inf cm", "1e309 cm"), below 1 mm or above 10 m
   (numbers.py, where `distance_metres` is the one place a said distance becomes metres);
-* spelling: a word that is not a known word (the project's vocabulary, the scene's names,
-  colours and categories, GloVe's KNOWN_GLOVE_WORDS most frequent words) is corrected to the
-  nearest vocabulary or scene word within edit distance 1 (2 for words of 5+ letters), or, if
-  GloVe does not know it at all, to one of GloVe's TARGET_GLOVE_WORDS most frequent words within
-  distance 1. Among equally close words, one that keeps the first letter, then one that holds
-  the typed letters in order ("nxt" -> "next"), then one of the part of speech the tagger expects
-  there ("pik up" -> "pick", not "pink"), then a scene word, then the more frequent word wins.
-  A rare GloVe word that is a function word with two letters swapped ("teh") is that word.
-  Every correction is reported;
+* spelling: a word that is not known (the project's vocabulary, the scene's names, colours and
+  categories, GloVe's KNOWN_GLOVE_WORDS most frequent words) becomes the nearest vocabulary or scene
+  word within edit distance 1 (2 for words of 5+ letters), or, if GloVe does not know it at all, one
+  of GloVe's TARGET_GLOVE_WORDS most frequent words within distance 1. Ties go to the word that keeps
+  the first letter, then holds the typed letters in order ("nxt" -> "next"), then has the part of
+  speech the tagger expects ("pik up" -> "pick", not "pink"), then a scene word, then the more
+  frequent word. A rare GloVe word that is a function word with two letters swapped ("teh") is that
+  word. Every correction is reported;
 * hedges before a distance ("about 10 cm") and whose side a left/right relation is, said
   afterwards ("to the left of the cup, my left" -> "to my left of the cup", the corpus's form).
 
@@ -149,8 +147,7 @@ _QUOTES = str.maketrans(
 
 
 def clean(text: str) -> str:
-    """`text` with control, format and line/paragraph separator characters as spaces, quotes and
-    dashes as ASCII, lower-cased."""
+    """`text` with control, format and separator characters as spaces, quotes and dashes as ASCII, lower-cased."""
     text = unicodedata.normalize("NFKC", text).translate(_QUOTES)
     return "".join(" " if unicodedata.category(c)[0] in "CZ" and c != " " else c for c in text).lower()
 
@@ -164,9 +161,8 @@ class FrontEnd:
         frequent_words: A general word list, most frequent first (all of GloVe's rows): its first
             KNOWN_GLOVE_WORDS are known words, its first TARGET_GLOVE_WORDS correction targets for
             words it does not hold at all.
-        tag: Optional part-of-speech tagger, tokens -> one tag per token (parsing.Tagger.tag):
-            when a typo is equally close to several words, the one whose part of speech the
-            tagger expects in that place wins ("pik up" -> "pick", not "pink").
+        tag: Optional part-of-speech tagger, tokens -> one tag per token (parsing.Tagger.tag), which
+            breaks ties between equally close corrections (see the module docstring).
     """
 
     def __init__(self, known_words: Iterable[str] = (), frequent_words: Sequence[str] = (), tag=None):
