@@ -197,3 +197,12 @@ def test_a_good_run_replaces_the_old_report(tmp_path):
     assert cli.main(["simulate", SHORT_SCENARIO, "--duration", "0.05", "--report", str(report)]) == 0
     assert json.loads(report.read_text())["scenario"] == "put_cube_slowly"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.json"]
+
+
+def test_train_replaces_a_calibrated_model_and_says_its_calibration_is_gone(tmp_path, capsys):
+    for name in ("model.json", "model.npz", "tagger.json", "calibration.json"):
+        (tmp_path / name).write_bytes(OLD)
+    assert cli.main(["train", "--samples", "10", "--out", str(tmp_path), "--quiet"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["model.json", "model.npz", "tagger.json"]
+    assert (tmp_path / "model.npz").read_bytes() != OLD
+    assert "its calibration.json was fitted to the old model and is not kept" in capsys.readouterr().err

@@ -199,10 +199,17 @@ def _add_train(subparsers) -> None:
 
 def _run_train(args) -> int:
     from dgg_drake.grounding.commands import train_model
-    from dgg_drake.grounding.model_io import check_model_output_dir
+    from dgg_drake.grounding.model_io import CALIBRATION_JSON, check_model_output_dir
 
-    check_model_output_dir(args.out, "--out")
+    out = check_model_output_dir(args.out, "--out")
+    calibrated = (out / CALIBRATION_JSON).exists()
     summary = train_model(args.samples, args.seed, args.out, progress=not args.quiet)
+    if calibrated:
+        print(
+            f"warning: --out {out}: its calibration.json was fitted to the old model and is not kept; "
+            "run `dgg-drake calibrate --model` on the new one",
+            file=sys.stderr,
+        )
     print(json.dumps(summary, indent=2))
     return 0
 

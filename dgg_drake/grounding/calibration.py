@@ -27,7 +27,8 @@ import numpy as np
 from sklearn.exceptions import NotFittedError
 from sklearn.linear_model import LogisticRegression
 
-CALIBRATION_JSON = "calibration.json"
+from dgg_drake.grounding.model_io import CALIBRATION_JSON
+
 EVIDENCE = (
     "log_outcome_marginal",  # log of the product over clauses of p(command, object, landmark, ...)
     "log_min_correspondence",  # log of the weakest p(phi = true) of any phrase's best grounding

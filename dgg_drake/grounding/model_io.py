@@ -25,6 +25,8 @@ from dgg_drake.output_files import OutputError, check_output_dir, replace_direct
 FORMAT_VERSION = 1
 MODEL_JSON, MODEL_NPZ, TAGGER_JSON = "model.json", "model.npz", "tagger.json"
 MODEL_FILES = (MODEL_JSON, MODEL_NPZ, TAGGER_JSON)
+CALIBRATION_JSON = "calibration.json"
+"""The optional confidence calibration (calibration.py), fitted to one model: a retrain drops it."""
 
 
 def write_model_files(model_dir: str | Path, metadata: dict, arrays: dict[str, np.ndarray], tagger: dict) -> None:
@@ -58,7 +60,7 @@ def check_model_output_dir(model_dir: str | Path, flag: str = "model directory")
     an existing `model_dir` is empty or a model directory; OutputError otherwise."""
     model_dir = Path(model_dir)
     if model_dir.is_dir():
-        foreign = sorted(p.name for p in model_dir.iterdir() if p.name not in MODEL_FILES)
+        foreign = sorted(p.name for p in model_dir.iterdir() if p.name not in (*MODEL_FILES, CALIBRATION_JSON))
         if foreign:
             raise OutputError(
                 f"{flag} {model_dir}: exists and holds other files than a model ({', '.join(foreign[:3])}); "
