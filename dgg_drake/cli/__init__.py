@@ -58,7 +58,7 @@ def _run_plan(args) -> int:
     from dgg_drake.output_files import atomic_path, check_output_file
     from dgg_drake.planning.commands import parse_xyz, plan_command
 
-    if args.html:
+    if args.html is not None:
         check_output_file(args.html, "--html", inputs=[args.scenario])
     planned = {}
     result = plan_command(
@@ -160,7 +160,7 @@ def _run_ground(args) -> int:
         conversations = [args.text]
     if args.independent:
         conversations = [[text] for conversation in conversations for text in conversation]
-    if args.graph:
+    if args.graph is not None:
         from dgg_drake.grounding.picture import PICTURE_SUFFIXES
         from dgg_drake.output_files import check_output_file
 
@@ -199,10 +199,17 @@ def _add_train(subparsers) -> None:
 
 def _run_train(args) -> int:
     from dgg_drake.grounding.commands import train_model
-    from dgg_drake.grounding.model_io import check_model_output_dir
+    from dgg_drake.grounding.model_io import CALIBRATION_JSON, check_model_output_dir
 
-    check_model_output_dir(args.out, "--out")
+    out = check_model_output_dir(args.out, "--out")
+    calibrated = (out / CALIBRATION_JSON).exists()
     summary = train_model(args.samples, args.seed, args.out, progress=not args.quiet)
+    if calibrated:
+        print(
+            f"warning: --out {out}: its calibration.json was fitted to the old model and is not kept; "
+            "run `dgg-drake calibrate --model` on the new one",
+            file=sys.stderr,
+        )
     print(json.dumps(summary, indent=2))
     return 0
 
@@ -238,16 +245,20 @@ def _add_calibrate(subparsers) -> None:
 
 def _run_calibrate(args) -> int:
     from dgg_drake.grounding.calibration import (
+        CALIBRATION_JSON,
         ConfidenceCalibrator,
         calibration_data,
         cross_validate,
     )
     from dgg_drake.grounding.dgg import Grounder
     from dgg_drake.grounding.language_eval import load_items
+    from dgg_drake.output_files import check_output_file
 
     if Path(args.items).resolve().name == "test.yaml":
         raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use calibration.yaml")
     grounder = Grounder.load(args.model, calibrated=False)
+    # Where the fit goes is checked before the items are grounded (which takes minutes).
+    check_output_file(Path(args.model) / CALIBRATION_JSON, "--model", inputs=[args.items])
     X, y = calibration_data(grounder, load_items(args.items))
     grounder.calibrator = ConfidenceCalibrator().fit(X, y)
     grounder.save_calibration(args.model)
@@ -413,6 +424,10 @@ def _add_benchmark(subparsers) -> None:
 
 def _run_benchmark(args) -> int:
     from dgg_drake.benchmark.runner import run_benchmark
+    from dgg_drake.scenario import check_duration
+
+    if args.max_duration is not None:
+        check_duration(args.max_duration, "--max-duration")  # finite, as every duration
 
     summary = run_benchmark(
         args.out,
