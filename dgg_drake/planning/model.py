@@ -524,11 +524,6 @@ class PlanningModel:
         self._set_shape(context, geometry, np.maximum(np.asarray(obj.size) - 2.0 * shrink, _IDLE_HELD_SIZE), obj.X_WO)
         return [f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}" for pair in pairs]
 
-    def involves_hand(self, pair: str) -> bool:
-        """Whether a pair name "A|B" has gripper_link or a finger in it."""
-        hand = {self._geometry_names[g] for g in self._hand_geometry}
-        return any(name in hand for name in pair.split("|"))
-
     def is_self_pair(self, pair: str) -> bool:
         """Whether a pair name "A|B" (as min_clearances gives) is two of the robot's links."""
         robot = {self._geometry_names[g] for g in self._robot_geometry}
