@@ -57,34 +57,8 @@ ECHO_SEGMENTS = frozenset(
 )
 """Comma-separated asides that only point again at the noun phrase just said ("the red block, yeah that one, ...")."""
 PLACE_PREPOSITIONS = frozenset(
-    {
-        "on",
-        "onto",
-        "in",
-        "into",
-        "inside",
-        "next",
-        "beside",
-        "near",
-        "behind",
-        "between",
-        "under",
-        "over",
-        "above",
-        "below",
-        "atop",
-        "to",
-        "by",
-        "alongside",
-        "right",
-        "just",
-        "closer",
-        "toward",
-        "towards",
-        "away",
-        "far",
-        "back",
-    }
+    "on onto in into inside next beside near behind between under over above below atop to by alongside right just "
+    "closer toward towards away far back".split()
 )
 """Words a place phrase may start with ("on the plate", "next to the cup", "to the left of the bowl",
 "right next to it", "back in the bowl")."""

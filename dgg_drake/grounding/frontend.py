@@ -82,10 +82,10 @@ from dgg_drake.grounding.frontend_rules import (
     _is_setup,
     _merge_afterthoughts,
     _project_words,
-    _side_perspective,
     _word_tags,
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
+from dgg_drake.grounding.view_phrases import _side_perspective
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 

@@ -14,6 +14,7 @@ import re
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon, numbers
 from dgg_drake.grounding.setup_sentences import plural
+from dgg_drake.grounding.view_phrases import _ROBOT_VIEW, _SPEAKER_VIEW
 
 # ----------------------------------------------------------------------------------- word lists
 _PUNCTUATION = numbers.PUNCTUATION
@@ -160,34 +161,6 @@ _OPENING_PHRASES = tuple(
 _CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops", "oh"})
 """A line that starts with one of these corrects the line before ("actually, the bowl")."""
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
-_SPEAKER_VIEW = tuple(
-    tuple(p.split())
-    for p in (
-        "from my point of view",
-        "from my perspective",
-        "from my side",
-        "from where i 'm standing",
-        "from where i am standing",
-        "from where i stand",
-        "as i see it",
-        "as i look at it",
-        "on my side",
-    )
-)
-_ROBOT_VIEW = tuple(
-    tuple(p.split())
-    for p in (
-        "from your point of view",
-        "from your perspective",
-        "from your side",
-        "as you see it",
-        "as you look at it",
-        "from where you are",
-        "from where you 're standing",
-        "from where you are standing",
-    )
-)
-_VIEW_FIRST_WORDS = frozenset(phrase[0] for phrase in (*_SPEAKER_VIEW, *_ROBOT_VIEW))
 _ANYWHERE_DROPPED = (
     ("please",),
     ("kindly",),
@@ -440,148 +413,6 @@ def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
         else:
             out.append(list(sentence))
     return out
-
-
-_VIEW_SYNONYMS = {
-    ("from", "the", "robot", "'s", "side"): ("from", "your", "side"),
-    ("from", "the", "robot", "'s", "perspective"): ("from", "your", "perspective"),
-    ("as", "seen", "from", "me"): ("from", "my", "point", "of", "view"),
-    ("as", "seen", "by", "me"): ("from", "my", "point", "of", "view"),
-    ("seen", "from", "me"): ("from", "my", "point", "of", "view"),
-    ("as", "seen", "from", "you"): ("from", "your", "point", "of", "view"),
-    ("as", "seen", "by", "you"): ("from", "your", "point", "of", "view"),
-    ("seen", "from", "you"): ("from", "your", "point", "of", "view"),
-}
-"""Whose view, said in other words: the view phrase the parser knows."""
-_RESTATED_RELATIONS = {
-    ("left",): ("left",),
-    ("right",): ("right",),
-    ("in", "front"): ("front",),
-    ("front",): ("front",),
-    ("behind",): ("behind",),
-    ("to", "the", "left"): ("left",),
-    ("to", "the", "right"): ("right",),
-    ("on", "the", "left"): ("left",),
-    ("on", "the", "right"): ("right",),
-}
-"""The relation word said again before a view phrase (", left from where I'm standing"), and the
-words of the relation it restates ("left" of "to the left of", "front" of "in front of")."""
-
-
-def _restated_view(tokens: list[str]) -> list[str]:
-    """An afterthought that says a relation again with whose view it is, as the view alone:
-    "ten cm to the left of the cup, left from where I'm standing" -> "... the cup, from where I'm
-    standing"; "in front of the box, in front from my side" -> "..., from my side". The restated
-    words go only when the sentence said that relation (or its superlative, "leftmost") before
-    them, so "..., left of the cup from my side" keeps its words."""
-    if "," not in tokens or _VIEW_FIRST_WORDS.isdisjoint(tokens) and "seen" not in tokens:
-        return tokens
-    out = list(tokens)
-    for k in range(len(out)):
-        for said, view in _VIEW_SYNONYMS.items():
-            if tuple(out[k : k + len(said)]) == said:
-                out[k : k + len(said)] = view
-    views = (*_SPEAKER_VIEW, *_ROBOT_VIEW)
-    for k in range(len(out) - 1, 0, -1):
-        if out[k] != ",":
-            continue
-        for restated, relation_words in _RESTATED_RELATIONS.items():
-            after = k + 1 + len(restated)
-            if tuple(out[k + 1 : after]) != restated or not any(tuple(out[after : after + len(v)]) == v for v in views):
-                continue
-            before = out[:k]
-            word = relation_words[-1]
-            if any(
-                tuple(before[j : j + len(relation_words)]) == relation_words
-                and before[j + len(relation_words) : j + len(relation_words) + 1] in (["of"], ["side"])
-                or before[j] == f"{word}most"
-                or word == "behind" == before[j]
-                for j in range(len(before))
-            ):
-                del out[k + 1 : after]
-                break
-    return out
-
-
-def _side_phrases(tokens: list[str]) -> list[str]:
-    """Sides said in other words, as the corpus says them: "on your right side of the bowl" ->
-    "to the right of the bowl" (the robot's side is what "the right of" means), "on my left side
-    of" -> "to my left of"; "on the end to your left" / "at the end on my right" -> "at your left
-    end", "at my right end"."""
-    if "side" not in tokens and "end" not in tokens:
-        return tokens
-    out = list(tokens)
-    k = 0
-    while k < len(out):
-        window = out[k : k + 5]
-        if (
-            len(window) == 5
-            and window[0] in ("on", "to", "at")
-            and window[1] in ("my", "your")
-            and window[2] in ("left", "right")
-            and window[3:] == ["side", "of"]
-        ):
-            out[k : k + 5] = ["to", "my" if window[1] == "my" else "the", window[2], "of"]
-        elif (
-            len(window) == 5
-            and window[0] in ("on", "at")
-            and window[1:3] == ["the", "end"]
-            and window[3] in ("to", "on")
-            and k + 5 < len(out)
-            and window[4] in ("my", "your")
-            and out[k + 5] in ("left", "right")
-        ):
-            out[k : k + 6] = ["at", window[4], out[k + 5], "end"]
-        k += 1
-    return out
-
-
-def _side_perspective(tokens: list[str]) -> list[str]:
-    """A left/right relation with whose side said afterwards, written as the corpus says it:
-    "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
-    point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(_side_phrases(tokens))
-    if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
-        return tokens  # no view phrase and no afterthought (the common case, checked first)
-    for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
-        for phrase in view:
-            for start in range(len(tokens) - len(phrase) + 1):
-                if tuple(tokens[start : start + len(phrase)]) == phrase:
-                    rewritten = _relation_side(tokens[:start], owner, None)
-                    if rewritten is not None:
-                        rest = tokens[start + len(phrase) :]
-                        return [*rewritten[: len(rewritten) - (rewritten[-1:] == [","])], *rest]
-    for k in range(len(tokens) - 2):
-        if tokens[k] != ",":
-            continue
-        owner = k + 2 if tokens[k + 1] in ("on", "to") else k + 1  # ", my left" or ", on my left"
-        if (
-            owner + 1 < len(tokens)
-            and tokens[owner] in ("my", "your")
-            and tokens[owner + 1] in ("left", "right")
-            and (owner + 2 == len(tokens) or tokens[owner + 2] in (",", "and", "then"))
-        ):
-            rewritten = _relation_side(tokens[:k], tokens[owner], tokens[owner + 1])
-            if rewritten is not None:
-                return [*rewritten, *tokens[owner + 2 :]]
-    return tokens
-
-
-def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str] | None:
-    """`tokens` with its (last) "to/on the left of" relation said from `owner`'s side, or None if
-    it has none (of `side`, when given)."""
-    for k in range(len(tokens) - 1, -1, -1):
-        if (
-            tokens[k] in ("left", "right")
-            and (side is None or tokens[k] == side)
-            and k + 1 < len(tokens)
-            and (tokens[k + 1] == "of" or tokens[k + 1 : k + 3] == ["side", "of"])
-        ):
-            of = k + 1 if tokens[k + 1] == "of" else k + 2
-            start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
-            prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
-            return [*tokens[:start], *prefix, *tokens[of + 1 :]]
-    return None
 
 
 def _has_existential(tokens: list[str]) -> bool:

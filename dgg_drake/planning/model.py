@@ -62,6 +62,8 @@ from dgg_drake.fetch import (
     arm_joint_indices,
 )
 from dgg_drake.planning.arm_kinematics import ArmKinematics
+from dgg_drake.planning.never_colliding import NEVER_COLLIDING_LINK_PAIRS
+from dgg_drake.planning.object_boxes import box_contains
 from dgg_drake.world import NUM_ARM_JOINTS, World, WorldObject
 
 HELD_OBJECT_GEOMETRY_NAME = "planner_held_object"
@@ -99,41 +101,6 @@ with the wrist a margin above the table: with 3 (hand only) the low grasp of
 move_around_obstacle_guided fails its plans (measured 2026-12-16), issue 12."""
 _IDLE_SUPPORT_POSE = RigidTransform([0.0, 0.0, -100.0])
 _FRICTION = CoulombFriction(0.5, 0.5)
-
-NEVER_COLLIDING_LINK_PAIRS = (
-    ("elbow_flex_link", "gripper_link"),
-    ("elbow_flex_link", "l_gripper_finger_link"),
-    ("elbow_flex_link", "r_gripper_finger_link"),
-    ("elbow_flex_link", "shoulder_lift_link"),
-    ("elbow_flex_link", "shoulder_pan_link"),
-    ("elbow_flex_link", "wrist_flex_link"),
-    ("elbow_flex_link", "wrist_roll_link"),
-    ("forearm_roll_link", "gripper_link"),
-    ("forearm_roll_link", "l_gripper_finger_link"),
-    ("forearm_roll_link", "r_gripper_finger_link"),
-    ("forearm_roll_link", "upperarm_roll_link"),
-    ("forearm_roll_link", "wrist_roll_link"),
-    ("gripper_link", "upperarm_roll_link"),
-    ("gripper_link", "wrist_flex_link"),
-    ("head_pan_link", "shoulder_lift_link"),
-    ("head_pan_link", "shoulder_pan_link"),
-    ("head_tilt_link", "shoulder_lift_link"),
-    ("head_tilt_link", "shoulder_pan_link"),
-    ("l_gripper_finger_link", "upperarm_roll_link"),
-    ("l_gripper_finger_link", "wrist_flex_link"),
-    ("r_gripper_finger_link", "upperarm_roll_link"),
-    ("r_gripper_finger_link", "wrist_flex_link"),
-    ("shoulder_lift_link", "wrist_flex_link"),
-    ("shoulder_pan_link", "upperarm_roll_link"),
-    ("upperarm_roll_link", "wrist_flex_link"),
-    ("upperarm_roll_link", "wrist_roll_link"),
-)
-"""Robot link pairs whose boxes never touched in 20 000 uniformly random arm configurations within
-the joint limits (seed 0; tests/test_optimizer.py re-checks a sample). Like MoveIt's "never in
-collision" matrix, they are filtered so that every distance query skips them; several sit within a
-few centimetres of each other all the time (wrist_flex/gripper: 3.4 cm whatever the wrist roll),
-which would otherwise fill the margin's influence zone. Pairs with base_link or the wheels are not
-listed: their distance to the arm depends on the torso height."""
 
 
 @dataclass(frozen=True)
@@ -430,7 +397,7 @@ class PlanningModel:
                     # what it grasps is allowed, cutting into it is not.
                     shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, GRASP_TOUCH)
                     size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
-            elif size[2] > lowering and any(_supports(obj, p, reach) for p, reach in points):
+            elif size[2] > lowering and any(supports(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
                 size = size - np.array([0.0, 0.0, lowering])
                 shift = X_WO.rotation().matrix()[:, 2] * (0.5 * lowering)
@@ -624,21 +591,3 @@ class PlanningModel:
                     clearance[s] = nearest.distance
                     closest[s] = f"{self.geometry_name(nearest.id_A)}|{self.geometry_name(nearest.id_B)}"
         return clearance, closest
-
-
-def box_contains(obj: WorldObject, point, inflate: float) -> bool:
-    """Whether `point` lies inside obj's box grown by `inflate` on every side."""
-    p_O = obj.X_WO.inverse() @ np.asarray(point, dtype=float)
-    return bool(np.all(np.abs(p_O) <= 0.5 * np.asarray(obj.size) + inflate))
-
-
-def _supports(obj: WorldObject, point, reach: float = 0.3, inflate: float = 0.02) -> bool:
-    """Whether obj is upright and its top face lies under `point`, at most `reach` below it."""
-    R_WO = obj.X_WO.rotation().matrix()
-    if R_WO[2, 2] < 0.99:  # only an upright box has its top face on +z_O
-        return False
-    p_O = obj.X_WO.inverse() @ np.asarray(point, dtype=float)
-    half = 0.5 * np.asarray(obj.size)
-    inside_footprint = np.all(np.abs(p_O[:2]) <= half[:2] + inflate)
-    height_above_top = p_O[2] - half[2]
-    return bool(inside_footprint and -inflate <= height_above_top <= reach)

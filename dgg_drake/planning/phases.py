@@ -25,7 +25,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from dgg_drake.planning.model import PHASES, PlanningContext, PlanningModel, SceneConfiguration, box_contains
+from dgg_drake.planning.model import PHASES, PlanningContext, PlanningModel, SceneConfiguration
+from dgg_drake.planning.object_boxes import box_contains
 from dgg_drake.planning.options import PlannerOptions
 from dgg_drake.planning.problem import TrajectoryProblem
 
