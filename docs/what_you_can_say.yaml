@@ -64,3 +64,11 @@ items:
   - {id: keep_away_clause, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,
      text: "put it on the table, and don't go anywhere near the laptop",
      expect: {command: place, object: cube, reference: table, relation: "on", avoid: [laptop]}}
+  - {id: bare_noun, tags: [terse], scene: ../scenarios/pick_red_put_on_plate.yaml,
+     text: "red block, please", expect: {command: pick_up, object: red_block}}
+  - {id: view_said_after, tags: [perspective, placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml,
+     holding: cube, text: "put it to the left of the green block, left from where I'm standing",
+     expect: {command: place, object: cube, reference: green_block, relation: left_of, perspective: speaker}}
+  - {id: intensifier, tags: [placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml, holding: cube,
+     text: "put it right next to the green block",
+     expect: {command: place, object: cube, reference: green_block, relation: next_to}}
