@@ -9,6 +9,11 @@ stay upright, a pose found by IK at the same gripper point that holds it so, the
 raised by the shoulder), then from there to the target, and joined into one trajectory, continuous in
 position and velocity (it passes the waypoint at rest). The first leg keeps H's terms except the
 target (an upright cup stays upright, "slowly" stays slow where it applies).
+
+A held object that starts inside the robot's own geometry (a tucked arm's side grasp holds a 20 cm
+bottle level, 9 cm into the torso's box) is first carried out of it by an escape leg: straight
+forward, the gripper's orientation kept, so that the object leaves the way it can (no waypoint's
+first leg did: each turned it inside the torso). The rest of the motion starts from there.
 """
 
 from __future__ import annotations
@@ -18,8 +23,11 @@ from dataclasses import replace
 
 import numpy as np
 
-from dgg_drake.fetch import READY_ARM_POSITIONS
+from dgg_drake.costs.parameters import CostParameters
+from dgg_drake.fetch import GRIPPER_UP_AXIS_G, READY_ARM_POSITIONS
 from dgg_drake.planning.checks import UPRIGHT_TOLERANCE_DEG
+from dgg_drake.planning.goal_ik import solve_ik
+from dgg_drake.planning.problem import TrajectoryProblem
 from dgg_drake.planning.results import PlanResult
 from dgg_drake.planning.trajectory import HermiteTrajectory
 
@@ -29,6 +37,14 @@ than this from it [rad] (a start near the waypoint gains nothing from it)."""
 RAISED_WAYPOINT_OFFSETS = (0.0, -0.25, -0.5)
 """The waypoints tried, in order: the ready pose with its shoulder lift changed by these [rad]
 (negative lifts the arm)."""
+ESCAPE_DISTANCE = 0.3
+"""How far the escape leg carries the gripper straight forward (the base's +x) [m]. The leg's
+start contacts are excused only in its first of three segments, where a rest-to-rest move has gone
+26% of its way: 0.3 m gives 7.8 cm, what a tucked gripper's held object needs to leave the front of
+the torso's box (the gripper is 3.5 cm inside it, a bottle's radius 3.4 cm)."""
+ESCAPE_ORIENTATION_WEIGHT = 100.0
+"""The escape pose's IK cost on turning the gripper from its start orientation (the held object
+must leave by translation, not turn inside the torso)."""
 
 
 def may_unfold(direct: PlanResult, q0, v0) -> bool:
@@ -42,12 +58,21 @@ def may_unfold(direct: PlanResult, q0, v0) -> bool:
     )
 
 
-def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | None) -> PlanResult:
-    """The two-leg plan of the module docstring, or `direct` (the failed direct plan, its
-    message extended; without one, the failed leg) when no waypoint gives one."""
+def plan_through_waypoint(
+    planner, world, H, q0, holding, direct: PlanResult | None, may_escape: bool = True
+) -> PlanResult:
+    """The two-leg plan of the module docstring (after the escape leg if `may_escape` and the held
+    object starts against the robot), or `direct` (the failed direct plan, its message extended;
+    without one, the failed leg) when no waypoint gives one."""
     started = time.perf_counter()
+    escape = escape_leg(planner, world, H, q0, holding) if may_escape else None
+    if escape is not None:
+        rest = _from_escape(planner, world, H, escape.trajectory.positions[-1], holding)
+        if rest.success:
+            earlier = 0.0 if direct is None else direct.solve_time
+            return joined(escape, rest, time.perf_counter() - started + earlier)
     failed = None
-    tried = []
+    tried = [] if escape is None else [f"after the escape leg: {rest.message}"]
     for waypoint in _waypoints(planner, world, H, q0, holding):
         first = planner.plan_to_configuration(world, H, q0, waypoint, holding)
         if not first.success:
@@ -71,6 +96,71 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
         message=f"{direct.message}; through the unfold waypoint: {'; '.join(tried)}",
         solve_time=direct.solve_time + time.perf_counter() - started,
     )
+
+
+def held_against_robot(planner, world, q0, holding) -> bool:
+    """Whether the held object touches the robot's own links at q0 (within the margin)."""
+    if holding is None:
+        return False
+    scene = planner.contexts.configure(world, q0, holding, None, planner.options.collision_margin)
+    return any(
+        "planner_held_object" in pair and all(name.startswith("fetch::") for name in pair.split("|"))
+        for pair in scene.start_contacts
+    )
+
+
+def escape_configuration(planner, world, H, q0, holding) -> np.ndarray | None:
+    """The arm with gripper_link ESCAPE_DISTANCE straight forward of q0's, its orientation kept
+    (an IK cost), clear by the margin; None if IK finds none."""
+    contexts, options = planner.contexts, planner.options
+    contexts.configure(world, q0, holding, None, options.collision_margin)
+    X_WG0 = planner.model.gripper_pose(contexts.approach, q0)
+    forward = planner.model.X_WB.rotation().matrix()[:, 0]
+    H = CostParameters(
+        collision_weight=H.collision_weight,
+        position_weight=0.0,
+        orientation_weight=ESCAPE_ORIENTATION_WEIGHT,
+        upvector_weight=0.0,
+    )
+    problem = TrajectoryProblem(
+        H=H,
+        target=None,
+        R_target=X_WG0.rotation().matrix(),
+        up_axis_G=GRIPPER_UP_AXIS_G,
+        samples_per_segment=options.samples_per_segment,
+        collision_samples_per_segment=2,
+        margin=options.collision_margin,
+        collision_weight=H.collision_weight,
+        holding=holding,
+    )
+    q, reached = solve_ik(contexts, q0, q0, X_WG0.translation() + ESCAPE_DISTANCE * forward, problem)
+    return q if reached else None
+
+
+def escape_leg(planner, world, H, q0, holding) -> PlanResult | None:
+    """The escape leg of the module docstring when the held object starts against the robot, or
+    None (nothing held against it, no escape pose, or no plan to it). It keeps H's terms but the
+    target, as a waypoint's first leg does (without the up-vector term the only start, "straight",
+    dragged the tucked bottle 2 mm into the shoulder). Ending at the start's tilt, it cannot keep an
+    object upright that starts on its side, so its `leans` is False: whether the motion leans is the
+    rest's to say."""
+    if not held_against_robot(planner, world, q0, holding):
+        return None
+    goal = escape_configuration(planner, world, H, q0, holding)
+    if goal is None:
+        return None
+    leg = planner.plan_to_configuration(world, H, q0, goal, holding)
+    return replace(leg, leans=False) if leg.success else None
+
+
+def _from_escape(planner, world, H, q1, holding) -> PlanResult:
+    """The rest of the motion from the escape pose q1 (at rest): the direct plan, or, when it fails
+    or leans, through the waypoints (a leaning direct plan is kept if they give nothing better)."""
+    rest = planner.plan_direct(world, H, q1, np.zeros(len(q1)), holding, None)
+    if rest.success and not rest.leans:
+        return rest
+    through = plan_through_waypoint(planner, world, H, q1, holding, None if rest.success else rest, may_escape=False)
+    return through if through.success and not (through.leans and rest.success) else rest
 
 
 def _waypoints(planner, world, H, q0, holding):
