@@ -14,7 +14,7 @@ from dgg_drake import narration
 from dgg_drake.diagram import DiagramConfig, MakeDiagram, SimulationDiagram
 from dgg_drake.metrics import cost_term_integrands, evaluate_expectations
 from dgg_drake.replay import write_run_replay
-from dgg_drake.scenario import Scenario, check_duration
+from dgg_drake.scenario import OVERLAP_TOLERANCE, Scenario, ScenarioError, check_duration, quote
 
 
 @dataclass
@@ -78,7 +78,8 @@ def RunScenario(
         The SimulationRun; its report has the fields listed in `make_report`.
 
     Raises:
-        ScenarioError: `duration` is not a finite number of seconds in (0, 3600]. (A shorter
+        ScenarioError: the robot at its initial positions overlaps an object (check_initial_overlaps),
+            or `duration` is not a finite number of seconds in (0, 3600]. (A shorter
             `duration` than the scenario's is allowed: events said after it are reported as such
             and the run is not a success.)
     """
@@ -94,6 +95,7 @@ def RunScenario(
         config=DiagramConfig(planning_latency=planning_latency, physics=physics),
     )
     simulator = simulation.create_simulator()
+    check_initial_overlaps(scenario, simulation, simulator.get_context())
     if realtime:
         simulator.set_target_realtime_rate(1.0)
     if simulation.visualizer is not None and html is not None:
@@ -111,14 +113,32 @@ def RunScenario(
     return SimulationRun(simulation=simulation, report=report)
 
 
+def check_initial_overlaps(scenario: Scenario, simulation: SimulationDiagram, context) -> None:
+    """ScenarioError if the robot at its initial positions (or what it holds) overlaps an object by
+    more than OVERLAP_TOLERANCE: the scene is not physically possible (scenario.py checks the
+    objects against each other and the robot's base; the arm's pose needs the plant)."""
+    monitor = simulation.clearance_monitor
+    overlaps = monitor.overlaps(monitor.GetMyContextFromRoot(context), OVERLAP_TOLERANCE)
+    if not overlaps:
+        return
+    depth, part, name = overlaps[0]
+    index = [o.name for o in scenario.objects].index(name)
+    what = f"the held object {quote(part)}" if part == scenario.robot.holding else f"the robot's {part}"
+    raise ScenarioError(
+        f"objects[{index}] ({quote(name)}) and {what} overlap by {depth * 1000:.1f} mm at "
+        f"robot.initial_positions; move objects[{index}].pose or change robot.initial_positions"
+    )
+
+
 def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: float, wall_time: float) -> dict:
     """The JSON-ready report of a finished run.
 
     Fields:
         scenario: the scenario's name.
         success: whether every `expect` check was tested and held, and every language event was
-            handled; checks: each check's outcome and numbers (`events_handled` lists the indices
-            of events the run ended before handling).
+            handled (a run with no event is not a success: `events_handled` is then not tested);
+            checks: each check's outcome and numbers (`events_handled` lists the indices of events
+            the run ended before handling).
         duration_s: from the first command to the completion of the task (null if never complete);
             smoothness: the smoothness cost per second of that duration (see dgg_drake.metrics).
         events: one entry per language event: time [s], text, and what became of it (see
@@ -155,11 +175,12 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
     events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
-    checks["events_handled"] = {"ok": not unheard, "tested": True, "unhandled": unheard}
+    # A run with no language event exercised nothing of what it exists to test: not a pass.
+    checks["events_handled"] = {"ok": not unheard, "tested": bool(events), "unhandled": unheard}
     _explain_late_completion(checks, scenario, simulation.pipeline_logger, sim_time)
     return {
         "scenario": scenario.name,
-        "success": evaluation["success"] and not unheard,
+        "success": evaluation["success"] and not unheard and bool(events),
         "checks": checks,
         "duration_s": evaluation["duration_s"],
         "smoothness": evaluation["smoothness"],
