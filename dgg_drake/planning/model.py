@@ -63,7 +63,7 @@ from dgg_drake.fetch import (
 )
 from dgg_drake.planning.arm_kinematics import ArmKinematics
 from dgg_drake.planning.never_colliding import NEVER_COLLIDING_LINK_PAIRS
-from dgg_drake.planning.object_boxes import box_contains
+from dgg_drake.planning.object_boxes import box_contains, top_face_under
 from dgg_drake.world import NUM_ARM_JOINTS, World, WorldObject
 
 HELD_OBJECT_GEOMETRY_NAME = "planner_held_object"
@@ -397,7 +397,7 @@ class PlanningModel:
                     # what it grasps is allowed, cutting into it is not.
                     shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, GRASP_TOUCH)
                     size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
-            elif size[2] > lowering and any(supports(obj, p, reach) for p, reach in points):
+            elif size[2] > lowering and any(top_face_under(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
                 size = size - np.array([0.0, 0.0, lowering])
                 shift = X_WO.rotation().matrix()[:, 2] * (0.5 * lowering)

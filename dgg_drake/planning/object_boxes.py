@@ -11,7 +11,7 @@ def box_contains(obj: WorldObject, point, inflate: float) -> bool:
     return bool(np.all(np.abs(p_O) <= 0.5 * np.asarray(obj.size) + inflate))
 
 
-def supports(obj: WorldObject, point, reach: float = 0.3, inflate: float = 0.02) -> bool:
+def top_face_under(obj: WorldObject, point, reach: float = 0.3, inflate: float = 0.02) -> bool:
     """Whether obj is upright and its top face lies under `point`, at most `reach` below it."""
     R_WO = obj.X_WO.rotation().matrix()
     if R_WO[2, 2] < 0.99:  # only an upright box has its top face on +z_O
