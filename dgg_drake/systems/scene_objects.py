@@ -263,7 +263,7 @@ class SceneObjects(LeafSystem):
         poses = list(self._current_poses(context, current))
         if current.holding is not None:  # release: drop onto the highest support below
             index = self._names.index(current.holding)
-            poses[index] = self._dropped_pose(poses, index)
+            poses[index] = dropped_pose(self._objects, poses, index)
         holding, X_GO = None, RigidTransform()
         if command.holding is not None:
             if command.holding not in self._names:
@@ -274,31 +274,6 @@ class SceneObjects(LeafSystem):
         state.get_mutable_abstract_state(self._state_index).set_value(
             _ObjectsState(tuple(poses), holding, X_GO, command.sequence)
         )
-
-    def _dropped_pose(self, poses, index) -> RigidTransform:
-        """The pose of object `index` after it settles on its most nearly vertical axis and falls
-        straight down onto what is below it."""
-        R = poses[index].rotation().matrix()
-        axis = int(np.argmax(np.abs(R[2, :])))
-        u = R[:, axis] * np.sign(R[2, axis])  # the box axis closest to world up
-        settle = _minimal_rotation(u, np.array([0.0, 0.0, 1.0]))
-        falling = self._objects[index].with_pose(
-            RigidTransform(settle.multiply(poses[index].rotation()), poses[index].translation())
-        )
-        bottom = float(np.min(falling.corners()[:, 2]))
-        p = falling.position
-        support_top = 0.0  # the floor
-        for i, obj in enumerate(self._objects):
-            if i == index:
-                continue
-            for other in obj.with_pose(poses[i]).obstacle_boxes():  # a container: its floor and walls
-                corners = other.corners()
-                inside = (corners[:, 0].min() <= p[0] <= corners[:, 0].max()) and (
-                    corners[:, 1].min() <= p[1] <= corners[:, 1].max()
-                )
-                if inside and other.top_z <= bottom + PENETRATION_ALLOWANCE:
-                    support_top = max(support_top, other.top_z)
-        return RigidTransform(falling.X_WO.rotation(), p - np.array([0, 0, bottom - support_top]))
 
     def _calc_geometry_pose(self, context, output):
         state = context.get_abstract_state(self._state_index).get_value()
@@ -313,3 +288,29 @@ class SceneObjects(LeafSystem):
 
     def _calc_holding(self, context, output):
         output.set_value(context.get_abstract_state(self._state_index).get_value().holding)
+
+
+def dropped_pose(objects, poses, index) -> RigidTransform:
+    """The pose of objects[index] (the objects at `poses`) after it settles on its most nearly vertical
+    axis and falls straight down onto what is below its centre: the highest top, not above its
+    bottom, of a box whose footprint (in the box's own frame, so a turned laptop's, not its
+    axis-aligned bounding rectangle) holds the centre; the floor if none."""
+    R = poses[index].rotation().matrix()
+    axis = int(np.argmax(np.abs(R[2, :])))
+    u = R[:, axis] * np.sign(R[2, axis])  # the box axis closest to world up
+    settle = _minimal_rotation(u, np.array([0.0, 0.0, 1.0]))
+    falling = objects[index].with_pose(
+        RigidTransform(settle.multiply(poses[index].rotation()), poses[index].translation())
+    )
+    bottom = float(np.min(falling.corners()[:, 2]))
+    p = falling.position
+    support_top = 0.0  # the floor
+    for i, obj in enumerate(objects):
+        if i == index:
+            continue
+        for other in obj.with_pose(poses[i]).obstacle_boxes():  # a container: its floor and walls
+            p_O = other.X_WO.inverse() @ p
+            inside = bool(np.all(np.abs(p_O[:2]) <= 0.5 * np.asarray(other.size)[:2]))
+            if inside and other.top_z <= bottom + PENETRATION_ALLOWANCE:
+                support_top = max(support_top, other.top_z)
+    return RigidTransform(falling.X_WO.rotation(), p - np.array([0, 0, bottom - support_top]))
