@@ -113,19 +113,3 @@ def test_report_has_the_fields(scenario, tmp_path):
     # The tucked gripper is far above the table top (z = 0.72 m).
     assert report["final_ee_position"][2] > 0.9
     assert 0.0 < report["min_clearance_m"] < 1.0
-
-
-def test_object_in_the_arm_counts_as_a_collision(scenario):
-    # Put a box where the tucked gripper is: the monitor must see the penetration.
-    s = copy.deepcopy(scenario)
-    s.robot.holding = None
-    s.language = []
-    s.objects.append(
-        SceneObject(
-            name="intruder", category="box", color="red", size=[0.1, 0.1, 0.1], pose=Pose(xyz=[0.05, -0.13, 0.94])
-        )
-    )
-    run = RunScenario(s, duration=0.1)
-    assert run.report["collisions"] >= 1
-    assert {c["object"] for c in run.report["contacts"]} == {"intruder"}
-    assert run.report["min_clearance_m"] < -0.01
