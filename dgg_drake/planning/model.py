@@ -386,6 +386,11 @@ class PlanningModel:
             points.append((X_WG0.translation(), SUPPORT_REACH))
             if holding is not None:
                 points.append((world.object(holding).position, SUPPORT_REACH))
+        if phase == "approach" and target_position is not None and holding is not None:
+            # And the held object's centre there, below the gripper by its grasp: over the floor of
+            # a box 10 cm deep the target of a 12 cm can is 10.1 cm up, its centre 6.6 cm.
+            depth = float(np.linalg.norm(X_GO.translation()))
+            points.append((np.asarray(target_position, dtype=float) - [0.0, 0.0, depth], SUPPORT_REACH))
         if phase == "approach" and target_position is not None:
             points.append((np.asarray(target_position, dtype=float), SUPPORT_REACH))
         grasp_targets, supports, copied = [], [], []

@@ -48,6 +48,7 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
     started = time.perf_counter()
     failed = None
     tried = []
+    world = grasp_at_start(planner, world, q0, holding)
     for waypoint in _waypoints(planner, world, H, q0, holding):
         first = planner.plan_to_configuration(world, H, q0, waypoint, holding)
         if not first.success:
@@ -71,6 +72,17 @@ def plan_through_waypoint(planner, world, H, q0, holding, direct: PlanResult | N
         message=f"{direct.message}; through the unfold waypoint: {'; '.join(tried)}",
         solve_time=direct.solve_time + time.perf_counter() - started,
     )
+
+
+def grasp_at_start(planner, world, q0, holding):
+    """`world` recording the grasp of `holding` where the gripper is at q0 when it does not record
+    it yet (a place planned the instant the fingers close). The planner takes a grasp the world does
+    not record relative to the gripper at the start of the plan: for the second leg, the waypoint,
+    where it put the held can 0.42 m from the hand (put_can_in_open_box, measured)."""
+    if holding is None or world.robot.holding == holding:
+        return world
+    X_WG = planner.model.gripper_pose(planner.contexts.approach, q0)
+    return world.with_robot(replace(world.robot, holding=holding, X_WG=X_WG))
 
 
 def _waypoints(planner, world, H, q0, holding):
