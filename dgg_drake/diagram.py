@@ -328,13 +328,11 @@ def MakeDiagram(
             scene_graph,
             initial_world,
             [gripper.index(), *fingers],
+            scene_objects.object_geometries if bodies is None else {b.name: b.collision_geometries for b in bodies},
             period=_on_tick(config.clearance_monitor),
-            object_geometries=None if bodies is None else {b.name: b.collision_geometries for b in bodies},
         ),
     )
-    if bodies is not None:
-        builder.Connect(scene_graph.get_query_output_port(), clearance_monitor.GetInputPort("query"))
-    builder.Connect(plant.get_body_poses_output_port(), clearance_monitor.GetInputPort("body_poses"))
+    builder.Connect(scene_graph.get_query_output_port(), clearance_monitor.GetInputPort("query"))
     builder.Connect(objects.GetOutputPort("object_poses"), clearance_monitor.GetInputPort("object_poses"))
     builder.Connect(objects.GetOutputPort("holding"), clearance_monitor.GetInputPort("holding"))
 

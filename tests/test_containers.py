@@ -1,6 +1,8 @@
 """Open containers: a bowl (or an object whose scenario entry says `shape: container`) is a floor and
 four walls wherever the scene's geometry is used, and "in" puts an object on its floor, centred."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
@@ -157,18 +159,20 @@ def test_the_clearance_monitor_sees_the_walls_and_not_the_inside(diagrams, physi
     context = sim.diagram.CreateDefaultContext()
     plant_context = sim.plant.GetMyMutableContextFromRoot(context)
     sim.plant.SetPositions(plant_context, sim.initial_plant_positions)
-    body_poses = sim.plant.get_body_poses_output_port().Eval(plant_context)
     monitor = sim.clearance_monitor
 
     def bowl_pairs(p_block):
         poses = {o.name: o.X_WO for o in sim.initial_world.objects}
         poses["red_block"] = RigidTransform(p_block)
-        query = None
         if physics:
-            block = sim.plant.GetBodyByName("red_block")
-            sim.plant.SetFreeBodyPose(plant_context, block, poses["red_block"])
-            query = sim.scene_graph.get_query_output_port().Eval(sim.scene_graph.GetMyContextFromRoot(context))
-        pairs = monitor.measure(body_poses, poses, "red_block", query=query)
+            sim.plant.SetFreeBodyPose(plant_context, sim.plant.GetBodyByName("red_block"), poses["red_block"])
+        else:  # the kinematic objects' poses are SceneObjects' state
+            objects_context = sim.scene_objects.GetMyMutableContextFromRoot(context)
+            state = objects_context.get_abstract_state(0).get_value()
+            moved = tuple(poses[name] for name in sim.initial_world.object_names())
+            objects_context.get_mutable_abstract_state(0).set_value(dataclasses.replace(state, poses=moved))
+        query = sim.scene_graph.get_query_output_port().Eval(sim.scene_graph.GetMyContextFromRoot(context))
+        pairs = monitor.measure(query, poses, "red_block")
         return [(d, counts) for d, part, other, _, counts in pairs if {part, other} == {"red_block", "bowl"}]
 
     # Resting on the floor in the middle: touching the floor (not counted), 8.5 cm from the walls.

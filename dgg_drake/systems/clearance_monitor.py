@@ -6,19 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.common.value import AbstractValue, Value
-from pydrake.geometry import (
-    Box,
-    Capsule,
-    CollisionFilterDeclaration,
-    Cylinder,
-    FramePoseVector,
-    GeometryFrame,
-    GeometryInstance,
-    GeometrySet,
-    ProximityProperties,
-    SceneGraph,
-    Sphere,
-)
+from pydrake.geometry import Box, Capsule, Cylinder, Sphere
 from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
@@ -123,15 +111,19 @@ def _bounding_radius(shape) -> float:
 class ClearanceMonitor(LeafSystem):
     """Samples robot-object signed distances and counts contacts.
 
-    It keeps a private, geometry-only SceneGraph holding a copy of the robot's collision boxes (read
-    from the simulation plant) and the objects' boxes, because in the simulation's SceneGraph
-    robot-object pairs are filtered out (the plant must not feel the kinematic objects).
+    It asks the simulation's own SceneGraph (its `query` input: the one query object that holds
+    the robot, the furniture and the objects, kinematic or plant bodies alike) for the signed
+    distance of each robot collision geometry, and of the held object, to each object's boxes,
+    pair by pair: a pair query ignores the collision filters, which keep robot-object pairs from
+    the plant when the objects are kinematic and box-box pairs among the objects' bodies (their
+    corner spheres touch instead). Pairs whose bounding spheres are farther apart than
+    max_distance are not asked.
     Contacts between the gripper and the object it holds, and between a held object and the object it
     is resting on, do not count.
 
     Input ports:
-        body_poses: the plant's body poses.
-        object_poses: dict name -> X_WO (SceneObjects.object_poses).
+        query: the simulation SceneGraph's QueryObject.
+        object_poses: dict name -> X_WO (SceneObjects' or PhysicalObjects' object_poses).
         holding: name of the held object or None.
         grasp_target: name of the object the gripper is closing on (optional): the gripper and
             fingers touching it do not count as contacts.
@@ -143,9 +135,9 @@ class ClearanceMonitor(LeafSystem):
         scene_graph,
         world: World,
         gripper_bodies,
+        object_geometries: dict,
         period: float = 0.02,
         max_distance: float = 1.0,
-        object_geometries: dict | None = None,
     ):
         """
         Args:
@@ -153,13 +145,13 @@ class ClearanceMonitor(LeafSystem):
             scene_graph: The simulation's SceneGraph.
             world: The initial world (object boxes).
             gripper_bodies: BodyIndex values of the gripper and finger links (may touch a held object).
+            object_geometries: object name -> the GeometryIds of its collision boxes in
+                `scene_graph` (its box, or a container's floor and walls, in
+                WorldObject.collision_boxes order): SceneObjects.object_geometries, or the plant
+                bodies' ObjectBody.collision_geometries. Every other collision geometry of the
+                plant is the robot's.
             period: Sampling period [s].
             max_distance: Distances beyond this [m] are not computed (reported as this value).
-            object_geometries: object name -> the GeometryIds of its collision boxes (its box, or a
-                container's floor and walls, in WorldObject.collision_boxes order), when the objects
-                are bodies of the plant: the monitor then reads the simulation's own query object (the
-                `query` input port). None (kinematic objects): it keeps a private SceneGraph with a
-                copy of the robot's boxes and the objects' boxes.
         """
         super().__init__()
         self._max_distance = max_distance
@@ -168,31 +160,26 @@ class ClearanceMonitor(LeafSystem):
         self._gripper_bodies = {int(b) for b in gripper_bodies}
         self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
         self._box_of = {}  # an object's GeometryId -> (X_OP, size) of that box in the object's frame
-        self._geometry = None
-        if object_geometries is not None:
-            object_bodies = {
-                int(plant.GetBodyFromFrameId(scene_graph.model_inspector().GetFrameId(g)).index())
-                for ids in object_geometries.values()
-                for g in ids
-            }
-            self._robot_geometries = []
-            for index in range(plant.num_bodies()):
-                if index in object_bodies:
-                    continue
-                body = plant.get_body(BodyIndex(index))
-                for geometry_id in plant.GetCollisionGeometriesForBody(body):
-                    self._part_of[geometry_id] = ("robot", body.name(), index)
-                    self._robot_geometries.append(
-                        (geometry_id, _bounding_radius(scene_graph.model_inspector().GetShape(geometry_id)))
-                    )
-            self._object_geometries = {name: tuple(ids) for name, ids in object_geometries.items()}
-            for obj in self._objects:
-                for geometry_id, (_, X_OP, size) in zip(self._object_geometries[obj.name], obj.collision_boxes()):
-                    self._part_of[geometry_id] = ("object", obj.name)
-                    self._box_of[geometry_id] = (X_OP, size)
-            self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
-        else:
-            self._copy_geometry(plant, scene_graph)
+        self._object_geometries = {name: tuple(ids) for name, ids in object_geometries.items()}
+        inspector = scene_graph.model_inspector()
+        # The objects' own bodies, when they are plant bodies (their corner spheres are theirs too).
+        object_bodies = {
+            plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for ids in object_geometries.values() for g in ids
+        }
+        object_bodies = {int(body.index()) for body in object_bodies if body is not None}
+        self._robot_geometries = []  # (GeometryId, bounding radius [m])
+        for index in range(plant.num_bodies()):
+            if index in object_bodies:
+                continue
+            body = plant.get_body(BodyIndex(index))
+            for geometry_id in plant.GetCollisionGeometriesForBody(body):
+                self._part_of[geometry_id] = ("robot", body.name(), index)
+                self._robot_geometries.append((geometry_id, _bounding_radius(inspector.GetShape(geometry_id))))
+        for obj in self._objects:
+            for geometry_id, (_, X_OP, size) in zip(self._object_geometries[obj.name], obj.collision_boxes()):
+                self._part_of[geometry_id] = ("object", obj.name)
+                self._box_of[geometry_id] = (X_OP, size)
+        self._reach = {o.name: 0.5 * float(np.linalg.norm(o.size)) for o in self._objects}
         # The log lives in the context, in a cache entry used as storage (as Drake's
         # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
         # needs resetting. Its value is never computed, only written by the sampling event.
@@ -205,57 +192,12 @@ class ClearanceMonitor(LeafSystem):
             ),
             {self.nothing_ticket()},
         )
-
-        self._body_poses_port = self.DeclareAbstractInputPort(
-            "body_poses", plant.get_body_poses_output_port().Allocate()
-        )
+        self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
         self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
         self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
         self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
         self.set_name("clearance_monitor")
-
-    def _copy_geometry(self, plant, scene_graph) -> None:
-        """A private, geometry-only SceneGraph with a copy of the robot's collision boxes (read from
-        the plant) and the objects' boxes (kinematic objects: the simulation's SceneGraph filters
-        robot-object pairs, since the plant must not feel them)."""
-        self._geometry = SceneGraph()
-        source = self._geometry.RegisterSource("clearance_monitor")
-        inspector = scene_graph.model_inspector()
-        self._body_frames = {}  # BodyIndex -> FrameId in the private SceneGraph
-        robot_geometries, object_geometries = [], {}
-        for index in range(plant.num_bodies()):
-            body = plant.get_body(BodyIndex(index))
-            ids = plant.GetCollisionGeometriesForBody(body)
-            if not ids:
-                continue
-            frame = self._geometry.RegisterFrame(source, GeometryFrame(body.name()))
-            self._body_frames[index] = frame
-            for geometry_id in ids:
-                instance = GeometryInstance(
-                    inspector.GetPoseInFrame(geometry_id), inspector.GetShape(geometry_id), body.name()
-                )
-                instance.set_proximity_properties(ProximityProperties())
-                new_id = self._geometry.RegisterGeometry(source, frame, instance)
-                self._part_of[new_id] = ("robot", body.name(), index)
-                robot_geometries.append(new_id)
-        self._object_frames = []
-        for obj in self._objects:
-            frame = self._geometry.RegisterFrame(source, GeometryFrame("object_" + obj.name))
-            for part, X_OP, size in obj.collision_boxes():
-                instance = GeometryInstance(X_OP, Box(*size), obj.part_name(part))
-                instance.set_proximity_properties(ProximityProperties())
-                new_id = self._geometry.RegisterGeometry(source, frame, instance)
-                self._part_of[new_id] = ("object", obj.name)
-                self._box_of[new_id] = (X_OP, size)
-                object_geometries.setdefault(obj.name, []).append(new_id)
-            self._object_frames.append(frame)
-        self._geometry.collision_filter_manager().Apply(
-            CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
-        )
-        self._source = source
-        self._geometry_context = self._geometry.CreateDefaultContext()
-        self._pose_port = self._geometry.get_source_pose_port(source)
 
     def _memory(self, context) -> _Memory:
         return self._memory_entry.get_mutable_cache_entry_value(context).GetMutableValueOrThrow()
@@ -264,22 +206,11 @@ class ClearanceMonitor(LeafSystem):
         """The ClearanceLog of the simulation of `context` (this system's context)."""
         return self._memory(context).log
 
-    def _private_query(self, body_poses, object_poses):
-        poses = FramePoseVector()
-        for index, frame in self._body_frames.items():
-            poses.set_value(frame, body_poses[index])
-        for name, frame in zip(self._names, self._object_frames):
-            poses.set_value(frame, object_poses[name])
-        self._pose_port.FixValue(self._geometry_context, poses)
-        return self._geometry.get_query_output_port().Eval(self._geometry_context)
-
-    def _plant_pairs(self, query, object_poses: dict, holding: str | None) -> list:
-        """The signed distances, from the simulation's query object, of each robot geometry and the
-        held object's box to each object's box within max_distance (bounding spheres first).
-        Box-box pairs among objects are filtered out of the plant's contact (their corners touch
-        instead), so these are asked for pair by pair, which ignores the filters."""
+    def _pairs(self, query, object_poses: dict, holding: str | None) -> list:
+        """The signed distances of each robot geometry and the held object's boxes to each other
+        object's boxes, within max_distance (bounding spheres first), pair by pair."""
         out = []
-        reach = {name: 0.5 * float(np.linalg.norm(o.size)) for name, o in zip(self._names, self._objects)}
+        reach = self._reach
         centres = {name: X.translation() for name, X in object_poses.items()}
         robot = [(g, query.GetPoseInWorld(g).translation(), r) for g, r in self._robot_geometries]
         for name, boxes in self._object_geometries.items():
@@ -299,32 +230,19 @@ class ClearanceMonitor(LeafSystem):
         return [r for r in out if r.distance <= self._max_distance]
 
     def measure(
-        self,
-        body_poses,
-        object_poses: dict,
-        holding: str | None,
-        grasp_target: str | None = None,
-        just_released=(),
-        query=None,
+        self, query, object_poses: dict, holding: str | None, grasp_target: str | None = None, just_released=()
     ):
-        """Signed distances of all counted pairs.
+        """Signed distances of all counted pairs, from `query` (the simulation SceneGraph's
+        QueryObject, the objects at `object_poses`).
 
         Returns:
             list of (distance [m], robot part or held object's name, other object's name, whether
             the part is the end effector or the held object, whether the pair counts: the gripper
             with what it holds or closes on, and a held object with what it rests on, do not).
         """
-        if query is None:
-            results = self._private_query(body_poses, object_poses).ComputeSignedDistancePairwiseClosestPoints(
-                self._max_distance
-            )
-        else:
-            results = self._plant_pairs(query, object_poses, holding)
         pairs = []
-        for result in results:
+        for result in self._pairs(query, object_poses, holding):
             a, b = self._part_of[result.id_A], self._part_of[result.id_B]
-            if a[0] == "robot" and b[0] == "robot":
-                continue  # the robot's own pairs are the planner's (and not filtered here)
             if a[0] == "object" and b[0] != "object":
                 a, b = b, a
             distance = result.distance
@@ -357,10 +275,9 @@ class ClearanceMonitor(LeafSystem):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
-        body_poses = self._body_poses_port.Eval(context)
         object_poses = self._object_poses_port.Eval(context)
-        query = None if self._geometry is not None else self._query_port.Eval(context)
-        pairs = self.measure(body_poses, object_poses, holding, target, query=query)
+        query = self._query_port.Eval(context)
+        pairs = self.measure(query, object_poses, holding, target)
         hand_distances = {}
         for distance, part, obj, is_end_effector, _ in pairs:
             if is_end_effector and part != holding:
@@ -369,7 +286,7 @@ class ClearanceMonitor(LeafSystem):
         log = memory.log
         just_released = memory.let_go.update(holding, target, hand_distances)
         if just_released:
-            pairs = self.measure(body_poses, object_poses, holding, target, just_released, query=query)
+            pairs = self.measure(query, object_poses, holding, target, just_released)
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
         log.times.append(t)

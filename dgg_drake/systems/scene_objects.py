@@ -10,7 +10,8 @@ registers them with SceneGraph as a geometry source of its own and outputs their
 object is rigidly attached to the gripper (its pose is X_WG * X_GO, with X_GO fixed at the moment of
 grasping); a released object drops straight down onto the highest support under it and stays there.
 The plant never feels them (robot-object contact is filtered out for the plant); the robot's
-clearance to them is measured by the ClearanceMonitor.
+clearance to them is measured by the ClearanceMonitor, from the same SceneGraph (its pair queries
+ignore the filters).
 """
 
 from __future__ import annotations
@@ -174,16 +175,18 @@ class SceneObjects(LeafSystem):
         self._gripper = int(gripper_body_index)
         self._source_id = scene_graph.RegisterSource("scene_objects")
         self._frame_ids = []
-        self.geometry_ids = []
+        self.object_geometries = {}  # name -> GeometryIds of its collision boxes (collision_boxes order)
         for obj in self._objects:
             frame_id = scene_graph.RegisterFrame(self._source_id, GeometryFrame(obj.name))
             # Collision is the object's boxes (its box, or a container's floor and walls: what the
             # planner, the monitor and the metrics measure); what a person sees is its shape inside
             # them (visual_shapes).
+            ids = []
             for part, X_OP, size in obj.collision_boxes():
                 geometry = GeometryInstance(X_OP, Box(*size), obj.part_name(part))
                 geometry.set_proximity_properties(ProximityProperties())
-                self.geometry_ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
+                ids.append(scene_graph.RegisterGeometry(self._source_id, frame_id, geometry))
+            self.object_geometries[obj.name] = tuple(ids)
             color = MakePhongIllustrationProperties(np.array(COLOR_RGBA[obj.color]))
             for k, (X_OV, shape) in enumerate(visual_shapes(obj)):
                 visual = GeometryInstance(X_OV, shape, f"{obj.name}_visual_{k}")
@@ -228,6 +231,11 @@ class SceneObjects(LeafSystem):
     @property
     def source_id(self):
         return self._source_id
+
+    @property
+    def geometry_ids(self) -> list:
+        """The GeometryIds of every object's collision boxes, in scenario order."""
+        return [g for ids in self.object_geometries.values() for g in ids]
 
     def _X_WG(self, context) -> RigidTransform:
         return self._body_poses_port.Eval(context)[self._gripper]
