@@ -108,6 +108,13 @@ def _bounding_radius(shape) -> float:
     raise TypeError(f"the clearance monitor has no bound for a {type(shape).__name__}")
 
 
+def _gaps_to_box(points, X_WO, half_size) -> np.ndarray:
+    """(n,) distance [m] of each of `points` (n, 3) in W from the box of half extents `half_size`
+    at X_WO (0 inside it)."""
+    p_O = (points - X_WO.translation()) @ X_WO.rotation().matrix()
+    return np.linalg.norm(np.maximum(np.abs(p_O) - half_size, 0.0), axis=1)
+
+
 class ClearanceMonitor(LeafSystem):
     """Samples robot-object signed distances and counts contacts.
 
@@ -179,7 +186,10 @@ class ClearanceMonitor(LeafSystem):
             for geometry_id, (_, X_OP, size) in zip(self._object_geometries[obj.name], obj.collision_boxes()):
                 self._part_of[geometry_id] = ("object", obj.name)
                 self._box_of[geometry_id] = (X_OP, size)
+        self._robot_ids = [g for g, _ in self._robot_geometries]
+        self._robot_radii = np.array([r for _, r in self._robot_geometries])
         self._reach = {o.name: 0.5 * float(np.linalg.norm(o.size)) for o in self._objects}
+        self._half_size = {o.name: 0.5 * np.asarray(o.size, dtype=float) for o in self._objects}
         # The log lives in the context, in a cache entry used as storage (as Drake's
         # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
         # needs resetting. Its value is never computed, only written by the sampling event.
@@ -208,26 +218,28 @@ class ClearanceMonitor(LeafSystem):
 
     def _pairs(self, query, object_poses: dict, holding: str | None) -> list:
         """The signed distances of each robot geometry and the held object's boxes to each other
-        object's boxes, within max_distance (bounding spheres first), pair by pair."""
+        object's boxes, within max_distance, pair by pair. A pair is asked only if the distance
+        from its robot geometry's bounding sphere (or the held object's) to the other object's
+        whole box is within max_distance (a lower bound of the pair's distance: the same pairs)."""
         out = []
-        reach = self._reach
-        centres = {name: X.translation() for name, X in object_poses.items()}
-        robot = [(g, query.GetPoseInWorld(g).translation(), r) for g, r in self._robot_geometries]
+        max_distance = self._max_distance
+        robot_ids, radii = self._robot_ids, self._robot_radii
+        centres = np.array([query.GetPoseInWorld(g).translation() for g in robot_ids])
         for name, boxes in self._object_geometries.items():
-            for geometry_id, centre, radius in robot:
-                if np.linalg.norm(centre - centres[name]) <= self._max_distance + reach[name] + radius:
-                    out += [query.ComputeSignedDistancePairClosestPoints(geometry_id, box) for box in boxes]
+            X_WO = object_poses[name]
+            half = self._half_size[name]
+            gaps = _gaps_to_box(centres, X_WO, half) - radii
+            for i in np.flatnonzero(gaps <= max_distance):
+                out += [query.ComputeSignedDistancePairClosestPoints(robot_ids[i], box) for box in boxes]
             if holding is not None and name != holding:
-                if (
-                    np.linalg.norm(centres[holding] - centres[name])
-                    <= self._max_distance + reach[name] + reach[holding]
-                ):
+                gap = _gaps_to_box(object_poses[holding].translation()[None], X_WO, half)[0] - self._reach[holding]
+                if gap <= max_distance:
                     out += [
                         query.ComputeSignedDistancePairClosestPoints(held, box)
                         for held in self._object_geometries[holding]
                         for box in boxes
                     ]
-        return [r for r in out if r.distance <= self._max_distance]
+        return [r for r in out if r.distance <= max_distance]
 
     def measure(
         self, query, object_poses: dict, holding: str | None, grasp_target: str | None = None, just_released=()
