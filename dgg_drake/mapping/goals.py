@@ -282,24 +282,30 @@ def free_spot(
     avoid_boxes = [world.object(n) for n in keep_away if n != support.name]
     p_WShoulder = world.robot.X_WB.multiply(p_BShoulder_at_zero_lift + [0, 0, world.robot.torso_lift])
     preferred = p_WShoulder + PREFERRED_REACH * world.robot.X_WB.rotation().matrix()[:, 0]
+    # Every grid point at once (x-major, the grid order), then the checks as masks.
+    grid = np.array([[x, y, 0.0] for x in xs for y in ys]).reshape(-1, 3)
+    points = support.X_WO.multiply(grid.T).T
+    points[:, 2] = z
+    to_shoulder = points - p_WShoulder
+    horizontal = np.linalg.norm(to_shoulder[:, :2], axis=1)
+    forward = to_shoulder @ world.robot.X_WB.rotation().matrix()[:, 0]
+    free = (REACH_MIN <= horizontal) & (horizontal <= REACH_MAX) & (forward > 0.2)
+    clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
+    for o in others:
+        if o.top_z > support.top_z - 0.01:
+            free &= _xy_distances_to_box(points, o) >= clearance
+    for source in avoid_points:
+        free &= np.linalg.norm((points - source)[:, :2], axis=1) >= REPULSION_KEEP_OUT + radius
+    for o in avoid_boxes:
+        free &= _xy_distances_to_box(points, o) >= REPULSION_KEEP_OUT
+    room = np.full(len(points), ROOM_CAP)
+    for o in others:
+        room = np.minimum(room, _xy_distances_to_box(points, o))
+    scores = np.linalg.norm((points - preferred)[:, :2], axis=1) - ROOM_BONUS * room
     best, best_score = None, np.inf
-    for x in xs:
-        for y in ys:
-            p = support.X_WO.multiply(np.array([x, y, 0.0]))
-            p[2] = z
-            if not reachable(world, p):
-                continue
-            clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
-            if any(_xy_distance_to_box(p, o) < clearance for o in others if o.top_z > support.top_z - 0.01):
-                continue
-            if any(np.linalg.norm((p - s)[:2]) < REPULSION_KEEP_OUT + radius for s in avoid_points):
-                continue
-            if any(_xy_distance_to_box(p, o) < REPULSION_KEEP_OUT for o in avoid_boxes):
-                continue
-            room = min([_xy_distance_to_box(p, o) for o in others] + [ROOM_CAP])
-            score = np.linalg.norm((p - preferred)[:2]) - ROOM_BONUS * room
-            if score < best_score - 1e-12:
-                best, best_score = p, score
+    for i in np.flatnonzero(free):  # the first of the best in grid order
+        if scores[i] < best_score - 1e-12:
+            best, best_score = points[i], scores[i]
     if best is None:
         raise MappingError(f"no free spot on {support.name!r} for {placed.name!r} within reach")
     return best
@@ -338,6 +344,13 @@ def container_spot(container: WorldObject, placed: WorldObject, world: World) ->
     if not reachable(world, spot):
         raise MappingError(f"{container.name!r} is out of the arm's reach: cannot put {placed.name!r} in it")
     return spot
+
+
+def _xy_distances_to_box(points: np.ndarray, box: WorldObject) -> np.ndarray:
+    """(n,) horizontal distance [m] of each of `points` (n, 3) from `box`'s footprint (0 over it)."""
+    p_O = (points[:, :2] - box.position[:2]) @ box.X_WO.rotation().matrix()[:2, :2]
+    excess = np.maximum(np.abs(p_O) - 0.5 * np.asarray(box.size[:2]), 0.0)
+    return np.linalg.norm(excess, axis=1)
 
 
 def _xy_distance_to_box(p: np.ndarray, box: WorldObject) -> float:
