@@ -73,3 +73,35 @@ def test_the_monitor_measures_in_the_simulations_own_scene_graph(monitored):
     physics = sim.physical_objects is not None
     assert bool(robot_object) == physics
     assert not any(isinstance(value, SceneGraph) for value in vars(monitor).values())
+
+
+def test_asking_only_the_pairs_that_can_change_the_log_gives_the_same_log(monkeypatch):
+    """The monitor leaves out pairs whose lower bound cannot change its log (measure(log=...)): a
+    run among clutter logs exactly what it logs when every pair within max_distance is asked."""
+    from dgg_drake.scenario import LoadScenario
+    from dgg_drake.simulation import RunScenario
+    from dgg_drake.systems.clearance_monitor import ClearanceMonitor
+
+    scenario = LoadScenario(filename="scenarios/pick_red_not_near_cup_in_clutter.yaml")
+    asked = {}
+    measure = ClearanceMonitor.measure
+
+    def counting(self, query, *args, log=None, every_pair=False, **kwargs):
+        pairs = measure(self, query, *args, log=None if every_pair else log, **kwargs)
+        asked[every_pair] = asked.get(every_pair, 0) + len(pairs)
+        return pairs
+
+    logs = {}
+    for every_pair in (True, False):
+        monkeypatch.setattr(
+            ClearanceMonitor,
+            "measure",
+            lambda self, *a, every_pair=every_pair, **k: counting(self, *a, every_pair=every_pair, **k),
+        )
+        logs[every_pair] = RunScenario(scenario, duration=6.0, planning_latency=0.3).simulation.clearance_log()
+    full, pruned = logs[True], logs[False]
+    assert len(full.times) == 301 and min(full.min_clearance) < 0.05  # the hand came near the objects
+    assert pruned.min_clearance == full.min_clearance and pruned.nearest_pair == full.nearest_pair
+    assert pruned.per_part == full.per_part and pruned.end_effector_approach == full.end_effector_approach
+    assert pruned.contacts == full.contacts
+    assert asked[False] < 0.5 * asked[True]

@@ -216,11 +216,12 @@ class ClearanceMonitor(LeafSystem):
         """The ClearanceLog of the simulation of `context` (this system's context)."""
         return self._memory(context).log
 
-    def _pairs(self, query, object_poses: dict, holding: str | None) -> list:
-        """The signed distances of each robot geometry and the held object's boxes to each other
-        object's boxes, within max_distance, pair by pair. A pair is asked only if the distance
-        from its robot geometry's bounding sphere (or the held object's) to the other object's
-        whole box is within max_distance (a lower bound of the pair's distance: the same pairs)."""
+    def _candidates(self, query, object_poses: dict, holding: str | None) -> list:
+        """The pairs to ask, as (lower bound [m], robot part or the held object's name, other
+        object, whether the part is the end effector or the held object, whether it is the held
+        object, the (GeometryId, GeometryId) pairs of their boxes): each robot geometry and the
+        held object against each other object whose whole box is within max_distance of its
+        bounding sphere (that distance is the lower bound of the pair's signed distances)."""
         out = []
         max_distance = self._max_distance
         robot_ids, radii = self._robot_ids, self._robot_radii
@@ -230,46 +231,73 @@ class ClearanceMonitor(LeafSystem):
             half = self._half_size[name]
             gaps = _gaps_to_box(centres, X_WO, half) - radii
             for i in np.flatnonzero(gaps <= max_distance):
-                out += [query.ComputeSignedDistancePairClosestPoints(robot_ids[i], box) for box in boxes]
+                _, part, index = self._part_of[robot_ids[i]]
+                ids = [(robot_ids[i], box) for box in boxes]
+                out.append((float(gaps[i]), part, name, index in self._gripper_bodies, False, ids))
             if holding is not None and name != holding:
                 gap = _gaps_to_box(object_poses[holding].translation()[None], X_WO, half)[0] - self._reach[holding]
                 if gap <= max_distance:
-                    out += [
-                        query.ComputeSignedDistancePairClosestPoints(held, box)
-                        for held in self._object_geometries[holding]
-                        for box in boxes
-                    ]
-        return [r for r in out if r.distance <= max_distance]
+                    ids = [(held, box) for held in self._object_geometries[holding] for box in boxes]
+                    out.append((float(gap), holding, name, True, True, ids))
+        return out
 
     def measure(
-        self, query, object_poses: dict, holding: str | None, grasp_target: str | None = None, just_released=()
+        self,
+        query,
+        object_poses: dict,
+        holding: str | None,
+        grasp_target: str | None = None,
+        just_released=(),
+        log: ClearanceLog | None = None,
     ):
         """Signed distances of all counted pairs, from `query` (the simulation SceneGraph's
-        QueryObject, the objects at `object_poses`).
+        QueryObject, the objects at `object_poses`), within max_distance.
+
+        With `log` only the pairs that can change it are asked (by their lower bounds, nearest
+        first): those that may be this sample's nearest counted pair, a part's or the end
+        effector's nearest yet, a touch, or the hand within LET_GO_SEPARATION of an object; the
+        others are left out (the log comes out the same as with every pair).
 
         Returns:
             list of (distance [m], robot part or held object's name, other object's name, whether
             the part is the end effector or the held object, whether the pair counts: the gripper
             with what it holds or closes on, and a held object with what it rests on, do not).
         """
-        pairs = []
-        for result in self._pairs(query, object_poses, holding):
-            a, b = self._part_of[result.id_A], self._part_of[result.id_B]
-            if a[0] == "object" and b[0] != "object":
-                a, b = b, a
-            distance = result.distance
-            if a[0] == "robot":
-                # The gripper may touch (and the arm pass near) what it carries or closes on.
-                in_hand = b[1] == grasp_target or b[1] in just_released
-                excused = b[1] == holding or (in_hand and a[2] in self._gripper_bodies)
-                pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies, not excused))
-            else:  # object-object: only the held object's pairs matter
-                if holding not in (a[1], b[1]):
+        candidates = self._candidates(query, object_poses, holding)
+        excused = [
+            not held and (obj == holding or (ee and (obj == grasp_target or obj in just_released)))
+            for _, _, obj, ee, held, _ in candidates
+        ]
+        results = [None] * len(candidates)
+        if log is None:
+            order, best = range(len(candidates)), None
+        else:
+            order, best = sorted(range(len(candidates)), key=lambda k: candidates[k][0]), np.inf
+        for k in order:
+            bound, part, obj, ee, held, ids = candidates[k]
+            if best is not None:
+                # The largest distance at which this pair could still change the log.
+                reach = max(0.0, LET_GO_SEPARATION if ee else 0.0)
+                if not excused[k]:
+                    part_nearest = log.per_part.get(part, (np.inf, None))[0]
+                    reach = max(reach, best, part_nearest, log.end_effector_approach.get(obj, np.inf) if ee else 0.0)
+                if bound > reach:
                     continue
-                held, other = (a[1], b[1]) if a[1] == holding else (b[1], a[1])
-                other_box = result.id_B if b[1] == other else result.id_A
-                resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other, other_box)
-                pairs.append((distance, held, other, True, not resting))
+            results[k] = [query.ComputeSignedDistancePairClosestPoints(a, b) for a, b in ids]
+            if best is not None and not excused[k] and not held:
+                best = min(best, min(r.distance for r in results[k]))
+        pairs = []
+        for (_, part, obj, ee, held, _), found, is_excused in zip(candidates, results, excused):
+            for result in found or ():
+                distance = result.distance
+                if distance > self._max_distance:
+                    continue
+                if held:
+                    other_box = result.id_B if self._part_of[result.id_B] == ("object", obj) else result.id_A
+                    resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, part, obj, other_box)
+                    pairs.append((distance, part, obj, True, not resting))
+                else:
+                    pairs.append((distance, part, obj, ee, not is_excused))
         return pairs
 
     def _is_below(self, object_poses, held: str, other: str, other_box) -> bool:
@@ -289,16 +317,16 @@ class ClearanceMonitor(LeafSystem):
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
         object_poses = self._object_poses_port.Eval(context)
         query = self._query_port.Eval(context)
-        pairs = self.measure(query, object_poses, holding, target)
+        memory = self._memory(context)
+        log = memory.log
+        pairs = self.measure(query, object_poses, holding, target, log=log)
         hand_distances = {}
         for distance, part, obj, is_end_effector, _ in pairs:
             if is_end_effector and part != holding:
                 hand_distances[obj] = min(hand_distances.get(obj, np.inf), distance)
-        memory = self._memory(context)
-        log = memory.log
         just_released = memory.let_go.update(holding, target, hand_distances)
         if just_released:
-            pairs = self.measure(query, object_poses, holding, target, just_released)
+            pairs = self.measure(query, object_poses, holding, target, just_released, log=log)
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
         log.times.append(t)
