@@ -123,8 +123,10 @@ class ClearanceMonitor(LeafSystem):
     distance of each robot collision geometry, and of the held object, to each object's boxes,
     pair by pair: a pair query ignores the collision filters, which keep robot-object pairs from
     the plant when the objects are kinematic and box-box pairs among the objects' bodies (their
-    corner spheres touch instead). Pairs whose bounding spheres are farther apart than
-    max_distance are not asked.
+    corner spheres touch instead). A pair is not asked when the distance from the robot geometry's
+    (or the held object's) bounding sphere to the other object's box, a lower bound of theirs, is
+    beyond max_distance, nor, when sampling, when that bound shows it cannot change the log
+    (measure's `log`).
     Contacts between the gripper and the object it holds, and between a held object and the object it
     is resting on, do not count.
 
@@ -163,7 +165,6 @@ class ClearanceMonitor(LeafSystem):
         super().__init__()
         self._max_distance = max_distance
         self._objects = world.objects
-        self._names = world.object_names()
         self._gripper_bodies = {int(b) for b in gripper_bodies}
         self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
         self._box_of = {}  # an object's GeometryId -> (X_OP, size) of that box in the object's frame
