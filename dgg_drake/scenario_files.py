@@ -28,8 +28,24 @@ class _Yaml12Loader(yaml.SafeLoader):
     """PyYAML's SafeLoader with YAML 1.2's booleans and numbers, and no duplicate keys.
 
     Only true/false are booleans, so `on: table` is a key; `1e6` and `-2.5E-3` are numbers (YAML 1.1
-    wants a dot: `1.0e6`); a key given twice in one mapping is an error (PyYAML keeps the last).
+    wants a dot: `1.0e6`); a lone `.` and a date are strings (YAML 1.2 has no timestamps); a key
+    given twice in one mapping is an error (PyYAML keeps the last). A value that an explicit tag
+    cannot hold (`!!int x`, `!!timestamp x`, `0b_`) is a ScenarioError naming its line, not
+    PyYAML's ValueError or AttributeError.
     """
+
+    def construct_object(self, node, deep=False):
+        try:
+            return super().construct_object(node, deep=deep)
+        except (ScenarioError, RecursionError):
+            raise
+        except (ValueError, TypeError, AttributeError, OverflowError) as error:
+            kind = node.tag.rsplit(":", 1)[-1]
+            value = node.value if isinstance(node, yaml.ScalarNode) else f"a {kind}"
+            raise ScenarioError(
+                f"line {node.start_mark.line + 1}: {quote(value)} is not a valid {kind} "
+                f"({shorten(str(error), QUOTE_LIMIT)})"
+            ) from None
 
     def construct_mapping(self, node, deep=False):
         if isinstance(node, yaml.MappingNode):
@@ -51,7 +67,9 @@ class _Yaml12Loader(yaml.SafeLoader):
 
 _Yaml12Loader.yaml_implicit_resolvers = {
     first: [
-        (tag, regexp) for tag, regexp in resolvers if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:float")
+        (tag, regexp)
+        for tag, regexp in resolvers
+        if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:float", "tag:yaml.org,2002:timestamp")
     ]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
@@ -61,7 +79,7 @@ _Yaml12Loader.add_implicit_resolver(
 _Yaml12Loader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
     re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)?\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        r"""^(?:[-+]?(?:[0-9][0-9_]*\.[0-9_]*|\.[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)?
                   |[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+
                   |[-+]?\.(?:inf|Inf|INF)
                   |\.(?:nan|NaN|NAN))$""",
@@ -101,7 +119,7 @@ def read_yaml_tree(*, filename: str | Path | None = None, data: str | None = Non
     except ScenarioError as error:
         raise ScenarioError(f"{source}: {error}") from None
     except yaml.YAMLError as e:
-        raise ScenarioError(f"{source} is not valid YAML: " + _first_chars(" ".join(str(e).split()), 300)) from None
+        raise ScenarioError(f"{source} is not valid YAML: " + shorten(" ".join(str(e).split()), 300)) from None
     except RecursionError:
         raise ScenarioError(f"{source} nests mappings or lists too deeply") from None
     if tree is None:
@@ -124,10 +142,12 @@ def layered(base, overrides):
 def named_scenario(tree, name: str, source: str):
     """The scenario called `name` in a file that holds several (a mapping from names to scenarios)."""
     if not isinstance(tree, dict) or not all(isinstance(v, dict) for v in tree.values()):
-        raise ScenarioError(f"{source}: scenario_name {name!r} given, but the file is not a mapping of named scenarios")
+        raise ScenarioError(
+            f"{source}: scenario_name {quote(name)} given, but the file is not a mapping of named scenarios"
+        )
     if name not in tree:
-        names = ", ".join(sorted(str(k) for k in tree))
-        raise ScenarioError(f"{source} holds no scenario named {name!r}; it holds: {names}")
+        names = shorten(", ".join(sorted(str(k) for k in tree)), QUOTE_LIMIT)
+        raise ScenarioError(f"{source} holds no scenario named {quote(name)}; it holds: {names}")
     return tree[name]
 
 
@@ -158,7 +178,8 @@ def _read_scenario_file(path: Path) -> str:
         raise ScenarioError(f"{path} is not UTF-8 text (byte {error.start})") from None
 
 
-def _first_chars(text: str, limit: int) -> str:
+def shorten(text: str, limit: int = QUOTE_LIMIT) -> str:
+    """`text` cut to `limit` characters (with "..." when cut)."""
     return text if len(text) <= limit else text[:limit] + "..."
 
 
@@ -230,7 +251,10 @@ def build_typed(cls, value, path: str):
         key_type, item = typing.get_args(cls)
         if not isinstance(value, dict):
             raise ScenarioError(f"{path}: expected a mapping, got {_describe(value)}")
-        return {build_typed(key_type, k, path): build_typed(item, v, _join(path, str(k))) for k, v in value.items()}
+        return {
+            build_typed(key_type, k, path): build_typed(item, v, _join(path, shorten(str(k), QUOTE_LIMIT)))
+            for k, v in value.items()
+        }
     if cls is float:
         number = _finite_float(value)
         if number is None:
