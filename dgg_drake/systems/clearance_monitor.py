@@ -319,13 +319,11 @@ class ClearanceMonitor(LeafSystem):
             (depth [m], robot part or held object's name, other object's name), deepest first.
         """
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
-        query = None if self._geometry is not None else self._query_port.Eval(context)
         pairs = self.measure(
-            self._body_poses_port.Eval(context),
+            self._query_port.Eval(context),
             self._object_poses_port.Eval(context),
             self._holding_port.Eval(context),
             target,
-            query=query,
         )
         return sorted(((-d, part, obj) for d, part, obj, _, counts in pairs if counts and -d > tolerance), reverse=True)
 
