@@ -59,7 +59,7 @@ def _finger_clearance(height: float, grounder) -> float:
     monitor = simulation.clearance_monitor
     context = monitor.GetMyContextFromRoot(simulation.create_simulator().get_context())
     pairs = monitor.measure(
-        monitor.GetInputPort("body_poses").Eval(context), monitor.GetInputPort("object_poses").Eval(context), None
+        monitor.GetInputPort("query").Eval(context), monitor.GetInputPort("object_poses").Eval(context), None
     )
     return min(d for d, _, obj, _, counts in pairs if counts and obj == "crate")
 
@@ -75,7 +75,7 @@ def test_a_link_touching_an_object_by_a_micrometre_is_a_collision(grounder):
     assert (first["time"], first["robot_part"], first["object"]) == (0.0, "r_gripper_finger_link", "crate")
     assert first["depth_m"] == pytest.approx(1e-6, abs=1e-9)
     per_link = report["min_clearance_per_link"]["r_gripper_finger_link"]
-    assert per_link["object"] == "crate" and per_link["m"] <= -1e-6
+    assert per_link["object"] == "crate" and per_link["m"] == pytest.approx(-1e-6, abs=1e-9)
     # 5 mm below the finger the same scene has no collision.
     clear = RunScenario(LoadScenario(data=crate_scene(touching - 0.005)), duration=0.05, grounder=grounder).report
     assert clear["collisions"] == 0 and clear["min_clearance_m"] > 0.003
