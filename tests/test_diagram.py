@@ -9,7 +9,7 @@ from pydrake.systems.analysis import Simulator
 
 from dgg_drake import paths
 from dgg_drake.diagram import MakeDiagram
-from dgg_drake.scenario import LoadScenario, Pose, SceneObject
+from dgg_drake.scenario import LoadScenario
 from dgg_drake.simulation import RunScenario
 from dgg_drake.systems.language_event_source import LanguageEventSource
 from dgg_drake.systems.messages import LanguageCommand

@@ -6,19 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.common.value import AbstractValue, Value
-from pydrake.geometry import (
-    Box,
-    Capsule,
-    CollisionFilterDeclaration,
-    Cylinder,
-    FramePoseVector,
-    GeometryFrame,
-    GeometryInstance,
-    GeometrySet,
-    ProximityProperties,
-    SceneGraph,
-    Sphere,
-)
+from pydrake.geometry import Box, Capsule, Cylinder, Sphere
 from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import LeafSystem, ValueProducer
 
@@ -120,18 +108,31 @@ def _bounding_radius(shape) -> float:
     raise TypeError(f"the clearance monitor has no bound for a {type(shape).__name__}")
 
 
+def _gaps_to_box(points, X_WO, half_size) -> np.ndarray:
+    """(n,) distance [m] of each of `points` (n, 3) in W from the box of half extents `half_size`
+    at X_WO (0 inside it)."""
+    p_O = (points - X_WO.translation()) @ X_WO.rotation().matrix()
+    return np.linalg.norm(np.maximum(np.abs(p_O) - half_size, 0.0), axis=1)
+
+
 class ClearanceMonitor(LeafSystem):
     """Samples robot-object signed distances and counts contacts.
 
-    It keeps a private, geometry-only SceneGraph holding a copy of the robot's collision boxes (read
-    from the simulation plant) and the objects' boxes, because in the simulation's SceneGraph
-    robot-object pairs are filtered out (the plant must not feel the kinematic objects).
+    It asks the simulation's own SceneGraph (its `query` input: the one query object that holds
+    the robot, the furniture and the objects, kinematic or plant bodies alike) for the signed
+    distance of each robot collision geometry, and of the held object, to each object's boxes,
+    pair by pair: a pair query ignores the collision filters, which keep robot-object pairs from
+    the plant when the objects are kinematic and box-box pairs among the objects' bodies (their
+    corner spheres touch instead). A pair is not asked when the distance from the robot geometry's
+    (or the held object's) bounding sphere to the other object's box, a lower bound of theirs, is
+    beyond max_distance, nor, when sampling, when that bound shows it cannot change the log
+    (measure's `log`).
     Contacts between the gripper and the object it holds, and between a held object and the object it
     is resting on, do not count.
 
     Input ports:
-        body_poses: the plant's body poses.
-        object_poses: dict name -> X_WO (SceneObjects.object_poses).
+        query: the simulation SceneGraph's QueryObject.
+        object_poses: dict name -> X_WO (SceneObjects' or PhysicalObjects' object_poses).
         holding: name of the held object or None.
         grasp_target: name of the object the gripper is closing on (optional): the gripper and
             fingers touching it do not count as contacts.
@@ -143,9 +144,9 @@ class ClearanceMonitor(LeafSystem):
         scene_graph,
         world: World,
         gripper_bodies,
+        object_geometries: dict,
         period: float = 0.02,
         max_distance: float = 1.0,
-        object_geometries: dict | None = None,
     ):
         """
         Args:
@@ -153,46 +154,43 @@ class ClearanceMonitor(LeafSystem):
             scene_graph: The simulation's SceneGraph.
             world: The initial world (object boxes).
             gripper_bodies: BodyIndex values of the gripper and finger links (may touch a held object).
+            object_geometries: object name -> the GeometryIds of its collision boxes in
+                `scene_graph` (its box, or a container's floor and walls, in
+                WorldObject.collision_boxes order): SceneObjects.object_geometries, or the plant
+                bodies' ObjectBody.collision_geometries. Every other collision geometry of the
+                plant is the robot's.
             period: Sampling period [s].
             max_distance: Distances beyond this [m] are not computed (reported as this value).
-            object_geometries: object name -> the GeometryIds of its collision boxes (its box, or a
-                container's floor and walls, in WorldObject.collision_boxes order), when the objects
-                are bodies of the plant: the monitor then reads the simulation's own query object (the
-                `query` input port). None (kinematic objects): it keeps a private SceneGraph with a
-                copy of the robot's boxes and the objects' boxes.
         """
         super().__init__()
         self._max_distance = max_distance
         self._objects = world.objects
-        self._names = world.object_names()
         self._gripper_bodies = {int(b) for b in gripper_bodies}
         self._part_of = {}  # GeometryId -> ("robot", body name, BodyIndex) or ("object", name)
         self._box_of = {}  # an object's GeometryId -> (X_OP, size) of that box in the object's frame
-        self._geometry = None
-        if object_geometries is not None:
-            object_bodies = {
-                int(plant.GetBodyFromFrameId(scene_graph.model_inspector().GetFrameId(g)).index())
-                for ids in object_geometries.values()
-                for g in ids
-            }
-            self._robot_geometries = []
-            for index in range(plant.num_bodies()):
-                if index in object_bodies:
-                    continue
-                body = plant.get_body(BodyIndex(index))
-                for geometry_id in plant.GetCollisionGeometriesForBody(body):
-                    self._part_of[geometry_id] = ("robot", body.name(), index)
-                    self._robot_geometries.append(
-                        (geometry_id, _bounding_radius(scene_graph.model_inspector().GetShape(geometry_id)))
-                    )
-            self._object_geometries = {name: tuple(ids) for name, ids in object_geometries.items()}
-            for obj in self._objects:
-                for geometry_id, (_, X_OP, size) in zip(self._object_geometries[obj.name], obj.collision_boxes()):
-                    self._part_of[geometry_id] = ("object", obj.name)
-                    self._box_of[geometry_id] = (X_OP, size)
-            self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
-        else:
-            self._copy_geometry(plant, scene_graph)
+        self._object_geometries = {name: tuple(ids) for name, ids in object_geometries.items()}
+        inspector = scene_graph.model_inspector()
+        # The objects' own bodies, when they are plant bodies (their corner spheres are theirs too).
+        object_bodies = {
+            plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for ids in object_geometries.values() for g in ids
+        }
+        object_bodies = {int(body.index()) for body in object_bodies if body is not None}
+        self._robot_geometries = []  # (GeometryId, bounding radius [m])
+        for index in range(plant.num_bodies()):
+            if index in object_bodies:
+                continue
+            body = plant.get_body(BodyIndex(index))
+            for geometry_id in plant.GetCollisionGeometriesForBody(body):
+                self._part_of[geometry_id] = ("robot", body.name(), index)
+                self._robot_geometries.append((geometry_id, _bounding_radius(inspector.GetShape(geometry_id))))
+        for obj in self._objects:
+            for geometry_id, (_, X_OP, size) in zip(self._object_geometries[obj.name], obj.collision_boxes()):
+                self._part_of[geometry_id] = ("object", obj.name)
+                self._box_of[geometry_id] = (X_OP, size)
+        self._robot_ids = [g for g, _ in self._robot_geometries]
+        self._robot_radii = np.array([r for _, r in self._robot_geometries])
+        self._reach = {o.name: 0.5 * float(np.linalg.norm(o.size)) for o in self._objects}
+        self._half_size = {o.name: 0.5 * np.asarray(o.size, dtype=float) for o in self._objects}
         # The log lives in the context, in a cache entry used as storage (as Drake's
         # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
         # needs resetting. Its value is never computed, only written by the sampling event.
@@ -205,57 +203,12 @@ class ClearanceMonitor(LeafSystem):
             ),
             {self.nothing_ticket()},
         )
-
-        self._body_poses_port = self.DeclareAbstractInputPort(
-            "body_poses", plant.get_body_poses_output_port().Allocate()
-        )
+        self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
         self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
         self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
         self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
         self.set_name("clearance_monitor")
-
-    def _copy_geometry(self, plant, scene_graph) -> None:
-        """A private, geometry-only SceneGraph with a copy of the robot's collision boxes (read from
-        the plant) and the objects' boxes (kinematic objects: the simulation's SceneGraph filters
-        robot-object pairs, since the plant must not feel them)."""
-        self._geometry = SceneGraph()
-        source = self._geometry.RegisterSource("clearance_monitor")
-        inspector = scene_graph.model_inspector()
-        self._body_frames = {}  # BodyIndex -> FrameId in the private SceneGraph
-        robot_geometries, object_geometries = [], {}
-        for index in range(plant.num_bodies()):
-            body = plant.get_body(BodyIndex(index))
-            ids = plant.GetCollisionGeometriesForBody(body)
-            if not ids:
-                continue
-            frame = self._geometry.RegisterFrame(source, GeometryFrame(body.name()))
-            self._body_frames[index] = frame
-            for geometry_id in ids:
-                instance = GeometryInstance(
-                    inspector.GetPoseInFrame(geometry_id), inspector.GetShape(geometry_id), body.name()
-                )
-                instance.set_proximity_properties(ProximityProperties())
-                new_id = self._geometry.RegisterGeometry(source, frame, instance)
-                self._part_of[new_id] = ("robot", body.name(), index)
-                robot_geometries.append(new_id)
-        self._object_frames = []
-        for obj in self._objects:
-            frame = self._geometry.RegisterFrame(source, GeometryFrame("object_" + obj.name))
-            for part, X_OP, size in obj.collision_boxes():
-                instance = GeometryInstance(X_OP, Box(*size), obj.part_name(part))
-                instance.set_proximity_properties(ProximityProperties())
-                new_id = self._geometry.RegisterGeometry(source, frame, instance)
-                self._part_of[new_id] = ("object", obj.name)
-                self._box_of[new_id] = (X_OP, size)
-                object_geometries.setdefault(obj.name, []).append(new_id)
-            self._object_frames.append(frame)
-        self._geometry.collision_filter_manager().Apply(
-            CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
-        )
-        self._source = source
-        self._geometry_context = self._geometry.CreateDefaultContext()
-        self._pose_port = self._geometry.get_source_pose_port(source)
 
     def _memory(self, context) -> _Memory:
         return self._memory_entry.get_mutable_cache_entry_value(context).GetMutableValueOrThrow()
@@ -264,82 +217,88 @@ class ClearanceMonitor(LeafSystem):
         """The ClearanceLog of the simulation of `context` (this system's context)."""
         return self._memory(context).log
 
-    def _private_query(self, body_poses, object_poses):
-        poses = FramePoseVector()
-        for index, frame in self._body_frames.items():
-            poses.set_value(frame, body_poses[index])
-        for name, frame in zip(self._names, self._object_frames):
-            poses.set_value(frame, object_poses[name])
-        self._pose_port.FixValue(self._geometry_context, poses)
-        return self._geometry.get_query_output_port().Eval(self._geometry_context)
-
-    def _plant_pairs(self, query, object_poses: dict, holding: str | None) -> list:
-        """The signed distances, from the simulation's query object, of each robot geometry and the
-        held object's box to each object's box within max_distance (bounding spheres first).
-        Box-box pairs among objects are filtered out of the plant's contact (their corners touch
-        instead), so these are asked for pair by pair, which ignores the filters."""
+    def _candidates(self, query, object_poses: dict, holding: str | None) -> list:
+        """The pairs to ask, as (lower bound [m], robot part or the held object's name, other
+        object, whether the part is the end effector or the held object, whether it is the held
+        object, the (GeometryId, GeometryId) pairs of their boxes): each robot geometry and the
+        held object against each other object whose whole box is within max_distance of its
+        bounding sphere (that distance is the lower bound of the pair's signed distances)."""
         out = []
-        reach = {name: 0.5 * float(np.linalg.norm(o.size)) for name, o in zip(self._names, self._objects)}
-        centres = {name: X.translation() for name, X in object_poses.items()}
-        robot = [(g, query.GetPoseInWorld(g).translation(), r) for g, r in self._robot_geometries]
+        max_distance = self._max_distance
+        robot_ids, radii = self._robot_ids, self._robot_radii
+        centres = np.array([query.GetPoseInWorld(g).translation() for g in robot_ids])
         for name, boxes in self._object_geometries.items():
-            for geometry_id, centre, radius in robot:
-                if np.linalg.norm(centre - centres[name]) <= self._max_distance + reach[name] + radius:
-                    out += [query.ComputeSignedDistancePairClosestPoints(geometry_id, box) for box in boxes]
+            X_WO = object_poses[name]
+            half = self._half_size[name]
+            gaps = _gaps_to_box(centres, X_WO, half) - radii
+            for i in np.flatnonzero(gaps <= max_distance):
+                _, part, index = self._part_of[robot_ids[i]]
+                ids = [(robot_ids[i], box) for box in boxes]
+                out.append((float(gaps[i]), part, name, index in self._gripper_bodies, False, ids))
             if holding is not None and name != holding:
-                if (
-                    np.linalg.norm(centres[holding] - centres[name])
-                    <= self._max_distance + reach[name] + reach[holding]
-                ):
-                    out += [
-                        query.ComputeSignedDistancePairClosestPoints(held, box)
-                        for held in self._object_geometries[holding]
-                        for box in boxes
-                    ]
-        return [r for r in out if r.distance <= self._max_distance]
+                gap = _gaps_to_box(object_poses[holding].translation()[None], X_WO, half)[0] - self._reach[holding]
+                if gap <= max_distance:
+                    ids = [(held, box) for held in self._object_geometries[holding] for box in boxes]
+                    out.append((float(gap), holding, name, True, True, ids))
+        return out
 
     def measure(
         self,
-        body_poses,
+        query,
         object_poses: dict,
         holding: str | None,
         grasp_target: str | None = None,
         just_released=(),
-        query=None,
+        log: ClearanceLog | None = None,
     ):
-        """Signed distances of all counted pairs.
+        """Signed distances of all counted pairs, from `query` (the simulation SceneGraph's
+        QueryObject, the objects at `object_poses`), within max_distance.
+
+        With `log` only the pairs that can change it are asked (by their lower bounds, nearest
+        first): those that may be this sample's nearest counted pair, a part's or the end
+        effector's nearest yet, a touch, or the hand within LET_GO_SEPARATION of an object; the
+        others are left out (the log comes out the same as with every pair).
 
         Returns:
             list of (distance [m], robot part or held object's name, other object's name, whether
             the part is the end effector or the held object, whether the pair counts: the gripper
             with what it holds or closes on, and a held object with what it rests on, do not).
         """
-        if query is None:
-            results = self._private_query(body_poses, object_poses).ComputeSignedDistancePairwiseClosestPoints(
-                self._max_distance
-            )
+        candidates = self._candidates(query, object_poses, holding)
+        excused = [
+            not held and (obj == holding or (ee and (obj == grasp_target or obj in just_released)))
+            for _, _, obj, ee, held, _ in candidates
+        ]
+        results = [None] * len(candidates)
+        if log is None:
+            order, best = range(len(candidates)), None
         else:
-            results = self._plant_pairs(query, object_poses, holding)
-        pairs = []
-        for result in results:
-            a, b = self._part_of[result.id_A], self._part_of[result.id_B]
-            if a[0] == "robot" and b[0] == "robot":
-                continue  # the robot's own pairs are the planner's (and not filtered here)
-            if a[0] == "object" and b[0] != "object":
-                a, b = b, a
-            distance = result.distance
-            if a[0] == "robot":
-                # The gripper may touch (and the arm pass near) what it carries or closes on.
-                in_hand = b[1] == grasp_target or b[1] in just_released
-                excused = b[1] == holding or (in_hand and a[2] in self._gripper_bodies)
-                pairs.append((distance, a[1], b[1], a[2] in self._gripper_bodies, not excused))
-            else:  # object-object: only the held object's pairs matter
-                if holding not in (a[1], b[1]):
+            order, best = sorted(range(len(candidates)), key=lambda k: candidates[k][0]), np.inf
+        for k in order:
+            bound, part, obj, ee, held, ids = candidates[k]
+            if best is not None:
+                # The largest distance at which this pair could still change the log.
+                reach = max(0.0, LET_GO_SEPARATION if ee else 0.0)
+                if not excused[k]:
+                    part_nearest = log.per_part.get(part, (np.inf, None))[0]
+                    reach = max(reach, best, part_nearest, log.end_effector_approach.get(obj, np.inf) if ee else 0.0)
+                if bound > reach:
                     continue
-                held, other = (a[1], b[1]) if a[1] == holding else (b[1], a[1])
-                other_box = result.id_B if b[1] == other else result.id_A
-                resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, held, other, other_box)
-                pairs.append((distance, held, other, True, not resting))
+            results[k] = [query.ComputeSignedDistancePairClosestPoints(a, b) for a, b in ids]
+            if best is not None and not excused[k] and not held:
+                best = min(best, min(r.distance for r in results[k]))
+        pairs = []
+        for (_, part, obj, ee, held, _), found, is_excused in zip(candidates, results, excused):
+            for result in found or ():
+                distance = result.distance
+                if distance > self._max_distance:
+                    continue
+                if held:
+                    other_box = result.id_B if self._part_of[result.id_B] == ("object", obj) else result.id_A
+                    resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, part, obj, other_box)
+                    pairs.append((distance, part, obj, True, not resting))
+                else:
+                    pairs.append((distance, part, obj, ee, not is_excused))
         return pairs
 
     def _is_below(self, object_poses, held: str, other: str, other_box) -> bool:
@@ -360,13 +319,11 @@ class ClearanceMonitor(LeafSystem):
             (depth [m], robot part or held object's name, other object's name), deepest first.
         """
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
-        query = None if self._geometry is not None else self._query_port.Eval(context)
         pairs = self.measure(
-            self._body_poses_port.Eval(context),
+            self._query_port.Eval(context),
             self._object_poses_port.Eval(context),
             self._holding_port.Eval(context),
             target,
-            query=query,
         )
         return sorted(((-d, part, obj) for d, part, obj, _, counts in pairs if counts and -d > tolerance), reverse=True)
 
@@ -374,19 +331,18 @@ class ClearanceMonitor(LeafSystem):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
         target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
-        body_poses = self._body_poses_port.Eval(context)
         object_poses = self._object_poses_port.Eval(context)
-        query = None if self._geometry is not None else self._query_port.Eval(context)
-        pairs = self.measure(body_poses, object_poses, holding, target, query=query)
+        query = self._query_port.Eval(context)
+        memory = self._memory(context)
+        log = memory.log
+        pairs = self.measure(query, object_poses, holding, target, log=log)
         hand_distances = {}
         for distance, part, obj, is_end_effector, _ in pairs:
             if is_end_effector and part != holding:
                 hand_distances[obj] = min(hand_distances.get(obj, np.inf), distance)
-        memory = self._memory(context)
-        log = memory.log
         just_released = memory.let_go.update(holding, target, hand_distances)
         if just_released:
-            pairs = self.measure(body_poses, object_poses, holding, target, just_released, query=query)
+            pairs = self.measure(query, object_poses, holding, target, just_released, log=log)
         counted = [p for p in pairs if p[4]]
         nearest = min(counted, default=(self._max_distance, None, None, False, True))
         log.times.append(t)
