@@ -1,7 +1,9 @@
 """Exact spots of dgg_drake.mapping.goals where mutmut found mutants alive (docs/evaluation.md, Mutation
 testing): the arm's reach, free_spot's grid (to both edges of a support of its own size, past an
-unreachable or repelled spot), its distances for a large placed object, a flat one and a source above
-the support, its room bonus and tie order, and the messages of what does not fit or cannot be reached.
+unreachable or repelled spot, over a tilted support's face), its reach (horizontal, for a spot on the
+floor; none on a support beyond it), its distances for a large placed object, a flat one and a source
+above the support, its room bonus and tie order, and the messages of what does not fit or cannot be
+reached.
 
 The robot's base is at the origin facing +x (level unless a test turns it), torso_lift 0: its
 shoulder_lift joint is at (0.14965, 0, 0.78601) m (goals.p_BShoulder_at_zero_lift), so free_spot's
@@ -186,3 +188,33 @@ def test_what_does_not_fit_in_a_container_or_is_out_of_reach_says_so_with_its_nu
     with pytest.raises(MappingError) as error:
         container_spot(far, block, _world(far, block))
     assert str(error.value) == "'bin' is out of the arm's reach: cannot put 'block' in it"
+
+
+def test_a_tilted_supports_spots_lie_over_its_face():
+    # A 30 cm board rolled 20 deg about x: its grid runs along its own axes, so in the world its
+    # spots are 2.5 cm apart along x and 2.5 cos(20 deg) cm along y, over the board: the one nearest
+    # the preferred point is x = 0.69536, y = -0.0046447 cos(20 deg) (the cube's grid, as on the strip).
+    roll = np.radians(20.0)
+    board = _box("board", [0.3, 0.3, 0.02], [0.7, 0.0, 0.73], "board")
+    board = board.with_pose(RigidTransform(RollPitchYaw(roll, 0, 0), [0.7, 0.0, 0.73]))
+    r = 0.5 * np.hypot(0.05, 0.05)
+    xs, ys = _grid(0.3, 0.7, r), _grid(0.3, 0.0, r) * np.cos(roll)
+    expected = [xs[np.argmin(abs(xs - PREFERRED_X))], ys[np.argmin(abs(ys))]]
+    np.testing.assert_allclose(expected, [0.6953553, -0.0043646], atol=1e-7)
+    np.testing.assert_allclose(_spot_xy(board, CUBE, _world(board, CUBE)), expected, atol=1e-12)
+
+
+def test_a_spot_on_the_floor_is_in_reach_by_its_horizontal_distance():
+    # The strip's column on the floor (its top at 2 cm): the preferred point's spots are 0.55 m ahead
+    # of the shoulder and 0.74 m below it, 0.92 m away in 3-D, in reach horizontally.
+    mat = _box("mat", [0.13, 0.345, 0.02], [PREFERRED_X + 0.005, 0.0, 0.01], "board")
+    np.testing.assert_allclose(_spot_xy(mat, BLOCK, _world(mat, BLOCK)), [PREFERRED_X, -0.0125], atol=1e-12)
+
+
+def test_a_support_beyond_the_reach_has_no_spot_though_it_is_ahead_and_mostly_clear():
+    # A board 1.05 to 1.45 m ahead (more than REACH_MAX, 0.82 m, from the shoulder), a block on its far corner.
+    far = _box("board", [0.4, 0.4, 0.02], [1.25, 0.0, 0.73], "board")
+    block = _box("block", [0.05, 0.05, 0.05], [1.4, 0.15, 0.765])
+    with pytest.raises(MappingError) as error:
+        free_spot(far, CUBE, _world(far, CUBE, block), NONE)
+    assert str(error.value) == "no free spot on 'board' for 'cube' within reach"
