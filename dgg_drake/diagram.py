@@ -236,16 +236,16 @@ def MakeDiagram(
     bodies = None
     if config.physics:
         bodies = AddSceneBodies(plant, scene_graph, scenario, gripper, fetch.initial_gripper_pose(scenario.robot))
-        # The robot's links do not touch each other here: the planner keeps them apart (its dense
-        # check counts self-collision), and the ready pose of five scenarios starts with the upper
-        # arm 28 mm inside the head's box, which SAP resolved by kicking the arm to 1.2 rad/s in one
-        # 2 ms step (put_cube_slowly's gripper then moved at 0.164 m/s against its 0.12 cap).
-        robot_geometries = [
-            g for b in plant.GetBodyIndices(robot) for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))
-        ]
-        scene_graph.collision_filter_manager().Apply(
-            CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
-        )
+    # The robot's links do not touch each other in the simulation, in either mode: the planner keeps
+    # them apart (its dense check counts self-collision), and the ready pose of five scenarios starts
+    # with the upper arm 28 mm inside the head's box. SAP resolved that by kicking the arm to 1.2 rad/s
+    # in one 2 ms step; the kinematic plant's contact moved the gripper 29 mm with no command at all.
+    robot_geometries = [
+        g for b in plant.GetBodyIndices(robot) for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))
+    ]
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
+    )
     plant.Finalize()
 
     q_arm = np.array([scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES])
