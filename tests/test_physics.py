@@ -22,9 +22,9 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from dgg_drake import fetch
-from dgg_drake.diagram import DiagramConfig
+from dgg_drake.diagram import DiagramConfig, MakeDiagram
 from dgg_drake.scenario import LoadScenario, ScenarioError
-from dgg_drake.simulation import RunScenario
+from dgg_drake.simulation import RunScenario, make_report
 from dgg_drake.systems.physical_objects import PhysicalObjects, grasp_fit
 from dgg_drake.systems.scene_bodies import AddSceneBodies, is_furniture, nominal_grasps, object_mass
 from dgg_drake.systems.scene_objects import GraspCommand
@@ -189,7 +189,14 @@ expect:
 
 
 def test_a_cup_struck_by_the_hand_is_disturbed_and_the_run_fails():
-    report = RunScenario(LoadScenario(data=STRUCK_CUP), planning_latency=0.3, physics=True).report
+    # The loader refuses a scene whose robot starts inside an object (issue 11), so the strike is
+    # simulated on the Diagram directly: the finger starts 16.7 mm in the cup and the contact throws it.
+    scenario = LoadScenario(data=STRUCK_CUP)
+    with pytest.raises(ScenarioError, match=r"objects\[1\] \('cup'\) and the robot's r_gripper_finger_link overlap"):
+        RunScenario(scenario, duration=0.05, planning_latency=0.3, physics=True)
+    simulation = MakeDiagram(scenario, config=DiagramConfig(planning_latency=0.3, physics=True))
+    simulation.create_simulator().AdvanceTo(scenario.duration)
+    report = make_report(scenario, simulation, sim_time=scenario.duration, wall_time=0.0)
     assert report["disturbed"] == ["cup"] and not report["checks"]["undisturbed"]["ok"]
     assert report["success"] is False
     cup = next(o for o in report["objects"] if o["name"] == "cup")
