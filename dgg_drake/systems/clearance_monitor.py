@@ -312,13 +312,17 @@ class ClearanceMonitor(LeafSystem):
             c[:, 0].min() <= p[0] <= c[:, 0].max() and c[:, 1].min() <= p[1] <= c[:, 1].max() and o.top_z <= p[2]
         )
 
+    def _grasp_target(self, context) -> str | None:
+        """The object being grasped, if the grasp target port is connected and says one."""
+        return self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
+
     def overlaps(self, context, tolerance: float = 0.0) -> list[tuple[float, str, str]]:
         """The counted pairs that overlap by more than `tolerance` [m] in `context` (this system's).
 
         Returns:
             (depth [m], robot part or held object's name, other object's name), deepest first.
         """
-        target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
+        target = self._grasp_target(context)
         pairs = self.measure(
             self._query_port.Eval(context),
             self._object_poses_port.Eval(context),
@@ -330,7 +334,7 @@ class ClearanceMonitor(LeafSystem):
     def _sample(self, context):
         t = context.get_time()
         holding = self._holding_port.Eval(context)
-        target = self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
+        target = self._grasp_target(context)
         object_poses = self._object_poses_port.Eval(context)
         query = self._query_port.Eval(context)
         memory = self._memory(context)
