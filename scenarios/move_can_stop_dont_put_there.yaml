@@ -1,5 +1,6 @@
 # The paper's Fig. 1: "move the can on the table", then "stop" while the can is on its way (the
-# arm carries it from about 2.4 s to 4 s), then "don't put it there": the can goes elsewhere.
+# arm carries it about 35 cm, from about 2.9 s to 4.6 s: "stop" at 3.15 s halts it near 3.6 s,
+# 10 cm short of the spot), then "don't put it there": the can goes elsewhere.
 name: move_can_stop_dont_put_there
 random_seed: 0
 duration: 12.0
@@ -13,12 +14,12 @@ robot:
 speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
 objects:
   - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: can, category: can, color: red, size: [0.066, 0.066, 0.12], pose: {xyz: [0.65, -0.25, 0.78]}}
+  - {name: can, category: can, color: red, size: [0.066, 0.066, 0.12], pose: {xyz: [0.6, -0.5, 0.78]}}
   - {name: book, category: book, color: blue, size: [0.22, 0.3, 0.03], pose: {xyz: [0.72, 0.1, 0.735]}}
 language:
   - {time: 0.0, text: "move the can on the table"}
-  - {time: 2.8, text: "stop"}
-  - {time: 4.5, text: "don't put it there"}
+  - {time: 3.15, text: "stop"}
+  - {time: 4.8, text: "don't put it there"}
 expect:
   place: {object: can, on: table}
   collision_free: true

@@ -3,8 +3,8 @@
 # then "don't put it there": the can goes elsewhere.
 name: move_can_stop_dont_put_there_from_tucked
 random_seed: 0
-# The events come 4.8 s later than in the original: the unfold from tucked to the can takes
-# ~6.1 s instead of 1.5 s (measured, planning latency 0.3 s), so 'stop' still comes mid-carry.
+# The events come 5.1 s later than in the original: from tucked the fingers close on the can at
+# 7.7 s instead of 2.6 s (measured, planning latency 0.3 s), so 'stop' still comes mid-carry.
 duration: 15.0
 robot:
   base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}
@@ -16,12 +16,12 @@ robot:
 speaker: {xyz: [1.6, 0.0, 1.6], rpy_deg: [0, 0, 180]}
 objects:
   - {name: table, category: table, color: white, size: [0.8, 1.2, 0.72], pose: {xyz: [0.95, 0, 0.36]}}
-  - {name: can, category: can, color: red, size: [0.066, 0.066, 0.12], pose: {xyz: [0.65, -0.25, 0.78]}}
+  - {name: can, category: can, color: red, size: [0.066, 0.066, 0.12], pose: {xyz: [0.6, -0.5, 0.78]}}
   - {name: book, category: book, color: blue, size: [0.22, 0.3, 0.03], pose: {xyz: [0.72, 0.1, 0.735]}}
 language:
   - {time: 0.0, text: "move the can on the table"}
-  - {time: 7.2, text: "stop"}
-  - {time: 8.8, text: "don't put it there"}
+  - {time: 8.25, text: "stop"}
+  - {time: 9.9, text: "don't put it there"}
 expect:
   place: {object: can, on: table}
   collision_free: true

@@ -26,7 +26,8 @@ def crate_scene(height: float) -> str:
         f"pose: {{xyz: [0.62, -0.2, {TABLE_TOP + height / 2!r}]}}}}\n"
     )
     text = FIG1.replace("  - {name: book,", crate + "  - {name: book,")
-    text = text.replace("pose: {xyz: [0.65, -0.25, 0.78]}", "pose: {xyz: [0.85, -0.35, 0.78]}")
+    text = text.replace("pose: {xyz: [0.6, -0.5, 0.78]}", "pose: {xyz: [0.85, -0.35, 0.78]}")
+    assert "[0.85, -0.35, 0.78]" in text  # the can was moved aside
     return (
         text[: text.index("language:")] + "language: []\nexpect: {collision_free: true, complete_before_end: false}\n"
     )

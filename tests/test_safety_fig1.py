@@ -33,11 +33,6 @@ def test_every_command_of_fig1_is_acted_on_and_the_run_succeeds(fig1):
     assert report["success"] and report["collisions"] == 0
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="regressed in the seventh session: the carry to the first spot is now direct and 12 cm long, so "
-    "'stop' at 2.8 s (in effect at 3.1 s) comes as the can arrives; the scenario needs re-timing or a farther spot",
-)
 def test_stop_halts_the_arm_mid_motion_with_the_can_in_the_gripper(fig1):
     _, report, worlds, log = fig1
     stop, there = report["events"][1]["grounded_at"], report["events"][2]["grounded_at"]

@@ -15,11 +15,14 @@ STOP_LOOKAHEAD = 0.25  # mapping.STOP_LOOKAHEAD [s]
 
 
 def test_a_stop_whose_braking_point_is_unreachable_still_comes_to_rest():
-    # move_can_stop_dont_put_there from its random_2 start: "stop" at 2.8 s, the state predicted
-    # for 3.1 s, the empty hand coming down onto the can at 0.2 m/s; its braking point lies 5 cm
-    # above the can's top, where the fingers cannot be clear of the can, and the stop found no plan
-    # (the pick went on and the run ended with 4 contacts).
-    scenario = LoadScenario(filename=paths.SCENARIOS_DIR / "move_can_stop_dont_put_there.yaml")
+    # move_can_stop_dont_put_there as it was until the eighth session (the can at (0.65, -0.25)),
+    # from its random_2 start: "stop" at 2.8 s, the state predicted for 3.1 s, the empty hand coming
+    # down onto the can at 0.2 m/s; its braking point lies 5 cm above the can's top, where the fingers
+    # cannot be clear of the can, and the stop found no plan (the pick went on and the run ended with
+    # 4 contacts).
+    fig1 = (paths.SCENARIOS_DIR / "move_can_stop_dont_put_there.yaml").read_text()
+    assert "pose: {xyz: [0.6, -0.5, 0.78]}" in fig1
+    scenario = LoadScenario(data=fig1.replace("pose: {xyz: [0.6, -0.5, 0.78]}", "pose: {xyz: [0.65, -0.25, 0.78]}"))
     world = World.from_scenario(scenario)
     q = np.array([-0.659379, -0.355585, 1.628264, 0.657002, -1.364658, 1.879288, 0.023187])
     v = np.array([-0.248307, 0.241595, -0.063605, 0.650846, 0.16791, -0.15592, 0.451202])
