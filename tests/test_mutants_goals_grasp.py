@@ -5,6 +5,9 @@ yaw nearest the gripper's for an object turned past 90 deg, where the hand goes 
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis_budget import examples
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
@@ -15,6 +18,7 @@ from dgg_drake.mapping.goals import (
     FINGER_ROOM,
     FINGER_THICKNESS,
     OPEN_FINGER_POSITION,
+    _rectangle_to_box_distance,
     finger_room,
     grasp_orientation,
     grasp_position,
@@ -74,6 +78,62 @@ def test_the_fingers_need_their_room_on_every_side_of_their_footprint(side):
         RigidTransform(R_YAW, [0.7, 0.1, tips - FINGER_ROOM - 0.006]),
     )
     assert finger_room(BLOCK, YAW, World(objects=(TABLE, BLOCK, low), robot=_robot()))
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_an_obstacles_corner_pointing_at_a_fingers_side_counts_at_its_exact_distance(side):
+    # A 2 cm square post turned 45 deg, its corner pointing at one finger's outer face, half way between
+    # the face's middle and its end. Its sides then pass (gap + FINGER_HALF_WIDTH / 2) / sqrt(2) from
+    # the face's middle and end, so only the corner is within FINGER_ROOM when the gap is 14.8 mm:
+    # points sampled along the face (its middle and ends) are all more than FINGER_ROOM away.
+    post = 0.02
+    for gap, roomy in ((FINGER_ROOM - 0.0002, False), (FINGER_ROOM + 0.0002, True)):
+        centre = BLOCK.X_WO.multiply(
+            np.array([side * (OUTER + gap + post / np.sqrt(2.0)), 0.5 * FINGER_HALF_WIDTH, 0.0])
+        )
+        turned = RotationMatrix(RollPitchYaw(0.0, 0.0, YAW + np.pi / 4))
+        obstacle = WorldObject("post", "block", "blue", np.array([post, post, 0.05]), RigidTransform(turned, centre))
+        world = World(objects=(TABLE, BLOCK, obstacle), robot=_robot())
+        assert finger_room(BLOCK, YAW, world) is roomy, gap
+        assert finger_room(BLOCK, YAW + np.pi, world) is roomy, gap
+
+
+def _outline(centre, axes, half, n=120):
+    """n points on each side of a rectangle (`axes` as rows)."""
+    t = np.linspace(-1.0, 1.0, n)[:, None]
+    u, v = half[0] * axes[0], half[1] * axes[1]
+    return centre + np.vstack([u + t * v, -u + t * v, v + t * u, -v + t * u])
+
+
+_lengths = st.floats(0.002, 0.1)
+_angles = st.floats(-np.pi, np.pi)
+_coordinates = st.floats(-0.15, 0.15)
+
+
+@settings(max_examples=examples(100), deadline=None)
+@given(_coordinates, _coordinates, _angles, _lengths, _lengths, _coordinates, _coordinates, _angles, _lengths, _lengths)
+def test_the_distance_between_a_rectangle_and_a_box_footprint_is_the_nearest_of_their_outlines(
+    x, y, a, w, h, bx, by, b, bw, bh
+):
+    axes = np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]])
+    half = np.array([w, h])
+    box = WorldObject(
+        "box", "block", "blue", np.array([2 * bw, 2 * bh, 0.05]), RigidTransform(RollPitchYaw(0, 0, b), [bx, by, 0.1])
+    )
+    box_axes = np.array([[np.cos(b), np.sin(b)], [-np.sin(b), np.cos(b)]])
+    exact = _rectangle_to_box_distance(np.array([x, y]), axes, half, box)
+    mine, theirs = _outline(np.array([x, y]), axes, half), _outline(np.array([bx, by]), box_axes, np.array([bw, bh]))
+    gaps = np.linalg.norm(mine[:, None, :] - theirs[None, :, :], axis=2).min()
+    # Inside each other (a point of one within the other) or crossing: distance 0.
+    inside = (
+        np.all(np.abs((mine - [bx, by]) @ box_axes.T) <= [bw, bh], axis=1).any()
+        or np.all(np.abs((theirs - [x, y]) @ axes.T) <= half, axis=1).any()
+    )
+    spacing = 2.0 * max(w, h, bw, bh) / 119
+    if inside:
+        assert exact == 0.0
+    else:
+        assert gaps - spacing <= exact <= gaps + 1e-12
 
 
 def test_a_far_object_leaves_the_fingers_their_room_and_only_other_objects_count():

@@ -98,21 +98,41 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
 def finger_room(obj: WorldObject, yaw: float, world: World) -> bool:
     """Whether the open fingers of a top-down grasp of `obj` at `yaw` (of the closing axis y_G, in
     the world's xy plane) have FINGER_ROOM from every other object that reaches higher than
-    FINGER_ROOM below their tips at the grasp (grasp_position): their footprints (the finger
-    boxes, models/fetch/KINEMATICS.md) are sampled on a grid."""
+    FINGER_ROOM below their tips at the grasp (grasp_position): the exact horizontal distance
+    between each finger's footprint (the finger boxes, models/fetch/KINEMATICS.md) and each
+    object's footprint."""
     p = grasp_position(obj)
     tips = p[2] - GRIPPER_FINGERTIP_REACH
-    across = np.array([np.cos(yaw), np.sin(yaw), 0.0])
-    along = np.array([-np.sin(yaw), np.cos(yaw), 0.0])
-    inner = 0.5 * finger_pad_gap(OPEN_FINGER_POSITION)
+    across = np.array([np.cos(yaw), np.sin(yaw)])
+    along = np.array([-np.sin(yaw), np.cos(yaw)])
+    half = np.array([0.5 * FINGER_THICKNESS, FINGER_HALF_WIDTH])
+    middle = 0.5 * finger_pad_gap(OPEN_FINGER_POSITION) + half[0]
     others = [o for o in world.objects if o.name != obj.name and o.top_z > tips - FINGER_ROOM]
     for side in (-1.0, 1.0):
-        for a in np.linspace(inner, inner + FINGER_THICKNESS, 3):
-            for b in np.linspace(-FINGER_HALF_WIDTH, FINGER_HALF_WIDTH, 3):
-                point = p + side * a * across + b * along
-                if any(_xy_distance_to_box(point, o) < FINGER_ROOM for o in others):
-                    return False
+        centre = p[:2] + side * middle * across
+        if any(_rectangle_to_box_distance(centre, np.array([across, along]), half, o) < FINGER_ROOM for o in others):
+            return False
     return True
+
+
+def _rectangle_to_box_distance(centre: np.ndarray, axes: np.ndarray, half: np.ndarray, box: WorldObject) -> float:
+    """Horizontal distance [m] between a rectangle (`centre`, unit `axes` as rows, `half` its half
+    sides) and `box`'s footprint; 0 if they overlap. Two disjoint convex polygons are nearest at a
+    corner of one of them; they overlap when no side's normal separates them."""
+    signs = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0]])
+    box_axes = box.X_WO.rotation().matrix()[:2, :2].T
+    box_half = 0.5 * np.asarray(box.size[:2], dtype=float)
+    corners = centre + (signs * half) @ axes
+    box_corners = box.position[:2] + (signs * box_half) @ box_axes
+    separated = False
+    for axis in (*axes, *box_axes):
+        a, b = corners @ axis, box_corners @ axis
+        separated |= a.max() < b.min() or b.max() < a.min()
+    if not separated:
+        return 0.0
+    to_box = np.linalg.norm(np.maximum(np.abs((corners - box.position[:2]) @ box_axes.T) - box_half, 0.0), axis=1)
+    to_rectangle = np.linalg.norm(np.maximum(np.abs((box_corners - centre) @ axes.T) - half, 0.0), axis=1)
+    return float(min(to_box.min(), to_rectangle.min()))
 
 
 def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.ndarray:
