@@ -25,6 +25,7 @@ from dgg_drake.fetch import (
     arm_position_limits,
     fetch_plant_positions,
 )
+from dgg_drake.mapping.goals import grasp_position
 from dgg_drake.planning import goal_ik
 from dgg_drake.planning.model import NEVER_COLLIDING_LINK_PAIRS, PlanningModel
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
@@ -284,8 +285,11 @@ def test_grasp_target_and_support_are_configured_for_the_final_approach(world):
     # On the way there both count in full.
     scene = model.configure(context, scene_world, READY, None, cube.position, 0.015)
     assert scene.grasp_targets == () and scene.lowered_supports == ()
+    # The mapper's grasp point: the hand comes down over the cube, its fingertips clear of the table
+    # (the arm keeps the margin from the table; only the hand sees it lowered).
     planner = MotionPlanner(scene_world, PlannerOptions())
-    result = planner.plan(scene_world, CostParameters(position_weight=1.0, target_position=cube.position), READY)
+    target = grasp_position(cube)
+    result = planner.plan(scene_world, CostParameters(position_weight=1.0, target_position=target), READY)
     assert result.success, result.message
     assert result.terminal_position_error <= 0.01
 

@@ -76,9 +76,27 @@ def test_a_touch_between_the_dense_checks_samples_is_found_at_its_depth(monkeypa
     assert sampled.feasible and sampled.min_clearance > 0.0
 
 
-def test_the_constraints_keep_every_link_the_support_clearance_from_the_table_under_the_target():
-    # A place's approach: the table under the target is lowered for the constraints, which keep the
-    # margin from it; that is SUPPORT_CLEARANCE from the real top, for the hand and the rest alike.
+HAND_LINKS = ("wrist_roll_link", "gripper_link", "l_gripper_finger_link", "r_gripper_finger_link")
+
+
+def link_table_distances(model, context, q, hand: bool) -> np.ndarray:
+    """(m,) the least distance [m] of the hand's links (or of every other link) to the table, or to
+    the lowered copy that stands in for it, at each row of q."""
+    pairs = model.signed_distances(context, q, 1.0, with_gradients=False)
+    least = np.full(len(q), np.inf)
+    for row, name, distance in zip(pairs.sample_index, pairs.names, pairs.distances):
+        if ("object_table" in name or "planner_lowered_support" in name) and any(
+            f"::{link}_" in name for link in HAND_LINKS
+        ) == hand:
+            least[row] = min(least[row], distance)
+    return least
+
+
+def test_the_constraints_keep_the_hand_the_support_clearance_and_the_arm_the_margin_from_the_table():
+    # A place's approach: the table under the target is lowered for the hand, whose constraints keep
+    # the margin from it; that is SUPPORT_CLEARANCE from the real top. The rest of the arm sees the
+    # real table, so its constraints keep the whole margin (issue 11: the planner's margin applies to
+    # every link except the hand at a grasp or a release).
     world = table_world(0.72)
     model = PlanningModel(world)
     margin = 0.015
@@ -89,6 +107,10 @@ def test_the_constraints_keep_every_link_the_support_clearance_from_the_table_un
     assert scene.lowered_supports == ("table",)
     assert 0.0 < SUPPORT_CLEARANCE < margin
     q = np.array([Q + d * SHOULDER_LIFT for d in np.linspace(0.0, 0.2, 5)])
-    # Where the constraint is active (margin from the lowered top), the real top is this far.
-    real_at_margin = table_distances(model, real, q) - (table_distances(model, lowered, q) - margin)
-    assert np.allclose(real_at_margin, SUPPORT_CLEARANCE, atol=1e-9)
+    # Where the hand's constraint is active (margin from the lowered top), the real top is this far.
+    hand = link_table_distances(model, real, q, hand=True) - (
+        link_table_distances(model, lowered, q, hand=True) - margin
+    )
+    assert np.allclose(hand, SUPPORT_CLEARANCE, atol=1e-9)
+    arm_lowered, arm_real = (link_table_distances(model, c, q, hand=False) for c in (lowered, real))
+    assert np.all(np.isfinite(arm_real)) and np.allclose(arm_lowered, arm_real, atol=1e-12)

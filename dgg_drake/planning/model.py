@@ -31,8 +31,9 @@ context per phase and checks each sample of a trajectory in the context of its p
   not a sweep through it.
 
 The planner's constraint contexts take its safety margin as the allowance (distance >= margin to a
-lowered support is distance >= SUPPORT_CLEARANCE to the real one: near, never touching); the
-contexts of its final checks lower nothing.
+lowered support is distance >= SUPPORT_CLEARANCE to the real one: near, never touching). Only the
+hand and the held object see a lowered support (a copy of it, LOWERED_SUPPORT_COPIES); the rest of
+the arm keeps the margin from the real one. The contexts of its final checks lower nothing.
 
 Collisions between the robot's fixed bodies (base, torso, head) and the objects never change during
 a plan and are filtered permanently; the arm still collides with the base, torso and head.
@@ -93,12 +94,13 @@ PHASES = ("transit", "start", "approach")
 # (x from -0.154 to -0.032 m), so it can only touch what the palm touches anyway.
 _IDLE_HELD_POSE = RigidTransform([-0.093, 0.0, 0.0])
 _IDLE_HELD_SIZE = 1e-3
-LOWERED_SUPPORT_COPIES = 0
-"""Boxes that stand in for lowered supports, for the hand and the held object only (the rest of
-the robot keeps the margin to the real support). More lowered supports than this in one phase are
-lowered for every link. 0 (every link sees the lowered support) until the planner finds grasps
-with the wrist a margin above the table: with 3 (hand only) the low grasp of
-move_around_obstacle_guided fails its plans (measured 2026-12-16), issue 12."""
+LOWERED_SUPPORT_COPIES = 3
+"""Boxes that stand in for lowered supports, for the hand (wrist_roll_link, gripper_link, the fingers)
+and the held object only: the rest of the robot keeps the margin to the real support. More lowered
+supports than this in one phase are lowered for every link. It was 0 (every link saw the lowered
+support, so any link could come within SUPPORT_CLEARANCE of the table near a grasp or a place) while
+the low grasp of move_around_obstacle_guided failed with 3; since the support clearance (dcd4134) all
+27 shipped scenarios succeed with 3, 0 collisions (issue 11)."""
 _IDLE_SUPPORT_POSE = RigidTransform([0.0, 0.0, -100.0])
 _FRICTION = CoulombFriction(0.5, 0.5)
 
@@ -402,6 +404,8 @@ class PlanningModel:
                     # what it grasps is allowed, cutting into it is not.
                     shrink = max(support_allowance - GRASP_TARGET_CLEARANCE, GRASP_TOUCH)
                     size = np.maximum(size - 2.0 * shrink, _IDLE_HELD_SIZE)
+            elif phase == "start" and straddled_core and obj.name in straddled:
+                pass  # shrunk to its core below, for every link
             elif size[2] > lowering and any(top_face_under(obj, p, reach) for p, reach in points):
                 supports.append(obj.name)
                 size = size - np.array([0.0, 0.0, lowering])
