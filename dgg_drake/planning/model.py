@@ -96,11 +96,8 @@ _IDLE_HELD_POSE = RigidTransform([-0.093, 0.0, 0.0])
 _IDLE_HELD_SIZE = 1e-3
 LOWERED_SUPPORT_COPIES = 3
 """Boxes that stand in for lowered supports, for the hand (wrist_roll_link, gripper_link, the fingers)
-and the held object only: the rest of the robot keeps the margin to the real support. More lowered
-supports than this in one phase are lowered for every link. It was 0 (every link saw the lowered
-support, so any link could come within SUPPORT_CLEARANCE of the table near a grasp or a place) while
-the low grasp of move_around_obstacle_guided failed with 3; since the support clearance (dcd4134) all
-27 shipped scenarios succeed with 3, 0 collisions (issue 11)."""
+and the held object only: the rest of the robot keeps the margin to the real support (issue 11). More
+lowered supports than this in one phase are lowered for every link."""
 _IDLE_SUPPORT_POSE = RigidTransform([0.0, 0.0, -100.0])
 _FRICTION = CoulombFriction(0.5, 0.5)
 
