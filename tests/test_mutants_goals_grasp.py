@@ -136,6 +136,13 @@ def test_the_distance_between_a_rectangle_and_a_box_footprint_is_the_nearest_of_
         assert gaps - spacing <= exact <= gaps + 1e-12
 
 
+def test_rectangles_crossing_with_no_corner_inside_each_other_overlap():
+    # A plus sign: a 10 x 1 cm rectangle across a 1 x 10 cm box, centred together. No corner of one
+    # lies inside the other; the nearest corners are 6.4 mm apart, but the two overlap.
+    box = WorldObject("box", "block", "blue", np.array([0.01, 0.1, 0.05]), RigidTransform([0.3, 0.2, 0.1]))
+    assert _rectangle_to_box_distance(np.array([0.3, 0.2]), np.eye(2), np.array([0.05, 0.005]), box) == 0.0
+
+
 def test_a_far_object_leaves_the_fingers_their_room_and_only_other_objects_count():
     # 25 cm beyond the fingers along the closing axis; the grasped block itself (14.7 mm from the
     # fingers' inner faces) does not count.
