@@ -332,7 +332,20 @@ class _ClauseParser(_NounPhraseParser):
             # A preposition with no noun phrase: "put it on" -- no PP.
             self.i = save
             return None
+        if self.tokens[prep[-1]] == "between" and self.word() == "and":
+            np = self.conjoined(np)  # "between the plate and the bowl": one landmark of two
         return self.node("PP", tuple(prep) + self.take(self.view_length()), [np])
+
+    def conjoined(self, first: PhraseNode) -> PhraseNode:
+        """ "the plate and the bowl" after "between": an AND node over the two noun phrases (its
+        grounding is the set of their two objects), or `first` alone if no noun phrase follows."""
+        save = self.i
+        conjunction = self.take()
+        second = self.try_np()
+        if second is None:
+            self.i = save
+            return first
+        return self.node("AND", conjunction, [first, second])
 
     def view_length(self) -> int:
         """Tokens of a whose-view afterthought at the cursor (", from where I'm standing"), or 0:

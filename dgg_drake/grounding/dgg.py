@@ -316,7 +316,7 @@ class Grounder(_Understanding):
         object_node = None
         for n in nodes:
             g = n.candidates[n.best]
-            p = float(_sigmoid(n.local_score(n.best)))
+            p = _phrase_probability(n)
             log_probability += np.log(max(p, 1e-12))
             phrases.append(
                 {
@@ -396,7 +396,7 @@ class Grounder(_Understanding):
         decisions = _decision_nodes(root, vp, object_node if indefinite else None)
         outcome_probability = float(np.prod([n.marginal[n.best] for n in decisions]))
         weakest = min(
-            ((" ".join(n.node.words), float(_sigmoid(n.local_score(n.best)))) for n in nodes if n.node.words),
+            ((" ".join(n.node.words), _phrase_probability(n)) for n in nodes if n.node.words),
             key=lambda pair: pair[1],
             default=("", 1.0),
         )
@@ -475,6 +475,12 @@ class Grounder(_Understanding):
             return key, None
         relative = self.latent.most_probable(known)
         return known, latent_module.to_cost_parameters(relative, fields, scene, avoid=list(avoid))
+
+
+def _phrase_probability(n: NodeInference) -> float:
+    """sigmoid of the node's factor at its grounding; 1 for an AND node (it has no factor: its
+    set is its two noun phrases' objects)."""
+    return 1.0 if n.node.kind == "AND" else float(_sigmoid(n.local_score(n.best)))
 
 
 def _scene_words(world: World) -> list[str]:

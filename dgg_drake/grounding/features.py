@@ -190,7 +190,7 @@ def node_words(node: PhraseNode, parent_kind: str | None = None) -> list[str]:
     out = list(node.words) + [f"POS={t}" for t in node.tags]
     if not node.words:
         out.append("<empty>")
-    kinds = {c.kind for c in node.children}
+    kinds = {"NP" if c.kind == "AND" else c.kind for c in node.children}  # two landmarks are one
     for kind in sorted(kinds):
         out.append(f"<has_{kind.lower()}>")
     if node.kind == "VP":
@@ -305,6 +305,7 @@ class NodeFeatures:
         token_ids: Per candidate, an int array of its known token ids.
         unary_dense: (n_candidates, unary_dense_size(kind)).
         comparison: For NP: the (N, N) comparison-set matrix its description implies.
+        second_bound: For AND: (n_candidates,) index into its second child's candidates.
     """
 
     node: PhraseNode
@@ -315,6 +316,7 @@ class NodeFeatures:
     unary_dense: np.ndarray
     comparison: np.ndarray | None = None
     object_count: int = 0
+    second_bound: np.ndarray | None = None
 
 
 class FeatureContext:

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from dgg_drake.grounding.conjunction import conjunction_features
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import (
     BOUND_CHILD_KINDS,
@@ -39,7 +40,9 @@ from dgg_drake.grounding.features import (
 from dgg_drake.grounding.pair_features import pair_features
 from dgg_drake.grounding.parsing import PhraseNode
 
-GROUNDED_KINDS = frozenset({"NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST"})
+GROUNDED_KINDS = frozenset({"NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST", "AND"})
+"""Kinds of node that are grounded. AND (two conjoined noun phrases) has no factor of its own: its
+candidates are the pairs of its children's objects, bound to both (features.conjunction_features)."""
 
 
 @dataclass
@@ -102,6 +105,7 @@ def _restrict(nf: NodeFeatures, keep: np.ndarray) -> NodeFeatures:
         unary_dense=nf.unary_dense[keep],
         comparison=nf.comparison,
         object_count=nf.object_count,
+        second_bound=None if nf.second_bound is None else nf.second_bound[keep],
     )
 
 
@@ -114,6 +118,8 @@ def infer_node(
     keep: int | None = 24,
 ) -> NodeInference:
     """Bottom-up messages of the subtree at `node`."""
+    if node.kind == "AND":
+        return _infer_conjunction(node, ctx, model, parent_kind, landmark_beam, keep)
     children = [
         infer_node(c, ctx, model, node.kind, landmark_beam, keep) for c in node.children if c.kind in GROUNDED_KINDS
     ]
@@ -128,7 +134,7 @@ def infer_node(
     total = unary.copy()
     child_terms, child_argmax, pair_list = [], [], []
     for position, child in enumerate(children):
-        if bound_kind is not None and position == 0 and child.node.kind == bound_kind:
+        if bound_kind is not None and position == 0 and binds(node.kind, child.node.kind):
             bound = nf.bound
             best_free = float(child.message.max())
             term = np.where(bound >= 0, child.message[np.maximum(bound, 0)], best_free)
@@ -163,6 +169,32 @@ def infer_node(
     return result
 
 
+def _infer_conjunction(node, ctx, model, parent_kind, landmark_beam, keep) -> NodeInference:
+    """An AND node: each candidate (a set of two objects) scores its two children's messages."""
+    # The noun phrases are read as the landmark of the AND node's parent (a PP's).
+    children = [infer_node(c, ctx, model, parent_kind, landmark_beam, keep) for c in node.children[:2]]
+    width = landmark_beam if landmark_beam is not None else max(len(c.message) for c in children)
+    beams = [np.argsort(-c.message, kind="stable")[:width] for c in children]
+    nf = conjunction_features(node, [c.features for c in children], beams, ctx.scene)
+    terms, argmax = [], []
+    for child, bound in zip(children, (nf.bound, nf.second_bound)):
+        terms.append(np.where(bound >= 0, child.message[np.maximum(bound, 0)], float(child.message.max())))
+        argmax.append(np.where(bound >= 0, bound, int(np.argmax(child.message))))
+    unary = np.zeros(len(nf.candidates))
+    return NodeInference(nf, children, unary, unary + terms[0] + terms[1], terms, argmax, [None, None])
+
+
+def _bound_of(node: NodeInference, position: int) -> np.ndarray | None:
+    """The child `position`'s candidate index of each of the node's candidates (-1: free), for a
+    child tied to the node's candidates (a PP's or SEL's landmark, an AND's two noun phrases)."""
+    features = node.features
+    if node.node.kind == "AND":
+        return features.bound if position == 0 else features.second_bound
+    if position == 0 and features.bound is not None:
+        return features.bound
+    return None
+
+
 def backtrack(root: NodeInference) -> None:
     """Sets `best` on every node (the MAP assignment) and the max-marginals."""
     root.best = int(np.argmax(root.message))
@@ -180,8 +212,8 @@ def _down(node: NodeInference, outside: np.ndarray) -> None:
             child_outside = (rest[:, None] + pair).max(axis=0)
         else:
             child_outside = np.full(len(child.message), -np.inf)
-            bound = node.features.bound
-            if bound is not None and position == 0:
+            bound = _bound_of(node, position)
+            if bound is not None:
                 free = bound < 0
                 if np.any(free):
                     child_outside[:] = rest[free].max()
@@ -206,12 +238,17 @@ def logsumexp(x: np.ndarray, axis: int | None = None) -> np.ndarray:
 
 
 def _is_bound(node: NodeInference, position: int) -> bool:
-    """Whether child `position` is tied to the node's candidates (a PP's or SEL's landmark)."""
-    return (
-        position == 0
-        and node.features.bound is not None
-        and node.children[0].node.kind == BOUND_CHILD_KINDS.get(node.node.kind)
-    )
+    """Whether child `position` is tied to the node's candidates (a PP's or SEL's landmark, an
+    AND's noun phrases)."""
+    if node.node.kind == "AND":
+        return position < 2
+    return position == 0 and node.features.bound is not None and binds(node.node.kind, node.children[0].node.kind)
+
+
+def binds(kind: str, child_kind: str) -> bool:
+    """Whether a first child of `child_kind` is a `kind` node's bound landmark (a PP's noun phrase,
+    or its two conjoined ones: "between the plate and the bowl")."""
+    return child_kind == BOUND_CHILD_KINDS.get(kind) or (kind == "PP" and child_kind == "AND")
 
 
 def sum_product(root: NodeInference, temperature: float = 1.0) -> float:
@@ -232,7 +269,7 @@ def sum_product(root: NodeInference, temperature: float = 1.0) -> float:
             if pair is not None:
                 term = logsumexp(pair / temperature + child_inside[None, :], axis=1)
             elif _is_bound(node, position):
-                bound = node.features.bound
+                bound = _bound_of(node, position)
                 term = np.where(bound >= 0, child_inside[np.maximum(bound, 0)], logsumexp(child_inside))
             else:
                 term = np.full(len(node.unary), logsumexp(child_inside))
@@ -252,7 +289,7 @@ def sum_product(root: NodeInference, temperature: float = 1.0) -> float:
             if pair is not None:
                 child_outside = logsumexp(rest[:, None] + pair / temperature, axis=0)
             elif _is_bound(node, position):
-                bound = node.features.bound
+                bound = _bound_of(node, position)
                 free = bound < 0
                 child_outside = np.full(len(child.unary), logsumexp(rest[free]) if free.any() else -np.inf)
                 for c in np.flatnonzero(~free):
@@ -300,7 +337,7 @@ def _assignments(clause: PhraseNode, ctx: FeatureContext, model: FactorModel):
                     pair = n.pair_scores[position]
                     if pair is not None:
                         total += float(pair[a, choice[id(child)]])
-                    elif _is_bound(n, position) and 0 <= n.features.bound[a] != choice[id(child)]:
+                    elif _is_bound(n, position) and 0 <= _bound_of(n, position)[a] != choice[id(child)]:
                         total = -np.inf
             if total > -np.inf:
                 yield assignment, total

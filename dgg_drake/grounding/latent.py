@@ -50,8 +50,8 @@ def latent_key(clause) -> str:
         parts.append("neg")
     relation = clause.relation
     if clause.command in ("place", "move") and relation:
-        if relation in ("on", "in", "above"):
-            parts.append("on")
+        if relation in ("on", "in", "above", "between"):
+            parts.append("on")  # "between" the two: on the table at their middle
         elif relation in BESIDE_RELATIONS:
             parts.append("beside")
         elif relation == "there":
@@ -252,6 +252,10 @@ def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[st
             return scene.p_WS.copy()
         if name == "robot":
             return scene.p_WB.copy()
+        if "," in name:
+            # A set of landmarks ("between the plate and the bowl"): their middle.
+            points = [position(member) for member in name.split(",")]
+            return np.mean(points, axis=0) if all(p is not None for p in points) else None
         return None
 
     def top(name):
@@ -280,6 +284,8 @@ def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[st
                 origin, R = scene.frame_of(clause.get("relation_perspective") or "robot")
                 dx, dy = _RELATION_DIRECTIONS[relation]
                 target[:2] += r["offset"] * (R @ np.array([dx, dy]))
+                target[2] = (top("table") if "table" in names else p_ref[2]) + held_half_height + 0.02
+            elif relation == "between":
                 target[2] = (top("table") if "table" in names else p_ref[2]) + held_half_height + 0.02
             elif relation in ("near", "next_to", "away_from"):
                 away = p_ref[:2] - scene.p_WB[:2]

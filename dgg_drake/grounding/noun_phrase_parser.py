@@ -276,7 +276,11 @@ class _NounPhraseParser:
         alone = self.alone_phrase_length()
         if alone:
             return (self.node("SEL", tuple(lead) + self.take(alone)),)  # "that is on its own", "by itself"
-        if (relative or "NEG" in (self.tags[j] for j in lead)) and self.is_attribute_adjective(0):
+        if (
+            (relative or "NEG" in (self.tags[j] for j in lead))
+            and self.is_attribute_adjective(0)
+            and self.match_preposition() == 0  # "which is located close to the crate": a place
+        ):
             # "which is not red", "that 's not red or blue", "that is green": what the object's
             # colour is (or is not) said in a clause.
             adjectives = [self.node("ADJ", tuple(lead) + self.take())]

@@ -256,7 +256,8 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
             elif isinstance(landmark, ObjectSet):
                 column = _NUM_RELATIONS + 3 if h.relation == "member_of" else _NUM_RELATIONS + 2
                 for name in landmark.names:
-                    out[scene.names.index(name), c, column] = 1.0
+                    if name in scene.names:  # not an agent ("between the bowl and me")
+                        out[scene.names.index(name), c, column] = 1.0
         if not valid:
             return out
         # All location candidates at once: score (V, N); [v, k, m] compares object k with m.

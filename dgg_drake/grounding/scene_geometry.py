@@ -61,8 +61,13 @@ def relation_scores(scene: Scene, relation: str, landmark: Grounding, perspectiv
         score[j] = 0.0
     elif isinstance(landmark, ObjectSet):
         members = [scene.index(m) for m in landmark.names if m in scene.names]
+        agents = [m for m in landmark.names if m in ("robot", "speaker") and m not in scene.names]
         if relation in SET_MEMBER_RELATIONS:
             score[members] = 1.0
+        elif relation == "between" and agents and len(members) == 1:
+            # "between the bowl and me": on the segment from the object to the agent.
+            score = _on_segment(P[:, :2], P[members[0], :2], scene.agent_position(agents[0])[:2])
+            score[members] = 0.0
         elif relation == "between" and len(members) >= 2:
             score = _between(scene, members)
         elif relation == "surrounded_by" and len(members) >= 3:
@@ -419,13 +424,18 @@ def _between(scene: Scene, members: list[int]) -> np.ndarray:
             continue
         dists = np.linalg.norm(P[others] - P[k], axis=1)
         a, b = (others[i] for i in np.argsort(dists)[:2])
-        ab = P[b] - P[a]
-        length2 = float(ab @ ab) + 1e-9
-        t = float((P[k] - P[a]) @ ab) / length2
-        closest = P[a] + np.clip(t, 0, 1) * ab
-        off = np.linalg.norm(P[k] - closest)
-        out[k] = _sigmoid((t - 0.05) / 0.05) * _sigmoid((0.95 - t) / 0.05) * np.exp(-off / 0.08)
+        out[k] = _on_segment(P[k : k + 1], P[a], P[b])[0]
     return out
+
+
+def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(M,) how much each of `points` (M, 2) lies between a and b: inside the segment's ends and
+    within a few centimetres of it."""
+    ab = b - a
+    t = (points - a) @ ab / (float(ab @ ab) + 1e-9)
+    closest = a + np.clip(t, 0, 1)[:, None] * ab
+    off = np.linalg.norm(points - closest, axis=1)
+    return _sigmoid((t - 0.05) / 0.05) * _sigmoid((0.95 - t) / 0.05) * np.exp(-off / 0.08)
 
 
 TIE_M = 0.01
