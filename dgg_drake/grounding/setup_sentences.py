@@ -207,7 +207,8 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     blocks. Take the one nearest the middle" -> "take the blue block nearest the middle");
     with several categories, only their one colour ("There's a green block and a green
     bottle. I want the one on my right." -> "the green one on my right"). Words after a
-    place word ("on the table") say where, not what, and do not count."""
+    place word ("on the table") say where, not what, and do not count; nor do the table and
+    the person ("a row of three cups along your side of the table")."""
     colours, categories = set(), set()
     for setup in context:
         where = False
@@ -223,6 +224,8 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
             one = singular(word)
             if word in _CATEGORY_WORDS or one in _CATEGORY_WORDS:
                 categories.add(_CATEGORY_WORDS.get(word) or _CATEGORY_WORDS[one])
+    # "along your side of the table": the table (or a person) is where things are, never "the one".
+    categories -= vocabulary.FIXED_CATEGORIES
     if not categories:
         return sentence
     own_category = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in sentence)

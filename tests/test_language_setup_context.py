@@ -1,0 +1,34 @@
+"""What a set-up sentence names fills a later "the one", with the shipped model: the table the
+objects stand on is where they are, not what "the one" is.
+
+The scene is built so that the wrong reading gives another answer: the middle object of the row is
+a block when "the one" is not read as a cup.
+"""
+
+from __future__ import annotations
+
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.setup_sentences import fill_from_context
+
+
+def test_the_table_in_a_set_up_sentence_does_not_stop_the_one_being_filled(make_world):
+    # Before: "of the table" made the set-up name two categories (cup, table), so "the one"
+    # stayed bare and the middle of everything on the table was picked.
+    context = ["there 's a row of three cups along your side of the table".split()]
+    assert fill_from_context("hand me the one in the middle".split(), context) == (
+        "hand me the cup in the middle".split()
+    )
+    world = make_world(
+        [
+            ("cup_a", "cup", "red", (0.9, -0.2)),
+            ("cup_b", "cup", "red", (0.9, 0.05)),
+            ("cup_c", "cup", "red", (0.9, 0.3)),
+            ("block_a", "block", "red", (0.6, -0.25)),
+            ("block_b", "block", "red", (0.6, 0.1)),
+            ("block_c", "block", "red", (0.6, 0.45)),
+        ]
+    )
+    text = "There's a row of three cups along your side of the table. Hand me the one in the middle."
+    result = Grounder.load().ground(text, world)
+    assert (result.command, result.object) == ("pick_up", "cup_b"), (result.normalized_text, result.phrases)
+    assert result.understood, result.reason
