@@ -32,3 +32,20 @@ def test_the_table_in_a_set_up_sentence_does_not_stop_the_one_being_filled(make_
     result = Grounder.load().ground(text, world)
     assert (result.command, result.object) == ("pick_up", "cup_b"), (result.normalized_text, result.phrases)
     assert result.understood, result.reason
+
+
+def test_a_question_about_where_something_is_sets_up_that_one(make_world):
+    # Before: the question was read as a command of its own and "that one" pointed at nothing.
+    world = make_world(
+        [
+            ("cup_left", "cup", "red", (0.7, -0.3)),  # the speaker faces the robot: their left is -y
+            ("cup_right", "cup", "red", (0.7, 0.3)),
+            ("block", "block", "red", (0.55, -0.1)),
+        ]
+    )
+    grounder = Grounder.load()
+    for text in ("Which cup is on my left? Pick that one up.", "which cup is on my left? grab that"):
+        result = grounder.ground(text, world)
+        assert (result.command, result.object) == ("pick_up", "cup_left"), (result.normalized_text, result.phrases)
+        assert result.understood, result.reason
+        assert result.context[0].startswith("which cup is on my left"), result.context

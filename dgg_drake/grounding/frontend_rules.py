@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import lexicon, numbers
+from dgg_drake.grounding import lexicon, numbers, setup_sentences
 from dgg_drake.grounding.setup_sentences import plural
 from dgg_drake.grounding.view_phrases import _ROBOT_VIEW, _SPEAKER_VIEW
 
@@ -421,8 +421,13 @@ def _has_existential(tokens: list[str]) -> bool:
 
 
 def _is_setup(sentence: list[str]) -> bool:
-    """Whether a sentence sets the scene ("there are ...", "you see ...")."""
-    return _starts_with(sentence, _SETUP_OPENERS) or _has_existential(sentence)
+    """Whether a sentence sets the scene ("there are ...", "you see ...", or a question about
+    where something is before a command that points at it: "which block is on my left?")."""
+    return (
+        _starts_with(sentence, _SETUP_OPENERS)
+        or _has_existential(sentence)
+        or setup_sentences.question_object(sentence) is not None
+    )
 
 
 def _starts_with(tokens: list[str], phrases) -> bool:

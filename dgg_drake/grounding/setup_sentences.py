@@ -71,6 +71,9 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
     sentence says of where it is: "there 's a cup over on your right side and right next to it
     there 's a red block" -> [the cup over on your right side], [the red block right next to the
     cup]; "you know the big box over there" -> [the big box over there]."""
+    asked = question_object(sentence)
+    if asked is not None:
+        return [asked]
     out: list[list[str]] = []
     for clause in _conjuncts(sentence, tags):
         words, clause_tags = clause
@@ -100,6 +103,22 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
             else ["the", *noun_phrase] + where
         )
     return out
+
+
+def question_object(sentence: Sequence[str]) -> list[str] | None:
+    """What a question about where something is describes, as a definite noun phrase with the
+    place it asks about: "which block is on my left" -> [the block on my left]; "what 's on top
+    of the short stack" -> [the one on top of the short stack]; None for another sentence."""
+    words = [w for w in sentence if w != "?"]
+    if len(words) < 3 or words[0] not in ("which", "what"):
+        return None
+    be = next((k for k, w in enumerate(words) if w in ("is", "'s", "are", "'re")), -1)
+    if be < 1 or be + 1 >= len(words) or words[be + 1] not in PLACE_PREPOSITIONS:
+        return None
+    named = words[1:be]
+    if named and not any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in named):
+        return None
+    return ["the", *(named or ["one"]), *words[be + 1 :]]
 
 
 def _bare(noun_phrase: Sequence[str]) -> list[str]:
@@ -170,6 +189,17 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
                     out.extend(match[0])
                     k = end + 1
                     continue
+        if (
+            word in ("that", "this")
+            and len(described) == 1
+            and k > 0
+            and tags[k - 1] == "VB"
+            and (k + 1 == len(tokens) or tokens[k + 1] in ("one", "up", ",", "."))
+        ):
+            # "which block is on my left ? pick that one up", "... ? grab that"
+            out.extend(described[0])
+            k += 2 if k + 1 < len(tokens) and tokens[k + 1] == "one" else 1
+            continue
         if word == "it" and k > 0 and tags[k - 1] == "IN" and len(described) == 1:
             out.extend(_bare(described[0]))
             k += 1
