@@ -49,3 +49,29 @@ def test_a_question_about_where_something_is_sets_up_that_one(make_world):
         assert (result.command, result.object) == ("pick_up", "cup_left"), (result.normalized_text, result.phrases)
         assert result.understood, result.reason
         assert result.context[0].startswith("which cup is on my left"), result.context
+
+
+def test_a_correction_that_describes_the_object_again_means_another_one(make_world):
+    # Before: "sorry, I meant the one next to the white can" was read as "the white block next to
+    # the white can" with the previous object favoured, so the landmark became the table and the
+    # robot kept the block it had picked.
+    world = make_world(
+        [
+            ("red_can", "can", "red", (0.7, -0.3)),
+            ("white_can", "can", "white", (0.7, 0.3)),
+            ("block_by_red", "block", "white", (0.7, -0.18)),
+            ("block_by_white", "block", "white", (0.7, 0.18)),
+        ]
+    )
+    grounder = Grounder.load()
+    first = grounder.ground("pick up the white block next to the red can", world)
+    assert first.object == "block_by_red", first.phrases
+    for text in ("sorry, I meant the one next to the white can", "no, the one next to the white can"):
+        result = grounder.ground(text, world, previous=first)
+        assert (result.command, result.object) == ("pick_up", "block_by_white"), (
+            result.normalized_text,
+            result.phrases,
+        )
+        assert result.understood, result.reason
+    # Another kind or another colour already tells the two apart: no "other" is added.
+    assert "other" not in grounder.ground("no, the red can", world, previous=first).normalized_text

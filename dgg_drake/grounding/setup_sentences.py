@@ -289,13 +289,53 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     return out
 
 
-def fill_one_from(sentence: list[str], previous: list[str]) -> list[str]:
+def fill_one_from(sentence: list[str], previous: list[str], correcting: bool = False) -> list[str]:
     """A bare "one" of a line that answers the line before filled with what that line named
     (fill_from_context): "the one closer to me" after "pick up the green block" -> "the green
-    block closer to me". A line with "it" or "them" is left (they are the held or last object)."""
-    if "one" not in sentence or "it" in sentence or "them" in sentence:
+    block closer to me". A line with "it" or "them" is left (they are the held or last object).
+    A correction ("sorry, I meant ...") says another object than before (another_one)."""
+    if "one" in sentence and "it" not in sentence and "them" not in sentence:
+        sentence = fill_from_context(sentence, [previous])
+    return another_one(sentence, previous) if correcting else sentence
+
+
+_CORRECTION_OPENERS = frozenset({"no", "nope", "sorry", "wait", "oops", ","})
+
+
+def another_one(sentence: list[str], previous: Sequence[str]) -> list[str]:
+    """A correction that describes an object of the line before's kind again ("sorry, I meant
+    the one next to the white can" -> "the other white block next to the white can" after "pick
+    up the white block next to the red can") as "the other ...": the object meant is not the one
+    the line before was read as. A sentence with a verb, with "other" or "not" already, naming
+    another kind of object ("no, the bowl") or another colour ("no, the red one" after "the white
+    cup") is left: what it says already tells the two apart."""
+    k = 0
+    while k < len(sentence) and sentence[k] in _CORRECTION_OPENERS:
+        k += 1
+    kind, colours = _first_object(sentence)
+    kind_before, colours_before = _first_object(previous)
+    if (
+        sentence[k : k + 1] != ["the"]
+        or "other" in sentence
+        or "not" in sentence
+        or kind is None
+        or kind != kind_before
+        or not colours <= colours_before
+    ):
         return sentence
-    return fill_from_context(sentence, [previous])
+    return [*sentence[: k + 1], "other", *sentence[k + 1 :]]
+
+
+def _first_object(words: Sequence[str]) -> tuple[str | None, set[str]]:
+    """The category of the first object a sentence names, and the colours said before it."""
+    colours = set()
+    for word in words:
+        if word in _COLOUR_WORDS:
+            colours.add(_COLOUR_WORDS[word])
+        kind = _CATEGORY_WORDS.get(word) or _CATEGORY_WORDS.get(singular(word))
+        if kind is not None:
+            return kind, colours
+    return None, colours
 
 
 REJECTED = frozenset(
