@@ -106,3 +106,17 @@ def test_a_relative_clause_of_place_is_a_place_not_a_colour(grounder, make_world
     )
     result = grounder.ground("take the red can which is located close to the box", world)
     assert (result.command, result.object) == ("pick_up", "can_near"), result.phrases
+
+
+def test_raise_or_lift_it_by_a_distance_is_a_move_up(grounder, make_world):
+    # Before: "raise it 3 cm" said no way and "lift it up 2 inches" read "up" as the particle of
+    # "lift up": both were read as a release.
+    world = make_world([("bottle", "bottle", "green", (0.7, -0.25)), ("box", "box", "white", (0.7, 0.25))])
+    for text, metres in (("raise it by three centimetres", 0.03), ("Lift it up two inches.", 0.0508)):
+        result = grounder.ground(text, world, holding="bottle")
+        assert (result.command, result.direction) == ("move", "up"), (result.normalized_text, result.phrases)
+        assert result.distance_m == pytest.approx(metres)
+        assert result.understood, result.reason
+    # A way said after the distance is the way: "up" is not added.
+    result = grounder.ground("raise it 3 cm to the left", world, holding="bottle")
+    assert (result.command, result.direction) == ("move", "left"), result.phrases

@@ -114,6 +114,7 @@ class _ClauseParser(_NounPhraseParser):
                 and len(verb_indices) == 1
                 and self.is_particle_verb(verb_indices)
                 and self.word(1) not in ("to",)
+                and not (self.tag(1) == "CD" and self.tag(2) == "UNIT")  # "lift it up 2 inches": a way
             ):
                 # Particle shift: "pick the red block up", "set it down on the table".
                 verb_indices.extend(self.take())

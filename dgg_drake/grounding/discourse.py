@@ -560,6 +560,27 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
 _AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
 
 
+DIRECTION_VERBS = {"raise": "up", "lift": "up"}
+"""Verbs that say which way a distance goes ("raise it 3 cm": up)."""
+
+
+def before_distance(said: list[str], after: Sequence[str]) -> list[str]:
+    """What was said before a distance as the parser reads it: "raise it by 3 cm" -> the distance
+    itself; after a verb that says the way, with no direction said since or just after ("lift the
+    cup two inches"), that way said ("raise it up 3 cm"; the factors still decide the command)."""
+    if said and said[-1] == "by":
+        said.pop()
+    verb = max((k for k, w in enumerate(said) if w in DIRECTION_VERBS), default=-1)
+    since = said[verb + 1 :]
+    if (
+        verb >= 0
+        and not any(w in DIRECTION_WORDS or w in (",", "and", "then") for w in since)
+        and not any(w in DIRECTION_WORDS or w == "to" for w in after)
+    ):
+        said.append(DIRECTION_VERBS[said[verb]])
+    return said
+
+
 def plain_manner(tokens: list[str]) -> list[str]:
     """ "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
     is "a bit")."""

@@ -464,8 +464,7 @@ class FrontEnd:
                 problem = numbers.distance_problem(value, unit)
                 if problem and not refusal:
                     refusal = f"distance '{said}' {problem}"
-                if out and out[-1] == "by":
-                    out.pop()  # "raise it by 3 cm": the distance itself
+                out = discourse.before_distance(out, tokens[end + 1 : end + 4])  # "raise it by 3 cm"
                 out.extend((numbers.format_number(value) if math.isfinite(value) else tokens[start], unit))
                 i = end + 1
                 continue
