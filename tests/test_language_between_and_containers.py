@@ -120,3 +120,12 @@ def test_raise_or_lift_it_by_a_distance_is_a_move_up(grounder, make_world):
     # A way said after the distance is the way: "up" is not added.
     result = grounder.ground("raise it 3 cm to the left", world, holding="bottle")
     assert (result.command, result.direction) == ("move", "left"), result.phrases
+
+
+def test_let_it_go_is_a_release(grounder, make_world):
+    # Before: "go" after the object was read as a modifier, and "let it go" as keep (p = 0.85).
+    world = make_world([("bottle", "bottle", "green", (0.7, -0.25)), ("box", "box", "white", (0.7, 0.25))])
+    for text in ("let it go", "let it go slowly"):
+        result = grounder.ground(text, world, holding="bottle")
+        assert (result.command, result.object) == ("release", "bottle"), result.phrases
+        assert result.understood, result.reason

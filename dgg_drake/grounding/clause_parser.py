@@ -119,6 +119,9 @@ class _ClauseParser(_NounPhraseParser):
                 # Particle shift: "pick the red block up", "set it down on the table".
                 verb_indices.extend(self.take())
                 continue
+            if word == "go" and object_np is not None and [self.tokens[k] for k in verb_indices] == ["let"]:
+                verb_indices.extend(self.take())  # "let it go": the verb "let go", its object between
+                continue
             if tag == "WRB":
                 # "when you get close to the person": keep the condition's prepositional phrase.
                 self.i += 1
