@@ -73,5 +73,7 @@ def test_a_correction_that_describes_the_object_again_means_another_one(make_wor
             result.phrases,
         )
         assert result.understood, result.reason
-    # Another kind or another colour already tells the two apart: no "other" is added.
+    # Another kind or another colour, or a "not that one", already tells the two apart: no "other".
     assert "other" not in grounder.ground("no, the red can", world, previous=first).normalized_text
+    result = grounder.ground("no wait, not that one, the one next to the white can", world, previous=first)
+    assert "other" not in result.normalized_text, result.normalized_text

@@ -244,6 +244,7 @@ class FrontEnd:
             for index, sentence in enumerate(commands)
         ]
         if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
+            correcting = correcting and "not" not in tokens  # "no wait, not that one, the ..." says it already
             commands[0] = setup_sentences.fill_one_from(commands[0], previous.split(" . ")[0].split(), correcting)
         if context:
             described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]
