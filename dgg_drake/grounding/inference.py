@@ -6,7 +6,9 @@ children j with pairwise terms P_ij(c, c') and messages m_j:
 
     m_i(c) = u_i(c) + sum_j max_c' [P_ij(c, c') + m_j(c')] + sum_bound m_b(bound_i(c))
 
-and the root's best candidate is argmax m_root. A top-down pass gives every node's max-marginals
+and the root's best candidate is argmax m_root. An AND node (two conjoined noun phrases) has no
+factor: each of its candidates is bound to one candidate of each child, so its message is the sum
+of theirs (conjunction.py). A top-down pass gives every node's max-marginals
 (the best total score with that node fixed to each candidate), from which the alternatives and
 the ambiguity of a noun phrase are read.
 

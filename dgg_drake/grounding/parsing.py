@@ -31,10 +31,12 @@ The tree (phrase_tree.py: one `PhraseNode` per word phrase lambda_i of the paper
           second closest to you") and with a whose-view afterthought ("from your point of view");
           "at my left end" (of a row); "front", "back", "far" before a row noun ("the front row")
     PP    a preposition ("on", "next to", "just in front of", "touching", "surrounded by"); child:
-          its NP. A relative clause ("that is next to", "which isn't near", "sitting left of",
-          "not by") is a PP whose own words start with the clause's words; a negation among
-          them offers the negated locations too. "the pair of yellows" keeps its "of" phrase.
+          its NP, or after "between" an AND of two ("between the plate and the bowl"). A
+          relative clause ("that is next to", "which isn't near", "sitting left of", "not by")
+          is a PP whose own words start with the clause's words; a negation among them offers
+          the negated locations too. "the pair of yellows" keeps its "of" phrase.
     MOD   an adverb / direction / orientation ("slowly", "left", "to my left", "upright")
+    AND   two noun phrases joined by "and" (their two objects, or an object and an agent)
     DIST  a distance or amount ("20 cm", "10 inches", "half a metre", "a little"); value in metres
     FRAG  fallback for text with no verb and no noun phrase: all its words
 

@@ -1,6 +1,6 @@
 """The phrase tree a parse gives: `PhraseNode` (one word phrase lambda_i) and `ParseResult`.
 
-Both are frozen dataclasses; the node kinds (S, NEG, VP, NP, ADJ, NOUN, SEL, PP, MOD, DIST, FRAG) are
+Both are frozen dataclasses; the node kinds (S, NEG, VP, NP, ADJ, NOUN, SEL, PP, AND, MOD, DIST, FRAG) are
 listed in parsing.py's module docstring. `parse_result_to_json` gives the compact JSON the CLI prints.
 """
 
@@ -17,7 +17,7 @@ class PhraseNode:
     """One word phrase lambda_i of the grounding graph.
 
     Attributes:
-        kind: Node kind (S, NEG, VP, NP, ADJ, NOUN, SEL, PP, MOD, DIST, FRAG; see module docstring).
+        kind: Node kind (S, NEG, VP, NP, ADJ, NOUN, SEL, PP, AND, MOD, DIST, FRAG; see parsing.py).
         words: This phrase's own words (its children's words are not included).
         tags: Their part-of-speech tags.
         token_indices: Position of each own word in the token list of the text.
