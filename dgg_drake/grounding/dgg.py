@@ -221,8 +221,9 @@ class Grounder(_Understanding):
         """The phrase tree of `text` as the grounder reads it (after the front end)."""
         return self.parser.parse(self._read(text, ()).normalized or text)
 
-    def _read(self, text: str, scene_words, previous: str = "") -> Reading:
-        reading = self.front_end.read(text, scene_words, previous)
+    def _read(self, text: str, scene_words, previous: GroundingResult | None = None) -> Reading:
+        said, acted = getattr(previous, "normalized_text", ""), bool(previous and previous.understood)
+        reading = self.front_end.read(text, scene_words, said, acted and not previous.ambiguous)
         # A refused text is parsed as it was typed (its first MAX_CHARACTERS): the best guesses
         # are reported, and the parser bounds its own work.
         return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
@@ -248,7 +249,7 @@ class Grounder(_Understanding):
             raise ValueError(
                 f"holding={holding!r} is not an object of the scene; the scene has: {', '.join(world.object_names())}"
             )
-        reading = self._read(text, _scene_words(world), getattr(previous, "normalized_text", ""))
+        reading = self._read(text, _scene_words(world), previous)
         parse = self.parser.parse(reading.normalized)
         best = None
         for root in (parse.root, *parse.alternatives):

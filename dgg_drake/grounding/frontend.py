@@ -182,11 +182,11 @@ class FrontEnd:
         self._word_tags = _word_tags()
 
     # -- the whole text -------------------------------------------------------------------------
-    def read(self, text: str, scene_words: Iterable[str] = (), previous: str = "") -> Reading:
+    def read(self, text: str, scene_words: Iterable[str] = (), previous: str = "", acted: bool = False) -> Reading:
         """The Reading of `text`; `scene_words` are the scene's object names, colours and categories
         (known words, and correction targets); `previous` is what the parser read of the previous
         line of the conversation (its `normalized`), which a correction ("no, not the bowl, the
-        plate") rewrites. Never raises for a str."""
+        plate") rewrites; `acted`: that line was acted on (a correction then means another object)."""
         if not isinstance(text, str):
             raise ValueError(f"command text must be a str, got {type(text).__name__}")
         if len(text) > MAX_CHARACTERS:
@@ -244,7 +244,7 @@ class FrontEnd:
             for index, sentence in enumerate(commands)
         ]
         if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
-            correcting = correcting and "not" not in tokens  # "no wait, not that one, the ..." says it already
+            correcting = correcting and acted and "not" not in tokens  # "no wait, not that one, ..." says it
             commands[0] = setup_sentences.fill_one_from(commands[0], previous.split(" . ")[0].split(), correcting)
         if context:
             described = [d for setup in context for d in setup_sentences.described_objects(setup, self._tags(setup))]

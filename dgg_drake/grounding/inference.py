@@ -44,7 +44,7 @@ from dgg_drake.grounding.parsing import PhraseNode
 
 GROUNDED_KINDS = frozenset({"NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST", "AND"})
 """Kinds of node that are grounded. AND (two conjoined noun phrases) has no factor of its own: its
-candidates are the pairs of its children's objects, bound to both (features.conjunction_features)."""
+candidates are the pairs of its children's objects, bound to both (conjunction.conjunction_features)."""
 
 
 @dataclass
