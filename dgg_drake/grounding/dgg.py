@@ -222,8 +222,8 @@ class Grounder(_Understanding):
         return self.parser.parse(self._read(text, ()).normalized or text)
 
     def _read(self, text: str, scene_words, previous: GroundingResult | None = None) -> Reading:
-        said, acted = getattr(previous, "normalized_text", ""), bool(previous and previous.understood)
-        reading = self.front_end.read(text, scene_words, said, acted and not previous.ambiguous)
+        acted = bool(getattr(previous, "understood", False)) and not getattr(previous, "ambiguous", False)
+        reading = self.front_end.read(text, scene_words, getattr(previous, "normalized_text", ""), acted)
         # A refused text is parsed as it was typed (its first MAX_CHARACTERS): the best guesses
         # are reported, and the parser bounds its own work.
         return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
