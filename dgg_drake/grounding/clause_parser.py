@@ -114,9 +114,13 @@ class _ClauseParser(_NounPhraseParser):
                 and len(verb_indices) == 1
                 and self.is_particle_verb(verb_indices)
                 and self.word(1) not in ("to",)
+                and not (self.tag(1) == "CD" and self.tag(2) == "UNIT")  # "lift it up 2 inches": a way
             ):
                 # Particle shift: "pick the red block up", "set it down on the table".
                 verb_indices.extend(self.take())
+                continue
+            if word == "go" and object_np is not None and [self.tokens[k] for k in verb_indices] == ["let"]:
+                verb_indices.extend(self.take())  # "let it go": the verb "let go", its object between
                 continue
             if tag == "WRB":
                 # "when you get close to the person": keep the condition's prepositional phrase.
@@ -332,7 +336,20 @@ class _ClauseParser(_NounPhraseParser):
             # A preposition with no noun phrase: "put it on" -- no PP.
             self.i = save
             return None
+        if self.tokens[prep[-1]] == "between" and self.word() == "and":
+            np = self.conjoined(np)  # "between the plate and the bowl": one landmark of two
         return self.node("PP", tuple(prep) + self.take(self.view_length()), [np])
+
+    def conjoined(self, first: PhraseNode) -> PhraseNode:
+        """ "the plate and the bowl" after "between": an AND node over the two noun phrases (its
+        grounding is the set of their two objects), or `first` alone if no noun phrase follows."""
+        save = self.i
+        conjunction = self.take()
+        second = self.try_np()
+        if second is None:
+            self.i = save
+            return first
+        return self.node("AND", conjunction, [first, second])
 
     def view_length(self) -> int:
         """Tokens of a whose-view afterthought at the cursor (", from where I'm standing"), or 0:

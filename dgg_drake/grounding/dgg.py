@@ -221,8 +221,9 @@ class Grounder(_Understanding):
         """The phrase tree of `text` as the grounder reads it (after the front end)."""
         return self.parser.parse(self._read(text, ()).normalized or text)
 
-    def _read(self, text: str, scene_words, previous: str = "") -> Reading:
-        reading = self.front_end.read(text, scene_words, previous)
+    def _read(self, text: str, scene_words, previous: GroundingResult | None = None) -> Reading:
+        acted = bool(getattr(previous, "understood", False)) and not getattr(previous, "ambiguous", False)
+        reading = self.front_end.read(text, scene_words, getattr(previous, "normalized_text", ""), acted)
         # A refused text is parsed as it was typed (its first MAX_CHARACTERS): the best guesses
         # are reported, and the parser bounds its own work.
         return reading if not reading.refusal else dataclasses.replace(reading, normalized=text[:MAX_CHARACTERS])
@@ -248,7 +249,7 @@ class Grounder(_Understanding):
             raise ValueError(
                 f"holding={holding!r} is not an object of the scene; the scene has: {', '.join(world.object_names())}"
             )
-        reading = self._read(text, _scene_words(world), getattr(previous, "normalized_text", ""))
+        reading = self._read(text, _scene_words(world), previous)
         parse = self.parser.parse(reading.normalized)
         best = None
         for root in (parse.root, *parse.alternatives):
@@ -316,7 +317,7 @@ class Grounder(_Understanding):
         object_node = None
         for n in nodes:
             g = n.candidates[n.best]
-            p = float(_sigmoid(n.local_score(n.best)))
+            p = _phrase_probability(n)
             log_probability += np.log(max(p, 1e-12))
             phrases.append(
                 {
@@ -396,7 +397,7 @@ class Grounder(_Understanding):
         decisions = _decision_nodes(root, vp, object_node if indefinite else None)
         outcome_probability = float(np.prod([n.marginal[n.best] for n in decisions]))
         weakest = min(
-            ((" ".join(n.node.words), float(_sigmoid(n.local_score(n.best)))) for n in nodes if n.node.words),
+            ((" ".join(n.node.words), _phrase_probability(n)) for n in nodes if n.node.words),
             key=lambda pair: pair[1],
             default=("", 1.0),
         )
@@ -475,6 +476,12 @@ class Grounder(_Understanding):
             return key, None
         relative = self.latent.most_probable(known)
         return known, latent_module.to_cost_parameters(relative, fields, scene, avoid=list(avoid))
+
+
+def _phrase_probability(n: NodeInference) -> float:
+    """sigmoid of the node's factor at its grounding; 1 for an AND node (it has no factor: its
+    set is its two noun phrases' objects)."""
+    return 1.0 if n.node.kind == "AND" else float(_sigmoid(n.local_score(n.best)))
 
 
 def _scene_words(world: World) -> list[str]:

@@ -71,6 +71,9 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
     sentence says of where it is: "there 's a cup over on your right side and right next to it
     there 's a red block" -> [the cup over on your right side], [the red block right next to the
     cup]; "you know the big box over there" -> [the big box over there]."""
+    asked = question_object(sentence)
+    if asked is not None:
+        return [asked]
     out: list[list[str]] = []
     for clause in _conjuncts(sentence, tags):
         words, clause_tags = clause
@@ -100,6 +103,22 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
             else ["the", *noun_phrase] + where
         )
     return out
+
+
+def question_object(sentence: Sequence[str]) -> list[str] | None:
+    """What a question about where something is describes, as a definite noun phrase with the
+    place it asks about: "which block is on my left" -> [the block on my left]; "what 's on top
+    of the short stack" -> [the one on top of the short stack]; None for another sentence."""
+    words = [w for w in sentence if w != "?"]
+    if len(words) < 3 or words[0] not in ("which", "what"):
+        return None
+    be = next((k for k, w in enumerate(words) if w in ("is", "'s", "are", "'re")), -1)
+    if be < 1 or be + 1 >= len(words) or words[be + 1] not in PLACE_PREPOSITIONS:
+        return None
+    named = words[1:be]
+    if named and not any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in named):
+        return None
+    return ["the", *(named or ["one"]), *words[be + 1 :]]
 
 
 def _bare(noun_phrase: Sequence[str]) -> list[str]:
@@ -170,6 +189,17 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
                     out.extend(match[0])
                     k = end + 1
                     continue
+        if (
+            word in ("that", "this")
+            and len(described) == 1
+            and k > 0
+            and tags[k - 1] == "VB"
+            and (k + 1 == len(tokens) or tokens[k + 1] in ("one", "up", ",", "."))
+        ):
+            # "which block is on my left ? pick that one up", "... ? grab that"
+            out.extend(described[0])
+            k += 2 if k + 1 < len(tokens) and tokens[k + 1] == "one" else 1
+            continue
         if word == "it" and k > 0 and tags[k - 1] == "IN" and len(described) == 1:
             out.extend(_bare(described[0]))
             k += 1
@@ -207,7 +237,8 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     blocks. Take the one nearest the middle" -> "take the blue block nearest the middle");
     with several categories, only their one colour ("There's a green block and a green
     bottle. I want the one on my right." -> "the green one on my right"). Words after a
-    place word ("on the table") say where, not what, and do not count."""
+    place word ("on the table") say where, not what, and do not count; nor do the table and
+    the person ("a row of three cups along your side of the table")."""
     colours, categories = set(), set()
     for setup in context:
         where = False
@@ -223,6 +254,8 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
             one = singular(word)
             if word in _CATEGORY_WORDS or one in _CATEGORY_WORDS:
                 categories.add(_CATEGORY_WORDS.get(word) or _CATEGORY_WORDS[one])
+    # "along your side of the table": the table (or a person) is where things are, never "the one".
+    categories -= vocabulary.FIXED_CATEGORIES
     if not categories:
         return sentence
     own_category = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in sentence)
@@ -256,13 +289,53 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     return out
 
 
-def fill_one_from(sentence: list[str], previous: list[str]) -> list[str]:
+def fill_one_from(sentence: list[str], previous: list[str], correcting: bool = False) -> list[str]:
     """A bare "one" of a line that answers the line before filled with what that line named
     (fill_from_context): "the one closer to me" after "pick up the green block" -> "the green
-    block closer to me". A line with "it" or "them" is left (they are the held or last object)."""
-    if "one" not in sentence or "it" in sentence or "them" in sentence:
+    block closer to me". A line with "it" or "them" is left (they are the held or last object).
+    A correction ("sorry, I meant ...") says another object than before (another_one)."""
+    if "one" in sentence and "it" not in sentence and "them" not in sentence:
+        sentence = fill_from_context(sentence, [previous])
+    return another_one(sentence, previous) if correcting else sentence
+
+
+_CORRECTION_OPENERS = frozenset({"no", "nope", "sorry", "wait", "oops", ","})
+
+
+def another_one(sentence: list[str], previous: Sequence[str]) -> list[str]:
+    """A correction that describes an object of the line before's kind again ("sorry, I meant
+    the one next to the white can" -> "the other white block next to the white can" after "pick
+    up the white block next to the red can") as "the other ...": the object meant is not the one
+    the line before was read as. A sentence with a verb, with "other" or "not" already, naming
+    another kind of object ("no, the bowl") or another colour ("no, the red one" after "the white
+    cup") is left: what it says already tells the two apart."""
+    k = 0
+    while k < len(sentence) and sentence[k] in _CORRECTION_OPENERS:
+        k += 1
+    kind, colours = _first_object(sentence)
+    kind_before, colours_before = _first_object(previous)
+    if (
+        sentence[k : k + 1] != ["the"]
+        or "other" in sentence
+        or "not" in sentence
+        or kind is None
+        or kind != kind_before
+        or not colours <= colours_before
+    ):
         return sentence
-    return fill_from_context(sentence, [previous])
+    return [*sentence[: k + 1], "other", *sentence[k + 1 :]]
+
+
+def _first_object(words: Sequence[str]) -> tuple[str | None, set[str]]:
+    """The category of the first object a sentence names, and the colours said before it."""
+    colours = set()
+    for word in words:
+        if word in _COLOUR_WORDS:
+            colours.add(_COLOUR_WORDS[word])
+        kind = _CATEGORY_WORDS.get(word) or _CATEGORY_WORDS.get(singular(word))
+        if kind is not None:
+            return kind, colours
+    return None, colours
 
 
 REJECTED = frozenset(
