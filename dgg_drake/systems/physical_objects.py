@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.common.value import Value
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import EventStatus, LeafSystem
 
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G, finger_pad_gap
 from dgg_drake.systems.scene_objects import GraspCommand
@@ -221,10 +221,10 @@ class PhysicalObjects(LeafSystem):
     def _update(self, context, state):
         current = context.get_abstract_state(self._state_index).get_value()
         if not self._grasp_port.HasValue(context):
-            return
+            return EventStatus.DidNothing()
         command = self._grasp_port.Eval(context)
         if command.sequence == current.grasp_sequence:
-            return
+            return EventStatus.DidNothing()  # the state is kept as it is, its outputs stay cached
         holding, weld, attempts = current.holding, current.weld, current.attempts
         if command.holding != holding:
             holding, weld = None, None  # release (or let go to grasp another)

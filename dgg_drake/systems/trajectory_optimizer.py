@@ -30,7 +30,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from pydrake.common.value import Value
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import EventStatus, LeafSystem
 from pydrake.trajectories import PiecewisePolynomial
 
 from dgg_drake.costs.parameters import CostParameters
@@ -197,7 +197,9 @@ class TrajectoryOptimizer(LeafSystem):
         current = self._get(context)
         command = self._cost_parameters_port.Eval(context)
         if command.sequence == current.sequence or command.sequence == 0:
-            return
+            # The state is as it was: Drake then keeps it (no copy back), so the trajectory output
+            # and what depends on it stay cached (rebuilt 100 times a second otherwise).
+            return EventStatus.DidNothing()
         now = context.get_time()
         world = self._world_port.Eval(context).as_obstacle_boxes(keep_whole=command.holding)
         # No task: come smoothly to rest where the arm is (smoothness and collision only).

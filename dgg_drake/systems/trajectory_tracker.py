@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
-from pydrake.common.value import Value
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.common.value import AbstractValue, Value
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 from pydrake.trajectories import PiecewisePolynomial
 
 
@@ -36,9 +36,26 @@ class TrajectoryTracker(LeafSystem):
         self._trajectory_port = self.DeclareAbstractInputPort(
             "trajectory", Value(PiecewisePolynomial(np.zeros((len(self._arm), 1))))
         )
-        self._state_port = self.DeclareVectorOutputPort("desired_state", BasicVector(2 * n), self._calc_desired_state)
+        # Both outputs come from one sample of the trajectory per time (the controller asks for
+        # the desired state more often than once per step; each ask was three evaluations).
+        self._reference_entry = self.DeclareCacheEntry(
+            "reference",
+            ValueProducer(
+                allocate=lambda: AbstractValue.Make((np.zeros(2 * n), np.zeros(n))), calc=self._calc_reference
+            ),
+            {self.time_ticket(), self._trajectory_port.ticket()},
+        )
+        self._state_port = self.DeclareVectorOutputPort(
+            "desired_state",
+            BasicVector(2 * n),
+            self._calc_desired_state,
+            {self._reference_entry.ticket()},
+        )
         self._acceleration_port = self.DeclareVectorOutputPort(
-            "desired_acceleration", BasicVector(n), self._calc_desired_acceleration
+            "desired_acceleration",
+            BasicVector(n),
+            self._calc_desired_acceleration,
+            {self._reference_entry.ticket()},
         )
         self.set_name("trajectory_tracker")
 
@@ -55,16 +72,18 @@ class TrajectoryTracker(LeafSystem):
             trajectory.EvalDerivative(t, 2).ravel(),
         )
 
-    def _calc_desired_state(self, context, output):
-        q_arm, v_arm, _ = self._sample(context)
+    def _calc_reference(self, context, value):
+        q_arm, v_arm, a_arm = self._sample(context)
         n = len(self._fixed)
         x = np.concatenate([self._fixed, np.zeros(n)])
         x[self._arm] = q_arm
         x[n + self._arm] = v_arm
-        output.SetFromVector(x)
+        a = np.zeros(n)
+        a[self._arm] = a_arm
+        value.set_value((x, a))
+
+    def _calc_desired_state(self, context, output):
+        output.SetFromVector(self._reference_entry.Eval(context)[0])
 
     def _calc_desired_acceleration(self, context, output):
-        _, _, a_arm = self._sample(context)
-        a = np.zeros(len(self._fixed))
-        a[self._arm] = a_arm
-        output.SetFromVector(a)
+        output.SetFromVector(self._reference_entry.Eval(context)[1])
