@@ -246,6 +246,10 @@ def MakeDiagram(
     scene_graph.collision_filter_manager().Apply(
         CollisionFilterDeclaration().ExcludeWithin(GeometrySet(robot_geometries))
     )
+    # Outputs from the current state, not sampled into abstract state at every step: a sampled plant
+    # steps by an unrestricted update, and each one coinciding with another system's update made
+    # that system's state look changed (the optimiser's trajectory was rebuilt 100 times a second).
+    plant.SetUseSampledOutputPorts(False)
     plant.Finalize()
 
     q_arm = np.array([scenario.robot.initial_positions[name] for name in ARM_JOINT_NAMES])
