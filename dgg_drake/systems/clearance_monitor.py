@@ -108,11 +108,25 @@ def _bounding_radius(shape) -> float:
     raise TypeError(f"the clearance monitor has no bound for a {type(shape).__name__}")
 
 
-def _gaps_to_box(points, X_WO, half_size) -> np.ndarray:
-    """(n,) distance [m] of each of `points` (n, 3) in W from the box of half extents `half_size`
-    at X_WO (0 inside it)."""
-    p_O = (points - X_WO.translation()) @ X_WO.rotation().matrix()
-    return np.linalg.norm(np.maximum(np.abs(p_O) - half_size, 0.0), axis=1)
+@dataclass
+class _Candidates:
+    """The pairs one measurement may ask (ClearanceMonitor._candidates), one entry each.
+
+    Attributes:
+        bound: (n,) lower bound of the pair's signed distances [m].
+        obj: (n,) index of the other object.
+        column: (n,) index of the robot geometry, or the number of robot geometries: the held object.
+        ee: (n,) the part is the end effector (gripper, fingers) or the held object.
+        held: (n,) the part is the held object.
+        results: candidate index -> its box pairs' signed distance results, once asked.
+    """
+
+    bound: np.ndarray
+    obj: np.ndarray
+    column: np.ndarray
+    ee: np.ndarray
+    held: np.ndarray
+    results: dict = field(default_factory=dict)
 
 
 class ClearanceMonitor(LeafSystem):
@@ -190,7 +204,13 @@ class ClearanceMonitor(LeafSystem):
         self._robot_ids = [g for g, _ in self._robot_geometries]
         self._robot_radii = np.array([r for _, r in self._robot_geometries])
         self._reach = {o.name: 0.5 * float(np.linalg.norm(o.size)) for o in self._objects}
-        self._half_size = {o.name: 0.5 * np.asarray(o.size, dtype=float) for o in self._objects}
+        self._object_names = [o.name for o in self._objects]
+        self._half_sizes = np.array([0.5 * np.asarray(o.size, dtype=float) for o in self._objects]).reshape(-1, 3)
+        self._robot_parts = [self._part_of[g][1] for g in self._robot_ids]
+        # Per robot geometry, and False for the held object (the last column of _candidates).
+        self._robot_is_gripper = np.array(
+            [self._part_of[g][2] in self._gripper_bodies for g in self._robot_ids] + [False]
+        )
         # The log lives in the context, in a cache entry used as storage (as Drake's
         # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
         # needs resetting. Its value is never computed, only written by the sampling event.
@@ -217,30 +237,31 @@ class ClearanceMonitor(LeafSystem):
         """The ClearanceLog of the simulation of `context` (this system's context)."""
         return self._memory(context).log
 
-    def _candidates(self, query, object_poses: dict, holding: str | None) -> list:
-        """The pairs to ask, as (lower bound [m], robot part or the held object's name, other
-        object, whether the part is the end effector or the held object, whether it is the held
-        object, the (GeometryId, GeometryId) pairs of their boxes): each robot geometry and the
-        held object against each other object whose whole box is within max_distance of its
-        bounding sphere (that distance is the lower bound of the pair's signed distances)."""
-        out = []
-        max_distance = self._max_distance
-        robot_ids, radii = self._robot_ids, self._robot_radii
-        centres = np.array([query.GetPoseInWorld(g).translation() for g in robot_ids])
-        for name, boxes in self._object_geometries.items():
-            X_WO = object_poses[name]
-            half = self._half_size[name]
-            gaps = _gaps_to_box(centres, X_WO, half) - radii
-            for i in np.flatnonzero(gaps <= max_distance):
-                _, part, index = self._part_of[robot_ids[i]]
-                ids = [(robot_ids[i], box) for box in boxes]
-                out.append((float(gaps[i]), part, name, index in self._gripper_bodies, False, ids))
-            if holding is not None and name != holding:
-                gap = _gaps_to_box(object_poses[holding].translation()[None], X_WO, half)[0] - self._reach[holding]
-                if gap <= max_distance:
-                    ids = [(held, box) for held in self._object_geometries[holding] for box in boxes]
-                    out.append((float(gap), holding, name, True, True, ids))
-        return out
+    def _candidates(self, query, object_poses: dict, holding: str | None) -> _Candidates:
+        """The pairs to ask: each robot geometry and the held object against each other object
+        whose whole box is within max_distance of its bounding sphere (that distance is the lower
+        bound of the pair's signed distances), object by object, the robot's geometries in order,
+        then the held object."""
+        names = self._object_names
+        num_robot = len(self._robot_ids)
+        centres = np.array([query.GetPoseInWorld(g).translation() for g in self._robot_ids])
+        poses = [object_poses[name] for name in names]
+        R_WO = np.array([X.rotation().matrix() for X in poses])  # (K, 3, 3)
+        p_WO = np.array([X.translation() for X in poses])  # (K, 3)
+        # Every robot geometry's centre's distance to every object's box at once (0 inside it).
+        p_O = (centres[None, :, :] - p_WO[:, None, :]) @ R_WO  # (K, R, 3)
+        gaps = np.linalg.norm(np.maximum(np.abs(p_O) - self._half_sizes[:, None, :], 0.0), axis=2) - self._robot_radii
+        # Column num_robot: the held object (its centre's distance less its bounding radius).
+        bounds = np.full((len(names), num_robot + 1), np.inf)
+        bounds[:, :num_robot] = gaps
+        if holding is not None:
+            held_p_O = ((object_poses[holding].translation() - p_WO)[:, None, :] @ R_WO)[:, 0, :]  # (K, 3)
+            held_gaps = np.linalg.norm(np.maximum(np.abs(held_p_O) - self._half_sizes, 0.0), axis=1)
+            bounds[:, num_robot] = held_gaps - self._reach[holding]
+            bounds[names.index(holding), num_robot] = np.inf
+        obj, column = np.nonzero(bounds <= self._max_distance)  # row-major: the order above
+        held = column == num_robot
+        return _Candidates(bounds[obj, column], obj, column, held | self._robot_is_gripper[column], held)
 
     def measure(
         self,
@@ -254,42 +275,53 @@ class ClearanceMonitor(LeafSystem):
         """Signed distances of all counted pairs, from `query` (the simulation SceneGraph's
         QueryObject, the objects at `object_poses`), within max_distance.
 
-        With `log` only the pairs that can change it are asked (by their lower bounds, nearest
-        first): those that may be this sample's nearest counted pair, a part's or the end
-        effector's nearest yet, a touch, or the hand within LET_GO_SEPARATION of an object; the
-        others are left out (the log comes out the same as with every pair).
+        With `log` only the pairs that can change it are asked (by their lower bounds): those that
+        may be a part's or the end effector's nearest yet, a touch, or the hand within
+        LET_GO_SEPARATION of an object, then, nearest first, those that may be this sample's nearest
+        counted pair; the others are left out (the log comes out the same as with every pair).
 
         Returns:
             list of (distance [m], robot part or held object's name, other object's name, whether
             the part is the end effector or the held object, whether the pair counts: the gripper
             with what it holds or closes on, and a held object with what it rests on, do not).
         """
-        candidates = self._candidates(query, object_poses, holding)
-        excused = [
-            not held and (obj == holding or (ee and (obj == grasp_target or obj in just_released)))
-            for _, _, obj, ee, held, _ in candidates
-        ]
-        results = [None] * len(candidates)
+        c = self._candidates(query, object_poses, holding)
+        names, num_robot = self._object_names, len(self._robot_ids)
+        parts = [self._robot_parts[i] if i < num_robot else holding for i in range(num_robot + 1)]
+        # Excused: the gripper with what it holds, closes on or just let go of (never the held object's pairs).
+        excused_objects = np.array([name == holding for name in names])
+        end_effector_excused = np.array([name == grasp_target or name in just_released for name in names])
+        excused = ~c.held & (excused_objects[c.obj] | (c.ee & end_effector_excused[c.obj]))
         if log is None:
-            order, best = range(len(candidates)), None
+            asked = range(len(c.bound))
         else:
-            order, best = sorted(range(len(candidates)), key=lambda k: candidates[k][0]), np.inf
-        for k in order:
-            bound, part, obj, ee, held, ids = candidates[k]
-            if best is not None:
-                # The largest distance at which this pair could still change the log.
-                reach = max(0.0, LET_GO_SEPARATION if ee else 0.0)
-                if not excused[k]:
-                    part_nearest = log.per_part.get(part, (np.inf, None))[0]
-                    reach = max(reach, best, part_nearest, log.end_effector_approach.get(obj, np.inf) if ee else 0.0)
-                if bound > reach:
-                    continue
-            results[k] = [query.ComputeSignedDistancePairClosestPoints(a, b) for a, b in ids]
-            if best is not None and not excused[k] and not held:
-                best = min(best, min(r.distance for r in results[k]))
+            # The largest distance at which a pair could change the log, but for this sample's nearest:
+            # the hand within LET_GO_SEPARATION, and for a counted pair its part's or the end
+            # effector's nearest yet (or a touch: never below 0).
+            part_nearest = np.array([log.per_part.get(part, (np.inf, None))[0] for part in parts])
+            approach = np.array([log.end_effector_approach.get(name, np.inf) for name in names])
+            reach = np.where(c.ee, LET_GO_SEPARATION, 0.0)
+            counted_reach = np.maximum(reach, np.maximum(part_nearest[c.column], np.where(c.ee, approach[c.obj], 0.0)))
+            reach = np.where(excused, reach, counted_reach)
+            # Those within their reach are asked whatever this sample's nearest turns out to be; the
+            # others only if they may still be it: counted, and within the nearest counted distance
+            # so far (nearest first, so the first beyond it ends the search).
+            within = c.bound <= reach
+            asked = list(np.flatnonzero(within))
+            counted = [k for k in asked if not excused[k] and not c.held[k]]
+            best = min((r.distance for k in counted for r in self._ask(query, c, k, holding)), default=np.inf)
+            rest = np.flatnonzero(~within & ~excused)
+            for k in rest[np.argsort(c.bound[rest], kind="stable")]:
+                if c.bound[k] > best:
+                    break
+                asked.append(k)
+                if not c.held[k]:
+                    best = min(best, min(r.distance for r in self._ask(query, c, k, holding)))
+            asked = sorted(asked)
         pairs = []
-        for (_, part, obj, ee, held, _), found, is_excused in zip(candidates, results, excused):
-            for result in found or ():
+        for k in asked:
+            part, obj, held = parts[c.column[k]], names[c.obj[k]], bool(c.held[k])
+            for result in self._ask(query, c, k, holding):
                 distance = result.distance
                 if distance > self._max_distance:
                     continue
@@ -298,8 +330,20 @@ class ClearanceMonitor(LeafSystem):
                     resting = distance > -RESTING_ALLOWANCE and self._is_below(object_poses, part, obj, other_box)
                     pairs.append((distance, part, obj, True, not resting))
                 else:
-                    pairs.append((distance, part, obj, ee, not is_excused))
+                    pairs.append((distance, part, obj, bool(c.ee[k]), not excused[k]))
         return pairs
+
+    def _ask(self, query, c: _Candidates, k: int, holding: str | None) -> list:
+        """The signed distance results of candidate k's box pairs (asked once per candidate)."""
+        if k not in c.results:
+            obj, column = c.obj[k], c.column[k]
+            boxes = self._object_geometries[self._object_names[obj]]
+            if c.held[k]:
+                ids = [(held, box) for held in self._object_geometries[holding] for box in boxes]
+            else:
+                ids = [(self._robot_ids[column], box) for box in boxes]
+            c.results[k] = [query.ComputeSignedDistancePairClosestPoints(a, b) for a, b in ids]
+        return c.results[k]
 
     def _is_below(self, object_poses, held: str, other: str, other_box) -> bool:
         """Whether the top of `other`'s box `other_box` (a GeometryId: the object's box, or a
