@@ -15,8 +15,6 @@ height. With DiagramConfig.physics the scene's objects are bodies of the same pl
 welded, the rest free; systems/scene_bodies.py) and a grasp is a weld constraint
 (systems/physical_objects.py); the controller drives the robot's model instance through a plant
 of the robot alone. Without it they are kinematic boxes beside the plant (systems/scene_objects.py).
-The grounding, the mapper and the optimiser read WorldStateSystem's world_model (with physics a
-settled object is at its scenario pose there); the logger and the report its world_state.
 """
 
 from __future__ import annotations
@@ -59,7 +57,7 @@ from dgg_drake.systems.scene_objects import SceneObjects
 from dgg_drake.systems.trajectory_optimizer import TrajectoryOptimizer
 from dgg_drake.systems.trajectory_tracker import TrajectoryTracker
 from dgg_drake.systems.world_state_logger import WorldStateLogger
-from dgg_drake.systems.world_state_system import RESTING_ANGLE_DEG, RESTING_DISTANCE, WorldStateSystem
+from dgg_drake.systems.world_state_system import WorldStateSystem
 from dgg_drake.world import ARM_JOINT_NAMES, World
 
 
@@ -313,15 +311,7 @@ def MakeDiagram(
 
     arm_q = fetch.arm_joint_indices(plant, robot)
     world_state = builder.AddNamedSystem(
-        "world_state",
-        WorldStateSystem(
-            plant,
-            initial_world,
-            arm_q,
-            arm_v,
-            gripper.index(),
-            (RESTING_DISTANCE, RESTING_ANGLE_DEG) if config.physics else None,
-        ),
+        "world_state", WorldStateSystem(plant, initial_world, arm_q, arm_v, gripper.index())
     )
     builder.Connect(plant.get_state_output_port(), world_state.GetInputPort("robot_state"))
     builder.Connect(plant.get_body_poses_output_port(), world_state.GetInputPort("body_poses"))
@@ -357,7 +347,7 @@ def MakeDiagram(
         GroundingSystem(grounder, initial_world, period=config.grounding.period, offset=config.grounding.offset),
     )
     builder.Connect(language_source.GetOutputPort("command"), grounding.GetInputPort("command"))
-    builder.Connect(world_state.GetOutputPort("world_model"), grounding.GetInputPort("world_state"))
+    builder.Connect(world_state.GetOutputPort("world_state"), grounding.GetInputPort("world_state"))
 
     mapper = builder.AddNamedSystem(
         "constraint_mapper",
@@ -369,7 +359,7 @@ def MakeDiagram(
         ),
     )
     builder.Connect(grounding.GetOutputPort("grounding"), mapper.GetInputPort("grounding"))
-    builder.Connect(world_state.GetOutputPort("world_model"), mapper.GetInputPort("world_state"))
+    builder.Connect(world_state.GetOutputPort("world_state"), mapper.GetInputPort("world_state"))
     builder.Connect(mapper.GetOutputPort("grasp"), objects.GetInputPort("grasp"))
     if bodies is not None:  # grasps of bodies can close on nothing; the mapper reacts
         builder.Connect(objects.GetOutputPort("grasps"), mapper.GetInputPort("grasp_attempts"))
@@ -385,7 +375,7 @@ def MakeDiagram(
         ),
     )
     builder.Connect(mapper.GetOutputPort("cost_parameters"), optimizer.GetInputPort("cost_parameters"))
-    builder.Connect(world_state.GetOutputPort("world_model"), optimizer.GetInputPort("world_state"))
+    builder.Connect(world_state.GetOutputPort("world_state"), optimizer.GetInputPort("world_state"))
     builder.Connect(optimizer.GetOutputPort("plan_report"), mapper.GetInputPort("plan_report"))
 
     builder.Connect(mapper.GetOutputPort("grasp_target"), clearance_monitor.GetInputPort("grasp_target"))
