@@ -33,6 +33,7 @@ class TrajectoryTracker(LeafSystem):
         self._arm = np.asarray(arm_position_indices, dtype=int)
         self._fixed = np.asarray(fixed_positions, dtype=float).copy()
         n = len(self._fixed)
+        self._held_state = np.concatenate([self._fixed, np.zeros(n)])  # [q; v] with the arm at rest
         self._trajectory_port = self.DeclareAbstractInputPort(
             "trajectory", Value(PiecewisePolynomial(np.zeros((len(self._arm), 1))))
         )
@@ -59,27 +60,20 @@ class TrajectoryTracker(LeafSystem):
         )
         self.set_name("trajectory_tracker")
 
-    def _sample(self, context):
+    def _calc_reference(self, context, value):
         trajectory = self._trajectory_port.Eval(context)
         t = context.get_time()
-        if t >= trajectory.end_time():
-            q = trajectory.value(trajectory.end_time()).ravel()
-            return q, np.zeros_like(q), np.zeros_like(q)
-        t = max(t, trajectory.start_time())
-        return (
-            trajectory.value(t).ravel(),
-            trajectory.EvalDerivative(t, 1).ravel(),
-            trajectory.EvalDerivative(t, 2).ravel(),
-        )
-
-    def _calc_reference(self, context, value):
-        q_arm, v_arm, a_arm = self._sample(context)
         n = len(self._fixed)
-        x = np.concatenate([self._fixed, np.zeros(n)])
-        x[self._arm] = q_arm
-        x[n + self._arm] = v_arm
+        x = self._held_state.copy()
         a = np.zeros(n)
-        a[self._arm] = a_arm
+        end = trajectory.end_time()
+        if t >= end:
+            x[self._arm] = trajectory.value(end)[:, 0]
+        else:
+            t = max(t, trajectory.start_time())
+            x[self._arm] = trajectory.value(t)[:, 0]
+            x[n + self._arm] = trajectory.EvalDerivative(t, 1)[:, 0]
+            a[self._arm] = trajectory.EvalDerivative(t, 2)[:, 0]
         value.set_value((x, a))
 
     def _calc_desired_state(self, context, output):
