@@ -10,7 +10,8 @@ numbers do not:
 Prints one line per scenario and mode (success, collisions, disturbed, sim, wall and CPU time,
 the real-time factor by wall time and by CPU time: sim / CPU is what the run would reach with a
 core to itself), then per scenario the ratio of the physics run's CPU time to the kinematic run's.
-`--halves 2 --half 0` runs every other scenario (two processes share the list).
+`--halves 2 --half 0` runs every other scenario (two processes share the list); `--modes physics`
+runs only the physics runs.
 """
 
 from __future__ import annotations
@@ -37,6 +38,9 @@ def main(argv=None) -> int:
     parser.add_argument("--planning-latency", type=float, default=0.3)
     parser.add_argument("--halves", type=int, default=1, help="split the scenarios into this many parts")
     parser.add_argument("--half", type=int, default=0, help="run this part (0-based)")
+    parser.add_argument(
+        "--modes", nargs="+", choices=("kinematic", "physics"), default=["kinematic", "physics"], help="modes to run"
+    )
     args = parser.parse_args(argv)
     files = [Path(f) for f in args.scenarios] or sorted((ROOT / "scenarios").glob("*.yaml"))
     files = files[args.half :: args.halves]
@@ -47,7 +51,7 @@ def main(argv=None) -> int:
         scenario = LoadScenario(filename=path)
         cpus = {}
         for _ in range(args.repeat):
-            for physics in (False, True):
+            for physics in [mode == "physics" for mode in args.modes]:
                 started = time.process_time()
                 run = RunScenario(scenario, grounder=grounder, planning_latency=args.planning_latency, physics=physics)
                 cpu = time.process_time() - started
@@ -62,9 +66,10 @@ def main(argv=None) -> int:
                     + (f"  failed: {', '.join(failed)}" if failed else ""),
                     flush=True,
                 )
-        ratio = sum(cpus["physics"]) / sum(cpus["kinematic"])
-        ratios.append(ratio)
-        print(f"{scenario.name:40s} CPU time physics / kinematic: {ratio:.2f}", flush=True)
+        if len(cpus) == 2:
+            ratio = sum(cpus["physics"]) / sum(cpus["kinematic"])
+            ratios.append(ratio)
+            print(f"{scenario.name:40s} CPU time physics / kinematic: {ratio:.2f}", flush=True)
     if ratios:
         print(f"median CPU ratio over {len(ratios)} scenarios: {statistics.median(ratios):.2f}")
     return 0
