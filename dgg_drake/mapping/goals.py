@@ -130,9 +130,8 @@ def _rectangle_to_box_distance(centre: np.ndarray, axes: np.ndarray, half: np.nd
         separated |= a.max() < b.min() or b.max() < a.min()
     if not separated:
         return 0.0
-    to_box = np.linalg.norm(np.maximum(np.abs((corners - box.position[:2]) @ box_axes.T) - box_half, 0.0), axis=1)
     to_rectangle = np.linalg.norm(np.maximum(np.abs((box_corners - centre) @ axes.T) - half, 0.0), axis=1)
-    return float(min(to_box.min(), to_rectangle.min()))
+    return float(min(_xy_distances_to_box(corners, box).min(), to_rectangle.min()))
 
 
 def gripper_goal_for(held: WorldObject, spot: np.ndarray, world: World) -> np.ndarray:
