@@ -25,10 +25,13 @@ def run(name):
     # The per-link minima are the parts of the overall minimum.
     per_link = report["min_clearance_per_link"]
     assert min(v["m"] for v in per_link.values()) == pytest.approx(report["min_clearance_m"])
-    # Every plan an event caused took effect its latency after the optimiser's next tick.
+    # Every plan an event caused took effect its latency after the optimiser's next tick, or, planned
+    # from the running plan's next rest, at that rest, later.
     for event in report["events"]:
-        if event["plan_success"]:
+        if event["plan_success"] and "running plan's rest" not in event["plan_message"]:
             assert PLANNING_LATENCY <= event["reaction_s"] <= PLANNING_LATENCY + 0.011, event
+        elif event["plan_success"]:
+            assert event["reaction_s"] > PLANNING_LATENCY + 0.011, event
     return report
 
 

@@ -362,3 +362,16 @@ def remainder(trajectory: HermiteTrajectory, start: float) -> HermiteTrajectory 
     positions = np.vstack([trajectory.value(start), trajectory.positions[later]])
     velocities = np.vstack([trajectory.derivative(start), trajectory.velocities[later]])
     return HermiteTrajectory(times, positions, velocities)
+
+
+REST_SPEED = 1e-6
+"""A knot whose joint velocities are all below this [per s] is a rest of the trajectory."""
+
+
+def next_rest(trajectory: HermiteTrajectory, after: float) -> float | None:
+    """The first knot time after `after` at which `trajectory` is at rest, its end excluded (None
+    if there is none): where a plan through a waypoint stops before going on."""
+    at_rest = np.max(np.abs(trajectory.velocities), axis=1) < REST_SPEED
+    inner = (trajectory.times > after) & (trajectory.times < trajectory.end_time())
+    times = trajectory.times[at_rest & inner]
+    return float(times[0]) if len(times) else None

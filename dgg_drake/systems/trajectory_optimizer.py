@@ -17,6 +17,9 @@ previous plan's wall time (at least `initial_latency_estimate`); a plan that too
 predicted is made again from the state at 1.25 x the time spent so far, until it is in time (at
 most MAX_PLAN_ATTEMPTS, after which the last plan takes effect at its predicted time; the total
 wall time is what is reported). A replan is warm-started from the remainder of the running plan.
+When the plan from the predicted state fails, or leans the held object beyond its bound, a plan
+from the running plan's next rest (a waypoint it passes at rest) is tried too, and kept if it is
+better (`_plan_from_next_rest`); it then takes effect at that rest, if it is ready by then.
 
 Abstract state: one small frozen _OptimizerState (the spliced HermiteTrajectory over absolute time:
 the old plan up to the switch, the new one after; the last report; the latency estimate), replaced
@@ -35,7 +38,8 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
-from dgg_drake.planning.trajectory import HermiteTrajectory, remainder, splice
+from dgg_drake.planning.results import PlanResult
+from dgg_drake.planning.trajectory import HermiteTrajectory, next_rest, remainder, splice
 from dgg_drake.systems.messages import CostParametersCommand
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
@@ -227,6 +231,11 @@ class TrajectoryOptimizer(LeafSystem):
             # Too late for the predicted switch: plan again from further ahead.
             latency = LATE_PLAN_GROWTH * elapsed
             late_plan = result.trajectory if result.success else None
+        if (not result.success or result.leans) and command.brake_lookahead is None:
+            from_rest = self._plan_from_next_rest(current.trajectory, switch, world, H, command.holding, result)
+            elapsed = time.perf_counter() - started
+            if from_rest is not None and (fixed is not None or now + elapsed <= from_rest[1]):
+                result, switch = from_rest
         estimate = current.latency_estimate
         if fixed is None:
             estimate = max(self._initial_latency_estimate, LATE_PLAN_GROWTH * attempt)
@@ -244,6 +253,41 @@ class TrajectoryOptimizer(LeafSystem):
             trajectory = splice(current.trajectory, 0.0, current.hold_position, result.trajectory, switch, now)
         new = _OptimizerState(command.sequence, trajectory, current.hold_position, report, estimate)
         state.get_mutable_abstract_state(self._state_index).set_value(new)
+
+    def _plan_from_next_rest(self, running, switch, world, H, holding, first: PlanResult):
+        """(a plan from where the running plan next comes to rest after `switch`, that rest's time)
+        when it does better than `first`, the plan from the state at `switch`, which failed or
+        leaned the held object; None if there is no such rest or it does no better.
+
+        A rest is a waypoint the running plan passes at rest. Near it the arm moves slowly, and a
+        replan from a state just short of it can find nothing, or only a roundabout path (measured:
+        the default scenario with a planning latency of 1.75 s, the replan's hand dropped to 0.35 m,
+        below the table's top, and swung back up: 1.9 m of hand path for 0.55 m between its ends).
+        From the rest the planner plans as it planned the running plan's second leg (0.94 m there).
+        Better means: it succeeds and `first` failed, or it does not lean, or its hand path is
+        shorter (neither kept the object upright, so the more direct motion wins)."""
+        rest = None if running is None else next_rest(running, switch)
+        if rest is None:
+            return None
+        result = self._planner.plan(
+            world, H, running.value(rest), np.zeros(NUM_ARM_JOINTS), holding, warm_start=remainder(running, rest)
+        )
+        better = result.success and (
+            not first.success
+            or not result.leans
+            or self._hand_path_length(result.trajectory) < self._hand_path_length(first.trajectory)
+        )
+        if not better:
+            return None
+        message = f"{result.message} (planned from the running plan's rest at {rest:.2f} s; "
+        message += f"from {switch:.2f} s: {first.message})"
+        return replace(result, message=message), rest
+
+    def _hand_path_length(self, trajectory: HermiteTrajectory, samples: int = 200) -> float:
+        """Length of the path gripper_link's origin follows along `trajectory` [m] (sampled)."""
+        q = trajectory.value(np.linspace(trajectory.start_time(), trajectory.end_time(), samples))
+        p_WG = self._planner.model.kinematics.forward(q).p_WG
+        return float(np.sum(np.linalg.norm(np.diff(p_WG, axis=0), axis=1)))
 
     def _calc_trajectory(self, context, output):
         state = self._get(context)
