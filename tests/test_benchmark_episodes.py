@@ -7,7 +7,9 @@ import pytest
 
 from dgg_drake.benchmark.episodes import KINDS, CommandTruth, generate_episode
 from dgg_drake.benchmark.summary import failure_mode, summarise, wilson_interval
+from dgg_drake.benchmark.tabletop import GRASPABLE
 from dgg_drake.benchmark.tasks import grounding_mismatch
+from dgg_drake.mapping import MAX_GRASP_WIDTH
 from dgg_drake.scenario import LoadScenario, box_overlap_depth
 from dgg_drake.world import pose_from_xyz_rpy_deg
 
@@ -65,6 +67,15 @@ def test_objects_rest_on_the_table_without_overlapping(episodes):
                     a.name,
                     b.name,
                 )
+
+
+def test_every_graspable_object_fits_between_the_open_fingers(episodes):
+    graspable = [o for e in episodes for o in e.scenario.objects if o.category in GRASPABLE]
+    assert len(graspable) > 100
+    widths = np.array([min(o.size[0], o.size[1]) for o in graspable])
+    assert np.all(widths <= MAX_GRASP_WIDTH), widths.max()
+    # The ranges are used up to the limit, not far inside it.
+    assert widths.max() > MAX_GRASP_WIDTH - 0.003
 
 
 def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):

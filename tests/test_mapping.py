@@ -9,6 +9,7 @@ from pydrake.math import RigidTransform
 from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH
 from dgg_drake.mapping import (
     FINGERTIP_RELEASE_CLEARANCE,
+    MAX_GRASP_WIDTH,
     PLACE_HEIGHT,
     REPULSION_KEEP_OUT,
     RETREAT_HEIGHT,
@@ -251,6 +252,20 @@ def test_impossible_commands_raise_mapping_errors():
         apply_instructions(TaskState.initial(world), [Instruction("pick", object="table")], world)
     with pytest.raises(MappingError, match="direction"):
         apply_instructions(TaskState.initial(world), [Instruction("move")], world)
+
+
+def test_a_pick_of_an_object_wider_than_the_open_fingers_take_is_refused_and_says_how_wide():
+    world = make_world(holding=None)
+    cube = world.object("cube")
+    for width, refused in ((MAX_GRASP_WIDTH - 0.001, False), (MAX_GRASP_WIDTH + 0.001, True)):
+        sized = dataclasses.replace(cube, size=np.array([width, 0.09, 0.05]))  # the narrow side counts
+        wide = dataclasses.replace(world, objects=tuple(sized if o.name == "cube" else o for o in world.objects))
+        pick = [Instruction("pick", object="cube")]
+        if not refused:
+            assert apply_instructions(TaskState.initial(wide), pick, wide).current.kind == "pick"
+            continue
+        with pytest.raises(MappingError, match=f"{width * 1000:.0f} mm across, wider than the open fingers take"):
+            apply_instructions(TaskState.initial(wide), pick, wide)
 
 
 def test_a_failed_plan_drops_a_move_and_tries_another_spot_for_a_place():

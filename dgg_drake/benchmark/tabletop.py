@@ -25,14 +25,16 @@ READY_ARM_POSITIONS = {
 TORSO_LIFT = 0.2  # every episode's torso_lift [m] (the table's height varies instead)
 SPEAKER = Pose(xyz=[1.6, 0.0, 1.6], rpy_deg=[0.0, 0.0, 180.0])  # the person, facing the robot
 
-# Sizes [m]: (x, y, z) ranges; "round" objects have equal x and y.
+# Sizes [m]: (x, y, z) ranges; "round" objects have equal x and y. The graspable ones are at most
+# mapping.MAX_GRASP_WIDTH (69.3 mm) across: the open fingers take nothing wider (before, 80% of the
+# first 134 episodes' failed picks were of cups, mugs and bottles 70-82 mm across).
 _SIZES = {
     "block": ((0.04, 0.06), None, None),
-    "cube": ((0.05, 0.07), None, None),
-    "cup": ((0.065, 0.08), "round", (0.08, 0.10)),
-    "mug": ((0.075, 0.085), "round", (0.09, 0.10)),
+    "cube": ((0.05, 0.069), None, None),
+    "cup": ((0.06, 0.069), "round", (0.08, 0.10)),
+    "mug": ((0.062, 0.069), "round", (0.09, 0.10)),
     "can": ((0.062, 0.068), "round", (0.11, 0.125)),
-    "bottle": ((0.065, 0.075), "round", (0.16, 0.20)),
+    "bottle": ((0.06, 0.069), "round", (0.16, 0.20)),
     "bowl": ((0.14, 0.18), "round", (0.05, 0.07)),
     "box": ((0.15, 0.24), (0.15, 0.24), (0.06, 0.10)),
     "book": ((0.15, 0.22), (0.22, 0.29), (0.02, 0.04)),

@@ -12,6 +12,7 @@ import numpy as np
 
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.mapping.goals import (
+    MAX_GRASP_WIDTH,
     MappingError,
     _xy_distance_to_box,
     container_spot,
@@ -201,6 +202,12 @@ def _pick(state: TaskState, ins: Instruction, world: World) -> TaskState:
         raise MappingError(f"cannot pick up {obj.name!r}: a {obj.category} is not graspable")
     if world.robot.holding == obj.name:
         return dataclasses.replace(state, last_event=f"already holding {obj.name}")
+    width = float(min(obj.size[0], obj.size[1]))
+    if width > MAX_GRASP_WIDTH:
+        raise MappingError(
+            f"cannot pick up {obj.name!r}: it is {width * 1000:.0f} mm across, wider than the open fingers "
+            f"take ({MAX_GRASP_WIDTH * 1000:.0f} mm)"
+        )
     candidates = tuple(dict.fromkeys((obj.name, *ins.alternatives)))
     task = Task("pick", object=obj.name, goal=grasp_position(obj))
     return dataclasses.replace(
