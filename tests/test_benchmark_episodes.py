@@ -1,16 +1,18 @@
 """The benchmark's episode generator, ground-truth comparison and summary statistics (no Dask)."""
 
+import dataclasses
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-from dgg_drake.benchmark.episodes import KINDS, CommandTruth, generate_episode
+from dgg_drake.benchmark.episodes import KINDS, CommandTruth, _held_clears_table, generate_episode
 from dgg_drake.benchmark.summary import failure_mode, summarise, wilson_interval
-from dgg_drake.benchmark.tabletop import GRASPABLE
+from dgg_drake.benchmark.tabletop import GRASPABLE, Table, TableObject, scene_object
 from dgg_drake.benchmark.tasks import grounding_mismatch
 from dgg_drake.mapping import MAX_GRASP_WIDTH
-from dgg_drake.scenario import LoadScenario, box_overlap_depth
+from dgg_drake.scenario import Expectation, LoadScenario, Pose, ScenarioError, box_overlap_depth
+from dgg_drake.simulation import RunScenario
 from dgg_drake.world import pose_from_xyz_rpy_deg
 
 SEED = 7
@@ -245,3 +247,34 @@ def test_an_episode_that_asked_a_question_instead_of_acting_says_so():
     assert failure_mode(row) == "pick check failed"
     assert failure_mode({**row, "questions_asked": asked}) == "asked a question instead of acting: negate_pick"
     assert _questions_asked(episode, {"events": report["events"][:1]}) is None
+
+
+def test_an_object_held_from_the_start_clears_the_table_as_the_simulation_checks_it():
+    """_held_clears_table against the simulation's own refusal of a held object in the table: a
+    20 cm bottle at the ready pose, the table raised from clear to into the bottle."""
+    bottle = TableObject("held_bottle", "bottle", "white", np.array([0.065, 0.065, 0.20]), np.zeros(2), 0.0)
+    episode = next(
+        e for e in (generate_episode(SEED, i) for i in range(200)) if e.start == "holding" and e.arm_pose == "ready"
+    )
+    verdicts = []
+    for height in (0.55, 0.80):
+        table = Table(size=np.array([0.8, 1.2, height]), center=np.array([0.95, 0.0, height / 2]), yaw=0.0)
+        scenario = dataclasses.replace(
+            episode.scenario,
+            objects=[
+                scene_object(bottle, Pose(xyz=[0.0, 0.0, 0.0])),
+                dataclasses.replace(
+                    episode.scenario.object("table"), size=list(table.size), pose=Pose(xyz=list(table.center))
+                ),
+            ],
+            robot=dataclasses.replace(episode.scenario.robot, holding="held_bottle"),
+            language=[],
+            expect=Expectation(),
+        )
+        try:
+            RunScenario(scenario, duration=0.01, planning_latency=0.0)
+            refused = False
+        except ScenarioError as error:
+            refused = "held object" in str(error)
+        verdicts.append((_held_clears_table(bottle, table, "ready"), refused))
+    assert verdicts == [(True, False), (False, True)]

@@ -44,6 +44,7 @@ from dgg_drake.benchmark.tabletop import (
     reserved,
     rounded,
     scene_object,
+    start_gripper_poses,
     start_gripper_position,
     within_reach,
 )
@@ -60,7 +61,9 @@ from dgg_drake.scenario import (
     Scenario,
     SpeedLimitExpectation,
     UprightExpectation,
+    box_overlap_depth,
 )
+from dgg_drake.systems.scene_objects import start_grasp
 
 KINDS = (
     "pick", "pick_negation", "pick_correction", "pick_and_place", "place", "place_distance",
@@ -68,6 +71,8 @@ KINDS = (
 )  # fmt: skip
 """Episode kinds, drawn with equal probability."""
 
+STOP_TIMES = {"ready": (0.8, 1.3), "tucked": (2.0, 3.0)}
+"""When a "stop" episode says "stop", by start arm pose [s]."""
 MOVE_CM = (10, 15, 20)  # the distances of "move left 15 cm" [cm]
 SLOW_ZONE_M = 0.2
 """A "slowly" episode checks the gripper's speed where it is this close to the table [m]."""
@@ -272,6 +277,8 @@ def _draw(rng, kind: str, seed: int, index: int, max_duration: float | None) -> 
             np.array([0.0, 0.0]),
             0.0,
         )
+        if not _held_clears_table(held, table, arm_pose):
+            raise Rejected()  # a tall object held at the ready pose over a high table
     commands, expect, duration = _commands(rng, kind, scene, held, arm_pose)
     # Distractors until the scene has its number of objects.
     n_target = int(rng.integers(10, 21)) if clutter == "cluttered" else int(rng.integers(3, 10))
@@ -337,6 +344,27 @@ def _breaks_naming(color: str, category: str, named, commands) -> bool:
         if f"one of the {color} " in c.text or re.search(rf"\bthe {category}\b", c.text):
             return True
     return False
+
+
+HELD_TABLE_CLEARANCE = 0.01
+"""An object held from the start is at least this far from the table at the start pose [m]."""
+
+
+def _held_clears_table(held: TableObject, table, arm_pose: str) -> bool:
+    """Whether `held`, in the grasp the simulation gives an object held from the start
+    (scene_objects.start_grasp), clears the table by HELD_TABLE_CLEARANCE at the arm pose (the
+    simulation refuses a scene whose held object overlaps an object: episode 135 of seed 2026, a
+    20 cm bottle at the ready pose 34 mm into the table)."""
+    X_WG = start_gripper_poses()[arm_pose]
+    X_WO = X_WG @ start_grasp(held, X_WG)
+    c, s = math.cos(table.yaw), math.sin(table.yaw)
+    R_table = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    depth = box_overlap_depth(
+        (X_WO.translation(), table.center),
+        (0.5 * np.asarray(held.size) + HELD_TABLE_CLEARANCE, 0.5 * table.size),
+        (X_WO.rotation().matrix(), R_table),
+    )
+    return depth <= 0.0
 
 
 def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: str):
@@ -462,13 +490,16 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         expect.place = PlaceExpectation(object=held.name, on=b_name)
         return commands, expect, 14.0
     if kind == "stop":
-        t_stop = round(float(rng.uniform(2.0, 3.0)), 2)
+        # Said while the arm carries the object: from the ready pose the place is done ~1.8 s in
+        # (planning latency 0.3 s; episode 42 of seed 2026 released at 1.76 s, before its "stop" at
+        # 2.54 s), from tucked the unfold comes first.
+        t_stop = round(float(rng.uniform(*STOP_TIMES[arm_pose])), 2)
         verb = str(rng.choice(["put", "move"]))
         commands = [
             place_truth(0.0, f"{verb} the {held.category} on the table", "place", "table", relation="on"),
             CommandTruth(t_stop, str(rng.choice(["stop", "stop!", "wait, stop"])), "stop", "stop"),
             place_truth(
-                t_stop + 1.0,
+                round(t_stop + 1.0, 2),
                 "don't put it there",
                 "negate_place",
                 None,
@@ -482,7 +513,7 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
             if s is not None:
                 commands.append(
                     place_truth(
-                        t_stop + 2.5,
+                        round(t_stop + 2.5, 2),
                         f"put it on {_support_phrase(scene, s)}",
                         "place",
                         s_name,
