@@ -209,8 +209,9 @@ def main() -> None:
     # The same limits as KTO's: without the approach speed limit of the last 10 cm (as shipped).
     free_planner = MotionPlanner(world, dataclasses.replace(options, approach_speed=None))
     # As before "direct first for an empty hand": the unfold waypoint first from tucked.
-    # The path optimised over 0.6 x its nominal duration before the retiming (not shipped yet).
-    short_planner = MotionPlanner(world, dataclasses.replace(options, approach_speed=None, path_duration_factor=0.6))
+    # The path optimised over its whole nominal duration before the retiming (before the ninth
+    # session, which ships 0.6 away from folded starts).
+    long_planner = MotionPlanner(world, dataclasses.replace(options, approach_speed=None, path_duration_factor=1.0))
     waypoint_planner = MotionPlanner(
         world, dataclasses.replace(options, approach_speed=None, direct_first_for_empty_hand=False)
     )
@@ -220,23 +221,23 @@ def main() -> None:
         f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
         f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}"
     )
-    rows, shipped_durations, waypoint_rows, short_rows = [], [], [], []
+    rows, shipped_durations, waypoint_rows, long_rows = [], [], [], []
     for start_name, start in STARTS.items():
         for target in TARGETS:
             # KTO checks its whole path in one context: every object in full ("transit").
             check_model.configure(check_context, world, start, None, target, options.collision_margin)
             solve_ours(planner, world, start, target, check_model, check_context)  # warm-up
-            ours, theirs, shipped, waypoint, short = [], [], [], [], []
+            ours, theirs, shipped, waypoint, long = [], [], [], [], []
             for _ in range(args.repeats):
                 ours.append(solve_ours(free_planner, world, start, target, check_model, check_context))
                 shipped.append(solve_ours(planner, world, start, target, check_model, check_context))
                 waypoint.append(solve_ours(waypoint_planner, world, start, target, check_model, check_context))
-                short.append(solve_ours(short_planner, world, start, target, check_model, check_context))
+                long.append(solve_ours(long_planner, world, start, target, check_model, check_context))
                 theirs.append(solve_kto(check_model, check_context, start, target, options))
             o, k = ours[-1], theirs[-1]
             shipped_durations.append(shipped[-1]["duration"] / k["duration"])
             waypoint_rows.append((statistics.median(r["time"] for r in waypoint), waypoint[-1]))
-            short_rows.append((statistics.median(r["time"] for r in short), short[-1]))
+            long_rows.append((statistics.median(r["time"] for r in long), long[-1]))
             o_time = statistics.median(r["time"] for r in ours)
             k_time = statistics.median(r["time"] for r in theirs)
             rows.append((o_time, k_time, o, k))
@@ -264,7 +265,7 @@ def main() -> None:
         )
     for label, variant in (
         ("with the unfold waypoint first from tucked (before 'direct first for an empty hand')", waypoint_rows),
-        ("with the path optimised over 0.6 x its nominal duration (path_duration_factor=0.6)", short_rows),
+        ("with the path optimised over its whole nominal duration (path_duration_factor=1.0)", long_rows),
     ):
         both_solved = [(v, r[3]) for (_, v), r in zip(variant, rows) if ok(v) and ok(r[3])]
         print(

@@ -21,6 +21,8 @@ from dgg_drake.mapping import (
     direction_vector,
     grasp_position,
 )
+from dgg_drake.mapping.goals import GRASP_SIDE_ROOM
+from dgg_drake.planning.model import GRASP_TARGET_CLEARANCE
 from dgg_drake.scenario import LoadScenario
 from dgg_drake.world import World
 
@@ -252,6 +254,10 @@ def test_impossible_commands_raise_mapping_errors():
         apply_instructions(TaskState.initial(world), [Instruction("pick", object="table")], world)
     with pytest.raises(MappingError, match="direction"):
         apply_instructions(TaskState.initial(world), [Instruction("move")], world)
+
+
+def test_the_widest_grasp_leaves_the_room_the_planner_keeps_beside_the_target():
+    assert GRASP_SIDE_ROOM == GRASP_TARGET_CLEARANCE
 
 
 def test_a_pick_of_an_object_wider_than_the_open_fingers_take_is_refused_and_says_how_wide():

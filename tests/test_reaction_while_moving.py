@@ -55,8 +55,9 @@ def test_each_plan_takes_effect_its_latency_after_the_request(run):
 def test_the_arm_follows_the_old_plan_until_the_switch_and_the_new_one_after(run):
     model, first, _, second, second_report = run
     switch = second_report.effective_time
-    # Until the switch the new output is the old plan, moving (not a stop, not a jump).
-    before = np.linspace(SECOND_REQUEST, switch, 9)
+    # From the request (the optimiser's tick; the spliced plan drops what lies before it) until the
+    # switch the new output is the old plan, moving (not a stop, not a jump).
+    before = np.linspace(second_report.time, switch, 9)
     old = np.hstack([first.value(t) for t in before])
     new = np.hstack([second.value(t) for t in before])
     np.testing.assert_allclose(new, old, atol=1e-9)

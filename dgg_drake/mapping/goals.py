@@ -8,7 +8,6 @@ import numpy as np
 from pydrake.math import RotationMatrix
 
 from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH, GRIPPER_PALM_OFFSET, finger_pad_gap
-from dgg_drake.planning.model import GRASP_TARGET_CLEARANCE
 from dgg_drake.world import World, WorldObject
 
 GRASP_CLEARANCE = 0.02  # fingertips stay this far above the support when grasping [m]
@@ -62,11 +61,13 @@ def grasp_position(obj: WorldObject) -> np.ndarray:
 
 
 OPEN_FINGER_POSITION = 0.04  # each finger joint's opening as the robot approaches a grasp [m]
-MAX_GRASP_WIDTH = finger_pad_gap(OPEN_FINGER_POSITION) - 2 * GRASP_TARGET_CLEARANCE
-"""The widest object the open fingers take [m] (69.3 mm): the pads' gap less the room the planner keeps
-between the hand and a pick's target on each side. Measured on 134 benchmark episodes: every pick of
-an object 70-82 mm across failed to plan but one, every one up to 69 mm that was grounded right
-succeeded but two."""
+GRASP_SIDE_ROOM = 0.005
+"""The room beside a pick's target on each side of the open fingers [m]: at least what the planner
+keeps between the hand and the target (planning.model.GRASP_TARGET_CLEARANCE; a test holds them equal)."""
+MAX_GRASP_WIDTH = finger_pad_gap(OPEN_FINGER_POSITION) - 2 * GRASP_SIDE_ROOM
+"""The widest object the open fingers take [m] (69.3 mm). Measured on 134 benchmark episodes: every
+pick of an object 70-82 mm across failed to plan but one, every one up to 69 mm that was grounded
+right succeeded but two."""
 FINGER_THICKNESS = 0.0144  # a finger box's extent along the closing axis [m] (models/fetch/KINEMATICS.md)
 FINGER_HALF_WIDTH = 0.0132  # ... and half its extent along the pads [m]
 FINGER_ROOM = 0.015

@@ -222,11 +222,32 @@ class MotionPlanner:
     ) -> PlanResult:
         """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q;
         `quick` (a folded arm's quick try): only the first initial guess, "ready" if it is in
-        options.starts, with no collision re-solve rounds."""
+        options.starts, with no collision re-solve rounds. A plan over the shortened duration
+        (`_shortens`) that fails is made again over the whole nominal duration."""
+        result = self._plan_direct(world, H, q0, v0, holding, warm_start, goal_configuration, quick, True)
+        if result.success or not self._shortens(H, q0, v0, holding):
+            return result
+        full = self._plan_direct(world, H, q0, v0, holding, warm_start, goal_configuration, quick, False)
+        return replace(full, solve_time=full.solve_time + result.solve_time)
+
+    def _shortens(self, H, q0, v0, holding) -> bool:
+        """Whether a plan from (q0, v0) is optimised over options.path_duration_factor x its
+        nominal duration: from rest, with an empty hand, the arm not folded (docs/design.md, "the
+        optimiser's duration shapes the path": from a folded arm the unfold needed re-solve rounds;
+        a held cube's first plan, "slowly", failed from the ready pose)."""
+        return (
+            self.options.time_optimal
+            and self.options.path_duration_factor < 1.0
+            and holding is None
+            and float(np.max(np.abs(v0))) < 1e-3
+            and not goal_ik.is_folded(self.contexts, q0)
+        )
+
+    def _plan_direct(self, world, H, q0, v0, holding, warm_start, goal_configuration, quick, shorten) -> PlanResult:
         started = time.perf_counter()
         if not self.model.is_compatible(world):
             self._build_model(world)
-        problem, knot_times, goal, scene = self._prepare(world, H, q0, v0, holding, goal_configuration)
+        problem, knot_times, goal, scene = self._prepare(world, H, q0, v0, holding, goal_configuration, shorten)
         name, x, evaluation, rounds, reports = self._solve_from_starts(
             world, problem, knot_times, q0, v0, goal, warm_start, quick
         )
@@ -279,7 +300,7 @@ class MotionPlanner:
             holding=holding,
         )
 
-    def _prepare(self, world, H, q0, v0, holding, goal_configuration):
+    def _prepare(self, world, H, q0, v0, holding, goal_configuration, shorten: bool = False):
         """Configures the contexts and finds the goal, the knot times and the phase times.
 
         Returns:
@@ -303,7 +324,7 @@ class MotionPlanner:
             goal = np.array(goal_configuration, dtype=float)
             problem = replace(problem, goal=goal, fixed_goal=True)
         duration = nominal_duration(self.contexts, q0, goal, H, target, v0)
-        if self.options.time_optimal and float(np.max(np.abs(v0))) < 1e-3:
+        if shorten and self._shortens(H, q0, v0, holding):
             # Only the path's shape comes from T here (it is retimed to the limits afterwards).
             duration *= self.options.path_duration_factor
         knot_times = np.linspace(0.0, duration, self.options.num_segments + 1)

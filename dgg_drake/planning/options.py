@@ -59,8 +59,9 @@ class PlannerOptions:
         time_optimal: Retime the optimised path as fast as the joint velocity and acceleration
             limits allow, "slowly" a cap on the gripper's speed (planning.timing, Drake's
             Toppra); False keeps the optimiser's duration (stretched for "slowly").
-        path_duration_factor: With time_optimal, a plan from rest is optimised over this fraction
-            of its nominal duration (planning.durations) before it is retimed: in (0, 1].
+        path_duration_factor: With time_optimal, a plan from rest (not folded) is optimised over
+            this fraction of its nominal duration (planning.durations) before it is retimed: in
+            (0, 1] (docs/design.md, "the optimiser's duration shapes the path").
         direct_first_for_empty_hand: A folded arm at rest with an empty hand tries one quick
             direct plan before the unfold waypoint (where the arm stops); False: the waypoint
             first, as with an object in the hand.
@@ -96,7 +97,7 @@ class PlannerOptions:
     time_optimal: bool = True
     approach_speed: float | None = APPROACH_SPEED
     direct_first_for_empty_hand: bool = True
-    path_duration_factor: float = 1.0
+    path_duration_factor: float = 0.6
 
     def __post_init__(self):
         for name, choices in _CHOICES.items():
