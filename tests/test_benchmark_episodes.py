@@ -1,6 +1,7 @@
 """The benchmark's episode generator, ground-truth comparison and summary statistics (no Dask)."""
 
 import dataclasses
+import re
 from types import SimpleNamespace
 
 import numpy as np
@@ -8,7 +9,7 @@ import pytest
 
 from dgg_drake.benchmark.episodes import KINDS, CommandTruth, _held_clears_table, generate_episode
 from dgg_drake.benchmark.summary import failure_mode, summarise, wilson_interval
-from dgg_drake.benchmark.tabletop import GRASPABLE, Table, TableObject, scene_object
+from dgg_drake.benchmark.tabletop import GRASPABLE, Table, TableObject, called_alike, scene_object
 from dgg_drake.benchmark.tasks import grounding_mismatch
 from dgg_drake.mapping import MAX_GRASP_WIDTH
 from dgg_drake.scenario import Expectation, LoadScenario, Pose, ScenarioError, box_overlap_depth
@@ -78,6 +79,25 @@ def test_every_graspable_object_fits_between_the_open_fingers(episodes):
     assert np.all(widths <= MAX_GRASP_WIDTH), widths.max()
     # The ranges are used up to the limit, not far inside it.
     assert widths.max() > MAX_GRASP_WIDTH - 0.003
+
+
+def test_a_named_object_has_no_look_alike_but_its_pair_and_the_pair_says_whose_side(episodes):
+    checked = 0
+    for episode in episodes:
+        objects = {o.name: o for o in episode.scenario.objects}
+        for command in episode.commands:
+            if command.kind not in ("pick", "correct_pick") or "one of the" in command.text:
+                continue
+            for name in command.objects:
+                target = objects[name]
+                alike = [
+                    o for o in objects.values() if o.color == target.color and called_alike(o.category, target.category)
+                ]
+                assert len(alike) <= 2, (episode.name, command.text, [o.name for o in alike])
+                if len(alike) == 2:
+                    assert re.search(r"\bon your (left|right)\b", command.text), (episode.name, command.text)
+                checked += 1
+    assert checked > 10
 
 
 def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):

@@ -94,3 +94,19 @@ def test_from_tucked_holding_the_bottle_the_unfold_reaches_the_laptop_without_a_
     clearance, error, position_violation, velocity_violation = dense_numbers(world, result, q0, "bottle", TARGET)
     assert clearance >= 0.0 and error <= 0.01
     assert position_violation <= 1e-6 and velocity_violation <= 1e-6
+
+
+def test_with_no_waypoint_to_try_the_unfold_answers_with_the_direct_plan(tucked_with_bottle, monkeypatch):
+    # Seed 2026, episode 85: no waypoint held the object upright and there was no failed direct
+    # plan to report, and plan_through_waypoint raised a TypeError mid-simulation.
+    from dgg_drake.planning import unfold
+
+    world, planner = tucked_with_bottle
+    monkeypatch.setattr(unfold, "_waypoints", lambda *args: iter(()))
+    monkeypatch.setattr(unfold, "escape_leg", lambda *args: None)
+    H = CostParameters(collision_weight=3.0, position_weight=10.0, target_position=TARGET)
+    result = plan_through_waypoint(planner, world, H, world.robot.q, "bottle", None)
+    direct = planner.plan_direct(world, H, world.robot.q, np.zeros(7), "bottle", None)
+    assert "no waypoint holds the object upright; directly:" in result.message
+    assert result.success == direct.success
+    np.testing.assert_allclose(result.trajectory.positions, direct.trajectory.positions)

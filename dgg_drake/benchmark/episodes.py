@@ -9,8 +9,8 @@ running `dgg-drake simulate` on it reproduces the episode.
 The commands are written here, in the words a person would use, and not by the grounding corpus's
 generator (the benchmark measures the language side; it must not re-use its training forms). Where
 the ground truth must be exact the wording is simple and unambiguous: an object is named by its
-colour and category when that pair is unique, or as the leftmost/rightmost of a pair from the
-robot's side when the pair is not.
+colour and category when that pair is unique, or as the one on the robot's left or right of a
+pair ("the red cup on your left") when the pair is not.
 
 Frames: W world (the robot's base_link sits at its origin, facing +x; +y is the robot's left).
 """
@@ -38,6 +38,7 @@ from dgg_drake.benchmark.tabletop import (
     Rejected,
     Scene,
     TableObject,
+    called_alike,
     free_spot,
     random_size,
     random_table,
@@ -64,6 +65,7 @@ from dgg_drake.scenario import (
     box_overlap_depth,
 )
 from dgg_drake.systems.scene_objects import start_grasp
+from dgg_drake.vocabulary import COMPATIBLE_CATEGORIES
 
 KINDS = (
     "pick", "pick_negation", "pick_correction", "pick_and_place", "place", "place_distance",
@@ -217,15 +219,19 @@ def _pick_verb(rng) -> str:
 
 
 def _phrase(scene: Scene, obj: TableObject) -> str | None:
-    """How a person names `obj` unambiguously: "the red cup", or "the leftmost red cup" (the
-    robot's left) when another red cup is at least 5 cm to one side; None if neither works."""
-    same = [o for o in scene.objects if o.color == obj.color and o.category == obj.category]
+    """How a person names `obj` unambiguously: "the red cup", or "the red cup on your left" (the
+    robot's left) when another red cup is at least 5 cm to one side; None if neither works. The
+    side says whose it is: a bare "leftmost" is the speaker's or the robot's left (facing each
+    other, they are opposite), and the grounding reads it as either (at main 297e550: 27 of the 61
+    commands of 2,000 grounding-only episodes it got wrong were a bare "leftmost"/"rightmost" of a
+    pair, read in the speaker's frame or with p = 0.49)."""
+    same = [o for o in scene.objects if o.color == obj.color and called_alike(o.category, obj.category)]
     noun = "table" if obj.category == "table" else f"{obj.color} {obj.category}"
     if len(same) == 1:
         return f"the {noun}"
     ys = sorted(o.xy[1] for o in same)
     if len(same) == 2 and abs(ys[1] - ys[0]) >= 0.05:
-        return f"the {'leftmost' if obj.xy[1] == ys[1] else 'rightmost'} {noun}"
+        return f"the {noun} on your {'left' if obj.xy[1] == ys[1] else 'right'}"
     return None
 
 
@@ -336,12 +342,14 @@ def _draw(rng, kind: str, seed: int, index: int, max_duration: float | None) -> 
 
 def _breaks_naming(color: str, category: str, named, commands) -> bool:
     """Whether a distractor of this colour and category would make a command's phrase ambiguous:
-    it looks like a named object, it has the colour of "one of the red objects", or its category
-    is named alone ("the plate", "the cup")."""
-    if any(o.color == color and o.category == category for o in named):
+    it looks like a named object (its colour, and a category called alike: a brown mug beside "the
+    brown cup on your left"), it has the colour of "one of the red objects", or its category is
+    named alone ("the plate", "the cup")."""
+    if any(o.color == color and called_alike(o.category, category) for o in named):
         return True
     for c in commands:
-        if f"one of the {color} " in c.text or re.search(rf"\bthe {category}\b", c.text):
+        words = "|".join(sorted({category, *COMPATIBLE_CATEGORIES.get(category, ())}))
+        if f"one of the {color} " in c.text or re.search(rf"\bthe ({words})\b", c.text):
             return True
     return False
 

@@ -14,6 +14,7 @@ import numpy as np
 
 from dgg_drake.mapping import p_BShoulder_at_zero_lift
 from dgg_drake.scenario import COLORS, TUCKED_ARM_POSITIONS, Pose, SceneObject
+from dgg_drake.vocabulary import COMPATIBLE_CATEGORIES
 from dgg_drake.world import ARM_JOINT_NAMES
 
 READY_ARM_POSITIONS = {
@@ -101,6 +102,12 @@ class TableObject:
         self.radius = 0.5 * float(np.hypot(self.size[0], self.size[1]))  # the footprint's circle
 
 
+def called_alike(a: str, b: str) -> bool:
+    """Whether people call objects of categories `a` and `b` by the same word (a cup and a mug, a
+    cube and a block: vocabulary.COMPATIBLE_CATEGORIES), or they are one category."""
+    return a == b or b in COMPATIBLE_CATEGORIES.get(a, ()) or a in COMPATIBLE_CATEGORIES.get(b, ())
+
+
 def within_reach(xy):
     """Whether table-top points (..., 2) are inside the arm's comfortable reach."""
     xy = np.asarray(xy)
@@ -175,7 +182,8 @@ class Scene:
         return obj
 
     def pair_count(self, color: str, category: str) -> int:
-        return sum(o.color == color and o.category == category for o in self.objects)
+        """How many objects have this colour and a category called alike (called_alike)."""
+        return sum(o.color == color and called_alike(o.category, category) for o in self.objects)
 
     def unique_color_category(self, rng, categories, avoid_colors=()) -> tuple[str, str]:
         """A colour and category that no object has yet."""

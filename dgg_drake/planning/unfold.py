@@ -87,6 +87,11 @@ def plan_through_waypoint(
         tried.append(f"from the waypoint: {second.message}")
         failed = second
     if direct is None:
+        if failed is None:
+            # No waypoint to try (none holds the object upright, no escape): the direct plan says why.
+            # (Seed 2026, episode 85: a tucked arm's held object, "put it on the table"; a TypeError.)
+            failed = planner.plan_direct(world, H, q0, np.zeros(len(q0)), holding, None)
+            tried.append(f"no waypoint holds the object upright; directly: {failed.message}")
         return replace(
             failed,
             message=f"through the unfold waypoint: {'; '.join(tried)}",
