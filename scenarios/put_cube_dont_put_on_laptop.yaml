@@ -1,7 +1,7 @@
 # The paper's Fig. 5: "put the cube on the table", then, as the arm nears the laptop, "don't put it there".
 name: put_cube_dont_put_on_laptop
 random_seed: 0
-duration: 15.0                  # simulated seconds (a slow first plan still leaves time to finish)
+duration: 12.0                  # simulated seconds
 robot:
   base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}   # Fetch base on the floor, facing +x
   torso_lift: 0.2

@@ -63,13 +63,13 @@ def test_picking_what_is_held_changes_nothing_but_says_so(make_world):
 
 
 def test_a_new_pick_drops_the_queued_and_the_suspended_tasks(make_world):
-    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("cup", "cup", "white", (0.7, -0.2))])
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("can", "can", "white", (0.7, -0.2))])
     queued = Task("place", object="cube", support="table")
     suspended = Task("pick", object="cube", goal=np.array([0.6, 0.3, 0.8]))
     state = _state_with(world, current=Task("stop", goal=np.zeros(3)), queue=(queued,), suspended=suspended)
-    after = apply_instructions(state, [Instruction("pick", object="cup")], world)
-    assert after.current.kind == "pick" and after.current.object == "cup"
-    assert after.queue == () and after.suspended is None and after.last_event == "picking up cup"
+    after = apply_instructions(state, [Instruction("pick", object="can")], world)
+    assert after.current.kind == "pick" and after.current.object == "can"
+    assert after.queue == () and after.suspended is None and after.last_event == "picking up can"
 
 
 def test_dont_pick_up_that_one_falls_back_on_the_object_nearest_to_it_not_to_the_origin(make_world):

@@ -692,14 +692,16 @@ def test_stop_events_and_what_they_suspend(make_world):
     assert resumed.last_event == "resumed" and resumed.current == place
 
 
-def test_dont_pick_up_never_falls_back_on_a_table_or_a_person(make_world):
-    # From the cup: the white table's centre is 0.56 m away, the white person 0.6 m, the bowl 0.85 m.
-    world = make_world([("cup", "cup", "white", (0.6, 0.1)), ("bowl", "bowl", "white", (1.2, -0.5))], holding=None)
+def test_dont_pick_up_never_falls_back_on_a_table_a_person_or_what_the_fingers_cannot_take(make_world):
+    # From the can: the white bowl (150 mm across) is 0.4 m away, the white table's centre 0.56 m,
+    # the white person 0.6 m, the cube 0.85 m.
+    objects = [("can", "can", "white", (0.6, 0.1)), ("bowl", "bowl", "white", (0.6, -0.3))]
+    world = make_world([*objects, ("cube", "cube", "white", (1.2, -0.5))], holding=None)
     person = WorldObject("person", "person", "white", np.array([0.4, 0.4, 1.7]), RigidTransform([0.6, 0.7, 0.85]))
     world = dataclasses.replace(world, objects=world.objects + (person,))
-    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="cup")], world)
+    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="can")], world)
     state = apply_instructions(state, [Instruction("pick", negated=True)], world)
-    assert state.current.object == "bowl"  # the white table and the white person are nearer, not graspable
+    assert state.current.object == "cube"  # the bowl, the table and the person are nearer, not graspable
 
 
 def test_dont_pick_up_the_named_one_while_placing_cancels_nothing_else(make_world):

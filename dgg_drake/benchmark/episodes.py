@@ -73,8 +73,13 @@ KINDS = (
 )  # fmt: skip
 """Episode kinds, drawn with equal probability."""
 
+SECOND_COMMAND_TIMES = {"ready": (0.8, 1.4), "tucked": (1.5, 2.5)}
+"""When a negation or a correction of the first command is said, by start arm pose [s]: while the
+arm moves. From the ready pose a pick or a place is done ~2 s in (planning latency 0.3 s; with the
+time-optimal retiming, seed 2026's episode 84 grasped at 2.12 s, before its "don't pick up that one"
+at 2.14 s, and episode 42 released at 1.76 s), from tucked the unfold comes first."""
 STOP_TIMES = {"ready": (0.8, 1.3), "tucked": (2.0, 3.0)}
-"""When a "stop" episode says "stop", by start arm pose [s]."""
+"""When a "stop" episode says "stop", by start arm pose [s] (as SECOND_COMMAND_TIMES)."""
 MOVE_CM = (10, 15, 20)  # the distances of "move left 15 cm" [cm]
 SLOW_ZONE_M = 0.2
 """A "slowly" episode checks the gripper's speed where it is this close to the table [m]."""
@@ -404,7 +409,7 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
     def place_truth(time, text, kind_, ref, **kw):
         return CommandTruth(time, text, kind_, "place", objects=(held.name,), reference=ref, **kw)
 
-    t2 = round(float(rng.uniform(1.5, 2.5)), 2)
+    t2 = round(float(rng.uniform(*SECOND_COMMAND_TIMES[arm_pose])), 2)
     if kind == "pick":
         obj, phrase = target()
         text = f"{_pick_verb(rng)} {phrase}"
@@ -498,9 +503,6 @@ def _commands(rng, kind: str, scene: Scene, held: TableObject | None, arm_pose: 
         expect.place = PlaceExpectation(object=held.name, on=b_name)
         return commands, expect, 14.0
     if kind == "stop":
-        # Said while the arm carries the object: from the ready pose the place is done ~1.8 s in
-        # (planning latency 0.3 s; episode 42 of seed 2026 released at 1.76 s, before its "stop" at
-        # 2.54 s), from tucked the unfold comes first.
         t_stop = round(float(rng.uniform(*STOP_TIMES[arm_pose])), 2)
         verb = str(rng.choice(["put", "move"]))
         commands = [

@@ -198,16 +198,11 @@ def _pick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     if ins.object is None:
         raise MappingError("nothing to pick up: the command names no object of the scene")
     obj = world.object(ins.object)
-    if obj.category in ("table", "person"):
-        raise MappingError(f"cannot pick up {obj.name!r}: a {obj.category} is not graspable")
     if world.robot.holding == obj.name:
         return dataclasses.replace(state, last_event=f"already holding {obj.name}")
-    width = float(min(obj.size[0], obj.size[1]))
-    if width > MAX_GRASP_WIDTH:
-        raise MappingError(
-            f"cannot pick up {obj.name!r}: it is {width * 1000:.0f} mm across, wider than the open fingers "
-            f"take ({MAX_GRASP_WIDTH * 1000:.0f} mm)"
-        )
+    reason = why_not_graspable(obj)
+    if reason is not None:
+        raise MappingError(f"cannot pick up {obj.name!r}: {reason}")
     candidates = tuple(dict.fromkeys((obj.name, *ins.alternatives)))
     task = Task("pick", object=obj.name, goal=grasp_position(obj))
     return dataclasses.replace(
@@ -220,6 +215,17 @@ def _pick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     )
 
 
+def why_not_graspable(obj) -> str | None:
+    """Why the robot cannot pick `obj` up (a table or a person; wider than the open fingers take,
+    MAX_GRASP_WIDTH, across its narrower side), or None if it can."""
+    if obj.category in ("table", "person"):
+        return f"a {obj.category} is not graspable"
+    width = float(min(obj.size[0], obj.size[1]))
+    if width > MAX_GRASP_WIDTH:
+        return f"it is {width * 1000:.0f} mm across, wider than the open fingers take ({MAX_GRASP_WIDTH * 1000:.0f} mm)"
+    return None
+
+
 def _unpick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     """ "don't pick up that one": reject the current target and take the next candidate."""
     current = state.current if state.current is not None and state.current.kind == "pick" else None
@@ -229,13 +235,13 @@ def _unpick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     if target is None:
         raise MappingError("there is no pick to cancel")
     rejected = tuple(dict.fromkeys(state.rejected + (target,)))
-    remaining = [c for c in state.candidates if c not in rejected]
-    if not remaining:  # fall back on objects like the rejected one
+    remaining = [c for c in state.candidates if c not in rejected and why_not_graspable(world.object(c)) is None]
+    if not remaining:  # fall back on objects like the rejected one that the robot can pick up
         like = world.object(target)
         remaining = [
             o.name
             for o in sorted(world.objects, key=lambda o: np.linalg.norm(o.position - like.position))
-            if o.name not in rejected and o.color == like.color and o.category not in ("table", "person")
+            if o.name not in rejected and o.color == like.color and why_not_graspable(o) is None
         ]
     if not remaining:
         return dataclasses.replace(
