@@ -41,6 +41,14 @@ UNDERSTOOD_PROBABILITY = 0.5
 """A command is acted on only if its calibrated probability of being read right is at least this."""
 
 
+MIN_DESCRIPTION_PROBABILITY = 0.1
+"""A noun or selector of a grounded clause whose own factor gives its best grounding less than this
+(p(phi = true)) fits nothing the scene offers: "the stapler" with no stapler (read as a block at
+p = 0.08), "the fifth blue block" of four blue blocks (read as the first at p = 0.09). The command
+relying on it is not understood, rather than acted on with the nearest reading."""
+DESCRIPTION_KINDS = frozenset({"NOUN", "SEL"})
+
+
 class _Understanding:
     def _combine(
         self, text, parse: ParseResult, root, clauses: list[ClauseResult], phrases, scene, start, corrections: int = 0
@@ -71,6 +79,10 @@ class _Understanding:
         words, reading, gap = max((c.disagreement for c in grounded), key=lambda t: t[2], default=("", "", 0.0))
         if not reason and gap > MAX_ATTRIBUTE_DISAGREEMENT:
             reason = f"'{words}' ({reading}) matches nothing in the scene"
+        unfit = _weakest_description(grounded)
+        if not reason and unfit is not None:
+            words, best, p = unfit["words"], unfit["grounding"], unfit["probability"]
+            reason = f"'{words}' fits nothing in the scene (best: {best}, p = {p:.2f})"
         main_object = clauses[0] if clauses else None
         runner_up = 0.0
         if main_object is not None and main_object.object is not None and main_object.alternatives:
@@ -219,6 +231,18 @@ def _clause_roles(
         carried.append(changed)
         kept.append(changed)
     return kept, tuple(ignored), carried
+
+
+def _weakest_description(clauses) -> dict | None:
+    """The noun or selector phrase of `clauses` whose grounding its own factor believes least, if
+    that is below MIN_DESCRIPTION_PROBABILITY (else None)."""
+    phrases = [
+        p
+        for c in clauses
+        for p in c.phrases
+        if p["kind"] in DESCRIPTION_KINDS and p["words"] and p["probability"] < MIN_DESCRIPTION_PROBABILITY
+    ]
+    return min(phrases, key=lambda p: p["probability"], default=None)
 
 
 def _says_only_how(clause: ClauseResult) -> bool:
