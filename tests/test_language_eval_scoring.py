@@ -117,3 +117,15 @@ def test_a_pick_and_place_in_one_command_is_scored_as_one_task():
     # A main clause that names its own place keeps it.
     own = _result(command="place", object="cup", reference="plate", relation="on", clauses=(place,))
     assert score_result(_item(reference="plate"), own, world).fully_right
+
+
+def test_a_negation_in_any_clause_of_the_task_is_the_negation_the_person_said():
+    # "put it on the plate, not in the bowl": the task is a place with a negated place beside it.
+    place = SimpleNamespace(command="place", negated=False, reference="plate", relation="on")
+    not_in = SimpleNamespace(command="place", negated=True, reference="bowl", relation="in")
+    both = _result(command="place", reference="plate", relation="on", avoid=("bowl",), clauses=(place, not_in))
+    expect = dict(command="place", reference="plate", negated=True, avoid=["bowl"])
+    assert score_result(_item(**expect), both, _world(180)).fully_right
+    only_place = _result(command="place", reference="plate", relation="on", clauses=(place,))
+    assert score_result(_item(**expect), only_place, _world(180)).mismatches == ("negated", "avoid")
+    assert not score_result(_item(command="place", negated=False), both, _world(180)).fully_right

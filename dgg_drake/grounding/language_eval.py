@@ -18,7 +18,8 @@ Directions and left/right/front/behind relations are compared in the robot's fra
 convention): a result in the speaker's frame is turned into the robot's before comparing. A
 command of several clauses is read as one task: its command and object are the first clause's,
 its place (reference, relation, perspective, distance) the last clause's that names one ("pick up
-the cup and put it on the book": pick_up, cup, book, on).
+the cup and put it on the book": pick_up, cup, book, on), and it is negated when any of its clauses
+is ("put it on the plate, not in the bowl").
 """
 
 from __future__ import annotations
@@ -279,7 +280,10 @@ def _field_matches(name: str, expect: dict, result, world: World) -> bool:
             return wanted is None and got is None
         return abs(float(got) - float(wanted)) <= max(DISTANCE_TOLERANCE[0], DISTANCE_TOLERANCE[1] * abs(float(wanted)))
     if name == "negated":
-        return bool(result.negated) == bool(wanted)
+        # "the person says not to do something" (README): in any clause of the task ("put it on
+        # the plate, not in the bowl" is a place with a negated one beside it).
+        said_not = bool(result.negated) or any(c.negated for c in getattr(result, "clauses", ()) if c.command)
+        return said_not == bool(wanted)
     if name == "direction":
         return _in_robot_frame(result.direction, result.perspective, world) == wanted
     if name == "relation" and wanted in _RELATION_DIRECTION:
