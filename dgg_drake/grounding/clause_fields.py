@@ -114,7 +114,38 @@ def _alternatives(object_node: NodeInference, scene: Scene):
     if best_name is not None and alternatives:
         best_p = float(p[names.index(best_name)])
         ambiguous = alternatives[0][1] >= AMBIGUITY_RATIO * best_p
+        if not ambiguous and _describes(object_node):
+            ambiguous = _described_alike(object_node, mm, names.index(best_name), scene)
     return alternatives, ambiguous
+
+
+def _describes(object_node: NodeInference) -> bool:
+    """Whether the noun phrase describes its object (a colour, a kind, a selector, a place) rather
+    than pointing at it ("it", "that one"), which only the context can resolve."""
+    for child in object_node.children:
+        g = child.candidates[child.best]
+        if child.node.kind in ("ADJ", "SEL", "PP"):
+            return True
+        if child.node.kind == "NOUN" and getattr(g, "category", "generic") != "generic":
+            return True
+    return False
+
+
+def _described_alike(object_node: NodeInference, mm: np.ndarray, best: int, scene: Scene) -> bool:
+    """Whether another object fits the phrase's own words as well as the chosen one: the score of
+    the phrase's subtree with its children at their best, without what the rest of the command
+    adds (the verb's liking for the object the gripper is near or the previous command's object,
+    which breaks a tie between equal descriptions but does not make one of them meant)."""
+    outside = object_node.max_marginal - object_node.message
+    inside = mm - outside
+    for position, child in enumerate(object_node.children):
+        tie = object_node.tie_breaks[position] if position < len(object_node.tie_breaks) else None
+        if tie is not None:
+            inside = inside - tie[:, child.best]
+    objects = [i for i, g in enumerate(object_node.candidates) if isinstance(g, ObjectGrounding)]
+    chosen = objects[best]
+    others = [inside[i] for i in objects if i != chosen]
+    return bool(others) and bool(max(others) >= inside[chosen] + np.log(AMBIGUITY_RATIO))
 
 
 def _direction_vector(direction, perspective, scene: Scene, reference):

@@ -146,6 +146,11 @@ class FactorModel:
         self._check_fitted()
         return features @ self.pair_coef_[(kind, child_kind)]
 
+    def pair_term(self, kind: str, child_kind: str, features: np.ndarray, column: int) -> np.ndarray:
+        """(n_parent, n_child) the part of pair_scores that feature `column` contributes."""
+        self._check_fitted()
+        return features[..., column] * self.pair_coef_[(kind, child_kind)][column]
+
     def decision(self, kind: str, word_ids, token_ids, dense: np.ndarray) -> float:
         """theta^T f of one explicit feature vector (used by tests to cross-check the fast path)."""
         self._check_fitted()

@@ -26,7 +26,7 @@ with `landmark_beam=None, keep=None` nothing is pruned (tests compare that with 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -39,7 +39,7 @@ from dgg_drake.grounding.features import (
     NodeFeatures,
     build_node_features,
 )
-from dgg_drake.grounding.pair_features import pair_features
+from dgg_drake.grounding.pair_features import HANDIEST_COLUMN, pair_features
 from dgg_drake.grounding.parsing import PhraseNode
 
 GROUNDED_KINDS = frozenset({"NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST", "AND"})
@@ -62,6 +62,8 @@ class NodeInference:
         best: Index of this node's candidate in the best joint assignment (after backtracking).
         max_marginal: (n,) best total score with this node fixed to each candidate.
         marginal: (n,) p(this node's grounding = each candidate) under exp(score / T) / Z (sum_product).
+        tie_breaks: Per child: (n, n_child) the part of P_ij that only breaks ties (an NP's
+            preference, among objects its PP fits equally, for the one nearest the gripper), or None.
     """
 
     features: NodeFeatures
@@ -74,6 +76,7 @@ class NodeInference:
     best: int = -1
     max_marginal: np.ndarray | None = None
     marginal: np.ndarray | None = None
+    tie_breaks: list = field(default_factory=list)
 
     @property
     def node(self) -> PhraseNode:
@@ -134,7 +137,7 @@ def infer_node(
     nf = build_node_features(node, [c.features for c in children], ctx, parent_kind, landmark_beam=beam_indices)
     unary = model.unary_scores(nf)
     total = unary.copy()
-    child_terms, child_argmax, pair_list = [], [], []
+    child_terms, child_argmax, pair_list, tie_breaks = [], [], [], []
     for position, child in enumerate(children):
         if bound_kind is not None and position == 0 and binds(node.kind, child.node.kind):
             bound = nf.bound
@@ -144,19 +147,27 @@ def infer_node(
             child_terms.append(term)
             child_argmax.append(argmax)
             pair_list.append(None)
+            tie_breaks.append(None)
         elif child.node.kind in PAIR_CHILD_KINDS.get(node.kind, ()):
-            pair = model.pair_scores(node.kind, child.node.kind, pair_features(nf, child.features, ctx))
+            features = pair_features(nf, child.features, ctx)
+            pair = model.pair_scores(node.kind, child.node.kind, features)
             combined = pair + child.message[None, :]
             child_terms.append(combined.max(axis=1))
             child_argmax.append(combined.argmax(axis=1))
             pair_list.append(pair)
+            tie_breaks.append(
+                model.pair_term(node.kind, child.node.kind, features, HANDIEST_COLUMN)
+                if (node.kind, child.node.kind) == ("NP", "PP")
+                else None
+            )
         else:
             # A child kind with no factor link (e.g. a stray MOD under NP): independent subtree.
             child_terms.append(np.full(len(unary), float(child.message.max())))
             child_argmax.append(np.full(len(unary), int(np.argmax(child.message))))
             pair_list.append(None)
+            tie_breaks.append(None)
         total = total + child_terms[-1]
-    result = NodeInference(nf, children, unary, total, child_terms, child_argmax, pair_list)
+    result = NodeInference(nf, children, unary, total, child_terms, child_argmax, pair_list, tie_breaks=tie_breaks)
     if keep is not None and len(nf.candidates) > keep and node.kind in ("PP", "SEL"):
         order = np.sort(np.argsort(-total, kind="stable")[:keep])
         result = NodeInference(
@@ -167,6 +178,7 @@ def infer_node(
             [t[order] for t in child_terms],
             [a[order] for a in child_argmax],
             [None if p is None else p[order] for p in pair_list],
+            tie_breaks=[None if t is None else t[order] for t in tie_breaks],
         )
     return result
 

@@ -47,6 +47,10 @@ from dgg_drake.grounding.scene_geometry import (
     spatial_clusters,
 )
 
+HANDIEST_COLUMN = _NUM_RELATIONS + 4
+"""The (NP, PP) pair feature that breaks a tie between objects standing in the relation equally well
+in favour of the one nearest the gripper (paper Table III: "one of the red objects" is the handiest)."""
+
 
 # ------------------------------------------------------------------------------------ pairs
 def pair_features(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext) -> np.ndarray:
@@ -277,7 +281,7 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
         # nearest the gripper: "one of the red objects" means the handiest one (paper Table III).
         good = comparison[None] & (others >= 0.5 * np.maximum(best[:, :, None], 1e-9)) & (others > 0.05)
         nearest = np.where(good, d_grip[None, None, :], np.inf).min(axis=2)  # (V, N)
-        out[:, valid, _NUM_RELATIONS + 4] = ((d_grip[None, :] <= nearest + 1e-9) & (score > 0.05)).T
+        out[:, valid, HANDIEST_COLUMN] = ((d_grip[None, :] <= nearest + 1e-9) & (score > 0.05)).T
         return out
     raise AssertionError(f"no NP pair features for child {child_kind}")
 
