@@ -23,7 +23,7 @@ it (`normalized_text`).
                                                 #   -> "put it on y , but do n't put it on x"
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
     hand_over(tokens, tags)                     # "bring the cup to me" -> "the cup" (as "bring me the cup")
-    plain_manner(tokens)                        # "nice and slowly" -> "slowly"; "a bit more" -> "a bit"
+    plain_manner(tokens)                        # manner.py: "nice and slowly" -> "slowly", "slow down" -> ...
     attach_side(tokens, tags)                   # "block , your side" -> "block on your side"
 
 Set-up sentences ("There's a red block behind the cup.") are setup_sentences.py's.
@@ -35,6 +35,7 @@ from collections.abc import Callable, Sequence
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.manner import _AMOUNTS, SPEED_WORDS, plain_manner  # noqa: F401 (plain_manner: frontend)
 
 NP_START_TAGS = frozenset({"DT", "JJ", "JJS", "ORD", "NN", "NNS", "CD", "PRPS"})
 """Tags a noun phrase may start with."""
@@ -66,8 +67,6 @@ DIRECTION_WORDS = frozenset(
     word for key, words in lexicon.SEEDS.items() if key.startswith("direction=") for word in words
 ) | {"forwards", "backwards", "upwards", "downwards", "further"}
 """Words that name a direction of motion ("up", "left", "higher")."""
-SPEED_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("speed=") for word in words)
-"""Words that name a speed ("slowly", "faster")."""
 NEGATIONS = (("do", "n't"), ("do", "not"), ("never",), ("not",))
 FRAGMENT_STARTS = PLACE_PREPOSITIONS | DIRECTION_WORDS | SPEED_WORDS | {"not", "a", "an", "some", "do", "never", "more"}
 """First words of a sentence `complete_fragment` or `negation_last` may rewrite."""
@@ -557,9 +556,6 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
     return tokens if len(out) == len(parts) else _join(out)
 
 
-_AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
-
-
 DIRECTION_VERBS = {"raise": "up", "lift": "up"}
 """Verbs that say which way a distance goes ("raise it 3 cm": up)."""
 
@@ -579,21 +575,3 @@ def before_distance(said: list[str], after: Sequence[str]) -> list[str]:
     ):
         said.append(DIRECTION_VERBS[said[verb]])
     return said
-
-
-def plain_manner(tokens: list[str]) -> list[str]:
-    """ "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
-    is "a bit")."""
-    if "nice" not in tokens and "more" not in tokens:
-        return tokens
-    out = []
-    for i, word in enumerate(tokens):
-        following = tokens[i + 1 : i + 3]
-        if word == "nice" and following[:1] == ["and"] and following[1:] and following[1] in SPEED_WORDS:
-            continue
-        if word == "and" and tokens[i - 1 : i] == ["nice"] and following[:1] and following[0] in SPEED_WORDS:
-            continue
-        if word == "more" and i and tokens[i - 1] in _AMOUNTS:
-            continue
-        out.append(word)
-    return out

@@ -1,0 +1,59 @@
+"""Front-end rewrites of how a person says the manner of a motion (discourse.py's other rewrites
+say what its pronouns and fragments stand for).
+
+    plain_manner(tokens)   # "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left"
+                           # "speed it up" -> "move faster"; "slow down" -> "move more slowly"
+
+They only rewrite words into the ones the corpus says the same thing with; the learned factors
+read the result.
+"""
+
+from __future__ import annotations
+
+from dgg_drake.grounding import lexicon
+
+SPEED_WORDS = frozenset(word for key, words in lexicon.SEEDS.items() if key.startswith("speed=") for word in words)
+"""Words that name a speed ("slowly", "faster")."""
+_AMOUNTS = frozenset(w for w, tag in lexicon.CLOSED_CLASS_TAGS.items() if tag == "AMT")
+SPEED_PHRASAL_VERBS = {("speed", "up"): "faster", ("hurry", "up"): "faster", ("slow", "down"): "more slowly"}
+"""A phrasal verb that changes the speed, not the place ("slow down" is no move down): its manner."""
+_SPEED_PHRASAL_OBJECTS = frozenset({"it", "things", "that", "this"})
+_CLAUSE_BREAKS = frozenset({",", "and", "then", "but", "just", "please"})
+
+
+def plain_manner(tokens: list[str]) -> list[str]:
+    """ "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
+    is "a bit"); a clause that starts with a speed's phrasal verb ("speed it up", "slow down near
+    the laptop") -> "move faster", "move more slowly near the laptop"."""
+    tokens = _speed_phrasal_verbs(tokens)
+    if "nice" not in tokens and "more" not in tokens:
+        return tokens
+    out = []
+    for i, word in enumerate(tokens):
+        following = tokens[i + 1 : i + 3]
+        if word == "nice" and following[:1] == ["and"] and following[1:] and following[1] in SPEED_WORDS:
+            continue
+        if word == "and" and tokens[i - 1 : i] == ["nice"] and following[:1] and following[0] in SPEED_WORDS:
+            continue
+        if word == "more" and i and tokens[i - 1] in _AMOUNTS:
+            continue
+        out.append(word)
+    return out
+
+
+def _speed_phrasal_verbs(tokens: list[str]) -> list[str]:
+    if not any(w in ("speed", "hurry", "slow") for w in tokens):
+        return tokens
+    out, i = [], 0
+    while i < len(tokens):
+        word = tokens[i]
+        starts_clause = not out or out[-1] in _CLAUSE_BREAKS
+        k = i + 2 if tokens[i + 1 : i + 2] and tokens[i + 1] in _SPEED_PHRASAL_OBJECTS else i + 1
+        manner = SPEED_PHRASAL_VERBS.get((word, tokens[k] if k < len(tokens) else ""))
+        if starts_clause and manner is not None:
+            out += ["move", *manner.split()]
+            i = k + 1
+            continue
+        out.append(word)
+        i += 1
+    return out
