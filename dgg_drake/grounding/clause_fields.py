@@ -115,7 +115,7 @@ def _alternatives(object_node: NodeInference, scene: Scene):
         best_p = float(p[names.index(best_name)])
         ambiguous = alternatives[0][1] >= AMBIGUITY_RATIO * best_p
         if not ambiguous and _describes(object_node):
-            ambiguous = _described_alike(object_node, mm, names.index(best_name), scene)
+            ambiguous = _described_alike(object_node, mm, names.index(best_name))
     return alternatives, ambiguous
 
 
@@ -131,11 +131,13 @@ def _describes(object_node: NodeInference) -> bool:
     return False
 
 
-def _described_alike(object_node: NodeInference, mm: np.ndarray, best: int, scene: Scene) -> bool:
-    """Whether another object fits the phrase's own words as well as the chosen one: the score of
-    the phrase's subtree with its children at their best, without what the rest of the command
-    adds (the verb's liking for the object the gripper is near or the previous command's object,
-    which breaks a tie between equal descriptions but does not make one of them meant)."""
+def _described_alike(object_node: NodeInference, mm: np.ndarray, best: int) -> bool:
+    """Whether another object fits the phrase's own words as well as the chosen one (`best`, an
+    index among its object candidates; `mm` as in _alternatives): the phrase's subtree with its
+    children at their best, without what the rest of the command adds (the verb's liking for the
+    object the gripper is near or the previous command's object) and without its PP's preference
+    for the object nearest the gripper. Those break a tie between equal descriptions; they do not
+    make one of them the one meant."""
     outside = object_node.max_marginal - object_node.message
     inside = mm - outside
     for position, child in enumerate(object_node.children):

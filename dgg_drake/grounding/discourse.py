@@ -23,7 +23,6 @@ it (`normalized_text`).
                                                 #   -> "put it on y , but do n't put it on x"
     correct_previous(tokens, tags, previous)    # "not the bowl , the plate" after "put it in the bowl"
     hand_over(tokens, tags)                     # "bring the cup to me" -> "the cup" (as "bring me the cup")
-    plain_manner(tokens)                        # manner.py: "nice and slowly" -> "slowly", "slow down" -> ...
     attach_side(tokens, tags)                   # "block , your side" -> "block on your side"
 
 Set-up sentences ("There's a red block behind the cup.") are setup_sentences.py's.
@@ -35,7 +34,7 @@ from collections.abc import Callable, Sequence
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.manner import _AMOUNTS, SPEED_WORDS, plain_manner  # noqa: F401 (plain_manner: frontend)
+from dgg_drake.grounding.manner import SPEED_WORDS
 
 NP_START_TAGS = frozenset({"DT", "JJ", "JJS", "ORD", "NN", "NNS", "CD", "PRPS"})
 """Tags a noun phrase may start with."""

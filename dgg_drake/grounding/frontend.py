@@ -56,7 +56,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import chatter, discourse, lexicon, numbers, setup_sentences, spelling
+from dgg_drake.grounding import chatter, discourse, lexicon, manner, numbers, setup_sentences, spelling
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -275,7 +275,7 @@ class FrontEnd:
         them may apply to."""
         if "table" in scene:
             sentence = discourse.complete_put_down(sentence, ())
-        sentence = discourse.plain_manner(sentence)
+        sentence = manner.plain_manner(sentence)
         if (
             not sentence
             or "," not in sentence
