@@ -73,6 +73,8 @@ VERB_SENSE_MARGIN = 0.03
 """An unknown verb's sense must beat the second most similar command by this much (cosine)."""
 OBJECT_COMMANDS = frozenset({"pick_up", "place", "keep", "release"})
 ATTRIBUTE_KINDS = frozenset({"ADJ", "NOUN"})
+DESCRIPTION_KINDS = frozenset({"NOUN", "SEL"})
+"""The phrases of an object's or a landmark's noun phrase that say what it is (understanding.py)."""
 NAMES_A_VALUE = 0.5
 """...and only when the phrase plainly names that other value on its own (p(phi = true) of its own
 best reading at least this): "small" or "surrounded" read as an adjective name no colour."""
@@ -401,6 +403,20 @@ class Grounder(_Understanding):
             key=lambda pair: pair[1],
             default=("", 1.0),
         )
+        described = [object_node] + [
+            n for c in (vp.children if vp is not None else ()) if c.node.kind == "PP" for n in c.children
+        ]
+        weakest_description = min(
+            (
+                (" ".join(d.node.words), d.candidates[d.best].label(), _phrase_probability(d))
+                for n in described
+                if n is not None
+                for d in n.children
+                if d.node.kind in DESCRIPTION_KINDS and d.node.words
+            ),
+            key=lambda triple: triple[2],
+            default=("", "", 1.0),
+        )
         disagreement = max(
             (
                 (
@@ -463,6 +479,7 @@ class Grounder(_Understanding):
             outcome_probability=outcome_probability,
             weakest_phrase=weakest,
             disagreement=disagreement,
+            weakest_description=weakest_description,
             indefinite=indefinite,
         )
 

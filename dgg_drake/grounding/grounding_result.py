@@ -49,6 +49,8 @@ class ClauseResult:
         outcome_probability: p(command, object, landmarks, modifiers as read) under the decoding
             objective's distribution (inference.sum_product), uncalibrated.
         weakest_phrase: (words, p(phi = true)) of the phrase whose best grounding fits worst.
+        weakest_description: (words, grounding, p(phi = true)) of the noun or selector describing
+            the clause's object or landmark whose best grounding fits worst.
         disagreement: (words, their own best reading, by how much it beats the chosen one) of the
             attribute phrase the joint inference overrode most ("purple" read as Colour(purple)
             when the chosen object is red).
@@ -81,6 +83,7 @@ class ClauseResult:
     outcome_probability: float = 0.0
     weakest_phrase: tuple[str, float] = ("", 1.0)
     disagreement: tuple[str, str, float] = ("", "", 0.0)
+    weakest_description: tuple[str, str, float] = ("", "", 1.0)
     indefinite: bool = False
 
     def to_dict(self) -> dict:

@@ -42,11 +42,11 @@ UNDERSTOOD_PROBABILITY = 0.5
 
 
 MIN_DESCRIPTION_PROBABILITY = 0.1
-"""A noun or selector of a grounded clause whose own factor gives its best grounding less than this
-(p(phi = true)) fits nothing the scene offers: "the stapler" with no stapler (read as a block at
-p = 0.08), "the fifth blue block" of four blue blocks (read as the first at p = 0.09). The command
-relying on it is not understood, rather than acted on with the nearest reading."""
-DESCRIPTION_KINDS = frozenset({"NOUN", "SEL"})
+"""A noun or selector describing a grounded clause's object or landmark whose own factor gives its
+best grounding less than this (p(phi = true)) fits nothing the scene offers: "the stapler" with no
+stapler (read as a block at p = 0.08), "the fifth blue block" of four blue blocks (read as the first
+at p = 0.09). The command relying on it is not understood, rather than acted on with the nearest
+reading."""
 
 
 class _Understanding:
@@ -81,7 +81,7 @@ class _Understanding:
             reason = f"'{words}' ({reading}) matches nothing in the scene"
         unfit = _weakest_description(grounded)
         if not reason and unfit is not None:
-            words, best, p = unfit["words"], unfit["grounding"], unfit["probability"]
+            words, best, p = unfit
             reason = f"'{words}' fits nothing in the scene (best: {best}, p = {p:.2f})"
         main_object = clauses[0] if clauses else None
         runner_up = 0.0
@@ -233,16 +233,13 @@ def _clause_roles(
     return kept, tuple(ignored), carried
 
 
-def _weakest_description(clauses) -> dict | None:
-    """The noun or selector phrase of `clauses` whose grounding its own factor believes least, if
-    that is below MIN_DESCRIPTION_PROBABILITY (else None)."""
-    phrases = [
-        p
-        for c in clauses
-        for p in c.phrases
-        if p["kind"] in DESCRIPTION_KINDS and p["words"] and p["probability"] < MIN_DESCRIPTION_PROBABILITY
-    ]
-    return min(phrases, key=lambda p: p["probability"], default=None)
+def _weakest_description(clauses) -> tuple[str, str, float] | None:
+    """The noun or selector describing an object or landmark of `clauses` whose grounding its own
+    factor believes least, if that is below MIN_DESCRIPTION_PROBABILITY (else None). A selector
+    nested deeper ("the row closest to the plate" of "in the row ...") is not one: rows have no
+    reading of "closest to the plate" to fit."""
+    weakest = min((c.weakest_description for c in clauses), key=lambda t: t[2], default=("", "", 1.0))
+    return weakest if weakest[2] < MIN_DESCRIPTION_PROBABILITY else None
 
 
 def _says_only_how(clause: ClauseResult) -> bool:
