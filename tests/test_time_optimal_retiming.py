@@ -14,7 +14,8 @@ TARGET = np.array([0.80, 0.15, 0.80])
 def plans(planning_world, ready_arm):
     world = planning_world()
     H = CostParameters(position_weight=1.0, target_position=TARGET)
-    fast = MotionPlanner(world).plan(world, H, ready_arm, np.zeros(7))
+    # The same path both ways: optimised over the whole nominal duration (path_duration_factor 1).
+    fast = MotionPlanner(world, PlannerOptions(path_duration_factor=1.0)).plan(world, H, ready_arm, np.zeros(7))
     fixed = MotionPlanner(world, PlannerOptions(time_optimal=False)).plan(world, H, ready_arm, np.zeros(7))
     return fast, fixed
 

@@ -74,10 +74,8 @@ KINDS = (
 """Episode kinds, drawn with equal probability."""
 
 SECOND_COMMAND_TIMES = {"ready": (0.8, 1.4), "tucked": (1.5, 2.5)}
-"""When a negation or a correction of the first command is said, by start arm pose [s]: while the
-arm moves. From the ready pose a pick or a place is done ~2 s in (planning latency 0.3 s; with the
-time-optimal retiming, seed 2026's episode 84 grasped at 2.12 s, before its "don't pick up that one"
-at 2.14 s, and episode 42 released at 1.76 s), from tucked the unfold comes first."""
+"""When a negation or a correction is said, by start arm pose [s]: while the arm moves (from the ready
+pose seed 2026's episode 84 grasped at 2.12 s, before its "don't pick up that one" at 2.14 s)."""
 STOP_TIMES = {"ready": (0.8, 1.3), "tucked": (2.0, 3.0)}
 """When a "stop" episode says "stop", by start arm pose [s] (as SECOND_COMMAND_TIMES)."""
 MOVE_CM = (10, 15, 20)  # the distances of "move left 15 cm" [cm]
