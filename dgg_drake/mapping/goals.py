@@ -25,9 +25,19 @@ SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
 # The arm reaches a table-top point comfortably when it is this far (horizontally) from the
 # shoulder_lift joint; the numbers bracket the Fetch's reach with a top-down gripper.
 REACH_MIN, REACH_MAX = 0.35, 0.82
-# shoulder_lift_joint's origin in base_link at torso_lift = 0 (sum of the torso, shoulder_pan and
-# shoulder_lift joint origins in models/fetch/KINEMATICS.md) [m].
-p_BShoulder_at_zero_lift = np.array([-0.086875 + 0.119525 + 0.117, 0.0, 0.37743 + 0.34858 + 0.06])
+# shoulder_pan_joint's and shoulder_lift_joint's origins in base_link at torso_lift = 0 (sums of the
+# torso, shoulder_pan and shoulder_lift joint origins in models/fetch/KINEMATICS.md) [m]; the pan
+# turns the lift's origin SHOULDER_PAN_TO_LIFT (horizontal, vertical) out from its axis.
+p_BShoulderPan_at_zero_lift = np.array([-0.086875 + 0.119525, 0.0, 0.37743 + 0.34858])
+SHOULDER_PAN_TO_LIFT = np.array([0.117, 0.06])
+p_BShoulder_at_zero_lift = p_BShoulderPan_at_zero_lift + [SHOULDER_PAN_TO_LIFT[0], 0.0, SHOULDER_PAN_TO_LIFT[1]]
+# A top-down hand: gripper_link's origin WRIST_TO_GRIPPER below wrist_flex_joint, at most
+# SHOULDER_TO_WRIST (the straight arm) from shoulder_lift_joint (the joint origins) [m].
+SHOULDER_TO_WRIST = 0.219 + 0.133 + 0.197 + 0.1245
+WRIST_TO_GRIPPER = 0.1385 + 0.16645
+TOP_DOWN_REACH_MARGIN = 0.02
+"""A grasp point within this [m] of the top-down hand's reach counts as beyond it (lean_direction): the
+planner's hand leans a few degrees before the arm is straight."""
 PREFERRED_REACH = 0.55  # placing prefers spots this far in front of the shoulder [m] ...
 ROOM_BONUS = 0.5  # ... and with room around them: each metre of clearance (up to ROOM_CAP) is
 ROOM_CAP = 0.2  # worth this many metres of distance from the preferred point
@@ -73,7 +83,12 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
     """Top-down gripper orientation (quaternion w, x, y, z) whose fingers close across one pair of
     `obj`'s vertical faces: of the four yaws, one whose fingers have FINGER_ROOM from the other
     objects of `world` (finger_room; all count as roomy without a world), the nearest to the
-    gripper's current yaw among them (among all four when none has room)."""
+    gripper's current yaw among them (among all four when none has room). Beyond the top-down
+    hand's reach (lean_direction), where the hand must lean back towards the robot, the yaws whose
+    closing axis lies most nearly across the direction of that lean come first, so that the hand
+    leans along its finger pads and both fingertips stay level (closing along the lean, the lower
+    finger came down on the block's top edge and tipped it: pick_orange_closest_to_me with objects
+    as bodies)."""
     R_WO = obj.X_WO.rotation().matrix()
     yaw_object = float(np.arctan2(R_WO[1, 0], R_WO[0, 0]))
     y_now = np.asarray(R_WG_now)[:, 1]
@@ -83,6 +98,10 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
     # The four quarter turns, nearest to the current yaw first (ties: the lower turn first).
     turns = sorted(range(nearest - 2, nearest + 2), key=lambda k: (abs(yaw_object + k * quarter - yaw_now), k))
     yaws = [yaw_object + quarter * k for k in turns]
+    lean = None if world is None else lean_direction(grasp_position(obj), world)
+    if lean is not None:
+        # Stable: among closing axes equally across the lean (opposite yaws), the nearest first.
+        yaws.sort(key=lambda yaw: round(abs(np.cos(yaw) * lean[0] + np.sin(yaw) * lean[1]), 6))
     if world is not None:
         roomy = [yaw for yaw in yaws if finger_room(obj, yaw, world)]
         yaws = roomy or yaws
@@ -93,6 +112,26 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
     R = np.column_stack([x_G, y_G, np.cross(x_G, y_G)])
     q = RotationMatrix(R).ToQuaternion()
     return np.array([q.w(), q.x(), q.y(), q.z()])
+
+
+def lean_direction(p: np.ndarray, world: World) -> np.ndarray | None:
+    """The horizontal unit direction (x, y) in W from the shoulder pan's axis to the point p if a
+    top-down hand with gripper_link's origin at p is beyond the arm's reach (within
+    TOP_DOWN_REACH_MARGIN of it counts): the hand then has to lean, its palm tipped back towards the
+    shoulder in the vertical plane along this direction. None if it can come top-down.
+
+    The bound is the straight arm's: wrist_flex_joint (WRIST_TO_GRIPPER above p) at most
+    SHOULDER_TO_WRIST from shoulder_lift_joint, which the pan turns towards p. Measured with IK
+    (no obstacles, torso lift 0.2 m, p 0.75-0.85 m high): the least lean of the hand is 0 up to this
+    bound and grows ~2 deg per cm beyond it (18 deg at pick_orange_closest_to_me's orange_1)."""
+    p_WPan = world.robot.X_WB.multiply(p_BShoulderPan_at_zero_lift + [0.0, 0.0, world.robot.torso_lift])
+    radial = np.asarray(p[:2], dtype=float) - p_WPan[:2]
+    distance = float(np.linalg.norm(radial))
+    if distance < 1e-9:
+        return None
+    wrist_above_shoulder = p[2] + WRIST_TO_GRIPPER - (p_WPan[2] + SHOULDER_PAN_TO_LIFT[1])
+    arm = np.hypot(distance - SHOULDER_PAN_TO_LIFT[0], wrist_above_shoulder)
+    return radial / distance if arm > SHOULDER_TO_WRIST - TOP_DOWN_REACH_MARGIN else None
 
 
 def finger_room(obj: WorldObject, yaw: float, world: World) -> bool:
