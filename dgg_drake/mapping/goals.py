@@ -117,21 +117,36 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
 def lean_direction(p: np.ndarray, world: World) -> np.ndarray | None:
     """The horizontal unit direction (x, y) in W from the shoulder pan's axis to the point p if a
     top-down hand with gripper_link's origin at p is beyond the arm's reach (within
-    TOP_DOWN_REACH_MARGIN of it counts): the hand then has to lean, its palm tipped back towards the
-    shoulder in the vertical plane along this direction. None if it can come top-down.
-
-    The bound is the straight arm's: wrist_flex_joint (WRIST_TO_GRIPPER above p) at most
-    SHOULDER_TO_WRIST from shoulder_lift_joint, which the pan turns towards p. Measured with IK
-    (no obstacles, torso lift 0.2 m, p 0.75-0.85 m high): the least lean of the hand is 0 up to this
-    bound and grows ~2 deg per cm beyond it (18 deg at pick_orange_closest_to_me's orange_1)."""
-    p_WPan = world.robot.X_WB.multiply(p_BShoulderPan_at_zero_lift + [0.0, 0.0, world.robot.torso_lift])
-    radial = np.asarray(p[:2], dtype=float) - p_WPan[:2]
-    distance = float(np.linalg.norm(radial))
-    if distance < 1e-9:
+    TOP_DOWN_REACH_MARGIN of it counts: top_down_reach_excess): the hand then has to lean, its palm
+    tipped back towards the shoulder in the vertical plane along this direction. None if it can
+    come top-down."""
+    excess, radial = _top_down_reach(np.asarray(p, dtype=float)[None], world)
+    distance = float(np.linalg.norm(radial[0]))
+    if distance < 1e-9 or excess[0] <= -TOP_DOWN_REACH_MARGIN:
         return None
-    wrist_above_shoulder = p[2] + WRIST_TO_GRIPPER - (p_WPan[2] + SHOULDER_PAN_TO_LIFT[1])
-    arm = np.hypot(distance - SHOULDER_PAN_TO_LIFT[0], wrist_above_shoulder)
-    return radial / distance if arm > SHOULDER_TO_WRIST - TOP_DOWN_REACH_MARGIN else None
+    return radial[0] / distance
+
+
+def top_down_reach_excess(points: np.ndarray, world: World) -> np.ndarray:
+    """(n,) how far [m] beyond the reach of a top-down hand gripper_link's origin at each of
+    `points` (n, 3) would be (negative: within it).
+
+    The bound is the straight arm's: wrist_flex_joint (WRIST_TO_GRIPPER above the point) at most
+    SHOULDER_TO_WRIST from shoulder_lift_joint, which the pan turns towards the point. Measured with
+    IK (no obstacles, torso lift 0.2 m, points 0.75-0.85 m high): the least lean of the hand is 0 up
+    to this bound and grows ~2 deg per cm beyond it (18 deg at pick_orange_closest_to_me's orange_1,
+    21.5 deg at the spot where Fig. 1's second place released the can)."""
+    return _top_down_reach(np.asarray(points, dtype=float).reshape(-1, 3), world)[0]
+
+
+def _top_down_reach(points: np.ndarray, world: World) -> tuple[np.ndarray, np.ndarray]:
+    """(n,) top_down_reach_excess of `points` (n, 3), and (n, 2) their horizontal offsets from the
+    shoulder pan's axis [m]."""
+    p_WPan = world.robot.X_WB.multiply(p_BShoulderPan_at_zero_lift + [0.0, 0.0, world.robot.torso_lift])
+    radial = points[:, :2] - p_WPan[:2]
+    wrist_above_shoulder = points[:, 2] + WRIST_TO_GRIPPER - (p_WPan[2] + SHOULDER_PAN_TO_LIFT[1])
+    arm = np.hypot(np.linalg.norm(radial, axis=1) - SHOULDER_PAN_TO_LIFT[0], wrist_above_shoulder)
+    return arm - SHOULDER_TO_WRIST, radial
 
 
 def finger_room(obj: WorldObject, yaw: float, world: World) -> bool:
@@ -317,6 +332,10 @@ def free_spot(
 ) -> np.ndarray:
     """A free, reachable point on `support`'s top face for `placed`'s centre [m].
 
+    Reachable: REACH_MIN to REACH_MAX in front of the shoulder, with the hand that holds `placed`
+    (gripper_goal_for) within the reach of a top-down hand there (top_down_reach_excess), so the
+    object is released upright (beyond, the hand and what it holds lean: Fig. 1's second place
+    released the can 27 deg over at x = 0.9 m, where the least lean is 21.5 deg).
     Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for
     the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from
     every repulsion source, spot to avoid (one whose plan failed) and kept-away object.
@@ -348,6 +367,9 @@ def free_spot(
     horizontal = np.linalg.norm(to_shoulder[:, :2], axis=1)
     forward = to_shoulder @ world.robot.X_WB.rotation().matrix()[:, 0]
     free = (REACH_MIN <= horizontal) & (horizontal <= REACH_MAX) & (forward > 0.2)
+    # ... and the hand that releases it there can point down: beyond, the held object leans with it.
+    hand = points + gripper_goal_for(placed, np.zeros(3), world)
+    free &= top_down_reach_excess(hand, world) <= -TOP_DOWN_REACH_MARGIN
     clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
     for o in others:
         if o.top_z > support.top_z - 0.01:
