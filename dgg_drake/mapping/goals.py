@@ -369,7 +369,7 @@ def free_spot(
     free = (REACH_MIN <= horizontal) & (horizontal <= REACH_MAX) & (forward > 0.2)
     # ... and the hand that releases it there can point down: beyond, the held object leans with it.
     hand = points + gripper_goal_for(placed, np.zeros(3), world)
-    free &= top_down_reach_excess(hand, world) <= -TOP_DOWN_REACH_MARGIN
+    free &= top_down_reach_excess(hand, world) <= 0.0
     clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
     for o in others:
         if o.top_z > support.top_z - 0.01:
