@@ -104,8 +104,12 @@ def test_the_grid_spans_the_supports_own_length_and_width_to_both_edges():
     assert SPOT_GRID == 0.025
     near = _box("board", [0.32, 0.52, 0.02], [0.55, -0.3, 0.73], "board")  # the preferred point is past its far corner
     np.testing.assert_allclose(_spot_xy(near, BLOCK, _world(near, BLOCK)), [0.65, -0.1], atol=1e-9)
-    far = _box("board", [0.32, 0.52, 0.02], [0.95, 0.0, 0.73], "board")  # ... in front of its near edge
-    np.testing.assert_allclose(_spot_xy(far, BLOCK, _world(far, BLOCK)), [0.85, 0.0], atol=1e-9)
+    far = _box("board", [0.32, 0.52, 0.02], [0.83, 0.0, 0.73], "board")  # ... in front of its near edge
+    np.testing.assert_allclose(_spot_xy(far, BLOCK, _world(far, BLOCK)), [0.73, 0.0], atol=1e-9)
+    # 12 cm further out all of it is beyond a top-down hand's reach (torso_lift 0): no spot at all.
+    farther = _box("board", [0.32, 0.52, 0.02], [0.95, 0.0, 0.73], "board")
+    with pytest.raises(MappingError, match="no free spot on 'board' for 'block' within reach"):
+        _spot_xy(farther, BLOCK, _world(farther, BLOCK))
 
 
 def _grid(size, centre_xy, placed_radius):
@@ -204,10 +208,15 @@ def test_a_tilted_supports_spots_lie_over_its_face():
     np.testing.assert_allclose(_spot_xy(board, CUBE, _world(board, CUBE)), expected, atol=1e-12)
 
 
-def test_a_spot_on_the_floor_is_in_reach_by_its_horizontal_distance():
+def test_a_spot_on_the_floor_is_in_reach_by_its_horizontal_distance_but_not_of_a_top_down_hand():
     # The strip's column on the floor (its top at 2 cm): the preferred point's spots are 0.55 m ahead
-    # of the shoulder and 0.74 m below it, 0.92 m away in 3-D, in reach horizontally.
+    # of the shoulder and 0.74 m below it, 0.92 m away in 3-D, in reach horizontally; but a hand
+    # pointing down cannot get there (its wrist 0.3 m above the hand, 0.70 m from the shoulder).
     mat = _box("mat", [0.13, 0.345, 0.02], [PREFERRED_X + 0.005, 0.0, 0.01], "board")
+    with pytest.raises(MappingError, match="no free spot on 'mat' for 'block' within reach"):
+        _spot_xy(mat, BLOCK, _world(mat, BLOCK))
+    # On the table's top (0.73 m) the same spot is the one found.
+    mat = _box("mat", [0.13, 0.345, 0.02], [PREFERRED_X + 0.005, 0.0, 0.73], "board")
     np.testing.assert_allclose(_spot_xy(mat, BLOCK, _world(mat, BLOCK)), [PREFERRED_X, -0.0125], atol=1e-12)
 
 

@@ -114,7 +114,8 @@ def test_a_queued_task_that_is_not_a_place_starts_as_it_is(make_world):
 def test_a_queued_place_starts_from_the_grasp_just_made_off_centre(make_world):
     # The hand arrived 1.5 cm off the grasp point (within ARRIVAL_DISTANCE): the cube hangs from where
     # the hand is, not from its grasp point, so the place goal carries the real offset.
-    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.8, -0.1))])
+    # The book within a top-down hand's reach of the tests' robot (torso_lift 0; at x = 0.8 it is not).
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.7, -0.1))])
     state = apply_instructions(
         TaskState.initial(world), [Instruction("place", object="cube", reference="book", relation="on")], world
     )
