@@ -663,7 +663,8 @@ def test_restricting_a_node_keeps_its_chosen_candidates_whole(grounder, make_wor
 
 
 def test_a_pick_with_a_queued_place_starts_the_place_on_its_support_at_the_grasp(make_world):
-    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.8, -0.1))], holding=None)
+    # The book within a top-down hand's reach of the tests' robot (torso_lift 0; at x = 0.8 it is not).
+    world = make_world([("cube", "cube", "blue", (0.6, 0.3)), ("book", "book", "brown", (0.7, -0.1))], holding=None)
     state = apply_instructions(
         TaskState.initial(world), [Instruction("place", object="cube", reference="book", relation="on")], world
     )
