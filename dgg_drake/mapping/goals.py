@@ -25,9 +25,19 @@ SPOT_GRID = 0.025  # spacing of candidate spots on a support [m]
 # The arm reaches a table-top point comfortably when it is this far (horizontally) from the
 # shoulder_lift joint; the numbers bracket the Fetch's reach with a top-down gripper.
 REACH_MIN, REACH_MAX = 0.35, 0.82
-# shoulder_lift_joint's origin in base_link at torso_lift = 0 (sum of the torso, shoulder_pan and
-# shoulder_lift joint origins in models/fetch/KINEMATICS.md) [m].
-p_BShoulder_at_zero_lift = np.array([-0.086875 + 0.119525 + 0.117, 0.0, 0.37743 + 0.34858 + 0.06])
+# shoulder_pan_joint's and shoulder_lift_joint's origins in base_link at torso_lift = 0 (sums of the
+# torso, shoulder_pan and shoulder_lift joint origins in models/fetch/KINEMATICS.md) [m]; the pan
+# turns the lift's origin SHOULDER_PAN_TO_LIFT (horizontal, vertical) out from its axis.
+p_BShoulderPan_at_zero_lift = np.array([-0.086875 + 0.119525, 0.0, 0.37743 + 0.34858])
+SHOULDER_PAN_TO_LIFT = np.array([0.117, 0.06])
+p_BShoulder_at_zero_lift = p_BShoulderPan_at_zero_lift + [SHOULDER_PAN_TO_LIFT[0], 0.0, SHOULDER_PAN_TO_LIFT[1]]
+# A top-down hand: gripper_link's origin WRIST_TO_GRIPPER below wrist_flex_joint, at most
+# SHOULDER_TO_WRIST (the straight arm) from shoulder_lift_joint (the joint origins) [m].
+SHOULDER_TO_WRIST = 0.219 + 0.133 + 0.197 + 0.1245
+WRIST_TO_GRIPPER = 0.1385 + 0.16645
+TOP_DOWN_REACH_MARGIN = 0.02
+"""A grasp point within this [m] of the top-down hand's reach counts as beyond it (lean_direction): the
+planner's hand leans a few degrees before the arm is straight."""
 PREFERRED_REACH = 0.55  # placing prefers spots this far in front of the shoulder [m] ...
 ROOM_BONUS = 0.5  # ... and with room around them: each metre of clearance (up to ROOM_CAP) is
 ROOM_CAP = 0.2  # worth this many metres of distance from the preferred point
@@ -80,7 +90,12 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
     """Top-down gripper orientation (quaternion w, x, y, z) whose fingers close across one pair of
     `obj`'s vertical faces: of the four yaws, one whose fingers have FINGER_ROOM from the other
     objects of `world` (finger_room; all count as roomy without a world), the nearest to the
-    gripper's current yaw among them (among all four when none has room)."""
+    gripper's current yaw among them (among all four when none has room). Beyond the top-down
+    hand's reach (lean_direction), where the hand must lean back towards the robot, the yaws whose
+    closing axis lies most nearly across the direction of that lean come first, so that the hand
+    leans along its finger pads and both fingertips stay level (closing along the lean, the lower
+    finger came down on the block's top edge and tipped it: pick_orange_closest_to_me with objects
+    as bodies)."""
     R_WO = obj.X_WO.rotation().matrix()
     yaw_object = float(np.arctan2(R_WO[1, 0], R_WO[0, 0]))
     y_now = np.asarray(R_WG_now)[:, 1]
@@ -90,6 +105,10 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
     # The four quarter turns, nearest to the current yaw first (ties: the lower turn first).
     turns = sorted(range(nearest - 2, nearest + 2), key=lambda k: (abs(yaw_object + k * quarter - yaw_now), k))
     yaws = [yaw_object + quarter * k for k in turns]
+    lean = None if world is None else lean_direction(grasp_position(obj), world)
+    if lean is not None:
+        # Stable: among closing axes equally across the lean (opposite yaws), the nearest first.
+        yaws.sort(key=lambda yaw: round(abs(np.cos(yaw) * lean[0] + np.sin(yaw) * lean[1]), 6))
     if world is not None:
         roomy = [yaw for yaw in yaws if finger_room(obj, yaw, world)]
         yaws = roomy or yaws
@@ -100,6 +119,41 @@ def grasp_orientation(obj: WorldObject, R_WG_now, world: World | None = None) ->
     R = np.column_stack([x_G, y_G, np.cross(x_G, y_G)])
     q = RotationMatrix(R).ToQuaternion()
     return np.array([q.w(), q.x(), q.y(), q.z()])
+
+
+def lean_direction(p: np.ndarray, world: World) -> np.ndarray | None:
+    """The horizontal unit direction (x, y) in W from the shoulder pan's axis to the point p if a
+    top-down hand with gripper_link's origin at p is beyond the arm's reach (within
+    TOP_DOWN_REACH_MARGIN of it counts: top_down_reach_excess): the hand then has to lean, its palm
+    tipped back towards the shoulder in the vertical plane along this direction. None if it can
+    come top-down."""
+    excess, radial = _top_down_reach(np.asarray(p, dtype=float)[None], world)
+    distance = float(np.linalg.norm(radial[0]))
+    if distance < 1e-9 or excess[0] <= -TOP_DOWN_REACH_MARGIN:
+        return None
+    return radial[0] / distance
+
+
+def top_down_reach_excess(points: np.ndarray, world: World) -> np.ndarray:
+    """(n,) how far [m] beyond the reach of a top-down hand gripper_link's origin at each of
+    `points` (n, 3) would be (negative: within it).
+
+    The bound is the straight arm's: wrist_flex_joint (WRIST_TO_GRIPPER above the point) at most
+    SHOULDER_TO_WRIST from shoulder_lift_joint, which the pan turns towards the point. Measured with
+    IK (no obstacles, torso lift 0.2 m, points 0.75-0.85 m high): the least lean of the hand is 0 up
+    to this bound and grows ~2 deg per cm beyond it (18 deg at pick_orange_closest_to_me's orange_1,
+    21.5 deg at the spot where Fig. 1's second place released the can)."""
+    return _top_down_reach(np.asarray(points, dtype=float).reshape(-1, 3), world)[0]
+
+
+def _top_down_reach(points: np.ndarray, world: World) -> tuple[np.ndarray, np.ndarray]:
+    """(n,) top_down_reach_excess of `points` (n, 3), and (n, 2) their horizontal offsets from the
+    shoulder pan's axis [m]."""
+    p_WPan = world.robot.X_WB.multiply(p_BShoulderPan_at_zero_lift + [0.0, 0.0, world.robot.torso_lift])
+    radial = points[:, :2] - p_WPan[:2]
+    wrist_above_shoulder = points[:, 2] + WRIST_TO_GRIPPER - (p_WPan[2] + SHOULDER_PAN_TO_LIFT[1])
+    arm = np.hypot(np.linalg.norm(radial, axis=1) - SHOULDER_PAN_TO_LIFT[0], wrist_above_shoulder)
+    return arm - SHOULDER_TO_WRIST, radial
 
 
 def finger_room(obj: WorldObject, yaw: float, world: World) -> bool:
@@ -285,6 +339,10 @@ def free_spot(
 ) -> np.ndarray:
     """A free, reachable point on `support`'s top face for `placed`'s centre [m].
 
+    Reachable: REACH_MIN to REACH_MAX in front of the shoulder, with the hand that holds `placed`
+    (gripper_goal_for) within the reach of a top-down hand there (top_down_reach_excess), so the
+    object is released upright (beyond, the hand and what it holds lean: Fig. 1's second place
+    released the can 27 deg over at x = 0.9 m, where the least lean is 21.5 deg).
     Free: the placed object's footprint (plus FOOTPRINT_MARGIN, and at least HAND_CLEARANCE for
     the fingers) overlaps no other object standing on the support, and keeps REPULSION_KEEP_OUT from
     every repulsion source, spot to avoid (one whose plan failed) and kept-away object.
@@ -316,6 +374,9 @@ def free_spot(
     horizontal = np.linalg.norm(to_shoulder[:, :2], axis=1)
     forward = to_shoulder @ world.robot.X_WB.rotation().matrix()[:, 0]
     free = (REACH_MIN <= horizontal) & (horizontal <= REACH_MAX) & (forward > 0.2)
+    # ... and the hand that releases it there can point down: beyond, the held object leans with it.
+    hand = points + gripper_goal_for(placed, np.zeros(3), world)
+    free &= top_down_reach_excess(hand, world) <= 0.0
     clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
     for o in others:
         if o.top_z > support.top_z - 0.01:
