@@ -1,6 +1,6 @@
 # The paper's Fig. 1: "move the can on the table", then "stop" while the can is on its way (the
-# arm carries it about 35 cm, from its grasp at 2.2 s: "stop" at 2.7 s halts it 10 cm short of the
-# spot), then "don't put it there": the can goes elsewhere.
+# arm carries it about 35 cm, from about 2.9 s to 4.6 s: "stop" at 3.15 s halts it near 3.6 s,
+# 10 cm short of the spot), then "don't put it there": the can goes elsewhere.
 name: move_can_stop_dont_put_there
 random_seed: 0
 duration: 12.0
@@ -18,8 +18,8 @@ objects:
   - {name: book, category: book, color: blue, size: [0.22, 0.3, 0.03], pose: {xyz: [0.72, 0.1, 0.735]}}
 language:
   - {time: 0.0, text: "move the can on the table"}
-  - {time: 2.7, text: "stop"}
-  - {time: 4.35, text: "don't put it there"}
+  - {time: 3.15, text: "stop"}
+  - {time: 4.8, text: "don't put it there"}
 expect:
   place: {object: can, on: table}
   collision_free: true

@@ -6,12 +6,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from dgg_drake import paths
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.mapping import Instruction, TaskState, apply_instructions
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
-from dgg_drake.scenario import LoadScenario
-from dgg_drake.world import World
 
 TARGET = np.array([0.90, 0.00, 0.92])  # gripper_link target [m], behind the obstacle box
 
@@ -33,12 +29,18 @@ def test_a_path_duration_factor_outside_0_1_is_refused(factor):
         PlannerOptions(path_duration_factor=factor)
 
 
-def test_a_pick_the_shortened_path_cannot_make_is_planned_over_the_whole_duration():
-    # From move_can_dont_put_on_book's start the shortened pick swings the upper arm into the head
-    # (measured: three failed plans in a row); over the whole nominal duration it goes round.
-    world = World.from_scenario(LoadScenario(filename=paths.SCENARIOS_DIR / "move_can_dont_put_on_book.yaml"))
-    state = apply_instructions(TaskState.initial(world), [Instruction("pick", object="can")], world)
-    obstacles = world.as_obstacle_boxes(None)
-    result = MotionPlanner(obstacles, PlannerOptions()).plan(obstacles, state.parameters, np.array(world.robot.q))
-    assert result.success, result.message
-    assert result.terminal_position_error <= 0.01
+def test_a_shortened_plan_that_fails_is_made_again_over_the_whole_duration(planning_world, ready_arm, monkeypatch):
+    world = planning_world()
+    H = CostParameters(collision_weight=1.0, position_weight=1.0, target_position=TARGET)
+    real, shortened = MotionPlanner._plan_direct, []
+
+    def failing_when_shortened(self, *args):
+        result = real(self, *args)
+        shortened.append(args[-1])
+        return dataclasses.replace(result, success=False, message="made to fail") if args[-1] else result
+
+    monkeypatch.setattr(MotionPlanner, "_plan_direct", failing_when_shortened)
+    result = MotionPlanner(world, PlannerOptions()).plan_direct(world, H, ready_arm, np.zeros(7), None, None)
+    assert shortened == [True, False] and result.success
+    full = MotionPlanner(world, PlannerOptions(path_duration_factor=1.0))
+    assert result.duration == pytest.approx(full.plan_direct(world, H, ready_arm, np.zeros(7), None, None).duration)

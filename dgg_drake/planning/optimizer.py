@@ -51,7 +51,7 @@ from dgg_drake.planning import goal_ik, seeds
 from dgg_drake.planning.checks import check_solution, held_tilts_deg
 from dgg_drake.planning.durations import nominal_duration, slowed_for_speed_limit
 from dgg_drake.planning.keep_away import kept_away_objects, with_kept_away_padded
-from dgg_drake.planning.model import PlanningContext, PlanningModel
+from dgg_drake.planning.model import PlanningContext, PlanningModel, SceneConfiguration
 from dgg_drake.planning.options import (  # noqa: F401  (re-exported: SOLVERS, START_NAMES)
     SOLVERS,
     START_NAMES,
@@ -225,20 +225,22 @@ class MotionPlanner:
         options.starts, with no collision re-solve rounds. A plan over the shortened duration
         (`_shortens`) that fails is made again over the whole nominal duration."""
         result = self._plan_direct(world, H, q0, v0, holding, warm_start, goal_configuration, quick, True)
-        if result.success or not self._shortens(H, q0, v0, holding):
+        if result.success or not self._shortens(H, q0, v0, holding, result.scene):
             return result
         full = self._plan_direct(world, H, q0, v0, holding, warm_start, goal_configuration, quick, False)
         return replace(full, solve_time=full.solve_time + result.solve_time)
 
-    def _shortens(self, H, q0, v0, holding) -> bool:
+    def _shortens(self, H, q0, v0, holding, scene: SceneConfiguration) -> bool:
         """Whether a plan from (q0, v0) is optimised over options.path_duration_factor x its
-        nominal duration: from rest, with an empty hand, the arm not folded (docs/design.md, "the
-        optimiser's duration shapes the path": from a folded arm the unfold needed re-solve rounds;
-        a held cube's first plan, "slowly", failed from the ready pose)."""
+        nominal duration: from rest, with an empty hand, not to a grasp, the arm not folded
+        (docs/design.md, "the optimiser's duration shapes the path": from a folded arm the unfold
+        needed re-solve rounds; a held cube's first plan, "slowly", failed from the ready pose; a
+        pick in clutter came down onto a neighbour with objects as bodies)."""
         return (
             self.options.time_optimal
             and self.options.path_duration_factor < 1.0
             and holding is None
+            and not scene.grasp_targets
             and float(np.max(np.abs(v0))) < 1e-3
             and not goal_ik.is_folded(self.contexts, q0)
         )
@@ -324,7 +326,7 @@ class MotionPlanner:
             goal = np.array(goal_configuration, dtype=float)
             problem = replace(problem, goal=goal, fixed_goal=True)
         duration = nominal_duration(self.contexts, q0, goal, H, target, v0)
-        if shorten and self._shortens(H, q0, v0, holding):
+        if shorten and self._shortens(H, q0, v0, holding, scene):
             # Only the path's shape comes from T here (it is retimed to the limits afterwards).
             duration *= self.options.path_duration_factor
         knot_times = np.linspace(0.0, duration, self.options.num_segments + 1)
