@@ -60,7 +60,7 @@ def RunScenario(
     grounder=None,
     planning_latency: float | None = None,
     realtime: bool = False,
-    physics: bool = False,
+    physics: bool = True,
 ) -> SimulationRun:
     """Simulates `scenario` and reports on it.
 
@@ -72,7 +72,8 @@ def RunScenario(
         grounder: The grounding model (dgg_drake.grounding.dgg.Grounder); the shipped one if None.
         planning_latency: Fixed time from a plan request to its effect [s]; None: measured.
         realtime: Simulate no faster than real time (for a live Meshcat).
-        physics: The objects are bodies of the plant, grasps weld constraints (DiagramConfig.physics).
+        physics: The objects are bodies of the plant, grasps weld constraints (DiagramConfig.physics;
+            the default). False: kinematic objects.
 
     Returns:
         The SimulationRun; its report has the fields listed in `make_report`.

@@ -266,6 +266,6 @@ def test_the_replay_draws_the_block_in_the_bowl_at_the_end(bowl_run):
         open_replay(driver, html, 19.9)
         end = driver.execute_script(drawn)
     np.testing.assert_allclose(start["red_block"], [0.65, -0.2, 0.745], atol=1e-3)  # on the table
-    np.testing.assert_allclose(end["bowl"], [0.72, 0.2, 0.76], atol=1e-6)
+    np.testing.assert_allclose(end["bowl"], [0.72, 0.2, 0.76], atol=2e-4)  # with physics it settles 71 um
     np.testing.assert_allclose(end["red_block"][:2], end["bowl"][:2], atol=0.01)  # drawn in the bowl ...
     assert end["red_block"][2] == pytest.approx(0.72 + CONTAINER_WALL + 0.025, abs=0.002)  # ... on its floor

@@ -22,9 +22,12 @@ understood as, what became of it) and a table of the scenario's checks (on stdou
 the JSON report goes to stdout). --check exits with status 1 when a check failed or was not
 tested; --quiet prints nothing but errors; --meshcat serves a live Meshcat (its URL is printed)
 and simulates at real-time rate.
+The scene's objects are bodies of the plant (grasps are weld constraints, a released object falls,
+a bumped one moves); --kinematic simulates them kinematically instead, as before.
 The report is JSON: scenario, success, events, collisions, min_clearance_m, final_ee_position,
-sim_time_s, wall_time_s. The replay is one self-contained HTML file (no network needed): open it
-in a browser and press play in the Animation controls.
+sim_time_s, wall_time_s, and with physics objects, disturbed and grasps. The replay is one
+self-contained HTML file (no network needed): open it in a browser and press play in the Animation
+controls.
 """
 
 
@@ -82,12 +85,20 @@ def _add_simulate(subparsers) -> None:
     )
     _add_planning_latency(parser)
     _add_scenario_layers(parser)
-    parser.add_argument(
+    modes = parser.add_mutually_exclusive_group()
+    modes.add_argument(
         "--physics",
         action=argparse.BooleanOptionalAction,
-        default=False,
-        help="the objects are bodies of the plant and grasps weld constraints (--no-physics: "
-        "kinematic objects); default: %(default)s",
+        default=True,
+        help="the objects are bodies of the plant and grasps weld constraints (the default; "
+        "--no-physics is --kinematic)",
+    )
+    modes.add_argument(
+        "--kinematic",
+        dest="physics",
+        action="store_false",
+        help="kinematic objects instead: a held object follows the hand, a released one is set upright on "
+        "the support below it, and nothing the arm touches moves",
     )
     _add_story_options(parser)
     parser.set_defaults(run=_run_simulate)
