@@ -12,9 +12,10 @@ from dgg_drake.benchmark.summary import failure_mode, summarise, wilson_interval
 from dgg_drake.benchmark.tabletop import GRASPABLE, Table, TableObject, called_alike, scene_object
 from dgg_drake.benchmark.tasks import grounding_mismatch
 from dgg_drake.mapping import MAX_GRASP_WIDTH
+from dgg_drake.mapping.goals import grasp_position, top_down_reach_excess
 from dgg_drake.scenario import Expectation, LoadScenario, Pose, ScenarioError, box_overlap_depth
 from dgg_drake.simulation import RunScenario
-from dgg_drake.world import pose_from_xyz_rpy_deg
+from dgg_drake.world import World, pose_from_xyz_rpy_deg
 
 SEED = 7
 EPISODES = 60
@@ -98,6 +99,17 @@ def test_a_named_object_has_no_look_alike_but_its_pair_and_the_pair_says_whose_s
                     assert re.search(r"\bon your (left|right)\b", command.text), (episode.name, command.text)
                 checked += 1
     assert checked > 10
+
+
+def test_a_top_down_hand_reaches_every_object_to_pick(episodes):
+    excess = []
+    for episode in episodes:
+        world = World.from_scenario(episode.scenario)
+        for command in episode.commands:
+            if command.kind in ("pick", "correct_pick"):
+                for name in command.objects:
+                    excess.append(top_down_reach_excess(grasp_position(world.object(name))[None], world)[0])
+    assert len(excess) > 10 and max(excess) < 0.0, max(excess)
 
 
 def test_the_ground_truth_and_the_checks_name_objects_of_the_scene(episodes):

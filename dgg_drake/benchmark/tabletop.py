@@ -47,9 +47,12 @@ SUPPORTS = ("plate", "book", "box", "laptop")  # besides the table
 UPRIGHT_CATEGORIES = ("cup", "mug", "can", "bottle")
 
 # The arm reaches a table-top point when its horizontal distance from the shoulder is in
-# REACH (mapping.REACH_MIN/MAX bracket it at 0.35-0.82 m; the benchmark keeps well inside).
+# REACH (mapping.REACH_MIN/MAX bracket it at 0.35-0.82 m; the benchmark keeps well inside): out to
+# where a top-down hand still reaches the table's objects (mapping.top_down_reach_excess: 0.63-0.65 m
+# at 0.78-0.85 m high with the benchmark's torso lift; at 0.70 m the mapper found no spot on a box
+# for a cup, seed 2026 episode 16).
 SHOULDER_XY = p_BShoulder_at_zero_lift[:2]  # shoulder_lift_joint over base_link, any torso lift [m]
-REACH = (0.42, 0.70)
+REACH = (0.42, 0.62)
 REACH_MAX_Y = 0.42  # and |y| below this [m]
 EDGE_MARGIN = 0.04  # objects keep this far inside the table's edges [m]
 GAP = {"cluttered": 0.015, "sparse": 0.06}  # space between neighbouring footprints [m]
