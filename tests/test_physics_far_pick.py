@@ -16,6 +16,7 @@ import pytest
 from pydrake.math import RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import SnoptSolver
+from test_physics_grasp_approach import closing_axis
 
 from dgg_drake.mapping import grasp_orientation, grasp_position
 from dgg_drake.mapping.goals import lean_direction
@@ -24,7 +25,6 @@ from dgg_drake.planning.model import PlanningModel
 from dgg_drake.scenario import LoadScenario
 from dgg_drake.simulation import RunScenario
 from dgg_drake.world import World
-from tests.test_physics_grasp_approach import closing_axis
 
 FAR_PICK = SCENARIOS_DIR / "pick_orange_closest_to_me.yaml"
 LEVEL_PADS_DEG = 5.0  # the closing axis within this of horizontal: the fingertips level to ~4 mm

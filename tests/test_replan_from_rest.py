@@ -33,8 +33,9 @@ def test_next_rest_is_the_first_inner_knot_at_rest_after_the_time():
     trajectory = HermiteTrajectory(times, positions, velocities)
     assert next_rest(trajectory, 0.0) == 2.0  # the start is not after 0; the knot at 1 s moves
     assert next_rest(trajectory, 1.5) == 2.0
-    # 2e-6 is moving; the end is not a rest to plan from (the running plan is done by then).
+    # 2e-6 is moving; the end is a rest only when asked for.
     assert next_rest(trajectory, 2.0) is None
+    assert next_rest(trajectory, 2.0, include_end=True) == 4.0
 
 
 def _optimizer_run(world, schedule, until, fail_from_moving_states=False):

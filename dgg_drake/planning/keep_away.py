@@ -18,12 +18,13 @@ import numpy as np
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.world import World
 
-KEEP_AWAY_PADDING = 0.05
-"""How much larger a kept-away object is for the planner, on every side [m]: what a scenario's
-`expect.avoid` asks for by default (`avoid_distance_m`, 5 cm), so the dense check alone keeps that
-and the margin's constraints (PlannerOptions.collision_margin, 1.5 cm) aim at 6.5 cm. (At 3 cm, a
-replan of the default scenario from mid-unfold, planning latency measured, passed 4.96 cm from
-the laptop: a plan the planner accepted, and a run the check failed.)"""
+KEEP_AWAY_PADDING = 0.03
+"""How much larger a kept-away object is for the planner, on every side [m]: twice the collision
+margin (PlannerOptions.collision_margin, 1.5 cm), so the dense check alone keeps 3 cm and the
+margin's constraints aim at 4.5 cm. (5 cm, what `expect.avoid` asks for, was tried in the ninth
+session: a hand that "don't put it there" found next to a bowl then started inside the bowl's
+padded box, and no plan left it, seed 2026 episodes 27 and 28 of the benchmark; at 3 cm both
+succeed.)"""
 SOURCE_ON_OBJECT = 0.01
 """A repulsion source this close to an object's box (or inside it) lies on it [m] (the mapper puts
 sources on the object's top face and at its centre)."""

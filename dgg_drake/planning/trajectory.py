@@ -368,10 +368,11 @@ REST_SPEED = 1e-6
 """A knot whose joint velocities are all below this [per s] is a rest of the trajectory."""
 
 
-def next_rest(trajectory: HermiteTrajectory, after: float) -> float | None:
-    """The first knot time after `after` at which `trajectory` is at rest, its end excluded (None
-    if there is none): where a plan through a waypoint stops before going on."""
+def next_rest(trajectory: HermiteTrajectory, after: float, include_end: bool = False) -> float | None:
+    """The first knot time after `after` at which `trajectory` is at rest (None if there is none):
+    where a plan through a waypoint stops before going on, or, with `include_end`, its end."""
     at_rest = np.max(np.abs(trajectory.velocities), axis=1) < REST_SPEED
-    inner = (trajectory.times > after) & (trajectory.times < trajectory.end_time())
-    times = trajectory.times[at_rest & inner]
+    end = trajectory.end_time()
+    later = (trajectory.times > after) & ((trajectory.times < end) | include_end)
+    times = trajectory.times[at_rest & later]
     return float(times[0]) if len(times) else None

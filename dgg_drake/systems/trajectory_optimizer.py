@@ -265,8 +265,14 @@ class TrajectoryOptimizer(LeafSystem):
         below the table's top, and swung back up: 1.9 m of hand path for 0.55 m between its ends).
         From the rest the planner plans as it planned the running plan's second leg (0.94 m there).
         Better means: it succeeds and `first` failed, or it does not lean, or its hand path is
-        shorter (neither kept the object upright, so the more direct motion wins)."""
-        rest = None if running is None else next_rest(running, switch)
+        shorter (neither kept the object upright, so the more direct motion wins).
+
+        When `first` failed, the running plan's end counts as a rest too: a place's "don't put it
+        there" said as the held can came down beside a bowl found no plan from the moving state, four
+        times 10 ms apart, and the can stayed in the hand at the rejected spot (seed 2026, episode 37);
+        from that spot at rest the hand can carry it on. (Not for a lean: the end may be what the
+        person just refused.)"""
+        rest = None if running is None else next_rest(running, switch, include_end=not first.success)
         if rest is None:
             return None
         result = self._planner.plan(
