@@ -379,6 +379,7 @@ def MakeDiagram(
     builder.Connect(optimizer.GetOutputPort("plan_report"), mapper.GetInputPort("plan_report"))
 
     builder.Connect(mapper.GetOutputPort("grasp_target"), clearance_monitor.GetInputPort("grasp_target"))
+    builder.Connect(mapper.GetOutputPort("grasp_target"), world_state.GetInputPort("grasp_target"))
 
     pipeline_logger = builder.AddNamedSystem(
         "pipeline_logger", PipelineLogger(period=config.pipeline_logger.period, offset=config.pipeline_logger.offset)

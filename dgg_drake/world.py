@@ -178,6 +178,8 @@ class RobotState:
         X_WB: Pose of base_link in the world.
         torso_lift: The (held) torso_lift_joint position [m].
         holding: Name of the object in the gripper, or None.
+        reaching_for: Name of the object the arm is reaching to grasp (the pick being carried
+            out), or None. "That one", said while the arm moves, most likely means it.
     """
 
     q: np.ndarray
@@ -187,6 +189,7 @@ class RobotState:
     X_WB: RigidTransform = field(default_factory=RigidTransform)
     torso_lift: float = 0.0
     holding: str | None = None
+    reaching_for: str | None = None
 
     @property
     def gripper_position(self) -> np.ndarray:

@@ -60,3 +60,16 @@ def test_the_diagram_nests_in_a_bigger_one_and_its_robot_state_can_be_logged(sim
     assert log.num_samples() > 0
     n = simulation.plant.num_positions(simulation.fetch)
     assert log.data().shape[0] == 2 * n
+
+
+def test_the_world_says_what_the_arm_reaches_for():
+    # The mapper's pick target reaches the World the grounding sees ("that one" while moving).
+    simulation = MakeDiagram(LoadScenario(filename=paths.SCENARIOS_DIR / "pick_only_yellow.yaml"))
+    simulator = Simulator(simulation.diagram)
+    context = simulator.get_mutable_context()
+    assert simulation.diagram.GetOutputPort("world_state").Eval(context).robot.reaching_for is None
+    simulator.AdvanceTo(0.05)
+    mapper = simulation.diagram.GetSubsystemByName("constraint_mapper")
+    target = mapper.GetOutputPort("grasp_target").Eval(mapper.GetMyContextFromRoot(context))
+    assert target is not None
+    assert simulation.diagram.GetOutputPort("world_state").Eval(context).robot.reaching_for == target

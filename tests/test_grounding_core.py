@@ -1,6 +1,7 @@
 """Groundings on hand-made scenes (shipped default model): every grounding type, the people-written
 probes, ambiguity, perspective, unseen synonyms, junk text, and exactness of the tree inference."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -185,6 +186,22 @@ def test_that_one_is_the_object_approached(grounder, make_world):
     first = grounder.ground("pick up one of the red objects", world)
     r = grounder.ground("don't pick up that one", world, previous=first)
     assert r.negated and r.command == "pick_up" and r.object == "red_b" and r.avoid == ("red_b",)
+
+
+def test_that_one_is_what_the_arm_reaches_for_whichever_way_the_hand_moves(grounder, make_world):
+    # "One of the red objects" chose red_a; later the unfolding hand swings towards red_b and a
+    # cup. Going by the hand's velocity alone, "that one" was red_b (p = 0.67); the arm reaching for
+    # red_a (the pick being carried out) settles it.
+    objects = [("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25)), ("cup", "cup", "green", (0.6, -0.1))]
+    first = grounder.ground(
+        "pick up one of the red objects", make_world(objects, gripper=(0.5, 0.1, 1.0), gripper_velocity=(0.2, 0.15, -0.2))
+    )
+    assert first.object == "red_a"
+    swinging = make_world(objects, gripper=(0.45, 0.0, 1.0), gripper_velocity=(0.1, -0.3, -0.1))
+    reaching = dataclasses.replace(swinging, robot=dataclasses.replace(swinging.robot, reaching_for="red_a"))
+    r = grounder.ground("don't pick up that one", reaching, previous=first)
+    assert r.understood and not r.ambiguous
+    assert r.negated and r.object == "red_a" and r.avoid == ("red_a",)
 
 
 def test_ambiguous_description_reports_both_candidates(grounder, make_world):

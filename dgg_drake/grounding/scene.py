@@ -40,6 +40,7 @@ class Scene:
         p_WB, R_WB2: robot base position (3,) and horizontal rotation (2, 2).
         p_WS, R_WS2: speaker position and horizontal rotation.
         p_WG, v_WG: gripper position (3,) and translational velocity (3,).
+        reaching_for: index of the object the arm is reaching to grasp or -1.
     """
 
     names: tuple[str, ...]
@@ -58,6 +59,7 @@ class Scene:
     R_WS2: np.ndarray
     p_WG: np.ndarray
     v_WG: np.ndarray
+    reaching_for: int = -1
     _cache: dict = field(default_factory=dict, repr=False)
 
     @staticmethod
@@ -96,6 +98,7 @@ class Scene:
             R_WS2=_rotation_yaw(X_WS.rotation().matrix()),
             p_WG=np.asarray(world.robot.X_WG.translation(), dtype=float),
             v_WG=np.asarray(world.robot.V_WG, dtype=float)[3:6],
+            reaching_for=index.get(world.robot.reaching_for, -1) if world.robot.reaching_for else -1,
         )
 
     @property
@@ -166,7 +169,9 @@ class Scene:
         """(N,) how much the gripper is heading for each object, in [0, 1] (1 = straight at it).
 
         Combines the direction of the gripper's velocity with nearness, so a still gripper
-        "approaches" the object nearest to it. Used for "that one".
+        "approaches" the object nearest to it. The object the arm is reaching to grasp is
+        approached fully (1), whichever way the hand moves on its path there (an unfolding arm
+        heads up and sideways first). Used for "that one".
         """
         if "approach" not in self._cache:
             d = self.positions - self.p_WG
@@ -179,6 +184,8 @@ class Scene:
             else:
                 score = nearness
             score = np.where(self.movable, score, 0.0)
+            if self.reaching_for >= 0:
+                score[self.reaching_for] = 1.0
             if self.held >= 0:
                 score[self.held] = 0.0
             self._cache["approach"] = score

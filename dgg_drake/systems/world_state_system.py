@@ -21,6 +21,8 @@ class WorldStateSystem(LeafSystem):
         body_spatial_velocities: the plant's body spatial velocities.
         object_poses: dict name -> X_WO (SceneObjects.object_poses).
         holding: name of the held object or None.
+        grasp_target: name of the object the arm is reaching to grasp or None (optional; the
+            ConstraintMapper's `grasp_target`).
     Output ports:
         world_state: World.
     """
@@ -49,6 +51,7 @@ class WorldStateSystem(LeafSystem):
         )
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
         self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
+        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
         self._world_state_port = self.DeclareAbstractOutputPort(
             "world_state", lambda: Value(initial_world), self._calc_world_state
         )
@@ -64,6 +67,7 @@ class WorldStateSystem(LeafSystem):
             X_WG=self._body_poses_port.Eval(context)[self._gripper],
             V_WG=np.concatenate([V_WG.rotational(), V_WG.translational()]),
             holding=self._holding_port.Eval(context),
+            reaching_for=self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None,
         )
         world = self._world.with_object_poses(self._object_poses_port.Eval(context))
         output.set_value(dataclasses.replace(world, robot=robot, time=context.get_time()))
