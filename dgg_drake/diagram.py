@@ -148,8 +148,22 @@ class SimulationDiagram:
 
     def clearance_log(self):
         """The ClearanceMonitor's log of the latest simulator's run."""
-        context = self.clearance_monitor.GetMyContextFromRoot(self.simulator.get_context())
-        return self.clearance_monitor.GetLog(context)
+        return self._log_of(self.clearance_monitor)
+
+    def worlds(self) -> list[World]:
+        """The Worlds the WorldStateLogger sampled in the latest simulator's run, in time order."""
+        return self._log_of(self.world_logger)
+
+    def pipeline_log(self):
+        """The PipelineLogger's PipelineLog of the latest simulator's run."""
+        return self._log_of(self.pipeline_logger)
+
+    def plans(self) -> list:
+        """(time, PlanReport, trajectory) of every plan adopted in the latest simulator's run."""
+        return self._log_of(self.plan_logger).plans
+
+    def _log_of(self, system):
+        return system.GetLog(system.GetMyContextFromRoot(self.simulator.get_context()))
 
     def grasp_attempts(self) -> list:
         """The grasps the latest simulator's run tried (PhysicalObjects.GraspAttempt); empty for
@@ -172,9 +186,6 @@ class SimulationDiagram:
         self.plant.SetPositions(plant_context, self.initial_plant_positions)
         if self.physical_objects is not None:  # the grasp welds' status lives in the plant context
             self.physical_objects.apply(plant_context)
-        self.world_logger.reset()
-        self.pipeline_logger.reset()
-        self.plan_logger.reset()
         simulator.Initialize()
         self.simulator = simulator
         return simulator
@@ -322,7 +333,9 @@ def MakeDiagram(
     builder.Connect(objects.GetOutputPort("object_poses"), world_state.GetInputPort("object_poses"))
     builder.Connect(objects.GetOutputPort("holding"), world_state.GetInputPort("holding"))
 
-    world_logger = builder.AddNamedSystem("world_state_logger", WorldStateLogger(period=_on_tick(config.world_logger)))
+    world_logger = builder.AddNamedSystem(
+        "world_state_logger", WorldStateLogger(initial_world, period=_on_tick(config.world_logger))
+    )
     builder.Connect(world_state.GetOutputPort("world_state"), world_logger.GetInputPort("world_state"))
 
     clearance_monitor = builder.AddNamedSystem(

@@ -166,7 +166,7 @@ def evaluate_starts(
 def start_row(scenario_name: str, start: str, q, run) -> dict:
     """The row of one run (see the module docstring)."""
     report = run.report
-    plans = [p for _, p in run.simulation.pipeline_logger.plan_reports]
+    plans = [p for _, p in run.simulation.pipeline_log().plan_reports]
     first = plans[0] if plans else None
     failed = {k: _why(v) for k, v in report["checks"].items() if not v["ok"]}
     return {

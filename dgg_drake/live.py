@@ -83,7 +83,7 @@ class LiveSession:
 
     def events(self) -> list[dict]:
         """The report entries of every event said so far (dgg_drake.simulation.event_reports)."""
-        return event_reports(self.scenario, self.simulation.pipeline_logger)
+        return event_reports(self.scenario, self.simulation.pipeline_log())
 
     def answer(self, sequence: int) -> dict | None:
         """The event's report entry once its outcome is known (not understood, refused, or its

@@ -40,7 +40,7 @@ def plot_run(
 
     Args:
         out_dir: Folder to write into (created if missing).
-        worlds: World samples of the run (WorldStateLogger.worlds).
+        worlds: World samples of the run (SimulationDiagram.worlds()).
         clearance_log: ClearanceLog of the run.
         events: dicts with `time` and `text`.
         position_limits: (lower (7,), upper (7,)) arm position limits [rad] (inf for continuous).

@@ -339,7 +339,7 @@ def write_run_replay(meshcat: Meshcat, filename: str | Path, simulation, report:
     from dgg_drake import fetch
 
     plant, world = simulation.plant, simulation.initial_world
-    worlds = simulation.world_logger.worlds
+    worlds = simulation.worlds()
     events = color_events(report["events"])
     gripper = plant.GetBodyByName(fetch.GRIPPER_FRAME, simulation.fetch)
     path_of = gripper_path_function(
@@ -347,12 +347,12 @@ def write_run_replay(meshcat: Meshcat, filename: str | Path, simulation, report:
     )
     executed_t = np.array([w.time for w in worlds])
     executed_p = np.array([w.robot.gripper_position for w in worlds]).reshape(-1, 3)
-    plans = [(t, trajectory) for t, _, trajectory in simulation.plan_logger.plans]
+    plans = [(t, trajectory) for t, _, trajectory in simulation.plans()]
     story = ReplayStory(
         scenario=report["scenario"], duration=float(report["sim_time_s"]), events=events, checks=report["checks"]
     )
     story.plans = draw_plans(meshcat, plans, executed_t, executed_p, path_of, events)
-    timeline = [(t, c.parameters) for t, c in simulation.pipeline_logger.cost_parameters]
+    timeline = [(t, c.parameters) for t, c in simulation.pipeline_log().cost_parameters]
     story.markers = draw_markers(meshcat, timeline)
     story.labels = draw_people_and_frames(meshcat, world.X_WS, world.robot.X_WB)
     write_replay_html(meshcat, filename, story, default_camera(world.X_WS, scene_focus(world)))

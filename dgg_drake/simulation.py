@@ -29,8 +29,8 @@ class SimulationRun:
         from dgg_drake import fetch
         from dgg_drake.plots import plot_run
 
-        worlds = self.simulation.world_logger.worlds
-        timeline = [(t, c.parameters) for t, c in self.simulation.pipeline_logger.cost_parameters]
+        worlds = self.simulation.worlds()
+        timeline = [(t, c.parameters) for t, c in self.simulation.pipeline_log().cost_parameters]
 
         def parameters_at(time):
             current = None
@@ -163,7 +163,7 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         sim_time_s, wall_time_s: simulated and elapsed time [s]; real_time_factor: their ratio.
     """
     log = simulation.clearance_log()
-    worlds = simulation.world_logger.worlds
+    worlds = simulation.worlds()
     final_world = worlds[-1]
     grasps = simulation.grasp_attempts()
     evaluation = evaluate_expectations(
@@ -173,12 +173,12 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         len(log.contacts),
         failed_grasps=None if simulation.physical_objects is None else [g.object for g in grasps if not g.held],
     )
-    events = event_reports(scenario, simulation.pipeline_logger, end_time=sim_time)
+    events = event_reports(scenario, simulation.pipeline_log(), end_time=sim_time)
     checks = dict(evaluation["checks"])
     unheard = [i for i, e in enumerate(events) if e["outcome"] in UNHANDLED_OUTCOMES]
     # A run with no language event exercised nothing of what it exists to test: not a pass.
     checks["events_handled"] = {"ok": not unheard, "tested": bool(events), "unhandled": unheard}
-    _explain_late_completion(checks, scenario, simulation.pipeline_logger, sim_time)
+    _explain_late_completion(checks, scenario, simulation.pipeline_log(), sim_time)
     return {
         "scenario": scenario.name,
         "success": evaluation["success"] and not unheard and bool(events),
@@ -186,8 +186,8 @@ def make_report(scenario: Scenario, simulation: SimulationDiagram, *, sim_time: 
         "duration_s": evaluation["duration_s"],
         "smoothness": evaluation["smoothness"],
         "events": events,
-        "plans": [_plan_entry(t, p) for t, p in simulation.pipeline_logger.plan_reports],
-        "h_size": _h_size(simulation.pipeline_logger),
+        "plans": [_plan_entry(t, p) for t, p in simulation.pipeline_log().plan_reports],
+        "h_size": _h_size(simulation.pipeline_log()),
         "collisions": len(log.contacts),
         "contacts": [
             {"time": t, "robot_part": part, "object": obj, "depth_m": depth} for t, part, obj, depth in log.contacts

@@ -77,7 +77,7 @@ def test_one_second_without_commands_holds_the_initial_pose(scenario):
     # (tests/test_still_without_a_command.py holds the ready arm still with physics).
     run = RunScenario(quiet, duration=1.0, physics=False)
     q0 = np.array([scenario.robot.initial_positions[n] for n in ARM_JOINT_NAMES])
-    worlds = run.simulation.world_logger.worlds
+    worlds = run.simulation.worlds()
     assert worlds[-1].time == pytest.approx(1.0)
     deviation = max(np.max(np.abs(w.robot.q - q0)) for w in worlds)
     assert deviation < 2e-3, f"the arm drifted {deviation} rad from its initial pose"

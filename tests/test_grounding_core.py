@@ -192,9 +192,14 @@ def test_that_one_is_what_the_arm_reaches_for_whichever_way_the_hand_moves(groun
     # "One of the red objects" chose red_a; later the unfolding hand swings towards red_b and a
     # cup. Going by the hand's velocity alone, "that one" was red_b (p = 0.67); the arm reaching for
     # red_a (the pick being carried out) settles it.
-    objects = [("red_a", "block", "red", (0.7, 0.25)), ("red_b", "block", "red", (0.7, -0.25)), ("cup", "cup", "green", (0.6, -0.1))]
+    objects = [
+        ("red_a", "block", "red", (0.7, 0.25)),
+        ("red_b", "block", "red", (0.7, -0.25)),
+        ("cup", "cup", "green", (0.6, -0.1)),
+    ]
     first = grounder.ground(
-        "pick up one of the red objects", make_world(objects, gripper=(0.5, 0.1, 1.0), gripper_velocity=(0.2, 0.15, -0.2))
+        "pick up one of the red objects",
+        make_world(objects, gripper=(0.5, 0.1, 1.0), gripper_velocity=(0.2, 0.15, -0.2)),
     )
     assert first.object == "red_a"
     swinging = make_world(objects, gripper=(0.45, 0.0, 1.0), gripper_velocity=(0.1, -0.3, -0.1))

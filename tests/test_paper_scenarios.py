@@ -80,5 +80,5 @@ def test_a_command_not_understood_mid_motion_leaves_the_motion_as_it_was():
     assert [c.sequence for _, c in log.cost_parameters] == [1]
     assert [p.sequence for _, p in log.plan_reports] == [1]
     # The arm kept moving along that plan (towards the table, away from its tucked start).
-    speeds = [float((w.robot.V_WG[3:] ** 2).sum() ** 0.5) for w in run.simulation.world_logger.worlds if w.time > 1.0]
+    speeds = [float((w.robot.V_WG[3:] ** 2).sum() ** 0.5) for w in run.simulation.worlds() if w.time > 1.0]
     assert max(speeds) > 0.05

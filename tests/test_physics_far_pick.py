@@ -89,7 +89,7 @@ def test_the_far_pick_leans_along_the_pads_and_holds_the_block_at_the_first_gras
     assert "grasps" not in report["checks"], report["checks"]["grasps"]  # the check appears when one fails
     assert report["checks"]["undisturbed"] == {"ok": True, "tested": True, "disturbed": [], "may_disturb": []}
     assert report["success"], report["checks"]
-    worlds = run.simulation.world_logger.worlds
+    worlds = run.simulation.worlds()
     grasped = [b for a, b in zip(worlds, worlds[1:]) if a.robot.holding is None and b.robot.holding == "orange_1"]
     assert len(grasped) == 1  # held at the first grasp, never let go
     R_WG = grasped[0].robot.X_WG.rotation().matrix()

@@ -18,7 +18,7 @@ MAX_RELEASE_TILT_DEG = 10.0  # the held object's up axis from vertical at the mo
 
 def release_tilts_deg(run) -> list[tuple[str, float]]:
     """(object, tilt [deg]) at each release of a run: the last logged pose while it was held."""
-    worlds = run.simulation.world_logger.worlds
+    worlds = run.simulation.worlds()
     tilts = []
     for before, after in zip(worlds, worlds[1:]):
         if before.robot.holding and after.robot.holding is None:

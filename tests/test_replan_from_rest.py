@@ -93,5 +93,5 @@ def test_the_run_succeeds_and_the_hand_stays_above_the_table_on_the_way(run):
     assert report["checks"]["avoid"]["closest_m"]["laptop"] >= 0.05
     table_top = 0.72
     switch = report["plans"][1]["effective_time"]
-    lowest = min(w.robot.gripper_position[2] for w in run.simulation.world_logger.worlds if w.time >= switch)
+    lowest = min(w.robot.gripper_position[2] for w in run.simulation.worlds() if w.time >= switch)
     assert lowest > table_top, lowest

@@ -22,7 +22,7 @@ def _speed(world) -> float:
 def fig1():
     scenario = LoadScenario(filename=paths.SCENARIOS_DIR / "move_can_stop_dont_put_there.yaml")
     run = RunScenario(scenario, planning_latency=PLANNING_LATENCY)
-    return scenario, run.report, run.simulation.world_logger.worlds, run.simulation.pipeline_logger
+    return scenario, run.report, run.simulation.worlds(), run.simulation.pipeline_log()
 
 
 def test_every_command_of_fig1_is_acted_on_and_the_run_succeeds(fig1):

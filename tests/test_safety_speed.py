@@ -33,7 +33,7 @@ PLANNING_LATENCY = 0.3  # a fixed time from a plan request to its effect [s], fo
 
 def _run(name):
     run = RunScenario(LoadScenario(filename=paths.SCENARIOS_DIR / f"{name}.yaml"), planning_latency=PLANNING_LATENCY)
-    return run.report, run.simulation.world_logger.worlds
+    return run.report, run.simulation.worlds()
 
 
 def test_slowly_stretches_the_plan_and_keeps_the_hand_slow(time_scalings):

@@ -194,7 +194,7 @@ def run_episode(seed: int, index: int, max_duration: float | None = None, kinds:
         row.update(episode_columns(episode))
         run = RunScenario(episode.scenario, grounder=_grounder(), planning_latency=EPISODE_PLANNING_LATENCY)
         report = run.report
-        by_sequence = {m.sequence: m.result for _, m in run.simulation.pipeline_logger.groundings}
+        by_sequence = {m.sequence: m.result for _, m in run.simulation.pipeline_log().groundings}
         results = [by_sequence.get(i + 1) for i in range(len(episode.commands))]
         row.update(_grounding_columns(episode, results))
         row.update(_report_columns(report))

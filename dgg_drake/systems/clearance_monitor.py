@@ -5,11 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.common.value import AbstractValue, Value
+from pydrake.common.value import Value
 from pydrake.geometry import Box, Capsule, Cylinder, Sphere
 from pydrake.multibody.tree import BodyIndex
-from pydrake.systems.framework import LeafSystem, ValueProducer
+from pydrake.systems.framework import LeafSystem
 
+from dgg_drake.systems.context_log import declare_log, log_of
 from dgg_drake.world import World, WorldObject
 
 CONTACT_TOLERANCE = 0.0
@@ -211,18 +212,9 @@ class ClearanceMonitor(LeafSystem):
         self._robot_is_gripper = np.array(
             [self._part_of[g][2] in self._gripper_bodies for g in self._robot_ids] + [False]
         )
-        # The log lives in the context, in a cache entry used as storage (as Drake's
-        # LogVectorOutput keeps its log): each context (each simulation) has its own, and nothing
-        # needs resetting. Its value is never computed, only written by the sampling event.
+        # The log lives in the context (systems.context_log): each simulation has its own.
         initially_held = world.robot.holding
-        self._memory_entry = self.DeclareCacheEntry(
-            "memory",
-            ValueProducer(
-                allocate=lambda: AbstractValue.Make(_Memory(initially_held)),
-                calc=lambda context, value: None,
-            ),
-            {self.nothing_ticket()},
-        )
+        self._memory_entry = declare_log(self, "memory", lambda: _Memory(initially_held))
         self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
         self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
@@ -231,7 +223,7 @@ class ClearanceMonitor(LeafSystem):
         self.set_name("clearance_monitor")
 
     def _memory(self, context) -> _Memory:
-        return self._memory_entry.get_mutable_cache_entry_value(context).GetMutableValueOrThrow()
+        return log_of(self._memory_entry, context)
 
     def GetLog(self, context) -> ClearanceLog:
         """The ClearanceLog of the simulation of `context` (this system's context)."""

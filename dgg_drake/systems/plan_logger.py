@@ -2,16 +2,32 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
+from pydrake.trajectories import PiecewisePolynomial
+
+from dgg_drake.systems.context_log import declare_log, log_of
+from dgg_drake.systems.trajectory_optimizer import PlanReport
+
+
+@dataclass
+class PlanLog:
+    """The adopted plans of one simulation: (time, PlanReport, trajectory) in order, and the last
+    report's sequence number seen."""
+
+    plans: list = field(default_factory=list)
+    last_sequence: int = 0
 
 
 class PlanLogger(LeafSystem):
-    """Keeps (time, PlanReport, trajectory) for each successful plan, in order, in `self.plans`.
+    """Keeps (time, PlanReport, trajectory) for each successful plan, in order, in a PlanLog kept
+    in the context (`GetLog(context)`; systems.context_log).
 
     A measurement sink like WorldStateLogger: it samples `plan_report` periodically and, on a new
     report that succeeded, keeps the `trajectory` input at that moment (a PiecewisePolynomial over
-    absolute simulation time, the arm's 7 joints). Call reset() before simulating again.
+    absolute simulation time, the arm's 7 joints).
 
     Input ports:
         plan_report: TrajectoryOptimizer's PlanReport.
@@ -25,20 +41,21 @@ class PlanLogger(LeafSystem):
             offset: Offset of the sampling [s]; after the optimiser's update (offset 0.006 s).
         """
         super().__init__()
-        self._plan_report_port = self.DeclareAbstractInputPort("plan_report", Value(object()))
-        self._trajectory_port = self.DeclareAbstractInputPort("trajectory", Value(object()))
-        self.reset()
+        self._log = declare_log(self, "plans", PlanLog)
+        self._plan_report_port = self.DeclareAbstractInputPort("plan_report", Value(PlanReport()))
+        self._trajectory_port = self.DeclareAbstractInputPort("trajectory", Value(PiecewisePolynomial()))
         self.DeclarePeriodicPublishEvent(period, offset, self._sample)
         self.set_name("plan_logger")
 
-    def reset(self) -> None:
-        self.plans = []
-        self._last_sequence = 0
+    def GetLog(self, context) -> PlanLog:
+        """The PlanLog of the simulation of `context` (this system's context)."""
+        return log_of(self._log, context)
 
     def _sample(self, context):
+        log = self.GetLog(context)
         report = self._plan_report_port.Eval(context)
-        if report.sequence == self._last_sequence:
+        if report.sequence == log.last_sequence:
             return
-        self._last_sequence = report.sequence
+        log.last_sequence = report.sequence
         if report.success:
-            self.plans.append((report.time, report, self._trajectory_port.Eval(context)))
+            log.plans.append((report.time, report, self._trajectory_port.Eval(context)))
