@@ -70,6 +70,6 @@ def test_the_world_says_what_the_arm_reaches_for():
     assert simulation.diagram.GetOutputPort("world_state").Eval(context).robot.reaching_for is None
     simulator.AdvanceTo(0.05)
     mapper = simulation.diagram.GetSubsystemByName("constraint_mapper")
-    target = mapper.GetOutputPort("grasp_target").Eval(mapper.GetMyContextFromRoot(context))
-    assert target is not None
+    target = mapper.GetOutputPort("grasp_target").Eval(mapper.GetMyContextFromRoot(context)).name
+    assert target == "yellow_a"
     assert simulation.diagram.GetOutputPort("world_state").Eval(context).robot.reaching_for == target

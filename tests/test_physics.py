@@ -85,7 +85,7 @@ def simulate_release(scenario, seconds: float = 1.2, grasp: str | None = None):
     object_context = objects.GetMyMutableContextFromRoot(context)
     grasp_port.FixValue(object_context, GraspCommand(0, scenario.robot.holding))
     simulator.Initialize()
-    held_at_start = objects.GetOutputPort("holding").Eval(object_context)
+    held_at_start = objects.GetOutputPort("holding").Eval(object_context).name
     simulator.AdvanceTo(0.1)
     grasp_port.FixValue(object_context, GraspCommand(1, grasp))
     simulator.AdvanceTo(seconds)
@@ -93,7 +93,7 @@ def simulate_release(scenario, seconds: float = 1.2, grasp: str | None = None):
     return (
         poses,
         held_at_start,
-        objects.GetOutputPort("holding").Eval(object_context),
+        objects.GetOutputPort("holding").Eval(object_context).name,
         objects.GetOutputPort("grasps").Eval(object_context),
     )
 

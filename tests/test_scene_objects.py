@@ -16,9 +16,8 @@ def simulation():
 
 def _poses(sim, simulator):
     context = sim.scene_objects.GetMyContextFromRoot(simulator.get_context())
-    return sim.scene_objects.GetOutputPort("object_poses").Eval(context), sim.scene_objects.GetOutputPort(
-        "holding"
-    ).Eval(context)
+    objects = sim.scene_objects
+    return objects.GetOutputPort("object_poses").Eval(context), objects.GetOutputPort("holding").Eval(context).name
 
 
 def test_release_drops_onto_the_floor_when_nothing_is_below(simulation):

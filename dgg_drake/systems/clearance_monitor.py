@@ -11,6 +11,7 @@ from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.systems.context_log import declare_log, log_of
+from dgg_drake.systems.messages import ObjectName
 from dgg_drake.world import World, WorldObject
 
 CONTACT_TOLERANCE = 0.0
@@ -148,8 +149,8 @@ class ClearanceMonitor(LeafSystem):
     Input ports:
         query: the simulation SceneGraph's QueryObject.
         object_poses: dict name -> X_WO (SceneObjects' or PhysicalObjects' object_poses).
-        holding: name of the held object or None.
-        grasp_target: name of the object the gripper is closing on (optional): the gripper and
+        holding: ObjectName: the held object.
+        grasp_target: ObjectName: the object the gripper is closing on (optional): the gripper and
             fingers touching it do not count as contacts.
     """
 
@@ -217,8 +218,8 @@ class ClearanceMonitor(LeafSystem):
         self._memory_entry = declare_log(self, "memory", lambda: _Memory(initially_held))
         self._query_port = self.DeclareAbstractInputPort("query", scene_graph.get_query_output_port().Allocate())
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
-        self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
-        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
+        self._holding_port = self.DeclareAbstractInputPort("holding", Value(ObjectName()))
+        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(ObjectName()))
         self.DeclarePeriodicPublishEvent(period, 0.0, self._sample)
         self.set_name("clearance_monitor")
 
@@ -350,7 +351,7 @@ class ClearanceMonitor(LeafSystem):
 
     def _grasp_target(self, context) -> str | None:
         """The object being grasped, if the grasp target port is connected and says one."""
-        return self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None
+        return self._grasp_target_port.Eval(context).name if self._grasp_target_port.HasValue(context) else None
 
     def overlaps(self, context, tolerance: float = 0.0) -> list[tuple[float, str, str]]:
         """The counted pairs that overlap by more than `tolerance` [m] in `context` (this system's).
@@ -362,14 +363,14 @@ class ClearanceMonitor(LeafSystem):
         pairs = self.measure(
             self._query_port.Eval(context),
             self._object_poses_port.Eval(context),
-            self._holding_port.Eval(context),
+            self._holding_port.Eval(context).name,
             target,
         )
         return sorted(((-d, part, obj) for d, part, obj, _, counts in pairs if counts and -d > tolerance), reverse=True)
 
     def _sample(self, context):
         t = context.get_time()
-        holding = self._holding_port.Eval(context)
+        holding = self._holding_port.Eval(context).name
         target = self._grasp_target(context)
         object_poses = self._object_poses_port.Eval(context)
         query = self._query_port.Eval(context)

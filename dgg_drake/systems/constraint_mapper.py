@@ -16,8 +16,9 @@ from dgg_drake.mapping import (
     on_grasp_failed,
     on_plan_failed,
 )
-from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage
+from dgg_drake.systems.messages import CostParametersCommand, GroundingMessage, ObjectName
 from dgg_drake.systems.scene_objects import GraspCommand
+from dgg_drake.systems.trajectory_optimizer import PlanReport
 from dgg_drake.world import World
 
 
@@ -73,7 +74,7 @@ class ConstraintMapper(LeafSystem):
         grasp: GraspCommand for SceneObjects.
         mapping_report: MappingReport.
         task_state: TaskState (for logs and tests).
-        grasp_target: name of the object the gripper is reaching to grasp, or None.
+        grasp_target: ObjectName: the object the gripper is reaching to grasp.
     """
 
     def __init__(self, initial_world: World, to_instructions, period: float = 0.01, offset: float = 0.002):
@@ -92,7 +93,7 @@ class ConstraintMapper(LeafSystem):
         self._state_index = self.DeclareAbstractState(Value(initial))
         self._grounding_port = self.DeclareAbstractInputPort("grounding", Value(GroundingMessage()))
         self._world_port = self.DeclareAbstractInputPort("world_state", Value(initial_world))
-        self._plan_report_port = self.DeclareAbstractInputPort("plan_report", Value(object()))
+        self._plan_report_port = self.DeclareAbstractInputPort("plan_report", Value(PlanReport()))
         self._grasp_attempts_port = self.DeclareAbstractInputPort("grasp_attempts", Value(()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, offset, self._update)
         # Outputs are read from the state only (no direct feedthrough from the inputs).
@@ -117,7 +118,7 @@ class ConstraintMapper(LeafSystem):
         )
         self._grasp_target_port = self.DeclareAbstractOutputPort(
             "grasp_target",
-            lambda: Value(object()),
+            lambda: Value(ObjectName()),
             self._calc_grasp_target,
             prerequisites_of_calc=from_state,
         )
@@ -206,4 +207,4 @@ class ConstraintMapper(LeafSystem):
 
     def _calc_grasp_target(self, context, output):
         current = self._get(context).task.current
-        output.set_value(current.object if current is not None and current.kind == "pick" else None)
+        output.set_value(ObjectName(current.object if current is not None and current.kind == "pick" else None))

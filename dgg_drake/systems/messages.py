@@ -71,3 +71,15 @@ class CostParametersCommand:
     parameters: CostParameters | None = None
     holding: str | None = None
     brake_lookahead: float | None = None
+
+
+@dataclass(frozen=True)
+class ObjectName:
+    """One scene object, or none: what the gripper holds (SceneObjects' and PhysicalObjects'
+    `holding` port) or what the arm reaches to grasp (ConstraintMapper's `grasp_target`).
+
+    Attributes:
+        name: The object's name, or None.
+    """
+
+    name: str | None = None

@@ -30,6 +30,7 @@ from pydrake.common.value import Value
 from pydrake.systems.framework import EventStatus, LeafSystem
 
 from dgg_drake.fetch import GRIPPER_UP_AXIS_G, finger_pad_gap
+from dgg_drake.systems.messages import ObjectName
 from dgg_drake.systems.scene_objects import GraspCommand
 
 GRASP_APPROACH_TOLERANCE = 0.025
@@ -147,7 +148,7 @@ class PhysicalObjects(LeafSystem):
         grasp: GraspCommand (optional; unconnected means "keep what is held").
     Output ports:
         object_poses: dict name -> RigidTransform X_WO (from the plant).
-        holding: the name of the object welded to the gripper, or None (abstract).
+        holding: ObjectName: the object welded to the gripper.
         grasps: tuple of GraspAttempt, every grasp so far.
     """
 
@@ -187,7 +188,7 @@ class PhysicalObjects(LeafSystem):
             prerequisites_of_calc={self._body_poses_port.ticket()},
         )
         self.DeclareAbstractOutputPort(
-            "holding", lambda: Value(object()), self._calc_holding, prerequisites_of_calc=from_state
+            "holding", lambda: Value(ObjectName()), self._calc_holding, prerequisites_of_calc=from_state
         )
         self.DeclareAbstractOutputPort("grasps", lambda: Value(()), self._calc_grasps, prerequisites_of_calc=from_state)
         self.set_name("physical_objects")
@@ -247,7 +248,7 @@ class PhysicalObjects(LeafSystem):
         output.set_value({b.name: poses[int(b.body_index)] for b in self._bodies})
 
     def _calc_holding(self, context, output):
-        output.set_value(context.get_abstract_state(self._state_index).get_value().holding)
+        output.set_value(ObjectName(context.get_abstract_state(self._state_index).get_value().holding))
 
     def _calc_grasps(self, context, output):
         output.set_value(context.get_abstract_state(self._state_index).get_value().attempts)

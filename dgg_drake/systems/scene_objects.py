@@ -35,6 +35,7 @@ from pydrake.systems.framework import LeafSystem
 
 from dgg_drake.fetch import GRIPPER_PALM_OFFSET, GRIPPER_UP_AXIS_G
 from dgg_drake.mapping import PALM_CLEARANCE  # a held object's top stays this far below the palm
+from dgg_drake.systems.messages import ObjectName
 from dgg_drake.vocabulary import CATEGORY_INFO, COLOR_RGBA
 from dgg_drake.world import World, WorldObject
 
@@ -157,7 +158,7 @@ class SceneObjects(LeafSystem):
     Output ports:
         geometry_pose: FramePoseVector for SceneGraph.
         object_poses: dict name -> RigidTransform X_WO (current poses, held object included).
-        holding: the held object's name or None (abstract).
+        holding: ObjectName: the held object.
     """
 
     def __init__(self, world: World, scene_graph, plant, gripper_body_index, update_period=0.01):
@@ -224,7 +225,7 @@ class SceneObjects(LeafSystem):
             prerequisites_of_calc=poses_depend_on,
         )
         self._holding_port = self.DeclareAbstractOutputPort(
-            "holding", lambda: Value(object()), self._calc_holding, prerequisites_of_calc=from_state
+            "holding", lambda: Value(ObjectName()), self._calc_holding, prerequisites_of_calc=from_state
         )
         self.set_name("scene_objects")
 
@@ -295,7 +296,7 @@ class SceneObjects(LeafSystem):
         output.set_value(dict(zip(self._names, self._current_poses(context, state))))
 
     def _calc_holding(self, context, output):
-        output.set_value(context.get_abstract_state(self._state_index).get_value().holding)
+        output.set_value(ObjectName(context.get_abstract_state(self._state_index).get_value().holding))
 
 
 def dropped_pose(objects, poses, index) -> RigidTransform:

@@ -8,6 +8,7 @@ import numpy as np
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
+from dgg_drake.systems.messages import ObjectName
 from dgg_drake.world import World
 
 
@@ -20,8 +21,8 @@ class WorldStateSystem(LeafSystem):
         body_poses: the plant's body poses.
         body_spatial_velocities: the plant's body spatial velocities.
         object_poses: dict name -> X_WO (SceneObjects.object_poses).
-        holding: name of the held object or None.
-        grasp_target: name of the object the arm is reaching to grasp or None (optional; the
+        holding: ObjectName: the held object.
+        grasp_target: ObjectName: the object the arm is reaching to grasp (optional; the
             ConstraintMapper's `grasp_target`).
     Output ports:
         world_state: World.
@@ -50,8 +51,8 @@ class WorldStateSystem(LeafSystem):
             "body_spatial_velocities", plant.get_body_spatial_velocities_output_port().Allocate()
         )
         self._object_poses_port = self.DeclareAbstractInputPort("object_poses", Value({}))
-        self._holding_port = self.DeclareAbstractInputPort("holding", Value(object()))
-        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(object()))
+        self._holding_port = self.DeclareAbstractInputPort("holding", Value(ObjectName()))
+        self._grasp_target_port = self.DeclareAbstractInputPort("grasp_target", Value(ObjectName()))
         self._world_state_port = self.DeclareAbstractOutputPort(
             "world_state", lambda: Value(initial_world), self._calc_world_state
         )
@@ -66,8 +67,10 @@ class WorldStateSystem(LeafSystem):
             v=x[self._num_positions + self._arm_v].copy(),
             X_WG=self._body_poses_port.Eval(context)[self._gripper],
             V_WG=np.concatenate([V_WG.rotational(), V_WG.translational()]),
-            holding=self._holding_port.Eval(context),
-            reaching_for=self._grasp_target_port.Eval(context) if self._grasp_target_port.HasValue(context) else None,
+            holding=self._holding_port.Eval(context).name,
+            reaching_for=self._grasp_target_port.Eval(context).name
+            if self._grasp_target_port.HasValue(context)
+            else None,
         )
         world = self._world.with_object_poses(self._object_poses_port.Eval(context))
         output.set_value(dataclasses.replace(world, robot=robot, time=context.get_time()))
