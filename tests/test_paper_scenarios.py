@@ -73,7 +73,7 @@ def test_a_command_not_understood_mid_motion_leaves_the_motion_as_it_was():
     scenario.language[1].time = 1.0
     scenario.language[1].text = "zorp the flibber quickly sideways"
     run = RunScenario(scenario, duration=2.0, planning_latency=PLANNING_LATENCY)
-    report, log = run.report, run.simulation.pipeline_logger
+    report, log = run.report, run.simulation.pipeline_log()
     assert report["events"][1]["understood"] is False
     assert "not understood" in report["events"][1]["mapped"]
     # Only the first command changed the cost parameters, and only it caused a plan.
