@@ -211,11 +211,15 @@ def test_a_tilted_supports_spots_lie_over_its_face():
 def test_a_spot_on_the_floor_is_in_reach_by_its_horizontal_distance_but_not_of_a_top_down_hand():
     # The strip's column on the floor (its top at 2 cm): the preferred point's spots are 0.55 m ahead
     # of the shoulder and 0.74 m below it, 0.92 m away in 3-D, in reach horizontally; but a hand
-    # pointing down cannot get there (its wrist 0.3 m above the hand, 0.70 m from the shoulder).
+    # pointing down cannot get there (its wrist 0.3 m above the hand, 0.70 m from the shoulder): the
+    # spot found needs the hand to lean (9 mm beyond a top-down hand's reach).
+    from dgg_drake.mapping.goals import gripper_goal_for, top_down_reach_excess
+
     mat = _box("mat", [0.13, 0.345, 0.02], [PREFERRED_X + 0.005, 0.0, 0.01], "board")
-    with pytest.raises(MappingError, match="no free spot on 'mat' for 'block' within reach"):
-        _spot_xy(mat, BLOCK, _world(mat, BLOCK))
-    # On the table's top (0.73 m) the same spot is the one found.
+    world = _world(mat, BLOCK)
+    spot = free_spot(mat, BLOCK, world, NONE)
+    assert top_down_reach_excess((spot + gripper_goal_for(BLOCK, np.zeros(3), world))[None], world)[0] > 0.0
+    # On the table's top (0.73 m) the same spot is the one found, within a top-down hand's reach.
     mat = _box("mat", [0.13, 0.345, 0.02], [PREFERRED_X + 0.005, 0.0, 0.73], "board")
     np.testing.assert_allclose(_spot_xy(mat, BLOCK, _world(mat, BLOCK)), [PREFERRED_X, -0.0125], atol=1e-12)
 
@@ -227,3 +231,20 @@ def test_a_support_beyond_the_reach_has_no_spot_though_it_is_ahead_and_mostly_cl
     with pytest.raises(MappingError) as error:
         free_spot(far, CUBE, _world(far, CUBE, block), NONE)
     assert str(error.value) == "no free spot on 'board' for 'cube' within reach"
+
+
+def test_with_no_spot_for_a_top_down_hand_the_least_lean_within_the_bound_wins():
+    from dgg_drake.mapping.goals import MAX_RELEASE_REACH_EXCESS, gripper_goal_for, top_down_reach_excess
+
+    # A strip of table 0.785-0.885 m ahead of the base: a top-down hand reaches none of it (the
+    # bound is near x = 0.755 m here); its nearest spots are 2.7 cm beyond it.
+    strip = _box("table", [0.21, 0.3, 0.72], [0.845, 0.0, 0.36], "table")
+    world = _world(strip, CUBE)
+    spot = free_spot(strip, CUBE, world, NONE)
+    excess = float(top_down_reach_excess((spot + gripper_goal_for(CUBE, np.zeros(3), world))[None], world)[0])
+    assert 0.0 < excess <= MAX_RELEASE_REACH_EXCESS
+    assert spot[0] == pytest.approx(0.845 - 0.105 + 0.5 * np.hypot(0.05, 0.05) + 0.01, abs=1e-9)  # the nearest row
+    # Farther, where every spot needs more lean than the bound allows: none.
+    far = _box("table", [0.1, 0.3, 0.72], [0.9, 0.0, 0.36], "table")
+    with pytest.raises(MappingError, match="no free spot"):
+        free_spot(far, CUBE, _world(far, CUBE), NONE)

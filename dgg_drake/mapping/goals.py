@@ -38,6 +38,11 @@ WRIST_TO_GRIPPER = 0.1385 + 0.16645
 TOP_DOWN_REACH_MARGIN = 0.02
 """A grasp point within this [m] of the top-down hand's reach counts as beyond it (lean_direction): the
 planner's hand leans a few degrees before the arm is straight."""
+MAX_RELEASE_REACH_EXCESS = 0.04
+"""When no free spot lets the releasing hand point down, free_spot takes one at most this far [m]
+beyond a top-down hand's reach (about 8 deg of lean at ~2 deg per cm: top_down_reach_excess) rather
+than none: after "stop" and "don't put it there" a held bottle's only reachable spots around the
+refused one were 3.8 cm beyond it (seed 2026, episode 141), and the robot refused the command."""
 PREFERRED_REACH = 0.55  # placing prefers spots this far in front of the shoulder [m] ...
 ROOM_BONUS = 0.5  # ... and with room around them: each metre of clearance (up to ROOM_CAP) is
 ROOM_CAP = 0.2  # worth this many metres of distance from the preferred point
@@ -348,7 +353,8 @@ def free_spot(
     every repulsion source, spot to avoid (one whose plan failed) and kept-away object.
     Among the free spots, the one nearest to a comfortable point in front of the robot wins, with
     a bonus for room around it (a spot that hugs another object makes the hand pass close to it);
-    ties break by grid order.
+    ties break by grid order. When no free spot is within a top-down hand's reach, the one that
+    needs the least lean wins, up to MAX_RELEASE_REACH_EXCESS beyond it.
 
     Raises:
         MappingError: no spot is free.
@@ -375,8 +381,7 @@ def free_spot(
     forward = to_shoulder @ world.robot.X_WB.rotation().matrix()[:, 0]
     free = (REACH_MIN <= horizontal) & (horizontal <= REACH_MAX) & (forward > 0.2)
     # ... and the hand that releases it there can point down: beyond, the held object leans with it.
-    hand = points + gripper_goal_for(placed, np.zeros(3), world)
-    free &= top_down_reach_excess(hand, world) <= 0.0
+    excess = top_down_reach_excess(points + gripper_goal_for(placed, np.zeros(3), world), world)
     clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
     for o in others:
         if o.top_z > support.top_z - 0.01:
@@ -389,6 +394,10 @@ def free_spot(
     for o in others:
         room = np.minimum(room, _xy_distances_to_box(points, o))
     scores = np.linalg.norm((points - preferred)[:, :2], axis=1) - ROOM_BONUS * room
+    if np.any(free & (excess <= 0.0)):
+        free &= excess <= 0.0
+    else:  # none within a top-down hand's reach: the least lean, up to MAX_RELEASE_REACH_EXCESS
+        free &= excess <= min(MAX_RELEASE_REACH_EXCESS, float(np.min(excess, where=free, initial=np.inf)))
     best, best_score = None, np.inf
     for i in np.flatnonzero(free):  # the first of the best in grid order
         if scores[i] < best_score - 1e-12:
