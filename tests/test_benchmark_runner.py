@@ -1,17 +1,22 @@
 """The benchmark on Dask: a 2-worker LocalCluster, the same results with 1 worker, resuming, the
-output checks, and a real `dask scheduler` + `dask worker` reached through --scheduler.
+output checks, a real `dask scheduler` + `dask worker` reached through --scheduler, and a worker
+killed mid-episode.
 
 Episodes are capped at a few simulated seconds (max_duration) so that the file costs well under
 two minutes; what is checked is the machinery (the same rows whatever the workers, nothing redone),
 not the robot's success, which the full benchmark measures.
 """
 
+import contextlib
 import json
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -37,9 +42,9 @@ TIMING_COLUMNS = {
 }
 
 
-def _results(rows):
-    """Rows without what depends on timing or on which worker ran them."""
-    return {r["index"]: {k: v for k, v in r.items() if k not in TIMING_COLUMNS} for r in rows}
+def _results(rows, ignore=()):
+    """Rows without what depends on timing or on which worker ran them (nor the columns `ignore`)."""
+    return {r["index"]: {k: v for k, v in r.items() if k not in TIMING_COLUMNS and k not in ignore} for r in rows}
 
 
 @pytest.fixture(scope="module")
@@ -155,53 +160,29 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def test_two_episodes_run_on_a_real_dask_scheduler_and_worker(two_worker_run, tmp_path):
+@contextlib.contextmanager
+def _dask_cluster(workers: int, **env):
+    """A `dask scheduler` and `dask worker --nworkers workers` as subprocesses on localhost (the
+    venv's `dask` command, `env` added to their environment); yields the scheduler's address."""
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
-    dask = [str(Path(sys.executable).with_name("dask"))]  # the venv's `dask` command
-    env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False")
+    dask = [str(Path(sys.executable).with_name("dask"))]
+    env = dict(os.environ, DASK_DISTRIBUTED__WORKER__DAEMON="False", **env)
+    quiet = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     scheduler = subprocess.Popen(
-        [*dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        env=env,
+        [*dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], **quiet
     )
     worker = subprocess.Popen(
-        [
-            *dask,
-            "worker",
-            address,
-            "--nworkers",
-            "1",
-            "--nthreads",
-            "1",
-            "--no-dashboard",
-            "--memory-limit",
-            "0",
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        env=env,
+        [*dask, "worker", address, "--nworkers", str(workers), "--nthreads", "1", "--no-dashboard"]
+        + ["--memory-limit", "0"],
+        **quiet,
     )
     try:
         from distributed import Client
 
         with Client(address, timeout="60s") as client:
-            client.wait_for_workers(1, timeout=120)
-        summary = run_benchmark(
-            tmp_path / "remote",
-            2,
-            SEED,
-            scheduler=address,
-            max_duration=MAX_DURATION,
-            kinds=KINDS,
-            progress=False,
-        )
-        rows = read_rows(tmp_path / "remote")
-        assert summary["errors"] == 0 and sorted(r["index"] for r in rows) == [0, 1]
-        assert all(r["worker"].split(":")[1] != str(os.getpid()) for r in rows)  # ran in the worker
-        local = {i: r for i, r in _results(read_rows(two_worker_run[0])).items() if i < 2}
-        assert _results(rows) == local
+            client.wait_for_workers(workers, timeout=120)
+        yield address
     finally:
         for process in (worker, scheduler):
             process.terminate()
@@ -211,6 +192,66 @@ def test_two_episodes_run_on_a_real_dask_scheduler_and_worker(two_worker_run, tm
             except subprocess.TimeoutExpired:
                 process.kill()
                 process.wait()
+
+
+def test_two_episodes_run_on_a_real_dask_scheduler_and_worker(two_worker_run, tmp_path):
+    with _dask_cluster(1) as address:
+        summary = run_benchmark(
+            tmp_path / "remote",
+            2,
+            SEED,
+            scheduler=address,
+            max_duration=MAX_DURATION,
+            kinds=KINDS,
+            progress=False,
+        )
+    rows = read_rows(tmp_path / "remote")
+    assert summary["errors"] == 0 and sorted(r["index"] for r in rows) == [0, 1]
+    assert all(r["worker"].split(":")[1] != str(os.getpid()) for r in rows)  # ran in the worker
+    local = {i: r for i, r in _results(read_rows(two_worker_run[0])).items() if i < 2}
+    assert _results(rows) == local
+
+
+def test_a_worker_killed_mid_episode_loses_only_that_episode_which_runs_again(two_worker_run, tmp_path):
+    # The scheduler gives up on a task whose worker died at once (as the LocalCluster's does), so
+    # the run's own retry is what brings the episode back.
+    from distributed import Client
+
+    with _dask_cluster(2, DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="0") as address:
+        outcome = {}
+        run = threading.Thread(
+            target=lambda: outcome.update(
+                summary=run_benchmark(
+                    tmp_path / "killed",
+                    3,
+                    SEED,
+                    scheduler=address,
+                    max_duration=MAX_DURATION,
+                    kinds=KINDS,
+                    progress=False,
+                )
+            )
+        )
+        run.start()
+        with Client(address, timeout="60s") as client:
+            victim = None
+            deadline = time.monotonic() + 240
+            while victim is None and time.monotonic() < deadline:  # a worker running a first attempt
+                running = {w: keys for w, keys in client.processing().items() if any("-a1" in k for k in keys)}
+                victim = next(iter(running), None)
+                time.sleep(0.2)
+            assert victim is not None, "no episode started"
+            # The episode running on that worker (the scheduler may queue another there before the kill).
+            killed = {int(k.split("-")[-2]) for k in running[victim]}
+            os.kill(client.run(os.getpid, workers=[victim])[victim], signal.SIGKILL)
+        run.join(timeout=600)
+    assert not run.is_alive() and outcome["summary"]["errors"] == 0
+    rows = {r["index"]: r for r in read_rows(tmp_path / "killed")}
+    assert sorted(rows) == [0, 1, 2]
+    assert any(rows[i]["attempts"] == 2 for i in killed)
+    assert all(r["attempts"] in (1, 2) and r["error"] is None for r in rows.values())  # queued ones may rerun too
+    local = {i: r for i, r in _results(read_rows(two_worker_run[0]), ignore={"attempts"}).items() if i < 3}
+    assert _results(rows.values(), ignore={"attempts"}) == local  # the episode ran again, the same
 
 
 def test_the_local_workers_run_without_dasks_profiler_and_fast_ticks():
