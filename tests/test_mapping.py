@@ -160,32 +160,6 @@ def test_dont_pick_up_that_one_switches_to_the_next_candidate():
     np.testing.assert_allclose(state2.parameters.target_position, grasp_position(world.object("red_2")))
 
 
-def test_a_pick_refused_as_the_hand_comes_down_on_it_rises_off_it_first():
-    # Seed 2026, episode 77: refused 6 cm from its grasp, the replan that slid sideways to the next
-    # candidate put a finger into the refused can; every later plan started in it.
-    from dgg_drake.mapping import on_plan_failed
-
-    far = make_world(holding=None)
-    state = apply_instructions(
-        TaskState.initial(far), [Instruction("pick", object="red_1", alternatives=("red_2",))], far
-    )
-    grasp = grasp_position(far.object("red_1"))
-    near = make_world(holding=None, p_WG=grasp + [0.0, 0.0, 0.05])
-    rising = apply_instructions(state, [Instruction("pick", negated=True, object="red_1")], near)
-    assert rising.current.kind == "retreat" and [(t.kind, t.object) for t in rising.queue] == [("pick", "red_2")]
-    clear = near.object("red_1").top_z + GRIPPER_FINGERTIP_REACH
-    assert rising.current.goal[2] > clear and np.allclose(rising.current.goal[:2], grasp[:2])
-    # Up: the pick of the next candidate starts; if the hand cannot rise, it starts at once.
-    for after in (advance_task(rising, arrive(rising, near)), on_plan_failed(rising, near)):
-        assert after.current.kind == "pick" and after.current.object == "red_2" and after.queue == ()
-    # Refused again while rising: the pick it was rising for is the one refused.
-    again = apply_instructions(rising, [Instruction("pick", negated=True, object="red_2")], near)
-    assert {"red_1", "red_2"} <= set(again.rejected) and all(t.object != "red_2" for t in (again.current, *again.queue))
-    # Refused while the hand is still far: straight to the next candidate.
-    switched = apply_instructions(state, [Instruction("pick", negated=True, object="red_1")], far)
-    assert switched.current.kind == "pick" and switched.current.object == "red_2"
-
-
 def test_move_the_can_on_the_table_picks_then_places():
     world = make_world(holding=None)
     state = apply_instructions(

@@ -11,9 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.fetch import GRIPPER_FINGERTIP_REACH
 from dgg_drake.mapping.goals import (
-    GRASP_CLEARANCE,
     MAX_GRASP_WIDTH,
     MappingError,
     _xy_distance_to_box,
@@ -40,10 +38,6 @@ DEFAULT_MOVE_DISTANCE = 0.10  # "move left" [m]
 RETREAT_HEIGHT = 0.08
 """After a grasp or a release the hand rises this much [m]: enough for the fingertips to clear a
 5 cm object, and a held object its support, by the planner's margin (docs/design.md, Mapping)."""
-RISE_OFF_DISTANCE = 0.12
-"""A pick refused while gripper_link is this close to its grasp position [m] rises off the object
-before going for the next one: sliding sideways out of the descent put a finger into the refused
-object (6 of 46 benchmark episodes with "don't pick that one up" failed to plan so)."""
 MAX_SPOT_RETRIES = 3  # a place whose plan fails tries this many other spots
 MAX_PLAN_RETRIES = 2  # a pick whose plan fails pauses and tries again this many times
 MAX_GRASP_RETRIES = 2  # a grasp that closes on nothing is tried again this many times
@@ -234,7 +228,7 @@ def why_not_graspable(obj) -> str | None:
 
 def _unpick(state: TaskState, ins: Instruction, world: World) -> TaskState:
     """ "don't pick up that one": reject the current target and take the next candidate."""
-    current, queue = _pick_in_progress(state)
+    current = state.current if state.current is not None and state.current.kind == "pick" else None
     target = ins.object if ins.object is not None and current is None else None
     if current is not None:
         target = current.object
@@ -258,25 +252,12 @@ def _unpick(state: TaskState, ins: Instruction, world: World) -> TaskState:
             last_event=f"not picking {target}; no other candidate, stopping",
         )
     new_target = world.object(remaining[0])
-    pick = Task("pick", object=new_target.name, goal=grasp_position(new_target))
-    refused, p = world.object(target), world.robot.gripper_position
-    if np.linalg.norm(p - grasp_position(refused)) >= RISE_OFF_DISTANCE:
-        changes = dict(current=pick, queue=queue)
-    else:  # the hand rises keeping its orientation (a retreat), then picks; at once if it cannot rise
-        above = max(p[2] + RETREAT_HEIGHT, refused.top_z + GRIPPER_FINGERTIP_REACH + GRASP_CLEARANCE)
-        changes = dict(current=Task("retreat", goal=np.array([p[0], p[1], above])), queue=(pick, *queue))
     return dataclasses.replace(
-        state, rejected=rejected, last_event=f"not picking {target}; picking {new_target.name} instead", **changes
+        state,
+        current=Task("pick", object=new_target.name, goal=grasp_position(new_target)),
+        rejected=rejected,
+        last_event=f"not picking {target}; picking {new_target.name} instead",
     )
-
-
-def _pick_in_progress(state: TaskState) -> tuple[Task | None, tuple[Task, ...]]:
-    """(the pick being carried out or None, the tasks queued after it): the current task, or the
-    pick that the hand rising off a refused object (a retreat) leads to."""
-    current, queue = state.current, state.queue
-    if current is not None and current.kind == "retreat" and queue and queue[0].kind == "pick":
-        return queue[0], queue[1:]
-    return (current if current is not None and current.kind == "pick" else None), queue
 
 
 def _place(state: TaskState, ins: Instruction, world: World) -> TaskState:
@@ -468,8 +449,6 @@ def on_plan_failed(state: TaskState, world: World) -> TaskState:
         new = dataclasses.replace(
             state, current=state.suspended, suspended=None, last_event=f"could not {task.kind}; going on"
         )
-        if new.current is None and new.queue:  # nothing was interrupted: what was to follow starts now
-            new = _start_queued(dataclasses.replace(new, queue=new.queue[1:]), state.queue[0], world, just_grasped=None)
         return _with_parameters(new, world)
     if task.kind == "pick" and state.plan_retries < MAX_PLAN_RETRIES:
         pause = Task("move", goal=world.robot.gripper_position + 0.25 * world.robot.V_WG[3:])
