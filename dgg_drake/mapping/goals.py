@@ -380,8 +380,6 @@ def free_spot(
     horizontal = np.linalg.norm(to_shoulder[:, :2], axis=1)
     forward = to_shoulder @ world.robot.X_WB.rotation().matrix()[:, 0]
     free = (REACH_MIN <= horizontal) & (horizontal <= REACH_MAX) & (forward > 0.2)
-    # ... and the hand that releases it there can point down: beyond, the held object leans with it.
-    excess = top_down_reach_excess(points + gripper_goal_for(placed, np.zeros(3), world), world)
     clearance = max(radius + FOOTPRINT_MARGIN, HAND_CLEARANCE)
     for o in others:
         if o.top_z > support.top_z - 0.01:
@@ -394,10 +392,11 @@ def free_spot(
     for o in others:
         room = np.minimum(room, _xy_distances_to_box(points, o))
     scores = np.linalg.norm((points - preferred)[:, :2], axis=1) - ROOM_BONUS * room
-    if np.any(free & (excess <= 0.0)):
-        free &= excess <= 0.0
-    else:  # none within a top-down hand's reach: the least lean, up to MAX_RELEASE_REACH_EXCESS
-        free &= excess <= min(MAX_RELEASE_REACH_EXCESS, float(np.min(excess, where=free, initial=np.inf)))
+    # ... and the hand that releases it there can point down (beyond, the held object leans with it);
+    # if none can, the least lean up to MAX_RELEASE_REACH_EXCESS.
+    excess = top_down_reach_excess(points + gripper_goal_for(placed, np.zeros(3), world), world)
+    least = float(np.min(excess, where=free, initial=np.inf))
+    free &= excess <= (0.0 if least <= 0.0 else min(MAX_RELEASE_REACH_EXCESS, least))
     best, best_score = None, np.inf
     for i in np.flatnonzero(free):  # the first of the best in grid order
         if scores[i] < best_score - 1e-12:
