@@ -151,8 +151,11 @@ def test_reach_around_an_obstacle(world, solver):
     np.testing.assert_allclose(result.trajectory.derivative(result.duration), np.zeros(7), atol=1e-12)
 
 
-def test_raising_repulsion_moves_the_path_away_from_the_source(planner, world):
+def test_raising_repulsion_moves_the_path_away_from_the_source(world):
     source = np.array([0.75, 0.0, 0.95])
+    # The same program but for the repulsion term: the path acceleration term, which only a
+    # plain reach gets (no repulsion), is left out of all three.
+    planner = MotionPlanner(world, PlannerOptions(path_acceleration_weight=0.0))
 
     def closest_approach(weight):
         H = CostParameters(

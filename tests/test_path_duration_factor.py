@@ -15,7 +15,8 @@ TARGET = np.array([0.90, 0.00, 0.92])  # gripper_link target [m], behind the obs
 def test_a_path_optimised_over_a_shorter_duration_is_retimed_to_a_shorter_motion(planning_world, ready_arm):
     world = planning_world()
     H = CostParameters(collision_weight=1.0, position_weight=1.0, target_position=TARGET)
-    options = dataclasses.replace(PlannerOptions(), approach_speed=None, path_duration_factor=1.0)
+    # Without the path acceleration term, which shapes a plain reach's path whatever its duration.
+    options = PlannerOptions(approach_speed=None, path_duration_factor=1.0, path_acceleration_weight=0.0)
     nominal = MotionPlanner(world, options).plan(world, H, ready_arm)
     short = MotionPlanner(world, dataclasses.replace(options, path_duration_factor=0.6)).plan(world, H, ready_arm)
     assert nominal.success and short.success, (nominal.message, short.message)

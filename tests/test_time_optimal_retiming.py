@@ -14,8 +14,10 @@ TARGET = np.array([0.80, 0.15, 0.80])
 def plans(planning_world, ready_arm):
     world = planning_world()
     H = CostParameters(position_weight=1.0, target_position=TARGET)
-    # The same path both ways: optimised over the whole nominal duration (path_duration_factor 1).
-    fast = MotionPlanner(world, PlannerOptions(path_duration_factor=1.0)).plan(world, H, ready_arm, np.zeros(7))
+    # The same path both ways: optimised over the whole nominal duration (path_duration_factor 1),
+    # without the term that shapes it for the retiming (path_acceleration_weight 0).
+    fast_options = PlannerOptions(path_duration_factor=1.0, path_acceleration_weight=0.0)
+    fast = MotionPlanner(world, fast_options).plan(world, H, ready_arm, np.zeros(7))
     fixed = MotionPlanner(world, PlannerOptions(time_optimal=False)).plan(world, H, ready_arm, np.zeros(7))
     return fast, fixed
 
@@ -70,3 +72,40 @@ def test_slowly_caps_the_gripper_speed_and_a_moving_start_keeps_its_velocity(pla
     assert replan.success
     np.testing.assert_allclose(replan.trajectory.value(0.0), q_mid, atol=1e-9)
     np.testing.assert_allclose(replan.trajectory.derivative(0.0), v_mid, atol=1e-9)
+
+
+@pytest.mark.parametrize("target", [[0.80, 0.15, 0.80], [0.80, -0.25, 0.80]])
+def test_a_plan_from_the_tucked_pose_is_retimed_within_the_limits_everywhere(planning_world, target):
+    """From the tucked pose the optimised path bends at its knots, where q_ss jumps: Toppra saw one
+    side of each and joint 3 went 12% past its acceleration limit there. To the second target
+    Drake's Toppra finds no parameterisation of the path (drake#20619), and the arm took the
+    optimiser's own 4.6 s; the path reversed is parameterised."""
+    from dgg_drake.fetch import TUCKED_ARM_POSITIONS
+
+    world = planning_world()
+    planner = MotionPlanner(world, PlannerOptions(approach_speed=None))
+    H = CostParameters(position_weight=1.0, target_position=np.array(target))
+    result = planner.plan(world, H, TUCKED_ARM_POSITIONS, np.zeros(7))
+    assert result.success
+    velocity, acceleration = _limit_ratios(planner.model, result.trajectory)
+    assert velocity <= 1.0 + 1e-9 and acceleration <= 1.0 + 1e-9
+    assert max(velocity, acceleration) >= 0.9  # and it is time-optimal: a limit bounds it
+    assert result.duration < 4.0
+
+
+def test_the_path_acceleration_term_makes_the_retimed_reach_shorter(planning_world):
+    """The retiming takes the optimised path's bends at the acceleration limits: spreading them
+    (PlannerOptions.path_acceleration_weight) shortens the motion on the same problem."""
+    from dgg_drake.fetch import TUCKED_ARM_POSITIONS
+
+    world = planning_world()
+    H = CostParameters(position_weight=1.0, target_position=np.array([0.70, 0.30, 0.85]))
+    durations = {}
+    for weight in (0.0, PlannerOptions().path_acceleration_weight):
+        planner = MotionPlanner(world, PlannerOptions(approach_speed=None, path_acceleration_weight=weight))
+        result = planner.plan(world, H, TUCKED_ARM_POSITIONS, np.zeros(7))
+        assert result.success, result.message
+        velocity, acceleration = _limit_ratios(planner.model, result.trajectory)
+        assert velocity <= 1.0 + 1e-9 and acceleration <= 1.0 + 1e-9
+        durations[weight] = result.duration
+    assert durations[PlannerOptions().path_acceleration_weight] < 0.9 * durations[0.0]

@@ -336,8 +336,25 @@ class MotionPlanner:
             start_phase_end=start_end,
             checked_start_phase_end=knot_times[1],
             approach_phase_start=approach_start,
+            path_acceleration_weight=self._path_acceleration_weight(H, target, holding),
         )
         return problem, knot_times, goal, scene
+
+    def _path_acceleration_weight(self, H, target, holding) -> float:
+        """PlannerOptions.path_acceleration_weight for a plain reach retimed to the limits: an empty
+        hand to a target, H asking nothing else of the motion (no orientation, up-vector, speed or
+        repulsion term: a grasp, "slowly", "don't"); else 0. The term then trades against nothing
+        a person asked for (docs/design.md, "the path's accelerations")."""
+        plain = (
+            self.options.time_optimal
+            and holding is None
+            and target is not None
+            and H.orientation_weight <= 0
+            and H.upvector_weight <= 0
+            and H.speed_weight <= 0
+            and H.repulsion_weight <= 0
+        )
+        return self.options.path_acceleration_weight if plain else 0.0
 
     def _solve_from_starts(self, world, problem: TrajectoryProblem, knot_times, q0, v0, goal, warm_start, quick):
         """Solves from each initial guess in turn (module docstring, step 3).

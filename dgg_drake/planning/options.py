@@ -62,6 +62,10 @@ class PlannerOptions:
         path_duration_factor: With time_optimal, a plan from rest (not folded) is optimised over
             this fraction of its nominal duration (planning.durations) before it is retimed: in
             (0, 1] (docs/design.md, "the optimiser's duration shapes the path").
+        path_acceleration_weight: With time_optimal, the weight [s^3/rad^2] of the integral of
+            q''^T M q'' (M the joints' time metric) added to the paper's terms: it spreads the
+            path's bends, which the retiming to the acceleration limits takes slowly; 0: none
+            (docs/design.md, "the path's accelerations").
         direct_first_for_empty_hand: A folded arm at rest with an empty hand tries one quick
             direct plan before the unfold waypoint (where the arm stops); False: the waypoint
             first, as with an object in the hand.
@@ -98,6 +102,7 @@ class PlannerOptions:
     approach_speed: float | None = APPROACH_SPEED
     direct_first_for_empty_hand: bool = True
     path_duration_factor: float = 0.6
+    path_acceleration_weight: float = 3.0
 
     def __post_init__(self):
         for name, choices in _CHOICES.items():
@@ -126,6 +131,7 @@ _BOUNDS = {
     "check_time_step": (lambda v: v > 0, "> 0"),
     "check_spacing": (lambda v: v > 0, "> 0"),
     "path_duration_factor": (lambda v: 0 < v <= 1, "in (0, 1]"),
+    "path_acceleration_weight": (lambda v: v >= 0, ">= 0"),
     "min_duration": (lambda v: v > 0, "> 0"),
 }
 """The numeric options' constraints: name -> (test, the rule as the error states it)."""

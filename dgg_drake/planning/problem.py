@@ -60,6 +60,7 @@ class TrajectoryProblem:
     checked_start_phase_end: float = 0.0  # the same for the dense checks: the first segment [s]
     approach_phase_start: float = math.inf  # samples from this time [s] are in the "approach" phase
     fixed_goal: bool = False  # the trajectory ends exactly at `goal` (a waypoint, no target)
+    path_acceleration_weight: float = 0.0  # weight of the integral of q''^T M q'' (program.py)
 
 
 def position_bounds(model, q0) -> tuple[np.ndarray, np.ndarray]:

@@ -43,7 +43,13 @@ from dgg_drake.planning.problem import (
     position_bounds,
     variable_bounds,
 )
-from dgg_drake.planning.trajectory import HermiteTrajectory, gauss_samples, segment_hull_matrices, segment_samples
+from dgg_drake.planning.trajectory import (
+    HermiteTrajectory,
+    gauss_samples,
+    hermite_sampling_matrices,
+    segment_hull_matrices,
+    segment_samples,
+)
 from dgg_drake.planning.waypoints import WaypointMap
 from dgg_drake.world import NUM_ARM_JOINTS
 
@@ -104,13 +110,12 @@ def build_program(
     # takes ~2 sqrt(d / a_max) per joint, so the optimiser moves the joints that accelerate
     # fast rather than the slow ones (the reported term stays |q'|^2).
     if problem.H.smoothness_weight > 0:
-        gauss_times, gauss_weights = gauss_samples(knot_times)
-        D, d = WaypointMap(knot_times, gauss_times, q0, v0).linear_map(1)
-        metric = model.joint_time_weights / model.joint_time_weights.mean()
-        W = np.repeat(gauss_weights, NUM_ARM_JOINTS) * np.tile(metric, len(gauss_weights))
         w = problem.H.smoothness_weight * TERM_SCALES["smoothness"]
-        DW = D.T * W
-        prog.AddQuadraticCost(2 * w * DW @ D, 2 * w * DW @ d, w * float(d @ (W * d)), x, is_convex=True)
+        _add_joint_energy(prog, x, model, knot_times, q0, v0, 1, w)
+    # A path that is retimed to the acceleration limits is as fast as its bends allow: the
+    # integral of q''^T M q'' spreads them out (docs/design.md, "the path's accelerations").
+    if problem.path_acceleration_weight > 0:
+        _add_joint_energy(prog, x, model, knot_times, q0, v0, 2, problem.path_acceleration_weight)
 
     # The end stays near the goal IK's configuration, which was chosen for a fast motion
     # (_solve_ik): the smoothness term alone would pull it back towards the start.
@@ -191,6 +196,18 @@ def _flat_bounds(wmap: WaypointMap, box_lower, box_upper, vmax) -> tuple[np.ndar
     lower = wmap.join(np.tile(box_lower, (wmap.n, 1)), np.tile(-vmax, (wmap.n - 1, 1)))
     upper = wmap.join(np.tile(box_upper, (wmap.n, 1)), np.tile(vmax, (wmap.n - 1, 1)))
     return lower, upper
+
+
+def _add_joint_energy(prog, x, model, knot_times, q0, v0, derivative_order: int, weight: float) -> None:
+    """Adds weight x the integral of q^(k)^T M q^(k) (k = derivative_order, 1 or 2; M the joints'
+    time metric, mean 1) as an exact quadratic in x: 3 Gauss points per segment."""
+    gauss_times, gauss_weights = gauss_samples(knot_times)
+    wmap = WaypointMap(knot_times, gauss_times, q0, v0)
+    D, d = wmap.combination_map(*hermite_sampling_matrices(knot_times, gauss_times, derivative_order))
+    metric = model.joint_time_weights / model.joint_time_weights.mean()
+    W = np.repeat(gauss_weights, NUM_ARM_JOINTS) * np.tile(metric, len(gauss_weights))
+    DW = D.T * W
+    prog.AddQuadraticCost(2 * weight * DW @ D, 2 * weight * DW @ d, weight * float(d @ (W * d)), x, is_convex=True)
 
 
 def _collision_times(knot_times, per_segment: int) -> np.ndarray:

@@ -12,6 +12,13 @@ The path is the optimised HermiteTrajectory with its own time as the path parame
 that starts moving (a replan, v0 != 0) starts with s' = 1: the retimed trajectory keeps v0 exactly.
 The retimed path q(s(t)) is sampled back into a HermiteTrajectory (q and q' at the time of every
 Toppra gridpoint), which the rest of the system (splicing, warm starts, the tracker) uses.
+
+Toppra bounds q'' = q_s s'' + q_ss s'^2 at its gridpoints, with q_ss from one side of each. The
+optimised path is C1, so q_ss jumps at its knots: each interior knot gets a gridpoint just before
+and one just after it, or the side that was not looked at goes past the acceleration limit
+(measured: 1.12 x the limit of joint 3, from the tucked pose). The resampled cubics then stay
+within the limits but for a resampling error; a plan from rest is stretched uniformly in time by
+whatever that error is (`limit_excess`), so the trajectory it returns is within them everywhere.
 """
 
 from __future__ import annotations
@@ -25,11 +32,17 @@ from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
 from pydrake.trajectories import PiecewisePolynomial
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.planning.trajectory import HermiteTrajectory
+from dgg_drake.planning.trajectory import HermiteTrajectory, segment_hull_matrices
 
 LIMIT_FRACTION = 0.9
 """Toppra gets this fraction of the joint velocity and acceleration limits, and of the asked
-gripper speed: the resampled cubics and the tracking controller's lag stay within the limits."""
+gripper speed: the tracking controller's lag stays within the limits (with 0.97 of them, the hand
+arriving at a grasp beside a plate pushed it 23 mm: pick_blue_next_to_plate_in_clutter)."""
+GRID_POINTS = 100
+"""Toppra's gridpoints along the path (and the knots, with their sides)."""
+KNOT_SIDE_OFFSET = 1e-4
+"""The gridpoints on either side of an interior knot of the path are this far from it [s of the
+path parameter]."""
 MOVING_START_SPEED = 1e-3
 """A start faster than this [rad/s] keeps its velocity (s' = 1 at the start); slower is at rest."""
 UNCAPPED_SPEED = 100.0
@@ -92,39 +105,53 @@ def retime_to_limits(
         parameterisation (e.g. the start velocity cannot be kept within the limits).
     """
     path = trajectory.to_piecewise_polynomial(0.0)
+    end = trajectory.duration()
     options = CalcGridPointsOptions()
-    options.max_seg_length = trajectory.duration() / 100
-    options.min_points = 100
-    # The path's own knots are gridpoints too: q_ss jumps there (the cubics are C1), so the knots
-    # of the resampled trajectory must lie there for it to follow the jump.
-    gridpoints = np.union1d(Toppra.CalcGridPoints(path, options).ravel(), trajectory.times)
+    options.max_seg_length = end / GRID_POINTS
+    options.min_points = GRID_POINTS
+    # The path's own knots are gridpoints too, with one on either side of each interior one:
+    # q_ss jumps there (the cubics are C1), so both sides are bounded and the resampled
+    # trajectory has knots there to follow the jump.
+    inner = trajectory.times[1:-1]
+    gridpoints = np.union1d(
+        Toppra.CalcGridPoints(path, options).ravel(),
+        np.concatenate([trajectory.times, inner - KNOT_SIDE_OFFSET, inner + KNOT_SIDE_OFFSET]),
+    )
+    # Drake's Toppra sometimes finds no parameterisation of a path that has one ("failed to find
+    # the maximum path acceleration at knot k", RobotLocomotion/drake#20619; measured from the
+    # tucked pose at every limit fraction and grid tried), and whether it does depends on the
+    # grid. The path reversed, on Toppra's own grid of it, timed from its end and read backwards,
+    # is tried second (the measured one is then parameterised); the stretch below keeps the
+    # limits where its grid leaves the knots' sides unbounded.
+    reversed_path = _reversed(path, end)
+    attempts = (
+        (path, gridpoints, False),
+        (reversed_path, Toppra.CalcGridPoints(reversed_path, options).ravel(), True),
+    )
     moving = float(np.max(np.abs(v0))) > MOVING_START_SPEED
     start_speed = 0.0
     if moving:
         start = model.kinematics.forward(np.atleast_2d(trajectory.value(0.0)))
         start_speed = float(np.linalg.norm(start.translational_velocity(np.asarray(v0)[None])[0]))
-    speed_limits = _gripper_speed_limits(model, trajectory, gridpoints, H, approach_speed, start_speed, slow_near)
+
+    def speed_limits(grid, reverse):
+        s = end - grid[::-1] if reverse else grid
+        limits = _gripper_speed_limits(model, trajectory, s, H, approach_speed, start_speed, slow_near)
+        return None if limits is None else (limits[::-1] if reverse else limits)
+
+    law = None
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
     for fraction in (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,):
-        toppra = Toppra(path, model.plant, gridpoints)
-        velocity = fraction * np.asarray(model.velocity_upper, dtype=float)
-        acceleration = fraction * np.asarray(model.acceleration_upper, dtype=float)
-        toppra.AddJointVelocityLimit(-velocity, velocity)
-        toppra.AddJointAccelerationLimit(-acceleration, acceleration)
-        if speed_limits is not None:
-            toppra.AddFrameTranslationalSpeedLimit(model.gripper_frame, speed_limits)
-        with _drake_log_quiet():  # no parameterisation is an answer (None), handled below
-            s_of_t = toppra.SolvePathParameterization(1.0 if moving else 0.0, 0.0)
-        if s_of_t is not None:
+        for timed, grid, reverse in attempts:
+            law = _time_law(model, timed, grid, speed_limits(grid, reverse), fraction, 1.0 if moving else 0.0, reverse)
+            if law is not None:
+                break
+        if law is not None:
             break
-    if s_of_t is None:
+    if law is None:
         return None
-    # Knots at the parameterisation's breaks (its gridpoints), where s'' jumps: between them
-    # q(s(t)) is smooth and the cubic through its values and derivatives follows it closely.
-    times = np.asarray(s_of_t.get_segment_times(), dtype=float)
-    s_values = s_of_t.vector_values(times).ravel()
-    s_rates = s_of_t.derivative(1).vector_values(times).ravel()
+    times, s_values, s_rates = law
     positions = path.vector_values(s_values).T
     velocities = (path.derivative(1).vector_values(s_values) * s_rates).T
     velocities[-1] = 0.0
@@ -132,10 +159,67 @@ def retime_to_limits(
         velocities[0] = v0
     result = HermiteTrajectory(times - times[0], positions, velocities)
     stretch = 1.0
-    if result.duration() < min_duration and not moving:
-        stretch = min_duration / result.duration()
+    if not moving:
+        stretch = max(limit_excess(model, result), min_duration / result.duration(), 1.0)
         result = result.time_scaled(stretch)
     return Retimed(result, (s_values, stretch * (times - times[0])))
+
+
+def _time_law(model, path, gridpoints, speed_limits, fraction: float, start_rate: float, reverse: bool):
+    """Toppra's time law of `path` under `fraction` x the joint limits and the gripper speed
+    limits (at the gridpoints, or None), from s' = start_rate to rest: (times, s, s') at its
+    breaks, or None when it finds none. `reverse`: `path` is the path reversed (`_reversed`),
+    timed from rest to s' = start_rate and returned as the law of the path itself."""
+    toppra = Toppra(path, model.plant, gridpoints)
+    velocity = fraction * np.asarray(model.velocity_upper, dtype=float)
+    acceleration = fraction * np.asarray(model.acceleration_upper, dtype=float)
+    toppra.AddJointVelocityLimit(-velocity, velocity)
+    toppra.AddJointAccelerationLimit(-acceleration, acceleration)
+    if speed_limits is not None:
+        limits = PiecewisePolynomial.ZeroOrderHold(np.asarray(gridpoints, dtype=float), speed_limits.reshape(1, -1))
+        toppra.AddFrameTranslationalSpeedLimit(model.gripper_frame, limits)
+    with _drake_log_quiet():  # no parameterisation is an answer (None), handled by the caller
+        s_of_t = toppra.SolvePathParameterization(*((0.0, start_rate) if reverse else (start_rate, 0.0)))
+    if s_of_t is None:
+        return None
+    # Knots at the parameterisation's breaks (its gridpoints), where s'' jumps: between them
+    # q(s(t)) is smooth and the cubic through its values and derivatives follows it closely.
+    times = np.asarray(s_of_t.get_segment_times(), dtype=float)
+    s_values = s_of_t.vector_values(times).ravel()
+    s_rates = s_of_t.derivative(1).vector_values(times).ravel()
+    if reverse:  # s(t) = end - s_r(T - t), s'(t) = s_r'(T - t)
+        end = float(gridpoints[-1])
+        times, s_values, s_rates = times[-1] - times[::-1], end - s_values[::-1], s_rates[::-1]
+    return times, s_values, s_rates
+
+
+def _reversed(path: PiecewisePolynomial, end: float) -> PiecewisePolynomial:
+    """path(end - s) as a cubic Hermite PiecewisePolynomial on [0, end]."""
+    breaks = np.asarray(path.get_segment_times(), dtype=float)
+    values = path.vector_values(breaks)
+    slopes = path.derivative(1).vector_values(breaks)
+    return PiecewisePolynomial.CubicHermite(end - breaks[::-1], values[:, ::-1], -slopes[:, ::-1])
+
+
+def limit_excess(model, trajectory: HermiteTrajectory) -> float:
+    """The factor by which `trajectory` must be stretched in time to stay within the joint
+    velocity and acceleration limits everywhere (<= 1: it is within them): the largest of
+    |q'| / v_max and sqrt(|q''| / a_max). q'' is linear on each segment, so its values at the
+    segment ends are its extremes; q' is quadratic, sampled at 9 points per segment."""
+    hull = segment_hull_matrices(trajectory.times)
+    accelerations = np.vstack(
+        [
+            Cq @ trajectory.positions + Cv @ trajectory.velocities
+            for Cq, Cv in (hull["acceleration_start"], hull["acceleration_end"])
+        ]
+    )
+    times = trajectory.times
+    fractions = np.linspace(0.0, 1.0, 9)[1:-1]
+    samples = (times[:-1, None] + np.diff(times)[:, None] * fractions).ravel()
+    velocities = np.vstack([trajectory.velocities, trajectory.derivative(samples)])
+    velocity = float(np.max(np.abs(velocities) / model.velocity_upper))
+    acceleration = float(np.max(np.abs(accelerations) / model.acceleration_upper))
+    return max(velocity, np.sqrt(acceleration))
 
 
 def _gripper_speed_limits(
@@ -147,7 +231,7 @@ def _gripper_speed_limits(
     start_speed: float = 0.0,
     slow_near=None,
 ):
-    """The gripper's speed limit at each gridpoint as a function of the path parameter, or None.
+    """The gripper's speed limit at each gridpoint (an array) [m/s], or None for no limit.
 
     "Slowly" (a speed term) caps it at LIMIT_FRACTION x H.max_speed, along the whole path or only
     inside the speed zone when one is set; and within APPROACH_RADIUS of the path's end the
@@ -188,7 +272,7 @@ def _gripper_speed_limits(
         limits = np.maximum(limits, braking / LIMIT_FRACTION)
     if np.all(limits >= UNCAPPED_SPEED):
         return None
-    return PiecewisePolynomial.ZeroOrderHold(np.asarray(gridpoints, dtype=float), limits.reshape(1, -1))
+    return limits
 
 
 def _distance_to_boxes(points, objects) -> np.ndarray:
