@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.groundings import (
+    LEVEL_KINDS,
     SIZE_KINDS,
     Agent,
     Amount,
@@ -31,12 +32,13 @@ from dgg_drake.grounding.groundings import (
 )
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import REGION_RELATIONS, rows, spatial_clusters
+from dgg_drake.grounding.stacks import stacks
 
 
 def np_candidates(scene: Scene) -> list[Grounding]:
     """What a noun phrase can mean in this scene: every object, the groups of >= 2 objects that
     share a colour and/or category (and all movable objects), the clusters of one colour that
-    stand together, the two agents, "there", and the table regions."""
+    stand together, the rows and the stacks, the two agents, "there", and the table regions."""
     out: list[Grounding] = [ObjectGrounding(n) for n in scene.names]
     groups: dict[tuple, list[str]] = {}
     movable_names = [n for n, m in zip(scene.names, scene.movable) if m]
@@ -55,7 +57,7 @@ def np_candidates(scene: Scene) -> list[Grounding]:
     if len(movable_names) >= 2 and tuple(movable_names) not in seen:
         seen.add(tuple(movable_names))
         out.append(ObjectSet(tuple(movable_names)))
-    for group in spatial_clusters(scene) + rows(scene):
+    for group in spatial_clusters(scene) + rows(scene) + stacks(scene):
         key = tuple(scene.names[i] for i in group)
         if key not in seen:
             seen.add(key)
@@ -85,7 +87,7 @@ NEGATED_ADJ_CANDIDATES = tuple(Colour(c, negated=True) for c in lexicon.COLORS)
 """Offered to an adjective phrase with a negation or a disjunction in it ("that isn't red", "or blue")."""
 NOUN_CANDIDATES = (
     tuple(Category(c) for c in lexicon.CATEGORIES)
-    + (Category("generic"), Category("group"), Category("row"))
+    + (Category("generic"), Category("group"), Category("row"), Category("stack"))
     + tuple(Category(f"region_{r}") for r in REGION_NAMES)
 )
 MOD_CANDIDATES = (
@@ -104,6 +106,7 @@ SEL_FREE_CANDIDATES = (
         for a in ("robot", "speaker")
     )
     + tuple(Select(kind, n) for kind in SIZE_KINDS for n in NTH_DISTANCE)
+    + tuple(Select(kind, n) for kind in LEVEL_KINDS for n in NTH_DISTANCE)
     + (Select("middle"), Select("only"), Select("alone"))
 )
 PERSPECTIVE_RELATIONS = frozenset({"left_of", "right_of", "in_front_of", "behind"})

@@ -63,6 +63,7 @@ from dgg_drake.grounding.scene_geometry import (
     row_of,
 )
 from dgg_drake.grounding.similarity import WordSimilarity
+from dgg_drake.grounding.stacks import stack_of
 
 NODE_KINDS = ("NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST")
 
@@ -305,6 +306,9 @@ class NodeFeatures:
         token_ids: Per candidate, an int array of its known token ids.
         unary_dense: (n_candidates, unary_dense_size(kind)).
         comparison: For NP: the (N, N) comparison-set matrix its description implies.
+        level_comparison: For NP: the one height selectors count in (LEVEL_KINDS): every stack
+            mate when a child says which stack ("the blue block at the bottom of the stack" is the
+            bottom one, and blue), else `comparison`.
         second_bound: For AND: (n_candidates,) index into its second child's candidates.
     """
 
@@ -315,6 +319,7 @@ class NodeFeatures:
     token_ids: list
     unary_dense: np.ndarray
     comparison: np.ndarray | None = None
+    level_comparison: np.ndarray | None = None
     object_count: int = 0
     second_bound: np.ndarray | None = None
 
@@ -477,6 +482,7 @@ def build_node_features(
         words = [w for w in words if w not in content]
     bound = None
     comparison = None
+    level_comparison = None
     if kind == "NEG":
         candidates = list(NEG_CANDIDATES)
     elif kind == "VP":
@@ -508,6 +514,12 @@ def build_node_features(
         if any(names_row_membership(c.node, lexicon.GROUP_NOUNS) for c in children):
             # "the one on my left in the pair of yellows": among k's cluster mates.
             comparison = comparison & cluster_of(scene)
+        level_comparison = comparison
+        if any(names_row_membership(c.node, lexicon.STACK_NOUNS) for c in children):
+            # "the top block of the tall stack", "the second one from the bottom in the tower on my
+            # left": among k's stack mates (by height, all of them).
+            comparison = comparison & stack_of(scene)
+            level_comparison = scene.comparison_sets(False, False) & stack_of(scene)
     elif kind == "PP":
         landmarks = children[0].candidates if children else []
         relations = list(PP_RELATIONS)
@@ -555,7 +567,15 @@ def build_node_features(
         word_ids = np.zeros(0, dtype=int)
         token_ids = [np.zeros(0, dtype=int) for _ in candidates]
     return NodeFeatures(
-        node, candidates, bound, word_ids, token_ids, unary, comparison, object_count=scene.count if kind == "NP" else 0
+        node,
+        candidates,
+        bound,
+        word_ids,
+        token_ids,
+        unary,
+        comparison,
+        level_comparison=level_comparison if kind == "NP" else None,
+        object_count=scene.count if kind == "NP" else 0,
     )
 
 

@@ -28,6 +28,8 @@ from dataclasses import dataclass
 
 SIZE_KINDS = ("largest", "smallest", "tallest", "shortest")
 """Selectors by size: volume ("the biggest") or height ("the tall box")."""
+LEVEL_KINDS = ("highest", "lowest")
+"""Selectors by how high an object stands: "the top block of the stack", "the second from the bottom"."""
 
 
 # ------------------------------------------------------------------------------------ values
@@ -147,8 +149,9 @@ class Select(Grounding):
         kind: "rank" (n-th from a side; leftmost is rank 1 from the left), "nearest", "farthest"
             (n-th closest / farthest to an anchor), "middle" (along left-right), "only",
             "largest", "smallest" (n-th by volume), "tallest", "shortest" (n-th by height),
-            "alone" (the one furthest from the others).
-        n: For rank: 1..5; for nearest/farthest/largest/smallest: 1..3 ("the second closest").
+            "alone" (the one furthest from the others), "highest", "lowest" (n-th by the height
+            of its bottom above the floor: "the top block of the stack", "second from the bottom").
+        n: For rank: 1..5; for nearest/farthest/size/level kinds: 1..3 ("the second closest").
         side: For rank: left, right, front, back.
         perspective: For rank: "robot" or "speaker" (whose left/right/front).
         anchor: For nearest/farthest: "robot", "speaker", an object name, or a table region
@@ -173,7 +176,7 @@ class Select(Grounding):
             else:
                 out.append("anchor=object")
             out.append(f"n={max(self.n, 1)}")
-        elif self.kind in SIZE_KINDS:
+        elif self.kind in SIZE_KINDS or self.kind in LEVEL_KINDS:
             out.append(f"n={max(self.n, 1)}")
         return tuple(out)
 
@@ -183,7 +186,7 @@ class Select(Grounding):
         if self.kind in ("nearest", "farthest"):
             nth = f"{self.n}th " if self.n > 1 else ""
             return f"Select({nth}{self.kind} to {self.anchor})"
-        if self.kind in SIZE_KINDS and self.n > 1:
+        if (self.kind in SIZE_KINDS or self.kind in LEVEL_KINDS) and self.n > 1:
             return f"Select({self.n}th {self.kind})"
         return f"Select({self.kind})"
 

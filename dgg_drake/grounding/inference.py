@@ -109,6 +109,7 @@ def _restrict(nf: NodeFeatures, keep: np.ndarray) -> NodeFeatures:
         token_ids=[nf.token_ids[i] for i in keep],
         unary_dense=nf.unary_dense[keep],
         comparison=nf.comparison,
+        level_comparison=nf.level_comparison,
         object_count=nf.object_count,
         second_bound=None if nf.second_bound is None else nf.second_bound[keep],
     )

@@ -80,6 +80,7 @@ SEEDS: dict[str, tuple[str, ...]] = {
     **{f"category={c.name}": c.seed_words for c in vocabulary.CATEGORY_INFO},
     "category=generic": ("object", "thing", "one", "item"),
     "category=group": ("pair", "cluster", "group", "bunch", "pile", "clump"),
+    "category=stack": ("stack", "tower"),
     "category=region_edge": ("edge", "border", "rim"),
     "category=region_corner": ("corner",),
     "category=region_centre": ("middle", "center", "centre"),
@@ -114,6 +115,8 @@ SEEDS: dict[str, tuple[str, ...]] = {
     "kind=smallest": ("smallest", "tiniest", "small"),
     "kind=tallest": ("tallest", "tall", "highest"),
     "kind=shortest": ("shortest", "short", "lowest", "flattest"),
+    "kind=highest": ("top", "topmost", "uppermost", "highest"),
+    "kind=lowest": ("bottom", "bottommost", "lowest"),
     "anchor=region": ("edge", "corner", "centre", "middle", "side"),
     "side=left": ("left", "leftmost"),
     "side=right": ("right", "rightmost"),
@@ -360,6 +363,9 @@ as the landmark of "in" / "of", selectors count among the object's cluster mates
 ROW_NOUNS = frozenset({"row", "rows", "line", "lines"})
 """Head nouns of a noun phrase that can name a row of objects ("the row nearest you"): with one
 as the landmark of "in" / "of", selectors count among the object's row mates."""
+STACK_NOUNS = frozenset({"stack", "stacks", "tower", "towers"})
+"""Head nouns of a noun phrase that can name a stack ("the tall stack"): with one as the landmark
+of "in" / "of", selectors count among the object's stack mates ("the top block of the stack")."""
 
 STOP_WORDS = frozenset({"the", "a", "an", "please", "ok", "okay", "hey", ",", ".", "!", "?", "robot"})
 """Words left out of similarity features (they carry no meaning a seed word could match)."""

@@ -26,6 +26,7 @@ from dgg_drake.grounding.features import (
     _landmark_type,
 )
 from dgg_drake.grounding.groundings import (
+    LEVEL_KINDS,
     Agent,
     Direction,
     Distance,
@@ -46,6 +47,7 @@ from dgg_drake.grounding.scene_geometry import (
     select_satisfaction,
     spatial_clusters,
 )
+from dgg_drake.grounding.stacks import stack_selection, stacks
 
 HANDIEST_COLUMN = _NUM_RELATIONS + 4
 """The (NP, PP) pair feature that breaks a tie between objects standing in the relation equally well
@@ -167,6 +169,7 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
         if child.node.kind == "SEL":
             # A row is selected among the rows as an object among objects ("the line farthest from me").
             row_sets = rows(scene)
+            stack_sets = stacks(scene)
             for p in others:
                 g = parent.candidates[p]
                 if isinstance(g, Region) and g.side:
@@ -180,6 +183,14 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
                     members = tuple(sorted(scene.names.index(n) for n in g.names))
                     if members in row_sets:
                         satisfied, graded = row_selection(scene, child.candidates, row_sets, row_sets.index(members))
+                        out[p, :, 0], out[p, :, 1], out[p, :, 2] = satisfied, graded, 1.0 - satisfied
+                if isinstance(g, ObjectSet) and len(stack_sets) >= 2:
+                    # A stack among the stacks: "the tall stack", "the tower nearest to me".
+                    members = tuple(sorted(scene.names.index(n) for n in g.names))
+                    if members in stack_sets:
+                        satisfied, graded = stack_selection(
+                            scene, child.candidates, stack_sets, stack_sets.index(members)
+                        )
                         out[p, :, 0], out[p, :, 1], out[p, :, 2] = satisfied, graded, 1.0 - satisfied
         if child.node.kind == "PP":
             of_sets = [
@@ -236,7 +247,10 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
                 anchor_point = scene.positions[scene.names.index(h.anchor)]
             if not isinstance(h, Select):
                 continue
-            satisfied, graded = select_satisfaction(scene, h, comparison, anchor_point)
+            among = (
+                parent.level_comparison if h.kind in LEVEL_KINDS and parent.level_comparison is not None else comparison
+            )
+            satisfied, graded = select_satisfaction(scene, h, among, anchor_point)
             out[:, c, 0] = satisfied
             out[:, c, 1] = graded
             out[:, c, 2] = ~satisfied
@@ -322,10 +336,10 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
                     # "the yellow things": a set cut down to one category fits a generic noun less.
                     colours = {scene.colors[i] for i in members}
                     out[c, 9] = len(colours) == 1 and member_set != {i for i in movable if scene.colors[i] in colours}
-            elif h.category in ("group", "row"):
+            elif h.category in ("group", "row", "stack"):
                 # "the pair of yellows", "the cluster of greens": a set that stands together;
-                # "the back row": a set that stands in a line.
-                shapes = spatial_clusters(scene) if h.category == "group" else rows(scene)
+                # "the back row": a set that stands in a line; "the tall stack": one on another.
+                shapes = {"group": spatial_clusters, "row": rows, "stack": stacks}[h.category](scene)
                 fits = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(shapes)
                 out[c, 12 if fits else 13] = 1.0
             elif isinstance(g, ObjectSet):

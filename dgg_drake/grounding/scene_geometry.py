@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from dgg_drake.grounding.groundings import (
+    LEVEL_KINDS,
     SIZE_KINDS,
     Agent,
     Grounding,
@@ -441,6 +442,9 @@ def _on_segment(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
 TIE_M = 0.01
 """Objects whose positions along a selector's axis (or distances to its anchor), or rows whose
 centres, differ by at most this much are tied [m]."""
+LEVEL_TIE_M = 0.03
+"""Objects whose bottoms are at most this much apart in height stand level for "the top one" / "the
+bottom one" [m]: a block on a plate is level with those on the table, one on a block or a box is not."""
 CLEAR_MARGIN_M = {"rank": 0.03}
 """A selector of this kind singles an object out clearly when the next object of its description
 is this far from it along the selector's axis [m] (the margins the corpus writer keeps,
@@ -454,7 +458,9 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
     """(N,) the quantity a rank / nearest / farthest / largest / smallest selector ranks by,
     larger first: the coordinate towards the side in the viewer's frame, minus or plus the
     horizontal distance to the anchor (an agent, an object at `anchor_point` (3,), or a table
-    region), or plus or minus the box volume."""
+    region), or plus or minus the box volume. highest / lowest: plus or minus the height of the
+    object's bottom [m]; objects on the table are level (tied), so these single one out only
+    where something is stacked or set on something."""
     if select.kind in ("nearest", "farthest"):
         if select.anchor.startswith("region:"):
             d = region_distances(scene, Region.from_key(select.anchor))
@@ -468,6 +474,9 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
         return volume if select.kind == "largest" else -volume
     if select.kind in ("tallest", "shortest"):
         return scene.sizes[:, 2] if select.kind == "tallest" else -scene.sizes[:, 2]
+    if select.kind in LEVEL_KINDS:
+        bottom = scene.positions[:, 2] - 0.5 * scene.sizes[:, 2]
+        return bottom if select.kind == "highest" else -bottom
     if select.kind == "alone":
         raise AssertionError("alone is ranked among the comparison set (select_satisfaction)")
     local = scene.horizontal_in(select.perspective or "robot")
@@ -518,9 +527,11 @@ def select_satisfaction(
     # blocks in a straight row, none is "the frontmost", so a reading that singles one out wins.
     # (Shared here too, an unowned "leftmost" read partly as the robot's front picked either of two
     # blocks standing level.)
-    rank = 1 + (comparison & (value[None, :] > value[:, None] + 1e-9)).sum(axis=1)
+    level = select.kind in LEVEL_KINDS
+    tie = LEVEL_TIE_M if level else TIE_M
+    rank = 1 + (comparison & (value[None, :] > value[:, None] + (tie if level else 1e-9))).sum(axis=1)
     apart = np.abs(value[None, :] - value[:, None])
-    tied = (comparison & (apart <= TIE_M)).sum(axis=1) > 1
+    tied = (comparison & (apart <= tie)).sum(axis=1) > 1
     satisfied = (rank == target) & (size >= target) & ~tied
     # How clearly k stands apart from the next of its description along the selector's axis: a
     # rank that holds by 2 cm is not what a person sees (the corpus says a selector only with

@@ -1,0 +1,130 @@
+"""Stacks of blocks: which objects form a tower, selectors by height in a stack ("the top block of the
+tall stack", "the second from the bottom"), and picture-plane words only when nothing is stacked.
+
+The scene has three towers (two, three and two high), loose blocks and a block on a box, laid out so
+that a wrong reading gives another block: the back region, the highest block of the whole table,
+a block of another tower.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dgg_drake.grounding.dgg import Grounder
+from dgg_drake.grounding.groundings import Select
+from dgg_drake.grounding.scene import Scene
+from dgg_drake.grounding.scene_geometry import select_satisfaction
+from dgg_drake.grounding.stacks import stack_of, stack_selection, stacks
+from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
+
+TABLE_TOP_M = 0.72
+BLOCK_M = 0.05
+
+
+def _world(objects) -> World:
+    """A table with `objects`: (name, category, colour, (x, y), level), level 0 on the table top,
+    level k on the k-th block of a tower, "box" on the box."""
+    out = [WorldObject("table", "table", "white", np.array([0.8, 1.2, 0.72]), pose_from_xyz_rpy_deg([0.95, 0, 0.36]))]
+    box_top = TABLE_TOP_M + 0.1
+    for name, category, colour, xy, level in objects:
+        size = np.array([0.12, 0.12, 0.1]) if category == "box" else np.full(3, BLOCK_M)
+        bottom = box_top if level == "box" else TABLE_TOP_M + level * BLOCK_M
+        out.append(
+            WorldObject(name, category, colour, size, pose_from_xyz_rpy_deg([xy[0], xy[1], bottom + size[2] / 2]))
+        )
+    robot = RobotState(
+        q=np.zeros(7),
+        v=np.zeros(7),
+        X_WG=pose_from_xyz_rpy_deg([0.5, 0.0, 1.0]),
+        V_WG=np.zeros(6),
+        X_WB=pose_from_xyz_rpy_deg([0, 0, 0]),
+        holding=None,
+    )
+    return World(objects=tuple(out), robot=robot, X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, 180]))
+
+
+@pytest.fixture(scope="module")
+def towers():
+    # Speaker at x = 1.6 facing the robot: the speaker's left is -y.
+    return _world(
+        [
+            ("short_a_bottom", "block", "green", (0.68, 0.26), 0),
+            ("short_a_top", "block", "red", (0.68, 0.26), 1),
+            ("tall_bottom", "block", "red", (0.72, -0.04), 0),
+            ("tall_middle", "block", "green", (0.72, -0.04), 1),
+            ("tall_top", "block", "blue", (0.72, -0.04), 2),
+            ("short_b_bottom", "block", "blue", (0.92, -0.3), 0),
+            ("short_b_top", "block", "red", (0.92, -0.3), 1),
+            ("loose_green", "block", "green", (0.95, 0.2), 0),
+            ("loose_red", "block", "red", (1.0, 0.02), 0),
+            ("box", "box", "brown", (0.6, 0.1), 0),
+            ("on_box", "block", "blue", (0.6, 0.1), "box"),
+        ]
+    )
+
+
+@pytest.fixture(scope="module")
+def flat_table():
+    # Nothing stacked: "top" is the far side from the speaker (the robot's side, small x).
+    return _world(
+        [
+            ("green_back", "block", "green", (0.65, 0.1), 0),
+            ("green_front", "block", "green", (1.1, -0.1), 0),
+            ("red_mid", "block", "red", (0.9, 0.0), 0),
+        ]
+    )
+
+
+def _names(scene, groups):
+    return sorted(tuple(scene.names[i] for i in g) for g in groups)
+
+
+def test_stacks_are_blocks_resting_on_blocks_not_a_block_on_a_box(towers):
+    scene = Scene.from_world(towers)
+    assert _names(scene, stacks(scene)) == [
+        ("short_a_bottom", "short_a_top"),
+        ("short_b_bottom", "short_b_top"),
+        ("tall_bottom", "tall_middle", "tall_top"),
+    ]
+    mates = stack_of(scene)
+    assert mates[scene.index("tall_top"), scene.index("tall_bottom")]
+    assert not mates[scene.index("on_box"), scene.index("box")]
+
+
+def test_a_stack_is_told_apart_by_its_height_and_where_it_stands(towers):
+    scene = Scene.from_world(towers)
+    groups = stacks(scene)
+    tall = [k for k, g in enumerate(groups) if len(g) == 3][0]
+    selects = [Select("tallest", 1), Select("shortest", 1), Select("nearest", 1, anchor="speaker")]
+    satisfied, _ = stack_selection(scene, selects, groups, tall)
+    assert satisfied.tolist() == [1.0, 0.0, 0.0]  # the short ones tie for shortest
+    near = [k for k, g in enumerate(groups) if scene.names[g[0]] == "short_b_bottom"][0]
+    satisfied, _ = stack_selection(scene, selects, groups, near)
+    assert satisfied.tolist() == [0.0, 0.0, 1.0]
+
+
+def test_height_selectors_count_within_a_stack_and_tie_on_the_table(towers, flat_table):
+    scene = Scene.from_world(towers)
+    mates = scene.comparison_sets(False, False) & stack_of(scene)
+    top, _ = select_satisfaction(scene, Select("highest", 1), mates)
+    second_from_bottom, _ = select_satisfaction(scene, Select("lowest", 2), mates)
+    assert top[scene.index("tall_top")] and top[scene.index("short_a_top")]
+    assert not top[scene.index("tall_middle")]
+    assert second_from_bottom[scene.index("tall_middle")] and not second_from_bottom[scene.index("tall_top")]
+    flat = Scene.from_world(flat_table)
+    blocks = flat.comparison_sets(False, True)
+    anywhere, _ = select_satisfaction(flat, Select("highest", 1), blocks)
+    assert not anywhere[[flat.index(n) for n in ("green_back", "green_front", "red_mid")]].any()  # level: no top one
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder.load()
+
+
+def test_a_height_selector_counts_in_the_stack_its_noun_phrase_names(grounder, towers):
+    # Before: "top" counted over the whole table (no stacks, no heights) and picked the top of the
+    # short tower nearest the speaker; "bottom" was the near side of the table (the block on the box).
+    assert grounder.ground("pick up the top block of the tall stack", towers).object == "tall_top"
+    assert grounder.ground("pick up the bottom block of the tallest tower", towers).object == "tall_bottom"
