@@ -118,6 +118,18 @@ def test_height_selectors_count_within_a_stack_and_tie_on_the_table(towers, flat
     assert not anywhere[[flat.index(n) for n in ("green_back", "green_front", "red_mid")]].any()  # level: no top one
 
 
+def test_a_count_from_an_end_of_a_stack_is_one_selector(towers):
+    grounder = Grounder.load()
+    tree = grounder.parse("pick up the second block from the bottom of the tallest stack").root.bracketed()
+    assert "(SEL second from the bottom)" in tree, tree  # before: a PP "from (NP the bottom)"
+    tree = grounder.parse("grab the green one at the very bottom of the stack on your left").root.bracketed()
+    assert "(SEL at the very bottom)" in tree, tree
+    assert "(SEL on top)" in grounder.parse("pick up the red block on top").root.bracketed()
+    # Without a stack after it, "at the top" stays a place on the table, and "on top of" a relation.
+    assert "(PP at (NP the (NOUN top)))" in grounder.parse("the block at the top").root.bracketed()
+    assert "(PP on top of" in grounder.parse("put it on top of the green block").root.bracketed()
+
+
 @pytest.fixture(scope="module")
 def grounder():
     return Grounder.load()
@@ -128,3 +140,19 @@ def test_a_height_selector_counts_in_the_stack_its_noun_phrase_names(grounder, t
     # short tower nearest the speaker; "bottom" was the near side of the table (the block on the box).
     assert grounder.ground("pick up the top block of the tall stack", towers).object == "tall_top"
     assert grounder.ground("pick up the bottom block of the tallest tower", towers).object == "tall_bottom"
+
+
+def test_a_count_from_the_bottom_of_a_stack(grounder, towers):
+    # Before: "from the bottom" was a place on the table's near side, and the count had no stack.
+    result = grounder.ground("pick up the second block from the bottom of the tallest stack", towers)
+    assert (result.object, result.understood) == ("tall_middle", True), result.phrases
+    result = grounder.ground("pick up the third block from the bottom in the tallest stack", towers)
+    assert (result.object, result.understood) == ("tall_top", True), result.phrases
+    # Before: the block on the box, acted on at p = 0.78.
+    assert grounder.ground("take the second one from the top of the tall stack", towers).object == "tall_middle"
+
+
+def test_the_end_of_a_stack_on_a_side(grounder, towers):
+    # The robot's left is +y: the short tower at y = 0.26. Before: the middle of the tall one.
+    result = grounder.ground("pick up the green block at the very bottom of the stack on your left", towers)
+    assert (result.object, result.understood) == ("short_a_bottom", True), result.phrases

@@ -15,6 +15,7 @@ from dgg_drake.grounding.parse_words import (
     _COMPARATIVES,
     _GROUP_NOUNS,
     _INTENSIFIERS,
+    _LEVEL_WORDS,
     _LOCATIVE_VERBS,
     _OWNER_NOUNS,
     _REGION_NOUNS,
@@ -132,9 +133,11 @@ class _NounPhraseParser:
             return self.word(2) in _TABLE_WORDS or self.word(3) in _TABLE_WORDS
         return self.tag(1) not in ("NN", "NNS", "JJ", "ORD", "JJS") and self.word() not in ("far", "near")
 
-    def side_phrase_length(self, k: int = 0) -> int:
+    def side_phrase_length(self, k: int = 0, levels: bool = True) -> int:
         """Tokens of "[prep] <owner> [far] <side>" at cursor + k ("from my right", "on the far
-        left", "from the robot's left"), not followed by "of"; 0 if none."""
+        left", "from the robot's left"), not followed by "of"; 0 if none. With `levels`, also an
+        end of a stack ("from the bottom of the stack", "on top"); not after a superlative with
+        an anchor ("farthest from the bottom": the bottom is where it is measured from)."""
         if self.word(k) not in _SEL_POST_PREPS or self.word(k) == "in" and self.word(k + 1) == "front":
             return 0  # "in front of the far row" is a relation, not "from the front"
         j = k + 1
@@ -155,7 +158,23 @@ class _NounPhraseParser:
             and self.word(j + 1) not in lexicon.ROW_NOUNS
         ):
             return j + 1 - k  # "from my right" ("... of the back row": counted in the row)
+        if (
+            levels
+            and self.word(j) in _LEVEL_WORDS
+            and owner <= 1
+            and (
+                (self.word(j + 1) in ("of", "in", "from") and self.stack_follows(j + 2))
+                or (self.word(j + 1) != "of" and (owner == 0 or self.word(k) == "from"))
+            )
+        ):
+            # "second from the bottom (of the stack)", "the red block on top"; "the block at the
+            # top" alone stays a place on the table (a region the model reads).
+            return j + 1 - k
         return 0
+
+    def stack_follows(self, k: int) -> bool:
+        """A stack noun phrase at cursor + k ("stack", "the tall stack", "a tower")."""
+        return any(self.word(k + j) in lexicon.STACK_NOUNS for j in range(3))
 
     @staticmethod
     def counts_from_a_side(sel_node: PhraseNode) -> bool:
@@ -178,7 +197,7 @@ class _NounPhraseParser:
         children = list(np.children)
         sel_extra, sel_children = [], []
         if not pronoun:
-            side = self.side_phrase_length()
+            side = self.side_phrase_length(levels=sel_node is None or sel_node.words[-1] not in _ANCHOR_SELECTORS)
             if side:
                 # "second ... from your right", "the block on your left", "the one on the far right"
                 sel_extra.extend(self.take(side))
@@ -225,7 +244,7 @@ class _NounPhraseParser:
         while self.tag() in ("ORD", "JJS") or (self.word() in _COMPARATIVES and self.word(1) in ("to", "from")):
             extra.extend(self.take())
         last = self.tokens[extra[-1]] if extra else ""
-        side = self.side_phrase_length()
+        side = self.side_phrase_length(levels=last not in _ANCHOR_SELECTORS)
         if side:
             extra.extend(self.take(side))
         elif self.word() in _SIDE_WORDS and last in _ANCHOR_SELECTORS:

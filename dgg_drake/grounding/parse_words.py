@@ -34,6 +34,8 @@ def _is_of_phrase(pp: PhraseNode) -> bool:
 
 
 _SIDE_WORDS = frozenset({"left", "right", "front", "back"})
+_LEVEL_WORDS = frozenset({"top", "bottom"})
+"""Words of the end of a stack a selector counts from ("second from the bottom", "on top")."""
 _OWNER_NOUNS = frozenset({"robot", "person", "speaker", "user", "human"})
 """Possessors of a perspective: "the robot's left"."""
 _REGION_WORDS = lexicon.REGION_WORDS
