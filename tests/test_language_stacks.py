@@ -156,3 +156,13 @@ def test_the_end_of_a_stack_on_a_side(grounder, towers):
     # The robot's left is +y: the short tower at y = 0.26. Before: the middle of the tall one.
     result = grounder.ground("pick up the green block at the very bottom of the stack on your left", towers)
     assert (result.object, result.understood) == ("short_a_bottom", True), result.phrases
+
+
+def test_wait_no_starts_a_correction_not_a_stop(grounder, towers):
+    first = grounder.ground("grab the green block by itself", towers)
+    # Before: "wait" was a clause of its own, a stop, and the correction was lost.
+    result = grounder.ground(
+        "wait, no, the green one at the very bottom of the stack on your left", towers, previous=first
+    )
+    assert (result.command, result.object) == ("pick_up", "short_a_bottom"), result.parse
+    assert grounder.ground("wait, stop", towers).command == "stop"  # a stop said after "wait" is one

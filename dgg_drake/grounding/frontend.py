@@ -537,6 +537,10 @@ class FrontEnd:
                 return i + k
         if tokens[i] in _CLAUSE_OPENERS and (i + 1 < n):
             return i + 1 + (1 if tokens[i + 1] == "," else 0)
+        if tokens[i] == "wait":
+            j = i + 1 + (1 if i + 1 < n and tokens[i + 1] == "," else 0)
+            if j < n - 1 and tokens[j] in ("no", "nope"):
+                return j  # "wait, no, the green one ...": a correction, as "no, ..." is; not a stop
         if tokens[i] in ("just", "simply") and i + 1 < n and "VB" in self._word_tags.get(tokens[i + 1], ()):
             return i + 1  # "just grab one": the hedge before a command verb
         for wrapper in _GERUND_WRAPPERS:
