@@ -166,3 +166,10 @@ def test_wait_no_starts_a_correction_not_a_stop(grounder, towers):
     )
     assert (result.command, result.object) == ("pick_up", "short_a_bottom"), result.parse
     assert grounder.ground("wait, stop", towers).command == "stop"  # a stop said after "wait" is one
+
+
+def test_a_block_of_a_tower_is_not_by_itself(grounder, towers):
+    # Before: the top of the short tower by the speaker stands furthest from the other reds, and was
+    # "the red one sitting by itself" (p = 0.92), though it sits on a blue block.
+    assert grounder.ground("the red one thats sitting by itself", towers).object == "loose_red"
+    assert grounder.ground("pick up the green block by itself", towers).object == "loose_green"

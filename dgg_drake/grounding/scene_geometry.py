@@ -23,6 +23,7 @@ from dgg_drake.grounding.groundings import (
     Select,
 )
 from dgg_drake.grounding.scene import Scene
+from dgg_drake.grounding.stacks import stack_of
 
 
 def _sigmoid(x):
@@ -507,7 +508,9 @@ def select_satisfaction(
     if select.kind == "alone":
         # The one standing furthest from the others its description fits ("the lone blue block").
         d = np.linalg.norm(scene.positions[:, None, :2] - scene.positions[None, :, :2], axis=2)
-        value = np.where(comparison & ~np.eye(scene.count, dtype=bool), d, np.inf).min(axis=1)
+        not_self = ~np.eye(scene.count, dtype=bool)
+        # A block of a tower is not by itself, whatever the colours of the blocks it stands with.
+        value = np.where((comparison | stack_of(scene)) & not_self, d, np.inf).min(axis=1)
         value = np.where(np.isfinite(value), value, 0.0)
         # k is the lone one of its row when no other member of its row stands as far from the rest.
         others = np.where(comparison, value[None, :], -np.inf)
