@@ -56,7 +56,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import chatter, discourse, lexicon, manner, numbers, setup_sentences, spelling
+from dgg_drake.grounding import chatter, discourse, frontend_rules, lexicon, manner, numbers, setup_sentences, spelling
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -535,12 +535,8 @@ class FrontEnd:
             k = len(phrase)
             if tuple(tokens[i : i + k]) == phrase and i + k < n:
                 return i + k
-        if tokens[i] in _CLAUSE_OPENERS and (i + 1 < n):
-            return i + 1 + (1 if tokens[i + 1] == "," else 0)
-        if tokens[i] == "wait":
-            j = i + 1 + (1 if i + 1 < n and tokens[i + 1] == "," else 0)
-            if j < n - 1 and tokens[j] in ("no", "nope"):
-                return j  # "wait, no, the green one ...": a correction, as "no, ..." is; not a stop
+        if (after := frontend_rules.after_opener(tokens, i)) is not None:  # "okay, ...", "wait, no, ..."
+            return after
         if tokens[i] in ("just", "simply") and i + 1 < n and "VB" in self._word_tags.get(tokens[i + 1], ()):
             return i + 1  # "just grab one": the hedge before a command verb
         for wrapper in _GERUND_WRAPPERS:

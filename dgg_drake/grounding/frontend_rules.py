@@ -462,3 +462,16 @@ def _by_first_word(phrases) -> dict[str, list[tuple[str, ...]]]:
         held = (phrases, index)
         _FIRST_WORD_INDEX[id(phrases)] = held
     return held[1]
+
+
+def after_opener(tokens: list[str], i: int) -> int | None:
+    """Index after a clause opener at tokens[i] ("okay , ..." -> the next word), or of the "no" of
+    "wait , no , ..." (a correction, as "no , ..." is, not a stop); None if there is neither."""
+    n = len(tokens)
+    if tokens[i] in _CLAUSE_OPENERS and i + 1 < n:
+        return i + 1 + (1 if tokens[i + 1] == "," else 0)
+    if tokens[i] == "wait":
+        j = i + 1 + (1 if i + 1 < n and tokens[i + 1] == "," else 0)
+        if j < n - 1 and tokens[j] in ("no", "nope"):
+            return j
+    return None
