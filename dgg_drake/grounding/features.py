@@ -61,9 +61,9 @@ from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import (
     cluster_of,
     row_of,
+    stack_of,
 )
 from dgg_drake.grounding.similarity import WordSimilarity
-from dgg_drake.grounding.stacks import stack_of
 
 NODE_KINDS = ("NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST")
 

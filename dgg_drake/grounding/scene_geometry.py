@@ -23,7 +23,7 @@ from dgg_drake.grounding.groundings import (
     Select,
 )
 from dgg_drake.grounding.scene import Scene
-from dgg_drake.grounding.stacks import stack_of
+from dgg_drake.grounding.stacks import stacks
 
 
 def _sigmoid(x):
@@ -183,6 +183,11 @@ def _same_group(scene: Scene, key: str, groups) -> np.ndarray:
             m[np.ix_(index, index)] = True
         scene._cache[key] = m
     return scene._cache[key]
+
+
+def stack_of(scene: Scene) -> np.ndarray:
+    """(N, N) bool: [k, m] when k and m stand in one stack (k with itself always)."""
+    return _same_group(scene, "stack_of", stacks)
 
 
 def row_of(scene: Scene) -> np.ndarray:

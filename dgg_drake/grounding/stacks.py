@@ -63,18 +63,6 @@ def stacks(scene: Scene) -> list[tuple[int, ...]]:
     return scene._cache["stacks"]
 
 
-def stack_of(scene: Scene) -> np.ndarray:
-    """(N, N) bool: [k, m] when k and m stand in one stack (k with itself always)."""
-    key = "stack_of"
-    if key not in scene._cache:
-        m = np.eye(scene.count, dtype=bool)
-        for group in stacks(scene):
-            index = np.asarray(group)
-            m[np.ix_(index, index)] = True
-        scene._cache[key] = m
-    return scene._cache[key]
-
-
 def stack_selection(scene: Scene, selects, stack_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
     """(satisfied, graded) of each selector for stack `index` of `stack_sets`: by height ("the
     tall stack", "the shorter tower": the top of its highest member), by where it stands ("the
