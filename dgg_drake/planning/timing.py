@@ -24,6 +24,7 @@ whatever that error is (`limit_excess`), so the trajectory it returns is within 
 from __future__ import annotations
 
 import contextlib
+import itertools
 import logging
 from dataclasses import dataclass
 
@@ -139,17 +140,14 @@ def retime_to_limits(
         limits = _gripper_speed_limits(model, trajectory, s, H, approach_speed, start_speed, slow_near)
         return None if limits is None else (limits[::-1] if reverse else limits)
 
-    law = None
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
-    for fraction in (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,):
-        for timed, grid, reverse in attempts:
-            law = _time_law(model, timed, grid, speed_limits(grid, reverse), fraction, 1.0 if moving else 0.0, reverse)
-            if law is not None:
-                break
+    fractions = (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,)
+    for fraction, (timed, grid, reverse) in itertools.product(fractions, attempts):
+        law = _time_law(model, timed, grid, speed_limits(grid, reverse), fraction, 1.0 if moving else 0.0, reverse)
         if law is not None:
             break
-    if law is None:
+    else:
         return None
     times, s_values, s_rates = law
     positions = path.vector_values(s_values).T
