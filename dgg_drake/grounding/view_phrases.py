@@ -4,6 +4,9 @@ the cup"; ", in front from my side"), into the corpus's form (frontend_rules.py,
 
 from __future__ import annotations
 
+from dgg_drake import vocabulary
+from dgg_drake.grounding.setup_sentences import singular
+
 _SPEAKER_VIEW = tuple(
     tuple(p.split())
     for p in (
@@ -128,11 +131,41 @@ def _side_phrases(tokens: list[str]) -> list[str]:
     return out
 
 
+_SIDE_SUPERLATIVES = {"frontmost": "front", "backmost": "back", "rearmost": "back"}
+"""A superlative made of a side of the table ("the frontmost block"), and the side."""
+_HEAD_NOUNS = frozenset(vocabulary.category_words()) | {"one", "ones"}
+
+
+def _side_superlatives(tokens: list[str]) -> list[str]:
+    """ "the frontmost yellow block" -> "the yellow block furthest to my front", the form the corpus
+    says a rank from the front or back in. Said without an owner, front and back are the speaker's
+    (the speaker faces the robot across the table and calls the near side the front: the corpus's
+    convention, corpus/selecting.py `_realise_rank`), "your frontmost" the robot's. The words
+    go after the head noun of their noun phrase; with no head noun before a comma, as they are."""
+    if _SIDE_SUPERLATIVES.keys().isdisjoint(tokens):
+        return tokens
+    out = list(tokens)
+    for i, token in enumerate(out):
+        if token not in _SIDE_SUPERLATIVES:
+            continue
+        head = next(
+            (j for j in range(i + 1, min(i + 5, len(out))) if out[j] in _HEAD_NOUNS or singular(out[j]) in _HEAD_NOUNS),
+            None,
+        )
+        if head is None or "," in out[i + 1 : head]:
+            continue
+        owner, start = ("your", i - 1) if i > 0 and out[i - 1] == "your" else ("my", i)
+        phrase = ["furthest", "to", owner, _SIDE_SUPERLATIVES[token]]
+        out = [*out[:start], *out[i + 1 : head + 1], *phrase, *out[head + 1 :]]
+        return _side_superlatives(out)
+    return out
+
+
 def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(_side_phrases(tokens))
+    tokens = _restated_view(_side_phrases(_side_superlatives(tokens)))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):

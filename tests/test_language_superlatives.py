@@ -1,0 +1,52 @@
+"""Superlatives and ordinals said in words the corpus rarely uses, read as the corpus's own forms.
+
+The scenes put the objects so that the wrong reading gives another object: for "frontmost", the
+yellow block nearest the robot against the one nearest the speaker.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from dgg_drake.grounding.dgg import Grounder
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder.load()
+
+
+@pytest.fixture(scope="module")
+def two_rows(make_world):
+    # Speaker at x = 1.6 facing the robot: the speaker's front is the +x side, the robot's the -x side.
+    return make_world(
+        [
+            ("red_back", "block", "red", (0.62, 0.3)),
+            ("yellow_back", "block", "yellow", (0.63, -0.16)),
+            ("blue_back", "block", "blue", (0.61, 0.02)),
+            ("green_middle", "block", "green", (0.76, 0.15)),
+            ("yellow_middle", "block", "yellow", (0.77, -0.3)),
+            ("red_front", "block", "red", (0.9, 0.2)),
+            ("yellow_front", "block", "yellow", (0.91, -0.14)),
+            ("blue_front", "block", "blue", (0.89, 0.0)),
+        ]
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("frontmost yellow block", "yellow_front"),
+        ("pick up the frontmost red block", "red_front"),
+        ("grab the backmost yellow block", "yellow_back"),
+        ("the rearmost blue block", "blue_back"),
+    ],
+)
+def test_a_side_superlative_without_an_owner_is_the_speakers_side(grounder, two_rows, text, expected):
+    result = grounder.ground(text, two_rows)
+    assert result.understood and not result.ambiguous
+    assert result.object == expected
+
+
+def test_a_side_superlative_goes_after_its_noun_in_the_corpus_form(grounder):
+    assert "(SEL furthest to my front)" in grounder.parse("pick up the frontmost yellow block").root.bracketed()
