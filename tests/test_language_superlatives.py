@@ -1,7 +1,9 @@
 """Superlatives and ordinals said in words the corpus rarely uses, read as the corpus's own forms.
 
 The scenes put the objects so that the wrong reading gives another object: for "frontmost", the
-yellow block nearest the robot against the one nearest the speaker.
+yellow block nearest the robot against the one nearest the speaker; for a comparative said after an
+ambiguous line, the robot's guess (the green block nearest the gripper) against the one the words
+describe.
 """
 
 from __future__ import annotations
@@ -50,3 +52,23 @@ def test_a_side_superlative_without_an_owner_is_the_speakers_side(grounder, two_
 
 def test_a_side_superlative_goes_after_its_noun_in_the_corpus_form(grounder):
     assert "(SEL furthest to my front)" in grounder.parse("pick up the frontmost yellow block").root.bracketed()
+
+
+@pytest.fixture(scope="module")
+def two_greens(make_world):
+    # The gripper at x = 0.5 is nearest green_near_robot, so an ambiguous "the green block" guesses it.
+    return make_world(
+        [
+            ("green_near_robot", "block", "green", (0.63, 0.0)),
+            ("green_near_speaker", "block", "green", (0.92, -0.12)),
+            ("red_block", "block", "red", (0.75, 0.3)),
+        ]
+    )
+
+
+def test_a_comparative_after_an_ambiguous_line_chooses_by_its_words_not_the_guess(grounder, two_greens):
+    first = grounder.ground("can you pick up the green block", two_greens)
+    assert first.ambiguous and first.object == "green_near_robot"
+    second = grounder.ground("pick up the green block that is closer to me", two_greens, previous=first)
+    assert second.understood and not second.ambiguous
+    assert second.object == "green_near_speaker"

@@ -272,8 +272,12 @@ class Grounder(_Understanding):
         return result
 
     def _ground_tree(self, root, parse: ParseResult, world: World, holding, previous):
-        previous_object = previous.object if previous is not None else None
-        previous_reference = previous.reference if previous is not None else None
+        # An ambiguous line's object is one guess among objects it fitted alike (the robot asked which
+        # one), not an object the conversation has settled on: the next line ("the one closer to
+        # me") chooses among them by its own words, without a preference for the guess.
+        settled = previous is not None and not getattr(previous, "ambiguous", False)
+        previous_object = previous.object if settled else None
+        previous_reference = previous.reference if settled else None
         held = holding if holding is not None else world.robot.holding
         clauses: list[ClauseResult] = []
         phrases: list[dict] = []
