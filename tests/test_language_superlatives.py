@@ -3,7 +3,8 @@
 The scenes put the objects so that the wrong reading gives another object: for "frontmost", the
 yellow block nearest the robot against the one nearest the speaker; for a comparative said after an
 ambiguous line, the robot's guess (the green block nearest the gripper) against the one the words
-describe.
+describe; for an ordinal whose side is said after the place ("in the back row from your right"), the
+count along the robot's right against a row selector.
 """
 
 from __future__ import annotations
@@ -72,3 +73,29 @@ def test_a_comparative_after_an_ambiguous_line_chooses_by_its_words_not_the_gues
     second = grounder.ground("pick up the green block that is closer to me", two_greens, previous=first)
     assert second.understood and not second.ambiguous
     assert second.object == "green_near_speaker"
+
+
+@pytest.fixture(scope="module")
+def two_blue_rows(make_world):
+    # The robot's right is -y; the back row (the speaker's far side) is the one nearest the robot.
+    return make_world(
+        [
+            ("back_blue_left", "block", "blue", (0.62, 0.3)),
+            ("back_blue_middle", "block", "blue", (0.63, 0.1)),
+            ("back_blue_right", "block", "blue", (0.64, -0.1)),
+            ("front_blue_left", "block", "blue", (0.92, 0.25)),
+            ("front_blue_middle", "block", "blue", (0.91, 0.05)),
+            ("front_blue_right", "block", "blue", (0.9, -0.15)),
+            ("red_block", "block", "red", (0.78, -0.3)),
+        ]
+    )
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["pick up the third blue block in the back row from your right", "3rd blue in the back row from ur right"],
+)
+def test_an_ordinals_side_said_after_its_place_counts_the_ordinal(grounder, two_blue_rows, text):
+    result = grounder.ground(text, two_blue_rows)
+    assert result.understood and not result.ambiguous
+    assert result.object == "back_blue_left"

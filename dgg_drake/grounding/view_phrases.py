@@ -161,11 +161,44 @@ def _side_superlatives(tokens: list[str]) -> list[str]:
     return out
 
 
+_ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
+_CLAUSE_BREAKS = frozenset({",", "and", "then", "but", ".", ";"})
+_NOUN_PHRASE_ENDS = frozenset({"in", "on", "at", "of", "near", "by", "next", "that", "which", "closest", "nearest"})
+
+
+def _ordinal_side_said_later(tokens: list[str]) -> list[str]:
+    """An ordinal's side said at the end of its noun phrase, after a place: "the third blue in the
+    back row from your right" -> "the third blue from your right in the back row": the ordinal's
+    "from <owner> <side>" at the end of its own words, before the place, as the corpus says a rank
+    ("the third blue block from your right"), not a side of the row's own selector. Only when the ordinal has no side of its own and the side
+    ends its clause ("from my left of the bowl" is a relation, not a count)."""
+    if _ORDINALS.isdisjoint(tokens) or "from" not in tokens:
+        return tokens
+    for i, token in enumerate(tokens):
+        if token not in _ORDINALS or tokens[i + 1 : i + 2] == ["from"]:
+            continue
+        for k in range(i + 2, len(tokens) - 2):
+            if tokens[k] in _CLAUSE_BREAKS:
+                break
+            if (
+                tokens[k] == "from"
+                and tokens[k + 1] in ("my", "your", "the")
+                and tokens[k + 2] in ("left", "right", "front", "back")
+                and (k + 3 == len(tokens) or tokens[k + 3] in _CLAUSE_BREAKS | {"please", "end", "side"})
+            ):
+                end = next((j for j in range(i + 1, k) if tokens[j] in _NOUN_PHRASE_ENDS), None)
+                if end is None or end == i + 1:
+                    return tokens
+                return [*tokens[:end], *tokens[k : k + 3], *tokens[end:k], *tokens[k + 3 :]]
+        break
+    return tokens
+
+
 def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(_side_phrases(_side_superlatives(tokens)))
+    tokens = _restated_view(_side_phrases(_side_superlatives(_ordinal_side_said_later(tokens))))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
