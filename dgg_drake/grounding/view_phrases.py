@@ -170,8 +170,9 @@ def _ordinal_side_said_later(tokens: list[str]) -> list[str]:
     """An ordinal's side said at the end of its noun phrase, after a place: "the third blue in the
     back row from your right" -> "the third blue from your right in the back row": the ordinal's
     "from <owner> <side>" at the end of its own words, before the place, as the corpus says a rank
-    ("the third blue block from your right"), not a side of the row's own selector. Only when the ordinal has no side of its own and the side
-    ends its clause ("from my left of the bowl" is a relation, not a count)."""
+    ("the third blue block from your right"), not a side of the row's own selector. Only when the
+    ordinal has no side of its own and the side ends its clause ("from my left of the bowl" is a
+    relation, not a count)."""
     if _ORDINALS.isdisjoint(tokens) or "from" not in tokens:
         return tokens
     for i, token in enumerate(tokens):
