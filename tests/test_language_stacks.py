@@ -14,8 +14,8 @@ import pytest
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.groundings import Select
 from dgg_drake.grounding.scene import Scene
-from dgg_drake.grounding.scene_geometry import select_satisfaction, stack_of
-from dgg_drake.grounding.stacks import stack_selection, stacks
+from dgg_drake.grounding.scene_geometry import select_satisfaction, stack_of, stack_selection
+from dgg_drake.grounding.stacks import stacks
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
 TABLE_TOP_M = 0.72

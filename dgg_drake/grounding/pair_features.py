@@ -46,8 +46,9 @@ from dgg_drake.grounding.scene_geometry import (
     rows,
     select_satisfaction,
     spatial_clusters,
+    stack_selection,
 )
-from dgg_drake.grounding.stacks import stack_selection, stacks
+from dgg_drake.grounding.stacks import stacks
 
 HANDIEST_COLUMN = _NUM_RELATIONS + 4
 """The (NP, PP) pair feature that breaks a tie between objects standing in the relation equally well
@@ -167,9 +168,9 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
         # also the subset feature with the "of" phrases naming sets ("the pair of yellows").
         out[others, :, 3 if child.node.kind == "SEL" else _NUM_RELATIONS + 5] = 1.0
         if child.node.kind == "SEL":
-            # A row is selected among the rows as an object among objects ("the line farthest from me").
-            row_sets = rows(scene)
-            stack_sets = stacks(scene)
+            # A row is selected among the rows as an object among objects ("the line farthest from
+            # me"), a stack among the stacks ("the tall stack", "the tower nearest to me").
+            shaped = ((rows(scene), row_selection), (stacks(scene), stack_selection))
             for p in others:
                 g = parent.candidates[p]
                 if isinstance(g, Region) and g.side:
@@ -179,18 +180,12 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
                             fits = (h.side, h.perspective) == (g.side, g.perspective)
                             out[p, c, 3] = 0.0
                             out[p, c, 0 if fits else 2] = 1.0
-                if isinstance(g, ObjectSet) and len(row_sets) >= 2:
-                    members = tuple(sorted(scene.names.index(n) for n in g.names))
-                    if members in row_sets:
-                        satisfied, graded = row_selection(scene, child.candidates, row_sets, row_sets.index(members))
-                        out[p, :, 0], out[p, :, 1], out[p, :, 2] = satisfied, graded, 1.0 - satisfied
-                if isinstance(g, ObjectSet) and len(stack_sets) >= 2:
-                    # A stack among the stacks: "the tall stack", "the tower nearest to me".
-                    members = tuple(sorted(scene.names.index(n) for n in g.names))
-                    if members in stack_sets:
-                        satisfied, graded = stack_selection(
-                            scene, child.candidates, stack_sets, stack_sets.index(members)
-                        )
+                if not isinstance(g, ObjectSet):
+                    continue
+                members = tuple(sorted(scene.names.index(n) for n in g.names))
+                for sets, select in shaped:
+                    if len(sets) >= 2 and members in sets:
+                        satisfied, graded = select(scene, child.candidates, sets, sets.index(members))
                         out[p, :, 0], out[p, :, 1], out[p, :, 2] = satisfied, graded, 1.0 - satisfied
         if child.node.kind == "PP":
             of_sets = [

@@ -217,18 +217,65 @@ def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarr
                     continue
                 n = (len(row_sets) + 1) // 2
         elif h.kind == "rank":
-            origin, R = scene.frame_of(h.perspective or "robot")
-            local = (centres - origin[:2]) @ R
-            value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[
-                h.side or "left"
-            ]
+            value = _towards_side(scene, centres, h)
         else:
             continue
-        rank = 1 + int((value > value[index] + TIE_M).sum())
-        tied = int((np.abs(value - value[index]) <= TIE_M).sum()) > 1
-        satisfied[c] = float(rank == n and not tied and n <= len(row_sets))
-        graded[c] = float(np.exp(-abs(rank - n)))
+        satisfied[c], graded[c] = _group_rank(value, index, n, len(row_sets), TIE_M)
     return satisfied, graded
+
+
+STACK_HEIGHT_TIE_M = 0.02
+"""Stacks whose tops differ by at most this much are one height [m]: half a block, so towers of
+one count of blocks tie."""
+
+
+def stack_selection(scene: Scene, selects, stack_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
+    """(satisfied, graded) of each selector for stack `index` of `stack_sets`: by height ("the
+    tall stack", "the shorter tower": the top of its highest member), by where it stands ("the
+    stack nearest to me", "the tower on my left": its footprint's centre), counted as objects are."""
+    P, S = scene.positions, scene.sizes
+    centres = np.array([P[list(g), :2].mean(axis=0) for g in stack_sets])
+    heights = np.array([float(np.max(P[list(g), 2] + 0.5 * S[list(g), 2])) for g in stack_sets])
+    satisfied, graded = np.zeros(len(selects)), np.zeros(len(selects))
+    for c, h in enumerate(selects):
+        if not isinstance(h, Select):
+            continue
+        n = max(h.n, 1)
+        tie = TIE_M
+        if h.kind in ("tallest", "shortest", "largest", "smallest"):
+            value = heights if h.kind in ("tallest", "largest") else -heights
+            tie = STACK_HEIGHT_TIE_M
+        elif h.kind in ("nearest", "farthest") and h.anchor in ("robot", "speaker", ""):
+            d = np.linalg.norm(centres - scene.agent_position(h.anchor or "speaker")[:2], axis=1)
+            value = -d if h.kind == "nearest" else d
+        elif h.kind == "rank":
+            value = _towards_side(scene, centres, h)
+        elif h.kind == "middle" and len(stack_sets) % 2 == 1:
+            y = scene.horizontal_in("robot")[:, 1]
+            value = np.array([float(np.mean(y[list(g)])) for g in stack_sets])
+            n = (len(stack_sets) + 1) // 2
+        else:
+            continue
+        satisfied[c], graded[c] = _group_rank(value, index, n, len(stack_sets), tie)
+    return satisfied, graded
+
+
+def _towards_side(scene: Scene, centres: np.ndarray, select: Select) -> np.ndarray:
+    """(G,) how far each group's centre (G, 2) lies towards a rank selector's side, in the frame of
+    its perspective [m]."""
+    origin, R = scene.frame_of(select.perspective or "robot")
+    local = (centres - origin[:2]) @ R
+    return {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[
+        select.side or "left"
+    ]
+
+
+def _group_rank(value: np.ndarray, index: int, n: int, count: int, tie: float) -> tuple[float, float]:
+    """(satisfied, graded) of "the n-th by `value`, larger first" for group `index` among `count`:
+    satisfied when it is the n-th and tied with no other (within `tie`), graded exp(-|rank - n|)."""
+    rank = 1 + int((value > value[index] + tie).sum())
+    tied = int((np.abs(value - value[index]) <= tie).sum()) > 1
+    return float(rank == n and not tied and n <= count), float(np.exp(-abs(rank - n)))
 
 
 def location_scores(scene: Scene, location: Location) -> np.ndarray:

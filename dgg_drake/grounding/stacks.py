@@ -12,7 +12,6 @@ from __future__ import annotations
 import numpy as np
 
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.groundings import Select
 from dgg_drake.grounding.scene import Scene
 
 STACK_CONTACT_M = 0.015
@@ -61,41 +60,3 @@ def stacks(scene: Scene) -> list[tuple[int, ...]]:
             out.append(tuple(sorted(component)))
         scene._cache["stacks"] = sorted(out)
     return scene._cache["stacks"]
-
-
-def stack_selection(scene: Scene, selects, stack_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
-    """(satisfied, graded) of each selector for stack `index` of `stack_sets`: by height ("the
-    tall stack", "the shorter tower": the top of its highest member), by where it stands ("the
-    stack nearest to me", "the tower on my left": its footprint's centre), counted as objects are."""
-    P, S = scene.positions, scene.sizes
-    centres = np.array([P[list(g), :2].mean(axis=0) for g in stack_sets])
-    heights = np.array([float(np.max(P[list(g), 2] + 0.5 * S[list(g), 2])) for g in stack_sets])
-    satisfied, graded = np.zeros(len(selects)), np.zeros(len(selects))
-    for c, h in enumerate(selects):
-        if not isinstance(h, Select):
-            continue
-        n = max(h.n, 1)
-        tie = 0.01
-        if h.kind in ("tallest", "shortest", "largest", "smallest"):
-            value = heights if h.kind in ("tallest", "largest") else -heights
-            tie = 0.02  # half a block: towers of one count of blocks are one height
-        elif h.kind in ("nearest", "farthest") and h.anchor in ("robot", "speaker", ""):
-            d = np.linalg.norm(centres - scene.agent_position(h.anchor or "speaker")[:2], axis=1)
-            value = -d if h.kind == "nearest" else d
-        elif h.kind == "rank":
-            origin, R = scene.frame_of(h.perspective or "robot")
-            local = (centres - origin[:2]) @ R
-            value = {"left": local[:, 1], "right": -local[:, 1], "front": -local[:, 0], "back": local[:, 0]}[
-                h.side or "left"
-            ]
-        elif h.kind == "middle" and len(stack_sets) % 2 == 1:
-            y = scene.horizontal_in("robot")[:, 1]
-            value = np.array([float(np.mean(y[list(g)])) for g in stack_sets])
-            n = (len(stack_sets) + 1) // 2
-        else:
-            continue
-        rank = 1 + int((value > value[index] + tie).sum())
-        tied = int((np.abs(value - value[index]) <= tie).sum()) > 1
-        satisfied[c] = float(rank == n and not tied and n <= len(stack_sets))
-        graded[c] = float(np.exp(-abs(rank - n)))
-    return satisfied, graded

@@ -24,6 +24,7 @@ whatever that error is (`limit_excess`), so the trajectory it returns is within 
 from __future__ import annotations
 
 import contextlib
+import functools
 import itertools
 import logging
 from dataclasses import dataclass
@@ -123,12 +124,15 @@ def retime_to_limits(
     # tucked pose at every limit fraction and grid tried), and whether it does depends on the
     # grid. The path reversed, on Toppra's own grid of it, timed from its end and read backwards,
     # is tried second (the measured one is then parameterised); the stretch below keeps the
-    # limits where its grid leaves the knots' sides unbounded.
-    reversed_path = _reversed(path, end)
-    attempts = (
-        (path, gridpoints, False),
-        (reversed_path, Toppra.CalcGridPoints(reversed_path, options).ravel(), True),
-    )
+    # limits where its grid leaves the knots' sides unbounded. Built only when it is tried.
+
+    @functools.cache
+    def attempt(reverse: bool):
+        if not reverse:
+            return path, gridpoints
+        reversed_path = _reversed(path, end)
+        return reversed_path, Toppra.CalcGridPoints(reversed_path, options).ravel()
+
     moving = float(np.max(np.abs(v0))) > MOVING_START_SPEED
     start_speed = 0.0
     if moving:
@@ -143,7 +147,8 @@ def retime_to_limits(
     # A moving start whose velocity is not controllable within LIMIT_FRACTION of the limits (the
     # running plan was near them) is tried again with the full limits.
     fractions = (LIMIT_FRACTION, 1.0) if moving else (LIMIT_FRACTION,)
-    for fraction, (timed, grid, reverse) in itertools.product(fractions, attempts):
+    for fraction, reverse in itertools.product(fractions, (False, True)):
+        timed, grid = attempt(reverse)
         law = _time_law(model, timed, grid, speed_limits(grid, reverse), fraction, 1.0 if moving else 0.0, reverse)
         if law is not None:
             break
