@@ -21,8 +21,10 @@ planning plant and scene, SNOPT with our tolerances.
 
 Both are checked on the same dense grid in the same context (every object in full): success =
 solver/plan success, clearance >= 0 and terminal error <= 1 cm. Printed per problem and in total:
-CPU time (process time) ratio, motion duration ratio, minimum clearance, the gripper's path length
-over the straight line, and its peak height above the higher of its start and end.
+CPU time (process time) ratio, motion duration ratio, minimum clearance ("clear"), the same without
+the hand's pairs while it is within ARRIVAL of its start or end point ("held": what the clearance margin,
+PlannerOptions.clearance_margin, asks of a plan), the gripper's path length over the straight line,
+and its peak height above the higher of its start and end.
 Then the default scenario is simulated with the measured planning latency and the reaction time
 of each of its replans is printed.
 
@@ -55,6 +57,9 @@ from dgg_drake.world import RobotState, World, WorldObject
 
 READY = np.array([0.22, -0.75, -0.89, 1.22, -0.31, 1.68, 0.04])
 """The tests' ready pose [rad]: gripper_link at about (0.46, -0.26, 0.99) m, clear of everything."""
+ARRIVAL = 0.1
+"""Within this distance of its start or end point [m] the hand's own pairs are not held to the
+margin (planning.checks.HAND_ARRIVAL)."""
 STARTS = {"ready": READY, "tucked": TUCKED_ARM_POSITIONS}
 TARGETS = np.array(
     [
@@ -91,10 +96,21 @@ def path_shape(model: PlanningModel, positions: np.ndarray) -> tuple[float, floa
 
 
 def dense_check(model, context, positions, target) -> dict:
+    """The clearance of every pair, and that of every pair but the hand's within ARRIVAL of the
+    end point (where a grasp or a placement would close in), on the same samples."""
     clearance, _ = model.min_clearances(context, positions, 0.1)
-    error = float(np.linalg.norm(model.kinematics.forward(positions[-1:]).p_WG[0] - target))
+    p_WG = model.kinematics.forward(positions).p_WG
+    arriving = np.minimum(*(np.linalg.norm(p_WG - p, axis=1) for p in (p_WG[0], p_WG[-1]))) <= ARRIVAL
+    apart, _ = model.min_clearances(context, positions, 0.1, lambda s, pair: arriving[s] and model.is_hand_pair(pair))
+    error = float(np.linalg.norm(p_WG[-1] - target))
     ratio, peak = path_shape(model, positions)
-    return {"clearance": float(clearance.min()), "error": error, "path_ratio": ratio, "peak": peak}
+    return {
+        "clearance": float(clearance.min()),
+        "margin_clearance": float(apart.min()),
+        "error": error,
+        "path_ratio": ratio,
+        "peak": peak,
+    }
 
 
 def solve_kto(model, context, start, target, options: PlannerOptions) -> dict:
@@ -219,7 +235,7 @@ def main() -> None:
     check_context = check_model.create_context()
     print(
         f"{'problem':30s} {'ours ms':>8s} {'KTO ms':>8s} {'cpu':>5s} {'ours T':>7s} {'KTO T':>6s} "
-        f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'path/line':>10s} {'peak cm':>11s}"
+        f"{'T':>5s} {'ok':>5s} {'clear mm':>13s} {'held mm':>13s} {'path/line':>10s} {'peak cm':>11s}"
     )
     rows, shipped_durations, waypoint_rows, long_rows = [], [], [], []
     for start_name, start in STARTS.items():
@@ -247,6 +263,7 @@ def main() -> None:
                 f"{o['duration']:7.2f} {k['duration']:6.2f} {o['duration'] / k['duration']:5.2f} "
                 f"{'Y' if ok(o) else 'n'}/{'Y' if ok(k) else 'n':3s} "
                 f"{1e3 * o['clearance']:+6.1f}/{1e3 * k['clearance']:+6.1f} "
+                f"{1e3 * o['margin_clearance']:+6.1f}/{1e3 * k['margin_clearance']:+6.1f} "
                 f"{o['path_ratio']:4.2f}/{k['path_ratio']:4.2f} "
                 f"{1e2 * o['peak']:5.1f}/{1e2 * k['peak']:5.1f}"
             )
@@ -284,6 +301,14 @@ def main() -> None:
         f"KTO {1e3 * min(r[3]['clearance'] for r in rows):+.1f} mm; "
         f"path/line ours max {max(r[2]['path_ratio'] for r in rows):.2f}, "
         f"peak height ours max {1e2 * max(r[2]['peak'] for r in rows):.1f} cm"
+    )
+    margin = options.clearance_margin
+    held = [(r[2]["margin_clearance"], r[3]["margin_clearance"]) for r in rows]
+    print(
+        f"below the clearance margin ({1e3 * margin:g} mm; every pair but the hand's within "
+        f"{1e2 * ARRIVAL:g} cm of its start or end point): ours {sum(o < margin for o, _ in held)}/{len(rows)}, "
+        f"KTO {sum(k < margin for _, k in held)}/{len(rows)}; closest ours {1e3 * min(o for o, _ in held):+.1f} mm, "
+        f"KTO {1e3 * min(k for _, k in held):+.1f} mm"
     )
     if not args.no_scenario:
         reaction_times()

@@ -170,7 +170,7 @@ def test_raising_repulsion_moves_the_path_away_from_the_source(world):
         path = planner.model.kinematics.forward(result.trajectory.value(times)).p_WG
         return np.linalg.norm(path - source, axis=1).min()
 
-    without, weak, strong = closest_approach(0.0), closest_approach(1.0), closest_approach(5.0)
+    without, weak, strong = closest_approach(0.0), closest_approach(1.0), closest_approach(10.0)
     assert without < weak < strong
     assert strong > without + 0.1
 

@@ -31,6 +31,11 @@ REFINED_MINIMA = 4
 """The dense check re-samples 8 times finer around this many of its closest clearance minima."""
 DIP_TIME_TOLERANCE = 1e-5
 """The dense check finds the bottom of each refined clearance dip to this [s] of path time."""
+MARGIN_TOLERANCE = 1e-4
+"""A dip counts as below the clearance margin when it is more than this below it [m]."""
+HAND_ARRIVAL = 0.1
+"""Within this distance of the gripper's start or end point [m] the hand's own pairs are not held
+to the clearance margin (it closes in on what it grasps or where it places, or leaves it)."""
 REPORT_SAMPLES_PER_SEGMENT = 4
 """Samples per segment of the reported cost breakdown (the optimiser uses samples_per_segment)."""
 UPRIGHT_TOLERANCE_DEG = 12.0
@@ -99,6 +104,7 @@ def check_solution(
     is_minimum = np.r_[True, clearances[1:] <= clearances[:-1]] & np.r_[clearances[:-1] <= clearances[1:], True]
     candidates = np.flatnonzero(is_minimum & (clearances < options.collision_margin))
     candidates = candidates[np.argsort(clearances[candidates])][:REFINED_MINIMA]
+    bottoms = []
     if len(candidates):
         fine = np.stack(
             [np.linspace(check_times[max(i - 1, 0)], check_times[min(i + 1, num_checks)], 10) for i in candidates]
@@ -115,6 +121,14 @@ def check_solution(
         check_times = np.concatenate([check_times, fine[:, 1:-1].ravel(), [t for t, _, _ in bottoms]])
         clearances = np.concatenate([clearances, fine_clearances, [c for _, c, _ in bottoms]])
         closest = closest + fine_closest + [name for _, _, name in bottoms]
+    dips = []
+    if problem.H.collision_weight > 0:
+        order = np.argsort(check_times, kind="stable")
+        times = check_times[order]
+        p_WG = model.kinematics.forward(trajectory.value(np.r_[0.0, trajectory.duration(), times])).p_WG
+        from_ends = np.minimum(*(np.linalg.norm(p_WG[2:] - p, axis=1) for p in p_WG[:2]))
+        samples = zip(times, clearances[order], [closest[i] for i in order], from_ends)
+        dips = margin_dips(contexts, problem, options.clearance_margin, samples)
     # A pair excused at the start (touching at q0) may only leave: at no check of the start
     # phase may it be deeper than at q0 (measured: a held cube went 20 cm into the torso).
     in_start = check_times <= problem.checked_start_phase_end
@@ -211,7 +225,35 @@ def check_solution(
         collides=bool(collides),
         tilt_excess_deg=max(excess, 0.0),
         tilts=bool(tilts),
+        margin_dips=tuple((t, pair) for t, _, pair in dips),
+        margin_shortfall=max((short for _, short, _ in dips), default=0.0),
     )
+
+
+def margin_dips(
+    contexts: PhaseContexts, problem: TrajectoryProblem, margin: float, samples
+) -> list[tuple[float, float, str]]:
+    """(time [s], shortfall [m], pair) of the closest sample of each run of the dense check's
+    samples (time, clearance, closest pair, the gripper's distance from its nearer end point [m]; in
+    time order) closer than `margin` by more than MARGIN_TOLERANCE where the margin holds: for
+    every link, except the hand's pairs (and the held object's) within HAND_ARRIVAL of the
+    gripper's start or end point, where it grasps, places or releases, and, in the start phase, the
+    pairs closer than the collision margin at the start (the constraints' start contacts), which
+    the constraints leave out there."""
+    dips, run = [], None
+    for t, clearance, pair, from_end in samples:
+        excused = (from_end <= HAND_ARRIVAL and contexts.model.is_hand_pair(pair)) or (
+            t <= problem.checked_start_phase_end and frozenset(pair.split("|")) in contexts.start_contacts
+        )
+        if excused or clearance >= margin - MARGIN_TOLERANCE:
+            run = None
+            continue
+        if run is None:
+            run = len(dips)
+            dips.append((float(t), float(margin - clearance), pair))
+        elif margin - clearance > dips[run][1]:
+            dips[run] = (float(t), float(margin - clearance), pair)
+    return dips
 
 
 def _bottom_of_dip(contexts: PhaseContexts, trajectory, problem, t_low, t_high, horizon) -> tuple[float, float, str]:

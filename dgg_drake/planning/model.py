@@ -63,6 +63,7 @@ from dgg_drake.fetch import (
     arm_joint_indices,
 )
 from dgg_drake.planning.arm_kinematics import ArmKinematics
+from dgg_drake.planning.distance_samples import SignedDistanceSamples
 from dgg_drake.planning.never_colliding import NEVER_COLLIDING_LINK_PAIRS
 from dgg_drake.planning.object_boxes import box_contains, top_face_under
 from dgg_drake.world import NUM_ARM_JOINTS, World, WorldObject
@@ -132,23 +133,6 @@ class PlanningContext:
         self.scene_graph_context = model.scene_graph.GetMyMutableContextFromRoot(self.diagram_context)
         self.filter_ids: list = []
         self.shapes: dict = {}  # geometry id -> (size, pose) last set with ChangeShape
-
-
-@dataclass(frozen=True)
-class SignedDistanceSamples:
-    """Geometry pairs closer than a query distance, at a stack of configurations.
-
-    Attributes:
-        sample_index: (N,) which configuration each pair belongs to.
-        distances: (N,) signed distances [m] (negative: penetration).
-        gradients: (N, 7) d distance / d q at that configuration.
-        names: (N,) "robot_geometry|obstacle_geometry" names, for messages.
-    """
-
-    sample_index: np.ndarray
-    distances: np.ndarray
-    gradients: np.ndarray
-    names: tuple[str, ...]
 
 
 class PlanningModel:
@@ -495,7 +479,16 @@ class PlanningModel:
             return []
         shrink = margin - min(pair.distance for pair in pairs) + STRADDLED_CORE_GAP
         self._set_shape(context, geometry, np.maximum(np.asarray(obj.size) - 2.0 * shrink, _IDLE_HELD_SIZE), obj.X_WO)
-        return [f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}" for pair in pairs]
+        return [self._pair_name(pair) for pair in pairs]
+
+    def _pair_name(self, pair) -> str:
+        return f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}"
+
+    def is_hand_pair(self, pair: str) -> bool:
+        """Whether a pair name "A|B" (as min_clearances gives) involves the hand (gripper_link and
+        the fingers) or the held object."""
+        hand = {self._geometry_names[g] for g in (*self._hand_geometry, self._held_geometry)}
+        return any(name in hand for name in pair.split("|"))
 
     def is_self_pair(self, pair: str) -> bool:
         """Whether a pair name "A|B" (as min_clearances gives) is two of the robot's links."""
@@ -551,7 +544,7 @@ class PlanningModel:
             for pair in query.ComputeSignedDistancePairwiseClosestPoints(max_distance):
                 indices.append(s)
                 distances.append(pair.distance)
-                names.append(f"{self.geometry_name(pair.id_A)}|{self.geometry_name(pair.id_B)}")
+                names.append(self._pair_name(pair))
                 gradient = np.zeros(NUM_ARM_JOINTS)
                 if with_gradients:
                     for geometry_id, p_GC, sign in (
@@ -579,8 +572,11 @@ class PlanningModel:
             names=tuple(names),
         )
 
-    def min_clearances(self, context: PlanningContext, q_samples, horizon: float) -> tuple[np.ndarray, list]:
-        """Smallest signed distance at each configuration, capped at `horizon` [m].
+    def min_clearances(
+        self, context: PlanningContext, q_samples, horizon: float, ignore=None
+    ) -> tuple[np.ndarray, list]:
+        """Smallest signed distance at each configuration, capped at `horizon` [m]; `ignore(s, pair)`,
+        if given, says which pairs ("A|B") not to count at sample s.
 
         Returns:
             ((m,) clearances [m], list of the closest pair's names per sample, "" when none is
@@ -591,9 +587,10 @@ class PlanningModel:
         closest = [""] * len(q_samples)
         for s, q in enumerate(q_samples):
             pairs = self._query(context, q).ComputeSignedDistancePairwiseClosestPoints(horizon)
+            if ignore is not None:
+                pairs = [pair for pair in pairs if not ignore(s, self._pair_name(pair))]
             if pairs:
                 nearest = min(pairs, key=lambda pair: pair.distance)
                 if nearest.distance < clearance[s]:
-                    clearance[s] = nearest.distance
-                    closest[s] = f"{self.geometry_name(nearest.id_A)}|{self.geometry_name(nearest.id_B)}"
+                    clearance[s], closest[s] = nearest.distance, self._pair_name(nearest)
         return clearance, closest

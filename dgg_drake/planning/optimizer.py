@@ -75,6 +75,9 @@ this [m]; else the unfold waypoint (a direct unfold from tucked can end with the
 the table, whose top the approach lowers for every link)."""
 MAX_COLLISION_SAMPLES_PER_SEGMENT = 16
 """A collision re-solve round doubles the collision sampling up to this many per segment."""
+DIP_SAMPLE_FRACTION = 0.3
+"""A re-solve for a dip below the margin samples the collision constraints at the dip and this
+fraction of the sample spacing either side of it."""
 UPRIGHT_GROWTH = 10.0
 """A re-solve round of a plan that tilts the object it keeps upright beyond
 checks.UPRIGHT_TOLERANCE_DEG multiplies the up-vector weight by this."""
@@ -367,7 +370,7 @@ class MotionPlanner:
         # A target no collision-free IK solution reaches cannot be planned to: one start and no
         # re-solve rounds give the closest sensible motion for the report, in a fraction of the time.
         unreachable = problem.target is not None and not problem.target_reachable
-        max_rounds = 0 if unreachable or quick else options.max_collision_rounds
+        max_rounds = 0 if unreachable else options.max_collision_rounds
         reports, best, best_key = [], None, None
         self_collision = False
         starts = seeds.start_trajectories(self.contexts, knot_times, q0, v0, goal, problem, unfolding=quick)
@@ -380,8 +383,15 @@ class MotionPlanner:
             x, evaluation = self._solve(start_problem, knot_times, q0, v0, seed)
             # The paper's loop: if the dense check finds a collision, make collisions costlier and
             # re-solve from this solution, a warm start much cheaper than the next initial guess.
-            rounds = 0
-            while (evaluation.collides or evaluation.tilts) and rounds < max_rounds:
+            # A dip below the clearance margin between the collision samples gets samples of its
+            # own, also in a quick try: the dips of the last solve (`latest`), kept or not, while
+            # the kept one has some.
+            rounds, latest = 0, evaluation
+            while rounds < max_rounds and (
+                (evaluation.margin_dips and latest.margin_dips)
+                or not quick
+                and (evaluation.collides or evaluation.tilts)
+            ):
                 rounds += 1
                 if evaluation.tilts:  # the held object leans: keeping it upright weighs more
                     H = start_problem.H
@@ -399,14 +409,28 @@ class MotionPlanner:
                         margin=start_problem.margin + MARGIN_GROWTH,
                         collision_weight=10.0 * start_problem.collision_weight,
                     )
+                elif latest.margin_dips:
+                    if any(self.model.is_self_pair(pair) for _, pair in latest.margin_dips):
+                        self_collision = True
+                    start_problem = replace(
+                        start_problem,
+                        collision_samples_per_segment=min(
+                            2 * start_problem.collision_samples_per_segment, MAX_COLLISION_SAMPLES_PER_SEGMENT
+                        ),
+                        margin_times=start_problem.margin_times
+                        + _around_dips(latest.margin_dips, knot_times, start_problem.collision_samples_per_segment),
+                    )
                 # The supports' allowance follows the margin (SUPPORT_CLEARANCE of them stays).
                 self.contexts.configure(
                     world, q0, problem.holding, problem.target, start_problem.margin, self_collision
                 )
                 previous = WaypointMap(knot_times, [0.0], q0, v0).trajectory(x)
                 x_new, evaluation_new = self._solve(start_problem, knot_times, q0, v0, previous)
+                latest = evaluation_new
                 if standing(evaluation_new) <= standing(evaluation):
                     x, evaluation = x_new, evaluation_new
+                elif evaluation.feasible and not evaluation_new.solver_success:
+                    break  # the samples at its dips made the program infeasible: keep the plan
             if rounds:
                 self.contexts.configure(
                     world, q0, problem.holding, problem.target, options.collision_margin, self_collision
@@ -463,18 +487,34 @@ class MotionPlanner:
         return retimed.trajectory, float(np.interp(start_phase_end, *retimed.path_times))
 
 
+def _around_dips(dips, knot_times, per_segment: int) -> tuple[float, ...]:
+    """Collision sample times at each dip below the margin and DIP_SAMPLE_FRACTION of the sample
+    spacing either side of it (a re-solve moves the dip a little), within (0, T]."""
+    spacing = (knot_times[-1] - knot_times[0]) / ((len(knot_times) - 1) * per_segment)
+    offsets = DIP_SAMPLE_FRACTION * spacing * np.array([-1.0, 0.0, 1.0])
+    times = [t + d for t, _ in dips for d in offsets if knot_times[0] < t + d <= knot_times[-1]]
+    return tuple(float(t) for t in times)
+
+
 def standing(evaluation: DenseCheck) -> tuple:
     """How good a checked solution is, best first: feasible, then one that only leans (it may
     still win: the upright bound chooses among plans), then the least violation. Violations of
     different kinds are not compared: a lean of 39 deg (0.68 rad) must not lose to a held object
     10 cm in the torso (0.10 m), as it did from tucked holding a bottle (benchmark seed 14,
-    episode 51: every plan failed and the arm never moved)."""
-    return (not evaluation.feasible, not evaluation.feasible_but_tilt, evaluation.violation)
+    episode 51: every plan failed and the arm never moved). Among feasible ones, whose violations
+    are within the tolerances: converged first (a margin re-solve that SNOPT found infeasible
+    kept the margin with the gripper tilted 44 degrees against an up-vector term), then the least
+    margin shortfall."""
+    if evaluation.feasible:
+        return (False, not evaluation.feasible_but_tilt, not evaluation.solver_success, evaluation.margin_shortfall)
+    return (True, not evaluation.feasible_but_tilt, evaluation.violation)
 
 
 def preference(evaluation: DenseCheck) -> tuple:
-    """The sort key of the starts' solutions, best first: by `standing`'s classes, then converged,
-    then least violation, then cost."""
+    """The sort key of the starts' solutions, best first: by `standing`, then converged, then least
+    violation, then cost."""
+    if evaluation.feasible:
+        return (*standing(evaluation), evaluation.violation, evaluation.total)
     return (*standing(evaluation)[:2], not evaluation.solver_success, evaluation.violation, evaluation.total)
 
 

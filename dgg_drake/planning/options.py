@@ -26,6 +26,12 @@ class PlannerOptions:
         collision_margin: Safety margin [m]: robot boxes must stay this far from obstacles at the
             collision samples (supports under the hand or the target are lowered by it, grasped
             objects are filtered, so the final approach still works).
+        clearance_margin: The clearance [m] the dense check asks of every pair along the whole
+            path but the hand's (and what it holds) near the gripper's start and end points, where
+            it grasps, places or releases (checks.margin_dips): a plan closer than this is
+            re-solved with collision samples at its dips, at most max_collision_rounds times; one
+            that stays closer still succeeds, but loses to a converged plan that is not. Less than
+            collision_margin, since the path cuts corners between the collision samples.
         collision_sample_spacing: Gripper travel between collision samples [m]; their number per
             segment is chosen from the initial guess's gripper path (2 to 16).
         collision_mode: "constraint" (Drake's MinimumDistanceLowerBoundConstraint in C++) or
@@ -78,6 +84,7 @@ class PlannerOptions:
     num_segments: int = 3
     samples_per_segment: int = 2
     collision_margin: float = 0.015
+    clearance_margin: float = 0.010
     collision_sample_spacing: float = 0.05
     collision_mode: str = "constraint"
     influence_distance_offset: float = 0.03
@@ -126,6 +133,7 @@ _BOUNDS = {
     "num_segments": (lambda v: v >= 2, ">= 2"),
     "samples_per_segment": (lambda v: v >= 2 and v % 2 == 0, "even and >= 2"),
     "collision_margin": (lambda v: v >= 0, ">= 0"),
+    "clearance_margin": (lambda v: v >= 0, ">= 0"),
     "target_tolerance": (lambda v: v > 0, "> 0"),
     "collision_sample_spacing": (lambda v: v > 0, "> 0"),
     "check_time_step": (lambda v: v > 0, "> 0"),

@@ -49,6 +49,7 @@ class PhaseContexts:
     def __init__(self, model: PlanningModel, options: PlannerOptions):
         self.model, self.options = model, options
         self._straddled, self._margin = (), options.collision_margin  # set by configure
+        self.start_contacts: frozenset = frozenset()  # the constraints' start contacts, as name sets
         self.constraint = {phase: model.create_context() for phase in PHASES}
         self.check = {phase: model.create_context() for phase in PHASES}
 
@@ -95,6 +96,7 @@ class PhaseContexts:
                     straddled=straddled,
                     straddled_margin=margin,
                 )
+        self.start_contacts = frozenset(frozenset(pair.split("|")) for pair in configured["start"].start_contacts)
         lowered = set(configured["start"].lowered_supports) | set(configured["approach"].lowered_supports)
         return replace(
             configured["approach"],

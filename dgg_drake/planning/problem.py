@@ -61,6 +61,7 @@ class TrajectoryProblem:
     approach_phase_start: float = math.inf  # samples from this time [s] are in the "approach" phase
     fixed_goal: bool = False  # the trajectory ends exactly at `goal` (a waypoint, no target)
     path_acceleration_weight: float = 0.0  # weight of the integral of q''^T M q'' (program.py)
+    margin_times: tuple[float, ...] = ()  # collision samples added where a check found the margin short [s]
 
 
 def position_bounds(model, q0) -> tuple[np.ndarray, np.ndarray]:

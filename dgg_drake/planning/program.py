@@ -53,6 +53,9 @@ from dgg_drake.planning.trajectory import (
 from dgg_drake.planning.waypoints import WaypointMap
 from dgg_drake.world import NUM_ARM_JOINTS
 
+DIP_MARGIN_EXTRA = 0.005
+"""The collision samples at a dip below the clearance margin (problem.margin_times) hold this much
+more than the round's margin [m]."""
 GOAL_PULL_WEIGHT = 10.0
 """Weight of the quadratic pull of the trajectory's end to the goal IK's configuration [1/rad^2]."""
 
@@ -72,7 +75,8 @@ def build_program(
     options, model = contexts.options, contexts.model
     samples = segment_samples(knot_times, problem.samples_per_segment)
     sample_times, sample_weights = samples.times, samples.weights
-    collision_times = _collision_times(knot_times, problem.collision_samples_per_segment)
+    collision_times = _collision_times(knot_times, problem.collision_samples_per_segment, problem.margin_times)
+    uniform_samples = len(collision_times) - len(problem.margin_times)
     wmap = WaypointMap(knot_times, sample_times, q0, v0)
     prog = MathematicalProgram()
     x = prog.NewContinuousVariables(wmap.num_variables, "x")
@@ -157,19 +161,27 @@ def build_program(
             np.tile(np.minimum(upper, box_upper), len(collision_times)),
             Y.reshape(-1),
         )
-        sample_contexts = contexts.contexts_at(collision_times, problem)
-        collision = {
-            id(context): MinimumDistanceLowerBoundConstraint(
-                model.plant,
-                problem.margin,
-                context.plant_context,
-                None,
-                options.influence_distance_offset,
+        # The samples at dips below the clearance margin hold DIP_MARGIN_EXTRA more than the round's
+        # margin against every object in full (the transit context), also in the approach, where
+        # the hand is still on its way: a re-solve moves the dip along the path a little.
+        sample_contexts = [
+            (c, problem.margin) for c in contexts.contexts_at(collision_times[:uniform_samples], problem)
+        ]
+        sample_contexts += [
+            (
+                contexts.constraint["start" if t <= problem.start_phase_end else "transit"],
+                problem.margin + DIP_MARGIN_EXTRA,
             )
-            for context in {id(c): c for c in sample_contexts}.values()
-        }
-        for row, context in zip(Y, sample_contexts):
-            prog.AddConstraint(collision[id(context)], row)
+            for t in collision_times[uniform_samples:]
+        ]
+        collision = {}
+        for row, (context, margin) in zip(Y, sample_contexts):
+            key = (id(context), margin)
+            if key not in collision:
+                collision[key] = MinimumDistanceLowerBoundConstraint(
+                    model.plant, margin, context.plant_context, None, options.influence_distance_offset
+                )
+            prog.AddConstraint(collision[key], row)
         prog.SetInitialGuess(
             Y,
             (A_c @ wmap.decision_vector(seed) + b_c).reshape(len(collision_times), NUM_ARM_JOINTS),
@@ -210,8 +222,8 @@ def _add_joint_energy(prog, x, model, knot_times, q0, v0, derivative_order: int,
     prog.AddQuadraticCost(2 * weight * DW @ D, 2 * weight * DW @ d, weight * float(d @ (W * d)), x, is_convex=True)
 
 
-def _collision_times(knot_times, per_segment: int) -> np.ndarray:
-    """per_segment equally spaced times in each segment, its end included, t_0 excluded (fixed)."""
-    return np.concatenate(
-        [np.linspace(start, end, per_segment + 1)[1:] for start, end in itertools.pairwise(knot_times)]
-    )
+def _collision_times(knot_times, per_segment: int, extra=()) -> np.ndarray:
+    """per_segment equally spaced times in each segment, its end included, t_0 excluded (fixed),
+    then the `extra` times."""
+    uniform = [np.linspace(start, end, per_segment + 1)[1:] for start, end in itertools.pairwise(knot_times)]
+    return np.concatenate([*uniform, np.asarray(extra, dtype=float)])

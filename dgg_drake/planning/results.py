@@ -43,6 +43,9 @@ class DenseCheck:
         tilt_excess_deg: How far the held object kept upright leans beyond what planning.checks
             allows (UPRIGHT_TOLERANCE_DEG, or more while it is being righted) [deg]; 0 if never.
         tilts: tilt_excess_deg > 0.
+        margin_dips: (time [s], pair) of each of the dense check's dips below the clearance
+            margin that count (checks.margin_dips), to be sampled by a re-solve's constraints.
+        margin_shortfall: How far the deepest of them is below the clearance margin [m]; 0 if none.
     """
 
     feasible: bool
@@ -63,6 +66,8 @@ class DenseCheck:
     tilt_excess_deg: float = 0.0
     feasible_but_tilt: bool = False
     tilts: bool = False
+    margin_dips: tuple[tuple[float, str], ...] = ()
+    margin_shortfall: float = 0.0
 
 
 @dataclass(frozen=True)
