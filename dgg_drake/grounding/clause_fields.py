@@ -12,9 +12,11 @@ from dgg_drake.grounding.groundings import (
     Location,
     ObjectGrounding,
     ObjectSet,
+    Select,
 )
 from dgg_drake.grounding.inference import NodeInference
 from dgg_drake.grounding.scene import Scene
+from dgg_drake.grounding.scene_geometry import CLEAR_MARGIN_M, select_values
 
 AMBIGUITY_RATIO = 0.5
 """A noun phrase is ambiguous when its second-best object is at least this probable relative to the best."""
@@ -115,7 +117,14 @@ def _alternatives(object_node: NodeInference, scene: Scene):
         best_p = float(p[names.index(best_name)])
         ambiguous = alternatives[0][1] >= AMBIGUITY_RATIO * best_p
         if not ambiguous and _describes(object_node):
-            ambiguous = _described_alike(object_node, mm, names.index(best_name))
+            alike = _described_alike(object_node, mm, names.index(best_name), scene)
+            if alike is not None:
+                # The object the words fit as well comes first: it is the one the question names.
+                ambiguous = True
+                rival = object_node.candidates[alike].name
+                alternatives = ((rival, round(float(p[names.index(rival)]), 4)),) + tuple(
+                    a for a in alternatives if a[0] != rival
+                )[:2]
     return alternatives, ambiguous
 
 
@@ -131,23 +140,53 @@ def _describes(object_node: NodeInference) -> bool:
     return False
 
 
-def _described_alike(object_node: NodeInference, mm: np.ndarray, best: int) -> bool:
-    """Whether another object fits the phrase's own words as well as the chosen one (`best`, an
-    index among its object candidates; `mm` as in _alternatives): the phrase's subtree with its
-    children at their best, without what the rest of the command adds (the verb's liking for the
-    object the gripper is near or the previous command's object) and without its PP's preference
-    for the object nearest the gripper. Those break a tie between equal descriptions; they do not
-    make one of them the one meant."""
+def _described_alike(object_node: NodeInference, mm: np.ndarray, best: int, scene: Scene) -> int | None:
+    """The candidate index of another object that fits the phrase's own words as well as the chosen
+    one (`best`, an index among its object candidates; `mm` as in _alternatives), or None: judged
+    on the phrase's subtree with its children at their best, without what the rest of the command
+    adds (the verb's liking for the object the gripper is near or the previous command's object)
+    and without its PP's preference for the object nearest the gripper. Those break a tie between
+    equal descriptions; they do not make one of them the one meant. Nor does a rank that holds by
+    less than its clear margin (_rank_rivals): the selector fits those rivals as it fits the
+    chosen object."""
     outside = object_node.max_marginal - object_node.message
     inside = mm - outside
+    objects = [i for i, g in enumerate(object_node.candidates) if isinstance(g, ObjectGrounding)]
+    chosen = objects[best]
     for position, child in enumerate(object_node.children):
         tie = object_node.tie_breaks[position] if position < len(object_node.tie_breaks) else None
         if tie is not None:
             inside = inside - tie[:, child.best]
-    objects = [i for i, g in enumerate(object_node.candidates) if isinstance(g, ObjectGrounding)]
-    chosen = objects[best]
-    others = [inside[i] for i in objects if i != chosen]
-    return bool(others) and bool(max(others) >= inside[chosen] + np.log(AMBIGUITY_RATIO))
+        pair = object_node.pair_scores[position]
+        if pair is not None and child.node.kind == "SEL":
+            for rival in _rank_rivals(object_node, child.candidates[child.best], chosen, scene):
+                inside[rival] += pair[chosen, child.best] - pair[rival, child.best]
+    others = [i for i in objects if i != chosen]
+    if not others:
+        return None
+    closest = max(others, key=lambda i: inside[i])
+    return closest if inside[closest] >= inside[chosen] + np.log(AMBIGUITY_RATIO) else None
+
+
+def _rank_rivals(object_node: NodeInference, select, chosen: int, scene: Scene) -> list[int]:
+    """The noun phrase's other object candidates that a rank selector ("on my right", "the
+    leftmost") does not clearly set apart from its chosen one: of the chosen object's description,
+    no further than CLEAR_MARGIN_M from it along the selector's axis. The corpus says a rank only
+    with more to spare, so a person saying one there has not told the two apart."""
+    if not isinstance(select, Select) or select.kind not in CLEAR_MARGIN_M:
+        return []
+    candidates = object_node.candidates
+    k = scene.index(candidates[chosen].name)
+    value = select_values(scene, select)
+    described = object_node.features.comparison[k]
+    return [
+        i
+        for i, g in enumerate(candidates)
+        if i != chosen
+        and isinstance(g, ObjectGrounding)
+        and described[scene.index(g.name)]
+        and abs(value[scene.index(g.name)] - value[k]) <= CLEAR_MARGIN_M[select.kind] + 1e-9
+    ]
 
 
 def _direction_vector(direction, perspective, scene: Scene, reference):
