@@ -101,6 +101,16 @@ class _ClauseParser(_NounPhraseParser):
         while self.i < self.stop:
             start = self.i
             tag, word = self.tag(), self.word()
+            side = self.object_side_length(object_np, pps, verb_indices)
+            if side:
+                # "the block at the end of the row closest to you, on my left": the side selects
+                # the object among those its place phrases leave, as "the block on my left" does.
+                self.i += side[0]
+                selector = self.node("SEL", self.take(side[1]))
+                object_np = PhraseNode(
+                    "NP", object_np.words, object_np.tags, object_np.token_indices, (*object_np.children, selector)
+                )
+                continue
             if tag in ("UH", "PUNCT", "CC") or word in ("so", "also", "now"):
                 self.unparsed_if_meaningful()
                 continue
@@ -244,6 +254,21 @@ class _ClauseParser(_NounPhraseParser):
         if neg_indices:
             return self.node("NEG", neg_indices, [vp])
         return vp
+
+    def object_side_length(self, object_np, pps, verb_indices) -> tuple[int, int] | None:
+        """(comma, side tokens) of a side phrase ending the clause after the place phrases of the
+        object of a verb that does not place ("grab the blue block in the front row, on my left"),
+        or None: it belongs to the object, not to the last landmark (whose own noun phrase takes a
+        side phrase it can use: "put it on the plate on my right")."""
+        if object_np is None or not pps or not all(after for _, after in pps):
+            return None
+        comma = 1 if self.word() == "," else 0
+        side = self.side_phrase_length(comma, levels=False)
+        if not side or self.word(comma + side) not in (None, ",", ".", "please"):
+            return None
+        if verb_indices and self.sense_of(self.tokens[verb_indices[0]]) in _PLACE_SENSES:
+            return None
+        return comma, side
 
     def is_particle_verb(self, verb_indices) -> bool:
         sense = self.sense_of(self.tokens[verb_indices[0]])

@@ -196,7 +196,7 @@ class _NounPhraseParser:
         of the bowl"), each a child of the noun phrase."""
         children = list(np.children)
         sel_extra, sel_children = [], []
-        if not pronoun:
+        if not pronoun and not self.row_already_selected(np, sel_node):
             side = self.side_phrase_length(levels=sel_node is None or sel_node.words[-1] not in _ANCHOR_SELECTORS)
             if side:
                 # "second ... from your right", "the block on your left", "the one on the far right"
@@ -237,6 +237,19 @@ class _NounPhraseParser:
                 break
             children.extend(relative)
         return PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(children))
+
+    @staticmethod
+    def row_already_selected(np: PhraseNode, sel_node: PhraseNode | None) -> bool:
+        """Whether the noun phrase is a row its selector singles out ("the front row", "the
+        middle line"): a side phrase after it ("in the front row on my left") then selects the
+        object in the row, not the row."""
+        nouns = [c for c in np.children if c.kind == "NOUN"]
+        return (
+            sel_node is not None
+            and bool(nouns)
+            and nouns[-1].words[-1] in lexicon.ROW_NOUNS
+            and all(w in _ROW_SELECTOR_WORDS or w == "middle" for w in sel_node.words)
+        )
 
     def selector_continuation(self, extra: list, children: list) -> None:
         """A selector after the head or in a relative clause: "closest to me", "second closest to
