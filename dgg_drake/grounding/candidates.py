@@ -76,9 +76,15 @@ REGIONS = (
     tuple(Region(name) for name in ("edge", "corner", "centre"))
     + tuple(Region(side, p) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
     + tuple(Region("corner", p, side) for side in lexicon.SIDES for p in lexicon.PERSPECTIVES)
+    + tuple(
+        Region("corner", p, f"{near_or_far}_{across}")
+        for near_or_far in ("front", "back")
+        for across in ("left", "right")
+        for p in lexicon.PERSPECTIVES
+    )
 )
 """The table regions a noun phrase can mean ("the edge", "the back", "your left side", "the corner
-on my right")."""
+on my right", "the back left corner": the one corner where those two sides meet)."""
 
 VP_CANDIDATES = tuple(Command(k) for k in lexicon.COMMANDS)
 NEG_CANDIDATES = (Negation(True), Negation(False))

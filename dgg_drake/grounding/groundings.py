@@ -198,8 +198,15 @@ class Region(Grounding):
     Attributes:
         name: "edge", "corner", "centre", or a side "front", "back", "left", "right".
         perspective: For sides and sided corners: whose front/left ("robot" or "speaker").
-        side: For a corner: the side whose two corners it means ("the corner on my right"), or "".
+        side: For a corner: the side whose two corners it means ("the corner on my right"), or
+            the two sides whose one corner it is, front or back first ("front_left": "the bottom
+            left corner"), or "".
     """
+
+    @property
+    def sides(self) -> tuple[str, ...]:
+        """The sides a corner is on: () for any corner, one side's two corners, or one corner's two."""
+        return tuple(self.side.split("_")) if self.side else ()
 
     name: str
     perspective: str = ""

@@ -38,14 +38,17 @@ class _NounPhraseParser:
             return None
         if tag in ("PRP",) or tag == "LOC":
             return self.np_post_modifiers(self.node("NP", self.take()), None, pronoun=True)
-        own, adjs, nouns, sel = [], [], [], []
+        own, adjs, nouns, sel, sides = [], [], [], [], []
         start = self.i
         while self.i < self.stop:
             t, w = self.tag(), self.word()
             owner = self.owner_length() if not (own or adjs or nouns or sel) else 0
             if w in _LOCATIVE_VERBS and (own or adjs or nouns or sel):
                 break  # "the one sitting left of the bowl"
-            if owner > 1:
+            if not (nouns or sel or sides) and self.corner_sides_length():
+                # "the back left corner", "the left corner": each side word selects the corner's side.
+                sides.extend(self.node("SEL", self.take()) for _ in range(self.corner_sides_length()))
+            elif owner > 1:
                 own.extend(self.take(owner))  # "the robot's leftmost block"
             elif t in ("DT", "PRPS") or (t == "CD" and not nouns):
                 if adjs or nouns or (sel and t != "CD"):
@@ -96,12 +99,22 @@ class _NounPhraseParser:
         np = self.node("NP", tuple(own))
         pieces = (
             ([sel_node] if sel_node else [])
+            + sides
             + adjs
             + ([noun_node] if noun_node else [])
             + ([group_of] if group_of else [])
         )
         np = PhraseNode("NP", np.words, np.tags, np.token_indices, tuple(pieces))
         return self.np_post_modifiers(np, sel_node)
+
+    def corner_sides_length(self, k: int = 0) -> int:
+        """Tokens of one or two side words ("left", "back left", "bottom right") right before a
+        corner noun at cursor + k; 0 if none."""
+        for n in (1, 2):
+            words = [self.word(k + j) for j in range(n)]
+            if all(w in _SIDE_WORDS | _LEVEL_WORDS for w in words) and self.word(k + n) in ("corner", "corners"):
+                return n
+        return 0
 
     def owner_length(self, k: int = 0) -> int:
         """Tokens of a possessor at cursor + k: "your"/"my" (1), "the robot 's" (3), "robot 's" (2); else 0."""
@@ -151,6 +164,8 @@ class _NounPhraseParser:
             and (self.word(j + 2) in (",", None) or self.row_follows(j + 3))
         ):
             return j + 2 - k  # "at my left end (of the row)": the first from that side
+        if self.corner_sides_length(j):
+            return 0  # "in the back left corner" is a place, not "at the back"
         if (
             self.word(j) in _SIDE_WORDS
             and (self.word(j + 1) != "of" or self.row_follows(j + 2))
@@ -207,6 +222,7 @@ class _NounPhraseParser:
                 and self.tag(2) in ("JJS",)
                 and self.tag(3) not in ("NN", "NNS", "JJ")
                 and (self.word(3) != "of" or self.row_follows(4))
+                and not self.corner_sides_length(2)
             ):
                 # "the block on the leftmost", "the one in the middle (of the row)"
                 sel_extra.extend(self.take(3))

@@ -174,10 +174,11 @@ def _np_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext, si
             for p in others:
                 g = parent.candidates[p]
                 if isinstance(g, Region) and g.side:
-                    # "the corner on my right": the selector names the side of a sided corner.
+                    # "the corner on my right": the selector names the side of a sided corner ("the
+                    # back left corner": each of its two selectors one side of the corner).
                     for c, h in enumerate(child.candidates):
                         if isinstance(h, Select) and h.kind == "rank" and h.n == 1:
-                            fits = (h.side, h.perspective) == (g.side, g.perspective)
+                            fits = h.side in g.sides and h.perspective == g.perspective
                             out[p, c, 3] = 0.0
                             out[p, c, 0 if fits else 2] = 1.0
                 if not isinstance(g, ObjectSet):

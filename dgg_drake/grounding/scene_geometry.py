@@ -332,8 +332,8 @@ def _side_axis(scene: Scene, side: str, perspective: str, R: np.ndarray) -> tupl
 
 def region_distances(scene: Scene, region: Region) -> np.ndarray:
     """(N,) horizontal distance of each object centre to `region` [m]: to the nearest table
-    edge, the nearest corner, the centre, or the edge on a side ("front" = the edge nearest the
-    viewer, "left" = the viewer's left edge)."""
+    edge, the nearest corner (of those on a side, or the one of two sides), the centre, or the
+    edge on a side ("front" = the edge nearest the viewer, "left" = the viewer's left edge)."""
     key = ("region_distance", region)
     if key not in scene._cache:
         centre, R, half = table_frame(scene)
@@ -341,20 +341,29 @@ def region_distances(scene: Scene, region: Region) -> np.ndarray:
         to_edges = half[None, :] - np.abs(local)
         if region.name == "edge":
             d = np.maximum(to_edges.min(axis=1), 0.0)
+        elif region.name == "corner" and len(region.sides) == 2:
+            # The one corner where the two sides' edges meet: to each edge along its normal.
+            d = np.hypot(*(_to_edge(scene, side, region.perspective, R, half, local) for side in region.sides))
         elif region.name == "corner" and region.side:
             # The two corners on that side: to that edge along its normal, to either end along it.
-            axis, sign = _side_axis(scene, region.side, region.perspective, R)
+            axis, _ = _side_axis(scene, region.side, region.perspective, R)
             along = np.maximum(half[1 - axis] - np.abs(local[:, 1 - axis]), 0.0)
-            d = np.hypot(np.maximum(half[axis] - sign * local[:, axis], 0.0), along)
+            d = np.hypot(_to_edge(scene, region.side, region.perspective, R, half, local), along)
         elif region.name == "corner":
             d = np.linalg.norm(np.maximum(to_edges, 0.0), axis=1)
         elif region.name == "centre":
             d = np.linalg.norm(local, axis=1)
         else:
-            axis, sign = _side_axis(scene, region.name, region.perspective, R)
-            d = np.maximum(half[axis] - sign * local[:, axis], 0.0)
+            d = _to_edge(scene, region.name, region.perspective, R, half, local)
         scene._cache[key] = d
     return scene._cache[key]
+
+
+def _to_edge(scene: Scene, side: str, perspective: str, R: np.ndarray, half: np.ndarray, local: np.ndarray):
+    """(N,) distance of each object centre (`local`, (N, 2) in the table frame) to the table edge
+    on `side` in the viewer's frame, along that edge's normal, 0 beyond it [m]."""
+    axis, sign = _side_axis(scene, side, perspective, R)
+    return np.maximum(half[axis] - sign * local[:, axis], 0.0)
 
 
 def region_membership(scene: Scene, region: Region) -> np.ndarray:

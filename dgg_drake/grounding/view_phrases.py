@@ -161,6 +161,37 @@ def _side_superlatives(tokens: list[str]) -> list[str]:
     return out
 
 
+_NEAR_OR_FAR = {"front": "front", "back": "back", "bottom": "front", "top": "back"}
+"""The words of a corner's side towards or away from the speaker, as the corpus says the side: the
+speaker's "top" and "bottom" of the table seen as a map are its far and near sides (README of
+benchmarks/language_eval; `_realise_rank` in corpus/selecting.py reads them so too)."""
+_CORNER_NOUNS = frozenset({"corner", "corners"})
+
+
+def _two_sided_corners(tokens: list[str]) -> list[str]:
+    """A corner named by its two sides, in the words the parser reads as the corner's selectors:
+    "the top left corner" -> "the back left corner"; an object named by the corner it stands in,
+    "the bottom right red block" -> "the red block in the front right corner". Nothing else moves."""
+    if _NEAR_OR_FAR.keys().isdisjoint(tokens):
+        return tokens
+    for i in range(len(tokens) - 1):
+        if tokens[i] not in _NEAR_OR_FAR or tokens[i + 1] not in ("left", "right"):
+            continue
+        sides = [_NEAR_OR_FAR[tokens[i]], tokens[i + 1]]
+        if i + 2 < len(tokens) and tokens[i + 2] in _CORNER_NOUNS:
+            return [*tokens[:i], *sides, *_two_sided_corners(tokens[i + 2 :])]
+        end = min(i + 5, len(tokens))
+        head = next(
+            (j for j in range(i + 2, end) if tokens[j] in _HEAD_NOUNS or singular(tokens[j]) in _HEAD_NOUNS), None
+        )
+        if head is None or any(w in _CLAUSE_BREAKS or w in _NOUN_PHRASE_ENDS for w in tokens[i + 2 : head]):
+            continue
+        start = i - 1 if i > 0 and tokens[i - 1] == "the" else i
+        described = ["the", *tokens[i + 2 : head + 1], "in", "the", *sides, "corner"]
+        return [*tokens[:start], *described, *_two_sided_corners(tokens[head + 1 :])]
+    return tokens
+
+
 _ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _CLAUSE_BREAKS = frozenset({",", "and", "then", "but", ".", ";"})
 _NOUN_PHRASE_ENDS = frozenset({"in", "on", "at", "of", "near", "by", "next", "that", "which", "closest", "nearest"})
@@ -199,7 +230,7 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(_side_phrases(_side_superlatives(_ordinal_side_said_later(tokens))))
+    tokens = _restated_view(_side_phrases(_side_superlatives(_ordinal_side_said_later(_two_sided_corners(tokens)))))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
