@@ -15,7 +15,7 @@ import pytest
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.groundings import Region
 from dgg_drake.grounding.scene import Scene
-from dgg_drake.grounding.scene_geometry import region_distances
+from dgg_drake.grounding.table_regions import region_distances
 
 
 @pytest.fixture(scope="module")

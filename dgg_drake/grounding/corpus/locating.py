@@ -28,10 +28,10 @@ from dgg_drake.grounding.groundings import (
 from dgg_drake.grounding.scene_geometry import (
     location_scores,
     outside_gap,
-    region_membership,
     relation_scores,
     spatial_clusters,
 )
+from dgg_drake.grounding.table_regions import region_membership
 
 INDEFINITE_RELATIONS = frozenset({"touching", "next_to", "near"})
 """Relations whose landmark may be any object of a kind ("the yellow block touching a green one")."""
