@@ -3,6 +3,7 @@ say what its pronouns and fragments stand for).
 
     plain_manner(tokens)   # "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left"
                            # "speed it up" -> "move faster"; "slow down" -> "move more slowly"
+                           # "keep it away from the laptop" -> "do n't bring it near the laptop"
 
 They only rewrite words into the ones the corpus says the same thing with; the learned factors
 read the result.
@@ -19,13 +20,18 @@ SPEED_PHRASAL_VERBS = {("speed", "up"): "faster", ("hurry", "up"): "faster", ("s
 """A phrasal verb that changes the speed, not the place ("slow down" is no move down): its manner."""
 _SPEED_PHRASAL_OBJECTS = frozenset({"it", "things", "that", "this"})
 _CLAUSE_BREAKS = frozenset({",", "and", "then", "but", "just", "please"})
+_KEPT_OBJECTS = frozenset({"it", "that", "this", "them"})
+_KEEPING_VERBS = frozenset({"keep", "hold"})
 
 
 def plain_manner(tokens: list[str]) -> list[str]:
     """ "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left" (the amount
     is "a bit"); a clause that starts with a speed's phrasal verb ("speed it up", "slow down near
-    the laptop") -> "move faster", "move more slowly near the laptop"."""
-    tokens = _speed_phrasal_verbs(tokens)
+    the laptop") -> "move faster", "move more slowly near the laptop"; keeping what is carried away
+    from something, "keep it (well) away from the laptop" -> "do n't bring it near the laptop" (the
+    corpus says a place to stay clear of as a negated one: the laptop is to avoid, not a place to
+    put it down at)."""
+    tokens = _keep_away(_speed_phrasal_verbs(tokens))
     if "nice" not in tokens and "more" not in tokens:
         return tokens
     out = []
@@ -57,3 +63,20 @@ def _speed_phrasal_verbs(tokens: list[str]) -> list[str]:
         out.append(word)
         i += 1
     return out
+
+
+def _keep_away(tokens: list[str]) -> list[str]:
+    if "away" not in tokens:
+        return tokens
+    for i, word in enumerate(tokens):
+        starts_clause = i == 0 or tokens[i - 1] in _CLAUSE_BREAKS
+        k = i + 2 if tokens[i + 2 : i + 3] == ["well"] else i + 1
+        if (
+            starts_clause
+            and word in _KEEPING_VERBS
+            and tokens[i + 1 : i + 2]
+            and tokens[i + 1] in _KEPT_OBJECTS
+            and tokens[k + 1 : k + 3] == ["away", "from"]
+        ):
+            return [*tokens[:i], "do", "n't", "bring", tokens[i + 1], "near", *_keep_away(tokens[k + 3 :])]
+    return tokens
