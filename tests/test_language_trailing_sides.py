@@ -4,7 +4,8 @@
 my right" says which blue block of that row is meant (read into the row's selector, it chose a row
 by its side and then a blue block of the wrong row). The same after a comma ("the block at the end
 of the line nearest to you, on my left"), where it was read as a place on the table. A verb that
-places keeps the side with the landmark it follows ("put it on the plate on my right").
+places keeps the side with the landmark it follows ("put it on the plate on my right"). "over"
+said before a side's preposition ("the red block over on my left") only says "across there".
 """
 
 from __future__ import annotations
@@ -63,3 +64,27 @@ def test_a_side_said_after_a_comma_is_the_objects_selector_not_a_place(grounder)
 def test_a_verb_that_places_keeps_the_side_with_its_landmark(grounder):
     tree = grounder.parse("put it on the plate on my right").root.bracketed()
     assert "(PP on (NP the (NOUN plate) (SEL on my right)))" in tree
+
+
+@pytest.fixture(scope="module")
+def two_reds(make_world):
+    # The speaker's left is the robot's right (-y).
+    return make_world(
+        [
+            ("red_speaker_left", "block", "red", (0.85, -0.3)),
+            ("red_speaker_right", "block", "red", (0.75, 0.25)),
+            ("plate", "plate", "white", (0.9, 0.05)),
+        ],
+        holding=None,
+    )
+
+
+def test_over_before_a_side_is_a_particle_of_the_place(grounder, two_reds):
+    # Read with "over", the side was lost and the robot asked about the two red blocks.
+    result = grounder.ground("grab the red block over on my left", two_reds)
+    assert result.understood and not result.ambiguous
+    assert result.object == "red_speaker_left"
+
+
+def test_over_before_its_own_landmark_is_still_above(grounder):
+    assert "(PP over (NP the (NOUN plate)))" in grounder.parse("put it over the plate").root.bracketed()

@@ -1,6 +1,8 @@
 """Whose view a spoken side is in: the view phrases ("from my side", "as you see it") and the rewrites
 that carry a view said after a relation onto it ("to the left of the cup, my left" -> "to my left of
-the cup"; ", in front from my side"), into the corpus's form (frontend_rules.py, frontend.py)."""
+the cup"; ", in front from my side"), into the corpus's form (frontend_rules.py, frontend.py); and
+the words said around a side that the corpus says otherwise ("over on my left", "the bottom left
+block")."""
 
 from __future__ import annotations
 
@@ -161,6 +163,25 @@ def _side_superlatives(tokens: list[str]) -> list[str]:
     return out
 
 
+_PARTICLE_PLACES = frozenset(
+    {"on", "by", "near", "at", "in", "to", "towards", "toward", "beside", "next", "into", "onto"}
+)
+"""Prepositions that "over" may come before as a particle ("the cup over on your right")."""
+
+
+def _place_particles(tokens: list[str]) -> list[str]:
+    """ "over" said before a place's own preposition, where it only says "across there": "the cup
+    over on your right" -> "the cup on your right", "carry it over to the plate" -> "carry it to
+    the plate". "over the bowl" (above it) and "over there" stay."""
+    if "over" not in tokens:
+        return tokens
+    return [
+        w
+        for i, w in enumerate(tokens)
+        if not (w == "over" and tokens[i + 1 : i + 2] and tokens[i + 1] in _PARTICLE_PLACES)
+    ]
+
+
 _NEAR_OR_FAR = {"front": "front", "back": "back", "bottom": "front", "top": "back"}
 """The words of a corner's side towards or away from the speaker, as the corpus says the side: the
 speaker's "top" and "bottom" of the table seen as a map are its far and near sides (README of
@@ -230,7 +251,8 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(_side_phrases(_side_superlatives(_ordinal_side_said_later(_two_sided_corners(tokens)))))
+    tokens = _ordinal_side_said_later(_two_sided_corners(_place_particles(tokens)))
+    tokens = _restated_view(_side_phrases(_side_superlatives(tokens)))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
