@@ -360,7 +360,7 @@ def test_a_place_said_after_the_topic_belongs_to_it(grounder, ground):
     plain = ground(grounder, cups, "bring me the blue cup")
     result = ground(grounder, cups, "The blue cup, over by the book, could you bring it here?")
     assert plain.ambiguous
-    assert result.normalized_text == "the blue cup over by the book"
+    assert result.normalized_text == "the blue cup by the book"  # "over" before "by" is a particle
     assert result.understood and not result.ambiguous and result.command == "pick_up" and result.object == "cup_b"
 
 
