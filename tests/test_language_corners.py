@@ -58,7 +58,7 @@ def test_a_corner_said_by_its_sides_gives_each_side_a_selector(grounder):
     corner = grounder.parse("the block in the back left corner").root.bracketed()
     assert "(NP the (SEL back) (SEL left) (NOUN corner))" in corner
     block = grounder.parse("the bottom left block").root.bracketed()
-    assert "(PP in (NP the (SEL front) (SEL left) (NOUN corner)))" in block
+    assert "(SEL closest to (NP the (SEL front) (SEL left) (NOUN corner)))" in block
 
 
 def test_the_corner_of_two_sides_is_the_point_where_their_edges_meet(grid):
@@ -67,3 +67,10 @@ def test_the_corner_of_two_sides_is_the_point_where_their_edges_meet(grid):
     # The table spans x 0.55..1.35 and y -0.6..0.6; the speaker's near left corner is (1.35, -0.6).
     assert distance[scene.index("near_left")] == pytest.approx(np.hypot(0.10, 0.15))
     assert distance[scene.index("near_right")] == pytest.approx(np.hypot(0.10, 1.05))
+
+
+def test_two_blocks_as_near_the_named_corner_are_not_acted_on(grounder, make_world):
+    # The speaker's near left corner is (1.35, -0.6); both blocks stand 0.32 m from it.
+    world = make_world([("along_left", "block", "red", (1.05, -0.5)), ("along_near", "block", "red", (1.25, -0.3))])
+    result = grounder.ground("pick up the bottom left block", world)
+    assert not result.understood or result.ambiguous

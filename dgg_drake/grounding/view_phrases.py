@@ -191,8 +191,10 @@ _CORNER_NOUNS = frozenset({"corner", "corners"})
 
 def _two_sided_corners(tokens: list[str]) -> list[str]:
     """A corner named by its two sides, in the words the parser reads as the corner's selectors:
-    "the top left corner" -> "the back left corner"; an object named by the corner it stands in,
-    "the bottom right red block" -> "the red block in the front right corner". Nothing else moves."""
+    "the top left corner" -> "the back left corner"; an object named by its corner of the table,
+    "the bottom right red block" -> "the red block closest to the front right corner" (the one
+    nearest that corner, however far from it the objects stand: the table seen as a map, as it is
+    said). Nothing else moves."""
     if _NEAR_OR_FAR.keys().isdisjoint(tokens):
         return tokens
     for i in range(len(tokens) - 1):
@@ -208,7 +210,7 @@ def _two_sided_corners(tokens: list[str]) -> list[str]:
         if head is None or any(w in _CLAUSE_BREAKS or w in _NOUN_PHRASE_ENDS for w in tokens[i + 2 : head]):
             continue
         start = i - 1 if i > 0 and tokens[i - 1] == "the" else i
-        described = ["the", *tokens[i + 2 : head + 1], "in", "the", *sides, "corner"]
+        described = ["the", *tokens[i + 2 : head + 1], "closest", "to", "the", *sides, "corner"]
         return [*tokens[:start], *described, *_two_sided_corners(tokens[head + 1 :])]
     return tokens
 
