@@ -64,6 +64,10 @@ items:
   - {id: keep_away_clause, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,
      text: "put it on the table, and don't go anywhere near the laptop",
      expect: {command: place, object: cube, reference: table, relation: "on", avoid: [laptop]}}
+  - {id: keep_it_away, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml, holding: cube,
+     text: "keep it away from the laptop", expect: {negated: true, avoid: [laptop]}}
+  - {id: corner_of_two_sides, tags: [region], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "pick up the top right block", expect: {command: pick_up, object: green_1}}
   - {id: bare_noun, tags: [terse], scene: ../scenarios/pick_red_put_on_plate.yaml,
      text: "red block, please", expect: {command: pick_up, object: red_block}}
   - {id: view_said_after, tags: [perspective, placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml,
