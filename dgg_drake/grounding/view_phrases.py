@@ -1,6 +1,8 @@
 """Whose view a spoken side is in: the view phrases ("from my side", "as you see it") and the rewrites
 that carry a view said after a relation onto it ("to the left of the cup, my left" -> "to my left of
-the cup"; ", in front from my side"), into the corpus's form (frontend_rules.py, frontend.py)."""
+the cup"; ", in front from my side"), into the corpus's form (frontend_rules.py, frontend.py); and
+the words said around a side that the corpus says otherwise ("over on my left", "the bottom left
+block")."""
 
 from __future__ import annotations
 
@@ -161,6 +163,58 @@ def _side_superlatives(tokens: list[str]) -> list[str]:
     return out
 
 
+_PARTICLE_PLACES = frozenset(
+    {"on", "by", "near", "at", "in", "to", "towards", "toward", "beside", "next", "into", "onto"}
+)
+"""Prepositions that "over" may come before as a particle ("the cup over on your right")."""
+
+
+def _place_particles(tokens: list[str]) -> list[str]:
+    """ "over" said before a place's own preposition, where it only says "across there": "the cup
+    over on your right" -> "the cup on your right", "carry it over to the plate" -> "carry it to
+    the plate". "over the bowl" (above it) and "over there" stay."""
+    if "over" not in tokens:
+        return tokens
+    return [
+        w
+        for i, w in enumerate(tokens)
+        if not (w == "over" and tokens[i + 1 : i + 2] and tokens[i + 1] in _PARTICLE_PLACES)
+    ]
+
+
+_NEAR_OR_FAR = {"front": "front", "back": "back", "bottom": "front", "top": "back"}
+"""The words of a corner's side towards or away from the speaker, as the corpus says the side: the
+speaker's "top" and "bottom" of the table seen as a map are its far and near sides (README of
+benchmarks/language_eval; `_realise_rank` in corpus/selecting.py reads them so too)."""
+_CORNER_NOUNS = frozenset({"corner", "corners"})
+
+
+def _two_sided_corners(tokens: list[str]) -> list[str]:
+    """A corner named by its two sides, in the words the parser reads as the corner's selectors:
+    "the top left corner" -> "the back left corner"; an object named by its corner of the table,
+    "the bottom right red block" -> "the red block closest to the front right corner" (the one
+    nearest that corner, however far from it the objects stand: the table seen as a map, as it is
+    said). Nothing else moves."""
+    if _NEAR_OR_FAR.keys().isdisjoint(tokens):
+        return tokens
+    for i in range(len(tokens) - 1):
+        if tokens[i] not in _NEAR_OR_FAR or tokens[i + 1] not in ("left", "right"):
+            continue
+        sides = [_NEAR_OR_FAR[tokens[i]], tokens[i + 1]]
+        if i + 2 < len(tokens) and tokens[i + 2] in _CORNER_NOUNS:
+            return [*tokens[:i], *sides, *_two_sided_corners(tokens[i + 2 :])]
+        end = min(i + 5, len(tokens))
+        head = next(
+            (j for j in range(i + 2, end) if tokens[j] in _HEAD_NOUNS or singular(tokens[j]) in _HEAD_NOUNS), None
+        )
+        if head is None or any(w in _CLAUSE_BREAKS or w in _NOUN_PHRASE_ENDS for w in tokens[i + 2 : head]):
+            continue
+        start = i - 1 if i > 0 and tokens[i - 1] == "the" else i
+        described = ["the", *tokens[i + 2 : head + 1], "closest", "to", "the", *sides, "corner"]
+        return [*tokens[:start], *described, *_two_sided_corners(tokens[head + 1 :])]
+    return tokens
+
+
 _ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"})
 _CLAUSE_BREAKS = frozenset({",", "and", "then", "but", ".", ";"})
 _NOUN_PHRASE_ENDS = frozenset({"in", "on", "at", "of", "near", "by", "next", "that", "which", "closest", "nearest"})
@@ -199,7 +253,8 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     """A left/right relation with whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _restated_view(_side_phrases(_side_superlatives(_ordinal_side_said_later(tokens))))
+    tokens = _ordinal_side_said_later(_two_sided_corners(_place_particles(tokens)))
+    tokens = _restated_view(_side_phrases(_side_superlatives(tokens)))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
