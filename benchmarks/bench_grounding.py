@@ -133,8 +133,8 @@ def main():
         default=["dev", "test"],
         choices=["dev", "dev2", "test", "calibration"],
         help="which sets to score: the dev half, a second fresh dev set (dev2.yaml, written later and apart), the "
-        "test half, and/or the calibration set (calibration.yaml, written apart from all; the calibration is "
-        "fitted on it, so its ECE there is not a held-out one)",
+        "test half, and/or the calibration set (calibration.yaml, written apart from all); the calibration is "
+        "fitted on calibration and dev2, so their ECE here is not a held-out one",
     )
     parser.add_argument("--model", help="model directory for --human (default: the shipped one)")
     parser.add_argument("--failures", action="store_true", help="with --human: list the failures of dev and dev2")

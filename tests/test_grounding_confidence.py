@@ -6,6 +6,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+import yaml
 from pydrake.systems.analysis import Simulator
 from sklearn.exceptions import NotFittedError
 
@@ -13,11 +14,15 @@ from dgg_drake.grounding.calibration import (
     EVIDENCE,
     ConfidenceCalibrator,
     cross_validate,
+    evidence_vector,
     read_calibration,
 )
+from dgg_drake.grounding.commands import ground_texts
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error
+from dgg_drake.grounding.understanding import UNDERSTOOD_PROBABILITY
 from dgg_drake.mapping import instructions_from_grounding
+from dgg_drake.paths import SCENARIOS_DIR
 from dgg_drake.systems.constraint_mapper import ConstraintMapper
 from dgg_drake.systems.messages import GroundingMessage
 
@@ -66,7 +71,7 @@ def test_the_evidence_is_reported_and_drives_the_calibrated_probability(grounder
     clear = grounder.ground("pick up the green block", world)
     assert set(clear.evidence) == set(EVIDENCE)
     calibrator = ConfidenceCalibrator()
-    calibrator.coef_ = np.zeros(9)
+    calibrator.coef_ = np.zeros(len(EVIDENCE) + 2)  # the two log-probabilities enter also as probabilities
     calibrator.coef_[0] = 4.0  # p(reading) of the decoding objective, as a probability
     calibrator.intercept_, calibrator.n_samples_ = -2.0, 0
     calibrated = Grounder(
@@ -81,10 +86,49 @@ def test_the_evidence_is_reported_and_drives_the_calibrated_probability(grounder
     assert calibrated.ground("pick up the green block", world).probability == pytest.approx(
         1 / (1 + np.exp(-(4.0 * p_outcome - 2.0)))
     )
-    # A calibrated probability below one half is not acted on, and the reason says why.
+    # A calibrated probability below UNDERSTOOD_PROBABILITY is not acted on, and the reason says why;
+    # p = 0.55 is above the old threshold of one half, and still refused.
     calibrator.intercept_ = -10.0
     low = calibrated.ground("pick up the green block", world)
     assert not low.understood and "not confident" in low.reason
+    calibrator.intercept_ = np.log(0.55 / 0.45) - 4.0 * p_outcome
+    doubtful = calibrated.ground("pick up the green block", world)
+    assert doubtful.probability == pytest.approx(0.55) and 0.5 < doubtful.probability < UNDERSTOOD_PROBABILITY
+    assert not doubtful.understood and "p = 0.55" in doubtful.reason
+
+
+CUPS_EITHER_SIDE_OF_A_PLATE = [
+    ("cup_a", "cup", "yellow", (0.70, 0.25)),
+    ("plate", "plate", "white", (0.70, 0.15)),
+    ("cup_b", "cup", "yellow", (0.70, 0.05)),
+    ("block", "block", "red", (0.85, -0.2)),
+]
+
+
+def test_a_guess_between_objects_described_alike_is_evidence_of_a_wrong_reading(make_world):
+    # Both yellow cups are next to the plate; the gripper is over cup_a, and the (NP, PP) pair factor's
+    # liking for the object nearest the gripper makes the decoding objective sure of it. The words
+    # fit both alike, so the reading is one guess of two: the shipped calibration (fitted on
+    # hand-written commands, where such guesses were seldom what was meant) reads that column.
+    shipped = Grounder.load()
+    world = make_world(CUPS_EITHER_SIDE_OF_A_PLATE, gripper=(0.7, 0.25, 0.9))
+    guess = shipped.ground("pick up the yellow cup next to the plate", world)
+    assert guess.ambiguous and guess.evidence["ambiguous"] == 1.0 and guess.object == "cup_a"
+    assert np.exp(guess.evidence["log_outcome_marginal"]) > 0.95 and guess.evidence["runner_up_ratio"] < 0.05
+    as_if_unique = evidence_vector({**guess.evidence, "ambiguous": 0.0})[None, :]
+    assert guess.probability < UNDERSTOOD_PROBABILITY < shipped.calibrator.predict_proba(as_if_unique)[0]
+    unique = shipped.ground("pick up the red block", world)
+    assert unique.evidence["ambiguous"] == 0.0 and unique.understood and unique.probability > UNDERSTOOD_PROBABILITY
+
+
+def test_every_sentence_of_the_shipped_scenarios_is_acted_on_with_the_shipped_calibration():
+    # The acting threshold may not refuse the paper's own commands (docs/design.md: the lowest,
+    # "put the cube on the plate and move slowly when you get close to the person", is right at p ~ 0.67).
+    for path in sorted(SCENARIOS_DIR.glob("*.yaml")):
+        texts = [entry["text"] for entry in yaml.safe_load(path.read_text())["language"]]
+        for result in ground_texts(str(path), texts):
+            assert result["understood"] and not result["ambiguous"], (path.name, result["text"], result["reason"])
+            assert result["probability"] >= UNDERSTOOD_PROBABILITY
 
 
 def test_the_calibrator_learns_a_known_probability_and_saves_as_numbers(tmp_path):
@@ -109,7 +153,13 @@ def test_the_cross_validated_estimate_tells_an_honest_calibration_from_an_overfi
     y = (rng.uniform(size=len(X)) < np.exp(X[:, 0])).astype(int)
     honest = cross_validate(X, y)
     assert abs(honest["ece"] - honest["calibrated_ece"]) < 0.04
-    assert honest["wrong_refused"] > 0.5 and honest["right_acted_on"] > 0.7
+    # p ~ U(low, 1), right with probability p: the shares a calibrated model refuses and acts on at
+    # the acting threshold t are integrals of (1 - p) below t and of p above it.
+    low, t = 0.01, UNDERSTOOD_PROBABILITY
+    wrong_below = ((t - t**2 / 2) - (low - low**2 / 2)) / ((1 - 1 / 2) - (low - low**2 / 2))
+    right_above = (1 - t**2) / (1 - low**2)
+    assert honest["wrong_refused"] == pytest.approx(wrong_below, abs=0.06)
+    assert honest["right_acted_on"] == pytest.approx(right_above, abs=0.06)
     # Pure noise in the other columns: fitted in sample it looks calibrated, out of fold it is not.
     X_noise = X.copy()
     X_noise[:, 3:] = rng.normal(size=(len(X), len(EVIDENCE) - 3))

@@ -215,13 +215,15 @@ def _run_train(args) -> int:
 
 
 EPILOG_CALIBRATE = """example:
-  dgg-drake calibrate --items benchmarks/language_eval/calibration.yaml --model dgg_drake/grounding/default_model
+  dgg-drake calibrate --items benchmarks/language_eval/calibration.yaml benchmarks/language_eval/dev2.yaml \\
+      --model dgg_drake/grounding/default_model
 
-Grounds every item of an evaluation file (benchmarks/language_eval/README.md gives the format) and
-fits the map from each result's evidence to the probability that its reading is right; writes it
-as calibration.json into the model directory (replacing the one there). Fit it on commands nobody
-tuned the grounding on: the shipped model is fitted on calibration.yaml, written for that alone (a
-fit on the tuned dev half is overconfident on new commands). The test half is refused.
+Grounds every item of the evaluation files (benchmarks/language_eval/README.md gives the format)
+and fits the map from each result's evidence to the probability that its reading is right; writes
+it as calibration.json into the model directory (replacing the one there). Fit it on commands the
+grounding was not tuned to: the shipped model is fitted on calibration.yaml (written for that
+alone) and dev2.yaml (written apart, as hard as the test half); a fit on the tuned dev half is
+overconfident on new commands. The test half is refused.
 """
 
 
@@ -233,7 +235,7 @@ def _add_calibrate(subparsers) -> None:
         "Calibrate the probability a grounding model reports (calibration.py).",
         EPILOG_CALIBRATE,
     )
-    parser.add_argument("--items", required=True, metavar="FILE", help="evaluation items (YAML)")
+    parser.add_argument("--items", required=True, nargs="+", metavar="FILE", help="evaluation item files (YAML)")
     parser.add_argument(
         "--model",
         default=str(paths.DEFAULT_GROUNDING_MODEL_DIR),
@@ -251,15 +253,17 @@ def _run_calibrate(args) -> int:
         cross_validate,
     )
     from dgg_drake.grounding.dgg import Grounder
-    from dgg_drake.grounding.language_eval import load_items
+    from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error, load_items
     from dgg_drake.output_files import check_output_file
 
-    if Path(args.items).resolve().name == "test.yaml":
-        raise ValueError(f"--items {args.items}: the test half is only scored, never fitted on; use calibration.yaml")
+    for path in args.items:
+        if Path(path).resolve().name == "test.yaml":
+            raise ValueError(f"--items {path}: the test half is only scored, never fitted on; use calibration.yaml")
     grounder = Grounder.load(args.model, calibrated=False)
     # Where the fit goes is checked before the items are grounded (which takes minutes).
-    check_output_file(Path(args.model) / CALIBRATION_JSON, "--model", inputs=[args.items])
-    X, y = calibration_data(grounder, load_items(args.items))
+    check_output_file(Path(args.model) / CALIBRATION_JSON, "--model", inputs=list(args.items))
+    per_file = [load_items(path) for path in args.items]
+    X, y = calibration_data(grounder, [item for items in per_file for item in items])
     grounder.calibrator = ConfidenceCalibrator().fit(X, y)
     grounder.save_calibration(args.model)
     print(json.dumps(grounder.calibrator.to_json()))
@@ -269,6 +273,16 @@ def _run_calibrate(args) -> int:
         f"model would show {held['calibrated_ece']:.3f}); wrong readings refused {held['wrong_refused']:.2f}, "
         f"right ones acted on {held['right_acted_on']:.2f}"
     )
+    if len(per_file) > 1:
+        start = 0
+        for path, items in zip(args.items, per_file):
+            part = slice(start, start + len(items))
+            start += len(items)
+            print(
+                f"  {path}: {len(items)} items, out-of-fold ECE "
+                f"{expected_calibration_error(held['probability'][part], y[part]):.3f} (a perfectly calibrated "
+                f"model would show {calibrated_ece(held['probability'][part])[0]:.3f})"
+            )
     return 0
 
 

@@ -3,12 +3,12 @@
 The decoding objective's own marginals (inference.sum_product) are sharp on the language the
 corpus generator writes and far too sharp on language it did not write. `ConfidenceCalibrator`
 maps a result's evidence (those marginals, the weakest phrase-grounding correspondence, the
-share of known words, how close the runner-up object is, the spelling corrections) to the
-probability that the reading is right, with a logistic regression fitted on commands the
-generator did not write and nobody tuned the grounding on:
-benchmarks/language_eval/calibration.yaml (`calibration_data`, run by `dgg-drake calibrate`,
-which also prints the `cross_validate` estimate). It is saved beside the model as calibration.json
-(numbers only).
+share of known words, how close the runner-up object is, the spelling corrections, whether the
+object phrase fits other objects alike) to the probability that the reading is right, with a
+logistic regression fitted on hand-written commands the generator did not write
+(`calibration_data`, run by `dgg-drake calibrate`, which also prints the `cross_validate`
+estimate; the shipped one is fitted on benchmarks/language_eval/calibration.yaml and dev2.yaml).
+It is saved beside the model as calibration.json (numbers only).
 
     calibrator = ConfidenceCalibrator().fit(X, y)      # X: (n, len(EVIDENCE)), y: 0/1
     calibrator.predict_proba(X)                        # (n,) calibrated probabilities
@@ -37,6 +37,7 @@ EVIDENCE = (
     "runner_up_ratio",  # p(second object) / p(best object) of the object phrase, 0 without one
     "corrections",  # words the front end's spelling correction changed
     "clauses_not_grounded",  # clauses with no command or object grounding
+    "ambiguous",  # 1 if the object phrase fits another object alike (the reading is one guess of several)
 )
 """The evidence a result carries (GroundingResult.evidence), in the calibrator's column order."""
 LOG_FLOOR = -30.0
@@ -161,11 +162,14 @@ def cross_validate(X, y, C: float = 10.0, folds: int = 5, seed: int = 0) -> dict
     may be expected to do on items it was not fitted on (the in-sample ECE flatters it).
 
     Returns ECE, the ECE a perfectly calibrated model would show with the same probabilities
-    (language_eval.calibrated_ece), the share of wrong readings below p = 0.5 (refused) and of
-    right ones at or above it (acted on)."""
+    (language_eval.calibrated_ece), the share of wrong readings below
+    understanding.UNDERSTOOD_PROBABILITY (refused) and of right ones at or above it (acted on),
+    and the out-of-fold probabilities themselves ("probability", (n,)), so that a caller can
+    score a part of the items (one of several files) on its own."""
     from sklearn.model_selection import StratifiedKFold  # noqa: PLC0415 -- only the calibrate command
 
     from dgg_drake.grounding.language_eval import calibrated_ece, expected_calibration_error  # noqa: PLC0415
+    from dgg_drake.grounding.understanding import UNDERSTOOD_PROBABILITY  # noqa: PLC0415 -- it imports this module
 
     X, y = np.asarray(X, dtype=float), np.asarray(y, dtype=int)
     p = np.zeros(len(y))
@@ -175,6 +179,7 @@ def cross_validate(X, y, C: float = 10.0, folds: int = 5, seed: int = 0) -> dict
         "folds": folds,
         "ece": expected_calibration_error(p, y),
         "calibrated_ece": calibrated_ece(p)[0],
-        "wrong_refused": float(np.mean(p[y == 0] < 0.5)) if (y == 0).any() else float("nan"),
-        "right_acted_on": float(np.mean(p[y == 1] >= 0.5)) if (y == 1).any() else float("nan"),
+        "wrong_refused": float(np.mean(p[y == 0] < UNDERSTOOD_PROBABILITY)) if (y == 0).any() else float("nan"),
+        "right_acted_on": float(np.mean(p[y == 1] >= UNDERSTOOD_PROBABILITY)) if (y == 1).any() else float("nan"),
+        "probability": p,
     }

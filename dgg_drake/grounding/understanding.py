@@ -37,8 +37,15 @@ chose by more than this (in log-potential) names something the scene does not ha
 with no purple object; "cup" with no cup): the command relying on it is not understood."""
 
 
-UNDERSTOOD_PROBABILITY = 0.5
-"""A command is acted on only if its calibrated probability of being read right is at least this."""
+UNDERSTOOD_PROBABILITY = 0.6
+"""A command is acted on only if its calibrated probability of being read right is at least this.
+
+Acting on a reading of probability p costs (1 - p) wrong actions, asking costs p needless
+questions; acting only above 0.6 treats a wrong action as 1.5 needless questions (a robot that asks
+is better than one that confidently does the wrong thing). The paper's Table II sentence "put the
+cube on the plate and move slowly when you get close to the person" is read right at p = 0.67, and
+refits move it by about 0.05, so a higher threshold would refuse it. The curve it was chosen from
+is in docs/design.md."""
 
 
 MIN_DESCRIPTION_PROBABILITY = 0.1
@@ -88,6 +95,8 @@ class _Understanding:
         if main_object is not None and main_object.object is not None and main_object.alternatives:
             best_p = max(1.0 - sum(p for _, p in main_object.alternatives), 1e-12)
             runner_up = min(main_object.alternatives[0][1] / best_p, 1.0)
+        main = clauses[0] if clauses else None
+        ambiguous = bool(main is not None and main.ambiguous and not main.indefinite and not reason)
         evidence = {
             "log_outcome_marginal": float(sum(np.log(max(c.outcome_probability, 1e-300)) for c in grounded))
             if grounded
@@ -98,13 +107,12 @@ class _Understanding:
             "runner_up_ratio": float(runner_up),
             "corrections": float(corrections),
             "clauses_not_grounded": float(sum(1 for c in clauses if c.command is None)),
+            "ambiguous": float(ambiguous),
         }
         if self.calibrator is not None:
             probability = float(self.calibrator.predict_proba(evidence_vector(evidence)[None, :])[0])
         else:
             probability = float(np.exp(max(evidence["log_outcome_marginal"], -300.0)))
-        main = clauses[0] if clauses else None
-        ambiguous = bool(main is not None and main.ambiguous and not main.indefinite and not reason)
         if not reason and not ambiguous and probability < UNDERSTOOD_PROBABILITY:
             reason = f"not confident of the reading (p = {probability:.2f})"
         understood = not reason
