@@ -4,7 +4,8 @@ and the question to ask, and the cost parameters H merged over the command's cla
 `_Understanding` is a mixin of `Grounder` (dgg.py) and is not used alone: `_combine` reads the
 grounder's `calibrator`, `space` and `seeds` and returns the `GroundingResult` of the whole text.
 A command is acted on only when no reason refuses it, it is not ambiguous and its calibrated
-probability is at least UNDERSTOOD_PROBABILITY.
+probability is at least UNDERSTOOD_PROBABILITY (a model without a calibration: its decoding
+marginal at least UNCALIBRATED_UNDERSTOOD_PROBABILITY).
 """
 
 from __future__ import annotations
@@ -46,6 +47,13 @@ is better than one that confidently does the wrong thing). The paper's Table II 
 cube on the plate and move slowly when you get close to the person" is read right at p = 0.67, and
 refits move it by about 0.05, so a higher threshold would refuse it. The curve it was chosen from
 is in docs/design.md."""
+
+
+UNCALIBRATED_UNDERSTOOD_PROBABILITY = 0.5
+"""The same for a model without a calibration (a freshly trained one, or `calibration_data`
+collecting the evidence to fit one), whose probability is the decoding objective's own marginal:
+that is no calibrated chance (sure of new wordings, halved by "one of the two red blocks"), so the
+cost argument above does not hold for it, and it keeps the threshold it always had."""
 
 
 MIN_DESCRIPTION_PROBABILITY = 0.1
@@ -113,7 +121,8 @@ class _Understanding:
             probability = float(self.calibrator.predict_proba(evidence_vector(evidence)[None, :])[0])
         else:
             probability = float(np.exp(max(evidence["log_outcome_marginal"], -300.0)))
-        if not reason and not ambiguous and probability < UNDERSTOOD_PROBABILITY:
+        threshold = UNDERSTOOD_PROBABILITY if self.calibrator is not None else UNCALIBRATED_UNDERSTOOD_PROBABILITY
+        if not reason and not ambiguous and probability < threshold:
             reason = f"not confident of the reading (p = {probability:.2f})"
         understood = not reason
         avoid = tuple(dict.fromkeys(name for c in clauses for name in c.avoid))
