@@ -221,9 +221,10 @@ EPILOG_CALIBRATE = """example:
 Grounds every item of the evaluation files (benchmarks/language_eval/README.md gives the format)
 and fits the map from each result's evidence to the probability that its reading is right; writes
 it as calibration.json into the model directory (replacing the one there). Fit it on commands the
-grounding was not tuned to: the shipped model is fitted on calibration.yaml (written for that
-alone) and dev2.yaml (written apart, as hard as the test half); a fit on the tuned dev half is
-overconfident on new commands. The test half is refused.
+grounding is not tuned on: the shipped model is fitted on calibration.yaml (written for that
+alone) and dev2.yaml (written apart, as hard as the test half: fixes have looked at its failures,
+but it scores far below the dev half); a fit on the tuned dev half is overconfident on new
+commands. The test half is refused.
 """
 
 
