@@ -385,12 +385,12 @@ class MotionPlanner:
             x, evaluation = self._solve(start_problem, knot_times, q0, v0, seed)
             # The paper's loop: if the dense check finds a collision, make collisions costlier and
             # re-solve from this solution, a warm start much cheaper than the next initial guess.
-            # A feasible plan's dips below the clearance margin between the collision samples get
-            # samples of their own, also in a quick try: the dips of the last solve (`latest`),
-            # kept or not, while the kept one has some.
+            # A dip below the clearance margin between the collision samples gets samples of its
+            # own, also in a quick try: the dips of the last solve (`latest`), kept or not, while
+            # the kept one has some.
             rounds, latest = 0, evaluation
             while rounds < max_rounds and (
-                (evaluation.feasible and evaluation.margin_dips and latest.margin_dips)
+                (evaluation.margin_dips and latest.margin_dips)
                 or not quick
                 and (evaluation.collides or evaluation.tilts)
             ):
