@@ -387,7 +387,11 @@ class MotionPlanner:
             # re-solve from this solution, a warm start much cheaper than the next initial guess.
             # A dip below the clearance margin between the collision samples gets samples of its
             # own, also in a quick try: the dips of the last solve (`latest`), kept or not, while
-            # the kept one has some.
+            # the kept one has some. A contact is such a dip too, so a quick try that collides is
+            # re-solved at its dips (with the robot's own pairs if one of them is): a quick unfold
+            # from tucked grazing the base was kept so (pick_blue_next_to_plate_in_clutter, which
+            # fails on the unfold waypoint's plans with objects as bodies), at 1.4 s instead of
+            # 0.13 s where it still failed (pick_up_red_dont_pick_that_one).
             rounds, latest = 0, evaluation
             while rounds < max_rounds and (
                 (evaluation.margin_dips and latest.margin_dips)
