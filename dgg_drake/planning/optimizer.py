@@ -174,7 +174,7 @@ class MotionPlanner:
         spent = 0.0
         if folded_at_rest and holding is None and self.options.direct_first_for_empty_hand:
             # An empty hand's direct motion does not stop at the waypoint: one quick try first
-            # (through the ready pose, re-solved only for the clearance margin), kept only if
+            # (through the ready pose, re-solved only at its dips), kept only if
             # clear of everything by DIRECT_UNFOLD_CLEARANCE (docs/design.md, "direct first for
             # an empty hand").
             quick = self.plan_direct(world, H, q0, v0, holding, warm_start, quick=True)
@@ -226,9 +226,9 @@ class MotionPlanner:
     ) -> PlanResult:
         """plan() without the unfold waypoint (q0, v0 checked); with `goal_configuration`, to that q;
         `quick` (a folded arm's quick try): only the first initial guess, "ready" if it is in
-        options.starts, re-solved only for the clearance margin, not for a collision or a lean. A
-        plan over the shortened duration (`_shortens`) that fails is made again over the whole
-        nominal duration."""
+        options.starts, re-solved only at its dips below the clearance margin (a contact is one),
+        never with a grown margin or up-vector weight. A plan over the shortened duration
+        (`_shortens`) that fails is made again over the whole nominal duration."""
         result = self._plan_direct(world, H, q0, v0, holding, warm_start, goal_configuration, quick, True)
         if result.success or not self._shortens(H, q0, v0, holding, result.scene):
             return result
