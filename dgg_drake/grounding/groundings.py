@@ -203,14 +203,14 @@ class Region(Grounding):
             left corner"), or "".
     """
 
+    name: str
+    perspective: str = ""
+    side: str = ""
+
     @property
     def sides(self) -> tuple[str, ...]:
         """The sides a corner is on: () for any corner, one side's two corners, or one corner's two."""
         return tuple(self.side.split("_")) if self.side else ()
-
-    name: str
-    perspective: str = ""
-    side: str = ""
 
     def label(self):
         side = f", {self.side}" if self.side else ""

@@ -213,6 +213,7 @@ class PlanningModel:
                 )
             )
         self._geometry_names = {gid: inspector.GetName(gid) for gid in inspector.GetAllGeometryIds()}
+        self._hand_names = frozenset(self._geometry_names[g] for g in (*self._hand_geometry, self._held_geometry))
         self._robot_geometry = (
             set(self._geometry_names)
             - set(self._object_geometry.values())
@@ -487,8 +488,7 @@ class PlanningModel:
     def is_hand_pair(self, pair: str) -> bool:
         """Whether a pair name "A|B" (as min_clearances gives) involves the hand (gripper_link and
         the fingers) or the held object."""
-        hand = {self._geometry_names[g] for g in (*self._hand_geometry, self._held_geometry)}
-        return any(name in hand for name in pair.split("|"))
+        return any(name in self._hand_names for name in pair.split("|"))
 
     def is_self_pair(self, pair: str) -> bool:
         """Whether a pair name "A|B" (as min_clearances gives) is two of the robot's links."""
