@@ -1,4 +1,32 @@
-# placeholder header
+# dev3: a third dev set of human-style commands (381 items, ids d3-001 ... d3-381).
+#
+# Written by hand by one helper session ("fresh3") of the thirteenth session of this project, on
+# 2026-12-17, under the calibration set's rules: that session did not open, grep or list anything
+# under dgg_drake/grounding/ (corpus generator, lexicon, parser, model), any test, benchmarks/
+# bench_grounding.py, docs/evaluation.md or the other item files (dev.yaml, dev2.yaml, test.yaml,
+# calibration.yaml); it did not ground any item with the Grounder or `dgg-drake ground` and did not
+# run the grounding benchmark. It read only this directory's README.md and check_items.py, the scene
+# files, dgg_drake/scenario.py and dgg_drake/vocabulary.py. Every command and every expectation was
+# written by hand; the expected objects were worked out from the scene geometry with a scratch script
+# kept outside the repository (speaker-frame and robot-frame orders, distances to the speaker at
+# (1.6, 0, 1.6) and to the robot base, gaps between objects) and checked a second time by a separate
+# scratch script that recomputes the object of 121 ordinal, superlative and relation items.
+#
+# Scenes: 12 (9 cluttered by check_items' test). Five are new, made for this set, with layouts unlike
+# the earlier scenes (234 items use them):
+#   scenes/fresh3_lshape.yaml      an L of nine red/blue/yellow blocks, a plate with a block, a mug (52 items)
+#   scenes/fresh3_diagonal.yaml    a diagonal line of seven green/blue blocks, cups, a bowl (48 items)
+#   scenes/fresh3_around_box.yaml  red/green blocks around and on a box, two yellow cups (47 items)
+#   scenes/fresh3_grid.yaml        a 3x4 grid with three gaps, blocks of three sizes, a cup (49 items)
+#   scenes/fresh3_containers.yaml  an open box, two bowls of different sizes, two stacked books with a
+#                                  mug on top, a plate, a small and a large yellow block (38 items)
+# Reused: clutter_rows (31), clutter_landmarks (25), clutter_groups (26), fresh_stacks (20),
+# simple_kitchen (17), simple_desk (15), simple_cups (13).
+#
+# 45 items (12%) are ones the robot should not act on (30 understood: false, 15 ambiguous: true).
+# 4 items tagged unattributed_perspective read map words ("top left of the grid") or a bare left/right
+# in the speaker's frame. "Closest to me" is the 3-D distance from the speaker's position; a pick's
+# correction has holding: null; `expect` holds only the fields the writer was sure of.
 items:
   - id: d3-001
     scene: scenes/fresh3_lshape.yaml
@@ -393,6 +421,30 @@ items:
     text: "Put it on the plate, quickly."
     expect: {understood: true, command: place, object: a03, reference: a10, relation: 'on', speed: fast}
   - id: d3-050
+    scene: scenes/fresh3_lshape.yaml
+    voice: chatty
+    tags: [long, superlative, relation, row, negation]
+    holding: null
+    context: []
+    text: "Sorry, this is going to be a long one. You know the plate with the yellow block on it, over on my right, closer to you? Leave that yellow block alone. What I actually want is the red block in the long row that's nearest to the plate, the one at the right end of that row from where I'm standing. Can you get it?"
+    expect: {understood: true, command: pick_up, object: a06}
+  - id: d3-051
+    scene: scenes/fresh3_lshape.yaml
+    voice: careless
+    tags: [relation, next_to, group, colour, typo]
+    holding: null
+    context: []
+    text: "the blue one rite next to the corner block in the short line"
+    expect: {understood: true, command: pick_up, object: a07}
+  - id: d3-052
+    scene: scenes/fresh3_lshape.yaml
+    voice: polite
+    tags: [conversation, negation, placement, 'on']
+    holding: a08
+    context: ["Pick up the yellow block in the short leg."]
+    text: "Hmm, actually, could you not put it back in the line? Put it on the plate instead, please."
+    expect: {understood: true, command: place, object: a08, reference: a10, relation: 'on', negated: true}
+  - id: d3-053
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [group, region]
@@ -400,7 +452,7 @@ items:
     context: []
     text: "Pick up the block in the middle of the diagonal line."
     expect: {understood: true, command: pick_up, object: d04}
-  - id: d3-051
+  - id: d3-054
     scene: scenes/fresh3_diagonal.yaml
     voice: terse
     tags: [group, negation, colour]
@@ -408,7 +460,7 @@ items:
     context: []
     text: "blue block not on the line"
     expect: {understood: true, command: pick_up, object: d10}
-  - id: d3-052
+  - id: d3-055
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [relation, next_to, colour]
@@ -416,7 +468,7 @@ items:
     context: []
     text: "Pick up the blue block next to the white cup."
     expect: {understood: true, command: pick_up, object: d10}
-  - id: d3-053
+  - id: d3-056
     scene: scenes/fresh3_diagonal.yaml
     voice: chatty
     tags: [between, colour, group]
@@ -424,7 +476,7 @@ items:
     context: []
     text: "So along that slanted line there's one green block with a blue block on each side of it. That's the one I want, could you pick it up?"
     expect: {understood: true, command: pick_up, object: d06}
-  - id: d3-054
+  - id: d3-057
     scene: scenes/fresh3_diagonal.yaml
     voice: precise
     tags: [ordinal, perspective, colour]
@@ -432,7 +484,7 @@ items:
     context: []
     text: "Pick up the second green block from my left."
     expect: {understood: true, command: pick_up, object: d03}
-  - id: d3-055
+  - id: d3-058
     scene: scenes/fresh3_diagonal.yaml
     voice: precise
     tags: [ordinal, perspective, colour]
@@ -440,7 +492,7 @@ items:
     context: []
     text: "Pick up the third green block counting from your left."
     expect: {understood: true, command: pick_up, object: d03}
-  - id: d3-056
+  - id: d3-059
     scene: scenes/fresh3_diagonal.yaml
     voice: careless
     tags: [ordinal, perspective, colour, typo]
@@ -448,7 +500,7 @@ items:
     context: []
     text: "gimme the 4th green from ur left"
     expect: {understood: true, command: pick_up, object: d01}
-  - id: d3-057
+  - id: d3-060
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [ordinal, perspective, colour]
@@ -456,7 +508,7 @@ items:
     context: []
     text: "Take the second blue block from your left."
     expect: {understood: true, command: pick_up, object: d05}
-  - id: d3-058
+  - id: d3-061
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [ordinal, perspective, colour]
@@ -464,7 +516,7 @@ items:
     context: []
     text: "Take the third blue block from my left."
     expect: {understood: true, command: pick_up, object: d05}
-  - id: d3-059
+  - id: d3-062
     scene: scenes/fresh3_diagonal.yaml
     voice: terse
     tags: [ordinal, perspective, colour, abstain]
@@ -472,7 +524,7 @@ items:
     context: []
     text: "fifth blue block from my right"
     expect: {understood: false}
-  - id: d3-060
+  - id: d3-063
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [ordinal, perspective]
@@ -480,7 +532,7 @@ items:
     context: []
     text: "Pick up the fourth block from my right."
     expect: {understood: true, command: pick_up, object: d04}
-  - id: d3-061
+  - id: d3-064
     scene: scenes/fresh3_diagonal.yaml
     voice: precise
     tags: [ordinal, perspective, group]
@@ -488,7 +540,7 @@ items:
     context: []
     text: "Counting along the diagonal from the end nearest me, pick up the third block."
     expect: {understood: true, command: pick_up, object: d03}
-  - id: d3-062
+  - id: d3-065
     scene: scenes/fresh3_diagonal.yaml
     voice: precise
     tags: [ordinal, perspective, group, map_words]
@@ -496,7 +548,7 @@ items:
     context: []
     text: "Start at the top end of the line, the end furthest from me, and take the second block in from there."
     expect: {understood: true, command: pick_up, object: d06}
-  - id: d3-063
+  - id: d3-066
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [superlative, perspective, colour]
@@ -504,7 +556,7 @@ items:
     context: []
     text: "Pick up the green block closest to you."
     expect: {understood: true, command: pick_up, object: d06}
-  - id: d3-064
+  - id: d3-067
     scene: scenes/fresh3_diagonal.yaml
     voice: polite
     tags: [superlative, perspective, colour]
@@ -512,7 +564,7 @@ items:
     context: []
     text: "Could you get me the blue block that's farthest from you?"
     expect: {understood: true, command: pick_up, object: d02}
-  - id: d3-065
+  - id: d3-068
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [superlative, perspective]
@@ -520,7 +572,7 @@ items:
     context: []
     text: "Pick up the block closest to you."
     expect: {understood: true, command: pick_up, object: d10}
-  - id: d3-066
+  - id: d3-069
     scene: scenes/fresh3_diagonal.yaml
     voice: terse
     tags: [superlative, perspective, category]
@@ -528,7 +580,7 @@ items:
     context: []
     text: "cup nearest me"
     expect: {understood: true, command: pick_up, object: d09}
-  - id: d3-067
+  - id: d3-070
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [colour, category]
@@ -536,7 +588,7 @@ items:
     context: []
     text: "Pick up the red cup."
     expect: {understood: true, command: pick_up, object: d09}
-  - id: d3-068
+  - id: d3-071
     scene: scenes/fresh3_diagonal.yaml
     voice: careless
     tags: [colour, category, typo]
@@ -544,7 +596,7 @@ items:
     context: []
     text: "pick up teh grey bowl"
     expect: {understood: true, command: pick_up, object: d11}
-  - id: d3-069
+  - id: d3-072
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [region, perspective, group]
@@ -552,7 +604,7 @@ items:
     context: []
     text: "Pick up the block at the end of the line in the corner on my left."
     expect: {understood: true, command: pick_up, object: d01}
-  - id: d3-070
+  - id: d3-073
     scene: scenes/fresh3_diagonal.yaml
     voice: chatty
     tags: [group, pair, perspective]
@@ -560,7 +612,7 @@ items:
     context: []
     text: "Two of the green blocks are right next to each other in the line. Of those two, the one that's nearer to me, please."
     expect: {understood: true, command: pick_up, object: d03}
-  - id: d3-071
+  - id: d3-074
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [pair, group, perspective]
@@ -568,7 +620,7 @@ items:
     context: []
     text: "Of the two green blocks next to each other, take the one closer to you."
     expect: {understood: true, command: pick_up, object: d04}
-  - id: d3-072
+  - id: d3-075
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [relation, category, colour]
@@ -576,7 +628,7 @@ items:
     context: []
     text: "Pick up the white cup."
     expect: {understood: true, command: pick_up, object: d08}
-  - id: d3-073
+  - id: d3-076
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [colour, category, ambiguous]
@@ -584,7 +636,7 @@ items:
     context: []
     text: "Pick up the cup."
     expect: {ambiguous: true}
-  - id: d3-074
+  - id: d3-077
     scene: scenes/fresh3_diagonal.yaml
     voice: terse
     tags: [colour, abstain]
@@ -592,7 +644,7 @@ items:
     context: []
     text: "yellow block"
     expect: {understood: false}
-  - id: d3-075
+  - id: d3-078
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [category, abstain]
@@ -600,7 +652,7 @@ items:
     context: []
     text: "Pick up the plate."
     expect: {understood: false}
-  - id: d3-076
+  - id: d3-079
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [placement, in]
@@ -608,7 +660,7 @@ items:
     context: []
     text: "Put it in the bowl."
     expect: {understood: true, command: place, object: d05, reference: d11, relation: in}
-  - id: d3-077
+  - id: d3-080
     scene: scenes/fresh3_diagonal.yaml
     voice: polite
     tags: [placement, next_to]
@@ -616,7 +668,7 @@ items:
     context: []
     text: "Would you set it down beside the red cup, please?"
     expect: {understood: true, command: place, object: d04, reference: d09, relation: next_to}
-  - id: d3-078
+  - id: d3-081
     scene: scenes/fresh3_diagonal.yaml
     voice: precise
     tags: [placement, relation, perspective, distance]
@@ -624,7 +676,7 @@ items:
     context: []
     text: "Place it 15 centimetres in front of the white cup, in front from my side."
     expect: {understood: true, command: place, object: d02, reference: d08, relation: in_front_of, perspective: speaker, distance_m: 0.15}
-  - id: d3-079
+  - id: d3-082
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [placement, relation, perspective]
@@ -632,7 +684,7 @@ items:
     context: []
     text: "Put it behind the bowl, from your point of view."
     expect: {understood: true, command: place, object: d07, reference: d11, relation: behind, perspective: robot}
-  - id: d3-080
+  - id: d3-083
     scene: scenes/fresh3_diagonal.yaml
     voice: careless
     tags: [move, distance, perspective]
@@ -640,7 +692,7 @@ items:
     context: []
     text: "move it 2 inches to ur right"
     expect: {understood: true, command: move, object: d06, direction: right, distance_m: 0.0508}
-  - id: d3-081
+  - id: d3-084
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [move]
@@ -648,7 +700,7 @@ items:
     context: []
     text: "Lift it up a little."
     expect: {understood: true, command: move, object: d03, direction: up}
-  - id: d3-082
+  - id: d3-085
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [negation, placement, in]
@@ -656,7 +708,7 @@ items:
     context: []
     text: "Don't put it in the bowl."
     expect: {understood: true, negated: true, avoid: [d11]}
-  - id: d3-083
+  - id: d3-086
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [conversation, correction]
@@ -664,7 +716,7 @@ items:
     context: ["Pick up the blue block next to the white cup."]
     text: "No, sorry, the blue one at the far end of the line, away from me."
     expect: {understood: true, command: pick_up, object: d07}
-  - id: d3-084
+  - id: d3-087
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [conversation, correction, ordinal]
@@ -672,15 +724,15 @@ items:
     context: ["Pick up the second green block from my left."]
     text: "No, the other one, the third."
     expect: {understood: true, command: pick_up, object: d04}
-  - id: d3-085
+  - id: d3-088
     scene: scenes/fresh3_diagonal.yaml
     voice: chatty
-    tags: [pick_and_place, in, superlative]
+    tags: [pick_and_place, in, group, perspective]
     holding: null
     context: []
-    text: "Okay, last thing, grab the green block that's nearest to me and pop it in the bowl, thanks."
+    text: "Okay, last thing, grab the green block at my end of the line, the very end, and pop it in the bowl, thanks."
     expect: {object: d01, reference: d11, relation: in}
-  - id: d3-086
+  - id: d3-089
     scene: scenes/fresh3_diagonal.yaml
     voice: polite
     tags: [pick_and_place, next_to, group]
@@ -688,7 +740,7 @@ items:
     context: []
     text: "Please take the blue block at the far end of the line, the end nearest you, and place it next to the white cup."
     expect: {object: d07, reference: d08, relation: next_to}
-  - id: d3-087
+  - id: d3-090
     scene: scenes/fresh3_diagonal.yaml
     voice: terse
     tags: [release]
@@ -696,7 +748,7 @@ items:
     context: []
     text: "drop it"
     expect: {understood: true, command: release}
-  - id: d3-088
+  - id: d3-091
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [group, superlative, perspective]
@@ -704,7 +756,7 @@ items:
     context: []
     text: "Pick up the block at the end of the line that's farthest from me."
     expect: {understood: true, command: pick_up, object: d07}
-  - id: d3-089
+  - id: d3-092
     scene: scenes/fresh3_diagonal.yaml
     voice: polite
     tags: [category, question]
@@ -712,7 +764,7 @@ items:
     context: []
     text: "Is it possible for you to pass me the red cup?"
     expect: {understood: true, command: pick_up, object: d09}
-  - id: d3-090
+  - id: d3-093
     scene: scenes/fresh3_diagonal.yaml
     voice: precise
     tags: [superlative, region, colour]
@@ -720,7 +772,7 @@ items:
     context: []
     text: "Pick up the green block closest to the edge of the table nearest me."
     expect: {understood: true, command: pick_up, object: d01}
-  - id: d3-091
+  - id: d3-094
     scene: scenes/fresh3_diagonal.yaml
     voice: chatty
     tags: [reduced_relative, superlative, group, colour]
@@ -728,7 +780,7 @@ items:
     context: []
     text: "So of the blue blocks sitting on the slanted line, I'd like the one closest to the white cup, if that makes sense."
     expect: {understood: true, command: pick_up, object: d02}
-  - id: d3-092
+  - id: d3-095
     scene: scenes/fresh3_diagonal.yaml
     voice: plain
     tags: [conversation, move, distance]
@@ -736,7 +788,7 @@ items:
     context: ["Pick up the block in the middle of the line."]
     text: "Now move it 10 centimetres back towards you."
     expect: {understood: true, command: move, object: d04, direction: back, distance_m: 0.1}
-  - id: d3-093
+  - id: d3-096
     scene: scenes/fresh3_diagonal.yaml
     voice: careless
     tags: [placement, near]
@@ -744,7 +796,39 @@ items:
     context: []
     text: "ok put it near teh red cup"
     expect: {understood: true, command: place, object: d10, reference: d09, relation: near}
-  - id: d3-094
+  - id: d3-097
+    scene: scenes/fresh3_diagonal.yaml
+    voice: precise
+    tags: [region, map_words, perspective, category]
+    holding: null
+    context: []
+    text: "Pick up the cup in the back corner on my left."
+    expect: {understood: true, command: pick_up, object: d08}
+  - id: d3-098
+    scene: scenes/fresh3_diagonal.yaml
+    voice: chatty
+    tags: [long, negation, pair, superlative, perspective]
+    holding: null
+    context: []
+    text: "Right, okay. There's a line of blocks going corner to corner across the table. Somewhere near the middle of it, two green blocks sit one after the other. Don't take either of those. I want the green block on the line that's closest to you, the robot, at the far end, next to the last blue."
+    expect: {understood: true, command: pick_up, object: d06}
+  - id: d3-099
+    scene: scenes/fresh3_diagonal.yaml
+    voice: careless
+    tags: [superlative, relation, colour]
+    holding: null
+    context: []
+    text: "can u pick up the blue 1 furthest from the bowl"
+    expect: {understood: true, command: pick_up, object: d07}
+  - id: d3-100
+    scene: scenes/fresh3_diagonal.yaml
+    voice: polite
+    tags: [move, speed, orientation, perspective]
+    holding: d09
+    context: []
+    text: "Would you mind keeping it upright and moving it slowly toward me?"
+    expect: {understood: true, command: move, object: d09, direction: forward, speed: slow, orientation: upright}
+  - id: d3-101
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, 'on', colour]
@@ -752,7 +836,7 @@ items:
     context: []
     text: "Pick up the red block on top of the box."
     expect: {understood: true, command: pick_up, object: b05}
-  - id: d3-095
+  - id: d3-102
     scene: scenes/fresh3_around_box.yaml
     voice: terse
     tags: [relation, 'on']
@@ -760,7 +844,7 @@ items:
     context: []
     text: "block on the box"
     expect: {understood: true, command: pick_up, object: b05}
-  - id: d3-096
+  - id: d3-103
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, in_front_of, perspective, colour]
@@ -768,7 +852,7 @@ items:
     context: []
     text: "Pick up the red block in front of the box, on my side."
     expect: {understood: true, command: pick_up, object: b01}
-  - id: d3-097
+  - id: d3-104
     scene: scenes/fresh3_around_box.yaml
     voice: precise
     tags: [between, colour, perspective]
@@ -776,7 +860,7 @@ items:
     context: []
     text: "Take the green block that sits between the box and you."
     expect: {understood: true, command: pick_up, object: b02}
-  - id: d3-098
+  - id: d3-105
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, behind, perspective, colour]
@@ -784,7 +868,7 @@ items:
     context: []
     text: "Pick up the green block behind the box, seen from where I stand."
     expect: {understood: true, command: pick_up, object: b02}
-  - id: d3-099
+  - id: d3-106
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, left_of, perspective, colour]
@@ -792,7 +876,7 @@ items:
     context: []
     text: "Pick up the red block to the left of the box, my left."
     expect: {understood: true, command: pick_up, object: b03}
-  - id: d3-100
+  - id: d3-107
     scene: scenes/fresh3_around_box.yaml
     voice: careless
     tags: [relation, right_of, perspective, typo]
@@ -800,7 +884,7 @@ items:
     context: []
     text: "the block rite next to the box on ur right"
     expect: {understood: true, command: pick_up, object: b03}
-  - id: d3-101
+  - id: d3-108
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, next_to, perspective, colour]
@@ -808,7 +892,7 @@ items:
     context: []
     text: "Get the green block right next to the box on your left side."
     expect: {understood: true, command: pick_up, object: b04}
-  - id: d3-102
+  - id: d3-109
     scene: scenes/fresh3_around_box.yaml
     voice: chatty
     tags: [relation, right_of, perspective, colour]
@@ -816,7 +900,7 @@ items:
     context: []
     text: "See the red block sitting just in front of the box? There's a green one to its right, my right. Could you take that green one?"
     expect: {understood: true, command: pick_up, object: b06}
-  - id: d3-103
+  - id: d3-110
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [superlative, perspective, colour]
@@ -824,7 +908,7 @@ items:
     context: []
     text: "Pick up the red block farthest from me."
     expect: {understood: true, command: pick_up, object: b07}
-  - id: d3-104
+  - id: d3-111
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [superlative, perspective, colour]
@@ -832,7 +916,7 @@ items:
     context: []
     text: "Pick up the red block closest to you."
     expect: {understood: true, command: pick_up, object: b07}
-  - id: d3-105
+  - id: d3-112
     scene: scenes/fresh3_around_box.yaml
     voice: terse
     tags: [superlative, perspective, colour]
@@ -840,7 +924,7 @@ items:
     context: []
     text: "green closest to me"
     expect: {understood: true, command: pick_up, object: b06}
-  - id: d3-106
+  - id: d3-113
     scene: scenes/fresh3_around_box.yaml
     voice: precise
     tags: [ordinal, superlative, perspective, colour]
@@ -848,7 +932,7 @@ items:
     context: []
     text: "Pick up the second closest green block to me."
     expect: {understood: true, command: pick_up, object: b04}
-  - id: d3-107
+  - id: d3-114
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [superlative, relation, colour]
@@ -856,7 +940,7 @@ items:
     context: []
     text: "Take the red block closest to the yellow cup on my left."
     expect: {understood: true, command: pick_up, object: b03}
-  - id: d3-108
+  - id: d3-115
     scene: scenes/fresh3_around_box.yaml
     voice: polite
     tags: [region, perspective, category]
@@ -864,7 +948,7 @@ items:
     context: []
     text: "Could you please hand me the yellow cup in the corner on my left?"
     expect: {understood: true, command: pick_up, object: b09}
-  - id: d3-109
+  - id: d3-116
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [colour, category, perspective]
@@ -872,7 +956,7 @@ items:
     context: []
     text: "Pick up the yellow cup on your left."
     expect: {understood: true, command: pick_up, object: b10}
-  - id: d3-110
+  - id: d3-117
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [category, ambiguous]
@@ -880,7 +964,7 @@ items:
     context: []
     text: "Pick up the yellow cup."
     expect: {ambiguous: true}
-  - id: d3-111
+  - id: d3-118
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [category]
@@ -888,7 +972,7 @@ items:
     context: []
     text: "Pick up the box."
     expect: {understood: true, command: pick_up, object: b00}
-  - id: d3-112
+  - id: d3-119
     scene: scenes/fresh3_around_box.yaml
     voice: chatty
     tags: [surrounded, relative_clause, 'on']
@@ -896,7 +980,7 @@ items:
     context: []
     text: "There's a thing in the middle that's got blocks all around it. I want the block that's sitting on top of that thing."
     expect: {understood: true, command: pick_up, object: b05}
-  - id: d3-113
+  - id: d3-120
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [group, lone, colour, region]
@@ -904,7 +988,7 @@ items:
     context: []
     text: "Pick up the red block that's off on its own, away from the box."
     expect: {understood: true, command: pick_up, object: b07}
-  - id: d3-114
+  - id: d3-121
     scene: scenes/fresh3_around_box.yaml
     voice: polite
     tags: [negation, superlative, colour]
@@ -912,7 +996,7 @@ items:
     context: []
     text: "Could you pick up whichever green block is furthest from me? Not any of the ones by the box."
     expect: {understood: true, command: pick_up, object: b08}
-  - id: d3-115
+  - id: d3-122
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [colour, abstain]
@@ -920,7 +1004,7 @@ items:
     context: []
     text: "Pick up the blue block."
     expect: {understood: false}
-  - id: d3-116
+  - id: d3-123
     scene: scenes/fresh3_around_box.yaml
     voice: terse
     tags: [category, abstain]
@@ -928,7 +1012,7 @@ items:
     context: []
     text: "the laptop"
     expect: {understood: false}
-  - id: d3-117
+  - id: d3-124
     scene: scenes/fresh3_around_box.yaml
     voice: careless
     tags: [colour, category, abstain, typo]
@@ -936,7 +1020,7 @@ items:
     context: []
     text: "grab the purpel cup"
     expect: {understood: false}
-  - id: d3-118
+  - id: d3-125
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [ordinal, abstain, colour]
@@ -944,7 +1028,7 @@ items:
     context: []
     text: "Pick up the fifth red block from my left."
     expect: {understood: false}
-  - id: d3-119
+  - id: d3-126
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [placement, 'on']
@@ -952,7 +1036,7 @@ items:
     context: []
     text: "Put it on the box."
     expect: {understood: true, command: place, object: b02, reference: b00, relation: 'on'}
-  - id: d3-120
+  - id: d3-127
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [placement, next_to]
@@ -960,7 +1044,7 @@ items:
     context: []
     text: "Put it next to the yellow cup on my right."
     expect: {understood: true, command: place, object: b07, reference: b10, relation: next_to}
-  - id: d3-121
+  - id: d3-128
     scene: scenes/fresh3_around_box.yaml
     voice: precise
     tags: [placement, relation, perspective, distance]
@@ -968,7 +1052,7 @@ items:
     context: []
     text: "Place it twenty centimetres to the right of the box, from your side."
     expect: {understood: true, command: place, object: b04, reference: b00, relation: right_of, perspective: robot, distance_m: 0.2}
-  - id: d3-122
+  - id: d3-129
     scene: scenes/fresh3_around_box.yaml
     voice: chatty
     tags: [placement, away_from]
@@ -976,7 +1060,7 @@ items:
     context: []
     text: "Just put it down somewhere well away from the box, I don't care where exactly."
     expect: {understood: true, command: place, object: b03, reference: b00, relation: away_from}
-  - id: d3-123
+  - id: d3-130
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [negation, placement, 'on']
@@ -984,7 +1068,7 @@ items:
     context: []
     text: "Put it down, but not on the box."
     expect: {understood: true, command: place, object: b01, negated: true, avoid: [b00]}
-  - id: d3-124
+  - id: d3-131
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [move, distance]
@@ -992,7 +1076,7 @@ items:
     context: []
     text: "Move it half a metre towards you."
     expect: {understood: true, command: move, object: b06, direction: back, distance_m: 0.5}
-  - id: d3-125
+  - id: d3-132
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [move, perspective]
@@ -1000,7 +1084,7 @@ items:
     context: []
     text: "Move it a little to my right."
     expect: {understood: true, command: move, object: b08, direction: left}
-  - id: d3-126
+  - id: d3-133
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [orientation, keep]
@@ -1008,7 +1092,7 @@ items:
     context: []
     text: "Keep it upright."
     expect: {understood: true, command: keep, object: b09, orientation: upright}
-  - id: d3-127
+  - id: d3-134
     scene: scenes/fresh3_around_box.yaml
     voice: polite
     tags: [pick_and_place, orientation]
@@ -1016,7 +1100,7 @@ items:
     context: []
     text: "Please pick up the yellow cup on my right and set it down upside down on the box."
     expect: {object: b10, reference: b00, relation: 'on', orientation: upside_down}
-  - id: d3-128
+  - id: d3-135
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [conversation, correction]
@@ -1024,7 +1108,7 @@ items:
     context: ["Pick up the red block on the box."]
     text: "No, the other red one, the one in front of the box, near me."
     expect: {understood: true, command: pick_up, object: b01}
-  - id: d3-129
+  - id: d3-136
     scene: scenes/fresh3_around_box.yaml
     voice: chatty
     tags: [conversation, placement, in_front_of, perspective]
@@ -1032,7 +1116,7 @@ items:
     context: ["Pick up the green block between the box and you."]
     text: "Great, now put it down in front of the box, on my side."
     expect: {understood: true, command: place, object: b02, reference: b00, relation: in_front_of, perspective: speaker}
-  - id: d3-130
+  - id: d3-137
     scene: scenes/fresh3_around_box.yaml
     voice: terse
     tags: [between, perspective]
@@ -1040,7 +1124,7 @@ items:
     context: []
     text: "block between the box and me"
     expect: {understood: true, command: pick_up, object: b01}
-  - id: d3-131
+  - id: d3-138
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [superlative, relation, colour]
@@ -1048,7 +1132,7 @@ items:
     context: []
     text: "Pick up the green block farthest from the box."
     expect: {understood: true, command: pick_up, object: b08}
-  - id: d3-132
+  - id: d3-139
     scene: scenes/fresh3_around_box.yaml
     voice: careless
     tags: [relation, 'on']
@@ -1056,7 +1140,7 @@ items:
     context: []
     text: "grab the thing on top of the crate"
     expect: {understood: true, command: pick_up, object: b05}
-  - id: d3-133
+  - id: d3-140
     scene: scenes/fresh3_around_box.yaml
     voice: precise
     tags: [negation, colour, relation]
@@ -1064,7 +1148,7 @@ items:
     context: []
     text: "Pick up a red block, but not the one on top of the box and not the one in front of it on my side."
     expect: {understood: true, command: pick_up, negated: true, avoid: [b05, b01]}
-  - id: d3-134
+  - id: d3-141
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, under]
@@ -1072,7 +1156,7 @@ items:
     context: []
     text: "Pick up the thing under the red block in the middle."
     expect: {understood: true, command: pick_up, object: b00}
-  - id: d3-135
+  - id: d3-142
     scene: scenes/fresh3_around_box.yaml
     voice: plain
     tags: [relation, 'on', colour, abstain]
@@ -1080,7 +1164,7 @@ items:
     context: []
     text: "Pick up the green block on top of the box."
     expect: {understood: false}
-  - id: d3-136
+  - id: d3-143
     scene: scenes/fresh3_around_box.yaml
     voice: chatty
     tags: [placement, speed, in_front_of]
@@ -1088,7 +1172,39 @@ items:
     context: []
     text: "Quick quick, just put it down in front of the box, any side is fine, fast please."
     expect: {understood: true, command: place, object: b05, reference: b00, relation: in_front_of, speed: fast}
-  - id: d3-137
+  - id: d3-144
+    scene: scenes/fresh3_around_box.yaml
+    voice: precise
+    tags: [region, superlative, perspective, colour]
+    holding: null
+    context: []
+    text: "Pick up the green block nearest the corner of the table on my right, on my side."
+    expect: {understood: true, command: pick_up, object: b06}
+  - id: d3-145
+    scene: scenes/fresh3_around_box.yaml
+    voice: chatty
+    tags: [conversation, release]
+    holding: b05
+    context: ["Take the red block off the top of the box."]
+    text: "Okay great. Now hold it there for a sec... actually no, just let go of it, drop it right there."
+    expect: {understood: true, command: release}
+  - id: d3-146
+    scene: scenes/fresh3_around_box.yaml
+    voice: careless
+    tags: [touching, colour, typo]
+    holding: null
+    context: []
+    text: "grab the red thats touching the box"
+    expect: {understood: true, command: pick_up, object: b05}
+  - id: d3-147
+    scene: scenes/fresh3_around_box.yaml
+    voice: polite
+    tags: [between, region, question]
+    holding: null
+    context: []
+    text: "Can you hand me the block that's between the box and the edge of the table on your side?"
+    expect: {understood: true, command: pick_up, object: b02}
+  - id: d3-148
     scene: scenes/fresh3_grid.yaml
     voice: terse
     tags: [size, colour]
@@ -1096,7 +1212,7 @@ items:
     context: []
     text: "big orange block"
     expect: {understood: true, command: pick_up, object: n01}
-  - id: d3-138
+  - id: d3-149
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, colour]
@@ -1104,7 +1220,7 @@ items:
     context: []
     text: "Pick up the small orange block."
     expect: {understood: true, command: pick_up, object: n03}
-  - id: d3-139
+  - id: d3-150
     scene: scenes/fresh3_grid.yaml
     voice: careless
     tags: [size, colour, typo]
@@ -1112,7 +1228,7 @@ items:
     context: []
     text: "the lil purple one"
     expect: {understood: true, command: pick_up, object: n07}
-  - id: d3-140
+  - id: d3-151
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, colour]
@@ -1120,7 +1236,7 @@ items:
     context: []
     text: "Pick up the largest purple block."
     expect: {understood: true, command: pick_up, object: n06}
-  - id: d3-141
+  - id: d3-152
     scene: scenes/fresh3_grid.yaml
     voice: polite
     tags: [size, colour]
@@ -1128,7 +1244,7 @@ items:
     context: []
     text: "Would you pass me the smaller of the two white blocks?"
     expect: {understood: true, command: pick_up, object: n04}
-  - id: d3-142
+  - id: d3-153
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, colour, superlative]
@@ -1136,7 +1252,7 @@ items:
     context: []
     text: "Pick up the biggest white block."
     expect: {understood: true, command: pick_up, object: n09}
-  - id: d3-143
+  - id: d3-154
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, colour, ambiguous]
@@ -1144,7 +1260,7 @@ items:
     context: []
     text: "Pick up the medium sized orange block."
     expect: {ambiguous: true}
-  - id: d3-144
+  - id: d3-155
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [row, colour]
@@ -1152,7 +1268,7 @@ items:
     context: []
     text: "Pick up the orange block in the middle row."
     expect: {understood: true, command: pick_up, object: n05}
-  - id: d3-145
+  - id: d3-156
     scene: scenes/fresh3_grid.yaml
     voice: precise
     tags: [row, colour, perspective]
@@ -1160,7 +1276,7 @@ items:
     context: []
     text: "Take the orange block in the row nearest to you."
     expect: {understood: true, command: pick_up, object: n08}
-  - id: d3-146
+  - id: d3-157
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [superlative, relation, colour]
@@ -1168,7 +1284,7 @@ items:
     context: []
     text: "Pick up the orange block closest to the pink cup."
     expect: {understood: true, command: pick_up, object: n03}
-  - id: d3-147
+  - id: d3-158
     scene: scenes/fresh3_grid.yaml
     voice: precise
     tags: [ordinal, row, perspective]
@@ -1176,7 +1292,7 @@ items:
     context: []
     text: "In the row closest to me, pick up the second block from my left."
     expect: {understood: true, command: pick_up, object: n02}
-  - id: d3-148
+  - id: d3-159
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [ordinal, row, perspective]
@@ -1184,7 +1300,7 @@ items:
     context: []
     text: "Pick up the third block from my left in the front row."
     expect: {understood: true, command: pick_up, object: n03}
-  - id: d3-149
+  - id: d3-160
     scene: scenes/fresh3_grid.yaml
     voice: terse
     tags: [ordinal, row, perspective, abstain]
@@ -1192,7 +1308,7 @@ items:
     context: []
     text: "4th block from my left in the front row"
     expect: {understood: false}
-  - id: d3-150
+  - id: d3-161
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [ordinal, row, perspective]
@@ -1200,7 +1316,7 @@ items:
     context: []
     text: "Pick up the first block from your left in the back row."
     expect: {understood: true, command: pick_up, object: n09}
-  - id: d3-151
+  - id: d3-162
     scene: scenes/fresh3_grid.yaml
     voice: careless
     tags: [ordinal, row, perspective, typo]
@@ -1208,7 +1324,7 @@ items:
     context: []
     text: "middle row, 3rd from ur right"
     expect: {understood: true, command: pick_up, object: n06}
-  - id: d3-152
+  - id: d3-163
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [region, map_words, unattributed_perspective]
@@ -1216,7 +1332,7 @@ items:
     context: []
     text: "Pick up the block in the top left corner of the grid."
     expect: {understood: true, command: pick_up, object: n07}
-  - id: d3-153
+  - id: d3-164
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [region, map_words, unattributed_perspective]
@@ -1224,7 +1340,7 @@ items:
     context: []
     text: "Pick up the block at the bottom right of the grid."
     expect: {understood: true, command: pick_up, object: n03}
-  - id: d3-154
+  - id: d3-165
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [region, map_words, unattributed_perspective]
@@ -1232,7 +1348,7 @@ items:
     context: []
     text: "Pick up the block at the bottom left of the grid."
     expect: {understood: true, command: pick_up, object: n01}
-  - id: d3-155
+  - id: d3-166
     scene: scenes/fresh3_grid.yaml
     voice: chatty
     tags: [relation, behind, perspective, colour]
@@ -1240,7 +1356,7 @@ items:
     context: []
     text: "See the purple one in the front row, the normal-sized one? Give me the block that's directly behind it from where I'm standing."
     expect: {understood: true, command: pick_up, object: n04}
-  - id: d3-156
+  - id: d3-167
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [relation, in_front_of, perspective, size]
@@ -1248,7 +1364,7 @@ items:
     context: []
     text: "Pick up the block in front of the big white block, from my side."
     expect: {understood: true, command: pick_up, object: n05}
-  - id: d3-157
+  - id: d3-168
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [superlative, perspective, colour]
@@ -1256,7 +1372,7 @@ items:
     context: []
     text: "Pick up the white block closest to me."
     expect: {understood: true, command: pick_up, object: n04}
-  - id: d3-158
+  - id: d3-169
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [superlative, perspective, colour]
@@ -1264,7 +1380,7 @@ items:
     context: []
     text: "Pick up the purple block nearest to you."
     expect: {understood: true, command: pick_up, object: n07}
-  - id: d3-159
+  - id: d3-170
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [superlative, perspective, colour, ambiguous]
@@ -1272,7 +1388,7 @@ items:
     context: []
     text: "Pick up the orange block farthest from you."
     expect: {ambiguous: true}
-  - id: d3-160
+  - id: d3-171
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [between, size, row]
@@ -1280,7 +1396,7 @@ items:
     context: []
     text: "Pick up the block between the big orange one and the small orange one."
     expect: {understood: true, command: pick_up, object: n02}
-  - id: d3-161
+  - id: d3-172
     scene: scenes/fresh3_grid.yaml
     voice: precise
     tags: [between, row, size]
@@ -1288,7 +1404,7 @@ items:
     context: []
     text: "In the middle row, take the block between the white one and the large purple one."
     expect: {understood: true, command: pick_up, object: n05}
-  - id: d3-162
+  - id: d3-173
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [category]
@@ -1296,7 +1412,7 @@ items:
     context: []
     text: "Pick up the pink cup."
     expect: {understood: true, command: pick_up, object: n10}
-  - id: d3-163
+  - id: d3-174
     scene: scenes/fresh3_grid.yaml
     voice: terse
     tags: [category, colour, abstain]
@@ -1304,7 +1420,7 @@ items:
     context: []
     text: "the orange cup"
     expect: {understood: false}
-  - id: d3-164
+  - id: d3-175
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [colour, abstain]
@@ -1312,7 +1428,7 @@ items:
     context: []
     text: "Pick up the green block."
     expect: {understood: false}
-  - id: d3-165
+  - id: d3-176
     scene: scenes/fresh3_grid.yaml
     voice: polite
     tags: [placement, relation, in_front_of]
@@ -1320,7 +1436,7 @@ items:
     context: []
     text: "Please put it down in front of the pink cup."
     expect: {understood: true, command: place, object: n07, reference: n10, relation: in_front_of}
-  - id: d3-166
+  - id: d3-177
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [placement, relation, perspective, distance]
@@ -1328,7 +1444,7 @@ items:
     context: []
     text: "Put it 10 centimetres to the left of the big white block, your left."
     expect: {understood: true, command: place, object: n03, reference: n09, relation: left_of, perspective: robot, distance_m: 0.1}
-  - id: d3-167
+  - id: d3-178
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [placement, between, row]
@@ -1336,7 +1452,7 @@ items:
     context: []
     text: "Put it between the purple block and the small orange block in the front row."
     expect: {understood: true, command: place, object: n05, relation: between}
-  - id: d3-168
+  - id: d3-179
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [move, distance, perspective]
@@ -1344,7 +1460,7 @@ items:
     context: []
     text: "Move it 20 cm to my left."
     expect: {understood: true, command: move, object: n08, direction: right, distance_m: 0.2}
-  - id: d3-169
+  - id: d3-180
     scene: scenes/fresh3_grid.yaml
     voice: careless
     tags: [move, perspective]
@@ -1352,7 +1468,7 @@ items:
     context: []
     text: "now push it away from me abit"
     expect: {understood: true, command: move, object: n04, direction: back}
-  - id: d3-170
+  - id: d3-181
     scene: scenes/fresh3_grid.yaml
     voice: chatty
     tags: [speed, placement, next_to]
@@ -1360,7 +1476,7 @@ items:
     context: []
     text: "Okay, carefully now, go slow, and set it down right beside the pink cup."
     expect: {understood: true, command: place, object: n09, reference: n10, relation: next_to, speed: slow}
-  - id: d3-171
+  - id: d3-182
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [conversation, correction, size]
@@ -1368,7 +1484,7 @@ items:
     context: ["Pick up the big purple block."]
     text: "No, the small one."
     expect: {understood: true, command: pick_up, object: n07}
-  - id: d3-172
+  - id: d3-183
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [conversation, negation, colour]
@@ -1376,7 +1492,7 @@ items:
     context: ["Pick up an orange block."]
     text: "Not that one, the big one."
     expect: {understood: true, command: pick_up, object: n01}
-  - id: d3-173
+  - id: d3-184
     scene: scenes/fresh3_grid.yaml
     voice: chatty
     tags: [group, one_of, colour]
@@ -1384,7 +1500,7 @@ items:
     context: []
     text: "Just grab one of the orange blocks in the back two rows, whichever is easiest for you."
     expect: {understood: true, ambiguous: false}
-  - id: d3-174
+  - id: d3-185
     scene: scenes/fresh3_grid.yaml
     voice: precise
     tags: [long, row, ordinal, negation]
@@ -1392,7 +1508,7 @@ items:
     context: []
     text: "The blocks are laid out in three rows of four places, with a few places empty. Look at the row in the middle, skip the white block, and pick up the block that comes after it when you go towards my right."
     expect: {understood: true, command: pick_up, object: n05}
-  - id: d3-175
+  - id: d3-186
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, superlative, perspective]
@@ -1400,7 +1516,7 @@ items:
     context: []
     text: "Pick up the small block nearest me."
     expect: {understood: true, command: pick_up, object: n03}
-  - id: d3-176
+  - id: d3-187
     scene: scenes/fresh3_grid.yaml
     voice: terse
     tags: [size, row]
@@ -1408,7 +1524,7 @@ items:
     context: []
     text: "big block in the back row"
     expect: {understood: true, command: pick_up, object: n09}
-  - id: d3-177
+  - id: d3-188
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, row]
@@ -1416,7 +1532,7 @@ items:
     context: []
     text: "Pick up the big block in the middle row."
     expect: {understood: true, command: pick_up, object: n06}
-  - id: d3-178
+  - id: d3-189
     scene: scenes/fresh3_grid.yaml
     voice: precise
     tags: [ordinal, row, perspective]
@@ -1424,7 +1540,7 @@ items:
     context: []
     text: "Take the block in the second column from my right, in the back row."
     expect: {understood: true, command: pick_up, object: n09}
-  - id: d3-179
+  - id: d3-190
     scene: scenes/fresh3_grid.yaml
     voice: careless
     tags: [size, colour, superlative]
@@ -1432,7 +1548,7 @@ items:
     context: []
     text: "smallest purple 1"
     expect: {understood: true, command: pick_up, object: n07}
-  - id: d3-180
+  - id: d3-191
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [relation, next_to, size, colour]
@@ -1440,7 +1556,7 @@ items:
     context: []
     text: "Pick up the purple block beside the small orange one."
     expect: {understood: true, command: pick_up, object: n06}
-  - id: d3-181
+  - id: d3-192
     scene: scenes/fresh3_grid.yaml
     voice: plain
     tags: [size, colour, abstain]
@@ -1448,7 +1564,39 @@ items:
     context: []
     text: "Pick up the big pink block."
     expect: {understood: false}
-  - id: d3-182
+  - id: d3-193
+    scene: scenes/fresh3_grid.yaml
+    voice: precise
+    tags: [long, row, region, perspective]
+    holding: null
+    context: []
+    text: "Looking at the grid from where I'm standing, there are three rows. In the row furthest from me, which has one empty place at my right end, pick up the block at my left end of that row."
+    expect: {understood: true, command: pick_up, object: n07}
+  - id: d3-194
+    scene: scenes/fresh3_grid.yaml
+    voice: careless
+    tags: [ordinal, row, superlative, perspective]
+    holding: null
+    context: []
+    text: "2nd row from me, the one on my far right"
+    expect: {understood: true, command: pick_up, object: n06}
+  - id: d3-195
+    scene: scenes/fresh3_grid.yaml
+    voice: chatty
+    tags: [pick_and_place, size, speed]
+    holding: null
+    context: []
+    text: "Could you, um, grab the big purple one and put it in the empty spot in the back row? Slowly please."
+    expect: {object: n06, speed: slow}
+  - id: d3-196
+    scene: scenes/fresh3_grid.yaml
+    voice: terse
+    tags: [relation, behind, row, colour]
+    holding: null
+    context: []
+    text: "white block behind the orange one in the middle row"
+    expect: {understood: true, command: pick_up, object: n09}
+  - id: d3-197
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [size, colour]
@@ -1456,7 +1604,7 @@ items:
     context: []
     text: "Pick up the bigger yellow block."
     expect: {understood: true, command: pick_up, object: c08}
-  - id: d3-183
+  - id: d3-198
     scene: scenes/fresh3_containers.yaml
     voice: terse
     tags: [size, colour]
@@ -1464,7 +1612,7 @@ items:
     context: []
     text: "little yellow block"
     expect: {understood: true, command: pick_up, object: c07}
-  - id: d3-184
+  - id: d3-199
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [colour, category, ambiguous]
@@ -1472,7 +1620,7 @@ items:
     context: []
     text: "Pick up the blue bowl."
     expect: {ambiguous: true}
-  - id: d3-185
+  - id: d3-200
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [size, category]
@@ -1480,7 +1628,7 @@ items:
     context: []
     text: "Pick up the small bowl."
     expect: {understood: true, command: pick_up, object: c02}
-  - id: d3-186
+  - id: d3-201
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [superlative, perspective, category]
@@ -1488,7 +1636,7 @@ items:
     context: []
     text: "Pick up the bowl closest to me."
     expect: {understood: true, command: pick_up, object: c03}
-  - id: d3-187
+  - id: d3-202
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [relation, 'on', stack]
@@ -1496,7 +1644,7 @@ items:
     context: []
     text: "Pick up the mug on top of the books."
     expect: {understood: true, command: pick_up, object: c06}
-  - id: d3-188
+  - id: d3-203
     scene: scenes/fresh3_containers.yaml
     voice: precise
     tags: [relative_clause, stack]
@@ -1504,7 +1652,7 @@ items:
     context: []
     text: "Take the book that the mug is sitting on."
     expect: {understood: true, command: pick_up, object: c05}
-  - id: d3-189
+  - id: d3-204
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [stack, colour]
@@ -1512,7 +1660,7 @@ items:
     context: []
     text: "Pick up the red book."
     expect: {understood: true, command: pick_up, object: c04}
-  - id: d3-190
+  - id: d3-205
     scene: scenes/fresh3_containers.yaml
     voice: careless
     tags: [stack, typo]
@@ -1520,7 +1668,7 @@ items:
     context: []
     text: "the book at the botom of the pile"
     expect: {understood: true, command: pick_up, object: c04}
-  - id: d3-191
+  - id: d3-206
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [relation, next_to, category]
@@ -1528,7 +1676,7 @@ items:
     context: []
     text: "Pick up the bowl next to the box."
     expect: {understood: true, command: pick_up, object: c02}
-  - id: d3-192
+  - id: d3-207
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [category, container]
@@ -1536,7 +1684,7 @@ items:
     context: []
     text: "Pick up the box."
     expect: {understood: true, command: pick_up, object: c01}
-  - id: d3-193
+  - id: d3-208
     scene: scenes/fresh3_containers.yaml
     voice: terse
     tags: [category]
@@ -1544,7 +1692,7 @@ items:
     context: []
     text: "plate"
     expect: {understood: true, command: pick_up, object: c09}
-  - id: d3-194
+  - id: d3-209
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [relation, next_to, size]
@@ -1552,7 +1700,7 @@ items:
     context: []
     text: "Pick up the block next to the big bowl."
     expect: {understood: true, command: pick_up, object: c08}
-  - id: d3-195
+  - id: d3-210
     scene: scenes/fresh3_containers.yaml
     voice: polite
     tags: [superlative, perspective, colour]
@@ -1560,7 +1708,7 @@ items:
     context: []
     text: "Could you get me the yellow block that's closest to you?"
     expect: {understood: true, command: pick_up, object: c07}
-  - id: d3-196
+  - id: d3-211
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [placement, in, size]
@@ -1568,7 +1716,7 @@ items:
     context: []
     text: "Put it in the big bowl."
     expect: {understood: true, command: place, object: c07, reference: c03, relation: in}
-  - id: d3-197
+  - id: d3-212
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [placement, in, size]
@@ -1576,7 +1724,7 @@ items:
     context: []
     text: "Put it in the smaller bowl."
     expect: {understood: true, command: place, object: c08, reference: c02, relation: in}
-  - id: d3-198
+  - id: d3-213
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [placement, in, container]
@@ -1584,7 +1732,7 @@ items:
     context: []
     text: "Put it in the box."
     expect: {understood: true, command: place, object: c07, reference: c01, relation: in}
-  - id: d3-199
+  - id: d3-214
     scene: scenes/fresh3_containers.yaml
     voice: chatty
     tags: [placement, 'on']
@@ -1592,7 +1740,7 @@ items:
     context: []
     text: "Alright, that one can go on the plate over on my right, thanks."
     expect: {understood: true, command: place, object: c08, reference: c09, relation: 'on'}
-  - id: d3-200
+  - id: d3-215
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [placement, 'on', stack]
@@ -1600,7 +1748,7 @@ items:
     context: []
     text: "Put it on the green book."
     expect: {understood: true, command: place, object: c07, reference: c05, relation: 'on'}
-  - id: d3-201
+  - id: d3-216
     scene: scenes/fresh3_containers.yaml
     voice: polite
     tags: [pick_and_place, in, size]
@@ -1608,7 +1756,7 @@ items:
     context: []
     text: "Please pick up the small yellow block and drop it into the box."
     expect: {object: c07, reference: c01, relation: in}
-  - id: d3-202
+  - id: d3-217
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [pick_and_place, 'on', stack]
@@ -1616,7 +1764,7 @@ items:
     context: []
     text: "Take the mug off the books and put it on the plate."
     expect: {object: c06, reference: c09, relation: 'on'}
-  - id: d3-203
+  - id: d3-218
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [negation, placement, in]
@@ -1624,7 +1772,7 @@ items:
     context: []
     text: "Don't put it in the box, put it in the big bowl."
     expect: {understood: true, command: place, object: c08, reference: c03, relation: in, negated: true, avoid: [c01]}
-  - id: d3-204
+  - id: d3-219
     scene: scenes/fresh3_containers.yaml
     voice: careless
     tags: [negation, placement, in, typo]
@@ -1632,7 +1780,7 @@ items:
     context: []
     text: "put it in a bowl but not teh small one"
     expect: {understood: true, command: place, object: c07, reference: c03, relation: in, negated: true, avoid: [c02]}
-  - id: d3-205
+  - id: d3-220
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [orientation, keep]
@@ -1640,7 +1788,7 @@ items:
     context: []
     text: "Keep the mug upright while you carry it."
     expect: {understood: true, command: keep, object: c06, orientation: upright}
-  - id: d3-206
+  - id: d3-221
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [orientation, placement, 'on']
@@ -1648,7 +1796,7 @@ items:
     context: []
     text: "Put it on the plate on its side."
     expect: {understood: true, command: place, object: c06, reference: c09, relation: 'on', orientation: sideways}
-  - id: d3-207
+  - id: d3-222
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [category, abstain]
@@ -1656,7 +1804,7 @@ items:
     context: []
     text: "Pick up the laptop."
     expect: {understood: false}
-  - id: d3-208
+  - id: d3-223
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [colour, abstain]
@@ -1664,7 +1812,7 @@ items:
     context: []
     text: "Pick up the orange book."
     expect: {understood: false}
-  - id: d3-209
+  - id: d3-224
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [conversation, correction, size]
@@ -1672,7 +1820,7 @@ items:
     context: ["Pick up the big bowl."]
     text: "Actually no, the other bowl."
     expect: {understood: true, command: pick_up, object: c02}
-  - id: d3-210
+  - id: d3-225
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [conversation, stop]
@@ -1680,7 +1828,7 @@ items:
     context: ["Pick up the white mug."]
     text: "Stop, stop."
     expect: {understood: true, command: stop}
-  - id: d3-211
+  - id: d3-226
     scene: scenes/fresh3_containers.yaml
     voice: chatty
     tags: [long, stack, placement]
@@ -1688,7 +1836,7 @@ items:
     context: ["Pick up the big yellow block."]
     text: "Okay so now you're holding the big yellow block, I'd like it on top of the pile of books, but I mean on the green book, so you'll have to put it next to the mug up there, gently, slowly."
     expect: {understood: true, command: place, object: c08, reference: c05, relation: 'on', speed: slow}
-  - id: d3-212
+  - id: d3-227
     scene: scenes/fresh3_containers.yaml
     voice: polite
     tags: [stack, question]
@@ -1696,7 +1844,7 @@ items:
     context: []
     text: "Would you grab the white mug off the top of the books for me?"
     expect: {understood: true, command: pick_up, object: c06}
-  - id: d3-213
+  - id: d3-228
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [relation, superlative, category]
@@ -1704,7 +1852,7 @@ items:
     context: []
     text: "Pick up the bowl that's farther from the box."
     expect: {understood: true, command: pick_up, object: c03}
-  - id: d3-214
+  - id: d3-229
     scene: scenes/fresh3_containers.yaml
     voice: chatty
     tags: [placement, in, container]
@@ -1712,7 +1860,7 @@ items:
     context: []
     text: "Um, the little one goes in the box, yeah? In it, not on it."
     expect: {understood: true, command: place, object: c07, reference: c01, relation: in}
-  - id: d3-215
+  - id: d3-230
     scene: scenes/fresh3_containers.yaml
     voice: plain
     tags: [superlative, relation, colour]
@@ -1720,7 +1868,39 @@ items:
     context: []
     text: "Pick up the yellow block nearest the books."
     expect: {understood: true, command: pick_up, object: c08}
-  - id: d3-216
+  - id: d3-231
+    scene: scenes/fresh3_containers.yaml
+    voice: polite
+    tags: [long, pick_and_place, in, size, speed]
+    holding: null
+    context: []
+    text: "When you have a moment, could you take the small yellow block, the tiny one near you, and put it into the large blue bowl that's over by me? Please go slowly so nothing falls over."
+    expect: {object: c07, reference: c03, relation: in, speed: slow}
+  - id: d3-232
+    scene: scenes/fresh3_containers.yaml
+    voice: careless
+    tags: [pick_and_place, in, negation, size, typo]
+    holding: null
+    context: []
+    text: "put the big yelow block in the box pls, not on the plate"
+    expect: {object: c08, reference: c01, relation: in, negated: true, avoid: [c09]}
+  - id: d3-233
+    scene: scenes/fresh3_containers.yaml
+    voice: precise
+    tags: [relation, under, stack]
+    holding: null
+    context: []
+    text: "Pick up the book under the green one."
+    expect: {understood: true, command: pick_up, object: c04}
+  - id: d3-234
+    scene: scenes/fresh3_containers.yaml
+    voice: terse
+    tags: [category]
+    holding: null
+    context: []
+    text: "mug"
+    expect: {understood: true, command: pick_up, object: c06}
+  - id: d3-235
     scene: scenes/clutter_rows.yaml
     voice: precise
     tags: [ordinal, row, perspective]
@@ -1728,7 +1908,7 @@ items:
     context: []
     text: "Pick up the fifth block from my left in the row nearest to me."
     expect: {understood: true, command: pick_up, object: r03}
-  - id: d3-217
+  - id: d3-236
     scene: scenes/clutter_rows.yaml
     voice: careless
     tags: [ordinal, row, perspective, colour, typo]
@@ -1736,7 +1916,7 @@ items:
     context: []
     text: "3rd green from ur left in the front row"
     expect: {understood: true, command: pick_up, object: r04}
-  - id: d3-218
+  - id: d3-237
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [ordinal, row, perspective, colour]
@@ -1744,7 +1924,7 @@ items:
     context: []
     text: "In the back row, take the second red block from my right."
     expect: {understood: true, command: pick_up, object: r09}
-  - id: d3-219
+  - id: d3-238
     scene: scenes/clutter_rows.yaml
     voice: chatty
     tags: [superlative, row, perspective, colour]
@@ -1752,7 +1932,7 @@ items:
     context: []
     text: "Um, so in the row that's closer to you, there are a bunch of reds; I want the one that's the furthest over to your right."
     expect: {understood: true, command: pick_up, object: r13}
-  - id: d3-220
+  - id: d3-239
     scene: scenes/clutter_rows.yaml
     voice: terse
     tags: [colour, perspective]
@@ -1760,7 +1940,7 @@ items:
     context: []
     text: "yellow on my left"
     expect: {understood: true, command: pick_up, object: r15}
-  - id: d3-221
+  - id: d3-240
     scene: scenes/clutter_rows.yaml
     voice: precise
     tags: [superlative, relation, row, colour, perspective]
@@ -1768,7 +1948,7 @@ items:
     context: []
     text: "From the back row, pick the green block closest to the yellow block on your left."
     expect: {understood: true, command: pick_up, object: r10}
-  - id: d3-222
+  - id: d3-241
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [relation, in_front_of, perspective, row]
@@ -1776,7 +1956,7 @@ items:
     context: []
     text: "Pick up the front-row block right in front of the yellow one on my right, in front from my side."
     expect: {understood: true, command: pick_up, object: r02}
-  - id: d3-223
+  - id: d3-242
     scene: scenes/clutter_rows.yaml
     voice: polite
     tags: [region, row, perspective, colour]
@@ -1784,7 +1964,7 @@ items:
     context: []
     text: "Could you take the green block at the very end of the front row, on your right?"
     expect: {understood: true, command: pick_up, object: r07}
-  - id: d3-224
+  - id: d3-243
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [row, colour, perspective]
@@ -1792,7 +1972,7 @@ items:
     context: []
     text: "Of the two red blocks in the front row, pick the one on my left."
     expect: {understood: true, command: pick_up, object: r05}
-  - id: d3-225
+  - id: d3-244
     scene: scenes/clutter_rows.yaml
     voice: careless
     tags: [ordinal, row, perspective, typo]
@@ -1800,7 +1980,7 @@ items:
     context: []
     text: "6th block frm my left, front row"
     expect: {understood: true, command: pick_up, object: r02}
-  - id: d3-226
+  - id: d3-245
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [ordinal, row, abstain]
@@ -1808,7 +1988,7 @@ items:
     context: []
     text: "Pick up the eighth block from my left in the front row."
     expect: {understood: false}
-  - id: d3-227
+  - id: d3-246
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [between, colour, row, ambiguous]
@@ -1816,7 +1996,7 @@ items:
     context: []
     text: "Pick up the red block between two green blocks in the front row."
     expect: {ambiguous: true}
-  - id: d3-228
+  - id: d3-247
     scene: scenes/clutter_rows.yaml
     voice: terse
     tags: [between, colour, row, ambiguous]
@@ -1824,7 +2004,7 @@ items:
     context: []
     text: "back row, green between two reds"
     expect: {ambiguous: true}
-  - id: d3-229
+  - id: d3-248
     scene: scenes/clutter_rows.yaml
     voice: chatty
     tags: [pair, row, region]
@@ -1832,7 +2012,7 @@ items:
     context: []
     text: "At the end of the back row there are two reds sitting side by side. Out of that pair, grab the one that's more towards the middle."
     expect: {understood: true, command: pick_up, object: r09}
-  - id: d3-230
+  - id: d3-249
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [colour, ambiguous]
@@ -1840,7 +2020,7 @@ items:
     context: []
     text: "Pick up the yellow block."
     expect: {ambiguous: true}
-  - id: d3-231
+  - id: d3-250
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [colour, abstain]
@@ -1848,7 +2028,7 @@ items:
     context: []
     text: "Pick up the blue block."
     expect: {understood: false}
-  - id: d3-232
+  - id: d3-251
     scene: scenes/clutter_rows.yaml
     voice: precise
     tags: [ordinal, row, perspective, colour]
@@ -1856,7 +2036,7 @@ items:
     context: []
     text: "In the front row, count the green blocks from your left and take the fifth one."
     expect: {understood: true, command: pick_up, object: r07}
-  - id: d3-233
+  - id: d3-252
     scene: scenes/clutter_rows.yaml
     voice: precise
     tags: [ordinal, row, perspective]
@@ -1864,7 +2044,7 @@ items:
     context: []
     text: "Back row, fourth block counting from your right."
     expect: {understood: true, command: pick_up, object: r10}
-  - id: d3-234
+  - id: d3-253
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [placement, between]
@@ -1872,7 +2052,7 @@ items:
     context: []
     text: "Put it between the two rows."
     expect: {understood: true, command: place, object: r14, relation: between}
-  - id: d3-235
+  - id: d3-254
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [placement, relation, next_to]
@@ -1880,7 +2060,7 @@ items:
     context: []
     text: "Put it next to the yellow block on your left."
     expect: {understood: true, command: place, object: r11, reference: r14, relation: next_to}
-  - id: d3-236
+  - id: d3-255
     scene: scenes/clutter_rows.yaml
     voice: careless
     tags: [move, distance, perspective]
@@ -1888,7 +2068,7 @@ items:
     context: []
     text: "move it 5 cm twards me"
     expect: {understood: true, command: move, object: r04, direction: forward, distance_m: 0.05}
-  - id: d3-237
+  - id: d3-256
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [move, perspective]
@@ -1896,7 +2076,7 @@ items:
     context: []
     text: "Move it a bit to your left."
     expect: {understood: true, command: move, object: r12, direction: left}
-  - id: d3-238
+  - id: d3-257
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [conversation, correction, ordinal]
@@ -1904,7 +2084,7 @@ items:
     context: ["Pick up the third block from my left in the back row."]
     text: "No, I meant from your left."
     expect: {understood: true, command: pick_up, object: r10}
-  - id: d3-239
+  - id: d3-258
     scene: scenes/clutter_rows.yaml
     voice: polite
     tags: [pick_and_place, relation, perspective]
@@ -1912,7 +2092,7 @@ items:
     context: []
     text: "Would you please pick up the yellow block on your right and put it in front of the middle green block of the front row, in front from my side?"
     expect: {object: r15, reference: r04, relation: in_front_of, perspective: speaker}
-  - id: d3-240
+  - id: d3-259
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [negation, ordinal]
@@ -1920,7 +2100,7 @@ items:
     context: []
     text: "Pick up a red block from the back row, but not one of the two at the end on your left."
     expect: {understood: true, command: pick_up, negated: true, avoid: [r08, r09]}
-  - id: d3-241
+  - id: d3-260
     scene: scenes/clutter_rows.yaml
     voice: polite
     tags: [one_of, colour]
@@ -1928,7 +2108,7 @@ items:
     context: []
     text: "Could you pick up one of the yellow blocks? Either is fine."
     expect: {understood: true, ambiguous: false}
-  - id: d3-242
+  - id: d3-261
     scene: scenes/clutter_rows.yaml
     voice: plain
     tags: [row, region]
@@ -1936,7 +2116,7 @@ items:
     context: []
     text: "Pick up the middle block of the row nearest me."
     expect: {understood: true, command: pick_up, object: r04}
-  - id: d3-243
+  - id: d3-262
     scene: scenes/clutter_rows.yaml
     voice: precise
     tags: [superlative, relation, row, colour, perspective]
@@ -1944,7 +2124,31 @@ items:
     context: []
     text: "In the back row, pick up the red block closest to the yellow block on my left."
     expect: {understood: true, command: pick_up, object: r13}
-  - id: d3-244
+  - id: d3-263
+    scene: scenes/clutter_rows.yaml
+    voice: chatty
+    tags: [superlative, relation, row, colour]
+    holding: null
+    context: []
+    text: "There are two rows; in the one by me, the block in the middle is green, right? Please take the red block that's closest to that one."
+    expect: {understood: true, command: pick_up, object: r05}
+  - id: d3-264
+    scene: scenes/clutter_rows.yaml
+    voice: polite
+    tags: [one_of, row, region]
+    holding: null
+    context: []
+    text: "Could you take one of the green blocks at either end of the front row?"
+    expect: {understood: true, ambiguous: false}
+  - id: d3-265
+    scene: scenes/clutter_rows.yaml
+    voice: precise
+    tags: [row, region, perspective]
+    holding: null
+    context: []
+    text: "Pick up the block at the end of the back row on my right."
+    expect: {understood: true, command: pick_up, object: r08}
+  - id: d3-266
     scene: scenes/clutter_landmarks.yaml
     voice: terse
     tags: [relation, 'on', colour]
@@ -1952,7 +2156,7 @@ items:
     context: []
     text: "blue on the plate"
     expect: {understood: true, command: pick_up, object: k07}
-  - id: d3-245
+  - id: d3-267
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [relation, next_to, colour]
@@ -1960,7 +2164,7 @@ items:
     context: []
     text: "Pick up the red block next to the cup."
     expect: {understood: true, command: pick_up, object: k03}
-  - id: d3-246
+  - id: d3-268
     scene: scenes/clutter_landmarks.yaml
     voice: careless
     tags: [superlative, perspective, colour, typo]
@@ -1968,7 +2172,7 @@ items:
     context: []
     text: "red block closest to me plz"
     expect: {understood: true, command: pick_up, object: k04}
-  - id: d3-247
+  - id: d3-269
     scene: scenes/clutter_landmarks.yaml
     voice: precise
     tags: [relation, right_of, perspective, colour]
@@ -1976,7 +2180,7 @@ items:
     context: []
     text: "Pick up the green block to the right of the plate, from my point of view."
     expect: {understood: true, command: pick_up, object: k10}
-  - id: d3-248
+  - id: d3-270
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [relation, left_of, perspective, colour]
@@ -1984,7 +2188,7 @@ items:
     context: []
     text: "Take the blue block to the left of the bowl, my left."
     expect: {understood: true, command: pick_up, object: k08}
-  - id: d3-249
+  - id: d3-271
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [ordinal, perspective, colour]
@@ -1992,7 +2196,7 @@ items:
     context: []
     text: "Pick up the second green block from my right."
     expect: {understood: true, command: pick_up, object: k11}
-  - id: d3-250
+  - id: d3-272
     scene: scenes/clutter_landmarks.yaml
     voice: precise
     tags: [ordinal, perspective, colour]
@@ -2000,7 +2204,7 @@ items:
     context: []
     text: "Pick up the third red block counting from your left."
     expect: {understood: true, command: pick_up, object: k04}
-  - id: d3-251
+  - id: d3-273
     scene: scenes/clutter_landmarks.yaml
     voice: polite
     tags: [superlative, perspective, colour]
@@ -2008,7 +2212,7 @@ items:
     context: []
     text: "Could you pass me the blue block closest to you, please?"
     expect: {understood: true, command: pick_up, object: k05}
-  - id: d3-252
+  - id: d3-274
     scene: scenes/clutter_landmarks.yaml
     voice: chatty
     tags: [relative_clause, 'on', negation]
@@ -2016,7 +2220,7 @@ items:
     context: []
     text: "Okay, there are four blue blocks. I want the one that is not sitting on the plate and is farthest from you, thanks."
     expect: {understood: true, command: pick_up, object: k08}
-  - id: d3-253
+  - id: d3-275
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [category]
@@ -2024,7 +2228,7 @@ items:
     context: []
     text: "Pick up the bowl."
     expect: {understood: true, command: pick_up, object: bowl}
-  - id: d3-254
+  - id: d3-276
     scene: scenes/clutter_landmarks.yaml
     voice: terse
     tags: [category, colour]
@@ -2032,7 +2236,7 @@ items:
     context: []
     text: "white cup"
     expect: {understood: true, command: pick_up, object: cup}
-  - id: d3-255
+  - id: d3-277
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [colour, abstain]
@@ -2040,7 +2244,7 @@ items:
     context: []
     text: "Pick up the yellow block."
     expect: {understood: false}
-  - id: d3-256
+  - id: d3-278
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [category, abstain]
@@ -2048,7 +2252,7 @@ items:
     context: []
     text: "Pick up the bottle."
     expect: {understood: false}
-  - id: d3-257
+  - id: d3-279
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [colour, ambiguous]
@@ -2056,7 +2260,7 @@ items:
     context: []
     text: "Pick up the green block."
     expect: {ambiguous: true}
-  - id: d3-258
+  - id: d3-280
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [placement, in]
@@ -2064,7 +2268,7 @@ items:
     context: []
     text: "Put it in the bowl."
     expect: {understood: true, command: place, object: k02, reference: bowl, relation: in}
-  - id: d3-259
+  - id: d3-281
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [placement, 'on']
@@ -2072,7 +2276,7 @@ items:
     context: []
     text: "Set it on the plate next to the blue one."
     expect: {understood: true, command: place, object: k06, reference: plate, relation: 'on'}
-  - id: d3-260
+  - id: d3-282
     scene: scenes/clutter_landmarks.yaml
     voice: precise
     tags: [placement, relation, perspective, distance]
@@ -2080,7 +2284,7 @@ items:
     context: []
     text: "Place it 8 cm behind the cup, behind as seen from you."
     expect: {understood: true, command: place, object: k11, reference: cup, relation: behind, perspective: robot, distance_m: 0.08}
-  - id: d3-261
+  - id: d3-283
     scene: scenes/clutter_landmarks.yaml
     voice: careless
     tags: [negation, placement]
@@ -2088,7 +2292,7 @@ items:
     context: []
     text: "dont put it on the plate"
     expect: {understood: true, negated: true, avoid: [plate]}
-  - id: d3-262
+  - id: d3-284
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [move, distance]
@@ -2096,7 +2300,7 @@ items:
     context: []
     text: "Move it ten centimetres to the right, your right."
     expect: {understood: true, command: move, object: k04, direction: right, distance_m: 0.1}
-  - id: d3-263
+  - id: d3-285
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [conversation, correction]
@@ -2104,7 +2308,7 @@ items:
     context: ["Pick up the red block next to the cup."]
     text: "No, the blue one on the plate."
     expect: {understood: true, command: pick_up, object: k07}
-  - id: d3-264
+  - id: d3-286
     scene: scenes/clutter_landmarks.yaml
     voice: chatty
     tags: [pick_and_place, in, relation]
@@ -2112,7 +2316,7 @@ items:
     context: []
     text: "So what I'd like is for you to take the blue block off the plate and drop it in the bowl over there on my left."
     expect: {object: k07, reference: bowl, relation: in}
-  - id: d3-265
+  - id: d3-287
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [speed, release]
@@ -2120,7 +2324,7 @@ items:
     context: []
     text: "Put it down slowly and let go."
     expect: {understood: true, object: k09, speed: slow}
-  - id: d3-266
+  - id: d3-288
     scene: scenes/clutter_landmarks.yaml
     voice: plain
     tags: [between, colour]
@@ -2128,7 +2332,23 @@ items:
     context: []
     text: "Pick up the red block between the plate and the cup."
     expect: {understood: true, command: pick_up, object: k02}
-  - id: d3-267
+  - id: d3-289
+    scene: scenes/clutter_landmarks.yaml
+    voice: careless
+    tags: [region, superlative, perspective, colour, typo]
+    holding: null
+    context: []
+    text: "the green block in the corner on ur right, the one near u"
+    expect: {understood: true, command: pick_up, object: k09}
+  - id: d3-290
+    scene: scenes/clutter_landmarks.yaml
+    voice: chatty
+    tags: [conversation, placement, 'on', speed]
+    holding: k02
+    context: ["Pick up the red block between the plate and the cup."]
+    text: "And now, if you don't mind, pop it on the plate, right next to the blue block that's already there, but slowly."
+    expect: {understood: true, command: place, object: k02, reference: plate, relation: 'on', speed: slow}
+  - id: d3-291
     scene: scenes/clutter_groups.yaml
     voice: terse
     tags: [lone, colour]
@@ -2136,7 +2356,7 @@ items:
     context: []
     text: "the lone green block"
     expect: {understood: true, command: pick_up, object: g05}
-  - id: d3-268
+  - id: d3-292
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [lone, colour]
@@ -2144,7 +2364,7 @@ items:
     context: []
     text: "Pick up the yellow block that's on its own."
     expect: {understood: true, command: pick_up, object: g08}
-  - id: d3-269
+  - id: d3-293
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [surrounded, colour]
@@ -2152,7 +2372,7 @@ items:
     context: []
     text: "Pick up the blue block surrounded by red blocks."
     expect: {understood: true, command: pick_up, object: g09}
-  - id: d3-270
+  - id: d3-294
     scene: scenes/clutter_groups.yaml
     voice: precise
     tags: [negation, surrounded, colour]
@@ -2160,7 +2380,7 @@ items:
     context: []
     text: "Pick up the blue block that is not surrounded by red blocks."
     expect: {understood: true, command: pick_up, object: g14}
-  - id: d3-271
+  - id: d3-295
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [relation, 'on', colour]
@@ -2168,7 +2388,7 @@ items:
     context: []
     text: "Pick up the orange block on the book."
     expect: {understood: true, command: pick_up, object: g16}
-  - id: d3-272
+  - id: d3-296
     scene: scenes/clutter_groups.yaml
     voice: terse
     tags: [category, colour]
@@ -2176,7 +2396,7 @@ items:
     context: []
     text: "orange cup"
     expect: {understood: true, command: pick_up, object: g17}
-  - id: d3-273
+  - id: d3-297
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [pair, perspective, colour]
@@ -2184,7 +2404,7 @@ items:
     context: []
     text: "Of the pair of yellow blocks, take the one on my right."
     expect: {understood: true, command: pick_up, object: g07}
-  - id: d3-274
+  - id: d3-298
     scene: scenes/clutter_groups.yaml
     voice: careless
     tags: [pair, perspective, colour, typo]
@@ -2192,7 +2412,7 @@ items:
     context: []
     text: "the 2 yellows together, the one on ur right"
     expect: {understood: true, command: pick_up, object: g06}
-  - id: d3-275
+  - id: d3-299
     scene: scenes/clutter_groups.yaml
     voice: chatty
     tags: [cluster, superlative, perspective]
@@ -2200,7 +2420,7 @@ items:
     context: []
     text: "There's a little clump of four green blocks. From that clump, I'd like the one that's closest to me and on my left side of it."
     expect: {understood: true, command: pick_up, object: g02}
-  - id: d3-276
+  - id: d3-300
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [cluster, map_words, unattributed_perspective]
@@ -2208,7 +2428,7 @@ items:
     context: []
     text: "In the group of four greens, pick up the top right one."
     expect: {understood: true, command: pick_up, object: g03}
-  - id: d3-277
+  - id: d3-301
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [relation, negation, surrounded, colour]
@@ -2216,7 +2436,7 @@ items:
     context: []
     text: "Pick up the red block that isn't part of the ring around the blue one."
     expect: {understood: true, command: pick_up, object: g18}
-  - id: d3-278
+  - id: d3-302
     scene: scenes/clutter_groups.yaml
     voice: precise
     tags: [relation, in_front_of, perspective, colour]
@@ -2224,7 +2444,7 @@ items:
     context: []
     text: "Take the red block that is directly in front of the blue one in the middle, in front from my side."
     expect: {understood: true, command: pick_up, object: g13}
-  - id: d3-279
+  - id: d3-303
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [between, colour, perspective]
@@ -2232,7 +2452,7 @@ items:
     context: []
     text: "Pick up the red block between the surrounded blue block and you."
     expect: {understood: true, command: pick_up, object: g12}
-  - id: d3-280
+  - id: d3-304
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [relation, left_of, perspective, colour]
@@ -2240,7 +2460,7 @@ items:
     context: []
     text: "Pick up the red block just to the left of the surrounded blue one, on my left."
     expect: {understood: true, command: pick_up, object: g11}
-  - id: d3-281
+  - id: d3-305
     scene: scenes/clutter_groups.yaml
     voice: polite
     tags: [touching, pair]
@@ -2248,7 +2468,7 @@ items:
     context: []
     text: "Could you please pick up one of the two yellow blocks that are touching each other?"
     expect: {understood: true, ambiguous: false}
-  - id: d3-282
+  - id: d3-306
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [colour, abstain]
@@ -2256,7 +2476,7 @@ items:
     context: []
     text: "Pick up the purple block."
     expect: {understood: false}
-  - id: d3-283
+  - id: d3-307
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [category, abstain]
@@ -2264,7 +2484,7 @@ items:
     context: []
     text: "Pick up the bowl."
     expect: {understood: false}
-  - id: d3-284
+  - id: d3-308
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [colour, ambiguous]
@@ -2272,7 +2492,7 @@ items:
     context: []
     text: "Pick up the blue block."
     expect: {ambiguous: true}
-  - id: d3-285
+  - id: d3-309
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [placement, 'on']
@@ -2280,7 +2500,7 @@ items:
     context: []
     text: "Put it on the book."
     expect: {understood: true, command: place, object: g05, reference: g15, relation: 'on'}
-  - id: d3-286
+  - id: d3-310
     scene: scenes/clutter_groups.yaml
     voice: careless
     tags: [placement, near]
@@ -2288,7 +2508,7 @@ items:
     context: []
     text: "put it near the orange cup"
     expect: {understood: true, command: place, object: g08, reference: g17, relation: near}
-  - id: d3-287
+  - id: d3-311
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [conversation, correction, lone]
@@ -2296,7 +2516,7 @@ items:
     context: ["Pick up the lone yellow block."]
     text: "No, I meant the lone green one."
     expect: {understood: true, command: pick_up, object: g05}
-  - id: d3-288
+  - id: d3-312
     scene: scenes/clutter_groups.yaml
     voice: chatty
     tags: [long, pick_and_place, cluster, 'on']
@@ -2304,7 +2524,7 @@ items:
     context: []
     text: "Okay, here's a little job. In that clump of four green blocks over on my right, take whichever one is closest to you and on your right, and put it on the book with the orange block, next to the orange block."
     expect: {object: g01, reference: g15, relation: 'on'}
-  - id: d3-289
+  - id: d3-313
     scene: scenes/clutter_groups.yaml
     voice: chatty
     tags: [surrounded, group]
@@ -2312,7 +2532,7 @@ items:
     context: []
     text: "You see the little ring of red blocks? Grab the block in the middle of them."
     expect: {understood: true, command: pick_up, object: g09}
-  - id: d3-290
+  - id: d3-314
     scene: scenes/clutter_groups.yaml
     voice: plain
     tags: [superlative, cluster, colour]
@@ -2320,7 +2540,23 @@ items:
     context: []
     text: "Pick up the green block farthest from the cluster of greens."
     expect: {understood: true, command: pick_up, object: g05}
-  - id: d3-291
+  - id: d3-315
+    scene: scenes/clutter_groups.yaml
+    voice: precise
+    tags: [superlative, perspective, colour]
+    holding: null
+    context: []
+    text: "Pick up the red block closest to me."
+    expect: {understood: true, command: pick_up, object: g18}
+  - id: d3-316
+    scene: scenes/clutter_groups.yaml
+    voice: careless
+    tags: [lone, relation, colour, typo]
+    holding: null
+    context: []
+    text: "grab the yelow block far from the other yellows"
+    expect: {understood: true, command: pick_up, object: g08}
+  - id: d3-317
     scene: scenes/simple_kitchen.yaml
     voice: terse
     tags: [category]
@@ -2328,7 +2564,7 @@ items:
     context: []
     text: "mug"
     expect: {understood: true, command: pick_up, object: mug}
-  - id: d3-292
+  - id: d3-318
     scene: scenes/simple_kitchen.yaml
     voice: polite
     tags: [category, negation, colour]
@@ -2336,7 +2572,7 @@ items:
     context: []
     text: "Could you hand me the green thing that isn't the bottle?"
     expect: {understood: true, command: pick_up, object: green_block}
-  - id: d3-293
+  - id: d3-319
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [category, colour]
@@ -2344,7 +2580,7 @@ items:
     context: []
     text: "Pick up the red mug."
     expect: {understood: true, command: pick_up, object: mug}
-  - id: d3-294
+  - id: d3-320
     scene: scenes/simple_kitchen.yaml
     voice: careless
     tags: [category, typo]
@@ -2352,7 +2588,7 @@ items:
     context: []
     text: "grab the botle"
     expect: {understood: true, command: pick_up, object: bottle}
-  - id: d3-295
+  - id: d3-321
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [category, colour, abstain]
@@ -2360,7 +2596,7 @@ items:
     context: []
     text: "Pick up the blue mug."
     expect: {understood: false}
-  - id: d3-296
+  - id: d3-322
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [placement, in]
@@ -2368,7 +2604,7 @@ items:
     context: []
     text: "Put it in the bowl."
     expect: {understood: true, command: place, object: green_block, reference: bowl, relation: in}
-  - id: d3-297
+  - id: d3-323
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [placement, 'on']
@@ -2376,7 +2612,7 @@ items:
     context: []
     text: "Put it on the plate."
     expect: {understood: true, command: place, object: green_block, reference: plate, relation: 'on'}
-  - id: d3-298
+  - id: d3-324
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [placement, away_from]
@@ -2384,7 +2620,7 @@ items:
     context: []
     text: "Put it down somewhere away from the person."
     expect: {understood: true, command: place, object: green_block, reference: person, relation: away_from}
-  - id: d3-299
+  - id: d3-325
     scene: scenes/simple_kitchen.yaml
     voice: chatty
     tags: [placement, speed, near]
@@ -2392,7 +2628,7 @@ items:
     context: []
     text: "Hey, there's someone standing right there, so take it slow, okay? Put the bottle down near the plate."
     expect: {understood: true, command: place, object: bottle, reference: plate, relation: near, speed: slow}
-  - id: d3-300
+  - id: d3-326
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [orientation, keep]
@@ -2400,7 +2636,7 @@ items:
     context: []
     text: "Keep it upright, it has coffee in it."
     expect: {understood: true, command: keep, object: mug, orientation: upright}
-  - id: d3-301
+  - id: d3-327
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [pick_and_place, 'on', relation]
@@ -2408,7 +2644,7 @@ items:
     context: []
     text: "Pick up the mug and put it on the plate."
     expect: {object: mug, reference: plate, relation: 'on'}
-  - id: d3-302
+  - id: d3-328
     scene: scenes/simple_kitchen.yaml
     voice: precise
     tags: [placement, relation, perspective, distance]
@@ -2416,7 +2652,7 @@ items:
     context: []
     text: "Place it 12 centimetres to the right of the bowl, my right."
     expect: {understood: true, command: place, object: mug, reference: bowl, relation: right_of, perspective: speaker, distance_m: 0.12}
-  - id: d3-303
+  - id: d3-329
     scene: scenes/simple_kitchen.yaml
     voice: terse
     tags: [release]
@@ -2424,7 +2660,7 @@ items:
     context: []
     text: "let go"
     expect: {understood: true, command: release}
-  - id: d3-304
+  - id: d3-330
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [conversation, negation]
@@ -2432,7 +2668,7 @@ items:
     context: ["Pick up the green block."]
     text: "Wait, don't put it in the bowl, put it on the plate."
     expect: {understood: true, command: place, object: green_block, reference: plate, relation: 'on', negated: true, avoid: [bowl]}
-  - id: d3-305
+  - id: d3-331
     scene: scenes/simple_kitchen.yaml
     voice: plain
     tags: [nonsense, abstain]
@@ -2440,7 +2676,7 @@ items:
     context: []
     text: "Purple monkey dishwasher."
     expect: {understood: false}
-  - id: d3-306
+  - id: d3-332
     scene: scenes/simple_kitchen.yaml
     voice: polite
     tags: [category, question]
@@ -2448,7 +2684,15 @@ items:
     context: []
     text: "Is there any way you could hand me the bowl?"
     expect: {understood: true, command: pick_up, object: bowl}
-  - id: d3-307
+  - id: d3-333
+    scene: scenes/simple_kitchen.yaml
+    voice: careless
+    tags: [away_from, typo]
+    holding: bottle
+    context: []
+    text: "keep the botle away from the person pls"
+    expect: {understood: true, object: bottle, reference: person, relation: away_from}
+  - id: d3-334
     scene: scenes/simple_desk.yaml
     voice: terse
     tags: [category]
@@ -2456,7 +2700,7 @@ items:
     context: []
     text: "laptop"
     expect: {understood: true, command: pick_up, object: laptop}
-  - id: d3-308
+  - id: d3-335
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [category, colour]
@@ -2464,7 +2708,7 @@ items:
     context: []
     text: "Pick up the green can."
     expect: {understood: true, command: pick_up, object: can}
-  - id: d3-309
+  - id: d3-336
     scene: scenes/simple_desk.yaml
     voice: careless
     tags: [relation, next_to, typo]
@@ -2472,7 +2716,7 @@ items:
     context: []
     text: "the red thing nxt to the cup"
     expect: {understood: true, command: pick_up, object: red_block}
-  - id: d3-310
+  - id: d3-337
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [category, colour]
@@ -2480,7 +2724,7 @@ items:
     context: []
     text: "Pick up the blue book."
     expect: {understood: true, command: pick_up, object: book}
-  - id: d3-311
+  - id: d3-338
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [category, abstain]
@@ -2488,7 +2732,7 @@ items:
     context: []
     text: "Pick up the plate."
     expect: {understood: false}
-  - id: d3-312
+  - id: d3-339
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [placement, 'on']
@@ -2496,7 +2740,7 @@ items:
     context: []
     text: "Put it on the book."
     expect: {understood: true, command: place, object: red_block, reference: book, relation: 'on'}
-  - id: d3-313
+  - id: d3-340
     scene: scenes/simple_desk.yaml
     voice: polite
     tags: [negation, placement, 'on']
@@ -2504,7 +2748,7 @@ items:
     context: []
     text: "Please don't put it on the laptop."
     expect: {understood: true, negated: true, avoid: [laptop]}
-  - id: d3-314
+  - id: d3-341
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [negation, placement, 'on']
@@ -2512,7 +2756,7 @@ items:
     context: []
     text: "Put it on the book, not on the laptop."
     expect: {understood: true, command: place, object: red_block, reference: book, relation: 'on', negated: true, avoid: [laptop]}
-  - id: d3-315
+  - id: d3-342
     scene: scenes/simple_desk.yaml
     voice: precise
     tags: [placement, relation, perspective, distance]
@@ -2520,7 +2764,7 @@ items:
     context: []
     text: "Put the can 10 inches in front of the laptop, in front from your side."
     expect: {understood: true, command: place, object: can, reference: laptop, relation: in_front_of, perspective: robot, distance_m: 0.254}
-  - id: d3-316
+  - id: d3-343
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [move, perspective]
@@ -2528,7 +2772,7 @@ items:
     context: []
     text: "Move it closer to me."
     expect: {understood: true, command: move, object: cup, direction: forward}
-  - id: d3-317
+  - id: d3-344
     scene: scenes/simple_desk.yaml
     voice: chatty
     tags: [pick_and_place, next_to, speed]
@@ -2536,7 +2780,7 @@ items:
     context: []
     text: "Oh, and could you take the cup and set it down next to the green can? Go slowly, it's full."
     expect: {object: cup, reference: can, relation: next_to, speed: slow}
-  - id: d3-318
+  - id: d3-345
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [conversation, correction]
@@ -2544,7 +2788,7 @@ items:
     context: ["Pick up the cup."]
     text: "No, the can."
     expect: {understood: true, command: pick_up, object: can}
-  - id: d3-319
+  - id: d3-346
     scene: scenes/simple_desk.yaml
     voice: plain
     tags: [orientation, placement]
@@ -2552,7 +2796,7 @@ items:
     context: []
     text: "Put it on the book upside down."
     expect: {understood: true, command: place, object: cup, reference: book, relation: 'on', orientation: upside_down}
-  - id: d3-320
+  - id: d3-347
     scene: scenes/simple_desk.yaml
     voice: terse
     tags: [stop]
@@ -2560,7 +2804,15 @@ items:
     context: []
     text: "whoa stop"
     expect: {understood: true, command: stop}
-  - id: d3-321
+  - id: d3-348
+    scene: scenes/simple_desk.yaml
+    voice: polite
+    tags: [category, question]
+    holding: null
+    context: []
+    text: "Would you be so kind as to hand me the can?"
+    expect: {understood: true, command: pick_up, object: can}
+  - id: d3-349
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [category, perspective]
@@ -2568,7 +2820,7 @@ items:
     context: []
     text: "Pick up the cup on my left."
     expect: {understood: true, command: pick_up, object: white_cup}
-  - id: d3-322
+  - id: d3-350
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [category, perspective]
@@ -2576,7 +2828,7 @@ items:
     context: []
     text: "Pick up the cup on your left."
     expect: {understood: true, command: pick_up, object: red_cup}
-  - id: d3-323
+  - id: d3-351
     scene: scenes/simple_cups.yaml
     voice: terse
     tags: [category, ambiguous]
@@ -2584,7 +2836,7 @@ items:
     context: []
     text: "the cup"
     expect: {ambiguous: true}
-  - id: d3-324
+  - id: d3-352
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [superlative, perspective, category]
@@ -2592,7 +2844,7 @@ items:
     context: []
     text: "Pick up the cup closest to you."
     expect: {understood: true, command: pick_up, object: white_cup}
-  - id: d3-325
+  - id: d3-353
     scene: scenes/simple_cups.yaml
     voice: careless
     tags: [category, typo]
@@ -2600,7 +2852,7 @@ items:
     context: []
     text: "gimme the can"
     expect: {understood: true, command: pick_up, object: can}
-  - id: d3-326
+  - id: d3-354
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [relation, next_to, category]
@@ -2608,7 +2860,7 @@ items:
     context: []
     text: "Pick up the cup next to the plate."
     expect: {understood: true, command: pick_up, object: white_cup}
-  - id: d3-327
+  - id: d3-355
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [category, colour, abstain]
@@ -2616,7 +2868,7 @@ items:
     context: []
     text: "Pick up the green cup."
     expect: {understood: false}
-  - id: d3-328
+  - id: d3-356
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [placement, 'on']
@@ -2624,7 +2876,7 @@ items:
     context: []
     text: "Put it on the yellow plate."
     expect: {understood: true, command: place, object: red_cup, reference: plate, relation: 'on'}
-  - id: d3-329
+  - id: d3-357
     scene: scenes/simple_cups.yaml
     voice: polite
     tags: [placement, relation, perspective]
@@ -2632,7 +2884,7 @@ items:
     context: []
     text: "Would you put it behind the plate, behind from where I am?"
     expect: {understood: true, command: place, object: can, reference: plate, relation: behind, perspective: speaker}
-  - id: d3-330
+  - id: d3-358
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [move, distance]
@@ -2640,7 +2892,7 @@ items:
     context: []
     text: "Move it up 5 cm."
     expect: {understood: true, command: move, object: white_cup, direction: up, distance_m: 0.05}
-  - id: d3-331
+  - id: d3-359
     scene: scenes/simple_cups.yaml
     voice: chatty
     tags: [conversation, correction]
@@ -2648,7 +2900,7 @@ items:
     context: ["Can you grab the red cup?"]
     text: "Oh sorry, no, the white one."
     expect: {understood: true, command: pick_up, object: white_cup}
-  - id: d3-332
+  - id: d3-360
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [orientation, keep]
@@ -2656,7 +2908,7 @@ items:
     context: []
     text: "Don't tip it over, keep it upright."
     expect: {understood: true, command: keep, object: red_cup, orientation: upright}
-  - id: d3-333
+  - id: d3-361
     scene: scenes/simple_cups.yaml
     voice: plain
     tags: [placement, between]
@@ -2664,7 +2916,7 @@ items:
     context: []
     text: "Put the can between the two cups."
     expect: {understood: true, command: place, object: can, relation: between}
-  - id: d3-334
+  - id: d3-362
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [stack, superlative]
@@ -2672,7 +2924,7 @@ items:
     context: []
     text: "Pick up the block on top of the tallest stack."
     expect: {understood: true, command: pick_up, object: s05}
-  - id: d3-335
+  - id: d3-363
     scene: scenes/fresh_stacks.yaml
     voice: terse
     tags: [stack]
@@ -2680,7 +2932,7 @@ items:
     context: []
     text: "bottom block of the three-high stack"
     expect: {understood: true, command: pick_up, object: s03}
-  - id: d3-336
+  - id: d3-364
     scene: scenes/fresh_stacks.yaml
     voice: precise
     tags: [stack, colour]
@@ -2688,7 +2940,7 @@ items:
     context: []
     text: "Take the green block in the middle of the stack of three."
     expect: {understood: true, command: pick_up, object: s04}
-  - id: d3-337
+  - id: d3-365
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [stack, relation, 'on', colour]
@@ -2696,7 +2948,7 @@ items:
     context: []
     text: "Pick up the red block that's on top of a green block."
     expect: {understood: true, command: pick_up, object: s02}
-  - id: d3-338
+  - id: d3-366
     scene: scenes/fresh_stacks.yaml
     voice: chatty
     tags: [stack, relation, under, superlative, perspective]
@@ -2704,7 +2956,7 @@ items:
     context: []
     text: "Look at the little stack nearest to me, the one with the red block on top. I want the block underneath that red one."
     expect: {understood: true, command: pick_up, object: s06}
-  - id: d3-339
+  - id: d3-367
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [relation, 'on', colour]
@@ -2712,7 +2964,7 @@ items:
     context: []
     text: "Pick up the blue block sitting on the box."
     expect: {understood: true, command: pick_up, object: s13}
-  - id: d3-340
+  - id: d3-368
     scene: scenes/fresh_stacks.yaml
     voice: careless
     tags: [lone, colour, typo]
@@ -2720,7 +2972,7 @@ items:
     context: []
     text: "the red block thats by itself"
     expect: {understood: true, command: pick_up, object: s10}
-  - id: d3-341
+  - id: d3-369
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [lone, colour]
@@ -2728,7 +2980,7 @@ items:
     context: []
     text: "Pick up the green block that isn't in a stack."
     expect: {understood: true, command: pick_up, object: s08}
-  - id: d3-342
+  - id: d3-370
     scene: scenes/fresh_stacks.yaml
     voice: polite
     tags: [stack, perspective]
@@ -2736,7 +2988,7 @@ items:
     context: []
     text: "Could you take the top block off the two-high stack on my left?"
     expect: {understood: true, command: pick_up, object: s07}
-  - id: d3-343
+  - id: d3-371
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [stack, perspective]
@@ -2744,7 +2996,7 @@ items:
     context: []
     text: "Pick up the bottom block of the two-block stack on your left."
     expect: {understood: true, command: pick_up, object: s01}
-  - id: d3-344
+  - id: d3-372
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [superlative, perspective, colour]
@@ -2752,7 +3004,7 @@ items:
     context: []
     text: "Pick up the red block closest to me."
     expect: {understood: true, command: pick_up, object: s10}
-  - id: d3-345
+  - id: d3-373
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [stack, relation, colour, ambiguous]
@@ -2760,7 +3012,7 @@ items:
     context: []
     text: "Pick up the block on top of the green block."
     expect: {ambiguous: true}
-  - id: d3-346
+  - id: d3-374
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [stack, ordinal, abstain]
@@ -2768,7 +3020,7 @@ items:
     context: []
     text: "Pick up the fourth block of the tallest stack."
     expect: {understood: false}
-  - id: d3-347
+  - id: d3-375
     scene: scenes/fresh_stacks.yaml
     voice: terse
     tags: [colour, abstain]
@@ -2776,7 +3028,7 @@ items:
     context: []
     text: "yellow block"
     expect: {understood: false}
-  - id: d3-348
+  - id: d3-376
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [placement, 'on']
@@ -2784,7 +3036,7 @@ items:
     context: []
     text: "Put it on the plate."
     expect: {understood: true, command: place, object: s10, reference: s11, relation: 'on'}
-  - id: d3-349
+  - id: d3-377
     scene: scenes/fresh_stacks.yaml
     voice: precise
     tags: [placement, 'on', stack, lone]
@@ -2792,7 +3044,7 @@ items:
     context: []
     text: "Stack it on top of the green block that's standing by itself."
     expect: {understood: true, command: place, object: s09, reference: s08, relation: 'on'}
-  - id: d3-350
+  - id: d3-378
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [move, distance]
@@ -2800,7 +3052,7 @@ items:
     context: []
     text: "Lift it up ten centimetres."
     expect: {understood: true, command: move, object: s05, direction: up, distance_m: 0.1}
-  - id: d3-351
+  - id: d3-379
     scene: scenes/fresh_stacks.yaml
     voice: plain
     tags: [conversation, correction, stack]
@@ -2808,3 +3060,19 @@ items:
     context: ["Pick up the block on top of the tallest stack."]
     text: "No, the one at the bottom of it."
     expect: {understood: true, command: pick_up, object: s03}
+  - id: d3-380
+    scene: scenes/fresh_stacks.yaml
+    voice: chatty
+    tags: [long, pick_and_place, 'on', negation]
+    holding: null
+    context: []
+    text: "Okay, so in front of you there's a brown box with a blue block on it, and a few stacks of blocks. I don't want anything from the stacks. I'd like the blue block that's sitting on the box, and then please put it on the white plate, gently."
+    expect: {object: s13, reference: s11, relation: 'on'}
+  - id: d3-381
+    scene: scenes/fresh_stacks.yaml
+    voice: polite
+    tags: [negation, placement, next_to, lone]
+    holding: s02
+    context: []
+    text: "Would you mind not dropping it on the plate? Put it next to the lone red block instead."
+    expect: {understood: true, command: place, object: s02, reference: s10, relation: next_to, negated: true, avoid: [s11]}
