@@ -503,9 +503,13 @@ def build_node_features(
         if not any(w in lexicon.REGION_HEAD_WORDS for w in heads):
             candidates = [g for g in candidates if not isinstance(g, Region)]
         # A negated colour ("the block that isn't red") does not narrow the comparison to one colour.
-        has_colour = any(c.node.kind == "ADJ" and not is_negated_attribute(c.node) for c in children)
-        nouns = [c.node for c in children if c.node.kind == "NOUN"]
-        has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
+        # "the smaller of the two white blocks" compares white blocks: a partitive's description is k's.
+        described = [c.node for c in children] + [
+            d for c in children if c.node.is_partitive() for d in c.node.grandchildren()
+        ]
+        has_colour = any(d.kind == "ADJ" and not is_negated_attribute(d) for d in described)
+        nouns = [d for d in described if d.kind == "NOUN"]
+        has_category = any(not all(w in lexicon.GENERIC_NOUNS for w in n.words) for n in nouns)
         comparison = scene.comparison_sets(has_colour, has_category)
         if any(names_row_membership(c.node) for c in children):
             # "the middle cube of the line closest to you": selectors count among k's row mates

@@ -40,6 +40,8 @@ text it returns. It handles:
   speech the tagger expects ("pik up" -> "pick", not "pink"), then a scene word, then the more
   frequent word. A rare GloVe word that is a function word with two letters swapped ("teh") is that
   word. Every correction is reported;
+* size words: comparatives as superlatives ("the smaller of the two" -> "the smallest of the two"),
+  "little" and "tiny" as "small" where they are a size ("the little cup", not "a little");
 * hedges before a distance ("about 10 cm") and whose side a left/right relation is, said
   afterwards ("to the left of the cup, my left" -> "to my left of the cup", the corpus's form).
 
@@ -50,7 +52,6 @@ dictionary probes. The word lists and phrase tables these rules use are in front
 from __future__ import annotations
 
 import math
-import re
 import unicodedata
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -83,6 +84,8 @@ from dgg_drake.grounding.frontend_rules import (
     _merge_afterthoughts,
     _project_words,
     _word_tags,
+    scene_word_set,
+    size_words,
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.view_phrases import _side_perspective
@@ -210,8 +213,8 @@ class FrontEnd:
                 refusal=f"text too long ({words} words; at most {MAX_WORDS} are read)",
             )
         scene = self._scene_words(scene_words)
-        tokens = self._expand(tokens)
-        tokens, corrections = self._correct(tokens, scene)
+        tokens, corrections = self._correct(self._expand(tokens), scene)
+        tokens = size_words(tokens)
         tokens, refusal = self._quantities(tokens)
         sentences = _merge_afterthoughts(self._sentences(tokens))
         commands, context, remarks = [], [], []
@@ -308,20 +311,10 @@ class FrontEnd:
         said = tuple(scene_words)
         known = self._scene_cache.get(said)
         if known is None:
-            known = self._scene_word_set(said)
+            known = scene_word_set(said)
             if len(self._scene_cache) < _OPTIONS_CACHE_SIZE:
                 self._scene_cache[said] = known
         return known
-
-    @staticmethod
-    def _scene_word_set(scene_words: Sequence[str]) -> frozenset[str]:
-        out = set()
-        for name in scene_words:
-            for part in re.split(r"[^a-z]+", str(name).lower()):
-                if len(part) >= 2:
-                    out.add(part)
-                    out.add(plural(part))
-        return frozenset(out)
 
     # -- word level -----------------------------------------------------------------------------
     def _expand(self, tokens: list[str]) -> list[str]:

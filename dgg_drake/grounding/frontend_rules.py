@@ -14,6 +14,7 @@ import re
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon, numbers, setup_sentences
 from dgg_drake.grounding.setup_sentences import plural
+from dgg_drake.grounding.tagging import _SIZE_DETERMINERS
 from dgg_drake.grounding.view_phrases import _ROBOT_VIEW, _SPEAKER_VIEW
 
 # ----------------------------------------------------------------------------------- word lists
@@ -475,3 +476,42 @@ def after_opener(tokens: list[str], i: int) -> int | None:
         if j < n - 1 and tokens[j] in ("no", "nope"):
             return j
     return None
+
+
+def scene_word_set(scene_words) -> frozenset[str]:
+    """The words of the scene's object names, and their plurals ("white_cup" -> white, cup, cups)."""
+    out = set()
+    for name in scene_words:
+        for part in re.split(r"[^a-z]+", str(name).lower()):
+            if len(part) >= 2:
+                out.add(part)
+                out.add(plural(part))
+    return frozenset(out)
+
+
+_SIZE_COMPARATIVES = {
+    "smaller": "smallest",
+    "tinier": "smallest",
+    "bigger": "biggest",
+    "larger": "largest",
+    "taller": "tallest",
+    "shorter": "shortest",
+}
+"""Size comparatives and the superlatives they mean in a referring expression ("the smaller of the
+two white blocks", "the bigger yellow block": of the objects compared, the one at that end)."""
+_SMALL_WORDS = frozenset({"little", "tiny", "teeny"})
+"""Words for a small size ("the little red one"), read as "small"."""
+
+
+def size_words(tokens: list[str]) -> list[str]:
+    """Size words as the grounding knows them: comparatives as superlatives, and "little" or
+    "tiny" as "small" where it is a size: after a determiner ("the little cup", not the amount of
+    "a little") or opening the text ("little yellow block")."""
+    out = []
+    for i, token in enumerate(tokens):
+        if token in _SIZE_COMPARATIVES and (i + 1 == len(tokens) or tokens[i + 1] != "than"):
+            token = _SIZE_COMPARATIVES[token]
+        elif token in _SMALL_WORDS and (i == 0 or tokens[i - 1] in _SIZE_DETERMINERS or tokens[i - 1] in _SMALL_WORDS):
+            token = "small"
+        out.append(token)
+    return out

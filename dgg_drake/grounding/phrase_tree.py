@@ -47,6 +47,20 @@ class PhraseNode:
         for child in self.children:
             yield from child.walk()
 
+    def is_partitive(self) -> bool:
+        """A PP "of" + a plural noun phrase ("of the two white blocks", "of the red ones")."""
+        plural = ("NNS",)
+        nouns = [c for c in self.grandchildren() if c.kind == "NOUN"]
+        return (
+            self.kind == "PP"
+            and self.words == ("of",)
+            and any(n.tags[-1:] == plural or n.words == ("ones",) for n in nouns)
+        )
+
+    def grandchildren(self) -> tuple[PhraseNode, ...]:
+        """The children of this node's children, in word order."""
+        return tuple(g for c in self.children for g in c.children)
+
     def all_token_indices(self) -> tuple[int, ...]:
         return tuple(sorted(i for node in self.walk() for i in node.token_indices))
 
