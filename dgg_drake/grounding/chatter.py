@@ -104,6 +104,8 @@ COPULA_STARTS = frozenset(
     for p in ("this one is", "this is", "it 's", "it is", "they 're", "they are", "which is", "which was")
 )
 """A remark that starts so is about how the object is ("it 's heavy"), if it names no colour or object."""
+CONTENTS_STARTS = tuple(tuple(p.split()) for p in ("it has", "it 's got", "it has got", "they have", "they 've got"))
+"""A remark that starts so says what the object holds ("it has coffee in it")."""
 _CATEGORY_WORDS = vocabulary.category_words()
 _COLOUR_WORDS = vocabulary.colour_words()
 _SIZE_WORDS = frozenset({"big", "small", "little", "large", "tall", "short", "tiny", "huge"})
@@ -170,6 +172,11 @@ def is_remark(tokens: Sequence[str]) -> bool:
         return True
     if any(tuple(words[: len(p)]) == p for p in FIRST_PERSON_STARTS):
         return not any(w in _COLOUR_WORDS for w in words)
+    contents = next((p for p in CONTENTS_STARTS if tuple(words[: len(p)]) == p), None)
+    if contents is not None:  # "it has coffee in it": how the held object is, not where to put it
+        rest = words[len(contents) :]
+        places = [k for k, w in enumerate(rest) if w in PLACE_PREPOSITIONS]
+        return not any(_is_command_verb(w) for w in rest) and all(rest[k + 1 : k + 2] == ["it"] for k in places)
     start = next((p for p in REMARK_STARTS if tuple(words[: len(p)]) == p), None)
     if start is None:
         return False

@@ -214,6 +214,11 @@ _REQUEST_WRAPPERS = sorted(
             "is it possible for you to",
             "would it be possible to",
             "would it be possible for you to",
+            "is there any way you could",
+            "is there any way you can",
+            "is there a way you could",
+            "any chance you could",
+            "any chance you can",
             "i need you to",
             "i want you to",
             "i would like you to",
@@ -467,7 +472,8 @@ def _by_first_word(phrases) -> dict[str, list[tuple[str, ...]]]:
 
 def after_opener(tokens: list[str], i: int) -> int | None:
     """Index after a clause opener at tokens[i] ("okay , ..." -> the next word), or of the "no" of
-    "wait , no , ..." (a correction, as "no , ..." is, not a stop); None if there is neither."""
+    "wait , no , ..." or the "do" of "wait , do n't ..." (a correction, as "no , ..." is, not a
+    stop); None if there is none."""
     n = len(tokens)
     if tokens[i] in _CLAUSE_OPENERS and i + 1 < n:
         return i + 1 + (1 if tokens[i + 1] == "," else 0)
@@ -475,6 +481,8 @@ def after_opener(tokens: list[str], i: int) -> int | None:
         j = i + 1 + (1 if i + 1 < n and tokens[i + 1] == "," else 0)
         if j < n - 1 and tokens[j] in ("no", "nope"):
             return j
+        if j > i + 1 and j < n - 1 and tokens[j] in ("do", "never"):
+            return j  # "wait , do n't put it in the bowl , ...": the correction says what to do
     return None
 
 

@@ -1,0 +1,63 @@
+"""Three things people say around a command: a request wrapper, an interruption, a remark.
+
+Each is in a scene where the reading without it does something else: "is there any way you could
+hand me the bowl?" read word by word is a placement "there"; "wait, don't put it in the bowl, put it
+on the plate" read from its first word is a stop; "keep it upright, it has coffee in it" with the
+remark read as part of the command is a placement of the mug in itself.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from dgg_drake.grounding.dgg import Grounder
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder.load()
+
+
+@pytest.fixture(scope="module")
+def kitchen_table(make_world):
+    return make_world(
+        [
+            ("mug", "mug", "white", (0.7, 0.2)),
+            ("bowl", "bowl", "blue", (0.8, -0.2)),
+            ("plate", "plate", "white", (0.9, 0.25)),
+            ("green_block", "block", "green", (0.65, -0.05)),
+        ],
+        holding=None,
+    )
+
+
+@pytest.mark.parametrize(
+    "text", ["Is there any way you could hand me the bowl?", "any chance you could grab the bowl?"]
+)
+def test_a_request_asked_as_a_question_of_possibility(grounder, kitchen_table, text):
+    result = grounder.ground(text, kitchen_table)
+    assert result.understood and result.command == "pick_up" and result.object == "bowl", (result.reason, result.parse)
+
+
+def test_wait_before_a_correction_is_not_a_stop(grounder, make_world):
+    world = make_world(
+        [
+            ("bowl", "bowl", "blue", (0.8, -0.2)),
+            ("plate", "plate", "white", (0.9, 0.25)),
+            ("green_block", "block", "green", (0.65, -0.05)),
+        ],
+        holding="green_block",
+    )
+    result = grounder.ground("Wait, don't put it in the bowl, put it on the plate.", world, holding="green_block")
+    assert result.understood and result.command == "place", (result.reason, result.parse)
+    assert (result.reference, result.relation) == ("plate", "on") and "bowl" in result.avoid, result.parse
+    assert grounder.ground("wait, stop", world, holding="green_block").command == "stop"
+
+
+def test_what_the_held_object_has_in_it_is_a_remark(grounder, make_world):
+    world = make_world([("mug", "mug", "white", (0.7, 0.2)), ("plate", "plate", "white", (0.9, 0.25))], holding="mug")
+    result = grounder.ground("Keep it upright, it has coffee in it.", world, holding="mug")
+    assert result.understood and result.command == "keep" and result.orientation == "upright", (
+        result.reason,
+        result.parse,
+    )
