@@ -1,9 +1,10 @@
-"""Three things people say around a command: a request wrapper, an interruption, a remark.
+"""What people say around a command: a request wrapper, an interruption, a remark, a "don't" first.
 
 Each is in a scene where the reading without it does something else: "is there any way you could
 hand me the bowl?" read word by word is a placement "there"; "wait, don't put it in the bowl, put it
 on the plate" read from its first word is a stop; "keep it upright, it has coffee in it" with the
-remark read as part of the command is a placement of the mug in itself.
+remark read as part of the command is a placement of the mug in itself; "don't put it on the
+plate. Put it next to the bowl instead." read sentence by sentence is the placement on the plate.
 """
 
 from __future__ import annotations
@@ -61,3 +62,24 @@ def test_what_the_held_object_has_in_it_is_a_remark(grounder, make_world):
         result.reason,
         result.parse,
     )
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Would you mind not dropping it on the plate? Put it next to the bowl instead.",
+        "Don't put it on the plate. Put it next to the bowl instead.",
+    ],
+)
+def test_a_dont_sentence_before_what_to_do_instead(grounder, make_world, text):
+    world = make_world(
+        [
+            ("bowl", "bowl", "blue", (0.8, -0.2)),
+            ("plate", "plate", "white", (0.9, 0.25)),
+            ("green_block", "block", "green", (0.65, -0.05)),
+        ],
+        holding="green_block",
+    )
+    result = grounder.ground(text, world, holding="green_block")
+    assert result.understood and result.command == "place", (result.reason, result.parse)
+    assert (result.reference, result.relation) == ("bowl", "next_to") and "plate" in result.avoid, result.parse

@@ -344,6 +344,11 @@ def _negation_length(tokens: Sequence[str]) -> int:
     return 0
 
 
+def starts_negated(tokens: Sequence[str]) -> bool:
+    """Whether a sentence starts with "do n't", "do not", "never" (a clause of what not to do)."""
+    return bool(_negation_length(tokens))
+
+
 def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
     """A "don't" clause said before the clause that says what to do instead moved after it, as
     the corpus says it: "do n't put it on the laptop , put it on the book" -> "put it on the book
