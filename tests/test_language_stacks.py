@@ -173,3 +173,17 @@ def test_a_block_of_a_tower_is_not_by_itself(grounder, towers):
     # "the red one sitting by itself" (p = 0.92), though it sits on a blue block.
     assert grounder.ground("the red one thats sitting by itself", towers).object == "loose_red"
     assert grounder.ground("pick up the green block by itself", towers).object == "loose_green"
+
+
+def test_a_selector_within_a_named_group_names_one_object(grounder, towers):
+    # "the top block of the tall stack" is one block, not "one of" the stack: its confidence is
+    # that of the object chosen, so the selector's choice counts. Before: read as "one of the
+    # stack" (a membership PP), its confidence the product of its description's weakest words,
+    # and refused at p = 0.47 though right.
+    result = grounder.ground("take the top block of the tall stack", towers)
+    assert result.object == "tall_top"
+    assert not result.clauses[0].indefinite, result.phrases
+    assert result.understood and not result.ambiguous, (result.probability, result.reason)
+    # "one of the red blocks" still lets the robot choose, and so does a stack without a selector.
+    assert grounder.ground("pick up one of the red blocks", towers).clauses[0].indefinite
+    assert grounder.ground("pick up one of the blocks of the tall stack", towers).clauses[0].indefinite

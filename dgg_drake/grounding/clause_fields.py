@@ -14,6 +14,8 @@ from dgg_drake.grounding.groundings import (
     ObjectSet,
     Select,
 )
+from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.features import names_row_membership
 from dgg_drake.grounding.inference import NodeInference
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import CLEAR_MARGIN_M, select_values
@@ -21,6 +23,9 @@ from dgg_drake.grounding.scene_geometry import CLEAR_MARGIN_M, select_values
 AMBIGUITY_RATIO = 0.5
 """A noun phrase is ambiguous when its second-best object is at least this probable relative to the best."""
 
+
+_GROUP_HEADS = lexicon.GROUP_NOUNS | lexicon.ROW_NOUNS | lexicon.STACK_NOUNS
+"""Head nouns of a group whose members a selector can single out ("the top block of the stack")."""
 
 INDEFINITE_WORDS = frozenset({"a", "an", "any", "some", "either"})
 """Determiners that let the robot choose ("a red block", "any of them"): no need to ask which."""
@@ -49,11 +54,25 @@ def _decision_nodes(
     return nodes
 
 
+def _is_membership(node: NodeInference) -> bool:
+    """A PP grounded as membership of a set ("of the tall stack", "of the reds")."""
+    grounding = node.candidates[node.best] if node.node.kind == "PP" else None
+    return isinstance(grounding, Location) and grounding.relation == "member_of"
+
+
 def _is_indefinite(object_node: NodeInference) -> bool:
     """ "a red block", "any one", "one of the red blocks": the speaker lets the robot choose."""
     words = [w.lower() for w in object_node.node.words]
     if words[:1] and words[0] in INDEFINITE_WORDS:
         return True
+    # A selector of the object singles one member of its own group out ("the top block of the
+    # tall stack", "the left one of the pair"): the description names one object, so which one
+    # counts, as for any other. A group nested deeper ("the blue one closer to me in the square
+    # of four blocks") leaves the object's own selector comparing among more than that group.
+    if any(c.node.kind == "SEL" for c in object_node.children) and any(
+        _is_membership(c) and names_row_membership(c.node, _GROUP_HEADS) for c in object_node.children
+    ):
+        return False
     return any(
         isinstance(c.candidates[c.best], Location) and c.candidates[c.best].relation == "member_of"
         for c in object_node.walk()
