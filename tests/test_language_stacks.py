@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.grounding.groundings import Select
+from dgg_drake.grounding.groundings import ObjectGrounding, Select
 from dgg_drake.grounding.scene import Scene
-from dgg_drake.grounding.scene_geometry import select_satisfaction, stack_of, stack_selection
+from dgg_drake.grounding.scene_geometry import relation_scores, select_satisfaction, stack_of, stack_selection
 from dgg_drake.grounding.stacks import stacks
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
@@ -187,3 +187,23 @@ def test_a_selector_within_a_named_group_names_one_object(grounder, towers):
     # "one of the red blocks" still lets the robot choose, and so does a stack without a selector.
     assert grounder.ground("pick up one of the red blocks", towers).clauses[0].indefinite
     assert grounder.ground("pick up one of the blocks of the tall stack", towers).clauses[0].indefinite
+
+
+def test_only_the_next_block_of_a_tower_touches_or_is_right_under(towers):
+    scene = Scene.from_world(towers)
+    top, middle, bottom = (scene.index(n) for n in ("tall_top", "tall_middle", "tall_bottom"))
+    touching = relation_scores(scene, "touching", ObjectGrounding("tall_bottom"))
+    assert touching[middle] > 0.9 and touching[top] < 0.1  # before: one footprint, both 1.0
+    under = relation_scores(scene, "under", ObjectGrounding("tall_top"))
+    assert under[middle] > 0.5 > under[bottom]  # before: the bottom one 0.95, the middle one 0.62
+
+
+def test_the_block_on_or_under_another_in_a_tower(grounder, towers):
+    # Before: the middle and the top block both "touched" the bottom one, so the reading was a
+    # guess between them (ambiguous); and "the one under" the top block was the bottom one.
+    result = grounder.ground("can you get me the block that's sitting on the red one in the tall stack?", towers)
+    assert (result.object, result.ambiguous) == ("tall_middle", False), (result.alternatives, result.phrases)
+    first = grounder.ground("pick up the top block of the tall stack", towers)
+    result = grounder.ground("no, the one under it", towers, previous=first)
+    assert (result.object, result.ambiguous) == ("tall_middle", False), (result.alternatives, result.phrases)
+

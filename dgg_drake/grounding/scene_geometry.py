@@ -334,13 +334,19 @@ def _object_relation(scene: Scene, relation: str, j: int, perspective: str) -> n
     if relation == "above":
         return inside * _sigmoid((bottom - top_j + 0.01) / 0.02)
     if relation == "under":
+        # Right under, as "on" is right on: the block under the top one of a tower is the middle
+        # one, not the bottom one.
         top = P[:, 2] + 0.5 * S[:, 2]
         footprint_k = np.exp(-outside / 0.03)
-        return footprint_k * _sigmoid((bottom_j - top + 0.01) / 0.02)
+        return footprint_k * _sigmoid((bottom_j - top + 0.01) / 0.02) * np.exp(-np.maximum(bottom_j - top, 0) / 0.03)
     if relation in ("near", "next_to", "at", "toward"):
         return near.copy()  # the caller zeroes the landmark's own entry; keep the cache intact
     if relation == "touching":
-        return np.exp(-np.maximum(outside_gap(scene, j), 0.0) / TOUCH_SCALE_M)
+        # The gap between the boxes, up and down too: in a tower of three the bottom block and the
+        # top one share a footprint, and only the middle one touches either.
+        top = P[:, 2] + 0.5 * S[:, 2]
+        vertical = np.maximum(np.maximum(bottom - top_j, bottom_j - top), 0.0)
+        return np.exp(-np.hypot(outside_gap(scene, j), vertical) / TOUCH_SCALE_M)
     if relation == "away_from":
         return 1.0 - near
     if relation in ("left_of", "right_of", "in_front_of", "behind"):
