@@ -13,6 +13,7 @@ import pytest
 
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.grounding.groundings import ObjectGrounding, Select
+from dgg_drake.grounding.group_phrases import _off_a_stack
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import relation_scores, select_satisfaction, stack_of, stack_selection
 from dgg_drake.grounding.stacks import stacks
@@ -44,24 +45,26 @@ def _world(objects) -> World:
     return World(objects=tuple(out), robot=robot, X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, 180]))
 
 
+TOWERS = [
+    ("short_a_bottom", "block", "green", (0.68, 0.26), 0),
+    ("short_a_top", "block", "red", (0.68, 0.26), 1),
+    ("tall_bottom", "block", "red", (0.72, -0.04), 0),
+    ("tall_middle", "block", "green", (0.72, -0.04), 1),
+    ("tall_top", "block", "blue", (0.72, -0.04), 2),
+    ("short_b_bottom", "block", "blue", (0.92, -0.3), 0),
+    ("short_b_top", "block", "red", (0.92, -0.3), 1),
+    ("loose_green", "block", "green", (0.95, 0.2), 0),
+    ("loose_red", "block", "red", (1.0, 0.02), 0),
+    ("box", "box", "brown", (0.6, 0.1), 0),
+    ("on_box", "block", "blue", (0.6, 0.1), "box"),
+]
+"""Three towers (two, three and two high), loose blocks and a block on a box (dev2's fresh_stacks)."""
+
+
 @pytest.fixture(scope="module")
 def towers():
     # Speaker at x = 1.6 facing the robot: the speaker's left is -y.
-    return _world(
-        [
-            ("short_a_bottom", "block", "green", (0.68, 0.26), 0),
-            ("short_a_top", "block", "red", (0.68, 0.26), 1),
-            ("tall_bottom", "block", "red", (0.72, -0.04), 0),
-            ("tall_middle", "block", "green", (0.72, -0.04), 1),
-            ("tall_top", "block", "blue", (0.72, -0.04), 2),
-            ("short_b_bottom", "block", "blue", (0.92, -0.3), 0),
-            ("short_b_top", "block", "red", (0.92, -0.3), 1),
-            ("loose_green", "block", "green", (0.95, 0.2), 0),
-            ("loose_red", "block", "red", (1.0, 0.02), 0),
-            ("box", "box", "brown", (0.6, 0.1), 0),
-            ("on_box", "block", "blue", (0.6, 0.1), "box"),
-        ]
-    )
+    return _world(TOWERS)
 
 
 @pytest.fixture(scope="module")
@@ -206,4 +209,26 @@ def test_the_block_on_or_under_another_in_a_tower(grounder, towers):
     first = grounder.ground("pick up the top block of the tall stack", towers)
     result = grounder.ground("no, the one under it", towers, previous=first)
     assert (result.object, result.ambiguous) == ("tall_middle", False), (result.alternatives, result.phrases)
+
+
+def test_off_a_stack_is_from_it_and_off_its_top_is_on_top_of_it():
+    assert (
+        _off_a_stack("take the red block off the short stack".split())
+        == "take the red block from the short stack".split()
+    )
+    assert _off_a_stack("take the block off the top of it".split()) == "take the block on top of it".split()
+    assert _off_a_stack("take the blue block off the box".split()) == "take the blue block off the box".split()
+
+
+def test_a_tower_said_in_a_set_up_is_the_one_after_it(grounder, towers):
+    # Before: "the short one" was no tower (the set-up's noun was not carried) and "off the top"
+    # was the table's back region: the bottom block, refused.
+    result = grounder.ground(
+        "There are three little towers here. The short one on my right, take the block off the top of it.", towers
+    )
+    assert "short tower" in result.normalized_text, result.normalized_text
+    assert (result.object, result.understood) == ("short_a_top", True), (result.probability, result.phrases)
+    # Before: "off" as membership of the stack was weak (p = 0.1), and the right block was refused.
+    result = grounder.ground("take the red block off the short stack on your left", towers)
+    assert (result.object, result.understood) == ("short_a_top", True), (result.probability, result.phrases)
 

@@ -447,23 +447,41 @@ def _is_distance(part: Sequence[str]) -> bool:
     return part[-1] in lexicon.UNIT_METRES
 
 
+_PARTITIVE = frozenset({"the", "these", "those"})
+
+
 def partitive_said_first(tokens: list[str]) -> list[str]:
     """ "Of the X , take the one ..." said as the corpus says it, the group's words in the one
     picked: "of the two green blocks on my left , take the one closer to me" -> "take the green
     block closer to me on my left"; "of the blocks that are n't stacked , pick up the one furthest
-    from me" -> "pick up the block furthest from me that is n't stacked"."""
+    from me" -> "pick up the block furthest from me that is n't stacked"; a named group stays the
+    place the one is in: "from the pair of yellows , the one on my left" -> "the yellow one on my
+    left in the pair of yellows"."""
     parts = segments(tokens)
-    if len(parts) < 2 or len(parts[0]) < 3 or parts[0][0] != "of" or parts[0][1] not in ("the", "these", "those"):
-        return tokens
-    command = parts[1]
-    if not command or not _is_command_verb(command[0]) or "one" not in command:
+    if len(parts) < 2 or len(parts[0]) < 3 or parts[0][0] not in ("of", "from") or parts[0][1] not in _PARTITIVE:
         return tokens
     group = parts[0][2:]
-    head = next((k for k, w in enumerate(group) if singular(w) in _CATEGORY_WORDS), -1)
-    if head < 0:
+    named_group = group[0] in lexicon.GROUP_NOUNS and group[1:2] == ["of"]
+    if parts[0][0] == "from" and not named_group:
+        return tokens  # "from the back row , take ...": a place said first (place_said_first)
+    command = parts[1]
+    # "from the pair of yellows , the one on my left": the command is the noun phrase alone.
+    if not command or not (_is_command_verb(command[0]) or command[:2] == ["the", "one"]) or "one" not in command:
         return tokens
-    described = [w for w in group[:head] if w in _COLOUR_WORDS or w in _SIZE_WORDS] + [singular(group[head])]
+    head = next((k for k, w in enumerate(group) if singular(w) in _CATEGORY_WORDS), -1)
+    colours = [w[:-1] for w in group if w[:-1] in _COLOUR_WORDS and w.endswith("s")]
+    if head < 0 and not (named_group and colours):
+        return tokens
+    if head < 0:  # "the pair of yellows": the one is a yellow one
+        described = [colours[0], "one"]
+    else:
+        described = [w for w in group[:head] if w in _COLOUR_WORDS or w in _SIZE_WORDS] + [singular(group[head])]
+    head = head if head >= 0 else len(group) - 1
     after = [{"are": "is", "'re": "is"}.get(w, w) for w in group[head + 1 :]]
+    if named_group:
+        # "of the pair of yellow blocks , take the one on your right": the pair stays the place
+        # the one is in, so that the selector counts among its members.
+        after = [*after, "in", "the", *group]
     one = command.index("one")
     rewritten = [*command[:one], *[w for w in described if w not in command[:one]], *command[one + 1 :], *after]
     rest = [t for part in parts[2:] for t in (",", *part)]

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.features import names_row_membership
 from dgg_drake.grounding.groundings import (
     Agent,
     Location,
@@ -14,8 +16,6 @@ from dgg_drake.grounding.groundings import (
     ObjectSet,
     Select,
 )
-from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.features import names_row_membership
 from dgg_drake.grounding.inference import NodeInference
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import CLEAR_MARGIN_M, select_values

@@ -23,6 +23,8 @@ from dgg_drake import vocabulary
 from dgg_drake.grounding.discourse import NP_START_TAGS, PLACE_PREPOSITIONS, find_phrase
 
 _CATEGORY_WORDS = vocabulary.category_words()
+_STACK_NOUNS = frozenset({"stack", "tower"})
+"""Nouns of a group a set-up sentence may name for a later "one" ("the short one": a tower)."""
 _COLOUR_WORDS = vocabulary.colour_words()
 
 DETERMINERS = frozenset(
@@ -254,6 +256,8 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
             one = singular(word)
             if word in _CATEGORY_WORDS or one in _CATEGORY_WORDS:
                 categories.add(_CATEGORY_WORDS.get(word) or _CATEGORY_WORDS[one])
+            elif one in _STACK_NOUNS and not _STACK_NOUNS.intersection(map(singular, sentence)):
+                categories.add(one)  # "There are three little towers. The short one ..." (a tower)
     # "along your side of the table": the table (or a person) is where things are, never "the one".
     categories -= vocabulary.FIXED_CATEGORIES
     if not categories:
