@@ -232,3 +232,13 @@ def test_a_tower_said_in_a_set_up_is_the_one_after_it(grounder, towers):
     result = grounder.ground("take the red block off the short stack on your left", towers)
     assert (result.object, result.understood) == ("short_a_top", True), (result.probability, result.phrases)
 
+
+def test_the_other_one_after_not_the_one_on_the_box_is_other_than_that_one(grounder):
+    # The towers with one more blue block, by the speaker's left corner of the table.
+    world = _world([*TOWERS, ("blue_by_corner", "block", "blue", (0.6, -0.36), 0)])
+    # Before: "the other" looked for another object than a previous line's (there is none) and
+    # the object phrase fell to p = 0.4: not understood, though the corner block was chosen.
+    result = grounder.ground("not the blue one on the box, the other blue one by the corner", world)
+    assert (result.object, result.understood) == ("blue_by_corner", True), (result.normalized_text, result.phrases)
+    # With no description of its own, "not that one, the other one" keeps its "other".
+    assert "other" in grounder.ground("not that one, the other one", world).normalized_text

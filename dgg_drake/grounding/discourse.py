@@ -344,11 +344,27 @@ def _negation_length(tokens: Sequence[str]) -> int:
     return 0
 
 
+def negated_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
+    """ "X , not the one <place>" as a relative clause of X, as the corpus says a negative selection:
+    "green block , not the one near me" -> "green block that is not near me"."""
+    parts = segments(tokens)
+    for k in range(1, len(parts)):
+        part = parts[k]
+        if part[:3] == ["not", "the", "one"] and len(part) > 4 and part[3] in PLACE_PREPOSITIONS and parts[k - 1]:
+            merged = [*parts[k - 1], "that", "is", "not", *part[3:]]
+            return _join([*parts[: k - 1], merged, *parts[k + 1 :]])
+    return tokens
+
+
 def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
     """A "don't" clause said before the clause that says what to do instead moved after it, as
     the corpus says it: "do n't put it on the laptop , put it on the book" -> "put it on the book
     , but do n't put it on the laptop" (the first clause is the main one); "not the red one , the
-    green one" -> "the green one , not the red one"."""
+    green one" -> "the green one , not the red one"; "the other" there is other than the one the
+    "not" clause names, so it goes ("not the blue one on the box , the other blue one by the corner")."""
+    merged = negated_apposition(tokens, tags)
+    if merged is not tokens:
+        return merged
     parts = segments(tokens)
     if len(parts) != 2:
         return tokens
@@ -362,6 +378,8 @@ def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
         and parts[0][1] in ("the", "that", "this")
         and _is_noun_phrase(second, tags[start:])
     ):
+        if parts[0][1] == "the" and second[:2] == ["the", "other"] and len(second) > 3:
+            second = ["the", *second[2:]]
         return [*second, ",", *parts[0]]
     if not _negation_length(parts[0]) or not second or tags[start] not in VERB_TAGS or _negation_length(second):
         return tokens

@@ -106,6 +106,7 @@ _MULTIWORD_PREPOSITIONS = sorted(
         ("in", "between"),
         ("surrounded", "by"),
         ("encircled", "by"),
+        ("boxed", "in", "by"),
         ("right", "against"),
         ("in", "back", "of"),
         ("over", "to"),
