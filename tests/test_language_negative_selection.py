@@ -33,7 +33,9 @@ def test_not_the_one_with_a_place_after_a_description_is_its_relative_clause():
     tokens = "green block , not the one near me".split()
     assert negated_apposition(tokens, ()) == "green block that is not near me".split()
     # A "not" phrase with its own description, or with no place, is left to the other rewrites.
-    for text in ("the green one , not the red one", "the green one , not the one"):
+    # Nor is a correction of the line before ("no , not the one near me"), whose "one" the
+    # previous line's object fills.
+    for text in ("the green one , not the red one", "the green one , not the one", "no , not the one near me"):
         assert negated_apposition(text.split(), ()) == text.split()
 
 

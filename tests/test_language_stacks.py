@@ -16,6 +16,7 @@ from dgg_drake.grounding.groundings import ObjectGrounding, Select
 from dgg_drake.grounding.group_phrases import _off_a_stack
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import relation_scores, select_satisfaction, stack_of, stack_selection
+from dgg_drake.grounding.setup_sentences import fill_from_context
 from dgg_drake.grounding.stacks import stacks
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
@@ -218,6 +219,7 @@ def test_off_a_stack_is_from_it_and_off_its_top_is_on_top_of_it():
     )
     assert _off_a_stack("take the block off the top of it".split()) == "take the block on top of it".split()
     assert _off_a_stack("take the blue block off the box".split()) == "take the blue block off the box".split()
+    assert _off_a_stack("take it off the top of the stack".split())[:4] == "take it off the".split()
 
 
 def test_a_tower_said_in_a_set_up_is_the_one_after_it(grounder, towers):
@@ -227,6 +229,9 @@ def test_a_tower_said_in_a_set_up_is_the_one_after_it(grounder, towers):
         "There are three little towers here. The short one on my right, take the block off the top of it.", towers
     )
     assert "short tower" in result.normalized_text, result.normalized_text
+    # A "one" that is the object picked is a block of a tower, not a tower.
+    said = "grab the red one on top".split()
+    assert fill_from_context(said, ["there are two little towers".split()]) == said
     assert (result.object, result.understood) == ("short_a_top", True), (result.probability, result.phrases)
     # Before: "off" as membership of the stack was weak (p = 0.1), and the right block was refused.
     result = grounder.ground("take the red block off the short stack on your left", towers)

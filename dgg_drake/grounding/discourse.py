@@ -346,11 +346,12 @@ def _negation_length(tokens: Sequence[str]) -> int:
 
 def negated_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
     """ "X , not the one <place>" as a relative clause of X, as the corpus says a negative selection:
-    "green block , not the one near me" -> "green block that is not near me"."""
+    "green block , not the one near me" -> "green block that is not near me". X names an object
+    ("no , not the one near me" corrects the line before)."""
     parts = segments(tokens)
     for k in range(1, len(parts)):
-        part = parts[k]
-        if part[:3] == ["not", "the", "one"] and len(part) > 4 and part[3] in PLACE_PREPOSITIONS and parts[k - 1]:
+        part, names = parts[k], {*_CATEGORY_WORDS, *_COLOUR_WORDS, "one", "ones"}.intersection(parts[k - 1])
+        if part[:3] == ["not", "the", "one"] and len(part) > 4 and part[3] in PLACE_PREPOSITIONS and names:
             merged = [*parts[k - 1], "that", "is", "not", *part[3:]]
             return _join([*parts[: k - 1], merged, *parts[k + 1 :]])
     return tokens

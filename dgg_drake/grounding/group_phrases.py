@@ -25,7 +25,8 @@ def _off_a_stack(tokens: list[str]) -> list[str]:
         return tokens
     out, i = [], 0
     while i < len(tokens):
-        if tokens[i] == "off" and tokens[i + 1 : i + 4] == ["the", "top", "of"]:
+        # "take it off the top of the stack" keeps its "off": "it ... on top of" would place it.
+        if tokens[i] == "off" and tokens[i + 1 : i + 4] == ["the", "top", "of"] and tokens[i - 1 : i] != ["it"]:
             out += ["on", "top", "of"]
             i += 4
             continue

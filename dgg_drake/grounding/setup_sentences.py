@@ -263,6 +263,8 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
     if not categories:
         return sentence
     own_category = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in sentence)
+    if categories <= _STACK_NOUNS and not own_category:
+        return sentence  # "There are two towers. Grab the red one on top": the one is a block
     colour = next(iter(colours)) if len(colours) == 1 else None
     out = []
     for i, word in enumerate(sentence):
