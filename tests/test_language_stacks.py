@@ -12,9 +12,11 @@ import numpy as np
 import pytest
 
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.grounding.groundings import Select
+from dgg_drake.grounding.groundings import ObjectGrounding, Select
+from dgg_drake.grounding.group_phrases import _off_a_stack
 from dgg_drake.grounding.scene import Scene
-from dgg_drake.grounding.scene_geometry import select_satisfaction, stack_of, stack_selection
+from dgg_drake.grounding.scene_geometry import relation_scores, select_satisfaction, stack_of, stack_selection
+from dgg_drake.grounding.setup_sentences import fill_from_context
 from dgg_drake.grounding.stacks import stacks
 from dgg_drake.world import RobotState, World, WorldObject, pose_from_xyz_rpy_deg
 
@@ -44,24 +46,26 @@ def _world(objects) -> World:
     return World(objects=tuple(out), robot=robot, X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, 180]))
 
 
+TOWERS = [
+    ("short_a_bottom", "block", "green", (0.68, 0.26), 0),
+    ("short_a_top", "block", "red", (0.68, 0.26), 1),
+    ("tall_bottom", "block", "red", (0.72, -0.04), 0),
+    ("tall_middle", "block", "green", (0.72, -0.04), 1),
+    ("tall_top", "block", "blue", (0.72, -0.04), 2),
+    ("short_b_bottom", "block", "blue", (0.92, -0.3), 0),
+    ("short_b_top", "block", "red", (0.92, -0.3), 1),
+    ("loose_green", "block", "green", (0.95, 0.2), 0),
+    ("loose_red", "block", "red", (1.0, 0.02), 0),
+    ("box", "box", "brown", (0.6, 0.1), 0),
+    ("on_box", "block", "blue", (0.6, 0.1), "box"),
+]
+"""Three towers (two, three and two high), loose blocks and a block on a box (dev2's fresh_stacks)."""
+
+
 @pytest.fixture(scope="module")
 def towers():
     # Speaker at x = 1.6 facing the robot: the speaker's left is -y.
-    return _world(
-        [
-            ("short_a_bottom", "block", "green", (0.68, 0.26), 0),
-            ("short_a_top", "block", "red", (0.68, 0.26), 1),
-            ("tall_bottom", "block", "red", (0.72, -0.04), 0),
-            ("tall_middle", "block", "green", (0.72, -0.04), 1),
-            ("tall_top", "block", "blue", (0.72, -0.04), 2),
-            ("short_b_bottom", "block", "blue", (0.92, -0.3), 0),
-            ("short_b_top", "block", "red", (0.92, -0.3), 1),
-            ("loose_green", "block", "green", (0.95, 0.2), 0),
-            ("loose_red", "block", "red", (1.0, 0.02), 0),
-            ("box", "box", "brown", (0.6, 0.1), 0),
-            ("on_box", "block", "blue", (0.6, 0.1), "box"),
-        ]
-    )
+    return _world(TOWERS)
 
 
 @pytest.fixture(scope="module")
@@ -173,3 +177,73 @@ def test_a_block_of_a_tower_is_not_by_itself(grounder, towers):
     # "the red one sitting by itself" (p = 0.92), though it sits on a blue block.
     assert grounder.ground("the red one thats sitting by itself", towers).object == "loose_red"
     assert grounder.ground("pick up the green block by itself", towers).object == "loose_green"
+
+
+def test_a_selector_within_a_named_group_names_one_object(grounder, towers):
+    # "the top block of the tall stack" is one block, not "one of" the stack: its confidence is
+    # that of the object chosen, so the selector's choice counts. Before: read as "one of the
+    # stack" (a membership PP), its confidence the product of its description's weakest words,
+    # and refused at p = 0.47 though right.
+    result = grounder.ground("take the top block of the tall stack", towers)
+    assert result.object == "tall_top"
+    assert not result.clauses[0].indefinite, result.phrases
+    assert result.understood and not result.ambiguous, (result.probability, result.reason)
+    # "one of the red blocks" still lets the robot choose, and so does a stack without a selector.
+    assert grounder.ground("pick up one of the red blocks", towers).clauses[0].indefinite
+    assert grounder.ground("pick up one of the blocks of the tall stack", towers).clauses[0].indefinite
+
+
+def test_only_the_next_block_of_a_tower_touches_or_is_right_under(towers):
+    scene = Scene.from_world(towers)
+    top, middle, bottom = (scene.index(n) for n in ("tall_top", "tall_middle", "tall_bottom"))
+    touching = relation_scores(scene, "touching", ObjectGrounding("tall_bottom"))
+    assert touching[middle] > 0.9 and touching[top] < 0.1  # before: one footprint, both 1.0
+    under = relation_scores(scene, "under", ObjectGrounding("tall_top"))
+    assert under[middle] > 0.5 > under[bottom]  # before: the bottom one 0.95, the middle one 0.62
+
+
+def test_the_block_on_or_under_another_in_a_tower(grounder, towers):
+    # Before: the middle and the top block both "touched" the bottom one, so the reading was a
+    # guess between them (ambiguous); and "the one under" the top block was the bottom one.
+    result = grounder.ground("can you get me the block that's sitting on the red one in the tall stack?", towers)
+    assert (result.object, result.ambiguous) == ("tall_middle", False), (result.alternatives, result.phrases)
+    first = grounder.ground("pick up the top block of the tall stack", towers)
+    result = grounder.ground("no, the one under it", towers, previous=first)
+    assert (result.object, result.ambiguous) == ("tall_middle", False), (result.alternatives, result.phrases)
+
+
+def test_off_a_stack_is_from_it_and_off_its_top_is_on_top_of_it():
+    assert (
+        _off_a_stack("take the red block off the short stack".split())
+        == "take the red block from the short stack".split()
+    )
+    assert _off_a_stack("take the block off the top of it".split()) == "take the block on top of it".split()
+    assert _off_a_stack("take the blue block off the box".split()) == "take the blue block off the box".split()
+    assert _off_a_stack("take it off the top of the stack".split())[:4] == "take it off the".split()
+
+
+def test_a_tower_said_in_a_set_up_is_the_one_after_it(grounder, towers):
+    # Before: "the short one" was no tower (the set-up's noun was not carried) and "off the top"
+    # was the table's back region: the bottom block, refused.
+    result = grounder.ground(
+        "There are three little towers here. The short one on my right, take the block off the top of it.", towers
+    )
+    assert "short tower" in result.normalized_text, result.normalized_text
+    # A "one" that is the object picked is a block of a tower, not a tower.
+    said = "grab the red one on top".split()
+    assert fill_from_context(said, ["there are two little towers".split()]) == said
+    assert (result.object, result.understood) == ("short_a_top", True), (result.probability, result.phrases)
+    # Before: "off" as membership of the stack was weak (p = 0.1), and the right block was refused.
+    result = grounder.ground("take the red block off the short stack on your left", towers)
+    assert (result.object, result.understood) == ("short_a_top", True), (result.probability, result.phrases)
+
+
+def test_the_other_one_after_not_the_one_on_the_box_is_other_than_that_one(grounder):
+    # The towers with one more blue block, by the speaker's left corner of the table.
+    world = _world([*TOWERS, ("blue_by_corner", "block", "blue", (0.6, -0.36), 0)])
+    # Before: "the other" looked for another object than a previous line's (there is none) and
+    # the object phrase fell to p = 0.4: not understood, though the corner block was chosen.
+    result = grounder.ground("not the blue one on the box, the other blue one by the corner", world)
+    assert (result.object, result.understood) == ("blue_by_corner", True), (result.normalized_text, result.phrases)
+    # With no description of its own, "not that one, the other one" keeps its "other".
+    assert "other" in grounder.ground("not that one, the other one", world).normalized_text
