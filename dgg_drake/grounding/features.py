@@ -310,6 +310,7 @@ class NodeFeatures:
             mate when a child says which stack ("the blue block at the bottom of the stack" is the
             bottom one, and blue), else `comparison`.
         second_bound: For AND: (n_candidates,) index into its second child's candidates.
+        in_row: For NP: its selectors count among row mates ("the third block in the front row").
     """
 
     node: PhraseNode
@@ -322,6 +323,7 @@ class NodeFeatures:
     level_comparison: np.ndarray | None = None
     object_count: int = 0
     second_bound: np.ndarray | None = None
+    in_row: bool = False
 
 
 class FeatureContext:
@@ -482,7 +484,7 @@ def build_node_features(
         words = [w for w in words if w not in content]
     bound = None
     comparison = None
-    level_comparison = None
+    level_comparison, in_row = None, False
     if kind == "NEG":
         candidates = list(NEG_CANDIDATES)
     elif kind == "VP":
@@ -507,7 +509,8 @@ def build_node_features(
         nouns = [c.node for c in children if c.node.kind == "NOUN"]
         has_category = bool(nouns) and not all(w in lexicon.GENERIC_NOUNS for w in nouns[0].words)
         comparison = scene.comparison_sets(has_colour, has_category)
-        if any(names_row_membership(c.node) for c in children):
+        in_row = any(names_row_membership(c.node) for c in children)
+        if in_row:
             # "the middle cube of the line closest to you": selectors count among k's row mates
             # (which row is the PP's to choose).
             comparison = comparison & row_of(scene)
@@ -576,6 +579,7 @@ def build_node_features(
         comparison,
         level_comparison=level_comparison if kind == "NP" else None,
         object_count=scene.count if kind == "NP" else 0,
+        in_row=in_row,
     )
 
 

@@ -110,6 +110,7 @@ def _restrict(nf: NodeFeatures, keep: np.ndarray) -> NodeFeatures:
         unary_dense=nf.unary_dense[keep],
         comparison=nf.comparison,
         level_comparison=nf.level_comparison,
+        in_row=nf.in_row,
         object_count=nf.object_count,
         second_bound=None if nf.second_bound is None else nf.second_bound[keep],
     )

@@ -246,6 +246,8 @@ def _np_object_pairs(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureCont
             among = (
                 parent.level_comparison if h.kind in LEVEL_KINDS and parent.level_comparison is not None else comparison
             )
+            if parent.in_row and h.kind in ("rank", "middle"):
+                among = among & _mates_along(scene, h)
             satisfied, graded = select_satisfaction(scene, h, among, anchor_point)
             out[:, c, 0] = satisfied
             out[:, c, 1] = graded
@@ -350,3 +352,26 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
             else:
                 out[c, 4] = 1.0
     return out
+
+
+def _mates_along(scene: Scene, select: Select) -> np.ndarray:
+    """(N, N) bool: [k, m] when m stands in a row with k that runs along the selector's axis (left
+    to right for "third from my left" and "the middle one", front to back for "second from the
+    front"), for each k in such a row; every m for a k in none. An object where two rows cross
+    (the corner of an L, a grid's block in a column) is counted along the row its count runs in."""
+    key = ("mates_along", select.kind, select.side, select.perspective)
+    if key not in scene._cache:
+        _, R = scene.frame_of(select.perspective or "robot")
+        sideways = select.kind == "middle" or select.side in ("left", "right", None, "")
+        axis = R[:, 1] if sideways else R[:, 0]
+        mates = np.eye(scene.count, dtype=bool)
+        for row in rows(scene):
+            points = scene.positions[list(row), :2]
+            direction = np.linalg.svd(points - points.mean(axis=0), full_matrices=False)[2][0]
+            if abs(float(direction @ axis)) >= np.cos(np.radians(45.0)):
+                index = np.asarray(row)
+                mates[np.ix_(index, index)] = True
+        in_none = mates.sum(axis=1) == 1
+        mates[in_none] = True
+        scene._cache[key] = mates
+    return scene._cache[key]

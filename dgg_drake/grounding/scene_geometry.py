@@ -22,6 +22,7 @@ from dgg_drake.grounding.groundings import (
     Region,
     Select,
 )
+from dgg_drake.grounding.lines import across_empty_places, oblique_lines, parallel_to, without_columns
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.stacks import stacks
 from dgg_drake.grounding.table_regions import _sigmoid, region_distances, region_membership, table_frame
@@ -141,7 +142,8 @@ ROW_GAP_M = 0.22
 def rows(scene: Scene) -> list[tuple[int, ...]]:
     """Lines of >= ROW_MIN_MEMBERS movable objects, any colours, along either side of the table
     (in the table's frame), in scene order: "the line farthest from you". An object belongs to at
-    most one row of each direction."""
+    most one row of each direction; a grid's columns are not rows (lines.without_columns). Then
+    the lines across the table (lines.oblique_lines: "the diagonal line")."""
     if "rows" not in scene._cache:
         centre, R, _ = table_frame(scene)
         local = (scene.positions[:, :2] - centre) @ R
@@ -156,18 +158,27 @@ def rows(scene: Scene) -> list[tuple[int, ...]]:
                     current = []
                 current.append(i)
             groups.append(current)
+            split = []
             for group in groups:
                 runs: list[list[int]] = [[]]
                 for i in sorted(group, key=lambda i: local[i, along]):
                     if runs[-1] and local[i, along] - local[runs[-1][-1], along] > ROW_GAP_M:
                         runs.append([])
                     runs[-1].append(i)
-                out += [
+                split.append(runs)
+            if any(len(run) >= ROW_MIN_MEMBERS for runs in split for run in runs):
+                # A grid: where one row is whole, a row with an empty place is a row too.
+                split = [across_empty_places(runs, local[:, along]) for runs in split]
+            out.append(
+                [
                     tuple(sorted(run))
+                    for runs in split
                     for run in runs
                     if len(run) >= ROW_MIN_MEMBERS and np.ptp(local[run, across]) <= 2 * ROW_DEPTH_M
                 ]
-        scene._cache["rows"] = list(dict.fromkeys(out))
+            )
+        out = list(dict.fromkeys(without_columns(*out)))
+        scene._cache["rows"] = out + oblique_lines(local, candidates, ROW_GAP_M, out)
     return scene._cache["rows"]
 
 
@@ -199,7 +210,10 @@ def cluster_of(scene: Scene) -> np.ndarray:
 
 def row_selection(scene: Scene, selects, row_sets, index: int) -> tuple[np.ndarray, np.ndarray]:
     """(satisfied, graded) of each selector for row `index` of `row_sets`, the rows ranked by
-    their centres as objects are: "the line closer to you", "the front row", "the middle row"."""
+    their centres as objects are: "the line closer to you", "the front row", "the middle row".
+    A row is ranked among the rows parallel to it (lines.parallel_to): a grid's columns are not
+    rows between its rows."""
+    row_sets, index = parallel_to(scene.positions[:, :2], row_sets, index)
     centres = np.array([scene.positions[list(r), :2].mean(axis=0) for r in row_sets])
     satisfied, graded = np.zeros(len(selects)), np.zeros(len(selects))
     for c, h in enumerate(selects):
@@ -496,7 +510,9 @@ def select_satisfaction(
         others = np.where(comparison, value[None, :], -np.inf)
         rank = 1 + (others > value[:, None] + 1e-9).sum(axis=1)
         size = comparison.sum(axis=1)
-        return (rank == 1) & (size >= 2), np.exp(-(rank - 1.0))
+        # Evenly spaced (a row of three, 20 cm apart), none of them stands apart from the rest.
+        tied = (comparison & not_self & (np.abs(value[None, :] - value[:, None]) <= TIE_M)).any(axis=1)
+        return (rank == 1) & (size >= 2) & ~tied, np.exp(-(rank - 1.0))
     target = max(select.n, 1)
     value = select_values(scene, select, anchor_point)
     size = comparison.sum(axis=1)

@@ -7,6 +7,7 @@ block")."""
 from __future__ import annotations
 
 from dgg_drake import vocabulary
+from dgg_drake.grounding import row_phrases
 from dgg_drake.grounding.setup_sentences import singular
 
 _SPEAKER_VIEW = tuple(
@@ -250,10 +251,11 @@ def _ordinal_side_said_later(tokens: list[str]) -> list[str]:
 
 
 def _side_perspective(tokens: list[str]) -> list[str]:
-    """A left/right relation with whose side said afterwards, written as the corpus says it:
+    """Every rewrite of this module (after row_phrases.rewrite); then a left/right relation with
+    whose side said afterwards, written as the corpus says it:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
-    tokens = _ordinal_side_said_later(_two_sided_corners(_place_particles(tokens)))
+    tokens = _ordinal_side_said_later(_two_sided_corners(_place_particles(row_phrases.rewrite(tokens))))
     tokens = _restated_view(_side_phrases(_side_superlatives(tokens)))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
