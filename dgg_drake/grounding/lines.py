@@ -83,19 +83,9 @@ def oblique_lines(
     if len(index) < OBLIQUE_MIN_MEMBERS:
         return found
     points = local[index]
-    min_sine = np.sin(np.radians(OBLIQUE_MIN_ANGLE_DEG))
-    for a in range(len(index)):
-        for b in range(a + 1, len(index)):
-            offset = points[b] - points[a]
-            length = float(np.linalg.norm(offset))
-            if length < 1e-6 or length > gap:
-                continue
-            u = offset / length
-            if min(abs(u[0]), abs(u[1])) < min_sine:
-                continue  # along a side of the table: a row
-            run = _run_through(points, a, b, u, OBLIQUE_DEPTH_M, gap)
-            if run is None:
-                continue
+    for a, b in _neighbour_pairs(points, gap):
+        run = _run_through(points, a, b, points[b] - points[a], OBLIQUE_DEPTH_M, gap)
+        if run is not None:
             line = tuple(sorted(int(index[k]) for k in run))
             if line not in found:
                 found.append(line)
@@ -104,9 +94,30 @@ def oblique_lines(
     return [line for line in maximal if not any(set(line) <= other for other in known)]
 
 
+def _neighbour_pairs(points: np.ndarray, gap: float) -> list[tuple[int, int]]:
+    """Pairs (a, b), a < b, of `points` (n, 2) that may be neighbours of a line across the table:
+    at most `gap` apart, at least OBLIQUE_MIN_ANGLE_DEG from both axes, and with another point
+    about one step further along on either side (an evenly spaced line has one), all at once."""
+    offset = points[None, :, :] - points[:, None, :]  # [a, b] = b - a
+    length = np.linalg.norm(offset, axis=2)
+    min_sine = np.sin(np.radians(OBLIQUE_MIN_ANGLE_DEG))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sines = np.abs(offset) / length[:, :, None]
+    pairs = np.triu(np.ones_like(length, dtype=bool), 1) & (length > 1e-6) & (length <= gap)
+    pairs &= sines.min(axis=2, initial=np.inf, where=np.isfinite(sines)) >= min_sine
+    tolerance = (EVEN_SPACING_RATIO - 1.0) * length + 2 * OBLIQUE_DEPTH_M
+    ahead = points[None, :, :] + offset  # one step past b
+    behind = points[:, None, :] - offset  # one step before a
+    near_ahead = np.linalg.norm(ahead[:, :, None, :] - points[None, None, :, :], axis=3).min(axis=2) <= tolerance
+    near_behind = np.linalg.norm(behind[:, :, None, :] - points[None, None, :, :], axis=3).min(axis=2) <= tolerance
+    a, b = np.nonzero(pairs & (near_ahead | near_behind))
+    return list(zip(a.tolist(), b.tolist()))
+
+
 def _run_through(points: np.ndarray, a: int, b: int, u: np.ndarray, depth: float, gap: float) -> list[int] | None:
     """The members (indices into `points`) of the straight, evenly spaced run through neighbours
-    a and b along direction u, or None if there is none of OBLIQUE_MIN_MEMBERS."""
+    a and b along direction u (any length), or None if there is none of OBLIQUE_MIN_MEMBERS."""
+    u = u / np.linalg.norm(u)
     normal = np.array([-u[1], u[0]])
     relative = points - points[a]
     along, across = relative @ u, relative @ normal
