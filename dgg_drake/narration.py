@@ -41,6 +41,8 @@ _DIRECTION_WORDS = {
     "down": "down",
     "toward_speaker": "toward you",
     "away_from_speaker": "away from you",
+    "toward_robot": "toward me",
+    "away_from_robot": "away from me",
 }
 _SIDED = ("left", "right", "left_of", "right_of", "in_front_of", "behind")
 _ORIENTATION_WORDS = {"upright": "upright", "sideways": "on its side", "upside_down": "upside down"}

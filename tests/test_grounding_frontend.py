@@ -370,3 +370,10 @@ def test_apologies_hedges_and_existential_set_ups(grounder, holding_red, text):
 def test_a_dropped_letter_is_restored_rather_than_a_letter_changed(grounder, holding_red):
     result = grounder.ground("drop it nxt to the plate", holding_red)
     assert result.corrections == (("nxt", "next"),) and result.relation == "next_to" and not result.negated
+
+
+def test_a_word_spelt_as_it_sounds_is_the_word_it_sounds_like(grounder, holding_red):
+    # "uprite" is two letters from "upside" and three from "upright"; it sounds like the second.
+    result = grounder.ground("keep it uprite", holding_red)
+    assert result.corrections == (("uprite", "upright"),)
+    assert result.understood and result.command == "keep" and result.orientation == "upright"

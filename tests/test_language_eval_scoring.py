@@ -57,6 +57,24 @@ def test_a_direction_in_the_speakers_frame_is_compared_in_the_robots():
     assert score_result(_item(direction="left"), said_my_left, beside_the_robot).fully_right
 
 
+def test_a_move_toward_an_agent_is_named_by_the_robot_frame_axis_of_its_line():
+    # The set's frame: the speaker faces the robot from +x ("forward = towards the speaker").
+    world = SimpleNamespace(
+        X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, 180.0]),
+        speaker_position=np.array([1.6, 0.0, 1.6]),
+        robot=SimpleNamespace(X_WB=pose_from_xyz_rpy_deg([0, 0, 0]), gripper_position=np.array([0.6, 0.1, 1.0])),
+    )
+    for direction, axis in [
+        ("toward_speaker", "forward"),
+        ("away_from_speaker", "back"),
+        ("toward_robot", "back"),
+        ("away_from_robot", "forward"),
+    ]:
+        result = _result(direction=direction)
+        assert score_result(_item(direction=axis), result, world).fully_right, direction
+        assert not score_result(_item(direction="left"), result, world).fully_right, direction
+
+
 def test_a_relation_in_the_speakers_frame_matches_its_mirror_in_the_robots():
     world = _world(180.0)
     result = _result(command="place", relation="right_of", perspective="robot")

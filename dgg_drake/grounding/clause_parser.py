@@ -10,6 +10,8 @@ leaves the other reading in `alternative`. Noun phrases are parsed by the `_Noun
 
 from __future__ import annotations
 
+import dataclasses
+
 from dgg_drake.grounding.noun_phrase_parser import _NounPhraseParser
 from dgg_drake.grounding.numbers import distance_metres as _distance_metres
 from dgg_drake.grounding.parse_words import (
@@ -78,6 +80,8 @@ class _ClauseParser(_NounPhraseParser):
             self.i += 2
             self.skip_fillers()
         neg_indices = ()
+        if self.word() in _INTENSIFIERS and self.chunk_of.get(self.i + 1, ("",))[0] == "NEGP":
+            self.i += 1  # "just not in the bowl": "just" only stresses the negation
         if self.i < self.stop and self.chunk_of.get(self.i, ("",))[0] == "NEGP":
             end = self.chunk_of[self.i][1]
             neg_indices = self.take(end - self.i)
@@ -213,6 +217,8 @@ class _ClauseParser(_NounPhraseParser):
         if ambiguous:
             # An unknown verb: the grounder tries both attachments and keeps the better grounded one.
             self.alternative = assemble(False)
+        else:
+            self.alternative = landmark_attachment(primary)
         return primary
 
     def assemble(
@@ -385,3 +391,43 @@ class _ClauseParser(_NounPhraseParser):
             if self.i + k + n <= self.stop and tuple(self.tokens[self.i + k : self.i + k + n]) == phrase:
                 return k + n
         return 0
+
+
+def landmark_attachment(clause: PhraseNode) -> PhraseNode | None:
+    """The reading of a clause whose last two place phrases follow each other ("put it on the plate
+    beside the blue block", "on top of the green block near me") with the second one describing the
+    first one's landmark (the plate that is beside the blue block) instead of a second place of the
+    verb; None when the clause has no such pair. The grounder keeps the better grounded reading."""
+    vp = clause.children[0] if clause.kind == "NEG" else clause
+    if vp.kind != "VP":
+        return None
+    pps = [c for c in vp.children if c.kind == "PP"]
+    if not pps or vp.children[-1] is not pps[-1]:
+        return None
+    second = pps[-1]
+    if len(pps) >= 2:
+        first = pps[-2]
+    else:
+        # "put the small blue block on the plate near me": the object's last place phrase is the
+        # destination, described by the place phrase after it.
+        objects = [c for c in vp.children if c.kind == "NP" and c.children and c.children[-1].kind == "PP"]
+        if not objects:
+            return None
+        first = objects[0].children[-1]
+        emptied = dataclasses.replace(objects[0], children=objects[0].children[:-1])
+        children = [emptied if c is objects[0] else c for c in vp.children]
+        vp = dataclasses.replace(vp, children=_in_word_order((*children, first)))
+    landmark = first.children[0] if len(first.children) == 1 else None
+    if landmark is None or landmark.kind != "NP" or not landmark.children:
+        return None  # "it", "me", "there" and pairs ("between A and B") are not described further
+    if max(first.all_token_indices()) + 1 != min(second.all_token_indices()):
+        return None
+    described = dataclasses.replace(landmark, children=(*landmark.children, second))
+    nested = dataclasses.replace(first, children=(described,))
+    children = tuple(nested if c is first else c for c in vp.children if c is not second)
+    vp = dataclasses.replace(vp, children=children)
+    return dataclasses.replace(clause, children=(vp,)) if clause.kind == "NEG" else vp
+
+
+def _in_word_order(nodes) -> tuple[PhraseNode, ...]:
+    return tuple(sorted(nodes, key=lambda n: min(n.all_token_indices(), default=0)))

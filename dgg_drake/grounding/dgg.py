@@ -382,13 +382,11 @@ class Grounder(_Understanding):
                 alternatives, ambiguous = _alternatives(object_node, scene)
         if speed is not None and relation == "near" and command == "move" and object_name is None:
             speed_zone = reference
-        if (
-            command == "move"
-            and relation in ("toward", "away_from")
-            and reference in ("speaker", "robot")
-            and object_name is None
-        ):
-            direction = f"{relation}_{reference}" if reference == "speaker" else direction
+        if command == "move" and relation in ("toward", "away_from") and reference in ("speaker", "robot"):
+            # "move (it) closer to me": the hand (and what it holds) goes along the line to the agent.
+            direction = f"{relation}_{reference}"
+        if command == "release" and relation == "there":
+            reference = relation = None  # "drop it there": where the hand is, not on what is near it
         if command == "release" and object_name is None and scene.held >= 0:
             object_name = scene.names[scene.held]  # "let go": of what the gripper holds (refexp hook)
         vector = _direction_vector(direction, perspective, scene, reference)

@@ -503,7 +503,9 @@ def complete_put_down(tokens: list[str], tags: Sequence[str]) -> list[str]:
     for k in range(2, len(tokens)):
         if tokens[k] == "down" and tokens[k - 2] in PUT_DOWN_VERBS and tokens[k - 1] in ("it", "them", "that", "this"):
             rest = tokens[k + 1 :]
-            if any(w in PLACE_PREPOSITIONS - {"right", "just"} or w in ("there", "here", "where") for w in rest):
+            # Only this clause's words: "put it down, just not in the bowl" says no place for it.
+            clause = rest[: next((j for j, w in enumerate(rest) if w in (",", ".", ";", "but", "then")), len(rest))]
+            if any(w in PLACE_PREPOSITIONS - {"right", "just"} or w in ("there", "here", "where") for w in clause):
                 return tokens
             return [*tokens[: k + 1], "on", "the", "table", *rest]
     return tokens

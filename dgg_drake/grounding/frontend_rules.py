@@ -193,6 +193,7 @@ _ANYWHERE_DROPPED = (
     ("i", "believe"),
     ("kind", "of"),
     ("sort", "of"),
+    ("somewhere",),  # "put it down somewhere": no place said
 )
 _REQUEST_WRAPPERS = sorted(
     (

@@ -31,7 +31,7 @@ class ClauseResult:
             "in_front_of", "behind", "between", "away_from", "toward", "at", "there", or None.
         perspective: Whose left/right/front the relation or direction uses: "robot" or "speaker".
         direction: For moves: "left", "right", "forward", "back", "up", "down",
-            "toward_speaker", "away_from_speaker", or None.
+            "toward_speaker", "away_from_speaker", "toward_robot", "away_from_robot", or None.
         direction_vector_W: That direction as a unit vector in the world frame, or None.
         distance_m: A said distance [m] ("20 cm" -> 0.2), or None.
         amount: "little" / "lot" for "a little" / "a lot", or None.

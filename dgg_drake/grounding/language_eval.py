@@ -15,7 +15,9 @@ right when its fields match whatever the flags say; the result's ``probability``
 chance of that, which is what the calibration error measures.
 
 Directions and left/right/front/behind relations are compared in the robot's frame (the set's
-convention): a result in the speaker's frame is turned into the robot's before comparing. A
+convention): a result in the speaker's frame is turned into the robot's before comparing, and a
+move towards or away from an agent ("toward_speaker", "away_from_robot") is named by the robot-frame
+axis nearest to its line from the gripper (README: forward = +x = towards the speaker). A
 command of several clauses is read as one task: its command and object are the first clause's,
 its place (reference, relation, perspective, distance) the last clause's that names one ("pick up
 the cup and put it on the book": pick_up, cup, book, on), and it is negated when any of its clauses
@@ -285,7 +287,7 @@ def _field_matches(name: str, expect: dict, result, world: World) -> bool:
         said_not = bool(result.negated) or any(c.negated for c in getattr(result, "clauses", ()) if c.command)
         return said_not == bool(wanted)
     if name == "direction":
-        return _in_robot_frame(result.direction, result.perspective, world) == wanted
+        return _in_robot_frame(_agent_axis(result.direction, world), result.perspective, world) == wanted
     if name == "relation" and wanted in _RELATION_DIRECTION:
         if result.relation not in _RELATION_DIRECTION:
             return False
@@ -294,6 +296,19 @@ def _field_matches(name: str, expect: dict, result, world: World) -> bool:
             wanted_direction = _in_robot_frame(wanted_direction, "speaker", world)
         return _in_robot_frame(_RELATION_DIRECTION[result.relation], result.perspective, world) == wanted_direction
     return getattr(result, name, None) == wanted
+
+
+def _agent_axis(direction: str | None, world: World) -> str | None:
+    """ "toward_speaker" / "away_from_robot" / ... as the robot-frame axis ("forward", ...) nearest
+    to the horizontal line from the gripper to that agent (or away from it); other directions as
+    they are."""
+    relation, _, agent = (direction or "").rpartition("_")
+    if relation not in ("toward", "away_from") or agent not in ("speaker", "robot"):
+        return direction
+    p_WA = world.speaker_position if agent == "speaker" else world.robot.X_WB.translation()
+    line_W = (p_WA - world.robot.gripper_position) * (1.0 if relation == "toward" else -1.0)
+    in_base = world.robot.X_WB.rotation().matrix().T @ line_W
+    return max(_ROBOT_FRAME_DIRECTIONS, key=lambda d: float(np.dot(in_base[:2], _ROBOT_FRAME_DIRECTIONS[d])))
 
 
 def _in_robot_frame(direction: str | None, perspective: str, world: World) -> str | None:

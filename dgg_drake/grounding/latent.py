@@ -303,7 +303,9 @@ def to_cost_parameters(relative: np.ndarray, clause: dict, scene, avoid: list[st
             d[2] = 0.0
             d /= np.linalg.norm(d) + 1e-9
             sign = 1.0 if relation == "toward" else -1.0
-            target = scene.p_WG + sign * max(r["offset"], 0.15) * d
+            # A said distance is exact ("5 cm towards me"); a default one at least 15 cm.
+            offset = r["offset"] if clause.get("distance_m") else max(r["offset"], 0.15)
+            target = scene.p_WG + sign * offset * d
     elif command == "move" and clause.get("direction_vector_W") is not None:
         target = scene.p_WG + r["offset"] * np.asarray(clause["direction_vector_W"], dtype=float)
     sources = []

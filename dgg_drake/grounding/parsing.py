@@ -166,7 +166,8 @@ class Parser:
                 while j < n and (tags[j] in ("CC", "PUNCT", "UH") or tokens[j] in ("so", "also", "now")):
                     j += 1
                 starts_clause = j < n and (
-                    tags[j] in ("VB", "NEG", "AUX", "WRB") or (tags[j] == "RB" and j + 1 < n and tags[j + 1] == "VB")
+                    tags[j] in ("VB", "NEG", "AUX", "WRB")
+                    or (tags[j] == "RB" and j + 1 < n and tags[j + 1] in ("VB", "NEG"))  # ", just not in the bowl"
                 )
                 ends_text = j >= n
                 if starts_clause or ends_text:

@@ -47,8 +47,22 @@ def _deletions(word: str, depth: int) -> set[str]:
     return out
 
 
+SOUND_ALIKE_SPELLINGS = (("ight", "ite"),)
+"""Letter groups people write for one another by their sound ("uprite", "rite", "lite"): a typed word
+that is a target with one of them written for the other is one slip from it (in letters "uprite" is
+three from "upright" and two from "upside")."""
+
+
+def sound_key(word: str) -> str:
+    """`word` with every SOUND_ALIKE_SPELLINGS group written its second way."""
+    for said, written in SOUND_ALIKE_SPELLINGS:
+        word = word.replace(said, written)
+    return word
+
+
 class SpellingIndex:
-    """Deletion-neighbourhood index of target words for edit distances up to `depth`.
+    """Deletion-neighbourhood index of target words for edit distances up to `depth`; a typed word
+    that sounds like a target (`sound_key`) is at distance 1 from it.
 
     Args:
         words: Target words; earlier words win ties (pass them most frequent first).
@@ -59,12 +73,15 @@ class SpellingIndex:
         self.depth = depth
         self.rank: dict[str, int] = {}
         self._index: dict[str, list[str]] = {}
+        self._sounds: dict[str, list[str]] = {}
         for word in words:
             if word in self.rank or not word.isalpha():
                 continue
             self.rank[word] = len(self.rank)
             for variant in _deletions(word, depth):
                 self._index.setdefault(variant, []).append(word)
+            if sound_key(word) != word:
+                self._sounds.setdefault(sound_key(word), []).append(word)
 
     def candidates(self, word: str, limit: int) -> list[tuple[int, str]]:
         """(distance, target) of every target within `limit` (<= depth) of `word`."""
@@ -77,6 +94,8 @@ class SpellingIndex:
             d = edit_distance(word, target, limit)
             if d <= limit:
                 out.append((d, target))
+        found_targets = {t for _, t in out}
+        out += [(1, t) for t in self._sounds.get(sound_key(word), ()) if t != word and t not in found_targets]
         return out
 
 

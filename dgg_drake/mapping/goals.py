@@ -236,6 +236,7 @@ def direction_vector(direction: str, perspective: str, world: World) -> np.ndarr
     forward = _horizontal(R[:, 0])
     left = _horizontal(R[:, 1])
     to_speaker = _horizontal(world.speaker_position - world.robot.gripper_position)
+    to_robot = _horizontal(world.robot.X_WB.translation() - world.robot.gripper_position)
     table = {
         "left": left,
         "right": -left,
@@ -246,10 +247,25 @@ def direction_vector(direction: str, perspective: str, world: World) -> np.ndarr
         "down": np.array([0.0, 0.0, -1.0]),
         "toward_speaker": to_speaker,
         "away_from_speaker": -to_speaker,
+        "toward_robot": to_robot,
+        "away_from_robot": -to_robot,
     }
     if direction not in table:
         raise MappingError(f"unknown direction {direction!r}; expected one of: {', '.join(table)}")
     return table[direction]
+
+
+def along_line(start: np.ndarray, reference: WorldObject, relation: str, distance_m: float) -> np.ndarray:
+    """Where a point at `start` goes when moved `distance_m` [m] "toward" / "away_from" `reference`
+    on the horizontal line between them ("move it 15 cm towards the plate"); toward stops at the
+    reference's side rather than go through it."""
+    u = _horizontal(reference.position - start)
+    if relation == "toward":
+        gap = float(np.linalg.norm((reference.position - start)[:2])) - _extent_along(reference, u)
+        return start + min(distance_m, max(gap, 0.0)) * u
+    if relation == "away_from":
+        return start - distance_m * u
+    raise MappingError(f"cannot move something {relation!r} an object; expected toward or away_from")
 
 
 def _horizontal(v: np.ndarray) -> np.ndarray:

@@ -24,7 +24,8 @@ class Instruction:
         relation: "on", "left_of", "right_of", "in_front_of", "behind", "near", "next_to",
             "away_from", "there", ... or None.
         direction: For "move": "left", "right", "up", "down", "forward", "back", "toward_speaker",
-            "away_from_speaker"; None otherwise.
+            "away_from_speaker", "toward_robot", "away_from_robot"; None otherwise (a move "toward"
+            or "away_from" an object has its reference and relation instead).
         perspective: "robot" or "speaker": whose left and right.
         distance_m: A metric distance from the command ("20 cm to the left"), or None.
         speed: "slow", "fast" or None; speed_zone: an object to slow down near, or None.
@@ -84,8 +85,8 @@ def _instruction_of_clause(c) -> Instruction:
         if c.speed is not None and c.object is None and c.direction is None:
             # "move slowly (when you get close to the person)": an attribute, and maybe its zone.
             kind = "modify"
-        elif c.direction is not None:
-            kind = "move"  # "move left", "move a little to the right"
+        elif c.direction is not None or (c.relation in ("toward", "away_from") and c.reference is not None):
+            kind = "move"  # "move left", "move a little to the right", "move it towards the plate"
         elif c.reference is not None:
             kind = "place"  # "move the can on the table"
         elif c.object is not None:

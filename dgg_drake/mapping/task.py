@@ -15,6 +15,7 @@ from dgg_drake.mapping.goals import (
     MAX_GRASP_WIDTH,
     MappingError,
     _xy_distance_to_box,
+    along_line,
     container_spot,
     direction_vector,
     free_spot,
@@ -175,13 +176,42 @@ def _stop(state: TaskState, world: World, negated: bool) -> TaskState:
 
 
 def _move(state: TaskState, ins: Instruction, world: World) -> TaskState:
-    if ins.direction is None:
-        raise MappingError("a move needs a direction (left, right, up, down, forward, back)")
     distance = ins.distance_m if ins.distance_m is not None else DEFAULT_MOVE_DISTANCE
+    if ins.direction is None and ins.reference is not None and ins.relation in ("toward", "away_from"):
+        if ins.object is not None and ins.object != world.robot.holding:
+            return _move_object_along(state, ins, world, distance)
+        goal = along_line(world.robot.gripper_position, world.object(ins.reference), ins.relation, distance)
+        return _move_to(state, goal, world, f"moving {ins.relation} {ins.reference}")
+    if ins.direction is None:
+        raise MappingError("a move needs a direction (left, right, up, down, forward, back) or a reference")
     direction = direction_vector(ins.direction, ins.perspective, world)
     if ins.negated:  # "don't move left": go the other way a little
         direction = -direction
-    goal = world.robot.gripper_position + distance * direction
+    return _move_to(state, world.robot.gripper_position + distance * direction, world, f"moving {ins.direction}")
+
+
+def _move_object_along(state: TaskState, ins: Instruction, world: World, distance: float) -> TaskState:
+    """ "move the bowl away from the person" while not holding the bowl: pick it up, then put it
+    down `distance` [m] further along the line from the person through it."""
+    obj = world.object(ins.object)
+    reason = why_not_graspable(obj)
+    if reason is not None:
+        raise MappingError(f"cannot move {obj.name!r}: {reason}")
+    support = support_under(obj, world)
+    spot = along_line(obj.position, world.object(ins.reference), ins.relation, distance)
+    spot = np.array([spot[0], spot[1], support.top_z + release_height(obj, world)])
+    return dataclasses.replace(
+        state,
+        current=Task("pick", object=obj.name, goal=grasp_position(obj)),
+        queue=(Task("place", object=obj.name, support=support.name, spot=spot),),
+        suspended=None,
+        candidates=(obj.name,),
+        last_event=f"picking up {obj.name} to move it {ins.relation} {ins.reference}",
+    )
+
+
+def _move_to(state: TaskState, goal: np.ndarray, world: World, event: str) -> TaskState:
+    distance = float(np.linalg.norm(goal - world.robot.gripper_position))
     goal[2] = max(goal[2], lowest_hand_height(goal, world))  # "move down" stops above the table
     suspended = (
         state.current if state.current is not None and state.current.kind not in ("move", "stop") else state.suspended
@@ -190,7 +220,7 @@ def _move(state: TaskState, ins: Instruction, world: World) -> TaskState:
         state,
         current=Task("move", goal=goal),
         suspended=suspended,
-        last_event=f"moving {ins.direction} {distance:.2f} m",
+        last_event=f"{event} {distance:.2f} m",
     )
 
 
@@ -528,6 +558,9 @@ def _start_queued(state: TaskState, task: Task, world: World, just_grasped: str 
     # The held object was attached this instant: the world does not show it yet, so place from
     # the grasp that was just made (object centre under the gripper by its grasp offset).
     world = world.with_robot(dataclasses.replace(world.robot, holding=just_grasped or world.robot.holding))
+    if task.spot is not None:  # a spot chosen with the command ("move the bowl away from the person")
+        goal = gripper_goal_for(world.object(task.object), task.spot, world)
+        return dataclasses.replace(state, current=dataclasses.replace(task, goal=goal))
     instruction = Instruction("place", object=task.object, reference=task.support, relation="on")
     return dataclasses.replace(state, current=_place_task(state, instruction, world, task.object))
 
