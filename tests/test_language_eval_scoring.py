@@ -62,7 +62,7 @@ def test_a_move_toward_an_agent_is_named_by_the_robot_frame_axis_of_its_line():
     world = SimpleNamespace(
         X_WS=pose_from_xyz_rpy_deg([1.6, 0, 1.6], [0, 0, 180.0]),
         speaker_position=np.array([1.6, 0.0, 1.6]),
-        robot=SimpleNamespace(X_WB=pose_from_xyz_rpy_deg([0, 0, 0]), gripper_position=np.array([0.6, 0.1, 1.0])),
+        robot=SimpleNamespace(X_WB=pose_from_xyz_rpy_deg([0, 0, 0]), gripper_position=np.array([0.05, -0.15, 1.0])),
     )
     for direction, axis in [
         ("toward_speaker", "forward"),

@@ -86,16 +86,23 @@ def test_moving_an_object_away_from_a_landmark_picks_it_and_puts_it_down_further
     np.testing.assert_allclose(grasped.current.spot, spot)
 
 
-@pytest.mark.parametrize(("direction", "agent"), [("toward_speaker", "speaker"), ("toward_robot", "robot")])
-def test_a_move_toward_an_agent_goes_along_the_line_to_it(direction, agent):
+def test_a_move_toward_the_speaker_goes_along_the_line_to_them():
     world = world_holding("cube")
-    ins = Instruction("move", object="cube", direction=direction, distance_m=0.2)
+    ins = Instruction("move", object="cube", direction="toward_speaker", distance_m=0.2)
     goal = apply_instructions(TaskState.initial(world), [ins], world).current.goal
-    target = world.speaker_position if agent == "speaker" else world.robot.X_WB.translation()
-    line = target[:2] - np.array(GRIPPER[:2])
+    line = world.speaker_position[:2] - np.array(GRIPPER[:2])
     np.testing.assert_allclose(goal[:2], GRIPPER[:2] + 0.2 * line / np.linalg.norm(line))
-    np.testing.assert_allclose(direction_vector(direction.replace("toward", "away_from"), "robot", world)[:2],
-                               -line / np.linalg.norm(line))  # fmt: skip
+    np.testing.assert_allclose(direction_vector("away_from_speaker", "robot", world)[:2], -line / np.linalg.norm(line))
+
+
+def test_a_move_toward_the_robot_is_back_to_its_body_wherever_the_hand_is():
+    # The hand beside the base: the line to the base's origin would be sideways.
+    world = world_holding("cube")
+    world = world.with_robot(dataclasses.replace(world.robot, X_WG=RigidTransform(np.array([0.05, -0.15, 0.95]))))
+    ins = Instruction("move", object="cube", direction="toward_robot", distance_m=0.2)
+    goal = apply_instructions(TaskState.initial(world), [ins], world).current.goal
+    np.testing.assert_allclose(goal[:2], [0.05 - 0.2, -0.15], atol=1e-9)
+    np.testing.assert_allclose(direction_vector("away_from_robot", "robot", world), [1.0, 0.0, 0.0], atol=1e-12)
 
 
 def test_the_grounded_target_of_a_move_toward_an_agent_is_the_distance_said():

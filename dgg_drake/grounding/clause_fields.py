@@ -196,11 +196,13 @@ def _direction_vector(direction, perspective, scene: Scene, reference):
         return np.array([0.0, 0.0, 1.0])
     if direction == "down":
         return np.array([0.0, 0.0, -1.0])
-    if direction in ("toward_speaker", "away_from_speaker", "toward_robot", "away_from_robot"):
-        d = (scene.p_WS if direction.endswith("speaker") else scene.p_WB) - scene.p_WG
+    if direction in ("toward_speaker", "away_from_speaker"):
+        d = scene.p_WS - scene.p_WG
         d[2] = 0.0
         d /= np.linalg.norm(d) + 1e-9
-        return d if direction.startswith("toward") else -d
+        return d if direction == "toward_speaker" else -d
+    if direction in ("toward_robot", "away_from_robot"):  # "towards yourself": the robot's back
+        direction, perspective = ("back" if direction == "toward_robot" else "forward"), "robot"
     _, R = scene.frame_of(perspective)
     local = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}.get(direction)
     if local is None:

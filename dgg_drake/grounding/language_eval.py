@@ -16,8 +16,9 @@ chance of that, which is what the calibration error measures.
 
 Directions and left/right/front/behind relations are compared in the robot's frame (the set's
 convention): a result in the speaker's frame is turned into the robot's before comparing, and a
-move towards or away from an agent ("toward_speaker", "away_from_robot") is named by the robot-frame
-axis nearest to its line from the gripper (README: forward = +x = towards the speaker). A
+move towards or away from the speaker ("toward_speaker") is named by the robot-frame axis nearest to
+its line from the gripper (README: forward = +x = towards the speaker), one towards the robot's body
+("toward_robot") is "back". A
 command of several clauses is read as one task: its command and object are the first clause's,
 its place (reference, relation, perspective, distance) the last clause's that names one ("pick up
 the cup and put it on the book": pick_up, cup, book, on), and it is negated when any of its clauses
@@ -299,14 +300,14 @@ def _field_matches(name: str, expect: dict, result, world: World) -> bool:
 
 
 def _agent_axis(direction: str | None, world: World) -> str | None:
-    """ "toward_speaker" / "away_from_robot" / ... as the robot-frame axis ("forward", ...) nearest
-    to the horizontal line from the gripper to that agent (or away from it); other directions as
-    they are."""
-    relation, _, agent = (direction or "").rpartition("_")
-    if relation not in ("toward", "away_from") or agent not in ("speaker", "robot"):
+    """ "toward_speaker" / "away_from_speaker" as the robot-frame axis ("forward", ...) nearest to
+    the horizontal line from the gripper to the speaker (or away from them); "toward_robot" (towards
+    the robot's body) as "back" and "away_from_robot" as "forward"; other directions as they are."""
+    if direction in ("toward_robot", "away_from_robot"):  # "towards yourself": the robot's back
+        return "back" if direction == "toward_robot" else "forward"
+    if direction not in ("toward_speaker", "away_from_speaker"):
         return direction
-    p_WA = world.speaker_position if agent == "speaker" else world.robot.X_WB.translation()
-    line_W = (p_WA - world.robot.gripper_position) * (1.0 if relation == "toward" else -1.0)
+    line_W = (world.speaker_position - world.robot.gripper_position) * (1.0 if direction == "toward_speaker" else -1.0)
     in_base = world.robot.X_WB.rotation().matrix().T @ line_W
     return max(_ROBOT_FRAME_DIRECTIONS, key=lambda d: float(np.dot(in_base[:2], _ROBOT_FRAME_DIRECTIONS[d])))
 

@@ -236,7 +236,6 @@ def direction_vector(direction: str, perspective: str, world: World) -> np.ndarr
     forward = _horizontal(R[:, 0])
     left = _horizontal(R[:, 1])
     to_speaker = _horizontal(world.speaker_position - world.robot.gripper_position)
-    to_robot = _horizontal(world.robot.X_WB.translation() - world.robot.gripper_position)
     table = {
         "left": left,
         "right": -left,
@@ -247,8 +246,8 @@ def direction_vector(direction: str, perspective: str, world: World) -> np.ndarr
         "down": np.array([0.0, 0.0, -1.0]),
         "toward_speaker": to_speaker,
         "away_from_speaker": -to_speaker,
-        "toward_robot": to_robot,
-        "away_from_robot": -to_robot,
+        "toward_robot": -forward,  # "towards yourself": back to the robot's body, whatever the hand's side
+        "away_from_robot": forward,
     }
     if direction not in table:
         raise MappingError(f"unknown direction {direction!r}; expected one of: {', '.join(table)}")
