@@ -6,7 +6,7 @@ import re
 import pytest
 
 from dgg_drake.evaluation import FIRST_INSTRUCTIONS
-from dgg_drake.grounding.corpus import EXCLUDED_TEXTS, SUPPLEMENT_SHARE, CorpusGenerator
+from dgg_drake.grounding.corpus import EXCLUDED_TEXTS, CorpusGenerator
 
 
 @pytest.fixture(scope="module")
@@ -59,19 +59,3 @@ def test_cluttered_tables_are_common_and_colour_alone_never_identifies_a_block_t
             checked += 1
             assert all(colours.count(c) >= 2 for c in colours), [o.name for o in blocks]
     assert checked >= 100
-
-
-def test_the_supplement_writes_moves_toward_landmarks_and_places_the_main_forms_do_not(samples):
-    truths = [(s.text, t) for s in samples for t in s.clauses]
-    moves = [t for _, t in truths if t.command == "move" and t.relation in ("toward", "away_from") and t.object]
-    assert any(t.reference not in ("speaker", "robot") for t in moves) and any(t.reference == "speaker" for t in moves)
-    assert any(t.command == "place" and t.relation == "between" and "," in t.reference for _, t in truths)
-    assert any(t.command == "place" and t.relation == "in" and "cup" in t.reference for _, t in truths)
-    assert any(t.command == "release" and text.startswith("drop it") for text, t in truths)
-
-
-def test_the_supplement_leaves_every_main_sample_as_it_was():
-    # The supplement has a random stream of its own: the main samples are the same whatever their count.
-    short, long = CorpusGenerator(seed=5).samples(50), CorpusGenerator(seed=5).samples(100)
-    main = len(short) - round(SUPPLEMENT_SHARE * len(short))
-    assert [s.text for s in short[:main]] == [s.text for s in long[:main]]

@@ -34,12 +34,6 @@ from dgg_drake.grounding.corpus.writer import CommandWriter
 
 SAMPLES_PER_SCENE = 3
 """Commands written about each random table (the table is the costly part of a sample)."""
-SUPPLEMENT_SHARE = 0.08
-"""Share of the samples written by the supplement stream (writer.SUPPLEMENT_FORMS: moves towards a
-landmark, places between two objects, in cups, on blocks, "drop it", "the one near me"), from its
-own random stream."""
-SUPPLEMENT_STREAM = 1
-"""The supplement stream's random generator is seeded with (seed, SUPPLEMENT_STREAM)."""
 EXCLUDED_TEXTS = frozenset({"pick up one of the red objects"})
 """Commands the corpus never writes: the paper's Table I command is measured on, never trained on."""
 
@@ -76,31 +70,24 @@ class CorpusGenerator:
         """`count` samples (deterministic for the seed); a tqdm bar if `progress`."""
         if count < 0:
             raise ValueError(f"sample count must be >= 0, got {count}")
-        supplement = int(round(SUPPLEMENT_SHARE * count))
+        rng = np.random.default_rng(self.seed)
         out: list[Sample] = []
         bar = None
         if progress:
             from tqdm import tqdm  # noqa: PLC0415 -- only for the progress bar
 
             bar = tqdm(total=count, desc="corpus", unit="sample")
-        # Two streams, so that adding supplement forms leaves every main sample as it was.
-        for rng, wanted, forms in (
-            (np.random.default_rng(self.seed), count - supplement, False),
-            (np.random.default_rng([self.seed, SUPPLEMENT_STREAM]), supplement, True),
-        ):
-            written = 0
-            while written < wanted:
-                batch = self._from_one_scene(rng, min(SAMPLES_PER_SCENE, wanted - written), forms)
-                out.extend(batch)
-                written += len(batch)
-                if bar is not None:
-                    bar.update(len(batch))
+        while len(out) < count:
+            batch = self._from_one_scene(rng, min(SAMPLES_PER_SCENE, count - len(out)))
+            out.extend(batch)
+            if bar is not None:
+                bar.update(len(batch))
         if bar is not None:
             bar.close()
         return out
 
     # -- one scene ------------------------------------------------------------------------------
-    def _from_one_scene(self, rng: np.random.Generator, wanted: int, supplement: bool = False) -> list[Sample]:
+    def _from_one_scene(self, rng: np.random.Generator, wanted: int) -> list[Sample]:
         """Up to `wanted` commands about one random table (at least one: a new table is drawn
         until a command fits)."""
         for _attempt in range(50):
@@ -109,7 +96,7 @@ class CorpusGenerator:
             # Several forms per table: a draw that fails (a description that would not single
             # out its object) is retried on the same table.
             for _form in range(3 * wanted):
-                sample = CommandWriter(rng, world, self.held_out, supplement).write()
+                sample = CommandWriter(rng, world, self.held_out).write()
                 if sample is not None and sample.text not in EXCLUDED_TEXTS:
                     batch.append(sample)
                     if len(batch) == wanted:

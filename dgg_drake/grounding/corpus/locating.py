@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.corpus.reference import CONTAINER_WORD_CATEGORIES, STACKED_ON_CATEGORIES, _base, _Ref
+from dgg_drake.grounding.corpus.reference import _base, _Ref
 from dgg_drake.grounding.corpus.samples import _PREP_TAGS, TABLE_TOP_Z, _tags_for
 from dgg_drake.grounding.groundings import (
     Agent,
@@ -115,12 +115,8 @@ class _LocationWriter:
             rel = "surrounded_by"
         elif self.rng.random() < 0.3 and spatial_clusters(s):
             rel = "group"  # a table with groups on it is talked about by its groups
-        if self.supplement:
-            rel = "near_agent"  # "the one near me": the main stream says only "in front of you"
         candidates = []
-        if rel == "near_agent":
-            candidates += [Location("near", Agent("robot")), Location("near", Agent("speaker"))]
-        elif rel == "between":
+        if rel == "between":
             # two objects of one colour group with target between them
             for colour in set(s.colors):
                 group = [
@@ -425,28 +421,15 @@ class _LocationWriter:
         self.r.close_np()
         return _Ref(g, s.names[j])
 
-    def landmark_ref(
-        self, exclude: set[int], support_only=False, containers_only=False, allow_person=False, stacking=False
-    ) -> tuple[int, _Ref] | None:
-        """A landmark to name (its index): not excluded, not held, describable; `support_only`:
-        something things are put on or in; `stacking`: a block to stack on (STACKED_ON_CATEGORIES);
-        `containers_only`: something things are put in (CONTAINER_WORD_CATEGORIES); a person only
-        if `allow_person`."""
+    def landmark_ref(self, exclude: set[int], support_only=False) -> tuple[int, _Ref] | None:
         s = self.scene
         options = [
             j
             for j in range(s.count)
-            if j not in exclude
-            and j != s.held
-            and (allow_person or s.categories[j] != "person")
-            and self._landmark_describable(j)
+            if j not in exclude and j != s.held and s.categories[j] != "person" and self._landmark_describable(j)
         ]
         if support_only:
             options = [j for j in options if s.categories[j] in lexicon.SUPPORT_CATEGORIES]
-        if stacking:
-            options = [j for j in options if s.categories[j] in STACKED_ON_CATEGORIES]
-        if containers_only:
-            options = [j for j in options if s.categories[j] in CONTAINER_WORD_CATEGORIES]
         if not options:
             return None
         # The table is a frequent destination.

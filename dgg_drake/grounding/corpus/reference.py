@@ -18,9 +18,3 @@ class _Ref:
 
 def _base(category: str) -> str:
     return "block" if category == "cube" else ("cup" if category == "mug" else category)
-
-
-CONTAINER_WORD_CATEGORIES = ("bowl", "box", "cup", "mug")
-"""Categories the corpus puts things "in" (a cup or a mug holds what is dropped in it, as a bowl does)."""
-STACKED_ON_CATEGORIES = ("block", "cube")
-"""Categories the corpus also puts things "on" (stacking: "put it on the red block"), though they hold nothing."""

@@ -61,8 +61,6 @@ class ReferringWriter(_SelectionWriter, _LocationWriter):
         if not allow_pronoun:
             p[6] = 0
         strategy = self.choose(strategies, p / p.sum())
-        if self.supplement and allow_relation and not landmark_mode:
-            strategy = "relation"  # "the block near me" (locating._choose_relation)
         category = s.categories[target]
         colour = s.colors[target]
         if strategy == "that":

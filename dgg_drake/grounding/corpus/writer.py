@@ -8,8 +8,6 @@ motion_forms.py, the noun phrases in referring.py.
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
 from dgg_drake.grounding import lexicon
@@ -38,19 +36,12 @@ from dgg_drake.grounding.groundings import (
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.world import World
 
-SUPPLEMENT_FORMS = {"move_relative": 0.4, "place": 0.35, "drop": 0.12, "pick": 0.13}
-"""Forms of the supplement samples (CorpusGenerator's second stream, their share SUPPLEMENT_SHARE)
-and their probabilities: moves towards / away from a landmark, places between two objects, in cups
-and on blocks (motion_forms._supplement_destination), "drop it", and picks of "the one near me"
-(locating._choose_relation)."""
-
 
 class CommandWriter(_MotionForms, ReferringWriter):
     """Writes one command for one scene; returns None when the scene does not suit the form drawn."""
 
-    def __init__(self, rng, world: World, held_out: bool, supplement: bool = False):
+    def __init__(self, rng, world: World, held_out: bool):
         self.rng = rng
-        self.supplement = supplement
         self.world = world
         self.held_out = held_out
         self.use_held_out_words = held_out and rng.random() < 0.5
@@ -99,8 +90,6 @@ class CommandWriter(_MotionForms, ReferringWriter):
             "conversation",
         ]
         p = np.array([0.22, 0.08, 0.2, 0.08, 0.07, 0.03, 0.03, 0.04, 0.04, 0.02, 0.14, 0.06, 0.05])
-        if self.supplement:
-            forms, p = list(SUPPLEMENT_FORMS), np.array(list(SUPPLEMENT_FORMS.values()))
         form = self.choose(forms, p / p.sum())
         movable = [n for n, m in zip(self.scene.names, self.scene.movable) if m]
         if not movable:
@@ -187,19 +176,6 @@ class CommandWriter(_MotionForms, ReferringWriter):
         H = latent.sample_relative(truth, self.rng)
         return ClauseTruth(command, negated, obj, reference, relation, latent_key=key, H_relative=tuple(H), **kw)
 
-    def _relabelled(self, truth: ClauseTruth, command: str, **changes) -> ClauseTruth:
-        """`truth` with another command (and fields), its H drawn for the new label from a generator
-        seeded by the one drawn for the old: the writer's own draws stay those of the label the
-        clause was written with, so relabelling one form leaves every later sample as it was."""
-        from dgg_drake.grounding import latent  # noqa: PLC0415 -- latent imports corpus types lazily
-
-        fields = {**dataclasses.asdict(truth), "command": command, **changes, "latent_key": "", "H_relative": ()}
-        new = ClauseTruth(**fields)
-        rng = np.random.default_rng(np.frombuffer(np.asarray(truth.H_relative, dtype=float).tobytes(), dtype=np.uint32))
-        return dataclasses.replace(
-            new, latent_key=latent.latent_key(new), H_relative=tuple(latent.sample_relative(new, rng))
-        )
-
     def _object_target(self, allow_held=True) -> int | None:
         s = self.scene
         options = [i for i in range(s.count) if s.movable[i] and (allow_held or i != s.held)]
@@ -247,18 +223,12 @@ class CommandWriter(_MotionForms, ReferringWriter):
         if kind == "there":
             if s.held < 0 or s.there_index() < 0:
                 return None
-            verb = self.choose(["put", "drop", "set", "place"])
-            # "drop it (down) there": let go where the hand is (as _form_drop writes "drop it").
-            command = "release" if verb == "drop" else "place"
-            self.r.add(verb, "VB", "VP", Command(command))
+            self.r.add(self.choose(["put", "drop", "set", "place"]), "VB", "VP", Command("place"))
             self._np_word("it", "PRP", ObjectGrounding(s.names[s.held]))
             if self.rng.random() < 0.3:
-                self.r.add("down", "RP", "VP", Command(command))
+                self.r.add("down", "RP", "VP", Command("place"))
             self._np_word("there", "LOC", Location("there"))
-            truth = self._truth("place", False, s.names[s.held], s.names[s.there_index()], "there")
-            if command == "release":
-                return [self._relabelled(truth, "release", reference=None, relation=None)]
-            return [truth]
+            return [self._truth("place", False, s.names[s.held], s.names[s.there_index()], "there")]
         if self.previous_object is not None:
             return None
         pairs = [
@@ -330,19 +300,6 @@ class CommandWriter(_MotionForms, ReferringWriter):
             Orientation(orientation),
         )
         return [self._truth("keep", False, s.names[object_index], orientation=orientation)]
-
-    def _form_drop(self):
-        """ "drop it", "drop it there", "drop": let go where the hand is (a place says where:
-        "drop it in the bowl")."""
-        s = self.scene
-        if s.held < 0:
-            return None
-        self.r.add("drop", "VB", "VP", Command("release"))
-        if self.rng.random() < 0.8:
-            self._np_word("it", "PRP", ObjectGrounding(s.names[s.held]))
-        if self.rng.random() < 0.4:
-            self._np_word(self.choose(["there", "here", "there"]), "LOC", Location("there"))
-        return [self._truth("release", False, s.names[s.held])]
 
     def _form_release(self):
         s = self.scene
