@@ -183,7 +183,7 @@ def _move(state: TaskState, ins: Instruction, world: World) -> TaskState:
         goal = along_line(world.robot.gripper_position, world.object(ins.reference), ins.relation, distance)
         return _move_to(state, goal, world, f"moving {ins.relation} {ins.reference}")
     if ins.direction is None:
-        raise MappingError("a move needs a direction (left, right, up, down, forward, back) or a reference")
+        raise MappingError("a move needs a direction (left, right, up, down, forward, back)")
     direction = direction_vector(ins.direction, ins.perspective, world)
     if ins.negated:  # "don't move left": go the other way a little
         direction = -direction
