@@ -69,7 +69,8 @@ class ParseResult:
         unparsed: Indices of tokens that no phrase took (ignored words).
         too_long: True if the text had more than MAX_TOKENS tokens and was not analysed.
         alternatives: Other S trees that differ from `root` in the attachment of one clause's
-            prepositional phrase (only for verbs whose sense is unknown).
+            prepositional phrase (for a verb whose sense is unknown, and for a place phrase that
+            may describe the landmark of the one before it: clause_parser.landmark_attachment).
     """
 
     tokens: tuple[str, ...]
