@@ -220,6 +220,8 @@ def _direction_vector(direction, perspective, scene: Scene, reference):
         d[2] = 0.0
         d /= np.linalg.norm(d) + 1e-9
         return d if direction == "toward_speaker" else -d
+    if direction in ("toward_robot", "away_from_robot"):  # "towards yourself": the robot's back
+        direction, perspective = ("back" if direction == "toward_robot" else "forward"), "robot"
     _, R = scene.frame_of(perspective)
     local = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}.get(direction)
     if local is None:
