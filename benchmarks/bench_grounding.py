@@ -132,9 +132,10 @@ def main():
         nargs="+",
         default=["dev", "test"],
         choices=["dev", "dev2", "dev3", "test", "calibration"],
-        help="which sets to score: the dev half, a second and a third fresh dev set (dev2.yaml, dev3.yaml, written later and apart), the "
+        help="which sets to score: the dev half, a second and a third fresh dev set (dev2.yaml, dev3.yaml, "
+        "written later and apart), the "
         "test half, and/or the calibration set (calibration.yaml, written apart from all); the calibration is "
-        "fitted on calibration and dev2, so their ECE here is not a held-out one",
+        "fitted on calibration, dev2 and dev3, so their ECE here is not a held-out one",
     )
     parser.add_argument("--model", help="model directory for --human (default: the shipped one)")
     parser.add_argument("--failures", action="store_true", help="with --human: list the failures of dev, dev2 and dev3")

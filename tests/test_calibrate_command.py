@@ -1,5 +1,6 @@
 """`dgg-drake calibrate`: the shipped calibration is the fit of the shipped model on the calibration set and
-the second dev set (benchmarks/language_eval/calibration.yaml and dev2.yaml, written apart from both halves),
+the second and third dev sets (benchmarks/language_eval/calibration.yaml, dev2.yaml and dev3.yaml, written
+apart from both halves),
 and the test half is never fitted on, alone or among other files."""
 
 import json
@@ -15,11 +16,11 @@ from dgg_drake.paths import DEFAULT_GROUNDING_MODEL_DIR as DEFAULT_MODEL_DIR
 EVAL_DIR = Path(__file__).resolve().parents[1] / "benchmarks" / "language_eval"
 
 
-FITTED_ON = ("calibration.yaml", "dev2.yaml")
-FITTED_ITEMS = 268 + 331
+FITTED_ON = ("calibration.yaml", "dev2.yaml", "dev3.yaml")
+FITTED_ITEMS = 268 + 331 + 381
 
 
-def test_the_shipped_calibration_is_the_shipped_model_fitted_on_the_calibration_and_dev2_sets(tmp_path, capsys):
+def test_the_shipped_calibration_is_the_shipped_model_fitted_on_the_calibration_and_dev_sets(tmp_path, capsys):
     model = tmp_path / "model"
     shutil.copytree(DEFAULT_MODEL_DIR, model)
     (model / "calibration.json").unlink()
@@ -34,7 +35,8 @@ def test_the_shipped_calibration_is_the_shipped_model_fitted_on_the_calibration_
     out = capsys.readouterr().out
     assert f"cross-validated on {FITTED_ITEMS} items" in out
     # Each file's share of the out-of-fold probabilities is scored on its own too.
-    assert "calibration.yaml: 268 items, out-of-fold ECE" in out and "dev2.yaml: 331 items, out-of-fold ECE" in out
+    for share in ("calibration.yaml: 268 items", "dev2.yaml: 331 items", "dev3.yaml: 381 items"):
+        assert f"{share}, out-of-fold ECE" in out, share
 
 
 @pytest.mark.parametrize("names", [["test.yaml"], ["calibration.yaml", "test.yaml"]])

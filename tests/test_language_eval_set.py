@@ -43,7 +43,8 @@ def test_the_halves_are_what_the_seeded_split_gives():
 
 @pytest.mark.parametrize("name", ["calibration", "dev2", "dev3"])
 def test_the_calibration_set_is_well_formed_and_apart_from_the_halves(name):
-    """calibration.yaml (it only fits the confidence), dev2.yaml and dev3.yaml pass the halves' item and scene checks."""
+    """calibration.yaml (it only fits the confidence), dev2.yaml and dev3.yaml pass the halves' item and
+    scene checks."""
     from dgg_drake.scenario import LoadScenario
 
     items = yaml.safe_load((EVAL_DIR / f"{name}.yaml").read_text(encoding="utf-8"))["items"]

@@ -216,14 +216,14 @@ def _run_train(args) -> int:
 
 EPILOG_CALIBRATE = """example:
   dgg-drake calibrate --items benchmarks/language_eval/calibration.yaml benchmarks/language_eval/dev2.yaml \\
-      --model dgg_drake/grounding/default_model
+      benchmarks/language_eval/dev3.yaml --model dgg_drake/grounding/default_model
 
 Grounds every item of the evaluation files (benchmarks/language_eval/README.md gives the format)
 and fits the map from each result's evidence to the probability that its reading is right; writes
 it as calibration.json into the model directory (replacing the one there). Fit it on commands the
 grounding is not tuned on: the shipped model is fitted on calibration.yaml (written for that
-alone) and dev2.yaml (written apart, as hard as the test half: fixes have looked at its failures,
-but it scores far below the dev half); a fit on the tuned dev half is overconfident on new
+alone), dev2.yaml and dev3.yaml (written apart, as hard as the test half: fixes have looked at
+their failures, but they score far below the dev half); a fit on the tuned dev half is overconfident on new
 commands. The test half is refused.
 """
 

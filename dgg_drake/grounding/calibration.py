@@ -7,7 +7,8 @@ share of known words, how close the runner-up object is, the spelling correction
 object phrase fits other objects alike) to the probability that the reading is right, with a
 logistic regression fitted on hand-written commands the generator did not write
 (`calibration_data`, run by `dgg-drake calibrate`, which also prints the `cross_validate`
-estimate; the shipped one is fitted on benchmarks/language_eval/calibration.yaml and dev2.yaml).
+estimate; the shipped one is fitted on benchmarks/language_eval/calibration.yaml, dev2.yaml and
+dev3.yaml).
 It is saved beside the model as calibration.json (numbers only).
 
     calibrator = ConfidenceCalibrator().fit(X, y)      # X: (n, len(EVIDENCE)), y: 0/1

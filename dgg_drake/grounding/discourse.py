@@ -337,16 +337,12 @@ _CATEGORY_WORDS = vocabulary.category_words()
 _COLOUR_WORDS = vocabulary.colour_words()
 
 
-def _negation_length(tokens: Sequence[str]) -> int:
+def negation_length(tokens: Sequence[str]) -> int:
+    """Tokens of a "do n't", "do not" or "never" that starts `tokens` (a clause of what not to do), or 0."""
     for phrase in NEGATIONS[:3]:
         if tuple(tokens[: len(phrase)]) == phrase:
             return len(phrase)
     return 0
-
-
-def starts_negated(tokens: Sequence[str]) -> bool:
-    """Whether a sentence starts with "do n't", "do not", "never" (a clause of what not to do)."""
-    return bool(_negation_length(tokens))
 
 
 def negated_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
@@ -387,7 +383,7 @@ def negation_last(tokens: list[str], tags: Sequence[str]) -> list[str]:
         if parts[0][1] == "the" and second[:2] == ["the", "other"] and len(second) > 3:
             second = ["the", *second[2:]]
         return [*second, ",", *parts[0]]
-    if not _negation_length(parts[0]) or not second or tags[start] not in VERB_TAGS or _negation_length(second):
+    if not negation_length(parts[0]) or not second or tags[start] not in VERB_TAGS or negation_length(second):
         return tokens
     return [*second, ",", "but", *parts[0]]
 

@@ -506,9 +506,7 @@ def build_node_features(
             candidates = [g for g in candidates if not isinstance(g, Region)]
         # A negated colour ("the block that isn't red") does not narrow the comparison to one colour.
         # "the smaller of the two white blocks" compares white blocks: a partitive's description is k's.
-        described = [c.node for c in children] + [
-            d for c in children if c.node.is_partitive() for d in c.node.grandchildren()
-        ]
+        described = [c.node for c in children] + [d for c in children for d in c.node.partitive_description()]
         has_colour = any(d.kind == "ADJ" and not is_negated_attribute(d) for d in described)
         nouns = [d for d in described if d.kind == "NOUN"]
         has_category = any(not all(w in lexicon.GENERIC_NOUNS for w in n.words) for n in nouns)

@@ -242,7 +242,7 @@ class FrontEnd:
             commands.append(context.pop())
         if len(commands) > 1:
             commands = discourse.merge_topic_sentences(commands, self._tag)
-        if len(commands) == 2 and discourse.starts_negated(commands[0]) and not discourse.starts_negated(commands[1]):
+        if len(commands) == 2 and discourse.negation_length(commands[0]) and not discourse.negation_length(commands[1]):
             commands = [[*commands[0], ",", *commands[1]]]  # "Don't ... . Put it ... instead." is one command
         commands = [
             self._with_article(self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting))

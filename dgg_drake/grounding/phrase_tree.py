@@ -57,6 +57,10 @@ class PhraseNode:
             and any(n.tags[-1:] == plural or n.words == ("ones",) for n in nouns)
         )
 
+    def partitive_description(self) -> tuple[PhraseNode, ...]:
+        """The phrases describing what a partitive PP ("of the two white blocks") is of, or ()."""
+        return self.grandchildren() if self.is_partitive() else ()
+
     def grandchildren(self) -> tuple[PhraseNode, ...]:
         """The children of this node's children, in word order."""
         return tuple(g for c in self.children for g in c.children)
