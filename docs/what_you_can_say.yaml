@@ -76,3 +76,13 @@ items:
   - {id: intensifier, tags: [placement], scene: ../scenarios/put_cube_10_inches_right_of_green.yaml, holding: cube,
      text: "put it right next to the green block",
      expect: {command: place, object: cube, reference: green_block, relation: next_to}}
+  - {id: question_of_possibility, tags: [question_as_request], scene: ../scenarios/pick_leftmost_green.yaml,
+     text: "is there any way you could hand me the red block?", expect: {command: pick_up, object: red_1}}
+  - {id: remark_contents, tags: [orientation, remark], scene: ../scenarios/put_cup_upright.yaml,
+     holding: cup, text: "keep it upright, it has coffee in it", expect: {command: keep, object: cup, orientation: upright}}
+  - {id: wait_correction, tags: [correction, negation], scene: ../scenarios/put_cup_upright.yaml,
+     holding: cup, text: "wait, don't put it on the table, put it on the plate",
+     expect: {command: place, object: cup, reference: plate, relation: "on", negated: true, avoid: [table]}}
+  - {id: instead_sentence, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml,
+     holding: cube, text: "Don't put it on the laptop. Put it on the table instead.",
+     expect: {command: place, object: cube, reference: table, relation: "on", negated: true, avoid: [laptop]}}
