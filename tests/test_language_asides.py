@@ -19,17 +19,22 @@ def grounder():
     return Grounder.load()
 
 
+SCENE = [
+    ("mug", "mug", "white", (0.7, 0.2)),
+    ("bowl", "bowl", "blue", (0.8, -0.2)),
+    ("plate", "plate", "white", (0.9, 0.25)),
+    ("green_block", "block", "green", (0.65, -0.05)),
+]
+
+
 @pytest.fixture(scope="module")
 def kitchen_table(make_world):
-    return make_world(
-        [
-            ("mug", "mug", "white", (0.7, 0.2)),
-            ("bowl", "bowl", "blue", (0.8, -0.2)),
-            ("plate", "plate", "white", (0.9, 0.25)),
-            ("green_block", "block", "green", (0.65, -0.05)),
-        ],
-        holding=None,
-    )
+    return make_world(SCENE)
+
+
+@pytest.fixture(scope="module")
+def holding_the_block(make_world):
+    return make_world(SCENE, holding="green_block")
 
 
 @pytest.mark.parametrize(
@@ -40,15 +45,8 @@ def test_a_request_asked_as_a_question_of_possibility(grounder, kitchen_table, t
     assert result.understood and result.command == "pick_up" and result.object == "bowl", (result.reason, result.parse)
 
 
-def test_wait_before_a_correction_is_not_a_stop(grounder, make_world):
-    world = make_world(
-        [
-            ("bowl", "bowl", "blue", (0.8, -0.2)),
-            ("plate", "plate", "white", (0.9, 0.25)),
-            ("green_block", "block", "green", (0.65, -0.05)),
-        ],
-        holding="green_block",
-    )
+def test_wait_before_a_correction_is_not_a_stop(grounder, holding_the_block):
+    world = holding_the_block
     result = grounder.ground("Wait, don't put it in the bowl, put it on the plate.", world, holding="green_block")
     assert result.understood and result.command == "place", (result.reason, result.parse)
     assert (result.reference, result.relation) == ("plate", "on") and "bowl" in result.avoid, result.parse
@@ -56,8 +54,7 @@ def test_wait_before_a_correction_is_not_a_stop(grounder, make_world):
 
 
 def test_what_the_held_object_has_in_it_is_a_remark(grounder, make_world):
-    world = make_world([("mug", "mug", "white", (0.7, 0.2)), ("plate", "plate", "white", (0.9, 0.25))], holding="mug")
-    result = grounder.ground("Keep it upright, it has coffee in it.", world, holding="mug")
+    result = grounder.ground("Keep it upright, it has coffee in it.", make_world(SCENE, holding="mug"), holding="mug")
     assert result.understood and result.command == "keep" and result.orientation == "upright", (
         result.reason,
         result.parse,
@@ -71,15 +68,8 @@ def test_what_the_held_object_has_in_it_is_a_remark(grounder, make_world):
         "Don't put it on the plate. Put it next to the bowl instead.",
     ],
 )
-def test_a_dont_sentence_before_what_to_do_instead(grounder, make_world, text):
-    world = make_world(
-        [
-            ("bowl", "bowl", "blue", (0.8, -0.2)),
-            ("plate", "plate", "white", (0.9, 0.25)),
-            ("green_block", "block", "green", (0.65, -0.05)),
-        ],
-        holding="green_block",
-    )
+def test_a_dont_sentence_before_what_to_do_instead(grounder, holding_the_block, text):
+    world = holding_the_block
     result = grounder.ground(text, world, holding="green_block")
     assert result.understood and result.command == "place", (result.reason, result.parse)
     assert (result.reference, result.relation) == ("bowl", "next_to") and "plate" in result.avoid, result.parse
