@@ -212,5 +212,8 @@ def test_a_relation_to_a_row_is_no_membership_of_it(grounder, make_world, text):
     tree = grounder.parse(text).root.bracketed()
     assert "(PP in front of (NP the (SEL far) (NOUN row)))" in tree, tree
     result = grounder.ground(text, world)
-    assert result.understood and not result.ambiguous, (result.reason, result.parse, result.alternatives)
-    assert result.object == "yellow_1"
+    # The reading is the test's property; whether it is acted on is the calibration's call: "in
+    # front of the far row" fits its grounding at p = 0.0006, and the calibration refitted on
+    # dev3 too puts "leftmost ..." at 0.54, below the acting threshold (0.62 before the refit).
+    assert not result.ambiguous, (result.reason, result.parse, result.alternatives)
+    assert result.object == "yellow_1", (result.parse, result.alternatives)
