@@ -50,7 +50,10 @@ def test_every_direction_is_the_unit_vector_it_names_from_either_perspective(mak
 
 def test_an_unknown_direction_is_refused_with_the_accepted_ones(make_world):
     world = _turned_world(make_world)
-    accepted = "left, right, forward, back, backward, up, down, toward_speaker, away_from_speaker"
+    accepted = (
+        "left, right, forward, back, backward, up, down, toward_speaker, away_from_speaker, "
+        "toward_robot, away_from_robot"
+    )
     with pytest.raises(MappingError) as error:
         direction_vector("sideways", "robot", world)
     assert str(error.value) == f"unknown direction 'sideways'; expected one of: {accepted}"
