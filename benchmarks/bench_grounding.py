@@ -80,7 +80,7 @@ def human(model_dir: str | None, halves: list[str], show_failures: bool) -> None
         )
         for title, key in (("voice", lambda item: [item.voice]), ("tag", lambda item: item.tags)):
             print(f"  by {title}:", ", ".join(f"{name} {acc:.2f} ({n})" for name, (n, acc) in scores.by(key).items()))
-        if show_failures and half in ("dev", "dev2", "dev3"):
+        if show_failures and half in ("dev", "dev2", "dev3", "dev4"):
             for item_score in scores.items:
                 if not item_score.fully_right:
                     r = item_score.result
@@ -131,14 +131,17 @@ def main():
         "--halves",
         nargs="+",
         default=["dev", "test"],
-        choices=["dev", "dev2", "dev3", "test", "calibration"],
-        help="which sets to score: the dev half, a second and a third fresh dev set (dev2.yaml, dev3.yaml, "
+        choices=["dev", "dev2", "dev3", "dev4", "test", "calibration"],
+        help="which sets to score: the dev half, a second, a third and a fourth fresh dev set (dev2.yaml, "
+        "dev3.yaml, dev4.yaml, "
         "written later and apart), the "
         "test half, and/or the calibration set (calibration.yaml, written apart from all); the calibration is "
         "fitted on calibration, dev2 and dev3, so their ECE here is not a held-out one",
     )
     parser.add_argument("--model", help="model directory for --human (default: the shipped one)")
-    parser.add_argument("--failures", action="store_true", help="with --human: list the failures of dev, dev2 and dev3")
+    parser.add_argument(
+        "--failures", action="store_true", help="with --human: list the failures of dev, dev2, dev3 and dev4"
+    )
     parser.add_argument("--front-end", action="store_true", help="only time the shipped model's front end")
     args = parser.parse_args()
     warnings.filterwarnings("ignore", category=UserWarning)
