@@ -29,7 +29,8 @@ import numpy as np
 from dgg_drake.grounding.commands import TEST_SEED_OFFSET
 from dgg_drake.grounding.corpus import CorpusGenerator
 from dgg_drake.grounding.dgg import Grounder
-from dgg_drake.grounding.language_eval import load_items, score_items
+from dgg_drake.grounding.language_eval import ground_item, load_items, scene_world, score_items
+from dgg_drake.grounding.scene import clear_shared_geometry
 from dgg_drake.grounding.training import evaluate, train_grounder
 
 TIMING_COMMANDS = [
@@ -80,6 +81,13 @@ def human(model_dir: str | None, halves: list[str], show_failures: bool) -> None
         )
         for title, key in (("voice", lambda item: [item.voice]), ("tag", lambda item: item.tags)):
             print(f"  by {title}:", ", ".join(f"{name} {acc:.2f} ({n})" for name, (n, acc) in scores.by(key).items()))
+        if half == halves[0]:
+            cold = cold_latency(grounder, load_items(EVAL_DIR / f"{half}.yaml"))
+            print(
+                f"  dgg_ms of the first command about a scene (its geometry not yet kept): median "
+                f"{np.median(cold):.2f}, p99 {np.percentile(cold, 99):.2f}; median of the above / this "
+                f"{s['median_ms'] / np.median(cold):.2f}"
+            )
         if show_failures and half in ("dev", "dev2", "dev3", "dev4"):
             for item_score in scores.items:
                 if not item_score.fully_right:
@@ -90,6 +98,19 @@ def human(model_dir: str | None, halves: list[str], show_failures: bool) -> None
                         f"p={r.probability:.2f} {r.reason!r}; wrong: {', '.join(item_score.mismatches)}; "
                         f"expected {item_score.item.expect}"
                     )
+
+
+def cold_latency(grounder: Grounder, items) -> list[float]:
+    """dgg_ms of each item's last line with every scene's geometry forgotten before its conversation
+    starts, as for the first command about a scene (score_items keeps it between the commands about
+    one; an item's earlier lines still leave it for its last)."""
+    worlds: dict = {}
+    times = []
+    for item in items:
+        world = scene_world(item.scene, worlds)
+        clear_shared_geometry()
+        times.append(ground_item(grounder, item, world).dgg_ms)
+    return times
 
 
 FRONT_END_COMMANDS = [

@@ -8,6 +8,8 @@ candidates of the other kinds (verb, negation, adjective, noun, modifier, free s
 
 from __future__ import annotations
 
+import functools
+
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.groundings import (
     LEVEL_KINDS,
@@ -147,9 +149,17 @@ def pp_candidates(
 
     negations: (False,) or (False, True) when the phrase has a negation word ("that isn't near").
     """
+    indices = tuple(range(len(landmarks)) if allowed is None else (int(i) for i in allowed))
+    values, bound = _pp_candidates(tuple(landmarks[i] for i in indices), tuple(relations), tuple(negations))
+    return list(values), [indices[b] for b in bound]
+
+
+@functools.lru_cache(maxsize=4096)
+def _pp_candidates(landmarks: tuple, relations: tuple, negations: tuple) -> tuple[tuple, tuple]:
+    """pp_candidates over the given landmarks, each bound to its position in `landmarks` (cached:
+    the same landmarks and relations come back in every command about a scene)."""
     values, bound = [], []
-    for index in range(len(landmarks)) if allowed is None else allowed:
-        g = landmarks[index]
+    for index, g in enumerate(landmarks):
         if isinstance(g, Location):
             continue  # "on there" -- no relation to a location
         for r in relations:
@@ -162,8 +172,8 @@ def pp_candidates(
             else:
                 options = [Location(r, g, negated=negated) for negated in negations]
             values += options
-            bound += [int(index)] * len(options)
-    return values, bound
+            bound += [index] * len(options)
+    return tuple(values), tuple(bound)
 
 
 def dist_candidates(value: float | None) -> list[Grounding]:

@@ -333,13 +333,14 @@ class FeatureContext:
         self.scene = scene
         self.seeds = seeds
         self.space = space
-        self._np_cache = None
         self._np_token_cache = None
 
     def np_candidate_list(self):
-        if self._np_cache is None:
-            self._np_cache = np_candidates(self.scene)
-        return self._np_cache
+        """What a noun phrase can mean in the scene (the scene's geometry cache keeps it)."""
+        cache = self.scene._cache
+        if "np_candidates" not in cache:
+            cache["np_candidates"] = tuple(np_candidates(self.scene))
+        return cache["np_candidates"]
 
     def np_token_ids(self, candidates) -> list:
         """Known token ids of noun-phrase candidates (scene-dependent: held, previous, approached),

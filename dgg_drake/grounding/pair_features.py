@@ -70,6 +70,16 @@ def pair_features(parent: NodeFeatures, child: NodeFeatures, ctx: FeatureContext
         return out
     if kind == "VP":
         return _vp_pairs(parent, child, scene, size)
+    if kind == "NP" and child_kind in ("ADJ", "NOUN", "SEL"):
+        # These depend on the scene, the two candidate lists and (a selector) the sets the phrase
+        # compares among, not on the gripper or the conversation: kept with the scene's geometry.
+        key = ("np_pairs", child_kind, tuple(child.candidates), tuple(parent.candidates), size)
+        if child_kind == "SEL":
+            level = parent.level_comparison
+            key += (parent.comparison.tobytes(), None if level is None else level.tobytes(), parent.in_row)
+        if key not in scene._cache:
+            scene._cache[key] = _np_pairs(parent, child, ctx, size)
+        return scene._cache[key]
     if kind == "NP":
         return _np_pairs(parent, child, ctx, size)
     raise AssertionError(f"no pair features for {kind} -> {child_kind}")

@@ -3,10 +3,16 @@
 `Scene.from_world(world)` gives positions, sizes and horizontal rotations of every object (W frame,
 m), colours, categories, which objects are movable, the held and previous objects, the robot base
 and speaker frames and the gripper, with geometry cached on first use (treat it as read-only).
+
+The geometry cache (rows, clusters, stacks, relation scores, candidate lists, ...) depends only on
+the objects, the two frames and which object is held, so the Scenes of successive commands in an
+unchanged scene share it (`SHARED_SCENES` of them are kept; `clear_shared_geometry()` empties it).
+What depends on the gripper or the conversation ("that one", "the other one") is kept per Scene.
 """
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,6 +27,67 @@ def _rotation_yaw(R: np.ndarray) -> np.ndarray:
     norm = np.linalg.norm(x)
     x = x / norm if norm > 1e-9 else np.array([1.0, 0.0])
     return np.array([[x[0], -x[1]], [x[1], x[0]]])
+
+
+SHARED_SCENES = 32
+"""How many scenes' geometry caches are kept between commands."""
+
+
+class _ReadOnlyCache(dict):
+    """A geometry cache whose arrays cannot be changed in place: Scenes of the same geometry share it."""
+
+    def __setitem__(self, key, value):
+        _freeze(value)
+        super().__setitem__(key, value)
+
+
+def _freeze(value) -> None:
+    if isinstance(value, np.ndarray):
+        value.setflags(write=False)
+    elif isinstance(value, (tuple, list)):
+        for item in value:
+            _freeze(item)
+
+
+_shared_caches: OrderedDict[tuple, _ReadOnlyCache] = OrderedDict()
+
+
+def _shared_cache(key: tuple) -> _ReadOnlyCache:
+    """The geometry cache of the scene with this key, made if new (the least recently used of
+    more than SHARED_SCENES is dropped)."""
+    cache = _shared_caches.get(key)
+    if cache is None:
+        cache = _shared_caches[key] = _ReadOnlyCache()
+        while len(_shared_caches) > SHARED_SCENES:
+            _shared_caches.popitem(last=False)
+    else:
+        _shared_caches.move_to_end(key)
+    return cache
+
+
+_last_objects: list = [None, None]
+
+
+def _object_arrays(objects: tuple) -> tuple:
+    """(names, positions, sizes, yaw rotations, colours, categories, movable) of a World's objects;
+    the last World's are kept, for the clauses of one command and the commands of a still scene."""
+    if _last_objects[0] is not objects:
+        names = tuple(o.name for o in objects)
+        positions = np.array([o.position for o in objects], dtype=float).reshape(-1, 3)
+        sizes = np.array([np.asarray(o.size, dtype=float) for o in objects]).reshape(-1, 3)
+        yaws = np.array([_rotation_yaw(o.X_WO.rotation().matrix()) for o in objects]).reshape(-1, 2, 2)
+        colors = tuple(("gray" if o.color == "grey" else o.color) for o in objects)
+        categories = tuple(o.category for o in objects)
+        movable = np.array([c not in lexicon.FIXED_CATEGORIES for c in categories], dtype=bool)
+        for array in (positions, sizes, yaws, movable):
+            array.setflags(write=False)
+        _last_objects[:] = [objects, (names, positions, sizes, yaws, colors, categories, movable)]
+    return _last_objects[1]
+
+
+def clear_shared_geometry() -> None:
+    """Forget every scene's geometry (the next command in any scene computes it anew)."""
+    _shared_caches.clear()
 
 
 @dataclass
@@ -60,7 +127,8 @@ class Scene:
     p_WG: np.ndarray
     v_WG: np.ndarray
     reaching_for: int = -1
-    _cache: dict = field(default_factory=dict, repr=False)
+    _cache: dict = field(default_factory=_ReadOnlyCache, repr=False)
+    _state: dict = field(default_factory=dict, repr=False)
 
     @staticmethod
     def from_world(
@@ -70,17 +138,16 @@ class Scene:
         holding: str | None = None,
     ) -> Scene:
         """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause)."""
-        objects = world.objects
-        names = tuple(o.name for o in objects)
+        names, positions, sizes, yaws, colors, categories, movable = _object_arrays(world.objects)
         index = {n: i for i, n in enumerate(names)}
-        positions = np.array([o.position for o in objects], dtype=float).reshape(-1, 3)
-        sizes = np.array([np.asarray(o.size, dtype=float) for o in objects]).reshape(-1, 3)
-        yaws = np.array([_rotation_yaw(o.X_WO.rotation().matrix()) for o in objects]).reshape(-1, 2, 2)
-        colors = tuple(("gray" if o.color == "grey" else o.color) for o in objects)
-        categories = tuple(o.category for o in objects)
-        movable = np.array([c not in lexicon.FIXED_CATEGORIES for c in categories], dtype=bool)
         held_name = holding if holding is not None else world.robot.holding
+        held = index.get(held_name, -1) if held_name else -1
         X_WB, X_WS = world.robot.X_WB, world.X_WS
+        p_WB, R_WB2 = np.asarray(X_WB.translation(), dtype=float), _rotation_yaw(X_WB.rotation().matrix())
+        p_WS, R_WS2 = np.asarray(X_WS.translation(), dtype=float), _rotation_yaw(X_WS.rotation().matrix())
+        geometry = (names, colors, categories, held) + tuple(
+            a.tobytes() for a in (positions, sizes, yaws, p_WB, R_WB2, p_WS, R_WS2)
+        )
         return Scene(
             names=names,
             positions=positions,
@@ -89,16 +156,17 @@ class Scene:
             colors=colors,
             categories=categories,
             movable=movable,
-            held=index.get(held_name, -1) if held_name else -1,
+            held=held,
             previous=index.get(previous_object, -1) if previous_object else -1,
             previous_reference=index.get(previous_reference, -1) if previous_reference else -1,
-            p_WB=np.asarray(X_WB.translation(), dtype=float),
-            R_WB2=_rotation_yaw(X_WB.rotation().matrix()),
-            p_WS=np.asarray(X_WS.translation(), dtype=float),
-            R_WS2=_rotation_yaw(X_WS.rotation().matrix()),
+            p_WB=p_WB,
+            R_WB2=R_WB2,
+            p_WS=p_WS,
+            R_WS2=R_WS2,
             p_WG=np.asarray(world.robot.X_WG.translation(), dtype=float),
             v_WG=np.asarray(world.robot.V_WG, dtype=float)[3:6],
             reaching_for=index.get(world.robot.reaching_for, -1) if world.robot.reaching_for else -1,
+            _cache=_shared_cache(geometry),
         )
 
     @property
@@ -173,7 +241,7 @@ class Scene:
         approached fully (1), whichever way the hand moves on its path there (an unfolding arm
         heads up and sideways first). Used for "that one".
         """
-        if "approach" not in self._cache:
+        if "approach" not in self._state:
             d = self.positions - self.p_WG
             dist = np.linalg.norm(d, axis=1) + 1e-9
             speed = np.linalg.norm(self.v_WG)
@@ -188,13 +256,13 @@ class Scene:
                 score[self.reaching_for] = 1.0
             if self.held >= 0:
                 score[self.held] = 0.0
-            self._cache["approach"] = score
-        return self._cache["approach"]
+            self._state["approach"] = score
+        return self._state["approach"]
 
     def other_of_previous(self) -> int:
         """The object "the other one" means after a command about `previous`: of the movable
         objects with the previous object's colour and category, the one nearest it; -1 if none."""
-        if "other" not in self._cache:
+        if "other" not in self._state:
             k = self.previous
             best = -1
             if k >= 0:
@@ -210,8 +278,8 @@ class Scene:
                 if same:
                     d = self.distances_to(self.positions[k])[same]
                     best = same[int(np.argmin(d))]
-            self._cache["other"] = best
-        return self._cache["other"]
+            self._state["other"] = best
+        return self._state["other"]
 
     def agent_position(self, role: str) -> np.ndarray:
         return self.p_WS if role == "speaker" else self.p_WB
