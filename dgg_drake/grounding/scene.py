@@ -65,13 +65,15 @@ def _shared_cache(key: tuple) -> _ReadOnlyCache:
     return cache
 
 
-_last_objects: list = [None, None]
+_last_objects: tuple = (None, None)
 
 
 def _object_arrays(objects: tuple) -> tuple:
     """(names, positions, sizes, yaw rotations, colours, categories, movable) of a World's objects;
     the last World's are kept, for the clauses of one command and the commands of a still scene."""
-    if _last_objects[0] is not objects:
+    global _last_objects
+    kept, arrays = _last_objects
+    if kept is not objects:
         names = tuple(o.name for o in objects)
         positions = np.array([o.position for o in objects], dtype=float).reshape(-1, 3)
         sizes = np.array([np.asarray(o.size, dtype=float) for o in objects]).reshape(-1, 3)
@@ -81,8 +83,9 @@ def _object_arrays(objects: tuple) -> tuple:
         movable = np.array([c not in lexicon.FIXED_CATEGORIES for c in categories], dtype=bool)
         for array in (positions, sizes, yaws, movable):
             array.setflags(write=False)
-        _last_objects[:] = [objects, (names, positions, sizes, yaws, colors, categories, movable)]
-    return _last_objects[1]
+        arrays = (names, positions, sizes, yaws, colors, categories, movable)
+        _last_objects = (objects, arrays)
+    return arrays
 
 
 def clear_shared_geometry() -> None:
