@@ -23,7 +23,8 @@ def conjunction_features(
     order = {name: i for i, name in enumerate((*scene.names, *AGENT_ROLES))}
     for a in beams[0]:
         for b in beams[1]:
-            pair = (_member_name(children[0].candidates[a]), _member_name(children[1].candidates[b]))
+            first_g, second_g = children[0].candidates[a], children[1].candidates[b]
+            pair = (_member_name(first_g, second_g, scene), _member_name(second_g, first_g, scene))
             if None in pair or pair[0] == pair[1] or all(name in AGENT_ROLES for name in pair):
                 continue
             names = tuple(sorted(pair, key=order.__getitem__))
@@ -50,7 +51,20 @@ AGENT_ROLES = ("robot", "speaker")
 """How an agent is named in a set of landmarks ("between the bowl and me": {bowl, speaker})."""
 
 
-def _member_name(g: Grounding) -> str | None:
+def _member_name(g: Grounding, other: Grounding, scene) -> str | None:
+    """The landmark a conjunct stands for: its object or agent; for a group ("between the cluster
+    of greens and the cup") its member nearest the other conjunct's object, the side of the
+    group that faces it (standing_groups.py: a group noun names a set)."""
     if isinstance(g, ObjectGrounding):
         return g.name
-    return g.role if isinstance(g, Agent) else None
+    if isinstance(g, Agent):
+        return g.role
+    if isinstance(g, ObjectSet) and isinstance(other, (ObjectGrounding, Agent)):
+        target = scene.agent_position(other.role) if isinstance(other, Agent) else None
+        if target is None and other.name in scene.names:
+            target = scene.positions[scene.index(other.name)]
+        members = [scene.index(n) for n in g.names if n in scene.names]
+        if target is not None and members:
+            d = np.linalg.norm(scene.positions[members, :2] - np.asarray(target)[:2], axis=1)
+            return scene.names[members[int(np.argmin(d))]]
+    return None

@@ -59,11 +59,11 @@ from dgg_drake.grounding.groundings import (
 from dgg_drake.grounding.parsing import PhraseNode
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.scene_geometry import (
-    cluster_of,
     row_of,
     stack_of,
 )
 from dgg_drake.grounding.similarity import WordSimilarity
+from dgg_drake.grounding.standing_groups import group_candidates_of, group_of, said_count
 
 NODE_KINDS = ("NEG", "VP", "NP", "ADJ", "NOUN", "SEL", "PP", "MOD", "DIST")
 
@@ -504,6 +504,12 @@ def build_node_features(
         heads = [w for c in children if c.node.kind == "NOUN" for w in c.node.words]
         if not any(w in lexicon.REGION_HEAD_WORDS for w in heads):
             candidates = [g for g in candidates if not isinstance(g, Region)]
+        if heads and heads[-1] in lexicon.GROUP_NOUNS:
+            # "the pair", "the square of four blocks": a group noun names objects standing
+            # together, never one object, a colour's scattered members, an agent or a place
+            # (which group, and whether the phrase fits it, the learned factors decide).
+            count = said_count(heads[-1], [c.node for c in children])
+            candidates = list(group_candidates_of(scene, count)) or candidates
         # A negated colour ("the block that isn't red") does not narrow the comparison to one colour.
         # "the smaller of the two white blocks" compares white blocks: a partitive's description is k's.
         described = [c.node for c in children] + [d for c in children for d in c.node.partitive_description()]
@@ -518,7 +524,7 @@ def build_node_features(
             comparison = comparison & row_of(scene)
         if any(names_row_membership(c.node, lexicon.GROUP_NOUNS) for c in children):
             # "the one on my left in the pair of yellows": among k's cluster mates.
-            comparison = comparison & cluster_of(scene)
+            comparison = comparison & group_of(scene)
         level_comparison = comparison
         if any(names_row_membership(c.node, lexicon.STACK_NOUNS) for c in children):
             # "the top block of the tall stack", "the second one from the bottom in the tower on my

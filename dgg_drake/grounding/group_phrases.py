@@ -4,6 +4,9 @@ from view_phrases._side_perspective, which frontend.py runs on every command sen
     "the block off the top of the tower"        -> "the block on top of the tower"
     "the red block off the short stack"          -> "the red block from the short stack"
     "the two yellow blocks that are touching"    -> "the pair of yellow blocks"
+    "the little square of four green blocks"     -> "the little group of four green blocks"
+    "the 2 yellows together"                      -> "the pair of yellows"
+    "the blue one that 's closer to me"           -> "the blue one that 's closest to me"
 
 They only write the person's words in the corpus's form; which group or block is meant the
 learned factors and the scene's geometry decide.
@@ -72,6 +75,66 @@ def _two_together(tokens: list[str]) -> list[str]:
     return tokens
 
 
+_SHAPE_GROUP_NOUNS = frozenset({"square", "clump", "huddle", "knot", "clutch"})
+"""Nouns people name a group of objects by (its shape or its closeness), said as the corpus's "group"
+(words the corpus does not write)."""
+_AFTER_A_GROUP = frozenset(
+    {"of", ",", ".", "?", "!", ";", "and", "around", "in", "on", "near", "by", "at", "with", "to", "that", "which"}
+)
+_BEFORE_A_GROUP = frozenset({"the", "that", "this", "a", "little", "small", "tight", "big", "whole"})
+
+
+def _shape_groups(tokens: list[str]) -> list[str]:
+    """ "the square of four green blocks" -> "the group of four green blocks", "part of the
+    ring" -> "part of the group": a group named by its shape, as a noun (after a determiner or a
+    size word, before "of", a preposition or the end; "the square block" stays)."""
+    if _SHAPE_GROUP_NOUNS.isdisjoint(tokens):
+        return tokens
+    out = list(tokens)
+    for i, w in enumerate(tokens):
+        if w not in _SHAPE_GROUP_NOUNS or i == 0 or tokens[i - 1] not in _BEFORE_A_GROUP:
+            continue
+        after = tokens[i + 1] if i + 1 < len(tokens) else None
+        if after is None or after in _AFTER_A_GROUP:
+            out[i] = "group"
+    return out
+
+
+_PLURAL_COLOURS = frozenset(colour + "s" for colour in _COLOUR_WORDS)
+
+
+def _counted_together(tokens: list[str]) -> list[str]:
+    """ "the 2 yellows together" / "the two yellows next to each other" -> "the pair of yellows"."""
+    if "together" not in tokens and "other" not in tokens:
+        return tokens
+    for i in range(len(tokens) - 3):
+        if tokens[i] != "the" or tokens[i + 1] not in ("2", "two") or tokens[i + 2] not in _PLURAL_COLOURS:
+            continue
+        for said in (("together",), *_TOGETHER):
+            if tuple(tokens[i + 3 : i + 3 + len(said)]) == said:
+                return [*tokens[:i], "the", "pair", "of", tokens[i + 2], *tokens[i + 3 + len(said) :]]
+    return tokens
+
+
+_SUPERLATIVE_OF = {"closer": "closest", "nearer": "nearest", "farther": "farthest", "further": "furthest"}
+_RELATIVE_STARTS = (("that", "'s"), ("that", "is"), ("which", "is"), ("which", "'s"))
+
+
+def _comparative_as_superlative(tokens: list[str]) -> list[str]:
+    """ "(of the pair) the one that 's closer to me" -> "... that 's closest to me": choosing
+    among a group, a comparative in a relative clause picks the one the superlative picks, and
+    the corpus says the superlative (the selector factor reads "that 's closer to" weakly, and a
+    group's member nearest the gripper then wins). "move it closer to me" has no relative clause
+    and stays."""
+    if _SUPERLATIVE_OF.keys().isdisjoint(tokens):
+        return tokens
+    out = list(tokens)
+    for i in range(2, len(tokens) - 1):
+        if tokens[i] in _SUPERLATIVE_OF and tuple(tokens[i - 2 : i]) in _RELATIVE_STARTS and tokens[i + 1] in ("to", "from"):
+            out[i] = _SUPERLATIVE_OF[tokens[i]]
+    return out
+
+
 def group_phrases(tokens: list[str]) -> list[str]:
     """The rewrites of the module docstring, in order."""
-    return _two_together(_off_a_stack(tokens))
+    return _comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))

@@ -45,10 +45,10 @@ from dgg_drake.grounding.scene_geometry import (
     row_selection,
     rows,
     select_satisfaction,
-    spatial_clusters,
     stack_selection,
 )
 from dgg_drake.grounding.stacks import stacks
+from dgg_drake.grounding.standing_groups import standing_groups
 
 HANDIEST_COLUMN = _NUM_RELATIONS + 4
 """The (NP, PP) pair feature that breaks a tie between objects standing in the relation equally well
@@ -337,7 +337,7 @@ def _np_other_pairs(g: Grounding, child: NodeFeatures, scene: Scene, size: int) 
             elif h.category in ("group", "row", "stack"):
                 # "the pair of yellows", "the cluster of greens": a set that stands together;
                 # "the back row": a set that stands in a line; "the tall stack": one on another.
-                shapes = {"group": spatial_clusters, "row": rows, "stack": stacks}[h.category](scene)
+                shapes = {"group": standing_groups, "row": rows, "stack": stacks}[h.category](scene)
                 fits = isinstance(g, ObjectSet) and tuple(sorted(members)) in set(shapes)
                 out[c, 12 if fits else 13] = 1.0
             elif isinstance(g, ObjectSet):

@@ -60,6 +60,7 @@ from nltk.tree import Tree
 
 from dgg_drake.grounding.clause_parser import _ClauseParser
 from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _CHUNK_TAGS, _COMMAND_WORD_SENSES
+from dgg_drake.grounding.group_selectors import hoist_group_selectors
 from dgg_drake.grounding.phrase_tree import ParseResult, PhraseNode, parse_result_to_json
 from dgg_drake.grounding.tagging import OPEN_CLASS_TAGS, Tagger, tokenize
 
@@ -116,8 +117,9 @@ class Parser:
             node = state.parse()
             unparsed.extend(state.unparsed)
             if node is not None:
+                node = hoist_group_selectors(node)
                 if state.alternative is not None:
-                    alternatives.append((len(clauses), state.alternative))
+                    alternatives.append((len(clauses), hoist_group_selectors(state.alternative)))
                 clauses.append(node)
         if not clauses:
             clauses = [PhraseNode("FRAG", tuple(tokens), tuple(tags), tuple(range(len(tokens))))]
