@@ -141,3 +141,13 @@ def test_a_selector_said_after_the_group_picks_among_its_members(grounder, group
     assert result.object == "g07" and result.understood, (result.object, result.probability)
     result = grounder.ground("take the yellow one of that pair that's further to my right", groups)
     assert result.object == "g07", (result.object, result.parse)
+
+
+def test_leave_to_choose_said_after_one_of_the_group_is_no_phrase_of_its_own(grounder, groups):
+    # Before: "whichever" became a noun phrase of its own and "Either is fine." a clause
+    # ("either" as a verb): the readings were refused at p = 0.24 and 0.44.
+    result = grounder.ground("just grab one of the yellow ones in the pair, whichever", groups)
+    assert result.object in ("g06", "g07") and result.understood and not result.ambiguous, result.reason
+    result = grounder.ground("Could you pick up one of the yellow blocks? Either is fine.", groups)
+    assert result.object in ("g06", "g07", "g08") and result.understood and not result.ambiguous, result.reason
+    assert "either" not in result.parse

@@ -96,6 +96,11 @@ REMARK_STARTS = tuple(
         "thanks",
         "thank you",
         "no worries",
+        "either is fine",
+        "either one is fine",
+        "either will do",
+        "whichever is fine",
+        "any of them is fine",
     )
 )
 """How a remark about the task starts ("be careful", "it 's a bit heavy", "which is kind of annoying")."""
@@ -300,6 +305,18 @@ FILLER_SEGMENTS = frozenset(
         "anyway",
         "well",
         "basically",
+        # The speaker's leave to choose, said after "one of the ..." (which already says it).
+        "whichever",
+        "whichever one",
+        "whichever is easiest",
+        "whichever is easiest for you",
+        "whichever you like",
+        "either is fine",
+        "either one is fine",
+        "either one",
+        "either will do",
+        "any of them",
+        "any of them is fine",
     )
 )
 """Comma parts that only fill a pause ("yeah just , like , don 't put it there", "first thing , take ...")."""
