@@ -151,3 +151,13 @@ def test_leave_to_choose_said_after_one_of_the_group_is_no_phrase_of_its_own(gro
     result = grounder.ground("Could you pick up one of the yellow blocks? Either is fine.", groups)
     assert result.object in ("g06", "g07", "g08") and result.understood and not result.ambiguous, result.reason
     assert "either" not in result.parse
+
+
+def test_a_group_named_before_its_member_is_said_as_the_member_in_the_group(grounder, groups):
+    assert group_phrases("the pair of yellows , the one on your right".split()) == (
+        "the one on your right in the pair of yellow ones".split()
+    )
+    # Before: two noun phrases side by side, neither of them the object ("could not ground",
+    # the pair's other block g07 at p = 0.01, ambiguous). The robot's right is -y: g06.
+    result = grounder.ground("the 2 yellows together, the one on ur right", groups)
+    assert result.object == "g06" and result.understood, (result.object, result.parse)

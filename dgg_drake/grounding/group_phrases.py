@@ -7,6 +7,8 @@ from view_phrases._side_perspective, which frontend.py runs on every command sen
     "the little square of four green blocks"     -> "the little group of four green blocks"
     "the 2 yellows together"                      -> "the pair of yellows"
     "the blue one that 's closer to me"           -> "the blue one that 's closest to me"
+    "the pair of yellows"                         -> "the pair of yellow ones"
+    "the pair of yellows , the one on your right" -> "the one on your right in the pair of yellows"
 
 They only write the person's words in the corpus's form; which group or block is meant the
 learned factors and the scene's geometry decide.
@@ -15,6 +17,7 @@ learned factors and the scene's geometry decide.
 from __future__ import annotations
 
 from dgg_drake import vocabulary
+from dgg_drake.grounding import lexicon
 
 _STACK_NOUNS = frozenset({"stack", "stacks", "tower", "towers"})
 
@@ -135,6 +138,47 @@ def _comparative_as_superlative(tokens: list[str]) -> list[str]:
     return out
 
 
+_NOUN_AFTER = vocabulary.category_words().keys() | {"ones", "one", "things", "objects", "blocks", "pieces"}
+
+
+def _plural_colours(tokens: list[str]) -> list[str]:
+    """A colour said as a plural noun, "the pair of yellows", "one of the greens" -> "... yellow
+    ones": the learned adjective factor reads "yellows" weakly (a unary of about -5 for yellow,
+    against +4 for "yellow" before "ones"), and a group's colour then loses to another group's."""
+    if _PLURAL_COLOURS.isdisjoint(tokens):
+        return tokens
+    out: list[str] = []
+    for i, w in enumerate(tokens):
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        if w in _PLURAL_COLOURS and nxt not in _NOUN_AFTER:
+            out += [w[:-1], "ones"]
+        else:
+            out.append(w)
+    return out
+
+
+def _group_then_member(tokens: list[str]) -> list[str]:
+    """A group named first and a member of it after a comma, with no verb: "(from) the pair of
+    yellows , the one on your right" -> "the one on your right in the pair of yellows" (the
+    corpus's form; said as two noun phrases side by side, neither was the object)."""
+    if "," not in tokens:
+        return tokens
+    comma = tokens.index(",")
+    group, member = tokens[:comma], tokens[comma + 1 :]
+    if group[:1] in (["of"], ["from"], ["in"]):
+        group = group[1:]  # "from the pair of yellows , the one on my left"
+    if (
+        len(group) < 2
+        or group[0] not in ("the", "that")
+        or not any(w in lexicon.GROUP_NOUNS for w in group[1:3])
+        or "," in member
+        or member[:1] != ["the"]
+        or "one" not in member[1:4]
+    ):
+        return tokens
+    return [*member, "in", *group]
+
+
 def group_phrases(tokens: list[str]) -> list[str]:
     """The rewrites of the module docstring, in order."""
-    return _comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))
+    return _group_then_member(_plural_colours(_comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))))
