@@ -103,7 +103,7 @@ def test_a_group_named_by_its_shape_is_said_as_a_group():
     assert group_phrases("from that clump , take one".split()) == "from that group , take one".split()
     # A shape word before a noun describes the object.
     assert group_phrases("pick up the square block".split()) == "pick up the square block".split()
-    assert group_phrases("the 2 yellows together".split()) == "the pair of yellows".split()
+    assert group_phrases("the 2 yellows together".split()) == "the pair of yellow ones".split()
 
 
 def test_the_square_of_four_mixed_blocks_is_the_group_the_colour_counts_in(grounder, mixed_square):

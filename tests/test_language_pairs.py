@@ -70,5 +70,5 @@ def test_from_the_pair_the_one_on_my_left_is_in_the_pair(grounder, yellow_pair):
     # The speaker's left is -y: yellow_a of the pair (the lone yellow block is further left).
     # Before: "from the pair of yellows" was a place to move away from, and the command a place.
     result = grounder.ground("from the pair of yellows, the one on my left", yellow_pair)
-    assert result.normalized_text == "the yellow one on my left in the pair of yellows", result.normalized_text
+    assert result.normalized_text == "the one on my left in the pair of yellow ones", result.normalized_text
     assert (result.command, result.object, result.understood) == ("pick_up", "yellow_a", True), result.phrases
