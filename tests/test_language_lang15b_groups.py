@@ -79,8 +79,8 @@ def test_a_group_of_mixed_colours_is_a_group_and_a_cluster_still_one(groups, mix
 
 
 def test_the_pair_is_the_two_standing_together(grounder, groups):
-    # Before: the pair was read as the lone yellow block's neighbourhood ("'pair' matches
-    # nothing", g08 picked); "the pair" can only be a group, and of two.
+    # Before: "the pair" was read as no group ("'pair' (Category(group)) matches nothing") and
+    # the lone yellow block g08 was the object; "the pair" can only be a group, and of two.
     for text in ("pick up the yellow one on my right in the pair", "Of the pair of yellow blocks, take the one on my right."):
         result = grounder.ground(text, groups)
         assert result.object == "g07", (text, result.object, result.reason)
@@ -145,7 +145,7 @@ def test_a_selector_said_after_the_group_picks_among_its_members(grounder, group
 
 def test_leave_to_choose_said_after_one_of_the_group_is_no_phrase_of_its_own(grounder, groups):
     # Before: "whichever" became a noun phrase of its own and "Either is fine." a clause
-    # ("either" as a verb): the readings were refused at p = 0.24 and 0.44.
+    # ("either" as a verb), and both readings were refused.
     result = grounder.ground("just grab one of the yellow ones in the pair, whichever", groups)
     assert result.object in ("g06", "g07") and result.understood and not result.ambiguous, result.reason
     result = grounder.ground("Could you pick up one of the yellow blocks? Either is fine.", groups)
