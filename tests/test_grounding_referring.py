@@ -280,13 +280,10 @@ def test_the_lone_block_is_the_one_apart_from_the_others_of_its_colour(grounder,
     assert pick(grounder, "pick up the lone blue block", world).object == "blue_lone"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="groups: 'the pair of greens' is not learned by the shipped model (too "
-    "few cluster phrases in the corpus); 'pair' is read as matching nothing",
-)
 def test_the_one_in_the_cluster_of_greens(grounder, make_world):
-    # Two greens stand together at the robot's left, one green alone at its right.
+    # Two greens stand together at the robot's left, one green alone at its right. (It failed
+    # while "the pair" could be read as one object: 'pair' matched nothing. A group noun phrase
+    # now names a group standing together, standing_groups.py.)
     world = make_world(
         [
             ("green_a", "block", "green", (0.66, 0.28)),
