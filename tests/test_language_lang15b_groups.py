@@ -81,7 +81,10 @@ def test_a_group_of_mixed_colours_is_a_group_and_a_cluster_still_one(groups, mix
 def test_the_pair_is_the_two_standing_together(grounder, groups):
     # Before: "the pair" was read as no group ("'pair' (Category(group)) matches nothing") and
     # the lone yellow block g08 was the object; "the pair" can only be a group, and of two.
-    for text in ("pick up the yellow one on my right in the pair", "Of the pair of yellow blocks, take the one on my right."):
+    for text in (
+        "pick up the yellow one on my right in the pair",
+        "Of the pair of yellow blocks, take the one on my right.",
+    ):
         result = grounder.ground(text, groups)
         assert result.object == "g07", (text, result.object, result.reason)
         assert _phrase(result, "NP", "the")["grounding"] in ("{g06, g07}", "Object(g07)")

@@ -133,7 +133,11 @@ def _comparative_as_superlative(tokens: list[str]) -> list[str]:
         return tokens
     out = list(tokens)
     for i in range(2, len(tokens) - 1):
-        if tokens[i] in _SUPERLATIVE_OF and tuple(tokens[i - 2 : i]) in _RELATIVE_STARTS and tokens[i + 1] in ("to", "from"):
+        if (
+            tokens[i] in _SUPERLATIVE_OF
+            and tuple(tokens[i - 2 : i]) in _RELATIVE_STARTS
+            and tokens[i + 1] in ("to", "from")
+        ):
             out[i] = _SUPERLATIVE_OF[tokens[i]]
     return out
 
@@ -181,4 +185,8 @@ def _group_then_member(tokens: list[str]) -> list[str]:
 
 def group_phrases(tokens: list[str]) -> list[str]:
     """The rewrites of the module docstring, in order."""
-    return _group_then_member(_plural_colours(_comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))))
+    return _group_then_member(
+        _plural_colours(
+            _comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))
+        )
+    )

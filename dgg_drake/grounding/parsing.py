@@ -59,8 +59,8 @@ from nltk.chunk import RegexpParser
 from nltk.tree import Tree
 
 from dgg_drake.grounding.clause_parser import _ClauseParser
-from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _CHUNK_TAGS, _COMMAND_WORD_SENSES
 from dgg_drake.grounding.group_selectors import hoist_group_selectors
+from dgg_drake.grounding.parse_words import _CHUNK_GRAMMAR, _CHUNK_TAGS, _COMMAND_WORD_SENSES
 from dgg_drake.grounding.phrase_tree import ParseResult, PhraseNode, parse_result_to_json
 from dgg_drake.grounding.tagging import OPEN_CLASS_TAGS, Tagger, tokenize
 
