@@ -32,7 +32,7 @@ import re
 from collections.abc import Sequence
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import lexicon
+from dgg_drake.grounding import lexicon, manner
 from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS, SPEED_WORDS, segments
 from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
 from dgg_drake.grounding.setup_sentences import singular
@@ -55,6 +55,7 @@ SUBORDINATORS = (
     ("when", "you", "'re", "done"),
     ("when", "you", "are", "done"),
     ("once", "you", "'re", "done"),
+    ("now", "that"),
 )
 """Words that start a clause of reason or time said beside the command ("because it 's heavy")."""
 MANNER_WORDS = SPEED_WORDS | frozenset({"upright", "level", "straight", "vertical", "sideways", "upside", "tilt"})
@@ -99,6 +100,10 @@ REMARK_STARTS = tuple(
     )
 )
 """How a remark about the task starts ("be careful", "it 's a bit heavy", "which is kind of annoying")."""
+ALL_RIGHT_ENDS = frozenset(
+    tuple(p.split()) for p in ("is fine", "'s fine", "is okay", "'s okay", "is ok", "'s ok", "will do", "is alright")
+)
+"""How a remark that something does not matter ends ("any side is fine")."""
 COPULA_STARTS = frozenset(
     tuple(p.split())
     for p in ("this one is", "this is", "it 's", "it is", "they 're", "they are", "which is", "which was")
@@ -145,14 +150,15 @@ def drop_asides(tokens: list[str]) -> list[str]:
     k = 0
     while k < len(tokens):
         phrase = next((p for p in SUBORDINATORS if tuple(tokens[k : k + len(p)]) == p), None)
-        if phrase is not None and out:
+        # An aside said first ("now that you 've got it , slide it ...") is dropped when the command follows it.
+        if phrase is not None and (out or "," in tokens[k:-1]):
             end = k + len(phrase)
             while end < len(tokens) and tokens[end] != ",":
                 end += 1
             if not _carries_manner(tokens[k:end]) and not any(_is_command_verb(w) for w in tokens[k:end]):
                 while out and out[-1] in (",", *CONNECTIVES):
                     out.pop()
-                k = end
+                k = end + (0 if out else 1)
                 continue
         out.append(tokens[k])
         k += 1
@@ -170,6 +176,8 @@ def is_remark(tokens: Sequence[str]) -> bool:
         return False
     if tuple(words[:2]) in EXISTENTIAL_STARTS:
         return True
+    if tuple(words[-2:]) in ALL_RIGHT_ENDS and not any(w in _COLOUR_WORDS or w in _CATEGORY_WORDS for w in words):
+        return True  # "any side is fine": what does not matter ("either blue block is fine" says which)
     if any(tuple(words[: len(p)]) == p for p in FIRST_PERSON_STARTS):
         return not any(w in _COLOUR_WORDS for w in words)
     contents = next((p for p in CONTENTS_STARTS if tuple(words[: len(p)]) == p), None)
@@ -300,6 +308,16 @@ FILLER_SEGMENTS = frozenset(
         "anyway",
         "well",
         "basically",
+        "now",
+        "and now",
+        "next",
+        "last thing",
+        "one last thing",
+        "one more thing",
+        "would you",
+        "could you",
+        "will you",
+        "can you",
     )
 )
 """Comma parts that only fill a pause ("yeah just , like , don 't put it there", "first thing , take ...")."""
@@ -412,13 +430,17 @@ def join_afterthoughts(tokens: list[str]) -> list[str]:
     parts = segments(tokens)
     if len(parts) < 2:
         return tokens
-    if (
-        all(w in SPEED_WORDS or w in ("and", "very", "really", "nice", "carefully", "gently") for w in parts[0])
-        and _carries_manner(parts[0])
-        and parts[1]
-        and _is_command_verb(parts[1][0])
-    ):
-        parts = [*parts[1:-1], [*parts[-1], *parts[0]]]
+    said_first = next((n for n, part in enumerate(parts) if manner.manner_words(part) is None), len(parts))
+    if 0 < said_first < len(parts):  # "carefully now , go slow , and set it down ..."
+        command = parts[said_first][1:] if parts[said_first][:1] == ["and"] else parts[said_first]
+        if command and _is_command_verb(command[0]):
+            rest = [command, *parts[said_first + 1 :]]
+            how: list[str] = []
+            for part in parts[:said_first]:
+                how.extend(w for w in manner.manner_words(part) if w not in how)
+            if any(w in SPEED_WORDS for part in rest for w in part):
+                how = []  # "quick quick , put it down ... , fast": said again after the task
+            parts = [*rest[:-1], [*rest[-1], *how]]
     out: list[list[str]] = []
     for part in parts:
         if out and len(part) > 2 and part[0] in COUNTING_WORDS and part[1] in ("from", "at"):

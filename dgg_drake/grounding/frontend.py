@@ -57,7 +57,18 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import chatter, discourse, frontend_rules, lexicon, manner, numbers, setup_sentences, spelling
+from dgg_drake.grounding import (
+    chatter,
+    counting,
+    discourse,
+    frontend_rules,
+    goes_phrases,
+    lexicon,
+    manner,
+    numbers,
+    setup_sentences,
+    spelling,
+)
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -226,11 +237,12 @@ class FrontEnd:
                 correcting = bool(said) and (
                     said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
                 )
-            sentence = self._strip_wrappers(sentence)
+            sentence = goes_phrases.goes_as_put(self._strip_wrappers(sentence))
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
             stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
-        stripped = chatter.separate_remark_sentences(stripped, remarks, _is_setup)
+        stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
+        stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):
             if index < len(stripped) - 1 and (
                 _is_setup(sentence) or context and setup_sentences.is_rejection(sentence)

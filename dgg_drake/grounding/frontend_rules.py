@@ -147,6 +147,8 @@ _CLAUSE_OPENERS = frozenset(
         "precisely",
     }
 )
+_PRAISE_OPENERS = frozenset({"great", "good", "perfect", "nice", "awesome", "cool", "excellent", "lovely"})
+"""Words that open a line with praise when a comma follows ("great, now ..."; not "nice and slowly")."""
 _OPENING_PHRASES = tuple(
     tuple(p.split())
     for p in (
@@ -187,6 +189,8 @@ _ANYWHERE_DROPPED = (
     ("if", "that", "'s", "okay"),
     ("if", "that", "is", "ok"),
     ("if", "that", "is", "okay"),
+    ("if", "that", "makes", "sense"),
+    ("if", "that", "'s", "clear"),
     ("real", "quick"),
     ("for", "me", "please"),
     ("i", "think"),
@@ -250,6 +254,13 @@ _REQUEST_WRAPPERS = sorted(
             "can ya",
             "i 'd like to",
             "i would like to",
+            "what i 'd like is for you to",
+            "what i would like is for you to",
+            "what i want is for you to",
+            "what i need is for you to",
+            "what i 'd like you to do is",
+            "what i want you to do is",
+            "what i need you to do is",
         )
     ),
     key=lambda p: -len(p),
@@ -286,6 +297,12 @@ _WANT_FRAMES = sorted(
             "this is",
             "i mean",
             "i meant",
+            "what i want is",
+            "what i actually want is",
+            "what i 'd like is",
+            "what i would like is",
+            "what i need is",
+            "all i want is",
         )
     ),
     key=lambda p: -len(p),
@@ -477,7 +494,11 @@ def after_opener(tokens: list[str], i: int) -> int | None:
     stop); None if there is none."""
     n = len(tokens)
     if tokens[i] in _CLAUSE_OPENERS and i + 1 < n:
+        if tokens[i] == "now" and tokens[i + 1] == "that":
+            return None  # "now that you 've got it , ...": an aside (chatter.drop_asides), not an opener
         return i + 1 + (1 if tokens[i + 1] == "," else 0)
+    if tokens[i] in _PRAISE_OPENERS and i + 2 < n and tokens[i + 1] == ",":
+        return i + 2  # "great , now put it down ...": praise of what was done, then the command
     if tokens[i] == "wait":
         j = i + 1 + (1 if i + 1 < n and tokens[i + 1] == "," else 0)
         if j < n - 1 and tokens[j] in ("no", "nope"):

@@ -2,6 +2,8 @@
 say what its pronouns and fragments stand for).
 
     plain_manner(tokens)   # "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left"
+    manner_words(part)     # "carefully now" -> ["carefully"]; "take it slow" -> ["slow"]; a part that says more -> None
+    manner_said_first(sentences)   # "Take it slow. Put the bottle down." -> "put the bottle down slow"
                            # "speed it up" -> "move faster"; "slow down" -> "move more slowly"
                            # "keep it away from the laptop" -> "do n't bring it near the laptop"
 
@@ -80,3 +82,65 @@ def _keep_away(tokens: list[str]) -> list[str]:
         ):
             return [*tokens[:i], "do", "n't", "bring", tokens[i + 1], "near", *_keep_away(tokens[k + 3 :])]
     return tokens
+
+
+_MANNER_FRAME_WORDS = frozenset(
+    {
+        "and",
+        "very",
+        "really",
+        "nice",
+        "now",
+        "go",
+        "move",
+        "be",
+        "take",
+        "it",
+        "things",
+        "please",
+        "so",
+        "just",
+        "a",
+        "bit",
+        "little",
+        "more",
+        "extra",
+        "super",
+        "okay",
+        "ok",
+        "but",
+        "do",
+        "this",
+        "that",
+    }
+)
+"""Words that may be said around a speed in a part that says only the speed ("go slow", "take it
+slow", "carefully now", "nice and gently please")."""
+
+
+def manner_words(part: list[str]) -> list[str] | None:
+    """The speed words of a part (a sentence or a comma part) that says nothing but how to move,
+    each once ("carefully now" -> [carefully]; "take it slow" -> [slow]; "quick quick" -> [quick]),
+    or None if the part says more (a place, an object, another verb). They are said after the
+    task without an "and", which would start a clause of its own."""
+    speeds = [w for w in part if w in SPEED_WORDS]
+    if not speeds or not all(w in SPEED_WORDS or w in _MANNER_FRAME_WORDS for w in part):
+        return None
+    return list(dict.fromkeys(speeds))
+
+
+def manner_said_first(sentences: list[list[str]]) -> list[list[str]]:
+    """A sentence that only says how to move, said before the command it is about, said after it
+    as the command's manner: "take it slow . put the bottle down near the plate" -> "put the
+    bottle down near the plate slow" (the corpus says a manner after the task)."""
+    out: list[list[str]] = []
+    pending: list[str] = []
+    for index, sentence in enumerate(sentences):
+        words = manner_words(sentence)
+        if words is not None and index + 1 < len(sentences) and manner_words(sentences[index + 1]) is None:
+            pending = [*pending, *(w for w in words if w not in pending)]
+            continue
+        said_again = any(w in SPEED_WORDS for w in sentence)
+        out.append([*sentence, *pending] if pending and not said_again else sentence)
+        pending = []
+    return out

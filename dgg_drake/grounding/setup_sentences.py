@@ -258,12 +258,15 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
                 categories.add(_CATEGORY_WORDS.get(word) or _CATEGORY_WORDS[one])
             elif one in _STACK_NOUNS and not _STACK_NOUNS.intersection(map(singular, sentence)):
                 categories.add(one)  # "There are three little towers. The short one ..." (a tower)
+            elif word.endswith("s") and word[:-1] in _COLOUR_WORDS:
+                colours.add(_COLOUR_WORDS[word[:-1]])  # "there are a bunch of reds"
     # "along your side of the table": the table (or a person) is where things are, never "the one".
     categories -= vocabulary.FIXED_CATEGORIES
-    if not categories:
+    frame = _frame_place(context)
+    if not categories and not (frame and len(colours) == 1):
         return sentence
     own_category = any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in sentence)
-    if categories <= _STACK_NOUNS and not own_category:
+    if categories and categories <= _STACK_NOUNS and not own_category:
         return sentence  # "There are two towers. Grab the red one on top": the one is a block
     colour = next(iter(colours)) if len(colours) == 1 else None
     out = []
@@ -287,12 +290,37 @@ def fill_from_context(sentence: list[str], context: list[list[str]]) -> list[str
                 out.extend([*([colour] if colour and not has_colour else []), plural(noun) if word == "ones" else noun])
             else:
                 out.extend([*([colour] if colour and not has_colour else []), word])
+            if frame and not any(_is_object_word(w) or w in _ROW_WORDS for w in sentence[i + 1 :] if w in frame):
+                out.extend(frame)  # "in the row closest to me there 's a blue one at each end"
         elif word in ("it", "them") and len(categories) == 1 and not own_category and i > 0:
             noun = next(iter(categories))
             out.extend(["the", *([colour] if colour else []), noun if word == "it" else plural(noun)])
         else:
             out.append(word)
     return out
+
+
+_ROW_WORDS = frozenset({"row", "rows", "line", "lines", "column", "columns"})
+
+
+def _is_object_word(word: str) -> bool:
+    return word in _CATEGORY_WORDS or singular(word) in _CATEGORY_WORDS
+
+
+def _frame_place(context: list[list[str]]) -> list[str]:
+    """The place one set-up sentence says before what there is, which holds for all it then
+    describes ("in the row closest to me there 's a blue one at each end": both blue ones are
+    in that row), so that the one a command picks of them is picked in that place; [] if no
+    set-up (or more than one) says so."""
+    frames = []
+    for setup in context:
+        at = next((k for k in range(1, len(setup) - 1) if tuple(setup[k : k + 2]) in EXISTENTIAL), -1)
+        before = list(setup[:at]) if at > 0 else []
+        while before and before[-1] == ",":
+            before.pop()
+        if len(before) >= 3 and before[0] in ("in", "on") and before[1] in DETERMINERS and "," not in before:
+            frames.append(before)
+    return frames[0] if len(frames) == 1 else []
 
 
 def fill_one_from(sentence: list[str], previous: list[str], correcting: bool = False) -> list[str]:

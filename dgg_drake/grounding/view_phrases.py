@@ -174,14 +174,25 @@ _PARTICLE_PLACES = frozenset(
 def _place_particles(tokens: list[str]) -> list[str]:
     """ "over" said before a place's own preposition, where it only says "across there": "the cup
     over on your right" -> "the cup on your right", "carry it over to the plate" -> "carry it to
-    the plate". "over the bowl" (above it) and "over there" stay."""
+    the plate". "over the bowl" (above it) stays, and so does "over there" where it is the place
+    ("put it over there"); after an object's noun it only points: "the bowl over there on my left"
+    -> "the bowl on my left"."""
     if "over" not in tokens:
         return tokens
-    return [
-        w
-        for i, w in enumerate(tokens)
-        if not (w == "over" and tokens[i + 1 : i + 2] and tokens[i + 1] in _PARTICLE_PLACES)
-    ]
+    out = []
+    for i, w in enumerate(tokens):
+        if w == "over" and tokens[i + 1 : i + 2] and tokens[i + 1] in _PARTICLE_PLACES:
+            continue
+        if w == "over" and tokens[i + 1 : i + 2] in (["there"], ["here"]) and i > 0 and _is_object_noun(tokens[i - 1]):
+            continue
+        if w in ("there", "here") and i > 1 and tokens[i - 1] == "over" and _is_object_noun(tokens[i - 2]):
+            continue
+        out.append(w)
+    return out
+
+
+def _is_object_noun(word: str) -> bool:
+    return word in _HEAD_NOUNS or singular(word) in _HEAD_NOUNS
 
 
 _NEAR_OR_FAR = {"front": "front", "back": "back", "bottom": "front", "top": "back"}
