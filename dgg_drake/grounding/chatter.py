@@ -56,6 +56,10 @@ SUBORDINATORS = (
     ("when", "you", "are", "done"),
     ("once", "you", "'re", "done"),
     ("now", "that"),
+    ("so", "nothing"),
+    ("so", "it", "does", "n't"),
+    ("so", "it", "wo", "n't"),
+    ("so", "they", "do", "n't"),
 )
 """Words that start a clause of reason or time said beside the command ("because it 's heavy")."""
 MANNER_WORDS = SPEED_WORDS | frozenset({"upright", "level", "straight", "vertical", "sideways", "upside", "tilt"})
@@ -241,10 +245,15 @@ def place_said_first(tokens: list[str]) -> list[str]:
     """A place phrase said before a command to pick something, put after the thing it narrows
     down: "in the row farther from you , pick up the third green block" -> "pick up the third
     green block in the row farther from you". A command that places (its verb is not one of
-    picking) keeps the order: there the place may be the destination."""
+    picking) keeps the order: there the place may be the destination. A relative clause said of
+    the place ("in the row furthest from me , which has one empty place , pick up ...") is left
+    out, and "that row" in the command is the place said first ("... at my left end of that row"
+    -> "... at my left end of the row furthest from me")."""
     parts = segments(tokens)
     if len(parts) < 2 or len(parts[0]) < 3 or parts[0][0] not in PLACE_PREPOSITIONS | {"at", "from", "among"}:
         return tokens
+    while len(parts) > 2 and parts[1][:1] in (["which"], ["that"], ["where"]):
+        parts = [parts[0], *parts[2:]]
     first, command = parts[0], parts[1]
     if (
         not any(w in ("the", "my", "your", "that", "this") for w in first[1:4])
@@ -255,6 +264,11 @@ def place_said_first(tokens: list[str]) -> list[str]:
     if _VERB_SENSES.get(command[0]) != "pick_up":
         return tokens
     rest = [t for part in parts[2:] for t in (",", *part)]
+    head = next((k for k, w in enumerate(first) if k > 1 and first[k - 1] == "the"), -1)
+    pointer = ["that", first[head]] if head > 0 else []
+    at = next((k for k in range(len(command) - 1) if command[k : k + 2] == pointer), -1)
+    if at >= 0:  # "in the row furthest from me , pick up the block at my left end of that row"
+        return [*command[:at], *first[1:], *command[at + 2 :], *rest]
     return [*command, *first, *rest]
 
 
@@ -353,7 +367,8 @@ def setup_said_first(tokens: list[str], is_setup) -> tuple[list[str], list[str]]
     if len(parts) < 2 or not parts[0] or not is_setup(parts[0]) or not parts[1]:
         return [], tokens
     rest = tokens[len(parts[0]) + 1 :]
-    if is_setup(parts[1]) or not (_is_command_verb(parts[1][0]) or parts[1][0] in ("the", "a", "an", "that", "this")):
+    # "there are two blocks , a yellow one and an orange one , ...": an indefinite part lists what there is.
+    if is_setup(parts[1]) or not (_is_command_verb(parts[1][0]) or parts[1][0] in ("the", "that", "this")):
         return [], tokens
     return parts[0], rest
 

@@ -114,6 +114,33 @@ def _look_at(part: list[str]) -> list[str] | None:
     return None
 
 
+def _looked_at_objects(part: list[str], count: _Count) -> bool:
+    """ "looking at the reds in that long row by me": the objects an ordinal then counts among
+    (their colour and noun, and their place, noted in `count`); False for another part."""
+    for opener in _LOOK_OPENERS:
+        n = len(opener)
+        if tuple(part[:n]) != opener or part[n : n + 1] not in (["the"], ["those"], ["these"]):
+            continue
+        k = n + 1
+        while k < len(part) and (part[k] in _COLOUR_WORDS or part[k] in _SIZE_WORDS):
+            k += 1
+        if k >= len(part):
+            return False
+        head = part[k]
+        if head.endswith("s") and head[:-1] in _COLOUR_WORDS:
+            colours, noun = [head[:-1]], ""
+        elif head.endswith("s") and singular(head) in _CATEGORY_WORDS:
+            colours, noun = [w for w in part[n + 1 : k] if w in _COLOUR_WORDS], singular(head)
+        else:
+            return False
+        rest = part[k + 1 :]
+        count.colours, count.noun, count.said = colours, noun, True
+        if rest[:1] in (["in"], ["on"]) and _ROW_NOUNS.intersection(rest):
+            count.place = list(rest)
+        return True
+    return False
+
+
 def _side_of(part: list[str]) -> list[str] | None:
     for opener in _SIDE_OPENERS:
         n = len(opener)
@@ -144,9 +171,11 @@ def _with_count(sentence: list[str], at: int, count: _Count) -> list[str]:
     if sentence[end : end + 1] == ["along"]:
         end += 1  # "the third block along"
     rest = sentence[end:]
-    side = [] if "from" in rest[:3] else count.side
     place = [] if _ROW_NOUNS.intersection(sentence) else count.place
-    return [*sentence[: at + 1], *sentence[at + 1 : k], *colours, noun, *side, *place, *rest]
+    if rest[:1] == ["from"]:  # "the second one from my right": the place after the side said
+        end = next((j for j, w in enumerate(rest) if w in _BREAKS or w in ("in", "on", "up", "and")), len(rest))
+        return [*sentence[: at + 1], *sentence[at + 1 : k], *colours, noun, *rest[:end], *place, *rest[end:]]
+    return [*sentence[: at + 1], *sentence[at + 1 : k], *colours, noun, *count.side, *place, *rest]
 
 
 def fold_counting(sentences: list[list[str]]) -> list[list[str]]:
@@ -171,6 +200,9 @@ def fold_counting(sentences: list[list[str]]) -> list[list[str]]:
             look = _look_at(part)
             if look is not None:
                 count.place, count.said = count.place_from(look), True
+                after_look = True
+                continue
+            if _looked_at_objects(part, count):
                 after_look = True
                 continue
             if after_look and part[:2] in (["the", "one"], ["not", "the"]):

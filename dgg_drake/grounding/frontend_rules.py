@@ -167,6 +167,9 @@ _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "may
 _ANYWHERE_DROPPED = (
     ("please",),
     ("kindly",),
+    ("thanks", "a", "lot"),
+    ("thanks", "so", "much"),
+    ("thank", "you", "so", "much"),
     ("thanks",),
     ("thank", "you"),
     ("cheers",),

@@ -77,15 +77,19 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
     if asked is not None:
         return [asked]
     out: list[list[str]] = []
+    existential = any(find_phrase(sentence, phrase) >= 0 for phrase in EXISTENTIAL)
     for clause in _conjuncts(sentence, tags):
         words, clause_tags = clause
         before: list[str] = []
-        k = 0
+        k = -1
         for phrase in EXISTENTIAL:
             at = find_phrase(words, phrase)
             if at >= 0:
                 before, k = list(words[:at]), at + len(phrase)
                 break
+        if k < 0 and existential:
+            continue  # "i 'm setting the table and there 's one thing out of place": the table is not shown
+        k = max(k, 0)
         noun_phrase, end = _noun_phrase(words, clause_tags, k)
         if not noun_phrase:
             continue
