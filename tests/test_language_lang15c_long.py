@@ -208,3 +208,14 @@ def test_a_place_said_first_with_a_clause_about_it(make_world, grounder):
     assert result.normalized_text == "pick up the block at my left end of the row furthest from me"
     assert (result.command, result.object) == ("pick_up", "front_left"), result.phrases
     assert result.understood, result.reason
+
+
+def test_a_terse_list_of_what_picks_the_object_out(make_world, grounder):
+    # Before: "green , my left end , row closest to me" had no verb and no preposition and was
+    # read as a "keep" of nothing.
+    world = make_world(_TWO_ROWS)
+    result = grounder.ground("green, my left end, row closest to me", world)
+    assert result.normalized_text == "the green one at my left end in the row closest to me"
+    # the speaker's row is the one at x = 0.88; their left is -y
+    assert (result.command, result.object) == ("pick_up", "far_7"), result.phrases
+    assert result.understood, result.reason

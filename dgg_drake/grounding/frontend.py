@@ -68,6 +68,7 @@ from dgg_drake.grounding import (
     numbers,
     setup_sentences,
     spelling,
+    terse_lists,
 )
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
@@ -237,7 +238,7 @@ class FrontEnd:
                 correcting = bool(said) and (
                     said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
                 )
-            sentence = goes_phrases.goes_as_put(self._strip_wrappers(sentence))
+            sentence = terse_lists.terse_list(goes_phrases.goes_as_put(self._strip_wrappers(sentence)))
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
             stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
