@@ -15,6 +15,11 @@ text it returns. It handles:
   it) is kept as `context`, and what it describes is written into the command
   (setup_sentences.py: "take the middle green block", "that red block" -> "the red block right
   next to the cup", "next to it" -> "next to the big box");
+* counting out loud (counting.py): "In the one closer to you, count the red ones from my left.
+  Pick up the third." -> "pick up the third red block from my left in the row closer to you";
+  "look at the row ..." likewise; a terse list ("green, my left end, row closest to me",
+  terse_lists.py) as one noun phrase; where a thing goes ("that one can go on the plate",
+  goes_phrases.py) as a placement;
 * discourse (discourse.py): a noun phrase said before the pronoun that takes it ("the red block,
   yeah that one, could you grab it" -> "grab the red block"), appositions and remarks ("grab the
   block, the one by the plate"; "the cup is full, so put it down slowly"), fragments ("on the
