@@ -32,7 +32,7 @@ import re
 from collections.abc import Sequence
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import lexicon
+from dgg_drake.grounding import lexicon, manner
 from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS, SPEED_WORDS, segments
 from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
 from dgg_drake.grounding.setup_sentences import singular
@@ -55,6 +55,11 @@ SUBORDINATORS = (
     ("when", "you", "'re", "done"),
     ("when", "you", "are", "done"),
     ("once", "you", "'re", "done"),
+    ("now", "that"),
+    ("so", "nothing"),
+    ("so", "it", "does", "n't"),
+    ("so", "it", "wo", "n't"),
+    ("so", "they", "do", "n't"),
 )
 """Words that start a clause of reason or time said beside the command ("because it 's heavy")."""
 MANNER_WORDS = SPEED_WORDS | frozenset({"upright", "level", "straight", "vertical", "sideways", "upside", "tilt"})
@@ -104,6 +109,10 @@ REMARK_STARTS = tuple(
     )
 )
 """How a remark about the task starts ("be careful", "it 's a bit heavy", "which is kind of annoying")."""
+ALL_RIGHT_ENDS = frozenset(
+    tuple(p.split()) for p in ("is fine", "'s fine", "is okay", "'s okay", "is ok", "'s ok", "will do", "is alright")
+)
+"""How a remark that something does not matter ends ("any side is fine")."""
 COPULA_STARTS = frozenset(
     tuple(p.split())
     for p in ("this one is", "this is", "it 's", "it is", "they 're", "they are", "which is", "which was")
@@ -150,14 +159,15 @@ def drop_asides(tokens: list[str]) -> list[str]:
     k = 0
     while k < len(tokens):
         phrase = next((p for p in SUBORDINATORS if tuple(tokens[k : k + len(p)]) == p), None)
-        if phrase is not None and out:
+        # An aside said first ("now that you 've got it , slide it ...") is dropped when the command follows it.
+        if phrase is not None and (out or "," in tokens[k:-1]):
             end = k + len(phrase)
             while end < len(tokens) and tokens[end] != ",":
                 end += 1
             if not _carries_manner(tokens[k:end]) and not any(_is_command_verb(w) for w in tokens[k:end]):
                 while out and out[-1] in (",", *CONNECTIVES):
                     out.pop()
-                k = end
+                k = end + (0 if out else 1)
                 continue
         out.append(tokens[k])
         k += 1
@@ -175,6 +185,8 @@ def is_remark(tokens: Sequence[str]) -> bool:
         return False
     if tuple(words[:2]) in EXISTENTIAL_STARTS:
         return True
+    if tuple(words[-2:]) in ALL_RIGHT_ENDS and not any(w in _COLOUR_WORDS or w in _CATEGORY_WORDS for w in words):
+        return True  # "any side is fine": what does not matter ("either blue block is fine" says which)
     if any(tuple(words[: len(p)]) == p for p in FIRST_PERSON_STARTS):
         return not any(w in _COLOUR_WORDS for w in words)
     contents = next((p for p in CONTENTS_STARTS if tuple(words[: len(p)]) == p), None)
@@ -238,10 +250,15 @@ def place_said_first(tokens: list[str]) -> list[str]:
     """A place phrase said before a command to pick something, put after the thing it narrows
     down: "in the row farther from you , pick up the third green block" -> "pick up the third
     green block in the row farther from you". A command that places (its verb is not one of
-    picking) keeps the order: there the place may be the destination."""
+    picking) keeps the order: there the place may be the destination. A relative clause said of
+    the place ("in the row furthest from me , which has one empty place , pick up ...") is left
+    out, and "that row" in the command is the place said first ("... at my left end of that row"
+    -> "... at my left end of the row furthest from me")."""
     parts = segments(tokens)
     if len(parts) < 2 or len(parts[0]) < 3 or parts[0][0] not in PLACE_PREPOSITIONS | {"at", "from", "among"}:
         return tokens
+    while len(parts) > 2 and parts[1][:1] in (["which"], ["that"], ["where"]):
+        parts = [parts[0], *parts[2:]]
     first, command = parts[0], parts[1]
     if (
         not any(w in ("the", "my", "your", "that", "this") for w in first[1:4])
@@ -252,6 +269,11 @@ def place_said_first(tokens: list[str]) -> list[str]:
     if _VERB_SENSES.get(command[0]) != "pick_up":
         return tokens
     rest = [t for part in parts[2:] for t in (",", *part)]
+    head = next((k for k, w in enumerate(first) if k > 1 and first[k - 1] == "the"), -1)
+    pointer = ["that", first[head]] if head > 0 else []
+    at = next((k for k in range(len(command) - 1) if command[k : k + 2] == pointer), -1)
+    if at >= 0:  # "in the row furthest from me , pick up the block at my left end of that row"
+        return [*command[:at], *first[1:], *command[at + 2 :], *rest]
     return [*command, *first, *rest]
 
 
@@ -317,6 +339,16 @@ FILLER_SEGMENTS = frozenset(
         "either will do",
         "any of them",
         "any of them is fine",
+        "now",
+        "and now",
+        "next",
+        "last thing",
+        "one last thing",
+        "one more thing",
+        "would you",
+        "could you",
+        "will you",
+        "can you",
     )
 )
 """Comma parts that only fill a pause ("yeah just , like , don 't put it there", "first thing , take ...")."""
@@ -352,7 +384,8 @@ def setup_said_first(tokens: list[str], is_setup) -> tuple[list[str], list[str]]
     if len(parts) < 2 or not parts[0] or not is_setup(parts[0]) or not parts[1]:
         return [], tokens
     rest = tokens[len(parts[0]) + 1 :]
-    if is_setup(parts[1]) or not (_is_command_verb(parts[1][0]) or parts[1][0] in ("the", "a", "an", "that", "this")):
+    # "there are two blocks , a yellow one and an orange one , ...": an indefinite part lists what there is.
+    if is_setup(parts[1]) or not (_is_command_verb(parts[1][0]) or parts[1][0] in ("the", "that", "this")):
         return [], tokens
     return parts[0], rest
 
@@ -429,13 +462,17 @@ def join_afterthoughts(tokens: list[str]) -> list[str]:
     parts = segments(tokens)
     if len(parts) < 2:
         return tokens
-    if (
-        all(w in SPEED_WORDS or w in ("and", "very", "really", "nice", "carefully", "gently") for w in parts[0])
-        and _carries_manner(parts[0])
-        and parts[1]
-        and _is_command_verb(parts[1][0])
-    ):
-        parts = [*parts[1:-1], [*parts[-1], *parts[0]]]
+    said_first = next((n for n, part in enumerate(parts) if manner.manner_words(part) is None), len(parts))
+    if 0 < said_first < len(parts):  # "carefully now , go slow , and set it down ..."
+        command = parts[said_first][1:] if parts[said_first][:1] == ["and"] else parts[said_first]
+        if command and _is_command_verb(command[0]):
+            rest = [command, *parts[said_first + 1 :]]
+            how: list[str] = []
+            for part in parts[:said_first]:
+                how.extend(w for w in manner.manner_words(part) if w not in how)
+            if any(w in SPEED_WORDS for part in rest for w in part):
+                how = []  # "quick quick , put it down ... , fast": said again after the task
+            parts = [*rest[:-1], [*rest[-1], *how]]
     out: list[list[str]] = []
     for part in parts:
         if out and len(part) > 2 and part[0] in COUNTING_WORDS and part[1] in ("from", "at"):

@@ -15,6 +15,11 @@ text it returns. It handles:
   it) is kept as `context`, and what it describes is written into the command
   (setup_sentences.py: "take the middle green block", "that red block" -> "the red block right
   next to the cup", "next to it" -> "next to the big box");
+* counting out loud (counting.py): "In the one closer to you, count the red ones from my left.
+  Pick up the third." -> "pick up the third red block from my left in the row closer to you";
+  "look at the row ..." likewise; a terse list ("green, my left end, row closest to me",
+  terse_lists.py) as one noun phrase; where a thing goes ("that one can go on the plate",
+  goes_phrases.py) as a placement;
 * discourse (discourse.py): a noun phrase said before the pronoun that takes it ("the red block,
   yeah that one, could you grab it" -> "grab the red block"), appositions and remarks ("grab the
   block, the one by the plate"; "the cup is full, so put it down slowly"), fragments ("on the
@@ -57,7 +62,19 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import chatter, discourse, frontend_rules, lexicon, manner, numbers, setup_sentences, spelling
+from dgg_drake.grounding import (
+    chatter,
+    counting,
+    discourse,
+    frontend_rules,
+    goes_phrases,
+    lexicon,
+    manner,
+    numbers,
+    setup_sentences,
+    spelling,
+    terse_lists,
+)
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -226,11 +243,12 @@ class FrontEnd:
                 correcting = bool(said) and (
                     said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
                 )
-            sentence = self._strip_wrappers(sentence)
+            sentence = terse_lists.terse_list(goes_phrases.goes_as_put(self._strip_wrappers(sentence)))
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
             stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
-        stripped = chatter.separate_remark_sentences(stripped, remarks, _is_setup)
+        stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
+        stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):
             if index < len(stripped) - 1 and (
                 _is_setup(sentence) or context and setup_sentences.is_rejection(sentence)
