@@ -57,6 +57,7 @@ from dgg_drake.grounding.groundings import (
 )
 from dgg_drake.grounding.inference import NodeInference, infer_clause
 from dgg_drake.grounding.latent import LatentParameterModel
+from dgg_drake.grounding.line_moves import placement_is_line_move
 from dgg_drake.grounding.parsing import Parser, ParseResult, Tagger
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import GloveSimilarity, WordSimilarity
@@ -382,6 +383,8 @@ class Grounder(_Understanding):
                 alternatives, ambiguous = _alternatives(object_node, scene)
         if speed is not None and relation == "near" and command == "move" and object_name is None:
             speed_zone = reference
+        if placement_is_line_move(command, relation, reference):
+            command = "move"  # "move it 15 cm towards the plate": along the line, not set down there
         if command == "move" and relation in ("toward", "away_from") and reference in ("speaker", "robot"):
             # "move (it) closer to me": the hand (and what it holds) goes along the line to the agent.
             direction = f"{relation}_{reference}"

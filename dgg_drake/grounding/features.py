@@ -437,6 +437,25 @@ def _slot_features(kind: str, candidate_token_lists, phrase_sims: np.ndarray, se
     return out
 
 
+POINT_RELATIONS = frozenset({"toward"})
+"""Relations of a motion that use only where their landmark is: "move it towards the plate" heads
+for the plate's position as "move towards me" heads for the speaker's. The generator says them of
+agents alone, so the factors' relation x landmark-type weights know them only with an agent. In a
+verb's phrase whose words mean such a relation (of all relations, their seed prototype is nearest
+it: "towards", "closer to"), an object landmark counts as an agent (`_point_landmark_type`): what
+the factors learned of "towards me" is what they know of heading for any point. Elsewhere ("the
+block towards the plate", "shift it nearby the cup") the landmark keeps its own type."""
+
+
+def _point_landmark_type(g: Grounding, scene: Scene, relation: str, says_point: bool) -> int:
+    """`_landmark_type`, except an object (not the held one) of a POINT_RELATIONS location whose
+    words say that relation, which counts as an agent (POINT_RELATIONS)."""
+    if says_point and relation in POINT_RELATIONS and isinstance(g, ObjectGrounding):
+        if scene.names.index(g.name) != scene.held:
+            return _LANDMARK_TYPES.index("agent")
+    return _landmark_type(g, scene)
+
+
 def _landmark_type(g: Grounding, scene: Scene) -> int:
     if isinstance(g, ObjectGrounding):
         i = scene.names.index(g.name)
@@ -551,9 +570,11 @@ def build_node_features(
     unary = _slot_features(kind, candidate_token_lists, phrase_sims, ctx.seeds)
     if kind == "PP":
         extra = np.zeros((len(candidates), UNARY_EXTRA["PP"]))
+        says = _said_relation(phrase_sims, ctx.seeds) if parent_kind == "VP" else None
         for c, g in enumerate(candidates):
             if isinstance(g, Location) and g.relation in _RELATION_INDEX:
-                extra[c, _RELATION_INDEX[g.relation] * len(_LANDMARK_TYPES) + _landmark_type(g.landmark, scene)] = 1.0
+                landmark = _point_landmark_type(g.landmark, scene, g.relation, says == g.relation)
+                extra[c, _RELATION_INDEX[g.relation] * len(_LANDMARK_TYPES) + landmark] = 1.0
         unary = np.hstack([unary, extra])
     elif kind == "SEL":
         extra = np.zeros((len(candidates), 2))
@@ -583,6 +604,16 @@ def build_node_features(
         object_count=scene.count if kind == "NP" else 0,
         in_row=in_row,
     )
+
+
+def _said_relation(phrase_sims: np.ndarray, seeds: SeedSimilarities) -> str | None:
+    """The relation whose seed prototype the phrase's words are nearest (None: no word is near any)."""
+    scores = [
+        phrase_sims[seeds.token_position[f"relation={r}"]] if f"relation={r}" in seeds.token_position else 0.0
+        for r in PP_RELATIONS
+    ]
+    best = int(np.argmax(scores))
+    return PP_RELATIONS[best] if scores[best] > 0.0 else None
 
 
 def _best_relations(node, words, phrase_sims, ctx, beam):
