@@ -40,6 +40,7 @@ from dgg_drake.grounding.clause_fields import (
     _object_name,
     _sigmoid,
 )
+from dgg_drake.grounding.contrast import contrast_of, previous_contrast
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
 from dgg_drake.grounding.frontend import MAX_CHARACTERS, FrontEnd, Reading
@@ -279,13 +280,18 @@ class Grounder(_Understanding):
         settled = previous is not None and not getattr(previous, "ambiguous", False)
         previous_object = previous.object if settled else None
         previous_reference = previous.reference if settled else None
+        contrast = previous_contrast(previous) if settled else ()
         held = holding if holding is not None else world.robot.holding
         clauses: list[ClauseResult] = []
         phrases: list[dict] = []
         scene_for_h = None
         for clause_node in root.children:
             scene = Scene.from_world(
-                world, previous_object=previous_object, previous_reference=previous_reference, holding=held
+                world,
+                previous_object=previous_object,
+                previous_reference=previous_reference,
+                holding=held,
+                previous_contrast=contrast,
             )
             scene_for_h = scene_for_h or scene
             if clause_node.kind == "FRAG":
@@ -303,6 +309,8 @@ class Grounder(_Understanding):
                 and not result.negated
             ):
                 held = result.object
+            if result.object is not None:
+                contrast = result.contrast
             previous_object = result.object or previous_object
             previous_reference = result.reference or previous_reference
         return clauses, phrases, scene_for_h
@@ -486,6 +494,7 @@ class Grounder(_Understanding):
             disagreement=disagreement,
             weakest_description=weakest_description,
             indefinite=indefinite,
+            contrast=contrast_of(object_node, scene) if object_name is not None else (),
         )
 
     def _cost_parameters(self, fields: dict, scene: Scene, avoid) -> tuple[str, CostParameters | None]:

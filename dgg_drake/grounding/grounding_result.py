@@ -55,6 +55,8 @@ class ClauseResult:
             attribute phrase the joint inference overrode most ("purple" read as Colour(purple)
             when the chosen object is red).
         indefinite: The object phrase lets the robot choose ("a red block", "one of the ...").
+        contrast: The other objects its description without its selector fits, best first: what
+            "the other one" of the next line chooses among (contrast.py).
     """
 
     text: str
@@ -85,6 +87,7 @@ class ClauseResult:
     disagreement: tuple[str, str, float] = ("", "", 0.0)
     weakest_description: tuple[str, str, float] = ("", "", 1.0)
     indefinite: bool = False
+    contrast: tuple[str, ...] = ()
 
     def to_dict(self) -> dict:
         return {

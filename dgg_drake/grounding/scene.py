@@ -60,6 +60,7 @@ class Scene:
     p_WG: np.ndarray
     v_WG: np.ndarray
     reaching_for: int = -1
+    previous_contrast: tuple[str, ...] = ()
     _cache: dict = field(default_factory=dict, repr=False)
 
     @staticmethod
@@ -68,8 +69,10 @@ class Scene:
         previous_object: str | None = None,
         previous_reference: str | None = None,
         holding: str | None = None,
+        previous_contrast: tuple[str, ...] = (),
     ) -> Scene:
-        """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause)."""
+        """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause);
+        `previous_contrast` the objects the previous description fitted next best (contrast.py)."""
         objects = world.objects
         names = tuple(o.name for o in objects)
         index = {n: i for i, n in enumerate(names)}
@@ -99,6 +102,7 @@ class Scene:
             p_WG=np.asarray(world.robot.X_WG.translation(), dtype=float),
             v_WG=np.asarray(world.robot.V_WG, dtype=float)[3:6],
             reaching_for=index.get(world.robot.reaching_for, -1) if world.robot.reaching_for else -1,
+            previous_contrast=tuple(previous_contrast),
         )
 
     @property
@@ -193,7 +197,8 @@ class Scene:
 
     def other_of_previous(self) -> int:
         """The object "the other one" means after a command about `previous`: of the movable
-        objects with the previous object's colour and category, the one nearest it; -1 if none."""
+        objects with the previous object's colour and category, the first in `previous_contrast`
+        (the one its description fitted next best), else the one nearest it; -1 if none."""
         if "other" not in self._cache:
             k = self.previous
             best = -1
@@ -207,7 +212,11 @@ class Scene:
                     and self.colors[i] == self.colors[k]
                     and self.categories[i] == self.categories[k]
                 ]
-                if same:
+                ranked = [self.names.index(n) for n in self.previous_contrast if n in self.names]
+                ranked = [i for i in ranked if i in same]
+                if ranked:
+                    best = ranked[0]
+                elif same:
                     d = self.distances_to(self.positions[k])[same]
                     best = same[int(np.argmin(d))]
             self._cache["other"] = best
