@@ -25,6 +25,7 @@ import numpy as np
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
+from dgg_drake.grounding.bare_placements import release_reading
 from dgg_drake.grounding.calibration import (
     CALIBRATION_JSON,
     ConfidenceCalibrator,
@@ -391,6 +392,9 @@ class Grounder(_Understanding):
                 alternatives, ambiguous = _alternatives(object_node, scene)
         if speed is not None and relation == "near" and command == "move" and object_name is None:
             speed_zone = reference
+        released = release_reading(vp, command, negated, reference, relation, scene.held >= 0)
+        if released is not None:  # "drop it", "drop it there" with nothing there: let go where the hand is
+            command, command_probability = "release", released
         if placement_is_line_move(command, relation, reference):
             command = "move"  # "move it 15 cm towards the plate": along the line, not set down there
         if command == "move" and relation in ("toward", "away_from") and reference in ("speaker", "robot"):
