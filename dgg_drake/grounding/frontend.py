@@ -88,6 +88,7 @@ from dgg_drake.grounding.frontend_rules import (
     size_words,
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
+from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.view_phrases import _side_perspective
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
@@ -292,6 +293,8 @@ class FrontEnd:
         tags = self._tags(sentence)
         if previous:
             corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split(), correcting)
+            if corrected is sentence:  # "no, I meant from your left": the side said again
+                corrected = correct_side(sentence, previous.split(" . ")[0].split(), correcting)
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
         for rewrite in (
