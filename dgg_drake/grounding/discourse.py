@@ -143,7 +143,13 @@ def merge_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
                 or w in ("big", "small", "little", "large", "tall")
                 for w in adjectives
             ) and (adjectives or rest):
-                out[-1] = [*previous[:-1], *[w for w in adjectives if w not in previous], previous[-1], *rest]
+                head = len(previous) - 1
+                if previous[0] in ("the", "that", "this", "a"):
+                    # A noun phrase said alone ("the green one next to the plate , the one closest to
+                    # me"): the appositive narrows its head, not the landmark it ends with.
+                    head = next(j for j, w in enumerate(previous) if w in _CATEGORY_WORDS or w == "one")
+                adjectives = [w for w in adjectives if w not in previous[: head + 1]]
+                out[-1] = [*previous[:head], *adjectives, previous[head], *rest, *previous[head + 1 :]]
                 continue
         out.append(part)
     return tokens if len(out) == len(parts) else _join(out)
