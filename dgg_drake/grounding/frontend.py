@@ -58,6 +58,7 @@ from dataclasses import dataclass
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import chatter, discourse, frontend_rules, lexicon, manner, numbers, setup_sentences, spelling
+from dgg_drake.grounding.fronted_places import place_last
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -306,6 +307,7 @@ class FrontEnd:
             discourse.negation_last,
             discourse.attach_side,
             discourse.complete_fragment,
+            place_last,
         ):
             rewritten = rewrite(sentence, tags)
             if rewritten is not sentence:
