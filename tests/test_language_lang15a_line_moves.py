@@ -69,3 +69,11 @@ def test_pushing_it_away_from_me_moves_the_hand_away_from_the_speaker(grounder, 
 def test_putting_it_down_away_from_the_cup_stays_a_placement(grounder, make_world):
     result = _grounded(grounder, make_world, "bowl", "put it down away from the cup")
     assert (result.command, result.reference, result.relation) == ("place", "cup", "away_from")
+
+
+def test_moving_it_towards_yourself_moves_the_hand_towards_the_robot(grounder, make_world):
+    # "yourself" is the robot, as "you" is; the old reading took it for the speaker.
+    result = _grounded(grounder, make_world, "red_block", "move it 20 cm towards yourself")
+    assert (result.command, result.object) == ("move", "red_block")
+    assert result.clauses[0].direction == "toward_robot"
+    assert result.distance_m == pytest.approx(0.2)

@@ -68,6 +68,7 @@ _CONTRACTIONS = {
     "cannot": "ca n't",
 }
 _SHORTHAND = {
+    "yourself": "you",  # "towards yourself": the robot, which the generator only calls "you"
     "u": "you",
     "ur": "your",
     "pls": "please",
