@@ -25,6 +25,7 @@ import numpy as np
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.grounding import latent as latent_module
 from dgg_drake.grounding import lexicon, model_io
+from dgg_drake.grounding.bare_placements import release_reading
 from dgg_drake.grounding.calibration import (
     CALIBRATION_JSON,
     ConfidenceCalibrator,
@@ -40,6 +41,7 @@ from dgg_drake.grounding.clause_fields import (
     _object_name,
     _sigmoid,
 )
+from dgg_drake.grounding.contrast import contrast_of, previous_contrast
 from dgg_drake.grounding.factor_model import FactorModel
 from dgg_drake.grounding.features import FeatureContext, FeatureSpace, SeedSimilarities
 from dgg_drake.grounding.frontend import MAX_CHARACTERS, FrontEnd, Reading
@@ -57,6 +59,7 @@ from dgg_drake.grounding.groundings import (
 )
 from dgg_drake.grounding.inference import NodeInference, infer_clause
 from dgg_drake.grounding.latent import LatentParameterModel
+from dgg_drake.grounding.line_moves import placement_is_line_move
 from dgg_drake.grounding.parsing import Parser, ParseResult, Tagger
 from dgg_drake.grounding.scene import Scene
 from dgg_drake.grounding.similarity import GloveSimilarity, WordSimilarity
@@ -278,13 +281,18 @@ class Grounder(_Understanding):
         settled = previous is not None and not getattr(previous, "ambiguous", False)
         previous_object = previous.object if settled else None
         previous_reference = previous.reference if settled else None
+        contrast = previous_contrast(previous) if settled else ()
         held = holding if holding is not None else world.robot.holding
         clauses: list[ClauseResult] = []
         phrases: list[dict] = []
         scene_for_h = None
         for clause_node in root.children:
             scene = Scene.from_world(
-                world, previous_object=previous_object, previous_reference=previous_reference, holding=held
+                world,
+                previous_object=previous_object,
+                previous_reference=previous_reference,
+                holding=held,
+                previous_contrast=contrast,
             )
             scene_for_h = scene_for_h or scene
             if clause_node.kind == "FRAG":
@@ -302,6 +310,8 @@ class Grounder(_Understanding):
                 and not result.negated
             ):
                 held = result.object
+            if result.object is not None:
+                contrast = result.contrast
             previous_object = result.object or previous_object
             previous_reference = result.reference or previous_reference
         return clauses, phrases, scene_for_h
@@ -382,6 +392,11 @@ class Grounder(_Understanding):
                 alternatives, ambiguous = _alternatives(object_node, scene)
         if speed is not None and relation == "near" and command == "move" and object_name is None:
             speed_zone = reference
+        released = release_reading(vp, command, negated, reference, relation, scene.held >= 0)
+        if released is not None:  # "drop it", "drop it there" with nothing there: let go where the hand is
+            command, command_probability = "release", released
+        if placement_is_line_move(command, relation, reference):
+            command = "move"  # "move it 15 cm towards the plate": along the line, not set down there
         if command == "move" and relation in ("toward", "away_from") and reference in ("speaker", "robot"):
             # "move (it) closer to me": the hand (and what it holds) goes along the line to the agent.
             direction = f"{relation}_{reference}"
@@ -483,6 +498,7 @@ class Grounder(_Understanding):
             disagreement=disagreement,
             weakest_description=weakest_description,
             indefinite=indefinite,
+            contrast=contrast_of(object_node, scene) if object_name is not None else (),
         )
 
     def _cost_parameters(self, fields: dict, scene: Scene, avoid) -> tuple[str, CostParameters | None]:

@@ -75,6 +75,7 @@ from dgg_drake.grounding import (
     spelling,
     terse_lists,
 )
+from dgg_drake.grounding.fronted_places import place_last
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
@@ -105,6 +106,7 @@ from dgg_drake.grounding.frontend_rules import (
     size_words,
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
+from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.view_phrases import _side_perspective
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
@@ -310,6 +312,8 @@ class FrontEnd:
         tags = self._tags(sentence)
         if previous:
             corrected = discourse.correct_previous(sentence, tags, previous.split(" . ")[0].split(), correcting)
+            if corrected is sentence:  # "no, I meant from your left": the side said again
+                corrected = correct_side(sentence, previous.split(" . ")[0].split(), correcting)
             if corrected is not sentence:
                 sentence, tags = corrected, self._tags(corrected)
         for rewrite in (
@@ -321,6 +325,7 @@ class FrontEnd:
             discourse.negation_last,
             discourse.attach_side,
             discourse.complete_fragment,
+            place_last,
         ):
             rewritten = rewrite(sentence, tags)
             if rewritten is not sentence:

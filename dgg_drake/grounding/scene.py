@@ -130,6 +130,7 @@ class Scene:
     p_WG: np.ndarray
     v_WG: np.ndarray
     reaching_for: int = -1
+    previous_contrast: tuple[str, ...] = ()
     _cache: dict = field(default_factory=_ReadOnlyCache, repr=False)
     _state: dict = field(default_factory=dict, repr=False)
 
@@ -139,8 +140,10 @@ class Scene:
         previous_object: str | None = None,
         previous_reference: str | None = None,
         holding: str | None = None,
+        previous_contrast: tuple[str, ...] = (),
     ) -> Scene:
-        """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause)."""
+        """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause);
+        `previous_contrast` the objects the previous description fitted next best (contrast.py)."""
         names, positions, sizes, yaws, colors, categories, movable = _object_arrays(world.objects)
         index = {n: i for i, n in enumerate(names)}
         held_name = holding if holding is not None else world.robot.holding
@@ -169,6 +172,7 @@ class Scene:
             p_WG=np.asarray(world.robot.X_WG.translation(), dtype=float),
             v_WG=np.asarray(world.robot.V_WG, dtype=float)[3:6],
             reaching_for=index.get(world.robot.reaching_for, -1) if world.robot.reaching_for else -1,
+            previous_contrast=tuple(previous_contrast),
             _cache=_shared_cache(geometry),
         )
 
@@ -264,7 +268,8 @@ class Scene:
 
     def other_of_previous(self) -> int:
         """The object "the other one" means after a command about `previous`: of the movable
-        objects with the previous object's colour and category, the one nearest it; -1 if none."""
+        objects with the previous object's colour and category, the first in `previous_contrast`
+        (the one its description fitted next best), else the one nearest it; -1 if none."""
         if "other" not in self._state:
             k = self.previous
             best = -1
@@ -278,7 +283,11 @@ class Scene:
                     and self.colors[i] == self.colors[k]
                     and self.categories[i] == self.categories[k]
                 ]
-                if same:
+                ranked = [self.names.index(n) for n in self.previous_contrast if n in self.names]
+                ranked = [i for i in ranked if i in same]
+                if ranked:
+                    best = ranked[0]
+                elif same:
                     d = self.distances_to(self.positions[k])[same]
                     best = same[int(np.argmin(d))]
             self._state["other"] = best
