@@ -22,6 +22,7 @@ from collections.abc import Sequence
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.discourse import split_at
 from dgg_drake.grounding.setup_sentences import DETERMINERS, singular
 
 __all__ = ["fold_counting"]
@@ -40,17 +41,7 @@ _NUMBER_WORDS = frozenset({"one", "two", "three", "four", "five", "six", "seven"
 
 def _parts(tokens: Sequence[str]) -> list[list[str]]:
     """The sentence split at commas and at "and" (the clauses a count is said in)."""
-    out, current = [], []
-    for token in tokens:
-        if token in (",", "and"):
-            if current:
-                out.append(current)
-            current = []
-        else:
-            current.append(token)
-    if current:
-        out.append(current)
-    return out
+    return split_at(tokens, (",", "and"))
 
 
 def _is_object_noun(word: str) -> bool:

@@ -83,6 +83,17 @@ def segments(tokens: Sequence[str]) -> list[list[str]]:
     return [s for s in out]
 
 
+def split_at(tokens: Sequence[str], separators) -> list[list[str]]:
+    """`tokens` split at any of `separators` (dropped), without empty parts."""
+    out: list[list[str]] = [[]]
+    for token in tokens:
+        if token in separators:
+            out.append([])
+        else:
+            out[-1].append(token)
+    return [part for part in out if part]
+
+
 def _join(parts: Sequence[Sequence[str]]) -> list[str]:
     out: list[str] = []
     for part in parts:

@@ -494,17 +494,7 @@ class FrontEnd:
     # -- sentence level ---------------------------------------------------------------------------
     @staticmethod
     def _sentences(tokens: list[str]) -> list[list[str]]:
-        sentences, current = [], []
-        for token in tokens:
-            if token in _SENTENCE_ENDS:
-                if current:
-                    sentences.append(current)
-                current = []
-            else:
-                current.append(token)
-        if current:
-            sentences.append(current)
-        return sentences
+        return discourse.split_at(tokens, _SENTENCE_ENDS)
 
     def _strip_wrappers(self, sentence: list[str]) -> list[str]:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
