@@ -71,7 +71,8 @@ def test_look_at_the_row_then_count_out_loud_then_want_the_ordinal(make_world, g
         "Starting from my right end, count the red blocks: one, two. I want the second red one. Please pick it up."
     )
     result = grounder.ground(text, world)
-    assert "second red block from my right end in the row that 's farther from you" in result.normalized_text
+    # A comparative in a relative clause reads as the superlative (group_phrases): of two rows, the same row.
+    assert "second red block from my right end in the row that 's farthest from you" in result.normalized_text
     # the speaker's right is +y: the reds of the speaker's row from there are far_2, far_5
     assert (result.command, result.object) == ("pick_up", "far_5"), (result.normalized_text, result.phrases)
     assert result.understood, result.reason
