@@ -1,4 +1,4 @@
-""""The other one" after a description: the object the description fits next best once the part
+""" "The other one" after a description: the object the description fits next best once the part
 that picked one out (its selector) is left aside, as the conversation established it.
 
 After "grab the blue block in the front row on my left" the other one is the blue block at the

@@ -7,7 +7,9 @@ placement verb) as `place` even when nothing says where. A placement of the held
 destination has one reading the robot can act on: open the hand where it is. It is taken when the
 verb's factor ranks `release` first among the other commands (its max-marginal), which it does for
 every placement verb ("drop", "put", "set", "lay"); a negated one ("don't drop it") is left as it
-is (not letting go is no release).
+is (not letting go is no release), and so is a verb the model has no command sense of ("..., and
+tell me when you are done", "then count them"): it is chatter (understanding._is_chatter), and
+reading it as "let go" would drop what the hand holds.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import numpy as np
 
 from dgg_drake.grounding.groundings import Command
 from dgg_drake.grounding.inference import NodeInference
+from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
 
 
 def release_reading(
@@ -39,6 +42,9 @@ def release_reading(
     if vp is None or command != "place" or negated or not holding or reference is not None:
         return None
     if relation not in (None, "there"):
+        return None
+    verb = vp.features.node.words
+    if not verb or verb[0] not in _COMMAND_WORD_SENSES:
         return None
     scores = np.asarray(vp.max_marginal, dtype=float).copy()
     kinds = [g.kind if isinstance(g, Command) else None for g in vp.candidates]

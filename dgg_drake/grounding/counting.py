@@ -22,8 +22,8 @@ from collections.abc import Sequence
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
-from dgg_drake.grounding.discourse import split_at
 from dgg_drake.grounding.setup_sentences import DETERMINERS, singular
+from dgg_drake.grounding.token_parts import split_at
 
 __all__ = ["fold_counting"]
 

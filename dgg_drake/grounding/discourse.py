@@ -35,6 +35,7 @@ from collections.abc import Callable, Sequence
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.manner import SPEED_WORDS
+from dgg_drake.grounding.token_parts import join_parts, segments
 
 NP_START_TAGS = frozenset({"DT", "JJ", "JJS", "ORD", "NN", "NNS", "CD", "PRPS"})
 """Tags a noun phrase may start with."""
@@ -70,39 +71,6 @@ NEGATIONS = (("do", "n't"), ("do", "not"), ("never",), ("not",))
 FRAGMENT_STARTS = PLACE_PREPOSITIONS | DIRECTION_WORDS | SPEED_WORDS | {"not", "a", "an", "some", "do", "never", "more"}
 """First words of a sentence `complete_fragment` or `negation_last` may rewrite."""
 SUPPORT_WORDS = frozenset({"on", "onto", "in", "into", "inside"})
-
-
-def segments(tokens: Sequence[str]) -> list[list[str]]:
-    """`tokens` split at commas (the commas dropped)."""
-    out: list[list[str]] = [[]]
-    for token in tokens:
-        if token == ",":
-            out.append([])
-        else:
-            out[-1].append(token)
-    return [s for s in out]
-
-
-def split_at(tokens: Sequence[str], separators) -> list[list[str]]:
-    """`tokens` split at any of `separators` (dropped), without empty parts."""
-    out: list[list[str]] = [[]]
-    for token in tokens:
-        if token in separators:
-            out.append([])
-        else:
-            out[-1].append(token)
-    return [part for part in out if part]
-
-
-def _join(parts: Sequence[Sequence[str]]) -> list[str]:
-    out: list[str] = []
-    for part in parts:
-        if not part:
-            continue
-        if out:
-            out.append(",")
-        out.extend(part)
-    return out
 
 
 def _is_noun_phrase(tokens: Sequence[str], tags: Sequence[str]) -> bool:
@@ -163,7 +131,7 @@ def merge_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
                 out[-1] = [*previous[:head], *adjectives, previous[head], *rest, *previous[head + 1 :]]
                 continue
         out.append(part)
-    return tokens if len(out) == len(parts) else _join(out)
+    return tokens if len(out) == len(parts) else join_parts(out)
 
 
 REMARK_VERBS = frozenset({"is", "'s", "are", "'re", "was", "has", "have", "looks", "seems", "feels", "contains"})
@@ -212,7 +180,7 @@ def drop_remarks(tokens: list[str], tags: Sequence[str]) -> list[str]:
     if at >= 0:
         width = 2 if command[at + 1 : at + 2] == ["one"] else 1
         command = [*command[:at], *subject, *command[at + width :]]
-    return _join([command, *parts[index + 1 :]])
+    return join_parts([command, *parts[index + 1 :]])
 
 
 _AFTER_PRONOUN = PLACE_PREPOSITIONS | {"up", "down", "over", "away", "there", "here", "for", "and", "then"}
@@ -259,7 +227,7 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
     if topic[0] in ("that", "this", "those", "these"):
         topic = ["the", *topic[1:]]
     rewritten = [*command[:at], *topic, *command[at + width :]]
-    return _join([rewritten, *parts[index + 1 :]])
+    return join_parts([rewritten, *parts[index + 1 :]])
 
 
 def merge_topic_sentences(sentences: list[list[str]], tag) -> list[list[str]]:
@@ -371,7 +339,7 @@ def negated_apposition(tokens: list[str], tags: Sequence[str]) -> list[str]:
         part, names = parts[k], {*_CATEGORY_WORDS, *_COLOUR_WORDS, "one", "ones"}.intersection(parts[k - 1])
         if part[:3] == ["not", "the", "one"] and len(part) > 4 and part[3] in PLACE_PREPOSITIONS and names:
             merged = [*parts[k - 1], "that", "is", "not", *part[3:]]
-            return _join([*parts[: k - 1], merged, *parts[k + 1 :]])
+            return join_parts([*parts[: k - 1], merged, *parts[k + 1 :]])
     return tokens
 
 
@@ -591,7 +559,7 @@ def attach_side(tokens: list[str], tags: Sequence[str]) -> list[str]:
             out[-1] = [*out[-1], "on", *part]
         else:
             out.append(part)
-    return tokens if len(out) == len(parts) else _join(out)
+    return tokens if len(out) == len(parts) else join_parts(out)
 
 
 DIRECTION_VERBS = {"raise": "up", "lift": "up"}

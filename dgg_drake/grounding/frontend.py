@@ -107,6 +107,7 @@ from dgg_drake.grounding.frontend_rules import (
 )
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
+from dgg_drake.grounding.token_parts import split_at
 from dgg_drake.grounding.view_phrases import _side_perspective
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
@@ -235,7 +236,7 @@ class FrontEnd:
         tokens, corrections = self._correct(self._expand(tokens), scene)
         tokens = size_words(tokens)
         tokens, refusal = self._quantities(tokens)
-        sentences = _merge_afterthoughts(self._sentences(tokens))
+        sentences = _merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS))
         commands, context, remarks = [], [], []
         correcting = False
         stripped = []
@@ -492,10 +493,6 @@ class FrontEnd:
         return out, refusal
 
     # -- sentence level ---------------------------------------------------------------------------
-    @staticmethod
-    def _sentences(tokens: list[str]) -> list[list[str]]:
-        return discourse.split_at(tokens, _SENTENCE_ENDS)
-
     def _strip_wrappers(self, sentence: list[str]) -> list[str]:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
         tokens = [t for t in sentence if t not in _FILLERS]
@@ -556,7 +553,7 @@ class FrontEnd:
                 if tokens[j] == "not":
                     j += 1
                 if tokens[j : j + 1] and tokens[j].endswith("ing"):
-                    tokens[j] = self._verb_of_gerund(tokens[j])
+                    tokens[j] = spelling.verb_of_gerund(tokens[j], self._project.rank, self._known)
                     if j > i + k:  # "would you mind not putting" -> "do not put"
                         tokens[i + k - 1] = "do"
                         return i + k - 1
@@ -592,17 +589,3 @@ class FrontEnd:
             or word in lexicon.CLOSED_CLASS_TAGS
             and lexicon.CLOSED_CLASS_TAGS[word] in ("ORD", "JJS", "CD")
         )
-
-    def _verb_of_gerund(self, word: str) -> str:
-        stem = word[:-3]
-        options = []
-        if len(stem) >= 3 and stem[-1] == stem[-2] and stem[-1] not in "lsz":
-            options.append(stem[:-1])
-        options += [stem, stem + "e"]
-        for option in options:
-            if option in self._project.rank:
-                return option
-        for option in options:
-            if option in self._known:
-                return option
-        return stem

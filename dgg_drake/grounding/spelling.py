@@ -160,3 +160,20 @@ def _names_a_thing_here(tokens: list[str], i: int, scene: frozenset[str], colour
     return (previous in DETERMINERS or previous in colour_words) and (
         following is None or not following.isalpha() or following in _PHRASE_ENDS
     )
+
+
+def verb_of_gerund(word: str, ranked, known) -> str:
+    """The verb of an "-ing" word ("putting" -> "put", "placing" -> "place"): the first of its
+    possible stems that is in `ranked` (the project's words), else in `known`, else the bare stem."""
+    stem = word[:-3]
+    options = []
+    if len(stem) >= 3 and stem[-1] == stem[-2] and stem[-1] not in "lsz":
+        options.append(stem[:-1])
+    options += [stem, stem + "e"]
+    for option in options:
+        if option in ranked:
+            return option
+    for option in options:
+        if option in known:
+            return option
+    return stem
