@@ -376,3 +376,17 @@ def next_rest(trajectory: HermiteTrajectory, after: float, include_end: bool = F
     later = (trajectory.times > after) & ((trajectory.times < end) | include_end)
     times = trajectory.times[at_rest & later]
     return float(times[0]) if len(times) else None
+
+
+def stands_still(trajectory: HermiteTrajectory | None, start: float, end: float) -> bool:
+    """Whether `trajectory` stays at one configuration, at rest, over [start, end] (a trajectory
+    holds its last knot after its end; None is a hold). Exact for the cubic segments: a segment
+    whose two knots share position and have zero velocity is constant."""
+    if trajectory is None or start >= trajectory.end_time():
+        return True
+    times = trajectory.times
+    first = max(int(np.searchsorted(times, start, side="right")) - 1, 0)
+    last = min(int(np.searchsorted(times, end, side="left")), len(times) - 1)
+    positions = trajectory.positions[first : last + 1]
+    velocities = trajectory.velocities[first : last + 1]
+    return bool(np.max(np.abs(velocities)) < REST_SPEED and np.max(np.abs(positions - positions[0])) < 1e-9)

@@ -12,11 +12,14 @@ the running trajectory evaluated there (q and q'), so the arm follows the old pl
 the new one from then on, continuous in position and velocity. A "stop" plans to where the hand
 comes to rest ahead along its motion, or, when no plan reaches that point, to rest without a target
 (plan_with_brake). With a measured latency the state at t + L must be predicted before the plan's
-wall time is known: the prediction is 1.25 x the
-previous plan's wall time (at least `initial_latency_estimate`); a plan that took longer than
-predicted is made again from the state at 1.25 x the time spent so far, until it is in time (at
-most MAX_PLAN_ATTEMPTS, after which the last plan takes effect at its predicted time; the total
-wall time is what is reported). A replan is warm-started from the remainder of the running plan.
+wall time is known: the prediction is 1.25 x the previous plan's wall time (at least
+`initial_latency_estimate`); a plan that took longer than predicted is made again from the state at
+1.25 x the time spent so far, until it is in time (at most MAX_PLAN_ATTEMPTS, after which the last
+plan takes effect at its predicted time; the total wall time is what is reported). When the arm
+stands still from the predicted time until the plan is ready (at rest before a first plan, or after
+the running plan's end), the late plan starts from where the arm stands and takes effect when it is
+ready: planning again would solve the same problem. A replan is warm-started from the remainder of
+the running plan.
 When the plan from the predicted state fails, or leans the held object beyond its bound, a plan
 from the running plan's next rest (a waypoint it passes at rest) is tried too, and kept if it is
 better (`_plan_from_next_rest`); it then takes effect at that rest, if it is ready by then.
@@ -39,7 +42,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from dgg_drake.costs.parameters import CostParameters
 from dgg_drake.planning.optimizer import MotionPlanner, PlannerOptions
 from dgg_drake.planning.results import PlanResult
-from dgg_drake.planning.trajectory import HermiteTrajectory, next_rest, remainder, splice
+from dgg_drake.planning.trajectory import HermiteTrajectory, next_rest, remainder, splice, stands_still
 from dgg_drake.systems.messages import CostParametersCommand
 from dgg_drake.world import NUM_ARM_JOINTS, World
 
@@ -53,6 +56,8 @@ class PlanReport:
         time: Simulation time of the request [s].
         success: Whether the new trajectory was adopted.
         planning_ms: Wall time of the plan [ms] (all its attempts, see the module docstring).
+        attempts: How many times it was planned (more than once when a plan came too late for the
+            state it started from, see the module docstring).
         effective_time: Simulation time from which the arm follows the new trajectory [s]
             (time + the planning latency; NaN when the plan failed and nothing changed).
         message: "ok", or why the old trajectory was kept.
@@ -70,6 +75,7 @@ class PlanReport:
     time: float = 0.0
     success: bool = False
     planning_ms: float = 0.0
+    attempts: int = 0
     effective_time: float = float("nan")
     message: str = "no plan yet"
     solver: str = ""
@@ -212,7 +218,9 @@ class TrajectoryOptimizer(LeafSystem):
         latency = fixed if fixed is not None else current.latency_estimate
         started = time.perf_counter()
         late_plan = None
+        attempts = 0
         for _ in range(MAX_PLAN_ATTEMPTS):
+            attempts += 1
             switch = now + latency
             q_ref, v_ref = self.reference_state(current, switch)
             # Warm start: the plan that came too late (it starts a little earlier on the same
@@ -224,9 +232,14 @@ class TrajectoryOptimizer(LeafSystem):
             result = plan_with_brake(
                 self._planner, world, H, q_ref, v_ref, command.holding, warm_start, command.brake_lookahead
             )
-            attempt = time.perf_counter() - attempt_started
+            last_attempt_s = time.perf_counter() - attempt_started
             elapsed = time.perf_counter() - started
             if fixed is not None or elapsed <= latency:
+                break
+            if stands_still(current.trajectory, switch, now + elapsed):
+                # The arm has not moved since the predicted switch: the plan starts from where it
+                # stands when the plan is ready (the same problem again would take as long).
+                switch = now + elapsed
                 break
             # Too late for the predicted switch: plan again from further ahead.
             latency = LATE_PLAN_GROWTH * elapsed
@@ -238,11 +251,12 @@ class TrajectoryOptimizer(LeafSystem):
                 result, switch = from_rest
         estimate = current.latency_estimate
         if fixed is None:
-            estimate = max(self._initial_latency_estimate, LATE_PLAN_GROWTH * attempt)
+            estimate = max(self._initial_latency_estimate, LATE_PLAN_GROWTH * last_attempt_s)
         report = PlanReport(
             sequence=command.sequence,
             time=now,
             planning_ms=1e3 * elapsed,
+            attempts=attempts,
             effective_time=switch if result.success else float("nan"),
             message=result.message if result.success else f"kept the previous trajectory: {result.message}",
             cost_terms=tuple(sorted(result.cost_terms.items())),
