@@ -152,10 +152,9 @@ def main():
         "--halves",
         nargs="+",
         default=["dev", "test"],
-        choices=["dev", "dev2", "dev3", "dev4", "test", "calibration"],
-        help="which sets to score: the dev half, a second, a third and a fourth fresh dev set (dev2.yaml, "
-        "dev3.yaml, dev4.yaml, "
-        "written later and apart), the "
+        choices=["dev", "dev2", "dev3", "dev4", "dev5", "test", "calibration"],
+        help="which sets to score: the dev half, a second to a fifth fresh dev set (dev2.yaml ... dev5.yaml, "
+        "written later and apart; dev5 is kept unseen, see benchmarks/language_eval/README.md), the "
         "test half, and/or the calibration set (calibration.yaml, written apart from all); the calibration is "
         "fitted on calibration, dev2 and dev3, so their ECE here is not a held-out one",
     )

@@ -41,9 +41,9 @@ def test_the_halves_are_what_the_seeded_split_gives():
     assert split.check() == []
 
 
-@pytest.mark.parametrize("name", ["calibration", "dev2", "dev3", "dev4"])
+@pytest.mark.parametrize("name", ["calibration", "dev2", "dev3", "dev4", "dev5"])
 def test_the_calibration_set_is_well_formed_and_apart_from_the_halves(name):
-    """calibration.yaml (it only fits the confidence), dev2.yaml, dev3.yaml and dev4.yaml pass the halves' item and
+    """calibration.yaml (it only fits the confidence) and dev2.yaml ... dev5.yaml pass the halves' item and
     scene checks."""
     from dgg_drake.scenario import LoadScenario
 
