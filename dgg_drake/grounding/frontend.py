@@ -75,6 +75,7 @@ from dgg_drake.grounding import (
     spelling,
     terse_lists,
 )
+from dgg_drake.grounding.bare_objects import bare_objects_in_corpus_words
 from dgg_drake.grounding.fronted_places import place_last
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
@@ -278,6 +279,7 @@ class FrontEnd:
                 setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands
             ]
             commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
+        commands = [bare_objects_in_corpus_words(sentence) for sentence in commands]  # "put that in the bowl"
         normalized = " . ".join(" ".join(s) for s in commands)
         context_said = (*(" ".join(s) for s in context), *remarks)
         return Reading(text, normalized, tuple(corrections), context_said, refusal)

@@ -70,6 +70,7 @@ _CONTRACTIONS = {
 _SHORTHAND = {
     "yourself": "you",  # "towards yourself": the robot, which the generator only calls "you"
     "u": "you",
+    "n": "and",  # "pick up the can n put it on the plate"
     "ur": "your",
     "pls": "please",
     "plz": "please",
@@ -269,7 +270,12 @@ _REQUEST_WRAPPERS = sorted(
     ),
     key=lambda p: -len(p),
 )
-_GERUND_WRAPPERS = (("would", "you", "mind"), ("do", "you", "mind"), ("would", "you", "mind", "maybe"))
+_GERUND_WRAPPERS = (
+    ("would", "you", "mind"),
+    ("do", "you", "mind"),
+    ("would", "you", "mind", "maybe"),
+    ("mind",),  # "mind putting that on the book?" (the "would you" left out)
+)
 _WANT_FRAMES = sorted(
     (
         tuple(p.split())

@@ -50,6 +50,13 @@ _VIEW_SYNONYMS = {
     ("as", "seen", "from", "you"): ("from", "your", "point", "of", "view"),
     ("as", "seen", "by", "you"): ("from", "your", "point", "of", "view"),
     ("seen", "from", "you"): ("from", "your", "point", "of", "view"),
+    ("from", "my", "view"): ("from", "my", "point", "of", "view"),
+    ("from", "your", "view"): ("from", "your", "point", "of", "view"),
+    ("from", "my", "end"): ("from", "my", "side"),
+    ("from", "your", "end"): ("from", "your", "side"),
+    ("from", "where", "i", "sit"): ("from", "where", "i", "stand"),
+    ("from", "where", "i", "'m", "sitting"): ("from", "where", "i", "stand"),
+    ("from", "where", "you", "stand"): ("from", "where", "you", "are"),
 }
 """Whose view, said in other words: the view phrase the parser knows."""
 _RESTATED_RELATIONS = {
