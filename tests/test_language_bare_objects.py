@@ -1,11 +1,13 @@
 """Careless request forms: a demonstrative or "whatever" as the object ("put that in the bowl",
-"grab whatever is farthest from me"), "mind -ing" without its "would you", "n" for "and", and
-"from my view".
+"grab whatever is farthest from me"), "mind -ing" without its "would you", "n" for "and",
+"from my view", a side said again with its owner ("on the far right, my right") and a side in a
+relative clause ("the block that's on my far left").
 
 Each is in a scene where the old reading differs: "that" read as a place left the placement of the
 held block without an object; "mind putting that on the book?" read as a "keep" of another object;
 "pick up the can n put it on the plate" read as one clause, the plate refused ("matches nothing");
-"whatever" was left out ("could not ground"); "from my view" was read as "away from" the table.
+"whatever" was left out ("could not ground"); "from my view" was read as "away from" the table;
+the restated side and the side in a relative clause were stray words, the reading not acted on.
 """
 
 from __future__ import annotations
@@ -94,3 +96,26 @@ def test_from_my_view_is_the_speakers_side(grounder, make_world):
 )
 def test_only_a_bare_demonstrative_after_a_command_verb_is_rewritten(tokens, expected):
     assert " ".join(bare_objects_in_corpus_words(tokens.split())) == expected
+
+
+ROW = [
+    ("green_a", "block", "green", (0.75, -0.3)),
+    ("green_b", "block", "green", (0.75, 0.0)),
+    ("green_c", "block", "green", (0.75, 0.3)),
+    ("cup", "cup", "white", (0.9, 0.0)),
+]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # The speaker's right is the robot's left (+y).
+        ("Could you take the green block on the far right, my right?", "green_c"),
+        ("take the green block on the far left, my left", "green_a"),
+        ("pick up the green block that's on my far left", "green_a"),
+        ("grab the green block which is on your far left", "green_c"),
+    ],
+)
+def test_a_side_restated_or_said_in_a_relative_clause(grounder, make_world, text, expected):
+    result = grounder.ground(text, make_world(ROW))
+    assert result.understood and not result.ambiguous and result.object == expected, (result.reason, result.parse)

@@ -147,6 +147,23 @@ _SIDE_SUPERLATIVES = {"frontmost": "front", "backmost": "back", "rearmost": "bac
 _HEAD_NOUNS = frozenset(vocabulary.category_words()) | {"one", "ones"}
 
 
+def _side_relative_clauses(tokens: list[str]) -> list[str]:
+    """A side said in a relative clause, as the reduced relative the corpus says it: "the block that
+    's on the far left" -> "the block on the far left" (read whole, "that 's on the" was a place of
+    its own and "left" a stray word)."""
+    if "that" not in tokens and "which" not in tokens:
+        return tokens
+    out = list(tokens)
+    for k in range(len(out) - 4, 0, -1):
+        if out[k] not in ("that", "which") or out[k + 1] not in ("'s", "is") or out[k + 2] != "on" or out[k - 1] == ",":
+            continue  # (", which is on my left" after a place is the place's, not a side of its own)
+        side = k + 5 if out[k + 4 : k + 5] in (["far"], ["very"]) else k + 4
+        if out[k + 3] in ("the", "my", "your") and out[side : side + 1] in (["left"], ["right"]):
+            if out[side + 1 : side + 2] not in (["of"], ["side"]):  # "that 's on the left of the cup" stays
+                del out[k : k + 2]
+    return out
+
+
 def _side_superlatives(tokens: list[str]) -> list[str]:
     """ "the frontmost yellow block" -> "the yellow block furthest to my front", the form the corpus
     says a rank from the front or back in. Said without an owner, front and back are the speaker's
@@ -275,7 +292,7 @@ def _side_perspective(tokens: list[str]) -> list[str]:
     "to the left of the cup, my left" (or ", on my left") -> "to my left of the cup"; "..., your right" or "from your
     point of view" -> "to the right of" (the robot's side is what "the right of" means)."""
     tokens = _ordinal_side_said_later(_two_sided_corners(_place_particles(group_phrases(row_phrases.rewrite(tokens)))))
-    tokens = _restated_view(_side_phrases(_side_superlatives(tokens)))
+    tokens = _restated_view(_side_phrases(_side_superlatives(_side_relative_clauses(tokens))))
     if "," not in tokens and _VIEW_FIRST_WORDS.isdisjoint(tokens):
         return tokens  # no view phrase and no afterthought (the common case, checked first)
     for view, owner in ((_SPEAKER_VIEW, "my"), (_ROBOT_VIEW, "your")):
@@ -304,7 +321,8 @@ def _side_perspective(tokens: list[str]) -> list[str]:
 
 def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str] | None:
     """`tokens` with its (last) "to/on the left of" relation said from `owner`'s side, or None if
-    it has none (of `side`, when given)."""
+    it has none (of `side`, when given); with `side` given, also a side that ends `tokens` as a
+    place ("on the far right" -> "on my far right")."""
     for k in range(len(tokens) - 1, -1, -1):
         if (
             tokens[k] in ("left", "right")
@@ -316,4 +334,11 @@ def _relation_side(tokens: list[str], owner: str, side: str | None) -> list[str]
             start = k - 2 if k >= 2 and tokens[k - 2] in ("to", "on") and tokens[k - 1] in ("the", "my", "your") else k
             prefix = ["to", "my", tokens[k], "of"] if owner == "my" else ["to", "the", tokens[k], "of"]
             return [*tokens[:start], *prefix, *tokens[of + 1 :]]
+    if side is None:
+        return None
+    for k in range(len(tokens) - 1, 0, -1):  # a side said as a place: "on the far right, my right"
+        if tokens[k] == side and k + 1 == len(tokens) and tokens[k - 1] in ("far", "very", "the"):
+            article = k - 1 if tokens[k - 1] == "the" else k - 2
+            if article >= 0 and tokens[article] == "the":
+                return [*tokens[:article], owner, *tokens[article + 1 :]]
     return None
