@@ -2,6 +2,7 @@
 say what its pronouns and fragments stand for).
 
     plain_manner(tokens)   # "nice and slowly" -> "slowly"; "a bit more to the left" -> "a bit to the left"
+                           # "lay it on its side" -> "lay it sideways"; "right side up" -> "upright"
     manner_words(part)     # "carefully now" -> ["carefully"]; "take it slow" -> ["slow"]; a part that says more -> None
     manner_said_first(sentences)   # "Take it slow. Put the bottle down." -> "put the bottle down slow"
                            # "speed it up" -> "move faster"; "slow down" -> "move more slowly"
@@ -33,7 +34,7 @@ def plain_manner(tokens: list[str]) -> list[str]:
     from something, "keep it (well) away from the laptop" -> "do n't bring it near the laptop" (the
     corpus says a place to stay clear of as a negated one: the laptop is to avoid, not a place to
     put it down at)."""
-    tokens = _keep_away(_speed_phrasal_verbs(tokens))
+    tokens = _orientation_phrases(_keep_away(_speed_phrasal_verbs(tokens)))
     if "nice" not in tokens and "more" not in tokens:
         return tokens
     out = []
@@ -46,6 +47,27 @@ def plain_manner(tokens: list[str]) -> list[str]:
         if word == "more" and i and tokens[i - 1] in _AMOUNTS:
             continue
         out.append(word)
+    return out
+
+
+_ORIENTATION_PHRASES = {
+    ("on", "its", "side"): ("sideways",),
+    ("on", "it", "'s", "side"): ("sideways",),  # "its" typed as "it's"
+    ("right", "side", "up"): ("upright",),
+    ("the", "right", "way", "up"): ("upright",),
+    ("right", "way", "up"): ("upright",),
+}
+"""An orientation said in other words than the corpus's ("lay it on its side" -> "lay it sideways")."""
+
+
+def _orientation_phrases(tokens: list[str]) -> list[str]:
+    if "side" not in tokens and "way" not in tokens:
+        return tokens
+    out = list(tokens)
+    for said, word in _ORIENTATION_PHRASES.items():
+        k = next((k for k in range(len(out)) if tuple(out[k : k + len(said)]) == said), None)
+        if k is not None:
+            out[k : k + len(said)] = word
     return out
 
 
