@@ -81,11 +81,9 @@ from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
     _COARSE_TAGS,
-    _CONTRACTIONS,
     _CORRECTION_WORDS,
     _DIGIT_LETTER,
     _FILLERS,
-    _FOLLOWS_ITS_AS_IT_IS,
     _GERUND_WRAPPERS,
     _HEDGES,
     _OPENING_PHRASES,
@@ -95,7 +93,6 @@ from dgg_drake.grounding.frontend_rules import (
     _PUNCTUATION,
     _REQUEST_WRAPPERS,
     _SENTENCE_ENDS,
-    _SHORTHAND,
     _TOKEN,
     _WANT_FRAMES,
     _drop_phrases,
@@ -103,6 +100,7 @@ from dgg_drake.grounding.frontend_rules import (
     _merge_afterthoughts,
     _project_words,
     _word_tags,
+    expand_shorthand,
     scene_word_set,
     size_words,
 )
@@ -234,7 +232,7 @@ class FrontEnd:
                 refusal=f"text too long ({words} words; at most {MAX_WORDS} are read)",
             )
         scene = self._scene_words(scene_words)
-        tokens, corrections = self._correct(self._expand(tokens), scene)
+        tokens, corrections = self._correct(expand_shorthand(tokens), scene)
         tokens = size_words(tokens)
         tokens, refusal = self._quantities(tokens)
         sentences = _merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS))
@@ -345,26 +343,6 @@ class FrontEnd:
         return known
 
     # -- word level -----------------------------------------------------------------------------
-    def _expand(self, tokens: list[str]) -> list[str]:
-        """Shorthand and contractions, with or without the apostrophe ("dont" -> "do n't")."""
-        out: list[str] = []
-        for i, token in enumerate(tokens):
-            following = tokens[i + 1] if i + 1 < len(tokens) else None
-            if token == "its" and following in _FOLLOWS_ITS_AS_IT_IS:
-                out.extend(("it", "'s"))
-            elif token in _SHORTHAND:
-                out.extend(_SHORTHAND[token].split())
-            elif token in _CONTRACTIONS:
-                out.extend(_CONTRACTIONS[token].split())
-            elif token.endswith("n't") and len(token) > 3:
-                out.extend((token[:-3], "n't"))
-            elif "'" in token[1:] and token[0] != "'":
-                head, tail = token.split("'", 1)
-                out.extend((head, "'" + tail))
-            else:
-                out.append(token)
-        return out
-
     def is_known(self, word: str, scene: frozenset[str] = frozenset()) -> bool:
         """Whether `word` is a known word (or a form of one), a number or not a word at all."""
         if not word.isalpha() or word in self._known or word in scene:
@@ -372,6 +350,8 @@ class FrontEnd:
         for suffix in ("s", "es", "ed", "ing", "ly", "er", "est"):
             if word.endswith(suffix) and len(word) > len(suffix) + 2:
                 stem = word[: -len(suffix)]
+                if stem + stem[-1] + suffix in self._known:
+                    return False  # "bigest": a misspelt "biggest", not a form of "big"
                 if stem in self._known or stem + "e" in self._known or stem in scene:
                     return True
         return False

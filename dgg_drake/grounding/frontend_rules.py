@@ -86,6 +86,9 @@ _SHORTHAND = {
     "slower": "more slowly",
     "lil": "little",
 }
+_AFTER_CARELESS_TO = frozenset({"me", "you", "u", "the", "my", "your", "ur"})
+"""Words after a "2" typed for "to" ("closest 2 me"), unless a word before makes it a count."""
+_NUMBER_CONTEXT = frozenset({"the", "any", "those", "these", "first", "last", "only", "about", "of"})
 _FOLLOWS_ITS_AS_IT_IS = frozenset(
     {
         "the",
@@ -554,4 +557,27 @@ def size_words(tokens: list[str]) -> list[str]:
         elif token in _SMALL_WORDS and (i == 0 or tokens[i - 1] in _SIZE_DETERMINERS or tokens[i - 1] in _SMALL_WORDS):
             token = "small"
         out.append(token)
+    return out
+
+
+def expand_shorthand(tokens: list[str]) -> list[str]:
+    """Shorthand and contractions, with or without the apostrophe ("dont" -> "do n't")."""
+    out: list[str] = []
+    for i, token in enumerate(tokens):
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        if token == "its" and following in _FOLLOWS_ITS_AS_IT_IS:
+            out.extend(("it", "'s"))
+        elif token in _SHORTHAND:
+            out.extend(_SHORTHAND[token].split())
+        elif token == "2" and following in _AFTER_CARELESS_TO and i and tokens[i - 1] not in _NUMBER_CONTEXT:
+            out.append("to")  # "closest 2 me", "next 2 the cup"
+        elif token in _CONTRACTIONS:
+            out.extend(_CONTRACTIONS[token].split())
+        elif token.endswith("n't") and len(token) > 3:
+            out.extend((token[:-3], "n't"))
+        elif "'" in token[1:] and token[0] != "'":
+            head, tail = token.split("'", 1)
+            out.extend((head, "'" + tail))
+        else:
+            out.append(token)
     return out
