@@ -29,6 +29,7 @@ from dgg_drake.mapping.goals import (
 )
 from dgg_drake.mapping.instructions import Instruction
 from dgg_drake.mapping.task_costs import DEFAULT_WEIGHTS, cost_parameters_for
+from dgg_drake.vocabulary import SUPPORT_CATEGORIES
 from dgg_drake.world import World
 
 ARRIVAL_DISTANCE = 0.02  # the gripper has arrived within this of its goal [m] ...
@@ -291,6 +292,7 @@ def _unpick(state: TaskState, ins: Instruction, world: World) -> TaskState:
 
 
 def _place(state: TaskState, ins: Instruction, world: World) -> TaskState:
+    ins = _place_at(ins, world)
     held = world.robot.holding
     placed = ins.object if ins.object is not None else held
     if placed is None:
@@ -319,6 +321,16 @@ def _place(state: TaskState, ins: Instruction, world: World) -> TaskState:
 def _on_or_in(task: Task, world: World) -> str:
     """ "in" for a place into an open container, else "on"."""
     return "in" if world.object(task.support).is_container else "on"
+
+
+def _place_at(ins: Instruction, world: World) -> Instruction:
+    """A place "at" an object ("bring it to the plate", "take it to the bowl") as a place on or in
+    it when things go on or in it (vocabulary.SUPPORT_CATEGORIES), else next to it ("take it to the
+    cup"): "at" names no side of its own to put the object on."""
+    if ins.relation != "at" or ins.reference is None:
+        return ins
+    holds = world.object(ins.reference).category in SUPPORT_CATEGORIES
+    return dataclasses.replace(ins, relation=None if holds else "next_to")
 
 
 def _support_of(ins: Instruction, world: World) -> str:
