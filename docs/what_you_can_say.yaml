@@ -86,3 +86,8 @@ items:
   - {id: instead_sentence, tags: [negation], scene: ../scenarios/put_cube_dont_put_on_laptop.yaml,
      holding: cube, text: "Don't put it on the laptop. Put it on the table instead.",
      expect: {command: place, object: cube, reference: table, relation: "on", negated: true, avoid: [laptop]}}
+  - {id: demonstrative, tags: [pronoun], scene: ../scenarios/put_block_in_bowl.yaml, holding: red_block,
+     text: "mind putting that in the bowl?", expect: {command: place, object: red_block, reference: bowl, relation: "in"}}
+  - {id: orientation_words, tags: [orientation], scene: ../scenarios/put_cup_upright.yaml, holding: cup,
+     text: "lay it on the plate on its side",
+     expect: {command: place, object: cup, reference: plate, relation: "on", orientation: sideways}}
