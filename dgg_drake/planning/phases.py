@@ -52,6 +52,7 @@ class PhaseContexts:
         self.start_contacts: frozenset = frozenset()  # the constraints' start contacts, as name sets
         self.constraint = {phase: model.create_context() for phase in PHASES}
         self.check = {phase: model.create_context() for phase in PHASES}
+        self._configured = None  # (the arguments of the last configure, the world, its result)
 
     @property
     def approach(self) -> PlanningContext:
@@ -59,7 +60,27 @@ class PhaseContexts:
         return self.constraint["approach"]
 
     def configure(self, world, q0, holding, target, margin: float, self_collision: bool = False) -> SceneConfiguration:
-        """Configures every context for this plan; returns the scene's summary."""
+        """Configures every context for this plan; returns the scene's summary.
+
+        The same call again (the same World object, q0, holding, target, margin and
+        self_collision) leaves the contexts as they are and returns the same summary: a re-solve
+        round at a dip below the clearance margin configured them twice more per plan for nothing
+        (docs/design.md, "fifteenth session")."""
+        arguments = (
+            np.asarray(q0, dtype=float).tobytes(),
+            holding,
+            None if target is None else np.asarray(target, dtype=float).tobytes(),
+            float(margin),
+            bool(self_collision),
+        )
+        if self._configured is not None and self._configured[1] is world and self._configured[0] == arguments:
+            return self._configured[2]
+        self._configured = None  # a configure that raises leaves no memo behind
+        scene = self._configure(world, q0, holding, target, margin, self_collision)
+        self._configured = (arguments, world, scene)
+        return scene
+
+    def _configure(self, world, q0, holding, target, margin: float, self_collision: bool) -> SceneConfiguration:
         straddled = self.straddled_objects(world, q0)
         self._straddled, self._margin = straddled, margin
         configured = {}

@@ -34,7 +34,7 @@ from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
 from pydrake.trajectories import PiecewisePolynomial
 
 from dgg_drake.costs.parameters import CostParameters
-from dgg_drake.planning.trajectory import HermiteTrajectory, segment_hull_matrices
+from dgg_drake.planning.trajectory import HermiteTrajectory
 
 LIMIT_FRACTION = 0.9
 """Toppra gets this fraction of the joint velocity and acceleration limits, and of the asked
@@ -208,19 +208,30 @@ def limit_excess(model, trajectory: HermiteTrajectory) -> float:
     """The factor by which `trajectory` must be stretched in time to stay within the joint
     velocity and acceleration limits everywhere (<= 1: it is within them): the largest of
     |q'| / v_max and sqrt(|q''| / a_max). q'' is linear on each segment, so its values at the
-    segment ends are its extremes; q' is quadratic, sampled at 9 points per segment."""
-    hull = segment_hull_matrices(trajectory.times)
+    segment ends are its extremes; q' is quadratic, sampled at 9 points per segment.
+
+    Evaluated segment by segment from the cubic Hermite basis (a retimed plan has ~100-200
+    knots: the dense sampling matrices of trajectory.hermite_sampling_matrices cost more than
+    the arithmetic)."""
+    positions, velocities = trajectory.positions, trajectory.velocities
+    h = np.diff(trajectory.times)[:, None]  # (n, 1)
+    rise = positions[1:] - positions[:-1]  # q_{j+1} - q_j, (n, d)
+    start_velocity, end_velocity = velocities[:-1], velocities[1:]
+    # q'' at s = 0 and s = 1 of each segment (s the segment's normalised time).
     accelerations = np.vstack(
         [
-            Cq @ trajectory.positions + Cv @ trajectory.velocities
-            for Cq, Cv in (hull["acceleration_start"], hull["acceleration_end"])
+            6.0 * rise / h**2 - (4.0 * start_velocity + 2.0 * end_velocity) / h,
+            -6.0 * rise / h**2 + (2.0 * start_velocity + 4.0 * end_velocity) / h,
         ]
     )
-    times = trajectory.times
-    fractions = np.linspace(0.0, 1.0, 9)[1:-1]
-    samples = (times[:-1, None] + np.diff(times)[:, None] * fractions).ravel()
-    velocities = np.vstack([trajectory.velocities, trajectory.derivative(samples)])
-    velocity = float(np.max(np.abs(velocities) / model.velocity_upper))
+    s = np.linspace(0.0, 1.0, 9)[1:-1, None, None]  # (7, 1, 1)
+    inner = (
+        (6 * s - 6 * s**2) * (rise / h) + (3 * s**2 - 4 * s + 1) * start_velocity + (3 * s**2 - 2 * s) * end_velocity
+    )
+    velocity = max(
+        float(np.max(np.abs(velocities) / model.velocity_upper)),
+        float(np.max(np.abs(inner) / model.velocity_upper)),
+    )
     acceleration = float(np.max(np.abs(accelerations) / model.acceleration_upper))
     return max(velocity, np.sqrt(acceleration))
 
