@@ -68,6 +68,7 @@ from dgg_drake.grounding import (
     discourse,
     frontend_rules,
     goes_phrases,
+    inline_corrections,
     lexicon,
     manner,
     numbers,
@@ -81,7 +82,6 @@ from dgg_drake.grounding.frontend_rules import (
     _CLAUSE_OPENERS,
     _COARSE_TAGS,
     _CONTRACTIONS,
-    _CORRECTION_WORDS,
     _DIGIT_LETTER,
     _FILLERS,
     _FOLLOWS_ITS_AS_IT_IS,
@@ -241,15 +241,17 @@ class FrontEnd:
         correcting = False
         stripped = []
         for sentence in sentences:
+            opens_correction = inline_corrections.opens_correction(sentence)
             if not stripped:  # "actually, the bowl": a correction, whatever the wrappers dropped
-                said = [t for t in sentence if t not in _FILLERS and t != ","][:2]
-                correcting = bool(said) and (
-                    said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
-                )
+                correcting = opens_correction
             sentence = terse_lists.terse_list(goes_phrases.goes_as_put(self._strip_wrappers(sentence)))
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
-            stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
+            parts = chatter.without_chatter(sentence, remarks, _is_setup)
+            if opens_correction and stripped and parts:  # "put it in the bowl . no wait , the plate"
+                stripped, parts[0] = inline_corrections.take_back(stripped, parts[0], self._tags)
+            stripped.extend(parts)
+        stripped = inline_corrections.without_repeats(stripped)
         stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
         stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):
