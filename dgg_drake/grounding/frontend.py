@@ -74,6 +74,7 @@ from dgg_drake.grounding import (
     numbers,
     setup_sentences,
     spelling,
+    statements,
     terse_lists,
 )
 from dgg_drake.grounding.fronted_places import place_last
@@ -252,6 +253,7 @@ class FrontEnd:
                 stripped, parts[0] = inline_corrections.take_back(stripped, parts[0], self._tags)
             stripped.extend(parts)
         stripped = inline_corrections.without_repeats(stripped)
+        stripped = statements.drop_statements(stripped, remarks, _is_setup)  # "my desk is a mess . ..."
         stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
         stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):

@@ -455,6 +455,7 @@ def _is_setup(sentence: list[str]) -> bool:
         _starts_with(sentence, _SETUP_OPENERS)
         or _has_existential(sentence)
         or setup_sentences.question_object(sentence) is not None
+        or setup_sentences.describes_place(sentence)
     )
 
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from dgg_drake import vocabulary
+from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.discourse import NP_START_TAGS, PLACE_PREPOSITIONS, find_phrase
 
 _CATEGORY_WORDS = vocabulary.category_words()
@@ -65,6 +66,11 @@ def singular(noun: str) -> str:
     return noun
 
 
+_POSTURES = frozenset({"sitting", "standing", "lying"})
+"""Participles the corpus says before a place ("the block sitting on the plate"): kept."""
+_COPULAS = frozenset({"is", "'s", "are", "'re", "sits", "stands"})
+"""Verbs between what a set-up sentence names and where it says it is ("the bowl is on your left")."""
+
 EXISTENTIAL = (("there", "'s"), ("there", "is"), ("there", "are"), ("there", "'re"), ("there", "were"))
 
 
@@ -95,9 +101,16 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
             continue
         after = list(words[end:])
         after = after[: after.index(",")] if "," in after else after
+        if (
+            len(after) > 1
+            and (after[0] in _COPULAS or after[0].endswith("ing") and after[0] not in _POSTURES)
+            and after[1] in PLACE_PREPOSITIONS
+        ):
+            after = after[1:]  # "the bowl is on your left", "a red one hiding near the middle": where it is
+            after = after[: after.index("and")] if "and" in after else after
         if before and before[0] in PLACE_PREPOSITIONS:
             where = before
-        elif after and after[0] in PLACE_PREPOSITIONS | {"sitting", "standing", "lying", "that", "which"}:
+        elif after and after[0] in PLACE_PREPOSITIONS | _POSTURES | {"that", "which"}:
             where = after
         else:
             where = []
@@ -111,6 +124,22 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
     return out
 
 
+def describes_place(sentence: Sequence[str]) -> bool:
+    """Whether a sentence says where a named object is: a definite noun phrase naming a category,
+    a copula and a place phrase ("the bowl is on your left , way over there", "the red mug is on
+    my right , behind the bowl"): a set-up for a command that points at it."""
+    words = list(sentence)
+    if len(words) < 5 or words[0] != "the":
+        return False
+    be = next((k for k, w in enumerate(words) if w in _COPULAS), -1)
+    if be < 2 or be + 2 >= len(words) or words[be + 1] not in PLACE_PREPOSITIONS:
+        return False
+    named = words[1:be]
+    return all(w not in (",", "and", "that", "which") for w in named) and (
+        named[-1] in _CATEGORY_WORDS or singular(named[-1]) in _CATEGORY_WORDS
+    )
+
+
 def question_object(sentence: Sequence[str]) -> list[str] | None:
     """What a question about where something is describes, as a definite noun phrase with the
     place it asks about: "which block is on my left" -> [the block on my left]; "what 's on top
@@ -119,18 +148,26 @@ def question_object(sentence: Sequence[str]) -> list[str] | None:
     if len(words) < 3 or words[0] not in ("which", "what"):
         return None
     be = next((k for k, w in enumerate(words) if w in ("is", "'s", "are", "'re")), -1)
-    if be < 1 or be + 1 >= len(words) or words[be + 1] not in PLACE_PREPOSITIONS:
+    if be < 1 or be + 1 >= len(words):
         return None
+    superlative = lexicon.CLOSED_CLASS_TAGS.get(words[be + 1]) == "JJS" or words[be + 1] == "the" and (
+        lexicon.CLOSED_CLASS_TAGS.get(words[be + 2 : be + 3][0] if be + 2 < len(words) else "") == "JJS"
+    )
+    if words[be + 1] not in PLACE_PREPOSITIONS and not superlative:
+        return None  # "which block is farthest from you": the superlative says which, as a place does
     named = words[1:be]
     if named and not any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in named):
         return None
-    return ["the", *(named or ["one"]), *words[be + 1 :]]
+    said = words[be + 1 :]
+    if said[0] == "the":  # "which one is the closest to me" -> "the one closest to me"
+        said = said[1:]
+    return ["the", *(named or ["one"]), *said]
 
 
 def _bare(noun_phrase: Sequence[str]) -> list[str]:
     """A described noun phrase without what it says of where the object is ("the cup")."""
     for k, word in enumerate(noun_phrase):
-        if word in _CATEGORY_WORDS or singular(word) in _CATEGORY_WORDS:
+        if word in _CATEGORY_WORDS or singular(word) in _CATEGORY_WORDS or word == "one":
             return list(noun_phrase[: k + 1])
     return list(noun_phrase)
 
@@ -164,7 +201,9 @@ def _noun_phrase(words: Sequence[str], tags: Sequence[str], k: int) -> tuple[lis
         if k > start and tags[k - 1] in ("NN", "NNS") and (k >= len(words) or tags[k] not in ("NN", "NNS")):
             break
     phrase = list(words[start:k])
-    if not any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in phrase):
+    if not any(w in _CATEGORY_WORDS or singular(w) in _CATEGORY_WORDS for w in phrase) and not (
+        phrase[-1:] == ["one"] and any(w in _COLOUR_WORDS for w in phrase)
+    ):  # "a red one" names what it is by its colour
         return [], k
     return phrase, k
 
@@ -216,8 +255,7 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
             and tags[k - 1] == "VB"
             and len(described) == 1
             and not first_taken
-            and _bare(described[0])[-1] in _CATEGORY_WORDS
-            and _CATEGORY_WORDS[_bare(described[0])[-1]] not in {_CATEGORY_WORDS.get(w) for w in tokens}
+            and _names_no_other(_bare(described[0])[-1], tokens)
         ):
             out.extend(described[0])  # "There 's a red block behind the cup . Pick it up" (one object, not "blocks")
             first_taken = True
@@ -226,6 +264,15 @@ def resolve_from_context(tokens: list[str], tags: Sequence[str], described: Sequ
         out.append(word)
         k += 1
     return out
+
+
+def _names_no_other(head: str, tokens: Sequence[str]) -> bool:
+    """Whether a command names no object of the described head's category (of none at all, for
+    a head "one"), so that its "it" can only be the described object."""
+    named = {_CATEGORY_WORDS.get(w) for w in tokens} - {None}
+    if head == "one":
+        return not named
+    return head in _CATEGORY_WORDS and _CATEGORY_WORDS[head] not in named
 
 
 def _fits(said: Sequence[str], description: Sequence[str]) -> bool:
