@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import pytest
 
-from dgg_drake.grounding import inline_corrections, setup_sentences, statements
+from dgg_drake.grounding import inline_corrections, setup_sentences, statements, wanted_done
 from dgg_drake.grounding.dgg import Grounder
 
 
@@ -138,3 +138,63 @@ def test_a_command_after_a_sentence_saying_where_its_object_is_is_the_task(groun
     assert result.understood
     assert (result.command, result.object) == ("pick_up", "mug")
     assert [(c.command, c.reference, c.relation) for c in result.clauses][-1] == ("place", "plate", "on")
+
+
+# --- what stays, confirmations, a topic with commas, "X put on Y", "do that slowly" ---------------
+
+_GROUPS = [
+    ("blue_block", "block", "blue", (0.8, 0.0)),
+    ("red_a", "block", "red", (0.8, 0.08)),
+    ("red_b", "block", "red", (0.8, -0.08)),
+    ("red_c", "block", "red", (0.72, 0.0)),
+    ("red_alone", "block", "red", (1.15, -0.4)),
+    ("book", "book", "blue", (0.6, 0.35)),
+    ("plate", "plate", "white", (0.95, 0.35)),
+]
+
+
+def test_parts_that_say_what_stays_or_confirm_the_object_are_asides():
+    assert statements.says_left_alone("leave all the others alone".split())
+    assert statements.says_left_alone("the red ones around the blue block are fine where they are".split())
+    assert not statements.says_left_alone("leave it on the plate".split())
+    assert statements.confirms("that 's the one that bugs me".split())
+    assert statements.confirms("just that one".split())
+    assert not statements.confirms("the one nearest to me".split())
+    assert not statements.confirms("that one".split())
+
+
+def test_a_command_after_what_stays_and_a_described_object_acts_on_that_object(grounder, make_world):
+    text = (
+        "The reds around the blue block are fine where they are, leave them. The red one that's off by "
+        "itself, nearest to me, that's the one that bugs me. Pick it up and put it on the book."
+    )
+    result = grounder.ground(text, make_world(_GROUPS))
+    assert result.understood
+    assert (result.command, result.object) == ("pick_up", "red_alone")
+    assert [(c.reference, c.relation) for c in result.clauses][-1] == ("book", "on")
+
+
+def test_a_participle_after_a_wanted_object_says_what_to_do_with_it():
+    assert (
+        wanted_done.as_command("the block put on the white plate".split()) == "put the block on the white plate".split()
+    )
+    assert (
+        wanted_done.as_command("the blue block to go in the bowl".split()) == "put the blue block in the bowl".split()
+    )
+    assert wanted_done.as_command("the can , picked up and put into the bowl".split()) == (
+        "pick up the can and put it into the bowl".split()
+    )
+    assert wanted_done.as_command("put the block on the plate".split()) == "put the block on the plate".split()
+
+
+def test_i_would_like_the_block_put_on_the_plate_is_a_placement(grounder, make_world):
+    text = "I'd like the red block that is farthest from you put on the plate. Can you do that slowly?"
+    result = grounder.ground(text, make_world(_TABLE))
+    assert result.understood
+    assert (result.command, result.object, result.reference, result.relation, result.speed) == (
+        "place",
+        "red_far",
+        "plate",
+        "on",
+        "slow",
+    )

@@ -215,6 +215,9 @@ def resolve_topic(tokens: list[str], tags: Sequence[str]) -> list[str]:
         elif part[0] in PLACE_PREPOSITIONS | {"over"} and _has_landmark(part) and "VB" not in part_tags[index]:
             topic += part  # "the blue cup , over by the book , ..."
             index += 1
+        elif part_tags[index][:1] == ["JJS"] and len(part) > 1 and "VB" not in part_tags[index]:
+            topic += part  # "the red one off by itself , nearest to me , ..."
+            index += 1
         else:
             break
     if index >= len(parts) or part_tags[index][:1] != ["VB"]:
@@ -236,7 +239,8 @@ def merge_topic_sentences(sentences: list[list[str]], tag) -> list[list[str]]:
     green one up slowly"), by `resolve_topic`."""
     out: list[list[str]] = []
     for sentence in sentences:
-        if out and "," not in out[-1] and _is_noun_phrase(out[-1], tags_of(tag, out[-1])):
+        said = segments(out[-1])[0] if out else []  # "the red one , nearest to me": what follows says which
+        if said and _is_noun_phrase(said, tags_of(tag, said)):
             joined = [*out[-1], ",", *sentence]
             merged = resolve_topic(joined, tags_of(tag, joined))
             if merged is not joined:

@@ -110,6 +110,7 @@ from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.token_parts import split_at
 from dgg_drake.grounding.view_phrases import _side_perspective
+from dgg_drake.grounding.wanted_done import as_command as wanted_done_as_command
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
@@ -245,7 +246,8 @@ class FrontEnd:
             opens_correction = inline_corrections.opens_correction(sentence)
             if not stripped:  # "actually, the bowl": a correction, whatever the wrappers dropped
                 correcting = opens_correction
-            sentence = terse_lists.terse_list(goes_phrases.goes_as_put(self._strip_wrappers(sentence)))
+            sentence = wanted_done_as_command(self._strip_wrappers(sentence))  # "the block put on the plate"
+            sentence = terse_lists.terse_list(goes_phrases.goes_as_put(sentence))
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
             parts = chatter.without_chatter(sentence, remarks, _is_setup)
@@ -254,6 +256,8 @@ class FrontEnd:
             stripped.extend(parts)
         stripped = inline_corrections.without_repeats(stripped)
         stripped = statements.drop_statements(stripped, remarks, _is_setup)  # "my desk is a mess . ..."
+        stripped = statements.drop_left_alone(stripped, remarks)  # "leave the others alone , ..."
+        stripped = statements.join_do_that(stripped, remarks)  # "... . can you do that slowly ?"
         stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
         stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):

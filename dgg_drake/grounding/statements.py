@@ -9,6 +9,11 @@ the task that grounds to nothing and made the whole text not understood. fronten
 `drop_statements` on the sentences of a text, which moves those said before a later command
 into the remarks.
 
+What stays where it is ("Leave all the others alone", "The reds around the blue block are fine
+where they are, leave them.") is said beside the command too; it names no place and no task of
+its own (which object is meant is said by the command), so `drop_left_alone` moves such a
+sentence, or comma part of one, into the remarks when the text says a command besides.
+
 A sentence whose verb asks for something ("he wants the one by you", "I'll need the red cup")
 is a request, not a statement, and stays; so does the last sentence of a text and any sentence
 after the last command.
@@ -19,7 +24,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from dgg_drake import vocabulary
+from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.chatter import _is_command_verb
+from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS
 from dgg_drake.grounding.token_parts import segments
 
 SUBJECT_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
@@ -33,6 +40,7 @@ REQUEST_VERBS = frozenset(
 )
 """Verbs of a sentence that asks for something ("he wants the one by you"): it is a request."""
 _CATEGORY_WORDS = vocabulary.category_words()
+_COLOUR_WORDS = vocabulary.colour_words()
 _NOT_OBJECTS = {None, *vocabulary.FIXED_CATEGORIES}
 """What "my" + word may name as a subject: no category ("my son"), or the table or a person ("my desk")."""
 
@@ -72,3 +80,100 @@ def drop_statements(sentences: list[list[str]], remarks: list[str], is_setup) ->
         else:
             kept.append(sentence)
     return kept
+
+
+_STAYS_ENDS = tuple(
+    tuple(p.split())
+    for p in (
+        "fine where they are",
+        "fine where it is",
+        "fine where they 're",
+        "fine where it 's",
+        "fine as they are",
+        "fine as it is",
+        "fine there",
+    )
+)
+"""How a part saying that something stays as it is ends ("the reds are fine where they are")."""
+
+
+def says_left_alone(part: Sequence[str]) -> bool:
+    """Whether a sentence or comma part only says what is to stay where it is: "leave them",
+    "leave all the others alone", "the reds around the blue block are fine where they are". A
+    "leave" with a place ("leave it on the plate") is a placement, not this."""
+    words = [w for w in part if w not in ("just", "please")]
+    while words and words[0] in ("and", "but", "so"):
+        words = words[1:]
+    if any(tuple(words[-len(end) :]) == end for end in _STAYS_ENDS):
+        return True
+    if not words or words[0] != "leave" or len(words) > 6:
+        return False
+    rest = words[1:]
+    if rest[-1:] == ["alone"] or rest[-2:] == ["be", "alone"]:
+        return True
+    return rest in (["them"], ["those"], ["these"], ["the", "rest"], ["the", "others"], ["all", "the", "others"])
+
+
+def confirms(part: Sequence[str]) -> bool:
+    """Whether a sentence or comma part only says that the object described is the one meant:
+    "that 's the one that bugs me", "the one i want", "that 's the one": "the one" and what the
+    speaker feels about it, with no place, superlative, colour or object word to say which."""
+    words = list(part)
+    if tuple(w for w in words if w not in ("just", "only")) in (("that", "one"), ("that",), ("this", "one")):
+        return words[0] in ("just", "only")  # "just that one": the one described, said again
+    for start in (("that", "'s"), ("that", "is"), ("this", "is"), ("it", "'s")):
+        if tuple(words[:2]) == start:
+            words = words[2:]
+    if words[:2] != ["the", "one"]:
+        return False
+    rest = words[2:]
+    if not rest:
+        return len(words) < len(part)  # "that 's the one"
+    return (
+        bool({"i", "me"} & set(rest))
+        and not any(w in PLACE_PREPOSITIONS or lexicon.CLOSED_CLASS_TAGS.get(w) in ("JJS", "ORD") for w in rest)
+        and not any(w in _CATEGORY_WORDS or w in _COLOUR_WORDS for w in rest)
+    )
+
+
+def _aside(part: Sequence[str]) -> bool:
+    return says_left_alone(part) or confirms(part)
+
+
+def drop_left_alone(sentences: list[list[str]], remarks: list[str]) -> list[list[str]]:
+    """The sentences without the parts that only say what stays (says_left_alone) or that the
+    object described is the one meant (confirms), which are added to `remarks`, when a part of
+    another kind is left to be the command."""
+    kept_parts = [[part for part in segments(s) if part and not _aside(part)] for s in sentences]
+    if not any(kept_parts) or all(len(k) == len([p for p in segments(s) if p]) for k, s in zip(kept_parts, sentences)):
+        return sentences
+    out = []
+    for sentence, kept in zip(sentences, kept_parts):
+        parts = [p for p in segments(sentence) if p]
+        remarks.extend(" ".join(p) for p in parts if _aside(p))
+        if len(kept) == len(parts):
+            out.append(sentence)
+        elif kept:
+            out.append([t for k, part in enumerate(kept) for t in ((",",) if k else ()) + tuple(part)])
+    return out
+
+
+_DO_THAT = (("do", "that"), ("do", "this"), ("do", "it"), ("do", "so"))
+
+
+def join_do_that(sentences: list[list[str]], remarks: list[str]) -> list[list[str]]:
+    """A sentence that asks for what the sentence before said ("Can you do that slowly?", "Could
+    you do that, please?") joined to it: the manner it adds goes with that command ("put the
+    block on the plate . do that slowly" -> "put the block on the plate , slowly"); a bare "do
+    that" is only a remark."""
+    out: list[list[str]] = []
+    for sentence in sentences:
+        if out and tuple(sentence[:2]) in _DO_THAT and _is_command_verb(out[-1][0]):
+            rest = [w for w in sentence[2:] if w not in (",", "for", "me", "now")]
+            if rest:
+                out[-1] = [*out[-1], ",", *rest]
+            else:
+                remarks.append(" ".join(sentence))
+            continue
+        out.append(sentence)
+    return out
