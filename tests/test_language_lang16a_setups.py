@@ -198,3 +198,33 @@ def test_i_would_like_the_block_put_on_the_plate_is_a_placement(grounder, make_w
         "on",
         "slow",
     )
+
+
+_CUPS = [
+    ("red_cup", "cup", "red", (0.7, 0.2)),
+    ("white_cup", "cup", "white", (0.75, -0.2)),
+    ("plate", "plate", "white", (0.9, 0.0)),
+    ("laptop", "laptop", "gray", (0.6, -0.45)),
+]
+
+
+def test_a_statement_said_first_in_a_sentence_leaves_the_request_after_it(grounder, make_world):
+    text = (
+        "I'm going to pour something, so I'll need the red cup. "
+        "Please pick it up, carefully, and bring it over onto the plate, and keep it upright."
+    )
+    result = grounder.ground(text, make_world(_CUPS))
+    assert result.understood
+    assert (result.command, result.object) == ("pick_up", "red_cup")
+    assert [(c.reference, c.relation) for c in result.clauses if c.reference is not None][-1] == ("plate", "on")
+
+
+def test_a_dont_after_a_statement_is_kept_with_the_command_after_it(grounder, make_world):
+    text = (
+        "Okay, I've got to type something in a second, so whatever you do, don't set that cup down on my "
+        "laptop. Just put it on the plate."
+    )
+    result = grounder.ground(text, make_world(_CUPS, holding="red_cup"))
+    assert result.understood
+    assert (result.command, result.object, result.reference) == ("place", "red_cup", "plate")
+    assert "laptop" in result.avoid and any(c.negated for c in result.clauses)

@@ -60,6 +60,9 @@ SUBORDINATORS = (
     ("so", "it", "does", "n't"),
     ("so", "it", "wo", "n't"),
     ("so", "they", "do", "n't"),
+    ("so", "she"),
+    ("so", "he"),
+    ("so", "we"),
 )
 """Words that start a clause of reason or time said beside the command ("because it 's heavy")."""
 MANNER_WORDS = SPEED_WORDS | frozenset({"upright", "level", "straight", "vertical", "sideways", "upside", "tilt"})

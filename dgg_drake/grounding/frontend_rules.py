@@ -167,6 +167,7 @@ _CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops"
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
 _ANYWHERE_DROPPED = (
     ("please",),
+    ("whatever", "you", "do"),
     ("kindly",),
     ("thanks", "a", "lot"),
     ("thanks", "so", "much"),
@@ -307,6 +308,10 @@ _WANT_FRAMES = sorted(
             "what i would like is",
             "what i need is",
             "all i want is",
+            "i 'll need",
+            "i will need",
+            "start with",
+            "begin with",
         )
     ),
     key=lambda p: -len(p),

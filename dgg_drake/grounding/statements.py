@@ -27,7 +27,7 @@ from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.chatter import _is_command_verb
 from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS
-from dgg_drake.grounding.token_parts import segments
+from dgg_drake.grounding.token_parts import join_parts, segments
 
 SUBJECT_PRONOUNS = frozenset({"i", "we", "he", "she", "they"})
 """Subjects of a sentence about people ("i 'm trying to ...", "he picked yellow")."""
@@ -65,11 +65,23 @@ def is_statement(sentence: Sequence[str]) -> bool:
     return not any(part and _is_command_verb(part[0]) for part in segments(words))
 
 
+def _all_statement(sentence: Sequence[str]) -> bool:
+    """A statement whose later comma parts are statements too, or name no object or colour
+    ("i 'm going to pour something , the red cup close to me" is not: it ends with a request)."""
+    parts = [p for p in segments(sentence) if p]
+    return (
+        bool(parts)
+        and is_statement(parts[0])
+        and all(is_statement(p) or not any(w in _CATEGORY_WORDS or w in _COLOUR_WORDS for w in p) for p in parts[1:])
+    )
+
+
 def drop_statements(sentences: list[list[str]], remarks: list[str], is_setup) -> list[list[str]]:
     """The sentences without the statements (is_statement) said before a later sentence that is
-    not one; those are added to `remarks`. A sentence that sets the scene (`is_setup`: "i see a
+    not one, and without the comma parts that are statements said first in a sentence whose other
+    parts are not; those are added to `remarks`. A sentence that sets the scene (`is_setup`: "i see a
     red block") is no statement. A text of statements only is left whole."""
-    flags = [is_statement(s) and not is_setup(s) for s in sentences]
+    flags = [_all_statement(s) and not is_setup(s) for s in sentences]
     last_other = max((k for k, flag in enumerate(flags) if not flag), default=-1)
     if last_other < 0:
         return sentences
@@ -77,8 +89,15 @@ def drop_statements(sentences: list[list[str]], remarks: list[str], is_setup) ->
     for k, sentence in enumerate(sentences):
         if k < last_other and flags[k]:
             remarks.append(" ".join(sentence))
-        else:
-            kept.append(sentence)
+            continue
+        parts = segments(sentence)
+        said = 0  # "i 'm going to pour something , the red cup close to me": the statement said first
+        while said < len(parts) - 1 and is_statement(parts[said]) and not is_setup(parts[said]):
+            said += 1
+        if said and any(parts[said:]):
+            remarks.extend(" ".join(part) for part in parts[:said])
+            sentence = join_parts(parts[said:])
+        kept.append(sentence)
     return kept
 
 
