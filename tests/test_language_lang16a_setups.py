@@ -228,3 +228,33 @@ def test_a_dont_after_a_statement_is_kept_with_the_command_after_it(grounder, ma
     assert result.understood
     assert (result.command, result.object, result.reference) == ("place", "red_cup", "plate")
     assert "laptop" in result.avoid and any(c.negated for c in result.clauses)
+
+
+_ROWS = [
+    ("near_left", "block", "red", (1.05, -0.2)),
+    ("near_middle", "block", "blue", (1.05, 0.0)),
+    ("near_right", "block", "green", (1.05, 0.2)),
+    ("far_left", "block", "yellow", (0.65, -0.2)),
+    ("far_middle", "block", "red", (0.65, 0.0)),
+    ("far_right", "block", "blue", (0.65, 0.2)),
+]
+
+
+def test_that_row_is_the_row_the_set_up_looked_at():
+    context = [
+        ["look", "at", "the", "row", "right", "in", "front", "of", "me", ",", "the", "one", "closest", "to", "me"]
+    ]
+    tokens = "grab the block in the middle of that row".split()
+    assert setup_sentences.resolve_group_pointer(tokens, context) == (
+        "grab the block in the middle of the row closest to me".split()
+    )
+
+
+def test_the_block_in_the_middle_of_that_row_after_look_at_the_row(grounder, make_world):
+    text = (
+        "So there are two rows of blocks on the table. Look at the row right in front of me, the one "
+        "closest to me. The block in the middle of that row, could you grab that one?"
+    )
+    result = grounder.ground(text, make_world(_ROWS))
+    assert result.understood
+    assert (result.command, result.object) == ("pick_up", "near_middle")

@@ -32,7 +32,7 @@ import re
 from collections.abc import Sequence
 
 from dgg_drake import vocabulary
-from dgg_drake.grounding import lexicon, manner
+from dgg_drake.grounding import lexicon, manner, setup_sentences
 from dgg_drake.grounding.discourse import PLACE_PREPOSITIONS, SPEED_WORDS, segments
 from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
 from dgg_drake.grounding.setup_sentences import singular
@@ -390,6 +390,8 @@ def setup_said_first(tokens: list[str], is_setup) -> tuple[list[str], list[str]]
     # "there are two blocks , a yellow one and an orange one , ...": an indefinite part lists what there is.
     if is_setup(parts[1]) or not (_is_command_verb(parts[1][0]) or parts[1][0] in ("the", "that", "this")):
         return [], tokens
+    if parts[1][:2] == ["the", "one"] and setup_sentences.names_one_group(parts[0]):
+        return [], tokens  # "look at the row in front of me , the one closest to me": the row said again
     return parts[0], rest
 
 

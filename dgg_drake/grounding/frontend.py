@@ -286,6 +286,7 @@ class FrontEnd:
                 setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands
             ]
             commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
+            commands = [setup_sentences.resolve_group_pointer(sentence, context) for sentence in commands]
         normalized = " . ".join(" ".join(s) for s in commands)
         context_said = (*(" ".join(s) for s in context), *remarks)
         return Reading(text, normalized, tuple(corrections), context_said, refusal)

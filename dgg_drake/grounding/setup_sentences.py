@@ -150,8 +150,10 @@ def question_object(sentence: Sequence[str]) -> list[str] | None:
     be = next((k for k, w in enumerate(words) if w in ("is", "'s", "are", "'re")), -1)
     if be < 1 or be + 1 >= len(words):
         return None
-    superlative = lexicon.CLOSED_CLASS_TAGS.get(words[be + 1]) == "JJS" or words[be + 1] == "the" and (
-        lexicon.CLOSED_CLASS_TAGS.get(words[be + 2 : be + 3][0] if be + 2 < len(words) else "") == "JJS"
+    superlative = (
+        lexicon.CLOSED_CLASS_TAGS.get(words[be + 1]) == "JJS"
+        or words[be + 1] == "the"
+        and (lexicon.CLOSED_CLASS_TAGS.get(words[be + 2 : be + 3][0] if be + 2 < len(words) else "") == "JJS")
     )
     if words[be + 1] not in PLACE_PREPOSITIONS and not superlative:
         return None  # "which block is farthest from you": the superlative says which, as a place does
@@ -443,3 +445,49 @@ def is_rejection(tokens: Sequence[str]) -> bool:
     after a set-up sentence it points at what the set-up showed, and the next sentence says
     which one is meant."""
     return tokens[:1] == ["not"] and tuple(tokens[1:]) in REJECTED
+
+
+_GROUP_WORDS = _ROW_WORDS | _STACK_NOUNS | frozenset({"group", "cluster", "pile", "pair", "ring", "circle", "square"})
+"""Nouns of a group of objects a set-up sentence may point at ("look at the row in front of me")."""
+
+
+def names_one_group(sentence: Sequence[str]) -> bool:
+    """Whether a set-up sentence names one group by a definite singular noun ("look at the row
+    right in front of me"), so that a "the one ..." said after it describes that group again."""
+    return any(sentence[k] == "the" and sentence[k + 1] in _GROUP_WORDS for k in range(len(sentence) - 1))
+
+
+def resolve_group_pointer(tokens: list[str], context: Sequence[Sequence[str]]) -> list[str]:
+    """A command's "that row" ("this stack", ...) replaced by the one group of that noun the set-up
+    sentences describe, with what they say of it up to a comma: "grab the block in the middle of
+    that row" after "look at the row right in front of me" -> "... of the row right in front of
+    me". Left as it is when no set-up, or more than one, names such a group."""
+    out, k = [], 0
+    while k < len(tokens):
+        if tokens[k] in ("that", "this") and k + 1 < len(tokens) and tokens[k + 1] in _GROUP_WORDS:
+            said = [phrase for setup in context for phrase in _group_phrases(setup, tokens[k + 1])]
+            if len(said) == 1:
+                out.extend(said[0])
+                k += 2
+                continue
+        out.append(tokens[k])
+        k += 1
+    return out
+
+
+def _group_phrases(setup: Sequence[str], noun: str) -> list[list[str]]:
+    phrases = []
+    for k in range(len(setup) - 1):
+        if setup[k] == "the" and setup[k + 1] == noun:
+            end = k + 2
+            while end < len(setup) and setup[end] not in (",", "and"):
+                end += 1
+            phrase = list(setup[k:end])
+            if list(setup[end : end + 3]) == [",", "the", "one"]:
+                # "the row right in front of me , the one closest to me": the apposition says which
+                close = end + 3
+                while close < len(setup) and setup[close] not in (",", "and"):
+                    close += 1
+                phrase = ["the", noun, *setup[end + 3 : close]] if close > end + 3 else phrase
+            phrases.append(phrase)
+    return phrases
