@@ -258,3 +258,22 @@ def test_the_block_in_the_middle_of_that_row_after_look_at_the_row(grounder, mak
     result = grounder.ground(text, make_world(_ROWS))
     assert result.understood
     assert (result.command, result.object) == ("pick_up", "near_middle")
+
+
+_DESK = [
+    ("laptop", "laptop", "gray", (0.75, -0.1)),
+    ("orange_block", "block", "orange", (0.7, 0.12)),
+    ("mug", "mug", "red", (0.9, 0.35)),
+    ("green_block", "block", "green", (0.55, -0.4)),
+]
+
+
+def test_a_side_said_again_after_an_opener_joins_the_sentence_before(grounder, make_world):
+    text = (
+        "I'm about to open my laptop and I don't want anything near it. The orange block is right beside "
+        "it, on your side... well, your left. Could you grab it and put it next to the mug instead?"
+    )
+    result = grounder.ground(text, make_world(_DESK))
+    assert result.understood
+    assert (result.command, result.object) == ("pick_up", "orange_block")
+    assert [(c.reference, c.relation) for c in result.clauses if c.reference is not None][-1] == ("mug", "next_to")

@@ -254,10 +254,8 @@ class FrontEnd:
             if opens_correction and stripped and parts:  # "put it in the bowl . no wait , the plate"
                 stripped, parts[0] = inline_corrections.take_back(stripped, parts[0], self._tags)
             stripped.extend(parts)
-        stripped = inline_corrections.without_repeats(stripped)
-        stripped = statements.drop_statements(stripped, remarks, _is_setup)  # "my desk is a mess . ..."
-        stripped = statements.drop_left_alone(stripped, remarks)  # "leave the others alone , ..."
-        stripped = statements.join_do_that(stripped, remarks)  # "... . can you do that slowly ?"
+        # "my desk is a mess . ...", "leave the others alone , ...", "... . can you do that slowly ?"
+        stripped = statements.set_aside(inline_corrections.without_repeats(stripped), remarks, _is_setup)
         stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
         stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):

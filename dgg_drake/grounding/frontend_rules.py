@@ -440,9 +440,11 @@ def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
     out: list[list[str]] = []
     for sentence in sentences:
         words = tuple(sentence)
+        while len(words) > 2 and (words[0] in _FILLERS or words[0] in _CLAUSE_OPENERS or words[0] == ","):
+            words = words[1:]  # "... on your side . well , your left": the side said again, after an opener
         side_only = len(words) == 2 and words[0] in ("my", "your") and words[1] in ("left", "right")
         if out and (side_only or words in _SPEAKER_VIEW or words in _ROBOT_VIEW):
-            out[-1] = [*out[-1], ",", *sentence]
+            out[-1] = [*out[-1], ",", *words]
         else:
             out.append(list(sentence))
     return out

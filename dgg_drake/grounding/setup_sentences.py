@@ -116,6 +116,8 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
             where = []
         if out and "it" in where:  # "right next to it": the object described before
             where = [w for part in (_bare(out[-1]) if w == "it" else [w] for w in where) for w in part]
+        elif "it" in where:
+            where = []  # "the orange block is right beside it": "it" is no object described here
         out.append(
             ["the", *noun_phrase[1:]] + where
             if noun_phrase[0] in ("a", "an", "the", "one", "that", "this")

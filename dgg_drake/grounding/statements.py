@@ -6,8 +6,8 @@ colour and I've decided the reds go first.", "My son set these up in three rows 
 own (a person, or a person's thing) and no command verb at the start of any of its parts, so it
 is neither the command nor a description of the scene; read as a command it became a clause of
 the task that grounds to nothing and made the whole text not understood. frontend.py calls
-`drop_statements` on the sentences of a text, which moves those said before a later command
-into the remarks.
+`set_aside` on the sentences of a text, which moves those said before a later command into the
+remarks (with what stays and "do that", below).
 
 What stays where it is ("Leave all the others alone", "The reds around the blue block are fine
 where they are, leave them.") is said beside the command too; it names no place and no task of
@@ -196,3 +196,10 @@ def join_do_that(sentences: list[list[str]], remarks: list[str]) -> list[list[st
             continue
         out.append(sentence)
     return out
+
+
+def set_aside(sentences: list[list[str]], remarks: list[str], is_setup) -> list[list[str]]:
+    """The sentences of a text without its statements, what it says stays and its confirmations
+    (added to `remarks`), and with "do that slowly" joined to the command before it."""
+    sentences = drop_left_alone(drop_statements(sentences, remarks, is_setup), remarks)
+    return join_do_that(sentences, remarks)
