@@ -230,13 +230,14 @@ def test_a_dont_after_a_statement_is_kept_with_the_command_after_it(grounder, ma
     assert "laptop" in result.avoid and any(c.negated for c in result.clauses)
 
 
+# The speaker stands at (1.6, 0): near_end, not the middle of the near row, is the block closest to them.
 _ROWS = [
-    ("near_left", "block", "red", (1.05, -0.2)),
-    ("near_middle", "block", "blue", (1.05, 0.0)),
-    ("near_right", "block", "green", (1.05, 0.2)),
-    ("far_left", "block", "yellow", (0.65, -0.2)),
-    ("far_middle", "block", "red", (0.65, 0.0)),
-    ("far_right", "block", "blue", (0.65, 0.2)),
+    ("near_end", "block", "red", (1.05, -0.05)),
+    ("near_middle", "block", "blue", (1.05, 0.15)),
+    ("near_other_end", "block", "green", (1.05, 0.35)),
+    ("far_end", "block", "yellow", (0.65, -0.05)),
+    ("far_middle", "block", "red", (0.65, 0.15)),
+    ("far_other_end", "block", "blue", (0.65, 0.35)),
 ]
 
 
