@@ -168,6 +168,7 @@ _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "may
 _ANYWHERE_DROPPED = (
     ("please",),
     ("whatever", "you", "do"),
+    ("i", "do", "n't", "know", ","),
     ("kindly",),
     ("thanks", "a", "lot"),
     ("thanks", "so", "much"),

@@ -93,7 +93,7 @@ def described_objects(sentence: Sequence[str], tags: Sequence[str]) -> list[list
             if at >= 0:
                 before, k = list(words[:at]), at + len(phrase)
                 break
-        if k < 0 and existential:
+        if k < 0 and existential and not describes_place(words):
             continue  # "i 'm setting the table and there 's one thing out of place": the table is not shown
         k = max(k, 0)
         noun_phrase, end = _noun_phrase(words, clause_tags, k)
