@@ -68,11 +68,13 @@ from dgg_drake.grounding import (
     discourse,
     frontend_rules,
     goes_phrases,
+    inline_corrections,
     lexicon,
     manner,
     numbers,
     setup_sentences,
     spelling,
+    statements,
     terse_lists,
 )
 from dgg_drake.grounding.bare_objects import bare_objects_in_corpus_words
@@ -81,7 +83,6 @@ from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
     _CLAUSE_OPENERS,
     _COARSE_TAGS,
-    _CORRECTION_WORDS,
     _DIGIT_LETTER,
     _FILLERS,
     _GERUND_WRAPPERS,
@@ -108,6 +109,7 @@ from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.token_parts import split_at
 from dgg_drake.grounding.view_phrases import _side_perspective
+from dgg_drake.grounding.wanted_done import as_command as wanted_done_as_command
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
@@ -240,15 +242,19 @@ class FrontEnd:
         correcting = False
         stripped = []
         for sentence in sentences:
+            opens_correction = inline_corrections.opens_correction(sentence)
             if not stripped:  # "actually, the bowl": a correction, whatever the wrappers dropped
-                said = [t for t in sentence if t not in _FILLERS and t != ","][:2]
-                correcting = bool(said) and (
-                    said[0] in _CORRECTION_WORDS or tuple(said) in (("i", "meant"), ("i", "mean"))
-                )
-            sentence = terse_lists.terse_list(goes_phrases.goes_as_put(self._strip_wrappers(sentence)))
+                correcting = opens_correction
+            sentence = wanted_done_as_command(self._strip_wrappers(sentence))  # "the block put on the plate"
+            sentence = terse_lists.terse_list(goes_phrases.goes_as_put(sentence))
             if not sentence or len(sentences) > 1 and all(w in _CLAUSE_OPENERS or w in _PUNCTUATION for w in sentence):
                 continue  # "yeah." between two sentences
-            stripped.extend(chatter.without_chatter(sentence, remarks, _is_setup))
+            parts = chatter.without_chatter(sentence, remarks, _is_setup)
+            if opens_correction and stripped and parts:  # "put it in the bowl . no wait , the plate"
+                stripped, parts[0] = inline_corrections.take_back(stripped, parts[0], self._tags)
+            stripped.extend(parts)
+        # "my desk is a mess . ...", "leave the others alone , ...", "... . can you do that slowly ?"
+        stripped = statements.set_aside(inline_corrections.without_repeats(stripped), remarks, _is_setup)
         stripped = counting.fold_counting(chatter.separate_remark_sentences(stripped, remarks, _is_setup))
         stripped = manner.manner_said_first(stripped)
         for index, sentence in enumerate(stripped):
@@ -277,6 +283,7 @@ class FrontEnd:
                 setup_sentences.resolve_from_context(sentence, self._tags(sentence), described) for sentence in commands
             ]
             commands = [setup_sentences.fill_from_context(sentence, context) for sentence in commands]
+            commands = [setup_sentences.resolve_group_pointer(sentence, context) for sentence in commands]
         commands = [bare_objects_in_corpus_words(sentence) for sentence in commands]  # "put that in the bowl"
         normalized = " . ".join(" ".join(s) for s in commands)
         context_said = (*(" ".join(s) for s in context), *remarks)

@@ -171,6 +171,8 @@ _CORRECTION_WORDS = frozenset({"no", "nope", "actually", "sorry", "wait", "oops"
 _HEDGES = frozenset({"about", "roughly", "approximately", "around", "like", "maybe", "say", "some", "nearly", "almost"})
 _ANYWHERE_DROPPED = (
     ("please",),
+    ("whatever", "you", "do"),
+    ("i", "do", "n't", "know", ","),
     ("kindly",),
     ("thanks", "a", "lot"),
     ("thanks", "so", "much"),
@@ -316,6 +318,10 @@ _WANT_FRAMES = sorted(
             "what i would like is",
             "what i need is",
             "all i want is",
+            "i 'll need",
+            "i will need",
+            "start with",
+            "begin with",
         )
     ),
     key=lambda p: -len(p),
@@ -444,9 +450,11 @@ def _merge_afterthoughts(sentences: list[list[str]]) -> list[list[str]]:
     out: list[list[str]] = []
     for sentence in sentences:
         words = tuple(sentence)
+        while len(words) > 2 and (words[0] in _FILLERS or words[0] in _CLAUSE_OPENERS or words[0] == ","):
+            words = words[1:]  # "... on your side . well , your left": the side said again, after an opener
         side_only = len(words) == 2 and words[0] in ("my", "your") and words[1] in ("left", "right")
         if out and (side_only or words in _SPEAKER_VIEW or words in _ROBOT_VIEW):
-            out[-1] = [*out[-1], ",", *sentence]
+            out[-1] = [*out[-1], ",", *words]
         else:
             out.append(list(sentence))
     return out
@@ -464,6 +472,7 @@ def _is_setup(sentence: list[str]) -> bool:
         _starts_with(sentence, _SETUP_OPENERS)
         or _has_existential(sentence)
         or setup_sentences.question_object(sentence) is not None
+        or setup_sentences.describes_place(sentence)
     )
 
 
