@@ -109,6 +109,7 @@ from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.token_parts import split_at
 from dgg_drake.grounding.view_phrases import _side_perspective
+from dgg_drake.grounding.negative_selection import negative_selection
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
@@ -497,7 +498,7 @@ class FrontEnd:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
         tokens = [t for t in sentence if t not in _FILLERS]
         tokens = _drop_phrases(tokens, _ANYWHERE_DROPPED)
-        tokens = _side_perspective(tokens)
+        tokens = negative_selection(_side_perspective(tokens))
         out: list[str] = []
         i = 0
         at_clause_start = True

@@ -245,10 +245,10 @@ class _NounPhraseParser:
                 children = [new_sel if c is sel_node else c for c in children]
             else:
                 children.append(self.node("SEL", tuple(sel_extra), sel_children))
-        for _ in range(3):
+        for count in range(3):
             if pronoun and self.word() in _INTENSIFIERS:
                 break  # "put it right next to the box": the place is the verb's, not a clause of "it"
-            relative = self.try_relative()
+            relative = self.try_relative(conjoined=count > 0)
             if relative is None:
                 break
             children.extend(relative)
@@ -291,17 +291,29 @@ class _NounPhraseParser:
                 return n
         return 0
 
-    def try_relative(self) -> tuple[PhraseNode, ...] | None:
+    def try_relative(self, conjoined: bool = False) -> tuple[PhraseNode, ...] | None:
         """A (reduced) relative clause after a noun phrase, as PP, SEL or ADJ children whose own
         words start with the clause's words ("that is n't", "which is", "sitting"): "the block
         that is next to the plate", "the one sitting left of the bowl", "the red block not near
         the cup", "the block that is closest to you", "the cup which is not red or blue" (one ADJ
-        per colour: "which is not red", "or blue"). Leaves the cursor unchanged if there is none."""
+        per colour: "which is not red", "or blue"). `conjoined`: the noun phrase already has a
+        relative clause, so a second one may follow "and" ("that is not near the cup and is
+        closest to me", "... and not in the front row"); the "and" is in no node. Leaves the
+        cursor unchanged if there is none."""
         save = self.i
         lead = []
+        relative = False
+        if (
+            conjoined
+            and self.word() == "and"
+            and (self.word(1) in _RELATIVE_PRONOUNS or self.tag(1) in ("BE", "NEG"))
+        ):
+            self.i += 1
+            if self.tag() == "BE":  # "and is closest to me": the relative pronoun not said again
+                lead.extend(self.take())
+                relative = True
         if self.word() == "," and (self.word(1) in _RELATIVE_PRONOUNS or self.word(1) in _LOCATIVE_VERBS):
             lead.extend(self.take())
-        relative = False
         if self.word() in _RELATIVE_PRONOUNS and (
             self.tag(1) in ("BE", "NEG", "AUX") or self.word(1) in _LOCATIVE_VERBS or self.tag(1) in ("IN", "JJS")
         ):

@@ -172,6 +172,8 @@ class Parser:
                     or (tags[j] == "RB" and j + 1 < n and tags[j + 1] in ("VB", "NEG"))  # ", just not in the bowl"
                 )
                 ends_text = j >= n
+                if starts_clause and _continues_negated_relative(tokens, tags, start, i, j):
+                    starts_clause = False
                 if starts_clause or ends_text:
                     if i > start:
                         boundaries.append((start, i))
@@ -182,3 +184,16 @@ class Parser:
         if start < n:
             boundaries.append((start, n))
         return boundaries
+
+
+def _continues_negated_relative(tokens, tags, start: int, conjunction: int, after: int) -> bool:
+    """Whether "and not <preposition> ..." at `after` is a second negated relative clause of a noun
+    phrase in the clause begun at `start` ("the block that is not in the middle row and not in the
+    front row"), not a clause of what not to do ("put it on the plate and not on the book")."""
+    if tokens[conjunction] != "and" or after != conjunction + 1 or tags[after] != "NEG":
+        return False
+    if after + 1 >= len(tokens) or tags[after + 1] != "IN":
+        return False
+    return any(
+        tokens[k] in ("that", "which") and "NEG" in tags[k + 1 : k + 3] for k in range(start, conjunction)
+    )
