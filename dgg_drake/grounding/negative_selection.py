@@ -79,7 +79,11 @@ def _excluded_description(tokens: list[str], k: int) -> tuple[list[str], int] | 
     ("except the cup": no description of a kind the corpus negates)."""
     if tokens[k : k + 1] in (["the"], ["a"]) and k + 2 < len(tokens) + 1:
         colour = k + 1
-        if colour < len(tokens) and tokens[colour] in _COLOURS and tokens[colour + 1 : colour + 2] in (["one"], ["ones"]):
+        if (
+            colour < len(tokens)
+            and tokens[colour] in _COLOURS
+            and tokens[colour + 1 : colour + 2] in (["one"], ["ones"])
+        ):
             return [tokens[colour]], colour + 2 - k
     lead = _longest(tokens, k, _EXCLUDED_LEADS)
     if not lead:
@@ -150,7 +154,12 @@ def _neither_nor(tokens: list[str]) -> list[str]:
         if second[:1] and second[0] in _PREPOSITIONS:
             preposition = []
         return [*tokens[: i - 1], "not", *preposition, *first, "and", "not", *preposition, *second]
-    if tokens[i + 1 : i + 2] and tokens[i + 1] in _PREPOSITIONS and tokens[n + 1 : n + 2] and tokens[n + 1] in _PREPOSITIONS:
+    if (
+        tokens[i + 1 : i + 2]
+        and tokens[i + 1] in _PREPOSITIONS
+        and tokens[n + 1 : n + 2]
+        and tokens[n + 1] in _PREPOSITIONS
+    ):
         return [*tokens[:i], "not", *tokens[i + 1 : n], "and", "not", *tokens[n + 1 :]]
     return tokens
 

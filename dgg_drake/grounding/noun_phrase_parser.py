@@ -303,11 +303,7 @@ class _NounPhraseParser:
         save = self.i
         lead = []
         relative = False
-        if (
-            conjoined
-            and self.word() == "and"
-            and (self.word(1) in _RELATIVE_PRONOUNS or self.tag(1) in ("BE", "NEG"))
-        ):
+        if conjoined and self.word() == "and" and (self.word(1) in _RELATIVE_PRONOUNS or self.tag(1) in ("BE", "NEG")):
             self.i += 1
             if self.tag() == "BE":  # "and is closest to me": the relative pronoun not said again
                 lead.extend(self.take())

@@ -194,6 +194,4 @@ def _continues_negated_relative(tokens, tags, start: int, conjunction: int, afte
         return False
     if after + 1 >= len(tokens) or tags[after + 1] != "IN":
         return False
-    return any(
-        tokens[k] in ("that", "which") and "NEG" in tags[k + 1 : k + 3] for k in range(start, conjunction)
-    )
+    return any(tokens[k] in ("that", "which") and "NEG" in tags[k + 1 : k + 3] for k in range(start, conjunction))
