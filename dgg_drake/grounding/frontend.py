@@ -105,11 +105,11 @@ from dgg_drake.grounding.frontend_rules import (
     scene_word_set,
     size_words,
 )
+from dgg_drake.grounding.negative_selection import negative_selection
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.token_parts import split_at
 from dgg_drake.grounding.view_phrases import _side_perspective
-from dgg_drake.grounding.negative_selection import negative_selection
 
 __all__ = ["MAX_CHARACTERS", "MAX_WORDS", "Correction", "FrontEnd", "Reading", "clean", "plural"]
 
