@@ -75,6 +75,7 @@ from dgg_drake.grounding import (
     spelling,
     terse_lists,
 )
+from dgg_drake.grounding.free_choice import free_choice
 from dgg_drake.grounding.fronted_places import place_last
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
@@ -498,7 +499,7 @@ class FrontEnd:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
         tokens = [t for t in sentence if t not in _FILLERS]
         tokens = _drop_phrases(tokens, _ANYWHERE_DROPPED)
-        tokens = negative_selection(_side_perspective(tokens))
+        tokens = free_choice(negative_selection(_side_perspective(tokens)))
         out: list[str] = []
         i = 0
         at_clause_start = True

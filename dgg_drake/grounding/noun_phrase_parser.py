@@ -298,15 +298,15 @@ class _NounPhraseParser:
         the cup", "the block that is closest to you", "the cup which is not red or blue" (one ADJ
         per colour: "which is not red", "or blue"). `conjoined`: the noun phrase already has a
         relative clause, so a second one may follow "and" ("that is not near the cup and is
-        closest to me", "... and not in the front row"); the "and" is in no node. Leaves the
+        closest to me", "... and not in the front row"); the "and" (and an "is") is in no node. Leaves the
         cursor unchanged if there is none."""
         save = self.i
         lead = []
         relative = False
         if conjoined and self.word() == "and" and (self.word(1) in _RELATIVE_PRONOUNS or self.tag(1) in ("BE", "NEG")):
             self.i += 1
-            if self.tag() == "BE":  # "and is closest to me": the relative pronoun not said again
-                lead.extend(self.take())
+            if self.tag() == "BE":  # "and is closest to me": the relative pronoun not said again,
+                self.i += 1  # and "is" alone there no lead the corpus says ("that is closest")
                 relative = True
         if self.word() == "," and (self.word(1) in _RELATIVE_PRONOUNS or self.word(1) in _LOCATIVE_VERBS):
             lead.extend(self.take())
