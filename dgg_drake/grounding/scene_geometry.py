@@ -486,6 +486,27 @@ def select_values(scene: Scene, select: Select, anchor_point=None) -> np.ndarray
     ]
 
 
+ALONE_CLEAR_M = 0.05
+"""How much further from everything else the lone one of objects alike must stand than the rest of
+them (the corpus's clear margin of a distance selector, corpus.selecting._select_margin_ok)."""
+
+
+def _alone_among_all(scene: Scene, comparison, d, not_self, tied, satisfied, graded):
+    """ "alone" where the objects of k's description stand alike apart from each other (two blue
+    blocks are each other's nearest blue one): the one of them furthest from any other object on
+    the table (its tower's blocks count: they stand by it), by more than ALONE_CLEAR_M. The corpus says
+    "alone" only of a target whose description-mates stand together (never tied), so this reads
+    only what it never wrote."""
+    others = not_self & scene.movable[None, :]
+    if scene.held >= 0:
+        others[:, scene.held] = False  # the held object stands nowhere on the table
+    value = np.where(others, d, np.inf).min(axis=1)
+    value = np.where(np.isfinite(value), value, 0.0)
+    mates = np.where(comparison & not_self, value[None, :], -np.inf).max(axis=1)
+    lone = tied & (comparison.sum(axis=1) >= 2) & (value > mates + ALONE_CLEAR_M)
+    return satisfied | lone, np.where(tied, np.where(lone, 1.0, np.exp(-1.0)), graded)
+
+
 def select_satisfaction(
     scene: Scene, select: Select, comparison: np.ndarray, anchor_point=None
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -518,7 +539,10 @@ def select_satisfaction(
         size = comparison.sum(axis=1)
         # Evenly spaced (a row of three, 20 cm apart), none of them stands apart from the rest.
         tied = (comparison & not_self & (np.abs(value[None, :] - value[:, None]) <= TIE_M)).any(axis=1)
-        return (rank == 1) & (size >= 2) & ~tied, np.exp(-(rank - 1.0))
+        satisfied, graded = (rank == 1) & (size >= 2) & ~tied, np.exp(-(rank - 1.0))
+        if tied.any():
+            satisfied, graded = _alone_among_all(scene, comparison, d, not_self, tied, satisfied, graded)
+        return satisfied, graded
     target = max(select.n, 1)
     value = select_values(scene, select, anchor_point)
     size = comparison.sum(axis=1)
