@@ -107,6 +107,7 @@ from dgg_drake.grounding.frontend_rules import (
     size_words,
 )
 from dgg_drake.grounding.negative_selection import negative_selection
+from dgg_drake.grounding.only_phrases import only_phrases
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.token_parts import split_at
@@ -499,7 +500,7 @@ class FrontEnd:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
         tokens = [t for t in sentence if t not in _FILLERS]
         tokens = _drop_phrases(tokens, _ANYWHERE_DROPPED)
-        tokens = free_choice(negative_selection(_side_perspective(tokens)))
+        tokens = only_phrases(free_choice(negative_selection(_side_perspective(tokens))))
         out: list[str] = []
         i = 0
         at_clause_start = True
