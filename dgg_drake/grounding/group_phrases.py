@@ -18,8 +18,11 @@ from __future__ import annotations
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
+from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
 
 _STACK_NOUNS = frozenset({"stack", "stacks", "tower", "towers"})
+_COMMAND_WORDS = frozenset(_COMMAND_WORD_SENSES) | {"give", "hand", "get", "bring", "fetch"}
+"""First words of a command's verb ("take", "pick", "give me"), said before a group's member."""
 
 
 def _off_a_stack(tokens: list[str]) -> list[str]:
@@ -55,26 +58,44 @@ _TOGETHER = (
     ("side", "by", "side"),
     ("right", "next", "to", "each", "other"),
     ("next", "to", "each", "other"),
+    ("that", "are", "close", "together"),
+    ("that", "are", "bunched", "together"),
+    ("that", "are", "packed", "together"),
+    ("that", "are", "close", "to", "each", "other"),
+    ("that", "are", "together"),
+    ("close", "together"),
+    ("bunched", "together"),
+    ("close", "to", "each", "other"),
 )
-"""What two objects standing together are said to be doing (after "the two yellow blocks")."""
+"""What objects standing together are said to be doing (after "the two yellow blocks")."""
+_COUNTED = {"two": None, "three": "three", "four": "four", "five": "five", "2": None, "3": "three", "4": "four"}
+"""Counts of objects said to stand together: two are the corpus's "pair", more a "group of" that many."""
+_SIDE_AFTER = frozenset({"left", "right"})
 
 
 def _two_together(tokens: list[str]) -> list[str]:
     """ "the two <colours> <nouns> that are touching / side by side / next to each other" -> "the
-    pair of <colours> <nouns>", the corpus's name of two of a colour standing together."""
-    if "two" not in tokens:
+    pair of <colours> <nouns>", the corpus's name of two standing together; "the four green blocks
+    that are bunched together" -> "the group of four green blocks". A side said after the noun
+    stays with it ("those two green blocks on my left that are close together" -> "the pair of
+    green blocks on my left")."""
+    if _COUNTED.keys().isdisjoint(tokens):
         return tokens
     for i in range(len(tokens) - 2):
-        if tokens[i : i + 2] != ["the", "two"]:
+        if tokens[i] not in ("the", "those", "these") or tokens[i + 1] not in _COUNTED:
             continue
         k = i + 2
         while k < len(tokens) and tokens[k] in _COLOUR_WORDS:
             k += 1
-        if k == i + 2 or k >= len(tokens) or not tokens[k].endswith("s"):
+        if k >= len(tokens) or not tokens[k].endswith("s") or (k == i + 2 and tokens[k] not in _NOUN_AFTER):
             continue
+        side = 3 if tokens[k + 1 : k + 2] == ["on"] and tokens[k + 3 : k + 4] and tokens[k + 3] in _SIDE_AFTER else 0
         for said in _TOGETHER:
-            if tuple(tokens[k + 1 : k + 1 + len(said)]) == said:
-                return [*tokens[:i], "the", "pair", "of", *tokens[i + 2 : k + 1], *tokens[k + 1 + len(said) :]]
+            after = k + 1 + side
+            if tuple(tokens[after : after + len(said)]) == said:
+                count = _COUNTED[tokens[i + 1]]
+                group = ["the", "pair", "of"] if count is None else ["the", "group", "of", count]
+                return [*tokens[:i], *group, *tokens[i + 2 : after], *tokens[after + len(said) :]]
     return tokens
 
 
@@ -162,25 +183,51 @@ def _plural_colours(tokens: list[str]) -> list[str]:
 
 
 def _group_then_member(tokens: list[str]) -> list[str]:
-    """A group named first and a member of it after a comma, with no verb: "(from) the pair of
-    yellows , the one on your right" -> "the one on your right in the pair of yellows" (the
-    corpus's form; said as two noun phrases side by side, neither was the object)."""
+    """A group named first and a member of it after a comma: "(from) the pair of yellows , the
+    one on your right" -> "the one on your right in the pair of yellows" (the corpus's form; said
+    as two noun phrases side by side, neither was the object). The member may come with its verb
+    ("the pair of green blocks , take the one nearer to me" -> "take the one nearer to me in the
+    pair of green blocks"; a group said with "of" or "in" before it and a verb after is a fronted
+    place the parser reads already), the group with "one of" before it, and a place of the group
+    before both ("in the middle row , the pair of blocks , give me the green one" -> "give me the
+    green one in the pair of blocks in the middle row")."""
     if "," not in tokens:
         return tokens
-    comma = tokens.index(",")
-    group, member = tokens[:comma], tokens[comma + 1 :]
+    parts = _comma_parts(tokens)
+    place: list[str] = []
+    if len(parts) == 3 and parts[0][:1] == ["in"] and len(parts[0]) > 2:
+        place, parts = parts[0], parts[1:]
+    if len(parts) != 2:
+        return tokens
+    group, member = parts
+    if group[:2] == ["one", "of"]:
+        group = group[2:]  # "one of the group of four green blocks , the one closest to me"
+    start = member.index("the") if "the" in member[:3] else -1
+    verb = member[:start] if start > 0 else []
+    if verb and (verb[0] not in _COMMAND_WORDS or group[:1] in (["of"], ["from"], ["in"])):
+        return tokens  # "of the pair of yellows , take the one on my right": a fronted place already
     if group[:1] in (["of"], ["from"], ["in"]):
         group = group[1:]  # "from the pair of yellows , the one on my left"
+    member = member[max(start, 0) :]
     if (
         len(group) < 2
         or group[0] not in ("the", "that")
         or not any(w in lexicon.GROUP_NOUNS for w in group[1:3])
-        or "," in member
         or member[:1] != ["the"]
         or "one" not in member[1:4]
     ):
         return tokens
-    return [*member, "in", *group]
+    return [*verb, *member, "in", *group, *place]
+
+
+def _comma_parts(tokens: list[str]) -> list[list[str]]:
+    parts: list[list[str]] = [[]]
+    for token in tokens:
+        if token == ",":
+            parts.append([])
+        else:
+            parts[-1].append(token)
+    return parts
 
 
 def group_phrases(tokens: list[str]) -> list[str]:
