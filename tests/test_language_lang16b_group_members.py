@@ -74,3 +74,32 @@ def test_the_member_is_chosen_among_the_group(grounder, scene, text, expected):
         True,
         False,
     ), result.phrases
+
+
+def test_surrounded_said_alone_is_surrounded_by_things():
+    assert group_phrases("the surrounded blue block".split()) == "the blue block that is surrounded by things".split()
+    assert group_phrases("the block that is n't surrounded".split()) == (
+        "the block that is n't surrounded by things".split()
+    )
+    assert group_phrases("the blue block surrounded by the red blocks".split()) == (
+        "the blue block surrounded by the red blocks".split()
+    )
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # main: g12 (west of the blue block, not between it and the speaker), asked about.
+        ("Pick up the red block between the surrounded blue block and me.", "g13"),
+        # main: g12 at p = 0.90 ("surrounded" a selector of the blue block fitting the lone one).
+        ("the red block to the left of the surrounded blue block, from my point of view", "g11"),
+    ],
+)
+def test_the_surrounded_one_is_the_ringed_one(grounder, text, expected):
+    result = grounder.ground(text, scenario_world(str(SCENES / "clutter_groups.yaml")))
+    assert (result.command, result.object, result.understood, result.ambiguous) == (
+        "pick_up",
+        expected,
+        True,
+        False,
+    ), result.phrases

@@ -9,6 +9,7 @@ from view_phrases._side_perspective, which frontend.py runs on every command sen
     "the blue one that 's closer to me"           -> "the blue one that 's closest to me"
     "the pair of yellows"                         -> "the pair of yellow ones"
     "the pair of yellows , the one on your right" -> "the one on your right in the pair of yellows"
+    "the surrounded blue block"                   -> "the blue block that is surrounded by things"
 
 They only write the person's words in the corpus's form; which group or block is meant the
 learned factors and the scene's geometry decide.
@@ -230,10 +231,41 @@ def _comma_parts(tokens: list[str]) -> list[list[str]]:
     return parts
 
 
+_SURROUNDED = frozenset({"surrounded", "encircled", "ringed"})
+_NOUN_HEADS = frozenset(vocabulary.category_words()) | {"one", "thing", "object"}
+
+
+def _surrounded_said_alone(tokens: list[str]) -> list[str]:
+    """ "the surrounded blue block" -> "the blue block that is surrounded by things", "the blue
+    block that is n't surrounded" -> "... that is n't surrounded by things": the corpus says
+    "surrounded" only of a relation with what surrounds ("surrounded by the red blocks"); said
+    alone it was an adjective or a selector that fits no colour (the unringed blue block was read)."""
+    if _SURROUNDED.isdisjoint(tokens):
+        return tokens
+    for i, w in enumerate(tokens):
+        if w not in _SURROUNDED or tokens[i + 1 : i + 2] == ["by"]:
+            continue
+        if i and tokens[i - 1] == "the":
+            k = i + 1
+            while k < len(tokens) and tokens[k] in _COLOUR_WORDS:
+                k += 1
+            if k < len(tokens) and tokens[k] in _NOUN_HEADS:
+                return [
+                    *tokens[:i],
+                    *tokens[i + 1 : k + 1],
+                    "that",
+                    "is",
+                    "surrounded",
+                    "by",
+                    "things",
+                    *tokens[k + 1 :],
+                ]
+        if i and tokens[i - 1] in ("is", "'s", "not", "n't"):
+            return [*tokens[:i], "surrounded", "by", "things", *tokens[i + 1 :]]
+    return tokens
+
+
 def group_phrases(tokens: list[str]) -> list[str]:
     """The rewrites of the module docstring, in order."""
-    return _group_then_member(
-        _plural_colours(
-            _comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))
-        )
-    )
+    tokens = _comparative_as_superlative(_shape_groups(_counted_together(_two_together(_off_a_stack(tokens)))))
+    return _surrounded_said_alone(_group_then_member(_plural_colours(tokens)))
