@@ -78,6 +78,7 @@ from dgg_drake.grounding import (
     terse_lists,
 )
 from dgg_drake.grounding.bare_objects import bare_objects_in_corpus_words
+from dgg_drake.grounding.free_choice import free_choice
 from dgg_drake.grounding.fronted_places import place_last
 from dgg_drake.grounding.frontend_rules import (
     _ANYWHERE_DROPPED,
@@ -105,6 +106,8 @@ from dgg_drake.grounding.frontend_rules import (
     scene_word_set,
     size_words,
 )
+from dgg_drake.grounding.negative_selection import negative_selection
+from dgg_drake.grounding.only_phrases import only_phrases
 from dgg_drake.grounding.setup_sentences import DETERMINERS, plural, singular
 from dgg_drake.grounding.side_corrections import correct_side
 from dgg_drake.grounding.token_parts import split_at
@@ -486,7 +489,7 @@ class FrontEnd:
         """Fillers, politeness and request wrappers dropped; "would you mind putting" -> "put"."""
         tokens = [t for t in sentence if t not in _FILLERS]
         tokens = _drop_phrases(tokens, _ANYWHERE_DROPPED)
-        tokens = _side_perspective(tokens)
+        tokens = only_phrases(free_choice(negative_selection(_side_perspective(tokens))))
         out: list[str] = []
         i = 0
         at_clause_start = True
