@@ -70,6 +70,7 @@ from dgg_drake.grounding import (
     goes_phrases,
     lexicon,
     manner,
+    move_phrases,
     numbers,
     setup_sentences,
     spelling,
@@ -234,7 +235,7 @@ class FrontEnd:
             )
         scene = self._scene_words(scene_words)
         tokens, corrections = self._correct(self._expand(tokens), scene)
-        tokens = size_words(tokens)
+        tokens = move_phrases.again_amounts(size_words(tokens))
         tokens, refusal = self._quantities(tokens)
         sentences = _merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS))
         commands, context, remarks = [], [], []
@@ -266,7 +267,12 @@ class FrontEnd:
         if len(commands) == 2 and discourse.negation_length(commands[0]) and not discourse.negation_length(commands[1]):
             commands = [[*commands[0], ",", *commands[1]]]  # "Don't ... . Put it ... instead." is one command
         commands = [
-            self._with_article(self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting))
+            self._with_article(
+                move_phrases.move_it_on(
+                    self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting),
+                    bool(index == 0 and previous),
+                )
+            )
             for index, sentence in enumerate(commands)
         ]
         if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
@@ -284,9 +290,12 @@ class FrontEnd:
 
     def _with_article(self, sentence: list[str]) -> list[str]:
         """A command that starts with a bare object noun ("bottle", "book please", "mug, slowly") as
-        the noun phrase the parser reads ("the bottle"): a terse request names the object alone."""
+        the noun phrase the parser reads ("the bottle"): a terse request names the object alone;
+        one that names an object, then how far and which way, as its move (move_phrases.py)."""
         if sentence and sentence[0] in self._category_words and (len(sentence) == 1 or sentence[1] in (",", "please")):
-            return ["the", *sentence]
+            sentence = ["the", *sentence]
+        if any(w in lexicon.UNIT_METRES or w in ("bit", "little") for w in sentence):
+            sentence = move_phrases.move_named(sentence, self._tags(sentence))
         return sentence
 
     def _tags(self, tokens: list[str]) -> list[str]:
