@@ -309,7 +309,7 @@ class FrontEnd:
         fragment, a "put it down" that says no place. The tagger runs only on a sentence one of
         them may apply to."""
         if "table" in scene:
-            sentence = discourse.complete_put_down(sentence, ())
+            sentence = discourse.complete_put_down(move_phrases.put_back(sentence), ())
         sentence = manner.plain_manner(sentence)
         if (
             not sentence

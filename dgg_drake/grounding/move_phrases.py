@@ -132,3 +132,46 @@ def move_named(sentence: list[str], tags: Sequence[str]) -> list[str]:
     ):
         return sentence
     return ["move", *named, *rest]
+
+
+_PUT_VERBS = frozenset({"put", "set", "place", "lay"})
+_PUT_OBJECTS = frozenset({"it", "them", "that", "this"})
+_STRESS_WORDS = frozenset({"right", "just", "exactly"})
+_WHERE_IT_WAS = (
+    ("where", "it", "was"),
+    ("where", "they", "were"),
+    ("where", "it", "came", "from"),
+    ("where", "you", "found", "it"),
+    ("where", "you", "got", "it"),
+    ("where", "it", "belongs"),
+)
+_CLAUSE_ENDS = frozenset({",", ".", ";", "!", "?", "and", "then", "but", "please"})
+
+
+def put_back(sentence: list[str]) -> list[str]:
+    """ "put it back", "put it back where it was", "put it down right where it was": the held
+    object put down again, as the corpus says it, "put it down" (which discourse.complete_put_down
+    reads as a placement on the table under it). The robot keeps no record of where an object
+    was before it was picked up, so "where it was" adds no place to the placement."""
+    for k in range(len(sentence) - 2):
+        if sentence[k] not in _PUT_VERBS or sentence[k + 1] not in _PUT_OBJECTS:
+            continue
+        j = k + 2
+        said_back = sentence[j] == "back"
+        j += said_back
+        said_down = j < len(sentence) and sentence[j] == "down"
+        j += said_down
+        if not (said_back or said_down):
+            continue
+        end = j
+        while end < len(sentence) and sentence[end] in _STRESS_WORDS:
+            end += 1
+        where = next((p for p in _WHERE_IT_WAS if tuple(sentence[end : end + len(p)]) == p), None)
+        if where is not None:
+            end += len(where)
+        elif said_back and (j >= len(sentence) or sentence[j] in _CLAUSE_ENDS):
+            end = j
+        else:
+            continue
+        return [*sentence[: k + 2], "down", *sentence[end:]]
+    return sentence
