@@ -424,7 +424,9 @@ def _replace(previous: Sequence[str], span: tuple[int, int], noun_phrase: list[s
     """`previous` with the noun phrase at `span` replaced, its preposition fitted to the new one."""
     before = list(previous[: span[0]])
     head = _head(noun_phrase)
-    if before and before[-1] in SUPPORT_WORDS and head is not None:
+    if before and before[-1] in PLACE_PREPOSITIONS and noun_phrase[:1] and noun_phrase[0] in SUPPORT_WORDS:
+        before.pop()  # "not the plate , in the bowl": the new place says its own preposition
+    elif before and before[-1] in SUPPORT_WORDS and head is not None:
         before[-1] = _preposition_for(before[-1], head)
     return [*before, *noun_phrase, *previous[span[1] :]]
 

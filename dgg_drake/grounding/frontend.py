@@ -75,6 +75,7 @@ from dgg_drake.grounding import (
     setup_sentences,
     spelling,
     terse_lists,
+    wrong_remarks,
 )
 from dgg_drake.grounding.fronted_places import place_last
 from dgg_drake.grounding.frontend_rules import (
@@ -235,9 +236,9 @@ class FrontEnd:
             )
         scene = self._scene_words(scene_words)
         tokens, corrections = self._correct(self._expand(tokens), scene)
-        tokens = move_phrases.again_amounts(size_words(tokens))
+        tokens = wrong_remarks.as_correction_word(move_phrases.again_amounts(size_words(tokens)))
         tokens, refusal = self._quantities(tokens)
-        sentences = _merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS))
+        sentences = wrong_remarks.join_rejection(_merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS)))
         commands, context, remarks = [], [], []
         correcting = False
         stripped = []
