@@ -236,6 +236,7 @@ class _ClauseParser(_NounPhraseParser):
         vp_pps, np_pps = [], []
         # A bare "of" never names a destination or a path ("one of the red blocks", "any of the
         # cups"): it always belongs to the noun phrase before it, whatever the verb.
+        pps = _of_phrases_into_landmarks(pps)
         after_object = [pp for pp, after in pps if after and not _is_of_phrase(pp)]
         for pp, after in pps:
             if after and object_np is not None and _is_of_phrase(pp):
@@ -391,6 +392,24 @@ class _ClauseParser(_NounPhraseParser):
             if self.i + k + n <= self.stop and tuple(self.tokens[self.i + k : self.i + k + n]) == phrase:
                 return k + n
         return 0
+
+
+def _of_phrases_into_landmarks(pps: list[tuple[PhraseNode, bool]]) -> list[tuple[PhraseNode, bool]]:
+    """A bare "of" said right after another prepositional phrase belongs to that phrase's landmark,
+    the noun phrase just before it ("to my left of the red block at my left end | of the row
+    closest to you"), not to the clause's object."""
+    out: list[tuple[PhraseNode, bool]] = []
+    for pp, after in pps:
+        if out and _is_of_phrase(pp) and not _is_of_phrase(out[-1][0]) and out[-1][0].children:
+            previous, previous_after = out[-1]
+            *head, landmark = previous.children
+            end = max(previous.all_token_indices(), default=-2)
+            if landmark.kind == "NP" and end + 1 == min(pp.all_token_indices(), default=-1):
+                landmark = dataclasses.replace(landmark, children=(*landmark.children, pp))
+                out[-1] = (dataclasses.replace(previous, children=(*head, landmark)), previous_after)
+                continue
+        out.append((pp, after))
+    return out
 
 
 def landmark_attachment(clause: PhraseNode) -> PhraseNode | None:

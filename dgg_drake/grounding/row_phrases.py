@@ -32,7 +32,7 @@ def rewrite(tokens: list[str]) -> list[str]:
         return tokens
     tokens = _line_as_row(_shape_words(tokens))
     tokens = _on_the_line(tokens)
-    tokens = _row_along_an_edge(tokens)
+    tokens = _row_along_an_edge(_owned_rows(tokens))
     tokens = _row_ends(tokens)
     return _row_said_alone(tokens)
 
@@ -144,6 +144,36 @@ def _on_the_line(tokens: list[str]) -> list[str]:
         "in" if w == "on" and _row_np_end(tokens, i + 1) > 0 and tokens[i + 1 : i + 2] != ["my"] else w
         for i, w in enumerate(tokens)
     ]
+
+
+_OWNERS = {"my": "me", "your": "you"}
+_NEAR_WORDS = (("near",), ("nearer",), ("by",), ("next", "to"), ("closer", "to"), ("nearer", "to"))
+
+
+def _owned_rows(tokens: list[str]) -> list[str]:
+    """ "my row" / "your row" and "the row near me" / "the row nearer you" / "the row by me" ->
+    "the row closest to me" (to you): the row of the two nearest the one who owns it, as the
+    corpus names a row by an agent. ("my row" alone grounded like any row; "near me" after a row
+    became a place of the object.)"""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        word = tokens[i]
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        if word in _OWNERS and following in _ROW_NOUNS and following not in ("rows", "lines"):
+            out.extend(("the", following, "closest", "to", _OWNERS[word]))
+            i += 2
+            continue
+        if word in _ROW_NOUNS and out[-1:] == ["the"]:
+            near = next((p for p in _NEAR_WORDS if tuple(tokens[i + 1 : i + 1 + len(p)]) == p), None)
+            agent = tokens[i + 1 + len(near)] if near is not None and i + 1 + len(near) < len(tokens) else None
+            if agent in _AGENTS:
+                out.extend((word, "closest", "to", _AGENTS[agent]))
+                i += 2 + len(near)
+                continue
+        out.append(word)
+        i += 1
+    return out
 
 
 def _row_along_an_edge(tokens: list[str]) -> list[str]:
