@@ -101,3 +101,25 @@ def test_an_of_phrase_after_a_place_phrase_belongs_to_its_landmark(grounder):
     assert "(NP it)" in parse.root.bracketed()
     assert "(PP of (NP the (NOUN row)" in parse.root.bracketed()
     assert clause_parser._of_phrases_into_landmarks([]) == []
+
+
+# "the other cup" after "the white cup" when the other cup is red: the other of its kind (Scene.other_of_previous).
+_TWO_CUPS = [
+    ("white_cup", "cup", "white", (0.62, -0.25)),
+    ("red_cup", "cup", "red", (0.7, 0.25)),
+    ("can", "can", "blue", (0.8, 0.0)),
+    ("plate", "plate", "yellow", (0.86, -0.3)),
+]
+
+
+@pytest.mark.parametrize("text", ["wait, not that one, the other cup", "no, the other cup"])
+def test_the_other_cup_may_differ_in_colour_when_no_mate_shares_it(grounder, make_world, text):
+    result = _last(grounder, make_world(_TWO_CUPS), ["grab the white cup", text])
+    assert (result.command, result.object) == ("pick_up", "red_cup")
+    assert result.understood and not result.ambiguous
+
+
+def test_a_correction_that_names_the_colour_is_no_other_one(grounder, make_world):
+    result = _last(grounder, make_world(_TWO_CUPS), ["grab the white cup", "oops, no, the red one"])
+    assert (result.command, result.object) == ("pick_up", "red_cup")
+    assert result.understood and not result.ambiguous

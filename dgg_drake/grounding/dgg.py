@@ -293,6 +293,7 @@ class Grounder(_Understanding):
                 previous_reference=previous_reference,
                 holding=held,
                 previous_contrast=contrast,
+                other_said="other" in (parse.tokens[i] for i in clause_node.all_token_indices()),
             )
             scene_for_h = scene_for_h or scene
             if clause_node.kind == "FRAG":

@@ -131,6 +131,7 @@ class Scene:
     v_WG: np.ndarray
     reaching_for: int = -1
     previous_contrast: tuple[str, ...] = ()
+    other_said: bool = False  # the clause says "other": "the other cup" may differ in colour
     _cache: dict = field(default_factory=_ReadOnlyCache, repr=False)
     _state: dict = field(default_factory=dict, repr=False)
 
@@ -141,9 +142,11 @@ class Scene:
         previous_reference: str | None = None,
         holding: str | None = None,
         previous_contrast: tuple[str, ...] = (),
+        other_said: bool = False,
     ) -> Scene:
         """Arrays of `world`; `holding` overrides world.robot.holding (e.g. after a "pick up" clause);
-        `previous_contrast` the objects the previous description fitted next best (contrast.py)."""
+        `previous_contrast` the objects the previous description fitted next best (contrast.py);
+        `other_said` the clause says "other" (see other_of_previous)."""
         names, positions, sizes, yaws, colors, categories, movable = _object_arrays(world.objects)
         index = {n: i for i, n in enumerate(names)}
         held_name = holding if holding is not None else world.robot.holding
@@ -173,6 +176,7 @@ class Scene:
             v_WG=np.asarray(world.robot.V_WG, dtype=float)[3:6],
             reaching_for=index.get(world.robot.reaching_for, -1) if world.robot.reaching_for else -1,
             previous_contrast=tuple(previous_contrast),
+            other_said=other_said,
             _cache=_shared_cache(geometry),
         )
 
@@ -268,21 +272,21 @@ class Scene:
 
     def other_of_previous(self) -> int:
         """The object "the other one" means after a command about `previous`: of the movable
-        objects with the previous object's colour and category, the first in `previous_contrast`
-        (the one its description fitted next best), else the one nearest it; -1 if none."""
+        objects with the previous object's colour and category (when there is none and the clause
+        says "other", of its category alone: "the other cup" after "the white cup" beside a red
+        one; "no, the red one" names its colour and is no "other"), the first in
+        `previous_contrast` (the one its description fitted next best), else the one nearest it;
+        -1 if none."""
         if "other" not in self._state:
             k = self.previous
             best = -1
             if k >= 0:
-                same = [
+                kind = [
                     i
                     for i in range(self.count)
-                    if i != k
-                    and i != self.held
-                    and self.movable[i]
-                    and self.colors[i] == self.colors[k]
-                    and self.categories[i] == self.categories[k]
+                    if i != k and i != self.held and self.movable[i] and self.categories[i] == self.categories[k]
                 ]
+                same = [i for i in kind if self.colors[i] == self.colors[k]] or (kind if self.other_said else [])
                 ranked = [self.names.index(n) for n in self.previous_contrast if n in self.names]
                 ranked = [i for i in ranked if i in same]
                 if ranked:
