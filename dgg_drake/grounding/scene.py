@@ -272,11 +272,11 @@ class Scene:
 
     def other_of_previous(self) -> int:
         """The object "the other one" means after a command about `previous`: of the movable
-        objects with the previous object's colour and category (when there is none and the clause
-        says "other", of its category alone: "the other cup" after "the white cup" beside a red
-        one; "no, the red one" names its colour and is no "other"), the first in
-        `previous_contrast` (the one its description fitted next best), else the one nearest it;
-        -1 if none."""
+        objects with the previous object's colour and category, the first in `previous_contrast`
+        (the one its description fitted next best), else the one nearest it; -1 if none. When the
+        scene has no other object of that colour and category at all (the held one included) and
+        the clause says "other", of its category alone: "the other cup" after "the white cup"
+        beside a red one ("no, the red one" names its colour and is no "other")."""
         if "other" not in self._state:
             k = self.previous
             best = -1
@@ -286,7 +286,13 @@ class Scene:
                     for i in range(self.count)
                     if i != k and i != self.held and self.movable[i] and self.categories[i] == self.categories[k]
                 ]
-                same = [i for i in kind if self.colors[i] == self.colors[k]] or (kind if self.other_said else [])
+                same = [i for i in kind if self.colors[i] == self.colors[k]]
+                alike = any(
+                    i != k and self.colors[i] == self.colors[k] and self.categories[i] == self.categories[k]
+                    for i in range(self.count)
+                )
+                if not alike and self.other_said:
+                    same = kind
                 ranked = [self.names.index(n) for n in self.previous_contrast if n in self.names]
                 ranked = [i for i in ranked if i in same]
                 if ranked:
