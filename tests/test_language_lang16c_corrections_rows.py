@@ -123,3 +123,13 @@ def test_a_correction_that_names_the_colour_is_no_other_one(grounder, make_world
     result = _last(grounder, make_world(_TWO_CUPS), ["grab the white cup", "oops, no, the red one"])
     assert (result.command, result.object) == ("pick_up", "red_cup")
     assert result.understood and not result.ambiguous
+
+
+def test_a_row_said_first_as_where_to_look_is_the_place_of_the_object():
+    tokens = "in the row closest to you , the second green from my right".split()
+    assert row_phrases._row_said_alone(tokens) == "the second green from my right in the row closest to you".split()
+
+
+def test_in_the_row_nearer_you_then_the_object_picks_it_from_that_row(grounder, make_world):
+    result = _last(grounder, make_world(_ROWS), ["in the row nearer you, the second green from my right"])
+    assert (result.command, result.object) == ("pick_up", "back_3")

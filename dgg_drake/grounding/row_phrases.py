@@ -287,6 +287,8 @@ def _row_said_alone(tokens: list[str]) -> list[str]:
     if len(parts) != 2 or not all(parts):
         return tokens
     first, second = parts
+    if first[:1] == ["in"] and _is_bare_row(first[1:]) and not _is_bare_row(second):
+        first = first[1:]  # "in the row nearer you , the second green from my right"
     if _is_bare_row(first) and not _is_bare_row(second):
         row, rest = first, second
     elif _is_bare_row(second) and not _is_bare_row(first):
@@ -301,7 +303,16 @@ def _row_said_alone(tokens: list[str]) -> list[str]:
 
 def _is_bare_row(part: list[str]) -> bool:
     """ "front row", "the back row", "middle row", "2nd row from me": a row and its selector alone."""
-    words = part[1:] if part[0] in _DETERMINERS else part
+    words = part[1:] if part and part[0] in _DETERMINERS else part
+    if (
+        part[:1] == ["the"]
+        and len(words) == 4
+        and words[0] in _ROW_NOUNS
+        and words[1] in _TOWARDS + _AWAY
+        and words[2] in ("to", "from")
+        and words[3] in _AGENTS
+    ):
+        return True  # "the row closest to you" (what _owned_rows makes of "the row nearer you")
     if len(words) < 2 or words[1] not in _ROW_NOUNS or words[1] in ("rows", "lines"):
         return False
     head = words[0]
