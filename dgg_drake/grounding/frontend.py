@@ -268,11 +268,12 @@ class FrontEnd:
         if len(commands) == 2 and discourse.negation_length(commands[0]) and not discourse.negation_length(commands[1]):
             commands = [[*commands[0], ",", *commands[1]]]  # "Don't ... . Put it ... instead." is one command
         commands = [
-            self._with_article(
-                move_phrases.move_it_on(
-                    self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting),
-                    bool(index == 0 and previous),
-                )
+            move_phrases.as_move(
+                self._with_article(
+                    self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
+                ),
+                bool(index == 0 and previous),
+                self._tags,
             )
             for index, sentence in enumerate(commands)
         ]
@@ -291,12 +292,9 @@ class FrontEnd:
 
     def _with_article(self, sentence: list[str]) -> list[str]:
         """A command that starts with a bare object noun ("bottle", "book please", "mug, slowly") as
-        the noun phrase the parser reads ("the bottle"): a terse request names the object alone;
-        one that names an object, then how far and which way, as its move (move_phrases.py)."""
+        the noun phrase the parser reads ("the bottle"): a terse request names the object alone."""
         if sentence and sentence[0] in self._category_words and (len(sentence) == 1 or sentence[1] in (",", "please")):
-            sentence = ["the", *sentence]
-        if any(w in lexicon.UNIT_METRES or w in ("bit", "little") for w in sentence):
-            sentence = move_phrases.move_named(sentence, self._tags(sentence))
+            return ["the", *sentence]
         return sentence
 
     def _tags(self, tokens: list[str]) -> list[str]:

@@ -15,9 +15,9 @@ factors.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
-from dgg_drake.grounding import numbers
+from dgg_drake.grounding import lexicon, numbers
 
 _COMPARATIVE_WAYS = frozenset({"further", "farther"})
 _AMOUNT_WORDS = frozenset({"bit", "little", "tad", "slightly", "touch"})
@@ -174,4 +174,14 @@ def put_back(sentence: list[str]) -> list[str]:
         else:
             continue
         return [*sentence[: k + 2], "down", *sentence[end:]]
+    return sentence
+
+
+def as_move(sentence: list[str], previous: bool, tag: Callable[[list[str]], Sequence[str]]) -> list[str]:
+    """A command sentence with the rewrites of this module that need the whole sentence: a
+    follow-up of only an amount and a way (move_it_on), then a named object with an amount and
+    a way (move_named, tagged by `tag` only when the sentence says an amount)."""
+    sentence = move_it_on(sentence, previous)
+    if any(w in lexicon.UNIT_METRES or w in _AMOUNT_WORDS for w in sentence):
+        sentence = move_named(sentence, tag(sentence))
     return sentence
