@@ -147,7 +147,8 @@ def _on_the_line(tokens: list[str]) -> list[str]:
 
 
 _OWNERS = {"my": "me", "your": "you"}
-_NEAR_WORDS = (("near",), ("nearer",), ("by",), ("next", "to"), ("closer", "to"), ("nearer", "to"))
+_NEAR_WORDS = (("near",), ("nearer",), ("by",), ("next", "to"))
+"""(The parser reads "the row closer to you" itself, as the comparative selector it is.)"""
 
 
 def _owned_rows(tokens: list[str]) -> list[str]:
