@@ -71,11 +71,13 @@ from dgg_drake.grounding import (
     inline_corrections,
     lexicon,
     manner,
+    move_phrases,
     numbers,
     setup_sentences,
     spelling,
     statements,
     terse_lists,
+    wrong_remarks,
 )
 from dgg_drake.grounding.bare_objects import bare_objects_in_corpus_words
 from dgg_drake.grounding.free_choice import free_choice
@@ -238,9 +240,9 @@ class FrontEnd:
             )
         scene = self._scene_words(scene_words)
         tokens, corrections = self._correct(expand_shorthand(tokens), scene)
-        tokens = size_words(tokens)
+        tokens = wrong_remarks.as_correction_word(move_phrases.again_amounts(size_words(tokens)))
         tokens, refusal = self._quantities(tokens)
-        sentences = _merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS))
+        sentences = wrong_remarks.join_rejection(_merge_afterthoughts(split_at(tokens, _SENTENCE_ENDS)))
         commands, context, remarks = [], [], []
         correcting = False
         stripped = []
@@ -274,7 +276,13 @@ class FrontEnd:
         if len(commands) == 2 and discourse.negation_length(commands[0]) and not discourse.negation_length(commands[1]):
             commands = [[*commands[0], ",", *commands[1]]]  # "Don't ... . Put it ... instead." is one command
         commands = [
-            self._with_article(self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting))
+            move_phrases.as_move(
+                self._with_article(
+                    self._discourse(sentence, index == 0 and previous, scene, index == 0 and correcting)
+                ),
+                bool(index == 0 and previous),
+                self._tags,
+            )
             for index, sentence in enumerate(commands)
         ]
         if previous and commands and not context:  # "the one closer to me" after "pick up the green block"
@@ -310,7 +318,7 @@ class FrontEnd:
         fragment, a "put it down" that says no place. The tagger runs only on a sentence one of
         them may apply to."""
         if "table" in scene:
-            sentence = discourse.complete_put_down(sentence, ())
+            sentence = discourse.complete_put_down(move_phrases.put_back(sentence), ())
         sentence = manner.plain_manner(sentence)
         if (
             not sentence

@@ -32,7 +32,7 @@ def rewrite(tokens: list[str]) -> list[str]:
         return tokens
     tokens = _line_as_row(_shape_words(tokens))
     tokens = _on_the_line(tokens)
-    tokens = _row_along_an_edge(tokens)
+    tokens = _row_along_an_edge(_owned_rows(tokens))
     tokens = _row_ends(tokens)
     return _row_said_alone(tokens)
 
@@ -146,6 +146,37 @@ def _on_the_line(tokens: list[str]) -> list[str]:
     ]
 
 
+_OWNERS = {"my": "me", "your": "you"}
+_NEAR_WORDS = (("near",), ("nearer",), ("by",), ("next", "to"))
+"""(The parser reads "the row closer to you" itself, as the comparative selector it is.)"""
+
+
+def _owned_rows(tokens: list[str]) -> list[str]:
+    """ "my row" / "your row" and "the row near me" / "the row nearer you" / "the row by me" ->
+    "the row closest to me" (to you): the row of the two nearest the one who owns it, as the
+    corpus names a row by an agent. ("my row" alone grounded like any row; "near me" after a row
+    became a place of the object.)"""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        word = tokens[i]
+        following = tokens[i + 1] if i + 1 < len(tokens) else None
+        if word in _OWNERS and following in _ROW_NOUNS and following not in ("rows", "lines"):
+            out.extend(("the", following, "closest", "to", _OWNERS[word]))
+            i += 2
+            continue
+        if word in _ROW_NOUNS and out[-1:] == ["the"]:
+            near = next((p for p in _NEAR_WORDS if tuple(tokens[i + 1 : i + 1 + len(p)]) == p), None)
+            agent = tokens[i + 1 + len(near)] if near is not None and i + 1 + len(near) < len(tokens) else None
+            if agent in _AGENTS:
+                out.extend((word, "closest", "to", _AGENTS[agent]))
+                i += 2 + len(near)
+                continue
+        out.append(word)
+        i += 1
+    return out
+
+
 def _row_along_an_edge(tokens: list[str]) -> list[str]:
     """ "the row along my edge (of the table)" / "the row along my side" -> "the row closest to
     me": the row nearest the edge the speaker stands at."""
@@ -257,6 +288,8 @@ def _row_said_alone(tokens: list[str]) -> list[str]:
     if len(parts) != 2 or not all(parts):
         return tokens
     first, second = parts
+    if first[:1] == ["in"] and _is_bare_row(first[1:]) and not _is_bare_row(second):
+        first = first[1:]  # "in the row nearer you , the second green from my right"
     if _is_bare_row(first) and not _is_bare_row(second):
         row, rest = first, second
     elif _is_bare_row(second) and not _is_bare_row(first):
@@ -271,7 +304,16 @@ def _row_said_alone(tokens: list[str]) -> list[str]:
 
 def _is_bare_row(part: list[str]) -> bool:
     """ "front row", "the back row", "middle row", "2nd row from me": a row and its selector alone."""
-    words = part[1:] if part[0] in _DETERMINERS else part
+    words = part[1:] if part and part[0] in _DETERMINERS else part
+    if (
+        part[:1] == ["the"]
+        and len(words) == 4
+        and words[0] in _ROW_NOUNS
+        and words[1] in _TOWARDS + _AWAY
+        and words[2] in ("to", "from")
+        and words[3] in _AGENTS
+    ):
+        return True  # "the row closest to you" (what _owned_rows makes of "the row nearer you")
     if len(words) < 2 or words[1] not in _ROW_NOUNS or words[1] in ("rows", "lines"):
         return False
     head = words[0]
