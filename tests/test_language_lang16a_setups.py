@@ -1,4 +1,4 @@
-"""Set-up sentences, long instructions and self-corrections (helper "lang16a", sixteenth session).
+"""Set-up sentences, long instructions and self-corrections (helper "lang16a", fifteenth session).
 
 * A sentence inside one line that starts with a correction word takes back the command said
   before it: "put it in the bowl. actually no, on the plate" puts it on the plate (the first
