@@ -20,6 +20,7 @@ from __future__ import annotations
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.parse_words import _COMMAND_WORD_SENSES
+from dgg_drake.grounding.token_parts import segments
 
 _STACK_NOUNS = frozenset({"stack", "stacks", "tower", "towers"})
 _COMMAND_WORDS = frozenset(_COMMAND_WORD_SENSES) | {"give", "hand", "get", "bring", "fetch"}
@@ -194,7 +195,7 @@ def _group_then_member(tokens: list[str]) -> list[str]:
     green one in the pair of blocks in the middle row")."""
     if "," not in tokens:
         return tokens
-    parts = _comma_parts(tokens)
+    parts = segments(tokens)
     place: list[str] = []
     if len(parts) == 3 and parts[0][:1] == ["in"] and len(parts[0]) > 2:
         place, parts = parts[0], parts[1:]
@@ -219,16 +220,6 @@ def _group_then_member(tokens: list[str]) -> list[str]:
     ):
         return tokens
     return [*verb, *member, "in", *group, *place]
-
-
-def _comma_parts(tokens: list[str]) -> list[list[str]]:
-    parts: list[list[str]] = [[]]
-    for token in tokens:
-        if token == ",":
-            parts.append([])
-        else:
-            parts[-1].append(token)
-    return parts
 
 
 _SURROUNDED = frozenset({"surrounded", "encircled", "ringed"})

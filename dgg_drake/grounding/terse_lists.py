@@ -19,6 +19,7 @@ from collections.abc import Sequence
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.setup_sentences import DETERMINERS, singular
+from dgg_drake.grounding.token_parts import segments
 
 __all__ = ["terse_list"]
 
@@ -60,12 +61,7 @@ def terse_list(tokens: list[str]) -> list[str]:
     closest to me"; a sentence that is not such a list is returned as it is."""
     if tokens.count(",") < 2:
         return tokens
-    parts: list[list[str]] = [[]]
-    for token in tokens:
-        if token == ",":
-            parts.append([])
-        else:
-            parts[-1].append(token)
+    parts = segments(tokens)
     if not all(parts):
         return tokens
     head = _head(parts[0])
