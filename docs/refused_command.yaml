@@ -1,6 +1,6 @@
 # A conversation with a command the robot refuses and one it cannot carry out (for the replay's
-# screenshot and its test): the table cannot be picked up, the blue block is out of reach, the red
-# block is picked up.
+# screenshot and its test): "put it on the table" with nothing held and nothing said before is not
+# understood, the blue block is out of reach, the red block is picked up.
 name: refused_and_failed_commands
 random_seed: 0
 duration: 9.0

@@ -124,7 +124,10 @@ def test_a_refused_and_a_failed_command_are_told_as_such(refused_run, browser):
     html, report = refused_run
     open_replay(browser, html, 2.0)
     text = caption_text(browser)
-    assert "“put it on the table”" in text and "→ refused: nothing to put down: the robot holds nothing" in text
+    # Nothing is held and nothing was said before: "it" has no referent, and the grounding says so
+    # (with the calibration refitted in the fifteenth session, p = 0.57; before, the mapper refused
+    # it: "nothing to put down").
+    assert "“put it on the table”" in text and "understood as: not understood" in text
     assert "“pick up the blue block”" in text and "→ plan failed: target" in text and "out of reach" in text
     seek(browser, report["sim_time_s"])
     assert "pick FAILED" in results_text(browser)  # 3.5 s in, the red block is not grasped yet

@@ -95,8 +95,17 @@ def ground_conversation(grounder: Grounder, world: World, texts: list[str], hold
     for text in texts:
         result = grounder.ground(text, world, holding=holding, previous=previous)
         results.append(result)
-        previous = result
+        previous = conversation_context(previous, result)
     return results
+
+
+def conversation_context(previous, result):
+    """The result the next line of a conversation is read after ("it", "that one", "no, the other
+    one"): `result`, except that a stop names nothing and leaves the context as it was ("move the
+    can on the table", "stop", "don't put it there": "it" is still the can)."""
+    if previous is not None and result.command == "stop" and result.object is None:
+        return previous
+    return result
 
 
 def ground_texts(

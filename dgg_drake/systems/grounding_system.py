@@ -5,6 +5,7 @@ from __future__ import annotations
 from pydrake.common.value import Value
 from pydrake.systems.framework import LeafSystem
 
+from dgg_drake.grounding.commands import conversation_context
 from dgg_drake.grounding.dgg import Grounder
 from dgg_drake.systems.messages import GroundingMessage, LanguageCommand
 from dgg_drake.world import World
@@ -58,9 +59,14 @@ class GroundingSystem(LeafSystem):
         if command is None:
             return
         world = self._world_port.Eval(context)
-        result = self._grounder.ground(command.text, world, previous=current.result)
+        result = self._grounder.ground(command.text, world, previous=current.context)
         state.get_mutable_abstract_state(self._state_index).set_value(
-            GroundingMessage(sequence=command.sequence, time=context.get_time(), result=result)
+            GroundingMessage(
+                sequence=command.sequence,
+                time=context.get_time(),
+                result=result,
+                context=conversation_context(current.context, result),
+            )
         )
 
     def _calc_grounding(self, context, output):

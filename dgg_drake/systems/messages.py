@@ -37,11 +37,14 @@ class GroundingMessage:
         sequence: The sequence number of the LanguageCommand it grounds.
         time: When the grounding was computed [s].
         result: The grounding result (dgg_drake.grounding's result type), or None before any command.
+        context: The result the next command is read after (grounding.commands.conversation_context:
+            `result`, or the one before it when `result` is a stop).
     """
 
     sequence: int = 0
     time: float = 0.0
     result: Any = None
+    context: Any = None
 
     def __deepcopy__(self, memo: dict) -> GroundingMessage:
         """The message itself: it is frozen and its result is never changed after grounding, so the
