@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from dgg_drake import vocabulary
 from dgg_drake.grounding import lexicon
 from dgg_drake.grounding.setup_sentences import DETERMINERS, singular
-from dgg_drake.grounding.token_parts import split_at
+from dgg_drake.grounding.token_parts import join_parts, split_at
 
 __all__ = ["fold_counting"]
 
@@ -219,7 +219,7 @@ def fold_counting(sentences: list[list[str]]) -> list[list[str]]:
             out.append(sentence)
             continue
         if kept:
-            out.append(_joined(kept, sentence))
+            out.append(join_parts(kept))
     if not count.said:
         return sentences
     for index, sentence in enumerate(out):
@@ -228,14 +228,3 @@ def fold_counting(sentences: list[list[str]]) -> list[list[str]]:
             out[index] = _with_count(sentence, at, count)
             return out
     return sentences
-
-
-def _joined(parts: list[list[str]], sentence: Sequence[str]) -> list[str]:
-    """The parts a sentence kept, joined by commas ("count ... and take the fifth one" keeps
-    only "take the fifth one")."""
-    out: list[str] = []
-    for part in parts:
-        if out:
-            out.append(",")
-        out.extend(part)
-    return out

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from dgg_drake import vocabulary
 from dgg_drake.grounding.setup_sentences import plural
-from dgg_drake.grounding.token_parts import split_at
+from dgg_drake.grounding.token_parts import join_parts, split_at
 
 _CATEGORY_WORDS = frozenset(vocabulary.category_words())
 _DESCRIBING = frozenset(vocabulary.colour_words()) | {"big", "small", "little", "large", "tall", "short"}
@@ -67,12 +67,7 @@ def _without_not_minding(tokens: list[str]) -> list[str]:
     kept = [p for p in parts if tuple(p) not in _NOT_MINDING]
     if len(kept) == len(parts) or not any(kept):
         return tokens
-    out: list[str] = []
-    for part in kept:
-        if out:
-            out.append(",")
-        out.extend(part)
-    return out
+    return join_parts(kept)
 
 
 def _one_of(tokens: list[str]) -> list[str]:
